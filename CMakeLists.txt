@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(regrasp VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact and sampled regrasp planning for convex polygons held by four disc fingers")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(REGRASP_BUILD_TESTS "Build the test suite" ON)
+option(REGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(REGRASP_WERROR "Treat warnings as errors" OFF)
+option(REGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+
+# One place for the warning and sanitizer flags every target of ours uses.
+add_library(regrasp_options INTERFACE)
+target_compile_options(regrasp_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${REGRASP_WERROR}>:-Werror>)
+if(REGRASP_SANITIZE)
+  target_compile_options(regrasp_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(regrasp_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(sampled)
+add_subdirectory(exact)
+add_subdirectory(examples)
+if(REGRASP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# The exported package: find_package(regrasp) gives regrasp::core and regrasp::sampled.
+include(CMakePackageConfigHelpers)
+install(EXPORT regraspTargets NAMESPACE regrasp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/regrasp)
+configure_package_config_file(cmake/regraspConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/regraspConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/regrasp)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/regraspConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/regraspConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/regraspConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/regrasp)

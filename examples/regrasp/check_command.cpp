@@ -1,0 +1,188 @@
+// `regrasp check`: the oracle. One JSON query per line in, one JSON answer per line out.
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "regrasp/input_error.hpp"
+#include "regrasp/feasibility.hpp"
+#include "regrasp/json_format.hpp"
+
+namespace regrasp::cli {
+namespace {
+
+using nlohmann::json;
+
+const std::set<std::string> kGraspFields{"id", "polygon", "radius", "query", "grasp"};
+const std::set<std::string> kRegraspFields{"id", "polygon", "radius", "query", "method", "from", "to",
+                                           "order", "mapping", "interpolation"};
+
+const json& required(const json& q, const char* field) {
+  if (!q.contains(field)) throw InputError(std::string("missing field \"") + field + "\"");
+  return q[field];
+}
+
+std::string string_field(const json& q, const char* field, const char* fallback) {
+  if (!q.contains(field)) return fallback;
+  if (!q[field].is_string()) throw InputError(std::string(field) + ": expected a string");
+  return q[field].get<std::string>();
+}
+
+// Problems are cached by their JSON text: a query file usually asks many questions of one polygon.
+class ProblemCache {
+ public:
+  const Problem& get(const json& polygon, const json& radius) {
+    std::string key = polygon.dump() + '|' + radius.dump();
+    if (auto it = cache_.find(key); it != cache_.end()) return *it->second;
+    if (cache_.size() > 64) cache_.clear();
+    auto p = std::make_unique<Problem>(make(polygon, radius));
+    return *cache_.emplace(std::move(key), std::move(p)).first->second;
+  }
+
+ private:
+  static Problem make(const json& polygon, const json& radius) {
+    ConvexPolygon poly = [&] {
+      if (polygon.is_string()) {
+        auto builtin = builtin_polygon_named(polygon.get<std::string>());
+        if (!builtin) throw InputError("polygon: \"" + polygon.get<std::string>() + "\" is not a built-in polygon (P1-P4)");
+        return std::move(*builtin);
+      }
+      return ConvexPolygon(vertices_from_json(polygon, "polygon"));
+    }();
+    if (radius.is_object()) {
+      if (radius.size() != 1 || !radius.contains("factor"))
+        throw InputError("radius: an object must be {\"factor\": K}, meaning r = d_P / K");
+      return Problem(std::move(poly), FingerRadius::relative(rational_from_json(radius["factor"], "radius.factor")));
+    }
+    return Problem(std::move(poly), FingerRadius::absolute(rational_from_json(radius, "radius")));
+  }
+  std::map<std::string, std::unique_ptr<Problem>> cache_;
+};
+
+json witness_json(const Witness& w) {
+  json out{{"stage", w.stage}, {"t", w.t}, {"t_exact", w.t_exact}, {"reason", to_string(w.reason)}};
+  if (w.reason == FailureReason::form_closure)
+    out["cofactor"] = w.cofactor;
+  else
+    out["fingers"] = w.fingers;
+  if (w.order) out["order"] = *w.order;
+  return out;
+}
+
+void check_fields(const json& q, const std::set<std::string>& allowed) {
+  for (const auto& [key, value] : q.items())
+    if (!allowed.count(key)) throw InputError("unknown field \"" + key + "\"");
+}
+
+json answer(const json& q, const Checker& checker, ProblemCache& cache) {
+  if (!q.is_object()) throw InputError("a query must be a JSON object");
+  if (q.contains("id") && !q["id"].is_string()) throw InputError("id: expected a string");
+  const std::string query = string_field(q, "query", "");
+  if (query != "grasp" && query != "regrasp")
+    throw InputError(q.contains("query") ? "query: \"" + query + "\" is not a query; use \"grasp\" or \"regrasp\""
+                                         : "missing field \"query\" (\"grasp\" or \"regrasp\")");
+  check_fields(q, query == "grasp" ? kGraspFields : kRegraspFields);
+  const Problem& problem = cache.get(required(q, "polygon"), required(q, "radius"));
+  json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
+  if (query == "grasp") {
+    const Grasp g = grasp_from_json(required(q, "grasp"), "grasp");
+    const GraspAnswer a = checker.check_grasp(problem, g);
+    out["verdict"] = to_string(a.verdict);
+    out["form_closure"] = a.form_closure;
+    out["feasible"] = a.feasible;
+    if (a.failing_cofactor >= 0) out["failing_cofactor"] = a.failing_cofactor;
+    if (a.overlapping_pair >= 0) out["overlapping_fingers"] = kFingerPairs[a.overlapping_pair];
+    return out;
+  }
+  const Method method = parse_method(string_field(q, "method", ""), "method");
+  const Grasp from = grasp_from_json(required(q, "from"), "from");
+  const Grasp to = grasp_from_json(required(q, "to"), "to");
+  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
+  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
+  std::optional<Order> order;
+  if (q.contains("order")) {
+    if (method != Method::sequential) throw InputError("order: only a sequential regrasp has an order");
+    order = permutation_from_json(q["order"], "order");
+  }
+  const Permutation pi = choose_mapping(from, to, interpolation, method, rule);
+  const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation);
+  out["method"] = to_string(method);
+  out["mapping"] = pi;
+  if (method == Method::parallel || order) {
+    const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(problem, motion)
+                                                       : checker.check_sequential(problem, motion, *order);
+    out["verdict"] = to_string(a.verdict);
+    if (order) out["order"] = *order;
+    if (a.witness) out["witness"] = witness_json(*a.witness);
+    return out;
+  }
+  const SequentialAnswer a = checker.check_all_orders(problem, motion);
+  out["verdict"] = to_string(a.verdict);
+  out["valid_orders"] = a.valid_orders;
+  if (a.witness) out["witness"] = witness_json(*a.witness);
+  return out;
+}
+
+bool blank(const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; }
+
+}  // namespace
+
+int check_command(int argc, char** argv) {
+  po::options_description options("check options");
+  add_backend_options(options);
+  options.add_options()("input", po::value<std::string>()->default_value("-"), "JSON-lines file of queries ('-': stdin)");
+  po::positional_options_description positional;
+  positional.add("input", 1);
+  auto vm = parse_subcommand(
+      argc, argv, options, "regrasp check [options] [FILE]",
+      "Answers one JSON query per input line with one JSON line, in order (blank lines are skipped).\n"
+      "A query: {\"id\", \"polygon\" ([[x,y],...] or \"P1\"), \"radius\" (r or {\"factor\": K}),\n"
+      "  \"query\": \"grasp\", \"grasp\": [s1,s2,s3,s4]}  or\n"
+      "  \"query\": \"regrasp\", \"method\": \"parallel\"|\"sequential\", \"from\", \"to\",\n"
+      "  optional \"order\" [i,j,k,l], \"mapping\" (\"given\"|\"thesis\"), \"interpolation\" (\"shortest\"|\"direct\")}.\n"
+      "Numbers may be exact strings (\"1/3\", \"0.1\"). A line that cannot be decided is answered with\n"
+      "{\"id\", \"error\"}. Exit status: 0 every line answered, 1 some line was an error, 2 usage or\n"
+      "unreadable input.",
+      &positional);
+  if (!vm) return kExitOk;
+  const auto checker = checker_from_options(*vm);
+  const std::string input = (*vm)["input"].as<std::string>();
+  std::ifstream file;
+  if (input != "-") {
+    file.open(input);
+    if (!file) throw UsageError("cannot read " + input);
+  }
+  std::istream& in = input == "-" ? std::cin : file;
+  ProblemCache cache;
+  int status = kExitOk;
+  std::string line;
+  std::int64_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (blank(line)) continue;
+    json out;
+    json q;
+    try {
+      q = json::parse(line);
+      out = answer(q, *checker, cache);
+    } catch (const json::parse_error& e) {
+      out = {{"id", nullptr}, {"error", "line " + std::to_string(number) + ": not valid JSON: " + e.what()}};
+      status = kExitInvalidInput;
+    } catch (const json::exception& e) {
+      out = {{"id", q.is_object() && q.contains("id") ? q["id"] : json()}, {"error", std::string("malformed query: ") + e.what()}};
+      status = kExitInvalidInput;
+    } catch (const InputError& e) {
+      json id = q.is_object() && q.contains("id") ? q["id"] : json();
+      out = {{"id", id}, {"error", e.what()}};
+      status = kExitInvalidInput;
+    }
+    std::cout << out.dump() << '\n';
+  }
+  if (in.bad()) throw UsageError("error reading " + input);
+  std::cout.flush();
+  return status;
+}
+
+}  // namespace regrasp::cli

@@ -1,0 +1,193 @@
+#include "cli_common.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "builtin_data.hpp"
+#include "regrasp/input_error.hpp"
+#include "regrasp/json_format.hpp"
+
+namespace regrasp::cli {
+
+std::optional<ConvexPolygon> builtin_polygon_named(const std::string& name) {
+  auto text = builtin_polygon(name);
+  if (!text) return std::nullopt;
+  return ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(*text), "built-in polygon " + name));
+}
+
+NamedPolygon resolve_polygon(const std::string& name_or_file) {
+  if (auto p = builtin_polygon_named(name_or_file)) return {name_or_file, std::move(*p)};
+  std::ifstream in(name_or_file);
+  if (!in) {
+    std::string names;
+    for (const auto& n : builtin_polygon_names()) names += (names.empty() ? "" : ", ") + n;
+    throw UsageError("--polygon: \"" + name_or_file + "\" is neither a built-in polygon (" + names +
+                     ") nor a readable file");
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw UsageError("--polygon: " + name_or_file + " is not valid JSON: " + e.what());
+  }
+  return {std::filesystem::path(name_or_file).stem().string(), ConvexPolygon(polygon_file_from_json(j, name_or_file))};
+}
+
+void add_problem_options(po::options_description& options) {
+  options.add_options()
+    ("polygon", po::value<std::string>()->default_value("P1"), "built-in polygon (P1-P4) or a JSON file: [[x,y],...] or {\"vertices\": [...]}")
+    ("radius", po::value<std::string>(), "finger radius r (a number or exact \"p/q\")")
+    ("radius-factor", po::value<std::string>(), "finger radius r = d_P / K (default K = 25)");
+}
+
+Problem problem_from_options(const po::variables_map& vm, std::string* polygon_name) {
+  NamedPolygon p = resolve_polygon(vm["polygon"].as<std::string>());
+  if (polygon_name) *polygon_name = p.name;
+  if (vm.count("radius") && vm.count("radius-factor")) throw UsageError("give --radius or --radius-factor, not both");
+  try {
+    if (vm.count("radius"))
+      return Problem(std::move(p.polygon), FingerRadius::absolute(parse_rational(vm["radius"].as<std::string>(), "--radius")));
+    Rational k = vm.count("radius-factor") ? parse_rational(vm["radius-factor"].as<std::string>(), "--radius-factor") : Rational(25);
+    return Problem(std::move(p.polygon), FingerRadius::relative(k));
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+std::string radius_label(const po::variables_map& vm) {
+  if (vm.count("radius")) return vm["radius"].as<std::string>();
+  return "d/" + (vm.count("radius-factor") ? vm["radius-factor"].as<std::string>() : std::string("25"));
+}
+
+void add_backend_options(po::options_description& options) {
+  options.add_options()
+    ("backend", po::value<std::string>()->default_value("sampled"), "decision backend: sampled (exact arrives with issue 3)")
+    ("overlap", po::value<double>()->default_value(0.95), "sampled backend: sample overlap o in [0,1) (MODEL section 7)");
+}
+
+std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm) {
+  const std::string backend = vm["backend"].as<std::string>();
+  if (backend == "sampled") {
+    try {
+      return std::make_unique<sampled::SampledChecker>(vm["overlap"].as<double>());
+    } catch (const InputError& e) {
+      throw UsageError(std::string("--") + e.what());
+    }
+  }
+  if (backend == "exact") throw UsageError("--backend exact: the exact backend is not built yet; use --backend sampled");
+  throw UsageError("--backend: \"" + backend + "\" is not a backend; use sampled");
+}
+
+std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const po::options_description& options,
+                                                  const std::string& usage, const std::string& details,
+                                                  const po::positional_options_description* positional) {
+  po::options_description all;
+  all.add(options);
+  all.add_options()("help,h", "show this help");
+  po::variables_map vm;
+  try {
+    auto parser = po::command_line_parser(argc, argv).options(all);
+    if (positional) parser.positional(*positional);
+    po::store(parser.run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw UsageError(e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << "usage: " << usage << "\n\n" << details << "\n\n" << all << '\n';
+    return std::nullopt;
+  }
+  return vm;
+}
+
+namespace {
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) parts.push_back(part);
+  return parts;
+}
+
+}  // namespace
+
+Grasp parse_grasp_list(const std::string& text, const std::string& what) {
+  auto parts = split_commas(text);
+  if (parts.size() != 4) throw UsageError(what + ": expected four comma-separated finger parameters, got \"" + text + "\"");
+  try {
+    Grasp g;
+    for (int i = 0; i < 4; ++i) {
+      const std::string here = what + "[" + std::to_string(i) + "]";
+      g[i] = FingerParameter::make(parse_rational(parts[i], here), here);
+    }
+    return g;
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+std::array<int, 4> parse_index_list(const std::string& text, const std::string& what) {
+  auto parts = split_commas(text);
+  if (parts.size() != 4) throw UsageError(what + ": expected four comma-separated finger indices 0-3");
+  std::array<int, 4> p{};
+  for (int i = 0; i < 4; ++i) {
+    if (parts[i].size() != 1 || parts[i][0] < '0' || parts[i][0] > '3')
+      throw UsageError(what + ": \"" + parts[i] + "\" is not a finger index 0-3");
+    p[i] = parts[i][0] - '0';
+  }
+  try {
+    check_permutation(p, what);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+  return p;
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw UsageError("cannot write " + path);
+    out << content;
+    if (!out.flush()) {
+      std::remove(tmp.c_str());
+      throw UsageError("cannot write " + path);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw UsageError("cannot write " + path + ": " + ec.message());
+  }
+}
+
+Progress::Progress(std::string label)
+    : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+Progress::~Progress() {
+  if (enabled_) std::cerr << '\n';
+}
+
+void Progress::update(std::int64_t done, std::int64_t total, const std::string& detail) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+  last_ = now;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "\r%s %lld/%lld (%3.0f%%) %.0fs elapsed, ~%.0fs left ", label_.c_str(),
+                static_cast<long long>(done), static_cast<long long>(total),
+                total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0, elapsed, eta);
+  std::cerr << buf << detail << "\033[K" << std::flush;
+}
+
+}  // namespace regrasp::cli

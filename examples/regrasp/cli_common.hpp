@@ -1,0 +1,86 @@
+// What the subcommands of `regrasp` share: exit statuses, problem options, backends, progress.
+#pragma once
+
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "regrasp/checker.hpp"
+#include "regrasp/problem.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp::cli {
+
+/// Exit statuses (ARCHITECTURE conventions): every line/case answered; some case failed
+/// validation; usage error or unreadable input.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInvalidInput = 1;
+inline constexpr int kExitUsage = 2;
+
+/// A command-line mistake or an unreadable file: exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace po = boost::program_options;
+
+/// A polygon named on the command line: a built-in name (P1–P4) or a JSON file.
+struct NamedPolygon {
+  std::string name;
+  ConvexPolygon polygon;
+};
+
+/// Resolves a built-in name or reads a polygon file. Unknown names and unreadable files are
+/// UsageError; a file whose polygon is invalid is InputError.
+NamedPolygon resolve_polygon(const std::string& name_or_file);
+
+/// The built-in polygon `name`, or nothing.
+std::optional<ConvexPolygon> builtin_polygon_named(const std::string& name);
+
+/// Adds --polygon, --radius and --radius-factor to `options`.
+void add_problem_options(po::options_description& options);
+/// The problem the options describe (default radius: d_P / 25).
+Problem problem_from_options(const po::variables_map& vm, std::string* polygon_name = nullptr);
+/// A short text for the radius the options chose, e.g. "d/25" or "0.4".
+std::string radius_label(const po::variables_map& vm);
+
+/// Adds --backend and --overlap.
+void add_backend_options(po::options_description& options);
+/// The checker the options name. The exact backend is not built yet: asking for it is a
+/// usage error that says so.
+std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm);
+
+/// Parses argv after the subcommand; prints help and returns nullopt for --help.
+std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const po::options_description& options,
+                                                  const std::string& usage, const std::string& details,
+                                                  const po::positional_options_description* positional = nullptr);
+
+/// Four comma-separated finger parameters ("0.1,0.3,1/2,0.8").
+Grasp parse_grasp_list(const std::string& text, const std::string& what);
+/// Four comma-separated finger indices.
+std::array<int, 4> parse_index_list(const std::string& text, const std::string& what);
+
+/// Writes `content` to `path` through a temporary file and a rename, so that a reader never
+/// sees half a file. Throws UsageError when the file cannot be written.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+/// A one-line progress display on stderr, shown only when stderr is a terminal.
+class Progress {
+ public:
+  explicit Progress(std::string label);
+  ~Progress();
+  void update(std::int64_t done, std::int64_t total, const std::string& detail = "");
+  bool enabled() const { return enabled_; }
+
+ private:
+  std::string label_;
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace regrasp::cli

@@ -1,0 +1,53 @@
+// `regrasp draw`: an SVG of the polygon, its offset boundary, a grasp and a regrasp's tracks.
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "regrasp/input_error.hpp"
+#include "regrasp/svg_drawing.hpp"
+
+namespace regrasp::cli {
+
+int draw_command(int argc, char** argv) {
+  po::options_description options("draw options");
+  add_problem_options(options);
+  options.add_options()
+    ("grasp", po::value<std::string>(), "a grasp to draw: four comma-separated parameters")
+    ("to", po::value<std::string>(), "also draw the regrasp from --grasp to this grasp as finger tracks")
+    ("method", po::value<std::string>()->default_value("parallel"), "regrasp method, for --mapping thesis")
+    ("mapping", po::value<std::string>()->default_value("given"), "finger mapping: given or thesis")
+    ("interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")
+    ("out", po::value<std::string>()->default_value("-"), "SVG file to write ('-': stdout)");
+  auto vm = parse_subcommand(argc, argv, options, "regrasp draw [options]",
+                             "Draws the polygon, its offset boundary with the origin (s = 0) marked, a grasp\n"
+                             "(finger discs and inward normals) and, with --to, the fingers' tracks and targets.");
+  if (!vm) return kExitOk;
+  std::string name;
+  const Problem problem = problem_from_options(*vm, &name);
+  DrawingRequest request;
+  request.title = name + ", r = " + radius_label(*vm);
+  if (vm->count("grasp")) request.grasp = parse_grasp_list((*vm)["grasp"].as<std::string>(), "--grasp");
+  if (vm->count("to")) {
+    if (!request.grasp) throw UsageError("--to needs --grasp (the regrasp's start)");
+    const Grasp to = parse_grasp_list((*vm)["to"].as<std::string>(), "--to");
+    try {
+      const Interpolation interpolation = parse_interpolation((*vm)["interpolation"].as<std::string>(), "--interpolation");
+      const Method method = parse_method((*vm)["method"].as<std::string>(), "--method");
+      const MappingRule rule = parse_mapping_rule((*vm)["mapping"].as<std::string>(), "--mapping");
+      const Permutation pi = choose_mapping(*request.grasp, to, interpolation, method, rule);
+      request.motion = RegraspMotion::make(*request.grasp, to, pi, interpolation);
+      request.title += ", " + std::string(to_string(method)) + " regrasp (" + std::string(to_string(interpolation)) + ")";
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  const std::string svg = svg_drawing(problem, request);
+  const std::string out = (*vm)["out"].as<std::string>();
+  if (out == "-")
+    std::cout << svg;
+  else
+    write_file_atomically(out, svg);
+  return kExitOk;
+}
+
+}  // namespace regrasp::cli

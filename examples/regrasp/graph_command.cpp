@@ -1,0 +1,46 @@
+// `regrasp graph`: build one grasp graph and report its statistics (MODEL §9, thesis §3.4).
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "graph_report.hpp"
+#include "regrasp/grasp_graph.hpp"
+
+namespace regrasp::cli {
+
+int graph_command(int argc, char** argv) {
+  po::options_description options("graph options");
+  add_problem_options(options);
+  add_backend_options(options);
+  add_graph_options(options);
+  options.add_options()
+    ("json", "print a JSON object instead of a table")
+    ("edges", po::value<std::string>(), "write the edge list (CSV: i,j,parallel,sequential,orders) to this file");
+  auto vm = parse_subcommand(argc, argv, options, "regrasp graph [options]",
+                             "Generates --grasps valid random grasps (seeded) and decides every pair with\n"
+                             "both methods, using the thesis's finger mapping by default. Output is\n"
+                             "identical for every --threads.");
+  if (!vm) return kExitOk;
+  std::string polygon_name;
+  const Problem problem = problem_from_options(*vm, &polygon_name);
+  const auto checker = checker_from_options(*vm);
+  const GraphSettings settings = graph_settings_from_options(*vm);
+  Progress progress("graph: pairs");
+  const GraspGraph graph = build_graph(*checker, problem, settings, settings.seed,
+                                       [&](std::int64_t d, std::int64_t t) { progress.update(d, t); });
+  if (vm->count("edges")) write_file_atomically((*vm)["edges"].as<std::string>(), edge_list_csv(graph));
+  nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},
+                        {"backend", checker->name()}, {"overlap", (*vm)["overlap"].as<double>()},
+                        {"seed", settings.seed}, {"interpolation", to_string(settings.options.interpolation)},
+                        {"mapping", to_string(settings.options.mapping)}};
+  report.update(graph_json(graph));
+  if (vm->count("json"))
+    std::cout << report.dump(2) << '\n';
+  else
+    std::cout << graph_table(graph, polygon_name + ", r = " + radius_label(*vm) + ", " + checker->name() + " backend");
+  return kExitOk;
+}
+
+}  // namespace regrasp::cli

@@ -1,0 +1,47 @@
+// The `regrasp` program: subcommands over the library (README "The program").
+#include <iostream>
+#include <string>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "regrasp/input_error.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: regrasp <command> [options]   (regrasp <command> --help for each)\n\n"
+    "commands:\n"
+    "  check      the oracle: JSON-lines queries in, one verdict per line out\n"
+    "  graph      build one grasp graph and print its statistics\n"
+    "  draw       an SVG of a polygon, its offset boundary, a grasp and a regrasp\n"
+    "  reproduce  the thesis's Tables 3.1-3.3 beside this project's numbers\n\n"
+    "exit status: 0 ok, 1 some input failed validation, 2 usage error or unreadable input\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace regrasp::cli;
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return kExitUsage;
+  }
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kUsage;
+    return kExitOk;
+  }
+  try {
+    if (command == "check") return check_command(argc - 1, argv + 1);
+    if (command == "graph") return graph_command(argc - 1, argv + 1);
+    if (command == "draw") return draw_command(argc - 1, argv + 1);
+    if (command == "reproduce") return reproduce_command(argc - 1, argv + 1);
+    std::cerr << "regrasp: unknown command \"" << command << "\"\n\n" << kUsage;
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "regrasp " << command << ": " << e.what() << '\n';
+    return kExitUsage;
+  } catch (const regrasp::InputError& e) {
+    std::cerr << "regrasp " << command << ": " << e.what() << '\n';
+    return kExitInvalidInput;
+  }
+}

@@ -1,0 +1,83 @@
+// The one interface both backends implement (ARCHITECTURE: "a checker answers three questions").
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "regrasp/grasp.hpp"
+#include "regrasp/problem.hpp"
+#include "regrasp/regrasp_motion.hpp"
+
+namespace regrasp {
+
+/// `degenerate` is only ever returned by a certified backend; the sampled one cannot say it.
+enum class Verdict { valid, invalid, degenerate };
+/// Why a state is not valid (MODEL §6 witnesses).
+enum class FailureReason { form_closure, finger_overlap };
+
+std::string_view to_string(Verdict v);
+std::string_view to_string(FailureReason r);
+
+/// The answer for one static grasp.
+struct GraspAnswer {
+  Verdict verdict = Verdict::invalid;
+  bool form_closure = false;
+  bool feasible = false;
+  int failing_cofactor = -1;  ///< a cofactor (0–3) that shows the lack of form closure, or −1
+  int overlapping_pair = -1;  ///< index into kFingerPairs of an overlapping pair, or −1
+};
+
+/// Where a regrasp is not valid: a stage, a local t there, and the condition that fails.
+struct Witness {
+  int stage = 0;
+  double t = 0;
+  std::string t_exact;  ///< t as an exact or decimal text ("k/N" for a sample)
+  FailureReason reason = FailureReason::form_closure;
+  int cofactor = -1;             ///< for form_closure: a failing cofactor 0–3
+  std::array<int, 2> fingers{-1, -1};  ///< for finger_overlap: the pair
+  std::optional<Order> order;    ///< for a sequential regrasp: the order the stage belongs to
+};
+
+/// The answer for one regrasp (parallel, or sequential in one order).
+struct RegraspAnswer {
+  Verdict verdict = Verdict::invalid;
+  std::optional<Witness> witness;  ///< present iff verdict is invalid
+};
+
+/// The answer for a sequential regrasp over all 24 orders.
+struct SequentialAnswer {
+  Verdict verdict = Verdict::invalid;  ///< valid iff some order is valid
+  std::vector<Order> valid_orders;     ///< in lexicographic order
+  std::optional<Witness> witness;      ///< when none is valid: the failure of the first order
+};
+
+/// A backend's decisions. Implementations are immutable after construction and safe to call
+/// from several threads at once (the grasp graph does).
+class Checker {
+ public:
+  virtual ~Checker() = default;
+  /// "sampled" or "exact": the `backend` field of the program's output.
+  virtual std::string name() const = 0;
+  virtual GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const = 0;
+  virtual RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const = 0;
+  virtual RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
+                                         const Order& order) const = 0;
+  virtual SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const = 0;
+};
+
+/// Decides a sequential regrasp over all 24 orders from a decision per stage, deciding each of
+/// the 32 distinct stages (moving finger × set already moved) at most once and only when an
+/// order still needs it. `decide(stage)` returns the stage's answer with witness stage index 0.
+SequentialAnswer decide_all_orders(const RegraspMotion& motion,
+                                   const std::function<RegraspAnswer(const Stage&)>& decide);
+
+/// Decides a sequential regrasp for one order from a decision per stage (stops at the first
+/// stage that is not valid and numbers its witness).
+RegraspAnswer decide_order(const RegraspMotion& motion, const Order& order,
+                           const std::function<RegraspAnswer(const Stage&)>& decide);
+
+}  // namespace regrasp

@@ -1,0 +1,56 @@
+// The grasp graph over any checker (MODEL §9, thesis §3.4).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "regrasp/checker.hpp"
+#include "regrasp/random_grasps.hpp"
+
+namespace regrasp {
+
+/// The edge decisions between grasps i < j (in generation order), from i to j.
+struct GraspPair {
+  int i = 0, j = 0;
+  Verdict parallel = Verdict::invalid;
+  Verdict sequential = Verdict::invalid;
+  std::vector<Order> orders;  ///< the valid sequential orders (the thesis's edge label)
+};
+
+/// Components of one graph: edge count, the component sizes (largest first), the largest.
+struct ComponentSummary {
+  std::int64_t edges = 0;
+  std::int64_t components = 0;
+  std::int64_t largest = 0;
+  std::vector<std::int64_t> sizes;
+};
+
+/// Connected components of a graph on `vertices` vertices with the given edges (union–find).
+ComponentSummary summarise_components(int vertices, const std::vector<std::array<int, 2>>& edges);
+
+struct GraspGraphOptions {
+  Interpolation interpolation = Interpolation::shortest;
+  MappingRule mapping = MappingRule::thesis;
+  int threads = 1;  ///< 0 = all hardware threads
+  /// Called with (pairs done, pairs in all) from the calling thread, for progress display.
+  std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+/// A grasp graph: the grasps, their generation statistics, every pair's decisions, and the
+/// summaries for M_p, M_s and their union.
+struct GraspGraph {
+  std::vector<Grasp> grasps;
+  RejectionCounts counts;
+  std::vector<GraspPair> pairs;  ///< all N(N−1)/2 pairs, ordered by (i, j)
+  ComponentSummary parallel, sequential, combined;
+  /// Edges of one method (`combined`: either), as (i, j) with i < j in pair order.
+  std::vector<std::array<int, 2>> edges(bool parallel_edges, bool sequential_edges) const;
+};
+
+/// Decides every pair of `grasps` with `checker` on `options.threads` threads. The result does
+/// not depend on the thread count: each pair's answer is stored at the pair's own index.
+GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps grasps,
+                             const GraspGraphOptions& options);
+
+}  // namespace regrasp

@@ -1,0 +1,22 @@
+// One grasping problem: a polygon, a finger radius, and the offset boundary they make.
+#pragma once
+
+#include "regrasp/convex_polygon.hpp"
+#include "regrasp/finger_radius.hpp"
+#include "regrasp/offset_boundary.hpp"
+
+namespace regrasp {
+
+/// The fixed data every question about grasps of one polygon shares.
+struct Problem {
+  Problem(ConvexPolygon p, FingerRadius spec)
+      : polygon(std::move(p)), radius_spec(std::move(spec)), radius(radius_spec.resolve(polygon)),
+        boundary(polygon, radius) {}
+
+  ConvexPolygon polygon;
+  FingerRadius radius_spec;
+  double radius;  ///< r, correctly rounded
+  OffsetBoundary boundary;
+};
+
+}  // namespace regrasp

@@ -1,0 +1,34 @@
+// Random valid grasps with the thesis's rejection statistics (MODEL §5, thesis §3.7.1).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "regrasp/checker.hpp"
+#include "regrasp/random.hpp"
+
+namespace regrasp {
+
+/// Counts of the draws made to get the valid grasps (thesis Table 3.1).
+struct RejectionCounts {
+  std::int64_t attempts = 0;         ///< all draws, the accepted ones included
+  std::int64_t form_closure = 0;     ///< rejected: not in form closure, fingers apart
+  std::int64_t distance = 0;         ///< rejected: in form closure, fingers overlap
+  std::int64_t both = 0;             ///< rejected: neither
+  std::int64_t undecided = 0;        ///< rejected: the checker answered degenerate
+};
+
+struct GeneratedGrasps {
+  std::vector<Grasp> grasps;
+  RejectionCounts counts;
+};
+
+/// A random grasp: four independent uniform parameters, sorted ascending (canonical labels).
+Grasp random_grasp(Rng& rng);
+
+/// Draws until `count` grasps are valid for `checker`. Throws InputError when `max_attempts`
+/// draws do not give them (a polygon and radius where valid grasps are that rare).
+GeneratedGrasps generate_valid_grasps(const Checker& checker, const Problem& problem, int count, Rng& rng,
+                                      std::int64_t max_attempts);
+
+}  // namespace regrasp

@@ -1,0 +1,27 @@
+// Exact rationals for the model's inputs (MODEL §1): coordinates, finger parameters, travels.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <string>
+#include <string_view>
+
+namespace regrasp {
+
+/// An exact rational number (GMP). The model's inputs are rationals; doubles convert exactly.
+using Rational = mpq_class;
+
+/// The exact value of a finite double (every finite double is a dyadic rational).
+Rational exact_rational(double value);
+
+/// Parses "p/q", an integer, or a decimal with optional exponent ("-1.25", "3e-2") exactly.
+/// Throws InputError naming `what` when the text is not such a number.
+Rational parse_rational(std::string_view text, std::string_view what);
+
+/// The double nearest to `q` (ties to even), as used by the double-precision backend.
+double to_double(const Rational& q);
+
+/// A short exact text for `q`: "p/q", or "p" when the denominator is 1.
+std::string to_string(const Rational& q);
+
+}  // namespace regrasp

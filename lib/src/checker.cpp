@@ -1,0 +1,74 @@
+#include "regrasp/checker.hpp"
+
+namespace regrasp {
+
+std::string_view to_string(Verdict v) {
+  switch (v) {
+    case Verdict::valid: return "valid";
+    case Verdict::invalid: return "invalid";
+    case Verdict::degenerate: return "degenerate";
+  }
+  return "invalid";
+}
+
+std::string_view to_string(FailureReason r) {
+  return r == FailureReason::form_closure ? "form_closure" : "finger_overlap";
+}
+
+namespace {
+
+// Combines stage answers along one order: the first stage that is not valid decides.
+template <class StageAnswer>
+RegraspAnswer along_order(const Order& order, StageAnswer&& stage_answer) {
+  unsigned moved = 0;
+  RegraspAnswer result{Verdict::valid, std::nullopt};
+  for (int k = 0; k < 4; ++k) {
+    const RegraspAnswer& a = stage_answer(order[k], moved);
+    if (a.verdict == Verdict::invalid) {
+      RegraspAnswer out = a;
+      out.witness->stage = k;
+      out.witness->order = order;
+      return out;
+    }
+    if (a.verdict == Verdict::degenerate) result.verdict = Verdict::degenerate;
+    moved |= 1u << order[k];
+  }
+  return result;
+}
+
+}  // namespace
+
+RegraspAnswer decide_order(const RegraspMotion& motion, const Order& order,
+                           const std::function<RegraspAnswer(const Stage&)>& decide) {
+  RegraspAnswer scratch;
+  return along_order(order, [&](int finger, unsigned moved) -> const RegraspAnswer& {
+    scratch = decide(sequential_stage(motion, finger, moved));
+    return scratch;
+  });
+}
+
+SequentialAnswer decide_all_orders(const RegraspMotion& motion,
+                                   const std::function<RegraspAnswer(const Stage&)>& decide) {
+  std::array<std::optional<RegraspAnswer>, 4 * 16> memo;
+  auto stage_answer = [&](int finger, unsigned moved) -> const RegraspAnswer& {
+    auto& slot = memo[finger * 16 + moved];
+    if (!slot) slot = decide(sequential_stage(motion, finger, moved));
+    return *slot;
+  };
+  SequentialAnswer out;
+  bool any_degenerate = false;
+  for (const Order& order : all_permutations()) {
+    RegraspAnswer a = along_order(order, stage_answer);
+    if (a.verdict == Verdict::valid)
+      out.valid_orders.push_back(order);
+    else if (a.verdict == Verdict::degenerate)
+      any_degenerate = true;
+    else if (!out.witness)
+      out.witness = a.witness;
+  }
+  out.verdict = !out.valid_orders.empty() ? Verdict::valid : any_degenerate ? Verdict::degenerate : Verdict::invalid;
+  if (out.verdict == Verdict::valid) out.witness.reset();
+  return out;
+}
+
+}  // namespace regrasp

@@ -1,0 +1,75 @@
+#include "regrasp/convex_polygon.hpp"
+
+#include <mpfr.h>
+
+#include <string>
+
+#include "regrasp/input_error.hpp"
+
+namespace regrasp {
+namespace {
+
+std::string describe(const std::vector<RationalPoint>& v, std::size_t i) {
+  return "vertex " + std::to_string(i) + " (" + to_string(v[i].x) + ", " + to_string(v[i].y) + ")";
+}
+
+double correctly_rounded_sqrt(const Rational& q) {
+  mpfr_t x;
+  mpfr_init2(x, 200);
+  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
+  mpfr_sqrt(x, x, MPFR_RNDN);
+  double d = mpfr_get_d(x, MPFR_RNDN);
+  mpfr_clear(x);
+  return d;
+}
+
+}  // namespace
+
+int orientation(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c) {
+  Rational det = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  return sgn(det);
+}
+
+ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::move(vertices)) {
+  const std::size_t n = exact_.size();
+  if (n < 3)
+    throw InputError("polygon: needs at least 3 vertices, got " + std::to_string(n));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (exact_[i] == exact_[j])
+        throw InputError("polygon: " + describe(exact_, j) + " repeats vertex " + std::to_string(i));
+  int left = 0, right = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    int o = orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]);
+    if (o == 0)
+      throw InputError("polygon: " + describe(exact_, i) + " is collinear with its neighbours, vertices " +
+                       std::to_string((i + n - 1) % n) + " and " + std::to_string((i + 1) % n) +
+                       "; remove it");
+    (o > 0 ? left : right) += 1;
+  }
+  if (right == static_cast<int>(n))
+    throw InputError("polygon: the vertices are listed clockwise; list them counter-clockwise (reverse the order)");
+  // Strict convexity with one turn (MODEL §1): every vertex strictly left of every edge it is
+  // not on. This also rejects a pentagram, whose consecutive turns are all left.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t i1 = (i + 1) % n;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k == i || k == i1) continue;
+      if (orientation(exact_[i], exact_[i1], exact_[k]) <= 0)
+        throw InputError("polygon: not convex: " + describe(exact_, k) + " is not strictly left of edge " +
+                         std::to_string(i) + " (vertex " + std::to_string(i) + " to vertex " +
+                         std::to_string(i1) + ")");
+    }
+  }
+  approx_.reserve(n);
+  for (const auto& p : exact_) approx_.push_back({to_double(p.x), to_double(p.y)});
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      Rational dx = exact_[i].x - exact_[j].x, dy = exact_[i].y - exact_[j].y;
+      Rational d2 = dx * dx + dy * dy;
+      if (d2 > squared_diameter_) squared_diameter_ = d2;
+    }
+  diameter_ = correctly_rounded_sqrt(squared_diameter_);
+}
+
+}  // namespace regrasp

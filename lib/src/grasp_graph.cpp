@@ -1,0 +1,99 @@
+#include "regrasp/grasp_graph.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <numeric>
+#include <thread>
+
+namespace regrasp {
+
+ComponentSummary summarise_components(int vertices, const std::vector<std::array<int, 2>>& edges) {
+  std::vector<int> parent(static_cast<std::size_t>(vertices));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto& e : edges) {
+    const int a = find(e[0]), b = find(e[1]);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<std::int64_t> size(static_cast<std::size_t>(vertices), 0);
+  for (int v = 0; v < vertices; ++v) ++size[find(v)];
+  ComponentSummary out;
+  out.edges = static_cast<std::int64_t>(edges.size());
+  for (auto s : size)
+    if (s > 0) out.sizes.push_back(s);
+  std::sort(out.sizes.begin(), out.sizes.end(), std::greater<>());
+  out.components = static_cast<std::int64_t>(out.sizes.size());
+  out.largest = out.sizes.empty() ? 0 : out.sizes.front();
+  return out;
+}
+
+std::vector<std::array<int, 2>> GraspGraph::edges(bool parallel_edges, bool sequential_edges) const {
+  std::vector<std::array<int, 2>> out;
+  for (const auto& p : pairs)
+    if ((parallel_edges && p.parallel == Verdict::valid) || (sequential_edges && p.sequential == Verdict::valid))
+      out.push_back({p.i, p.j});
+  return out;
+}
+
+namespace {
+
+GraspPair decide_pair(const Checker& checker, const Problem& problem, const std::vector<Grasp>& grasps, int i, int j,
+                      const GraspGraphOptions& options) {
+  GraspPair p{i, j, Verdict::invalid, Verdict::invalid, {}};
+  const Grasp& a = grasps[i];
+  const Grasp& b = grasps[j];
+  const Permutation par = choose_mapping(a, b, options.interpolation, Method::parallel, options.mapping);
+  p.parallel = checker.check_parallel(problem, RegraspMotion::make(a, b, par, options.interpolation)).verdict;
+  const Permutation seq = choose_mapping(a, b, options.interpolation, Method::sequential, options.mapping);
+  SequentialAnswer s = checker.check_all_orders(problem, RegraspMotion::make(a, b, seq, options.interpolation));
+  p.sequential = s.verdict;
+  p.orders = std::move(s.valid_orders);
+  return p;
+}
+
+}  // namespace
+
+GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps generated,
+                             const GraspGraphOptions& options) {
+  GraspGraph g;
+  g.grasps = std::move(generated.grasps);
+  g.counts = generated.counts;
+  const int n = static_cast<int>(g.grasps.size());
+  std::vector<std::array<int, 2>> index;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) index.push_back({i, j});
+  g.pairs.resize(index.size());
+
+  const std::int64_t total = static_cast<std::int64_t>(index.size());
+  std::atomic<std::int64_t> next{0}, done{0};
+  constexpr std::int64_t kChunk = 16;
+  // Workers take chunks of pairs; the calling thread works too and reports progress.
+  auto work = [&](bool report) {
+    for (;;) {
+      const std::int64_t begin = next.fetch_add(kChunk);
+      if (begin >= total) return;
+      const std::int64_t end = std::min(total, begin + kChunk);
+      for (std::int64_t k = begin; k < end; ++k)
+        g.pairs[k] = decide_pair(checker, problem, g.grasps, index[k][0], index[k][1], options);
+      done.fetch_add(end - begin);
+      if (report && options.progress) options.progress(done.load(), total);
+    }
+  };
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = static_cast<int>(std::min<std::int64_t>(threads, std::max<std::int64_t>(1, total / kChunk)));
+  std::vector<std::jthread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
+  work(true);
+  pool.clear();
+  if (options.progress) options.progress(total, total);
+
+  g.parallel = summarise_components(n, g.edges(true, false));
+  g.sequential = summarise_components(n, g.edges(false, true));
+  g.combined = summarise_components(n, g.edges(true, true));
+  return g;
+}
+
+}  // namespace regrasp

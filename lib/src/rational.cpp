@@ -1,0 +1,107 @@
+#include "regrasp/rational.hpp"
+
+#include <cmath>
+#include <mpfr.h>
+
+#include "regrasp/input_error.hpp"
+
+namespace regrasp {
+namespace {
+
+// Decimal exponents beyond this are refused: 10^100000 already has ~330000 bits, and a larger
+// exponent is far more likely a typo than a coordinate.
+constexpr long kMaxDecimalExponent = 100000;
+
+bool all_digits(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (c < '0' || c > '9') return false;
+  return true;
+}
+
+[[noreturn]] void bad_number(std::string_view text, std::string_view what, std::string_view why) {
+  throw InputError(std::string(what) + ": \"" + std::string(text) + "\" is not an exact number (" +
+                   std::string(why) + "); write an integer, a decimal such as \"-1.25\" or a fraction \"p/q\"");
+}
+
+mpz_class pow10(unsigned long e) {
+  mpz_class p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, e);
+  return p;
+}
+
+}  // namespace
+
+Rational exact_rational(double value) {
+  // mpq_set_d is exact for finite doubles.
+  Rational q(value);
+  q.canonicalize();
+  return q;
+}
+
+Rational parse_rational(std::string_view text, std::string_view what) {
+  std::string_view s = text;
+  if (s.empty()) bad_number(text, what, "empty");
+  if (auto slash = s.find('/'); slash != std::string_view::npos) {
+    std::string_view num = s.substr(0, slash), den = s.substr(slash + 1);
+    std::string_view num_digits = (!num.empty() && (num[0] == '-' || num[0] == '+')) ? num.substr(1) : num;
+    if (!all_digits(num_digits) || !all_digits(den)) bad_number(text, what, "a fraction needs integers on both sides of '/'");
+    mpz_class n{std::string(num_digits)}, d{std::string(den)};
+    if (d == 0) bad_number(text, what, "zero denominator");
+    if (!num.empty() && num[0] == '-') n = -n;
+    Rational q(n, d);
+    q.canonicalize();
+    return q;
+  }
+  bool negative = false;
+  if (s[0] == '-' || s[0] == '+') {
+    negative = s[0] == '-';
+    s.remove_prefix(1);
+  }
+  long exponent = 0;
+  if (auto e = s.find_first_of("eE"); e != std::string_view::npos) {
+    std::string_view exp = s.substr(e + 1);
+    bool exp_negative = false;
+    if (!exp.empty() && (exp[0] == '-' || exp[0] == '+')) {
+      exp_negative = exp[0] == '-';
+      exp.remove_prefix(1);
+    }
+    if (!all_digits(exp)) bad_number(text, what, "malformed exponent");
+    if (exp.size() > 7) bad_number(text, what, "exponent too large");
+    exponent = std::stol(std::string(exp));
+    if (exp_negative) exponent = -exponent;
+    s = s.substr(0, e);
+  }
+  std::string_view int_part = s, frac_part;
+  if (auto dot = s.find('.'); dot != std::string_view::npos) {
+    int_part = s.substr(0, dot);
+    frac_part = s.substr(dot + 1);
+  }
+  if (int_part.empty() && frac_part.empty()) bad_number(text, what, "no digits");
+  if ((!int_part.empty() && !all_digits(int_part)) || (!frac_part.empty() && !all_digits(frac_part)))
+    bad_number(text, what, "unexpected character");
+  exponent -= static_cast<long>(frac_part.size());
+  if (exponent > kMaxDecimalExponent || exponent < -kMaxDecimalExponent) bad_number(text, what, "exponent too large");
+  mpz_class mantissa{std::string(int_part) + std::string(frac_part)};
+  Rational q;
+  if (exponent >= 0)
+    q = Rational(mantissa * pow10(static_cast<unsigned long>(exponent)), 1);
+  else
+    q = Rational(mantissa, pow10(static_cast<unsigned long>(-exponent)));
+  q.canonicalize();
+  return negative ? Rational(-q) : q;
+}
+
+double to_double(const Rational& q) {
+  // mpq_get_d truncates; round to nearest through MPFR for a correctly rounded double.
+  mpfr_t x;
+  mpfr_init2(x, 53);
+  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
+  double d = mpfr_get_d(x, MPFR_RNDN);
+  mpfr_clear(x);
+  return d;
+}
+
+std::string to_string(const Rational& q) { return q.get_str(); }
+
+}  // namespace regrasp

@@ -1,0 +1,38 @@
+// The thesis's sampled decisions (MODEL §7, thesis §3.6.1), in plain double precision.
+#pragma once
+
+#include <cstdint>
+
+#include "regrasp/checker.hpp"
+
+namespace regrasp::sampled {
+
+/// The number of sample intervals N for a stage whose largest finger travel is `travel_length`:
+/// N = max(1, ⌈D / ((1 − o)·2r)⌉), computed in double as the thesis did (MODEL §7).
+std::int64_t sample_intervals(double travel_length, double radius, double overlap);
+
+/// The sampled checker: a stage is valid iff each of its N + 1 samples t = k/N is in form
+/// closure and feasible. Samples are visited coarse to fine (k with the largest power of two
+/// first) and the check stops at the first failure; the verdict is that of all samples.
+/// It never answers `degenerate`.
+class SampledChecker final : public Checker {
+ public:
+  /// Throws InputError unless 0 ≤ overlap < 1.
+  explicit SampledChecker(double overlap);
+
+  double overlap() const { return overlap_; }
+  std::string name() const override { return "sampled"; }
+  GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
+  RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const override;
+  RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
+                                 const Order& order) const override;
+  SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const override;
+
+  /// One stage, sampled; a witness names stage 0.
+  RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const;
+
+ private:
+  double overlap_;
+};
+
+}  // namespace regrasp::sampled
