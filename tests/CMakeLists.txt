@@ -1,0 +1,37 @@
+# Tests: unit (GoogleTest) and end-to-end tests of the program, all through CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(regrasp_test_support INTERFACE)
+target_include_directories(regrasp_test_support INTERFACE support)
+target_link_libraries(regrasp_test_support INTERFACE regrasp::core regrasp::sampled GTest::gtest_main regrasp_options)
+
+add_executable(regrasp_unit_tests
+  unit/builtin_polygons_test.cpp
+  unit/convex_polygon_test.cpp
+  unit/finger_mapping_test.cpp
+  unit/finger_travel_test.cpp
+  unit/form_closure_test.cpp
+  unit/grasp_graph_test.cpp
+  unit/json_format_test.cpp
+  unit/offset_boundary_test.cpp
+  unit/random_test.cpp
+  unit/rational_test.cpp
+  unit/regrasp_motion_test.cpp
+  unit/sampled_checker_test.cpp)
+target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support)
+target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)
+
+add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/graph_command_test.cpp)
+target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support)
+target_compile_definitions(regrasp_cli_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"
+                                                     REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(regrasp_cli_tests regrasp)
+gtest_discover_tests(regrasp_cli_tests PROPERTIES LABELS cli)
+
+# The library as another project uses it: install to a scratch prefix, build examples/consumer.
+add_test(NAME consumer_builds_against_installed_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+set_tests_properties(consumer_builds_against_installed_package PROPERTIES LABELS "install" TIMEOUT 600)

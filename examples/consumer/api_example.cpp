@@ -1,5 +1,6 @@
 // The smallest use of the library: is this grasp of a rectangle valid, and can it be regrasped?
 #include <iostream>
+#include <numbers>
 
 #include "regrasp/checker.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
@@ -10,11 +11,15 @@ int main() {
                                  {Rational(4), Rational(2)}, {Rational(0), Rational(2)}});
   const Problem problem(rectangle, FingerRadius::absolute(Rational(1, 10)));
   const sampled::SampledChecker checker(0.95);
-  auto grasp = [](double a, double b, double c, double d) {
-    return Grasp{FingerParameter::make(a, "s1"), FingerParameter::make(b, "s2"), FingerParameter::make(c, "s3"),
-                 FingerParameter::make(d, "s4")};
+  // One finger per edge, placed by arc length from the origin (the start of the bottom edge's
+  // offset segment); each corner arc is r·π/2 long.
+  const double L = problem.boundary.length(), arc = problem.radius * std::numbers::pi / 2;
+  auto grasp = [&](double bottom_x, double right_y, double top_x, double left_y) {
+    return Grasp{FingerParameter::make(bottom_x / L, "bottom"), FingerParameter::make((4 + arc + right_y) / L, "right"),
+                 FingerParameter::make((6 + 2 * arc + 4 - top_x) / L, "top"),
+                 FingerParameter::make((10 + 3 * arc + 2 - left_y) / L, "left")};
   };
-  const Grasp from = grasp(0.05, 0.30, 0.55, 0.80), to = grasp(0.07, 0.32, 0.57, 0.82);
+  const Grasp from = grasp(1.0, 1.5, 3.0, 0.5), to = grasp(1.2, 1.3, 2.8, 0.7);
   std::cout << "grasp: " << to_string(checker.check_grasp(problem, from).verdict) << '\n';
   const RegraspMotion motion = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
   std::cout << "parallel regrasp: " << to_string(checker.check_parallel(problem, motion).verdict) << '\n';

@@ -46,7 +46,7 @@ Rational parse_rational(std::string_view text, std::string_view what) {
     std::string_view num = s.substr(0, slash), den = s.substr(slash + 1);
     std::string_view num_digits = (!num.empty() && (num[0] == '-' || num[0] == '+')) ? num.substr(1) : num;
     if (!all_digits(num_digits) || !all_digits(den)) bad_number(text, what, "a fraction needs integers on both sides of '/'");
-    mpz_class n{std::string(num_digits)}, d{std::string(den)};
+    mpz_class n(std::string(num_digits), 10), d(std::string(den), 10);
     if (d == 0) bad_number(text, what, "zero denominator");
     if (!num.empty() && num[0] == '-') n = -n;
     Rational q(n, d);
@@ -82,7 +82,7 @@ Rational parse_rational(std::string_view text, std::string_view what) {
     bad_number(text, what, "unexpected character");
   exponent -= static_cast<long>(frac_part.size());
   if (exponent > kMaxDecimalExponent || exponent < -kMaxDecimalExponent) bad_number(text, what, "exponent too large");
-  mpz_class mantissa{std::string(int_part) + std::string(frac_part)};
+  mpz_class mantissa(std::string(int_part) + std::string(frac_part), 10);
   Rational q;
   if (exponent >= 0)
     q = Rational(mantissa * pow10(static_cast<unsigned long>(exponent)), 1);

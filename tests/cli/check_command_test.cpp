@@ -1,0 +1,157 @@
+// End-to-end: `regrasp check`, the oracle — one answer per line, in order, errors named.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+
+#include "run_program.hpp"
+
+namespace regrasp {
+namespace {
+
+using nlohmann::json;
+using test::run_regrasp;
+
+const char* kRectangle = R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":0.1)";
+
+std::string line(const std::string& body) { return "{" + body + "}\n"; }
+
+// A grasp of the rectangle [0,4]×[0,2] with r = 0.1, one finger per edge: bottom at x_b,
+// right at y_r, top at x_t, left at y_l (each quarter arc has length r·π/2).
+std::string rectangle_grasp(double xb, double yr, double xt, double yl) {
+  const double q = 3.141592653589793 / 20, L = 12 + 4 * q;
+  std::ostringstream s;
+  s.precision(17);
+  s << '[' << xb / L << ',' << (4 + q + yr) / L << ',' << (6 + 2 * q + 4 - xt) / L << ',' << (10 + 3 * q + 2 - yl) / L
+    << ']';
+  return s.str();
+}
+
+TEST(CheckCommand, AnswersAFileMixingGoodAndMalformedLinesInOrder) {
+  const std::string r = kRectangle;
+  std::string input;
+  input += line(R"("id":"g1",)" + r + R"(,"query":"grasp","grasp":)" + rectangle_grasp(1, 1.5, 3, 0.5) + "");
+  input += "this is not json\n";
+  input += line(R"("id":"b1",)" + r + R"(,"query":"grasp","grasp":[0.1,0.2,0.3])");
+  input += line(R"("id":"g2","polygon":"P1","radius":{"factor":25},"query":"regrasp","method":"parallel","from":[0.1,0.3,0.5,0.7],"to":["1/10","3/10","1/2","7/10"])");
+  input += line(R"("id":"b2","polygon":[[0,0],[1,0],[2,0],[1,1]],"radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
+  input += "\n";  // blank lines are skipped, not answered
+  input += line(R"("id":"g3","polygon":"P2","radius":{"factor":75},"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.12,0.32,0.52,0.72],"order":[3,2,1,0],"mapping":"thesis","interpolation":"direct")");
+  input += line(R"("id":"b3",)" + r + R"(,"query":"grasp","grasp":[0.1,0.2,0.3,1.0])");
+  input += line(R"("id":"b4",)" + r + R"(,"query":"regrasp","method":"sideways","from":[0.1,0.2,0.3,0.4],"to":[0.1,0.2,0.3,0.4])");
+  input += line(R"("id":"b5",)" + r + R"(,"query":"grasp","grasp":[0.1,0.2,0.3,0.4],"colour":"red")");
+  input += line(R"("id":"g4",)" + r + R"(,"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71])");
+  input += line(R"("id":"b6","polygon":[[0,0],[0,2],[4,2],[4,0]],"radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
+  input += line(R"("id":"b7",)" + r + R"(,"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,1,2])");
+  input += line(R"("id":"b8","polygon":"P9","radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
+  input += line(R"("id":"b9",)" + std::string(R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":-1)") + R"(,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
+  input += line(R"("id":"b10",)" + r + R"(,"query":"regrasp","method":"parallel","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,2,3])");
+
+  const auto run = run_regrasp("check --backend sampled", input);
+  EXPECT_EQ(run.status, 1) << run.err;
+  const auto lines = run.lines();
+  const std::vector<std::string> ids{"g1", "", "b1", "g2", "b2", "g3", "b3", "b4", "b5", "g4", "b6", "b7", "b8", "b9", "b10"};
+  ASSERT_EQ(lines.size(), ids.size()) << run.out;
+  const std::map<std::string, std::string> errors{
+      {"", "line 2: not valid JSON"},
+      {"b1", "grasp: expected an array of four finger parameters"},
+      {"b2", "vertex 1 (1, 0) is collinear"},
+      {"b3", "grasp[3]: finger parameter 1 is outside [0, 1)"},
+      {"b4", "method: \"sideways\" is not a method"},
+      {"b5", "unknown field \"colour\""},
+      {"b6", "clockwise"},
+      {"b7", "finger 1 appears twice"},
+      {"b8", "\"P9\" is not a built-in polygon"},
+      {"b9", "radius: must be positive"},
+      {"b10", "only a sequential regrasp has an order"}};
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const json a = json::parse(lines[k]);
+    const std::string id = a["id"].is_null() ? "" : a["id"].get<std::string>();
+    EXPECT_EQ(id, ids[k]) << lines[k];
+    if (auto e = errors.find(id); e != errors.end()) {
+      ASSERT_TRUE(a.contains("error")) << lines[k];
+      EXPECT_NE(a["error"].get<std::string>().find(e->second), std::string::npos) << lines[k];
+      EXPECT_FALSE(a.contains("verdict"));
+    } else {
+      ASSERT_FALSE(a.contains("error")) << lines[k];
+      EXPECT_EQ(a["backend"], "sampled");
+      EXPECT_TRUE(a["verdict"] == "valid" || a["verdict"] == "invalid");
+    }
+  }
+  const json g1 = json::parse(lines[0]);
+  EXPECT_EQ(g1["verdict"], "valid");  // one finger per edge of the rectangle, in form closure
+  EXPECT_EQ(g1["form_closure"], true);
+  EXPECT_EQ(g1["feasible"], true);
+  const json g2 = json::parse(lines[3]);
+  EXPECT_EQ(g2["method"], "parallel");
+  const json g4 = json::parse(lines[9]);
+  ASSERT_TRUE(g4.contains("valid_orders"));
+  if (g4["verdict"] == "invalid") {
+    EXPECT_TRUE(g4["valid_orders"].empty());
+    EXPECT_TRUE(g4.contains("witness"));
+  }
+}
+
+TEST(CheckCommand, InvalidRegraspsCarryAWitness) {
+  // Form closure is lost for t in [1/4, 1/2] (see unit/sampled_checker_test.cpp).
+  const std::string query = line(R"("id":"w",)" + std::string(kRectangle) + R"(,"query":"regrasp","method":"parallel","from":)" +
+                                 rectangle_grasp(1.5, 1.75, 2.5, 0.25) + R"(,"to":)" + rectangle_grasp(3.5, 0.25, 0.5, 1.75));
+  const auto run = run_regrasp("check", query);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json a = json::parse(run.lines().at(0));
+  EXPECT_EQ(a["verdict"], "invalid");
+  ASSERT_TRUE(a.contains("witness"));
+  EXPECT_EQ(a["witness"]["stage"], 0);
+  EXPECT_EQ(a["witness"]["reason"], "form_closure");
+  const double t = a["witness"]["t"].get<double>();
+  EXPECT_GT(t, 0.24);
+  EXPECT_LT(t, 0.51);
+}
+
+TEST(CheckCommand, AgreesWithTheConformanceCasesAtOverlap095) {
+  const std::string cases = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/cases.jsonl");
+  const std::string expected = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/expected.jsonl");
+  std::map<std::string, json> want;
+  std::istringstream in(expected);
+  for (std::string l; std::getline(in, l);) {
+    json e = json::parse(l);
+    want[e["id"]] = e;
+  }
+  const auto run = run_regrasp("check --backend sampled --overlap 0.95", cases);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto lines = run.lines();
+  ASSERT_EQ(lines.size(), want.size());
+  for (const auto& l : lines) {
+    const json a = json::parse(l);
+    const json& e = want.at(a["id"]);
+    EXPECT_EQ(a["verdict"], e["sampled095"]) << l;
+    if (e["kind"] == "grasp") {
+      EXPECT_EQ(a["form_closure"], e["form_closure"]) << l;
+      EXPECT_EQ(a["feasible"], e["feasible"]) << l;
+    }
+  }
+}
+
+TEST(CheckCommand, UsageErrorsAndUnreadableInputExitWith2) {
+  EXPECT_EQ(run_regrasp("check /no/such/file.jsonl").status, 2);
+  EXPECT_EQ(run_regrasp("check --overlap 1.5", "").status, 2);
+  EXPECT_EQ(run_regrasp("check --no-such-flag", "").status, 2);
+  const auto exact = run_regrasp("check --backend exact", "");
+  EXPECT_EQ(exact.status, 2);
+  EXPECT_NE(exact.err.find("not built yet"), std::string::npos) << exact.err;
+  EXPECT_EQ(run_regrasp("frobnicate").status, 2);
+  EXPECT_EQ(run_regrasp("").status, 2);
+}
+
+TEST(Program, EverySubcommandHasHelp) {
+  for (const char* cmd : {"check", "graph", "draw", "reproduce"}) {
+    const auto run = run_regrasp(std::string(cmd) + " --help");
+    EXPECT_EQ(run.status, 0) << cmd;
+    EXPECT_NE(run.out.find(std::string("usage: regrasp ") + cmd), std::string::npos) << run.out;
+  }
+  EXPECT_EQ(run_regrasp("--help").status, 0);
+}
+
+}  // namespace
+}  // namespace regrasp

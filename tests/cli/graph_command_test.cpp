@@ -1,0 +1,162 @@
+// End-to-end: `regrasp graph` is deterministic for any thread count, and its edge list recounts.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <functional>
+#include <numeric>
+
+#include "run_program.hpp"
+
+namespace regrasp {
+namespace {
+
+using nlohmann::json;
+using test::run_regrasp;
+
+TEST(GraphCommand, IsByteIdenticalAcrossRunsAndThreadCounts) {
+  const std::string args = "graph --polygon P1 --radius-factor 25 --seed 7 --json";
+  const auto a = run_regrasp(args), b = run_regrasp(args), one = run_regrasp(args + " --threads 1"),
+             two = run_regrasp(args + " --threads 2");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(a.out, one.out);
+  EXPECT_EQ(a.out, two.out);
+  const json j = json::parse(a.out);
+  for (const char* key : {"attempts_per_grasp", "rejected", "parallel", "sequential", "combined"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"form_closure", "distance", "both"}) EXPECT_TRUE(j["rejected"].contains(key)) << key;
+  for (const char* m : {"parallel", "sequential", "combined"})
+    for (const char* key : {"edges", "components", "largest_component", "component_sizes"})
+      EXPECT_TRUE(j[m].contains(key)) << m << ' ' << key;
+  EXPECT_EQ(j["grasps"], 50);
+  // A different seed gives a different graph.
+  EXPECT_NE(run_regrasp("graph --polygon P1 --radius-factor 25 --seed 8 --json").out, a.out);
+}
+
+// Component sizes (largest first) by breadth-first search, written apart from the library's
+// union–find.
+std::vector<std::int64_t> component_sizes(int n, const std::vector<std::pair<int, int>>& edges) {
+  std::vector<std::vector<int>> adj(n);
+  for (auto [i, j] : edges) adj[i].push_back(j), adj[j].push_back(i);
+  std::vector<bool> seen(n);
+  std::vector<std::int64_t> sizes;
+  for (int s = 0; s < n; ++s) {
+    if (seen[s]) continue;
+    std::int64_t size = 0;
+    std::vector<int> queue{s};
+    seen[s] = true;
+    while (!queue.empty()) {
+      int v = queue.back();
+      queue.pop_back();
+      ++size;
+      for (int w : adj[v])
+        if (!seen[w]) seen[w] = true, queue.push_back(w);
+    }
+    sizes.push_back(size);
+  }
+  std::sort(sizes.rbegin(), sizes.rend());
+  return sizes;
+}
+
+TEST(GraphCommand, EdgeListRecountsToTheReportedStatistics) {
+  const auto dir = test::scratch("edges");
+  const auto file = (dir / "edges.csv").string();
+  const auto run = run_regrasp("graph --polygon P2 --radius-factor 75 --grasps 30 --seed 3 --json --edges " + file);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json j = json::parse(run.out);
+  std::istringstream in(test::read_text(file));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "i,j,parallel,sequential,orders");
+  std::vector<std::pair<int, int>> par, seq, both;
+  std::int64_t orders = 0;
+  for (std::string l; std::getline(in, l);) {
+    int i, j2, p, s;
+    char o[512] = "";
+    ASSERT_GE(std::sscanf(l.c_str(), "%d,%d,%d,%d,%511[0-9 ]", &i, &j2, &p, &s, o), 4) << l;
+    ASSERT_LT(i, j2);
+    if (p) par.emplace_back(i, j2);
+    if (s) seq.emplace_back(i, j2);
+    both.emplace_back(i, j2);
+    std::istringstream os(o);
+    std::int64_t here = 0;
+    for (std::string w; os >> w;) {
+      ++here;
+      EXPECT_EQ(w.size(), 4u);
+    }
+    EXPECT_EQ(here > 0, s == 1) << l;
+    orders += here;
+  }
+  EXPECT_EQ(j["parallel"]["edges"], par.size());
+  EXPECT_EQ(j["sequential"]["edges"], seq.size());
+  EXPECT_EQ(j["combined"]["edges"], both.size());
+  EXPECT_EQ(j["parallel"]["component_sizes"].get<std::vector<std::int64_t>>(), component_sizes(30, par));
+  EXPECT_EQ(j["sequential"]["component_sizes"].get<std::vector<std::int64_t>>(), component_sizes(30, seq));
+  EXPECT_EQ(j["combined"]["component_sizes"].get<std::vector<std::int64_t>>(), component_sizes(30, both));
+  EXPECT_EQ(j["combined"]["largest_component"], component_sizes(30, both).front());
+  EXPECT_EQ(j["combined"]["components"], component_sizes(30, both).size());
+  if (!seq.empty()) {
+    EXPECT_DOUBLE_EQ(j["sequential"]["valid_orders_per_edge"].get<double>(),
+                     static_cast<double>(orders) / static_cast<double>(seq.size()));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(GraphCommand, PrintsAReadableTableByDefault) {
+  const auto run = run_regrasp("graph --polygon P3 --grasps 10 --seed 1");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("attempts per grasp"), std::string::npos);
+  EXPECT_NE(run.out.find("parallel"), std::string::npos);
+  EXPECT_NE(run.out.find("combined"), std::string::npos);
+}
+
+TEST(GraphCommand, BadOptionsAreUsageErrorsAndABadPolygonFileIsAValidationError) {
+  EXPECT_EQ(run_regrasp("graph --polygon P7").status, 2);
+  EXPECT_EQ(run_regrasp("graph --radius 1 --radius-factor 25").status, 2);
+  EXPECT_EQ(run_regrasp("graph --grasps 0").status, 2);
+  EXPECT_EQ(run_regrasp("graph --interpolation sideways").status, 2);
+  const auto dir = test::scratch("badpoly");
+  std::ofstream(dir / "bent.json") << "[[0,0],[4,0],[2,1],[2,4]]";
+  const auto bent = run_regrasp("graph --polygon " + (dir / "bent.json").string());
+  EXPECT_EQ(bent.status, 1);
+  EXPECT_NE(bent.err.find("not convex"), std::string::npos) << bent.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DrawCommand, WritesAnSvgWithFingersAndTracks) {
+  const auto dir = test::scratch("draw");
+  const auto file = (dir / "g.svg").string();
+  const auto run = run_regrasp("draw --polygon P1 --grasp 0.05,0.3,0.55,0.8 --to 0.07,0.32,0.57,0.82 --out " + file);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string svg = test::read_text(file);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("origin (s = 0)"), std::string::npos);
+  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 10, true);
+  for (int i = 0; i < 4; ++i) EXPECT_NE(svg.find("finger " + std::to_string(i)), std::string::npos);
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);  // the tracks
+  EXPECT_EQ(run_regrasp("draw --to 0.1,0.2,0.3,0.4").status, 2);
+  EXPECT_EQ(run_regrasp("draw --grasp 0.1,0.2,0.3").status, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ReproduceCommand, WritesTheThreeTablesBesideTheThesisNumbers) {
+  const auto dir = test::scratch("reproduce");
+  const auto run = run_regrasp("reproduce --runs 1 --grasps 8 --polygons P1 --out " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  for (const char* f : {"table_3_1.csv", "table_3_2.csv", "table_3_3.csv", "table_3_1.md", "table_3_2.md",
+                        "table_3_3.md", "report.md"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // The thesis's P1 figures stand beside ours: Table 3.1 attempts 23.28 (d/25), Table 3.2
+  // parallel edges 683.28 (d/25, o = 0.80), Table 3.3 largest component 49.12.
+  EXPECT_NE(test::read_text(dir / "table_3_1.csv").find("23.28"), std::string::npos);
+  EXPECT_NE(test::read_text(dir / "table_3_2.csv").find("683.28"), std::string::npos);
+  EXPECT_NE(test::read_text(dir / "table_3_3.csv").find("49.12"), std::string::npos);
+  EXPECT_NE(test::read_text(dir / "report.md").find("## Table 3.2"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace regrasp

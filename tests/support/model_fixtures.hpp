@@ -1,0 +1,41 @@
+// Small, hand-checkable inputs shared by the tests: exact polygons, grasps, problems.
+#pragma once
+
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "regrasp/checker.hpp"
+#include "regrasp/input_error.hpp"
+#include "regrasp/problem.hpp"
+
+namespace regrasp::test {
+
+/// A polygon from integer or "p/q" coordinates.
+inline std::vector<RationalPoint> points(std::initializer_list<std::pair<const char*, const char*>> xy) {
+  std::vector<RationalPoint> out;
+  for (const auto& [x, y] : xy) out.push_back({parse_rational(x, "x"), parse_rational(y, "y")});
+  return out;
+}
+
+/// The rectangle [0,4] × [0,2]: edges 4, 2, 4, 2; perimeter 12.
+inline ConvexPolygon rectangle_4x2() { return ConvexPolygon(points({{"0", "0"}, {"4", "0"}, {"4", "2"}, {"0", "2"}})); }
+
+/// A problem with an absolute radius given exactly.
+inline Problem problem_with_radius(ConvexPolygon polygon, const char* r) {
+  return Problem(std::move(polygon), FingerRadius::absolute(parse_rational(r, "r")));
+}
+
+inline FingerParameter param(const char* exact) { return FingerParameter::make(parse_rational(exact, "s"), "s"); }
+inline FingerParameter param(double s) { return FingerParameter::make(s, "s"); }
+
+inline Grasp grasp(const char* a, const char* b, const char* c, const char* d) {
+  return {param(a), param(b), param(c), param(d)};
+}
+inline Grasp grasp(double a, double b, double c, double d) { return {param(a), param(b), param(c), param(d)}; }
+
+/// The parameter of the point at arc length `length` from the origin.
+inline double at_length(const Problem& p, double length) { return length / p.boundary.length(); }
+
+}  // namespace regrasp::test

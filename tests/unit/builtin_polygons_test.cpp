@@ -1,0 +1,87 @@
+// The built-in polygons match the thesis's descriptions (§3.5): P1 thin with one long edge,
+// P2 fat with one long edge, P3 fat with about equal edges, P4 thin with about equal edges;
+// "thin" is a narrowest-bounding-box aspect near 2, "fat" near 1.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "regrasp/convex_polygon.hpp"
+#include "regrasp/json_format.hpp"
+
+namespace regrasp {
+namespace {
+
+ConvexPolygon load(const std::string& name) {
+  std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
+  return ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), name));
+}
+
+// The narrowest bounding box of a convex polygon has a side on an edge (rotating calipers):
+// its aspect is length / width for the edge direction of least width.
+double narrowest_box_aspect(const ConvexPolygon& p) {
+  double best_width = 1e300, best_length = 0;
+  const auto& v = p.vertices();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 e = v[(i + 1) % v.size()] - v[i];
+    const Vec2 u = (1 / norm(e)) * e;
+    double lo = 1e300, hi = -1e300, across = 0;
+    for (const Vec2& w : v) {
+      lo = std::min(lo, dot(w - v[i], u));
+      hi = std::max(hi, dot(w - v[i], u));
+      across = std::max(across, std::fabs(cross(u, w - v[i])));
+    }
+    if (across < best_width) best_width = across, best_length = hi - lo;
+  }
+  return best_length / best_width;
+}
+
+std::vector<double> sorted_edges(const ConvexPolygon& p) {
+  std::vector<double> e;
+  for (std::size_t i = 0; i < p.size(); ++i) e.push_back(norm(p.vertex((i + 1) % p.size()) - p.vertex(i)));
+  std::sort(e.rbegin(), e.rend());
+  return e;
+}
+
+bool thin(const ConvexPolygon& p) { return narrowest_box_aspect(p) > 1.8 && narrowest_box_aspect(p) < 2.3; }
+bool fat(const ConvexPolygon& p) { return narrowest_box_aspect(p) < 1.25; }
+bool one_long_edge(const ConvexPolygon& p) { auto e = sorted_edges(p); return e[0] > 1.8 * e[1]; }
+bool about_equal_edges(const ConvexPolygon& p) { auto e = sorted_edges(p); return e.front() < 1.6 * e.back(); }
+
+TEST(BuiltinPolygons, P1IsThinWithOneLongEdge) {
+  const auto p = load("P1");
+  EXPECT_TRUE(thin(p)) << narrowest_box_aspect(p);
+  EXPECT_TRUE(one_long_edge(p));
+}
+
+TEST(BuiltinPolygons, P2IsFatWithOneLongEdge) {
+  const auto p = load("P2");
+  EXPECT_TRUE(fat(p)) << narrowest_box_aspect(p);
+  EXPECT_TRUE(one_long_edge(p));
+}
+
+TEST(BuiltinPolygons, P3IsFatWithAboutEqualEdges) {
+  const auto p = load("P3");
+  EXPECT_TRUE(fat(p)) << narrowest_box_aspect(p);
+  EXPECT_TRUE(about_equal_edges(p));
+  EXPECT_FALSE(one_long_edge(p));
+}
+
+TEST(BuiltinPolygons, P4IsThinWithAboutEqualEdges) {
+  const auto p = load("P4");
+  EXPECT_TRUE(thin(p)) << narrowest_box_aspect(p);
+  EXPECT_TRUE(about_equal_edges(p));
+  EXPECT_FALSE(one_long_edge(p));
+}
+
+TEST(BuiltinPolygons, TheCheckBitesOnARectangle) {
+  // A 2:1 rectangle is thin, and its edges are neither about equal nor one long.
+  const ConvexPolygon r({{Rational(0), Rational(0)}, {Rational(2), Rational(0)}, {Rational(2), Rational(1)}, {Rational(0), Rational(1)}});
+  EXPECT_NEAR(narrowest_box_aspect(r), 2.0, 1e-12);
+  EXPECT_FALSE(fat(r));
+  EXPECT_FALSE(one_long_edge(r));
+  EXPECT_FALSE(about_equal_edges(r));
+}
+
+}  // namespace
+}  // namespace regrasp

@@ -1,0 +1,83 @@
+// MODEL §9: grasp graphs over a checker, independent of the thread count, recounted.
+#include <gtest/gtest.h>
+
+#include "model_fixtures.hpp"
+#include "regrasp/grasp_graph.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp {
+namespace {
+
+TEST(Components, HandCountedExample) {
+  // 0–1–2 and 3–4, vertex 5 alone.
+  const ComponentSummary s = summarise_components(6, {{0, 1}, {1, 2}, {3, 4}});
+  EXPECT_EQ(s.edges, 3);
+  EXPECT_EQ(s.components, 3);
+  EXPECT_EQ(s.largest, 3);
+  EXPECT_EQ(s.sizes, (std::vector<std::int64_t>{3, 2, 1}));
+  const ComponentSummary none = summarise_components(4, {});
+  EXPECT_EQ(none.components, 4);
+  EXPECT_EQ(none.largest, 1);
+}
+
+class SmallGraph : public ::testing::Test {
+ protected:
+  Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/5");
+  sampled::SampledChecker checker{0.9};
+  GraspGraph build(int threads) {
+    Rng rng(5);
+    GraspGraphOptions o;
+    o.threads = threads;
+    return build_grasp_graph(checker, p, generate_valid_grasps(checker, p, 14, rng, 100000), o);
+  }
+};
+
+TEST_F(SmallGraph, IsTheSameForEveryThreadCount) {
+  const GraspGraph one = build(1), two = build(2), three = build(3);
+  ASSERT_EQ(one.pairs.size(), 14u * 13u / 2u);
+  for (const GraspGraph* g : {&two, &three}) {
+    ASSERT_EQ(g->pairs.size(), one.pairs.size());
+    for (std::size_t k = 0; k < one.pairs.size(); ++k) {
+      EXPECT_EQ(g->pairs[k].i, one.pairs[k].i);
+      EXPECT_EQ(g->pairs[k].j, one.pairs[k].j);
+      EXPECT_EQ(g->pairs[k].parallel, one.pairs[k].parallel);
+      EXPECT_EQ(g->pairs[k].orders, one.pairs[k].orders);
+    }
+    EXPECT_EQ(g->combined.sizes, one.combined.sizes);
+  }
+}
+
+TEST_F(SmallGraph, EdgesAreTheCheckersAnswersAndTheUnionDominates) {
+  const GraspGraph g = build(2);
+  std::int64_t parallel = 0, sequential = 0, either = 0;
+  for (const GraspPair& pair : g.pairs) {
+    ASSERT_LT(pair.i, pair.j);
+    const Grasp& a = g.grasps[pair.i];
+    const Grasp& b = g.grasps[pair.j];
+    const auto mp = RegraspMotion::make(a, b, thesis_mapping(a, b, Interpolation::shortest, Method::parallel),
+                                        Interpolation::shortest);
+    EXPECT_EQ(pair.parallel, checker.check_parallel(p, mp).verdict);
+    const auto ms = RegraspMotion::make(a, b, thesis_mapping(a, b, Interpolation::shortest, Method::sequential),
+                                        Interpolation::shortest);
+    std::vector<Order> orders;
+    for (const Order& o : all_permutations())
+      if (checker.check_sequential(p, ms, o).verdict == Verdict::valid) orders.push_back(o);
+    EXPECT_EQ(pair.orders, orders);
+    EXPECT_EQ(pair.sequential == Verdict::valid, !orders.empty());
+    parallel += pair.parallel == Verdict::valid;
+    sequential += pair.sequential == Verdict::valid;
+    either += pair.parallel == Verdict::valid || pair.sequential == Verdict::valid;
+  }
+  EXPECT_EQ(g.parallel.edges, parallel);
+  EXPECT_EQ(g.sequential.edges, sequential);
+  EXPECT_EQ(g.combined.edges, either);
+  EXPECT_GE(g.combined.largest, g.parallel.largest);
+  EXPECT_GE(g.combined.largest, g.sequential.largest);
+  EXPECT_LE(g.combined.components, std::min(g.parallel.components, g.sequential.components));
+  // Some pairs connect and some do not, or this test would not show much.
+  EXPECT_GT(either, 0);
+  EXPECT_LT(either, static_cast<std::int64_t>(g.pairs.size()));
+}
+
+}  // namespace
+}  // namespace regrasp

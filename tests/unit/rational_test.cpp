@@ -1,0 +1,56 @@
+// Exact numbers of MODEL §1: JSON doubles mean their exact binary value; strings are exact.
+#include <gtest/gtest.h>
+
+#include "regrasp/input_error.hpp"
+#include "regrasp/rational.hpp"
+
+namespace regrasp {
+namespace {
+
+TEST(Rational, ParsesFractionsDecimalsAndExponentsExactly) {
+  EXPECT_EQ(parse_rational("1/3", "x"), Rational(1, 3));
+  EXPECT_EQ(parse_rational("-6/4", "x"), Rational(-3, 2));
+  EXPECT_EQ(parse_rational("-1.25", "x"), Rational(-5, 4));
+  EXPECT_EQ(parse_rational("0.1", "x"), Rational(1, 10));
+  EXPECT_EQ(parse_rational("3e-2", "x"), Rational(3, 100));
+  EXPECT_EQ(parse_rational("2.5E3", "x"), Rational(2500));
+  EXPECT_EQ(parse_rational(".5", "x"), Rational(1, 2));
+  EXPECT_EQ(parse_rational("+7", "x"), Rational(7));
+}
+
+TEST(Rational, LeadingZerosAreDecimalNotOctal) {
+  // GMP reads "055" as octal unless told the base: "0.55" must be 11/20, not 45/100.
+  EXPECT_EQ(parse_rational("0.55", "x"), Rational(11, 20));
+  EXPECT_EQ(parse_rational("0.08", "x"), Rational(2, 25));
+  EXPECT_EQ(parse_rational("010/3", "x"), Rational(10, 3));
+  EXPECT_EQ(parse_rational("007", "x"), Rational(7));
+}
+
+TEST(Rational, DoubleConvertsToItsExactBinaryValue) {
+  // 0.1 as a double is 3602879701896397 / 2^55, not 1/10.
+  EXPECT_EQ(exact_rational(0.1), Rational(mpz_class("3602879701896397"), mpz_class("36028797018963968")));
+  EXPECT_NE(exact_rational(0.1), Rational(1, 10));
+  EXPECT_EQ(exact_rational(0.5), Rational(1, 2));
+}
+
+TEST(Rational, RoundsToNearestDouble) {
+  EXPECT_EQ(to_double(Rational(1, 3)), 1.0 / 3.0);
+  EXPECT_EQ(to_double(Rational(1, 10)), 0.1);
+  // 2^-60 above 1 rounds down to 1, 3·2^-54 above 1 rounds up to 1 + 2^-52.
+  EXPECT_EQ(to_double(Rational(1) + Rational(1, mpz_class(1) << 60)), 1.0);
+  EXPECT_EQ(to_double(Rational(1) + Rational(3, mpz_class(1) << 54)), 1.0 + 0x1p-52);
+}
+
+TEST(Rational, RejectsMalformedTextNamingTheField) {
+  for (const char* bad : {"", "abc", "1/0", "1/-2", "1.2.3", "--1", "1e", "0x10", "1/2/3", "1e99999999", "nan", "inf"}) {
+    try {
+      parse_rational(bad, "grasp[2]");
+      ADD_FAILURE() << "accepted \"" << bad << "\"";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("grasp[2]"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace regrasp
