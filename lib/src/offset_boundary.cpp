@@ -29,6 +29,14 @@ OffsetBoundary::OffsetBoundary(const ConvexPolygon& polygon, double radius)
     at += radius * exterior_[j];
   }
   length_ = at;
+  for (const BoundaryFeature& f : features_) {
+    if (f.kind == BoundaryFeature::Kind::segment) {
+      const Vec2 v = vertices_[f.index], w = vertices_[(f.index + 1) % n];
+      geometry_.push_back({v, w - v, outward_[f.index], 1.0 / f.length});
+    } else {
+      geometry_.push_back({vertices_[f.index], outward_[(f.index + n - 1) % n], {}, 1.0 / radius});
+    }
+  }
 }
 
 std::size_t OffsetBoundary::feature_at(double s) const {
@@ -45,23 +53,20 @@ FingerState OffsetBoundary::state(double s) const {
 
 FingerState OffsetBoundary::state_on_feature(std::size_t m, double local) const {
   const BoundaryFeature& f = features_[m];
+  const Geometry& g = geometry_[m];
   local = std::clamp(local, 0.0, f.length);
-  const std::size_t n = vertices_.size();
   FingerState st;
   st.feature = static_cast<int>(m);
   if (f.kind == BoundaryFeature::Kind::segment) {
-    const Vec2 v = vertices_[f.index], w = vertices_[(f.index + 1) % n];
-    const double lambda = local / f.length;
-    st.contact = v + lambda * (w - v);
-    const Vec2 o = outward_[f.index];
-    st.normal = {-o.x, -o.y};
-    st.centre = st.contact + radius_ * o;
+    st.contact = g.vertex + (local * g.inverse_scale) * g.direction;  // v_i + λ e_i
+    st.normal = {-g.outward.x, -g.outward.y};
+    st.centre = st.contact + radius_ * g.outward;
   } else {
-    const Vec2 o = outward_[(f.index + n - 1) % n];
-    const double phi = local / radius_;
+    const Vec2 o = g.direction;  // u turns counter-clockwise from o_{j-1} by φ = local / r
+    const double phi = local * g.inverse_scale;
     const double c = std::cos(phi), sn = std::sin(phi);
     const Vec2 u{c * o.x - sn * o.y, sn * o.x + c * o.y};
-    st.contact = vertices_[f.index];
+    st.contact = g.vertex;
     st.normal = {-u.x, -u.y};
     st.centre = st.contact + radius_ * u;
   }

@@ -93,7 +93,10 @@ Rational parse_rational(std::string_view text, std::string_view what) {
 }
 
 double to_double(const Rational& q) {
-  // mpq_get_d truncates; round to nearest through MPFR for a correctly rounded double.
+  // Numerator and denominator exact as doubles: IEEE division rounds their quotient correctly.
+  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) <= 53 && mpz_sizeinbase(q.get_den_mpz_t(), 2) <= 53)
+    return mpz_get_d(q.get_num_mpz_t()) / mpz_get_d(q.get_den_mpz_t());
+  // Otherwise round through MPFR (mpq_get_d would truncate).
   mpfr_t x;
   mpfr_init2(x, 53);
   mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);

@@ -28,21 +28,22 @@ Grasp RegraspMotion::end() const {
 
 double Stage::travel_length(const OffsetBoundary& boundary) const {
   double largest = 0;
-  for (const auto& f : fingers) largest = std::max(largest, std::fabs(f.delta_value));
+  for (const auto& f : fingers) largest = std::max(largest, std::fabs(f.delta_value()));
   return largest * boundary.length();
 }
 
-Stage parallel_stage(const RegraspMotion& motion) { return Stage{motion.fingers}; }
+Stage parallel_stage(const RegraspMotion& motion) {
+  Stage s;
+  for (int i = 0; i < 4; ++i) s.fingers[i] = {&motion.fingers[i], StageFinger::Role::moving};
+  return s;
+}
 
 Stage sequential_stage(const RegraspMotion& motion, int finger, unsigned moved_mask) {
   Stage s;
   for (int i = 0; i < 4; ++i) {
-    if (i == finger)
-      s.fingers[i] = motion.fingers[i];
-    else if (moved_mask & (1u << i))
-      s.fingers[i] = FingerTravel::standing(motion.fingers[i].end);
-    else
-      s.fingers[i] = FingerTravel::standing(motion.fingers[i].start);
+    using Role = StageFinger::Role;
+    const Role role = i == finger ? Role::moving : (moved_mask & (1u << i)) ? Role::at_end : Role::at_start;
+    s.fingers[i] = {&motion.fingers[i], role};
   }
   return s;
 }
@@ -62,11 +63,12 @@ std::vector<Piece> pieces(const Stage& stage, const OffsetBoundary& boundary) {
   const std::size_t features = boundary.features().size();
   for (const auto& f : stage.fingers) {
     if (!f.moves()) continue;
+    const double delta = f.delta_value(), start = f.start().value;
     for (std::size_t m = 0; m < features; ++m) {
       const double sigma = boundary.feature_start_parameter(m);
-      double gap = f.delta_value > 0 ? sigma - f.start.value : f.start.value - sigma;
+      double gap = delta > 0 ? sigma - start : start - sigma;
       if (gap < 0) gap += 1;
-      const double t = gap / std::fabs(f.delta_value);
+      const double t = gap / std::fabs(delta);
       if (t > 0 && t < 1) cuts.push_back(t);
     }
   }

@@ -1,6 +1,7 @@
 #include "regrasp/sampled/sampled_checker.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "regrasp/feasibility.hpp"
@@ -47,16 +48,15 @@ RegraspAnswer SampledChecker::check_stage(const Problem& problem, const Stage& s
   const OffsetBoundary& b = problem.boundary;
   const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_);
   std::array<FingerState, 4> f;
-  for (int i = 0; i < 4; ++i) f[i] = b.state(stage.fingers[i].start.value);
+  unsigned moving = 0;
+  for (int i = 0; i < 4; ++i) {
+    f[i] = b.state(stage.fingers[i].start().value);
+    if (stage.fingers[i].moves()) moving |= 1u << i;
+  }
 
-  auto failure_at = [&](std::int64_t k) -> std::optional<Witness> {
-    const double t = static_cast<double>(k) / static_cast<double>(n);
-    for (int i = 0; i < 4; ++i)
-      if (stage.fingers[i].moves()) f[i] = b.state(stage.parameter(i, t));
-    const StateCheck c = check_state(f, problem.radius);
-    if (c.form_closure && c.feasible) return std::nullopt;
+  auto witness = [&](std::int64_t k, const StateCheck& c) {
     Witness w;
-    w.t = t;
+    w.t = static_cast<double>(k) / static_cast<double>(n);
     w.t_exact = std::to_string(k) + "/" + std::to_string(n);
     if (!c.form_closure) {
       w.reason = FailureReason::form_closure;
@@ -65,17 +65,54 @@ RegraspAnswer SampledChecker::check_stage(const Problem& problem, const Stage& s
       w.reason = FailureReason::finger_overlap;
       w.fingers = kFingerPairs[c.pair];
     }
-    return w;
+    return RegraspAnswer{Verdict::invalid, w};
   };
 
-  // Coarse to fine: both ends, then the k whose lowest set bit is the largest power of two.
-  if (auto w = failure_at(0)) return {Verdict::invalid, w};
-  if (auto w = failure_at(n)) return {Verdict::invalid, w};
+  // The first sample is checked in full. After it, what involves only standing fingers is
+  // known: a cofactor without any moving finger keeps its sign, and a pair of standing fingers
+  // stays apart. Each sample then recomputes only the rest, through the same expressions as
+  // check_state, so every sample's verdict and witness are those of the full check.
+  if (const StateCheck c = check_state(f, problem.radius); !(c.form_closure && c.feasible)) return witness(0, c);
+  std::array<Wrench, 4> w{wrench(f[0]), wrench(f[1]), wrench(f[2]), wrench(f[3])};
+  std::array<int, 4> sign{};
+  std::array<bool, 4> cofactor_moves{};
+  for (int k = 0; k < 4; ++k) {
+    cofactor_moves[k] = (moving & ~(1u << k)) != 0;
+    if (!cofactor_moves[k]) sign[k] = signs_of({cofactor(w, k), 0, 0, 0})[0];
+  }
+  std::array<int, 6> moving_pairs{};
+  int moving_pair_count = 0;
+  for (int p = 0; p < 6; ++p)
+    if (moving & ((1u << kFingerPairs[p][0]) | (1u << kFingerPairs[p][1]))) moving_pairs[moving_pair_count++] = p;
+  const double min_squared = 4 * problem.radius * problem.radius;
+
+  auto sample_fails = [&](std::int64_t k) -> std::optional<RegraspAnswer> {
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    for (int i = 0; i < 4; ++i)
+      if (moving & (1u << i)) {
+        f[i] = b.state(stage.parameter(i, t));
+        w[i] = wrench(f[i]);
+      }
+    for (int k2 = 0; k2 < 4; ++k2)
+      if (cofactor_moves[k2]) sign[k2] = signs_of({cofactor(w, k2), 0, 0, 0})[0];
+    StateCheck c{true, true, form_closure_failure(sign), -1};
+    c.form_closure = c.cofactor < 0;
+    for (int q = 0; q < moving_pair_count && c.pair < 0; ++q) {
+      const auto& pr = kFingerPairs[moving_pairs[q]];
+      if (!(squared_norm(f[pr[0]].centre - f[pr[1]].centre) > min_squared)) c.pair = moving_pairs[q];
+    }
+    c.feasible = c.pair < 0;
+    if (c.form_closure && c.feasible) return std::nullopt;
+    return witness(k, c);
+  };
+
+  // Coarse to fine: the far end, then the k whose lowest set bit is the largest power of two.
+  if (auto r = sample_fails(n)) return *r;
   std::int64_t step = 1;
   while (step * 2 < n) step *= 2;
   for (; step >= 1; step /= 2)
     for (std::int64_t k = step; k < n; k += 2 * step)
-      if (auto w = failure_at(k)) return {Verdict::invalid, w};
+      if (auto r = sample_fails(k)) return *r;
   return {Verdict::valid, std::nullopt};
 }
 

@@ -26,11 +26,11 @@ TEST(RegraspMotion, SequentialStagesMoveOneFingerFromWhereTheOthersStand) {
   const Stage& s = stages[1];
   EXPECT_TRUE(s.fingers[0].moves());
   EXPECT_FALSE(s.fingers[1].moves());
-  EXPECT_EQ(s.fingers[2].start.exact, Rational(3, 5));
-  EXPECT_EQ(s.fingers[1].start.exact, Rational(3, 10));
-  EXPECT_EQ(s.fingers[3].start.exact, Rational(7, 10));
+  EXPECT_EQ(s.fingers[2].start().exact, Rational(3, 5));
+  EXPECT_EQ(s.fingers[1].start().exact, Rational(3, 10));
+  EXPECT_EQ(s.fingers[3].start().exact, Rational(7, 10));
   // The last stage ends in the target grasp.
-  for (int i = 0; i < 4; ++i) EXPECT_EQ(stages[3].fingers[i].end.exact, b[i].exact);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(stages[3].fingers[i].end().exact, b[i].exact);
 }
 
 TEST(RegraspMotion, PiecesSplitWhereAFingerChangesFeature) {

@@ -139,8 +139,8 @@ TEST(AllOrders, EachOfThe32StagesIsDecidedAtMostOnce) {
   EXPECT_EQ(all.valid_orders.size(), 24u);
   // A stage that always fails when finger 2 moves first: every order starting with 2 is out.
   const SequentialAnswer some = decide_all_orders(m, [&](const Stage& s) {
-    const bool first_is_2 = s.fingers[2].moves() && s.fingers[0].start.exact == a[0].exact &&
-                            s.fingers[1].start.exact == a[1].exact && s.fingers[3].start.exact == a[3].exact;
+    const bool first_is_2 = s.fingers[2].moves() && s.fingers[0].start().exact == a[0].exact &&
+                            s.fingers[1].start().exact == a[1].exact && s.fingers[3].start().exact == a[3].exact;
     if (!first_is_2) return RegraspAnswer{Verdict::valid, std::nullopt};
     return RegraspAnswer{Verdict::invalid, Witness{}};
   });

@@ -14,11 +14,24 @@ T det3(const WrenchT<T>& a, const WrenchT<T>& b, const WrenchT<T>& c) {
          c.fx * (a.fy * b.torque - a.torque * b.fy);
 }
 
-/// The cofactors μ_1…μ_4 (indices 0–3) with Σ μ_k w_k = 0:
-/// μ_1 = det(w2,w3,w4), μ_2 = −det(w1,w3,w4), μ_3 = det(w1,w2,w4), μ_4 = −det(w1,w2,w3).
+/// Cofactor k (0–3) of the four wrenches, the one without w_{k+1}:
+/// μ_1 = det(w2,w3,w4), μ_2 = −det(w1,w3,w4), μ_3 = det(w1,w2,w4), μ_4 = −det(w1,w2,w3),
+/// so that Σ μ_k w_k = 0 (proofs/cofactor_test.md). Every caller evaluates a cofactor through
+/// this one expression, so equal inputs give bit-identical values.
+template <class T>
+T cofactor(const std::array<WrenchT<T>, 4>& w, int k) {
+  switch (k) {
+    case 0: return det3(w[1], w[2], w[3]);
+    case 1: return -det3(w[0], w[2], w[3]);
+    case 2: return det3(w[0], w[1], w[3]);
+    default: return -det3(w[0], w[1], w[2]);
+  }
+}
+
+/// The four cofactors μ_1…μ_4 (indices 0–3).
 template <class T>
 std::array<T, 4> cofactors(const std::array<WrenchT<T>, 4>& w) {
-  return {det3(w[1], w[2], w[3]), -det3(w[0], w[2], w[3]), det3(w[0], w[1], w[3]), -det3(w[0], w[1], w[2])};
+  return {cofactor(w, 0), cofactor(w, 1), cofactor(w, 2), cofactor(w, 3)};
 }
 
 /// Given the signs (−1, 0, +1) of the four cofactors: −1 when they are all non-zero and of one

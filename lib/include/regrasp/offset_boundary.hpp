@@ -55,6 +55,13 @@ class OffsetBoundary {
   std::vector<double> edge_length_;
   std::vector<double> exterior_;
   std::vector<BoundaryFeature> features_;
+  // Per feature, what state_on_feature needs without an index modulo n: the vertex, and the
+  // edge vector (segment) or the outward normal where the arc starts (arc); 1/length or 1/r.
+  struct Geometry {
+    Vec2 vertex, direction, outward;
+    double inverse_scale;
+  };
+  std::vector<Geometry> geometry_;
 };
 
 }  // namespace regrasp

@@ -24,9 +24,26 @@ struct RegraspMotion {
   Grasp end() const;
 };
 
-/// One stage: over local t ∈ [0,1], finger i follows fingers[i] (a standing finger has δ = 0).
+/// One finger within a stage: it follows its travel, or stands at the travel's start or end.
+/// It refers to the RegraspMotion's travel, which must outlive the stage.
+struct StageFinger {
+  enum class Role { moving, at_start, at_end };
+  const FingerTravel* travel = nullptr;
+  Role role = Role::at_start;
+
+  bool moves() const { return role == Role::moving && travel->moves(); }
+  const FingerParameter& start() const { return role == Role::at_end ? travel->end : travel->start; }
+  const FingerParameter& end() const { return role == Role::at_start ? travel->start : travel->end; }
+  /// The signed change over the stage: the travel's δ if moving, else 0.
+  double delta_value() const { return role == Role::moving ? travel->delta_value : 0.0; }
+  /// The parameter at local time t, in double.
+  double at(double t) const { return role == Role::moving ? travel->at(t) : start().value; }
+};
+
+/// One stage: over local t ∈ [0,1], finger i does what fingers[i] says. A stage is a view of
+/// its RegraspMotion and must not outlive it.
 struct Stage {
-  std::array<FingerTravel, 4> fingers;
+  std::array<StageFinger, 4> fingers;
   /// The largest travel length max_i |δ_i|·L (the sampled rule of MODEL §7 uses it).
   double travel_length(const OffsetBoundary& boundary) const;
   /// Finger i's parameter at local time t, in double.

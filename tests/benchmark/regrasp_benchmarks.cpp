@@ -1,0 +1,132 @@
+// Speed of the decisions (README "Speed"): Google Benchmark, every backend in this one binary,
+// on the same seeded random inputs. Run: build/release/tests/benchmark/regrasp_benchmarks
+#include <benchmark/benchmark.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "regrasp/form_closure.hpp"
+#include "regrasp/grasp_graph.hpp"
+#include "regrasp/json_format.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp {
+namespace {
+
+// P1 with r = d/75, the thesis's setting for the largest graphs.
+const Problem& p1_d75() {
+  static const Problem p = [] {
+    std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
+    return Problem(ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), "P1")),
+                   FingerRadius::relative(Rational(75)));
+  }();
+  return p;
+}
+
+const std::vector<Grasp>& random_grasps_p1() {
+  static const std::vector<Grasp> g = [] {
+    Rng rng(2024);
+    std::vector<Grasp> out;
+    for (int k = 0; k < 4096; ++k) out.push_back(random_grasp(rng));
+    return out;
+  }();
+  return g;
+}
+
+const std::vector<Grasp>& valid_grasps_p1() {
+  static const std::vector<Grasp> g = [] {
+    Rng rng(2025);
+    return generate_valid_grasps(sampled::SampledChecker(0.95), p1_d75(), 64, rng, 1000000).grasps;
+  }();
+  return g;
+}
+
+// The static test on random grasps: finger states, wrenches, cofactors, signs.
+void BM_FormClosureDouble(benchmark::State& state) {
+  const Problem& p = p1_d75();
+  std::vector<std::array<Wrench, 4>> wrenches;
+  for (const Grasp& g : random_grasps_p1()) {
+    std::array<Wrench, 4> w;
+    for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(g[i].value));
+    wrenches.push_back(w);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(form_closure_failure(signs_of(cofactors(wrenches[k]))));
+    k = (k + 1) % wrenches.size();
+  }
+}
+BENCHMARK(BM_FormClosureDouble);
+
+void BM_SampledGrasp(benchmark::State& state) {
+  const sampled::SampledChecker checker(0.95);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(checker.check_grasp(p1_d75(), random_grasps_p1()[k]));
+    k = (k + 1) % random_grasps_p1().size();
+  }
+}
+BENCHMARK(BM_SampledGrasp);
+
+// Regrasp pairs between valid grasps with the thesis's mapping, as the grasp graph makes them.
+std::vector<RegraspMotion> motions(Method method) {
+  const auto& g = valid_grasps_p1();
+  std::vector<RegraspMotion> out;
+  for (std::size_t i = 0; i + 1 < g.size(); i += 2)
+    out.push_back(RegraspMotion::make(g[i], g[i + 1], thesis_mapping(g[i], g[i + 1], Interpolation::shortest, method),
+                                      Interpolation::shortest));
+  return out;
+}
+
+void BM_SampledParallel(benchmark::State& state) {
+  const sampled::SampledChecker checker(0.95);
+  const auto m = motions(Method::parallel);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(checker.check_parallel(p1_d75(), m[k]));
+    k = (k + 1) % m.size();
+  }
+}
+BENCHMARK(BM_SampledParallel);
+
+void BM_SampledSequentialAllOrders(benchmark::State& state) {
+  const sampled::SampledChecker checker(0.95);
+  const auto m = motions(Method::sequential);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(checker.check_all_orders(p1_d75(), m[k]));
+    k = (k + 1) % m.size();
+  }
+}
+BENCHMARK(BM_SampledSequentialAllOrders);
+
+void BM_ThesisMapping(benchmark::State& state) {
+  const auto& g = valid_grasps_p1();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(thesis_mapping(g[k], g[k + 1], Interpolation::shortest, Method::parallel));
+    k = (k + 2) % (g.size() - 1);
+  }
+}
+BENCHMARK(BM_ThesisMapping);
+
+// A whole 50-grasp graph on one core: generation and all 1225 pairs, both methods.
+void BM_GraspGraph50(benchmark::State& state) {
+  const sampled::SampledChecker checker(0.95);
+  GraspGraphOptions options;
+  options.threads = 1;
+  std::int64_t edges = 0;
+  for (auto _ : state) {
+    Rng rng(7);
+    const GraspGraph g = build_grasp_graph(checker, p1_d75(), generate_valid_grasps(checker, p1_d75(), 50, rng, 1000000), options);
+    edges = g.combined.edges;
+  }
+  state.counters["combined_edges"] = static_cast<double>(edges);
+}
+BENCHMARK(BM_GraspGraph50)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace regrasp
+
+BENCHMARK_MAIN();
