@@ -27,7 +27,8 @@ Method parse_method(std::string_view text, std::string_view what) {
 
 namespace {
 
-// Ranks of four exact values (0 = smallest; ties by index), the order fingers stand in.
+// Ranks of four exact values (0 = smallest; equal values ranked by their index in their own
+// grasp), the order fingers stand in.
 std::array<int, 4> ranks(const std::array<const Rational*, 4>& v) {
   std::array<int, 4> r{};
   for (int i = 0; i < 4; ++i)
@@ -57,7 +58,8 @@ std::array<int, 4> standing_order(const std::array<int, 4>& rank) {
 
 bool keeps_cyclic_order(const Grasp& from, const Grasp& to, const Permutation& pi) {
   const auto before = standing_order(ranks({&from[0].exact, &from[1].exact, &from[2].exact, &from[3].exact}));
-  const auto after = standing_order(ranks({&to[pi[0]].exact, &to[pi[1]].exact, &to[pi[2]].exact, &to[pi[3]].exact}));
+  const auto to_rank = ranks({&to[0].exact, &to[1].exact, &to[2].exact, &to[3].exact});
+  const auto after = standing_order({to_rank[pi[0]], to_rank[pi[1]], to_rank[pi[2]], to_rank[pi[3]]});
   return same_cycle(before, after);
 }
 

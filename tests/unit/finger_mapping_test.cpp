@@ -3,6 +3,10 @@
 
 #include "model_fixtures.hpp"
 #include "regrasp/finger_mapping.hpp"
+#include "regrasp/random.hpp"
+
+#include <optional>
+#include <tuple>
 
 namespace regrasp {
 namespace {
@@ -61,6 +65,51 @@ TEST(FingerMapping, CyclicOrderIsReadAroundTheCircle) {
   EXPECT_TRUE(keeps_cyclic_order(a, a, {1, 2, 3, 0}));  // a rotation of the labels
   EXPECT_FALSE(keeps_cyclic_order(a, a, {1, 0, 2, 3}));
   EXPECT_FALSE(keeps_cyclic_order(a, a, {3, 2, 1, 0}));  // reversed
+}
+
+// The rule of MODEL §6 written out plainly in exact arithmetic: the reference the filtered
+// implementation must agree with.
+Permutation brute_force_mapping(const Grasp& a, const Grasp& b, Interpolation interpolation, Method method) {
+  Permutation best{};
+  std::optional<std::tuple<Rational, Rational, bool>> best_key;
+  for (const Permutation& pi : all_permutations()) {
+    Rational largest(0), sum(0);
+    for (int i = 0; i < 4; ++i) {
+      const Rational t = abs(signed_travel(a[i].exact, b[pi[i]].exact, interpolation));
+      sum += t;
+      if (t > largest) largest = t;
+    }
+    const bool breaks = !keeps_cyclic_order(a, b, pi);
+    auto key = method == Method::parallel ? std::make_tuple(largest, sum, breaks) : std::make_tuple(sum, largest, breaks);
+    if (!best_key || key < *best_key) best_key = key, best = pi;
+  }
+  return best;
+}
+
+TEST(FingerMapping, FilteredKeysAgreeWithExactBruteForceIncludingNearTies) {
+  // Grids with denominator 16 make exact ties common; adding k·2^-70 to a parameter changes
+  // its exact value but not its double, so the double filter sees a tie that is not one and
+  // must defer to exact arithmetic.
+  Rng rng(99);
+  const Rational tiny(1, mpz_class(1) << 70);
+  int cases = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    std::array<Grasp, 2> g;
+    for (auto& grasp : g)
+      for (auto& p : grasp) {
+        Rational s(static_cast<long>(rng.next() % 16), 16);
+        if (rng.next() % 2) s += tiny * static_cast<long>(rng.next() % 5);
+        if (trial % 3 == 0) s = exact_rational(rng.uniform01());
+        p = FingerParameter::make(s, "s");
+      }
+    for (Interpolation in : {Interpolation::shortest, Interpolation::direct})
+      for (Method m : {Method::parallel, Method::sequential}) {
+        ASSERT_EQ(thesis_mapping(g[0], g[1], in, m), brute_force_mapping(g[0], g[1], in, m))
+            << "trial " << trial << " " << to_string(in) << " " << to_string(m);
+        ++cases;
+      }
+  }
+  EXPECT_EQ(cases, 16000);
 }
 
 TEST(FingerMapping, ParsesItsNamesAndRejectsOthers) {
