@@ -165,11 +165,12 @@ int check_command(int argc, char** argv) {
     json out;
     json q;
     try {
-      q = json::parse(line);
+      try {
+        q = json::parse(line);
+      } catch (const json::exception& e) {
+        throw InputError("line " + std::to_string(number) + ": not valid JSON: " + e.what());
+      }
       out = answer(q, *checker, cache);
-    } catch (const json::parse_error& e) {
-      out = {{"id", nullptr}, {"error", "line " + std::to_string(number) + ": not valid JSON: " + e.what()}};
-      status = kExitInvalidInput;
     } catch (const json::exception& e) {
       out = {{"id", q.is_object() && q.contains("id") ? q["id"] : json()}, {"error", std::string("malformed query: ") + e.what()}};
       status = kExitInvalidInput;

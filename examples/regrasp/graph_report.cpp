@@ -20,7 +20,8 @@ void add_graph_options(po::options_description& options) {
 GraphSettings graph_settings_from_options(const po::variables_map& vm) {
   GraphSettings s;
   s.grasps = vm["grasps"].as<int>();
-  if (s.grasps < 1) throw UsageError("--grasps: must be at least 1");
+  // 5000 grasps already make 12.5 million pairs; more would exhaust memory before time.
+  if (s.grasps < 1 || s.grasps > 5000) throw UsageError("--grasps: must be between 1 and 5000");
   s.seed = vm["seed"].as<std::uint64_t>();
   s.max_attempts = vm["max-attempts"].as<std::int64_t>();
   if (s.max_attempts < 1) throw UsageError("--max-attempts: must be at least 1");

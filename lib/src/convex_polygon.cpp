@@ -2,6 +2,7 @@
 
 #include <mpfr.h>
 
+#include <cmath>
 #include <string>
 
 #include "regrasp/input_error.hpp"
@@ -10,7 +11,7 @@ namespace regrasp {
 namespace {
 
 std::string describe(const std::vector<RationalPoint>& v, std::size_t i) {
-  return "vertex " + std::to_string(i) + " (" + to_string(v[i].x) + ", " + to_string(v[i].y) + ")";
+  return "vertex " + std::to_string(i) + " (" + to_message_string(v[i].x) + ", " + to_message_string(v[i].y) + ")";
 }
 
 double correctly_rounded_sqrt(const Rational& q) {
@@ -62,7 +63,20 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
     }
   }
   approx_.reserve(n);
-  for (const auto& p : exact_) approx_.push_back({to_double(p.x), to_double(p.y)});
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 v{to_double(exact_[i].x), to_double(exact_[i].y)};
+    if (!std::isfinite(v.x) || !std::isfinite(v.y))
+      throw InputError("polygon: " + describe(exact_, i) + " is too large for double precision");
+    approx_.push_back(v);
+  }
+  // The double-precision parts (offset boundary, sampling) need every edge to survive rounding.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e = approx_[(i + 1) % n] - approx_[i];
+    const double length = std::hypot(e.x, e.y);
+    if (!(length > 0) || !std::isfinite(length))
+      throw InputError("polygon: edge " + std::to_string(i) + " (vertex " + std::to_string(i) + " to vertex " +
+                       std::to_string((i + 1) % n) + ") is too short or too long for double precision");
+  }
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       Rational dx = exact_[i].x - exact_[j].x, dy = exact_[i].y - exact_[j].y;

@@ -10,7 +10,7 @@ namespace regrasp {
 
 FingerParameter FingerParameter::make(Rational s, std::string_view what) {
   if (sgn(s) < 0 || s >= 1)
-    throw InputError(std::string(what) + ": finger parameter " + to_string(s) +
+    throw InputError(std::string(what) + ": finger parameter " + to_message_string(s) +
                      " is outside [0, 1); parameters are not wrapped");
   double d = to_double(s);
   // The nearest double of a value just below 1 can be 1.0; keep the double inside [0,1) too.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
+#include <mutex>
 #include <numeric>
 #include <thread>
 
@@ -70,16 +72,27 @@ GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, Gen
   const std::int64_t total = static_cast<std::int64_t>(index.size());
   std::atomic<std::int64_t> next{0}, done{0};
   constexpr std::int64_t kChunk = 16;
-  // Workers take chunks of pairs; the calling thread works too and reports progress.
+  // Workers take chunks of pairs; the calling thread works too and reports progress. A checker
+  // may refuse a pair (InputError, e.g. too many samples): the first failure stops every worker
+  // and is rethrown on the calling thread.
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  std::atomic<bool> failed{false};
   auto work = [&](bool report) {
-    for (;;) {
-      const std::int64_t begin = next.fetch_add(kChunk);
-      if (begin >= total) return;
-      const std::int64_t end = std::min(total, begin + kChunk);
-      for (std::int64_t k = begin; k < end; ++k)
-        g.pairs[k] = decide_pair(checker, problem, g.grasps, index[k][0], index[k][1], options);
-      done.fetch_add(end - begin);
-      if (report && options.progress) options.progress(done.load(), total);
+    try {
+      while (!failed) {
+        const std::int64_t begin = next.fetch_add(kChunk);
+        if (begin >= total) return;
+        const std::int64_t end = std::min(total, begin + kChunk);
+        for (std::int64_t k = begin; k < end; ++k)
+          g.pairs[k] = decide_pair(checker, problem, g.grasps, index[k][0], index[k][1], options);
+        done.fetch_add(end - begin);
+        if (report && options.progress) options.progress(done.load(), total);
+      }
+    } catch (...) {
+      std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      failed = true;
     }
   };
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -88,6 +101,7 @@ GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, Gen
   for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
   work(true);
   pool.clear();
+  if (failure) std::rethrow_exception(failure);
   if (options.progress) options.progress(total, total);
 
   g.parallel = summarise_components(n, g.edges(true, false));

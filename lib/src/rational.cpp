@@ -107,4 +107,16 @@ double to_double(const Rational& q) {
 
 std::string to_string(const Rational& q) { return q.get_str(); }
 
+std::string to_message_string(const Rational& q) {
+  std::string exact = q.get_str();
+  if (exact.size() <= 32) return exact;
+  mpfr_t x;
+  mpfr_init2(x, 64);
+  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
+  char buf[64];
+  mpfr_snprintf(buf, sizeof buf, "%.6Rg", x);
+  mpfr_clear(x);
+  return std::string("≈") + buf;
+}
+
 }  // namespace regrasp

@@ -1,6 +1,7 @@
 #include "regrasp/sampled/sampled_checker.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -29,6 +30,14 @@ StateCheck check_state(const std::array<FingerState, 4>& fingers, double radius)
 
 std::int64_t sample_intervals(double travel_length, double radius, double overlap) {
   const double n = std::ceil(travel_length / ((1.0 - overlap) * 2.0 * radius));
+  if (!(n <= static_cast<double>(kMaxSampleIntervals))) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "overlap: the sampling rule asks for %.3g samples in one stage (travel %.6g, radius %.6g); "
+                  "more than 10^9 is refused: lower the overlap or enlarge the radius",
+                  n, travel_length, radius);
+    throw InputError(buf);
+  }
   return n < 1 ? 1 : static_cast<std::int64_t>(n);
 }
 

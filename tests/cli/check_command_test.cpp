@@ -46,15 +46,16 @@ TEST(CheckCommand, AnswersAFileMixingGoodAndMalformedLinesInOrder) {
   input += line(R"("id":"b7",)" + r + R"(,"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,1,2])");
   input += line(R"("id":"b8","polygon":"P9","radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
   input += line(R"("id":"b9",)" + std::string(R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":-1)") + R"(,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
+  input += line(R"("id":"b11",)" + r + R"(,"query":"grasp","grasp":[1e400,0.2,0.3,0.4])");
   input += line(R"("id":"b10",)" + r + R"(,"query":"regrasp","method":"parallel","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,2,3])");
 
   const auto run = run_regrasp("check --backend sampled", input);
   EXPECT_EQ(run.status, 1) << run.err;
   const auto lines = run.lines();
-  const std::vector<std::string> ids{"g1", "", "b1", "g2", "b2", "g3", "b3", "b4", "b5", "g4", "b6", "b7", "b8", "b9", "b10"};
+  const std::vector<std::string> ids{"g1", "", "b1", "g2", "b2", "g3", "b3", "b4", "b5", "g4", "b6", "b7", "b8", "b9", "", "b10"};
   ASSERT_EQ(lines.size(), ids.size()) << run.out;
   const std::map<std::string, std::string> errors{
-      {"", "line 2: not valid JSON"},
+      {"", "not valid JSON"},  // line 2, and line 16 (a number beyond the double range)
       {"b1", "grasp: expected an array of four finger parameters"},
       {"b2", "vertex 1 (1, 0) is collinear"},
       {"b3", "grasp[3]: finger parameter 1 is outside [0, 1)"},

@@ -66,5 +66,22 @@ TEST(ConvexPolygon, RejectsAPentagramWhoseTurnsAreAllLeft) {
   EXPECT_NE(m.find("not convex"), std::string::npos) << m;
 }
 
+TEST(ConvexPolygon, RejectsWhatDoublePrecisionCannotCarry) {
+  // Exactly valid, but the double-precision parts could not use them.
+  EXPECT_NE(rejection({{"0", "0"}, {"1e400", "0"}, {"0", "1"}}).find("vertex 1 (≈1e+400, 0) is too large for double precision"),
+            std::string::npos);
+  EXPECT_NE(rejection({{"0", "0"}, {"1", "0"}, {"1", "1e-400"}}).find("edge 1 (vertex 1 to vertex 2) is too short"),
+            std::string::npos);
+}
+
+TEST(Problem, RejectsARadiusDoublePrecisionCannotCarry) {
+  EXPECT_THROW(test::problem_with_radius(test::rectangle_4x2(), "1e-300"), InputError);
+  EXPECT_THROW(test::problem_with_radius(test::rectangle_4x2(), "1e-13"), InputError);  // below 1e-12 d_P
+  EXPECT_THROW(test::problem_with_radius(test::rectangle_4x2(), "1e400"), InputError);
+  EXPECT_NO_THROW(test::problem_with_radius(test::rectangle_4x2(), "1e-6"));
+  EXPECT_THROW(FingerRadius::absolute(Rational(0)), InputError);
+  EXPECT_THROW(FingerRadius::relative(Rational(-3)), InputError);
+}
+
 }  // namespace
 }  // namespace regrasp

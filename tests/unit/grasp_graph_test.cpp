@@ -79,5 +79,39 @@ TEST_F(SmallGraph, EdgesAreTheCheckersAnswersAndTheUnionDominates) {
   EXPECT_LT(either, static_cast<std::int64_t>(g.pairs.size()));
 }
 
+// A checker that refuses the regrasps from one grasp, as the sampled one refuses absurd sample
+// counts.
+class RefusingChecker final : public Checker {
+ public:
+  RefusingChecker(const Checker& inner, Grasp refused) : inner_(inner), refused_(std::move(refused)) {}
+  std::string name() const override { return "refusing"; }
+  GraspAnswer check_grasp(const Problem& p, const Grasp& g) const override { return inner_.check_grasp(p, g); }
+  RegraspAnswer check_parallel(const Problem& p, const RegraspMotion& m) const override {
+    if (m.fingers[0].start.exact == refused_[0].exact) throw InputError("refused on purpose");
+    return inner_.check_parallel(p, m);
+  }
+  RegraspAnswer check_sequential(const Problem& p, const RegraspMotion& m, const Order& o) const override {
+    return inner_.check_sequential(p, m, o);
+  }
+  SequentialAnswer check_all_orders(const Problem& p, const RegraspMotion& m) const override {
+    return inner_.check_all_orders(p, m);
+  }
+
+ private:
+  const Checker& inner_;
+  Grasp refused_;
+};
+
+TEST_F(SmallGraph, AFailureOnAWorkerThreadReachesTheCaller) {
+  Rng rng(5);
+  const GeneratedGrasps grasps = generate_valid_grasps(checker, p, 40, rng, 100000);
+  const RefusingChecker refusing(checker, grasps.grasps[20]);
+  for (int threads : {1, 2, 4}) {
+    GraspGraphOptions o;
+    o.threads = threads;
+    EXPECT_THROW(build_grasp_graph(refusing, p, grasps, o), InputError) << threads;
+  }
+}
+
 }  // namespace
 }  // namespace regrasp

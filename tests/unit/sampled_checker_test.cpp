@@ -122,6 +122,16 @@ TEST_F(RectangleRegrasp, TheWitnessNamesItsSample) {
   EXPECT_DOUBLE_EQ(r.witness->t, std::stod(t.substr(0, t.find('/'))) / static_cast<double>(n));
 }
 
+TEST(SampleIntervals, RefuseMoreThanABillionSamples) {
+  EXPECT_EQ(sampled::sample_intervals(1e9, 0.5, 0.0), 1000000000);
+  try {
+    sampled::sample_intervals(1e9 + 1e3, 0.5, 0.0);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 10^9 is refused"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SampledChecker, RejectsAnOverlapOutsideTheUnitInterval) {
   EXPECT_THROW(SampledChecker(1.0), InputError);
   EXPECT_THROW(SampledChecker(-0.1), InputError);

@@ -9,14 +9,18 @@ namespace regrasp {
 
 /// The fixed data every question about grasps of one polygon shares.
 struct Problem {
+  /// Throws InputError when r, or the boundary length L, does not survive rounding to double.
   Problem(ConvexPolygon p, FingerRadius spec)
-      : polygon(std::move(p)), radius_spec(std::move(spec)), radius(radius_spec.resolve(polygon)),
+      : polygon(std::move(p)), radius_spec(std::move(spec)), radius(checked_radius(radius_spec, polygon)),
         boundary(polygon, radius) {}
 
   ConvexPolygon polygon;
   FingerRadius radius_spec;
   double radius;  ///< r, correctly rounded
   OffsetBoundary boundary;
+
+ private:
+  static double checked_radius(const FingerRadius& spec, const ConvexPolygon& polygon);
 };
 
 }  // namespace regrasp

@@ -21,7 +21,11 @@ Rational parse_rational(std::string_view text, std::string_view what);
 /// The double nearest to `q` (ties to even), as used by the double-precision backend.
 double to_double(const Rational& q);
 
-/// A short exact text for `q`: "p/q", or "p" when the denominator is 1.
+/// The exact text for `q`: "p/q", or "p" when the denominator is 1.
 std::string to_string(const Rational& q);
+
+/// A text for messages: the exact text when it is short, else "≈" and six significant digits
+/// (an exponent beyond the double range included).
+std::string to_message_string(const Rational& q);
 
 }  // namespace regrasp

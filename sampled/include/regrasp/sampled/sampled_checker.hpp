@@ -7,8 +7,13 @@
 
 namespace regrasp::sampled {
 
+/// The largest N a stage may ask for: beyond it a check would run for hours, and N would come
+/// near the range where an int64 sample index overflows.
+inline constexpr std::int64_t kMaxSampleIntervals = 1000000000;
+
 /// The number of sample intervals N for a stage whose largest finger travel is `travel_length`:
-/// N = max(1, ⌈D / ((1 − o)·2r)⌉), computed in double as the thesis did (MODEL §7).
+/// N = max(1, ⌈D / ((1 − o)·2r)⌉), computed in double as the thesis did (MODEL §7). Throws
+/// InputError when N would exceed kMaxSampleIntervals.
 std::int64_t sample_intervals(double travel_length, double radius, double overlap);
 
 /// The sampled checker: a stage is valid iff each of its N + 1 samples t = k/N is in form
