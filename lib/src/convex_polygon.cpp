@@ -1,7 +1,5 @@
 #include "regrasp/convex_polygon.hpp"
 
-#include <mpfr.h>
-
 #include <cmath>
 #include <string>
 
@@ -12,16 +10,6 @@ namespace {
 
 std::string describe(const std::vector<RationalPoint>& v, std::size_t i) {
   return "vertex " + std::to_string(i) + " (" + to_message_string(v[i].x) + ", " + to_message_string(v[i].y) + ")";
-}
-
-double correctly_rounded_sqrt(const Rational& q) {
-  mpfr_t x;
-  mpfr_init2(x, 200);
-  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
-  mpfr_sqrt(x, x, MPFR_RNDN);
-  double d = mpfr_get_d(x, MPFR_RNDN);
-  mpfr_clear(x);
-  return d;
 }
 
 }  // namespace
@@ -83,7 +71,7 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
       Rational d2 = dx * dx + dy * dy;
       if (d2 > squared_diameter_) squared_diameter_ = d2;
     }
-  diameter_ = correctly_rounded_sqrt(squared_diameter_);
+  diameter_ = sqrt_to_double(squared_diameter_);
 }
 
 }  // namespace regrasp

@@ -1,7 +1,5 @@
 #include "regrasp/finger_radius.hpp"
 
-#include <mpfr.h>
-
 #include <cmath>
 
 #include "regrasp/input_error.hpp"
@@ -21,15 +19,8 @@ FingerRadius FingerRadius::relative(Rational k) {
 
 double FingerRadius::resolve(const ConvexPolygon& polygon) const {
   if (!relative_) return to_double(value_);
-  // r = sqrt(d_P^2 / k^2), one correctly rounded square root of an exact rational.
-  Rational q = polygon.squared_diameter() / (value_ * value_);
-  mpfr_t x;
-  mpfr_init2(x, 200);
-  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
-  mpfr_sqrt(x, x, MPFR_RNDN);
-  double r = mpfr_get_d(x, MPFR_RNDN);
-  mpfr_clear(x);
-  return r;
+  // r = √(d_P² / k²): one square root of an exact rational.
+  return sqrt_to_double(polygon.squared_diameter() / (value_ * value_));
 }
 
 double Problem::checked_radius(const FingerRadius& spec, const ConvexPolygon& polygon) {

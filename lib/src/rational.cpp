@@ -105,6 +105,24 @@ double to_double(const Rational& q) {
   return d;
 }
 
+double sqrt_to_double(const Rational& q) {
+  // Enclose √q between square roots of q rounded down and up, at rising precision, until both
+  // ends round to the same double: rounding to nearest is monotone, so that double is the
+  // nearest to √q. It ends: once the precision holds q exactly (or √q is irrational and the
+  // enclosure narrows past the nearest midpoint) the two ends agree.
+  for (mpfr_prec_t bits = 128;; bits *= 2) {
+    mpfr_t lo, hi;
+    mpfr_inits2(bits, lo, hi, static_cast<mpfr_ptr>(nullptr));
+    mpfr_set_q(lo, q.get_mpq_t(), MPFR_RNDD);
+    mpfr_set_q(hi, q.get_mpq_t(), MPFR_RNDU);
+    mpfr_sqrt(lo, lo, MPFR_RNDD);
+    mpfr_sqrt(hi, hi, MPFR_RNDU);
+    const double a = mpfr_get_d(lo, MPFR_RNDN), b = mpfr_get_d(hi, MPFR_RNDN);
+    mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+    if (a == b || bits > (1 << 20)) return a;
+  }
+}
+
 std::string to_string(const Rational& q) { return q.get_str(); }
 
 std::string to_message_string(const Rational& q) {

@@ -4,6 +4,8 @@
 #include "regrasp/input_error.hpp"
 #include "regrasp/rational.hpp"
 
+#include <cmath>
+
 namespace regrasp {
 namespace {
 
@@ -39,6 +41,16 @@ TEST(Rational, RoundsToNearestDouble) {
   // 2^-60 above 1 rounds down to 1, 3·2^-54 above 1 rounds up to 1 + 2^-52.
   EXPECT_EQ(to_double(Rational(1) + Rational(1, mpz_class(1) << 60)), 1.0);
   EXPECT_EQ(to_double(Rational(1) + Rational(3, mpz_class(1) << 54)), 1.0 + 0x1p-52);
+}
+
+TEST(Rational, SquareRootsRoundToTheNearestDouble) {
+  EXPECT_EQ(sqrt_to_double(Rational(20)), std::sqrt(20.0));  // IEEE sqrt is correctly rounded
+  EXPECT_EQ(sqrt_to_double(Rational(9, 4)), 1.5);  // exact squares are exact
+  // (1 + 2^-53)², whose root is the midpoint between 1 and its successor: ties to even, 1.
+  const Rational m = Rational(1) + Rational(1, mpz_class(1) << 53);
+  EXPECT_EQ(sqrt_to_double(m * m), 1.0);
+  const Rational m3 = Rational(1) + Rational(3, mpz_class(1) << 53);  // midpoint above 1 + 2^-52
+  EXPECT_EQ(sqrt_to_double(m3 * m3), 1.0 + 0x1p-51);
 }
 
 TEST(Rational, RejectsMalformedTextNamingTheField) {

@@ -32,7 +32,7 @@ class ConvexPolygon {
 
   /// The squared diameter (largest squared vertex–vertex distance), exactly.
   const Rational& squared_diameter() const { return squared_diameter_; }
-  /// The diameter d_P, correctly rounded to double.
+  /// The diameter d_P, the double nearest to it.
   double diameter() const { return diameter_; }
 
  private:

@@ -21,6 +21,9 @@ Rational parse_rational(std::string_view text, std::string_view what);
 /// The double nearest to `q` (ties to even), as used by the double-precision backend.
 double to_double(const Rational& q);
 
+/// √q (q ≥ 0), correctly rounded to double: d_P and d_P / k are irrational in general.
+double sqrt_to_double(const Rational& q);
+
 /// The exact text for `q`: "p/q", or "p" when the denominator is 1.
 std::string to_string(const Rational& q);
 
