@@ -1,2 +1,13 @@
-# regrasp::exact — exact and certified decisions (MODEL §8). Not built yet: it is issue 3.
-# The folder exists so that the layout and the build's add_subdirectory are in place.
+# regrasp::exact — certified decisions (MODEL §8): Arb ball arithmetic at rising precision.
+find_path(ARB_INCLUDE_DIR arb.h REQUIRED)
+find_library(ARB_LIBRARY NAMES flint-arb arb REQUIRED)
+find_library(FLINT_LIBRARY flint REQUIRED)
+add_library(regrasp_exact src/ball.cpp src/certified_boundary.cpp src/exact_checker.cpp)
+add_library(regrasp::exact ALIAS regrasp_exact)
+set_target_properties(regrasp_exact PROPERTIES EXPORT_NAME exact OUTPUT_NAME regrasp_exact)
+target_include_directories(regrasp_exact PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> ${ARB_INCLUDE_DIR})
+target_link_libraries(regrasp_exact PUBLIC regrasp_core ${ARB_LIBRARY} ${FLINT_LIBRARY}
+                      PRIVATE $<BUILD_INTERFACE:regrasp_options>)
+install(TARGETS regrasp_exact EXPORT regraspTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/regrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

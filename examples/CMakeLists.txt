@@ -32,7 +32,7 @@ add_executable(regrasp
   regrasp/reproduce_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)
 target_include_directories(regrasp PRIVATE regrasp)
-target_link_libraries(regrasp PRIVATE regrasp::core regrasp::sampled Boost::program_options regrasp_options)
+target_link_libraries(regrasp PRIVATE regrasp::core regrasp::sampled regrasp::exact Boost::program_options regrasp_options)
 install(TARGETS regrasp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The library-use example: builds here against the targets, and in tests/ against an install.

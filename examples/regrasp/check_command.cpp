@@ -68,7 +68,36 @@ json witness_json(const Witness& w) {
   else
     out["fingers"] = w.fingers;
   if (w.order) out["order"] = *w.order;
+  if (!w.enclosure.empty()) {
+    out["enclosure"] = w.enclosure;
+    out["precision"] = w.precision;
+  }
   return out;
+}
+
+json certificate_json(const Certificate& c) {
+  json stages = json::array();
+  for (const CertifiedStage& s : c.stages)
+    stages.push_back({{"stage", s.stage}, {"cofactor_sign", s.cofactor_sign}, {"distances", "above 2r"},
+                      {"precision", s.precision}, {"ranges", s.ranges}});
+  json out{{"stages", stages}};
+  if (c.order) out["order"] = *c.order;
+  return out;
+}
+
+json degeneracy_json(const Degeneracy& d) {
+  json out{{"stage", d.stage}, {"t_range", {d.t0, d.t1}}, {"condition", d.condition}, {"precision", d.precision},
+           {"enclosure", d.enclosure}};
+  if (d.order) out["order"] = *d.order;
+  return out;
+}
+
+// The certified backend's extra fields, shared by every kind of answer.
+template <class Answer>
+void add_proof(json& out, const Answer& a) {
+  if (a.witness) out["witness"] = witness_json(*a.witness);
+  if (a.certificate) out["certificate"] = certificate_json(*a.certificate);
+  if (a.degeneracy) out["degenerate"] = degeneracy_json(*a.degeneracy);
 }
 
 void check_fields(const json& q, const std::set<std::string>& allowed) {
@@ -90,8 +119,9 @@ json answer(const json& q, const Checker& checker, ProblemCache& cache) {
     const Grasp g = grasp_from_json(required(q, "grasp"), "grasp");
     const GraspAnswer a = checker.check_grasp(problem, g);
     out["verdict"] = to_string(a.verdict);
-    out["form_closure"] = a.form_closure;
-    out["feasible"] = a.feasible;
+    out["form_closure"] = a.form_closure_decided ? json(a.form_closure) : json();
+    out["feasible"] = a.feasible_decided ? json(a.feasible) : json();
+    if (a.degeneracy) out["degenerate"] = degeneracy_json(*a.degeneracy);
     if (a.failing_cofactor >= 0) out["failing_cofactor"] = a.failing_cofactor;
     if (a.overlapping_pair >= 0) out["overlapping_fingers"] = kFingerPairs[a.overlapping_pair];
     return out;
@@ -115,13 +145,13 @@ json answer(const json& q, const Checker& checker, ProblemCache& cache) {
                                                        : checker.check_sequential(problem, motion, *order);
     out["verdict"] = to_string(a.verdict);
     if (order) out["order"] = *order;
-    if (a.witness) out["witness"] = witness_json(*a.witness);
+    add_proof(out, a);
     return out;
   }
   const SequentialAnswer a = checker.check_all_orders(problem, motion);
   out["verdict"] = to_string(a.verdict);
   out["valid_orders"] = a.valid_orders;
-  if (a.witness) out["witness"] = witness_json(*a.witness);
+  add_proof(out, a);
   return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include "builtin_data.hpp"
 #include "regrasp/input_error.hpp"
+#include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/json_format.hpp"
 
 namespace regrasp::cli {
@@ -66,7 +67,7 @@ std::string radius_label(const po::variables_map& vm) {
 
 void add_backend_options(po::options_description& options) {
   options.add_options()
-    ("backend", po::value<std::string>()->default_value("sampled"), "decision backend: sampled (exact arrives with issue 3)")
+    ("backend", po::value<std::string>()->default_value("sampled"), "decision backend: sampled (the thesis's) or exact (certified)")
     ("overlap", po::value<double>()->default_value(0.95), "sampled backend: sample overlap o in [0,1) (MODEL section 7)");
 }
 
@@ -79,8 +80,8 @@ std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm) {
       throw UsageError(std::string("--") + e.what());
     }
   }
-  if (backend == "exact") throw UsageError("--backend exact: the exact backend is not built yet; use --backend sampled");
-  throw UsageError("--backend: \"" + backend + "\" is not a backend; use sampled");
+  if (backend == "exact") return std::make_unique<exact::ExactChecker>();
+  throw UsageError("--backend: \"" + backend + "\" is not a backend; use sampled or exact");
 }
 
 std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const po::options_description& options,

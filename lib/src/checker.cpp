@@ -21,7 +21,7 @@ namespace {
 template <class StageAnswer>
 RegraspAnswer along_order(const Order& order, StageAnswer&& stage_answer) {
   unsigned moved = 0;
-  RegraspAnswer result{Verdict::valid, std::nullopt};
+  RegraspAnswer result{Verdict::valid, std::nullopt, std::nullopt, std::nullopt};
   for (int k = 0; k < 4; ++k) {
     const RegraspAnswer& a = stage_answer(order[k], moved);
     if (a.verdict == Verdict::invalid) {
@@ -30,9 +30,23 @@ RegraspAnswer along_order(const Order& order, StageAnswer&& stage_answer) {
       out.witness->order = order;
       return out;
     }
-    if (a.verdict == Verdict::degenerate) result.verdict = Verdict::degenerate;
+    if (a.verdict == Verdict::degenerate && !result.degeneracy) {
+      result.verdict = Verdict::degenerate;
+      result.degeneracy = a.degeneracy;
+      if (result.degeneracy) {
+        result.degeneracy->stage = k;
+        result.degeneracy->order = order;
+      }
+    }
+    if (a.certificate)
+      for (CertifiedStage s : a.certificate->stages) {
+        if (!result.certificate) result.certificate = Certificate{{}, order};
+        s.stage = k;
+        result.certificate->stages.push_back(std::move(s));
+      }
     moved |= 1u << order[k];
   }
+  if (result.verdict != Verdict::valid) result.certificate.reset();
   return result;
 }
 
@@ -56,18 +70,23 @@ SequentialAnswer decide_all_orders(const RegraspMotion& motion,
     return *slot;
   };
   SequentialAnswer out;
-  bool any_degenerate = false;
   for (const Order& order : all_permutations()) {
     RegraspAnswer a = along_order(order, stage_answer);
-    if (a.verdict == Verdict::valid)
+    if (a.verdict == Verdict::valid) {
       out.valid_orders.push_back(order);
-    else if (a.verdict == Verdict::degenerate)
-      any_degenerate = true;
-    else if (!out.witness)
+      if (!out.certificate) out.certificate = std::move(a.certificate);
+    } else if (a.verdict == Verdict::degenerate) {
+      if (!out.degeneracy) out.degeneracy = std::move(a.degeneracy);
+      if (!out.degeneracy) out.degeneracy = Degeneracy{};
+    } else if (!out.witness) {
       out.witness = a.witness;
+    }
   }
-  out.verdict = !out.valid_orders.empty() ? Verdict::valid : any_degenerate ? Verdict::degenerate : Verdict::invalid;
-  if (out.verdict == Verdict::valid) out.witness.reset();
+  // Valid if some order is certified valid; otherwise degenerate if some order could not be
+  // settled (it might be valid); otherwise invalid.
+  out.verdict = !out.valid_orders.empty() ? Verdict::valid : out.degeneracy ? Verdict::degenerate : Verdict::invalid;
+  if (out.verdict != Verdict::invalid) out.witness.reset();
+  if (out.verdict != Verdict::degenerate) out.degeneracy.reset();
   return out;
 }
 

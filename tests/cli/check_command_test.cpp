@@ -110,8 +110,7 @@ TEST(CheckCommand, InvalidRegraspsCarryAWitness) {
   EXPECT_LT(t, 0.51);
 }
 
-TEST(CheckCommand, AgreesWithTheConformanceCasesAtOverlap095) {
-  const std::string cases = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/cases.jsonl");
+std::map<std::string, json> conformance_expectations() {
   const std::string expected = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/expected.jsonl");
   std::map<std::string, json> want;
   std::istringstream in(expected);
@@ -119,14 +118,22 @@ TEST(CheckCommand, AgreesWithTheConformanceCasesAtOverlap095) {
     json e = json::parse(l);
     want[e["id"]] = e;
   }
-  const auto run = run_regrasp("check --backend sampled --overlap 0.95", cases);
+  return want;
+}
+
+// Runs the conformance cases through one backend and compares each verdict with `field` of
+// the independent reference ("sampled095" or "verdict", the truth for the continuum).
+void expect_conformance(const std::string& backend_args, const char* field) {
+  const auto want = conformance_expectations();
+  const std::string cases = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/cases.jsonl");
+  const auto run = run_regrasp("check " + backend_args, cases);
   ASSERT_EQ(run.status, 0) << run.err;
   const auto lines = run.lines();
   ASSERT_EQ(lines.size(), want.size());
   for (const auto& l : lines) {
     const json a = json::parse(l);
     const json& e = want.at(a["id"]);
-    EXPECT_EQ(a["verdict"], e["sampled095"]) << l;
+    EXPECT_EQ(a["verdict"], e[field]) << l;
     if (e["kind"] == "grasp") {
       EXPECT_EQ(a["form_closure"], e["form_closure"]) << l;
       EXPECT_EQ(a["feasible"], e["feasible"]) << l;
@@ -134,13 +141,23 @@ TEST(CheckCommand, AgreesWithTheConformanceCasesAtOverlap095) {
   }
 }
 
+TEST(CheckCommand, AgreesWithTheConformanceCasesAtOverlap095) {
+  expect_conformance("--backend sampled --overlap 0.95", "sampled095");
+}
+
+TEST(CheckCommand, ExactAgreesWithTheConformanceTruthIncludingTheNarrowCases) {
+  // Five cases lose form closure for less than one o = 0.95 step: sampled says valid, the
+  // truth (and the exact backend) invalid.
+  expect_conformance("--backend exact", "verdict");
+}
+
 TEST(CheckCommand, UsageErrorsAndUnreadableInputExitWith2) {
   EXPECT_EQ(run_regrasp("check /no/such/file.jsonl").status, 2);
   EXPECT_EQ(run_regrasp("check --overlap 1.5", "").status, 2);
   EXPECT_EQ(run_regrasp("check --no-such-flag", "").status, 2);
-  const auto exact = run_regrasp("check --backend exact", "");
-  EXPECT_EQ(exact.status, 2);
-  EXPECT_NE(exact.err.find("not built yet"), std::string::npos) << exact.err;
+  const auto unknown = run_regrasp("check --backend quantum", "");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("\"quantum\" is not a backend"), std::string::npos) << unknown.err;
   EXPECT_EQ(run_regrasp("frobnicate").status, 2);
   EXPECT_EQ(run_regrasp("").status, 2);
 }

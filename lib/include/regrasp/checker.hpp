@@ -22,6 +22,16 @@ enum class FailureReason { form_closure, finger_overlap };
 std::string_view to_string(Verdict v);
 std::string_view to_string(FailureReason r);
 
+/// Where a certified backend could not settle a sign at its highest precision (MODEL §8).
+struct Degeneracy {
+  int stage = 0;
+  std::string t0, t1;     ///< the t-range (exact texts; equal for a single state)
+  std::string condition;  ///< e.g. "cofactor 2" or "fingers 0,1"
+  long precision = 0;     ///< bits
+  std::string enclosure;  ///< the last enclosure of the condition
+  std::optional<Order> order;
+};
+
 /// The answer for one static grasp.
 struct GraspAnswer {
   Verdict verdict = Verdict::invalid;
@@ -29,6 +39,9 @@ struct GraspAnswer {
   bool feasible = false;
   int failing_cofactor = -1;  ///< a cofactor (0–3) that shows the lack of form closure, or −1
   int overlapping_pair = -1;  ///< index into kFingerPairs of an overlapping pair, or −1
+  bool form_closure_decided = true;  ///< false: a certified backend could not settle it
+  bool feasible_decided = true;
+  std::optional<Degeneracy> degeneracy;
 };
 
 /// Where a regrasp is not valid: a stage, a local t there, and the condition that fails.
@@ -40,12 +53,31 @@ struct Witness {
   int cofactor = -1;             ///< for form_closure: a failing cofactor 0–3
   std::array<int, 2> fingers{-1, -1};  ///< for finger_overlap: the pair
   std::optional<Order> order;    ///< for a sequential regrasp: the order the stage belongs to
+  std::string enclosure;         ///< certified backends: the failing condition's enclosure at t
+  long precision = 0;            ///< certified backends: bits used at t
+};
+
+/// One stage of a certificate: on every listed t-range (exact texts), every cofactor has the
+/// certified sign `cofactor_sign` and every finger distance exceeds 2r.
+struct CertifiedStage {
+  int stage = 0;
+  int cofactor_sign = 0;
+  std::vector<std::array<std::string, 2>> ranges;
+  long precision = 0;  ///< the highest precision used, bits
+};
+
+/// What a certified backend proves for a valid regrasp (MODEL §8).
+struct Certificate {
+  std::vector<CertifiedStage> stages;
+  std::optional<Order> order;  ///< sequential: the order certified
 };
 
 /// The answer for one regrasp (parallel, or sequential in one order).
 struct RegraspAnswer {
   Verdict verdict = Verdict::invalid;
-  std::optional<Witness> witness;  ///< present iff verdict is invalid
+  std::optional<Witness> witness;          ///< present iff verdict is invalid
+  std::optional<Certificate> certificate;  ///< certified backends, valid verdicts
+  std::optional<Degeneracy> degeneracy;    ///< certified backends, degenerate verdicts
 };
 
 /// The answer for a sequential regrasp over all 24 orders.
@@ -53,6 +85,8 @@ struct SequentialAnswer {
   Verdict verdict = Verdict::invalid;  ///< valid iff some order is valid
   std::vector<Order> valid_orders;     ///< in lexicographic order
   std::optional<Witness> witness;      ///< when none is valid: the failure of the first order
+  std::optional<Certificate> certificate;  ///< certified backends: the first valid order's
+  std::optional<Degeneracy> degeneracy;    ///< when none is valid and some is undecided
 };
 
 /// A backend's decisions. Implementations are immutable after construction and safe to call

@@ -1,0 +1,68 @@
+// Rigorous real enclosures (Arb balls) with the few operations the exact backend needs.
+//
+// Why Arb: it gives ball arithmetic on MPFR-style floats with rigorous sin, cos, atan2, sqrt
+// and π at any precision, fast at low precision, and a ball is a cheap value type; MPFI offers
+// the same guarantees but is slower and is kept for the independent re-checker in tests/.
+#pragma once
+
+#include <arb.h>
+
+#include <string>
+
+#include "regrasp/rational.hpp"
+
+namespace regrasp::exact {
+
+/// An Arb ball [m ± r]: the true value lies inside. Move-only RAII owner of an arb_t.
+class Ball {
+ public:
+  Ball() { arb_init(x_); }
+  explicit Ball(long v) : Ball() { arb_set_si(x_, v); }
+  Ball(const Ball& o) : Ball() { arb_set(x_, o.x_); }
+  Ball& operator=(const Ball& o) {
+    arb_set(x_, o.x_);
+    return *this;
+  }
+  ~Ball() { arb_clear(x_); }
+
+  /// The enclosure of an exact rational at `prec` bits.
+  static Ball of(const Rational& q, slong prec);
+  /// The enclosure of the exact double `d`.
+  static Ball of_double(double d);
+  /// [lo, hi] for exact doubles lo ≤ hi.
+  static Ball between(double lo, double hi);
+
+  arb_ptr get() { return x_; }
+  arb_srcptr get() const { return x_; }
+
+  bool positive() const { return arb_is_positive(x_) != 0; }
+  bool negative() const { return arb_is_negative(x_) != 0; }
+  /// −1, +1 when the sign is certified, 0 when the ball contains zero.
+  int sign() const { return positive() ? 1 : negative() ? -1 : 0; }
+  /// Lower and upper bounds rounded outward to double.
+  double lower() const;
+  double upper() const;
+  double mid() const;
+  /// "[m +/- r]" with `digits` significant digits.
+  std::string text(slong digits = 12) const;
+
+ private:
+  arb_t x_;
+};
+
+// Arithmetic at `prec` bits, each result enclosing the exact result of the enclosed inputs.
+Ball add(const Ball& a, const Ball& b, slong prec);
+Ball sub(const Ball& a, const Ball& b, slong prec);
+Ball mul(const Ball& a, const Ball& b, slong prec);
+Ball div(const Ball& a, const Ball& b, slong prec);
+Ball neg(const Ball& a);
+Ball sqrt(const Ball& a, slong prec);
+Ball atan2(const Ball& y, const Ball& x, slong prec);
+void sin_cos(Ball& s, Ball& c, const Ball& x, slong prec);
+Ball pi(slong prec);
+/// The smallest ball holding both.
+Ball hull(const Ball& a, const Ball& b, slong prec);
+/// a ∩ [lo, hi]; false when empty.
+bool intersect(Ball& out, const Ball& a, const Ball& lo, const Ball& hi, slong prec);
+
+}  // namespace regrasp::exact

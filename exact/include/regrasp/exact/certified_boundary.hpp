@@ -1,0 +1,49 @@
+// The offset boundary in ball arithmetic (MODEL §2): every quantity encloses its true value.
+#pragma once
+
+#include <vector>
+
+#include "regrasp/exact/ball.hpp"
+#include "regrasp/problem.hpp"
+
+namespace regrasp::exact {
+
+struct BallPoint {
+  Ball x, y;
+};
+
+/// Enclosures of a finger's contact, inward unit normal and centre.
+struct FingerEnclosure {
+  BallPoint contact, normal, centre;
+};
+
+/// The offset boundary of a problem at `prec` bits: vertices (exact rationals enclosed), edge
+/// vectors and lengths, unit outward normals, exterior angles, r, feature starts, and L.
+class CertifiedBoundary {
+ public:
+  CertifiedBoundary(const Problem& problem, slong prec);
+
+  slong precision() const { return prec_; }
+  const Ball& radius() const { return r_; }
+  const Ball& length() const { return length_; }
+
+  /// The state of a finger whose parameter lies in [lo, hi] ⊂ [0, 1] (exact ends): the hull of
+  /// the state over every feature the positions [lo·L, hi·L] can meet. The true state of every
+  /// parameter in the range lies inside.
+  FingerEnclosure enclose(const Rational& lo, const Rational& hi) const;
+
+ private:
+  struct Feature {
+    bool segment;
+    std::size_t vertex;  // v_i for S_i, v_j for A_j
+    Ball start, length;
+    BallPoint direction;  // e_i (segment) or o_{j-1}, where the arc starts (arc)
+    BallPoint outward;    // o_i (segment)
+  };
+  slong prec_;
+  std::vector<BallPoint> vertices_;
+  std::vector<Feature> features_;
+  Ball r_, length_;
+};
+
+}  // namespace regrasp::exact

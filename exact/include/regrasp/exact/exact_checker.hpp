@@ -1,0 +1,44 @@
+// The certified backend (MODEL §8): decisions for the whole continuum of t, never wrong.
+#pragma once
+
+#include <cstdint>
+
+#include "regrasp/checker.hpp"
+
+namespace regrasp::exact {
+
+/// Limits of the certified search. A sign that is not settled within them is `degenerate`.
+struct ExactOptions {
+  long start_precision = 64;  ///< bits for the first enclosures
+  long max_precision = 1024;  ///< bits beyond which a point's sign is not pursued
+  int max_depth = 40;         ///< t-ranges are halved at most this often: widths ≥ 2^-40
+  std::int64_t max_evaluations = 200000;  ///< range enclosures per stage before giving up
+};
+
+/// Certified decisions by ball arithmetic (Arb) at rising precision. A grasp is decided by
+/// enclosing its four cofactors and six finger distances until every sign is certain. A stage
+/// of a regrasp is decided by subdividing t ∈ [0,1]: a t-range is certified when the
+/// enclosures of every cofactor (with the sign it has at t = 0) and of every distance condition
+/// over the whole range exclude zero; a t where two cofactors have certified opposite signs, or
+/// a distance is certified below 2r, is a witness. Ranges narrower than 2^-max_depth that settle
+/// neither way make the answer `degenerate` (a grazing contact, MODEL §8).
+class ExactChecker final : public Checker {
+ public:
+  explicit ExactChecker(ExactOptions options = {});
+
+  const ExactOptions& options() const { return options_; }
+  std::string name() const override { return "exact"; }
+  GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
+  RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const override;
+  RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
+                                 const Order& order) const override;
+  SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const override;
+
+  /// One stage, certified; witness and certificate name stage 0.
+  RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const;
+
+ private:
+  ExactOptions options_;
+};
+
+}  // namespace regrasp::exact

@@ -1,0 +1,128 @@
+#include "regrasp/exact/ball.hpp"
+
+#include <flint/fmpq.h>
+
+#include <cstdlib>
+
+namespace regrasp::exact {
+
+Ball Ball::of(const Rational& q, slong prec) {
+  fmpq_t f;
+  fmpq_init(f);
+  fmpq_set_mpq(f, q.get_mpq_t());
+  Ball b;
+  arb_set_fmpq(b.x_, f, prec);
+  fmpq_clear(f);
+  return b;
+}
+
+Ball Ball::of_double(double d) {
+  Ball b;
+  arb_set_d(b.x_, d);
+  return b;
+}
+
+Ball Ball::between(double lo, double hi) {
+  Ball b;
+  arf_t a, c;
+  arf_init(a);
+  arf_init(c);
+  arf_set_d(a, lo);
+  arf_set_d(c, hi);
+  arb_set_interval_arf(b.x_, a, c, 64);
+  arf_clear(a);
+  arf_clear(c);
+  return b;
+}
+
+double Ball::lower() const {
+  arf_t a;
+  arf_init(a);
+  arb_get_lbound_arf(a, x_, 64);
+  const double d = arf_get_d(a, ARF_RND_FLOOR);
+  arf_clear(a);
+  return d;
+}
+
+double Ball::upper() const {
+  arf_t a;
+  arf_init(a);
+  arb_get_ubound_arf(a, x_, 64);
+  const double d = arf_get_d(a, ARF_RND_CEIL);
+  arf_clear(a);
+  return d;
+}
+
+double Ball::mid() const { return arf_get_d(arb_midref(x_), ARF_RND_NEAR); }
+
+std::string Ball::text(slong digits) const {
+  char* s = arb_get_str(x_, digits, 0);
+  std::string out(s);
+  flint_free(s);
+  return out;
+}
+
+Ball add(const Ball& a, const Ball& b, slong prec) {
+  Ball r;
+  arb_add(r.get(), a.get(), b.get(), prec);
+  return r;
+}
+Ball sub(const Ball& a, const Ball& b, slong prec) {
+  Ball r;
+  arb_sub(r.get(), a.get(), b.get(), prec);
+  return r;
+}
+Ball mul(const Ball& a, const Ball& b, slong prec) {
+  Ball r;
+  arb_mul(r.get(), a.get(), b.get(), prec);
+  return r;
+}
+Ball div(const Ball& a, const Ball& b, slong prec) {
+  Ball r;
+  arb_div(r.get(), a.get(), b.get(), prec);
+  return r;
+}
+Ball neg(const Ball& a) {
+  Ball r;
+  arb_neg(r.get(), a.get());
+  return r;
+}
+Ball sqrt(const Ball& a, slong prec) {
+  Ball r;
+  arb_sqrt(r.get(), a.get(), prec);
+  return r;
+}
+Ball atan2(const Ball& y, const Ball& x, slong prec) {
+  Ball r;
+  arb_atan2(r.get(), y.get(), x.get(), prec);
+  return r;
+}
+void sin_cos(Ball& s, Ball& c, const Ball& x, slong prec) { arb_sin_cos(s.get(), c.get(), x.get(), prec); }
+Ball pi(slong prec) {
+  Ball r;
+  arb_const_pi(r.get(), prec);
+  return r;
+}
+Ball hull(const Ball& a, const Ball& b, slong prec) {
+  Ball r;
+  arb_union(r.get(), a.get(), b.get(), prec);
+  return r;
+}
+bool intersect(Ball& out, const Ball& a, const Ball& lo, const Ball& hi, slong prec) {
+  // [max(lo_a, lo), min(hi_a, hi)] from outward bounds.
+  arf_t al, ah, bl, bh;
+  arf_init(al), arf_init(ah), arf_init(bl), arf_init(bh);
+  arb_get_lbound_arf(al, a.get(), prec);
+  arb_get_ubound_arf(ah, a.get(), prec);
+  arb_get_lbound_arf(bl, lo.get(), prec);
+  arb_get_ubound_arf(bh, hi.get(), prec);
+  // The interval's own lower end may use lo's lower bound: a ∩ [lo, hi] ⊆ [max(al, lo_lower), min(ah, hi_upper)].
+  if (arf_cmp(bl, al) > 0) arf_set(al, bl);
+  if (arf_cmp(bh, ah) < 0) arf_set(ah, bh);
+  const bool nonempty = arf_cmp(al, ah) <= 0;
+  if (nonempty) arb_set_interval_arf(out.get(), al, ah, prec);
+  arf_clear(al), arf_clear(ah), arf_clear(bl), arf_clear(bh);
+  return nonempty;
+}
+
+}  // namespace regrasp::exact

@@ -1,0 +1,360 @@
+#include "regrasp/exact/exact_checker.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <memory>
+#include <vector>
+
+#include "regrasp/exact/certified_boundary.hpp"
+#include "regrasp/feasibility.hpp"
+#include "regrasp/input_error.hpp"
+
+namespace regrasp::exact {
+namespace {
+
+struct BallWrench {
+  Ball fx, fy, torque;
+};
+
+BallWrench wrench_of(const FingerEnclosure& f, slong p) {
+  // w = (n_x, n_y, c_x n_y − c_y n_x), MODEL §3.
+  return {f.normal.x, f.normal.y, sub(mul(f.contact.x, f.normal.y, p), mul(f.contact.y, f.normal.x, p), p)};
+}
+
+Ball det3(const BallWrench& a, const BallWrench& b, const BallWrench& c, slong p) {
+  const Ball m1 = sub(mul(b.fy, c.torque, p), mul(b.torque, c.fy, p), p);
+  const Ball m2 = sub(mul(a.fy, c.torque, p), mul(a.torque, c.fy, p), p);
+  const Ball m3 = sub(mul(a.fy, b.torque, p), mul(a.torque, b.fy, p), p);
+  return add(sub(mul(a.fx, m1, p), mul(b.fx, m2, p), p), mul(c.fx, m3, p), p);
+}
+
+Ball cofactor(const std::array<BallWrench, 4>& w, int k, slong p) {
+  switch (k) {
+    case 0: return det3(w[1], w[2], w[3], p);
+    case 1: return neg(det3(w[0], w[2], w[3], p));
+    case 2: return det3(w[0], w[1], w[3], p);
+    default: return neg(det3(w[0], w[1], w[2], p));
+  }
+}
+
+// The exact parameter range of one finger over t ∈ [t0, t1], as at most two ranges in [0, 1]
+// (a moving finger may cross the origin).
+std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, const Rational& t0, const Rational& t1) {
+  if (!f.moves()) return {{f.start().exact, f.start().exact}};
+  const Rational& a = f.travel->start.exact;
+  const Rational& d = f.travel->delta;
+  Rational u0 = a + t0 * d, u1 = a + t1 * d;
+  if (u0 > u1) std::swap(u0, u1);
+  std::vector<std::array<Rational, 2>> out;
+  const Rational zero(0), one(1);
+  if (u0 < zero) {
+    out.push_back({u0 + 1, (u1 < zero ? u1 : zero) + 1});
+    if (u1 >= zero) out.push_back({zero, u1});
+  } else if (u1 > one) {
+    if (u0 <= one) out.push_back({u0, one});
+    out.push_back({(u0 > one ? u0 : one) - 1, u1 - 1});
+  } else {
+    out.push_back({u0, u1});
+  }
+  return out;
+}
+
+// The conditions of MODEL §3–§4 enclosed over a t-range: 4 cofactors, 6 finger distances
+// |c_i − c_j|² − 4r² (positive when the pair is apart).
+struct Enclosures {
+  std::array<Ball, 4> cofactor;
+  std::array<Ball, 6> distance;
+};
+
+std::string condition_name(int index) {
+  if (index < 4) return "cofactor " + std::to_string(index);
+  const auto& pr = kFingerPairs[index - 4];
+  return "fingers " + std::to_string(pr[0]) + "," + std::to_string(pr[1]);
+}
+
+// Evaluates a stage at one precision; boundaries are built once per precision and reused.
+class StageEvaluator {
+ public:
+  StageEvaluator(const Problem& problem, const Stage& stage) : problem_(problem), stage_(stage) {}
+
+  Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec) {
+    const CertifiedBoundary& b = boundary(prec);
+    std::array<FingerEnclosure, 4> f;
+    for (int i = 0; i < 4; ++i) {
+      bool first = true;
+      for (const auto& range : parameter_ranges(stage_.fingers[i], t0, t1)) {
+        FingerEnclosure e = b.enclose(range[0], range[1]);
+        if (first) {
+          f[i] = std::move(e);
+          first = false;
+        } else {
+          f[i].contact = {hull(f[i].contact.x, e.contact.x, prec), hull(f[i].contact.y, e.contact.y, prec)};
+          f[i].normal = {hull(f[i].normal.x, e.normal.x, prec), hull(f[i].normal.y, e.normal.y, prec)};
+          f[i].centre = {hull(f[i].centre.x, e.centre.x, prec), hull(f[i].centre.y, e.centre.y, prec)};
+        }
+      }
+    }
+    const std::array<BallWrench, 4> w{wrench_of(f[0], prec), wrench_of(f[1], prec), wrench_of(f[2], prec),
+                                      wrench_of(f[3], prec)};
+    Enclosures out;
+    for (int k = 0; k < 4; ++k) out.cofactor[k] = cofactor(w, k, prec);
+    const Ball four_r2 = mul(Ball(4), mul(b.radius(), b.radius(), prec), prec);
+    for (int q = 0; q < 6; ++q) {
+      const auto& pr = kFingerPairs[q];
+      const Ball dx = sub(f[pr[0]].centre.x, f[pr[1]].centre.x, prec);
+      const Ball dy = sub(f[pr[0]].centre.y, f[pr[1]].centre.y, prec);
+      out.distance[q] = sub(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), four_r2, prec);
+    }
+    return out;
+  }
+
+ private:
+  const CertifiedBoundary& boundary(slong prec) {
+    auto& slot = boundaries_[prec];
+    if (!slot) slot = std::make_unique<CertifiedBoundary>(problem_, prec);
+    return *slot;
+  }
+  const Problem& problem_;
+  const Stage& stage_;
+  std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
+};
+
+// The verdict on one state from its enclosures: certified failure, certified validity, or not
+// settled (which conditions are open).
+struct PointJudgement {
+  bool failed = false, settled = false;
+  int failing = -1;  // condition index: 0–3 cofactors, 4–9 pairs
+  int sign = 0;      // the common cofactor sign when settled
+};
+
+PointJudgement judge_point(const Enclosures& e) {
+  PointJudgement j;
+  int pos = -1, negc = -1;
+  bool open = false;
+  for (int k = 0; k < 4; ++k) {
+    const int s = e.cofactor[k].sign();
+    if (s > 0 && pos < 0) pos = k;
+    if (s < 0 && negc < 0) negc = k;
+    open |= s == 0;
+  }
+  for (int q = 0; q < 6; ++q) {
+    if (e.distance[q].negative()) {
+      j.failed = true;
+      j.failing = 4 + q;
+      return j;
+    }
+    open |= !e.distance[q].positive();
+  }
+  if (pos >= 0 && negc >= 0) {
+    // Two certified opposite signs: not form closure. Name the minority (or the later) one.
+    int positives = 0, negatives = 0;
+    for (int k = 0; k < 4; ++k) positives += e.cofactor[k].positive(), negatives += e.cofactor[k].negative();
+    j.failed = true;
+    j.failing = positives < negatives ? pos : negc;
+    return j;
+  }
+  j.settled = !open;
+  j.sign = pos >= 0 ? 1 : -1;
+  return j;
+}
+
+std::string exact_text(const Rational& q) { return to_string(q); }
+
+Witness make_witness(const Rational& t, const Enclosures& e, const PointJudgement& j, slong prec) {
+  Witness w;
+  w.t = to_double(t);
+  w.t_exact = exact_text(t);
+  w.precision = prec;
+  if (j.failing < 4) {
+    w.reason = FailureReason::form_closure;
+    w.cofactor = j.failing;
+    w.enclosure = e.cofactor[j.failing].text();
+  } else {
+    w.reason = FailureReason::finger_overlap;
+    w.fingers = kFingerPairs[j.failing - 4];
+    w.enclosure = e.distance[j.failing - 4].text();
+  }
+  return w;
+}
+
+}  // namespace
+
+ExactChecker::ExactChecker(ExactOptions options) : options_(options) {
+  if (options_.start_precision < 32 || options_.max_precision < options_.start_precision || options_.max_depth < 1 ||
+      options_.max_depth > 200)
+    throw InputError("exact options: need 32 <= start precision <= max precision and 1 <= depth <= 200");
+}
+
+GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
+  Stage still;
+  std::array<FingerTravel, 4> standing;
+  for (int i = 0; i < 4; ++i) {
+    standing[i] = FingerTravel::standing(grasp[i]);
+    still.fingers[i] = {&standing[i], StageFinger::Role::at_start};
+  }
+  StageEvaluator eval(problem, still);
+  const Rational zero(0);
+  GraspAnswer a;
+  for (slong prec = options_.start_precision;; prec *= 2) {
+    const Enclosures e = eval.evaluate(zero, zero, prec);
+    int fc_pos = 0, fc_neg = 0, first_zero = -1;
+    for (int k = 0; k < 4; ++k) {
+      fc_pos += e.cofactor[k].positive();
+      fc_neg += e.cofactor[k].negative();
+      if (!e.cofactor[k].positive() && !e.cofactor[k].negative() && first_zero < 0) first_zero = k;
+    }
+    int overlap = -1, open_pair = -1;
+    for (int q = 0; q < 6; ++q) {
+      if (e.distance[q].negative() && overlap < 0) overlap = q;
+      if (!e.distance[q].positive() && !e.distance[q].negative() && open_pair < 0) open_pair = q;
+    }
+    const bool fc_known = (fc_pos > 0 && fc_neg > 0) || fc_pos == 4 || fc_neg == 4;
+    const bool feasible_known = overlap >= 0 || open_pair < 0;
+    a.form_closure = fc_pos == 4 || fc_neg == 4;
+    a.feasible = overlap < 0 && open_pair < 0;
+    a.form_closure_decided = fc_known;
+    a.feasible_decided = feasible_known;
+    if (fc_known && fc_pos > 0 && fc_neg > 0) {
+      const PointJudgement j = judge_point(e);
+      a.failing_cofactor = j.failing < 4 ? j.failing : (fc_pos < fc_neg ? 0 : 0);
+    }
+    if (overlap >= 0) a.overlapping_pair = overlap;
+    const bool certainly_invalid = (fc_known && !a.form_closure) || overlap >= 0;
+    if (certainly_invalid || (fc_known && feasible_known)) {
+      a.verdict = a.form_closure && a.feasible ? Verdict::valid : Verdict::invalid;
+      if (a.failing_cofactor < 0 && fc_known && !a.form_closure) a.failing_cofactor = judge_point(e).failing;
+      return a;
+    }
+    if (prec * 2 > options_.max_precision) {
+      a.verdict = Verdict::degenerate;
+      const int open = !fc_known ? first_zero : 4 + open_pair;
+      a.degeneracy = Degeneracy{0, "0", "0", condition_name(open), static_cast<long>(prec),
+                                open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+      return a;
+    }
+  }
+}
+
+RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& stage) const {
+  StageEvaluator eval(problem, stage);
+  // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.
+  auto settle_point = [&](const Rational& t, PointJudgement& j, Enclosures& e) -> slong {
+    for (slong prec = options_.start_precision;; prec *= 2) {
+      e = eval.evaluate(t, t, prec);
+      j = judge_point(e);
+      if (j.failed || j.settled || prec * 2 > options_.max_precision) return prec;
+    }
+  };
+  RegraspAnswer answer;
+  int sign = 0;
+  slong highest = options_.start_precision;
+  for (const Rational& t : {Rational(0), Rational(1)}) {
+    PointJudgement j;
+    Enclosures e;
+    const slong prec = settle_point(t, j, e);
+    highest = std::max(highest, prec);
+    if (j.failed) return {Verdict::invalid, make_witness(t, e, j, prec), std::nullopt, std::nullopt};
+    if (!j.settled) {
+      answer.verdict = Verdict::degenerate;
+      int open = 0;
+      while (open < 4 && e.cofactor[open].sign() != 0) ++open;
+      if (open == 4)
+        for (int q = 0; q < 6; ++q)
+          if (!e.distance[q].positive()) {
+            open = 4 + q;
+            break;
+          }
+      answer.degeneracy = Degeneracy{0, to_string(t), to_string(t), condition_name(open), static_cast<long>(prec),
+                                     open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+      return answer;
+    }
+    // The ends may be in form closure with opposite signs: then some cofactor crosses zero in
+    // between, and the search below finds where two signs disagree.
+    if (sign == 0) sign = j.sign;
+  }
+
+  struct Range {
+    Rational t0, t1;
+    int depth;
+    unsigned open;  // bits 0–3 cofactors, 4–9 pairs still to certify on this range
+  };
+  // Depth-first, left halves first, so certified ranges come out in order. A range that cannot
+  // be settled at the depth limit is recorded and skipped: a witness elsewhere still makes the
+  // answer `invalid`. A range where some cofactor is certified to have the sign opposite to
+  // t = 0 is not searched further: the motion is certainly not valid there (a sign change means
+  // a zero in between), and the witness is to be found where the signs disagree.
+  std::vector<Range> todo{{Rational(0), Rational(1), 0, 0x3ffu}};
+  CertifiedStage certified{0, sign, {}, 0};
+  std::optional<Degeneracy> unsettled;
+  bool flipped = false;
+  std::int64_t evaluations = 0;
+  while (!todo.empty()) {
+    Range r = std::move(todo.back());
+    todo.pop_back();
+    // Precision grows with depth: narrow ranges need more bits to see their width.
+    const slong prec = std::min<slong>(options_.max_precision, options_.start_precision << (r.depth / 24));
+    highest = std::max(highest, prec);
+    const Enclosures e = eval.evaluate(r.t0, r.t1, prec);
+    ++evaluations;
+    bool opposite = false;
+    for (int k = 0; k < 4; ++k) {
+      if ((r.open & (1u << k)) && e.cofactor[k].sign() == sign) r.open &= ~(1u << k);
+      opposite |= e.cofactor[k].sign() == -sign;
+    }
+    for (int q = 0; q < 6; ++q)
+      if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));
+    if (r.open == 0) {
+      certified.ranges.push_back({to_string(r.t0), to_string(r.t1)});
+      continue;
+    }
+    const Rational mid = (r.t0 + r.t1) / 2;
+    PointJudgement j;
+    Enclosures em;
+    const slong mprec = settle_point(mid, j, em);
+    highest = std::max(highest, mprec);
+    if (j.failed) return {Verdict::invalid, make_witness(mid, em, j, mprec), std::nullopt, std::nullopt};
+    if (opposite) {
+      flipped = true;
+      continue;
+    }
+    if (r.depth >= options_.max_depth || evaluations >= options_.max_evaluations) {
+      if (!unsettled) {
+        int open = 0;
+        while (!(r.open & (1u << open))) ++open;
+        unsettled = Degeneracy{0, to_string(r.t0), to_string(r.t1), condition_name(open), static_cast<long>(prec),
+                               open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+      }
+      if (evaluations >= options_.max_evaluations) break;
+      continue;
+    }
+    todo.push_back({mid, r.t1, r.depth + 1, r.open});
+    todo.push_back({r.t0, mid, r.depth + 1, r.open});
+  }
+  if (unsettled || flipped) {
+    answer.verdict = Verdict::degenerate;
+    answer.degeneracy = unsettled ? unsettled
+                                  : Degeneracy{0, "0", "1", "all four cofactors change sign at one instant",
+                                               static_cast<long>(highest), "", std::nullopt};
+    return answer;
+  }
+  certified.precision = static_cast<long>(highest);
+  answer.verdict = Verdict::valid;
+  answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
+  return answer;
+}
+
+RegraspAnswer ExactChecker::check_parallel(const Problem& problem, const RegraspMotion& motion) const {
+  return check_stage(problem, parallel_stage(motion));
+}
+
+RegraspAnswer ExactChecker::check_sequential(const Problem& problem, const RegraspMotion& motion,
+                                             const Order& order) const {
+  return decide_order(motion, order, [&](const Stage& s) { return check_stage(problem, s); });
+}
+
+SequentialAnswer ExactChecker::check_all_orders(const Problem& problem, const RegraspMotion& motion) const {
+  return decide_all_orders(motion, [&](const Stage& s) { return check_stage(problem, s); });
+}
+
+}  // namespace regrasp::exact
