@@ -49,16 +49,19 @@ CertifiedBoundary::CertifiedBoundary(const Problem& problem, slong prec) : prec_
   length_ = add(edges_total, mul(mul(Ball(2), pi(prec), prec), r_, prec), prec);
 }
 
-FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& hi) const {
+FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& hi, int* segment) const {
   const slong p = prec_;
   const Ball s = lo == hi ? Ball::of(lo, p) : hull(Ball::of(lo, p), Ball::of(hi, p), p);
   const Ball position = mul(s, length_, p);
   FingerEnclosure out;
   bool any = false;
+  int candidates = 0, last_segment = -1;
   const Ball zero(0);
   for (const Feature& f : features_) {
     Ball local;
     if (!intersect(local, sub(position, f.start, p), zero, f.length, p)) continue;
+    ++candidates;
+    last_segment = f.segment ? static_cast<int>(f.vertex) : -1;
     FingerEnclosure here;
     const BallPoint& v = vertices_[f.vertex];
     if (f.segment) {
@@ -75,7 +78,8 @@ FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& h
       here.normal = {neg(u.x), neg(u.y)};
       here.centre = plus_scaled(v, r_, u, p);
     }
-    if (!any) {
+    if (segment) *segment = candidates == 1 ? last_segment : -1;
+  if (!any) {
       out = here;
       any = true;
     } else {
@@ -84,6 +88,7 @@ FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& h
       hull_into(out.centre, here.centre, p);
     }
   }
+  if (segment) *segment = candidates == 1 ? last_segment : -1;
   if (!any) {
     // Rounding cannot leave a parameter of [0, 1] off every feature unless the enclosures are
     // too wide to say anything: return a state that decides nothing.

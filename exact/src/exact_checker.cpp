@@ -74,17 +74,38 @@ std::string condition_name(int index) {
 }
 
 // Evaluates a stage at one precision; boundaries are built once per precision and reused.
+//
+// Exact zeros: a ball that is exactly zero (radius 0) certifies a zero, since every input in
+// the input balls gives it. And three fingers on segments whose edges are pairwise parallel
+// push along one direction: their three wrenches lie in a plane and the cofactor without them
+// is zero for every contact position (proofs/parallel_contacts.md). Edge directions are exact
+// rationals, so parallelism is decided exactly; balls alone would only shrink towards zero.
 class StageEvaluator {
  public:
-  StageEvaluator(const Problem& problem, const Stage& stage) : problem_(problem), stage_(stage) {}
+  StageEvaluator(const Problem& problem, const Stage& stage) : problem_(problem), stage_(stage) {
+    const auto& poly = problem.polygon;
+    const std::size_t n = poly.size();
+    parallel_.assign(n, std::vector<bool>(n, false));
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto& a0 = poly.exact_vertex(i);
+        const auto& a1 = poly.exact_vertex((i + 1) % n);
+        const auto& b0 = poly.exact_vertex(j);
+        const auto& b1 = poly.exact_vertex((j + 1) % n);
+        parallel_[i][j] = (a1.x - a0.x) * (b1.y - b0.y) == (a1.y - a0.y) * (b1.x - b0.x);
+      }
+  }
 
   Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec) {
     const CertifiedBoundary& b = boundary(prec);
     std::array<FingerEnclosure, 4> f;
+    std::array<int, 4> segment{};
     for (int i = 0; i < 4; ++i) {
       bool first = true;
-      for (const auto& range : parameter_ranges(stage_.fingers[i], t0, t1)) {
-        FingerEnclosure e = b.enclose(range[0], range[1]);
+      const auto ranges = parameter_ranges(stage_.fingers[i], t0, t1);
+      for (const auto& range : ranges) {
+        FingerEnclosure e = b.enclose(range[0], range[1], &segment[i]);
+        if (ranges.size() > 1) segment[i] = -1;
         if (first) {
           f[i] = std::move(e);
           first = false;
@@ -98,7 +119,16 @@ class StageEvaluator {
     const std::array<BallWrench, 4> w{wrench_of(f[0], prec), wrench_of(f[1], prec), wrench_of(f[2], prec),
                                       wrench_of(f[3], prec)};
     Enclosures out;
-    for (int k = 0; k < 4; ++k) out.cofactor[k] = cofactor(w, k, prec);
+    for (int k = 0; k < 4; ++k) {
+      std::array<int, 3> others{};
+      for (int i = 0, m = 0; i < 4; ++i)
+        if (i != k) others[m++] = segment[i];
+      const bool on_segments = others[0] >= 0 && others[1] >= 0 && others[2] >= 0;
+      if (on_segments && parallel_[others[0]][others[1]] && parallel_[others[0]][others[2]])
+        out.cofactor[k] = Ball(0);
+      else
+        out.cofactor[k] = cofactor(w, k, prec);
+    }
     const Ball four_r2 = mul(Ball(4), mul(b.radius(), b.radius(), prec), prec);
     for (int q = 0; q < 6; ++q) {
       const auto& pr = kFingerPairs[q];
@@ -118,6 +148,7 @@ class StageEvaluator {
   const Problem& problem_;
   const Stage& stage_;
   std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
+  std::vector<std::vector<bool>> parallel_;  // edges i and j are parallel (exactly)
 };
 
 // The verdict on one state from its enclosures: certified failure, certified validity, or not
@@ -133,13 +164,19 @@ PointJudgement judge_point(const Enclosures& e) {
   int pos = -1, negc = -1;
   bool open = false;
   for (int k = 0; k < 4; ++k) {
+    if (e.cofactor[k].exactly_zero()) {
+      // A certified zero cofactor: not form closure (MODEL §3).
+      j.failed = true;
+      j.failing = k;
+      return j;
+    }
     const int s = e.cofactor[k].sign();
     if (s > 0 && pos < 0) pos = k;
     if (s < 0 && negc < 0) negc = k;
     open |= s == 0;
   }
   for (int q = 0; q < 6; ++q) {
-    if (e.distance[q].negative()) {
+    if (e.distance[q].negative() || e.distance[q].exactly_zero()) {
       j.failed = true;
       j.failing = 4 + q;
       return j;
@@ -195,42 +232,46 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
   }
   StageEvaluator eval(problem, still);
   const Rational zero(0);
-  GraspAnswer a;
+  // Raise the precision until both conditions are settled (or the highest is reached): the
+  // verdict may be known earlier, but the answer reports both.
   for (slong prec = options_.start_precision;; prec *= 2) {
     const Enclosures e = eval.evaluate(zero, zero, prec);
-    int fc_pos = 0, fc_neg = 0, first_zero = -1;
+    int positive = 0, negative = 0, zero_cofactor = -1, open_cofactor = -1;
     for (int k = 0; k < 4; ++k) {
-      fc_pos += e.cofactor[k].positive();
-      fc_neg += e.cofactor[k].negative();
-      if (!e.cofactor[k].positive() && !e.cofactor[k].negative() && first_zero < 0) first_zero = k;
+      if (e.cofactor[k].exactly_zero()) {
+        if (zero_cofactor < 0) zero_cofactor = k;
+      } else if (e.cofactor[k].positive()) {
+        ++positive;
+      } else if (e.cofactor[k].negative()) {
+        ++negative;
+      } else if (open_cofactor < 0) {
+        open_cofactor = k;
+      }
     }
     int overlap = -1, open_pair = -1;
     for (int q = 0; q < 6; ++q) {
-      if (e.distance[q].negative() && overlap < 0) overlap = q;
-      if (!e.distance[q].positive() && !e.distance[q].negative() && open_pair < 0) open_pair = q;
+      if ((e.distance[q].negative() || e.distance[q].exactly_zero()) && overlap < 0) overlap = q;
+      if (!e.distance[q].positive() && !e.distance[q].negative() && !e.distance[q].exactly_zero() && open_pair < 0)
+        open_pair = q;
     }
-    const bool fc_known = (fc_pos > 0 && fc_neg > 0) || fc_pos == 4 || fc_neg == 4;
-    const bool feasible_known = overlap >= 0 || open_pair < 0;
-    a.form_closure = fc_pos == 4 || fc_neg == 4;
+    GraspAnswer a;
+    const bool mixed = positive > 0 && negative > 0;
+    a.form_closure = positive == 4 || negative == 4;
+    a.form_closure_decided = a.form_closure || zero_cofactor >= 0 || mixed;
     a.feasible = overlap < 0 && open_pair < 0;
-    a.form_closure_decided = fc_known;
-    a.feasible_decided = feasible_known;
-    if (fc_known && fc_pos > 0 && fc_neg > 0) {
-      const PointJudgement j = judge_point(e);
-      a.failing_cofactor = j.failing < 4 ? j.failing : (fc_pos < fc_neg ? 0 : 0);
-    }
+    a.feasible_decided = a.feasible || overlap >= 0;
+    if (a.form_closure_decided && !a.form_closure)
+      a.failing_cofactor = zero_cofactor >= 0 ? zero_cofactor : judge_point(e).failing;
     if (overlap >= 0) a.overlapping_pair = overlap;
-    const bool certainly_invalid = (fc_known && !a.form_closure) || overlap >= 0;
-    if (certainly_invalid || (fc_known && feasible_known)) {
-      a.verdict = a.form_closure && a.feasible ? Verdict::valid : Verdict::invalid;
-      if (a.failing_cofactor < 0 && fc_known && !a.form_closure) a.failing_cofactor = judge_point(e).failing;
-      return a;
-    }
-    if (prec * 2 > options_.max_precision) {
-      a.verdict = Verdict::degenerate;
-      const int open = !fc_known ? first_zero : 4 + open_pair;
-      a.degeneracy = Degeneracy{0, "0", "0", condition_name(open), static_cast<long>(prec),
-                                open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+    const bool known_invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
+    const bool settled = a.form_closure_decided && a.feasible_decided;
+    if (settled || prec * 2 > options_.max_precision) {
+      a.verdict = known_invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
+      if (a.verdict == Verdict::degenerate) {
+        const int open = !a.form_closure_decided ? open_cofactor : 4 + open_pair;
+        a.degeneracy = Degeneracy{0, "0", "0", condition_name(open), static_cast<long>(prec),
+                                  open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+      }
       return a;
     }
   }

@@ -37,6 +37,8 @@ class Ball {
 
   bool positive() const { return arb_is_positive(x_) != 0; }
   bool negative() const { return arb_is_negative(x_) != 0; }
+  /// Exactly zero (radius 0): every input in the input balls gives zero.
+  bool exactly_zero() const { return arb_is_zero(x_) != 0; }
   /// −1, +1 when the sign is certified, 0 when the ball contains zero.
   int sign() const { return positive() ? 1 : negative() ? -1 : 0; }
   /// Lower and upper bounds rounded outward to double.

@@ -30,7 +30,9 @@ class CertifiedBoundary {
   /// The state of a finger whose parameter lies in [lo, hi] ⊂ [0, 1] (exact ends): the hull of
   /// the state over every feature the positions [lo·L, hi·L] can meet. The true state of every
   /// parameter in the range lies inside.
-  FingerEnclosure enclose(const Rational& lo, const Rational& hi) const;
+  /// `segment`, if given, is set to the edge index when every parameter of the range is
+  /// certainly on that one segment feature (its ends included), else to −1.
+  FingerEnclosure enclose(const Rational& lo, const Rational& hi, int* segment = nullptr) const;
 
  private:
   struct Feature {
