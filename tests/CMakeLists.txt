@@ -2,13 +2,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(regrasp_test_support INTERFACE)
-target_include_directories(regrasp_test_support INTERFACE support)
-target_link_libraries(regrasp_test_support INTERFACE regrasp::core regrasp::sampled GTest::gtest_main regrasp_options)
+find_library(MPFI_LIBRARY mpfi REQUIRED)
+find_library(MPFR_TEST_LIBRARY mpfr REQUIRED)
+add_library(regrasp_test_support STATIC support/independent_checker.cpp)
+target_include_directories(regrasp_test_support PUBLIC support)
+target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled regrasp::exact GTest::gtest_main
+                      ${MPFI_LIBRARY} ${MPFR_TEST_LIBRARY} PRIVATE regrasp_options)
 
 add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
   unit/convex_polygon_test.cpp
+  unit/exact_checker_test.cpp
   unit/finger_mapping_test.cpp
   unit/finger_travel_test.cpp
   unit/form_closure_test.cpp
@@ -19,12 +23,13 @@ add_executable(regrasp_unit_tests
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp
   unit/sampled_checker_test.cpp)
-target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support)
-target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_options)
+target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
+                                                      REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)
 
 add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/graph_command_test.cpp)
-target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support)
+target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support regrasp_options)
 target_compile_definitions(regrasp_cli_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"
                                                      REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(regrasp_cli_tests regrasp)

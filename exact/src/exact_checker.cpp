@@ -295,7 +295,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     Enclosures e;
     const slong prec = settle_point(t, j, e);
     highest = std::max(highest, prec);
-    if (j.failed) return {Verdict::invalid, make_witness(t, e, j, prec), std::nullopt, std::nullopt};
+    if (j.failed) return RegraspAnswer::invalid(make_witness(t, e, j, prec));
     if (!j.settled) {
       answer.verdict = Verdict::degenerate;
       int open = 0;
@@ -354,7 +354,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     Enclosures em;
     const slong mprec = settle_point(mid, j, em);
     highest = std::max(highest, mprec);
-    if (j.failed) return {Verdict::invalid, make_witness(mid, em, j, mprec), std::nullopt, std::nullopt};
+    if (j.failed) return RegraspAnswer::invalid(make_witness(mid, em, j, mprec));
     if (opposite) {
       flipped = true;
       continue;

@@ -21,7 +21,7 @@ namespace {
 template <class StageAnswer>
 RegraspAnswer along_order(const Order& order, StageAnswer&& stage_answer) {
   unsigned moved = 0;
-  RegraspAnswer result{Verdict::valid, std::nullopt, std::nullopt, std::nullopt};
+  RegraspAnswer result = RegraspAnswer::valid();
   for (int k = 0; k < 4; ++k) {
     const RegraspAnswer& a = stage_answer(order[k], moved);
     if (a.verdict == Verdict::invalid) {

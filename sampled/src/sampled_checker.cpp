@@ -50,7 +50,13 @@ GraspAnswer SampledChecker::check_grasp(const Problem& problem, const Grasp& gra
   std::array<FingerState, 4> f;
   for (int i = 0; i < 4; ++i) f[i] = problem.boundary.state(grasp[i].value);
   const StateCheck c = check_state(f, problem.radius);
-  return {c.form_closure && c.feasible ? Verdict::valid : Verdict::invalid, c.form_closure, c.feasible, c.cofactor, c.pair};
+  GraspAnswer a;
+  a.verdict = c.form_closure && c.feasible ? Verdict::valid : Verdict::invalid;
+  a.form_closure = c.form_closure;
+  a.feasible = c.feasible;
+  a.failing_cofactor = c.cofactor;
+  a.overlapping_pair = c.pair;
+  return a;
 }
 
 RegraspAnswer SampledChecker::check_stage(const Problem& problem, const Stage& stage) const {
@@ -74,7 +80,7 @@ RegraspAnswer SampledChecker::check_stage(const Problem& problem, const Stage& s
       w.reason = FailureReason::finger_overlap;
       w.fingers = kFingerPairs[c.pair];
     }
-    return RegraspAnswer{Verdict::invalid, w};
+    return RegraspAnswer::invalid(w);
   };
 
   // The first sample is checked in full. After it, what involves only standing fingers is
@@ -122,7 +128,7 @@ RegraspAnswer SampledChecker::check_stage(const Problem& problem, const Stage& s
   for (; step >= 1; step /= 2)
     for (std::int64_t k = step; k < n; k += 2 * step)
       if (auto r = sample_fails(k)) return *r;
-  return {Verdict::valid, std::nullopt};
+  return RegraspAnswer::valid();
 }
 
 RegraspAnswer SampledChecker::check_parallel(const Problem& problem, const RegraspMotion& motion) const {

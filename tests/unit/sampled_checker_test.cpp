@@ -143,7 +143,7 @@ TEST(AllOrders, EachOfThe32StagesIsDecidedAtMostOnce) {
   int calls = 0;
   const SequentialAnswer all = decide_all_orders(m, [&](const Stage&) {
     ++calls;
-    return RegraspAnswer{Verdict::valid, std::nullopt};
+    return RegraspAnswer::valid();
   });
   EXPECT_EQ(calls, 32);
   EXPECT_EQ(all.valid_orders.size(), 24u);
@@ -151,8 +151,8 @@ TEST(AllOrders, EachOfThe32StagesIsDecidedAtMostOnce) {
   const SequentialAnswer some = decide_all_orders(m, [&](const Stage& s) {
     const bool first_is_2 = s.fingers[2].moves() && s.fingers[0].start().exact == a[0].exact &&
                             s.fingers[1].start().exact == a[1].exact && s.fingers[3].start().exact == a[3].exact;
-    if (!first_is_2) return RegraspAnswer{Verdict::valid, std::nullopt};
-    return RegraspAnswer{Verdict::invalid, Witness{}};
+    if (!first_is_2) return RegraspAnswer::valid();
+    return RegraspAnswer::invalid(Witness{});
   });
   EXPECT_EQ(some.valid_orders.size(), 18u);
   for (const Order& o : some.valid_orders) EXPECT_NE(o[0], 2);

@@ -74,6 +74,9 @@ struct Certificate {
 
 /// The answer for one regrasp (parallel, or sequential in one order).
 struct RegraspAnswer {
+  static RegraspAnswer valid() { return RegraspAnswer{Verdict::valid, std::nullopt, std::nullopt, std::nullopt}; }
+  static RegraspAnswer invalid(Witness w) { return RegraspAnswer{Verdict::invalid, std::move(w), std::nullopt, std::nullopt}; }
+
   Verdict verdict = Verdict::invalid;
   std::optional<Witness> witness;          ///< present iff verdict is invalid
   std::optional<Certificate> certificate;  ///< certified backends, valid verdicts

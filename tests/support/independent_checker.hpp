@@ -1,0 +1,25 @@
+// An independent re-checker of the exact backend's certificates and witnesses (issue 3):
+// MPFI interval arithmetic instead of Arb, its own boundary construction (exterior angles by
+// acos, not atan2), its own determinant expansion, and its own subdivision.
+#pragma once
+
+#include <string>
+
+#include "regrasp/checker.hpp"
+
+namespace regrasp::test {
+
+/// True iff, at the witness's t, the stage's state certainly fails for the witness's reason:
+/// the named finger pair is certainly at most 2r apart, or the cofactors certainly do not have
+/// one non-zero sign (two strictly opposite, or one exactly zero — the latter also when three
+/// fingers sit on pairwise parallel edges, decided exactly). `why` says what failed otherwise.
+bool witness_holds(const Problem& problem, const Stage& stage, const Witness& witness, std::string* why = nullptr,
+                   long precision = 256);
+
+/// True iff the certified ranges tile [0, 1] in order and, on each (subdivided at most
+/// `extra_depth` times where MPFI's enclosures are wider), every cofactor has the certified sign
+/// and every finger distance exceeds 2r.
+bool certificate_holds(const Problem& problem, const Stage& stage, const CertifiedStage& certified,
+                       std::string* why = nullptr, long precision = 128, int extra_depth = 10);
+
+}  // namespace regrasp::test

@@ -1,0 +1,180 @@
+// MODEL §8: the exact backend. Named hard cases first, then random cases against the sampled
+// backend and the independent MPFI re-checker (tests/support/independent_checker.cpp).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <numbers>
+
+#include "independent_checker.hpp"
+#include "model_fixtures.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/json_format.hpp"
+#include "regrasp/random_grasps.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp {
+namespace {
+
+using exact::ExactChecker;
+
+// Every exact answer re-checks: a witness by the independent checker at its t, a certificate
+// on every range; for sequential answers, on the stages of the order they name.
+void expect_rechecks(const Problem& p, const RegraspMotion& m, const RegraspAnswer& a, std::optional<Order> order) {
+  auto stage_of = [&](int k) { return order ? sequential_stages(m, *order)[k] : parallel_stage(m); };
+  std::string why;
+  if (a.verdict == Verdict::invalid) {
+    ASSERT_TRUE(a.witness);
+    EXPECT_TRUE(test::witness_holds(p, stage_of(a.witness->stage), *a.witness, &why)) << why << " t=" << a.witness->t_exact;
+  } else if (a.verdict == Verdict::valid) {
+    ASSERT_TRUE(a.certificate);
+    ASSERT_EQ(a.certificate->stages.size(), order ? 4u : 1u);
+    for (const CertifiedStage& s : a.certificate->stages)
+      EXPECT_TRUE(test::certificate_holds(p, stage_of(s.stage), s, &why)) << why << " stage " << s.stage;
+  }
+}
+
+class ExactRectangle : public ::testing::Test {
+ protected:
+  Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
+  double L = p.boundary.length();
+  double q = std::numbers::pi / 20;
+  Grasp one_per_edge(double xb, double yr, double xt, double yl) const {
+    return test::grasp(xb / L, (4 + q + yr) / L, (6 + 2 * q + 4 - xt) / L, (10 + 3 * q + 2 - yl) / L);
+  }
+  ExactChecker checker;
+};
+
+TEST_F(ExactRectangle, ThreePushesAlongParallelEdgesAreCertainlyNotFormClosure) {
+  // Bottom x = 1 and 3, top x = 2 push vertically: their wrenches are dependent for every
+  // position on those edges, so the cofactor without the left finger is exactly zero.
+  const Grasp g = test::grasp(1 / L, 3 / L, (6 + 2 * q + 2) / L, (10 + 3 * q + 1) / L);
+  const GraspAnswer a = checker.check_grasp(p, g);
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_FALSE(a.form_closure);
+  EXPECT_EQ(a.failing_cofactor, 3);
+  EXPECT_TRUE(a.feasible);
+}
+
+TEST_F(ExactRectangle, AHandComputedFormClosureGrasp) {
+  const GraspAnswer a = checker.check_grasp(p, one_per_edge(1, 1.5, 3, 0.5));
+  EXPECT_EQ(a.verdict, Verdict::valid);
+  EXPECT_TRUE(a.form_closure);
+  EXPECT_TRUE(a.feasible);
+}
+
+TEST_F(ExactRectangle, FormClosureLostOnAQuarterOfTheMotion) {
+  // Invalid exactly on t ∈ [1/4, 1/2] (see sampled_checker_test): the witness lies there.
+  const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
+  const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspAnswer r = checker.check_parallel(p, m);
+  ASSERT_EQ(r.verdict, Verdict::invalid);
+  EXPECT_EQ(r.witness->reason, FailureReason::form_closure);
+  EXPECT_GT(r.witness->t, 0.25 - 1e-9);
+  EXPECT_LT(r.witness->t, 0.5 + 1e-9);
+  expect_rechecks(p, m, r, std::nullopt);
+}
+
+TEST_F(ExactRectangle, SmallShiftsAreCertifiedForEveryOrder) {
+  const Grasp a = one_per_edge(1, 1.5, 3, 0.5), b = one_per_edge(1.2, 1.3, 2.8, 0.7);
+  const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspAnswer par = checker.check_parallel(p, m);
+  ASSERT_EQ(par.verdict, Verdict::valid);
+  EXPECT_EQ(par.certificate->stages[0].cofactor_sign, 1);  // μ = (1, 2, 1, 2) > 0 at the start
+  expect_rechecks(p, m, par, std::nullopt);
+  const SequentialAnswer all = checker.check_all_orders(p, m);
+  EXPECT_EQ(all.valid_orders.size(), 24u);
+  for (const Order& o : all_permutations()) expect_rechecks(p, m, checker.check_sequential(p, m, o), o);
+}
+
+TEST_F(ExactRectangle, FingersSentPastEachOtherOverlap) {
+  const Grasp a = one_per_edge(3, 1, 3.5, 0.5);
+  const Grasp swapped{a[1], a[0], a[2], a[3]};
+  const RegraspMotion m = RegraspMotion::make(a, swapped, {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspAnswer r = checker.check_parallel(p, m);
+  ASSERT_EQ(r.verdict, Verdict::invalid);
+  expect_rechecks(p, m, r, std::nullopt);
+}
+
+TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
+  // s = 0 is the junction of A_0 and S_0: exactly the contact (0, 0) with normal (0, 1).
+  const Grasp g = test::grasp(0.0, (4 + q + 1.5) / L, (6 + 2 * q + 1) / L, (10 + 3 * q + 1.5) / L);
+  const GraspAnswer a = checker.check_grasp(p, g);
+  EXPECT_NE(a.verdict, Verdict::degenerate);
+  EXPECT_EQ(a.verdict, sampled::SampledChecker(0.95).check_grasp(p, g).verdict);
+  // Moving a finger away from the origin and back along the bottom edge.
+  const RegraspMotion m = RegraspMotion::make(g, test::grasp(0.5 / L, g[1].value, g[2].value, g[3].value),
+                                              {0, 1, 2, 3}, Interpolation::shortest);
+  expect_rechecks(p, m, checker.check_parallel(p, m), std::nullopt);
+}
+
+TEST(ExactNarrow, ALossShorterThanTheSampleStepIsFoundWhereSamplingMissesIt) {
+  // Conformance case pr97 (P-shaped pentagon, sequential order 0,1,3,2): form closure is lost
+  // for less than one o = 0.95 step. Sampled says valid; exact finds the failing instant.
+  std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/cases.jsonl");
+  nlohmann::json q;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("\"pr97\"") != std::string::npos) q = nlohmann::json::parse(line);
+  ASSERT_FALSE(q.is_null());
+  const Problem p(ConvexPolygon(vertices_from_json(q["polygon"], "polygon")),
+                  FingerRadius::absolute(rational_from_json(q["radius"], "radius")));
+  const Grasp from = grasp_from_json(q["from"], "from"), to = grasp_from_json(q["to"], "to");
+  const Order order = permutation_from_json(q["order"], "order");
+  const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
+  EXPECT_EQ(sampled::SampledChecker(0.95).check_sequential(p, m, order).verdict, Verdict::valid);
+  const RegraspAnswer exact = ExactChecker().check_sequential(p, m, order);
+  ASSERT_EQ(exact.verdict, Verdict::invalid);
+  expect_rechecks(p, m, exact, order);
+  // Finer sampling finds it too once the step is shorter than the failing interval.
+  EXPECT_EQ(sampled::SampledChecker(0.9999).check_sequential(p, m, order).verdict, Verdict::invalid);
+}
+
+// Random regrasps between valid grasps of the built-in polygons and a rectangle: every exact
+// answer re-checks independently, and exact agrees with fine sampling where sampling fails
+// (a failing sample is a real state: exact cannot call that motion valid).
+TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
+  std::vector<Problem> problems;
+  for (const char* name : {"P1", "P2", "P3", "P4"}) {
+    std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
+    problems.emplace_back(ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), name)),
+                          FingerRadius::relative(Rational(25)));
+  }
+  problems.push_back(test::problem_with_radius(test::rectangle_4x2(), "1/5"));
+  const ExactChecker exact;
+  const sampled::SampledChecker fine(0.99), usual(0.95);
+  int cases = 0, valid = 0, invalid = 0, degenerate = 0;
+  for (std::size_t pi = 0; pi < problems.size(); ++pi) {
+    const Problem& p = problems[pi];
+    Rng rng(100 + pi);
+    const auto grasps = generate_valid_grasps(usual, p, 24, rng, 1000000).grasps;
+    for (std::size_t k = 0; k + 1 < grasps.size(); ++k) {
+      for (Interpolation in : {Interpolation::shortest, Interpolation::direct}) {
+        const Permutation map = thesis_mapping(grasps[k], grasps[k + 1], in, Method::parallel);
+        const RegraspMotion m = RegraspMotion::make(grasps[k], grasps[k + 1], map, in);
+        const RegraspAnswer e = exact.check_parallel(p, m);
+        expect_rechecks(p, m, e, std::nullopt);
+        if (fine.check_parallel(p, m).verdict == Verdict::invalid) {
+          EXPECT_NE(e.verdict, Verdict::valid);
+        }
+        const Order order = all_permutations()[(k * 7) % 24];
+        const RegraspAnswer s = exact.check_sequential(p, m, order);
+        expect_rechecks(p, m, s, order);
+        if (fine.check_sequential(p, m, order).verdict == Verdict::invalid) {
+          EXPECT_NE(s.verdict, Verdict::valid);
+        }
+        for (const RegraspAnswer* a : {&e, &s}) {
+          ++cases;
+          valid += a->verdict == Verdict::valid;
+          invalid += a->verdict == Verdict::invalid;
+          degenerate += a->verdict == Verdict::degenerate;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 5 * 23 * 2 * 2);
+  EXPECT_GT(valid, 20);
+  EXPECT_GT(invalid, 20);
+  EXPECT_EQ(degenerate, 0);  // random data is not degenerate
+}
+
+}  // namespace
+}  // namespace regrasp
