@@ -32,7 +32,7 @@ CertifiedBoundary::CertifiedBoundary(const Problem& problem, slong prec) : prec_
   Ball at(0);
   Ball edges_total(0);
   for (std::size_t i = 0; i < n; ++i) {
-    features_.push_back({true, i, at, edge_length[i], edge[i], outward[i]});
+    features_.push_back({true, i, at, edge_length[i], edge[i], outward[i], 0, 0});
     at = add(at, edge_length[i], prec);
     edges_total = add(edges_total, edge_length[i], prec);
     const std::size_t j = (i + 1) % n;
@@ -42,11 +42,15 @@ CertifiedBoundary::CertifiedBoundary(const Problem& problem, slong prec) : prec_
     const Ball beta = atan2(sub(mul(before.x, after.y, prec), mul(before.y, after.x, prec), prec),
                             add(mul(before.x, after.x, prec), mul(before.y, after.y, prec), prec), prec);
     const Ball arc = mul(r_, beta, prec);
-    features_.push_back({false, j, at, arc, before, {}});
+    features_.push_back({false, j, at, arc, before, {}, 0, 0});
     at = add(at, arc, prec);
   }
   // L = Σ|e_i| + 2πr: the arcs' angles sum to exactly 2π.
   length_ = add(edges_total, mul(mul(Ball(2), pi(prec), prec), r_, prec), prec);
+  for (Feature& f : features_) {
+    f.start_lower = f.start.lower();
+    f.end_upper = add(f.start, f.length, prec).upper();
+  }
 }
 
 FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& hi, int* segment) const {
@@ -57,7 +61,10 @@ FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& h
   bool any = false;
   int candidates = 0, last_segment = -1;
   const Ball zero(0);
+  // Outward double bounds of the positions rule most features out before any ball arithmetic.
+  const double position_lower = position.lower(), position_upper = position.upper();
   for (const Feature& f : features_) {
+    if (position_lower > f.end_upper || position_upper < f.start_lower) continue;
     Ball local;
     if (!intersect(local, sub(position, f.start, p), zero, f.length, p)) continue;
     ++candidates;

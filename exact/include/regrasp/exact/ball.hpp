@@ -23,6 +23,11 @@ class Ball {
     arb_set(x_, o.x_);
     return *this;
   }
+  Ball(Ball&& o) noexcept : Ball() { arb_swap(x_, o.x_); }
+  Ball& operator=(Ball&& o) noexcept {
+    arb_swap(x_, o.x_);
+    return *this;
+  }
   ~Ball() { arb_clear(x_); }
 
   /// The enclosure of an exact rational at `prec` bits.

@@ -41,6 +41,7 @@ class CertifiedBoundary {
     Ball start, length;
     BallPoint direction;  // e_i (segment) or o_{j-1}, where the arc starts (arc)
     BallPoint outward;    // o_i (segment)
+    double start_lower, end_upper;  // outward double bounds of [start, start + length]
   };
   slong prec_;
   std::vector<BallPoint> vertices_;
