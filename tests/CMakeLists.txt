@@ -45,7 +45,7 @@ set_tests_properties(consumer_builds_against_installed_package PROPERTIES LABELS
 if(REGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(regrasp_benchmarks benchmark/regrasp_benchmarks.cpp)
-  target_link_libraries(regrasp_benchmarks PRIVATE regrasp::core regrasp::sampled benchmark::benchmark regrasp_options)
+  target_link_libraries(regrasp_benchmarks PRIVATE regrasp::core regrasp::sampled regrasp::exact benchmark::benchmark regrasp_options)
   target_compile_definitions(regrasp_benchmarks PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
   set_target_properties(regrasp_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/benchmark)
 endif()

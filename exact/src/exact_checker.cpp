@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "regrasp/exact/certified_boundary.hpp"
@@ -73,16 +74,19 @@ std::string condition_name(int index) {
   return "fingers " + std::to_string(pr[0]) + "," + std::to_string(pr[1]);
 }
 
-// Evaluates a stage at one precision; boundaries are built once per precision and reused.
+}  // namespace
+
+// What the exact decisions of one problem share, built once and kept by the checker: the
+// boundary at each precision used, and which edges are parallel.
 //
 // Exact zeros: a ball that is exactly zero (radius 0) certifies a zero, since every input in
 // the input balls gives it. And three fingers on segments whose edges are pairwise parallel
 // push along one direction: their three wrenches lie in a plane and the cofactor without them
 // is zero for every contact position (proofs/parallel_contacts.md). Edge directions are exact
 // rationals, so parallelism is decided exactly; balls alone would only shrink towards zero.
-class StageEvaluator {
+class ProblemGeometry {
  public:
-  StageEvaluator(const Problem& problem, const Stage& stage) : problem_(problem), stage_(stage) {
+  explicit ProblemGeometry(const Problem& problem) : problem_(problem) {
     const auto& poly = problem.polygon;
     const std::size_t n = poly.size();
     parallel_.assign(n, std::vector<bool>(n, false));
@@ -95,9 +99,36 @@ class StageEvaluator {
         parallel_[i][j] = (a1.x - a0.x) * (b1.y - b0.y) == (a1.y - a0.y) * (b1.x - b0.x);
       }
   }
+  /// Whether this geometry was built from a problem equal to `p` (exact vertices and radius).
+  bool describes(const Problem& p) const {
+    return p.polygon.exact_vertices() == problem_.polygon.exact_vertices() &&
+           p.radius_spec.is_relative() == problem_.radius_spec.is_relative() &&
+           p.radius_spec.value() == problem_.radius_spec.value();
+  }
+  const CertifiedBoundary& boundary(slong prec) const {
+    std::lock_guard lock(mutex_);
+    auto& slot = boundaries_[prec];
+    if (!slot) slot = std::make_unique<CertifiedBoundary>(problem_, prec);
+    return *slot;
+  }
+  bool parallel(int i, int j) const { return parallel_[i][j]; }
+
+ private:
+  Problem problem_;
+  std::vector<std::vector<bool>> parallel_;  // edges i and j are parallel (exactly)
+  mutable std::mutex mutex_;
+  mutable std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
+};
+
+namespace {
+
+// Evaluates the conditions of one stage over t-ranges, at a given precision.
+class StageEvaluator {
+ public:
+  StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
 
   Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec) {
-    const CertifiedBoundary& b = boundary(prec);
+    const CertifiedBoundary& b = geometry_.boundary(prec);
     std::array<FingerEnclosure, 4> f;
     std::array<int, 4> segment{};
     for (int i = 0; i < 4; ++i) {
@@ -124,7 +155,7 @@ class StageEvaluator {
       for (int i = 0, m = 0; i < 4; ++i)
         if (i != k) others[m++] = segment[i];
       const bool on_segments = others[0] >= 0 && others[1] >= 0 && others[2] >= 0;
-      if (on_segments && parallel_[others[0]][others[1]] && parallel_[others[0]][others[2]])
+      if (on_segments && geometry_.parallel(others[0], others[1]) && geometry_.parallel(others[0], others[2]))
         out.cofactor[k] = Ball(0);
       else
         out.cofactor[k] = cofactor(w, k, prec);
@@ -140,15 +171,8 @@ class StageEvaluator {
   }
 
  private:
-  const CertifiedBoundary& boundary(slong prec) {
-    auto& slot = boundaries_[prec];
-    if (!slot) slot = std::make_unique<CertifiedBoundary>(problem_, prec);
-    return *slot;
-  }
-  const Problem& problem_;
+  const ProblemGeometry& geometry_;
   const Stage& stage_;
-  std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
-  std::vector<std::vector<bool>> parallel_;  // edges i and j are parallel (exactly)
 };
 
 // The verdict on one state from its enclosures: certified failure, certified validity, or not
@@ -217,6 +241,16 @@ Witness make_witness(const Rational& t, const Enclosures& e, const PointJudgemen
 
 }  // namespace
 
+std::shared_ptr<const ProblemGeometry> ExactChecker::geometry(const Problem& problem) const {
+  std::lock_guard lock(cache_mutex_);
+  for (const auto& g : cache_)
+    if (g->describes(problem)) return g;
+  // A few problems at a time is the usual load (one per query file or graph); keep the newest.
+  if (cache_.size() >= 8) cache_.erase(cache_.begin());
+  cache_.push_back(std::make_shared<ProblemGeometry>(problem));
+  return cache_.back();
+}
+
 ExactChecker::ExactChecker(ExactOptions options) : options_(options) {
   if (options_.start_precision < 32 || options_.max_precision < options_.start_precision || options_.max_depth < 1 ||
       options_.max_depth > 200)
@@ -230,7 +264,8 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
     standing[i] = FingerTravel::standing(grasp[i]);
     still.fingers[i] = {&standing[i], StageFinger::Role::at_start};
   }
-  StageEvaluator eval(problem, still);
+  const auto shared = geometry(problem);
+  StageEvaluator eval(*shared, still);
   const Rational zero(0);
   // Raise the precision until both conditions are settled (or the highest is reached): the
   // verdict may be known earlier, but the answer reports both.
@@ -278,7 +313,8 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
 }
 
 RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& stage) const {
-  StageEvaluator eval(problem, stage);
+  const auto shared = geometry(problem);
+  StageEvaluator eval(*shared, stage);
   // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.
   auto settle_point = [&](const Rational& t, PointJudgement& j, Enclosures& e) -> slong {
     for (slong prec = options_.start_precision;; prec *= 2) {

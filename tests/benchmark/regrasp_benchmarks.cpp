@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/form_closure.hpp"
 #include "regrasp/grasp_graph.hpp"
 #include "regrasp/json_format.hpp"
@@ -59,15 +60,24 @@ void BM_FormClosureDouble(benchmark::State& state) {
 }
 BENCHMARK(BM_FormClosureDouble);
 
-void BM_SampledGrasp(benchmark::State& state) {
-  const sampled::SampledChecker checker(0.95);
+// Both backends, one code path per benchmark: the checker is the only difference.
+const Checker& backend(int which) {
+  static const sampled::SampledChecker sampled_checker(0.95);
+  static const exact::ExactChecker exact_checker;
+  return which == 0 ? static_cast<const Checker&>(sampled_checker) : exact_checker;
+}
+void name_backend(benchmark::State& state) { state.SetLabel(state.range(0) == 0 ? "sampled o=0.95" : "exact"); }
+
+void BM_Grasp(benchmark::State& state) {
+  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  name_backend(state);
   std::size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(checker.check_grasp(p1_d75(), random_grasps_p1()[k]));
     k = (k + 1) % random_grasps_p1().size();
   }
 }
-BENCHMARK(BM_SampledGrasp);
+BENCHMARK(BM_Grasp)->Arg(0)->Arg(1);
 
 // Regrasp pairs between valid grasps with the thesis's mapping, as the grasp graph makes them.
 std::vector<RegraspMotion> motions(Method method) {
@@ -79,8 +89,9 @@ std::vector<RegraspMotion> motions(Method method) {
   return out;
 }
 
-void BM_SampledParallel(benchmark::State& state) {
-  const sampled::SampledChecker checker(0.95);
+void BM_Parallel(benchmark::State& state) {
+  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  name_backend(state);
   const auto m = motions(Method::parallel);
   std::size_t k = 0;
   for (auto _ : state) {
@@ -88,10 +99,11 @@ void BM_SampledParallel(benchmark::State& state) {
     k = (k + 1) % m.size();
   }
 }
-BENCHMARK(BM_SampledParallel);
+BENCHMARK(BM_Parallel)->Arg(0)->Arg(1);
 
-void BM_SampledSequentialAllOrders(benchmark::State& state) {
-  const sampled::SampledChecker checker(0.95);
+void BM_SequentialAllOrders(benchmark::State& state) {
+  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  name_backend(state);
   const auto m = motions(Method::sequential);
   std::size_t k = 0;
   for (auto _ : state) {
@@ -99,7 +111,7 @@ void BM_SampledSequentialAllOrders(benchmark::State& state) {
     k = (k + 1) % m.size();
   }
 }
-BENCHMARK(BM_SampledSequentialAllOrders);
+BENCHMARK(BM_SequentialAllOrders)->Arg(0)->Arg(1);
 
 void BM_ThesisMapping(benchmark::State& state) {
   const auto& g = valid_grasps_p1();
@@ -113,7 +125,8 @@ BENCHMARK(BM_ThesisMapping);
 
 // A whole 50-grasp graph on one core: generation and all 1225 pairs, both methods.
 void BM_GraspGraph50(benchmark::State& state) {
-  const sampled::SampledChecker checker(0.95);
+  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  name_backend(state);
   GraspGraphOptions options;
   options.threads = 1;
   std::int64_t edges = 0;
@@ -124,7 +137,7 @@ void BM_GraspGraph50(benchmark::State& state) {
   }
   state.counters["combined_edges"] = static_cast<double>(edges);
 }
-BENCHMARK(BM_GraspGraph50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GraspGraph50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace regrasp

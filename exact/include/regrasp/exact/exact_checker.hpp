@@ -2,10 +2,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
 
 #include "regrasp/checker.hpp"
 
 namespace regrasp::exact {
+
+class ProblemGeometry;
 
 /// Limits of the certified search. A sign that is not settled within them is `degenerate`.
 struct ExactOptions {
@@ -38,7 +43,14 @@ class ExactChecker final : public Checker {
   RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const;
 
  private:
+  /// The cached geometry for `problem` (built on first use; safe from several threads).
+  /// A cached entry is reused only for a problem with the same exact vertices and radius; the
+  /// caller's shared ownership keeps it alive if the cache drops it meanwhile.
+  std::shared_ptr<const ProblemGeometry> geometry(const Problem& problem) const;
+
   ExactOptions options_;
+  mutable std::mutex cache_mutex_;
+  mutable std::vector<std::shared_ptr<const ProblemGeometry>> cache_;
 };
 
 }  // namespace regrasp::exact
