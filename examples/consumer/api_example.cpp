@@ -1,8 +1,10 @@
 // The smallest use of the library: is this grasp of a rectangle valid, and can it be regrasped?
+// Asked of both backends.
 #include <iostream>
 #include <numbers>
 
 #include "regrasp/checker.hpp"
+#include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 int main() {
@@ -20,8 +22,11 @@ int main() {
                  FingerParameter::make((10 + 3 * arc + 2 - left_y) / L, "left")};
   };
   const Grasp from = grasp(1.0, 1.5, 3.0, 0.5), to = grasp(1.2, 1.3, 2.8, 0.7);
-  std::cout << "grasp: " << to_string(checker.check_grasp(problem, from).verdict) << '\n';
+  const exact::ExactChecker certified;
   const RegraspMotion motion = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
-  std::cout << "parallel regrasp: " << to_string(checker.check_parallel(problem, motion).verdict) << '\n';
+  for (const Checker* c : {static_cast<const Checker*>(&checker), static_cast<const Checker*>(&certified)}) {
+    std::cout << c->name() << " grasp: " << to_string(c->check_grasp(problem, from).verdict) << '\n';
+    std::cout << c->name() << " parallel regrasp: " << to_string(c->check_parallel(problem, motion).verdict) << '\n';
+  }
   return 0;
 }
