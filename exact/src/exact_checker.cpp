@@ -9,6 +9,7 @@
 
 #include "regrasp/exact/certified_boundary.hpp"
 #include "regrasp/feasibility.hpp"
+#include "regrasp/form_closure.hpp"
 #include "regrasp/input_error.hpp"
 
 namespace regrasp::exact {
@@ -127,52 +128,86 @@ class StageEvaluator {
  public:
   StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
 
-  Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec) {
+  /// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) over [t0, t1]; the others are
+  /// left indeterminate (they certify nothing).
+  Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec, unsigned wanted = 0x3ffu) {
     const CertifiedBoundary& b = geometry_.boundary(prec);
-    std::array<FingerEnclosure, 4> f;
-    std::array<int, 4> segment{};
+    std::array<const Finger*, 4> f{};
+    std::array<Finger, 4> moving;
     for (int i = 0; i < 4; ++i) {
-      bool first = true;
-      const auto ranges = parameter_ranges(stage_.fingers[i], t0, t1);
-      for (const auto& range : ranges) {
-        FingerEnclosure e = b.enclose(range[0], range[1], &segment[i]);
-        if (ranges.size() > 1) segment[i] = -1;
-        if (first) {
-          f[i] = std::move(e);
-          first = false;
-        } else {
-          f[i].contact = {hull(f[i].contact.x, e.contact.x, prec), hull(f[i].contact.y, e.contact.y, prec)};
-          f[i].normal = {hull(f[i].normal.x, e.normal.x, prec), hull(f[i].normal.y, e.normal.y, prec)};
-          f[i].centre = {hull(f[i].centre.x, e.centre.x, prec), hull(f[i].centre.y, e.centre.y, prec)};
-        }
+      if (stage_.fingers[i].moves()) {
+        moving[i] = enclose(b, i, t0, t1, prec);
+        f[i] = &moving[i];
+      } else {
+        // A standing finger's state is the same over the whole stage: enclosed once per precision.
+        auto& slot = standing_[i][prec];
+        if (!slot) slot = enclose(b, i, t0, t1, prec);
+        f[i] = &*slot;
       }
     }
-    const std::array<BallWrench, 4> w{wrench_of(f[0], prec), wrench_of(f[1], prec), wrench_of(f[2], prec),
-                                      wrench_of(f[3], prec)};
     Enclosures out;
+    Ball unknown;
+    arb_indeterminate(unknown.get());
     for (int k = 0; k < 4; ++k) {
+      if (!(wanted & (1u << k))) {
+        out.cofactor[k] = unknown;
+        continue;
+      }
       std::array<int, 3> others{};
       for (int i = 0, m = 0; i < 4; ++i)
-        if (i != k) others[m++] = segment[i];
+        if (i != k) others[m++] = f[i]->segment;
       const bool on_segments = others[0] >= 0 && others[1] >= 0 && others[2] >= 0;
       if (on_segments && geometry_.parallel(others[0], others[1]) && geometry_.parallel(others[0], others[2]))
         out.cofactor[k] = Ball(0);
       else
-        out.cofactor[k] = cofactor(w, k, prec);
+        out.cofactor[k] = cofactor({f[0]->wrench, f[1]->wrench, f[2]->wrench, f[3]->wrench}, k, prec);
     }
     const Ball four_r2 = mul(Ball(4), mul(b.radius(), b.radius(), prec), prec);
     for (int q = 0; q < 6; ++q) {
+      if (!(wanted & (1u << (4 + q)))) {
+        out.distance[q] = unknown;
+        continue;
+      }
       const auto& pr = kFingerPairs[q];
-      const Ball dx = sub(f[pr[0]].centre.x, f[pr[1]].centre.x, prec);
-      const Ball dy = sub(f[pr[0]].centre.y, f[pr[1]].centre.y, prec);
+      const Ball dx = sub(f[pr[0]]->state.centre.x, f[pr[1]]->state.centre.x, prec);
+      const Ball dy = sub(f[pr[0]]->state.centre.y, f[pr[1]]->state.centre.y, prec);
       out.distance[q] = sub(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), four_r2, prec);
     }
     return out;
   }
 
  private:
+  struct Finger {
+    FingerEnclosure state;
+    BallWrench wrench;
+    int segment = -1;  // the edge, when certainly on one segment over the range
+  };
+
+  Finger enclose(const CertifiedBoundary& b, int i, const Rational& t0, const Rational& t1, slong prec) const {
+    Finger out;
+    bool first = true;
+    const auto ranges = parameter_ranges(stage_.fingers[i], t0, t1);
+    for (const auto& range : ranges) {
+      FingerEnclosure e = b.enclose(range[0], range[1], &out.segment);
+      if (first) {
+        out.state = std::move(e);
+        first = false;
+      } else {
+        FingerEnclosure& f = out.state;
+        f.contact = {hull(f.contact.x, e.contact.x, prec), hull(f.contact.y, e.contact.y, prec)};
+        f.normal = {hull(f.normal.x, e.normal.x, prec), hull(f.normal.y, e.normal.y, prec)};
+        f.centre = {hull(f.centre.x, e.centre.x, prec), hull(f.centre.y, e.centre.y, prec)};
+      }
+    }
+    if (ranges.size() > 1) out.segment = -1;
+    out.wrench = wrench_of(out.state, prec);
+    return out;
+  }
+
+ private:
   const ProblemGeometry& geometry_;
   const Stage& stage_;
+  std::array<std::map<slong, std::optional<Finger>>, 4> standing_;
 };
 
 // The verdict on one state from its enclosures: certified failure, certified validity, or not
@@ -351,6 +386,25 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     if (sign == 0) sign = j.sign;
   }
 
+  // A guide, not a proof: states at t = k/64 in double precision point to where the stage
+  // probably fails; a candidate becomes a witness only when ball arithmetic certifies it. Most
+  // regrasps in a grasp graph are invalid, and this finds their witness without subdividing.
+  constexpr int kGuideSamples = 64;
+  for (int k = 1; k < kGuideSamples; ++k) {
+    const double t = static_cast<double>(k) / kGuideSamples;
+    std::array<FingerState, 4> f;
+    for (int i = 0; i < 4; ++i) f[i] = problem.boundary.state(stage.parameter(i, t));
+    const std::array<Wrench, 4> w{wrench(f[0]), wrench(f[1]), wrench(f[2]), wrench(f[3])};
+    const bool fails = form_closure_failure(signs_of(cofactors(w))) >= 0 ||
+                       overlapping_pair({f[0].centre, f[1].centre, f[2].centre, f[3].centre}, problem.radius) >= 0;
+    if (!fails) continue;
+    PointJudgement j;
+    Enclosures e;
+    const Rational tk(k, kGuideSamples);
+    const slong prec = settle_point(tk, j, e);
+    if (j.failed) return RegraspAnswer::invalid(make_witness(tk, e, j, prec));
+  }
+
   struct Range {
     Rational t0, t1;
     int depth;
@@ -372,7 +426,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     // Precision grows with depth: narrow ranges need more bits to see their width.
     const slong prec = std::min<slong>(options_.max_precision, options_.start_precision << (r.depth / 24));
     highest = std::max(highest, prec);
-    const Enclosures e = eval.evaluate(r.t0, r.t1, prec);
+    const Enclosures e = eval.evaluate(r.t0, r.t1, prec, r.open);
     ++evaluations;
     bool opposite = false;
     for (int k = 0; k < 4; ++k) {
@@ -386,11 +440,14 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
       continue;
     }
     const Rational mid = (r.t0 + r.t1) / 2;
-    PointJudgement j;
-    Enclosures em;
-    const slong mprec = settle_point(mid, j, em);
-    highest = std::max(highest, mprec);
-    if (j.failed) return RegraspAnswer::invalid(make_witness(mid, em, j, mprec));
+    // Midpoints of the first levels are guide points, already tried above.
+    if ((1 << (r.depth + 1)) > kGuideSamples) {
+      PointJudgement j;
+      Enclosures em;
+      const slong mprec = settle_point(mid, j, em);
+      highest = std::max(highest, mprec);
+      if (j.failed) return RegraspAnswer::invalid(make_witness(mid, em, j, mprec));
+    }
     if (opposite) {
       flipped = true;
       continue;
