@@ -1,5 +1,6 @@
 # Tests: unit (GoogleTest) and end-to-end tests of the program, all through CTest.
 find_package(GTest REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
 include(GoogleTest)
 
 find_library(MPFI_LIBRARY mpfi REQUIRED)
@@ -17,13 +18,16 @@ add_executable(regrasp_unit_tests
   unit/finger_travel_test.cpp
   unit/form_closure_test.cpp
   unit/grasp_graph_test.cpp
+  unit/interval_filter_test.cpp
   unit/json_format_test.cpp
   unit/offset_boundary_test.cpp
   unit/random_test.cpp
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp
   unit/sampled_checker_test.cpp)
-target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_options)
+target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_options CGAL::CGAL)
+# The filter's unit test reaches its private header.
+target_include_directories(regrasp_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/exact/src)
 target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)

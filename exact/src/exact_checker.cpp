@@ -1,5 +1,6 @@
 #include "regrasp/exact/exact_checker.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "regrasp/exact/certified_boundary.hpp"
+#include "interval_filter.hpp"
 #include "regrasp/feasibility.hpp"
 #include "regrasp/form_closure.hpp"
 #include "regrasp/input_error.hpp"
@@ -87,7 +89,8 @@ std::string condition_name(int index) {
 // rationals, so parallelism is decided exactly; balls alone would only shrink towards zero.
 class ProblemGeometry {
  public:
-  explicit ProblemGeometry(const Problem& problem) : problem_(problem) {
+  explicit ProblemGeometry(const Problem& problem)
+      : problem_(problem), fast_(boundary(kFilterSourcePrecision)) {
     const auto& poly = problem.polygon;
     const std::size_t n = poly.size();
     parallel_.assign(n, std::vector<bool>(n, false));
@@ -113,12 +116,15 @@ class ProblemGeometry {
     return *slot;
   }
   bool parallel(int i, int j) const { return parallel_[i][j]; }
+  const IntervalBoundary& fast() const { return fast_; }
 
  private:
+  static constexpr slong kFilterSourcePrecision = 64;
   Problem problem_;
   std::vector<std::vector<bool>> parallel_;  // edges i and j are parallel (exactly)
   mutable std::mutex mutex_;
   mutable std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
+  IntervalBoundary fast_;  // after boundaries_: built from boundary(64)
 };
 
 namespace {
@@ -127,6 +133,30 @@ namespace {
 class StageEvaluator {
  public:
   StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
+
+  /// The filter's signs over [t0, t1] (dyadic, exact as doubles); false if it could not run.
+  bool fast(const Rational& t0, const Rational& t1, unsigned wanted, FilteredSigns& out) const {
+    return geometry_.fast().signs(stage_, to_double(t0), to_double(t1), wanted, out);
+  }
+
+  /// The filter's enclosures as balls (exact conversions of the interval ends), so that one
+  /// judgement serves both; conditions it could not enclose are indeterminate.
+  Enclosures fast_enclosures(const Rational& t0, const Rational& t1) const {
+    FilteredSigns fs;
+    const bool ok = fast(t0, t1, 0x3ffu, fs);
+    Enclosures e;
+    Ball unknown;
+    arb_indeterminate(unknown.get());
+    for (int c = 0; c < 10; ++c) {
+      const double lo = fs.value[c].inf(), hi = fs.value[c].sup();
+      Ball b = ok && std::isfinite(lo) && std::isfinite(hi) && lo <= hi ? Ball::between(lo, hi) : unknown;
+      if (c < 4)
+        e.cofactor[c] = std::move(b);
+      else
+        e.distance[c - 4] = std::move(b);
+    }
+    return e;
+  }
 
   /// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) over [t0, t1]; the others are
   /// left indeterminate (they certify nothing).
@@ -257,6 +287,9 @@ PointJudgement judge_point(const Enclosures& e) {
 
 std::string exact_text(const Rational& q) { return to_string(q); }
 
+// The precision reported for what the double-interval filter settled.
+constexpr slong kFilterPrecision = 53;
+
 Witness make_witness(const Rational& t, const Enclosures& e, const PointJudgement& j, slong prec) {
   Witness w;
   w.t = to_double(t);
@@ -304,8 +337,9 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
   const Rational zero(0);
   // Raise the precision until both conditions are settled (or the highest is reached): the
   // verdict may be known earlier, but the answer reports both.
-  for (slong prec = options_.start_precision;; prec *= 2) {
-    const Enclosures e = eval.evaluate(zero, zero, prec);
+  // Level 0 is the double-interval filter (precision 53), then balls at rising precision.
+  for (slong prec = kFilterPrecision;; prec = prec == kFilterPrecision ? options_.start_precision : prec * 2) {
+    const Enclosures e = prec == kFilterPrecision ? eval.fast_enclosures(zero, zero) : eval.evaluate(zero, zero, prec);
     int positive = 0, negative = 0, zero_cofactor = -1, open_cofactor = -1;
     for (int k = 0; k < 4; ++k) {
       if (e.cofactor[k].exactly_zero()) {
@@ -351,7 +385,12 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
   const auto shared = geometry(problem);
   StageEvaluator eval(*shared, stage);
   // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.
+  // A state is settled by the double-interval filter when it can (precision 53), else by balls
+  // at rising precision.
   auto settle_point = [&](const Rational& t, PointJudgement& j, Enclosures& e) -> slong {
+    e = eval.fast_enclosures(t, t);
+    j = judge_point(e);
+    if (j.failed || j.settled) return kFilterPrecision;
     for (slong prec = options_.start_precision;; prec *= 2) {
       e = eval.evaluate(t, t, prec);
       j = judge_point(e);
@@ -426,15 +465,28 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     // Precision grows with depth: narrow ranges need more bits to see their width.
     const slong prec = std::min<slong>(options_.max_precision, options_.start_precision << (r.depth / 24));
     highest = std::max(highest, prec);
-    const Enclosures e = eval.evaluate(r.t0, r.t1, prec, r.open);
     ++evaluations;
     bool opposite = false;
-    for (int k = 0; k < 4; ++k) {
-      if ((r.open & (1u << k)) && e.cofactor[k].sign() == sign) r.open &= ~(1u << k);
-      opposite |= e.cofactor[k].sign() == -sign;
+    // The filter first; balls only for what it leaves open.
+    FilteredSigns fs;
+    if (eval.fast(r.t0, r.t1, r.open, fs)) {
+      for (int k = 0; k < 4; ++k) {
+        if ((r.open & (1u << k)) && fs.sign[k] == sign) r.open &= ~(1u << k);
+        opposite |= (r.open & (1u << k)) && fs.sign[k] == -sign;
+      }
+      for (int q = 0; q < 6; ++q)
+        if ((r.open & (1u << (4 + q))) && fs.sign[4 + q] > 0) r.open &= ~(1u << (4 + q));
     }
-    for (int q = 0; q < 6; ++q)
-      if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));
+    Enclosures e;
+    if (r.open != 0 && !opposite) {
+      e = eval.evaluate(r.t0, r.t1, prec, r.open);
+      for (int k = 0; k < 4; ++k) {
+        if ((r.open & (1u << k)) && e.cofactor[k].sign() == sign) r.open &= ~(1u << k);
+        opposite |= e.cofactor[k].sign() == -sign;
+      }
+      for (int q = 0; q < 6; ++q)
+        if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));
+    }
     if (r.open == 0) {
       certified.ranges.push_back({to_string(r.t0), to_string(r.t1)});
       continue;

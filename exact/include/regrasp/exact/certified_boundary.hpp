@@ -34,7 +34,8 @@ class CertifiedBoundary {
   /// certainly on that one segment feature (its ends included), else to −1.
   FingerEnclosure enclose(const Rational& lo, const Rational& hi, int* segment = nullptr) const;
 
- private:
+ public:
+  /// One feature's enclosures (for building faster, coarser enclosures from them).
   struct Feature {
     bool segment;
     std::size_t vertex;  // v_i for S_i, v_j for A_j
@@ -43,6 +44,10 @@ class CertifiedBoundary {
     BallPoint outward;    // o_i (segment)
     double start_lower, end_upper;  // outward double bounds of [start, start + length]
   };
+  const std::vector<Feature>& features() const { return features_; }
+  const std::vector<BallPoint>& vertices() const { return vertices_; }
+
+ private:
   slong prec_;
   std::vector<BallPoint> vertices_;
   std::vector<Feature> features_;

@@ -1,0 +1,191 @@
+#include "interval_filter.hpp"
+
+#include <cmath>
+
+#include "regrasp/feasibility.hpp"
+
+namespace regrasp::exact {
+namespace {
+
+Interval outward(const Ball& b) { return Interval(b.lower(), b.upper()); }
+Interval join(const Interval& a, const Interval& b) {
+  return Interval(std::min(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
+}
+int sign_of(const Interval& v) { return v.inf() > 0 ? 1 : v.sup() < 0 ? -1 : 0; }
+Interval widen(double v) {
+  return Interval(std::nextafter(v, -HUGE_VAL), std::nextafter(v, HUGE_VAL));
+}
+
+// π lies strictly between these neighbouring doubles, π/2 between their halves.
+const Interval kPi(3.141592653589793, 3.1415926535897936);
+const double kHalfPiLower = 1.5707963267948966, kHalfPiUpper = 1.5707963267948968;
+
+// cos and sin at a thin interval x with |x| ≤ 1.6, by Taylor series in interval arithmetic:
+// cos to x^22, sin to x^23, each with its Lagrange remainder (|R| ≤ m^24/24! resp. m^25/25!,
+// m = max|x|, below 1e-19 here). Must run with upward rounding (inside the caller's guard).
+void taylor_sin_cos(const Interval& x, Interval& s, Interval& c) {
+  const Interval x2 = x * x;
+  Interval cs(1), sn(1);
+  for (int k = 11; k >= 1; --k) {
+    cs = Interval(1) - x2 / Interval(static_cast<double>((2 * k - 1) * (2 * k))) * cs;
+    sn = Interval(1) - x2 / Interval(static_cast<double>((2 * k) * (2 * k + 1))) * sn;
+  }
+  const double m = std::max(std::fabs(x.inf()), std::fabs(x.sup()));
+  double rc = 1;
+  for (int k = 1; k <= 24; ++k) rc = rc * m / k;  // m^24 / 24!, rounded upward
+  const double rs = rc * m / 25;                  // m^25 / 25!
+  c = cs + Interval(-rc, rc);
+  s = x * sn + Interval(-rs, rs);
+}
+
+// cos and sin at a point of [0, π] enclosed by the thin interval x.
+void point_sin_cos(const Interval& x, Interval& s, Interval& c) {
+  if (x.sup() <= kHalfPiUpper) {
+    taylor_sin_cos(x, s, c);
+    return;
+  }
+  // x > π/2: cos x = −cos(π − x), sin x = sin(π − x).
+  const Interval y = kPi - x;
+  taylor_sin_cos(y, s, c);
+  c = -c;
+}
+
+// cos and sin over φ ∈ [a, b] ⊂ [0, π] by monotonicity: cos falls on [0, π]; sin rises to 1 at
+// π/2 and falls after. False when φ is not certainly inside [0, π].
+bool range_sin_cos(const Interval& phi, Interval& s, Interval& c) {
+  if (!(phi.inf() >= 0) || !(phi.sup() <= kPi.inf())) return false;
+  Interval sa, ca, sb, cb;
+  point_sin_cos(Interval(phi.inf()), sa, ca);
+  point_sin_cos(Interval(phi.sup()), sb, cb);
+  c = Interval(std::max(-1.0, cb.inf()), std::min(1.0, ca.sup()));
+  double lo = std::min(sa.inf(), sb.inf()), hi;
+  if (phi.sup() < kHalfPiLower)
+    hi = sb.sup();
+  else if (phi.inf() > kHalfPiUpper)
+    hi = sa.sup();
+  else
+    hi = 1.0;
+  s = Interval(std::max(-1.0, lo), std::min(1.0, hi));
+  return true;
+}
+
+}  // namespace
+
+IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
+    : radius_(outward(b.radius())), length_(outward(b.length())) {
+  for (const auto& f : b.features()) {
+    const BallPoint& v = b.vertices()[f.vertex];
+    Feature g{f.segment,
+              {outward(v.x), outward(v.y)},
+              {outward(f.direction.x), outward(f.direction.y)},
+              {Interval(0), Interval(0)},
+              outward(f.start),
+              outward(f.length),
+              f.start_lower,
+              f.end_upper};
+    if (f.segment) g.outward = {outward(f.outward.x), outward(f.outward.y)};
+    features_.push_back(g);
+  }
+}
+
+bool IntervalBoundary::enclose(Interval parameter, Finger& out) const {
+  const Interval position = parameter * length_;
+  bool any = false;
+  for (const Feature& f : features_) {
+    if (position.inf() > f.end_upper || position.sup() < f.start_lower) continue;
+    const Interval raw = position - f.start;
+    const double lo = std::max(raw.inf(), 0.0), hi = std::min(raw.sup(), f.length.sup());
+    if (!(lo <= hi)) continue;
+    const Interval local(lo, hi);
+    Finger here;
+    if (f.segment) {
+      const Interval lambda = local / f.length;
+      here.contact = {f.vertex.x + lambda * f.direction.x, f.vertex.y + lambda * f.direction.y};
+      here.normal = {-f.outward.x, -f.outward.y};
+      here.centre = {here.contact.x + radius_ * f.outward.x, here.contact.y + radius_ * f.outward.y};
+    } else {
+      Interval sn, cs;
+      if (!range_sin_cos(local / radius_, sn, cs)) return false;
+      const Point& o = f.direction;
+      const Point u{cs * o.x - sn * o.y, sn * o.x + cs * o.y};
+      here.contact = f.vertex;
+      here.normal = {-u.x, -u.y};
+      here.centre = {f.vertex.x + radius_ * u.x, f.vertex.y + radius_ * u.y};
+    }
+    if (!any) {
+      out = here;
+      any = true;
+    } else {
+      out.contact = {join(out.contact.x, here.contact.x), join(out.contact.y, here.contact.y)};
+      out.normal = {join(out.normal.x, here.normal.x), join(out.normal.y, here.normal.y)};
+      out.centre = {join(out.centre.x, here.centre.x), join(out.centre.y, here.centre.y)};
+    }
+  }
+  return any;
+}
+
+bool IntervalBoundary::finger(const StageFinger& f, double t0, double t1, Finger& out) const {
+  // The parameter's double is within an ulp of the exact value; so is δ's.
+  const Interval a = widen(f.start().value);
+  if (!f.moves()) return enclose(a, out);
+  const Interval u = a + Interval(t0, t1) * widen(f.delta_value());
+  // Split where the range leaves [0, 1] (a finger crosses the origin at most once, |δ| < 1).
+  if (u.inf() >= 0 && u.sup() <= 1) return enclose(u, out);
+  Finger first, second;
+  bool ok;
+  // Shifted ends are computed as intervals, so that each bound is rounded outward.
+  if (u.inf() < 0) {
+    const double lo = (Interval(u.inf()) + Interval(1)).inf();
+    ok = enclose(Interval(std::min(lo, 1.0), 1), first) && enclose(Interval(0, std::max(0.0, u.sup())), second);
+  } else {
+    const double hi = (Interval(u.sup()) - Interval(1)).sup();
+    ok = enclose(Interval(std::min(1.0, u.inf()), 1), first) && enclose(Interval(0, std::max(0.0, hi)), second);
+  }
+  if (!ok) return false;
+  out.contact = {join(first.contact.x, second.contact.x), join(first.contact.y, second.contact.y)};
+  out.normal = {join(first.normal.x, second.normal.x), join(first.normal.y, second.normal.y)};
+  out.centre = {join(first.centre.x, second.centre.x), join(first.centre.y, second.centre.y)};
+  return true;
+}
+
+bool IntervalBoundary::enclose_parameters(double lo, double hi, Finger& out) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  return enclose(Interval(lo, hi), out);
+}
+
+bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  std::array<Finger, 4> f;
+  for (int i = 0; i < 4; ++i)
+    if (!finger(stage.fingers[i], t0, t1, f[i])) return false;
+  struct W {
+    Interval fx, fy, torque;
+  };
+  std::array<W, 4> w;
+  for (int i = 0; i < 4; ++i)
+    w[i] = {f[i].normal.x, f[i].normal.y, f[i].contact.x * f[i].normal.y - f[i].contact.y * f[i].normal.x};
+  auto det3 = [](const W& a, const W& b, const W& c) {
+    return a.fx * (b.fy * c.torque - b.torque * c.fy) - b.fx * (a.fy * c.torque - a.torque * c.fy) +
+           c.fx * (a.fy * b.torque - a.torque * b.fy);
+  };
+  for (int k = 0; k < 4; ++k) {
+    out.sign[k] = 0;
+    if (!(wanted & (1u << k))) continue;
+    Interval v = k == 0 ? det3(w[1], w[2], w[3]) : k == 1 ? -det3(w[0], w[2], w[3])
+               : k == 2 ? det3(w[0], w[1], w[3]) : -det3(w[0], w[1], w[2]);
+    out.value[k] = v;
+    out.sign[k] = sign_of(v);
+  }
+  const Interval four_r2 = Interval(4) * radius_ * radius_;
+  for (int q = 0; q < 6; ++q) {
+    out.sign[4 + q] = 0;
+    if (!(wanted & (1u << (4 + q)))) continue;
+    const auto& pr = kFingerPairs[q];
+    const Interval dx = f[pr[0]].centre.x - f[pr[1]].centre.x, dy = f[pr[0]].centre.y - f[pr[1]].centre.y;
+    out.value[4 + q] = dx * dx + dy * dy - four_r2;
+    out.sign[4 + q] = sign_of(out.value[4 + q]);
+  }
+  return true;
+}
+
+}  // namespace regrasp::exact
