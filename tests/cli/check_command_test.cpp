@@ -28,7 +28,8 @@ std::string rectangle_grasp(double xb, double yr, double xt, double yl) {
   return s.str();
 }
 
-TEST(CheckCommand, AnswersAFileMixingGoodAndMalformedLinesInOrder) {
+// Good queries of every kind mixed with malformed ones (ids starting with "b").
+std::string mixed_input() {
   const std::string r = kRectangle;
   std::string input;
   input += line(R"("id":"g1",)" + r + R"(,"query":"grasp","grasp":)" + rectangle_grasp(1, 1.5, 3, 0.5) + "");
@@ -49,6 +50,11 @@ TEST(CheckCommand, AnswersAFileMixingGoodAndMalformedLinesInOrder) {
   input += line(R"("id":"b11",)" + r + R"(,"query":"grasp","grasp":[1e400,0.2,0.3,0.4])");
   input += line(R"("id":"b10",)" + r + R"(,"query":"regrasp","method":"parallel","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,2,3])");
 
+  return input;
+}
+
+TEST(CheckCommand, AnswersAFileMixingGoodAndMalformedLinesInOrder) {
+  const std::string input = mixed_input();
   const auto run = run_regrasp("check --backend sampled", input);
   EXPECT_EQ(run.status, 1) << run.err;
   const auto lines = run.lines();
@@ -92,6 +98,39 @@ TEST(CheckCommand, AnswersAFileMixingGoodAndMalformedLinesInOrder) {
     EXPECT_TRUE(g4["valid_orders"].empty());
     EXPECT_TRUE(g4.contains("witness"));
   }
+}
+
+TEST(CheckCommand, ExactAnswersTheMixedFileWithCertificatesAndWitnesses) {
+  const auto run = run_regrasp("check --backend exact", mixed_input());
+  EXPECT_EQ(run.status, 1) << run.err;
+  const auto lines = run.lines();
+  ASSERT_EQ(lines.size(), 16u) << run.out;
+  int answered = 0;
+  for (const auto& l : lines) {
+    const json a = json::parse(l);
+    const std::string id = a["id"].is_null() ? "" : a["id"].get<std::string>();
+    if (id.empty() || id[0] == 'b') {
+      EXPECT_TRUE(a.contains("error")) << l;
+      continue;
+    }
+    ++answered;
+    EXPECT_EQ(a["backend"], "exact") << l;
+    if (a.contains("method") && a["verdict"] == "valid") {
+      ASSERT_TRUE(a.contains("certificate")) << l;
+      for (const auto& stage : a["certificate"]["stages"]) {
+        ASSERT_FALSE(stage["ranges"].empty()) << l;
+        EXPECT_EQ(stage["ranges"].front()[0], "0") << l;
+        EXPECT_EQ(stage["ranges"].back()[1], "1") << l;
+      }
+    }
+    if (a.contains("method") && a["verdict"] == "invalid") {
+      ASSERT_TRUE(a.contains("witness")) << l;
+      EXPECT_TRUE(a["witness"].contains("enclosure")) << l;
+      EXPECT_TRUE(a["witness"].contains("precision")) << l;
+    }
+    EXPECT_NE(a["verdict"], "degenerate") << l;
+  }
+  EXPECT_EQ(answered, 4);
 }
 
 TEST(CheckCommand, InvalidRegraspsCarryAWitness) {

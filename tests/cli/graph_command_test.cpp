@@ -35,6 +35,14 @@ TEST(GraphCommand, IsByteIdenticalAcrossRunsAndThreadCounts) {
   EXPECT_NE(run_regrasp("graph --polygon P1 --radius-factor 25 --seed 8 --json").out, a.out);
 }
 
+TEST(GraphCommand, TheExactBackendBuildsTheSameGraphForAnyThreadCount) {
+  const std::string args = "graph --polygon P4 --radius-factor 75 --grasps 14 --seed 2 --json --backend exact";
+  const auto one = run_regrasp(args + " --threads 1"), two = run_regrasp(args + " --threads 2");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  EXPECT_EQ(json::parse(one.out)["backend"], "exact");
+}
+
 // Component sizes (largest first) by breadth-first search, written apart from the library's
 // union–find.
 std::vector<std::int64_t> component_sizes(int n, const std::vector<std::pair<int, int>>& edges) {
