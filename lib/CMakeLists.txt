@@ -1,6 +1,7 @@
 # regrasp::core — the model both backends share (MODEL §1–§7, §9). No CGAL type in its API.
 add_library(regrasp_core
   src/checker.cpp
+  src/contact.cpp
   src/convex_polygon.cpp
   src/finger_mapping.cpp
   src/finger_radius.cpp

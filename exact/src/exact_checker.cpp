@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "interval_filter.hpp"
 #include "regrasp/feasibility.hpp"
 #include "regrasp/form_closure.hpp"
+#include "regrasp/contact.hpp"
 #include "regrasp/input_error.hpp"
 
 namespace regrasp::exact {
@@ -129,6 +131,48 @@ class ProblemGeometry {
 
 namespace {
 
+// One finger's enclosures at one precision.
+struct Finger {
+  FingerEnclosure state;
+  BallWrench wrench;
+  int segment = -1;  // the edge, when certainly on one segment over the range
+};
+
+// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) from four fingers' enclosures;
+// the others are left indeterminate (they certify nothing).
+Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeometry& geometry, const Ball& radius,
+                         slong prec, unsigned wanted) {
+  Enclosures out;
+  Ball unknown;
+  arb_indeterminate(unknown.get());
+  for (int k = 0; k < 4; ++k) {
+    if (!(wanted & (1u << k))) {
+      out.cofactor[k] = unknown;
+      continue;
+    }
+    std::array<int, 3> others{};
+    for (int i = 0, m = 0; i < 4; ++i)
+      if (i != k) others[m++] = f[i]->segment;
+    const bool on_segments = others[0] >= 0 && others[1] >= 0 && others[2] >= 0;
+    if (on_segments && geometry.parallel(others[0], others[1]) && geometry.parallel(others[0], others[2]))
+      out.cofactor[k] = Ball(0);
+    else
+      out.cofactor[k] = cofactor({f[0]->wrench, f[1]->wrench, f[2]->wrench, f[3]->wrench}, k, prec);
+  }
+  const Ball four_r2 = mul(Ball(4), mul(radius, radius, prec), prec);
+  for (int q = 0; q < 6; ++q) {
+    if (!(wanted & (1u << (4 + q)))) {
+      out.distance[q] = unknown;
+      continue;
+    }
+    const auto& pr = kFingerPairs[q];
+    const Ball dx = sub(f[pr[0]]->state.centre.x, f[pr[1]]->state.centre.x, prec);
+    const Ball dy = sub(f[pr[0]]->state.centre.y, f[pr[1]]->state.centre.y, prec);
+    out.distance[q] = sub(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), four_r2, prec);
+  }
+  return out;
+}
+
 // Evaluates the conditions of one stage over t-ranges, at a given precision.
 class StageEvaluator {
  public:
@@ -175,44 +219,10 @@ class StageEvaluator {
         f[i] = &*slot;
       }
     }
-    Enclosures out;
-    Ball unknown;
-    arb_indeterminate(unknown.get());
-    for (int k = 0; k < 4; ++k) {
-      if (!(wanted & (1u << k))) {
-        out.cofactor[k] = unknown;
-        continue;
-      }
-      std::array<int, 3> others{};
-      for (int i = 0, m = 0; i < 4; ++i)
-        if (i != k) others[m++] = f[i]->segment;
-      const bool on_segments = others[0] >= 0 && others[1] >= 0 && others[2] >= 0;
-      if (on_segments && geometry_.parallel(others[0], others[1]) && geometry_.parallel(others[0], others[2]))
-        out.cofactor[k] = Ball(0);
-      else
-        out.cofactor[k] = cofactor({f[0]->wrench, f[1]->wrench, f[2]->wrench, f[3]->wrench}, k, prec);
-    }
-    const Ball four_r2 = mul(Ball(4), mul(b.radius(), b.radius(), prec), prec);
-    for (int q = 0; q < 6; ++q) {
-      if (!(wanted & (1u << (4 + q)))) {
-        out.distance[q] = unknown;
-        continue;
-      }
-      const auto& pr = kFingerPairs[q];
-      const Ball dx = sub(f[pr[0]]->state.centre.x, f[pr[1]]->state.centre.x, prec);
-      const Ball dy = sub(f[pr[0]]->state.centre.y, f[pr[1]]->state.centre.y, prec);
-      out.distance[q] = sub(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), four_r2, prec);
-    }
-    return out;
+    return conditions_of(f, geometry_, b.radius(), prec, wanted);
   }
 
  private:
-  struct Finger {
-    FingerEnclosure state;
-    BallWrench wrench;
-    int segment = -1;  // the edge, when certainly on one segment over the range
-  };
-
   Finger enclose(const CertifiedBoundary& b, int i, const Rational& t0, const Rational& t1, slong prec) const {
     Finger out;
     bool first = true;
@@ -325,21 +335,15 @@ ExactChecker::ExactChecker(ExactOptions options) : options_(options) {
     throw InputError("exact options: need 32 <= start precision <= max precision and 1 <= depth <= 200");
 }
 
-GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
-  Stage still;
-  std::array<FingerTravel, 4> standing;
-  for (int i = 0; i < 4; ++i) {
-    standing[i] = FingerTravel::standing(grasp[i]);
-    still.fingers[i] = {&standing[i], StageFinger::Role::at_start};
-  }
-  const auto shared = geometry(problem);
-  StageEvaluator eval(*shared, still);
-  const Rational zero(0);
-  // Raise the precision until both conditions are settled (or the highest is reached): the
-  // verdict may be known earlier, but the answer reports both.
-  // Level 0 is the double-interval filter (precision 53), then balls at rising precision.
-  for (slong prec = kFilterPrecision;; prec = prec == kFilterPrecision ? options_.start_precision : prec * 2) {
-    const Enclosures e = prec == kFilterPrecision ? eval.fast_enclosures(zero, zero) : eval.evaluate(zero, zero, prec);
+namespace {
+
+// Settles a static state from its enclosures at rising precision (`at(kFilterPrecision)` is the
+// filter's, when there is one): until both conditions are known, or the highest precision. The
+// verdict may be known earlier, but the answer reports both.
+GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, bool filter, const ExactOptions& options) {
+  for (slong prec = filter ? kFilterPrecision : options.start_precision;;
+       prec = prec == kFilterPrecision ? options.start_precision : prec * 2) {
+    const Enclosures e = at(prec);
     int positive = 0, negative = 0, zero_cofactor = -1, open_cofactor = -1;
     for (int k = 0; k < 4; ++k) {
       if (e.cofactor[k].exactly_zero()) {
@@ -369,7 +373,7 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
     if (overlap >= 0) a.overlapping_pair = overlap;
     const bool known_invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
     const bool settled = a.form_closure_decided && a.feasible_decided;
-    if (settled || prec * 2 > options_.max_precision) {
+    if (settled || prec * 2 > options.max_precision) {
       a.verdict = known_invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
       if (a.verdict == Verdict::degenerate) {
         const int open = !a.form_closure_decided ? open_cofactor : 4 + open_pair;
@@ -379,6 +383,106 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
       return a;
     }
   }
+}
+
+// One exact contact enclosed at `prec`: the contact point is rational; the unit normal and the
+// centre involve |e_i| or |d|.
+Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const Contact& c, slong prec) {
+  const RationalPoint q = exact_contact_point(problem.polygon, c);
+  Finger f;
+  f.state.contact = {Ball::of(q.x, prec), Ball::of(q.y, prec)};
+  BallPoint outward;
+  if (c.kind == Contact::Kind::segment) {
+    outward = b.features()[2 * c.index].outward;
+    f.segment = static_cast<int>(c.index);
+  } else {
+    const Ball dx = Ball::of(c.dx, prec), dy = Ball::of(c.dy, prec);
+    const Ball length = sqrt(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), prec);
+    outward = {div(dx, length, prec), div(dy, length, prec)};
+  }
+  f.state.normal = {neg(outward.x), neg(outward.y)};
+  f.state.centre = {add(f.state.contact.x, mul(b.radius(), outward.x, prec), prec),
+                    add(f.state.contact.y, mul(b.radius(), outward.y, prec), prec)};
+  f.wrench = wrench_of(f.state, prec);
+  return f;
+}
+
+// r² exactly: r is a rational, or d_P / k with d_P² rational.
+Rational squared_radius(const Problem& p) {
+  const Rational& v = p.radius_spec.value();
+  return p.radius_spec.is_relative() ? Rational(p.polygon.squared_diameter() / (v * v)) : Rational(v * v);
+}
+
+}  // namespace
+
+GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
+  Stage still;
+  std::array<FingerTravel, 4> standing;
+  for (int i = 0; i < 4; ++i) {
+    standing[i] = FingerTravel::standing(grasp[i]);
+    still.fingers[i] = {&standing[i], StageFinger::Role::at_start};
+  }
+  const auto shared = geometry(problem);
+  StageEvaluator eval(*shared, still);
+  const Rational zero(0);
+  return settle_grasp(
+      [&](slong prec) { return prec == kFilterPrecision ? eval.fast_enclosures(zero, zero) : eval.evaluate(zero, zero, prec); },
+      true, options_);
+}
+
+GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGrasp& contacts) const {
+  const auto shared = geometry(problem);
+  bool all_exact = true;
+  for (const Contact& c : contacts) all_exact &= c.exact();
+  // With every contact exact, wrenches with unnormalised normals are rational (MODEL §3), so the
+  // cofactors are exact rationals; so is the distance of two fingers on one edge,
+  // (λ_i − λ_j)²|e|² − 4r². The remaining distances involve square roots: enclosed below.
+  std::array<std::optional<Rational>, 4> exact_cofactor;
+  std::array<std::optional<Rational>, 6> exact_distance;
+  if (all_exact) {
+    std::array<WrenchT<Rational>, 4> w;
+    for (int i = 0; i < 4; ++i) {
+      const RationalPoint c = exact_contact_point(problem.polygon, contacts[i]);
+      const RationalPoint n = exact_inward_normal(problem.polygon, contacts[i]);
+      w[i] = make_wrench(c.x, c.y, n.x, n.y);
+    }
+    for (int k = 0; k < 4; ++k) exact_cofactor[k] = cofactor(w, k);
+    const Rational four_r2 = 4 * squared_radius(problem);
+    for (int q = 0; q < 6; ++q) {
+      const Contact& a = contacts[kFingerPairs[q][0]];
+      const Contact& b = contacts[kFingerPairs[q][1]];
+      if (a.kind == Contact::Kind::segment && b.kind == Contact::Kind::segment && a.index == b.index) {
+        const auto& v0 = problem.polygon.exact_vertex(a.index);
+        const auto& v1 = problem.polygon.exact_vertex((a.index + 1) % problem.polygon.size());
+        const Rational ex = v1.x - v0.x, ey = v1.y - v0.y, dl = a.lambda - b.lambda;
+        exact_distance[q] = dl * dl * (ex * ex + ey * ey) - four_r2;
+      }
+    }
+  }
+  const std::array<FingerTravel, 4> parameters{
+      FingerTravel::standing(contacts[0].parameter), FingerTravel::standing(contacts[1].parameter),
+      FingerTravel::standing(contacts[2].parameter), FingerTravel::standing(contacts[3].parameter)};
+  return settle_grasp(
+      [&](slong prec) {
+        const CertifiedBoundary& b = shared->boundary(prec);
+        std::array<Finger, 4> f;
+        for (int i = 0; i < 4; ++i) {
+          if (contacts[i].exact()) {
+            f[i] = exact_finger(problem, b, contacts[i], prec);
+          } else {
+            const Rational& s = parameters[i].start.exact;
+            f[i].state = b.enclose(s, s, &f[i].segment);
+            f[i].wrench = wrench_of(f[i].state, prec);
+          }
+        }
+        Enclosures e = conditions_of({&f[0], &f[1], &f[2], &f[3]}, *shared, b.radius(), prec, 0x3ffu);
+        for (int k = 0; k < 4; ++k)
+          if (exact_cofactor[k]) e.cofactor[k] = Ball::of(*exact_cofactor[k], prec);
+        for (int q = 0; q < 6; ++q)
+          if (exact_distance[q]) e.distance[q] = Ball::of(*exact_distance[q], prec);
+        return e;
+      },
+      false, options_);
 }
 
 RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& stage) const {

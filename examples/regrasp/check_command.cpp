@@ -116,8 +116,10 @@ json answer(const json& q, const Checker& checker, ProblemCache& cache) {
   const Problem& problem = cache.get(required(q, "polygon"), required(q, "radius"));
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
   if (query == "grasp") {
-    const Grasp g = grasp_from_json(required(q, "grasp"), "grasp");
-    const GraspAnswer a = checker.check_grasp(problem, g);
+    const json& fingers = required(q, "grasp");
+    const GraspAnswer a = has_exact_contacts(fingers)
+                              ? checker.check_contacts(problem, contacts_from_json(fingers, problem.polygon, "grasp"))
+                              : checker.check_grasp(problem, grasp_from_json(fingers, "grasp"));
     out["verdict"] = to_string(a.verdict);
     out["form_closure"] = a.form_closure_decided ? json(a.form_closure) : json();
     out["feasible"] = a.feasible_decided ? json(a.feasible) : json();
@@ -127,6 +129,9 @@ json answer(const json& q, const Checker& checker, ProblemCache& cache) {
     return out;
   }
   const Method method = parse_method(string_field(q, "method", ""), "method");
+  for (const char* field : {"from", "to"})
+    if (has_exact_contacts(required(q, field)))
+      throw InputError(std::string(field) + ": exact contacts are accepted in grasp queries only; give regrasps by parameters");
   const Grasp from = grasp_from_json(required(q, "from"), "from");
   const Grasp to = grasp_from_json(required(q, "to"), "to");
   const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");

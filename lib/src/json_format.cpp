@@ -54,6 +54,42 @@ Grasp grasp_from_json(const nlohmann::json& value, std::string_view what) {
   return g;
 }
 
+bool has_exact_contacts(const nlohmann::json& value) {
+  if (!value.is_array()) return false;
+  for (const auto& v : value)
+    if (v.is_object()) return true;
+  return false;
+}
+
+ContactGrasp contacts_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what) {
+  if (!value.is_array() || value.size() != 4)
+    throw InputError(std::string(what) + ": expected an array of four fingers (parameters or exact contacts)");
+  ContactGrasp g;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& v = value[i];
+    const std::string here = at(what, i);
+    if (!v.is_object()) {
+      g[i] = Contact::at_parameter(FingerParameter::make(rational_from_json(v, here), here));
+      continue;
+    }
+    auto integer = [&](const char* key) -> long {
+      if (!v[key].is_number_integer()) throw InputError(here + "." + key + ": expected an integer index");
+      return static_cast<long>(v[key].get<std::int64_t>());
+    };
+    if (v.contains("edge") && v.contains("lambda") && v.size() == 2) {
+      g[i] = Contact::on_edge(polygon, integer("edge"), rational_from_json(v["lambda"], here + ".lambda"), here);
+    } else if (v.contains("vertex") && v.contains("direction") && v.size() == 2) {
+      const auto& d = v["direction"];
+      if (!d.is_array() || d.size() != 2) throw InputError(here + ".direction: expected [dx, dy]");
+      g[i] = Contact::at_vertex(polygon, integer("vertex"), rational_from_json(d[0], here + ".direction[0]"),
+                                rational_from_json(d[1], here + ".direction[1]"), here);
+    } else {
+      throw InputError(here + ": an exact contact is {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}");
+    }
+  }
+  return g;
+}
+
 std::array<int, 4> permutation_from_json(const nlohmann::json& value, std::string_view what) {
   if (!value.is_array() || value.size() != 4)
     throw InputError(std::string(what) + ": expected an array of the four finger indices 0-3");

@@ -46,10 +46,10 @@ SampledChecker::SampledChecker(double overlap) : overlap_(overlap) {
     throw InputError("overlap: must be in [0, 1), got " + std::to_string(overlap));
 }
 
-GraspAnswer SampledChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
-  std::array<FingerState, 4> f;
-  for (int i = 0; i < 4; ++i) f[i] = problem.boundary.state(grasp[i].value);
-  const StateCheck c = check_state(f, problem.radius);
+namespace {
+
+GraspAnswer grasp_answer(const std::array<FingerState, 4>& f, double radius) {
+  const StateCheck c = check_state(f, radius);
   GraspAnswer a;
   a.verdict = c.form_closure && c.feasible ? Verdict::valid : Verdict::invalid;
   a.form_closure = c.form_closure;
@@ -57,6 +57,42 @@ GraspAnswer SampledChecker::check_grasp(const Problem& problem, const Grasp& gra
   a.failing_cofactor = c.cofactor;
   a.overlapping_pair = c.pair;
   return a;
+}
+
+// A finger state in double from an exact contact.
+FingerState contact_state(const Problem& p, const Contact& c) {
+  if (!c.exact()) return p.boundary.state(c.parameter.value);
+  FingerState st;
+  const std::size_t n = p.polygon.size();
+  Vec2 o;
+  if (c.kind == Contact::Kind::segment) {
+    const Vec2 v = p.polygon.vertex(c.index), w = p.polygon.vertex((c.index + 1) % n);
+    st.contact = v + to_double(c.lambda) * (w - v);
+    o = p.boundary.outward_normal(c.index);
+    st.feature = static_cast<int>(2 * c.index);
+  } else {
+    const Vec2 d{to_double(c.dx), to_double(c.dy)};
+    o = (1 / norm(d)) * d;
+    st.contact = p.polygon.vertex(c.index);
+    st.feature = static_cast<int>((2 * c.index + 2 * n - 1) % (2 * n));
+  }
+  st.normal = {-o.x, -o.y};
+  st.centre = st.contact + p.radius * o;
+  return st;
+}
+
+}  // namespace
+
+GraspAnswer SampledChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
+  std::array<FingerState, 4> f;
+  for (int i = 0; i < 4; ++i) f[i] = problem.boundary.state(grasp[i].value);
+  return grasp_answer(f, problem.radius);
+}
+
+GraspAnswer SampledChecker::check_contacts(const Problem& problem, const ContactGrasp& contacts) const {
+  std::array<FingerState, 4> f;
+  for (int i = 0; i < 4; ++i) f[i] = contact_state(problem, contacts[i]);
+  return grasp_answer(f, problem.radius);
 }
 
 RegraspAnswer SampledChecker::check_stage(const Problem& problem, const Stage& stage) const {

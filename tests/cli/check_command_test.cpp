@@ -133,6 +133,29 @@ TEST(CheckCommand, ExactAnswersTheMixedFileWithCertificatesAndWitnesses) {
   EXPECT_EQ(answered, 4);
 }
 
+TEST(CheckCommand, AcceptsExactContactsInGraspQueries) {
+  const std::string r = R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":"1/10","query":"grasp")";
+  std::string input;
+  input += line(R"("id":"fc",)" + r + R"(,"grasp":[{"edge":0,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  input += line(R"("id":"touch",)" + r + R"(,"grasp":[{"edge":0,"lambda":"1/4"},{"edge":0,"lambda":"3/10"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  input += line(R"("id":"corner",)" + r + R"(,"grasp":[{"vertex":1,"direction":[1,-1]},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
+  input += line(R"("id":"cone",)" + r + R"(,"grasp":[{"vertex":1,"direction":[-1,-1]},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
+  input += line(R"("id":"shape",)" + r + R"(,"grasp":[{"edge":0},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
+  input += line(R"("id":"moving","polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":"1/10","query":"regrasp","method":"parallel","from":[{"edge":0,"lambda":"1/4"},0.3,0.5,0.8],"to":[0.1,0.3,0.5,0.8])");
+  for (const char* backend : {"exact", "sampled"}) {
+    const auto run = run_regrasp(std::string("check --backend ") + backend, input);
+    EXPECT_EQ(run.status, 1);
+    const auto lines = run.lines();
+    ASSERT_EQ(lines.size(), 6u) << run.out;
+    EXPECT_EQ(json::parse(lines[0])["verdict"], "valid") << lines[0];
+    EXPECT_EQ(json::parse(lines[1])["feasible"], false) << lines[1];  // centres exactly 2r apart
+    EXPECT_TRUE(json::parse(lines[2]).contains("verdict")) << lines[2];
+    EXPECT_NE(json::parse(lines[3])["error"].get<std::string>().find("normal cone"), std::string::npos) << lines[3];
+    EXPECT_NE(json::parse(lines[4])["error"].get<std::string>().find("an exact contact is"), std::string::npos) << lines[4];
+    EXPECT_NE(json::parse(lines[5])["error"].get<std::string>().find("grasp queries only"), std::string::npos) << lines[5];
+  }
+}
+
 TEST(CheckCommand, InvalidRegraspsCarryAWitness) {
   // Form closure is lost for t in [1/4, 1/2] (see unit/sampled_checker_test.cpp).
   const std::string query = line(R"("id":"w",)" + std::string(kRectangle) + R"(,"query":"regrasp","method":"parallel","from":)" +

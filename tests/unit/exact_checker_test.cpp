@@ -107,6 +107,84 @@ TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
   expect_rechecks(p, m, checker.check_parallel(p, m), std::nullopt);
 }
 
+// Exact contacts on the rectangle [0,4]×[0,2], r = 1/10 (edges: 0 bottom, 1 right, 2 top going
+// left, 3 left going down): form closure iff (x_b − x_t)(y_r − y_l) < 0.
+class ExactContacts : public ::testing::Test {
+ protected:
+  Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
+  ExactChecker checker;
+  Contact edge(long i, const char* lambda) const { return Contact::on_edge(p.polygon, i, parse_rational(lambda, "l"), "c"); }
+  Contact vertex(long j, long dx, long dy) const { return Contact::at_vertex(p.polygon, j, Rational(dx), Rational(dy), "c"); }
+};
+
+TEST_F(ExactContacts, FormClosureIsDecidedInRationals) {
+  // x_b = 1, y_r = 3/2, x_t = 3, y_l = 1/2: μ ∝ (1, 2, 1, 2), form closure.
+  const GraspAnswer fc = checker.check_contacts(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "1/4"), edge(3, "3/4")});
+  EXPECT_EQ(fc.verdict, Verdict::valid);
+  // x_t = 1 = x_b: μ_2 is exactly zero, which no enclosure could certify.
+  const GraspAnswer zero = checker.check_contacts(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "3/4"), edge(3, "3/4")});
+  EXPECT_EQ(zero.verdict, Verdict::invalid);
+  EXPECT_FALSE(zero.form_closure);
+  EXPECT_EQ(zero.failing_cofactor, 1);
+  EXPECT_TRUE(zero.feasible);
+}
+
+TEST_F(ExactContacts, CentresExactlyTwoRadiiApartOverlap) {
+  // Two fingers on the bottom edge at x = 1 and x = 6/5: centres exactly 2r = 1/5 apart.
+  const GraspAnswer a = checker.check_contacts(p, {edge(0, "1/4"), edge(0, "3/10"), edge(2, "1/4"), edge(3, "3/4")});
+  EXPECT_FALSE(a.feasible);
+  EXPECT_TRUE(a.feasible_decided);
+  EXPECT_EQ(a.overlapping_pair, 0);
+  // A hair further apart they are feasible.
+  const GraspAnswer b = checker.check_contacts(p, {edge(0, "1/4"), edge(0, "3001/10000"), edge(2, "1/4"), edge(3, "3/4")});
+  EXPECT_TRUE(b.feasible);
+}
+
+TEST_F(ExactContacts, AFingerExactlyAtASegmentArcJunction) {
+  // The end of edge 0 (λ = 1) and the start of the arc at vertex 1 (direction o_0 = (0, −1))
+  // are one state: both descriptions give the same, settled answer.
+  const ContactGrasp on_segment{edge(0, "1"), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
+  const ContactGrasp on_arc{vertex(1, 0, -1), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
+  const GraspAnswer a = checker.check_contacts(p, on_segment), b = checker.check_contacts(p, on_arc);
+  EXPECT_NE(a.verdict, Verdict::degenerate);
+  EXPECT_EQ(a.verdict, b.verdict);
+  EXPECT_EQ(a.form_closure, b.form_closure);
+  EXPECT_EQ(a.feasible, b.feasible);
+  // x_b = 4 > x_t = 2 with y_r = 3/2 > y_l = 1: not form closure.
+  EXPECT_FALSE(a.form_closure);
+}
+
+TEST_F(ExactContacts, AgreeWithTheSampledBackendAwayFromDegeneracy) {
+  const sampled::SampledChecker sampled(0.95);
+  const ContactGrasp g{vertex(1, 1, -1), edge(1, "3/4"), edge(2, "3/4"), edge(3, "1/3")};
+  const GraspAnswer e = checker.check_contacts(p, g), s = sampled.check_contacts(p, g);
+  EXPECT_NE(e.verdict, Verdict::degenerate);
+  EXPECT_EQ(e.verdict, s.verdict);
+  EXPECT_EQ(e.form_closure, s.form_closure);
+  EXPECT_EQ(e.feasible, s.feasible);
+  // Parameters and exact contacts mix.
+  const ContactGrasp mixed{edge(0, "1/4"), Contact::at_parameter(test::param(0.4)), edge(2, "1/4"), edge(3, "3/4")};
+  EXPECT_EQ(checker.check_contacts(p, mixed).verdict, sampled.check_contacts(p, mixed).verdict);
+}
+
+TEST_F(ExactContacts, BadContactsAreRefusedWithTheirReason) {
+  auto message = [](auto&& make) -> std::string {
+    try {
+      make();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message([&] { edge(4, "1/2"); }).find("edge 4 does not exist"), std::string::npos);
+  EXPECT_NE(message([&] { edge(0, "3/2"); }).find("lambda 3/2 is outside [0, 1]"), std::string::npos);
+  EXPECT_NE(message([&] { vertex(1, -1, -1); }).find("outside the normal cone of vertex 1"), std::string::npos);
+  EXPECT_NE(message([&] { vertex(1, 0, 0); }).find("has no direction"), std::string::npos);
+  EXPECT_NE(message([&] { vertex(7, 1, 0); }).find("vertex 7 does not exist"), std::string::npos);
+  EXPECT_EQ(message([&] { vertex(1, 1, 0); }), "");   // o_1, the arc's end: inside (closed cone)
+  EXPECT_EQ(message([&] { vertex(1, 0, -1); }), "");  // o_0, the arc's start
+}
+
 TEST(ExactNarrow, ALossShorterThanTheSampleStepIsFoundWhereSamplingMissesIt) {
   // Conformance case pr97 (P-shaped pentagon, sequential order 0,1,3,2): form closure is lost
   // for less than one o = 0.95 step. Sampled says valid; exact finds the failing instant.

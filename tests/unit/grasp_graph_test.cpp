@@ -86,6 +86,7 @@ class RefusingChecker final : public Checker {
   RefusingChecker(const Checker& inner, Grasp refused) : inner_(inner), refused_(std::move(refused)) {}
   std::string name() const override { return "refusing"; }
   GraspAnswer check_grasp(const Problem& p, const Grasp& g) const override { return inner_.check_grasp(p, g); }
+  GraspAnswer check_contacts(const Problem& p, const ContactGrasp& c) const override { return inner_.check_contacts(p, c); }
   RegraspAnswer check_parallel(const Problem& p, const RegraspMotion& m) const override {
     if (m.fingers[0].start.exact == refused_[0].exact) throw InputError("refused on purpose");
     return inner_.check_parallel(p, m);

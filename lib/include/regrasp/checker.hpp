@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "regrasp/contact.hpp"
 #include "regrasp/grasp.hpp"
 #include "regrasp/problem.hpp"
 #include "regrasp/regrasp_motion.hpp"
@@ -100,6 +101,8 @@ class Checker {
   /// "sampled" or "exact": the `backend` field of the program's output.
   virtual std::string name() const = 0;
   virtual GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const = 0;
+  /// A static grasp whose fingers may be given as exact contacts (contact.hpp).
+  virtual GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const = 0;
   virtual RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const = 0;
   virtual RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
                                          const Order& order) const = 0;

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "regrasp/contact.hpp"
 #include "regrasp/convex_polygon.hpp"
 #include "regrasp/grasp.hpp"
 #include "regrasp/rational.hpp"
@@ -24,6 +25,12 @@ std::vector<RationalPoint> polygon_file_from_json(const nlohmann::json& value, s
 
 /// Four finger parameters, each in [0,1).
 Grasp grasp_from_json(const nlohmann::json& value, std::string_view what);
+
+/// Four fingers, each a parameter or an exact contact: {"edge": i, "lambda": λ} or
+/// {"vertex": j, "direction": [dx, dy]} (numbers or exact strings).
+ContactGrasp contacts_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what);
+/// True iff some entry of a four-finger array is an object (an exact contact).
+bool has_exact_contacts(const nlohmann::json& value);
 
 /// Four distinct finger indices 0–3.
 std::array<int, 4> permutation_from_json(const nlohmann::json& value, std::string_view what);

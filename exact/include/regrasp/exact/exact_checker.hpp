@@ -34,6 +34,9 @@ class ExactChecker final : public Checker {
   const ExactOptions& options() const { return options_; }
   std::string name() const override { return "exact"; }
   GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
+  /// Exact contacts are decided in exact rational arithmetic where the data are rational (form
+  /// closure, distances along one edge) and by enclosures where square roots enter.
+  GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const override;
   RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const override;
   RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
                                  const Order& order) const override;

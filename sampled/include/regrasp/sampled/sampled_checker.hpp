@@ -28,6 +28,8 @@ class SampledChecker final : public Checker {
   double overlap() const { return overlap_; }
   std::string name() const override { return "sampled"; }
   GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
+  /// Exact contacts evaluated in double: contact, unit normal and centre from the exact data.
+  GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const override;
   RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const override;
   RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
                                  const Order& order) const override;
