@@ -258,6 +258,19 @@ bool witness_holds(const Problem& problem, const Stage& stage, const Witness& w,
   return pos && neg ? true : fail("the cofactors are not certainly of mixed sign");
 }
 
+bool certainly_invalid_at(const Problem& problem, const Stage& stage, const Rational& t, long prec) {
+  const Boundary b(problem, prec);
+  const Conditions c = conditions(b, stage, t, t, prec);
+  for (const Iv& d : c.distance)
+    if (d.neg() || d.zero()) return true;
+  bool pos = false, neg = false;
+  for (const Iv& m : c.cofactor) {
+    if (m.zero()) return true;
+    pos |= m.pos(), neg |= m.neg();
+  }
+  return pos && neg;
+}
+
 bool certificate_holds(const Problem& problem, const Stage& stage, const CertifiedStage& certified, std::string* why,
                        long prec, int extra_depth) {
   const Boundary b(problem, prec);

@@ -16,6 +16,11 @@ namespace regrasp::test {
 bool witness_holds(const Problem& problem, const Stage& stage, const Witness& witness, std::string* why = nullptr,
                    long precision = 256);
 
+/// True iff the stage's state at t certainly fails (a distance certainly at most 2r, or
+/// cofactors of certainly mixed sign or one exactly zero): the direct high-precision
+/// evaluation the exact backend is compared with.
+bool certainly_invalid_at(const Problem& problem, const Stage& stage, const Rational& t, long precision = 256);
+
 /// True iff the certified ranges tile [0, 1] in order and, on each (subdivided at most
 /// `extra_depth` times where MPFI's enclosures are wider), every cofactor has the certified sign
 /// and every finger distance exceeds 2r.

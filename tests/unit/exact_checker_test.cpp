@@ -207,8 +207,9 @@ TEST(ExactNarrow, ALossShorterThanTheSampleStepIsFoundWhereSamplingMissesIt) {
 }
 
 // Random regrasps between valid grasps of the built-in polygons and a rectangle: every exact
-// answer re-checks independently, and exact agrees with fine sampling where sampling fails
-// (a failing sample is a real state: exact cannot call that motion valid).
+// answer re-checks independently; where a direct MPFI evaluation at t = k/16 finds a state
+// certainly invalid, exact says invalid; and exact agrees with fine sampling where sampling
+// fails (a failing sample is a real state: exact cannot call that motion valid).
 TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
   std::vector<Problem> problems;
   for (const char* name : {"P1", "P2", "P3", "P4"}) {
@@ -223,13 +224,20 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
   for (std::size_t pi = 0; pi < problems.size(); ++pi) {
     const Problem& p = problems[pi];
     Rng rng(100 + pi);
-    const auto grasps = generate_valid_grasps(usual, p, 24, rng, 1000000).grasps;
+    const auto grasps = generate_valid_grasps(usual, p, 61, rng, 1000000).grasps;
     for (std::size_t k = 0; k + 1 < grasps.size(); ++k) {
       for (Interpolation in : {Interpolation::shortest, Interpolation::direct}) {
         const Permutation map = thesis_mapping(grasps[k], grasps[k + 1], in, Method::parallel);
         const RegraspMotion m = RegraspMotion::make(grasps[k], grasps[k + 1], map, in);
         const RegraspAnswer e = exact.check_parallel(p, m);
         expect_rechecks(p, m, e, std::nullopt);
+        if (k % 4 == 0) {
+          for (int j = 0; j <= 16; ++j)
+            if (test::certainly_invalid_at(p, parallel_stage(m), Rational(j, 16))) {
+              EXPECT_EQ(e.verdict, Verdict::invalid) << "pair " << k << " t = " << j << "/16";
+              break;
+            }
+        }
         if (fine.check_parallel(p, m).verdict == Verdict::invalid) {
           EXPECT_NE(e.verdict, Verdict::valid);
         }
@@ -248,7 +256,7 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
       }
     }
   }
-  EXPECT_EQ(cases, 5 * 23 * 2 * 2);
+  EXPECT_EQ(cases, 5 * 60 * 2 * 2);
   EXPECT_GT(valid, 20);
   EXPECT_GT(invalid, 20);
   EXPECT_EQ(degenerate, 0);  // random data is not degenerate
