@@ -9,6 +9,8 @@
 #include <mutex>
 #include <vector>
 
+#include <flint/flint.h>
+
 #include "regrasp/exact/certified_boundary.hpp"
 #include "interval_filter.hpp"
 #include "regrasp/feasibility.hpp"
@@ -319,7 +321,21 @@ Witness make_witness(const Rational& t, const Enclosures& e, const PointJudgemen
 
 }  // namespace
 
+namespace {
+
+// Arb keeps per-thread caches (π, for instance) that FLINT frees only when the thread calls
+// flint_cleanup(); without it every worker thread of a grasp graph leaks them. A thread-local
+// whose destructor runs at thread exit does it for every thread that made an exact decision.
+struct FlintThreadCleanup {
+  ~FlintThreadCleanup() { flint_cleanup(); }
+};
+thread_local FlintThreadCleanup flint_thread_cleanup;
+
+}  // namespace
+
 std::shared_ptr<const ProblemGeometry> ExactChecker::geometry(const Problem& problem) const {
+  // Every exact decision comes through here: make sure this thread's caches are released.
+  (void)&flint_thread_cleanup;
   std::lock_guard lock(cache_mutex_);
   for (const auto& g : cache_)
     if (g->describes(problem)) return g;
