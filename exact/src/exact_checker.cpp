@@ -650,17 +650,4 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
   return answer;
 }
 
-RegraspAnswer ExactChecker::check_parallel(const Problem& problem, const RegraspMotion& motion) const {
-  return check_stage(problem, parallel_stage(motion));
-}
-
-RegraspAnswer ExactChecker::check_sequential(const Problem& problem, const RegraspMotion& motion,
-                                             const Order& order) const {
-  return decide_order(motion, order, [&](const Stage& s) { return check_stage(problem, s); });
-}
-
-SequentialAnswer ExactChecker::check_all_orders(const Problem& problem, const RegraspMotion& motion) const {
-  return decide_all_orders(motion, [&](const Stage& s) { return check_stage(problem, s); });
-}
-
 }  // namespace regrasp::exact

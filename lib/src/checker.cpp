@@ -90,4 +90,17 @@ SequentialAnswer decide_all_orders(const RegraspMotion& motion,
   return out;
 }
 
+RegraspAnswer StagewiseChecker::check_parallel(const Problem& problem, const RegraspMotion& motion) const {
+  return check_stage(problem, parallel_stage(motion));
+}
+
+RegraspAnswer StagewiseChecker::check_sequential(const Problem& problem, const RegraspMotion& motion,
+                                                 const Order& order) const {
+  return decide_order(motion, order, [&](const Stage& s) { return check_stage(problem, s); });
+}
+
+SequentialAnswer StagewiseChecker::check_all_orders(const Problem& problem, const RegraspMotion& motion) const {
+  return decide_all_orders(motion, [&](const Stage& s) { return check_stage(problem, s); });
+}
+
 }  // namespace regrasp

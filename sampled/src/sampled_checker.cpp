@@ -167,17 +167,4 @@ RegraspAnswer SampledChecker::check_stage(const Problem& problem, const Stage& s
   return RegraspAnswer::valid();
 }
 
-RegraspAnswer SampledChecker::check_parallel(const Problem& problem, const RegraspMotion& motion) const {
-  return check_stage(problem, parallel_stage(motion));
-}
-
-RegraspAnswer SampledChecker::check_sequential(const Problem& problem, const RegraspMotion& motion,
-                                               const Order& order) const {
-  return decide_order(motion, order, [&](const Stage& s) { return check_stage(problem, s); });
-}
-
-SequentialAnswer SampledChecker::check_all_orders(const Problem& problem, const RegraspMotion& motion) const {
-  return decide_all_orders(motion, [&](const Stage& s) { return check_stage(problem, s); });
-}
-
 }  // namespace regrasp::sampled

@@ -109,6 +109,19 @@ class Checker {
   virtual SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const = 0;
 };
 
+/// A checker that decides every regrasp stage by stage: a parallel regrasp is one stage, a
+/// sequential one four (MODEL §6), all 24 orders sharing their 32 distinct stages.
+class StagewiseChecker : public Checker {
+ public:
+  /// One stage; a witness or certificate names stage 0.
+  virtual RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const = 0;
+
+  RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const override;
+  RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
+                                 const Order& order) const override;
+  SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const override;
+};
+
 /// Decides a sequential regrasp over all 24 orders from a decision per stage, deciding each of
 /// the 32 distinct stages (moving finger × set already moved) at most once and only when an
 /// order still needs it. `decide(stage)` returns the stage's answer with witness stage index 0.

@@ -27,7 +27,7 @@ struct ExactOptions {
 /// over the whole range exclude zero; a t where two cofactors have certified opposite signs, or
 /// a distance is certified below 2r, is a witness. Ranges narrower than 2^-max_depth that settle
 /// neither way make the answer `degenerate` (a grazing contact, MODEL §8).
-class ExactChecker final : public Checker {
+class ExactChecker final : public StagewiseChecker {
  public:
   explicit ExactChecker(ExactOptions options = {});
 
@@ -37,13 +37,9 @@ class ExactChecker final : public Checker {
   /// Exact contacts are decided in exact rational arithmetic where the data are rational (form
   /// closure, distances along one edge) and by enclosures where square roots enter.
   GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const override;
-  RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const override;
-  RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
-                                 const Order& order) const override;
-  SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const override;
 
   /// One stage, certified; witness and certificate name stage 0.
-  RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const;
+  RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const override;
 
  private:
   /// The cached geometry for `problem` (built on first use; safe from several threads).

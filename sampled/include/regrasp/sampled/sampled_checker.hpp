@@ -20,7 +20,7 @@ std::int64_t sample_intervals(double travel_length, double radius, double overla
 /// closure and feasible. Samples are visited coarse to fine (k with the largest power of two
 /// first) and the check stops at the first failure; the verdict is that of all samples.
 /// It never answers `degenerate`.
-class SampledChecker final : public Checker {
+class SampledChecker final : public StagewiseChecker {
  public:
   /// Throws InputError unless 0 ≤ overlap < 1.
   explicit SampledChecker(double overlap);
@@ -30,13 +30,9 @@ class SampledChecker final : public Checker {
   GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
   /// Exact contacts evaluated in double: contact, unit normal and centre from the exact data.
   GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const override;
-  RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const override;
-  RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
-                                 const Order& order) const override;
-  SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const override;
 
   /// One stage, sampled; a witness names stage 0.
-  RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const;
+  RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const override;
 
  private:
   double overlap_;
