@@ -67,12 +67,15 @@ std::string radius_label(const po::variables_map& vm) {
 
 void add_backend_options(po::options_description& options) {
   options.add_options()
-    ("backend", po::value<std::string>()->default_value("sampled"), "decision backend: sampled (the thesis's) or exact (certified)")
+    ("backend", po::value<std::string>()->default_value("exact"), "decision backend: exact (certified, the default) or sampled (the thesis's, at --overlap)")
     ("overlap", po::value<double>()->default_value(0.95), "sampled backend: sample overlap o in [0,1) (MODEL section 7)");
 }
 
 std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm) {
   const std::string backend = vm["backend"].as<std::string>();
+  // The overlap is checked whichever backend is chosen: a bad value is a mistake either way.
+  if (const double o = vm["overlap"].as<double>(); !(o >= 0 && o < 1))
+    throw UsageError("--overlap: must be in [0, 1), got " + std::to_string(o));
   if (backend == "sampled") {
     try {
       return std::make_unique<sampled::SampledChecker>(vm["overlap"].as<double>());
