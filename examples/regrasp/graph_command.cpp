@@ -32,9 +32,10 @@ int graph_command(int argc, char** argv) {
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t); });
   if (vm->count("edges")) write_file_atomically((*vm)["edges"].as<std::string>(), edge_list_csv(graph));
   nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},
-                        {"backend", checker->name()}, {"overlap", (*vm)["overlap"].as<double>()},
-                        {"seed", settings.seed}, {"interpolation", to_string(settings.options.interpolation)},
+                        {"backend", checker->name()}, {"seed", settings.seed},
+                        {"interpolation", to_string(settings.options.interpolation)},
                         {"mapping", to_string(settings.options.mapping)}};
+  if (checker->name() == "sampled") report["overlap"] = (*vm)["overlap"].as<double>();
   report.update(graph_json(graph));
   if (vm->count("json"))
     std::cout << report.dump(2) << '\n';
