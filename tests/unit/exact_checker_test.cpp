@@ -241,6 +241,11 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
         if (fine.check_parallel(p, m).verdict == Verdict::invalid) {
           EXPECT_NE(e.verdict, Verdict::valid);
         }
+        if (e.verdict == Verdict::valid) {
+          // proofs/exact_valid_implies_sampled_valid.md: every sample is a state of the motion.
+          for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99})
+            EXPECT_EQ(sampled::SampledChecker(o).check_parallel(p, m).verdict, Verdict::valid) << "o = " << o;
+        }
         const Order order = all_permutations()[(k * 7) % 24];
         const RegraspAnswer s = exact.check_sequential(p, m, order);
         expect_rechecks(p, m, s, order);
