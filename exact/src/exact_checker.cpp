@@ -175,6 +175,12 @@ Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeo
   return out;
 }
 
+// The report of a condition (0–3 cofactors, 4–9 pairs) that could not be settled on [t0, t1].
+Degeneracy degeneracy_of(const Enclosures& e, int open, const Rational& t0, const Rational& t1, slong prec) {
+  return Degeneracy{0, to_string(t0), to_string(t1), condition_name(open), static_cast<long>(prec),
+                    open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+}
+
 // Evaluates the conditions of one stage over t-ranges, at a given precision.
 class StageEvaluator {
  public:
@@ -393,8 +399,7 @@ GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, bool filter
       a.verdict = known_invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
       if (a.verdict == Verdict::degenerate) {
         const int open = !a.form_closure_decided ? open_cofactor : 4 + open_pair;
-        a.degeneracy = Degeneracy{0, "0", "0", condition_name(open), static_cast<long>(prec),
-                                  open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+        a.degeneracy = degeneracy_of(e, open, Rational(0), Rational(0), prec);
       }
       return a;
     }
@@ -536,8 +541,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
             open = 4 + q;
             break;
           }
-      answer.degeneracy = Degeneracy{0, to_string(t), to_string(t), condition_name(open), static_cast<long>(prec),
-                                     open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+      answer.degeneracy = degeneracy_of(e, open, t, t, prec);
       return answer;
     }
     // The ends may be in form closure with opposite signs: then some cofactor crosses zero in
@@ -628,8 +632,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
       if (!unsettled) {
         int open = 0;
         while (!(r.open & (1u << open))) ++open;
-        unsettled = Degeneracy{0, to_string(r.t0), to_string(r.t1), condition_name(open), static_cast<long>(prec),
-                               open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+        unsettled = degeneracy_of(e, open, r.t0, r.t1, prec);
       }
       if (evaluations >= options_.max_evaluations) break;
       continue;
