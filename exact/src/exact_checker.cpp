@@ -1,5 +1,6 @@
 #include "regrasp/exact/exact_checker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -303,6 +304,30 @@ PointJudgement judge_point(const Enclosures& e) {
   return j;
 }
 
+// The conditions in `open` that the filter's signs leave unsettled: a cofactor is settled by
+// the stage's sign, a distance by a positive sign.
+unsigned still_open(const FilteredSigns& fs, unsigned open, int sign) {
+  for (int k = 0; k < 4; ++k)
+    if (fs.sign[k] == sign) open &= ~(1u << k);
+  for (int q = 0; q < 6; ++q)
+    if (fs.sign[4 + q] > 0) open &= ~(1u << (4 + q));
+  return open;
+}
+
+// Whether the filter's values at one instant show it failing: a distance certainly at most
+// 2r, or two cofactors certainly of opposite signs, or one exactly zero.
+bool filter_fails(const std::array<Interval, 10>& v) {
+  bool positive = false, negative = false;
+  for (int k = 0; k < 4; ++k) {
+    if (v[k].inf() == 0 && v[k].sup() == 0) return true;
+    positive |= v[k].inf() > 0;
+    negative |= v[k].sup() < 0;
+  }
+  for (int q = 4; q < 10; ++q)
+    if (v[q].sup() <= 0) return true;
+  return positive && negative;
+}
+
 std::string exact_text(const Rational& q) { return to_string(q); }
 
 // The precision reported for what the double-interval filter settled.
@@ -549,37 +574,73 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     if (sign == 0) sign = j.sign;
   }
 
-  // A guide, not a proof: states at t = k/64 in double precision point to where the stage
-  // probably fails; a candidate becomes a witness only when ball arithmetic certifies it. Most
-  // regrasps in a grasp graph are invalid, and this finds their witness without subdividing.
-  constexpr int kGuideSamples = 64;
-  for (int k = 1; k < kGuideSamples; ++k) {
-    const double t = static_cast<double>(k) / kGuideSamples;
-    std::array<FingerState, 4> f;
-    for (int i = 0; i < 4; ++i) f[i] = problem.boundary.state(stage.parameter(i, t));
-    const std::array<Wrench, 4> w{wrench(f[0]), wrench(f[1]), wrench(f[2]), wrench(f[3])};
-    const bool fails = form_closure_failure(signs_of(cofactors(w))) >= 0 ||
-                       overlapping_pair({f[0].centre, f[1].centre, f[2].centre, f[3].centre}, problem.radius) >= 0;
-    if (!fails) continue;
-    PointJudgement j;
-    Enclosures e;
-    const Rational tk(k, kGuideSamples);
-    const slong prec = settle_point(tk, j, e);
-    if (j.failed) return RegraspAnswer::invalid(make_witness(tk, e, j, prec));
-  }
-
+  // Pieces (MODEL §8): the stage is cut where a moving finger passes a junction. A piece whose
+  // structure a lemma covers is decided from its two ends (affine cofactors on segments, one
+  // arc sinusoid); the short spans around the junctions, and pieces no lemma covers, by the
+  // filter's enclosures over the whole span. What stays open is subdivided below.
   struct Range {
     Rational t0, t1;
     int depth;
     unsigned open;  // bits 0–3 cofactors, 4–9 pairs still to certify on this range
   };
-  // Depth-first, left halves first, so certified ranges come out in order. A range that cannot
-  // be settled at the depth limit is recorded and skipped: a witness elsewhere still makes the
-  // answer `invalid`. A range where some cofactor is certified to have the sign opposite to
-  // t = 0 is not searched further: the motion is certainly not valid there (a sign change means
-  // a zero in between), and the witness is to be found where the signs disagree.
-  std::vector<Range> todo{{Rational(0), Rational(1), 0, 0x3ffu}};
-  CertifiedStage certified{0, sign, {}, 0};
+  const IntervalBoundary& fast = shared->fast();
+  struct Span {
+    double t0, t1;
+    bool junction;
+  };
+  std::vector<Span> spans;
+  double at = 0;
+  for (const auto& b : fast.junction_brackets(stage)) {
+    if (b[0] > at) spans.push_back({at, b[0], false});
+    if (b[1] > std::max(at, b[0])) spans.push_back({std::max(at, b[0]), b[1], true});
+    at = std::max(at, b[1]);
+  }
+  if (at < 1) spans.push_back({at, 1.0, false});
+  std::vector<std::array<Rational, 2>> ranges;
+  std::vector<Range> residual;
+  IntervalBoundary::Instant left, right;
+  bool left_known = fast.instant(stage, 0.0, left);
+  for (const Span& span : spans) {
+    const bool right_known = fast.instant(stage, span.t1, right);
+    // An instant the filter shows failing is a candidate witness, certified before use.
+    if (right_known && span.t1 < 1 && filter_fails(right.value)) {
+      PointJudgement j;
+      Enclosures e;
+      const Rational t(span.t1);
+      const slong prec = settle_point(t, j, e);
+      highest = std::max(highest, prec);
+      if (j.failed) return RegraspAnswer::invalid(make_witness(t, e, j, prec));
+    }
+    unsigned open = 0x3ffu;
+    FilteredSigns fs;
+    double candidate = std::nan("");
+    bool known = !span.junction && left_known && right_known &&
+                 fast.piece_signs(stage, left, right, span.t0, span.t1, open, fs, candidate) !=
+                     IntervalBoundary::PieceRule::none;
+    if (!known) known = fast.signs(stage, span.t0, span.t1, open, fs);
+    if (known) open = still_open(fs, open, sign);
+    if (!std::isnan(candidate)) {
+      PointJudgement j;
+      Enclosures e;
+      const Rational t(candidate);
+      const slong prec = settle_point(t, j, e);
+      highest = std::max(highest, prec);
+      if (j.failed) return RegraspAnswer::invalid(make_witness(t, e, j, prec));
+    }
+    if (open == 0)
+      ranges.push_back({Rational(span.t0), Rational(span.t1)});
+    else
+      residual.push_back({Rational(span.t0), Rational(span.t1), 0, open});
+    std::swap(left, right);
+    left_known = right_known;
+  }
+
+  // Depth-first, left halves first. A range that cannot be settled at the depth limit is
+  // recorded and skipped: a witness elsewhere still makes the answer `invalid`. A range where
+  // some cofactor is certified to have the sign opposite to t = 0 is not searched further: the
+  // motion is certainly not valid there (a sign change means a zero in between), and the
+  // witness is to be found where the signs disagree.
+  std::vector<Range> todo(residual.rbegin(), residual.rend());
   std::optional<Degeneracy> unsettled;
   bool flipped = false;
   std::int64_t evaluations = 0;
@@ -594,12 +655,8 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     // The filter first; balls only for what it leaves open.
     FilteredSigns fs;
     if (eval.fast(r.t0, r.t1, r.open, fs)) {
-      for (int k = 0; k < 4; ++k) {
-        if ((r.open & (1u << k)) && fs.sign[k] == sign) r.open &= ~(1u << k);
-        opposite |= (r.open & (1u << k)) && fs.sign[k] == -sign;
-      }
-      for (int q = 0; q < 6; ++q)
-        if ((r.open & (1u << (4 + q))) && fs.sign[4 + q] > 0) r.open &= ~(1u << (4 + q));
+      for (int k = 0; k < 4; ++k) opposite |= (r.open & (1u << k)) && fs.sign[k] == -sign;
+      r.open = still_open(fs, r.open, sign);
     }
     Enclosures e;
     if (r.open != 0 && !opposite) {
@@ -612,12 +669,11 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
         if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));
     }
     if (r.open == 0) {
-      certified.ranges.push_back({to_string(r.t0), to_string(r.t1)});
+      ranges.push_back({r.t0, r.t1});
       continue;
     }
     const Rational mid = (r.t0 + r.t1) / 2;
-    // Midpoints of the first levels are guide points, already tried above.
-    if ((1 << (r.depth + 1)) > kGuideSamples) {
+    {
       PointJudgement j;
       Enclosures em;
       const slong mprec = settle_point(mid, j, em);
@@ -647,7 +703,10 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
                                                static_cast<long>(highest), "", std::nullopt};
     return answer;
   }
-  certified.precision = static_cast<long>(highest);
+  std::sort(ranges.begin(), ranges.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
+  CertifiedStage certified{0, sign, {}, static_cast<long>(highest)};
+  certified.ranges.reserve(ranges.size());
+  for (const auto& r : ranges) certified.ranges.push_back({to_string(r[0]), to_string(r[1])});
   answer.verdict = Verdict::valid;
   answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
   return answer;

@@ -1,5 +1,6 @@
 #include "interval_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "regrasp/feasibility.hpp"
@@ -88,10 +89,12 @@ IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
   }
 }
 
-bool IntervalBoundary::enclose(Interval parameter, Finger& out) const {
+bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) const {
   const Interval position = parameter * length_;
   bool any = false;
-  for (const Feature& f : features_) {
+  int met = 0, which = -1;
+  for (std::size_t m = 0; m < features_.size(); ++m) {
+    const Feature& f = features_[m];
     if (position.inf() > f.end_upper || position.sup() < f.start_lower) continue;
     const Interval raw = position - f.start;
     const double lo = std::max(raw.inf(), 0.0), hi = std::min(raw.sup(), f.length.sup());
@@ -112,6 +115,8 @@ bool IntervalBoundary::enclose(Interval parameter, Finger& out) const {
       here.normal = {-u.x, -u.y};
       here.centre = {f.vertex.x + radius_ * u.x, f.vertex.y + radius_ * u.y};
     }
+    ++met;
+    which = static_cast<int>(m);
     if (!any) {
       out = here;
       any = true;
@@ -121,16 +126,20 @@ bool IntervalBoundary::enclose(Interval parameter, Finger& out) const {
       out.centre = {join(out.centre.x, here.centre.x), join(out.centre.y, here.centre.y)};
     }
   }
+  // Only one feature can hold the position: the true position, which lies on some feature,
+  // lies on this one (its closed extent).
+  if (feature) *feature = met == 1 ? which : -1;
   return any;
 }
 
-bool IntervalBoundary::finger(const StageFinger& f, double t0, double t1, Finger& out) const {
+bool IntervalBoundary::finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature) const {
   // The parameter's double is within an ulp of the exact value; so is δ's.
   const Interval a = widen(f.start().value);
-  if (!f.moves()) return enclose(a, out);
+  if (feature) *feature = -1;
+  if (!f.moves()) return enclose(a, out, feature);
   const Interval u = a + Interval(t0, t1) * widen(f.delta_value());
   // Split where the range leaves [0, 1] (a finger crosses the origin at most once, |δ| < 1).
-  if (u.inf() >= 0 && u.sup() <= 1) return enclose(u, out);
+  if (u.inf() >= 0 && u.sup() <= 1) return enclose(u, out, feature);
   Finger first, second;
   bool ok;
   // Shifted ends are computed as intervals, so that each bound is rounded outward.
@@ -153,11 +162,11 @@ bool IntervalBoundary::enclose_parameters(double lo, double hi, Finger& out) con
   return enclose(Interval(lo, hi), out);
 }
 
-bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out) const {
-  CGAL::Protect_FPU_rounding<true> upward;
-  std::array<Finger, 4> f;
-  for (int i = 0; i < 4; ++i)
-    if (!finger(stage.fingers[i], t0, t1, f[i])) return false;
+namespace {
+
+// The ten conditions from four fingers' enclosures (MODEL §3–§4); upward rounding required.
+void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, unsigned wanted,
+                FilteredSigns& out) {
   struct W {
     Interval fx, fy, torque;
   };
@@ -176,7 +185,7 @@ bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned 
     out.value[k] = v;
     out.sign[k] = sign_of(v);
   }
-  const Interval four_r2 = Interval(4) * radius_ * radius_;
+  const Interval four_r2 = Interval(4) * radius * radius;
   for (int q = 0; q < 6; ++q) {
     out.sign[4 + q] = 0;
     if (!(wanted & (1u << (4 + q)))) continue;
@@ -185,7 +194,134 @@ bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned 
     out.value[4 + q] = dx * dx + dy * dy - four_r2;
     out.sign[4 + q] = sign_of(out.value[4 + q]);
   }
+}
+
+}  // namespace
+
+bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  std::array<Finger, 4> f;
+  for (int i = 0; i < 4; ++i)
+    if (!finger(stage.fingers[i], t0, t1, f[i])) return false;
+  conditions(f, radius_, wanted, out);
   return true;
+}
+
+bool IntervalBoundary::instant(const Stage& stage, double t, Instant& out) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  for (int i = 0; i < 4; ++i)
+    if (!finger(stage.fingers[i], t, t, out.finger[i], &out.feature[i])) return false;
+  FilteredSigns fs;
+  conditions(out.finger, radius_, 0x3ffu, fs);
+  out.value = fs.value;
+  return true;
+}
+
+std::vector<std::array<double, 2>> IntervalBoundary::junction_brackets(const Stage& stage) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  // Margin around each crossing's enclosure, so that an instant outside every bracket is
+  // located on one feature despite the width of its own enclosure (a few ulps of L).
+  constexpr double kMargin = 1e-12;
+  std::vector<std::array<double, 2>> out;
+  for (const StageFinger& f : stage.fingers) {
+    if (!f.moves()) continue;
+    const Interval a = widen(f.start().value), d = widen(f.delta_value());
+    // s(t) = a + tδ ∈ (−1/2, 3/2): the junctions at σ_m + k, k ∈ {−1, 0, 1}, with σ_m = start_m / L.
+    for (const Feature& g : features_) {
+      const Interval sigma = g.start / length_;
+      for (int k = -1; k <= 1; ++k) {
+        const Interval t = (sigma + Interval(k) - a) / d;
+        if (t.sup() < 0 || t.inf() > 1) continue;
+        out.push_back({std::max(0.0, t.inf() - kMargin), std::min(1.0, t.sup() + kMargin)});
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  std::vector<std::array<double, 2>> merged;
+  for (const auto& b : out) {
+    if (!merged.empty() && b[0] <= merged.back()[1])
+      merged.back()[1] = std::max(merged.back()[1], b[1]);
+    else
+      merged.push_back(b);
+  }
+  return merged;
+}
+
+IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, const Instant& a, const Instant& b,
+                                                          double t0, double t1, unsigned wanted, FilteredSigns& out,
+                                                          double& candidate) const {
+  candidate = std::nan("");
+  int movers = 0, arc_mover = -1;
+  for (int i = 0; i < 4; ++i) {
+    if (!stage.fingers[i].moves()) continue;
+    ++movers;
+    // The motion is monotone in arc length: both ends on one (closed) feature keep every
+    // instant between them there.
+    if (a.feature[i] < 0 || a.feature[i] != b.feature[i]) return PieceRule::none;
+    if (!features_[a.feature[i]].segment) arc_mover = i;
+  }
+  const PieceRule rule = arc_mover < 0 ? PieceRule::affine : movers == 1 ? PieceRule::sinusoid : PieceRule::none;
+  if (rule == PieceRule::none) return rule;
+  CGAL::Protect_FPU_rounding<true> upward;
+  // Cofactors: affine in t (proofs/affine_cofactors.md) or a sinusoid over less than π of arc
+  // angle (proofs/arc_sinusoid.md); in both, equal strict signs at the ends hold throughout.
+  for (int k = 0; k < 4; ++k) {
+    const int sa = sign_of(a.value[k]);
+    out.sign[k] = (wanted & (1u << k)) && sa == sign_of(b.value[k]) ? sa : 0;
+  }
+  const Interval four_r2 = Interval(4) * radius_ * radius_;
+  auto minus = [](const Point& p, const Point& q) { return Point{p.x - q.x, p.y - q.y}; };
+  auto dot = [](const Point& p, const Point& q) { return p.x * q.x + p.y * q.y; };
+  auto cross = [](const Point& p, const Point& q) { return p.x * q.y - p.y * q.x; };
+  for (int q = 0; q < 6; ++q) {
+    out.sign[4 + q] = 0;
+    if (!(wanted & (1u << (4 + q)))) continue;
+    const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
+    const bool ends_apart = a.value[4 + q].inf() > 0 && b.value[4 + q].inf() > 0;
+    if (!ends_apart) continue;
+    const bool mi = stage.fingers[i].moves(), mj = stage.fingers[j].moves();
+    if (!mi && !mj) {
+      out.sign[4 + q] = 1;  // neither moves: the distance is constant
+      continue;
+    }
+    if (rule == PieceRule::affine) {
+      // Δ(t) = c_i − c_j is affine in t; |Δ|² is smallest at an end or at the foot of the
+      // perpendicular from the origin to the line of Δ, which bounds it from below.
+      const Point da = minus(a.finger[i].centre, a.finger[j].centre);
+      const Point db = minus(b.finger[i].centre, b.finger[j].centre);
+      const Point d = minus(db, da);
+      const Interval along_a = dot(da, d), along_b = dot(db, d), dd = dot(d, d);
+      if (along_a.inf() >= 0 || along_b.sup() <= 0) {
+        out.sign[4 + q] = 1;
+        continue;
+      }
+      if (!(dd.inf() > 0)) continue;
+      const Interval c = cross(da, d);
+      const Interval perpendicular = c * c / dd - four_r2;
+      if (perpendicular.inf() > 0) {
+        out.sign[4 + q] = 1;
+      } else if (perpendicular.sup() < 0) {
+        const double s = std::clamp(CGAL::to_double(-along_a / dd), 0.0, 1.0);
+        candidate = t0 + s * (t1 - t0);
+      }
+    } else {
+      // One finger m moves on the arc around v; the other stands with centre p. The centre
+      // v + r u is nearest p where u points along −w, w = v − p: |w + r u| > 2r there iff
+      // |w| > 3r. If −w is outside the cone the arc sweeps, the nearest point is an end.
+      const int m = mi ? i : j, other = mi ? j : i;
+      const Point& v = features_[a.feature[m]].vertex;
+      const Point w = minus(v, a.finger[other].centre);
+      const Point x{-w.x, -w.y};
+      const Point ua{-a.finger[m].normal.x, -a.finger[m].normal.y};
+      const Point ub{-b.finger[m].normal.x, -b.finger[m].normal.y};
+      const bool ccw = stage.fingers[m].delta_value() > 0;
+      const Point& from = ccw ? ua : ub;
+      const Point& to = ccw ? ub : ua;
+      const bool outside = cross(from, x).sup() < 0 || cross(x, to).sup() < 0;
+      if (outside || (CGAL::sqrt(dot(w, w)) - Interval(3) * radius_).inf() > 0) out.sign[4 + q] = 1;
+    }
+  }
+  return rule;
 }
 
 }  // namespace regrasp::exact

@@ -42,6 +42,36 @@ class IntervalBoundary {
   /// Sets and restores the rounding mode itself.
   bool enclose_parameters(double lo, double hi, Finger& out) const;
 
+  /// One instant of a stage: every finger's state, the feature it is certainly on (an index
+  /// into the boundary's 2n features; −1 when it may be at or beyond a junction) and the ten
+  /// conditions (0–3 cofactors, 4–9 the pairs' |c_i − c_j|² − 4r²).
+  struct Instant {
+    std::array<Finger, 4> finger;
+    std::array<int, 4> feature{-1, -1, -1, -1};
+    std::array<Interval, 10> value;
+  };
+  /// The stage at the exact double t ∈ [0, 1]; false when it could not be enclosed. Sets and
+  /// restores the rounding mode itself.
+  bool instant(const Stage& stage, double t, Instant& out) const;
+
+  /// Where the stage's moving fingers pass from one feature to the next (the origin included):
+  /// disjoint, sorted t-ranges ⊂ [0, 1], each holding one or more crossings, with every t outside
+  /// them certainly away from every crossing. Between two brackets every finger stays on one
+  /// feature (a piece, MODEL §8).
+  std::vector<std::array<double, 2>> junction_brackets(const Stage& stage) const;
+
+  /// Which lemma settled a piece (proofs/affine_cofactors.md, proofs/arc_sinusoid.md).
+  enum class PieceRule { none, affine, sinusoid };
+  /// The signs over the piece [t0, t1] from its two ends alone, where MODEL §8's structure
+  /// allows: when every moving finger is on a segment, each cofactor is affine in t (the ends'
+  /// signs decide) and each distance quadratic (decided by its ends and its vertex); when one
+  /// finger moves, on an arc, each cofactor is A cos φ + B sin φ over an angle range shorter than
+  /// π (the ends' signs decide) and its distances to the standing fingers are decided by the
+  /// nearest point of the arc. `none` when neither applies (nothing is set). `candidate` is set
+  /// to an instant where a distance probably falls below 2r inside the piece, else to NaN.
+  PieceRule piece_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, unsigned wanted,
+                        FilteredSigns& out, double& candidate) const;
+
  private:
   struct Feature {
     bool segment;
@@ -49,8 +79,8 @@ class IntervalBoundary {
     Interval start, length;
     double start_lower, end_upper;
   };
-  bool enclose(Interval parameter, Finger& out) const;
-  bool finger(const StageFinger& f, double t0, double t1, Finger& out) const;
+  bool enclose(Interval parameter, Finger& out, int* feature = nullptr) const;
+  bool finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature = nullptr) const;
 
   std::vector<Feature> features_;
   Interval radius_, length_;
