@@ -182,33 +182,45 @@ Degeneracy degeneracy_of(const Enclosures& e, int open, const Rational& t0, cons
                     open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
 }
 
+// The doubles just below and above q (equal when q is a double). Ranges handed to the filter
+// are widened outward to them, which only weakens what it certifies.
+std::array<double, 2> outward_doubles(const Rational& q) {
+  const double d = to_double(q);
+  const int c = cmp(q, Rational(d));
+  if (c == 0) return {d, d};
+  return c < 0 ? std::array<double, 2>{std::nextafter(d, -HUGE_VAL), d}
+               : std::array<double, 2>{d, std::nextafter(d, HUGE_VAL)};
+}
+
+// The filter's values as balls (exact conversions of the interval ends), for a witness's
+// enclosure; values it could not enclose become indeterminate.
+Enclosures enclosures_of(const std::array<Interval, 10>& v) {
+  Enclosures e;
+  for (int c = 0; c < 10; ++c) {
+    const double lo = v[c].inf(), hi = v[c].sup();
+    Ball b;
+    if (std::isfinite(lo) && std::isfinite(hi) && lo <= hi)
+      b = Ball::between(lo, hi);
+    else
+      arb_indeterminate(b.get());
+    (c < 4 ? e.cofactor[c] : e.distance[c - 4]) = std::move(b);
+  }
+  return e;
+}
+
 // Evaluates the conditions of one stage over t-ranges, at a given precision.
 class StageEvaluator {
  public:
   StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
 
-  /// The filter's signs over [t0, t1] (dyadic, exact as doubles); false if it could not run.
+  /// The filter's signs over [t0, t1]; false if it could not run.
   bool fast(const Rational& t0, const Rational& t1, unsigned wanted, FilteredSigns& out) const {
-    return geometry_.fast().signs(stage_, to_double(t0), to_double(t1), wanted, out);
+    return geometry_.fast().signs(stage_, outward_doubles(t0)[0], outward_doubles(t1)[1], wanted, out);
   }
-
-  /// The filter's enclosures as balls (exact conversions of the interval ends), so that one
-  /// judgement serves both; conditions it could not enclose are indeterminate.
-  Enclosures fast_enclosures(const Rational& t0, const Rational& t1) const {
-    FilteredSigns fs;
-    const bool ok = fast(t0, t1, 0x3ffu, fs);
-    Enclosures e;
-    Ball unknown;
-    arb_indeterminate(unknown.get());
-    for (int c = 0; c < 10; ++c) {
-      const double lo = fs.value[c].inf(), hi = fs.value[c].sup();
-      Ball b = ok && std::isfinite(lo) && std::isfinite(hi) && lo <= hi ? Ball::between(lo, hi) : unknown;
-      if (c < 4)
-        e.cofactor[c] = std::move(b);
-      else
-        e.distance[c - 4] = std::move(b);
-    }
-    return e;
+  /// The filter's values at t; false if it could not run.
+  bool instant(const Rational& t, IntervalBoundary::Instant& out) const {
+    const auto d = outward_doubles(t);
+    return geometry_.fast().instant(stage_, d[0], d[1], out);
   }
 
   /// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) over [t0, t1]; the others are
@@ -267,34 +279,58 @@ struct PointJudgement {
   int sign = 0;      // the common cofactor sign when settled
 };
 
-PointJudgement judge_point(const Enclosures& e) {
+// What an enclosure certifies about one condition's sign.
+enum class Sign : signed char { negative = -1, zero = 0, positive = 1, open = 2 };
+using Signs = std::array<Sign, 10>;  // 0–3 cofactors, 4–9 pairs
+
+Sign sign_of(const Ball& b) {
+  return b.exactly_zero() ? Sign::zero : b.positive() ? Sign::positive : b.negative() ? Sign::negative : Sign::open;
+}
+// An interval [0, 0] certifies a zero as a zero-radius ball does: every input in the input
+// intervals gives zero.
+Sign sign_of(const Interval& v) {
+  return v.inf() > 0 ? Sign::positive : v.sup() < 0 ? Sign::negative
+         : v.inf() == 0 && v.sup() == 0 ? Sign::zero : Sign::open;
+}
+Signs signs_of(const Enclosures& e) {
+  Signs s;
+  for (int k = 0; k < 4; ++k) s[k] = sign_of(e.cofactor[k]);
+  for (int q = 0; q < 6; ++q) s[4 + q] = sign_of(e.distance[q]);
+  return s;
+}
+Signs signs_of(const std::array<Interval, 10>& v) {
+  Signs s;
+  for (int c = 0; c < 10; ++c) s[c] = sign_of(v[c]);
+  return s;
+}
+
+PointJudgement judge(const Signs& s) {
   PointJudgement j;
-  int pos = -1, negc = -1;
+  int pos = -1, negc = -1, positives = 0, negatives = 0;
   bool open = false;
   for (int k = 0; k < 4; ++k) {
-    if (e.cofactor[k].exactly_zero()) {
+    if (s[k] == Sign::zero) {
       // A certified zero cofactor: not form closure (MODEL §3).
       j.failed = true;
       j.failing = k;
       return j;
     }
-    const int s = e.cofactor[k].sign();
-    if (s > 0 && pos < 0) pos = k;
-    if (s < 0 && negc < 0) negc = k;
-    open |= s == 0;
+    if (s[k] == Sign::positive && pos < 0) pos = k;
+    if (s[k] == Sign::negative && negc < 0) negc = k;
+    positives += s[k] == Sign::positive;
+    negatives += s[k] == Sign::negative;
+    open |= s[k] == Sign::open;
   }
-  for (int q = 0; q < 6; ++q) {
-    if (e.distance[q].negative() || e.distance[q].exactly_zero()) {
+  for (int q = 4; q < 10; ++q) {
+    if (s[q] == Sign::negative || s[q] == Sign::zero) {
       j.failed = true;
-      j.failing = 4 + q;
+      j.failing = q;
       return j;
     }
-    open |= !e.distance[q].positive();
+    open |= s[q] == Sign::open;
   }
   if (pos >= 0 && negc >= 0) {
     // Two certified opposite signs: not form closure. Name the minority (or the later) one.
-    int positives = 0, negatives = 0;
-    for (int k = 0; k < 4; ++k) positives += e.cofactor[k].positive(), negatives += e.cofactor[k].negative();
     j.failed = true;
     j.failing = positives < negatives ? pos : negc;
     return j;
@@ -302,6 +338,40 @@ PointJudgement judge_point(const Enclosures& e) {
   j.settled = !open;
   j.sign = pos >= 0 ? 1 : -1;
   return j;
+}
+
+PointJudgement judge_point(const Enclosures& e) { return judge(signs_of(e)); }
+
+// The answer for a static state from what its enclosures certify; `settled` when both form
+// closure and feasibility are known (the verdict may be known earlier, but the answer reports
+// both). `open` is set to a condition left open.
+GraspAnswer grasp_answer(const Signs& s, bool& settled, int& open) {
+  int positive = 0, negative = 0, zero_cofactor = -1, open_cofactor = -1;
+  for (int k = 0; k < 4; ++k) {
+    if (s[k] == Sign::zero && zero_cofactor < 0) zero_cofactor = k;
+    positive += s[k] == Sign::positive;
+    negative += s[k] == Sign::negative;
+    if (s[k] == Sign::open && open_cofactor < 0) open_cofactor = k;
+  }
+  int overlap = -1, open_pair = -1;
+  for (int q = 0; q < 6; ++q) {
+    const Sign d = s[4 + q];
+    if ((d == Sign::negative || d == Sign::zero) && overlap < 0) overlap = q;
+    if (d == Sign::open && open_pair < 0) open_pair = q;
+  }
+  GraspAnswer a;
+  const bool mixed = positive > 0 && negative > 0;
+  a.form_closure = positive == 4 || negative == 4;
+  a.form_closure_decided = a.form_closure || zero_cofactor >= 0 || mixed;
+  a.feasible = overlap < 0 && open_pair < 0;
+  a.feasible_decided = a.feasible || overlap >= 0;
+  if (a.form_closure_decided && !a.form_closure) a.failing_cofactor = zero_cofactor >= 0 ? zero_cofactor : judge(s).failing;
+  if (overlap >= 0) a.overlapping_pair = overlap;
+  const bool known_invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
+  settled = a.form_closure_decided && a.feasible_decided;
+  a.verdict = known_invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
+  open = !a.form_closure_decided ? open_cofactor : 4 + open_pair;
+  return a;
 }
 
 // The conditions in `open` that the filter's signs leave unsettled: a cofactor is settled by
@@ -384,48 +454,16 @@ ExactChecker::ExactChecker(ExactOptions options) : options_(options) {
 
 namespace {
 
-// Settles a static state from its enclosures at rising precision (`at(kFilterPrecision)` is the
-// filter's, when there is one): until both conditions are known, or the highest precision. The
-// verdict may be known earlier, but the answer reports both.
-GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, bool filter, const ExactOptions& options) {
-  for (slong prec = filter ? kFilterPrecision : options.start_precision;;
-       prec = prec == kFilterPrecision ? options.start_precision : prec * 2) {
+// Settles a static state from its enclosures at rising precision, until both conditions are
+// known or the highest precision.
+GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, const ExactOptions& options) {
+  for (slong prec = options.start_precision;; prec *= 2) {
     const Enclosures e = at(prec);
-    int positive = 0, negative = 0, zero_cofactor = -1, open_cofactor = -1;
-    for (int k = 0; k < 4; ++k) {
-      if (e.cofactor[k].exactly_zero()) {
-        if (zero_cofactor < 0) zero_cofactor = k;
-      } else if (e.cofactor[k].positive()) {
-        ++positive;
-      } else if (e.cofactor[k].negative()) {
-        ++negative;
-      } else if (open_cofactor < 0) {
-        open_cofactor = k;
-      }
-    }
-    int overlap = -1, open_pair = -1;
-    for (int q = 0; q < 6; ++q) {
-      if ((e.distance[q].negative() || e.distance[q].exactly_zero()) && overlap < 0) overlap = q;
-      if (!e.distance[q].positive() && !e.distance[q].negative() && !e.distance[q].exactly_zero() && open_pair < 0)
-        open_pair = q;
-    }
-    GraspAnswer a;
-    const bool mixed = positive > 0 && negative > 0;
-    a.form_closure = positive == 4 || negative == 4;
-    a.form_closure_decided = a.form_closure || zero_cofactor >= 0 || mixed;
-    a.feasible = overlap < 0 && open_pair < 0;
-    a.feasible_decided = a.feasible || overlap >= 0;
-    if (a.form_closure_decided && !a.form_closure)
-      a.failing_cofactor = zero_cofactor >= 0 ? zero_cofactor : judge_point(e).failing;
-    if (overlap >= 0) a.overlapping_pair = overlap;
-    const bool known_invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
-    const bool settled = a.form_closure_decided && a.feasible_decided;
+    bool settled = false;
+    int open = -1;
+    GraspAnswer a = grasp_answer(signs_of(e), settled, open);
     if (settled || prec * 2 > options.max_precision) {
-      a.verdict = known_invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
-      if (a.verdict == Verdict::degenerate) {
-        const int open = !a.form_closure_decided ? open_cofactor : 4 + open_pair;
-        a.degeneracy = degeneracy_of(e, open, Rational(0), Rational(0), prec);
-      }
+      if (a.verdict == Verdict::degenerate) a.degeneracy = degeneracy_of(e, open, Rational(0), Rational(0), prec);
       return a;
     }
   }
@@ -462,18 +500,24 @@ Rational squared_radius(const Problem& p) {
 }  // namespace
 
 GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
+  const auto shared = geometry(problem);
+  // The filter first (most grasps are settled in double intervals), balls for the rest.
+  IntervalBoundary::Instant filtered;
+  if (shared->fast().grasp({grasp[0].value, grasp[1].value, grasp[2].value, grasp[3].value}, filtered)) {
+    bool settled = false;
+    int open = -1;
+    GraspAnswer a = grasp_answer(signs_of(filtered.value), settled, open);
+    if (settled) return a;
+  }
   Stage still;
   std::array<FingerTravel, 4> standing;
   for (int i = 0; i < 4; ++i) {
     standing[i] = FingerTravel::standing(grasp[i]);
     still.fingers[i] = {&standing[i], StageFinger::Role::at_start};
   }
-  const auto shared = geometry(problem);
   StageEvaluator eval(*shared, still);
   const Rational zero(0);
-  return settle_grasp(
-      [&](slong prec) { return prec == kFilterPrecision ? eval.fast_enclosures(zero, zero) : eval.evaluate(zero, zero, prec); },
-      true, options_);
+  return settle_grasp([&](slong prec) { return eval.evaluate(zero, zero, prec); }, options_);
 }
 
 GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGrasp& contacts) const {
@@ -528,7 +572,7 @@ GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGr
           if (exact_distance[q]) e.distance[q] = Ball::of(*exact_distance[q], prec);
         return e;
       },
-      false, options_);
+      options_);
 }
 
 RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& stage) const {
@@ -538,9 +582,12 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
   // A state is settled by the double-interval filter when it can (precision 53), else by balls
   // at rising precision.
   auto settle_point = [&](const Rational& t, PointJudgement& j, Enclosures& e) -> slong {
-    e = eval.fast_enclosures(t, t);
-    j = judge_point(e);
-    if (j.failed || j.settled) return kFilterPrecision;
+    IntervalBoundary::Instant filtered;
+    if (eval.instant(t, filtered)) {
+      j = judge(signs_of(filtered.value));
+      if (j.failed) e = enclosures_of(filtered.value);
+      if (j.failed || j.settled) return kFilterPrecision;
+    }
     for (slong prec = options_.start_precision;; prec *= 2) {
       e = eval.evaluate(t, t, prec);
       j = judge_point(e);
@@ -599,9 +646,9 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
   std::vector<std::array<Rational, 2>> ranges;
   std::vector<Range> residual;
   IntervalBoundary::Instant left, right;
-  bool left_known = fast.instant(stage, 0.0, left);
+  bool left_known = fast.instant(stage, 0.0, 0.0, left);
   for (const Span& span : spans) {
-    const bool right_known = fast.instant(stage, span.t1, right);
+    const bool right_known = fast.instant(stage, span.t1, span.t1, right);
     // An instant the filter shows failing is a candidate witness, certified before use.
     if (right_known && span.t1 < 1 && filter_fails(right.value)) {
       PointJudgement j;

@@ -13,8 +13,11 @@ Interval join(const Interval& a, const Interval& b) {
   return Interval(std::min(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
 }
 int sign_of(const Interval& v) { return v.inf() > 0 ? 1 : v.sup() < 0 ? -1 : 0; }
+// [v − e, v + e] with e at least one ulp of v (|v| ≤ 2 here), rounded outward. Must run with
+// upward rounding.
 Interval widen(double v) {
-  return Interval(std::nextafter(v, -HUGE_VAL), std::nextafter(v, HUGE_VAL));
+  const double e = std::fabs(v) * 0x1p-52 + 0x1p-1022;
+  return Interval(-(-v + e), v + e);
 }
 
 // π lies strictly between these neighbouring doubles, π/2 between their halves.
@@ -24,12 +27,26 @@ const double kHalfPiLower = 1.5707963267948966, kHalfPiUpper = 1.570796326794896
 // cos and sin at a thin interval x with |x| ≤ 1.6, by Taylor series in interval arithmetic:
 // cos to x^22, sin to x^23, each with its Lagrange remainder (|R| ≤ m^24/24! resp. m^25/25!,
 // m = max|x|, below 1e-19 here). Must run with upward rounding (inside the caller's guard).
+struct TaylorReciprocals {
+  // 1 / ((2k−1)·2k) and 1 / (2k·(2k+1)) for k = 1…11, enclosed once (with upward rounding,
+  // as Interval division needs).
+  std::array<Interval, 12> cos_term, sin_term;
+  TaylorReciprocals() {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (int k = 1; k <= 11; ++k) {
+      cos_term[k] = Interval(1) / Interval(static_cast<double>((2 * k - 1) * (2 * k)));
+      sin_term[k] = Interval(1) / Interval(static_cast<double>((2 * k) * (2 * k + 1)));
+    }
+  }
+};
+
 void taylor_sin_cos(const Interval& x, Interval& s, Interval& c) {
+  static const TaylorReciprocals reciprocal;
   const Interval x2 = x * x;
   Interval cs(1), sn(1);
   for (int k = 11; k >= 1; --k) {
-    cs = Interval(1) - x2 / Interval(static_cast<double>((2 * k - 1) * (2 * k))) * cs;
-    sn = Interval(1) - x2 / Interval(static_cast<double>((2 * k) * (2 * k + 1))) * sn;
+    cs = Interval(1) - x2 * reciprocal.cos_term[k] * cs;
+    sn = Interval(1) - x2 * reciprocal.sin_term[k] * sn;
   }
   const double m = std::max(std::fabs(x.inf()), std::fabs(x.sup()));
   double rc = 1;
@@ -87,15 +104,23 @@ IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
     if (f.segment) g.outward = {outward(f.outward.x), outward(f.outward.y)};
     features_.push_back(g);
   }
+  CGAL::Protect_FPU_rounding<true> upward;
+  for (const Feature& f : features_) {
+    ends_.push_back(f.end_upper);
+    sigma_.push_back(f.start / length_);
+  }
 }
 
 bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) const {
   const Interval position = parameter * length_;
   bool any = false;
   int met = 0, which = -1;
-  for (std::size_t m = 0; m < features_.size(); ++m) {
+  // Features lie in order along [0, L]: start at the first that may reach the position.
+  const std::size_t first = std::lower_bound(ends_.begin(), ends_.end(), position.inf()) - ends_.begin();
+  for (std::size_t m = first; m < features_.size(); ++m) {
     const Feature& f = features_[m];
-    if (position.inf() > f.end_upper || position.sup() < f.start_lower) continue;
+    if (position.sup() < f.start_lower) break;
+    if (position.inf() > f.end_upper) continue;
     const Interval raw = position - f.start;
     const double lo = std::max(raw.inf(), 0.0), hi = std::min(raw.sup(), f.length.sup());
     if (!(lo <= hi)) continue;
@@ -207,10 +232,20 @@ bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned 
   return true;
 }
 
-bool IntervalBoundary::instant(const Stage& stage, double t, Instant& out) const {
+bool IntervalBoundary::instant(const Stage& stage, double t_lo, double t_hi, Instant& out) const {
   CGAL::Protect_FPU_rounding<true> upward;
   for (int i = 0; i < 4; ++i)
-    if (!finger(stage.fingers[i], t, t, out.finger[i], &out.feature[i])) return false;
+    if (!finger(stage.fingers[i], t_lo, t_hi, out.finger[i], &out.feature[i])) return false;
+  FilteredSigns fs;
+  conditions(out.finger, radius_, 0x3ffu, fs);
+  out.value = fs.value;
+  return true;
+}
+
+bool IntervalBoundary::grasp(const std::array<double, 4>& parameters, Instant& out) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  for (int i = 0; i < 4; ++i)
+    if (!enclose(widen(parameters[i]), out.finger[i], &out.feature[i])) return false;
   FilteredSigns fs;
   conditions(out.finger, radius_, 0x3ffu, fs);
   out.value = fs.value;
@@ -227,8 +262,7 @@ std::vector<std::array<double, 2>> IntervalBoundary::junction_brackets(const Sta
     if (!f.moves()) continue;
     const Interval a = widen(f.start().value), d = widen(f.delta_value());
     // s(t) = a + tδ ∈ (−1/2, 3/2): the junctions at σ_m + k, k ∈ {−1, 0, 1}, with σ_m = start_m / L.
-    for (const Feature& g : features_) {
-      const Interval sigma = g.start / length_;
+    for (const Interval& sigma : sigma_) {
       for (int k = -1; k <= 1; ++k) {
         const Interval t = (sigma + Interval(k) - a) / d;
         if (t.sup() < 0 || t.inf() > 1) continue;

@@ -6,6 +6,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "regrasp/exact/certified_boundary.hpp"
@@ -50,9 +51,13 @@ class IntervalBoundary {
     std::array<int, 4> feature{-1, -1, -1, -1};
     std::array<Interval, 10> value;
   };
-  /// The stage at the exact double t ∈ [0, 1]; false when it could not be enclosed. Sets and
-  /// restores the rounding mode itself.
-  bool instant(const Stage& stage, double t, Instant& out) const;
+  /// The stage at an instant t ∈ [t_lo, t_hi] ⊂ [0, 1] (exact doubles; equal when t is one):
+  /// states and values enclose those of every such t. False when it could not be enclosed.
+  /// Sets and restores the rounding mode itself.
+  bool instant(const Stage& stage, double t_lo, double t_hi, Instant& out) const;
+
+  /// A static grasp (four parameters, each within an ulp of its double), as `instant` does.
+  bool grasp(const std::array<double, 4>& parameters, Instant& out) const;
 
   /// Where the stage's moving fingers pass from one feature to the next (the origin included):
   /// disjoint, sorted t-ranges ⊂ [0, 1], each holding one or more crossings, with every t outside
@@ -83,6 +88,8 @@ class IntervalBoundary {
   bool finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature = nullptr) const;
 
   std::vector<Feature> features_;
+  std::vector<double> ends_;  // features_[m].end_upper, ascending: where a lookup starts
+  std::vector<Interval> sigma_;  // features_[m].start / L, the junctions' parameters
   Interval radius_, length_;
 };
 
