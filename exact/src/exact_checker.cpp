@@ -402,6 +402,8 @@ std::string exact_text(const Rational& q) { return to_string(q); }
 
 // The precision reported for what the double-interval filter settled.
 constexpr slong kFilterPrecision = 53;
+// Subdivision depth from which ranges the filter leaves open also get ball enclosures.
+constexpr int kBallDepth = 4;
 
 Witness make_witness(const Rational& t, const Enclosures& e, const PointJudgement& j, slong prec) {
   Witness w;
@@ -621,63 +623,69 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     if (sign == 0) sign = j.sign;
   }
 
-  // Pieces (MODEL §8): the stage is cut where a moving finger passes a junction. A piece whose
-  // structure a lemma covers is decided from its two ends (affine cofactors on segments, one
-  // arc sinusoid); the short spans around the junctions, and pieces no lemma covers, by the
-  // filter's enclosures over the whole span. What stays open is subdivided below.
+  // Pieces (MODEL §8): the stage is cut where a moving finger passes a junction. A piece is
+  // decided from its two ends where a lemma covers it (affine cofactors on segments, one arc
+  // sinusoid), else by derivative bounds; the short spans around the junctions by enclosures
+  // over the whole span. What stays open is subdivided, with balls where doubles do not suffice.
+  // Range ends are doubles (exact dyadic rationals), so the filter sees them exactly.
   struct Range {
-    Rational t0, t1;
+    double t0, t1;
     int depth;
     unsigned open;  // bits 0–3 cofactors, 4–9 pairs still to certify on this range
+    bool junction;  // around a junction crossing: no piece rule applies
   };
   const IntervalBoundary& fast = shared->fast();
-  struct Span {
-    double t0, t1;
-    bool junction;
-  };
-  std::vector<Span> spans;
+  std::vector<Range> spans;
   double at = 0;
   for (const auto& b : fast.junction_brackets(stage)) {
-    if (b[0] > at) spans.push_back({at, b[0], false});
-    if (b[1] > std::max(at, b[0])) spans.push_back({std::max(at, b[0]), b[1], true});
+    if (b[0] > at) spans.push_back({at, b[0], 0, 0x3ffu, false});
+    if (b[1] > std::max(at, b[0])) spans.push_back({std::max(at, b[0]), b[1], 0, 0x3ffu, true});
     at = std::max(at, b[1]);
   }
-  if (at < 1) spans.push_back({at, 1.0, false});
-  std::vector<std::array<Rational, 2>> ranges;
+  if (at < 1) spans.push_back({at, 1.0, 0, 0x3ffu, false});
+
+  // The filter on one range, given the instants at its ends; the open conditions it settles are
+  // cleared. `opposite`: some cofactor certainly has the sign opposite to the stage's.
+  // `candidate`: an instant where a distance probably fails.
+  auto filter_range = [&](Range& r, const IntervalBoundary::Instant* a, const IntervalBoundary::Instant* b,
+                          bool& opposite, double& candidate) {
+    FilteredSigns fs;
+    candidate = std::nan("");
+    bool known = !r.junction && a && b &&
+                 fast.piece_signs(stage, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
+    if (!known) known = fast.signs(stage, r.t0, r.t1, r.open, fs);
+    if (!known) return false;
+    for (int k = 0; k < 4; ++k) opposite |= (r.open & (1u << k)) && fs.sign[k] == -sign;
+    r.open = still_open(fs, r.open, sign);
+    return true;
+  };
+  // A candidate instant becomes a witness only when certified.
+  std::optional<RegraspAnswer> failure;
+  auto try_witness = [&](double t) {
+    PointJudgement j;
+    Enclosures e;
+    const Rational q(t);
+    const slong prec = settle_point(q, j, e);
+    highest = std::max(highest, prec);
+    if (j.failed) failure = RegraspAnswer::invalid(make_witness(q, e, j, prec));
+    return j.failed;
+  };
+
+  std::vector<std::array<double, 2>> ranges;
   std::vector<Range> residual;
   IntervalBoundary::Instant left, right;
   bool left_known = fast.instant(stage, 0.0, 0.0, left);
-  for (const Span& span : spans) {
+  for (Range& span : spans) {
     const bool right_known = fast.instant(stage, span.t1, span.t1, right);
-    // An instant the filter shows failing is a candidate witness, certified before use.
-    if (right_known && span.t1 < 1 && filter_fails(right.value)) {
-      PointJudgement j;
-      Enclosures e;
-      const Rational t(span.t1);
-      const slong prec = settle_point(t, j, e);
-      highest = std::max(highest, prec);
-      if (j.failed) return RegraspAnswer::invalid(make_witness(t, e, j, prec));
-    }
-    unsigned open = 0x3ffu;
-    FilteredSigns fs;
-    double candidate = std::nan("");
-    bool known = !span.junction && left_known && right_known &&
-                 fast.piece_signs(stage, left, right, span.t0, span.t1, open, fs, candidate) !=
-                     IntervalBoundary::PieceRule::none;
-    if (!known) known = fast.signs(stage, span.t0, span.t1, open, fs);
-    if (known) open = still_open(fs, open, sign);
-    if (!std::isnan(candidate)) {
-      PointJudgement j;
-      Enclosures e;
-      const Rational t(candidate);
-      const slong prec = settle_point(t, j, e);
-      highest = std::max(highest, prec);
-      if (j.failed) return RegraspAnswer::invalid(make_witness(t, e, j, prec));
-    }
-    if (open == 0)
-      ranges.push_back({Rational(span.t0), Rational(span.t1)});
+    if (right_known && span.t1 < 1 && filter_fails(right.value) && try_witness(span.t1)) return *failure;
+    bool opposite = false;
+    double candidate;
+    filter_range(span, left_known ? &left : nullptr, right_known ? &right : nullptr, opposite, candidate);
+    if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
+    if (span.open == 0)
+      ranges.push_back({span.t0, span.t1});
     else
-      residual.push_back({Rational(span.t0), Rational(span.t1), 0, open});
+      residual.push_back(span);
     std::swap(left, right);
     left_known = right_known;
   }
@@ -692,22 +700,25 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
   bool flipped = false;
   std::int64_t evaluations = 0;
   while (!todo.empty()) {
-    Range r = std::move(todo.back());
+    Range r = todo.back();
     todo.pop_back();
     // Precision grows with depth: narrow ranges need more bits to see their width.
     const slong prec = std::min<slong>(options_.max_precision, options_.start_precision << (r.depth / 24));
     highest = std::max(highest, prec);
     ++evaluations;
     bool opposite = false;
-    // The filter first; balls only for what it leaves open.
-    FilteredSigns fs;
-    if (eval.fast(r.t0, r.t1, r.open, fs)) {
-      for (int k = 0; k < 4; ++k) opposite |= (r.open & (1u << k)) && fs.sign[k] == -sign;
-      r.open = still_open(fs, r.open, sign);
-    }
+    double candidate;
+    const bool a_known = fast.instant(stage, r.t0, r.t0, left), b_known = fast.instant(stage, r.t1, r.t1, right);
+    const bool filtered = filter_range(r, a_known ? &left : nullptr, b_known ? &right : nullptr, opposite, candidate);
+    if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
+    // Balls only for what the filter leaves open once the range is narrow: on wide ranges the
+    // enclosures' width comes from the range, not from the precision.
     Enclosures e;
-    if (r.open != 0 && !opposite) {
-      e = eval.evaluate(r.t0, r.t1, prec, r.open);
+    bool balls = false;
+    const Rational t0(r.t0), t1(r.t1);
+    if (r.open != 0 && !opposite && (!filtered || r.depth >= kBallDepth)) {
+      e = eval.evaluate(t0, t1, prec, r.open);
+      balls = true;
       for (int k = 0; k < 4; ++k) {
         if ((r.open & (1u << k)) && e.cofactor[k].sign() == sign) r.open &= ~(1u << k);
         opposite |= e.cofactor[k].sign() == -sign;
@@ -719,29 +730,26 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
       ranges.push_back({r.t0, r.t1});
       continue;
     }
-    const Rational mid = (r.t0 + r.t1) / 2;
-    {
-      PointJudgement j;
-      Enclosures em;
-      const slong mprec = settle_point(mid, j, em);
-      highest = std::max(highest, mprec);
-      if (j.failed) return RegraspAnswer::invalid(make_witness(mid, em, j, mprec));
-    }
+    // The split point: a double strictly inside, near the middle.
+    const double mid = r.t0 + (r.t1 - r.t0) / 2;
+    const bool splittable = r.t0 < mid && mid < r.t1;
+    if (splittable && try_witness(mid)) return *failure;
     if (opposite) {
       flipped = true;
       continue;
     }
-    if (r.depth >= options_.max_depth || evaluations >= options_.max_evaluations) {
+    if (!splittable || r.depth >= options_.max_depth || evaluations >= options_.max_evaluations) {
       if (!unsettled) {
         int open = 0;
         while (!(r.open & (1u << open))) ++open;
-        unsettled = degeneracy_of(e, open, r.t0, r.t1, prec);
+        if (!balls) e = eval.evaluate(t0, t1, prec, r.open);
+        unsettled = degeneracy_of(e, open, t0, t1, prec);
       }
       if (evaluations >= options_.max_evaluations) break;
       continue;
     }
-    todo.push_back({mid, r.t1, r.depth + 1, r.open});
-    todo.push_back({r.t0, mid, r.depth + 1, r.open});
+    todo.push_back({mid, r.t1, r.depth + 1, r.open, r.junction});
+    todo.push_back({r.t0, mid, r.depth + 1, r.open, r.junction});
   }
   if (unsettled || flipped) {
     answer.verdict = Verdict::degenerate;
@@ -753,7 +761,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
   std::sort(ranges.begin(), ranges.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
   CertifiedStage certified{0, sign, {}, static_cast<long>(highest)};
   certified.ranges.reserve(ranges.size());
-  for (const auto& r : ranges) certified.ranges.push_back({to_string(r[0]), to_string(r[1])});
+  for (const auto& r : ranges) certified.ranges.push_back({to_string(Rational(r[0])), to_string(Rational(r[1]))});
   answer.verdict = Verdict::valid;
   answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
   return answer;

@@ -294,8 +294,8 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
     if (a.feature[i] < 0 || a.feature[i] != b.feature[i]) return PieceRule::none;
     if (!features_[a.feature[i]].segment) arc_mover = i;
   }
-  const PieceRule rule = arc_mover < 0 ? PieceRule::affine : movers == 1 ? PieceRule::sinusoid : PieceRule::none;
-  if (rule == PieceRule::none) return rule;
+  const PieceRule rule = arc_mover < 0 ? PieceRule::affine : movers == 1 ? PieceRule::sinusoid : PieceRule::derivative;
+  if (rule == PieceRule::derivative) return derivative_signs(stage, a, b, t0, t1, wanted, out) ? rule : PieceRule::none;
   CGAL::Protect_FPU_rounding<true> upward;
   // Cofactors: affine in t (proofs/affine_cofactors.md) or a sinusoid over less than π of arc
   // angle (proofs/arc_sinusoid.md); in both, equal strict signs at the ends hold throughout.
@@ -356,6 +356,88 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
     }
   }
   return rule;
+}
+
+}  // namespace regrasp::exact
+
+namespace regrasp::exact {
+
+bool IntervalBoundary::derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1,
+                                        unsigned wanted, FilteredSigns& out) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  // The states over the whole piece, and their derivatives in t. A finger moves at arc-length
+  // speed δL; its centre along the tangent (n_y, −n_x); on a segment its contact with it (so
+  // the torque c × n grows at exactly δL, n being a unit vector); on an arc its contact stays
+  // at the vertex while n turns at δL / r.
+  struct Motion {
+    Interval fx, fy, torque;  // the wrench's derivative
+    Point centre;             // the centre's derivative
+  };
+  std::array<Finger, 4> f;
+  std::array<Motion, 4> d;
+  for (int i = 0; i < 4; ++i) {
+    if (!finger(stage.fingers[i], t0, t1, f[i])) return false;
+    d[i] = {Interval(0), Interval(0), Interval(0), {Interval(0), Interval(0)}};
+    if (!stage.fingers[i].moves()) continue;
+    const Interval speed = widen(stage.fingers[i].delta_value()) * length_;
+    const Point& n = f[i].normal;
+    d[i].centre = {speed * n.y, -(speed * n.x)};
+    if (features_[a.feature[i]].segment) {
+      d[i].torque = speed;
+    } else {
+      const Interval turn = speed / radius_;
+      const Point& c = f[i].contact;
+      d[i].fx = -(turn * n.y);
+      d[i].fy = turn * n.x;
+      d[i].torque = turn * (c.x * n.x + c.y * n.y);
+    }
+  }
+  struct W {
+    Interval fx, fy, torque;
+  };
+  std::array<W, 4> w;
+  for (int i = 0; i < 4; ++i)
+    w[i] = {f[i].normal.x, f[i].normal.y, f[i].contact.x * f[i].normal.y - f[i].contact.y * f[i].normal.x};
+  auto det3 = [](const W& p, const W& q, const W& r) {
+    return p.fx * (q.fy * r.torque - q.torque * r.fy) - q.fx * (p.fy * r.torque - p.torque * r.fy) +
+           r.fx * (p.fy * q.torque - p.torque * q.fy);
+  };
+  const Interval width = Interval(t1) - Interval(t0);
+  const Interval step(0, width.sup());
+  // A condition with value v_a at t0, v_b at t1 and derivative in `slope` over the piece.
+  auto bound = [&](const Interval& va, const Interval& vb, const Interval& slope) {
+    if (slope.inf() >= 0 || slope.sup() <= 0) return join(va, vb);  // monotone: the ends bound it
+    const Interval from_a = va + slope * step, from_b = vb - slope * step;
+    return Interval(std::max(from_a.inf(), from_b.inf()), std::min(from_a.sup(), from_b.sup()));
+  };
+  for (int k = 0; k < 4; ++k) {
+    out.sign[k] = 0;
+    if (!(wanted & (1u << k))) continue;
+    std::array<int, 3> o{};
+    for (int i = 0, m = 0; i < 4; ++i)
+      if (i != k) o[m++] = i;
+    // The derivative of det(w_p, w_q, w_r): one wrench differentiated at a time.
+    Interval slope(0);
+    for (int m = 0; m < 3; ++m) {
+      if (!stage.fingers[o[m]].moves()) continue;
+      std::array<W, 3> x{w[o[0]], w[o[1]], w[o[2]]};
+      x[m] = {d[o[m]].fx, d[o[m]].fy, d[o[m]].torque};
+      slope += det3(x[0], x[1], x[2]);
+    }
+    if (k == 1 || k == 3) slope = -slope;
+    const Interval v = bound(a.value[k], b.value[k], slope);
+    out.sign[k] = v.inf() > 0 ? 1 : v.sup() < 0 ? -1 : 0;
+  }
+  for (int q = 0; q < 6; ++q) {
+    out.sign[4 + q] = 0;
+    if (!(wanted & (1u << (4 + q)))) continue;
+    const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
+    const Interval dx = f[i].centre.x - f[j].centre.x, dy = f[i].centre.y - f[j].centre.y;
+    const Interval ddx = d[i].centre.x - d[j].centre.x, ddy = d[i].centre.y - d[j].centre.y;
+    const Interval v = bound(a.value[4 + q], b.value[4 + q], Interval(2) * (dx * ddx + dy * ddy));
+    out.sign[4 + q] = v.inf() > 0 ? 1 : 0;
+  }
+  return true;
 }
 
 }  // namespace regrasp::exact

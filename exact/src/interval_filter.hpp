@@ -65,14 +65,18 @@ class IntervalBoundary {
   /// feature (a piece, MODEL §8).
   std::vector<std::array<double, 2>> junction_brackets(const Stage& stage) const;
 
-  /// Which lemma settled a piece (proofs/affine_cofactors.md, proofs/arc_sinusoid.md).
-  enum class PieceRule { none, affine, sinusoid };
+  /// Which rule settled a piece: a lemma (proofs/affine_cofactors.md, proofs/arc_sinusoid.md)
+  /// or the derivative bound (proofs/certified_subdivision.md).
+  enum class PieceRule { none, affine, sinusoid, derivative };
   /// The signs over the piece [t0, t1] from its two ends alone, where MODEL §8's structure
   /// allows: when every moving finger is on a segment, each cofactor is affine in t (the ends'
   /// signs decide) and each distance quadratic (decided by its ends and its vertex); when one
   /// finger moves, on an arc, each cofactor is A cos φ + B sin φ over an angle range shorter than
   /// π (the ends' signs decide) and its distances to the standing fingers are decided by the
-  /// nearest point of the arc. `none` when neither applies (nothing is set). `candidate` is set
+  /// nearest point of the arc. Otherwise (several fingers move, one on an arc) each condition's
+  /// derivative is enclosed over the piece: where its sign is certain the ends decide, else the
+  /// mean-value bounds from both ends do. `none` when some moving finger is not certainly on one
+  /// feature over the piece (nothing is set then). `candidate` is set
   /// to an instant where a distance probably falls below 2r inside the piece, else to NaN.
   PieceRule piece_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, unsigned wanted,
                         FilteredSigns& out, double& candidate) const;
@@ -86,6 +90,8 @@ class IntervalBoundary {
   };
   bool enclose(Interval parameter, Finger& out, int* feature = nullptr) const;
   bool finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature = nullptr) const;
+  bool derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, unsigned wanted,
+                        FilteredSigns& out) const;
 
   std::vector<Feature> features_;
   std::vector<double> ends_;  // features_[m].end_upper, ascending: where a lookup starts
