@@ -673,10 +673,13 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
 
   std::vector<std::array<double, 2>> ranges;
   std::vector<Range> residual;
-  IntervalBoundary::Instant left, right;
-  bool left_known = fast.instant(stage, 0.0, 0.0, left);
+  IntervalBoundary::Instant origin, left, right;
+  const bool origin_known = fast.instant(stage, 0.0, 0.0, origin);
+  const IntervalBoundary::Instant* standing = origin_known ? &origin : nullptr;
+  bool left_known = origin_known;
+  left = origin;
   for (Range& span : spans) {
-    const bool right_known = fast.instant(stage, span.t1, span.t1, right);
+    const bool right_known = fast.instant(stage, span.t1, span.t1, right, standing);
     if (right_known && span.t1 < 1 && filter_fails(right.value) && try_witness(span.t1)) return *failure;
     bool opposite = false;
     double candidate;
@@ -708,7 +711,8 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     ++evaluations;
     bool opposite = false;
     double candidate;
-    const bool a_known = fast.instant(stage, r.t0, r.t0, left), b_known = fast.instant(stage, r.t1, r.t1, right);
+    const bool a_known = fast.instant(stage, r.t0, r.t0, left, standing);
+    const bool b_known = fast.instant(stage, r.t1, r.t1, right, standing);
     const bool filtered = filter_range(r, a_known ? &left : nullptr, b_known ? &right : nullptr, opposite, candidate);
     if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
     // Balls only for what the filter leaves open once the range is narrow: on wide ranges the

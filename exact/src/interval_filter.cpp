@@ -56,7 +56,8 @@ void taylor_sin_cos(const Interval& x, Interval& s, Interval& c) {
   s = x * sn + Interval(-rs, rs);
 }
 
-// cos and sin at a point of [0, π] enclosed by the thin interval x.
+// cos and sin over an interval x ⊂ [0, π] (used for narrow ones): the series is evaluated in
+// interval arithmetic, so it encloses the values at every point of x.
 void point_sin_cos(const Interval& x, Interval& s, Interval& c) {
   if (x.sup() <= kHalfPiUpper) {
     taylor_sin_cos(x, s, c);
@@ -72,6 +73,11 @@ void point_sin_cos(const Interval& x, Interval& s, Interval& c) {
 // π/2 and falls after. False when φ is not certainly inside [0, π].
 bool range_sin_cos(const Interval& phi, Interval& s, Interval& c) {
   if (!(phi.inf() >= 0) || !(phi.sup() <= kPi.inf())) return false;
+  // A narrow range (an instant's enclosure): one series evaluation at the interval itself.
+  if (phi.sup() - phi.inf() < 1e-9) {
+    point_sin_cos(phi, s, c);
+    return true;
+  }
   Interval sa, ca, sb, cb;
   point_sin_cos(Interval(phi.inf()), sa, ca);
   point_sin_cos(Interval(phi.sup()), sb, cb);
@@ -232,10 +238,17 @@ bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned 
   return true;
 }
 
-bool IntervalBoundary::instant(const Stage& stage, double t_lo, double t_hi, Instant& out) const {
+bool IntervalBoundary::instant(const Stage& stage, double t_lo, double t_hi, Instant& out,
+                               const Instant* standing) const {
   CGAL::Protect_FPU_rounding<true> upward;
-  for (int i = 0; i < 4; ++i)
-    if (!finger(stage.fingers[i], t_lo, t_hi, out.finger[i], &out.feature[i])) return false;
+  for (int i = 0; i < 4; ++i) {
+    if (standing && !stage.fingers[i].moves()) {
+      out.finger[i] = standing->finger[i];
+      out.feature[i] = standing->feature[i];
+    } else if (!finger(stage.fingers[i], t_lo, t_hi, out.finger[i], &out.feature[i])) {
+      return false;
+    }
+  }
   FilteredSigns fs;
   conditions(out.finger, radius_, 0x3ffu, fs);
   out.value = fs.value;

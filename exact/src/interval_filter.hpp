@@ -54,7 +54,9 @@ class IntervalBoundary {
   /// The stage at an instant t ∈ [t_lo, t_hi] ⊂ [0, 1] (exact doubles; equal when t is one):
   /// states and values enclose those of every such t. False when it could not be enclosed.
   /// Sets and restores the rounding mode itself.
-  bool instant(const Stage& stage, double t_lo, double t_hi, Instant& out) const;
+  /// `standing`, if given, is an instant of the same stage whose standing fingers' states are
+  /// reused (a standing finger's state is the same at every t).
+  bool instant(const Stage& stage, double t_lo, double t_hi, Instant& out, const Instant* standing = nullptr) const;
 
   /// A static grasp (four parameters, each within an ulp of its double), as `instant` does.
   bool grasp(const std::array<double, 4>& parameters, Instant& out) const;
