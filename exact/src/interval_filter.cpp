@@ -103,6 +103,7 @@ IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
               {outward(v.x), outward(v.y)},
               {outward(f.direction.x), outward(f.direction.y)},
               {Interval(0), Interval(0)},
+              {Interval(0), Interval(0)},
               outward(f.start),
               outward(f.length),
               f.start_lower,
@@ -111,9 +112,11 @@ IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
     features_.push_back(g);
   }
   CGAL::Protect_FPU_rounding<true> upward;
-  for (const Feature& f : features_) {
+  inverse_radius_ = Interval(1) / radius_;
+  for (Feature& f : features_) {
     ends_.push_back(f.end_upper);
     sigma_.push_back(f.start / length_);
+    if (f.segment) f.tangent = {f.direction.x / f.length, f.direction.y / f.length};
   }
 }
 
@@ -133,13 +136,12 @@ bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) co
     const Interval local(lo, hi);
     Finger here;
     if (f.segment) {
-      const Interval lambda = local / f.length;
-      here.contact = {f.vertex.x + lambda * f.direction.x, f.vertex.y + lambda * f.direction.y};
+      here.contact = {f.vertex.x + local * f.tangent.x, f.vertex.y + local * f.tangent.y};
       here.normal = {-f.outward.x, -f.outward.y};
       here.centre = {here.contact.x + radius_ * f.outward.x, here.contact.y + radius_ * f.outward.y};
     } else {
       Interval sn, cs;
-      if (!range_sin_cos(local / radius_, sn, cs)) return false;
+      if (!range_sin_cos(local * inverse_radius_, sn, cs)) return false;
       const Point& o = f.direction;
       const Point u{cs * o.x - sn * o.y, sn * o.x + cs * o.y};
       here.contact = f.vertex;
@@ -204,15 +206,16 @@ void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval
   std::array<W, 4> w;
   for (int i = 0; i < 4; ++i)
     w[i] = {f[i].normal.x, f[i].normal.y, f[i].contact.x * f[i].normal.y - f[i].contact.y * f[i].normal.x};
-  auto det3 = [](const W& a, const W& b, const W& c) {
-    return a.fx * (b.fy * c.torque - b.torque * c.fy) - b.fx * (a.fy * c.torque - a.torque * c.fy) +
-           c.fx * (a.fy * b.torque - a.torque * b.fy);
-  };
+  // The 2×2 minors of the (f_y, torque) rows, shared by the four determinants (Laplace
+  // expansion along the f_x row): m[a][b] = f_y,a τ_b − τ_a f_y,b.
+  Interval m[4][4];
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) m[a][b] = w[a].fy * w[b].torque - w[a].torque * w[b].fy;
+  auto det3 = [&](int a, int b, int c) { return w[a].fx * m[b][c] - w[b].fx * m[a][c] + w[c].fx * m[a][b]; };
   for (int k = 0; k < 4; ++k) {
     out.sign[k] = 0;
     if (!(wanted & (1u << k))) continue;
-    Interval v = k == 0 ? det3(w[1], w[2], w[3]) : k == 1 ? -det3(w[0], w[2], w[3])
-               : k == 2 ? det3(w[0], w[1], w[3]) : -det3(w[0], w[1], w[2]);
+    Interval v = k == 0 ? det3(1, 2, 3) : k == 1 ? -det3(0, 2, 3) : k == 2 ? det3(0, 1, 3) : -det3(0, 1, 2);
     out.value[k] = v;
     out.sign[k] = sign_of(v);
   }

@@ -86,7 +86,7 @@ class IntervalBoundary {
  private:
   struct Feature {
     bool segment;
-    Point vertex, direction, outward;
+    Point vertex, direction, outward, tangent;  // tangent: e_i / |e_i| (segment)
     Interval start, length;
     double start_lower, end_upper;
   };
@@ -98,7 +98,7 @@ class IntervalBoundary {
   std::vector<Feature> features_;
   std::vector<double> ends_;  // features_[m].end_upper, ascending: where a lookup starts
   std::vector<Interval> sigma_;  // features_[m].start / L, the junctions' parameters
-  Interval radius_, length_;
+  Interval radius_, length_, inverse_radius_;
 };
 
 }  // namespace regrasp::exact
