@@ -644,6 +644,10 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
   }
   if (at < 1) spans.push_back({at, 1.0, 0, 0x3ffu, false});
 
+  IntervalBoundary::Instant origin;
+  const bool origin_known = fast.instant(stage, 0.0, 0.0, origin);
+  const IntervalBoundary::Instant* standing = origin_known ? &origin : nullptr;
+
   // The filter on one range, given the instants at its ends; the open conditions it settles are
   // cleared. `opposite`: some cofactor certainly has the sign opposite to the stage's.
   // `candidate`: an instant where a distance probably fails.
@@ -653,7 +657,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     candidate = std::nan("");
     bool known = !r.junction && a && b &&
                  fast.piece_signs(stage, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
-    if (!known) known = fast.signs(stage, r.t0, r.t1, r.open, fs);
+    if (!known) known = fast.signs(stage, r.t0, r.t1, r.open, fs, standing);
     if (!known) return false;
     for (int k = 0; k < 4; ++k) opposite |= (r.open & (1u << k)) && fs.sign[k] == -sign;
     r.open = still_open(fs, r.open, sign);
@@ -673,9 +677,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
 
   std::vector<std::array<double, 2>> ranges;
   std::vector<Range> residual;
-  IntervalBoundary::Instant origin, left, right;
-  const bool origin_known = fast.instant(stage, 0.0, 0.0, origin);
-  const IntervalBoundary::Instant* standing = origin_known ? &origin : nullptr;
+  IntervalBoundary::Instant left, right;
   bool left_known = origin_known;
   left = origin;
   for (Range& span : spans) {
@@ -764,8 +766,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
   }
   std::sort(ranges.begin(), ranges.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
   CertifiedStage certified{0, sign, {}, static_cast<long>(highest)};
-  certified.ranges.reserve(ranges.size());
-  for (const auto& r : ranges) certified.ranges.push_back({to_string(Rational(r[0])), to_string(Rational(r[1]))});
+  certified.ranges = std::move(ranges);
   answer.verdict = Verdict::valid;
   answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
   return answer;

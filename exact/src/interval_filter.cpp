@@ -232,11 +232,16 @@ void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval
 
 }  // namespace
 
-bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out) const {
+bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out,
+                             const Instant* standing) const {
   CGAL::Protect_FPU_rounding<true> upward;
   std::array<Finger, 4> f;
-  for (int i = 0; i < 4; ++i)
-    if (!finger(stage.fingers[i], t0, t1, f[i])) return false;
+  for (int i = 0; i < 4; ++i) {
+    if (standing && !stage.fingers[i].moves())
+      f[i] = standing->finger[i];
+    else if (!finger(stage.fingers[i], t0, t1, f[i]))
+      return false;
+  }
   conditions(f, radius_, wanted, out);
   return true;
 }

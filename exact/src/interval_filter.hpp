@@ -27,11 +27,14 @@ struct FilteredSigns {
 class IntervalBoundary {
  public:
   explicit IntervalBoundary(const CertifiedBoundary& boundary);
+  struct Instant;
 
   /// The signs over t ∈ [t0, t1] (exact doubles) of the stage's conditions in `wanted`. Sets
   /// and restores the rounding mode itself; false when some finger's enclosure failed (an arc
   /// angle outside [0, π], say) and nothing was certified.
-  bool signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out) const;
+  /// `standing`, if given, is an instant of the stage whose standing fingers' states are reused.
+  bool signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out,
+             const Instant* standing = nullptr) const;
 
   struct Point {
     Interval x, y;

@@ -77,9 +77,12 @@ json witness_json(const Witness& w) {
 
 json certificate_json(const Certificate& c) {
   json stages = json::array();
-  for (const CertifiedStage& s : c.stages)
+  for (const CertifiedStage& s : c.stages) {
+    json ranges = json::array();
+    for (const auto& r : s.ranges) ranges.push_back({to_string(Rational(r[0])), to_string(Rational(r[1]))});
     stages.push_back({{"stage", s.stage}, {"cofactor_sign", s.cofactor_sign}, {"distances", "above 2r"},
-                      {"precision", s.precision}, {"ranges", s.ranges}});
+                      {"precision", s.precision}, {"ranges", ranges}});
+  }
   json out{{"stages", stages}};
   if (c.order) out["order"] = *c.order;
   return out;

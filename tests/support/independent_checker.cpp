@@ -281,8 +281,8 @@ bool certificate_holds(const Problem& problem, const Stage& stage, const Certifi
   if (certified.ranges.empty()) return fail("no ranges");
   Rational expected(0);
   for (const auto& r : certified.ranges) {
-    const Rational t0 = parse_rational(r[0], "t0"), t1 = parse_rational(r[1], "t1");
-    if (t0 != expected || !(t0 < t1)) return fail("ranges do not tile [0, 1] at " + r[0]);
+    const Rational t0(r[0]), t1(r[1]);
+    if (t0 != expected || !(t0 < t1)) return fail("ranges do not tile [0, 1] at " + to_string(t0));
     expected = t1;
     std::vector<std::array<Rational, 3>> todo{{t0, t1, Rational(0)}};
     while (!todo.empty()) {
@@ -293,7 +293,8 @@ bool certificate_holds(const Problem& problem, const Stage& stage, const Certifi
       for (const Iv& m : c.cofactor) ok &= certified.cofactor_sign > 0 ? m.pos() : m.neg();
       for (const Iv& d : c.distance) ok &= d.pos();
       if (ok) continue;
-      if (depth >= extra_depth) return fail("range [" + r[0] + ", " + r[1] + "] does not re-check");
+      if (depth >= extra_depth)
+        return fail("range [" + to_string(t0) + ", " + to_string(t1) + "] does not re-check");
       const Rational mid = (a + z) / 2;
       todo.push_back({mid, z, depth + 1});
       todo.push_back({a, mid, depth + 1});

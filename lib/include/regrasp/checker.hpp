@@ -58,12 +58,13 @@ struct Witness {
   long precision = 0;            ///< certified backends: bits used at t
 };
 
-/// One stage of a certificate: on every listed t-range (exact texts), every cofactor has the
-/// certified sign `cofactor_sign` and every finger distance exceeds 2r.
+/// One stage of a certificate: on every listed t-range, every cofactor has the certified sign
+/// `cofactor_sign` and every finger distance exceeds 2r. Range ends are doubles taken as the
+/// exact dyadic rationals they are (written as exact "p/q" texts in JSON).
 struct CertifiedStage {
   int stage = 0;
   int cofactor_sign = 0;
-  std::vector<std::array<std::string, 2>> ranges;
+  std::vector<std::array<double, 2>> ranges;
   long precision = 0;  ///< the highest precision used, bits
 };
 
