@@ -21,6 +21,7 @@ add_executable(regrasp_unit_tests
   unit/interval_filter_test.cpp
   unit/json_format_test.cpp
   unit/offset_boundary_test.cpp
+  unit/piece_rules_test.cpp
   unit/random_test.cpp
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp

@@ -271,6 +271,27 @@ bool certainly_invalid_at(const Problem& problem, const Stage& stage, const Rati
   return pos && neg;
 }
 
+ConditionValues condition_values(const Problem& problem, const Stage& stage, const Rational& t, long prec) {
+  const Boundary b(problem, prec);
+  const Conditions c = conditions(b, stage, t, t, prec);
+  ConditionValues out;
+  for (int k = 0; k < 10; ++k) {
+    const Iv& v = k < 4 ? c.cofactor[k] : c.distance[k - 4];
+    mpfr_t m, w;
+    mpfr_inits2(prec, m, w, static_cast<mpfr_ptr>(nullptr));
+    mpfi_mid(m, v.p());
+    mpfi_diam_abs(w, v.p());
+    mpq_t q;
+    mpq_init(q);
+    mpfr_get_q(q, m);
+    out.mid[k] = Rational(q);
+    mpq_clear(q);
+    out.width = std::max(out.width, mpfr_get_d(w, MPFR_RNDU));
+    mpfr_clears(m, w, static_cast<mpfr_ptr>(nullptr));
+  }
+  return out;
+}
+
 bool certificate_holds(const Problem& problem, const Stage& stage, const CertifiedStage& certified, std::string* why,
                        long prec, int extra_depth) {
   const Boundary b(problem, prec);

@@ -3,6 +3,7 @@
 // acos, not atan2), its own determinant expansion, and its own subdivision.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "regrasp/checker.hpp"
@@ -20,6 +21,14 @@ bool witness_holds(const Problem& problem, const Stage& stage, const Witness& wi
 /// cofactors of certainly mixed sign or one exactly zero): the direct high-precision
 /// evaluation the exact backend is compared with.
 bool certainly_invalid_at(const Problem& problem, const Stage& stage, const Rational& t, long precision = 256);
+
+/// The ten conditions (0–3 cofactors, 4–9 the pairs' |c_i − c_j|² − 4r²) at t, as the exact
+/// rational midpoints of MPFI enclosures at `precision` bits, with the largest enclosure width.
+struct ConditionValues {
+  std::array<Rational, 10> mid;
+  double width = 0;
+};
+ConditionValues condition_values(const Problem& problem, const Stage& stage, const Rational& t, long precision = 256);
 
 /// True iff the certified ranges tile [0, 1] in order and, on each (subdivided at most
 /// `extra_depth` times where MPFI's enclosures are wider), every cofactor has the certified sign
