@@ -60,6 +60,20 @@ void BM_FormClosureDouble(benchmark::State& state) {
 }
 BENCHMARK(BM_FormClosureDouble);
 
+// The same test from the parameters: finger states (sin/cos on arcs), wrenches, cofactors, signs.
+void BM_FormClosureDoubleFromParameters(benchmark::State& state) {
+  const Problem& p = p1_d75();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Grasp& g = random_grasps_p1()[k];
+    std::array<Wrench, 4> w;
+    for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(g[i].value));
+    benchmark::DoNotOptimize(form_closure_failure(signs_of(cofactors(w))));
+    k = (k + 1) % random_grasps_p1().size();
+  }
+}
+BENCHMARK(BM_FormClosureDoubleFromParameters);
+
 // Both backends, one code path per benchmark: the checker is the only difference.
 const Checker& backend(int which) {
   static const sampled::SampledChecker sampled_checker(0.95);

@@ -95,6 +95,31 @@ TEST_F(ExactRectangle, FingersSentPastEachOtherOverlap) {
   expect_rechecks(p, m, r, std::nullopt);
 }
 
+TEST_F(ExactRectangle, TwoFingersOnOneArcAlwaysOverlap) {
+  // Centres on one arc are on a circle of radius r, and the arc spans less than π (here π/2),
+  // so two of them are closer than the diameter 2r: never feasible, wherever on the arc.
+  const double arc = 4, y_top = 6 + 2 * q + 2, y_left = 10 + 3 * q + 1;
+  const Grasp both_on_arc = test::grasp((arc + q / 8) / L, (arc + 7 * q / 8) / L, y_top / L, y_left / L);
+  const GraspAnswer g = checker.check_grasp(p, both_on_arc);
+  EXPECT_EQ(g.verdict, Verdict::invalid);
+  EXPECT_EQ(g.overlapping_pair, 0);  // fingers 0 and 1
+  // A regrasp that brings fingers 0 and 1 onto the arc around (4, 0) from both sides. Its end
+  // overlaps (and, two pushes at one vertex, is not in form closure either: either reason is a
+  // correct witness, MODEL §6); every answer re-checks.
+  const Grasp start = test::grasp(2 / L, (arc + q + 1) / L, y_top / L, y_left / L);
+  const Grasp end = test::grasp((arc + q / 4) / L, (arc + 3 * q / 4) / L, y_top / L, y_left / L);
+  EXPECT_EQ(checker.check_grasp(p, end).overlapping_pair, 0);
+  const RegraspMotion m = RegraspMotion::make(start, end, {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspAnswer r = checker.check_parallel(p, m);
+  ASSERT_EQ(r.verdict, Verdict::invalid);
+  expect_rechecks(p, m, r, std::nullopt);
+  for (const Order& o : {Order{0, 1, 2, 3}, Order{1, 0, 2, 3}}) {
+    const RegraspAnswer seq = checker.check_sequential(p, m, o);
+    ASSERT_EQ(seq.verdict, Verdict::invalid);
+    expect_rechecks(p, m, seq, o);
+  }
+}
+
 TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
   // s = 0 is the junction of A_0 and S_0: exactly the contact (0, 0) with normal (0, 1).
   const Grasp g = test::grasp(0.0, (4 + q + 1.5) / L, (6 + 2 * q + 1) / L, (10 + 3 * q + 1.5) / L);
