@@ -2,6 +2,7 @@
 add_library(regrasp_core
   src/checker.cpp
   src/contact.cpp
+  src/contact_motion.cpp
   src/convex_polygon.cpp
   src/finger_mapping.cpp
   src/finger_radius.cpp

@@ -493,11 +493,6 @@ Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const Co
   return f;
 }
 
-// r² exactly: r is a rational, or d_P / k with d_P² rational.
-Rational squared_radius(const Problem& p) {
-  const Rational& v = p.radius_spec.value();
-  return p.radius_spec.is_relative() ? Rational(p.polygon.squared_diameter() / (v * v)) : Rational(v * v);
-}
 
 }  // namespace
 
@@ -539,7 +534,7 @@ GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGr
       w[i] = make_wrench(c.x, c.y, n.x, n.y);
     }
     for (int k = 0; k < 4; ++k) exact_cofactor[k] = cofactor(w, k);
-    const Rational four_r2 = 4 * squared_radius(problem);
+    const Rational four_r2 = 4 * problem.squared_radius();
     for (int q = 0; q < 6; ++q) {
       const Contact& a = contacts[kFingerPairs[q][0]];
       const Contact& b = contacts[kFingerPairs[q][1]];

@@ -132,30 +132,46 @@ json answer(const json& q, const Checker& checker, ProblemCache& cache) {
     return out;
   }
   const Method method = parse_method(string_field(q, "method", ""), "method");
-  for (const char* field : {"from", "to"})
-    if (has_exact_contacts(required(q, field)))
-      throw InputError(std::string(field) + ": exact contacts are accepted in grasp queries only; give regrasps by parameters");
-  const Grasp from = grasp_from_json(required(q, "from"), "from");
-  const Grasp to = grasp_from_json(required(q, "to"), "to");
-  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
-  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
   std::optional<Order> order;
   if (q.contains("order")) {
     if (method != Method::sequential) throw InputError("order: only a sequential regrasp has an order");
     order = permutation_from_json(q["order"], "order");
   }
-  const Permutation pi = choose_mapping(from, to, interpolation, method, rule);
-  const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation);
   out["method"] = to_string(method);
-  out["mapping"] = pi;
-  if (method == Method::parallel || order) {
-    const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(problem, motion)
-                                                       : checker.check_sequential(problem, motion, *order);
+  auto regrasp_output = [&](const RegraspAnswer& a) {
     out["verdict"] = to_string(a.verdict);
     if (order) out["order"] = *order;
     add_proof(out, a);
     return out;
+  };
+  if (has_exact_contacts(required(q, "from")) || has_exact_contacts(required(q, "to"))) {
+    // Between exact contacts each finger stands or moves within one edge, to the target given
+    // in its place (contact_motion.hpp).
+    if (string_field(q, "mapping", "given") != "given")
+      throw InputError("mapping: a regrasp between exact contacts takes its targets in the given order (\"given\")");
+    if (string_field(q, "interpolation", "shortest") != "shortest")
+      throw InputError("interpolation: between exact contacts a finger moves within one edge (\"shortest\")");
+    const ContactMotion motion =
+        ContactMotion::make(contacts_from_json(required(q, "from"), problem.polygon, "from"),
+                            contacts_from_json(required(q, "to"), problem.polygon, "to"), "from/to");
+    out["mapping"] = Permutation{0, 1, 2, 3};
+    if (method == Method::parallel || order) return regrasp_output(checker.check_contact_regrasp(problem, motion, method, order));
+    const SequentialAnswer a = checker.check_contact_all_orders(problem, motion);
+    out["verdict"] = to_string(a.verdict);
+    out["valid_orders"] = a.valid_orders;
+    add_proof(out, a);
+    return out;
   }
+  const Grasp from = grasp_from_json(required(q, "from"), "from");
+  const Grasp to = grasp_from_json(required(q, "to"), "to");
+  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
+  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
+  const Permutation pi = choose_mapping(from, to, interpolation, method, rule);
+  const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation);
+  out["mapping"] = pi;
+  if (method == Method::parallel || order)
+    return regrasp_output(method == Method::parallel ? checker.check_parallel(problem, motion)
+                                                     : checker.check_sequential(problem, motion, *order));
   const SequentialAnswer a = checker.check_all_orders(problem, motion);
   out["verdict"] = to_string(a.verdict);
   out["valid_orders"] = a.valid_orders;

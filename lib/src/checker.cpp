@@ -52,21 +52,19 @@ RegraspAnswer along_order(const Order& order, StageAnswer&& stage_answer) {
 
 }  // namespace
 
-RegraspAnswer decide_order(const RegraspMotion& motion, const Order& order,
-                           const std::function<RegraspAnswer(const Stage&)>& decide) {
+RegraspAnswer decide_order(const Order& order, const SequentialStageDecision& decide) {
   RegraspAnswer scratch;
   return along_order(order, [&](int finger, unsigned moved) -> const RegraspAnswer& {
-    scratch = decide(sequential_stage(motion, finger, moved));
+    scratch = decide(finger, moved);
     return scratch;
   });
 }
 
-SequentialAnswer decide_all_orders(const RegraspMotion& motion,
-                                   const std::function<RegraspAnswer(const Stage&)>& decide) {
+SequentialAnswer decide_all_orders(const SequentialStageDecision& decide) {
   std::array<std::optional<RegraspAnswer>, 4 * 16> memo;
   auto stage_answer = [&](int finger, unsigned moved) -> const RegraspAnswer& {
     auto& slot = memo[finger * 16 + moved];
-    if (!slot) slot = decide(sequential_stage(motion, finger, moved));
+    if (!slot) slot = decide(finger, moved);
     return *slot;
   };
   SequentialAnswer out;
@@ -90,6 +88,16 @@ SequentialAnswer decide_all_orders(const RegraspMotion& motion,
   return out;
 }
 
+RegraspAnswer decide_order(const RegraspMotion& motion, const Order& order,
+                           const std::function<RegraspAnswer(const Stage&)>& decide) {
+  return decide_order(order, [&](int finger, unsigned moved) { return decide(sequential_stage(motion, finger, moved)); });
+}
+
+SequentialAnswer decide_all_orders(const RegraspMotion& motion,
+                                   const std::function<RegraspAnswer(const Stage&)>& decide) {
+  return decide_all_orders([&](int finger, unsigned moved) { return decide(sequential_stage(motion, finger, moved)); });
+}
+
 RegraspAnswer StagewiseChecker::check_parallel(const Problem& problem, const RegraspMotion& motion) const {
   return check_stage(problem, parallel_stage(motion));
 }
@@ -101,6 +109,21 @@ RegraspAnswer StagewiseChecker::check_sequential(const Problem& problem, const R
 
 SequentialAnswer StagewiseChecker::check_all_orders(const Problem& problem, const RegraspMotion& motion) const {
   return decide_all_orders(motion, [&](const Stage& s) { return check_stage(problem, s); });
+}
+
+}  // namespace regrasp
+
+namespace regrasp {
+
+RegraspAnswer Checker::check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
+                                             const std::optional<Order>& order) const {
+  const RegraspMotion approximate = approximate_motion(problem, motion);
+  return method == Method::parallel ? check_parallel(problem, approximate)
+                                    : check_sequential(problem, approximate, order.value_or(Order{0, 1, 2, 3}));
+}
+
+SequentialAnswer Checker::check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const {
+  return check_all_orders(problem, approximate_motion(problem, motion));
 }
 
 }  // namespace regrasp

@@ -152,8 +152,39 @@ TEST(CheckCommand, AcceptsExactContactsInGraspQueries) {
     EXPECT_TRUE(json::parse(lines[2]).contains("verdict")) << lines[2];
     EXPECT_NE(json::parse(lines[3])["error"].get<std::string>().find("normal cone"), std::string::npos) << lines[3];
     EXPECT_NE(json::parse(lines[4])["error"].get<std::string>().find("an exact contact is"), std::string::npos) << lines[4];
-    EXPECT_NE(json::parse(lines[5])["error"].get<std::string>().find("grasp queries only"), std::string::npos) << lines[5];
+    EXPECT_NE(json::parse(lines[5])["error"].get<std::string>().find("every finger given exactly"), std::string::npos)
+        << lines[5];
   }
+}
+
+TEST(CheckCommand, AcceptsExactContactsInRegraspQueries) {
+  // The touching cofactor of unit/exact_checker_test.cpp (ExactContactMotions): fingers 0 and
+  // 1 push along one line at the end of stage 0 when finger 0 moves first.
+  const std::string r = R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":"1/10","query":"regrasp",)";
+  const std::string from = R"("from":[{"edge":0,"lambda":"1/4"},{"edge":2,"lambda":"1/2"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}],)";
+  const std::string to = R"("to":[{"edge":0,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}])";
+  std::string input;
+  input += line(R"("id":"parallel",)" + r + R"("method":"parallel",)" + from + to);
+  input += line(R"("id":"touch",)" + r + R"("method":"sequential","order":[0,1,2,3],)" + from + to);
+  input += line(R"("id":"orders",)" + r + R"("method":"sequential",)" + from + to);
+  input += line(R"("id":"thesis",)" + r + R"("method":"parallel","mapping":"thesis",)" + from + to);
+  input += line(R"("id":"corner",)" + r + R"("method":"parallel",)" + from +
+                R"("to":[{"edge":1,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}])");
+  const auto run = run_regrasp("check --backend exact", input);
+  EXPECT_EQ(run.status, 1);
+  const auto lines = run.lines();
+  ASSERT_EQ(lines.size(), 5u) << run.out;
+  const json parallel = json::parse(lines[0]), touch = json::parse(lines[1]), orders = json::parse(lines[2]);
+  EXPECT_EQ(parallel["verdict"], "valid") << lines[0];
+  EXPECT_EQ(parallel["certificate"]["stages"][0]["ranges"], json::parse(R"([["0","1"]])")) << lines[0];
+  EXPECT_EQ(touch["verdict"], "invalid") << lines[1];
+  EXPECT_EQ(touch["witness"]["stage"], 0) << lines[1];
+  EXPECT_EQ(touch["witness"]["t_exact"], "1") << lines[1];
+  EXPECT_EQ(touch["witness"]["enclosure"], "0") << lines[1];
+  EXPECT_EQ(orders["verdict"], "valid") << lines[2];
+  EXPECT_EQ(orders["valid_orders"].size(), 12u) << lines[2];
+  EXPECT_NE(json::parse(lines[3])["error"].get<std::string>().find("given order"), std::string::npos) << lines[3];
+  EXPECT_NE(json::parse(lines[4])["error"].get<std::string>().find("within one edge"), std::string::npos) << lines[4];
 }
 
 TEST(CheckCommand, InvalidRegraspsCarryAWitness) {

@@ -3,6 +3,7 @@
 #include <mpfi.h>
 
 #include <array>
+#include <stdexcept>
 #include <vector>
 
 #include "regrasp/feasibility.hpp"
@@ -269,6 +270,76 @@ bool certainly_invalid_at(const Problem& problem, const Stage& stage, const Rati
     pos |= m.pos(), neg |= m.neg();
   }
   return pos && neg;
+}
+
+namespace {
+
+Rational exact_root(const Rational& q) {
+  mpz_class n = q.get_num(), d = q.get_den();
+  if (!mpz_perfect_square_p(n.get_mpz_t()) || !mpz_perfect_square_p(d.get_mpz_t()))
+    throw std::runtime_error("not a rational square: " + to_string(q));
+  mpz_sqrt(n.get_mpz_t(), n.get_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), d.get_mpz_t());
+  return Rational(n, d);
+}
+
+}  // namespace
+
+std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const ContactGrasp& g) {
+  const ConvexPolygon& poly = problem.polygon;
+  const std::size_t n = poly.size();
+  const Rational r = exact_root(problem.squared_radius());
+  struct Row {
+    Rational fx, fy, torque, cx, cy;
+  };
+  std::array<Row, 4> w;
+  for (int i = 0; i < 4; ++i) {
+    const Contact& c = g[i];
+    const RationalPoint& v = poly.exact_vertex(c.index);
+    Rational px = v.x, py = v.y, ux, uy;  // contact point, outward direction
+    if (c.kind == Contact::Kind::segment) {
+      const RationalPoint& v1 = poly.exact_vertex((c.index + 1) % n);
+      px += c.lambda * (v1.x - v.x);
+      py += c.lambda * (v1.y - v.y);
+      ux = v1.y - v.y;
+      uy = v.x - v1.x;
+    } else {
+      ux = c.dx;
+      uy = c.dy;
+    }
+    const Rational k = r / exact_root(ux * ux + uy * uy);
+    // Inward normal −u (unnormalised); torque c × n.
+    w[i] = {-ux, -uy, px * -uy - py * -ux, px + k * ux, py + k * uy};
+  }
+  auto det = [&](int a, int b, int c) -> Rational {
+    return w[a].fx * (w[b].fy * w[c].torque - w[c].fy * w[b].torque) -
+           w[b].fx * (w[a].fy * w[c].torque - w[c].fy * w[a].torque) +
+           w[c].fx * (w[a].fy * w[b].torque - w[b].fy * w[a].torque);
+  };
+  std::array<Rational, 10> out{det(1, 2, 3), -det(0, 2, 3), det(0, 1, 3), -det(0, 1, 2)};
+  for (int q = 0; q < 6; ++q) {
+    const auto& pr = kFingerPairs[q];
+    const Rational dx = w[pr[0]].cx - w[pr[1]].cx, dy = w[pr[0]].cy - w[pr[1]].cy;
+    out[4 + q] = dx * dx + dy * dy - 4 * r * r;
+  }
+  return out;
+}
+
+bool contact_witness_holds(const Problem& problem, const ContactGrasp& contacts, const Witness& w, std::string* why) {
+  const std::array<Rational, 10> v = exact_contact_conditions(problem, contacts);
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (w.reason == FailureReason::finger_overlap) {
+    for (int q = 0; q < 6; ++q)
+      if (kFingerPairs[q] == w.fingers) return sgn(v[4 + q]) <= 0 ? true : fail("the pair is more than 2r apart");
+    return fail("no such finger pair");
+  }
+  if (w.cofactor < 0 || w.cofactor > 3) return fail("no such cofactor");
+  bool pos = false, neg = false;
+  for (int k = 0; k < 4; ++k) pos |= sgn(v[k]) > 0, neg |= sgn(v[k]) < 0;
+  return sgn(v[w.cofactor]) == 0 || (pos && neg) ? true : fail("the cofactors have one non-zero sign");
 }
 
 ConditionValues condition_values(const Problem& problem, const Stage& stage, const Rational& t, long prec) {

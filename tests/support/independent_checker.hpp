@@ -22,6 +22,17 @@ bool witness_holds(const Problem& problem, const Stage& stage, const Witness& wi
 /// evaluation the exact backend is compared with.
 bool certainly_invalid_at(const Problem& problem, const Stage& stage, const Rational& t, long precision = 256);
 
+/// For a state given by exact contacts whose finger centres are rational (r and the edge
+/// lengths involved rational): the ten conditions in exact rational arithmetic, computed along
+/// this checker's own path (contact points and unnormalised normals from the vertices, its own
+/// determinant expansion, centres c + r·u/|u|). Throws if a centre is not rational.
+std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const ContactGrasp& contacts);
+
+/// True iff the witness's condition certainly fails at the exact contact state `contacts`
+/// (the stage's state at the witness's t), by exact_contact_conditions.
+bool contact_witness_holds(const Problem& problem, const ContactGrasp& contacts, const Witness& witness,
+                           std::string* why = nullptr);
+
 /// The ten conditions (0–3 cofactors, 4–9 the pairs' |c_i − c_j|² − 4r²) at t, as the exact
 /// rational midpoints of MPFI enclosures at `precision` bits, with the largest enclosure width.
 struct ConditionValues {

@@ -210,6 +210,140 @@ TEST_F(ExactContacts, BadContactsAreRefusedWithTheirReason) {
   EXPECT_EQ(message([&] { vertex(1, 0, -1); }), "");  // o_0, the arc's start
 }
 
+// Regrasps between exact contacts on the rectangle (x = 4λ on edge 0, y = 2λ on edge 1,
+// x = 4 − 4λ on edge 2, y = 2 − 2λ on edge 3; r = 1/10, so every centre is rational).
+class ExactContactMotions : public ExactContacts {
+ protected:
+  ContactMotion motion(const ContactGrasp& from, const ContactGrasp& to) const { return ContactMotion::make(from, to, "m"); }
+  // Every answer re-checks: a witness at its exact instant by the independent exact
+  // evaluation; a certificate at 33 exact instants of every stage (cofactors of the certified
+  // sign, fingers more than 2r apart).
+  void expect_rechecks(const ContactMotion& m, const RegraspAnswer& a, std::optional<Order> order) const {
+    auto stage_of = [&](int k) {
+      if (!order) return parallel_stage(m);
+      unsigned moved = 0;
+      for (int j = 0; j < k; ++j) moved |= 1u << (*order)[j];
+      return sequential_stage(m, (*order)[k], moved);
+    };
+    std::string why;
+    if (a.verdict == Verdict::invalid) {
+      ASSERT_TRUE(a.witness);
+      const ContactGrasp state = stage_of(a.witness->stage).at(parse_rational(a.witness->t_exact, "t"));
+      EXPECT_TRUE(test::contact_witness_holds(p, state, *a.witness, &why)) << why << " t=" << a.witness->t_exact;
+      return;
+    }
+    ASSERT_EQ(a.verdict, Verdict::valid);
+    ASSERT_TRUE(a.certificate);
+    for (const CertifiedStage& s : a.certificate->stages)
+      for (int k = 0; k <= 32; ++k) {
+        const auto v = test::exact_contact_conditions(p, stage_of(s.stage).at(Rational(k, 32)));
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(sgn(v[c]), s.cofactor_sign) << "stage " << s.stage << " t=" << k << "/32";
+        for (int c = 4; c < 10; ++c) EXPECT_GT(sgn(v[c]), 0) << "stage " << s.stage << " t=" << k << "/32";
+      }
+  }
+};
+
+TEST_F(ExactContactMotions, CentresExactlyTwoRadiiApartAtOneInstant) {
+  // Finger 0 slides right on the bottom edge (x 3.97 → 3.99), finger 1 up the right edge
+  // (y 0.0525 → 0.0675). At t = 1/2 the centres are (3.98, −0.1) and (4.1, 0.06): 0.12² + 0.16²
+  // = 0.04 = (2r)², exactly 2r apart (not feasible, MODEL §4), and farther at every other t
+  // (the nearest point of a quadratic, proofs/affine_cofactors.md).
+  const ContactGrasp from{edge(0, "397/400"), edge(1, "21/800"), edge(2, "3/4"), edge(3, "1/2")};
+  const ContactGrasp to{edge(0, "399/400"), edge(1, "27/800"), edge(2, "3/4"), edge(3, "1/2")};
+  const ContactMotion m = motion(from, to);
+  const RegraspAnswer a = checker.check_contact_regrasp(p, m, Method::parallel, std::nullopt);
+  ASSERT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.witness->reason, FailureReason::finger_overlap);
+  EXPECT_EQ(a.witness->fingers, (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(a.witness->t_exact, "1/2");
+  EXPECT_EQ(a.witness->enclosure, "0");
+  EXPECT_EQ(a.witness->precision, 0);
+  EXPECT_EQ(test::exact_contact_conditions(p, parallel_stage(m).at(Rational(1, 2)))[4], 0);
+  expect_rechecks(m, a, std::nullopt);
+  // One at a time: finger 1 must go first (finger 0 at 3.99 with finger 1 still at 0.0525 is
+  // 0.0354 < 0.04 apart; finger 1 at 0.0675 first keeps them 0.04016 apart).
+  const SequentialAnswer all = checker.check_contact_all_orders(p, m);
+  ASSERT_EQ(all.verdict, Verdict::valid);
+  EXPECT_EQ(all.valid_orders.size(), 12u);
+  for (const Order& o : all_permutations()) {
+    const bool first_one = std::find(o.begin(), o.end(), 1) < std::find(o.begin(), o.end(), 0);
+    const RegraspAnswer s = checker.check_contact_regrasp(p, m, Method::sequential, o);
+    EXPECT_EQ(s.verdict, first_one ? Verdict::valid : Verdict::invalid);
+    expect_rechecks(m, s, o);
+  }
+}
+
+TEST_F(ExactContactMotions, ACofactorTouchingZeroAtOneInstantBetweenStages) {
+  // Pushes up at x = a (bottom), down at x = b (top), left at y = 1.5 (right), right at
+  // y = 0.5 (left): form closure iff a ≠ b, the sign of a − b deciding the cofactors' sign
+  // (fingers 0 and 1 push along one line when a = b, so the cofactors without them, μ_2 and
+  // μ_3, vanish). Finger 0 goes 1 → 2, finger 1 goes 2 → 3: a − b = −1 throughout in
+  // parallel; moving finger 0 first, a − b runs −1 → 0 → −1, touching zero at exactly one
+  // instant (the end of stage 0) without changing sign.
+  const ContactGrasp from{edge(0, "1/4"), edge(2, "1/2"), edge(1, "3/4"), edge(3, "3/4")};
+  const ContactGrasp to{edge(0, "1/2"), edge(2, "1/4"), edge(1, "3/4"), edge(3, "3/4")};
+  const ContactMotion m = motion(from, to);
+  const RegraspAnswer parallel = checker.check_contact_regrasp(p, m, Method::parallel, std::nullopt);
+  EXPECT_EQ(parallel.verdict, Verdict::valid);
+  expect_rechecks(m, parallel, std::nullopt);
+  const RegraspAnswer touch = checker.check_contact_regrasp(p, m, Method::sequential, Order{0, 1, 2, 3});
+  ASSERT_EQ(touch.verdict, Verdict::invalid);
+  EXPECT_EQ(touch.witness->stage, 0);
+  EXPECT_EQ(touch.witness->t_exact, "1");
+  EXPECT_EQ(touch.witness->reason, FailureReason::form_closure);
+  EXPECT_TRUE(touch.witness->cofactor == 2 || touch.witness->cofactor == 3);
+  EXPECT_EQ(touch.witness->enclosure, "0");
+  expect_rechecks(m, touch, Order{0, 1, 2, 3});
+  const SequentialAnswer all = checker.check_contact_all_orders(p, m);
+  ASSERT_EQ(all.verdict, Verdict::valid);
+  for (const Order& o : all.valid_orders) EXPECT_LT(std::find(o.begin(), o.end(), 1), std::find(o.begin(), o.end(), 0));
+  EXPECT_EQ(all.valid_orders.size(), 12u);
+}
+
+TEST_F(ExactContactMotions, RandomMotionsRecheck) {
+  // One finger per edge, λ = k/64, each moving within its edge or standing.
+  Rng rng(77);
+  auto lambda = [&] { return std::to_string(1 + rng.next() % 63) + "/64"; };
+  int valid = 0, invalid = 0;
+  for (int k = 0; k < 150; ++k) {
+    ContactGrasp from, to;
+    for (int i = 0; i < 4; ++i) {
+      from[i] = edge(i, lambda().c_str());
+      to[i] = rng.next() % 4 == 0 ? from[i] : edge(i, lambda().c_str());
+    }
+    const ContactMotion m = motion(from, to);
+    const RegraspAnswer a = checker.check_contact_regrasp(p, m, Method::parallel, std::nullopt);
+    ASSERT_NE(a.verdict, Verdict::degenerate);
+    (a.verdict == Verdict::valid ? valid : invalid)++;
+    expect_rechecks(m, a, std::nullopt);
+    const Order o{static_cast<int>(k % 4), static_cast<int>((k + 1) % 4), static_cast<int>((k + 2) % 4),
+                  static_cast<int>((k + 3) % 4)};
+    expect_rechecks(m, checker.check_contact_regrasp(p, m, Method::sequential, o), o);
+  }
+  EXPECT_GT(valid, 10);
+  EXPECT_GT(invalid, 10);
+}
+
+TEST_F(ExactContactMotions, MotionsThatLeaveAnEdgeOrMixInParametersAreRefused) {
+  const ContactGrasp from{edge(0, "1/4"), edge(1, "1/2"), edge(2, "1/2"), edge(3, "1/2")};
+  ContactGrasp to = from;
+  to[1] = edge(2, "3/4");
+  EXPECT_THROW(
+      {
+        try {
+          motion(from, to);
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("finger 1"), std::string::npos) << e.what();
+          EXPECT_NE(std::string(e.what()).find("within one edge"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      InputError);
+  to = from;
+  to[2] = Contact::at_parameter(test::param("1/2"));
+  EXPECT_THROW(motion(from, to), InputError);
+}
+
 TEST(ExactNarrow, ALossShorterThanTheSampleStepIsFoundWhereSamplingMissesIt) {
   // Conformance case pr97 (P-shaped pentagon, sequential order 0,1,3,2): form closure is lost
   // for less than one o = 0.95 step. Sampled says valid; exact finds the failing instant.

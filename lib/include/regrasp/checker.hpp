@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "regrasp/contact.hpp"
+#include "regrasp/contact_motion.hpp"
 #include "regrasp/grasp.hpp"
 #include "regrasp/problem.hpp"
 #include "regrasp/regrasp_motion.hpp"
@@ -108,6 +109,14 @@ class Checker {
   virtual RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
                                          const Order& order) const = 0;
   virtual SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const = 0;
+
+  /// A regrasp between exact contacts (contact_motion.hpp): parallel, or sequential in `order`.
+  /// By default it is decided on the motion's approximate parameters (`approximate_motion`),
+  /// which is what a double-precision backend can do; the exact backend decides it exactly.
+  virtual RegraspAnswer check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
+                                              const std::optional<Order>& order) const;
+  /// All 24 orders of a sequential regrasp between exact contacts (default as above).
+  virtual SequentialAnswer check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const;
 };
 
 /// A checker that decides every regrasp stage by stage: a parallel regrasp is one stage, a
@@ -122,6 +131,13 @@ class StagewiseChecker : public Checker {
                                  const Order& order) const override;
   SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const override;
 };
+
+/// A stage of a sequential regrasp named by its moving finger and the set already moved (bit i
+/// for finger i): all 24 orders share these 32 stages.
+using SequentialStageDecision = std::function<RegraspAnswer(int finger, unsigned moved_mask)>;
+/// decide_all_orders and decide_order for any kind of motion, from a decision per named stage.
+SequentialAnswer decide_all_orders(const SequentialStageDecision& decide);
+RegraspAnswer decide_order(const Order& order, const SequentialStageDecision& decide);
 
 /// Decides a sequential regrasp over all 24 orders from a decision per stage, deciding each of
 /// the 32 distinct stages (moving finger × set already moved) at most once and only when an

@@ -14,6 +14,12 @@ struct Problem {
       : polygon(std::move(p)), radius_spec(std::move(spec)), radius(checked_radius(radius_spec, polygon)),
         boundary(polygon, radius) {}
 
+  /// r² exactly: r is a rational, or d_P / K with d_P² rational.
+  Rational squared_radius() const {
+    const Rational& v = radius_spec.value();
+    return radius_spec.is_relative() ? Rational(polygon.squared_diameter() / (v * v)) : Rational(v * v);
+  }
+
   ConvexPolygon polygon;
   FingerRadius radius_spec;
   double radius;  ///< r, correctly rounded

@@ -41,6 +41,18 @@ class ExactChecker final : public StagewiseChecker {
   /// One stage, certified; witness and certificate name stage 0.
   RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const override;
 
+  /// Regrasps between exact contacts, decided exactly: every state at a rational t is an exact
+  /// contact grasp, the cofactors are affine in t with rational values at the ends
+  /// (proofs/affine_cofactors.md), so they are decided in rational arithmetic, zeros included;
+  /// each distance is quadratic in t, decided in rationals where the centres are rational (r
+  /// and the edge lengths involved rational) and by balls at rising precision otherwise.
+  /// Witnesses name exact rational instants (precision 0: exact arithmetic).
+  RegraspAnswer check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
+                                      const std::optional<Order>& order) const override;
+  SequentialAnswer check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const override;
+  /// One stage of a contact motion; witness and certificate name stage 0.
+  RegraspAnswer check_contact_stage(const Problem& problem, const ContactStage& stage) const;
+
  private:
   /// The cached geometry for `problem` (built on first use; safe from several threads).
   /// A cached entry is reused only for a problem with the same exact vertices and radius; the

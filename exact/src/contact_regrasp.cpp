@@ -1,0 +1,226 @@
+// Regrasps between exact contacts (ExactChecker::check_contact_regrasp): the whole stage is
+// decided from its two ends, in rational arithmetic wherever the data are rational.
+#include <algorithm>
+#include <optional>
+
+#include <gmpxx.h>
+
+#include "regrasp/exact/certified_boundary.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/feasibility.hpp"
+#include "regrasp/form_closure.hpp"
+
+namespace regrasp::exact {
+namespace {
+
+// √q when it is rational.
+std::optional<Rational> rational_sqrt(const Rational& q) {
+  if (sgn(q) < 0) return std::nullopt;
+  const mpz_class& n = q.get_num();
+  const mpz_class& d = q.get_den();
+  if (!mpz_perfect_square_p(n.get_mpz_t()) || !mpz_perfect_square_p(d.get_mpz_t())) return std::nullopt;
+  mpz_class rn, rd;
+  mpz_sqrt(rn.get_mpz_t(), n.get_mpz_t());
+  mpz_sqrt(rd.get_mpz_t(), d.get_mpz_t());
+  return Rational(rn, rd);
+}
+
+Rational dot(const RationalPoint& a, const RationalPoint& b) { return a.x * b.x + a.y * b.y; }
+RationalPoint minus(const RationalPoint& a, const RationalPoint& b) { return {a.x - b.x, a.y - b.y}; }
+
+// A finger centre c + r·u/|u| (u the unnormalised outward direction) of an exact contact:
+// exactly when r and |u| are rational, else as balls.
+struct Centre {
+  RationalPoint contact, outward;
+  Rational outward_squared;
+  std::optional<RationalPoint> exact;
+};
+
+Centre centre_of(const Problem& p, const Contact& c, const std::optional<Rational>& radius) {
+  Centre out;
+  out.contact = exact_contact_point(p.polygon, c);
+  const RationalPoint n = exact_inward_normal(p.polygon, c);
+  out.outward = {-n.x, -n.y};
+  out.outward_squared = dot(out.outward, out.outward);
+  if (radius)
+    if (const auto length = rational_sqrt(out.outward_squared)) {
+      const Rational k = *radius / *length;
+      out.exact = RationalPoint{out.contact.x + k * out.outward.x, out.contact.y + k * out.outward.y};
+    }
+  return out;
+}
+
+BallPoint centre_ball(const Centre& c, const Ball& radius, slong prec) {
+  const Ball length = sqrt(Ball::of(c.outward_squared, prec), prec);
+  const Ball k = div(radius, length, prec);
+  return {add(Ball::of(c.contact.x, prec), mul(k, Ball::of(c.outward.x, prec), prec), prec),
+          add(Ball::of(c.contact.y, prec), mul(k, Ball::of(c.outward.y, prec), prec), prec)};
+}
+
+// One certain failure of a condition at an exact instant.
+struct Failure {
+  Rational t;
+  int condition;  // 0–3 cofactors, 4–9 pairs
+  std::string enclosure;
+  long precision;  // 0: exact rational arithmetic
+};
+
+// The cofactors of an exact contact grasp, in rationals (wrenches with unnormalised normals,
+// MODEL §3: positive scaling keeps every sign).
+std::array<Rational, 4> exact_cofactors(const Problem& p, const ContactGrasp& g) {
+  std::array<WrenchT<Rational>, 4> w;
+  for (int i = 0; i < 4; ++i) {
+    const RationalPoint c = exact_contact_point(p.polygon, g[i]);
+    const RationalPoint n = exact_inward_normal(p.polygon, g[i]);
+    w[i] = make_wrench(c.x, c.y, n.x, n.y);
+  }
+  return cofactors(w);
+}
+
+// The failing cofactor of a state whose cofactors are not all of one non-zero sign, or −1: a
+// zero one, else one of the minority sign.
+int failing_cofactor(const std::array<Rational, 4>& mu) {
+  int positive = 0, negative = 0;
+  for (const Rational& m : mu) positive += sgn(m) > 0, negative += sgn(m) < 0;
+  for (int k = 0; k < 4; ++k)
+    if (sgn(mu[k]) == 0) return k;
+  if (positive == 0 || negative == 0) return -1;
+  const int minority = positive < negative ? 1 : -1;
+  for (int k = 0; k < 4; ++k)
+    if (sgn(mu[k]) == minority) return k;
+  return -1;
+}
+
+// The distance condition of one pair over t ∈ [0, 1]: Δ(t) = Δ_0 + t(Δ_1 − Δ_0), and
+// q(t) = |Δ(t)|² − 4r² is a convex quadratic (proofs/affine_cofactors.md).
+enum class Outcome { apart, fails, open };
+
+Outcome exact_distance(const RationalPoint& d0, const RationalPoint& d1, const Rational& four_r2, Failure& failure) {
+  const RationalPoint d = minus(d1, d0);
+  const Rational dd = dot(d, d);
+  Rational t = 0;
+  if (sgn(dd) > 0) t = std::clamp(Rational(-dot(d0, d) / dd), Rational(0), Rational(1));
+  const RationalPoint at{d0.x + t * d.x, d0.y + t * d.y};
+  const Rational q = dot(at, at) - four_r2;
+  if (sgn(q) > 0) return Outcome::apart;
+  failure.t = t;
+  failure.enclosure = to_string(q);
+  failure.precision = 0;
+  return Outcome::fails;
+}
+
+Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const Ball& four_r2, slong prec, Failure& failure) {
+  auto dot_b = [&](const BallPoint& a, const BallPoint& b) { return add(mul(a.x, b.x, prec), mul(a.y, b.y, prec), prec); };
+  const BallPoint d{sub(d1.x, d0.x, prec), sub(d1.y, d0.y, prec)};
+  const Ball q0 = sub(dot_b(d0, d0), four_r2, prec), q1 = sub(dot_b(d1, d1), four_r2, prec);
+  for (const auto& [q, t] : {std::pair<const Ball&, int>{q0, 0}, {q1, 1}}) {
+    if (q.negative() || q.exactly_zero()) {
+      failure = {Rational(t), failure.condition, q.text(), static_cast<long>(prec)};
+      return Outcome::fails;
+    }
+  }
+  if (!q0.positive() || !q1.positive()) return Outcome::open;
+  const Ball along0 = dot_b(d0, d), along1 = dot_b(d1, d), dd = dot_b(d, d);
+  // Δ_0·D ≥ 0 or Δ_1·D ≤ 0: |Δ|² is monotone on [0, 1], the nearest point is an end.
+  if (along0.positive() || along0.exactly_zero() || along1.negative() || along1.exactly_zero()) return Outcome::apart;
+  if (!dd.positive()) return Outcome::open;
+  const Ball cross = sub(mul(d0.x, d.y, prec), mul(d0.y, d.x, prec), prec);
+  const Ball perpendicular = sub(div(mul(cross, cross, prec), dd, prec), four_r2, prec);
+  if (perpendicular.positive()) return Outcome::apart;
+  if (!perpendicular.negative()) return Outcome::open;
+  // Certainly closer than 2r somewhere inside: test the dyadic nearest the foot.
+  const Rational t(std::clamp(neg(div(along0, dd, prec)).mid(), 0.0, 1.0));
+  const Ball tb = Ball::of(t, prec);
+  const BallPoint at{add(d0.x, mul(tb, d.x, prec), prec), add(d0.y, mul(tb, d.y, prec), prec)};
+  const Ball q = sub(dot_b(at, at), four_r2, prec);
+  if (!q.negative()) return Outcome::open;
+  failure = {t, failure.condition, q.text(), static_cast<long>(prec)};
+  return Outcome::fails;
+}
+
+}  // namespace
+
+RegraspAnswer ExactChecker::check_contact_stage(const Problem& problem, const ContactStage& stage) const {
+  const ContactGrasp start = stage.at(Rational(0)), end = stage.at(Rational(1));
+  std::optional<Failure> first;
+  auto consider = [&](const Failure& f) {
+    if (!first || f.t < first->t) first = f;
+  };
+  // Cofactors: affine in t (every moving finger stays on one edge), so the two ends decide.
+  const std::array<Rational, 4> mu0 = exact_cofactors(problem, start), mu1 = exact_cofactors(problem, end);
+  for (const auto& [mu, t] : {std::pair<const std::array<Rational, 4>&, int>{mu0, 0}, {mu1, 1}}) {
+    const int k = failing_cofactor(mu);
+    if (k >= 0) consider({Rational(t), k, to_string(mu[k]), 0});
+  }
+  if (failing_cofactor(mu0) < 0 && failing_cofactor(mu1) < 0 && sgn(mu0[0]) != sgn(mu1[0])) {
+    // Both ends in form closure with opposite signs: every cofactor crosses zero; cofactor 0
+    // is exactly zero at its crossing.
+    consider({mu0[0] / (mu0[0] - mu1[0]), 0, "0", 0});
+  }
+  // Distances: in rationals where the centres are, else by balls at rising precision.
+  const Rational r2 = problem.squared_radius();
+  const std::optional<Rational> r = rational_sqrt(r2);
+  std::array<Centre, 4> c0, c1;
+  for (int i = 0; i < 4; ++i) c0[i] = centre_of(problem, start[i], r), c1[i] = centre_of(problem, end[i], r);
+  std::optional<Degeneracy> open;
+  long highest = 0;
+  for (int q = 0; q < 6; ++q) {
+    const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
+    Failure f{Rational(0), 4 + q, "", 0};
+    Outcome outcome = Outcome::open;
+    if (c0[i].exact && c0[j].exact && c1[i].exact && c1[j].exact) {
+      outcome = exact_distance(minus(*c0[i].exact, *c0[j].exact), minus(*c1[i].exact, *c1[j].exact), 4 * r2, f);
+    } else {
+      for (slong prec = options_.start_precision; prec <= options_.max_precision && outcome == Outcome::open; prec *= 2) {
+        highest = std::max(highest, static_cast<long>(prec));
+        const Ball radius = sqrt(Ball::of(r2, prec), prec), four_r2 = mul(Ball(4), Ball::of(r2, prec), prec);
+        const BallPoint a0 = centre_ball(c0[i], radius, prec), b0 = centre_ball(c0[j], radius, prec);
+        const BallPoint a1 = centre_ball(c1[i], radius, prec), b1 = centre_ball(c1[j], radius, prec);
+        outcome = ball_distance({sub(a0.x, b0.x, prec), sub(a0.y, b0.y, prec)},
+                                {sub(a1.x, b1.x, prec), sub(a1.y, b1.y, prec)}, four_r2, prec, f);
+      }
+    }
+    if (outcome == Outcome::fails) consider(f);
+    if (outcome == Outcome::open && !open)
+      open = Degeneracy{0, "0", "1", "fingers " + std::to_string(i) + "," + std::to_string(j), highest, "", std::nullopt};
+  }
+  if (first) {
+    Witness w;
+    w.t = to_double(first->t);
+    w.t_exact = to_string(first->t);
+    w.precision = first->precision;
+    w.enclosure = first->enclosure;
+    if (first->condition < 4) {
+      w.reason = FailureReason::form_closure;
+      w.cofactor = first->condition;
+    } else {
+      w.reason = FailureReason::finger_overlap;
+      w.fingers = kFingerPairs[first->condition - 4];
+    }
+    return RegraspAnswer::invalid(w);
+  }
+  RegraspAnswer answer;
+  if (open) {
+    answer.verdict = Verdict::degenerate;
+    answer.degeneracy = open;
+    return answer;
+  }
+  answer.verdict = Verdict::valid;
+  answer.certificate = Certificate{{CertifiedStage{0, sgn(mu0[0]), {{0.0, 1.0}}, highest}}, std::nullopt};
+  return answer;
+}
+
+RegraspAnswer ExactChecker::check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
+                                                  const std::optional<Order>& order) const {
+  if (method == Method::parallel) return check_contact_stage(problem, parallel_stage(motion));
+  return decide_order(order.value_or(Order{0, 1, 2, 3}), [&](int finger, unsigned moved) {
+    return check_contact_stage(problem, sequential_stage(motion, finger, moved));
+  });
+}
+
+SequentialAnswer ExactChecker::check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const {
+  return decide_all_orders(
+      [&](int finger, unsigned moved) { return check_contact_stage(problem, sequential_stage(motion, finger, moved)); });
+}
+
+}  // namespace regrasp::exact
