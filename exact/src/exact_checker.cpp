@@ -110,7 +110,10 @@ class ProblemGeometry {
   }
   /// Whether this geometry was built from a problem equal to `p` (exact vertices and radius).
   bool describes(const Problem& p) const {
-    return p.polygon.exact_vertices() == problem_.polygon.exact_vertices() &&
+    const std::uint64_t id = p.polygon.identity();
+    const bool same_polygon = (id != 0 && id == problem_.polygon.identity()) ||
+                              p.polygon.exact_vertices() == problem_.polygon.exact_vertices();
+    return same_polygon &&
            p.radius_spec.is_relative() == problem_.radius_spec.is_relative() &&
            p.radius_spec.value() == problem_.radius_spec.value();
   }

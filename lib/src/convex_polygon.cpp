@@ -1,6 +1,8 @@
 #include "regrasp/convex_polygon.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <utility>
 #include <string>
 
 #include "regrasp/input_error.hpp"
@@ -17,6 +19,22 @@ std::string describe(const std::vector<RationalPoint>& v, std::size_t i) {
 int orientation(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c) {
   Rational det = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
   return sgn(det);
+}
+
+ConvexPolygon::ConvexPolygon(ConvexPolygon&& o) noexcept
+    : exact_(std::move(o.exact_)),
+      approx_(std::move(o.approx_)),
+      squared_diameter_(std::move(o.squared_diameter_)),
+      diameter_(o.diameter_),
+      identity_(std::exchange(o.identity_, 0)) {}
+
+ConvexPolygon& ConvexPolygon::operator=(ConvexPolygon&& o) noexcept {
+  exact_ = std::move(o.exact_);
+  approx_ = std::move(o.approx_);
+  squared_diameter_ = std::move(o.squared_diameter_);
+  diameter_ = o.diameter_;
+  identity_ = std::exchange(o.identity_, 0);
+  return *this;
 }
 
 ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::move(vertices)) {
@@ -72,6 +90,9 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
       if (d2 > squared_diameter_) squared_diameter_ = d2;
     }
   diameter_ = sqrt_to_double(squared_diameter_);
+  // Identities start at 1 (0 means none) and are never reused.
+  static std::atomic<std::uint64_t> next_identity{1};
+  identity_ = next_identity.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace regrasp
