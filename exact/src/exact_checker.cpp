@@ -459,6 +459,77 @@ ExactChecker::ExactChecker(ExactOptions options) : options_(options) {
 
 namespace {
 
+// How far the proximity proof moves one finger: the same 2^-40 as the narrowest t-range.
+constexpr int kNearbyBits = 40;
+
+// The certified sign of one condition (0–3 cofactors, 4–9 pairs) at a static configuration of
+// exact parameters, at rising precision: ±1, 0 for an exact zero, 2 when not settled.
+int certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
+                   const ExactOptions& options) {
+  std::array<FingerTravel, 4> standing;
+  Stage still;
+  for (int i = 0; i < 4; ++i) {
+    standing[i] = FingerTravel::standing(FingerParameter::make(s[i], "s"));
+    still.fingers[i] = {&standing[i], StageFinger::Role::at_start};
+  }
+  StageEvaluator eval(geometry, still);
+  const Rational zero(0);
+  for (slong prec = options.start_precision; prec <= options.max_precision; prec *= 2) {
+    const Enclosures e = eval.evaluate(zero, zero, prec, 1u << condition);
+    const Ball& b = condition < 4 ? e.cofactor[condition] : e.distance[condition - 4];
+    if (b.exactly_zero()) return 0;
+    if (b.sign() != 0) return b.sign();
+  }
+  return 2;
+}
+
+// MODEL §8's contract for a degenerate answer at the configuration `s`: a configuration where
+// `condition` is exactly zero lies within 2^-40 in some finger's parameter. Proved by the
+// intermediate value theorem: the condition is continuous in each parameter (MODEL §2: the
+// wrench with unit normals and the centres are continuous along the boundary), so certified
+// opposite signs at s_i − 2^-40 and s_i + 2^-40 enclose a zero.
+void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
+                       const ExactOptions& options, Degeneracy& d) {
+  if (condition < 0 || condition > 9) return;
+  const Rational step(mpq_class(1, mpz_class(1) << kNearbyBits));
+  auto wrap = [](Rational q) {
+    if (q < 0) q += 1;
+    if (q >= 1) q -= 1;
+    return q;
+  };
+  for (int i = 0; i < 4; ++i) {
+    std::array<Rational, 4> below = s, above = s;
+    below[i] = wrap(s[i] - step);
+    above[i] = wrap(s[i] + step);
+    const int lo = certified_sign(geometry, below, condition, options);
+    const int hi = certified_sign(geometry, above, condition, options);
+    if ((lo == 1 && hi == -1) || (lo == -1 && hi == 1) || lo == 0 || hi == 0) {
+      d.nearby_finger = i;
+      d.nearby_bits = kNearbyBits;
+      return;
+    }
+  }
+}
+
+// The four exact parameters of a stage at t.
+std::array<Rational, 4> parameters_at(const Stage& stage, const Rational& t) {
+  std::array<Rational, 4> s;
+  for (int i = 0; i < 4; ++i) {
+    const StageFinger& f = stage.fingers[i];
+    s[i] = f.moves() ? Rational(f.travel->start.exact + t * f.travel->delta) : f.start().exact;
+    if (s[i] < 0) s[i] += 1;
+    if (s[i] >= 1) s[i] -= 1;
+  }
+  return s;
+}
+
+// The index (0–9) of the condition a degeneracy names.
+int condition_index(const Degeneracy& d) {
+  for (int c = 0; c < 10; ++c)
+    if (condition_name(c) == d.condition) return c;
+  return -1;
+}
+
 // Settles a static state from its enclosures at rising precision, until both conditions are
 // known or the highest precision.
 GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, const ExactOptions& options) {
@@ -517,7 +588,11 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
   }
   StageEvaluator eval(*shared, still);
   const Rational zero(0);
-  return settle_grasp([&](slong prec) { return eval.evaluate(zero, zero, prec); }, options_);
+  GraspAnswer a = settle_grasp([&](slong prec) { return eval.evaluate(zero, zero, prec); }, options_);
+  if (a.degeneracy)
+    prove_nearby_zero(*shared, {grasp[0].exact, grasp[1].exact, grasp[2].exact, grasp[3].exact},
+                      condition_index(*a.degeneracy), options_, *a.degeneracy);
+  return a;
 }
 
 GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGrasp& contacts) const {
@@ -614,6 +689,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
             break;
           }
       answer.degeneracy = degeneracy_of(e, open, t, t, prec);
+      prove_nearby_zero(*shared, parameters_at(stage, t), open, options_, *answer.degeneracy);
       return answer;
     }
     // The ends may be in form closure with opposite signs: then some cofactor crosses zero in
@@ -748,6 +824,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
         while (!(r.open & (1u << open))) ++open;
         if (!balls) e = eval.evaluate(t0, t1, prec, r.open);
         unsettled = degeneracy_of(e, open, t0, t1, prec);
+        prove_nearby_zero(*shared, parameters_at(stage, (t0 + t1) / 2), open, options_, *unsettled);
       }
       if (evaluations >= options_.max_evaluations) break;
       continue;

@@ -92,6 +92,8 @@ json degeneracy_json(const Degeneracy& d) {
   json out{{"stage", d.stage}, {"t_range", {d.t0, d.t1}}, {"condition", d.condition}, {"precision", d.precision},
            {"enclosure", d.enclosure}};
   if (d.order) out["order"] = *d.order;
+  out["zero_nearby"] = d.nearby_finger < 0 ? json()
+                                           : json{{"finger", d.nearby_finger}, {"within", "2^-" + std::to_string(d.nearby_bits)}};
   return out;
 }
 

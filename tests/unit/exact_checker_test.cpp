@@ -120,6 +120,25 @@ TEST_F(ExactRectangle, TwoFingersOnOneArcAlwaysOverlap) {
   }
 }
 
+TEST_F(ExactRectangle, ADegenerateAnswerProvesAZeroNearby) {
+  // Fingers 0 (bottom, x = a) and 2 (top, x = b) push along almost one line: with s_0 = 1/12 and
+  // s_2 given to 38 digits, a − b ≈ 10^-37, so the cofactors containing both (μ_1, μ_3) are
+  // far below what 64 bits resolve: `degenerate`. MODEL §8's contract is then proved: moving
+  // one finger by 2^-40 changes the sign of the open cofactor, so a configuration where it is
+  // exactly zero lies within 2^-40.
+  const Grasp g{test::param("1/12"), test::param("9/20"), test::param("0.73341509127047555787403079466815393860"),
+                test::param("93/100")};
+  const ExactChecker coarse(exact::ExactOptions{64, 64, 40, 200000});
+  const GraspAnswer a = coarse.check_grasp(p, g);
+  ASSERT_EQ(a.verdict, Verdict::degenerate);
+  ASSERT_TRUE(a.degeneracy);
+  EXPECT_TRUE(a.degeneracy->condition == "cofactor 1" || a.degeneracy->condition == "cofactor 3") << a.degeneracy->condition;
+  EXPECT_GE(a.degeneracy->nearby_finger, 0);
+  EXPECT_EQ(a.degeneracy->nearby_bits, 40);
+  // At the default 1024 bits the same grasp is decided.
+  EXPECT_NE(checker.check_grasp(p, g).verdict, Verdict::degenerate);
+}
+
 TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
   // s = 0 is the junction of A_0 and S_0: exactly the contact (0, 0) with normal (0, 1).
   const Grasp g = test::grasp(0.0, (4 + q + 1.5) / L, (6 + 2 * q + 1) / L, (10 + 3 * q + 1.5) / L);

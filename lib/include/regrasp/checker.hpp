@@ -32,6 +32,12 @@ struct Degeneracy {
   long precision = 0;     ///< bits
   std::string enclosure;  ///< the last enclosure of the condition
   std::optional<Order> order;
+  /// MODEL §8's contract, proved where it could be: moving finger `nearby_finger`'s parameter
+  /// by at most 2^-`nearby_bits` (the others fixed, at the stalled instant) reaches a
+  /// configuration where the condition is exactly zero (a certified sign change, so a zero in
+  /// between). −1 when no finger's shift changes the sign (a zero of even order, or no zero).
+  int nearby_finger = -1;
+  int nearby_bits = 0;
 };
 
 /// The answer for one static grasp.
