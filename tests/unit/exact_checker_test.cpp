@@ -402,7 +402,7 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
   for (std::size_t pi = 0; pi < problems.size(); ++pi) {
     const Problem& p = problems[pi];
     Rng rng(100 + pi);
-    const auto grasps = generate_valid_grasps(usual, p, 61, rng, 1000000).grasps;
+    const auto grasps = generate_valid_grasps(usual, p, 151, rng, 1000000).grasps;
     for (std::size_t k = 0; k + 1 < grasps.size(); ++k) {
       for (Interpolation in : {Interpolation::shortest, Interpolation::direct}) {
         const Permutation map = thesis_mapping(grasps[k], grasps[k + 1], in, Method::parallel);
@@ -439,7 +439,7 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
       }
     }
   }
-  EXPECT_EQ(cases, 5 * 60 * 2 * 2);
+  EXPECT_EQ(cases, 5 * 150 * 2 * 2);
   EXPECT_GT(valid, 20);
   EXPECT_GT(invalid, 20);
   EXPECT_EQ(degenerate, 0);  // random data is not degenerate
