@@ -234,6 +234,14 @@ TEST_F(ExactContacts, BadContactsAreRefusedWithTheirReason) {
 class ExactContactMotions : public ExactContacts {
  protected:
   ContactMotion motion(const ContactGrasp& from, const ContactGrasp& to) const { return ContactMotion::make(from, to, "m"); }
+  // An invalid answer whose witness is an exact zero of `reason`'s condition at t = `t`.
+  static void expect_exact_zero(const RegraspAnswer& a, FailureReason reason, const char* t) {
+    ASSERT_EQ(a.verdict, Verdict::invalid);
+    EXPECT_EQ(a.witness->reason, reason);
+    EXPECT_EQ(a.witness->t_exact, t);
+    EXPECT_EQ(a.witness->enclosure, "0");
+    EXPECT_EQ(a.witness->precision, 0);  // exact rational arithmetic
+  }
   // Every answer re-checks: a witness at its exact instant by the independent exact
   // evaluation; a certificate at 33 exact instants of every stage (cofactors of the certified
   // sign, fingers more than 2r apart).
@@ -271,12 +279,8 @@ TEST_F(ExactContactMotions, CentresExactlyTwoRadiiApartAtOneInstant) {
   const ContactGrasp to{edge(0, "399/400"), edge(1, "27/800"), edge(2, "3/4"), edge(3, "1/2")};
   const ContactMotion m = motion(from, to);
   const RegraspAnswer a = checker.check_contact_regrasp(p, m, Method::parallel, std::nullopt);
-  ASSERT_EQ(a.verdict, Verdict::invalid);
-  EXPECT_EQ(a.witness->reason, FailureReason::finger_overlap);
+  expect_exact_zero(a, FailureReason::finger_overlap, "1/2");
   EXPECT_EQ(a.witness->fingers, (std::array<int, 2>{0, 1}));
-  EXPECT_EQ(a.witness->t_exact, "1/2");
-  EXPECT_EQ(a.witness->enclosure, "0");
-  EXPECT_EQ(a.witness->precision, 0);
   EXPECT_EQ(test::exact_contact_conditions(p, parallel_stage(m).at(Rational(1, 2)))[4], 0);
   expect_rechecks(m, a, std::nullopt);
   // One at a time: finger 1 must go first (finger 0 at 3.99 with finger 1 still at 0.0525 is
@@ -306,12 +310,9 @@ TEST_F(ExactContactMotions, ACofactorTouchingZeroAtOneInstantBetweenStages) {
   EXPECT_EQ(parallel.verdict, Verdict::valid);
   expect_rechecks(m, parallel, std::nullopt);
   const RegraspAnswer touch = checker.check_contact_regrasp(p, m, Method::sequential, Order{0, 1, 2, 3});
-  ASSERT_EQ(touch.verdict, Verdict::invalid);
+  expect_exact_zero(touch, FailureReason::form_closure, "1");
   EXPECT_EQ(touch.witness->stage, 0);
-  EXPECT_EQ(touch.witness->t_exact, "1");
-  EXPECT_EQ(touch.witness->reason, FailureReason::form_closure);
   EXPECT_TRUE(touch.witness->cofactor == 2 || touch.witness->cofactor == 3);
-  EXPECT_EQ(touch.witness->enclosure, "0");
   expect_rechecks(m, touch, Order{0, 1, 2, 3});
   const SequentialAnswer all = checker.check_contact_all_orders(p, m);
   ASSERT_EQ(all.verdict, Verdict::valid);
