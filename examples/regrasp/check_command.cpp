@@ -198,6 +198,8 @@ int check_command(int argc, char** argv) {
       "  \"query\": \"grasp\", \"grasp\": [s1,s2,s3,s4]}  or\n"
       "  \"query\": \"regrasp\", \"method\": \"parallel\"|\"sequential\", \"from\", \"to\",\n"
       "  optional \"order\" [i,j,k,l], \"mapping\" (\"given\"|\"thesis\"), \"interpolation\" (\"shortest\"|\"direct\")}.\n"
+      "A finger may be an exact contact, {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}\n"
+      "  (in a regrasp all eight, each finger standing or moving within one edge).\n"
       "Numbers may be exact strings (\"1/3\", \"0.1\"). A line that cannot be decided is answered with\n"
       "{\"id\", \"error\"}. Exit status: 0 every line answered, 1 some line was an error, 2 usage or\n"
       "unreadable input.",
