@@ -10,6 +10,7 @@
 #include <mutex>
 #include <vector>
 
+#include <CGAL/mpq_class.h>
 #include <flint/flint.h>
 
 #include "regrasp/exact/certified_boundary.hpp"
@@ -604,14 +605,30 @@ GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGr
   // (λ_i − λ_j)²|e|² − 4r². The remaining distances involve square roots: enclosed below.
   std::array<std::optional<Rational>, 4> exact_cofactor;
   std::array<std::optional<Rational>, 6> exact_distance;
+  std::array<int, 4> filtered_sign{};
   if (all_exact) {
-    std::array<WrenchT<Rational>, 4> w;
+    std::array<RationalPoint, 4> c, n;
     for (int i = 0; i < 4; ++i) {
-      const RationalPoint c = exact_contact_point(problem.polygon, contacts[i]);
-      const RationalPoint n = exact_inward_normal(problem.polygon, contacts[i]);
-      w[i] = make_wrench(c.x, c.y, n.x, n.y);
+      c[i] = exact_contact_point(problem.polygon, contacts[i]);
+      n[i] = exact_inward_normal(problem.polygon, contacts[i]);
     }
-    for (int k = 0; k < 4; ++k) exact_cofactor[k] = cofactor(w, k);
+    // The filter: the same wrenches in double intervals (CGAL's to_interval of each rational,
+    // rounding upward); a cofactor whose interval excludes zero has a certified sign, and only
+    // the others are computed in rationals (GMP).
+    {
+      CGAL::Protect_FPU_rounding<true> upward;
+      auto iv = [](const Rational& q) { return Interval(CGAL::to_interval(q)); };
+      std::array<WrenchT<Interval>, 4> wi;
+      for (int i = 0; i < 4; ++i) wi[i] = make_wrench(iv(c[i].x), iv(c[i].y), iv(n[i].x), iv(n[i].y));
+      for (int k = 0; k < 4; ++k) {
+        const Interval v = cofactor(wi, k);
+        filtered_sign[k] = v.inf() > 0 ? 1 : v.sup() < 0 ? -1 : 0;
+      }
+    }
+    std::array<WrenchT<Rational>, 4> w;
+    for (int i = 0; i < 4; ++i) w[i] = make_wrench(c[i].x, c[i].y, n[i].x, n[i].y);
+    for (int k = 0; k < 4; ++k)
+      if (filtered_sign[k] == 0) exact_cofactor[k] = cofactor(w, k);
     const Rational four_r2 = 4 * problem.squared_radius();
     for (int q = 0; q < 6; ++q) {
       const Contact& a = contacts[kFingerPairs[q][0]];
@@ -642,7 +659,10 @@ GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGr
         }
         Enclosures e = conditions_of({&f[0], &f[1], &f[2], &f[3]}, *shared, b.radius(), prec, 0x3ffu);
         for (int k = 0; k < 4; ++k)
-          if (exact_cofactor[k]) e.cofactor[k] = Ball::of(*exact_cofactor[k], prec);
+          if (exact_cofactor[k])
+            e.cofactor[k] = Ball::of(*exact_cofactor[k], prec);
+          else if (filtered_sign[k] != 0)
+            e.cofactor[k] = Ball(filtered_sign[k]);  // a grasp's answer reports only the sign
         for (int q = 0; q < 6; ++q)
           if (exact_distance[q]) e.distance[q] = Ball::of(*exact_distance[q], prec);
         return e;
