@@ -5,10 +5,11 @@ include(GoogleTest)
 
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 find_library(MPFR_TEST_LIBRARY mpfr REQUIRED)
-add_library(regrasp_test_support STATIC support/independent_checker.cpp)
+find_package(rapidcheck REQUIRED)
+add_library(regrasp_test_support STATIC support/independent_checker.cpp support/generators.cpp)
 target_include_directories(regrasp_test_support PUBLIC support)
 target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled regrasp::exact GTest::gtest_main
-                      ${MPFI_LIBRARY} ${MPFR_TEST_LIBRARY} PRIVATE regrasp_options)
+                      rapidcheck ${MPFI_LIBRARY} ${MPFR_TEST_LIBRARY} PRIVATE regrasp_options)
 
 add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
@@ -32,6 +33,15 @@ target_include_directories(regrasp_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/exac
 target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)
+
+# Property-based cross-checks of the two backends (issue 4). CI's budget and seed are fixed
+# here; RC_PARAMS in the environment of a direct run of the binary overrides them, e.g.
+#   RC_PARAMS="max_success=100000 seed=7" build/release/tests/regrasp_property_tests
+add_executable(regrasp_property_tests property/backend_properties_test.cpp)
+target_link_libraries(regrasp_property_tests PRIVATE regrasp_test_support regrasp_options)
+set(REGRASP_PROPERTY_PARAMS "seed=20261214 max_success=500" CACHE STRING "RC_PARAMS for the property tests under CTest")
+gtest_discover_tests(regrasp_property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${REGRASP_PROPERTY_PARAMS}"
+                     DISCOVERY_TIMEOUT 60)
 
 add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/graph_command_test.cpp)
 target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support regrasp_options)

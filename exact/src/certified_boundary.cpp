@@ -17,8 +17,13 @@ void hull_into(BallPoint& acc, const BallPoint& v, slong p) {
 CertifiedBoundary::CertifiedBoundary(const Problem& problem, slong prec) : prec_(prec) {
   const auto& poly = problem.polygon;
   const std::size_t n = poly.size();
+  // Coordinates relative to v_0 (an exact shift): every condition is invariant under the move
+  // of the moment centre (proofs/cofactor_test.md, "Moment centre"), and torques about a point
+  // of the polygon keep enclosures tight for a small polygon far from the origin, where the
+  // lever arm would multiply every error in a normal.
+  origin_ = poly.exact_vertex(0);
   for (std::size_t i = 0; i < n; ++i)
-    vertices_.push_back({Ball::of(poly.exact_vertex(i).x, prec), Ball::of(poly.exact_vertex(i).y, prec)});
+    vertices_.push_back({Ball::of(poly.exact_vertex(i).x - origin_.x, prec), Ball::of(poly.exact_vertex(i).y - origin_.y, prec)});
   const FingerRadius& spec = problem.radius_spec;
   r_ = spec.is_relative() ? sqrt(Ball::of(poly.squared_diameter() / (spec.value() * spec.value()), prec), prec)
                           : Ball::of(spec.value(), prec);

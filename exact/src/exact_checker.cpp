@@ -551,7 +551,7 @@ GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, const Exact
 Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const Contact& c, slong prec) {
   const RationalPoint q = exact_contact_point(problem.polygon, c);
   Finger f;
-  f.state.contact = {Ball::of(q.x, prec), Ball::of(q.y, prec)};
+  f.state.contact = {Ball::of(q.x - b.origin().x, prec), Ball::of(q.y - b.origin().y, prec)};
   BallPoint outward;
   if (c.kind == Contact::Kind::segment) {
     outward = b.features()[2 * c.index].outward;

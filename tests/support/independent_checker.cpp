@@ -66,8 +66,15 @@ class Boundary {
   Boundary(const Problem& problem, long prec) : prec_(prec), r_(prec), length_(prec) {
     const auto& poly = problem.polygon;
     n_ = poly.size();
+    // Positions relative to the vertices' centroid (the backend uses v_0): the cofactors do not
+    // depend on the moment centre (proofs/cofactor_test.md), and a near one keeps a small
+    // polygon far from the origin from multiplying every error in a normal by its lever arm.
+    Rational cx(0), cy(0);
+    for (std::size_t i = 0; i < n_; ++i) cx += poly.exact_vertex(i).x, cy += poly.exact_vertex(i).y;
+    cx /= static_cast<long>(n_);
+    cy /= static_cast<long>(n_);
     for (std::size_t i = 0; i < n_; ++i)
-      v_.push_back({Iv::of(poly.exact_vertex(i).x, prec), Iv::of(poly.exact_vertex(i).y, prec)});
+      v_.push_back({Iv::of(poly.exact_vertex(i).x - cx, prec), Iv::of(poly.exact_vertex(i).y - cy, prec)});
     if (problem.radius_spec.is_relative()) {
       const Rational k = problem.radius_spec.value();
       Iv d2 = Iv::of(poly.squared_diameter() / (k * k), prec);
@@ -340,6 +347,17 @@ bool contact_witness_holds(const Problem& problem, const ContactGrasp& contacts,
   bool pos = false, neg = false;
   for (int k = 0; k < 4; ++k) pos |= sgn(v[k]) > 0, neg |= sgn(v[k]) < 0;
   return sgn(v[w.cofactor]) == 0 || (pos && neg) ? true : fail("the cofactors have one non-zero sign");
+}
+
+bool certainly_invalid_on(const Problem& problem, const Stage& stage, const Rational& t0, const Rational& t1,
+                          long prec) {
+  const Boundary b(problem, prec);
+  const Conditions c = conditions(b, stage, t0, t1, prec);
+  for (const Iv& d : c.distance)
+    if (d.neg()) return true;
+  bool pos = false, neg = false;
+  for (const Iv& m : c.cofactor) pos |= m.pos(), neg |= m.neg();
+  return pos && neg;
 }
 
 ConditionValues condition_values(const Problem& problem, const Stage& stage, const Rational& t, long prec) {

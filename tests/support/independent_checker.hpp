@@ -33,6 +33,11 @@ std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const 
 bool contact_witness_holds(const Problem& problem, const ContactGrasp& contacts, const Witness& witness,
                            std::string* why = nullptr);
 
+/// True iff every state of the stage on [t0, t1] certainly fails: some distance certainly at
+/// most 2r over the whole range, or two cofactors certainly of opposite signs over it.
+bool certainly_invalid_on(const Problem& problem, const Stage& stage, const Rational& t0, const Rational& t1,
+                          long precision = 256);
+
 /// The ten conditions (0–3 cofactors, 4–9 the pairs' |c_i − c_j|² − 4r²) at t, as the exact
 /// rational midpoints of MPFI enclosures at `precision` bits, with the largest enclosure width.
 struct ConditionValues {

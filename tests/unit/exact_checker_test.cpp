@@ -263,7 +263,7 @@ class ExactContactMotions : public ExactContacts {
     ASSERT_TRUE(a.certificate);
     for (const CertifiedStage& s : a.certificate->stages)
       for (int k = 0; k <= 32; ++k) {
-        const auto v = test::exact_contact_conditions(p, stage_of(s.stage).at(Rational(k, 32)));
+        const auto v = test::exact_contact_conditions(p, stage_of(s.stage).at(ratio(k, 32)));
         for (int c = 0; c < 4; ++c) EXPECT_EQ(sgn(v[c]), s.cofactor_sign) << "stage " << s.stage << " t=" << k << "/32";
         for (int c = 4; c < 10; ++c) EXPECT_GT(sgn(v[c]), 0) << "stage " << s.stage << " t=" << k << "/32";
       }
@@ -389,6 +389,34 @@ TEST(ExactNarrow, ALossShorterThanTheSampleStepIsFoundWhereSamplingMissesIt) {
 // answer re-checks independently; where a direct MPFI evaluation at t = k/16 finds a state
 // certainly invalid, exact says invalid; and exact agrees with fine sampling where sampling
 // fails (a failing sample is a real state: exact cannot call that motion valid).
+TEST(ExactTranslated, ASmallPolygonFarFromTheOriginIsDecidedAsNearIt) {
+  // P1 scaled by 10^-6 and moved by (100, 100): about the origin the torques carry a lever arm
+  // 10^8 times the polygon, which made enclosures of turning normals useless (found by the
+  // similarity property). Torques are taken about v_0 instead, which changes no cofactor
+  // (proofs/cofactor_test.md, "Moment centre"): the verdicts equal those of the polygon at the
+  // origin, none degenerate.
+  std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
+  const auto vertices = polygon_file_from_json(nlohmann::json::parse(in), "P1");
+  auto moved = [&](const char* shift) {
+    std::vector<RationalPoint> w = vertices;
+    const Rational scale = parse_rational("1e-6", "scale"), d = parse_rational(shift, "shift");
+    for (auto& v : w) v = {v.x * scale + d, v.y * scale + d};
+    return Problem(ConvexPolygon(w), FingerRadius::relative(Rational(25)));
+  };
+  const Problem near = moved("0"), far = moved("100");
+  const ExactChecker checker;
+  Rng rng(5);
+  const auto g = generate_valid_grasps(checker, near, 30, rng, 100000).grasps;
+  for (std::size_t k = 0; k + 1 < g.size(); ++k) {
+    const RegraspMotion m = RegraspMotion::make(
+        g[k], g[k + 1], thesis_mapping(g[k], g[k + 1], Interpolation::shortest, Method::parallel), Interpolation::shortest);
+    const RegraspAnswer a = checker.check_parallel(near, m), b = checker.check_parallel(far, m);
+    EXPECT_NE(b.verdict, Verdict::degenerate) << "pair " << k;
+    EXPECT_EQ(a.verdict, b.verdict) << "pair " << k;
+    expect_rechecks(far, m, b, std::nullopt);
+  }
+}
+
 TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
   std::vector<Problem> problems;
   for (const char* name : {"P1", "P2", "P3", "P4"}) {
@@ -412,7 +440,7 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
         expect_rechecks(p, m, e, std::nullopt);
         if (k % 4 == 0) {
           for (int j = 0; j <= 16; ++j)
-            if (test::certainly_invalid_at(p, parallel_stage(m), Rational(j, 16))) {
+            if (test::certainly_invalid_at(p, parallel_stage(m), ratio(j, 16))) {
               EXPECT_EQ(e.verdict, Verdict::invalid) << "pair " << k << " t = " << j << "/16";
               break;
             }

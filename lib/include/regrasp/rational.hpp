@@ -14,6 +14,14 @@ using Rational = mpq_class;
 /// The exact value of a finite double (every finite double is a dyadic rational).
 Rational exact_rational(double value);
 
+/// p/q in lowest terms (q ≠ 0). GMP's two-argument constructor does not reduce, and GMP's
+/// operations require reduced operands: build quotients of integers through this.
+inline Rational ratio(long p, long q) {
+  Rational r(p, q);
+  r.canonicalize();
+  return r;
+}
+
 /// Parses "p/q", an integer, or a decimal with optional exponent ("-1.25", "3e-2") exactly.
 /// Throws InputError naming `what` when the text is not such a number.
 Rational parse_rational(std::string_view text, std::string_view what);

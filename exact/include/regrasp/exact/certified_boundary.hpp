@@ -45,10 +45,14 @@ class CertifiedBoundary {
     double start_lower, end_upper;  // outward double bounds of [start, start + length]
   };
   const std::vector<Feature>& features() const { return features_; }
+  /// The vertices relative to origin() = v_0: every position here (contacts, centres) is
+  /// relative to it, so exact contacts must be shifted by it too.
   const std::vector<BallPoint>& vertices() const { return vertices_; }
+  const RationalPoint& origin() const { return origin_; }
 
  private:
   slong prec_;
+  RationalPoint origin_;
   std::vector<BallPoint> vertices_;
   std::vector<Feature> features_;
   Ball r_, length_;

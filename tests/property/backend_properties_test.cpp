@@ -1,0 +1,294 @@
+// Property-based cross-checks of the exact and sampled backends on random convex polygons
+// (issue 4). Each property is an RC_GTEST_PROP under the CTest label `property`; CI runs them
+// with a fixed seed (RC_PARAMS in tests/CMakeLists.txt), RC_PARAMS raises the budget.
+//
+// The *degeneracy band*: a state some condition of which is within 10^-9 of zero relative to
+// its scale (cofactors: the largest contact coordinate M; distances: M²). Outside it, double
+// arithmetic (error ~10^-15 of the scale) cannot get a sign wrong, so the backends must agree;
+// inside it, disagreements are tagged and counted, not failures.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <tuple>
+
+#include "generators.hpp"
+#include "independent_checker.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/feasibility.hpp"
+#include "regrasp/form_closure.hpp"
+#include "regrasp/grasp_graph.hpp"
+#include "regrasp/json_format.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp {
+namespace {
+
+const exact::ExactChecker& exact_backend() {
+  static const exact::ExactChecker checker;
+  return checker;
+}
+
+// The state of four parameters in double, and whether it lies in the degeneracy band.
+struct DoubleState {
+  bool valid = false;
+  bool in_band = false;
+};
+
+DoubleState double_state(const Problem& p, const std::array<double, 4>& s) {
+  std::array<FingerState, 4> f;
+  double m = 0;
+  for (int i = 0; i < 4; ++i) {
+    f[i] = p.boundary.state(s[i]);
+    m = std::max({m, std::fabs(f[i].contact.x), std::fabs(f[i].contact.y), std::fabs(f[i].centre.x),
+                  std::fabs(f[i].centre.y)});
+  }
+  const std::array<Wrench, 4> w{wrench(f[0]), wrench(f[1]), wrench(f[2]), wrench(f[3])};
+  const std::array<double, 4> mu = cofactors(w);
+  DoubleState out;
+  for (double v : mu) out.in_band |= std::fabs(v) <= 1e-9 * m;
+  const double four_r2 = 4 * p.radius * p.radius;
+  for (const auto& pr : kFingerPairs) {
+    const Vec2 d = f[pr[0]].centre - f[pr[1]].centre;
+    out.in_band |= std::fabs(d.x * d.x + d.y * d.y - four_r2) <= 1e-9 * m * m;
+  }
+  out.valid = form_closure_failure(signs_of(mu)) < 0 &&
+              overlapping_pair({f[0].centre, f[1].centre, f[2].centre, f[3].centre}, p.radius) < 0;
+  return out;
+}
+
+std::array<double, 4> values(const Grasp& g) { return {g[0].value, g[1].value, g[2].value, g[3].value}; }
+
+std::array<double, 4> state_at(const Stage& stage, double t) {
+  return {stage.parameter(0, t), stage.parameter(1, t), stage.parameter(2, t), stage.parameter(3, t)};
+}
+
+// 1. Static agreement outside the degeneracy band.
+RC_GTEST_PROP(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand, ()) {
+  const test::ProblemCase c = *test::problems();
+  const Problem p = c.problem();
+  const Grasp g = *test::grasps();
+  const GraspAnswer e = exact_backend().check_grasp(p, g);
+  const DoubleState d = double_state(p, values(g));
+  RC_TAG(c.kind);
+  if (e.verdict == Verdict::degenerate) {
+    RC_TAG("exact degenerate");
+    RC_ASSERT(d.in_band);
+    return;
+  }
+  const bool sampled_valid = sampled::SampledChecker(0.95).check_grasp(p, g).verdict == Verdict::valid;
+  if (d.in_band) {
+    if (sampled_valid != (e.verdict == Verdict::valid)) RC_TAG("disagreement inside the band");
+    return;
+  }
+  RC_ASSERT(sampled_valid == (e.verdict == Verdict::valid));
+}
+
+// A regrasp between two grasps the exact backend accepts, with the thesis's mapping.
+struct RegraspCase {
+  Problem problem;
+  RegraspMotion motion;
+};
+
+RegraspCase regrasp_case(Method method) {
+  const test::ProblemCase c = *test::problems();
+  RC_TAG(c.kind);
+  Problem p = c.problem();
+  const Grasp a = test::valid_grasp(exact_backend(), p);
+  const Grasp b = test::partner_grasp(exact_backend(), p, a);
+  const auto interpolation = *rc::gen::element(Interpolation::shortest, Interpolation::direct);
+  RegraspMotion m = RegraspMotion::make(a, b, thesis_mapping(a, b, interpolation, method), interpolation);
+  return {std::move(p), std::move(m)};
+}
+
+// 2. No false rejections: exact valid ⇒ sampled valid at every overlap
+// (proofs/exact_valid_implies_sampled_valid.md), but for samples inside the band.
+RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()) {
+  const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+  const RegraspCase r = regrasp_case(method);
+  const Order order = *rc::gen::elementOf(all_permutations());
+  const RegraspAnswer e = method == Method::parallel ? exact_backend().check_parallel(r.problem, r.motion)
+                                                     : exact_backend().check_sequential(r.problem, r.motion, order);
+  RC_CLASSIFY(e.verdict == Verdict::valid, "exact valid");
+  if (e.verdict != Verdict::valid) return;
+  for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
+    const sampled::SampledChecker sampled(o);
+    const RegraspAnswer s = method == Method::parallel ? sampled.check_parallel(r.problem, r.motion)
+                                                       : sampled.check_sequential(r.problem, r.motion, order);
+    if (s.verdict == Verdict::valid) continue;
+    RC_ASSERT(s.witness.has_value());
+    const Stage stage = method == Method::parallel ? parallel_stage(r.motion)
+                                                   : sequential_stages(r.motion, order)[s.witness->stage];
+    const DoubleState d = double_state(r.problem, state_at(stage, s.witness->t));
+    RC_ASSERT(d.in_band);
+    RC_TAG("sampled rejects inside the band");
+  }
+}
+
+// 3. Witnesses hold: in the independent checker, and by the double state check.
+RC_GTEST_PROP(BackendProperties, ExactWitnessesHoldInTheIndependentCheckerAndInDouble, ()) {
+  const RegraspCase r = regrasp_case(Method::parallel);
+  const RegraspAnswer e = exact_backend().check_parallel(r.problem, r.motion);
+  RC_CLASSIFY(e.verdict == Verdict::invalid, "exact invalid");
+  if (e.verdict != Verdict::invalid) return;
+  RC_ASSERT(e.witness.has_value());
+  const Stage stage = parallel_stage(r.motion);
+  std::string why;
+  RC_ASSERT(test::witness_holds(r.problem, stage, *e.witness, &why));
+  const DoubleState d = double_state(r.problem, state_at(stage, e.witness->t));
+  RC_ASSERT(!d.valid || d.in_band);
+}
+
+// 4. Convergence: a certified failing interval of length w ⇒ sampled invalid at every overlap
+// whose step 1/N in t is shorter than w (some sample falls inside it).
+RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ()) {
+  const RegraspCase r = regrasp_case(Method::parallel);
+  const RegraspAnswer e = exact_backend().check_parallel(r.problem, r.motion);
+  if (e.verdict != Verdict::invalid) return;
+  const Stage stage = parallel_stage(r.motion);
+  // The widest dyadic interval [t* − w/2, t* + w/2] ∩ [0, 1] the independent checker certifies
+  // as failing throughout.
+  const Rational t = parse_rational(e.witness->t_exact, "t");
+  Rational w;
+  for (int k = 1; k <= 30; ++k) {
+    const Rational half(mpq_class(1, mpz_class(1) << (k + 1)));
+    const Rational lo = t - half < 0 ? Rational(0) : Rational(t - half), hi = t + half > 1 ? Rational(1) : Rational(t + half);
+    if (test::certainly_invalid_on(r.problem, stage, lo, hi, 128)) {
+      w = hi - lo;
+      break;
+    }
+  }
+  RC_CLASSIFY(w > 0, "failing interval certified");
+  if (!(w > 0)) return;
+  for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
+    const std::int64_t n = sampled::sample_intervals(stage.travel_length(r.problem.boundary), r.problem.radius, o);
+    if (Rational(1, 1) / n >= w) continue;
+    RC_ASSERT(sampled::SampledChecker(o).check_parallel(r.problem, r.motion).verdict == Verdict::invalid);
+  }
+}
+
+// 6. Grasp graphs: edges and components equal an independent recount (each pair decided
+// directly, components by a depth-first search), and the union's largest component is at
+// least each method's.
+RC_GTEST_PROP(BackendProperties, GraspGraphsEqualAnIndependentRecount, ()) {
+  const test::ProblemCase c = *test::problems();
+  const Problem p = c.problem();
+  const bool exact = *rc::gen::arbitrary<bool>();
+  const sampled::SampledChecker sampled(0.95);
+  const Checker& checker = exact ? static_cast<const Checker&>(exact_backend()) : sampled;
+  GeneratedGrasps g;
+  for (int k = 0; k < 7; ++k) g.grasps.push_back(test::valid_grasp(checker, p));
+  GraspGraphOptions options;
+  options.threads = test::uniform(1, 4);
+  const GraspGraph graph = build_grasp_graph(checker, p, g, options);
+  const int n = static_cast<int>(g.grasps.size());
+  std::vector<std::vector<int>> adjacent_p(n), adjacent_s(n), adjacent_u(n);
+  std::int64_t edges_p = 0, edges_s = 0, edges_u = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const Grasp& a = g.grasps[i];
+      const Grasp& b = g.grasps[j];
+      const RegraspMotion mp = RegraspMotion::make(a, b, thesis_mapping(a, b, Interpolation::shortest, Method::parallel),
+                                                   Interpolation::shortest);
+      const RegraspMotion ms = RegraspMotion::make(
+          a, b, thesis_mapping(a, b, Interpolation::shortest, Method::sequential), Interpolation::shortest);
+      const bool ep = checker.check_parallel(p, mp).verdict == Verdict::valid;
+      const bool es = checker.check_all_orders(p, ms).verdict == Verdict::valid;
+      for (auto [edge, adjacent, count] : {std::tuple{ep, &adjacent_p, &edges_p}, std::tuple{es, &adjacent_s, &edges_s},
+                                           std::tuple{ep || es, &adjacent_u, &edges_u}})
+        if (edge) {
+          (*adjacent)[i].push_back(j);
+          (*adjacent)[j].push_back(i);
+          ++*count;
+        }
+    }
+  auto largest = [&](const std::vector<std::vector<int>>& adjacent) {
+    std::vector<bool> seen(n, false);
+    std::int64_t best = 0;
+    for (int s = 0; s < n; ++s) {
+      if (seen[s]) continue;
+      std::int64_t size = 0;
+      std::vector<int> stack{s};
+      seen[s] = true;
+      while (!stack.empty()) {
+        const int v = stack.back();
+        stack.pop_back();
+        ++size;
+        for (int u : adjacent[v])
+          if (!seen[u]) seen[u] = true, stack.push_back(u);
+      }
+      best = std::max(best, size);
+    }
+    return best;
+  };
+  RC_ASSERT(graph.parallel.edges == edges_p);
+  RC_ASSERT(graph.sequential.edges == edges_s);
+  RC_ASSERT(graph.combined.edges == edges_u);
+  RC_ASSERT(graph.parallel.largest == largest(adjacent_p));
+  RC_ASSERT(graph.sequential.largest == largest(adjacent_s));
+  RC_ASSERT(graph.combined.largest == largest(adjacent_u));
+  RC_ASSERT(graph.combined.largest >= std::max(graph.parallel.largest, graph.sequential.largest));
+  RC_CLASSIFY(edges_u > 0, "some edge");
+}
+
+// 5. Invariance of the exact verdicts under exact similarities: translation by a rational
+// vector, rotation by a Pythagorean rotation, uniform scaling (polygon and absolute radius).
+// Parameters are unchanged by all three (the boundary and its origin move with the polygon).
+RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderExactSimilarities, ()) {
+  const test::ProblemCase c = *test::problems();
+  const Problem p = c.problem();
+  const Grasp a = test::valid_grasp(exact_backend(), p), b = test::partner_grasp(exact_backend(), p, a);
+  static const int triples[][3] = {{3, 4, 5}, {5, 12, 13}, {8, 15, 17}, {7, 24, 25}};
+  const auto& tr = triples[test::uniform(0, 4)];
+  const Rational cs = ratio(tr[0], tr[2]), sn = ratio(tr[1], tr[2]);
+  const Rational dx = ratio(test::uniform(-1000, 1000), 7), dy = ratio(test::uniform(-1000, 1000), 3);
+  const Rational k = ratio(test::uniform(1, 50), test::uniform(1, 50));
+  test::ProblemCase moved = c;
+  for (RationalPoint& v : moved.vertices) {
+    const Rational x = v.x, y = v.y;
+    v = {k * (cs * x - sn * y) + dx, k * (sn * x + cs * y) + dy};
+  }
+  if (!c.radius.is_relative()) moved.radius = FingerRadius::absolute(k * c.radius.value());
+  const Problem q = moved.problem();
+  const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
+  const GraspAnswer ga = exact_backend().check_grasp(p, b), gb = exact_backend().check_grasp(q, b);
+  if (ga.verdict != Verdict::degenerate && gb.verdict != Verdict::degenerate) RC_ASSERT(ga.verdict == gb.verdict);
+  const RegraspAnswer ra = exact_backend().check_parallel(p, m), rb = exact_backend().check_parallel(q, m);
+  if (ra.verdict != Verdict::degenerate && rb.verdict != Verdict::degenerate) RC_ASSERT(ra.verdict == rb.verdict);
+  RC_CLASSIFY(ra.verdict == Verdict::valid, "regrasp valid");
+}
+
+// 5. Reversal: a → b valid ⇔ b → a valid (the same states in reverse), in parallel with the
+// inverse mapping and sequentially with the order reversed.
+RC_GTEST_PROP(BackendProperties, ReversedRegraspsHaveTheSameExactVerdict, ()) {
+  const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+  const RegraspCase r = regrasp_case(method);
+  const RegraspMotion& m = r.motion;
+  const Grasp from = m.start(), to = m.end();
+  // The reverse motion: finger i goes from to[i] back to from[i]; identity mapping on the
+  // grasps as indexed by finger.
+  const RegraspMotion back = RegraspMotion::make(to, from, {0, 1, 2, 3}, m.interpolation);
+  const Order order = *rc::gen::elementOf(all_permutations());
+  const Order reversed{order[3], order[2], order[1], order[0]};
+  const RegraspAnswer f = method == Method::parallel ? exact_backend().check_parallel(r.problem, m)
+                                                     : exact_backend().check_sequential(r.problem, m, order);
+  const RegraspAnswer g = method == Method::parallel ? exact_backend().check_parallel(r.problem, back)
+                                                     : exact_backend().check_sequential(r.problem, back, reversed);
+  RC_CLASSIFY(f.verdict == Verdict::valid, "valid");
+  if (f.verdict == Verdict::degenerate || g.verdict == Verdict::degenerate) return;
+  RC_ASSERT(f.verdict == g.verdict);
+}
+
+// 7. JSON round trip: polygons, grasps and exact rationals are read back unchanged.
+RC_GTEST_PROP(BackendProperties, JsonRoundTripsExactly, ()) {
+  const test::ProblemCase c = *test::problems();
+  RC_ASSERT(vertices_from_json(vertices_to_json(c.vertices), "v") == c.vertices);
+  const Grasp g = *test::grasps();
+  const Grasp back = grasp_from_json(grasp_to_json(g), "g");
+  for (int i = 0; i < 4; ++i) RC_ASSERT(back[i].exact == g[i].exact);
+  const Rational q = ratio(test::uniform(-1000000, 1000000), test::uniform(1, 1000000));
+  RC_ASSERT(rational_from_json(rational_to_json(q), "q") == q);
+}
+
+}  // namespace
+}  // namespace regrasp
