@@ -16,6 +16,7 @@
 #include "independent_checker.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/feasibility.hpp"
+#include "regrasp/finger_travel.hpp"
 #include "regrasp/form_closure.hpp"
 #include "regrasp/grasp_graph.hpp"
 #include "regrasp/json_format.hpp"
@@ -139,6 +140,18 @@ RC_GTEST_PROP(BackendProperties, ExactWitnessesHoldInTheIndependentCheckerAndInD
   RC_ASSERT(!d.valid || d.in_band);
 }
 
+// 3. (continued) Certificates hold: every range of an exact `valid` re-checks in the
+// independent checker (its own enclosures and subdivision, none of the backend's piece rules).
+RC_GTEST_PROP(BackendProperties, ExactCertificatesHoldInTheIndependentChecker, ()) {
+  const RegraspCase r = regrasp_case(Method::parallel);
+  const RegraspAnswer e = exact_backend().check_parallel(r.problem, r.motion);
+  RC_CLASSIFY(e.verdict == Verdict::valid, "exact valid");
+  if (e.verdict != Verdict::valid) return;
+  RC_ASSERT(e.certificate.has_value());
+  std::string why;
+  RC_ASSERT(test::certificate_holds(r.problem, parallel_stage(r.motion), e.certificate->stages.at(0), &why, 128, 24));
+}
+
 // 4. Convergence: a certified failing interval of length w ⇒ sampled invalid at every overlap
 // whose step 1/N in t is shorter than w (some sample falls inside it).
 RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ()) {
@@ -161,8 +174,10 @@ RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ())
   RC_CLASSIFY(w > 0, "failing interval certified");
   if (!(w > 0)) return;
   for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
-    const std::int64_t n = sampled::sample_intervals(stage.travel_length(r.problem.boundary), r.problem.radius, o);
-    if (Rational(1, 1) / n >= w) continue;
+    // N of MODEL §7, computed here rather than asked of the sampled backend.
+    const double d = stage.travel_length(r.problem.boundary);
+    const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
+    if (Rational(1) / n >= w) continue;
     RC_ASSERT(sampled::SampledChecker(o).check_parallel(r.problem, r.motion).verdict == Verdict::invalid);
   }
 }
@@ -277,6 +292,22 @@ RC_GTEST_PROP(BackendProperties, ReversedRegraspsHaveTheSameExactVerdict, ()) {
   RC_CLASSIFY(f.verdict == Verdict::valid, "valid");
   if (f.verdict == Verdict::degenerate || g.verdict == Verdict::degenerate) return;
   RC_ASSERT(f.verdict == g.verdict);
+}
+
+// 8. Travel follows MODEL §6: under `shortest` the signed change δ ≡ b − a (mod 1) lies in
+// (−1/2, 1/2] (the shorter way round, ties counter-clockwise); under `direct` δ = b − a.
+RC_GTEST_PROP(BackendProperties, TravelGoesTheWayMODELSays, ()) {
+  const Grasp a = *test::grasps(), b = *test::grasps();
+  const int i = test::uniform(0, 4), j = test::uniform(0, 4);
+  const Rational shortest = signed_travel(a[i].exact, b[j].exact, Interpolation::shortest);
+  const Rational direct = signed_travel(a[i].exact, b[j].exact, Interpolation::direct);
+  RC_ASSERT(direct == b[j].exact - a[i].exact);
+  RC_ASSERT(shortest > Rational(-1, 2));
+  RC_ASSERT(shortest <= Rational(1, 2));
+  const Rational wraps = shortest - direct;  // an integer: 0 or ±1
+  RC_ASSERT(wraps == 0 || wraps == 1 || wraps == -1);
+  const FingerTravel t = FingerTravel::between(a[i], b[j], Interpolation::shortest);
+  RC_ASSERT(t.delta == shortest);
 }
 
 // 7. JSON round trip: polygons, grasps and exact rationals are read back unchanged.
