@@ -20,6 +20,9 @@ SamplingFindsEveryFailureLongerThanItsStep:100000
 GraspGraphsEqualAnIndependentRecount:20000
 ExactVerdictsAreInvariantUnderExactSimilarities:120000
 ReversedRegraspsHaveTheSameExactVerdict:150000
+ExactVerdictsAreInvariantUnderRelabellingTheFingers:100000
+GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure:100000
+RegraspsBetweenExactContactsRecheckExactly:100000
 JsonRoundTripsExactly:100000
 TravelGoesTheWayMODELSays:100000"
 echo "$plan" | xargs -P 2 -I{} bash -c '

@@ -294,6 +294,107 @@ RC_GTEST_PROP(BackendProperties, ReversedRegraspsHaveTheSameExactVerdict, ()) {
   RC_ASSERT(f.verdict == g.verdict);
 }
 
+// 5. Relabelling the fingers (the mapping permuted to match) changes no exact verdict.
+RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderRelabellingTheFingers, ()) {
+  const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+  const RegraspCase r = regrasp_case(method);
+  const Permutation pi = *rc::gen::elementOf(all_permutations());  // finger i becomes finger pi[i]
+  const Grasp a = r.motion.start(), b = r.motion.end();
+  Grasp a2;
+  for (int i = 0; i < 4; ++i) a2[pi[i]] = a[i];
+  // The targets as indexed by the new labels: new finger pi[i] goes where old finger i went.
+  Grasp b2;
+  for (int i = 0; i < 4; ++i) b2[pi[i]] = b[i];
+  const RegraspMotion m2 = RegraspMotion::make(a2, b2, {0, 1, 2, 3}, r.motion.interpolation);
+  const RegraspMotion m1 = RegraspMotion::make(a, b, {0, 1, 2, 3}, r.motion.interpolation);
+  const Order order = *rc::gen::elementOf(all_permutations());
+  const Order order2{pi[order[0]], pi[order[1]], pi[order[2]], pi[order[3]]};
+  const RegraspAnswer x = method == Method::parallel ? exact_backend().check_parallel(r.problem, m1)
+                                                     : exact_backend().check_sequential(r.problem, m1, order);
+  const RegraspAnswer y = method == Method::parallel ? exact_backend().check_parallel(r.problem, m2)
+                                                     : exact_backend().check_sequential(r.problem, m2, order2);
+  RC_CLASSIFY(x.verdict == Verdict::valid, "valid");
+  if (x.verdict == Verdict::degenerate || y.verdict == Verdict::degenerate) return;
+  RC_ASSERT(x.verdict == y.verdict);
+}
+
+// Degenerate-targeting: a grasp solved onto the form-closure boundary. Fingers 1–3 on random
+// edges of a grid polygon (exact contacts), finger 3's λ solved so that μ_1 = det(w_2, w_3, w_4)
+// is exactly zero (its torque is affine in λ): the exact backend must find the zero in
+// rationals, whatever finger 0 does.
+RC_GTEST_PROP(BackendProperties, GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure, ()) {
+  const Problem p = (*test::problems("grid")).problem();
+  const std::size_t n = p.polygon.size();
+  auto edge = [&](std::size_t i, const Rational& l) { return Contact::on_edge(p.polygon, static_cast<long>(i), l, "c"); };
+  ContactGrasp g;
+  for (int i = 0; i < 3; ++i)
+    g[i] = edge(static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n))), ratio(test::uniform(0, 17), 16));
+  const std::size_t e3 = static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n)));
+  // det(w_1, w_2, w_3(λ)) = A + Bλ: evaluate at λ = 0 and 1.
+  auto mu0 = [&](const Rational& l) {
+    ContactGrasp h = g;
+    h[3] = edge(e3, l);
+    std::array<WrenchT<Rational>, 4> w;
+    for (int i = 0; i < 4; ++i) {
+      const RationalPoint cp = exact_contact_point(p.polygon, h[i]), nn = exact_inward_normal(p.polygon, h[i]);
+      w[i] = make_wrench(cp.x, cp.y, nn.x, nn.y);
+    }
+    return cofactor(w, 0);
+  };
+  const Rational at0 = mu0(Rational(0)), at1 = mu0(Rational(1));
+  RC_PRE(at0 != at1);
+  const Rational lambda = at0 / (at0 - at1);
+  RC_PRE(lambda >= 0 && lambda <= 1);
+  g[3] = edge(e3, lambda);
+  const GraspAnswer a = exact_backend().check_contacts(p, g);
+  RC_ASSERT(a.form_closure_decided);
+  RC_ASSERT(!a.form_closure);
+  RC_ASSERT(a.verdict == Verdict::invalid);
+  RC_CLASSIFY(sampled::SampledChecker(0.95).check_contacts(p, g).form_closure, "double says form closure");
+}
+
+// Degenerate-targeting: regrasps between exact contacts on random rectangles (rational centres)
+// re-check exactly, witnesses at their exact instant, certificates at 17 exact instants.
+RC_GTEST_PROP(BackendProperties, RegraspsBetweenExactContactsRecheckExactly, ()) {
+  const long w = test::uniform(1, 9), h = test::uniform(1, 9);
+  const Problem p(ConvexPolygon({{Rational(0), Rational(0)}, {Rational(w), Rational(0)}, {Rational(w), Rational(h)},
+                                 {Rational(0), Rational(h)}}),
+                  FingerRadius::absolute(ratio(1, test::uniform(5, 40))));
+  ContactGrasp from, to;
+  // Mostly one finger per edge (a rectangle's form closure needs all four edges).
+  const bool spread = test::uniform(0, 4) != 0;
+  for (int i = 0; i < 4; ++i) {
+    const long e = spread ? i : test::uniform(0, 4);
+    from[i] = Contact::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "from");
+    to[i] = *rc::gen::arbitrary<bool>() ? from[i] : Contact::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "to");
+  }
+  const ContactMotion m = ContactMotion::make(from, to, "m");
+  const bool parallel = *rc::gen::arbitrary<bool>();
+  const Order order = *rc::gen::elementOf(all_permutations());
+  const RegraspAnswer a = exact_backend().check_contact_regrasp(p, m, parallel ? Method::parallel : Method::sequential,
+                                                                parallel ? std::nullopt : std::optional<Order>(order));
+  RC_ASSERT(a.verdict != Verdict::degenerate);
+  auto stage_of = [&](int k) {
+    if (parallel) return parallel_stage(m);
+    unsigned moved = 0;
+    for (int j = 0; j < k; ++j) moved |= 1u << order[j];
+    return sequential_stage(m, order[k], moved);
+  };
+  RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
+  if (a.verdict == Verdict::invalid) {
+    const ContactGrasp state = stage_of(a.witness->stage).at(parse_rational(a.witness->t_exact, "t"));
+    std::string why;
+    RC_ASSERT(test::contact_witness_holds(p, state, *a.witness, &why));
+    return;
+  }
+  for (const CertifiedStage& s : a.certificate->stages)
+    for (int k = 0; k <= 16; ++k) {
+      const auto v = test::exact_contact_conditions(p, stage_of(s.stage).at(ratio(k, 16)));
+      for (int q = 0; q < 4; ++q) RC_ASSERT(sgn(v[q]) == s.cofactor_sign);
+      for (int q = 4; q < 10; ++q) RC_ASSERT(sgn(v[q]) > 0);
+    }
+}
+
 // 8. Travel follows MODEL §6: under `shortest` the signed change δ ≡ b − a (mod 1) lies in
 // (−1/2, 1/2] (the shorter way round, ties counter-clockwise); under `direct` δ = b − a.
 RC_GTEST_PROP(BackendProperties, TravelGoesTheWayMODELSays, ()) {

@@ -115,8 +115,14 @@ void showValue(const ProblemCase& c, std::ostream& os) {
 rc::Gen<ProblemCase> problems() {
   return rc::gen::exec([] {
     static const char* const kinds[] = {"grid", "ellipse", "thin", "symmetric", "near-collinear", "short-edge"};
+    return *problems(kinds[uniform(0, 6)]);
+  });
+}
+
+rc::Gen<ProblemCase> problems(const std::string& kind) {
+  return rc::gen::exec([kind] {
     ProblemCase c;
-    c.kind = kinds[uniform(0, 6)];
+    c.kind = kind;
     for (int attempt = 0; attempt < 20; ++attempt) {
       c.vertices = polygon_of_kind(c.kind);
       if (c.vertices.size() < 3 || !valid_polygon(c.vertices)) continue;

@@ -38,6 +38,8 @@ T uniform(T lo, T hi) {
 /// collinear neighbours and with very short edges; radii absolute and as d_P / K. Every
 /// generated case is a valid problem.
 rc::Gen<ProblemCase> problems();
+/// Problems of one kind only (the kinds above).
+rc::Gen<ProblemCase> problems(const std::string& kind);
 
 /// Four parameters drawn uniformly and sorted (MODEL §5), each an exact double.
 rc::Gen<Grasp> grasps();
