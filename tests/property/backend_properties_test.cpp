@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -393,6 +394,37 @@ RC_GTEST_PROP(BackendProperties, RegraspsBetweenExactContactsRecheckExactly, ())
       for (int q = 0; q < 4; ++q) RC_ASSERT(sgn(v[q]) == s.cofactor_sign);
       for (int q = 4; q < 10; ++q) RC_ASSERT(sgn(v[q]) > 0);
     }
+}
+
+// 5. Starting the vertex list at another vertex moves the origin of the parameters by a
+// transcendental amount, but not the contacts: exact contacts (edge i ↦ i − m) keep every
+// exact verdict, static and for regrasps between them.
+RC_GTEST_PROP(BackendProperties, ExactContactVerdictsAreInvariantUnderStartingTheVertexListElsewhere, ()) {
+  const test::ProblemCase c = *test::problems("grid");
+  const Problem p = c.problem();
+  const std::size_t n = p.polygon.size();
+  const std::size_t shift = static_cast<std::size_t>(test::uniform<int>(1, static_cast<int>(n)));
+  test::ProblemCase rotated = c;
+  std::rotate(rotated.vertices.begin(), rotated.vertices.begin() + static_cast<long>(shift), rotated.vertices.end());
+  const Problem q = rotated.problem();
+  auto moved = [&](const Contact& k) {
+    return Contact::on_edge(q.polygon, static_cast<long>((k.index + n - shift) % n), k.lambda, "c");
+  };
+  ContactGrasp from, to, from2, to2;
+  for (int i = 0; i < 4; ++i) {
+    const long e = test::uniform<long>(0, static_cast<long>(n));
+    from[i] = Contact::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "from");
+    to[i] = *rc::gen::arbitrary<bool>() ? from[i] : Contact::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "to");
+    from2[i] = moved(from[i]);
+    to2[i] = moved(to[i]);
+  }
+  const GraspAnswer g1 = exact_backend().check_contacts(p, from), g2 = exact_backend().check_contacts(q, from2);
+  if (g1.verdict != Verdict::degenerate && g2.verdict != Verdict::degenerate) RC_ASSERT(g1.verdict == g2.verdict);
+  const ContactMotion m1 = ContactMotion::make(from, to, "m"), m2 = ContactMotion::make(from2, to2, "m");
+  const RegraspAnswer r1 = exact_backend().check_contact_regrasp(p, m1, Method::parallel, std::nullopt);
+  const RegraspAnswer r2 = exact_backend().check_contact_regrasp(q, m2, Method::parallel, std::nullopt);
+  RC_CLASSIFY(g1.verdict == Verdict::valid, "grasp valid");
+  if (r1.verdict != Verdict::degenerate && r2.verdict != Verdict::degenerate) RC_ASSERT(r1.verdict == r2.verdict);
 }
 
 // 8. Travel follows MODEL §6: under `shortest` the signed change δ ≡ b − a (mod 1) lies in
