@@ -20,6 +20,7 @@
 #include "regrasp/finger_travel.hpp"
 #include "regrasp/form_closure.hpp"
 #include "regrasp/grasp_graph.hpp"
+#include "regrasp/input_error.hpp"
 #include "regrasp/json_format.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
@@ -265,7 +266,15 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderExactSimilarities
     v = {k * (cs * x - sn * y) + dx, k * (sn * x + cs * y) + dy};
   }
   if (!c.radius.is_relative()) moved.radius = FingerRadius::absolute(k * c.radius.value());
-  const Problem q = moved.problem();
+  // Moved far from the origin, a very short edge may not survive rounding to double (the
+  // double-precision parts refuse it with an InputError): such a case says nothing here.
+  std::optional<Problem> moved_problem;
+  try {
+    moved_problem.emplace(moved.problem());
+  } catch (const InputError&) {
+    RC_DISCARD("the moved polygon does not survive rounding to double");
+  }
+  const Problem& q = *moved_problem;
   const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
   const GraspAnswer ga = exact_backend().check_grasp(p, b), gb = exact_backend().check_grasp(q, b);
   if (ga.verdict != Verdict::degenerate && gb.verdict != Verdict::degenerate) RC_ASSERT(ga.verdict == gb.verdict);
