@@ -248,6 +248,27 @@ RC_GTEST_PROP(BackendProperties, GraspGraphsEqualAnIndependentRecount, ()) {
   RC_CLASSIFY(edges_u > 0, "some edge");
 }
 
+// 4. (continued) The sampled backend checks exactly MODEL §7's samples: a sampled witness is a
+// state k/N with N computed here by the rule, and it fails by the double state check.
+RC_GTEST_PROP(BackendProperties, SampledWitnessesAreTheSamplesOfMODEL7, ()) {
+  const RegraspCase r = regrasp_case(Method::parallel);
+  const double o = *rc::gen::element(0.5, 0.8, 0.9, 0.95, 0.97, 0.99);
+  const RegraspAnswer s = sampled::SampledChecker(o).check_parallel(r.problem, r.motion);
+  RC_CLASSIFY(s.verdict == Verdict::invalid, "sampled invalid");
+  if (s.verdict != Verdict::invalid) return;
+  const Stage stage = parallel_stage(r.motion);
+  const double d = stage.travel_length(r.problem.boundary);
+  const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
+  const std::string& text = s.witness->t_exact;
+  const std::size_t slash = text.find('/');
+  RC_ASSERT(slash != std::string::npos);
+  const std::int64_t k = std::stoll(text.substr(0, slash)), big_n = std::stoll(text.substr(slash + 1));
+  RC_ASSERT(big_n == n);
+  RC_ASSERT(k >= 0 && k <= n);
+  const DoubleState state = double_state(r.problem, state_at(stage, static_cast<double>(k) / static_cast<double>(n)));
+  RC_ASSERT(!state.valid || state.in_band);
+}
+
 // 5. Invariance of the exact verdicts under exact similarities: translation by a rational
 // vector, rotation by a Pythagorean rotation, uniform scaling (polygon and absolute radius).
 // Parameters are unchanged by all three (the boundary and its origin move with the polygon).

@@ -100,6 +100,8 @@ std::vector<RationalPoint> polygon_of_kind(const std::string& kind) {
 }
 
 FingerRadius radius_for(const std::vector<RationalPoint>& v) {
+  // A quarter of the cases have large fingers (d/3 to d/10), which stay close to each other.
+  if (uniform(0, 4) == 0) return FingerRadius::relative(Rational(uniform(3, 11)));
   if (uniform(0, 2) == 0) return FingerRadius::relative(Rational(uniform(10, 201)));
   const double d = ConvexPolygon(v).diameter();
   return FingerRadius::absolute(Rational(d / uniform(10, 201)));

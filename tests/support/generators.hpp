@@ -35,8 +35,8 @@ T uniform(T lo, T hi) {
 
 /// Convex polygons with 3–16 vertices: from small integer grids (exact), from doubles on fat and
 /// thin ellipses at scales 1e-6 to 1e6, centrally symmetric ones (parallel edges), with nearly
-/// collinear neighbours and with very short edges; radii absolute and as d_P / K. Every
-/// generated case is a valid problem.
+/// collinear neighbours and with very short edges; radii absolute and as d_P / K (a quarter of
+/// them large, K from 3 to 10). Every generated case is a valid problem.
 rc::Gen<ProblemCase> problems();
 /// Problems of one kind only (the kinds above).
 rc::Gen<ProblemCase> problems(const std::string& kind);
