@@ -34,7 +34,7 @@ for m in "${mutations[@]}"; do
   cmake --build "$copy/build" --target regrasp_property_tests > "$work/build.log" 2>&1 || {
     echo "mutation \"$name\" does not build:" >&2; tail -20 "$work/build.log" >&2; exit 2; }
   RC_PARAMS="seed=$seed max_success=$cases" "$copy/build/tests/regrasp_property_tests" > "$work/run.log" 2>&1 || true
-  caught=$(grep -oE '^\[  FAILED  \] BackendProperties\.[A-Za-z]+' "$work/run.log" | sed 's/.*BackendProperties\.//' | sort -u | paste -sd, - || true)
+  caught=$(grep -oE '^\[  FAILED  \] BackendProperties\.[A-Za-z0-9]+' "$work/run.log" | sed 's/.*BackendProperties\.//' | sort -u | paste -sd, - || true)
   if [ -z "$caught" ]; then
     caught="NOTHING"
     status=1
