@@ -25,6 +25,7 @@ ExactVerdictsAreInvariantUnderRelabellingTheFingers:100000
 ExactContactVerdictsAreInvariantUnderStartingTheVertexListElsewhere:100000
 GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure:100000
 RegraspsBetweenExactContactsRecheckExactly:100000
+FingersSentPastEachOtherAreInvalid:100000
 JsonRoundTripsExactly:100000
 TravelGoesTheWayMODELSays:100000"
 echo "$plan" | xargs -P 2 -I{} bash -c '

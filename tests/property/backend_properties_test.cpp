@@ -154,6 +154,27 @@ RC_GTEST_PROP(BackendProperties, ExactCertificatesHoldInTheIndependentChecker, (
   RC_ASSERT(test::certificate_holds(r.problem, parallel_stage(r.motion), e.certificate->stages.at(0), &why, 128, 24));
 }
 
+// Degenerate-targeting: fingers sent past each other (MODEL §4: a swap passes through equal
+// parameters, where the centres coincide). Two neighbouring fingers of a valid grasp exchange
+// places (mapping given, the shorter way: they move towards each other and cross): both ends
+// are the same valid configuration, yet every such regrasp is invalid, with a witness that
+// re-checks.
+RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
+  const test::ProblemCase c = *test::problems();
+  const Problem p = c.problem();
+  const Grasp from = test::valid_grasp(exact_backend(), p);
+  const int i = test::uniform(0, 4), j = (i + 1) % 4;
+  Grasp to = from;
+  to[i] = from[j];
+  to[j] = from[i];
+  const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspAnswer e = exact_backend().check_parallel(p, m);
+  RC_TAG(p.boundary.feature_at(from[i].value) == p.boundary.feature_at(from[j].value) ? "one feature" : "two features");
+  RC_ASSERT(e.verdict == Verdict::invalid);
+  std::string why;
+  RC_ASSERT(test::witness_holds(p, parallel_stage(m), *e.witness, &why));
+}
+
 // 4. Convergence: a certified failing interval of length w ⇒ sampled invalid at every overlap
 // whose step 1/N in t is shorter than w (some sample falls inside it).
 RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ()) {
