@@ -478,6 +478,66 @@ RC_GTEST_PROP(BackendProperties, ExactContactVerdictsAreInvariantUnderStartingTh
   if (r1.verdict != Verdict::degenerate && r2.verdict != Verdict::degenerate) RC_ASSERT(r1.verdict == r2.verdict);
 }
 
+// 5. Starting the vertex list elsewhere, for grasps given by parameters: the parameters shift
+// by σ_m = (start of S_m)/L, which is transcendental, so the shifted grasp is the double
+// nearest; exact verdicts must agree unless the state lies in the degeneracy band.
+RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderStartingTheVertexListElsewhere, ()) {
+  const test::ProblemCase c = *test::problems();
+  const Problem p = c.problem();
+  const std::size_t n = p.polygon.size();
+  const std::size_t shift = static_cast<std::size_t>(test::uniform<int>(1, static_cast<int>(n)));
+  test::ProblemCase rotated = c;
+  std::rotate(rotated.vertices.begin(), rotated.vertices.begin() + static_cast<long>(shift), rotated.vertices.end());
+  const Problem q = rotated.problem();
+  const double sigma = p.boundary.feature_start_parameter(2 * shift);
+  const Grasp g = *test::grasps();
+  Grasp h;
+  for (int i = 0; i < 4; ++i) {
+    double s = g[i].value - sigma;
+    if (s < 0) s += 1;
+    h[i] = FingerParameter::make(s >= 1.0 ? 0.0 : s, "s");
+  }
+  const GraspAnswer a = exact_backend().check_grasp(p, g), b = exact_backend().check_grasp(q, h);
+  RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
+  if (a.verdict == b.verdict || a.verdict == Verdict::degenerate || b.verdict == Verdict::degenerate) return;
+  RC_ASSERT(double_state(p, values(g)).in_band);
+  RC_TAG("differs inside the band");
+}
+
+// Degenerate-targeting: fingers exactly at junctions. The end of edge i (λ = 1) is the start of
+// the arc at v_{i+1} (direction o_i), and the end of that arc (direction o_{i+1}) the start of
+// edge i+1 (λ = 0): both descriptions must give the same exact verdict.
+RC_GTEST_PROP(BackendProperties, BothDescriptionsOfAJunctionGiveOneVerdict, ()) {
+  const Problem p = (*test::problems("grid")).problem();
+  const ConvexPolygon& poly = p.polygon;
+  const std::size_t n = poly.size();
+  auto outward = [&](std::size_t e) {
+    const RationalPoint& a = poly.exact_vertex(e);
+    const RationalPoint& b = poly.exact_vertex((e + 1) % n);
+    return RationalPoint{b.y - a.y, a.x - b.x};
+  };
+  ContactGrasp g, twin;
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t e = static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n)));
+    const int form = test::uniform(0, 3);  // 0: edge end, 1: edge start, 2: inside the edge
+    if (form == 0) {
+      g[k] = Contact::on_edge(poly, static_cast<long>(e), Rational(1), "c");
+      const RationalPoint o = outward(e);
+      twin[k] = Contact::at_vertex(poly, static_cast<long>((e + 1) % n), o.x, o.y, "c");
+    } else if (form == 1) {
+      g[k] = Contact::on_edge(poly, static_cast<long>(e), Rational(0), "c");
+      const RationalPoint o = outward(e);
+      twin[k] = Contact::at_vertex(poly, static_cast<long>(e), o.x, o.y, "c");
+    } else {
+      g[k] = twin[k] = Contact::on_edge(poly, static_cast<long>(e), ratio(test::uniform(1, 16), 16), "c");
+    }
+  }
+  const GraspAnswer a = exact_backend().check_contacts(p, g), b = exact_backend().check_contacts(p, twin);
+  RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
+  RC_ASSERT(a.verdict == b.verdict);
+  RC_ASSERT(a.form_closure_decided == b.form_closure_decided && a.form_closure == b.form_closure);
+}
+
 // 8. Travel follows MODEL §6: under `shortest` the signed change δ ≡ b − a (mod 1) lies in
 // (−1/2, 1/2] (the shorter way round, ties counter-clockwise); under `direct` δ = b − a.
 RC_GTEST_PROP(BackendProperties, TravelGoesTheWayMODELSays, ()) {
