@@ -60,6 +60,17 @@ DoubleState double_state(const Problem& p, const std::array<double, 4>& s) {
   return out;
 }
 
+// The exact answer for a regrasp by `method` (sequential: in `order`).
+RegraspAnswer exact_regrasp(const Problem& p, const RegraspMotion& m, Method method, const Order& order) {
+  return method == Method::parallel ? exact_backend().check_parallel(p, m) : exact_backend().check_sequential(p, m, order);
+}
+
+// Two exact answers that must agree, unless one could not be settled.
+void assert_same_verdict(const RegraspAnswer& a, const RegraspAnswer& b) {
+  if (a.verdict == Verdict::degenerate || b.verdict == Verdict::degenerate) return;
+  RC_ASSERT(a.verdict == b.verdict);
+}
+
 std::array<double, 4> values(const Grasp& g) { return {g[0].value, g[1].value, g[2].value, g[3].value}; }
 
 std::array<double, 4> state_at(const Stage& stage, double t) {
@@ -110,8 +121,7 @@ RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()
   const Method method = *rc::gen::element(Method::parallel, Method::sequential);
   const RegraspCase r = regrasp_case(method);
   const Order order = *rc::gen::elementOf(all_permutations());
-  const RegraspAnswer e = method == Method::parallel ? exact_backend().check_parallel(r.problem, r.motion)
-                                                     : exact_backend().check_sequential(r.problem, r.motion, order);
+  const RegraspAnswer e = exact_regrasp(r.problem, r.motion, method, order);
   RC_CLASSIFY(e.verdict == Verdict::valid, "exact valid");
   if (e.verdict != Verdict::valid) return;
   for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
@@ -337,13 +347,10 @@ RC_GTEST_PROP(BackendProperties, ReversedRegraspsHaveTheSameExactVerdict, ()) {
   const RegraspMotion back = RegraspMotion::make(to, from, {0, 1, 2, 3}, m.interpolation);
   const Order order = *rc::gen::elementOf(all_permutations());
   const Order reversed{order[3], order[2], order[1], order[0]};
-  const RegraspAnswer f = method == Method::parallel ? exact_backend().check_parallel(r.problem, m)
-                                                     : exact_backend().check_sequential(r.problem, m, order);
-  const RegraspAnswer g = method == Method::parallel ? exact_backend().check_parallel(r.problem, back)
-                                                     : exact_backend().check_sequential(r.problem, back, reversed);
+  const RegraspAnswer f = exact_regrasp(r.problem, m, method, order);
+  const RegraspAnswer g = exact_regrasp(r.problem, back, method, reversed);
   RC_CLASSIFY(f.verdict == Verdict::valid, "valid");
-  if (f.verdict == Verdict::degenerate || g.verdict == Verdict::degenerate) return;
-  RC_ASSERT(f.verdict == g.verdict);
+  assert_same_verdict(f, g);
 }
 
 // 5. Relabelling the fingers (the mapping permuted to match) changes no exact verdict.
@@ -361,13 +368,10 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderRelabellingTheFin
   const RegraspMotion m1 = RegraspMotion::make(a, b, {0, 1, 2, 3}, r.motion.interpolation);
   const Order order = *rc::gen::elementOf(all_permutations());
   const Order order2{pi[order[0]], pi[order[1]], pi[order[2]], pi[order[3]]};
-  const RegraspAnswer x = method == Method::parallel ? exact_backend().check_parallel(r.problem, m1)
-                                                     : exact_backend().check_sequential(r.problem, m1, order);
-  const RegraspAnswer y = method == Method::parallel ? exact_backend().check_parallel(r.problem, m2)
-                                                     : exact_backend().check_sequential(r.problem, m2, order2);
+  const RegraspAnswer x = exact_regrasp(r.problem, m1, method, order);
+  const RegraspAnswer y = exact_regrasp(r.problem, m2, method, order2);
   RC_CLASSIFY(x.verdict == Verdict::valid, "valid");
-  if (x.verdict == Verdict::degenerate || y.verdict == Verdict::degenerate) return;
-  RC_ASSERT(x.verdict == y.verdict);
+  assert_same_verdict(x, y);
 }
 
 // Degenerate-targeting: a grasp solved onto the form-closure boundary. Fingers 1–3 on random
