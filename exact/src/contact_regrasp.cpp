@@ -141,7 +141,12 @@ Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const Ball& four
 }  // namespace
 
 RegraspAnswer ExactChecker::check_contact_stage(const Problem& problem, const ContactStage& stage) const {
-  const ContactGrasp start = stage.at(Rational(0)), end = stage.at(Rational(1));
+  // One description per point (a junction as its segment's end): see canonical_contact.
+  ContactGrasp start = stage.at(Rational(0)), end = stage.at(Rational(1));
+  for (int i = 0; i < 4; ++i) {
+    start[i] = canonical_contact(problem.polygon, start[i]);
+    end[i] = canonical_contact(problem.polygon, end[i]);
+  }
   std::optional<Failure> first;
   auto consider = [&](const Failure& f) {
     if (!first || f.t < first->t) first = f;

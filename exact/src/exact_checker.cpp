@@ -596,8 +596,10 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
   return a;
 }
 
-GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGrasp& contacts) const {
+GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGrasp& given) const {
   const auto shared = geometry(problem);
+  ContactGrasp contacts;
+  for (int i = 0; i < 4; ++i) contacts[i] = canonical_contact(problem.polygon, given[i]);
   bool all_exact = true;
   for (const Contact& c : contacts) all_exact &= c.exact();
   // With every contact exact, wrenches with unnormalised normals are rational (MODEL §3), so the

@@ -69,6 +69,19 @@ RationalPoint exact_inward_normal(const ConvexPolygon& p, const Contact& c) {
   return {-c.dx, -c.dy};
 }
 
+Contact canonical_contact(const ConvexPolygon& p, const Contact& c) {
+  if (c.kind != Contact::Kind::arc) return c;
+  const std::size_t n = p.size(), j = c.index, before = (j + n - 1) % n;
+  auto along = [&](std::size_t edge) {
+    const RationalPoint e = edge_vector(p, edge);
+    const RationalPoint o{e.y, -e.x};
+    return sgn(o.x * c.dy - o.y * c.dx) == 0 && sgn(o.x * c.dx + o.y * c.dy) > 0;
+  };
+  if (along(before)) return Contact::on_edge(p, static_cast<long>(before), Rational(1), "contact");
+  if (along(j)) return Contact::on_edge(p, static_cast<long>(j), Rational(0), "contact");
+  return c;
+}
+
 RationalPoint exact_contact_point(const ConvexPolygon& p, const Contact& c) {
   const auto& v = p.exact_vertex(c.index);
   if (c.kind == Contact::Kind::segment) {

@@ -40,4 +40,10 @@ RationalPoint exact_inward_normal(const ConvexPolygon& p, const Contact& c);
 /// The contact point of an exact contact: v_i + λ e_i, or v_j.
 RationalPoint exact_contact_point(const ConvexPolygon& p, const Contact& c);
 
+/// One description per point: an arc contact at an end of its normal cone (direction along
+/// o_{j−1} or o_j) is the junction with a segment, returned as that segment's end (λ = 1 on
+/// edge j−1, λ = 0 on edge j); every other contact is returned unchanged. Exact decisions see
+/// the edge then (two fingers on one edge have an exactly rational distance).
+Contact canonical_contact(const ConvexPolygon& p, const Contact& c);
+
 }  // namespace regrasp
