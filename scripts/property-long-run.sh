@@ -11,7 +11,7 @@ out=$(mktemp -d)
 # Run a copy, so that rebuilding meanwhile does not change the binary under the run.
 cp "$binary" "$out/regrasp_property_tests"
 binary="$out/regrasp_property_tests"
-# property:cases (cheaper properties get more cases; about 35 CPU-minutes in all)
+# property:cases (cheaper properties get more cases; about 40 CPU-minutes in all)
 plan="StaticVerdictsAgreeOutsideTheDegeneracyBand:160000
 ExactValidImpliesSampledValidAtEveryOverlap:150000
 ExactWitnessesHoldInTheIndependentCheckerAndInDouble:150000
@@ -23,6 +23,8 @@ ExactVerdictsAreInvariantUnderExactSimilarities:120000
 ReversedRegraspsHaveTheSameExactVerdict:150000
 ExactVerdictsAreInvariantUnderRelabellingTheFingers:100000
 ExactContactVerdictsAreInvariantUnderStartingTheVertexListElsewhere:100000
+ExactVerdictsAreInvariantUnderStartingTheVertexListElsewhere:100000
+BothDescriptionsOfAJunctionGiveOneVerdict:100000
 GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure:100000
 RegraspsBetweenExactContactsRecheckExactly:100000
 FingersSentPastEachOtherAreInvalid:100000
