@@ -20,13 +20,16 @@ struct ExactOptions {
   std::int64_t max_evaluations = 200000;  ///< range enclosures per stage before giving up
 };
 
-/// Certified decisions by ball arithmetic (Arb) at rising precision. A grasp is decided by
-/// enclosing its four cofactors and six finger distances until every sign is certain. A stage
-/// of a regrasp is decided by subdividing t ∈ [0,1]: a t-range is certified when the
-/// enclosures of every cofactor (with the sign it has at t = 0) and of every distance condition
-/// over the whole range exclude zero; a t where two cofactors have certified opposite signs, or
-/// a distance is certified below 2r, is a witness. Ranges narrower than 2^-max_depth that settle
-/// neither way make the answer `degenerate` (a grazing contact, MODEL §8).
+/// Certified decisions: double intervals first, Arb balls at rising precision where they do not
+/// suffice. A grasp is decided by enclosing its four cofactors and six finger distances until
+/// every sign is certain. A stage of a regrasp is cut at the junction crossings into pieces,
+/// each decided from its two ends by MODEL §8's structure (proofs/affine_cofactors.md,
+/// proofs/arc_sinusoid.md) or by derivative bounds; what stays open is subdivided. A t-range is
+/// certified when every cofactor keeps the sign it has at t = 0 and every distance exceeds 2r on
+/// it; a t where two cofactors have certified opposite signs, or a distance is certified at most
+/// 2r, is a witness. Ranges narrower than 2^-max_depth that settle neither way make the answer
+/// `degenerate` (MODEL §8), with a proof of a truly degenerate configuration nearby where one
+/// can be found.
 class ExactChecker final : public StagewiseChecker {
  public:
   explicit ExactChecker(ExactOptions options = {});
