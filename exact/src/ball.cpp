@@ -35,23 +35,22 @@ Ball Ball::between(double lo, double hi) {
   return b;
 }
 
-double Ball::lower() const {
+namespace {
+
+// A bound of the ball (arb_get_lbound_arf or arb_get_ubound_arf), rounded outward to double.
+double bound(void (*get)(arf_t, const arb_t, slong), arf_rnd_t outward, arb_srcptr x) {
   arf_t a;
   arf_init(a);
-  arb_get_lbound_arf(a, x_, 64);
-  const double d = arf_get_d(a, ARF_RND_FLOOR);
+  get(a, x, 64);
+  const double d = arf_get_d(a, outward);
   arf_clear(a);
   return d;
 }
 
-double Ball::upper() const {
-  arf_t a;
-  arf_init(a);
-  arb_get_ubound_arf(a, x_, 64);
-  const double d = arf_get_d(a, ARF_RND_CEIL);
-  arf_clear(a);
-  return d;
-}
+}  // namespace
+
+double Ball::lower() const { return bound(arb_get_lbound_arf, ARF_RND_FLOOR, x_); }
+double Ball::upper() const { return bound(arb_get_ubound_arf, ARF_RND_CEIL, x_); }
 
 double Ball::mid() const { return arf_get_d(arb_midref(x_), ARF_RND_NEAR); }
 
@@ -62,26 +61,21 @@ std::string Ball::text(slong digits) const {
   return out;
 }
 
-Ball add(const Ball& a, const Ball& b, slong prec) {
+namespace {
+
+// One Arb operation of two balls into a fresh ball.
+Ball binary(void (*op)(arb_ptr, arb_srcptr, arb_srcptr, slong), const Ball& a, const Ball& b, slong prec) {
   Ball r;
-  arb_add(r.get(), a.get(), b.get(), prec);
+  op(r.get(), a.get(), b.get(), prec);
   return r;
 }
-Ball sub(const Ball& a, const Ball& b, slong prec) {
-  Ball r;
-  arb_sub(r.get(), a.get(), b.get(), prec);
-  return r;
-}
-Ball mul(const Ball& a, const Ball& b, slong prec) {
-  Ball r;
-  arb_mul(r.get(), a.get(), b.get(), prec);
-  return r;
-}
-Ball div(const Ball& a, const Ball& b, slong prec) {
-  Ball r;
-  arb_div(r.get(), a.get(), b.get(), prec);
-  return r;
-}
+
+}  // namespace
+
+Ball add(const Ball& a, const Ball& b, slong prec) { return binary(arb_add, a, b, prec); }
+Ball sub(const Ball& a, const Ball& b, slong prec) { return binary(arb_sub, a, b, prec); }
+Ball mul(const Ball& a, const Ball& b, slong prec) { return binary(arb_mul, a, b, prec); }
+Ball div(const Ball& a, const Ball& b, slong prec) { return binary(arb_div, a, b, prec); }
 Ball neg(const Ball& a) {
   Ball r;
   arb_neg(r.get(), a.get());

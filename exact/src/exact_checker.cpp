@@ -186,8 +186,8 @@ Degeneracy degeneracy_of(const Enclosures& e, int open, const Rational& t0, cons
                     open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
 }
 
-// The doubles just below and above q (equal when q is a double). Ranges handed to the filter
-// are widened outward to them, which only weakens what it certifies.
+// The doubles just below and above q (equal when q is a double). An instant handed to the
+// filter is widened outward to them, which only weakens what it certifies.
 std::array<double, 2> outward_doubles(const Rational& q) {
   const double d = to_double(q);
   const int c = cmp(q, Rational(d));
@@ -217,10 +217,6 @@ class StageEvaluator {
  public:
   StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
 
-  /// The filter's signs over [t0, t1]; false if it could not run.
-  bool fast(const Rational& t0, const Rational& t1, unsigned wanted, FilteredSigns& out) const {
-    return geometry_.fast().signs(stage_, outward_doubles(t0)[0], outward_doubles(t1)[1], wanted, out);
-  }
   /// The filter's values at t; false if it could not run.
   bool instant(const Rational& t, IntervalBoundary::Instant& out) const {
     const auto d = outward_doubles(t);

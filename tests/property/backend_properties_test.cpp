@@ -115,6 +115,12 @@ RegraspCase regrasp_case(Method method) {
   return {std::move(p), std::move(m)};
 }
 
+// Whether the exact answer has `verdict`, counted as "exact valid" / "exact invalid".
+bool has_verdict(const RegraspAnswer& a, Verdict verdict) {
+  RC_CLASSIFY(a.verdict == verdict, std::string("exact ") + std::string(to_string(verdict)));
+  return a.verdict == verdict;
+}
+
 // 2. No false rejections: exact valid ⇒ sampled valid at every overlap
 // (proofs/exact_valid_implies_sampled_valid.md), but for samples inside the band.
 RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()) {
@@ -122,8 +128,7 @@ RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()
   const RegraspCase r = regrasp_case(method);
   const Order order = *rc::gen::elementOf(all_permutations());
   const RegraspAnswer e = exact_regrasp(r.problem, r.motion, method, order);
-  RC_CLASSIFY(e.verdict == Verdict::valid, "exact valid");
-  if (e.verdict != Verdict::valid) return;
+  if (!has_verdict(e, Verdict::valid)) return;
   for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
     const sampled::SampledChecker sampled(o);
     const RegraspAnswer s = method == Method::parallel ? sampled.check_parallel(r.problem, r.motion)
@@ -142,8 +147,7 @@ RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()
 RC_GTEST_PROP(BackendProperties, ExactWitnessesHoldInTheIndependentCheckerAndInDouble, ()) {
   const RegraspCase r = regrasp_case(Method::parallel);
   const RegraspAnswer e = exact_backend().check_parallel(r.problem, r.motion);
-  RC_CLASSIFY(e.verdict == Verdict::invalid, "exact invalid");
-  if (e.verdict != Verdict::invalid) return;
+  if (!has_verdict(e, Verdict::invalid)) return;
   RC_ASSERT(e.witness.has_value());
   const Stage stage = parallel_stage(r.motion);
   std::string why;
@@ -157,8 +161,7 @@ RC_GTEST_PROP(BackendProperties, ExactWitnessesHoldInTheIndependentCheckerAndInD
 RC_GTEST_PROP(BackendProperties, ExactCertificatesHoldInTheIndependentChecker, ()) {
   const RegraspCase r = regrasp_case(Method::parallel);
   const RegraspAnswer e = exact_backend().check_parallel(r.problem, r.motion);
-  RC_CLASSIFY(e.verdict == Verdict::valid, "exact valid");
-  if (e.verdict != Verdict::valid) return;
+  if (!has_verdict(e, Verdict::valid)) return;
   RC_ASSERT(e.certificate.has_value());
   std::string why;
   RC_ASSERT(test::certificate_holds(r.problem, parallel_stage(r.motion), e.certificate->stages.at(0), &why, 128, 24));
@@ -451,6 +454,13 @@ RC_GTEST_PROP(BackendProperties, RegraspsBetweenExactContactsRecheckExactly, ())
     }
 }
 
+// The problem with its vertex list started at vertex `shift` instead of 0.
+Problem starting_at(const test::ProblemCase& c, std::size_t shift) {
+  test::ProblemCase rotated = c;
+  std::rotate(rotated.vertices.begin(), rotated.vertices.begin() + static_cast<long>(shift), rotated.vertices.end());
+  return rotated.problem();
+}
+
 // 5. Starting the vertex list at another vertex moves the origin of the parameters by a
 // transcendental amount, but not the contacts: exact contacts (edge i ↦ i − m) keep every
 // exact verdict, static and for regrasps between them.
@@ -459,9 +469,7 @@ RC_GTEST_PROP(BackendProperties, ExactContactVerdictsAreInvariantUnderStartingTh
   const Problem p = c.problem();
   const std::size_t n = p.polygon.size();
   const std::size_t shift = static_cast<std::size_t>(test::uniform<int>(1, static_cast<int>(n)));
-  test::ProblemCase rotated = c;
-  std::rotate(rotated.vertices.begin(), rotated.vertices.begin() + static_cast<long>(shift), rotated.vertices.end());
-  const Problem q = rotated.problem();
+  const Problem q = starting_at(c, shift);
   auto moved = [&](const Contact& k) {
     return Contact::on_edge(q.polygon, static_cast<long>((k.index + n - shift) % n), k.lambda, "c");
   };
@@ -479,7 +487,7 @@ RC_GTEST_PROP(BackendProperties, ExactContactVerdictsAreInvariantUnderStartingTh
   const RegraspAnswer r1 = exact_backend().check_contact_regrasp(p, m1, Method::parallel, std::nullopt);
   const RegraspAnswer r2 = exact_backend().check_contact_regrasp(q, m2, Method::parallel, std::nullopt);
   RC_CLASSIFY(g1.verdict == Verdict::valid, "grasp valid");
-  if (r1.verdict != Verdict::degenerate && r2.verdict != Verdict::degenerate) RC_ASSERT(r1.verdict == r2.verdict);
+  assert_same_verdict(r1, r2);
 }
 
 // 5. Starting the vertex list elsewhere, for grasps given by parameters: the parameters shift
@@ -490,9 +498,7 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderStartingTheVertex
   const Problem p = c.problem();
   const std::size_t n = p.polygon.size();
   const std::size_t shift = static_cast<std::size_t>(test::uniform<int>(1, static_cast<int>(n)));
-  test::ProblemCase rotated = c;
-  std::rotate(rotated.vertices.begin(), rotated.vertices.begin() + static_cast<long>(shift), rotated.vertices.end());
-  const Problem q = rotated.problem();
+  const Problem q = starting_at(c, shift);
   const double sigma = p.boundary.feature_start_parameter(2 * shift);
   const Grasp g = *test::grasps();
   Grasp h;

@@ -161,6 +161,14 @@ class ExactContacts : public ::testing::Test {
   Contact vertex(long j, long dx, long dy) const { return Contact::at_vertex(p.polygon, j, Rational(dx), Rational(dy), "c"); }
 };
 
+// Two answers for one static state: a settled verdict, and the same on both conditions.
+void expect_same_settled_answer(const GraspAnswer& a, const GraspAnswer& b) {
+  EXPECT_NE(a.verdict, Verdict::degenerate);
+  EXPECT_EQ(a.verdict, b.verdict);
+  EXPECT_EQ(a.form_closure, b.form_closure);
+  EXPECT_EQ(a.feasible, b.feasible);
+}
+
 TEST_F(ExactContacts, FormClosureIsDecidedInRationals) {
   // x_b = 1, y_r = 3/2, x_t = 3, y_l = 1/2: μ ∝ (1, 2, 1, 2), form closure.
   const GraspAnswer fc = checker.check_contacts(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "1/4"), edge(3, "3/4")});
@@ -190,10 +198,7 @@ TEST_F(ExactContacts, AFingerExactlyAtASegmentArcJunction) {
   const ContactGrasp on_segment{edge(0, "1"), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
   const ContactGrasp on_arc{vertex(1, 0, -1), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
   const GraspAnswer a = checker.check_contacts(p, on_segment), b = checker.check_contacts(p, on_arc);
-  EXPECT_NE(a.verdict, Verdict::degenerate);
-  EXPECT_EQ(a.verdict, b.verdict);
-  EXPECT_EQ(a.form_closure, b.form_closure);
-  EXPECT_EQ(a.feasible, b.feasible);
+  expect_same_settled_answer(a, b);
   // x_b = 4 > x_t = 2 with y_r = 3/2 > y_l = 1: not form closure.
   EXPECT_FALSE(a.form_closure);
 }
@@ -201,11 +206,7 @@ TEST_F(ExactContacts, AFingerExactlyAtASegmentArcJunction) {
 TEST_F(ExactContacts, AgreeWithTheSampledBackendAwayFromDegeneracy) {
   const sampled::SampledChecker sampled(0.95);
   const ContactGrasp g{vertex(1, 1, -1), edge(1, "3/4"), edge(2, "3/4"), edge(3, "1/3")};
-  const GraspAnswer e = checker.check_contacts(p, g), s = sampled.check_contacts(p, g);
-  EXPECT_NE(e.verdict, Verdict::degenerate);
-  EXPECT_EQ(e.verdict, s.verdict);
-  EXPECT_EQ(e.form_closure, s.form_closure);
-  EXPECT_EQ(e.feasible, s.feasible);
+  expect_same_settled_answer(checker.check_contacts(p, g), sampled.check_contacts(p, g));
   // Parameters and exact contacts mix.
   const ContactGrasp mixed{edge(0, "1/4"), Contact::at_parameter(test::param(0.4)), edge(2, "1/4"), edge(3, "3/4")};
   EXPECT_EQ(checker.check_contacts(p, mixed).verdict, sampled.check_contacts(p, mixed).verdict);
