@@ -30,6 +30,11 @@ add_executable(regrasp
   regrasp/graph_report.cpp
   regrasp/draw_command.cpp
   regrasp/reproduce_command.cpp
+  regrasp/sampling_study.cpp
+  regrasp/study_command.cpp
+  regrasp/study_report.cpp
+  regrasp/svg_plot.cpp
+  regrasp/text_table.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)
 target_include_directories(regrasp PRIVATE regrasp)
 target_link_libraries(regrasp PRIVATE regrasp::core regrasp::sampled regrasp::exact Boost::program_options regrasp_options)

@@ -12,8 +12,10 @@ add_library(regrasp_core
   src/grasp_graph.cpp
   src/json_format.cpp
   src/offset_boundary.cpp
+  src/parallel_for.cpp
   src/random.cpp
   src/random_grasps.cpp
+  src/random_polygon.cpp
   src/rational.cpp
   src/regrasp_motion.cpp
   src/svg_drawing.cpp)

@@ -109,8 +109,6 @@ std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const p
   return vm;
 }
 
-namespace {
-
 std::vector<std::string> split_commas(const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream in(text);
@@ -118,8 +116,6 @@ std::vector<std::string> split_commas(const std::string& text) {
   while (std::getline(in, part, ',')) parts.push_back(part);
   return parts;
 }
-
-}  // namespace
 
 Grasp parse_grasp_list(const std::string& text, const std::string& what) {
   auto parts = split_commas(text);

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "regrasp/checker.hpp"
 #include "regrasp/problem.hpp"
@@ -59,6 +60,9 @@ std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm);
 std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const po::options_description& options,
                                                   const std::string& usage, const std::string& details,
                                                   const po::positional_options_description* positional = nullptr);
+
+/// The comma-separated parts of `text` (empty parts kept).
+std::vector<std::string> split_commas(const std::string& text);
 
 /// Four comma-separated finger parameters ("0.1,0.3,1/2,0.8").
 Grasp parse_grasp_list(const std::string& text, const std::string& what);

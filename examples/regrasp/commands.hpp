@@ -7,5 +7,6 @@ int check_command(int argc, char** argv);
 int graph_command(int argc, char** argv);
 int draw_command(int argc, char** argv);
 int reproduce_command(int argc, char** argv);
+int study_command(int argc, char** argv);
 
 }  // namespace regrasp::cli

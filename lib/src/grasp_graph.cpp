@@ -1,11 +1,9 @@
 #include "regrasp/grasp_graph.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
 #include <numeric>
-#include <thread>
+
+#include "regrasp/parallel_for.hpp"
 
 namespace regrasp {
 
@@ -69,40 +67,11 @@ GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, Gen
     for (int j = i + 1; j < n; ++j) index.push_back({i, j});
   g.pairs.resize(index.size());
 
-  const std::int64_t total = static_cast<std::int64_t>(index.size());
-  std::atomic<std::int64_t> next{0}, done{0};
-  constexpr std::int64_t kChunk = 16;
-  // Workers take chunks of pairs; the calling thread works too and reports progress. A checker
-  // may refuse a pair (InputError, e.g. too many samples): the first failure stops every worker
-  // and is rethrown on the calling thread.
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  std::atomic<bool> failed{false};
-  auto work = [&](bool report) {
-    try {
-      while (!failed) {
-        const std::int64_t begin = next.fetch_add(kChunk);
-        if (begin >= total) return;
-        const std::int64_t end = std::min(total, begin + kChunk);
-        for (std::int64_t k = begin; k < end; ++k)
-          g.pairs[k] = decide_pair(checker, problem, g.grasps, index[k][0], index[k][1], options);
-        done.fetch_add(end - begin);
-        if (report && options.progress) options.progress(done.load(), total);
-      }
-    } catch (...) {
-      std::lock_guard lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      failed = true;
-    }
-  };
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<std::int64_t>(threads, std::max<std::int64_t>(1, total / kChunk)));
-  std::vector<std::jthread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
-  work(true);
-  pool.clear();
-  if (failure) std::rethrow_exception(failure);
-  if (options.progress) options.progress(total, total);
+  // A checker may refuse a pair (InputError, e.g. too many samples): parallel_for stops every
+  // worker and rethrows it here.
+  parallel_for(static_cast<std::int64_t>(index.size()), options.threads, [&](std::int64_t k) {
+    g.pairs[k] = decide_pair(checker, problem, g.grasps, index[k][0], index[k][1], options);
+  }, options.progress);
 
   g.parallel = summarise_components(n, g.edges(true, false));
   g.sequential = summarise_components(n, g.edges(false, true));

@@ -1,0 +1,492 @@
+#include "sampling_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "cli_common.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/input_error.hpp"
+#include "regrasp/json_format.hpp"
+#include "regrasp/parallel_for.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp::cli {
+namespace {
+
+constexpr int kMethods = 3;  // parallel, sequential, either
+
+// The rank of an order among the 24 in lexicographic order (the Lehmer code).
+int order_rank(const Order& order) {
+  static constexpr int kFactorial[4] = {6, 2, 1, 0};
+  int rank = 0;
+  for (int i = 0; i < 3; ++i) {
+    int smaller = 0;
+    for (int j = i + 1; j < 4; ++j) smaller += order[j] < order[i];
+    rank += smaller * kFactorial[i];
+  }
+  return rank;
+}
+
+Order order_of_rank(int rank) {
+  Order o{0, 1, 2, 3};
+  for (int k = 0; k < rank; ++k) std::next_permutation(o.begin(), o.end());
+  return o;
+}
+
+std::uint32_t order_mask(const std::vector<Order>& orders) {
+  std::uint32_t m = 0;
+  for (const auto& o : orders) m |= 1u << order_rank(o);
+  return m;
+}
+
+// A clock that reads zero when timing is off, so untimed studies are reproducible.
+class Stopwatch {
+ public:
+  explicit Stopwatch(bool on) : on_(on) {
+    if (on_) start_ = std::chrono::steady_clock::now();
+  }
+  std::int64_t ns() const {
+    if (!on_) return 0;
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// The failing set's component around the exact witness t* between its two neighbouring samples
+// (both valid, or the sampled backend would have said invalid). Its ends are found by bisection
+// with the sampled backend's own state test, 60 halvings each; where that test cannot see the
+// failure at t* (a violation below double resolution) the length comes out near zero.
+MissedInterval missed_interval(const sampled::SampledChecker& sampled, const Problem& problem, const Stage& stage,
+                               double t_star, double overlap) {
+  const double travel = stage.travel_length(problem.boundary);
+  const std::int64_t n = sampled::sample_intervals(travel, problem.radius, overlap);
+  const double dn = static_cast<double>(n);
+  const double gap = std::clamp(std::floor(t_star * dn), 0.0, dn - 1);
+  const double lo = gap / dn, hi = (gap + 1) / dn;
+  auto fails = [&](double t) {
+    Grasp g;
+    for (int i = 0; i < 4; ++i) g[i] = FingerParameter::make(stage.parameter(i, t), "missed interval");
+    return sampled.check_grasp(problem, g).verdict != Verdict::valid;
+  };
+  auto boundary = [&](double good, double bad) {
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (good + bad);
+      (fails(mid) ? bad : good) = mid;
+    }
+    return 0.5 * (good + bad);
+  };
+  const double t = std::clamp(t_star, lo, hi);
+  const double length = std::max(0.0, boundary(hi, t) - boundary(lo, t));
+  return {length * dn, length * travel / problem.radius};
+}
+
+// Two motions between the same grasps are the same when the mapping and every finger's signed
+// change agree exactly (the interpolation only chooses the changes).
+bool same_motion(const RegraspMotion& x, const RegraspMotion& y) {
+  if (x.mapping != y.mapping) return false;
+  for (int i = 0; i < 4; ++i)
+    if (x.fingers[i].delta != y.fingers[i].delta) return false;
+  return true;
+}
+
+void add_missed(DecisionTally& t, const MissedInterval& m) {
+  ++t.missed;
+  t.missed_steps_sum += m.steps;
+  t.missed_radii_sum += m.radii;
+  t.missed_steps_max = std::max(t.missed_steps_max, m.steps);
+  t.missed_radii_max = std::max(t.missed_radii_max, m.radii);
+}
+
+// Everything decided for one pair, one interpolation and one method.
+struct MethodOutcome {
+  Verdict exact = Verdict::invalid;
+  std::uint32_t exact_orders = 0;
+  std::int64_t exact_ns = 0;
+  std::vector<Verdict> sampled;            // per overlap
+  std::vector<std::uint32_t> sampled_orders;
+  std::vector<std::int64_t> sampled_ns;
+  std::vector<std::int64_t> order_false_accepts, order_degenerate;
+  std::vector<std::vector<MissedInterval>> missed;
+};
+
+struct PairOutcome {
+  std::vector<std::array<MethodOutcome, 2>> by_interpolation;
+};
+
+struct Backends {
+  exact::ExactChecker exact;
+  std::vector<sampled::SampledChecker> sampled;
+};
+
+MethodOutcome decide_parallel(const Backends& b, const Problem& problem, const RegraspMotion& motion,
+                              const std::vector<double>& overlaps, bool timing) {
+  MethodOutcome out;
+  const Stopwatch clock(timing);
+  const RegraspAnswer exact = b.exact.check_parallel(problem, motion);
+  out.exact_ns = clock.ns();
+  out.exact = exact.verdict;
+  for (std::size_t o = 0; o < overlaps.size(); ++o) {
+    const Stopwatch c(timing);
+    const Verdict v = b.sampled[o].check_parallel(problem, motion).verdict;
+    out.sampled_ns.push_back(c.ns());
+    out.sampled.push_back(v);
+    out.sampled_orders.push_back(0);
+    out.order_false_accepts.push_back(0);
+    out.order_degenerate.push_back(0);
+    out.missed.emplace_back();
+    if (v == Verdict::valid && exact.verdict == Verdict::invalid)
+      out.missed.back().push_back(
+          missed_interval(b.sampled[o], problem, parallel_stage(motion), exact.witness->t, overlaps[o]));
+  }
+  return out;
+}
+
+MethodOutcome decide_sequential(const Backends& b, const Problem& problem, const RegraspMotion& motion,
+                                const std::vector<double>& overlaps, bool timing) {
+  MethodOutcome out;
+  const Stopwatch clock(timing);
+  const SequentialAnswer exact = b.exact.check_all_orders(problem, motion);
+  out.exact_ns = clock.ns();
+  out.exact = exact.verdict;
+  out.exact_orders = order_mask(exact.valid_orders);
+  // An order the sampled backend accepts and the exact one does not: its exact answer, asked
+  // once for all overlaps.
+  std::array<std::optional<RegraspAnswer>, 24> rejected;
+  for (std::size_t o = 0; o < overlaps.size(); ++o) {
+    const Stopwatch c(timing);
+    const SequentialAnswer s = b.sampled[o].check_all_orders(problem, motion);
+    out.sampled_ns.push_back(c.ns());
+    out.sampled.push_back(s.verdict);
+    const std::uint32_t mask = order_mask(s.valid_orders);
+    out.sampled_orders.push_back(mask);
+    out.order_false_accepts.push_back(0);
+    out.order_degenerate.push_back(0);
+    out.missed.emplace_back();
+    for (int rank = 0; rank < 24; ++rank) {
+      if (!(mask >> rank & 1u) || (out.exact_orders >> rank & 1u)) continue;
+      const Order order = order_of_rank(rank);
+      if (!rejected[rank]) rejected[rank] = b.exact.check_sequential(problem, motion, order);
+      const RegraspAnswer& e = *rejected[rank];
+      if (e.verdict == Verdict::degenerate) {
+        ++out.order_degenerate.back();
+        continue;
+      }
+      ++out.order_false_accepts.back();
+      const Stage stage = sequential_stages(motion, order)[static_cast<std::size_t>(e.witness->stage)];
+      out.missed.back().push_back(missed_interval(b.sampled[o], problem, stage, e.witness->t, overlaps[o]));
+    }
+  }
+  return out;
+}
+
+// Draws random grasps until `count` are valid for the exact backend, classifying every draw
+// with both backends (the thesis's Table 3.1 for each).
+struct PairedGrasps {
+  std::vector<Grasp> grasps;
+  RejectionCounts exact, sampled;
+  std::int64_t sampled_valid = 0, disagreements = 0;
+};
+
+void classify(RejectionCounts& c, const GraspAnswer& a) {
+  ++c.attempts;
+  if (a.verdict == Verdict::valid) return;
+  if (a.verdict == Verdict::degenerate)
+    ++c.undecided;
+  else if (!a.form_closure && !a.feasible)
+    ++c.both;
+  else if (!a.form_closure)
+    ++c.form_closure;
+  else
+    ++c.distance;
+}
+
+PairedGrasps paired_grasps(const Backends& b, const Problem& problem, int count, Rng& rng, std::int64_t max_attempts) {
+  PairedGrasps out;
+  while (static_cast<int>(out.grasps.size()) < count) {
+    if (out.exact.attempts >= max_attempts)
+      throw InputError("grasps: only " + std::to_string(out.grasps.size()) + " of " + std::to_string(count) +
+                       " valid grasps found in " + std::to_string(max_attempts) +
+                       " random draws; is the radius too large for this polygon?");
+    Grasp g = random_grasp(rng);
+    const GraspAnswer e = b.exact.check_grasp(problem, g);
+    const GraspAnswer s = b.sampled.front().check_grasp(problem, g);
+    classify(out.exact, e);
+    classify(out.sampled, s);
+    out.sampled_valid += s.verdict == Verdict::valid;
+    out.disagreements += e.verdict != s.verdict;
+    if (e.verdict == Verdict::valid) out.grasps.push_back(std::move(g));
+  }
+  return out;
+}
+
+GraphFigures figures(int vertices, const std::vector<std::array<int, 2>>& edges) {
+  const ComponentSummary s = summarise_components(vertices, edges);
+  return {s.edges, s.components, s.largest};
+}
+
+}  // namespace
+
+std::uint64_t stream_key(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    s.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("trailing text");
+    const std::string count = text.substr(slash + 1);
+    s.count = std::stoi(count, &used);
+    if (used != count.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::logic_error&) {
+    throw UsageError("--shard: expected K/N (e.g. 2/8), got \"" + text + "\"");
+  }
+  if (s.count < 1 || s.index < 1 || s.index > s.count)
+    throw UsageError("--shard: K/N needs 1 <= K <= N, got \"" + text + "\"");
+  return s;
+}
+
+std::vector<StudyUnit> study_units(const SamplingStudySpec& spec) {
+  std::vector<StudyUnit> units;
+  for (int p = 0; p < static_cast<int>(spec.polygons.size()); ++p)
+    for (int r = 0; r < static_cast<int>(spec.radius_factors.size()); ++r)
+      for (int run = 0; run < spec.runs; ++run) units.push_back({p, r, run});
+  return units;
+}
+
+std::uint64_t unit_stream(const SamplingStudySpec& spec, const StudyUnit& unit) {
+  return stream_key(spec.polygons[static_cast<std::size_t>(unit.polygon)].name + "/" +
+               std::to_string(spec.radius_factors[static_cast<std::size_t>(unit.radius)]) + "/" +
+               std::to_string(unit.run));
+}
+
+UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int threads,
+                    const std::function<void(std::int64_t, std::int64_t)>& progress) {
+  const StudyUnit unit = study_units(spec)[static_cast<std::size_t>(unit_index)];
+  const Problem problem(spec.polygons[static_cast<std::size_t>(unit.polygon)].polygon,
+                        FingerRadius::relative(Rational(spec.radius_factors[static_cast<std::size_t>(unit.radius)])));
+  Backends backends{exact::ExactChecker{}, {}};
+  for (double o : spec.overlaps) backends.sampled.emplace_back(o);
+  Rng rng = Rng::stream(spec.seed, unit_stream(spec, unit));
+  const PairedGrasps drawn = paired_grasps(backends, problem, spec.grasps, rng, spec.max_attempts);
+
+  UnitResult result;
+  result.unit = unit_index;
+  result.exact_draws = drawn.exact;
+  result.sampled_draws = drawn.sampled;
+  result.sampled_valid_draws = drawn.sampled_valid;
+  result.grasp_disagreements = drawn.disagreements;
+
+  const int n = static_cast<int>(drawn.grasps.size());
+  std::vector<std::array<int, 2>> index;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) index.push_back({i, j});
+  std::vector<PairOutcome> outcomes(index.size());
+  parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
+    const Grasp& a = drawn.grasps[static_cast<std::size_t>(index[k][0])];
+    const Grasp& b = drawn.grasps[static_cast<std::size_t>(index[k][1])];
+    PairOutcome& out = outcomes[static_cast<std::size_t>(k)];
+    std::array<std::vector<RegraspMotion>, 2> motions;
+    for (Interpolation interp : spec.interpolations) {
+      auto& decided = out.by_interpolation.emplace_back();
+      for (int m = 0; m < 2; ++m) {
+        const Method method = m == 0 ? Method::parallel : Method::sequential;
+        RegraspMotion motion = RegraspMotion::make(a, b, choose_mapping(a, b, interp, method, spec.mapping), interp);
+        // Where no finger passes the origin the two interpolations give the same motion: its
+        // decisions (and their measured times) are those already made.
+        const auto same = std::find_if(motions[m].begin(), motions[m].end(),
+                                       [&](const RegraspMotion& o) { return same_motion(o, motion); });
+        if (same != motions[m].end())
+          decided[m] = out.by_interpolation[static_cast<std::size_t>(same - motions[m].begin())][m];
+        else
+          decided[m] = m == 0 ? decide_parallel(backends, problem, motion, spec.overlaps, spec.timing)
+                              : decide_sequential(backends, problem, motion, spec.overlaps, spec.timing);
+        motions[m].push_back(std::move(motion));
+      }
+    }
+  }, progress, 4);
+
+  const std::size_t overlaps = spec.overlaps.size();
+  for (std::size_t in = 0; in < spec.interpolations.size(); ++in) {
+    auto& by_method = result.tallies.emplace_back();
+    std::array<std::vector<std::vector<std::array<int, 2>>>, kMethods> sampled_edges;
+    std::array<std::vector<std::array<int, 2>>, kMethods> exact_edges;
+    for (auto& m : by_method) m.assign(overlaps, DecisionTally{});
+    for (auto& e : sampled_edges) e.assign(overlaps, {});
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      const auto& pair = outcomes[k].by_interpolation[in];
+      const bool exact_either = pair[0].exact == Verdict::valid || pair[1].exact == Verdict::valid;
+      for (int m = 0; m < 2; ++m)
+        if (pair[m].exact == Verdict::valid) exact_edges[m].push_back(index[k]);
+      if (exact_either) exact_edges[2].push_back(index[k]);
+      for (std::size_t o = 0; o < overlaps; ++o) {
+        for (int m = 0; m < 2; ++m) {
+          const MethodOutcome& d = pair[m];
+          DecisionTally& t = by_method[m][o];
+          const bool sv = d.sampled[o] == Verdict::valid, ev = d.exact == Verdict::valid;
+          ++t.pairs;
+          t.sampled_valid += sv;
+          t.exact_valid += ev;
+          if (d.exact == Verdict::degenerate)
+            ++t.degenerate;
+          else if (sv && !ev)
+            ++t.false_accepts;
+          else if (!sv && ev)
+            ++t.false_rejects;
+          t.order_false_accepts += d.order_false_accepts[o];
+          t.order_degenerate += d.order_degenerate[o];
+          t.order_false_rejects += std::popcount(d.exact_orders & ~d.sampled_orders[o]);
+          for (const auto& mi : d.missed[o]) add_missed(t, mi);
+          t.sampled_ns += d.sampled_ns[o];
+          t.exact_ns += d.exact_ns;
+          if (sv) sampled_edges[m][o].push_back(index[k]);
+        }
+        ++by_method[2][o].pairs;
+        if (pair[0].sampled[o] == Verdict::valid || pair[1].sampled[o] == Verdict::valid)
+          sampled_edges[2][o].push_back(index[k]);
+      }
+    }
+    for (int m = 0; m < kMethods; ++m) {
+      const GraphFigures exact_graph = figures(n, exact_edges[m]);
+      for (std::size_t o = 0; o < overlaps; ++o) {
+        by_method[m][o].sampled_graph = figures(n, sampled_edges[m][o]);
+        by_method[m][o].exact_graph = exact_graph;
+      }
+    }
+  }
+  return result;
+}
+
+// ---- the raw file ----
+
+nlohmann::json spec_json(const SamplingStudySpec& spec) {
+  nlohmann::json polygons = nlohmann::json::array();
+  for (const auto& p : spec.polygons) {
+    nlohmann::json vertices = nlohmann::json::array();
+    for (const auto& v : p.polygon.exact_vertices()) vertices.push_back({to_string(v.x), to_string(v.y)});
+    polygons.push_back({{"name", p.name}, {"vertices", vertices}});
+  }
+  nlohmann::json interpolations = nlohmann::json::array();
+  for (auto i : spec.interpolations) interpolations.push_back(std::string(to_string(i)));
+  return {{"format", "regrasp-study-sampling/1"},
+          {"polygons", polygons},
+          {"radius_factors", spec.radius_factors},
+          {"overlaps", spec.overlaps},
+          {"interpolations", interpolations},
+          {"runs", spec.runs},
+          {"grasps", spec.grasps},
+          {"seed", spec.seed},
+          {"max_attempts", spec.max_attempts},
+          {"mapping", std::string(to_string(spec.mapping))},
+          {"timing", spec.timing}};
+}
+
+SamplingStudySpec spec_from_json(const nlohmann::json& j) {
+  if (j.value("format", "") != "regrasp-study-sampling/1")
+    throw InputError("not a sampling-study file (format \"" + j.value("format", "") + "\")");
+  SamplingStudySpec s;
+  s.polygons.clear();
+  for (const auto& p : j.at("polygons")) {
+    std::vector<RationalPoint> vertices;
+    for (const auto& v : p.at("vertices"))
+      vertices.push_back({parse_rational(v.at(0).get<std::string>(), "vertex x"),
+                          parse_rational(v.at(1).get<std::string>(), "vertex y")});
+    s.polygons.push_back({p.at("name").get<std::string>(), ConvexPolygon(std::move(vertices))});
+  }
+  s.radius_factors = j.at("radius_factors").get<std::vector<int>>();
+  s.overlaps = j.at("overlaps").get<std::vector<double>>();
+  s.interpolations.clear();
+  for (const auto& i : j.at("interpolations"))
+    s.interpolations.push_back(parse_interpolation(i.get<std::string>(), "interpolations"));
+  s.runs = j.at("runs").get<int>();
+  s.grasps = j.at("grasps").get<int>();
+  s.seed = j.at("seed").get<std::uint64_t>();
+  s.max_attempts = j.at("max_attempts").get<std::int64_t>();
+  s.mapping = parse_mapping_rule(j.at("mapping").get<std::string>(), "mapping");
+  s.timing = j.at("timing").get<bool>();
+  return s;
+}
+
+namespace {
+
+nlohmann::json counts_json(const RejectionCounts& c) {
+  return {c.attempts, c.form_closure, c.distance, c.both, c.undecided};
+}
+RejectionCounts counts_from(const nlohmann::json& j) {
+  return {j.at(0).get<std::int64_t>(), j.at(1).get<std::int64_t>(), j.at(2).get<std::int64_t>(),
+          j.at(3).get<std::int64_t>(), j.at(4).get<std::int64_t>()};
+}
+
+// A tally as a flat array, in the order of DecisionTally's fields; doubles keep every bit
+// (nlohmann::json writes the shortest text that reads back to the same double).
+nlohmann::json tally_json(const DecisionTally& t) {
+  return {t.pairs, t.sampled_valid, t.exact_valid, t.false_accepts, t.false_rejects, t.degenerate,
+          t.order_false_accepts, t.order_false_rejects, t.order_degenerate, t.missed,
+          t.missed_steps_sum, t.missed_steps_max, t.missed_radii_sum, t.missed_radii_max,
+          t.sampled_graph.edges, t.sampled_graph.components, t.sampled_graph.largest,
+          t.exact_graph.edges, t.exact_graph.components, t.exact_graph.largest, t.sampled_ns, t.exact_ns};
+}
+DecisionTally tally_from(const nlohmann::json& j) {
+  if (!j.is_array() || j.size() != 22) throw InputError("sampling-study file: a tally must have 22 entries");
+  std::size_t k = 0;
+  auto i = [&] { return j.at(k++).get<std::int64_t>(); };
+  auto d = [&] { return j.at(k++).get<double>(); };
+  DecisionTally t;
+  t.pairs = i(), t.sampled_valid = i(), t.exact_valid = i(), t.false_accepts = i(), t.false_rejects = i();
+  t.degenerate = i(), t.order_false_accepts = i(), t.order_false_rejects = i(), t.order_degenerate = i();
+  t.missed = i(), t.missed_steps_sum = d(), t.missed_steps_max = d(), t.missed_radii_sum = d();
+  t.missed_radii_max = d();
+  t.sampled_graph = {i(), i(), i()};
+  t.exact_graph = {i(), i(), i()};
+  t.sampled_ns = i(), t.exact_ns = i();
+  return t;
+}
+
+}  // namespace
+
+nlohmann::json unit_json(const UnitResult& r) {
+  nlohmann::json tallies = nlohmann::json::array();
+  for (const auto& by_method : r.tallies) {
+    nlohmann::json m = nlohmann::json::array();
+    for (const auto& by_overlap : by_method) {
+      nlohmann::json o = nlohmann::json::array();
+      for (const auto& t : by_overlap) o.push_back(tally_json(t));
+      m.push_back(o);
+    }
+    tallies.push_back(m);
+  }
+  return {{"unit", r.unit},
+          {"exact_draws", counts_json(r.exact_draws)},
+          {"sampled_draws", counts_json(r.sampled_draws)},
+          {"sampled_valid_draws", r.sampled_valid_draws},
+          {"grasp_disagreements", r.grasp_disagreements},
+          {"tallies", tallies}};
+}
+
+UnitResult unit_from_json(const nlohmann::json& j) {
+  UnitResult r;
+  r.unit = j.at("unit").get<std::int64_t>();
+  r.exact_draws = counts_from(j.at("exact_draws"));
+  r.sampled_draws = counts_from(j.at("sampled_draws"));
+  r.sampled_valid_draws = j.at("sampled_valid_draws").get<std::int64_t>();
+  r.grasp_disagreements = j.at("grasp_disagreements").get<std::int64_t>();
+  for (const auto& m : j.at("tallies")) {
+    auto& by_method = r.tallies.emplace_back();
+    if (m.size() != kMethods) throw InputError("sampling-study file: expected 3 methods per interpolation");
+    for (std::size_t k = 0; k < kMethods; ++k)
+      for (const auto& t : m.at(k)) by_method[k].push_back(tally_from(t));
+  }
+  return r;
+}
+
+}  // namespace regrasp::cli

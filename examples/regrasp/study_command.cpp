@@ -1,0 +1,232 @@
+// `regrasp study sampling` and `regrasp study merge`: the paired study of what the thesis's
+// sampling misses, against the exact oracle (README "Sampling study").
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "regrasp/input_error.hpp"
+#include "regrasp/random_polygon.hpp"
+#include "study_report.hpp"
+
+namespace regrasp::cli {
+namespace {
+
+constexpr const char* kStudyUsage =
+    "usage: regrasp study <sampling|merge> [options]   (regrasp study <kind> --help for each)\n\n"
+    "  sampling  decide the same regrasp pairs with the sampled backend at every overlap and with\n"
+    "            the exact backend; report false accepts and rejects, missed failing intervals,\n"
+    "            the effect on grasp graphs and the time per decision\n"
+    "  merge     combine the raw files of --shard runs into exactly what one run writes\n";
+
+std::vector<int> parse_int_list(const std::string& text, const std::string& what, int lo, int hi) {
+  std::vector<int> out;
+  for (const auto& part : split_commas(text)) {
+    std::size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(part, &used);
+    } catch (const std::logic_error&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || v < lo || v > hi)
+      throw UsageError(what + ": \"" + part + "\" is not a whole number in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError(what + ": give at least one value");
+  return out;
+}
+
+std::vector<double> parse_overlaps(const std::string& text) {
+  std::vector<double> out;
+  for (const auto& part : split_commas(text)) {
+    std::size_t used = 0;
+    double v = -1;
+    try {
+      v = std::stod(part, &used);
+    } catch (const std::logic_error&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || !(v >= 0 && v < 1))
+      throw UsageError("--overlaps: \"" + part + "\" is not an overlap in [0, 1)");
+    if (!out.empty() && !(v > out.back())) throw UsageError("--overlaps: list them in increasing order");
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError("--overlaps: give at least one value");
+  return out;
+}
+
+void write_files(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError("--out: cannot create " + dir.string() + ": " + ec.message());
+  for (const auto& [name, content] : files) write_file_atomically((dir / name).string(), content);
+}
+
+std::string shard_file_name(const Shard& s) {
+  return "study-shard-" + std::to_string(s.index) + "-of-" + std::to_string(s.count) + ".jsonl";
+}
+
+int sampling(int argc, char** argv) {
+  po::options_description options("study sampling options");
+  options.add_options()
+    ("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"),
+     "comma-separated built-in names or polygon files (\"\" for none)")
+    ("random", po::value<int>()->default_value(0), "add this many seeded random convex polygons (R1, R2, ...)")
+    ("radius-factors", po::value<std::string>()->default_value("25,75"), "finger radii r = d_P / K, comma-separated K")
+    ("overlaps", po::value<std::string>()->default_value("0.5,0.8,0.9,0.95,0.97,0.99,0.999"),
+     "sample overlaps in [0, 1), increasing")
+    ("interpolations", po::value<std::string>()->default_value("shortest,direct"), "finger travels to study")
+    ("runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius")
+    ("grasps", po::value<int>()->default_value(50), "valid grasps per graph")
+    ("seed", po::value<std::uint64_t>()->default_value(1), "random seed")
+    ("mapping", po::value<std::string>()->default_value("thesis"), "finger mapping: thesis or given")
+    ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")
+    ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")
+    ("shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")
+    ("no-timing", "do not measure time: every output file is then reproducible byte for byte")
+    ("out", po::value<std::string>()->default_value("study"), "output directory");
+  auto vm = parse_subcommand(
+      argc, argv, options, "regrasp study sampling [options]",
+      "For every polygon, radius and run, draws --grasps grasps valid for the exact backend and decides\n"
+      "every pair with both methods and interpolations: by the sampled backend at every overlap and\n"
+      "by the exact backend. Writes into --out: study.jsonl (raw), sampling.csv, graphs.csv,\n"
+      "timing.csv, report.md, false_accepts.svg, time_per_decision.svg. With --shard K/N only\n"
+      "study-shard-K-of-N.jsonl is written; `regrasp study merge` makes the rest.");
+  if (!vm) return kExitOk;
+
+  SamplingStudySpec spec;
+  for (const auto& name : split_commas((*vm)["polygons"].as<std::string>()))
+    if (!name.empty()) {
+      NamedPolygon p = resolve_polygon(name);
+      spec.polygons.push_back({p.name, std::move(p.polygon)});
+    }
+  const int random = (*vm)["random"].as<int>();
+  if (random < 0 || random > 1000) throw UsageError("--random: must be between 0 and 1000");
+  for (int k = 1; k <= random; ++k) {
+    Rng rng = Rng::stream((*vm)["seed"].as<std::uint64_t>(), stream_key("random polygon " + std::to_string(k)));
+    spec.polygons.push_back({std::string("R").append(std::to_string(k)), random_convex_polygon(rng)});
+  }
+  if (spec.polygons.empty()) throw UsageError("--polygons/--random: no polygon to study");
+  spec.radius_factors = parse_int_list((*vm)["radius-factors"].as<std::string>(), "--radius-factors", 2, 100000);
+  spec.overlaps = parse_overlaps((*vm)["overlaps"].as<std::string>());
+  spec.interpolations.clear();
+  try {
+    for (const auto& i : split_commas((*vm)["interpolations"].as<std::string>()))
+      spec.interpolations.push_back(parse_interpolation(i, "--interpolations"));
+    spec.mapping = parse_mapping_rule((*vm)["mapping"].as<std::string>(), "--mapping");
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+  if (spec.interpolations.empty()) throw UsageError("--interpolations: give at least one");
+  spec.runs = (*vm)["runs"].as<int>();
+  if (spec.runs < 1 || spec.runs > 100000) throw UsageError("--runs: must be between 1 and 100000");
+  spec.grasps = (*vm)["grasps"].as<int>();
+  if (spec.grasps < 2 || spec.grasps > 5000) throw UsageError("--grasps: must be between 2 and 5000");
+  spec.seed = (*vm)["seed"].as<std::uint64_t>();
+  spec.max_attempts = (*vm)["max-attempts"].as<std::int64_t>();
+  if (spec.max_attempts < 1) throw UsageError("--max-attempts: must be at least 1");
+  spec.timing = !vm->count("no-timing");
+  const int threads = (*vm)["threads"].as<int>();
+  if (threads < 0) throw UsageError("--threads: must be 0 (all cores) or more");
+  const Shard shard = vm->count("shard") ? parse_shard((*vm)["shard"].as<std::string>()) : Shard{};
+  const std::filesystem::path out((*vm)["out"].as<std::string>());
+
+  const auto units = study_units(spec);
+  std::vector<std::int64_t> mine;
+  for (std::size_t u = 0; u < units.size(); ++u)
+    if (shard.contains(static_cast<std::int64_t>(u))) mine.push_back(static_cast<std::int64_t>(u));
+  const std::int64_t pairs_per_unit = static_cast<std::int64_t>(spec.grasps) * (spec.grasps - 1) / 2;
+  const std::int64_t total = pairs_per_unit * static_cast<std::int64_t>(mine.size());
+  Progress progress("study sampling: pairs");
+  std::vector<UnitResult> results;
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const StudyUnit& u = units[static_cast<std::size_t>(mine[k])];
+    const std::string detail = spec.polygons[static_cast<std::size_t>(u.polygon)].name + " d/" +
+                               std::to_string(spec.radius_factors[static_cast<std::size_t>(u.radius)]) + " run " +
+                               std::to_string(u.run + 1);
+    const std::int64_t before = pairs_per_unit * static_cast<std::int64_t>(k);
+    results.push_back(run_unit(spec, mine[k], threads, [&](std::int64_t done, std::int64_t) {
+      progress.update(before + done, total, detail);
+    }));
+  }
+  if (shard.count > 1) {
+    write_files(out, {{shard_file_name(shard), raw_study_text(spec, shard, results)}});
+    std::cout << "shard " << shard.index << "/" << shard.count << ": " << results.size() << " of " << units.size()
+              << " units written to " << (out / shard_file_name(shard)).string()
+              << "; combine the shards with `regrasp study merge`\n";
+    return kExitOk;
+  }
+  write_files(out, study_files(StudyData{std::move(spec), std::move(results)}));
+  std::cout << "written to " << out.string() << "/ (report.md, sampling.csv, graphs.csv, study.jsonl, plots)\n";
+  return kExitOk;
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw UsageError("cannot read " + file.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int merge(int argc, char** argv) {
+  po::options_description options("study merge options");
+  options.add_options()
+    ("out", po::value<std::string>()->default_value("study"), "output directory")
+    ("inputs", po::value<std::vector<std::string>>()->multitoken(),
+     "shard files, or directories holding study-shard-*.jsonl files");
+  po::positional_options_description positional;
+  positional.add("inputs", -1);
+  auto vm = parse_subcommand(argc, argv, options, "regrasp study merge [--out DIR] INPUT...",
+                             "Reads the raw files of `study sampling --shard K/N` runs (all N of them) and writes\n"
+                             "exactly what one unsharded run writes. Inputs are files or directories.",
+                             &positional);
+  if (!vm) return kExitOk;
+  if (!vm->count("inputs")) throw UsageError("give the shard files or directories to merge");
+  std::vector<std::filesystem::path> files;
+  for (const auto& input : (*vm)["inputs"].as<std::vector<std::string>>()) {
+    const std::filesystem::path p(input);
+    if (std::filesystem::is_directory(p)) {
+      std::vector<std::filesystem::path> found;
+      for (const auto& e : std::filesystem::directory_iterator(p)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("study-shard-", 0) == 0 && e.path().extension() == ".jsonl") found.push_back(e.path());
+      }
+      if (found.empty()) throw UsageError(input + ": no study-shard-*.jsonl file in this directory");
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else {
+      files.push_back(p);
+    }
+  }
+  std::vector<RawStudy> shards;
+  for (const auto& f : files) shards.push_back(parse_raw_study(read_text(f), f.string()));
+  const std::filesystem::path out((*vm)["out"].as<std::string>());
+  write_files(out, study_files(merge_shards(std::move(shards))));
+  std::cout << files.size() << " shards merged into " << out.string() << "/\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int study_command(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kStudyUsage;
+    return kExitUsage;
+  }
+  const std::string kind = argv[1];
+  if (kind == "--help" || kind == "-h") {
+    std::cout << kStudyUsage;
+    return kExitOk;
+  }
+  if (kind == "sampling") return sampling(argc - 1, argv + 1);
+  if (kind == "merge") return merge(argc - 1, argv + 1);
+  throw UsageError("unknown study \"" + kind + "\" (sampling or merge)\n\n" + kStudyUsage);
+}
+
+}  // namespace regrasp::cli

@@ -1,0 +1,532 @@
+#include "study_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "regrasp/input_error.hpp"
+#include "svg_plot.hpp"
+#include "text_table.hpp"
+
+namespace regrasp::cli {
+namespace {
+
+const char* const kMethodNames[3] = {"parallel", "sequential", "either"};
+
+std::string radius_text(int k) { return "d/" + std::to_string(k); }
+
+void add(DecisionTally& a, const DecisionTally& b) {
+  a.pairs += b.pairs, a.sampled_valid += b.sampled_valid, a.exact_valid += b.exact_valid;
+  a.false_accepts += b.false_accepts, a.false_rejects += b.false_rejects, a.degenerate += b.degenerate;
+  a.order_false_accepts += b.order_false_accepts, a.order_false_rejects += b.order_false_rejects;
+  a.order_degenerate += b.order_degenerate, a.missed += b.missed;
+  a.missed_steps_sum += b.missed_steps_sum, a.missed_radii_sum += b.missed_radii_sum;
+  a.missed_steps_max = std::max(a.missed_steps_max, b.missed_steps_max);
+  a.missed_radii_max = std::max(a.missed_radii_max, b.missed_radii_max);
+  a.sampled_ns += b.sampled_ns, a.exact_ns += b.exact_ns;
+}
+
+// Truly invalid pairs: the base of the false-accept rate.
+std::int64_t exact_invalid(const DecisionTally& t) { return t.pairs - t.exact_valid - t.degenerate; }
+
+double false_accept_rate(const DecisionTally& t) {
+  const std::int64_t base = exact_invalid(t);
+  return base > 0 ? static_cast<double>(t.false_accepts) / static_cast<double>(base) : 0.0;
+}
+
+double per_decision_us(std::int64_t ns, std::int64_t decisions) {
+  return decisions > 0 ? static_cast<double>(ns) / 1000.0 / static_cast<double>(decisions) : 0.0;
+}
+
+std::string overlap_text(double o) { return significant(o, 6); }
+
+struct Figures {
+  double mean = 0, min = 0, max = 0;
+};
+Figures largest_figures(const std::vector<GraphFigures>& runs) {
+  Figures f{0, 1e300, -1e300};
+  for (const auto& r : runs) {
+    f.mean += static_cast<double>(r.largest);
+    f.min = std::min(f.min, static_cast<double>(r.largest));
+    f.max = std::max(f.max, static_cast<double>(r.largest));
+  }
+  if (runs.empty()) return {};
+  f.mean /= static_cast<double>(runs.size());
+  return f;
+}
+
+double mean_components(const std::vector<GraphFigures>& runs) {
+  double s = 0;
+  for (const auto& r : runs) s += static_cast<double>(r.components);
+  return runs.empty() ? 0 : s / static_cast<double>(runs.size());
+}
+
+}  // namespace
+
+double mean_edges(const std::vector<GraphFigures>& runs) {
+  double s = 0;
+  for (const auto& r : runs) s += static_cast<double>(r.edges);
+  return runs.empty() ? 0 : s / static_cast<double>(runs.size());
+}
+
+double mean_largest(const std::vector<GraphFigures>& runs) { return largest_figures(runs).mean; }
+
+// ---- raw files and merging ----
+
+std::string raw_study_text(const SamplingStudySpec& spec, const Shard& shard, const std::vector<UnitResult>& units) {
+  nlohmann::json header = spec_json(spec);
+  header["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  header["units"] = study_units(spec).size();
+  std::string out = header.dump() + '\n';
+  for (const auto& u : units) out += unit_json(u).dump() + '\n';
+  return out;
+}
+
+RawStudy parse_raw_study(const std::string& text, const std::string& file) {
+  RawStudy raw;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  try {
+    while (std::getline(in, line)) {
+      ++number;
+      if (line.empty()) continue;
+      const nlohmann::json j = nlohmann::json::parse(line);
+      if (number == 1) {
+        raw.spec = spec_from_json(j);
+        raw.header = j;
+        raw.header.erase("shard");
+        raw.shard = parse_shard(j.at("shard").get<std::string>());
+      } else {
+        raw.units.push_back(unit_from_json(j));
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + " line " + std::to_string(number) + ": " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(file + " line " + std::to_string(number) + ": " + e.what());
+  } catch (const std::runtime_error& e) {  // a malformed shard text
+    throw InputError(file + " line " + std::to_string(number) + ": " + e.what());
+  }
+  if (number == 0) throw InputError(file + ": empty, not a sampling-study file");
+  return raw;
+}
+
+StudyData merge_shards(std::vector<RawStudy> shards) {
+  if (shards.empty()) throw InputError("merge: no study files given");
+  const RawStudy& first = shards.front();
+  const std::size_t total = study_units(first.spec).size();
+  std::set<int> seen_shards;
+  std::vector<std::optional<UnitResult>> units(total);
+  for (auto& s : shards) {
+    if (s.header != first.header)
+      throw InputError("merge: shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
+                       " comes from a different study (its settings differ from shard " +
+                       std::to_string(first.shard.index) + "/" + std::to_string(first.shard.count) + "'s)");
+    if (s.shard.count != first.shard.count)
+      throw InputError("merge: shards of " + std::to_string(first.shard.count) + " and of " +
+                       std::to_string(s.shard.count) + " parts cannot be mixed");
+    if (!seen_shards.insert(s.shard.index).second)
+      throw InputError("merge: shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
+                       " is given twice");
+    for (auto& u : s.units) {
+      if (u.unit < 0 || static_cast<std::size_t>(u.unit) >= total || !s.shard.contains(u.unit))
+        throw InputError("merge: unit " + std::to_string(u.unit) + " does not belong to shard " +
+                         std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count));
+      if (units[static_cast<std::size_t>(u.unit)]) throw InputError("merge: unit " + std::to_string(u.unit) + " appears twice");
+      units[static_cast<std::size_t>(u.unit)] = std::move(u);
+    }
+  }
+  for (int k = 1; k <= first.shard.count; ++k)
+    if (!seen_shards.count(k))
+      throw InputError("merge: shard " + std::to_string(k) + "/" + std::to_string(first.shard.count) + " is missing");
+  StudyData data{first.spec, {}};
+  for (std::size_t u = 0; u < total; ++u) {
+    if (!units[u]) throw InputError("merge: unit " + std::to_string(u) + " is missing (an unfinished shard?)");
+    data.units.push_back(std::move(*units[u]));
+  }
+  return data;
+}
+
+// ---- summaries ----
+
+StudySummary summarise(const StudyData& data) {
+  const auto& spec = data.spec;
+  StudySummary s(spec.polygons.size(),
+                 std::vector<std::vector<std::array<std::vector<ConfigSummary>, 3>>>(
+                     spec.radius_factors.size(), std::vector<std::array<std::vector<ConfigSummary>, 3>>(
+                                                     spec.interpolations.size())));
+  for (auto& by_radius : s)
+    for (auto& by_interp : by_radius)
+      for (auto& by_method : by_interp)
+        for (auto& by_overlap : by_method) by_overlap.assign(spec.overlaps.size(), ConfigSummary{});
+  const auto units = study_units(spec);
+  for (const auto& r : data.units) {
+    const StudyUnit& u = units[static_cast<std::size_t>(r.unit)];
+    for (std::size_t i = 0; i < spec.interpolations.size(); ++i)
+      for (int m = 0; m < 3; ++m)
+        for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
+          ConfigSummary& c = s[u.polygon][u.radius][i][m][o];
+          const DecisionTally& t = r.tallies[i][m][o];
+          add(c.total, t);
+          c.sampled_runs.push_back(t.sampled_graph);
+          c.exact_runs.push_back(t.exact_graph);
+        }
+  }
+  return s;
+}
+
+namespace {
+
+// The x position of an overlap on the plots: −log10(1 − o), so 0.9, 0.99, 0.999 are equally spaced.
+double overlap_x(double o) { return -std::log10(1 - o); }
+
+std::vector<std::pair<double, std::string>> overlap_ticks(const std::vector<double>& overlaps) {
+  std::vector<std::pair<double, std::string>> ticks;
+  double last = -1e300;
+  for (double o : overlaps)
+    if (overlap_x(o) - last > 0.18) {  // keep labels apart
+      ticks.push_back({overlap_x(o), overlap_text(o)});
+      last = overlap_x(o);
+    }
+  return ticks;
+}
+
+const char* const kColours[2] = {"#1f77b4", "#d95f02"};
+
+struct Writer {
+  const StudyData& data;
+  const SamplingStudySpec& spec;
+  StudySummary summary;
+  std::vector<std::pair<std::string, std::string>> files;
+
+  explicit Writer(const StudyData& d) : data(d), spec(d.spec), summary(summarise(d)) {}
+
+  const ConfigSummary& at(std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) const {
+    return summary[p][r][i][m][o];
+  }
+
+  // The sum over everything but the overlap and (optionally) the method.
+  DecisionTally pooled(std::size_t o, int method = -1) const {
+    DecisionTally t;
+    for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+        for (std::size_t i = 0; i < spec.interpolations.size(); ++i)
+          for (int m = 0; m < 2; ++m)
+            if (method < 0 || method == m) add(t, at(p, r, i, m, o).total);
+    return t;
+  }
+
+  void sampling_csv() {
+    TextTable t({"polygon", "radius_factor", "method", "interpolation", "overlap", "pairs", "false_accepts",
+                 "false_rejects", "degenerate", "sampled_valid", "exact_valid", "false_accept_rate",
+                 "order_false_accepts", "order_false_rejects", "order_degenerate", "missed", "missed_mean_radii",
+                 "missed_max_radii", "missed_mean_steps", "missed_max_steps"});
+    for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
+      const DecisionTally& d = at(p, r, i, m, o).total;
+      const double n = d.missed > 0 ? static_cast<double>(d.missed) : 1.0;
+      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), kMethodNames[m],
+             std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]), std::to_string(d.pairs),
+             std::to_string(d.false_accepts), std::to_string(d.false_rejects), std::to_string(d.degenerate),
+             std::to_string(d.sampled_valid), std::to_string(d.exact_valid), significant(false_accept_rate(d), 6),
+             std::to_string(d.order_false_accepts), std::to_string(d.order_false_rejects),
+             std::to_string(d.order_degenerate), std::to_string(d.missed), significant(d.missed_radii_sum / n, 6),
+             significant(d.missed_radii_max, 6), significant(d.missed_steps_sum / n, 6),
+             significant(d.missed_steps_max, 6)});
+    });
+    files.push_back({"sampling.csv", t.csv()});
+  }
+
+  void graphs_csv() {
+    TextTable t({"polygon", "radius_factor", "method", "interpolation", "overlap", "runs", "edges_sampled",
+                 "edges_exact", "largest_sampled", "largest_exact", "largest_sampled_min", "largest_sampled_max",
+                 "largest_exact_min", "largest_exact_max", "components_sampled", "components_exact"});
+    for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
+      const ConfigSummary& c = at(p, r, i, m, o);
+      const Figures ls = largest_figures(c.sampled_runs), le = largest_figures(c.exact_runs);
+      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), kMethodNames[m],
+             std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]),
+             std::to_string(c.sampled_runs.size()), fixed(mean_edges(c.sampled_runs)), fixed(mean_edges(c.exact_runs)),
+             fixed(ls.mean), fixed(le.mean), fixed(ls.min, 0), fixed(ls.max, 0), fixed(le.min, 0), fixed(le.max, 0),
+             fixed(mean_components(c.sampled_runs)), fixed(mean_components(c.exact_runs))});
+    }, 3);
+    files.push_back({"graphs.csv", t.csv()});
+  }
+
+  void timing_csv() {
+    TextTable t({"polygon", "radius_factor", "method", "interpolation", "overlap", "decisions", "sampled_us",
+                 "exact_us", "sampled_over_exact"});
+    for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
+      const DecisionTally& d = at(p, r, i, m, o).total;
+      const double s = per_decision_us(d.sampled_ns, d.pairs), e = per_decision_us(d.exact_ns, d.pairs);
+      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), kMethodNames[m],
+             std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]), std::to_string(d.pairs),
+             significant(s, 4), significant(e, 4), significant(e > 0 ? s / e : 0, 3)});
+    });
+    files.push_back({"timing.csv", t.csv()});
+  }
+
+  template <class F>
+  void for_each_config(F&& f, int methods = 2) const {
+    for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+        for (int m = 0; m < methods; ++m)
+          for (std::size_t i = 0; i < spec.interpolations.size(); ++i)
+            for (std::size_t o = 0; o < spec.overlaps.size(); ++o) f(p, r, i, m, o);
+  }
+
+  std::vector<PlotPanel> panels() const {
+    std::vector<PlotPanel> out;
+    for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+        out.push_back({spec.polygons[p].name + ", r = " + radius_text(spec.radius_factors[r]), {}});
+    return out;
+  }
+
+  void false_accept_plot() {
+    std::vector<PlotPanel> ps = panels();
+    for (std::size_t p = 0, k = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r, ++k)
+        for (int m = 0; m < 2; ++m)
+          for (std::size_t i = 0; i < spec.interpolations.size(); ++i) {
+            PlotSeries s{std::string(m == 0 ? "M_p" : "M_s") + ", " + std::string(to_string(spec.interpolations[i])),
+                         kColours[m], i > 0, {}};
+            for (std::size_t o = 0; o < spec.overlaps.size(); ++o)
+              s.points.push_back({overlap_x(spec.overlaps[o]), false_accept_rate(at(p, r, i, m, o).total)});
+            ps[k].series.push_back(std::move(s));
+          }
+    PlotLayout layout{"False accepts of the sampled decision against the exact oracle", "sample overlap o",
+                      "false accepts / truly invalid regrasps",
+                      "the same pairs at every overlap; x spaced by -log10(1-o); hollow markers on the floor: none",
+                      overlap_ticks(spec.overlaps), true, static_cast<int>(std::max<std::size_t>(1, spec.radius_factors.size()))};
+    files.push_back({"false_accepts.svg", svg_panel_grid(ps, layout)});
+  }
+
+  void time_plot() {
+    std::vector<PlotPanel> ps = panels();
+    for (std::size_t p = 0, k = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r, ++k)
+        for (int m = 0; m < 2; ++m) {
+          PlotSeries sampled{std::string(m == 0 ? "M_p" : "M_s") + " sampled", kColours[m], false, {}};
+          PlotSeries exact{std::string(m == 0 ? "M_p" : "M_s") + " exact", kColours[m], true, {}};
+          for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
+            DecisionTally t;
+            for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(t, at(p, r, i, m, o).total);
+            sampled.points.push_back({overlap_x(spec.overlaps[o]), per_decision_us(t.sampled_ns, t.pairs)});
+            exact.points.push_back({overlap_x(spec.overlaps[o]), per_decision_us(t.exact_ns, t.pairs)});
+          }
+          ps[k].series.push_back(std::move(sampled));
+          ps[k].series.push_back(std::move(exact));
+        }
+    PlotLayout layout{"Time per regrasp decision", "sample overlap o", "microseconds per pair",
+                      "M_s: all 24 orders; both interpolations pooled; dashed: the exact backend (no overlap)",
+                      overlap_ticks(spec.overlaps), true, static_cast<int>(std::max<std::size_t>(1, spec.radius_factors.size()))};
+    files.push_back({"time_per_decision.svg", svg_panel_grid(ps, layout)});
+  }
+
+  std::string findings() const {
+    std::ostringstream f;
+    const std::size_t no = spec.overlaps.size();
+    DecisionTally all;
+    for (std::size_t o = 0; o < no; ++o) add(all, pooled(o));
+    const DecisionTally first = pooled(0);
+    f << "- **Decisions.** " << first.pairs << " regrasp decisions per overlap (pairs × methods × interpolations), "
+      << "each made by the sampled backend at every overlap and by the exact backend.\n";
+    f << "- **False accepts** (sampled valid, exact invalid), all configurations pooled:";
+    for (std::size_t o = 0; o < no; ++o) {
+      const DecisionTally t = pooled(o);
+      f << (o ? "; " : " ") << "o = " << overlap_text(spec.overlaps[o]) << ": " << t.false_accepts << " ("
+        << significant(100 * false_accept_rate(t), 3) << "% of the truly invalid)";
+    }
+    f << ".\n";
+    for (int m = 0; m < 2; ++m) {
+      const DecisionTally a = pooled(0, m), b = pooled(no - 1, m);
+      f << "  - " << (m == 0 ? "M_p" : "M_s") << ": " << a.false_accepts << " at o = " << overlap_text(spec.overlaps[0])
+        << ", " << b.false_accepts << " at o = " << overlap_text(spec.overlaps[no - 1]) << ".\n";
+    }
+    f << "- **False rejects** (sampled invalid, exact valid): " << all.false_rejects
+      << (all.false_rejects == 0 ? " — none, as MODEL §8's contract and the sampling proof say" : " — see below")
+      << "; (pair, order) false rejects: " << all.order_false_rejects << ".\n";
+    f << "- **Degenerate** exact answers: " << first.degenerate << " of " << first.pairs
+      << " decisions (excluded from both counts); orders found degenerate while checking false accepts: "
+      << all.order_degenerate << ".\n";
+    f << "- **Missed failing intervals** (" << all.missed << " measured): longest "
+      << significant(all.missed_radii_max, 3) << " r of finger travel, at most "
+      << significant(all.missed_steps_max, 3) << " of a sample step (a missed interval lies between two "
+      << "samples, so it is always shorter than one step); mean " << significant(all.missed ? all.missed_radii_sum / static_cast<double>(all.missed) : 0, 3)
+      << " r.\n";
+    // The graph effect at every overlap, pooled over polygons, radii and interpolations.
+    f << "- **Grasp graphs** (mean edges over all graphs, sampled − exact):";
+    for (int m = 0; m < 3; ++m) {
+      f << (m ? "; " : " ") << kMethodNames[m] << ":";
+      for (std::size_t o = 0; o < no; ++o) {
+        double ds = 0, de = 0, ls = 0, le = 0;
+        int n = 0;
+        for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+          for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+            for (std::size_t i = 0; i < spec.interpolations.size(); ++i, ++n) {
+              ds += mean_edges(at(p, r, i, m, o).sampled_runs), de += mean_edges(at(p, r, i, m, o).exact_runs);
+              ls += mean_largest(at(p, r, i, m, o).sampled_runs), le += mean_largest(at(p, r, i, m, o).exact_runs);
+            }
+        f << (o ? "," : "") << " +" << fixed(n ? (ds - de) / n : 0) << " (largest +" << fixed(n ? (ls - le) / n : 0)
+          << ")";
+      }
+    }
+    f << ", at o = ";
+    for (std::size_t o = 0; o < no; ++o) f << (o ? ", " : "") << overlap_text(spec.overlaps[o]);
+    f << ".\n";
+    if (spec.timing) {
+      f << "- **Time per decision** (µs, all configurations pooled):";
+      for (int m = 0; m < 2; ++m) {
+        f << (m ? "; " : " ") << (m == 0 ? "M_p" : "M_s (all orders)") << " exact "
+          << significant(per_decision_us(pooled(0, m).exact_ns, pooled(0, m).pairs), 3) << ", sampled";
+        for (std::size_t o = 0; o < no; ++o)
+          f << (o ? "," : "") << ' ' << significant(per_decision_us(pooled(o, m).sampled_ns, pooled(o, m).pairs), 3);
+      }
+      f << ".\n";
+    }
+    return f.str();
+  }
+
+  void report() {
+    std::ostringstream md;
+    std::string names;
+    for (const auto& p : spec.polygons) names += (names.empty() ? "" : ", ") + p.name;
+    std::string radii, overlaps, interps;
+    for (int k : spec.radius_factors) radii += (radii.empty() ? "" : ", ") + radius_text(k);
+    for (double o : spec.overlaps) overlaps += (overlaps.empty() ? "" : ", ") + overlap_text(o);
+    for (auto i : spec.interpolations) interps += (interps.empty() ? "" : ", ") + std::string(to_string(i));
+    md << "# Sampling against the exact oracle\n\n"
+       << "Polygons " << names << "; radii " << radii << "; overlaps " << overlaps << "; methods M_p and M_s; "
+       << "interpolations " << interps << "; " << spec.runs << " runs of " << spec.grasps << " grasps ("
+       << spec.grasps * (spec.grasps - 1) / 2 << " pairs each); seed " << spec.seed << "; mapping "
+       << to_string(spec.mapping) << ". Grasps are drawn until " << spec.grasps
+       << " are valid for the exact backend; every pair is decided by the sampled backend at every overlap and by the "
+       << "exact backend (a paired design). A *false accept* is a pair the sampled backend accepts and the exact one "
+       << "proves invalid; its rate is taken over the truly invalid pairs. For M_s a pair is accepted when some "
+       << "order is; (pair, order) counts are in `sampling.csv`.\n";
+    if (spec.timing) {
+      double seconds = 0;
+      for (const auto& u : data.units)
+        for (const auto& by_method : u.tallies)
+          for (int m = 0; m < 2; ++m)
+            for (const auto& t : by_method[m]) seconds += static_cast<double>(t.sampled_ns) * 1e-9;
+      double exact_seconds = 0;
+      for (const auto& u : data.units)
+        for (const auto& by_method : u.tallies)
+          for (int m = 0; m < 2; ++m)
+            if (!by_method[m].empty()) exact_seconds += static_cast<double>(by_method[m][0].exact_ns) * 1e-9;
+      md << "\nDecision time, summed over threads: sampled " << fixed(seconds, 1) << " s (all overlaps), exact "
+         << fixed(exact_seconds, 1) << " s.\n";
+    }
+    md << "\n## Findings\n\n" << findings();
+
+    // False accepts per configuration.
+    std::vector<std::string> head{"polygon", "radius", "method", "interpolation", "invalid"};
+    for (double o : spec.overlaps) head.push_back("o=" + overlap_text(o));
+    TextTable fa(head);
+    for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+        for (int m = 0; m < 2; ++m)
+          for (std::size_t i = 0; i < spec.interpolations.size(); ++i) {
+            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), kMethodNames[m],
+                                         std::string(to_string(spec.interpolations[i])),
+                                         std::to_string(exact_invalid(at(p, r, i, m, 0).total))};
+            for (std::size_t o = 0; o < spec.overlaps.size(); ++o) row.push_back(std::to_string(at(p, r, i, m, o).total.false_accepts));
+            fa.row(row);
+          }
+    md << "\n## False accepts per configuration\n\nCounts of pairs over all runs; `invalid` is the number of truly "
+          "invalid pairs (the rate's base).\n\n" << fa.markdown()
+       << "\n![false-accept rate against overlap](false_accepts.svg)\n";
+
+    // Missed intervals.
+    std::vector<std::string> mhead{"polygon", "radius", "method"};
+    for (double o : spec.overlaps) mhead.push_back("o=" + overlap_text(o));
+    TextTable mt(mhead);
+    for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+        for (int m = 0; m < 2; ++m) {
+          std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), kMethodNames[m]};
+          for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
+            DecisionTally t;
+            for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(t, at(p, r, i, m, o).total);
+            row.push_back(t.missed ? significant(t.missed_radii_max, 2) + " (" + significant(t.missed_steps_max, 2) + ")"
+                                   : "-");
+          }
+          mt.row(row);
+        }
+    md << "\n## Missed failing intervals\n\nThe longest failing interval the samples stepped over, as the fastest "
+          "finger's travel over it in units of r, and in brackets as a fraction of the sample step (both "
+          "interpolations; `-`: none missed).\n\n" << mt.markdown();
+
+    // Graph effects.
+    std::vector<std::string> ghead{"polygon", "radius", "method", "interpolation", "exact"};
+    for (double o : spec.overlaps) ghead.push_back("o=" + overlap_text(o));
+    TextTable ge(ghead), gl(ghead);
+    for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+        for (int m = 0; m < 3; ++m)
+          for (std::size_t i = 0; i < spec.interpolations.size(); ++i) {
+            const std::vector<std::string> lead{spec.polygons[p].name, radius_text(spec.radius_factors[r]),
+                                                kMethodNames[m], std::string(to_string(spec.interpolations[i]))};
+            std::vector<std::string> e = lead, l = lead;
+            e.push_back(fixed(mean_edges(at(p, r, i, m, 0).exact_runs)));
+            l.push_back(fixed(mean_largest(at(p, r, i, m, 0).exact_runs)));
+            for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
+              e.push_back(fixed(mean_edges(at(p, r, i, m, o).sampled_runs)));
+              l.push_back(fixed(mean_largest(at(p, r, i, m, o).sampled_runs)));
+            }
+            ge.row(e);
+            gl.row(l);
+          }
+    md << "\n## Grasp-graph edges (the quantity of Table 3.2)\n\nMean over runs, of "
+       << spec.grasps * (spec.grasps - 1) / 2 << "; `either` is the union graph M_p + M_s.\n\n" << ge.markdown()
+       << "\n## Largest connected component (the quantity of Table 3.3)\n\nMean over runs, of " << spec.grasps
+       << " grasps.\n\n" << gl.markdown();
+
+    if (spec.timing) {
+      std::vector<std::string> thead{"polygon", "radius", "method", "exact µs"};
+      for (double o : spec.overlaps) thead.push_back("o=" + overlap_text(o));
+      TextTable tt(thead);
+      for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+        for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+          for (int m = 0; m < 2; ++m) {
+            DecisionTally base;
+            for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(base, at(p, r, i, m, 0).total);
+            const double exact = per_decision_us(base.exact_ns, base.pairs);
+            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), kMethodNames[m],
+                                         significant(exact, 3)};
+            for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
+              DecisionTally t;
+              for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(t, at(p, r, i, m, o).total);
+              row.push_back(significant(exact > 0 ? per_decision_us(t.sampled_ns, t.pairs) / exact : 0, 3));
+            }
+            tt.row(row);
+          }
+      md << "\n## Time per decision\n\nThe exact backend's time per pair, and the sampled backend's as a multiple of "
+            "it (M_s: all 24 orders; both interpolations pooled; measured while both threads worked).\n\n"
+         << tt.markdown() << "\n![time per decision against overlap](time_per_decision.svg)\n";
+    }
+    files.push_back({"report.md", md.str()});
+  }
+};
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> study_files(const StudyData& data) {
+  Writer w(data);
+  w.files.push_back({"study.jsonl", raw_study_text(data.spec, Shard{}, data.units)});
+  w.sampling_csv();
+  w.graphs_csv();
+  w.false_accept_plot();
+  if (data.spec.timing) {
+    w.timing_csv();
+    w.time_plot();
+  }
+  w.report();
+  return w.files;
+}
+
+}  // namespace regrasp::cli

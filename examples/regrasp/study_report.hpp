@@ -1,0 +1,55 @@
+// What a sampling study writes: the raw file, the CSV tables, the Markdown report and the plots,
+// all computed from the units alone (in unit order), so a merge of shards writes the same bytes
+// as one run.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sampling_study.hpp"
+
+namespace regrasp::cli {
+
+/// A complete study: its spec and every unit's result, in unit order.
+struct StudyData {
+  SamplingStudySpec spec;
+  std::vector<UnitResult> units;
+};
+
+/// The raw file of `units` (a header line, then one line per unit).
+std::string raw_study_text(const SamplingStudySpec& spec, const Shard& shard, const std::vector<UnitResult>& units);
+
+/// A raw file read back: its spec, its shard and its units. InputError names the file and line.
+struct RawStudy {
+  SamplingStudySpec spec;
+  nlohmann::json header;
+  Shard shard;
+  std::vector<UnitResult> units;
+};
+RawStudy parse_raw_study(const std::string& text, const std::string& file);
+
+/// Combines shards into one study: every shard of one N, each once, with equal specs, and every
+/// unit present exactly once. InputError says what is missing or inconsistent.
+StudyData merge_shards(std::vector<RawStudy> shards);
+
+/// One configuration summed over its runs (polygon × radius × interpolation × method × overlap).
+struct ConfigSummary {
+  DecisionTally total;                     ///< counts summed, maxima taken
+  std::vector<GraphFigures> sampled_runs;  ///< per run
+  std::vector<GraphFigures> exact_runs;
+};
+
+/// summary[polygon][radius][interpolation][method][overlap], methods as in UnitResult.
+using StudySummary = std::vector<std::vector<std::vector<std::array<std::vector<ConfigSummary>, 3>>>>;
+StudySummary summarise(const StudyData& data);
+
+/// Every file of a complete study, as (name, content): study.jsonl, sampling.csv, graphs.csv,
+/// report.md, false_accepts.svg, and with timing timing.csv and time_per_decision.svg.
+std::vector<std::pair<std::string, std::string>> study_files(const StudyData& data);
+
+/// The mean of one figure over runs.
+double mean_edges(const std::vector<GraphFigures>& runs);
+double mean_largest(const std::vector<GraphFigures>& runs);
+
+}  // namespace regrasp::cli
