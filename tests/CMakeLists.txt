@@ -23,6 +23,7 @@ add_executable(regrasp_unit_tests
   unit/json_format_test.cpp
   unit/offset_boundary_test.cpp
   unit/piece_rules_test.cpp
+  unit/random_polygon_test.cpp
   unit/random_test.cpp
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp
@@ -43,7 +44,7 @@ set(REGRASP_PROPERTY_PARAMS "seed=20261214 max_success=500" CACHE STRING "RC_PAR
 gtest_discover_tests(regrasp_property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${REGRASP_PROPERTY_PARAMS}"
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/graph_command_test.cpp)
+add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/graph_command_test.cpp cli/study_command_test.cpp)
 target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support regrasp_options)
 target_compile_definitions(regrasp_cli_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"
                                                      REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

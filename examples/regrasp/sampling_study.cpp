@@ -272,6 +272,7 @@ std::uint64_t unit_stream(const SamplingStudySpec& spec, const StudyUnit& unit) 
 
 UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int threads,
                     const std::function<void(std::int64_t, std::int64_t)>& progress) {
+  const Stopwatch unit_clock(spec.timing);
   const StudyUnit unit = study_units(spec)[static_cast<std::size_t>(unit_index)];
   const Problem problem(spec.polygons[static_cast<std::size_t>(unit.polygon)].polygon,
                         FingerRadius::relative(Rational(spec.radius_factors[static_cast<std::size_t>(unit.radius)])));
@@ -364,7 +365,31 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
       }
     }
   }
+  result.wall_ns = unit_clock.ns();
+  result.threads = spec.timing ? resolve_thread_count(threads) : 0;
   return result;
+}
+
+std::vector<UnitResult> run_units(const SamplingStudySpec& spec, const Shard& shard, int threads,
+                                  const std::function<void(std::int64_t, std::int64_t, const std::string&)>& progress) {
+  const auto units = study_units(spec);
+  std::vector<std::int64_t> mine;
+  for (std::size_t u = 0; u < units.size(); ++u)
+    if (shard.contains(static_cast<std::int64_t>(u))) mine.push_back(static_cast<std::int64_t>(u));
+  const std::int64_t pairs_per_unit = static_cast<std::int64_t>(spec.grasps) * (spec.grasps - 1) / 2;
+  const std::int64_t total = pairs_per_unit * static_cast<std::int64_t>(mine.size());
+  std::vector<UnitResult> results;
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const StudyUnit& u = units[static_cast<std::size_t>(mine[k])];
+    const std::string detail = spec.polygons[static_cast<std::size_t>(u.polygon)].name + " d/" +
+                               std::to_string(spec.radius_factors[static_cast<std::size_t>(u.radius)]) + " run " +
+                               std::to_string(u.run + 1);
+    const std::int64_t before = pairs_per_unit * static_cast<std::int64_t>(k);
+    results.push_back(run_unit(spec, mine[k], threads, [&](std::int64_t done, std::int64_t) {
+      if (progress) progress(before + done, total, detail);
+    }));
+  }
+  return results;
 }
 
 // ---- the raw file ----
@@ -470,6 +495,8 @@ nlohmann::json unit_json(const UnitResult& r) {
           {"sampled_draws", counts_json(r.sampled_draws)},
           {"sampled_valid_draws", r.sampled_valid_draws},
           {"grasp_disagreements", r.grasp_disagreements},
+          {"wall_ns", r.wall_ns},
+          {"threads", r.threads},
           {"tallies", tallies}};
 }
 
@@ -480,6 +507,8 @@ UnitResult unit_from_json(const nlohmann::json& j) {
   r.sampled_draws = counts_from(j.at("sampled_draws"));
   r.sampled_valid_draws = j.at("sampled_valid_draws").get<std::int64_t>();
   r.grasp_disagreements = j.at("grasp_disagreements").get<std::int64_t>();
+  r.wall_ns = j.at("wall_ns").get<std::int64_t>();
+  r.threads = j.at("threads").get<int>();
   for (const auto& m : j.at("tallies")) {
     auto& by_method = r.tallies.emplace_back();
     if (m.size() != kMethods) throw InputError("sampling-study file: expected 3 methods per interpolation");

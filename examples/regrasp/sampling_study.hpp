@@ -80,7 +80,9 @@ struct DecisionTally {
   std::int64_t missed = 0;  ///< false accepts measured (of pairs, or of orders for M_s)
   double missed_steps_sum = 0, missed_steps_max = 0, missed_radii_sum = 0, missed_radii_max = 0;
   GraphFigures sampled_graph, exact_graph;
-  std::int64_t sampled_ns = 0, exact_ns = 0;  ///< time deciding the pairs (0 without timing)
+  /// Time deciding the pairs (0 without timing). A decision the two interpolations share (no
+  /// finger passes the origin) is made once and its time counted for both.
+  std::int64_t sampled_ns = 0, exact_ns = 0;
 };
 
 /// What one unit produced. `tallies` is indexed [interpolation][method (0 parallel, 1
@@ -91,12 +93,18 @@ struct UnitResult {
   RejectionCounts exact_draws, sampled_draws;  ///< the same draws, classified by each backend
   std::int64_t sampled_valid_draws = 0;
   std::int64_t grasp_disagreements = 0;  ///< draws the two backends classify differently
+  std::int64_t wall_ns = 0;              ///< the unit's wall time (0 without timing)
+  int threads = 0;                       ///< the threads it ran on (0 without timing)
   std::vector<std::array<std::vector<DecisionTally>, 3>> tallies;
 };
 
 /// Runs one unit on `threads` threads; `progress(done, total)` counts its pairs.
 UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit, int threads,
                     const std::function<void(std::int64_t, std::int64_t)>& progress = {});
+
+/// Runs the units of `shard` in unit order; `progress(done, total, detail)` counts pairs.
+std::vector<UnitResult> run_units(const SamplingStudySpec& spec, const Shard& shard, int threads,
+                                  const std::function<void(std::int64_t, std::int64_t, const std::string&)>& progress);
 
 /// A random stream's key from a text (64-bit FNV-1a).
 std::uint64_t stream_key(const std::string& text);

@@ -136,27 +136,15 @@ int sampling(int argc, char** argv) {
   const Shard shard = vm->count("shard") ? parse_shard((*vm)["shard"].as<std::string>()) : Shard{};
   const std::filesystem::path out((*vm)["out"].as<std::string>());
 
-  const auto units = study_units(spec);
-  std::vector<std::int64_t> mine;
-  for (std::size_t u = 0; u < units.size(); ++u)
-    if (shard.contains(static_cast<std::int64_t>(u))) mine.push_back(static_cast<std::int64_t>(u));
-  const std::int64_t pairs_per_unit = static_cast<std::int64_t>(spec.grasps) * (spec.grasps - 1) / 2;
-  const std::int64_t total = pairs_per_unit * static_cast<std::int64_t>(mine.size());
   Progress progress("study sampling: pairs");
-  std::vector<UnitResult> results;
-  for (std::size_t k = 0; k < mine.size(); ++k) {
-    const StudyUnit& u = units[static_cast<std::size_t>(mine[k])];
-    const std::string detail = spec.polygons[static_cast<std::size_t>(u.polygon)].name + " d/" +
-                               std::to_string(spec.radius_factors[static_cast<std::size_t>(u.radius)]) + " run " +
-                               std::to_string(u.run + 1);
-    const std::int64_t before = pairs_per_unit * static_cast<std::int64_t>(k);
-    results.push_back(run_unit(spec, mine[k], threads, [&](std::int64_t done, std::int64_t) {
-      progress.update(before + done, total, detail);
-    }));
-  }
+  std::vector<UnitResult> results =
+      run_units(spec, shard, threads, [&](std::int64_t done, std::int64_t total, const std::string& detail) {
+        progress.update(done, total, detail);
+      });
   if (shard.count > 1) {
     write_files(out, {{shard_file_name(shard), raw_study_text(spec, shard, results)}});
-    std::cout << "shard " << shard.index << "/" << shard.count << ": " << results.size() << " of " << units.size()
+    std::cout << "shard " << shard.index << "/" << shard.count << ": " << results.size() << " of "
+              << study_units(spec).size()
               << " units written to " << (out / shard_file_name(shard)).string()
               << "; combine the shards with `regrasp study merge`\n";
     return kExitOk;

@@ -326,6 +326,41 @@ struct Writer {
     files.push_back({"time_per_decision.svg", svg_panel_grid(ps, layout)});
   }
 
+  // The draws behind the grasps, and how often the backends classified one differently.
+  std::string draws_summary() const {
+    std::int64_t attempts = 0, disagreements = 0, undecided = 0;
+    for (const auto& u : data.units)
+      attempts += u.exact_draws.attempts, disagreements += u.grasp_disagreements, undecided += u.exact_draws.undecided;
+    return std::to_string(attempts) + ", of which the two backends classified " + std::to_string(disagreements) +
+           " differently and the exact backend left " + std::to_string(undecided) + " degenerate";
+  }
+
+  // Sampled minus exact graphs at every overlap, pooled over polygons, radii and interpolations.
+  std::string graph_effect() const {
+    std::vector<std::string> head{"graph (sampled − exact)"};
+    for (double o : spec.overlaps) head.push_back("o=" + overlap_text(o));
+    TextTable t(head);
+    for (int m = 0; m < 3; ++m)
+      for (int largest = 0; largest < 2; ++largest) {
+        std::vector<std::string> row{std::string(kMethodNames[m]) + (largest ? " largest component" : " edges")};
+        for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
+          double d = 0;
+          int n = 0;
+          for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+            for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+              for (std::size_t i = 0; i < spec.interpolations.size(); ++i, ++n) {
+                const ConfigSummary& c = at(p, r, i, m, o);
+                d += largest ? mean_largest(c.sampled_runs) - mean_largest(c.exact_runs)
+                             : mean_edges(c.sampled_runs) - mean_edges(c.exact_runs);
+              }
+          row.push_back(std::string("+").append(fixed(n ? d / n : 0)));
+        }
+        t.row(row);
+      }
+    return "Mean difference per graph between the sampled and the exact grasp graph (all configurations):\n\n" +
+           t.markdown();
+  }
+
   std::string findings() const {
     std::ostringstream f;
     const std::size_t no = spec.overlaps.size();
@@ -357,26 +392,10 @@ struct Writer {
       << significant(all.missed_steps_max, 3) << " of a sample step (a missed interval lies between two "
       << "samples, so it is always shorter than one step); mean " << significant(all.missed ? all.missed_radii_sum / static_cast<double>(all.missed) : 0, 3)
       << " r.\n";
-    // The graph effect at every overlap, pooled over polygons, radii and interpolations.
-    f << "- **Grasp graphs** (mean edges over all graphs, sampled − exact):";
-    for (int m = 0; m < 3; ++m) {
-      f << (m ? "; " : " ") << kMethodNames[m] << ":";
-      for (std::size_t o = 0; o < no; ++o) {
-        double ds = 0, de = 0, ls = 0, le = 0;
-        int n = 0;
-        for (std::size_t p = 0; p < spec.polygons.size(); ++p)
-          for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
-            for (std::size_t i = 0; i < spec.interpolations.size(); ++i, ++n) {
-              ds += mean_edges(at(p, r, i, m, o).sampled_runs), de += mean_edges(at(p, r, i, m, o).exact_runs);
-              ls += mean_largest(at(p, r, i, m, o).sampled_runs), le += mean_largest(at(p, r, i, m, o).exact_runs);
-            }
-        f << (o ? "," : "") << " +" << fixed(n ? (ds - de) / n : 0) << " (largest +" << fixed(n ? (ls - le) / n : 0)
-          << ")";
-      }
-    }
-    f << ", at o = ";
-    for (std::size_t o = 0; o < no; ++o) f << (o ? ", " : "") << overlap_text(spec.overlaps[o]);
-    f << ".\n";
+    f << "- **Proportional to the step.** False-accept rate divided by (1 − o):";
+    for (std::size_t o = 0; o < no; ++o)
+      f << (o ? "," : "") << ' ' << significant(false_accept_rate(pooled(o)) / (1 - spec.overlaps[o]), 3);
+    f << " — the rate falls about in proportion to the sample step.\n";
     if (spec.timing) {
       f << "- **Time per decision** (µs, all configurations pooled):";
       for (int m = 0; m < 2; ++m) {
@@ -409,24 +428,21 @@ struct Writer {
        << "order is; (pair, order) counts are in `sampling.csv`.\n";
     if (spec.timing) {
       double seconds = 0;
-      for (const auto& u : data.units)
-        for (const auto& by_method : u.tallies)
-          for (int m = 0; m < 2; ++m)
-            for (const auto& t : by_method[m]) seconds += static_cast<double>(t.sampled_ns) * 1e-9;
-      double exact_seconds = 0;
-      for (const auto& u : data.units)
-        for (const auto& by_method : u.tallies)
-          for (int m = 0; m < 2; ++m)
-            if (!by_method[m].empty()) exact_seconds += static_cast<double>(by_method[m][0].exact_ns) * 1e-9;
-      md << "\nDecision time, summed over threads: sampled " << fixed(seconds, 1) << " s (all overlaps), exact "
-         << fixed(exact_seconds, 1) << " s.\n";
+      std::set<int> threads;
+      for (const auto& u : data.units) seconds += static_cast<double>(u.wall_ns) * 1e-9, threads.insert(u.threads);
+      std::string t;
+      for (int k : threads) t += (t.empty() ? "" : " or ") + std::to_string(k);
+      md << "\nThe units took " << fixed(seconds, 1) << " s of wall time on " << t
+         << " threads (summed over shards when merged). Grasp draws: " << draws_summary() << ".\n";
+    } else {
+      md << "\nGrasp draws: " << draws_summary() << ".\n";
     }
-    md << "\n## Findings\n\n" << findings();
+    md << "\n## Findings\n\n" << findings() << "\n" << graph_effect();
 
     // False accepts per configuration.
     std::vector<std::string> head{"polygon", "radius", "method", "interpolation", "invalid"};
     for (double o : spec.overlaps) head.push_back("o=" + overlap_text(o));
-    TextTable fa(head);
+    TextTable fa(head, 4);
     for (std::size_t p = 0; p < spec.polygons.size(); ++p)
       for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
         for (int m = 0; m < 2; ++m)
@@ -444,7 +460,7 @@ struct Writer {
     // Missed intervals.
     std::vector<std::string> mhead{"polygon", "radius", "method"};
     for (double o : spec.overlaps) mhead.push_back("o=" + overlap_text(o));
-    TextTable mt(mhead);
+    TextTable mt(mhead, 3);
     for (std::size_t p = 0; p < spec.polygons.size(); ++p)
       for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
         for (int m = 0; m < 2; ++m) {
@@ -464,7 +480,7 @@ struct Writer {
     // Graph effects.
     std::vector<std::string> ghead{"polygon", "radius", "method", "interpolation", "exact"};
     for (double o : spec.overlaps) ghead.push_back("o=" + overlap_text(o));
-    TextTable ge(ghead), gl(ghead);
+    TextTable ge(ghead, 4), gl(ghead, 4);
     for (std::size_t p = 0; p < spec.polygons.size(); ++p)
       for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
         for (int m = 0; m < 3; ++m)
@@ -489,7 +505,7 @@ struct Writer {
     if (spec.timing) {
       std::vector<std::string> thead{"polygon", "radius", "method", "exact µs"};
       for (double o : spec.overlaps) thead.push_back("o=" + overlap_text(o));
-      TextTable tt(thead);
+      TextTable tt(thead, 3);
       for (std::size_t p = 0; p < spec.polygons.size(); ++p)
         for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
           for (int m = 0; m < 2; ++m) {

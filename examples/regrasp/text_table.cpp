@@ -5,7 +5,8 @@
 
 namespace regrasp::cli {
 
-TextTable::TextTable(std::vector<std::string> header) : header_(std::move(header)) {}
+TextTable::TextTable(std::vector<std::string> header, std::size_t text_columns)
+    : header_(std::move(header)), text_columns_(text_columns) {}
 
 void TextTable::row(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }
 
@@ -18,7 +19,7 @@ std::string TextTable::markdown() const {
   };
   line(header_);
   md << '|';
-  for (std::size_t k = 0; k < header_.size(); ++k) md << (k == 0 ? " --- |" : " ---: |");
+  for (std::size_t k = 0; k < header_.size(); ++k) md << (k < text_columns_ ? " --- |" : " ---: |");
   md << '\n';
   for (const auto& r : rows_) line(r);
   return md.str();

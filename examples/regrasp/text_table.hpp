@@ -8,9 +8,10 @@ namespace regrasp::cli {
 
 class TextTable {
  public:
-  explicit TextTable(std::vector<std::string> header);
+  /// The first `text_columns` columns are left-aligned in Markdown, the others right-aligned.
+  explicit TextTable(std::vector<std::string> header, std::size_t text_columns = 1);
   void row(std::vector<std::string> cells);
-  /// A Markdown table: the first column left-aligned, the others right-aligned.
+  /// A Markdown table.
   std::string markdown() const;
   /// CSV with the header; cells are written as given (they hold no commas or quotes).
   std::string csv() const;
@@ -18,6 +19,7 @@ class TextTable {
 
  private:
   std::vector<std::string> header_;
+  std::size_t text_columns_;
   std::vector<std::vector<std::string>> rows_;
 };
 

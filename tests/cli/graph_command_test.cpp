@@ -150,20 +150,36 @@ TEST(DrawCommand, WritesAnSvgWithFingersAndTracks) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(ReproduceCommand, WritesTheThreeTablesBesideTheThesisNumbers) {
+TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumbers) {
   const auto dir = test::scratch("reproduce");
   const auto run = run_regrasp("reproduce --runs 1 --grasps 8 --polygons P1 --out " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
   for (const char* f : {"table_3_1.csv", "table_3_2.csv", "table_3_3.csv", "table_3_1.md", "table_3_2.md",
-                        "table_3_3.md", "report.md"})
+                        "table_3_3.md", "report.md", "comparison.md"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   // The thesis's P1 figures stand beside ours: Table 3.1 attempts 23.28 (d/25), Table 3.2
   // parallel edges 683.28 (d/25, o = 0.80), Table 3.3 largest component 49.12.
-  EXPECT_NE(test::read_text(dir / "table_3_1.csv").find("23.28"), std::string::npos);
-  EXPECT_NE(test::read_text(dir / "table_3_2.csv").find("683.28"), std::string::npos);
-  EXPECT_NE(test::read_text(dir / "table_3_3.csv").find("49.12"), std::string::npos);
+  const std::string t31 = test::read_text(dir / "table_3_1.csv"), t32 = test::read_text(dir / "table_3_2.csv"),
+                    t33 = test::read_text(dir / "table_3_3.csv");
+  EXPECT_NE(t31.find("23.28"), std::string::npos);
+  EXPECT_NE(t32.find("683.28"), std::string::npos);
+  EXPECT_NE(t33.find("49.12"), std::string::npos);
+  // Both backends have their columns.
+  EXPECT_NE(t31.substr(0, t31.find('\n')).find("exact"), std::string::npos);
+  EXPECT_NE(t32.substr(0, t32.find('\n')).find("sampled o=0.95"), std::string::npos);
+  EXPECT_NE(t32.substr(0, t32.find('\n')).find("exact"), std::string::npos);
   EXPECT_NE(test::read_text(dir / "report.md").find("## Table 3.2"), std::string::npos);
+  const std::string comparison = test::read_text(dir / "comparison.md");
+  EXPECT_NE(comparison.find("twice the edges"), std::string::npos);
+  EXPECT_NE(comparison.find("Smaller fingers"), std::string::npos);
+  EXPECT_NE(comparison.find("overlap"), std::string::npos);
+  // The tables do not depend on the thread count (no times in them).
+  const auto again = test::scratch("reproduce_again");
+  ASSERT_EQ(run_regrasp("reproduce --runs 1 --grasps 8 --polygons P1 --threads 1 --out " + again.string()).status, 0);
+  for (const char* f : {"table_3_1.csv", "table_3_2.csv", "table_3_3.csv", "report.md", "comparison.md"})
+    EXPECT_EQ(test::read_text(dir / f), test::read_text(again / f)) << f;
   std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(again);
 }
 
 }  // namespace
