@@ -196,7 +196,8 @@ int merge(int argc, char** argv) {
   for (const auto& f : files) shards.push_back(parse_raw_study(read_text(f), f.string()));
   const std::filesystem::path out((*vm)["out"].as<std::string>());
   write_files(out, study_files(merge_shards(std::move(shards))));
-  std::cout << files.size() << " shards merged into " << out.string() << "/\n";
+  std::cout << "merged " << files.size() << (files.size() == 1 ? " file" : " files") << " into " << out.string()
+            << "/\n";
   return kExitOk;
 }
 

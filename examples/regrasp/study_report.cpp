@@ -187,7 +187,7 @@ std::vector<std::pair<double, std::string>> overlap_ticks(const std::vector<doub
   std::vector<std::pair<double, std::string>> ticks;
   double last = -1e300;
   for (double o : overlaps)
-    if (overlap_x(o) - last > 0.18) {  // keep labels apart
+    if (overlap_x(o) - last > 0.3) {  // keep labels apart
       ticks.push_back({overlap_x(o), overlap_text(o)});
       last = overlap_x(o);
     }

@@ -11,7 +11,7 @@ namespace regrasp::cli {
 namespace {
 
 constexpr double kPanelWidth = 360, kPanelHeight = 240;
-constexpr double kLeft = 62, kRight = 14, kTop = 28, kBottom = 44;
+constexpr double kLeft = 62, kRight = 24, kTop = 28, kBottom = 44;
 constexpr double kHeader = 64, kLegendRow = 18;
 
 std::string escape(const std::string& s) {
