@@ -1,9 +1,11 @@
 # regrasp::core — the model both backends share (MODEL §1–§7, §9). No CGAL type in its API.
 add_library(regrasp_core
+  src/body_collision.cpp
   src/checker.cpp
   src/contact.cpp
   src/contact_motion.cpp
   src/convex_polygon.cpp
+  src/environment.cpp
   src/finger_mapping.cpp
   src/finger_radius.cpp
   src/finger_travel.cpp
@@ -13,6 +15,7 @@ add_library(regrasp_core
   src/json_format.cpp
   src/offset_boundary.cpp
   src/parallel_for.cpp
+  src/placement.cpp
   src/random.cpp
   src/random_grasps.cpp
   src/random_polygon.cpp

@@ -14,6 +14,7 @@ target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled
 add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
   unit/convex_polygon_test.cpp
+  unit/environment_test.cpp
   unit/exact_checker_test.cpp
   unit/finger_mapping_test.cpp
   unit/finger_travel_test.cpp

@@ -1,5 +1,7 @@
 #include "regrasp/checker.hpp"
 
+#include "regrasp/body_collision.hpp"
+
 namespace regrasp {
 
 std::string_view to_string(Verdict v) {
@@ -120,6 +122,11 @@ RegraspAnswer Checker::check_contact_regrasp(const Problem& problem, const Conta
   const RegraspMotion approximate = approximate_motion(problem, motion);
   return method == Method::parallel ? check_parallel(problem, approximate)
                                     : check_sequential(problem, approximate, order.value_or(Order{0, 1, 2, 3}));
+}
+
+CollisionAnswer Checker::check_body(const Problem& problem, const Environment& environment, const Placement& placement,
+                                   const std::array<double, 4>& fingers) const {
+  return double_body_collision(problem, environment, placement, fingers);
 }
 
 SequentialAnswer Checker::check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const {

@@ -10,6 +10,8 @@
 
 #include "regrasp/contact.hpp"
 #include "regrasp/contact_motion.hpp"
+#include "regrasp/environment.hpp"
+#include "regrasp/placement.hpp"
 #include "regrasp/grasp.hpp"
 #include "regrasp/problem.hpp"
 #include "regrasp/regrasp_motion.hpp"
@@ -38,6 +40,14 @@ struct Degeneracy {
   /// between). −1 when no finger's shift changes the sign (a zero of even order, or no zero).
   int nearby_finger = -1;
   int nearby_bits = 0;
+};
+
+/// The answer to "is the body at this placement collision-free?" (MODEL §10).
+struct CollisionAnswer {
+  Verdict verdict = Verdict::valid;  ///< valid: free; invalid: collides; degenerate: undecided
+  int obstacle = -1;                 ///< the obstacle met (index), or −1: the boundary
+  int part = -1;                     ///< −1: the polygon, 0–3: that finger's disc
+  long precision = 0;                ///< certified backends: bits used
 };
 
 /// The answer for one static grasp.
@@ -123,6 +133,12 @@ class Checker {
                                               const std::optional<Order>& order) const;
   /// All 24 orders of a sequential regrasp between exact contacts (default as above).
   virtual SequentialAnswer check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const;
+  /// The roadmap's collision question (MODEL §10): is the body — the polygon and the four finger
+  /// discs at offset-boundary parameters `fingers` — at `placement` clear of every obstacle and
+  /// strictly inside the workspace? By default it is answered in double precision
+  /// (double_body_collision); the exact backend answers it with certified enclosures.
+  virtual CollisionAnswer check_body(const Problem& problem, const Environment& environment,
+                                     const Placement& placement, const std::array<double, 4>& fingers) const;
 };
 
 /// A checker that decides every regrasp stage by stage: a parallel regrasp is one stage, a

@@ -1,0 +1,167 @@
+// MODEL §10: environments (validated), placements, and the body's collision question in double.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "model_fixtures.hpp"
+#include "regrasp/body_collision.hpp"
+#include "regrasp/environment.hpp"
+#include "regrasp/placement.hpp"
+
+namespace regrasp {
+namespace {
+
+using test::points;
+
+Environment scene(const char* text) { return environment_from_json(nlohmann::json::parse(text), "scene"); }
+
+std::string error_of(const char* text) {
+  try {
+    scene(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Environment, ReadsBoundsAndObstaclesTurningClockwiseListsAround) {
+  const Environment e = scene(R"({"bounds": [[0, 0], [10, "15/2"]],
+                                 "obstacles": [[[1, 1], [1, 2], [2, 2], [2, 1]],
+                                               [[4, 1], [8, 1], [8, 5], [7, 5], [7, 2], [5, 2], [5, 5], [4, 5]]]})");
+  EXPECT_EQ(e.bounds().ymax, Rational(15, 2));
+  ASSERT_EQ(e.obstacles().size(), 2u);
+  EXPECT_TRUE(e.obstacles()[0].reversed());  // given clockwise
+  EXPECT_TRUE(e.obstacles()[0].convex());
+  EXPECT_FALSE(e.obstacles()[1].reversed());
+  EXPECT_FALSE(e.obstacles()[1].convex());  // a U
+  const auto box = e.obstacles()[1].box();
+  EXPECT_EQ(box[0], 4);
+  EXPECT_EQ(box[3], 5);
+  // The JSON form reads back to the same environment.
+  const Environment again = environment_from_json(environment_to_json(e), "again");
+  EXPECT_EQ(again.obstacles()[1].exact_vertices(), e.obstacles()[1].exact_vertices());
+}
+
+TEST(Environment, ErrorsNameTheObstacleAndWhatIsWrong) {
+  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [3, 3], [3, 1], [1, 3]]]})")
+                .find("obstacles[0]: edges 0 and 2 cross or touch"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [2, 2]], [[1, 1], [2, 1], [1, 1]]]})")
+                .find("obstacles[1]: vertex 2 (1, 1) repeats vertex 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [3, 1], [2, 2]]]})")
+                .find("vertex 1 (2, 1) is collinear"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [12, 1], [2, 2]]]})")
+                .find("obstacle 0 vertex 1 (12, 1) lies outside the bounds"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [0, 10]]})").find("xmin < xmax"), std::string::npos);
+  EXPECT_NE(error_of(R"({"obstacles": []})").find("\"bounds\""), std::string::npos);
+  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1]]]})").find("at least 3"),
+            std::string::npos);
+  // An edge touching a non-neighbouring vertex is not simple either.
+  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[0, 0], [4, 0], [4, 4], [2, 0], [0, 4]]]})")
+                .find("cross or touch"),
+            std::string::npos);
+}
+
+TEST(Placement, TurnsAboutTheVertexMeanThenMovesIt) {
+  const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/4");
+  EXPECT_EQ(vertex_mean(p.polygon), (RationalPoint{Rational(2), Rational(1)}));
+  const std::array<double, 4> fingers{0.1, 0.3, 0.6, 0.8};
+  const PlacedBody still = place_body(p, fingers, {2, 1, 0});
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_DOUBLE_EQ(still.polygon[i].x, p.polygon.vertex(i).x);
+    EXPECT_DOUBLE_EQ(still.polygon[i].y, p.polygon.vertex(i).y);
+  }
+  // A quarter turn about (2, 1), then moved to (10, 20): (0, 0) − (2, 1) = (−2, −1) ↦ (1, −2).
+  const PlacedBody turned = place_body(p, fingers, {10, 20, std::numbers::pi / 2});
+  EXPECT_NEAR(turned.polygon[0].x, 11, 1e-12);
+  EXPECT_NEAR(turned.polygon[0].y, 18, 1e-12);
+  // Fingers turn with the polygon: the same distance from the placement point.
+  for (int f = 0; f < 4; ++f)
+    EXPECT_NEAR(std::hypot(turned.centres[f].x - 10, turned.centres[f].y - 20),
+                std::hypot(still.centres[f].x - 2, still.centres[f].y - 1), 1e-12);
+}
+
+TEST(Placement, DistanceAndInterpolationFollowModelSection10) {
+  EXPECT_DOUBLE_EQ(placement_distance({0, 0, 0}, {3, 4, 1}), 5.5);
+  // Direct: the full angle difference; shortest: the wrapped one.
+  const Placement a{0, 0, 0.1}, b{0, 0, 2 * std::numbers::pi - 0.1};
+  EXPECT_NEAR(placement_distance(a, b), 0.5 * (2 * std::numbers::pi - 0.2), 1e-12);
+  EXPECT_NEAR(placement_distance(a, b, Rotation::shortest), 0.1, 1e-12);
+  const Placement mid = interpolate({0, 0, 0}, {2, 4, 1}, 0.5);
+  EXPECT_EQ(mid, (Placement{1, 2, 0.5}));
+  EXPECT_NEAR(interpolate(a, b, 0.5, Rotation::shortest).theta, 0.0, 1e-12);
+  EXPECT_EQ(interpolate(a, b, 1.0), b);
+}
+
+// The 2 × 2 square [0,2]², r = 1/4, with a finger at the middle of each edge: centres (1, −1/4),
+// (9/4, 1), (1, 9/4), (−1/4, 1) at the identity placement about its mean (1, 1).
+struct SquareScene {
+  Problem problem = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
+  std::array<double, 4> fingers{};
+  Placement home{1, 1, 0};
+  SquareScene() {
+    const double arc = problem.radius * std::numbers::pi / 2;  // a quarter circle at each corner
+    for (int k = 0; k < 4; ++k) fingers[k] = test::at_length(problem, 2 * k + k * arc + 1);
+  }
+  CollisionAnswer at(const std::string& obstacles, const char* bounds = "[[-10, -10], [10, 10]]",
+                     const Placement* where = nullptr) const {
+    const std::string text = std::string(R"({"bounds": )") + bounds + R"(, "obstacles": )" + obstacles + "}";
+    return double_body_collision(problem, scene(text.c_str()), where ? *where : home, fingers);
+  }
+};
+
+TEST(DoubleBodyCollision, HandMadeScenes) {
+  const SquareScene s;
+  const PlacedBody b = place_body(s.problem, s.fingers, s.home);
+  EXPECT_NEAR(b.centres[0].x, 1, 1e-12);
+  EXPECT_NEAR(b.centres[0].y, -0.25, 1e-12);
+  EXPECT_NEAR(b.centres[2].y, 2.25, 1e-12);
+
+  EXPECT_EQ(s.at("[]").verdict, Verdict::valid);
+  EXPECT_EQ(s.at("[[[5, 5], [6, 5], [6, 6]]]").verdict, Verdict::valid);  // far away
+  // Overlapping the polygon: obstacle 0, the polygon.
+  auto a = s.at("[[[1, 1], [3, 1], [3, 3]]]");
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.obstacle, 0);
+  EXPECT_EQ(a.part, -1);
+  // Touching counts: an obstacle sharing the edge x = 2 from y = 0.5 to 1.5 meets the polygon
+  // (and finger 1's disc covers that edge's middle too; the polygon is checked first).
+  a = s.at("[[[2, 0.5], [3, 0.5], [3, 1.5], [2, 1.5]]]");
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.part, -1);
+  // Below the square: only finger 0's disc reaches y = −0.15 (its lowest point is y = −0.5).
+  a = s.at("[[[0.5, -1], [1.5, -1], [1, -0.4]]]");
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.part, 0);
+  EXPECT_EQ(s.at("[[[0.5, -1], [1.5, -1], [1, -0.6]]]").verdict, Verdict::valid);
+  // A small obstacle inside the polygon, and a big one around the whole body.
+  EXPECT_EQ(s.at("[[[0.9, 0.9], [1.1, 0.9], [1, 1.1]]]").verdict, Verdict::invalid);
+  a = s.at("[[[-5, -5], [5, -5], [5, 5], [-5, 5]]]");
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.part, -1);
+  // A U around the body, clear of it: the disc centres are inside the U's hull, not in the U.
+  EXPECT_EQ(s.at("[[[-3, -3], [5, -3], [5, 5], [4, 5], [4, -2], [-2, -2], [-2, 5], [-3, 5]]]").verdict, Verdict::valid);
+  // The boundary: the polygon touching it, or a disc crossing it.
+  a = s.at("[]", "[[0, -1], [5, 5]]");
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.obstacle, -1);
+  EXPECT_EQ(a.part, -1);
+  a = s.at("[]", "[[-1, -0.4], [5, 5]]");  // finger 0 reaches y = −0.5
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.obstacle, -1);
+  EXPECT_EQ(a.part, 0);
+  EXPECT_EQ(s.at("[]", "[[-1, -0.6], [5, 5]]").verdict, Verdict::valid);
+  // Turned by a quarter turn and moved: finger 0 now points along +x, at (x + 5/4, y).
+  const Placement turned{5, 5, std::numbers::pi / 2};
+  a = s.at("[[[6.4, 4], [7, 4], [7, 6], [6.4, 6]]]", "[[-10, -10], [10, 10]]", &turned);
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.part, 0);
+  EXPECT_EQ(s.at("[[[6.6, 4], [7, 4], [7, 6], [6.6, 6]]]", "[[-10, -10], [10, 10]]", &turned).verdict, Verdict::valid);
+}
+
+}  // namespace
+}  // namespace regrasp
