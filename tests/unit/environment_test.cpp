@@ -44,26 +44,20 @@ TEST(Environment, ReadsBoundsAndObstaclesTurningClockwiseListsAround) {
 }
 
 TEST(Environment, ErrorsNameTheObstacleAndWhatIsWrong) {
-  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [3, 3], [3, 1], [1, 3]]]})")
-                .find("obstacles[0]: edges 0 and 2 cross or touch"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [2, 2]], [[1, 1], [2, 1], [1, 1]]]})")
-                .find("obstacles[1]: vertex 2 (1, 1) repeats vertex 0"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [3, 1], [2, 2]]]})")
-                .find("vertex 1 (2, 1) is collinear"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [12, 1], [2, 2]]]})")
-                .find("obstacle 0 vertex 1 (12, 1) lies outside the bounds"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [0, 10]]})").find("xmin < xmax"), std::string::npos);
-  EXPECT_NE(error_of(R"({"obstacles": []})").find("\"bounds\""), std::string::npos);
-  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1]]]})").find("at least 3"),
-            std::string::npos);
-  // An edge touching a non-neighbouring vertex is not simple either.
-  EXPECT_NE(error_of(R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[0, 0], [4, 0], [4, 4], [2, 0], [0, 4]]]})")
-                .find("cross or touch"),
-            std::string::npos);
+  const std::vector<std::pair<const char*, const char*>> cases{
+      {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [3, 3], [3, 1], [1, 3]]]})",
+       "obstacles[0]: edges 0 and 2 cross or touch"},
+      {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [2, 2]], [[1, 1], [2, 1], [1, 1]]]})",
+       "obstacles[1]: vertex 2 (1, 1) repeats vertex 0"},
+      {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [3, 1], [2, 2]]]})", "vertex 1 (2, 1) is collinear"},
+      {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [12, 1], [2, 2]]]})",
+       "obstacle 0 vertex 1 (12, 1) lies outside the bounds"},
+      {R"({"bounds": [[0, 0], [0, 10]]})", "xmin < xmax"},
+      {R"({"obstacles": []})", "\"bounds\""},
+      {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1]]]})", "at least 3"},
+      // An edge touching a non-neighbouring vertex is not simple either.
+      {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[0, 0], [4, 0], [4, 4], [2, 0], [0, 4]]]})", "cross or touch"}};
+  for (const auto& [text, message] : cases) EXPECT_NE(error_of(text).find(message), std::string::npos) << text;
 }
 
 TEST(Placement, TurnsAboutTheVertexMeanThenMovesIt) {
