@@ -3,7 +3,7 @@ find_path(ARB_INCLUDE_DIR arb.h REQUIRED)
 find_library(ARB_LIBRARY NAMES flint-arb arb REQUIRED)
 find_library(FLINT_LIBRARY flint REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
-add_library(regrasp_exact src/ball.cpp src/certified_boundary.cpp src/contact_regrasp.cpp src/exact_checker.cpp src/interval_filter.cpp)
+add_library(regrasp_exact src/ball.cpp src/certified_boundary.cpp src/certified_collision.cpp src/contact_regrasp.cpp src/exact_checker.cpp src/interval_filter.cpp)
 add_library(regrasp::exact ALIAS regrasp_exact)
 set_target_properties(regrasp_exact PROPERTIES EXPORT_NAME exact OUTPUT_NAME regrasp_exact)
 target_include_directories(regrasp_exact PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

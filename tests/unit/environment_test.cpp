@@ -7,6 +7,9 @@
 #include "model_fixtures.hpp"
 #include "regrasp/body_collision.hpp"
 #include "regrasp/environment.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/random.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
 #include "regrasp/placement.hpp"
 
 namespace regrasp {
@@ -101,15 +104,24 @@ struct SquareScene {
     const double arc = problem.radius * std::numbers::pi / 2;  // a quarter circle at each corner
     for (int k = 0; k < 4; ++k) fingers[k] = test::at_length(problem, 2 * k + k * arc + 1);
   }
+  const Checker* checker = nullptr;  // null: double_body_collision
   CollisionAnswer at(const std::string& obstacles, const char* bounds = "[[-10, -10], [10, 10]]",
                      const Placement* where = nullptr) const {
     const std::string text = std::string(R"({"bounds": )") + bounds + R"(, "obstacles": )" + obstacles + "}";
-    return double_body_collision(problem, scene(text.c_str()), where ? *where : home, fingers);
+    const Environment e = scene(text.c_str());
+    return checker ? checker->check_body(problem, e, where ? *where : home, fingers)
+                   : double_body_collision(problem, e, where ? *where : home, fingers);
   }
 };
 
-TEST(DoubleBodyCollision, HandMadeScenes) {
-  const SquareScene s;
+// The same scenes for the double question and for both backends.
+class BodyCollision : public ::testing::TestWithParam<int> {};
+
+TEST_P(BodyCollision, HandMadeScenes) {
+  static const sampled::SampledChecker sampled(0.95);
+  static const exact::ExactChecker exact;
+  SquareScene s;
+  s.checker = GetParam() == 0 ? nullptr : GetParam() == 1 ? static_cast<const Checker*>(&sampled) : &exact;
   const PlacedBody b = place_body(s.problem, s.fingers, s.home);
   EXPECT_NEAR(b.centres[0].x, 1, 1e-12);
   EXPECT_NEAR(b.centres[0].y, -0.25, 1e-12);
@@ -155,6 +167,63 @@ TEST(DoubleBodyCollision, HandMadeScenes) {
   EXPECT_EQ(a.verdict, Verdict::invalid);
   EXPECT_EQ(a.part, 0);
   EXPECT_EQ(s.at("[[[6.6, 4], [7, 4], [7, 6], [6.6, 6]]]", "[[-10, -10], [10, 10]]", &turned).verdict, Verdict::valid);
+}
+
+INSTANTIATE_TEST_SUITE_P(DoubleSampledExact, BodyCollision, ::testing::Values(0, 1, 2));
+
+// Random placements of P2-like bodies among random triangles: the certified answer agrees with
+// the double one (no placement grazes an obstacle to within rounding) and is never degenerate.
+TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
+  const exact::ExactChecker exact;
+  const Problem p = test::problem_with_radius(
+      ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+      "1");
+  Rng rng(11);
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (int k = 0; k < 12; ++k) {
+    const double x = 10 + 80 * rng.uniform01(), y = 10 + 80 * rng.uniform01();
+    obstacles.push_back({{x, y}, {x + 6, y + 1}, {x + 2, y + 5}});
+  }
+  const Environment e = environment_from_json({{"bounds", {{0, 0}, {100, 100}}}, {"obstacles", obstacles}}, "random");
+  int collisions = 0, free = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const Placement pl{100 * rng.uniform01(), 100 * rng.uniform01(), 2 * std::numbers::pi * rng.uniform01()};
+    std::array<double, 4> f{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
+    const CollisionAnswer d = double_body_collision(p, e, pl, f), x = exact.check_body(p, e, pl, f);
+    ASSERT_EQ(x.verdict, d.verdict) << k;
+    EXPECT_EQ(x.obstacle, d.obstacle) << k;
+    EXPECT_EQ(x.part, d.part) << k;
+    EXPECT_EQ(x.precision, 64) << k;
+    (d.verdict == Verdict::valid ? free : collisions) += 1;
+  }
+  // Both kinds occur, and collisions with obstacles as well as with the boundary.
+  EXPECT_GT(free, 100);
+  EXPECT_GT(collisions, 100);
+}
+
+}  // namespace
+}  // namespace regrasp
+
+namespace regrasp {
+namespace {
+
+// A touch at coordinates no binary ball holds exactly: the triangle (0,0), (1,0), (0,1) turns
+// about its mean (1/3, 1/3), so at (1/2, 1/2, 0) its corner sits at (1/6, 1/6), where an obstacle
+// given in exact thirds touches it. The enclosures shrink around zero without reaching it: the
+// exact backend says `degenerate` at its highest precision instead of guessing.
+TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsDegenerateNotGuessed) {
+  const exact::ExactChecker exact;
+  const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"1", "0"}, {"0", "1"}})), "1/50");
+  const Environment e = environment_from_json(
+      nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[["1/6", "1/6"], [-1, 0], [0, -1]]]})"), "touch");
+  // Fingers on the long edge, away from the touching corner.
+  const std::array<double, 4> f{0.40, 0.45, 0.55, 0.60};
+  const CollisionAnswer a = exact.check_body(p, e, {0.5, 0.5, 0}, f);
+  EXPECT_EQ(a.verdict, Verdict::degenerate);
+  EXPECT_EQ(a.precision, exact.options().max_precision);
+  // Moved by 2^-20 either way the answer is certain.
+  EXPECT_EQ(exact.check_body(p, e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).verdict, Verdict::invalid);
+  EXPECT_EQ(exact.check_body(p, e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).verdict, Verdict::valid);
 }
 
 }  // namespace

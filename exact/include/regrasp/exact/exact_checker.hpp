@@ -53,6 +53,11 @@ class ExactChecker final : public StagewiseChecker {
   RegraspAnswer check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
                                       const std::optional<Order>& order) const override;
   SequentialAnswer check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const override;
+  /// The body's collision question with certified enclosures at rising precision (touching
+  /// counts as collision; `degenerate` when the body touches to within the enclosures' width at
+  /// the highest precision).
+  CollisionAnswer check_body(const Problem& problem, const Environment& environment, const Placement& placement,
+                             const std::array<double, 4>& fingers) const override;
   /// One stage of a contact motion; witness and certificate name stage 0.
   RegraspAnswer check_contact_stage(const Problem& problem, const ContactStage& stage) const;
 

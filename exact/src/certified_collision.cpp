@@ -1,0 +1,90 @@
+// The roadmap's collision question, certified (MODEL §10; README "Collision").
+//
+// The body is placed in Arb ball arithmetic: the polygon's vertices relative to their mean are
+// exact rationals, the finger centres come from the certified boundary at the exact parameter,
+// cos θ and sin θ are Arb's rigorous enclosures of the exact double θ, and the position is the
+// exact doubles (x, y). Every predicate of body_collision.hpp is then a sign of a ball: certain,
+// or not settled, in which case the whole question is asked again at twice the precision, up to
+// the checker's highest; a question still open there is answered `degenerate` (a body touching
+// an obstacle to within the enclosures' width).
+#include <algorithm>
+
+#include "problem_geometry.hpp"
+#include "regrasp/body_collision.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+
+namespace regrasp::exact {
+namespace {
+
+// A ball that carries its working precision, so that the predicates can use operators.
+struct PrecisionBall {
+  Ball value;
+  slong prec = 64;
+};
+PrecisionBall operator+(const PrecisionBall& a, const PrecisionBall& b) {
+  const slong p = std::max(a.prec, b.prec);
+  return {add(a.value, b.value, p), p};
+}
+PrecisionBall operator-(const PrecisionBall& a, const PrecisionBall& b) {
+  const slong p = std::max(a.prec, b.prec);
+  return {sub(a.value, b.value, p), p};
+}
+PrecisionBall operator*(const PrecisionBall& a, const PrecisionBall& b) {
+  const slong p = std::max(a.prec, b.prec);
+  return {mul(a.value, b.value, p), p};
+}
+
+struct BallArith {
+  slong prec;
+  PrecisionBall of(const Rational& q) const { return {Ball::of(q, prec), prec}; }
+  int sign(const PrecisionBall& b) const {
+    if (b.value.exactly_zero()) return 0;
+    const int s = b.value.sign();
+    return s != 0 ? s : 2;
+  }
+  std::array<double, 2> bounds(const PrecisionBall& b) const { return {b.value.lower(), b.value.upper()}; }
+};
+
+BodyGeometry<PrecisionBall> placed_body(const Problem& problem, const CertifiedBoundary& boundary,
+                                        const RationalPoint& mean, const Placement& placement,
+                                        const std::array<double, 4>& fingers, slong prec) {
+  Ball sn, cs;
+  sin_cos(sn, cs, Ball::of_double(placement.theta), prec);
+  const PrecisionBall c{cs, prec}, s{sn, prec};
+  const PrecisionBall x{Ball::of_double(placement.x), prec}, y{Ball::of_double(placement.y), prec};
+  auto place = [&](const PrecisionBall& dx, const PrecisionBall& dy) {
+    return std::array<PrecisionBall, 2>{x + c * dx - s * dy, y + s * dx + c * dy};
+  };
+  BodyGeometry<PrecisionBall> body;
+  for (const auto& v : problem.polygon.exact_vertices())
+    body.polygon.push_back(place({Ball::of(v.x - mean.x, prec), prec}, {Ball::of(v.y - mean.y, prec), prec}));
+  // The certified boundary's positions are relative to its origin v_0.
+  const PrecisionBall ox{Ball::of(boundary.origin().x - mean.x, prec), prec};
+  const PrecisionBall oy{Ball::of(boundary.origin().y - mean.y, prec), prec};
+  for (int i = 0; i < 4; ++i) {
+    const Rational at = exact_rational(fingers[i]);
+    const FingerEnclosure f = boundary.enclose(at, at);
+    body.centres[i] = place(PrecisionBall{f.centre.x, prec} + ox, PrecisionBall{f.centre.y, prec} + oy);
+  }
+  body.radius = {boundary.radius(), prec};
+  body.squared_radius = {Ball::of(problem.squared_radius(), prec), prec};
+  return body;
+}
+
+}  // namespace
+
+CollisionAnswer ExactChecker::check_body(const Problem& problem, const Environment& environment,
+                                         const Placement& placement, const std::array<double, 4>& fingers) const {
+  for (int i = 0; i < 4; ++i) (void)FingerParameter::make(fingers[i], "fingers");  // in [0, 1), or InputError
+  const auto g = geometry(problem);
+  const RationalPoint mean = vertex_mean(problem.polygon);
+  CollisionAnswer answer;
+  for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+    answer = body_collision(placed_body(problem, g->boundary(prec), mean, placement, fingers, prec), environment,
+                            BallArith{prec});
+    answer.precision = prec;
+    if (answer.verdict != Verdict::degenerate || prec >= options_.max_precision) return answer;
+  }
+}
+
+}  // namespace regrasp::exact
