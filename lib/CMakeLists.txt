@@ -13,6 +13,7 @@ add_library(regrasp_core
   src/grasp.cpp
   src/grasp_graph.cpp
   src/json_format.cpp
+  src/motion_collision.cpp
   src/offset_boundary.cpp
   src/parallel_for.cpp
   src/placement.cpp

@@ -22,6 +22,7 @@ add_executable(regrasp_unit_tests
   unit/grasp_graph_test.cpp
   unit/interval_filter_test.cpp
   unit/json_format_test.cpp
+  unit/motion_collision_test.cpp
   unit/offset_boundary_test.cpp
   unit/piece_rules_test.cpp
   unit/random_polygon_test.cpp
