@@ -17,6 +17,8 @@ function(embed_files var count dir prefix suffix)
   set(${count} ${n} PARENT_SCOPE)
 endfunction()
 embed_files(POLYGON_ENTRIES POLYGON_COUNT ${CMAKE_CURRENT_SOURCE_DIR}/data/polygons "" .json P1 P2 P3 P4)
+embed_files(ENVIRONMENT_ENTRIES ENVIRONMENT_COUNT ${CMAKE_CURRENT_SOURCE_DIR}/data/environments "" .json
+            open cluttered narrow_passage)
 embed_files(TABLE_ENTRIES TABLE_COUNT ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis thesis_table_ .csv 3_1 3_2 3_3)
 configure_file(regrasp/builtin_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp @ONLY)
 

@@ -21,22 +21,40 @@ std::optional<ConvexPolygon> builtin_polygon_named(const std::string& name) {
   return ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(*text), "built-in polygon " + name));
 }
 
-NamedPolygon resolve_polygon(const std::string& name_or_file) {
-  if (auto p = builtin_polygon_named(name_or_file)) return {name_or_file, std::move(*p)};
+namespace {
+
+// A built-in's JSON text by name, or a file's: UsageError naming `option` and the built-ins
+// when it is neither, or when the file is not JSON.
+nlohmann::json builtin_or_file(const std::string& name_or_file, std::optional<std::string_view> builtin,
+                               const std::vector<std::string>& names, const std::string& option, const std::string& kind) {
+  if (builtin) return nlohmann::json::parse(*builtin);
   std::ifstream in(name_or_file);
   if (!in) {
-    std::string names;
-    for (const auto& n : builtin_polygon_names()) names += (names.empty() ? "" : ", ") + n;
-    throw UsageError("--polygon: \"" + name_or_file + "\" is neither a built-in polygon (" + names +
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw UsageError(option + ": \"" + name_or_file + "\" is neither a built-in " + kind + " (" + list +
                      ") nor a readable file");
   }
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
-    throw UsageError("--polygon: " + name_or_file + " is not valid JSON: " + e.what());
+    throw UsageError(option + ": " + name_or_file + " is not valid JSON: " + e.what());
   }
+}
+
+}  // namespace
+
+NamedPolygon resolve_polygon(const std::string& name_or_file) {
+  if (auto p = builtin_polygon_named(name_or_file)) return {name_or_file, std::move(*p)};
+  const nlohmann::json j = builtin_or_file(name_or_file, std::nullopt, builtin_polygon_names(), "--polygon", "polygon");
   return {std::filesystem::path(name_or_file).stem().string(), ConvexPolygon(polygon_file_from_json(j, name_or_file))};
+}
+
+Environment resolve_environment(const std::string& name_or_file) {
+  const auto builtin = builtin_environment(name_or_file);
+  const nlohmann::json j =
+      builtin_or_file(name_or_file, builtin, builtin_environment_names(), "--environment", "environment");
+  return environment_from_json(j, builtin ? "built-in environment " + name_or_file : name_or_file);
 }
 
 void add_problem_options(po::options_description& options) {

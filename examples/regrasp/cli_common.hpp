@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "regrasp/checker.hpp"
+#include "regrasp/environment.hpp"
 #include "regrasp/problem.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
@@ -39,6 +40,10 @@ struct NamedPolygon {
 /// Resolves a built-in name or reads a polygon file. Unknown names and unreadable files are
 /// UsageError; a file whose polygon is invalid is InputError.
 NamedPolygon resolve_polygon(const std::string& name_or_file);
+
+/// A built-in environment (open, cluttered, narrow_passage) or an environment file. Unknown names
+/// and unreadable files are UsageError; an invalid environment is InputError.
+Environment resolve_environment(const std::string& name_or_file);
 
 /// The built-in polygon `name`, or nothing.
 std::optional<ConvexPolygon> builtin_polygon_named(const std::string& name);

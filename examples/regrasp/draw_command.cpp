@@ -1,8 +1,10 @@
 // `regrasp draw`: an SVG of the polygon, its offset boundary, a grasp and a regrasp's tracks.
+#include <cstdio>
 #include <iostream>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/input_error.hpp"
 #include "regrasp/svg_drawing.hpp"
 
@@ -17,6 +19,8 @@ int draw_command(int argc, char** argv) {
     ("method", po::value<std::string>()->default_value("parallel"), "regrasp method, for --mapping thesis")
     ("mapping", po::value<std::string>()->default_value("given"), "finger mapping: given or thesis")
     ("interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")
+    ("environment", po::value<std::string>(), "draw the body in this workspace instead: open, cluttered, narrow_passage or a file")
+    ("placement", po::value<std::string>(), "with --environment: the placement x,y,theta (default: the middle, theta 0)")
     ("out", po::value<std::string>()->default_value("-"), "SVG file to write ('-': stdout)");
   auto vm = parse_subcommand(argc, argv, options, "regrasp draw [options]",
                              "Draws the polygon, its offset boundary with the origin (s = 0) marked, a grasp\n"
@@ -41,7 +45,42 @@ int draw_command(int argc, char** argv) {
       throw UsageError(e.what());
     }
   }
-  const std::string svg = svg_drawing(problem, request);
+  std::string svg;
+  if (vm->count("environment")) {
+    if (request.motion) throw UsageError("--to cannot be drawn in a scene yet; give --grasp alone");
+    const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
+    const auto b = environment.bounds_double();
+    Placement at{(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, 0};
+    if (vm->count("placement")) {
+      const auto parts = split_commas((*vm)["placement"].as<std::string>());
+      if (parts.size() != 3) throw UsageError("--placement: expected x,y,theta");
+      try {
+        at = {std::stod(parts[0]), std::stod(parts[1]), std::stod(parts[2])};
+      } catch (const std::logic_error&) {
+        throw UsageError("--placement: expected three numbers x,y,theta");
+      }
+    }
+    std::vector<SceneBody> bodies;
+    std::string title = (*vm)["environment"].as<std::string>();
+    if (request.grasp) {
+      std::array<double, 4> fingers{};
+      for (int i = 0; i < 4; ++i) fingers[i] = (*request.grasp)[i].value;
+      const CollisionAnswer c = exact::ExactChecker().check_body(problem, environment, at, fingers);
+      std::string answer = c.verdict == Verdict::valid     ? "collision-free"
+                           : c.verdict == Verdict::invalid ? "collides with " +
+                                                                 (c.obstacle < 0 ? std::string("the boundary")
+                                                                                 : "obstacle " + std::to_string(c.obstacle)) +
+                                                                 (c.part < 0 ? "" : " (finger " + std::to_string(c.part) + ")")
+                                                           : "undecided (degenerate)";
+      bodies.push_back({at, fingers, c.verdict != Verdict::valid, request.title});
+      char where[96];
+      std::snprintf(where, sizeof where, " at (%g, %g, %g)", at.x, at.y, at.theta);
+      title += ": " + request.title + where + ", exact: " + answer;
+    }
+    svg = svg_scene(problem, environment, bodies, title);
+  } else {
+    svg = svg_drawing(problem, request);
+  }
   const std::string out = (*vm)["out"].as<std::string>();
   if (out == "-")
     std::cout << svg;

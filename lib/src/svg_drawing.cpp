@@ -118,4 +118,38 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
   return s.str();
 }
 
+std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
+                      const std::string& title) {
+  const auto b = environment.bounds_double();
+  const double scale = kCanvas / std::max(b[2] - b[0], b[3] - b[1]);
+  const Frame f{b[0], b[3], scale};
+  const double width = (b[2] - b[0]) * scale + 2 * kMargin, height = (b[3] - b[1]) * scale + 2 * kMargin;
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height + 20)
+    << "\" viewBox=\"0 0 " << num(width) << ' ' << num(height + 20) << "\">\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    << "<rect x=\"" << num(f.x(b[0])) << "\" y=\"" << num(f.y(b[3])) << "\" width=\"" << num((b[2] - b[0]) * scale)
+    << "\" height=\"" << num((b[3] - b[1]) * scale) << "\" fill=\"none\" stroke=\"black\" stroke-width=\"2\"/>\n";
+  if (!title.empty())
+    s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12) << "\" font-family=\"sans-serif\" font-size=\"13\">"
+      << escape(title) << "</text>\n";
+  auto polygon = [&](const std::vector<Vec2>& points, const char* fill, const std::string& tip) {
+    s << "<polygon fill=\"" << fill << "\" stroke=\"black\" stroke-width=\"1\" points=\"";
+    for (const Vec2& v : points) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
+    s << "\">" << (tip.empty() ? "" : "<title>" + escape(tip) + "</title>") << "</polygon>\n";
+  };
+  for (std::size_t k = 0; k < environment.obstacles().size(); ++k)
+    polygon(environment.obstacles()[k].vertices(), "#9a9a9a", "obstacle " + std::to_string(k));
+  for (const SceneBody& body : bodies) {
+    const PlacedBody placed = place_body(problem, body.fingers, body.placement);
+    polygon(placed.polygon, body.colliding ? "#fcae91" : "#c6dbef", body.label);
+    for (int i = 0; i < 4; ++i)
+      s << "<circle cx=\"" << num(f.x(placed.centres[i].x)) << "\" cy=\"" << num(f.y(placed.centres[i].y)) << "\" r=\""
+        << num(problem.radius * scale) << "\" fill=\"" << kFingerColours[i] << "\" fill-opacity=\"0.6\" stroke=\""
+        << kFingerColours[i] << "\"><title>finger " << i << "</title></circle>\n";
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
 }  // namespace regrasp

@@ -150,6 +150,27 @@ TEST(DrawCommand, WritesAnSvgWithFingersAndTracks) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(DrawCommand, DrawsABodyInAWorkspaceWithTheExactCollisionAnswer) {
+  const auto free = run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 40,60,0");
+  ASSERT_EQ(free.status, 0) << free.err;
+  EXPECT_NE(free.out.find("<svg"), std::string::npos);
+  EXPECT_NE(free.out.find("obstacle 1"), std::string::npos);  // both walls drawn
+  EXPECT_NE(free.out.find("exact: collision-free"), std::string::npos);
+  // In the lower wall (x 95-105, y 0-54).
+  const auto hit = run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 100,30,0");
+  ASSERT_EQ(hit.status, 0) << hit.err;
+  EXPECT_NE(hit.out.find("exact: collides with obstacle 0"), std::string::npos);
+  // Bad names are usage errors; a bad environment file is a validation error naming the obstacle.
+  EXPECT_EQ(run_regrasp("draw --environment nowhere").status, 2);
+  EXPECT_EQ(run_regrasp("draw --environment open --placement 1,2").status, 2);
+  const auto dir = test::scratch("bad_env");
+  { std::ofstream(dir / "bad.json") << R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [3, 3], [3, 1], [1, 3]]]})"; }
+  const auto bad = run_regrasp("draw --environment " + (dir / "bad.json").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("obstacles[0]: edges 0 and 2 cross"), std::string::npos) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumbers) {
   const auto dir = test::scratch("reproduce");
   const auto run = run_regrasp("reproduce --runs 1 --grasps 8 --polygons P1 --out " + dir.string());

@@ -3,8 +3,11 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "regrasp/environment.hpp"
 #include "regrasp/grasp.hpp"
+#include "regrasp/placement.hpp"
 #include "regrasp/problem.hpp"
 #include "regrasp/regrasp_motion.hpp"
 
@@ -19,5 +22,17 @@ struct DrawingRequest {
 
 /// A self-contained SVG document (y axis up, as in the model).
 std::string svg_drawing(const Problem& problem, const DrawingRequest& request);
+
+/// One body to draw in a scene: the polygon and its finger discs at a placement.
+struct SceneBody {
+  Placement placement;
+  std::array<double, 4> fingers{};
+  bool colliding = false;  ///< drawn in red
+  std::string label;       ///< a tooltip
+};
+
+/// The workspace (rectangle, obstacles) with bodies in it, as a self-contained SVG (y up).
+std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
+                      const std::string& title);
 
 }  // namespace regrasp
