@@ -22,6 +22,7 @@ add_library(regrasp_core
   src/random_polygon.cpp
   src/rational.cpp
   src/regrasp_motion.cpp
+  src/roadmap.cpp
   src/svg_drawing.cpp)
 add_library(regrasp::core ALIAS regrasp_core)
 set_target_properties(regrasp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME regrasp_core)

@@ -29,6 +29,7 @@ add_executable(regrasp_unit_tests
   unit/random_test.cpp
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp
+  unit/roadmap_test.cpp
   unit/sampled_checker_test.cpp)
 target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_options CGAL::CGAL)
 # The filter's unit test reaches its private header.

@@ -30,6 +30,12 @@ ComponentSummary summarise_components(int vertices, const std::vector<std::array
   return out;
 }
 
+const GraspPair& GraspGraph::pair(int i, int j) const {
+  if (i > j) std::swap(i, j);
+  const std::int64_t n = static_cast<std::int64_t>(grasps.size());
+  return pairs[static_cast<std::size_t>(i * n - static_cast<std::int64_t>(i) * (i + 1) / 2 + (j - i - 1))];
+}
+
 std::vector<std::array<int, 2>> GraspGraph::edges(bool parallel_edges, bool sequential_edges) const {
   std::vector<std::array<int, 2>> out;
   for (const auto& p : pairs)
@@ -61,6 +67,8 @@ GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, Gen
   GraspGraph g;
   g.grasps = std::move(generated.grasps);
   g.counts = generated.counts;
+  g.interpolation = options.interpolation;
+  g.mapping = options.mapping;
   const int n = static_cast<int>(g.grasps.size());
   std::vector<std::array<int, 2>> index;
   for (int i = 0; i < n; ++i)

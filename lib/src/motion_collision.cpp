@@ -33,6 +33,7 @@ MotionCollision walk(const Checker& checker, const Problem& problem, const Envir
     sample(k, t, fingers, placement);
     const CollisionAnswer a = checker.check_body(problem, environment, placement, fingers);
     ++out.samples;
+    if (a.verdict != Verdict::valid && out.blocked < 0) out.blocked = k;
     if (a.verdict == Verdict::invalid) {
       out.verdict = Verdict::invalid, out.at = k, out.t = t, out.answer = a;
       return out;
@@ -75,7 +76,8 @@ MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem,
       for (int i = 0; i < 4; ++i) f[i] = stage.parameter(i, t);
       p = at;
     });
-    if (m.verdict != Verdict::valid && total.verdict == Verdict::valid) {
+    if (m.blocked >= 0 && total.blocked < 0) total.blocked = total.samples + m.blocked;
+    if (m.verdict == Verdict::invalid || (m.verdict == Verdict::degenerate && total.verdict == Verdict::valid)) {
       total.verdict = m.verdict, total.at = total.samples + m.at, total.t = m.t, total.answer = m.answer;
     }
     total.samples += m.samples;
@@ -86,7 +88,7 @@ MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem,
 
 MotionCollision check_combined(const Checker& checker, const Problem& problem, const Environment& environment,
                                const Placement& a, const Placement& b, const RegraspMotion& motion, Method method,
-                               const std::optional<Order>& order, double sd, Rotation rotation) {
+                               const std::optional<Order>& order, double sd, Rotation rotation, bool backwards) {
   const std::vector<Stage> stages = stages_of(motion, method, order);
   std::int64_t regrasp = 0;
   for (const Stage& s : stages) regrasp = std::max(regrasp, intervals(s.travel_length(problem.boundary), sd, "regrasp"));
@@ -95,9 +97,10 @@ MotionCollision check_combined(const Checker& checker, const Problem& problem, c
   n = (n + parts - 1) / parts * parts;
   const std::int64_t per_part = n / parts;
   return walk(checker, problem, environment, n, [&](std::int64_t k, double t, std::array<double, 4>& f, Placement& p) {
-    // Sample k lies in stage ⌊k / per_part⌋ (the last sample ends the last stage).
-    const std::int64_t s = std::min(parts - 1, k / per_part);
-    const double local = static_cast<double>(k - s * per_part) / static_cast<double>(per_part);
+    // The regrasp's own sample j lies in stage ⌊j / per_part⌋ (the last sample ends the last stage).
+    const std::int64_t j = backwards ? n - k : k;
+    const std::int64_t s = std::min(parts - 1, j / per_part);
+    const double local = static_cast<double>(j - s * per_part) / static_cast<double>(per_part);
     for (int i = 0; i < 4; ++i) f[i] = stages[static_cast<std::size_t>(s)].parameter(i, local);
     p = interpolate(a, b, t, rotation);
   });

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "backends.hpp"
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/motion_collision.hpp"
@@ -37,11 +38,7 @@ Environment scene(const std::string& obstacles) {
 
 class MotionCollisionTest : public ::testing::TestWithParam<int> {
  protected:
-  const Checker& checker() const {
-    static const sampled::SampledChecker sampled(0.95);
-    static const exact::ExactChecker exact;
-    return GetParam() == 0 ? static_cast<const Checker&>(sampled) : exact;
-  }
+  const Checker& checker() const { return test::sampled_or_exact(GetParam()); }
 };
 
 TEST(MoveIntervals, FollowTheSdRule) {

@@ -41,9 +41,13 @@ struct GraspGraphOptions {
 /// summaries for M_p, M_s and their union.
 struct GraspGraph {
   std::vector<Grasp> grasps;
+  Interpolation interpolation = Interpolation::shortest;  ///< as built (the motions' travels)
+  MappingRule mapping = MappingRule::thesis;              ///< as built (the motions' mappings)
   RejectionCounts counts;
   std::vector<GraspPair> pairs;  ///< all N(N−1)/2 pairs, ordered by (i, j)
   ComponentSummary parallel, sequential, combined;
+  /// The pair of grasps i ≠ j (either order).
+  const GraspPair& pair(int i, int j) const;
   /// Edges of one method (`combined`: either), as (i, j) with i < j in pair order.
   std::vector<std::array<int, 2>> edges(bool parallel_edges, bool sequential_edges) const;
 };

@@ -18,6 +18,7 @@ struct MotionCollision {
   Verdict verdict = Verdict::valid;
   std::int64_t samples = 0;   ///< samples checked
   std::int64_t at = -1;       ///< the first colliding (or undecided) sample, 0-based
+  std::int64_t blocked = -1;  ///< the first sample not certainly free (colliding or undecided)
   double t = 0;               ///< its parameter along the motion, in [0, 1]
   CollisionAnswer answer;     ///< the body's answer there
 };
@@ -41,8 +42,11 @@ MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem,
 /// stages included). N is the larger of the move's count and the regrasp's, where a sequential
 /// regrasp counts 4 × its largest stage count (so every quarter gets that many) and N is then
 /// rounded up to a multiple of 4 so that the quarters' ends are samples.
+/// With `backwards`, the fingers follow the regrasp from its end to its start (the motion from
+/// the higher-numbered grasp of a grasp-graph edge to the lower one).
 MotionCollision check_combined(const Checker& checker, const Problem& problem, const Environment& environment,
                                const Placement& a, const Placement& b, const RegraspMotion& motion, Method method,
-                               const std::optional<Order>& order, double sd, Rotation rotation = Rotation::direct);
+                               const std::optional<Order>& order, double sd, Rotation rotation = Rotation::direct,
+                               bool backwards = false);
 
 }  // namespace regrasp

@@ -1,0 +1,86 @@
+// The roadmap of the thesis's chapter 4 (MODEL §10): nodes are placements with grasps, edges the
+// collision-free ways to get from one to another by moving and regrasping, in one of the eight
+// connection methods (S, E, M, C × M_p, M_s).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "regrasp/grasp_graph.hpp"
+#include "regrasp/motion_collision.hpp"
+#include "regrasp/random.hpp"
+
+namespace regrasp {
+
+/// How two nodes are connected (thesis §4.1): regrasp at the Start then move; move then regrasp
+/// at the End; move until the first collision, back off to where the regrasp is free, regrasp
+/// there and move on (Midway); move and regrasp together (Continuous).
+enum class Connection { start, end, midway, continuous };
+std::string_view to_string(Connection c);
+/// "S", "E", "M", "C" (or the words).
+Connection parse_connection(std::string_view text, std::string_view what);
+
+/// Which existing nodes a new node tries (thesis Algorithm 1's NEIGHBORHOOD).
+enum class Neighbourhood {
+  all,             ///< every existing node (the thesis's runs)
+  skip_connected,  ///< every node not already in the new node's component (Algorithm 1 as written)
+  nearest          ///< the k nearest by placement distance
+};
+
+struct RoadmapOptions {
+  int nodes = 50;
+  Connection connection = Connection::start;
+  Method method = Method::parallel;
+  double sd = 0.1;  ///< the largest sample distance (MODEL §10)
+  Rotation rotation = Rotation::direct;
+  Neighbourhood neighbourhood = Neighbourhood::all;
+  int nearest = 10;
+  std::int64_t max_placement_draws = 1000000;  ///< per node
+  int threads = 1;  ///< 0: all cores; the roadmap does not depend on it
+};
+
+/// A node: a collision-free placement and a grasp (an index into the grasp graph's grasps).
+struct RoadmapNode {
+  Placement placement;
+  int grasp = 0;
+};
+
+/// How an edge was made: from node `a` (the newer) to node `b`.
+struct RoadmapEdge {
+  int a = 0, b = 0;
+  bool regrasp = false;               ///< false when both nodes hold the same grasp
+  std::optional<Order> order;         ///< M_s: the order used, from a's grasp to b's
+  std::optional<Placement> regrasp_at;  ///< S, E, M: where the regrasp happens
+};
+
+/// What happened to one attempted connection.
+enum class ConnectionOutcome { connected, not_adjacent, collision, undecided, skipped };
+
+struct Roadmap {
+  std::vector<RoadmapNode> nodes;
+  std::vector<RoadmapEdge> edges;
+  std::int64_t attempts = 0, not_adjacent = 0, collisions = 0, undecided = 0, skipped = 0;
+  std::int64_t placement_draws = 0;  ///< placements drawn for all nodes (rejections included)
+  ComponentSummary components;
+};
+
+/// One connection attempt from node `from` (the new one) to node `to`, for the grasp graph's
+/// edges under `options.method`. With M_s the edge's valid orders are tried in lexicographic
+/// order and the first collision-free one is used (reversed when the motion runs against the
+/// grasp-graph edge's direction).
+ConnectionOutcome connect_nodes(const Checker& checker, const Problem& problem, const Environment& environment,
+                                const GraspGraph& grasps, const RoadmapNode& from, const RoadmapNode& to,
+                                const RoadmapOptions& options, RoadmapEdge* edge = nullptr);
+
+/// Builds a roadmap: node i draws a grasp uniformly from the graph's grasps, then placements
+/// uniformly in the rectangle × [0, 2π) until the body is certainly collision-free, and is then
+/// connected to the existing nodes of its neighbourhood in index order (thesis Algorithm 1).
+/// The same generator state gives the same roadmap for any thread count.
+Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Environment& environment,
+                      const GraspGraph& grasps, const RoadmapOptions& options, Rng& rng,
+                      const std::function<void(std::int64_t, std::int64_t)>& progress = {});
+
+}  // namespace regrasp

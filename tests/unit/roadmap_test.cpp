@@ -1,0 +1,176 @@
+// MODEL §10: connecting roadmap nodes by the four methods, and building roadmaps.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "backends.hpp"
+#include "model_fixtures.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/roadmap.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp {
+namespace {
+
+using test::points;
+
+// The 2 × 2 square [0,2]², r = 1/4, placed about its mean (1, 1). Grasp A holds every edge at
+// its middle, grasp B at three quarters along it (counter-clockwise); the regrasp A → B slides
+// each finger by 1/2. Relative to the placement point, finger 0 (bottom) goes from (0, −5/4) to
+// (1/2, −5/4) and finger 2 (top) from (0, 5/4) to (−1/2, 5/4). The grasp graph is made by hand:
+// A and B adjacent for both methods, with every sequential order valid.
+struct Scene {
+  Problem problem = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
+  GraspGraph graph;
+  Scene() {
+    const double arc = problem.radius * std::numbers::pi / 2;
+    for (double along : {1.0, 1.5}) {
+      Grasp g;
+      for (int k = 0; k < 4; ++k) g[k] = FingerParameter::make(test::at_length(problem, 2 * k + k * arc + along), "g");
+      graph.grasps.push_back(g);
+    }
+    GraspPair p{0, 1, Verdict::valid, Verdict::valid, {}};
+    Order o{0, 1, 2, 3};
+    do p.orders.push_back(o);
+    while (std::next_permutation(o.begin(), o.end()));
+    graph.pairs.push_back(p);
+  }
+  Environment environment(const std::string& obstacles) const {
+    return environment_from_json(
+        nlohmann::json::parse(R"({"bounds": [[-20, -20], [40, 40]], "obstacles": )" + obstacles + "}"), "scene");
+  }
+};
+
+// A triangle just below the middle of finger 0's slide when the body is at (10, 0): the slide
+// passes 0.2 from its top, the fingers at rest 0.32.
+const std::string kUnderTheSlideAtTheBottom = "[[[10.25, -1.45], [10.5, -2.5], [10, -2.5]]]";
+
+class Connections : public ::testing::TestWithParam<int> {
+ protected:
+  const Checker& checker() const { return test::sampled_or_exact(GetParam()); }
+  ConnectionOutcome connect(const Scene& s, const Environment& e, RoadmapNode a, RoadmapNode b, Connection c,
+                            Method m = Method::parallel, RoadmapEdge* edge = nullptr) const {
+    RoadmapOptions o;
+    o.connection = c, o.method = m, o.sd = 0.1;
+    return connect_nodes(checker(), s.problem, e, s.graph, a, b, o, edge);
+  }
+};
+
+// Down from (10, 10) with A to (10, 0) with B: regrasping first is free (S), regrasping at the
+// bottom sweeps finger 0 over the triangle (E, and M, whose move meets nothing).
+TEST_P(Connections, StartConnectsWhereEndDoesNot) {
+  const Scene s;
+  const Environment e = s.environment(kUnderTheSlideAtTheBottom);
+  const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
+  for (Method m : {Method::parallel, Method::sequential}) {
+    RoadmapEdge edge;
+    EXPECT_EQ(connect(s, e, top, bottom, Connection::start, m, &edge), ConnectionOutcome::connected);
+    EXPECT_TRUE(edge.regrasp);
+    EXPECT_EQ(*edge.regrasp_at, top.placement);
+    if (m == Method::sequential) {
+      EXPECT_EQ(*edge.order, (Order{0, 1, 2, 3}));
+    }
+    EXPECT_EQ(connect(s, e, top, bottom, Connection::end, m), ConnectionOutcome::collision);
+    EXPECT_EQ(connect(s, e, top, bottom, Connection::midway, m), ConnectionOutcome::collision);
+    // Regrasping while moving, finger 0 is far from the triangle by the time it slides over it.
+    EXPECT_EQ(connect(s, e, top, bottom, Connection::continuous, m), ConnectionOutcome::connected);
+  }
+}
+
+// The reverse: up from (10, 0) with A to (10, 10) with B; and against the grasp graph's edge
+// direction (B to A), where the regrasp runs backwards and M_s uses the reversed order.
+TEST_P(Connections, EndConnectsWhereStartDoesNot) {
+  const Scene s;
+  const Environment e = s.environment(kUnderTheSlideAtTheBottom);
+  const RoadmapNode bottom{{10, 0, 0}, 0}, top{{10, 10, 0}, 1};
+  EXPECT_EQ(connect(s, e, bottom, top, Connection::end), ConnectionOutcome::connected);
+  EXPECT_EQ(connect(s, e, bottom, top, Connection::start), ConnectionOutcome::collision);
+  const RoadmapNode bottom_b{{10, 0, 0}, 1}, top_a{{10, 10, 0}, 0};
+  RoadmapEdge edge;
+  EXPECT_EQ(connect(s, e, bottom_b, top_a, Connection::end, Method::sequential, &edge), ConnectionOutcome::connected);
+  EXPECT_EQ(*edge.order, (Order{3, 2, 1, 0}));
+  EXPECT_EQ(connect(s, e, bottom_b, top_a, Connection::start, Method::sequential), ConnectionOutcome::collision);
+}
+
+// Down from (10, 10) with A to (10, 0) with B, with a post under finger 0 of A at the bottom and
+// a triangle over finger 2's slide at the top: S cannot regrasp at the top, E's move with A meets
+// the post at the last sample; M stops there, steps back one sample to (10, 0.1), where the slide
+// clears the post by 0.02, regrasps, and moves on with B, whose finger 0 is 1/2 to the side.
+TEST_P(Connections, MidwayRegraspsWhereTheMoveIsBlocked) {
+  const Scene s;
+  const Environment e = s.environment(
+      "[[[9.9, -5], [10.1, -5], [10.1, -1.42], [9.9, -1.42]], [[9.75, 11.45], [10, 12.5], [9.5, 12.5]]]");
+  const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
+  EXPECT_EQ(checker().check_body(s.problem, e, top.placement, {s.graph.grasps[0][0].value, s.graph.grasps[0][1].value,
+                                                              s.graph.grasps[0][2].value, s.graph.grasps[0][3].value})
+                .verdict,
+            Verdict::valid);
+  EXPECT_EQ(connect(s, e, top, bottom, Connection::start), ConnectionOutcome::collision);
+  EXPECT_EQ(connect(s, e, top, bottom, Connection::end), ConnectionOutcome::collision);
+  RoadmapEdge edge;
+  EXPECT_EQ(connect(s, e, top, bottom, Connection::midway, Method::parallel, &edge), ConnectionOutcome::connected);
+  ASSERT_TRUE(edge.regrasp_at);
+  EXPECT_NEAR(edge.regrasp_at->y, 0.1, 1e-12);
+  // Not adjacent in the grasp graph: refused before any collision check.
+  Scene apart;
+  apart.graph.pairs[0].parallel = Verdict::invalid;
+  EXPECT_EQ(connect(apart, e, top, bottom, Connection::midway), ConnectionOutcome::not_adjacent);
+  // The same grasp at both nodes: only a move.
+  EXPECT_EQ(connect(s, e, top, {{10, 5, 0}, 0}, Connection::start), ConnectionOutcome::connected);
+}
+
+INSTANTIATE_TEST_SUITE_P(SampledAndExact, Connections, ::testing::Values(0, 1));
+
+// A roadmap over a real grasp graph: the counts add up, every edge joins grasps that are equal or
+// adjacent, and the roadmap is the same for any thread count.
+TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
+  const sampled::SampledChecker checker(0.95);
+  const Problem p(ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+                  FingerRadius::relative(Rational(25)));
+  Rng grng(3);
+  GraspGraphOptions go;
+  const GraspGraph g = build_grasp_graph(checker, p, generate_valid_grasps(checker, p, 12, grng, 100000), go);
+  const Environment e = environment_from_json(
+      nlohmann::json::parse(R"({"bounds": [[0, 0], [120, 80]], "obstacles": [[[50, 0], [60, 0], [60, 35], [50, 35]],
+                                                                        [[50, 50], [60, 50], [60, 80], [50, 80]]]})"),
+      "wall");
+  RoadmapOptions o;
+  o.nodes = 14, o.connection = Connection::midway, o.method = Method::sequential, o.sd = 0.5;
+  std::vector<Roadmap> maps;
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    Rng rng(5);
+    maps.push_back(build_roadmap(checker, p, e, g, o, rng));
+  }
+  const Roadmap& m = maps[0];
+  EXPECT_EQ(m.attempts, 14 * 13 / 2);
+  EXPECT_EQ(m.attempts, static_cast<std::int64_t>(m.edges.size()) + m.not_adjacent + m.collisions + m.undecided);
+  EXPECT_GT(m.edges.size(), 0u);
+  EXPECT_GT(m.not_adjacent, 0);
+  ASSERT_EQ(maps[1].edges.size(), m.edges.size());
+  for (std::size_t k = 0; k < m.edges.size(); ++k) {
+    EXPECT_EQ(maps[1].edges[k].a, m.edges[k].a);
+    EXPECT_EQ(maps[1].edges[k].b, m.edges[k].b);
+    const int ga = m.nodes[m.edges[k].a].grasp, gb = m.nodes[m.edges[k].b].grasp;
+    if (ga != gb) {
+      EXPECT_EQ(g.pair(ga, gb).sequential, Verdict::valid);
+      EXPECT_TRUE(m.edges[k].order.has_value());
+    }
+  }
+  for (const auto& n : m.nodes) {
+    const Grasp& gr = g.grasps[n.grasp];
+    EXPECT_EQ(checker.check_body(p, e, n.placement, {gr[0].value, gr[1].value, gr[2].value, gr[3].value}).verdict,
+              Verdict::valid);
+  }
+  // Skipping nodes already connected tries fewer pairs; since each connection's outcome does not
+  // depend on the roadmap, the components come out the same.
+  o.neighbourhood = Neighbourhood::skip_connected;
+  Rng rng(5);
+  const Roadmap skip = build_roadmap(checker, p, e, g, o, rng);
+  EXPECT_LT(skip.attempts, m.attempts);
+  EXPECT_EQ(skip.components.components, m.components.components);
+  EXPECT_EQ(skip.attempts + skip.skipped, m.attempts);
+}
+
+}  // namespace
+}  // namespace regrasp
