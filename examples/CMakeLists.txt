@@ -32,6 +32,7 @@ add_executable(regrasp
   regrasp/graph_report.cpp
   regrasp/draw_command.cpp
   regrasp/reproduce_command.cpp
+  regrasp/roadmap_command.cpp
   regrasp/sampling_study.cpp
   regrasp/study_command.cpp
   regrasp/study_report.cpp

@@ -1,5 +1,7 @@
 // The roadmap's collision question, certified (MODEL §10; README "Collision").
 //
+// First the question is asked in double intervals (CGAL::Interval_nt, rounding upward), which
+// settles nearly every placement at a fraction of the cost; what it leaves open goes to Arb.
 // The body is placed in Arb ball arithmetic: the polygon's vertices relative to their mean are
 // exact rationals, the finger centres come from the certified boundary at the exact parameter,
 // cos θ and sin θ are Arb's rigorous enclosures of the exact double θ, and the position is the
@@ -7,7 +9,10 @@
 // or not settled, in which case the whole question is asked again at twice the precision, up to
 // the checker's highest; a question still open there is answered `degenerate` (a body touching
 // an obstacle to within the enclosures' width).
+#include <CGAL/mpq_class.h>
+
 #include <algorithm>
+#include <optional>
 
 #include "problem_geometry.hpp"
 #include "regrasp/body_collision.hpp"
@@ -45,6 +50,45 @@ struct BallArith {
   std::array<double, 2> bounds(const PrecisionBall& b) const { return {b.value.lower(), b.value.upper()}; }
 };
 
+// Double intervals as the number type (under upward rounding, which the caller sets).
+struct IntervalArith {
+  Interval of(const Rational& q) const { return Interval(CGAL::to_interval(q)); }
+  int sign(const Interval& v) const {
+    if (v.inf() > 0) return 1;
+    if (v.sup() < 0) return -1;
+    if (v.inf() == 0 && v.sup() == 0) return 0;
+    return 2;
+  }
+  std::array<double, 2> bounds(const Interval& v) const { return {v.inf(), v.sup()}; }
+};
+
+Interval of_ball(const Ball& b) { return Interval(b.lower(), b.upper()); }
+
+// The body in double intervals, or nothing when a finger's state could not be enclosed.
+// `c`, `s` enclose cos θ and sin θ, `r` the radius; call under upward rounding.
+std::optional<BodyGeometry<Interval>> placed_body(const Problem& problem, const ProblemGeometry& g,
+                                                  const RationalPoint& mean, const Placement& placement,
+                                                  const std::array<double, 4>& fingers, const Interval& c,
+                                                  const Interval& s, const Interval& r) {
+  const Interval x(placement.x), y(placement.y);
+  const IntervalArith a;
+  auto place = [&](const Interval& dx, const Interval& dy) {
+    return std::array<Interval, 2>{x + c * dx - s * dy, y + s * dx + c * dy};
+  };
+  BodyGeometry<Interval> body;
+  for (const auto& v : problem.polygon.exact_vertices()) body.polygon.push_back(place(a.of(v.x - mean.x), a.of(v.y - mean.y)));
+  const CertifiedBoundary& boundary = g.boundary(64);
+  const Interval ox = a.of(boundary.origin().x - mean.x), oy = a.of(boundary.origin().y - mean.y);
+  for (int i = 0; i < 4; ++i) {
+    IntervalBoundary::Finger f;
+    if (!g.fast().enclose_parameters(fingers[i], fingers[i], f)) return std::nullopt;
+    body.centres[i] = place(f.centre.x + ox, f.centre.y + oy);
+  }
+  body.radius = r;
+  body.squared_radius = a.of(problem.squared_radius());
+  return body;
+}
+
 BodyGeometry<PrecisionBall> placed_body(const Problem& problem, const CertifiedBoundary& boundary,
                                         const RationalPoint& mean, const Placement& placement,
                                         const std::array<double, 4>& fingers, slong prec) {
@@ -78,6 +122,18 @@ CollisionAnswer ExactChecker::check_body(const Problem& problem, const Environme
   for (int i = 0; i < 4; ++i) (void)FingerParameter::make(fingers[i], "fingers");  // in [0, 1), or InputError
   const auto g = geometry(problem);
   const RationalPoint mean = vertex_mean(problem.polygon);
+  {
+    // Arb's enclosures are taken to doubles before the rounding mode changes.
+    Ball sn, cs;
+    sin_cos(sn, cs, Ball::of_double(placement.theta), 64);
+    const Interval c = of_ball(cs), s = of_ball(sn), r = of_ball(g->boundary(64).radius());
+    CGAL::Protect_FPU_rounding<true> upward;
+    if (const auto body = placed_body(problem, *g, mean, placement, fingers, c, s, r)) {
+      CollisionAnswer filtered = body_collision(*body, environment, IntervalArith{});
+      filtered.precision = 53;
+      if (filtered.verdict != Verdict::degenerate) return filtered;
+    }
+  }
   CollisionAnswer answer;
   for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
     answer = body_collision(placed_body(problem, g->boundary(prec), mean, placement, fingers, prec), environment,

@@ -8,5 +8,6 @@ int graph_command(int argc, char** argv);
 int draw_command(int argc, char** argv);
 int reproduce_command(int argc, char** argv);
 int study_command(int argc, char** argv);
+int roadmap_command(int argc, char** argv);
 
 }  // namespace regrasp::cli

@@ -171,6 +171,30 @@ TEST(DrawCommand, DrawsABodyInAWorkspaceWithTheExactCollisionAnswer) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(RoadmapCommand, BuildsEveryMethodOnTheSameNodesWhateverTheThreadCount) {
+  const std::string args =
+      "roadmap --polygon P4 --grasps 10 --nodes 10 --environment open --sd 0.5 --methods Sp,Mp,Cs --json --seed 4";
+  const auto one = run_regrasp(args + " --threads 1");
+  const auto two = run_regrasp(args + " --threads 2");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  const auto j = nlohmann::json::parse(one.out);
+  ASSERT_EQ(j.at("roadmaps").size(), 3u);
+  for (const auto& r : j.at("roadmaps")) {
+    EXPECT_EQ(r.at("nodes"), 10);
+    EXPECT_EQ(r.at("attempts"), 45);
+    EXPECT_EQ(r.at("attempts").get<int>(), r.at("edges").get<int>() + r.at("collisions").get<int>() +
+                                               r.at("not_adjacent").get<int>() + r.at("undecided").get<int>());
+    EXPECT_EQ(r.at("placement_draws"), j.at("roadmaps")[0].at("placement_draws"));  // the same nodes
+  }
+  EXPECT_EQ(j.at("roadmaps")[2].at("method"), "Cs");
+  const auto bad = run_regrasp("roadmap --methods Xp");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--methods"), std::string::npos);
+  EXPECT_EQ(run_regrasp("roadmap --sd 0").status, 2);
+  EXPECT_EQ(run_regrasp("roadmap --neighbourhood everyone").status, 2);
+}
+
 TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumbers) {
   const auto dir = test::scratch("reproduce");
   const auto run = run_regrasp("reproduce --runs 1 --grasps 8 --polygons P1 --out " + dir.string());

@@ -172,7 +172,8 @@ TEST_P(BodyCollision, HandMadeScenes) {
 INSTANTIATE_TEST_SUITE_P(DoubleSampledExact, BodyCollision, ::testing::Values(0, 1, 2));
 
 // Random placements of P2-like bodies among random triangles: the certified answer agrees with
-// the double one (no placement grazes an obstacle to within rounding) and is never degenerate.
+// the double one (no placement grazes an obstacle to within rounding), is never degenerate, and
+// is settled by its double-interval filter.
 TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
   const exact::ExactChecker exact;
   const Problem p = test::problem_with_radius(
@@ -193,7 +194,7 @@ TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
     ASSERT_EQ(x.verdict, d.verdict) << k;
     EXPECT_EQ(x.obstacle, d.obstacle) << k;
     EXPECT_EQ(x.part, d.part) << k;
-    EXPECT_EQ(x.precision, 64) << k;
+    EXPECT_EQ(x.precision, 53) << k;  // settled by the double-interval filter
     (d.verdict == Verdict::valid ? free : collisions) += 1;
   }
   // Both kinds occur, and collisions with obstacles as well as with the boundary.

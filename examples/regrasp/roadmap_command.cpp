@@ -1,0 +1,131 @@
+// `regrasp roadmap`: build roadmaps with the connection methods of the thesis's chapter 4 on the
+// same nodes and print the quantities of its Tables 4.1–4.5 (MODEL §10).
+#include <cstdio>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "graph_report.hpp"
+#include "regrasp/input_error.hpp"
+#include "regrasp/roadmap.hpp"
+
+namespace regrasp::cli {
+namespace {
+
+struct MethodChoice {
+  Connection connection;
+  Method method;
+  std::string name;  // "Sp", "Ms", ...
+};
+
+std::vector<MethodChoice> parse_methods(const std::string& text) {
+  std::vector<MethodChoice> out;
+  const std::vector<std::string> all{"Sp", "Ep", "Mp", "Cp", "Ss", "Es", "Ms", "Cs"};
+  for (const auto& name : text == "all" ? all : split_commas(text)) {
+    if (name.size() != 2 || (name[1] != 'p' && name[1] != 's'))
+      throw UsageError("--methods: \"" + name + "\" is not a method (S, E, M or C, then p or s: e.g. Mp,Cs), or all");
+    try {
+      out.push_back({parse_connection(name.substr(0, 1), "--methods"),
+                     name[1] == 'p' ? Method::parallel : Method::sequential, name});
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  if (out.empty()) throw UsageError("--methods: give at least one");
+  return out;
+}
+
+}  // namespace
+
+int roadmap_command(int argc, char** argv) {
+  po::options_description options("roadmap options");
+  add_problem_options(options);
+  add_backend_options(options);
+  add_graph_options(options);
+  options.add_options()
+    ("environment", po::value<std::string>()->default_value("cluttered"), "workspace: open, cluttered, narrow_passage or a file")
+    ("nodes", po::value<int>()->default_value(50), "roadmap nodes")
+    ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
+    ("sd", po::value<double>()->default_value(0.1), "largest sample distance of motions (MODEL section 10)")
+    ("neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")
+    ("nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")
+    ("json", "print a JSON object instead of a table");
+  auto vm = parse_subcommand(argc, argv, options, "regrasp roadmap [options]",
+                             "Builds a grasp graph (--grasps, with the chosen backend), then for each connection\n"
+                             "method a roadmap of --nodes nodes on the same nodes, and prints its edges, components,\n"
+                             "and the connections refused because the grasps are not adjacent or by a collision.");
+  if (!vm) return kExitOk;
+  std::string polygon_name;
+  const Problem problem = problem_from_options(*vm, &polygon_name);
+  const auto checker = checker_from_options(*vm);
+  const GraphSettings settings = graph_settings_from_options(*vm);
+  const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
+  RoadmapOptions base;
+  base.nodes = (*vm)["nodes"].as<int>();
+  if (base.nodes < 1 || base.nodes > 100000) throw UsageError("--nodes: must be between 1 and 100000");
+  base.sd = (*vm)["sd"].as<double>();
+  if (!(base.sd > 0)) throw UsageError("--sd: must be positive");
+  base.threads = settings.options.threads;
+  const std::string nb = (*vm)["neighbourhood"].as<std::string>();
+  if (nb == "all")
+    base.neighbourhood = Neighbourhood::all;
+  else if (nb == "skip-connected")
+    base.neighbourhood = Neighbourhood::skip_connected;
+  else if (nb == "nearest")
+    base.neighbourhood = Neighbourhood::nearest;
+  else
+    throw UsageError("--neighbourhood: \"" + nb + "\" is not all, skip-connected or nearest");
+  base.nearest = (*vm)["nearest"].as<int>();
+  if (base.nearest < 1) throw UsageError("--nearest: must be at least 1");
+  const auto methods = parse_methods((*vm)["methods"].as<std::string>());
+
+  Progress progress("roadmap");
+  const GraspGraph graph = build_graph(*checker, problem, settings, settings.seed,
+                                       [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
+  nlohmann::json results = nlohmann::json::array();
+  char line[200];
+  std::string table;
+  std::snprintf(line, sizeof line, "%-7s %7s %7s %11s %8s %10s %13s %10s\n", "method", "nodes", "edges", "components",
+                "largest", "collision", "not adjacent", "undecided");
+  table += line;
+  for (const auto& m : methods) {
+    RoadmapOptions o = base;
+    o.connection = m.connection, o.method = m.method;
+    Rng rng = Rng::stream(settings.seed, 1);  // the same nodes for every method
+    const Roadmap map = build_roadmap(*checker, problem, environment, graph, o, rng, [&](std::int64_t d, std::int64_t t) {
+      progress.update(d, t, m.name);
+    });
+    results.push_back({{"method", m.name},
+                       {"nodes", map.nodes.size()},
+                       {"edges", map.edges.size()},
+                       {"components", map.components.components},
+                       {"largest_component", map.components.largest},
+                       {"component_sizes", map.components.sizes},
+                       {"attempts", map.attempts},
+                       {"collisions", map.collisions},
+                       {"not_adjacent", map.not_adjacent},
+                       {"undecided", map.undecided},
+                       {"placement_draws", map.placement_draws}});
+    std::snprintf(line, sizeof line, "%-7s %7zu %7zu %11lld %8lld %10lld %13lld %10lld\n", m.name.c_str(),
+                  map.nodes.size(), map.edges.size(), static_cast<long long>(map.components.components),
+                  static_cast<long long>(map.components.largest), static_cast<long long>(map.collisions),
+                  static_cast<long long>(map.not_adjacent), static_cast<long long>(map.undecided));
+    table += line;
+  }
+  if (vm->count("json")) {
+    nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},
+                          {"backend", checker->name()}, {"environment", (*vm)["environment"].as<std::string>()},
+                          {"seed", settings.seed}, {"sd", base.sd}, {"neighbourhood", nb},
+                          {"grasp_graph", graph_json(graph)}, {"roadmaps", results}};
+    std::cout << report.dump(2) << '\n';
+  } else {
+    std::cout << "Roadmaps: " << polygon_name << ", r = " << radius_label(*vm) << ", " << checker->name()
+              << " backend, environment " << (*vm)["environment"].as<std::string>() << ", sd " << base.sd << ", "
+              << graph.grasps.size() << " grasps (" << graph.parallel.edges << " M_p and " << graph.sequential.edges
+              << " M_s edges)\n\n"
+              << table;
+  }
+  return kExitOk;
+}
+
+}  // namespace regrasp::cli
