@@ -29,7 +29,8 @@ GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure:100000
 RegraspsBetweenExactContactsRecheckExactly:100000
 FingersSentPastEachOtherAreInvalid:100000
 JsonRoundTripsExactly:100000
-TravelGoesTheWayMODELSays:100000"
+TravelGoesTheWayMODELSays:100000
+CollisionVerdictsAgreeAwayFromTouching:100000"
 echo "$plan" | xargs -P 2 -I{} bash -c '
   name=${1%%:*}; cases=${1##*:}
   start=$(date +%s)

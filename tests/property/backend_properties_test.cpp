@@ -11,11 +11,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <tuple>
 
 #include "generators.hpp"
 #include "independent_checker.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/body_collision.hpp"
 #include "regrasp/feasibility.hpp"
 #include "regrasp/finger_travel.hpp"
 #include "regrasp/form_closure.hpp"
@@ -573,6 +576,59 @@ RC_GTEST_PROP(BackendProperties, JsonRoundTripsExactly, ()) {
   for (int i = 0; i < 4; ++i) RC_ASSERT(back[i].exact == g[i].exact);
   const Rational q = ratio(test::uniform(-1000000, 1000000), test::uniform(1, 1000000));
   RC_ASSERT(rational_from_json(rational_to_json(q), "q") == q);
+}
+
+// 19. The roadmap's collision question (MODEL §10, proofs/body_collision.md): the certified
+// answer agrees with the double one except where the body touches an obstacle or the boundary
+// to within rounding (then a shift of the placement by 10⁻⁹ of the polygon's size changes the
+// double answer), and it is never degenerate on random data.
+RC_GTEST_PROP(BackendProperties, CollisionVerdictsAgreeAwayFromTouching, ()) {
+  const test::ProblemCase c = *test::problems();
+  const Problem p = c.problem();
+  const double size = p.polygon.diameter();
+  const RationalPoint mean = vertex_mean(p.polygon);
+  const double mx = to_double(mean.x), my = to_double(mean.y);
+  // A double drawn uniformly from [lo, hi) with 30 random bits.
+  auto between = [](double lo, double hi) { return lo + (hi - lo) * test::uniform(0, 1 << 30) * 0x1p-30; };
+  std::vector<Obstacle> obstacles;
+  const int count = test::uniform(0, 12);
+  for (int k = 0; k < count; ++k) {
+    std::vector<RationalPoint> v;
+    const double cx = mx + size * between(-3.0, 3.0), cy = my + size * between(-3.0, 3.0);
+    for (int i = 0; i < 3; ++i)
+      v.push_back({exact_rational(cx + size * between(-1.0, 1.0)), exact_rational(cy + size * between(-1.0, 1.0))});
+    try {
+      obstacles.emplace_back(std::move(v), "triangle");
+    } catch (const InputError&) {
+      RC_DISCARD("a degenerate triangle");
+    }
+  }
+  BoundingRectangle bounds{exact_rational(mx - 4 * size), exact_rational(my - 4 * size), exact_rational(mx + 4 * size),
+                           exact_rational(my + 4 * size)};
+  std::optional<Environment> env;
+  try {
+    env.emplace(bounds, std::move(obstacles), "random");
+  } catch (const InputError&) {
+    RC_DISCARD("an obstacle outside the bounds");
+  }
+  const Placement at{mx + size * between(-3.6, 3.6), my + size * between(-3.6, 3.6),
+                     between(0.0, 2 * std::numbers::pi)};
+  const std::array<double, 4> f = values(*test::grasps());
+  const CollisionAnswer e = exact_backend().check_body(p, *env, at, f);
+  const CollisionAnswer d = double_body_collision(p, *env, at, f);
+  RC_TAG(c.kind);
+  RC_CLASSIFY(e.verdict == Verdict::valid, "free");
+  RC_CLASSIFY(e.verdict == Verdict::invalid && e.obstacle < 0, "meets the boundary");
+  RC_CLASSIFY(e.verdict == Verdict::invalid && e.obstacle >= 0, "meets an obstacle");
+  RC_ASSERT(e.verdict != Verdict::degenerate);
+  if (e.verdict == d.verdict) return;
+  RC_TAG("disagreement at a touch");
+  bool flips = false;
+  for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
+    const Placement moved{at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta};
+    flips |= double_body_collision(p, *env, moved, f).verdict != d.verdict;
+  }
+  RC_ASSERT(flips);
 }
 
 }  // namespace
