@@ -20,6 +20,12 @@ constexpr const char* kUsage =
     "  roadmap    roadmaps among obstacles with the eight connection methods (chapter 4, in progress)\n\n"
     "exit status: 0 ok, 1 some input failed validation, 2 usage error or unreadable input\n";
 
+// The command as messages name it: "study sampling" rather than "study".
+std::string command_name(const std::string& command, int argc, char** argv) {
+  if (command == "study" && argc > 2 && argv[2][0] != '-') return command + " " + argv[2];
+  return command;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,10 +49,10 @@ int main(int argc, char** argv) {
     std::cerr << "regrasp: unknown command \"" << command << "\"\n\n" << kUsage;
     return kExitUsage;
   } catch (const UsageError& e) {
-    std::cerr << "regrasp " << command << ": " << e.what() << '\n';
+    std::cerr << "regrasp " << command_name(command, argc, argv) << ": " << e.what() << '\n';
     return kExitUsage;
   } catch (const regrasp::InputError& e) {
-    std::cerr << "regrasp " << command << ": " << e.what() << '\n';
+    std::cerr << "regrasp " << command_name(command, argc, argv) << ": " << e.what() << '\n';
     return kExitInvalidInput;
   }
 }
