@@ -10,6 +10,7 @@
 #include "regrasp/form_closure.hpp"
 #include "regrasp/grasp_graph.hpp"
 #include "regrasp/json_format.hpp"
+#include "regrasp/roadmap.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {
@@ -152,6 +153,39 @@ void BM_GraspGraph50(benchmark::State& state) {
   state.counters["combined_edges"] = static_cast<double>(edges);
 }
 BENCHMARK(BM_GraspGraph50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The roadmap of issue 6's aim: 100 nodes for P2 (d/75, sd = 0.1) in the cluttered workspace,
+// all eight connection methods on the same nodes, over a 50-grasp graph, on all cores.
+void BM_Roadmap100AllMethods(benchmark::State& state) {
+  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  name_backend(state);
+  static const Problem p2 = [] {
+    std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P2.json");
+    return Problem(ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), "P2")),
+                   FingerRadius::relative(Rational(75)));
+  }();
+  static const Environment cluttered = [] {
+    std::ifstream in(std::string(REGRASP_DATA_DIR) + "/environments/cluttered.json");
+    return environment_from_json(nlohmann::json::parse(in), "cluttered");
+  }();
+  GraspGraphOptions go;
+  go.threads = 0;
+  Rng grng(1);
+  const GraspGraph graph = build_grasp_graph(checker, p2, generate_valid_grasps(checker, p2, 50, grng, 1000000), go);
+  std::int64_t edges = 0;
+  for (auto _ : state) {
+    edges = 0;
+    for (Connection c : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
+      for (Method m : {Method::parallel, Method::sequential}) {
+        RoadmapOptions o;
+        o.nodes = 100, o.connection = c, o.method = m, o.sd = 0.1, o.threads = 0;
+        Rng rng(2);
+        edges += static_cast<std::int64_t>(build_roadmap(checker, p2, cluttered, graph, o, rng).edges.size());
+      }
+  }
+  state.counters["edges_all_methods"] = static_cast<double>(edges);
+}
+BENCHMARK(BM_Roadmap100AllMethods)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace regrasp
