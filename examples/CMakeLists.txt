@@ -31,7 +31,9 @@ add_executable(regrasp
   regrasp/graph_command.cpp
   regrasp/graph_report.cpp
   regrasp/draw_command.cpp
+  regrasp/plan_command.cpp
   regrasp/reproduce_command.cpp
+  regrasp/roadmap_cli.cpp
   regrasp/roadmap_command.cpp
   regrasp/sampling_study.cpp
   regrasp/study_command.cpp

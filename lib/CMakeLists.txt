@@ -23,6 +23,7 @@ add_library(regrasp_core
   src/rational.cpp
   src/regrasp_motion.cpp
   src/roadmap.cpp
+  src/roadmap_query.cpp
   src/svg_drawing.cpp)
 add_library(regrasp::core ALIAS regrasp_core)
 set_target_properties(regrasp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME regrasp_core)

@@ -9,5 +9,6 @@ int draw_command(int argc, char** argv);
 int reproduce_command(int argc, char** argv);
 int study_command(int argc, char** argv);
 int roadmap_command(int argc, char** argv);
+int plan_command(int argc, char** argv);
 
 }  // namespace regrasp::cli

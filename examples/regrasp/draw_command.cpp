@@ -7,6 +7,7 @@
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/input_error.hpp"
 #include "regrasp/svg_drawing.hpp"
+#include "roadmap_cli.hpp"
 
 namespace regrasp::cli {
 
@@ -51,15 +52,7 @@ int draw_command(int argc, char** argv) {
     const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
     const auto b = environment.bounds_double();
     Placement at{(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, 0};
-    if (vm->count("placement")) {
-      const auto parts = split_commas((*vm)["placement"].as<std::string>());
-      if (parts.size() != 3) throw UsageError("--placement: expected x,y,theta");
-      try {
-        at = {std::stod(parts[0]), std::stod(parts[1]), std::stod(parts[2])};
-      } catch (const std::logic_error&) {
-        throw UsageError("--placement: expected three numbers x,y,theta");
-      }
-    }
+    if (vm->count("placement")) at = parse_placement((*vm)["placement"].as<std::string>(), "--placement");
     std::vector<SceneBody> bodies;
     std::string title = (*vm)["environment"].as<std::string>();
     if (request.grasp) {

@@ -17,7 +17,8 @@ constexpr const char* kUsage =
     "  reproduce  the thesis's Tables 3.1-3.3 beside this project's numbers, both backends\n"
     "  study      sampling: what the thesis's sampling misses, against the exact oracle;\n"
     "             merge: combine the shards of a study\n"
-    "  roadmap    roadmaps among obstacles with the eight connection methods (chapter 4, in progress)\n\n"
+    "  roadmap    roadmaps among obstacles with the eight connection methods (chapter 4, in progress)\n"
+    "  plan       a path from a start to a goal (placement and grasp) over a roadmap, JSON and SVG\n\n"
     "exit status: 0 ok, 1 some input failed validation, 2 usage error or unreadable input\n";
 
 // The command as messages name it: "study sampling" rather than "study".
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     if (command == "reproduce") return reproduce_command(argc - 1, argv + 1);
     if (command == "study") return study_command(argc - 1, argv + 1);
     if (command == "roadmap") return roadmap_command(argc - 1, argv + 1);
+    if (command == "plan") return plan_command(argc - 1, argv + 1);
     std::cerr << "regrasp: unknown command \"" << command << "\"\n\n" << kUsage;
     return kExitUsage;
   } catch (const UsageError& e) {

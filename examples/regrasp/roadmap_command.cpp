@@ -8,29 +8,15 @@
 #include "graph_report.hpp"
 #include "regrasp/input_error.hpp"
 #include "regrasp/roadmap.hpp"
+#include "roadmap_cli.hpp"
 
 namespace regrasp::cli {
 namespace {
 
-struct MethodChoice {
-  Connection connection;
-  Method method;
-  std::string name;  // "Sp", "Ms", ...
-};
-
 std::vector<MethodChoice> parse_methods(const std::string& text) {
   std::vector<MethodChoice> out;
   const std::vector<std::string> all{"Sp", "Ep", "Mp", "Cp", "Ss", "Es", "Ms", "Cs"};
-  for (const auto& name : text == "all" ? all : split_commas(text)) {
-    if (name.size() != 2 || (name[1] != 'p' && name[1] != 's'))
-      throw UsageError("--methods: \"" + name + "\" is not a method (S, E, M or C, then p or s: e.g. Mp,Cs), or all");
-    try {
-      out.push_back({parse_connection(name.substr(0, 1), "--methods"),
-                     name[1] == 'p' ? Method::parallel : Method::sequential, name});
-    } catch (const InputError& e) {
-      throw UsageError(e.what());
-    }
-  }
+  for (const auto& name : text == "all" ? all : split_commas(text)) out.push_back(parse_method_choice(name, "--methods"));
   if (out.empty()) throw UsageError("--methods: give at least one");
   return out;
 }
@@ -42,11 +28,9 @@ int roadmap_command(int argc, char** argv) {
   add_problem_options(options);
   add_backend_options(options);
   add_graph_options(options);
+  add_roadmap_options(options, "cluttered");
   options.add_options()
-    ("environment", po::value<std::string>()->default_value("cluttered"), "workspace: open, cluttered, narrow_passage or a file")
-    ("nodes", po::value<int>()->default_value(50), "roadmap nodes")
     ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
-    ("sd", po::value<double>()->default_value(0.1), "largest sample distance of motions (MODEL section 10)")
     ("neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")
     ("nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")
     ("json", "print a JSON object instead of a table");
@@ -60,12 +44,7 @@ int roadmap_command(int argc, char** argv) {
   const auto checker = checker_from_options(*vm);
   const GraphSettings settings = graph_settings_from_options(*vm);
   const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
-  RoadmapOptions base;
-  base.nodes = (*vm)["nodes"].as<int>();
-  if (base.nodes < 1 || base.nodes > 100000) throw UsageError("--nodes: must be between 1 and 100000");
-  base.sd = (*vm)["sd"].as<double>();
-  if (!(base.sd > 0)) throw UsageError("--sd: must be positive");
-  base.threads = settings.options.threads;
+  RoadmapOptions base = roadmap_options_from(*vm, settings.options.threads);
   const std::string nb = (*vm)["neighbourhood"].as<std::string>();
   if (nb == "all")
     base.neighbourhood = Neighbourhood::all;

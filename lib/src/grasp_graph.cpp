@@ -62,6 +62,32 @@ GraspPair decide_pair(const Checker& checker, const Problem& problem, const std:
 
 }  // namespace
 
+GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, const GraspGraph& graph,
+                              const std::vector<Grasp>& extra, int threads) {
+  GraspGraph g;
+  g.grasps = graph.grasps;
+  g.grasps.insert(g.grasps.end(), extra.begin(), extra.end());
+  g.counts = graph.counts;
+  g.interpolation = graph.interpolation;
+  g.mapping = graph.mapping;
+  const int old_n = static_cast<int>(graph.grasps.size()), n = static_cast<int>(g.grasps.size());
+  GraspGraphOptions options;
+  options.interpolation = graph.interpolation;
+  options.mapping = graph.mapping;
+  std::vector<std::array<int, 2>> index;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) index.push_back({i, j});
+  g.pairs.resize(index.size());
+  parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
+    const auto [i, j] = index[static_cast<std::size_t>(k)];
+    g.pairs[static_cast<std::size_t>(k)] = j < old_n ? graph.pair(i, j) : decide_pair(checker, problem, g.grasps, i, j, options);
+  });
+  g.parallel = summarise_components(n, g.edges(true, false));
+  g.sequential = summarise_components(n, g.edges(false, true));
+  g.combined = summarise_components(n, g.edges(true, true));
+  return g;
+}
+
 GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps generated,
                              const GraspGraphOptions& options) {
   GraspGraph g;

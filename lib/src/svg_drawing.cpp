@@ -119,7 +119,7 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
 }
 
 std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
-                      const std::string& title) {
+                      const std::string& title, const SceneOverlay& overlay) {
   const auto b = environment.bounds_double();
   const double scale = kCanvas / std::max(b[2] - b[0], b[3] - b[1]);
   const Frame f{b[0], b[3], scale};
@@ -140,6 +140,16 @@ std::string svg_scene(const Problem& problem, const Environment& environment, co
   };
   for (std::size_t k = 0; k < environment.obstacles().size(); ++k)
     polygon(environment.obstacles()[k].vertices(), "#9a9a9a", "obstacle " + std::to_string(k));
+  for (const auto& e : overlay.edges)
+    s << "<line x1=\"" << num(f.x(e[0].x)) << "\" y1=\"" << num(f.y(e[0].y)) << "\" x2=\"" << num(f.x(e[1].x))
+      << "\" y2=\"" << num(f.y(e[1].y)) << "\" stroke=\"#bbbbbb\" stroke-width=\"0.8\"/>\n";
+  for (const Vec2& v : overlay.nodes)
+    s << "<circle cx=\"" << num(f.x(v.x)) << "\" cy=\"" << num(f.y(v.y)) << "\" r=\"2\" fill=\"#555\"/>\n";
+  if (!overlay.path.empty()) {
+    s << "<polyline fill=\"none\" stroke=\"#e6550d\" stroke-width=\"3\" points=\"";
+    for (const Vec2& v : overlay.path) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
+    s << "\"/>\n";
+  }
   for (const SceneBody& body : bodies) {
     const PlacedBody placed = place_body(problem, body.fingers, body.placement);
     polygon(placed.polygon, body.colliding ? "#fcae91" : "#c6dbef", body.label);

@@ -195,6 +195,34 @@ TEST(RoadmapCommand, BuildsEveryMethodOnTheSameNodesWhateverTheThreadCount) {
   EXPECT_EQ(run_regrasp("roadmap --neighbourhood everyone").status, 2);
 }
 
+TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
+  const auto dir = test::scratch("plan");
+  const std::string base = "plan --polygon P1 --environment open --nodes 30 --sd 0.5 --start-grasp 0.05,0.3,0.55,0.8 "
+                           "--goal-grasp 0.06,0.32,0.56,0.82 --start 30,60,0";
+  const auto run = run_regrasp(base + " --goal 170,60,1 --svg " + (dir / "plan.svg").string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  ASSERT_TRUE(j.at("found").get<bool>());
+  const auto& steps = j.at("steps");
+  ASSERT_FALSE(steps.empty());
+  EXPECT_GE(j.at("regrasps").get<int>(), 1);  // the grasps differ
+  // Consecutive steps join: where one ends (a move's "to", a regrasp's "at"), the next begins.
+  auto end_of = [](const nlohmann::json& s) { return s.contains("at") ? s.at("at") : s.at("to"); };
+  auto start_of = [](const nlohmann::json& s) { return s.contains("at") ? s.at("at") : s.at("from"); };
+  EXPECT_EQ(start_of(steps.front()), nlohmann::json({30, 60, 0}));
+  EXPECT_EQ(end_of(steps.back()), nlohmann::json({170, 60, 1}));
+  for (std::size_t k = 1; k < steps.size(); ++k) EXPECT_EQ(start_of(steps[k]), end_of(steps[k - 1])) << k;
+  const std::string svg = test::read_text(dir / "plan.svg");
+  EXPECT_NE(svg.find("path with"), std::string::npos);
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);
+  // A goal inside an obstacle (open's triangle) is refused as invalid input; a missing goal is usage.
+  const auto inside = run_regrasp(base + " --goal 47,35,0");
+  EXPECT_EQ(inside.status, 1);
+  EXPECT_NE(inside.err.find("goal: the body is not collision-free"), std::string::npos) << inside.err;
+  EXPECT_EQ(run_regrasp(base).status, 2);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumbers) {
   const auto dir = test::scratch("reproduce");
   const auto run = run_regrasp("reproduce --runs 1 --grasps 8 --polygons P1 --out " + dir.string());

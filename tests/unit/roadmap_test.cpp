@@ -7,6 +7,7 @@
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/roadmap.hpp"
+#include "regrasp/roadmap_query.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {
@@ -170,6 +171,41 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
   EXPECT_LT(skip.attempts, m.attempts);
   EXPECT_EQ(skip.components.components, m.components.components);
   EXPECT_EQ(skip.attempts + skip.skipped, m.attempts);
+}
+
+// A query around a wall (x = 4 to 6, up to y = 10): the start (0, 0) with grasp A and the goal
+// (10, 0) with grasp B cannot be joined directly, but through two roadmap nodes above the wall:
+// up with A, regrasp to B and over (S), down with B. The steps join up, and the regrasp is there.
+TEST_P(Connections, APlanGoesAroundTheWallAndRegrasps) {
+  const Scene s;
+  const Environment e = s.environment("[[[4, -20], [6, -20], [6, 10], [4, 10]]]");
+  Roadmap map;
+  map.nodes = {{{0, 20, 0}, 0}, {{10, 20, 0}, 1}};
+  RoadmapOptions o;
+  o.connection = Connection::start, o.sd = 0.5;
+  map.edges.push_back({1, 0, true, std::nullopt, Placement{10, 20, 0}});  // as build_roadmap would have made it
+  const RoadmapNode start{{0, 0, 0}, 0}, goal{{10, 0, 0}, 1};
+  const PlanResult plan = plan_path(checker(), s.problem, e, s.graph, map, start, goal, o);
+  ASSERT_TRUE(plan.found);
+  EXPECT_EQ(plan.nodes, (std::vector<int>{-1, 0, 1, -2}));
+  EXPECT_DOUBLE_EQ(plan.length, 50);
+  ASSERT_GE(plan.steps.size(), 3u);
+  EXPECT_EQ(plan.steps.front().from, start.placement);
+  EXPECT_EQ(plan.steps.back().to, goal.placement);
+  int regrasps = 0;
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    if (k > 0) {
+      EXPECT_EQ(plan.steps[k].from, plan.steps[k - 1].to) << k;
+      EXPECT_EQ(plan.steps[k].grasp_from, plan.steps[k - 1].grasp_to) << k;
+    }
+    regrasps += plan.steps[k].kind == PathStep::Kind::regrasp;
+  }
+  EXPECT_EQ(regrasps, 1);
+  EXPECT_EQ(plan.steps.front().grasp_from, 0);
+  EXPECT_EQ(plan.steps.back().grasp_to, 1);
+  // Without the nodes above the wall there is no path; a start inside the wall is refused.
+  EXPECT_FALSE(plan_path(checker(), s.problem, e, s.graph, Roadmap{}, start, goal, o).found);
+  EXPECT_THROW(plan_path(checker(), s.problem, e, s.graph, map, {{5, 0, 0}, 0}, goal, o), InputError);
 }
 
 }  // namespace

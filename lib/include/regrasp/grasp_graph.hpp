@@ -57,4 +57,10 @@ struct GraspGraph {
 GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps grasps,
                              const GraspGraphOptions& options);
 
+/// The graph with `extra` grasps appended as vertices n, n+1, … (a query's start and goal): the
+/// pairs among the existing grasps are copied, those with a new grasp decided by `checker` with
+/// the graph's interpolation and mapping.
+GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, const GraspGraph& graph,
+                              const std::vector<Grasp>& extra, int threads = 1);
+
 }  // namespace regrasp

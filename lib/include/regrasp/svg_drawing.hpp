@@ -31,8 +31,15 @@ struct SceneBody {
   std::string label;       ///< a tooltip
 };
 
+/// Lines over a scene: a roadmap's edges (thin), its nodes (dots), a path (thick).
+struct SceneOverlay {
+  std::vector<std::array<Vec2, 2>> edges;
+  std::vector<Vec2> nodes;
+  std::vector<Vec2> path;
+};
+
 /// The workspace (rectangle, obstacles) with bodies in it, as a self-contained SVG (y up).
 std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
-                      const std::string& title);
+                      const std::string& title, const SceneOverlay& overlay = {});
 
 }  // namespace regrasp
