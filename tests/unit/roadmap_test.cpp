@@ -208,5 +208,51 @@ TEST_P(Connections, APlanGoesAroundTheWallAndRegrasps) {
   EXPECT_THROW(plan_path(checker(), s.problem, e, s.graph, map, {{5, 0, 0}, 0}, goal, o), InputError);
 }
 
+// C's intermediate grasps are not S's: grasp B moves only finger 1, from the right edge's middle
+// up and round the corner (2, 2) to the top edge at x = 1.5 (relative to the placement point:
+// from (5/4, 0) over (1 + cos φ / 4, 1 + sin φ / 4) to (1/2, 5/4); 1.89 of travel, the corner
+// between 1 and 1.39). Moving right by 1 from (0, 0) while regrasping in parallel (C), finger 1
+// is at the corner at t ≈ 0.63, at about (1.81, 1.18), and meets a triangle pointing at
+// (1.82, 1.32); regrasping first and moving with B (S), finger 1 travels along y = 5/4 and stops
+// at (1.5, 1.25), 0.33 from it.
+TEST_P(Connections, ContinuousCollidesWhereStartDoesNot) {
+  Scene s;
+  const double arc = s.problem.radius * std::numbers::pi / 2;
+  s.graph.grasps[1] = s.graph.grasps[0];
+  s.graph.grasps[1][1] = FingerParameter::make(test::at_length(s.problem, 4 + 2 * arc + 0.5), "top");
+  const Environment e = s.environment("[[[1.82, 1.32], [2.3, 1.4], [1.9, 1.8]]]");
+  const RoadmapNode a{{0, 0, 0}, 0}, b{{1, 0, 0}, 1};
+  EXPECT_EQ(connect(s, e, a, b, Connection::start), ConnectionOutcome::connected);
+  EXPECT_EQ(connect(s, e, a, b, Connection::continuous), ConnectionOutcome::collision);
+  // With M_s finger 1 moves in one quarter of t, which the order chooses: moving second it
+  // reaches the corner at x ≈ 0.4 and passes 0.28 from the triangle, so C connects.
+  EXPECT_EQ(connect(s, e, a, b, Connection::start, Method::sequential), ConnectionOutcome::connected);
+  EXPECT_EQ(connect(s, e, a, b, Connection::continuous, Method::sequential), ConnectionOutcome::connected);
+}
+
+// M connects where S, E and C all fail, with the corner-passing grasp B above. Down from
+// (10, 10) with A to (10, 0) with B: a wedge over the corner (11, 11) blocks the regrasp at the
+// start (S); a wedge pointing at (11.3, 5) meets A's finger 1, which descends along x = 11.25, at
+// y ≈ 5.2 (E); regrasping while moving (C) brings finger 1 round the corner at t ≈ 0.63, into the
+// same wedge. M stops at the first blocked sample (y = 5.2), steps back to y = 5.3, regrasps
+// there (finger 1 leaves upwards, 0.28 from the wedge) and moves on with B, whose fingers pass
+// the wedge 0.8 away.
+TEST_P(Connections, MidwayConnectsWhereStartEndAndContinuousFail) {
+  Scene s;
+  const double arc = s.problem.radius * std::numbers::pi / 2;
+  s.graph.grasps[1] = s.graph.grasps[0];
+  s.graph.grasps[1][1] = FingerParameter::make(test::at_length(s.problem, 4 + 2 * arc + 0.5), "top");
+  const Environment e = s.environment(
+      "[[[11.3, 11.3], [11.9, 11.5], [11.5, 11.9]], [[11.3, 5], [11.9, 4.6], [11.9, 5.4]]]");
+  const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
+  EXPECT_EQ(connect(s, e, top, bottom, Connection::start), ConnectionOutcome::collision);
+  EXPECT_EQ(connect(s, e, top, bottom, Connection::end), ConnectionOutcome::collision);
+  EXPECT_EQ(connect(s, e, top, bottom, Connection::continuous), ConnectionOutcome::collision);
+  RoadmapEdge edge;
+  EXPECT_EQ(connect(s, e, top, bottom, Connection::midway, Method::parallel, &edge), ConnectionOutcome::connected);
+  ASSERT_TRUE(edge.regrasp_at);
+  EXPECT_NEAR(edge.regrasp_at->y, 5.3, 1e-9);
+}
+
 }  // namespace
 }  // namespace regrasp
