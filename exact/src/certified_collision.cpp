@@ -119,9 +119,11 @@ BodyGeometry<PrecisionBall> placed_body(const Problem& problem, const CertifiedB
 
 CollisionAnswer ExactChecker::check_body(const Problem& problem, const Environment& environment,
                                          const Placement& placement, const std::array<double, 4>& fingers) const {
-  for (int i = 0; i < 4; ++i) (void)FingerParameter::make(fingers[i], "fingers");  // in [0, 1), or InputError
+  // A parameter outside [0, 1) gets FingerParameter's message (InputError); the rest go on.
+  for (double f : fingers)
+    if (!(f >= 0 && f < 1)) (void)FingerParameter::make(f, "fingers");
   const auto g = geometry(problem);
-  const RationalPoint mean = vertex_mean(problem.polygon);
+  const RationalPoint& mean = vertex_mean(problem.polygon);
   {
     // Arb's enclosures are taken to doubles before the rounding mode changes.
     Ball sn, cs;

@@ -56,8 +56,7 @@ int draw_command(int argc, char** argv) {
     std::vector<SceneBody> bodies;
     std::string title = (*vm)["environment"].as<std::string>();
     if (request.grasp) {
-      std::array<double, 4> fingers{};
-      for (int i = 0; i < 4; ++i) fingers[i] = (*request.grasp)[i].value;
+      const std::array<double, 4> fingers = parameter_values(*request.grasp);
       const CollisionAnswer c = exact::ExactChecker().check_body(problem, environment, at, fingers);
       std::string answer = c.verdict == Verdict::valid     ? "collision-free"
                            : c.verdict == Verdict::invalid ? "collides with " +

@@ -16,7 +16,7 @@ namespace {
 
 nlohmann::json placement_json(const Placement& p) { return {p.x, p.y, p.theta}; }
 
-nlohmann::json grasp_values(const Grasp& g) { return {g[0].value, g[1].value, g[2].value, g[3].value}; }
+nlohmann::json grasp_values(const Grasp& g) { return parameter_values(g); }
 
 }  // namespace
 
@@ -108,10 +108,7 @@ int plan_command(int argc, char** argv) {
       overlay.edges.push_back({Vec2{map.nodes[e.a].placement.x, map.nodes[e.a].placement.y},
                                Vec2{map.nodes[e.b].placement.x, map.nodes[e.b].placement.y}});
     std::vector<SceneBody> bodies;
-    auto values = [&](int g) {
-      const Grasp& gr = extended.grasps[static_cast<std::size_t>(g)];
-      return std::array<double, 4>{gr[0].value, gr[1].value, gr[2].value, gr[3].value};
-    };
+    auto values = [&](int g) { return parameter_values(extended.grasps[static_cast<std::size_t>(g)]); };
     bodies.push_back({start, values(n), false, "start"});
     if (plan.found) {
       overlay.path.push_back({start.x, start.y});

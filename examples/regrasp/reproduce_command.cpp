@@ -97,14 +97,6 @@ std::string per(std::int64_t n, std::int64_t valid) {
   return valid ? fixed(static_cast<double>(n) / static_cast<double>(valid)) : std::string("-");
 }
 
-struct Figures {
-  double mean, min, max;
-};
-Figures largest(const std::vector<GraphFigures>& runs) {
-  Figures f{mean_largest(runs), 1e300, -1e300};
-  for (const auto& g : runs) f.min = std::min(f.min, double(g.largest)), f.max = std::max(f.max, double(g.largest));
-  return f;
-}
 
 std::string holds(bool yes) { return yes ? "**holds**" : "**does not hold**"; }
 
@@ -343,7 +335,7 @@ int reproduce_command(int argc, char** argv) {
       for (std::size_t r = 0; r < kRadiusFactors.size(); ++r) {
         row.push_back(thesis_cell(th, 2 + 3 * r));
         for (const auto* runs_of : {&x.at(p, r, m, kComponentOverlap).sampled_runs, &x.at(p, r, m, 0).exact_runs}) {
-          const Figures f = largest(*runs_of);
+          const LargestFigures f = largest_figures(*runs_of);
           row.insert(row.end(), {fixed(f.mean), fixed(f.min, 0), fixed(f.max, 0)});
         }
       }

@@ -107,11 +107,14 @@ struct MethodOutcome {
   Verdict exact = Verdict::invalid;
   std::uint32_t exact_orders = 0;
   std::int64_t exact_ns = 0;
-  std::vector<Verdict> sampled;            // per overlap
-  std::vector<std::uint32_t> sampled_orders;
-  std::vector<std::int64_t> sampled_ns;
-  std::vector<std::int64_t> order_false_accepts, order_degenerate;
-  std::vector<std::vector<MissedInterval>> missed;
+  struct AtOverlap {
+    Verdict sampled = Verdict::invalid;
+    std::uint32_t sampled_orders = 0;
+    std::int64_t sampled_ns = 0;
+    std::int64_t order_false_accepts = 0, order_degenerate = 0;
+    std::vector<MissedInterval> missed;
+  };
+  std::vector<AtOverlap> at;  // per overlap
 };
 
 struct PairOutcome {
@@ -133,14 +136,11 @@ MethodOutcome decide_parallel(const Backends& b, const Problem& problem, const R
   for (std::size_t o = 0; o < overlaps.size(); ++o) {
     const Stopwatch c(timing);
     const Verdict v = b.sampled[o].check_parallel(problem, motion).verdict;
-    out.sampled_ns.push_back(c.ns());
-    out.sampled.push_back(v);
-    out.sampled_orders.push_back(0);
-    out.order_false_accepts.push_back(0);
-    out.order_degenerate.push_back(0);
-    out.missed.emplace_back();
+    auto& here = out.at.emplace_back();
+    here.sampled_ns = c.ns();
+    here.sampled = v;
     if (v == Verdict::valid && exact.verdict == Verdict::invalid)
-      out.missed.back().push_back(
+      here.missed.push_back(
           missed_interval(b.sampled[o], problem, parallel_stage(motion), exact.witness->t, overlaps[o]));
   }
   return out;
@@ -160,25 +160,23 @@ MethodOutcome decide_sequential(const Backends& b, const Problem& problem, const
   for (std::size_t o = 0; o < overlaps.size(); ++o) {
     const Stopwatch c(timing);
     const SequentialAnswer s = b.sampled[o].check_all_orders(problem, motion);
-    out.sampled_ns.push_back(c.ns());
-    out.sampled.push_back(s.verdict);
+    auto& here = out.at.emplace_back();
+    here.sampled_ns = c.ns();
+    here.sampled = s.verdict;
     const std::uint32_t mask = order_mask(s.valid_orders);
-    out.sampled_orders.push_back(mask);
-    out.order_false_accepts.push_back(0);
-    out.order_degenerate.push_back(0);
-    out.missed.emplace_back();
+    here.sampled_orders = mask;
     for (int rank = 0; rank < 24; ++rank) {
       if (!(mask >> rank & 1u) || (out.exact_orders >> rank & 1u)) continue;
       const Order order = order_of_rank(rank);
       if (!rejected[rank]) rejected[rank] = b.exact.check_sequential(problem, motion, order);
       const RegraspAnswer& e = *rejected[rank];
       if (e.verdict == Verdict::degenerate) {
-        ++out.order_degenerate.back();
+        ++here.order_degenerate;
         continue;
       }
-      ++out.order_false_accepts.back();
+      ++here.order_false_accepts;
       const Stage stage = sequential_stages(motion, order)[static_cast<std::size_t>(e.witness->stage)];
-      out.missed.back().push_back(missed_interval(b.sampled[o], problem, stage, e.witness->t, overlaps[o]));
+      here.missed.push_back(missed_interval(b.sampled[o], problem, stage, e.witness->t, overlaps[o]));
     }
   }
   return out;
@@ -192,35 +190,17 @@ struct PairedGrasps {
   std::int64_t sampled_valid = 0, disagreements = 0;
 };
 
-void classify(RejectionCounts& c, const GraspAnswer& a) {
-  ++c.attempts;
-  if (a.verdict == Verdict::valid) return;
-  if (a.verdict == Verdict::degenerate)
-    ++c.undecided;
-  else if (!a.form_closure && !a.feasible)
-    ++c.both;
-  else if (!a.form_closure)
-    ++c.form_closure;
-  else
-    ++c.distance;
-}
-
 PairedGrasps paired_grasps(const Backends& b, const Problem& problem, int count, Rng& rng, std::int64_t max_attempts) {
   PairedGrasps out;
-  while (static_cast<int>(out.grasps.size()) < count) {
-    if (out.exact.attempts >= max_attempts)
-      throw InputError("grasps: only " + std::to_string(out.grasps.size()) + " of " + std::to_string(count) +
-                       " valid grasps found in " + std::to_string(max_attempts) +
-                       " random draws; is the radius too large for this polygon?");
-    Grasp g = random_grasp(rng);
-    const GraspAnswer e = b.exact.check_grasp(problem, g);
-    const GraspAnswer s = b.sampled.front().check_grasp(problem, g);
-    classify(out.exact, e);
-    classify(out.sampled, s);
-    out.sampled_valid += s.verdict == Verdict::valid;
-    out.disagreements += e.verdict != s.verdict;
-    if (e.verdict == Verdict::valid) out.grasps.push_back(std::move(g));
-  }
+  GeneratedGrasps drawn = generate_valid_grasps(b.exact, problem, count, rng, max_attempts,
+                                                [&](const Grasp& g, const GraspAnswer& e) {
+                                                  const GraspAnswer s = b.sampled.front().check_grasp(problem, g);
+                                                  count_draw(out.sampled, s);
+                                                  out.sampled_valid += s.verdict == Verdict::valid;
+                                                  out.disagreements += e.verdict != s.verdict;
+                                                });
+  out.grasps = std::move(drawn.grasps);
+  out.exact = drawn.counts;
   return out;
 }
 
@@ -289,9 +269,7 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
   result.grasp_disagreements = drawn.disagreements;
 
   const int n = static_cast<int>(drawn.grasps.size());
-  std::vector<std::array<int, 2>> index;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) index.push_back({i, j});
+  const std::vector<std::array<int, 2>> index = grasp_pairs(n);
   std::vector<PairOutcome> outcomes(index.size());
   parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
     const Grasp& a = drawn.grasps[static_cast<std::size_t>(index[k][0])];
@@ -334,7 +312,8 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
         for (int m = 0; m < 2; ++m) {
           const MethodOutcome& d = pair[m];
           DecisionTally& t = by_method[m][o];
-          const bool sv = d.sampled[o] == Verdict::valid, ev = d.exact == Verdict::valid;
+          const auto& here = d.at[o];
+          const bool sv = here.sampled == Verdict::valid, ev = d.exact == Verdict::valid;
           ++t.pairs;
           t.sampled_valid += sv;
           t.exact_valid += ev;
@@ -344,16 +323,16 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
             ++t.false_accepts;
           else if (!sv && ev)
             ++t.false_rejects;
-          t.order_false_accepts += d.order_false_accepts[o];
-          t.order_degenerate += d.order_degenerate[o];
-          t.order_false_rejects += std::popcount(d.exact_orders & ~d.sampled_orders[o]);
-          for (const auto& mi : d.missed[o]) add_missed(t, mi);
-          t.sampled_ns += d.sampled_ns[o];
+          t.order_false_accepts += here.order_false_accepts;
+          t.order_degenerate += here.order_degenerate;
+          t.order_false_rejects += std::popcount(d.exact_orders & ~here.sampled_orders);
+          for (const auto& mi : here.missed) add_missed(t, mi);
+          t.sampled_ns += here.sampled_ns;
           t.exact_ns += d.exact_ns;
           if (sv) sampled_edges[m][o].push_back(index[k]);
         }
         ++by_method[2][o].pairs;
-        if (pair[0].sampled[o] == Verdict::valid || pair[1].sampled[o] == Verdict::valid)
+        if (pair[0].at[o].sampled == Verdict::valid || pair[1].at[o].sampled == Verdict::valid)
           sampled_edges[2][o].push_back(index[k]);
       }
     }

@@ -42,11 +42,10 @@ double per_decision_us(std::int64_t ns, std::int64_t decisions) {
 
 std::string overlap_text(double o) { return significant(o, 6); }
 
-struct Figures {
-  double mean = 0, min = 0, max = 0;
-};
-Figures largest_figures(const std::vector<GraphFigures>& runs) {
-  Figures f{0, 1e300, -1e300};
+}  // namespace
+
+LargestFigures largest_figures(const std::vector<GraphFigures>& runs) {
+  LargestFigures f{0, 1e300, -1e300};
   for (const auto& r : runs) {
     f.mean += static_cast<double>(r.largest);
     f.min = std::min(f.min, static_cast<double>(r.largest));
@@ -56,6 +55,8 @@ Figures largest_figures(const std::vector<GraphFigures>& runs) {
   f.mean /= static_cast<double>(runs.size());
   return f;
 }
+
+namespace {
 
 double mean_components(const std::vector<GraphFigures>& runs) {
   double s = 0;
@@ -245,7 +246,7 @@ struct Writer {
                  "largest_exact_min", "largest_exact_max", "components_sampled", "components_exact"});
     for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
       const ConfigSummary& c = at(p, r, i, m, o);
-      const Figures ls = largest_figures(c.sampled_runs), le = largest_figures(c.exact_runs);
+      const LargestFigures ls = largest_figures(c.sampled_runs), le = largest_figures(c.exact_runs);
       t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), kMethodNames[m],
              std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]),
              std::to_string(c.sampled_runs.size()), fixed(mean_edges(c.sampled_runs)), fixed(mean_edges(c.exact_runs)),

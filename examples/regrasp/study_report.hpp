@@ -48,6 +48,12 @@ StudySummary summarise(const StudyData& data);
 /// report.md, false_accepts.svg, and with timing timing.csv and time_per_decision.svg.
 std::vector<std::pair<std::string, std::string>> study_files(const StudyData& data);
 
+/// The largest component over runs: mean, smallest, largest (zeros for no runs).
+struct LargestFigures {
+  double mean = 0, min = 0, max = 0;
+};
+LargestFigures largest_figures(const std::vector<GraphFigures>& runs);
+
 /// The mean of one figure over runs.
 double mean_edges(const std::vector<GraphFigures>& runs);
 double mean_largest(const std::vector<GraphFigures>& runs);

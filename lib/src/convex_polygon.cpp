@@ -26,6 +26,7 @@ ConvexPolygon::ConvexPolygon(ConvexPolygon&& o) noexcept
       approx_(std::move(o.approx_)),
       squared_diameter_(std::move(o.squared_diameter_)),
       diameter_(o.diameter_),
+      vertex_mean_(std::move(o.vertex_mean_)),
       identity_(std::exchange(o.identity_, 0)) {}
 
 ConvexPolygon& ConvexPolygon::operator=(ConvexPolygon&& o) noexcept {
@@ -33,6 +34,7 @@ ConvexPolygon& ConvexPolygon::operator=(ConvexPolygon&& o) noexcept {
   approx_ = std::move(o.approx_);
   squared_diameter_ = std::move(o.squared_diameter_);
   diameter_ = o.diameter_;
+  vertex_mean_ = std::move(o.vertex_mean_);
   identity_ = std::exchange(o.identity_, 0);
   return *this;
 }
@@ -90,6 +92,9 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
       if (d2 > squared_diameter_) squared_diameter_ = d2;
     }
   diameter_ = sqrt_to_double(squared_diameter_);
+  for (const auto& v : exact_) vertex_mean_.x += v.x, vertex_mean_.y += v.y;
+  vertex_mean_.x /= static_cast<long>(n);
+  vertex_mean_.y /= static_cast<long>(n);
   // Identities start at 1 (0 means none) and are never reused.
   static std::atomic<std::uint64_t> next_identity{1};
   identity_ = next_identity.fetch_add(1, std::memory_order_relaxed);

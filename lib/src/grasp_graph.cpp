@@ -30,6 +30,13 @@ ComponentSummary summarise_components(int vertices, const std::vector<std::array
   return out;
 }
 
+std::vector<std::array<int, 2>> grasp_pairs(int n) {
+  std::vector<std::array<int, 2>> out;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) out.push_back({i, j});
+  return out;
+}
+
 const GraspPair& GraspGraph::pair(int i, int j) const {
   if (i > j) std::swap(i, j);
   const std::int64_t n = static_cast<std::int64_t>(grasps.size());
@@ -74,9 +81,7 @@ GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, co
   GraspGraphOptions options;
   options.interpolation = graph.interpolation;
   options.mapping = graph.mapping;
-  std::vector<std::array<int, 2>> index;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) index.push_back({i, j});
+  const std::vector<std::array<int, 2>> index = grasp_pairs(n);
   g.pairs.resize(index.size());
   parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
     const auto [i, j] = index[static_cast<std::size_t>(k)];
@@ -96,9 +101,7 @@ GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, Gen
   g.interpolation = options.interpolation;
   g.mapping = options.mapping;
   const int n = static_cast<int>(g.grasps.size());
-  std::vector<std::array<int, 2>> index;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) index.push_back({i, j});
+  const std::vector<std::array<int, 2>> index = grasp_pairs(n);
   g.pairs.resize(index.size());
 
   // A checker may refuse a pair (InputError, e.g. too many samples): parallel_for stops every

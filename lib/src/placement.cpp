@@ -5,12 +5,7 @@
 
 namespace regrasp {
 
-RationalPoint vertex_mean(const ConvexPolygon& polygon) {
-  Rational x = 0, y = 0;
-  for (const auto& v : polygon.exact_vertices()) x += v.x, y += v.y;
-  const Rational n(static_cast<long>(polygon.size()));
-  return {Rational(x / n), Rational(y / n)};
-}
+const RationalPoint& vertex_mean(const ConvexPolygon& polygon) { return polygon.vertex_mean(); }
 
 namespace {
 
@@ -35,7 +30,7 @@ Placement interpolate(const Placement& a, const Placement& b, double t, Rotation
 }
 
 PlacedBody place_body(const Problem& problem, const std::array<double, 4>& fingers, const Placement& placement) {
-  const RationalPoint mean = vertex_mean(problem.polygon);
+  const RationalPoint& mean = vertex_mean(problem.polygon);
   const Vec2 c{to_double(mean.x), to_double(mean.y)};
   const double cs = std::cos(placement.theta), sn = std::sin(placement.theta);
   auto place = [&](Vec2 p) {

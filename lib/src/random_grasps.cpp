@@ -16,8 +16,22 @@ Grasp random_grasp(Rng& rng) {
   return g;
 }
 
+void count_draw(RejectionCounts& c, const GraspAnswer& a) {
+  ++c.attempts;
+  if (a.verdict == Verdict::valid) return;
+  if (a.verdict == Verdict::degenerate)
+    ++c.undecided;
+  else if (!a.form_closure && !a.feasible)
+    ++c.both;
+  else if (!a.form_closure)
+    ++c.form_closure;
+  else
+    ++c.distance;
+}
+
 GeneratedGrasps generate_valid_grasps(const Checker& checker, const Problem& problem, int count, Rng& rng,
-                                      std::int64_t max_attempts) {
+                                      std::int64_t max_attempts,
+                                      const std::function<void(const Grasp&, const GraspAnswer&)>& observe) {
   GeneratedGrasps out;
   out.grasps.reserve(static_cast<std::size_t>(std::max(count, 0)));
   while (static_cast<int>(out.grasps.size()) < count) {
@@ -26,18 +40,10 @@ GeneratedGrasps generate_valid_grasps(const Checker& checker, const Problem& pro
                        " valid grasps found in " + std::to_string(max_attempts) +
                        " random draws; is the radius too large for this polygon?");
     Grasp g = random_grasp(rng);
-    ++out.counts.attempts;
     const GraspAnswer a = checker.check_grasp(problem, g);
-    if (a.verdict == Verdict::valid)
-      out.grasps.push_back(std::move(g));
-    else if (a.verdict == Verdict::degenerate)
-      ++out.counts.undecided;
-    else if (!a.form_closure && !a.feasible)
-      ++out.counts.both;
-    else if (!a.form_closure)
-      ++out.counts.form_closure;
-    else
-      ++out.counts.distance;
+    count_draw(out.counts, a);
+    if (observe) observe(g, a);
+    if (a.verdict == Verdict::valid) out.grasps.push_back(std::move(g));
   }
   return out;
 }

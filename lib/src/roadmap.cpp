@@ -29,8 +29,6 @@ Connection parse_connection(std::string_view text, std::string_view what) {
 
 namespace {
 
-std::array<double, 4> fingers_of(const Grasp& g) { return {g[0].value, g[1].value, g[2].value, g[3].value}; }
-
 // A motion's answer as a connection's: free, a certain collision, or an undecided sample.
 ConnectionOutcome outcome_of(Verdict v) {
   return v == Verdict::valid ? ConnectionOutcome::connected
@@ -49,7 +47,7 @@ ConnectionOutcome connect_nodes(const Checker& checker, const Problem& problem, 
   const Placement& p2 = to.placement;
   RoadmapEdge made;
   auto move = [&](const Placement& a, const Placement& b, const Grasp& g) {
-    return check_move(checker, problem, environment, a, b, fingers_of(g), options.sd, options.rotation);
+    return check_move(checker, problem, environment, a, b, parameter_values(g), options.sd, options.rotation);
   };
   auto done = [&](ConnectionOutcome o) {
     if (o == ConnectionOutcome::connected && edge) *edge = made;
@@ -158,7 +156,7 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
   for (int i = 0; i < options.nodes; ++i) {
     RoadmapNode node;
     node.grasp = static_cast<int>(rng.uniform01() * static_cast<double>(graph.grasps.size()));
-    const auto f = fingers_of(graph.grasps[static_cast<std::size_t>(node.grasp)]);
+    const auto f = parameter_values(graph.grasps[static_cast<std::size_t>(node.grasp)]);
     for (std::int64_t draws = 0;; ++draws) {
       if (draws >= options.max_placement_draws)
         throw InputError("roadmap: no collision-free placement for node " + std::to_string(i) + " in " +

@@ -20,8 +20,6 @@ std::string_view to_string(PathStep::Kind k) {
 
 namespace {
 
-std::array<double, 4> fingers_of(const Grasp& g) { return {g[0].value, g[1].value, g[2].value, g[3].value}; }
-
 // The steps of an edge made from node a (placement pa, grasp ga) to node b, in that direction.
 std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, const RoadmapNode& b,
                                  const RoadmapOptions& options) {
@@ -70,7 +68,7 @@ PlanResult plan_path(const Checker& checker, const Problem& problem, const Envir
     if (node->grasp < 0 || node->grasp >= static_cast<int>(graph.grasps.size()))
       throw InputError(std::string(what) + ": its grasp is not in the grasp graph");
     const CollisionAnswer c =
-        checker.check_body(problem, environment, node->placement, fingers_of(graph.grasps[static_cast<std::size_t>(node->grasp)]));
+        checker.check_body(problem, environment, node->placement, parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
     if (c.verdict != Verdict::valid)
       throw InputError(std::string(what) + ": the body is not collision-free there (" +
                        (c.verdict == Verdict::degenerate ? std::string("undecided")

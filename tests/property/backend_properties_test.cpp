@@ -74,7 +74,6 @@ void assert_same_verdict(const RegraspAnswer& a, const RegraspAnswer& b) {
   RC_ASSERT(a.verdict == b.verdict);
 }
 
-std::array<double, 4> values(const Grasp& g) { return {g[0].value, g[1].value, g[2].value, g[3].value}; }
 
 std::array<double, 4> state_at(const Stage& stage, double t) {
   return {stage.parameter(0, t), stage.parameter(1, t), stage.parameter(2, t), stage.parameter(3, t)};
@@ -86,7 +85,7 @@ RC_GTEST_PROP(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand, ()
   const Problem p = c.problem();
   const Grasp g = *test::grasps();
   const GraspAnswer e = exact_backend().check_grasp(p, g);
-  const DoubleState d = double_state(p, values(g));
+  const DoubleState d = double_state(p, parameter_values(g));
   RC_TAG(c.kind);
   if (e.verdict == Verdict::degenerate) {
     RC_TAG("exact degenerate");
@@ -513,7 +512,7 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderStartingTheVertex
   const GraspAnswer a = exact_backend().check_grasp(p, g), b = exact_backend().check_grasp(q, h);
   RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
   if (a.verdict == b.verdict || a.verdict == Verdict::degenerate || b.verdict == Verdict::degenerate) return;
-  RC_ASSERT(double_state(p, values(g)).in_band);
+  RC_ASSERT(double_state(p, parameter_values(g)).in_band);
   RC_TAG("differs inside the band");
 }
 
@@ -613,7 +612,7 @@ RC_GTEST_PROP(BackendProperties, CollisionVerdictsAgreeAwayFromTouching, ()) {
   }
   const Placement at{mx + size * between(-3.6, 3.6), my + size * between(-3.6, 3.6),
                      between(0.0, 2 * std::numbers::pi)};
-  const std::array<double, 4> f = values(*test::grasps());
+  const std::array<double, 4> f = parameter_values(*test::grasps());
   const CollisionAnswer e = exact_backend().check_body(p, *env, at, f);
   const CollisionAnswer d = double_body_collision(p, *env, at, f);
   RC_TAG(c.kind);

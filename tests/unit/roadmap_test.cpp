@@ -36,6 +36,13 @@ struct Scene {
     while (std::next_permutation(o.begin(), o.end()));
     graph.pairs.push_back(p);
   }
+  // Grasp B becomes A with finger 1 moved from the right edge's middle round the corner (2, 2)
+  // to the top edge at x = 1.5.
+  void take_finger_1_round_the_corner() {
+    const double arc = problem.radius * std::numbers::pi / 2;
+    graph.grasps[1] = graph.grasps[0];
+    graph.grasps[1][1] = FingerParameter::make(test::at_length(problem, 4 + 2 * arc + 0.5), "top");
+  }
   Environment environment(const std::string& obstacles) const {
     return environment_from_json(
         nlohmann::json::parse(R"({"bounds": [[-20, -20], [40, 40]], "obstacles": )" + obstacles + "}"), "scene");
@@ -102,10 +109,7 @@ TEST_P(Connections, MidwayRegraspsWhereTheMoveIsBlocked) {
   const Environment e = s.environment(
       "[[[9.9, -5], [10.1, -5], [10.1, -1.42], [9.9, -1.42]], [[9.75, 11.45], [10, 12.5], [9.5, 12.5]]]");
   const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
-  EXPECT_EQ(checker().check_body(s.problem, e, top.placement, {s.graph.grasps[0][0].value, s.graph.grasps[0][1].value,
-                                                              s.graph.grasps[0][2].value, s.graph.grasps[0][3].value})
-                .verdict,
-            Verdict::valid);
+  EXPECT_EQ(checker().check_body(s.problem, e, top.placement, parameter_values(s.graph.grasps[0])).verdict, Verdict::valid);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::start), ConnectionOutcome::collision);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::end), ConnectionOutcome::collision);
   RoadmapEdge edge;
@@ -159,9 +163,7 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
     }
   }
   for (const auto& n : m.nodes) {
-    const Grasp& gr = g.grasps[n.grasp];
-    EXPECT_EQ(checker.check_body(p, e, n.placement, {gr[0].value, gr[1].value, gr[2].value, gr[3].value}).verdict,
-              Verdict::valid);
+    EXPECT_EQ(checker.check_body(p, e, n.placement, parameter_values(g.grasps[n.grasp])).verdict, Verdict::valid);
   }
   // Skipping nodes already connected tries fewer pairs; since each connection's outcome does not
   // depend on the roadmap, the components come out the same.
@@ -217,9 +219,7 @@ TEST_P(Connections, APlanGoesAroundTheWallAndRegrasps) {
 // at (1.5, 1.25), 0.33 from it.
 TEST_P(Connections, ContinuousCollidesWhereStartDoesNot) {
   Scene s;
-  const double arc = s.problem.radius * std::numbers::pi / 2;
-  s.graph.grasps[1] = s.graph.grasps[0];
-  s.graph.grasps[1][1] = FingerParameter::make(test::at_length(s.problem, 4 + 2 * arc + 0.5), "top");
+  s.take_finger_1_round_the_corner();
   const Environment e = s.environment("[[[1.82, 1.32], [2.3, 1.4], [1.9, 1.8]]]");
   const RoadmapNode a{{0, 0, 0}, 0}, b{{1, 0, 0}, 1};
   EXPECT_EQ(connect(s, e, a, b, Connection::start), ConnectionOutcome::connected);
@@ -239,9 +239,7 @@ TEST_P(Connections, ContinuousCollidesWhereStartDoesNot) {
 // the wedge 0.8 away.
 TEST_P(Connections, MidwayConnectsWhereStartEndAndContinuousFail) {
   Scene s;
-  const double arc = s.problem.radius * std::numbers::pi / 2;
-  s.graph.grasps[1] = s.graph.grasps[0];
-  s.graph.grasps[1][1] = FingerParameter::make(test::at_length(s.problem, 4 + 2 * arc + 0.5), "top");
+  s.take_finger_1_round_the_corner();
   const Environment e = s.environment(
       "[[[11.3, 11.3], [11.9, 11.5], [11.5, 11.9]], [[11.3, 5], [11.9, 4.6], [11.9, 5.4]]]");
   const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};

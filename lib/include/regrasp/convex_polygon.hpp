@@ -45,12 +45,15 @@ class ConvexPolygon {
   const Rational& squared_diameter() const { return squared_diameter_; }
   /// The diameter d_P, the double nearest to it.
   double diameter() const { return diameter_; }
+  /// The mean of the vertices, exactly (the point placements turn about, MODEL §10).
+  const RationalPoint& vertex_mean() const { return vertex_mean_; }
 
  private:
   std::vector<RationalPoint> exact_;
   std::vector<Vec2> approx_;
   Rational squared_diameter_;
   double diameter_ = 0;
+  RationalPoint vertex_mean_;
   std::uint64_t identity_ = 0;
 };
 

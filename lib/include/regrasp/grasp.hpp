@@ -21,6 +21,9 @@ struct FingerParameter {
 /// Four finger parameters; finger i is the i-th entry.
 using Grasp = std::array<FingerParameter, 4>;
 
+/// The four parameters' doubles (what the collision question and the samplers take).
+inline std::array<double, 4> parameter_values(const Grasp& g) { return {g[0].value, g[1].value, g[2].value, g[3].value}; }
+
 /// The order in which the fingers of a sequential regrasp move (a permutation of 0–3).
 using Order = std::array<int, 4>;
 

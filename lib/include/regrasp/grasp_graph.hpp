@@ -26,6 +26,9 @@ struct ComponentSummary {
   std::vector<std::int64_t> sizes;
 };
 
+/// Every pair (i, j), i < j < n, ordered by i then j: the order of a grasp graph's pairs.
+std::vector<std::array<int, 2>> grasp_pairs(int n);
+
 /// Connected components of a graph on `vertices` vertices with the given edges (union–find).
 ComponentSummary summarise_components(int vertices, const std::vector<std::array<int, 2>>& edges);
 

@@ -16,7 +16,7 @@ struct Placement {
 };
 
 /// The mean of the polygon's vertices, exactly: the point placements turn about.
-RationalPoint vertex_mean(const ConvexPolygon& polygon);
+const RationalPoint& vertex_mean(const ConvexPolygon& polygon);
 
 /// How placements are interpolated (MODEL §10): θ directly (the thesis), or the shorter way
 /// round (an option; the distance then uses the wrapped difference too).

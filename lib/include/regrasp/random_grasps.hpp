@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "regrasp/checker.hpp"
@@ -26,9 +27,14 @@ struct GeneratedGrasps {
 /// A random grasp: four independent uniform parameters, sorted ascending (canonical labels).
 Grasp random_grasp(Rng& rng);
 
+/// Counts one draw answered `a`: an attempt, and its rejection class unless it is valid.
+void count_draw(RejectionCounts& counts, const GraspAnswer& a);
+
 /// Draws until `count` grasps are valid for `checker`. Throws InputError when `max_attempts`
-/// draws do not give them (a polygon and radius where valid grasps are that rare).
+/// draws do not give them (a polygon and radius where valid grasps are that rare). `observe`,
+/// if given, sees every draw and its answer (a study classifies it by a second backend too).
 GeneratedGrasps generate_valid_grasps(const Checker& checker, const Problem& problem, int count, Rng& rng,
-                                      std::int64_t max_attempts);
+                                      std::int64_t max_attempts,
+                                      const std::function<void(const Grasp&, const GraspAnswer&)>& observe = {});
 
 }  // namespace regrasp
