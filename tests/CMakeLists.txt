@@ -23,6 +23,7 @@ add_executable(regrasp_unit_tests
   unit/interval_filter_test.cpp
   unit/json_format_test.cpp
   unit/motion_collision_test.cpp
+  unit/narrow_passage_test.cpp
   unit/offset_boundary_test.cpp
   unit/piece_rules_test.cpp
   unit/random_polygon_test.cpp

@@ -25,14 +25,15 @@ int plan_command(int argc, char** argv) {
   add_problem_options(options);
   add_backend_options(options);
   add_graph_options(options);
-  add_roadmap_options(options, "narrow_passage");
+  add_roadmap_options(options, "narrow_passage", 200);
   options.add_options()
     ("method", po::value<std::string>()->default_value("Sp"), "connection method: S, E, M or C, then p or s (e.g. Mp)")
     ("start", po::value<std::string>(), "start placement x,y,theta")
     ("start-grasp", po::value<std::string>(), "start grasp: four finger parameters")
     ("goal", po::value<std::string>(), "goal placement x,y,theta")
     ("goal-grasp", po::value<std::string>(), "goal grasp: four finger parameters")
-    ("svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file");
+    ("svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file")
+    ("animate", po::value<std::string>(), "also write the path as an animated SVG (the body moving and regrasping) into this file");
   auto vm = parse_subcommand(argc, argv, options, "regrasp plan --start X,Y,T --start-grasp G --goal X,Y,T --goal-grasp G [options]",
                              "Builds a grasp graph and a roadmap (--nodes, --method), connects the start and the goal\n"
                              "to every roadmap node, and prints the shortest path by placement distance as steps:\n"
@@ -82,6 +83,7 @@ int plan_command(int argc, char** argv) {
         j["from"] = placement_json(s.from), j["to"] = placement_json(s.to);
       j["from_grasp"] = grasp_values(from), j["to_grasp"] = grasp_values(to);
       j["method"] = std::string(to_string(s.method));
+      j["mapping"] = s.mapping;
       if (s.order) j["order"] = *s.order;
     }
     steps.push_back(j);
@@ -101,6 +103,22 @@ int plan_command(int argc, char** argv) {
                               {"start_connections", plan.start_connections},
                               {"goal_connections", plan.goal_connections},
                               {"steps", steps}};
+  const std::string title = (*vm)["environment"].as<std::string>() + ": " + polygon_name + ", " + method + ", " +
+                            (plan.found ? "path with " + std::to_string(regrasps) + " regrasp(s)" : "no path");
+  auto values = [&](int g) { return parameter_values(extended.grasps[static_cast<std::size_t>(g)]); };
+  if (vm->count("animate")) {
+    // The path drawn still, and the body going along it: 4 frames per unit of distance, 24 per
+    // regrasp (6 per sequential stage), 25 frames a second.
+    SceneOverlay overlay;
+    overlay.path.push_back({start.x, start.y});
+    for (const auto& s : plan.steps) overlay.path.push_back({s.to.x, s.to.y});
+    SceneAnimation animation;
+    for (const PathFrame& f : path_frames(extended, plan.steps, 4, 24, o.rotation))
+      animation.frames.push_back({f.state.placement, f.state.fingers, false, "step " + std::to_string(f.step), f.who});
+    if (animation.frames.empty()) animation.frames.push_back({start, values(n), false, "start"});
+    write_file_atomically((*vm)["animate"].as<std::string>(),
+                          svg_scene(problem, environment, {{goal, values(n + 1), false, "goal"}}, title, overlay, animation));
+  }
   if (vm->count("svg")) {
     SceneOverlay overlay;
     for (const auto& node : map.nodes) overlay.nodes.push_back({node.placement.x, node.placement.y});
@@ -108,7 +126,6 @@ int plan_command(int argc, char** argv) {
       overlay.edges.push_back({Vec2{map.nodes[e.a].placement.x, map.nodes[e.a].placement.y},
                                Vec2{map.nodes[e.b].placement.x, map.nodes[e.b].placement.y}});
     std::vector<SceneBody> bodies;
-    auto values = [&](int g) { return parameter_values(extended.grasps[static_cast<std::size_t>(g)]); };
     bodies.push_back({start, values(n), false, "start"});
     if (plan.found) {
       overlay.path.push_back({start.x, start.y});
@@ -119,10 +136,7 @@ int plan_command(int argc, char** argv) {
     }
     bodies.push_back({goal, values(n + 1), false, "goal"});
     write_file_atomically((*vm)["svg"].as<std::string>(),
-                          svg_scene(problem, environment, bodies,
-                                    (*vm)["environment"].as<std::string>() + ": " + polygon_name + ", " + method + ", " +
-                                        (plan.found ? "path with " + std::to_string(regrasps) + " regrasp(s)" : "no path"),
-                                    overlay));
+                          svg_scene(problem, environment, bodies, title, overlay));
   }
   std::cout << report.dump() << '\n';
   return kExitOk;

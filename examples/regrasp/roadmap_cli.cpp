@@ -24,11 +24,15 @@ Placement parse_placement(const std::string& text, const std::string& what) {
   }
 }
 
-void add_roadmap_options(po::options_description& options, const std::string& default_environment) {
+void add_roadmap_options(po::options_description& options, const std::string& default_environment, int default_nodes) {
   options.add_options()
     ("environment", po::value<std::string>()->default_value(default_environment), "workspace: open, cluttered, narrow_passage or a file")
-    ("nodes", po::value<int>()->default_value(50), "roadmap nodes")
-    ("sd", po::value<double>()->default_value(0.1), "largest sample distance of motions (MODEL section 10)");
+    ("nodes", po::value<int>()->default_value(default_nodes), "roadmap nodes")
+    ("sd", po::value<double>()->default_value(0.1), "largest sample distance of motions (MODEL section 10)")
+    ("neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")
+    ("nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")
+    ("regrasps", po::value<int>()->default_value(1), "most regrasps per edge: 1 (the thesis) or more along grasp-graph paths (thesis section 5.2)")
+    ("grasp-choice", po::value<std::string>()->default_value("random"), "a node's grasp: random (the thesis) or first-connection (thesis section 5.2)");
 }
 
 RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads) {
@@ -37,6 +41,26 @@ RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads) {
   if (o.nodes < 1 || o.nodes > 100000) throw UsageError("--nodes: must be between 1 and 100000");
   o.sd = vm["sd"].as<double>();
   if (!(o.sd > 0)) throw UsageError("--sd: must be positive");
+  const std::string nb = vm["neighbourhood"].as<std::string>();
+  if (nb == "all")
+    o.neighbourhood = Neighbourhood::all;
+  else if (nb == "skip-connected")
+    o.neighbourhood = Neighbourhood::skip_connected;
+  else if (nb == "nearest")
+    o.neighbourhood = Neighbourhood::nearest;
+  else
+    throw UsageError("--neighbourhood: \"" + nb + "\" is not all, skip-connected or nearest");
+  o.nearest = vm["nearest"].as<int>();
+  if (o.nearest < 1) throw UsageError("--nearest: must be at least 1");
+  o.regrasps = vm["regrasps"].as<int>();
+  if (o.regrasps < 1 || o.regrasps > 8) throw UsageError("--regrasps: must be between 1 and 8");
+  const std::string choice = vm["grasp-choice"].as<std::string>();
+  if (choice == "random")
+    o.grasp_choice = GraspChoice::random;
+  else if (choice == "first-connection")
+    o.grasp_choice = GraspChoice::first_connection;
+  else
+    throw UsageError("--grasp-choice: \"" + choice + "\" is not random or first-connection");
   o.threads = threads;
   return o;
 }

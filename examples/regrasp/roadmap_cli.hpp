@@ -21,9 +21,10 @@ MethodChoice parse_method_choice(const std::string& name, const std::string& wha
 /// "x,y,theta" (UsageError naming `what` otherwise).
 Placement parse_placement(const std::string& text, const std::string& what);
 
-/// Adds --environment (with `default_environment`), --nodes and --sd.
-void add_roadmap_options(po::options_description& options, const std::string& default_environment);
-/// The roadmap options those give (nodes, sd; threads from `threads`).
+/// Adds --environment and --nodes (with these defaults), --sd, --neighbourhood, --nearest,
+/// --regrasps and --grasp-choice.
+void add_roadmap_options(po::options_description& options, const std::string& default_environment, int default_nodes);
+/// The roadmap options those give (threads from `threads`).
 RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads);
 
 }  // namespace regrasp::cli

@@ -28,11 +28,9 @@ int roadmap_command(int argc, char** argv) {
   add_problem_options(options);
   add_backend_options(options);
   add_graph_options(options);
-  add_roadmap_options(options, "cluttered");
+  add_roadmap_options(options, "cluttered", 50);
   options.add_options()
     ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
-    ("neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")
-    ("nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")
     ("json", "print a JSON object instead of a table");
   auto vm = parse_subcommand(argc, argv, options, "regrasp roadmap [options]",
                              "Builds a grasp graph (--grasps, with the chosen backend), then for each connection\n"
@@ -45,17 +43,6 @@ int roadmap_command(int argc, char** argv) {
   const GraphSettings settings = graph_settings_from_options(*vm);
   const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
   RoadmapOptions base = roadmap_options_from(*vm, settings.options.threads);
-  const std::string nb = (*vm)["neighbourhood"].as<std::string>();
-  if (nb == "all")
-    base.neighbourhood = Neighbourhood::all;
-  else if (nb == "skip-connected")
-    base.neighbourhood = Neighbourhood::skip_connected;
-  else if (nb == "nearest")
-    base.neighbourhood = Neighbourhood::nearest;
-  else
-    throw UsageError("--neighbourhood: \"" + nb + "\" is not all, skip-connected or nearest");
-  base.nearest = (*vm)["nearest"].as<int>();
-  if (base.nearest < 1) throw UsageError("--nearest: must be at least 1");
   const auto methods = parse_methods((*vm)["methods"].as<std::string>());
 
   Progress progress("roadmap");
@@ -84,6 +71,8 @@ int roadmap_command(int argc, char** argv) {
                        {"collisions", map.collisions},
                        {"not_adjacent", map.not_adjacent},
                        {"undecided", map.undecided},
+                       {"regrasps", map.regrasps},
+                       {"changed_grasps", map.changed_grasps},
                        {"placement_draws", map.placement_draws}});
     std::snprintf(line, sizeof line, "%-7s %7zu %7zu %11lld %8lld %10lld %13lld %10lld\n", m.name.c_str(),
                   map.nodes.size(), map.edges.size(), static_cast<long long>(map.components.components),
@@ -94,7 +83,8 @@ int roadmap_command(int argc, char** argv) {
   if (vm->count("json")) {
     nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},
                           {"backend", checker->name()}, {"environment", (*vm)["environment"].as<std::string>()},
-                          {"seed", settings.seed}, {"sd", base.sd}, {"neighbourhood", nb},
+                          {"seed", settings.seed}, {"sd", base.sd}, {"neighbourhood", (*vm)["neighbourhood"].as<std::string>()},
+                          {"max_regrasps", base.regrasps}, {"grasp_choice", (*vm)["grasp-choice"].as<std::string>()},
                           {"grasp_graph", graph_json(graph)}, {"roadmaps", results}};
     std::cout << report.dump(2) << '\n';
   } else {

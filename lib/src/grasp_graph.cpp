@@ -69,6 +69,13 @@ GraspPair decide_pair(const Checker& checker, const Problem& problem, const std:
 
 }  // namespace
 
+RegraspMotion graph_motion(const GraspGraph& graph, int i, int j, Method method) {
+  const Grasp& low = graph.grasps[static_cast<std::size_t>(std::min(i, j))];
+  const Grasp& high = graph.grasps[static_cast<std::size_t>(std::max(i, j))];
+  return RegraspMotion::make(low, high, choose_mapping(low, high, graph.interpolation, method, graph.mapping),
+                             graph.interpolation);
+}
+
 GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, const GraspGraph& graph,
                               const std::vector<Grasp>& extra, int threads) {
   GraspGraph g;

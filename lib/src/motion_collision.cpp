@@ -45,13 +45,6 @@ MotionCollision walk(const Checker& checker, const Problem& problem, const Envir
   return out;
 }
 
-std::vector<Stage> stages_of(const RegraspMotion& motion, Method method, const std::optional<Order>& order) {
-  if (method == Method::parallel) return {parallel_stage(motion)};
-  if (!order) throw InputError("order: a sequential regrasp needs an order");
-  const auto s = sequential_stages(motion, *order);
-  return {s.begin(), s.end()};
-}
-
 }  // namespace
 
 std::int64_t move_intervals(double distance, double sd) { return intervals(distance, sd, "move"); }
@@ -70,7 +63,7 @@ MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem,
                                  const Placement& at, const RegraspMotion& motion, Method method,
                                  const std::optional<Order>& order, double sd) {
   MotionCollision total;
-  for (const Stage& stage : stages_of(motion, method, order)) {
+  for (const Stage& stage : regrasp_stages(motion, method, order)) {
     const std::int64_t n = intervals(stage.travel_length(problem.boundary), sd, "regrasp");
     MotionCollision m = walk(checker, problem, environment, n, [&](std::int64_t, double t, std::array<double, 4>& f, Placement& p) {
       for (int i = 0; i < 4; ++i) f[i] = stage.parameter(i, t);
@@ -89,7 +82,7 @@ MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem,
 MotionCollision check_combined(const Checker& checker, const Problem& problem, const Environment& environment,
                                const Placement& a, const Placement& b, const RegraspMotion& motion, Method method,
                                const std::optional<Order>& order, double sd, Rotation rotation, bool backwards) {
-  const std::vector<Stage> stages = stages_of(motion, method, order);
+  const std::vector<Stage> stages = regrasp_stages(motion, method, order);
   std::int64_t regrasp = 0;
   for (const Stage& s : stages) regrasp = std::max(regrasp, intervals(s.travel_length(problem.boundary), sd, "regrasp"));
   const std::int64_t parts = static_cast<std::int64_t>(stages.size());

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "regrasp/input_error.hpp"
+
 namespace regrasp {
 
 RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Permutation& mapping,
@@ -56,6 +58,13 @@ std::array<Stage, 4> sequential_stages(const RegraspMotion& motion, const Order&
     moved |= 1u << order[k];
   }
   return stages;
+}
+
+std::vector<Stage> regrasp_stages(const RegraspMotion& motion, Method method, const std::optional<Order>& order) {
+  if (method == Method::parallel) return {parallel_stage(motion)};
+  if (!order) throw InputError("order: a sequential regrasp needs an order");
+  const auto s = sequential_stages(motion, *order);
+  return {s.begin(), s.end()};
 }
 
 std::vector<Piece> pieces(const Stage& stage, const OffsetBoundary& boundary) {

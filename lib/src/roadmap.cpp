@@ -1,6 +1,8 @@
 #include "regrasp/roadmap.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <numbers>
 #include <string>
 
@@ -27,6 +29,30 @@ Connection parse_connection(std::string_view text, std::string_view what) {
   throw InputError(std::string(what) + ": \"" + std::string(text) + "\" is not a connection method (S, E, M or C)");
 }
 
+RegraspHop make_hop(const GraspGraph& graph, int from, int to, Method method, const std::optional<Order>& motion_order) {
+  // The graph's motion runs from the lower-numbered grasp to the higher: finger j of the lower
+  // becomes finger π(j) of the higher, and moves k-th under motion_order.
+  const Permutation pi = graph_motion(graph, from, to, method).mapping;
+  const RegraspHop forwards{std::min(from, to), std::max(from, to), pi, motion_order};
+  return from < to ? forwards : reversed(forwards);
+}
+
+RegraspHop reversed(const RegraspHop& hop) {
+  // Walked back, the fingers move in the reverse order, named as in the other grasp.
+  RegraspHop back{hop.to, hop.from, {}, std::nullopt};
+  for (int i = 0; i < 4; ++i) back.mapping[static_cast<std::size_t>(hop.mapping[static_cast<std::size_t>(i)])] = i;
+  if (hop.order) {
+    Order o;
+    for (int k = 0; k < 4; ++k) o[static_cast<std::size_t>(k)] = hop.mapping[static_cast<std::size_t>((*hop.order)[static_cast<std::size_t>(3 - k)])];
+    back.order = o;
+  }
+  return back;
+}
+
+std::optional<Order> motion_order(const RegraspHop& hop) {
+  return hop.from < hop.to ? hop.order : reversed(hop).order;
+}
+
 namespace {
 
 // A motion's answer as a connection's: free, a certain collision, or an undecided sample.
@@ -36,114 +62,252 @@ ConnectionOutcome outcome_of(Verdict v) {
                                  : ConnectionOutcome::undecided;
 }
 
+// Grasp-graph distances in regrasps under `method` to grasp `target` (−1: unreachable), and
+// each grasp's neighbours in index order.
+struct GraspHops {
+  std::vector<std::vector<int>> neighbours;
+  std::vector<int> distance;
+  GraspHops(const GraspGraph& graph, Method method, int target) : neighbours(graph.grasps.size()), distance(graph.grasps.size(), -1) {
+    for (const GraspPair& p : graph.pairs)
+      if ((method == Method::parallel ? p.parallel : p.sequential) == Verdict::valid) {
+        neighbours[static_cast<std::size_t>(p.i)].push_back(p.j);
+        neighbours[static_cast<std::size_t>(p.j)].push_back(p.i);
+      }
+    for (auto& n : neighbours) std::sort(n.begin(), n.end());
+    std::vector<int> queue{target};
+    distance[static_cast<std::size_t>(target)] = 0;
+    for (std::size_t k = 0; k < queue.size(); ++k)
+      for (int v : neighbours[static_cast<std::size_t>(queue[k])])
+        if (distance[static_cast<std::size_t>(v)] < 0) {
+          distance[static_cast<std::size_t>(v)] = distance[static_cast<std::size_t>(queue[k])] + 1;
+          queue.push_back(v);
+        }
+  }
+};
+
+// One connection attempt (MODEL §10), with the thesis §5.2 extension to several regrasps.
+class Connector {
+ public:
+  Connector(const Checker& checker, const Problem& problem, const Environment& environment, const GraspGraph& graph,
+            const RoadmapOptions& options)
+      : checker_(checker), problem_(problem), environment_(environment), graph_(graph), options_(options) {}
+
+  ConnectionOutcome connect(const RoadmapNode& from, const RoadmapNode& to, RoadmapEdge& made) {
+    const int g1 = from.grasp, g2 = to.grasp;
+    const Placement& p1 = from.placement;
+    const Placement& p2 = to.placement;
+    if (g1 == g2) return outcome_of(move(p1, p2, g1).verdict);
+    const GraspPair& pair = graph_.pair(g1, g2);
+    const bool adjacent = (options_.method == Method::parallel ? pair.parallel : pair.sequential) == Verdict::valid;
+    // Several regrasps (thesis §5.2) are tried where the single one cannot connect, along
+    // grasp-graph paths of at most options.regrasps edges.
+    std::optional<GraspHops> hops;
+    if (options_.regrasps > 1) {
+      hops.emplace(graph_, options_.method, g2);
+      const int needed = hops->distance[static_cast<std::size_t>(g1)];
+      if (needed < 0 || needed > options_.regrasps) hops.reset();
+    }
+    if (!adjacent && !hops) return ConnectionOutcome::not_adjacent;
+    auto connected = [&](std::vector<RegraspHop> path, std::optional<Placement> at) {
+      made.regrasps = std::move(path), made.regrasp_at = at;
+      return ConnectionOutcome::connected;
+    };
+    switch (options_.connection) {
+      case Connection::start:
+      case Connection::end: {
+        // S: regrasp at p1, then move with g2; E: move with g1, then regrasp at p2.
+        const bool at_start = options_.connection == Connection::start;
+        const MotionCollision m = move(p1, p2, at_start ? g2 : g1);
+        if (m.verdict != Verdict::valid) return outcome_of(m.verdict);
+        const Placement& at = at_start ? p1 : p2;
+        if (adjacent)
+          if (const auto hop = hop_at(at, g1, g2)) return connected({*hop}, at);
+        if (hops)
+          if (auto path = chain_at(at, g1, g2, *hops)) return connected(std::move(*path), at);
+        return failed();
+      }
+      case Connection::midway: {
+        const MotionCollision m = move(p1, p2, g1);
+        if (adjacent && midway_single(p1, p2, g1, g2, m, made)) return ConnectionOutcome::connected;
+        if (hops && midway_several(p1, p2, g1, g2, m, *hops, made)) return ConnectionOutcome::connected;
+        return failed();
+      }
+      case Connection::continuous: {
+        if (adjacent)
+          if (const auto hop = hop_moving(p1, p2, g1, g2)) return connected({*hop}, std::nullopt);
+        if (hops)
+          if (auto path = chain_moving(p1, p2, g1, g2, *hops)) return connected(std::move(*path), std::nullopt);
+        return failed();
+      }
+    }
+    return failed();
+  }
+
+ private:
+  MotionCollision move(const Placement& a, const Placement& b, int grasp) {
+    const MotionCollision m = check_move(checker_, problem_, environment_, a, b,
+                                         parameter_values(graph_.grasps[static_cast<std::size_t>(grasp)]), options_.sd,
+                                         options_.rotation);
+    note(m.verdict);
+    return m;
+  }
+  void note(Verdict v) { undecided_ |= v == Verdict::degenerate; }
+  ConnectionOutcome failed() const { return undecided_ ? ConnectionOutcome::undecided : ConnectionOutcome::collision; }
+
+  // The orders the regrasp between adjacent grasps u and v may use, in the graph's direction.
+  std::vector<std::optional<Order>> orders(int u, int v) const {
+    if (options_.method == Method::parallel) return {std::nullopt};
+    const auto& valid = graph_.pair(u, v).orders;
+    return {valid.begin(), valid.end()};
+  }
+
+  // The regrasp u → v at a fixed placement with its first collision-free order.
+  std::optional<RegraspHop> hop_at(const Placement& at, int u, int v) {
+    const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
+    for (const auto& o : orders(u, v)) {
+      const Verdict r = check_regrasp_at(checker_, problem_, environment_, at, motion, options_.method, o, options_.sd).verdict;
+      note(r);
+      if (r == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
+    }
+    return std::nullopt;
+  }
+
+  // The regrasp u → v made while moving from a to b, with its first collision-free order.
+  std::optional<RegraspHop> hop_moving(const Placement& a, const Placement& b, int u, int v) {
+    const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
+    for (const auto& o : orders(u, v)) {
+      const Verdict c = check_combined(checker_, problem_, environment_, a, b, motion, options_.method, o, options_.sd,
+                                       options_.rotation, u > v)
+                            .verdict;
+      note(c);
+      if (c == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
+    }
+    return std::nullopt;
+  }
+
+  // M with one regrasp: move with g1 until the first sample that is not certainly free; step
+  // back sample by sample to the first placement where the regrasp is free; regrasp; move on
+  // with g2. With M_s each order is tried so in turn.
+  bool midway_single(const Placement& p1, const Placement& p2, int g1, int g2, const MotionCollision& m,
+                     RoadmapEdge& made) {
+    const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
+    const RegraspMotion motion = graph_motion(graph_, g1, g2, options_.method);
+    auto connected = [&](const std::optional<Order>& o, const Placement& at) {
+      made.regrasps = {make_hop(graph_, g1, g2, options_.method, o)}, made.regrasp_at = at;
+      return true;
+    };
+    for (const auto& o : orders(g1, g2)) {
+      auto free_at = [&](const Placement& at) {
+        const Verdict r = check_regrasp_at(checker_, problem_, environment_, at, motion, options_.method, o, options_.sd).verdict;
+        note(r);
+        return r == Verdict::valid;
+      };
+      if (m.blocked < 0) {
+        if (free_at(p2)) return connected(o, p2);
+        continue;
+      }
+      for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
+        const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
+        if (!free_at(at)) continue;
+        if (move(at, p2, g2).verdict == Verdict::valid) return connected(o, at);
+        break;  // regrasped at the first free placement; the rest of the way is blocked
+      }
+    }
+    return false;
+  }
+
+  // M with several regrasps: back from the first blocked sample to the first placement where
+  // some chain of regrasps is free, then on with g2.
+  bool midway_several(const Placement& p1, const Placement& p2, int g1, int g2, const MotionCollision& m,
+                      const GraspHops& hops, RoadmapEdge& made) {
+    auto connected = [&](std::vector<RegraspHop> path, const Placement& at) {
+      made.regrasps = std::move(path), made.regrasp_at = at;
+      return true;
+    };
+    if (m.blocked < 0) {
+      auto path = chain_at(p2, g1, g2, hops);
+      return path && connected(std::move(*path), p2);
+    }
+    const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
+    for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
+      const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
+      auto path = chain_at(at, g1, g2, hops);
+      if (!path) continue;
+      return move(at, p2, g2).verdict == Verdict::valid && connected(std::move(*path), at);
+    }
+    return false;
+  }
+
+  // The fewest regrasps (at most options.regrasps) from g1 to g2 along grasp-graph paths, found
+  // by deepening search; `hop(depth, length, u, v)` makes the depth-th of `length` regrasps.
+  template <class Hop>
+  std::optional<std::vector<RegraspHop>> chain(int g1, int g2, const GraspHops& hops, Hop&& hop) {
+    std::vector<RegraspHop> path;
+    std::vector<int> on_path{g1};
+    std::function<bool(int, int, int)> extend = [&](int u, int depth, int length) {
+      if (depth == length) return u == g2;
+      for (int v : hops.neighbours[static_cast<std::size_t>(u)]) {
+        const int left = length - depth - 1;
+        const int d = hops.distance[static_cast<std::size_t>(v)];
+        if (d < 0 || d > left || std::find(on_path.begin(), on_path.end(), v) != on_path.end()) continue;
+        const std::optional<RegraspHop> h = hop(depth, length, u, v);
+        if (!h) continue;
+        path.push_back(*h), on_path.push_back(v);
+        if (extend(v, depth + 1, length)) return true;
+        path.pop_back(), on_path.pop_back();
+      }
+      return false;
+    };
+    for (int length = std::max(1, hops.distance[static_cast<std::size_t>(g1)]); length <= options_.regrasps; ++length)
+      if (extend(g1, 0, length)) return path;
+    return std::nullopt;
+  }
+
+  // Regrasps g1 → … → g2 all made at one placement, each hop's answer kept for the search.
+  std::optional<std::vector<RegraspHop>> chain_at(const Placement& at, int g1, int g2, const GraspHops& hops) {
+    std::map<std::pair<int, int>, std::optional<RegraspHop>> known;
+    return chain(g1, g2, hops, [&](int, int, int u, int v) {
+      const auto [it, fresh] = known.try_emplace({u, v});
+      if (fresh) it->second = hop_at(at, u, v);
+      return it->second;
+    });
+  }
+
+  // C with several regrasps: the k-th of n made over the k-th of n equal parts of the way.
+  std::optional<std::vector<RegraspHop>> chain_moving(const Placement& p1, const Placement& p2, int g1, int g2,
+                                                      const GraspHops& hops) {
+    std::map<std::array<int, 4>, std::optional<RegraspHop>> known;
+    return chain(g1, g2, hops, [&](int depth, int length, int u, int v) {
+      const auto [it, fresh] = known.try_emplace({depth, length, u, v});
+      if (fresh) {
+        const double l = static_cast<double>(length);
+        it->second = hop_moving(interpolate(p1, p2, depth / l, options_.rotation),
+                                interpolate(p1, p2, (depth + 1) / l, options_.rotation), u, v);
+      }
+      return it->second;
+    });
+  }
+
+  const Checker& checker_;
+  const Problem& problem_;
+  const Environment& environment_;
+  const GraspGraph& graph_;
+  const RoadmapOptions& options_;
+  bool undecided_ = false;
+};
+
 }  // namespace
 
 ConnectionOutcome connect_nodes(const Checker& checker, const Problem& problem, const Environment& environment,
                                 const GraspGraph& graph, const RoadmapNode& from, const RoadmapNode& to,
                                 const RoadmapOptions& options, RoadmapEdge* edge) {
-  const Grasp& g1 = graph.grasps[static_cast<std::size_t>(from.grasp)];
-  const Grasp& g2 = graph.grasps[static_cast<std::size_t>(to.grasp)];
-  const Placement& p1 = from.placement;
-  const Placement& p2 = to.placement;
   RoadmapEdge made;
-  auto move = [&](const Placement& a, const Placement& b, const Grasp& g) {
-    return check_move(checker, problem, environment, a, b, parameter_values(g), options.sd, options.rotation);
-  };
-  auto done = [&](ConnectionOutcome o) {
-    if (o == ConnectionOutcome::connected && edge) *edge = made;
-    return o;
-  };
-  if (from.grasp == to.grasp) return done(outcome_of(move(p1, p2, g1).verdict));
-
-  const GraspPair& pair = graph.pair(from.grasp, to.grasp);
-  if ((options.method == Method::parallel ? pair.parallel : pair.sequential) != Verdict::valid)
-    return ConnectionOutcome::not_adjacent;
-  // The grasp graph decided the regrasp from its lower-numbered grasp to the higher one; going
-  // the other way is the same motion run backwards (the same states, orders reversed).
-  const bool backwards = from.grasp > to.grasp;
-  const Grasp& low = backwards ? g2 : g1;
-  const Grasp& high = backwards ? g1 : g2;
-  const RegraspMotion motion = RegraspMotion::make(
-      low, high, choose_mapping(low, high, graph.interpolation, options.method, graph.mapping), graph.interpolation);
-  std::vector<std::optional<Order>> orders;
-  if (options.method == Method::parallel)
-    orders.push_back(std::nullopt);
-  else
-    for (const Order& o : pair.orders) orders.push_back(o);
-  made.regrasp = true;
-  auto regrasp_at = [&](const Placement& at, const std::optional<Order>& o) {
-    return check_regrasp_at(checker, problem, environment, at, motion, options.method, o, options.sd).verdict;
-  };
-  auto used = [&](const std::optional<Order>& o) -> std::optional<Order> {
-    if (!o || !backwards) return o;
-    return Order{(*o)[3], (*o)[2], (*o)[1], (*o)[0]};
-  };
-
-  bool undecided = false;
-  auto note = [&](Verdict v) { undecided |= v == Verdict::degenerate; };
-  switch (options.connection) {
-    case Connection::start:
-    case Connection::end: {
-      // S: regrasp at p1, then move with g2; E: move with g1, then regrasp at p2.
-      const bool at_start = options.connection == Connection::start;
-      const MotionCollision m = move(p1, p2, at_start ? g2 : g1);
-      if (m.verdict != Verdict::valid) return done(outcome_of(m.verdict));
-      for (const auto& o : orders) {
-        const Verdict r = regrasp_at(at_start ? p1 : p2, o);
-        note(r);
-        if (r == Verdict::valid) {
-          made.order = used(o), made.regrasp_at = at_start ? p1 : p2;
-          return done(ConnectionOutcome::connected);
-        }
-      }
-      break;
-    }
-    case Connection::midway: {
-      // Move with g1 until the first sample that is not certainly free; step back sample by
-      // sample to the first placement where the regrasp is free; regrasp; move on with g2.
-      const MotionCollision m = move(p1, p2, g1);
-      const std::int64_t n = move_intervals(placement_distance(p1, p2, options.rotation), options.sd);
-      for (const auto& o : orders) {
-        if (m.blocked < 0) {
-          const Verdict r = regrasp_at(p2, o);
-          note(r);
-          if (r == Verdict::valid) {
-            made.order = used(o), made.regrasp_at = p2;
-            return done(ConnectionOutcome::connected);
-          }
-          continue;
-        }
-        for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
-          const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options.rotation);
-          const Verdict r = regrasp_at(at, o);
-          note(r);
-          if (r != Verdict::valid) continue;
-          const Verdict on = move(at, p2, g2).verdict;
-          note(on);
-          if (on == Verdict::valid) {
-            made.order = used(o), made.regrasp_at = at;
-            return done(ConnectionOutcome::connected);
-          }
-          break;  // regrasped at the first free placement; the rest of the way is blocked
-        }
-      }
-      break;
-    }
-    case Connection::continuous: {
-      for (const auto& o : orders) {
-        const Verdict c = check_combined(checker, problem, environment, p1, p2, motion, options.method, o, options.sd,
-                                         options.rotation, backwards)
-                              .verdict;
-        note(c);
-        if (c == Verdict::valid) {
-          made.order = used(o);
-          return done(ConnectionOutcome::connected);
-        }
-      }
-      break;
-    }
+  const ConnectionOutcome o = Connector(checker, problem, environment, graph, options).connect(from, to, made);
+  if (o == ConnectionOutcome::connected && edge) {
+    made.a = edge->a, made.b = edge->b;
+    *edge = std::move(made);
   }
-  return undecided ? ConnectionOutcome::undecided : ConnectionOutcome::collision;
+  return o;
 }
 
 Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Environment& environment,
@@ -151,12 +315,16 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
                       const std::function<void(std::int64_t, std::int64_t)>& progress) {
   if (graph.grasps.empty()) throw InputError("roadmap: the grasp graph has no grasps");
   if (options.nodes < 1) throw InputError("roadmap: needs at least one node");
+  if (options.regrasps < 1) throw InputError("roadmap: an edge needs to allow at least one regrasp");
   Roadmap map;
   const auto b = environment.bounds_double();
+  auto free = [&](const Placement& p, int grasp) {
+    return checker.check_body(problem, environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)]))
+               .verdict == Verdict::valid;
+  };
   for (int i = 0; i < options.nodes; ++i) {
     RoadmapNode node;
     node.grasp = static_cast<int>(rng.uniform01() * static_cast<double>(graph.grasps.size()));
-    const auto f = parameter_values(graph.grasps[static_cast<std::size_t>(node.grasp)]);
     for (std::int64_t draws = 0;; ++draws) {
       if (draws >= options.max_placement_draws)
         throw InputError("roadmap: no collision-free placement for node " + std::to_string(i) + " in " +
@@ -164,14 +332,16 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
       node.placement = {b[0] + (b[2] - b[0]) * rng.uniform01(), b[1] + (b[3] - b[1]) * rng.uniform01(),
                         2 * std::numbers::pi * rng.uniform01()};
       ++map.placement_draws;
-      if (checker.check_body(problem, environment, node.placement, f).verdict == Verdict::valid) break;
+      if (free(node.placement, node.grasp)) break;
     }
     map.nodes.push_back(node);
   }
 
   // The attempts, in Algorithm 1's order: node i tries nodes j < i.
   std::vector<std::array<int, 2>> attempts;
+  std::vector<std::size_t> first_of(static_cast<std::size_t>(options.nodes) + 1, 0);  // node i's attempts begin here
   for (int i = 1; i < options.nodes; ++i) {
+    first_of[static_cast<std::size_t>(i)] = attempts.size();
     std::vector<int> js(static_cast<std::size_t>(i));
     for (int j = 0; j < i; ++j) js[static_cast<std::size_t>(j)] = j;
     if (options.neighbourhood == Neighbourhood::nearest && static_cast<int>(js.size()) > options.nearest) {
@@ -184,38 +354,90 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
     }
     for (int j : js) attempts.push_back({i, j});
   }
+  first_of[static_cast<std::size_t>(options.nodes)] = attempts.size();
+  if (options.nodes > 0) first_of[0] = 0;
   std::vector<ConnectionOutcome> outcomes(attempts.size(), ConnectionOutcome::skipped);
   std::vector<RoadmapEdge> made(attempts.size());
   auto attempt = [&](std::size_t k) {
     const auto [i, j] = attempts[k];
+    made[k].a = i, made[k].b = j;
     outcomes[k] = connect_nodes(checker, problem, environment, graph, map.nodes[static_cast<std::size_t>(i)],
                                 map.nodes[static_cast<std::size_t>(j)], options, &made[k]);
-    made[k].a = i, made[k].b = j;
   };
-  if (options.neighbourhood == Neighbourhood::skip_connected) {
-    // Each attempt depends on the edges before it: in order, skipping nodes already connected.
+  std::int64_t done = 0;
+  auto tick = [&](std::int64_t more) {
+    done += more;
+    if (progress) progress(done, static_cast<std::int64_t>(attempts.size()));
+  };
+
+  // Thesis §5.2: node i's grasp is settled by its first connection, tried in order with its drawn
+  // grasp, then node j's, then the grasps adjacent to node j's (each where the body is free).
+  auto settle_grasp = [&](int i, std::size_t k) {
+    const int drawn = map.nodes[static_cast<std::size_t>(i)].grasp;
+    const int theirs = map.nodes[static_cast<std::size_t>(attempts[k][1])].grasp;
+    std::vector<int> candidates{drawn};
+    if (theirs != drawn) candidates.push_back(theirs);
+    for (int v : GraspHops(graph, options.method, theirs).neighbours[static_cast<std::size_t>(theirs)])
+      if (v != drawn) candidates.push_back(v);
+    ConnectionOutcome first = ConnectionOutcome::skipped;
+    for (int c : candidates) {
+      if (c != drawn && !free(map.nodes[static_cast<std::size_t>(i)].placement, c)) continue;
+      map.nodes[static_cast<std::size_t>(i)].grasp = c;
+      attempt(k);
+      if (first == ConnectionOutcome::skipped) first = outcomes[k];
+      if (outcomes[k] == ConnectionOutcome::connected) return true;
+    }
+    map.nodes[static_cast<std::size_t>(i)].grasp = drawn;
+    outcomes[k] = first;
+    return false;
+  };
+
+  const bool choose = options.grasp_choice == GraspChoice::first_connection;
+  if (!choose && options.neighbourhood != Neighbourhood::skip_connected) {
+    parallel_for(static_cast<std::int64_t>(attempts.size()), options.threads,
+                 [&](std::int64_t k) { attempt(static_cast<std::size_t>(k)); }, progress, 4);
+  } else {
+    // Each node's attempts depend on the ones before: its grasp is settled by the first
+    // connection, and skip-connected skips nodes already in its component.
     std::vector<int> parent(static_cast<std::size_t>(options.nodes));
     for (int v = 0; v < options.nodes; ++v) parent[static_cast<std::size_t>(v)] = v;
     auto find = [&](int v) {
-      while (parent[static_cast<std::size_t>(v)] != v) v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+      while (parent[static_cast<std::size_t>(v)] != v)
+        v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
       return v;
     };
-    for (std::size_t k = 0; k < attempts.size(); ++k) {
-      const auto [i, j] = attempts[k];
-      if (find(i) != find(j)) {
-        attempt(k);
-        if (outcomes[k] == ConnectionOutcome::connected) parent[static_cast<std::size_t>(std::max(find(i), find(j)))] = std::min(find(i), find(j));
+    for (int i = 1; i < options.nodes; ++i) {
+      std::size_t k = first_of[static_cast<std::size_t>(i)];
+      const std::size_t end = first_of[static_cast<std::size_t>(i) + 1];
+      bool settled = !choose;
+      const int drawn = map.nodes[static_cast<std::size_t>(i)].grasp;
+      for (; k < end && (!settled || options.neighbourhood == Neighbourhood::skip_connected); ++k) {
+        const int j = attempts[k][1];
+        if (options.neighbourhood == Neighbourhood::skip_connected && find(i) == find(j)) {
+          tick(1);
+          continue;
+        }
+        if (settled)
+          attempt(k);
+        else
+          settled = settle_grasp(i, k);
+        if (outcomes[k] == ConnectionOutcome::connected)
+          parent[static_cast<std::size_t>(std::max(find(i), find(j)))] = std::min(find(i), find(j));
+        tick(1);
       }
-      if (progress) progress(static_cast<std::int64_t>(k + 1), static_cast<std::int64_t>(attempts.size()));
+      if (map.nodes[static_cast<std::size_t>(i)].grasp != drawn) ++map.changed_grasps;
+      // Settled, the rest of node i's attempts are independent of each other.
+      const std::size_t rest = k;
+      parallel_for(static_cast<std::int64_t>(end - rest), options.threads,
+                   [&](std::int64_t q) { attempt(rest + static_cast<std::size_t>(q)); });
+      tick(static_cast<std::int64_t>(end - rest));
     }
-  } else {
-    parallel_for(static_cast<std::int64_t>(attempts.size()), options.threads,
-                 [&](std::int64_t k) { attempt(static_cast<std::size_t>(k)); }, progress, 4);
   }
   std::vector<std::array<int, 2>> edges;
   for (std::size_t k = 0; k < attempts.size(); ++k) {
     switch (outcomes[k]) {
       case ConnectionOutcome::connected:
+        map.regrasps += static_cast<std::int64_t>(made[k].regrasps.size());
         map.edges.push_back(made[k]);
         edges.push_back(attempts[k]);
         break;

@@ -1,6 +1,7 @@
 #include "regrasp/roadmap_query.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <queue>
 
@@ -18,32 +19,73 @@ std::string_view to_string(PathStep::Kind k) {
   return "?";
 }
 
+BodyState body_state(const GraspGraph& graph, const PathStep& step, double t, Rotation rotation) {
+  BodyState state{step.kind == PathStep::Kind::regrasp ? step.from : interpolate(step.from, step.to, t, rotation), {}};
+  if (step.kind == PathStep::Kind::move) {
+    state.fingers = parameter_values(graph.grasps[static_cast<std::size_t>(step.grasp_from)]);
+    return state;
+  }
+  const RegraspHop hop{step.grasp_from, step.grasp_to, step.mapping, step.order};
+  const RegraspMotion motion = graph_motion(graph, hop.from, hop.to, step.method);
+  const std::vector<Stage> stages = regrasp_stages(motion, step.method, motion_order(hop));
+  // The motion runs from the lower-numbered grasp; its finger j is the from grasp's finger j
+  // when walked forwards, and its finger π(j) when walked backwards.
+  const bool backwards = hop.from > hop.to;
+  const double u = backwards ? 1 - t : t;
+  const double m = static_cast<double>(stages.size());
+  const std::size_t k = std::min(stages.size() - 1, static_cast<std::size_t>(u * m));
+  for (int j = 0; j < 4; ++j)
+    state.fingers[static_cast<std::size_t>(backwards ? motion.mapping[static_cast<std::size_t>(j)] : j)] =
+        stages[k].parameter(j, u * m - static_cast<double>(k));
+  return state;
+}
+
+std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<PathStep>& steps, double per_unit,
+                                   int per_regrasp, Rotation rotation) {
+  std::vector<PathFrame> frames;
+  std::array<int, 4> who{0, 1, 2, 3};
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const PathStep& s = steps[k];
+    const double moving = std::ceil(placement_distance(s.from, s.to, rotation) * per_unit);
+    const int n = std::max({1, static_cast<int>(std::min(moving, 1e6)), s.kind == PathStep::Kind::move ? 1 : per_regrasp});
+    for (int q = 0; q < n; ++q) frames.push_back({body_state(graph, s, static_cast<double>(q) / n, rotation), who, k});
+    if (k + 1 == steps.size()) frames.push_back({body_state(graph, s, 1, rotation), who, k});
+    // The from grasp's finger i is the to grasp's finger mapping[i] from here on.
+    std::array<int, 4> next{};
+    for (int i = 0; i < 4; ++i) next[static_cast<std::size_t>(s.mapping[static_cast<std::size_t>(i)])] = who[static_cast<std::size_t>(i)];
+    who = next;
+  }
+  return frames;
+}
+
 namespace {
 
-// The steps of an edge made from node a (placement pa, grasp ga) to node b, in that direction.
+// The steps of an edge made from node a to node b, in that direction.
 std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, const RoadmapNode& b,
                                  const RoadmapOptions& options) {
   using K = PathStep::Kind;
   auto move = [&](const Placement& from, const Placement& to, int grasp) {
-    return PathStep{K::move, from, to, grasp, grasp, options.method, std::nullopt};
+    return PathStep{K::move, from, to, grasp, grasp, options.method, std::nullopt, {0, 1, 2, 3}};
   };
-  auto regrasp = [&](const Placement& at) { return PathStep{K::regrasp, at, at, a.grasp, b.grasp, options.method, e.order}; };
-  if (!e.regrasp) return {move(a.placement, b.placement, a.grasp)};
-  switch (options.connection) {
-    case Connection::start: return {regrasp(a.placement), move(a.placement, b.placement, b.grasp)};
-    case Connection::end: return {move(a.placement, b.placement, a.grasp), regrasp(b.placement)};
-    case Connection::midway: {
-      const Placement at = e.regrasp_at ? *e.regrasp_at : b.placement;
-      std::vector<PathStep> s;
-      if (!(at == a.placement)) s.push_back(move(a.placement, at, a.grasp));
-      s.push_back(regrasp(at));
-      if (!(at == b.placement)) s.push_back(move(at, b.placement, b.grasp));
-      return s;
-    }
-    case Connection::continuous:
-      return {PathStep{K::combined, a.placement, b.placement, a.grasp, b.grasp, options.method, e.order}};
+  auto regrasp = [&](K kind, const Placement& from, const Placement& to, const RegraspHop& h) {
+    return PathStep{kind, from, to, h.from, h.to, options.method, h.order, h.mapping};
+  };
+  if (e.regrasps.empty()) return {move(a.placement, b.placement, a.grasp)};
+  std::vector<PathStep> s;
+  if (options.connection == Connection::continuous) {
+    const double n = static_cast<double>(e.regrasps.size());
+    for (std::size_t k = 0; k < e.regrasps.size(); ++k)
+      s.push_back(regrasp(K::combined, interpolate(a.placement, b.placement, static_cast<double>(k) / n, options.rotation),
+                          interpolate(a.placement, b.placement, static_cast<double>(k + 1) / n, options.rotation),
+                          e.regrasps[k]));
+    s.front().from = a.placement, s.back().to = b.placement;
+    return s;
   }
-  return {};
+  const Placement at = e.regrasp_at ? *e.regrasp_at : b.placement;
+  if (!(at == a.placement)) s.push_back(move(a.placement, at, a.grasp));
+  for (const RegraspHop& h : e.regrasps) s.push_back(regrasp(K::regrasp, at, at, h));
+  if (!(at == b.placement)) s.push_back(move(at, b.placement, b.grasp));
+  return s;
 }
 
 // The same steps walked the other way.
@@ -51,8 +93,9 @@ std::vector<PathStep> reversed(std::vector<PathStep> steps) {
   std::reverse(steps.begin(), steps.end());
   for (auto& s : steps) {
     std::swap(s.from, s.to);
-    std::swap(s.grasp_from, s.grasp_to);
-    if (s.order) *s.order = {(*s.order)[3], (*s.order)[2], (*s.order)[1], (*s.order)[0]};
+    if (s.kind == PathStep::Kind::move) continue;
+    const RegraspHop back = regrasp::reversed(RegraspHop{s.grasp_from, s.grasp_to, s.mapping, s.order});
+    s.grasp_from = back.from, s.grasp_to = back.to, s.mapping = back.mapping, s.order = back.order;
   }
   return steps;
 }

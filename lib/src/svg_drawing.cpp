@@ -26,6 +26,13 @@ std::string num(double v) {
   return buf;
 }
 
+// Key times of an animation need more digits than coordinates: they must keep increasing.
+std::string fraction(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
 std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -119,7 +126,7 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
 }
 
 std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
-                      const std::string& title, const SceneOverlay& overlay) {
+                      const std::string& title, const SceneOverlay& overlay, const SceneAnimation& animation) {
   const auto b = environment.bounds_double();
   const double scale = kCanvas / std::max(b[2] - b[0], b[3] - b[1]);
   const Frame f{b[0], b[3], scale};
@@ -150,13 +157,29 @@ std::string svg_scene(const Problem& problem, const Environment& environment, co
     for (const Vec2& v : overlay.path) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
     s << "\"/>\n";
   }
-  for (const SceneBody& body : bodies) {
-    const PlacedBody placed = place_body(problem, body.fingers, body.placement);
-    polygon(placed.polygon, body.colliding ? "#fcae91" : "#c6dbef", body.label);
-    for (int i = 0; i < 4; ++i)
+  auto body = [&](const SceneBody& b) {
+    const PlacedBody placed = place_body(problem, b.fingers, b.placement);
+    polygon(placed.polygon, b.colliding ? "#fcae91" : "#c6dbef", b.label);
+    for (int i = 0; i < 4; ++i) {
+      const char* colour = kFingerColours[b.colours[static_cast<std::size_t>(i)] & 3];
       s << "<circle cx=\"" << num(f.x(placed.centres[i].x)) << "\" cy=\"" << num(f.y(placed.centres[i].y)) << "\" r=\""
-        << num(problem.radius * scale) << "\" fill=\"" << kFingerColours[i] << "\" fill-opacity=\"0.6\" stroke=\""
-        << kFingerColours[i] << "\"><title>finger " << i << "</title></circle>\n";
+        << num(problem.radius * scale) << "\" fill=\"" << colour << "\" fill-opacity=\"0.6\" stroke=\"" << colour
+        << "\"><title>finger " << i << "</title></circle>\n";
+    }
+  };
+  for (const SceneBody& b : bodies) body(b);
+  // Frame k of n shows during [k/n, (k+1)/n) of each cycle (discrete SMIL animation of display).
+  const std::size_t n = animation.frames.size();
+  const std::string cycle = num(static_cast<double>(n) * animation.seconds_per_frame) + "s";
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string on = fraction(static_cast<double>(k) / static_cast<double>(n));
+    const std::string off = fraction(static_cast<double>(k + 1) / static_cast<double>(n));
+    const std::string times = k == 0 ? (n == 1 ? "0" : "0;" + off) : k + 1 == n ? "0;" + on : "0;" + on + ";" + off;
+    const std::string values = k == 0 ? (n == 1 ? "inline" : "inline;none") : k + 1 == n ? "none;inline" : "none;inline;none";
+    s << "<g display=\"" << (k == 0 ? "inline" : "none") << "\"><animate attributeName=\"display\" calcMode=\"discrete\" dur=\""
+      << cycle << "\" repeatCount=\"indefinite\" keyTimes=\"" << times << "\" values=\"" << values << "\"/>\n";
+    body(animation.frames[k]);
+    s << "</g>\n";
   }
   s << "</svg>\n";
   return s.str();

@@ -151,13 +151,13 @@ TEST(DrawCommand, WritesAnSvgWithFingersAndTracks) {
 }
 
 TEST(DrawCommand, DrawsABodyInAWorkspaceWithTheExactCollisionAnswer) {
-  const auto free = run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 40,60,0");
+  const auto free = run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 20,20,0");
   ASSERT_EQ(free.status, 0) << free.err;
   EXPECT_NE(free.out.find("<svg"), std::string::npos);
   EXPECT_NE(free.out.find("obstacle 1"), std::string::npos);  // both walls drawn
   EXPECT_NE(free.out.find("exact: collision-free"), std::string::npos);
-  // In the lower wall (x 95-105, y 0-54).
-  const auto hit = run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 100,30,0");
+  // In the lower wall (x 49-51, y 0-13.75).
+  const auto hit = run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 50,8,0");
   ASSERT_EQ(hit.status, 0) << hit.err;
   EXPECT_NE(hit.out.find("exact: collides with obstacle 0"), std::string::npos);
   // Bad names are usage errors; a bad environment file is a validation error naming the obstacle.
@@ -221,6 +221,31 @@ TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
   EXPECT_NE(inside.err.find("goal: the body is not collision-free"), std::string::npos) << inside.err;
   EXPECT_EQ(run_regrasp(base).status, 2);
   std::filesystem::remove_all(dir);
+}
+
+// The README's narrow-passage query: the start and goal grasp is too wide for the gap in every
+// orientation (tests/unit/narrow_passage_test.cpp), so the path must regrasp before the wall,
+// cross it with another grasp and regrasp back.
+TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {
+  const std::string grasp = "0.1654,0.3491,0.5813,0.6663";
+  const auto run = run_regrasp("plan --backend sampled --start 15,20,0 --goal 85,20,0 --start-grasp " + grasp +
+                               " --goal-grasp " + grasp);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j.at("environment"), "narrow_passage");
+  EXPECT_EQ(j.at("roadmap").at("nodes"), 200);
+  ASSERT_TRUE(j.at("found").get<bool>());
+  EXPECT_GE(j.at("regrasps").get<int>(), 2);
+  int crossings = 0;
+  for (const auto& s : j.at("steps")) {
+    if (s.at("kind") != "move") continue;
+    const double x0 = s.at("from")[0], x1 = s.at("to")[0];
+    if (std::min(x0, x1) < 49 && std::max(x0, x1) > 51) {
+      ++crossings;
+      EXPECT_NE(s.at("grasp"), nlohmann::json::parse("[" + grasp + "]"));
+    }
+  }
+  EXPECT_EQ(crossings, 1);
 }
 
 TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumbers) {

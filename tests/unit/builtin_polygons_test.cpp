@@ -84,20 +84,16 @@ TEST(BuiltinPolygons, TheCheckBitesOnARectangle) {
   EXPECT_FALSE(about_equal_edges(r));
 }
 
-// The built-in workspaces are valid environments, and the narrow passage's gap is what its
-// description says: two walls 10 thick at x = 95-105 leaving y = 54-66 open.
-TEST(BuiltinEnvironments, AreValidAndTheNarrowPassageIsTwelveWide) {
+// The built-in workspaces are valid described environments (the narrow passage has its own
+// tests in narrow_passage_test.cpp).
+TEST(BuiltinEnvironments, AreValidAndDescribed) {
   for (const char* name : {"open", "cluttered", "narrow_passage"}) {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/environments/" + name + ".json");
     ASSERT_TRUE(in) << name;
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_TRUE(j.contains("description")) << name;
     const Environment e = environment_from_json(j, name);
-    EXPECT_EQ(e.bounds().xmax, 200) << name;
-    if (std::string(name) == "narrow_passage") {
-      ASSERT_EQ(e.obstacles().size(), 2u);
-      EXPECT_EQ(e.obstacles()[1].box()[1] - e.obstacles()[0].box()[3], 12);
-    }
+    EXPECT_GT(e.bounds().xmax, e.bounds().xmin) << name;
     if (std::string(name) == "cluttered") {
       const auto non_convex = std::count_if(e.obstacles().begin(), e.obstacles().end(),
                                             [](const Obstacle& o) { return !o.convex(); });

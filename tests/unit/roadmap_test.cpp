@@ -1,7 +1,9 @@
 // MODEL §10: connecting roadmap nodes by the four methods, and building roadmaps.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
+#include <set>
 
 #include "backends.hpp"
 #include "model_fixtures.hpp"
@@ -73,10 +75,10 @@ TEST_P(Connections, StartConnectsWhereEndDoesNot) {
   for (Method m : {Method::parallel, Method::sequential}) {
     RoadmapEdge edge;
     EXPECT_EQ(connect(s, e, top, bottom, Connection::start, m, &edge), ConnectionOutcome::connected);
-    EXPECT_TRUE(edge.regrasp);
+    ASSERT_EQ(edge.regrasps.size(), 1u);
     EXPECT_EQ(*edge.regrasp_at, top.placement);
     if (m == Method::sequential) {
-      EXPECT_EQ(*edge.order, (Order{0, 1, 2, 3}));
+      EXPECT_EQ(*edge.regrasps[0].order, (Order{0, 1, 2, 3}));
     }
     EXPECT_EQ(connect(s, e, top, bottom, Connection::end, m), ConnectionOutcome::collision);
     EXPECT_EQ(connect(s, e, top, bottom, Connection::midway, m), ConnectionOutcome::collision);
@@ -96,7 +98,9 @@ TEST_P(Connections, EndConnectsWhereStartDoesNot) {
   const RoadmapNode bottom_b{{10, 0, 0}, 1}, top_a{{10, 10, 0}, 0};
   RoadmapEdge edge;
   EXPECT_EQ(connect(s, e, bottom_b, top_a, Connection::end, Method::sequential, &edge), ConnectionOutcome::connected);
-  EXPECT_EQ(*edge.order, (Order{3, 2, 1, 0}));
+  ASSERT_EQ(edge.regrasps.size(), 1u);
+  EXPECT_EQ(edge.regrasps[0].from, 1);
+  EXPECT_EQ(*edge.regrasps[0].order, (Order{3, 2, 1, 0}));
   EXPECT_EQ(connect(s, e, bottom_b, top_a, Connection::start, Method::sequential), ConnectionOutcome::collision);
 }
 
@@ -122,6 +126,67 @@ TEST_P(Connections, MidwayRegraspsWhereTheMoveIsBlocked) {
   EXPECT_EQ(connect(apart, e, top, bottom, Connection::midway), ConnectionOutcome::not_adjacent);
   // The same grasp at both nodes: only a move.
   EXPECT_EQ(connect(s, e, top, {{10, 5, 0}, 0}, Connection::start), ConnectionOutcome::connected);
+}
+
+// Thesis §5.2, several regrasps per edge: a third grasp C (every finger 1.75 along its edge) is
+// adjacent to B but, by hand, not to A. From A at (0, 0) to C at (10, 0) in the open, the
+// thesis's rule refuses (not adjacent); with two regrasps allowed the edge goes A → B → C, at the
+// start (S) or over the two halves of the way (C), and the path's steps and states join up.
+TEST_P(Connections, SeveralRegraspsFollowAGraspGraphPath) {
+  Scene s;
+  const double arc = s.problem.radius * std::numbers::pi / 2;
+  Grasp c;
+  for (int k = 0; k < 4; ++k) c[k] = FingerParameter::make(test::at_length(s.problem, 2 * k + k * arc + 1.75), "c");
+  s.graph.grasps.push_back(c);
+  GraspPair ac{0, 2, Verdict::invalid, Verdict::invalid, {}}, bc = s.graph.pairs[0];
+  bc.i = 1, bc.j = 2;
+  s.graph.pairs = {s.graph.pairs[0], ac, bc};
+  const Environment e = s.environment("[]");
+  const RoadmapNode a{{0, 0, 0}, 0}, goal{{10, 0, 0}, 2};
+  RoadmapOptions o;
+  o.sd = 0.5;
+  for (Connection how : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
+    for (Method m : {Method::parallel, Method::sequential}) {
+      o.connection = how, o.method = m, o.regrasps = 1;
+      EXPECT_EQ(connect_nodes(checker(), s.problem, e, s.graph, a, goal, o), ConnectionOutcome::not_adjacent);
+      o.regrasps = 2;
+      RoadmapEdge edge;
+      ASSERT_EQ(connect_nodes(checker(), s.problem, e, s.graph, a, goal, o, &edge), ConnectionOutcome::connected);
+      ASSERT_EQ(edge.regrasps.size(), 2u);
+      EXPECT_EQ(edge.regrasps[0].from, 0);
+      EXPECT_EQ(edge.regrasps[0].to, 1);
+      EXPECT_EQ(edge.regrasps[1].to, 2);
+      EXPECT_EQ(edge.regrasps[0].order.has_value(), m == Method::sequential);
+      EXPECT_EQ(edge.regrasp_at.has_value(), how != Connection::continuous);
+      // Walked as a path, each step starts where the last ended, with the fingers where they were.
+      Roadmap map;
+      map.nodes = {{{0, 20, 0}, 1}};
+      const PlanResult plan = plan_path(checker(), s.problem, e, s.graph, map, a, goal, o);
+      ASSERT_TRUE(plan.found);
+      int regrasps = 0;
+      for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+        const PathStep& step = plan.steps[k];
+        regrasps += step.kind != PathStep::Kind::move;
+        const BodyState begin = body_state(s.graph, step, 0), end = body_state(s.graph, step, 1);
+        EXPECT_EQ(begin.placement, step.from);
+        EXPECT_EQ(end.placement, step.to);
+        const auto from = parameter_values(s.graph.grasps[static_cast<std::size_t>(step.grasp_from)]);
+        const auto to = parameter_values(s.graph.grasps[static_cast<std::size_t>(step.grasp_to)]);
+        for (int i = 0; i < 4; ++i) {
+          EXPECT_NEAR(std::remainder(begin.fingers[i] - from[i], 1.0), 0, 1e-12) << k << " finger " << i;
+          EXPECT_NEAR(std::remainder(end.fingers[i] - to[step.mapping[i]], 1.0), 0, 1e-12) << k << " finger " << i;
+        }
+        if (k > 0) {
+          EXPECT_EQ(step.from, plan.steps[k - 1].to);
+        }
+      }
+      EXPECT_EQ(regrasps, 2);
+      // The frames for a picture: every step begins with one, the last ends the path.
+      const auto frames = path_frames(s.graph, plan.steps, 2, 8);
+      ASSERT_FALSE(frames.empty());
+      EXPECT_EQ(frames.back().state.placement, goal.placement);
+      EXPECT_EQ(frames.back().step, plan.steps.size() - 1);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(SampledAndExact, Connections, ::testing::Values(0, 1));
@@ -159,7 +224,8 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
     const int ga = m.nodes[m.edges[k].a].grasp, gb = m.nodes[m.edges[k].b].grasp;
     if (ga != gb) {
       EXPECT_EQ(g.pair(ga, gb).sequential, Verdict::valid);
-      EXPECT_TRUE(m.edges[k].order.has_value());
+      ASSERT_EQ(m.edges[k].regrasps.size(), 1u);
+      EXPECT_TRUE(m.edges[k].regrasps[0].order.has_value());
     }
   }
   for (const auto& n : m.nodes) {
@@ -175,6 +241,69 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
   EXPECT_EQ(skip.attempts + skip.skipped, m.attempts);
 }
 
+// Thesis §5.2 on a real grasp graph: allowing up to three regrasps keeps every edge the thesis's
+// rule makes and adds some; each edge's regrasps walk the method's grasp graph from one node's
+// grasp to the other's. Choosing a node's grasp at its first connection keeps the drawn grasp or
+// takes the first connected node's grasp or a neighbour of it, where the body is free; both
+// options give the same roadmap on any number of threads.
+TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
+  const sampled::SampledChecker checker(0.95);
+  const Problem p(ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+                  FingerRadius::relative(Rational(25)));
+  Rng grng(3);
+  const GraspGraph g = build_grasp_graph(checker, p, generate_valid_grasps(checker, p, 12, grng, 100000), {});
+  const Environment e = environment_from_json(
+      nlohmann::json::parse(R"({"bounds": [[0, 0], [120, 80]], "obstacles": [[[50, 0], [60, 0], [60, 35], [50, 35]],
+                                                                        [[50, 50], [60, 50], [60, 80], [50, 80]]]})"),
+      "wall");
+  for (Connection how : {Connection::start, Connection::midway, Connection::continuous}) {
+    RoadmapOptions o;
+    o.nodes = 12, o.connection = how, o.method = Method::parallel, o.sd = 0.5;
+    auto build = [&](int regrasps, GraspChoice choice, int threads) {
+      o.regrasps = regrasps, o.grasp_choice = choice, o.threads = threads;
+      Rng rng(5);
+      return build_roadmap(checker, p, e, g, o, rng);
+    };
+    const Roadmap one = build(1, GraspChoice::random, 2), three = build(3, GraspChoice::random, 2);
+    std::set<std::array<int, 2>> kept;
+    for (const auto& edge : three.edges) kept.insert({edge.a, edge.b});
+    for (const auto& edge : one.edges) EXPECT_TRUE(kept.count({edge.a, edge.b})) << edge.a << "-" << edge.b;
+    EXPECT_GT(three.edges.size(), one.edges.size());
+    EXPECT_LT(three.not_adjacent, one.not_adjacent);
+    for (const auto& edge : three.edges) {
+      int grasp = three.nodes[edge.a].grasp;
+      EXPECT_LE(edge.regrasps.size(), 3u);
+      for (const auto& hop : edge.regrasps) {
+        EXPECT_EQ(hop.from, grasp);
+        EXPECT_EQ(g.pair(hop.from, hop.to).parallel, Verdict::valid);
+        grasp = hop.to;
+      }
+      EXPECT_EQ(grasp, three.nodes[edge.b].grasp);
+    }
+
+    const Roadmap chosen = build(1, GraspChoice::first_connection, 2);
+    EXPECT_EQ(chosen.attempts, static_cast<std::int64_t>(chosen.edges.size()) + chosen.not_adjacent + chosen.collisions +
+                                   chosen.undecided);
+    EXPECT_GT(chosen.changed_grasps, 0);
+    for (std::size_t i = 0; i < chosen.nodes.size(); ++i) {
+      const RoadmapNode& n = chosen.nodes[i];
+      EXPECT_EQ(checker.check_body(p, e, n.placement, parameter_values(g.grasps[n.grasp])).verdict, Verdict::valid);
+      if (n.grasp == one.nodes[i].grasp) continue;
+      // Changed: joined to its first connected node j by a grasp equal or adjacent to j's.
+      int first = -1;
+      for (const auto& edge : chosen.edges)
+        if (edge.a == static_cast<int>(i) && (first < 0 || edge.b < first)) first = edge.b;
+      ASSERT_GE(first, 0) << i;
+      const int theirs = chosen.nodes[first].grasp;
+      EXPECT_TRUE(n.grasp == theirs || g.pair(n.grasp, theirs).parallel == Verdict::valid) << i;
+    }
+    const Roadmap again = build(1, GraspChoice::first_connection, 1);
+    ASSERT_EQ(again.edges.size(), chosen.edges.size());
+    for (std::size_t k = 0; k < chosen.edges.size(); ++k)
+      EXPECT_EQ(again.edges[k].regrasps, chosen.edges[k].regrasps);
+  }
+}
+
 // A query around a wall (x = 4 to 6, up to y = 10): the start (0, 0) with grasp A and the goal
 // (10, 0) with grasp B cannot be joined directly, but through two roadmap nodes above the wall:
 // up with A, regrasp to B and over (S), down with B. The steps join up, and the regrasp is there.
@@ -185,7 +314,8 @@ TEST_P(Connections, APlanGoesAroundTheWallAndRegrasps) {
   map.nodes = {{{0, 20, 0}, 0}, {{10, 20, 0}, 1}};
   RoadmapOptions o;
   o.connection = Connection::start, o.sd = 0.5;
-  map.edges.push_back({1, 0, true, std::nullopt, Placement{10, 20, 0}});  // as build_roadmap would have made it
+  // As build_roadmap would have made it: from node 1 (grasp B) to node 0, regrasping at node 1.
+  map.edges.push_back({1, 0, {make_hop(s.graph, 1, 0, Method::parallel, std::nullopt)}, Placement{10, 20, 0}});
   const RoadmapNode start{{0, 0, 0}, 0}, goal{{10, 0, 0}, 1};
   const PlanResult plan = plan_path(checker(), s.problem, e, s.graph, map, start, goal, o);
   ASSERT_TRUE(plan.found);

@@ -60,6 +60,11 @@ struct GraspGraph {
 GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps grasps,
                              const GraspGraphOptions& options);
 
+/// The regrasp between grasps i ≠ j as the graph decided it: from the lower-numbered grasp to the
+/// higher one, with the graph's interpolation and `method`'s mapping. Going from the higher to
+/// the lower is this motion run backwards (the same states; orders reversed).
+RegraspMotion graph_motion(const GraspGraph& graph, int i, int j, Method method);
+
 /// The graph with `extra` grasps appended as vertices n, n+1, … (a query's start and goal): the
 /// pairs among the existing grasps are copied, those with a new grasp decided by `checker` with
 /// the graph's interpolation and mapping.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "regrasp/finger_mapping.hpp"
@@ -58,6 +59,9 @@ Stage parallel_stage(const RegraspMotion& motion);
 Stage sequential_stage(const RegraspMotion& motion, int finger, unsigned moved_mask);
 /// The four stages of a sequential regrasp in `order` (stage k moves finger order[k]).
 std::array<Stage, 4> sequential_stages(const RegraspMotion& motion, const Order& order);
+/// A regrasp's stages under `method`: the one parallel stage, or the four sequential ones in
+/// `order` (InputError when a sequential regrasp has no order).
+std::vector<Stage> regrasp_stages(const RegraspMotion& motion, Method method, const std::optional<Order>& order);
 
 /// A maximal t-range of a stage on which every finger stays on one boundary feature.
 struct Piece {

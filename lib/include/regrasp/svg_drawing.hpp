@@ -29,6 +29,7 @@ struct SceneBody {
   std::array<double, 4> fingers{};
   bool colliding = false;  ///< drawn in red
   std::string label;       ///< a tooltip
+  std::array<int, 4> colours{0, 1, 2, 3};  ///< finger i is drawn in finger colour colours[i]
 };
 
 /// Lines over a scene: a roadmap's edges (thin), its nodes (dots), a path (thick).
@@ -38,8 +39,15 @@ struct SceneOverlay {
   std::vector<Vec2> path;
 };
 
-/// The workspace (rectangle, obstacles) with bodies in it, as a self-contained SVG (y up).
+/// Bodies shown one after another, over and over (SVG animation, no script).
+struct SceneAnimation {
+  std::vector<SceneBody> frames;
+  double seconds_per_frame = 0.04;
+};
+
+/// The workspace (rectangle, obstacles) with bodies in it, as a self-contained SVG (y up); with
+/// an animation, its frames play over the still picture.
 std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
-                      const std::string& title, const SceneOverlay& overlay = {});
+                      const std::string& title, const SceneOverlay& overlay = {}, const SceneAnimation& animation = {});
 
 }  // namespace regrasp
