@@ -19,7 +19,8 @@ endfunction()
 embed_files(POLYGON_ENTRIES POLYGON_COUNT ${CMAKE_CURRENT_SOURCE_DIR}/data/polygons "" .json P1 P2 P3 P4)
 embed_files(ENVIRONMENT_ENTRIES ENVIRONMENT_COUNT ${CMAKE_CURRENT_SOURCE_DIR}/data/environments "" .json
             open cluttered narrow_passage)
-embed_files(TABLE_ENTRIES TABLE_COUNT ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis thesis_table_ .csv 3_1 3_2 3_3)
+embed_files(TABLE_ENTRIES TABLE_COUNT ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis thesis_table_ .csv 3_1 3_2 3_3
+            4_1 4_2 4_3 4_4 4_5)
 configure_file(regrasp/builtin_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp @ONLY)
 
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -35,6 +36,7 @@ add_executable(regrasp
   regrasp/reproduce_command.cpp
   regrasp/roadmap_cli.cpp
   regrasp/roadmap_command.cpp
+  regrasp/roadmap_reproduction.cpp
   regrasp/sampling_study.cpp
   regrasp/study_command.cpp
   regrasp/study_report.cpp

@@ -15,7 +15,7 @@ std::vector<std::string> builtin_polygon_names();
 /// The JSON text of built-in environment `name` ("open", "cluttered", "narrow_passage").
 std::optional<std::string_view> builtin_environment(std::string_view name);
 std::vector<std::string> builtin_environment_names();
-/// The CSV text of a thesis table ("3_1", "3_2", "3_3").
+/// The CSV text of a thesis table ("3_1" … "3_3", "4_1" … "4_5").
 std::string_view thesis_table(std::string_view name);
 
 }  // namespace regrasp::cli

@@ -16,6 +16,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "graph_report.hpp"
+#include "roadmap_reproduction.hpp"
 #include "study_report.hpp"
 #include "text_table.hpp"
 
@@ -25,40 +26,6 @@ namespace {
 const std::vector<double> kThesisOverlaps{0.80, 0.90, 0.95, 0.97};
 const std::vector<int> kRadiusFactors{25, 75};
 constexpr std::size_t kComponentOverlap = 2;  // Tables 3.3 and the comparison are at o = 0.95 (thesis §3.7.2)
-
-// A thesis table: the header and its rows, comment lines dropped.
-struct CsvTable {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  const std::vector<std::string>* find(const std::vector<std::string>& key) const {
-    for (const auto& r : rows)
-      if (std::equal(key.begin(), key.end(), r.begin())) return &r;
-    return nullptr;
-  }
-  double number(const std::vector<std::string>& key, std::size_t column) const {
-    const auto* r = find(key);
-    return r && column < r->size() ? std::stod((*r)[column]) : std::nan("");
-  }
-};
-
-CsvTable parse_csv(std::string_view text) {
-  CsvTable t;
-  std::istringstream in{std::string(text)};
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells = split_commas(line);
-    if (t.header.empty())
-      t.header = std::move(cells);
-    else
-      t.rows.push_back(std::move(cells));
-  }
-  return t;
-}
-
-std::string thesis_cell(const std::vector<std::string>* row, std::size_t column) {
-  return row && column < row->size() ? (*row)[column] : std::string("-");
-}
 
 const char* const kMethods[3] = {"parallel", "sequential", "both"};
 
@@ -245,18 +212,39 @@ int reproduce_command(int argc, char** argv) {
   po::options_description options("reproduce options");
   options.add_options()
     ("runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius (the thesis: 25)")
-    ("quick", "a short run: 3 runs (overrides --runs)")
+    ("quick", "a short run (overrides the run counts): chapter 3 with 3 runs, chapter 4 with 1 run, sampled only")
     ("out", po::value<std::string>()->default_value("reproduce"), "directory for the Markdown and CSV tables")
-    ("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"), "comma-separated polygons");
+    ("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"), "comma-separated polygons")
+    ("chapters", po::value<std::string>()->default_value("3,4"), "which chapters' tables: 3 (grasp graphs), 4 (roadmaps), or both")
+    ("exact-runs", po::value<int>()->default_value(3), "chapter 4: of the runs, how many also with the exact backend (--quick: none)")
+    ("improvement-runs", po::value<int>()->default_value(3), "chapter 4: of the runs, how many also measure the section 5.2 options (--quick: none)");
   add_graph_options(options);
   auto vm = parse_subcommand(argc, argv, options, "regrasp reproduce [options]",
                              "Rebuilds the thesis's Tables 3.1 (tries per valid grasp), 3.2 (grasp-graph edges per\n"
                              "overlap) and 3.3 (largest component at o = 0.95) with both backends, on the same\n"
-                             "grasps, and writes them beside the thesis's numbers into --out as Markdown and CSV,\n"
-                             "with comparison.md: which of the thesis's conclusions hold here.");
+                             "grasps, and Tables 4.1-4.5 (roadmaps in the cluttered workspace, all eight connection\n"
+                             "methods) with the §5.2 improvements measured; writes them beside the thesis's numbers\n"
+                             "into --out as Markdown and CSV, with comparison.md and comparison_chapter4.md: which\n"
+                             "of the thesis's conclusions hold here.");
   if (!vm) return kExitOk;
   const int runs = vm->count("quick") ? 3 : (*vm)["runs"].as<int>();
   if (runs < 1) throw UsageError("--runs: must be at least 1");
+  const bool quick = vm->count("quick") > 0;
+  const int roadmap_runs = quick ? 1 : runs;
+  const int exact_runs = std::min(roadmap_runs, quick ? 0 : (*vm)["exact-runs"].as<int>());
+  if (exact_runs < 0) throw UsageError("--exact-runs: must not be negative");
+  const int improvement_runs = std::min(roadmap_runs, quick ? 0 : (*vm)["improvement-runs"].as<int>());
+  if (improvement_runs < 0) throw UsageError("--improvement-runs: must not be negative");
+  bool chapter3 = false, chapter4 = false;
+  for (const auto& c : split_commas((*vm)["chapters"].as<std::string>())) {
+    if (c == "3")
+      chapter3 = true;
+    else if (c == "4")
+      chapter4 = true;
+    else
+      throw UsageError("--chapters: \"" + c + "\" is not 3 or 4");
+  }
+  if (!chapter3 && !chapter4) throw UsageError("--chapters: give 3, 4 or 3,4");
   const GraphSettings settings = graph_settings_from_options(*vm);
   if (settings.grasps < 2) throw UsageError("--grasps: must be at least 2");
   SamplingStudySpec spec;
@@ -280,90 +268,109 @@ int reproduce_command(int argc, char** argv) {
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw UsageError("--out: cannot create " + out_dir.string() + ": " + ec.message());
 
-  const auto started = std::chrono::steady_clock::now();
-  Progress progress("reproduce: pairs");
-  StudyData data{spec, run_units(spec, Shard{}, settings.options.threads,
-                                 [&](std::int64_t d, std::int64_t t, const std::string& detail) {
-                                   progress.update(d, t, detail);
-                                 })};
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const Reproduction x{spec, data, summarise(data), parse_csv(thesis_table("3_1")), parse_csv(thesis_table("3_2")),
-                       parse_csv(thesis_table("3_3"))};
-  const std::size_t np = spec.polygons.size();
+  std::vector<std::pair<std::string, std::string>> files;
+  std::string printed;
+  if (chapter3) {
+    const auto started = std::chrono::steady_clock::now();
+    Progress progress("reproduce: pairs");
+    StudyData data{spec, run_units(spec, Shard{}, settings.options.threads,
+                                   [&](std::int64_t d, std::int64_t t, const std::string& detail) {
+                                     progress.update(d, t, detail);
+                                   })};
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const Reproduction x{spec, data, summarise(data), parse_csv(thesis_table("3_1")), parse_csv(thesis_table("3_2")),
+                         parse_csv(thesis_table("3_3"))};
+    const std::size_t np = spec.polygons.size();
 
-  TextTable m31({"polygon", "radius", "thesis attempts", "sampled", "exact", "thesis fc", "sampled", "exact",
-                 "thesis dist", "sampled", "exact", "thesis both", "sampled", "exact"},
-                2);
-  for (std::size_t r = 0; r < kRadiusFactors.size(); ++r)
-    for (std::size_t p = 0; p < np; ++p) {
-      std::int64_t vs = 0, ve = 0;
-      const RejectionCounts s = x.draws(p, r, false, vs), e = x.draws(p, r, true, ve);
-      const auto* th = x.t31.find({spec.polygons[p].name, std::to_string(kRadiusFactors[r])});
-      m31.row({spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), thesis_cell(th, 2),
-               per(s.attempts, vs), per(e.attempts, ve), thesis_cell(th, 3), per(s.form_closure, vs),
-               per(e.form_closure, ve), thesis_cell(th, 4), per(s.distance, vs), per(e.distance, ve),
-               thesis_cell(th, 5), per(s.both, vs), per(e.both, ve)});
-    }
-
-  std::vector<std::string> head32{"polygon", "radius", "method"};
-  for (double o : kThesisOverlaps) {
-    head32.push_back("thesis o=" + fixed(o));
-    head32.push_back("sampled o=" + fixed(o));
-  }
-  head32.push_back("exact");
-  TextTable m32(head32, 3);
-  for (std::size_t p = 0; p < np; ++p)
+    TextTable m31({"polygon", "radius", "thesis attempts", "sampled", "exact", "thesis fc", "sampled", "exact",
+                   "thesis dist", "sampled", "exact", "thesis both", "sampled", "exact"},
+                  2);
     for (std::size_t r = 0; r < kRadiusFactors.size(); ++r)
-      for (int m = 0; m < 2; ++m) {
-        const auto* th = x.t32.find({spec.polygons[p].name, std::to_string(kRadiusFactors[r]), kMethods[m]});
-        std::vector<std::string> row{spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), kMethods[m]};
-        for (std::size_t o = 0; o < kThesisOverlaps.size(); ++o) {
-          row.push_back(thesis_cell(th, 3 + o));
-          row.push_back(fixed(x.sampled_edges(p, r, m, o)));
-        }
-        row.push_back(fixed(x.exact_edges(p, r, m)));
-        m32.row(row);
+      for (std::size_t p = 0; p < np; ++p) {
+        std::int64_t vs = 0, ve = 0;
+        const RejectionCounts s = x.draws(p, r, false, vs), e = x.draws(p, r, true, ve);
+        const auto* th = x.t31.find({spec.polygons[p].name, std::to_string(kRadiusFactors[r])});
+        m31.row({spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), thesis_cell(th, 2),
+                 per(s.attempts, vs), per(e.attempts, ve), thesis_cell(th, 3), per(s.form_closure, vs),
+                 per(e.form_closure, ve), thesis_cell(th, 4), per(s.distance, vs), per(e.distance, ve),
+                 thesis_cell(th, 5), per(s.both, vs), per(e.both, ve)});
       }
 
-  TextTable m33({"polygon", "method", "thesis d/25 avg", "sampled avg", "min", "max", "exact avg", "min", "max",
-                 "thesis d/75 avg", "sampled avg", "min", "max", "exact avg", "min", "max"},
-                2);
-  for (std::size_t p = 0; p < np; ++p)
-    for (int m = 0; m < 3; ++m) {
-      const auto* th = x.t33.find({spec.polygons[p].name, kMethods[m]});
-      std::vector<std::string> row{spec.polygons[p].name, kMethods[m]};
-      for (std::size_t r = 0; r < kRadiusFactors.size(); ++r) {
-        row.push_back(thesis_cell(th, 2 + 3 * r));
-        for (const auto* runs_of : {&x.at(p, r, m, kComponentOverlap).sampled_runs, &x.at(p, r, m, 0).exact_runs}) {
-          const LargestFigures f = largest_figures(*runs_of);
-          row.insert(row.end(), {fixed(f.mean), fixed(f.min, 0), fixed(f.max, 0)});
-        }
-      }
-      m33.row(row);
+    std::vector<std::string> head32{"polygon", "radius", "method"};
+    for (double o : kThesisOverlaps) {
+      head32.push_back("thesis o=" + fixed(o));
+      head32.push_back("sampled o=" + fixed(o));
     }
+    head32.push_back("exact");
+    TextTable m32(head32, 3);
+    for (std::size_t p = 0; p < np; ++p)
+      for (std::size_t r = 0; r < kRadiusFactors.size(); ++r)
+        for (int m = 0; m < 2; ++m) {
+          const auto* th = x.t32.find({spec.polygons[p].name, std::to_string(kRadiusFactors[r]), kMethods[m]});
+          std::vector<std::string> row{spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), kMethods[m]};
+          for (std::size_t o = 0; o < kThesisOverlaps.size(); ++o) {
+            row.push_back(thesis_cell(th, 3 + o));
+            row.push_back(fixed(x.sampled_edges(p, r, m, o)));
+          }
+          row.push_back(fixed(x.exact_edges(p, r, m)));
+          m32.row(row);
+        }
 
-  std::ostringstream report;
-  report << "# Thesis Tables 3.1-3.3 reproduced with both backends\n\n"
-         << runs << " runs of " << settings.grasps << " grasps per polygon and radius; seed " << settings.seed
-         << "; interpolation " << to_string(settings.options.interpolation) << "; mapping "
-         << to_string(settings.options.mapping) << ". Grasps are drawn until they are valid for the exact backend; "
-         << "each run's grasps serve every overlap and the exact backend (paired design). The thesis's polygons are "
-         << "not published, so P1-P4 here match its descriptions only: compare trends, not digits. "
-         << "What holds of the thesis's conclusions: [comparison.md](comparison.md).\n\n"
-         << "## Table 3.1: tries per valid grasp (rejections per valid grasp), each backend classifying the same "
-            "draws\n\n"
-         << m31.markdown() << "\n## Table 3.2: grasp-graph edges (of " << settings.grasps * (settings.grasps - 1) / 2
-         << "), mean over runs; exact: the continuum\n\n"
-         << m32.markdown() << "\n## Table 3.3: largest connected component, sampled at o = 0.95 and exact\n\n"
-         << m33.markdown();
-  const std::string compared = comparison(x);
-  const std::vector<std::pair<std::string, std::string>> files{
-      {"table_3_1.csv", m31.csv()}, {"table_3_2.csv", m32.csv()}, {"table_3_3.csv", m33.csv()},
-      {"table_3_1.md", m31.markdown()}, {"table_3_2.md", m32.markdown()}, {"table_3_3.md", m33.markdown()},
-      {"report.md", report.str()}, {"comparison.md", compared}};
+    TextTable m33({"polygon", "method", "thesis d/25 avg", "sampled avg", "min", "max", "exact avg", "min", "max",
+                   "thesis d/75 avg", "sampled avg", "min", "max", "exact avg", "min", "max"},
+                  2);
+    for (std::size_t p = 0; p < np; ++p)
+      for (int m = 0; m < 3; ++m) {
+        const auto* th = x.t33.find({spec.polygons[p].name, kMethods[m]});
+        std::vector<std::string> row{spec.polygons[p].name, kMethods[m]};
+        for (std::size_t r = 0; r < kRadiusFactors.size(); ++r) {
+          row.push_back(thesis_cell(th, 2 + 3 * r));
+          for (const auto* runs_of : {&x.at(p, r, m, kComponentOverlap).sampled_runs, &x.at(p, r, m, 0).exact_runs}) {
+            const LargestFigures f = largest_figures(*runs_of);
+            row.insert(row.end(), {fixed(f.mean), fixed(f.min, 0), fixed(f.max, 0)});
+          }
+        }
+        m33.row(row);
+      }
+
+    std::ostringstream report;
+    report << "# Thesis Tables 3.1-3.3 reproduced with both backends\n\n"
+           << runs << " runs of " << settings.grasps << " grasps per polygon and radius; seed " << settings.seed
+           << "; interpolation " << to_string(settings.options.interpolation) << "; mapping "
+           << to_string(settings.options.mapping) << ". Grasps are drawn until they are valid for the exact backend; "
+           << "each run's grasps serve every overlap and the exact backend (paired design). The thesis's polygons are "
+           << "not published, so P1-P4 here match its descriptions only: compare trends, not digits. "
+           << "What holds of the thesis's conclusions: [comparison.md](comparison.md).\n\n"
+           << "## Table 3.1: tries per valid grasp (rejections per valid grasp), each backend classifying the same "
+              "draws\n\n"
+           << m31.markdown() << "\n## Table 3.2: grasp-graph edges (of " << settings.grasps * (settings.grasps - 1) / 2
+           << "), mean over runs; exact: the continuum\n\n"
+           << m32.markdown() << "\n## Table 3.3: largest connected component, sampled at o = 0.95 and exact\n\n"
+           << m33.markdown();
+    const std::string compared = comparison(x);
+    files.insert(files.end(), {{"table_3_1.csv", m31.csv()}, {"table_3_2.csv", m32.csv()}, {"table_3_3.csv", m33.csv()},
+                               {"table_3_1.md", m31.markdown()}, {"table_3_2.md", m32.markdown()},
+                               {"table_3_3.md", m33.markdown()}, {"report.md", report.str()}, {"comparison.md", compared}});
+    printed += report.str() + '\n' + compared + "\nchapter 3: " + fixed(seconds, 1) + " s\n\n";
+  }
+  if (chapter4) {
+    const auto started = std::chrono::steady_clock::now();
+    RoadmapReproductionSpec roadmaps;
+    roadmaps.polygons.clear();
+    for (const auto& p : spec.polygons) roadmaps.polygons.push_back(p.name);
+    roadmaps.runs = roadmap_runs, roadmaps.exact_runs = exact_runs, roadmaps.improvement_runs = improvement_runs;
+    roadmaps.graph = settings;
+    Progress progress("reproduce: roadmaps");
+    for (auto& file : reproduce_chapter4(roadmaps, progress)) {
+      if (file.first == "chapter4.md" || file.first == "comparison_chapter4.md") printed += file.second + '\n';
+      files.push_back(std::move(file));
+    }
+    printed += "chapter 4: " +
+               fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) + " s\n";
+  }
+  // Everything is computed before anything is written.
   for (const auto& [name, content] : files) write_file_atomically((out_dir / name).string(), content);
-  std::cout << report.str() << '\n' << compared << "\nwritten to " << out_dir.string()
-            << "/ (report.md, comparison.md, table_3_*.md, table_3_*.csv) in " << fixed(seconds, 1) << " s\n";
+  std::cout << printed << "written to " << out_dir.string() << "/ (" << files.size() << " files)\n";
   return kExitOk;
 }
 

@@ -1,7 +1,11 @@
 #include "text_table.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include "cli_common.hpp"
 
 namespace regrasp::cli {
 
@@ -46,6 +50,40 @@ std::string significant(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
+}
+
+const std::vector<std::string>* CsvTable::find(const std::vector<std::string>& key) const {
+  for (const auto& r : rows)
+    if (r.size() >= key.size() && std::equal(key.begin(), key.end(), r.begin())) return &r;
+  return nullptr;
+}
+
+double CsvTable::number(const std::vector<std::string>& key, std::size_t column) const {
+  const auto* r = find(key);
+  return r && column < r->size() ? std::stod((*r)[column]) : std::nan("");
+}
+
+std::size_t CsvTable::column(const std::string& name) const {
+  return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+}
+
+CsvTable parse_csv(std::string_view text) {
+  CsvTable t;
+  std::istringstream in{std::string(text)};
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells = split_commas(line);
+    if (t.header.empty())
+      t.header = std::move(cells);
+    else
+      t.rows.push_back(std::move(cells));
+  }
+  return t;
+}
+
+std::string thesis_cell(const std::vector<std::string>* row, std::size_t column) {
+  return row && column < row->size() ? (*row)[column] : std::string("-");
 }
 
 }  // namespace regrasp::cli

@@ -1,7 +1,9 @@
-// A table written twice, as Markdown for people and as CSV for programs (the reports).
+// A table written twice, as Markdown for people and as CSV for programs (the reports), and the
+// thesis's tables read from CSV.
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace regrasp::cli {
@@ -22,6 +24,21 @@ class TextTable {
   std::size_t text_columns_;
   std::vector<std::vector<std::string>> rows_;
 };
+
+/// A table read from CSV (the thesis's tables): the header and its rows, comment lines dropped.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  /// The first row whose leading cells are `key`, or null.
+  const std::vector<std::string>* find(const std::vector<std::string>& key) const;
+  /// That row's number in `column`, NaN when there is none.
+  double number(const std::vector<std::string>& key, std::size_t column) const;
+  /// The index of the header's column `name`, or the header's size.
+  std::size_t column(const std::string& name) const;
+};
+CsvTable parse_csv(std::string_view text);
+/// A row's cell as written, "-" when the row or cell is missing.
+std::string thesis_cell(const std::vector<std::string>* row, std::size_t column);
 
 /// `v` with `digits` digits after the point ("%.*f").
 std::string fixed(double v, int digits = 2);

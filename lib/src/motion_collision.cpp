@@ -59,16 +59,21 @@ MotionCollision check_move(const Checker& checker, const Problem& problem, const
   });
 }
 
+MotionCollision check_stage_at(const Checker& checker, const Problem& problem, const Environment& environment,
+                               const Placement& at, const Stage& stage, double sd) {
+  const std::int64_t n = intervals(stage.travel_length(problem.boundary), sd, "regrasp");
+  return walk(checker, problem, environment, n, [&](std::int64_t, double t, std::array<double, 4>& f, Placement& p) {
+    for (int i = 0; i < 4; ++i) f[i] = stage.parameter(i, t);
+    p = at;
+  });
+}
+
 MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem, const Environment& environment,
                                  const Placement& at, const RegraspMotion& motion, Method method,
                                  const std::optional<Order>& order, double sd) {
   MotionCollision total;
   for (const Stage& stage : regrasp_stages(motion, method, order)) {
-    const std::int64_t n = intervals(stage.travel_length(problem.boundary), sd, "regrasp");
-    MotionCollision m = walk(checker, problem, environment, n, [&](std::int64_t, double t, std::array<double, 4>& f, Placement& p) {
-      for (int i = 0; i < 4; ++i) f[i] = stage.parameter(i, t);
-      p = at;
-    });
+    const MotionCollision m = check_stage_at(checker, problem, environment, at, stage, sd);
     if (m.blocked >= 0 && total.blocked < 0) total.blocked = total.samples + m.blocked;
     if (m.verdict == Verdict::invalid || (m.verdict == Verdict::degenerate && total.verdict == Verdict::valid)) {
       total.verdict = m.verdict, total.at = total.samples + m.at, total.t = m.t, total.answer = m.answer;

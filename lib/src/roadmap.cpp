@@ -122,21 +122,19 @@ class Connector {
         const Placement& at = at_start ? p1 : p2;
         if (adjacent)
           if (const auto hop = hop_at(at, g1, g2)) return connected({*hop}, at);
-        if (hops)
-          if (auto path = chain_at(at, g1, g2, *hops)) return connected(std::move(*path), at);
+        if (hops && several(p1, p2, g1, g2, nullptr, *hops, made)) return ConnectionOutcome::connected;
         return failed();
       }
       case Connection::midway: {
         const MotionCollision m = move(p1, p2, g1);
         if (adjacent && midway_single(p1, p2, g1, g2, m, made)) return ConnectionOutcome::connected;
-        if (hops && midway_several(p1, p2, g1, g2, m, *hops, made)) return ConnectionOutcome::connected;
+        if (hops && several(p1, p2, g1, g2, &m, *hops, made)) return ConnectionOutcome::connected;
         return failed();
       }
       case Connection::continuous: {
         if (adjacent)
           if (const auto hop = hop_moving(p1, p2, g1, g2)) return connected({*hop}, std::nullopt);
-        if (hops)
-          if (auto path = chain_moving(p1, p2, g1, g2, *hops)) return connected(std::move(*path), std::nullopt);
+        if (hops && several(p1, p2, g1, g2, nullptr, *hops, made)) return ConnectionOutcome::connected;
         return failed();
       }
     }
@@ -161,14 +159,39 @@ class Connector {
     return {valid.begin(), valid.end()};
   }
 
+  // Stage answers at one placement: a sequential stage depends on the order only through the
+  // moving finger and the fingers moved before it, so the 24 orders share 32 stages (MODEL §6).
+  using StageAnswers = std::map<unsigned, Verdict>;
+
+  // What check_regrasp_at answers for (motion, o) at `at`, from the stages' answers.
+  Verdict regrasp_verdict(const Placement& at, const RegraspMotion& motion, const std::optional<Order>& o,
+                          StageAnswers& known) {
+    auto stage_verdict = [&](unsigned key, auto&& make) {
+      const auto [it, fresh] = known.try_emplace(key, Verdict::valid);
+      if (fresh) it->second = check_stage_at(checker_, problem_, environment_, at, make(), options_.sd).verdict;
+      note(it->second);
+      return it->second;
+    };
+    if (!o) return stage_verdict(0x100, [&] { return parallel_stage(motion); });
+    Verdict total = Verdict::valid;
+    unsigned moved = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int finger = (*o)[static_cast<std::size_t>(k)];
+      const Verdict v = stage_verdict(static_cast<unsigned>(finger) << 4 | moved,
+                                      [&] { return sequential_stage(motion, finger, moved); });
+      if (v == Verdict::invalid) return v;
+      if (v == Verdict::degenerate) total = v;
+      moved |= 1u << finger;
+    }
+    return total;
+  }
+
   // The regrasp u → v at a fixed placement with its first collision-free order.
   std::optional<RegraspHop> hop_at(const Placement& at, int u, int v) {
     const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
-    for (const auto& o : orders(u, v)) {
-      const Verdict r = check_regrasp_at(checker_, problem_, environment_, at, motion, options_.method, o, options_.sd).verdict;
-      note(r);
-      if (r == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
-    }
+    StageAnswers known;
+    for (const auto& o : orders(u, v))
+      if (regrasp_verdict(at, motion, o, known) == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
     return std::nullopt;
   }
 
@@ -196,96 +219,134 @@ class Connector {
       made.regrasps = {make_hop(graph_, g1, g2, options_.method, o)}, made.regrasp_at = at;
       return true;
     };
+    // The orders share the stages' answers at each placement, and the move on from it.
+    std::map<std::int64_t, StageAnswers> stages_at;
+    std::map<std::int64_t, Verdict> move_on;
     for (const auto& o : orders(g1, g2)) {
-      auto free_at = [&](const Placement& at) {
-        const Verdict r = check_regrasp_at(checker_, problem_, environment_, at, motion, options_.method, o, options_.sd).verdict;
-        note(r);
-        return r == Verdict::valid;
-      };
       if (m.blocked < 0) {
-        if (free_at(p2)) return connected(o, p2);
+        if (regrasp_verdict(p2, motion, o, stages_at[n]) == Verdict::valid) return connected(o, p2);
         continue;
       }
       for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
         const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
-        if (!free_at(at)) continue;
-        if (move(at, p2, g2).verdict == Verdict::valid) return connected(o, at);
+        if (regrasp_verdict(at, motion, o, stages_at[k]) != Verdict::valid) continue;
+        const auto [on, fresh] = move_on.try_emplace(k, Verdict::valid);
+        if (fresh) on->second = move(at, p2, g2).verdict;
+        if (on->second == Verdict::valid) return connected(o, at);
         break;  // regrasped at the first free placement; the rest of the way is blocked
       }
     }
     return false;
   }
 
-  // M with several regrasps: back from the first blocked sample to the first placement where
-  // some chain of regrasps is free, then on with g2.
-  bool midway_several(const Placement& p1, const Placement& p2, int g1, int g2, const MotionCollision& m,
-                      const GraspHops& hops, RoadmapEdge& made) {
-    auto connected = [&](std::vector<RegraspHop> path, const Placement& at) {
-      made.regrasps = std::move(path), made.regrasp_at = at;
+  // The grasp-graph paths from g1 to g2 tried for several regrasps: the first options.paths
+  // simple paths found by depth-first search in index order, shortest first, of at most
+  // options.regrasps edges. Trying a bounded number keeps an attempt's cost a small multiple of
+  // the single regrasp's (a search over every path at every placement M steps back to is not).
+  std::vector<std::vector<int>> candidate_paths(int g1, int g2, const GraspHops& hops) const {
+    std::vector<std::vector<int>> found;
+    std::vector<int> path{g1};
+    std::function<void(int)> extend = [&](int length) {
+      if (static_cast<int>(found.size()) >= options_.paths) return;
+      const int u = path.back();
+      const int left = length - static_cast<int>(path.size()) + 1;
+      if (left == 0) {
+        if (u == g2) found.push_back(path);
+        return;
+      }
+      for (int v : hops.neighbours[static_cast<std::size_t>(u)]) {
+        const int d = hops.distance[static_cast<std::size_t>(v)];
+        if (d < 0 || d > left - 1 || std::find(path.begin(), path.end(), v) != path.end()) continue;
+        path.push_back(v);
+        extend(length);
+        path.pop_back();
+      }
+    };
+    for (int length = hops.distance[static_cast<std::size_t>(g1)]; length <= options_.regrasps; ++length) extend(length);
+    return found;
+  }
+
+  // The hops of `path` made one after another by `hop(k, u, v)`; nothing if one is not free.
+  template <class Hop>
+  static std::optional<std::vector<RegraspHop>> walk_path(const std::vector<int>& path, Hop&& hop) {
+    std::vector<RegraspHop> out;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const std::optional<RegraspHop> h = hop(k, path[k], path[k + 1]);
+      if (!h) return std::nullopt;
+      out.push_back(*h);
+    }
+    return out;
+  }
+
+  // Several regrasps (thesis §5.2) along the candidate paths in turn: S and E make them at their
+  // placement; M steps back from the first blocked sample to the first placement where the
+  // path's regrasps are free, as for the orders of one regrasp; C makes the k-th of n over the
+  // k-th of n equal parts of the way. Each regrasp takes its first collision-free order.
+  bool several(const Placement& p1, const Placement& p2, int g1, int g2, const MotionCollision* move_first,
+               const GraspHops& hops, RoadmapEdge& made) {
+    const auto paths = candidate_paths(g1, g2, hops);
+    auto connected = [&](std::vector<RegraspHop> chain, std::optional<Placement> at) {
+      made.regrasps = std::move(chain), made.regrasp_at = at;
       return true;
     };
-    if (m.blocked < 0) {
-      auto path = chain_at(p2, g1, g2, hops);
-      return path && connected(std::move(*path), p2);
-    }
+    // Hop answers at placement index k (−1: p1; n: p2), shared by the paths.
+    std::map<std::tuple<std::int64_t, int, int>, std::optional<RegraspHop>> known;
+    auto hop_at_index = [&](std::int64_t k, const Placement& at) {
+      return [&, k](std::size_t, int u, int v) {
+        const auto [it, fresh] = known.try_emplace({k, u, v});
+        if (fresh) it->second = hop_at(at, u, v);
+        return it->second;
+      };
+    };
     const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
-    for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
-      const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
-      auto path = chain_at(at, g1, g2, hops);
-      if (!path) continue;
-      return move(at, p2, g2).verdict == Verdict::valid && connected(std::move(*path), at);
+    switch (options_.connection) {
+      case Connection::start:
+      case Connection::end: {
+        const bool at_start = options_.connection == Connection::start;
+        const Placement& at = at_start ? p1 : p2;
+        for (const auto& path : paths)
+          if (auto chain = walk_path(path, hop_at_index(at_start ? -1 : n, at))) return connected(std::move(*chain), at);
+        return false;
+      }
+      case Connection::midway: {
+        const MotionCollision& m = *move_first;
+        std::map<std::int64_t, Verdict> move_on;
+        for (const auto& path : paths) {
+          if (m.blocked < 0) {
+            if (auto chain = walk_path(path, hop_at_index(n, p2))) return connected(std::move(*chain), p2);
+            continue;
+          }
+          for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
+            const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
+            auto chain = walk_path(path, hop_at_index(k, at));
+            if (!chain) continue;
+            const auto [on, fresh] = move_on.try_emplace(k, Verdict::valid);
+            if (fresh) on->second = move(at, p2, g2).verdict;
+            if (on->second == Verdict::valid) return connected(std::move(*chain), at);
+            break;
+          }
+        }
+        return false;
+      }
+      case Connection::continuous: {
+        std::map<std::array<int, 4>, std::optional<RegraspHop>> moving;
+        for (const auto& path : paths) {
+          const int length = static_cast<int>(path.size()) - 1;
+          auto chain = walk_path(path, [&](std::size_t depth, int u, int v) {
+            const auto [it, fresh] = moving.try_emplace({static_cast<int>(depth), length, u, v});
+            if (fresh) {
+              const double l = length;
+              it->second = hop_moving(interpolate(p1, p2, static_cast<double>(depth) / l, options_.rotation),
+                                      interpolate(p1, p2, static_cast<double>(depth + 1) / l, options_.rotation), u, v);
+            }
+            return it->second;
+          });
+          if (chain) return connected(std::move(*chain), std::nullopt);
+        }
+        return false;
+      }
     }
     return false;
-  }
-
-  // The fewest regrasps (at most options.regrasps) from g1 to g2 along grasp-graph paths, found
-  // by deepening search; `hop(depth, length, u, v)` makes the depth-th of `length` regrasps.
-  template <class Hop>
-  std::optional<std::vector<RegraspHop>> chain(int g1, int g2, const GraspHops& hops, Hop&& hop) {
-    std::vector<RegraspHop> path;
-    std::vector<int> on_path{g1};
-    std::function<bool(int, int, int)> extend = [&](int u, int depth, int length) {
-      if (depth == length) return u == g2;
-      for (int v : hops.neighbours[static_cast<std::size_t>(u)]) {
-        const int left = length - depth - 1;
-        const int d = hops.distance[static_cast<std::size_t>(v)];
-        if (d < 0 || d > left || std::find(on_path.begin(), on_path.end(), v) != on_path.end()) continue;
-        const std::optional<RegraspHop> h = hop(depth, length, u, v);
-        if (!h) continue;
-        path.push_back(*h), on_path.push_back(v);
-        if (extend(v, depth + 1, length)) return true;
-        path.pop_back(), on_path.pop_back();
-      }
-      return false;
-    };
-    for (int length = std::max(1, hops.distance[static_cast<std::size_t>(g1)]); length <= options_.regrasps; ++length)
-      if (extend(g1, 0, length)) return path;
-    return std::nullopt;
-  }
-
-  // Regrasps g1 → … → g2 all made at one placement, each hop's answer kept for the search.
-  std::optional<std::vector<RegraspHop>> chain_at(const Placement& at, int g1, int g2, const GraspHops& hops) {
-    std::map<std::pair<int, int>, std::optional<RegraspHop>> known;
-    return chain(g1, g2, hops, [&](int, int, int u, int v) {
-      const auto [it, fresh] = known.try_emplace({u, v});
-      if (fresh) it->second = hop_at(at, u, v);
-      return it->second;
-    });
-  }
-
-  // C with several regrasps: the k-th of n made over the k-th of n equal parts of the way.
-  std::optional<std::vector<RegraspHop>> chain_moving(const Placement& p1, const Placement& p2, int g1, int g2,
-                                                      const GraspHops& hops) {
-    std::map<std::array<int, 4>, std::optional<RegraspHop>> known;
-    return chain(g1, g2, hops, [&](int depth, int length, int u, int v) {
-      const auto [it, fresh] = known.try_emplace({depth, length, u, v});
-      if (fresh) {
-        const double l = static_cast<double>(length);
-        it->second = hop_moving(interpolate(p1, p2, depth / l, options_.rotation),
-                                interpolate(p1, p2, (depth + 1) / l, options_.rotation), u, v);
-      }
-      return it->second;
-    });
   }
 
   const Checker& checker_;
@@ -377,7 +438,8 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
     const int theirs = map.nodes[static_cast<std::size_t>(attempts[k][1])].grasp;
     std::vector<int> candidates{drawn};
     if (theirs != drawn) candidates.push_back(theirs);
-    for (int v : GraspHops(graph, options.method, theirs).neighbours[static_cast<std::size_t>(theirs)])
+    const GraspHops around(graph, options.method, theirs);
+    for (int v : around.neighbours[static_cast<std::size_t>(theirs)])
       if (v != drawn) candidates.push_back(v);
     ConnectionOutcome first = ConnectionOutcome::skipped;
     for (int c : candidates) {

@@ -193,6 +193,16 @@ TEST(RoadmapCommand, BuildsEveryMethodOnTheSameNodesWhateverTheThreadCount) {
   EXPECT_NE(bad.err.find("--methods"), std::string::npos);
   EXPECT_EQ(run_regrasp("roadmap --sd 0").status, 2);
   EXPECT_EQ(run_regrasp("roadmap --neighbourhood everyone").status, 2);
+  // Thesis §5.2 as options: the same nodes, never fewer edges, the settings echoed.
+  const auto more = run_regrasp(args + " --regrasps 3 --grasp-choice first-connection");
+  ASSERT_EQ(more.status, 0) << more.err;
+  const auto k = nlohmann::json::parse(more.out);
+  EXPECT_EQ(k.at("max_regrasps"), 3);
+  EXPECT_EQ(k.at("grasp_choice"), "first-connection");
+  for (std::size_t m = 0; m < 3; ++m)
+    EXPECT_EQ(k.at("roadmaps")[m].at("placement_draws"), j.at("roadmaps")[m].at("placement_draws"));
+  EXPECT_EQ(run_regrasp("roadmap --regrasps 0").status, 2);
+  EXPECT_EQ(run_regrasp("roadmap --grasp-choice best").status, 2);
 }
 
 TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
@@ -228,9 +238,20 @@ TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
 // cross it with another grasp and regrasp back.
 TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {
   const std::string grasp = "0.1654,0.3491,0.5813,0.6663";
+  const auto dir = test::scratch("plan_passage");
   const auto run = run_regrasp("plan --backend sampled --start 15,20,0 --goal 85,20,0 --start-grasp " + grasp +
-                               " --goal-grasp " + grasp);
+                               " --goal-grasp " + grasp + " --animate " + (dir / "path.svg").string());
   ASSERT_EQ(run.status, 0) << run.err;
+  // The animation: one frame group per state, each switched on in turn, over and over.
+  const std::string svg = test::read_text(dir / "path.svg");
+  const auto frames = [&] {
+    std::size_t n = 0;
+    for (auto at = svg.find("<animate "); at != std::string::npos; at = svg.find("<animate ", at + 1)) ++n;
+    return n;
+  }();
+  EXPECT_GT(frames, 100u);
+  EXPECT_NE(svg.find("repeatCount=\"indefinite\""), std::string::npos);
+  std::filesystem::remove_all(dir);
   const auto j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j.at("environment"), "narrow_passage");
   EXPECT_EQ(j.at("roadmap").at("nodes"), 200);
@@ -246,11 +267,18 @@ TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {
     }
   }
   EXPECT_EQ(crossings, 1);
+  // Regrasps say how the fingers map: a permutation of 0-3.
+  for (const auto& s : j.at("steps"))
+    if (s.at("kind") == "regrasp") {
+      auto m = s.at("mapping").get<std::vector<int>>();
+      std::sort(m.begin(), m.end());
+      EXPECT_EQ(m, (std::vector<int>{0, 1, 2, 3}));
+    }
 }
 
 TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumbers) {
   const auto dir = test::scratch("reproduce");
-  const auto run = run_regrasp("reproduce --runs 1 --grasps 8 --polygons P1 --out " + dir.string());
+  const auto run = run_regrasp("reproduce --chapters 3 --runs 1 --grasps 8 --polygons P1 --out " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
   for (const char* f : {"table_3_1.csv", "table_3_2.csv", "table_3_3.csv", "table_3_1.md", "table_3_2.md",
                         "table_3_3.md", "report.md", "comparison.md"})
@@ -273,11 +301,38 @@ TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumber
   EXPECT_NE(comparison.find("overlap"), std::string::npos);
   // The tables do not depend on the thread count (no times in them).
   const auto again = test::scratch("reproduce_again");
-  ASSERT_EQ(run_regrasp("reproduce --runs 1 --grasps 8 --polygons P1 --threads 1 --out " + again.string()).status, 0);
+  ASSERT_EQ(run_regrasp("reproduce --chapters 3 --runs 1 --grasps 8 --polygons P1 --threads 1 --out " + again.string()).status, 0);
   for (const char* f : {"table_3_1.csv", "table_3_2.csv", "table_3_3.csv", "report.md", "comparison.md"})
     EXPECT_EQ(test::read_text(dir / f), test::read_text(again / f)) << f;
   std::filesystem::remove_all(dir);
   std::filesystem::remove_all(again);
+}
+
+// Chapter 4 for P3 only (Table 4.1, Table 4.5's P3 column), one run with both backends beside
+// the thesis's numbers. (The §5.2 variants' roadmaps are tested in roadmap_test.cpp; measuring them here
+// would take minutes.)
+TEST(ReproduceCommand, WritesTheRoadmapTablesBesideTheThesisNumbers) {
+  const auto dir = test::scratch("reproduce4");
+  const auto run = run_regrasp("reproduce --chapters 4 --runs 1 --exact-runs 1 --improvement-runs 0 --grasps 8 "
+                               "--polygons P3 --out " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  for (const char* f : {"table_4_1.md", "table_4_2.csv", "table_4_3.md", "table_4_4.csv", "table_4_5.csv",
+                        "chapter4.md", "comparison_chapter4.md"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir / "table_3_1.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "table_5_2.csv"));
+  // Table 4.5: the other polygons were not asked for, so only the thesis's numbers stand there
+  // (P1's 200.56 edges for Sp); P3's 135.88 has ours beside it (sampled, exact).
+  const std::string t45 = test::read_text(dir / "table_4_5.csv");
+  EXPECT_NE(t45.find("Sp,200.56,-,-,149.88,-,-,135.88,"), std::string::npos) << t45;
+  EXPECT_EQ(t45.find("135.88,-"), std::string::npos) << t45;
+  EXPECT_NE(test::read_text(dir / "table_4_1.csv").find("Sp,135.88,"), std::string::npos);
+  const std::string compared = test::read_text(dir / "comparison_chapter4.md");
+  EXPECT_NE(compared.find("about twice the edges"), std::string::npos);
+  EXPECT_NE(compared.find("Sampling the regrasps"), std::string::npos);
+  EXPECT_EQ(run_regrasp("reproduce --chapters 5").status, 2);
+  EXPECT_EQ(run_regrasp("reproduce --exact-runs -1").status, 2);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -31,6 +31,11 @@ MotionCollision check_move(const Checker& checker, const Problem& problem, const
                            const Placement& a, const Placement& b, const std::array<double, 4>& fingers, double sd,
                            Rotation rotation = Rotation::direct);
 
+/// One stage of a regrasp at a fixed placement, sampled so that every finger centre moves at
+/// most `sd` between samples.
+MotionCollision check_stage_at(const Checker& checker, const Problem& problem, const Environment& environment,
+                               const Placement& at, const Stage& stage, double sd);
+
 /// Regrasping at a fixed placement: parallel, or sequential in `order`; each stage is sampled
 /// so that every finger centre moves at most `sd` between samples (its travel length over sd).
 MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem, const Environment& environment,

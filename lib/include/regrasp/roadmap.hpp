@@ -48,6 +48,8 @@ struct RoadmapOptions {
   /// The most regrasps one edge may make (thesis §5.2's second improvement): 1 is the thesis's
   /// rule (the grasps equal or adjacent); more lets an edge regrasp along a grasp-graph path.
   int regrasps = 1;
+  /// With regrasps > 1: how many grasp-graph paths (fewest regrasps first) an attempt tries.
+  int paths = 8;
   GraspChoice grasp_choice = GraspChoice::random;
   std::int64_t max_placement_draws = 1000000;  ///< per node
   int threads = 1;  ///< 0: all cores; the roadmap does not depend on it
@@ -104,8 +106,9 @@ struct Roadmap {
 /// edges under `options.method`. With M_s the edge's valid orders are tried in lexicographic
 /// order and the first collision-free one is used (reversed when the motion runs against the
 /// grasp-graph edge's direction). With options.regrasps = k > 1, a connection the single regrasp
-/// cannot make is tried with the fewest regrasps (up to k) along grasp-graph paths, each made
-/// where the method makes its regrasp (S, E, M) or over its share of the way (C).
+/// cannot make is tried along grasp-graph paths of at most k edges (the first options.paths,
+/// fewest regrasps first), their regrasps made where the method makes its regrasp (S, E, M) or
+/// each over its share of the way (C).
 ConnectionOutcome connect_nodes(const Checker& checker, const Problem& problem, const Environment& environment,
                                 const GraspGraph& grasps, const RoadmapNode& from, const RoadmapNode& to,
                                 const RoadmapOptions& options, RoadmapEdge* edge = nullptr);

@@ -1,0 +1,427 @@
+#include "roadmap_reproduction.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "builtin_data.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/roadmap.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+#include "sampling_study.hpp"
+#include "text_table.hpp"
+
+namespace regrasp::cli {
+namespace {
+
+// The thesis's row order: the four connection methods with M_p, then with M_s.
+const std::array<const char*, 8> kMethodNames{"Sp", "Ep", "Mp", "Cp", "Ss", "Es", "Ms", "Cs"};
+constexpr std::array<Connection, 4> kConnections{Connection::start, Connection::end, Connection::midway,
+                                                 Connection::continuous};
+
+// One roadmap configuration of the thesis's tables (§4.3): polygon, radius d/K, nodes, sd.
+struct Setting {
+  std::string polygon;
+  int radius;
+  int nodes;
+  double sd;
+  std::string label() const {
+    return polygon + " d/" + std::to_string(radius) + ", " + std::to_string(nodes) + " nodes, sd " + fixed(sd, 1);
+  }
+};
+const std::vector<Setting> kSettings{
+    {"P3", 75, 50, 0.1}, {"P3", 75, 50, 0.5}, {"P3", 75, 50, 0.9},   // Table 4.1 (and 4.5's P3)
+    {"P2", 25, 100, 0.1}, {"P2", 75, 100, 0.1},                      // Table 4.2
+    {"P4", 25, 50, 0.1}, {"P4", 25, 100, 0.1},                       // Tables 4.3, 4.4
+    {"P1", 75, 50, 0.1}, {"P2", 75, 50, 0.1}, {"P4", 75, 50, 0.1}};  // Table 4.5
+// The settings the §5.2 options are measured on: P1 and P2 at d/75 with 50 nodes.
+const std::vector<std::size_t> kImprovementSettings{7, 8};
+
+// The thesis's rule, and its §5.2 improvements alone and together.
+struct Variant {
+  const char* name;
+  int regrasps;
+  GraspChoice choice;
+};
+const std::vector<Variant> kVariants{{"thesis (1 regrasp, random grasp)", 1, GraspChoice::random},
+                                     {"up to 2 regrasps", 2, GraspChoice::random},
+                                     {"up to 3 regrasps", 3, GraspChoice::random},
+                                     {"grasp at first connection", 1, GraspChoice::first_connection},
+                                     {"both (3 regrasps, first connection)", 3, GraspChoice::first_connection}};
+
+// Sums over runs of one (setting, backend, variant, method).
+struct Tally {
+  int runs = 0;
+  double edges = 0, collisions = 0, not_adjacent = 0, largest = 0, regrasps = 0, changed = 0;
+  void add(const Roadmap& m) {
+    ++runs;
+    edges += static_cast<double>(m.edges.size());
+    collisions += static_cast<double>(m.collisions + m.undecided);
+    not_adjacent += static_cast<double>(m.not_adjacent);
+    largest += static_cast<double>(m.components.largest);
+    regrasps += static_cast<double>(m.regrasps);
+    changed += m.changed_grasps;
+  }
+  double mean(double Tally::*field) const { return runs ? this->*field / runs : std::nan(""); }
+};
+
+enum Backend { kSampled = 0, kExact = 1 };
+using Key = std::array<std::size_t, 4>;  // setting, backend, variant, method
+
+struct Results {
+  std::map<Key, Tally> tallies;
+  std::vector<bool> covered = std::vector<bool>(kSettings.size(), false);
+  const Tally* find(std::size_t setting, int backend, std::size_t method, std::size_t variant = 0) const {
+    const auto it = tallies.find({setting, static_cast<std::size_t>(backend), variant, method});
+    return it == tallies.end() || it->second.runs == 0 ? nullptr : &it->second;
+  }
+  double mean(std::size_t setting, int backend, std::size_t method, double Tally::*field, std::size_t variant = 0) const {
+    const Tally* t = find(setting, backend, method, variant);
+    return t ? t->mean(field) : std::nan("");
+  }
+};
+
+double pairs(const Setting& s) { return s.nodes * (s.nodes - 1) / 2.0; }
+
+std::string cell(double v, int digits = 2) { return std::isnan(v) ? std::string("-") : fixed(v, digits); }
+
+// A quantity in one of the thesis's columns: which setting, what, and as a share of all pairs.
+struct Column {
+  std::string thesis;  // the thesis CSV's column
+  std::size_t setting;
+  double Tally::*field;
+  bool percent = false;
+};
+
+TextTable roadmap_table(const Results& x, const CsvTable& thesis, const std::vector<Column>& columns) {
+  std::vector<std::string> header{"method"};
+  for (const Column& c : columns) header.insert(header.end(), {"thesis " + c.thesis, "sampled", "exact"});
+  TextTable t(header, 1);
+  for (std::size_t m = 0; m < kMethodNames.size(); ++m) {
+    std::vector<std::string> row{kMethodNames[m]};
+    const auto* th = thesis.find({kMethodNames[m]});
+    for (const Column& c : columns) {
+      const double scale = c.percent ? 100 / pairs(kSettings[c.setting]) : 1;
+      row.push_back(thesis_cell(th, thesis.column(c.thesis)));
+      for (int b : {kSampled, kExact}) row.push_back(cell(x.mean(c.setting, b, m, c.field) * scale));
+    }
+    t.row(row);
+  }
+  return t;
+}
+
+double thesis_value(const CsvTable& t, std::size_t method, const std::string& column) {
+  return t.number({kMethodNames[method]}, t.column(column));
+}
+
+std::string holds(bool yes) { return yes ? "**holds**" : "**does not hold**"; }
+
+// Mean over the four connection methods of M_p's edges over M_s's.
+double parallel_over_sequential(const std::function<double(std::size_t)>& edges) {
+  double p = 0, s = 0;
+  for (std::size_t c = 0; c < 4; ++c) p += edges(c), s += edges(c + 4);
+  return s > 0 ? p / s : std::nan("");
+}
+
+// (max − min) / mean over the four connection methods of one regrasp method.
+double connection_spread(const std::function<double(std::size_t)>& edges, std::size_t first) {
+  double lo = 1e300, hi = -1e300, sum = 0;
+  for (std::size_t c = first; c < first + 4; ++c) lo = std::min(lo, edges(c)), hi = std::max(hi, edges(c)), sum += edges(c);
+  return sum > 0 ? (hi - lo) / (sum / 4) : 0;
+}
+
+std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, const std::vector<CsvTable>& thesis) {
+  std::ostringstream out;
+  out << "# The thesis's chapter-4 conclusions under this model\n\n"
+      << "Roadmaps in the built-in `" << spec.environment << "` workspace (the thesis's is not published), grasp "
+      << "graphs of " << spec.graph.grasps << " grasps; sampled: the thesis's decisions (o = 0.95), means over "
+      << spec.runs << " runs; exact: the exact backend on the first " << spec.exact_runs
+      << " of those runs (same grasps, same nodes). Trends and ratios are compared, not digits.\n\n";
+  // Where each setting's thesis figures are: Table 4.5 has every polygon at d/75, 50 nodes, sd 0.1.
+  const CsvTable& t45 = thesis[4];
+  const std::vector<std::pair<std::size_t, std::string>> per_polygon{{7, "P1"}, {8, "P2"}, {0, "P3"}, {9, "P4"}};
+  auto edges_of = [&](std::size_t s, int b) { return [&x, s, b](std::size_t m) { return x.mean(s, b, m, &Tally::edges); }; };
+
+  // 1. M_p about twice as dense as M_s.
+  {
+    std::ostringstream cells;
+    bool denser = true, twice = true;
+    for (const auto& [s, name] : per_polygon) {
+      if (!x.covered[s]) continue;
+      const double th = parallel_over_sequential([&](std::size_t m) { return thesis_value(t45, m, name); });
+      const double sa = parallel_over_sequential(edges_of(s, kSampled)), ex = parallel_over_sequential(edges_of(s, kExact));
+      denser &= sa > 1, twice &= sa > 1.5 && sa < 2.5;
+      cells << (cells.tellp() ? "; " : "") << name << ": " << cell(th) << " / " << cell(sa) << " / " << cell(ex);
+    }
+    out << "1. **Roadmaps with M_p have about twice the edges of those with M_s** (§4.3, §4.4). Edges M_p / M_s "
+           "(mean over S, E, M, C) at d/75, 50 nodes, thesis / sampled / exact: "
+        << cells.str() << ". M_p denser: " << holds(denser) << "; about twice (1.5-2.5): " << holds(twice) << ".\n";
+  }
+  // 2. The four connection methods differ little for one regrasp method.
+  {
+    // Only where there are edges enough for a share to mean something (20 on average).
+    double worst = 0, thesis_worst = 0;
+    int counted = 0;
+    for (std::size_t s = 0; s < kSettings.size(); ++s)
+      if (x.covered[s])
+        for (std::size_t first : {0u, 4u}) {
+          double mean = 0;
+          for (std::size_t c = first; c < first + 4; ++c) mean += edges_of(s, kSampled)(c) / 4;
+          if (mean < 20) continue;
+          worst = std::max(worst, connection_spread(edges_of(s, kSampled), first));
+          ++counted;
+        }
+    for (const auto& [s, name] : per_polygon)
+      for (std::size_t first : {0u, 4u})
+        thesis_worst = std::max(thesis_worst, connection_spread([&](std::size_t m) { return thesis_value(t45, m, name); }, first));
+    out << "2. **For one regrasp method the connection methods S, E, M, C differ little** (§4.4). The largest "
+           "spread (max − min over their mean) of edges is "
+        << fixed(100 * worst, 1) << " % here (sampled, over the " << counted
+        << " (setting, regrasp method) cases with at least 20 edges on average) and " << fixed(100 * thesis_worst, 1)
+        << " % in the thesis's Table 4.5: " << holds(worst < 0.15) << " (under 15 %).\n";
+  }
+  // 3. M slightly better; C no better than S.
+  {
+    int m_best = 0, c_over_s = 0, cases = 0;
+    for (std::size_t s = 0; s < kSettings.size(); ++s) {
+      if (!x.covered[s]) continue;
+      const auto e = edges_of(s, kSampled);
+      for (std::size_t first : {0u, 4u}) {
+        ++cases;
+        m_best += e(first + 2) >= std::max({e(first), e(first + 1), e(first + 3)});
+        c_over_s += e(first + 3) > e(first);
+      }
+    }
+    out << "3. **M (regrasp where the move is blocked) connects slightly more; C (regrasp while moving) no more than "
+           "S** (§4.3, Table 4.5: M ahead for P1 and P2). M has the most edges among S, E, M, C in "
+        << m_best << " of " << cases << " (setting, regrasp method) cases: " << holds(m_best * 2 >= cases)
+        << " (at least half); C has more than S in " << c_over_s << " of " << cases << ": "
+        << holds(c_over_s * 2 < cases) << " (fewer than half).\n";
+  }
+  // 4. sd hardly matters (Table 4.1).
+  if (x.covered[0] && x.covered[1] && x.covered[2]) {
+    double spread = 0, thesis_spread = 0, mean = 0;
+    const CsvTable& t41 = thesis[0];
+    for (std::size_t m = 0; m < 8; ++m) {
+      double lo = 1e300, hi = -1e300, tlo = 1e300, thi = -1e300;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double v = x.mean(k, kSampled, m, &Tally::edges);
+        lo = std::min(lo, v), hi = std::max(hi, v), mean += v / 24;
+        const double t = thesis_value(t41, m, "sd_" + std::string(k == 0 ? "0.1" : k == 1 ? "0.5" : "0.9") + "_edges");
+        tlo = std::min(tlo, t), thi = std::max(thi, t);
+      }
+      spread += (hi - lo) / 8, thesis_spread += (thi - tlo) / 8;
+    }
+    out << "4. **The sample distance sd (0.1, 0.5, 0.9) hardly changes the roadmap** (Table 4.1, P3). Edges move by "
+        << fixed(spread) << " on average between the three sd (of " << fixed(mean, 1) << "; thesis: "
+        << fixed(thesis_spread) << " of about 100): " << holds(mean > 0 ? spread / mean < 0.1 : true)
+        << " (within 10 %). A coarser sd may only accept more: it checks fewer placements.\n";
+  }
+  // 5. The edge share is about the same for 50 and 100 nodes (Table 4.3).
+  if (x.covered[5] && x.covered[6]) {
+    double a = 0, b = 0;
+    for (std::size_t m = 0; m < 8; ++m)
+      a += x.mean(5, kSampled, m, &Tally::edges) / pairs(kSettings[5]) / 8,
+          b += x.mean(6, kSampled, m, &Tally::edges) / pairs(kSettings[6]) / 8;
+    out << "5. **The share of node pairs joined is about the same for 50 and 100 nodes** (Table 4.3, P4 d/25; thesis "
+           "10.5 % and 10.3 % with M_p). Here (all eight methods) "
+        << fixed(100 * a) << " % and " << fixed(100 * b) << " %: " << holds(a > 0 && std::abs(a - b) / a < 0.2)
+        << " (within 20 % of each other).\n";
+  }
+  // 6. What refuses connections.
+  {
+    double na = 0, co = 0, all = 0;
+    for (std::size_t s = 0; s < kSettings.size(); ++s)
+      if (x.covered[s])
+        for (std::size_t m = 0; m < 8; ++m)
+          na += x.mean(s, kSampled, m, &Tally::not_adjacent), co += x.mean(s, kSampled, m, &Tally::collisions),
+              all += pairs(kSettings[s]);
+    out << "6. **Most refused connections are refused because the grasps are not adjacent** (Tables 4.1, 4.2: P3 "
+           "72 %, P2 55-84 % of all pairs, collisions 17 %). Here, over all settings and methods, "
+        << fixed(100 * na / std::max(1.0, all), 1) << " % of the pairs are not adjacent and "
+        << fixed(100 * co / std::max(1.0, all), 1) << " % collide: " << holds(na > co) << ".\n";
+  }
+  // 7. Sampled against exact.
+  {
+    double diff = 0, total = 0;
+    int n = 0;
+    for (std::size_t s = 0; s < kSettings.size(); ++s)
+      if (x.covered[s])
+        for (std::size_t m = 0; m < 8; ++m) {
+          const Tally* e = x.find(s, kExact, m);
+          if (!e) continue;
+          diff += x.mean(s, kSampled, m, &Tally::edges) - e->mean(&Tally::edges), total += e->mean(&Tally::edges), ++n;
+        }
+    if (n)
+      out << "7. **Sampling the regrasps (o = 0.95) against deciding them exactly.** Over " << n
+          << " (setting, method) roadmaps the sampled backend has " << fixed(diff / n, 2)
+          << " edges more than the exact one on average (exact mean " << fixed(total / n, 1)
+          << " edges; the sampled means cover all " << spec.runs << " runs, the exact ones the first "
+          << spec.exact_runs << "). Both check motions at the same sd samples; they differ in the grasp graph "
+             "(sampled false accepts) and in certified collision answers.\n";
+  }
+  // 8. §5.2.
+  if (spec.improvement_runs > 0) {
+    out << "8. **Thesis §5.2: more regrasps per edge, and the node's grasp chosen at its first connection** (the "
+           "thesis expects both to connect the roadmap better). Mean edges and largest component with Mp "
+           "(table_5_2.md has all methods; the first " << spec.improvement_runs << " runs):";
+    for (std::size_t s : kImprovementSettings) {
+      if (!x.covered[s]) continue;
+      out << ' ' << kSettings[s].polygon << ':';
+      for (std::size_t v = 0; v < kVariants.size(); ++v)
+        out << (v ? "," : "") << ' ' << kVariants[v].name << ' ' << cell(x.mean(s, kSampled, 2, &Tally::edges, v), 1)
+            << " (" << cell(x.mean(s, kSampled, 2, &Tally::largest, v), 1) << ")";
+      out << ';';
+    }
+    out << " the expectation " << [&] {
+      bool better = true;
+      for (std::size_t s : kImprovementSettings)
+        if (x.covered[s])
+          for (std::size_t v = 1; v < kVariants.size(); ++v)
+            better &= x.mean(s, kSampled, 2, &Tally::edges, v) >= x.mean(s, kSampled, 2, &Tally::edges, 0);
+      return holds(better);
+    }() << " (no variant loses edges).\n";
+  }
+  out << "\nWhy the numbers differ from the thesis's is discussed in the README (\"Reproducing the thesis (chapter "
+         "4)\").\n";
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const RoadmapReproductionSpec& spec,
+                                                                    Progress& progress) {
+  const sampled::SampledChecker sampled_checker(0.95);
+  const exact::ExactChecker exact_checker;
+  const Checker* checkers[2] = {&sampled_checker, &exact_checker};
+  const Environment environment = resolve_environment(spec.environment);
+  Results x;
+  for (std::size_t s = 0; s < kSettings.size(); ++s)
+    x.covered[s] = std::find(spec.polygons.begin(), spec.polygons.end(), kSettings[s].polygon) != spec.polygons.end();
+  auto variants_of = [&](std::size_t s, int backend, int run) -> std::size_t {
+    const bool measured = run < spec.improvement_runs && backend == kSampled &&
+                          std::find(kImprovementSettings.begin(), kImprovementSettings.end(), s) != kImprovementSettings.end();
+    return measured ? kVariants.size() : 1;
+  };
+  // The (polygon, radius) groups: one set of grasps and one node stream per run serve them all.
+  std::vector<std::pair<std::string, int>> groups;
+  for (std::size_t s = 0; s < kSettings.size(); ++s)
+    if (x.covered[s] && std::find(groups.begin(), groups.end(), std::pair{kSettings[s].polygon, kSettings[s].radius}) == groups.end())
+      groups.push_back({kSettings[s].polygon, kSettings[s].radius});
+  std::int64_t total = 0, done = 0;
+  for (int run = 0; run < spec.runs; ++run)
+    for (std::size_t s = 0; s < kSettings.size(); ++s)
+      if (x.covered[s])
+        for (int b : {kSampled, kExact})
+          if (b == kSampled || run < spec.exact_runs) total += static_cast<std::int64_t>(8 * variants_of(s, b, run));
+
+  GraspGraphOptions graph_options = spec.graph.options;
+  graph_options.progress = {};
+  for (int run = 0; run < spec.runs; ++run)
+    for (const auto& [polygon, radius] : groups) {
+      const Problem problem(resolve_polygon(polygon).polygon, FingerRadius::relative(Rational(radius)));
+      const std::string key = polygon + "/" + std::to_string(radius) + "/" + std::to_string(run);
+      // Grasps valid for the exact backend serve both backends (as in chapter 3).
+      Rng grasp_rng = Rng::stream(spec.graph.seed, stream_key("chapter4/grasps/" + key));
+      const GeneratedGrasps grasps =
+          generate_valid_grasps(exact_checker, problem, spec.graph.grasps, grasp_rng, spec.graph.max_attempts);
+      for (int b : {kSampled, kExact}) {
+        if (b == kExact && run >= spec.exact_runs) continue;
+        const GraspGraph graph = build_grasp_graph(*checkers[b], problem, grasps, graph_options);
+        for (std::size_t s = 0; s < kSettings.size(); ++s) {
+          if (!x.covered[s] || kSettings[s].polygon != polygon || kSettings[s].radius != radius) continue;
+          for (std::size_t v = 0; v < variants_of(s, b, run); ++v)
+            for (std::size_t m = 0; m < 8; ++m) {
+              RoadmapOptions o;
+              o.nodes = kSettings[s].nodes, o.sd = kSettings[s].sd;
+              o.connection = kConnections[m % 4], o.method = m < 4 ? Method::parallel : Method::sequential;
+              o.regrasps = kVariants[v].regrasps, o.grasp_choice = kVariants[v].choice;
+              o.threads = spec.graph.options.threads;
+              // The same nodes for every setting, method and backend of this polygon, radius and run
+              // (a 50-node roadmap's nodes are the first 50 of the 100-node one's).
+              Rng rng = Rng::stream(spec.graph.seed, stream_key("chapter4/nodes/" + key));
+              x.tallies[{s, static_cast<std::size_t>(b), v, m}].add(
+                  build_roadmap(*checkers[b], problem, environment, graph, o, rng));
+              progress.update(++done, total, "roadmaps, run " + std::to_string(run + 1) + " " + polygon);
+            }
+        }
+      }
+    }
+
+  std::vector<CsvTable> thesis;
+  for (const char* name : {"4_1", "4_2", "4_3", "4_4", "4_5"}) thesis.push_back(parse_csv(cli::thesis_table(name)));
+  const std::vector<TextTable> tables{
+      roadmap_table(x, thesis[0],
+                   {{"sd_0.1_edges", 0, &Tally::edges}, {"sd_0.1_coll", 0, &Tally::collisions},
+                    {"sd_0.5_edges", 1, &Tally::edges}, {"sd_0.5_coll", 1, &Tally::collisions},
+                    {"sd_0.9_edges", 2, &Tally::edges}, {"sd_0.9_coll", 2, &Tally::collisions}}),
+      roadmap_table(x, thesis[1],
+                   {{"r25_edges", 3, &Tally::edges}, {"r25_no_regrasp", 3, &Tally::not_adjacent},
+                    {"r75_edges", 4, &Tally::edges}, {"r75_no_regrasp", 4, &Tally::not_adjacent}}),
+      roadmap_table(x, thesis[2],
+                   {{"n50_edges", 5, &Tally::edges}, {"n50_percent", 5, &Tally::edges, true},
+                    {"n100_edges", 6, &Tally::edges}, {"n100_percent", 6, &Tally::edges, true}}),
+      roadmap_table(x, thesis[3],
+                   {{"n50_collisions", 5, &Tally::collisions}, {"n50_percent", 5, &Tally::collisions, true},
+                    {"n100_collisions", 6, &Tally::collisions}, {"n100_percent", 6, &Tally::collisions, true}}),
+      roadmap_table(x, thesis[4],
+                   {{"P1", 7, &Tally::edges}, {"P2", 8, &Tally::edges}, {"P3", 0, &Tally::edges}, {"P4", 9, &Tally::edges}})};
+  const std::vector<std::string> captions{
+      "Table 4.1: P3, d/75, 50 nodes: edges and connections refused by a collision, per sd",
+      "Table 4.2: P2, 100 nodes, sd 0.1: edges and connections refused because the grasps are not adjacent",
+      "Table 4.3: P4, d/25, sd 0.1: edges and their share of all node pairs (%)",
+      "Table 4.4: P4, d/25, sd 0.1: connections refused by a collision and their share of all node pairs (%)",
+      "Table 4.5: edges per polygon, d/75, 50 nodes, sd 0.1"};
+
+  std::vector<std::string> head52{"polygon", "variant"};
+  for (const char* m : kMethodNames) head52.push_back(m);
+  head52.insert(head52.end(), {"largest Mp", "largest Ms", "regrasps/edge Mp", "grasps changed Mp"});
+  TextTable t52(head52, 2);
+  if (spec.improvement_runs > 0)
+    for (std::size_t s : kImprovementSettings) {
+      if (!x.covered[s]) continue;
+      for (std::size_t v = 0; v < kVariants.size(); ++v) {
+        std::vector<std::string> row{kSettings[s].polygon, kVariants[v].name};
+        for (std::size_t m = 0; m < 8; ++m) row.push_back(cell(x.mean(s, kSampled, m, &Tally::edges, v)));
+        const double e = x.mean(s, kSampled, 2, &Tally::edges, v);
+        row.insert(row.end(), {cell(x.mean(s, kSampled, 2, &Tally::largest, v)), cell(x.mean(s, kSampled, 6, &Tally::largest, v)),
+                               e > 0 ? fixed(x.mean(s, kSampled, 2, &Tally::regrasps, v) / e) : std::string("-"),
+                               cell(x.mean(s, kSampled, 2, &Tally::changed, v), 1)});
+        t52.row(row);
+      }
+    }
+
+  std::ostringstream report;
+  report << "# Thesis Tables 4.1-4.5 reproduced with both backends\n\n"
+         << "Roadmaps in the built-in `" << spec.environment << "` workspace, " << spec.graph.grasps
+         << " grasps per grasp graph (valid for the exact backend; sampled decisions at o = 0.95), neighbourhood: all "
+            "pairs (the thesis's runs). Sampled: means over "
+         << spec.runs << " runs; exact: the first " << spec.exact_runs
+         << " runs with the exact backend on the same grasps and nodes. All eight methods of a run share their nodes; "
+            "seed "
+         << spec.graph.seed << ". The thesis's polygons and workspace are not published: compare trends, not digits. "
+         << "Collisions include undecided connections (none in a sampled run). What holds of the thesis's conclusions: "
+            "[comparison_chapter4.md](comparison_chapter4.md).\n\n";
+  std::vector<std::pair<std::string, std::string>> files;
+  for (std::size_t k = 0; k < tables.size(); ++k) {
+    const std::string name = "table_4_" + std::to_string(k + 1);
+    report << "## " << captions[k] << "\n\n" << tables[k].markdown() << '\n';
+    files.push_back({name + ".md", tables[k].markdown()});
+    files.push_back({name + ".csv", tables[k].csv()});
+  }
+  if (t52.rows()) {
+    report << "## Thesis §5.2 measured: edges per method (sampled, the first " << spec.improvement_runs
+           << " runs), with several regrasps per edge and the grasp chosen at a node's first connection (d/75, 50 "
+              "nodes, sd 0.1)\n\n"
+           << t52.markdown();
+    files.push_back({"table_5_2.md", t52.markdown()});
+    files.push_back({"table_5_2.csv", t52.csv()});
+  }
+  files.push_back({"chapter4.md", report.str()});
+  files.push_back({"comparison_chapter4.md", comparison(x, spec, thesis)});
+  return files;
+}
+
+}  // namespace regrasp::cli
