@@ -441,16 +441,27 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
     const GraspHops around(graph, options.method, theirs);
     for (int v : around.neighbours[static_cast<std::size_t>(theirs)])
       if (v != drawn) candidates.push_back(v);
-    ConnectionOutcome first = ConnectionOutcome::skipped;
-    for (int c : candidates) {
-      if (c != drawn && !free(map.nodes[static_cast<std::size_t>(i)].placement, c)) continue;
-      map.nodes[static_cast<std::size_t>(i)].grasp = c;
-      attempt(k);
-      if (first == ConnectionOutcome::skipped) first = outcomes[k];
-      if (outcomes[k] == ConnectionOutcome::connected) return true;
-    }
-    map.nodes[static_cast<std::size_t>(i)].grasp = drawn;
-    outcomes[k] = first;
+    // The candidates are tried at once; the first in this order that connects is taken, as if
+    // they were tried one after another.
+    const RoadmapNode& node = map.nodes[static_cast<std::size_t>(i)];
+    std::vector<ConnectionOutcome> tried(candidates.size(), ConnectionOutcome::skipped);
+    RoadmapEdge blank;
+    blank.a = i, blank.b = attempts[k][1];
+    std::vector<RoadmapEdge> edges(candidates.size(), blank);
+    parallel_for(static_cast<std::int64_t>(candidates.size()), options.threads, [&](std::int64_t q) {
+      const int c = candidates[static_cast<std::size_t>(q)];
+      if (c != drawn && !free(node.placement, c)) return;
+      tried[static_cast<std::size_t>(q)] =
+          connect_nodes(checker, problem, environment, graph, {node.placement, c},
+                        map.nodes[static_cast<std::size_t>(attempts[k][1])], options, &edges[static_cast<std::size_t>(q)]);
+    }, {}, 1);
+    for (std::size_t q = 0; q < candidates.size(); ++q)
+      if (tried[q] == ConnectionOutcome::connected) {
+        map.nodes[static_cast<std::size_t>(i)].grasp = candidates[q];
+        outcomes[k] = tried[q], made[k] = edges[q];
+        return true;
+      }
+    outcomes[k] = tried[0];  // the drawn grasp's answer
     return false;
   };
 

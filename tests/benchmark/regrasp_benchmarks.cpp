@@ -154,38 +154,64 @@ void BM_GraspGraph50(benchmark::State& state) {
 }
 BENCHMARK(BM_GraspGraph50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// The roadmap of issue 6's aim: 100 nodes for P2 (d/75, sd = 0.1) in the cluttered workspace,
-// all eight connection methods on the same nodes, over a 50-grasp graph, on all cores.
-void BM_Roadmap100AllMethods(benchmark::State& state) {
-  const Checker& checker = backend(static_cast<int>(state.range(0)));
-  name_backend(state);
+const Problem& p2_d75() {
   static const Problem p2 = [] {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P2.json");
     return Problem(ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), "P2")),
                    FingerRadius::relative(Rational(75)));
   }();
-  static const Environment cluttered = [] {
+  return p2;
+}
+
+const Environment& cluttered() {
+  static const Environment e = [] {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/environments/cluttered.json");
     return environment_from_json(nlohmann::json::parse(in), "cluttered");
   }();
+  return e;
+}
+
+// All eight connection methods on the same `nodes` nodes for P2 (d/75, sd = 0.1) in the
+// cluttered workspace, over a 50-grasp graph, on all cores; the edges of all eight.
+void roadmaps_all_methods(benchmark::State& state, int nodes, int regrasps, GraspChoice choice) {
+  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  name_backend(state);
   GraspGraphOptions go;
   go.threads = 0;
   Rng grng(1);
-  const GraspGraph graph = build_grasp_graph(checker, p2, generate_valid_grasps(checker, p2, 50, grng, 1000000), go);
+  const GraspGraph graph =
+      build_grasp_graph(checker, p2_d75(), generate_valid_grasps(checker, p2_d75(), 50, grng, 1000000), go);
   std::int64_t edges = 0;
   for (auto _ : state) {
     edges = 0;
     for (Connection c : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
       for (Method m : {Method::parallel, Method::sequential}) {
         RoadmapOptions o;
-        o.nodes = 100, o.connection = c, o.method = m, o.sd = 0.1, o.threads = 0;
+        o.nodes = nodes, o.connection = c, o.method = m, o.sd = 0.1, o.threads = 0;
+        o.regrasps = regrasps, o.grasp_choice = choice;
         Rng rng(2);
-        edges += static_cast<std::int64_t>(build_roadmap(checker, p2, cluttered, graph, o, rng).edges.size());
+        edges += static_cast<std::int64_t>(build_roadmap(checker, p2_d75(), cluttered(), graph, o, rng).edges.size());
       }
   }
   state.counters["edges_all_methods"] = static_cast<double>(edges);
 }
+
+// The roadmap of issue 6's aim: 100 nodes, the thesis's rule.
+void BM_Roadmap100AllMethods(benchmark::State& state) { roadmaps_all_methods(state, 100, 1, GraspChoice::random); }
 BENCHMARK(BM_Roadmap100AllMethods)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+
+// What the thesis's §5.2 options cost (50 nodes): range(1) = 0 the thesis's rule, 1 up to three
+// regrasps per edge, 2 the grasp chosen at the first connection, 3 both.
+void BM_Roadmap50Improvements(benchmark::State& state) {
+  const int v = static_cast<int>(state.range(1));
+  roadmaps_all_methods(state, 50, v % 2 ? 3 : 1, v >= 2 ? GraspChoice::first_connection : GraspChoice::random);
+  state.SetLabel(std::string(state.range(0) ? "exact" : "sampled") +
+                 (v == 0 ? " thesis" : v == 1 ? " regrasps<=3" : v == 2 ? " first-connection" : " both"));
+}
+BENCHMARK(BM_Roadmap50Improvements)
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace regrasp
