@@ -157,17 +157,17 @@ std::string svg_scene(const Problem& problem, const Environment& environment, co
     for (const Vec2& v : overlay.path) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
     s << "\"/>\n";
   }
-  auto body = [&](const SceneBody& b) {
-    const PlacedBody placed = place_body(problem, b.fingers, b.placement);
-    polygon(placed.polygon, b.colliding ? "#fcae91" : "#c6dbef", b.label);
+  auto body = [&](const SceneBody& shown) {
+    const PlacedBody placed = place_body(problem, shown.fingers, shown.placement);
+    polygon(placed.polygon, shown.colliding ? "#fcae91" : "#c6dbef", shown.label);
     for (int i = 0; i < 4; ++i) {
-      const char* colour = kFingerColours[b.colours[static_cast<std::size_t>(i)] & 3];
+      const char* colour = kFingerColours[shown.colours[static_cast<std::size_t>(i)] & 3];
       s << "<circle cx=\"" << num(f.x(placed.centres[i].x)) << "\" cy=\"" << num(f.y(placed.centres[i].y)) << "\" r=\""
         << num(problem.radius * scale) << "\" fill=\"" << colour << "\" fill-opacity=\"0.6\" stroke=\"" << colour
         << "\"><title>finger " << i << "</title></circle>\n";
     }
   };
-  for (const SceneBody& b : bodies) body(b);
+  for (const SceneBody& shown : bodies) body(shown);
   // Frame k of n shows during [k/n, (k+1)/n) of each cycle (discrete SMIL animation of display).
   const std::size_t n = animation.frames.size();
   const std::string cycle = num(static_cast<double>(n) * animation.seconds_per_frame) + "s";
