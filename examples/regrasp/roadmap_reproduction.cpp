@@ -51,6 +51,11 @@ const std::vector<Variant> kVariants{{"thesis (1 regrasp, random grasp)", 1, Gra
                                      {"grasp at first connection", 1, GraspChoice::first_connection},
                                      {"both (3 regrasps, first connection)", 3, GraspChoice::first_connection}};
 
+// The tally slot of the thesis's rule over the runs that measure the §5.2 variants.
+constexpr std::size_t kThesisOnImprovementRuns = 100;
+// The slot a §5.2 comparison reads for variant v: the thesis's rule on the same runs.
+std::size_t slot(std::size_t v) { return v == 0 ? kThesisOnImprovementRuns : v; }
+
 // Sums over runs of one (setting, backend, variant, method).
 struct Tally {
   int runs = 0;
@@ -271,8 +276,8 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
       if (!x.covered[s]) continue;
       out << ' ' << kSettings[s].polygon << ':';
       for (std::size_t v = 0; v < kVariants.size(); ++v)
-        out << (v ? "," : "") << ' ' << kVariants[v].name << ' ' << cell(x.mean(s, kSampled, 2, &Tally::edges, v), 1)
-            << " (" << cell(x.mean(s, kSampled, 2, &Tally::largest, v), 1) << ")";
+        out << (v ? "," : "") << ' ' << kVariants[v].name << ' ' << cell(x.mean(s, kSampled, 2, &Tally::edges, slot(v)), 1)
+            << " (" << cell(x.mean(s, kSampled, 2, &Tally::largest, slot(v)), 1) << ")";
       out << ';';
     }
     out << " the expectation " << [&] {
@@ -280,7 +285,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
       for (std::size_t s : kImprovementSettings)
         if (x.covered[s])
           for (std::size_t v = 1; v < kVariants.size(); ++v)
-            better &= x.mean(s, kSampled, 2, &Tally::edges, v) >= x.mean(s, kSampled, 2, &Tally::edges, 0);
+            better &= x.mean(s, kSampled, 2, &Tally::edges, v) >= x.mean(s, kSampled, 2, &Tally::edges, slot(0));
       return holds(better);
     }() << " (no variant loses edges).\n";
   }
@@ -342,8 +347,10 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
               // The same nodes for every setting, method and backend of this polygon, radius and run
               // (a 50-node roadmap's nodes are the first 50 of the 100-node one's).
               Rng rng = Rng::stream(spec.graph.seed, stream_key("chapter4/nodes/" + key));
-              x.tallies[{s, static_cast<std::size_t>(b), v, m}].add(
-                  build_roadmap(*checkers[b], problem, environment, graph, o, rng));
+              const Roadmap map = build_roadmap(*checkers[b], problem, environment, graph, o, rng);
+              x.tallies[{s, static_cast<std::size_t>(b), v, m}].add(map);
+              // The §5.2 table compares the variants on the same runs: the thesis's rule again.
+              if (v == 0 && variants_of(s, b, run) > 1) x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);
               progress.update(++done, total, "roadmaps, run " + std::to_string(run + 1) + " " + polygon);
             }
         }
@@ -384,11 +391,12 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
       if (!x.covered[s]) continue;
       for (std::size_t v = 0; v < kVariants.size(); ++v) {
         std::vector<std::string> row{kSettings[s].polygon, kVariants[v].name};
-        for (std::size_t m = 0; m < 8; ++m) row.push_back(cell(x.mean(s, kSampled, m, &Tally::edges, v)));
-        const double e = x.mean(s, kSampled, 2, &Tally::edges, v);
-        row.insert(row.end(), {cell(x.mean(s, kSampled, 2, &Tally::largest, v)), cell(x.mean(s, kSampled, 6, &Tally::largest, v)),
-                               e > 0 ? fixed(x.mean(s, kSampled, 2, &Tally::regrasps, v) / e) : std::string("-"),
-                               cell(x.mean(s, kSampled, 2, &Tally::changed, v), 1)});
+        const std::size_t at = slot(v);
+        for (std::size_t m = 0; m < 8; ++m) row.push_back(cell(x.mean(s, kSampled, m, &Tally::edges, at)));
+        const double e = x.mean(s, kSampled, 2, &Tally::edges, at);
+        row.insert(row.end(), {cell(x.mean(s, kSampled, 2, &Tally::largest, at)), cell(x.mean(s, kSampled, 6, &Tally::largest, at)),
+                               e > 0 ? fixed(x.mean(s, kSampled, 2, &Tally::regrasps, at) / e) : std::string("-"),
+                               cell(x.mean(s, kSampled, 2, &Tally::changed, at), 1)});
         t52.row(row);
       }
     }
