@@ -416,7 +416,6 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
     for (int j : js) attempts.push_back({i, j});
   }
   first_of[static_cast<std::size_t>(options.nodes)] = attempts.size();
-  if (options.nodes > 0) first_of[0] = 0;
   std::vector<ConnectionOutcome> outcomes(attempts.size(), ConnectionOutcome::skipped);
   std::vector<RoadmapEdge> made(attempts.size());
   auto attempt = [&](std::size_t k) {
