@@ -1,30 +1,30 @@
 # regrasp::core — the model both backends share (MODEL §1–§7, §9). No CGAL type in its API.
 add_library(regrasp_core
-  src/body_collision.cpp
-  src/checker.cpp
-  src/contact.cpp
-  src/contact_motion.cpp
-  src/convex_polygon.cpp
-  src/environment.cpp
-  src/finger_mapping.cpp
-  src/finger_radius.cpp
-  src/finger_travel.cpp
-  src/form_closure.cpp
-  src/grasp.cpp
-  src/grasp_graph.cpp
-  src/json_format.cpp
-  src/motion_collision.cpp
-  src/offset_boundary.cpp
-  src/parallel_for.cpp
-  src/placement.cpp
-  src/random.cpp
-  src/random_grasps.cpp
-  src/random_polygon.cpp
-  src/rational.cpp
-  src/regrasp_motion.cpp
-  src/roadmap.cpp
-  src/roadmap_query.cpp
-  src/svg_drawing.cpp)
+  src/decide/body_collision.cpp
+  src/decide/checker.cpp
+  src/model/contact.cpp
+  src/model/contact_motion.cpp
+  src/model/convex_polygon.cpp
+  src/model/environment.cpp
+  src/model/finger_mapping.cpp
+  src/model/finger_radius.cpp
+  src/model/finger_travel.cpp
+  src/model/form_closure.cpp
+  src/model/grasp.cpp
+  src/plan/grasp_graph.cpp
+  src/io/json_format.cpp
+  src/plan/motion_collision.cpp
+  src/model/offset_boundary.cpp
+  src/plan/parallel_for.cpp
+  src/model/placement.cpp
+  src/model/random.cpp
+  src/model/random_grasps.cpp
+  src/model/random_polygon.cpp
+  src/model/rational.cpp
+  src/model/regrasp_motion.cpp
+  src/plan/roadmap.cpp
+  src/plan/roadmap_query.cpp
+  src/io/svg_drawing.cpp)
 add_library(regrasp::core ALIAS regrasp_core)
 set_target_properties(regrasp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME regrasp_core)
 find_library(MPFR_LIBRARY mpfr REQUIRED)

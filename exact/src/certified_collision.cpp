@@ -15,7 +15,7 @@
 #include <optional>
 
 #include "problem_geometry.hpp"
-#include "regrasp/body_collision.hpp"
+#include "regrasp/decide/body_collision.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 
 namespace regrasp::exact {

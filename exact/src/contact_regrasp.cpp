@@ -7,8 +7,8 @@
 
 #include "regrasp/exact/certified_boundary.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/feasibility.hpp"
-#include "regrasp/form_closure.hpp"
+#include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/form_closure.hpp"
 
 namespace regrasp::exact {
 namespace {

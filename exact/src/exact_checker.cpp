@@ -16,10 +16,10 @@
 #include "regrasp/exact/certified_boundary.hpp"
 #include "interval_filter.hpp"
 #include "problem_geometry.hpp"
-#include "regrasp/feasibility.hpp"
-#include "regrasp/form_closure.hpp"
-#include "regrasp/contact.hpp"
-#include "regrasp/input_error.hpp"
+#include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/form_closure.hpp"
+#include "regrasp/model/contact.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp::exact {
 namespace {

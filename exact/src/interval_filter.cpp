@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "regrasp/feasibility.hpp"
+#include "regrasp/model/feasibility.hpp"
 
 namespace regrasp::exact {
 namespace {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "regrasp/exact/certified_boundary.hpp"
-#include "regrasp/regrasp_motion.hpp"
+#include "regrasp/model/regrasp_motion.hpp"
 
 namespace regrasp::exact {
 

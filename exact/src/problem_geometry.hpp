@@ -9,7 +9,7 @@
 
 #include "interval_filter.hpp"
 #include "regrasp/exact/certified_boundary.hpp"
-#include "regrasp/problem.hpp"
+#include "regrasp/model/problem.hpp"
 
 namespace regrasp::exact {
 

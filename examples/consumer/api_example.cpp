@@ -3,7 +3,7 @@
 #include <iostream>
 #include <numbers>
 
-#include "regrasp/checker.hpp"
+#include "regrasp/decide/checker.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 

@@ -6,9 +6,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "regrasp/input_error.hpp"
-#include "regrasp/feasibility.hpp"
-#include "regrasp/json_format.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/model/feasibility.hpp"
+#include "regrasp/io/json_format.hpp"
 
 namespace regrasp::cli {
 namespace {

@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "builtin_data.hpp"
-#include "regrasp/input_error.hpp"
+#include "regrasp/model/input_error.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/json_format.hpp"
+#include "regrasp/io/json_format.hpp"
 
 namespace regrasp::cli {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "regrasp/checker.hpp"
-#include "regrasp/environment.hpp"
-#include "regrasp/problem.hpp"
+#include "regrasp/decide/checker.hpp"
+#include "regrasp/model/environment.hpp"
+#include "regrasp/model/problem.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp::cli {

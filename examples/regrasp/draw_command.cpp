@@ -5,8 +5,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/input_error.hpp"
-#include "regrasp/svg_drawing.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/io/svg_drawing.hpp"
 #include "roadmap_cli.hpp"
 
 namespace regrasp::cli {

@@ -6,7 +6,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "graph_report.hpp"
-#include "regrasp/grasp_graph.hpp"
+#include "regrasp/plan/grasp_graph.hpp"
 
 namespace regrasp::cli {
 

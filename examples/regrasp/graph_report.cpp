@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "regrasp/input_error.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp::cli {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli_common.hpp"
-#include "regrasp/grasp_graph.hpp"
+#include "regrasp/plan/grasp_graph.hpp"
 
 namespace regrasp::cli {
 

@@ -4,7 +4,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "regrasp/input_error.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace {
 

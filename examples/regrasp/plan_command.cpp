@@ -5,10 +5,10 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "graph_report.hpp"
-#include "regrasp/input_error.hpp"
-#include "regrasp/json_format.hpp"
-#include "regrasp/roadmap_query.hpp"
-#include "regrasp/svg_drawing.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "regrasp/plan/roadmap_query.hpp"
+#include "regrasp/io/svg_drawing.hpp"
 #include "roadmap_cli.hpp"
 
 namespace regrasp::cli {

@@ -1,6 +1,6 @@
 #include "roadmap_cli.hpp"
 
-#include "regrasp/input_error.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp::cli {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
-#include "regrasp/roadmap.hpp"
+#include "regrasp/plan/roadmap.hpp"
 
 namespace regrasp::cli {
 

@@ -6,8 +6,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "graph_report.hpp"
-#include "regrasp/input_error.hpp"
-#include "regrasp/roadmap.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/plan/roadmap.hpp"
 #include "roadmap_cli.hpp"
 
 namespace regrasp::cli {

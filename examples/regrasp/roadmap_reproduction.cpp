@@ -8,7 +8,7 @@
 
 #include "builtin_data.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/roadmap.hpp"
+#include "regrasp/plan/roadmap.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 #include "sampling_study.hpp"
 #include "text_table.hpp"

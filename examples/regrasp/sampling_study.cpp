@@ -7,9 +7,9 @@
 
 #include "cli_common.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/input_error.hpp"
-#include "regrasp/json_format.hpp"
-#include "regrasp/parallel_for.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "regrasp/plan/parallel_for.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp::cli {

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "regrasp/checker.hpp"
-#include "regrasp/finger_mapping.hpp"
-#include "regrasp/grasp_graph.hpp"
-#include "regrasp/random_grasps.hpp"
+#include "regrasp/decide/checker.hpp"
+#include "regrasp/model/finger_mapping.hpp"
+#include "regrasp/plan/grasp_graph.hpp"
+#include "regrasp/model/random_grasps.hpp"
 
 namespace regrasp::cli {
 

@@ -8,8 +8,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "regrasp/input_error.hpp"
-#include "regrasp/random_polygon.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/model/random_polygon.hpp"
 #include "study_report.hpp"
 
 namespace regrasp::cli {

@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "regrasp/input_error.hpp"
+#include "regrasp/model/input_error.hpp"
 #include "svg_plot.hpp"
 #include "text_table.hpp"
 

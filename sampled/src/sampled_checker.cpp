@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "regrasp/feasibility.hpp"
-#include "regrasp/form_closure.hpp"
-#include "regrasp/input_error.hpp"
+#include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/form_closure.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp::sampled {
 namespace {

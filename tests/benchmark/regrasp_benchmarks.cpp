@@ -7,10 +7,10 @@
 #include <fstream>
 
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/form_closure.hpp"
-#include "regrasp/grasp_graph.hpp"
-#include "regrasp/json_format.hpp"
-#include "regrasp/roadmap.hpp"
+#include "regrasp/model/form_closure.hpp"
+#include "regrasp/plan/grasp_graph.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "regrasp/plan/roadmap.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "regrasp/input_error.hpp"
-#include "regrasp/json_format.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/io/json_format.hpp"
 
 namespace regrasp {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "regrasp/checker.hpp"
-#include "regrasp/problem.hpp"
+#include "regrasp/decide/checker.hpp"
+#include "regrasp/model/problem.hpp"
 
 namespace regrasp {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "regrasp/feasibility.hpp"
+#include "regrasp/model/feasibility.hpp"
 
 namespace regrasp::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <array>
 #include <string>
 
-#include "regrasp/checker.hpp"
+#include "regrasp/decide/checker.hpp"
 
 namespace regrasp::test {
 

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "regrasp/checker.hpp"
-#include "regrasp/input_error.hpp"
-#include "regrasp/problem.hpp"
+#include "regrasp/decide/checker.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/model/problem.hpp"
 
 namespace regrasp::test {
 

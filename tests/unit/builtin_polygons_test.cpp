@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <fstream>
 
-#include "regrasp/convex_polygon.hpp"
-#include "regrasp/environment.hpp"
-#include "regrasp/json_format.hpp"
+#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/environment.hpp"
+#include "regrasp/io/json_format.hpp"
 
 namespace regrasp {
 namespace {

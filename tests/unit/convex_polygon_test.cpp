@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
-#include "regrasp/input_error.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
 namespace {

@@ -5,12 +5,12 @@
 #include <numbers>
 
 #include "model_fixtures.hpp"
-#include "regrasp/body_collision.hpp"
-#include "regrasp/environment.hpp"
+#include "regrasp/decide/body_collision.hpp"
+#include "regrasp/model/environment.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/random.hpp"
+#include "regrasp/model/random.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
-#include "regrasp/placement.hpp"
+#include "regrasp/model/placement.hpp"
 
 namespace regrasp {
 namespace {

@@ -8,8 +8,8 @@
 #include "independent_checker.hpp"
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/json_format.hpp"
-#include "regrasp/random_grasps.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "regrasp/model/random_grasps.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

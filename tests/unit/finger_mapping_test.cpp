@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
-#include "regrasp/finger_mapping.hpp"
-#include "regrasp/random.hpp"
+#include "regrasp/model/finger_mapping.hpp"
+#include "regrasp/model/random.hpp"
 
 #include <optional>
 #include <tuple>

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
-#include "regrasp/finger_travel.hpp"
+#include "regrasp/model/finger_travel.hpp"
 
 namespace regrasp {
 namespace {

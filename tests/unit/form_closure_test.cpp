@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
-#include "regrasp/feasibility.hpp"
-#include "regrasp/form_closure.hpp"
+#include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/form_closure.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
-#include "regrasp/grasp_graph.hpp"
+#include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

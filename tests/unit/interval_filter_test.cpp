@@ -8,8 +8,8 @@
 #include "interval_filter.hpp"
 #include "model_fixtures.hpp"
 #include "regrasp/exact/certified_boundary.hpp"
-#include "regrasp/json_format.hpp"
-#include "regrasp/random.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "regrasp/model/random.hpp"
 
 namespace regrasp {
 namespace {

@@ -1,8 +1,8 @@
 // The JSON forms of inputs: exact strings, the binary value of numbers, and clear errors.
 #include <gtest/gtest.h>
 
-#include "regrasp/input_error.hpp"
-#include "regrasp/json_format.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/io/json_format.hpp"
 
 namespace regrasp {
 namespace {

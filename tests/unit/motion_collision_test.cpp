@@ -7,7 +7,7 @@
 #include "backends.hpp"
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/motion_collision.hpp"
+#include "regrasp/plan/motion_collision.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

@@ -9,12 +9,12 @@
 #include <fstream>
 #include <numbers>
 
-#include "regrasp/environment.hpp"
+#include "regrasp/model/environment.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/grasp.hpp"
-#include "regrasp/json_format.hpp"
-#include "regrasp/placement.hpp"
-#include "regrasp/random_grasps.hpp"
+#include "regrasp/model/grasp.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "regrasp/model/placement.hpp"
+#include "regrasp/model/random_grasps.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

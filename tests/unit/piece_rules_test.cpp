@@ -9,9 +9,9 @@
 #include "independent_checker.hpp"
 #include "interval_filter.hpp"
 #include "regrasp/exact/certified_boundary.hpp"
-#include "regrasp/json_format.hpp"
-#include "regrasp/random_grasps.hpp"
-#include "regrasp/regrasp_motion.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "regrasp/model/random_grasps.hpp"
+#include "regrasp/model/regrasp_motion.hpp"
 
 namespace regrasp {
 namespace {

@@ -1,4 +1,4 @@
-// Seeded random convex polygons (lib/include/regrasp/random_polygon.hpp) and the shared
+// Seeded random convex polygons (lib/include/regrasp/model/random_polygon.hpp) and the shared
 // deterministic work loop (parallel_for.hpp).
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "regrasp/parallel_for.hpp"
-#include "regrasp/random_polygon.hpp"
+#include "regrasp/plan/parallel_for.hpp"
+#include "regrasp/model/random_polygon.hpp"
 
 namespace regrasp {
 namespace {

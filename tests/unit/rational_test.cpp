@@ -1,8 +1,8 @@
 // Exact numbers of MODEL §1: JSON doubles mean their exact binary value; strings are exact.
 #include <gtest/gtest.h>
 
-#include "regrasp/input_error.hpp"
-#include "regrasp/rational.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/model/rational.hpp"
 
 #include <cmath>
 

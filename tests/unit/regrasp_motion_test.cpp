@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
-#include "regrasp/regrasp_motion.hpp"
+#include "regrasp/model/regrasp_motion.hpp"
 
 namespace regrasp {
 namespace {

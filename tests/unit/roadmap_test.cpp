@@ -8,8 +8,8 @@
 #include "backends.hpp"
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
-#include "regrasp/roadmap.hpp"
-#include "regrasp/roadmap_query.hpp"
+#include "regrasp/plan/roadmap.hpp"
+#include "regrasp/plan/roadmap_query.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

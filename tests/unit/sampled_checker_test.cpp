@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "model_fixtures.hpp"
-#include "regrasp/feasibility.hpp"
-#include "regrasp/form_closure.hpp"
+#include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/form_closure.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

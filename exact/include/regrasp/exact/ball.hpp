@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "regrasp/rational.hpp"
+#include "regrasp/model/rational.hpp"
 
 namespace regrasp::exact {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "regrasp/exact/ball.hpp"
-#include "regrasp/problem.hpp"
+#include "regrasp/model/problem.hpp"
 
 namespace regrasp::exact {
 

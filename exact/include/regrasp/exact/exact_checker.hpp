@@ -6,7 +6,7 @@
 #include <mutex>
 #include <vector>
 
-#include "regrasp/checker.hpp"
+#include "regrasp/decide/checker.hpp"
 
 namespace regrasp::exact {
 

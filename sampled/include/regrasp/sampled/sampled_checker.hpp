@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "regrasp/checker.hpp"
+#include "regrasp/decide/checker.hpp"
 
 namespace regrasp::sampled {
 

@@ -1,0 +1,44 @@
+// The JSON forms of the model's inputs: numbers (exact strings allowed), polygons, grasps.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string_view>
+#include <vector>
+
+#include "regrasp/model/contact.hpp"
+#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/grasp.hpp"
+#include "regrasp/model/rational.hpp"
+
+namespace regrasp {
+
+/// A JSON number (its exact binary double) or a string "p/q", "-1.25", "3e-2" (that exact
+/// rational). Throws InputError naming `what` for anything else or a non-finite number.
+Rational rational_from_json(const nlohmann::json& value, std::string_view what);
+
+/// An array of [x, y] pairs; throws InputError naming the vertex and coordinate at fault.
+std::vector<RationalPoint> vertices_from_json(const nlohmann::json& value, std::string_view what);
+
+/// A polygon file: either an array of [x, y] pairs or an object with a "vertices" array.
+std::vector<RationalPoint> polygon_file_from_json(const nlohmann::json& value, std::string_view what);
+
+/// Four finger parameters, each in [0,1).
+Grasp grasp_from_json(const nlohmann::json& value, std::string_view what);
+
+/// Four fingers, each a parameter or an exact contact: {"edge": i, "lambda": λ} or
+/// {"vertex": j, "direction": [dx, dy]} (numbers or exact strings).
+ContactGrasp contacts_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what);
+/// True iff some entry of a four-finger array is an object (an exact contact).
+bool has_exact_contacts(const nlohmann::json& value);
+
+/// Four distinct finger indices 0–3.
+std::array<int, 4> permutation_from_json(const nlohmann::json& value, std::string_view what);
+
+/// A rational as JSON: a number when it is exactly a double, else its exact "p/q" text.
+nlohmann::json rational_to_json(const Rational& q);
+/// A grasp as JSON: its parameters as rational_to_json gives them.
+nlohmann::json grasp_to_json(const Grasp& g);
+nlohmann::json vertices_to_json(const std::vector<RationalPoint>& vertices);
+
+}  // namespace regrasp

@@ -1,0 +1,53 @@
+// Pictures of the model as SVG: polygon, offset boundary, origin, grasps and finger tracks.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "regrasp/model/environment.hpp"
+#include "regrasp/model/grasp.hpp"
+#include "regrasp/model/placement.hpp"
+#include "regrasp/model/problem.hpp"
+#include "regrasp/model/regrasp_motion.hpp"
+
+namespace regrasp {
+
+/// What to draw over the polygon and its offset boundary.
+struct DrawingRequest {
+  std::optional<Grasp> grasp;          ///< finger discs with inward normals
+  std::optional<RegraspMotion> motion; ///< finger tracks from the motion's start to its end
+  std::string title;
+};
+
+/// A self-contained SVG document (y axis up, as in the model).
+std::string svg_drawing(const Problem& problem, const DrawingRequest& request);
+
+/// One body to draw in a scene: the polygon and its finger discs at a placement.
+struct SceneBody {
+  Placement placement;
+  std::array<double, 4> fingers{};
+  bool colliding = false;  ///< drawn in red
+  std::string label;       ///< a tooltip
+  std::array<int, 4> colours{0, 1, 2, 3};  ///< finger i is drawn in finger colour colours[i]
+};
+
+/// Lines over a scene: a roadmap's edges (thin), its nodes (dots), a path (thick).
+struct SceneOverlay {
+  std::vector<std::array<Vec2, 2>> edges;
+  std::vector<Vec2> nodes;
+  std::vector<Vec2> path;
+};
+
+/// Bodies shown one after another, over and over (SVG animation, no script).
+struct SceneAnimation {
+  std::vector<SceneBody> frames;
+  double seconds_per_frame = 0.04;
+};
+
+/// The workspace (rectangle, obstacles) with bodies in it, as a self-contained SVG (y up); with
+/// an animation, its frames play over the still picture.
+std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
+                      const std::string& title, const SceneOverlay& overlay = {}, const SceneAnimation& animation = {});
+
+}  // namespace regrasp

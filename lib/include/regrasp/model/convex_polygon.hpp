@@ -1,0 +1,63 @@
+// The validated, strictly convex, counter-clockwise polygon of MODEL §1.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "regrasp/model/rational.hpp"
+#include "regrasp/model/vec2.hpp"
+
+namespace regrasp {
+
+/// A vertex with exact rational coordinates.
+struct RationalPoint {
+  Rational x, y;
+  friend bool operator==(const RationalPoint&, const RationalPoint&) = default;
+};
+
+/// A strictly convex polygon listed counter-clockwise, validated with exact orientation tests.
+/// Keeps the exact vertices (for exact predicates) and their nearest doubles (for sampling).
+class ConvexPolygon {
+ public:
+  /// Validates `vertices` against MODEL §1; throws InputError naming the vertex (0-based) or
+  /// edge at fault: fewer than 3 vertices, a repeated vertex, collinear consecutive vertices,
+  /// clockwise order, or a vertex on the wrong side of an edge (non-convex, self-intersecting).
+  explicit ConvexPolygon(std::vector<RationalPoint> vertices);
+  ConvexPolygon(const ConvexPolygon&) = default;
+  ConvexPolygon& operator=(const ConvexPolygon&) = default;
+  /// A moved-from polygon loses its identity (its vertices are gone).
+  ConvexPolygon(ConvexPolygon&& o) noexcept;
+  ConvexPolygon& operator=(ConvexPolygon&& o) noexcept;
+
+  /// A number given out once per validated polygon and carried by its copies: two polygons with
+  /// the same non-zero identity have the same vertices (a polygon cannot be changed, only
+  /// replaced as a whole). Caches use it to recognise a polygon without comparing rationals.
+  std::uint64_t identity() const { return identity_; }
+
+  std::size_t size() const { return exact_.size(); }
+  const RationalPoint& exact_vertex(std::size_t i) const { return exact_[i]; }
+  const std::vector<RationalPoint>& exact_vertices() const { return exact_; }
+  Vec2 vertex(std::size_t i) const { return approx_[i]; }
+  const std::vector<Vec2>& vertices() const { return approx_; }
+
+  /// The squared diameter (largest squared vertex–vertex distance), exactly.
+  const Rational& squared_diameter() const { return squared_diameter_; }
+  /// The diameter d_P, the double nearest to it.
+  double diameter() const { return diameter_; }
+  /// The mean of the vertices, exactly (the point placements turn about, MODEL §10).
+  const RationalPoint& vertex_mean() const { return vertex_mean_; }
+
+ private:
+  std::vector<RationalPoint> exact_;
+  std::vector<Vec2> approx_;
+  Rational squared_diameter_;
+  double diameter_ = 0;
+  RationalPoint vertex_mean_;
+  std::uint64_t identity_ = 0;
+};
+
+/// Exact orientation of the triple (a, b, c): +1 left turn, -1 right turn, 0 collinear.
+int orientation(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c);
+
+}  // namespace regrasp

@@ -1,0 +1,16 @@
+// Where a finger is and how it pushes (MODEL §2): contact, inward normal, centre.
+#pragma once
+
+#include "regrasp/model/vec2.hpp"
+
+namespace regrasp {
+
+/// The state of one finger on the offset boundary. `normal` is the unit inward normal.
+struct FingerState {
+  Vec2 contact;
+  Vec2 normal;
+  Vec2 centre;
+  int feature = 0;  ///< index into OffsetBoundary::features()
+};
+
+}  // namespace regrasp

@@ -1,0 +1,52 @@
+// The cofactor form-closure test for four wrenches (MODEL §3; proofs/cofactor_test.md).
+#pragma once
+
+#include <array>
+
+#include "regrasp/model/wrench.hpp"
+
+namespace regrasp {
+
+/// det(a, b, c) of three wrenches taken as columns.
+template <class T>
+T det3(const WrenchT<T>& a, const WrenchT<T>& b, const WrenchT<T>& c) {
+  return a.fx * (b.fy * c.torque - b.torque * c.fy) - b.fx * (a.fy * c.torque - a.torque * c.fy) +
+         c.fx * (a.fy * b.torque - a.torque * b.fy);
+}
+
+/// Cofactor k (0–3) of the four wrenches, the one without w_{k+1}:
+/// μ_1 = det(w2,w3,w4), μ_2 = −det(w1,w3,w4), μ_3 = det(w1,w2,w4), μ_4 = −det(w1,w2,w3),
+/// so that Σ μ_k w_k = 0 (proofs/cofactor_test.md). Every caller evaluates a cofactor through
+/// this one expression, so equal inputs give bit-identical values.
+template <class T>
+T cofactor(const std::array<WrenchT<T>, 4>& w, int k) {
+  switch (k) {
+    case 0: return det3(w[1], w[2], w[3]);
+    case 1: return -det3(w[0], w[2], w[3]);
+    case 2: return det3(w[0], w[1], w[3]);
+    default: return -det3(w[0], w[1], w[2]);
+  }
+}
+
+/// The four cofactors μ_1…μ_4 (indices 0–3).
+template <class T>
+std::array<T, 4> cofactors(const std::array<WrenchT<T>, 4>& w) {
+  return {cofactor(w, 0), cofactor(w, 1), cofactor(w, 2), cofactor(w, 3)};
+}
+
+/// Given the signs (−1, 0, +1) of the four cofactors: −1 when they are all non-zero and of one
+/// sign (form closure); otherwise the index of a cofactor that shows the failure: the first
+/// zero one, else the first whose sign differs from the majority (from μ_1's on a 2–2 split).
+int form_closure_failure(const std::array<int, 4>& signs);
+
+/// Form closure from the signs of the cofactors.
+inline bool in_form_closure(const std::array<int, 4>& signs) { return form_closure_failure(signs) < 0; }
+
+/// The signs of four doubles.
+inline std::array<int, 4> signs_of(const std::array<double, 4>& v) {
+  std::array<int, 4> s{};
+  for (int k = 0; k < 4; ++k) s[k] = (v[k] > 0) - (v[k] < 0);
+  return s;
+}
+
+}  // namespace regrasp

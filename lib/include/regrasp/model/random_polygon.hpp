@@ -1,0 +1,16 @@
+// Seeded random convex polygons, for studies beyond the thesis's four (`study --random N`).
+#pragma once
+
+#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/random.hpp"
+
+namespace regrasp {
+
+/// A random strictly convex polygon: 4–10 vertices at sorted uniform angles on an ellipse with
+/// axes 1 and b ∈ [1/4, 1], turned by a uniform angle, coordinates rounded to multiples of
+/// 2^-10 (so the vertices are exact and short to print). Draws are repeated until the rounded
+/// polygon is strictly convex and no edge is shorter than 1/20, so the result depends only on
+/// the generator's state.
+ConvexPolygon random_convex_polygon(Rng& rng);
+
+}  // namespace regrasp

@@ -1,0 +1,125 @@
+#include "regrasp/io/json_format.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "regrasp/model/input_error.hpp"
+
+namespace regrasp {
+namespace {
+
+std::string type_name(const nlohmann::json& v) { return v.type_name(); }
+
+std::string at(std::string_view what, std::size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
+
+}  // namespace
+
+Rational rational_from_json(const nlohmann::json& value, std::string_view what) {
+  if (value.is_string()) return parse_rational(value.get<std::string>(), what);
+  if (value.is_number()) {
+    // MODEL §1: a JSON number means the exact value of the binary double it parses to.
+    const double d = value.get<double>();
+    if (!std::isfinite(d)) throw InputError(std::string(what) + ": number is not finite");
+    return exact_rational(d);
+  }
+  throw InputError(std::string(what) + ": expected a number or an exact number string, got " + type_name(value));
+}
+
+std::vector<RationalPoint> vertices_from_json(const nlohmann::json& value, std::string_view what) {
+  if (!value.is_array()) throw InputError(std::string(what) + ": expected an array of [x, y] vertices, got " + type_name(value));
+  std::vector<RationalPoint> out;
+  out.reserve(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const auto& v = value[i];
+    const std::string here = std::string(what) + ": vertex " + std::to_string(i);
+    if (!v.is_array() || v.size() != 2) throw InputError(here + ": expected [x, y]");
+    out.push_back({rational_from_json(v[0], here + " x"), rational_from_json(v[1], here + " y")});
+  }
+  return out;
+}
+
+std::vector<RationalPoint> polygon_file_from_json(const nlohmann::json& value, std::string_view what) {
+  if (value.is_object()) {
+    if (!value.contains("vertices")) throw InputError(std::string(what) + ": object has no \"vertices\" field");
+    return vertices_from_json(value["vertices"], what);
+  }
+  return vertices_from_json(value, what);
+}
+
+Grasp grasp_from_json(const nlohmann::json& value, std::string_view what) {
+  if (!value.is_array() || value.size() != 4)
+    throw InputError(std::string(what) + ": expected an array of four finger parameters");
+  Grasp g;
+  for (std::size_t i = 0; i < 4; ++i) g[i] = FingerParameter::make(rational_from_json(value[i], at(what, i)), at(what, i));
+  return g;
+}
+
+bool has_exact_contacts(const nlohmann::json& value) {
+  if (!value.is_array()) return false;
+  for (const auto& v : value)
+    if (v.is_object()) return true;
+  return false;
+}
+
+ContactGrasp contacts_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what) {
+  if (!value.is_array() || value.size() != 4)
+    throw InputError(std::string(what) + ": expected an array of four fingers (parameters or exact contacts)");
+  ContactGrasp g;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& v = value[i];
+    const std::string here = at(what, i);
+    if (!v.is_object()) {
+      g[i] = Contact::at_parameter(FingerParameter::make(rational_from_json(v, here), here));
+      continue;
+    }
+    auto integer = [&](const char* key) -> long {
+      if (!v[key].is_number_integer()) throw InputError(here + "." + key + ": expected an integer index");
+      return static_cast<long>(v[key].get<std::int64_t>());
+    };
+    if (v.contains("edge") && v.contains("lambda") && v.size() == 2) {
+      g[i] = Contact::on_edge(polygon, integer("edge"), rational_from_json(v["lambda"], here + ".lambda"), here);
+    } else if (v.contains("vertex") && v.contains("direction") && v.size() == 2) {
+      const auto& d = v["direction"];
+      if (!d.is_array() || d.size() != 2) throw InputError(here + ".direction: expected [dx, dy]");
+      g[i] = Contact::at_vertex(polygon, integer("vertex"), rational_from_json(d[0], here + ".direction[0]"),
+                                rational_from_json(d[1], here + ".direction[1]"), here);
+    } else {
+      throw InputError(here + ": an exact contact is {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}");
+    }
+  }
+  return g;
+}
+
+std::array<int, 4> permutation_from_json(const nlohmann::json& value, std::string_view what) {
+  if (!value.is_array() || value.size() != 4)
+    throw InputError(std::string(what) + ": expected an array of the four finger indices 0-3");
+  std::array<int, 4> p{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!value[i].is_number_integer()) throw InputError(at(what, i) + ": expected an integer finger index 0-3");
+    const auto k = value[i].get<std::int64_t>();
+    if (k < 0 || k > 3) throw InputError(at(what, i) + ": " + std::to_string(k) + " is not a finger index 0-3");
+    p[i] = static_cast<int>(k);
+  }
+  check_permutation(p, what);
+  return p;
+}
+
+nlohmann::json rational_to_json(const Rational& q) {
+  const double d = to_double(q);
+  if (std::isfinite(d) && exact_rational(d) == q) return d;
+  return to_string(q);
+}
+
+nlohmann::json grasp_to_json(const Grasp& g) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : g) out.push_back(rational_to_json(p.exact));
+  return out;
+}
+
+nlohmann::json vertices_to_json(const std::vector<RationalPoint>& vertices) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& v : vertices) out.push_back({rational_to_json(v.x), rational_to_json(v.y)});
+  return out;
+}
+
+}  // namespace regrasp

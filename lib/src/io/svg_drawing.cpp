@@ -1,0 +1,188 @@
+#include "regrasp/io/svg_drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace regrasp {
+namespace {
+
+constexpr double kCanvas = 640;  // pixels, the larger side
+constexpr double kMargin = 24;
+constexpr int kTrackSamples = 240;
+constexpr const char* kFingerColours[4] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd"};
+
+// Maps model coordinates to SVG pixels, flipping y.
+struct Frame {
+  double min_x, max_y, scale;
+  double x(double v) const { return kMargin + (v - min_x) * scale; }
+  double y(double v) const { return kMargin + (max_y - v) * scale; }
+};
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+// Key times of an animation need more digits than coordinates: they must keep increasing.
+std::string fraction(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
+  const auto& b = problem.boundary;
+  const double r = problem.radius;
+  double min_x = 1e300, max_x = -1e300, min_y = 1e300, max_y = -1e300;
+  for (const Vec2& v : problem.polygon.vertices()) {
+    min_x = std::min(min_x, v.x - r);
+    max_x = std::max(max_x, v.x + r);
+    min_y = std::min(min_y, v.y - r);
+    max_y = std::max(max_y, v.y + r);
+  }
+  // Finger discs reach 2r beyond the polygon.
+  min_x -= r, max_x += r, min_y -= r, max_y += r;
+  const double scale = kCanvas / std::max(max_x - min_x, max_y - min_y);
+  const Frame f{min_x, max_y, scale};
+  const double width = (max_x - min_x) * scale + 2 * kMargin, height = (max_y - min_y) * scale + 2 * kMargin;
+
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height + 20)
+    << "\" viewBox=\"0 0 " << num(width) << ' ' << num(height + 20) << "\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if (!request.title.empty())
+    s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12)
+      << "\" font-family=\"sans-serif\" font-size=\"13\">" << escape(request.title) << "</text>\n";
+
+  s << "<polygon fill=\"#e8e8e8\" stroke=\"black\" stroke-width=\"1.5\" points=\"";
+  for (const Vec2& v : problem.polygon.vertices()) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
+  s << "\"/>\n";
+
+  // The offset boundary: segments as lines, arcs as SVG arcs (counter-clockwise in the model is
+  // clockwise on the flipped screen: sweep flag 1; every exterior angle is below π: small arc).
+  const FingerState origin = b.state(0.0);
+  s << "<path fill=\"none\" stroke=\"#888\" stroke-dasharray=\"4 3\" d=\"M " << num(f.x(origin.centre.x)) << ' '
+    << num(f.y(origin.centre.y));
+  for (std::size_t m = 0; m < b.features().size(); ++m) {
+    const auto& feat = b.features()[m];
+    const FingerState end = b.state_on_feature(m, feat.length);
+    if (feat.kind == BoundaryFeature::Kind::segment)
+      s << " L " << num(f.x(end.centre.x)) << ' ' << num(f.y(end.centre.y));
+    else
+      s << " A " << num(r * scale) << ' ' << num(r * scale) << " 0 0 1 " << num(f.x(end.centre.x)) << ' '
+        << num(f.y(end.centre.y));
+  }
+  s << " Z\"/>\n";
+  s << "<circle cx=\"" << num(f.x(origin.centre.x)) << "\" cy=\"" << num(f.y(origin.centre.y))
+    << "\" r=\"4\" fill=\"black\"><title>origin (s = 0)</title></circle>\n";
+  s << "<text x=\"" << num(f.x(origin.centre.x) + 6) << "\" y=\"" << num(f.y(origin.centre.y) + 14)
+    << "\" font-family=\"sans-serif\" font-size=\"11\">s=0</text>\n";
+
+  auto finger = [&](const FingerParameter& p, int i, bool hollow) {
+    const FingerState st = b.state(p.value);
+    s << "<circle cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\""
+      << num(r * scale) << "\" fill=\"" << (hollow ? "none" : kFingerColours[i]) << "\" fill-opacity=\"0.35\" stroke=\""
+      << kFingerColours[i] << "\"" << (hollow ? " stroke-dasharray=\"3 2\"" : "") << "><title>finger " << i
+      << " s=" << p.value << "</title></circle>\n";
+    if (hollow) return;
+    const Vec2 tip = st.contact + (2.5 * r) * st.normal;
+    s << "<line x1=\"" << num(f.x(st.contact.x)) << "\" y1=\"" << num(f.y(st.contact.y)) << "\" x2=\""
+      << num(f.x(tip.x)) << "\" y2=\"" << num(f.y(tip.y)) << "\" stroke=\"" << kFingerColours[i]
+      << "\" stroke-width=\"2\"/>\n";
+  };
+
+  if (request.motion) {
+    const RegraspMotion& m = *request.motion;
+    for (int i = 0; i < 4; ++i) {
+      s << "<polyline fill=\"none\" stroke=\"" << kFingerColours[i] << "\" stroke-width=\"2.5\" points=\"";
+      for (int k = 0; k <= kTrackSamples; ++k) {
+        const FingerState st = b.state(m.fingers[i].at(static_cast<double>(k) / kTrackSamples));
+        s << num(f.x(st.centre.x)) << ',' << num(f.y(st.centre.y)) << ' ';
+      }
+      s << "\"/>\n";
+      finger(m.fingers[i].end, i, true);
+    }
+  }
+  if (request.grasp)
+    for (int i = 0; i < 4; ++i) finger((*request.grasp)[i], i, false);
+  s << "</svg>\n";
+  return s.str();
+}
+
+std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
+                      const std::string& title, const SceneOverlay& overlay, const SceneAnimation& animation) {
+  const auto b = environment.bounds_double();
+  const double scale = kCanvas / std::max(b[2] - b[0], b[3] - b[1]);
+  const Frame f{b[0], b[3], scale};
+  const double width = (b[2] - b[0]) * scale + 2 * kMargin, height = (b[3] - b[1]) * scale + 2 * kMargin;
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height + 20)
+    << "\" viewBox=\"0 0 " << num(width) << ' ' << num(height + 20) << "\">\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    << "<rect x=\"" << num(f.x(b[0])) << "\" y=\"" << num(f.y(b[3])) << "\" width=\"" << num((b[2] - b[0]) * scale)
+    << "\" height=\"" << num((b[3] - b[1]) * scale) << "\" fill=\"none\" stroke=\"black\" stroke-width=\"2\"/>\n";
+  if (!title.empty())
+    s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12) << "\" font-family=\"sans-serif\" font-size=\"13\">"
+      << escape(title) << "</text>\n";
+  auto polygon = [&](const std::vector<Vec2>& points, const char* fill, const std::string& tip) {
+    s << "<polygon fill=\"" << fill << "\" stroke=\"black\" stroke-width=\"1\" points=\"";
+    for (const Vec2& v : points) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
+    s << "\">" << (tip.empty() ? "" : "<title>" + escape(tip) + "</title>") << "</polygon>\n";
+  };
+  for (std::size_t k = 0; k < environment.obstacles().size(); ++k)
+    polygon(environment.obstacles()[k].vertices(), "#9a9a9a", "obstacle " + std::to_string(k));
+  for (const auto& e : overlay.edges)
+    s << "<line x1=\"" << num(f.x(e[0].x)) << "\" y1=\"" << num(f.y(e[0].y)) << "\" x2=\"" << num(f.x(e[1].x))
+      << "\" y2=\"" << num(f.y(e[1].y)) << "\" stroke=\"#bbbbbb\" stroke-width=\"0.8\"/>\n";
+  for (const Vec2& v : overlay.nodes)
+    s << "<circle cx=\"" << num(f.x(v.x)) << "\" cy=\"" << num(f.y(v.y)) << "\" r=\"2\" fill=\"#555\"/>\n";
+  if (!overlay.path.empty()) {
+    s << "<polyline fill=\"none\" stroke=\"#e6550d\" stroke-width=\"3\" points=\"";
+    for (const Vec2& v : overlay.path) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
+    s << "\"/>\n";
+  }
+  auto body = [&](const SceneBody& shown) {
+    const PlacedBody placed = place_body(problem, shown.fingers, shown.placement);
+    polygon(placed.polygon, shown.colliding ? "#fcae91" : "#c6dbef", shown.label);
+    for (int i = 0; i < 4; ++i) {
+      const char* colour = kFingerColours[shown.colours[static_cast<std::size_t>(i)] & 3];
+      s << "<circle cx=\"" << num(f.x(placed.centres[i].x)) << "\" cy=\"" << num(f.y(placed.centres[i].y)) << "\" r=\""
+        << num(problem.radius * scale) << "\" fill=\"" << colour << "\" fill-opacity=\"0.6\" stroke=\"" << colour
+        << "\"><title>finger " << i << "</title></circle>\n";
+    }
+  };
+  for (const SceneBody& shown : bodies) body(shown);
+  // Frame k of n shows during [k/n, (k+1)/n) of each cycle (discrete SMIL animation of display).
+  const std::size_t n = animation.frames.size();
+  const std::string cycle = num(static_cast<double>(n) * animation.seconds_per_frame) + "s";
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string on = fraction(static_cast<double>(k) / static_cast<double>(n));
+    const std::string off = fraction(static_cast<double>(k + 1) / static_cast<double>(n));
+    const std::string times = k == 0 ? (n == 1 ? "0" : "0;" + off) : k + 1 == n ? "0;" + on : "0;" + on + ";" + off;
+    const std::string values = k == 0 ? (n == 1 ? "inline" : "inline;none") : k + 1 == n ? "none;inline" : "none;inline;none";
+    s << "<g display=\"" << (k == 0 ? "inline" : "none") << "\"><animate attributeName=\"display\" calcMode=\"discrete\" dur=\""
+      << cycle << "\" repeatCount=\"indefinite\" keyTimes=\"" << times << "\" values=\"" << values << "\"/>\n";
+    body(animation.frames[k]);
+    s << "</g>\n";
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+}  // namespace regrasp

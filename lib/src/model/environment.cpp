@@ -1,0 +1,135 @@
+#include "regrasp/model/environment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/io/json_format.hpp"
+
+namespace regrasp {
+namespace {
+
+std::string vertex_text(const std::vector<RationalPoint>& v, std::size_t i) {
+  return "vertex " + std::to_string(i) + " (" + to_message_string(v[i].x) + ", " + to_message_string(v[i].y) + ")";
+}
+
+// Whether the closed segments ab and cd have a point in common (exact).
+bool segments_meet(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c, const RationalPoint& d) {
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;  // a proper crossing
+  // Otherwise they meet only where an end of one lies on the other.
+  auto on = [](const RationalPoint& p, const RationalPoint& q, const RationalPoint& r) {
+    return orientation(p, q, r) == 0 && std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) &&
+           std::min(p.y, q.y) <= r.y && r.y <= std::max(p.y, q.y);
+  };
+  return on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b);
+}
+
+Rational twice_signed_area(const std::vector<RationalPoint>& v) {
+  Rational a = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto& p = v[i];
+    const auto& q = v[(i + 1) % v.size()];
+    a += p.x * q.y - p.y * q.x;
+  }
+  return a;
+}
+
+// The largest double ≤ q and the smallest ≥ q.
+double down(const Rational& q) {
+  const double d = to_double(q);
+  return Rational(d) > q ? std::nextafter(d, -INFINITY) : d;
+}
+double up(const Rational& q) {
+  const double d = to_double(q);
+  return Rational(d) < q ? std::nextafter(d, INFINITY) : d;
+}
+
+}  // namespace
+
+Obstacle::Obstacle(std::vector<RationalPoint> vertices, std::string_view what) : exact_(std::move(vertices)) {
+  const std::string w(what);
+  const std::size_t n = exact_.size();
+  if (n < 3) throw InputError(w + ": an obstacle needs at least 3 vertices, got " + std::to_string(n));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (exact_[i] == exact_[j]) throw InputError(w + ": " + vertex_text(exact_, j) + " repeats vertex " + std::to_string(i));
+  for (std::size_t i = 0; i < n; ++i)
+    if (orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]) == 0)
+      throw InputError(w + ": " + vertex_text(exact_, i) + " is collinear with its neighbours; remove it");
+  // Simple: edges i and j meet only when they are neighbours (and then only at their vertex,
+  // which the collinearity check above already guarantees).
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool neighbours = j == i + 1 || (i == 0 && j == n - 1);
+      if (neighbours) continue;
+      if (segments_meet(exact_[i], exact_[(i + 1) % n], exact_[j], exact_[(j + 1) % n]))
+        throw InputError(w + ": edges " + std::to_string(i) + " and " + std::to_string(j) +
+                         " cross or touch; an obstacle must be a simple polygon");
+    }
+  if (sgn(twice_signed_area(exact_)) < 0) {
+    std::reverse(exact_.begin(), exact_.end());
+    reversed_ = true;
+  }
+  convex_ = true;
+  for (std::size_t i = 0; i < n; ++i)
+    convex_ = convex_ && orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]) > 0;
+  for (const auto& v : exact_) approx_.push_back({to_double(v.x), to_double(v.y)});
+  box_ = {down(exact_[0].x), down(exact_[0].y), up(exact_[0].x), up(exact_[0].y)};
+  for (const auto& v : exact_) {
+    box_[0] = std::min(box_[0], down(v.x)), box_[1] = std::min(box_[1], down(v.y));
+    box_[2] = std::max(box_[2], up(v.x)), box_[3] = std::max(box_[3], up(v.y));
+  }
+}
+
+Environment::Environment(BoundingRectangle bounds, std::vector<Obstacle> obstacles, std::string_view what)
+    : bounds_(std::move(bounds)), obstacles_(std::move(obstacles)) {
+  const std::string w(what);
+  if (!(bounds_.xmin < bounds_.xmax) || !(bounds_.ymin < bounds_.ymax))
+    throw InputError(w + ": bounds need xmin < xmax and ymin < ymax");
+  for (std::size_t k = 0; k < obstacles_.size(); ++k)
+    for (std::size_t i = 0; i < obstacles_[k].size(); ++i) {
+      const auto& v = obstacles_[k].exact_vertices()[i];
+      if (v.x < bounds_.xmin || v.x > bounds_.xmax || v.y < bounds_.ymin || v.y > bounds_.ymax)
+        throw InputError(w + ": obstacle " + std::to_string(k) + " " + vertex_text(obstacles_[k].exact_vertices(), i) +
+                         " lies outside the bounds");
+    }
+}
+
+std::array<double, 4> Environment::bounds_double() const {
+  return {to_double(bounds_.xmin), to_double(bounds_.ymin), to_double(bounds_.xmax), to_double(bounds_.ymax)};
+}
+
+Environment environment_from_json(const nlohmann::json& value, std::string_view what) {
+  const std::string w(what);
+  if (!value.is_object() || !value.contains("bounds"))
+    throw InputError(w + ": expected an object with \"bounds\" and \"obstacles\"");
+  const auto corners = vertices_from_json(value.at("bounds"), w + ".bounds");
+  if (corners.size() != 2) throw InputError(w + ".bounds: expected two corners [[xmin, ymin], [xmax, ymax]]");
+  BoundingRectangle b{corners[0].x, corners[0].y, corners[1].x, corners[1].y};
+  std::vector<Obstacle> obstacles;
+  if (value.contains("obstacles")) {
+    const auto& list = value.at("obstacles");
+    if (!list.is_array()) throw InputError(w + ".obstacles: expected an array of polygons");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string here = w + ".obstacles[" + std::to_string(k) + "]";
+      obstacles.emplace_back(vertices_from_json(list[k], here), here);
+    }
+  }
+  return Environment(std::move(b), std::move(obstacles), w);
+}
+
+nlohmann::json environment_to_json(const Environment& e) {
+  const auto& b = e.bounds();
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const auto& o : e.obstacles()) {
+    nlohmann::json poly = nlohmann::json::array();
+    for (const auto& v : o.exact_vertices()) poly.push_back({rational_to_json(v.x), rational_to_json(v.y)});
+    obstacles.push_back(poly);
+  }
+  return {{"bounds", {{rational_to_json(b.xmin), rational_to_json(b.ymin)}, {rational_to_json(b.xmax), rational_to_json(b.ymax)}}},
+          {"obstacles", obstacles}};
+}
+
+}  // namespace regrasp

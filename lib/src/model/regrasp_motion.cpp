@@ -1,0 +1,96 @@
+#include "regrasp/model/regrasp_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "regrasp/model/input_error.hpp"
+
+namespace regrasp {
+
+RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Permutation& mapping,
+                                  Interpolation interpolation) {
+  RegraspMotion m;
+  m.mapping = mapping;
+  m.interpolation = interpolation;
+  for (int i = 0; i < 4; ++i) m.fingers[i] = FingerTravel::between(from[i], to[mapping[i]], interpolation);
+  return m;
+}
+
+Grasp RegraspMotion::start() const {
+  Grasp g;
+  for (int i = 0; i < 4; ++i) g[i] = fingers[i].start;
+  return g;
+}
+
+Grasp RegraspMotion::end() const {
+  Grasp g;
+  for (int i = 0; i < 4; ++i) g[i] = fingers[i].end;
+  return g;
+}
+
+double Stage::travel_length(const OffsetBoundary& boundary) const {
+  double largest = 0;
+  for (const auto& f : fingers) largest = std::max(largest, std::fabs(f.delta_value()));
+  return largest * boundary.length();
+}
+
+Stage parallel_stage(const RegraspMotion& motion) {
+  Stage s;
+  for (int i = 0; i < 4; ++i) s.fingers[i] = {&motion.fingers[i], StageFinger::Role::moving};
+  return s;
+}
+
+Stage sequential_stage(const RegraspMotion& motion, int finger, unsigned moved_mask) {
+  Stage s;
+  for (int i = 0; i < 4; ++i) {
+    using Role = StageFinger::Role;
+    const Role role = i == finger ? Role::moving : (moved_mask & (1u << i)) ? Role::at_end : Role::at_start;
+    s.fingers[i] = {&motion.fingers[i], role};
+  }
+  return s;
+}
+
+std::array<Stage, 4> sequential_stages(const RegraspMotion& motion, const Order& order) {
+  std::array<Stage, 4> stages;
+  unsigned moved = 0;
+  for (int k = 0; k < 4; ++k) {
+    stages[k] = sequential_stage(motion, order[k], moved);
+    moved |= 1u << order[k];
+  }
+  return stages;
+}
+
+std::vector<Stage> regrasp_stages(const RegraspMotion& motion, Method method, const std::optional<Order>& order) {
+  if (method == Method::parallel) return {parallel_stage(motion)};
+  if (!order) throw InputError("order: a sequential regrasp needs an order");
+  const auto s = sequential_stages(motion, *order);
+  return {s.begin(), s.end()};
+}
+
+std::vector<Piece> pieces(const Stage& stage, const OffsetBoundary& boundary) {
+  std::vector<double> cuts{0.0, 1.0};
+  const std::size_t features = boundary.features().size();
+  for (const auto& f : stage.fingers) {
+    if (!f.moves()) continue;
+    const double delta = f.delta_value(), start = f.start().value;
+    for (std::size_t m = 0; m < features; ++m) {
+      const double sigma = boundary.feature_start_parameter(m);
+      double gap = delta > 0 ? sigma - start : start - sigma;
+      if (gap < 0) gap += 1;
+      const double t = gap / std::fabs(delta);
+      if (t > 0 && t < 1) cuts.push_back(t);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::vector<Piece> out;
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    Piece p{cuts[k], cuts[k + 1], {}};
+    const double mid = 0.5 * (p.t0 + p.t1);
+    for (int i = 0; i < 4; ++i) p.feature[i] = static_cast<int>(boundary.feature_at(stage.parameter(i, mid)));
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace regrasp

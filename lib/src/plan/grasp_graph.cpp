@@ -1,0 +1,126 @@
+#include "regrasp/plan/grasp_graph.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "regrasp/plan/parallel_for.hpp"
+
+namespace regrasp {
+
+ComponentSummary summarise_components(int vertices, const std::vector<std::array<int, 2>>& edges) {
+  std::vector<int> parent(static_cast<std::size_t>(vertices));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto& e : edges) {
+    const int a = find(e[0]), b = find(e[1]);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<std::int64_t> size(static_cast<std::size_t>(vertices), 0);
+  for (int v = 0; v < vertices; ++v) ++size[find(v)];
+  ComponentSummary out;
+  out.edges = static_cast<std::int64_t>(edges.size());
+  for (auto s : size)
+    if (s > 0) out.sizes.push_back(s);
+  std::sort(out.sizes.begin(), out.sizes.end(), std::greater<>());
+  out.components = static_cast<std::int64_t>(out.sizes.size());
+  out.largest = out.sizes.empty() ? 0 : out.sizes.front();
+  return out;
+}
+
+std::vector<std::array<int, 2>> grasp_pairs(int n) {
+  std::vector<std::array<int, 2>> out;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) out.push_back({i, j});
+  return out;
+}
+
+const GraspPair& GraspGraph::pair(int i, int j) const {
+  if (i > j) std::swap(i, j);
+  const std::int64_t n = static_cast<std::int64_t>(grasps.size());
+  return pairs[static_cast<std::size_t>(i * n - static_cast<std::int64_t>(i) * (i + 1) / 2 + (j - i - 1))];
+}
+
+std::vector<std::array<int, 2>> GraspGraph::edges(bool parallel_edges, bool sequential_edges) const {
+  std::vector<std::array<int, 2>> out;
+  for (const auto& p : pairs)
+    if ((parallel_edges && p.parallel == Verdict::valid) || (sequential_edges && p.sequential == Verdict::valid))
+      out.push_back({p.i, p.j});
+  return out;
+}
+
+namespace {
+
+GraspPair decide_pair(const Checker& checker, const Problem& problem, const std::vector<Grasp>& grasps, int i, int j,
+                      const GraspGraphOptions& options) {
+  GraspPair p{i, j, Verdict::invalid, Verdict::invalid, {}};
+  const Grasp& a = grasps[i];
+  const Grasp& b = grasps[j];
+  const Permutation par = choose_mapping(a, b, options.interpolation, Method::parallel, options.mapping);
+  p.parallel = checker.check_parallel(problem, RegraspMotion::make(a, b, par, options.interpolation)).verdict;
+  const Permutation seq = choose_mapping(a, b, options.interpolation, Method::sequential, options.mapping);
+  SequentialAnswer s = checker.check_all_orders(problem, RegraspMotion::make(a, b, seq, options.interpolation));
+  p.sequential = s.verdict;
+  p.orders = std::move(s.valid_orders);
+  return p;
+}
+
+}  // namespace
+
+RegraspMotion graph_motion(const GraspGraph& graph, int i, int j, Method method) {
+  const Grasp& low = graph.grasps[static_cast<std::size_t>(std::min(i, j))];
+  const Grasp& high = graph.grasps[static_cast<std::size_t>(std::max(i, j))];
+  return RegraspMotion::make(low, high, choose_mapping(low, high, graph.interpolation, method, graph.mapping),
+                             graph.interpolation);
+}
+
+GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, const GraspGraph& graph,
+                              const std::vector<Grasp>& extra, int threads) {
+  GraspGraph g;
+  g.grasps = graph.grasps;
+  g.grasps.insert(g.grasps.end(), extra.begin(), extra.end());
+  g.counts = graph.counts;
+  g.interpolation = graph.interpolation;
+  g.mapping = graph.mapping;
+  const int old_n = static_cast<int>(graph.grasps.size()), n = static_cast<int>(g.grasps.size());
+  GraspGraphOptions options;
+  options.interpolation = graph.interpolation;
+  options.mapping = graph.mapping;
+  const std::vector<std::array<int, 2>> index = grasp_pairs(n);
+  g.pairs.resize(index.size());
+  parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
+    const auto [i, j] = index[static_cast<std::size_t>(k)];
+    g.pairs[static_cast<std::size_t>(k)] = j < old_n ? graph.pair(i, j) : decide_pair(checker, problem, g.grasps, i, j, options);
+  });
+  g.parallel = summarise_components(n, g.edges(true, false));
+  g.sequential = summarise_components(n, g.edges(false, true));
+  g.combined = summarise_components(n, g.edges(true, true));
+  return g;
+}
+
+GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps generated,
+                             const GraspGraphOptions& options) {
+  GraspGraph g;
+  g.grasps = std::move(generated.grasps);
+  g.counts = generated.counts;
+  g.interpolation = options.interpolation;
+  g.mapping = options.mapping;
+  const int n = static_cast<int>(g.grasps.size());
+  const std::vector<std::array<int, 2>> index = grasp_pairs(n);
+  g.pairs.resize(index.size());
+
+  // A checker may refuse a pair (InputError, e.g. too many samples): parallel_for stops every
+  // worker and rethrows it here.
+  parallel_for(static_cast<std::int64_t>(index.size()), options.threads, [&](std::int64_t k) {
+    g.pairs[k] = decide_pair(checker, problem, g.grasps, index[k][0], index[k][1], options);
+  }, options.progress);
+
+  g.parallel = summarise_components(n, g.edges(true, false));
+  g.sequential = summarise_components(n, g.edges(false, true));
+  g.combined = summarise_components(n, g.edges(true, true));
+  return g;
+}
+
+}  // namespace regrasp

@@ -1,0 +1,107 @@
+#include "regrasp/plan/motion_collision.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "regrasp/model/input_error.hpp"
+
+namespace regrasp {
+namespace {
+
+// More samples than this in one motion are refused (a too small sd for the distance).
+constexpr std::int64_t kMaxIntervals = 100000000;
+
+std::int64_t intervals(double length, double sd, const char* what) {
+  if (!(sd > 0)) throw InputError("sd: the sample distance must be positive");
+  const double n = std::ceil(length / sd);
+  if (!(n <= static_cast<double>(kMaxIntervals)))
+    throw InputError(std::string(what) + ": the sd rule asks for more than 10^8 samples; enlarge sd");
+  return n < 1 ? 1 : static_cast<std::int64_t>(n);
+}
+
+// Walks samples k = 0..n in order; `sample(k)` gives the body's parameters and placement.
+template <class Sample>
+MotionCollision walk(const Checker& checker, const Problem& problem, const Environment& environment, std::int64_t n,
+                     Sample&& sample) {
+  MotionCollision out;
+  for (std::int64_t k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    std::array<double, 4> fingers;
+    Placement placement;
+    sample(k, t, fingers, placement);
+    const CollisionAnswer a = checker.check_body(problem, environment, placement, fingers);
+    ++out.samples;
+    if (a.verdict != Verdict::valid && out.blocked < 0) out.blocked = k;
+    if (a.verdict == Verdict::invalid) {
+      out.verdict = Verdict::invalid, out.at = k, out.t = t, out.answer = a;
+      return out;
+    }
+    if (a.verdict == Verdict::degenerate && out.verdict == Verdict::valid) {
+      out.verdict = Verdict::degenerate, out.at = k, out.t = t, out.answer = a;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::int64_t move_intervals(double distance, double sd) { return intervals(distance, sd, "move"); }
+
+MotionCollision check_move(const Checker& checker, const Problem& problem, const Environment& environment,
+                           const Placement& a, const Placement& b, const std::array<double, 4>& fingers, double sd,
+                           Rotation rotation) {
+  const std::int64_t n = move_intervals(placement_distance(a, b, rotation), sd);
+  return walk(checker, problem, environment, n, [&](std::int64_t, double t, std::array<double, 4>& f, Placement& p) {
+    f = fingers;
+    p = interpolate(a, b, t, rotation);
+  });
+}
+
+MotionCollision check_stage_at(const Checker& checker, const Problem& problem, const Environment& environment,
+                               const Placement& at, const Stage& stage, double sd) {
+  const std::int64_t n = intervals(stage.travel_length(problem.boundary), sd, "regrasp");
+  return walk(checker, problem, environment, n, [&](std::int64_t, double t, std::array<double, 4>& f, Placement& p) {
+    for (int i = 0; i < 4; ++i) f[i] = stage.parameter(i, t);
+    p = at;
+  });
+}
+
+MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem, const Environment& environment,
+                                 const Placement& at, const RegraspMotion& motion, Method method,
+                                 const std::optional<Order>& order, double sd) {
+  MotionCollision total;
+  for (const Stage& stage : regrasp_stages(motion, method, order)) {
+    const MotionCollision m = check_stage_at(checker, problem, environment, at, stage, sd);
+    if (m.blocked >= 0 && total.blocked < 0) total.blocked = total.samples + m.blocked;
+    if (m.verdict == Verdict::invalid || (m.verdict == Verdict::degenerate && total.verdict == Verdict::valid)) {
+      total.verdict = m.verdict, total.at = total.samples + m.at, total.t = m.t, total.answer = m.answer;
+    }
+    total.samples += m.samples;
+    if (total.verdict == Verdict::invalid) return total;
+  }
+  return total;
+}
+
+MotionCollision check_combined(const Checker& checker, const Problem& problem, const Environment& environment,
+                               const Placement& a, const Placement& b, const RegraspMotion& motion, Method method,
+                               const std::optional<Order>& order, double sd, Rotation rotation, bool backwards) {
+  const std::vector<Stage> stages = regrasp_stages(motion, method, order);
+  std::int64_t regrasp = 0;
+  for (const Stage& s : stages) regrasp = std::max(regrasp, intervals(s.travel_length(problem.boundary), sd, "regrasp"));
+  const std::int64_t parts = static_cast<std::int64_t>(stages.size());
+  std::int64_t n = std::max(move_intervals(placement_distance(a, b, rotation), sd), parts * regrasp);
+  n = (n + parts - 1) / parts * parts;
+  const std::int64_t per_part = n / parts;
+  return walk(checker, problem, environment, n, [&](std::int64_t k, double t, std::array<double, 4>& f, Placement& p) {
+    // The regrasp's own sample j lies in stage ⌊j / per_part⌋ (the last sample ends the last stage).
+    const std::int64_t j = backwards ? n - k : k;
+    const std::int64_t s = std::min(parts - 1, j / per_part);
+    const double local = static_cast<double>(j - s * per_part) / static_cast<double>(per_part);
+    for (int i = 0; i < 4; ++i) f[i] = stages[static_cast<std::size_t>(s)].parameter(i, local);
+    p = interpolate(a, b, t, rotation);
+  });
+}
+
+}  // namespace regrasp

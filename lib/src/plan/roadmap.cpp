@@ -1,0 +1,527 @@
+#include "regrasp/plan/roadmap.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <string>
+
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/plan/parallel_for.hpp"
+
+namespace regrasp {
+
+std::string_view to_string(Connection c) {
+  switch (c) {
+    case Connection::start: return "S";
+    case Connection::end: return "E";
+    case Connection::midway: return "M";
+    case Connection::continuous: return "C";
+  }
+  return "?";
+}
+
+Connection parse_connection(std::string_view text, std::string_view what) {
+  if (text == "S" || text == "start") return Connection::start;
+  if (text == "E" || text == "end") return Connection::end;
+  if (text == "M" || text == "midway") return Connection::midway;
+  if (text == "C" || text == "continuous") return Connection::continuous;
+  throw InputError(std::string(what) + ": \"" + std::string(text) + "\" is not a connection method (S, E, M or C)");
+}
+
+RegraspHop make_hop(const GraspGraph& graph, int from, int to, Method method, const std::optional<Order>& motion_order) {
+  // The graph's motion runs from the lower-numbered grasp to the higher: finger j of the lower
+  // becomes finger π(j) of the higher, and moves k-th under motion_order.
+  const Permutation pi = graph_motion(graph, from, to, method).mapping;
+  const RegraspHop forwards{std::min(from, to), std::max(from, to), pi, motion_order};
+  return from < to ? forwards : reversed(forwards);
+}
+
+RegraspHop reversed(const RegraspHop& hop) {
+  // Walked back, the fingers move in the reverse order, named as in the other grasp.
+  RegraspHop back{hop.to, hop.from, {}, std::nullopt};
+  for (int i = 0; i < 4; ++i) back.mapping[static_cast<std::size_t>(hop.mapping[static_cast<std::size_t>(i)])] = i;
+  if (hop.order) {
+    Order o;
+    for (int k = 0; k < 4; ++k) o[static_cast<std::size_t>(k)] = hop.mapping[static_cast<std::size_t>((*hop.order)[static_cast<std::size_t>(3 - k)])];
+    back.order = o;
+  }
+  return back;
+}
+
+std::optional<Order> motion_order(const RegraspHop& hop) {
+  return hop.from < hop.to ? hop.order : reversed(hop).order;
+}
+
+namespace {
+
+// A motion's answer as a connection's: free, a certain collision, or an undecided sample.
+ConnectionOutcome outcome_of(Verdict v) {
+  return v == Verdict::valid ? ConnectionOutcome::connected
+         : v == Verdict::invalid ? ConnectionOutcome::collision
+                                 : ConnectionOutcome::undecided;
+}
+
+// Grasp-graph distances in regrasps under `method` to grasp `target` (−1: unreachable), and
+// each grasp's neighbours in index order.
+struct GraspHops {
+  std::vector<std::vector<int>> neighbours;
+  std::vector<int> distance;
+  GraspHops(const GraspGraph& graph, Method method, int target) : neighbours(graph.grasps.size()), distance(graph.grasps.size(), -1) {
+    for (const GraspPair& p : graph.pairs)
+      if ((method == Method::parallel ? p.parallel : p.sequential) == Verdict::valid) {
+        neighbours[static_cast<std::size_t>(p.i)].push_back(p.j);
+        neighbours[static_cast<std::size_t>(p.j)].push_back(p.i);
+      }
+    for (auto& n : neighbours) std::sort(n.begin(), n.end());
+    std::vector<int> queue{target};
+    distance[static_cast<std::size_t>(target)] = 0;
+    for (std::size_t k = 0; k < queue.size(); ++k)
+      for (int v : neighbours[static_cast<std::size_t>(queue[k])])
+        if (distance[static_cast<std::size_t>(v)] < 0) {
+          distance[static_cast<std::size_t>(v)] = distance[static_cast<std::size_t>(queue[k])] + 1;
+          queue.push_back(v);
+        }
+  }
+};
+
+// One connection attempt (MODEL §10), with the thesis §5.2 extension to several regrasps.
+class Connector {
+ public:
+  Connector(const Checker& checker, const Problem& problem, const Environment& environment, const GraspGraph& graph,
+            const RoadmapOptions& options)
+      : checker_(checker), problem_(problem), environment_(environment), graph_(graph), options_(options) {}
+
+  ConnectionOutcome connect(const RoadmapNode& from, const RoadmapNode& to, RoadmapEdge& made) {
+    const int g1 = from.grasp, g2 = to.grasp;
+    const Placement& p1 = from.placement;
+    const Placement& p2 = to.placement;
+    if (g1 == g2) return outcome_of(move(p1, p2, g1).verdict);
+    const GraspPair& pair = graph_.pair(g1, g2);
+    const bool adjacent = (options_.method == Method::parallel ? pair.parallel : pair.sequential) == Verdict::valid;
+    // Several regrasps (thesis §5.2) are tried where the single one cannot connect, along
+    // grasp-graph paths of at most options.regrasps edges.
+    std::optional<GraspHops> hops;
+    if (options_.regrasps > 1) {
+      hops.emplace(graph_, options_.method, g2);
+      const int needed = hops->distance[static_cast<std::size_t>(g1)];
+      if (needed < 0 || needed > options_.regrasps) hops.reset();
+    }
+    if (!adjacent && !hops) return ConnectionOutcome::not_adjacent;
+    auto connected = [&](std::vector<RegraspHop> path, std::optional<Placement> at) {
+      made.regrasps = std::move(path), made.regrasp_at = at;
+      return ConnectionOutcome::connected;
+    };
+    switch (options_.connection) {
+      case Connection::start:
+      case Connection::end: {
+        // S: regrasp at p1, then move with g2; E: move with g1, then regrasp at p2.
+        const bool at_start = options_.connection == Connection::start;
+        const MotionCollision m = move(p1, p2, at_start ? g2 : g1);
+        if (m.verdict != Verdict::valid) return outcome_of(m.verdict);
+        const Placement& at = at_start ? p1 : p2;
+        if (adjacent)
+          if (const auto hop = hop_at(at, g1, g2)) return connected({*hop}, at);
+        if (hops && several(p1, p2, g1, g2, nullptr, *hops, made)) return ConnectionOutcome::connected;
+        return failed();
+      }
+      case Connection::midway: {
+        const MotionCollision m = move(p1, p2, g1);
+        if (adjacent && midway_single(p1, p2, g1, g2, m, made)) return ConnectionOutcome::connected;
+        if (hops && several(p1, p2, g1, g2, &m, *hops, made)) return ConnectionOutcome::connected;
+        return failed();
+      }
+      case Connection::continuous: {
+        if (adjacent)
+          if (const auto hop = hop_moving(p1, p2, g1, g2)) return connected({*hop}, std::nullopt);
+        if (hops && several(p1, p2, g1, g2, nullptr, *hops, made)) return ConnectionOutcome::connected;
+        return failed();
+      }
+    }
+    return failed();
+  }
+
+ private:
+  MotionCollision move(const Placement& a, const Placement& b, int grasp) {
+    const MotionCollision m = check_move(checker_, problem_, environment_, a, b,
+                                         parameter_values(graph_.grasps[static_cast<std::size_t>(grasp)]), options_.sd,
+                                         options_.rotation);
+    note(m.verdict);
+    return m;
+  }
+  void note(Verdict v) { undecided_ |= v == Verdict::degenerate; }
+  ConnectionOutcome failed() const { return undecided_ ? ConnectionOutcome::undecided : ConnectionOutcome::collision; }
+
+  // The orders the regrasp between adjacent grasps u and v may use, in the graph's direction.
+  std::vector<std::optional<Order>> orders(int u, int v) const {
+    if (options_.method == Method::parallel) return {std::nullopt};
+    const auto& valid = graph_.pair(u, v).orders;
+    return {valid.begin(), valid.end()};
+  }
+
+  // Stage answers at one placement: a sequential stage depends on the order only through the
+  // moving finger and the fingers moved before it, so the 24 orders share 32 stages (MODEL §6).
+  using StageAnswers = std::map<unsigned, Verdict>;
+
+  // What check_regrasp_at answers for (motion, o) at `at`, from the stages' answers.
+  Verdict regrasp_verdict(const Placement& at, const RegraspMotion& motion, const std::optional<Order>& o,
+                          StageAnswers& known) {
+    auto stage_verdict = [&](unsigned key, auto&& make) {
+      const auto [it, fresh] = known.try_emplace(key, Verdict::valid);
+      if (fresh) it->second = check_stage_at(checker_, problem_, environment_, at, make(), options_.sd).verdict;
+      note(it->second);
+      return it->second;
+    };
+    if (!o) return stage_verdict(0x100, [&] { return parallel_stage(motion); });
+    Verdict total = Verdict::valid;
+    unsigned moved = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int finger = (*o)[static_cast<std::size_t>(k)];
+      const Verdict v = stage_verdict(static_cast<unsigned>(finger) << 4 | moved,
+                                      [&] { return sequential_stage(motion, finger, moved); });
+      if (v == Verdict::invalid) return v;
+      if (v == Verdict::degenerate) total = v;
+      moved |= 1u << finger;
+    }
+    return total;
+  }
+
+  // The regrasp u → v at a fixed placement with its first collision-free order.
+  std::optional<RegraspHop> hop_at(const Placement& at, int u, int v) {
+    const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
+    StageAnswers known;
+    for (const auto& o : orders(u, v))
+      if (regrasp_verdict(at, motion, o, known) == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
+    return std::nullopt;
+  }
+
+  // The regrasp u → v made while moving from a to b, with its first collision-free order.
+  std::optional<RegraspHop> hop_moving(const Placement& a, const Placement& b, int u, int v) {
+    const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
+    for (const auto& o : orders(u, v)) {
+      const Verdict c = check_combined(checker_, problem_, environment_, a, b, motion, options_.method, o, options_.sd,
+                                       options_.rotation, u > v)
+                            .verdict;
+      note(c);
+      if (c == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
+    }
+    return std::nullopt;
+  }
+
+  // M with one regrasp: move with g1 until the first sample that is not certainly free; step
+  // back sample by sample to the first placement where the regrasp is free; regrasp; move on
+  // with g2. With M_s each order is tried so in turn.
+  bool midway_single(const Placement& p1, const Placement& p2, int g1, int g2, const MotionCollision& m,
+                     RoadmapEdge& made) {
+    const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
+    const RegraspMotion motion = graph_motion(graph_, g1, g2, options_.method);
+    auto connected = [&](const std::optional<Order>& o, const Placement& at) {
+      made.regrasps = {make_hop(graph_, g1, g2, options_.method, o)}, made.regrasp_at = at;
+      return true;
+    };
+    // The orders share the stages' answers at each placement, and the move on from it.
+    std::map<std::int64_t, StageAnswers> stages_at;
+    std::map<std::int64_t, Verdict> move_on;
+    for (const auto& o : orders(g1, g2)) {
+      if (m.blocked < 0) {
+        if (regrasp_verdict(p2, motion, o, stages_at[n]) == Verdict::valid) return connected(o, p2);
+        continue;
+      }
+      for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
+        const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
+        if (regrasp_verdict(at, motion, o, stages_at[k]) != Verdict::valid) continue;
+        const auto [on, fresh] = move_on.try_emplace(k, Verdict::valid);
+        if (fresh) on->second = move(at, p2, g2).verdict;
+        if (on->second == Verdict::valid) return connected(o, at);
+        break;  // regrasped at the first free placement; the rest of the way is blocked
+      }
+    }
+    return false;
+  }
+
+  // The grasp-graph paths from g1 to g2 tried for several regrasps: the first options.paths
+  // simple paths found by depth-first search in index order, shortest first, of at most
+  // options.regrasps edges. Trying a bounded number keeps an attempt's cost a small multiple of
+  // the single regrasp's (a search over every path at every placement M steps back to is not).
+  std::vector<std::vector<int>> candidate_paths(int g1, int g2, const GraspHops& hops) const {
+    std::vector<std::vector<int>> found;
+    std::vector<int> path{g1};
+    std::function<void(int)> extend = [&](int length) {
+      if (static_cast<int>(found.size()) >= options_.paths) return;
+      const int u = path.back();
+      const int left = length - static_cast<int>(path.size()) + 1;
+      if (left == 0) {
+        if (u == g2) found.push_back(path);
+        return;
+      }
+      for (int v : hops.neighbours[static_cast<std::size_t>(u)]) {
+        const int d = hops.distance[static_cast<std::size_t>(v)];
+        if (d < 0 || d > left - 1 || std::find(path.begin(), path.end(), v) != path.end()) continue;
+        path.push_back(v);
+        extend(length);
+        path.pop_back();
+      }
+    };
+    for (int length = hops.distance[static_cast<std::size_t>(g1)]; length <= options_.regrasps; ++length) extend(length);
+    return found;
+  }
+
+  // The hops of `path` made one after another by `hop(k, u, v)`; nothing if one is not free.
+  template <class Hop>
+  static std::optional<std::vector<RegraspHop>> walk_path(const std::vector<int>& path, Hop&& hop) {
+    std::vector<RegraspHop> out;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const std::optional<RegraspHop> h = hop(k, path[k], path[k + 1]);
+      if (!h) return std::nullopt;
+      out.push_back(*h);
+    }
+    return out;
+  }
+
+  // Several regrasps (thesis §5.2) along the candidate paths in turn: S and E make them at their
+  // placement; M steps back from the first blocked sample to the first placement where the
+  // path's regrasps are free, as for the orders of one regrasp; C makes the k-th of n over the
+  // k-th of n equal parts of the way. Each regrasp takes its first collision-free order.
+  bool several(const Placement& p1, const Placement& p2, int g1, int g2, const MotionCollision* move_first,
+               const GraspHops& hops, RoadmapEdge& made) {
+    const auto paths = candidate_paths(g1, g2, hops);
+    auto connected = [&](std::vector<RegraspHop> chain, std::optional<Placement> at) {
+      made.regrasps = std::move(chain), made.regrasp_at = at;
+      return true;
+    };
+    // Hop answers at placement index k (−1: p1; n: p2), shared by the paths.
+    std::map<std::tuple<std::int64_t, int, int>, std::optional<RegraspHop>> known;
+    auto hop_at_index = [&](std::int64_t k, const Placement& at) {
+      return [&, k](std::size_t, int u, int v) {
+        const auto [it, fresh] = known.try_emplace({k, u, v});
+        if (fresh) it->second = hop_at(at, u, v);
+        return it->second;
+      };
+    };
+    const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
+    switch (options_.connection) {
+      case Connection::start:
+      case Connection::end: {
+        const bool at_start = options_.connection == Connection::start;
+        const Placement& at = at_start ? p1 : p2;
+        for (const auto& path : paths)
+          if (auto chain = walk_path(path, hop_at_index(at_start ? -1 : n, at))) return connected(std::move(*chain), at);
+        return false;
+      }
+      case Connection::midway: {
+        const MotionCollision& m = *move_first;
+        std::map<std::int64_t, Verdict> move_on;
+        for (const auto& path : paths) {
+          if (m.blocked < 0) {
+            if (auto chain = walk_path(path, hop_at_index(n, p2))) return connected(std::move(*chain), p2);
+            continue;
+          }
+          for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
+            const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
+            auto chain = walk_path(path, hop_at_index(k, at));
+            if (!chain) continue;
+            const auto [on, fresh] = move_on.try_emplace(k, Verdict::valid);
+            if (fresh) on->second = move(at, p2, g2).verdict;
+            if (on->second == Verdict::valid) return connected(std::move(*chain), at);
+            break;
+          }
+        }
+        return false;
+      }
+      case Connection::continuous: {
+        std::map<std::array<int, 4>, std::optional<RegraspHop>> moving;
+        for (const auto& path : paths) {
+          const int length = static_cast<int>(path.size()) - 1;
+          auto chain = walk_path(path, [&](std::size_t depth, int u, int v) {
+            const auto [it, fresh] = moving.try_emplace({static_cast<int>(depth), length, u, v});
+            if (fresh) {
+              const double l = length;
+              it->second = hop_moving(interpolate(p1, p2, static_cast<double>(depth) / l, options_.rotation),
+                                      interpolate(p1, p2, static_cast<double>(depth + 1) / l, options_.rotation), u, v);
+            }
+            return it->second;
+          });
+          if (chain) return connected(std::move(*chain), std::nullopt);
+        }
+        return false;
+      }
+    }
+    return false;
+  }
+
+  const Checker& checker_;
+  const Problem& problem_;
+  const Environment& environment_;
+  const GraspGraph& graph_;
+  const RoadmapOptions& options_;
+  bool undecided_ = false;
+};
+
+}  // namespace
+
+ConnectionOutcome connect_nodes(const Checker& checker, const Problem& problem, const Environment& environment,
+                                const GraspGraph& graph, const RoadmapNode& from, const RoadmapNode& to,
+                                const RoadmapOptions& options, RoadmapEdge* edge) {
+  RoadmapEdge made;
+  const ConnectionOutcome o = Connector(checker, problem, environment, graph, options).connect(from, to, made);
+  if (o == ConnectionOutcome::connected && edge) {
+    made.a = edge->a, made.b = edge->b;
+    *edge = std::move(made);
+  }
+  return o;
+}
+
+Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Environment& environment,
+                      const GraspGraph& graph, const RoadmapOptions& options, Rng& rng,
+                      const std::function<void(std::int64_t, std::int64_t)>& progress) {
+  if (graph.grasps.empty()) throw InputError("roadmap: the grasp graph has no grasps");
+  if (options.nodes < 1) throw InputError("roadmap: needs at least one node");
+  if (options.regrasps < 1) throw InputError("roadmap: an edge needs to allow at least one regrasp");
+  Roadmap map;
+  const auto b = environment.bounds_double();
+  auto free = [&](const Placement& p, int grasp) {
+    return checker.check_body(problem, environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)]))
+               .verdict == Verdict::valid;
+  };
+  for (int i = 0; i < options.nodes; ++i) {
+    RoadmapNode node;
+    node.grasp = static_cast<int>(rng.uniform01() * static_cast<double>(graph.grasps.size()));
+    for (std::int64_t draws = 0;; ++draws) {
+      if (draws >= options.max_placement_draws)
+        throw InputError("roadmap: no collision-free placement for node " + std::to_string(i) + " in " +
+                         std::to_string(options.max_placement_draws) + " draws; is the workspace too full?");
+      node.placement = {b[0] + (b[2] - b[0]) * rng.uniform01(), b[1] + (b[3] - b[1]) * rng.uniform01(),
+                        2 * std::numbers::pi * rng.uniform01()};
+      ++map.placement_draws;
+      if (free(node.placement, node.grasp)) break;
+    }
+    map.nodes.push_back(node);
+  }
+
+  // The attempts, in Algorithm 1's order: node i tries nodes j < i.
+  std::vector<std::array<int, 2>> attempts;
+  std::vector<std::size_t> first_of(static_cast<std::size_t>(options.nodes) + 1, 0);  // node i's attempts begin here
+  for (int i = 1; i < options.nodes; ++i) {
+    first_of[static_cast<std::size_t>(i)] = attempts.size();
+    std::vector<int> js(static_cast<std::size_t>(i));
+    for (int j = 0; j < i; ++j) js[static_cast<std::size_t>(j)] = j;
+    if (options.neighbourhood == Neighbourhood::nearest && static_cast<int>(js.size()) > options.nearest) {
+      std::stable_sort(js.begin(), js.end(), [&](int x, int y) {
+        return placement_distance(map.nodes[i].placement, map.nodes[x].placement, options.rotation) <
+               placement_distance(map.nodes[i].placement, map.nodes[y].placement, options.rotation);
+      });
+      js.resize(static_cast<std::size_t>(options.nearest));
+      std::sort(js.begin(), js.end());
+    }
+    for (int j : js) attempts.push_back({i, j});
+  }
+  first_of[static_cast<std::size_t>(options.nodes)] = attempts.size();
+  std::vector<ConnectionOutcome> outcomes(attempts.size(), ConnectionOutcome::skipped);
+  std::vector<RoadmapEdge> made(attempts.size());
+  auto attempt = [&](std::size_t k) {
+    const auto [i, j] = attempts[k];
+    made[k].a = i, made[k].b = j;
+    outcomes[k] = connect_nodes(checker, problem, environment, graph, map.nodes[static_cast<std::size_t>(i)],
+                                map.nodes[static_cast<std::size_t>(j)], options, &made[k]);
+  };
+  std::int64_t done = 0;
+  auto tick = [&](std::int64_t more) {
+    done += more;
+    if (progress) progress(done, static_cast<std::int64_t>(attempts.size()));
+  };
+
+  // Thesis §5.2: node i's grasp is settled by its first connection, tried in order with its drawn
+  // grasp, then node j's, then the grasps adjacent to node j's (each where the body is free).
+  auto settle_grasp = [&](int i, std::size_t k) {
+    const int drawn = map.nodes[static_cast<std::size_t>(i)].grasp;
+    const int theirs = map.nodes[static_cast<std::size_t>(attempts[k][1])].grasp;
+    std::vector<int> candidates{drawn};
+    if (theirs != drawn) candidates.push_back(theirs);
+    const GraspHops around(graph, options.method, theirs);
+    for (int v : around.neighbours[static_cast<std::size_t>(theirs)])
+      if (v != drawn) candidates.push_back(v);
+    // The candidates are tried at once; the first in this order that connects is taken, as if
+    // they were tried one after another.
+    const RoadmapNode& node = map.nodes[static_cast<std::size_t>(i)];
+    std::vector<ConnectionOutcome> tried(candidates.size(), ConnectionOutcome::skipped);
+    RoadmapEdge blank;
+    blank.a = i, blank.b = attempts[k][1];
+    std::vector<RoadmapEdge> edges(candidates.size(), blank);
+    parallel_for(static_cast<std::int64_t>(candidates.size()), options.threads, [&](std::int64_t q) {
+      const int c = candidates[static_cast<std::size_t>(q)];
+      if (c != drawn && !free(node.placement, c)) return;
+      tried[static_cast<std::size_t>(q)] =
+          connect_nodes(checker, problem, environment, graph, {node.placement, c},
+                        map.nodes[static_cast<std::size_t>(attempts[k][1])], options, &edges[static_cast<std::size_t>(q)]);
+    }, {}, 1);
+    for (std::size_t q = 0; q < candidates.size(); ++q)
+      if (tried[q] == ConnectionOutcome::connected) {
+        map.nodes[static_cast<std::size_t>(i)].grasp = candidates[q];
+        outcomes[k] = tried[q], made[k] = edges[q];
+        return true;
+      }
+    outcomes[k] = tried[0];  // the drawn grasp's answer
+    return false;
+  };
+
+  const bool choose = options.grasp_choice == GraspChoice::first_connection;
+  if (!choose && options.neighbourhood != Neighbourhood::skip_connected) {
+    parallel_for(static_cast<std::int64_t>(attempts.size()), options.threads,
+                 [&](std::int64_t k) { attempt(static_cast<std::size_t>(k)); }, progress, 4);
+  } else {
+    // Each node's attempts depend on the ones before: its grasp is settled by the first
+    // connection, and skip-connected skips nodes already in its component.
+    std::vector<int> parent(static_cast<std::size_t>(options.nodes));
+    for (int v = 0; v < options.nodes; ++v) parent[static_cast<std::size_t>(v)] = v;
+    auto find = [&](int v) {
+      while (parent[static_cast<std::size_t>(v)] != v)
+        v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+      return v;
+    };
+    for (int i = 1; i < options.nodes; ++i) {
+      std::size_t k = first_of[static_cast<std::size_t>(i)];
+      const std::size_t end = first_of[static_cast<std::size_t>(i) + 1];
+      bool settled = !choose;
+      const int drawn = map.nodes[static_cast<std::size_t>(i)].grasp;
+      for (; k < end && (!settled || options.neighbourhood == Neighbourhood::skip_connected); ++k) {
+        const int j = attempts[k][1];
+        if (options.neighbourhood == Neighbourhood::skip_connected && find(i) == find(j)) {
+          tick(1);
+          continue;
+        }
+        if (settled)
+          attempt(k);
+        else
+          settled = settle_grasp(i, k);
+        if (outcomes[k] == ConnectionOutcome::connected)
+          parent[static_cast<std::size_t>(std::max(find(i), find(j)))] = std::min(find(i), find(j));
+        tick(1);
+      }
+      if (map.nodes[static_cast<std::size_t>(i)].grasp != drawn) ++map.changed_grasps;
+      // Settled, the rest of node i's attempts are independent of each other.
+      const std::size_t rest = k;
+      parallel_for(static_cast<std::int64_t>(end - rest), options.threads,
+                   [&](std::int64_t q) { attempt(rest + static_cast<std::size_t>(q)); });
+      tick(static_cast<std::int64_t>(end - rest));
+    }
+  }
+  std::vector<std::array<int, 2>> edges;
+  for (std::size_t k = 0; k < attempts.size(); ++k) {
+    switch (outcomes[k]) {
+      case ConnectionOutcome::connected:
+        map.regrasps += static_cast<std::int64_t>(made[k].regrasps.size());
+        map.edges.push_back(made[k]);
+        edges.push_back(attempts[k]);
+        break;
+      case ConnectionOutcome::not_adjacent: ++map.not_adjacent; break;
+      case ConnectionOutcome::collision: ++map.collisions; break;
+      case ConnectionOutcome::undecided: ++map.undecided; break;
+      case ConnectionOutcome::skipped: ++map.skipped; break;
+    }
+    if (outcomes[k] != ConnectionOutcome::skipped) ++map.attempts;
+  }
+  map.components = summarise_components(options.nodes, edges);
+  return map;
+}
+
+}  // namespace regrasp

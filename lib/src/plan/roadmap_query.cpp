@@ -1,0 +1,193 @@
+#include "regrasp/plan/roadmap_query.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/plan/parallel_for.hpp"
+
+namespace regrasp {
+
+std::string_view to_string(PathStep::Kind k) {
+  switch (k) {
+    case PathStep::Kind::move: return "move";
+    case PathStep::Kind::regrasp: return "regrasp";
+    case PathStep::Kind::combined: return "combined";
+  }
+  return "?";
+}
+
+BodyState body_state(const GraspGraph& graph, const PathStep& step, double t, Rotation rotation) {
+  BodyState state{step.kind == PathStep::Kind::regrasp ? step.from : interpolate(step.from, step.to, t, rotation), {}};
+  if (step.kind == PathStep::Kind::move) {
+    state.fingers = parameter_values(graph.grasps[static_cast<std::size_t>(step.grasp_from)]);
+    return state;
+  }
+  const RegraspHop hop{step.grasp_from, step.grasp_to, step.mapping, step.order};
+  const RegraspMotion motion = graph_motion(graph, hop.from, hop.to, step.method);
+  const std::vector<Stage> stages = regrasp_stages(motion, step.method, motion_order(hop));
+  // The motion runs from the lower-numbered grasp; its finger j is the from grasp's finger j
+  // when walked forwards, and its finger π(j) when walked backwards.
+  const bool backwards = hop.from > hop.to;
+  const double u = backwards ? 1 - t : t;
+  const double m = static_cast<double>(stages.size());
+  const std::size_t k = std::min(stages.size() - 1, static_cast<std::size_t>(u * m));
+  for (int j = 0; j < 4; ++j)
+    state.fingers[static_cast<std::size_t>(backwards ? motion.mapping[static_cast<std::size_t>(j)] : j)] =
+        stages[k].parameter(j, u * m - static_cast<double>(k));
+  return state;
+}
+
+std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<PathStep>& steps, double per_unit,
+                                   int per_regrasp, Rotation rotation) {
+  std::vector<PathFrame> frames;
+  std::array<int, 4> who{0, 1, 2, 3};
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const PathStep& s = steps[k];
+    const double moving = std::ceil(placement_distance(s.from, s.to, rotation) * per_unit);
+    const int n = std::max({1, static_cast<int>(std::min(moving, 1e6)), s.kind == PathStep::Kind::move ? 1 : per_regrasp});
+    for (int q = 0; q < n; ++q) frames.push_back({body_state(graph, s, static_cast<double>(q) / n, rotation), who, k});
+    if (k + 1 == steps.size()) frames.push_back({body_state(graph, s, 1, rotation), who, k});
+    // The from grasp's finger i is the to grasp's finger mapping[i] from here on.
+    std::array<int, 4> next{};
+    for (int i = 0; i < 4; ++i) next[static_cast<std::size_t>(s.mapping[static_cast<std::size_t>(i)])] = who[static_cast<std::size_t>(i)];
+    who = next;
+  }
+  return frames;
+}
+
+namespace {
+
+// The steps of an edge made from node a to node b, in that direction.
+std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, const RoadmapNode& b,
+                                 const RoadmapOptions& options) {
+  using K = PathStep::Kind;
+  auto move = [&](const Placement& from, const Placement& to, int grasp) {
+    return PathStep{K::move, from, to, grasp, grasp, options.method, std::nullopt, {0, 1, 2, 3}};
+  };
+  auto regrasp = [&](K kind, const Placement& from, const Placement& to, const RegraspHop& h) {
+    return PathStep{kind, from, to, h.from, h.to, options.method, h.order, h.mapping};
+  };
+  if (e.regrasps.empty()) return {move(a.placement, b.placement, a.grasp)};
+  std::vector<PathStep> s;
+  if (options.connection == Connection::continuous) {
+    const double n = static_cast<double>(e.regrasps.size());
+    for (std::size_t k = 0; k < e.regrasps.size(); ++k)
+      s.push_back(regrasp(K::combined, interpolate(a.placement, b.placement, static_cast<double>(k) / n, options.rotation),
+                          interpolate(a.placement, b.placement, static_cast<double>(k + 1) / n, options.rotation),
+                          e.regrasps[k]));
+    s.front().from = a.placement, s.back().to = b.placement;
+    return s;
+  }
+  const Placement at = e.regrasp_at ? *e.regrasp_at : b.placement;
+  if (!(at == a.placement)) s.push_back(move(a.placement, at, a.grasp));
+  for (const RegraspHop& h : e.regrasps) s.push_back(regrasp(K::regrasp, at, at, h));
+  if (!(at == b.placement)) s.push_back(move(at, b.placement, b.grasp));
+  return s;
+}
+
+// The same steps walked the other way.
+std::vector<PathStep> reversed(std::vector<PathStep> steps) {
+  std::reverse(steps.begin(), steps.end());
+  for (auto& s : steps) {
+    std::swap(s.from, s.to);
+    if (s.kind == PathStep::Kind::move) continue;
+    const RegraspHop back = regrasp::reversed(RegraspHop{s.grasp_from, s.grasp_to, s.mapping, s.order});
+    s.grasp_from = back.from, s.grasp_to = back.to, s.mapping = back.mapping, s.order = back.order;
+  }
+  return steps;
+}
+
+}  // namespace
+
+PlanResult plan_path(const Checker& checker, const Problem& problem, const Environment& environment,
+                     const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
+                     const RoadmapOptions& options) {
+  const int n = static_cast<int>(map.nodes.size());
+  const int s_id = n, g_id = n + 1;
+  for (const auto& [node, what] : {std::pair{&start, "start"}, std::pair{&goal, "goal"}}) {
+    if (node->grasp < 0 || node->grasp >= static_cast<int>(graph.grasps.size()))
+      throw InputError(std::string(what) + ": its grasp is not in the grasp graph");
+    const CollisionAnswer c =
+        checker.check_body(problem, environment, node->placement, parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
+    if (c.verdict != Verdict::valid)
+      throw InputError(std::string(what) + ": the body is not collision-free there (" +
+                       (c.verdict == Verdict::degenerate ? std::string("undecided")
+                                                         : c.obstacle < 0 ? std::string("it meets the boundary")
+                                                                          : "it meets obstacle " + std::to_string(c.obstacle)) +
+                       ")");
+  }
+  std::vector<RoadmapNode> nodes = map.nodes;
+  nodes.push_back(start);
+  nodes.push_back(goal);
+  // Connections of the start and the goal to every node, and to each other: from them.
+  std::vector<std::array<int, 2>> attempts;
+  for (int j = 0; j < n; ++j) attempts.push_back({s_id, j});
+  for (int j = 0; j < n; ++j) attempts.push_back({g_id, j});
+  attempts.push_back({s_id, g_id});
+  std::vector<ConnectionOutcome> outcome(attempts.size());
+  std::vector<RoadmapEdge> made(attempts.size());
+  parallel_for(static_cast<std::int64_t>(attempts.size()), options.threads, [&](std::int64_t k) {
+    const auto [a, b] = attempts[static_cast<std::size_t>(k)];
+    outcome[static_cast<std::size_t>(k)] =
+        connect_nodes(checker, problem, environment, graph, nodes[static_cast<std::size_t>(a)],
+                      nodes[static_cast<std::size_t>(b)], options, &made[static_cast<std::size_t>(k)]);
+    made[static_cast<std::size_t>(k)].a = a, made[static_cast<std::size_t>(k)].b = b;
+  });
+  std::vector<RoadmapEdge> edges = map.edges;
+  PlanResult result;
+  for (std::size_t k = 0; k < attempts.size(); ++k)
+    if (outcome[k] == ConnectionOutcome::connected) {
+      edges.push_back(made[k]);
+      if (attempts[k][1] != g_id) (attempts[k][0] == s_id ? result.start_connections : result.goal_connections) += 1;
+    }
+  // Dijkstra by placement distance; an edge is walked in either direction.
+  std::vector<std::vector<std::pair<int, std::size_t>>> adjacent(static_cast<std::size_t>(n + 2));
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    adjacent[static_cast<std::size_t>(edges[k].a)].push_back({edges[k].b, k});
+    adjacent[static_cast<std::size_t>(edges[k].b)].push_back({edges[k].a, k});
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> dist(static_cast<std::size_t>(n + 2), inf);
+  std::vector<std::size_t> via(static_cast<std::size_t>(n + 2), edges.size());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[static_cast<std::size_t>(s_id)] = 0;
+  queue.push({0, s_id});
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<std::size_t>(u)]) continue;
+    for (const auto& [v, k] : adjacent[static_cast<std::size_t>(u)]) {
+      const double w = placement_distance(nodes[static_cast<std::size_t>(u)].placement,
+                                          nodes[static_cast<std::size_t>(v)].placement, options.rotation);
+      if (d + w < dist[static_cast<std::size_t>(v)]) {
+        dist[static_cast<std::size_t>(v)] = d + w;
+        via[static_cast<std::size_t>(v)] = k;
+        queue.push({d + w, v});
+      }
+    }
+  }
+  if (dist[static_cast<std::size_t>(g_id)] == inf) return result;
+  result.found = true;
+  result.length = dist[static_cast<std::size_t>(g_id)];
+  std::vector<int> path{g_id};
+  while (path.back() != s_id) {
+    const RoadmapEdge& e = edges[via[static_cast<std::size_t>(path.back())]];
+    path.push_back(e.a == path.back() ? e.b : e.a);
+  }
+  std::reverse(path.begin(), path.end());
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const int u = path[k], v = path[k + 1];
+    const RoadmapEdge& e = edges[via[static_cast<std::size_t>(v)]];
+    const auto steps = edge_steps(e, nodes[static_cast<std::size_t>(e.a)], nodes[static_cast<std::size_t>(e.b)], options);
+    const auto walked = e.a == u ? steps : reversed(steps);
+    result.steps.insert(result.steps.end(), walked.begin(), walked.end());
+  }
+  for (int id : path) result.nodes.push_back(id == s_id ? -1 : id == g_id ? -2 : id);
+  return result;
+}
+
+}  // namespace regrasp
