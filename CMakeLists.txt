@@ -13,6 +13,7 @@ option(REGRASP_WERROR "Treat warnings as errors" OFF)
 option(REGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 include(GNUInstallDirs)
+include(cmake/EmbedFiles.cmake)
 
 # One place for the warning and sanitizer flags every target of ours uses.
 add_library(regrasp_options INTERFACE)

@@ -1,4 +1,9 @@
 # regrasp::core — the model both backends share (MODEL §1–§7, §9). No CGAL type in its API.
+embed_files(POLYGON_ENTRIES POLYGON_COUNT ${PROJECT_SOURCE_DIR}/examples/data/polygons "" .json P1 P2 P3 P4)
+embed_files(ENVIRONMENT_ENTRIES ENVIRONMENT_COUNT ${PROJECT_SOURCE_DIR}/examples/data/environments "" .json
+            open cluttered narrow_passage)
+configure_file(src/io/builtin_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp @ONLY)
+
 add_library(regrasp_core
   src/decide/body_collision.cpp
   src/decide/checker.cpp
@@ -12,7 +17,10 @@ add_library(regrasp_core
   src/model/form_closure.cpp
   src/model/grasp.cpp
   src/plan/grasp_graph.cpp
+  src/io/graph_report.cpp
   src/io/json_format.cpp
+  src/io/svg_plot.cpp
+  src/io/text_table.cpp
   src/plan/motion_collision.cpp
   src/model/offset_boundary.cpp
   src/plan/parallel_for.cpp
@@ -24,7 +32,8 @@ add_library(regrasp_core
   src/model/regrasp_motion.cpp
   src/plan/roadmap.cpp
   src/plan/roadmap_query.cpp
-  src/io/svg_drawing.cpp)
+  src/io/svg_drawing.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)
 add_library(regrasp::core ALIAS regrasp_core)
 set_target_properties(regrasp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME regrasp_core)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
@@ -36,3 +45,5 @@ target_link_libraries(regrasp_core
   PRIVATE $<BUILD_INTERFACE:regrasp_options> ${MPFR_LIBRARY})
 install(TARGETS regrasp_core EXPORT regraspTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/regrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+add_subdirectory(experiments)

@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/io/builtin_data.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/io/json_format.hpp"
 
@@ -45,7 +46,7 @@ class ProblemCache {
   static Problem make(const json& polygon, const json& radius) {
     ConvexPolygon poly = [&] {
       if (polygon.is_string()) {
-        auto builtin = builtin_polygon_named(polygon.get<std::string>());
+        auto builtin = builtin_polygon(polygon.get<std::string>());
         if (!builtin) throw InputError("polygon: \"" + polygon.get<std::string>() + "\" is not a built-in polygon (P1-P4)");
         return std::move(*builtin);
       }

@@ -8,26 +8,19 @@
 #include <iostream>
 #include <sstream>
 
-#include "builtin_data.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
 
 namespace regrasp::cli {
 
-std::optional<ConvexPolygon> builtin_polygon_named(const std::string& name) {
-  auto text = builtin_polygon(name);
-  if (!text) return std::nullopt;
-  return ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(*text), "built-in polygon " + name));
-}
-
 namespace {
 
-// A built-in's JSON text by name, or a file's: UsageError naming `option` and the built-ins
-// when it is neither, or when the file is not JSON.
-nlohmann::json builtin_or_file(const std::string& name_or_file, std::optional<std::string_view> builtin,
-                               const std::vector<std::string>& names, const std::string& option, const std::string& kind) {
-  if (builtin) return nlohmann::json::parse(*builtin);
+// A file's JSON, named where a built-in `kind` could be: UsageError naming `option` and the
+// built-ins (`names`) when it is not a readable file, or when the file is not JSON.
+nlohmann::json json_file(const std::string& name_or_file, const std::vector<std::string>& names,
+                         const std::string& option, const std::string& kind) {
   std::ifstream in(name_or_file);
   if (!in) {
     std::string list;
@@ -45,16 +38,16 @@ nlohmann::json builtin_or_file(const std::string& name_or_file, std::optional<st
 }  // namespace
 
 NamedPolygon resolve_polygon(const std::string& name_or_file) {
-  if (auto p = builtin_polygon_named(name_or_file)) return {name_or_file, std::move(*p)};
-  const nlohmann::json j = builtin_or_file(name_or_file, std::nullopt, builtin_polygon_names(), "--polygon", "polygon");
+  if (auto p = builtin_polygon(name_or_file)) return {name_or_file, std::move(*p)};
+  const nlohmann::json j = json_file(name_or_file, builtin_polygon_names(), "--polygon", "polygon");
   return {std::filesystem::path(name_or_file).stem().string(), ConvexPolygon(polygon_file_from_json(j, name_or_file))};
 }
 
 Environment resolve_environment(const std::string& name_or_file) {
-  const auto builtin = builtin_environment(name_or_file);
+  if (auto builtin = builtin_environment(name_or_file)) return std::move(*builtin);
   const nlohmann::json j =
-      builtin_or_file(name_or_file, builtin, builtin_environment_names(), "--environment", "environment");
-  return environment_from_json(j, builtin ? "built-in environment " + name_or_file : name_or_file);
+      json_file(name_or_file, builtin_environment_names(), "--environment", "environment");
+  return environment_from_json(j, name_or_file);
 }
 
 void add_problem_options(po::options_description& options) {
@@ -125,14 +118,6 @@ std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const p
     return std::nullopt;
   }
   return vm;
-}
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ',')) parts.push_back(part);
-  return parts;
 }
 
 Grasp parse_grasp_list(const std::string& text, const std::string& what) {

@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "regrasp/decide/checker.hpp"
+#include "regrasp/experiments/progress.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/problem.hpp"
+#include "regrasp/io/text_table.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp::cli {
@@ -45,9 +47,6 @@ NamedPolygon resolve_polygon(const std::string& name_or_file);
 /// and unreadable files are UsageError; an invalid environment is InputError.
 Environment resolve_environment(const std::string& name_or_file);
 
-/// The built-in polygon `name`, or nothing.
-std::optional<ConvexPolygon> builtin_polygon_named(const std::string& name);
-
 /// Adds --polygon, --radius and --radius-factor to `options`.
 void add_problem_options(po::options_description& options);
 /// The problem the options describe (default radius: d_P / 25).
@@ -66,9 +65,6 @@ std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const p
                                                   const std::string& usage, const std::string& details,
                                                   const po::positional_options_description* positional = nullptr);
 
-/// The comma-separated parts of `text` (empty parts kept).
-std::vector<std::string> split_commas(const std::string& text);
-
 /// Four comma-separated finger parameters ("0.1,0.3,1/2,0.8").
 Grasp parse_grasp_list(const std::string& text, const std::string& what);
 /// Four comma-separated finger indices.
@@ -85,6 +81,10 @@ class Progress {
   ~Progress();
   void update(std::int64_t done, std::int64_t total, const std::string& detail = "");
   bool enabled() const { return enabled_; }
+  /// This display as the library's progress callback (it must outlive the callback's use).
+  experiments::ProgressCallback callback() {
+    return [this](std::int64_t done, std::int64_t total, const std::string& detail) { update(done, total, detail); };
+  }
 
  private:
   std::string label_;

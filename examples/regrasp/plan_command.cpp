@@ -4,7 +4,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "graph_report.hpp"
+#include "graph_options.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/plan/roadmap_query.hpp"
@@ -44,7 +44,7 @@ int plan_command(int argc, char** argv) {
   std::string polygon_name;
   const Problem problem = problem_from_options(*vm, &polygon_name);
   const auto checker = checker_from_options(*vm);
-  const GraphSettings settings = graph_settings_from_options(*vm);
+  const RandomGraphSpec settings = graph_spec_from_options(*vm);
   const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
   RoadmapOptions o = roadmap_options_from(*vm, settings.options.threads);
   const std::string method = (*vm)["method"].as<std::string>();
@@ -60,7 +60,7 @@ int plan_command(int argc, char** argv) {
                        checker->name() + " backend");
 
   Progress progress("plan");
-  const GraspGraph graph = build_graph(*checker, problem, settings, settings.seed,
+  const GraspGraph graph = build_random_grasp_graph(*checker, problem, settings, settings.seed,
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
   Rng rng = Rng::stream(settings.seed, 1);
   const Roadmap map = build_roadmap(*checker, problem, environment, graph, o, rng,

@@ -5,7 +5,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "graph_report.hpp"
+#include "graph_options.hpp"
+#include "regrasp/io/graph_report.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/plan/roadmap.hpp"
 #include "roadmap_cli.hpp"
@@ -40,13 +41,13 @@ int roadmap_command(int argc, char** argv) {
   std::string polygon_name;
   const Problem problem = problem_from_options(*vm, &polygon_name);
   const auto checker = checker_from_options(*vm);
-  const GraphSettings settings = graph_settings_from_options(*vm);
+  const RandomGraphSpec settings = graph_spec_from_options(*vm);
   const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
   RoadmapOptions base = roadmap_options_from(*vm, settings.options.threads);
   const auto methods = parse_methods((*vm)["methods"].as<std::string>());
 
   Progress progress("roadmap");
-  const GraspGraph graph = build_graph(*checker, problem, settings, settings.seed,
+  const GraspGraph graph = build_random_grasp_graph(*checker, problem, settings, settings.seed,
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
   nlohmann::json results = nlohmann::json::array();
   char line[200];

@@ -10,10 +10,12 @@
 #include "commands.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/model/random_polygon.hpp"
-#include "study_report.hpp"
+#include "regrasp/experiments/study_report.hpp"
 
 namespace regrasp::cli {
 namespace {
+
+using namespace regrasp::experiments;
 
 constexpr const char* kStudyUsage =
     "usage: regrasp study <sampling|merge> [options]   (regrasp study <kind> --help for each)\n\n"
@@ -133,14 +135,17 @@ int sampling(int argc, char** argv) {
   spec.timing = !vm->count("no-timing");
   const int threads = (*vm)["threads"].as<int>();
   if (threads < 0) throw UsageError("--threads: must be 0 (all cores) or more");
-  const Shard shard = vm->count("shard") ? parse_shard((*vm)["shard"].as<std::string>()) : Shard{};
+  const Shard shard = [&] {
+    try {
+      return vm->count("shard") ? parse_shard((*vm)["shard"].as<std::string>()) : Shard{};
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  }();
   const std::filesystem::path out((*vm)["out"].as<std::string>());
 
   Progress progress("study sampling: pairs");
-  std::vector<UnitResult> results =
-      run_units(spec, shard, threads, [&](std::int64_t done, std::int64_t total, const std::string& detail) {
-        progress.update(done, total, detail);
-      });
+  std::vector<UnitResult> results = run_units(spec, shard, threads, progress.callback());
   if (shard.count > 1) {
     write_files(out, {{shard_file_name(shard), raw_study_text(spec, shard, results)}});
     std::cout << "shard " << shard.index << "/" << shard.count << ": " << results.size() << " of "

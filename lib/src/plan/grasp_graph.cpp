@@ -123,4 +123,13 @@ GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, Gen
   return g;
 }
 
+GraspGraph build_random_grasp_graph(const Checker& checker, const Problem& problem, const RandomGraphSpec& spec,
+                                    std::uint64_t seed, std::function<void(std::int64_t, std::int64_t)> progress) {
+  Rng rng(seed);
+  GeneratedGrasps grasps = generate_valid_grasps(checker, problem, spec.grasps, rng, spec.max_attempts);
+  GraspGraphOptions options = spec.options;
+  options.progress = std::move(progress);
+  return build_grasp_graph(checker, problem, std::move(grasps), options);
+}
+
 }  // namespace regrasp

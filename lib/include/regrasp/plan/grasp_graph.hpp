@@ -60,6 +60,19 @@ struct GraspGraph {
 GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps grasps,
                              const GraspGraphOptions& options);
 
+/// A grasp graph over seeded random grasps: how many valid grasps, drawn how, decided how.
+struct RandomGraphSpec {
+  int grasps = 50;
+  std::uint64_t seed = 1;
+  std::int64_t max_attempts = 1000000;  ///< give up after this many draws (InputError)
+  GraspGraphOptions options;
+};
+
+/// Generates `spec.grasps` grasps valid for `checker` from Rng(seed) and decides every pair;
+/// `progress(done, total)` counts pairs.
+GraspGraph build_random_grasp_graph(const Checker& checker, const Problem& problem, const RandomGraphSpec& spec,
+                                    std::uint64_t seed, std::function<void(std::int64_t, std::int64_t)> progress = {});
+
 /// The regrasp between grasps i ≠ j as the graph decided it: from the lower-numbered grasp to the
 /// higher one, with the graph's interpolation and `method`'s mapping. Going from the higher to
 /// the lower is this motion run backwards (the same states; orders reversed).

@@ -1,49 +1,10 @@
-#include "graph_report.hpp"
+#include "regrasp/io/graph_report.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "regrasp/model/input_error.hpp"
 
-namespace regrasp::cli {
-
-void add_graph_options(po::options_description& options) {
-  options.add_options()
-    ("grasps", po::value<int>()->default_value(50), "number of valid random grasps (graph vertices)")
-    ("seed", po::value<std::uint64_t>()->default_value(1), "random seed")
-    ("interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")
-    ("mapping", po::value<std::string>()->default_value("thesis"), "finger mapping: thesis (chosen per method) or given")
-    ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); output is the same for any count")
-    ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many random draws");
-}
-
-GraphSettings graph_settings_from_options(const po::variables_map& vm) {
-  GraphSettings s;
-  s.grasps = vm["grasps"].as<int>();
-  // 5000 grasps already make 12.5 million pairs; more would exhaust memory before time.
-  if (s.grasps < 1 || s.grasps > 5000) throw UsageError("--grasps: must be between 1 and 5000");
-  s.seed = vm["seed"].as<std::uint64_t>();
-  s.max_attempts = vm["max-attempts"].as<std::int64_t>();
-  if (s.max_attempts < 1) throw UsageError("--max-attempts: must be at least 1");
-  s.options.threads = vm["threads"].as<int>();
-  if (s.options.threads < 0) throw UsageError("--threads: must be 0 (all cores) or more");
-  try {
-    s.options.interpolation = parse_interpolation(vm["interpolation"].as<std::string>(), "--interpolation");
-    s.options.mapping = parse_mapping_rule(vm["mapping"].as<std::string>(), "--mapping");
-  } catch (const InputError& e) {
-    throw UsageError(e.what());
-  }
-  return s;
-}
-
-GraspGraph build_graph(const Checker& checker, const Problem& problem, const GraphSettings& settings,
-                       std::uint64_t seed, std::function<void(std::int64_t, std::int64_t)> progress) {
-  Rng rng(seed);
-  GeneratedGrasps grasps = generate_valid_grasps(checker, problem, settings.grasps, rng, settings.max_attempts);
-  GraspGraphOptions options = settings.options;
-  options.progress = std::move(progress);
-  return build_grasp_graph(checker, problem, std::move(grasps), options);
-}
+namespace regrasp {
 
 namespace {
 
@@ -113,4 +74,4 @@ std::string graph_table(const GraspGraph& graph, const std::string& title) {
   return out.str();
 }
 
-}  // namespace regrasp::cli
+}  // namespace regrasp

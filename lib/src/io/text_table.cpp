@@ -1,13 +1,20 @@
-#include "text_table.hpp"
+#include "regrasp/io/text_table.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "cli_common.hpp"
+namespace regrasp {
 
-namespace regrasp::cli {
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) parts.push_back(part);
+  return parts;
+}
+
 
 TextTable::TextTable(std::vector<std::string> header, std::size_t text_columns)
     : header_(std::move(header)), text_columns_(text_columns) {}
@@ -86,4 +93,4 @@ std::string thesis_cell(const std::vector<std::string>* row, std::size_t column)
   return row && column < row->size() ? (*row)[column] : std::string("-");
 }
 
-}  // namespace regrasp::cli
+}  // namespace regrasp

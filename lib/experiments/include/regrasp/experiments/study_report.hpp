@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "sampling_study.hpp"
+#include "regrasp/experiments/sampling_study.hpp"
 
-namespace regrasp::cli {
+namespace regrasp::experiments {
 
 /// A complete study: its spec and every unit's result, in unit order.
 struct StudyData {
@@ -58,4 +58,4 @@ LargestFigures largest_figures(const std::vector<GraphFigures>& runs);
 double mean_edges(const std::vector<GraphFigures>& runs);
 double mean_largest(const std::vector<GraphFigures>& runs);
 
-}  // namespace regrasp::cli
+}  // namespace regrasp::experiments

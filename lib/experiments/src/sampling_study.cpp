@@ -1,18 +1,17 @@
-#include "sampling_study.hpp"
+#include "regrasp/experiments/sampling_study.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
 
-#include "cli_common.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/plan/parallel_for.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
-namespace regrasp::cli {
+namespace regrasp::experiments {
 namespace {
 
 constexpr int kMethods = 3;  // parallel, sequential, either
@@ -229,10 +228,10 @@ Shard parse_shard(const std::string& text) {
     s.count = std::stoi(count, &used);
     if (used != count.size()) throw std::invalid_argument("trailing text");
   } catch (const std::logic_error&) {
-    throw UsageError("--shard: expected K/N (e.g. 2/8), got \"" + text + "\"");
+    throw InputError("--shard: expected K/N (e.g. 2/8), got \"" + text + "\"");
   }
   if (s.count < 1 || s.index < 1 || s.index > s.count)
-    throw UsageError("--shard: K/N needs 1 <= K <= N, got \"" + text + "\"");
+    throw InputError("--shard: K/N needs 1 <= K <= N, got \"" + text + "\"");
   return s;
 }
 
@@ -497,4 +496,4 @@ UnitResult unit_from_json(const nlohmann::json& j) {
   return r;
 }
 
-}  // namespace regrasp::cli
+}  // namespace regrasp::experiments

@@ -6,7 +6,10 @@
 #include <string_view>
 #include <vector>
 
-namespace regrasp::cli {
+namespace regrasp {
+
+/// The comma-separated parts of `text` (empty parts kept).
+std::vector<std::string> split_commas(const std::string& text);
 
 class TextTable {
  public:
@@ -45,4 +48,4 @@ std::string fixed(double v, int digits = 2);
 /// `v` with `digits` significant digits ("%.*g").
 std::string significant(double v, int digits = 3);
 
-}  // namespace regrasp::cli
+}  // namespace regrasp

@@ -1,4 +1,4 @@
-#include "study_report.hpp"
+#include "regrasp/experiments/study_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "regrasp/model/input_error.hpp"
-#include "svg_plot.hpp"
-#include "text_table.hpp"
+#include "regrasp/io/svg_plot.hpp"
+#include "regrasp/io/text_table.hpp"
 
-namespace regrasp::cli {
+namespace regrasp::experiments {
 namespace {
 
 const char* const kMethodNames[3] = {"parallel", "sequential", "either"};
@@ -546,4 +546,4 @@ std::vector<std::pair<std::string, std::string>> study_files(const StudyData& da
   return w.files;
 }
 
-}  // namespace regrasp::cli
+}  // namespace regrasp::experiments

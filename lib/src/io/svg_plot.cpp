@@ -1,13 +1,13 @@
-#include "svg_plot.hpp"
+#include "regrasp/io/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "text_table.hpp"
+#include "regrasp/io/text_table.hpp"
 
-namespace regrasp::cli {
+namespace regrasp {
 namespace {
 
 constexpr double kPanelWidth = 360, kPanelHeight = 240;
@@ -146,4 +146,4 @@ std::string svg_panel_grid(const std::vector<PlotPanel>& panels, const PlotLayou
   return svg.str();
 }
 
-}  // namespace regrasp::cli
+}  // namespace regrasp

@@ -20,8 +20,9 @@
 #include "regrasp/model/finger_mapping.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/model/random_grasps.hpp"
+#include "regrasp/experiments/progress.hpp"
 
-namespace regrasp::cli {
+namespace regrasp::experiments {
 
 struct StudyPolygon {
   std::string name;
@@ -48,7 +49,7 @@ struct Shard {
   int index = 1, count = 1;
   bool contains(std::int64_t unit) const { return unit % count == index - 1; }
 };
-/// Parses "K/N" (1 ≤ K ≤ N); UsageError otherwise.
+/// Parses "K/N" (1 ≤ K ≤ N); InputError (naming --shard) otherwise.
 Shard parse_shard(const std::string& text);
 
 /// One unit: polygon × radius × run, numbered in that order (the run varies fastest).
@@ -118,4 +119,4 @@ SamplingStudySpec spec_from_json(const nlohmann::json& j);
 nlohmann::json unit_json(const UnitResult& r);
 UnitResult unit_from_json(const nlohmann::json& j);
 
-}  // namespace regrasp::cli
+}  // namespace regrasp::experiments

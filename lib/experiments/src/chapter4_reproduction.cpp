@@ -1,4 +1,4 @@
-#include "roadmap_reproduction.hpp"
+#include "regrasp/experiments/chapter4_reproduction.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,14 +6,16 @@
 #include <map>
 #include <sstream>
 
-#include "builtin_data.hpp"
+#include "regrasp/experiments/thesis_tables.hpp"
+#include "regrasp/io/builtin_data.hpp"
+#include "regrasp/model/input_error.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/plan/roadmap.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
-#include "sampling_study.hpp"
-#include "text_table.hpp"
+#include "regrasp/experiments/sampling_study.hpp"
+#include "regrasp/io/text_table.hpp"
 
-namespace regrasp::cli {
+namespace regrasp::experiments {
 namespace {
 
 // The thesis's row order: the four connection methods with M_p, then with M_s.
@@ -297,14 +299,16 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const RoadmapReproductionSpec& spec,
-                                                                    Progress& progress) {
+                                                                    const ProgressCallback& progress) {
   const sampled::SampledChecker sampled_checker(0.95);
   const exact::ExactChecker exact_checker;
   const Checker* checkers[2] = {&sampled_checker, &exact_checker};
-  const Environment environment = resolve_environment(spec.environment);
+  const std::optional<Environment> environment = builtin_environment(spec.environment);
+  if (!environment) throw InputError("environment: \"" + spec.environment + "\" is not a built-in workspace");
   Results x;
   for (std::size_t s = 0; s < kSettings.size(); ++s)
-    x.covered[s] = std::find(spec.polygons.begin(), spec.polygons.end(), kSettings[s].polygon) != spec.polygons.end();
+    x.covered[s] = std::any_of(spec.polygons.begin(), spec.polygons.end(),
+                               [&](const StudyPolygon& p) { return p.name == kSettings[s].polygon; });
   auto variants_of = [&](std::size_t s, int backend, int run) -> std::size_t {
     const bool measured = run < spec.improvement_runs && backend == kSampled &&
                           std::find(kImprovementSettings.begin(), kImprovementSettings.end(), s) != kImprovementSettings.end();
@@ -326,7 +330,9 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
   graph_options.progress = {};
   for (int run = 0; run < spec.runs; ++run)
     for (const auto& [polygon, radius] : groups) {
-      const Problem problem(resolve_polygon(polygon).polygon, FingerRadius::relative(Rational(radius)));
+      const auto named = std::find_if(spec.polygons.begin(), spec.polygons.end(),
+                                      [&](const StudyPolygon& p) { return p.name == polygon; });
+      const Problem problem(named->polygon, FingerRadius::relative(Rational(radius)));
       const std::string key = polygon + "/" + std::to_string(radius) + "/" + std::to_string(run);
       // Grasps valid for the exact backend serve both backends (as in chapter 3).
       Rng grasp_rng = Rng::stream(spec.graph.seed, stream_key("chapter4/grasps/" + key));
@@ -347,18 +353,19 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
               // The same nodes for every setting, method and backend of this polygon, radius and run
               // (a 50-node roadmap's nodes are the first 50 of the 100-node one's).
               Rng rng = Rng::stream(spec.graph.seed, stream_key("chapter4/nodes/" + key));
-              const Roadmap map = build_roadmap(*checkers[b], problem, environment, graph, o, rng);
+              const Roadmap map = build_roadmap(*checkers[b], problem, *environment, graph, o, rng);
               x.tallies[{s, static_cast<std::size_t>(b), v, m}].add(map);
               // The §5.2 table compares the variants on the same runs: the thesis's rule again.
               if (v == 0 && variants_of(s, b, run) > 1) x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);
-              progress.update(++done, total, "roadmaps, run " + std::to_string(run + 1) + " " + polygon);
+              ++done;
+              if (progress) progress(done, total, "roadmaps, run " + std::to_string(run + 1) + " " + polygon);
             }
         }
       }
     }
 
   std::vector<CsvTable> thesis;
-  for (const char* name : {"4_1", "4_2", "4_3", "4_4", "4_5"}) thesis.push_back(parse_csv(cli::thesis_table(name)));
+  for (const char* name : {"4_1", "4_2", "4_3", "4_4", "4_5"}) thesis.push_back(thesis_table(name));
   const std::vector<TextTable> tables{
       roadmap_table(x, thesis[0],
                    {{"sd_0.1_edges", 0, &Tally::edges}, {"sd_0.1_coll", 0, &Tally::collisions},
@@ -432,4 +439,4 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
   return files;
 }
 
-}  // namespace regrasp::cli
+}  // namespace regrasp::experiments

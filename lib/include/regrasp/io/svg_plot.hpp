@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-namespace regrasp::cli {
+namespace regrasp {
 
 struct PlotSeries {
   std::string label;
@@ -32,4 +32,4 @@ struct PlotLayout {
 /// hollow markers on the floor, labelled "0".
 std::string svg_panel_grid(const std::vector<PlotPanel>& panels, const PlotLayout& layout);
 
-}  // namespace regrasp::cli
+}  // namespace regrasp
