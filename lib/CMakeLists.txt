@@ -17,8 +17,10 @@ add_library(regrasp_core
   src/model/form_closure.cpp
   src/model/grasp.cpp
   src/plan/grasp_graph.cpp
+  src/io/answer_json.cpp
   src/io/graph_report.cpp
   src/io/json_format.cpp
+  src/io/oracle.cpp
   src/io/svg_plot.cpp
   src/io/text_table.cpp
   src/plan/motion_collision.cpp

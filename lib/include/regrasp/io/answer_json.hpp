@@ -1,0 +1,26 @@
+// The answers of the checker as JSON: the fields of the oracle's answer lines (docs/cli.md
+// "check"), written once for every command that prints a verdict.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "regrasp/decide/checker.hpp"
+
+namespace regrasp {
+
+/// {"stage", "t", "t_exact", "reason", "cofactor" | "fingers", "order"?, "enclosure"?, "precision"?}
+nlohmann::json witness_to_json(const Witness& w);
+/// {"stages": [{"stage", "cofactor_sign", "distances", "precision", "ranges"}], "order"?}; range
+/// ends as exact "p/q" texts.
+nlohmann::json certificate_to_json(const Certificate& c);
+/// {"stage", "t_range", "condition", "precision", "enclosure", "order"?, "zero_nearby"}
+nlohmann::json degeneracy_to_json(const Degeneracy& d);
+
+/// Adds "witness", "certificate" and "degenerate" where the answer has them.
+void add_proof_to_json(nlohmann::json& out, const RegraspAnswer& a);
+void add_proof_to_json(nlohmann::json& out, const SequentialAnswer& a);
+/// Adds a grasp answer's "verdict", "form_closure", "feasible" (null when undecided),
+/// "degenerate", "failing_cofactor" and "overlapping_fingers" (the last three where present).
+void add_grasp_answer_to_json(nlohmann::json& out, const GraspAnswer& a);
+
+}  // namespace regrasp

@@ -1,0 +1,130 @@
+#include "regrasp/io/oracle.hpp"
+
+#include <set>
+
+#include "regrasp/io/answer_json.hpp"
+#include "regrasp/io/builtin_data.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "regrasp/model/input_error.hpp"
+
+namespace regrasp {
+namespace {
+
+using nlohmann::json;
+
+Problem make_problem(const json& polygon, const json& radius) {
+  ConvexPolygon poly = [&] {
+    if (polygon.is_string()) {
+      auto builtin = builtin_polygon(polygon.get<std::string>());
+      if (!builtin) throw InputError("polygon: \"" + polygon.get<std::string>() + "\" is not a built-in polygon (P1-P4)");
+      return std::move(*builtin);
+    }
+    return ConvexPolygon(vertices_from_json(polygon, "polygon"));
+  }();
+  if (radius.is_object()) {
+    if (radius.size() != 1 || !radius.contains("factor"))
+      throw InputError("radius: an object must be {\"factor\": K}, meaning r = d_P / K");
+    return Problem(std::move(poly), FingerRadius::relative(rational_from_json(radius["factor"], "radius.factor")));
+  }
+  return Problem(std::move(poly), FingerRadius::absolute(rational_from_json(radius, "radius")));
+}
+
+const std::set<std::string> kGraspFields{"id", "polygon", "radius", "query", "grasp"};
+const std::set<std::string> kRegraspFields{"id", "polygon", "radius", "query", "method", "from", "to",
+                                           "order", "mapping", "interpolation"};
+
+const json& required(const json& q, const char* field) {
+  if (!q.contains(field)) throw InputError(std::string("missing field \"") + field + "\"");
+  return q[field];
+}
+
+std::string string_field(const json& q, const char* field, const char* fallback) {
+  if (!q.contains(field)) return fallback;
+  if (!q[field].is_string()) throw InputError(std::string(field) + ": expected a string");
+  return q[field].get<std::string>();
+}
+
+void check_fields(const json& q, const std::set<std::string>& allowed) {
+  for (const auto& [key, value] : q.items())
+    if (!allowed.count(key)) throw InputError("unknown field \"" + key + "\"");
+}
+
+}  // namespace
+
+Oracle::Oracle(const Checker& checker) : checker_(checker) {}
+
+const Problem& Oracle::problem(const json& polygon, const json& radius) {
+  std::string key = polygon.dump() + '|' + radius.dump();
+  if (auto it = problems_.find(key); it != problems_.end()) return *it->second;
+  if (problems_.size() > 64) problems_.clear();
+  auto p = std::make_unique<Problem>(make_problem(polygon, radius));
+  return *problems_.emplace(std::move(key), std::move(p)).first->second;
+}
+
+json Oracle::answer(const json& q) {
+  if (!q.is_object()) throw InputError("a query must be a JSON object");
+  if (q.contains("id") && !q["id"].is_string()) throw InputError("id: expected a string");
+  const std::string query = string_field(q, "query", "");
+  if (query != "grasp" && query != "regrasp")
+    throw InputError(q.contains("query") ? "query: \"" + query + "\" is not a query; use \"grasp\" or \"regrasp\""
+                                         : "missing field \"query\" (\"grasp\" or \"regrasp\")");
+  check_fields(q, query == "grasp" ? kGraspFields : kRegraspFields);
+  const Problem& problem = this->problem(required(q, "polygon"), required(q, "radius"));
+  json out{{"id", q.value("id", json())}, {"backend", checker_.name()}};
+  if (query == "grasp") {
+    const json& fingers = required(q, "grasp");
+    const GraspAnswer a = has_exact_contacts(fingers)
+                              ? checker_.check_contacts(problem, contacts_from_json(fingers, problem.polygon, "grasp"))
+                              : checker_.check_grasp(problem, grasp_from_json(fingers, "grasp"));
+    add_grasp_answer_to_json(out, a);
+    return out;
+  }
+  const Method method = parse_method(string_field(q, "method", ""), "method");
+  std::optional<Order> order;
+  if (q.contains("order")) {
+    if (method != Method::sequential) throw InputError("order: only a sequential regrasp has an order");
+    order = permutation_from_json(q["order"], "order");
+  }
+  out["method"] = to_string(method);
+  auto regrasp_output = [&](const RegraspAnswer& a) {
+    out["verdict"] = to_string(a.verdict);
+    if (order) out["order"] = *order;
+    add_proof_to_json(out, a);
+    return out;
+  };
+  if (has_exact_contacts(required(q, "from")) || has_exact_contacts(required(q, "to"))) {
+    // Between exact contacts each finger stands or moves within one edge, to the target given
+    // in its place (contact_motion.hpp).
+    if (string_field(q, "mapping", "given") != "given")
+      throw InputError("mapping: a regrasp between exact contacts takes its targets in the given order (\"given\")");
+    if (string_field(q, "interpolation", "shortest") != "shortest")
+      throw InputError("interpolation: between exact contacts a finger moves within one edge (\"shortest\")");
+    const ContactMotion motion =
+        ContactMotion::make(contacts_from_json(required(q, "from"), problem.polygon, "from"),
+                            contacts_from_json(required(q, "to"), problem.polygon, "to"), "from/to");
+    out["mapping"] = Permutation{0, 1, 2, 3};
+    if (method == Method::parallel || order) return regrasp_output(checker_.check_contact_regrasp(problem, motion, method, order));
+    const SequentialAnswer a = checker_.check_contact_all_orders(problem, motion);
+    out["verdict"] = to_string(a.verdict);
+    out["valid_orders"] = a.valid_orders;
+    add_proof_to_json(out, a);
+    return out;
+  }
+  const Grasp from = grasp_from_json(required(q, "from"), "from");
+  const Grasp to = grasp_from_json(required(q, "to"), "to");
+  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
+  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
+  const Permutation pi = choose_mapping(from, to, interpolation, method, rule);
+  const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation);
+  out["mapping"] = pi;
+  if (method == Method::parallel || order)
+    return regrasp_output(method == Method::parallel ? checker_.check_parallel(problem, motion)
+                                                     : checker_.check_sequential(problem, motion, *order));
+  const SequentialAnswer a = checker_.check_all_orders(problem, motion);
+  out["verdict"] = to_string(a.verdict);
+  out["valid_orders"] = a.valid_orders;
+  add_proof_to_json(out, a);
+  return out;
+}
+
+}  // namespace regrasp
