@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "model_fixtures.hpp"
+#include "regrasp/io/json_format.hpp"
 #include "regrasp/decide/body_collision.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/exact/exact_checker.hpp"

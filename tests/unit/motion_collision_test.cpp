@@ -6,6 +6,7 @@
 
 #include "backends.hpp"
 #include "model_fixtures.hpp"
+#include "regrasp/io/json_format.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/plan/motion_collision.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"

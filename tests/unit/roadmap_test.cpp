@@ -7,6 +7,7 @@
 
 #include "backends.hpp"
 #include "model_fixtures.hpp"
+#include "regrasp/io/json_format.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/plan/roadmap.hpp"
 #include "regrasp/plan/roadmap_query.hpp"

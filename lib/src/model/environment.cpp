@@ -5,7 +5,6 @@
 #include <string>
 
 #include "regrasp/model/input_error.hpp"
-#include "regrasp/io/json_format.hpp"
 
 namespace regrasp {
 namespace {
@@ -99,37 +98,6 @@ Environment::Environment(BoundingRectangle bounds, std::vector<Obstacle> obstacl
 
 std::array<double, 4> Environment::bounds_double() const {
   return {to_double(bounds_.xmin), to_double(bounds_.ymin), to_double(bounds_.xmax), to_double(bounds_.ymax)};
-}
-
-Environment environment_from_json(const nlohmann::json& value, std::string_view what) {
-  const std::string w(what);
-  if (!value.is_object() || !value.contains("bounds"))
-    throw InputError(w + ": expected an object with \"bounds\" and \"obstacles\"");
-  const auto corners = vertices_from_json(value.at("bounds"), w + ".bounds");
-  if (corners.size() != 2) throw InputError(w + ".bounds: expected two corners [[xmin, ymin], [xmax, ymax]]");
-  BoundingRectangle b{corners[0].x, corners[0].y, corners[1].x, corners[1].y};
-  std::vector<Obstacle> obstacles;
-  if (value.contains("obstacles")) {
-    const auto& list = value.at("obstacles");
-    if (!list.is_array()) throw InputError(w + ".obstacles: expected an array of polygons");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string here = w + ".obstacles[" + std::to_string(k) + "]";
-      obstacles.emplace_back(vertices_from_json(list[k], here), here);
-    }
-  }
-  return Environment(std::move(b), std::move(obstacles), w);
-}
-
-nlohmann::json environment_to_json(const Environment& e) {
-  const auto& b = e.bounds();
-  nlohmann::json obstacles = nlohmann::json::array();
-  for (const auto& o : e.obstacles()) {
-    nlohmann::json poly = nlohmann::json::array();
-    for (const auto& v : o.exact_vertices()) poly.push_back({rational_to_json(v.x), rational_to_json(v.y)});
-    obstacles.push_back(poly);
-  }
-  return {{"bounds", {{rational_to_json(b.xmin), rational_to_json(b.ymin)}, {rational_to_json(b.xmax), rational_to_json(b.ymax)}}},
-          {"obstacles", obstacles}};
 }
 
 }  // namespace regrasp

@@ -1,13 +1,14 @@
-// The JSON forms of the model's inputs: numbers (exact strings allowed), polygons, grasps.
+// The JSON forms of the model's inputs: numbers (exact strings allowed), polygons, grasps,
+// workspaces.
 #pragma once
 
 #include <nlohmann/json.hpp>
-
 #include <string_view>
 #include <vector>
 
 #include "regrasp/model/contact.hpp"
 #include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/environment.hpp"
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/model/rational.hpp"
 
@@ -40,5 +41,10 @@ nlohmann::json rational_to_json(const Rational& q);
 /// A grasp as JSON: its parameters as rational_to_json gives them.
 nlohmann::json grasp_to_json(const Grasp& g);
 nlohmann::json vertices_to_json(const std::vector<RationalPoint>& vertices);
+
+/// {"bounds": [[xmin, ymin], [xmax, ymax]], "obstacles": [[[x, y], ...], ...]}, numbers or
+/// exact strings. InputError names the field, obstacle and vertex at fault.
+Environment environment_from_json(const nlohmann::json& value, std::string_view what);
+nlohmann::json environment_to_json(const Environment& environment);
 
 }  // namespace regrasp

@@ -2,7 +2,6 @@
 // obstacles, convex or not, validated with exact orientation tests.
 #pragma once
 
-#include <nlohmann/json.hpp>
 
 #include <array>
 #include <string_view>
@@ -57,10 +56,5 @@ class Environment {
   BoundingRectangle bounds_;
   std::vector<Obstacle> obstacles_;
 };
-
-/// {"bounds": [[xmin, ymin], [xmax, ymax]], "obstacles": [[[x, y], ...], ...]}, numbers or
-/// exact strings. InputError names the field, obstacle and vertex at fault.
-Environment environment_from_json(const nlohmann::json& value, std::string_view what);
-nlohmann::json environment_to_json(const Environment& environment);
 
 }  // namespace regrasp
