@@ -27,9 +27,12 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_library(GMP_LIBRARY gmp REQUIRED)
-find_library(GMPXX_LIBRARY gmpxx REQUIRED)
-find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
+# Find modules for the C libraries (no absolute paths reach the exported targets); they are
+# installed with the package so that a consumer's find_package(regrasp) finds them too.
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake/modules)
+find_package(GMP REQUIRED)
+find_package(MPFR REQUIRED)
+find_package(Arb REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(sampled)
@@ -40,7 +43,8 @@ if(REGRASP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# The exported package: find_package(regrasp) gives regrasp::core and regrasp::sampled.
+# The exported package: find_package(regrasp) gives regrasp::core, regrasp::sampled,
+# regrasp::exact and regrasp::experiments (docs/library.md shows a consumer's build).
 include(CMakePackageConfigHelpers)
 install(EXPORT regraspTargets NAMESPACE regrasp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/regrasp)
 configure_package_config_file(cmake/regraspConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/regraspConfig.cmake
@@ -49,3 +53,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/regraspConfigVersio
                                  COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/regraspConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/regraspConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/regrasp)
+install(FILES cmake/modules/FindGMP.cmake cmake/modules/FindMPFR.cmake cmake/modules/FindArb.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/regrasp/modules)

@@ -1,15 +1,20 @@
 # regrasp::exact — certified decisions (MODEL §8): Arb ball arithmetic at rising precision.
-find_path(ARB_INCLUDE_DIR arb.h REQUIRED)
-find_library(ARB_LIBRARY NAMES flint-arb arb REQUIRED)
-find_library(FLINT_LIBRARY flint REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 add_library(regrasp_exact src/ball.cpp src/certified_boundary.cpp src/certified_collision.cpp src/contact_regrasp.cpp src/exact_checker.cpp src/interval_filter.cpp)
 add_library(regrasp::exact ALIAS regrasp_exact)
 set_target_properties(regrasp_exact PROPERTIES EXPORT_NAME exact OUTPUT_NAME regrasp_exact)
 target_include_directories(regrasp_exact PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> ${ARB_INCLUDE_DIR})
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # CGAL::CGAL brings -frounding-math, which interval arithmetic needs with GCC.
-target_link_libraries(regrasp_exact PUBLIC regrasp_core ${ARB_LIBRARY} ${FLINT_LIBRARY}
-                      PRIVATE $<BUILD_INTERFACE:regrasp_options> $<BUILD_INTERFACE:CGAL::CGAL>)
+# Arb is private: no public header of regrasp::exact names an Arb type (ball arithmetic stays in
+# src/); a static library still passes it on to the link.
+target_link_libraries(regrasp_exact PUBLIC regrasp_core
+                      PRIVATE Arb::arb $<BUILD_INTERFACE:regrasp_options> $<BUILD_INTERFACE:CGAL::CGAL>)
 install(TARGETS regrasp_exact EXPORT regraspTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/regrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# The private headers (ball arithmetic, the certified boundary, the interval filter) for the
+# unit tests that check them directly; not installed.
+add_library(regrasp_exact_internals INTERFACE)
+target_include_directories(regrasp_exact_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(regrasp_exact_internals INTERFACE regrasp_exact Arb::arb CGAL::CGAL)

@@ -38,13 +38,11 @@ add_library(regrasp_core
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)
 add_library(regrasp::core ALIAS regrasp_core)
 set_target_properties(regrasp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME regrasp_core)
-find_library(MPFR_LIBRARY mpfr REQUIRED)
 target_include_directories(regrasp_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(regrasp_core
-  PUBLIC nlohmann_json::nlohmann_json Threads::Threads $<BUILD_INTERFACE:${GMPXX_LIBRARY}> $<BUILD_INTERFACE:${GMP_LIBRARY}>
-         $<INSTALL_INTERFACE:regrasp::gmp>
-  PRIVATE $<BUILD_INTERFACE:regrasp_options> ${MPFR_LIBRARY})
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads GMP::gmpxx
+  PRIVATE $<BUILD_INTERFACE:regrasp_options> MPFR::mpfr)
 install(TARGETS regrasp_core EXPORT regraspTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/regrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 

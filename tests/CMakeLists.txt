@@ -4,12 +4,11 @@ find_package(CGAL 5.5 REQUIRED)
 include(GoogleTest)
 
 find_library(MPFI_LIBRARY mpfi REQUIRED)
-find_library(MPFR_TEST_LIBRARY mpfr REQUIRED)
 find_package(rapidcheck REQUIRED)
 add_library(regrasp_test_support STATIC support/independent_checker.cpp support/generators.cpp)
 target_include_directories(regrasp_test_support PUBLIC support)
 target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled regrasp::exact GTest::gtest_main
-                      rapidcheck ${MPFI_LIBRARY} ${MPFR_TEST_LIBRARY} PRIVATE regrasp_options)
+                      rapidcheck ${MPFI_LIBRARY} MPFR::mpfr PRIVATE regrasp_options)
 
 add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
@@ -32,9 +31,7 @@ add_executable(regrasp_unit_tests
   unit/regrasp_motion_test.cpp
   unit/roadmap_test.cpp
   unit/sampled_checker_test.cpp)
-target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_options CGAL::CGAL)
-# The filter's unit test reaches its private header.
-target_include_directories(regrasp_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/exact/src)
+target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_exact_internals regrasp_options)
 target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)

@@ -1,4 +1,4 @@
-#include "regrasp/exact/ball.hpp"
+#include "ball.hpp"
 
 #include <flint/fmpq.h>
 

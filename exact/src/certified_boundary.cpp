@@ -1,4 +1,4 @@
-#include "regrasp/exact/certified_boundary.hpp"
+#include "certified_boundary.hpp"
 
 namespace regrasp::exact {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gmpxx.h>
 
-#include "regrasp/exact/certified_boundary.hpp"
+#include "certified_boundary.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/form_closure.hpp"

@@ -13,7 +13,7 @@
 #include <CGAL/mpq_class.h>
 #include <flint/flint.h>
 
-#include "regrasp/exact/certified_boundary.hpp"
+#include "certified_boundary.hpp"
 #include "interval_filter.hpp"
 #include "problem_geometry.hpp"
 #include "regrasp/model/feasibility.hpp"

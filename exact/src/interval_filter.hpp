@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "regrasp/exact/certified_boundary.hpp"
+#include "certified_boundary.hpp"
 #include "regrasp/model/regrasp_motion.hpp"
 
 namespace regrasp::exact {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "interval_filter.hpp"
-#include "regrasp/exact/certified_boundary.hpp"
+#include "certified_boundary.hpp"
 #include "regrasp/model/problem.hpp"
 
 namespace regrasp::exact {

@@ -1,10 +1,13 @@
 // The smallest use of the library: is this grasp of a rectangle valid, and can it be regrasped?
-// Asked of both backends.
+// Asked of both backends; then a grasp graph of a built-in polygon, and one oracle query in JSON.
 #include <iostream>
 #include <numbers>
 
 #include "regrasp/decide/checker.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/builtin_data.hpp"
+#include "regrasp/io/oracle.hpp"
+#include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 int main() {
@@ -28,5 +31,15 @@ int main() {
     std::cout << c->name() << " grasp: " << to_string(c->check_grasp(problem, from).verdict) << '\n';
     std::cout << c->name() << " parallel regrasp: " << to_string(c->check_parallel(problem, motion).verdict) << '\n';
   }
+  // The thesis's P1 with fingers of radius d/25, a graph of 10 random grasps.
+  const Problem p1(*builtin_polygon("P1"), FingerRadius::relative(Rational(25)));
+  RandomGraphSpec spec;
+  spec.grasps = 10;
+  const GraspGraph graph = build_random_grasp_graph(certified, p1, spec, spec.seed);
+  std::cout << "P1 grasp graph: " << graph.parallel.edges << " parallel edges of " << graph.pairs.size() << '\n';
+  Oracle oracle(certified);
+  const auto answer = oracle.answer(nlohmann::json::parse(
+      R"({"id": "a", "polygon": "P1", "radius": {"factor": 25}, "query": "grasp", "grasp": [0.05, 0.3, 0.55, 0.8]})"));
+  std::cout << "oracle: " << answer.dump() << '\n';
   return 0;
 }

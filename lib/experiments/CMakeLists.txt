@@ -17,3 +17,5 @@ target_include_directories(regrasp_experiments PUBLIC $<BUILD_INTERFACE:${CMAKE_
                                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(regrasp_experiments PUBLIC regrasp::core regrasp::sampled regrasp::exact
                       PRIVATE $<BUILD_INTERFACE:regrasp_options>)
+install(TARGETS regrasp_experiments EXPORT regraspTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/regrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

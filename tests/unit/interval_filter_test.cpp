@@ -7,7 +7,7 @@
 
 #include "interval_filter.hpp"
 #include "model_fixtures.hpp"
-#include "regrasp/exact/certified_boundary.hpp"
+#include "certified_boundary.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/model/random.hpp"
 

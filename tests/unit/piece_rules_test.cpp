@@ -8,7 +8,7 @@
 
 #include "independent_checker.hpp"
 #include "interval_filter.hpp"
-#include "regrasp/exact/certified_boundary.hpp"
+#include "certified_boundary.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/model/random_grasps.hpp"
 #include "regrasp/model/regrasp_motion.hpp"

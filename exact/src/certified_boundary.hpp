@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "regrasp/exact/ball.hpp"
+#include "ball.hpp"
 #include "regrasp/model/problem.hpp"
 
 namespace regrasp::exact {
