@@ -46,11 +46,12 @@ gtest_discover_tests(regrasp_property_tests PROPERTIES LABELS property ENVIRONME
                      DISCOVERY_TIMEOUT 60)
 
 add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/graph_command_test.cpp cli/study_command_test.cpp
-  cli/golden_output_test.cpp)
+  cli/golden_output_test.cpp cli/docs_examples_test.cpp)
 target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support regrasp_options)
 target_compile_definitions(regrasp_cli_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"
                                                      REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                                     REGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+                                                     REGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                     REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(regrasp_cli_tests regrasp)
 gtest_discover_tests(regrasp_cli_tests PROPERTIES LABELS cli)
 
