@@ -17,7 +17,7 @@ ExactValidImpliesSampledValidAtEveryOverlap:150000
 ExactWitnessesHoldInTheIndependentCheckerAndInDouble:150000
 ExactCertificatesHoldInTheIndependentChecker:100000
 SamplingFindsEveryFailureLongerThanItsStep:100000
-SampledWitnessesAreTheSamplesOfMODEL7:100000
+SampledWitnessesAreTheSamplesOfTheStepRule:100000
 GraspGraphsEqualAnIndependentRecount:20000
 ExactVerdictsAreInvariantUnderExactSimilarities:120000
 ReversedRegraspsHaveTheSameExactVerdict:150000
@@ -29,7 +29,7 @@ GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure:100000
 RegraspsBetweenExactContactsRecheckExactly:100000
 FingersSentPastEachOtherAreInvalid:100000
 JsonRoundTripsExactly:100000
-TravelGoesTheWayMODELSays:100000
+TravelGoesTheWayTheModelSays:100000
 CollisionVerdictsAgreeAwayFromTouching:100000"
 echo "$plan" | xargs -P 2 -I{} bash -c '
   name=${1%%:*}; cases=${1##*:}

@@ -45,15 +45,24 @@ set(REGRASP_PROPERTY_PARAMS "seed=20261214 max_success=500" CACHE STRING "RC_PAR
 gtest_discover_tests(regrasp_property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${REGRASP_PROPERTY_PARAMS}"
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/graph_command_test.cpp cli/study_command_test.cpp
-  cli/golden_output_test.cpp cli/docs_examples_test.cpp)
+add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/graph_command_test.cpp cli/study_command_test.cpp)
 target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support regrasp_options)
 target_compile_definitions(regrasp_cli_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"
-                                                     REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                                     REGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-                                                     REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                                     REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(regrasp_cli_tests regrasp)
 gtest_discover_tests(regrasp_cli_tests PROPERTIES LABELS cli)
+
+# The program's outputs against the golden files, and the commands of the README and docs/ as
+# shown. Release builds only: the sanitizer build runs the same commands in the cli tests, and
+# these compare bytes, which a slower instrumented program prints alike.
+add_executable(regrasp_output_tests cli/golden_output_test.cpp cli/docs_examples_test.cpp)
+target_link_libraries(regrasp_output_tests PRIVATE GTest::gtest_main regrasp_options)
+target_compile_definitions(regrasp_output_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"
+                                                        REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                        REGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                        REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(regrasp_output_tests regrasp)
+gtest_discover_tests(regrasp_output_tests PROPERTIES LABELS output)
 
 # The library as another project uses it: install to a scratch prefix, build examples/consumer.
 add_test(NAME consumer_builds_against_installed_package

@@ -37,16 +37,21 @@ std::vector<DocCommand> doc_commands(const fs::path& page) {
   std::ifstream in(page);
   std::vector<DocCommand> commands;
   std::string fence;  // "sh", "console", or another language while inside a block
+  std::size_t indent = 0;  // of the fence: a block in a list item is indented with it
   bool inside = false, continued = false;
   int number = 0;
   for (std::string line; std::getline(in, line);) {
     ++number;
-    if (line.rfind("```", 0) == 0) {
+    const std::size_t first = line.find_first_not_of(' ');
+    if (first != std::string::npos && line.compare(first, 3, "```") == 0) {
       inside = !inside;
-      fence = inside ? line.substr(3) : "";
+      fence = inside ? line.substr(first + 3) : "";
+      indent = first;
       continued = false;
       continue;
     }
+    if (inside) line.erase(0, std::min(indent, line.find_first_not_of(' ') == std::string::npos ? line.size()
+                                                                                                 : line.find_first_not_of(' ')));
     if (!inside || (fence != "sh" && fence != "console")) continue;
     if (continued) {
       commands.back().command += '\n' + line;

@@ -286,7 +286,7 @@ RC_GTEST_PROP(BackendProperties, GraspGraphsEqualAnIndependentRecount, ()) {
 
 // 4. (continued) The sampled backend checks exactly MODEL §7's samples: a sampled witness is a
 // state k/N with N computed here by the rule, and it fails by the double state check.
-RC_GTEST_PROP(BackendProperties, SampledWitnessesAreTheSamplesOfMODEL7, ()) {
+RC_GTEST_PROP(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule, ()) {
   const RegraspCase r = regrasp_case(Method::parallel);
   const double o = *rc::gen::element(0.5, 0.8, 0.9, 0.95, 0.97, 0.99);
   const RegraspAnswer s = sampled::SampledChecker(o).check_parallel(r.problem, r.motion);
@@ -552,7 +552,7 @@ RC_GTEST_PROP(BackendProperties, BothDescriptionsOfAJunctionGiveOneVerdict, ()) 
 
 // 8. Travel follows MODEL §6: under `shortest` the signed change δ ≡ b − a (mod 1) lies in
 // (−1/2, 1/2] (the shorter way round, ties counter-clockwise); under `direct` δ = b − a.
-RC_GTEST_PROP(BackendProperties, TravelGoesTheWayMODELSays, ()) {
+RC_GTEST_PROP(BackendProperties, TravelGoesTheWayTheModelSays, ()) {
   const Grasp a = *test::grasps(), b = *test::grasps();
   const int i = test::uniform(0, 4), j = test::uniform(0, 4);
   const Rational shortest = signed_travel(a[i].exact, b[j].exact, Interpolation::shortest);
