@@ -1,4 +1,4 @@
-# regrasp::exact — certified decisions (MODEL §8): Arb ball arithmetic at rising precision.
+# regrasp::exact — certified decisions (docs/model.md §8): Arb ball arithmetic at rising precision.
 find_package(CGAL 5.5 REQUIRED)
 add_library(regrasp_exact src/ball.cpp src/certified_boundary.cpp src/certified_collision.cpp src/contact_regrasp.cpp src/exact_checker.cpp src/interval_filter.cpp)
 add_library(regrasp::exact ALIAS regrasp_exact)

@@ -1,4 +1,4 @@
-# regrasp::core — the model both backends share (MODEL §1–§7, §9). No CGAL type in its API.
+# regrasp::core — the model both backends share (docs/model.md §1–§7, §9). No CGAL type in its API.
 embed_files(POLYGON_ENTRIES POLYGON_COUNT ${PROJECT_SOURCE_DIR}/examples/data/polygons "" .json P1 P2 P3 P4)
 embed_files(ENVIRONMENT_ENTRIES ENVIRONMENT_COUNT ${PROJECT_SOURCE_DIR}/examples/data/environments "" .json
             open cluttered narrow_passage)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Do the property tests bite? (issue 4) Applies each mutation below to a fresh copy of the
+# Do the property tests bite? Applies each mutation below to a fresh copy of the
 # committed tree, builds the property tests there, runs them with a fixed seed, and reports
 # which properties caught the mutation. A mutation no property catches is a failure of this
 # script (exit 1). Usage: scripts/mutation-check.sh [CASES] [SEED]   (about 3 minutes each)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The long run of the property tests (issue 4): at least 10^6 cases across the properties, two
+# The long run of the property tests: at least 10^6 cases across the properties, two
 # at a time, each with its own budget. Usage: scripts/property-long-run.sh [BUILD_DIR] [SEED]
 # Prints one line per property: cases, seconds, result, and the tags RapidCheck counted.
 set -euo pipefail

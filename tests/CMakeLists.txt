@@ -36,7 +36,7 @@ target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJEC
                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)
 
-# Property-based cross-checks of the two backends (issue 4). CI's budget and seed are fixed
+# Property-based cross-checks of the two backends. CI's budget and seed are fixed
 # here; RC_PARAMS in the environment of a direct run of the binary overrides them, e.g.
 #   RC_PARAMS="max_success=100000 seed=7" build/release/tests/regrasp_property_tests
 add_executable(regrasp_property_tests property/backend_properties_test.cpp)

@@ -1,4 +1,4 @@
-// The offset boundary in ball arithmetic (MODEL §2): every quantity encloses its true value.
+// The offset boundary in ball arithmetic (docs/model.md §2): every quantity encloses its true value.
 #pragma once
 
 #include <vector>

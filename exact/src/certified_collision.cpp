@@ -1,4 +1,4 @@
-// The roadmap's collision question, certified (MODEL §10; README "Collision").
+// The roadmap's collision question, certified (docs/model.md §10, docs/roadmaps.md).
 //
 // First the question is asked in double intervals (CGAL::Interval_nt, rounding upward), which
 // settles nearly every placement at a fraction of the cost; what it leaves open goes to Arb.

@@ -66,7 +66,7 @@ struct Failure {
 };
 
 // The cofactors of an exact contact grasp, in rationals (wrenches with unnormalised normals,
-// MODEL §3: positive scaling keeps every sign).
+// docs/model.md §3: positive scaling keeps every sign).
 std::array<Rational, 4> exact_cofactors(const Problem& p, const ContactGrasp& g) {
   std::array<WrenchT<Rational>, 4> w;
   for (int i = 0; i < 4; ++i) {

@@ -29,7 +29,7 @@ struct BallWrench {
 };
 
 BallWrench wrench_of(const FingerEnclosure& f, slong p) {
-  // w = (n_x, n_y, c_x n_y − c_y n_x), MODEL §3.
+  // w = (n_x, n_y, c_x n_y − c_y n_x), docs/model.md §3.
   return {f.normal.x, f.normal.y, sub(mul(f.contact.x, f.normal.y, p), mul(f.contact.y, f.normal.x, p), p)};
 }
 
@@ -71,7 +71,7 @@ std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, cons
   return out;
 }
 
-// The conditions of MODEL §3–§4 enclosed over a t-range: 4 cofactors, 6 finger distances
+// The conditions of docs/model.md §3–§4 enclosed over a t-range: 4 cofactors, 6 finger distances
 // |c_i − c_j|² − 4r² (positive when the pair is apart).
 struct Enclosures {
   std::array<Ball, 4> cofactor;
@@ -261,7 +261,7 @@ PointJudgement judge(const Signs& s) {
   bool open = false;
   for (int k = 0; k < 4; ++k) {
     if (s[k] == Sign::zero) {
-      // A certified zero cofactor: not form closure (MODEL §3).
+      // A certified zero cofactor: not form closure (docs/model.md §3).
       j.failed = true;
       j.failing = k;
       return j;
@@ -431,9 +431,9 @@ int certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 4
   return 2;
 }
 
-// MODEL §8's contract for a degenerate answer at the configuration `s`: a configuration where
+// docs/model.md §8's contract for a degenerate answer at the configuration `s`: a configuration where
 // `condition` is exactly zero lies within 2^-40 in some finger's parameter. Proved by the
-// intermediate value theorem: the condition is continuous in each parameter (MODEL §2: the
+// intermediate value theorem: the condition is continuous in each parameter (docs/model.md §2: the
 // wrench with unit normals and the centres are continuous along the boundary), so certified
 // opposite signs at s_i − 2^-40 and s_i + 2^-40 enclose a zero.
 void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
@@ -549,7 +549,7 @@ GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGr
   for (int i = 0; i < 4; ++i) contacts[i] = canonical_contact(problem.polygon, given[i]);
   bool all_exact = true;
   for (const Contact& c : contacts) all_exact &= c.exact();
-  // With every contact exact, wrenches with unnormalised normals are rational (MODEL §3), so the
+  // With every contact exact, wrenches with unnormalised normals are rational (docs/model.md §3), so the
   // cofactors are exact rationals; so is the distance of two fingers on one edge,
   // (λ_i − λ_j)²|e|² − 4r². The remaining distances involve square roots: enclosed below.
   std::array<std::optional<Rational>, 4> exact_cofactor;
@@ -666,7 +666,7 @@ RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& sta
     if (sign == 0) sign = j.sign;
   }
 
-  // Pieces (MODEL §8): the stage is cut where a moving finger passes a junction. A piece is
+  // Pieces (docs/model.md §8): the stage is cut where a moving finger passes a junction. A piece is
   // decided from its two ends where a lemma covers it (affine cofactors on segments, one arc
   // sinusoid), else by derivative bounds; the short spans around the junctions by enclosures
   // over the whole span. What stays open is subdivided, with balls where doubles do not suffice.

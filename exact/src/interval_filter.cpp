@@ -197,7 +197,7 @@ bool IntervalBoundary::enclose_parameters(double lo, double hi, Finger& out) con
 
 namespace {
 
-// The ten conditions from four fingers' enclosures (MODEL §3–§4); upward rounding required.
+// The ten conditions from four fingers' enclosures (docs/model.md §3–§4); upward rounding required.
 void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, unsigned wanted,
                 FilteredSigns& out) {
   struct W {

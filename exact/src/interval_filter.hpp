@@ -67,13 +67,13 @@ class IntervalBoundary {
   /// Where the stage's moving fingers pass from one feature to the next (the origin included):
   /// disjoint, sorted t-ranges ⊂ [0, 1], each holding one or more crossings, with every t outside
   /// them certainly away from every crossing. Between two brackets every finger stays on one
-  /// feature (a piece, MODEL §8).
+  /// feature (a piece, docs/model.md §8).
   std::vector<std::array<double, 2>> junction_brackets(const Stage& stage) const;
 
   /// Which rule settled a piece: a lemma (proofs/affine_cofactors.md, proofs/arc_sinusoid.md)
   /// or the derivative bound (proofs/certified_subdivision.md).
   enum class PieceRule { none, affine, sinusoid, derivative };
-  /// The signs over the piece [t0, t1] from its two ends alone, where MODEL §8's structure
+  /// The signs over the piece [t0, t1] from its two ends alone, where docs/model.md §8's structure
   /// allows: when every moving finger is on a segment, each cofactor is affine in t (the ends'
   /// signs decide) and each distance quadratic (decided by its ends and its vertex); when one
   /// finger moves, on an arc, each cofactor is A cos φ + B sin φ over an angle range shorter than

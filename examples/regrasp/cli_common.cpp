@@ -79,7 +79,7 @@ std::string radius_label(const po::variables_map& vm) {
 void add_backend_options(po::options_description& options) {
   options.add_options()
     ("backend", po::value<std::string>()->default_value("exact"), "decision backend: exact (certified, the default) or sampled (the thesis's, at --overlap)")
-    ("overlap", po::value<double>()->default_value(0.95, "0.95"), "sampled backend: sample overlap o in [0,1) (MODEL section 7)");
+    ("overlap", po::value<double>()->default_value(0.95, "0.95"), "sampled backend: sample overlap o in [0,1) (docs/model.md section 7)");
 }
 
 std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm) {

@@ -19,8 +19,8 @@
 
 namespace regrasp::cli {
 
-/// Exit statuses (ARCHITECTURE conventions): every line/case answered; some case failed
-/// validation; usage error or unreadable input.
+/// Exit statuses (docs/model.md §13): every line/case answered; some case failed validation;
+/// usage error or unreadable input.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInvalidInput = 1;
 inline constexpr int kExitUsage = 2;
@@ -56,8 +56,8 @@ std::string radius_label(const po::variables_map& vm);
 
 /// Adds --backend and --overlap.
 void add_backend_options(po::options_description& options);
-/// The checker the options name. The exact backend is not built yet: asking for it is a
-/// usage error that says so.
+/// The checker the options name: exact (the default) or sampled at --overlap; UsageError for
+/// another name or an overlap outside [0, 1).
 std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm);
 
 /// Parses argv after the subcommand; prints help and returns nullopt for --help.

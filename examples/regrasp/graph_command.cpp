@@ -1,4 +1,4 @@
-// `regrasp graph`: build one grasp graph and report its statistics (MODEL §9, thesis §3.4).
+// `regrasp graph`: build one grasp graph and report its statistics (docs/model.md §9, thesis §3.4).
 #include <cstdio>
 #include <iostream>
 #include <sstream>

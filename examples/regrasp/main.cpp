@@ -1,4 +1,4 @@
-// The `regrasp` program: subcommands over the library (README "The program").
+// The `regrasp` program: subcommands over the library (docs/cli.md).
 #include <iostream>
 #include <string>
 
@@ -14,10 +14,10 @@ constexpr const char* kUsage =
     "  check      the oracle: JSON-lines queries in, one verdict per line out\n"
     "  graph      build one grasp graph and print its statistics\n"
     "  draw       an SVG of a polygon, its offset boundary, a grasp and a regrasp\n"
-    "  reproduce  the thesis's Tables 3.1-3.3 beside this project's numbers, both backends\n"
+    "  reproduce  the thesis's Tables 3.1-3.3 and 4.1-4.5 beside this project's numbers, both backends\n"
     "  study      sampling: what the thesis's sampling misses, against the exact oracle;\n"
     "             merge: combine the shards of a study\n"
-    "  roadmap    roadmaps among obstacles with the eight connection methods (chapter 4, in progress)\n"
+    "  roadmap    roadmaps among obstacles with the eight connection methods (thesis chapter 4)\n"
     "  plan       a path from a start to a goal (placement and grasp) over a roadmap, JSON and SVG\n\n"
     "exit status: 0 ok, 1 some input failed validation, 2 usage error or unreadable input\n";
 

@@ -28,9 +28,9 @@ int plan_command(int argc, char** argv) {
   add_roadmap_options(options, "narrow_passage", 200);
   options.add_options()
     ("method", po::value<std::string>()->default_value("Sp"), "connection method: S, E, M or C, then p or s (e.g. Mp)")
-    ("start", po::value<std::string>(), "start placement x,y,theta")
+    ("start", po::value<std::string>(), "start placement x,y,theta (theta in radians)")
     ("start-grasp", po::value<std::string>(), "start grasp: four finger parameters")
-    ("goal", po::value<std::string>(), "goal placement x,y,theta")
+    ("goal", po::value<std::string>(), "goal placement x,y,theta (theta in radians)")
     ("goal-grasp", po::value<std::string>(), "goal grasp: four finger parameters")
     ("svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file")
     ("animate", po::value<std::string>(), "also write the path as an animated SVG (the body moving and regrasping) into this file");

@@ -1,5 +1,5 @@
 // `regrasp roadmap`: build roadmaps with the connection methods of the thesis's chapter 4 on the
-// same nodes and print the quantities of its Tables 4.1–4.5 (MODEL §10).
+// same nodes and print the quantities of its Tables 4.1–4.5 (docs/model.md §10).
 #include <cstdio>
 #include <iostream>
 

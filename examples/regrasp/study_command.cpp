@@ -1,5 +1,5 @@
 // `regrasp study sampling` and `regrasp study merge`: the paired study of what the thesis's
-// sampling misses, against the exact oracle (README "Sampling study").
+// sampling misses, against the exact oracle (docs/sampling-study.md).
 #include <chrono>
 #include <filesystem>
 #include <fstream>

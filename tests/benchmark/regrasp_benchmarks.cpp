@@ -1,4 +1,4 @@
-// Speed of the decisions (README "Speed"): Google Benchmark, every backend in this one binary,
+// Speed of the decisions (docs/speed.md): Google Benchmark, every backend in this one binary,
 // on the same seeded random inputs. Run: build/release/tests/benchmark/regrasp_benchmarks
 #include <benchmark/benchmark.h>
 
@@ -196,7 +196,7 @@ void roadmaps_all_methods(benchmark::State& state, int nodes, int regrasps, Gras
   state.counters["edges_all_methods"] = static_cast<double>(edges);
 }
 
-// The roadmap of issue 6's aim: 100 nodes, the thesis's rule.
+// The roadmap the exact backend aimed to build within a minute: 100 nodes, the thesis's rule.
 void BM_Roadmap100AllMethods(benchmark::State& state) { roadmaps_all_methods(state, 100, 1, GraspChoice::random); }
 BENCHMARK(BM_Roadmap100AllMethods)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 

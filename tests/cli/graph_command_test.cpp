@@ -233,7 +233,7 @@ TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
   std::filesystem::remove_all(dir);
 }
 
-// The README's narrow-passage query: the start and goal grasp is too wide for the gap in every
+// The narrow-passage query of docs/roadmaps.md: the start and goal grasp is too wide for the gap in every
 // orientation (tests/unit/narrow_passage_test.cpp), so the path must regrasp before the wall,
 // cross it with another grasp and regrasp back.
 TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {

@@ -1,4 +1,4 @@
-// End-to-end tests of `regrasp study sampling` and `regrasp study merge` (issue 5).
+// End-to-end tests of `regrasp study sampling` and `regrasp study merge`.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -112,7 +112,7 @@ TEST(StudyCommand, CountsAreConsistentAndNothingValidIsRejected) {
     // Every sampled acceptance is a true one, a false accept, or one of a degenerate pair.
     EXPECT_GE(n("sampled_valid") - (n("exact_valid") - n("false_rejects") + n("false_accepts")), 0);
     EXPECT_LE(n("sampled_valid") - (n("exact_valid") - n("false_rejects") + n("false_accepts")), n("degenerate"));
-    // MODEL §8 with proofs/exact_valid_implies_sampled_valid.md: every sample of a truly valid
+    // docs/model.md §8 with proofs/exact_valid_implies_sampled_valid.md: every sample of a truly valid
     // motion is a valid state, so the sampled backend rejects nothing the exact one accepts.
     EXPECT_EQ(n("false_rejects"), 0) << r.at("polygon") << ' ' << r.at("method") << ' ' << r.at("overlap");
     EXPECT_EQ(n("order_false_rejects"), 0);

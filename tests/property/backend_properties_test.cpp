@@ -1,5 +1,5 @@
-// Property-based cross-checks of the exact and sampled backends on random convex polygons
-// (issue 4). Each property is an RC_GTEST_PROP under the CTest label `property`; CI runs them
+// Property-based cross-checks of the exact and sampled backends on random convex polygons.
+// Each property is an RC_GTEST_PROP under the CTest label `property`; CI runs them
 // with a fixed seed (RC_PARAMS in tests/CMakeLists.txt), RC_PARAMS raises the budget.
 //
 // The *degeneracy band*: a state some condition of which is within 10^-9 of zero relative to
@@ -169,7 +169,7 @@ RC_GTEST_PROP(BackendProperties, ExactCertificatesHoldInTheIndependentChecker, (
   RC_ASSERT(test::certificate_holds(r.problem, parallel_stage(r.motion), e.certificate->stages.at(0), &why, 128, 24));
 }
 
-// Degenerate-targeting: fingers sent past each other (MODEL §4: a swap passes through equal
+// Degenerate-targeting: fingers sent past each other (docs/model.md §4: a swap passes through equal
 // parameters, where the centres coincide). Two neighbouring fingers of a valid grasp exchange
 // places (mapping given, the shorter way: they move towards each other and cross): both ends
 // are the same valid configuration, yet every such regrasp is invalid, with a witness that
@@ -212,7 +212,7 @@ RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ())
   RC_CLASSIFY(w > 0, "failing interval certified");
   if (!(w > 0)) return;
   for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
-    // N of MODEL §7, computed here rather than asked of the sampled backend.
+    // N of docs/model.md §7, computed here rather than asked of the sampled backend.
     const double d = stage.travel_length(r.problem.boundary);
     const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
     if (Rational(1) / n >= w) continue;
@@ -284,7 +284,7 @@ RC_GTEST_PROP(BackendProperties, GraspGraphsEqualAnIndependentRecount, ()) {
   RC_CLASSIFY(edges_u > 0, "some edge");
 }
 
-// 4. (continued) The sampled backend checks exactly MODEL §7's samples: a sampled witness is a
+// 4. (continued) The sampled backend checks exactly docs/model.md §7's samples: a sampled witness is a
 // state k/N with N computed here by the rule, and it fails by the double state check.
 RC_GTEST_PROP(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule, ()) {
   const RegraspCase r = regrasp_case(Method::parallel);
@@ -550,7 +550,7 @@ RC_GTEST_PROP(BackendProperties, BothDescriptionsOfAJunctionGiveOneVerdict, ()) 
   RC_ASSERT(a.form_closure_decided == b.form_closure_decided && a.form_closure == b.form_closure);
 }
 
-// 8. Travel follows MODEL §6: under `shortest` the signed change δ ≡ b − a (mod 1) lies in
+// 8. Travel follows docs/model.md §6: under `shortest` the signed change δ ≡ b − a (mod 1) lies in
 // (−1/2, 1/2] (the shorter way round, ties counter-clockwise); under `direct` δ = b − a.
 RC_GTEST_PROP(BackendProperties, TravelGoesTheWayTheModelSays, ()) {
   const Grasp a = *test::grasps(), b = *test::grasps();
@@ -577,7 +577,7 @@ RC_GTEST_PROP(BackendProperties, JsonRoundTripsExactly, ()) {
   RC_ASSERT(rational_from_json(rational_to_json(q), "q") == q);
 }
 
-// 19. The roadmap's collision question (MODEL §10, proofs/body_collision.md): the certified
+// 19. The roadmap's collision question (docs/model.md §10, proofs/body_collision.md): the certified
 // answer agrees with the double one except where the body touches an obstacle or the boundary
 // to within rounding (then a shift of the placement by 10⁻⁹ of the polygon's size changes the
 // double answer), and it is never degenerate on random data.

@@ -1,4 +1,4 @@
-// RapidCheck generators and printers for the property tests (issue 4): problems (convex
+// RapidCheck generators and printers for the property tests: problems (convex
 // polygons of several kinds with a finger radius), grasps, valid grasps and regrasp pairs.
 #pragma once
 
@@ -41,7 +41,7 @@ rc::Gen<ProblemCase> problems();
 /// Problems of one kind only (the kinds above).
 rc::Gen<ProblemCase> problems(const std::string& kind);
 
-/// Four parameters drawn uniformly and sorted (MODEL §5), each an exact double.
+/// Four parameters drawn uniformly and sorted (docs/model.md §5), each an exact double.
 rc::Gen<Grasp> grasps();
 
 /// A grasp the given checker accepts, by rejection from grasps() (at most `tries` draws; the

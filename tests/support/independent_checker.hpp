@@ -1,4 +1,4 @@
-// An independent re-checker of the exact backend's certificates and witnesses (issue 3):
+// An independent re-checker of the exact backend's certificates and witnesses:
 // MPFI interval arithmetic instead of Arb, its own boundary construction (exterior angles by
 // acos, not atan2), its own determinant expansion, and its own subdivision.
 #pragma once

@@ -1,4 +1,4 @@
-// MODEL §1: the polygon is validated exactly, and every bad input gets a message naming it.
+// docs/model.md §1: the polygon is validated exactly, and every bad input gets a message naming it.
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"

@@ -1,4 +1,4 @@
-// MODEL §10: environments (validated), placements, and the body's collision question in double.
+// docs/model.md §10: environments (validated), placements, and the body's collision question in double.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// MODEL §8: the exact backend. Named hard cases first, then random cases against the sampled
+// docs/model.md §8: the exact backend. Named hard cases first, then random cases against the sampled
 // backend and the independent MPFI re-checker (tests/support/independent_checker.cpp).
 #include <gtest/gtest.h>
 
@@ -105,7 +105,7 @@ TEST_F(ExactRectangle, TwoFingersOnOneArcAlwaysOverlap) {
   EXPECT_EQ(g.overlapping_pair, 0);  // fingers 0 and 1
   // A regrasp that brings fingers 0 and 1 onto the arc around (4, 0) from both sides. Its end
   // overlaps (and, two pushes at one vertex, is not in form closure either: either reason is a
-  // correct witness, MODEL §6); every answer re-checks.
+  // correct witness, docs/model.md §6); every answer re-checks.
   const Grasp start = test::grasp(2 / L, (arc + q + 1) / L, y_top / L, y_left / L);
   const Grasp end = test::grasp((arc + q / 4) / L, (arc + 3 * q / 4) / L, y_top / L, y_left / L);
   EXPECT_EQ(checker.check_grasp(p, end).overlapping_pair, 0);
@@ -123,7 +123,7 @@ TEST_F(ExactRectangle, TwoFingersOnOneArcAlwaysOverlap) {
 TEST_F(ExactRectangle, ADegenerateAnswerProvesAZeroNearby) {
   // Fingers 0 (bottom, x = a) and 2 (top, x = b) push along almost one line: with s_0 = 1/12 and
   // s_2 given to 38 digits, a − b ≈ 10^-37, so the cofactors containing both (μ_1, μ_3) are
-  // far below what 64 bits resolve: `degenerate`. MODEL §8's contract is then proved: moving
+  // far below what 64 bits resolve: `degenerate`. docs/model.md §8's contract is then proved: moving
   // one finger by 2^-40 changes the sign of the open cofactor, so a configuration where it is
   // exactly zero lies within 2^-40.
   const Grasp g{test::param("1/12"), test::param("9/20"), test::param("0.73341509127047555787403079466815393860"),
@@ -274,7 +274,7 @@ class ExactContactMotions : public ExactContacts {
 TEST_F(ExactContactMotions, CentresExactlyTwoRadiiApartAtOneInstant) {
   // Finger 0 slides right on the bottom edge (x 3.97 → 3.99), finger 1 up the right edge
   // (y 0.0525 → 0.0675). At t = 1/2 the centres are (3.98, −0.1) and (4.1, 0.06): 0.12² + 0.16²
-  // = 0.04 = (2r)², exactly 2r apart (not feasible, MODEL §4), and farther at every other t
+  // = 0.04 = (2r)², exactly 2r apart (not feasible, docs/model.md §4), and farther at every other t
   // (the nearest point of a quadratic, proofs/affine_cofactors.md).
   const ContactGrasp from{edge(0, "397/400"), edge(1, "21/800"), edge(2, "3/4"), edge(3, "1/2")};
   const ContactGrasp to{edge(0, "399/400"), edge(1, "27/800"), edge(2, "3/4"), edge(3, "1/2")};

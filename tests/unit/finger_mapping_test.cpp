@@ -1,4 +1,4 @@
-// MODEL §6: the thesis's finger mapping with its exact keys and tie rules (hand-computed).
+// docs/model.md §6: the thesis's finger mapping with its exact keys and tie rules (hand-computed).
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
@@ -67,7 +67,7 @@ TEST(FingerMapping, CyclicOrderIsReadAroundTheCircle) {
   EXPECT_FALSE(keeps_cyclic_order(a, a, {3, 2, 1, 0}));  // reversed
 }
 
-// The rule of MODEL §6 written out plainly in exact arithmetic: the reference the filtered
+// The rule of docs/model.md §6 written out plainly in exact arithmetic: the reference the filtered
 // implementation must agree with.
 Permutation brute_force_mapping(const Grasp& a, const Grasp& b, Interpolation interpolation, Method method) {
   Permutation best{};

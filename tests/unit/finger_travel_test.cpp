@@ -1,4 +1,4 @@
-// MODEL §6: finger travel under both interpolations, decided exactly.
+// docs/model.md §6: finger travel under both interpolations, decided exactly.
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"

@@ -1,4 +1,4 @@
-// MODEL §3–§4: wrenches, the cofactor test, and feasibility, hand-computed on the rectangle
+// docs/model.md §3–§4: wrenches, the cofactor test, and feasibility, hand-computed on the rectangle
 // [0,4]×[0,2] (see proofs/cofactor_test.md for why the cofactor signs decide positive span).
 #include <gtest/gtest.h>
 

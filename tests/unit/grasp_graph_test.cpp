@@ -1,4 +1,4 @@
-// MODEL §9: grasp graphs over a checker, independent of the thread count, recounted.
+// docs/model.md §9: grasp graphs over a checker, independent of the thread count, recounted.
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"

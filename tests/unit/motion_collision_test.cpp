@@ -1,4 +1,4 @@
-// MODEL §10: motions checked for collision by samples (the sd rule), for both backends.
+// docs/model.md §10: motions checked for collision by samples (the sd rule), for both backends.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The built-in narrow passage does what its description says (issue 6): P1 at r = d/25 gets
+// The built-in narrow passage does what its description says: P1 at r = d/25 gets
 // through the 12.5 gap only with some grasps. A body crossing the wall's line x = 49-51 inside
 // the gap must fit between y = 13.75 and 26.25 at every instant, so its height (extent in y)
 // at the orientation it crosses with must be below 12.5; a grasp whose least height over all
@@ -86,7 +86,7 @@ TEST(NarrowPassage, IsAThinWallWithAGapTwelveAndAHalfWide) {
   }
 }
 
-// The grasp the README's `regrasp plan` example starts and ends with: at least 13.1 high in
+// The grasp docs/roadmaps.md's `regrasp plan` example starts and ends with: at least 13.1 high in
 // every orientation, so it cannot pass, for either backend.
 TEST(NarrowPassage, TheReadmeGraspCannotPassInAnyOrientation) {
   const Problem problem = p1();

@@ -1,4 +1,4 @@
-// MODEL §2: the offset boundary, its origin and parametrisation, contacts and inward normals.
+// docs/model.md §2: the offset boundary, its origin and parametrisation, contacts and inward normals.
 // Hand-computed on the rectangle [0,4]×[0,2] with r = 1/2: features S0 (bottom, 4), A1 (π/4),
 // S1 (right, 2), A2, S2 (top, 4), A3, S3 (left, 2), A0; L = 12 + π.
 #include <gtest/gtest.h>

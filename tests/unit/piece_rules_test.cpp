@@ -1,4 +1,4 @@
-// The structure of MODEL §8 that the exact backend's piece rules rest on, checked by direct
+// The structure of docs/model.md §8 that the exact backend's piece rules rest on, checked by direct
 // high-precision evaluation (the independent MPFI checker), and the rules' certified signs
 // checked on dense samples: proofs/affine_cofactors.md, proofs/arc_sinusoid.md,
 // proofs/certified_subdivision.md ("Derivative bounds").

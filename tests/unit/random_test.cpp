@@ -1,4 +1,4 @@
-// MODEL §5: the portable generator and random grasps.
+// docs/model.md §5: the portable generator and random grasps.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Exact numbers of MODEL §1: JSON doubles mean their exact binary value; strings are exact.
+// Exact numbers of docs/model.md §1: JSON doubles mean their exact binary value; strings are exact.
 #include <gtest/gtest.h>
 
 #include "regrasp/model/input_error.hpp"

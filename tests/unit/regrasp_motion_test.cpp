@@ -1,4 +1,4 @@
-// MODEL §6: motions as stages (sequential stages share 32 distinct stages) and pieces.
+// docs/model.md §6: motions as stages (sequential stages share 32 distinct stages) and pieces.
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"

@@ -1,4 +1,4 @@
-// MODEL §10: connecting roadmap nodes by the four methods, and building roadmaps.
+// docs/model.md §10: connecting roadmap nodes by the four methods, and building roadmaps.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// MODEL §7: the sampled decision. Named cases first (a loss of form closure inside the motion,
+// docs/model.md §7: the sampled decision. Named cases first (a loss of form closure inside the motion,
 // fingers passing each other), then the sample-count rule and the all-orders memo.
 #include <gtest/gtest.h>
 

@@ -191,7 +191,7 @@ std::string comparison(const Reproduction& x) {
     for (std::size_t p = 0; p < np; ++p) out << ' ' << spec.polygons[p].name << ' ' << fixed(att[p]);
     out << "; thesis 23-31).\n";
   }
-  out << "\nWhy the numbers differ from the thesis's is discussed in the README (\"Reproducing the thesis\").\n";
+  out << "\nWhy the numbers differ from the thesis's is discussed in docs/reproductions.md.\n";
   return out.str();
 }
 

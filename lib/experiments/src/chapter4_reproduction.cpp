@@ -291,8 +291,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
       return holds(better);
     }() << " (no variant loses edges).\n";
   }
-  out << "\nWhy the numbers differ from the thesis's is discussed in the README (\"Reproducing the thesis (chapter "
-         "4)\").\n";
+  out << "\nWhy the numbers differ from the thesis's is discussed in docs/reproductions.md.\n";
   return out.str();
 }
 

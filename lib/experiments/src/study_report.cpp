@@ -383,7 +383,7 @@ struct Writer {
         << ", " << b.false_accepts << " at o = " << overlap_text(spec.overlaps[no - 1]) << ".\n";
     }
     f << "- **False rejects** (sampled invalid, exact valid): " << all.false_rejects
-      << (all.false_rejects == 0 ? " — none, as MODEL §8's contract and the sampling proof say" : " — see below")
+      << (all.false_rejects == 0 ? " — none, as docs/model.md §8's contract and the sampling proof say" : " — see below")
       << "; (pair, order) false rejects: " << all.order_false_rejects << ".\n";
     f << "- **Degenerate** exact answers: " << first.degenerate << " of " << first.pairs
       << " decisions (excluded from both counts); orders found degenerate while checking false accepts: "

@@ -17,7 +17,7 @@ std::string at(std::string_view what, std::size_t i) { return std::string(what) 
 Rational rational_from_json(const nlohmann::json& value, std::string_view what) {
   if (value.is_string()) return parse_rational(value.get<std::string>(), what);
   if (value.is_number()) {
-    // MODEL §1: a JSON number means the exact value of the binary double it parses to.
+    // docs/model.md §1: a JSON number means the exact value of the binary double it parses to.
     const double d = value.get<double>();
     if (!std::isfinite(d)) throw InputError(std::string(what) + ": number is not finite");
     return exact_rational(d);

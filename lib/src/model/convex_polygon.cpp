@@ -58,7 +58,7 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
   }
   if (right == static_cast<int>(n))
     throw InputError("polygon: the vertices are listed clockwise; list them counter-clockwise (reverse the order)");
-  // Strict convexity with one turn (MODEL §1): every vertex strictly left of every edge it is
+  // Strict convexity with one turn (docs/model.md §1): every vertex strictly left of every edge it is
   // not on. This also rejects a pentagram, whose consecutive turns are all left.
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t i1 = (i + 1) % n;

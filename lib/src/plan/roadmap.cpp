@@ -85,7 +85,7 @@ struct GraspHops {
   }
 };
 
-// One connection attempt (MODEL §10), with the thesis §5.2 extension to several regrasps.
+// One connection attempt (docs/model.md §10), with the thesis §5.2 extension to several regrasps.
 class Connector {
  public:
   Connector(const Checker& checker, const Problem& problem, const Environment& environment, const GraspGraph& graph,
@@ -160,7 +160,7 @@ class Connector {
   }
 
   // Stage answers at one placement: a sequential stage depends on the order only through the
-  // moving finger and the fingers moved before it, so the 24 orders share 32 stages (MODEL §6).
+  // moving finger and the fingers moved before it, so the 24 orders share 32 stages (docs/model.md §6).
   using StageAnswers = std::map<unsigned, Verdict>;
 
   // What check_regrasp_at answers for (motion, o) at `at`, from the stages' answers.

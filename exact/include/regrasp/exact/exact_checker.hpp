@@ -1,4 +1,4 @@
-// The certified backend (MODEL §8): decisions for the whole continuum of t, never wrong.
+// The certified backend (docs/model.md §8): decisions for the whole continuum of t, never wrong.
 #pragma once
 
 #include <cstdint>
@@ -23,12 +23,12 @@ struct ExactOptions {
 /// Certified decisions: double intervals first, Arb balls at rising precision where they do not
 /// suffice. A grasp is decided by enclosing its four cofactors and six finger distances until
 /// every sign is certain. A stage of a regrasp is cut at the junction crossings into pieces,
-/// each decided from its two ends by MODEL §8's structure (proofs/affine_cofactors.md,
+/// each decided from its two ends by docs/model.md §8's structure (proofs/affine_cofactors.md,
 /// proofs/arc_sinusoid.md) or by derivative bounds; what stays open is subdivided. A t-range is
 /// certified when every cofactor keeps the sign it has at t = 0 and every distance exceeds 2r on
 /// it; a t where two cofactors have certified opposite signs, or a distance is certified at most
 /// 2r, is a witness. Ranges narrower than 2^-max_depth that settle neither way make the answer
-/// `degenerate` (MODEL §8), with a proof of a truly degenerate configuration nearby where one
+/// `degenerate` (docs/model.md §8), with a proof of a truly degenerate configuration nearby where one
 /// can be found.
 class ExactChecker final : public StagewiseChecker {
  public:

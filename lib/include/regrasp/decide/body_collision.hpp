@@ -1,5 +1,5 @@
 // Whether the grasped body — the convex polygon and its four finger discs at a placement — meets
-// an obstacle or the workspace's boundary (MODEL §10: closed sets, touching counts), written once
+// an obstacle or the workspace's boundary (docs/model.md §10: closed sets, touching counts), written once
 // for any number type: doubles for the sampled backend, rigorous enclosures for the exact one.
 #pragma once
 

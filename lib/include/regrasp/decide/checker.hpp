@@ -1,4 +1,5 @@
-// The one interface both backends implement (ARCHITECTURE: "a checker answers three questions").
+// The one interface both backends implement: is a grasp valid, is a regrasp valid (parallel, or
+// sequential in one order or in any), and the roadmap's collision question (docs/library.md).
 #pragma once
 
 #include <array>
@@ -20,13 +21,13 @@ namespace regrasp {
 
 /// `degenerate` is only ever returned by a certified backend; the sampled one cannot say it.
 enum class Verdict { valid, invalid, degenerate };
-/// Why a state is not valid (MODEL §6 witnesses).
+/// Why a state is not valid (docs/model.md §6 witnesses).
 enum class FailureReason { form_closure, finger_overlap };
 
 std::string_view to_string(Verdict v);
 std::string_view to_string(FailureReason r);
 
-/// Where a certified backend could not settle a sign at its highest precision (MODEL §8).
+/// Where a certified backend could not settle a sign at its highest precision (docs/model.md §8).
 struct Degeneracy {
   int stage = 0;
   std::string t0, t1;     ///< the t-range (exact texts; equal for a single state)
@@ -34,7 +35,7 @@ struct Degeneracy {
   long precision = 0;     ///< bits
   std::string enclosure;  ///< the last enclosure of the condition
   std::optional<Order> order;
-  /// MODEL §8's contract, proved where it could be: moving finger `nearby_finger`'s parameter
+  /// docs/model.md §8's contract, proved where it could be: moving finger `nearby_finger`'s parameter
   /// by at most 2^-`nearby_bits` (the others fixed, at the stalled instant) reaches a
   /// configuration where the condition is exactly zero (a certified sign change, so a zero in
   /// between). −1 when no finger's shift changes the sign (a zero of even order, or no zero).
@@ -42,7 +43,7 @@ struct Degeneracy {
   int nearby_bits = 0;
 };
 
-/// The answer to "is the body at this placement collision-free?" (MODEL §10).
+/// The answer to "is the body at this placement collision-free?" (docs/model.md §10).
 struct CollisionAnswer {
   Verdict verdict = Verdict::valid;  ///< valid: free; invalid: collides; degenerate: undecided
   int obstacle = -1;                 ///< the obstacle met (index), or −1: the boundary
@@ -85,7 +86,7 @@ struct CertifiedStage {
   long precision = 0;  ///< the highest precision used, bits
 };
 
-/// What a certified backend proves for a valid regrasp (MODEL §8).
+/// What a certified backend proves for a valid regrasp (docs/model.md §8).
 struct Certificate {
   std::vector<CertifiedStage> stages;
   std::optional<Order> order;  ///< sequential: the order certified
@@ -133,7 +134,7 @@ class Checker {
                                               const std::optional<Order>& order) const;
   /// All 24 orders of a sequential regrasp between exact contacts (default as above).
   virtual SequentialAnswer check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const;
-  /// The roadmap's collision question (MODEL §10): is the body — the polygon and the four finger
+  /// The roadmap's collision question (docs/model.md §10): is the body — the polygon and the four finger
   /// discs at offset-boundary parameters `fingers` — at `placement` clear of every obstacle and
   /// strictly inside the workspace? By default it is answered in double precision
   /// (double_body_collision); the exact backend answers it with certified enclosures.
@@ -142,7 +143,7 @@ class Checker {
 };
 
 /// A checker that decides every regrasp stage by stage: a parallel regrasp is one stage, a
-/// sequential one four (MODEL §6), all 24 orders sharing their 32 distinct stages.
+/// sequential one four (docs/model.md §6), all 24 orders sharing their 32 distinct stages.
 class StagewiseChecker : public Checker {
  public:
   /// One stage; a witness or certificate names stage 0.

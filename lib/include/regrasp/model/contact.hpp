@@ -1,4 +1,4 @@
-// A finger's contact given exactly (issue 3): on an edge at a rational λ, or at a vertex with a
+// A finger's contact given exactly: on an edge at a rational λ, or at a vertex with a
 // rational direction in its normal cone; or by a finger parameter as everywhere else.
 #pragma once
 
@@ -34,7 +34,7 @@ struct Contact {
 using ContactGrasp = std::array<Contact, 4>;
 
 /// The unnormalised inward normal of an exact contact, a positive multiple of the unit one
-/// (MODEL §3: form closure does not change under positive scaling): (−e_y, e_x) on edge i,
+/// (docs/model.md §3: form closure does not change under positive scaling): (−e_y, e_x) on edge i,
 /// −d at a vertex.
 RationalPoint exact_inward_normal(const ConvexPolygon& p, const Contact& c);
 /// The contact point of an exact contact: v_i + λ e_i, or v_j.

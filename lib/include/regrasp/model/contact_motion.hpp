@@ -1,4 +1,4 @@
-// A regrasp between two grasps given by exact contacts (issue 3, MODEL §2 and §6).
+// A regrasp between two grasps given by exact contacts (docs/model.md §2 and §6).
 #pragma once
 
 #include <array>
@@ -14,7 +14,7 @@ namespace regrasp {
 /// finger either stands (equal contacts) or moves within one edge: both contacts on edge i, λ
 /// going from λ_a to λ_b at constant speed, λ(t) = λ_a + t(λ_b − λ_a). An edge is shorter than
 /// L/2 (the rest of the boundary is longer: triangle inequality), so this is the `shortest`
-/// interpolation of MODEL §6, and every state at a rational t is an exact contact grasp.
+/// interpolation of docs/model.md §6, and every state at a rational t is an exact contact grasp.
 struct ContactMotion {
   ContactGrasp from, to;
 
@@ -27,7 +27,7 @@ struct ContactMotion {
   Contact at(int finger, const Rational& t) const;
 };
 
-/// One stage of a contact motion (MODEL §6): which fingers move; the others stand at their
+/// One stage of a contact motion (docs/model.md §6): which fingers move; the others stand at their
 /// start (`from`) or, in a sequential stage, at their target once moved.
 struct ContactStage {
   const ContactMotion* motion = nullptr;

@@ -1,4 +1,4 @@
-// The validated, strictly convex, counter-clockwise polygon of MODEL §1.
+// The validated, strictly convex, counter-clockwise polygon of docs/model.md §1.
 #pragma once
 
 #include <cstddef>
@@ -20,7 +20,7 @@ struct RationalPoint {
 /// Keeps the exact vertices (for exact predicates) and their nearest doubles (for sampling).
 class ConvexPolygon {
  public:
-  /// Validates `vertices` against MODEL §1; throws InputError naming the vertex (0-based) or
+  /// Validates `vertices` against docs/model.md §1; throws InputError naming the vertex (0-based) or
   /// edge at fault: fewer than 3 vertices, a repeated vertex, collinear consecutive vertices,
   /// clockwise order, or a vertex on the wrong side of an edge (non-convex, self-intersecting).
   explicit ConvexPolygon(std::vector<RationalPoint> vertices);
@@ -45,7 +45,7 @@ class ConvexPolygon {
   const Rational& squared_diameter() const { return squared_diameter_; }
   /// The diameter d_P, the double nearest to it.
   double diameter() const { return diameter_; }
-  /// The mean of the vertices, exactly (the point placements turn about, MODEL §10).
+  /// The mean of the vertices, exactly (the point placements turn about, docs/model.md §10).
   const RationalPoint& vertex_mean() const { return vertex_mean_; }
 
  private:

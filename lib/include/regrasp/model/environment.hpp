@@ -1,4 +1,4 @@
-// The workspace of the roadmap (MODEL §10, thesis chapter 4): a bounding rectangle and polygonal
+// The workspace of the roadmap (docs/model.md §10, thesis chapter 4): a bounding rectangle and polygonal
 // obstacles, convex or not, validated with exact orientation tests.
 #pragma once
 

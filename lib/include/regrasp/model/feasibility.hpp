@@ -1,4 +1,4 @@
-// Feasibility: fingers must not overlap (MODEL §4, thesis §2.2.2).
+// Feasibility: fingers must not overlap (docs/model.md §4, thesis §2.2.2).
 #pragma once
 
 #include <array>

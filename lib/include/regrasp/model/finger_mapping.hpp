@@ -1,4 +1,4 @@
-// Which finger of the first grasp goes to which finger of the second (MODEL §6, thesis §3.3).
+// Which finger of the first grasp goes to which finger of the second (docs/model.md §6, thesis §3.3).
 #pragma once
 
 #include <string_view>
@@ -19,7 +19,7 @@ MappingRule parse_mapping_rule(std::string_view text, std::string_view what);
 Method parse_method(std::string_view text, std::string_view what);
 
 /// True iff sending finger i to b[π(i)] keeps the fingers' cyclic order around the boundary
-/// (a mapping that does not is always invalid: fingers cannot pass each other, MODEL §4).
+/// (a mapping that does not is always invalid: fingers cannot pass each other, docs/model.md §4).
 bool keeps_cyclic_order(const Grasp& from, const Grasp& to, const Permutation& pi);
 
 /// The thesis's mapping: parallel minimises the largest travel |δ|, then the sum; sequential

@@ -1,4 +1,4 @@
-// The finger radius of MODEL §1: absolute, or relative to the polygon's diameter.
+// The finger radius of docs/model.md §1: absolute, or relative to the polygon's diameter.
 #pragma once
 
 #include "regrasp/model/convex_polygon.hpp"

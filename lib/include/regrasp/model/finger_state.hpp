@@ -1,4 +1,4 @@
-// Where a finger is and how it pushes (MODEL §2): contact, inward normal, centre.
+// Where a finger is and how it pushes (docs/model.md §2): contact, inward normal, centre.
 #pragma once
 
 #include "regrasp/model/vec2.hpp"

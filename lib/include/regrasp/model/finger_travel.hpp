@@ -1,4 +1,4 @@
-// How one finger travels from a to b along the boundary (MODEL §6).
+// How one finger travels from a to b along the boundary (docs/model.md §6).
 #pragma once
 
 #include <string_view>

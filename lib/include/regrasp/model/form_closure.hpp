@@ -1,4 +1,4 @@
-// The cofactor form-closure test for four wrenches (MODEL §3; proofs/cofactor_test.md).
+// The cofactor form-closure test for four wrenches (docs/model.md §3; proofs/cofactor_test.md).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// Grasps: four finger parameters on the offset boundary (MODEL §2, §5).
+// Grasps: four finger parameters on the offset boundary (docs/model.md §2, §5).
 #pragma once
 
 #include <array>
@@ -13,7 +13,7 @@ struct FingerParameter {
   Rational exact;
   double value = 0;
 
-  /// Throws InputError naming `what` unless 0 ≤ s < 1 (MODEL §2: no silent wrapping).
+  /// Throws InputError naming `what` unless 0 ≤ s < 1 (docs/model.md §2: no silent wrapping).
   static FingerParameter make(Rational s, std::string_view what);
   static FingerParameter make(double s, std::string_view what);
 };

@@ -6,7 +6,7 @@
 
 namespace regrasp {
 
-/// Thrown for input that violates MODEL §1 (or a file format): the message names the field,
+/// Thrown for input that violates docs/model.md §1 (or a file format): the message names the field,
 /// vertex or parameter at fault, so that a user can fix it without reading the source.
 class InputError : public std::runtime_error {
  public:

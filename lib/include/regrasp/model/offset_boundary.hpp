@@ -1,4 +1,4 @@
-// The boundary of P ⊕ disc(r) and its arc-length parametrisation (MODEL §2, thesis §2.1).
+// The boundary of P ⊕ disc(r) and its arc-length parametrisation (docs/model.md §2, thesis §2.1).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// Placements of the grasped body in the workspace (MODEL §10): the polygon and its fingers turned
+// Placements of the grasped body in the workspace (docs/model.md §10): the polygon and its fingers turned
 // by θ about the mean of the polygon's vertices, that point then moved to (x, y).
 #pragma once
 
@@ -18,7 +18,7 @@ struct Placement {
 /// The mean of the polygon's vertices, exactly: the point placements turn about.
 const RationalPoint& vertex_mean(const ConvexPolygon& polygon);
 
-/// How placements are interpolated (MODEL §10): θ directly (the thesis), or the shorter way
+/// How placements are interpolated (docs/model.md §10): θ directly (the thesis), or the shorter way
 /// round (an option; the distance then uses the wrapped difference too).
 enum class Rotation { direct, shortest };
 

@@ -1,4 +1,4 @@
-// A portable seeded generator (MODEL §5): same seed, same numbers on every compiler.
+// A portable seeded generator (docs/model.md §5): same seed, same numbers on every compiler.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Random valid grasps with the thesis's rejection statistics (MODEL §5, thesis §3.7.1).
+// Random valid grasps with the thesis's rejection statistics (docs/model.md §5, thesis §3.7.1).
 #pragma once
 
 #include <cstdint>

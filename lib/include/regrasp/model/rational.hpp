@@ -1,4 +1,4 @@
-// Exact rationals for the model's inputs (MODEL §1): coordinates, finger parameters, travels.
+// Exact rationals for the model's inputs (docs/model.md §1): coordinates, finger parameters, travels.
 #pragma once
 
 #include <gmpxx.h>

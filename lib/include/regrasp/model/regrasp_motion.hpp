@@ -1,4 +1,4 @@
-// A regrasp as a motion: the mapping, every finger's travel, the stages and their pieces (MODEL §6).
+// A regrasp as a motion: the mapping, every finger's travel, the stages and their pieces (docs/model.md §6).
 #pragma once
 
 #include <array>
@@ -45,7 +45,7 @@ struct StageFinger {
 /// its RegraspMotion and must not outlive it.
 struct Stage {
   std::array<StageFinger, 4> fingers;
-  /// The largest travel length max_i |δ_i|·L (the sampled rule of MODEL §7 uses it).
+  /// The largest travel length max_i |δ_i|·L (the sampled rule of docs/model.md §7 uses it).
   double travel_length(const OffsetBoundary& boundary) const;
   /// Finger i's parameter at local time t, in double.
   double parameter(int finger, double t) const { return fingers[finger].at(t); }

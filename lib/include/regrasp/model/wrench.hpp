@@ -1,4 +1,4 @@
-// The wrench of a frictionless point contact (MODEL §3, thesis §2.2.1).
+// The wrench of a frictionless point contact (docs/model.md §3, thesis §2.2.1).
 #pragma once
 
 #include "regrasp/model/finger_state.hpp"

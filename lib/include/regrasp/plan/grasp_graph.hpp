@@ -1,4 +1,4 @@
-// The grasp graph over any checker (MODEL §9, thesis §3.4).
+// The grasp graph over any checker (docs/model.md §9, thesis §3.4).
 #pragma once
 
 #include <cstdint>

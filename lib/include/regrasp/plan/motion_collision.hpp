@@ -1,4 +1,4 @@
-// Collision checking of the roadmap's motions by samples (MODEL §10, the thesis's `sd` rule):
+// Collision checking of the roadmap's motions by samples (docs/model.md §10, the thesis's `sd` rule):
 // moving the grasped body, regrasping at a fixed placement, and both at once (`C`). Each sample
 // is one body question to a checker, so both backends serve it.
 #pragma once

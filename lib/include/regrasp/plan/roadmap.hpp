@@ -1,4 +1,4 @@
-// The roadmap of the thesis's chapter 4 (MODEL §10): nodes are placements with grasps, edges the
+// The roadmap of the thesis's chapter 4 (docs/model.md §10): nodes are placements with grasps, edges the
 // collision-free ways to get from one to another by moving and regrasping, in one of the eight
 // connection methods (S, E, M, C × M_p, M_s).
 #pragma once
@@ -41,7 +41,7 @@ struct RoadmapOptions {
   int nodes = 50;
   Connection connection = Connection::start;
   Method method = Method::parallel;
-  double sd = 0.1;  ///< the largest sample distance (MODEL §10)
+  double sd = 0.1;  ///< the largest sample distance (docs/model.md §10)
   Rotation rotation = Rotation::direct;
   Neighbourhood neighbourhood = Neighbourhood::all;
   int nearest = 10;

@@ -1,4 +1,4 @@
-// The thesis's sampled decisions (MODEL §7, thesis §3.6.1), in plain double precision.
+// The thesis's sampled decisions (docs/model.md §7, thesis §3.6.1), in plain double precision.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +12,7 @@ namespace regrasp::sampled {
 inline constexpr std::int64_t kMaxSampleIntervals = 1000000000;
 
 /// The number of sample intervals N for a stage whose largest finger travel is `travel_length`:
-/// N = max(1, ⌈D / ((1 − o)·2r)⌉), computed in double as the thesis did (MODEL §7). Throws
+/// N = max(1, ⌈D / ((1 − o)·2r)⌉), computed in double as the thesis did (docs/model.md §7). Throws
 /// InputError when N would exceed kMaxSampleIntervals.
 std::int64_t sample_intervals(double travel_length, double radius, double overlap);
 

@@ -1,5 +1,5 @@
 // The thesis's chapter 4 reproduced (Tables 4.1–4.5, roadmaps in a cluttered workspace) and its
-// §5.2 improvements measured, for `regrasp reproduce` (README "Reproducing the thesis (chapter 4)").
+// §5.2 improvements measured, for `regrasp reproduce` (docs/reproductions.md).
 #pragma once
 
 #include <string>
