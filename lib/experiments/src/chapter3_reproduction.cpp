@@ -16,7 +16,6 @@ const std::vector<double> kThesisOverlaps{0.80, 0.90, 0.95, 0.97};
 const std::vector<int> kRadiusFactors{25, 75};
 constexpr std::size_t kComponentOverlap = 2;  // Tables 3.3 and the comparison are at o = 0.95 (thesis §3.7.2)
 
-const char* const kMethods[3] = {"parallel", "sequential", "both"};
 
 // Everything the tables and the comparison read, for one polygon and radius.
 struct Reproduction {
@@ -31,7 +30,7 @@ struct Reproduction {
   }
   double exact_edges(std::size_t p, std::size_t r, int m) const { return mean_edges(at(p, r, m, 0).exact_runs); }
   double thesis_edges(std::size_t p, std::size_t r, int m, std::size_t o = kComponentOverlap) const {
-    return t32.number({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), kMethods[m]}, 3 + o);
+    return t32.number({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m))}, 3 + o);
   }
   // Rejection counts summed over runs.
   RejectionCounts draws(std::size_t p, std::size_t r, bool exact, std::int64_t& valid) const {
@@ -242,8 +241,8 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
   for (std::size_t p = 0; p < np; ++p)
     for (std::size_t r = 0; r < kRadiusFactors.size(); ++r)
       for (int m = 0; m < 2; ++m) {
-        const auto* th = x.t32.find({spec.polygons[p].name, std::to_string(kRadiusFactors[r]), kMethods[m]});
-        std::vector<std::string> row{spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), kMethods[m]};
+        const auto* th = x.t32.find({spec.polygons[p].name, std::to_string(kRadiusFactors[r]), std::string(method_name(m))});
+        std::vector<std::string> row{spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), std::string(method_name(m))};
         for (std::size_t o = 0; o < kThesisOverlaps.size(); ++o) {
           row.push_back(thesis_cell(th, 3 + o));
           row.push_back(fixed(x.sampled_edges(p, r, m, o)));
@@ -257,8 +256,8 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
                 2);
   for (std::size_t p = 0; p < np; ++p)
     for (int m = 0; m < 3; ++m) {
-      const auto* th = x.t33.find({spec.polygons[p].name, kMethods[m]});
-      std::vector<std::string> row{spec.polygons[p].name, kMethods[m]};
+      const auto* th = x.t33.find({spec.polygons[p].name, std::string(method_name(m))});
+      std::vector<std::string> row{spec.polygons[p].name, std::string(method_name(m))};
       for (std::size_t r = 0; r < kRadiusFactors.size(); ++r) {
         row.push_back(thesis_cell(th, 2 + 3 * r));
         for (const auto* runs_of : {&x.at(p, r, m, kComponentOverlap).sampled_runs, &x.at(p, r, m, 0).exact_runs}) {

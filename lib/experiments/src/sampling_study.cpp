@@ -14,7 +14,7 @@
 namespace regrasp::experiments {
 namespace {
 
-constexpr int kMethods = 3;  // parallel, sequential, either
+constexpr int kMethods = 3;  // parallel, sequential, combined (GraphKind)
 
 // The rank of an order among the 24 in lexicographic order (the Lehmer code).
 int order_rank(const Order& order) {
@@ -303,10 +303,10 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
     for (auto& e : sampled_edges) e.assign(overlaps, {});
     for (std::size_t k = 0; k < index.size(); ++k) {
       const auto& pair = outcomes[k].by_interpolation[in];
-      const bool exact_either = pair[0].exact == Verdict::valid || pair[1].exact == Verdict::valid;
+      const bool exact_combined = pair[0].exact == Verdict::valid || pair[1].exact == Verdict::valid;
       for (int m = 0; m < 2; ++m)
         if (pair[m].exact == Verdict::valid) exact_edges[m].push_back(index[k]);
-      if (exact_either) exact_edges[2].push_back(index[k]);
+      if (exact_combined) exact_edges[2].push_back(index[k]);
       for (std::size_t o = 0; o < overlaps; ++o) {
         for (int m = 0; m < 2; ++m) {
           const MethodOutcome& d = pair[m];

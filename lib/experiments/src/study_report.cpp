@@ -13,7 +13,6 @@
 namespace regrasp::experiments {
 namespace {
 
-const char* const kMethodNames[3] = {"parallel", "sequential", "either"};
 
 std::string radius_text(int k) { return "d/" + std::to_string(k); }
 
@@ -228,7 +227,7 @@ struct Writer {
     for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
       const DecisionTally& d = at(p, r, i, m, o).total;
       const double n = d.missed > 0 ? static_cast<double>(d.missed) : 1.0;
-      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), kMethodNames[m],
+      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m)),
              std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]), std::to_string(d.pairs),
              std::to_string(d.false_accepts), std::to_string(d.false_rejects), std::to_string(d.degenerate),
              std::to_string(d.sampled_valid), std::to_string(d.exact_valid), significant(false_accept_rate(d), 6),
@@ -247,7 +246,7 @@ struct Writer {
     for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
       const ConfigSummary& c = at(p, r, i, m, o);
       const LargestFigures ls = largest_figures(c.sampled_runs), le = largest_figures(c.exact_runs);
-      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), kMethodNames[m],
+      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m)),
              std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]),
              std::to_string(c.sampled_runs.size()), fixed(mean_edges(c.sampled_runs)), fixed(mean_edges(c.exact_runs)),
              fixed(ls.mean), fixed(le.mean), fixed(ls.min, 0), fixed(ls.max, 0), fixed(le.min, 0), fixed(le.max, 0),
@@ -262,7 +261,7 @@ struct Writer {
     for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
       const DecisionTally& d = at(p, r, i, m, o).total;
       const double s = per_decision_us(d.sampled_ns, d.pairs), e = per_decision_us(d.exact_ns, d.pairs);
-      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), kMethodNames[m],
+      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m)),
              std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]), std::to_string(d.pairs),
              significant(s, 4), significant(e, 4), significant(e > 0 ? s / e : 0, 3)});
     });
@@ -343,7 +342,7 @@ struct Writer {
     TextTable t(head);
     for (int m = 0; m < 3; ++m)
       for (int largest = 0; largest < 2; ++largest) {
-        std::vector<std::string> row{std::string(kMethodNames[m]) + (largest ? " largest component" : " edges")};
+        std::vector<std::string> row{std::string(method_name(m)) + (largest ? " largest component" : " edges")};
         for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
           double d = 0;
           int n = 0;
@@ -448,7 +447,7 @@ struct Writer {
       for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
         for (int m = 0; m < 2; ++m)
           for (std::size_t i = 0; i < spec.interpolations.size(); ++i) {
-            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), kMethodNames[m],
+            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), std::string(method_name(m)),
                                          std::string(to_string(spec.interpolations[i])),
                                          std::to_string(exact_invalid(at(p, r, i, m, 0).total))};
             for (std::size_t o = 0; o < spec.overlaps.size(); ++o) row.push_back(std::to_string(at(p, r, i, m, o).total.false_accepts));
@@ -465,7 +464,7 @@ struct Writer {
     for (std::size_t p = 0; p < spec.polygons.size(); ++p)
       for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
         for (int m = 0; m < 2; ++m) {
-          std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), kMethodNames[m]};
+          std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), std::string(method_name(m))};
           for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
             DecisionTally t;
             for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(t, at(p, r, i, m, o).total);
@@ -487,7 +486,7 @@ struct Writer {
         for (int m = 0; m < 3; ++m)
           for (std::size_t i = 0; i < spec.interpolations.size(); ++i) {
             const std::vector<std::string> lead{spec.polygons[p].name, radius_text(spec.radius_factors[r]),
-                                                kMethodNames[m], std::string(to_string(spec.interpolations[i]))};
+                                                std::string(method_name(m)), std::string(to_string(spec.interpolations[i]))};
             std::vector<std::string> e = lead, l = lead;
             e.push_back(fixed(mean_edges(at(p, r, i, m, 0).exact_runs)));
             l.push_back(fixed(mean_largest(at(p, r, i, m, 0).exact_runs)));
@@ -499,7 +498,7 @@ struct Writer {
             gl.row(l);
           }
     md << "\n## Grasp-graph edges (the quantity of Table 3.2)\n\nMean over runs, of "
-       << spec.grasps * (spec.grasps - 1) / 2 << "; `either` is the union graph M_p + M_s.\n\n" << ge.markdown()
+       << spec.grasps * (spec.grasps - 1) / 2 << "; `combined` is the union graph M_p + M_s.\n\n" << ge.markdown()
        << "\n## Largest connected component (the quantity of Table 3.3)\n\nMean over runs, of " << spec.grasps
        << " grasps.\n\n" << gl.markdown();
 
@@ -513,7 +512,7 @@ struct Writer {
             DecisionTally base;
             for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(base, at(p, r, i, m, 0).total);
             const double exact = per_decision_us(base.exact_ns, base.pairs);
-            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), kMethodNames[m],
+            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), std::string(method_name(m)),
                                          significant(exact, 3)};
             for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
               DecisionTally t;

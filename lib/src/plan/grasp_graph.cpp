@@ -7,6 +7,14 @@
 
 namespace regrasp {
 
+std::string_view to_string(GraphKind kind) {
+  switch (kind) {
+    case GraphKind::parallel: return "parallel";
+    case GraphKind::sequential: return "sequential";
+    default: return "combined";
+  }
+}
+
 ComponentSummary summarise_components(int vertices, const std::vector<std::array<int, 2>>& edges) {
   std::vector<int> parent(static_cast<std::size_t>(vertices));
   std::iota(parent.begin(), parent.end(), 0);

@@ -3,12 +3,20 @@
 
 #include <cstdint>
 #include <functional>
+#include <string_view>
 #include <vector>
 
 #include "regrasp/decide/checker.hpp"
 #include "regrasp/model/random_grasps.hpp"
 
 namespace regrasp {
+
+/// The three graphs over a grasp graph's vertices: M_p's, M_s's, and their union M_p + M_s,
+/// called `combined` everywhere (JSON fields, tables, reports).
+enum class GraphKind { parallel = 0, sequential = 1, combined = 2 };
+inline constexpr std::array<GraphKind, 3> kGraphKinds{GraphKind::parallel, GraphKind::sequential, GraphKind::combined};
+/// "parallel", "sequential", "combined".
+std::string_view to_string(GraphKind kind);
 
 /// The edge decisions between grasps i < j (in generation order), from i to j.
 struct GraspPair {

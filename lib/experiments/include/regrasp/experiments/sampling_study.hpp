@@ -24,6 +24,9 @@
 
 namespace regrasp::experiments {
 
+/// The name of a study's method index (GraphKind's order: parallel, sequential, combined).
+inline std::string_view method_name(std::size_t m) { return to_string(kGraphKinds[m]); }
+
 struct StudyPolygon {
   std::string name;
   ConvexPolygon polygon;
@@ -87,7 +90,7 @@ struct DecisionTally {
 };
 
 /// What one unit produced. `tallies` is indexed [interpolation][method (0 parallel, 1
-/// sequential, 2 either: the union graph M_p + M_s)][overlap]; for method 2 only the graphs and
+/// sequential, 2 combined: the union graph M_p + M_s; GraphKind's order)][overlap]; for method 2 only the graphs and
 /// the pair counts are filled.
 struct UnitResult {
   std::int64_t unit = 0;
