@@ -5,8 +5,10 @@ embed_files(ENVIRONMENT_ENTRIES ENVIRONMENT_COUNT ${PROJECT_SOURCE_DIR}/examples
 configure_file(src/io/builtin_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp @ONLY)
 
 add_library(regrasp_core
+  src/decide/answers.cpp
   src/decide/body_collision.cpp
   src/decide/checker.cpp
+  src/decide/sequential_orders.cpp
   src/model/contact.cpp
   src/model/contact_motion.cpp
   src/model/convex_polygon.cpp

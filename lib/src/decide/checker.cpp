@@ -4,102 +4,6 @@
 
 namespace regrasp {
 
-std::string_view to_string(Verdict v) {
-  switch (v) {
-    case Verdict::valid: return "valid";
-    case Verdict::invalid: return "invalid";
-    case Verdict::degenerate: return "degenerate";
-  }
-  return "invalid";
-}
-
-std::string_view to_string(FailureReason r) {
-  return r == FailureReason::form_closure ? "form_closure" : "finger_overlap";
-}
-
-namespace {
-
-// Combines stage answers along one order: the first stage that is not valid decides.
-template <class StageAnswer>
-RegraspAnswer along_order(const Order& order, StageAnswer&& stage_answer) {
-  unsigned moved = 0;
-  RegraspAnswer result = RegraspAnswer::valid();
-  for (int k = 0; k < 4; ++k) {
-    const RegraspAnswer& a = stage_answer(order[k], moved);
-    if (a.verdict == Verdict::invalid) {
-      RegraspAnswer out = a;
-      out.witness->stage = k;
-      out.witness->order = order;
-      return out;
-    }
-    if (a.verdict == Verdict::degenerate && !result.degeneracy) {
-      result.verdict = Verdict::degenerate;
-      result.degeneracy = a.degeneracy;
-      if (result.degeneracy) {
-        result.degeneracy->stage = k;
-        result.degeneracy->order = order;
-      }
-    }
-    if (a.certificate)
-      for (CertifiedStage s : a.certificate->stages) {
-        if (!result.certificate) result.certificate = Certificate{{}, order};
-        s.stage = k;
-        result.certificate->stages.push_back(std::move(s));
-      }
-    moved |= 1u << order[k];
-  }
-  if (result.verdict != Verdict::valid) result.certificate.reset();
-  return result;
-}
-
-}  // namespace
-
-RegraspAnswer decide_order(const Order& order, const SequentialStageDecision& decide) {
-  RegraspAnswer scratch;
-  return along_order(order, [&](int finger, unsigned moved) -> const RegraspAnswer& {
-    scratch = decide(finger, moved);
-    return scratch;
-  });
-}
-
-SequentialAnswer decide_all_orders(const SequentialStageDecision& decide) {
-  std::array<std::optional<RegraspAnswer>, 4 * 16> memo;
-  auto stage_answer = [&](int finger, unsigned moved) -> const RegraspAnswer& {
-    auto& slot = memo[finger * 16 + moved];
-    if (!slot) slot = decide(finger, moved);
-    return *slot;
-  };
-  SequentialAnswer out;
-  for (const Order& order : all_permutations()) {
-    RegraspAnswer a = along_order(order, stage_answer);
-    if (a.verdict == Verdict::valid) {
-      out.valid_orders.push_back(order);
-      if (!out.certificate) out.certificate = std::move(a.certificate);
-    } else if (a.verdict == Verdict::degenerate) {
-      if (!out.degeneracy) out.degeneracy = std::move(a.degeneracy);
-      if (!out.degeneracy) out.degeneracy = Degeneracy{};
-    } else if (!out.witness) {
-      out.witness = a.witness;
-    }
-  }
-  // Valid if some order is certified valid; otherwise degenerate if some order could not be
-  // settled (it might be valid); otherwise invalid.
-  out.verdict = !out.valid_orders.empty() ? Verdict::valid : out.degeneracy ? Verdict::degenerate : Verdict::invalid;
-  if (out.verdict != Verdict::invalid) out.witness.reset();
-  if (out.verdict != Verdict::degenerate) out.degeneracy.reset();
-  return out;
-}
-
-RegraspAnswer decide_order(const RegraspMotion& motion, const Order& order,
-                           const std::function<RegraspAnswer(const Stage&)>& decide) {
-  return decide_order(order, [&](int finger, unsigned moved) { return decide(sequential_stage(motion, finger, moved)); });
-}
-
-SequentialAnswer decide_all_orders(const RegraspMotion& motion,
-                                   const std::function<RegraspAnswer(const Stage&)>& decide) {
-  return decide_all_orders([&](int finger, unsigned moved) { return decide(sequential_stage(motion, finger, moved)); });
-}
-
 RegraspAnswer StagewiseChecker::check_parallel(const Problem& problem, const RegraspMotion& motion) const {
   return check_stage(problem, parallel_stage(motion));
 }
@@ -112,10 +16,6 @@ RegraspAnswer StagewiseChecker::check_sequential(const Problem& problem, const R
 SequentialAnswer StagewiseChecker::check_all_orders(const Problem& problem, const RegraspMotion& motion) const {
   return decide_all_orders(motion, [&](const Stage& s) { return check_stage(problem, s); });
 }
-
-}  // namespace regrasp
-
-namespace regrasp {
 
 RegraspAnswer Checker::check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
                                              const std::optional<Order>& order) const {

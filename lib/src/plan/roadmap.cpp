@@ -161,24 +161,26 @@ class Connector {
 
   // Stage answers at one placement: a sequential stage depends on the order only through the
   // moving finger and the fingers moved before it, so the 24 orders share 32 stages (docs/model.md §6).
-  using StageAnswers = std::map<unsigned, Verdict>;
+  // The stages' collision answers at one placement, shared by the orders (sequential_orders.hpp).
+  using StageClearances = StageAnswers<Verdict>;
 
   // What check_regrasp_at answers for (motion, o) at `at`, from the stages' answers.
   Verdict regrasp_verdict(const Placement& at, const RegraspMotion& motion, const std::optional<Order>& o,
-                          StageAnswers& known) {
-    auto stage_verdict = [&](unsigned key, auto&& make) {
-      const auto [it, fresh] = known.try_emplace(key, Verdict::valid);
-      if (fresh) it->second = check_stage_at(checker_, problem_, environment_, at, make(), options_.sd).verdict;
-      note(it->second);
-      return it->second;
+                          StageClearances& known) {
+    auto clearance = [&](const Stage& stage) {
+      return check_stage_at(checker_, problem_, environment_, at, stage, options_.sd).verdict;
     };
-    if (!o) return stage_verdict(0x100, [&] { return parallel_stage(motion); });
+    auto noted = [&](Verdict v) {
+      note(v);
+      return v;
+    };
+    if (!o) return noted(known.parallel([&] { return clearance(parallel_stage(motion)); }));
     Verdict total = Verdict::valid;
     unsigned moved = 0;
     for (int k = 0; k < 4; ++k) {
       const int finger = (*o)[static_cast<std::size_t>(k)];
-      const Verdict v = stage_verdict(static_cast<unsigned>(finger) << 4 | moved,
-                                      [&] { return sequential_stage(motion, finger, moved); });
+      const Verdict v =
+          noted(known.sequential(finger, moved, [&] { return clearance(sequential_stage(motion, finger, moved)); }));
       if (v == Verdict::invalid) return v;
       if (v == Verdict::degenerate) total = v;
       moved |= 1u << finger;
@@ -189,7 +191,7 @@ class Connector {
   // The regrasp u → v at a fixed placement with its first collision-free order.
   std::optional<RegraspHop> hop_at(const Placement& at, int u, int v) {
     const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
-    StageAnswers known;
+    StageClearances known;
     for (const auto& o : orders(u, v))
       if (regrasp_verdict(at, motion, o, known) == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
     return std::nullopt;
@@ -220,7 +222,7 @@ class Connector {
       return true;
     };
     // The orders share the stages' answers at each placement, and the move on from it.
-    std::map<std::int64_t, StageAnswers> stages_at;
+    std::map<std::int64_t, StageClearances> stages_at;
     std::map<std::int64_t, Verdict> move_on;
     for (const auto& o : orders(g1, g2)) {
       if (m.blocked < 0) {

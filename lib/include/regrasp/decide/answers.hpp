@@ -1,0 +1,109 @@
+// What a checker answers (docs/model.md §6–§8, §10): verdicts, the witness of an invalid state or
+// motion, the certificate of a valid one, the degeneracy a certified backend could not settle,
+// and the body's collision answer.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "regrasp/model/grasp.hpp"
+
+namespace regrasp {
+
+/// `degenerate` is only ever returned by a certified backend; the sampled one cannot say it.
+enum class Verdict { valid, invalid, degenerate };
+/// Why a state is not valid (docs/model.md §6 witnesses).
+enum class FailureReason { form_closure, finger_overlap };
+
+std::string_view to_string(Verdict v);
+std::string_view to_string(FailureReason r);
+
+/// Where a certified backend could not settle a sign at its highest precision (docs/model.md §8).
+struct Degeneracy {
+  int stage = 0;
+  std::string t0, t1;     ///< the t-range (exact texts; equal for a single state)
+  std::string condition;  ///< e.g. "cofactor 2" or "fingers 0,1"
+  long precision = 0;     ///< bits
+  std::string enclosure;  ///< the last enclosure of the condition
+  std::optional<Order> order;
+  /// docs/model.md §8's contract, proved where it could be: moving finger `nearby_finger`'s parameter
+  /// by at most 2^-`nearby_bits` (the others fixed, at the stalled instant) reaches a
+  /// configuration where the condition is exactly zero (a certified sign change, so a zero in
+  /// between). −1 when no finger's shift changes the sign (a zero of even order, or no zero).
+  int nearby_finger = -1;
+  int nearby_bits = 0;
+};
+
+/// The answer to "is the body at this placement collision-free?" (docs/model.md §10).
+struct CollisionAnswer {
+  Verdict verdict = Verdict::valid;  ///< valid: free; invalid: collides; degenerate: undecided
+  int obstacle = -1;                 ///< the obstacle met (index), or −1: the boundary
+  int part = -1;                     ///< −1: the polygon, 0–3: that finger's disc
+  long precision = 0;                ///< certified backends: bits used
+};
+
+/// The answer for one static grasp.
+struct GraspAnswer {
+  Verdict verdict = Verdict::invalid;
+  bool form_closure = false;
+  bool feasible = false;
+  int failing_cofactor = -1;  ///< a cofactor (0–3) that shows the lack of form closure, or −1
+  int overlapping_pair = -1;  ///< index into kFingerPairs of an overlapping pair, or −1
+  bool form_closure_decided = true;  ///< false: a certified backend could not settle it
+  bool feasible_decided = true;
+  std::optional<Degeneracy> degeneracy;
+};
+
+/// Where a regrasp is not valid: a stage, a local t there, and the condition that fails.
+struct Witness {
+  int stage = 0;
+  double t = 0;
+  std::string t_exact;  ///< t as an exact or decimal text ("k/N" for a sample)
+  FailureReason reason = FailureReason::form_closure;
+  int cofactor = -1;             ///< for form_closure: a failing cofactor 0–3
+  std::array<int, 2> fingers{-1, -1};  ///< for finger_overlap: the pair
+  std::optional<Order> order;    ///< for a sequential regrasp: the order the stage belongs to
+  std::string enclosure;         ///< certified backends: the failing condition's enclosure at t
+  long precision = 0;            ///< certified backends: bits used at t
+};
+
+/// One stage of a certificate: on every listed t-range, every cofactor has the certified sign
+/// `cofactor_sign` and every finger distance exceeds 2r. Range ends are doubles taken as the
+/// exact dyadic rationals they are (written as exact "p/q" texts in JSON).
+struct CertifiedStage {
+  int stage = 0;
+  int cofactor_sign = 0;
+  std::vector<std::array<double, 2>> ranges;
+  long precision = 0;  ///< the highest precision used, bits
+};
+
+/// What a certified backend proves for a valid regrasp (docs/model.md §8).
+struct Certificate {
+  std::vector<CertifiedStage> stages;
+  std::optional<Order> order;  ///< sequential: the order certified
+};
+
+/// The answer for one regrasp (parallel, or sequential in one order).
+struct RegraspAnswer {
+  static RegraspAnswer valid() { return RegraspAnswer{Verdict::valid, std::nullopt, std::nullopt, std::nullopt}; }
+  static RegraspAnswer invalid(Witness w) { return RegraspAnswer{Verdict::invalid, std::move(w), std::nullopt, std::nullopt}; }
+
+  Verdict verdict = Verdict::invalid;
+  std::optional<Witness> witness;          ///< present iff verdict is invalid
+  std::optional<Certificate> certificate;  ///< certified backends, valid verdicts
+  std::optional<Degeneracy> degeneracy;    ///< certified backends, degenerate verdicts
+};
+
+/// The answer for a sequential regrasp over all 24 orders.
+struct SequentialAnswer {
+  Verdict verdict = Verdict::invalid;  ///< valid iff some order is valid
+  std::vector<Order> valid_orders;     ///< in lexicographic order
+  std::optional<Witness> witness;      ///< when none is valid: the failure of the first order
+  std::optional<Certificate> certificate;  ///< certified backends: the first valid order's
+  std::optional<Degeneracy> degeneracy;    ///< when none is valid and some is undecided
+};
+
+}  // namespace regrasp

@@ -1,0 +1,18 @@
+#include "regrasp/decide/answers.hpp"
+
+namespace regrasp {
+
+std::string_view to_string(Verdict v) {
+  switch (v) {
+    case Verdict::valid: return "valid";
+    case Verdict::invalid: return "invalid";
+    case Verdict::degenerate: return "degenerate";
+  }
+  return "invalid";
+}
+
+std::string_view to_string(FailureReason r) {
+  return r == FailureReason::form_closure ? "form_closure" : "finger_overlap";
+}
+
+}  // namespace regrasp
