@@ -133,7 +133,7 @@ CollisionAnswer ExactChecker::check_body(const Problem& problem, const Environme
     if (const auto body = placed_body(problem, *g, mean, placement, fingers, c, s, r)) {
       CollisionAnswer filtered = body_collision(*body, environment, IntervalArith{});
       filtered.precision = 53;
-      if (filtered.verdict != Verdict::degenerate) return filtered;
+      if (filtered.clearance != Clearance::undecided) return filtered;
     }
   }
   CollisionAnswer answer;
@@ -141,7 +141,7 @@ CollisionAnswer ExactChecker::check_body(const Problem& problem, const Environme
     answer = body_collision(placed_body(problem, g->boundary(prec), mean, placement, fingers, prec), environment,
                             BallArith{prec});
     answer.precision = prec;
-    if (answer.verdict != Verdict::degenerate || prec >= options_.max_precision) return answer;
+    if (answer.clearance != Clearance::undecided || prec >= options_.max_precision) return answer;
   }
 }
 

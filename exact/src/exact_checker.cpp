@@ -619,7 +619,7 @@ GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGr
       options_);
 }
 
-RegraspAnswer ExactChecker::check_stage(const Problem& problem, const Stage& stage) const {
+RegraspAnswer ExactChecker::check_stage_validity(const Problem& problem, const Stage& stage) const {
   const auto shared = geometry(problem);
   StageEvaluator eval(*shared, stage);
   // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.

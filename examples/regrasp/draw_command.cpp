@@ -58,13 +58,13 @@ int draw_command(int argc, char** argv) {
     if (request.grasp) {
       const std::array<double, 4> fingers = parameter_values(*request.grasp);
       const CollisionAnswer c = exact::ExactChecker().check_body(problem, environment, at, fingers);
-      std::string answer = c.verdict == Verdict::valid     ? "collision-free"
-                           : c.verdict == Verdict::invalid ? "collides with " +
+      std::string answer = c.clearance == Clearance::free       ? "collision-free"
+                           : c.clearance == Clearance::collides ? "collides with " +
                                                                  (c.obstacle < 0 ? std::string("the boundary")
                                                                                  : "obstacle " + std::to_string(c.obstacle)) +
                                                                  (c.part < 0 ? "" : " (finger " + std::to_string(c.part) + ")")
                                                            : "undecided (degenerate)";
-      bodies.push_back({at, fingers, c.verdict != Verdict::valid, request.title});
+      bodies.push_back({at, fingers, c.clearance != Clearance::free, request.title});
       char where[96];
       std::snprintf(where, sizeof where, " at (%g, %g, %g)", at.x, at.y, at.theta);
       title += ": " + request.title + where + ", exact: " + answer;

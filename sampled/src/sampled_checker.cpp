@@ -95,7 +95,7 @@ GraspAnswer SampledChecker::check_contacts(const Problem& problem, const Contact
   return grasp_answer(f, problem.radius);
 }
 
-RegraspAnswer SampledChecker::check_stage(const Problem& problem, const Stage& stage) const {
+RegraspAnswer SampledChecker::check_stage_validity(const Problem& problem, const Stage& stage) const {
   const OffsetBoundary& b = problem.boundary;
   const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_);
   std::array<FingerState, 4> f;

@@ -616,16 +616,16 @@ RC_GTEST_PROP(BackendProperties, CollisionVerdictsAgreeAwayFromTouching, ()) {
   const CollisionAnswer e = exact_backend().check_body(p, *env, at, f);
   const CollisionAnswer d = double_body_collision(p, *env, at, f);
   RC_TAG(c.kind);
-  RC_CLASSIFY(e.verdict == Verdict::valid, "free");
-  RC_CLASSIFY(e.verdict == Verdict::invalid && e.obstacle < 0, "meets the boundary");
-  RC_CLASSIFY(e.verdict == Verdict::invalid && e.obstacle >= 0, "meets an obstacle");
-  RC_ASSERT(e.verdict != Verdict::degenerate);
-  if (e.verdict == d.verdict) return;
+  RC_CLASSIFY(e.clearance == Clearance::free, "free");
+  RC_CLASSIFY(e.clearance == Clearance::collides && e.obstacle < 0, "meets the boundary");
+  RC_CLASSIFY(e.clearance == Clearance::collides && e.obstacle >= 0, "meets an obstacle");
+  RC_ASSERT(e.clearance != Clearance::undecided);
+  if (e.clearance == d.clearance) return;
   RC_TAG("disagreement at a touch");
   bool flips = false;
   for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
     const Placement moved{at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta};
-    flips |= double_body_collision(p, *env, moved, f).verdict != d.verdict;
+    flips |= double_body_collision(p, *env, moved, f).clearance != d.clearance;
   }
   RC_ASSERT(flips);
 }

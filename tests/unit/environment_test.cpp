@@ -128,46 +128,46 @@ TEST_P(BodyCollision, HandMadeScenes) {
   EXPECT_NEAR(b.centres[0].y, -0.25, 1e-12);
   EXPECT_NEAR(b.centres[2].y, 2.25, 1e-12);
 
-  EXPECT_EQ(s.at("[]").verdict, Verdict::valid);
-  EXPECT_EQ(s.at("[[[5, 5], [6, 5], [6, 6]]]").verdict, Verdict::valid);  // far away
+  EXPECT_EQ(s.at("[]").clearance, Clearance::free);
+  EXPECT_EQ(s.at("[[[5, 5], [6, 5], [6, 6]]]").clearance, Clearance::free);  // far away
   // Overlapping the polygon: obstacle 0, the polygon.
   auto a = s.at("[[[1, 1], [3, 1], [3, 3]]]");
-  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.obstacle, 0);
   EXPECT_EQ(a.part, -1);
   // Touching counts: an obstacle sharing the edge x = 2 from y = 0.5 to 1.5 meets the polygon
   // (and finger 1's disc covers that edge's middle too; the polygon is checked first).
   a = s.at("[[[2, 0.5], [3, 0.5], [3, 1.5], [2, 1.5]]]");
-  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.part, -1);
   // Below the square: only finger 0's disc reaches y = −0.15 (its lowest point is y = −0.5).
   a = s.at("[[[0.5, -1], [1.5, -1], [1, -0.4]]]");
-  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.part, 0);
-  EXPECT_EQ(s.at("[[[0.5, -1], [1.5, -1], [1, -0.6]]]").verdict, Verdict::valid);
+  EXPECT_EQ(s.at("[[[0.5, -1], [1.5, -1], [1, -0.6]]]").clearance, Clearance::free);
   // A small obstacle inside the polygon, and a big one around the whole body.
-  EXPECT_EQ(s.at("[[[0.9, 0.9], [1.1, 0.9], [1, 1.1]]]").verdict, Verdict::invalid);
+  EXPECT_EQ(s.at("[[[0.9, 0.9], [1.1, 0.9], [1, 1.1]]]").clearance, Clearance::collides);
   a = s.at("[[[-5, -5], [5, -5], [5, 5], [-5, 5]]]");
-  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.part, -1);
   // A U around the body, clear of it: the disc centres are inside the U's hull, not in the U.
-  EXPECT_EQ(s.at("[[[-3, -3], [5, -3], [5, 5], [4, 5], [4, -2], [-2, -2], [-2, 5], [-3, 5]]]").verdict, Verdict::valid);
+  EXPECT_EQ(s.at("[[[-3, -3], [5, -3], [5, 5], [4, 5], [4, -2], [-2, -2], [-2, 5], [-3, 5]]]").clearance, Clearance::free);
   // The boundary: the polygon touching it, or a disc crossing it.
   a = s.at("[]", "[[0, -1], [5, 5]]");
-  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.obstacle, -1);
   EXPECT_EQ(a.part, -1);
   a = s.at("[]", "[[-1, -0.4], [5, 5]]");  // finger 0 reaches y = −0.5
-  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.obstacle, -1);
   EXPECT_EQ(a.part, 0);
-  EXPECT_EQ(s.at("[]", "[[-1, -0.6], [5, 5]]").verdict, Verdict::valid);
+  EXPECT_EQ(s.at("[]", "[[-1, -0.6], [5, 5]]").clearance, Clearance::free);
   // Turned by a quarter turn and moved: finger 0 now points along +x, at (x + 5/4, y).
   const Placement turned{5, 5, std::numbers::pi / 2};
   a = s.at("[[[6.4, 4], [7, 4], [7, 6], [6.4, 6]]]", "[[-10, -10], [10, 10]]", &turned);
-  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.part, 0);
-  EXPECT_EQ(s.at("[[[6.6, 4], [7, 4], [7, 6], [6.6, 6]]]", "[[-10, -10], [10, 10]]", &turned).verdict, Verdict::valid);
+  EXPECT_EQ(s.at("[[[6.6, 4], [7, 4], [7, 6], [6.6, 6]]]", "[[-10, -10], [10, 10]]", &turned).clearance, Clearance::free);
 }
 
 INSTANTIATE_TEST_SUITE_P(DoubleSampledExact, BodyCollision, ::testing::Values(0, 1, 2));
@@ -192,11 +192,11 @@ TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
     const Placement pl{100 * rng.uniform01(), 100 * rng.uniform01(), 2 * std::numbers::pi * rng.uniform01()};
     std::array<double, 4> f{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
     const CollisionAnswer d = double_body_collision(p, e, pl, f), x = exact.check_body(p, e, pl, f);
-    ASSERT_EQ(x.verdict, d.verdict) << k;
+    ASSERT_EQ(x.clearance, d.clearance) << k;
     EXPECT_EQ(x.obstacle, d.obstacle) << k;
     EXPECT_EQ(x.part, d.part) << k;
     EXPECT_EQ(x.precision, 53) << k;  // settled by the double-interval filter
-    (d.verdict == Verdict::valid ? free : collisions) += 1;
+    (d.clearance == Clearance::free ? free : collisions) += 1;
   }
   // Both kinds occur, and collisions with obstacles as well as with the boundary.
   EXPECT_GT(free, 100);
@@ -221,11 +221,11 @@ TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsDegenerateNotGuessed) {
   // Fingers on the long edge, away from the touching corner.
   const std::array<double, 4> f{0.40, 0.45, 0.55, 0.60};
   const CollisionAnswer a = exact.check_body(p, e, {0.5, 0.5, 0}, f);
-  EXPECT_EQ(a.verdict, Verdict::degenerate);
+  EXPECT_EQ(a.clearance, Clearance::undecided);
   EXPECT_EQ(a.precision, exact.options().max_precision);
   // Moved by 2^-20 either way the answer is certain.
-  EXPECT_EQ(exact.check_body(p, e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).verdict, Verdict::invalid);
-  EXPECT_EQ(exact.check_body(p, e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).verdict, Verdict::valid);
+  EXPECT_EQ(exact.check_body(p, e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).clearance, Clearance::collides);
+  EXPECT_EQ(exact.check_body(p, e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).clearance, Clearance::free);
 }
 
 }  // namespace

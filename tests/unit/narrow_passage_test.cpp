@@ -99,8 +99,8 @@ TEST(NarrowPassage, TheReadmeGraspCannotPassInAnyOrientation) {
   // Centred in the gap at its best orientation, it touches both walls.
   const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
   EXPECT_EQ(exact::ExactChecker().check_body(problem, e, centred_in_gap(problem, parameter_values(g), least.theta),
-                                             parameter_values(g)).verdict,
-            Verdict::invalid);
+                                             parameter_values(g)).clearance,
+            Clearance::collides);
 }
 
 // Of 50 random grasps, about two in three are low enough to pass; the lowest one, turned to its
@@ -125,8 +125,8 @@ TEST(NarrowPassage, SomeGraspsPassAndOthersCannot) {
   const auto f = parameter_values(grasps[lowest->second]);
   const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
   EXPECT_LT(lowest->first, 11.5);
-  EXPECT_EQ(exact::ExactChecker().check_body(problem, e, centred_in_gap(problem, f, least_height(problem, f).theta), f).verdict,
-            Verdict::valid);
+  EXPECT_EQ(exact::ExactChecker().check_body(problem, e, centred_in_gap(problem, f, least_height(problem, f).theta), f).clearance,
+            Clearance::free);
 }
 
 }  // namespace

@@ -114,7 +114,7 @@ TEST_P(Connections, MidwayRegraspsWhereTheMoveIsBlocked) {
   const Environment e = s.environment(
       "[[[9.9, -5], [10.1, -5], [10.1, -1.42], [9.9, -1.42]], [[9.75, 11.45], [10, 12.5], [9.5, 12.5]]]");
   const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
-  EXPECT_EQ(checker().check_body(s.problem, e, top.placement, parameter_values(s.graph.grasps[0])).verdict, Verdict::valid);
+  EXPECT_EQ(checker().check_body(s.problem, e, top.placement, parameter_values(s.graph.grasps[0])).clearance, Clearance::free);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::start), ConnectionOutcome::collision);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::end), ConnectionOutcome::collision);
   RoadmapEdge edge;
@@ -230,7 +230,7 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
     }
   }
   for (const auto& n : m.nodes) {
-    EXPECT_EQ(checker.check_body(p, e, n.placement, parameter_values(g.grasps[n.grasp])).verdict, Verdict::valid);
+    EXPECT_EQ(checker.check_body(p, e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
   }
   // Skipping nodes already connected tries fewer pairs; since each connection's outcome does not
   // depend on the roadmap, the components come out the same.
@@ -288,7 +288,7 @@ TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
     EXPECT_GT(chosen.changed_grasps, 0);
     for (std::size_t i = 0; i < chosen.nodes.size(); ++i) {
       const RoadmapNode& n = chosen.nodes[i];
-      EXPECT_EQ(checker.check_body(p, e, n.placement, parameter_values(g.grasps[n.grasp])).verdict, Verdict::valid);
+      EXPECT_EQ(checker.check_body(p, e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
       if (n.grasp == one.nodes[i].grasp) continue;
       // Changed: joined to its first connected node j by a grasp equal or adjacent to j's.
       int first = -1;

@@ -11,6 +11,15 @@ std::string_view to_string(Verdict v) {
   return "invalid";
 }
 
+std::string_view to_string(Clearance c) {
+  switch (c) {
+    case Clearance::free: return "free";
+    case Clearance::collides: return "collides";
+    case Clearance::undecided: return "undecided";
+  }
+  return "undecided";
+}
+
 std::string_view to_string(FailureReason r) {
   return r == FailureReason::form_closure ? "form_closure" : "finger_overlap";
 }

@@ -23,9 +23,9 @@ std::int64_t intervals(double length, double sd, const char* what) {
 
 // Walks samples k = 0..n in order; `sample(k)` gives the body's parameters and placement.
 template <class Sample>
-MotionCollision walk(const Checker& checker, const Problem& problem, const Environment& environment, std::int64_t n,
+MotionClearance walk(const Checker& checker, const Problem& problem, const Environment& environment, std::int64_t n,
                      Sample&& sample) {
-  MotionCollision out;
+  MotionClearance out;
   for (std::int64_t k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) / static_cast<double>(n);
     std::array<double, 4> fingers;
@@ -33,13 +33,13 @@ MotionCollision walk(const Checker& checker, const Problem& problem, const Envir
     sample(k, t, fingers, placement);
     const CollisionAnswer a = checker.check_body(problem, environment, placement, fingers);
     ++out.samples;
-    if (a.verdict != Verdict::valid && out.blocked < 0) out.blocked = k;
-    if (a.verdict == Verdict::invalid) {
-      out.verdict = Verdict::invalid, out.at = k, out.t = t, out.answer = a;
+    if (a.clearance != Clearance::free && out.blocked < 0) out.blocked = k;
+    if (a.clearance == Clearance::collides) {
+      out.clearance = Clearance::collides, out.at = k, out.t = t, out.answer = a;
       return out;
     }
-    if (a.verdict == Verdict::degenerate && out.verdict == Verdict::valid) {
-      out.verdict = Verdict::degenerate, out.at = k, out.t = t, out.answer = a;
+    if (a.clearance == Clearance::undecided && out.clearance == Clearance::free) {
+      out.clearance = Clearance::undecided, out.at = k, out.t = t, out.answer = a;
     }
   }
   return out;
@@ -49,7 +49,7 @@ MotionCollision walk(const Checker& checker, const Problem& problem, const Envir
 
 std::int64_t move_intervals(double distance, double sd) { return intervals(distance, sd, "move"); }
 
-MotionCollision check_move(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance move_clearance(const Checker& checker, const Problem& problem, const Environment& environment,
                            const Placement& a, const Placement& b, const std::array<double, 4>& fingers, double sd,
                            Rotation rotation) {
   const std::int64_t n = move_intervals(placement_distance(a, b, rotation), sd);
@@ -59,7 +59,7 @@ MotionCollision check_move(const Checker& checker, const Problem& problem, const
   });
 }
 
-MotionCollision check_stage_at(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance stage_clearance_at(const Checker& checker, const Problem& problem, const Environment& environment,
                                const Placement& at, const Stage& stage, double sd) {
   const std::int64_t n = intervals(stage.travel_length(problem.boundary), sd, "regrasp");
   return walk(checker, problem, environment, n, [&](std::int64_t, double t, std::array<double, 4>& f, Placement& p) {
@@ -68,23 +68,23 @@ MotionCollision check_stage_at(const Checker& checker, const Problem& problem, c
   });
 }
 
-MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance regrasp_clearance_at(const Checker& checker, const Problem& problem, const Environment& environment,
                                  const Placement& at, const RegraspMotion& motion, Method method,
                                  const std::optional<Order>& order, double sd) {
-  MotionCollision total;
+  MotionClearance total;
   for (const Stage& stage : regrasp_stages(motion, method, order)) {
-    const MotionCollision m = check_stage_at(checker, problem, environment, at, stage, sd);
+    const MotionClearance m = stage_clearance_at(checker, problem, environment, at, stage, sd);
     if (m.blocked >= 0 && total.blocked < 0) total.blocked = total.samples + m.blocked;
-    if (m.verdict == Verdict::invalid || (m.verdict == Verdict::degenerate && total.verdict == Verdict::valid)) {
-      total.verdict = m.verdict, total.at = total.samples + m.at, total.t = m.t, total.answer = m.answer;
+    if (m.clearance == Clearance::collides || (m.clearance == Clearance::undecided && total.clearance == Clearance::free)) {
+      total.clearance = m.clearance, total.at = total.samples + m.at, total.t = m.t, total.answer = m.answer;
     }
     total.samples += m.samples;
-    if (total.verdict == Verdict::invalid) return total;
+    if (total.clearance == Clearance::collides) return total;
   }
   return total;
 }
 
-MotionCollision check_combined(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance combined_clearance(const Checker& checker, const Problem& problem, const Environment& environment,
                                const Placement& a, const Placement& b, const RegraspMotion& motion, Method method,
                                const std::optional<Order>& order, double sd, Rotation rotation, bool backwards) {
   const std::vector<Stage> stages = regrasp_stages(motion, method, order);

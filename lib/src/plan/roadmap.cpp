@@ -56,10 +56,10 @@ std::optional<Order> motion_order(const RegraspHop& hop) {
 namespace {
 
 // A motion's answer as a connection's: free, a certain collision, or an undecided sample.
-ConnectionOutcome outcome_of(Verdict v) {
-  return v == Verdict::valid ? ConnectionOutcome::connected
-         : v == Verdict::invalid ? ConnectionOutcome::collision
-                                 : ConnectionOutcome::undecided;
+ConnectionOutcome outcome_of(Clearance c) {
+  return c == Clearance::free       ? ConnectionOutcome::connected
+         : c == Clearance::collides ? ConnectionOutcome::collision
+                                    : ConnectionOutcome::undecided;
 }
 
 // Grasp-graph distances in regrasps under `method` to grasp `target` (−1: unreachable), and
@@ -96,7 +96,7 @@ class Connector {
     const int g1 = from.grasp, g2 = to.grasp;
     const Placement& p1 = from.placement;
     const Placement& p2 = to.placement;
-    if (g1 == g2) return outcome_of(move(p1, p2, g1).verdict);
+    if (g1 == g2) return outcome_of(move(p1, p2, g1).clearance);
     const GraspPair& pair = graph_.pair(g1, g2);
     const bool adjacent = (options_.method == Method::parallel ? pair.parallel : pair.sequential) == Verdict::valid;
     // Several regrasps (thesis §5.2) are tried where the single one cannot connect, along
@@ -117,8 +117,8 @@ class Connector {
       case Connection::end: {
         // S: regrasp at p1, then move with g2; E: move with g1, then regrasp at p2.
         const bool at_start = options_.connection == Connection::start;
-        const MotionCollision m = move(p1, p2, at_start ? g2 : g1);
-        if (m.verdict != Verdict::valid) return outcome_of(m.verdict);
+        const MotionClearance m = move(p1, p2, at_start ? g2 : g1);
+        if (m.clearance != Clearance::free) return outcome_of(m.clearance);
         const Placement& at = at_start ? p1 : p2;
         if (adjacent)
           if (const auto hop = hop_at(at, g1, g2)) return connected({*hop}, at);
@@ -126,7 +126,7 @@ class Connector {
         return failed();
       }
       case Connection::midway: {
-        const MotionCollision m = move(p1, p2, g1);
+        const MotionClearance m = move(p1, p2, g1);
         if (adjacent && midway_single(p1, p2, g1, g2, m, made)) return ConnectionOutcome::connected;
         if (hops && several(p1, p2, g1, g2, &m, *hops, made)) return ConnectionOutcome::connected;
         return failed();
@@ -142,14 +142,14 @@ class Connector {
   }
 
  private:
-  MotionCollision move(const Placement& a, const Placement& b, int grasp) {
-    const MotionCollision m = check_move(checker_, problem_, environment_, a, b,
+  MotionClearance move(const Placement& a, const Placement& b, int grasp) {
+    const MotionClearance m = move_clearance(checker_, problem_, environment_, a, b,
                                          parameter_values(graph_.grasps[static_cast<std::size_t>(grasp)]), options_.sd,
                                          options_.rotation);
-    note(m.verdict);
+    note(m.clearance);
     return m;
   }
-  void note(Verdict v) { undecided_ |= v == Verdict::degenerate; }
+  void note(Clearance c) { undecided_ |= c == Clearance::undecided; }
   ConnectionOutcome failed() const { return undecided_ ? ConnectionOutcome::undecided : ConnectionOutcome::collision; }
 
   // The orders the regrasp between adjacent grasps u and v may use, in the graph's direction.
@@ -162,27 +162,27 @@ class Connector {
   // Stage answers at one placement: a sequential stage depends on the order only through the
   // moving finger and the fingers moved before it, so the 24 orders share 32 stages (docs/model.md §6).
   // The stages' collision answers at one placement, shared by the orders (sequential_orders.hpp).
-  using StageClearances = StageAnswers<Verdict>;
+  using StageClearances = StageAnswers<Clearance>;
 
-  // What check_regrasp_at answers for (motion, o) at `at`, from the stages' answers.
-  Verdict regrasp_verdict(const Placement& at, const RegraspMotion& motion, const std::optional<Order>& o,
-                          StageClearances& known) {
+  // What regrasp_clearance_at answers for (motion, o) at `at`, from the stages' answers.
+  Clearance regrasp_clearance(const Placement& at, const RegraspMotion& motion, const std::optional<Order>& o,
+                              StageClearances& known) {
     auto clearance = [&](const Stage& stage) {
-      return check_stage_at(checker_, problem_, environment_, at, stage, options_.sd).verdict;
+      return stage_clearance_at(checker_, problem_, environment_, at, stage, options_.sd).clearance;
     };
-    auto noted = [&](Verdict v) {
-      note(v);
-      return v;
+    auto noted = [&](Clearance c) {
+      note(c);
+      return c;
     };
     if (!o) return noted(known.parallel([&] { return clearance(parallel_stage(motion)); }));
-    Verdict total = Verdict::valid;
+    Clearance total = Clearance::free;
     unsigned moved = 0;
     for (int k = 0; k < 4; ++k) {
       const int finger = (*o)[static_cast<std::size_t>(k)];
-      const Verdict v =
+      const Clearance c =
           noted(known.sequential(finger, moved, [&] { return clearance(sequential_stage(motion, finger, moved)); }));
-      if (v == Verdict::invalid) return v;
-      if (v == Verdict::degenerate) total = v;
+      if (c == Clearance::collides) return c;
+      if (c == Clearance::undecided) total = c;
       moved |= 1u << finger;
     }
     return total;
@@ -193,7 +193,7 @@ class Connector {
     const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
     StageClearances known;
     for (const auto& o : orders(u, v))
-      if (regrasp_verdict(at, motion, o, known) == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
+      if (regrasp_clearance(at, motion, o, known) == Clearance::free) return make_hop(graph_, u, v, options_.method, o);
     return std::nullopt;
   }
 
@@ -201,11 +201,11 @@ class Connector {
   std::optional<RegraspHop> hop_moving(const Placement& a, const Placement& b, int u, int v) {
     const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
     for (const auto& o : orders(u, v)) {
-      const Verdict c = check_combined(checker_, problem_, environment_, a, b, motion, options_.method, o, options_.sd,
+      const Clearance c = combined_clearance(checker_, problem_, environment_, a, b, motion, options_.method, o, options_.sd,
                                        options_.rotation, u > v)
-                            .verdict;
+                              .clearance;
       note(c);
-      if (c == Verdict::valid) return make_hop(graph_, u, v, options_.method, o);
+      if (c == Clearance::free) return make_hop(graph_, u, v, options_.method, o);
     }
     return std::nullopt;
   }
@@ -213,7 +213,7 @@ class Connector {
   // M with one regrasp: move with g1 until the first sample that is not certainly free; step
   // back sample by sample to the first placement where the regrasp is free; regrasp; move on
   // with g2. With M_s each order is tried so in turn.
-  bool midway_single(const Placement& p1, const Placement& p2, int g1, int g2, const MotionCollision& m,
+  bool midway_single(const Placement& p1, const Placement& p2, int g1, int g2, const MotionClearance& m,
                      RoadmapEdge& made) {
     const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
     const RegraspMotion motion = graph_motion(graph_, g1, g2, options_.method);
@@ -223,18 +223,18 @@ class Connector {
     };
     // The orders share the stages' answers at each placement, and the move on from it.
     std::map<std::int64_t, StageClearances> stages_at;
-    std::map<std::int64_t, Verdict> move_on;
+    std::map<std::int64_t, Clearance> move_on;
     for (const auto& o : orders(g1, g2)) {
       if (m.blocked < 0) {
-        if (regrasp_verdict(p2, motion, o, stages_at[n]) == Verdict::valid) return connected(o, p2);
+        if (regrasp_clearance(p2, motion, o, stages_at[n]) == Clearance::free) return connected(o, p2);
         continue;
       }
       for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
         const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
-        if (regrasp_verdict(at, motion, o, stages_at[k]) != Verdict::valid) continue;
-        const auto [on, fresh] = move_on.try_emplace(k, Verdict::valid);
-        if (fresh) on->second = move(at, p2, g2).verdict;
-        if (on->second == Verdict::valid) return connected(o, at);
+        if (regrasp_clearance(at, motion, o, stages_at[k]) != Clearance::free) continue;
+        const auto [on, fresh] = move_on.try_emplace(k, Clearance::free);
+        if (fresh) on->second = move(at, p2, g2).clearance;
+        if (on->second == Clearance::free) return connected(o, at);
         break;  // regrasped at the first free placement; the rest of the way is blocked
       }
     }
@@ -284,7 +284,7 @@ class Connector {
   // placement; M steps back from the first blocked sample to the first placement where the
   // path's regrasps are free, as for the orders of one regrasp; C makes the k-th of n over the
   // k-th of n equal parts of the way. Each regrasp takes its first collision-free order.
-  bool several(const Placement& p1, const Placement& p2, int g1, int g2, const MotionCollision* move_first,
+  bool several(const Placement& p1, const Placement& p2, int g1, int g2, const MotionClearance* move_first,
                const GraspHops& hops, RoadmapEdge& made) {
     const auto paths = candidate_paths(g1, g2, hops);
     auto connected = [&](std::vector<RegraspHop> chain, std::optional<Placement> at) {
@@ -311,8 +311,8 @@ class Connector {
         return false;
       }
       case Connection::midway: {
-        const MotionCollision& m = *move_first;
-        std::map<std::int64_t, Verdict> move_on;
+        const MotionClearance& m = *move_first;
+        std::map<std::int64_t, Clearance> move_on;
         for (const auto& path : paths) {
           if (m.blocked < 0) {
             if (auto chain = walk_path(path, hop_at_index(n, p2))) return connected(std::move(*chain), p2);
@@ -322,9 +322,9 @@ class Connector {
             const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
             auto chain = walk_path(path, hop_at_index(k, at));
             if (!chain) continue;
-            const auto [on, fresh] = move_on.try_emplace(k, Verdict::valid);
-            if (fresh) on->second = move(at, p2, g2).verdict;
-            if (on->second == Verdict::valid) return connected(std::move(*chain), at);
+            const auto [on, fresh] = move_on.try_emplace(k, Clearance::free);
+            if (fresh) on->second = move(at, p2, g2).clearance;
+            if (on->second == Clearance::free) return connected(std::move(*chain), at);
             break;
           }
         }
@@ -383,7 +383,7 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
   const auto b = environment.bounds_double();
   auto free = [&](const Placement& p, int grasp) {
     return checker.check_body(problem, environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)]))
-               .verdict == Verdict::valid;
+               .clearance == Clearance::free;
   };
   for (int i = 0; i < options.nodes; ++i) {
     RoadmapNode node;

@@ -112,9 +112,9 @@ PlanResult plan_path(const Checker& checker, const Problem& problem, const Envir
       throw InputError(std::string(what) + ": its grasp is not in the grasp graph");
     const CollisionAnswer c =
         checker.check_body(problem, environment, node->placement, parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
-    if (c.verdict != Verdict::valid)
+    if (c.clearance != Clearance::free)
       throw InputError(std::string(what) + ": the body is not collision-free there (" +
-                       (c.verdict == Verdict::degenerate ? std::string("undecided")
+                       (c.clearance == Clearance::undecided ? std::string("undecided")
                                                          : c.obstacle < 0 ? std::string("it meets the boundary")
                                                                           : "it meets obstacle " + std::to_string(c.obstacle)) +
                        ")");

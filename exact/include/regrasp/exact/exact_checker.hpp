@@ -42,7 +42,7 @@ class ExactChecker final : public StagewiseChecker {
   GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const override;
 
   /// One stage, certified; witness and certificate name stage 0.
-  RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const override;
+  RegraspAnswer check_stage_validity(const Problem& problem, const Stage& stage) const override;
 
   /// Regrasps between exact contacts, decided exactly: every state at a rational t is an exact
   /// contact grasp, the cofactors are affine in t with rational values at the ends

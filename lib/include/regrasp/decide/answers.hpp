@@ -37,12 +37,18 @@ struct Degeneracy {
   int nearby_bits = 0;
 };
 
+/// Whether the grasped body is clear of the obstacles and the workspace's bounds (docs/model.md
+/// §10): certainly free, certainly colliding (touching counts), or undecided (a certified backend
+/// could not separate a touch at its highest precision; never taken as free).
+enum class Clearance { free, collides, undecided };
+std::string_view to_string(Clearance c);
+
 /// The answer to "is the body at this placement collision-free?" (docs/model.md §10).
 struct CollisionAnswer {
-  Verdict verdict = Verdict::valid;  ///< valid: free; invalid: collides; degenerate: undecided
-  int obstacle = -1;                 ///< the obstacle met (index), or −1: the boundary
-  int part = -1;                     ///< −1: the polygon, 0–3: that finger's disc
-  long precision = 0;                ///< certified backends: bits used
+  Clearance clearance = Clearance::free;
+  int obstacle = -1;   ///< the obstacle met (index), or −1: the boundary
+  int part = -1;       ///< −1: the polygon, 0–3: that finger's disc
+  long precision = 0;  ///< certified backends: bits used
 };
 
 /// The answer for one static grasp.

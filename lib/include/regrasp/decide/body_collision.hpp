@@ -166,7 +166,7 @@ CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment&
   using namespace collision_detail;
   bool unsure = false;
   CollisionAnswer hit;
-  hit.verdict = Verdict::invalid;
+  hit.clearance = Clearance::collides;
   auto found = [&](int obstacle, int part) {
     hit.obstacle = obstacle, hit.part = part;
     return hit;
@@ -241,7 +241,7 @@ CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment&
     }
   }
   CollisionAnswer out;
-  out.verdict = unsure ? Verdict::degenerate : Verdict::valid;
+  out.clearance = unsure ? Clearance::undecided : Clearance::free;
   return out;
 }
 

@@ -56,7 +56,7 @@ class Checker {
 class StagewiseChecker : public Checker {
  public:
   /// One stage; a witness or certificate names stage 0.
-  virtual RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const = 0;
+  virtual RegraspAnswer check_stage_validity(const Problem& problem, const Stage& stage) const = 0;
 
   RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const override;
   RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,

@@ -11,11 +11,11 @@
 
 namespace regrasp {
 
-/// A sampled motion's answer: `valid` when every sample is certainly collision-free; `invalid`
-/// with the first colliding sample (in the motion's order); `degenerate` when no sample collides
+/// A sampled motion's answer: `free` when every sample is certainly collision-free; `collides`
+/// with the first colliding sample (in the motion's order); `undecided` when no sample collides
 /// but some could not be decided (then it is not taken as free).
-struct MotionCollision {
-  Verdict verdict = Verdict::valid;
+struct MotionClearance {
+  Clearance clearance = Clearance::free;
   std::int64_t samples = 0;   ///< samples checked
   std::int64_t at = -1;       ///< the first colliding (or undecided) sample, 0-based
   std::int64_t blocked = -1;  ///< the first sample not certainly free (colliding or undecided)
@@ -27,18 +27,18 @@ struct MotionCollision {
 std::int64_t move_intervals(double distance, double sd);
 
 /// Moving the body with fixed fingers from `a` to `b` (linear in x, y, θ).
-MotionCollision check_move(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance move_clearance(const Checker& checker, const Problem& problem, const Environment& environment,
                            const Placement& a, const Placement& b, const std::array<double, 4>& fingers, double sd,
                            Rotation rotation = Rotation::direct);
 
 /// One stage of a regrasp at a fixed placement, sampled so that every finger centre moves at
 /// most `sd` between samples.
-MotionCollision check_stage_at(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance stage_clearance_at(const Checker& checker, const Problem& problem, const Environment& environment,
                                const Placement& at, const Stage& stage, double sd);
 
 /// Regrasping at a fixed placement: parallel, or sequential in `order`; each stage is sampled
 /// so that every finger centre moves at most `sd` between samples (its travel length over sd).
-MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance regrasp_clearance_at(const Checker& checker, const Problem& problem, const Environment& environment,
                                  const Placement& at, const RegraspMotion& motion, Method method,
                                  const std::optional<Order>& order, double sd);
 
@@ -49,7 +49,7 @@ MotionCollision check_regrasp_at(const Checker& checker, const Problem& problem,
 /// rounded up to a multiple of 4 so that the quarters' ends are samples.
 /// With `backwards`, the fingers follow the regrasp from its end to its start (the motion from
 /// the higher-numbered grasp of a grasp-graph edge to the lower one).
-MotionCollision check_combined(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance combined_clearance(const Checker& checker, const Problem& problem, const Environment& environment,
                                const Placement& a, const Placement& b, const RegraspMotion& motion, Method method,
                                const std::optional<Order>& order, double sd, Rotation rotation = Rotation::direct,
                                bool backwards = false);

@@ -32,7 +32,7 @@ class SampledChecker final : public StagewiseChecker {
   GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const override;
 
   /// One stage, sampled; a witness names stage 0.
-  RegraspAnswer check_stage(const Problem& problem, const Stage& stage) const override;
+  RegraspAnswer check_stage_validity(const Problem& problem, const Stage& stage) const override;
 
  private:
   double overlap_;
