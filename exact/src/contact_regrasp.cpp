@@ -77,18 +77,10 @@ std::array<Rational, 4> exact_cofactors(const Problem& p, const ContactGrasp& g)
   return cofactors(w);
 }
 
-// The failing cofactor of a state whose cofactors are not all of one non-zero sign, or −1: a
-// zero one, else one of the minority sign.
+// The failing cofactor of a state whose cofactors are not all of one non-zero sign, or −1, by
+// the rule every backend applies (form_closure_failure).
 int failing_cofactor(const std::array<Rational, 4>& mu) {
-  int positive = 0, negative = 0;
-  for (const Rational& m : mu) positive += sgn(m) > 0, negative += sgn(m) < 0;
-  for (int k = 0; k < 4; ++k)
-    if (sgn(mu[k]) == 0) return k;
-  if (positive == 0 || negative == 0) return -1;
-  const int minority = positive < negative ? 1 : -1;
-  for (int k = 0; k < 4; ++k)
-    if (sgn(mu[k]) == minority) return k;
-  return -1;
+  return form_closure_failure({sgn(mu[0]), sgn(mu[1]), sgn(mu[2]), sgn(mu[3])});
 }
 
 // The distance condition of one pair over t ∈ [0, 1]: Δ(t) = Δ_0 + t(Δ_1 − Δ_0), and

@@ -255,9 +255,16 @@ Signs signs_of(const std::array<Interval, 10>& v) {
   return s;
 }
 
+// The cofactors' signs as form_closure_failure takes them (an open sign is unsettled).
+std::array<int, 4> cofactor_signs(const Signs& s) {
+  std::array<int, 4> out{};
+  for (int k = 0; k < 4; ++k) out[k] = s[k] == Sign::open ? kUnsettledSign : static_cast<int>(s[k]);
+  return out;
+}
+
 PointJudgement judge(const Signs& s) {
   PointJudgement j;
-  int pos = -1, negc = -1, positives = 0, negatives = 0;
+  int pos = -1, negc = -1;
   bool open = false;
   for (int k = 0; k < 4; ++k) {
     if (s[k] == Sign::zero) {
@@ -268,8 +275,6 @@ PointJudgement judge(const Signs& s) {
     }
     if (s[k] == Sign::positive && pos < 0) pos = k;
     if (s[k] == Sign::negative && negc < 0) negc = k;
-    positives += s[k] == Sign::positive;
-    negatives += s[k] == Sign::negative;
     open |= s[k] == Sign::open;
   }
   for (int q = 4; q < 10; ++q) {
@@ -281,9 +286,9 @@ PointJudgement judge(const Signs& s) {
     open |= s[q] == Sign::open;
   }
   if (pos >= 0 && negc >= 0) {
-    // Two certified opposite signs: not form closure. Name the minority (or the later) one.
+    // Two certified opposite signs: not form closure; the cofactor named by the one rule.
     j.failed = true;
-    j.failing = positives < negatives ? pos : negc;
+    j.failing = form_closure_failure(cofactor_signs(s));
     return j;
   }
   j.settled = !open;
@@ -316,7 +321,7 @@ GraspAnswer grasp_answer(const Signs& s, bool& settled, int& open) {
   a.form_closure_decided = a.form_closure || zero_cofactor >= 0 || mixed;
   a.feasible = overlap < 0 && open_pair < 0;
   a.feasible_decided = a.feasible || overlap >= 0;
-  if (a.form_closure_decided && !a.form_closure) a.failing_cofactor = zero_cofactor >= 0 ? zero_cofactor : judge(s).failing;
+  if (a.form_closure_decided && !a.form_closure) a.failing_cofactor = form_closure_failure(cofactor_signs(s));
   if (overlap >= 0) a.overlapping_pair = overlap;
   const bool known_invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
   settled = a.form_closure_decided && a.feasible_decided;

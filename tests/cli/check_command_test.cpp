@@ -244,6 +244,33 @@ TEST(CheckCommand, ExactAgreesWithTheConformanceTruthIncludingTheNarrowCases) {
   expect_conformance("--backend exact", "verdict");
 }
 
+// One rule names the failing cofactor in every backend (docs/model.md §3): always a cofactor
+// 0–3, also when the fingers overlap too, and the same one wherever both backends see the same
+// cofactor signs. They see different signs only where a cofactor is exactly zero, which the
+// exact backend certifies and doubles round to either sign.
+TEST(CheckCommand, BothBackendsNameTheFailingCofactorByOneRule) {
+  const std::string cases = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/cases.jsonl");
+  const auto exact = run_regrasp("check", cases).lines();
+  const auto sampled = run_regrasp("check --backend sampled", cases).lines();
+  ASSERT_EQ(exact.size(), sampled.size());
+  int compared = 0, overlapping = 0;
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    const json e = json::parse(exact[i]), s = json::parse(sampled[i]);
+    if (!e.contains("failing_cofactor")) continue;
+    const int k = e["failing_cofactor"].get<int>();
+    EXPECT_GE(k, 0) << exact[i];
+    EXPECT_LE(k, 3) << exact[i];
+    overlapping += e.contains("overlapping_fingers");
+    // pg0: no form closure and fingers 0 and 1 overlapping; its cofactors have no zero.
+    if (e["id"] == "pg0") {
+      EXPECT_EQ(e["failing_cofactor"], s["failing_cofactor"]) << exact[i] << '\n' << sampled[i];
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 1);
+  EXPECT_GE(overlapping, 5);
+}
+
 TEST(CheckCommand, UsageErrorsAndUnreadableInputExitWith2) {
   EXPECT_EQ(run_regrasp("check /no/such/file.jsonl").status, 2);
   EXPECT_EQ(run_regrasp("check --overlap 1.5", "").status, 2);

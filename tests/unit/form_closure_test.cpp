@@ -91,6 +91,18 @@ TEST(FormClosureFailure, NamesAZeroOrMinorityCofactor) {
   EXPECT_EQ(form_closure_failure({1, 1, -1, -1}), 2);
 }
 
+// A 2–2 split names the first cofactor whose sign differs from the first settled one's, whatever
+// that sign is; unsettled signs (a certified backend's open enclosures) take no part.
+TEST(FormClosureFailure, BreaksTiesAgainstTheFirstSettledSignAndSkipsUnsettledOnes) {
+  EXPECT_EQ(form_closure_failure({-1, 1, -1, 1}), 1);
+  EXPECT_EQ(form_closure_failure({-1, -1, 1, 1}), 2);
+  EXPECT_EQ(form_closure_failure({kUnsettledSign, -1, 1, 1}), 1);
+  EXPECT_EQ(form_closure_failure({kUnsettledSign, 1, -1, kUnsettledSign}), 2);
+  EXPECT_EQ(form_closure_failure({1, kUnsettledSign, 1, 1}), -1);
+  EXPECT_EQ(form_closure_failure({kUnsettledSign, kUnsettledSign, kUnsettledSign, kUnsettledSign}), -1);
+  EXPECT_EQ(form_closure_failure({kUnsettledSign, 1, 0, -1}), 2);
+}
+
 TEST(Feasibility, CentresExactlyTwoRadiiApartOverlap) {
   const std::array<Vec2, 4> c{Vec2{0, 0}, Vec2{1, 0}, Vec2{5, 0}, Vec2{9, 0}};
   EXPECT_EQ(overlapping_pair(c, 0.5), 0);  // |c0 − c1| = 1 = 2r: not strictly apart

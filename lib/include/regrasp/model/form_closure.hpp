@@ -34,9 +34,14 @@ std::array<T, 4> cofactors(const std::array<WrenchT<T>, 4>& w) {
   return {cofactor(w, 0), cofactor(w, 1), cofactor(w, 2), cofactor(w, 3)};
 }
 
-/// Given the signs (−1, 0, +1) of the four cofactors: −1 when they are all non-zero and of one
-/// sign (form closure); otherwise the index of a cofactor that shows the failure: the first
-/// zero one, else the first whose sign differs from the majority (from μ_1's on a 2–2 split).
+/// A cofactor sign that a certified backend has not settled (its enclosure contains zero).
+inline constexpr int kUnsettledSign = 2;
+
+/// The one rule, for every backend, of which cofactor shows that form closure fails
+/// (docs/model.md §3). Given the signs of the four cofactors (−1, 0, +1, or kUnsettledSign):
+/// the first zero one; else, where both signs occur among the settled ones, the first of the
+/// minority sign, and on a tie the first whose sign differs from the first settled cofactor's;
+/// else −1 (form closure, or nothing shown yet).
 int form_closure_failure(const std::array<int, 4>& signs);
 
 /// Form closure from the signs of the cofactors.
