@@ -9,6 +9,13 @@ add_library(regrasp_core
   src/decide/body_collision.cpp
   src/decide/checker.cpp
   src/decide/sequential_orders.cpp
+  src/io/answer_json.cpp
+  src/io/graph_report.cpp
+  src/io/json_format.cpp
+  src/io/oracle.cpp
+  src/io/svg_drawing.cpp
+  src/io/svg_plot.cpp
+  src/io/text_table.cpp
   src/model/contact.cpp
   src/model/contact_motion.cpp
   src/model/convex_polygon.cpp
@@ -18,25 +25,18 @@ add_library(regrasp_core
   src/model/finger_travel.cpp
   src/model/form_closure.cpp
   src/model/grasp.cpp
-  src/plan/grasp_graph.cpp
-  src/io/answer_json.cpp
-  src/io/graph_report.cpp
-  src/io/json_format.cpp
-  src/io/oracle.cpp
-  src/io/svg_plot.cpp
-  src/io/text_table.cpp
-  src/plan/motion_collision.cpp
   src/model/offset_boundary.cpp
-  src/plan/parallel_for.cpp
   src/model/placement.cpp
   src/model/random.cpp
-  src/model/random_grasps.cpp
   src/model/random_polygon.cpp
   src/model/rational.cpp
   src/model/regrasp_motion.cpp
+  src/plan/grasp_graph.cpp
+  src/plan/motion_collision.cpp
+  src/plan/parallel_for.cpp
+  src/plan/random_grasps.cpp
   src/plan/roadmap.cpp
   src/plan/roadmap_query.cpp
-  src/io/svg_drawing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)
 add_library(regrasp::core ALIAS regrasp_core)
 set_target_properties(regrasp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME regrasp_core)

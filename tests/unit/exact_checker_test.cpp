@@ -9,7 +9,7 @@
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/json_format.hpp"
-#include "regrasp/model/random_grasps.hpp"
+#include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

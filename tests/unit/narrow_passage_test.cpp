@@ -14,7 +14,7 @@
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/model/placement.hpp"
-#include "regrasp/model/random_grasps.hpp"
+#include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

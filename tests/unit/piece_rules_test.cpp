@@ -10,7 +10,7 @@
 #include "interval_filter.hpp"
 #include "certified_boundary.hpp"
 #include "regrasp/io/json_format.hpp"
-#include "regrasp/model/random_grasps.hpp"
+#include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/model/regrasp_motion.hpp"
 
 namespace regrasp {

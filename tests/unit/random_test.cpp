@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "model_fixtures.hpp"
-#include "regrasp/model/random_grasps.hpp"
+#include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {

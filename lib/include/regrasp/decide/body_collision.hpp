@@ -6,9 +6,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <vector>
 
-#include "regrasp/decide/checker.hpp"
+#include "regrasp/decide/answers.hpp"
+#include "regrasp/model/form_closure.hpp"
+#include "regrasp/model/problem.hpp"
+#include "regrasp/model/rational.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/placement.hpp"
 
@@ -26,12 +30,26 @@ struct BodyGeometry {
 /// Three-valued answers of the predicates: an enclosure may not settle a sign.
 enum class Truth { no, yes, unsure };
 
-/// The body against the environment. `Arith` gives `Num of(const Rational&)`, `int sign(const
-/// Num&)` (−1, 0, +1, or 2 when not settled) and `std::array<double, 2> bounds(const Num&)`
-/// (rigorous lower and upper double bounds). A certain collision anywhere gives `invalid` (the
-/// first found, in the order: boundary, then each obstacle; within each the polygon, then
-/// fingers 0–3); else any unsettled predicate gives `degenerate`; else `valid`.
+/// What the predicates need of a number type `Num` and its arithmetic `Arith`: ring operations
+/// on Num; `of`, the exact rational's value (an enclosure of it); `sign`, −1, 0, +1, or
+/// kUnsettledSign (2) when not settled; and `bounds`, rigorous lower and upper double bounds.
+/// Doubles (with signs taken as settled), double intervals and Arb balls model it.
+template <class Arith, class Num>
+concept CollisionArithmetic = requires(const Arith& a, const Num& x, const Rational& q) {
+  { x + x } -> std::convertible_to<Num>;
+  { x - x } -> std::convertible_to<Num>;
+  { x * x } -> std::convertible_to<Num>;
+  { a.of(q) } -> std::convertible_to<Num>;
+  { a.sign(x) } -> std::convertible_to<int>;
+  { a.bounds(x) } -> std::convertible_to<std::array<double, 2>>;
+};
+
+/// The body against the environment. A certain collision anywhere gives `collides` (the first
+/// found, in the order: boundary, then each obstacle; within each the polygon, then fingers
+/// 0–3); else any unsettled predicate gives `undecided`; else `free`
+/// (proofs/body_collision.md).
 template <class Num, class Arith>
+  requires CollisionArithmetic<Arith, Num>
 CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment& env, const Arith& a);
 
 /// The question in double precision (the thesis's way, and what the sampled backend answers):
@@ -39,210 +57,6 @@ CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment&
 CollisionAnswer double_body_collision(const Problem& problem, const Environment& environment,
                                       const Placement& placement, const std::array<double, 4>& fingers);
 
-// ---- implementation ----
-
-namespace collision_detail {
-
-template <class Num>
-using Point = std::array<Num, 2>;
-constexpr int kUnsure = 2;
-
-template <class Num, class Arith>
-int orient(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, const Arith& a) {
-  return a.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
-}
-
-// r lies in the closed axis box of p and q (for a point known to be on the line pq).
-template <class Num, class Arith>
-Truth within_box(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, const Arith& a) {
-  for (int k = 0; k < 2; ++k) {
-    const int s1 = a.sign(r[k] - p[k]), s2 = a.sign(r[k] - q[k]);
-    if (s1 == kUnsure || s2 == kUnsure) return Truth::unsure;
-    if (s1 * s2 > 0) return Truth::no;
-  }
-  return Truth::yes;
-}
-
-// Whether the closed segments pq and rs meet.
-template <class Num, class Arith>
-Truth segments_meet(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, const Point<Num>& s, const Arith& a) {
-  const int o1 = orient(p, q, r, a), o2 = orient(p, q, s, a), o3 = orient(r, s, p, a), o4 = orient(r, s, q, a);
-  if (o1 == kUnsure || o2 == kUnsure || o3 == kUnsure || o4 == kUnsure) return Truth::unsure;
-  if (o1 * o2 < 0 && o3 * o4 < 0) return Truth::yes;
-  // Otherwise they can meet only where an end of one lies on the other.
-  bool unsure = false;
-  const std::array<std::pair<int, const Point<Num>*>, 4> ends{{{o1, &r}, {o2, &s}, {o3, &p}, {o4, &q}}};
-  for (int k = 0; k < 4; ++k) {
-    if (ends[k].first != 0) continue;
-    const Truth t = k < 2 ? within_box(p, q, *ends[k].second, a) : within_box(r, s, *ends[k].second, a);
-    if (t == Truth::yes) return Truth::yes;
-    unsure |= t == Truth::unsure;
-  }
-  return unsure ? Truth::unsure : Truth::no;
-}
-
-// Whether point x lies in the closed polygon `poly` (any simple polygon; counter-clockwise),
-// by the crossing number with a half-open rule; a point on an edge counts as inside.
-template <class Num, class Arith>
-Truth inside(const Point<Num>& x, const std::vector<Point<Num>>& poly, const Arith& a) {
-  bool in = false;
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point<Num>& p = poly[i];
-    const Point<Num>& q = poly[(i + 1) % n];
-    const int sp = a.sign(p[1] - x[1]), sq = a.sign(q[1] - x[1]);
-    if (sp == kUnsure || sq == kUnsure) return Truth::unsure;
-    const int o = orient(p, q, x, a);
-    if (o == kUnsure) return Truth::unsure;
-    if (o == 0) {
-      const Truth on_edge = within_box(p, q, x, a);
-      if (on_edge != Truth::no) return on_edge;
-    }
-    if ((sp > 0) != (sq > 0) && ((sq > 0) ? o > 0 : o < 0)) in = !in;
-  }
-  return in ? Truth::yes : Truth::no;
-}
-
-// Whether the closed disc (c, r) meets the closed segment pq: dist(c, pq)² ≤ r².
-template <class Num, class Arith>
-Truth disc_meets_segment(const Point<Num>& c, const Num& r2, const Point<Num>& p, const Point<Num>& q, const Arith& a) {
-  const Num dx = q[0] - p[0], dy = q[1] - p[1], wx = c[0] - p[0], wy = c[1] - p[1];
-  const Num u = wx * dx + wy * dy, dd = dx * dx + dy * dy;
-  const int su = a.sign(u);
-  if (su == kUnsure) return Truth::unsure;
-  int s;
-  if (su <= 0) {
-    s = a.sign(wx * wx + wy * wy - r2);
-  } else {
-    const int sv = a.sign(u - dd);
-    if (sv == kUnsure) return Truth::unsure;
-    if (sv >= 0) {
-      const Num ex = c[0] - q[0], ey = c[1] - q[1];
-      s = a.sign(ex * ex + ey * ey - r2);
-    } else {
-      const Num cr = wx * dy - wy * dx;
-      s = a.sign(cr * cr - r2 * dd);
-    }
-  }
-  if (s == kUnsure) return Truth::unsure;
-  return s <= 0 ? Truth::yes : Truth::no;
-}
-
-// Outcome of one part against one obstacle; a part stops at its first certain answer.
-template <class Num, class Arith>
-Truth disc_meets_polygon(const Point<Num>& c, const Num& r2, const std::vector<Point<Num>>& poly, const Arith& a) {
-  bool unsure = false;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Truth t = disc_meets_segment(c, r2, poly[i], poly[(i + 1) % poly.size()], a);
-    if (t == Truth::yes) return Truth::yes;
-    unsure |= t == Truth::unsure;
-  }
-  const Truth in = inside(c, poly, a);
-  if (in == Truth::yes) return Truth::yes;
-  return unsure || in == Truth::unsure ? Truth::unsure : Truth::no;
-}
-
-template <class Num, class Arith>
-Truth polygons_meet(const std::vector<Point<Num>>& p, const std::vector<Point<Num>>& q, const Arith& a) {
-  bool unsure = false;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t j = 0; j < q.size(); ++j) {
-      const Truth t = segments_meet(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()], a);
-      if (t == Truth::yes) return Truth::yes;
-      unsure |= t == Truth::unsure;
-    }
-  // No edges meet: they meet only if one lies inside the other.
-  for (const Truth t : {inside(p[0], q, a), inside(q[0], p, a)}) {
-    if (t == Truth::yes) return Truth::yes;
-    unsure |= t == Truth::unsure;
-  }
-  return unsure ? Truth::unsure : Truth::no;
-}
-
-}  // namespace collision_detail
-
-template <class Num, class Arith>
-CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment& env, const Arith& a) {
-  using namespace collision_detail;
-  bool unsure = false;
-  CollisionAnswer hit;
-  hit.clearance = Clearance::collides;
-  auto found = [&](int obstacle, int part) {
-    hit.obstacle = obstacle, hit.part = part;
-    return hit;
-  };
-  // The boundary: every vertex strictly inside the rectangle, every disc too.
-  const auto& b = env.bounds();
-  const Num xmin = a.of(b.xmin), ymin = a.of(b.ymin), xmax = a.of(b.xmax), ymax = a.of(b.ymax);
-  auto strictly_inside = [&](const Point<Num>& p, const Num& margin) {
-    const int s[4] = {a.sign(p[0] - margin - xmin), a.sign(xmax - p[0] - margin), a.sign(p[1] - margin - ymin),
-                      a.sign(ymax - p[1] - margin)};
-    bool u = false;
-    for (int v : s) {
-      if (v == kUnsure)
-        u = true;
-      else if (v <= 0)
-        return Truth::no;
-    }
-    return u ? Truth::unsure : Truth::yes;
-  };
-  const Num zero = a.of(Rational(0));
-  for (const auto& v : body.polygon) {
-    const Truth t = strictly_inside(v, zero);
-    if (t == Truth::no) return found(-1, -1);
-    unsure |= t == Truth::unsure;
-  }
-  for (int f = 0; f < 4; ++f) {
-    const Truth t = strictly_inside(body.centres[f], body.radius);
-    if (t == Truth::no) return found(-1, f);
-    unsure |= t == Truth::unsure;
-  }
-  // Rigorous double boxes: a part whose box is strictly apart from an obstacle's cannot meet it.
-  auto box_of = [&](const Point<Num>& p, double grow) {
-    const auto x = a.bounds(p[0]), y = a.bounds(p[1]);
-    return std::array<double, 4>{x[0] - grow, y[0] - grow, x[1] + grow, y[1] + grow};
-  };
-  auto apart = [](const std::array<double, 4>& u, const std::array<double, 4>& v) {
-    return u[2] < v[0] || v[2] < u[0] || u[3] < v[1] || v[3] < u[1];
-  };
-  std::array<double, 4> polygon_box = box_of(body.polygon[0], 0);
-  for (const auto& v : body.polygon) {
-    const auto bx = box_of(v, 0);
-    polygon_box = {std::min(polygon_box[0], bx[0]), std::min(polygon_box[1], bx[1]), std::max(polygon_box[2], bx[2]),
-                   std::max(polygon_box[3], bx[3])};
-  }
-  const double r_up = a.bounds(body.radius)[1];
-  std::array<std::array<double, 4>, 4> disc_box;
-  for (int f = 0; f < 4; ++f) {
-    // Growing by r rounded up, then outward once more: a box that holds the disc.
-    auto bx = box_of(body.centres[f], r_up);
-    bx = {std::nextafter(bx[0], -1e308), std::nextafter(bx[1], -1e308), std::nextafter(bx[2], 1e308),
-          std::nextafter(bx[3], 1e308)};
-    disc_box[f] = bx;
-  }
-  for (std::size_t k = 0; k < env.obstacles().size(); ++k) {
-    const Obstacle& o = env.obstacles()[k];
-    const bool near_polygon = !apart(polygon_box, o.box());
-    bool near_disc = false;
-    for (const auto& bx : disc_box) near_disc |= !apart(bx, o.box());
-    if (!near_polygon && !near_disc) continue;
-    std::vector<Point<Num>> poly;
-    for (const auto& v : o.exact_vertices()) poly.push_back({a.of(v.x), a.of(v.y)});
-    if (near_polygon) {
-      const Truth t = polygons_meet(body.polygon, poly, a);
-      if (t == Truth::yes) return found(static_cast<int>(k), -1);
-      unsure |= t == Truth::unsure;
-    }
-    for (int f = 0; f < 4; ++f) {
-      if (apart(disc_box[f], o.box())) continue;
-      const Truth t = disc_meets_polygon(body.centres[f], body.squared_radius, poly, a);
-      if (t == Truth::yes) return found(static_cast<int>(k), f);
-      unsure |= t == Truth::unsure;
-    }
-  }
-  CollisionAnswer out;
-  out.clearance = unsure ? Clearance::undecided : Clearance::free;
-  return out;
-}
-
 }  // namespace regrasp
+
+#include "regrasp/decide/detail/body_collision_impl.hpp"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "regrasp/decide/checker.hpp"
-#include "regrasp/model/random_grasps.hpp"
+#include "regrasp/plan/random_grasps.hpp"
 
 namespace regrasp {
 

@@ -19,7 +19,7 @@
 #include "regrasp/decide/checker.hpp"
 #include "regrasp/model/finger_mapping.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
-#include "regrasp/model/random_grasps.hpp"
+#include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/experiments/progress.hpp"
 
 namespace regrasp::experiments {

@@ -1,4 +1,4 @@
-#include "regrasp/model/random_grasps.hpp"
+#include "regrasp/plan/random_grasps.hpp"
 
 #include <algorithm>
 #include <string>
