@@ -64,6 +64,10 @@ target_compile_definitions(regrasp_output_tests PRIVATE REGRASP_PROGRAM="$<TARGE
 add_dependencies(regrasp_output_tests regrasp)
 gtest_discover_tests(regrasp_output_tests PROPERTIES LABELS output)
 
+# The library's layers hold (docs/library.md).
+add_test(NAME library_layers_hold COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)
+set_tests_properties(library_layers_hold PROPERTIES LABELS unit)
+
 # The library as another project uses it: install to a scratch prefix, build examples/consumer.
 add_test(NAME consumer_builds_against_installed_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
