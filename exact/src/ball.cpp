@@ -13,6 +13,7 @@ Ball Ball::of(const Rational& q, slong prec) {
   Ball b;
   arb_set_fmpq(b.x_, f, prec);
   fmpq_clear(f);
+  b.prec_ = prec;
   return b;
 }
 
@@ -67,6 +68,7 @@ namespace {
 Ball binary(void (*op)(arb_ptr, arb_srcptr, arb_srcptr, slong), const Ball& a, const Ball& b, slong prec) {
   Ball r;
   op(r.get(), a.get(), b.get(), prec);
+  r.at_precision(prec);
   return r;
 }
 
@@ -79,27 +81,36 @@ Ball div(const Ball& a, const Ball& b, slong prec) { return binary(arb_div, a, b
 Ball neg(const Ball& a) {
   Ball r;
   arb_neg(r.get(), a.get());
+  r.at_precision(a.precision());
   return r;
 }
 Ball sqrt(const Ball& a, slong prec) {
   Ball r;
   arb_sqrt(r.get(), a.get(), prec);
+  r.at_precision(prec);
   return r;
 }
 Ball atan2(const Ball& y, const Ball& x, slong prec) {
   Ball r;
   arb_atan2(r.get(), y.get(), x.get(), prec);
+  r.at_precision(prec);
   return r;
 }
-void sin_cos(Ball& s, Ball& c, const Ball& x, slong prec) { arb_sin_cos(s.get(), c.get(), x.get(), prec); }
+void sin_cos(Ball& s, Ball& c, const Ball& x, slong prec) {
+  arb_sin_cos(s.get(), c.get(), x.get(), prec);
+  s.at_precision(prec);
+  c.at_precision(prec);
+}
 Ball pi(slong prec) {
   Ball r;
   arb_const_pi(r.get(), prec);
+  r.at_precision(prec);
   return r;
 }
 Ball hull(const Ball& a, const Ball& b, slong prec) {
   Ball r;
   arb_union(r.get(), a.get(), b.get(), prec);
+  r.at_precision(prec);
   return r;
 }
 bool intersect(Ball& out, const Ball& a, const Ball& lo, const Ball& hi, slong prec) {
@@ -114,7 +125,10 @@ bool intersect(Ball& out, const Ball& a, const Ball& lo, const Ball& hi, slong p
   if (arf_cmp(bl, al) > 0) arf_set(al, bl);
   if (arf_cmp(bh, ah) < 0) arf_set(ah, bh);
   const bool nonempty = arf_cmp(al, ah) <= 0;
-  if (nonempty) arb_set_interval_arf(out.get(), al, ah, prec);
+  if (nonempty) {
+    arb_set_interval_arf(out.get(), al, ah, prec);
+    out.at_precision(prec);
+  }
   arf_clear(al), arf_clear(ah), arf_clear(bl), arf_clear(bh);
   return nonempty;
 }

@@ -13,22 +13,41 @@
 
 namespace regrasp::exact {
 
-/// An Arb ball [m ± r]: the true value lies inside. Move-only RAII owner of an arb_t.
+/// An Arb ball [m ± r]: the true value lies inside. RAII owner of an arb_t that also carries the
+/// working precision it was computed at, so that the operators below know theirs (as an mpfr_t
+/// carries its precision): a result of `op(a, b, prec)` has `prec`; an exact ball (a small
+/// integer, an exact double) has none and takes its partner's.
 class Ball {
  public:
   Ball() { arb_init(x_); }
   explicit Ball(long v) : Ball() { arb_set_si(x_, v); }
-  Ball(const Ball& o) : Ball() { arb_set(x_, o.x_); }
+  Ball(const Ball& o) : Ball() {
+    arb_set(x_, o.x_);
+    prec_ = o.prec_;
+  }
   Ball& operator=(const Ball& o) {
     arb_set(x_, o.x_);
+    prec_ = o.prec_;
     return *this;
   }
-  Ball(Ball&& o) noexcept : Ball() { arb_swap(x_, o.x_); }
+  Ball(Ball&& o) noexcept : Ball() {
+    arb_swap(x_, o.x_);
+    prec_ = o.prec_;
+  }
   Ball& operator=(Ball&& o) noexcept {
     arb_swap(x_, o.x_);
+    prec_ = o.prec_;
     return *this;
   }
   ~Ball() { arb_clear(x_); }
+
+  /// The precision it was computed at, in bits; 0 for an exact ball.
+  slong precision() const { return prec_; }
+  /// Records the precision of the arithmetic that made it.
+  Ball& at_precision(slong prec) {
+    prec_ = prec;
+    return *this;
+  }
 
   /// The enclosure of an exact rational at `prec` bits.
   static Ball of(const Rational& q, slong prec);
@@ -55,6 +74,7 @@ class Ball {
 
  private:
   arb_t x_;
+  slong prec_ = 0;
 };
 
 // Arithmetic at `prec` bits, each result enclosing the exact result of the enclosed inputs.
@@ -71,5 +91,18 @@ Ball pi(slong prec);
 Ball hull(const Ball& a, const Ball& b, slong prec);
 /// a ∩ [lo, hi]; false when empty.
 bool intersect(Ball& out, const Ball& a, const Ball& lo, const Ball& hi, slong prec);
+
+/// The operators work at the higher of the operands' precisions (an exact operand takes the
+/// other's; two exact ones work at kExactOperandsPrecision), so that an expression written once
+/// over a number type (form_closure.hpp's cofactors, the collision predicates) runs on balls.
+inline constexpr slong kExactOperandsPrecision = 64;
+inline slong working_precision(const Ball& a, const Ball& b) {
+  const slong p = a.precision() > b.precision() ? a.precision() : b.precision();
+  return p > 0 ? p : kExactOperandsPrecision;
+}
+inline Ball operator+(const Ball& a, const Ball& b) { return add(a, b, working_precision(a, b)); }
+inline Ball operator-(const Ball& a, const Ball& b) { return sub(a, b, working_precision(a, b)); }
+inline Ball operator*(const Ball& a, const Ball& b) { return mul(a, b, working_precision(a, b)); }
+inline Ball operator-(const Ball& a) { return neg(a); }
 
 }  // namespace regrasp::exact

@@ -21,33 +21,16 @@
 namespace regrasp::exact {
 namespace {
 
-// A ball that carries its working precision, so that the predicates can use operators.
-struct PrecisionBall {
-  Ball value;
-  slong prec = 64;
-};
-PrecisionBall operator+(const PrecisionBall& a, const PrecisionBall& b) {
-  const slong p = std::max(a.prec, b.prec);
-  return {add(a.value, b.value, p), p};
-}
-PrecisionBall operator-(const PrecisionBall& a, const PrecisionBall& b) {
-  const slong p = std::max(a.prec, b.prec);
-  return {sub(a.value, b.value, p), p};
-}
-PrecisionBall operator*(const PrecisionBall& a, const PrecisionBall& b) {
-  const slong p = std::max(a.prec, b.prec);
-  return {mul(a.value, b.value, p), p};
-}
-
+// Balls at one working precision as the number type (their operators, ball.hpp).
 struct BallArith {
   slong prec;
-  PrecisionBall of(const Rational& q) const { return {Ball::of(q, prec), prec}; }
-  int sign(const PrecisionBall& b) const {
-    if (b.value.exactly_zero()) return 0;
-    const int s = b.value.sign();
+  Ball of(const Rational& q) const { return Ball::of(q, prec); }
+  int sign(const Ball& b) const {
+    if (b.exactly_zero()) return 0;
+    const int s = b.sign();
     return s != 0 ? s : 2;
   }
-  std::array<double, 2> bounds(const PrecisionBall& b) const { return {b.value.lower(), b.value.upper()}; }
+  std::array<double, 2> bounds(const Ball& b) const { return {b.lower(), b.upper()}; }
 };
 
 // Double intervals as the number type (under upward rounding, which the caller sets).
@@ -89,29 +72,29 @@ std::optional<BodyGeometry<Interval>> placed_body(const Problem& problem, const 
   return body;
 }
 
-BodyGeometry<PrecisionBall> placed_body(const Problem& problem, const CertifiedBoundary& boundary,
-                                        const RationalPoint& mean, const Placement& placement,
-                                        const std::array<double, 4>& fingers, slong prec) {
-  Ball sn, cs;
-  sin_cos(sn, cs, Ball::of_double(placement.theta), prec);
-  const PrecisionBall c{cs, prec}, s{sn, prec};
-  const PrecisionBall x{Ball::of_double(placement.x), prec}, y{Ball::of_double(placement.y), prec};
-  auto place = [&](const PrecisionBall& dx, const PrecisionBall& dy) {
-    return std::array<PrecisionBall, 2>{x + c * dx - s * dy, y + s * dx + c * dy};
+BodyGeometry<Ball> placed_body(const Problem& problem, const CertifiedBoundary& boundary, const RationalPoint& mean,
+                               const Placement& placement, const std::array<double, 4>& fingers, slong prec) {
+  // Every ball of the body works at `prec` (an enclosure made at another precision is taken at it).
+  auto at = [prec](Ball b) {
+    b.at_precision(prec);
+    return b;
   };
-  BodyGeometry<PrecisionBall> body;
+  Ball s, c;
+  sin_cos(s, c, Ball::of_double(placement.theta), prec);
+  const Ball x = at(Ball::of_double(placement.x)), y = at(Ball::of_double(placement.y));
+  auto place = [&](const Ball& dx, const Ball& dy) { return std::array<Ball, 2>{x + c * dx - s * dy, y + s * dx + c * dy}; };
+  BodyGeometry<Ball> body;
   for (const auto& v : problem.polygon.exact_vertices())
-    body.polygon.push_back(place({Ball::of(v.x - mean.x, prec), prec}, {Ball::of(v.y - mean.y, prec), prec}));
+    body.polygon.push_back(place(Ball::of(v.x - mean.x, prec), Ball::of(v.y - mean.y, prec)));
   // The certified boundary's positions are relative to its origin v_0.
-  const PrecisionBall ox{Ball::of(boundary.origin().x - mean.x, prec), prec};
-  const PrecisionBall oy{Ball::of(boundary.origin().y - mean.y, prec), prec};
+  const Ball ox = Ball::of(boundary.origin().x - mean.x, prec), oy = Ball::of(boundary.origin().y - mean.y, prec);
   for (int i = 0; i < 4; ++i) {
-    const Rational at = exact_rational(fingers[i]);
-    const FingerEnclosure f = boundary.enclose(at, at);
-    body.centres[i] = place(PrecisionBall{f.centre.x, prec} + ox, PrecisionBall{f.centre.y, prec} + oy);
+    const Rational exact_at = exact_rational(fingers[i]);
+    const FingerEnclosure f = boundary.enclose(exact_at, exact_at);
+    body.centres[i] = place(at(f.centre.x) + ox, at(f.centre.y) + oy);
   }
-  body.radius = {boundary.radius(), prec};
-  body.squared_radius = {Ball::of(problem.squared_radius(), prec), prec};
+  body.radius = at(boundary.radius());
+  body.squared_radius = Ball::of(problem.squared_radius(), prec);
   return body;
 }
 

@@ -24,29 +24,12 @@
 namespace regrasp::exact {
 namespace {
 
-struct BallWrench {
-  Ball fx, fy, torque;
-};
-
-BallWrench wrench_of(const FingerEnclosure& f, slong p) {
-  // w = (n_x, n_y, c_x n_y − c_y n_x), docs/model.md §3.
-  return {f.normal.x, f.normal.y, sub(mul(f.contact.x, f.normal.y, p), mul(f.contact.y, f.normal.x, p), p)};
-}
-
-Ball det3(const BallWrench& a, const BallWrench& b, const BallWrench& c, slong p) {
-  const Ball m1 = sub(mul(b.fy, c.torque, p), mul(b.torque, c.fy, p), p);
-  const Ball m2 = sub(mul(a.fy, c.torque, p), mul(a.torque, c.fy, p), p);
-  const Ball m3 = sub(mul(a.fy, b.torque, p), mul(a.torque, b.fy, p), p);
-  return add(sub(mul(a.fx, m1, p), mul(b.fx, m2, p), p), mul(c.fx, m3, p), p);
-}
-
-Ball cofactor(const std::array<BallWrench, 4>& w, int k, slong p) {
-  switch (k) {
-    case 0: return det3(w[1], w[2], w[3], p);
-    case 1: return neg(det3(w[0], w[2], w[3], p));
-    case 2: return det3(w[0], w[1], w[3], p);
-    default: return neg(det3(w[0], w[1], w[2], p));
-  }
+// A finger's wrench (docs/model.md §3) in balls at working precision p; the cofactors are then
+// form_closure.hpp's expression, the one every number type uses.
+WrenchT<Ball> wrench_of(const FingerEnclosure& f, slong p) {
+  std::array<Ball, 4> v{f.contact.x, f.contact.y, f.normal.x, f.normal.y};
+  for (Ball& b : v) b.at_precision(p);
+  return make_wrench(v[0], v[1], v[2], v[3]);
 }
 
 // The exact parameter range of one finger over t ∈ [t0, t1], as at most two ranges in [0, 1]
@@ -92,7 +75,7 @@ namespace {
 // One finger's enclosures at one precision.
 struct Finger {
   FingerEnclosure state;
-  BallWrench wrench;
+  WrenchT<Ball> wrench;
   int segment = -1;  // the edge, when certainly on one segment over the range
 };
 
@@ -115,7 +98,7 @@ Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeo
     if (on_segments && geometry.parallel(others[0], others[1]) && geometry.parallel(others[0], others[2]))
       out.cofactor[k] = Ball(0);
     else
-      out.cofactor[k] = cofactor({f[0]->wrench, f[1]->wrench, f[2]->wrench, f[3]->wrench}, k, prec);
+      out.cofactor[k] = cofactor(std::array{f[0]->wrench, f[1]->wrench, f[2]->wrench, f[3]->wrench}, k);
   }
   const Ball four_r2 = mul(Ball(4), mul(radius, radius, prec), prec);
   for (int q = 0; q < 6; ++q) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/form_closure.hpp"
 
 namespace regrasp::exact {
 namespace {
@@ -200,22 +201,13 @@ namespace {
 // The ten conditions from four fingers' enclosures (docs/model.md §3–§4); upward rounding required.
 void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, unsigned wanted,
                 FilteredSigns& out) {
-  struct W {
-    Interval fx, fy, torque;
-  };
-  std::array<W, 4> w;
-  for (int i = 0; i < 4; ++i)
-    w[i] = {f[i].normal.x, f[i].normal.y, f[i].contact.x * f[i].normal.y - f[i].contact.y * f[i].normal.x};
-  // The 2×2 minors of the (f_y, torque) rows, shared by the four determinants (Laplace
-  // expansion along the f_x row): m[a][b] = f_y,a τ_b − τ_a f_y,b.
-  Interval m[4][4];
-  for (int a = 0; a < 4; ++a)
-    for (int b = a + 1; b < 4; ++b) m[a][b] = w[a].fy * w[b].torque - w[a].torque * w[b].fy;
-  auto det3 = [&](int a, int b, int c) { return w[a].fx * m[b][c] - w[b].fx * m[a][c] + w[c].fx * m[a][b]; };
+  std::array<WrenchT<Interval>, 4> w;
+  for (int i = 0; i < 4; ++i) w[i] = make_wrench(f[i].contact.x, f[i].contact.y, f[i].normal.x, f[i].normal.y);
+  const CofactorMinors<Interval> minors(w);
   for (int k = 0; k < 4; ++k) {
     out.sign[k] = 0;
     if (!(wanted & (1u << k))) continue;
-    Interval v = k == 0 ? det3(1, 2, 3) : k == 1 ? -det3(0, 2, 3) : k == 2 ? det3(0, 1, 3) : -det3(0, 1, 2);
+    Interval v = minors.cofactor(k);
     out.value[k] = v;
     out.sign[k] = sign_of(v);
   }

@@ -28,10 +28,38 @@ T cofactor(const std::array<WrenchT<T>, 4>& w, int k) {
   }
 }
 
+/// The cofactors of four wrenches with the six 2×2 minors of their (f_y, torque) rows computed
+/// once and shared (Laplace expansion along the f_x row): each cofactor takes exactly the
+/// operations of cofactor(w, k), in the same order, so the values are bit-identical.
+template <class T>
+class CofactorMinors {
+ public:
+  explicit CofactorMinors(const std::array<WrenchT<T>, 4>& w) : w_(w) {
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) m_[a][b] = w[a].fy * w[b].torque - w[a].torque * w[b].fy;
+  }
+  /// Cofactor k (0–3), as cofactor(w, k).
+  T cofactor(int k) const {
+    switch (k) {
+      case 0: return det3(1, 2, 3);
+      case 1: return -det3(0, 2, 3);
+      case 2: return det3(0, 1, 3);
+      default: return -det3(0, 1, 2);
+    }
+  }
+
+ private:
+  // det(w_a, w_b, w_c) for a < b < c, as det3 expands it.
+  T det3(int a, int b, int c) const { return w_[a].fx * m_[b][c] - w_[b].fx * m_[a][c] + w_[c].fx * m_[a][b]; }
+  const std::array<WrenchT<T>, 4>& w_;
+  T m_[4][4];
+};
+
 /// The four cofactors μ_1…μ_4 (indices 0–3).
 template <class T>
 std::array<T, 4> cofactors(const std::array<WrenchT<T>, 4>& w) {
-  return {cofactor(w, 0), cofactor(w, 1), cofactor(w, 2), cofactor(w, 3)};
+  const CofactorMinors<T> m(w);
+  return {m.cofactor(0), m.cofactor(1), m.cofactor(2), m.cofactor(3)};
 }
 
 /// A cofactor sign that a certified backend has not settled (its enclosure contains zero).
