@@ -1,3 +1,10 @@
+// The certified decisions of grasps and regrasp stages (docs/model.md §8, docs/exact-backend.md).
+// Longer than most files on purpose: a stage's decision is one algorithm — junction crossings,
+// pieces decided by the rules of proofs/, subdivision at rising precision, the search for a
+// certified witness — whose steps share the private types of this file (the enclosures of the
+// ten conditions, their signs, a point's judgement); cut apart, those types would have to become
+// an interface of their own. The regrasps between exact contacts are in contact_regrasp.cpp, the
+// collision question in certified_collision.cpp.
 #include "regrasp/exact/exact_checker.hpp"
 
 #include <algorithm>

@@ -1,6 +1,8 @@
 // Property-based cross-checks of the exact and sampled backends on random convex polygons.
 // Each property is an RC_GTEST_PROP under the CTest label `property`; CI runs them
 // with a fixed seed (RC_PARAMS in tests/CMakeLists.txt), RC_PARAMS raises the budget.
+// One file for the whole suite (docs/testing.md lists the properties): they share the band test
+// and the helpers that re-check an answer, and the long-run script names them as one binary.
 //
 // The *degeneracy band*: a state some condition of which is within 10^-9 of zero relative to
 // its scale (cofactors: the largest contact coordinate M; distances: M²). Outside it, double

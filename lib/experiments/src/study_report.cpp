@@ -1,3 +1,6 @@
+// The sampling study's outputs from its units alone (docs/sampling-study.md): the CSV tables, the
+// Markdown report with its findings, and the plots. One file because every output reads the same
+// summary in the same unit order, which is what makes a merge of shards write the same bytes.
 #include "regrasp/experiments/study_report.hpp"
 
 #include <algorithm>

@@ -1,3 +1,7 @@
+// The roadmap (docs/model.md §10, thesis §4.1 and Algorithm 1): nodes, and the connection of two
+// nodes by the eight methods with the §5.2 options. Somewhat over 500 lines because the four
+// connection methods share one connector's state (the grasp graph's hops, the stage answers at
+// each placement, the undecided flag) and differ only in where they regrasp.
 #include "regrasp/plan/roadmap.hpp"
 
 #include <algorithm>
