@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 
 #include "regrasp/experiments/thesis_tables.hpp"
 #include "regrasp/io/builtin_data.hpp"
@@ -18,10 +20,20 @@
 namespace regrasp::experiments {
 namespace {
 
-// The thesis's row order: the four connection methods with M_p, then with M_s.
-const std::array<const char*, 8> kMethodNames{"Sp", "Ep", "Mp", "Cp", "Ss", "Es", "Ms", "Cs"};
-constexpr std::array<Connection, 4> kConnections{Connection::start, Connection::end, Connection::midway,
-                                                 Connection::continuous};
+// The eight methods in the thesis's row order: the four connection methods with M_p, then with M_s.
+struct MethodRow {
+  const char* name;
+  Connection connection;
+  Method method;
+};
+constexpr std::array<MethodRow, 8> kMethods{{{"Sp", Connection::start, Method::parallel},
+                                             {"Ep", Connection::end, Method::parallel},
+                                             {"Mp", Connection::midway, Method::parallel},
+                                             {"Cp", Connection::continuous, Method::parallel},
+                                             {"Ss", Connection::start, Method::sequential},
+                                             {"Es", Connection::end, Method::sequential},
+                                             {"Ms", Connection::midway, Method::sequential},
+                                             {"Cs", Connection::continuous, Method::sequential}}};
 
 // One roadmap configuration of the thesis's tables (§4.3): polygon, radius d/K, nodes, sd.
 struct Setting {
@@ -38,8 +50,31 @@ const std::vector<Setting> kSettings{
     {"P2", 25, 100, 0.1}, {"P2", 75, 100, 0.1},                      // Table 4.2
     {"P4", 25, 50, 0.1}, {"P4", 25, 100, 0.1},                       // Tables 4.3, 4.4
     {"P1", 75, 50, 0.1}, {"P2", 75, 50, 0.1}, {"P4", 75, 50, 0.1}};  // Table 4.5
+// A setting's place in kSettings, by what it is (the tables name their settings so).
+std::size_t setting_index(const char* polygon, int radius, int nodes, double sd) {
+  for (std::size_t s = 0; s < kSettings.size(); ++s)
+    if (kSettings[s].polygon == polygon && kSettings[s].radius == radius && kSettings[s].nodes == nodes &&
+        kSettings[s].sd == sd)
+      return s;
+  throw std::logic_error("chapter 4: no setting " + std::string(polygon));
+}
+const std::size_t kP3Sd01 = setting_index("P3", 75, 50, 0.1), kP3Sd05 = setting_index("P3", 75, 50, 0.5),
+                  kP3Sd09 = setting_index("P3", 75, 50, 0.9);
+const std::array<std::size_t, 3> kSdSettings{kP3Sd01, kP3Sd05, kP3Sd09};  // Table 4.1, by sd
+const std::size_t kP2R25 = setting_index("P2", 25, 100, 0.1), kP2R75 = setting_index("P2", 75, 100, 0.1);
+const std::size_t kP4N50 = setting_index("P4", 25, 50, 0.1), kP4N100 = setting_index("P4", 25, 100, 0.1);
+const std::size_t kP1D75 = setting_index("P1", 75, 50, 0.1), kP2D75 = setting_index("P2", 75, 50, 0.1),
+                  kP4D75 = setting_index("P4", 75, 50, 0.1);
 // The settings the §5.2 options are measured on: P1 and P2 at d/75 with 50 nodes.
-const std::vector<std::size_t> kImprovementSettings{7, 8};
+const std::vector<std::size_t> kImprovementSettings{kP1D75, kP2D75};
+
+// A method's place in the thesis's row order, by its name.
+std::size_t method_index(std::string_view name) {
+  for (std::size_t m = 0; m < kMethods.size(); ++m)
+    if (name == kMethods[m].name) return m;
+  throw std::logic_error("chapter 4: no method " + std::string(name));
+}
+const std::size_t kMp = method_index("Mp"), kMs = method_index("Ms");
 
 // The thesis's rule, and its §5.2 improvements alone and together.
 struct Variant {
@@ -106,9 +141,9 @@ TextTable roadmap_table(const Results& x, const CsvTable& thesis, const std::vec
   std::vector<std::string> header{"method"};
   for (const Column& c : columns) header.insert(header.end(), {"thesis " + c.thesis, "sampled", "exact"});
   TextTable t(header, 1);
-  for (std::size_t m = 0; m < kMethodNames.size(); ++m) {
-    std::vector<std::string> row{kMethodNames[m]};
-    const auto* th = thesis.find({kMethodNames[m]});
+  for (std::size_t m = 0; m < kMethods.size(); ++m) {
+    std::vector<std::string> row{kMethods[m].name};
+    const auto* th = thesis.find({kMethods[m].name});
     for (const Column& c : columns) {
       const double scale = c.percent ? 100 / pairs(kSettings[c.setting]) : 1;
       row.push_back(thesis_cell(th, thesis.column(c.thesis)));
@@ -120,7 +155,7 @@ TextTable roadmap_table(const Results& x, const CsvTable& thesis, const std::vec
 }
 
 double thesis_value(const CsvTable& t, std::size_t method, const std::string& column) {
-  return t.number({kMethodNames[method]}, t.column(column));
+  return t.number({kMethods[method].name}, t.column(column));
 }
 
 std::string holds(bool yes) { return yes ? "**holds**" : "**does not hold**"; }
@@ -208,15 +243,15 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         << holds(c_over_s * 2 < cases) << " (fewer than half).\n";
   }
   // 4. sd hardly matters (Table 4.1).
-  if (x.covered[0] && x.covered[1] && x.covered[2]) {
+  if (x.covered[kP3Sd01] && x.covered[kP3Sd05] && x.covered[kP3Sd09]) {
     double spread = 0, thesis_spread = 0, mean = 0;
     const CsvTable& t41 = thesis[0];
     for (std::size_t m = 0; m < 8; ++m) {
       double lo = 1e300, hi = -1e300, tlo = 1e300, thi = -1e300;
       for (std::size_t k = 0; k < 3; ++k) {
-        const double v = x.mean(k, kSampled, m, &Tally::edges);
+        const double v = x.mean(kSdSettings[k], kSampled, m, &Tally::edges);
         lo = std::min(lo, v), hi = std::max(hi, v), mean += v / 24;
-        const double t = thesis_value(t41, m, "sd_" + std::string(k == 0 ? "0.1" : k == 1 ? "0.5" : "0.9") + "_edges");
+        const double t = thesis_value(t41, m, "sd_" + fixed(kSettings[kSdSettings[k]].sd, 1) + "_edges");
         tlo = std::min(tlo, t), thi = std::max(thi, t);
       }
       spread += (hi - lo) / 8, thesis_spread += (thi - tlo) / 8;
@@ -227,11 +262,11 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         << " (within 10 %). A coarser sd may only accept more: it checks fewer placements.\n";
   }
   // 5. The edge share is about the same for 50 and 100 nodes (Table 4.3).
-  if (x.covered[5] && x.covered[6]) {
+  if (x.covered[kP4N50] && x.covered[kP4N100]) {
     double a = 0, b = 0;
     for (std::size_t m = 0; m < 8; ++m)
-      a += x.mean(5, kSampled, m, &Tally::edges) / pairs(kSettings[5]) / 8,
-          b += x.mean(6, kSampled, m, &Tally::edges) / pairs(kSettings[6]) / 8;
+      a += x.mean(kP4N50, kSampled, m, &Tally::edges) / pairs(kSettings[kP4N50]) / 8,
+          b += x.mean(kP4N100, kSampled, m, &Tally::edges) / pairs(kSettings[kP4N100]) / 8;
     out << "5. **The share of node pairs joined is about the same for 50 and 100 nodes** (Table 4.3, P4 d/25; thesis "
            "10.5 % and 10.3 % with M_p). Here (all eight methods) "
         << fixed(100 * a) << " % and " << fixed(100 * b) << " %: " << holds(a > 0 && std::abs(a - b) / a < 0.2)
@@ -278,8 +313,8 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
       if (!x.covered[s]) continue;
       out << ' ' << kSettings[s].polygon << ':';
       for (std::size_t v = 0; v < kVariants.size(); ++v)
-        out << (v ? "," : "") << ' ' << kVariants[v].name << ' ' << cell(x.mean(s, kSampled, 2, &Tally::edges, slot(v)), 1)
-            << " (" << cell(x.mean(s, kSampled, 2, &Tally::largest, slot(v)), 1) << ")";
+        out << (v ? "," : "") << ' ' << kVariants[v].name << ' ' << cell(x.mean(s, kSampled, kMp, &Tally::edges, slot(v)), 1)
+            << " (" << cell(x.mean(s, kSampled, kMp, &Tally::largest, slot(v)), 1) << ")";
       out << ';';
     }
     out << " the expectation " << [&] {
@@ -287,7 +322,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
       for (std::size_t s : kImprovementSettings)
         if (x.covered[s])
           for (std::size_t v = 1; v < kVariants.size(); ++v)
-            better &= x.mean(s, kSampled, 2, &Tally::edges, v) >= x.mean(s, kSampled, 2, &Tally::edges, slot(0));
+            better &= x.mean(s, kSampled, kMp, &Tally::edges, v) >= x.mean(s, kSampled, kMp, &Tally::edges, slot(0));
       return holds(better);
     }() << " (no variant loses edges).\n";
   }
@@ -346,7 +381,7 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
             for (std::size_t m = 0; m < 8; ++m) {
               RoadmapOptions o;
               o.nodes = kSettings[s].nodes, o.sd = kSettings[s].sd;
-              o.connection = kConnections[m % 4], o.method = m < 4 ? Method::parallel : Method::sequential;
+              o.connection = kMethods[m].connection, o.method = kMethods[m].method;
               o.regrasps = kVariants[v].regrasps, o.grasp_choice = kVariants[v].choice;
               o.threads = spec.graph.options.threads;
               // The same nodes for every setting, method and backend of this polygon, radius and run
@@ -367,20 +402,21 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
   for (const char* name : {"4_1", "4_2", "4_3", "4_4", "4_5"}) thesis.push_back(thesis_table(name));
   const std::vector<TextTable> tables{
       roadmap_table(x, thesis[0],
-                   {{"sd_0.1_edges", 0, &Tally::edges}, {"sd_0.1_coll", 0, &Tally::collisions},
-                    {"sd_0.5_edges", 1, &Tally::edges}, {"sd_0.5_coll", 1, &Tally::collisions},
-                    {"sd_0.9_edges", 2, &Tally::edges}, {"sd_0.9_coll", 2, &Tally::collisions}}),
+                   {{"sd_0.1_edges", kP3Sd01, &Tally::edges}, {"sd_0.1_coll", kP3Sd01, &Tally::collisions},
+                    {"sd_0.5_edges", kP3Sd05, &Tally::edges}, {"sd_0.5_coll", kP3Sd05, &Tally::collisions},
+                    {"sd_0.9_edges", kP3Sd09, &Tally::edges}, {"sd_0.9_coll", kP3Sd09, &Tally::collisions}}),
       roadmap_table(x, thesis[1],
-                   {{"r25_edges", 3, &Tally::edges}, {"r25_no_regrasp", 3, &Tally::not_adjacent},
-                    {"r75_edges", 4, &Tally::edges}, {"r75_no_regrasp", 4, &Tally::not_adjacent}}),
+                   {{"r25_edges", kP2R25, &Tally::edges}, {"r25_no_regrasp", kP2R25, &Tally::not_adjacent},
+                    {"r75_edges", kP2R75, &Tally::edges}, {"r75_no_regrasp", kP2R75, &Tally::not_adjacent}}),
       roadmap_table(x, thesis[2],
-                   {{"n50_edges", 5, &Tally::edges}, {"n50_percent", 5, &Tally::edges, true},
-                    {"n100_edges", 6, &Tally::edges}, {"n100_percent", 6, &Tally::edges, true}}),
+                   {{"n50_edges", kP4N50, &Tally::edges}, {"n50_percent", kP4N50, &Tally::edges, true},
+                    {"n100_edges", kP4N100, &Tally::edges}, {"n100_percent", kP4N100, &Tally::edges, true}}),
       roadmap_table(x, thesis[3],
-                   {{"n50_collisions", 5, &Tally::collisions}, {"n50_percent", 5, &Tally::collisions, true},
-                    {"n100_collisions", 6, &Tally::collisions}, {"n100_percent", 6, &Tally::collisions, true}}),
+                   {{"n50_collisions", kP4N50, &Tally::collisions}, {"n50_percent", kP4N50, &Tally::collisions, true},
+                    {"n100_collisions", kP4N100, &Tally::collisions}, {"n100_percent", kP4N100, &Tally::collisions, true}}),
       roadmap_table(x, thesis[4],
-                   {{"P1", 7, &Tally::edges}, {"P2", 8, &Tally::edges}, {"P3", 0, &Tally::edges}, {"P4", 9, &Tally::edges}})};
+                   {{"P1", kP1D75, &Tally::edges}, {"P2", kP2D75, &Tally::edges}, {"P3", kP3Sd01, &Tally::edges},
+                    {"P4", kP4D75, &Tally::edges}})};
   const std::vector<std::string> captions{
       "Table 4.1: P3, d/75, 50 nodes: edges and connections refused by a collision, per sd",
       "Table 4.2: P2, 100 nodes, sd 0.1: edges and connections refused because the grasps are not adjacent",
@@ -389,7 +425,7 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
       "Table 4.5: edges per polygon, d/75, 50 nodes, sd 0.1"};
 
   std::vector<std::string> head52{"polygon", "variant"};
-  for (const char* m : kMethodNames) head52.push_back(m);
+  for (const MethodRow& m : kMethods) head52.push_back(m.name);
   head52.insert(head52.end(), {"largest Mp", "largest Ms", "regrasps/edge Mp", "grasps changed Mp"});
   TextTable t52(head52, 2);
   if (spec.improvement_runs > 0)
@@ -399,10 +435,10 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
         std::vector<std::string> row{kSettings[s].polygon, kVariants[v].name};
         const std::size_t at = slot(v);
         for (std::size_t m = 0; m < 8; ++m) row.push_back(cell(x.mean(s, kSampled, m, &Tally::edges, at)));
-        const double e = x.mean(s, kSampled, 2, &Tally::edges, at);
-        row.insert(row.end(), {cell(x.mean(s, kSampled, 2, &Tally::largest, at)), cell(x.mean(s, kSampled, 6, &Tally::largest, at)),
-                               e > 0 ? fixed(x.mean(s, kSampled, 2, &Tally::regrasps, at) / e) : std::string("-"),
-                               cell(x.mean(s, kSampled, 2, &Tally::changed, at), 1)});
+        const double e = x.mean(s, kSampled, kMp, &Tally::edges, at);
+        row.insert(row.end(), {cell(x.mean(s, kSampled, kMp, &Tally::largest, at)), cell(x.mean(s, kSampled, kMs, &Tally::largest, at)),
+                               e > 0 ? fixed(x.mean(s, kSampled, kMp, &Tally::regrasps, at) / e) : std::string("-"),
+                               cell(x.mean(s, kSampled, kMp, &Tally::changed, at), 1)});
         t52.row(row);
       }
     }
