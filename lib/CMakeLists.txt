@@ -23,7 +23,6 @@ add_library(regrasp_core
   src/model/finger_mapping.cpp
   src/model/finger_radius.cpp
   src/model/finger_travel.cpp
-  src/model/form_closure.cpp
   src/model/grasp.cpp
   src/model/offset_boundary.cpp
   src/model/placement.cpp

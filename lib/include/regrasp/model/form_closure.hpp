@@ -70,7 +70,25 @@ inline constexpr int kUnsettledSign = 2;
 /// the first zero one; else, where both signs occur among the settled ones, the first of the
 /// minority sign, and on a tie the first whose sign differs from the first settled cofactor's;
 /// else −1 (form closure, or nothing shown yet).
-int form_closure_failure(const std::array<int, 4>& signs);
+/// Inline: the sampled backend asks it for every sample.
+inline int form_closure_failure(const std::array<int, 4>& signs) {
+  int positive = 0, negative = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (signs[k] == 0) return k;
+    positive += signs[k] == 1;
+    negative += signs[k] == -1;
+  }
+  if (positive == 0 || negative == 0) return -1;
+  int minority = positive < negative ? 1 : -1;
+  if (positive == negative) {
+    int first = 0;
+    while (signs[first] == kUnsettledSign) ++first;
+    minority = -signs[first];
+  }
+  for (int k = 0; k < 4; ++k)
+    if (signs[k] == minority) return k;
+  return -1;  // unreachable: both signs occur, so the minority one does
+}
 
 /// Form closure from the signs of the cofactors.
 inline bool in_form_closure(const std::array<int, 4>& signs) { return form_closure_failure(signs) < 0; }
