@@ -16,7 +16,7 @@ if(NOT rc EQUAL 0)
 endif()
 execute_process(COMMAND ${WORK_DIR}/build/api_example RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "sampled grasp: valid" OR NOT out MATCHES "exact parallel regrasp: valid"
-   OR NOT out MATCHES "P1 grasp graph: [0-9]+ parallel edges of 45" OR NOT out MATCHES "oracle: {\"backend\":\"exact\"")
+   OR NOT out MATCHES "P1 grasp graph: [0-9]+ parallel edges of 45" OR NOT out MATCHES "oracle: {\"backend\":\"exact\"" OR NOT out MATCHES "thesis Table 3.1: 10 rows")
   message(FATAL_ERROR "the consumer ran with status ${rc} and printed:\n${out}")
 endif()
 message(STATUS "consumer output:\n${out}")

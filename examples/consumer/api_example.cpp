@@ -1,10 +1,12 @@
 // The smallest use of the library: is this grasp of a rectangle valid, and can it be regrasped?
-// Asked of both backends; then a grasp graph of a built-in polygon, and one oracle query in JSON.
+// Asked of both backends; then a grasp graph of a built-in polygon, one oracle query in JSON, and
+// one of the thesis's tables as the experiments library holds it.
 #include <iostream>
 #include <numbers>
 
 #include "regrasp/decide/checker.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/experiments/thesis_tables.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/oracle.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
@@ -41,5 +43,7 @@ int main() {
   const auto answer = oracle.answer(nlohmann::json::parse(
       R"({"id": "a", "polygon": "P1", "radius": {"factor": 25}, "query": "grasp", "grasp": [0.05, 0.3, 0.55, 0.8]})"));
   std::cout << "oracle: " << answer.dump() << '\n';
+  // Four polygons and their average, at two radii.
+  std::cout << "thesis Table 3.1: " << experiments::thesis_table("3_1").rows.size() << " rows\n";
   return 0;
 }
