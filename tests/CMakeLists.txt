@@ -16,6 +16,7 @@ add_executable(regrasp_unit_tests
   unit/environment_test.cpp
   unit/exact_checker_test.cpp
   unit/finger_mapping_test.cpp
+  unit/finger_position_test.cpp
   unit/finger_travel_test.cpp
   unit/form_closure_test.cpp
   unit/grasp_graph_test.cpp

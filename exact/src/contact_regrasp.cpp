@@ -1,4 +1,4 @@
-// Regrasps between exact contacts (ExactChecker::check_contact_regrasp): the whole stage is
+// Regrasps between exact contacts (ExactChecker::check_contact_stage): the whole stage is
 // decided from its two ends, in rational arithmetic wherever the data are rational.
 #include <algorithm>
 #include <optional>
@@ -36,7 +36,7 @@ struct Centre {
   std::optional<RationalPoint> exact;
 };
 
-Centre centre_of(const Problem& p, const Contact& c, const std::optional<Rational>& radius) {
+Centre centre_of(const Problem& p, const FingerPosition& c, const std::optional<Rational>& radius) {
   Centre out;
   out.contact = exact_contact_point(p.polygon, c);
   const RationalPoint n = exact_inward_normal(p.polygon, c);
@@ -67,7 +67,7 @@ struct Failure {
 
 // The cofactors of an exact contact grasp, in rationals (wrenches with unnormalised normals,
 // docs/model.md §3: positive scaling keeps every sign).
-std::array<Rational, 4> exact_cofactors(const Problem& p, const ContactGrasp& g) {
+std::array<Rational, 4> exact_cofactors(const Problem& p, const Grasp& g) {
   std::array<WrenchT<Rational>, 4> w;
   for (int i = 0; i < 4; ++i) {
     const RationalPoint c = exact_contact_point(p.polygon, g[i]);
@@ -132,9 +132,9 @@ Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const Ball& four
 
 }  // namespace
 
-RegraspAnswer ExactChecker::check_contact_stage(const Problem& problem, const ContactStage& stage) const {
+RegraspAnswer ExactChecker::check_contact_stage(const Problem& problem, const Stage& stage) const {
   // One description per point (a junction as its segment's end): see canonical_contact.
-  ContactGrasp start = stage.at(Rational(0)), end = stage.at(Rational(1));
+  Grasp start = stage.at(Rational(0)), end = stage.at(Rational(1));
   for (int i = 0; i < 4; ++i) {
     start[i] = canonical_contact(problem.polygon, start[i]);
     end[i] = canonical_contact(problem.polygon, end[i]);
@@ -205,19 +205,6 @@ RegraspAnswer ExactChecker::check_contact_stage(const Problem& problem, const Co
   answer.verdict = Verdict::valid;
   answer.certificate = Certificate{{CertifiedStage{0, sgn(mu0[0]), {{0.0, 1.0}}, highest}}, std::nullopt};
   return answer;
-}
-
-RegraspAnswer ExactChecker::check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
-                                                  const std::optional<Order>& order) const {
-  if (method == Method::parallel) return check_contact_stage(problem, parallel_stage(motion));
-  return decide_order(order.value_or(Order{0, 1, 2, 3}), [&](int finger, unsigned moved) {
-    return check_contact_stage(problem, sequential_stage(motion, finger, moved));
-  });
-}
-
-SequentialAnswer ExactChecker::check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const {
-  return decide_all_orders(
-      [&](int finger, unsigned moved) { return check_contact_stage(problem, sequential_stage(motion, finger, moved)); });
 }
 
 }  // namespace regrasp::exact

@@ -25,7 +25,6 @@
 #include "problem_geometry.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/form_closure.hpp"
-#include "regrasp/model/contact.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp::exact {
@@ -42,8 +41,8 @@ WrenchT<Ball> wrench_of(const FingerEnclosure& f, slong p) {
 // The exact parameter range of one finger over t ∈ [t0, t1], as at most two ranges in [0, 1]
 // (a moving finger may cross the origin).
 std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, const Rational& t0, const Rational& t1) {
-  if (!f.moves()) return {{f.start().exact, f.start().exact}};
-  const Rational& a = f.travel->start.exact;
+  if (!f.moves()) return {{f.start().parameter().exact, f.start().parameter().exact}};
+  const Rational& a = f.travel->start.parameter().exact;
   const Rational& d = f.travel->delta;
   Rational u0 = a + t0 * d, u1 = a + t1 * d;
   if (u0 > u1) std::swap(u0, u1);
@@ -459,7 +458,7 @@ std::array<Rational, 4> parameters_at(const Stage& stage, const Rational& t) {
   std::array<Rational, 4> s;
   for (int i = 0; i < 4; ++i) {
     const StageFinger& f = stage.fingers[i];
-    s[i] = f.moves() ? Rational(f.travel->start.exact + t * f.travel->delta) : f.start().exact;
+    s[i] = f.moves() ? Rational(f.travel->start.parameter().exact + t * f.travel->delta) : f.start().parameter().exact;
     if (s[i] < 0) s[i] += 1;
     if (s[i] >= 1) s[i] -= 1;
   }
@@ -490,16 +489,16 @@ GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, const Exact
 
 // One exact contact enclosed at `prec`: the contact point is rational; the unit normal and the
 // centre involve |e_i| or |d|.
-Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const Contact& c, slong prec) {
+Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const FingerPosition& c, slong prec) {
   const RationalPoint q = exact_contact_point(problem.polygon, c);
   Finger f;
   f.state.contact = {Ball::of(q.x - b.origin().x, prec), Ball::of(q.y - b.origin().y, prec)};
   BallPoint outward;
-  if (c.kind == Contact::Kind::segment) {
-    outward = b.features()[2 * c.index].outward;
-    f.segment = static_cast<int>(c.index);
+  if (c.kind() == FingerPosition::Kind::edge) {
+    outward = b.features()[2 * c.index()].outward;
+    f.segment = static_cast<int>(c.index());
   } else {
-    const Ball dx = Ball::of(c.dx, prec), dy = Ball::of(c.dy, prec);
+    const Ball dx = Ball::of(c.dx(), prec), dy = Ball::of(c.dy(), prec);
     const Ball length = sqrt(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), prec);
     outward = {div(dx, length, prec), div(dy, length, prec)};
   }
@@ -514,10 +513,11 @@ Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const Co
 }  // namespace
 
 GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
+  if (!all_parameters(grasp)) return check_contact_grasp(problem, grasp);
   const auto shared = geometry(problem);
   // The filter first (most grasps are settled in double intervals), balls for the rest.
   IntervalBoundary::Instant filtered;
-  if (shared->fast().grasp({grasp[0].value, grasp[1].value, grasp[2].value, grasp[3].value}, filtered)) {
+  if (shared->fast().grasp(parameter_values(grasp), filtered)) {
     bool settled = false;
     int open = -1;
     GraspAnswer a = grasp_answer(signs_of(filtered.value), settled, open);
@@ -533,17 +533,18 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
   const Rational zero(0);
   GraspAnswer a = settle_grasp([&](slong prec) { return eval.evaluate(zero, zero, prec); }, options_);
   if (a.degeneracy)
-    prove_nearby_zero(*shared, {grasp[0].exact, grasp[1].exact, grasp[2].exact, grasp[3].exact},
+    prove_nearby_zero(*shared,
+                      {grasp[0].parameter().exact, grasp[1].parameter().exact, grasp[2].parameter().exact,
+                       grasp[3].parameter().exact},
                       condition_index(*a.degeneracy), options_, *a.degeneracy);
   return a;
 }
 
-GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGrasp& given) const {
+GraspAnswer ExactChecker::check_contact_grasp(const Problem& problem, const Grasp& given) const {
   const auto shared = geometry(problem);
-  ContactGrasp contacts;
+  Grasp contacts;
   for (int i = 0; i < 4; ++i) contacts[i] = canonical_contact(problem.polygon, given[i]);
-  bool all_exact = true;
-  for (const Contact& c : contacts) all_exact &= c.exact();
+  const bool all_exact = all_contacts(contacts);
   // With every contact exact, wrenches with unnormalised normals are rational (docs/model.md §3), so the
   // cofactors are exact rationals; so is the distance of two fingers on one edge,
   // (λ_i − λ_j)²|e|² − 4r². The remaining distances involve square roots: enclosed below.
@@ -575,28 +576,25 @@ GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGr
       if (filtered_sign[k] == 0) exact_cofactor[k] = cofactor(w, k);
     const Rational four_r2 = 4 * problem.squared_radius();
     for (int q = 0; q < 6; ++q) {
-      const Contact& a = contacts[kFingerPairs[q][0]];
-      const Contact& b = contacts[kFingerPairs[q][1]];
-      if (a.kind == Contact::Kind::segment && b.kind == Contact::Kind::segment && a.index == b.index) {
-        const auto& v0 = problem.polygon.exact_vertex(a.index);
-        const auto& v1 = problem.polygon.exact_vertex((a.index + 1) % problem.polygon.size());
-        const Rational ex = v1.x - v0.x, ey = v1.y - v0.y, dl = a.lambda - b.lambda;
+      const FingerPosition& a = contacts[kFingerPairs[q][0]];
+      const FingerPosition& b = contacts[kFingerPairs[q][1]];
+      if (a.kind() == FingerPosition::Kind::edge && b.kind() == FingerPosition::Kind::edge && a.index() == b.index()) {
+        const auto& v0 = problem.polygon.exact_vertex(a.index());
+        const auto& v1 = problem.polygon.exact_vertex((a.index() + 1) % problem.polygon.size());
+        const Rational ex = v1.x - v0.x, ey = v1.y - v0.y, dl = a.lambda() - b.lambda();
         exact_distance[q] = dl * dl * (ex * ex + ey * ey) - four_r2;
       }
     }
   }
-  const std::array<FingerTravel, 4> parameters{
-      FingerTravel::standing(contacts[0].parameter), FingerTravel::standing(contacts[1].parameter),
-      FingerTravel::standing(contacts[2].parameter), FingerTravel::standing(contacts[3].parameter)};
   return settle_grasp(
       [&](slong prec) {
         const CertifiedBoundary& b = shared->boundary(prec);
         std::array<Finger, 4> f;
         for (int i = 0; i < 4; ++i) {
-          if (contacts[i].exact()) {
+          if (contacts[i].is_contact()) {
             f[i] = exact_finger(problem, b, contacts[i], prec);
           } else {
-            const Rational& s = parameters[i].start.exact;
+            const Rational& s = contacts[i].parameter().exact;
             f[i].state = b.enclose(s, s, &f[i].segment);
             f[i].wrench = wrench_of(f[i].state, prec);
           }
@@ -615,6 +613,7 @@ GraspAnswer ExactChecker::check_contacts(const Problem& problem, const ContactGr
 }
 
 RegraspAnswer ExactChecker::check_stage_validity(const Problem& problem, const Stage& stage) const {
+  if (stage.between_contacts()) return check_contact_stage(problem, stage);
   const auto shared = geometry(problem);
   StageEvaluator eval(*shared, stage);
   // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.

@@ -168,7 +168,7 @@ bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) co
 
 bool IntervalBoundary::finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature) const {
   // The parameter's double is within an ulp of the exact value; so is δ's.
-  const Interval a = widen(f.start().value);
+  const Interval a = widen(f.start().parameter().value);
   if (feature) *feature = -1;
   if (!f.moves()) return enclose(a, out, feature);
   const Interval u = a + Interval(t0, t1) * widen(f.delta_value());
@@ -273,7 +273,7 @@ std::vector<std::array<double, 2>> IntervalBoundary::junction_brackets(const Sta
   std::vector<std::array<double, 2>> out;
   for (const StageFinger& f : stage.fingers) {
     if (!f.moves()) continue;
-    const Interval a = widen(f.start().value), d = widen(f.delta_value());
+    const Interval a = widen(f.start().parameter().value), d = widen(f.delta_value());
     // s(t) = a + tδ ∈ (−1/2, 3/2): the junctions at σ_m + k, k ∈ {−1, 0, 1}, with σ_m = start_m / L.
     for (const Interval& sigma : sigma_) {
       for (int k = -1; k <= 1; ++k) {

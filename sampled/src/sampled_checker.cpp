@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "regrasp/decide/body_collision.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -59,49 +60,69 @@ GraspAnswer grasp_answer(const std::array<FingerState, 4>& f, double radius) {
   return a;
 }
 
-// A finger state in double from an exact contact.
-FingerState contact_state(const Problem& p, const Contact& c) {
-  if (!c.exact()) return p.boundary.state(c.parameter.value);
+// A finger state in double: a parameter's from the offset boundary, an exact contact's
+// contact, unit normal and centre from the exact data.
+FingerState finger_state(const Problem& p, const FingerPosition& c) {
+  if (c.is_parameter()) return p.boundary.state(c.parameter().value);
   FingerState st;
   const std::size_t n = p.polygon.size();
   Vec2 o;
-  if (c.kind == Contact::Kind::segment) {
-    const Vec2 v = p.polygon.vertex(c.index), w = p.polygon.vertex((c.index + 1) % n);
-    st.contact = v + to_double(c.lambda) * (w - v);
-    o = p.boundary.outward_normal(c.index);
-    st.feature = static_cast<int>(2 * c.index);
+  if (c.kind() == FingerPosition::Kind::edge) {
+    const Vec2 v = p.polygon.vertex(c.index()), w = p.polygon.vertex((c.index() + 1) % n);
+    st.contact = v + to_double(c.lambda()) * (w - v);
+    o = p.boundary.outward_normal(c.index());
+    st.feature = static_cast<int>(2 * c.index());
   } else {
-    const Vec2 d{to_double(c.dx), to_double(c.dy)};
+    const Vec2 d{to_double(c.dx()), to_double(c.dy())};
     o = (1 / norm(d)) * d;
-    st.contact = p.polygon.vertex(c.index);
-    st.feature = static_cast<int>((2 * c.index + 2 * n - 1) % (2 * n));
+    st.contact = p.polygon.vertex(c.index());
+    st.feature = static_cast<int>((2 * c.index() + 2 * n - 1) % (2 * n));
   }
   st.normal = {-o.x, -o.y};
   st.centre = st.contact + p.radius * o;
   return st;
 }
 
+// A travel between exact contacts as the travel between their approximate parameters
+// (`shortest`; a standing finger stands at its start's): what a double-precision backend
+// can decide.
+FingerTravel approximate_travel(const OffsetBoundary& b, const FingerTravel& travel) {
+  const FingerParameter from = FingerParameter::make(approximate_parameter(b, travel.start), "from");
+  if (!travel.moves()) return FingerTravel::standing(from);
+  return FingerTravel::between(from, FingerParameter::make(approximate_parameter(b, travel.end), "to"),
+                               Interpolation::shortest);
+}
+
 }  // namespace
 
 GraspAnswer SampledChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
   std::array<FingerState, 4> f;
-  for (int i = 0; i < 4; ++i) f[i] = problem.boundary.state(grasp[i].value);
+  for (int i = 0; i < 4; ++i) f[i] = finger_state(problem, grasp[i]);
   return grasp_answer(f, problem.radius);
 }
 
-GraspAnswer SampledChecker::check_contacts(const Problem& problem, const ContactGrasp& contacts) const {
-  std::array<FingerState, 4> f;
-  for (int i = 0; i < 4; ++i) f[i] = contact_state(problem, contacts[i]);
-  return grasp_answer(f, problem.radius);
+CollisionAnswer SampledChecker::check_body(const Problem& problem, const Environment& environment,
+                                           const Placement& placement, const std::array<double, 4>& fingers) const {
+  return double_body_collision(problem, environment, placement, fingers);
 }
 
 RegraspAnswer SampledChecker::check_stage_validity(const Problem& problem, const Stage& stage) const {
   const OffsetBoundary& b = problem.boundary;
+  if (stage.between_contacts()) {
+    // Exact contacts are sampled at their approximate parameters, stage by stage.
+    std::array<FingerTravel, 4> travels;
+    Stage approximate;
+    for (int i = 0; i < 4; ++i) {
+      travels[i] = approximate_travel(b, *stage.fingers[i].travel);
+      approximate.fingers[i] = {&travels[i], stage.fingers[i].role};
+    }
+    return check_stage_validity(problem, approximate);
+  }
   const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_);
   std::array<FingerState, 4> f;
   unsigned moving = 0;
   for (int i = 0; i < 4; ++i) {
-    f[i] = b.state(stage.fingers[i].start().value);
+    f[i] = b.state(stage.fingers[i].start().parameter().value);
     if (stage.fingers[i].moves()) moving |= 1u << i;
   }
 

@@ -50,7 +50,7 @@ void BM_FormClosureDouble(benchmark::State& state) {
   std::vector<std::array<Wrench, 4>> wrenches;
   for (const Grasp& g : random_grasps_p1()) {
     std::array<Wrench, 4> w;
-    for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(g[i].value));
+    for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(g[i].parameter().value));
     wrenches.push_back(w);
   }
   std::size_t k = 0;
@@ -68,7 +68,7 @@ void BM_FormClosureDoubleFromParameters(benchmark::State& state) {
   for (auto _ : state) {
     const Grasp& g = random_grasps_p1()[k];
     std::array<Wrench, 4> w;
-    for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(g[i].value));
+    for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(g[i].parameter().value));
     benchmark::DoNotOptimize(form_closure_failure(signs_of(cofactors(w))));
     k = (k + 1) % random_grasps_p1().size();
   }

@@ -186,7 +186,7 @@ RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
   to[j] = from[i];
   const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
   const RegraspAnswer e = exact_backend().check_parallel(p, m);
-  RC_TAG(p.boundary.feature_at(from[i].value) == p.boundary.feature_at(from[j].value) ? "one feature" : "two features");
+  RC_TAG(p.boundary.feature_at(from[i].parameter().value) == p.boundary.feature_at(from[j].parameter().value) ? "one feature" : "two features");
   RC_ASSERT(e.verdict == Verdict::invalid);
   std::string why;
   RC_ASSERT(test::witness_holds(p, parallel_stage(m), *e.witness, &why));
@@ -388,14 +388,14 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderRelabellingTheFin
 RC_GTEST_PROP(BackendProperties, GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure, ()) {
   const Problem p = (*test::problems("grid")).problem();
   const std::size_t n = p.polygon.size();
-  auto edge = [&](std::size_t i, const Rational& l) { return Contact::on_edge(p.polygon, static_cast<long>(i), l, "c"); };
-  ContactGrasp g;
+  auto edge = [&](std::size_t i, const Rational& l) { return FingerPosition::on_edge(p.polygon, static_cast<long>(i), l, "c"); };
+  Grasp g;
   for (int i = 0; i < 3; ++i)
     g[i] = edge(static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n))), ratio(test::uniform(0, 17), 16));
   const std::size_t e3 = static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n)));
   // det(w_1, w_2, w_3(λ)) = A + Bλ: evaluate at λ = 0 and 1.
   auto mu0 = [&](const Rational& l) {
-    ContactGrasp h = g;
+    Grasp h = g;
     h[3] = edge(e3, l);
     std::array<WrenchT<Rational>, 4> w;
     for (int i = 0; i < 4; ++i) {
@@ -409,11 +409,11 @@ RC_GTEST_PROP(BackendProperties, GraspsSolvedOntoTheFormClosureBoundaryAreNotFor
   const Rational lambda = at0 / (at0 - at1);
   RC_PRE(lambda >= 0 && lambda <= 1);
   g[3] = edge(e3, lambda);
-  const GraspAnswer a = exact_backend().check_contacts(p, g);
+  const GraspAnswer a = exact_backend().check_grasp(p, g);
   RC_ASSERT(a.form_closure_decided);
   RC_ASSERT(!a.form_closure);
   RC_ASSERT(a.verdict == Verdict::invalid);
-  RC_CLASSIFY(sampled::SampledChecker(0.95).check_contacts(p, g).form_closure, "double says form closure");
+  RC_CLASSIFY(sampled::SampledChecker(0.95).check_grasp(p, g).form_closure, "double says form closure");
 }
 
 // Degenerate-targeting: regrasps between exact contacts on random rectangles (rational centres)
@@ -423,19 +423,18 @@ RC_GTEST_PROP(BackendProperties, RegraspsBetweenExactContactsRecheckExactly, ())
   const Problem p(ConvexPolygon({{Rational(0), Rational(0)}, {Rational(w), Rational(0)}, {Rational(w), Rational(h)},
                                  {Rational(0), Rational(h)}}),
                   FingerRadius::absolute(ratio(1, test::uniform(5, 40))));
-  ContactGrasp from, to;
+  Grasp from, to;
   // Mostly one finger per edge (a rectangle's form closure needs all four edges).
   const bool spread = test::uniform(0, 4) != 0;
   for (int i = 0; i < 4; ++i) {
     const long e = spread ? i : test::uniform(0, 4);
-    from[i] = Contact::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "from");
-    to[i] = *rc::gen::arbitrary<bool>() ? from[i] : Contact::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "to");
+    from[i] = FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "from");
+    to[i] = *rc::gen::arbitrary<bool>() ? from[i] : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "to");
   }
-  const ContactMotion m = ContactMotion::make(from, to, "m");
+  const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m");
   const bool parallel = *rc::gen::arbitrary<bool>();
   const Order order = *rc::gen::elementOf(all_permutations());
-  const RegraspAnswer a = exact_backend().check_contact_regrasp(p, m, parallel ? Method::parallel : Method::sequential,
-                                                                parallel ? std::nullopt : std::optional<Order>(order));
+  const RegraspAnswer a = parallel ? exact_backend().check_parallel(p, m) : exact_backend().check_sequential(p, m, order);
   RC_ASSERT(a.verdict != Verdict::degenerate);
   auto stage_of = [&](int k) {
     if (parallel) return parallel_stage(m);
@@ -445,7 +444,7 @@ RC_GTEST_PROP(BackendProperties, RegraspsBetweenExactContactsRecheckExactly, ())
   };
   RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
   if (a.verdict == Verdict::invalid) {
-    const ContactGrasp state = stage_of(a.witness->stage).at(parse_rational(a.witness->t_exact, "t"));
+    const Grasp state = stage_of(a.witness->stage).at(parse_rational(a.witness->t_exact, "t"));
     std::string why;
     RC_ASSERT(test::contact_witness_holds(p, state, *a.witness, &why));
     return;
@@ -474,22 +473,22 @@ RC_GTEST_PROP(BackendProperties, ExactContactVerdictsAreInvariantUnderStartingTh
   const std::size_t n = p.polygon.size();
   const std::size_t shift = static_cast<std::size_t>(test::uniform<int>(1, static_cast<int>(n)));
   const Problem q = starting_at(c, shift);
-  auto moved = [&](const Contact& k) {
-    return Contact::on_edge(q.polygon, static_cast<long>((k.index + n - shift) % n), k.lambda, "c");
+  auto moved = [&](const FingerPosition& k) {
+    return FingerPosition::on_edge(q.polygon, static_cast<long>((k.index() + n - shift) % n), k.lambda(), "c");
   };
-  ContactGrasp from, to, from2, to2;
+  Grasp from, to, from2, to2;
   for (int i = 0; i < 4; ++i) {
     const long e = test::uniform<long>(0, static_cast<long>(n));
-    from[i] = Contact::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "from");
-    to[i] = *rc::gen::arbitrary<bool>() ? from[i] : Contact::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "to");
+    from[i] = FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "from");
+    to[i] = *rc::gen::arbitrary<bool>() ? from[i] : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "to");
     from2[i] = moved(from[i]);
     to2[i] = moved(to[i]);
   }
-  const GraspAnswer g1 = exact_backend().check_contacts(p, from), g2 = exact_backend().check_contacts(q, from2);
+  const GraspAnswer g1 = exact_backend().check_grasp(p, from), g2 = exact_backend().check_grasp(q, from2);
   if (g1.verdict != Verdict::degenerate && g2.verdict != Verdict::degenerate) RC_ASSERT(g1.verdict == g2.verdict);
-  const ContactMotion m1 = ContactMotion::make(from, to, "m"), m2 = ContactMotion::make(from2, to2, "m");
-  const RegraspAnswer r1 = exact_backend().check_contact_regrasp(p, m1, Method::parallel, std::nullopt);
-  const RegraspAnswer r2 = exact_backend().check_contact_regrasp(q, m2, Method::parallel, std::nullopt);
+  const RegraspMotion m1 = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m"), m2 = RegraspMotion::make(from2, to2, {0, 1, 2, 3}, Interpolation::shortest, "m");
+  const RegraspAnswer r1 = exact_backend().check_parallel(p, m1);
+  const RegraspAnswer r2 = exact_backend().check_parallel(q, m2);
   RC_CLASSIFY(g1.verdict == Verdict::valid, "grasp valid");
   assert_same_verdict(r1, r2);
 }
@@ -507,7 +506,7 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderStartingTheVertex
   const Grasp g = *test::grasps();
   Grasp h;
   for (int i = 0; i < 4; ++i) {
-    double s = g[i].value - sigma;
+    double s = g[i].parameter().value - sigma;
     if (s < 0) s += 1;
     h[i] = FingerParameter::make(s >= 1.0 ? 0.0 : s, "s");
   }
@@ -530,23 +529,23 @@ RC_GTEST_PROP(BackendProperties, BothDescriptionsOfAJunctionGiveOneVerdict, ()) 
     const RationalPoint& b = poly.exact_vertex((e + 1) % n);
     return RationalPoint{b.y - a.y, a.x - b.x};
   };
-  ContactGrasp g, twin;
+  Grasp g, twin;
   for (int k = 0; k < 4; ++k) {
     const std::size_t e = static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n)));
     const int form = test::uniform(0, 3);  // 0: edge end, 1: edge start, 2: inside the edge
     if (form == 0) {
-      g[k] = Contact::on_edge(poly, static_cast<long>(e), Rational(1), "c");
+      g[k] = FingerPosition::on_edge(poly, static_cast<long>(e), Rational(1), "c");
       const RationalPoint o = outward(e);
-      twin[k] = Contact::at_vertex(poly, static_cast<long>((e + 1) % n), o.x, o.y, "c");
+      twin[k] = FingerPosition::at_vertex(poly, static_cast<long>((e + 1) % n), o.x, o.y, "c");
     } else if (form == 1) {
-      g[k] = Contact::on_edge(poly, static_cast<long>(e), Rational(0), "c");
+      g[k] = FingerPosition::on_edge(poly, static_cast<long>(e), Rational(0), "c");
       const RationalPoint o = outward(e);
-      twin[k] = Contact::at_vertex(poly, static_cast<long>(e), o.x, o.y, "c");
+      twin[k] = FingerPosition::at_vertex(poly, static_cast<long>(e), o.x, o.y, "c");
     } else {
-      g[k] = twin[k] = Contact::on_edge(poly, static_cast<long>(e), ratio(test::uniform(1, 16), 16), "c");
+      g[k] = twin[k] = FingerPosition::on_edge(poly, static_cast<long>(e), ratio(test::uniform(1, 16), 16), "c");
     }
   }
-  const GraspAnswer a = exact_backend().check_contacts(p, g), b = exact_backend().check_contacts(p, twin);
+  const GraspAnswer a = exact_backend().check_grasp(p, g), b = exact_backend().check_grasp(p, twin);
   RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
   RC_ASSERT(a.verdict == b.verdict);
   RC_ASSERT(a.form_closure_decided == b.form_closure_decided && a.form_closure == b.form_closure);
@@ -557,9 +556,9 @@ RC_GTEST_PROP(BackendProperties, BothDescriptionsOfAJunctionGiveOneVerdict, ()) 
 RC_GTEST_PROP(BackendProperties, TravelGoesTheWayTheModelSays, ()) {
   const Grasp a = *test::grasps(), b = *test::grasps();
   const int i = test::uniform(0, 4), j = test::uniform(0, 4);
-  const Rational shortest = signed_travel(a[i].exact, b[j].exact, Interpolation::shortest);
-  const Rational direct = signed_travel(a[i].exact, b[j].exact, Interpolation::direct);
-  RC_ASSERT(direct == b[j].exact - a[i].exact);
+  const Rational shortest = signed_travel(a[i].parameter().exact, b[j].parameter().exact, Interpolation::shortest);
+  const Rational direct = signed_travel(a[i].parameter().exact, b[j].parameter().exact, Interpolation::direct);
+  RC_ASSERT(direct == b[j].parameter().exact - a[i].parameter().exact);
   RC_ASSERT(shortest > Rational(-1, 2));
   RC_ASSERT(shortest <= Rational(1, 2));
   const Rational wraps = shortest - direct;  // an integer: 0 or ±1
@@ -574,7 +573,7 @@ RC_GTEST_PROP(BackendProperties, JsonRoundTripsExactly, ()) {
   RC_ASSERT(vertices_from_json(vertices_to_json(c.vertices), "v") == c.vertices);
   const Grasp g = *test::grasps();
   const Grasp back = grasp_from_json(grasp_to_json(g), "g");
-  for (int i = 0; i < 4; ++i) RC_ASSERT(back[i].exact == g[i].exact);
+  for (int i = 0; i < 4; ++i) RC_ASSERT(back[i].parameter().exact == g[i].parameter().exact);
   const Rational q = ratio(test::uniform(-1000000, 1000000), test::uniform(1, 1000000));
   RC_ASSERT(rational_from_json(rational_to_json(q), "q") == q);
 }

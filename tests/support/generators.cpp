@@ -165,7 +165,7 @@ Grasp partner_grasp(const Checker& checker, const Problem& problem, const Grasp&
   if (*rc::gen::arbitrary<bool>()) {
     Grasp near;
     for (int i = 0; i < 4; ++i) {
-      const double s = std::fmod(a[i].value + 1.0 + static_cast<double>(uniform(-300, 301)) * 1e-4, 1.0);
+      const double s = std::fmod(a[i].parameter().value + 1.0 + static_cast<double>(uniform(-300, 301)) * 1e-4, 1.0);
       near[i] = FingerParameter::make(s >= 1.0 ? 0.0 : s, "s");
     }
     if (checker.check_grasp(problem, near).verdict == Verdict::valid) return near;

@@ -179,8 +179,8 @@ class Boundary {
 
 // Parameter ranges of a stage finger over [t0, t1], at most two inside [0, 1].
 std::vector<std::array<Rational, 2>> ranges(const StageFinger& f, const Rational& t0, const Rational& t1) {
-  if (!f.moves()) return {{f.start().exact, f.start().exact}};
-  Rational a = f.travel->start.exact + t0 * f.travel->delta, b = f.travel->start.exact + t1 * f.travel->delta;
+  if (!f.moves()) return {{f.start().parameter().exact, f.start().parameter().exact}};
+  Rational a = f.travel->start.parameter().exact + t0 * f.travel->delta, b = f.travel->start.parameter().exact + t1 * f.travel->delta;
   if (b < a) std::swap(a, b);
   std::vector<std::array<Rational, 2>> out;
   for (int shift = -1; shift <= 1; ++shift) {
@@ -292,7 +292,7 @@ Rational exact_root(const Rational& q) {
 
 }  // namespace
 
-std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const ContactGrasp& g) {
+std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const Grasp& g) {
   const ConvexPolygon& poly = problem.polygon;
   const std::size_t n = poly.size();
   const Rational r = exact_root(problem.squared_radius());
@@ -301,18 +301,18 @@ std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const 
   };
   std::array<Row, 4> w;
   for (int i = 0; i < 4; ++i) {
-    const Contact& c = g[i];
-    const RationalPoint& v = poly.exact_vertex(c.index);
+    const FingerPosition& c = g[i];
+    const RationalPoint& v = poly.exact_vertex(c.index());
     Rational px = v.x, py = v.y, ux, uy;  // contact point, outward direction
-    if (c.kind == Contact::Kind::segment) {
-      const RationalPoint& v1 = poly.exact_vertex((c.index + 1) % n);
-      px += c.lambda * (v1.x - v.x);
-      py += c.lambda * (v1.y - v.y);
+    if (c.kind() == FingerPosition::Kind::edge) {
+      const RationalPoint& v1 = poly.exact_vertex((c.index() + 1) % n);
+      px += c.lambda() * (v1.x - v.x);
+      py += c.lambda() * (v1.y - v.y);
       ux = v1.y - v.y;
       uy = v.x - v1.x;
     } else {
-      ux = c.dx;
-      uy = c.dy;
+      ux = c.dx();
+      uy = c.dy();
     }
     const Rational k = r / exact_root(ux * ux + uy * uy);
     // Inward normal −u (unnormalised); torque c × n.
@@ -332,7 +332,7 @@ std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const 
   return out;
 }
 
-bool contact_witness_holds(const Problem& problem, const ContactGrasp& contacts, const Witness& w, std::string* why) {
+bool contact_witness_holds(const Problem& problem, const Grasp& contacts, const Witness& w, std::string* why) {
   const std::array<Rational, 10> v = exact_contact_conditions(problem, contacts);
   auto fail = [&](const std::string& m) {
     if (why) *why = m;

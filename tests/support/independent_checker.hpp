@@ -26,11 +26,11 @@ bool certainly_invalid_at(const Problem& problem, const Stage& stage, const Rati
 /// lengths involved rational): the ten conditions in exact rational arithmetic, computed along
 /// this checker's own path (contact points and unnormalised normals from the vertices, its own
 /// determinant expansion, centres c + r·u/|u|). Throws if a centre is not rational.
-std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const ContactGrasp& contacts);
+std::array<Rational, 10> exact_contact_conditions(const Problem& problem, const Grasp& contacts);
 
 /// True iff the witness's condition certainly fails at the exact contact state `contacts`
 /// (the stage's state at the witness's t), by exact_contact_conditions.
-bool contact_witness_holds(const Problem& problem, const ContactGrasp& contacts, const Witness& witness,
+bool contact_witness_holds(const Problem& problem, const Grasp& contacts, const Witness& witness,
                            std::string* why = nullptr);
 
 /// True iff every state of the stage on [t0, t1] certainly fails: some distance certainly at

@@ -27,6 +27,14 @@ inline Problem problem_with_radius(ConvexPolygon polygon, const char* r) {
   return Problem(std::move(polygon), FingerRadius::absolute(parse_rational(r, "r")));
 }
 
+/// Exact contacts: on edge i at λ (integer or "p/q"), at vertex j with direction (dx, dy).
+inline FingerPosition edge_contact(const ConvexPolygon& p, long i, const char* lambda) {
+  return FingerPosition::on_edge(p, i, parse_rational(lambda, "lambda"), "c");
+}
+inline FingerPosition vertex_contact(const ConvexPolygon& p, long j, long dx, long dy) {
+  return FingerPosition::at_vertex(p, j, Rational(dx), Rational(dy), "c");
+}
+
 inline FingerParameter param(const char* exact) { return FingerParameter::make(parse_rational(exact, "s"), "s"); }
 inline FingerParameter param(double s) { return FingerParameter::make(s, "s"); }
 

@@ -146,7 +146,7 @@ TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
   EXPECT_NE(a.verdict, Verdict::degenerate);
   EXPECT_EQ(a.verdict, sampled::SampledChecker(0.95).check_grasp(p, g).verdict);
   // Moving a finger away from the origin and back along the bottom edge.
-  const RegraspMotion m = RegraspMotion::make(g, test::grasp(0.5 / L, g[1].value, g[2].value, g[3].value),
+  const RegraspMotion m = RegraspMotion::make(g, test::grasp(0.5 / L, g[1].parameter().value, g[2].parameter().value, g[3].parameter().value),
                                               {0, 1, 2, 3}, Interpolation::shortest);
   expect_rechecks(p, m, checker.check_parallel(p, m), std::nullopt);
 }
@@ -157,8 +157,8 @@ class ExactContacts : public ::testing::Test {
  protected:
   Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
   ExactChecker checker;
-  Contact edge(long i, const char* lambda) const { return Contact::on_edge(p.polygon, i, parse_rational(lambda, "l"), "c"); }
-  Contact vertex(long j, long dx, long dy) const { return Contact::at_vertex(p.polygon, j, Rational(dx), Rational(dy), "c"); }
+  FingerPosition edge(long i, const char* lambda) const { return test::edge_contact(p.polygon, i, lambda); }
+  FingerPosition vertex(long j, long dx, long dy) const { return test::vertex_contact(p.polygon, j, dx, dy); }
 };
 
 // Two answers for one static state: a settled verdict, and the same on both conditions.
@@ -171,10 +171,10 @@ void expect_same_settled_answer(const GraspAnswer& a, const GraspAnswer& b) {
 
 TEST_F(ExactContacts, FormClosureIsDecidedInRationals) {
   // x_b = 1, y_r = 3/2, x_t = 3, y_l = 1/2: μ ∝ (1, 2, 1, 2), form closure.
-  const GraspAnswer fc = checker.check_contacts(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "1/4"), edge(3, "3/4")});
+  const GraspAnswer fc = checker.check_grasp(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "1/4"), edge(3, "3/4")});
   EXPECT_EQ(fc.verdict, Verdict::valid);
   // x_t = 1 = x_b: μ_2 is exactly zero, which no enclosure could certify.
-  const GraspAnswer zero = checker.check_contacts(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "3/4"), edge(3, "3/4")});
+  const GraspAnswer zero = checker.check_grasp(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "3/4"), edge(3, "3/4")});
   EXPECT_EQ(zero.verdict, Verdict::invalid);
   EXPECT_FALSE(zero.form_closure);
   EXPECT_EQ(zero.failing_cofactor, 1);
@@ -183,21 +183,21 @@ TEST_F(ExactContacts, FormClosureIsDecidedInRationals) {
 
 TEST_F(ExactContacts, CentresExactlyTwoRadiiApartOverlap) {
   // Two fingers on the bottom edge at x = 1 and x = 6/5: centres exactly 2r = 1/5 apart.
-  const GraspAnswer a = checker.check_contacts(p, {edge(0, "1/4"), edge(0, "3/10"), edge(2, "1/4"), edge(3, "3/4")});
+  const GraspAnswer a = checker.check_grasp(p, {edge(0, "1/4"), edge(0, "3/10"), edge(2, "1/4"), edge(3, "3/4")});
   EXPECT_FALSE(a.feasible);
   EXPECT_TRUE(a.feasible_decided);
   EXPECT_EQ(a.overlapping_pair, 0);
   // A hair further apart they are feasible.
-  const GraspAnswer b = checker.check_contacts(p, {edge(0, "1/4"), edge(0, "3001/10000"), edge(2, "1/4"), edge(3, "3/4")});
+  const GraspAnswer b = checker.check_grasp(p, {edge(0, "1/4"), edge(0, "3001/10000"), edge(2, "1/4"), edge(3, "3/4")});
   EXPECT_TRUE(b.feasible);
 }
 
 TEST_F(ExactContacts, AFingerExactlyAtASegmentArcJunction) {
   // The end of edge 0 (λ = 1) and the start of the arc at vertex 1 (direction o_0 = (0, −1))
   // are one state: both descriptions give the same, settled answer.
-  const ContactGrasp on_segment{edge(0, "1"), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
-  const ContactGrasp on_arc{vertex(1, 0, -1), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
-  const GraspAnswer a = checker.check_contacts(p, on_segment), b = checker.check_contacts(p, on_arc);
+  const Grasp on_segment{edge(0, "1"), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
+  const Grasp on_arc{vertex(1, 0, -1), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
+  const GraspAnswer a = checker.check_grasp(p, on_segment), b = checker.check_grasp(p, on_arc);
   expect_same_settled_answer(a, b);
   // x_b = 4 > x_t = 2 with y_r = 3/2 > y_l = 1: not form closure.
   EXPECT_FALSE(a.form_closure);
@@ -205,11 +205,11 @@ TEST_F(ExactContacts, AFingerExactlyAtASegmentArcJunction) {
 
 TEST_F(ExactContacts, AgreeWithTheSampledBackendAwayFromDegeneracy) {
   const sampled::SampledChecker sampled(0.95);
-  const ContactGrasp g{vertex(1, 1, -1), edge(1, "3/4"), edge(2, "3/4"), edge(3, "1/3")};
-  expect_same_settled_answer(checker.check_contacts(p, g), sampled.check_contacts(p, g));
+  const Grasp g{vertex(1, 1, -1), edge(1, "3/4"), edge(2, "3/4"), edge(3, "1/3")};
+  expect_same_settled_answer(checker.check_grasp(p, g), sampled.check_grasp(p, g));
   // Parameters and exact contacts mix.
-  const ContactGrasp mixed{edge(0, "1/4"), Contact::at_parameter(test::param(0.4)), edge(2, "1/4"), edge(3, "3/4")};
-  EXPECT_EQ(checker.check_contacts(p, mixed).verdict, sampled.check_contacts(p, mixed).verdict);
+  const Grasp mixed{edge(0, "1/4"), FingerPosition(test::param(0.4)), edge(2, "1/4"), edge(3, "3/4")};
+  EXPECT_EQ(checker.check_grasp(p, mixed).verdict, sampled.check_grasp(p, mixed).verdict);
 }
 
 TEST_F(ExactContacts, BadContactsAreRefusedWithTheirReason) {
@@ -234,7 +234,7 @@ TEST_F(ExactContacts, BadContactsAreRefusedWithTheirReason) {
 // x = 4 − 4λ on edge 2, y = 2 − 2λ on edge 3; r = 1/10, so every centre is rational).
 class ExactContactMotions : public ExactContacts {
  protected:
-  ContactMotion motion(const ContactGrasp& from, const ContactGrasp& to) const { return ContactMotion::make(from, to, "m"); }
+  RegraspMotion motion(const Grasp& from, const Grasp& to) const { return RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m"); }
   // An invalid answer whose witness is an exact zero of `reason`'s condition at t = `t`.
   static void expect_exact_zero(const RegraspAnswer& a, FailureReason reason, const char* t) {
     ASSERT_EQ(a.verdict, Verdict::invalid);
@@ -246,7 +246,7 @@ class ExactContactMotions : public ExactContacts {
   // Every answer re-checks: a witness at its exact instant by the independent exact
   // evaluation; a certificate at 33 exact instants of every stage (cofactors of the certified
   // sign, fingers more than 2r apart).
-  void expect_rechecks(const ContactMotion& m, const RegraspAnswer& a, std::optional<Order> order) const {
+  void expect_rechecks(const RegraspMotion& m, const RegraspAnswer& a, std::optional<Order> order) const {
     auto stage_of = [&](int k) {
       if (!order) return parallel_stage(m);
       unsigned moved = 0;
@@ -256,7 +256,7 @@ class ExactContactMotions : public ExactContacts {
     std::string why;
     if (a.verdict == Verdict::invalid) {
       ASSERT_TRUE(a.witness);
-      const ContactGrasp state = stage_of(a.witness->stage).at(parse_rational(a.witness->t_exact, "t"));
+      const Grasp state = stage_of(a.witness->stage).at(parse_rational(a.witness->t_exact, "t"));
       EXPECT_TRUE(test::contact_witness_holds(p, state, *a.witness, &why)) << why << " t=" << a.witness->t_exact;
       return;
     }
@@ -276,22 +276,22 @@ TEST_F(ExactContactMotions, CentresExactlyTwoRadiiApartAtOneInstant) {
   // (y 0.0525 → 0.0675). At t = 1/2 the centres are (3.98, −0.1) and (4.1, 0.06): 0.12² + 0.16²
   // = 0.04 = (2r)², exactly 2r apart (not feasible, docs/model.md §4), and farther at every other t
   // (the nearest point of a quadratic, proofs/affine_cofactors.md).
-  const ContactGrasp from{edge(0, "397/400"), edge(1, "21/800"), edge(2, "3/4"), edge(3, "1/2")};
-  const ContactGrasp to{edge(0, "399/400"), edge(1, "27/800"), edge(2, "3/4"), edge(3, "1/2")};
-  const ContactMotion m = motion(from, to);
-  const RegraspAnswer a = checker.check_contact_regrasp(p, m, Method::parallel, std::nullopt);
+  const Grasp from{edge(0, "397/400"), edge(1, "21/800"), edge(2, "3/4"), edge(3, "1/2")};
+  const Grasp to{edge(0, "399/400"), edge(1, "27/800"), edge(2, "3/4"), edge(3, "1/2")};
+  const RegraspMotion m = motion(from, to);
+  const RegraspAnswer a = checker.check_parallel(p, m);
   expect_exact_zero(a, FailureReason::finger_overlap, "1/2");
   EXPECT_EQ(a.witness->fingers, (std::array<int, 2>{0, 1}));
   EXPECT_EQ(test::exact_contact_conditions(p, parallel_stage(m).at(Rational(1, 2)))[4], 0);
   expect_rechecks(m, a, std::nullopt);
   // One at a time: finger 1 must go first (finger 0 at 3.99 with finger 1 still at 0.0525 is
   // 0.0354 < 0.04 apart; finger 1 at 0.0675 first keeps them 0.04016 apart).
-  const SequentialAnswer all = checker.check_contact_all_orders(p, m);
+  const SequentialAnswer all = checker.check_all_orders(p, m);
   ASSERT_EQ(all.verdict, Verdict::valid);
   EXPECT_EQ(all.valid_orders.size(), 12u);
   for (const Order& o : all_permutations()) {
     const bool first_one = std::find(o.begin(), o.end(), 1) < std::find(o.begin(), o.end(), 0);
-    const RegraspAnswer s = checker.check_contact_regrasp(p, m, Method::sequential, o);
+    const RegraspAnswer s = checker.check_sequential(p, m, o);
     EXPECT_EQ(s.verdict, first_one ? Verdict::valid : Verdict::invalid);
     expect_rechecks(m, s, o);
   }
@@ -304,18 +304,18 @@ TEST_F(ExactContactMotions, ACofactorTouchingZeroAtOneInstantBetweenStages) {
   // μ_3, vanish). Finger 0 goes 1 → 2, finger 1 goes 2 → 3: a − b = −1 throughout in
   // parallel; moving finger 0 first, a − b runs −1 → 0 → −1, touching zero at exactly one
   // instant (the end of stage 0) without changing sign.
-  const ContactGrasp from{edge(0, "1/4"), edge(2, "1/2"), edge(1, "3/4"), edge(3, "3/4")};
-  const ContactGrasp to{edge(0, "1/2"), edge(2, "1/4"), edge(1, "3/4"), edge(3, "3/4")};
-  const ContactMotion m = motion(from, to);
-  const RegraspAnswer parallel = checker.check_contact_regrasp(p, m, Method::parallel, std::nullopt);
+  const Grasp from{edge(0, "1/4"), edge(2, "1/2"), edge(1, "3/4"), edge(3, "3/4")};
+  const Grasp to{edge(0, "1/2"), edge(2, "1/4"), edge(1, "3/4"), edge(3, "3/4")};
+  const RegraspMotion m = motion(from, to);
+  const RegraspAnswer parallel = checker.check_parallel(p, m);
   EXPECT_EQ(parallel.verdict, Verdict::valid);
   expect_rechecks(m, parallel, std::nullopt);
-  const RegraspAnswer touch = checker.check_contact_regrasp(p, m, Method::sequential, Order{0, 1, 2, 3});
+  const RegraspAnswer touch = checker.check_sequential(p, m, Order{0, 1, 2, 3});
   expect_exact_zero(touch, FailureReason::form_closure, "1");
   EXPECT_EQ(touch.witness->stage, 0);
   EXPECT_TRUE(touch.witness->cofactor == 2 || touch.witness->cofactor == 3);
   expect_rechecks(m, touch, Order{0, 1, 2, 3});
-  const SequentialAnswer all = checker.check_contact_all_orders(p, m);
+  const SequentialAnswer all = checker.check_all_orders(p, m);
   ASSERT_EQ(all.verdict, Verdict::valid);
   for (const Order& o : all.valid_orders) EXPECT_LT(std::find(o.begin(), o.end(), 1), std::find(o.begin(), o.end(), 0));
   EXPECT_EQ(all.valid_orders.size(), 12u);
@@ -327,27 +327,27 @@ TEST_F(ExactContactMotions, RandomMotionsRecheck) {
   auto lambda = [&] { return std::to_string(1 + rng.next() % 63) + "/64"; };
   int valid = 0, invalid = 0;
   for (int k = 0; k < 150; ++k) {
-    ContactGrasp from, to;
+    Grasp from, to;
     for (int i = 0; i < 4; ++i) {
       from[i] = edge(i, lambda().c_str());
       to[i] = rng.next() % 4 == 0 ? from[i] : edge(i, lambda().c_str());
     }
-    const ContactMotion m = motion(from, to);
-    const RegraspAnswer a = checker.check_contact_regrasp(p, m, Method::parallel, std::nullopt);
+    const RegraspMotion m = motion(from, to);
+    const RegraspAnswer a = checker.check_parallel(p, m);
     ASSERT_NE(a.verdict, Verdict::degenerate);
     (a.verdict == Verdict::valid ? valid : invalid)++;
     expect_rechecks(m, a, std::nullopt);
     const Order o{static_cast<int>(k % 4), static_cast<int>((k + 1) % 4), static_cast<int>((k + 2) % 4),
                   static_cast<int>((k + 3) % 4)};
-    expect_rechecks(m, checker.check_contact_regrasp(p, m, Method::sequential, o), o);
+    expect_rechecks(m, checker.check_sequential(p, m, o), o);
   }
   EXPECT_GT(valid, 10);
   EXPECT_GT(invalid, 10);
 }
 
 TEST_F(ExactContactMotions, MotionsThatLeaveAnEdgeOrMixInParametersAreRefused) {
-  const ContactGrasp from{edge(0, "1/4"), edge(1, "1/2"), edge(2, "1/2"), edge(3, "1/2")};
-  ContactGrasp to = from;
+  const Grasp from{edge(0, "1/4"), edge(1, "1/2"), edge(2, "1/2"), edge(3, "1/2")};
+  Grasp to = from;
   to[1] = edge(2, "3/4");
   EXPECT_THROW(
       {
@@ -361,7 +361,7 @@ TEST_F(ExactContactMotions, MotionsThatLeaveAnEdgeOrMixInParametersAreRefused) {
       },
       InputError);
   to = from;
-  to[2] = Contact::at_parameter(test::param("1/2"));
+  to[2] = FingerPosition(test::param("1/2"));
   EXPECT_THROW(motion(from, to), InputError);
 }
 

@@ -75,7 +75,7 @@ Permutation brute_force_mapping(const Grasp& a, const Grasp& b, Interpolation in
   for (const Permutation& pi : all_permutations()) {
     Rational largest(0), sum(0);
     for (int i = 0; i < 4; ++i) {
-      const Rational t = abs(signed_travel(a[i].exact, b[pi[i]].exact, interpolation));
+      const Rational t = abs(signed_travel(a[i].parameter().exact, b[pi[i]].parameter().exact, interpolation));
       sum += t;
       if (t > largest) largest = t;
     }

@@ -86,9 +86,8 @@ class RefusingChecker final : public Checker {
   RefusingChecker(const Checker& inner, Grasp refused) : inner_(inner), refused_(std::move(refused)) {}
   std::string name() const override { return "refusing"; }
   GraspAnswer check_grasp(const Problem& p, const Grasp& g) const override { return inner_.check_grasp(p, g); }
-  GraspAnswer check_contacts(const Problem& p, const ContactGrasp& c) const override { return inner_.check_contacts(p, c); }
   RegraspAnswer check_parallel(const Problem& p, const RegraspMotion& m) const override {
-    if (m.fingers[0].start.exact == refused_[0].exact) throw InputError("refused on purpose");
+    if (m.fingers[0].start.parameter().exact == refused_[0].parameter().exact) throw InputError("refused on purpose");
     return inner_.check_parallel(p, m);
   }
   RegraspAnswer check_sequential(const Problem& p, const RegraspMotion& m, const Order& o) const override {
@@ -96,6 +95,10 @@ class RefusingChecker final : public Checker {
   }
   SequentialAnswer check_all_orders(const Problem& p, const RegraspMotion& m) const override {
     return inner_.check_all_orders(p, m);
+  }
+  CollisionAnswer check_body(const Problem& p, const Environment& e, const Placement& at,
+                             const std::array<double, 4>& fingers) const override {
+    return inner_.check_body(p, e, at, fingers);
   }
 
  private:

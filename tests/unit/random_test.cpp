@@ -33,11 +33,11 @@ TEST(RandomGrasps, AreSortedAndInTheUnitInterval) {
   for (int k = 0; k < 1000; ++k) {
     const Grasp g = random_grasp(rng);
     for (int i = 0; i < 4; ++i) {
-      EXPECT_GE(g[i].value, 0.0);
-      EXPECT_LT(g[i].value, 1.0);
-      EXPECT_EQ(exact_rational(g[i].value), g[i].exact);
+      EXPECT_GE(g[i].parameter().value, 0.0);
+      EXPECT_LT(g[i].parameter().value, 1.0);
+      EXPECT_EQ(exact_rational(g[i].parameter().value), g[i].parameter().exact);
     }
-    EXPECT_TRUE(std::is_sorted(g.begin(), g.end(), [](auto& a, auto& b) { return a.exact < b.exact; }));
+    EXPECT_TRUE(std::is_sorted(g.begin(), g.end(), [](auto& a, auto& b) { return a.parameter().exact < b.parameter().exact; }));
   }
 }
 

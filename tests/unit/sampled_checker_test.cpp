@@ -67,6 +67,29 @@ TEST_F(RectangleRegrasp, FormClosureLostInsideAParallelMotion) {
   EXPECT_EQ(SampledChecker(0.0).check_parallel(p, motion(a, b)).verdict, Verdict::invalid);
 }
 
+TEST_F(RectangleRegrasp, ExactContactsAreSampledAtTheirApproximateParameters) {
+  // The motion of FormClosureLostInsideAParallelMotion given by exact contacts: edge 0 at
+  // λ = x_b/4, edge 1 at y_r/2, edge 2 (from (4, 2) to (0, 2)) at (4 − x_t)/4, edge 3 at
+  // (2 − y_l)/2. Their arc lengths are those of one_per_edge, so the sampled answers agree.
+  auto on = [&](long e, double lambda) { return FingerPosition::on_edge(p.polygon, e, exact_rational(lambda), "c"); };
+  auto contacts = [&](double xb, double yr, double xt, double yl) {
+    return Grasp{on(0, xb / 4), on(1, yr / 2), on(2, (4 - xt) / 4), on(3, (2 - yl) / 2)};
+  };
+  const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
+  const Grasp ca = contacts(1.5, 1.75, 2.5, 0.25), cb = contacts(3.5, 0.25, 0.5, 1.75);
+  const SampledChecker checker(0.95);
+  const RegraspAnswer by_parameters = checker.check_parallel(p, motion(a, b));
+  const RegraspAnswer by_contacts = checker.check_parallel(p, motion(ca, cb));
+  ASSERT_EQ(by_contacts.verdict, Verdict::invalid);
+  ASSERT_TRUE(by_contacts.witness && by_parameters.witness);
+  EXPECT_EQ(by_contacts.witness->t_exact, by_parameters.witness->t_exact);
+  EXPECT_EQ(by_contacts.witness->reason, by_parameters.witness->reason);
+  EXPECT_EQ(by_contacts.witness->cofactor, by_parameters.witness->cofactor);
+  EXPECT_EQ(checker.check_grasp(p, ca).verdict, Verdict::valid);
+  const SequentialAnswer all = checker.check_all_orders(p, motion(ca, cb));
+  EXPECT_EQ(all.valid_orders, checker.check_all_orders(p, motion(a, b)).valid_orders);
+}
+
 TEST_F(RectangleRegrasp, NoOrderHelpsWhenOneDifferenceMustFlipAlone) {
   // Moving one finger at a time flips x_b − x_t while y_r − y_l stays put: every order fails.
   const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
@@ -149,8 +172,8 @@ TEST(AllOrders, EachOfThe32StagesIsDecidedAtMostOnce) {
   EXPECT_EQ(all.valid_orders.size(), 24u);
   // A stage that always fails when finger 2 moves first: every order starting with 2 is out.
   const SequentialAnswer some = decide_all_orders(m, [&](const Stage& s) {
-    const bool first_is_2 = s.fingers[2].moves() && s.fingers[0].start().exact == a[0].exact &&
-                            s.fingers[1].start().exact == a[1].exact && s.fingers[3].start().exact == a[3].exact;
+    const bool first_is_2 = s.fingers[2].moves() && s.fingers[0].start().parameter().exact == a[0].parameter().exact &&
+                            s.fingers[1].start().parameter().exact == a[1].parameter().exact && s.fingers[3].start().parameter().exact == a[3].parameter().exact;
     if (!first_is_2) return RegraspAnswer::valid();
     return RegraspAnswer::invalid(Witness{});
   });

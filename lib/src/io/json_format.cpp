@@ -61,15 +61,17 @@ bool has_exact_contacts(const nlohmann::json& value) {
   return false;
 }
 
-ContactGrasp contacts_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what) {
-  if (!value.is_array() || value.size() != 4)
+Grasp grasp_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what) {
+  // Without an exact contact it is a grasp of parameters, read (and its errors named) as such.
+  if (!has_exact_contacts(value)) return grasp_from_json(value, what);
+  if (value.size() != 4)
     throw InputError(std::string(what) + ": expected an array of four fingers (parameters or exact contacts)");
-  ContactGrasp g;
+  Grasp g;
   for (std::size_t i = 0; i < 4; ++i) {
     const auto& v = value[i];
     const std::string here = at(what, i);
     if (!v.is_object()) {
-      g[i] = Contact::at_parameter(FingerParameter::make(rational_from_json(v, here), here));
+      g[i] = FingerParameter::make(rational_from_json(v, here), here);
       continue;
     }
     auto integer = [&](const char* key) -> long {
@@ -77,12 +79,12 @@ ContactGrasp contacts_from_json(const nlohmann::json& value, const ConvexPolygon
       return static_cast<long>(v[key].get<std::int64_t>());
     };
     if (v.contains("edge") && v.contains("lambda") && v.size() == 2) {
-      g[i] = Contact::on_edge(polygon, integer("edge"), rational_from_json(v["lambda"], here + ".lambda"), here);
+      g[i] = FingerPosition::on_edge(polygon, integer("edge"), rational_from_json(v["lambda"], here + ".lambda"), here);
     } else if (v.contains("vertex") && v.contains("direction") && v.size() == 2) {
       const auto& d = v["direction"];
       if (!d.is_array() || d.size() != 2) throw InputError(here + ".direction: expected [dx, dy]");
-      g[i] = Contact::at_vertex(polygon, integer("vertex"), rational_from_json(d[0], here + ".direction[0]"),
-                                rational_from_json(d[1], here + ".direction[1]"), here);
+      g[i] = FingerPosition::at_vertex(polygon, integer("vertex"), rational_from_json(d[0], here + ".direction[0]"),
+                                       rational_from_json(d[1], here + ".direction[1]"), here);
     } else {
       throw InputError(here + ": an exact contact is {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}");
     }
@@ -112,7 +114,15 @@ nlohmann::json rational_to_json(const Rational& q) {
 
 nlohmann::json grasp_to_json(const Grasp& g) {
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& p : g) out.push_back(rational_to_json(p.exact));
+  for (const FingerPosition& p : g) {
+    switch (p.kind()) {
+      case FingerPosition::Kind::parameter: out.push_back(rational_to_json(p.parameter().exact)); break;
+      case FingerPosition::Kind::edge: out.push_back({{"edge", p.index()}, {"lambda", rational_to_json(p.lambda())}}); break;
+      case FingerPosition::Kind::vertex:
+        out.push_back({{"vertex", p.index()}, {"direction", {rational_to_json(p.dx()), rational_to_json(p.dy())}}});
+        break;
+    }
+  }
   return out;
 }
 

@@ -72,11 +72,7 @@ json Oracle::answer(const json& q) {
   const Problem& problem = this->problem(required(q, "polygon"), required(q, "radius"));
   json out{{"id", q.value("id", json())}, {"backend", checker_.name()}};
   if (query == "grasp") {
-    const json& fingers = required(q, "grasp");
-    const GraspAnswer a = has_exact_contacts(fingers)
-                              ? checker_.check_contacts(problem, contacts_from_json(fingers, problem.polygon, "grasp"))
-                              : checker_.check_grasp(problem, grasp_from_json(fingers, "grasp"));
-    add_grasp_answer_to_json(out, a);
+    add_grasp_answer_to_json(out, checker_.check_grasp(problem, grasp_from_json(required(q, "grasp"), problem.polygon, "grasp")));
     return out;
   }
   const Method method = parse_method(string_field(q, "method", ""), "method");
@@ -86,40 +82,30 @@ json Oracle::answer(const json& q) {
     order = permutation_from_json(q["order"], "order");
   }
   out["method"] = to_string(method);
-  auto regrasp_output = [&](const RegraspAnswer& a) {
-    out["verdict"] = to_string(a.verdict);
-    if (order) out["order"] = *order;
-    add_proof_to_json(out, a);
-    return out;
-  };
-  if (has_exact_contacts(required(q, "from")) || has_exact_contacts(required(q, "to"))) {
+  const bool contacts = has_exact_contacts(required(q, "from")) || has_exact_contacts(required(q, "to"));
+  if (contacts) {
     // Between exact contacts each finger stands or moves within one edge, to the target given
-    // in its place (contact_motion.hpp).
+    // in its place (regrasp_motion.hpp).
     if (string_field(q, "mapping", "given") != "given")
       throw InputError("mapping: a regrasp between exact contacts takes its targets in the given order (\"given\")");
     if (string_field(q, "interpolation", "shortest") != "shortest")
       throw InputError("interpolation: between exact contacts a finger moves within one edge (\"shortest\")");
-    const ContactMotion motion =
-        ContactMotion::make(contacts_from_json(required(q, "from"), problem.polygon, "from"),
-                            contacts_from_json(required(q, "to"), problem.polygon, "to"), "from/to");
-    out["mapping"] = Permutation{0, 1, 2, 3};
-    if (method == Method::parallel || order) return regrasp_output(checker_.check_contact_regrasp(problem, motion, method, order));
-    const SequentialAnswer a = checker_.check_contact_all_orders(problem, motion);
+  }
+  const Grasp from = grasp_from_json(required(q, "from"), problem.polygon, "from");
+  const Grasp to = grasp_from_json(required(q, "to"), problem.polygon, "to");
+  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
+  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
+  const Permutation pi = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(from, to, interpolation, method, rule);
+  const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation, "from/to");
+  out["mapping"] = pi;
+  if (method == Method::parallel || order) {
+    const RegraspAnswer a = method == Method::parallel ? checker_.check_parallel(problem, motion)
+                                                       : checker_.check_sequential(problem, motion, *order);
     out["verdict"] = to_string(a.verdict);
-    out["valid_orders"] = a.valid_orders;
+    if (order) out["order"] = *order;
     add_proof_to_json(out, a);
     return out;
   }
-  const Grasp from = grasp_from_json(required(q, "from"), "from");
-  const Grasp to = grasp_from_json(required(q, "to"), "to");
-  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
-  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
-  const Permutation pi = choose_mapping(from, to, interpolation, method, rule);
-  const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation);
-  out["mapping"] = pi;
-  if (method == Method::parallel || order)
-    return regrasp_output(method == Method::parallel ? checker_.check_parallel(problem, motion)
-                                                     : checker_.check_sequential(problem, motion, *order));
   const SequentialAnswer a = checker_.check_all_orders(problem, motion);
   out["verdict"] = to_string(a.verdict);
   out["valid_orders"] = a.valid_orders;

@@ -94,12 +94,13 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
   s << "<text x=\"" << num(f.x(origin.centre.x) + 6) << "\" y=\"" << num(f.y(origin.centre.y) + 14)
     << "\" font-family=\"sans-serif\" font-size=\"11\">s=0</text>\n";
 
-  auto finger = [&](const FingerParameter& p, int i, bool hollow) {
-    const FingerState st = b.state(p.value);
+  auto finger = [&](const FingerPosition& p, int i, bool hollow) {
+    const double at = approximate_parameter(b, p);
+    const FingerState st = b.state(at);
     s << "<circle cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\""
       << num(r * scale) << "\" fill=\"" << (hollow ? "none" : kFingerColours[i]) << "\" fill-opacity=\"0.35\" stroke=\""
       << kFingerColours[i] << "\"" << (hollow ? " stroke-dasharray=\"3 2\"" : "") << "><title>finger " << i
-      << " s=" << p.value << "</title></circle>\n";
+      << " s=" << at << "</title></circle>\n";
     if (hollow) return;
     const Vec2 tip = st.contact + (2.5 * r) * st.normal;
     s << "<line x1=\"" << num(f.x(st.contact.x)) << "\" y1=\"" << num(f.y(st.contact.y)) << "\" x2=\""

@@ -26,15 +26,37 @@ Rational signed_travel(const Rational& a, const Rational& b, Interpolation inter
   return d;
 }
 
-FingerTravel FingerTravel::between(const FingerParameter& a, const FingerParameter& b, Interpolation interpolation) {
-  Rational d = signed_travel(a.exact, b.exact, interpolation);
+FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
+                                   std::string_view what) {
+  if (a.is_parameter() && b.is_parameter()) {
+    Rational d = signed_travel(a.parameter().exact, b.parameter().exact, interpolation);
+    const double dv = to_double(d);
+    return {a, b, std::move(d), dv};
+  }
+  if (a.is_parameter() || b.is_parameter())
+    throw InputError(std::string(what) + ": a regrasp between exact contacts needs every finger given exactly (or every "
+                                         "finger by parameter)");
+  if (same_position(a, b)) return {a, b, Rational(0), 0.0};
+  if (a.kind() != FingerPosition::Kind::edge || b.kind() != FingerPosition::Kind::edge || a.index() != b.index())
+    throw InputError(std::string(what) + ": between exact contacts a finger stands or moves within one edge (both "
+                                         "contacts on the same edge); give the regrasp by parameters to pass a vertex");
+  Rational d = b.lambda() - a.lambda();
   const double dv = to_double(d);
   return {a, b, std::move(d), dv};
 }
 
+FingerPosition FingerTravel::at(const Rational& t) const {
+  if (!moves()) return start;
+  if (between_contacts()) return start.with_lambda(start.lambda() + t * delta);
+  Rational s = start.parameter().exact + t * delta;
+  if (sgn(s) < 0) s += 1;
+  if (s >= 1) s -= 1;
+  return FingerParameter::make(std::move(s), "travel");
+}
+
 double FingerTravel::at(double t) const {
-  if (t >= 1.0) return end.value;
-  double s = start.value + t * delta_value;
+  if (t >= 1.0) return end.parameter().value;
+  double s = start.parameter().value + t * delta_value;
   if (s < 0) s += 1;
   if (s >= 1) s -= 1;
   // Rounding can land exactly on 1 after wrapping a tiny negative value: that is the origin.

@@ -8,19 +8,12 @@
 
 namespace regrasp {
 
-FingerParameter FingerParameter::make(Rational s, std::string_view what) {
-  if (sgn(s) < 0 || s >= 1)
-    throw InputError(std::string(what) + ": finger parameter " + to_message_string(s) +
-                     " is outside [0, 1); parameters are not wrapped");
-  double d = to_double(s);
-  // The nearest double of a value just below 1 can be 1.0; keep the double inside [0,1) too.
-  if (d >= 1.0) d = std::nextafter(1.0, 0.0);
-  return {std::move(s), d};
+bool all_parameters(const Grasp& g) {
+  return std::all_of(g.begin(), g.end(), [](const FingerPosition& f) { return f.is_parameter(); });
 }
 
-FingerParameter FingerParameter::make(double s, std::string_view what) {
-  if (!std::isfinite(s)) throw InputError(std::string(what) + ": finger parameter is not a finite number");
-  return make(exact_rational(s), what);
+bool all_contacts(const Grasp& g) {
+  return std::all_of(g.begin(), g.end(), [](const FingerPosition& f) { return f.is_contact(); });
 }
 
 const std::array<Permutation, 24>& all_permutations() {

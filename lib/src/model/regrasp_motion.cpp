@@ -2,17 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
 
 RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Permutation& mapping,
-                                  Interpolation interpolation) {
+                                  Interpolation interpolation, std::string_view what) {
   RegraspMotion m;
   m.mapping = mapping;
   m.interpolation = interpolation;
-  for (int i = 0; i < 4; ++i) m.fingers[i] = FingerTravel::between(from[i], to[mapping[i]], interpolation);
+  const bool contacts = !all_parameters(from) || !all_parameters(to);
+  for (int i = 0; i < 4; ++i) {
+    const std::string finger = std::string(what) + ": finger " + std::to_string(i);
+    const FingerPosition& a = from[i];
+    const FingerPosition& b = to[mapping[i]];
+    if (contacts && (a.is_parameter() || b.is_parameter()))
+      throw InputError(finger + ": a regrasp between exact contacts needs every finger given exactly (or every "
+                                "finger by parameter)");
+    m.fingers[i] = FingerTravel::between(a, b, interpolation, finger);
+  }
   return m;
 }
 
@@ -25,6 +35,12 @@ Grasp RegraspMotion::start() const {
 Grasp RegraspMotion::end() const {
   Grasp g;
   for (int i = 0; i < 4; ++i) g[i] = fingers[i].end;
+  return g;
+}
+
+Grasp Stage::at(const Rational& t) const {
+  Grasp g;
+  for (int i = 0; i < 4; ++i) g[i] = fingers[i].at(t);
   return g;
 }
 
@@ -72,7 +88,7 @@ std::vector<Piece> pieces(const Stage& stage, const OffsetBoundary& boundary) {
   const std::size_t features = boundary.features().size();
   for (const auto& f : stage.fingers) {
     if (!f.moves()) continue;
-    const double delta = f.delta_value(), start = f.start().value;
+    const double delta = f.delta_value(), start = f.start().parameter().value;
     for (std::size_t m = 0; m < features; ++m) {
       const double sigma = boundary.feature_start_parameter(m);
       double gap = delta > 0 ? sigma - start : start - sigma;

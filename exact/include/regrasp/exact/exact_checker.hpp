@@ -36,32 +36,28 @@ class ExactChecker final : public StagewiseChecker {
 
   const ExactOptions& options() const { return options_; }
   std::string name() const override { return "exact"; }
+  /// A grasp with exact contacts is decided in exact rational arithmetic where the data are
+  /// rational (form closure when every finger is a contact, distances along one edge) and by
+  /// enclosures where square roots enter.
   GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
-  /// Exact contacts are decided in exact rational arithmetic where the data are rational (form
-  /// closure, distances along one edge) and by enclosures where square roots enter.
-  GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const override;
 
-  /// One stage, certified; witness and certificate name stage 0.
+  /// One stage, certified; witness and certificate name stage 0. A stage between exact contacts
+  /// is decided exactly: every state at a rational t is an exact contact grasp, the cofactors
+  /// are affine in t with rational values at the ends (proofs/affine_cofactors.md), so they are
+  /// decided in rational arithmetic, zeros included; each distance is quadratic in t, decided in
+  /// rationals where the centres are rational (r and the edge lengths involved rational) and by
+  /// balls at rising precision otherwise. Its witnesses name exact rational instants (precision
+  /// 0: exact arithmetic).
   RegraspAnswer check_stage_validity(const Problem& problem, const Stage& stage) const override;
-
-  /// Regrasps between exact contacts, decided exactly: every state at a rational t is an exact
-  /// contact grasp, the cofactors are affine in t with rational values at the ends
-  /// (proofs/affine_cofactors.md), so they are decided in rational arithmetic, zeros included;
-  /// each distance is quadratic in t, decided in rationals where the centres are rational (r
-  /// and the edge lengths involved rational) and by balls at rising precision otherwise.
-  /// Witnesses name exact rational instants (precision 0: exact arithmetic).
-  RegraspAnswer check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
-                                      const std::optional<Order>& order) const override;
-  SequentialAnswer check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const override;
   /// The body's collision question with certified enclosures at rising precision (touching
   /// counts as collision; `degenerate` when the body touches to within the enclosures' width at
   /// the highest precision).
   CollisionAnswer check_body(const Problem& problem, const Environment& environment, const Placement& placement,
                              const std::array<double, 4>& fingers) const override;
-  /// One stage of a contact motion; witness and certificate name stage 0.
-  RegraspAnswer check_contact_stage(const Problem& problem, const ContactStage& stage) const;
-
  private:
+  GraspAnswer check_contact_grasp(const Problem& problem, const Grasp& grasp) const;
+  RegraspAnswer check_contact_stage(const Problem& problem, const Stage& stage) const;
+
   /// The cached geometry for `problem` (built on first use; safe from several threads).
   /// A cached entry is reused only for a problem with the same exact vertices and radius; the
   /// caller's shared ownership keeps it alive if the cache drops it meanwhile.

@@ -11,8 +11,6 @@
 
 #include "regrasp/decide/answers.hpp"
 #include "regrasp/decide/sequential_orders.hpp"
-#include "regrasp/model/contact.hpp"
-#include "regrasp/model/contact_motion.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/placement.hpp"
 #include "regrasp/model/grasp.hpp"
@@ -28,27 +26,19 @@ class Checker {
   virtual ~Checker() = default;
   /// "sampled" or "exact": the `backend` field of the program's output.
   virtual std::string name() const = 0;
+  /// A static grasp; its fingers are parameters or exact contacts, in any mix (finger_position.hpp).
   virtual GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const = 0;
-  /// A static grasp whose fingers may be given as exact contacts (contact.hpp).
-  virtual GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const = 0;
+  /// A regrasp (regrasp_motion.hpp: between parameters, or between exact contacts): parallel,
+  /// sequential in one order, or sequential over all 24 orders.
   virtual RegraspAnswer check_parallel(const Problem& problem, const RegraspMotion& motion) const = 0;
   virtual RegraspAnswer check_sequential(const Problem& problem, const RegraspMotion& motion,
                                          const Order& order) const = 0;
   virtual SequentialAnswer check_all_orders(const Problem& problem, const RegraspMotion& motion) const = 0;
-
-  /// A regrasp between exact contacts (contact_motion.hpp): parallel, or sequential in `order`.
-  /// By default it is decided on the motion's approximate parameters (`approximate_motion`),
-  /// which is what a double-precision backend can do; the exact backend decides it exactly.
-  virtual RegraspAnswer check_contact_regrasp(const Problem& problem, const ContactMotion& motion, Method method,
-                                              const std::optional<Order>& order) const;
-  /// All 24 orders of a sequential regrasp between exact contacts (default as above).
-  virtual SequentialAnswer check_contact_all_orders(const Problem& problem, const ContactMotion& motion) const;
   /// The roadmap's collision question (docs/model.md §10): is the body — the polygon and the four finger
   /// discs at offset-boundary parameters `fingers` — at `placement` clear of every obstacle and
-  /// strictly inside the workspace? By default it is answered in double precision
-  /// (double_body_collision); the exact backend answers it with certified enclosures.
+  /// strictly inside the workspace?
   virtual CollisionAnswer check_body(const Problem& problem, const Environment& environment,
-                                     const Placement& placement, const std::array<double, 4>& fingers) const;
+                                     const Placement& placement, const std::array<double, 4>& fingers) const = 0;
 };
 
 /// A checker that decides every regrasp stage by stage: a parallel regrasp is one stage, a

@@ -6,7 +6,6 @@
 #include <string_view>
 #include <vector>
 
-#include "regrasp/model/contact.hpp"
 #include "regrasp/model/convex_polygon.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/grasp.hpp"
@@ -27,9 +26,9 @@ std::vector<RationalPoint> polygon_file_from_json(const nlohmann::json& value, s
 /// Four finger parameters, each in [0,1).
 Grasp grasp_from_json(const nlohmann::json& value, std::string_view what);
 
-/// Four fingers, each a parameter or an exact contact: {"edge": i, "lambda": λ} or
-/// {"vertex": j, "direction": [dx, dy]} (numbers or exact strings).
-ContactGrasp contacts_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what);
+/// Four fingers, each a parameter or an exact contact of `polygon`: {"edge": i, "lambda": λ}
+/// or {"vertex": j, "direction": [dx, dy]} (numbers or exact strings), in any mix.
+Grasp grasp_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what);
 /// True iff some entry of a four-finger array is an object (an exact contact).
 bool has_exact_contacts(const nlohmann::json& value);
 
@@ -38,7 +37,8 @@ std::array<int, 4> permutation_from_json(const nlohmann::json& value, std::strin
 
 /// A rational as JSON: a number when it is exactly a double, else its exact "p/q" text.
 nlohmann::json rational_to_json(const Rational& q);
-/// A grasp as JSON: its parameters as rational_to_json gives them.
+/// A grasp as JSON, as grasp_from_json reads it: a parameter as rational_to_json gives it, an
+/// exact contact as {"edge": i, "lambda": λ} or {"vertex": j, "direction": [dx, dy]}.
 nlohmann::json grasp_to_json(const Grasp& g);
 nlohmann::json vertices_to_json(const std::vector<RationalPoint>& vertices);
 

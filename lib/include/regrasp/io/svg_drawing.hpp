@@ -16,7 +16,7 @@ namespace regrasp {
 /// What to draw over the polygon and its offset boundary.
 struct DrawingRequest {
   std::optional<Grasp> grasp;          ///< finger discs with inward normals
-  std::optional<RegraspMotion> motion; ///< finger tracks from the motion's start to its end
+  std::optional<RegraspMotion> motion; ///< finger tracks from the motion's start to its end (between parameters)
   std::string title;
 };
 

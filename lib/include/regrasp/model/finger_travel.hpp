@@ -3,7 +3,7 @@
 
 #include <string_view>
 
-#include "regrasp/model/grasp.hpp"
+#include "regrasp/model/finger_position.hpp"
 #include "regrasp/model/rational.hpp"
 
 namespace regrasp {
@@ -19,18 +19,30 @@ Interpolation parse_interpolation(std::string_view text, std::string_view what);
 /// The exact signed change δ of a finger moving from a to b (both in [0,1)).
 Rational signed_travel(const Rational& a, const Rational& b, Interpolation interpolation);
 
-/// One finger's motion s(t) = a + tδ (mod 1), t ∈ [0,1], exactly and in double.
+/// One finger's motion over t ∈ [0,1]. Between parameters a and b: s(t) = a + tδ (mod 1), δ the
+/// signed change under the interpolation. Between exact contacts the finger stands (equal
+/// positions, δ = 0) or moves within one edge: λ(t) = λ_a + tδ, δ = λ_b − λ_a. An edge is shorter
+/// than L/2 (the rest of the boundary is longer: triangle inequality), so that is the `shortest`
+/// interpolation of docs/model.md §6, and the position at a rational t is an exact contact.
 struct FingerTravel {
-  FingerParameter start;
-  FingerParameter end;
-  Rational delta;
-  double delta_value = 0;
+  FingerPosition start;
+  FingerPosition end;
+  Rational delta;           ///< the change of s (parameters) or of λ (an edge contact)
+  double delta_value = 0;   ///< δ in double
 
-  static FingerTravel between(const FingerParameter& a, const FingerParameter& b, Interpolation interpolation);
-  static FingerTravel standing(const FingerParameter& at) { return {at, at, Rational(0), 0.0}; }
+  /// Throws InputError naming `what` when a and b are not both parameters, or are exact
+  /// contacts that neither are equal nor lie on one edge.
+  static FingerTravel between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
+                              std::string_view what = "travel");
+  static FingerTravel standing(const FingerPosition& at) { return {at, at, Rational(0), 0.0}; }
   bool moves() const { return sgn(delta) != 0; }
-  /// s(t) in double, wrapped into [0,1).
+  /// Between parameters or between exact contacts.
+  bool between_contacts() const { return start.is_contact(); }
+  /// s(t) in double, wrapped into [0,1) (a travel between parameters).
   double at(double t) const;
+  /// The position at a rational t ∈ [0, 1], exactly: the parameter a + tδ wrapped into [0, 1),
+  /// or the edge contact at λ(t).
+  FingerPosition at(const Rational& t) const;
 };
 
 }  // namespace regrasp

@@ -1,28 +1,27 @@
-// Grasps: four finger parameters on the offset boundary (docs/model.md §2, §5).
+// Grasps: four fingers, each a parameter on the offset boundary or an exact contact
+// (docs/model.md §2, §5).
 #pragma once
 
 #include <array>
 #include <string_view>
 
-#include "regrasp/model/rational.hpp"
+#include "regrasp/model/finger_position.hpp"
 
 namespace regrasp {
 
-/// A finger parameter s ∈ [0,1): exact, with its nearest double for the double-precision parts.
-struct FingerParameter {
-  Rational exact;
-  double value = 0;
+/// Four finger positions, in any mix of parameters and exact contacts; finger i is the i-th entry.
+using Grasp = std::array<FingerPosition, 4>;
 
-  /// Throws InputError naming `what` unless 0 ≤ s < 1 (docs/model.md §2: no silent wrapping).
-  static FingerParameter make(Rational s, std::string_view what);
-  static FingerParameter make(double s, std::string_view what);
-};
+/// Whether every finger is given by a parameter (the grasps of graphs, roadmaps and studies).
+bool all_parameters(const Grasp& g);
+/// Whether every finger is an exact contact.
+bool all_contacts(const Grasp& g);
 
-/// Four finger parameters; finger i is the i-th entry.
-using Grasp = std::array<FingerParameter, 4>;
-
-/// The four parameters' doubles (what the collision question and the samplers take).
-inline std::array<double, 4> parameter_values(const Grasp& g) { return {g[0].value, g[1].value, g[2].value, g[3].value}; }
+/// The four parameters' doubles (what the collision question and the samplers take); every
+/// finger must be a parameter.
+inline std::array<double, 4> parameter_values(const Grasp& g) {
+  return {g[0].parameter().value, g[1].parameter().value, g[2].parameter().value, g[3].parameter().value};
+}
 
 /// The order in which the fingers of a sequential regrasp move (a permutation of 0–3).
 using Order = std::array<int, 4>;

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "regrasp/model/finger_mapping.hpp"
@@ -12,14 +13,20 @@
 
 namespace regrasp {
 
-/// Finger i travels from from[i] to to[mapping[i]] under `interpolation`.
+/// Finger i travels from from[i] to to[mapping[i]] under `interpolation` (finger_travel.hpp).
+/// A regrasp's fingers are all parameters or all exact contacts; between exact contacts each
+/// finger stands or moves within one edge, whatever the interpolation.
 struct RegraspMotion {
   std::array<FingerTravel, 4> fingers;
   Permutation mapping{0, 1, 2, 3};
   Interpolation interpolation = Interpolation::shortest;
 
+  /// Throws InputError naming `what` and the finger when exact contacts and parameters are
+  /// mixed, or a finger between exact contacts would leave its edge.
   static RegraspMotion make(const Grasp& from, const Grasp& to, const Permutation& mapping,
-                            Interpolation interpolation);
+                            Interpolation interpolation, std::string_view what = "from/to");
+  /// Whether the fingers are exact contacts (else parameters).
+  bool between_contacts() const { return fingers[0].between_contacts(); }
   /// The state before (from) and after (to, mapped) as grasps indexed by finger.
   Grasp start() const;
   Grasp end() const;
@@ -33,22 +40,29 @@ struct StageFinger {
   Role role = Role::at_start;
 
   bool moves() const { return role == Role::moving && travel->moves(); }
-  const FingerParameter& start() const { return role == Role::at_end ? travel->end : travel->start; }
-  const FingerParameter& end() const { return role == Role::at_start ? travel->start : travel->end; }
+  const FingerPosition& start() const { return role == Role::at_end ? travel->end : travel->start; }
+  const FingerPosition& end() const { return role == Role::at_start ? travel->start : travel->end; }
   /// The signed change over the stage: the travel's δ if moving, else 0.
   double delta_value() const { return role == Role::moving ? travel->delta_value : 0.0; }
-  /// The parameter at local time t, in double.
-  double at(double t) const { return role == Role::moving ? travel->at(t) : start().value; }
+  /// The parameter at local time t, in double (a travel between parameters).
+  double at(double t) const { return role == Role::moving ? travel->at(t) : start().parameter().value; }
+  /// The position at a rational local time t, exactly.
+  FingerPosition at(const Rational& t) const { return role == Role::moving ? travel->at(t) : start(); }
 };
 
 /// One stage: over local t ∈ [0,1], finger i does what fingers[i] says. A stage is a view of
 /// its RegraspMotion and must not outlive it.
 struct Stage {
   std::array<StageFinger, 4> fingers;
-  /// The largest travel length max_i |δ_i|·L (the sampled rule of docs/model.md §7 uses it).
+  /// Whether the fingers are exact contacts (else parameters).
+  bool between_contacts() const { return fingers[0].travel->between_contacts(); }
+  /// The largest travel length max_i |δ_i|·L (the sampled rule of docs/model.md §7 uses it; a
+  /// stage between parameters).
   double travel_length(const OffsetBoundary& boundary) const;
-  /// Finger i's parameter at local time t, in double.
+  /// Finger i's parameter at local time t, in double (a stage between parameters).
   double parameter(int finger, double t) const { return fingers[finger].at(t); }
+  /// The four positions at a rational local time t, exactly.
+  Grasp at(const Rational& t) const;
 };
 
 /// The one stage of a parallel regrasp: every finger moves over the same t.

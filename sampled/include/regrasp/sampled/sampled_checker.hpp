@@ -27,12 +27,16 @@ class SampledChecker final : public StagewiseChecker {
 
   double overlap() const { return overlap_; }
   std::string name() const override { return "sampled"; }
+  /// Exact contacts are evaluated in double: contact, unit normal and centre from the exact data.
   GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
-  /// Exact contacts evaluated in double: contact, unit normal and centre from the exact data.
-  GraspAnswer check_contacts(const Problem& problem, const ContactGrasp& contacts) const override;
 
-  /// One stage, sampled; a witness names stage 0.
+  /// One stage, sampled; a witness names stage 0. A stage between exact contacts is sampled at
+  /// the contacts' approximate parameters (approximate_parameter), each finger moving the
+  /// `shortest` way.
   RegraspAnswer check_stage_validity(const Problem& problem, const Stage& stage) const override;
+  /// The collision question in double precision (double_body_collision).
+  CollisionAnswer check_body(const Problem& problem, const Environment& environment, const Placement& placement,
+                             const std::array<double, 4>& fingers) const override;
 
  private:
   double overlap_;

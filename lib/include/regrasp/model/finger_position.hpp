@@ -1,0 +1,98 @@
+// Where one finger is (docs/model.md §2, §5): a parameter on the offset boundary, or an exact
+// contact on an edge or at a vertex. One type for both, so that a grasp, a regrasp and a stage
+// can hold fingers of either kind and every backend takes the same inputs.
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+#include <variant>
+
+#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/offset_boundary.hpp"
+#include "regrasp/model/rational.hpp"
+
+namespace regrasp {
+
+/// A finger parameter s ∈ [0,1): exact, with its nearest double for the double-precision parts.
+struct FingerParameter {
+  Rational exact;
+  double value = 0;
+
+  /// Throws InputError naming `what` unless 0 ≤ s < 1 (docs/model.md §2: no silent wrapping).
+  static FingerParameter make(Rational s, std::string_view what);
+  static FingerParameter make(double s, std::string_view what);
+};
+
+/// A finger's position. `parameter`: the point at s·L of the offset boundary. `edge`: contact
+/// v_i + λ e_i on edge i, λ ∈ [0, 1] (the finger centre on S_i). `vertex`: contact v_j, the
+/// centre at v_j + r·d/|d| for a direction d in the vertex's normal cone (from o_{j−1} to o_j,
+/// ends included). Only the data of its kind are stored (a grasp of parameters stays as small
+/// as four parameters).
+class FingerPosition {
+ public:
+  enum class Kind { parameter, edge, vertex };
+
+  /// Parameter 0.
+  FingerPosition() = default;
+  /// A parameter is a position (implicit: a grasp can be filled with parameters).
+  FingerPosition(FingerParameter s) : data_(std::move(s)) {}
+  /// Throws InputError naming `what` unless edge < n and 0 ≤ λ ≤ 1.
+  static FingerPosition on_edge(const ConvexPolygon& p, long edge, Rational lambda, std::string_view what);
+  /// Throws InputError naming `what` unless vertex < n and d ≠ 0 lies in the normal cone.
+  static FingerPosition at_vertex(const ConvexPolygon& p, long vertex, Rational dx, Rational dy, std::string_view what);
+
+  Kind kind() const { return static_cast<Kind>(data_.index()); }
+  bool is_parameter() const { return kind() == Kind::parameter; }
+  /// An exact contact (edge or vertex).
+  bool is_contact() const { return !is_parameter(); }
+
+  /// The parameter (kind parameter).
+  const FingerParameter& parameter() const { return std::get<FingerParameter>(data_); }
+  /// The edge (kind edge) or vertex (kind vertex) of an exact contact.
+  std::size_t index() const { return is_edge() ? std::get<Edge>(data_).index : std::get<Vertex>(data_).index; }
+  /// λ on the edge (kind edge).
+  const Rational& lambda() const { return std::get<Edge>(data_).lambda; }
+  /// The direction d at the vertex (kind vertex), exact.
+  const Rational& dx() const { return std::get<Vertex>(data_).dx; }
+  const Rational& dy() const { return std::get<Vertex>(data_).dy; }
+
+  /// The same edge contact at another λ (kind edge; λ ∈ [0, 1] is the caller's promise).
+  FingerPosition with_lambda(Rational lambda) const;
+
+ private:
+  struct Edge {
+    std::size_t index = 0;
+    Rational lambda;
+  };
+  struct Vertex {
+    std::size_t index = 0;
+    Rational dx, dy;
+  };
+  bool is_edge() const { return kind() == Kind::edge; }
+
+  // The alternatives in the order of Kind.
+  std::variant<FingerParameter, Edge, Vertex> data_;
+};
+
+/// Equal as positions: the same parameter, the same edge and λ, or the same vertex with
+/// directions that are positive multiples of each other.
+bool same_position(const FingerPosition& a, const FingerPosition& b);
+
+/// The unnormalised inward normal of an exact contact, a positive multiple of the unit one
+/// (docs/model.md §3: form closure does not change under positive scaling): (−e_y, e_x) on edge i,
+/// −d at a vertex.
+RationalPoint exact_inward_normal(const ConvexPolygon& p, const FingerPosition& c);
+/// The contact point of an exact contact: v_i + λ e_i, or v_j.
+RationalPoint exact_contact_point(const ConvexPolygon& p, const FingerPosition& c);
+
+/// One description per point: a vertex contact at an end of its normal cone (direction along
+/// o_{j−1} or o_j) is the junction with a segment, returned as that segment's end (λ = 1 on
+/// edge j−1, λ = 0 on edge j); every other position is returned unchanged. Exact decisions see
+/// the edge then (two fingers on one edge have an exactly rational distance).
+FingerPosition canonical_contact(const ConvexPolygon& p, const FingerPosition& c);
+
+/// A position's finger parameter in double: a parameter's own, an exact contact's arc length
+/// / L within a few ulps (how a double-precision backend places an exact contact).
+double approximate_parameter(const OffsetBoundary& boundary, const FingerPosition& c);
+
+}  // namespace regrasp

@@ -1,0 +1,135 @@
+#include "regrasp/model/finger_position.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "regrasp/model/input_error.hpp"
+
+namespace regrasp {
+namespace {
+
+RationalPoint edge_vector(const ConvexPolygon& p, std::size_t i) {
+  const auto& a = p.exact_vertex(i);
+  const auto& b = p.exact_vertex((i + 1) % p.size());
+  return {b.x - a.x, b.y - a.y};
+}
+
+}  // namespace
+
+FingerParameter FingerParameter::make(Rational s, std::string_view what) {
+  if (sgn(s) < 0 || s >= 1)
+    throw InputError(std::string(what) + ": finger parameter " + to_message_string(s) +
+                     " is outside [0, 1); parameters are not wrapped");
+  double d = to_double(s);
+  // The nearest double of a value just below 1 can be 1.0; keep the double inside [0,1) too.
+  if (d >= 1.0) d = std::nextafter(1.0, 0.0);
+  return {std::move(s), d};
+}
+
+FingerParameter FingerParameter::make(double s, std::string_view what) {
+  if (!std::isfinite(s)) throw InputError(std::string(what) + ": finger parameter is not a finite number");
+  return make(exact_rational(s), what);
+}
+
+FingerPosition FingerPosition::on_edge(const ConvexPolygon& p, long edge, Rational lambda, std::string_view what) {
+  if (edge < 0 || static_cast<std::size_t>(edge) >= p.size())
+    throw InputError(std::string(what) + ": edge " + std::to_string(edge) + " does not exist; the polygon has edges 0-" +
+                     std::to_string(p.size() - 1));
+  if (sgn(lambda) < 0 || lambda > 1)
+    throw InputError(std::string(what) + ": lambda " + to_message_string(lambda) + " is outside [0, 1]");
+  FingerPosition c;
+  c.data_ = Edge{static_cast<std::size_t>(edge), std::move(lambda)};
+  return c;
+}
+
+FingerPosition FingerPosition::at_vertex(const ConvexPolygon& p, long vertex, Rational dx, Rational dy, std::string_view what) {
+  const std::size_t n = p.size();
+  if (vertex < 0 || static_cast<std::size_t>(vertex) >= n)
+    throw InputError(std::string(what) + ": vertex " + std::to_string(vertex) + " does not exist; the polygon has vertices 0-" +
+                     std::to_string(n - 1));
+  if (sgn(dx) == 0 && sgn(dy) == 0) throw InputError(std::string(what) + ": direction (0, 0) has no direction");
+  const std::size_t j = static_cast<std::size_t>(vertex);
+  // Outward normals of the edges before and after v_j, unnormalised: (e_y, −e_x).
+  const RationalPoint before = edge_vector(p, (j + n - 1) % n), after = edge_vector(p, j);
+  const RationalPoint o_before{before.y, -before.x}, o_after{after.y, -after.x};
+  // d is in the cone turning counter-clockwise from o_{j−1} to o_j (an angle below π).
+  const Rational c1 = o_before.x * dy - o_before.y * dx;  // cross(o_{j−1}, d) ≥ 0
+  const Rational c2 = dx * o_after.y - dy * o_after.x;    // cross(d, o_j) ≥ 0
+  if (sgn(c1) < 0 || sgn(c2) < 0)
+    throw InputError(std::string(what) + ": direction (" + to_message_string(dx) + ", " + to_message_string(dy) +
+                     ") is outside the normal cone of vertex " + std::to_string(j) +
+                     " (between the outward normals of edges " + std::to_string((j + n - 1) % n) + " and " +
+                     std::to_string(j) + ")");
+  FingerPosition c;
+  c.data_ = Vertex{j, std::move(dx), std::move(dy)};
+  return c;
+}
+
+RationalPoint exact_inward_normal(const ConvexPolygon& p, const FingerPosition& c) {
+  if (c.kind() == FingerPosition::Kind::edge) {
+    const RationalPoint e = edge_vector(p, c.index());
+    return {-e.y, e.x};
+  }
+  return {-c.dx(), -c.dy()};
+}
+
+FingerPosition canonical_contact(const ConvexPolygon& p, const FingerPosition& c) {
+  if (c.kind() != FingerPosition::Kind::vertex) return c;
+  const std::size_t n = p.size(), j = c.index(), before = (j + n - 1) % n;
+  auto along = [&](std::size_t edge) {
+    const RationalPoint e = edge_vector(p, edge);
+    const RationalPoint o{e.y, -e.x};
+    return sgn(o.x * c.dy() - o.y * c.dx()) == 0 && sgn(o.x * c.dx() + o.y * c.dy()) > 0;
+  };
+  if (along(before)) return FingerPosition::on_edge(p, static_cast<long>(before), Rational(1), "contact");
+  if (along(j)) return FingerPosition::on_edge(p, static_cast<long>(j), Rational(0), "contact");
+  return c;
+}
+
+RationalPoint exact_contact_point(const ConvexPolygon& p, const FingerPosition& c) {
+  const auto& v = p.exact_vertex(c.index());
+  if (c.kind() == FingerPosition::Kind::edge) {
+    const RationalPoint e = edge_vector(p, c.index());
+    return {v.x + c.lambda() * e.x, v.y + c.lambda() * e.y};
+  }
+  return v;
+}
+
+FingerPosition FingerPosition::with_lambda(Rational lambda) const {
+  FingerPosition c;
+  c.data_ = Edge{index(), std::move(lambda)};
+  return c;
+}
+
+bool same_position(const FingerPosition& a, const FingerPosition& b) {
+  if (a.kind() != b.kind()) return false;
+  switch (a.kind()) {
+    case FingerPosition::Kind::parameter: return a.parameter().exact == b.parameter().exact;
+    case FingerPosition::Kind::edge: return a.index() == b.index() && a.lambda() == b.lambda();
+    case FingerPosition::Kind::vertex:
+      // Directions are equal as directions: parallel and pointing the same way.
+      return a.index() == b.index() && a.dx() * b.dy() == a.dy() * b.dx() && sgn(a.dx() * b.dx() + a.dy() * b.dy()) > 0;
+  }
+  return false;
+}
+
+double approximate_parameter(const OffsetBoundary& b, const FingerPosition& c) {
+  if (c.is_parameter()) return c.parameter().value;
+  const std::size_t n = b.features().size() / 2;
+  double position;
+  if (c.kind() == FingerPosition::Kind::edge) {
+    const BoundaryFeature& f = b.features()[2 * c.index()];
+    position = f.start + to_double(c.lambda()) * f.length;
+  } else {
+    // A_j is feature 2j − 1 (A_0 the last); it starts at o_{j−1}.
+    const std::size_t m = c.index() == 0 ? 2 * n - 1 : 2 * c.index() - 1;
+    const Vec2 o = b.outward_normal((c.index() + n - 1) % n);
+    const double dx = to_double(c.dx()), dy = to_double(c.dy());
+    position = b.features()[m].start + b.radius() * std::atan2(o.x * dy - o.y * dx, o.x * dx + o.y * dy);
+  }
+  const double s = position / b.length();
+  return s >= 1.0 ? 0.0 : std::max(0.0, s);
+}
+
+}  // namespace regrasp
