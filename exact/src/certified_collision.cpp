@@ -100,12 +100,13 @@ BodyGeometry<Ball> placed_body(const Problem& problem, const CertifiedBoundary& 
 
 }  // namespace
 
-CollisionAnswer ExactChecker::check_body(const Problem& problem, const Environment& environment,
+CollisionAnswer ExactChecker::check_body(const Environment& environment,
                                          const Placement& placement, const std::array<double, 4>& fingers) const {
+  const Problem& problem = this->problem();
   // A parameter outside [0, 1) gets FingerParameter's message (InputError); the rest go on.
   for (double f : fingers)
     if (!(f >= 0 && f < 1)) (void)FingerParameter::make(f, "fingers");
-  const auto g = geometry(problem);
+  const ProblemGeometry* g = &geometry();
   const RationalPoint& mean = vertex_mean(problem.polygon);
   {
     // Arb's enclosures are taken to doubles before the rounding mode changes.

@@ -132,7 +132,8 @@ Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const Ball& four
 
 }  // namespace
 
-RegraspAnswer ExactChecker::check_contact_stage(const Problem& problem, const Stage& stage) const {
+RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
+  const Problem& problem = this->problem();
   // One description per point (a junction as its segment's end): see canonical_contact.
   Grasp start = stage.at(Rational(0)), end = stage.at(Rational(1));
   for (int i = 0; i < 4; ++i) {

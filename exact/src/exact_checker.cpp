@@ -14,7 +14,6 @@
 #include <map>
 #include <optional>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include <CGAL/mpq_class.h>
@@ -381,22 +380,44 @@ thread_local FlintThreadCleanup flint_thread_cleanup;
 
 }  // namespace
 
-std::shared_ptr<const ProblemGeometry> ExactChecker::geometry(const Problem& problem) const {
+const ProblemGeometry& ExactChecker::geometry() const {
   // Every exact decision comes through here: make sure this thread's caches are released.
   (void)&flint_thread_cleanup;
-  std::lock_guard lock(cache_mutex_);
-  for (const auto& g : cache_)
-    if (g->describes(problem)) return g;
-  // A few problems at a time is the usual load (one per query file or graph); keep the newest.
-  if (cache_.size() >= 8) cache_.erase(cache_.begin());
-  cache_.push_back(std::make_shared<ProblemGeometry>(problem));
-  return cache_.back();
+  return *geometry_;
 }
 
-ExactChecker::ExactChecker(ExactOptions options) : options_(options) {
-  if (options_.start_precision < 32 || options_.max_precision < options_.start_precision || options_.max_depth < 1 ||
-      options_.max_depth > 200)
+void ExactOptions::check() const {
+  if (start_precision < 32 || max_precision < start_precision || max_depth < 1 || max_depth > 200)
     throw InputError("exact options: need 32 <= start precision <= max precision and 1 <= depth <= 200");
+}
+
+std::vector<long> ExactOptions::precisions() const {
+  std::vector<long> out;
+  for (long prec = start_precision; prec <= max_precision; prec *= 2) out.push_back(prec);
+  if (out.back() != max_precision) out.push_back(max_precision);
+  return out;
+}
+
+namespace {
+
+const ExactOptions& checked(const ExactOptions& options) {
+  options.check();
+  return options;
+}
+
+}  // namespace
+
+ExactChecker::ExactChecker(const Problem& problem, ExactOptions options)
+    : StagewiseChecker(problem),
+      options_(checked(options)),
+      geometry_(std::make_unique<const ProblemGeometry>(problem, options_.precisions())) {}
+
+ExactChecker::~ExactChecker() = default;
+
+ExactBackend::ExactBackend(ExactOptions options) : options_(checked(options)) {}
+
+std::unique_ptr<Checker> ExactBackend::checker(const Problem& problem) const {
+  return std::make_unique<ExactChecker>(problem, options_);
 }
 
 namespace {
@@ -512,9 +533,9 @@ Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const Fi
 
 }  // namespace
 
-GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
-  if (!all_parameters(grasp)) return check_contact_grasp(problem, grasp);
-  const auto shared = geometry(problem);
+GraspAnswer ExactChecker::check_grasp(const Grasp& grasp) const {
+  if (!all_parameters(grasp)) return check_contact_grasp(grasp);
+  const ProblemGeometry* shared = &geometry();
   // The filter first (most grasps are settled in double intervals), balls for the rest.
   IntervalBoundary::Instant filtered;
   if (shared->fast().grasp(parameter_values(grasp), filtered)) {
@@ -540,8 +561,9 @@ GraspAnswer ExactChecker::check_grasp(const Problem& problem, const Grasp& grasp
   return a;
 }
 
-GraspAnswer ExactChecker::check_contact_grasp(const Problem& problem, const Grasp& given) const {
-  const auto shared = geometry(problem);
+GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
+  const Problem& problem = this->problem();
+  const ProblemGeometry* shared = &geometry();
   Grasp contacts;
   for (int i = 0; i < 4; ++i) contacts[i] = canonical_contact(problem.polygon, given[i]);
   const bool all_exact = all_contacts(contacts);
@@ -612,9 +634,9 @@ GraspAnswer ExactChecker::check_contact_grasp(const Problem& problem, const Gras
       options_);
 }
 
-RegraspAnswer ExactChecker::check_stage_validity(const Problem& problem, const Stage& stage) const {
-  if (stage.between_contacts()) return check_contact_stage(problem, stage);
-  const auto shared = geometry(problem);
+RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
+  if (stage.between_contacts()) return check_contact_stage(stage);
+  const ProblemGeometry* shared = &geometry();
   StageEvaluator eval(*shared, stage);
   // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.
   // A state is settled by the double-interval filter when it can (precision 53), else by balls

@@ -1,10 +1,10 @@
 // What the exact decisions of one problem share (private to exact/).
 #pragma once
 
-#include <cstdint>
 #include <map>
 #include <memory>
-#include <mutex>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "interval_filter.hpp"
@@ -13,8 +13,8 @@
 
 namespace regrasp::exact {
 
-// What the exact decisions of one problem share, built once and kept by the checker: the
-// boundary at each precision used, and which edges are parallel.
+// What the exact decisions of one problem share, built when the checker is made and never
+// changed: the boundary at each precision the options allow, and which edges are parallel.
 //
 // Exact zeros: a ball that is exactly zero (radius 0) certifies a zero, since every input in
 // the input balls gives it. And three fingers on segments whose edges are pairwise parallel
@@ -23,8 +23,10 @@ namespace regrasp::exact {
 // rationals, so parallelism is decided exactly; balls alone would only shrink towards zero.
 class ProblemGeometry {
  public:
-  explicit ProblemGeometry(const Problem& problem)
-      : problem_(problem), fast_(boundary(kFilterSourcePrecision)) {
+  /// `problem` must outlive the geometry; `precisions` are all the precisions boundary() is
+  /// asked for (ExactOptions::precisions), each built here.
+  ProblemGeometry(const Problem& problem, const std::vector<slong>& precisions)
+      : fast_(built(problem, precisions)) {
     const auto& poly = problem.polygon;
     const std::size_t n = poly.size();
     parallel_.assign(n, std::vector<bool>(n, false));
@@ -37,30 +39,27 @@ class ProblemGeometry {
         parallel_[i][j] = (a1.x - a0.x) * (b1.y - b0.y) == (a1.y - a0.y) * (b1.x - b0.x);
       }
   }
-  /// Whether this geometry was built from a problem equal to `p` (exact vertices and radius).
-  bool describes(const Problem& p) const {
-    const std::uint64_t id = p.polygon.identity();
-    const bool same_polygon = (id != 0 && id == problem_.polygon.identity()) ||
-                              p.polygon.exact_vertices() == problem_.polygon.exact_vertices();
-    return same_polygon &&
-           p.radius_spec.is_relative() == problem_.radius_spec.is_relative() &&
-           p.radius_spec.value() == problem_.radius_spec.value();
-  }
+  /// The certified boundary at `prec`, one of the precisions given at construction.
   const CertifiedBoundary& boundary(slong prec) const {
-    std::lock_guard lock(mutex_);
-    auto& slot = boundaries_[prec];
-    if (!slot) slot = std::make_unique<CertifiedBoundary>(problem_, prec);
-    return *slot;
+    const auto it = boundaries_.find(prec);
+    if (it == boundaries_.end()) throw std::logic_error("exact: no boundary built at precision " + std::to_string(prec));
+    return *it->second;
   }
   bool parallel(int i, int j) const { return parallel_[i][j]; }
   const IntervalBoundary& fast() const { return fast_; }
 
  private:
   static constexpr slong kFilterSourcePrecision = 64;
-  Problem problem_;
+  // Builds every boundary (the filter's source precision too) and returns the filter's source.
+  const CertifiedBoundary& built(const Problem& problem, std::vector<slong> precisions) {
+    precisions.push_back(kFilterSourcePrecision);
+    for (slong prec : precisions)
+      if (!boundaries_.count(prec)) boundaries_.emplace(prec, std::make_unique<CertifiedBoundary>(problem, prec));
+    return *boundaries_.at(kFilterSourcePrecision);
+  }
+
   std::vector<std::vector<bool>> parallel_;  // edges i and j are parallel (exactly)
-  mutable std::mutex mutex_;
-  mutable std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
+  std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
   IntervalBoundary fast_;  // after boundaries_: built from boundary(64)
 };
 

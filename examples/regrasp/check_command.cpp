@@ -36,7 +36,7 @@ int check_command(int argc, char** argv) {
       "unreadable input.",
       &positional);
   if (!vm) return kExitOk;
-  const auto checker = checker_from_options(*vm);
+  const auto backend = backend_from_options(*vm);
   const std::string input = (*vm)["input"].as<std::string>();
   std::ifstream file;
   if (input != "-") {
@@ -44,7 +44,7 @@ int check_command(int argc, char** argv) {
     if (!file) throw UsageError("cannot read " + input);
   }
   std::istream& in = input == "-" ? std::cin : file;
-  Oracle oracle(*checker);
+  Oracle oracle(*backend);
   int status = kExitOk;
   std::string line;
   std::int64_t number = 0;

@@ -82,19 +82,19 @@ void add_backend_options(po::options_description& options) {
     ("overlap", po::value<double>()->default_value(0.95, "0.95"), "sampled backend: sample overlap o in [0,1) (docs/model.md section 7)");
 }
 
-std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm) {
+std::unique_ptr<Backend> backend_from_options(const po::variables_map& vm) {
   const std::string backend = vm["backend"].as<std::string>();
   // The overlap is checked whichever backend is chosen: a bad value is a mistake either way.
   if (const double o = vm["overlap"].as<double>(); !(o >= 0 && o < 1))
     throw UsageError("--overlap: must be in [0, 1), got " + std::to_string(o));
   if (backend == "sampled") {
     try {
-      return std::make_unique<sampled::SampledChecker>(vm["overlap"].as<double>());
+      return std::make_unique<sampled::SampledBackend>(vm["overlap"].as<double>());
     } catch (const InputError& e) {
       throw UsageError(std::string("--") + e.what());
     }
   }
-  if (backend == "exact") return std::make_unique<exact::ExactChecker>();
+  if (backend == "exact") return std::make_unique<exact::ExactBackend>();
   throw UsageError("--backend: \"" + backend + "\" is not a backend; use sampled or exact");
 }
 

@@ -56,9 +56,9 @@ std::string radius_label(const po::variables_map& vm);
 
 /// Adds --backend and --overlap.
 void add_backend_options(po::options_description& options);
-/// The checker the options name: exact (the default) or sampled at --overlap; UsageError for
+/// The backend the options name: exact (the default) or sampled at --overlap; UsageError for
 /// another name or an overlap outside [0, 1).
-std::unique_ptr<Checker> checker_from_options(const po::variables_map& vm);
+std::unique_ptr<Backend> backend_from_options(const po::variables_map& vm);
 
 /// Parses argv after the subcommand; prints help and returns nullopt for --help.
 std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const po::options_description& options,

@@ -57,7 +57,7 @@ int draw_command(int argc, char** argv) {
     std::string title = (*vm)["environment"].as<std::string>();
     if (request.grasp) {
       const std::array<double, 4> fingers = parameter_values(*request.grasp);
-      const CollisionAnswer c = exact::ExactChecker().check_body(problem, environment, at, fingers);
+      const CollisionAnswer c = exact::ExactChecker(problem).check_body(environment, at, fingers);
       std::string answer = c.clearance == Clearance::free       ? "collision-free"
                            : c.clearance == Clearance::collides ? "collides with " +
                                                                  (c.obstacle < 0 ? std::string("the boundary")

@@ -26,10 +26,10 @@ int graph_command(int argc, char** argv) {
   if (!vm) return kExitOk;
   std::string polygon_name;
   const Problem problem = problem_from_options(*vm, &polygon_name);
-  const auto checker = checker_from_options(*vm);
+  const auto checker = backend_from_options(*vm)->checker(problem);
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
   Progress progress("graph: pairs");
-  const GraspGraph graph = build_random_grasp_graph(*checker, problem, settings, settings.seed,
+  const GraspGraph graph = build_random_grasp_graph(*checker, settings, settings.seed,
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t); });
   if (vm->count("edges")) write_file_atomically((*vm)["edges"].as<std::string>(), edge_list_csv(graph));
   nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},

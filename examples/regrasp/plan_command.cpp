@@ -43,7 +43,7 @@ int plan_command(int argc, char** argv) {
     if (!vm->count(required)) throw UsageError(std::string("--") + required + " is required");
   std::string polygon_name;
   const Problem problem = problem_from_options(*vm, &polygon_name);
-  const auto checker = checker_from_options(*vm);
+  const auto checker = backend_from_options(*vm)->checker(problem);
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
   const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
   RoadmapOptions o = roadmap_options_from(*vm, settings.options.threads);
@@ -55,19 +55,19 @@ int plan_command(int argc, char** argv) {
   const Grasp start_grasp = parse_grasp_list((*vm)["start-grasp"].as<std::string>(), "--start-grasp");
   const Grasp goal_grasp = parse_grasp_list((*vm)["goal-grasp"].as<std::string>(), "--goal-grasp");
   for (const auto& [g, what] : {std::pair{&start_grasp, "--start-grasp"}, std::pair{&goal_grasp, "--goal-grasp"}})
-    if (checker->check_grasp(problem, *g).verdict != Verdict::valid)
+    if (checker->check_grasp(*g).verdict != Verdict::valid)
       throw InputError(std::string(what) + ": not a valid grasp (form closure and fingers apart) for the " +
                        checker->name() + " backend");
 
   Progress progress("plan");
-  const GraspGraph graph = build_random_grasp_graph(*checker, problem, settings, settings.seed,
+  const GraspGraph graph = build_random_grasp_graph(*checker, settings, settings.seed,
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
   Rng rng = Rng::stream(settings.seed, 1);
-  const Roadmap map = build_roadmap(*checker, problem, environment, graph, o, rng,
+  const Roadmap map = build_roadmap(*checker, environment, graph, o, rng,
                                     [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "roadmap"); });
-  const GraspGraph extended = extend_grasp_graph(*checker, problem, graph, {start_grasp, goal_grasp}, o.threads);
+  const GraspGraph extended = extend_grasp_graph(*checker, graph, {start_grasp, goal_grasp}, o.threads);
   const int n = static_cast<int>(graph.grasps.size());
-  const PlanResult plan = plan_path(*checker, problem, environment, extended, map, {start, n}, {goal, n + 1}, o);
+  const PlanResult plan = plan_path(*checker, environment, extended, map, {start, n}, {goal, n + 1}, o);
 
   nlohmann::json steps = nlohmann::json::array();
   for (const PathStep& s : plan.steps) {

@@ -40,14 +40,14 @@ int roadmap_command(int argc, char** argv) {
   if (!vm) return kExitOk;
   std::string polygon_name;
   const Problem problem = problem_from_options(*vm, &polygon_name);
-  const auto checker = checker_from_options(*vm);
+  const auto checker = backend_from_options(*vm)->checker(problem);
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
   const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
   RoadmapOptions base = roadmap_options_from(*vm, settings.options.threads);
   const auto methods = parse_methods((*vm)["methods"].as<std::string>());
 
   Progress progress("roadmap");
-  const GraspGraph graph = build_random_grasp_graph(*checker, problem, settings, settings.seed,
+  const GraspGraph graph = build_random_grasp_graph(*checker, settings, settings.seed,
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
   nlohmann::json results = nlohmann::json::array();
   char line[200];
@@ -59,7 +59,7 @@ int roadmap_command(int argc, char** argv) {
     RoadmapOptions o = base;
     o.connection = m.connection, o.method = m.method;
     Rng rng = Rng::stream(settings.seed, 1);  // the same nodes for every method
-    const Roadmap map = build_roadmap(*checker, problem, environment, graph, o, rng, [&](std::int64_t d, std::int64_t t) {
+    const Roadmap map = build_roadmap(*checker, environment, graph, o, rng, [&](std::int64_t d, std::int64_t t) {
       progress.update(d, t, m.name);
     });
     results.push_back({{"method", m.name},

@@ -42,9 +42,22 @@ std::int64_t sample_intervals(double travel_length, double radius, double overla
   return n < 1 ? 1 : static_cast<std::int64_t>(n);
 }
 
-SampledChecker::SampledChecker(double overlap) : overlap_(overlap) {
-  if (!(overlap >= 0 && overlap < 1))
-    throw InputError("overlap: must be in [0, 1), got " + std::to_string(overlap));
+namespace {
+
+double checked_overlap(double overlap) {
+  if (!(overlap >= 0 && overlap < 1)) throw InputError("overlap: must be in [0, 1), got " + std::to_string(overlap));
+  return overlap;
+}
+
+}  // namespace
+
+SampledChecker::SampledChecker(const Problem& problem, double overlap)
+    : StagewiseChecker(problem), overlap_(checked_overlap(overlap)) {}
+
+SampledBackend::SampledBackend(double overlap) : overlap_(checked_overlap(overlap)) {}
+
+std::unique_ptr<Checker> SampledBackend::checker(const Problem& problem) const {
+  return std::make_unique<SampledChecker>(problem, overlap_);
 }
 
 namespace {
@@ -95,18 +108,20 @@ FingerTravel approximate_travel(const OffsetBoundary& b, const FingerTravel& tra
 
 }  // namespace
 
-GraspAnswer SampledChecker::check_grasp(const Problem& problem, const Grasp& grasp) const {
+GraspAnswer SampledChecker::check_grasp(const Grasp& grasp) const {
+  const Problem& problem = this->problem();
   std::array<FingerState, 4> f;
   for (int i = 0; i < 4; ++i) f[i] = finger_state(problem, grasp[i]);
   return grasp_answer(f, problem.radius);
 }
 
-CollisionAnswer SampledChecker::check_body(const Problem& problem, const Environment& environment,
-                                           const Placement& placement, const std::array<double, 4>& fingers) const {
-  return double_body_collision(problem, environment, placement, fingers);
+CollisionAnswer SampledChecker::check_body(const Environment& environment, const Placement& placement,
+                                           const std::array<double, 4>& fingers) const {
+  return double_body_collision(problem(), environment, placement, fingers);
 }
 
-RegraspAnswer SampledChecker::check_stage_validity(const Problem& problem, const Stage& stage) const {
+RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
+  const Problem& problem = this->problem();
   const OffsetBoundary& b = problem.boundary;
   if (stage.between_contacts()) {
     // Exact contacts are sampled at their approximate parameters, stage by stage.
@@ -116,7 +131,7 @@ RegraspAnswer SampledChecker::check_stage_validity(const Problem& problem, const
       travels[i] = approximate_travel(b, *stage.fingers[i].travel);
       approximate.fingers[i] = {&travels[i], stage.fingers[i].role};
     }
-    return check_stage_validity(problem, approximate);
+    return check_stage_validity(approximate);
   }
   const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_);
   std::array<FingerState, 4> f;

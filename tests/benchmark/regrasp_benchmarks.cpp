@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <memory>
 
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/form_closure.hpp"
@@ -39,7 +40,7 @@ const std::vector<Grasp>& random_grasps_p1() {
 const std::vector<Grasp>& valid_grasps_p1() {
   static const std::vector<Grasp> g = [] {
     Rng rng(2025);
-    return generate_valid_grasps(sampled::SampledChecker(0.95), p1_d75(), 64, rng, 1000000).grasps;
+    return generate_valid_grasps(sampled::SampledChecker(p1_d75(), 0.95), 64, rng, 1000000).grasps;
   }();
   return g;
 }
@@ -75,20 +76,21 @@ void BM_FormClosureDoubleFromParameters(benchmark::State& state) {
 }
 BENCHMARK(BM_FormClosureDoubleFromParameters);
 
-// Both backends, one code path per benchmark: the checker is the only difference.
-const Checker& backend(int which) {
-  static const sampled::SampledChecker sampled_checker(0.95);
-  static const exact::ExactChecker exact_checker;
-  return which == 0 ? static_cast<const Checker&>(sampled_checker) : exact_checker;
+// Both backends, one code path per benchmark: the checker is the only difference. It is bound to
+// its problem before the timed loop (the exact one builds its certified boundaries then).
+std::unique_ptr<Checker> backend(std::int64_t which, const Problem& problem) {
+  if (which == 0) return std::make_unique<sampled::SampledChecker>(problem, 0.95);
+  return std::make_unique<exact::ExactChecker>(problem);
 }
 void name_backend(benchmark::State& state) { state.SetLabel(state.range(0) == 0 ? "sampled o=0.95" : "exact"); }
 
 void BM_Grasp(benchmark::State& state) {
-  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  const auto bound = backend(state.range(0), p1_d75());
+  const Checker& checker = *bound;
   name_backend(state);
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(checker.check_grasp(p1_d75(), random_grasps_p1()[k]));
+    benchmark::DoNotOptimize(checker.check_grasp(random_grasps_p1()[k]));
     k = (k + 1) % random_grasps_p1().size();
   }
 }
@@ -105,24 +107,26 @@ std::vector<RegraspMotion> motions(Method method) {
 }
 
 void BM_Parallel(benchmark::State& state) {
-  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  const auto bound = backend(state.range(0), p1_d75());
+  const Checker& checker = *bound;
   name_backend(state);
   const auto m = motions(Method::parallel);
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(checker.check_parallel(p1_d75(), m[k]));
+    benchmark::DoNotOptimize(checker.check_parallel(m[k]));
     k = (k + 1) % m.size();
   }
 }
 BENCHMARK(BM_Parallel)->Arg(0)->Arg(1);
 
 void BM_SequentialAllOrders(benchmark::State& state) {
-  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  const auto bound = backend(state.range(0), p1_d75());
+  const Checker& checker = *bound;
   name_backend(state);
   const auto m = motions(Method::sequential);
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(checker.check_all_orders(p1_d75(), m[k]));
+    benchmark::DoNotOptimize(checker.check_all_orders(m[k]));
     k = (k + 1) % m.size();
   }
 }
@@ -140,14 +144,15 @@ BENCHMARK(BM_ThesisMapping);
 
 // A whole 50-grasp graph on one core: generation and all 1225 pairs, both methods.
 void BM_GraspGraph50(benchmark::State& state) {
-  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  const auto bound = backend(state.range(0), p1_d75());
+  const Checker& checker = *bound;
   name_backend(state);
   GraspGraphOptions options;
   options.threads = 1;
   std::int64_t edges = 0;
   for (auto _ : state) {
     Rng rng(7);
-    const GraspGraph g = build_grasp_graph(checker, p1_d75(), generate_valid_grasps(checker, p1_d75(), 50, rng, 1000000), options);
+    const GraspGraph g = build_grasp_graph(checker, generate_valid_grasps(checker, 50, rng, 1000000), options);
     edges = g.combined.edges;
   }
   state.counters["combined_edges"] = static_cast<double>(edges);
@@ -174,13 +179,14 @@ const Environment& cluttered() {
 // All eight connection methods on the same `nodes` nodes for P2 (d/75, sd = 0.1) in the
 // cluttered workspace, over a 50-grasp graph, on all cores; the edges of all eight.
 void roadmaps_all_methods(benchmark::State& state, int nodes, int regrasps, GraspChoice choice) {
-  const Checker& checker = backend(static_cast<int>(state.range(0)));
+  const auto bound = backend(state.range(0), p2_d75());
+  const Checker& checker = *bound;
   name_backend(state);
   GraspGraphOptions go;
   go.threads = 0;
   Rng grng(1);
   const GraspGraph graph =
-      build_grasp_graph(checker, p2_d75(), generate_valid_grasps(checker, p2_d75(), 50, grng, 1000000), go);
+      build_grasp_graph(checker, generate_valid_grasps(checker, 50, grng, 1000000), go);
   std::int64_t edges = 0;
   for (auto _ : state) {
     edges = 0;
@@ -190,7 +196,7 @@ void roadmaps_all_methods(benchmark::State& state, int nodes, int regrasps, Gras
         o.nodes = nodes, o.connection = c, o.method = m, o.sd = 0.1, o.threads = 0;
         o.regrasps = regrasps, o.grasp_choice = choice;
         Rng rng(2);
-        edges += static_cast<std::int64_t>(build_roadmap(checker, p2_d75(), cluttered(), graph, o, rng).edges.size());
+        edges += static_cast<std::int64_t>(build_roadmap(checker, cluttered(), graph, o, rng).edges.size());
       }
   }
   state.counters["edges_all_methods"] = static_cast<double>(edges);

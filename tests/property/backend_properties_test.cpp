@@ -32,10 +32,6 @@
 namespace regrasp {
 namespace {
 
-const exact::ExactChecker& exact_backend() {
-  static const exact::ExactChecker checker;
-  return checker;
-}
 
 // The state of four parameters in double, and whether it lies in the degeneracy band.
 struct DoubleState {
@@ -67,7 +63,8 @@ DoubleState double_state(const Problem& p, const std::array<double, 4>& s) {
 
 // The exact answer for a regrasp by `method` (sequential: in `order`).
 RegraspAnswer exact_regrasp(const Problem& p, const RegraspMotion& m, Method method, const Order& order) {
-  return method == Method::parallel ? exact_backend().check_parallel(p, m) : exact_backend().check_sequential(p, m, order);
+  const exact::ExactChecker exact(p);
+  return method == Method::parallel ? exact.check_parallel(m) : exact.check_sequential(m, order);
 }
 
 // Two exact answers that must agree, unless one could not be settled.
@@ -86,7 +83,7 @@ RC_GTEST_PROP(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand, ()
   const test::ProblemCase c = *test::problems();
   const Problem p = c.problem();
   const Grasp g = *test::grasps();
-  const GraspAnswer e = exact_backend().check_grasp(p, g);
+  const GraspAnswer e = exact::ExactChecker(p).check_grasp(g);
   const DoubleState d = double_state(p, parameter_values(g));
   RC_TAG(c.kind);
   if (e.verdict == Verdict::degenerate) {
@@ -94,7 +91,7 @@ RC_GTEST_PROP(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand, ()
     RC_ASSERT(d.in_band);
     return;
   }
-  const bool sampled_valid = sampled::SampledChecker(0.95).check_grasp(p, g).verdict == Verdict::valid;
+  const bool sampled_valid = sampled::SampledChecker(p, 0.95).check_grasp(g).verdict == Verdict::valid;
   if (d.in_band) {
     if (sampled_valid != (e.verdict == Verdict::valid)) RC_TAG("disagreement inside the band");
     return;
@@ -112,8 +109,9 @@ RegraspCase regrasp_case(Method method) {
   const test::ProblemCase c = *test::problems();
   RC_TAG(c.kind);
   Problem p = c.problem();
-  const Grasp a = test::valid_grasp(exact_backend(), p);
-  const Grasp b = test::partner_grasp(exact_backend(), p, a);
+  const exact::ExactChecker exact(p);
+  const Grasp a = test::valid_grasp(exact);
+  const Grasp b = test::partner_grasp(exact, a);
   const auto interpolation = *rc::gen::element(Interpolation::shortest, Interpolation::direct);
   RegraspMotion m = RegraspMotion::make(a, b, thesis_mapping(a, b, interpolation, method), interpolation);
   return {std::move(p), std::move(m)};
@@ -134,9 +132,9 @@ RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()
   const RegraspAnswer e = exact_regrasp(r.problem, r.motion, method, order);
   if (!has_verdict(e, Verdict::valid)) return;
   for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
-    const sampled::SampledChecker sampled(o);
-    const RegraspAnswer s = method == Method::parallel ? sampled.check_parallel(r.problem, r.motion)
-                                                       : sampled.check_sequential(r.problem, r.motion, order);
+    const sampled::SampledChecker sampled(r.problem, o);
+    const RegraspAnswer s = method == Method::parallel ? sampled.check_parallel(r.motion)
+                                                       : sampled.check_sequential(r.motion, order);
     if (s.verdict == Verdict::valid) continue;
     RC_ASSERT(s.witness.has_value());
     const Stage stage = method == Method::parallel ? parallel_stage(r.motion)
@@ -150,7 +148,7 @@ RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()
 // 3. Witnesses hold: in the independent checker, and by the double state check.
 RC_GTEST_PROP(BackendProperties, ExactWitnessesHoldInTheIndependentCheckerAndInDouble, ()) {
   const RegraspCase r = regrasp_case(Method::parallel);
-  const RegraspAnswer e = exact_backend().check_parallel(r.problem, r.motion);
+  const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
   if (!has_verdict(e, Verdict::invalid)) return;
   RC_ASSERT(e.witness.has_value());
   const Stage stage = parallel_stage(r.motion);
@@ -164,7 +162,7 @@ RC_GTEST_PROP(BackendProperties, ExactWitnessesHoldInTheIndependentCheckerAndInD
 // independent checker (its own enclosures and subdivision, none of the backend's piece rules).
 RC_GTEST_PROP(BackendProperties, ExactCertificatesHoldInTheIndependentChecker, ()) {
   const RegraspCase r = regrasp_case(Method::parallel);
-  const RegraspAnswer e = exact_backend().check_parallel(r.problem, r.motion);
+  const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
   if (!has_verdict(e, Verdict::valid)) return;
   RC_ASSERT(e.certificate.has_value());
   std::string why;
@@ -179,13 +177,14 @@ RC_GTEST_PROP(BackendProperties, ExactCertificatesHoldInTheIndependentChecker, (
 RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
   const test::ProblemCase c = *test::problems();
   const Problem p = c.problem();
-  const Grasp from = test::valid_grasp(exact_backend(), p);
+  const exact::ExactChecker exact(p);
+  const Grasp from = test::valid_grasp(exact);
   const int i = test::uniform(0, 4), j = (i + 1) % 4;
   Grasp to = from;
   to[i] = from[j];
   to[j] = from[i];
   const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
-  const RegraspAnswer e = exact_backend().check_parallel(p, m);
+  const RegraspAnswer e = exact.check_parallel(m);
   RC_TAG(p.boundary.feature_at(from[i].parameter().value) == p.boundary.feature_at(from[j].parameter().value) ? "one feature" : "two features");
   RC_ASSERT(e.verdict == Verdict::invalid);
   std::string why;
@@ -196,7 +195,7 @@ RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
 // whose step 1/N in t is shorter than w (some sample falls inside it).
 RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ()) {
   const RegraspCase r = regrasp_case(Method::parallel);
-  const RegraspAnswer e = exact_backend().check_parallel(r.problem, r.motion);
+  const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
   if (e.verdict != Verdict::invalid) return;
   const Stage stage = parallel_stage(r.motion);
   // The widest dyadic interval [t* − w/2, t* + w/2] ∩ [0, 1] the independent checker certifies
@@ -218,7 +217,7 @@ RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ())
     const double d = stage.travel_length(r.problem.boundary);
     const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
     if (Rational(1) / n >= w) continue;
-    RC_ASSERT(sampled::SampledChecker(o).check_parallel(r.problem, r.motion).verdict == Verdict::invalid);
+    RC_ASSERT(sampled::SampledChecker(r.problem, o).check_parallel(r.motion).verdict == Verdict::invalid);
   }
 }
 
@@ -229,13 +228,14 @@ RC_GTEST_PROP(BackendProperties, GraspGraphsEqualAnIndependentRecount, ()) {
   const test::ProblemCase c = *test::problems();
   const Problem p = c.problem();
   const bool exact = *rc::gen::arbitrary<bool>();
-  const sampled::SampledChecker sampled(0.95);
-  const Checker& checker = exact ? static_cast<const Checker&>(exact_backend()) : sampled;
+  const sampled::SampledChecker sampled(p, 0.95);
+  const exact::ExactChecker certified(p);
+  const Checker& checker = exact ? static_cast<const Checker&>(certified) : sampled;
   GeneratedGrasps g;
-  for (int k = 0; k < 7; ++k) g.grasps.push_back(test::valid_grasp(checker, p));
+  for (int k = 0; k < 7; ++k) g.grasps.push_back(test::valid_grasp(checker));
   GraspGraphOptions options;
   options.threads = test::uniform(1, 4);
-  const GraspGraph graph = build_grasp_graph(checker, p, g, options);
+  const GraspGraph graph = build_grasp_graph(checker, g, options);
   const int n = static_cast<int>(g.grasps.size());
   std::vector<std::vector<int>> adjacent_p(n), adjacent_s(n), adjacent_u(n);
   std::int64_t edges_p = 0, edges_s = 0, edges_u = 0;
@@ -247,8 +247,8 @@ RC_GTEST_PROP(BackendProperties, GraspGraphsEqualAnIndependentRecount, ()) {
                                                    Interpolation::shortest);
       const RegraspMotion ms = RegraspMotion::make(
           a, b, thesis_mapping(a, b, Interpolation::shortest, Method::sequential), Interpolation::shortest);
-      const bool ep = checker.check_parallel(p, mp).verdict == Verdict::valid;
-      const bool es = checker.check_all_orders(p, ms).verdict == Verdict::valid;
+      const bool ep = checker.check_parallel(mp).verdict == Verdict::valid;
+      const bool es = checker.check_all_orders(ms).verdict == Verdict::valid;
       for (auto [edge, adjacent, count] : {std::tuple{ep, &adjacent_p, &edges_p}, std::tuple{es, &adjacent_s, &edges_s},
                                            std::tuple{ep || es, &adjacent_u, &edges_u}})
         if (edge) {
@@ -291,7 +291,7 @@ RC_GTEST_PROP(BackendProperties, GraspGraphsEqualAnIndependentRecount, ()) {
 RC_GTEST_PROP(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule, ()) {
   const RegraspCase r = regrasp_case(Method::parallel);
   const double o = *rc::gen::element(0.5, 0.8, 0.9, 0.95, 0.97, 0.99);
-  const RegraspAnswer s = sampled::SampledChecker(o).check_parallel(r.problem, r.motion);
+  const RegraspAnswer s = sampled::SampledChecker(r.problem, o).check_parallel(r.motion);
   RC_CLASSIFY(s.verdict == Verdict::invalid, "sampled invalid");
   if (s.verdict != Verdict::invalid) return;
   const Stage stage = parallel_stage(r.motion);
@@ -313,7 +313,8 @@ RC_GTEST_PROP(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule, ())
 RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderExactSimilarities, ()) {
   const test::ProblemCase c = *test::problems();
   const Problem p = c.problem();
-  const Grasp a = test::valid_grasp(exact_backend(), p), b = test::partner_grasp(exact_backend(), p, a);
+  const exact::ExactChecker exact(p);
+  const Grasp a = test::valid_grasp(exact), b = test::partner_grasp(exact, a);
   static const int triples[][3] = {{3, 4, 5}, {5, 12, 13}, {8, 15, 17}, {7, 24, 25}};
   const auto& tr = triples[test::uniform(0, 4)];
   const Rational cs = ratio(tr[0], tr[2]), sn = ratio(tr[1], tr[2]);
@@ -335,9 +336,10 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderExactSimilarities
   }
   const Problem& q = *moved_problem;
   const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
-  const GraspAnswer ga = exact_backend().check_grasp(p, b), gb = exact_backend().check_grasp(q, b);
+  const exact::ExactChecker exact_moved(q);
+  const GraspAnswer ga = exact.check_grasp(b), gb = exact_moved.check_grasp(b);
   if (ga.verdict != Verdict::degenerate && gb.verdict != Verdict::degenerate) RC_ASSERT(ga.verdict == gb.verdict);
-  const RegraspAnswer ra = exact_backend().check_parallel(p, m), rb = exact_backend().check_parallel(q, m);
+  const RegraspAnswer ra = exact.check_parallel(m), rb = exact_moved.check_parallel(m);
   if (ra.verdict != Verdict::degenerate && rb.verdict != Verdict::degenerate) RC_ASSERT(ra.verdict == rb.verdict);
   RC_CLASSIFY(ra.verdict == Verdict::valid, "regrasp valid");
 }
@@ -409,11 +411,11 @@ RC_GTEST_PROP(BackendProperties, GraspsSolvedOntoTheFormClosureBoundaryAreNotFor
   const Rational lambda = at0 / (at0 - at1);
   RC_PRE(lambda >= 0 && lambda <= 1);
   g[3] = edge(e3, lambda);
-  const GraspAnswer a = exact_backend().check_grasp(p, g);
+  const GraspAnswer a = exact::ExactChecker(p).check_grasp(g);
   RC_ASSERT(a.form_closure_decided);
   RC_ASSERT(!a.form_closure);
   RC_ASSERT(a.verdict == Verdict::invalid);
-  RC_CLASSIFY(sampled::SampledChecker(0.95).check_grasp(p, g).form_closure, "double says form closure");
+  RC_CLASSIFY(sampled::SampledChecker(p, 0.95).check_grasp(g).form_closure, "double says form closure");
 }
 
 // Degenerate-targeting: regrasps between exact contacts on random rectangles (rational centres)
@@ -434,7 +436,8 @@ RC_GTEST_PROP(BackendProperties, RegraspsBetweenExactContactsRecheckExactly, ())
   const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m");
   const bool parallel = *rc::gen::arbitrary<bool>();
   const Order order = *rc::gen::elementOf(all_permutations());
-  const RegraspAnswer a = parallel ? exact_backend().check_parallel(p, m) : exact_backend().check_sequential(p, m, order);
+  const exact::ExactChecker exact(p);
+  const RegraspAnswer a = parallel ? exact.check_parallel(m) : exact.check_sequential(m, order);
   RC_ASSERT(a.verdict != Verdict::degenerate);
   auto stage_of = [&](int k) {
     if (parallel) return parallel_stage(m);
@@ -484,11 +487,12 @@ RC_GTEST_PROP(BackendProperties, ExactContactVerdictsAreInvariantUnderStartingTh
     from2[i] = moved(from[i]);
     to2[i] = moved(to[i]);
   }
-  const GraspAnswer g1 = exact_backend().check_grasp(p, from), g2 = exact_backend().check_grasp(q, from2);
+  const exact::ExactChecker at_p(p), at_q(q);
+  const GraspAnswer g1 = at_p.check_grasp(from), g2 = at_q.check_grasp(from2);
   if (g1.verdict != Verdict::degenerate && g2.verdict != Verdict::degenerate) RC_ASSERT(g1.verdict == g2.verdict);
   const RegraspMotion m1 = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m"), m2 = RegraspMotion::make(from2, to2, {0, 1, 2, 3}, Interpolation::shortest, "m");
-  const RegraspAnswer r1 = exact_backend().check_parallel(p, m1);
-  const RegraspAnswer r2 = exact_backend().check_parallel(q, m2);
+  const RegraspAnswer r1 = at_p.check_parallel(m1);
+  const RegraspAnswer r2 = at_q.check_parallel(m2);
   RC_CLASSIFY(g1.verdict == Verdict::valid, "grasp valid");
   assert_same_verdict(r1, r2);
 }
@@ -510,7 +514,7 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderStartingTheVertex
     if (s < 0) s += 1;
     h[i] = FingerParameter::make(s >= 1.0 ? 0.0 : s, "s");
   }
-  const GraspAnswer a = exact_backend().check_grasp(p, g), b = exact_backend().check_grasp(q, h);
+  const GraspAnswer a = exact::ExactChecker(p).check_grasp(g), b = exact::ExactChecker(q).check_grasp(h);
   RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
   if (a.verdict == b.verdict || a.verdict == Verdict::degenerate || b.verdict == Verdict::degenerate) return;
   RC_ASSERT(double_state(p, parameter_values(g)).in_band);
@@ -545,7 +549,8 @@ RC_GTEST_PROP(BackendProperties, BothDescriptionsOfAJunctionGiveOneVerdict, ()) 
       g[k] = twin[k] = FingerPosition::on_edge(poly, static_cast<long>(e), ratio(test::uniform(1, 16), 16), "c");
     }
   }
-  const GraspAnswer a = exact_backend().check_grasp(p, g), b = exact_backend().check_grasp(p, twin);
+  const exact::ExactChecker exact(p);
+  const GraspAnswer a = exact.check_grasp(g), b = exact.check_grasp(twin);
   RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
   RC_ASSERT(a.verdict == b.verdict);
   RC_ASSERT(a.form_closure_decided == b.form_closure_decided && a.form_closure == b.form_closure);
@@ -614,7 +619,7 @@ RC_GTEST_PROP(BackendProperties, CollisionVerdictsAgreeAwayFromTouching, ()) {
   const Placement at{mx + size * between(-3.6, 3.6), my + size * between(-3.6, 3.6),
                      between(0.0, 2 * std::numbers::pi)};
   const std::array<double, 4> f = parameter_values(*test::grasps());
-  const CollisionAnswer e = exact_backend().check_body(p, *env, at, f);
+  const CollisionAnswer e = exact::ExactChecker(p).check_body(*env, at, f);
   const CollisionAnswer d = double_body_collision(p, *env, at, f);
   RC_TAG(c.kind);
   RC_CLASSIFY(e.clearance == Clearance::free, "free");

@@ -1,15 +1,17 @@
 // The two backends for value-parameterised tests: 0 the sampled one (o = 0.95), 1 the exact one.
 #pragma once
 
+#include <memory>
+
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp::test {
 
-inline const Checker& sampled_or_exact(int which) {
-  static const sampled::SampledChecker sampled(0.95);
-  static const exact::ExactChecker exact;
-  return which == 0 ? static_cast<const Checker&>(sampled) : exact;
+/// Backend 0 (sampled, o = 0.95) or 1 (exact) bound to `problem`, which must outlive it.
+inline std::unique_ptr<Checker> sampled_or_exact(int which, const Problem& problem) {
+  if (which == 0) return std::make_unique<sampled::SampledChecker>(problem, 0.95);
+  return std::make_unique<exact::ExactChecker>(problem);
 }
 
 }  // namespace regrasp::test

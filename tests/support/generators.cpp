@@ -153,24 +153,24 @@ rc::Gen<Grasp> grasps() {
   });
 }
 
-Grasp valid_grasp(const Checker& checker, const Problem& problem, int tries) {
+Grasp valid_grasp(const Checker& checker, int tries) {
   for (int k = 0; k < tries; ++k) {
     Grasp g = *grasps();
-    if (checker.check_grasp(problem, g).verdict == Verdict::valid) return g;
+    if (checker.check_grasp(g).verdict == Verdict::valid) return g;
   }
   RC_DISCARD("no valid grasp found");
 }
 
-Grasp partner_grasp(const Checker& checker, const Problem& problem, const Grasp& a) {
+Grasp partner_grasp(const Checker& checker, const Grasp& a) {
   if (*rc::gen::arbitrary<bool>()) {
     Grasp near;
     for (int i = 0; i < 4; ++i) {
       const double s = std::fmod(a[i].parameter().value + 1.0 + static_cast<double>(uniform(-300, 301)) * 1e-4, 1.0);
       near[i] = FingerParameter::make(s >= 1.0 ? 0.0 : s, "s");
     }
-    if (checker.check_grasp(problem, near).verdict == Verdict::valid) return near;
+    if (checker.check_grasp(near).verdict == Verdict::valid) return near;
   }
-  return valid_grasp(checker, problem);
+  return valid_grasp(checker);
 }
 
 }  // namespace test

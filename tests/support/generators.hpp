@@ -44,14 +44,14 @@ rc::Gen<ProblemCase> problems(const std::string& kind);
 /// Four parameters drawn uniformly and sorted (docs/model.md §5), each an exact double.
 rc::Gen<Grasp> grasps();
 
-/// A grasp the given checker accepts, by rejection from grasps() (at most `tries` draws; the
-/// property is discarded when none is found).
-Grasp valid_grasp(const Checker& checker, const Problem& problem, int tries = 200);
+/// A grasp the given checker accepts (for its problem), by rejection from grasps() (at most
+/// `tries` draws; the property is discarded when none is found).
+Grasp valid_grasp(const Checker& checker, int tries = 200);
 
 /// A second grasp for a regrasp from `a`: half the time a valid neighbour (each finger moved by
 /// at most 0.03, as the close pairs that make a grasp graph's edges), else an independent valid
 /// grasp.
-Grasp partner_grasp(const Checker& checker, const Problem& problem, const Grasp& a);
+Grasp partner_grasp(const Checker& checker, const Grasp& a);
 
 }  // namespace test
 }  // namespace regrasp

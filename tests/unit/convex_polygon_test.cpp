@@ -85,23 +85,3 @@ TEST(Problem, RejectsARadiusDoublePrecisionCannotCarry) {
 
 }  // namespace
 }  // namespace regrasp
-
-namespace regrasp {
-namespace {
-
-TEST(ConvexPolygonIdentity, CopiesShareItNewPolygonsAndMovedFromOnesDoNot) {
-  const ConvexPolygon a = test::rectangle_4x2();
-  const ConvexPolygon copy = a;
-  const ConvexPolygon same_vertices = test::rectangle_4x2();
-  EXPECT_NE(a.identity(), 0u);
-  EXPECT_EQ(copy.identity(), a.identity());
-  EXPECT_NE(same_vertices.identity(), a.identity());  // equal vertices, validated separately
-  ConvexPolygon source = test::rectangle_4x2();
-  const std::uint64_t id = source.identity();
-  const ConvexPolygon moved = std::move(source);
-  EXPECT_EQ(moved.identity(), id);
-  EXPECT_EQ(source.identity(), 0u);  // NOLINT(bugprone-use-after-move): the point of the test
-}
-
-}  // namespace
-}  // namespace regrasp

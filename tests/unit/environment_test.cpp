@@ -110,7 +110,7 @@ struct SquareScene {
                      const Placement* where = nullptr) const {
     const std::string text = std::string(R"({"bounds": )") + bounds + R"(, "obstacles": )" + obstacles + "}";
     const Environment e = scene(text.c_str());
-    return checker ? checker->check_body(problem, e, where ? *where : home, fingers)
+    return checker ? checker->check_body(e, where ? *where : home, fingers)
                    : double_body_collision(problem, e, where ? *where : home, fingers);
   }
 };
@@ -119,9 +119,9 @@ struct SquareScene {
 class BodyCollision : public ::testing::TestWithParam<int> {};
 
 TEST_P(BodyCollision, HandMadeScenes) {
-  static const sampled::SampledChecker sampled(0.95);
-  static const exact::ExactChecker exact;
   SquareScene s;
+  const sampled::SampledChecker sampled(s.problem, 0.95);
+  const exact::ExactChecker exact(s.problem);
   s.checker = GetParam() == 0 ? nullptr : GetParam() == 1 ? static_cast<const Checker*>(&sampled) : &exact;
   const PlacedBody b = place_body(s.problem, s.fingers, s.home);
   EXPECT_NEAR(b.centres[0].x, 1, 1e-12);
@@ -176,10 +176,10 @@ INSTANTIATE_TEST_SUITE_P(DoubleSampledExact, BodyCollision, ::testing::Values(0,
 // the double one (no placement grazes an obstacle to within rounding), is never degenerate, and
 // is settled by its double-interval filter.
 TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
-  const exact::ExactChecker exact;
   const Problem p = test::problem_with_radius(
       ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
       "1");
+  const exact::ExactChecker exact(p);
   Rng rng(11);
   nlohmann::json obstacles = nlohmann::json::array();
   for (int k = 0; k < 12; ++k) {
@@ -191,7 +191,7 @@ TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
   for (int k = 0; k < 1500; ++k) {
     const Placement pl{100 * rng.uniform01(), 100 * rng.uniform01(), 2 * std::numbers::pi * rng.uniform01()};
     std::array<double, 4> f{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
-    const CollisionAnswer d = double_body_collision(p, e, pl, f), x = exact.check_body(p, e, pl, f);
+    const CollisionAnswer d = double_body_collision(p, e, pl, f), x = exact.check_body(e, pl, f);
     ASSERT_EQ(x.clearance, d.clearance) << k;
     EXPECT_EQ(x.obstacle, d.obstacle) << k;
     EXPECT_EQ(x.part, d.part) << k;
@@ -214,18 +214,18 @@ namespace {
 // given in exact thirds touches it. The enclosures shrink around zero without reaching it: the
 // exact backend says `degenerate` at its highest precision instead of guessing.
 TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsDegenerateNotGuessed) {
-  const exact::ExactChecker exact;
   const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"1", "0"}, {"0", "1"}})), "1/50");
+  const exact::ExactChecker exact(p);
   const Environment e = environment_from_json(
       nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[["1/6", "1/6"], [-1, 0], [0, -1]]]})"), "touch");
   // Fingers on the long edge, away from the touching corner.
   const std::array<double, 4> f{0.40, 0.45, 0.55, 0.60};
-  const CollisionAnswer a = exact.check_body(p, e, {0.5, 0.5, 0}, f);
+  const CollisionAnswer a = exact.check_body(e, {0.5, 0.5, 0}, f);
   EXPECT_EQ(a.clearance, Clearance::undecided);
   EXPECT_EQ(a.precision, exact.options().max_precision);
   // Moved by 2^-20 either way the answer is certain.
-  EXPECT_EQ(exact.check_body(p, e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).clearance, Clearance::collides);
-  EXPECT_EQ(exact.check_body(p, e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).clearance, Clearance::free);
+  EXPECT_EQ(exact.check_body(e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).clearance, Clearance::collides);
+  EXPECT_EQ(exact.check_body(e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).clearance, Clearance::free);
 }
 
 }  // namespace

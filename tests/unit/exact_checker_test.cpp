@@ -9,6 +9,7 @@
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/json_format.hpp"
+#include "regrasp/plan/parallel_for.hpp"
 #include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
@@ -41,14 +42,14 @@ class ExactRectangle : public ::testing::Test {
   Grasp one_per_edge(double xb, double yr, double xt, double yl) const {
     return test::grasp(xb / L, (4 + q + yr) / L, (6 + 2 * q + 4 - xt) / L, (10 + 3 * q + 2 - yl) / L);
   }
-  ExactChecker checker;
+  ExactChecker checker{p};
 };
 
 TEST_F(ExactRectangle, ThreePushesAlongParallelEdgesAreCertainlyNotFormClosure) {
   // Bottom x = 1 and 3, top x = 2 push vertically: their wrenches are dependent for every
   // position on those edges, so the cofactor without the left finger is exactly zero.
   const Grasp g = test::grasp(1 / L, 3 / L, (6 + 2 * q + 2) / L, (10 + 3 * q + 1) / L);
-  const GraspAnswer a = checker.check_grasp(p, g);
+  const GraspAnswer a = checker.check_grasp(g);
   EXPECT_EQ(a.verdict, Verdict::invalid);
   EXPECT_FALSE(a.form_closure);
   EXPECT_EQ(a.failing_cofactor, 3);
@@ -56,7 +57,7 @@ TEST_F(ExactRectangle, ThreePushesAlongParallelEdgesAreCertainlyNotFormClosure) 
 }
 
 TEST_F(ExactRectangle, AHandComputedFormClosureGrasp) {
-  const GraspAnswer a = checker.check_grasp(p, one_per_edge(1, 1.5, 3, 0.5));
+  const GraspAnswer a = checker.check_grasp(one_per_edge(1, 1.5, 3, 0.5));
   EXPECT_EQ(a.verdict, Verdict::valid);
   EXPECT_TRUE(a.form_closure);
   EXPECT_TRUE(a.feasible);
@@ -66,7 +67,7 @@ TEST_F(ExactRectangle, FormClosureLostOnAQuarterOfTheMotion) {
   // Invalid exactly on t ∈ [1/4, 1/2] (see sampled_checker_test): the witness lies there.
   const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
   const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
-  const RegraspAnswer r = checker.check_parallel(p, m);
+  const RegraspAnswer r = checker.check_parallel(m);
   ASSERT_EQ(r.verdict, Verdict::invalid);
   EXPECT_EQ(r.witness->reason, FailureReason::form_closure);
   EXPECT_GT(r.witness->t, 0.25 - 1e-9);
@@ -77,20 +78,20 @@ TEST_F(ExactRectangle, FormClosureLostOnAQuarterOfTheMotion) {
 TEST_F(ExactRectangle, SmallShiftsAreCertifiedForEveryOrder) {
   const Grasp a = one_per_edge(1, 1.5, 3, 0.5), b = one_per_edge(1.2, 1.3, 2.8, 0.7);
   const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
-  const RegraspAnswer par = checker.check_parallel(p, m);
+  const RegraspAnswer par = checker.check_parallel(m);
   ASSERT_EQ(par.verdict, Verdict::valid);
   EXPECT_EQ(par.certificate->stages[0].cofactor_sign, 1);  // μ = (1, 2, 1, 2) > 0 at the start
   expect_rechecks(p, m, par, std::nullopt);
-  const SequentialAnswer all = checker.check_all_orders(p, m);
+  const SequentialAnswer all = checker.check_all_orders(m);
   EXPECT_EQ(all.valid_orders.size(), 24u);
-  for (const Order& o : all_permutations()) expect_rechecks(p, m, checker.check_sequential(p, m, o), o);
+  for (const Order& o : all_permutations()) expect_rechecks(p, m, checker.check_sequential(m, o), o);
 }
 
 TEST_F(ExactRectangle, FingersSentPastEachOtherOverlap) {
   const Grasp a = one_per_edge(3, 1, 3.5, 0.5);
   const Grasp swapped{a[1], a[0], a[2], a[3]};
   const RegraspMotion m = RegraspMotion::make(a, swapped, {0, 1, 2, 3}, Interpolation::shortest);
-  const RegraspAnswer r = checker.check_parallel(p, m);
+  const RegraspAnswer r = checker.check_parallel(m);
   ASSERT_EQ(r.verdict, Verdict::invalid);
   expect_rechecks(p, m, r, std::nullopt);
 }
@@ -100,7 +101,7 @@ TEST_F(ExactRectangle, TwoFingersOnOneArcAlwaysOverlap) {
   // so two of them are closer than the diameter 2r: never feasible, wherever on the arc.
   const double arc = 4, y_top = 6 + 2 * q + 2, y_left = 10 + 3 * q + 1;
   const Grasp both_on_arc = test::grasp((arc + q / 8) / L, (arc + 7 * q / 8) / L, y_top / L, y_left / L);
-  const GraspAnswer g = checker.check_grasp(p, both_on_arc);
+  const GraspAnswer g = checker.check_grasp(both_on_arc);
   EXPECT_EQ(g.verdict, Verdict::invalid);
   EXPECT_EQ(g.overlapping_pair, 0);  // fingers 0 and 1
   // A regrasp that brings fingers 0 and 1 onto the arc around (4, 0) from both sides. Its end
@@ -108,13 +109,13 @@ TEST_F(ExactRectangle, TwoFingersOnOneArcAlwaysOverlap) {
   // correct witness, docs/model.md §6); every answer re-checks.
   const Grasp start = test::grasp(2 / L, (arc + q + 1) / L, y_top / L, y_left / L);
   const Grasp end = test::grasp((arc + q / 4) / L, (arc + 3 * q / 4) / L, y_top / L, y_left / L);
-  EXPECT_EQ(checker.check_grasp(p, end).overlapping_pair, 0);
+  EXPECT_EQ(checker.check_grasp(end).overlapping_pair, 0);
   const RegraspMotion m = RegraspMotion::make(start, end, {0, 1, 2, 3}, Interpolation::shortest);
-  const RegraspAnswer r = checker.check_parallel(p, m);
+  const RegraspAnswer r = checker.check_parallel(m);
   ASSERT_EQ(r.verdict, Verdict::invalid);
   expect_rechecks(p, m, r, std::nullopt);
   for (const Order& o : {Order{0, 1, 2, 3}, Order{1, 0, 2, 3}}) {
-    const RegraspAnswer seq = checker.check_sequential(p, m, o);
+    const RegraspAnswer seq = checker.check_sequential(m, o);
     ASSERT_EQ(seq.verdict, Verdict::invalid);
     expect_rechecks(p, m, seq, o);
   }
@@ -128,27 +129,77 @@ TEST_F(ExactRectangle, ADegenerateAnswerProvesAZeroNearby) {
   // exactly zero lies within 2^-40.
   const Grasp g{test::param("1/12"), test::param("9/20"), test::param("0.73341509127047555787403079466815393860"),
                 test::param("93/100")};
-  const ExactChecker coarse(exact::ExactOptions{64, 64, 40, 200000});
-  const GraspAnswer a = coarse.check_grasp(p, g);
+  const ExactChecker coarse(p, exact::ExactOptions{64, 64, 40, 200000});
+  const GraspAnswer a = coarse.check_grasp(g);
   ASSERT_EQ(a.verdict, Verdict::degenerate);
   ASSERT_TRUE(a.degeneracy);
   EXPECT_TRUE(a.degeneracy->condition == "cofactor 1" || a.degeneracy->condition == "cofactor 3") << a.degeneracy->condition;
   EXPECT_GE(a.degeneracy->nearby_finger, 0);
   EXPECT_EQ(a.degeneracy->nearby_bits, 40);
   // At the default 1024 bits the same grasp is decided.
-  EXPECT_NE(checker.check_grasp(p, g).verdict, Verdict::degenerate);
+  EXPECT_NE(checker.check_grasp(g).verdict, Verdict::degenerate);
 }
 
 TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
   // s = 0 is the junction of A_0 and S_0: exactly the contact (0, 0) with normal (0, 1).
   const Grasp g = test::grasp(0.0, (4 + q + 1.5) / L, (6 + 2 * q + 1) / L, (10 + 3 * q + 1.5) / L);
-  const GraspAnswer a = checker.check_grasp(p, g);
+  const GraspAnswer a = checker.check_grasp(g);
   EXPECT_NE(a.verdict, Verdict::degenerate);
-  EXPECT_EQ(a.verdict, sampled::SampledChecker(0.95).check_grasp(p, g).verdict);
+  EXPECT_EQ(a.verdict, sampled::SampledChecker(p, 0.95).check_grasp(g).verdict);
   // Moving a finger away from the origin and back along the bottom edge.
   const RegraspMotion m = RegraspMotion::make(g, test::grasp(0.5 / L, g[1].parameter().value, g[2].parameter().value, g[3].parameter().value),
                                               {0, 1, 2, 3}, Interpolation::shortest);
-  expect_rechecks(p, m, checker.check_parallel(p, m), std::nullopt);
+  expect_rechecks(p, m, checker.check_parallel(m), std::nullopt);
+}
+
+TEST(ExactOptions, NameEveryPrecisionADecisionMayUse) {
+  EXPECT_EQ(exact::ExactOptions{}.precisions(), (std::vector<long>{64, 128, 256, 512, 1024}));
+  // The collision question doubles up to the maximum and then uses it: 64, then 100.
+  EXPECT_EQ((exact::ExactOptions{64, 100, 40, 200000}.precisions()), (std::vector<long>{64, 100}));
+  EXPECT_EQ((exact::ExactOptions{96, 96, 40, 200000}.precisions()), (std::vector<long>{96}));
+  const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
+  EXPECT_THROW(ExactChecker(p, exact::ExactOptions{16, 64, 40, 200000}), InputError);
+  EXPECT_THROW(exact::ExactBackend(exact::ExactOptions{64, 32, 40, 200000}), InputError);
+}
+
+// A checker is bound to its problem when it is made; the backend makes one per problem.
+TEST(ExactBackend, BindsACheckerToEachProblem) {
+  const exact::ExactBackend backend;
+  const Problem a = test::problem_with_radius(test::rectangle_4x2(), "1/10");
+  const Problem b = test::problem_with_radius(test::rectangle_4x2(), "1/2");
+  const auto ca = backend.checker(a), cb = backend.checker(b);
+  EXPECT_EQ(&ca->problem(), &a);
+  EXPECT_EQ(&cb->problem(), &b);
+  EXPECT_EQ(ca->name(), "exact");
+  // Two fingers 0.6 apart on the bottom edge: apart for r = 1/10, overlapping for r = 1/2.
+  const double qa = std::numbers::pi / 20, qb = std::numbers::pi / 4;
+  const double la = a.boundary.length(), lb = b.boundary.length();
+  const Grasp ga = test::grasp(1 / la, 1.6 / la, (6 + 2 * qa + 2) / la, (10 + 3 * qa + 1) / la);
+  const Grasp gb = test::grasp(1 / lb, 1.6 / lb, (6 + 2 * qb + 2) / lb, (10 + 3 * qb + 1) / lb);
+  EXPECT_TRUE(ca->check_grasp(ga).feasible);
+  EXPECT_FALSE(cb->check_grasp(gb).feasible);
+  EXPECT_EQ(cb->check_grasp(gb).overlapping_pair, 0);
+}
+
+// Nothing in a checker changes after construction, so one checker answers from several threads
+// at once exactly as from one (the grasp graph relies on it).
+TEST(ExactChecker, AnswersFromSeveralThreadsAtOnceAsFromOne) {
+  const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/5");
+  const ExactChecker checker(p);
+  Rng rng(17);
+  const std::vector<Grasp> g = generate_valid_grasps(checker, 33, rng, 100000).grasps;
+  std::vector<RegraspMotion> motions;
+  for (std::size_t k = 0; k + 1 < g.size(); ++k)
+    motions.push_back(RegraspMotion::make(g[k], g[k + 1], thesis_mapping(g[k], g[k + 1], Interpolation::shortest, Method::parallel),
+                                          Interpolation::shortest));
+  std::vector<Verdict> serial(motions.size()), threaded(motions.size());
+  for (std::size_t k = 0; k < motions.size(); ++k) serial[k] = checker.check_parallel(motions[k]).verdict;
+  parallel_for(static_cast<std::int64_t>(motions.size()), 4,
+               [&](std::int64_t k) { threaded[k] = checker.check_parallel(motions[k]).verdict; }, {}, 1);
+  EXPECT_EQ(threaded, serial);
+  // Certified motions (the subdivision runs on every thread) and witnesses both occur.
+  EXPECT_GT(std::count(serial.begin(), serial.end(), Verdict::valid), 0);
+  EXPECT_GT(std::count(serial.begin(), serial.end(), Verdict::invalid), 0);
 }
 
 // Exact contacts on the rectangle [0,4]×[0,2], r = 1/10 (edges: 0 bottom, 1 right, 2 top going
@@ -156,7 +207,7 @@ TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
 class ExactContacts : public ::testing::Test {
  protected:
   Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
-  ExactChecker checker;
+  ExactChecker checker{p};
   FingerPosition edge(long i, const char* lambda) const { return test::edge_contact(p.polygon, i, lambda); }
   FingerPosition vertex(long j, long dx, long dy) const { return test::vertex_contact(p.polygon, j, dx, dy); }
 };
@@ -171,10 +222,10 @@ void expect_same_settled_answer(const GraspAnswer& a, const GraspAnswer& b) {
 
 TEST_F(ExactContacts, FormClosureIsDecidedInRationals) {
   // x_b = 1, y_r = 3/2, x_t = 3, y_l = 1/2: μ ∝ (1, 2, 1, 2), form closure.
-  const GraspAnswer fc = checker.check_grasp(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "1/4"), edge(3, "3/4")});
+  const GraspAnswer fc = checker.check_grasp({edge(0, "1/4"), edge(1, "3/4"), edge(2, "1/4"), edge(3, "3/4")});
   EXPECT_EQ(fc.verdict, Verdict::valid);
   // x_t = 1 = x_b: μ_2 is exactly zero, which no enclosure could certify.
-  const GraspAnswer zero = checker.check_grasp(p, {edge(0, "1/4"), edge(1, "3/4"), edge(2, "3/4"), edge(3, "3/4")});
+  const GraspAnswer zero = checker.check_grasp({edge(0, "1/4"), edge(1, "3/4"), edge(2, "3/4"), edge(3, "3/4")});
   EXPECT_EQ(zero.verdict, Verdict::invalid);
   EXPECT_FALSE(zero.form_closure);
   EXPECT_EQ(zero.failing_cofactor, 1);
@@ -183,12 +234,12 @@ TEST_F(ExactContacts, FormClosureIsDecidedInRationals) {
 
 TEST_F(ExactContacts, CentresExactlyTwoRadiiApartOverlap) {
   // Two fingers on the bottom edge at x = 1 and x = 6/5: centres exactly 2r = 1/5 apart.
-  const GraspAnswer a = checker.check_grasp(p, {edge(0, "1/4"), edge(0, "3/10"), edge(2, "1/4"), edge(3, "3/4")});
+  const GraspAnswer a = checker.check_grasp({edge(0, "1/4"), edge(0, "3/10"), edge(2, "1/4"), edge(3, "3/4")});
   EXPECT_FALSE(a.feasible);
   EXPECT_TRUE(a.feasible_decided);
   EXPECT_EQ(a.overlapping_pair, 0);
   // A hair further apart they are feasible.
-  const GraspAnswer b = checker.check_grasp(p, {edge(0, "1/4"), edge(0, "3001/10000"), edge(2, "1/4"), edge(3, "3/4")});
+  const GraspAnswer b = checker.check_grasp({edge(0, "1/4"), edge(0, "3001/10000"), edge(2, "1/4"), edge(3, "3/4")});
   EXPECT_TRUE(b.feasible);
 }
 
@@ -197,19 +248,19 @@ TEST_F(ExactContacts, AFingerExactlyAtASegmentArcJunction) {
   // are one state: both descriptions give the same, settled answer.
   const Grasp on_segment{edge(0, "1"), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
   const Grasp on_arc{vertex(1, 0, -1), edge(1, "3/4"), edge(2, "1/2"), edge(3, "1/2")};
-  const GraspAnswer a = checker.check_grasp(p, on_segment), b = checker.check_grasp(p, on_arc);
+  const GraspAnswer a = checker.check_grasp(on_segment), b = checker.check_grasp(on_arc);
   expect_same_settled_answer(a, b);
   // x_b = 4 > x_t = 2 with y_r = 3/2 > y_l = 1: not form closure.
   EXPECT_FALSE(a.form_closure);
 }
 
 TEST_F(ExactContacts, AgreeWithTheSampledBackendAwayFromDegeneracy) {
-  const sampled::SampledChecker sampled(0.95);
+  const sampled::SampledChecker sampled(p, 0.95);
   const Grasp g{vertex(1, 1, -1), edge(1, "3/4"), edge(2, "3/4"), edge(3, "1/3")};
-  expect_same_settled_answer(checker.check_grasp(p, g), sampled.check_grasp(p, g));
+  expect_same_settled_answer(checker.check_grasp(g), sampled.check_grasp(g));
   // Parameters and exact contacts mix.
   const Grasp mixed{edge(0, "1/4"), FingerPosition(test::param(0.4)), edge(2, "1/4"), edge(3, "3/4")};
-  EXPECT_EQ(checker.check_grasp(p, mixed).verdict, sampled.check_grasp(p, mixed).verdict);
+  EXPECT_EQ(checker.check_grasp(mixed).verdict, sampled.check_grasp(mixed).verdict);
 }
 
 TEST_F(ExactContacts, BadContactsAreRefusedWithTheirReason) {
@@ -279,19 +330,19 @@ TEST_F(ExactContactMotions, CentresExactlyTwoRadiiApartAtOneInstant) {
   const Grasp from{edge(0, "397/400"), edge(1, "21/800"), edge(2, "3/4"), edge(3, "1/2")};
   const Grasp to{edge(0, "399/400"), edge(1, "27/800"), edge(2, "3/4"), edge(3, "1/2")};
   const RegraspMotion m = motion(from, to);
-  const RegraspAnswer a = checker.check_parallel(p, m);
+  const RegraspAnswer a = checker.check_parallel(m);
   expect_exact_zero(a, FailureReason::finger_overlap, "1/2");
   EXPECT_EQ(a.witness->fingers, (std::array<int, 2>{0, 1}));
   EXPECT_EQ(test::exact_contact_conditions(p, parallel_stage(m).at(Rational(1, 2)))[4], 0);
   expect_rechecks(m, a, std::nullopt);
   // One at a time: finger 1 must go first (finger 0 at 3.99 with finger 1 still at 0.0525 is
   // 0.0354 < 0.04 apart; finger 1 at 0.0675 first keeps them 0.04016 apart).
-  const SequentialAnswer all = checker.check_all_orders(p, m);
+  const SequentialAnswer all = checker.check_all_orders(m);
   ASSERT_EQ(all.verdict, Verdict::valid);
   EXPECT_EQ(all.valid_orders.size(), 12u);
   for (const Order& o : all_permutations()) {
     const bool first_one = std::find(o.begin(), o.end(), 1) < std::find(o.begin(), o.end(), 0);
-    const RegraspAnswer s = checker.check_sequential(p, m, o);
+    const RegraspAnswer s = checker.check_sequential(m, o);
     EXPECT_EQ(s.verdict, first_one ? Verdict::valid : Verdict::invalid);
     expect_rechecks(m, s, o);
   }
@@ -307,15 +358,15 @@ TEST_F(ExactContactMotions, ACofactorTouchingZeroAtOneInstantBetweenStages) {
   const Grasp from{edge(0, "1/4"), edge(2, "1/2"), edge(1, "3/4"), edge(3, "3/4")};
   const Grasp to{edge(0, "1/2"), edge(2, "1/4"), edge(1, "3/4"), edge(3, "3/4")};
   const RegraspMotion m = motion(from, to);
-  const RegraspAnswer parallel = checker.check_parallel(p, m);
+  const RegraspAnswer parallel = checker.check_parallel(m);
   EXPECT_EQ(parallel.verdict, Verdict::valid);
   expect_rechecks(m, parallel, std::nullopt);
-  const RegraspAnswer touch = checker.check_sequential(p, m, Order{0, 1, 2, 3});
+  const RegraspAnswer touch = checker.check_sequential(m, Order{0, 1, 2, 3});
   expect_exact_zero(touch, FailureReason::form_closure, "1");
   EXPECT_EQ(touch.witness->stage, 0);
   EXPECT_TRUE(touch.witness->cofactor == 2 || touch.witness->cofactor == 3);
   expect_rechecks(m, touch, Order{0, 1, 2, 3});
-  const SequentialAnswer all = checker.check_all_orders(p, m);
+  const SequentialAnswer all = checker.check_all_orders(m);
   ASSERT_EQ(all.verdict, Verdict::valid);
   for (const Order& o : all.valid_orders) EXPECT_LT(std::find(o.begin(), o.end(), 1), std::find(o.begin(), o.end(), 0));
   EXPECT_EQ(all.valid_orders.size(), 12u);
@@ -333,13 +384,13 @@ TEST_F(ExactContactMotions, RandomMotionsRecheck) {
       to[i] = rng.next() % 4 == 0 ? from[i] : edge(i, lambda().c_str());
     }
     const RegraspMotion m = motion(from, to);
-    const RegraspAnswer a = checker.check_parallel(p, m);
+    const RegraspAnswer a = checker.check_parallel(m);
     ASSERT_NE(a.verdict, Verdict::degenerate);
     (a.verdict == Verdict::valid ? valid : invalid)++;
     expect_rechecks(m, a, std::nullopt);
     const Order o{static_cast<int>(k % 4), static_cast<int>((k + 1) % 4), static_cast<int>((k + 2) % 4),
                   static_cast<int>((k + 3) % 4)};
-    expect_rechecks(m, checker.check_sequential(p, m, o), o);
+    expect_rechecks(m, checker.check_sequential(m, o), o);
   }
   EXPECT_GT(valid, 10);
   EXPECT_GT(invalid, 10);
@@ -378,12 +429,12 @@ TEST(ExactNarrow, ALossShorterThanTheSampleStepIsFoundWhereSamplingMissesIt) {
   const Grasp from = grasp_from_json(q["from"], "from"), to = grasp_from_json(q["to"], "to");
   const Order order = permutation_from_json(q["order"], "order");
   const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
-  EXPECT_EQ(sampled::SampledChecker(0.95).check_sequential(p, m, order).verdict, Verdict::valid);
-  const RegraspAnswer exact = ExactChecker().check_sequential(p, m, order);
+  EXPECT_EQ(sampled::SampledChecker(p, 0.95).check_sequential(m, order).verdict, Verdict::valid);
+  const RegraspAnswer exact = ExactChecker(p).check_sequential(m, order);
   ASSERT_EQ(exact.verdict, Verdict::invalid);
   expect_rechecks(p, m, exact, order);
   // Finer sampling finds it too once the step is shorter than the failing interval.
-  EXPECT_EQ(sampled::SampledChecker(0.9999).check_sequential(p, m, order).verdict, Verdict::invalid);
+  EXPECT_EQ(sampled::SampledChecker(p, 0.9999).check_sequential(m, order).verdict, Verdict::invalid);
 }
 
 // Random regrasps between valid grasps of the built-in polygons and a rectangle: every exact
@@ -405,13 +456,13 @@ TEST(ExactTranslated, ASmallPolygonFarFromTheOriginIsDecidedAsNearIt) {
     return Problem(ConvexPolygon(w), FingerRadius::relative(Rational(25)));
   };
   const Problem near = moved("0"), far = moved("100");
-  const ExactChecker checker;
+  const ExactChecker at_near(near), at_far(far);
   Rng rng(5);
-  const auto g = generate_valid_grasps(checker, near, 30, rng, 100000).grasps;
+  const auto g = generate_valid_grasps(at_near, 30, rng, 100000).grasps;
   for (std::size_t k = 0; k + 1 < g.size(); ++k) {
     const RegraspMotion m = RegraspMotion::make(
         g[k], g[k + 1], thesis_mapping(g[k], g[k + 1], Interpolation::shortest, Method::parallel), Interpolation::shortest);
-    const RegraspAnswer a = checker.check_parallel(near, m), b = checker.check_parallel(far, m);
+    const RegraspAnswer a = at_near.check_parallel(m), b = at_far.check_parallel(m);
     EXPECT_NE(b.verdict, Verdict::degenerate) << "pair " << k;
     EXPECT_EQ(a.verdict, b.verdict) << "pair " << k;
     expect_rechecks(far, m, b, std::nullopt);
@@ -426,18 +477,18 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
                           FingerRadius::relative(Rational(25)));
   }
   problems.push_back(test::problem_with_radius(test::rectangle_4x2(), "1/5"));
-  const ExactChecker exact;
-  const sampled::SampledChecker fine(0.99), usual(0.95);
   int cases = 0, valid = 0, invalid = 0, degenerate = 0;
   for (std::size_t pi = 0; pi < problems.size(); ++pi) {
     const Problem& p = problems[pi];
+    const ExactChecker exact(p);
+    const sampled::SampledChecker fine(p, 0.99), usual(p, 0.95);
     Rng rng(100 + pi);
-    const auto grasps = generate_valid_grasps(usual, p, 151, rng, 1000000).grasps;
+    const auto grasps = generate_valid_grasps(usual, 151, rng, 1000000).grasps;
     for (std::size_t k = 0; k + 1 < grasps.size(); ++k) {
       for (Interpolation in : {Interpolation::shortest, Interpolation::direct}) {
         const Permutation map = thesis_mapping(grasps[k], grasps[k + 1], in, Method::parallel);
         const RegraspMotion m = RegraspMotion::make(grasps[k], grasps[k + 1], map, in);
-        const RegraspAnswer e = exact.check_parallel(p, m);
+        const RegraspAnswer e = exact.check_parallel(m);
         expect_rechecks(p, m, e, std::nullopt);
         if (k % 4 == 0) {
           for (int j = 0; j <= 16; ++j)
@@ -446,18 +497,18 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
               break;
             }
         }
-        if (fine.check_parallel(p, m).verdict == Verdict::invalid) {
+        if (fine.check_parallel(m).verdict == Verdict::invalid) {
           EXPECT_NE(e.verdict, Verdict::valid);
         }
         if (e.verdict == Verdict::valid) {
           // proofs/exact_valid_implies_sampled_valid.md: every sample is a state of the motion.
           for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99})
-            EXPECT_EQ(sampled::SampledChecker(o).check_parallel(p, m).verdict, Verdict::valid) << "o = " << o;
+            EXPECT_EQ(sampled::SampledChecker(p, o).check_parallel(m).verdict, Verdict::valid) << "o = " << o;
         }
         const Order order = all_permutations()[(k * 7) % 24];
-        const RegraspAnswer s = exact.check_sequential(p, m, order);
+        const RegraspAnswer s = exact.check_sequential(m, order);
         expect_rechecks(p, m, s, order);
-        if (fine.check_sequential(p, m, order).verdict == Verdict::invalid) {
+        if (fine.check_sequential(m, order).verdict == Verdict::invalid) {
           EXPECT_NE(s.verdict, Verdict::valid);
         }
         for (const RegraspAnswer* a : {&e, &s}) {

@@ -115,22 +115,22 @@ TEST(SampledGrasp, RectangleGraspsThroughTheBoundary) {
   const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
   const double L = p.boundary.length(), q = std::numbers::pi / 20;  // a quarter arc is rπ/2
   auto s = [&](double len) { return len / L; };
-  const sampled::SampledChecker checker(0.95);
+  const sampled::SampledChecker checker(p, 0.95);
   // One finger per edge at x_b = 1, y_r = 1.5, x_t = 3, y_l = 0.5: form closure, feasible.
   const Grasp good = test::grasp(s(1), s(4 + q + 1.5), s(6 + 2 * q + 1), s(10 + 3 * q + 1.5));
-  const GraspAnswer a = checker.check_grasp(p, good);
+  const GraspAnswer a = checker.check_grasp(good);
   EXPECT_EQ(a.verdict, Verdict::valid);
   EXPECT_TRUE(a.form_closure);
   EXPECT_TRUE(a.feasible);
   // Top finger moved to x_t = 0.5 < x_b: not form closure, still feasible.
   const Grasp tilted = test::grasp(s(1), s(4 + q + 1.5), s(6 + 2 * q + 3.5), s(10 + 3 * q + 1.5));
-  const GraspAnswer b = checker.check_grasp(p, tilted);
+  const GraspAnswer b = checker.check_grasp(tilted);
   EXPECT_FALSE(b.form_closure);
   EXPECT_TRUE(b.feasible);
   EXPECT_EQ(b.verdict, Verdict::invalid);
   // Two fingers 0.15 apart on the bottom edge (< 2r = 0.2): infeasible.
   const Grasp crowded = test::grasp(s(1), s(1.15), s(6 + 2 * q + 1), s(10 + 3 * q + 1.5));
-  const GraspAnswer c = checker.check_grasp(p, crowded);
+  const GraspAnswer c = checker.check_grasp(crowded);
   EXPECT_FALSE(c.feasible);
   EXPECT_EQ(c.overlapping_pair, 0);
   EXPECT_EQ(c.verdict, Verdict::invalid);

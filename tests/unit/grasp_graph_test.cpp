@@ -23,12 +23,12 @@ TEST(Components, HandCountedExample) {
 class SmallGraph : public ::testing::Test {
  protected:
   Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/5");
-  sampled::SampledChecker checker{0.9};
+  sampled::SampledChecker checker{p, 0.9};
   GraspGraph build(int threads) {
     Rng rng(5);
     GraspGraphOptions o;
     o.threads = threads;
-    return build_grasp_graph(checker, p, generate_valid_grasps(checker, p, 14, rng, 100000), o);
+    return build_grasp_graph(checker, generate_valid_grasps(checker, 14, rng, 100000), o);
   }
 };
 
@@ -56,12 +56,12 @@ TEST_F(SmallGraph, EdgesAreTheCheckersAnswersAndTheUnionDominates) {
     const Grasp& b = g.grasps[pair.j];
     const auto mp = RegraspMotion::make(a, b, thesis_mapping(a, b, Interpolation::shortest, Method::parallel),
                                         Interpolation::shortest);
-    EXPECT_EQ(pair.parallel, checker.check_parallel(p, mp).verdict);
+    EXPECT_EQ(pair.parallel, checker.check_parallel(mp).verdict);
     const auto ms = RegraspMotion::make(a, b, thesis_mapping(a, b, Interpolation::shortest, Method::sequential),
                                         Interpolation::shortest);
     std::vector<Order> orders;
     for (const Order& o : all_permutations())
-      if (checker.check_sequential(p, ms, o).verdict == Verdict::valid) orders.push_back(o);
+      if (checker.check_sequential(ms, o).verdict == Verdict::valid) orders.push_back(o);
     EXPECT_EQ(pair.orders, orders);
     EXPECT_EQ(pair.sequential == Verdict::valid, !orders.empty());
     parallel += pair.parallel == Verdict::valid;
@@ -83,22 +83,22 @@ TEST_F(SmallGraph, EdgesAreTheCheckersAnswersAndTheUnionDominates) {
 // counts.
 class RefusingChecker final : public Checker {
  public:
-  RefusingChecker(const Checker& inner, Grasp refused) : inner_(inner), refused_(std::move(refused)) {}
+  RefusingChecker(const Checker& inner, Grasp refused)
+      : Checker(inner.problem()), inner_(inner), refused_(std::move(refused)) {}
   std::string name() const override { return "refusing"; }
-  GraspAnswer check_grasp(const Problem& p, const Grasp& g) const override { return inner_.check_grasp(p, g); }
-  RegraspAnswer check_parallel(const Problem& p, const RegraspMotion& m) const override {
+  GraspAnswer check_grasp(const Grasp& g) const override { return inner_.check_grasp(g); }
+  RegraspAnswer check_parallel(const RegraspMotion& m) const override {
     if (m.fingers[0].start.parameter().exact == refused_[0].parameter().exact) throw InputError("refused on purpose");
-    return inner_.check_parallel(p, m);
+    return inner_.check_parallel(m);
   }
-  RegraspAnswer check_sequential(const Problem& p, const RegraspMotion& m, const Order& o) const override {
-    return inner_.check_sequential(p, m, o);
+  RegraspAnswer check_sequential(const RegraspMotion& m, const Order& o) const override {
+    return inner_.check_sequential(m, o);
   }
-  SequentialAnswer check_all_orders(const Problem& p, const RegraspMotion& m) const override {
-    return inner_.check_all_orders(p, m);
+  SequentialAnswer check_all_orders(const RegraspMotion& m) const override {
+    return inner_.check_all_orders(m);
   }
-  CollisionAnswer check_body(const Problem& p, const Environment& e, const Placement& at,
-                             const std::array<double, 4>& fingers) const override {
-    return inner_.check_body(p, e, at, fingers);
+  CollisionAnswer check_body(const Environment& e, const Placement& at, const std::array<double, 4>& fingers) const override {
+    return inner_.check_body(e, at, fingers);
   }
 
  private:
@@ -108,12 +108,12 @@ class RefusingChecker final : public Checker {
 
 TEST_F(SmallGraph, AFailureOnAWorkerThreadReachesTheCaller) {
   Rng rng(5);
-  const GeneratedGrasps grasps = generate_valid_grasps(checker, p, 40, rng, 100000);
+  const GeneratedGrasps grasps = generate_valid_grasps(checker, 40, rng, 100000);
   const RefusingChecker refusing(checker, grasps.grasps[20]);
   for (int threads : {1, 2, 4}) {
     GraspGraphOptions o;
     o.threads = threads;
-    EXPECT_THROW(build_grasp_graph(refusing, p, grasps, o), InputError) << threads;
+    EXPECT_THROW(build_grasp_graph(refusing, grasps, o), InputError) << threads;
   }
 }
 

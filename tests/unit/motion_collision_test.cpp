@@ -39,7 +39,7 @@ Environment scene(const std::string& obstacles) {
 
 class MotionCollisionTest : public ::testing::TestWithParam<int> {
  protected:
-  const Checker& checker() const { return test::sampled_or_exact(GetParam()); }
+  std::unique_ptr<Checker> checker(const Problem& p) const { return test::sampled_or_exact(GetParam(), p); }
 };
 
 TEST(MoveIntervals, FollowTheSdRule) {
@@ -56,7 +56,7 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollidingSample) {
   const Square s;
   const Environment wall = scene("[[[-0.5, -10], [10, -10], [10, 10], [-0.5, 10]]]");
   std::array<double, 4> f = s.middles;
-  const MotionClearance m = move_clearance(checker(), s.problem, wall, {-5, 1, 0}, {5, 1, 0}, f, 0.4);
+  const MotionClearance m = move_clearance(*checker(s.problem), wall, {-5, 1, 0}, {5, 1, 0}, f, 0.4);
   EXPECT_EQ(m.clearance, Clearance::collides);
   EXPECT_EQ(m.at, 8);
   EXPECT_EQ(m.samples, 9);
@@ -64,7 +64,7 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollidingSample) {
   EXPECT_EQ(m.answer.obstacle, 0);
   EXPECT_EQ(m.answer.part, 1);
   // Stopping short of it: free, every sample checked.
-  const MotionClearance ok = move_clearance(checker(), s.problem, wall, {-5, 1, 0}, {-2.2, 1, 0}, f, 0.4);
+  const MotionClearance ok = move_clearance(*checker(s.problem), wall, {-5, 1, 0}, {-2.2, 1, 0}, f, 0.4);
   EXPECT_EQ(ok.clearance, Clearance::free);
   EXPECT_EQ(ok.samples, move_intervals(2.8, 0.4) + 1);
 }
@@ -76,33 +76,33 @@ TEST_P(MotionCollisionTest, ARegraspAtAFixedPlacementSweepsTheMovingFingers) {
   const Square s;
   const Environment corner = scene("[[[2.35, -0.35], [2.6, -0.35], [2.6, -0.6]]]");
   const Placement home{1, 1, 0};
-  EXPECT_EQ(checker().check_body(s.problem, corner, home, s.middles).clearance, Clearance::free);
+  EXPECT_EQ(checker(s.problem)->check_body(corner, home, s.middles).clearance, Clearance::free);
   const RegraspMotion turn = RegraspMotion::make(s.grasp(0), s.grasp(1), {0, 1, 2, 3}, Interpolation::shortest);
-  const MotionClearance par = regrasp_clearance_at(checker(), s.problem, corner, home, turn, Method::parallel, std::nullopt, 0.05);
+  const MotionClearance par = regrasp_clearance_at(*checker(s.problem), corner, home, turn, Method::parallel, std::nullopt, 0.05);
   EXPECT_EQ(par.clearance, Clearance::collides);
   EXPECT_EQ(par.answer.part, 0);
   EXPECT_GT(par.t, 0.3);
   EXPECT_LT(par.t, 0.7);
   // Sequentially, finger 0 moving first meets it in stage 0; moving last, in stage 3.
-  const MotionClearance first = regrasp_clearance_at(checker(), s.problem, corner, home, turn, Method::sequential, Order{0, 1, 2, 3}, 0.05);
-  const MotionClearance last = regrasp_clearance_at(checker(), s.problem, corner, home, turn, Method::sequential, Order{1, 2, 3, 0}, 0.05);
+  const MotionClearance first = regrasp_clearance_at(*checker(s.problem), corner, home, turn, Method::sequential, Order{0, 1, 2, 3}, 0.05);
+  const MotionClearance last = regrasp_clearance_at(*checker(s.problem), corner, home, turn, Method::sequential, Order{1, 2, 3, 0}, 0.05);
   EXPECT_EQ(first.clearance, Clearance::collides);
   EXPECT_EQ(last.clearance, Clearance::collides);
   EXPECT_EQ(first.answer.part, 0);
   EXPECT_LT(first.at, last.at);
   // Without the obstacle every regrasp is free.
-  EXPECT_EQ(regrasp_clearance_at(checker(), s.problem, scene("[]"), home, turn, Method::parallel, std::nullopt, 0.05).clearance,
+  EXPECT_EQ(regrasp_clearance_at(*checker(s.problem), scene("[]"), home, turn, Method::parallel, std::nullopt, 0.05).clearance,
             Clearance::free);
   // A combined motion that does not move the body is the regrasp at that placement.
-  const MotionClearance c = combined_clearance(checker(), s.problem, corner, home, home, turn, Method::parallel, std::nullopt, 0.05);
+  const MotionClearance c = combined_clearance(*checker(s.problem), corner, home, home, turn, Method::parallel, std::nullopt, 0.05);
   EXPECT_EQ(c.clearance, Clearance::collides);
   EXPECT_EQ(c.answer.part, 0);
   // Moving the body up by 1 while regrasping carries finger 0 clear of the obstacle at the
   // corner, since by half-way the body has risen by 1/2.
-  const MotionClearance up = combined_clearance(checker(), s.problem, corner, home, {1, 2, 0}, turn, Method::parallel, std::nullopt, 0.05);
+  const MotionClearance up = combined_clearance(*checker(s.problem), corner, home, {1, 2, 0}, turn, Method::parallel, std::nullopt, 0.05);
   EXPECT_EQ(up.clearance, Clearance::free);
   // Sequential combined motions take quarters of t: N is a multiple of 4.
-  const MotionClearance seq = combined_clearance(checker(), s.problem, scene("[]"), home, {1, 2, 0}, turn, Method::sequential,
+  const MotionClearance seq = combined_clearance(*checker(s.problem), scene("[]"), home, {1, 2, 0}, turn, Method::sequential,
                                              Order{0, 1, 2, 3}, 0.05);
   EXPECT_EQ(seq.clearance, Clearance::free);
   EXPECT_EQ((seq.samples - 1) % 4, 0);

@@ -92,13 +92,13 @@ TEST(NarrowPassage, TheReadmeGraspCannotPassInAnyOrientation) {
   const Problem problem = p1();
   const Grasp g = {FingerParameter::make(0.1654, "f0"), FingerParameter::make(0.3491, "f1"),
                    FingerParameter::make(0.5813, "f2"), FingerParameter::make(0.6663, "f3")};
-  EXPECT_EQ(exact::ExactChecker().check_grasp(problem, g).verdict, Verdict::valid);
+  EXPECT_EQ(exact::ExactChecker(problem).check_grasp(g).verdict, Verdict::valid);
   const LeastHeight least = least_height(problem, parameter_values(g));
   EXPECT_NEAR(least.height, 13.14, 0.01);
   EXPECT_GT(least.bound, kGap);
   // Centred in the gap at its best orientation, it touches both walls.
   const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
-  EXPECT_EQ(exact::ExactChecker().check_body(problem, e, centred_in_gap(problem, parameter_values(g), least.theta),
+  EXPECT_EQ(exact::ExactChecker(problem).check_body(e, centred_in_gap(problem, parameter_values(g), least.theta),
                                              parameter_values(g)).clearance,
             Clearance::collides);
 }
@@ -108,9 +108,9 @@ TEST(NarrowPassage, TheReadmeGraspCannotPassInAnyOrientation) {
 // grasp is either certainly too high or low enough on the grid (none sits on the fence).
 TEST(NarrowPassage, SomeGraspsPassAndOthersCannot) {
   const Problem problem = p1();
-  const sampled::SampledChecker checker(0.95);
+  const sampled::SampledChecker checker(problem, 0.95);
   Rng rng(1);
-  const auto grasps = generate_valid_grasps(checker, problem, 50, rng, 1000000).grasps;
+  const auto grasps = generate_valid_grasps(checker, 50, rng, 1000000).grasps;
   int pass = 0, blocked = 0;
   std::optional<std::pair<double, std::size_t>> lowest;
   for (std::size_t i = 0; i < grasps.size(); ++i) {
@@ -125,7 +125,7 @@ TEST(NarrowPassage, SomeGraspsPassAndOthersCannot) {
   const auto f = parameter_values(grasps[lowest->second]);
   const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
   EXPECT_LT(lowest->first, 11.5);
-  EXPECT_EQ(exact::ExactChecker().check_body(problem, e, centred_in_gap(problem, f, least_height(problem, f).theta), f).clearance,
+  EXPECT_EQ(exact::ExactChecker(problem).check_body(e, centred_in_gap(problem, f, least_height(problem, f).theta), f).clearance,
             Clearance::free);
 }
 

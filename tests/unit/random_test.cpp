@@ -43,9 +43,9 @@ TEST(RandomGrasps, AreSortedAndInTheUnitInterval) {
 
 TEST(RandomGrasps, CountEveryRejectionInExactlyOneClass) {
   const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/4");
-  const sampled::SampledChecker checker(0.95);
+  const sampled::SampledChecker checker(p, 0.95);
   Rng rng(11);
-  const GeneratedGrasps g = generate_valid_grasps(checker, p, 20, rng, 100000);
+  const GeneratedGrasps g = generate_valid_grasps(checker, 20, rng, 100000);
   ASSERT_EQ(g.grasps.size(), 20u);
   const auto& c = g.counts;
   EXPECT_EQ(c.attempts, 20 + c.form_closure + c.distance + c.both);
@@ -56,7 +56,7 @@ TEST(RandomGrasps, CountEveryRejectionInExactlyOneClass) {
   RejectionCounts recount;
   int valid = 0;
   while (valid < 20) {
-    const GraspAnswer a = checker.check_grasp(p, random_grasp(replay));
+    const GraspAnswer a = checker.check_grasp(random_grasp(replay));
     ++recount.attempts;
     if (a.verdict == Verdict::valid) ++valid;
     else if (!a.form_closure && !a.feasible) ++recount.both;
@@ -72,10 +72,10 @@ TEST(RandomGrasps, CountEveryRejectionInExactlyOneClass) {
 TEST(RandomGrasps, GiveUpWithAClearMessage) {
   // 50 valid grasps cannot come from a budget of 3 draws.
   const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/4");
-  const sampled::SampledChecker checker(0.95);
+  const sampled::SampledChecker checker(p, 0.95);
   Rng rng(1);
   try {
-    generate_valid_grasps(checker, p, 50, rng, 3);
+    generate_valid_grasps(checker, 50, rng, 3);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("in 3 random draws"), std::string::npos) << e.what();

@@ -58,12 +58,12 @@ const std::string kUnderTheSlideAtTheBottom = "[[[10.25, -1.45], [10.5, -2.5], [
 
 class Connections : public ::testing::TestWithParam<int> {
  protected:
-  const Checker& checker() const { return test::sampled_or_exact(GetParam()); }
+  std::unique_ptr<Checker> checker(const Problem& p) const { return test::sampled_or_exact(GetParam(), p); }
   ConnectionOutcome connect(const Scene& s, const Environment& e, RoadmapNode a, RoadmapNode b, Connection c,
                             Method m = Method::parallel, RoadmapEdge* edge = nullptr) const {
     RoadmapOptions o;
     o.connection = c, o.method = m, o.sd = 0.1;
-    return connect_nodes(checker(), s.problem, e, s.graph, a, b, o, edge);
+    return connect_nodes(*checker(s.problem), e, s.graph, a, b, o, edge);
   }
 };
 
@@ -114,7 +114,7 @@ TEST_P(Connections, MidwayRegraspsWhereTheMoveIsBlocked) {
   const Environment e = s.environment(
       "[[[9.9, -5], [10.1, -5], [10.1, -1.42], [9.9, -1.42]], [[9.75, 11.45], [10, 12.5], [9.5, 12.5]]]");
   const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
-  EXPECT_EQ(checker().check_body(s.problem, e, top.placement, parameter_values(s.graph.grasps[0])).clearance, Clearance::free);
+  EXPECT_EQ(checker(s.problem)->check_body(e, top.placement, parameter_values(s.graph.grasps[0])).clearance, Clearance::free);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::start), ConnectionOutcome::collision);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::end), ConnectionOutcome::collision);
   RoadmapEdge edge;
@@ -149,10 +149,10 @@ TEST_P(Connections, SeveralRegraspsFollowAGraspGraphPath) {
   for (Connection how : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
     for (Method m : {Method::parallel, Method::sequential}) {
       o.connection = how, o.method = m, o.regrasps = 1;
-      EXPECT_EQ(connect_nodes(checker(), s.problem, e, s.graph, a, goal, o), ConnectionOutcome::not_adjacent);
+      EXPECT_EQ(connect_nodes(*checker(s.problem), e, s.graph, a, goal, o), ConnectionOutcome::not_adjacent);
       o.regrasps = 2;
       RoadmapEdge edge;
-      ASSERT_EQ(connect_nodes(checker(), s.problem, e, s.graph, a, goal, o, &edge), ConnectionOutcome::connected);
+      ASSERT_EQ(connect_nodes(*checker(s.problem), e, s.graph, a, goal, o, &edge), ConnectionOutcome::connected);
       ASSERT_EQ(edge.regrasps.size(), 2u);
       EXPECT_EQ(edge.regrasps[0].from, 0);
       EXPECT_EQ(edge.regrasps[0].to, 1);
@@ -162,7 +162,7 @@ TEST_P(Connections, SeveralRegraspsFollowAGraspGraphPath) {
       // Walked as a path, each step starts where the last ended, with the fingers where they were.
       Roadmap map;
       map.nodes = {{{0, 20, 0}, 1}};
-      const PlanResult plan = plan_path(checker(), s.problem, e, s.graph, map, a, goal, o);
+      const PlanResult plan = plan_path(*checker(s.problem), e, s.graph, map, a, goal, o);
       ASSERT_TRUE(plan.found);
       int regrasps = 0;
       for (std::size_t k = 0; k < plan.steps.size(); ++k) {
@@ -195,12 +195,12 @@ INSTANTIATE_TEST_SUITE_P(SampledAndExact, Connections, ::testing::Values(0, 1));
 // A roadmap over a real grasp graph: the counts add up, every edge joins grasps that are equal or
 // adjacent, and the roadmap is the same for any thread count.
 TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
-  const sampled::SampledChecker checker(0.95);
   const Problem p(ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
                   FingerRadius::relative(Rational(25)));
+  const sampled::SampledChecker checker(p, 0.95);
   Rng grng(3);
   GraspGraphOptions go;
-  const GraspGraph g = build_grasp_graph(checker, p, generate_valid_grasps(checker, p, 12, grng, 100000), go);
+  const GraspGraph g = build_grasp_graph(checker, generate_valid_grasps(checker, 12, grng, 100000), go);
   const Environment e = environment_from_json(
       nlohmann::json::parse(R"({"bounds": [[0, 0], [120, 80]], "obstacles": [[[50, 0], [60, 0], [60, 35], [50, 35]],
                                                                         [[50, 50], [60, 50], [60, 80], [50, 80]]]})"),
@@ -211,7 +211,7 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
   for (int threads : {1, 2}) {
     o.threads = threads;
     Rng rng(5);
-    maps.push_back(build_roadmap(checker, p, e, g, o, rng));
+    maps.push_back(build_roadmap(checker, e, g, o, rng));
   }
   const Roadmap& m = maps[0];
   EXPECT_EQ(m.attempts, 14 * 13 / 2);
@@ -230,13 +230,13 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
     }
   }
   for (const auto& n : m.nodes) {
-    EXPECT_EQ(checker.check_body(p, e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
+    EXPECT_EQ(checker.check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
   }
   // Skipping nodes already connected tries fewer pairs; since each connection's outcome does not
   // depend on the roadmap, the components come out the same.
   o.neighbourhood = Neighbourhood::skip_connected;
   Rng rng(5);
-  const Roadmap skip = build_roadmap(checker, p, e, g, o, rng);
+  const Roadmap skip = build_roadmap(checker, e, g, o, rng);
   EXPECT_LT(skip.attempts, m.attempts);
   EXPECT_EQ(skip.components.components, m.components.components);
   EXPECT_EQ(skip.attempts + skip.skipped, m.attempts);
@@ -248,11 +248,11 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
 // takes the first connected node's grasp or a neighbour of it, where the body is free; both
 // options give the same roadmap on any number of threads.
 TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
-  const sampled::SampledChecker checker(0.95);
   const Problem p(ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
                   FingerRadius::relative(Rational(25)));
+  const sampled::SampledChecker checker(p, 0.95);
   Rng grng(3);
-  const GraspGraph g = build_grasp_graph(checker, p, generate_valid_grasps(checker, p, 12, grng, 100000), {});
+  const GraspGraph g = build_grasp_graph(checker, generate_valid_grasps(checker, 12, grng, 100000), {});
   const Environment e = environment_from_json(
       nlohmann::json::parse(R"({"bounds": [[0, 0], [120, 80]], "obstacles": [[[50, 0], [60, 0], [60, 35], [50, 35]],
                                                                         [[50, 50], [60, 50], [60, 80], [50, 80]]]})"),
@@ -263,7 +263,7 @@ TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
     auto build = [&](int regrasps, GraspChoice choice, int threads) {
       o.regrasps = regrasps, o.grasp_choice = choice, o.threads = threads;
       Rng rng(5);
-      return build_roadmap(checker, p, e, g, o, rng);
+      return build_roadmap(checker, e, g, o, rng);
     };
     const Roadmap one = build(1, GraspChoice::random, 2), three = build(3, GraspChoice::random, 2);
     std::set<std::array<int, 2>> kept;
@@ -288,7 +288,7 @@ TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
     EXPECT_GT(chosen.changed_grasps, 0);
     for (std::size_t i = 0; i < chosen.nodes.size(); ++i) {
       const RoadmapNode& n = chosen.nodes[i];
-      EXPECT_EQ(checker.check_body(p, e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
+      EXPECT_EQ(checker.check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
       if (n.grasp == one.nodes[i].grasp) continue;
       // Changed: joined to its first connected node j by a grasp equal or adjacent to j's.
       int first = -1;
@@ -318,7 +318,7 @@ TEST_P(Connections, APlanGoesAroundTheWallAndRegrasps) {
   // As build_roadmap would have made it: from node 1 (grasp B) to node 0, regrasping at node 1.
   map.edges.push_back({1, 0, {make_hop(s.graph, 1, 0, Method::parallel, std::nullopt)}, Placement{10, 20, 0}});
   const RoadmapNode start{{0, 0, 0}, 0}, goal{{10, 0, 0}, 1};
-  const PlanResult plan = plan_path(checker(), s.problem, e, s.graph, map, start, goal, o);
+  const PlanResult plan = plan_path(*checker(s.problem), e, s.graph, map, start, goal, o);
   ASSERT_TRUE(plan.found);
   EXPECT_EQ(plan.nodes, (std::vector<int>{-1, 0, 1, -2}));
   EXPECT_DOUBLE_EQ(plan.length, 50);
@@ -337,8 +337,8 @@ TEST_P(Connections, APlanGoesAroundTheWallAndRegrasps) {
   EXPECT_EQ(plan.steps.front().grasp_from, 0);
   EXPECT_EQ(plan.steps.back().grasp_to, 1);
   // Without the nodes above the wall there is no path; a start inside the wall is refused.
-  EXPECT_FALSE(plan_path(checker(), s.problem, e, s.graph, Roadmap{}, start, goal, o).found);
-  EXPECT_THROW(plan_path(checker(), s.problem, e, s.graph, map, {{5, 0, 0}, 0}, goal, o), InputError);
+  EXPECT_FALSE(plan_path(*checker(s.problem), e, s.graph, Roadmap{}, start, goal, o).found);
+  EXPECT_THROW(plan_path(*checker(s.problem), e, s.graph, map, {{5, 0, 0}, 0}, goal, o), InputError);
 }
 
 // C's intermediate grasps are not S's: grasp B moves only finger 1, from the right edge's middle

@@ -42,9 +42,9 @@ class RectangleRegrasp : public ::testing::Test {
 
 TEST_F(RectangleRegrasp, SmallShiftsKeepFormClosureForBothMethods) {
   const Grasp a = one_per_edge(1, 1.5, 3, 0.5), b = one_per_edge(1.2, 1.3, 2.8, 0.7);
-  const SampledChecker checker(0.95);
-  EXPECT_EQ(checker.check_parallel(p, motion(a, b)).verdict, Verdict::valid);
-  const SequentialAnswer s = checker.check_all_orders(p, motion(a, b));
+  const SampledChecker checker(p, 0.95);
+  EXPECT_EQ(checker.check_parallel(motion(a, b)).verdict, Verdict::valid);
+  const SequentialAnswer s = checker.check_all_orders(motion(a, b));
   EXPECT_EQ(s.verdict, Verdict::valid);
   EXPECT_EQ(s.valid_orders.size(), 24u);
 }
@@ -52,10 +52,10 @@ TEST_F(RectangleRegrasp, SmallShiftsKeepFormClosureForBothMethods) {
 TEST_F(RectangleRegrasp, FormClosureLostInsideAParallelMotion) {
   // x_b − x_t = −1 + 4t flips at t = 1/4, y_r − y_l = 1.5 − 3t at t = 1/2: invalid on [1/4, 1/2].
   const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
-  const SampledChecker checker(0.95);
-  ASSERT_EQ(checker.check_grasp(p, a).verdict, Verdict::valid);
-  ASSERT_EQ(checker.check_grasp(p, b).verdict, Verdict::valid);
-  const RegraspAnswer r = checker.check_parallel(p, motion(a, b));
+  const SampledChecker checker(p, 0.95);
+  ASSERT_EQ(checker.check_grasp(a).verdict, Verdict::valid);
+  ASSERT_EQ(checker.check_grasp(b).verdict, Verdict::valid);
+  const RegraspAnswer r = checker.check_parallel(motion(a, b));
   ASSERT_EQ(r.verdict, Verdict::invalid);
   ASSERT_TRUE(r.witness);
   EXPECT_EQ(r.witness->reason, FailureReason::form_closure);
@@ -64,7 +64,7 @@ TEST_F(RectangleRegrasp, FormClosureLostInsideAParallelMotion) {
   EXPECT_LE(r.witness->t, 0.5 + 1e-9);
   expect_witness_holds(parallel_stage(motion(a, b)), *r.witness);
   // Even the coarsest sampling (o = 0: steps of 2r) has samples inside the failing quarter.
-  EXPECT_EQ(SampledChecker(0.0).check_parallel(p, motion(a, b)).verdict, Verdict::invalid);
+  EXPECT_EQ(SampledChecker(p, 0.0).check_parallel(motion(a, b)).verdict, Verdict::invalid);
 }
 
 TEST_F(RectangleRegrasp, ExactContactsAreSampledAtTheirApproximateParameters) {
@@ -77,25 +77,25 @@ TEST_F(RectangleRegrasp, ExactContactsAreSampledAtTheirApproximateParameters) {
   };
   const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
   const Grasp ca = contacts(1.5, 1.75, 2.5, 0.25), cb = contacts(3.5, 0.25, 0.5, 1.75);
-  const SampledChecker checker(0.95);
-  const RegraspAnswer by_parameters = checker.check_parallel(p, motion(a, b));
-  const RegraspAnswer by_contacts = checker.check_parallel(p, motion(ca, cb));
+  const SampledChecker checker(p, 0.95);
+  const RegraspAnswer by_parameters = checker.check_parallel(motion(a, b));
+  const RegraspAnswer by_contacts = checker.check_parallel(motion(ca, cb));
   ASSERT_EQ(by_contacts.verdict, Verdict::invalid);
   ASSERT_TRUE(by_contacts.witness && by_parameters.witness);
   EXPECT_EQ(by_contacts.witness->t_exact, by_parameters.witness->t_exact);
   EXPECT_EQ(by_contacts.witness->reason, by_parameters.witness->reason);
   EXPECT_EQ(by_contacts.witness->cofactor, by_parameters.witness->cofactor);
-  EXPECT_EQ(checker.check_grasp(p, ca).verdict, Verdict::valid);
-  const SequentialAnswer all = checker.check_all_orders(p, motion(ca, cb));
-  EXPECT_EQ(all.valid_orders, checker.check_all_orders(p, motion(a, b)).valid_orders);
+  EXPECT_EQ(checker.check_grasp(ca).verdict, Verdict::valid);
+  const SequentialAnswer all = checker.check_all_orders(motion(ca, cb));
+  EXPECT_EQ(all.valid_orders, checker.check_all_orders(motion(a, b)).valid_orders);
 }
 
 TEST_F(RectangleRegrasp, NoOrderHelpsWhenOneDifferenceMustFlipAlone) {
   // Moving one finger at a time flips x_b − x_t while y_r − y_l stays put: every order fails.
   const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
-  const SampledChecker checker(0.95);
+  const SampledChecker checker(p, 0.95);
   const RegraspMotion m = motion(a, b);
-  const SequentialAnswer s = checker.check_all_orders(p, m);
+  const SequentialAnswer s = checker.check_all_orders(m);
   EXPECT_EQ(s.verdict, Verdict::invalid);
   EXPECT_TRUE(s.valid_orders.empty());
   ASSERT_TRUE(s.witness);
@@ -103,7 +103,7 @@ TEST_F(RectangleRegrasp, NoOrderHelpsWhenOneDifferenceMustFlipAlone) {
   EXPECT_EQ(*s.witness->order, (Order{0, 1, 2, 3}));  // the first order's failure
   expect_witness_holds(sequential_stages(m, *s.witness->order)[s.witness->stage], *s.witness);
   for (const Order& o : all_permutations()) {
-    const RegraspAnswer one = checker.check_sequential(p, m, o);
+    const RegraspAnswer one = checker.check_sequential(m, o);
     EXPECT_EQ(one.verdict, Verdict::invalid);
     ASSERT_TRUE(one.witness);
     expect_witness_holds(sequential_stages(m, o)[one.witness->stage], *one.witness);
@@ -113,11 +113,11 @@ TEST_F(RectangleRegrasp, NoOrderHelpsWhenOneDifferenceMustFlipAlone) {
 TEST_F(RectangleRegrasp, FingersThatWouldPassEachOtherOverlap) {
   // Send the bottom finger to the right finger's place and back: they meet on the arc at (4,0).
   const Grasp a = one_per_edge(3, 1, 3.5, 0.5);
-  const SampledChecker checker(0.95);
-  ASSERT_EQ(checker.check_grasp(p, a).verdict, Verdict::valid);
+  const SampledChecker checker(p, 0.95);
+  ASSERT_EQ(checker.check_grasp(a).verdict, Verdict::valid);
   const Grasp swapped{a[1], a[0], a[2], a[3]};
   const RegraspMotion m = RegraspMotion::make(a, swapped, {0, 1, 2, 3}, Interpolation::shortest);
-  const RegraspAnswer r = checker.check_parallel(p, m);
+  const RegraspAnswer r = checker.check_parallel(m);
   ASSERT_EQ(r.verdict, Verdict::invalid);
   expect_witness_holds(parallel_stage(m), *r.witness);
   EXPECT_FALSE(keeps_cyclic_order(a, swapped, {0, 1, 2, 3}));
@@ -138,7 +138,7 @@ TEST_F(RectangleRegrasp, TheWitnessNamesItsSample) {
   const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
   const std::int64_t n = sampled::sample_intervals(parallel_stage(motion(a, b)).travel_length(p.boundary), p.radius, 0.5);
   EXPECT_TRUE(n == 20 || n == 21) << n;
-  const RegraspAnswer r = SampledChecker(0.5).check_parallel(p, motion(a, b));
+  const RegraspAnswer r = SampledChecker(p, 0.5).check_parallel(motion(a, b));
   ASSERT_TRUE(r.witness);
   const std::string& t = r.witness->t_exact;
   EXPECT_EQ(t.substr(t.find('/') + 1), std::to_string(n));
@@ -156,8 +156,11 @@ TEST(SampleIntervals, RefuseMoreThanABillionSamples) {
 }
 
 TEST(SampledChecker, RejectsAnOverlapOutsideTheUnitInterval) {
-  EXPECT_THROW(SampledChecker(1.0), InputError);
-  EXPECT_THROW(SampledChecker(-0.1), InputError);
+  const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
+  EXPECT_THROW(SampledChecker(p, 1.0), InputError);
+  EXPECT_THROW(SampledChecker(p, -0.1), InputError);
+  EXPECT_THROW(sampled::SampledBackend(1.0), InputError);
+  EXPECT_EQ(sampled::SampledBackend(0.5).checker(p)->name(), "sampled");
 }
 
 TEST(AllOrders, EachOfThe32StagesIsDecidedAtMostOnce) {

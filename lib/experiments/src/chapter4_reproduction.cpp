@@ -334,9 +334,6 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
 
 std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const RoadmapReproductionSpec& spec,
                                                                     const ProgressCallback& progress) {
-  const sampled::SampledChecker sampled_checker(0.95);
-  const exact::ExactChecker exact_checker;
-  const Checker* checkers[2] = {&sampled_checker, &exact_checker};
   const std::optional<Environment> environment = builtin_environment(spec.environment);
   if (!environment) throw InputError("environment: \"" + spec.environment + "\" is not a built-in workspace");
   Results x;
@@ -367,14 +364,17 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
       const auto named = std::find_if(spec.polygons.begin(), spec.polygons.end(),
                                       [&](const StudyPolygon& p) { return p.name == polygon; });
       const Problem problem(named->polygon, FingerRadius::relative(Rational(radius)));
+      const sampled::SampledChecker sampled_checker(problem, 0.95);
+      const exact::ExactChecker exact_checker(problem);
+      const Checker* checkers[2] = {&sampled_checker, &exact_checker};
       const std::string key = polygon + "/" + std::to_string(radius) + "/" + std::to_string(run);
       // Grasps valid for the exact backend serve both backends (as in chapter 3).
       Rng grasp_rng = Rng::stream(spec.graph.seed, stream_key("chapter4/grasps/" + key));
       const GeneratedGrasps grasps =
-          generate_valid_grasps(exact_checker, problem, spec.graph.grasps, grasp_rng, spec.graph.max_attempts);
+          generate_valid_grasps(exact_checker, spec.graph.grasps, grasp_rng, spec.graph.max_attempts);
       for (int b : {kSampled, kExact}) {
         if (b == kExact && run >= spec.exact_runs) continue;
-        const GraspGraph graph = build_grasp_graph(*checkers[b], problem, grasps, graph_options);
+        const GraspGraph graph = build_grasp_graph(*checkers[b], grasps, graph_options);
         for (std::size_t s = 0; s < kSettings.size(); ++s) {
           if (!x.covered[s] || kSettings[s].polygon != polygon || kSettings[s].radius != radius) continue;
           for (std::size_t v = 0; v < variants_of(s, b, run); ++v)
@@ -387,7 +387,7 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
               // The same nodes for every setting, method and backend of this polygon, radius and run
               // (a 50-node roadmap's nodes are the first 50 of the 100-node one's).
               Rng rng = Rng::stream(spec.graph.seed, stream_key("chapter4/nodes/" + key));
-              const Roadmap map = build_roadmap(*checkers[b], problem, *environment, graph, o, rng);
+              const Roadmap map = build_roadmap(*checkers[b], *environment, graph, o, rng);
               x.tallies[{s, static_cast<std::size_t>(b), v, m}].add(map);
               // The §5.2 table compares the variants on the same runs: the thesis's rule again.
               if (v == 0 && variants_of(s, b, run) > 1) x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);

@@ -1,6 +1,7 @@
 #include "regrasp/experiments/sampling_study.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -70,7 +71,7 @@ MissedInterval missed_interval(const sampled::SampledChecker& sampled, const Pro
   auto fails = [&](double t) {
     Grasp g;
     for (int i = 0; i < 4; ++i) g[i] = FingerParameter::make(stage.parameter(i, t), "missed interval");
-    return sampled.check_grasp(problem, g).verdict != Verdict::valid;
+    return sampled.check_grasp(g).verdict != Verdict::valid;
   };
   auto boundary = [&](double good, double bad) {
     for (int k = 0; k < 60; ++k) {
@@ -120,21 +121,25 @@ struct PairOutcome {
   std::vector<std::array<MethodOutcome, 2>> by_interpolation;
 };
 
+// Both backends bound to one unit's problem: the exact one and the sampled one at each overlap.
 struct Backends {
+  Backends(const Problem& problem, const std::vector<double>& overlaps) : exact(problem) {
+    for (double o : overlaps) sampled.emplace_back(problem, o);
+  }
   exact::ExactChecker exact;
-  std::vector<sampled::SampledChecker> sampled;
+  std::deque<sampled::SampledChecker> sampled;  // a deque: checkers are neither copied nor moved
 };
 
 MethodOutcome decide_parallel(const Backends& b, const Problem& problem, const RegraspMotion& motion,
                               const std::vector<double>& overlaps, bool timing) {
   MethodOutcome out;
   const Stopwatch clock(timing);
-  const RegraspAnswer exact = b.exact.check_parallel(problem, motion);
+  const RegraspAnswer exact = b.exact.check_parallel(motion);
   out.exact_ns = clock.ns();
   out.exact = exact.verdict;
   for (std::size_t o = 0; o < overlaps.size(); ++o) {
     const Stopwatch c(timing);
-    const Verdict v = b.sampled[o].check_parallel(problem, motion).verdict;
+    const Verdict v = b.sampled[o].check_parallel(motion).verdict;
     auto& here = out.at.emplace_back();
     here.sampled_ns = c.ns();
     here.sampled = v;
@@ -149,7 +154,7 @@ MethodOutcome decide_sequential(const Backends& b, const Problem& problem, const
                                 const std::vector<double>& overlaps, bool timing) {
   MethodOutcome out;
   const Stopwatch clock(timing);
-  const SequentialAnswer exact = b.exact.check_all_orders(problem, motion);
+  const SequentialAnswer exact = b.exact.check_all_orders(motion);
   out.exact_ns = clock.ns();
   out.exact = exact.verdict;
   out.exact_orders = order_mask(exact.valid_orders);
@@ -158,7 +163,7 @@ MethodOutcome decide_sequential(const Backends& b, const Problem& problem, const
   std::array<std::optional<RegraspAnswer>, 24> rejected;
   for (std::size_t o = 0; o < overlaps.size(); ++o) {
     const Stopwatch c(timing);
-    const SequentialAnswer s = b.sampled[o].check_all_orders(problem, motion);
+    const SequentialAnswer s = b.sampled[o].check_all_orders(motion);
     auto& here = out.at.emplace_back();
     here.sampled_ns = c.ns();
     here.sampled = s.verdict;
@@ -167,7 +172,7 @@ MethodOutcome decide_sequential(const Backends& b, const Problem& problem, const
     for (int rank = 0; rank < 24; ++rank) {
       if (!(mask >> rank & 1u) || (out.exact_orders >> rank & 1u)) continue;
       const Order order = order_of_rank(rank);
-      if (!rejected[rank]) rejected[rank] = b.exact.check_sequential(problem, motion, order);
+      if (!rejected[rank]) rejected[rank] = b.exact.check_sequential(motion, order);
       const RegraspAnswer& e = *rejected[rank];
       if (e.verdict == Verdict::degenerate) {
         ++here.order_degenerate;
@@ -189,11 +194,11 @@ struct PairedGrasps {
   std::int64_t sampled_valid = 0, disagreements = 0;
 };
 
-PairedGrasps paired_grasps(const Backends& b, const Problem& problem, int count, Rng& rng, std::int64_t max_attempts) {
+PairedGrasps paired_grasps(const Backends& b, int count, Rng& rng, std::int64_t max_attempts) {
   PairedGrasps out;
-  GeneratedGrasps drawn = generate_valid_grasps(b.exact, problem, count, rng, max_attempts,
+  GeneratedGrasps drawn = generate_valid_grasps(b.exact, count, rng, max_attempts,
                                                 [&](const Grasp& g, const GraspAnswer& e) {
-                                                  const GraspAnswer s = b.sampled.front().check_grasp(problem, g);
+                                                  const GraspAnswer s = b.sampled.front().check_grasp(g);
                                                   count_draw(out.sampled, s);
                                                   out.sampled_valid += s.verdict == Verdict::valid;
                                                   out.disagreements += e.verdict != s.verdict;
@@ -255,10 +260,9 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
   const StudyUnit unit = study_units(spec)[static_cast<std::size_t>(unit_index)];
   const Problem problem(spec.polygons[static_cast<std::size_t>(unit.polygon)].polygon,
                         FingerRadius::relative(Rational(spec.radius_factors[static_cast<std::size_t>(unit.radius)])));
-  Backends backends{exact::ExactChecker{}, {}};
-  for (double o : spec.overlaps) backends.sampled.emplace_back(o);
+  const Backends backends(problem, spec.overlaps);
   Rng rng = Rng::stream(spec.seed, unit_stream(spec, unit));
-  const PairedGrasps drawn = paired_grasps(backends, problem, spec.grasps, rng, spec.max_attempts);
+  const PairedGrasps drawn = paired_grasps(backends, spec.grasps, rng, spec.max_attempts);
 
   UnitResult result;
   result.unit = unit_index;

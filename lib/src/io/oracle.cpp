@@ -51,14 +51,15 @@ void check_fields(const json& q, const std::set<std::string>& allowed) {
 
 }  // namespace
 
-Oracle::Oracle(const Checker& checker) : checker_(checker) {}
+Oracle::Oracle(const Backend& backend) : backend_(backend) {}
 
-const Problem& Oracle::problem(const json& polygon, const json& radius) {
+const Checker& Oracle::checker(const json& polygon, const json& radius) {
   std::string key = polygon.dump() + '|' + radius.dump();
-  if (auto it = problems_.find(key); it != problems_.end()) return *it->second;
+  if (auto it = problems_.find(key); it != problems_.end()) return *it->second.checker;
   if (problems_.size() > 64) problems_.clear();
-  auto p = std::make_unique<Problem>(make_problem(polygon, radius));
-  return *problems_.emplace(std::move(key), std::move(p)).first->second;
+  Bound bound{std::make_unique<Problem>(make_problem(polygon, radius)), nullptr};
+  bound.checker = backend_.checker(*bound.problem);
+  return *problems_.emplace(std::move(key), std::move(bound)).first->second.checker;
 }
 
 json Oracle::answer(const json& q) {
@@ -69,10 +70,11 @@ json Oracle::answer(const json& q) {
     throw InputError(q.contains("query") ? "query: \"" + query + "\" is not a query; use \"grasp\" or \"regrasp\""
                                          : "missing field \"query\" (\"grasp\" or \"regrasp\")");
   check_fields(q, query == "grasp" ? kGraspFields : kRegraspFields);
-  const Problem& problem = this->problem(required(q, "polygon"), required(q, "radius"));
-  json out{{"id", q.value("id", json())}, {"backend", checker_.name()}};
+  const Checker& checker = this->checker(required(q, "polygon"), required(q, "radius"));
+  const Problem& problem = checker.problem();
+  json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
   if (query == "grasp") {
-    add_grasp_answer_to_json(out, checker_.check_grasp(problem, grasp_from_json(required(q, "grasp"), problem.polygon, "grasp")));
+    add_grasp_answer_to_json(out, checker.check_grasp(grasp_from_json(required(q, "grasp"), problem.polygon, "grasp")));
     return out;
   }
   const Method method = parse_method(string_field(q, "method", ""), "method");
@@ -99,14 +101,14 @@ json Oracle::answer(const json& q) {
   const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation, "from/to");
   out["mapping"] = pi;
   if (method == Method::parallel || order) {
-    const RegraspAnswer a = method == Method::parallel ? checker_.check_parallel(problem, motion)
-                                                       : checker_.check_sequential(problem, motion, *order);
+    const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(motion)
+                                                       : checker.check_sequential(motion, *order);
     out["verdict"] = to_string(a.verdict);
     if (order) out["order"] = *order;
     add_proof_to_json(out, a);
     return out;
   }
-  const SequentialAnswer a = checker_.check_all_orders(problem, motion);
+  const SequentialAnswer a = checker.check_all_orders(motion);
   out["verdict"] = to_string(a.verdict);
   out["valid_orders"] = a.valid_orders;
   add_proof_to_json(out, a);

@@ -1,6 +1,5 @@
 #include "regrasp/model/convex_polygon.hpp"
 
-#include <atomic>
 #include <cmath>
 #include <utility>
 #include <string>
@@ -19,24 +18,6 @@ std::string describe(const std::vector<RationalPoint>& v, std::size_t i) {
 int orientation(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c) {
   Rational det = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
   return sgn(det);
-}
-
-ConvexPolygon::ConvexPolygon(ConvexPolygon&& o) noexcept
-    : exact_(std::move(o.exact_)),
-      approx_(std::move(o.approx_)),
-      squared_diameter_(std::move(o.squared_diameter_)),
-      diameter_(o.diameter_),
-      vertex_mean_(std::move(o.vertex_mean_)),
-      identity_(std::exchange(o.identity_, 0)) {}
-
-ConvexPolygon& ConvexPolygon::operator=(ConvexPolygon&& o) noexcept {
-  exact_ = std::move(o.exact_);
-  approx_ = std::move(o.approx_);
-  squared_diameter_ = std::move(o.squared_diameter_);
-  diameter_ = o.diameter_;
-  vertex_mean_ = std::move(o.vertex_mean_);
-  identity_ = std::exchange(o.identity_, 0);
-  return *this;
 }
 
 ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::move(vertices)) {
@@ -95,9 +76,6 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
   for (const auto& v : exact_) vertex_mean_.x += v.x, vertex_mean_.y += v.y;
   vertex_mean_.x /= static_cast<long>(n);
   vertex_mean_.y /= static_cast<long>(n);
-  // Identities start at 1 (0 means none) and are never reused.
-  static std::atomic<std::uint64_t> next_identity{1};
-  identity_ = next_identity.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace regrasp

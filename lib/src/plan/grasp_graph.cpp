@@ -61,15 +61,15 @@ std::vector<std::array<int, 2>> GraspGraph::edges(bool parallel_edges, bool sequ
 
 namespace {
 
-GraspPair decide_pair(const Checker& checker, const Problem& problem, const std::vector<Grasp>& grasps, int i, int j,
+GraspPair decide_pair(const Checker& checker, const std::vector<Grasp>& grasps, int i, int j,
                       const GraspGraphOptions& options) {
   GraspPair p{i, j, Verdict::invalid, Verdict::invalid, {}};
   const Grasp& a = grasps[i];
   const Grasp& b = grasps[j];
   const Permutation par = choose_mapping(a, b, options.interpolation, Method::parallel, options.mapping);
-  p.parallel = checker.check_parallel(problem, RegraspMotion::make(a, b, par, options.interpolation)).verdict;
+  p.parallel = checker.check_parallel(RegraspMotion::make(a, b, par, options.interpolation)).verdict;
   const Permutation seq = choose_mapping(a, b, options.interpolation, Method::sequential, options.mapping);
-  SequentialAnswer s = checker.check_all_orders(problem, RegraspMotion::make(a, b, seq, options.interpolation));
+  SequentialAnswer s = checker.check_all_orders(RegraspMotion::make(a, b, seq, options.interpolation));
   p.sequential = s.verdict;
   p.orders = std::move(s.valid_orders);
   return p;
@@ -84,7 +84,7 @@ RegraspMotion graph_motion(const GraspGraph& graph, int i, int j, Method method)
                              graph.interpolation);
 }
 
-GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, const GraspGraph& graph,
+GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph,
                               const std::vector<Grasp>& extra, int threads) {
   GraspGraph g;
   g.grasps = graph.grasps;
@@ -100,7 +100,7 @@ GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, co
   g.pairs.resize(index.size());
   parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
     const auto [i, j] = index[static_cast<std::size_t>(k)];
-    g.pairs[static_cast<std::size_t>(k)] = j < old_n ? graph.pair(i, j) : decide_pair(checker, problem, g.grasps, i, j, options);
+    g.pairs[static_cast<std::size_t>(k)] = j < old_n ? graph.pair(i, j) : decide_pair(checker, g.grasps, i, j, options);
   });
   g.parallel = summarise_components(n, g.edges(true, false));
   g.sequential = summarise_components(n, g.edges(false, true));
@@ -108,7 +108,7 @@ GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, co
   return g;
 }
 
-GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps generated,
+GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps generated,
                              const GraspGraphOptions& options) {
   GraspGraph g;
   g.grasps = std::move(generated.grasps);
@@ -122,7 +122,7 @@ GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, Gen
   // A checker may refuse a pair (InputError, e.g. too many samples): parallel_for stops every
   // worker and rethrows it here.
   parallel_for(static_cast<std::int64_t>(index.size()), options.threads, [&](std::int64_t k) {
-    g.pairs[k] = decide_pair(checker, problem, g.grasps, index[k][0], index[k][1], options);
+    g.pairs[k] = decide_pair(checker, g.grasps, index[k][0], index[k][1], options);
   }, options.progress);
 
   g.parallel = summarise_components(n, g.edges(true, false));
@@ -131,13 +131,13 @@ GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, Gen
   return g;
 }
 
-GraspGraph build_random_grasp_graph(const Checker& checker, const Problem& problem, const RandomGraphSpec& spec,
+GraspGraph build_random_grasp_graph(const Checker& checker, const RandomGraphSpec& spec,
                                     std::uint64_t seed, std::function<void(std::int64_t, std::int64_t)> progress) {
   Rng rng(seed);
-  GeneratedGrasps grasps = generate_valid_grasps(checker, problem, spec.grasps, rng, spec.max_attempts);
+  GeneratedGrasps grasps = generate_valid_grasps(checker, spec.grasps, rng, spec.max_attempts);
   GraspGraphOptions options = spec.options;
   options.progress = std::move(progress);
-  return build_grasp_graph(checker, problem, std::move(grasps), options);
+  return build_grasp_graph(checker, std::move(grasps), options);
 }
 
 }  // namespace regrasp

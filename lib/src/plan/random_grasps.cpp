@@ -29,7 +29,7 @@ void count_draw(RejectionCounts& c, const GraspAnswer& a) {
     ++c.distance;
 }
 
-GeneratedGrasps generate_valid_grasps(const Checker& checker, const Problem& problem, int count, Rng& rng,
+GeneratedGrasps generate_valid_grasps(const Checker& checker, int count, Rng& rng,
                                       std::int64_t max_attempts,
                                       const std::function<void(const Grasp&, const GraspAnswer&)>& observe) {
   GeneratedGrasps out;
@@ -40,7 +40,7 @@ GeneratedGrasps generate_valid_grasps(const Checker& checker, const Problem& pro
                        " valid grasps found in " + std::to_string(max_attempts) +
                        " random draws; is the radius too large for this polygon?");
     Grasp g = random_grasp(rng);
-    const GraspAnswer a = checker.check_grasp(problem, g);
+    const GraspAnswer a = checker.check_grasp(g);
     count_draw(out.counts, a);
     if (observe) observe(g, a);
     if (a.verdict == Verdict::valid) out.grasps.push_back(std::move(g));

@@ -92,9 +92,9 @@ struct GraspHops {
 // One connection attempt (docs/model.md §10), with the thesis §5.2 extension to several regrasps.
 class Connector {
  public:
-  Connector(const Checker& checker, const Problem& problem, const Environment& environment, const GraspGraph& graph,
+  Connector(const Checker& checker, const Environment& environment, const GraspGraph& graph,
             const RoadmapOptions& options)
-      : checker_(checker), problem_(problem), environment_(environment), graph_(graph), options_(options) {}
+      : checker_(checker), environment_(environment), graph_(graph), options_(options) {}
 
   ConnectionOutcome connect(const RoadmapNode& from, const RoadmapNode& to, RoadmapEdge& made) {
     const int g1 = from.grasp, g2 = to.grasp;
@@ -147,7 +147,7 @@ class Connector {
 
  private:
   MotionClearance move(const Placement& a, const Placement& b, int grasp) {
-    const MotionClearance m = move_clearance(checker_, problem_, environment_, a, b,
+    const MotionClearance m = move_clearance(checker_, environment_, a, b,
                                          parameter_values(graph_.grasps[static_cast<std::size_t>(grasp)]), options_.sd,
                                          options_.rotation);
     note(m.clearance);
@@ -172,7 +172,7 @@ class Connector {
   Clearance regrasp_clearance(const Placement& at, const RegraspMotion& motion, const std::optional<Order>& o,
                               StageClearances& known) {
     auto clearance = [&](const Stage& stage) {
-      return stage_clearance_at(checker_, problem_, environment_, at, stage, options_.sd).clearance;
+      return stage_clearance_at(checker_, environment_, at, stage, options_.sd).clearance;
     };
     auto noted = [&](Clearance c) {
       note(c);
@@ -205,7 +205,7 @@ class Connector {
   std::optional<RegraspHop> hop_moving(const Placement& a, const Placement& b, int u, int v) {
     const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
     for (const auto& o : orders(u, v)) {
-      const Clearance c = combined_clearance(checker_, problem_, environment_, a, b, motion, options_.method, o, options_.sd,
+      const Clearance c = combined_clearance(checker_, environment_, a, b, motion, options_.method, o, options_.sd,
                                        options_.rotation, u > v)
                               .clearance;
       note(c);
@@ -356,7 +356,6 @@ class Connector {
   }
 
   const Checker& checker_;
-  const Problem& problem_;
   const Environment& environment_;
   const GraspGraph& graph_;
   const RoadmapOptions& options_;
@@ -365,11 +364,11 @@ class Connector {
 
 }  // namespace
 
-ConnectionOutcome connect_nodes(const Checker& checker, const Problem& problem, const Environment& environment,
+ConnectionOutcome connect_nodes(const Checker& checker, const Environment& environment,
                                 const GraspGraph& graph, const RoadmapNode& from, const RoadmapNode& to,
                                 const RoadmapOptions& options, RoadmapEdge* edge) {
   RoadmapEdge made;
-  const ConnectionOutcome o = Connector(checker, problem, environment, graph, options).connect(from, to, made);
+  const ConnectionOutcome o = Connector(checker, environment, graph, options).connect(from, to, made);
   if (o == ConnectionOutcome::connected && edge) {
     made.a = edge->a, made.b = edge->b;
     *edge = std::move(made);
@@ -377,7 +376,7 @@ ConnectionOutcome connect_nodes(const Checker& checker, const Problem& problem, 
   return o;
 }
 
-Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Environment& environment,
+Roadmap build_roadmap(const Checker& checker, const Environment& environment,
                       const GraspGraph& graph, const RoadmapOptions& options, Rng& rng,
                       const std::function<void(std::int64_t, std::int64_t)>& progress) {
   if (graph.grasps.empty()) throw InputError("roadmap: the grasp graph has no grasps");
@@ -386,7 +385,7 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
   Roadmap map;
   const auto b = environment.bounds_double();
   auto free = [&](const Placement& p, int grasp) {
-    return checker.check_body(problem, environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)]))
+    return checker.check_body(environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)]))
                .clearance == Clearance::free;
   };
   for (int i = 0; i < options.nodes; ++i) {
@@ -427,7 +426,7 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
   auto attempt = [&](std::size_t k) {
     const auto [i, j] = attempts[k];
     made[k].a = i, made[k].b = j;
-    outcomes[k] = connect_nodes(checker, problem, environment, graph, map.nodes[static_cast<std::size_t>(i)],
+    outcomes[k] = connect_nodes(checker, environment, graph, map.nodes[static_cast<std::size_t>(i)],
                                 map.nodes[static_cast<std::size_t>(j)], options, &made[k]);
   };
   std::int64_t done = 0;
@@ -457,7 +456,7 @@ Roadmap build_roadmap(const Checker& checker, const Problem& problem, const Envi
       const int c = candidates[static_cast<std::size_t>(q)];
       if (c != drawn && !free(node.placement, c)) return;
       tried[static_cast<std::size_t>(q)] =
-          connect_nodes(checker, problem, environment, graph, {node.placement, c},
+          connect_nodes(checker, environment, graph, {node.placement, c},
                         map.nodes[static_cast<std::size_t>(attempts[k][1])], options, &edges[static_cast<std::size_t>(q)]);
     }, {}, 1);
     for (std::size_t q = 0; q < candidates.size(); ++q)

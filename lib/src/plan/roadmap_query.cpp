@@ -102,7 +102,7 @@ std::vector<PathStep> reversed(std::vector<PathStep> steps) {
 
 }  // namespace
 
-PlanResult plan_path(const Checker& checker, const Problem& problem, const Environment& environment,
+PlanResult plan_path(const Checker& checker, const Environment& environment,
                      const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
                      const RoadmapOptions& options) {
   const int n = static_cast<int>(map.nodes.size());
@@ -111,7 +111,7 @@ PlanResult plan_path(const Checker& checker, const Problem& problem, const Envir
     if (node->grasp < 0 || node->grasp >= static_cast<int>(graph.grasps.size()))
       throw InputError(std::string(what) + ": its grasp is not in the grasp graph");
     const CollisionAnswer c =
-        checker.check_body(problem, environment, node->placement, parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
+        checker.check_body(environment, node->placement, parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
     if (c.clearance != Clearance::free)
       throw InputError(std::string(what) + ": the body is not collision-free there (" +
                        (c.clearance == Clearance::undecided ? std::string("undecided")
@@ -132,7 +132,7 @@ PlanResult plan_path(const Checker& checker, const Problem& problem, const Envir
   parallel_for(static_cast<std::int64_t>(attempts.size()), options.threads, [&](std::int64_t k) {
     const auto [a, b] = attempts[static_cast<std::size_t>(k)];
     outcome[static_cast<std::size_t>(k)] =
-        connect_nodes(checker, problem, environment, graph, nodes[static_cast<std::size_t>(a)],
+        connect_nodes(checker, environment, graph, nodes[static_cast<std::size_t>(a)],
                       nodes[static_cast<std::size_t>(b)], options, &made[static_cast<std::size_t>(k)]);
     made[static_cast<std::size_t>(k)].a = a, made[static_cast<std::size_t>(k)].b = b;
   });

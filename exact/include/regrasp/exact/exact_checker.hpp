@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include "regrasp/decide/checker.hpp"
@@ -18,6 +17,12 @@ struct ExactOptions {
   long max_precision = 1024;  ///< bits beyond which a point's sign is not pursued
   int max_depth = 40;         ///< t-ranges are halved at most this often: widths ≥ 2^-40
   std::int64_t max_evaluations = 200000;  ///< range enclosures per stage before giving up
+
+  /// Throws InputError unless 32 ≤ start ≤ max precision and 1 ≤ depth ≤ 200.
+  void check() const;
+  /// The precisions an exact decision may use: start_precision doubled while it stays at most
+  /// max_precision, and max_precision itself.
+  std::vector<long> precisions() const;
 };
 
 /// Certified decisions: double intervals first, Arb balls at rising precision where they do not
@@ -32,14 +37,18 @@ struct ExactOptions {
 /// can be found.
 class ExactChecker final : public StagewiseChecker {
  public:
-  explicit ExactChecker(ExactOptions options = {});
+  /// Builds what every decision about `problem` shares (the certified boundary at each
+  /// precision the options allow, which edges are parallel) once, here; `problem` must outlive
+  /// the checker. Throws InputError for options that ExactOptions::check refuses.
+  explicit ExactChecker(const Problem& problem, ExactOptions options = {});
+  ~ExactChecker() override;
 
   const ExactOptions& options() const { return options_; }
   std::string name() const override { return "exact"; }
   /// A grasp with exact contacts is decided in exact rational arithmetic where the data are
   /// rational (form closure when every finger is a contact, distances along one edge) and by
   /// enclosures where square roots enter.
-  GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
+  GraspAnswer check_grasp(const Grasp& grasp) const override;
 
   /// One stage, certified; witness and certificate name stage 0. A stage between exact contacts
   /// is decided exactly: every state at a rational t is an exact contact grasp, the cofactors
@@ -48,24 +57,33 @@ class ExactChecker final : public StagewiseChecker {
   /// rationals where the centres are rational (r and the edge lengths involved rational) and by
   /// balls at rising precision otherwise. Its witnesses name exact rational instants (precision
   /// 0: exact arithmetic).
-  RegraspAnswer check_stage_validity(const Problem& problem, const Stage& stage) const override;
+  RegraspAnswer check_stage_validity(const Stage& stage) const override;
   /// The body's collision question with certified enclosures at rising precision (touching
   /// counts as collision; `degenerate` when the body touches to within the enclosures' width at
   /// the highest precision).
-  CollisionAnswer check_body(const Problem& problem, const Environment& environment, const Placement& placement,
+  CollisionAnswer check_body(const Environment& environment, const Placement& placement,
                              const std::array<double, 4>& fingers) const override;
  private:
-  GraspAnswer check_contact_grasp(const Problem& problem, const Grasp& grasp) const;
-  RegraspAnswer check_contact_stage(const Problem& problem, const Stage& stage) const;
-
-  /// The cached geometry for `problem` (built on first use; safe from several threads).
-  /// A cached entry is reused only for a problem with the same exact vertices and radius; the
-  /// caller's shared ownership keeps it alive if the cache drops it meanwhile.
-  std::shared_ptr<const ProblemGeometry> geometry(const Problem& problem) const;
+  GraspAnswer check_contact_grasp(const Grasp& grasp) const;
+  RegraspAnswer check_contact_stage(const Stage& stage) const;
+  /// The shared geometry (and this thread's release of Arb's caches when it ends).
+  const ProblemGeometry& geometry() const;
 
   ExactOptions options_;
-  mutable std::mutex cache_mutex_;
-  mutable std::vector<std::shared_ptr<const ProblemGeometry>> cache_;
+  std::unique_ptr<const ProblemGeometry> geometry_;
+};
+
+/// The exact backend with its limits: an ExactChecker for each problem.
+class ExactBackend final : public Backend {
+ public:
+  /// Throws InputError for options that ExactOptions::check refuses.
+  explicit ExactBackend(ExactOptions options = {});
+  const ExactOptions& options() const { return options_; }
+  std::string name() const override { return "exact"; }
+  std::unique_ptr<Checker> checker(const Problem& problem) const override;
+
+ private:
+  ExactOptions options_;
 };
 
 }  // namespace regrasp::exact

@@ -12,20 +12,26 @@
 
 namespace regrasp {
 
+/// Answers queries with one backend, binding a checker to each problem it is asked about.
+/// Not safe to share between threads (it keeps the problems it has met); use one per thread.
 class Oracle {
  public:
-  explicit Oracle(const Checker& checker);
+  explicit Oracle(const Backend& backend);
   /// The answer to one query: {"id", "backend", "verdict", ...}. A query that cannot be
   /// answered throws InputError (or nlohmann::json::exception for a field of the wrong type).
   nlohmann::json answer(const nlohmann::json& query);
 
  private:
-  /// The problem of a query's polygon and radius. Kept by their JSON text: a query file usually
+  struct Bound {
+    std::unique_ptr<Problem> problem;
+    std::unique_ptr<Checker> checker;  // bound to *problem
+  };
+  /// The checker of a query's polygon and radius. Kept by their JSON text: a query file usually
   /// asks many questions of one polygon (at most 65 are kept).
-  const Problem& problem(const nlohmann::json& polygon, const nlohmann::json& radius);
+  const Checker& checker(const nlohmann::json& polygon, const nlohmann::json& radius);
 
-  const Checker& checker_;
-  std::map<std::string, std::unique_ptr<Problem>> problems_;
+  const Backend& backend_;
+  std::map<std::string, Bound> problems_;
 };
 
 }  // namespace regrasp

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <vector>
 
 #include "regrasp/model/rational.hpp"
@@ -24,17 +23,6 @@ class ConvexPolygon {
   /// edge at fault: fewer than 3 vertices, a repeated vertex, collinear consecutive vertices,
   /// clockwise order, or a vertex on the wrong side of an edge (non-convex, self-intersecting).
   explicit ConvexPolygon(std::vector<RationalPoint> vertices);
-  ConvexPolygon(const ConvexPolygon&) = default;
-  ConvexPolygon& operator=(const ConvexPolygon&) = default;
-  /// A moved-from polygon loses its identity (its vertices are gone).
-  ConvexPolygon(ConvexPolygon&& o) noexcept;
-  ConvexPolygon& operator=(ConvexPolygon&& o) noexcept;
-
-  /// A number given out once per validated polygon and carried by its copies: two polygons with
-  /// the same non-zero identity have the same vertices (a polygon cannot be changed, only
-  /// replaced as a whole). Caches use it to recognise a polygon without comparing rationals.
-  std::uint64_t identity() const { return identity_; }
-
   std::size_t size() const { return exact_.size(); }
   const RationalPoint& exact_vertex(std::size_t i) const { return exact_[i]; }
   const std::vector<RationalPoint>& exact_vertices() const { return exact_; }
@@ -54,7 +42,6 @@ class ConvexPolygon {
   Rational squared_diameter_;
   double diameter_ = 0;
   RationalPoint vertex_mean_;
-  std::uint64_t identity_ = 0;
 };
 
 /// Exact orientation of the triple (a, b, c): +1 left turn, -1 right turn, 0 collinear.

@@ -65,7 +65,7 @@ struct GraspGraph {
 
 /// Decides every pair of `grasps` with `checker` on `options.threads` threads. The result does
 /// not depend on the thread count: each pair's answer is stored at the pair's own index.
-GraspGraph build_grasp_graph(const Checker& checker, const Problem& problem, GeneratedGrasps grasps,
+GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps grasps,
                              const GraspGraphOptions& options);
 
 /// A grasp graph over seeded random grasps: how many valid grasps, drawn how, decided how.
@@ -78,7 +78,7 @@ struct RandomGraphSpec {
 
 /// Generates `spec.grasps` grasps valid for `checker` from Rng(seed) and decides every pair;
 /// `progress(done, total)` counts pairs.
-GraspGraph build_random_grasp_graph(const Checker& checker, const Problem& problem, const RandomGraphSpec& spec,
+GraspGraph build_random_grasp_graph(const Checker& checker, const RandomGraphSpec& spec,
                                     std::uint64_t seed, std::function<void(std::int64_t, std::int64_t)> progress = {});
 
 /// The regrasp between grasps i ≠ j as the graph decided it: from the lower-numbered grasp to the
@@ -89,7 +89,7 @@ RegraspMotion graph_motion(const GraspGraph& graph, int i, int j, Method method)
 /// The graph with `extra` grasps appended as vertices n, n+1, … (a query's start and goal): the
 /// pairs among the existing grasps are copied, those with a new grasp decided by `checker` with
 /// the graph's interpolation and mapping.
-GraspGraph extend_grasp_graph(const Checker& checker, const Problem& problem, const GraspGraph& graph,
+GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph,
                               const std::vector<Grasp>& extra, int threads = 1);
 
 }  // namespace regrasp

@@ -27,18 +27,18 @@ struct MotionClearance {
 std::int64_t move_intervals(double distance, double sd);
 
 /// Moving the body with fixed fingers from `a` to `b` (linear in x, y, θ).
-MotionClearance move_clearance(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance move_clearance(const Checker& checker, const Environment& environment,
                            const Placement& a, const Placement& b, const std::array<double, 4>& fingers, double sd,
                            Rotation rotation = Rotation::direct);
 
 /// One stage of a regrasp at a fixed placement, sampled so that every finger centre moves at
 /// most `sd` between samples.
-MotionClearance stage_clearance_at(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance stage_clearance_at(const Checker& checker, const Environment& environment,
                                const Placement& at, const Stage& stage, double sd);
 
 /// Regrasping at a fixed placement: parallel, or sequential in `order`; each stage is sampled
 /// so that every finger centre moves at most `sd` between samples (its travel length over sd).
-MotionClearance regrasp_clearance_at(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance regrasp_clearance_at(const Checker& checker, const Environment& environment,
                                  const Placement& at, const RegraspMotion& motion, Method method,
                                  const std::optional<Order>& order, double sd);
 
@@ -49,7 +49,7 @@ MotionClearance regrasp_clearance_at(const Checker& checker, const Problem& prob
 /// rounded up to a multiple of 4 so that the quarters' ends are samples.
 /// With `backwards`, the fingers follow the regrasp from its end to its start (the motion from
 /// the higher-numbered grasp of a grasp-graph edge to the lower one).
-MotionClearance combined_clearance(const Checker& checker, const Problem& problem, const Environment& environment,
+MotionClearance combined_clearance(const Checker& checker, const Environment& environment,
                                const Placement& a, const Placement& b, const RegraspMotion& motion, Method method,
                                const std::optional<Order>& order, double sd, Rotation rotation = Rotation::direct,
                                bool backwards = false);

@@ -33,7 +33,7 @@ void count_draw(RejectionCounts& counts, const GraspAnswer& a);
 /// Draws until `count` grasps are valid for `checker`. Throws InputError when `max_attempts`
 /// draws do not give them (a polygon and radius where valid grasps are that rare). `observe`,
 /// if given, sees every draw and its answer (a study classifies it by a second backend too).
-GeneratedGrasps generate_valid_grasps(const Checker& checker, const Problem& problem, int count, Rng& rng,
+GeneratedGrasps generate_valid_grasps(const Checker& checker, int count, Rng& rng,
                                       std::int64_t max_attempts,
                                       const std::function<void(const Grasp&, const GraspAnswer&)>& observe = {});
 

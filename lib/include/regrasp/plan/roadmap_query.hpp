@@ -57,7 +57,7 @@ struct PlanResult {
 /// every node of `map` with the roadmap's own connection method, then finds the shortest path by
 /// placement distance (Dijkstra, ties by node order). InputError when the start or the goal is
 /// not certainly collision-free.
-PlanResult plan_path(const Checker& checker, const Problem& problem, const Environment& environment,
+PlanResult plan_path(const Checker& checker, const Environment& environment,
                      const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
                      const RoadmapOptions& options);
 

@@ -22,21 +22,34 @@ std::int64_t sample_intervals(double travel_length, double radius, double overla
 /// It never answers `degenerate`.
 class SampledChecker final : public StagewiseChecker {
  public:
-  /// Throws InputError unless 0 ≤ overlap < 1.
-  explicit SampledChecker(double overlap);
+  /// Throws InputError unless 0 ≤ overlap < 1. `problem` must outlive the checker.
+  SampledChecker(const Problem& problem, double overlap);
 
   double overlap() const { return overlap_; }
   std::string name() const override { return "sampled"; }
   /// Exact contacts are evaluated in double: contact, unit normal and centre from the exact data.
-  GraspAnswer check_grasp(const Problem& problem, const Grasp& grasp) const override;
+  GraspAnswer check_grasp(const Grasp& grasp) const override;
 
   /// One stage, sampled; a witness names stage 0. A stage between exact contacts is sampled at
   /// the contacts' approximate parameters (approximate_parameter), each finger moving the
   /// `shortest` way.
-  RegraspAnswer check_stage_validity(const Problem& problem, const Stage& stage) const override;
+  RegraspAnswer check_stage_validity(const Stage& stage) const override;
   /// The collision question in double precision (double_body_collision).
-  CollisionAnswer check_body(const Problem& problem, const Environment& environment, const Placement& placement,
+  CollisionAnswer check_body(const Environment& environment, const Placement& placement,
                              const std::array<double, 4>& fingers) const override;
+
+ private:
+  double overlap_;
+};
+
+/// The sampled backend at one overlap: a SampledChecker for each problem.
+class SampledBackend final : public Backend {
+ public:
+  /// Throws InputError unless 0 ≤ overlap < 1.
+  explicit SampledBackend(double overlap);
+  double overlap() const { return overlap_; }
+  std::string name() const override { return "sampled"; }
+  std::unique_ptr<Checker> checker(const Problem& problem) const override;
 
  private:
   double overlap_;
