@@ -9,6 +9,7 @@
 
 #include <string>
 
+#include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/rational.hpp"
 
 namespace regrasp::exact {
@@ -63,8 +64,10 @@ class Ball {
   bool negative() const { return arb_is_negative(x_) != 0; }
   /// Exactly zero (radius 0): every input in the input balls gives zero.
   bool exactly_zero() const { return arb_is_zero(x_) != 0; }
-  /// −1, +1 when the sign is certified, 0 when the ball contains zero.
-  int sign() const { return positive() ? 1 : negative() ? -1 : 0; }
+  /// The certified sign: zero for an exact zero, `undecided` when the ball holds zero and more.
+  Sign sign() const {
+    return exactly_zero() ? Sign::zero : positive() ? Sign::positive : negative() ? Sign::negative : Sign::undecided;
+  }
   /// Lower and upper bounds rounded outward to double.
   double lower() const;
   double upper() const;

@@ -25,23 +25,14 @@ namespace {
 struct BallArith {
   slong prec;
   Ball of(const Rational& q) const { return Ball::of(q, prec); }
-  int sign(const Ball& b) const {
-    if (b.exactly_zero()) return 0;
-    const int s = b.sign();
-    return s != 0 ? s : 2;
-  }
+  Sign sign(const Ball& b) const { return b.sign(); }
   std::array<double, 2> bounds(const Ball& b) const { return {b.lower(), b.upper()}; }
 };
 
 // Double intervals as the number type (under upward rounding, which the caller sets).
 struct IntervalArith {
   Interval of(const Rational& q) const { return Interval(CGAL::to_interval(q)); }
-  int sign(const Interval& v) const {
-    if (v.inf() > 0) return 1;
-    if (v.sup() < 0) return -1;
-    if (v.inf() == 0 && v.sup() == 0) return 0;
-    return 2;
-  }
+  Sign sign(const Interval& v) const { return sign_of(v); }
   std::array<double, 2> bounds(const Interval& v) const { return {v.inf(), v.sup()}; }
 };
 

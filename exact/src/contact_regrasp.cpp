@@ -80,12 +80,13 @@ std::array<Rational, 4> exact_cofactors(const Problem& p, const Grasp& g) {
 // The failing cofactor of a state whose cofactors are not all of one non-zero sign, or −1, by
 // the rule every backend applies (form_closure_failure).
 int failing_cofactor(const std::array<Rational, 4>& mu) {
-  return form_closure_failure({sgn(mu[0]), sgn(mu[1]), sgn(mu[2]), sgn(mu[3])});
+  auto sign = [](const Rational& q) { return static_cast<Sign>(sgn(q)); };
+  return form_closure_failure({sign(mu[0]), sign(mu[1]), sign(mu[2]), sign(mu[3])});
 }
 
 // The distance condition of one pair over t ∈ [0, 1]: Δ(t) = Δ_0 + t(Δ_1 − Δ_0), and
 // q(t) = |Δ(t)|² − 4r² is a convex quadratic (proofs/affine_cofactors.md).
-enum class Outcome { apart, fails, open };
+enum class Outcome { apart, fails, undecided };
 
 Outcome exact_distance(const RationalPoint& d0, const RationalPoint& d1, const Rational& four_r2, Failure& failure) {
   const RationalPoint d = minus(d1, d0);
@@ -111,21 +112,21 @@ Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const Ball& four
       return Outcome::fails;
     }
   }
-  if (!q0.positive() || !q1.positive()) return Outcome::open;
+  if (!q0.positive() || !q1.positive()) return Outcome::undecided;
   const Ball along0 = dot_b(d0, d), along1 = dot_b(d1, d), dd = dot_b(d, d);
   // Δ_0·D ≥ 0 or Δ_1·D ≤ 0: |Δ|² is monotone on [0, 1], the nearest point is an end.
   if (along0.positive() || along0.exactly_zero() || along1.negative() || along1.exactly_zero()) return Outcome::apart;
-  if (!dd.positive()) return Outcome::open;
+  if (!dd.positive()) return Outcome::undecided;
   const Ball cross = sub(mul(d0.x, d.y, prec), mul(d0.y, d.x, prec), prec);
   const Ball perpendicular = sub(div(mul(cross, cross, prec), dd, prec), four_r2, prec);
   if (perpendicular.positive()) return Outcome::apart;
-  if (!perpendicular.negative()) return Outcome::open;
+  if (!perpendicular.negative()) return Outcome::undecided;
   // Certainly closer than 2r somewhere inside: test the dyadic nearest the foot.
   const Rational t(std::clamp(neg(div(along0, dd, prec)).mid(), 0.0, 1.0));
   const Ball tb = Ball::of(t, prec);
   const BallPoint at{add(d0.x, mul(tb, d.x, prec), prec), add(d0.y, mul(tb, d.y, prec), prec)};
   const Ball q = sub(dot_b(at, at), four_r2, prec);
-  if (!q.negative()) return Outcome::open;
+  if (!q.negative()) return Outcome::undecided;
   failure = {t, failure.condition, q.text(), static_cast<long>(prec)};
   return Outcome::fails;
 }
@@ -165,11 +166,11 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   for (int q = 0; q < 6; ++q) {
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
     Failure f{Rational(0), 4 + q, "", 0};
-    Outcome outcome = Outcome::open;
+    Outcome outcome = Outcome::undecided;
     if (c0[i].exact && c0[j].exact && c1[i].exact && c1[j].exact) {
       outcome = exact_distance(minus(*c0[i].exact, *c0[j].exact), minus(*c1[i].exact, *c1[j].exact), 4 * r2, f);
     } else {
-      for (slong prec = options_.start_precision; prec <= options_.max_precision && outcome == Outcome::open; prec *= 2) {
+      for (slong prec = options_.start_precision; prec <= options_.max_precision && outcome == Outcome::undecided; prec *= 2) {
         highest = std::max(highest, static_cast<long>(prec));
         const Ball radius = sqrt(Ball::of(r2, prec), prec), four_r2 = mul(Ball(4), Ball::of(r2, prec), prec);
         const BallPoint a0 = centre_ball(c0[i], radius, prec), b0 = centre_ball(c0[j], radius, prec);
@@ -179,7 +180,7 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
       }
     }
     if (outcome == Outcome::fails) consider(f);
-    if (outcome == Outcome::open && !open)
+    if (outcome == Outcome::undecided && !open)
       open = Degeneracy{0, "0", "1", "fingers " + std::to_string(i) + "," + std::to_string(j), highest, "", std::nullopt};
   }
   if (first) {

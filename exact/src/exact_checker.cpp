@@ -218,23 +218,13 @@ struct PointJudgement {
   int sign = 0;      // the common cofactor sign when settled
 };
 
-// What an enclosure certifies about one condition's sign.
-enum class Sign : signed char { negative = -1, zero = 0, positive = 1, open = 2 };
+// What the enclosures certify about the ten conditions' signs (Sign, form_closure.hpp).
 using Signs = std::array<Sign, 10>;  // 0–3 cofactors, 4–9 pairs
 
-Sign sign_of(const Ball& b) {
-  return b.exactly_zero() ? Sign::zero : b.positive() ? Sign::positive : b.negative() ? Sign::negative : Sign::open;
-}
-// An interval [0, 0] certifies a zero as a zero-radius ball does: every input in the input
-// intervals gives zero.
-Sign sign_of(const Interval& v) {
-  return v.inf() > 0 ? Sign::positive : v.sup() < 0 ? Sign::negative
-         : v.inf() == 0 && v.sup() == 0 ? Sign::zero : Sign::open;
-}
 Signs signs_of(const Enclosures& e) {
   Signs s;
-  for (int k = 0; k < 4; ++k) s[k] = sign_of(e.cofactor[k]);
-  for (int q = 0; q < 6; ++q) s[4 + q] = sign_of(e.distance[q]);
+  for (int k = 0; k < 4; ++k) s[k] = e.cofactor[k].sign();
+  for (int q = 0; q < 6; ++q) s[4 + q] = e.distance[q].sign();
   return s;
 }
 Signs signs_of(const std::array<Interval, 10>& v) {
@@ -243,12 +233,8 @@ Signs signs_of(const std::array<Interval, 10>& v) {
   return s;
 }
 
-// The cofactors' signs as form_closure_failure takes them (an open sign is unsettled).
-std::array<int, 4> cofactor_signs(const Signs& s) {
-  std::array<int, 4> out{};
-  for (int k = 0; k < 4; ++k) out[k] = s[k] == Sign::open ? kUnsettledSign : static_cast<int>(s[k]);
-  return out;
-}
+// The cofactors' signs, as form_closure_failure takes them.
+std::array<Sign, 4> cofactor_signs(const Signs& s) { return {s[0], s[1], s[2], s[3]}; }
 
 PointJudgement judge(const Signs& s) {
   PointJudgement j;
@@ -263,7 +249,7 @@ PointJudgement judge(const Signs& s) {
     }
     if (s[k] == Sign::positive && pos < 0) pos = k;
     if (s[k] == Sign::negative && negc < 0) negc = k;
-    open |= s[k] == Sign::open;
+    open |= s[k] == Sign::undecided;
   }
   for (int q = 4; q < 10; ++q) {
     if (s[q] == Sign::negative || s[q] == Sign::zero) {
@@ -271,7 +257,7 @@ PointJudgement judge(const Signs& s) {
       j.failing = q;
       return j;
     }
-    open |= s[q] == Sign::open;
+    open |= s[q] == Sign::undecided;
   }
   if (pos >= 0 && negc >= 0) {
     // Two certified opposite signs: not form closure; the cofactor named by the one rule.
@@ -295,13 +281,13 @@ GraspAnswer grasp_answer(const Signs& s, bool& settled, int& open) {
     if (s[k] == Sign::zero && zero_cofactor < 0) zero_cofactor = k;
     positive += s[k] == Sign::positive;
     negative += s[k] == Sign::negative;
-    if (s[k] == Sign::open && open_cofactor < 0) open_cofactor = k;
+    if (s[k] == Sign::undecided && open_cofactor < 0) open_cofactor = k;
   }
   int overlap = -1, open_pair = -1;
   for (int q = 0; q < 6; ++q) {
     const Sign d = s[4 + q];
     if ((d == Sign::negative || d == Sign::zero) && overlap < 0) overlap = q;
-    if (d == Sign::open && open_pair < 0) open_pair = q;
+    if (d == Sign::undecided && open_pair < 0) open_pair = q;
   }
   GraspAnswer a;
   const bool mixed = positive > 0 && negative > 0;
@@ -322,9 +308,9 @@ GraspAnswer grasp_answer(const Signs& s, bool& settled, int& open) {
 // the stage's sign, a distance by a positive sign.
 unsigned still_open(const FilteredSigns& fs, unsigned open, int sign) {
   for (int k = 0; k < 4; ++k)
-    if (fs.sign[k] == sign) open &= ~(1u << k);
+    if (static_cast<int>(fs.sign[k]) == sign) open &= ~(1u << k);
   for (int q = 0; q < 6; ++q)
-    if (fs.sign[4 + q] > 0) open &= ~(1u << (4 + q));
+    if (fs.sign[4 + q] == Sign::positive) open &= ~(1u << (4 + q));
   return open;
 }
 
@@ -426,9 +412,9 @@ namespace {
 constexpr int kNearbyBits = 40;
 
 // The certified sign of one condition (0–3 cofactors, 4–9 pairs) at a static configuration of
-// exact parameters, at rising precision: ±1, 0 for an exact zero, 2 when not settled.
-int certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
-                   const ExactOptions& options) {
+// exact parameters, at rising precision (`undecided` when not settled at the highest).
+Sign certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
+                    const ExactOptions& options) {
   std::array<FingerTravel, 4> standing;
   Stage still;
   for (int i = 0; i < 4; ++i) {
@@ -439,11 +425,10 @@ int certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 4
   const Rational zero(0);
   for (slong prec = options.start_precision; prec <= options.max_precision; prec *= 2) {
     const Enclosures e = eval.evaluate(zero, zero, prec, 1u << condition);
-    const Ball& b = condition < 4 ? e.cofactor[condition] : e.distance[condition - 4];
-    if (b.exactly_zero()) return 0;
-    if (b.sign() != 0) return b.sign();
+    const Sign sign = (condition < 4 ? e.cofactor[condition] : e.distance[condition - 4]).sign();
+    if (sign != Sign::undecided) return sign;
   }
-  return 2;
+  return Sign::undecided;
 }
 
 // docs/model.md §8's contract for a degenerate answer at the configuration `s`: a configuration where
@@ -464,9 +449,10 @@ void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rationa
     std::array<Rational, 4> below = s, above = s;
     below[i] = wrap(s[i] - step);
     above[i] = wrap(s[i] + step);
-    const int lo = certified_sign(geometry, below, condition, options);
-    const int hi = certified_sign(geometry, above, condition, options);
-    if ((lo == 1 && hi == -1) || (lo == -1 && hi == 1) || lo == 0 || hi == 0) {
+    const Sign lo = certified_sign(geometry, below, condition, options);
+    const Sign hi = certified_sign(geometry, above, condition, options);
+    if ((lo == Sign::positive && hi == Sign::negative) || (lo == Sign::negative && hi == Sign::positive) ||
+        lo == Sign::zero || hi == Sign::zero) {
       d.nearby_finger = i;
       d.nearby_bits = kNearbyBits;
       return;
@@ -572,7 +558,7 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
   // (λ_i − λ_j)²|e|² − 4r². The remaining distances involve square roots: enclosed below.
   std::array<std::optional<Rational>, 4> exact_cofactor;
   std::array<std::optional<Rational>, 6> exact_distance;
-  std::array<int, 4> filtered_sign{};
+  std::array<Sign, 4> filtered_sign{Sign::undecided, Sign::undecided, Sign::undecided, Sign::undecided};
   if (all_exact) {
     std::array<RationalPoint, 4> c, n;
     for (int i = 0; i < 4; ++i) {
@@ -589,13 +575,13 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
       for (int i = 0; i < 4; ++i) wi[i] = make_wrench(iv(c[i].x), iv(c[i].y), iv(n[i].x), iv(n[i].y));
       for (int k = 0; k < 4; ++k) {
         const Interval v = cofactor(wi, k);
-        filtered_sign[k] = v.inf() > 0 ? 1 : v.sup() < 0 ? -1 : 0;
+        filtered_sign[k] = strict_sign(v);
       }
     }
     std::array<WrenchT<Rational>, 4> w;
     for (int i = 0; i < 4; ++i) w[i] = make_wrench(c[i].x, c[i].y, n[i].x, n[i].y);
     for (int k = 0; k < 4; ++k)
-      if (filtered_sign[k] == 0) exact_cofactor[k] = cofactor(w, k);
+      if (filtered_sign[k] == Sign::undecided) exact_cofactor[k] = cofactor(w, k);
     const Rational four_r2 = 4 * problem.squared_radius();
     for (int q = 0; q < 6; ++q) {
       const FingerPosition& a = contacts[kFingerPairs[q][0]];
@@ -625,8 +611,8 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
         for (int k = 0; k < 4; ++k)
           if (exact_cofactor[k])
             e.cofactor[k] = Ball::of(*exact_cofactor[k], prec);
-          else if (filtered_sign[k] != 0)
-            e.cofactor[k] = Ball(filtered_sign[k]);  // a grasp's answer reports only the sign
+          else if (filtered_sign[k] != Sign::undecided)
+            e.cofactor[k] = Ball(static_cast<int>(filtered_sign[k]));  // a grasp's answer reports only the sign
         for (int q = 0; q < 6; ++q)
           if (exact_distance[q]) e.distance[q] = Ball::of(*exact_distance[q], prec);
         return e;
@@ -666,7 +652,9 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
     if (!j.settled) {
       answer.verdict = Verdict::degenerate;
       int open = 0;
-      while (open < 4 && e.cofactor[open].sign() != 0) ++open;
+      // The first cofactor not certified positive or negative.
+      auto certain = [](Sign c) { return c == Sign::positive || c == Sign::negative; };
+      while (open < 4 && certain(e.cofactor[open].sign())) ++open;
       if (open == 4)
         for (int q = 0; q < 6; ++q)
           if (!e.distance[q].positive()) {
@@ -718,7 +706,7 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
                  fast.piece_signs(stage, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
     if (!known) known = fast.signs(stage, r.t0, r.t1, r.open, fs, standing);
     if (!known) return false;
-    for (int k = 0; k < 4; ++k) opposite |= (r.open & (1u << k)) && fs.sign[k] == -sign;
+    for (int k = 0; k < 4; ++k) opposite |= (r.open & (1u << k)) && static_cast<int>(fs.sign[k]) == -sign;
     r.open = still_open(fs, r.open, sign);
     return true;
   };
@@ -785,8 +773,9 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
       e = eval.evaluate(t0, t1, prec, r.open);
       balls = true;
       for (int k = 0; k < 4; ++k) {
-        if ((r.open & (1u << k)) && e.cofactor[k].sign() == sign) r.open &= ~(1u << k);
-        opposite |= e.cofactor[k].sign() == -sign;
+        const int certified = static_cast<int>(e.cofactor[k].sign());  // ±1 only when certified so
+        if ((r.open & (1u << k)) && certified == sign) r.open &= ~(1u << k);
+        opposite |= certified == -sign;
       }
       for (int q = 0; q < 6; ++q)
         if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));

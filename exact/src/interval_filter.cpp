@@ -13,7 +13,6 @@ Interval outward(const Ball& b) { return Interval(b.lower(), b.upper()); }
 Interval join(const Interval& a, const Interval& b) {
   return Interval(std::min(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
 }
-int sign_of(const Interval& v) { return v.inf() > 0 ? 1 : v.sup() < 0 ? -1 : 0; }
 // [v − e, v + e] with e at least one ulp of v (|v| ≤ 2 here), rounded outward. Must run with
 // upward rounding.
 Interval widen(double v) {
@@ -205,20 +204,20 @@ void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval
   for (int i = 0; i < 4; ++i) w[i] = make_wrench(f[i].contact.x, f[i].contact.y, f[i].normal.x, f[i].normal.y);
   const CofactorMinors<Interval> minors(w);
   for (int k = 0; k < 4; ++k) {
-    out.sign[k] = 0;
+    out.sign[k] = Sign::undecided;
     if (!(wanted & (1u << k))) continue;
     Interval v = minors.cofactor(k);
     out.value[k] = v;
-    out.sign[k] = sign_of(v);
+    out.sign[k] = strict_sign(v);
   }
   const Interval four_r2 = Interval(4) * radius * radius;
   for (int q = 0; q < 6; ++q) {
-    out.sign[4 + q] = 0;
+    out.sign[4 + q] = Sign::undecided;
     if (!(wanted & (1u << (4 + q)))) continue;
     const auto& pr = kFingerPairs[q];
     const Interval dx = f[pr[0]].centre.x - f[pr[1]].centre.x, dy = f[pr[0]].centre.y - f[pr[1]].centre.y;
     out.value[4 + q] = dx * dx + dy * dy - four_r2;
-    out.sign[4 + q] = sign_of(out.value[4 + q]);
+    out.sign[4 + q] = strict_sign(out.value[4 + q]);
   }
 }
 
@@ -313,22 +312,22 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
   // Cofactors: affine in t (proofs/affine_cofactors.md) or a sinusoid over less than π of arc
   // angle (proofs/arc_sinusoid.md); in both, equal strict signs at the ends hold throughout.
   for (int k = 0; k < 4; ++k) {
-    const int sa = sign_of(a.value[k]);
-    out.sign[k] = (wanted & (1u << k)) && sa == sign_of(b.value[k]) ? sa : 0;
+    const Sign sa = strict_sign(a.value[k]);
+    out.sign[k] = (wanted & (1u << k)) && sa == strict_sign(b.value[k]) ? sa : Sign::undecided;
   }
   const Interval four_r2 = Interval(4) * radius_ * radius_;
   auto minus = [](const Point& p, const Point& q) { return Point{p.x - q.x, p.y - q.y}; };
   auto dot = [](const Point& p, const Point& q) { return p.x * q.x + p.y * q.y; };
   auto cross = [](const Point& p, const Point& q) { return p.x * q.y - p.y * q.x; };
   for (int q = 0; q < 6; ++q) {
-    out.sign[4 + q] = 0;
+    out.sign[4 + q] = Sign::undecided;
     if (!(wanted & (1u << (4 + q)))) continue;
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
     const bool ends_apart = a.value[4 + q].inf() > 0 && b.value[4 + q].inf() > 0;
     if (!ends_apart) continue;
     const bool mi = stage.fingers[i].moves(), mj = stage.fingers[j].moves();
     if (!mi && !mj) {
-      out.sign[4 + q] = 1;  // neither moves: the distance is constant
+      out.sign[4 + q] = Sign::positive;  // neither moves: the distance is constant
       continue;
     }
     if (rule == PieceRule::affine) {
@@ -339,14 +338,14 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
       const Point d = minus(db, da);
       const Interval along_a = dot(da, d), along_b = dot(db, d), dd = dot(d, d);
       if (along_a.inf() >= 0 || along_b.sup() <= 0) {
-        out.sign[4 + q] = 1;
+        out.sign[4 + q] = Sign::positive;
         continue;
       }
       if (!(dd.inf() > 0)) continue;
       const Interval c = cross(da, d);
       const Interval perpendicular = c * c / dd - four_r2;
       if (perpendicular.inf() > 0) {
-        out.sign[4 + q] = 1;
+        out.sign[4 + q] = Sign::positive;
       } else if (perpendicular.sup() < 0) {
         const double s = std::clamp(CGAL::to_double(-along_a / dd), 0.0, 1.0);
         candidate = t0 + s * (t1 - t0);
@@ -365,7 +364,7 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
       const Point& from = ccw ? ua : ub;
       const Point& to = ccw ? ub : ua;
       const bool outside = cross(from, x).sup() < 0 || cross(x, to).sup() < 0;
-      if (outside || (CGAL::sqrt(dot(w, w)) - Interval(3) * radius_).inf() > 0) out.sign[4 + q] = 1;
+      if (outside || (CGAL::sqrt(dot(w, w)) - Interval(3) * radius_).inf() > 0) out.sign[4 + q] = Sign::positive;
     }
   }
   return rule;
@@ -424,7 +423,7 @@ bool IntervalBoundary::derivative_signs(const Stage& stage, const Instant& a, co
     return Interval(std::max(from_a.inf(), from_b.inf()), std::min(from_a.sup(), from_b.sup()));
   };
   for (int k = 0; k < 4; ++k) {
-    out.sign[k] = 0;
+    out.sign[k] = Sign::undecided;
     if (!(wanted & (1u << k))) continue;
     std::array<int, 3> o{};
     for (int i = 0, m = 0; i < 4; ++i)
@@ -439,16 +438,16 @@ bool IntervalBoundary::derivative_signs(const Stage& stage, const Instant& a, co
     }
     if (k == 1 || k == 3) slope = -slope;
     const Interval v = bound(a.value[k], b.value[k], slope);
-    out.sign[k] = v.inf() > 0 ? 1 : v.sup() < 0 ? -1 : 0;
+    out.sign[k] = strict_sign(v);
   }
   for (int q = 0; q < 6; ++q) {
-    out.sign[4 + q] = 0;
+    out.sign[4 + q] = Sign::undecided;
     if (!(wanted & (1u << (4 + q)))) continue;
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
     const Interval dx = f[i].centre.x - f[j].centre.x, dy = f[i].centre.y - f[j].centre.y;
     const Interval ddx = d[i].centre.x - d[j].centre.x, ddy = d[i].centre.y - d[j].centre.y;
     const Interval v = bound(a.value[4 + q], b.value[4 + q], Interval(2) * (dx * ddx + dy * ddy));
-    out.sign[4 + q] = v.inf() > 0 ? 1 : 0;
+    out.sign[4 + q] = v.inf() > 0 ? Sign::positive : Sign::undecided;
   }
   return true;
 }

@@ -10,16 +10,31 @@
 #include <vector>
 
 #include "certified_boundary.hpp"
+#include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/regrasp_motion.hpp"
 
 namespace regrasp::exact {
 
 using Interval = CGAL::Interval_nt<false>;
 
-/// The signs the filter certified for one t-range or instant: +1, −1, or 0 (not settled).
-/// Conditions: 0–3 the cofactors, 4–9 the finger pairs' |c_i − c_j|² − 4r².
+/// The sign an interval certifies. [0, 0] certifies a zero as a zero-radius ball does: every
+/// input in the input intervals gives zero.
+inline Sign sign_of(const Interval& v) {
+  return v.inf() > 0 ? Sign::positive : v.sup() < 0 ? Sign::negative
+         : v.inf() == 0 && v.sup() == 0 ? Sign::zero : Sign::undecided;
+}
+
+/// The sign an interval certifies strictly: positive, negative, or `undecided` (it holds zero).
+inline Sign strict_sign(const Interval& v) {
+  return v.inf() > 0 ? Sign::positive : v.sup() < 0 ? Sign::negative : Sign::undecided;
+}
+
+/// What the filter certified for one t-range or instant about the ten conditions (0–3 the
+/// cofactors, 4–9 the finger pairs' |c_i − c_j|² − 4r²): a strict sign, or `undecided` (never
+/// `zero`: an interval holding zero settles nothing here).
 struct FilteredSigns {
-  std::array<int, 10> sign{};
+  std::array<Sign, 10> sign{Sign::undecided, Sign::undecided, Sign::undecided, Sign::undecided, Sign::undecided,
+                            Sign::undecided, Sign::undecided, Sign::undecided, Sign::undecided, Sign::undecided};
   std::array<Interval, 10> value;  ///< the enclosures, for witnesses
 };
 

@@ -161,11 +161,11 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
   // check_state, so every sample's verdict and witness are those of the full check.
   if (const StateCheck c = check_state(f, problem.radius); !(c.form_closure && c.feasible)) return witness(0, c);
   std::array<Wrench, 4> w{wrench(f[0]), wrench(f[1]), wrench(f[2]), wrench(f[3])};
-  std::array<int, 4> sign{};
+  std::array<Sign, 4> sign{};
   std::array<bool, 4> cofactor_moves{};
   for (int k = 0; k < 4; ++k) {
     cofactor_moves[k] = (moving & ~(1u << k)) != 0;
-    if (!cofactor_moves[k]) sign[k] = signs_of({cofactor(w, k), 0, 0, 0})[0];
+    if (!cofactor_moves[k]) sign[k] = sign_of(cofactor(w, k));
   }
   std::array<int, 6> moving_pairs{};
   int moving_pair_count = 0;
@@ -181,7 +181,7 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
         w[i] = wrench(f[i]);
       }
     for (int k2 = 0; k2 < 4; ++k2)
-      if (cofactor_moves[k2]) sign[k2] = signs_of({cofactor(w, k2), 0, 0, 0})[0];
+      if (cofactor_moves[k2]) sign[k2] = sign_of(cofactor(w, k2));
     StateCheck c{true, true, form_closure_failure(sign), -1};
     c.form_closure = c.cofactor < 0;
     for (int q = 0; q < moving_pair_count && c.pair < 0; ++q) {

@@ -82,25 +82,28 @@ TEST(Cofactors, ZeroDeterminantOfTheFirstThreeIsHandledWhereCramerDividesByZero)
   EXPECT_FALSE(in_form_closure(signs_of(mu)));
 }
 
+// The signs of the four cofactors, in short.
+constexpr Sign P = Sign::positive, N = Sign::negative, Z = Sign::zero, U = Sign::undecided;
+
 TEST(FormClosureFailure, NamesAZeroOrMinorityCofactor) {
-  EXPECT_EQ(form_closure_failure({1, 1, 1, 1}), -1);
-  EXPECT_EQ(form_closure_failure({-1, -1, -1, -1}), -1);
-  EXPECT_EQ(form_closure_failure({1, 1, 0, 1}), 2);
-  EXPECT_EQ(form_closure_failure({1, -1, 1, 1}), 1);
-  EXPECT_EQ(form_closure_failure({-1, -1, 1, -1}), 2);
-  EXPECT_EQ(form_closure_failure({1, 1, -1, -1}), 2);
+  EXPECT_EQ(form_closure_failure({P, P, P, P}), -1);
+  EXPECT_EQ(form_closure_failure({N, N, N, N}), -1);
+  EXPECT_EQ(form_closure_failure({P, P, Z, P}), 2);
+  EXPECT_EQ(form_closure_failure({P, N, P, P}), 1);
+  EXPECT_EQ(form_closure_failure({N, N, P, N}), 2);
+  EXPECT_EQ(form_closure_failure({P, P, N, N}), 2);
 }
 
 // A 2–2 split names the first cofactor whose sign differs from the first settled one's, whatever
 // that sign is; unsettled signs (a certified backend's open enclosures) take no part.
 TEST(FormClosureFailure, BreaksTiesAgainstTheFirstSettledSignAndSkipsUnsettledOnes) {
-  EXPECT_EQ(form_closure_failure({-1, 1, -1, 1}), 1);
-  EXPECT_EQ(form_closure_failure({-1, -1, 1, 1}), 2);
-  EXPECT_EQ(form_closure_failure({kUnsettledSign, -1, 1, 1}), 1);
-  EXPECT_EQ(form_closure_failure({kUnsettledSign, 1, -1, kUnsettledSign}), 2);
-  EXPECT_EQ(form_closure_failure({1, kUnsettledSign, 1, 1}), -1);
-  EXPECT_EQ(form_closure_failure({kUnsettledSign, kUnsettledSign, kUnsettledSign, kUnsettledSign}), -1);
-  EXPECT_EQ(form_closure_failure({kUnsettledSign, 1, 0, -1}), 2);
+  EXPECT_EQ(form_closure_failure({N, P, N, P}), 1);
+  EXPECT_EQ(form_closure_failure({N, N, P, P}), 2);
+  EXPECT_EQ(form_closure_failure({U, N, P, P}), 1);
+  EXPECT_EQ(form_closure_failure({U, P, N, U}), 2);
+  EXPECT_EQ(form_closure_failure({P, U, P, P}), -1);
+  EXPECT_EQ(form_closure_failure({U, U, U, U}), -1);
+  EXPECT_EQ(form_closure_failure({U, P, Z, N}), 2);
 }
 
 TEST(Feasibility, CentresExactlyTwoRadiiApartOverlap) {

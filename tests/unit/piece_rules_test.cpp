@@ -120,8 +120,8 @@ void check_rules_on(const Problem& p, std::uint64_t seed, std::array<int, 4>& us
           const Rational t(span[0] + (span[1] - span[0]) * k / 8);
           const test::ConditionValues v = test::condition_values(p, stage, t, 128);
           for (int c = 0; c < 10; ++c) {
-            if (fs.sign[c] == 0) continue;
-            EXPECT_EQ(fs.sign[c], v.mid[c] > 0 ? 1 : -1)
+            if (fs.sign[c] == Sign::undecided) continue;
+            EXPECT_EQ(fs.sign[c], v.mid[c] > 0 ? Sign::positive : Sign::negative)
                 << "condition " << c << " by rule " << static_cast<int>(rule) << " at t = " << to_double(t);
           }
         }

@@ -6,7 +6,7 @@ namespace {
 // Doubles as the number type: signs as computed, bounds the values themselves.
 struct DoubleArith {
   double of(const Rational& q) const { return to_double(q); }
-  int sign(double v) const { return (v > 0) - (v < 0); }
+  Sign sign(double v) const { return sign_of(v); }
   std::array<double, 2> bounds(double v) const { return {v, v}; }
 };
 

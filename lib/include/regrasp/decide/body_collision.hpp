@@ -28,11 +28,12 @@ struct BodyGeometry {
 };
 
 /// Three-valued answers of the predicates: an enclosure may not settle a sign.
-enum class Truth { no, yes, unsure };
+enum class Truth { no, yes, undecided };
 
 /// What the predicates need of a number type `Num` and its arithmetic `Arith`: ring operations
-/// on Num; `of`, the exact rational's value (an enclosure of it); `sign`, −1, 0, +1, or
-/// kUnsettledSign (2) when not settled; and `bounds`, rigorous lower and upper double bounds.
+/// on Num; `of`, the exact rational's value (an enclosure of it); `sign`, the Sign it certifies
+/// (form_closure.hpp: `undecided` when not settled); and `bounds`, rigorous lower and upper
+/// double bounds.
 /// Doubles (with signs taken as settled), double intervals and Arb balls model it.
 template <class Arith, class Num>
 concept CollisionArithmetic = requires(const Arith& a, const Num& x, const Rational& q) {
@@ -40,7 +41,7 @@ concept CollisionArithmetic = requires(const Arith& a, const Num& x, const Ratio
   { x - x } -> std::convertible_to<Num>;
   { x * x } -> std::convertible_to<Num>;
   { a.of(q) } -> std::convertible_to<Num>;
-  { a.sign(x) } -> std::convertible_to<int>;
+  { a.sign(x) } -> std::same_as<Sign>;
   { a.bounds(x) } -> std::convertible_to<std::array<double, 2>>;
 };
 

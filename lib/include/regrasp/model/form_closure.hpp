@@ -62,28 +62,33 @@ std::array<T, 4> cofactors(const std::array<WrenchT<T>, 4>& w) {
   return {m.cofactor(0), m.cofactor(1), m.cofactor(2), m.cofactor(3)};
 }
 
-/// A cofactor sign that a certified backend has not settled (its enclosure contains zero).
-inline constexpr int kUnsettledSign = 2;
+/// A sign as a decision knows it: certainly negative, zero or positive, or `undecided` (an
+/// enclosure that holds zero and more). The one sign type of every backend; arithmetic in
+/// double (and exact rationals) only ever gives the first three.
+enum class Sign : signed char { negative = -1, zero = 0, positive = 1, undecided = 2 };
+
+/// The sign of a double or of an exact rational.
+inline Sign sign_of(double v) { return static_cast<Sign>((v > 0) - (v < 0)); }
 
 /// The one rule, for every backend, of which cofactor shows that form closure fails
-/// (docs/model.md §3). Given the signs of the four cofactors (−1, 0, +1, or kUnsettledSign):
-/// the first zero one; else, where both signs occur among the settled ones, the first of the
-/// minority sign, and on a tie the first whose sign differs from the first settled cofactor's;
-/// else −1 (form closure, or nothing shown yet).
+/// (docs/model.md §3). Given the signs of the four cofactors: the first zero one; else, where
+/// both signs occur among the settled ones, the first of the minority sign, and on a tie the
+/// first whose sign differs from the first settled cofactor's; else −1 (form closure, or nothing
+/// shown yet).
 /// Inline: the sampled backend asks it for every sample.
-inline int form_closure_failure(const std::array<int, 4>& signs) {
+inline int form_closure_failure(const std::array<Sign, 4>& signs) {
   int positive = 0, negative = 0;
   for (int k = 0; k < 4; ++k) {
-    if (signs[k] == 0) return k;
-    positive += signs[k] == 1;
-    negative += signs[k] == -1;
+    if (signs[k] == Sign::zero) return k;
+    positive += signs[k] == Sign::positive;
+    negative += signs[k] == Sign::negative;
   }
   if (positive == 0 || negative == 0) return -1;
-  int minority = positive < negative ? 1 : -1;
+  Sign minority = positive < negative ? Sign::positive : Sign::negative;
   if (positive == negative) {
     int first = 0;
-    while (signs[first] == kUnsettledSign) ++first;
-    minority = -signs[first];
+    while (signs[first] == Sign::undecided) ++first;
+    minority = signs[first] == Sign::positive ? Sign::negative : Sign::positive;
   }
   for (int k = 0; k < 4; ++k)
     if (signs[k] == minority) return k;
@@ -91,13 +96,11 @@ inline int form_closure_failure(const std::array<int, 4>& signs) {
 }
 
 /// Form closure from the signs of the cofactors.
-inline bool in_form_closure(const std::array<int, 4>& signs) { return form_closure_failure(signs) < 0; }
+inline bool in_form_closure(const std::array<Sign, 4>& signs) { return form_closure_failure(signs) < 0; }
 
 /// The signs of four doubles.
-inline std::array<int, 4> signs_of(const std::array<double, 4>& v) {
-  std::array<int, 4> s{};
-  for (int k = 0; k < 4; ++k) s[k] = (v[k] > 0) - (v[k] < 0);
-  return s;
+inline std::array<Sign, 4> signs_of(const std::array<double, 4>& v) {
+  return {sign_of(v[0]), sign_of(v[1]), sign_of(v[2]), sign_of(v[3])};
 }
 
 }  // namespace regrasp

@@ -8,19 +8,24 @@ namespace collision_detail {
 
 template <class Num>
 using Point = std::array<Num, 2>;
-constexpr int kUnsure = kUnsettledSign;
+// A sign as an int for the comparisons and products below (−1, 0, +1), or kUndecided.
+constexpr int kUndecided = static_cast<int>(Sign::undecided);
+template <class Num, class Arith>
+int sign(const Num& x, const Arith& a) {
+  return static_cast<int>(a.sign(x));
+}
 
 template <class Num, class Arith>
 int orient(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, const Arith& a) {
-  return a.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+  return sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]), a);
 }
 
 // r lies in the closed axis box of p and q (for a point known to be on the line pq).
 template <class Num, class Arith>
 Truth within_box(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, const Arith& a) {
   for (int k = 0; k < 2; ++k) {
-    const int s1 = a.sign(r[k] - p[k]), s2 = a.sign(r[k] - q[k]);
-    if (s1 == kUnsure || s2 == kUnsure) return Truth::unsure;
+    const int s1 = sign(r[k] - p[k], a), s2 = sign(r[k] - q[k], a);
+    if (s1 == kUndecided || s2 == kUndecided) return Truth::undecided;
     if (s1 * s2 > 0) return Truth::no;
   }
   return Truth::yes;
@@ -30,18 +35,18 @@ Truth within_box(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, 
 template <class Num, class Arith>
 Truth segments_meet(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, const Point<Num>& s, const Arith& a) {
   const int o1 = orient(p, q, r, a), o2 = orient(p, q, s, a), o3 = orient(r, s, p, a), o4 = orient(r, s, q, a);
-  if (o1 == kUnsure || o2 == kUnsure || o3 == kUnsure || o4 == kUnsure) return Truth::unsure;
+  if (o1 == kUndecided || o2 == kUndecided || o3 == kUndecided || o4 == kUndecided) return Truth::undecided;
   if (o1 * o2 < 0 && o3 * o4 < 0) return Truth::yes;
   // Otherwise they can meet only where an end of one lies on the other.
-  bool unsure = false;
+  bool undecided = false;
   const std::array<std::pair<int, const Point<Num>*>, 4> ends{{{o1, &r}, {o2, &s}, {o3, &p}, {o4, &q}}};
   for (int k = 0; k < 4; ++k) {
     if (ends[k].first != 0) continue;
     const Truth t = k < 2 ? within_box(p, q, *ends[k].second, a) : within_box(r, s, *ends[k].second, a);
     if (t == Truth::yes) return Truth::yes;
-    unsure |= t == Truth::unsure;
+    undecided |= t == Truth::undecided;
   }
-  return unsure ? Truth::unsure : Truth::no;
+  return undecided ? Truth::undecided : Truth::no;
 }
 
 // Whether point x lies in the closed polygon `poly` (any simple polygon; counter-clockwise),
@@ -53,10 +58,10 @@ Truth inside(const Point<Num>& x, const std::vector<Point<Num>>& poly, const Ari
   for (std::size_t i = 0; i < n; ++i) {
     const Point<Num>& p = poly[i];
     const Point<Num>& q = poly[(i + 1) % n];
-    const int sp = a.sign(p[1] - x[1]), sq = a.sign(q[1] - x[1]);
-    if (sp == kUnsure || sq == kUnsure) return Truth::unsure;
+    const int sp = sign(p[1] - x[1], a), sq = sign(q[1] - x[1], a);
+    if (sp == kUndecided || sq == kUndecided) return Truth::undecided;
     const int o = orient(p, q, x, a);
-    if (o == kUnsure) return Truth::unsure;
+    if (o == kUndecided) return Truth::undecided;
     if (o == 0) {
       const Truth on_edge = within_box(p, q, x, a);
       if (on_edge != Truth::no) return on_edge;
@@ -71,55 +76,55 @@ template <class Num, class Arith>
 Truth disc_meets_segment(const Point<Num>& c, const Num& r2, const Point<Num>& p, const Point<Num>& q, const Arith& a) {
   const Num dx = q[0] - p[0], dy = q[1] - p[1], wx = c[0] - p[0], wy = c[1] - p[1];
   const Num u = wx * dx + wy * dy, dd = dx * dx + dy * dy;
-  const int su = a.sign(u);
-  if (su == kUnsure) return Truth::unsure;
+  const int su = sign(u, a);
+  if (su == kUndecided) return Truth::undecided;
   int s;
   if (su <= 0) {
-    s = a.sign(wx * wx + wy * wy - r2);
+    s = sign(wx * wx + wy * wy - r2, a);
   } else {
-    const int sv = a.sign(u - dd);
-    if (sv == kUnsure) return Truth::unsure;
+    const int sv = sign(u - dd, a);
+    if (sv == kUndecided) return Truth::undecided;
     if (sv >= 0) {
       const Num ex = c[0] - q[0], ey = c[1] - q[1];
-      s = a.sign(ex * ex + ey * ey - r2);
+      s = sign(ex * ex + ey * ey - r2, a);
     } else {
       const Num cr = wx * dy - wy * dx;
-      s = a.sign(cr * cr - r2 * dd);
+      s = sign(cr * cr - r2 * dd, a);
     }
   }
-  if (s == kUnsure) return Truth::unsure;
+  if (s == kUndecided) return Truth::undecided;
   return s <= 0 ? Truth::yes : Truth::no;
 }
 
 // Outcome of one part against one obstacle; a part stops at its first certain answer.
 template <class Num, class Arith>
 Truth disc_meets_polygon(const Point<Num>& c, const Num& r2, const std::vector<Point<Num>>& poly, const Arith& a) {
-  bool unsure = false;
+  bool undecided = false;
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const Truth t = disc_meets_segment(c, r2, poly[i], poly[(i + 1) % poly.size()], a);
     if (t == Truth::yes) return Truth::yes;
-    unsure |= t == Truth::unsure;
+    undecided |= t == Truth::undecided;
   }
   const Truth in = inside(c, poly, a);
   if (in == Truth::yes) return Truth::yes;
-  return unsure || in == Truth::unsure ? Truth::unsure : Truth::no;
+  return undecided || in == Truth::undecided ? Truth::undecided : Truth::no;
 }
 
 template <class Num, class Arith>
 Truth polygons_meet(const std::vector<Point<Num>>& p, const std::vector<Point<Num>>& q, const Arith& a) {
-  bool unsure = false;
+  bool undecided = false;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = 0; j < q.size(); ++j) {
       const Truth t = segments_meet(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()], a);
       if (t == Truth::yes) return Truth::yes;
-      unsure |= t == Truth::unsure;
+      undecided |= t == Truth::undecided;
     }
   // No edges meet: they meet only if one lies inside the other.
   for (const Truth t : {inside(p[0], q, a), inside(q[0], p, a)}) {
     if (t == Truth::yes) return Truth::yes;
-    unsure |= t == Truth::unsure;
+    undecided |= t == Truth::undecided;
   }
-  return unsure ? Truth::unsure : Truth::no;
+  return undecided ? Truth::undecided : Truth::no;
 }
 
 }  // namespace collision_detail
@@ -128,7 +133,7 @@ template <class Num, class Arith>
   requires CollisionArithmetic<Arith, Num>
 CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment& env, const Arith& a) {
   using namespace collision_detail;
-  bool unsure = false;
+  bool undecided = false;
   CollisionAnswer hit;
   hit.clearance = Clearance::collides;
   auto found = [&](int obstacle, int part) {
@@ -139,27 +144,27 @@ CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment&
   const auto& b = env.bounds();
   const Num xmin = a.of(b.xmin), ymin = a.of(b.ymin), xmax = a.of(b.xmax), ymax = a.of(b.ymax);
   auto strictly_inside = [&](const Point<Num>& p, const Num& margin) {
-    const int s[4] = {a.sign(p[0] - margin - xmin), a.sign(xmax - p[0] - margin), a.sign(p[1] - margin - ymin),
-                      a.sign(ymax - p[1] - margin)};
+    const int s[4] = {sign(p[0] - margin - xmin, a), sign(xmax - p[0] - margin, a), sign(p[1] - margin - ymin, a),
+                      sign(ymax - p[1] - margin, a)};
     bool u = false;
     for (int v : s) {
-      if (v == kUnsure)
+      if (v == kUndecided)
         u = true;
       else if (v <= 0)
         return Truth::no;
     }
-    return u ? Truth::unsure : Truth::yes;
+    return u ? Truth::undecided : Truth::yes;
   };
   const Num zero = a.of(Rational(0));
   for (const auto& v : body.polygon) {
     const Truth t = strictly_inside(v, zero);
     if (t == Truth::no) return found(-1, -1);
-    unsure |= t == Truth::unsure;
+    undecided |= t == Truth::undecided;
   }
   for (int f = 0; f < 4; ++f) {
     const Truth t = strictly_inside(body.centres[f], body.radius);
     if (t == Truth::no) return found(-1, f);
-    unsure |= t == Truth::unsure;
+    undecided |= t == Truth::undecided;
   }
   // Rigorous double boxes: a part whose box is strictly apart from an obstacle's cannot meet it.
   auto box_of = [&](const Point<Num>& p, double grow) {
@@ -195,17 +200,17 @@ CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment&
     if (near_polygon) {
       const Truth t = polygons_meet(body.polygon, poly, a);
       if (t == Truth::yes) return found(static_cast<int>(k), -1);
-      unsure |= t == Truth::unsure;
+      undecided |= t == Truth::undecided;
     }
     for (int f = 0; f < 4; ++f) {
       if (apart(disc_box[f], o.box())) continue;
       const Truth t = disc_meets_polygon(body.centres[f], body.squared_radius, poly, a);
       if (t == Truth::yes) return found(static_cast<int>(k), f);
-      unsure |= t == Truth::unsure;
+      undecided |= t == Truth::undecided;
     }
   }
   CollisionAnswer out;
-  out.clearance = unsure ? Clearance::undecided : Clearance::free;
+  out.clearance = undecided ? Clearance::undecided : Clearance::free;
   return out;
 }
 
