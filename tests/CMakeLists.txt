@@ -12,6 +12,7 @@ target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled
 
 add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
+  unit/conclusion_thresholds_test.cpp
   unit/convex_polygon_test.cpp
   unit/environment_test.cpp
   unit/exact_checker_test.cpp
@@ -32,7 +33,7 @@ add_executable(regrasp_unit_tests
   unit/regrasp_motion_test.cpp
   unit/roadmap_test.cpp
   unit/sampled_checker_test.cpp)
-target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_exact_internals regrasp_options)
+target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_exact_internals regrasp::experiments regrasp_options)
 target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)

@@ -3,11 +3,13 @@
 # 4.1–4.5, testable without the program.
 embed_files(TABLE_ENTRIES TABLE_COUNT ${PROJECT_SOURCE_DIR}/examples/data/thesis thesis_table_ .csv 3_1 3_2 3_3
             4_1 4_2 4_3 4_4 4_5)
+embed_files(THRESHOLD_ENTRIES THRESHOLD_COUNT ${PROJECT_SOURCE_DIR}/examples/data/thesis "" .csv conclusion_thresholds)
 configure_file(src/thesis_tables.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_tables.cpp @ONLY)
 
 add_library(regrasp_experiments
   src/chapter3_reproduction.cpp
   src/chapter4_reproduction.cpp
+  src/conclusion_thresholds.cpp
   src/sampling_study.cpp
   src/study_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/thesis_tables.cpp)

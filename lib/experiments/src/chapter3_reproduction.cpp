@@ -53,8 +53,6 @@ std::string per(std::int64_t n, std::int64_t valid) {
 }
 
 
-std::string holds(bool yes) { return yes ? "**holds**" : "**does not hold**"; }
-
 // The thesis's conclusions of §3.7–3.8, each checked against both backends.
 std::string comparison(const Reproduction& x) {
   const auto& spec = x.spec;
@@ -68,6 +66,7 @@ std::string comparison(const Reproduction& x) {
 
   // 1. M_p about twice as dense as M_s.
   {
+    const ConclusionThreshold about_twice = conclusion_threshold("ch3_edges_parallel_over_sequential");
     bool denser_s = true, denser_e = true, twice = true;
     std::ostringstream cells;
     for (std::size_t p = 0; p < np; ++p)
@@ -75,13 +74,14 @@ std::string comparison(const Reproduction& x) {
         const double th = x.thesis_edges(p, r, 0) / x.thesis_edges(p, r, 1);
         const double s = x.sampled_edges(p, r, 0) / std::max(1e-9, x.sampled_edges(p, r, 1));
         const double e = x.exact_edges(p, r, 0) / std::max(1e-9, x.exact_edges(p, r, 1));
-        denser_s &= s > 1, denser_e &= e > 1, twice &= s > 1.5 && s < 2.5;
+        denser_s &= s > 1, denser_e &= e > 1, twice &= about_twice.holds(s);
         cells << (cells.tellp() ? "; " : "") << spec.polygons[p].name << " d/" << spec.radius_factors[r] << ": "
               << (std::isnan(th) ? std::string("-") : fixed(th)) << " / " << fixed(s) << " / " << fixed(e);
       }
     out << "1. **M_p gives about twice the edges of M_s** (§3.7.2). Ratio M_p/M_s of edges, thesis / sampled / exact: "
-        << cells.str() << ". M_p denser: sampled " << holds(denser_s) << ", exact " << holds(denser_e)
-        << "; about twice (1.5-2.5, sampled) " << holds(twice) << ".\n";
+        << cells.str() << ". M_p denser: sampled " << holds_text(denser_s) << ", exact " << holds_text(denser_e)
+        << "; about twice (" << significant(*about_twice.low) << "-" << significant(*about_twice.high) << ", sampled) "
+        << holds_text(twice) << ".\n";
   }
   // 2. Smaller fingers give denser graphs.
   if (nr >= 2) {
@@ -96,7 +96,7 @@ std::string comparison(const Reproduction& x) {
       }
     out << "2. **Smaller fingers give denser graphs** (§3.7.2, thesis: every polygon and method). Exact edges d/"
         << spec.radius_factors.front() << " → d/" << spec.radius_factors.back() << ": " << cells.str() << ". "
-        << holds(smaller_denser) << ".\n";
+        << holds_text(smaller_denser) << ".\n";
   }
   // 3. Polygon shape: P1 best, then P2, then P3 ≈ P4.
   {
@@ -112,7 +112,7 @@ std::string comparison(const Reproduction& x) {
     const bool p1_first = !rank.empty() && rank.front().second == "P1";
     out << "3. **P1 suits regrasping best, then P2; P3 and P4 alike** (§3.7.2: one long edge helps, fat or thin "
            "does not matter). Exact edges, both methods and radii averaged: "
-        << order << ". P1 first: " << holds(p1_first) << ".\n";
+        << order << ". P1 first: " << holds_text(p1_first) << ".\n";
   }
   // 4. Overlap.
   {
@@ -142,7 +142,7 @@ std::string comparison(const Reproduction& x) {
         << " it still has " << fixed(gap / n) << " more than the exact graph. The thesis's tables move by "
         << fixed(thesis_spread / n, 1) << " edges between overlaps on average: noise of other grasps, far larger "
            "than the effect. As a statement about the decision it "
-        << holds(changed == 0) << "; the effect exists and is small (`regrasp study sampling` measures it).\n";
+        << holds_text(changed == 0) << "; the effect exists and is small (`regrasp study sampling` measures it).\n";
   }
   // 5. Largest components: M_p > M_s; both slightly more than M_p.
   {
@@ -158,8 +158,8 @@ std::string comparison(const Reproduction& x) {
       }
     out << "5. **Largest components: M_p larger than M_s; M_p + M_s only slightly larger than M_p** (§3.7.2, §3.8). "
            "Exact largest component M_p, M_s, M_p + M_s: "
-        << cells.str() << ". M_p larger than M_s: " << holds(p_over_s)
-        << "; the union at least M_p (true by construction): " << holds(both_over_p) << ".\n";
+        << cells.str() << ". M_p larger than M_s: " << holds_text(p_over_s)
+        << "; the union at least M_p (true by construction): " << holds_text(both_over_p) << ".\n";
   }
   // 6. Finger radius and the largest component; Table 3.1's trends.
   if (nr >= 2) {
@@ -181,14 +181,22 @@ std::string comparison(const Reproduction& x) {
       if (spec.polygons[p].name != "P1")
         for (std::size_t q = 0; q < np; ++q)
           if (spec.polygons[q].name == "P1") p1_fewest &= att[q] < att[p];
+    const ConclusionThreshold hardly = conclusion_threshold("ch3_largest_component_change");
     out << "6. **The finger radius hardly changes the largest component** (§3.7.2): mean change "
-        << fixed(diff / std::max(1, n)) << " grasps (exact). " << holds(diff / std::max(1, n) < 5) << " (within 5 of "
-        << spec.grasps << ").\n";
+        << fixed(diff / std::max(1, n)) << " grasps (exact). " << holds_text(hardly.holds(diff / std::max(1, n)))
+        << " (within " << significant(*hardly.high) << " of " << spec.grasps << ").\n";
     out << "7. **Table 3.1: smaller fingers need more draws; P1 the fewest.** More draws at d/"
-        << spec.radius_factors.back() << ": " << holds(more_attempts) << "; P1 fewest: " << holds(p1_fewest)
+        << spec.radius_factors.back() << ": " << holds_text(more_attempts) << "; P1 fewest: " << holds_text(p1_fewest)
         << " (draws per valid grasp at d/" << spec.radius_factors.front() << ":";
     for (std::size_t p = 0; p < np; ++p) out << ' ' << spec.polygons[p].name << ' ' << fixed(att[p]);
-    out << "; thesis 23-31).\n";
+    // The thesis's range: its Table 3.1's draws per valid grasp of P1-P4 at the same radius.
+    double lo = 1e300, hi = -1e300;
+    for (const auto& row : x.t31.rows)
+      if (row[0] != "average" && row[1] == std::to_string(spec.radius_factors.front())) {
+        const double v = x.t31.number({row[0], row[1]}, x.t31.column("attempts"));
+        lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+    out << "; thesis " << fixed(lo, 0) << "-" << fixed(hi, 0) << ").\n";
   }
   out << "\nWhy the numbers differ from the thesis's is discussed in docs/reproductions.md.\n";
   return out.str();

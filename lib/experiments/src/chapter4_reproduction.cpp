@@ -158,8 +158,6 @@ double thesis_value(const CsvTable& t, std::size_t method, const std::string& co
   return t.number({kMethods[method].name}, t.column(column));
 }
 
-std::string holds(bool yes) { return yes ? "**holds**" : "**does not hold**"; }
-
 // Mean over the four connection methods of M_p's edges over M_s's.
 double parallel_over_sequential(const std::function<double(std::size_t)>& edges) {
   double p = 0, s = 0;
@@ -188,22 +186,26 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
 
   // 1. M_p about twice as dense as M_s.
   {
+    const ConclusionThreshold about_twice = conclusion_threshold("ch4_edges_parallel_over_sequential");
     std::ostringstream cells;
     bool denser = true, twice = true;
     for (const auto& [s, name] : per_polygon) {
       if (!x.covered[s]) continue;
       const double th = parallel_over_sequential([&](std::size_t m) { return thesis_value(t45, m, name); });
       const double sa = parallel_over_sequential(edges_of(s, kSampled)), ex = parallel_over_sequential(edges_of(s, kExact));
-      denser &= sa > 1, twice &= sa > 1.5 && sa < 2.5;
+      denser &= sa > 1, twice &= about_twice.holds(sa);
       cells << (cells.tellp() ? "; " : "") << name << ": " << cell(th) << " / " << cell(sa) << " / " << cell(ex);
     }
     out << "1. **Roadmaps with M_p have about twice the edges of those with M_s** (§4.3, §4.4). Edges M_p / M_s "
            "(mean over S, E, M, C) at d/75, 50 nodes, thesis / sampled / exact: "
-        << cells.str() << ". M_p denser: " << holds(denser) << "; about twice (1.5-2.5): " << holds(twice) << ".\n";
+        << cells.str() << ". M_p denser: " << holds_text(denser) << "; about twice (" << significant(*about_twice.low) << "-"
+        << significant(*about_twice.high) << "): " << holds_text(twice) << ".\n";
   }
   // 2. The four connection methods differ little for one regrasp method.
   {
     // Only where there are edges enough for a share to mean something (20 on average).
+    const ConclusionThreshold little = conclusion_threshold("ch4_connection_spread");
+    const double enough = *conclusion_threshold("ch4_connection_spread_edges").low;
     double worst = 0, thesis_worst = 0;
     int counted = 0;
     for (std::size_t s = 0; s < kSettings.size(); ++s)
@@ -211,7 +213,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         for (std::size_t first : {0u, 4u}) {
           double mean = 0;
           for (std::size_t c = first; c < first + 4; ++c) mean += edges_of(s, kSampled)(c) / 4;
-          if (mean < 20) continue;
+          if (mean < enough) continue;
           worst = std::max(worst, connection_spread(edges_of(s, kSampled), first));
           ++counted;
         }
@@ -221,8 +223,9 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
     out << "2. **For one regrasp method the connection methods S, E, M, C differ little** (§4.4). The largest "
            "spread (max − min over their mean) of edges is "
         << fixed(100 * worst, 1) << " % here (sampled, over the " << counted
-        << " (setting, regrasp method) cases with at least 20 edges on average) and " << fixed(100 * thesis_worst, 1)
-        << " % in the thesis's Table 4.5: " << holds(worst < 0.15) << " (under 15 %).\n";
+        << " (setting, regrasp method) cases with at least " << significant(enough) << " edges on average) and "
+        << fixed(100 * thesis_worst, 1) << " % in the thesis's Table 4.5: " << holds_text(little.holds(worst)) << " (under "
+        << significant(100 * *little.high) << " %).\n";
   }
   // 3. M slightly better; C no better than S.
   {
@@ -238,13 +241,14 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
     }
     out << "3. **M (regrasp where the move is blocked) connects slightly more; C (regrasp while moving) no more than "
            "S** (§4.3, Table 4.5: M ahead for P1 and P2). M has the most edges among S, E, M, C in "
-        << m_best << " of " << cases << " (setting, regrasp method) cases: " << holds(m_best * 2 >= cases)
+        << m_best << " of " << cases << " (setting, regrasp method) cases: " << holds_text(m_best * 2 >= cases)
         << " (at least half); C has more than S in " << c_over_s << " of " << cases << ": "
-        << holds(c_over_s * 2 < cases) << " (fewer than half).\n";
+        << holds_text(c_over_s * 2 < cases) << " (fewer than half).\n";
   }
   // 4. sd hardly matters (Table 4.1).
   if (x.covered[kP3Sd01] && x.covered[kP3Sd05] && x.covered[kP3Sd09]) {
-    double spread = 0, thesis_spread = 0, mean = 0;
+    const ConclusionThreshold hardly = conclusion_threshold("ch4_sd_change");
+    double spread = 0, thesis_spread = 0, mean = 0, thesis_mean = 0;
     const CsvTable& t41 = thesis[0];
     for (std::size_t m = 0; m < 8; ++m) {
       double lo = 1e300, hi = -1e300, tlo = 1e300, thi = -1e300;
@@ -252,25 +256,31 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         const double v = x.mean(kSdSettings[k], kSampled, m, &Tally::edges);
         lo = std::min(lo, v), hi = std::max(hi, v), mean += v / 24;
         const double t = thesis_value(t41, m, "sd_" + fixed(kSettings[kSdSettings[k]].sd, 1) + "_edges");
-        tlo = std::min(tlo, t), thi = std::max(thi, t);
+        tlo = std::min(tlo, t), thi = std::max(thi, t), thesis_mean += t / 24;
       }
       spread += (hi - lo) / 8, thesis_spread += (thi - tlo) / 8;
     }
     out << "4. **The sample distance sd (0.1, 0.5, 0.9) hardly changes the roadmap** (Table 4.1, P3). Edges move by "
         << fixed(spread) << " on average between the three sd (of " << fixed(mean, 1) << "; thesis: "
-        << fixed(thesis_spread) << " of about 100): " << holds(mean > 0 ? spread / mean < 0.1 : true)
-        << " (within 10 %). A coarser sd may only accept more: it checks fewer placements.\n";
+        << fixed(thesis_spread) << " of " << fixed(thesis_mean, 1) << "): " << holds_text(mean > 0 ? hardly.holds(spread / mean) : true)
+        << " (within " << significant(100 * *hardly.high) << " %). A coarser sd may only accept more: it checks fewer "
+           "placements.\n";
   }
   // 5. The edge share is about the same for 50 and 100 nodes (Table 4.3).
   if (x.covered[kP4N50] && x.covered[kP4N100]) {
-    double a = 0, b = 0;
+    const ConclusionThreshold same = conclusion_threshold("ch4_nodes_share_change");
+    double a = 0, b = 0, thesis_a = 0, thesis_b = 0;
     for (std::size_t m = 0; m < 8; ++m)
       a += x.mean(kP4N50, kSampled, m, &Tally::edges) / pairs(kSettings[kP4N50]) / 8,
           b += x.mean(kP4N100, kSampled, m, &Tally::edges) / pairs(kSettings[kP4N100]) / 8;
+    // The thesis's shares with M_p: its Table 4.3's percentages, mean over S, E, M, C.
+    const CsvTable& t43 = thesis[2];
+    for (std::size_t m = 0; m < 4; ++m)
+      thesis_a += thesis_value(t43, m, "n50_percent") / 4, thesis_b += thesis_value(t43, m, "n100_percent") / 4;
     out << "5. **The share of node pairs joined is about the same for 50 and 100 nodes** (Table 4.3, P4 d/25; thesis "
-           "10.5 % and 10.3 % with M_p). Here (all eight methods) "
-        << fixed(100 * a) << " % and " << fixed(100 * b) << " %: " << holds(a > 0 && std::abs(a - b) / a < 0.2)
-        << " (within 20 % of each other).\n";
+        << fixed(thesis_a, 1) << " % and " << fixed(thesis_b, 1) << " % with M_p). Here (all eight methods) "
+        << fixed(100 * a) << " % and " << fixed(100 * b) << " %: " << holds_text(a > 0 && same.holds(std::abs(a - b) / a))
+        << " (within " << significant(100 * *same.high) << " % of each other).\n";
   }
   // 6. What refuses connections.
   {
@@ -280,10 +290,26 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         for (std::size_t m = 0; m < 8; ++m)
           na += x.mean(s, kSampled, m, &Tally::not_adjacent), co += x.mean(s, kSampled, m, &Tally::collisions),
               all += pairs(kSettings[s]);
+    // The thesis's shares: Table 4.1 (P3, 50 nodes, sd 0.1, M_p): pairs neither joined nor refused by a
+    // collision, and those refused by one; Table 4.2 (P2, 100 nodes): "no regrasp", every method and radius.
+    const CsvTable& t41 = thesis[0];
+    const CsvTable& t42 = thesis[1];
+    const double p3_pairs = pairs(kSettings[kP3Sd01]), p2_pairs = pairs(kSettings[kP2R25]);
+    double p3_not_adjacent = 0, p3_collisions = 0, p2_lo = 1e300, p2_hi = -1e300;
+    for (std::size_t m = 0; m < 4; ++m) {
+      const double edges = thesis_value(t41, m, "sd_0.1_edges"), coll = thesis_value(t41, m, "sd_0.1_coll");
+      p3_not_adjacent += (p3_pairs - edges - coll) / p3_pairs / 4, p3_collisions += coll / p3_pairs / 4;
+    }
+    for (std::size_t m = 0; m < 8; ++m)
+      for (const char* column : {"r25_no_regrasp", "r75_no_regrasp"}) {
+        const double share = thesis_value(t42, m, column) / p2_pairs;
+        p2_lo = std::min(p2_lo, share), p2_hi = std::max(p2_hi, share);
+      }
     out << "6. **Most refused connections are refused because the grasps are not adjacent** (Tables 4.1, 4.2: P3 "
-           "72 %, P2 55-84 % of all pairs, collisions 17 %). Here, over all settings and methods, "
+        << fixed(100 * p3_not_adjacent, 0) << " %, P2 " << fixed(100 * p2_lo, 0) << "-" << fixed(100 * p2_hi, 0)
+        << " % of all pairs, collisions " << fixed(100 * p3_collisions, 0) << " %). Here, over all settings and methods, "
         << fixed(100 * na / std::max(1.0, all), 1) << " % of the pairs are not adjacent and "
-        << fixed(100 * co / std::max(1.0, all), 1) << " % collide: " << holds(na > co) << ".\n";
+        << fixed(100 * co / std::max(1.0, all), 1) << " % collide: " << holds_text(na > co) << ".\n";
   }
   // 7. Sampled against exact.
   {
@@ -323,7 +349,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         if (x.covered[s])
           for (std::size_t v = 1; v < kVariants.size(); ++v)
             better &= x.mean(s, kSampled, kMp, &Tally::edges, v) >= x.mean(s, kSampled, kMp, &Tally::edges, slot(0));
-      return holds(better);
+      return holds_text(better);
     }() << " (no variant loses edges).\n";
   }
   out << "\nWhy the numbers differ from the thesis's is discussed in docs/reproductions.md.\n";

@@ -2,6 +2,8 @@
 // the reproductions to print beside their own numbers.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include "regrasp/io/text_table.hpp"
@@ -12,5 +14,21 @@ namespace regrasp::experiments {
 std::string_view thesis_table_text(std::string_view name);
 /// The same table, parsed.
 CsvTable thesis_table(std::string_view name);
+
+/// The bounds of the written verdicts (examples/data/thesis/conclusion_thresholds.csv), parsed.
+CsvTable conclusion_thresholds();
+
+/// A bound on one figure by which a reproduction judges a conclusion of the thesis stated in
+/// words: the conclusion holds when low < figure < high; an absent bound is open.
+struct ConclusionThreshold {
+  std::optional<double> low, high;
+  bool holds(double figure) const { return (!low || figure > *low) && (!high || figure < *high); }
+};
+/// The threshold the file gives `claim`; throws std::logic_error for a claim it does not name
+/// (a reproduction asking for a bound the data lack is a defect, not an input error).
+ConclusionThreshold conclusion_threshold(std::string_view claim);
+
+/// How the written comparisons mark a conclusion: "**holds**" or "**does not hold**".
+std::string holds_text(bool yes);
 
 }  // namespace regrasp::experiments
