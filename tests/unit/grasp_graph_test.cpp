@@ -3,6 +3,7 @@
 
 #include "model_fixtures.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
+#include "regrasp/plan/union_find.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {
@@ -18,6 +19,22 @@ TEST(Components, HandCountedExample) {
   const ComponentSummary none = summarise_components(4, {});
   EXPECT_EQ(none.components, 4);
   EXPECT_EQ(none.largest, 1);
+}
+
+TEST(UnionFind, JoinsSetsAndNamesEachByItsSmallestMember) {
+  UnionFind sets(6);
+  EXPECT_FALSE(sets.connected(1, 4));
+  sets.unite(4, 1);
+  sets.unite(5, 4);
+  sets.unite(2, 3);
+  EXPECT_TRUE(sets.connected(5, 1));
+  EXPECT_FALSE(sets.connected(5, 2));
+  EXPECT_EQ(sets.find(5), 1);
+  EXPECT_EQ(sets.find(3), 2);
+  EXPECT_EQ(sets.find(0), 0);
+  sets.unite(3, 5);
+  EXPECT_EQ(sets.find(2), 1);
+  EXPECT_EQ(sets.find(4), 1);
 }
 
 class SmallGraph : public ::testing::Test {

@@ -1,9 +1,9 @@
 #include "regrasp/plan/grasp_graph.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 #include "regrasp/plan/parallel_for.hpp"
+#include "regrasp/plan/union_find.hpp"
 
 namespace regrasp {
 
@@ -16,18 +16,10 @@ std::string_view to_string(GraphKind kind) {
 }
 
 ComponentSummary summarise_components(int vertices, const std::vector<std::array<int, 2>>& edges) {
-  std::vector<int> parent(static_cast<std::size_t>(vertices));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (const auto& e : edges) {
-    const int a = find(e[0]), b = find(e[1]);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
+  UnionFind sets(vertices);
+  for (const auto& e : edges) sets.unite(e[0], e[1]);
   std::vector<std::int64_t> size(static_cast<std::size_t>(vertices), 0);
-  for (int v = 0; v < vertices; ++v) ++size[find(v)];
+  for (int v = 0; v < vertices; ++v) ++size[static_cast<std::size_t>(sets.find(v))];
   ComponentSummary out;
   out.edges = static_cast<std::int64_t>(edges.size());
   for (auto s : size)

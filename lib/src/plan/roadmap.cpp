@@ -12,6 +12,7 @@
 
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/plan/parallel_for.hpp"
+#include "regrasp/plan/union_find.hpp"
 
 namespace regrasp {
 
@@ -214,35 +215,52 @@ class Connector {
     return std::nullopt;
   }
 
-  // M with one regrasp: move with g1 until the first sample that is not certainly free; step
-  // back sample by sample to the first placement where the regrasp is free; regrasp; move on
-  // with g2. With M_s each order is tried so in turn.
-  bool midway_single(const Placement& p1, const Placement& p2, int g1, int g2, const MotionClearance& m,
-                     RoadmapEdge& made) {
+  // M's step back, for one regrasp and for several alike: for each candidate in turn (an order
+  // of the regrasp, or a grasp-graph path), where the move from p1 with g1 is blocked at sample
+  // m.blocked, step back sample by sample to the first placement where `regrasp(candidate, k,
+  // at)` gives free regrasps, and connect there if the move on to p2 with g2 is free; where the
+  // move is not blocked, regrasp at p2 (k = n). The moves on are shared by the candidates.
+  template <class Candidate, class Regrasp>
+  bool step_back(const std::vector<Candidate>& candidates, const Placement& p1, const Placement& p2, int g2,
+                 const MotionClearance& m, Regrasp&& regrasp, RoadmapEdge& made) {
     const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
-    const RegraspMotion motion = graph_motion(graph_, g1, g2, options_.method);
-    auto connected = [&](const std::optional<Order>& o, const Placement& at) {
-      made.regrasps = {make_hop(graph_, g1, g2, options_.method, o)}, made.regrasp_at = at;
+    auto connected = [&](std::vector<RegraspHop> chain, const Placement& at) {
+      made.regrasps = std::move(chain), made.regrasp_at = at;
       return true;
     };
-    // The orders share the stages' answers at each placement, and the move on from it.
-    std::map<std::int64_t, StageClearances> stages_at;
     std::map<std::int64_t, Clearance> move_on;
-    for (const auto& o : orders(g1, g2)) {
+    for (const Candidate& c : candidates) {
       if (m.blocked < 0) {
-        if (regrasp_clearance(p2, motion, o, stages_at[n]) == Clearance::free) return connected(o, p2);
+        if (auto chain = regrasp(c, n, p2)) return connected(std::move(*chain), p2);
         continue;
       }
       for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
         const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
-        if (regrasp_clearance(at, motion, o, stages_at[k]) != Clearance::free) continue;
+        auto chain = regrasp(c, k, at);
+        if (!chain) continue;
         const auto [on, fresh] = move_on.try_emplace(k, Clearance::free);
         if (fresh) on->second = move(at, p2, g2).clearance;
-        if (on->second == Clearance::free) return connected(o, at);
+        if (on->second == Clearance::free) return connected(std::move(*chain), at);
         break;  // regrasped at the first free placement; the rest of the way is blocked
       }
     }
     return false;
+  }
+
+  // M with one regrasp: move with g1 until the first sample that is not certainly free; step
+  // back to the first placement where the regrasp is free; regrasp; move on with g2. With M_s
+  // each order is tried so in turn; the orders share the stages' answers at each placement.
+  bool midway_single(const Placement& p1, const Placement& p2, int g1, int g2, const MotionClearance& m,
+                     RoadmapEdge& made) {
+    const RegraspMotion motion = graph_motion(graph_, g1, g2, options_.method);
+    std::map<std::int64_t, StageClearances> stages_at;
+    return step_back(
+        orders(g1, g2), p1, p2, g2, m,
+        [&](const std::optional<Order>& o, std::int64_t k, const Placement& at) -> std::optional<std::vector<RegraspHop>> {
+          if (regrasp_clearance(at, motion, o, stages_at[k]) != Clearance::free) return std::nullopt;
+          return std::vector<RegraspHop>{make_hop(graph_, g1, g2, options_.method, o)};
+        },
+        made);
   }
 
   // The grasp-graph paths from g1 to g2 tried for several regrasps: the first options.paths
@@ -314,26 +332,13 @@ class Connector {
           if (auto chain = walk_path(path, hop_at_index(at_start ? -1 : n, at))) return connected(std::move(*chain), at);
         return false;
       }
-      case Connection::midway: {
-        const MotionClearance& m = *move_first;
-        std::map<std::int64_t, Clearance> move_on;
-        for (const auto& path : paths) {
-          if (m.blocked < 0) {
-            if (auto chain = walk_path(path, hop_at_index(n, p2))) return connected(std::move(*chain), p2);
-            continue;
-          }
-          for (std::int64_t k = m.blocked - 1; k >= 0; --k) {
-            const Placement at = interpolate(p1, p2, static_cast<double>(k) / static_cast<double>(n), options_.rotation);
-            auto chain = walk_path(path, hop_at_index(k, at));
-            if (!chain) continue;
-            const auto [on, fresh] = move_on.try_emplace(k, Clearance::free);
-            if (fresh) on->second = move(at, p2, g2).clearance;
-            if (on->second == Clearance::free) return connected(std::move(*chain), at);
-            break;
-          }
-        }
-        return false;
-      }
+      case Connection::midway:
+        return step_back(
+            paths, p1, p2, g2, *move_first,
+            [&](const std::vector<int>& path, std::int64_t k, const Placement& at) {
+              return walk_path(path, hop_at_index(k, at));
+            },
+            made);
       case Connection::continuous: {
         std::map<std::array<int, 4>, std::optional<RegraspHop>> moving;
         for (const auto& path : paths) {
@@ -476,13 +481,7 @@ Roadmap build_roadmap(const Checker& checker, const Environment& environment,
   } else {
     // Each node's attempts depend on the ones before: its grasp is settled by the first
     // connection, and skip-connected skips nodes already in its component.
-    std::vector<int> parent(static_cast<std::size_t>(options.nodes));
-    for (int v = 0; v < options.nodes; ++v) parent[static_cast<std::size_t>(v)] = v;
-    auto find = [&](int v) {
-      while (parent[static_cast<std::size_t>(v)] != v)
-        v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
-      return v;
-    };
+    UnionFind components(options.nodes);
     for (int i = 1; i < options.nodes; ++i) {
       std::size_t k = first_of[static_cast<std::size_t>(i)];
       const std::size_t end = first_of[static_cast<std::size_t>(i) + 1];
@@ -490,7 +489,7 @@ Roadmap build_roadmap(const Checker& checker, const Environment& environment,
       const int drawn = map.nodes[static_cast<std::size_t>(i)].grasp;
       for (; k < end && (!settled || options.neighbourhood == Neighbourhood::skip_connected); ++k) {
         const int j = attempts[k][1];
-        if (options.neighbourhood == Neighbourhood::skip_connected && find(i) == find(j)) {
+        if (options.neighbourhood == Neighbourhood::skip_connected && components.connected(i, j)) {
           tick(1);
           continue;
         }
@@ -498,8 +497,7 @@ Roadmap build_roadmap(const Checker& checker, const Environment& environment,
           attempt(k);
         else
           settled = settle_grasp(i, k);
-        if (outcomes[k] == ConnectionOutcome::connected)
-          parent[static_cast<std::size_t>(std::max(find(i), find(j)))] = std::min(find(i), find(j));
+        if (outcomes[k] == ConnectionOutcome::connected) components.unite(i, j);
         tick(1);
       }
       if (map.nodes[static_cast<std::size_t>(i)].grasp != drawn) ++map.changed_grasps;
