@@ -12,10 +12,10 @@ trap 'rm -rf "$work"' EXIT
 
 # name | file | sed expression (must change the file)
 mutations=(
-  "flip a strict inequality (exact: a cofactor counts as certified where its sign is >= instead of > in the stage's direction)|exact/src/exact_checker.cpp|s/if (fs.sign\[k\] == sign) open \&= ~(1u << k);/if (fs.sign[k] * sign >= 0) open \&= ~(1u << k);/"
+  "count an unsettled sign as certified (exact: a cofactor the filter left undecided counts as having the stage's sign)|exact/src/exact_checker.cpp|s/if (static_cast<int>(fs.sign\[k\]) == sign) open \&= ~(1u << k);/if (static_cast<int>(fs.sign[k]) != -sign) open \&= ~(1u << k);/"
   "drop the distance check (sampled grasps)|sampled/src/sampled_checker.cpp|s/const int pair = overlapping_pair({fingers\[0\].centre, fingers\[1\].centre, fingers\[2\].centre, fingers\[3\].centre}, radius);/const int pair = -1;/"
   "sample one step fewer (N - 1 intervals)|sampled/src/sampled_checker.cpp|s/return n < 1 ? 1 : static_cast<std::int64_t>(n);/return n < 2 ? 1 : static_cast<std::int64_t>(n) - 1;/"
-  "wrap the travel the wrong way (shortest goes the long way)|lib/src/finger_travel.cpp|s/    if (d > half)/    if (d > 0)/"
+  "wrap the travel the wrong way (shortest goes the long way)|lib/src/model/finger_travel.cpp|s/    if (d > half)/    if (d > 0)/"
 )
 
 status=0

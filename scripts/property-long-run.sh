@@ -14,8 +14,7 @@ binary="$out/regrasp_property_tests"
 # property:cases (cheaper properties get more cases; about 40 CPU-minutes in all)
 plan="StaticVerdictsAgreeOutsideTheDegeneracyBand:160000
 ExactValidImpliesSampledValidAtEveryOverlap:150000
-ExactWitnessesHoldInTheIndependentCheckerAndInDouble:150000
-ExactCertificatesHoldInTheIndependentChecker:100000
+ExactAnswersRecheckIndependently:100000
 SamplingFindsEveryFailureLongerThanItsStep:100000
 SampledWitnessesAreTheSamplesOfTheStepRule:100000
 GraspGraphsEqualAnIndependentRecount:20000

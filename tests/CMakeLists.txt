@@ -5,10 +5,24 @@ include(GoogleTest)
 
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 find_package(rapidcheck REQUIRED)
-add_library(regrasp_test_support STATIC support/independent_checker.cpp support/generators.cpp)
+
+# The independent re-checker: its own model of the specification, linked against GMP, MPFR,
+# MPFI and nlohmann-json only (tests/recheck/recheck.hpp). The boundary is enforced here and by
+# the test recheck_is_independent.
+add_library(regrasp_recheck STATIC recheck/recheck.cpp)
+target_include_directories(regrasp_recheck PUBLIC recheck)
+target_link_libraries(regrasp_recheck PUBLIC GMP::gmpxx ${MPFI_LIBRARY} MPFR::mpfr nlohmann_json::nlohmann_json
+                      PRIVATE regrasp_options)
+get_target_property(recheck_links regrasp_recheck LINK_LIBRARIES)
+foreach(lib ${recheck_links})
+  if(lib MATCHES "^regrasp(::|_)(core|sampled|exact|experiments|exact_internals|test_support)")
+    message(FATAL_ERROR "regrasp_recheck must not link ${lib}: it re-checks that code")
+  endif()
+endforeach()
+add_library(regrasp_test_support STATIC support/generators.cpp support/motion_query.cpp)
 target_include_directories(regrasp_test_support PUBLIC support)
 target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled regrasp::exact GTest::gtest_main
-                      rapidcheck ${MPFI_LIBRARY} MPFR::mpfr PRIVATE regrasp_options)
+                      rapidcheck ${MPFI_LIBRARY} MPFR::mpfr regrasp_recheck PRIVATE regrasp_options)
 
 add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
@@ -29,6 +43,7 @@ add_executable(regrasp_unit_tests
   unit/piece_rules_test.cpp
   unit/random_polygon_test.cpp
   unit/random_test.cpp
+  unit/recheck_test.cpp
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp
   unit/roadmap_test.cpp

@@ -1,7 +1,8 @@
 # The layers of the library hold (docs/library.md): a file of lib/ in layer model, decide, plan or
 # io includes regrasp headers of its own layer or of layers above it only; the core includes
 # nothing of the backends or the experiments; the public headers of regrasp::exact name no Arb
-# type; and no file of tests/ includes a header by a path into a src/ folder.
+# type; no file of tests/ includes a header by a path into a src/ folder; and the independent
+# re-checker (tests/recheck/) includes no regrasp header.
 #   cmake -DSOURCE_DIR=<repository> -P layering_test.cmake
 set(layers model decide plan io)
 set(failures "")
@@ -24,20 +25,24 @@ foreach(file ${core_files})
     endif()
   endforeach()
 endforeach()
+# Every line of `files` matching `regex` is a failure, described by `what`.
+function(forbid files regex what)
+  foreach(file ${files})
+    file(STRINGS ${file} found REGEX "${regex}")
+    if(found)
+      string(APPEND failures "\n  ${file} ${what}: ${found}")
+    endif()
+  endforeach()
+  set(failures "${failures}" PARENT_SCOPE)
+endfunction()
 file(GLOB exact_public ${SOURCE_DIR}/exact/include/regrasp/exact/*.hpp)
-foreach(file ${exact_public})
-  file(STRINGS ${file} arb REGEX "arb_|arf_|acb_|mag_t|flint|#include <arb|#include \"ball")
-  if(arb)
-    string(APPEND failures "\n  ${file} names Arb in a public header: ${arb}")
-  endif()
-endforeach()
+forbid("${exact_public}" "arb_|arf_|acb_|mag_t|flint|#include <arb|#include \"ball" "names Arb in a public header")
 file(GLOB_RECURSE test_files ${SOURCE_DIR}/tests/*.cpp ${SOURCE_DIR}/tests/*.hpp)
-foreach(file ${test_files})
-  file(STRINGS ${file} into_src REGEX "^#include \"[^\"]*src/")
-  if(into_src)
-    string(APPEND failures "\n  ${file} includes through a src/ path: ${into_src}")
-  endif()
-endforeach()
+forbid("${test_files}" "^#include \"[^\"]*src/" "includes through a src/ path")
+# The independent re-checker includes nothing of the code it re-checks.
+file(GLOB recheck_files ${SOURCE_DIR}/tests/recheck/*.cpp ${SOURCE_DIR}/tests/recheck/*.hpp)
+forbid("${recheck_files}" "^#include \"(regrasp/|[^\"]*(model_fixtures|motion_query|generators|backends))"
+       "includes the code it re-checks")
 if(failures)
   message(FATAL_ERROR "layering broken:${failures}")
 endif()

@@ -18,7 +18,8 @@
 #include <tuple>
 
 #include "generators.hpp"
-#include "independent_checker.hpp"
+#include "motion_query.hpp"
+#include "recheck.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/decide/body_collision.hpp"
 #include "regrasp/model/feasibility.hpp"
@@ -27,6 +28,7 @@
 #include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/io/json_format.hpp"
+#include "regrasp/io/oracle.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
 namespace regrasp {
@@ -145,28 +147,74 @@ RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()
   }
 }
 
-// 3. Witnesses hold: in the independent checker, and by the double state check.
-RC_GTEST_PROP(BackendProperties, ExactWitnessesHoldInTheIndependentCheckerAndInDouble, ()) {
-  const RegraspCase r = regrasp_case(Method::parallel);
-  const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
-  if (!has_verdict(e, Verdict::invalid)) return;
-  RC_ASSERT(e.witness.has_value());
-  const Stage stage = parallel_stage(r.motion);
-  std::string why;
-  RC_ASSERT(test::witness_holds(r.problem, stage, *e.witness, &why));
-  const DoubleState d = double_state(r.problem, state_at(stage, e.witness->t));
-  RC_ASSERT(!d.valid || d.in_band);
+// The query of a regrasp as the oracle takes it (docs/cli.md), for the problem case `c`.
+nlohmann::json regrasp_query(const test::ProblemCase& c, const Grasp& a, const Grasp& b, Method method,
+                             const std::optional<Order>& order, MappingRule rule, Interpolation interpolation) {
+  nlohmann::json radius = c.radius.is_relative() ? nlohmann::json{{"factor", to_string(c.radius.value())}}
+                                                 : nlohmann::json(to_string(c.radius.value()));
+  nlohmann::json q{{"polygon", vertices_to_json(c.vertices)}, {"radius", radius}, {"query", "regrasp"},
+                   {"method", to_string(method)}, {"from", grasp_to_json(a)}, {"to", grasp_to_json(b)},
+                   {"mapping", to_string(rule)}, {"interpolation", to_string(interpolation)}};
+  if (order) q["order"] = *order;
+  return q;
 }
 
-// 3. (continued) Certificates hold: every range of an exact `valid` re-checks in the
-// independent checker (its own enclosures and subdivision, none of the backend's piece rules).
-RC_GTEST_PROP(BackendProperties, ExactCertificatesHoldInTheIndependentChecker, ()) {
-  const RegraspCase r = regrasp_case(Method::parallel);
-  const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
-  if (!has_verdict(e, Verdict::valid)) return;
-  RC_ASSERT(e.certificate.has_value());
-  std::string why;
-  RC_ASSERT(test::certificate_holds(r.problem, parallel_stage(r.motion), e.certificate->stages.at(0), &why, 128, 24));
+// The exact backend's answer through the oracle, as a user of the program gets it.
+nlohmann::json exact_oracle_answer(const nlohmann::json& query) {
+  static const exact::ExactBackend backend;
+  Oracle oracle(backend);
+  return oracle.answer(query);
+}
+
+// The answer re-checks in the independent re-checker (tests/recheck/), which builds the
+// mapping, the travels, the stages and their instants from the query itself.
+void assert_rechecks(const nlohmann::json& query, const nlohmann::json& answer) {
+  const std::string why = recheck::check_answer(recheck::read_query(query), answer, 128);
+  if (!why.empty()) RC_FAIL(why + "\nquery " + query.dump() + "\nanswer " + answer.dump());
+}
+
+// 3. Every exact answer re-checks independently: witnesses at their exact instant (and in
+// double: a witness's state is not valid there, but for the band), certificates on every
+// range; parallel and sequential, one order or all 24, both mapping rules and interpolations.
+// For all 24 orders, an order asked alone agrees with the set of valid orders.
+RC_GTEST_PROP(BackendProperties, ExactAnswersRecheckIndependently, ()) {
+  const test::ProblemCase c = *test::problems();
+  RC_TAG(c.kind);
+  const Problem p = c.problem();
+  const exact::ExactChecker exact(p);
+  const Grasp a = test::valid_grasp(exact), b = test::partner_grasp(exact, a);
+  const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+  const bool one_order = method == Method::sequential && *rc::gen::arbitrary<bool>();
+  const std::optional<Order> order =
+      one_order ? std::optional<Order>(*rc::gen::elementOf(all_permutations())) : std::nullopt;
+  const MappingRule rule = *rc::gen::element(MappingRule::given, MappingRule::thesis);
+  const Interpolation interpolation = *rc::gen::element(Interpolation::shortest, Interpolation::direct);
+  const nlohmann::json q = regrasp_query(c, a, b, method, order, rule, interpolation);
+  const nlohmann::json answer = exact_oracle_answer(q);
+  RC_TAG(std::string(to_string(method)) + (method == Method::sequential ? (one_order ? ", one order" : ", all orders") : ""));
+  RC_CLASSIFY(answer["verdict"] == "valid", "exact valid");
+  RC_CLASSIFY(answer["verdict"] == "invalid", "exact invalid");
+  assert_rechecks(q, answer);
+  if (answer["verdict"] == "invalid" && !order) {
+    // The witness's state in double: not valid, but for the band.
+    const RegraspMotion m = RegraspMotion::make(a, b, answer["mapping"].get<Permutation>(), interpolation);
+    const nlohmann::json& w = answer["witness"];
+    const Stage stage = method == Method::parallel ? parallel_stage(m)
+                                                   : sequential_stages(m, w["order"].get<Order>())[w["stage"].get<std::size_t>()];
+    const DoubleState d = double_state(p, state_at(stage, w["t"].get<double>()));
+    RC_ASSERT(!d.valid || d.in_band);
+  }
+  if (method == Method::sequential && !order) {
+    const auto valid = answer["valid_orders"].get<std::vector<Order>>();
+    {
+      const Order o = *rc::gen::elementOf(all_permutations());
+      const nlohmann::json one = regrasp_query(c, a, b, method, o, rule, interpolation);
+      const nlohmann::json single = exact_oracle_answer(one);
+      assert_rechecks(one, single);
+      if (single["verdict"] != "degenerate" && answer["verdict"] != "degenerate")
+        RC_ASSERT((single["verdict"] == "valid") == (std::find(valid.begin(), valid.end(), o) != valid.end()));
+    }
+  }
 }
 
 // Degenerate-targeting: fingers sent past each other (docs/model.md §4: a swap passes through equal
@@ -187,8 +235,8 @@ RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
   const RegraspAnswer e = exact.check_parallel(m);
   RC_TAG(p.boundary.feature_at(from[i].parameter().value) == p.boundary.feature_at(from[j].parameter().value) ? "one feature" : "two features");
   RC_ASSERT(e.verdict == Verdict::invalid);
-  std::string why;
-  RC_ASSERT(test::witness_holds(p, parallel_stage(m), *e.witness, &why));
+  const std::string why = test::recheck_answer(p, m, e, std::nullopt);
+  if (!why.empty()) RC_FAIL(why);
 }
 
 // 4. Convergence: a certified failing interval of length w ⇒ sampled invalid at every overlap
@@ -205,7 +253,8 @@ RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ())
   for (int k = 1; k <= 30; ++k) {
     const Rational half(mpq_class(1, mpz_class(1) << (k + 1)));
     const Rational lo = t - half < 0 ? Rational(0) : Rational(t - half), hi = t + half > 1 ? Rational(1) : Rational(t + half);
-    if (test::certainly_invalid_on(r.problem, stage, lo, hi, 128)) {
+    if (recheck::certainly_invalid(test::recheck_query(r.problem, r.motion, Method::parallel, std::nullopt), std::nullopt,
+                                   0, lo, hi, 128)) {
       w = hi - lo;
       break;
     }
@@ -433,30 +482,24 @@ RC_GTEST_PROP(BackendProperties, RegraspsBetweenExactContactsRecheckExactly, ())
     from[i] = FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "from");
     to[i] = *rc::gen::arbitrary<bool>() ? from[i] : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "to");
   }
-  const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m");
   const bool parallel = *rc::gen::arbitrary<bool>();
-  const Order order = *rc::gen::elementOf(all_permutations());
-  const exact::ExactChecker exact(p);
-  const RegraspAnswer a = parallel ? exact.check_parallel(m) : exact.check_sequential(m, order);
-  RC_ASSERT(a.verdict != Verdict::degenerate);
-  auto stage_of = [&](int k) {
-    if (parallel) return parallel_stage(m);
-    unsigned moved = 0;
-    for (int j = 0; j < k; ++j) moved |= 1u << order[j];
-    return sequential_stage(m, order[k], moved);
-  };
-  RC_CLASSIFY(a.verdict == Verdict::valid, "valid");
-  if (a.verdict == Verdict::invalid) {
-    const Grasp state = stage_of(a.witness->stage).at(parse_rational(a.witness->t_exact, "t"));
-    std::string why;
-    RC_ASSERT(test::contact_witness_holds(p, state, *a.witness, &why));
-    return;
-  }
-  for (const CertifiedStage& s : a.certificate->stages)
+  const std::optional<Order> order =
+      parallel ? std::nullopt : std::optional<Order>(*rc::gen::elementOf(all_permutations()));
+  const test::ProblemCase c{p.polygon.exact_vertices(), p.radius_spec, "rectangle"};
+  const nlohmann::json q = regrasp_query(c, from, to, parallel ? Method::parallel : Method::sequential, order,
+                                         MappingRule::given, Interpolation::shortest);
+  const nlohmann::json a = exact_oracle_answer(q);
+  RC_ASSERT(a["verdict"] != "degenerate");
+  RC_CLASSIFY(a["verdict"] == "valid", "valid");
+  assert_rechecks(q, a);
+  if (a["verdict"] == "invalid") return;
+  // And at 17 exact instants of every stage, in rational arithmetic.
+  const recheck::Query rq = recheck::read_query(q);
+  for (const nlohmann::json& s : a["certificate"]["stages"])
     for (int k = 0; k <= 16; ++k) {
-      const auto v = test::exact_contact_conditions(p, stage_of(s.stage).at(ratio(k, 16)));
-      for (int q = 0; q < 4; ++q) RC_ASSERT(sgn(v[q]) == s.cofactor_sign);
-      for (int q = 4; q < 10; ++q) RC_ASSERT(sgn(v[q]) > 0);
+      const auto v = recheck::exact_contact_conditions(rq, order, s["stage"].get<int>(), recheck::Q(k, 16));
+      for (int j = 0; j < 4; ++j) RC_ASSERT(sgn(v[j]) == s["cofactor_sign"].get<int>());
+      for (int j = 4; j < 10; ++j) RC_ASSERT(sgn(v[j]) > 0);
     }
 }
 

@@ -1,11 +1,11 @@
 // docs/model.md §8: the exact backend. Named hard cases first, then random cases against the sampled
-// backend and the independent MPFI re-checker (tests/support/independent_checker.cpp).
+// backend and the independent re-checker (tests/recheck/).
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <numbers>
 
-#include "independent_checker.hpp"
+#include "motion_query.hpp"
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/json_format.hpp"
@@ -18,20 +18,13 @@ namespace {
 
 using exact::ExactChecker;
 
-// Every exact answer re-checks: a witness by the independent checker at its t, a certificate
-// on every range; for sequential answers, on the stages of the order they name.
+// Every exact answer re-checks in the independent re-checker (tests/recheck/): a witness at its
+// exact instant, a certificate on every range, each on the stages the re-checker builds itself
+// from the motion's ends; for sequential answers, on the stages of the order they name. None of
+// these motions is near a degeneracy, so `degenerate` is a failure too.
 void expect_rechecks(const Problem& p, const RegraspMotion& m, const RegraspAnswer& a, std::optional<Order> order) {
-  auto stage_of = [&](int k) { return order ? sequential_stages(m, *order)[k] : parallel_stage(m); };
-  std::string why;
-  if (a.verdict == Verdict::invalid) {
-    ASSERT_TRUE(a.witness);
-    EXPECT_TRUE(test::witness_holds(p, stage_of(a.witness->stage), *a.witness, &why)) << why << " t=" << a.witness->t_exact;
-  } else if (a.verdict == Verdict::valid) {
-    ASSERT_TRUE(a.certificate);
-    ASSERT_EQ(a.certificate->stages.size(), order ? 4u : 1u);
-    for (const CertifiedStage& s : a.certificate->stages)
-      EXPECT_TRUE(test::certificate_holds(p, stage_of(s.stage), s, &why)) << why << " stage " << s.stage;
-  }
+  EXPECT_NE(a.verdict, Verdict::degenerate);
+  EXPECT_EQ(test::recheck_answer(p, m, a, order), "");
 }
 
 class ExactRectangle : public ::testing::Test {
@@ -294,31 +287,24 @@ class ExactContactMotions : public ExactContacts {
     EXPECT_EQ(a.witness->enclosure, "0");
     EXPECT_EQ(a.witness->precision, 0);  // exact rational arithmetic
   }
-  // Every answer re-checks: a witness at its exact instant by the independent exact
-  // evaluation; a certificate at 33 exact instants of every stage (cofactors of the certified
-  // sign, fingers more than 2r apart).
+  // Every answer re-checks: independently (the re-checker's witness and certificate checks),
+  // and for a certificate also at 33 exact instants of every stage in rational arithmetic
+  // (cofactors of the certified sign, fingers more than 2r apart).
   void expect_rechecks(const RegraspMotion& m, const RegraspAnswer& a, std::optional<Order> order) const {
-    auto stage_of = [&](int k) {
-      if (!order) return parallel_stage(m);
-      unsigned moved = 0;
-      for (int j = 0; j < k; ++j) moved |= 1u << (*order)[j];
-      return sequential_stage(m, (*order)[k], moved);
-    };
-    std::string why;
-    if (a.verdict == Verdict::invalid) {
-      ASSERT_TRUE(a.witness);
-      const Grasp state = stage_of(a.witness->stage).at(parse_rational(a.witness->t_exact, "t"));
-      EXPECT_TRUE(test::contact_witness_holds(p, state, *a.witness, &why)) << why << " t=" << a.witness->t_exact;
-      return;
-    }
-    ASSERT_EQ(a.verdict, Verdict::valid);
-    ASSERT_TRUE(a.certificate);
+    EXPECT_NE(a.verdict, Verdict::degenerate);  // every quantity here is rational or decided in rationals
+    EXPECT_EQ(test::recheck_answer(p, m, a, order), "");
+    if (a.verdict != Verdict::valid) return;
+    const recheck::Query q = test::recheck_query(p, m, order ? Method::sequential : Method::parallel, order);
     for (const CertifiedStage& s : a.certificate->stages)
       for (int k = 0; k <= 32; ++k) {
-        const auto v = test::exact_contact_conditions(p, stage_of(s.stage).at(ratio(k, 32)));
+        const auto v = recheck::exact_contact_conditions(q, order, s.stage, recheck::Q(k, 32));
         for (int c = 0; c < 4; ++c) EXPECT_EQ(sgn(v[c]), s.cofactor_sign) << "stage " << s.stage << " t=" << k << "/32";
         for (int c = 4; c < 10; ++c) EXPECT_GT(sgn(v[c]), 0) << "stage " << s.stage << " t=" << k << "/32";
       }
+  }
+  // The ten conditions at t of a parallel contact motion, exactly.
+  std::array<recheck::Q, 10> conditions_at(const RegraspMotion& m, const recheck::Q& t) const {
+    return recheck::exact_contact_conditions(test::recheck_query(p, m, Method::parallel, std::nullopt), std::nullopt, 0, t);
   }
 };
 
@@ -333,7 +319,7 @@ TEST_F(ExactContactMotions, CentresExactlyTwoRadiiApartAtOneInstant) {
   const RegraspAnswer a = checker.check_parallel(m);
   expect_exact_zero(a, FailureReason::finger_overlap, "1/2");
   EXPECT_EQ(a.witness->fingers, (std::array<int, 2>{0, 1}));
-  EXPECT_EQ(test::exact_contact_conditions(p, parallel_stage(m).at(Rational(1, 2)))[4], 0);
+  EXPECT_EQ(conditions_at(m, recheck::Q(1, 2))[4], 0);
   expect_rechecks(m, a, std::nullopt);
   // One at a time: finger 1 must go first (finger 0 at 3.99 with finger 1 still at 0.0525 is
   // 0.0354 < 0.04 apart; finger 1 at 0.0675 first keeps them 0.04016 apart).
@@ -492,7 +478,8 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
         expect_rechecks(p, m, e, std::nullopt);
         if (k % 4 == 0) {
           for (int j = 0; j <= 16; ++j)
-            if (test::certainly_invalid_at(p, parallel_stage(m), ratio(j, 16))) {
+            if (recheck::certainly_invalid(test::recheck_query(p, m, Method::parallel, std::nullopt), std::nullopt, 0,
+                                           recheck::Q(j, 16), recheck::Q(j, 16))) {
               EXPECT_EQ(e.verdict, Verdict::invalid) << "pair " << k << " t = " << j << "/16";
               break;
             }

@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "independent_checker.hpp"
+#include "motion_query.hpp"
 #include "interval_filter.hpp"
 #include "certified_boundary.hpp"
 #include "regrasp/io/json_format.hpp"
@@ -26,6 +26,17 @@ Problem builtin(const char* name, const char* k) {
 
 RegraspMotion random_motion(Rng& rng) {
   return RegraspMotion::make(random_grasp(rng), random_grasp(rng), {0, 1, 2, 3}, Interpolation::shortest);
+}
+
+// The conditions at t of the parallel stage (finger < 0), or of the sequential stage in which
+// `finger` moves first, evaluated by the independent re-checker (MPFI, its own stages).
+recheck::ConditionValues values_at(const Problem& p, const RegraspMotion& m, int finger, const Rational& t,
+                                   long precision = 256) {
+  if (finger < 0) return recheck::condition_values(test::recheck_query(p, m, Method::parallel, std::nullopt), std::nullopt, 0, t, precision);
+  Order o{finger, 0, 0, 0};
+  for (int i = 0, k = 1; i < 4; ++i)
+    if (i != finger) o[k++] = i;
+  return recheck::condition_values(test::recheck_query(p, m, Method::sequential, o), o, 0, t, precision);
 }
 
 bool moving_on_segments_only(const Stage& stage, const Piece& piece) {
@@ -48,8 +59,8 @@ TEST(PieceLemmas, CofactorsAreAffineAndDistancesQuadraticOnSegmentPieces) {
     for (const Piece& piece : pieces(stage, p.boundary)) {
       if (!moving_on_segments_only(stage, piece) || piece.t1 - piece.t0 < 1e-3) continue;
       const double h = (piece.t1 - piece.t0) / 5;
-      std::array<test::ConditionValues, 4> v;
-      for (int k = 0; k < 4; ++k) v[k] = test::condition_values(p, stage, Rational(piece.t0) + (k + 1) * Rational(h));
+      std::array<recheck::ConditionValues, 4> v;
+      for (int k = 0; k < 4; ++k) v[k] = values_at(p, motion, -1, Rational(piece.t0) + (k + 1) * Rational(h));
       for (int c = 0; c < 10; ++c) {
         const Rational second = v[2].mid[c] - 2 * v[1].mid[c] + v[0].mid[c];
         const Rational third = v[3].mid[c] - 3 * v[2].mid[c] + 3 * v[1].mid[c] - v[0].mid[c];
@@ -77,8 +88,8 @@ TEST(PieceLemmas, OneFingerMovingOnAnArcGivesASinusoid) {
       for (const Piece& piece : pieces(stage, p.boundary)) {
         if (piece.feature[finger] % 2 == 0 || piece.t1 - piece.t0 < 1e-3) continue;
         const double h = (piece.t1 - piece.t0) / 5;
-        std::array<test::ConditionValues, 4> v;
-        for (int k = 0; k < 4; ++k) v[k] = test::condition_values(p, stage, Rational(piece.t0) + (k + 1) * Rational(h));
+        std::array<recheck::ConditionValues, 4> v;
+        for (int k = 0; k < 4; ++k) v[k] = values_at(p, motion, finger, Rational(piece.t0) + (k + 1) * Rational(h));
         for (int c = 0; c < 4; ++c) {
           if (c == finger) continue;  // the cofactor without the moving finger is constant
           const Rational residual = (v[0].mid[c] + v[2].mid[c]) * v[2].mid[c] - (v[1].mid[c] + v[3].mid[c]) * v[1].mid[c];
@@ -100,7 +111,8 @@ void check_rules_on(const Problem& p, std::uint64_t seed, std::array<int, 4>& us
     const RegraspMotion motion = random_motion(rng);
     std::vector<Stage> stages{parallel_stage(motion)};
     for (int finger = 0; finger < 4; ++finger) stages.push_back(sequential_stage(motion, finger, 0));
-    for (const Stage& stage : stages) {
+    for (std::size_t si = 0; si < stages.size(); ++si) {
+      const Stage& stage = stages[si];
       std::vector<std::array<double, 2>> spans;
       double at = 0;
       for (const auto& bracket : filter.junction_brackets(stage)) {
@@ -118,7 +130,7 @@ void check_rules_on(const Problem& p, std::uint64_t seed, std::array<int, 4>& us
         if (rule == IntervalBoundary::PieceRule::none) continue;
         for (int k = 0; k <= 8; ++k) {
           const Rational t(span[0] + (span[1] - span[0]) * k / 8);
-          const test::ConditionValues v = test::condition_values(p, stage, t, 128);
+          const recheck::ConditionValues v = values_at(p, motion, static_cast<int>(si) - 1, t, 128);
           for (int c = 0; c < 10; ++c) {
             if (fs.sign[c] == Sign::undecided) continue;
             EXPECT_EQ(fs.sign[c], v.mid[c] > 0 ? Sign::positive : Sign::negative)

@@ -1,0 +1,767 @@
+// The independent re-checker (recheck.hpp): every definition below is read off docs/model.md,
+// section by section, and written without the library's code.
+#include "recheck.hpp"
+
+#include <mpfi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace recheck {
+namespace {
+
+using nlohmann::json;
+
+// ---- Numbers (docs/model.md §1: a JSON double means its exact binary value) ----
+
+Q exact_of_double(double d) {
+  Q q;
+  mpq_set_d(q.get_mpq_t(), d);
+  return q;
+}
+
+// "p/q", an integer, or a decimal with an optional exponent, exactly.
+Q parse_text(const std::string& text) {
+  if (text.find('/') != std::string::npos) {
+    Q q(text, 10);
+    if (q.get_den() == 0) throw std::runtime_error("zero denominator in \"" + text + "\"");
+    q.canonicalize();
+    return q;
+  }
+  std::size_t k = 0;
+  bool negative = false;
+  if (k < text.size() && (text[k] == '-' || text[k] == '+')) negative = text[k++] == '-';
+  std::string digits;
+  long scale = 0;
+  bool point = false;
+  for (; k < text.size() && (std::isdigit(static_cast<unsigned char>(text[k])) || text[k] == '.'); ++k) {
+    if (text[k] == '.') {
+      point = true;
+      continue;
+    }
+    digits += text[k];
+    if (point) --scale;
+  }
+  if (digits.empty()) throw std::runtime_error("not a number: \"" + text + "\"");
+  if (k < text.size() && (text[k] == 'e' || text[k] == 'E')) scale += std::stol(text.substr(k + 1));
+  else if (k != text.size()) throw std::runtime_error("not a number: \"" + text + "\"");
+  mpz_class n(digits, 10), p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(std::labs(scale)));
+  Q q = scale >= 0 ? Q(n * p) : Q(n, p);
+  q.canonicalize();
+  return negative ? Q(-q) : q;
+}
+
+Q number(const json& v) {
+  if (v.is_number_integer()) return Q(mpz_class(std::to_string(v.get<long long>()), 10));
+  if (v.is_number()) return exact_of_double(v.get<double>());
+  if (v.is_string()) return parse_text(v.get<std::string>());
+  throw std::runtime_error("not a number: " + v.dump());
+}
+
+Finger finger_of(const json& v) {
+  Finger f;
+  if (!v.is_object()) {
+    f.s = number(v);
+    return f;
+  }
+  if (v.contains("edge")) {
+    f.kind = Finger::Kind::edge;
+    f.index = v["edge"].get<std::size_t>();
+    f.lambda = number(v["lambda"]);
+  } else {
+    f.kind = Finger::Kind::vertex;
+    f.index = v["vertex"].get<std::size_t>();
+    f.dx = number(v["direction"][0]);
+    f.dy = number(v["direction"][1]);
+  }
+  return f;
+}
+
+std::array<Finger, 4> fingers_of(const json& v) {
+  std::array<Finger, 4> g;
+  for (std::size_t i = 0; i < 4; ++i) g[i] = finger_of(v.at(i));
+  return g;
+}
+
+// ---- Motions (docs/model.md §6) ----
+
+Q travel(const Q& a, const Q& b, bool direct) {
+  Q d = b - a;
+  if (!direct) {
+    const Q half(1, 2);
+    if (d > half) d -= 1;
+    if (d <= -half) d += 1;
+  }
+  return d;
+}
+
+bool is_contact(const Finger& f) { return f.kind != Finger::Kind::parameter; }
+
+bool same_contact(const Finger& a, const Finger& b) {
+  if (a.kind != b.kind || a.index != b.index) return false;
+  if (a.kind == Finger::Kind::edge) return a.lambda == b.lambda;
+  return a.dx * b.dy == a.dy * b.dx && sgn(a.dx * b.dx + a.dy * b.dy) > 0;
+}
+
+// Ranks of four parameters around the boundary, equal values by index (docs/model.md §7).
+std::array<int, 4> ranks(const std::array<Q, 4>& s) {
+  std::array<int, 4> r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) r[i] += s[j] < s[i] || (s[j] == s[i] && j < i);
+  return r;
+}
+
+// The finger indices in the order they stand around the boundary.
+std::array<int, 4> around(const std::array<int, 4>& rank) {
+  std::array<int, 4> out{};
+  for (int i = 0; i < 4; ++i) out[rank[i]] = i;
+  return out;
+}
+
+bool rotation_of(const std::array<int, 4>& a, const std::array<int, 4>& b) {
+  for (int shift = 0; shift < 4; ++shift) {
+    bool same = true;
+    for (int k = 0; k < 4; ++k) same = same && a[k] == b[(k + shift) % 4];
+    if (same) return true;
+  }
+  return false;
+}
+
+// One finger's part in one stage.
+enum class Role { moving, at_start, at_end };
+
+struct Travel {
+  Finger start, end;
+  Q a, delta;  // the parameter (or λ) at t = 0 and its change
+  bool stands = false;
+};
+
+std::array<Travel, 4> travels(const Query& q) {
+  const Order pi = mapping_of(q);
+  std::array<Travel, 4> out;
+  for (int i = 0; i < 4; ++i) {
+    Travel& t = out[i];
+    t.start = q.from[i], t.end = q.to[pi[i]];
+    if (!is_contact(t.start)) {
+      t.a = t.start.s;
+      t.delta = travel(t.start.s, t.end.s, q.direct);
+    } else if (same_contact(t.start, t.end)) {
+      t.stands = true;
+    } else if (t.start.kind == Finger::Kind::edge && t.end.kind == Finger::Kind::edge && t.start.index == t.end.index) {
+      t.a = t.start.lambda;
+      t.delta = t.end.lambda - t.start.lambda;
+    } else {
+      throw std::runtime_error("finger " + std::to_string(i) + " would leave its edge");
+    }
+    t.stands = t.stands || t.delta == 0;
+  }
+  return out;
+}
+
+std::array<Role, 4> roles(const Query& q, const std::optional<Order>& order, int stage) {
+  std::array<Role, 4> r{Role::moving, Role::moving, Role::moving, Role::moving};
+  if (!q.sequential) return r;
+  if (!order) throw std::runtime_error("a sequential stage needs an order");
+  r.fill(Role::at_start);
+  for (int k = 0; k < stage; ++k) r[(*order)[k]] = Role::at_end;
+  r[(*order)[stage]] = Role::moving;
+  return r;
+}
+
+// ---- MPFI intervals and the offset boundary (docs/model.md §2) ----
+
+class Iv {
+ public:
+  explicit Iv(long prec) { mpfi_init2(x_, prec); }
+  Iv(const Iv& o) {
+    mpfi_init2(x_, mpfi_get_prec(o.x_));
+    mpfi_set(x_, o.x_);
+  }
+  Iv& operator=(const Iv& o) {
+    mpfi_set_prec(x_, mpfi_get_prec(o.x_));
+    mpfi_set(x_, o.x_);
+    return *this;
+  }
+  ~Iv() { mpfi_clear(x_); }
+  mpfi_ptr p() { return x_; }
+  mpfi_srcptr p() const { return x_; }
+  long prec() const { return static_cast<long>(mpfi_get_prec(x_)); }
+  static Iv of(const Q& q, long prec) {
+    Iv r(prec);
+    mpfi_set_q(r.x_, q.get_mpq_t());
+    return r;
+  }
+  static Iv range(const Q& a, const Q& b, long prec) {
+    Iv r(prec);
+    mpfi_interv_q(r.x_, a.get_mpq_t(), b.get_mpq_t());
+    return r;
+  }
+  // The sign it certifies: +1, −1, 0 for exactly [0, 0], 2 when it holds zero and more.
+  int sign() const {
+    if (mpfi_is_strictly_pos(x_) > 0) return 1;
+    if (mpfi_is_strictly_neg(x_) > 0) return -1;
+    return mpfi_is_zero(x_) > 0 ? 0 : 2;
+  }
+
+ private:
+  mpfi_t x_;
+};
+
+Iv operator+(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_add(r.p(), a.p(), b.p()); return r; }
+Iv operator-(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_sub(r.p(), a.p(), b.p()); return r; }
+Iv operator*(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_mul(r.p(), a.p(), b.p()); return r; }
+Iv operator/(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_div(r.p(), a.p(), b.p()); return r; }
+Iv operator-(const Iv& a) { Iv r(a.prec()); mpfi_neg(r.p(), a.p()); return r; }
+Iv join(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_union(r.p(), a.p(), b.p()); return r; }
+Iv root(const Iv& a) { Iv r(a.prec()); mpfi_sqrt(r.p(), a.p()); return r; }
+
+struct Point {
+  Iv x, y;
+};
+
+// One finger's state enclosed: contact, inward unit normal, centre; the edge when it is certainly
+// on one segment, with that edge's direction exactly (for exact zeros, below).
+struct State {
+  Point contact, normal, centre;
+  int segment = -1;
+  std::optional<std::array<Q, 2>> exact_normal;  // a positive multiple of the normal, exactly
+};
+
+Point join(const Point& a, const Point& b) { return {join(a.x, b.x), join(a.y, b.y)}; }
+
+Q squared_diameter(const std::vector<std::array<Q, 2>>& v) {
+  Q best = 0;
+  for (const auto& a : v)
+    for (const auto& b : v) {
+      const Q dx = a[0] - b[0], dy = a[1] - b[1];
+      best = std::max(best, Q(dx * dx + dy * dy));
+    }
+  return best;
+}
+
+// r² exactly: r, or d_P / K with d_P² rational.
+Q squared_radius(const Query& q) {
+  return q.relative ? Q(squared_diameter(q.vertices) / (q.radius * q.radius)) : Q(q.radius * q.radius);
+}
+
+class Boundary {
+ public:
+  Boundary(const Query& q, long prec) : prec_(prec), r_(root(Iv::of(squared_radius(q), prec))), length_(prec) {
+    n_ = q.vertices.size();
+    // Coordinates about the vertices' centroid: no cofactor depends on the moment centre, and a
+    // near one keeps a small polygon far from the origin from magnifying the normals' errors.
+    Q cx = 0, cy = 0;
+    for (const auto& v : q.vertices) cx += v[0], cy += v[1];
+    cx /= static_cast<long>(n_), cy /= static_cast<long>(n_);
+    for (const auto& v : q.vertices) {
+      exact_.push_back({v[0] - cx, v[1] - cy});
+      v_.push_back({Iv::of(exact_.back()[0], prec), Iv::of(exact_.back()[1], prec)});
+    }
+    Iv at = Iv::of(Q(0), prec);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const Point e{v_[(i + 1) % n_].x - v_[i].x, v_[(i + 1) % n_].y - v_[i].y};
+      const Iv len = root(e.x * e.x + e.y * e.y);
+      edge_.push_back(e);
+      len_.push_back(len);
+      out_.push_back({e.y / len, -e.x / len});
+    }
+    Iv edges = at;
+    for (std::size_t i = 0; i < n_; ++i) {
+      start_.push_back(at);
+      at = at + len_[i];
+      edges = edges + len_[i];
+      // The exterior angle at vertex i + 1 by acos of the outward normals' dot product.
+      const std::size_t j = (i + 1) % n_;
+      Iv dot = out_[i].x * out_[j].x + out_[i].y * out_[j].y;
+      Iv unit(prec);
+      mpfi_interv_si(unit.p(), -1, 1);
+      mpfi_intersect(dot.p(), dot.p(), unit.p());
+      Iv beta(prec);
+      mpfi_acos(beta.p(), dot.p());
+      arc_start_.push_back(at);
+      arc_len_.push_back(r_ * beta);
+      at = at + arc_len_.back();
+    }
+    Iv pi(prec);
+    mpfi_const_pi(pi.p());
+    length_ = edges + Iv::of(Q(2), prec) * pi * r_;
+  }
+  const Iv& radius() const { return r_; }
+  long prec() const { return prec_; }
+
+  // The states of the parameters in [lo, hi] ⊂ [0, 1], enclosed together.
+  State at_parameters(const Q& lo, const Q& hi) const {
+    const Iv pos = Iv::range(lo, hi, prec_) * length_;
+    std::optional<State> out;
+    int on_segment = -1, features = 0;
+    auto take = [&](State s) {
+      ++features;
+      if (!out) {
+        out = std::move(s);
+        return;
+      }
+      out->contact = join(out->contact, s.contact), out->normal = join(out->normal, s.normal);
+      out->centre = join(out->centre, s.centre);
+    };
+    for (std::size_t i = 0; i < n_; ++i) {
+      Iv local = pos - start_[i];
+      if (clip(local, len_[i])) {
+        const Iv lambda = local / len_[i];
+        take(on_edge(i, lambda));
+        on_segment = static_cast<int>(i);
+      }
+      Iv along = pos - arc_start_[i];
+      if (clip(along, arc_len_[i])) {
+        const std::size_t j = (i + 1) % n_;
+        const Iv phi = along / r_;
+        Iv c(prec_), s(prec_);
+        mpfi_cos(c.p(), phi.p());
+        mpfi_sin(s.p(), phi.p());
+        // The outward direction turns from o_i by φ counter-clockwise.
+        const Point& o = out_[i];
+        const Point u{c * o.x - s * o.y, c * o.y + s * o.x};
+        take({v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt});
+        on_segment = -2;
+      }
+    }
+    if (!out) {
+      // Enclosures too wide to place the finger: everything.
+      Iv all(prec_);
+      mpfr_set_inf(&all.p()->left, -1);
+      mpfr_set_inf(&all.p()->right, 1);
+      return {{all, all}, {all, all}, {all, all}, -1, std::nullopt};
+    }
+    if (features != 1 || on_segment < 0) out->segment = -1, out->exact_normal.reset();
+    return *out;
+  }
+  // A finger on edge i at λ (an interval within [0, 1]).
+  State on_edge(std::size_t i, const Iv& lambda) const {
+    const Point c{v_[i].x + lambda * edge_[i].x, v_[i].y + lambda * edge_[i].y};
+    const Point& o = out_[i];
+    const auto& a = exact_[i];
+    const auto& b = exact_[(i + 1) % n_];
+    return {c, {-o.x, -o.y}, {c.x + r_ * o.x, c.y + r_ * o.y}, static_cast<int>(i),
+            std::array<Q, 2>{Q(a[1] - b[1]), Q(b[0] - a[0])}};
+  }
+  // A finger at vertex j pushing along −d.
+  State at_vertex(std::size_t j, const Q& dx, const Q& dy) const {
+    const Iv x = Iv::of(dx, prec_), y = Iv::of(dy, prec_);
+    const Iv len = root(x * x + y * y);
+    const Point u{x / len, y / len};
+    return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::array<Q, 2>{Q(-dx), Q(-dy)}};
+  }
+
+ private:
+  bool clip(Iv& local, const Iv& len) const {
+    Iv window(prec_);
+    mpfr_set_zero(&window.p()->left, 1);
+    mpfr_set(&window.p()->right, &len.p()->right, MPFR_RNDU);
+    mpfi_intersect(local.p(), local.p(), window.p());
+    return !mpfi_is_empty(local.p());
+  }
+  long prec_;
+  std::size_t n_ = 0;
+  std::vector<std::array<Q, 2>> exact_;
+  std::vector<Point> v_, edge_, out_;
+  std::vector<Iv> len_, start_, arc_start_, arc_len_;
+  Iv r_, length_;
+};
+
+// ---- Exact contacts in rationals (docs/model.md §3: unnormalised normals) ----
+
+// √q when it is rational.
+std::optional<Q> rational_root(const Q& q) {
+  mpz_class n = q.get_num(), d = q.get_den();
+  if (sgn(q) < 0 || !mpz_perfect_square_p(n.get_mpz_t()) || !mpz_perfect_square_p(d.get_mpz_t())) return std::nullopt;
+  mpz_sqrt(n.get_mpz_t(), n.get_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), d.get_mpz_t());
+  return Q(n, d);
+}
+
+// One exact contact's wrench (inward normal −u unnormalised, torque c × n), contact point and
+// outward direction u.
+struct ContactRow {
+  Q fx, fy, torque;
+  std::array<Q, 2> contact, outward;
+};
+
+std::array<ContactRow, 4> contact_rows(const Query& q, const std::optional<Order>& order, int stage, const Q& t) {
+  const std::array<Travel, 4> tr = travels(q);
+  const std::array<Role, 4> role = roles(q, order, stage);
+  const std::size_t n = q.vertices.size();
+  std::array<ContactRow, 4> w;
+  for (int i = 0; i < 4; ++i) {
+    const Finger& f = role[i] == Role::at_end ? tr[i].end : tr[i].start;
+    if (!is_contact(f)) throw std::runtime_error("not an exact contact");
+    const auto& v = q.vertices[f.index];
+    std::array<Q, 2> c = v, u;
+    if (f.kind == Finger::Kind::edge) {
+      const Q lambda = role[i] == Role::moving && !tr[i].stands ? Q(tr[i].a + t * tr[i].delta) : f.lambda;
+      const auto& v1 = q.vertices[(f.index + 1) % n];
+      c = {v[0] + lambda * (v1[0] - v[0]), v[1] + lambda * (v1[1] - v[1])};
+      u = {v1[1] - v[1], v[0] - v1[0]};
+    } else {
+      u = {f.dx, f.dy};
+    }
+    w[i] = {-u[0], -u[1], c[0] * -u[1] - c[1] * -u[0], c, u};
+  }
+  return w;
+}
+
+// The cofactors of four exact wrenches, each determinant expanded along the torque column.
+std::array<Q, 4> contact_cofactors(const std::array<ContactRow, 4>& w) {
+  auto det3 = [&](int a, int b, int c) -> Q {
+    auto minor = [&](int i, int j) { return Q(w[i].fx * w[j].fy - w[j].fx * w[i].fy); };
+    return w[a].torque * minor(b, c) - w[b].torque * minor(a, c) + w[c].torque * minor(a, b);
+  };
+  return {det3(1, 2, 3), -det3(0, 2, 3), det3(0, 1, 3), -det3(0, 1, 2)};
+}
+
+// ---- One stage's conditions over [t0, t1] (docs/model.md §3, §4) ----
+
+constexpr std::array<std::array<int, 2>, 6> kPairs{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+
+// The positions a finger takes over [t0, t1] (at most two parameter ranges when it passes the
+// origin).
+State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, const Q& t1) {
+  const long prec = b.prec();
+  const Finger& f = role == Role::at_end ? tr.end : tr.start;
+  const bool moves = role == Role::moving && !tr.stands;
+  if (!is_contact(f) && !moves) return b.at_parameters(f.s, f.s);
+  if (!is_contact(f)) {
+    Q lo = tr.a + t0 * tr.delta, hi = tr.a + t1 * tr.delta;
+    if (hi < lo) std::swap(lo, hi);
+    std::optional<State> out;
+    for (int shift = -1; shift <= 1; ++shift) {
+      const Q a = std::max(Q(lo + shift), Q(0)), z = std::min(Q(hi + shift), Q(1));
+      if (a > z) continue;
+      State s = b.at_parameters(a, z);
+      if (!out) {
+        out = std::move(s);
+      } else {
+        out->contact = join(out->contact, s.contact), out->normal = join(out->normal, s.normal);
+        out->centre = join(out->centre, s.centre), out->segment = -1, out->exact_normal.reset();
+      }
+    }
+    return *out;
+  }
+  if (f.kind == Finger::Kind::vertex) return b.at_vertex(f.index, f.dx, f.dy);
+  if (!moves) return b.on_edge(f.index, Iv::of(f.lambda, prec));
+  return b.on_edge(f.index, Iv::range(std::min(Q(tr.a + t0 * tr.delta), Q(tr.a + t1 * tr.delta)),
+                                      std::max(Q(tr.a + t0 * tr.delta), Q(tr.a + t1 * tr.delta)), prec));
+}
+
+// The ten conditions of an exact contact state in rationals, when its centres are rational.
+std::optional<std::array<Q, 10>> rational_contact_conditions(const Query& q, const std::optional<Order>& order,
+                                                             int stage, const Q& t) {
+  const std::array<ContactRow, 4> w = contact_rows(q, order, stage, t);
+  const std::array<Q, 4> mu = contact_cofactors(w);
+  std::array<Q, 10> out{mu[0], mu[1], mu[2], mu[3]};
+  const Q r2 = squared_radius(q);
+  const std::optional<Q> r = rational_root(r2);
+  if (!r) return std::nullopt;
+  std::array<std::array<Q, 2>, 4> centre;
+  for (int i = 0; i < 4; ++i) {
+    const std::optional<Q> length = rational_root(w[i].outward[0] * w[i].outward[0] + w[i].outward[1] * w[i].outward[1]);
+    if (!length) return std::nullopt;
+    const Q k = *r / *length;
+    centre[i] = {w[i].contact[0] + k * w[i].outward[0], w[i].contact[1] + k * w[i].outward[1]};
+  }
+  for (int p = 0; p < 6; ++p) {
+    const auto& a = centre[kPairs[p][0]];
+    const auto& b = centre[kPairs[p][1]];
+    const Q dx = a[0] - b[0], dy = a[1] - b[1];
+    out[4 + p] = dx * dx + dy * dy - 4 * r2;
+  }
+  return out;
+}
+
+struct Conditions {
+  std::array<int, 10> sign{};  // +1, −1, 0 (exactly zero), 2 (not settled)
+  std::array<std::optional<Iv>, 10> value;
+};
+
+// det of the three wrenches (n_x, n_y, τ) of fingers a, b, c, expanded along the torque column.
+Iv det(const std::array<State, 4>& f, const std::array<Iv, 4>& torque, int a, int b, int c) {
+  auto minor = [&](int i, int j) { return f[i].normal.x * f[j].normal.y - f[j].normal.x * f[i].normal.y; };
+  return torque[a] * minor(b, c) - torque[b] * minor(a, c) + torque[c] * minor(a, b);
+}
+
+// Whether the normals of three fingers are exactly parallel (their 2×2 minors exactly zero):
+// then the cofactor without the fourth is exactly zero, whatever the contact points.
+bool parallel_normals(const std::array<State, 4>& f, int a, int b, int c) {
+  for (int i : {a, b, c})
+    if (!f[i].exact_normal) return false;
+  auto minor = [&](int i, int j) {
+    const auto& u = *f[i].exact_normal;
+    const auto& v = *f[j].exact_normal;
+    return Q(u[0] * v[1] - u[1] * v[0]);
+  };
+  return minor(a, b) == 0 && minor(a, c) == 0 && minor(b, c) == 0;
+}
+
+Conditions conditions(const Query& q, const Boundary& b, const std::optional<Order>& order, int stage, const Q& t0,
+                      const Q& t1) {
+  const std::array<Travel, 4> tr = travels(q);
+  const std::array<Role, 4> role = roles(q, order, stage);
+  std::array<State, 4> f{finger_state(b, tr[0], role[0], t0, t1), finger_state(b, tr[1], role[1], t0, t1),
+                         finger_state(b, tr[2], role[2], t0, t1), finger_state(b, tr[3], role[3], t0, t1)};
+  const long prec = b.prec();
+  std::array<Iv, 4> torque{Iv(prec), Iv(prec), Iv(prec), Iv(prec)};
+  for (int i = 0; i < 4; ++i) torque[i] = f[i].contact.x * f[i].normal.y - f[i].contact.y * f[i].normal.x;
+  Conditions out;
+  const std::array<std::array<int, 3>, 4> without{{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
+  for (int k = 0; k < 4; ++k) {
+    const auto& w = without[k];
+    Iv v = det(f, torque, w[0], w[1], w[2]);
+    if (k == 1 || k == 3) v = -v;
+    out.sign[k] = parallel_normals(f, w[0], w[1], w[2]) ? 0 : v.sign();
+    out.value[k] = v;
+  }
+  const Iv four_r2 = Iv::of(Q(4), prec) * b.radius() * b.radius();
+  for (int p = 0; p < 6; ++p) {
+    const State& u = f[kPairs[p][0]];
+    const State& v = f[kPairs[p][1]];
+    const Iv dx = u.centre.x - v.centre.x, dy = u.centre.y - v.centre.y;
+    const Iv d = dx * dx + dy * dy - four_r2;
+    out.sign[4 + p] = d.sign();
+    out.value[4 + p] = d;
+  }
+  // With every finger an exact contact the cofactors are exact rationals (unnormalised normals,
+  // docs/model.md §3): their signs are decided exactly.
+  bool all_contacts = true;
+  for (const Finger& x : q.from) all_contacts = all_contacts && is_contact(x);
+  if (all_contacts && t0 == t1) {
+    const std::array<Q, 4> exact = contact_cofactors(contact_rows(q, order, stage, t0));
+    for (int k = 0; k < 4; ++k) out.sign[k] = sgn(exact[k]);
+    // Where the centres are rational too (r and the |u| involved rational), so are the distances.
+    if (const auto all = rational_contact_conditions(q, order, stage, t0))
+      for (int p = 0; p < 6; ++p) out.sign[4 + p] = sgn((*all)[4 + p]);
+  }
+  return out;
+}
+
+bool mixed(const std::array<int, 10>& s) {
+  bool pos = false, neg = false;
+  for (int k = 0; k < 4; ++k) pos = pos || s[k] == 1, neg = neg || s[k] == -1;
+  return pos && neg;
+}
+
+// The failure a witness claims at its instant; "" when it holds. Which cofactor or pair the
+// backend names depends on the signs it settled (docs/model.md §3, §4: a certified backend
+// ignores the conditions it has not settled), so the name is checked for what it claims: the
+// named pair is within 2r, or the named cofactor is zero or certainly opposite to another.
+std::string check_failure(const Conditions& c, const json& w) {
+  if (w.at("reason") == "finger_overlap") {
+    const std::array<int, 2> pair = w.at("fingers").get<std::array<int, 2>>();
+    for (int p = 0; p < 6; ++p)
+      if (kPairs[p] == pair) return c.sign[4 + p] == -1 || c.sign[4 + p] == 0 ? "" : "the pair is not certainly within 2r";
+    return "no such finger pair";
+  }
+  const int k = w.at("cofactor").get<int>();
+  if (k < 0 || k > 3) return "no such cofactor";
+  if (c.sign[k] == 0) return "";
+  if (c.sign[k] != 1 && c.sign[k] != -1) return "the named cofactor's sign is not certain";
+  for (int j = 0; j < 4; ++j)
+    if (c.sign[j] == -c.sign[k]) return "";
+  return "no cofactor is certainly of the opposite sign";
+}
+
+std::optional<Order> order_of(const json& v) {
+  if (v.is_null()) return std::nullopt;
+  return v.get<Order>();
+}
+
+std::string check_regrasp(const Query& q, const json& a, long prec, int extra_depth) {
+  const Boundary b(q, prec);
+  if (a.at("mapping").get<Order>() != mapping_of(q)) return "the mapping is not the one the rule chooses";
+  const std::string verdict = a.at("verdict");
+  const bool all_orders = q.sequential && !q.order;
+  if (all_orders) {
+    const auto valid = a.at("valid_orders").get<std::vector<Order>>();
+    if ((verdict == "valid") != !valid.empty()) return "the verdict and the valid orders disagree";
+    if (!std::is_sorted(valid.begin(), valid.end())) return "the valid orders are not in lexicographic order";
+  }
+  if (verdict == "invalid") {
+    if (!a.contains("witness")) return "no witness";
+    const json& w = a["witness"];
+    std::optional<Order> order = q.order;
+    if (all_orders) {
+      order = order_of(w.value("order", json()));
+      if (order != Order{0, 1, 2, 3}) return "the witness is not the first order's";
+    }
+    const int stage = w.at("stage");
+    if (stage < 0 || stage >= (q.sequential ? 4 : 1)) return "no such stage";
+    const Q t = parse_text(w.at("t_exact").get<std::string>());
+    if (t < 0 || t > 1) return "the instant is outside [0, 1]";
+    const std::string why = check_failure(conditions(q, b, order, stage, t, t), w);
+    return why.empty() ? "" : "witness at stage " + std::to_string(stage) + ", t = " + t.get_str() + ": " + why;
+  }
+  if (verdict != "valid") return "";
+  if (!a.contains("certificate")) return "no certificate";
+  const json& cert = a["certificate"];
+  std::optional<Order> order = q.order;
+  if (all_orders) {
+    order = order_of(cert.value("order", json()));
+    const auto valid = a.at("valid_orders").get<std::vector<Order>>();
+    if (!order || std::find(valid.begin(), valid.end(), *order) == valid.end()) return "the certified order is not valid";
+  }
+  const std::size_t stages = q.sequential ? 4 : 1;
+  if (cert.at("stages").size() != stages) return "the certificate does not cover every stage";
+  for (const json& s : cert["stages"]) {
+    const int stage = s.at("stage");
+    const int sign = s.at("cofactor_sign");
+    Q expected = 0;
+    for (const json& r : s.at("ranges")) {
+      const Q t0 = parse_text(r.at(0).get<std::string>()), t1 = parse_text(r.at(1).get<std::string>());
+      if (t0 != expected || !(t0 < t1)) return "the ranges do not tile [0, 1] at " + t0.get_str();
+      expected = t1;
+      std::vector<std::pair<std::pair<Q, Q>, int>> todo{{{t0, t1}, 0}};
+      while (!todo.empty()) {
+        const auto [range, depth] = todo.back();
+        todo.pop_back();
+        const Conditions c = conditions(q, b, order, stage, range.first, range.second);
+        bool holds = true;
+        for (int k = 0; k < 4; ++k) holds = holds && c.sign[k] == sign;
+        for (int p = 0; p < 6; ++p) holds = holds && c.sign[4 + p] == 1;
+        if (holds) continue;
+        if (depth >= extra_depth)
+          return "stage " + std::to_string(stage) + ": [" + t0.get_str() + ", " + t1.get_str() + "] does not re-check";
+        const Q mid = (range.first + range.second) / 2;
+        todo.push_back({{mid, range.second}, depth + 1});
+        todo.push_back({{range.first, mid}, depth + 1});
+      }
+    }
+    if (expected != 1) return "the ranges stop before t = 1";
+  }
+  return "";
+}
+
+std::string check_grasp(const Query& q, const json& a, long prec) {
+  const Boundary b(q, prec);
+  Query still = q;
+  still.regrasp = true, still.sequential = false, still.from = q.grasp, still.to = q.grasp;
+  const Conditions c = conditions(still, b, std::nullopt, 0, Q(0), Q(0));
+  const json fc = a.value("form_closure", json()), feasible = a.value("feasible", json());
+  if (fc == true) {
+    for (int k = 1; k < 4; ++k)
+      if (c.sign[k] != c.sign[0] || c.sign[0] == 0 || c.sign[0] == 2) return "form closure is not certain";
+  }
+  if (fc == false) {
+    const std::string why = check_failure(c, {{"reason", "form_closure"}, {"cofactor", a.at("failing_cofactor")}});
+    if (!why.empty()) return why;
+  }
+  if (feasible == true) {
+    for (int p = 0; p < 6; ++p)
+      if (c.sign[4 + p] != 1) return "pair " + std::to_string(p) + " is not certainly apart";
+  }
+  if (feasible == false) {
+    const std::string why = check_failure(c, {{"reason", "finger_overlap"}, {"fingers", a.at("overlapping_fingers")}});
+    if (!why.empty()) return why;
+  }
+  const std::string verdict = a.at("verdict");
+  if (verdict == "valid" && !(fc == true && feasible == true)) return "valid without both conditions";
+  if (verdict == "invalid" && !(fc == false || feasible == false)) return "invalid without a failing condition";
+  return "";
+}
+
+}  // namespace
+
+Query read_query(const json& j) {
+  Query q;
+  if (!j.at("polygon").is_array()) throw std::runtime_error("give the polygon by its vertices");
+  for (const json& v : j["polygon"]) q.vertices.push_back({number(v.at(0)), number(v.at(1))});
+  const json& r = j.at("radius");
+  q.relative = r.is_object();
+  q.radius = q.relative ? number(r.at("factor")) : number(r);
+  q.regrasp = j.at("query") == "regrasp";
+  if (!q.regrasp) {
+    q.grasp = fingers_of(j.at("grasp"));
+    return q;
+  }
+  q.from = fingers_of(j.at("from"));
+  q.to = fingers_of(j.at("to"));
+  q.sequential = j.at("method") == "sequential";
+  if (j.contains("order")) q.order = j["order"].get<Order>();
+  q.thesis_mapping = j.value("mapping", "given") == "thesis";
+  q.direct = j.value("interpolation", "shortest") == "direct";
+  return q;
+}
+
+Order mapping_of(const Query& q) {
+  Order identity{0, 1, 2, 3};
+  if (!q.thesis_mapping || is_contact(q.from[0])) return identity;
+  std::array<Q, 4> a, b;
+  for (int i = 0; i < 4; ++i) a[i] = q.from[i].s, b[i] = q.to[i].s;
+  const std::array<int, 4> before = around(ranks(a)), to_rank = ranks(b);
+  std::optional<Order> best;
+  Q best_first, best_second;
+  bool best_keeps = false;
+  Order pi = identity;
+  do {
+    Q sum = 0, largest = 0;
+    for (int i = 0; i < 4; ++i) {
+      const Q d = abs(travel(a[i], b[pi[i]], q.direct));
+      sum += d, largest = std::max(largest, d);
+    }
+    const Q first = q.sequential ? sum : largest, second = q.sequential ? largest : sum;
+    const bool keeps = rotation_of(before, around({to_rank[pi[0]], to_rank[pi[1]], to_rank[pi[2]], to_rank[pi[3]]}));
+    // Permutations come in lexicographic order, so a later one wins only by a strictly better key.
+    const bool better = !best || first < best_first || (first == best_first && second < best_second) ||
+                        (first == best_first && second == best_second && keeps && !best_keeps);
+    if (better) best = pi, best_first = first, best_second = second, best_keeps = keeps;
+  } while (std::next_permutation(pi.begin(), pi.end()));
+  return *best;
+}
+
+std::string check_answer(const Query& q, const json& answer, long precision, int extra_depth) {
+  try {
+    return q.regrasp ? check_regrasp(q, answer, precision, extra_depth) : check_grasp(q, answer, precision);
+  } catch (const std::exception& e) {
+    return std::string("cannot re-check: ") + e.what();
+  }
+}
+
+bool certainly_invalid(const Query& q, const std::optional<Order>& order, int stage, const Q& t0, const Q& t1,
+                       long precision) {
+  const Boundary b(q, precision);
+  const Conditions c = conditions(q, b, order, stage, t0, t1);
+  for (int p = 0; p < 6; ++p)
+    if (c.sign[4 + p] == -1 || (t0 == t1 && c.sign[4 + p] == 0)) return true;
+  if (mixed(c.sign)) return true;
+  if (t0 == t1)
+    for (int k = 0; k < 4; ++k)
+      if (c.sign[k] == 0) return true;
+  return false;
+}
+
+ConditionValues condition_values(const Query& q, const std::optional<Order>& order, int stage, const Q& t,
+                                 long precision) {
+  const Boundary b(q, precision);
+  const Conditions c = conditions(q, b, order, stage, t, t);
+  ConditionValues out;
+  for (int k = 0; k < 10; ++k) {
+    mpfr_t m, w;
+    mpfr_inits2(precision, m, w, static_cast<mpfr_ptr>(nullptr));
+    mpfi_mid(m, c.value[k]->p());
+    mpfi_diam_abs(w, c.value[k]->p());
+    mpq_t x;
+    mpq_init(x);
+    mpfr_get_q(x, m);
+    out.mid[k] = Q(x);
+    mpq_clear(x);
+    out.width = std::max(out.width, mpfr_get_d(w, MPFR_RNDU));
+    mpfr_clears(m, w, static_cast<mpfr_ptr>(nullptr));
+  }
+  return out;
+}
+
+std::array<Q, 10> exact_contact_conditions(const Query& q, const std::optional<Order>& order, int stage, const Q& t) {
+  const auto out = rational_contact_conditions(q, order, stage, t);
+  if (!out) throw std::runtime_error("the finger centres are not rational");
+  return *out;
+}
+
+}  // namespace recheck

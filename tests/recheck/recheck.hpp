@@ -1,0 +1,78 @@
+// An independent re-checker of the oracle's exact answers, written from the specification
+// (docs/model.md) alone. It reads a query as the oracle takes it (its JSON: polygon, radius,
+// the grasps, method, order, mapping rule, interpolation) and builds everything itself: the
+// rationals, the offset boundary (MPFI intervals instead of Arb balls, exterior angles by acos
+// instead of atan2), the finger mapping, the travels, the stages and their instants, the wrenches
+// and a determinant expansion along the torque column (the library expands along the f_x row).
+// It links against GMP, MPFR, MPFI and nlohmann-json only, and includes no regrasp header: a
+// wrong mapping, travel, stage or contact interpolation in the library cannot hide here.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace recheck {
+
+using Q = mpq_class;
+using Order = std::array<int, 4>;
+
+/// One finger as a query gives it: a parameter s ∈ [0, 1), or an exact contact.
+struct Finger {
+  enum class Kind { parameter, edge, vertex };
+  Kind kind = Kind::parameter;
+  Q s;                 // parameter
+  std::size_t index = 0;  // edge or vertex
+  Q lambda;            // edge
+  Q dx, dy;            // vertex: the direction
+};
+
+/// A query of the oracle, read by this checker's own code. Polygons must be given by their
+/// vertices (the built-in names are the library's data).
+struct Query {
+  std::vector<std::array<Q, 2>> vertices;
+  Q radius;              // r, or the factor K of r = d_P / K
+  bool relative = false;
+  bool regrasp = false;  // else a grasp query
+  std::array<Finger, 4> grasp, from, to;
+  bool sequential = false;
+  std::optional<Order> order;
+  bool thesis_mapping = false;
+  bool direct = false;  // the `direct` interpolation, else `shortest`
+};
+
+/// Reads an oracle query; throws std::runtime_error for what it does not understand.
+Query read_query(const nlohmann::json& query);
+
+/// The finger mapping the specification chooses for a regrasp query (docs/model.md §6).
+Order mapping_of(const Query& q);
+
+/// Re-checks the exact backend's answer to `q`: "" when every claim it makes holds (the mapping,
+/// a witness at its exact instant, every range of a certificate by subdivision, a grasp's
+/// conditions), else what does not. `degenerate` answers are checked only for consistency.
+std::string check_answer(const Query& q, const nlohmann::json& answer, long precision = 256, int extra_depth = 24);
+
+/// Whether the state of stage `stage` (of `order` when sequential) certainly fails at every t of
+/// [t0, t1] (a distance certainly at most 2r throughout — at one instant, also exactly 2r — or
+/// two cofactors certainly of opposite signs, or at one instant one exactly zero).
+bool certainly_invalid(const Query& q, const std::optional<Order>& order, int stage, const Q& t0, const Q& t1,
+                       long precision = 256);
+
+/// The ten conditions (0–3 cofactors, 4–9 the pairs' |c_i − c_j|² − 4r²) at t as MPFI midpoints
+/// (exact rationals), with the largest enclosure width.
+struct ConditionValues {
+  std::array<Q, 10> mid;
+  double width = 0;
+};
+ConditionValues condition_values(const Query& q, const std::optional<Order>& order, int stage, const Q& t,
+                                 long precision = 256);
+
+/// For a regrasp between exact contacts whose centres are rational (r and the edge lengths
+/// involved rational): the ten conditions at t in exact rational arithmetic.
+std::array<Q, 10> exact_contact_conditions(const Query& q, const std::optional<Order>& order, int stage, const Q& t);
+
+}  // namespace recheck

@@ -1,0 +1,116 @@
+// The independent re-checker (tests/recheck/): its own reading of the specification, by hand-
+// computed cases, and its verdicts on answers of the exact backend, true and tampered with.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "recheck.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/oracle.hpp"
+
+namespace regrasp {
+namespace {
+
+using nlohmann::json;
+
+// The rectangle [0,4] × [0,2] with r = 1/10 (docs/model.md §2): L = 12 + π/5.
+const json kRectangle = json::parse(R"([[0, 0], [4, 0], [4, 2], [0, 2]])");
+
+json regrasp_query(const json& from, const json& to, const char* method, const char* mapping = "given") {
+  return {{"polygon", kRectangle}, {"radius", "1/10"}, {"query", "regrasp"}, {"method", method},
+          {"from", from}, {"to", to}, {"mapping", mapping}};
+}
+
+json exact_answer(const json& query) {
+  const exact::ExactBackend backend;
+  Oracle oracle(backend);
+  return oracle.answer(query);
+}
+
+TEST(Recheck, ReadsNumbersExactly) {
+  const recheck::Query q = recheck::read_query(regrasp_query({0.1, "1/3", "0.25", "-1.5e-2"}, {0, 0, 0, 0}, "parallel"));
+  recheck::Q tenth;
+  mpq_set_d(tenth.get_mpq_t(), 0.1);
+  EXPECT_EQ(q.from[0].s, tenth);  // a JSON double is its binary value, not 1/10
+  EXPECT_NE(q.from[0].s, recheck::Q(1, 10));
+  EXPECT_EQ(q.from[1].s, recheck::Q(1, 3));
+  EXPECT_EQ(q.from[2].s, recheck::Q(1, 4));
+  EXPECT_EQ(q.from[3].s, recheck::Q(-3, 200));
+  EXPECT_EQ(q.radius, recheck::Q(1, 10));
+  EXPECT_FALSE(q.relative);
+}
+
+TEST(Recheck, ChoosesTheThesisMappingByItsOwnRules) {
+  // Every finger one step round: finger i of the first grasp lands on finger i − 1 of the second
+  // with no travel at all, π = (3, 0, 1, 2).
+  const json from{"1/10", "3/10", "5/10", "7/10"}, to{"3/10", "5/10", "7/10", "1/10"};
+  EXPECT_EQ(recheck::mapping_of(recheck::read_query(regrasp_query(from, to, "parallel", "thesis"))),
+            (recheck::Order{3, 0, 1, 2}));
+  EXPECT_EQ(recheck::mapping_of(recheck::read_query(regrasp_query(from, to, "parallel"))), (recheck::Order{0, 1, 2, 3}));
+  // All four move +1/10: every assignment that keeps them in place ties on both keys with the
+  // identity, and the lexicographically smallest keeping the cyclic order wins: the identity.
+  const json shifted{"2/10", "4/10", "6/10", "8/10"};
+  EXPECT_EQ(recheck::mapping_of(recheck::read_query(regrasp_query(from, shifted, "sequential", "thesis"))),
+            (recheck::Order{0, 1, 2, 3}));
+}
+
+// One finger per edge of the rectangle, by arc length (a quarter arc is π/20 long).
+json one_per_edge(double xb, double yr, double xt, double yl) {
+  const double q = 3.14159265358979323846 / 20, L = 12 + 4 * q;
+  return {xb / L, (4 + q + yr) / L, (6 + 2 * q + 4 - xt) / L, (10 + 3 * q + 2 - yl) / L};
+}
+
+TEST(Recheck, AcceptsTheExactBackendsAnswersAndRefusesTamperedOnes) {
+  // Valid: small shifts (a certificate); invalid: form closure lost on t ∈ [1/4, 1/2] (a witness).
+  const json valid_q = regrasp_query(one_per_edge(1, 1.5, 3, 0.5), one_per_edge(1.2, 1.3, 2.8, 0.7), "parallel");
+  const json invalid_q = regrasp_query(one_per_edge(1.5, 1.75, 2.5, 0.25), one_per_edge(3.5, 0.25, 0.5, 1.75), "parallel");
+  const json valid = exact_answer(valid_q), invalid = exact_answer(invalid_q);
+  ASSERT_EQ(valid["verdict"], "valid");
+  ASSERT_EQ(invalid["verdict"], "invalid");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(valid_q), valid), "");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(invalid_q), invalid), "");
+
+  json flipped = valid;
+  flipped["certificate"]["stages"][0]["cofactor_sign"] = -valid["certificate"]["stages"][0]["cofactor_sign"].get<int>();
+  auto says = [](const std::string& why, const char* what) { return why.find(what) != std::string::npos; };
+  EXPECT_PRED2(says, recheck::check_answer(recheck::read_query(valid_q), flipped), "does not re-check");
+  json gap = valid;
+  gap["certificate"]["stages"][0]["ranges"][0][1] = "1/1024";
+  EXPECT_PRED2(says, recheck::check_answer(recheck::read_query(valid_q), gap), "stop before t = 1");
+  json moved = invalid;
+  moved["witness"]["t_exact"] = "0";  // the start is valid
+  EXPECT_PRED2(says, recheck::check_answer(recheck::read_query(invalid_q), moved), "witness at stage 0, t = 0");
+  json mapped = invalid;
+  mapped["mapping"] = {1, 0, 2, 3};
+  EXPECT_PRED2(says, recheck::check_answer(recheck::read_query(invalid_q), mapped), "the mapping");
+  // A certificate for a motion that fails: the claims cannot re-check.
+  json claimed = invalid;
+  claimed["verdict"] = "valid";
+  claimed["certificate"] = valid["certificate"];
+  EXPECT_PRED2(says, recheck::check_answer(recheck::read_query(invalid_q), claimed), "does not re-check");
+}
+
+TEST(Recheck, ChecksSequentialAndExactContactAnswers) {
+  const json seq_q = regrasp_query(one_per_edge(1, 1.5, 3, 0.5), one_per_edge(1.2, 1.3, 2.8, 0.7), "sequential");
+  const json all = exact_answer(seq_q);
+  ASSERT_EQ(all["valid_orders"].size(), 24u);
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(seq_q), all), "");
+  json one = seq_q;
+  one["order"] = {2, 0, 3, 1};
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(one), exact_answer(one)), "");
+  // Exact contacts: fingers 0 and 1 on the bottom edge slide towards each other, x from 1 and
+  // 1.6 to 1.2 and 1.4, so their centres end exactly 2r = 0.2 apart (touching: infeasible).
+  const json from = json::parse(R"([{"edge": 0, "lambda": "1/4"}, {"edge": 0, "lambda": "2/5"}, {"edge": 2, "lambda": "1/4"}, {"edge": 3, "lambda": "1/2"}])");
+  const json to = json::parse(R"([{"edge": 0, "lambda": "3/10"}, {"edge": 0, "lambda": "7/20"}, {"edge": 2, "lambda": "1/4"}, {"edge": 3, "lambda": "1/2"}])");
+  const json contact_q = regrasp_query(from, to, "parallel");
+  const json answer = exact_answer(contact_q);
+  ASSERT_EQ(answer["verdict"], "invalid");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(contact_q), answer), "");
+  const recheck::Query q = recheck::read_query(contact_q);
+  // |c_0 − c_1|² − 4r²: 0.6² − 0.04 at t = 0, exactly 0 at t = 1.
+  EXPECT_EQ(recheck::exact_contact_conditions(q, std::nullopt, 0, recheck::Q(0))[4], recheck::Q(8, 25));
+  EXPECT_EQ(recheck::exact_contact_conditions(q, std::nullopt, 0, recheck::Q(1))[4], 0);
+}
+
+}  // namespace
+}  // namespace regrasp
