@@ -102,9 +102,13 @@ Outcome exact_distance(const RationalPoint& d0, const RationalPoint& d1, const R
   return Outcome::fails;
 }
 
-Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const Ball& four_r2, slong prec, Failure& failure) {
+// `change` is Δ_1 − Δ_0 exactly: each finger keeps its edge's normal, so the centres' offsets
+// cancel and only the contact points' rational motion is left. Where it is zero the distance is
+// constant and its start decides (balls for Δ_1 − Δ_0 would only shrink towards zero).
+Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const RationalPoint& change, const Ball& four_r2, slong prec,
+                      Failure& failure) {
   auto dot_b = [&](const BallPoint& a, const BallPoint& b) { return add(mul(a.x, b.x, prec), mul(a.y, b.y, prec), prec); };
-  const BallPoint d{sub(d1.x, d0.x, prec), sub(d1.y, d0.y, prec)};
+  const BallPoint d{Ball::of(change.x, prec), Ball::of(change.y, prec)};
   const Ball q0 = sub(dot_b(d0, d0), four_r2, prec), q1 = sub(dot_b(d1, d1), four_r2, prec);
   for (const auto& [q, t] : {std::pair<const Ball&, int>{q0, 0}, {q1, 1}}) {
     if (q.negative() || q.exactly_zero()) {
@@ -113,6 +117,7 @@ Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const Ball& four
     }
   }
   if (!q0.positive() || !q1.positive()) return Outcome::undecided;
+  if (sgn(change.x) == 0 && sgn(change.y) == 0) return Outcome::apart;
   const Ball along0 = dot_b(d0, d), along1 = dot_b(d1, d), dd = dot_b(d, d);
   // Δ_0·D ≥ 0 or Δ_1·D ≤ 0: |Δ|² is monotone on [0, 1], the nearest point is an end.
   if (along0.positive() || along0.exactly_zero() || along1.negative() || along1.exactly_zero()) return Outcome::apart;
@@ -170,13 +175,14 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     if (c0[i].exact && c0[j].exact && c1[i].exact && c1[j].exact) {
       outcome = exact_distance(minus(*c0[i].exact, *c0[j].exact), minus(*c1[i].exact, *c1[j].exact), 4 * r2, f);
     } else {
+      const RationalPoint change = minus(minus(c1[i].contact, c0[i].contact), minus(c1[j].contact, c0[j].contact));
       for (slong prec = options_.start_precision; prec <= options_.max_precision && outcome == Outcome::undecided; prec *= 2) {
         highest = std::max(highest, static_cast<long>(prec));
         const Ball radius = sqrt(Ball::of(r2, prec), prec), four_r2 = mul(Ball(4), Ball::of(r2, prec), prec);
         const BallPoint a0 = centre_ball(c0[i], radius, prec), b0 = centre_ball(c0[j], radius, prec);
         const BallPoint a1 = centre_ball(c1[i], radius, prec), b1 = centre_ball(c1[j], radius, prec);
         outcome = ball_distance({sub(a0.x, b0.x, prec), sub(a0.y, b0.y, prec)},
-                                {sub(a1.x, b1.x, prec), sub(a1.y, b1.y, prec)}, four_r2, prec, f);
+                                {sub(a1.x, b1.x, prec), sub(a1.y, b1.y, prec)}, change, four_r2, prec, f);
       }
     }
     if (outcome == Outcome::fails) consider(f);

@@ -69,9 +69,12 @@ RegraspAnswer exact_regrasp(const Problem& p, const RegraspMotion& m, Method met
   return method == Method::parallel ? exact.check_parallel(m) : exact.check_sequential(m, order);
 }
 
-// Two exact answers that must agree, unless one could not be settled.
+// Two exact answers that must agree. Random regrasps between valid grasps lie on no
+// degeneracy (docs/model.md §8: `degenerate` is for configurations within 2^-40 of one), so a
+// `degenerate` answer here is a failure too, not a pass.
 void assert_same_verdict(const RegraspAnswer& a, const RegraspAnswer& b) {
-  if (a.verdict == Verdict::degenerate || b.verdict == Verdict::degenerate) return;
+  RC_ASSERT(a.verdict != Verdict::degenerate);
+  RC_ASSERT(b.verdict != Verdict::degenerate);
   RC_ASSERT(a.verdict == b.verdict);
 }
 
@@ -601,18 +604,33 @@ RC_GTEST_PROP(BackendProperties, BothDescriptionsOfAJunctionGiveOneVerdict, ()) 
 
 // 8. Travel follows docs/model.md §6: under `shortest` the signed change δ ≡ b − a (mod 1) lies in
 // (−1/2, 1/2] (the shorter way round, ties counter-clockwise); under `direct` δ = b − a.
-RC_GTEST_PROP(BackendProperties, TravelGoesTheWayTheModelSays, ()) {
-  const Grasp a = *test::grasps(), b = *test::grasps();
-  const int i = test::uniform(0, 4), j = test::uniform(0, 4);
-  const Rational shortest = signed_travel(a[i].parameter().exact, b[j].parameter().exact, Interpolation::shortest);
-  const Rational direct = signed_travel(a[i].parameter().exact, b[j].parameter().exact, Interpolation::direct);
-  RC_ASSERT(direct == b[j].parameter().exact - a[i].parameter().exact);
-  RC_ASSERT(shortest > Rational(-1, 2));
-  RC_ASSERT(shortest <= Rational(1, 2));
-  const Rational wraps = shortest - direct;  // an integer: 0 or ±1
-  RC_ASSERT(wraps == 0 || wraps == 1 || wraps == -1);
-  const FingerTravel t = FingerTravel::between(a[i], b[j], Interpolation::shortest);
-  RC_ASSERT(t.delta == shortest);
+TEST(BackendProperties, TravelGoesTheWayTheModelSays) {
+  // Parameters on a grid of sixteenths half the time, so that half-turn ties (b − a = ±1/2)
+  // occur; the expected change is the representative of b − a modulo 1 in (−1/2, 1/2], found
+  // here by floor(1/2 − d) rather than by comparisons with ±1/2 as the library does.
+  int ties = 0, wraps = 0;
+  const bool passed = rc::check("travel", [&] {
+    const bool grid = *rc::gen::arbitrary<bool>();
+    auto parameter = [&] {
+      return grid ? FingerParameter::make(ratio(test::uniform(0, 16), 16), "s") : (*test::grasps())[test::uniform(0, 4)].parameter();
+    };
+    const FingerParameter a = parameter(), b = parameter();
+    const Rational d = b.exact - a.exact, half(1, 2);
+    mpz_class turns;
+    mpz_fdiv_q(turns.get_mpz_t(), Rational(half - d).get_num_mpz_t(), Rational(half - d).get_den_mpz_t());
+    const Rational expected = d + Rational(turns);
+    RC_ASSERT(signed_travel(a.exact, b.exact, Interpolation::shortest) == expected);
+    RC_ASSERT(signed_travel(a.exact, b.exact, Interpolation::direct) == d);
+    RC_ASSERT(FingerTravel::between(a, b, Interpolation::shortest).delta == expected);
+    ties += expected == half;
+    wraps += expected != d;
+    RC_CLASSIFY(expected == half, "half-turn tie");
+    RC_CLASSIFY(expected != d, "through the origin");
+  });
+  EXPECT_TRUE(passed);
+  // The classes the property is about were reached.
+  EXPECT_GT(ties, 0);
+  EXPECT_GT(wraps, 0);
 }
 
 // 7. JSON round trip: polygons, grasps and exact rationals are read back unchanged.

@@ -382,6 +382,32 @@ TEST_F(ExactContactMotions, RandomMotionsRecheck) {
   EXPECT_GT(invalid, 10);
 }
 
+// Found by the stricter ExactContactVerdictsAreInvariantUnderStartingTheVertexListElsewhere:
+// with r = d_P/26 irrational, the centres are enclosed in balls, and a pair whose distance does
+// not change (both fingers standing, or moving alike along one edge) was left `degenerate`:
+// the change Δ_1 − Δ_0 of balls never shrinks to zero. It is exactly rational (each finger keeps
+// its normal), so a constant distance is decided by its start.
+TEST(ExactContactMotionsWithIrrationalCentres, APairAtAConstantDistanceIsDecided) {
+  const Problem p = test::problem_with_radius(
+      ConvexPolygon(test::points({{"-18", "-18"}, {"0", "-18"}, {"1", "-15"}, {"-9", "8"}, {"-18", "3"}})), "1");
+  const Problem q(p.polygon, FingerRadius::relative(Rational(26)));
+  const exact::ExactChecker checker(q);
+  auto edge = [&](long i, const char* l) { return test::edge_contact(q.polygon, i, l); };
+  const Grasp standing{edge(4, "15/16"), edge(1, "13/16"), edge(0, "0"), edge(2, "1/16")};
+  const RegraspMotion still = RegraspMotion::make(standing, standing, {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspAnswer a = checker.check_parallel(still);
+  EXPECT_NE(a.verdict, Verdict::degenerate);
+  EXPECT_EQ(a.verdict == Verdict::valid, checker.check_grasp(standing).verdict == Verdict::valid);
+  EXPECT_EQ(test::recheck_answer(q, still, a, std::nullopt), "");
+  // Fingers 0 and 1 on edge 0, 1/4 apart, both moving +1/8: the pair's distance is constant.
+  const Grasp from{edge(0, "1/8"), edge(0, "3/8"), edge(2, "1/2"), edge(3, "1/2")};
+  const Grasp to{edge(0, "1/4"), edge(0, "1/2"), edge(2, "1/2"), edge(3, "1/2")};
+  const RegraspMotion together = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspAnswer b = checker.check_parallel(together);
+  EXPECT_NE(b.verdict, Verdict::degenerate);
+  EXPECT_EQ(test::recheck_answer(q, together, b, std::nullopt), "");
+}
+
 TEST_F(ExactContactMotions, MotionsThatLeaveAnEdgeOrMixInParametersAreRefused) {
   const Grasp from{edge(0, "1/4"), edge(1, "1/2"), edge(2, "1/2"), edge(3, "1/2")};
   Grasp to = from;
