@@ -314,7 +314,7 @@ TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumber
 TEST(ReproduceCommand, WritesTheRoadmapTablesBesideTheThesisNumbers) {
   const auto dir = test::scratch("reproduce4");
   const auto run = run_regrasp("reproduce --chapters 4 --runs 1 --exact-runs 1 --improvement-runs 0 --grasps 8 "
-                               "--polygons P3 --out " + dir.string());
+                               "--polygons P3 --threads 2 --out " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
   for (const char* f : {"table_4_1.md", "table_4_2.csv", "table_4_3.md", "table_4_4.csv", "table_4_5.csv",
                         "chapter4.md", "comparison_chapter4.md"})
@@ -330,6 +330,14 @@ TEST(ReproduceCommand, WritesTheRoadmapTablesBesideTheThesisNumbers) {
   const std::string compared = test::read_text(dir / "comparison_chapter4.md");
   EXPECT_NE(compared.find("about twice the edges"), std::string::npos);
   EXPECT_NE(compared.find("Sampling the regrasps"), std::string::npos);
+  // Byte-identical on one thread.
+  const auto again = test::scratch("reproduce4_again");
+  ASSERT_EQ(run_regrasp("reproduce --chapters 4 --runs 1 --exact-runs 1 --improvement-runs 0 --grasps 8 --polygons P3 "
+                        "--threads 1 --out " + again.string()).status, 0);
+  for (const char* f : {"table_4_1.csv", "table_4_2.csv", "table_4_3.csv", "table_4_4.csv", "table_4_5.csv", "chapter4.md",
+                        "comparison_chapter4.md"})
+    EXPECT_EQ(test::read_text(dir / f), test::read_text(again / f)) << f;
+  std::filesystem::remove_all(again);
   EXPECT_EQ(run_regrasp("reproduce --chapters 5").status, 2);
   EXPECT_EQ(run_regrasp("reproduce --exact-runs -1").status, 2);
   std::filesystem::remove_all(dir);

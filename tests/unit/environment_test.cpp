@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "model_fixtures.hpp"
+#include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/decide/body_collision.hpp"
 #include "regrasp/model/environment.hpp"
@@ -81,6 +82,34 @@ TEST(Placement, TurnsAboutTheVertexMeanThenMovesIt) {
   for (int f = 0; f < 4; ++f)
     EXPECT_NEAR(std::hypot(turned.centres[f].x - 10, turned.centres[f].y - 20),
                 std::hypot(still.centres[f].x - 2, still.centres[f].y - 1), 1e-12);
+}
+
+// P1 is far from symmetric: the mean of its vertices and its area centroid are more than a unit
+// apart, so a body turned about the wrong one is visibly elsewhere (docs/model.md §10: the mean
+// of the vertices).
+TEST(Placement, P1TurnsAboutTheMeanOfItsVerticesNotItsAreaCentroid) {
+  const Problem p(*builtin_polygon("P1"), FingerRadius::relative(Rational(25)));
+  const auto& v = p.polygon.exact_vertices();
+  Rational mx = 0, my = 0, area2 = 0, cx = 0, cy = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const RationalPoint& a = v[i];
+    const RationalPoint& b = v[(i + 1) % v.size()];
+    mx += a.x, my += a.y;
+    const Rational cross = a.x * b.y - b.x * a.y;
+    area2 += cross, cx += (a.x + b.x) * cross, cy += (a.y + b.y) * cross;
+  }
+  mx /= static_cast<long>(v.size()), my /= static_cast<long>(v.size());
+  cx /= 3 * area2, cy /= 3 * area2;
+  EXPECT_EQ(vertex_mean(p.polygon), (RationalPoint{mx, my}));
+  EXPECT_GT(std::hypot(to_double(mx - cx), to_double(my - cy)), 1.0);
+  // Turned by θ about (mx, my) and moved there to (x, y): v ↦ (x, y) + R(θ)(v − mean).
+  const double theta = 1.1, x = 30, y = -7;
+  const PlacedBody b = place_body(p, {0.1, 0.3, 0.6, 0.8}, {x, y, theta});
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double dx = to_double(v[i].x - mx), dy = to_double(v[i].y - my);
+    EXPECT_NEAR(b.polygon[i].x, x + std::cos(theta) * dx - std::sin(theta) * dy, 1e-9) << i;
+    EXPECT_NEAR(b.polygon[i].y, y + std::sin(theta) * dx + std::cos(theta) * dy, 1e-9) << i;
+  }
 }
 
 TEST(Placement, DistanceAndInterpolationFollowModelSection10) {

@@ -359,6 +359,36 @@ TEST_P(Connections, ContinuousCollidesWhereStartDoesNot) {
   // reaches the corner at x ≈ 0.4 and passes 0.28 from the triangle, so C connects.
   EXPECT_EQ(connect(s, e, a, b, Connection::start, Method::sequential), ConnectionOutcome::connected);
   EXPECT_EQ(connect(s, e, a, b, Connection::continuous, Method::sequential), ConnectionOutcome::connected);
+  // The same way walked back, from B at (1, 0) to A at (0, 0), against the grasp graph's
+  // direction: C runs the regrasp backwards, so the body passes the same states at the same
+  // places and meets the triangle again. Run forwards instead (finger 1 at the corner when the
+  // body is at x ≈ 0.37), finger 1 would pass below the triangle, and C would wrongly connect.
+  const RoadmapNode b_back{{1, 0, 0}, 1}, a_back{{0, 0, 0}, 0};
+  EXPECT_EQ(connect(s, e, b_back, a_back, Connection::continuous), ConnectionOutcome::collision);
+  // Regrasping at A's placement (E backwards, S forwards) is free; at B's (S backwards) finger 1
+  // goes round the corner next to the triangle.
+  EXPECT_EQ(connect(s, e, b_back, a_back, Connection::end), ConnectionOutcome::connected);
+  EXPECT_EQ(connect(s, e, b_back, a_back, Connection::start), ConnectionOutcome::collision);
+  EXPECT_EQ(connect(s, e, b_back, a_back, Connection::continuous, Method::sequential), ConnectionOutcome::connected);
+}
+
+// A hop walked against the grasp graph's direction: the mapping inverted and the order reversed,
+// named in the other grasp's fingers. Forwards, finger i of grasp 2 becomes finger π(i) of grasp 5,
+// π = (2, 0, 3, 1), moving in the order 1, 3, 0, 2 (grasp 2's names). Backwards, finger j of
+// grasp 5 becomes finger π⁻¹(j): (1, 3, 0, 2); the last to move goes first, named in grasp 5:
+// finger 2 of grasp 2 is finger 3 of grasp 5, then 0 ↦ 2, 3 ↦ 1, 1 ↦ 0: the order (3, 2, 1, 0).
+TEST(RegraspHops, WalkedBackInvertTheMappingAndReverseTheOrder) {
+  const RegraspHop forwards{2, 5, {2, 0, 3, 1}, Order{1, 3, 0, 2}};
+  const RegraspHop back = reversed(forwards);
+  EXPECT_EQ(back.from, 5);
+  EXPECT_EQ(back.to, 2);
+  EXPECT_EQ(back.mapping, (Permutation{1, 3, 0, 2}));
+  ASSERT_TRUE(back.order);
+  EXPECT_EQ(*back.order, (Order{3, 2, 1, 0}));
+  EXPECT_EQ(reversed(back), forwards);
+  const RegraspHop parallel{0, 1, {3, 2, 0, 1}, std::nullopt};
+  EXPECT_EQ(reversed(parallel).mapping, (Permutation{2, 3, 1, 0}));
+  EXPECT_FALSE(reversed(parallel).order);
 }
 
 // M connects where S, E and C all fail, with the corner-passing grasp B above. Down from
