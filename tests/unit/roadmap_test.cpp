@@ -257,9 +257,15 @@ TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
       nlohmann::json::parse(R"({"bounds": [[0, 0], [120, 80]], "obstacles": [[[50, 0], [60, 0], [60, 35], [50, 35]],
                                                                         [[50, 50], [60, 50], [60, 80], [50, 80]]]})"),
       "wall");
-  for (Connection how : {Connection::start, Connection::midway, Connection::continuous}) {
+  for (Connection how : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
+  for (Method method : {Method::parallel, Method::sequential}) {
+    SCOPED_TRACE(std::string(to_string(how)) + " " + std::string(to_string(method)));
+    auto adjacent = [&](int a, int b) {
+      const GraspPair& pair = g.pair(a, b);
+      return (method == Method::parallel ? pair.parallel : pair.sequential) == Verdict::valid;
+    };
     RoadmapOptions o;
-    o.nodes = 12, o.connection = how, o.method = Method::parallel, o.sd = 0.5;
+    o.nodes = 12, o.connection = how, o.method = method, o.sd = 0.5;
     auto build = [&](int regrasps, GraspChoice choice, int threads) {
       o.regrasps = regrasps, o.grasp_choice = choice, o.threads = threads;
       Rng rng(5);
@@ -276,7 +282,8 @@ TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
       EXPECT_LE(edge.regrasps.size(), 3u);
       for (const auto& hop : edge.regrasps) {
         EXPECT_EQ(hop.from, grasp);
-        EXPECT_EQ(g.pair(hop.from, hop.to).parallel, Verdict::valid);
+        EXPECT_TRUE(adjacent(hop.from, hop.to));
+        EXPECT_EQ(hop.order.has_value(), method == Method::sequential);
         grasp = hop.to;
       }
       EXPECT_EQ(grasp, three.nodes[edge.b].grasp);
@@ -296,7 +303,7 @@ TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
         if (edge.a == static_cast<int>(i) && (first < 0 || edge.b < first)) first = edge.b;
       ASSERT_GE(first, 0) << i;
       const int theirs = chosen.nodes[first].grasp;
-      EXPECT_TRUE(n.grasp == theirs || g.pair(n.grasp, theirs).parallel == Verdict::valid) << i;
+      EXPECT_TRUE(n.grasp == theirs || adjacent(n.grasp, theirs)) << i;
     }
     const Roadmap again = build(1, GraspChoice::first_connection, 1);
     ASSERT_EQ(again.edges.size(), chosen.edges.size());
