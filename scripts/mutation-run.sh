@@ -43,11 +43,11 @@ trap 'restore; rm -rf "$work"' EXIT
 
 status=0
 printf '| mutant | what it breaks | killed by |\n| --- | --- | --- |\n'
+trim() { local v=$1; v=${v#"${v%%[! ]*}"}; printf '%s' "${v%"${v##*[! ]}"}"; }
 while IFS='|' read -r id flag file expr what; do
-  id=$(echo "$id" | xargs)
+  id=$(trim "$id")
   case "$id" in ''|'#'*) continue ;; esac
-  flag=$(echo "$flag" | xargs); file=$(echo "$file" | xargs); what=$(echo "$what" | xargs)
-  expr=$(echo "$expr" | sed 's/^ *//; s/ *$//')
+  flag=$(trim "$flag"); file=$(trim "$file"); expr=$(trim "$expr"); what=$(trim "$what")
   [ "$ci" -eq 0 ] || [ "$flag" = ci ] || continue
   if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " == *" $id "* ]]; then continue; fi
   cp "$tree/$file" "$work/original"
