@@ -174,6 +174,11 @@ TEST_P(BodyCollision, HandMadeScenes) {
   EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.part, 0);
   EXPECT_EQ(s.at("[[[0.5, -1], [1.5, -1], [1, -0.6]]]").clearance, Clearance::free);
+  // Finger 0's disc (centre (1, −1/4), r = 1/4) touching an obstacle's top edge y = −1/2 at
+  // (1, −1/2): the squared distance minus r² is exactly zero, and touching is a collision.
+  a = s.at("[[[0.5, -1], [1.5, -1], [1.5, -0.5], [0.5, -0.5]]]");
+  EXPECT_EQ(a.clearance, Clearance::collides);
+  EXPECT_EQ(a.part, 0);
   // A small obstacle inside the polygon, and a big one around the whole body.
   EXPECT_EQ(s.at("[[[0.9, 0.9], [1.1, 0.9], [1, 1.1]]]").clearance, Clearance::collides);
   a = s.at("[[[-5, -5], [5, -5], [5, 5], [-5, 5]]]");

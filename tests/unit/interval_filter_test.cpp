@@ -4,18 +4,46 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numbers>
 
 #include "interval_filter.hpp"
 #include "model_fixtures.hpp"
 #include "certified_boundary.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/model/random.hpp"
+#include "regrasp/model/regrasp_motion.hpp"
 
 namespace regrasp {
 namespace {
 
 using exact::CertifiedBoundary;
 using exact::IntervalBoundary;
+
+// A finger moving backwards through the origin crosses, after wrapping, the junctions at σ_m − 1
+// (σ_m near 1): every crossing must be bracketed, or a piece between brackets could span two
+// features. The rectangle [0,4]×[0,2] with r = 1/10: L = 12 + π/5 and A_0, the last feature,
+// starts at σ = 1 − (π/20)/L. From s = 1/100 to 96/100 (δ = −1/20) the finger passes the origin
+// at t = 1/5 and the start of A_0 at t = (σ − 1 − 1/100)/(−1/20).
+TEST(JunctionBrackets, CoverTheCrossingsAfterAFingerWrapsBackwards) {
+  const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
+  const CertifiedBoundary b64(p, 64);
+  const IntervalBoundary filter(b64);
+  const Grasp from{test::param("1/100"), test::param("3/10"), test::param("1/2"), test::param("7/10")};
+  const Grasp to{test::param("96/100"), test::param("3/10"), test::param("1/2"), test::param("7/10")};
+  const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
+  ASSERT_EQ(m.fingers[0].delta, Rational(-1, 20));
+  const double L = 12 + std::numbers::pi / 5, sigma = 1 - (std::numbers::pi / 20) / L;
+  const double origin = 0.2, arc_start = (sigma - 1 - 0.01) / -0.05;
+  auto bracketed = [&](double t) {
+    for (const auto& b : filter.junction_brackets(parallel_stage(m)))
+      if (b[0] <= t && t <= b[1]) return true;
+    return false;
+  };
+  EXPECT_TRUE(bracketed(origin));
+  EXPECT_TRUE(bracketed(arc_start)) << arc_start;
+  EXPECT_FALSE(bracketed(0.3));
+  EXPECT_FALSE(bracketed(0.7));
+}
 
 void expect_inside(const exact::Interval& iv, const exact::Ball& truth, const char* what, double s) {
   EXPECT_LE(iv.inf(), truth.mid()) << what << " at s = " << s;
