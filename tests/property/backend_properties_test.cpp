@@ -83,25 +83,57 @@ std::array<double, 4> state_at(const Stage& stage, double t) {
   return {stage.parameter(0, t), stage.parameter(1, t), stage.parameter(2, t), stage.parameter(3, t)};
 }
 
-// 1. Static agreement outside the degeneracy band.
-RC_GTEST_PROP(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand, ()) {
-  const test::ProblemCase c = *test::problems();
-  const Problem p = c.problem();
-  const Grasp g = *test::grasps();
-  const GraspAnswer e = exact::ExactChecker(p).check_grasp(g);
-  const DoubleState d = double_state(p, parameter_values(g));
-  RC_TAG(c.kind);
-  if (e.verdict == Verdict::degenerate) {
-    RC_TAG("exact degenerate");
-    RC_ASSERT(d.in_band);
-    return;
+// A grasp moved onto the form-closure boundary in double: finger k slides (within ±0.05 of its
+// parameter) to where the double value of a cofactor containing it changes sign, found by
+// bisection to the last bit. Such grasps lie in the degeneracy band, which random grasps almost
+// never reach.
+Grasp onto_a_cofactor_zero(const Problem& p, Grasp g) {
+  const int k = test::uniform(0, 4);
+  const int j = (k + test::uniform(1, 4)) % 4;  // cofactor j leaves finger j out, so k is in it
+  auto mu = [&](double s) {
+    std::array<Wrench, 4> w;
+    for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(i == k ? s : g[i].parameter().value));
+    return cofactor(w, j);
+  };
+  double lo = std::max(0.0, g[k].parameter().value - 0.05), hi = std::min(std::nextafter(1.0, 0.0), g[k].parameter().value + 0.05);
+  if ((mu(lo) > 0) == (mu(hi) > 0)) return g;
+  for (int step = 0; step < 80 && lo < hi; ++step) {
+    const double mid = lo + (hi - lo) / 2;
+    if (mid <= lo || mid >= hi) break;
+    ((mu(mid) > 0) == (mu(lo) > 0) ? lo : hi) = mid;
   }
-  const bool sampled_valid = sampled::SampledChecker(p, 0.95).check_grasp(g).verdict == Verdict::valid;
-  if (d.in_band) {
-    if (sampled_valid != (e.verdict == Verdict::valid)) RC_TAG("disagreement inside the band");
-    return;
-  }
-  RC_ASSERT(sampled_valid == (e.verdict == Verdict::valid));
+  g[k] = FingerParameter::make(lo, "s");
+  return g;
+}
+
+// 1. Static agreement outside the degeneracy band; half the grasps are moved onto a cofactor's
+// zero, so that the band is reached (asserted below).
+TEST(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand) {
+  int in_band = 0;
+  const bool passed = rc::check("static verdicts", [&] {
+    const test::ProblemCase c = *test::problems();
+    const Problem p = c.problem();
+    const bool onto_zero = *rc::gen::arbitrary<bool>();
+    const Grasp g = onto_zero ? onto_a_cofactor_zero(p, *test::grasps()) : *test::grasps();
+    const GraspAnswer e = exact::ExactChecker(p).check_grasp(g);
+    const DoubleState d = double_state(p, parameter_values(g));
+    RC_TAG(c.kind);
+    RC_CLASSIFY(d.in_band, "in the band");
+    in_band += d.in_band;
+    if (e.verdict == Verdict::degenerate) {
+      RC_TAG("exact degenerate");
+      RC_ASSERT(d.in_band);
+      return;
+    }
+    const bool sampled_valid = sampled::SampledChecker(p, 0.95).check_grasp(g).verdict == Verdict::valid;
+    if (d.in_band) {
+      if (sampled_valid != (e.verdict == Verdict::valid)) RC_TAG("disagreement inside the band");
+      return;
+    }
+    RC_ASSERT(sampled_valid == (e.verdict == Verdict::valid));
+  });
+  EXPECT_TRUE(passed);
+  EXPECT_GT(in_band, 0) << "no grasp reached the degeneracy band";
 }
 
 // A regrasp between two grasps the exact backend accepts, with the thesis's mapping.
@@ -244,33 +276,40 @@ RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
 
 // 4. Convergence: a certified failing interval of length w ⇒ sampled invalid at every overlap
 // whose step 1/N in t is shorter than w (some sample falls inside it).
-RC_GTEST_PROP(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep, ()) {
-  const RegraspCase r = regrasp_case(Method::parallel);
-  const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
-  if (e.verdict != Verdict::invalid) return;
-  const Stage stage = parallel_stage(r.motion);
-  // The widest dyadic interval [t* − w/2, t* + w/2] ∩ [0, 1] the independent checker certifies
-  // as failing throughout.
-  const Rational t = parse_rational(e.witness->t_exact, "t");
-  Rational w;
-  for (int k = 1; k <= 30; ++k) {
-    const Rational half(mpq_class(1, mpz_class(1) << (k + 1)));
-    const Rational lo = t - half < 0 ? Rational(0) : Rational(t - half), hi = t + half > 1 ? Rational(1) : Rational(t + half);
-    if (recheck::certainly_invalid(test::recheck_query(r.problem, r.motion, Method::parallel, std::nullopt), std::nullopt,
-                                   0, lo, hi, 128)) {
-      w = hi - lo;
-      break;
+TEST(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep) {
+  // How often the assertion below is reached: a property that never reaches it proves nothing.
+  int asserted = 0;
+  const bool passed = rc::check("sampling finds failures", [&] {
+    const RegraspCase r = regrasp_case(Method::parallel);
+    const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
+    if (e.verdict != Verdict::invalid) return;
+    const Stage stage = parallel_stage(r.motion);
+    // The widest dyadic interval [t* − w/2, t* + w/2] ∩ [0, 1] the independent checker certifies
+    // as failing throughout.
+    const Rational t = parse_rational(e.witness->t_exact, "t");
+    Rational w;
+    for (int k = 1; k <= 30; ++k) {
+      const Rational half(mpq_class(1, mpz_class(1) << (k + 1)));
+      const Rational lo = t - half < 0 ? Rational(0) : Rational(t - half), hi = t + half > 1 ? Rational(1) : Rational(t + half);
+      if (recheck::certainly_invalid(test::recheck_query(r.problem, r.motion, Method::parallel, std::nullopt), std::nullopt,
+                                     0, lo, hi, 128)) {
+        w = hi - lo;
+        break;
+      }
     }
-  }
-  RC_CLASSIFY(w > 0, "failing interval certified");
-  if (!(w > 0)) return;
-  for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
-    // N of docs/model.md §7, computed here rather than asked of the sampled backend.
-    const double d = stage.travel_length(r.problem.boundary);
-    const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
-    if (Rational(1) / n >= w) continue;
-    RC_ASSERT(sampled::SampledChecker(r.problem, o).check_parallel(r.motion).verdict == Verdict::invalid);
-  }
+    RC_CLASSIFY(w > 0, "failing interval certified");
+    if (!(w > 0)) return;
+    for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
+      // N of docs/model.md §7, computed here rather than asked of the sampled backend.
+      const double d = stage.travel_length(r.problem.boundary);
+      const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
+      if (Rational(1) / n >= w) continue;
+      ++asserted;
+      RC_ASSERT(sampled::SampledChecker(r.problem, o).check_parallel(r.motion).verdict == Verdict::invalid);
+    }
+});
+  EXPECT_TRUE(passed);
+  EXPECT_GT(asserted, 0) << "no failing interval was longer than a sampling step";
 }
 
 // 6. Grasp graphs: edges and components equal an independent recount (each pair decided
