@@ -1,5 +1,8 @@
 // The independent re-checker (recheck.hpp): every definition below is read off docs/model.md,
-// section by section, and written without the library's code.
+// section by section, and written without the library's code. One file of about 800 lines on
+// purpose: it is one self-contained second implementation (numbers, motions, the boundary,
+// conditions, checks, in that order), with no header of its own parts that anything else could
+// come to share.
 #include "recheck.hpp"
 
 #include <mpfi.h>

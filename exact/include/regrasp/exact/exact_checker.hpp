@@ -55,14 +55,15 @@ class ExactChecker final : public StagewiseChecker {
   /// are affine in t with rational values at the ends (proofs/affine_cofactors.md), so they are
   /// decided in rational arithmetic, zeros included; each distance is quadratic in t, decided in
   /// rationals where the centres are rational (r and the edge lengths involved rational) and by
-  /// balls at rising precision otherwise. Its witnesses name exact rational instants (precision
-  /// 0: exact arithmetic).
+  /// balls at rising precision otherwise (a pair at a constant distance by its start). Its
+  /// witnesses name exact rational instants (precision 0: exact arithmetic).
   RegraspAnswer check_stage_validity(const Stage& stage) const override;
   /// The body's collision question with certified enclosures at rising precision (touching
   /// counts as collision; `degenerate` when the body touches to within the enclosures' width at
   /// the highest precision).
   CollisionAnswer check_body(const Environment& environment, const Placement& placement,
                              const std::array<double, 4>& fingers) const override;
+
  private:
   GraspAnswer check_contact_grasp(const Grasp& grasp) const;
   RegraspAnswer check_contact_stage(const Stage& stage) const;
