@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <string>
+
 #include "recheck.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/oracle.hpp"
@@ -110,6 +113,21 @@ TEST(Recheck, ChecksSequentialAndExactContactAnswers) {
   // |c_0 − c_1|² − 4r²: 0.6² − 0.04 at t = 0, exactly 0 at t = 1.
   EXPECT_EQ(recheck::exact_contact_conditions(q, std::nullopt, 0, recheck::Q(0))[4], recheck::Q(8, 25));
   EXPECT_EQ(recheck::exact_contact_conditions(q, std::nullopt, 0, recheck::Q(1))[4], 0);
+}
+
+// Every exact answer to the conformance cases (grasps and regrasps, exact contacts among them)
+// re-checks independently.
+TEST(Recheck, EveryConformanceAnswerRechecks) {
+  std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/cases.jsonl");
+  int checked = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    const json query = json::parse(line);
+    const json answer = exact_answer(query);
+    EXPECT_EQ(recheck::check_answer(recheck::read_query(query), answer), "") << query.dump();
+    ++checked;
+  }
+  EXPECT_EQ(checked, 122);
 }
 
 }  // namespace
