@@ -203,8 +203,10 @@ nlohmann::json exact_oracle_answer(const nlohmann::json& query) {
 
 // The answer re-checks in the independent re-checker (tests/recheck/), which builds the
 // mapping, the travels, the stages and their instants from the query itself.
-void assert_rechecks(const nlohmann::json& query, const nlohmann::json& answer) {
-  const std::string why = recheck::check_answer(recheck::read_query(query), answer, 128);
+// `depth`: how often the re-checker may halve a certified range (a range ending within 10⁻⁹ of
+// 2r needs about 40 halvings by plain subdivision; the backend's piece rules need none).
+void assert_rechecks(const nlohmann::json& query, const nlohmann::json& answer, int depth = 24) {
+  const std::string why = recheck::check_answer(recheck::read_query(query), answer, 128, depth);
   if (!why.empty()) RC_FAIL(why + "\nquery " + query.dump() + "\nanswer " + answer.dump());
 }
 
@@ -250,6 +252,56 @@ RC_GTEST_PROP(BackendProperties, ExactAnswersRecheckIndependently, ()) {
         RC_ASSERT((single["verdict"] == "valid") == (std::find(valid.begin(), valid.end(), o) != valid.end()));
     }
   }
+}
+
+// Degenerate-targeting: a regrasp that ends with two fingers 2r(1 ± 10⁻⁹) apart. Finger i of a
+// valid grasp slides towards its neighbour j (which stands) to where, by bisection in double,
+// their centres are that far apart: just feasible or just overlapping at t = 1, far inside the
+// degeneracy band of a sampled check yet a thousand times its rounding. The exact backend must
+// decide it (overlapping: `invalid`, with a witness) and its answer must re-check; both sides are
+// reached (asserted).
+TEST(BackendProperties, RegraspsEndingAtTwoRadiiAreDecided) {
+  int apart = 0, overlapping = 0;
+  const bool passed = rc::check("ending at 2r", [&] {
+    const test::ProblemCase c = *test::problems();
+    const Problem p = c.problem();
+    const exact::ExactChecker exact(p);
+    const Grasp a = test::valid_grasp(exact);
+    const std::array<double, 4> s = parameter_values(a);
+    const int i = test::uniform(0, 4);
+    int j = -1;  // the next finger counter-clockwise
+    for (int k = 0; k < 4; ++k) {
+      if (k == i) continue;
+      const double gap = std::fmod(s[k] - s[i] + 1.0, 1.0);
+      if (j < 0 || gap < std::fmod(s[j] - s[i] + 1.0, 1.0)) j = k;
+    }
+    const bool overlap = *rc::gen::arbitrary<bool>();
+    const double target = 2 * p.radius * (overlap ? 1 - 1e-9 : 1 + 1e-9);
+    const Vec2 cj = p.boundary.state(s[j]).centre;
+    auto gap_at = [&](double u) {  // u ∈ [0, 1): the way from s_i to s_j
+      return norm(p.boundary.state(std::fmod(s[i] + u * std::fmod(s[j] - s[i] + 1.0, 1.0), 1.0)).centre - cj) - target;
+    };
+    if (!(gap_at(0) > 0)) RC_DISCARD("the two fingers start too close");
+    double lo = 0, hi = 1;  // gap(lo) > 0 ≥ gap(hi): the centres meet at u = 1
+    for (int step = 0; step < 200 && hi - lo > 0; ++step) {
+      const double mid = lo + (hi - lo) / 2;
+      if (mid <= lo || mid >= hi) break;
+      (gap_at(mid) > 0 ? lo : hi) = mid;
+    }
+    const double end = std::fmod(s[i] + lo * std::fmod(s[j] - s[i] + 1.0, 1.0), 1.0);
+    Grasp b = a;
+    b[i] = FingerParameter::make(end >= 1.0 ? 0.0 : end, "s");
+    const nlohmann::json q = regrasp_query(c, a, b, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
+    const nlohmann::json answer = exact_oracle_answer(q);
+    RC_CLASSIFY(overlap, "ends overlapping");
+    RC_ASSERT(answer["verdict"] != "degenerate");
+    if (overlap) RC_ASSERT(answer["verdict"] == "invalid");
+    assert_rechecks(q, answer, 60);
+    (overlap ? overlapping : apart) += 1;
+  });
+  EXPECT_TRUE(passed);
+  EXPECT_GT(apart, 0);
+  EXPECT_GT(overlapping, 0);
 }
 
 // Degenerate-targeting: fingers sent past each other (docs/model.md §4: a swap passes through equal
