@@ -15,6 +15,7 @@ binary="$out/regrasp_property_tests"
 plan="StaticVerdictsAgreeOutsideTheDegeneracyBand:160000
 ExactValidImpliesSampledValidAtEveryOverlap:150000
 ExactAnswersRecheckIndependently:100000
+RegraspsEndingAtTwoRadiiAreDecided:60000
 SamplingFindsEveryFailureLongerThanItsStep:100000
 SampledWitnessesAreTheSamplesOfTheStepRule:100000
 GraspGraphsEqualAnIndependentRecount:20000
