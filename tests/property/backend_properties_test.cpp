@@ -106,11 +106,38 @@ Grasp onto_a_cofactor_zero(const Problem& p, Grasp g) {
   return g;
 }
 
+// The classes a property must reach. A property whose interesting cases never occur proves
+// nothing, and RC_CLASSIFY only reports them: check_reaching fails the test when one of its
+// classes stays empty over the run (RC_PARAMS sets the budget as for RC_GTEST_PROP).
+class Reached {
+ public:
+  explicit Reached(std::vector<std::string> classes) : classes_(std::move(classes)), counts_(classes_.size(), 0) {}
+  /// Counts and classifies class `name` when `hit`.
+  void operator()(const std::string& name, bool hit) {
+    RC_CLASSIFY(hit, name);
+    const auto it = std::find(classes_.begin(), classes_.end(), name);
+    if (hit && it != classes_.end()) ++counts_[static_cast<std::size_t>(it - classes_.begin())];
+  }
+  void expect_all() const {
+    for (std::size_t k = 0; k < classes_.size(); ++k) EXPECT_GT(counts_[k], 0) << "\"" << classes_[k] << "\" was never reached";
+  }
+
+ private:
+  std::vector<std::string> classes_;
+  std::vector<int> counts_;
+};
+
+template <class Body>
+void check_reaching(std::vector<std::string> classes, Body&& body) {
+  Reached reached(std::move(classes));
+  EXPECT_TRUE(rc::check([&] { body(reached); }));
+  reached.expect_all();
+}
+
 // 1. Static agreement outside the degeneracy band; half the grasps are moved onto a cofactor's
 // zero, so that the band is reached (asserted below).
 TEST(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand) {
-  int in_band = 0;
-  const bool passed = rc::check("static verdicts", [&] {
+  check_reaching({"in the band"}, [&](Reached& reached) {
     const test::ProblemCase c = *test::problems();
     const Problem p = c.problem();
     const bool onto_zero = *rc::gen::arbitrary<bool>();
@@ -118,8 +145,7 @@ TEST(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand) {
     const GraspAnswer e = exact::ExactChecker(p).check_grasp(g);
     const DoubleState d = double_state(p, parameter_values(g));
     RC_TAG(c.kind);
-    RC_CLASSIFY(d.in_band, "in the band");
-    in_band += d.in_band;
+    reached("in the band", d.in_band);
     if (e.verdict == Verdict::degenerate) {
       RC_TAG("exact degenerate");
       RC_ASSERT(d.in_band);
@@ -132,8 +158,6 @@ TEST(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand) {
     }
     RC_ASSERT(sampled_valid == (e.verdict == Verdict::valid));
   });
-  EXPECT_TRUE(passed);
-  EXPECT_GT(in_band, 0) << "no grasp reached the degeneracy band";
 }
 
 // A regrasp between two grasps the exact backend accepts, with the thesis's mapping.
@@ -214,44 +238,46 @@ void assert_rechecks(const nlohmann::json& query, const nlohmann::json& answer, 
 // double: a witness's state is not valid there, but for the band), certificates on every
 // range; parallel and sequential, one order or all 24, both mapping rules and interpolations.
 // For all 24 orders, an order asked alone agrees with the set of valid orders.
-RC_GTEST_PROP(BackendProperties, ExactAnswersRecheckIndependently, ()) {
-  const test::ProblemCase c = *test::problems();
-  RC_TAG(c.kind);
-  const Problem p = c.problem();
-  const exact::ExactChecker exact(p);
-  const Grasp a = test::valid_grasp(exact), b = test::partner_grasp(exact, a);
-  const Method method = *rc::gen::element(Method::parallel, Method::sequential);
-  const bool one_order = method == Method::sequential && *rc::gen::arbitrary<bool>();
-  const std::optional<Order> order =
-      one_order ? std::optional<Order>(*rc::gen::elementOf(all_permutations())) : std::nullopt;
-  const MappingRule rule = *rc::gen::element(MappingRule::given, MappingRule::thesis);
-  const Interpolation interpolation = *rc::gen::element(Interpolation::shortest, Interpolation::direct);
-  const nlohmann::json q = regrasp_query(c, a, b, method, order, rule, interpolation);
-  const nlohmann::json answer = exact_oracle_answer(q);
-  RC_TAG(std::string(to_string(method)) + (method == Method::sequential ? (one_order ? ", one order" : ", all orders") : ""));
-  RC_CLASSIFY(answer["verdict"] == "valid", "exact valid");
-  RC_CLASSIFY(answer["verdict"] == "invalid", "exact invalid");
-  assert_rechecks(q, answer);
-  if (answer["verdict"] == "invalid" && !order) {
-    // The witness's state in double: not valid, but for the band.
-    const RegraspMotion m = RegraspMotion::make(a, b, answer["mapping"].get<Permutation>(), interpolation);
-    const nlohmann::json& w = answer["witness"];
-    const Stage stage = method == Method::parallel ? parallel_stage(m)
-                                                   : sequential_stages(m, w["order"].get<Order>())[w["stage"].get<std::size_t>()];
-    const DoubleState d = double_state(p, state_at(stage, w["t"].get<double>()));
-    RC_ASSERT(!d.valid || d.in_band);
-  }
-  if (method == Method::sequential && !order) {
-    const auto valid = answer["valid_orders"].get<std::vector<Order>>();
-    {
-      const Order o = *rc::gen::elementOf(all_permutations());
-      const nlohmann::json one = regrasp_query(c, a, b, method, o, rule, interpolation);
-      const nlohmann::json single = exact_oracle_answer(one);
-      assert_rechecks(one, single);
-      if (single["verdict"] != "degenerate" && answer["verdict"] != "degenerate")
-        RC_ASSERT((single["verdict"] == "valid") == (std::find(valid.begin(), valid.end(), o) != valid.end()));
+TEST(BackendProperties, ExactAnswersRecheckIndependently) {
+  check_reaching({"exact valid", "exact invalid"}, [&](Reached& reached) {
+    const test::ProblemCase c = *test::problems();
+    RC_TAG(c.kind);
+    const Problem p = c.problem();
+    const exact::ExactChecker exact(p);
+    const Grasp a = test::valid_grasp(exact), b = test::partner_grasp(exact, a);
+    const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+    const bool one_order = method == Method::sequential && *rc::gen::arbitrary<bool>();
+    const std::optional<Order> order =
+        one_order ? std::optional<Order>(*rc::gen::elementOf(all_permutations())) : std::nullopt;
+    const MappingRule rule = *rc::gen::element(MappingRule::given, MappingRule::thesis);
+    const Interpolation interpolation = *rc::gen::element(Interpolation::shortest, Interpolation::direct);
+    const nlohmann::json q = regrasp_query(c, a, b, method, order, rule, interpolation);
+    const nlohmann::json answer = exact_oracle_answer(q);
+    RC_TAG(std::string(to_string(method)) + (method == Method::sequential ? (one_order ? ", one order" : ", all orders") : ""));
+    reached("exact valid", answer["verdict"] == "valid");
+    reached("exact invalid", answer["verdict"] == "invalid");
+    assert_rechecks(q, answer);
+    if (answer["verdict"] == "invalid" && !order) {
+      // The witness's state in double: not valid, but for the band.
+      const RegraspMotion m = RegraspMotion::make(a, b, answer["mapping"].get<Permutation>(), interpolation);
+      const nlohmann::json& w = answer["witness"];
+      const Stage stage = method == Method::parallel ? parallel_stage(m)
+                                                     : sequential_stages(m, w["order"].get<Order>())[w["stage"].get<std::size_t>()];
+      const DoubleState d = double_state(p, state_at(stage, w["t"].get<double>()));
+      RC_ASSERT(!d.valid || d.in_band);
     }
-  }
+    if (method == Method::sequential && !order) {
+      const auto valid = answer["valid_orders"].get<std::vector<Order>>();
+      {
+        const Order o = *rc::gen::elementOf(all_permutations());
+        const nlohmann::json one = regrasp_query(c, a, b, method, o, rule, interpolation);
+        const nlohmann::json single = exact_oracle_answer(one);
+        assert_rechecks(one, single);
+        if (single["verdict"] != "degenerate" && answer["verdict"] != "degenerate")
+          RC_ASSERT((single["verdict"] == "valid") == (std::find(valid.begin(), valid.end(), o) != valid.end()));
+      }
+    }
+  });
 }
 
 // Degenerate-targeting: a regrasp that ends with two fingers 2r(1 ± 10⁻⁹) apart. Finger i of a
@@ -261,8 +287,7 @@ RC_GTEST_PROP(BackendProperties, ExactAnswersRecheckIndependently, ()) {
 // decide it (overlapping: `invalid`, with a witness) and its answer must re-check; both sides are
 // reached (asserted).
 TEST(BackendProperties, RegraspsEndingAtTwoRadiiAreDecided) {
-  int apart = 0, overlapping = 0;
-  const bool passed = rc::check("ending at 2r", [&] {
+  check_reaching({"ends overlapping", "ends apart"}, [&](Reached& reached) {
     const test::ProblemCase c = *test::problems();
     const Problem p = c.problem();
     const exact::ExactChecker exact(p);
@@ -293,15 +318,12 @@ TEST(BackendProperties, RegraspsEndingAtTwoRadiiAreDecided) {
     b[i] = FingerParameter::make(end >= 1.0 ? 0.0 : end, "s");
     const nlohmann::json q = regrasp_query(c, a, b, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
     const nlohmann::json answer = exact_oracle_answer(q);
-    RC_CLASSIFY(overlap, "ends overlapping");
+    reached("ends overlapping", overlap);
+    reached("ends apart", !overlap);
     RC_ASSERT(answer["verdict"] != "degenerate");
     if (overlap) RC_ASSERT(answer["verdict"] == "invalid");
     assert_rechecks(q, answer, 60);
-    (overlap ? overlapping : apart) += 1;
   });
-  EXPECT_TRUE(passed);
-  EXPECT_GT(apart, 0);
-  EXPECT_GT(overlapping, 0);
 }
 
 // Degenerate-targeting: fingers sent past each other (docs/model.md §4: a swap passes through equal
@@ -329,9 +351,7 @@ RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
 // 4. Convergence: a certified failing interval of length w ⇒ sampled invalid at every overlap
 // whose step 1/N in t is shorter than w (some sample falls inside it).
 TEST(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep) {
-  // How often the assertion below is reached: a property that never reaches it proves nothing.
-  int asserted = 0;
-  const bool passed = rc::check("sampling finds failures", [&] {
+  check_reaching({"a failure longer than a step"}, [&](Reached& reached) {
     const RegraspCase r = regrasp_case(Method::parallel);
     const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
     if (e.verdict != Verdict::invalid) return;
@@ -356,12 +376,10 @@ TEST(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep) {
       const double d = stage.travel_length(r.problem.boundary);
       const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
       if (Rational(1) / n >= w) continue;
-      ++asserted;
+      reached("a failure longer than a step", true);
       RC_ASSERT(sampled::SampledChecker(r.problem, o).check_parallel(r.motion).verdict == Verdict::invalid);
     }
-});
-  EXPECT_TRUE(passed);
-  EXPECT_GT(asserted, 0) << "no failing interval was longer than a sampling step";
+  });
 }
 
 // 6. Grasp graphs: edges and components equal an independent recount (each pair decided
@@ -530,71 +548,76 @@ RC_GTEST_PROP(BackendProperties, ExactVerdictsAreInvariantUnderRelabellingTheFin
 // edges of a grid polygon (exact contacts), finger 3's λ solved so that μ_1 = det(w_2, w_3, w_4)
 // is exactly zero (its torque is affine in λ): the exact backend must find the zero in
 // rationals, whatever finger 0 does.
-RC_GTEST_PROP(BackendProperties, GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure, ()) {
-  const Problem p = (*test::problems("grid")).problem();
-  const std::size_t n = p.polygon.size();
-  auto edge = [&](std::size_t i, const Rational& l) { return FingerPosition::on_edge(p.polygon, static_cast<long>(i), l, "c"); };
-  Grasp g;
-  for (int i = 0; i < 3; ++i)
-    g[i] = edge(static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n))), ratio(test::uniform(0, 17), 16));
-  const std::size_t e3 = static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n)));
-  // det(w_1, w_2, w_3(λ)) = A + Bλ: evaluate at λ = 0 and 1.
-  auto mu0 = [&](const Rational& l) {
-    Grasp h = g;
-    h[3] = edge(e3, l);
-    std::array<WrenchT<Rational>, 4> w;
-    for (int i = 0; i < 4; ++i) {
-      const RationalPoint cp = exact_contact_point(p.polygon, h[i]), nn = exact_inward_normal(p.polygon, h[i]);
-      w[i] = make_wrench(cp.x, cp.y, nn.x, nn.y);
-    }
-    return cofactor(w, 0);
-  };
-  const Rational at0 = mu0(Rational(0)), at1 = mu0(Rational(1));
-  RC_PRE(at0 != at1);
-  const Rational lambda = at0 / (at0 - at1);
-  RC_PRE(lambda >= 0 && lambda <= 1);
-  g[3] = edge(e3, lambda);
-  const GraspAnswer a = exact::ExactChecker(p).check_grasp(g);
-  RC_ASSERT(a.form_closure_decided);
-  RC_ASSERT(!a.form_closure);
-  RC_ASSERT(a.verdict == Verdict::invalid);
-  RC_CLASSIFY(sampled::SampledChecker(p, 0.95).check_grasp(g).form_closure, "double says form closure");
+TEST(BackendProperties, GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure) {
+  check_reaching({"double says form closure"}, [&](Reached& reached) {
+    const Problem p = (*test::problems("grid")).problem();
+    const std::size_t n = p.polygon.size();
+    auto edge = [&](std::size_t i, const Rational& l) { return FingerPosition::on_edge(p.polygon, static_cast<long>(i), l, "c"); };
+    Grasp g;
+    for (int i = 0; i < 3; ++i)
+      g[i] = edge(static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n))), ratio(test::uniform(0, 17), 16));
+    const std::size_t e3 = static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n)));
+    // det(w_1, w_2, w_3(λ)) = A + Bλ: evaluate at λ = 0 and 1.
+    auto mu0 = [&](const Rational& l) {
+      Grasp h = g;
+      h[3] = edge(e3, l);
+      std::array<WrenchT<Rational>, 4> w;
+      for (int i = 0; i < 4; ++i) {
+        const RationalPoint cp = exact_contact_point(p.polygon, h[i]), nn = exact_inward_normal(p.polygon, h[i]);
+        w[i] = make_wrench(cp.x, cp.y, nn.x, nn.y);
+      }
+      return cofactor(w, 0);
+    };
+    const Rational at0 = mu0(Rational(0)), at1 = mu0(Rational(1));
+    RC_PRE(at0 != at1);
+    const Rational lambda = at0 / (at0 - at1);
+    RC_PRE(lambda >= 0 && lambda <= 1);
+    g[3] = edge(e3, lambda);
+    const GraspAnswer a = exact::ExactChecker(p).check_grasp(g);
+    RC_ASSERT(a.form_closure_decided);
+    RC_ASSERT(!a.form_closure);
+    RC_ASSERT(a.verdict == Verdict::invalid);
+    reached("double says form closure", sampled::SampledChecker(p, 0.95).check_grasp(g).form_closure);
+  });
 }
 
 // Degenerate-targeting: regrasps between exact contacts on random rectangles (rational centres)
 // re-check exactly, witnesses at their exact instant, certificates at 17 exact instants.
-RC_GTEST_PROP(BackendProperties, RegraspsBetweenExactContactsRecheckExactly, ()) {
-  const long w = test::uniform(1, 9), h = test::uniform(1, 9);
-  const Problem p(ConvexPolygon({{Rational(0), Rational(0)}, {Rational(w), Rational(0)}, {Rational(w), Rational(h)},
-                                 {Rational(0), Rational(h)}}),
-                  FingerRadius::absolute(ratio(1, test::uniform(5, 40))));
-  Grasp from, to;
-  // Mostly one finger per edge (a rectangle's form closure needs all four edges).
-  const bool spread = test::uniform(0, 4) != 0;
-  for (int i = 0; i < 4; ++i) {
-    const long e = spread ? i : test::uniform(0, 4);
-    from[i] = FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "from");
-    to[i] = *rc::gen::arbitrary<bool>() ? from[i] : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "to");
-  }
-  const bool parallel = *rc::gen::arbitrary<bool>();
-  const std::optional<Order> order =
-      parallel ? std::nullopt : std::optional<Order>(*rc::gen::elementOf(all_permutations()));
-  const test::ProblemCase c{p.polygon.exact_vertices(), p.radius_spec, "rectangle"};
-  const nlohmann::json q = regrasp_query(c, from, to, parallel ? Method::parallel : Method::sequential, order,
-                                         MappingRule::given, Interpolation::shortest);
-  const nlohmann::json a = exact_oracle_answer(q);
-  RC_ASSERT(a["verdict"] != "degenerate");
-  RC_CLASSIFY(a["verdict"] == "valid", "valid");
-  assert_rechecks(q, a);
-  if (a["verdict"] == "invalid") return;
-  // And at 17 exact instants of every stage, in rational arithmetic.
-  const recheck::Query rq = recheck::read_query(q);
-  for (const nlohmann::json& s : a["certificate"]["stages"])
-    for (int k = 0; k <= 16; ++k) {
-      const auto v = recheck::exact_contact_conditions(rq, order, s["stage"].get<int>(), recheck::Q(k, 16));
-      for (int j = 0; j < 4; ++j) RC_ASSERT(sgn(v[j]) == s["cofactor_sign"].get<int>());
-      for (int j = 4; j < 10; ++j) RC_ASSERT(sgn(v[j]) > 0);
+TEST(BackendProperties, RegraspsBetweenExactContactsRecheckExactly) {
+  check_reaching({"valid", "invalid"}, [&](Reached& reached) {
+    const long w = test::uniform(1, 9), h = test::uniform(1, 9);
+    const Problem p(ConvexPolygon({{Rational(0), Rational(0)}, {Rational(w), Rational(0)}, {Rational(w), Rational(h)},
+                                   {Rational(0), Rational(h)}}),
+                    FingerRadius::absolute(ratio(1, test::uniform(5, 40))));
+    Grasp from, to;
+    // Mostly one finger per edge (a rectangle's form closure needs all four edges).
+    const bool spread = test::uniform(0, 4) != 0;
+    for (int i = 0; i < 4; ++i) {
+      const long e = spread ? i : test::uniform(0, 4);
+      from[i] = FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "from");
+      to[i] = *rc::gen::arbitrary<bool>() ? from[i] : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "to");
     }
+    const bool parallel = *rc::gen::arbitrary<bool>();
+    const std::optional<Order> order =
+        parallel ? std::nullopt : std::optional<Order>(*rc::gen::elementOf(all_permutations()));
+    const test::ProblemCase c{p.polygon.exact_vertices(), p.radius_spec, "rectangle"};
+    const nlohmann::json q = regrasp_query(c, from, to, parallel ? Method::parallel : Method::sequential, order,
+                                           MappingRule::given, Interpolation::shortest);
+    const nlohmann::json a = exact_oracle_answer(q);
+    RC_ASSERT(a["verdict"] != "degenerate");
+    reached("valid", a["verdict"] == "valid");
+    reached("invalid", a["verdict"] == "invalid");
+    assert_rechecks(q, a);
+    if (a["verdict"] == "invalid") return;
+    // And at 17 exact instants of every stage, in rational arithmetic.
+    const recheck::Query rq = recheck::read_query(q);
+    for (const nlohmann::json& s : a["certificate"]["stages"])
+      for (int k = 0; k <= 16; ++k) {
+        const auto v = recheck::exact_contact_conditions(rq, order, s["stage"].get<int>(), recheck::Q(k, 16));
+        for (int j = 0; j < 4; ++j) RC_ASSERT(sgn(v[j]) == s["cofactor_sign"].get<int>());
+        for (int j = 4; j < 10; ++j) RC_ASSERT(sgn(v[j]) > 0);
+      }
+  });
 }
 
 // The problem with its vertex list started at vertex `shift` instead of 0.
@@ -699,8 +722,7 @@ TEST(BackendProperties, TravelGoesTheWayTheModelSays) {
   // Parameters on a grid of sixteenths half the time, so that half-turn ties (b − a = ±1/2)
   // occur; the expected change is the representative of b − a modulo 1 in (−1/2, 1/2], found
   // here by floor(1/2 − d) rather than by comparisons with ±1/2 as the library does.
-  int ties = 0, wraps = 0;
-  const bool passed = rc::check("travel", [&] {
+  check_reaching({"half-turn tie", "through the origin"}, [&](Reached& reached) {
     const bool grid = *rc::gen::arbitrary<bool>();
     auto parameter = [&] {
       return grid ? FingerParameter::make(ratio(test::uniform(0, 16), 16), "s") : (*test::grasps())[test::uniform(0, 4)].parameter();
@@ -713,15 +735,9 @@ TEST(BackendProperties, TravelGoesTheWayTheModelSays) {
     RC_ASSERT(signed_travel(a.exact, b.exact, Interpolation::shortest) == expected);
     RC_ASSERT(signed_travel(a.exact, b.exact, Interpolation::direct) == d);
     RC_ASSERT(FingerTravel::between(a, b, Interpolation::shortest).delta == expected);
-    ties += expected == half;
-    wraps += expected != d;
-    RC_CLASSIFY(expected == half, "half-turn tie");
-    RC_CLASSIFY(expected != d, "through the origin");
+    reached("half-turn tie", expected == half);
+    reached("through the origin", expected != d);
   });
-  EXPECT_TRUE(passed);
-  // The classes the property is about were reached.
-  EXPECT_GT(ties, 0);
-  EXPECT_GT(wraps, 0);
 }
 
 // 7. JSON round trip: polygons, grasps and exact rationals are read back unchanged.
@@ -739,53 +755,55 @@ RC_GTEST_PROP(BackendProperties, JsonRoundTripsExactly, ()) {
 // answer agrees with the double one except where the body touches an obstacle or the boundary
 // to within rounding (then a shift of the placement by 10⁻⁹ of the polygon's size changes the
 // double answer), and it is never degenerate on random data.
-RC_GTEST_PROP(BackendProperties, CollisionVerdictsAgreeAwayFromTouching, ()) {
-  const test::ProblemCase c = *test::problems();
-  const Problem p = c.problem();
-  const double size = p.polygon.diameter();
-  const RationalPoint mean = vertex_mean(p.polygon);
-  const double mx = to_double(mean.x), my = to_double(mean.y);
-  // A double drawn uniformly from [lo, hi) with 30 random bits.
-  auto between = [](double lo, double hi) { return lo + (hi - lo) * test::uniform(0, 1 << 30) * 0x1p-30; };
-  std::vector<Obstacle> obstacles;
-  const int count = test::uniform(0, 12);
-  for (int k = 0; k < count; ++k) {
-    std::vector<RationalPoint> v;
-    const double cx = mx + size * between(-3.0, 3.0), cy = my + size * between(-3.0, 3.0);
-    for (int i = 0; i < 3; ++i)
-      v.push_back({exact_rational(cx + size * between(-1.0, 1.0)), exact_rational(cy + size * between(-1.0, 1.0))});
-    try {
-      obstacles.emplace_back(std::move(v), "triangle");
-    } catch (const InputError&) {
-      RC_DISCARD("a degenerate triangle");
+TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
+  check_reaching({"free", "meets an obstacle"}, [&](Reached& reached) {
+    const test::ProblemCase c = *test::problems();
+    const Problem p = c.problem();
+    const double size = p.polygon.diameter();
+    const RationalPoint mean = vertex_mean(p.polygon);
+    const double mx = to_double(mean.x), my = to_double(mean.y);
+    // A double drawn uniformly from [lo, hi) with 30 random bits.
+    auto between = [](double lo, double hi) { return lo + (hi - lo) * test::uniform(0, 1 << 30) * 0x1p-30; };
+    std::vector<Obstacle> obstacles;
+    const int count = test::uniform(0, 12);
+    for (int k = 0; k < count; ++k) {
+      std::vector<RationalPoint> v;
+      const double cx = mx + size * between(-3.0, 3.0), cy = my + size * between(-3.0, 3.0);
+      for (int i = 0; i < 3; ++i)
+        v.push_back({exact_rational(cx + size * between(-1.0, 1.0)), exact_rational(cy + size * between(-1.0, 1.0))});
+      try {
+        obstacles.emplace_back(std::move(v), "triangle");
+      } catch (const InputError&) {
+        RC_DISCARD("a degenerate triangle");
+      }
     }
-  }
-  BoundingRectangle bounds{exact_rational(mx - 4 * size), exact_rational(my - 4 * size), exact_rational(mx + 4 * size),
-                           exact_rational(my + 4 * size)};
-  std::optional<Environment> env;
-  try {
-    env.emplace(bounds, std::move(obstacles), "random");
-  } catch (const InputError&) {
-    RC_DISCARD("an obstacle outside the bounds");
-  }
-  const Placement at{mx + size * between(-3.6, 3.6), my + size * between(-3.6, 3.6),
-                     between(0.0, 2 * std::numbers::pi)};
-  const std::array<double, 4> f = parameter_values(*test::grasps());
-  const CollisionAnswer e = exact::ExactChecker(p).check_body(*env, at, f);
-  const CollisionAnswer d = double_body_collision(p, *env, at, f);
-  RC_TAG(c.kind);
-  RC_CLASSIFY(e.clearance == Clearance::free, "free");
-  RC_CLASSIFY(e.clearance == Clearance::collides && e.obstacle < 0, "meets the boundary");
-  RC_CLASSIFY(e.clearance == Clearance::collides && e.obstacle >= 0, "meets an obstacle");
-  RC_ASSERT(e.clearance != Clearance::undecided);
-  if (e.clearance == d.clearance) return;
-  RC_TAG("disagreement at a touch");
-  bool flips = false;
-  for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
-    const Placement moved{at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta};
-    flips |= double_body_collision(p, *env, moved, f).clearance != d.clearance;
-  }
-  RC_ASSERT(flips);
+    BoundingRectangle bounds{exact_rational(mx - 4 * size), exact_rational(my - 4 * size), exact_rational(mx + 4 * size),
+                             exact_rational(my + 4 * size)};
+    std::optional<Environment> env;
+    try {
+      env.emplace(bounds, std::move(obstacles), "random");
+    } catch (const InputError&) {
+      RC_DISCARD("an obstacle outside the bounds");
+    }
+    const Placement at{mx + size * between(-3.6, 3.6), my + size * between(-3.6, 3.6),
+                       between(0.0, 2 * std::numbers::pi)};
+    const std::array<double, 4> f = parameter_values(*test::grasps());
+    const CollisionAnswer e = exact::ExactChecker(p).check_body(*env, at, f);
+    const CollisionAnswer d = double_body_collision(p, *env, at, f);
+    RC_TAG(c.kind);
+    reached("free", e.clearance == Clearance::free);
+    reached("meets the boundary", e.clearance == Clearance::collides && e.obstacle < 0);
+    reached("meets an obstacle", e.clearance == Clearance::collides && e.obstacle >= 0);
+    RC_ASSERT(e.clearance != Clearance::undecided);
+    if (e.clearance == d.clearance) return;
+    RC_TAG("disagreement at a touch");
+    bool flips = false;
+    for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
+      const Placement moved{at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta};
+      flips |= double_body_collision(p, *env, moved, f).clearance != d.clearance;
+    }
+    RC_ASSERT(flips);
+  });
 }
 
 }  // namespace
