@@ -19,7 +19,7 @@ foreach(lib ${recheck_links})
     message(FATAL_ERROR "regrasp_recheck must not link ${lib}: it re-checks that code")
   endif()
 endforeach()
-add_library(regrasp_test_support STATIC support/generators.cpp support/motion_query.cpp)
+add_library(regrasp_test_support STATIC support/boundary_cases.cpp support/generators.cpp support/motion_query.cpp)
 target_include_directories(regrasp_test_support PUBLIC support)
 target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled regrasp::exact GTest::gtest_main
                       rapidcheck ${MPFI_LIBRARY} MPFR::mpfr regrasp_recheck PRIVATE regrasp_options)

@@ -17,6 +17,7 @@
 #include <optional>
 #include <tuple>
 
+#include "boundary_cases.hpp"
 #include "generators.hpp"
 #include "motion_query.hpp"
 #include "recheck.hpp"
@@ -83,29 +84,6 @@ std::array<double, 4> state_at(const Stage& stage, double t) {
   return {stage.parameter(0, t), stage.parameter(1, t), stage.parameter(2, t), stage.parameter(3, t)};
 }
 
-// A grasp moved onto the form-closure boundary in double: finger k slides (within ±0.05 of its
-// parameter) to where the double value of a cofactor containing it changes sign, found by
-// bisection to the last bit. Such grasps lie in the degeneracy band, which random grasps almost
-// never reach.
-Grasp onto_a_cofactor_zero(const Problem& p, Grasp g) {
-  const int k = test::uniform(0, 4);
-  const int j = (k + test::uniform(1, 4)) % 4;  // cofactor j leaves finger j out, so k is in it
-  auto mu = [&](double s) {
-    std::array<Wrench, 4> w;
-    for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(i == k ? s : g[i].parameter().value));
-    return cofactor(w, j);
-  };
-  double lo = std::max(0.0, g[k].parameter().value - 0.05), hi = std::min(std::nextafter(1.0, 0.0), g[k].parameter().value + 0.05);
-  if ((mu(lo) > 0) == (mu(hi) > 0)) return g;
-  for (int step = 0; step < 80 && lo < hi; ++step) {
-    const double mid = lo + (hi - lo) / 2;
-    if (mid <= lo || mid >= hi) break;
-    ((mu(mid) > 0) == (mu(lo) > 0) ? lo : hi) = mid;
-  }
-  g[k] = FingerParameter::make(lo, "s");
-  return g;
-}
-
 // The classes a property must reach. A property whose interesting cases never occur proves
 // nothing, and RC_CLASSIFY only reports them: check_reaching fails the test when one of its
 // classes stays empty over the run (RC_PARAMS sets the budget as for RC_GTEST_PROP).
@@ -147,7 +125,7 @@ TEST(BackendProperties, StaticVerdictsAgreeOutsideTheDegeneracyBand) {
     const test::ProblemCase c = *test::problems();
     const Problem p = c.problem();
     const bool onto_zero = *rc::gen::arbitrary<bool>();
-    const Grasp g = onto_zero ? onto_a_cofactor_zero(p, *test::grasps()) : *test::grasps();
+    const Grasp g = onto_zero ? test::onto_a_cofactor_zero(p, *test::grasps()) : *test::grasps();
     const GraspAnswer e = exact::ExactChecker(p).check_grasp(g);
     const DoubleState d = double_state(p, parameter_values(g));
     RC_TAG(c.kind);
@@ -184,32 +162,52 @@ RegraspCase regrasp_case(Method method) {
   return {std::move(p), std::move(m)};
 }
 
-// Whether the exact answer has `verdict`, counted as "exact valid" / "exact invalid".
-bool has_verdict(const RegraspAnswer& a, Verdict verdict) {
-  RC_CLASSIFY(a.verdict == verdict, std::string("exact ") + std::string(to_string(verdict)));
-  return a.verdict == verdict;
+// A regrasp from a valid grasp in which one finger slides towards its neighbour until their
+// centres are 2r(1 + 10⁻⁹) apart (mapping given): at t = 1, a sample of every method, the
+// separation lies in the degeneracy band (for all but the largest fingers), yet it holds.
+std::optional<RegraspCase> ending_just_apart() {
+  const test::ProblemCase c = *test::problems();
+  RC_TAG(c.kind);
+  Problem p = c.problem();
+  const exact::ExactChecker exact(p);
+  const Grasp a = test::valid_grasp(exact);
+  const int i = test::uniform(0, 4);
+  const std::optional<Grasp> b = test::ending_at_separation(p, a, i, test::next_finger(a, i), 1 + 1e-9);
+  if (!b) return std::nullopt;
+  RegraspMotion m = RegraspMotion::make(a, *b, {0, 1, 2, 3}, Interpolation::shortest);
+  return RegraspCase{std::move(p), std::move(m)};
 }
 
 // 2. No false rejections: exact valid ⇒ sampled valid at every overlap
-// (proofs/exact_valid_implies_sampled_valid.md), but for samples inside the band.
-RC_GTEST_PROP(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap, ()) {
-  const Method method = *rc::gen::element(Method::parallel, Method::sequential);
-  const RegraspCase r = regrasp_case(method);
-  const Order order = *rc::gen::elementOf(all_permutations());
-  const RegraspAnswer e = exact_regrasp(r.problem, r.motion, method, order);
-  if (!has_verdict(e, Verdict::valid)) return;
-  for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
-    const sampled::SampledChecker sampled(r.problem, o);
-    const RegraspAnswer s = method == Method::parallel ? sampled.check_parallel(r.motion)
-                                                       : sampled.check_sequential(r.motion, order);
-    if (s.verdict == Verdict::valid) continue;
-    RC_ASSERT(s.witness.has_value());
-    const Stage stage = method == Method::parallel ? parallel_stage(r.motion)
-                                                   : sequential_stages(r.motion, order)[s.witness->stage];
-    const DoubleState d = double_state(r.problem, state_at(stage, s.witness->t));
-    RC_ASSERT(d.in_band);
-    RC_TAG("sampled rejects inside the band");
-  }
+// (proofs/exact_valid_implies_sampled_valid.md), but for samples inside the band. Half the cases
+// end with two fingers just apart, so that a sample (t = 1) lies in the band while the regrasp is
+// valid: "a sample inside the band" is asserted reached. That the sampled backend then rejects
+// ("sampled rejects inside the band", the tolerance) is only reported: at 10⁻⁹ of the scale its
+// double arithmetic still gets the sign right, so a correct sampled backend hardly ever takes it.
+TEST(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap) {
+  check_reaching({"exact valid", "a sample inside the band"}, [&](Reached& reached) {
+    const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+    const bool just_apart = *rc::gen::arbitrary<bool>();
+    const std::optional<RegraspCase> r = just_apart ? ending_just_apart() : std::optional<RegraspCase>(regrasp_case(method));
+    if (!r) return;
+    const Order order = *rc::gen::elementOf(all_permutations());
+    const RegraspAnswer e = exact_regrasp(r->problem, r->motion, method, order);
+    reached("exact valid", e.verdict == Verdict::valid);
+    if (e.verdict != Verdict::valid) return;
+    reached("a sample inside the band", double_state(r->problem, parameter_values(r->motion.end())).in_band);
+    for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
+      const sampled::SampledChecker sampled(r->problem, o);
+      const RegraspAnswer s = method == Method::parallel ? sampled.check_parallel(r->motion)
+                                                         : sampled.check_sequential(r->motion, order);
+      if (s.verdict == Verdict::valid) continue;
+      RC_ASSERT(s.witness.has_value());
+      const Stage stage = method == Method::parallel ? parallel_stage(r->motion)
+                                                     : sequential_stages(r->motion, order)[s.witness->stage];
+      const DoubleState d = double_state(r->problem, state_at(stage, s.witness->t));
+      RC_ASSERT(d.in_band);
+      RC_TAG("sampled rejects inside the band");
+    }
+  });
 }
 
 // The query of a regrasp as the oracle takes it (docs/cli.md), for the problem case `c`.
@@ -298,36 +296,55 @@ TEST(BackendProperties, RegraspsEndingAtTwoRadiiAreDecided) {
     const Problem p = c.problem();
     const exact::ExactChecker exact(p);
     const Grasp a = test::valid_grasp(exact);
-    const std::array<double, 4> s = parameter_values(a);
     const int i = test::uniform(0, 4);
-    int j = -1;  // the next finger counter-clockwise
-    for (int k = 0; k < 4; ++k) {
-      if (k == i) continue;
-      const double gap = std::fmod(s[k] - s[i] + 1.0, 1.0);
-      if (j < 0 || gap < std::fmod(s[j] - s[i] + 1.0, 1.0)) j = k;
-    }
     const bool overlap = *rc::gen::arbitrary<bool>();
-    const double target = 2 * p.radius * (overlap ? 1 - 1e-9 : 1 + 1e-9);
-    const Vec2 cj = p.boundary.state(s[j]).centre;
-    auto gap_at = [&](double u) {  // u ∈ [0, 1): the way from s_i to s_j
-      return norm(p.boundary.state(std::fmod(s[i] + u * std::fmod(s[j] - s[i] + 1.0, 1.0), 1.0)).centre - cj) - target;
-    };
-    if (!(gap_at(0) > 0)) RC_DISCARD("the two fingers start too close");
-    double lo = 0, hi = 1;  // gap(lo) > 0 ≥ gap(hi): the centres meet at u = 1
-    for (int step = 0; step < 200 && hi - lo > 0; ++step) {
-      const double mid = lo + (hi - lo) / 2;
-      if (mid <= lo || mid >= hi) break;
-      (gap_at(mid) > 0 ? lo : hi) = mid;
-    }
-    const double end = std::fmod(s[i] + lo * std::fmod(s[j] - s[i] + 1.0, 1.0), 1.0);
-    Grasp b = a;
-    b[i] = FingerParameter::make(end >= 1.0 ? 0.0 : end, "s");
+    const std::optional<Grasp> end = test::ending_at_separation(p, a, i, test::next_finger(a, i), overlap ? 1 - 1e-9 : 1 + 1e-9);
+    if (!end) RC_DISCARD("the two fingers start too close");
+    const Grasp& b = *end;
     const nlohmann::json q = regrasp_query(c, a, b, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
     const nlohmann::json answer = exact_oracle_answer(q);
     reached("ends overlapping", overlap);
     reached("ends apart", !overlap);
     RC_ASSERT(answer["verdict"] != "degenerate");
     if (overlap) RC_ASSERT(answer["verdict"] == "invalid");
+    assert_rechecks(q, answer, 60);
+  });
+}
+
+// Degenerate-targeting: parallel regrasps that graze a boundary strictly inside the motion
+// (tests/support/boundary_cases.hpp). One finger's end is moved so that a separation or a
+// cofactor comes within 10⁻⁹ of zero (relative to its scale) and turns back ("just clear"), or
+// crosses it for an interval of about 10⁻⁵ in t ("just through"). The exact backend decides
+// every one (the margin is far above its resolution: never `degenerate`), a crossing is
+// `invalid`, every answer re-checks, and sampling at o = 0.95 misses such a loss (the thesis's
+// Figure 3.4 failure; reaching it is asserted, so that the cases are as hard as claimed).
+TEST(BackendProperties, RegraspsGrazingABoundaryMidMotionAreDecided) {
+  const std::vector<std::string> sides{"separation just clear", "separation just through", "cofactor just clear",
+                                       "cofactor just through"};
+  std::vector<std::string> classes = sides;
+  classes.push_back("sampling misses a loss");
+  check_reaching(classes, [&](Reached& reached) {
+    const test::ProblemCase c = *test::problems();
+    RC_TAG(c.kind);
+    const Problem p = c.problem();
+    const exact::ExactChecker exact(p);
+    // Far partners: a long motion, along which a cofactor has an interior least value.
+    const Grasp a = test::valid_grasp(exact), b = test::valid_grasp(exact);
+    const auto kind = *rc::gen::element(test::Condition::Kind::cofactor, test::Condition::Kind::separation);
+    const bool through = *rc::gen::arbitrary<bool>();
+    const std::optional<test::Graze> graze = test::grazing_mid_motion(p, a, b, kind, through ? -1e-9 : 1e-9);
+    RC_CLASSIFY(!graze, "no graze found");
+    if (!graze) return;
+    const std::string side = graze->condition.name() + (through ? " just through" : " just clear");
+    for (const std::string& name : sides) reached(name, name == side);
+    const nlohmann::json q = regrasp_query(c, graze->from, graze->to, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
+    const nlohmann::json answer = exact_oracle_answer(q);
+    RC_ASSERT(answer["verdict"] != "degenerate");
+    if (through) {
+      RC_ASSERT(answer["verdict"] == "invalid");
+      const RegraspMotion m = RegraspMotion::make(graze->from, graze->to, {0, 1, 2, 3}, Interpolation::shortest);
+      reached("sampling misses a loss", sampled::SampledChecker(p, 0.95).check_parallel(m).verdict == Verdict::valid);
+    }
     assert_rechecks(q, answer, 60);
   });
 }
