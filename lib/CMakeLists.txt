@@ -12,6 +12,7 @@ add_library(regrasp_core
   src/io/answer_json.cpp
   src/io/graph_report.cpp
   src/io/json_format.cpp
+  src/io/json_input.cpp
   src/io/oracle.cpp
   src/io/svg_drawing.cpp
   src/io/svg_plot.cpp

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,26 +14,30 @@
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
+#include "regrasp/io/json_input.hpp"
 
 namespace regrasp::cli {
 
 namespace {
 
-// A file's JSON, named where a built-in `kind` could be: UsageError naming `option` and the
-// built-ins (`names`) when it is not a readable file, or when the file is not JSON.
+// A file's JSON, named where a built-in `kind` could be: UsageError naming `option`, the file
+// and the reason when it cannot be read (and the built-ins, `names`, when it does not exist),
+// or when it is not JSON by parse_json's rules.
 nlohmann::json json_file(const std::string& name_or_file, const std::vector<std::string>& names,
                          const std::string& option, const std::string& kind) {
-  std::ifstream in(name_or_file);
-  if (!in) {
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(name_or_file, ec);
+  if (ec) throw UsageError(option + ": " + name_or_file + ": " + ec.message());
+  if (!exists) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
     throw UsageError(option + ": \"" + name_or_file + "\" is neither a built-in " + kind + " (" + list +
                      ") nor a readable file");
   }
   try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw UsageError(option + ": " + name_or_file + " is not valid JSON: " + e.what());
+    return parse_json(read_input_file(name_or_file, option), option + ": " + name_or_file);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
   }
 }
 
@@ -40,7 +46,7 @@ nlohmann::json json_file(const std::string& name_or_file, const std::vector<std:
 NamedPolygon resolve_polygon(const std::string& name_or_file) {
   if (auto p = builtin_polygon(name_or_file)) return {name_or_file, std::move(*p)};
   const nlohmann::json j = json_file(name_or_file, builtin_polygon_names(), "--polygon", "polygon");
-  return {std::filesystem::path(name_or_file).stem().string(), ConvexPolygon(polygon_file_from_json(j, name_or_file))};
+  return {std::filesystem::path(name_or_file).stem().string(), ConvexPolygon(polygon_from_json(j, name_or_file))};
 }
 
 Environment resolve_environment(const std::string& name_or_file) {
@@ -150,6 +156,31 @@ std::array<int, 4> parse_index_list(const std::string& text, const std::string& 
     throw UsageError(e.what());
   }
   return p;
+}
+
+int thread_count_option(const po::variables_map& vm) {
+  const int threads = vm["threads"].as<int>();
+  if (threads < 0 || threads > kMaxThreads)
+    throw UsageError("--threads: must be 0 (all cores) to " + std::to_string(kMaxThreads) + ", got " + std::to_string(threads));
+  return threads;
+}
+
+std::string read_input_file(const std::filesystem::path& file, const std::string& option) {
+  const std::string where = (option.empty() ? "" : option + ": ") + file.string();
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec) throw UsageError(where + ": " + ec.message());
+  if (std::filesystem::is_directory(status)) throw UsageError(where + ": is a directory, not a file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw UsageError(where + ": cannot be read: " + std::strerror(errno));
+  try {
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (in.bad()) throw UsageError(where + ": error reading it");
+    return s.str();
+  } catch (const std::ios_base::failure& e) {
+    throw UsageError(where + ": error reading it: " + e.code().message());
+  }
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {

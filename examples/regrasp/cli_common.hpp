@@ -4,6 +4,7 @@
 #include <boost/program_options.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -24,6 +25,7 @@ namespace regrasp::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInvalidInput = 1;
 inline constexpr int kExitUsage = 2;
+inline constexpr int kExitInternal = 3;  ///< out of memory, or a bug
 
 /// A command-line mistake or an unreadable file: exit status 2.
 class UsageError : public std::runtime_error {
@@ -69,6 +71,16 @@ std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const p
 Grasp parse_grasp_list(const std::string& text, const std::string& what);
 /// Four comma-separated finger indices.
 std::array<int, 4> parse_index_list(const std::string& text, const std::string& what);
+
+/// The most worker threads an option may ask for: more than any machine this runs on has cores,
+/// and few enough that creating them cannot exhaust the process's limits.
+inline constexpr int kMaxThreads = 1024;
+/// --threads: 0 (all cores) to kMaxThreads; UsageError otherwise.
+int thread_count_option(const po::variables_map& vm);
+
+/// The whole of a file the user gave (with `option`, when an option names it): UsageError naming
+/// the option, the file and the reason (missing, a directory, unreadable, a read error).
+std::string read_input_file(const std::filesystem::path& file, const std::string& option);
 
 /// Writes `content` to `path` through a temporary file and a rename, so that a reader never
 /// sees half a file. Throws UsageError when the file cannot be written.

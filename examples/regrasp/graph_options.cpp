@@ -25,8 +25,7 @@ RandomGraphSpec graph_spec_from_options(const po::variables_map& vm) {
   s.seed = vm["seed"].as<std::uint64_t>();
   s.max_attempts = vm["max-attempts"].as<std::int64_t>();
   if (s.max_attempts < 1) throw UsageError("--max-attempts: must be at least 1");
-  s.options.threads = vm["threads"].as<int>();
-  if (s.options.threads < 0) throw UsageError("--threads: must be 0 (all cores) or more");
+  s.options.threads = thread_count_option(vm);
   try {
     s.options.interpolation = parse_interpolation(vm["interpolation"].as<std::string>(), "--interpolation");
     s.options.mapping = parse_mapping_rule(vm["mapping"].as<std::string>(), "--mapping");

@@ -1,5 +1,7 @@
 // The `regrasp` program: subcommands over the library (docs/cli.md).
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "cli_common.hpp"
@@ -19,7 +21,8 @@ constexpr const char* kUsage =
     "             merge: combine the shards of a study\n"
     "  roadmap    roadmaps among obstacles with the eight connection methods (thesis chapter 4)\n"
     "  plan       a path from a start to a goal (placement and grasp) over a roadmap, JSON and SVG\n\n"
-    "exit status: 0 ok, 1 some input failed validation, 2 usage error or unreadable input\n";
+    "exit status: 0 ok, 1 some input failed validation, 2 usage error, unreadable input or unwritable output,\n"
+    "             3 internal error (out of memory, or a bug: please report it)\n";
 
 // The command as messages name it: "study sampling" rather than "study".
 std::string command_name(const std::string& command, int argc, char** argv) {
@@ -56,5 +59,16 @@ int main(int argc, char** argv) {
   } catch (const regrasp::InputError& e) {
     std::cerr << "regrasp " << command_name(command, argc, argv) << ": " << e.what() << '\n';
     return kExitInvalidInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path that cannot be used (a loop of symlinks, a name too long, no permission).
+    std::cerr << "regrasp " << command_name(command, argc, argv) << ": " << e.path1().string() << ": "
+              << e.code().message() << '\n';
+    return kExitUsage;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "regrasp " << command_name(command, argc, argv) << ": out of memory\n";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "regrasp " << command_name(command, argc, argv) << ": internal error: " << e.what() << '\n';
+    return kExitInternal;
   }
 }

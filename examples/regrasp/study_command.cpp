@@ -133,8 +133,7 @@ int sampling(int argc, char** argv) {
   spec.max_attempts = (*vm)["max-attempts"].as<std::int64_t>();
   if (spec.max_attempts < 1) throw UsageError("--max-attempts: must be at least 1");
   spec.timing = !vm->count("no-timing");
-  const int threads = (*vm)["threads"].as<int>();
-  if (threads < 0) throw UsageError("--threads: must be 0 (all cores) or more");
+  const int threads = thread_count_option(*vm);
   const Shard shard = [&] {
     try {
       return vm->count("shard") ? parse_shard((*vm)["shard"].as<std::string>()) : Shard{};
@@ -157,14 +156,6 @@ int sampling(int argc, char** argv) {
   write_files(out, study_files(StudyData{std::move(spec), std::move(results)}));
   std::cout << "written to " << out.string() << "/ (report.md, sampling.csv, graphs.csv, study.jsonl, plots)\n";
   return kExitOk;
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw UsageError("cannot read " + file.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 int merge(int argc, char** argv) {
@@ -198,7 +189,7 @@ int merge(int argc, char** argv) {
     }
   }
   std::vector<RawStudy> shards;
-  for (const auto& f : files) shards.push_back(parse_raw_study(read_text(f), f.string()));
+  for (const auto& f : files) shards.push_back(parse_raw_study(read_input_file(f, ""), f.string()));
   const std::filesystem::path out((*vm)["out"].as<std::string>());
   write_files(out, study_files(merge_shards(std::move(shards))));
   std::cout << "merged " << files.size() << (files.size() == 1 ? " file" : " files") << " into " << out.string()

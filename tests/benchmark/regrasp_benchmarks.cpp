@@ -21,7 +21,7 @@ namespace {
 const Problem& p1_d75() {
   static const Problem p = [] {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
-    return Problem(ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), "P1")),
+    return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), "P1")),
                    FingerRadius::relative(Rational(75)));
   }();
   return p;
@@ -162,7 +162,7 @@ BENCHMARK(BM_GraspGraph50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 const Problem& p2_d75() {
   static const Problem p2 = [] {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P2.json");
-    return Problem(ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), "P2")),
+    return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), "P2")),
                    FingerRadius::relative(Rational(75)));
   }();
   return p2;

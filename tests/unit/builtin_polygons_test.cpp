@@ -15,7 +15,7 @@ namespace {
 
 ConvexPolygon load(const std::string& name) {
   std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
-  return ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), name));
+  return ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), name));
 }
 
 // The narrowest bounding box of a convex polygon has a side on an edge (rotating calipers):

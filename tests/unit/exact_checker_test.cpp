@@ -460,7 +460,7 @@ TEST(ExactTranslated, ASmallPolygonFarFromTheOriginIsDecidedAsNearIt) {
   // (proofs/cofactor_test.md, "Moment centre"): the verdicts equal those of the polygon at the
   // origin, none degenerate.
   std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
-  const auto vertices = polygon_file_from_json(nlohmann::json::parse(in), "P1");
+  const auto vertices = polygon_from_json(nlohmann::json::parse(in), "P1");
   auto moved = [&](const char* shift) {
     std::vector<RationalPoint> w = vertices;
     const Rational scale = parse_rational("1e-6", "scale"), d = parse_rational(shift, "shift");
@@ -485,7 +485,7 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
   std::vector<Problem> problems;
   for (const char* name : {"P1", "P2", "P3", "P4"}) {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
-    problems.emplace_back(ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), name)),
+    problems.emplace_back(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), name)),
                           FingerRadius::relative(Rational(25)));
   }
   problems.push_back(test::problem_with_radius(test::rectangle_4x2(), "1/5"));

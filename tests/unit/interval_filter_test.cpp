@@ -80,7 +80,7 @@ void check_problem(const Problem& p, std::uint64_t seed) {
 TEST(IntervalFilter, EnclosesTheStatesOfTheBuiltInPolygons) {
   for (const char* name : {"P1", "P2", "P3", "P4"}) {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
-    check_problem(Problem(ConvexPolygon(polygon_file_from_json(nlohmann::json::parse(in), name)),
+    check_problem(Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), name)),
                           FingerRadius::relative(Rational(25))),
                   name[1]);
   }

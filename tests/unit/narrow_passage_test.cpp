@@ -25,7 +25,7 @@ nlohmann::json data(const std::string& file) {
   return nlohmann::json::parse(in);
 }
 
-Problem p1() { return {ConvexPolygon(polygon_file_from_json(data("polygons/P1.json"), "P1")), FingerRadius::relative(Rational(25))}; }
+Problem p1() { return {ConvexPolygon(polygon_from_json(data("polygons/P1.json"), "P1")), FingerRadius::relative(Rational(25))}; }
 
 struct Span {
   double lo, hi;

@@ -1,5 +1,6 @@
 #include "regrasp/io/json_format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -38,8 +39,18 @@ std::vector<RationalPoint> vertices_from_json(const nlohmann::json& value, std::
   return out;
 }
 
-std::vector<RationalPoint> polygon_file_from_json(const nlohmann::json& value, std::string_view what) {
+void check_keys(const nlohmann::json& object, std::initializer_list<std::string_view> allowed, std::string_view what) {
+  for (const auto& [key, value] : object.items()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (const auto a : allowed) list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
+    throw InputError(std::string(what) + ": unknown key \"" + key + "\" (the keys are " + list + ")");
+  }
+}
+
+std::vector<RationalPoint> polygon_from_json(const nlohmann::json& value, std::string_view what) {
   if (value.is_object()) {
+    check_keys(value, {"vertices", "name", "description"}, what);
     if (!value.contains("vertices")) throw InputError(std::string(what) + ": object has no \"vertices\" field");
     return vertices_from_json(value["vertices"], what);
   }
@@ -136,6 +147,7 @@ Environment environment_from_json(const nlohmann::json& value, std::string_view 
   const std::string w(what);
   if (!value.is_object() || !value.contains("bounds"))
     throw InputError(w + ": expected an object with \"bounds\" and \"obstacles\"");
+  check_keys(value, {"bounds", "obstacles", "name", "description"}, w);
   const auto corners = vertices_from_json(value.at("bounds"), w + ".bounds");
   if (corners.size() != 2) throw InputError(w + ".bounds: expected two corners [[xmin, ymin], [xmax, ymax]]");
   BoundingRectangle b{corners[0].x, corners[0].y, corners[1].x, corners[1].y};

@@ -5,6 +5,7 @@
 #include "regrasp/io/answer_json.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
+#include "regrasp/io/json_input.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
@@ -19,7 +20,7 @@ Problem make_problem(const json& polygon, const json& radius) {
       if (!builtin) throw InputError("polygon: \"" + polygon.get<std::string>() + "\" is not a built-in polygon (P1-P4)");
       return std::move(*builtin);
     }
-    return ConvexPolygon(vertices_from_json(polygon, "polygon"));
+    return ConvexPolygon(polygon_from_json(polygon, "polygon"));
   }();
   if (radius.is_object()) {
     if (radius.size() != 1 || !radius.contains("factor"))
@@ -113,6 +114,31 @@ json Oracle::answer(const json& q) {
   out["valid_orders"] = a.valid_orders;
   add_proof_to_json(out, a);
   return out;
+}
+
+Oracle::Line Oracle::answer_line(std::string_view line, std::int64_t number) {
+  const std::string where = "line " + std::to_string(number);
+  json query;
+  auto failed = [&](const std::string& message) {
+    const json id = query.is_object() && query.contains("id") && query["id"].is_string() ? query["id"] : json();
+    const json out{{"id", id}, {"error", where + ": " + message}};
+    return Line{out.dump(-1, ' ', false, json::error_handler_t::replace), true};
+  };
+  try {
+    query = parse_json(line, where);
+    return Line{answer(query).dump(-1, ' ', false, json::error_handler_t::replace), false};
+  } catch (const InputError& e) {
+    // parse_json's messages name the line already.
+    const std::string message = e.what();
+    return failed(message.rfind(where + ": ", 0) == 0 ? message.substr(where.size() + 2) : message);
+  } catch (const json::exception& e) {
+    return failed(std::string("malformed query: ") + printable(e.what()));
+  } catch (const std::bad_alloc&) {
+    query = json();
+    return failed("out of memory answering this line");
+  } catch (const std::exception& e) {
+    return failed(std::string("internal error: ") + printable(e.what()));
+  }
 }
 
 }  // namespace regrasp

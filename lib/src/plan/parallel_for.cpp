@@ -4,6 +4,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -40,7 +41,12 @@ void parallel_for(std::int64_t total, int threads, const std::function<void(std:
       std::min<std::int64_t>(resolve_thread_count(threads), std::max<std::int64_t>(1, (total + chunk - 1) / chunk)));
   {
     std::vector<std::jthread> pool;
-    for (int t = 1; t < n; ++t) pool.emplace_back(work, false);
+    // A thread the system will not create leaves its share to the others (the results do not
+    // depend on the count).
+    try {
+      for (int t = 1; t < n; ++t) pool.emplace_back(work, false);
+    } catch (const std::system_error&) {
+    }
     work(true);
   }
   if (failure) std::rethrow_exception(failure);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <initializer_list>
 #include <string_view>
 #include <vector>
 
@@ -20,8 +21,13 @@ Rational rational_from_json(const nlohmann::json& value, std::string_view what);
 /// An array of [x, y] pairs; throws InputError naming the vertex and coordinate at fault.
 std::vector<RationalPoint> vertices_from_json(const nlohmann::json& value, std::string_view what);
 
-/// A polygon file: either an array of [x, y] pairs or an object with a "vertices" array.
-std::vector<RationalPoint> polygon_file_from_json(const nlohmann::json& value, std::string_view what);
+/// A polygon as files and queries give it: an array of [x, y] pairs, or an object with a
+/// "vertices" array (and optionally "name" and "description"; any other key is an InputError).
+std::vector<RationalPoint> polygon_from_json(const nlohmann::json& value, std::string_view what);
+
+/// InputError naming `what` when `object` has a key not in `allowed` (a typo would otherwise
+/// be ignored silently).
+void check_keys(const nlohmann::json& object, std::initializer_list<std::string_view> allowed, std::string_view what);
 
 /// Four finger parameters, each in [0,1).
 Grasp grasp_from_json(const nlohmann::json& value, std::string_view what);
@@ -43,7 +49,8 @@ nlohmann::json grasp_to_json(const Grasp& g);
 nlohmann::json vertices_to_json(const std::vector<RationalPoint>& vertices);
 
 /// {"bounds": [[xmin, ymin], [xmax, ymax]], "obstacles": [[[x, y], ...], ...]}, numbers or
-/// exact strings. InputError names the field, obstacle and vertex at fault.
+/// exact strings, optionally "name" and "description". InputError names the field, obstacle and
+/// vertex at fault, and any other key.
 Environment environment_from_json(const nlohmann::json& value, std::string_view what);
 nlohmann::json environment_to_json(const Environment& environment);
 

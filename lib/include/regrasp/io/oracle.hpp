@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "regrasp/decide/checker.hpp"
 
@@ -20,6 +21,17 @@ class Oracle {
   /// The answer to one query: {"id", "backend", "verdict", ...}. A query that cannot be
   /// answered throws InputError (or nlohmann::json::exception for a field of the wrong type).
   nlohmann::json answer(const nlohmann::json& query);
+
+  /// One line of `regrasp check`, answered: `text` is the answer's JSON (no newline), or for a
+  /// line that cannot be answered {"id", "error": "line N: …"} (the id when the line has a string
+  /// one, else null) with `error` set. Never throws: whatever goes wrong on one line — bad JSON
+  /// (parse_json's rules), a bad query, running out of memory — is that line's error, and the
+  /// next line is answered afresh. Invalid UTF-8 in an error message is written escaped.
+  struct Line {
+    std::string text;
+    bool error = false;
+  };
+  Line answer_line(std::string_view line, std::int64_t number);
 
  private:
   struct Bound {

@@ -1,0 +1,25 @@
+// Reading JSON from users: one strict parser for the oracle's lines and for every JSON file the
+// program reads (polygons, environments, study shards), so that all refuse the same things
+// (docs/cli.md, "Input limits"): a NUL byte, invalid UTF-8, nesting deeper than a stated limit
+// (the parsed value and its printing recurse), and a key repeated in one object (which a lenient
+// reader resolves silently, last one wins).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+namespace regrasp {
+
+/// The deepest nesting of arrays and objects accepted: a query needs 4, a file 5.
+inline constexpr int kMaxJsonDepth = 64;
+
+/// `text` as one JSON value. Throws InputError naming `what` and the byte at fault.
+nlohmann::json parse_json(std::string_view text, std::string_view what);
+
+/// `text` with every byte outside printable ASCII written as \xHH: safe to put into a message
+/// that is itself written as JSON (an error quoting invalid UTF-8 must not make the answer
+/// unprintable).
+std::string printable(std::string_view text);
+
+}  // namespace regrasp

@@ -1,0 +1,189 @@
+// Hostile and careless inputs, each test named after its input: the program never crashes,
+// never loses an answer it has given, and refuses what it cannot answer with a message that
+// names what and where, and the documented exit status (docs/cli.md, "Bad input").
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "run_program.hpp"
+
+namespace regrasp {
+namespace {
+
+using nlohmann::json;
+using test::run_regrasp;
+
+// A grasp query that is answered `valid` (P1 at d/25, the grasp of docs/cli.md).
+std::string good(const std::string& id) {
+  return R"({"id":")" + id + R"(","query":"grasp","polygon":"P1","radius":{"factor":25},"grasp":[0.1,0.3,0.6,0.8]})";
+}
+
+// Runs `check` on `lines`, and asserts that every line got an answer line, the good ones
+// answered; returns the answer to line `bad` (1-based).
+json answer_between_good_lines(const std::string& bad_line, const std::string& options = "") {
+  const auto run = run_regrasp("check " + options, good("before") + "\n" + bad_line + "\n" + good("after") + "\n");
+  EXPECT_EQ(run.status, 1) << run.err;
+  const auto lines = run.lines();
+  EXPECT_EQ(lines.size(), 3u) << run.out;
+  if (lines.size() != 3) return json();
+  EXPECT_EQ(json::parse(lines[0])["id"], "before");
+  EXPECT_EQ(json::parse(lines[0])["verdict"], "valid");
+  EXPECT_EQ(json::parse(lines[2])["id"], "after");
+  EXPECT_EQ(json::parse(lines[2])["verdict"], "valid");
+  const json a = json::parse(lines[1]);
+  EXPECT_TRUE(a.contains("error")) << lines[1];
+  EXPECT_EQ(a.value("error", "").rfind("line 2: ", 0), 0u) << lines[1];
+  return a;
+}
+
+TEST(HostileCheckLine, InvalidUtf8InAnId) {
+  const json a = answer_between_good_lines("{\"id\":\"\xff\"}");
+  EXPECT_TRUE(a["id"].is_null());
+  EXPECT_NE(a["error"].get<std::string>().find("UTF-8"), std::string::npos) << a;
+}
+
+TEST(HostileCheckLine, SixtyFiveThousandNestedBracketsInIdPolygonAndRadius) {
+  const std::string deep = std::string(65000, '[') + std::string(65000, ']');
+  for (const char* field : {"id", "polygon", "radius"}) {
+    const json a = answer_between_good_lines(std::string("{\"") + field + "\":" + deep + "}");
+    EXPECT_NE(a["error"].get<std::string>().find("nested deeper than 64"), std::string::npos) << a;
+  }
+}
+
+TEST(HostileCheckLine, ALineLongerThanMaxLineBytes) {
+  const json a = answer_between_good_lines("[" + std::string(5000, '1') + "]", "--max-line-bytes 1000");
+  EXPECT_EQ(a["error"], "line 2: longer than 1000 bytes (--max-line-bytes)");
+  EXPECT_EQ(run_regrasp("check --max-line-bytes 0", "").status, 2);
+}
+
+TEST(HostileCheckLine, AKeyGivenTwice) {
+  const json a = answer_between_good_lines(R"({"id":"a","id":"b","query":"grasp"})");
+  EXPECT_EQ(a["error"], "line 2: the key \"id\" appears twice in one object");
+}
+
+TEST(HostileCheckLine, ANulByteInsideALine) {
+  const json a = answer_between_good_lines(std::string("{\"id\":\"a\"\0,\"query\":\"grasp\"}", 25));
+  EXPECT_EQ(a["error"], "line 2: a NUL byte at byte 10");
+}
+
+TEST(HostileCheckLine, AnIdThatIsNotAString) {
+  // The error echoes an id only when it is a string (anything else might be huge or unprintable).
+  const json a = answer_between_good_lines(R"({"id":[1,2],"query":"grasp"})");
+  EXPECT_TRUE(a["id"].is_null());
+  EXPECT_EQ(a["error"], "line 2: id: expected a string");
+}
+
+TEST(HostileCheckLine, APolygonObjectWithVerticesAsInPolygonFiles) {
+  const auto run = run_regrasp(
+      "check", R"({"id":"v","query":"grasp","polygon":{"vertices":[[0,0],[4,0],[4,2],[0,2]]},"radius":"1/10","grasp":[0.1,0.3,0.6,0.8]})"
+               "\n"
+               R"({"id":"w","query":"grasp","polygon":{"vertex":[[0,0],[4,0],[4,2],[0,2]]},"radius":"1/10","grasp":[0.1,0.3,0.6,0.8]})"
+               "\n");
+  const auto lines = run.lines();
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_TRUE(json::parse(lines[0]).contains("verdict")) << lines[0];
+  EXPECT_EQ(json::parse(lines[1])["error"],
+            "line 2: polygon: unknown key \"vertex\" (the keys are \"vertices\", \"name\", \"description\")");
+}
+
+// A shell command run with the program as `$R`, its exit status and its stderr.
+test::ProgramRun run_shell(const std::string& command) {
+  const auto dir = test::scratch("shell");
+  const std::string cmd = "R='" + std::string(REGRASP_PROGRAM) + "'; " + command + " 2> '" + (dir / "err").string() + "'";
+  const int raw = std::system(cmd.c_str());
+  test::ProgramRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.err = test::read_text(dir / "err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+TEST(HostileCheckStream, AClosedStandardInput) {
+  const auto dir = test::scratch("closed");
+  const auto run = run_shell("\"$R\" check <&- > '" + (dir / "out").string() + "'");
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("the standard input: it is closed"), std::string::npos) << run.err;
+}
+
+TEST(HostileCheckStream, AnOutputThatCannotBeWritten) {
+  // A file-size limit of one block (SIGXFSZ ignored, so the write fails with EFBIG): the answers
+  // that fit are written, then exit 2 with a message, not a silent 0.
+  const auto dir = test::scratch("full");
+  std::string input;
+  for (int k = 0; k < 40; ++k) {
+    input += good(std::to_string(k));
+    input += '\n';
+  }
+  { std::ofstream(dir / "in") << input; }
+  const auto run = run_shell("ulimit -f 1; trap '' XFSZ; \"$R\" check '" + (dir / "in").string() + "' > '" + (dir / "out").string() + "'");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("cannot write the answers"), std::string::npos) << run.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileCheckStream, ADirectoryAsTheInputFile) {
+  const auto dir = test::scratch("dir_input");
+  const auto run = run_regrasp("check " + dir.string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("it is a directory"), std::string::npos) << run.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileFiles, ADirectoryAsPolygonEnvironmentOrStudyPolygon) {
+  const auto dir = test::scratch("dir_files");
+  for (const std::string& args : {"draw --polygon " + dir.string() + " --out " + (dir / "x.svg").string(),
+                                  "draw --environment " + dir.string() + " --out " + (dir / "x.svg").string(),
+                                  "study sampling --polygons " + dir.string() + " --runs 1 --grasps 4 --out " + (dir / "s").string()}) {
+    const auto run = run_regrasp(args);
+    EXPECT_EQ(run.status, 2) << args << "\n" << run.err;
+    EXPECT_NE(run.err.find(dir.string() + ": is a directory, not a file"), std::string::npos) << run.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.svg"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "s"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileFiles, ASymlinkLoopAndAnOverlongPathInStudyMerge) {
+  const auto dir = test::scratch("loop");
+  std::filesystem::create_symlink(dir / "b", dir / "a");
+  std::filesystem::create_symlink(dir / "a", dir / "b");
+  const auto loop = run_regrasp("study merge " + (dir / "a").string() + " --out " + (dir / "m").string());
+  EXPECT_EQ(loop.status, 2) << loop.err;
+  EXPECT_NE(loop.err.find((dir / "a").string() + ": Too many levels of symbolic links"), std::string::npos) << loop.err;
+  const auto polygon = run_regrasp("draw --polygon " + (dir / "a").string() + " --out " + (dir / "x.svg").string());
+  EXPECT_EQ(polygon.status, 2) << polygon.err;
+  EXPECT_NE(polygon.err.find("Too many levels of symbolic links"), std::string::npos) << polygon.err;
+  const auto overlong = run_regrasp("study merge " + (dir / std::string(300, 'x')).string() + " --out " + (dir / "m").string());
+  EXPECT_EQ(overlong.status, 2) << overlong.err;
+  EXPECT_NE(overlong.err.find("File name too long"), std::string::npos) << overlong.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "m"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileOptions, TenThousandThreads) {
+  for (const char* args : {"graph --threads 10000", "study sampling --threads 10000", "graph --threads -1"}) {
+    const auto run = run_regrasp(args);
+    EXPECT_EQ(run.status, 2) << args;
+    EXPECT_NE(run.err.find("--threads: must be 0 (all cores) to 1024"), std::string::npos) << run.err;
+  }
+}
+
+TEST(HostileFiles, AnEnvironmentFileWithTheTypoObstacle) {
+  const auto dir = test::scratch("typo");
+  { std::ofstream(dir / "env.json") << R"({"bounds": [[0, 0], [100, 100]], "obstacle": [[[10, 10], [90, 10], [50, 90]]]})"; }
+  { std::ofstream(dir / "poly.json") << R"({"vertice": [[0, 0], [1, 0], [0, 1]]})"; }
+  const auto env = run_regrasp("draw --environment " + (dir / "env.json").string() + " --out " + (dir / "x.svg").string());
+  EXPECT_EQ(env.status, 1);
+  EXPECT_NE(env.err.find("unknown key \"obstacle\""), std::string::npos) << env.err;
+  const auto poly = run_regrasp("draw --polygon " + (dir / "poly.json").string() + " --out " + (dir / "x.svg").string());
+  EXPECT_EQ(poly.status, 1);
+  EXPECT_NE(poly.err.find("unknown key \"vertice\""), std::string::npos) << poly.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.svg"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace regrasp
