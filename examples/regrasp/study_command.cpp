@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/model/random_polygon.hpp"
+#include "regrasp/experiments/study_file.hpp"
 #include "regrasp/experiments/study_report.hpp"
 
 namespace regrasp::cli {
@@ -102,11 +104,18 @@ int sampling(int argc, char** argv) {
   if (!vm) return kExitOk;
 
   SamplingStudySpec spec;
+  // A file is labelled by its stem, or by its path as given where two files share a stem.
+  std::vector<std::string> given;
   for (const auto& name : split_commas((*vm)["polygons"].as<std::string>()))
     if (!name.empty()) {
       NamedPolygon p = resolve_polygon(name);
       spec.polygons.push_back({p.name, std::move(p.polygon)});
+      given.push_back(name);
     }
+  std::map<std::string, int> uses;
+  for (const auto& p : spec.polygons) ++uses[p.name];
+  for (std::size_t k = 0; k < spec.polygons.size(); ++k)
+    if (uses[spec.polygons[k].name] > 1 && given[k] != spec.polygons[k].name) spec.polygons[k].name = given[k];
   const int random = (*vm)["random"].as<int>();
   if (random < 0 || random > 1000) throw UsageError("--random: must be between 0 and 1000");
   for (int k = 1; k <= random; ++k) {
@@ -124,15 +133,20 @@ int sampling(int argc, char** argv) {
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
-  if (spec.interpolations.empty()) throw UsageError("--interpolations: give at least one");
   spec.runs = (*vm)["runs"].as<int>();
-  if (spec.runs < 1 || spec.runs > 100000) throw UsageError("--runs: must be between 1 and 100000");
   spec.grasps = (*vm)["grasps"].as<int>();
-  if (spec.grasps < 2 || spec.grasps > 5000) throw UsageError("--grasps: must be between 2 and 5000");
   spec.seed = (*vm)["seed"].as<std::uint64_t>();
   spec.max_attempts = (*vm)["max-attempts"].as<std::int64_t>();
-  if (spec.max_attempts < 1) throw UsageError("--max-attempts: must be at least 1");
   spec.timing = !vm->count("no-timing");
+  try {
+    check_spec(spec);
+  } catch (const InputError& e) {
+    // The spec's field names are the options' ("radius_factors" is --radius-factors).
+    std::string message = e.what();
+    const std::size_t end = message.find_first_of(": (");
+    std::replace(message.begin(), message.begin() + static_cast<std::ptrdiff_t>(end), '_', '-');
+    throw UsageError("--" + message);
+  }
   const int threads = thread_count_option(*vm);
   const Shard shard = [&] {
     try {

@@ -11,6 +11,7 @@ add_library(regrasp_experiments
   src/chapter4_reproduction.cpp
   src/conclusion_thresholds.cpp
   src/sampling_study.cpp
+  src/study_file.cpp
   src/study_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/thesis_tables.cpp)
 add_library(regrasp::experiments ALIAS regrasp_experiments)

@@ -4,7 +4,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <functional>
+#include <set>
 #include <sstream>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
 
 #include "run_program.hpp"
 
@@ -179,7 +184,9 @@ TEST(StudyCommand, BadOptionsAreUsageErrorsNamingTheOption) {
       {" --overlaps 0.5,1", "--overlaps"},  {" --overlaps 0.9,0.5", "--overlaps"},
       {" --radius-factors 0", "--radius-factors"}, {" --interpolations sideways", "--interpolations"},
       {" --polygons P9", "P9"},             {" --runs 0", "--runs"},
-      {" --polygons \"\"", "no polygon"}};
+      {" --polygons \"\"", "no polygon"},   {" --radius-factors 25,25", "--radius-factors: the value at 2 repeats"},
+      {" --interpolations shortest,shortest", "--interpolations: the value at 2 repeats"},
+      {" --polygons P1,P1", "--polygons (names): the value at 2 repeats"}, {" --threads 5000", "--threads"}};
   for (const auto& [extra, named] : cases) {
     const auto r = run_regrasp(base + extra);
     EXPECT_EQ(r.status, 2) << extra;
@@ -189,6 +196,71 @@ TEST(StudyCommand, BadOptionsAreUsageErrorsNamingTheOption) {
   EXPECT_EQ(kind.status, 2);
   EXPECT_NE(kind.err.find("unknown study"), std::string::npos);
   EXPECT_EQ(run_regrasp("study merge --out /tmp/x /nonexistent-file.jsonl").status, 2);
+}
+
+// One shard file's lines as JSON, to damage one field at a time.
+std::vector<nlohmann::json> shard_lines(const std::filesystem::path& file) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(test::read_text(file));
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) out.push_back(nlohmann::json::parse(l));
+  return out;
+}
+
+TEST(StudyCommand, MergeRefusesEveryDamagedFieldNamingFileLineAndField) {
+  const auto dir = test::scratch("study_damage"), out = dir / "merged";
+  ASSERT_EQ(run_regrasp("study sampling --polygons P1 --radius-factors 25 --runs 1 --grasps 5 --overlaps 0.5,0.9 "
+                        "--interpolations shortest --no-timing --out " + dir.string()).status, 0);
+  const auto good = shard_lines(dir / "study.jsonl");
+  ASSERT_EQ(good.size(), 2u);
+  using Edit = std::function<void(std::vector<nlohmann::json>&)>;
+  // The parallel method's first tally.
+  const auto t = [](std::vector<nlohmann::json>& l) -> nlohmann::json& { return l[1]["tallies"][0][0][0]; };
+  const std::vector<std::tuple<std::string, Edit, std::string>> cases{
+      {"empty tallies", [](auto& l) { l[1]["tallies"] = nlohmann::json::array(); }, "line 2: tallies: expected 1 entries"},
+      {"empty overlaps", [](auto& l) { l[0]["overlaps"] = nlohmann::json::array(); }, "line 1: overlaps: give at least one"},
+      {"a unit with fewer overlaps", [](auto& l) { l[1]["tallies"][0][1].erase(1); }, "line 2: tallies[0][1]: expected 2 entries"},
+      {"two billion runs", [](auto& l) { l[0]["runs"] = 2000000000; }, "line 1: runs: must be between 1 and 100000"},
+      {"a negative count", [&](auto& l) { t(l)[1] = -3; }, "line 2: tallies[0][0][0] sampled_valid: -3 is negative"},
+      {"false accepts above the invalid pairs", [&](auto& l) { t(l)[3] = 11; }, "tallies[0][0][0] false_accepts: 11 is more than"},
+      {"an overlap outside [0, 1)", [](auto& l) { l[0]["overlaps"][1] = 1.5; }, "line 1: overlaps: 1.5 is not an overlap in [0, 1)"},
+      {"radius factor 0", [](auto& l) { l[0]["radius_factors"][0] = 0; }, "line 1: radius_factors: 0 is not a whole number in [2, 100000]"},
+      {"negative grasps", [](auto& l) { l[0]["grasps"] = -5; }, "line 1: grasps: -5 is negative"},
+      {"a fractional unit", [](auto& l) { l[1]["unit"] = 0.5; }, "line 2: unit: expected a whole number, got 0.5"},
+      {"an unknown field", [](auto& l) { l[1]["colour"] = "red"; }, "line 2: unit line: unknown key \"colour\""},
+      {"a units count the spec does not make", [](auto& l) { l[0]["units"] = 7; }, "line 1: units: 7, but the spec makes 1"}};
+  for (const auto& [name, edit, expected] : cases) {
+    auto lines = good;
+    edit(lines);
+    const auto file = dir / "damaged.jsonl";
+    {
+      std::ofstream f(file);
+      for (const auto& l : lines) f << l.dump() << '\n';
+    }
+    const auto r = run_regrasp("study merge --out " + out.string() + " " + file.string());
+    EXPECT_EQ(r.status, 1) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(file.string() + " " ), std::string::npos) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << name << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << name;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(StudyCommand, TwoPolygonFilesWithOneStemGetDistinctLabels) {
+  const auto dir = test::scratch("study_stems");
+  for (const char* sub : {"a", "b"}) {
+    std::filesystem::create_directories(dir / sub);
+    std::ofstream(dir / sub / "p.json") << (sub[0] == 'a' ? "[[0,0],[4,0],[4,2],[0,2]]" : "[[0,0],[3,0],[0,3]]");
+  }
+  const auto a = (dir / "a" / "p.json").string(), b = (dir / "b" / "p.json").string();
+  const auto r = run_regrasp("study sampling --polygons " + a + "," + b +
+                             " --radius-factors 25 --runs 1 --grasps 4 --overlaps 0.9 --interpolations shortest --no-timing --out " +
+                             (dir / "s").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::set<std::string> labels;
+  for (const auto& row : csv_rows(test::read_text(dir / "s" / "sampling.csv"))) labels.insert(row.at("polygon"));
+  EXPECT_EQ(labels, (std::set<std::string>{a, b}));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

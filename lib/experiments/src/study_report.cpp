@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "regrasp/experiments/study_file.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/io/svg_plot.hpp"
 #include "regrasp/io/text_table.hpp"
@@ -75,83 +76,6 @@ double mean_edges(const std::vector<GraphFigures>& runs) {
 }
 
 double mean_largest(const std::vector<GraphFigures>& runs) { return largest_figures(runs).mean; }
-
-// ---- raw files and merging ----
-
-std::string raw_study_text(const SamplingStudySpec& spec, const Shard& shard, const std::vector<UnitResult>& units) {
-  nlohmann::json header = spec_json(spec);
-  header["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
-  header["units"] = study_units(spec).size();
-  std::string out = header.dump() + '\n';
-  for (const auto& u : units) out += unit_json(u).dump() + '\n';
-  return out;
-}
-
-RawStudy parse_raw_study(const std::string& text, const std::string& file) {
-  RawStudy raw;
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  try {
-    while (std::getline(in, line)) {
-      ++number;
-      if (line.empty()) continue;
-      const nlohmann::json j = nlohmann::json::parse(line);
-      if (number == 1) {
-        raw.spec = spec_from_json(j);
-        raw.header = j;
-        raw.header.erase("shard");
-        raw.shard = parse_shard(j.at("shard").get<std::string>());
-      } else {
-        raw.units.push_back(unit_from_json(j));
-      }
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + " line " + std::to_string(number) + ": " + e.what());
-  } catch (const InputError& e) {
-    throw InputError(file + " line " + std::to_string(number) + ": " + e.what());
-  } catch (const std::runtime_error& e) {  // a malformed shard text
-    throw InputError(file + " line " + std::to_string(number) + ": " + e.what());
-  }
-  if (number == 0) throw InputError(file + ": empty, not a sampling-study file");
-  return raw;
-}
-
-StudyData merge_shards(std::vector<RawStudy> shards) {
-  if (shards.empty()) throw InputError("merge: no study files given");
-  const RawStudy& first = shards.front();
-  const std::size_t total = study_units(first.spec).size();
-  std::set<int> seen_shards;
-  std::vector<std::optional<UnitResult>> units(total);
-  for (auto& s : shards) {
-    if (s.header != first.header)
-      throw InputError("merge: shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
-                       " comes from a different study (its settings differ from shard " +
-                       std::to_string(first.shard.index) + "/" + std::to_string(first.shard.count) + "'s)");
-    if (s.shard.count != first.shard.count)
-      throw InputError("merge: shards of " + std::to_string(first.shard.count) + " and of " +
-                       std::to_string(s.shard.count) + " parts cannot be mixed");
-    if (!seen_shards.insert(s.shard.index).second)
-      throw InputError("merge: shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
-                       " is given twice");
-    for (auto& u : s.units) {
-      if (u.unit < 0 || static_cast<std::size_t>(u.unit) >= total || !s.shard.contains(u.unit))
-        throw InputError("merge: unit " + std::to_string(u.unit) + " does not belong to shard " +
-                         std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count));
-      if (units[static_cast<std::size_t>(u.unit)]) throw InputError("merge: unit " + std::to_string(u.unit) + " appears twice");
-      units[static_cast<std::size_t>(u.unit)] = std::move(u);
-    }
-  }
-  for (int k = 1; k <= first.shard.count; ++k)
-    if (!seen_shards.count(k))
-      throw InputError("merge: shard " + std::to_string(k) + "/" + std::to_string(first.shard.count) + " is missing");
-  StudyData data{first.spec, {}};
-  for (std::size_t u = 0; u < total; ++u) {
-    if (!units[u]) throw InputError("merge: unit " + std::to_string(u) + " is missing (an unfinished shard?)");
-    data.units.push_back(std::move(*units[u]));
-  }
-  return data;
-}
 
 // ---- summaries ----
 

@@ -102,6 +102,12 @@ struct UnitResult {
   std::vector<std::array<std::vector<DecisionTally>, 3>> tallies;
 };
 
+/// A complete study: its spec and every unit's result, in unit order.
+struct StudyData {
+  SamplingStudySpec spec;
+  std::vector<UnitResult> units;
+};
+
 /// Runs one unit on `threads` threads; `progress(done, total)` counts its pairs.
 UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit, int threads,
                     const std::function<void(std::int64_t, std::int64_t)>& progress = {});
@@ -116,10 +122,5 @@ std::uint64_t stream_key(const std::string& text);
 /// which other polygons are in the study.
 std::uint64_t unit_stream(const SamplingStudySpec& spec, const StudyUnit& unit);
 
-/// The raw file: a header line (the spec and the shard) and one line per unit.
-nlohmann::json spec_json(const SamplingStudySpec& spec);
-SamplingStudySpec spec_from_json(const nlohmann::json& j);
-nlohmann::json unit_json(const UnitResult& r);
-UnitResult unit_from_json(const nlohmann::json& j);
 
 }  // namespace regrasp::experiments

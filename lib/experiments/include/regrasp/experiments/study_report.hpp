@@ -11,27 +11,7 @@
 
 namespace regrasp::experiments {
 
-/// A complete study: its spec and every unit's result, in unit order.
-struct StudyData {
-  SamplingStudySpec spec;
-  std::vector<UnitResult> units;
-};
 
-/// The raw file of `units` (a header line, then one line per unit).
-std::string raw_study_text(const SamplingStudySpec& spec, const Shard& shard, const std::vector<UnitResult>& units);
-
-/// A raw file read back: its spec, its shard and its units. InputError names the file and line.
-struct RawStudy {
-  SamplingStudySpec spec;
-  nlohmann::json header;
-  Shard shard;
-  std::vector<UnitResult> units;
-};
-RawStudy parse_raw_study(const std::string& text, const std::string& file);
-
-/// Combines shards into one study: every shard of one N, each once, with equal specs, and every
-/// unit present exactly once. InputError says what is missing or inconsistent.
-StudyData merge_shards(std::vector<RawStudy> shards);
 
 /// One configuration summed over its runs (polygon × radius × interpolation × method × overlap).
 struct ConfigSummary {
