@@ -298,9 +298,13 @@ GraspAnswer grasp_answer(const Signs& s, bool& settled, int& open) {
   if (a.form_closure_decided && !a.form_closure) a.failing_cofactor = form_closure_failure(cofactor_signs(s));
   if (overlap >= 0) a.overlapping_pair = overlap;
   const bool known_invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
-  settled = a.form_closure_decided && a.feasible_decided;
+  // The failing cofactor is named by the one rule on all four signs, as the sampled backend
+  // names it: a grasp that lacks form closure is settled only once every cofactor's sign is
+  // (or precision runs out, and the rule names one from the signs that are known).
+  const bool named = a.form_closure || open_cofactor < 0;
+  settled = a.form_closure_decided && a.feasible_decided && named;
   a.verdict = known_invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
-  open = !a.form_closure_decided ? open_cofactor : 4 + open_pair;
+  open = !a.form_closure_decided || !named ? open_cofactor : 4 + open_pair;
   return a;
 }
 

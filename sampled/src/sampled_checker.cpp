@@ -171,7 +171,7 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
   int moving_pair_count = 0;
   for (int p = 0; p < 6; ++p)
     if (moving & ((1u << kFingerPairs[p][0]) | (1u << kFingerPairs[p][1]))) moving_pairs[moving_pair_count++] = p;
-  const double min_squared = 4 * problem.radius * problem.radius;
+  const double per_diameter = 0.5 / problem.radius;
 
   auto sample_fails = [&](std::int64_t k) -> std::optional<RegraspAnswer> {
     const double t = static_cast<double>(k) / static_cast<double>(n);
@@ -186,7 +186,7 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
     c.form_closure = c.cofactor < 0;
     for (int q = 0; q < moving_pair_count && c.pair < 0; ++q) {
       const auto& pr = kFingerPairs[moving_pairs[q]];
-      if (!(squared_norm(f[pr[0]].centre - f[pr[1]].centre) > min_squared)) c.pair = moving_pairs[q];
+      if (!centres_apart(f[pr[0]].centre, f[pr[1]].centre, per_diameter)) c.pair = moving_pairs[q];
     }
     c.feasible = c.pair < 0;
     if (c.form_closure && c.feasible) return std::nullopt;

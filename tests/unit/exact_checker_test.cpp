@@ -8,6 +8,7 @@
 #include "motion_query.hpp"
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/plan/parallel_for.hpp"
 #include "regrasp/plan/random_grasps.hpp"
@@ -47,6 +48,60 @@ TEST_F(ExactRectangle, ThreePushesAlongParallelEdgesAreCertainlyNotFormClosure) 
   EXPECT_FALSE(a.form_closure);
   EXPECT_EQ(a.failing_cofactor, 3);
   EXPECT_TRUE(a.feasible);
+}
+
+TEST_F(ExactRectangle, ThreeFingersOnOneEdgeTwoOfThemOverlappingNameTheZeroCofactor) {
+  // Bottom x = 1, 1.1 and 3 (the first two 0.1 < 2r apart) and the left edge: cofactor 3 (without
+  // the left finger) is exactly zero, the others are not. The grasp is invalid on both counts;
+  // the failing cofactor is named by the one rule on all four signs — the zero, 3 — and not by
+  // whichever signs were settled when the overlap made the verdict known.
+  const Grasp g = test::grasp(1 / L, 1.1 / L, 3 / L, (10 + 3 * q + 1) / L);
+  const GraspAnswer a = checker.check_grasp(g);
+  EXPECT_EQ(a.verdict, Verdict::invalid);
+  EXPECT_FALSE(a.form_closure);
+  EXPECT_FALSE(a.feasible);
+  EXPECT_EQ(a.overlapping_pair, 0);
+  EXPECT_EQ(a.failing_cofactor, 3);
+}
+
+TEST(ExactBackend, AGraspLackingFormClosureWithOverlappingFingersNamesTheCofactorTheSampledOneNames) {
+  // P4 at d/25, fingers 1 and 2 0.004 apart on one edge (overlapping): cofactor 3 is exactly
+  // zero. Once the overlap made the verdict known the backend used to stop with cofactor 3 still
+  // open and name cofactor 1 by the rule on three signs; the sampled backend names 3.
+  const Problem p(*builtin_polygon("P4"), FingerRadius::relative(Rational(25)));
+  const Grasp g = test::grasp(0.15061642402352393, 0.6348606582851885, 0.6390681405441619, 0.8680453071432968);
+  const GraspAnswer e = ExactChecker(p).check_grasp(g), s = sampled::SampledChecker(p, 0.95).check_grasp(g);
+  EXPECT_EQ(e.verdict, Verdict::invalid);
+  EXPECT_EQ(e.overlapping_pair, s.overlapping_pair);
+  EXPECT_EQ(e.failing_cofactor, 3);
+  EXPECT_EQ(s.failing_cofactor, 3);
+}
+
+TEST(BothBackends, TheRectangleAtEveryScaleFrom1e_150To1e300) {
+  // [0, 4s] × [0, 2s] with r = s/10: a similar problem at every scale, so the same parameters give
+  // the same verdicts. Squared in the polygon's units, the sampled backend's distances overflowed
+  // from s = 1e155 on (every grasp read as overlapping).
+  const double L = 12 + std::numbers::pi / 5, q = std::numbers::pi / 20;
+  const Grasp valid = test::grasp(1 / L, (4 + q + 1.5) / L, (6 + 2 * q + 1) / L, (10 + 3 * q + 1.5) / L);
+  const Grasp overlapping = test::grasp(1 / L, 1.15 / L, (6 + 2 * q + 1) / L, (10 + 3 * q + 1.5) / L);
+  const Grasp shifted = test::grasp(1.2 / L, (4 + q + 1.4) / L, (6 + 2 * q + 1.1) / L, (10 + 3 * q + 1.5) / L);
+  for (const int e : {-150, -100, 0, 100, 150, 155, 200, 300}) {
+    const std::string s = "e" + std::to_string(e);
+    const Problem p(ConvexPolygon(test::points({{"0", "0"}, {("4" + s).c_str(), "0"}, {("4" + s).c_str(), ("2" + s).c_str()},
+                                               {"0", ("2" + s).c_str()}})),
+                    FingerRadius::absolute(parse_rational("1e" + std::to_string(e - 1), "r")));
+    const ExactChecker exact(p);
+    const sampled::SampledChecker sampled(p, 0.95);
+    for (const Checker* c : std::initializer_list<const Checker*>{&exact, &sampled}) {
+      SCOPED_TRACE(c->name() + " at scale 1" + s);
+      EXPECT_EQ(c->check_grasp(valid).verdict, Verdict::valid);
+      const GraspAnswer o = c->check_grasp(overlapping);
+      EXPECT_EQ(o.verdict, Verdict::invalid);
+      EXPECT_EQ(o.overlapping_pair, 0);
+      EXPECT_EQ(c->check_parallel(RegraspMotion::make(valid, shifted, {0, 1, 2, 3}, Interpolation::shortest)).verdict,
+                Verdict::valid);
+    }
+  }
 }
 
 TEST_F(ExactRectangle, AHandComputedFormClosureGrasp) {
