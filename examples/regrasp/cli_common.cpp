@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -156,6 +158,31 @@ std::array<int, 4> parse_index_list(const std::string& text, const std::string& 
     throw UsageError(e.what());
   }
   return p;
+}
+
+double parse_finite(const std::string& text, const std::string& what) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size() || !std::isfinite(v) || errno == ERANGE ||
+      text.find_first_of("xXnNiI") != std::string::npos)
+    throw UsageError(what + ": \"" + text + "\" is not a finite decimal number");
+  return v;
+}
+
+void add_seed_option(po::options_description& options) {
+  options.add_options()("seed", po::value<std::string>()->default_value("1"), "random seed, 0 to 2^64-1");
+}
+
+std::uint64_t seed_option(const po::variables_map& vm) {
+  const std::string text = vm["seed"].as<std::string>();
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw UsageError("--seed: \"" + text + "\" is not a whole number from 0 to 2^64 - 1");
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE) throw UsageError("--seed: " + text + " is more than 2^64 - 1");
+  return v;
 }
 
 int thread_count_option(const po::variables_map& vm) {

@@ -78,6 +78,15 @@ inline constexpr int kMaxThreads = 1024;
 /// --threads: 0 (all cores) to kMaxThreads; UsageError otherwise.
 int thread_count_option(const po::variables_map& vm);
 
+/// `text` as a finite number, the whole of it ("15", "-2.5e3"; not "0x", "nan" or "inf"):
+/// UsageError naming `what` otherwise.
+double parse_finite(const std::string& text, const std::string& what);
+
+/// The --seed option, declared as text by add_seed_option: a whole number 0 to 2^64 − 1 written
+/// in decimal digits (a negative one would wrap around).
+void add_seed_option(po::options_description& options);
+std::uint64_t seed_option(const po::variables_map& vm);
+
 /// The whole of a file the user gave (with `option`, when an option names it): UsageError naming
 /// the option, the file and the reason (missing, a directory, unreadable, a read error).
 std::string read_input_file(const std::filesystem::path& file, const std::string& option);

@@ -1,5 +1,7 @@
 #include "roadmap_cli.hpp"
 
+#include <cmath>
+
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp::cli {
@@ -17,11 +19,7 @@ MethodChoice parse_method_choice(const std::string& name, const std::string& wha
 Placement parse_placement(const std::string& text, const std::string& what) {
   const auto parts = split_commas(text);
   if (parts.size() != 3) throw UsageError(what + ": expected x,y,theta, got \"" + text + "\"");
-  try {
-    return {std::stod(parts[0]), std::stod(parts[1]), std::stod(parts[2])};
-  } catch (const std::logic_error&) {
-    throw UsageError(what + ": expected three numbers x,y,theta, got \"" + text + "\"");
-  }
+  return {parse_finite(parts[0], what + " x"), parse_finite(parts[1], what + " y"), parse_finite(parts[2], what + " theta")};
 }
 
 void add_roadmap_options(po::options_description& options, const std::string& default_environment, int default_nodes) {
@@ -40,7 +38,7 @@ RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads) {
   o.nodes = vm["nodes"].as<int>();
   if (o.nodes < 1 || o.nodes > 100000) throw UsageError("--nodes: must be between 1 and 100000");
   o.sd = vm["sd"].as<double>();
-  if (!(o.sd > 0)) throw UsageError("--sd: must be positive");
+  if (!(o.sd > 0 && std::isfinite(o.sd))) throw UsageError("--sd: must be a positive finite number");
   const std::string nb = vm["neighbourhood"].as<std::string>();
   if (nb == "all")
     o.neighbourhood = Neighbourhood::all;

@@ -17,7 +17,11 @@ namespace {
 std::vector<MethodChoice> parse_methods(const std::string& text) {
   std::vector<MethodChoice> out;
   const std::vector<std::string> all{"Sp", "Ep", "Mp", "Cp", "Ss", "Es", "Ms", "Cs"};
-  for (const auto& name : text == "all" ? all : split_commas(text)) out.push_back(parse_method_choice(name, "--methods"));
+  for (const auto& name : text == "all" ? all : split_commas(text)) {
+    out.push_back(parse_method_choice(name, "--methods"));
+    for (std::size_t k = 0; k + 1 < out.size(); ++k)
+      if (out[k].name == name) throw UsageError("--methods: " + name + " is given twice");
+  }
   if (out.empty()) throw UsageError("--methods: give at least one");
   return out;
 }

@@ -87,13 +87,13 @@ int sampling(int argc, char** argv) {
     ("interpolations", po::value<std::string>()->default_value("shortest,direct"), "finger travels to study")
     ("runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius")
     ("grasps", po::value<int>()->default_value(50), "valid grasps per graph")
-    ("seed", po::value<std::uint64_t>()->default_value(1), "random seed")
     ("mapping", po::value<std::string>()->default_value("thesis"), "finger mapping: thesis or given")
     ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")
     ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")
     ("shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")
     ("no-timing", "do not measure time: every output file is then reproducible byte for byte")
     ("out", po::value<std::string>()->default_value("study"), "output directory");
+  add_seed_option(options);
   auto vm = parse_subcommand(
       argc, argv, options, "regrasp study sampling [options]",
       "For every polygon, radius and run, draws --grasps grasps valid for the exact backend and decides\n"
@@ -119,7 +119,7 @@ int sampling(int argc, char** argv) {
   const int random = (*vm)["random"].as<int>();
   if (random < 0 || random > 1000) throw UsageError("--random: must be between 0 and 1000");
   for (int k = 1; k <= random; ++k) {
-    Rng rng = Rng::stream((*vm)["seed"].as<std::uint64_t>(), stream_key("random polygon " + std::to_string(k)));
+    Rng rng = Rng::stream(seed_option(*vm), stream_key("random polygon " + std::to_string(k)));
     spec.polygons.push_back({std::string("R").append(std::to_string(k)), random_convex_polygon(rng)});
   }
   if (spec.polygons.empty()) throw UsageError("--polygons/--random: no polygon to study");
@@ -135,7 +135,7 @@ int sampling(int argc, char** argv) {
   }
   spec.runs = (*vm)["runs"].as<int>();
   spec.grasps = (*vm)["grasps"].as<int>();
-  spec.seed = (*vm)["seed"].as<std::uint64_t>();
+  spec.seed = seed_option(*vm);
   spec.max_attempts = (*vm)["max-attempts"].as<std::int64_t>();
   spec.timing = !vm->count("no-timing");
   try {

@@ -171,6 +171,33 @@ TEST(HostileOptions, TenThousandThreads) {
   }
 }
 
+TEST(HostileOptions, NanPlacementsHexStartsInfiniteSdNegativeSeedsAndRepeatedMethods) {
+  const std::string grasps = " --start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"draw --environment cluttered --placement nan,nan,nan --out never.svg", "--placement x: \"nan\" is not a finite decimal number"},
+      {"plan --start 15,20,0x --goal 1,1,0" + grasps, "--start theta: \"0x\" is not a finite decimal number"},
+      {"plan --start 15,20,0 --goal 1,1,inf" + grasps, "--goal theta: \"inf\" is not a finite decimal number"},
+      {"plan --sd inf --start 15,20,0 --goal 1,1,0" + grasps, "--sd: must be a positive finite number"},
+      {"graph --seed -1", "--seed: \"-1\" is not a whole number from 0 to 2^64 - 1"},
+      {"study sampling --seed 18446744073709551616 --out never", "--seed: 18446744073709551616 is more than 2^64 - 1"},
+      {"roadmap --methods Sp,Mp,Sp", "--methods: Sp is given twice"}};
+  for (const auto& [args, message] : cases) {
+    const auto run = run_regrasp(args);
+    EXPECT_EQ(run.status, 2) << args << "\n" << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << args << "\n" << run.err;
+  }
+}
+
+TEST(HostileFiles, EnvironmentBoundsOf1e400) {
+  const auto dir = test::scratch("bounds");
+  { std::ofstream(dir / "env.json") << R"({"bounds": [[0, 0], ["1e400", 100]], "obstacles": []})"; }
+  const auto run = run_regrasp("draw --environment " + (dir / "env.json").string() + " --out " + (dir / "x.svg").string());
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("bounds xmax ≈1e+400 is too large for double precision"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.svg"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HostileFiles, AnEnvironmentFileWithTheTypoObstacle) {
   const auto dir = test::scratch("typo");
   { std::ofstream(dir / "env.json") << R"({"bounds": [[0, 0], [100, 100]], "obstacle": [[[10, 10], [90, 10], [50, 90]]]})"; }
