@@ -10,6 +10,8 @@
 #include "graph_options.hpp"
 #include "regrasp/experiments/chapter3_reproduction.hpp"
 #include "regrasp/experiments/chapter4_reproduction.hpp"
+#include "regrasp/experiments/thesis_tables.hpp"
+#include "regrasp/io/builtin_data.hpp"
 
 namespace regrasp::cli {
 
@@ -56,6 +58,9 @@ int reproduce_command(int argc, char** argv) {
   for (const auto& name : split_commas((*vm)["polygons"].as<std::string>()))
     if (!name.empty()) {
       NamedPolygon p = resolve_polygon(name);
+      // A file named after a thesis polygon but holding other vertices is labelled by its path:
+      // it is compared with nothing of the thesis's.
+      if (p.name != name && !experiments::is_thesis_polygon(p.name, p.polygon) && builtin_polygon(p.name)) p.name = name;
       polygons.push_back({p.name, std::move(p.polygon)});
     }
   if (polygons.empty()) throw UsageError("--polygons: give at least one polygon");

@@ -198,6 +198,31 @@ TEST(HostileFiles, EnvironmentBoundsOf1e400) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(HostileFiles, ReproduceWithPolygonFilesOneNamedP1) {
+  // A file called P1.json with other vertices than the thesis's P1, and a rectangle: chapter 4
+  // (whose tables are of P1-P4) builds nothing and says so; no conclusion without data "holds",
+  // and the thesis's claims about P1-P4's order are not applicable; the file named P1 is labelled
+  // by its path and compared with nothing of the thesis's.
+  const auto dir = test::scratch("reproduce_files");
+  { std::ofstream(dir / "P1.json") << "[[0,0],[20,0],[19,4],[16,7.5],[11,10],[6,9.5],[2,6]]"; }
+  { std::ofstream(dir / "box.json") << "[[0,0],[4,0],[4,2],[0,2]]"; }
+  const std::string p1 = (dir / "P1.json").string();
+  const auto run = run_regrasp("reproduce --quick --grasps 10 --polygons " + p1 + "," + (dir / "box.json").string() + " --out " +
+                               (dir / "out").string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string ch3 = test::read_text(dir / "out" / "comparison.md"), ch4 = test::read_text(dir / "out" / "comparison_chapter4.md");
+  EXPECT_NE(ch3.find("P1 first: **not applicable**"), std::string::npos) << ch3;
+  EXPECT_NE(ch3.find("P1 fewest: **not applicable**"), std::string::npos) << ch3;
+  EXPECT_NE(ch3.find(p1 + " d/25"), std::string::npos) << ch3;
+  EXPECT_NE(ch4.find("no roadmap was built, and no conclusion is applicable"), std::string::npos) << ch4;
+  EXPECT_EQ(ch4.find("**holds**"), std::string::npos) << ch4;
+  EXPECT_EQ(ch4.find("**does not hold**"), std::string::npos) << ch4;
+  // The thesis's columns of Table 3.2 stay empty for both.
+  const std::string t32 = test::read_text(dir / "out" / "table_3_2.md");
+  EXPECT_EQ(t32.find("| P1 "), std::string::npos) << t32;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HostileFiles, AnEnvironmentFileWithTheTypoObstacle) {
   const auto dir = test::scratch("typo");
   { std::ofstream(dir / "env.json") << R"({"bounds": [[0, 0], [100, 100]], "obstacle": [[[10, 10], [90, 10], [50, 90]]]})"; }

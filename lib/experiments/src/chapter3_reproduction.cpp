@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "regrasp/experiments/study_report.hpp"
@@ -29,7 +30,16 @@ struct Reproduction {
     return mean_edges(at(p, r, m, o).sampled_runs);
   }
   double exact_edges(std::size_t p, std::size_t r, int m) const { return mean_edges(at(p, r, m, 0).exact_runs); }
+  // The thesis's row for polygon p (its name, then `rest`), none when p is not the thesis's
+  // polygon of that name (a file called P1.json is compared with nothing).
+  const std::vector<std::string>* thesis_row(const CsvTable& t, std::size_t p, std::vector<std::string> rest) const {
+    if (!is_thesis_polygon(spec.polygons[p].name, spec.polygons[p].polygon)) return nullptr;
+    rest.insert(rest.begin(), spec.polygons[p].name);
+    return t.find(rest);
+  }
+  // The thesis's figure for polygon p, NaN when p is not the thesis's polygon of that name.
   double thesis_edges(std::size_t p, std::size_t r, int m, std::size_t o = kComponentOverlap) const {
+    if (!is_thesis_polygon(spec.polygons[p].name, spec.polygons[p].polygon)) return std::nan("");
     return t32.number({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m))}, 3 + o);
   }
   // Rejection counts summed over runs.
@@ -53,9 +63,19 @@ std::string per(std::int64_t n, std::int64_t valid) {
 }
 
 
+// Whether the study's polygons are the thesis's four, P1–P4 (each exactly the built-in): its
+// claims about their order ("P1 first") say nothing about other polygons.
+bool thesis_polygons(const SamplingStudySpec& spec) {
+  std::set<std::string> names;
+  for (const auto& p : spec.polygons)
+    if (is_thesis_polygon(p.name, p.polygon)) names.insert(p.name);
+  return spec.polygons.size() == 4 && names.size() == 4;
+}
+
 // The thesis's conclusions of §3.7–3.8, each checked against both backends.
 std::string comparison(const Reproduction& x) {
   const auto& spec = x.spec;
+  const std::size_t ordering = thesis_polygons(spec) ? 1 : 0;  // cases for the ordering claims
   const std::size_t np = spec.polygons.size(), nr = spec.radius_factors.size();
   std::ostringstream out;
   out << "# The thesis's chapter-3 conclusions under this model\n\n"
@@ -112,7 +132,7 @@ std::string comparison(const Reproduction& x) {
     const bool p1_first = !rank.empty() && rank.front().second == "P1";
     out << "3. **P1 suits regrasping best, then P2; P3 and P4 alike** (§3.7.2: one long edge helps, fat or thin "
            "does not matter). Exact edges, both methods and radii averaged: "
-        << order << ". P1 first: " << holds_text(p1_first) << ".\n";
+        << order << ". P1 first: " << holds_text(ordering, p1_first) << (ordering ? "" : " (the polygons are not P1-P4)") << ".\n";
   }
   // 4. Overlap.
   {
@@ -186,7 +206,7 @@ std::string comparison(const Reproduction& x) {
         << fixed(diff / std::max(1, n)) << " grasps (exact). " << holds_text(hardly.holds(diff / std::max(1, n)))
         << " (within " << significant(*hardly.high) << " of " << spec.grasps << ").\n";
     out << "7. **Table 3.1: smaller fingers need more draws; P1 the fewest.** More draws at d/"
-        << spec.radius_factors.back() << ": " << holds_text(more_attempts) << "; P1 fewest: " << holds_text(p1_fewest)
+        << spec.radius_factors.back() << ": " << holds_text(more_attempts) << "; P1 fewest: " << holds_text(ordering, p1_fewest)
         << " (draws per valid grasp at d/" << spec.radius_factors.front() << ":";
     for (std::size_t p = 0; p < np; ++p) out << ' ' << spec.polygons[p].name << ' ' << fixed(att[p]);
     // The thesis's range: its Table 3.1's draws per valid grasp of P1-P4 at the same radius.
@@ -232,7 +252,7 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
     for (std::size_t p = 0; p < np; ++p) {
       std::int64_t vs = 0, ve = 0;
       const RejectionCounts s = x.draws(p, r, false, vs), e = x.draws(p, r, true, ve);
-      const auto* th = x.t31.find({spec.polygons[p].name, std::to_string(kRadiusFactors[r])});
+      const auto* th = x.thesis_row(x.t31, p, {std::to_string(kRadiusFactors[r])});
       m31.row({spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), thesis_cell(th, 2),
                per(s.attempts, vs), per(e.attempts, ve), thesis_cell(th, 3), per(s.form_closure, vs),
                per(e.form_closure, ve), thesis_cell(th, 4), per(s.distance, vs), per(e.distance, ve),
@@ -249,7 +269,7 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
   for (std::size_t p = 0; p < np; ++p)
     for (std::size_t r = 0; r < kRadiusFactors.size(); ++r)
       for (int m = 0; m < 2; ++m) {
-        const auto* th = x.t32.find({spec.polygons[p].name, std::to_string(kRadiusFactors[r]), std::string(method_name(m))});
+        const auto* th = x.thesis_row(x.t32, p, {std::to_string(kRadiusFactors[r]), std::string(method_name(m))});
         std::vector<std::string> row{spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), std::string(method_name(m))};
         for (std::size_t o = 0; o < kThesisOverlaps.size(); ++o) {
           row.push_back(thesis_cell(th, 3 + o));
@@ -264,7 +284,7 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
                 2);
   for (std::size_t p = 0; p < np; ++p)
     for (int m = 0; m < 3; ++m) {
-      const auto* th = x.t33.find({spec.polygons[p].name, std::string(method_name(m))});
+      const auto* th = x.thesis_row(x.t33, p, {std::string(method_name(m))});
       std::vector<std::string> row{spec.polygons[p].name, std::string(method_name(m))};
       for (std::size_t r = 0; r < kRadiusFactors.size(); ++r) {
         row.push_back(thesis_cell(th, 2 + 3 * r));

@@ -179,6 +179,9 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
       << "graphs of " << spec.graph.grasps << " grasps; sampled: the thesis's decisions (o = 0.95), means over "
       << spec.runs << " runs; exact: the exact backend on the first " << spec.exact_runs
       << " of those runs (same grasps, same nodes). Trends and ratios are compared, not digits.\n\n";
+  if (std::none_of(x.covered.begin(), x.covered.end(), [](bool c) { return c; }))
+    out << "None of the polygons is one of the thesis's P1-P4 (compared by their vertices, not their names), and "
+           "its chapter-4 tables are of those alone: no roadmap was built, and no conclusion is applicable.\n\n";
   // Where each setting's thesis figures are: Table 4.5 has every polygon at d/75, 50 nodes, sd 0.1.
   const CsvTable& t45 = thesis[4];
   const std::vector<std::pair<std::size_t, std::string>> per_polygon{{7, "P1"}, {8, "P2"}, {0, "P3"}, {9, "P4"}};
@@ -189,8 +192,10 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
     const ConclusionThreshold about_twice = conclusion_threshold("ch4_edges_parallel_over_sequential");
     std::ostringstream cells;
     bool denser = true, twice = true;
+    std::size_t polygons = 0;
     for (const auto& [s, name] : per_polygon) {
       if (!x.covered[s]) continue;
+      ++polygons;
       const double th = parallel_over_sequential([&](std::size_t m) { return thesis_value(t45, m, name); });
       const double sa = parallel_over_sequential(edges_of(s, kSampled)), ex = parallel_over_sequential(edges_of(s, kExact));
       denser &= sa > 1, twice &= about_twice.holds(sa);
@@ -198,8 +203,8 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
     }
     out << "1. **Roadmaps with M_p have about twice the edges of those with M_s** (§4.3, §4.4). Edges M_p / M_s "
            "(mean over S, E, M, C) at d/75, 50 nodes, thesis / sampled / exact: "
-        << cells.str() << ". M_p denser: " << holds_text(denser) << "; about twice (" << significant(*about_twice.low) << "-"
-        << significant(*about_twice.high) << "): " << holds_text(twice) << ".\n";
+        << cells.str() << ". M_p denser: " << holds_text(polygons, denser) << "; about twice (" << significant(*about_twice.low) << "-"
+        << significant(*about_twice.high) << "): " << holds_text(polygons, twice) << ".\n";
   }
   // 2. The four connection methods differ little for one regrasp method.
   {
@@ -224,7 +229,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
            "spread (max − min over their mean) of edges is "
         << fixed(100 * worst, 1) << " % here (sampled, over the " << counted
         << " (setting, regrasp method) cases with at least " << significant(enough) << " edges on average) and "
-        << fixed(100 * thesis_worst, 1) << " % in the thesis's Table 4.5: " << holds_text(little.holds(worst)) << " (under "
+        << fixed(100 * thesis_worst, 1) << " % in the thesis's Table 4.5: " << holds_text(static_cast<std::size_t>(counted), little.holds(worst)) << " (under "
         << significant(100 * *little.high) << " %).\n";
   }
   // 3. M slightly better; C no better than S.
@@ -241,9 +246,10 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
     }
     out << "3. **M (regrasp where the move is blocked) connects slightly more; C (regrasp while moving) no more than "
            "S** (§4.3, Table 4.5: M ahead for P1 and P2). M has the most edges among S, E, M, C in "
-        << m_best << " of " << cases << " (setting, regrasp method) cases: " << holds_text(m_best * 2 >= cases)
-        << " (at least half); C has more than S in " << c_over_s << " of " << cases << ": "
-        << holds_text(c_over_s * 2 < cases) << " (fewer than half).\n";
+        << m_best << " of " << cases << " (setting, regrasp method) cases: "
+        << holds_text(static_cast<std::size_t>(cases), m_best * 2 >= cases) << " (at least half); C has more than S in "
+        << c_over_s << " of " << cases << ": " << holds_text(static_cast<std::size_t>(cases), c_over_s * 2 < cases)
+        << " (fewer than half).\n";
   }
   // 4. sd hardly matters (Table 4.1).
   if (x.covered[kP3Sd01] && x.covered[kP3Sd05] && x.covered[kP3Sd09]) {
@@ -309,7 +315,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         << fixed(100 * p3_not_adjacent, 0) << " %, P2 " << fixed(100 * p2_lo, 0) << "-" << fixed(100 * p2_hi, 0)
         << " % of all pairs, collisions " << fixed(100 * p3_collisions, 0) << " %). Here, over all settings and methods, "
         << fixed(100 * na / std::max(1.0, all), 1) << " % of the pairs are not adjacent and "
-        << fixed(100 * co / std::max(1.0, all), 1) << " % collide: " << holds_text(na > co) << ".\n";
+        << fixed(100 * co / std::max(1.0, all), 1) << " % collide: " << holds_text(all > 0 ? 1u : 0u, na > co) << ".\n";
   }
   // 7. Sampled against exact.
   {
@@ -331,7 +337,8 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
              "(sampled false accepts) and in certified collision answers.\n";
   }
   // 8. §5.2.
-  if (spec.improvement_runs > 0) {
+  if (spec.improvement_runs > 0 && std::any_of(kImprovementSettings.begin(), kImprovementSettings.end(),
+                                               [&](std::size_t s) { return x.covered[s]; })) {
     out << "8. **Thesis §5.2: more regrasps per edge, and the node's grasp chosen at its first connection** (the "
            "thesis expects both to connect the roadmap better). Mean edges and largest component with Mp "
            "(table_5_2.md has all methods; the first " << spec.improvement_runs << " runs):";
@@ -364,8 +371,9 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
   if (!environment) throw InputError("environment: \"" + spec.environment + "\" is not a built-in workspace");
   Results x;
   for (std::size_t s = 0; s < kSettings.size(); ++s)
-    x.covered[s] = std::any_of(spec.polygons.begin(), spec.polygons.end(),
-                               [&](const StudyPolygon& p) { return p.name == kSettings[s].polygon; });
+    x.covered[s] = std::any_of(spec.polygons.begin(), spec.polygons.end(), [&](const StudyPolygon& p) {
+      return p.name == kSettings[s].polygon && is_thesis_polygon(p.name, p.polygon);
+    });
   auto variants_of = [&](std::size_t s, int backend, int run) -> std::size_t {
     const bool measured = run < spec.improvement_runs && backend == kSampled &&
                           std::find(kImprovementSettings.begin(), kImprovementSettings.end(), s) != kImprovementSettings.end();

@@ -1,10 +1,11 @@
 // The bounds of the written verdicts, read from the data file compiled in beside the thesis's
-// tables (examples/data/thesis/conclusion_thresholds.csv).
+// tables (examples/data/thesis/conclusion_thresholds.csv), and what makes a polygon the thesis's.
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 #include "regrasp/experiments/thesis_tables.hpp"
+#include "regrasp/io/builtin_data.hpp"
 
 namespace regrasp::experiments {
 
@@ -21,5 +22,12 @@ ConclusionThreshold conclusion_threshold(std::string_view claim) {
 }
 
 std::string holds_text(bool yes) { return yes ? "**holds**" : "**does not hold**"; }
+
+std::string holds_text(std::size_t cases, bool yes) { return cases == 0 ? "**not applicable**" : holds_text(yes); }
+
+bool is_thesis_polygon(std::string_view name, const ConvexPolygon& polygon) {
+  const std::optional<ConvexPolygon> builtin = builtin_polygon(std::string(name));
+  return builtin && builtin->exact_vertices() == polygon.exact_vertices();
+}
 
 }  // namespace regrasp::experiments

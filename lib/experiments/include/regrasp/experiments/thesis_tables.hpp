@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "regrasp/io/text_table.hpp"
+#include "regrasp/model/convex_polygon.hpp"
 
 namespace regrasp::experiments {
 
@@ -30,5 +31,12 @@ ConclusionThreshold conclusion_threshold(std::string_view claim);
 
 /// How the written comparisons mark a conclusion: "**holds**" or "**does not hold**".
 std::string holds_text(bool yes);
+/// The same for a conclusion judged over `cases` cases: with none it is "**not applicable**"
+/// (a conclusion without data neither holds nor fails).
+std::string holds_text(std::size_t cases, bool yes);
+
+/// Whether a study polygon is the thesis's P1–P4 (docs/reproductions.md): named so and with
+/// exactly the built-in's vertices. A file that is merely called P1.json is not.
+bool is_thesis_polygon(std::string_view name, const ConvexPolygon& polygon);
 
 }  // namespace regrasp::experiments
