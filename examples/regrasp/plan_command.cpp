@@ -139,6 +139,10 @@ int plan_command(int argc, char** argv) {
                           svg_scene(problem, environment, bodies, title, overlay));
   }
   std::cout << report.dump() << '\n';
+  if (!plan.found)
+    std::cerr << "regrasp plan: no path (the start joins " << plan.start_connections << " of the " << map.nodes.size()
+              << " nodes, the goal " << plan.goal_connections << "); try more --nodes, another --method (Mp and Ms "
+              << "regrasp where a move is blocked), more --grasps, or a finer --sd\n";
   return kExitOk;
 }
 

@@ -223,6 +223,28 @@ TEST(HostileFiles, ReproduceWithPolygonFilesOneNamedP1) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(HostilePlan, AStartThatIsTheGoal) {
+  // --start 15,20,0 --goal 15,20,0 with one grasp: nothing to do, no regrasp (the copy of the
+  // start grasp that is the goal grasp used to count as one).
+  const auto run = run_regrasp("plan --backend sampled --grasps 20 --nodes 20 --start 15,20,0 --goal 15,20,0 "
+                               "--start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json a = json::parse(run.out);
+  EXPECT_TRUE(a["found"].get<bool>());
+  EXPECT_EQ(a["regrasps"], 0);
+  EXPECT_TRUE(a["steps"].empty()) << a["steps"];
+  EXPECT_EQ(a["length"], 0.0);
+}
+
+TEST(HostilePlan, ThreeNodesAndNoPath) {
+  const auto run = run_regrasp("plan --backend sampled --grasps 20 --nodes 3 --start 15,20,0 --goal 85,20,0 "
+                               "--start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_FALSE(json::parse(run.out)["found"].get<bool>());
+  EXPECT_NE(run.err.find("no path"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("try more --nodes, another --method"), std::string::npos) << run.err;
+}
+
 TEST(HostileFiles, AnEnvironmentFileWithTheTypoObstacle) {
   const auto dir = test::scratch("typo");
   { std::ofstream(dir / "env.json") << R"({"bounds": [[0, 0], [100, 100]], "obstacle": [[[10, 10], [90, 10], [50, 90]]]})"; }

@@ -179,12 +179,22 @@ PlanResult plan_path(const Checker& checker, const Environment& environment,
     path.push_back(e.a == path.back() ? e.b : e.a);
   }
   std::reverse(path.begin(), path.end());
+  // A step that changes nothing (a regrasp between two copies of one grasp, as from a start grasp
+  // to an equal goal grasp; a move of no length) is not a step of the plan.
+  auto changes_something = [&](const PathStep& s) {
+    const Grasp& a = graph.grasps[static_cast<std::size_t>(s.grasp_from)];
+    const Grasp& b = graph.grasps[static_cast<std::size_t>(s.grasp_to)];
+    bool same_grasp = true;
+    for (int i = 0; i < 4; ++i) same_grasp &= same_position(a[i], b[static_cast<std::size_t>(s.mapping[i])]);
+    const bool same_place = s.from.x == s.to.x && s.from.y == s.to.y && s.from.theta == s.to.theta;
+    return !(same_place && (s.kind == PathStep::Kind::move || same_grasp));
+  };
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const int u = path[k], v = path[k + 1];
     const RoadmapEdge& e = edges[via[static_cast<std::size_t>(v)]];
     const auto steps = edge_steps(e, nodes[static_cast<std::size_t>(e.a)], nodes[static_cast<std::size_t>(e.b)], options);
-    const auto walked = e.a == u ? steps : reversed(steps);
-    result.steps.insert(result.steps.end(), walked.begin(), walked.end());
+    for (const PathStep& s : e.a == u ? steps : reversed(steps))
+      if (changes_something(s)) result.steps.push_back(s);
   }
   for (int id : path) result.nodes.push_back(id == s_id ? -1 : id == g_id ? -2 : id);
   return result;
