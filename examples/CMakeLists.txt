@@ -9,6 +9,7 @@ add_executable(regrasp
   regrasp/check_command.cpp
   regrasp/graph_command.cpp
   regrasp/graph_options.cpp
+  regrasp/output_files.cpp
   regrasp/draw_command.cpp
   regrasp/plan_command.cpp
   regrasp/reproduce_command.cpp

@@ -210,25 +210,6 @@ std::string read_input_file(const std::filesystem::path& file, const std::string
   }
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw UsageError("cannot write " + path);
-    out << content;
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw UsageError("cannot write " + path);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw UsageError("cannot write " + path + ": " + ec.message());
-  }
-}
-
 Progress::Progress(std::string label)
     : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()),
       last_(start_) {}

@@ -91,10 +91,6 @@ std::uint64_t seed_option(const po::variables_map& vm);
 /// the option, the file and the reason (missing, a directory, unreadable, a read error).
 std::string read_input_file(const std::filesystem::path& file, const std::string& option);
 
-/// Writes `content` to `path` through a temporary file and a rename, so that a reader never
-/// sees half a file. Throws UsageError when the file cannot be written.
-void write_file_atomically(const std::string& path, const std::string& content);
-
 /// A one-line progress display on stderr, shown only when stderr is a terminal.
 class Progress {
  public:

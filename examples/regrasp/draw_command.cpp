@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "output_files.hpp"
 #include "commands.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -46,6 +47,8 @@ int draw_command(int argc, char** argv) {
       throw UsageError(e.what());
     }
   }
+  const std::string out = (*vm)["out"].as<std::string>();
+  if (out != "-") check_output_file(out, "--out");
   std::string svg;
   if (vm->count("environment")) {
     if (request.motion) throw UsageError("--to cannot be drawn in a scene yet; give --grasp alone");
@@ -73,7 +76,6 @@ int draw_command(int argc, char** argv) {
   } else {
     svg = svg_drawing(problem, request);
   }
-  const std::string out = (*vm)["out"].as<std::string>();
   if (out == "-")
     std::cout << svg;
   else

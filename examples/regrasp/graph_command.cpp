@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "output_files.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
 #include "regrasp/io/graph_report.hpp"
@@ -28,6 +29,7 @@ int graph_command(int argc, char** argv) {
   const Problem problem = problem_from_options(*vm, &polygon_name);
   const auto checker = backend_from_options(*vm)->checker(problem);
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
+  if (vm->count("edges")) check_output_file((*vm)["edges"].as<std::string>(), "--edges");
   Progress progress("graph: pairs");
   const GraspGraph graph = build_random_grasp_graph(*checker, settings, settings.seed,
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t); });

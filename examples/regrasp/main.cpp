@@ -1,4 +1,5 @@
 // The `regrasp` program: subcommands over the library (docs/cli.md).
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -38,6 +39,9 @@ int main(int argc, char** argv) {
     std::cerr << kUsage;
     return kExitUsage;
   }
+  // A file-size limit makes a write fail (EFBIG) instead of killing the process, so that a
+  // command can clean up and say what happened.
+  std::signal(SIGXFSZ, SIG_IGN);
   const std::string command = argv[1];
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << kUsage;

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "output_files.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -54,6 +55,8 @@ int plan_command(int argc, char** argv) {
   const Placement goal = parse_placement((*vm)["goal"].as<std::string>(), "--goal");
   const Grasp start_grasp = parse_grasp_list((*vm)["start-grasp"].as<std::string>(), "--start-grasp");
   const Grasp goal_grasp = parse_grasp_list((*vm)["goal-grasp"].as<std::string>(), "--goal-grasp");
+  for (const char* option : {"svg", "animate"})
+    if (vm->count(option)) check_output_file((*vm)[option].as<std::string>(), std::string("--") + option);
   for (const auto& [g, what] : {std::pair{&start_grasp, "--start-grasp"}, std::pair{&goal_grasp, "--goal-grasp"}})
     if (checker->check_grasp(*g).verdict != Verdict::valid)
       throw InputError(std::string(what) + ": not a valid grasp (form closure and fingers apart) for the " +
@@ -106,6 +109,7 @@ int plan_command(int argc, char** argv) {
   const std::string title = (*vm)["environment"].as<std::string>() + ": " + polygon_name + ", " + method + ", " +
                             (plan.found ? "path with " + std::to_string(regrasps) + " regrasp(s)" : "no path");
   auto values = [&](int g) { return parameter_values(extended.grasps[static_cast<std::size_t>(g)]); };
+  std::vector<std::pair<std::filesystem::path, std::string>> pictures;  // written together, or neither
   if (vm->count("animate")) {
     // The path drawn still, and the body going along it: 4 frames per unit of distance, 24 per
     // regrasp (6 per sequential stage), 25 frames a second.
@@ -116,7 +120,7 @@ int plan_command(int argc, char** argv) {
     for (const PathFrame& f : path_frames(extended, plan.steps, 4, 24, o.rotation))
       animation.frames.push_back({f.state.placement, f.state.fingers, false, "step " + std::to_string(f.step), f.who});
     if (animation.frames.empty()) animation.frames.push_back({start, values(n), false, "start"});
-    write_file_atomically((*vm)["animate"].as<std::string>(),
+    pictures.emplace_back((*vm)["animate"].as<std::string>(),
                           svg_scene(problem, environment, {{goal, values(n + 1), false, "goal"}}, title, overlay, animation));
   }
   if (vm->count("svg")) {
@@ -135,9 +139,9 @@ int plan_command(int argc, char** argv) {
       }
     }
     bodies.push_back({goal, values(n + 1), false, "goal"});
-    write_file_atomically((*vm)["svg"].as<std::string>(),
-                          svg_scene(problem, environment, bodies, title, overlay));
+    pictures.emplace_back((*vm)["svg"].as<std::string>(), svg_scene(problem, environment, bodies, title, overlay));
   }
+  write_files_atomically(pictures);
   std::cout << report.dump() << '\n';
   if (!plan.found)
     std::cerr << "regrasp plan: no path (the start joins " << plan.start_connections << " of the " << map.nodes.size()

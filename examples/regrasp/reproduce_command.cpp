@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "output_files.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
 #include "regrasp/experiments/chapter3_reproduction.hpp"
@@ -65,9 +66,7 @@ int reproduce_command(int argc, char** argv) {
     }
   if (polygons.empty()) throw UsageError("--polygons: give at least one polygon");
   const std::filesystem::path out_dir((*vm)["out"].as<std::string>());
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw UsageError("--out: cannot create " + out_dir.string() + ": " + ec.message());
+  prepare_output_directory(out_dir, "--out");
 
   std::vector<std::pair<std::string, std::string>> files;
   std::string printed;
@@ -96,7 +95,9 @@ int reproduce_command(int argc, char** argv) {
                fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) + " s\n";
   }
   // Everything is computed before anything is written.
-  for (const auto& [name, content] : files) write_file_atomically((out_dir / name).string(), content);
+  std::vector<std::pair<std::filesystem::path, std::string>> paths;
+  for (auto& [name, content] : files) paths.emplace_back(out_dir / name, std::move(content));
+  write_files_atomically(paths);
   std::cout << printed << "written to " << out_dir.string() << "/ (" << files.size() << " files)\n";
   return kExitOk;
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "output_files.hpp"
 #include "commands.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/model/random_polygon.hpp"
@@ -64,11 +65,11 @@ std::vector<double> parse_overlaps(const std::string& text) {
   return out;
 }
 
+// The study's files into `dir`, all or none (prepare_output_directory has made it).
 void write_files(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw UsageError("--out: cannot create " + dir.string() + ": " + ec.message());
-  for (const auto& [name, content] : files) write_file_atomically((dir / name).string(), content);
+  std::vector<std::pair<std::filesystem::path, std::string>> paths;
+  for (const auto& [name, content] : files) paths.emplace_back(dir / name, content);
+  write_files_atomically(paths);
 }
 
 std::string shard_file_name(const Shard& s) {
@@ -156,6 +157,7 @@ int sampling(int argc, char** argv) {
     }
   }();
   const std::filesystem::path out((*vm)["out"].as<std::string>());
+  prepare_output_directory(out, "--out");
 
   Progress progress("study sampling: pairs");
   std::vector<UnitResult> results = run_units(spec, shard, threads, progress.callback());
@@ -205,7 +207,9 @@ int merge(int argc, char** argv) {
   std::vector<RawStudy> shards;
   for (const auto& f : files) shards.push_back(parse_raw_study(read_input_file(f, ""), f.string()));
   const std::filesystem::path out((*vm)["out"].as<std::string>());
-  write_files(out, study_files(merge_shards(std::move(shards))));
+  const auto merged = study_files(merge_shards(std::move(shards)));
+  prepare_output_directory(out, "--out");
+  write_files(out, merged);
   std::cout << "merged " << files.size() << (files.size() == 1 ? " file" : " files") << " into " << out.string()
             << "/\n";
   return kExitOk;

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "run_program.hpp"
@@ -243,6 +246,78 @@ TEST(HostilePlan, ThreeNodesAndNoPath) {
   EXPECT_FALSE(json::parse(run.out)["found"].get<bool>());
   EXPECT_NE(run.err.find("no path"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("try more --nodes, another --method"), std::string::npos) << run.err;
+}
+
+TEST(HostileOutputs, ASymlinkAFifoAndAFileWithItsOwnMode) {
+  const auto dir = test::scratch("outputs");
+  // A symbolic link stays a link; the file it points to gets the picture.
+  { std::ofstream(dir / "real.svg") << "old"; }
+  std::filesystem::create_symlink(dir / "real.svg", dir / "link.svg");
+  ASSERT_EQ(run_regrasp("draw --out " + (dir / "link.svg").string()).status, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.svg"));
+  EXPECT_EQ(test::read_text(dir / "real.svg").rfind("<svg", 0), 0u);
+  // A dangling link: the file is made where it points.
+  std::filesystem::create_symlink(dir / "made.svg", dir / "dangling.svg");
+  ASSERT_EQ(run_regrasp("draw --out " + (dir / "dangling.svg").string()).status, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "dangling.svg"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "made.svg"));
+  // A FIFO is written to, not replaced by a file.
+  const auto fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto run = run_shell("cat '" + fifo.string() + "' > '" + (dir / "from_pipe").string() + "' & \"$R\" draw --out '" +
+                             fifo.string() + "'; wait");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(std::filesystem::status(fifo).type(), std::filesystem::file_type::fifo);
+  EXPECT_EQ(test::read_text(dir / "from_pipe").rfind("<svg", 0), 0u);
+  // A rewritten file keeps its mode.
+  { std::ofstream(dir / "private.svg") << "old"; }
+  std::filesystem::permissions(dir / "private.svg", std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  ASSERT_EQ(run_regrasp("draw --out " + (dir / "private.svg").string()).status, 0);
+  EXPECT_EQ(std::filesystem::status(dir / "private.svg").permissions(),
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  // Nothing stray.
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileOutputs, AStudyThatRunsOutOfRoomLeavesTheOldFilesAsTheyWere) {
+  // The first run writes the study; the second (another seed) hits a file-size limit of a block
+  // or two with its larger files: exit 2, and every file is still the first run's, none half-new, no
+  // temporary left.
+  const auto dir = test::scratch("study_full");
+  const std::string study = "study sampling --polygons P1 --radius-factors 25 --runs 2 --grasps 6 --no-timing --out '" +
+                            (dir / "s").string() + "'";
+  ASSERT_EQ(run_regrasp(study).status, 0);
+  std::map<std::string, std::string> before;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "s")) before[e.path().filename().string()] = test::read_text(e.path());
+  const auto full = run_shell("ulimit -f 2; \"$R\" " + study + " --seed 2 > '" + (dir / "printed").string() + "'");
+  EXPECT_EQ(full.status, 2) << full.err;
+  EXPECT_NE(full.err.find("cannot write"), std::string::npos) << full.err;
+  std::map<std::string, std::string> after;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "s")) after[e.path().filename().string()] = test::read_text(e.path());
+  EXPECT_EQ(after.size(), before.size());
+  for (const auto& [name, text] : before) EXPECT_TRUE(after[name] == text) << name << " changed";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileOutputs, AnUnusableOutIsRefusedBeforeTheWork) {
+  const auto dir = test::scratch("bad_out");
+  { std::ofstream(dir / "file") << "x"; }
+  const std::string under_a_file = (dir / "file" / "sub").string();
+  for (const std::string& args : {"study sampling --runs 1 --grasps 4 --out " + under_a_file,
+                                  "reproduce --quick --out " + under_a_file,
+                                  "draw --out " + (dir / "no" / "such" / "x.svg").string(),
+                                  "graph --grasps 4 --edges " + (dir / "no" / "e.csv").string(),
+                                  "plan --start 15,20,0 --goal 85,20,0 --start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8 --svg " +
+                                      (dir / "no" / "p.svg").string()}) {
+    const auto run = run_regrasp(args);
+    EXPECT_EQ(run.status, 2) << args << "\n" << run.err;
+    EXPECT_TRUE(run.err.find("cannot create") != std::string::npos || run.err.find("is not a directory") != std::string::npos)
+        << args << "\n" << run.err;
+    EXPECT_TRUE(run.out.empty()) << args << ": the work ran\n" << run.out;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(HostileFiles, AnEnvironmentFileWithTheTypoObstacle) {
