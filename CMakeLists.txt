@@ -11,6 +11,7 @@ option(REGRASP_BUILD_TESTS "Build the test suite" ON)
 option(REGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(REGRASP_WERROR "Treat warnings as errors" OFF)
 option(REGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REGRASP_FUZZ "Build the fuzz targets with clang's libFuzzer, everything with ASan and UBSan" OFF)
 
 include(GNUInstallDirs)
 include(cmake/EmbedFiles.cmake)
@@ -21,6 +22,12 @@ target_compile_options(regrasp_options INTERFACE -Wall -Wextra -Wpedantic -Wshad
                        -Wno-sign-conversion $<$<BOOL:${REGRASP_WERROR}>:-Werror>)
 if(REGRASP_SANITIZE)
   target_compile_options(regrasp_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(regrasp_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(REGRASP_FUZZ)
+  # Coverage for libFuzzer in every target of ours; the fuzz programs link its main (tests/fuzz/).
+  target_compile_options(regrasp_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(regrasp_options INTERFACE -fsanitize=address,undefined)
 endif()

@@ -100,3 +100,7 @@ if(REGRASP_BUILD_BENCHMARKS)
   target_compile_definitions(regrasp_benchmarks PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
   set_target_properties(regrasp_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/benchmark)
 endif()
+
+# Fuzz targets: each runs over its committed corpus as a test with any compiler, and is fuzzed
+# with clang's libFuzzer in the `fuzz` preset (scripts/fuzz.sh).
+add_subdirectory(fuzz)

@@ -196,7 +196,8 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
     for (const auto& [s, name] : per_polygon) {
       if (!x.covered[s]) continue;
       ++polygons;
-      const double th = parallel_over_sequential([&](std::size_t m) { return thesis_value(t45, m, name); });
+      const std::string& polygon = name;  // (a structured binding is not captured by clang 14)
+      const double th = parallel_over_sequential([&](std::size_t m) { return thesis_value(t45, m, polygon); });
       const double sa = parallel_over_sequential(edges_of(s, kSampled)), ex = parallel_over_sequential(edges_of(s, kExact));
       denser &= sa > 1, twice &= about_twice.holds(sa);
       cells << (cells.tellp() ? "; " : "") << name << ": " << cell(th) << " / " << cell(sa) << " / " << cell(ex);
@@ -222,9 +223,10 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
           worst = std::max(worst, connection_spread(edges_of(s, kSampled), first));
           ++counted;
         }
-    for (const auto& [s, name] : per_polygon)
+    for (const auto& entry : per_polygon)
       for (std::size_t first : {0u, 4u})
-        thesis_worst = std::max(thesis_worst, connection_spread([&](std::size_t m) { return thesis_value(t45, m, name); }, first));
+        thesis_worst =
+            std::max(thesis_worst, connection_spread([&](std::size_t m) { return thesis_value(t45, m, entry.second); }, first));
     out << "2. **For one regrasp method the connection methods S, E, M, C differ little** (§4.4). The largest "
            "spread (max − min over their mean) of edges is "
         << fixed(100 * worst, 1) << " % here (sampled, over the " << counted
@@ -394,9 +396,10 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
   GraspGraphOptions graph_options = spec.graph.options;
   graph_options.progress = {};
   for (int run = 0; run < spec.runs; ++run)
-    for (const auto& [polygon, radius] : groups) {
+    for (const auto& group : groups) {
+      const auto& [polygon, radius] = group;
       const auto named = std::find_if(spec.polygons.begin(), spec.polygons.end(),
-                                      [&](const StudyPolygon& p) { return p.name == polygon; });
+                                      [&](const StudyPolygon& p) { return p.name == group.first; });
       const Problem problem(named->polygon, FingerRadius::relative(Rational(radius)));
       const sampled::SampledChecker sampled_checker(problem, 0.95);
       const exact::ExactChecker exact_checker(problem);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -169,7 +170,7 @@ void check_spec(const SamplingStudySpec& spec) {
   if (spec.grasps < 2 || spec.grasps > 5000) throw InputError("grasps: must be between 2 and 5000");
   if (spec.max_attempts < 1) throw InputError("max_attempts: must be at least 1");
   const double units = static_cast<double>(spec.polygons.size()) * static_cast<double>(spec.radius_factors.size()) * spec.runs;
-  if (units > 1e7) throw InputError("runs: polygons × radius factors × runs must be at most 10^7 units");
+  if (units > 1e6) throw InputError("runs: polygons × radius factors × runs must be at most 10^6 units");
 }
 
 json spec_json(const SamplingStudySpec& spec) {
@@ -318,9 +319,9 @@ RawStudy parse_raw_study(const std::string& content, const std::string& file) {
         raw.header.erase("shard");
         raw.shard = parse_shard(text(field(j, "shard", ""), "shard"));
         const std::int64_t units = count(field(j, "units", ""), "units");
-        if (units != static_cast<std::int64_t>(study_units(raw.spec).size()))
-          throw InputError("units: " + std::to_string(units) + ", but the spec makes " +
-                           std::to_string(study_units(raw.spec).size()));
+        const std::int64_t made = static_cast<std::int64_t>(raw.spec.polygons.size() * raw.spec.radius_factors.size()) * raw.spec.runs;
+        if (units != made)
+          throw InputError("units: " + std::to_string(units) + ", but the spec makes " + std::to_string(made));
       } else {
         raw.units.push_back(unit_from_json(j, raw.spec));
       }
@@ -337,9 +338,10 @@ RawStudy parse_raw_study(const std::string& content, const std::string& file) {
 StudyData merge_shards(std::vector<RawStudy> shards) {
   if (shards.empty()) throw InputError("merge: no study files given");
   const RawStudy& first = shards.front();
-  const std::size_t total = study_units(first.spec).size();
+  const std::size_t total = first.spec.polygons.size() * first.spec.radius_factors.size() * static_cast<std::size_t>(first.spec.runs);
   std::set<int> seen_shards;
-  std::vector<std::optional<UnitResult>> units(total);
+  // Kept by unit number, as many as the files hold: a header's count alone allocates nothing.
+  std::map<std::int64_t, UnitResult> units;
   for (auto& s : shards) {
     if (s.header != first.header)
       throw InputError("merge: shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
@@ -355,18 +357,22 @@ StudyData merge_shards(std::vector<RawStudy> shards) {
       if (u.unit < 0 || static_cast<std::size_t>(u.unit) >= total || !s.shard.contains(u.unit))
         throw InputError("merge: unit " + std::to_string(u.unit) + " does not belong to shard " +
                          std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count));
-      if (units[static_cast<std::size_t>(u.unit)]) throw InputError("merge: unit " + std::to_string(u.unit) + " appears twice");
-      units[static_cast<std::size_t>(u.unit)] = std::move(u);
+      const std::int64_t number = u.unit;
+      if (!units.emplace(number, std::move(u)).second) throw InputError("merge: unit " + std::to_string(number) + " appears twice");
     }
   }
   for (int k = 1; k <= first.shard.count; ++k)
     if (!seen_shards.count(k))
       throw InputError("merge: shard " + std::to_string(k) + "/" + std::to_string(first.shard.count) + " is missing");
   StudyData data{first.spec, {}};
-  for (std::size_t u = 0; u < total; ++u) {
-    if (!units[u]) throw InputError("merge: unit " + std::to_string(u) + " is missing (an unfinished shard?)");
-    data.units.push_back(std::move(*units[u]));
+  std::int64_t expected = 0;
+  for (auto& [number, unit] : units) {
+    if (number != expected) break;
+    data.units.push_back(std::move(unit));
+    ++expected;
   }
+  if (data.units.size() != total)
+    throw InputError("merge: unit " + std::to_string(expected) + " is missing (an unfinished shard?)");
   return data;
 }
 

@@ -16,7 +16,7 @@ namespace regrasp::experiments {
 /// The limits of a study, the same for `study sampling`'s options and for a file's header:
 /// at least one polygon, names non-empty and distinct; radius factors 2–100000, distinct;
 /// overlaps in [0, 1), increasing; interpolations distinct, at least one; 1–100000 runs;
-/// 2–5000 grasps; at least one attempt; at most 10⁷ units. InputError naming the field.
+/// 2–5000 grasps; at least one attempt; at most 10⁶ units. InputError naming the field.
 void check_spec(const SamplingStudySpec& spec);
 
 nlohmann::json spec_json(const SamplingStudySpec& spec);

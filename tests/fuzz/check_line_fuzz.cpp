@@ -1,0 +1,25 @@
+// Fuzz target: one line of `regrasp check`, answered by both backends. Whatever the bytes, the
+// answer is one line of valid JSON (an answer or an error naming the line), never a crash.
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "fuzz_target.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/oracle.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const regrasp::sampled::SampledBackend sampled(0.95);
+  static const regrasp::exact::ExactBackend exact;
+  const std::string_view line(reinterpret_cast<const char*>(data), size);
+  for (const regrasp::Backend* backend : {static_cast<const regrasp::Backend*>(&sampled), static_cast<const regrasp::Backend*>(&exact)}) {
+    regrasp::Oracle oracle(*backend);
+    const regrasp::Oracle::Line answer = oracle.answer_line(line, 1);
+    // The answer line must itself be JSON, one line, with a verdict or an error.
+    if (answer.text.find('\n') != std::string::npos) std::abort();
+    const nlohmann::json parsed = nlohmann::json::parse(answer.text);
+    if (!parsed.is_object() || (parsed.contains("error") != answer.error)) std::abort();
+  }
+  return 0;
+}
