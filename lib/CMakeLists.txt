@@ -3,6 +3,12 @@ embed_files(POLYGON_ENTRIES POLYGON_COUNT ${PROJECT_SOURCE_DIR}/examples/data/po
 embed_files(ENVIRONMENT_ENTRIES ENVIRONMENT_COUNT ${PROJECT_SOURCE_DIR}/examples/data/environments "" .json
             open cluttered narrow_passage)
 configure_file(src/io/builtin_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp @ONLY)
+# The version and commit the outputs record, refreshed at every build (cmake/ProgramVersion.cmake).
+add_custom_target(regrasp_program_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/program_version.cpp -P ${PROJECT_SOURCE_DIR}/cmake/ProgramVersion.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/program_version.cpp
+  COMMENT "regrasp: recording the version and commit")
 
 add_library(regrasp_core
   src/decide/answers.cpp
@@ -36,8 +42,10 @@ add_library(regrasp_core
   src/plan/random_grasps.cpp
   src/plan/roadmap.cpp
   src/plan/roadmap_query.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/program_version.cpp)
 add_library(regrasp::core ALIAS regrasp_core)
+add_dependencies(regrasp_core regrasp_program_version)
 set_target_properties(regrasp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME regrasp_core)
 target_include_directories(regrasp_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

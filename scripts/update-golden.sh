@@ -27,6 +27,9 @@ while read -r name compare args; do
   echo "$status" > "$dir/status"
   [ "$compare" = all ] && cp "$scratch/stdout" "$dir/stdout"
   cp -r "$scratch/out/." "$dir/files/"
+  # The commit changes with every commit: written as COMMIT, as the golden test reads it.
+  find "$dir" -type f ! -name status -exec sed -i -e 's/\("commit": *"\)[^"]*"/\1COMMIT"/g' \
+    -e 's/(commit [^)]*)/(commit COMMIT)/g' {} +
   rm -rf "$scratch"
   echo "update-golden: $name (exit $status, $(find "$dir/files" -type f | wc -l) files)"
 done < tests/golden/cases.txt

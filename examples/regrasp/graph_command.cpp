@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "regrasp/io/program_version.hpp"
 #include "output_files.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
@@ -35,7 +36,7 @@ int graph_command(int argc, char** argv) {
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t); });
   if (vm->count("edges")) write_file_atomically((*vm)["edges"].as<std::string>(), edge_list_csv(graph));
   nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},
-                        {"backend", checker->name()}, {"seed", settings.seed},
+                        {"backend", checker->name()}, {"seed", settings.seed}, {"program", program_json()},
                         {"interpolation", to_string(settings.options.interpolation)},
                         {"mapping", to_string(settings.options.mapping)}};
   if (checker->name() == "sampled") report["overlap"] = (*vm)["overlap"].as<double>();

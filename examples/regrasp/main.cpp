@@ -7,12 +7,13 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "regrasp/io/program_version.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: regrasp <command> [options]   (regrasp <command> --help for each)\n\n"
+    "usage: regrasp <command> [options]   (regrasp <command> --help for each; regrasp --version)\n\n"
     "commands:\n"
     "  check      the oracle: JSON-lines queries in, one verdict per line out\n"
     "  graph      build one grasp graph and print its statistics\n"
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
   // command can clean up and say what happened.
   std::signal(SIGXFSZ, SIG_IGN);
   const std::string command = argv[1];
+  if (command == "--version") {
+    std::cout << regrasp::program_text() << '\n';
+    return kExitOk;
+  }
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << kUsage;
     return kExitOk;

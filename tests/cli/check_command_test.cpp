@@ -1,9 +1,10 @@
 // End-to-end: `regrasp check`, the oracle — one answer per line, in order, errors named.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
+#include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
 
 #include "run_program.hpp"
 
@@ -280,6 +281,28 @@ TEST(CheckCommand, UsageErrorsAndUnreadableInputExitWith2) {
   EXPECT_NE(unknown.err.find("\"quantum\" is not a backend"), std::string::npos) << unknown.err;
   EXPECT_EQ(run_regrasp("frobnicate").status, 2);
   EXPECT_EQ(run_regrasp("").status, 2);
+}
+
+TEST(Program, VersionAndCommitAreRecordedInTheOutputs) {
+  // `regrasp --version`: the version and the commit built from (40 hex digits, "-dirty" when
+  // tracked files differed), the same that graph --json and a study file record.
+  const auto v = run_regrasp("--version");
+  ASSERT_EQ(v.status, 0);
+  const std::regex form(R"(regrasp (\d+\.\d+\.\d+) \(commit ([0-9a-f]{40}(-dirty)?|unknown)\)\n)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(v.out, m, form)) << v.out;
+  const json graph = json::parse(run_regrasp("graph --grasps 4 --json").out);
+  EXPECT_EQ(graph["program"]["version"], m[1].str());
+  EXPECT_EQ(graph["program"]["commit"], m[2].str());
+  const auto dir = test::scratch("version_study");
+  ASSERT_EQ(run_regrasp("study sampling --polygons P1 --radius-factors 25 --runs 1 --grasps 3 --overlaps 0.9 --no-timing --out " +
+                        dir.string()).status, 0);
+  const std::string raw = test::read_text(dir / "study.jsonl");
+  const json header = json::parse(raw.substr(0, raw.find('\n')));
+  EXPECT_EQ(header["program"]["commit"], m[2].str());
+  EXPECT_NE(test::read_text(dir / "report.md").find("Made by regrasp " + m[1].str() + " (commit " + m[2].str() + ")"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Program, EverySubcommandHasHelp) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,12 +50,20 @@ std::string replace_all(std::string text, const std::string& from, const std::st
   return text;
 }
 
+// The program's commit in an output, which changes with every commit, written as COMMIT:
+// in JSON ("commit":"…") and in text ("(commit …)"). scripts/update-golden.sh writes the golden
+// files so (its sed expressions are these).
+std::string without_commit(const std::string& text) {
+  static const std::regex json("(\"commit\": *\")[^\"]*\""), prose("\\(commit [^)]*\\)");
+  return std::regex_replace(std::regex_replace(text, json, "$1COMMIT\""), prose, "(commit COMMIT)");
+}
+
 // Every regular file under `root`, by its path relative to it.
 std::map<std::string, std::string> files_under(const fs::path& root) {
   std::map<std::string, std::string> files;
   if (!fs::exists(root)) return files;
   for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_regular_file()) files[fs::relative(entry.path(), root).string()] = read_text(entry.path());
+    if (entry.is_regular_file()) files[fs::relative(entry.path(), root).string()] = without_commit(read_text(entry.path()));
   return files;
 }
 
@@ -85,8 +94,8 @@ TEST_P(GoldenOutput, IsByteIdenticalToTheGoldenFiles) {
 
   EXPECT_EQ(std::to_string(run.status) + "\n", read_text(golden / "status")) << run.err;
   if (c.compare_stdout) {
-    const std::string expected = read_text(golden / "stdout");
-    EXPECT_TRUE(run.out == expected) << "stdout differs at " << first_difference(expected, run.out);
+    const std::string expected = read_text(golden / "stdout"), actual = without_commit(run.out);
+    EXPECT_TRUE(actual == expected) << "stdout differs at " << first_difference(expected, actual);
   }
   const auto expected_files = files_under(golden / "files");
   const auto actual_files = files_under(dir / "out");

@@ -7,6 +7,7 @@
 
 #include "regrasp/experiments/study_report.hpp"
 #include "regrasp/experiments/thesis_tables.hpp"
+#include "regrasp/io/program_version.hpp"
 #include "regrasp/io/text_table.hpp"
 
 namespace regrasp::experiments {
@@ -298,6 +299,7 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
 
   std::ostringstream report;
   report << "# Thesis Tables 3.1-3.3 reproduced with both backends\n\n"
+         << "Made by " << program_text() << ".\n\n"
          << spec.runs << " runs of " << spec.grasps << " grasps per polygon and radius; seed " << spec.seed
          << "; interpolation " << to_string(spec.interpolations.front()) << "; mapping "
          << to_string(spec.mapping) << ". Grasps are drawn until they are valid for the exact backend; "

@@ -1,3 +1,4 @@
+#include "regrasp/io/program_version.hpp"
 #include "regrasp/experiments/chapter4_reproduction.hpp"
 
 #include <algorithm>
@@ -482,6 +483,7 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
 
   std::ostringstream report;
   report << "# Thesis Tables 4.1-4.5 reproduced with both backends\n\n"
+         << "Made by " << program_text() << ".\n\n"
          << "Roadmaps in the built-in `" << spec.environment << "` workspace, " << spec.graph.grasps
          << " grasps per grasp graph (valid for the exact backend; sampled decisions at o = 0.95), neighbourhood: all "
             "pairs (the thesis's runs). Sampled: means over "

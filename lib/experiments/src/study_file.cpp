@@ -192,14 +192,15 @@ json spec_json(const SamplingStudySpec& spec) {
           {"seed", spec.seed},
           {"max_attempts", spec.max_attempts},
           {"mapping", std::string(to_string(spec.mapping))},
-          {"timing", spec.timing}};
+          {"timing", spec.timing},
+          {"program", {{"name", "regrasp"}, {"version", spec.program_version}, {"commit", spec.program_commit}}}};
 }
 
 SamplingStudySpec spec_from_json(const json& j) {
   if (!j.is_object() || !j.contains("format") || j["format"] != "regrasp-study-sampling/1")
     throw InputError("not a sampling-study file (its first line has no \"format\": \"regrasp-study-sampling/1\")");
   check_keys(j, {"format", "polygons", "radius_factors", "overlaps", "interpolations", "runs", "grasps", "seed",
-                 "max_attempts", "mapping", "timing", "shard", "units"},
+                 "max_attempts", "mapping", "timing", "shard", "units", "program"},
              "header");
   SamplingStudySpec s;
   s.polygons.clear();
@@ -237,6 +238,14 @@ SamplingStudySpec spec_from_json(const json& j) {
   const json& timing = field(j, "timing", "");
   if (!timing.is_boolean()) throw InputError("timing: expected true or false");
   s.timing = timing.get<bool>();
+  // Files written before the program was recorded have no "program": it is then unknown.
+  s.program_version = s.program_commit = "unknown";
+  if (j.contains("program")) {
+    const json& program = j["program"];
+    check_keys(program, {"name", "version", "commit"}, "program");
+    s.program_version = text(field(program, "version", "program"), "program.version");
+    s.program_commit = text(field(program, "commit", "program"), "program.commit");
+  }
   check_spec(s);
   return s;
 }

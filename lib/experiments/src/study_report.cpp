@@ -345,6 +345,7 @@ struct Writer {
     for (double o : spec.overlaps) overlaps += (overlaps.empty() ? "" : ", ") + overlap_text(o);
     for (auto i : spec.interpolations) interps += (interps.empty() ? "" : ", ") + std::string(to_string(i));
     md << "# Sampling against the exact oracle\n\n"
+       << "Made by regrasp " << spec.program_version << " (commit " << spec.program_commit << ").\n\n"
        << "Polygons " << names << "; radii " << radii << "; overlaps " << overlaps << "; methods M_p and M_s; "
        << "interpolations " << interps << "; " << spec.runs << " runs of " << spec.grasps << " grasps ("
        << spec.grasps * (spec.grasps - 1) / 2 << " pairs each); seed " << spec.seed << "; mapping "

@@ -21,6 +21,7 @@
 #include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/experiments/progress.hpp"
+#include "regrasp/io/program_version.hpp"
 
 namespace regrasp::experiments {
 
@@ -45,6 +46,9 @@ struct SamplingStudySpec {
   std::int64_t max_attempts = 1000000;
   MappingRule mapping = MappingRule::thesis;
   bool timing = true;  ///< measure time per decision (the only output that is not reproducible)
+  /// The program that ran the study (this one, unless read from a file): a merge of shards
+  /// records theirs.
+  std::string program_version{regrasp::program_version()}, program_commit{regrasp::program_commit()};
 };
 
 /// Part K of N (1-based) of a study's units: unit u belongs to shard (u mod N) + 1.
