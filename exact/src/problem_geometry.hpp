@@ -1,6 +1,7 @@
 // What the exact decisions of one problem share (private to exact/).
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -26,26 +27,14 @@ class ProblemGeometry {
   /// `problem` must outlive the geometry; `precisions` are all the precisions boundary() is
   /// asked for (ExactOptions::precisions), each built here.
   ProblemGeometry(const Problem& problem, const std::vector<slong>& precisions)
-      : fast_(built(problem, precisions)) {
-    const auto& poly = problem.polygon;
-    const std::size_t n = poly.size();
-    parallel_.assign(n, std::vector<bool>(n, false));
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < n; ++j) {
-        const auto& a0 = poly.exact_vertex(i);
-        const auto& a1 = poly.exact_vertex((i + 1) % n);
-        const auto& b0 = poly.exact_vertex(j);
-        const auto& b1 = poly.exact_vertex((j + 1) % n);
-        parallel_[i][j] = (a1.x - a0.x) * (b1.y - b0.y) == (a1.y - a0.y) * (b1.x - b0.x);
-      }
-  }
+      : fast_(built(problem, precisions)), direction_class_(direction_classes(problem.polygon)) {}
   /// The certified boundary at `prec`, one of the precisions given at construction.
   const CertifiedBoundary& boundary(slong prec) const {
     const auto it = boundaries_.find(prec);
     if (it == boundaries_.end()) throw std::logic_error("exact: no boundary built at precision " + std::to_string(prec));
     return *it->second;
   }
-  bool parallel(int i, int j) const { return parallel_[i][j]; }
+  bool parallel(int i, int j) const { return direction_class_[i] == direction_class_[j]; }
   const IntervalBoundary& fast() const { return fast_; }
 
  private:
@@ -58,9 +47,37 @@ class ProblemGeometry {
     return *boundaries_.at(kFilterSourcePrecision);
   }
 
-  std::vector<std::vector<bool>> parallel_;  // edges i and j are parallel (exactly)
+  // Edges i and j are parallel (exactly; either way round) iff their classes are equal. Linear
+  // storage and n log n to build: a pairwise table would be quadratic in both.
+  static std::vector<int> direction_classes(const ConvexPolygon& poly) {
+    const std::size_t n = poly.size();
+    struct Direction {
+      Rational x, y;
+      std::size_t edge;
+    };
+    std::vector<Direction> d;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = poly.exact_vertex(i);
+      const auto& b = poly.exact_vertex((i + 1) % n);
+      Direction e{b.x - a.x, b.y - a.y, i};
+      // Folded into the half-turn [0, π): an edge and its antiparallel partner meet there.
+      if (sgn(e.y) < 0 || (sgn(e.y) == 0 && sgn(e.x) < 0)) e.x = -e.x, e.y = -e.y;
+      d.push_back(std::move(e));
+    }
+    // Within [0, π) the angle order is the sign of the cross product.
+    std::sort(d.begin(), d.end(), [](const Direction& a, const Direction& b) { return a.x * b.y > a.y * b.x; });
+    std::vector<int> cls(n);
+    int current = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k > 0 && d[k - 1].x * d[k].y != d[k - 1].y * d[k].x) ++current;
+      cls[d[k].edge] = current;
+    }
+    return cls;
+  }
+
   std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
   IntervalBoundary fast_;  // after boundaries_: built from boundary(64)
+  std::vector<int> direction_class_;
 };
 
 }  // namespace regrasp::exact

@@ -96,6 +96,32 @@ void BM_Grasp(benchmark::State& state) {
 }
 BENCHMARK(BM_Grasp)->Arg(0)->Arg(1);
 
+// A polygon of n vertices on two parabolas (y = i² below, 2m² − i² above; exact integers).
+std::vector<RationalPoint> many_sided(std::int64_t n) {
+  const long m = static_cast<long>(n / 4);
+  std::vector<RationalPoint> v;
+  for (long i = -m; i <= m; ++i) v.push_back({Rational(i), Rational(i * i)});
+  for (long i = m - 1; i > -m; --i) v.push_back({Rational(i), Rational(2 * m * m - i * i)});
+  return v;
+}
+
+// Validating a polygon (exact convexity and diameter), and binding each backend's checker to
+// its problem at d/25 (the exact one builds its certified boundaries): linear in n but for one
+// sort, where both were quadratic.
+void BM_ValidatePolygon(benchmark::State& state) {
+  const auto v = many_sided(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(ConvexPolygon(v));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_ValidatePolygon)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond)->Complexity();
+
+void BM_BindChecker(benchmark::State& state) {
+  const Problem problem(ConvexPolygon(many_sided(state.range(1))), FingerRadius::relative(Rational(25)));
+  name_backend(state);
+  for (auto _ : state) benchmark::DoNotOptimize(backend(state.range(0), problem));
+}
+BENCHMARK(BM_BindChecker)->ArgsProduct({{0, 1}, {1000, 10000, 100000}})->Unit(benchmark::kMillisecond);
+
 // Regrasp pairs between valid grasps with the thesis's mapping, as the grasp graph makes them.
 std::vector<RegraspMotion> motions(Method method) {
   const auto& g = valid_grasps_p1();

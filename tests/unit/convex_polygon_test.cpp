@@ -3,6 +3,8 @@
 
 #include "model_fixtures.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/random.hpp"
+#include "regrasp/model/random_polygon.hpp"
 
 namespace regrasp {
 namespace {
@@ -56,14 +58,13 @@ TEST(ConvexPolygon, RejectsClockwiseOrderAndSuggestsReversing) {
 TEST(ConvexPolygon, RejectsANonConvexPolygonNamingVertexAndEdge) {
   // A dart: vertex 2 at (2,1) dents the top.
   const std::string m = rejection({{"0", "0"}, {"4", "0"}, {"2", "1"}, {"2", "4"}});
-  EXPECT_NE(m.find("not convex"), std::string::npos) << m;
-  EXPECT_NE(m.find("edge"), std::string::npos) << m;
+  EXPECT_NE(m.find("not convex: it turns right at vertex 2 (2, 1)"), std::string::npos) << m;
 }
 
 TEST(ConvexPolygon, RejectsAPentagramWhoseTurnsAreAllLeft) {
   // The five points of a regular-ish star visited every second vertex: all left turns, two windings.
   const std::string m = rejection({{"0", "10"}, {"-6", "-8"}, {"10", "3"}, {"-10", "3"}, {"6", "-8"}});
-  EXPECT_NE(m.find("not convex"), std::string::npos) << m;
+  EXPECT_NE(m.find("not convex: its edges turn round 2 times"), std::string::npos) << m;
 }
 
 TEST(ConvexPolygon, RejectsWhatDoublePrecisionCannotCarry) {
@@ -72,6 +73,47 @@ TEST(ConvexPolygon, RejectsWhatDoublePrecisionCannotCarry) {
             std::string::npos);
   EXPECT_NE(rejection({{"0", "0"}, {"1", "0"}, {"1", "1e-400"}}).find("edge 1 (vertex 1 to vertex 2) is too short"),
             std::string::npos);
+}
+
+TEST(ConvexPolygon, TheDiameterByRotatingCalipersIsTheLargestVertexDistance) {
+  // Against every pair of vertices, on random convex polygons and on thin and many-sided ones.
+  auto brute = [](const ConvexPolygon& p) {
+    Rational best(0);
+    const auto& v = p.exact_vertices();
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (std::size_t j = i + 1; j < v.size(); ++j) {
+        const Rational dx = v[i].x - v[j].x, dy = v[i].y - v[j].y;
+        if (dx * dx + dy * dy > best) best = dx * dx + dy * dy;
+      }
+    return best;
+  };
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    Rng rng = Rng::stream(seed, 7);
+    const ConvexPolygon p = random_convex_polygon(rng);
+    EXPECT_EQ(p.squared_diameter(), brute(p)) << "seed " << seed;
+  }
+  // Two parabolas, y = i² below and y = 2m² − i² above: 4m vertices.
+  for (long m : {1L, 2L, 7L, 40L}) {
+    std::vector<RationalPoint> v;
+    for (long i = -m; i <= m; ++i) v.push_back({Rational(i), Rational(i * i)});
+    for (long i = m - 1; i > -m; --i) v.push_back({Rational(i), Rational(2 * m * m - i * i)});
+    const ConvexPolygon p(v);
+    EXPECT_EQ(p.squared_diameter(), brute(p)) << "m " << m;
+  }
+}
+
+TEST(ConvexPolygon, AHundredThousandVerticesAreValidated) {
+  // The two-parabola polygon of 10^5 vertices: valid (the checks are linear but for one sort;
+  // tests/benchmark measures the time).
+  const long m = 25000;
+  std::vector<RationalPoint> v;
+  for (long i = -m; i <= m; ++i) v.push_back({Rational(i), Rational(i * i)});
+  for (long i = m - 1; i > -m; --i) v.push_back({Rational(i), Rational(2 * m * m - i * i)});
+  const ConvexPolygon p(v);
+  EXPECT_EQ(p.size(), 100000u);
+  // The farthest pair is (0, 0) and (0, 2m²), 2m² apart: (i − j)² + (2m² − i² − j²)² is largest
+  // at i = j = 0 (the horizontal chord at y = m² is only 2m).
+  EXPECT_EQ(p.squared_diameter(), Rational(4 * m * m) * Rational(m * m));
 }
 
 TEST(Problem, RejectsARadiusDoublePrecisionCannotCarry) {

@@ -79,7 +79,7 @@ TEST_F(SmallGraph, EdgesAreTheCheckersAnswersAndTheUnionDominates) {
     std::vector<Order> orders;
     for (const Order& o : all_permutations())
       if (checker.check_sequential(ms, o).verdict == Verdict::valid) orders.push_back(o);
-    EXPECT_EQ(pair.orders, orders);
+    EXPECT_EQ(pair.orders.list(), orders);
     EXPECT_EQ(pair.sequential == Verdict::valid, !orders.empty());
     parallel += pair.parallel == Verdict::valid;
     sequential += pair.sequential == Verdict::valid;

@@ -35,7 +35,7 @@ struct Scene {
     }
     GraspPair p{0, 1, Verdict::valid, Verdict::valid, {}};
     Order o{0, 1, 2, 3};
-    do p.orders.push_back(o);
+    do p.orders.insert(o);
     while (std::next_permutation(o.begin(), o.end()));
     graph.pairs.push_back(p);
   }

@@ -41,9 +41,10 @@ std::string edge_list_csv(const GraspGraph& graph) {
     const bool par = p.parallel == Verdict::valid, seq = p.sequential == Verdict::valid;
     if (!par && !seq) continue;
     out << p.i << ',' << p.j << ',' << par << ',' << seq << ',';
-    for (std::size_t k = 0; k < p.orders.size(); ++k) {
+    const std::vector<Order> orders = p.orders.list();
+    for (std::size_t k = 0; k < orders.size(); ++k) {
       if (k) out << ' ';
-      for (int f : p.orders[k]) out << f;
+      for (int f : orders[k]) out << f;
     }
     out << '\n';
   }

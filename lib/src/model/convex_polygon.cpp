@@ -1,5 +1,6 @@
 #include "regrasp/model/convex_polygon.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <string>
@@ -13,6 +14,38 @@ std::string describe(const std::vector<RationalPoint>& v, std::size_t i) {
   return "vertex " + std::to_string(i) + " (" + to_message_string(v[i].x) + ", " + to_message_string(v[i].y) + ")";
 }
 
+// Which half of the circle of directions d lies in: 0 for angles in [0, π), 1 for [π, 2π).
+int half(const Rational& dx, const Rational& dy) { return sgn(dy) > 0 || (sgn(dy) == 0 && sgn(dx) > 0) ? 0 : 1; }
+
+// Twice the signed area of triangle (a, b, c), exactly.
+Rational cross(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+Rational squared_distance(const RationalPoint& a, const RationalPoint& b) {
+  const Rational dx = a.x - b.x, dy = a.y - b.y;
+  return dx * dx + dy * dy;
+}
+
+// The largest squared distance between two vertices of a strictly convex polygon, by rotating
+// calipers (Shamos): for each edge the vertex farthest from its line advances monotonically
+// around the polygon, and every diametral pair is such an edge end and farthest vertex. Linear
+// in n, exact.
+Rational calipers_squared_diameter(const std::vector<RationalPoint>& v) {
+  const std::size_t n = v.size();
+  Rational best(0);
+  std::size_t j = 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t i1 = (i + 1) % n;
+    while (cross(v[i], v[i1], v[(j + 1) % n]) > cross(v[i], v[i1], v[j])) j = (j + 1) % n;
+    for (const std::size_t e : {i, i1}) {
+      const Rational d = squared_distance(v[e], v[j]);
+      if (d > best) best = d;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 int orientation(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c) {
@@ -24,10 +57,21 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
   const std::size_t n = exact_.size();
   if (n < 3)
     throw InputError("polygon: needs at least 3 vertices, got " + std::to_string(n));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (exact_[i] == exact_[j])
-        throw InputError("polygon: " + describe(exact_, j) + " repeats vertex " + std::to_string(i));
+  // Linear in n but for the sort (docs/model.md §1): vertices distinct, every turn strictly left, and the edge
+  // directions going round exactly once — which together are strict convexity, and also reject
+  // a pentagram, whose consecutive turns are all left but go round twice.
+  {
+    // Repeats anywhere, by sorting (n log n): named as the later repeating the earlier.
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    auto before = [&](std::size_t a, std::size_t b) {
+      return exact_[a].x < exact_[b].x || (exact_[a].x == exact_[b].x && exact_[a].y < exact_[b].y);
+    };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return before(a, b) || (!before(b, a) && a < b); });
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      if (exact_[order[k]] == exact_[order[k + 1]])
+        throw InputError("polygon: " + describe(exact_, order[k + 1]) + " repeats vertex " + std::to_string(order[k]));
+  }
   int left = 0, right = 0;
   for (std::size_t i = 0; i < n; ++i) {
     int o = orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]);
@@ -39,18 +83,21 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
   }
   if (right == static_cast<int>(n))
     throw InputError("polygon: the vertices are listed clockwise; list them counter-clockwise (reverse the order)");
-  // Strict convexity with one turn (docs/model.md §1): every vertex strictly left of every edge it is
-  // not on. This also rejects a pentagram, whose consecutive turns are all left.
+  for (std::size_t i = 0; i < n; ++i)
+    if (orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]) < 0)
+      throw InputError("polygon: not convex: it turns right at " + describe(exact_, i));
+  // Each left turn is less than a half-turn, so the direction angle passes 0 (from the lower half
+  // of the circle of directions to the upper) once per revolution.
+  int revolutions = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t i1 = (i + 1) % n;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (k == i || k == i1) continue;
-      if (orientation(exact_[i], exact_[i1], exact_[k]) <= 0)
-        throw InputError("polygon: not convex: " + describe(exact_, k) + " is not strictly left of edge " +
-                         std::to_string(i) + " (vertex " + std::to_string(i) + " to vertex " +
-                         std::to_string(i1) + ")");
-    }
+    const RationalPoint& a = exact_[i];
+    const RationalPoint& b = exact_[(i + 1) % n];
+    const RationalPoint& c = exact_[(i + 2) % n];
+    revolutions += half(b.x - a.x, b.y - a.y) == 1 && half(c.x - b.x, c.y - b.y) == 0;
   }
+  if (revolutions != 1)
+    throw InputError("polygon: not convex: its edges turn round " + std::to_string(revolutions) +
+                     " times (a star polygon); a convex polygon's turn round once");
   approx_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 v{to_double(exact_[i].x), to_double(exact_[i].y)};
@@ -66,12 +113,7 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
       throw InputError("polygon: edge " + std::to_string(i) + " (vertex " + std::to_string(i) + " to vertex " +
                        std::to_string((i + 1) % n) + ") is too short or too long for double precision");
   }
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      Rational dx = exact_[i].x - exact_[j].x, dy = exact_[i].y - exact_[j].y;
-      Rational d2 = dx * dx + dy * dy;
-      if (d2 > squared_diameter_) squared_diameter_ = d2;
-    }
+  squared_diameter_ = calipers_squared_diameter(exact_);
   diameter_ = sqrt_to_double(squared_diameter_);
   for (const auto& v : exact_) vertex_mean_.x += v.x, vertex_mean_.y += v.y;
   vertex_mean_.x /= static_cast<long>(n);

@@ -16,6 +16,17 @@ bool all_contacts(const Grasp& g) {
   return std::all_of(g.begin(), g.end(), [](const FingerPosition& f) { return f.is_contact(); });
 }
 
+int permutation_index(const Permutation& p) {
+  // Lexicographic rank: for each place, how many smaller values are still unused.
+  int rank = 0;
+  for (int i = 0; i < 4; ++i) {
+    int smaller = 0;
+    for (int j = i + 1; j < 4; ++j) smaller += p[j] < p[i];
+    rank = rank * (4 - i) + smaller;
+  }
+  return rank;
+}
+
 const std::array<Permutation, 24>& all_permutations() {
   static const std::array<Permutation, 24> perms = [] {
     std::array<Permutation, 24> out{};

@@ -63,7 +63,7 @@ GraspPair decide_pair(const Checker& checker, const std::vector<Grasp>& grasps, 
   const Permutation seq = choose_mapping(a, b, options.interpolation, Method::sequential, options.mapping);
   SequentialAnswer s = checker.check_all_orders(RegraspMotion::make(a, b, seq, options.interpolation));
   p.sequential = s.verdict;
-  p.orders = std::move(s.valid_orders);
+  p.orders = OrderSet(s.valid_orders);
   return p;
 }
 

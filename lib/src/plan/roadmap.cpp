@@ -160,7 +160,7 @@ class Connector {
   // The orders the regrasp between adjacent grasps u and v may use, in the graph's direction.
   std::vector<std::optional<Order>> orders(int u, int v) const {
     if (options_.method == Method::parallel) return {std::nullopt};
-    const auto& valid = graph_.pair(u, v).orders;
+    const std::vector<Order> valid = graph_.pair(u, v).orders.list();
     return {valid.begin(), valid.end()};
   }
 

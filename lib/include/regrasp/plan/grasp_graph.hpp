@@ -23,7 +23,7 @@ struct GraspPair {
   int i = 0, j = 0;
   Verdict parallel = Verdict::invalid;
   Verdict sequential = Verdict::invalid;
-  std::vector<Order> orders;  ///< the valid sequential orders (the thesis's edge label)
+  OrderSet orders;  ///< the valid sequential orders (the thesis's edge label)
 };
 
 /// Components of one graph: edge count, the component sizes (largest first), the largest.
