@@ -49,6 +49,30 @@ class SmallGraph : public ::testing::Test {
   }
 };
 
+TEST(GraspPair, IsSmallEnoughForFiveThousandGraspsInUnderAGigabyte) {
+  // 12.5 million pairs at 5000 grasps: with its orders as a list a pair took 40 bytes and its
+  // orders up to 400 more; as 24 bits (OrderSet) it takes at most 24.
+  EXPECT_LE(sizeof(GraspPair), 24u);
+  EXPECT_EQ(sizeof(OrderSet), 4u);
+}
+
+TEST(OrderSet, HoldsEachOfThe24OrdersByItsLexicographicIndex) {
+  OrderSet all;
+  for (int k = 0; k < 24; ++k) {
+    const Order& o = all_permutations()[static_cast<std::size_t>(k)];
+    EXPECT_EQ(permutation_index(o), k);
+    EXPECT_FALSE(all.contains(o));
+    all.insert(o);
+    EXPECT_TRUE(all.contains(o));
+  }
+  EXPECT_EQ(all.size(), 24u);
+  const std::vector<Order> some{{3, 2, 1, 0}, {0, 1, 2, 3}, {1, 0, 3, 2}};
+  // Listed in lexicographic order, whatever order they were given in.
+  EXPECT_EQ(OrderSet(some).list(), (std::vector<Order>{{0, 1, 2, 3}, {1, 0, 3, 2}, {3, 2, 1, 0}}));
+  EXPECT_EQ(permutation_index({3, 2, 1, 0}), 23);
+  EXPECT_EQ(permutation_index({1, 0, 3, 2}), 7);
+}
+
 TEST_F(SmallGraph, IsTheSameForEveryThreadCount) {
   const GraspGraph one = build(1), two = build(2), three = build(3);
   ASSERT_EQ(one.pairs.size(), 14u * 13u / 2u);
