@@ -1,5 +1,7 @@
 // The `regrasp` program: subcommands over the library (docs/cli.md).
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -53,13 +55,22 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   try {
-    if (command == "check") return check_command(argc - 1, argv + 1);
-    if (command == "graph") return graph_command(argc - 1, argv + 1);
-    if (command == "draw") return draw_command(argc - 1, argv + 1);
-    if (command == "reproduce") return reproduce_command(argc - 1, argv + 1);
-    if (command == "study") return study_command(argc - 1, argv + 1);
-    if (command == "roadmap") return roadmap_command(argc - 1, argv + 1);
-    if (command == "plan") return plan_command(argc - 1, argv + 1);
+    int (*const run)(int, char**) = command == "check"       ? check_command
+                                    : command == "graph"     ? graph_command
+                                    : command == "draw"      ? draw_command
+                                    : command == "reproduce" ? reproduce_command
+                                    : command == "study"     ? study_command
+                                    : command == "roadmap"   ? roadmap_command
+                                    : command == "plan"      ? plan_command
+                                                             : nullptr;
+    if (run) {
+      const int status = run(argc - 1, argv + 1);
+      // What a command printed must have reached its reader: a full disk or a closed pipe is
+      // an error, not a success.
+      std::cout.flush();
+      if (!std::cout) throw UsageError("cannot write the output: " + std::string(std::strerror(errno ? errno : EIO)));
+      return status;
+    }
     std::cerr << "regrasp: unknown command \"" << command << "\"\n\n" << kUsage;
     return kExitUsage;
   } catch (const UsageError& e) {

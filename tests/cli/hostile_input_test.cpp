@@ -127,6 +127,16 @@ TEST(HostileCheckStream, AnOutputThatCannotBeWritten) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(HostileCheckStream, AnyCommandsOutputThatCannotBeWritten) {
+  // graph --json into a file of at most one block: exit 2 and a message, not a silent 0.
+  const auto dir = test::scratch("full_graph");
+  const auto run = run_shell("ulimit -f 1; trap '' XFSZ; \"$R\" graph --backend sampled --grasps 30 --json > '" +
+                             (dir / "out").string() + "'");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("cannot write the output"), std::string::npos) << run.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HostileCheckStream, ADirectoryAsTheInputFile) {
   const auto dir = test::scratch("dir_input");
   const auto run = run_regrasp("check " + dir.string());
