@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -59,6 +62,56 @@ TEST(HostileCheckLine, ALineLongerThanMaxLineBytes) {
   const json a = answer_between_good_lines("[" + std::string(5000, '1') + "]", "--max-line-bytes 1000");
   EXPECT_EQ(a["error"], "line 2: longer than 1000 bytes (--max-line-bytes)");
   EXPECT_EQ(run_regrasp("check --max-line-bytes 0", "").status, 2);
+}
+
+// The peak resident memory (kB) of running `command` in a shell, measured in a child process of
+// its own so that no earlier run of this test binary counts.
+long peak_kilobytes(const std::string& command) {
+  int pipe_ends[2];
+  if (::pipe(pipe_ends) != 0) return -1;
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::close(pipe_ends[0]);
+    (void)std::system(command.c_str());
+    rusage usage{};
+    ::getrusage(RUSAGE_CHILDREN, &usage);
+    const long kb = usage.ru_maxrss;
+    (void)!::write(pipe_ends[1], &kb, sizeof kb);
+    ::_exit(0);
+  }
+  ::close(pipe_ends[1]);
+  long kb = -1;
+  (void)!::read(pipe_ends[0], &kb, sizeof kb);
+  ::close(pipe_ends[0]);
+  ::waitpid(child, nullptr, 0);
+  return kb;
+}
+
+TEST(HostileCheckLine, SixteenMegabytesOfNumbersInAGrasp) {
+  // 16 MB of numbers where four are expected: refused by the first pass over the text, before
+  // the 8 million numbers are parsed (which took about 290 MB, 18 bytes a byte of the line).
+  const auto dir = test::scratch("megabytes");
+  {
+    std::ofstream f(dir / "in");
+    f << R"({"id":"x","query":"grasp","grasp":[)";
+    for (int k = 0; k < 8000000; ++k) f << "1,";
+    f << "1]}\n" << good("after") << "\n";
+  }
+  const long kb = peak_kilobytes("'" + std::string(REGRASP_PROGRAM) + "' check '" + (dir / "in").string() + "' > '" +
+                                 (dir / "out").string() + "'");
+  const auto lines = test::ProgramRun{0, test::read_text(dir / "out"), ""}.lines();
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(json::parse(lines[0])["error"], "line 1: grasp: an array of more than 8 entries");
+  EXPECT_EQ(json::parse(lines[1])["verdict"], "valid");
+  EXPECT_GT(kb, 0);
+  // The program under AddressSanitizer keeps freed memory in quarantine and doubles the parse.
+#if defined(__SANITIZE_ADDRESS__)
+  const long limit_mb = 400;
+#else
+  const long limit_mb = 160;
+#endif
+  EXPECT_LT(kb, limit_mb * 1024) << "peak " << kb / 1024 << " MB for a 16 MB line";
+  std::filesystem::remove_all(dir);
 }
 
 TEST(HostileCheckLine, AKeyGivenTwice) {

@@ -53,9 +53,11 @@ std::string printable(std::string_view text) {
   return out;
 }
 
-nlohmann::json parse_json(std::string_view text, std::string_view what) {
+nlohmann::json parse_json(std::string_view text, std::string_view what, nlohmann::json_sax<nlohmann::json>* first_pass) {
   using nlohmann::json;
   scan(text, what);
+  // A syntax error stops the first pass quietly; the parse below names it.
+  if (first_pass) (void)json::sax_parse(text.begin(), text.end(), first_pass, json::input_format_t::json, false);
   // The keys met so far in each open object, innermost last.
   std::vector<std::set<std::string>> keys;
   auto callback = [&](int, json::parse_event_t event, json& parsed) {
