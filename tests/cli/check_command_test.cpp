@@ -1,10 +1,10 @@
 // End-to-end: `regrasp check`, the oracle — one answer per line, in order, errors named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "run_program.hpp"
 
@@ -288,19 +288,30 @@ TEST(Program, VersionAndCommitAreRecordedInTheOutputs) {
   // tracked files differed), the same that graph --json and a study file record.
   const auto v = run_regrasp("--version");
   ASSERT_EQ(v.status, 0);
-  const std::regex form(R"(regrasp (\d+\.\d+\.\d+) \(commit ([0-9a-f]{40}(-dirty)?|unknown)\)\n)");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_match(v.out, m, form)) << v.out;
+  // (Read by hand: std::regex trips GCC 12's maybe-uninitialized warning under the sanitizers.)
+  const std::string prefix = "regrasp ", middle = " (commit ";
+  ASSERT_EQ(v.out.rfind(prefix, 0), 0u) << v.out;
+  const std::size_t at = v.out.find(middle);
+  ASSERT_NE(at, std::string::npos) << v.out;
+  const std::string version = v.out.substr(prefix.size(), at - prefix.size());
+  const std::string commit = v.out.substr(at + middle.size(), v.out.size() - at - middle.size() - 2);
+  EXPECT_EQ(v.out.substr(v.out.size() - 2), ")\n");
+  EXPECT_EQ(std::count(version.begin(), version.end(), '.'), 2) << version;
+  EXPECT_EQ(version.find_first_not_of("0123456789."), std::string::npos) << version;
+  const std::string hex = commit.size() > 40 ? commit.substr(0, 40) : commit;
+  EXPECT_TRUE(commit == "unknown" || (hex.size() == 40 && hex.find_first_not_of("0123456789abcdef") == std::string::npos &&
+                                      (commit.size() == 40 || commit.substr(40) == "-dirty")))
+      << commit;
   const json graph = json::parse(run_regrasp("graph --grasps 4 --json").out);
-  EXPECT_EQ(graph["program"]["version"], m[1].str());
-  EXPECT_EQ(graph["program"]["commit"], m[2].str());
+  EXPECT_EQ(graph["program"]["version"], version);
+  EXPECT_EQ(graph["program"]["commit"], commit);
   const auto dir = test::scratch("version_study");
   ASSERT_EQ(run_regrasp("study sampling --polygons P1 --radius-factors 25 --runs 1 --grasps 3 --overlaps 0.9 --no-timing --out " +
                         dir.string()).status, 0);
   const std::string raw = test::read_text(dir / "study.jsonl");
   const json header = json::parse(raw.substr(0, raw.find('\n')));
-  EXPECT_EQ(header["program"]["commit"], m[2].str());
-  EXPECT_NE(test::read_text(dir / "report.md").find("Made by regrasp " + m[1].str() + " (commit " + m[2].str() + ")"),
+  EXPECT_EQ(header["program"]["commit"], commit);
+  EXPECT_NE(test::read_text(dir / "report.md").find("Made by regrasp " + version + " (commit " + commit + ")"),
             std::string::npos);
   std::filesystem::remove_all(dir);
 }

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -53,9 +52,23 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 // The program's commit in an output, which changes with every commit, written as COMMIT:
 // in JSON ("commit":"…") and in text ("(commit …)"). scripts/update-golden.sh writes the golden
 // files so (its sed expressions are these).
-std::string without_commit(const std::string& text) {
-  static const std::regex json("(\"commit\": *\")[^\"]*\""), prose("\\(commit [^)]*\\)");
-  return std::regex_replace(std::regex_replace(text, json, "$1COMMIT\""), prose, "(commit COMMIT)");
+std::string without_commit(std::string text) {
+  // (By hand: std::regex trips GCC 12's maybe-uninitialized warning under the sanitizers.)
+  const std::string key = "\"commit\":";
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+    const std::size_t open = text.find_first_not_of(' ', at + key.size());
+    if (open == std::string::npos || text[open] != '"') continue;
+    const std::size_t close = text.find('"', open + 1);
+    if (close == std::string::npos) break;
+    text.replace(open + 1, close - open - 1, "COMMIT");
+  }
+  const std::string prose = "(commit ";
+  for (std::size_t at = text.find(prose); at != std::string::npos; at = text.find(prose, at + 1)) {
+    const std::size_t close = text.find(')', at);
+    if (close == std::string::npos) break;
+    text.replace(at + prose.size(), close - at - prose.size(), "COMMIT");
+  }
+  return text;
 }
 
 // Every regular file under `root`, by its path relative to it.
