@@ -106,8 +106,8 @@ std::vector<RationalPoint> many_sided(std::int64_t n) {
 }
 
 // Validating a polygon (exact convexity and diameter), and binding each backend's checker to
-// its problem at d/25 (the exact one builds its certified boundaries): linear in n but for one
-// sort, where both were quadratic.
+// its problem at d/25 (the exact one builds its certified boundaries): linear in n (the exact
+// checker's parallel-edge classes n log n), where both were quadratic.
 void BM_ValidatePolygon(benchmark::State& state) {
   const auto v = many_sided(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(ConvexPolygon(v));

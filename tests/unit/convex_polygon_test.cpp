@@ -103,7 +103,7 @@ TEST(ConvexPolygon, TheDiameterByRotatingCalipersIsTheLargestVertexDistance) {
 }
 
 TEST(ConvexPolygon, AHundredThousandVerticesAreValidated) {
-  // The two-parabola polygon of 10^5 vertices: valid (the checks are linear but for one sort;
+  // The two-parabola polygon of 10^5 vertices: valid (the checks are linear;
   // tests/benchmark measures the time).
   const long m = 25000;
   std::vector<RationalPoint> v;

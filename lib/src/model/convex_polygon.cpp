@@ -14,9 +14,6 @@ std::string describe(const std::vector<RationalPoint>& v, std::size_t i) {
   return "vertex " + std::to_string(i) + " (" + to_message_string(v[i].x) + ", " + to_message_string(v[i].y) + ")";
 }
 
-// Which half of the circle of directions d lies in: 0 for angles in [0, π), 1 for [π, 2π).
-int half(const Rational& dx, const Rational& dy) { return sgn(dy) > 0 || (sgn(dy) == 0 && sgn(dx) > 0) ? 0 : 1; }
-
 // Twice the signed area of triangle (a, b, c), exactly.
 Rational cross(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -57,11 +54,11 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
   const std::size_t n = exact_.size();
   if (n < 3)
     throw InputError("polygon: needs at least 3 vertices, got " + std::to_string(n));
-  // Linear in n but for the sort (docs/model.md §1): vertices distinct, every turn strictly left, and the edge
-  // directions going round exactly once — which together are strict convexity, and also reject
-  // a pentagram, whose consecutive turns are all left but go round twice.
-  {
-    // Repeats anywhere, by sorting (n log n): named as the later repeating the earlier.
+  // Linear in n (docs/model.md §1): every turn strictly left, and the edge directions going round
+  // exactly once — which together are strict convexity (so the vertices are distinct), and also
+  // reject a pentagram, whose consecutive turns are all left but go round twice.
+  // A polygon that fails is first searched for a repeated vertex (one sort), the clearer message.
+  auto refuse = [&](const std::string& message) {
     std::vector<std::size_t> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = i;
     auto before = [&](std::size_t a, std::size_t b) {
@@ -71,33 +68,38 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
     for (std::size_t k = 0; k + 1 < n; ++k)
       if (exact_[order[k]] == exact_[order[k + 1]])
         throw InputError("polygon: " + describe(exact_, order[k + 1]) + " repeats vertex " + std::to_string(order[k]));
-  }
-  int left = 0, right = 0;
+    throw InputError(message);
+  };
+  std::vector<signed char> turn(n);
+  std::size_t right = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    int o = orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]);
-    if (o == 0)
-      throw InputError("polygon: " + describe(exact_, i) + " is collinear with its neighbours, vertices " +
-                       std::to_string((i + n - 1) % n) + " and " + std::to_string((i + 1) % n) +
-                       "; remove it");
-    (o > 0 ? left : right) += 1;
+    turn[i] = static_cast<signed char>(orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]));
+    if (turn[i] == 0)
+      refuse("polygon: " + describe(exact_, i) + " is collinear with its neighbours, vertices " +
+             std::to_string((i + n - 1) % n) + " and " + std::to_string((i + 1) % n) + "; remove it");
+    right += turn[i] < 0;
   }
-  if (right == static_cast<int>(n))
-    throw InputError("polygon: the vertices are listed clockwise; list them counter-clockwise (reverse the order)");
+  if (right == n) refuse("polygon: the vertices are listed clockwise; list them counter-clockwise (reverse the order)");
   for (std::size_t i = 0; i < n; ++i)
-    if (orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]) < 0)
-      throw InputError("polygon: not convex: it turns right at " + describe(exact_, i));
+    if (turn[i] < 0) refuse("polygon: not convex: it turns right at " + describe(exact_, i));
   // Each left turn is less than a half-turn, so the direction angle passes 0 (from the lower half
-  // of the circle of directions to the upper) once per revolution.
-  int revolutions = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  // of the circle of directions, [π, 2π), to the upper, [0, π)) once per revolution. The half of
+  // edge a → b by comparisons alone: upper iff b is above a, or level with it and to its right.
+  auto upper = [&](std::size_t i) {
     const RationalPoint& a = exact_[i];
     const RationalPoint& b = exact_[(i + 1) % n];
-    const RationalPoint& c = exact_[(i + 2) % n];
-    revolutions += half(b.x - a.x, b.y - a.y) == 1 && half(c.x - b.x, c.y - b.y) == 0;
+    return b.y > a.y || (b.y == a.y && b.x > a.x);
+  };
+  std::size_t revolutions = 0;
+  bool previous = upper(n - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool now = upper(i);
+    revolutions += !previous && now;
+    previous = now;
   }
   if (revolutions != 1)
-    throw InputError("polygon: not convex: its edges turn round " + std::to_string(revolutions) +
-                     " times (a star polygon); a convex polygon's turn round once");
+    refuse("polygon: not convex: its edges turn round " + std::to_string(revolutions) +
+           " times (a star polygon); a convex polygon's turn round once");
   approx_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 v{to_double(exact_[i].x), to_double(exact_[i].y)};
