@@ -7,6 +7,7 @@
 #include <functional>
 #include <numeric>
 
+#include "component_search.hpp"
 #include "run_program.hpp"
 
 namespace regrasp {
@@ -43,31 +44,6 @@ TEST(GraphCommand, TheExactBackendBuildsTheSameGraphForAnyThreadCount) {
   EXPECT_EQ(json::parse(one.out)["backend"], "exact");
 }
 
-// Component sizes (largest first) by breadth-first search, written apart from the library's
-// union–find.
-std::vector<std::int64_t> component_sizes(int n, const std::vector<std::pair<int, int>>& edges) {
-  std::vector<std::vector<int>> adj(n);
-  for (auto [i, j] : edges) adj[i].push_back(j), adj[j].push_back(i);
-  std::vector<bool> seen(n);
-  std::vector<std::int64_t> sizes;
-  for (int s = 0; s < n; ++s) {
-    if (seen[s]) continue;
-    std::int64_t size = 0;
-    std::vector<int> queue{s};
-    seen[s] = true;
-    while (!queue.empty()) {
-      int v = queue.back();
-      queue.pop_back();
-      ++size;
-      for (int w : adj[v])
-        if (!seen[w]) seen[w] = true, queue.push_back(w);
-    }
-    sizes.push_back(size);
-  }
-  std::sort(sizes.rbegin(), sizes.rend());
-  return sizes;
-}
-
 TEST(GraphCommand, EdgeListRecountsToTheReportedStatistics) {
   const auto dir = test::scratch("edges");
   const auto file = (dir / "edges.csv").string();
@@ -100,11 +76,11 @@ TEST(GraphCommand, EdgeListRecountsToTheReportedStatistics) {
   EXPECT_EQ(j["parallel"]["edges"], par.size());
   EXPECT_EQ(j["sequential"]["edges"], seq.size());
   EXPECT_EQ(j["combined"]["edges"], both.size());
-  EXPECT_EQ(j["parallel"]["component_sizes"].get<std::vector<std::int64_t>>(), component_sizes(30, par));
-  EXPECT_EQ(j["sequential"]["component_sizes"].get<std::vector<std::int64_t>>(), component_sizes(30, seq));
-  EXPECT_EQ(j["combined"]["component_sizes"].get<std::vector<std::int64_t>>(), component_sizes(30, both));
-  EXPECT_EQ(j["combined"]["largest_component"], component_sizes(30, both).front());
-  EXPECT_EQ(j["combined"]["components"], component_sizes(30, both).size());
+  EXPECT_EQ(j["parallel"]["component_sizes"].get<std::vector<std::int64_t>>(), test::component_sizes(30, par));
+  EXPECT_EQ(j["sequential"]["component_sizes"].get<std::vector<std::int64_t>>(), test::component_sizes(30, seq));
+  EXPECT_EQ(j["combined"]["component_sizes"].get<std::vector<std::int64_t>>(), test::component_sizes(30, both));
+  EXPECT_EQ(j["combined"]["largest_component"], test::component_sizes(30, both).front());
+  EXPECT_EQ(j["combined"]["components"], test::component_sizes(30, both).size());
   if (!seq.empty()) {
     EXPECT_DOUBLE_EQ(j["sequential"]["valid_orders_per_edge"].get<double>(),
                      static_cast<double>(orders) / static_cast<double>(seq.size()));

@@ -18,6 +18,7 @@
 #include <tuple>
 
 #include "boundary_cases.hpp"
+#include "component_search.hpp"
 #include "generators.hpp"
 #include "motion_query.hpp"
 #include "recheck.hpp"
@@ -422,8 +423,7 @@ TEST(BackendProperties, GraspGraphsEqualAnIndependentRecount) {
     options.threads = test::uniform(1, 4);
     const GraspGraph graph = build_grasp_graph(checker, g, options);
     const int n = static_cast<int>(g.grasps.size());
-    std::vector<std::vector<int>> adjacent_p(n), adjacent_s(n), adjacent_u(n);
-    std::int64_t edges_p = 0, edges_s = 0, edges_u = 0;
+    std::vector<std::pair<int, int>> edges_p, edges_s, edges_u;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         const Grasp& a = g.grasps[i];
@@ -434,41 +434,18 @@ TEST(BackendProperties, GraspGraphsEqualAnIndependentRecount) {
             a, b, thesis_mapping(a, b, Interpolation::shortest, Method::sequential), Interpolation::shortest);
         const bool ep = checker.check_parallel(mp).verdict == Verdict::valid;
         const bool es = checker.check_all_orders(ms).verdict == Verdict::valid;
-        for (auto [edge, adjacent, count] : {std::tuple{ep, &adjacent_p, &edges_p}, std::tuple{es, &adjacent_s, &edges_s},
-                                             std::tuple{ep || es, &adjacent_u, &edges_u}})
-          if (edge) {
-            (*adjacent)[i].push_back(j);
-            (*adjacent)[j].push_back(i);
-            ++*count;
-          }
+        for (auto [edge, edges] : {std::pair{ep, &edges_p}, std::pair{es, &edges_s}, std::pair{ep || es, &edges_u}})
+          if (edge) edges->push_back({i, j});
       }
-    auto largest = [&](const std::vector<std::vector<int>>& adjacent) {
-      std::vector<bool> seen(n, false);
-      std::int64_t best = 0;
-      for (int s = 0; s < n; ++s) {
-        if (seen[s]) continue;
-        std::int64_t size = 0;
-        std::vector<int> stack{s};
-        seen[s] = true;
-        while (!stack.empty()) {
-          const int v = stack.back();
-          stack.pop_back();
-          ++size;
-          for (int u : adjacent[v])
-            if (!seen[u]) seen[u] = true, stack.push_back(u);
-        }
-        best = std::max(best, size);
-      }
-      return best;
-    };
-    RC_ASSERT(graph.parallel.edges == edges_p);
-    RC_ASSERT(graph.sequential.edges == edges_s);
-    RC_ASSERT(graph.combined.edges == edges_u);
-    RC_ASSERT(graph.parallel.largest == largest(adjacent_p));
-    RC_ASSERT(graph.sequential.largest == largest(adjacent_s));
-    RC_ASSERT(graph.combined.largest == largest(adjacent_u));
+    auto largest = [&](const std::vector<std::pair<int, int>>& edges) { return test::component_sizes(n, edges).front(); };
+    RC_ASSERT(graph.parallel.edges == static_cast<std::int64_t>(edges_p.size()));
+    RC_ASSERT(graph.sequential.edges == static_cast<std::int64_t>(edges_s.size()));
+    RC_ASSERT(graph.combined.edges == static_cast<std::int64_t>(edges_u.size()));
+    RC_ASSERT(graph.parallel.largest == largest(edges_p));
+    RC_ASSERT(graph.sequential.largest == largest(edges_s));
+    RC_ASSERT(graph.combined.largest == largest(edges_u));
     RC_ASSERT(graph.combined.largest >= std::max(graph.parallel.largest, graph.sequential.largest));
-    reached("some edge", edges_u > 0);
+    reached("some edge", !edges_u.empty());
   });
 }
 
