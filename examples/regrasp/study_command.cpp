@@ -27,7 +27,9 @@ constexpr const char* kStudyUsage =
     "            the effect on grasp graphs and the time per decision\n"
     "  merge     combine the raw files of --shard runs into exactly what one run writes\n";
 
-std::vector<int> parse_int_list(const std::string& text, const std::string& what, int lo, int hi) {
+// Comma-separated values as numbers; their ranges, order and count are the study's limits
+// (check_spec below), checked once for options and files alike.
+std::vector<int> parse_whole_numbers(const std::string& text, const std::string& what) {
   std::vector<int> out;
   for (const auto& part : split_commas(text)) {
     std::size_t used = 0;
@@ -37,31 +39,15 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& what
     } catch (const std::logic_error&) {
       used = 0;
     }
-    if (part.empty() || used != part.size() || v < lo || v > hi)
-      throw UsageError(what + ": \"" + part + "\" is not a whole number in [" + std::to_string(lo) + ", " +
-                       std::to_string(hi) + "]");
+    if (part.empty() || used != part.size()) throw UsageError(what + ": \"" + part + "\" is not a whole number");
     out.push_back(v);
   }
-  if (out.empty()) throw UsageError(what + ": give at least one value");
   return out;
 }
 
-std::vector<double> parse_overlaps(const std::string& text) {
+std::vector<double> parse_numbers(const std::string& text, const std::string& what) {
   std::vector<double> out;
-  for (const auto& part : split_commas(text)) {
-    std::size_t used = 0;
-    double v = -1;
-    try {
-      v = std::stod(part, &used);
-    } catch (const std::logic_error&) {
-      used = 0;
-    }
-    if (part.empty() || used != part.size() || !(v >= 0 && v < 1))
-      throw UsageError("--overlaps: \"" + part + "\" is not an overlap in [0, 1)");
-    if (!out.empty() && !(v > out.back())) throw UsageError("--overlaps: list them in increasing order");
-    out.push_back(v);
-  }
-  if (out.empty()) throw UsageError("--overlaps: give at least one value");
+  for (const auto& part : split_commas(text)) out.push_back(parse_finite(part, what));
   return out;
 }
 
@@ -124,8 +110,8 @@ int sampling(int argc, char** argv) {
     spec.polygons.push_back({std::string("R").append(std::to_string(k)), random_convex_polygon(rng)});
   }
   if (spec.polygons.empty()) throw UsageError("--polygons/--random: no polygon to study");
-  spec.radius_factors = parse_int_list((*vm)["radius-factors"].as<std::string>(), "--radius-factors", 2, 100000);
-  spec.overlaps = parse_overlaps((*vm)["overlaps"].as<std::string>());
+  spec.radius_factors = parse_whole_numbers((*vm)["radius-factors"].as<std::string>(), "--radius-factors");
+  spec.overlaps = parse_numbers((*vm)["overlaps"].as<std::string>(), "--overlaps");
   spec.interpolations.clear();
   try {
     for (const auto& i : split_commas((*vm)["interpolations"].as<std::string>()))
