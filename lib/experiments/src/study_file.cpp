@@ -131,7 +131,9 @@ DecisionTally tally_from(const json& j, const std::string& what, int grasps) {
   at_most(t.false_accepts, name(3), t.pairs - t.exact_valid - t.degenerate, "the pairs the exact backend finds invalid");
   at_most(t.false_accepts, name(3), t.sampled_valid, "the pairs the sampled backend accepts");
   at_most(t.false_rejects, name(4), t.exact_valid, "the pairs the exact backend finds valid");
-  for (std::size_t o = 6; o <= 8; ++o) at_most(j[o].get<std::int64_t>(), name(o), 24 * t.pairs, "24 orders of every pair");
+  for (const auto& [value, field] : {std::pair{t.order_false_accepts, 6}, std::pair{t.order_false_rejects, 7},
+                                     std::pair{t.order_degenerate, 8}})
+    at_most(value, name(static_cast<std::size_t>(field)), 24 * t.pairs, "24 orders of every pair");
   at_most(t.missed, name(9), std::max(t.false_accepts, t.order_false_accepts), "the false accepts");
   if (t.missed_steps_max > t.missed_steps_sum || t.missed_radii_max > t.missed_radii_sum)
     throw InputError(what + ": a largest missed interval exceeds the sum of them");
