@@ -13,6 +13,7 @@ add_custom_target(regrasp_program_version ALL
 add_library(regrasp_core
   src/decide/answers.cpp
   src/decide/body_collision.cpp
+  src/decide/body_motion.cpp
   src/decide/checker.cpp
   src/decide/sequential_orders.cpp
   src/io/answer_json.cpp

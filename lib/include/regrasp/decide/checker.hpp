@@ -9,6 +9,7 @@
 #include <string>
 
 #include "regrasp/decide/answers.hpp"
+#include "regrasp/decide/body_motion.hpp"
 #include "regrasp/decide/sequential_orders.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/grasp.hpp"
@@ -44,6 +45,17 @@ class Checker {
   /// strictly inside the workspace?
   virtual CollisionAnswer check_body(const Environment& environment, const Placement& placement,
                                      const std::array<double, 4>& fingers) const = 0;
+  /// A motion of the body (body_motion.hpp): collision-free over all of it? By default the
+  /// thesis's samples at `sd` (sampled_motion_clearance); a backend that decides every t of the
+  /// continuum overrides it, ignores `sd` except for MotionClearance::blocked, and fills
+  /// `certificate` (if given) with the clearances a `free` answer rests on.
+  virtual MotionClearance check_motion(const Environment& environment, const BodyMotion& motion, double sd,
+                                       MotionCertificate* certificate = nullptr) const {
+    (void)certificate;
+    return sampled_motion_clearance(*this, environment, motion, sd);
+  }
+  /// Whether check_motion decides the continuum (true) or samples (false).
+  virtual bool continuous_motions() const { return false; }
 
  private:
   const Problem& problem_;

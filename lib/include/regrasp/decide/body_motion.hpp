@@ -1,0 +1,109 @@
+// A motion of the grasped body in the workspace (docs/model.md §10) and its collision answer:
+// moving with fixed fingers, regrasping at a fixed placement, or both at once (the roadmap's C).
+// The thesis's `sd` rule is written here once, over Checker::check_body, as the answer of any
+// backend that decides motions by samples; a backend that decides the continuum (the exact one)
+// answers Checker::check_motion itself.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "regrasp/decide/answers.hpp"
+#include "regrasp/model/environment.hpp"
+#include "regrasp/model/placement.hpp"
+#include "regrasp/model/regrasp_motion.hpp"
+
+namespace regrasp {
+
+class Checker;
+
+/// A motion over t ∈ [0, 1]. The placement goes linearly from `from` to `to` in x, y and θ
+/// (θ directly, or the shorter way round); the fingers stand at `fingers` (a move), or follow
+/// `stages` one after another, stage k over t ∈ [k/n, (k+1)/n] of the n stages (a regrasp at a
+/// placement, from = to, or a combined motion). Stages are views of their RegraspMotion, which
+/// must outlive the motion; they must be between parameters.
+struct BodyMotion {
+  enum class Kind { move, regrasp, combined };
+  Kind kind = Kind::move;
+  Placement from, to;
+  Rotation rotation = Rotation::direct;
+  std::array<double, 4> fingers{};
+  std::vector<Stage> stages;
+  /// The fingers follow the stages from their end to their start (the last stage first, each
+  /// backwards): a regrasp walked against its RegraspMotion's direction.
+  bool backwards = false;
+
+  static BodyMotion move(const Placement& from, const Placement& to, const std::array<double, 4>& fingers,
+                         Rotation rotation = Rotation::direct);
+  static BodyMotion regrasp(const Placement& at, std::vector<Stage> stages, bool backwards = false);
+  static BodyMotion combined(const Placement& from, const Placement& to, std::vector<Stage> stages,
+                             Rotation rotation = Rotation::direct, bool backwards = false);
+
+  /// The placement at t (in double, as the samples take it).
+  Placement placement(double t) const { return interpolate(from, to, t, rotation); }
+  /// The stage that holds t (the later one at a stage boundary) and t within it, taking
+  /// `backwards` into account: stage index into `stages` and its local time.
+  std::pair<int, double> stage_at(double t) const;
+  /// The fingers' parameters at t, in double.
+  std::array<double, 4> fingers_at(double t) const;
+};
+
+/// A motion's collision answer. `free` when the body is certainly collision-free over the whole
+/// motion (at every sample, for the sampled rule; at every t, for a continuous decision);
+/// `collides` with an instant where it certainly collides; `undecided` when neither could be
+/// shown (then it is not taken as free).
+struct MotionClearance {
+  Clearance clearance = Clearance::free;
+  /// Sampled: the samples checked. Continuous: the clearance evaluations made.
+  std::int64_t samples = 0;
+  std::int64_t at = -1;       ///< sampled: the first colliding (or undecided) sample, 0-based
+  /// The first sample of the motion's sd grid not certainly free (−1: every one is): for a
+  /// sampled decision the first colliding or undecided sample; for a continuous one the first
+  /// grid point at or after `free_until` (a move's grid, N = move_intervals(d, sd)).
+  std::int64_t blocked = -1;
+  double t = 0;               ///< the motion's t of `at` (sampled) or of the witness (continuous)
+  int stage = -1;             ///< regrasp and combined motions: the stage holding t (−1: a move)
+  double stage_t = 0;         ///< t within that stage
+  CollisionAnswer answer;     ///< the body's answer there
+  /// A continuous decision: the body is certainly free for every t in [0, free_until) (the
+  /// enclosure of the first contact time starts there; it ends at the witness's t).
+  bool continuous = false;
+  double free_until = 0;
+  /// A continuous decision left undecided: the t-range it could not settle, and why.
+  double open_from = 0, open_to = 0;
+  std::string open;
+};
+
+/// One clearance a continuous decision certified: at `t` the part `part` (−1: the polygon, 0–3
+/// a finger's disc) is at least `clearance` away from `target` (−1: the workspace's boundary,
+/// else an obstacle), and so stays free of it until `until`, moving at most `speed` per unit of t.
+struct ClearanceCheck {
+  double t = 0, until = 0;
+  int target = -1, part = -1;
+  double clearance = 0, speed = 0;
+};
+
+/// What a continuous decision needs to be re-checked: every clearance it used. For each target,
+/// the [t, until] ranges of its checks cover [0, 1].
+struct MotionCertificate {
+  std::vector<ClearanceCheck> checks;
+};
+
+/// Sample intervals of a move over `distance`: N = max(1, ⌈distance / sd⌉) (N + 1 samples).
+/// Throws InputError for sd ≤ 0 or more than 10^8 intervals.
+std::int64_t move_intervals(double distance, double sd);
+/// Sample intervals of a stage whose largest finger travel is `travel_length`, by the same rule.
+std::int64_t regrasp_intervals(double travel_length, double sd);
+
+/// The motion decided by the thesis's samples (docs/model.md §10), each sample one
+/// checker.check_body question. A move has N = move_intervals(d, sd) intervals; a regrasp at a
+/// placement samples each stage so that every finger centre moves at most sd between samples
+/// (its own count per stage); a combined motion takes the larger of the move's count and n × the
+/// stages' largest count, rounded up to a multiple of n so that the stages' ends are samples.
+/// Samples are checked in the motion's order and the check stops at the first collision.
+MotionClearance sampled_motion_clearance(const Checker& checker, const Environment& environment,
+                                         const BodyMotion& motion, double sd);
+
+}  // namespace regrasp
