@@ -1,7 +1,11 @@
-// docs/model.md §10: motions checked for collision by samples (the sd rule), for both backends.
+// docs/model.md §10: motions checked for collision: by samples (the sd rule) for the sampled
+// backend, for every t of the continuum for the exact one (proofs/conservative_advancement.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <numbers>
 
 #include "backends.hpp"
@@ -52,21 +56,36 @@ TEST(MoveIntervals, FollowTheSdRule) {
 // Moving right from x = −5 to 5 (d = 10, sd = 0.4: 25 intervals, x_k = −5 + 0.4k) towards a wall
 // at x ≥ −1/2. Finger 1's disc reaches 1.5 right of the placement: it meets the wall first, at
 // x_k ≥ −2, so at k = 8 (x = −1.8); the polygon itself would meet it only from x = −1.5.
-TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollidingSample) {
+// The exact backend finds the first contact itself: finger 1 touches the wall at x = −2, t = 3/10
+// exactly; its witness lies just after, the enclosure's start at or before it, and the first sd
+// grid point not certainly free is the first at or after the enclosure's start (k = 8).
+TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollision) {
   const Square s;
   const Environment wall = scene("[[[-0.5, -10], [10, -10], [10, 10], [-0.5, 10]]]");
   std::array<double, 4> f = s.middles;
   const MotionClearance m = move_clearance(*checker(s.problem), wall, {-5, 1, 0}, {5, 1, 0}, f, 0.4);
   EXPECT_EQ(m.clearance, Clearance::collides);
-  EXPECT_EQ(m.at, 8);
-  EXPECT_EQ(m.samples, 9);
-  EXPECT_DOUBLE_EQ(m.t, 8.0 / 25);
   EXPECT_EQ(m.answer.obstacle, 0);
   EXPECT_EQ(m.answer.part, 1);
-  // Stopping short of it: free, every sample checked.
+  EXPECT_EQ(m.blocked, 8);
+  if (GetParam() == 0) {
+    EXPECT_EQ(m.at, 8);
+    EXPECT_EQ(m.samples, 9);
+    EXPECT_DOUBLE_EQ(m.t, 8.0 / 25);
+  } else {
+    EXPECT_TRUE(m.continuous);
+    EXPECT_GT(m.t, 0.3);
+    EXPECT_LT(m.t, 8.0 / 25);
+    EXPECT_LE(m.free_until, 0.3);
+    EXPECT_GT(m.free_until, 7.0 / 25);
+  }
+  // Stopping short of it: free (every sample checked, for the sampled backend).
   const MotionClearance ok = move_clearance(*checker(s.problem), wall, {-5, 1, 0}, {-2.2, 1, 0}, f, 0.4);
   EXPECT_EQ(ok.clearance, Clearance::free);
-  EXPECT_EQ(ok.samples, move_intervals(2.8, 0.4) + 1);
+  EXPECT_EQ(ok.blocked, -1);
+  if (GetParam() == 0) {
+    EXPECT_EQ(ok.samples, move_intervals(2.8, 0.4) + 1);
+  }
 }
 
 // Every finger moves on to the next edge's middle (parallel) or one by one (sequential): finger 0
@@ -89,7 +108,9 @@ TEST_P(MotionCollisionTest, ARegraspAtAFixedPlacementSweepsTheMovingFingers) {
   EXPECT_EQ(first.clearance, Clearance::collides);
   EXPECT_EQ(last.clearance, Clearance::collides);
   EXPECT_EQ(first.answer.part, 0);
-  EXPECT_LT(first.at, last.at);
+  EXPECT_EQ(first.stage, 0);
+  EXPECT_EQ(last.stage, 3);
+  EXPECT_LT(first.t, last.t);
   // Without the obstacle every regrasp is free.
   EXPECT_EQ(regrasp_clearance_at(*checker(s.problem), scene("[]"), home, turn, Method::parallel, std::nullopt, 0.05).clearance,
             Clearance::free);
@@ -106,6 +127,165 @@ TEST_P(MotionCollisionTest, ARegraspAtAFixedPlacementSweepsTheMovingFingers) {
                                              Order{0, 1, 2, 3}, 0.05);
   EXPECT_EQ(seq.clearance, Clearance::free);
   EXPECT_EQ((seq.samples - 1) % 4, 0);
+}
+
+// Scenes where the sd rule steps over an obstacle (the thesis's Figure 3.4, left) and the exact
+// backend does not. The square [0,2]² (r = 1/4, fingers at the edge middles) placed at its centre
+// (1, 1), so that body and world coordinates agree at θ = 0.
+class ContinuousMotionTest : public ::testing::Test {
+ protected:
+  Square s;
+  exact::ExactChecker exact{s.problem};
+  sampled::SampledChecker samples{s.problem, 0.95};
+
+  // The motion both ways: the same verdict (and the reversed witness within the reversed window).
+  MotionClearance both_ways(const Environment& e, const Placement& a, const Placement& b, double sd = 0.1) {
+    const MotionClearance there = move_clearance(exact, e, a, b, s.middles, sd);
+    const MotionClearance back = move_clearance(exact, e, b, a, s.middles, sd);
+    EXPECT_EQ(there.clearance, back.clearance);
+    return there;
+  }
+};
+
+std::string point(double x, double y) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "[%.17g, %.17g]", x, y);
+  return buf;
+}
+
+// Turning by π/8 about the centre: N = ⌈0.5 · π/8 / 0.1⌉ = 2 intervals, samples at θ = 0, π/16,
+// π/8. The corner (2, 2), at √2 from the centre in direction 45° + θ, passes direction
+// φ = 45° + π/32 (between the samples) at θ = π/32. A radial sliver from radius 1.39 to 1.45 in
+// direction φ lies outside the square at both samples (the square reaches 1/sin φ' ≈ 1.296 in
+// the directions φ' = 50.6° and 39.4° it then shows that way) and outside every finger's sweep
+// (the fingers stay within 22.5° + 9° of the axes). The square reaches 1.39 in direction φ only
+// for relative directions within 44.0°–46.0°, so for θ in 4.6°–6.6°: t in 0.205–0.293.
+TEST_F(ContinuousMotionTest, SamplesStepOverASliverAcrossARotation) {
+  const double phi = std::numbers::pi / 4 + std::numbers::pi / 32;
+  auto at = [&](double radius, double angle) { return point(1 + radius * std::cos(angle), 1 + radius * std::sin(angle)); };
+  const Environment e = scene("[[" + at(1.39, phi) + ", " + at(1.45, phi - 0.001) + ", " + at(1.45, phi + 0.001) + "]]");
+  const Placement a{1, 1, 0}, b{1, 1, std::numbers::pi / 8};
+  EXPECT_EQ(move_clearance(samples, e, a, b, s.middles, 0.1).clearance, Clearance::free);
+  const MotionClearance m = both_ways(e, a, b);
+  EXPECT_EQ(m.clearance, Clearance::collides);
+  EXPECT_EQ(m.answer.part, -1);
+  EXPECT_EQ(m.answer.obstacle, 0);
+  EXPECT_GT(m.t, 0.205);
+  EXPECT_LT(m.t, 0.293);
+  EXPECT_LE(m.free_until, m.t);
+  // The sampled backend at a finer sd finds it too: 1/8 of the old step puts a sample in the window.
+  EXPECT_EQ(move_clearance(samples, e, a, b, s.middles, 0.0125).clearance, Clearance::collides);
+}
+
+// The square turned by 45° (a diamond; its top vertex at √2 above the centre) moving right by 1,
+// sd = 0.25: samples at x = 0, 1/4, 1/2, 3/4, 1. A small obstacle with its lowest vertex 0.01 under
+// the top vertex's path, at x = 1/8: the diamond's 0.02-wide tip misses it at every sample; it
+// first touches the obstacle at x = 1/8 − 0.01 (t = 0.115) and leaves it at t = 0.135.
+TEST_F(ContinuousMotionTest, SamplesStepOverASmallObstacleOnACornersPath) {
+  const double top = std::sqrt(2.0);
+  const Environment e = scene("[[" + point(0.125, top - 0.01) + ", " + point(0.135, top + 0.05) + ", " +
+                              point(0.115, top + 0.05) + "]]");
+  const Placement a{0, 0, std::numbers::pi / 4}, b{1, 0, std::numbers::pi / 4};
+  EXPECT_EQ(move_clearance(samples, e, a, b, s.middles, 0.25).clearance, Clearance::free);
+  const MotionClearance m = both_ways(e, a, b, 0.25);
+  EXPECT_EQ(m.clearance, Clearance::collides);
+  EXPECT_EQ(m.answer.part, -1);
+  EXPECT_GT(m.t, 0.114);
+  EXPECT_LT(m.t, 0.136);
+  EXPECT_LE(m.free_until, 0.1151);
+  // Passing 0.02 higher, the tip clears it: free for both.
+  const Placement a2{0, -0.02, std::numbers::pi / 4}, b2{1, -0.02, std::numbers::pi / 4};
+  EXPECT_EQ(both_ways(e, a2, b2, 0.25).clearance, Clearance::free);
+}
+
+// Touching counts as a collision (docs/model.md §10). Sliding under a vertex at the height of the
+// top edge (y = 2, every coordinate exact) touches it for a stretch of t: decided, invalid. The
+// square moves from x = 1 to 4.2: its corner (2, 2) reaches the vertex (5, 2) at x = 4, t = 15/16,
+// and stays touching; the top finger's disc (centre (x, 9/4)) stays 0.39 from the edge x + y = 7.
+TEST_F(ContinuousMotionTest, ASlidingTouchIsACollision) {
+  const Environment e = scene("[[[5, 2], [6, 3], [4, 3]]]");
+  const MotionClearance m = both_ways(e, {1, 1, 0}, {4.2, 1, 0});
+  EXPECT_EQ(m.clearance, Clearance::collides);
+  EXPECT_EQ(m.answer.part, -1);
+  EXPECT_GE(m.t, 15.0 / 16);
+  EXPECT_LE(m.free_until, 15.0 / 16);
+  // 2^-10 lower, the square passes beneath: free (the advance takes about gap / speed per step).
+  EXPECT_EQ(both_ways(e, {1, 1 - 0x1p-10, 0}, {4.2, 1 - 0x1p-10, 0}).clearance, Clearance::free);
+  // 2^-20 lower the pass is too long and too close for the evaluation limit: never a collision.
+  EXPECT_NE(both_ways(e, {1, 1 - 0x1p-20, 0}, {4.2, 1 - 0x1p-20, 0}).clearance, Clearance::collides);
+}
+
+// A touch at one instant: the square moving from (2, 0) to (0, 2) keeps x + y ≤ 4, with equality
+// only at its corner (3 − 2t, 1 + 2t); the obstacle lies in x + y ≥ 4, meeting the line only at its
+// vertex (2, 2). They touch at t = 1/2 alone: a collision, which enclosures cannot show — never free.
+TEST_F(ContinuousMotionTest, ATouchAtOneInstantIsNeverFree) {
+  const Environment e = scene("[[[2, 2], [4, 2.5], [2.5, 4]]]");
+  const MotionClearance m = both_ways(e, {2, 0, 0}, {0, 2, 0});
+  EXPECT_NE(m.clearance, Clearance::free);
+  if (m.clearance == Clearance::undecided) {
+    EXPECT_LE(m.open_from, 0.5);
+    EXPECT_FALSE(m.open.empty());
+  }
+  // Moved 2^-20 away from the line, they pass: free.
+  EXPECT_EQ(both_ways(e, {2 - 0x1p-20, 0, 0}, {-0x1p-20, 2, 0}).clearance, Clearance::free);
+}
+
+// A free answer's certificate: for each target and part its checks cover [0, 1], each check's
+// clearance is at most the distance a plain double computation finds there, and each range is
+// no longer than the clearance over the speed.
+TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
+  const Environment e = scene("[[[4, 4], [6, 4], [5, 6]], [[-6, -3], [-4, -3], [-4, 8]]]");
+  MotionCertificate certificate;
+  const MotionClearance m =
+      exact.check_motion(e, BodyMotion::move({0, 0, 0.3}, {1, 0.5, 2.5}, s.middles), 0.1, &certificate);
+  ASSERT_EQ(m.clearance, Clearance::free);
+  std::map<std::pair<int, int>, std::vector<std::pair<double, double>>> ranges;
+  for (const ClearanceCheck& c : certificate.checks) {
+    EXPECT_GT(c.clearance, 0);
+    EXPECT_LE((c.until - c.t) * c.speed, c.clearance * (1 + 1e-12));
+    ranges[{c.target, c.part}].push_back({c.t, c.until});
+    // The distance in double at t, for the obstacle checks of the polygon: at least the clearance.
+    if (c.target >= 0 && c.part < 0) {
+      const PlacedBody body = place_body(s.problem, s.middles, BodyMotion::move({0, 0, 0.3}, {1, 0.5, 2.5}, s.middles).placement(c.t));
+      double least = 1e300;
+      const auto& o = e.obstacles()[static_cast<std::size_t>(c.target)].vertices();
+      auto segment = [](Vec2 x, Vec2 p, Vec2 q) {
+        const Vec2 d = q - p;
+        const double u = std::clamp(((x - p).x * d.x + (x - p).y * d.y) / (d.x * d.x + d.y * d.y), 0.0, 1.0);
+        const Vec2 n{p.x + u * d.x - x.x, p.y + u * d.y - x.y};
+        return std::hypot(n.x, n.y);
+      };
+      for (std::size_t i = 0; i < body.polygon.size(); ++i)
+        for (std::size_t j = 0; j < o.size(); ++j) {
+          least = std::min(least, segment(body.polygon[i], o[j], o[(j + 1) % o.size()]));
+          least = std::min(least, segment(o[j], body.polygon[i], body.polygon[(i + 1) % body.polygon.size()]));
+        }
+      EXPECT_LE(c.clearance, least + 1e-9);
+    }
+  }
+  EXPECT_EQ(ranges.size(), 3u * 5u);
+  for (auto& [key, r] : ranges) {
+    std::sort(r.begin(), r.end());
+    double covered = 0;
+    for (const auto& [t0, t1] : r) {
+      EXPECT_LE(t0, covered) << "target " << key.first << " part " << key.second;
+      covered = std::max(covered, t1);
+    }
+    EXPECT_GE(covered, 1.0);
+  }
+}
+
+// The speed bound, by hand: a pure turn by Δθ = 2 moves the polygon's corner (at √2 from the
+// centre) 2√2 per unit t; a disc, whose centre is at most √2 + r from the centre, 2(√2 + 1/4).
+TEST_F(ContinuousMotionTest, SpeedsBoundTheTurn) {
+  MotionCertificate certificate;
+  (void)exact.check_motion(scene("[]"), BodyMotion::move({0, 0, 0}, {0, 0, 2}, s.middles), 0.1, &certificate);
+  ASSERT_FALSE(certificate.checks.empty());
+  for (const ClearanceCheck& c : certificate.checks) {
+    const double expected = c.part < 0 ? 2 * std::sqrt(2.0) : 2 * (std::sqrt(2.0) + 0.25);
+    EXPECT_NEAR(c.speed, expected, 1e-12);
+    EXPECT_GE(c.speed, expected);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(SampledAndExact, MotionCollisionTest, ::testing::Values(0, 1));

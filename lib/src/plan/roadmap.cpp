@@ -220,8 +220,10 @@ class Connector {
   // m.blocked, step back sample by sample to the first placement where `regrasp(candidate, k,
   // at)` gives free regrasps, and connect there if the move on to p2 with g2 is free; where the
   // move is not blocked, regrasp at p2 (k = n). The moves on are shared by the candidates.
+  // A continuous decision certified the move up to its first contact's enclosure on the line
+  // from p1 to p2; the edge goes to `at` as rounded to doubles, so that move is decided itself.
   template <class Candidate, class Regrasp>
-  bool step_back(const std::vector<Candidate>& candidates, const Placement& p1, const Placement& p2, int g2,
+  bool step_back(const std::vector<Candidate>& candidates, const Placement& p1, const Placement& p2, int g1, int g2,
                  const MotionClearance& m, Regrasp&& regrasp, RoadmapEdge& made) {
     const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
     auto connected = [&](std::vector<RegraspHop> chain, const Placement& at) {
@@ -239,7 +241,10 @@ class Connector {
         auto chain = regrasp(c, k, at);
         if (!chain) continue;
         const auto [on, fresh] = move_on.try_emplace(k, Clearance::free);
-        if (fresh) on->second = move(at, p2, g2).clearance;
+        if (fresh) {
+          on->second = move(at, p2, g2).clearance;
+          if (on->second == Clearance::free && k > 0 && checker_.continuous_motions()) on->second = move(p1, at, g1).clearance;
+        }
         if (on->second == Clearance::free) return connected(std::move(*chain), at);
         break;  // regrasped at the first free placement; the rest of the way is blocked
       }
@@ -255,7 +260,7 @@ class Connector {
     const RegraspMotion motion = graph_motion(graph_, g1, g2, options_.method);
     std::map<std::int64_t, StageClearances> stages_at;
     return step_back(
-        orders(g1, g2), p1, p2, g2, m,
+        orders(g1, g2), p1, p2, g1, g2, m,
         [&](const std::optional<Order>& o, std::int64_t k, const Placement& at) -> std::optional<std::vector<RegraspHop>> {
           if (regrasp_clearance(at, motion, o, stages_at[k]) != Clearance::free) return std::nullopt;
           return std::vector<RegraspHop>{make_hop(graph_, g1, g2, options_.method, o)};
@@ -334,7 +339,7 @@ class Connector {
       }
       case Connection::midway:
         return step_back(
-            paths, p1, p2, g2, *move_first,
+            paths, p1, p2, g1, g2, *move_first,
             [&](const std::vector<int>& path, std::int64_t k, const Placement& at) {
               return walk_path(path, hop_at_index(k, at));
             },

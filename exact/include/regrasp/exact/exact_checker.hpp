@@ -63,6 +63,14 @@ class ExactChecker final : public StagewiseChecker {
   /// the highest precision).
   CollisionAnswer check_body(const Environment& environment, const Placement& placement,
                              const std::array<double, 4>& fingers) const override;
+  /// A motion decided for every t in [0, 1] by certified conservative advancement
+  /// (proofs/conservative_advancement.md): `free` only if the body is certainly collision-free
+  /// throughout; `collides` with an instant where it certainly collides (MotionClearance::t) and
+  /// the start of the first contact's enclosure (free_until); `undecided` where a part comes
+  /// closer to a target than the enclosures tell. `sd` serves only MotionClearance::blocked.
+  MotionClearance check_motion(const Environment& environment, const BodyMotion& motion, double sd,
+                               MotionCertificate* certificate = nullptr) const override;
+  bool continuous_motions() const override { return true; }
 
  private:
   GraspAnswer check_contact_grasp(const Grasp& grasp) const;

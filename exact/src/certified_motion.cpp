@@ -1,0 +1,524 @@
+// The roadmap's motions decided for every t of the continuum (docs/model.md §10,
+// proofs/conservative_advancement.md): certified conservative advancement.
+//
+// Every point of the body moves at most V per unit of t, where V bounds the speed of the part it
+// belongs to (the polygon: |ΔX| + |Δθ|ρ; a finger's disc: |ΔX| + |Δθ|(ρ + r) + n|δ_i|L, with ρ
+// the polygon's largest vertex distance from the vertex mean, n the motion's stages and δ_i the
+// finger's parameter change in its stage). A part that is at least c away from a target (an
+// obstacle, or the complement of the open workspace) at t therefore cannot meet it before
+// t + c/V. Each (part, target) pair keeps its own horizon; the body is placed, in double
+// intervals, only at the horizons that fall due, and far pairs are settled by their bounding
+// boxes. The distances need no intersection test: the body is disjoint from every target at
+// t = 0 (the static question, certified) and each advance keeps it so, so the distance between
+// a part and an obstacle is attained between a vertex and an edge (or the disc's centre and an
+// edge).
+//
+// A pair whose clearance shrinks is probed a little ahead, where the secant of its last two
+// clearances predicts the contact: a probe where the part certainly meets the target is the
+// witness (the body collides there; the first contact lies between the pairs' least horizon and
+// the probe). A pair that stops advancing (a horizon less than 2^-44 ahead, or too many
+// evaluations) leaves the motion undecided from there on: a tangency, or a pass closer than the
+// enclosures can tell.
+#include <CGAL/mpq_class.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include "problem_geometry.hpp"
+#include "regrasp/decide/body_collision.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/model/input_error.hpp"
+
+namespace regrasp::exact {
+namespace {
+
+using IPoint = std::array<Interval, 2>;
+
+// Interval operations under upward rounding (the caller holds it).
+Interval of(const Rational& q) { return Interval(CGAL::to_interval(q)); }
+Interval of_ball(const Ball& b) { return Interval(b.lower(), b.upper()); }
+double lower_sqrt(const Interval& squared) { return squared.inf() > 0 ? CGAL::sqrt(squared).inf() : 0.0; }
+double upper_sqrt(const Interval& squared) { return CGAL::sqrt(Interval(0, std::max(0.0, squared.sup()))).sup(); }
+
+// A lower bound of the squared distance from x to the closed segment pq.
+Interval squared_distance_lower(const IPoint& x, const IPoint& p, const IPoint& q) {
+  const Interval dx = q[0] - p[0], dy = q[1] - p[1], wx = x[0] - p[0], wy = x[1] - p[1];
+  const Interval u = wx * dx + wy * dy, dd = dx * dx + dy * dy;
+  if (u.sup() <= 0) return wx * wx + wy * wy;
+  if (u.inf() >= dd.sup()) {
+    const Interval ex = x[0] - q[0], ey = x[1] - q[1];
+    return ex * ex + ey * ey;
+  }
+  // The distance to the line is at most the distance to the segment, wherever x projects.
+  const Interval cr = wx * dy - wy * dx;
+  return cr * cr / dd;
+}
+
+// The Euclidean distance between two boxes {xmin, ymin, xmax, ymax}, a lower bound (0 when they
+// overlap).
+double box_distance(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  const Interval gx = std::max({Interval(0), Interval(a[0]) - Interval(b[2]), Interval(b[0]) - Interval(a[2])},
+                               [](const Interval& u, const Interval& v) { return u.inf() < v.inf(); });
+  const Interval gy = std::max({Interval(0), Interval(a[1]) - Interval(b[3]), Interval(b[1]) - Interval(a[3])},
+                               [](const Interval& u, const Interval& v) { return u.inf() < v.inf(); });
+  return lower_sqrt(Interval(std::max(0.0, gx.inf())) * Interval(std::max(0.0, gx.inf())) +
+                    Interval(std::max(0.0, gy.inf())) * Interval(std::max(0.0, gy.inf())));
+}
+
+struct IntervalArith {
+  Interval of(const Rational& q) const { return regrasp::exact::of(q); }
+  Sign sign(const Interval& v) const { return sign_of(v); }
+  std::array<double, 2> bounds(const Interval& v) const { return {v.inf(), v.sup()}; }
+};
+
+// A motion's pieces: the stretches of t on which every finger moves uniformly (the stages in
+// the order they are walked; one piece for a move).
+struct MotionPiece {
+  double t0 = 0, t1 = 1;
+  const Stage* stage = nullptr;  // nothing: the fingers stand at BodyMotion::fingers
+  int stage_index = -1;
+  bool backwards = false;
+  double poly_speed = 0;
+  std::array<double, 4> finger_speed{};
+};
+
+// A (part, target) pair's advance.
+struct Pair {
+  int part = -1;    // −1 the polygon, 0–3 a disc
+  int target = -1;  // −1 the workspace's boundary, else an obstacle
+  double next = 0;  // certainly free on [.., next)
+  double last_t = -1, last_clearance = 0;
+  double probed_to = -1;  // the furthest probe made
+};
+
+class ContinuousMotion {
+ public:
+  ContinuousMotion(const Problem& problem, const ProblemGeometry& geometry, const Environment& environment,
+                   const BodyMotion& motion)
+      : g_(geometry), env_(environment), motion_(motion), mean_(vertex_mean(problem.polygon)) {
+    for (const Stage& s : motion.stages)
+      for (const StageFinger& f : s.fingers)
+        if (f.travel->between_contacts())
+          throw InputError("motion: a regrasp among obstacles takes its fingers as parameters, not exact contacts");
+    // The turn: θ(t) = θ_a + tΔθ, Δθ the double difference, or under `shortest` the difference
+    // less 2πk for the whole k the double computation wraps by (so |Δθ| ≤ π up to rounding).
+    const double d = motion.to.theta - motion.from.theta;
+    const double wraps = motion.rotation == Rotation::shortest ? std::round((d - std::remainder(d, 2 * std::numbers::pi)) /
+                                                                (2 * std::numbers::pi))
+                                                   : 0.0;
+    const Ball two_pi_k = mul(pi(64), Ball::of_double(2 * wraps), 64);
+    CGAL::Protect_FPU_rounding<true> upward;
+    dtheta_ = Interval(motion.to.theta) - Interval(motion.from.theta) - of_ball(two_pi_k);
+    dx_ = Interval(motion.to.x) - Interval(motion.from.x);
+    dy_ = Interval(motion.to.y) - Interval(motion.from.y);
+    turns_ = !(dtheta_.inf() == 0 && dtheta_.sup() == 0);
+    for (const auto& v : problem.polygon.exact_vertices()) offsets_.push_back({of(v.x - mean_.x), of(v.y - mean_.y)});
+    for (const Obstacle& o : environment.obstacles()) {
+      std::vector<IPoint> poly;
+      for (const auto& v : o.exact_vertices()) poly.push_back({of(v.x), of(v.y)});
+      obstacles_.push_back(std::move(poly));
+    }
+    Interval rho2(0);
+    for (const auto& o : offsets_) rho2 = CGAL::max(rho2, o[0] * o[0] + o[1] * o[1]);
+    const double rho = upper_sqrt(rho2);
+    const CertifiedBoundary& boundary = g_.boundary(64);
+    radius_ = of_ball(boundary.radius());
+    origin_ = {of(boundary.origin().x - mean_.x), of(boundary.origin().y - mean_.y)};
+    const double length = of_ball(boundary.length()).sup();
+    const Interval translation = CGAL::sqrt(dx_ * dx_ + dy_ * dy_ + Interval(0));
+    const Interval w = CGAL::abs(dtheta_);
+    const double poly_speed = (translation + w * Interval(rho)).sup();
+    const double disc_speed = (translation + w * (Interval(rho) + radius_)).sup();
+    // The pieces, in the order walked.
+    const int n = static_cast<int>(motion.stages.size());
+    if (n == 0) {
+      MotionPiece p;
+      p.poly_speed = poly_speed;
+      p.finger_speed.fill(disc_speed);
+      pieces_.push_back(p);
+    }
+    for (int w_k = 0; w_k < n; ++w_k) {
+      MotionPiece p;
+      p.t0 = static_cast<double>(w_k) / n, p.t1 = static_cast<double>(w_k + 1) / n;
+      p.stage_index = motion.backwards ? n - 1 - w_k : w_k;
+      p.stage = &motion.stages[static_cast<std::size_t>(p.stage_index)];
+      p.backwards = motion.backwards;
+      p.poly_speed = poly_speed;
+      for (int i = 0; i < 4; ++i)
+        p.finger_speed[i] =
+            (Interval(disc_speed) + Interval(n) * Interval(std::fabs(p.stage->fingers[i].delta_value())) *
+                                        Interval(length) * Interval(1 + 0x1p-40))
+                .sup();
+      pieces_.push_back(p);
+    }
+  }
+
+  MotionClearance run(const ExactChecker& checker, double sd, MotionCertificate* certificate);
+
+ private:
+  // The piece that holds t: the later one at a boundary, the last at t = 1.
+  std::size_t piece_of(double t) const {
+    std::size_t k = 0;
+    while (k + 1 < pieces_.size() && t >= pieces_[k].t1) ++k;
+    return k;
+  }
+  double speed(const MotionPiece& p, int part) const { return part < 0 ? p.poly_speed : p.finger_speed[part]; }
+
+  // The body at t, in intervals: vertices and/or centres, as asked (upward rounding held by the
+  // caller, except around Arb). False when a finger could not be enclosed.
+  struct Placed {
+    double t = -1;
+    Interval c, s;
+    bool have_polygon = false;
+    std::array<bool, 4> have_centre{};
+    std::vector<IPoint> polygon;
+    std::array<IPoint, 4> centre;
+    std::array<double, 4> polygon_box{};
+  };
+  void at(double t, Placed& out) const;
+  bool polygon(Placed& p) const;
+  bool centre(Placed& p, int finger) const;
+  // Finger i's parameter over the instant t in piece p, as one or two ranges inside [0, 1].
+  bool finger_centre(const MotionPiece& piece, double t, int finger, IPoint& centre) const;
+
+  // The clearance lower bound of `part` from `target` at the placed body (0: none certified).
+  double clearance(Placed& p, int part, int target, double horizon) const;
+  // Whether `part` certainly meets `target` at the placed body.
+  Truth meets(Placed& p, int part, int target) const;
+
+  const ProblemGeometry& g_;
+  const Environment& env_;
+  const BodyMotion& motion_;
+  const RationalPoint& mean_;
+  Interval dx_, dy_, dtheta_, radius_;
+  bool turns_ = false;
+  std::vector<IPoint> offsets_;
+  std::vector<std::vector<IPoint>> obstacles_;
+  IPoint origin_;
+  std::vector<MotionPiece> pieces_;
+};
+
+void ContinuousMotion::at(double t, Placed& out) const {
+  out.t = t;
+  out.have_polygon = false;
+  out.have_centre.fill(false);
+  Interval theta;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    theta = Interval(motion_.from.theta) + Interval(t) * dtheta_;
+  }
+  // Arb's enclosures are taken to doubles before the rounding mode changes.
+  Ball s, c;
+  sin_cos(s, c, turns_ ? Ball::between(theta.inf(), theta.sup()) : Ball::of_double(motion_.from.theta), 64);
+  out.s = of_ball(s), out.c = of_ball(c);
+}
+
+bool ContinuousMotion::polygon(Placed& p) const {
+  if (p.have_polygon) return true;
+  CGAL::Protect_FPU_rounding<true> upward;
+  const Interval x = Interval(motion_.from.x) + Interval(p.t) * dx_, y = Interval(motion_.from.y) + Interval(p.t) * dy_;
+  p.polygon.clear();
+  std::array<double, 4> box{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const auto& o : offsets_) {
+    const IPoint v{x + p.c * o[0] - p.s * o[1], y + p.s * o[0] + p.c * o[1]};
+    box = {std::min(box[0], v[0].inf()), std::min(box[1], v[1].inf()), std::max(box[2], v[0].sup()),
+           std::max(box[3], v[1].sup())};
+    p.polygon.push_back(v);
+  }
+  p.polygon_box = box;
+  p.have_polygon = true;
+  return true;
+}
+
+bool ContinuousMotion::finger_centre(const MotionPiece& piece, double t, int finger, IPoint& centre) const {
+  IntervalBoundary::Finger f;
+  Interval s;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    if (!piece.stage) {
+      s = Interval(motion_.fingers[finger]);
+    } else {
+      const StageFinger& sf = piece.stage->fingers[finger];
+      if (!sf.moves()) {
+        s = Interval(sf.start().parameter().value);
+      } else {
+        // Local time u = n(t − t0) (exact: n is 1 or 4), walked backwards as 1 − u.
+        const double n = static_cast<double>(pieces_.size());
+        Interval u = Interval(n) * (Interval(t) - Interval(piece.t0));
+        u = CGAL::min(CGAL::max(u, Interval(0)), Interval(1));
+        if (piece.backwards) u = Interval(1) - u;
+        s = Interval(sf.travel->start.parameter().value) + u * of(sf.travel->delta);
+      }
+    }
+  }
+  // Wrapped into [0, 1): a range across the origin is enclosed from both sides.
+  const double shift = std::floor(s.inf());
+  Interval w;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    w = s - Interval(shift);
+  }
+  const double lo = std::clamp(w.inf(), 0.0, 1.0), hi = w.sup();
+  if (hi < 1) {
+    if (!g_.fast().enclose_parameters(lo, hi, f)) return false;
+  } else {
+    // hi − 1 is exact for hi in [1, 2).
+    IntervalBoundary::Finger a, b;
+    if (!g_.fast().enclose_parameters(lo, 1.0, a) || !g_.fast().enclose_parameters(0.0, std::min(1.0, hi - 1), b))
+      return false;
+    auto hull = [](const Interval& u, const Interval& v) {
+      return Interval(std::min(u.inf(), v.inf()), std::max(u.sup(), v.sup()));
+    };
+    f.centre = {hull(a.centre.x, b.centre.x), hull(a.centre.y, b.centre.y)};
+  }
+  centre = {f.centre.x, f.centre.y};
+  return true;
+}
+
+bool ContinuousMotion::centre(Placed& p, int finger) const {
+  if (p.have_centre[finger]) return true;
+  IPoint local;
+  if (!finger_centre(pieces_[piece_of(p.t)], p.t, finger, local)) return false;
+  CGAL::Protect_FPU_rounding<true> upward;
+  const Interval x = Interval(motion_.from.x) + Interval(p.t) * dx_, y = Interval(motion_.from.y) + Interval(p.t) * dy_;
+  const Interval ox = local[0] + origin_[0], oy = local[1] + origin_[1];
+  p.centre[finger] = {x + p.c * ox - p.s * oy, y + p.s * ox + p.c * oy};
+  p.have_centre[finger] = true;
+  return true;
+}
+
+double ContinuousMotion::clearance(Placed& p, int part, int target, double horizon) const {
+  if (part < 0 ? !polygon(p) : !centre(p, part)) return 0;
+  CGAL::Protect_FPU_rounding<true> upward;
+  const auto& b = env_.bounds();
+  if (target < 0) {
+    // The slack inside the open rectangle: least over the vertices (the polygon is convex, the
+    // slack concave) or of the centre less r.
+    auto slack = [&](const IPoint& v) {
+      return CGAL::min(CGAL::min(v[0] - of(b.xmin), of(b.xmax) - v[0]), CGAL::min(v[1] - of(b.ymin), of(b.ymax) - v[1]));
+    };
+    if (part >= 0) return (slack(p.centre[part]) - radius_).inf();
+    double least = std::numeric_limits<double>::infinity();
+    for (const auto& v : p.polygon) least = std::min(least, slack(v).inf());
+    return least;
+  }
+  const Obstacle& o = env_.obstacles()[static_cast<std::size_t>(target)];
+  const std::array<double, 4> box =
+      part < 0 ? p.polygon_box
+               : std::array<double, 4>{p.centre[part][0].inf(), p.centre[part][1].inf(), p.centre[part][0].sup(),
+                                       p.centre[part][1].sup()};
+  double bound = box_distance(box, o.box());
+  if (part >= 0) bound = (Interval(bound) - radius_).inf();
+  // A box far enough for the rest of the motion, or for a long stride, is enough.
+  if (bound > 0 && bound >= horizon) return bound;
+  const std::vector<IPoint>& poly = obstacles_[static_cast<std::size_t>(target)];
+  const std::size_t m = poly.size();
+  Interval least(std::numeric_limits<double>::infinity());
+  auto keep = [&](const Interval& d2) {
+    if (d2.inf() < least.inf()) least = d2;
+  };
+  if (part >= 0) {
+    for (std::size_t j = 0; j < m; ++j) keep(squared_distance_lower(p.centre[part], poly[j], poly[(j + 1) % m]));
+    return std::max(bound, (Interval(lower_sqrt(least)) - radius_).inf());
+  }
+  const std::size_t n = p.polygon.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < m; ++j) {
+      keep(squared_distance_lower(p.polygon[i], poly[j], poly[(j + 1) % m]));
+      keep(squared_distance_lower(poly[j], p.polygon[i], p.polygon[(i + 1) % n]));
+    }
+  return std::max(bound, lower_sqrt(least));
+}
+
+Truth ContinuousMotion::meets(Placed& p, int part, int target) const {
+  if (part < 0 ? !polygon(p) : !centre(p, part)) return Truth::undecided;
+  CGAL::Protect_FPU_rounding<true> upward;
+  const IntervalArith a;
+  if (target < 0) {
+    const auto& b = env_.bounds();
+    auto outside = [&](const IPoint& v, const Interval& margin) {
+      const Interval s[4] = {v[0] - margin - of(b.xmin), of(b.xmax) - v[0] - margin, v[1] - margin - of(b.ymin),
+                             of(b.ymax) - v[1] - margin};
+      for (const Interval& x : s)
+        if (x.sup() <= 0) return true;
+      return false;
+    };
+    if (part >= 0) return outside(p.centre[part], radius_) ? Truth::yes : Truth::undecided;
+    for (const auto& v : p.polygon)
+      if (outside(v, Interval(0))) return Truth::yes;
+    return Truth::undecided;
+  }
+  const std::vector<IPoint>& poly = obstacles_[static_cast<std::size_t>(target)];
+  if (part >= 0) return collision_detail::disc_meets_polygon(p.centre[part], radius_ * radius_, poly, a);
+  return collision_detail::polygons_meet(p.polygon, poly, a);
+}
+
+MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate) {
+  MotionClearance out;
+  out.continuous = true;
+  // A move's sd grid: `blocked` names its first point not certainly free, and a collision's
+  // first contact is enclosed until no grid point lies between the enclosure's ends.
+  const std::int64_t grid = motion_.kind == BodyMotion::Kind::move
+                                ? move_intervals(placement_distance(motion_.from, motion_.to, motion_.rotation), sd)
+                                : 0;
+  auto first_grid_point_from = [&](double t) {
+    const double n = static_cast<double>(grid);
+    auto k = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(t * n)), 0, grid);
+    while (k > 0 && static_cast<double>(k - 1) / n >= t) --k;
+    while (k < grid && static_cast<double>(k) / n < t) ++k;
+    return k;
+  };
+  auto finish = [&]() {
+    if (out.clearance != Clearance::free) {
+      if (grid > 0) out.blocked = first_grid_point_from(out.free_until);
+      if (!motion_.stages.empty()) std::tie(out.stage, out.stage_t) = motion_.stage_at(out.t);
+    }
+    return out;
+  };
+  // t = 0: the static question, certified (Arb where the intervals do not settle it). Free
+  // there means disjoint from every target, which every advance then keeps.
+  const CollisionAnswer start = checker.check_body(env_, motion_.from, motion_.fingers_at(0));
+  ++out.samples;
+  if (start.clearance != Clearance::free) {
+    out.clearance = start.clearance, out.answer = start, out.t = 0, out.free_until = 0;
+    if (start.clearance == Clearance::undecided)
+      out.open_to = 0, out.open = "the body touches a target at t = 0 to within the enclosures";
+    return finish();
+  }
+
+  const int targets = static_cast<int>(env_.obstacles().size());
+  std::vector<Pair> pairs;
+  for (int target = -1; target < targets; ++target)
+    for (int part = -1; part < 4; ++part) pairs.push_back({part, target});
+  constexpr std::int64_t kMaxEvaluations = 200000;
+  // Enclosing a first contact more finely than this many extra evaluations would cost is not
+  // pursued: the enclosure then starts earlier, which only moves M's step-back earlier.
+  constexpr std::int64_t kMaxRefinement = 2000;
+  constexpr double kStall = 0x1p-44;
+  std::int64_t evaluations = 0, refinement = 0;
+  // A certain collision found: at `hit.t`, and the pairs are then advanced only up to it.
+  struct Hit {
+    double t = 2;
+    int part = -1, target = -1;
+  } hit;
+  auto least_horizon = [&]() {
+    double least = hit.t;
+    for (const Pair& q : pairs) least = std::min(least, q.next);
+    return least;
+  };
+  auto collided = [&]() {
+    out.clearance = Clearance::collides, out.t = hit.t, out.free_until = std::min(least_horizon(), hit.t);
+    out.answer = CollisionAnswer{Clearance::collides, hit.target, hit.part, 53};
+    return finish();
+  };
+  auto note_hit = [&](double t, const Pair& q) {
+    if (t < hit.t) hit = {t, q.part, q.target};
+  };
+  // Whether the first contact is enclosed well enough: no grid point between the least horizon
+  // and the hit (for motions without a grid, the hit alone suffices).
+  auto enclosed = [&]() {
+    if (grid == 0 || refinement > kMaxRefinement) return true;
+    const std::int64_t k = first_grid_point_from(least_horizon());
+    return static_cast<double>(k) / static_cast<double>(grid) >= hit.t;
+  };
+  Placed placed;
+  for (;;) {
+    double t = 2;
+    for (const Pair& q : pairs)
+      if (q.next <= 1 && q.next < hit.t) t = std::min(t, q.next);
+    if (t > 1) {
+      if (hit.t <= 1) return collided();
+      out.free_until = 1;
+      return out;
+    }
+    if (hit.t <= 1 && enclosed()) return collided();
+    if (placed.t != t) at(t, placed);
+    const MotionPiece& piece = pieces_[piece_of(t)];
+    for (Pair& q : pairs) {
+      if (q.next != t) continue;
+      if (++evaluations > kMaxEvaluations) {
+        if (hit.t <= 1) return collided();
+        out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
+        out.open_to = 1, out.open = "more than " + std::to_string(kMaxEvaluations) + " clearance evaluations";
+        return finish();
+      }
+      if (hit.t <= 1) ++refinement;
+      ++out.samples;
+      const double v = speed(piece, q.part);
+      // The rest of this piece at full speed; beyond it the next piece's speed holds.
+      const double rest = (Interval(piece.t1) - Interval(t)).sup() * v;
+      const double c = clearance(placed, q.part, q.target, rest);
+      double next = t;
+      if (c > 0 && v == 0) {
+        next = piece.t1;
+      } else if (c > 0) {
+        CGAL::Protect_FPU_rounding<true> upward;
+        // c / V rounded down, less a margin so that the part stays strictly apart; then t + step
+        // rounded down (−(−a − b) under upward rounding).
+        const double step = -((-c) / v) * (1 - 0x1p-30);
+        next = -((-t) - step);
+      }
+      if (next >= piece.t1) next = piece.t1 == 1 ? std::nextafter(1.0, 2.0) : piece.t1;
+      if (certificate && c > 0) certificate->checks.push_back({t, std::min(next, 1.0), q.target, q.part, c, v});
+      const double previous_t = q.last_t, previous_c = q.last_clearance;
+      q.last_t = t, q.last_clearance = c;
+      if (next - t < kStall && next < piece.t1) {
+        // No progress: a look for a collision just ahead, else the motion stays open from here.
+        if (hit.t > 1)
+          for (double ahead = 0x1p-40; ahead <= 0x1p-8; ahead *= 4) {
+            const double tp = std::min(1.0, t + ahead);
+            Placed probe;
+            at(tp, probe);
+            if (meets(probe, q.part, q.target) == Truth::yes) {
+              note_hit(tp, q);
+              break;
+            }
+          }
+        if (hit.t <= 1) return collided();
+        out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
+        out.open_to = 1, out.open = "a part comes closer to a target than the enclosures can tell (a tangency?)";
+        return finish();
+      }
+      q.next = next;
+      // Closing in: probe past the contact that the secant of the last two clearances predicts,
+      // and, once a hit is known, at the last grid point before it.
+      if (previous_t >= 0 && c < previous_c && t > previous_t) {
+        const double rate = (previous_c - c) / (t - previous_t);
+        const double tp = std::min({1.0, t + 1.5 * c / rate, hit.t});
+        if (tp > next && tp > q.probed_to && tp < hit.t) {
+          q.probed_to = tp;
+          Placed probe;
+          at(tp, probe);
+          if (meets(probe, q.part, q.target) == Truth::yes) note_hit(tp, q);
+        }
+      }
+      if (hit.t <= 1 && grid > 0 && hit.part == q.part && hit.target == q.target) {
+        const std::int64_t k = first_grid_point_from(hit.t) - 1;
+        const double g = static_cast<double>(k) / static_cast<double>(grid);
+        if (k >= 0 && g > next && g > q.probed_to) {
+          q.probed_to = g;
+          Placed probe;
+          at(g, probe);
+          if (meets(probe, q.part, q.target) == Truth::yes) note_hit(g, q);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+MotionClearance ExactChecker::check_motion(const Environment& environment, const BodyMotion& motion, double sd,
+                                           MotionCertificate* certificate) const {
+  if (!(sd > 0)) throw InputError("sd: the sample distance must be positive");
+  for (double f : motion.fingers)
+    if (!(f >= 0 && f < 1)) (void)FingerParameter::make(f, "fingers");
+  ContinuousMotion decision(problem(), geometry(), environment, motion);
+  return decision.run(*this, sd, certificate);
+}
+
+}  // namespace regrasp::exact
