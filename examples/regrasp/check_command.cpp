@@ -51,6 +51,8 @@ int check_command(int argc, char** argv) {
   add_backend_options(options);
   options.add_options()
     ("input", po::value<std::string>()->default_value("-"), "JSON-lines file of queries ('-': stdin)")
+    ("sd", po::value<std::string>()->default_value("0.1"),
+     "sampled backend: largest sample distance of motions (move queries, regrasps among obstacles)")
     ("max-line-bytes", po::value<std::int64_t>()->default_value(kDefaultMaxLineBytes),
      "longest input line answered; a longer one is answered with an error (default 16 MiB)");
   po::positional_options_description positional;
@@ -61,7 +63,10 @@ int check_command(int argc, char** argv) {
       "A query: {\"id\", \"polygon\" ([[x,y],...], {\"vertices\": [[x,y],...]} or \"P1\"), \"radius\" (r or {\"factor\": K}),\n"
       "  \"query\": \"grasp\", \"grasp\": [s1,s2,s3,s4]}  or\n"
       "  \"query\": \"regrasp\", \"method\": \"parallel\"|\"sequential\", \"from\", \"to\",\n"
-      "  optional \"order\" [i,j,k,l], \"mapping\" (\"given\"|\"thesis\"), \"interpolation\" (\"shortest\"|\"direct\")}.\n"
+      "  optional \"order\" [i,j,k,l], \"mapping\" (\"given\"|\"thesis\"), \"interpolation\" (\"shortest\"|\"direct\"),\n"
+      "  and among obstacles \"environment\" (a built-in name or {\"bounds\", \"obstacles\"}) with \"placement\" [x,y,theta]}  or\n"
+      "  \"query\": \"move\", \"grasp\", \"environment\", \"from\" and \"to\" [x,y,theta], optional \"rotation\"\n"
+      "  (\"direct\"|\"shortest\")}: is the body collision-free for every t (exact) or at the sd samples (sampled)?\n"
       "A finger may be an exact contact, {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}\n"
       "  (in a regrasp all eight, each finger standing or moving within one edge).\n"
       "Numbers may be exact strings (\"1/3\", \"0.1\"). A line that cannot be decided is answered with\n"
@@ -71,6 +76,8 @@ int check_command(int argc, char** argv) {
       &positional);
   if (!vm) return kExitOk;
   const auto backend = backend_from_options(*vm);
+  const double sd = parse_finite((*vm)["sd"].as<std::string>(), "--sd");
+  if (!(sd > 0)) throw UsageError("--sd: must be a positive finite number");
   const std::int64_t max_line = (*vm)["max-line-bytes"].as<std::int64_t>();
   if (max_line < 1) throw UsageError("--max-line-bytes: must be at least 1, got " + std::to_string(max_line));
   const std::string input = (*vm)["input"].as<std::string>();
@@ -83,7 +90,7 @@ int check_command(int argc, char** argv) {
     throw UsageError("cannot read the standard input: it is closed");
   }
   std::istream& in = input == "-" ? std::cin : file;
-  Oracle oracle(*backend);
+  Oracle oracle(*backend, sd);
   int status = kExitOk;
   std::string line;
   std::int64_t number = 0;

@@ -204,8 +204,8 @@ TEST(CheckCommand, InvalidRegraspsCarryAWitness) {
   EXPECT_LT(t, 0.51);
 }
 
-std::map<std::string, json> conformance_expectations() {
-  const std::string expected = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/expected.jsonl");
+std::map<std::string, json> conformance_expectations(const std::string& set = "") {
+  const std::string expected = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/" + set + "expected.jsonl");
   std::map<std::string, json> want;
   std::istringstream in(expected);
   for (std::string l; std::getline(in, l);) {
@@ -217,9 +217,9 @@ std::map<std::string, json> conformance_expectations() {
 
 // Runs the conformance cases through one backend and compares each verdict with `field` of
 // the independent reference ("sampled095" or "verdict", the truth for the continuum).
-void expect_conformance(const std::string& backend_args, const char* field) {
-  const auto want = conformance_expectations();
-  const std::string cases = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/cases.jsonl");
+void expect_conformance(const std::string& backend_args, const char* field, const std::string& set = "") {
+  const auto want = conformance_expectations(set);
+  const std::string cases = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/" + set + "cases.jsonl");
   const auto run = run_regrasp("check " + backend_args, cases);
   ASSERT_EQ(run.status, 0) << run.err;
   const auto lines = run.lines();
@@ -228,10 +228,91 @@ void expect_conformance(const std::string& backend_args, const char* field) {
     const json a = json::parse(l);
     const json& e = want.at(a["id"]);
     EXPECT_EQ(a["verdict"], e[field]) << l;
-    if (e["kind"] == "grasp") {
+    if (e.contains("kind") && e["kind"] == "grasp") {
       EXPECT_EQ(a["form_closure"], e["form_closure"]) << l;
       EXPECT_EQ(a["feasible"], e["feasible"]) << l;
     }
+  }
+}
+
+// Motions among obstacles: the exact backend gives the continuum's verdict (the narrow cases,
+// where samples at sd = 0.1 jump over a collision, included); the sampled one the samples'.
+TEST(CheckCommand, MotionsAgreeWithTheConformanceCases) {
+  expect_conformance("", "verdict", "motions_");
+  expect_conformance("--backend sampled --sd 0.1", "sampled_sd01", "motions_");
+  expect_conformance("", "verdict", "regrasps_among_obstacles_");
+  expect_conformance("--backend sampled", "sampled_sd01", "regrasps_among_obstacles_");
+}
+
+// A move's answer: the exact witness names the instant, the part, the obstacle and the first
+// contact's enclosure; the sampled one the sample, at its sd. The square [0,2]² (r = 1/4,
+// fingers at the edge middles) moving right by 10 towards a wall at x = −1/2: finger 1's disc
+// touches it at t = 3/10 exactly.
+TEST(CheckCommand, MoveQueriesAnswerWithWitnessesAndCertificates) {
+  const double arc = 3.141592653589793 / 8, L = 8 + 4 * arc;
+  std::ostringstream grasp;
+  grasp.precision(17);
+  grasp << '[' << 1 / L << ',' << (3 + arc) / L << ',' << (5 + 2 * arc) / L << ',' << (7 + 3 * arc) / L << ']';
+  const std::string square = R"("polygon":[[0,0],[2,0],[2,2],[0,2]],"radius":"1/4","grasp":)" + grasp.str();
+  const std::string wall = R"("environment":{"bounds":[[-20,-20],[20,20]],"obstacles":[[[-0.5,-10],[10,-10],[10,10],[-0.5,10]]]})";
+  const std::string input = line(R"("id":"hit","query":"move",)" + square + "," + wall + R"(,"from":[-5,1,0],"to":[5,1,0])") +
+                            line(R"("id":"short","query":"move",)" + square + "," + wall + R"(,"from":[-5,1,0],"to":[-2.2,1,0],"rotation":"shortest")");
+  const auto exact = run_regrasp("check", input);
+  ASSERT_EQ(exact.status, 0) << exact.err;
+  const json hit = json::parse(exact.lines().at(0)), free = json::parse(exact.lines().at(1));
+  EXPECT_EQ(hit["verdict"], "invalid");
+  EXPECT_EQ(hit["witness"]["reason"], "collision");
+  EXPECT_EQ(hit["witness"]["part"], "finger");
+  EXPECT_EQ(hit["witness"]["finger"], 1);
+  EXPECT_EQ(hit["witness"]["obstacle"], 0);
+  EXPECT_GT(hit["witness"]["t"].get<double>(), 0.3);
+  EXPECT_LT(hit["witness"]["t"].get<double>(), 0.31);
+  EXPECT_LE(hit["witness"]["first_contact"][0].get<double>(), 0.3);
+  EXPECT_FALSE(hit.contains("sd"));
+  EXPECT_EQ(free["verdict"], "valid");
+  EXPECT_GT(free["certificate"]["least_clearance"].get<double>(), 0);
+  EXPECT_EQ(free["certificate"]["checks"].get<std::size_t>(), free["certificate"]["clearances"].size());
+  const auto sampled = run_regrasp("check --backend sampled --sd 0.5", input);
+  ASSERT_EQ(sampled.status, 0) << sampled.err;
+  const json s = json::parse(sampled.lines().at(0));
+  EXPECT_EQ(s["backend"], "sampled");
+  EXPECT_EQ(s["sd"], 0.5);
+  EXPECT_EQ(s["verdict"], "invalid");
+  // N = 20 intervals of 1/2: the first sample at or beyond x = −2 is k = 6 (x = −2).
+  EXPECT_EQ(s["witness"]["sample"], 6);
+  EXPECT_EQ(s["witness"]["t"], 0.3);
+}
+
+// Motion queries' errors name the field; nothing else on the line is answered.
+TEST(CheckCommand, MotionQueryErrorsNameTheField) {
+  const std::string p = R"("polygon":"P1","radius":{"factor":25})";
+  const std::string g = R"("grasp":[0.1,0.3,0.55,0.8])";
+  const std::string move = R"("query":"move",)" + p + "," + g;
+  const std::string regrasp = R"("query":"regrasp",)" + p + R"(,"method":"parallel","from":[0.1,0.3,0.55,0.8],"to":[0.11,0.31,0.56,0.81])";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {move + R"(,"environment":"nowhere","from":[1,1,0],"to":[2,2,0])", "environment: \"nowhere\" is not a built-in environment"},
+      {move + R"(,"environment":"open","from":[1,1],"to":[2,2,0])", "from: expected a placement [x, y, theta]"},
+      {move + R"(,"environment":"open","from":[1,1,"0"],"to":[2,2,0])", "from.theta: expected a finite number"},
+      {move + R"(,"environment":"open","from":[1,1,0],"to":[2,2,0],"rotation":"sideways")", "rotation: \"sideways\" is not a rotation"},
+      {move + R"(,"from":[1,1,0],"to":[2,2,0])", "missing field \"environment\""},
+      {move + R"(,"environment":{"bounds":[[0,0],[9,9]],"obstacles":[],"colour":1},"from":[1,1,0],"to":[2,2,0])", "colour"},
+      {move + R"(,"environment":"open","from":[1,1,0],"to":[2,2,0],"placement":[1,1,0])", "unknown field \"placement\""},
+      {R"("query":"move",)" + p + R"(,"grasp":[{"edge":0,"lambda":0.5},0.3,0.55,0.8],"environment":"open","from":[1,1,0],"to":[2,2,0])",
+       "grasp: a move takes its fingers as parameters"},
+      {regrasp + R"(,"environment":"open")", "missing field \"placement\""},
+      {regrasp + R"(,"placement":[1,1,0])", "missing field \"environment\""},
+  };
+  std::string input;
+  for (std::size_t k = 0; k < cases.size(); ++k) input += line(R"("id":"e)" + std::to_string(k) + R"(",)" + cases[k].first);
+  const auto run = run_regrasp("check", input);
+  EXPECT_EQ(run.status, 1);
+  const auto lines = run.lines();
+  ASSERT_EQ(lines.size(), cases.size());
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const json a = json::parse(lines[k]);
+    ASSERT_TRUE(a.contains("error")) << lines[k];
+    EXPECT_NE(a["error"].get<std::string>().find(cases[k].second), std::string::npos) << lines[k];
+    EXPECT_EQ(a["error"].get<std::string>().rfind("line " + std::to_string(k + 1) + ": ", 0), 0u) << lines[k];
   }
 }
 

@@ -1,5 +1,7 @@
 #include "regrasp/io/answer_json.hpp"
 
+#include <algorithm>
+
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/rational.hpp"
 
@@ -65,6 +67,38 @@ void add_grasp_answer_to_json(json& out, const GraspAnswer& a) {
   if (a.degeneracy) out["degenerate"] = degeneracy_to_json(*a.degeneracy);
   if (a.failing_cofactor >= 0) out["failing_cofactor"] = a.failing_cofactor;
   if (a.overlapping_pair >= 0) out["overlapping_fingers"] = kFingerPairs[a.overlapping_pair];
+}
+
+Verdict motion_verdict(const MotionClearance& m) {
+  return m.clearance == Clearance::free ? Verdict::valid : m.clearance == Clearance::collides ? Verdict::invalid
+                                                                                               : Verdict::degenerate;
+}
+
+void add_motion_answer_to_json(json& out, const MotionClearance& m, const MotionCertificate* certificate) {
+  if (m.clearance == Clearance::collides) {
+    json w{{"t", m.t}, {"reason", "collision"}, {"part", m.answer.part < 0 ? "polygon" : "finger"}};
+    if (m.answer.part >= 0) w["finger"] = m.answer.part;
+    w["obstacle"] = m.answer.obstacle < 0 ? json("bounds") : json(m.answer.obstacle);
+    if (m.stage >= 0) w["stage"] = m.stage, w["stage_t"] = m.stage_t;
+    if (m.continuous)
+      w["first_contact"] = {m.free_until, m.t};
+    else
+      w["sample"] = m.at;
+    out["witness"] = w;
+  } else if (m.clearance == Clearance::undecided) {
+    json d{{"open", {m.open_from, m.open_to}}, {"reason", m.open}};
+    if (!m.continuous) d = {{"sample", m.at}, {"t", m.t}, {"reason", "a sample could not be decided"}};
+    out["degenerate"] = d;
+  } else if (m.continuous && certificate) {
+    json clearances = json::array();
+    double least = certificate->checks.empty() ? 0 : certificate->checks.front().clearance;
+    for (const ClearanceCheck& c : certificate->checks) {
+      least = std::min(least, c.clearance);
+      clearances.push_back({c.t, c.until, c.target, c.part, c.clearance, c.speed});
+    }
+    out["certificate"] = {{"checks", certificate->checks.size()}, {"least_clearance", least},
+                          {"clearances", clearances}};
+  }
 }
 
 }  // namespace regrasp

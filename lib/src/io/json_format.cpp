@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "regrasp/io/builtin_data.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
@@ -173,6 +174,36 @@ nlohmann::json environment_to_json(const Environment& e) {
   }
   return {{"bounds", {{rational_to_json(b.xmin), rational_to_json(b.ymin)}, {rational_to_json(b.xmax), rational_to_json(b.ymax)}}},
           {"obstacles", obstacles}};
+}
+
+}  // namespace regrasp
+
+namespace regrasp {
+
+Environment environment_from_query(const nlohmann::json& value, std::string_view what) {
+  if (value.is_string()) {
+    auto builtin = builtin_environment(value.get<std::string>());
+    if (!builtin)
+      throw InputError(std::string(what) + ": \"" + value.get<std::string>() +
+                       "\" is not a built-in environment (open, cluttered, narrow_passage)");
+    return std::move(*builtin);
+  }
+  if (!value.is_object())
+    throw InputError(std::string(what) + ": expected a built-in environment's name or {\"bounds\", \"obstacles\"}");
+  return environment_from_json(value, what);
+}
+
+Placement placement_from_json(const nlohmann::json& value, std::string_view what) {
+  if (!value.is_array() || value.size() != 3)
+    throw InputError(std::string(what) + ": expected a placement [x, y, theta] (theta in radians)");
+  std::array<double, 3> v{};
+  static constexpr const char* kNames[] = {"x", "y", "theta"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!value[k].is_number() || !std::isfinite(value[k].get<double>()))
+      throw InputError(std::string(what) + "." + kNames[k] + ": expected a finite number");
+    v[k] = value[k].get<double>();
+  }
+  return {v[0], v[1], v[2]};
 }
 
 }  // namespace regrasp

@@ -1,5 +1,6 @@
 #include "regrasp/io/oracle.hpp"
 
+#include <cmath>
 #include <set>
 
 #include "regrasp/io/answer_json.hpp"
@@ -31,8 +32,10 @@ Problem make_problem(const json& polygon, const json& radius) {
 }
 
 const std::set<std::string> kGraspFields{"id", "polygon", "radius", "query", "grasp"};
-const std::set<std::string> kRegraspFields{"id", "polygon", "radius", "query", "method", "from", "to",
-                                           "order", "mapping", "interpolation"};
+const std::set<std::string> kRegraspFields{"id",    "polygon", "radius",        "query",       "method",   "from",
+                                           "to",    "order",   "mapping",       "interpolation", "environment",
+                                           "placement"};
+const std::set<std::string> kMoveFields{"id", "polygon", "radius", "query", "grasp", "from", "to", "environment", "rotation"};
 
 const json& required(const json& q, const char* field) {
   if (!q.contains(field)) throw InputError(std::string("missing field \"") + field + "\"");
@@ -116,7 +119,17 @@ void check_fields(const json& q, const std::set<std::string>& allowed) {
 
 }  // namespace
 
-Oracle::Oracle(const Backend& backend) : backend_(backend) {}
+Oracle::Oracle(const Backend& backend, double sd) : backend_(backend), sd_(sd) {
+  if (!(sd > 0 && std::isfinite(sd))) throw InputError("sd: the sample distance must be a positive finite number");
+}
+
+json Oracle::motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const {
+  MotionCertificate certificate;
+  const MotionClearance m = checker.check_motion(environment, motion, sd_, &certificate);
+  json out{{"verdict", to_string(motion_verdict(m))}};
+  add_motion_answer_to_json(out, m, &certificate);
+  return out;
+}
 
 const Checker& Oracle::checker(const json& polygon, const json& radius) {
   std::string key = polygon.dump() + '|' + radius.dump();
@@ -131,16 +144,41 @@ json Oracle::answer(const json& q) {
   if (!q.is_object()) throw InputError("a query must be a JSON object");
   if (q.contains("id") && !q["id"].is_string()) throw InputError("id: expected a string");
   const std::string query = string_field(q, "query", "");
-  if (query != "grasp" && query != "regrasp")
-    throw InputError(q.contains("query") ? "query: \"" + query + "\" is not a query; use \"grasp\" or \"regrasp\""
-                                         : "missing field \"query\" (\"grasp\" or \"regrasp\")");
-  check_fields(q, query == "grasp" ? kGraspFields : kRegraspFields);
+  if (query != "grasp" && query != "regrasp" && query != "move")
+    throw InputError(q.contains("query")
+                         ? "query: \"" + query + "\" is not a query; use \"grasp\", \"regrasp\" or \"move\""
+                         : "missing field \"query\" (\"grasp\", \"regrasp\" or \"move\")");
+  check_fields(q, query == "grasp" ? kGraspFields : query == "move" ? kMoveFields : kRegraspFields);
   const Checker& checker = this->checker(required(q, "polygon"), required(q, "radius"));
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
+  if (!checker.continuous_motions() && (query == "move" || q.contains("environment"))) out["sd"] = sd_;
   if (query == "grasp") {
     add_grasp_answer_to_json(out, checker.check_grasp(grasp_from_json(required(q, "grasp"), problem.polygon, "grasp")));
     return out;
+  }
+  if (query == "move") {
+    const Grasp grasp = grasp_from_json(required(q, "grasp"), problem.polygon, "grasp");
+    if (!all_parameters(grasp)) throw InputError("grasp: a move takes its fingers as parameters, not exact contacts");
+    const Environment environment = environment_from_query(required(q, "environment"), "environment");
+    const std::string rotation = string_field(q, "rotation", "direct");
+    if (rotation != "direct" && rotation != "shortest")
+      throw InputError("rotation: \"" + rotation + "\" is not a rotation; use \"direct\" or \"shortest\"");
+    const BodyMotion motion =
+        BodyMotion::move(placement_from_json(required(q, "from"), "from"), placement_from_json(required(q, "to"), "to"),
+                         parameter_values(grasp), rotation == "direct" ? Rotation::direct : Rotation::shortest);
+    out.update(motion_answer(checker, environment, motion));
+    return out;
+  }
+  // Among obstacles a regrasp is asked at a placement; both fields or neither.
+  std::optional<Environment> environment;
+  std::optional<Placement> placement;
+  if (q.contains("environment") != q.contains("placement"))
+    throw InputError(q.contains("environment") ? "missing field \"placement\" (a regrasp among obstacles is made at one)"
+                                               : "missing field \"environment\" (a placement places the body among obstacles)");
+  if (q.contains("environment")) {
+    environment.emplace(environment_from_query(q["environment"], "environment"));
+    placement = placement_from_json(q["placement"], "placement");
   }
   const Method method = parse_method(string_field(q, "method", ""), "method");
   std::optional<Order> order;
@@ -150,6 +188,8 @@ json Oracle::answer(const json& q) {
   }
   out["method"] = to_string(method);
   const bool contacts = has_exact_contacts(required(q, "from")) || has_exact_contacts(required(q, "to"));
+  if (contacts && environment)
+    throw InputError("environment: a regrasp among obstacles takes its fingers as parameters, not exact contacts");
   if (contacts) {
     // Between exact contacts each finger stands or moves within one edge, to the target given
     // in its place (regrasp_motion.hpp).
@@ -165,18 +205,47 @@ json Oracle::answer(const json& q) {
   const Permutation pi = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(from, to, interpolation, method, rule);
   const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation, "from/to");
   out["mapping"] = pi;
+  // The collision answer among obstacles, for the regrasp in `o`: {"verdict", witness...}.
+  auto collision = [&](const std::optional<Order>& o) {
+    return motion_answer(checker, *environment, BodyMotion::regrasp(*placement, regrasp_stages(motion, method, o)));
+  };
   if (method == Method::parallel || order) {
     const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(motion)
                                                        : checker.check_sequential(motion, *order);
     out["verdict"] = to_string(a.verdict);
     if (order) out["order"] = *order;
     add_proof_to_json(out, a);
+    if (environment) {
+      // Invalid if either fails; degenerate if either is, and the other does not fail.
+      const json c = collision(order);
+      out["collision"] = c;
+      const std::string v = c["verdict"].get<std::string>();
+      if (v == "invalid" || (v == "degenerate" && a.verdict == Verdict::valid)) out["verdict"] = v;
+    }
     return out;
   }
   const SequentialAnswer a = checker.check_all_orders(motion);
   out["verdict"] = to_string(a.verdict);
   out["valid_orders"] = a.valid_orders;
   add_proof_to_json(out, a);
+  if (environment) {
+    // The orders that are valid and collision-free; each valid order's collision answer.
+    std::vector<Order> free_orders;
+    bool undecided = false;
+    json per_order = json::array();
+    for (const Order& o : a.valid_orders) {
+      json c = collision(o);
+      const std::string v = c["verdict"].get<std::string>();
+      if (v == "valid") free_orders.push_back(o);
+      undecided |= v == "degenerate";
+      c["order"] = o;
+      per_order.push_back(std::move(c));
+    }
+    out["collision"] = {{"orders", per_order}};
+    out["valid_orders"] = free_orders;
+    if (a.verdict == Verdict::valid)
+      out["verdict"] = !free_orders.empty() ? "valid" : undecided ? "degenerate" : "invalid";
+  }
   return out;
 }
 

@@ -23,4 +23,14 @@ void add_proof_to_json(nlohmann::json& out, const SequentialAnswer& a);
 /// "degenerate", "failing_cofactor" and "overlapping_fingers" (the last three where present).
 void add_grasp_answer_to_json(nlohmann::json& out, const GraspAnswer& a);
 
+/// A motion's collision answer (a `move` query, or the collision part of a regrasp among
+/// obstacles): a collision's "witness" {"t", "reason": "collision", "part": "polygon" | "finger",
+/// "finger"?, "obstacle": k | "bounds", "stage"?, "stage_t"?, and "sample" "k/N" (sampled) or
+/// "first_contact" [from, to] (continuous)}; for a continuous free answer a "certificate"
+/// {"checks", "least_clearance", "clearances": [[t, until, target, part, clearance, speed], …]};
+/// for an undecided one "degenerate" {"open": [from, to], "reason"}.
+void add_motion_answer_to_json(nlohmann::json& out, const MotionClearance& m, const MotionCertificate* certificate);
+/// The verdict a motion's clearance gives: free valid, collides invalid, undecided degenerate.
+Verdict motion_verdict(const MotionClearance& m);
+
 }  // namespace regrasp

@@ -10,6 +10,7 @@
 #include "regrasp/model/convex_polygon.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/grasp.hpp"
+#include "regrasp/model/placement.hpp"
 #include "regrasp/model/rational.hpp"
 
 namespace regrasp {
@@ -52,6 +53,11 @@ nlohmann::json vertices_to_json(const std::vector<RationalPoint>& vertices);
 /// exact strings, optionally "name" and "description". InputError names the field, obstacle and
 /// vertex at fault, and any other key.
 Environment environment_from_json(const nlohmann::json& value, std::string_view what);
+/// A built-in environment's name ("open", "cluttered", "narrow_passage") or an environment
+/// object as environment_from_json reads it.
+Environment environment_from_query(const nlohmann::json& value, std::string_view what);
+/// A placement [x, y, θ] of three finite JSON numbers (θ in radians, each its exact double).
+Placement placement_from_json(const nlohmann::json& value, std::string_view what);
 nlohmann::json environment_to_json(const Environment& environment);
 
 }  // namespace regrasp

@@ -17,7 +17,9 @@ namespace regrasp {
 /// Not safe to share between threads (it keeps the problems it has met); use one per thread.
 class Oracle {
  public:
-  explicit Oracle(const Backend& backend);
+  /// `sd`: the sample distance of motions (move queries, regrasps among obstacles) for a backend
+  /// that samples them (docs/model.md §10); InputError unless positive and finite.
+  explicit Oracle(const Backend& backend, double sd = 0.1);
   /// The answer to one query: {"id", "backend", "verdict", ...}. A query that cannot be
   /// answered throws InputError (or nlohmann::json::exception for a field of the wrong type).
   nlohmann::json answer(const nlohmann::json& query);
@@ -42,7 +44,11 @@ class Oracle {
   /// asks many questions of one polygon (at most 65 are kept).
   const Checker& checker(const nlohmann::json& polygon, const nlohmann::json& radius);
 
+  /// A motion's answer: {"verdict", "witness" | "certificate" | "degenerate"}.
+  nlohmann::json motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const;
+
   const Backend& backend_;
+  double sd_;
   std::map<std::string, Bound> problems_;
 };
 
