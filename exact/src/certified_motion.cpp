@@ -362,9 +362,15 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
   out.continuous = true;
   // A move's sd grid: `blocked` names its first point not certainly free, and a collision's
   // first contact is enclosed until no grid point lies between the enclosure's ends.
-  const std::int64_t grid = motion_.kind == BodyMotion::Kind::move
-                                ? move_intervals(placement_distance(motion_.from, motion_.to, motion_.rotation), sd)
-                                : 0;
+  // A grid finer than the sd rule allows (InputError there) is not refined to: `blocked` is then 0.
+  std::int64_t grid = 0;
+  if (motion_.kind == BodyMotion::Kind::move) {
+    try {
+      grid = move_intervals(placement_distance(motion_.from, motion_.to, motion_.rotation), sd);
+    } catch (const InputError&) {
+      grid = 0;
+    }
+  }
   auto first_grid_point_from = [&](double t) {
     const double n = static_cast<double>(grid);
     auto k = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(t * n)), 0, grid);
@@ -374,7 +380,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
   };
   auto finish = [&]() {
     if (out.clearance != Clearance::free) {
-      if (grid > 0) out.blocked = first_grid_point_from(out.free_until);
+      if (motion_.kind == BodyMotion::Kind::move) out.blocked = grid > 0 ? first_grid_point_from(out.free_until) : 0;
       if (!motion_.stages.empty()) std::tie(out.stage, out.stage_t) = motion_.stage_at(out.t);
     }
     return out;

@@ -767,6 +767,37 @@ RC_GTEST_PROP(BackendProperties, JsonRoundTripsExactly, ()) {
   RC_ASSERT(rational_from_json(rational_to_json(q), "q") == q);
 }
 
+// A double drawn uniformly from [lo, hi) with 30 random bits.
+double between(double lo, double hi) { return lo + (hi - lo) * test::uniform(0, 1 << 30) * 0x1p-30; }
+
+// Up to 12 random triangles about the polygon's vertex mean (within 3 of its diameters), in
+// bounds 4 diameters from it; nothing when a triangle is degenerate or leaves the bounds.
+std::optional<Environment> random_environment(const Problem& p) {
+  const double size = p.polygon.diameter();
+  const RationalPoint mean = vertex_mean(p.polygon);
+  const double mx = to_double(mean.x), my = to_double(mean.y);
+  std::vector<Obstacle> obstacles;
+  const int count = test::uniform(0, 12);
+  for (int k = 0; k < count; ++k) {
+    std::vector<RationalPoint> v;
+    const double cx = mx + size * between(-3.0, 3.0), cy = my + size * between(-3.0, 3.0);
+    for (int i = 0; i < 3; ++i)
+      v.push_back({exact_rational(cx + size * between(-1.0, 1.0)), exact_rational(cy + size * between(-1.0, 1.0))});
+    try {
+      obstacles.emplace_back(std::move(v), "triangle");
+    } catch (const InputError&) {
+      return std::nullopt;
+    }
+  }
+  BoundingRectangle bounds{exact_rational(mx - 4 * size), exact_rational(my - 4 * size), exact_rational(mx + 4 * size),
+                           exact_rational(my + 4 * size)};
+  try {
+    return Environment(bounds, std::move(obstacles), "random");
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 // 19. The roadmap's collision question (docs/model.md §10, proofs/body_collision.md): the certified
 // answer agrees with the double one except where the body touches an obstacle or the boundary
 // to within rounding (then a shift of the placement by 10⁻⁹ of the polygon's size changes the
@@ -778,29 +809,8 @@ TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
     const double size = p.polygon.diameter();
     const RationalPoint mean = vertex_mean(p.polygon);
     const double mx = to_double(mean.x), my = to_double(mean.y);
-    // A double drawn uniformly from [lo, hi) with 30 random bits.
-    auto between = [](double lo, double hi) { return lo + (hi - lo) * test::uniform(0, 1 << 30) * 0x1p-30; };
-    std::vector<Obstacle> obstacles;
-    const int count = test::uniform(0, 12);
-    for (int k = 0; k < count; ++k) {
-      std::vector<RationalPoint> v;
-      const double cx = mx + size * between(-3.0, 3.0), cy = my + size * between(-3.0, 3.0);
-      for (int i = 0; i < 3; ++i)
-        v.push_back({exact_rational(cx + size * between(-1.0, 1.0)), exact_rational(cy + size * between(-1.0, 1.0))});
-      try {
-        obstacles.emplace_back(std::move(v), "triangle");
-      } catch (const InputError&) {
-        RC_DISCARD("a degenerate triangle");
-      }
-    }
-    BoundingRectangle bounds{exact_rational(mx - 4 * size), exact_rational(my - 4 * size), exact_rational(mx + 4 * size),
-                             exact_rational(my + 4 * size)};
-    std::optional<Environment> env;
-    try {
-      env.emplace(bounds, std::move(obstacles), "random");
-    } catch (const InputError&) {
-      RC_DISCARD("an obstacle outside the bounds");
-    }
+    const std::optional<Environment> env = random_environment(p);
+    if (!env) RC_DISCARD("an invalid random environment");
     const Placement at{mx + size * between(-3.6, 3.6), my + size * between(-3.6, 3.6),
                        between(0.0, 2 * std::numbers::pi)};
     const std::array<double, 4> f = parameter_values(*test::grasps());
@@ -819,6 +829,88 @@ TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
       flips |= double_body_collision(p, *env, moved, f).clearance != d.clearance;
     }
     RC_ASSERT(flips);
+  });
+}
+
+// 20. Motions among obstacles (docs/model.md §10, proofs/conservative_advancement.md): the
+// continuous decision bounds every sampled one. Wherever the exact backend says collision-free,
+// samples at any sd say so too; wherever samples find a collision, the exact backend says the
+// motion collides (but for a sample touching to within rounding); the motion backwards gets the
+// same verdict; and an exact collision's witness collides in double too (but within rounding).
+// Moves (rotations, translations and both), regrasps at a placement (parallel, or sequential in
+// a random order) and combined motions are drawn; a collision the samples step over is reached.
+TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
+  check_reaching({"free", "collides", "samples step over a collision", "pure rotation", "pure translation",
+                  "regrasp at a placement", "combined"},
+                 [&](Reached& reached) {
+    const test::ProblemCase c = *test::problems();
+    const Problem p = c.problem();
+    const double size = p.polygon.diameter();
+    const RationalPoint mean = vertex_mean(p.polygon);
+    const double mx = to_double(mean.x), my = to_double(mean.y);
+    const std::optional<Environment> env = random_environment(p);
+    if (!env) RC_DISCARD("an invalid random environment");
+    const Grasp g1 = *test::grasps(), g2 = *test::grasps();
+    const std::array<double, 4> f = parameter_values(g1);
+    const Placement a{mx + size * between(-3.0, 3.0), my + size * between(-3.0, 3.0), between(0.0, 2 * std::numbers::pi)};
+    const int kind = test::uniform(0, 5);  // moves: 0 rotation, 1 translation, 2 both; 3 regrasp; 4 combined
+    Placement b = a;
+    if (kind == 0 || kind == 2 || kind == 4) b.theta = a.theta + between(-3.0, 3.0);
+    if (kind == 1 || kind == 2 || kind == 4) b.x = a.x + size * between(-1.5, 1.5), b.y = a.y + size * between(-1.5, 1.5);
+    reached("pure rotation", kind == 0);
+    reached("pure translation", kind == 1);
+    reached("regrasp at a placement", kind == 3);
+    reached("combined", kind == 4);
+    const RegraspMotion regrasp = RegraspMotion::make(g1, g2, {0, 1, 2, 3}, Interpolation::shortest);
+    const bool sequential = test::uniform(0, 2) == 1;
+    const std::optional<Order> order = sequential ? std::optional<Order>(all_permutations()[static_cast<std::size_t>(test::uniform(0, 24))]) : std::nullopt;
+    const std::vector<Stage> stages = regrasp_stages(regrasp, sequential ? Method::sequential : Method::parallel, order);
+    const bool backwards = test::uniform(0, 2) == 1;
+    auto motion = [&](bool reversed) {
+      const Placement& from = reversed ? b : a;
+      const Placement& to = reversed ? a : b;
+      if (kind < 3) return BodyMotion::move(from, to, f);
+      if (kind == 3) return BodyMotion::regrasp(a, stages, backwards != reversed);
+      return BodyMotion::combined(from, to, stages, Rotation::direct, backwards != reversed);
+    };
+    const exact::ExactChecker exact(p);
+    const sampled::SampledChecker samples(p, 0.95);
+    // sd as a share of the larger of the move's distance (which mixes lengths with 0.5|Δθ|) and
+    // the fingers' largest travel: 2, 10, 50 steps.
+    double reach = placement_distance(a, b);
+    for (const Stage& st : stages) reach = std::max(reach, st.travel_length(p.boundary));
+    if (!(reach > 0)) RC_DISCARD("no motion");
+    const MotionClearance e = exact.check_motion(*env, motion(false), reach / 10);
+    const MotionClearance back = exact.check_motion(*env, motion(true), reach / 10);
+    RC_ASSERT(e.clearance != Clearance::undecided);
+    RC_ASSERT(back.clearance == e.clearance);
+    reached("free", e.clearance == Clearance::free);
+    reached("collides", e.clearance == Clearance::collides);
+    // Touching to within rounding: a double answer that a shift by 10⁻⁹ of the size changes.
+    auto near_touch = [&](const Placement& at, const std::array<double, 4>& fingers) {
+      const CollisionAnswer d = double_body_collision(p, *env, at, fingers);
+      for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}})
+        if (double_body_collision(p, *env, {at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta}, fingers)
+                .clearance != d.clearance)
+          return true;
+      return false;
+    };
+    const BodyMotion m = motion(false);
+    if (e.clearance == Clearance::collides) {
+      const Placement w = m.placement(e.t);
+      const std::array<double, 4> fw = m.fingers_at(e.t);
+      RC_ASSERT(double_body_collision(p, *env, w, fw).clearance == Clearance::collides || near_touch(w, fw));
+      RC_ASSERT(e.free_until <= e.t);
+    }
+    for (const int steps : {2, 10, 50}) {
+      const MotionClearance s = samples.check_motion(*env, m, reach / steps);
+      if (e.clearance == Clearance::free) {
+        RC_ASSERT(s.clearance == Clearance::free || near_touch(m.placement(s.t), m.fingers_at(s.t)));
+      } else if (s.clearance == Clearance::collides) {
+        RC_ASSERT(e.clearance == Clearance::collides);
+      }
+      if (steps == 2) reached("samples step over a collision", e.clearance == Clearance::collides && s.clearance == Clearance::free);
+    }
   });
 }
 
