@@ -896,6 +896,27 @@ TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
       return false;
     };
     const BodyMotion m = motion(false);
+    if (kind < 3) {
+      // The move through the oracle, re-checked by the independent checker: the witness's part
+      // meets its target there; a free answer's every clearance and its coverage of [0, 1].
+      nlohmann::json obstacles = nlohmann::json::array();
+      for (const Obstacle& o : env->obstacles()) obstacles.push_back(vertices_to_json(o.exact_vertices()));
+      const BoundingRectangle& bb = env->bounds();
+      const nlohmann::json environment{
+          {"bounds", nlohmann::json::array({nlohmann::json::array({to_string(bb.xmin), to_string(bb.ymin)}),
+                                            nlohmann::json::array({to_string(bb.xmax), to_string(bb.ymax)})})},
+          {"obstacles", obstacles}};
+      nlohmann::json radius = c.radius.is_relative() ? nlohmann::json{{"factor", to_string(c.radius.value())}}
+                                                     : nlohmann::json(to_string(c.radius.value()));
+      const nlohmann::json query{{"query", "move"}, {"polygon", vertices_to_json(c.vertices)}, {"radius", radius},
+                                 {"grasp", grasp_to_json(g1)}, {"environment", environment},
+                                 {"from", nlohmann::json::array({a.x, a.y, a.theta})},
+                                 {"to", nlohmann::json::array({b.x, b.y, b.theta})}};
+      const nlohmann::json answer = exact_oracle_answer(query);
+      RC_ASSERT(answer["verdict"] == to_string(e.clearance == Clearance::free ? Verdict::valid : Verdict::invalid));
+      const std::string problem = recheck::check_move_answer(query, answer);
+      if (!problem.empty()) RC_FAIL(problem);
+    }
     if (e.clearance == Clearance::collides) {
       const Placement w = m.placement(e.t);
       const std::array<double, 4> fw = m.fingers_at(e.t);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace recheck {
@@ -670,6 +671,267 @@ std::string check_grasp(const Query& q, const json& a, long prec) {
   return "";
 }
 
+// ---- Motions among obstacles (docs/model.md §10): placed bodies and their certain contacts ----
+
+// A placed body: the polygon's vertices and the four disc centres, enclosed, and the radius.
+struct Placed {
+  std::vector<Point> polygon;
+  std::array<std::optional<Point>, 4> centre;
+  Iv r;
+};
+
+// An enclosed sign as −1, 0, +1, or 2 when not certain (Iv::sign).
+int orient(const Point& p, const Point& q, const Point& x) {
+  return ((q.x - p.x) * (x.y - p.y) - (q.y - p.y) * (x.x - p.x)).sign();
+}
+bool certainly_le(const Iv& a, const Iv& b) { const int s = (a - b).sign(); return s == -1 || s == 0; }
+bool certainly_ge(const Iv& a, const Iv& b) { const int s = (a - b).sign(); return s == 1 || s == 0; }
+
+// Whether x is certainly inside (or on) the simple polygon `poly` (either orientation), or
+// certainly outside: the crossing number along +x, every comparison certain. nullopt: unsure.
+std::optional<bool> inside(const Point& x, const std::vector<Point>& poly) {
+  bool in = false;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Point& a = poly[i];
+    const Point& b = poly[(i + 1) % poly.size()];
+    const int sa = (a.y - x.y).sign(), sb = (b.y - x.y).sign();
+    if (sa == 2 || sb == 2) return std::nullopt;
+    const bool up_a = sa > 0, up_b = sb > 0;
+    if (up_a == up_b) continue;
+    // The edge crosses the horizontal line through x: to the right of x?
+    const int o = orient(a, b, x);
+    if (o == 2 || o == 0) return o == 0 ? std::optional<bool>(true) : std::nullopt;
+    if ((o > 0) == up_b) in = !in;
+  }
+  return in;
+}
+
+// The squared distance from x to the segment ab, bounded below.
+Iv squared_distance_below(const Point& x, const Point& a, const Point& b) {
+  const Iv dx = b.x - a.x, dy = b.y - a.y, wx = x.x - a.x, wy = x.y - a.y;
+  const Iv u = wx * dx + wy * dy, dd = dx * dx + dy * dy;
+  if (certainly_le(u, Iv::of(Q(0), u.prec()))) return wx * wx + wy * wy;
+  if (certainly_ge(u, dd)) {
+    const Iv ex = x.x - b.x, ey = x.y - b.y;
+    return ex * ex + ey * ey;
+  }
+  const Iv cr = wx * dy - wy * dx;
+  return cr * cr / dd;  // the line's distance: never more than the segment's
+}
+
+// Whether the closed disc (c, r) certainly meets the segment ab.
+bool disc_meets_segment(const Point& c, const Iv& r, const Point& a, const Point& b) {
+  const Iv r2 = r * r;
+  for (const Point* e : {&a, &b}) {
+    const Iv ex = c.x - e->x, ey = c.y - e->y;
+    if (certainly_le(ex * ex + ey * ey, r2)) return true;
+  }
+  const Iv dx = b.x - a.x, dy = b.y - a.y, wx = c.x - a.x, wy = c.y - a.y;
+  const Iv u = wx * dx + wy * dy, dd = dx * dx + dy * dy;
+  const Iv cr = wx * dy - wy * dx;
+  return u.sign() == 1 && (dd - u).sign() == 1 && certainly_le(cr * cr, r2 * dd);
+}
+
+class MotionCheck {
+ public:
+  MotionCheck(const json& j, long prec) : prec_(prec) {
+    problem_.vertices.clear();
+    for (const json& v : j.at("polygon")) problem_.vertices.push_back({number(v.at(0)), number(v.at(1))});
+    const json& r = j.at("radius");
+    problem_.relative = r.is_object();
+    problem_.radius = problem_.relative ? number(r.at("factor")) : number(r);
+    for (int i = 0; i < 4; ++i) grasp_[i] = number(j.at("grasp").at(i));
+    const json& env = j.at("environment");
+    if (!env.is_object()) throw std::runtime_error("give the environment as an object");
+    bounds_ = {number(env.at("bounds").at(0).at(0)), number(env.at("bounds").at(0).at(1)),
+               number(env.at("bounds").at(1).at(0)), number(env.at("bounds").at(1).at(1))};
+    for (const json& o : env.at("obstacles")) {
+      std::vector<Point> poly;
+      for (const json& v : o) poly.push_back({Iv::of(number(v.at(0)), prec), Iv::of(number(v.at(1)), prec)});
+      obstacles_.push_back(std::move(poly));
+    }
+    for (int k = 0; k < 3; ++k) from_[k] = number(j.at("from").at(k)), to_[k] = number(j.at("to").at(k));
+    shortest_ = j.value("rotation", "direct") == "shortest";
+    boundary_.emplace(problem_, prec);
+    Q cx = 0, cy = 0;
+    for (const auto& v : problem_.vertices) cx += v[0], cy += v[1];
+    cx /= static_cast<long>(problem_.vertices.size()), cy /= static_cast<long>(problem_.vertices.size());
+    for (const auto& v : problem_.vertices) offsets_.push_back({Q(v[0] - cx), Q(v[1] - cy)});
+    // The turn: θ_b − θ_a, less the whole turns that bring it into [−π, π] the shorter way.
+    Iv pi(prec);
+    mpfi_const_pi(pi.p());
+    Iv d = Iv::of(Q(to_[2] - from_[2]), prec);
+    if (shortest_) {
+      const Iv turns = d / (Iv::of(Q(2), prec) * pi);
+      const double mid = mpfr_get_d(&turns.p()->left, MPFR_RNDN);
+      d = d - Iv::of(Q(static_cast<long>(std::llround(mid))), prec) * Iv::of(Q(2), prec) * pi;
+    }
+    dtheta_ = d;
+  }
+
+  // The body at t (exact), placed: turned by θ(t) about the vertex mean, the mean moved to (x(t), y(t)).
+  Placed at(const Q& t, bool polygon, int finger) const {
+    const Iv x = Iv::of(Q(from_[0] + t * (to_[0] - from_[0])), prec_), y = Iv::of(Q(from_[1] + t * (to_[1] - from_[1])), prec_);
+    const Iv theta = Iv::of(from_[2], prec_) + Iv::of(t, prec_) * dtheta_;
+    Iv c(prec_), s(prec_);
+    mpfi_cos(c.p(), theta.p());
+    mpfi_sin(s.p(), theta.p());
+    auto place = [&](const Iv& dx, const Iv& dy) { return Point{x + c * dx - s * dy, y + s * dx + c * dy}; };
+    Placed out{{}, {}, boundary_->radius()};
+    if (polygon)
+      for (const auto& o : offsets_) out.polygon.push_back(place(Iv::of(o[0], prec_), Iv::of(o[1], prec_)));
+    for (int i = 0; i < 4; ++i)
+      if (finger == i || finger == 4) {
+        const State st = boundary_->at_parameters(grasp_[i], grasp_[i]);
+        out.centre[i] = place(st.centre.x, st.centre.y);
+      }
+    return out;
+  }
+
+  // Whether part (−1 the polygon, 0–3 a disc) certainly meets target (−1 the bounds) at t.
+  bool meets(const Q& t, int part, int target) const {
+    const Placed b = at(t, part < 0, part);
+    if (target < 0) {
+      auto out_of_bounds = [&](const Point& v, const Iv& margin) {
+        return certainly_le(v.x - margin, Iv::of(bounds_[0], prec_)) || certainly_le(v.y - margin, Iv::of(bounds_[1], prec_)) ||
+               certainly_ge(v.x + margin, Iv::of(bounds_[2], prec_)) || certainly_ge(v.y + margin, Iv::of(bounds_[3], prec_));
+      };
+      if (part >= 0) return out_of_bounds(*b.centre[part], b.r);
+      for (const Point& v : b.polygon)
+        if (out_of_bounds(v, Iv::of(Q(0), prec_))) return true;
+      return false;
+    }
+    const std::vector<Point>& o = obstacles_.at(static_cast<std::size_t>(target));
+    if (part >= 0) {
+      const Point& c = *b.centre[part];
+      if (inside(c, o) == std::optional<bool>(true)) return true;
+      for (std::size_t j = 0; j < o.size(); ++j)
+        if (disc_meets_segment(c, b.r, o[j], o[(j + 1) % o.size()])) return true;
+      return false;
+    }
+    for (const Point& v : b.polygon)
+      if (inside(v, o) == std::optional<bool>(true)) return true;
+    for (const Point& v : o)
+      if (inside(v, b.polygon) == std::optional<bool>(true)) return true;
+    return edges_cross(b.polygon, o, true);
+  }
+
+  // Whether part is certainly at least c away from target at t.
+  bool clear(const Q& t, int part, int target, const Q& c) const {
+    const Placed b = at(t, part < 0, part);
+    const Iv gap = Iv::of(c, prec_);
+    if (target < 0) {
+      auto inside_by = [&](const Point& v, const Iv& margin) {
+        return certainly_ge(v.x - margin - Iv::of(bounds_[0], prec_), gap) && certainly_ge(v.y - margin - Iv::of(bounds_[1], prec_), gap) &&
+               certainly_ge(Iv::of(bounds_[2], prec_) - v.x - margin, gap) && certainly_ge(Iv::of(bounds_[3], prec_) - v.y - margin, gap);
+      };
+      if (part >= 0) return inside_by(*b.centre[part], b.r);
+      for (const Point& v : b.polygon)
+        if (!inside_by(v, Iv::of(Q(0), prec_))) return false;
+      return true;
+    }
+    const std::vector<Point>& o = obstacles_.at(static_cast<std::size_t>(target));
+    if (part >= 0) {
+      const Point& ctr = *b.centre[part];
+      if (inside(ctr, o) != std::optional<bool>(false)) return false;
+      const Iv need = (gap + b.r) * (gap + b.r);
+      for (std::size_t j = 0; j < o.size(); ++j)
+        if (!certainly_ge(squared_distance_below(ctr, o[j], o[(j + 1) % o.size()]), need)) return false;
+      return true;
+    }
+    // Disjoint (no vertex of one inside the other, no edges crossing) and every vertex–edge
+    // distance at least c: the distance between two disjoint polygons is a vertex–edge one.
+    if (inside(b.polygon[0], o) != std::optional<bool>(false) || inside(o[0], b.polygon) != std::optional<bool>(false) ||
+        edges_cross(b.polygon, o, false))
+      return false;
+    const Iv need = gap * gap;
+    for (std::size_t i = 0; i < b.polygon.size(); ++i)
+      for (std::size_t j = 0; j < o.size(); ++j) {
+        if (!certainly_ge(squared_distance_below(b.polygon[i], o[j], o[(j + 1) % o.size()]), need)) return false;
+        if (!certainly_ge(squared_distance_below(o[j], b.polygon[i], b.polygon[(i + 1) % b.polygon.size()]), need))
+          return false;
+      }
+    return true;
+  }
+
+  // How fast the part's distance to anything can change per unit t: at most |ΔX| + |Δθ|·ρ, with ρ
+  // the largest distance from the vertex mean of a polygon point (a vertex: the polygon is
+  // convex) or, for a disc, of its centre (the disc's distance is its centre's less r; a centre
+  // lies r from the polygon, so within ρ + r of the mean).
+  Iv speed(int part) const {
+    Q rho2 = 0;
+    for (const auto& o : offsets_) rho2 = std::max(rho2, Q(o[0] * o[0] + o[1] * o[1]));
+    Iv rho = root(Iv::of(rho2, prec_));
+    if (part >= 0) rho = rho + boundary_->radius();
+    const Q dx = to_[0] - from_[0], dy = to_[1] - from_[1];
+    Iv w = dtheta_;
+    mpfi_abs(w.p(), dtheta_.p());
+    return root(Iv::of(Q(dx * dx + dy * dy), prec_)) + w * rho;
+  }
+
+ private:
+  // Whether some edge of a certainly properly crosses some edge of b (want = true), or whether
+  // some pair of edges may meet (want = false: true unless every pair certainly does not).
+  static bool edges_cross(const std::vector<Point>& a, const std::vector<Point>& b, bool want) {
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j) {
+        const Point &p = a[i], &q = a[(i + 1) % a.size()], &r = b[j], &s = b[(j + 1) % b.size()];
+        const int o1 = orient(p, q, r), o2 = orient(p, q, s), o3 = orient(r, s, p), o4 = orient(r, s, q);
+        const bool certain = o1 != 2 && o2 != 2 && o3 != 2 && o4 != 2;
+        if (want && certain && o1 * o2 < 0 && o3 * o4 < 0) return true;
+        const bool apart = (o1 != 2 && o2 != 2 && o1 * o2 > 0) || (o3 != 2 && o4 != 2 && o3 * o4 > 0);
+        if (!want && !apart) return true;
+      }
+    return false;
+  }
+
+  long prec_;
+  Query problem_;
+  std::optional<Boundary> boundary_;
+  std::array<Q, 4> grasp_, bounds_;
+  std::vector<std::vector<Point>> obstacles_;
+  std::array<Q, 3> from_, to_;
+  bool shortest_ = false;
+  std::vector<std::array<Q, 2>> offsets_;
+  Iv dtheta_{64};
+};
+
+std::string check_move(const json& query, const json& answer, long prec) {
+  const MotionCheck m(query, prec);
+  const std::string verdict = answer.at("verdict");
+  auto part_of = [](const json& w) { return w.at("part") == "polygon" ? -1 : w.at("finger").get<int>(); };
+  auto target_of = [](const json& w) { return w.at("obstacle") == "bounds" ? -1 : w.at("obstacle").get<int>(); };
+  if (verdict == "invalid") {
+    const json& w = answer.at("witness");
+    const Q t = number(w.at("t"));
+    if (!m.meets(t, part_of(w), target_of(w))) return "the witness's part does not certainly meet its target at t = " + w.at("t").dump();
+    return "";
+  }
+  if (verdict != "valid") return "";
+  std::map<std::pair<int, int>, std::vector<std::pair<Q, Q>>> ranges;
+  for (const json& c : answer.at("certificate").at("clearances")) {
+    const Q t = number(c.at(0)), until = number(c.at(1)), clearance = number(c.at(4)), speed = number(c.at(5));
+    const int target = c.at(2), part = c.at(3);
+    if (sgn(clearance) <= 0 || until < t) return "a certificate check with no clearance or an empty range: " + c.dump();
+    if (!certainly_ge(Iv::of(speed, prec), m.speed(part))) return "a certificate check's speed is below the motion's: " + c.dump();
+    if ((until - t) * speed > clearance) return "a certificate check's range is longer than its clearance allows: " + c.dump();
+    if (!m.clear(t, part, target, clearance)) return "a certificate check's clearance does not hold: " + c.dump();
+    ranges[{target, part}].push_back({t, until});
+  }
+  const std::size_t pairs = 5 * (query.at("environment").at("obstacles").size() + 1);
+  if (ranges.size() != pairs) return "the certificate does not check every part against every target";
+  for (auto& [key, r] : ranges) {
+    std::sort(r.begin(), r.end());
+    Q covered = 0;
+    for (const auto& [t0, t1] : r) {
+      if (t0 > covered) return "the certificate leaves a gap for target " + std::to_string(key.first);
+      covered = std::max(covered, t1);
+    }
+    if (covered < 1) return "the certificate stops short of t = 1 for target " + std::to_string(key.first);
+  }
+  return "";
+}
+
 }  // namespace
 
 Query read_query(const json& j) {
@@ -722,6 +984,14 @@ Order mapping_of(const Query& q) {
 std::string check_answer(const Query& q, const json& answer, long precision, int extra_depth) {
   try {
     return q.regrasp ? check_regrasp(q, answer, precision, extra_depth) : check_grasp(q, answer, precision);
+  } catch (const std::exception& e) {
+    return std::string("cannot re-check: ") + e.what();
+  }
+}
+
+std::string check_move_answer(const json& query, const json& answer, long precision) {
+  try {
+    return check_move(query, answer, precision);
   } catch (const std::exception& e) {
     return std::string("cannot re-check: ") + e.what();
   }

@@ -56,6 +56,14 @@ Order mapping_of(const Query& q);
 /// conditions), else what does not. `degenerate` answers are checked only for consistency.
 std::string check_answer(const Query& q, const nlohmann::json& answer, long precision = 256, int extra_depth = 24);
 
+/// Re-checks the exact backend's answer to a `move` query (its JSON; polygon by vertices, the
+/// environment as an object): for `invalid`, that at the witness's t the part it names certainly
+/// meets the obstacle or bounds it names; for `valid`, that every clearance of the certificate
+/// holds at its t, that its speed is at least this checker's bound on the part's point speed and
+/// its range no longer than clearance over speed, and that every (target, part) is covered on
+/// [0, 1]. "" when every claim holds.
+std::string check_move_answer(const nlohmann::json& query, const nlohmann::json& answer, long precision = 256);
+
 /// Whether the state of stage `stage` (of `order` when sequential) certainly fails at every t of
 /// [t0, t1] (a distance certainly at most 2r throughout — at one instant, also exactly 2r — or
 /// two cofactors certainly of opposite signs, or at one instant one exactly zero).

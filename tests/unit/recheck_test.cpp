@@ -130,5 +130,57 @@ TEST(Recheck, EveryConformanceAnswerRechecks) {
   EXPECT_EQ(checked, 122);
 }
 
+// Moves among obstacles: every public motion case's exact answer re-checks (witnesses meet their
+// targets; certificates' clearances hold and cover [0, 1]).
+TEST(Recheck, EveryMotionConformanceAnswerRechecks) {
+  std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/motions_cases.jsonl");
+  int checked = 0, invalid = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    const json query = json::parse(line);
+    const json answer = exact_answer(query);
+    EXPECT_EQ(recheck::check_move_answer(query, answer), "") << query.dump();
+    invalid += answer["verdict"] == "invalid";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 42);
+  EXPECT_EQ(invalid, 24);
+}
+
+// A move's answer tampered with is refused: the square [0,2]² (r = 1/4, fingers at the edge
+// middles) moving right by 10 into a wall at x = −1/2 (finger 1 touches it at t = 3/10), and the
+// same move stopping short.
+TEST(Recheck, RefusesTamperedMoveAnswers) {
+  const double arc = 3.141592653589793 / 8, L = 8 + 4 * arc;
+  const json square = json::parse(R"([[0, 0], [2, 0], [2, 2], [0, 2]])");
+  const json wall = json::parse(R"({"bounds": [[-20, -20], [20, 20]], "obstacles": [[[-0.5, -10], [10, -10], [10, 10], [-0.5, 10]]]})");
+  json q{{"query", "move"}, {"polygon", square}, {"radius", "1/4"},
+         {"grasp", {1 / L, (3 + arc) / L, (5 + 2 * arc) / L, (7 + 3 * arc) / L}}, {"environment", wall},
+         {"from", {-5, 1, 0}}, {"to", {5, 1, 0}}};
+  json hit = exact_answer(q);
+  ASSERT_EQ(hit["verdict"], "invalid");
+  EXPECT_EQ(recheck::check_move_answer(q, hit), "");
+  json early = hit;
+  early["witness"]["t"] = 0.29;  // before the contact
+  EXPECT_NE(recheck::check_move_answer(q, early), "");
+  json other = hit;
+  other["witness"]["finger"] = 3;  // the left finger is far from the wall
+  EXPECT_NE(recheck::check_move_answer(q, other), "");
+
+  q["to"] = {-2.2, 1, 0};
+  const json free = exact_answer(q);
+  ASSERT_EQ(free["verdict"], "valid");
+  EXPECT_EQ(recheck::check_move_answer(q, free), "");
+  json larger = free;
+  for (json& c : larger["certificate"]["clearances"]) c[4] = c[4].get<double>() * 10;  // clearances overstated
+  EXPECT_NE(recheck::check_move_answer(q, larger), "");
+  json gap = free;
+  gap["certificate"]["clearances"].erase(gap["certificate"]["clearances"].size() - 1);  // a check dropped
+  EXPECT_NE(recheck::check_move_answer(q, gap), "");
+  json slow = free;
+  for (json& c : slow["certificate"]["clearances"]) c[5] = c[5].get<double>() / 2;  // speeds understated
+  EXPECT_NE(recheck::check_move_answer(q, slow), "");
+}
+
 }  // namespace
 }  // namespace regrasp
