@@ -96,9 +96,8 @@ struct Pair {
 
 class ContinuousMotion {
  public:
-  ContinuousMotion(const Problem& problem, const ProblemGeometry& geometry, const Environment& environment,
-                   const BodyMotion& motion)
-      : g_(geometry), env_(environment), motion_(motion), mean_(vertex_mean(problem.polygon)) {
+  ContinuousMotion(const ProblemGeometry& geometry, const Environment& environment, const BodyMotion& motion)
+      : g_(geometry), env_(environment), motion_(motion), placing_(geometry.placement_data()) {
     for (const Stage& s : motion.stages)
       for (const StageFinger& f : s.fingers)
         if (f.travel->between_contacts())
@@ -109,25 +108,22 @@ class ContinuousMotion {
     const double wraps = motion.rotation == Rotation::shortest ? std::round((d - std::remainder(d, 2 * std::numbers::pi)) /
                                                                 (2 * std::numbers::pi))
                                                    : 0.0;
-    const Ball two_pi_k = mul(pi(64), Ball::of_double(2 * wraps), 64);
+    const Interval two_pi_k = wraps == 0 ? Interval(0) : of_ball(mul(pi(64), Ball::of_double(2 * wraps), 64));
     CGAL::Protect_FPU_rounding<true> upward;
-    dtheta_ = Interval(motion.to.theta) - Interval(motion.from.theta) - of_ball(two_pi_k);
+    dtheta_ = Interval(motion.to.theta) - Interval(motion.from.theta) - two_pi_k;
     dx_ = Interval(motion.to.x) - Interval(motion.from.x);
     dy_ = Interval(motion.to.y) - Interval(motion.from.y);
     turns_ = !(dtheta_.inf() == 0 && dtheta_.sup() == 0);
-    for (const auto& v : problem.polygon.exact_vertices()) offsets_.push_back({of(v.x - mean_.x), of(v.y - mean_.y)});
+    const ProblemGeometry::PlacementData& placing = placing_;
     for (const Obstacle& o : environment.obstacles()) {
       std::vector<IPoint> poly;
-      for (const auto& v : o.exact_vertices()) poly.push_back({of(v.x), of(v.y)});
+      for (const auto& v : o.vertex_enclosures()) poly.push_back({Interval(v[0], v[2]), Interval(v[1], v[3])});
       obstacles_.push_back(std::move(poly));
     }
-    Interval rho2(0);
-    for (const auto& o : offsets_) rho2 = CGAL::max(rho2, o[0] * o[0] + o[1] * o[1]);
-    const double rho = upper_sqrt(rho2);
-    const CertifiedBoundary& boundary = g_.boundary(64);
-    radius_ = of_ball(boundary.radius());
-    origin_ = {of(boundary.origin().x - mean_.x), of(boundary.origin().y - mean_.y)};
-    const double length = of_ball(boundary.length()).sup();
+    for (std::size_t k = 0; k < 4; ++k)
+      bounds_[k] = Interval(environment.bounds_enclosures()[k][0], environment.bounds_enclosures()[k][1]);
+    const double rho = placing.rho, length = placing.length;
+    radius_ = placing.radius;
     const Interval translation = CGAL::sqrt(dx_ * dx_ + dy_ * dy_ + Interval(0));
     const Interval w = CGAL::abs(dtheta_);
     const double poly_speed = (translation + w * Interval(rho)).sup();
@@ -192,12 +188,11 @@ class ContinuousMotion {
   const ProblemGeometry& g_;
   const Environment& env_;
   const BodyMotion& motion_;
-  const RationalPoint& mean_;
+  const ProblemGeometry::PlacementData& placing_;
   Interval dx_, dy_, dtheta_, radius_;
   bool turns_ = false;
-  std::vector<IPoint> offsets_;
   std::vector<std::vector<IPoint>> obstacles_;
-  IPoint origin_;
+  std::array<Interval, 4> bounds_;  // xmin, ymin, xmax, ymax
   std::vector<MotionPiece> pieces_;
 };
 
@@ -223,7 +218,7 @@ bool ContinuousMotion::polygon(Placed& p) const {
   p.polygon.clear();
   std::array<double, 4> box{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                             -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  for (const auto& o : offsets_) {
+  for (const auto& o : placing_.offsets) {
     const IPoint v{x + p.c * o[0] - p.s * o[1], y + p.s * o[0] + p.c * o[1]};
     box = {std::min(box[0], v[0].inf()), std::min(box[1], v[1].inf()), std::max(box[2], v[0].sup()),
            std::max(box[3], v[1].sup())};
@@ -285,7 +280,7 @@ bool ContinuousMotion::centre(Placed& p, int finger) const {
   if (!finger_centre(pieces_[piece_of(p.t)], p.t, finger, local)) return false;
   CGAL::Protect_FPU_rounding<true> upward;
   const Interval x = Interval(motion_.from.x) + Interval(p.t) * dx_, y = Interval(motion_.from.y) + Interval(p.t) * dy_;
-  const Interval ox = local[0] + origin_[0], oy = local[1] + origin_[1];
+  const Interval ox = local[0] + placing_.origin[0], oy = local[1] + placing_.origin[1];
   p.centre[finger] = {x + p.c * ox - p.s * oy, y + p.s * ox + p.c * oy};
   p.have_centre[finger] = true;
   return true;
@@ -294,12 +289,12 @@ bool ContinuousMotion::centre(Placed& p, int finger) const {
 double ContinuousMotion::clearance(Placed& p, int part, int target, double horizon) const {
   if (part < 0 ? !polygon(p) : !centre(p, part)) return 0;
   CGAL::Protect_FPU_rounding<true> upward;
-  const auto& b = env_.bounds();
+  const auto& b = bounds_;
   if (target < 0) {
     // The slack inside the open rectangle: least over the vertices (the polygon is convex, the
     // slack concave) or of the centre less r.
     auto slack = [&](const IPoint& v) {
-      return CGAL::min(CGAL::min(v[0] - of(b.xmin), of(b.xmax) - v[0]), CGAL::min(v[1] - of(b.ymin), of(b.ymax) - v[1]));
+      return CGAL::min(CGAL::min(v[0] - b[0], b[2] - v[0]), CGAL::min(v[1] - b[1], b[3] - v[1]));
     };
     if (part >= 0) return (slack(p.centre[part]) - radius_).inf();
     double least = std::numeric_limits<double>::infinity();
@@ -325,12 +320,21 @@ double ContinuousMotion::clearance(Placed& p, int part, int target, double horiz
     for (std::size_t j = 0; j < m; ++j) keep(squared_distance_lower(p.centre[part], poly[j], poly[(j + 1) % m]));
     return std::max(bound, (Interval(lower_sqrt(least)) - radius_).inf());
   }
+  // The vertex–edge distances, skipping an obstacle edge (with its first vertex) whose box is
+  // already at least the least distance found from the polygon's box: it cannot lower it.
   const std::size_t n = p.polygon.size();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < m; ++j) {
-      keep(squared_distance_lower(p.polygon[i], poly[j], poly[(j + 1) % m]));
-      keep(squared_distance_lower(poly[j], p.polygon[i], p.polygon[(i + 1) % n]));
+  for (std::size_t j = 0; j < m; ++j) {
+    const IPoint& a = poly[j];
+    const IPoint& c = poly[(j + 1) % m];
+    const std::array<double, 4> edge_box{std::min(a[0].inf(), c[0].inf()), std::min(a[1].inf(), c[1].inf()),
+                                         std::max(a[0].sup(), c[0].sup()), std::max(a[1].sup(), c[1].sup())};
+    const double apart = box_distance(p.polygon_box, edge_box);
+    if ((Interval(apart) * Interval(apart)).inf() >= least.inf()) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      keep(squared_distance_lower(p.polygon[i], a, c));
+      keep(squared_distance_lower(a, p.polygon[i], p.polygon[(i + 1) % n]));
     }
+  }
   return std::max(bound, lower_sqrt(least));
 }
 
@@ -339,10 +343,9 @@ Truth ContinuousMotion::meets(Placed& p, int part, int target) const {
   CGAL::Protect_FPU_rounding<true> upward;
   const IntervalArith a;
   if (target < 0) {
-    const auto& b = env_.bounds();
+    const auto& b = bounds_;
     auto outside = [&](const IPoint& v, const Interval& margin) {
-      const Interval s[4] = {v[0] - margin - of(b.xmin), of(b.xmax) - v[0] - margin, v[1] - margin - of(b.ymin),
-                             of(b.ymax) - v[1] - margin};
+      const Interval s[4] = {v[0] - margin - b[0], b[2] - v[0] - margin, v[1] - margin - b[1], b[3] - v[1] - margin};
       for (const Interval& x : s)
         if (x.sup() <= 0) return true;
       return false;
@@ -398,8 +401,34 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
 
   const int targets = static_cast<int>(env_.obstacles().size());
   std::vector<Pair> pairs;
-  for (int target = -1; target < targets; ++target)
-    for (int part = -1; part < 4; ++part) pairs.push_back({part, target});
+  // Without a certificate to write, whole targets are settled at once: every point of the body
+  // lies within ρ + 2r of the vertex mean (a disc's centre within ρ + r), and the mean moves on
+  // the segment from (x_a, y_a) to (x_b, y_b); a target whose box is apart from that capsule's is
+  // never met. A polygon that stands still is free throughout (it is free at t = 0).
+  const bool cull = certificate == nullptr;
+  std::array<double, 4> capsule{};
+  if (cull) {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const Interval reach = Interval(placing_.rho) + Interval(2) * radius_;
+    const Interval xa(motion_.from.x), xb(motion_.to.x), ya(motion_.from.y), yb(motion_.to.y);
+    capsule = {(CGAL::min(xa, xb) - reach).inf(), (CGAL::min(ya, yb) - reach).inf(), (CGAL::max(xa, xb) + reach).sup(),
+               (CGAL::max(ya, yb) + reach).sup()};
+  }
+  bool polygon_stands = true;
+  for (const MotionPiece& piece : pieces_) polygon_stands &= piece.poly_speed == 0;
+  for (int target = -1; target < targets; ++target) {
+    bool apart = false;
+    if (cull && target < 0) {
+      apart = capsule[0] > bounds_[0].sup() && capsule[1] > bounds_[1].sup() && capsule[2] < bounds_[2].inf() &&
+              capsule[3] < bounds_[3].inf();
+    } else if (cull) {
+      const auto& box = env_.obstacles()[static_cast<std::size_t>(target)].box();
+      apart = capsule[2] < box[0] || box[2] < capsule[0] || capsule[3] < box[1] || box[3] < capsule[1];
+    }
+    if (apart) continue;
+    for (int part = -1; part < 4; ++part)
+      if (!(cull && part < 0 && polygon_stands)) pairs.push_back({part, target});
+  }
   constexpr std::int64_t kMaxEvaluations = 200000;
   // Enclosing a first contact more finely than this many extra evaluations would cost is not
   // pursued: the enclosure then starts earlier, which only moves M's step-back earlier.
@@ -518,12 +547,30 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
 
 }  // namespace
 
+ProblemGeometry::PlacementData ProblemGeometry::placement_data(const Problem& problem, const CertifiedBoundary& boundary) {
+  PlacementData out;
+  const RationalPoint& mean = vertex_mean(problem.polygon);
+  const Interval radius = of_ball(boundary.radius());
+  const double length = of_ball(boundary.length()).sup();
+  CGAL::Protect_FPU_rounding<true> upward;
+  Interval rho2(0);
+  for (const auto& v : problem.polygon.exact_vertices()) {
+    out.offsets.push_back({of(v.x - mean.x), of(v.y - mean.y)});
+    rho2 = CGAL::max(rho2, out.offsets.back()[0] * out.offsets.back()[0] + out.offsets.back()[1] * out.offsets.back()[1]);
+  }
+  out.rho = upper_sqrt(rho2);
+  out.origin = {of(boundary.origin().x - mean.x), of(boundary.origin().y - mean.y)};
+  out.radius = radius;
+  out.length = length;
+  return out;
+}
+
 MotionClearance ExactChecker::check_motion(const Environment& environment, const BodyMotion& motion, double sd,
                                            MotionCertificate* certificate) const {
   if (!(sd > 0)) throw InputError("sd: the sample distance must be positive");
   for (double f : motion.fingers)
     if (!(f >= 0 && f < 1)) (void)FingerParameter::make(f, "fingers");
-  ContinuousMotion decision(problem(), geometry(), environment, motion);
+  ContinuousMotion decision(geometry(), environment, motion);
   return decision.run(*this, sd, certificate);
 }
 

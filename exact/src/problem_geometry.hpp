@@ -27,7 +27,8 @@ class ProblemGeometry {
   /// `problem` must outlive the geometry; `precisions` are all the precisions boundary() is
   /// asked for (ExactOptions::precisions), each built here.
   ProblemGeometry(const Problem& problem, const std::vector<slong>& precisions)
-      : fast_(built(problem, precisions)), direction_class_(direction_classes(problem.polygon)) {}
+      : fast_(built(problem, precisions)), direction_class_(direction_classes(problem.polygon)),
+        placement_(placement_data(problem, boundary(kFilterSourcePrecision))) {}
   /// The certified boundary at `prec`, one of the precisions given at construction.
   const CertifiedBoundary& boundary(slong prec) const {
     const auto it = boundaries_.find(prec);
@@ -36,6 +37,17 @@ class ProblemGeometry {
   }
   bool parallel(int i, int j) const { return direction_class_[i] == direction_class_[j]; }
   const IntervalBoundary& fast() const { return fast_; }
+
+  /// What placing the body in double intervals needs (certified_motion.cpp): each vertex less
+  /// the vertex mean, the boundary's origin less the mean, an upper bound of the largest vertex
+  /// distance from the mean, r and an upper bound of L.
+  struct PlacementData {
+    std::vector<std::array<Interval, 2>> offsets;
+    std::array<Interval, 2> origin;
+    double rho = 0, length = 0;
+    Interval radius;
+  };
+  const PlacementData& placement_data() const { return placement_; }
 
  private:
   static constexpr slong kFilterSourcePrecision = 64;
@@ -75,9 +87,12 @@ class ProblemGeometry {
     return cls;
   }
 
+  static PlacementData placement_data(const Problem& problem, const CertifiedBoundary& boundary);
+
   std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
   IntervalBoundary fast_;  // after boundaries_: built from boundary(64)
   std::vector<int> direction_class_;
+  PlacementData placement_;
 };
 
 }  // namespace regrasp::exact

@@ -11,6 +11,7 @@
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/io/json_format.hpp"
+#include "regrasp/io/oracle.hpp"
 #include "regrasp/plan/roadmap.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
@@ -244,6 +245,76 @@ BENCHMARK(BM_Roadmap50Improvements)
     ->ArgsProduct({{0, 1}, {0, 1, 2, 3}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+
+// The exact backend's continuous motions against the sampled backend's sd = 0.1 samples
+// (docs/model.md §10): a grasp graph of 50 grasps and the eight roadmaps of 50 nodes on one
+// thread, in the cluttered workspace; range(1) = 0 for P2 at d/75, 1 for P1 at d/25.
+void BM_Roadmap50OneThread(benchmark::State& state) {
+  const bool p1 = state.range(1) == 1;
+  static const Problem p1_d25 = [] {
+    std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
+    return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), "P1")), FingerRadius::relative(Rational(25)));
+  }();
+  const Problem& problem = p1 ? p1_d25 : p2_d75();
+  std::int64_t edges = 0;
+  for (auto _ : state) {
+    const auto bound = backend(state.range(0), problem);
+    const Checker& checker = *bound;
+    GraspGraphOptions go;
+    go.threads = 1;
+    Rng grng(1);
+    const GraspGraph graph = build_grasp_graph(checker, generate_valid_grasps(checker, 50, grng, 1000000), go);
+    edges = 0;
+    for (Connection c : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
+      for (Method m : {Method::parallel, Method::sequential}) {
+        RoadmapOptions o;
+        o.nodes = 50, o.connection = c, o.method = m, o.sd = 0.1, o.threads = 1;
+        Rng rng(2);
+        edges += static_cast<std::int64_t>(build_roadmap(checker, cluttered(), graph, o, rng).edges.size());
+      }
+  }
+  state.counters["edges_all_methods"] = static_cast<double>(edges);
+  state.SetLabel(std::string(state.range(0) ? "exact (continuous)" : "sampled sd=0.1") + (p1 ? " P1 d/25" : " P2 d/75"));
+}
+BENCHMARK(BM_Roadmap50OneThread)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kSecond);
+
+// `check` on 1000 move queries among the first 10 obstacles of the cluttered workspace (P1, d/25,
+// a random grasp, moves of up to 30 in x and y and up to π in θ from random placements), as the
+// oracle answers the lines; items are queries.
+void BM_MoveQueries1000(benchmark::State& state) {
+  static const std::vector<std::string> lines = [] {
+    std::ifstream in(std::string(REGRASP_DATA_DIR) + "/environments/cluttered.json");
+    nlohmann::json env = nlohmann::json::parse(in);
+    env.erase("name"), env.erase("description");
+    env["obstacles"].erase(env["obstacles"].begin() + 10, env["obstacles"].end());
+    Rng rng(3);
+    const Grasp g = random_grasp(rng);
+    std::vector<std::string> out;
+    for (int k = 0; k < 1000; ++k) {
+      const double x = 200 * rng.uniform01(), y = 120 * rng.uniform01(), th = 6.283185307179586 * rng.uniform01();
+      const nlohmann::json q{{"query", "move"}, {"polygon", "P1"}, {"radius", {{"factor", 25}}},
+                             {"grasp", parameter_values(g)}, {"environment", env},
+                             {"from", nlohmann::json::array({x, y, th})},
+                             {"to", nlohmann::json::array({x + 60 * rng.uniform01() - 30, y + 60 * rng.uniform01() - 30,
+                                                           th + 6.283185307179586 * rng.uniform01() - 3.141592653589793})}};
+      out.push_back(q.dump());
+    }
+    return out;
+  }();
+  std::unique_ptr<Backend> b;
+  if (state.range(0) == 0)
+    b = std::make_unique<sampled::SampledBackend>(0.95);
+  else
+    b = std::make_unique<exact::ExactBackend>();
+  name_backend(state);
+  for (auto _ : state) {
+    Oracle oracle(*b, 0.1);
+    std::int64_t n = 0;
+    for (const std::string& l : lines) benchmark::DoNotOptimize(oracle.answer_line(l, ++n));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1000);
+}
+BENCHMARK(BM_MoveQueries1000)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace regrasp

@@ -74,7 +74,10 @@ Obstacle::Obstacle(std::vector<RationalPoint> vertices, std::string_view what) :
   convex_ = true;
   for (std::size_t i = 0; i < n; ++i)
     convex_ = convex_ && orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]) > 0;
-  for (const auto& v : exact_) approx_.push_back({to_double(v.x), to_double(v.y)});
+  for (const auto& v : exact_) {
+    approx_.push_back({to_double(v.x), to_double(v.y)});
+    enclosures_.push_back({down(v.x), down(v.y), up(v.x), up(v.y)});
+  }
   box_ = {down(exact_[0].x), down(exact_[0].y), up(exact_[0].x), up(exact_[0].y)};
   for (const auto& v : exact_) {
     box_[0] = std::min(box_[0], down(v.x)), box_[1] = std::min(box_[1], down(v.y));
@@ -91,6 +94,7 @@ Environment::Environment(BoundingRectangle bounds, std::vector<Obstacle> obstacl
   // the double range's end, and apart in double too (obstacles lie inside the bounds).
   const std::array<std::pair<const char*, const Rational*>, 4> corners{
       {{"xmin", &bounds_.xmin}, {"ymin", &bounds_.ymin}, {"xmax", &bounds_.xmax}, {"ymax", &bounds_.ymax}}};
+  for (std::size_t k = 0; k < 4; ++k) bounds_enclosures_[k] = {down(*corners[k].second), up(*corners[k].second)};
   for (const auto& [name, value] : corners)
     if (!(std::fabs(to_double(*value)) <= 1e300))
       throw InputError(w + ": bounds " + name + " " + to_message_string(*value) + " is too large for double precision (at most 1e300)");

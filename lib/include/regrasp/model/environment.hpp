@@ -31,12 +31,16 @@ class Obstacle {
   bool convex() const { return convex_; }
   /// Bounds of the exact vertices, rounded outward to double: xmin, ymin, xmax, ymax.
   const std::array<double, 4>& box() const { return box_; }
+  /// Each exact vertex enclosed in doubles: {x rounded down, y down, x up, y up} (equal ends
+  /// where the coordinate is a double), for interval arithmetic.
+  const std::vector<std::array<double, 4>>& vertex_enclosures() const { return enclosures_; }
   /// True when the list given was clockwise and has been reversed.
   bool reversed() const { return reversed_; }
 
  private:
   std::vector<RationalPoint> exact_;
   std::vector<Vec2> approx_;
+  std::vector<std::array<double, 4>> enclosures_;
   bool convex_ = false, reversed_ = false;
   std::array<double, 4> box_{};
 };
@@ -51,10 +55,13 @@ class Environment {
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
   /// The rectangle's corners in double (xmin, ymin, xmax, ymax).
   std::array<double, 4> bounds_double() const;
+  /// The rectangle's xmin, ymin, xmax, ymax each enclosed in doubles: {down, up}.
+  const std::array<std::array<double, 2>, 4>& bounds_enclosures() const { return bounds_enclosures_; }
 
  private:
   BoundingRectangle bounds_;
   std::vector<Obstacle> obstacles_;
+  std::array<std::array<double, 2>, 4> bounds_enclosures_{};
 };
 
 }  // namespace regrasp
