@@ -94,10 +94,10 @@ Environment::Environment(BoundingRectangle bounds, std::vector<Obstacle> obstacl
   // the double range's end, and apart in double too (obstacles lie inside the bounds).
   const std::array<std::pair<const char*, const Rational*>, 4> corners{
       {{"xmin", &bounds_.xmin}, {"ymin", &bounds_.ymin}, {"xmax", &bounds_.xmax}, {"ymax", &bounds_.ymax}}};
-  for (std::size_t k = 0; k < 4; ++k) bounds_enclosures_[k] = {down(*corners[k].second), up(*corners[k].second)};
   for (const auto& [name, value] : corners)
     if (!(std::fabs(to_double(*value)) <= 1e300))
       throw InputError(w + ": bounds " + name + " " + to_message_string(*value) + " is too large for double precision (at most 1e300)");
+  for (std::size_t k = 0; k < 4; ++k) bounds_enclosures_[k] = {down(*corners[k].second), up(*corners[k].second)};
   if (!(to_double(bounds_.xmin) < to_double(bounds_.xmax)) || !(to_double(bounds_.ymin) < to_double(bounds_.ymax)))
     throw InputError(w + ": bounds are too narrow for double precision (their ends round to one double)");
   for (std::size_t k = 0; k < obstacles_.size(); ++k)
