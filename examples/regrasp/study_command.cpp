@@ -12,7 +12,10 @@
 #include "commands.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/model/random_polygon.hpp"
+#include "regrasp/experiments/collision_study.hpp"
 #include "regrasp/experiments/study_file.hpp"
+#include "regrasp/io/json_format.hpp"
+#include "roadmap_cli.hpp"
 #include "regrasp/experiments/study_report.hpp"
 
 namespace regrasp::cli {
@@ -21,11 +24,13 @@ namespace {
 using namespace regrasp::experiments;
 
 constexpr const char* kStudyUsage =
-    "usage: regrasp study <sampling|merge> [options]   (regrasp study <kind> --help for each)\n\n"
-    "  sampling  decide the same regrasp pairs with the sampled backend at every overlap and with\n"
-    "            the exact backend; report false accepts and rejects, missed failing intervals,\n"
-    "            the effect on grasp graphs and the time per decision\n"
-    "  merge     combine the raw files of --shard runs into exactly what one run writes\n";
+    "usage: regrasp study <sampling|collision|merge> [options]   (regrasp study <kind> --help for each)\n\n"
+    "  sampling   decide the same regrasp pairs with the sampled backend at every overlap and with\n"
+    "             the exact backend; report false accepts and rejects, missed failing intervals,\n"
+    "             the effect on grasp graphs and the time per decision\n"
+    "  collision  decide the roadmaps' motions by samples at every sd and for every t; report the\n"
+    "             collisions the samples let through and the sampled roadmaps' false edges\n"
+    "  merge      combine the raw files of --shard runs (of either study) into what one run writes\n";
 
 // Comma-separated values as numbers; their ranges, order and count are the study's limits
 // (check_spec below), checked once for options and files alike.
@@ -160,6 +165,89 @@ int sampling(int argc, char** argv) {
   return kExitOk;
 }
 
+int collision(int argc, char** argv) {
+  po::options_description options("study collision options");
+  options.add_options()
+    ("polygons", po::value<std::string>()->default_value("P1,P2"), "comma-separated built-in names or polygon files")
+    ("radius-factors", po::value<std::string>()->default_value("25,75"), "finger radii r = d_P / K, comma-separated K")
+    ("environments", po::value<std::string>()->default_value("cluttered"),
+     "comma-separated built-in workspaces (open, cluttered, narrow_passage) or environment files")
+    ("sds", po::value<std::string>()->default_value("0.9,0.5,0.1,0.05,0.01"), "largest sample distances, comma-separated")
+    ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
+    ("runs", po::value<int>()->default_value(3), "roadmaps per polygon, radius and environment")
+    ("nodes", po::value<int>()->default_value(20), "roadmap nodes")
+    ("grasps", po::value<int>()->default_value(20), "valid grasps per grasp graph")
+    ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")
+    ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")
+    ("shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")
+    ("out", po::value<std::string>()->default_value("collision-study"), "output directory");
+  add_seed_option(options);
+  auto vm = parse_subcommand(
+      argc, argv, options, "regrasp study collision [options]",
+      "For every polygon, radius, environment and run, builds a grasp graph (exact) and for each method the\n"
+      "exact roadmap, recording every motion it attempts decided by the samples at every --sds value and\n"
+      "for every t; then the sampled roadmap at each sd, each of its edges decided exactly. Writes into\n"
+      "--out: collision.jsonl (raw), collision.csv, collision_by_motion.csv, collision_edges.csv,\n"
+      "report.md, false_free.svg. With --shard K/N only collision-shard-K-of-N.jsonl is written.");
+  if (!vm) return kExitOk;
+  CollisionStudySpec spec;
+  for (const auto& name : split_commas((*vm)["polygons"].as<std::string>()))
+    if (!name.empty()) {
+      NamedPolygon p = resolve_polygon(name);
+      spec.polygons.push_back({p.name, std::move(p.polygon)});
+    }
+  for (const auto& name : split_commas((*vm)["environments"].as<std::string>()))
+    if (!name.empty()) spec.environments.push_back({name, environment_to_json(resolve_environment(name))});
+  spec.radius_factors = parse_whole_numbers((*vm)["radius-factors"].as<std::string>(), "--radius-factors");
+  spec.sds = parse_numbers((*vm)["sds"].as<std::string>(), "--sds");
+  const std::string methods = (*vm)["methods"].as<std::string>();
+  if (methods == "all") {
+    spec.methods = all_connection_methods();
+  } else {
+    for (const auto& m : split_commas(methods)) {
+      const MethodChoice c = parse_method_choice(m, "--methods");
+      spec.methods.emplace_back(c.connection, c.method);
+    }
+  }
+  spec.runs = (*vm)["runs"].as<int>();
+  spec.nodes = (*vm)["nodes"].as<int>();
+  spec.grasps = (*vm)["grasps"].as<int>();
+  spec.max_attempts = (*vm)["max-attempts"].as<std::int64_t>();
+  spec.seed = seed_option(*vm);
+  try {
+    check_collision_spec(spec);
+  } catch (const InputError& e) {
+    std::string message = e.what();
+    const std::size_t end = message.find_first_of(": (");
+    std::replace(message.begin(), message.begin() + static_cast<std::ptrdiff_t>(end), '_', '-');
+    throw UsageError("--" + message);
+  }
+  const int threads = thread_count_option(*vm);
+  const Shard shard = [&] {
+    try {
+      return vm->count("shard") ? parse_shard((*vm)["shard"].as<std::string>()) : Shard{};
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  }();
+  const std::filesystem::path out((*vm)["out"].as<std::string>());
+  prepare_output_directory(out, "--out");
+  Progress progress("study collision: units");
+  std::vector<CollisionUnit> units = run_collision_units(spec, shard, threads, progress.callback());
+  if (shard.count > 1) {
+    const std::string name = "collision-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl";
+    write_files(out, {{name, raw_collision_text(spec, shard, units)}});
+    std::cout << "shard " << shard.index << "/" << shard.count << ": " << units.size() << " of "
+              << collision_unit_count(spec) << " units written to " << (out / name).string()
+              << "; combine the shards with `regrasp study merge`\n";
+    return kExitOk;
+  }
+  write_files(out, collision_study_files(CollisionStudy{std::move(spec), std::move(units)}));
+  std::cout << "written to " << out.string() << "/ (report.md, collision.csv, collision_by_motion.csv, collision_edges.csv, "
+            << "collision.jsonl, false_free.svg)\n";
+  return kExitOk;
+}
+
 int merge(int argc, char** argv) {
   po::options_description options("study merge options");
   options.add_options()
@@ -169,8 +257,9 @@ int merge(int argc, char** argv) {
   po::positional_options_description positional;
   positional.add("inputs", -1);
   auto vm = parse_subcommand(argc, argv, options, "regrasp study merge [--out DIR] INPUT...",
-                             "Reads the raw files of `study sampling --shard K/N` runs (all N of them) and writes\n"
-                             "exactly what one unsharded run writes. Inputs are files or directories.",
+                             "Reads the raw files of `study sampling --shard K/N` or `study collision --shard K/N` runs\n"
+                             "(all N of them) and writes exactly what one unsharded run writes. Inputs are files or\n"
+                             "directories (their study-shard-*.jsonl or collision-shard-*.jsonl files).",
                              &positional);
   if (!vm) return kExitOk;
   if (!vm->count("inputs")) throw UsageError("give the shard files or directories to merge");
@@ -181,19 +270,31 @@ int merge(int argc, char** argv) {
       std::vector<std::filesystem::path> found;
       for (const auto& e : std::filesystem::directory_iterator(p)) {
         const std::string name = e.path().filename().string();
-        if (name.rfind("study-shard-", 0) == 0 && e.path().extension() == ".jsonl") found.push_back(e.path());
+        if ((name.rfind("study-shard-", 0) == 0 || name.rfind("collision-shard-", 0) == 0) && e.path().extension() == ".jsonl")
+          found.push_back(e.path());
       }
-      if (found.empty()) throw UsageError(input + ": no study-shard-*.jsonl file in this directory");
+      if (found.empty()) throw UsageError(input + ": no study-shard-*.jsonl or collision-shard-*.jsonl file in this directory");
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else {
       files.push_back(p);
     }
   }
-  std::vector<RawStudy> shards;
-  for (const auto& f : files) shards.push_back(parse_raw_study(read_input_file(f, ""), f.string()));
+  std::vector<std::string> texts;
+  for (const auto& f : files) texts.push_back(read_input_file(f, ""));
+  // The first file's header says which study; every file must be of that one.
+  const bool collisions = is_collision_study(texts.front());
+  std::vector<std::pair<std::string, std::string>> merged;
+  if (collisions) {
+    std::vector<RawCollisionStudy> shards;
+    for (std::size_t k = 0; k < files.size(); ++k) shards.push_back(parse_raw_collision_study(texts[k], files[k].string()));
+    merged = collision_study_files(merge_collision_shards(std::move(shards)));
+  } else {
+    std::vector<RawStudy> shards;
+    for (std::size_t k = 0; k < files.size(); ++k) shards.push_back(parse_raw_study(texts[k], files[k].string()));
+    merged = study_files(merge_shards(std::move(shards)));
+  }
   const std::filesystem::path out((*vm)["out"].as<std::string>());
-  const auto merged = study_files(merge_shards(std::move(shards)));
   prepare_output_directory(out, "--out");
   write_files(out, merged);
   std::cout << "merged " << files.size() << (files.size() == 1 ? " file" : " files") << " into " << out.string()
@@ -214,8 +315,9 @@ int study_command(int argc, char** argv) {
     return kExitOk;
   }
   if (kind == "sampling") return sampling(argc - 1, argv + 1);
+  if (kind == "collision") return collision(argc - 1, argv + 1);
   if (kind == "merge") return merge(argc - 1, argv + 1);
-  throw UsageError("unknown study \"" + kind + "\" (sampling or merge)\n\n" + kStudyUsage);
+  throw UsageError("unknown study \"" + kind + "\" (sampling, collision or merge)\n\n" + kStudyUsage);
 }
 
 }  // namespace regrasp::cli

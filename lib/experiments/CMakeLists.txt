@@ -9,6 +9,7 @@ configure_file(src/thesis_tables.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_table
 add_library(regrasp_experiments
   src/chapter3_reproduction.cpp
   src/chapter4_reproduction.cpp
+  src/collision_study.cpp
   src/conclusion_thresholds.cpp
   src/sampling_study.cpp
   src/study_file.cpp

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <functional>
 #include <set>
@@ -261,6 +262,84 @@ TEST(StudyCommand, TwoPolygonFilesWithOneStemGetDistinctLabels) {
   for (const auto& row : csv_rows(test::read_text(dir / "s" / "sampling.csv"))) labels.insert(row.at("polygon"));
   EXPECT_EQ(labels, (std::set<std::string>{a, b}));
   std::filesystem::remove_all(dir);
+}
+
+// ---- study collision ----
+
+// A small collision study: P1 at d/25 in the cluttered workspace, two runs of 8 nodes, three sds,
+// two methods.
+const std::string kCollision =
+    "study collision --polygons P1 --radius-factors 25 --runs 2 --nodes 8 --grasps 8 --sds 0.9,0.5,0.1 --methods Sp,Ms";
+
+TEST(CollisionStudy, TwoShardsMergedEqualOneRunByteForByte) {
+  const auto one = test::scratch("coll_one"), shards = test::scratch("coll_shards"), merged = test::scratch("coll_merged");
+  const auto r = run_regrasp(kCollision + " --threads 2 --out " + one.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(run_regrasp(kCollision + " --threads 1 --shard 1/2 --out " + shards.string()).status, 0);
+  ASSERT_EQ(run_regrasp(kCollision + " --threads 2 --shard 2/2 --out " + shards.string()).status, 0);
+  const auto m = run_regrasp("study merge --out " + merged.string() + " " + shards.string());
+  ASSERT_EQ(m.status, 0) << m.err;
+  const auto expected = files_in(one), got = files_in(merged);
+  for (const char* f : {"collision.jsonl", "collision.csv", "collision_by_motion.csv", "collision_edges.csv", "report.md",
+                        "false_free.svg"})
+    EXPECT_TRUE(expected.count(f)) << f;
+  EXPECT_EQ(got, expected);
+  // The counts' invariants, and the columns the study promises.
+  const auto rows = csv_rows(expected.at("collision.csv"));
+  ASSERT_EQ(rows.size(), 2u * 3u);  // two methods × three sds
+  for (const auto& row : rows) {
+    for (const char* c : {"polygon", "radius_factor", "environment", "connection", "method", "sd", "motions", "false_free",
+                          "false_collision", "degenerate"})
+      EXPECT_TRUE(row.count(c)) << c;
+    const long motions = std::stol(row.at("motions")), ff = std::stol(row.at("false_free")),
+               colliding = std::stol(row.at("colliding"));
+    EXPECT_GT(motions, 0);
+    EXPECT_LE(ff, colliding);
+    EXPECT_LE(colliding, motions);
+    EXPECT_EQ(row.at("degenerate"), "0");
+  }
+  // The false free motions at the finest sd no more than at the coarsest (the samples at 0.1 are
+  // not a superset of those at 0.9, so the totals are compared).
+  long coarse = 0, fine = 0;
+  for (const auto& row : rows) {
+    if (row.at("sd") == "0.9") coarse += std::stol(row.at("false_free"));
+    if (row.at("sd") == "0.1") fine += std::stol(row.at("false_free"));
+  }
+  EXPECT_LE(fine, coarse);
+  for (const auto& d : {one, shards, merged}) std::filesystem::remove_all(d);
+}
+
+TEST(CollisionStudy, BadOptionsAndDamagedShardsAreRefused) {
+  const auto out = test::scratch("coll_bad");
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"--sds 0.1,0", "--sds"}, {"--sds 0.1,0.1", "--sds"}, {"--methods Sp,Xq", "--methods"}, {"--runs 0", "--runs"},
+      {"--environments nowhere", "nowhere"}, {"--nodes 1", "--nodes"}};
+  for (const auto& [args, named] : bad) {
+    const auto r = run_regrasp("study collision --polygons P1 --radius-factors 25 " + args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << args << ": " << r.err;
+  }
+  const auto shards = test::scratch("coll_bad_shards"), merged = test::scratch("coll_bad_merged");
+  ASSERT_EQ(run_regrasp(kCollision + " --shard 1/2 --out " + shards.string()).status, 0);
+  const std::filesystem::path file = shards / "collision-shard-1-of-2.jsonl";
+  const std::string good = test::read_text(file);
+  // A missing shard; then a count made inconsistent (false free above the colliding motions).
+  auto m = run_regrasp("study merge --out " + merged.string() + " " + file.string());
+  EXPECT_EQ(m.status, 1) << m.err;
+  EXPECT_NE(m.err.find("shard 2/2 is missing"), std::string::npos) << m.err;
+  std::string damaged = good;
+  const std::size_t at = damaged.find("\"motions\":[[[[");
+  ASSERT_NE(at, std::string::npos);
+  damaged.replace(at, 14, "\"motions\":[[[[9,9,");
+  {
+    std::ofstream f(file);
+    f << damaged;
+  }
+  m = run_regrasp("study merge --out " + merged.string() + " " + file.string());
+  EXPECT_EQ(m.status, 1) << m.err;
+  EXPECT_NE(m.err.find("line 2"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("motions[0][0][0]"), std::string::npos) << m.err;
+  for (const auto& d : {out, shards, merged}) std::filesystem::remove_all(d);
 }
 
 }  // namespace

@@ -12,72 +12,15 @@
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/io/text_table.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "raw_fields.hpp"
 
 namespace regrasp::experiments {
 namespace {
 
 using nlohmann::json;
+using namespace raw;
 
 constexpr std::size_t kMethods = 3;  // parallel, sequential, combined (GraphKind)
-
-// ---- reading fields: each names where it is, and accepts only what the writer writes ----
-
-const json& field(const json& object, const char* key, const std::string& where) {
-  if (!object.is_object()) throw InputError(where + ": expected an object");
-  const auto it = object.find(key);
-  if (it == object.end()) throw InputError(where + (where.empty() ? "" : ": ") + "missing field \"" + key + "\"");
-  return *it;
-}
-
-std::string named(const std::string& where, const std::string& name) { return where.empty() ? name : where + "." + name; }
-
-// A whole number ≥ 0 (a fraction, a negative number or a text is an error).
-std::int64_t count(const json& j, const std::string& what) {
-  if (!j.is_number_integer()) throw InputError(what + ": expected a whole number, got " + printable(j.dump()));
-  if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
-    throw InputError(what + ": " + j.dump() + " is too large");
-  const auto v = j.get<std::int64_t>();
-  if (v < 0) throw InputError(what + ": " + std::to_string(v) + " is negative");
-  return v;
-}
-
-int small_count(const json& j, const std::string& what) {
-  const std::int64_t v = count(j, what);
-  if (v > std::numeric_limits<int>::max()) throw InputError(what + ": " + std::to_string(v) + " is too large");
-  return static_cast<int>(v);
-}
-
-// A finite number ≥ 0.
-double measure(const json& j, const std::string& what) {
-  if (!j.is_number()) throw InputError(what + ": expected a number, got " + printable(j.dump()));
-  const double v = j.get<double>();
-  if (!(std::isfinite(v) && v >= 0)) throw InputError(what + ": " + j.dump() + " is not a finite number ≥ 0");
-  return v;
-}
-
-const json& array_of(const json& j, std::size_t size, const std::string& what) {
-  if (!j.is_array()) throw InputError(what + ": expected an array");
-  if (j.size() != size)
-    throw InputError(what + ": expected " + std::to_string(size) + " entries (as the header says), got " + std::to_string(j.size()));
-  return j;
-}
-
-std::string text(const json& j, const std::string& what) {
-  if (!j.is_string()) throw InputError(what + ": expected a string");
-  return j.get<std::string>();
-}
-
-// `a ≤ b`, or an error naming both.
-void at_most(std::int64_t a, const std::string& what, std::int64_t b, const std::string& bound) {
-  if (a > b) throw InputError(what + ": " + std::to_string(a) + " is more than " + bound + " (" + std::to_string(b) + ")");
-}
-
-template <class T>
-void distinct(const std::vector<T>& values, const std::string& what) {
-  for (std::size_t i = 0; i < values.size(); ++i)
-    for (std::size_t k = 0; k < i; ++k)
-      if (values[i] == values[k]) throw InputError(what + ": the value at " + std::to_string(i + 1) + " repeats the one at " + std::to_string(k + 1));
-}
 
 // ---- unit lines ----
 
@@ -348,42 +291,10 @@ RawStudy parse_raw_study(const std::string& content, const std::string& file) {
 
 StudyData merge_shards(std::vector<RawStudy> shards) {
   if (shards.empty()) throw InputError("merge: no study files given");
-  const RawStudy& first = shards.front();
-  const std::size_t total = first.spec.polygons.size() * first.spec.radius_factors.size() * static_cast<std::size_t>(first.spec.runs);
-  std::set<int> seen_shards;
-  // Kept by unit number, as many as the files hold: a header's count alone allocates nothing.
-  std::map<std::int64_t, UnitResult> units;
-  for (auto& s : shards) {
-    if (s.header != first.header)
-      throw InputError("merge: shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
-                       " comes from a different study (its settings differ from shard " +
-                       std::to_string(first.shard.index) + "/" + std::to_string(first.shard.count) + "'s)");
-    if (s.shard.count != first.shard.count)
-      throw InputError("merge: shards of " + std::to_string(first.shard.count) + " and of " +
-                       std::to_string(s.shard.count) + " parts cannot be mixed");
-    if (!seen_shards.insert(s.shard.index).second)
-      throw InputError("merge: shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
-                       " is given twice");
-    for (auto& u : s.units) {
-      if (u.unit < 0 || static_cast<std::size_t>(u.unit) >= total || !s.shard.contains(u.unit))
-        throw InputError("merge: unit " + std::to_string(u.unit) + " does not belong to shard " +
-                         std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count));
-      const std::int64_t number = u.unit;
-      if (!units.emplace(number, std::move(u)).second) throw InputError("merge: unit " + std::to_string(number) + " appears twice");
-    }
-  }
-  for (int k = 1; k <= first.shard.count; ++k)
-    if (!seen_shards.count(k))
-      throw InputError("merge: shard " + std::to_string(k) + "/" + std::to_string(first.shard.count) + " is missing");
-  StudyData data{first.spec, {}};
-  std::int64_t expected = 0;
-  for (auto& [number, unit] : units) {
-    if (number != expected) break;
-    data.units.push_back(std::move(unit));
-    ++expected;
-  }
-  if (data.units.size() != total)
-    throw InputError("merge: unit " + std::to_string(expected) + " is missing (an unfinished shard?)");
+  const auto& spec = shards.front().spec;
+  const std::size_t total = spec.polygons.size() * spec.radius_factors.size() * static_cast<std::size_t>(spec.runs);
+  StudyData data{spec, {}};
+  data.units = merge_shard_units(shards, total);
   return data;
 }
 

@@ -169,10 +169,13 @@ nlohmann::json environment_to_json(const Environment& e) {
   nlohmann::json obstacles = nlohmann::json::array();
   for (const auto& o : e.obstacles()) {
     nlohmann::json poly = nlohmann::json::array();
-    for (const auto& v : o.exact_vertices()) poly.push_back({rational_to_json(v.x), rational_to_json(v.y)});
+    // Explicit arrays: a braced pair of a string and a value would read as an object's field.
+    for (const auto& v : o.exact_vertices())
+      poly.push_back(nlohmann::json::array({rational_to_json(v.x), rational_to_json(v.y)}));
     obstacles.push_back(poly);
   }
-  return {{"bounds", {{rational_to_json(b.xmin), rational_to_json(b.ymin)}, {rational_to_json(b.xmax), rational_to_json(b.ymax)}}},
+  return {{"bounds", nlohmann::json::array({nlohmann::json::array({rational_to_json(b.xmin), rational_to_json(b.ymin)}),
+                                            nlohmann::json::array({rational_to_json(b.xmax), rational_to_json(b.ymax)})})},
           {"obstacles", obstacles}};
 }
 

@@ -58,9 +58,6 @@ std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<Pa
   return frames;
 }
 
-namespace {
-
-// The steps of an edge made from node a to node b, in that direction.
 std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, const RoadmapNode& b,
                                  const RoadmapOptions& options) {
   using K = PathStep::Kind;
@@ -87,6 +84,27 @@ std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, con
   if (!(at == b.placement)) s.push_back(move(at, b.placement, b.grasp));
   return s;
 }
+
+MotionClearance step_clearance(const Checker& checker, const Environment& environment, const GraspGraph& graph,
+                               const PathStep& step, double sd, Rotation rotation) {
+  if (step.kind == PathStep::Kind::move)
+    return checker.check_motion(
+        environment,
+        BodyMotion::move(step.from, step.to, parameter_values(graph.grasps[static_cast<std::size_t>(step.grasp_from)]),
+                         rotation),
+        sd);
+  const RegraspHop hop{step.grasp_from, step.grasp_to, step.mapping, step.order};
+  const RegraspMotion motion = graph_motion(graph, std::min(hop.from, hop.to), std::max(hop.from, hop.to), step.method);
+  std::vector<Stage> stages = regrasp_stages(motion, step.method, motion_order(hop));
+  const bool backwards = hop.from > hop.to;
+  return checker.check_motion(environment,
+                              step.kind == PathStep::Kind::regrasp
+                                  ? BodyMotion::regrasp(step.from, std::move(stages), backwards)
+                                  : BodyMotion::combined(step.from, step.to, std::move(stages), rotation, backwards),
+                              sd);
+}
+
+namespace {
 
 // The same steps walked the other way.
 std::vector<PathStep> reversed(std::vector<PathStep> steps) {

@@ -58,6 +58,7 @@ Environment environment_from_json(const nlohmann::json& value, std::string_view 
 Environment environment_from_query(const nlohmann::json& value, std::string_view what);
 /// A placement [x, y, θ] of three finite JSON numbers (θ in radians, each its exact double).
 Placement placement_from_json(const nlohmann::json& value, std::string_view what);
+/// An environment as environment_from_json reads it back exactly: {"bounds", "obstacles"}.
 nlohmann::json environment_to_json(const Environment& environment);
 
 }  // namespace regrasp

@@ -45,6 +45,15 @@ struct PathFrame {
 std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<PathStep>& steps, double per_unit,
                                    int per_regrasp, Rotation rotation = Rotation::direct);
 
+/// The steps of edge `e` made from node `a` to node `b`, in that direction: its move, regrasps
+/// and move (S, E, M), or its combined steps (C).
+std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, const RoadmapNode& b,
+                                 const RoadmapOptions& options);
+/// A step decided for collision as the motion it is (docs/model.md §10): by `checker`, at `sd`
+/// for a sampling backend.
+MotionClearance step_clearance(const Checker& checker, const Environment& environment, const GraspGraph& graph,
+                               const PathStep& step, double sd, Rotation rotation = Rotation::direct);
+
 struct PlanResult {
   bool found = false;
   std::vector<int> nodes;       ///< the path's nodes: −1 the start, −2 the goal, else roadmap nodes
