@@ -13,6 +13,7 @@
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/plan/roadmap_query.hpp"
 #include "regrasp/plan/roadmap.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 #include "regrasp/experiments/sampling_study.hpp"
@@ -98,6 +99,9 @@ std::size_t slot(std::size_t v) { return v == 0 ? kThesisOnImprovementRuns : v; 
 struct Tally {
   int runs = 0;
   double edges = 0, collisions = 0, not_adjacent = 0, largest = 0, regrasps = 0, changed = 0;
+  /// Sampled roadmaps: the edges that pass through an obstacle (a step the exact backend decides
+  /// collides), and those it leaves undecided.
+  double false_edges = 0, undecided_edges = 0;
   void add(const Roadmap& m) {
     ++runs;
     edges += static_cast<double>(m.edges.size());
@@ -322,7 +326,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
   }
   // 7. Sampled against exact.
   {
-    double diff = 0, total = 0;
+    double diff = 0, total = 0, sampled_edges = 0, false_edges = 0, undecided_edges = 0;
     int n = 0;
     for (std::size_t s = 0; s < kSettings.size(); ++s)
       if (x.covered[s])
@@ -331,13 +335,22 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
           if (!e) continue;
           diff += x.mean(s, kSampled, m, &Tally::edges) - e->mean(&Tally::edges), total += e->mean(&Tally::edges), ++n;
         }
+    for (const auto& [key, t] : x.tallies)
+      if (key[1] == kSampled && key[2] == 0)
+        sampled_edges += t.edges, false_edges += t.false_edges, undecided_edges += t.undecided_edges;
     if (n)
       out << "7. **Sampling the regrasps (o = 0.95) against deciding them exactly.** Over " << n
           << " (setting, method) roadmaps the sampled backend has " << fixed(diff / n, 2)
           << " edges more than the exact one on average (exact mean " << fixed(total / n, 1)
           << " edges; the sampled means cover all " << spec.runs << " runs, the exact ones the first "
-          << spec.exact_runs << "). Both check motions at the same sd samples; they differ in the grasp graph "
-             "(sampled false accepts) and in certified collision answers.\n";
+          << spec.exact_runs << "). The sampled backend checks motions at the sd samples, the exact one for every t; "
+             "they differ in the grasp graph (sampled false accepts) and in the motions.\n";
+    if (sampled_edges > 0)
+      out << "\n**Sampled edges through obstacles.** Each edge of the sampled roadmaps (all runs, the thesis's "
+             "rule) decided again for every t by the exact backend: "
+          << fixed(false_edges, 0) << " of " << fixed(sampled_edges, 0)
+          << " pass through an obstacle between their samples"
+          << (undecided_edges > 0 ? " and " + fixed(undecided_edges, 0) + " are undecided" : std::string()) << ".\n\n";
   }
   // 8. §5.2.
   if (spec.improvement_runs > 0 && std::any_of(kImprovementSettings.begin(), kImprovementSettings.end(),
@@ -426,7 +439,18 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
               // (a 50-node roadmap's nodes are the first 50 of the 100-node one's).
               Rng rng = Rng::stream(spec.graph.seed, stream_key("chapter4/nodes/" + key));
               const Roadmap map = build_roadmap(*checkers[b], *environment, graph, o, rng);
-              x.tallies[{s, static_cast<std::size_t>(b), v, m}].add(map);
+              Tally& tally = x.tallies[{s, static_cast<std::size_t>(b), v, m}];
+              tally.add(map);
+              if (b == kSampled)
+                for (const RoadmapEdge& e : map.edges) {
+                  bool collides = false, undecided = false;
+                  for (const PathStep& step : edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)],
+                                                         map.nodes[static_cast<std::size_t>(e.b)], o)) {
+                    const Clearance c = step_clearance(exact_checker, *environment, graph, step, o.sd, o.rotation).clearance;
+                    collides |= c == Clearance::collides, undecided |= c == Clearance::undecided;
+                  }
+                  tally.false_edges += collides, tally.undecided_edges += !collides && undecided;
+                }
               // The §5.2 table compares the variants on the same runs: the thesis's rule again.
               if (v == 0 && variants_of(s, b, run) > 1) x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);
               ++done;
