@@ -63,6 +63,29 @@ void write_files(const std::filesystem::path& dir, const std::vector<std::pair<s
   write_files_atomically(paths);
 }
 
+// A spec's check, its errors as usage errors naming the option: the spec's field names are the
+// options' ("radius_factors" is --radius-factors).
+template <class Check>
+void check_as_options(Check&& check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    std::string message = e.what();
+    const std::size_t end = message.find_first_of(": (");
+    std::replace(message.begin(), message.begin() + static_cast<std::ptrdiff_t>(end), '_', '-');
+    throw UsageError("--" + message);
+  }
+}
+
+// --shard K/N, or the whole study.
+Shard shard_option(const po::variables_map& vm) {
+  try {
+    return vm.count("shard") ? parse_shard(vm["shard"].as<std::string>()) : Shard{};
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+}
+
 std::string shard_file_name(const Shard& s) {
   return "study-shard-" + std::to_string(s.index) + "-of-" + std::to_string(s.count) + ".jsonl";
 }
@@ -130,23 +153,9 @@ int sampling(int argc, char** argv) {
   spec.seed = seed_option(*vm);
   spec.max_attempts = (*vm)["max-attempts"].as<std::int64_t>();
   spec.timing = !vm->count("no-timing");
-  try {
-    check_spec(spec);
-  } catch (const InputError& e) {
-    // The spec's field names are the options' ("radius_factors" is --radius-factors).
-    std::string message = e.what();
-    const std::size_t end = message.find_first_of(": (");
-    std::replace(message.begin(), message.begin() + static_cast<std::ptrdiff_t>(end), '_', '-');
-    throw UsageError("--" + message);
-  }
+  check_as_options([&] { check_spec(spec); });
   const int threads = thread_count_option(*vm);
-  const Shard shard = [&] {
-    try {
-      return vm->count("shard") ? parse_shard((*vm)["shard"].as<std::string>()) : Shard{};
-    } catch (const InputError& e) {
-      throw UsageError(e.what());
-    }
-  }();
+  const Shard shard = shard_option(*vm);
   const std::filesystem::path out((*vm)["out"].as<std::string>());
   prepare_output_directory(out, "--out");
 
@@ -214,22 +223,9 @@ int collision(int argc, char** argv) {
   spec.grasps = (*vm)["grasps"].as<int>();
   spec.max_attempts = (*vm)["max-attempts"].as<std::int64_t>();
   spec.seed = seed_option(*vm);
-  try {
-    check_collision_spec(spec);
-  } catch (const InputError& e) {
-    std::string message = e.what();
-    const std::size_t end = message.find_first_of(": (");
-    std::replace(message.begin(), message.begin() + static_cast<std::ptrdiff_t>(end), '_', '-');
-    throw UsageError("--" + message);
-  }
+  check_as_options([&] { check_collision_spec(spec); });
   const int threads = thread_count_option(*vm);
-  const Shard shard = [&] {
-    try {
-      return vm->count("shard") ? parse_shard((*vm)["shard"].as<std::string>()) : Shard{};
-    } catch (const InputError& e) {
-      throw UsageError(e.what());
-    }
-  }();
+  const Shard shard = shard_option(*vm);
   const std::filesystem::path out((*vm)["out"].as<std::string>());
   prepare_output_directory(out, "--out");
   Progress progress("study collision: units");

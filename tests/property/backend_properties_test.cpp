@@ -798,6 +798,27 @@ std::optional<Environment> random_environment(const Problem& p) {
   }
 }
 
+// A random placement of the polygon's vertex mean within `spread` diameters of where it is, at
+// a random angle.
+Placement random_placement(const Problem& p, double spread) {
+  const double size = p.polygon.diameter();
+  const RationalPoint mean = vertex_mean(p.polygon);
+  return {to_double(mean.x) + size * between(-spread, spread), to_double(mean.y) + size * between(-spread, spread),
+          between(0.0, 2 * std::numbers::pi)};
+}
+
+// Whether the double collision answer at `at` is a touch within rounding: a shift of the
+// placement by 10⁻⁹ of the polygon's size, along an axis, changes it.
+bool touches_within_rounding(const Problem& p, const Environment& env, const Placement& at,
+                             const std::array<double, 4>& fingers) {
+  const double size = p.polygon.diameter();
+  const Clearance d = double_body_collision(p, env, at, fingers).clearance;
+  for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}})
+    if (double_body_collision(p, env, {at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta}, fingers).clearance != d)
+      return true;
+  return false;
+}
+
 // 19. The roadmap's collision question (docs/model.md §10, proofs/body_collision.md): the certified
 // answer agrees with the double one except where the body touches an obstacle or the boundary
 // to within rounding (then a shift of the placement by 10⁻⁹ of the polygon's size changes the
@@ -806,13 +827,9 @@ TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
   check_reaching({"free", "meets an obstacle"}, [&](Reached& reached) {
     const test::ProblemCase c = *test::problems();
     const Problem p = c.problem();
-    const double size = p.polygon.diameter();
-    const RationalPoint mean = vertex_mean(p.polygon);
-    const double mx = to_double(mean.x), my = to_double(mean.y);
     const std::optional<Environment> env = random_environment(p);
     if (!env) RC_DISCARD("an invalid random environment");
-    const Placement at{mx + size * between(-3.6, 3.6), my + size * between(-3.6, 3.6),
-                       between(0.0, 2 * std::numbers::pi)};
+    const Placement at = random_placement(p, 3.6);
     const std::array<double, 4> f = parameter_values(*test::grasps());
     const CollisionAnswer e = exact::ExactChecker(p).check_body(*env, at, f);
     const CollisionAnswer d = double_body_collision(p, *env, at, f);
@@ -823,12 +840,7 @@ TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
     RC_ASSERT(e.clearance != Clearance::undecided);
     if (e.clearance == d.clearance) return;
     RC_TAG("disagreement at a touch");
-    bool flips = false;
-    for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
-      const Placement moved{at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta};
-      flips |= double_body_collision(p, *env, moved, f).clearance != d.clearance;
-    }
-    RC_ASSERT(flips);
+    RC_ASSERT(touches_within_rounding(p, *env, at, f));
   });
 }
 
@@ -846,13 +858,11 @@ TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
     const test::ProblemCase c = *test::problems();
     const Problem p = c.problem();
     const double size = p.polygon.diameter();
-    const RationalPoint mean = vertex_mean(p.polygon);
-    const double mx = to_double(mean.x), my = to_double(mean.y);
     const std::optional<Environment> env = random_environment(p);
     if (!env) RC_DISCARD("an invalid random environment");
     const Grasp g1 = *test::grasps(), g2 = *test::grasps();
     const std::array<double, 4> f = parameter_values(g1);
-    const Placement a{mx + size * between(-3.0, 3.0), my + size * between(-3.0, 3.0), between(0.0, 2 * std::numbers::pi)};
+    const Placement a = random_placement(p, 3.0);
     const int kind = test::uniform(0, 5);  // moves: 0 rotation, 1 translation, 2 both; 3 regrasp; 4 combined
     Placement b = a;
     if (kind == 0 || kind == 2 || kind == 4) b.theta = a.theta + between(-3.0, 3.0);
@@ -886,14 +896,8 @@ TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
     RC_ASSERT(back.clearance == e.clearance);
     reached("free", e.clearance == Clearance::free);
     reached("collides", e.clearance == Clearance::collides);
-    // Touching to within rounding: a double answer that a shift by 10⁻⁹ of the size changes.
     auto near_touch = [&](const Placement& at, const std::array<double, 4>& fingers) {
-      const CollisionAnswer d = double_body_collision(p, *env, at, fingers);
-      for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}})
-        if (double_body_collision(p, *env, {at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta}, fingers)
-                .clearance != d.clearance)
-          return true;
-      return false;
+      return touches_within_rounding(p, *env, at, fingers);
     };
     const BodyMotion m = motion(false);
     if (kind < 3) {

@@ -414,16 +414,9 @@ bool is_collision_study(const std::string& text) {
 
 RawCollisionStudy parse_raw_collision_study(const std::string& content, const std::string& file) {
   RawCollisionStudy raw_study;
-  std::istringstream in(content);
-  std::string line;
-  int number = 0;
-  try {
-    while (std::getline(in, line)) {
-      ++number;
-      if (line.empty()) continue;
-      const json j = parse_json(line, "");
-      if (raw_study.header.is_null()) {
-        if (number != 1) throw InputError("the header must be the first line");
+  read_raw_lines(
+      content, file, "collision-study",
+      [&](const json& j) {
         raw_study.spec = spec_from(j);
         raw_study.header = j;
         raw_study.header.erase("shard");
@@ -432,16 +425,8 @@ RawCollisionStudy parse_raw_collision_study(const std::string& content, const st
         if (units != collision_unit_count(raw_study.spec))
           throw InputError("units: " + std::to_string(units) + ", but the spec makes " +
                            std::to_string(collision_unit_count(raw_study.spec)));
-      } else {
-        raw_study.units.push_back(unit_from(j, raw_study.spec));
-      }
-    }
-  } catch (const std::exception& e) {
-    std::string message = printable(e.what());
-    if (message.rfind(": ", 0) == 0) message = message.substr(2);
-    throw InputError(file + " line " + std::to_string(number) + ": " + message);
-  }
-  if (raw_study.header.is_null()) throw InputError(file + ": empty, not a collision-study file");
+      },
+      [&](const json& j) { raw_study.units.push_back(unit_from(j, raw_study.spec)); });
   return raw_study;
 }
 

@@ -2,6 +2,7 @@
 // they are and accept only what the writers write, and the merge of shards' units.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -75,6 +76,37 @@ void distinct(const std::vector<T>& values, const std::string& what) {
   for (std::size_t i = 0; i < values.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
       if (values[i] == values[k]) throw InputError(what + ": the value at " + std::to_string(i + 1) + " repeats the one at " + std::to_string(k + 1));
+}
+
+// Reads a raw file: `header(j)` for its first line, `unit(j)` for each further one (blank lines
+// skipped). Any error becomes an InputError naming the file and line.
+template <class Header, class Unit>
+void read_raw_lines(const std::string& content, const std::string& file, const char* kind, Header&& header, Unit&& unit) {
+  std::size_t start = 0;
+  int number = 0;
+  bool seen_header = false;
+  try {
+    while (start < content.size()) {
+      const std::size_t end = std::min(content.find('\n', start), content.size());
+      const std::string line = content.substr(start, end - start);
+      start = end + 1;
+      ++number;
+      if (line.empty()) continue;
+      const json j = parse_json(line, "");
+      if (!seen_header) {
+        if (number != 1) throw InputError("the header must be the first line");
+        header(j);
+        seen_header = true;
+      } else {
+        unit(j);
+      }
+    }
+  } catch (const std::exception& e) {  // InputError, a JSON type error, a malformed shard text
+    std::string message = printable(e.what());
+    if (message.rfind(": ", 0) == 0) message = message.substr(2);  // parse_json's, named by us
+    throw InputError(file + " line " + std::to_string(number) + ": " + message);
+  }
+  if (!seen_header) throw InputError(file + ": empty, not a " + kind + " file");
 }
 
 // The units of all N shards of one study (each given once, headers equal, every unit of the

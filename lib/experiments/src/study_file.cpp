@@ -258,34 +258,18 @@ std::string raw_study_text(const SamplingStudySpec& spec, const Shard& shard, co
 
 RawStudy parse_raw_study(const std::string& content, const std::string& file) {
   RawStudy raw;
-  std::istringstream in(content);
-  std::string line;
-  int number = 0;
-  try {
-    while (std::getline(in, line)) {
-      ++number;
-      if (line.empty()) continue;
-      const json j = parse_json(line, "");
-      if (raw.header.is_null()) {
-        if (number != 1) throw InputError("the header must be the first line");
+  read_raw_lines(
+      content, file, "sampling-study",
+      [&](const json& j) {
         raw.spec = spec_from_json(j);
         raw.header = j;
         raw.header.erase("shard");
         raw.shard = parse_shard(text(field(j, "shard", ""), "shard"));
         const std::int64_t units = count(field(j, "units", ""), "units");
         const std::int64_t made = static_cast<std::int64_t>(raw.spec.polygons.size() * raw.spec.radius_factors.size()) * raw.spec.runs;
-        if (units != made)
-          throw InputError("units: " + std::to_string(units) + ", but the spec makes " + std::to_string(made));
-      } else {
-        raw.units.push_back(unit_from_json(j, raw.spec));
-      }
-    }
-  } catch (const std::exception& e) {  // InputError, a JSON type error, a malformed shard text
-    std::string message = printable(e.what());
-    if (message.rfind(": ", 0) == 0) message = message.substr(2);  // parse_json's, named by us
-    throw InputError(file + " line " + std::to_string(number) + ": " + message);
-  }
-  if (raw.header.is_null()) throw InputError(file + ": empty, not a sampling-study file");
+        if (units != made) throw InputError("units: " + std::to_string(units) + ", but the spec makes " + std::to_string(made));
+      },
+      [&](const json& j) { raw.units.push_back(unit_from_json(j, raw.spec)); });
   return raw;
 }
 
