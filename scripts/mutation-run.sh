@@ -4,8 +4,8 @@
 # A mutant the suite survives is a failure (exit 1). Prints a table of mutants and the test that
 # killed each.
 #   scripts/mutation-run.sh [--ci] [--in-place BUILD_DIR] [ID ...]
-# --ci: only the mutants marked `ci`. --in-place BUILD_DIR: mutate this working tree (it must be
-# clean; every file is restored on exit) and rebuild BUILD_DIR, an existing build of it; without
+# --ci: only the mutants marked `ci`, and the build is not rebuilt at the end (CI discards it).
+# --in-place BUILD_DIR: mutate this working tree (it must be clean; every file is restored on exit) and rebuild BUILD_DIR, an existing build of it; without
 # it a copy of the committed tree is configured and built in a scratch directory first.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -71,6 +71,8 @@ while IFS='|' read -r id flag file expr what; do
   printf '| %s | %s | %s |\n' "$id" "$what" "$killed"
   restore
 done < "$root/tests/mutants.txt"
-# Leave the build matching the unmutated tree.
-cmake --build "$build" > "$work/final.log" 2>&1 || { echo "mutation-run: the restored tree does not build" >&2; exit 2; }
+# Leave the build matching the unmutated tree (CI's build is thrown away: not there).
+if [ "$ci" -eq 0 ]; then
+  cmake --build "$build" > "$work/final.log" 2>&1 || { echo "mutation-run: the restored tree does not build" >&2; exit 2; }
+fi
 exit $status
