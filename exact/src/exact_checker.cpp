@@ -135,20 +135,15 @@ std::array<double, 2> outward_doubles(const Rational& q) {
                : std::array<double, 2>{d, std::nextafter(d, HUGE_VAL)};
 }
 
-// The filter's values as balls (exact conversions of the interval ends), for a witness's
-// enclosure; values it could not enclose become indeterminate.
-Enclosures enclosures_of(const std::array<Interval, 10>& v) {
-  Enclosures e;
-  for (int c = 0; c < 10; ++c) {
-    const double lo = v[c].inf(), hi = v[c].sup();
-    Ball b;
-    if (std::isfinite(lo) && std::isfinite(hi) && lo <= hi)
-      b = Ball::between(lo, hi);
-    else
-      arb_indeterminate(b.get());
-    (c < 4 ? e.cofactor[c] : e.distance[c - 4]) = std::move(b);
-  }
-  return e;
+// The text of a filter's enclosure [lo, hi], as a ball's (exact conversions of the ends); an
+// enclosure the filter could not make reads as indeterminate.
+std::string interval_text(double lo, double hi) {
+  Ball b;
+  if (std::isfinite(lo) && std::isfinite(hi) && lo <= hi)
+    b = Ball::between(lo, hi);
+  else
+    arb_indeterminate(b.get());
+  return b.text();
 }
 
 // Evaluates the conditions of one stage over t-ranges, at a given precision.
@@ -339,20 +334,32 @@ constexpr slong kFilterPrecision = 53;
 // Subdivision depth from which ranges the filter leaves open also get ball enclosures.
 constexpr int kBallDepth = 4;
 
-Witness make_witness(const Rational& t, const Enclosures& e, const PointJudgement& j, slong prec) {
+// A state's judgement, at the precision that settled it, with what a witness at it needs: the
+// filter's values when the filter settled it (precision 53), else the balls.
+struct SettledPoint {
+  PointJudgement judgement;
+  slong precision = 0;
+  Enclosures balls;
+  std::optional<std::array<Interval, 10>> filtered;
+};
+
+Witness make_witness(const Rational& t, const SettledPoint& p) {
+  const PointJudgement& j = p.judgement;
   Witness w;
   w.t = to_double(t);
   w.t_exact = exact_text(t);
-  w.precision = prec;
+  w.precision = p.precision;
   if (j.failing < 4) {
     w.reason = FailureReason::form_closure;
     w.cofactor = j.failing;
-    w.enclosure = e.cofactor[j.failing].text();
   } else {
     w.reason = FailureReason::finger_overlap;
     w.fingers = kFingerPairs[j.failing - 4];
-    w.enclosure = e.distance[j.failing - 4].text();
   }
+  if (p.filtered)
+    w.enclosure = EnclosureText((*p.filtered)[j.failing].inf(), (*p.filtered)[j.failing].sup(), interval_text);
+  else
+    w.enclosure = (j.failing < 4 ? p.balls.cofactor[j.failing] : p.balls.distance[j.failing - 4]).text();
   return w;
 }
 
@@ -631,28 +638,34 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
   // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.
   // A state is settled by the double-interval filter when it can (precision 53), else by balls
   // at rising precision.
-  auto settle_point = [&](const Rational& t, PointJudgement& j, Enclosures& e) -> slong {
+  auto settle_point = [&](const Rational& t) {
+    SettledPoint p;
     IntervalBoundary::Instant filtered;
     if (eval.instant(t, filtered)) {
-      j = judge(signs_of(filtered.value));
-      if (j.failed) e = enclosures_of(filtered.value);
-      if (j.failed || j.settled) return kFilterPrecision;
+      p.judgement = judge(signs_of(filtered.value));
+      if (p.judgement.failed || p.judgement.settled) {
+        p.precision = kFilterPrecision;
+        if (p.judgement.failed) p.filtered = filtered.value;
+        return p;
+      }
     }
     for (slong prec = options_.start_precision;; prec *= 2) {
-      e = eval.evaluate(t, t, prec);
-      j = judge_point(e);
-      if (j.failed || j.settled || prec * 2 > options_.max_precision) return prec;
+      p.balls = eval.evaluate(t, t, prec);
+      p.judgement = judge_point(p.balls);
+      p.precision = prec;
+      if (p.judgement.failed || p.judgement.settled || prec * 2 > options_.max_precision) return p;
     }
   };
   RegraspAnswer answer;
   int sign = 0;
   slong highest = options_.start_precision;
   for (const Rational& t : {Rational(0), Rational(1)}) {
-    PointJudgement j;
-    Enclosures e;
-    const slong prec = settle_point(t, j, e);
+    const SettledPoint p = settle_point(t);
+    const PointJudgement& j = p.judgement;
+    const Enclosures& e = p.balls;
+    const slong prec = p.precision;
     highest = std::max(highest, prec);
-    if (j.failed) return RegraspAnswer::invalid(make_witness(t, e, j, prec));
+    if (j.failed) return RegraspAnswer::invalid(make_witness(t, p));
     if (!j.settled) {
       answer.verdict = Verdict::degenerate;
       int open = 0;
@@ -717,13 +730,11 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
   // A candidate instant becomes a witness only when certified.
   std::optional<RegraspAnswer> failure;
   auto try_witness = [&](double t) {
-    PointJudgement j;
-    Enclosures e;
     const Rational q(t);
-    const slong prec = settle_point(q, j, e);
-    highest = std::max(highest, prec);
-    if (j.failed) failure = RegraspAnswer::invalid(make_witness(q, e, j, prec));
-    return j.failed;
+    const SettledPoint p = settle_point(q);
+    highest = std::max(highest, p.precision);
+    if (p.judgement.failed) failure = RegraspAnswer::invalid(make_witness(q, p));
+    return p.judgement.failed;
   };
 
   std::vector<std::array<double, 2>> ranges;

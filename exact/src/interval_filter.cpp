@@ -173,6 +173,12 @@ bool IntervalBoundary::finger(const StageFinger& f, double t0, double t1, Finger
   const Interval u = a + Interval(t0, t1) * widen(f.delta_value());
   // Split where the range leaves [0, 1] (a finger crosses the origin at most once, |δ| < 1).
   if (u.inf() >= 0 && u.sup() <= 1) return enclose(u, out, feature);
+  // Wholly past the origin (the end of a travel that crossed it): shifted by one turn, the
+  // shift in interval arithmetic so that both bounds round outward.
+  if (u.sup() < 0 || u.inf() > 1) {
+    const Interval shifted = u.sup() < 0 ? u + Interval(1) : u - Interval(1);
+    return enclose(Interval(std::max(0.0, shifted.inf()), std::min(1.0, shifted.sup())), out, feature);
+  }
   Finger first, second;
   bool ok;
   // Shifted ends are computed as intervals, so that each bound is rounded outward.

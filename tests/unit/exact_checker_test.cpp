@@ -339,7 +339,7 @@ class ExactContactMotions : public ExactContacts {
     ASSERT_EQ(a.verdict, Verdict::invalid);
     EXPECT_EQ(a.witness->reason, reason);
     EXPECT_EQ(a.witness->t_exact, t);
-    EXPECT_EQ(a.witness->enclosure, "0");
+    EXPECT_EQ(a.witness->enclosure.text(), "0");
     EXPECT_EQ(a.witness->precision, 0);  // exact rational arithmetic
   }
   // Every answer re-checks: independently (the re-checker's witness and certificate checks),

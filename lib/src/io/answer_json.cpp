@@ -17,7 +17,7 @@ json witness_to_json(const Witness& w) {
     out["fingers"] = w.fingers;
   if (w.order) out["order"] = *w.order;
   if (!w.enclosure.empty()) {
-    out["enclosure"] = w.enclosure;
+    out["enclosure"] = w.enclosure.text();
     out["precision"] = w.precision;
   }
   return out;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "regrasp/model/grasp.hpp"
@@ -63,6 +64,26 @@ struct GraspAnswer {
   std::optional<Degeneracy> degeneracy;
 };
 
+/// A certified enclosure as text. An enclosure found in double intervals keeps its two ends and
+/// is formatted only when read: a search meets many witnesses that nobody reports (a grasp graph
+/// wants verdicts), and formatting one costs more than finding it. Nothing is stored on reading.
+class EnclosureText {
+ public:
+  /// Formats the interval [lo, hi] (the backend's own notation).
+  using Formatter = std::string (*)(double lo, double hi);
+  EnclosureText() = default;
+  EnclosureText(std::string text) : text_(std::move(text)) {}  // NOLINT: a text is an enclosure text
+  EnclosureText(const char* text) : text_(text) {}              // NOLINT
+  EnclosureText(double lo, double hi, Formatter format) : lo_(lo), hi_(hi), format_(format) {}
+  bool empty() const { return !format_ && text_.empty(); }
+  std::string text() const { return format_ ? format_(lo_, hi_) : text_; }
+
+ private:
+  std::string text_;
+  double lo_ = 0, hi_ = 0;
+  Formatter format_ = nullptr;
+};
+
 /// Where a regrasp is not valid: a stage, a local t there, and the condition that fails.
 struct Witness {
   int stage = 0;
@@ -72,7 +93,7 @@ struct Witness {
   int cofactor = -1;             ///< for form_closure: a failing cofactor 0–3
   std::array<int, 2> fingers{-1, -1};  ///< for finger_overlap: the pair
   std::optional<Order> order;    ///< for a sequential regrasp: the order the stage belongs to
-  std::string enclosure;         ///< certified backends: the failing condition's enclosure at t
+  EnclosureText enclosure;       ///< certified backends: the failing condition's enclosure at t
   long precision = 0;            ///< certified backends: bits used at t
 };
 
