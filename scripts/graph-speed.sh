@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole-process time of `regrasp graph --grasps 100 --threads 1`, the exact backend against the
+# Whole-process CPU time of `regrasp graph --grasps 100 --threads 1`, the exact backend against the
 # sampled one at o = 0.95, on P1-P4 at r = d/25 and d/75, in paired runs on this machine (the two
 # backends alternate, so that a change in the machine's speed meets both); prints each pair and
 # the median ratio exact / sampled per setting. A measurement, not a test (docs/speed.md).
@@ -8,7 +8,8 @@ set -euo pipefail
 program=${1:-build/release/examples/regrasp}
 pairs=${2:-5}
 [ -x "$program" ] || { echo "graph-speed: no program at $program (build first)" >&2; exit 2; }
-seconds() { local start end; start=$(date +%s.%N); "$@" > /dev/null; end=$(date +%s.%N); awk -v a="$start" -v b="$end" 'BEGIN {print b - a}'; }
+# CPU seconds (user + system) of one run: steadier than wall time on a shared machine.
+seconds() { local TIMEFORMAT='%U %S' t; t=$( { time "$@" > /dev/null; } 2>&1 ); awk -v t="$t" 'BEGIN {split(t, a, " "); print a[1] + a[2]}'; }
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 echo "graph-speed: $(date -u +%Y-%m-%d), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
 for polygon in P1 P2 P3 P4; do

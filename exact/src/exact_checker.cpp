@@ -146,15 +146,63 @@ std::string interval_text(double lo, double hi) {
   return b.text();
 }
 
+}  // namespace
+
+// The filter's states of a regrasp's fingers at the ends of their travels, shared by the stages
+// of one decision: a sequential regrasp's 32 distinct stages start and end at eight positions.
+// Each state is enclosed when first asked for, by the call IntervalBoundary::instant makes for
+// that stage finger, so sharing changes no enclosure. It lives for one decision only.
+class MotionEnds {
+ public:
+  MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion) : fast_(fast), motion_(motion) {}
+
+  /// The stage's instant at t = 0 or t = 1 (`at_end`); false when a finger could not be
+  /// enclosed or does not follow one of the motion's travels.
+  bool instant(const Stage& stage, bool at_end, IntervalBoundary::Instant& out) const {
+    for (int i = 0; i < 4; ++i) {
+      const StageFinger& f = stage.fingers[i];
+      int travel = 0;
+      while (travel < 4 && &motion_.fingers[travel] != f.travel) ++travel;
+      if (travel == 4) return false;
+      // Which state: standing at the travel's start or end, or moving, at the stage's t = 0 or 1.
+      const int kind = f.moves() ? (at_end ? 3 : 2) : f.role == StageFinger::Role::at_end ? 1 : 0;
+      Slot& slot = slots_[travel][kind];
+      if (!slot.tried) {
+        slot.tried = true;
+        slot.known = fast_.stage_finger_at(f, at_end, slot.finger, slot.feature);
+      }
+      if (!slot.known) return false;
+      out.finger[i] = slot.finger;
+      out.feature[i] = slot.feature;
+    }
+    fast_.complete(out);
+    return true;
+  }
+
+ private:
+  struct Slot {
+    bool tried = false, known = false;
+    IntervalBoundary::Finger finger;
+    int feature = -1;
+  };
+  const IntervalBoundary& fast_;
+  const RegraspMotion& motion_;
+  mutable std::array<std::array<Slot, 4>, 4> slots_;  // [travel][kind]: see instant()
+};
+
+namespace {
+
 // Evaluates the conditions of one stage over t-ranges, at a given precision.
 class StageEvaluator {
  public:
   StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
 
   /// The filter's values at t; false if it could not run.
-  bool instant(const Rational& t, IntervalBoundary::Instant& out) const {
+  /// `standing`, if given, is an instant of this stage whose standing fingers' states are reused.
+  bool instant(const Rational& t, IntervalBoundary::Instant& out,
+               const IntervalBoundary::Instant* standing = nullptr) const {
     const auto d = outward_doubles(t);
-    return geometry_.fast().instant(stage_, d[0], d[1], out);
+    return geometry_.fast().instant(stage_, d[0], d[1], out, standing);
   }
 
   /// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) over [t0, t1]; the others are
@@ -333,6 +381,8 @@ std::string exact_text(const Rational& q) { return to_string(q); }
 constexpr slong kFilterPrecision = 53;
 // Subdivision depth from which ranges the filter leaves open also get ball enclosures.
 constexpr int kBallDepth = 4;
+// The probe for a certain failure visits the 2^kProbeDepth − 1 dyadic instants of depth ≤ this.
+constexpr int kProbeDepth = 3;
 
 // A state's judgement, at the precision that settled it, with what a witness at it needs: the
 // filter's values when the filter settled it (precision 53), else the balls.
@@ -631,21 +681,66 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
       options_);
 }
 
-RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
+RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const { return check_stage(stage, nullptr, true); }
+
+RegraspAnswer ExactChecker::check_parallel(const RegraspMotion& motion) const {
+  return check_stage(parallel_stage(motion), nullptr, true);
+}
+
+RegraspAnswer ExactChecker::check_sequential(const RegraspMotion& motion, const Order& order) const {
+  const MotionEnds ends(geometry().fast(), motion);
+  return decide_order(motion, order, [&](const Stage& s) { return check_stage(s, &ends, true); });
+}
+
+SequentialAnswer ExactChecker::check_all_orders(const RegraspMotion& motion) const {
+  const MotionEnds ends(geometry().fast(), motion);
+  return decide_all_orders(motion, [&](const Stage& s) { return check_stage(s, &ends, true); });
+}
+
+Verdict ExactChecker::parallel_verdict(const RegraspMotion& motion) const {
+  return check_stage(parallel_stage(motion), nullptr, false).verdict;
+}
+
+OrderVerdicts ExactChecker::all_orders_verdicts(const RegraspMotion& motion) const {
+  const MotionEnds ends(geometry().fast(), motion);
+  SequentialAnswer a = decide_all_orders(motion, [&](const Stage& s) { return check_stage(s, &ends, false); });
+  return OrderVerdicts{a.verdict, std::move(a.valid_orders)};
+}
+
+RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* ends, bool proofs) const {
   if (stage.between_contacts()) return check_contact_stage(stage);
   const ProblemGeometry* shared = &geometry();
   StageEvaluator eval(*shared, stage);
   // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.
   // A state is settled by the double-interval filter when it can (precision 53), else by balls
   // at rising precision.
+  // The filter's instant at t = 0: its standing fingers' states serve every later instant.
+  // The filter's instants: at the stage's ends from the motion's shared states where there are
+  // any, else with the standing fingers' states of t = 0.
+  const IntervalBoundary& fast = shared->fast();
+  const IntervalBoundary::Instant* standing = nullptr;
+  auto instant_at = [&](double lo, double hi, IntervalBoundary::Instant& out) {
+    if (ends && lo == hi && (lo == 0 || lo == 1) && ends->instant(stage, lo == 1, out)) return true;
+    return fast.instant(stage, lo, hi, out, standing);
+  };
+  IntervalBoundary::Instant origin;
+  const bool origin_known = instant_at(0.0, 0.0, origin);
+  if (origin_known) standing = &origin;
   auto settle_point = [&](const Rational& t) {
     SettledPoint p;
     IntervalBoundary::Instant filtered;
-    if (eval.instant(t, filtered)) {
+    bool known = origin_known;
+    if (sgn(t) == 0)
+      filtered = origin;
+    else if (t == 1)
+      known = instant_at(1.0, 1.0, filtered);
+    else
+      known = eval.instant(t, filtered, standing);
+    if (known) {
       p.judgement = judge(signs_of(filtered.value));
       if (p.judgement.failed || p.judgement.settled) {
         p.precision = kFilterPrecision;
-        if (p.judgement.failed) p.filtered = filtered.value;
+        p.filtered = filtered.value;
         return p;
       }
     }
@@ -656,16 +751,46 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
       if (p.judgement.failed || p.judgement.settled || prec * 2 > options_.max_precision) return p;
     }
   };
+  // An invalid answer, with its witness when proofs are wanted.
+  auto invalid = [&](const Witness& w) {
+    RegraspAnswer a;
+    a.verdict = Verdict::invalid;
+    if (proofs) a.witness = w;
+    return a;
+  };
+  auto invalid_at = [&](const Rational& t, const SettledPoint& p) {
+    return proofs ? RegraspAnswer::invalid(make_witness(t, p)) : invalid(Witness{});
+  };
   RegraspAnswer answer;
   int sign = 0;
   slong highest = options_.start_precision;
+  // A loss proved by continuity: a cofactor certified of one sign at t = 0 and of the other
+  // at a later instant (docs/model.md §8). Kept for when no instant of failure is found.
+  std::optional<Witness> sign_change;
+  std::optional<SettledPoint> start;
+  auto cofactor_text = [](const SettledPoint& p, int k) {
+    return p.filtered ? EnclosureText((*p.filtered)[k].inf(), (*p.filtered)[k].sup(), interval_text)
+                      : EnclosureText(p.balls.cofactor[k].text());
+  };
+  auto record_sign_change = [&](int k, double t, EnclosureText enclosure, long precision) {
+    if (sign_change) return;
+    Witness w;
+    w.t = t;
+    w.t_exact = exact_text(Rational(t));
+    w.reason = FailureReason::form_closure;
+    w.cofactor = k;
+    w.enclosure = std::move(enclosure);
+    w.precision = precision;
+    w.sign_change = SignChange{"0", sign, cofactor_text(*start, k), static_cast<long>(start->precision)};
+    sign_change = std::move(w);
+  };
   for (const Rational& t : {Rational(0), Rational(1)}) {
     const SettledPoint p = settle_point(t);
     const PointJudgement& j = p.judgement;
     const Enclosures& e = p.balls;
     const slong prec = p.precision;
     highest = std::max(highest, prec);
-    if (j.failed) return RegraspAnswer::invalid(make_witness(t, p));
+    if (j.failed) return invalid_at(t, p);
     if (!j.settled) {
       answer.verdict = Verdict::degenerate;
       int open = 0;
@@ -682,10 +807,37 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
       prove_nearby_zero(*shared, parameters_at(stage, t), open, options_, *answer.degeneracy);
       return answer;
     }
-    // The ends may be in form closure with opposite signs: then some cofactor crosses zero in
-    // between, and the search below finds where two signs disagree.
-    if (sign == 0) sign = j.sign;
+    // The ends may be in form closure with opposite signs: then every cofactor crosses zero in
+    // between (a sign change), and the search below looks for an instant where two disagree.
+    if (sign == 0) {
+      sign = j.sign;
+      start = p;
+    } else if (j.sign != sign) {
+      record_sign_change(0, 1.0, cofactor_text(p, 0), static_cast<long>(p.precision));
+    }
   }
+
+  // A few instants, coarse to fine, where the filter may show a certain failure at once: most
+  // invalid stages of a grasp graph fail at the first. Only for verdicts first (a witness is
+  // then not reported, so which failure is found first does not matter); otherwise only before
+  // giving up, so that the witnesses the search below finds stay the same.
+  auto probe = [&]() -> std::optional<RegraspAnswer> {
+    IntervalBoundary::Instant at;
+    for (int depth = 1; depth <= kProbeDepth; ++depth)
+      for (int k = 1; k < (1 << depth); k += 2) {
+        const double t = std::ldexp(k, -depth);
+        if (!fast.instant(stage, t, t, at, standing) || !filter_fails(at.value)) continue;
+        SettledPoint p;
+        p.judgement = judge(signs_of(at.value));
+        p.precision = kFilterPrecision;
+        p.filtered = at.value;
+        if (!p.judgement.failed) p = settle_point(Rational(t));
+        if (p.judgement.failed) return invalid_at(Rational(t), p);
+      }
+    return std::nullopt;
+  };
+  if (!proofs)
+    if (auto failed = probe()) return *failed;
 
   // Pieces (docs/model.md §8): the stage is cut where a moving finger passes a junction. A piece is
   // decided from its two ends where a lemma covers it (affine cofactors on segments, one arc
@@ -698,7 +850,6 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
     unsigned open;  // bits 0–3 cofactors, 4–9 pairs still to certify on this range
     bool junction;  // around a junction crossing: no piece rule applies
   };
-  const IntervalBoundary& fast = shared->fast();
   std::vector<Range> spans;
   double at = 0;
   for (const auto& b : fast.junction_brackets(stage)) {
@@ -707,10 +858,6 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
     at = std::max(at, b[1]);
   }
   if (at < 1) spans.push_back({at, 1.0, 0, 0x3ffu, false});
-
-  IntervalBoundary::Instant origin;
-  const bool origin_known = fast.instant(stage, 0.0, 0.0, origin);
-  const IntervalBoundary::Instant* standing = origin_known ? &origin : nullptr;
 
   // The filter on one range, given the instants at its ends; the open conditions it settles are
   // cleared. `opposite`: some cofactor certainly has the sign opposite to the stage's.
@@ -723,7 +870,13 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
                  fast.piece_signs(stage, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
     if (!known) known = fast.signs(stage, r.t0, r.t1, r.open, fs, standing);
     if (!known) return false;
-    for (int k = 0; k < 4; ++k) opposite |= (r.open & (1u << k)) && static_cast<int>(fs.sign[k]) == -sign;
+    for (int k = 0; k < 4; ++k)
+      if ((r.open & (1u << k)) && static_cast<int>(fs.sign[k]) == -sign) {
+        opposite = true;
+        // The sign holds on all of [t0, t1], so at t0; the range's enclosure holds there too.
+        record_sign_change(k, r.t0, EnclosureText(fs.value[k].inf(), fs.value[k].sup(), interval_text),
+                           kFilterPrecision);
+      }
     r.open = still_open(fs, r.open, sign);
     return true;
   };
@@ -733,7 +886,7 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
     const Rational q(t);
     const SettledPoint p = settle_point(q);
     highest = std::max(highest, p.precision);
-    if (p.judgement.failed) failure = RegraspAnswer::invalid(make_witness(q, p));
+    if (p.judgement.failed) failure = invalid_at(q, p);
     return p.judgement.failed;
   };
 
@@ -743,7 +896,7 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
   bool left_known = origin_known;
   left = origin;
   for (Range& span : spans) {
-    const bool right_known = fast.instant(stage, span.t1, span.t1, right, standing);
+    const bool right_known = instant_at(span.t1, span.t1, right);
     if (right_known && span.t1 < 1 && filter_fails(right.value) && try_witness(span.t1)) return *failure;
     bool opposite = false;
     double candidate;
@@ -775,8 +928,8 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
     ++evaluations;
     bool opposite = false;
     double candidate;
-    const bool a_known = fast.instant(stage, r.t0, r.t0, left, standing);
-    const bool b_known = fast.instant(stage, r.t1, r.t1, right, standing);
+    const bool a_known = instant_at(r.t0, r.t0, left);
+    const bool b_known = instant_at(r.t1, r.t1, right);
     const bool filtered = filter_range(r, a_known ? &left : nullptr, b_known ? &right : nullptr, opposite, candidate);
     if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
     // Balls only for what the filter leaves open once the range is narrow: on wide ranges the
@@ -790,7 +943,10 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
       for (int k = 0; k < 4; ++k) {
         const int certified = static_cast<int>(e.cofactor[k].sign());  // ±1 only when certified so
         if ((r.open & (1u << k)) && certified == sign) r.open &= ~(1u << k);
-        opposite |= certified == -sign;
+        if (certified == -sign) {
+          opposite = true;
+          record_sign_change(k, r.t0, e.cofactor[k].text(), static_cast<long>(prec));
+        }
       }
       for (int q = 0; q < 6; ++q)
         if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));
@@ -821,6 +977,11 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
     todo.push_back({mid, r.t1, r.depth + 1, r.open, r.junction});
     todo.push_back({r.t0, mid, r.depth + 1, r.open, r.junction});
   }
+  // No instant of failure found: a sign change proves the loss all the same; else a few
+  // instants the search did not visit may show one.
+  if (sign_change) return invalid(*sign_change);
+  if (unsettled || flipped)
+    if (auto failed = probe()) return *failed;
   if (unsettled || flipped) {
     answer.verdict = Verdict::degenerate;
     answer.degeneracy = unsettled ? unsettled
@@ -832,7 +993,7 @@ RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const {
   CertifiedStage certified{0, sign, {}, static_cast<long>(highest)};
   certified.ranges = std::move(ranges);
   answer.verdict = Verdict::valid;
-  answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
+  if (proofs) answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
   return answer;
 }
 

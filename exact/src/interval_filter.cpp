@@ -260,6 +260,19 @@ bool IntervalBoundary::instant(const Stage& stage, double t_lo, double t_hi, Ins
   return true;
 }
 
+bool IntervalBoundary::stage_finger_at(const StageFinger& f, bool at_end, Finger& out, int& feature) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  const double t = at_end ? 1.0 : 0.0;
+  return finger(f, t, t, out, &feature);
+}
+
+void IntervalBoundary::complete(Instant& out) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  FilteredSigns fs;
+  conditions(out.finger, radius_, 0x3ffu, fs);
+  out.value = fs.value;
+}
+
 bool IntervalBoundary::grasp(const std::array<double, 4>& parameters, Instant& out) const {
   CGAL::Protect_FPU_rounding<true> upward;
   for (int i = 0; i < 4; ++i)

@@ -76,6 +76,12 @@ class IntervalBoundary {
   /// reused (a standing finger's state is the same at every t).
   bool instant(const Stage& stage, double t_lo, double t_hi, Instant& out, const Instant* standing = nullptr) const;
 
+  /// One finger of a stage at t = 0 or t = 1 (`at_end`), enclosed as `instant` encloses it, and
+  /// the feature it is certainly on (−1 if none). False when it could not be enclosed.
+  bool stage_finger_at(const StageFinger& f, bool at_end, Finger& out, int& feature) const;
+  /// The ten conditions of an instant whose fingers' states are set, as `instant` computes them.
+  void complete(Instant& out) const;
+
   /// A static grasp (four parameters, each within an ulp of its double), as `instant` does.
   bool grasp(const std::array<double, 4>& parameters, Instant& out) const;
 

@@ -2,6 +2,11 @@
 
 namespace regrasp {
 
+OrderVerdicts Checker::all_orders_verdicts(const RegraspMotion& motion) const {
+  SequentialAnswer a = check_all_orders(motion);
+  return OrderVerdicts{a.verdict, std::move(a.valid_orders)};
+}
+
 RegraspAnswer StagewiseChecker::check_parallel(const RegraspMotion& motion) const {
   return check_stage_validity(parallel_stage(motion));
 }

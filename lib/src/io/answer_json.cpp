@@ -20,6 +20,11 @@ json witness_to_json(const Witness& w) {
     out["enclosure"] = w.enclosure.text();
     out["precision"] = w.precision;
   }
+  if (w.sign_change)
+    out["sign_change"] = {{"t_exact", w.sign_change->t_exact},
+                          {"sign", w.sign_change->sign},
+                          {"enclosure", w.sign_change->enclosure.text()},
+                          {"precision", w.sign_change->precision}};
   return out;
 }
 

@@ -59,9 +59,9 @@ GraspPair decide_pair(const Checker& checker, const std::vector<Grasp>& grasps, 
   const Grasp& a = grasps[i];
   const Grasp& b = grasps[j];
   const Permutation par = choose_mapping(a, b, options.interpolation, Method::parallel, options.mapping);
-  p.parallel = checker.check_parallel(RegraspMotion::make(a, b, par, options.interpolation)).verdict;
+  p.parallel = checker.parallel_verdict(RegraspMotion::make(a, b, par, options.interpolation));
   const Permutation seq = choose_mapping(a, b, options.interpolation, Method::sequential, options.mapping);
-  SequentialAnswer s = checker.check_all_orders(RegraspMotion::make(a, b, seq, options.interpolation));
+  OrderVerdicts s = checker.all_orders_verdicts(RegraspMotion::make(a, b, seq, options.interpolation));
   p.sequential = s.verdict;
   p.orders = OrderSet(s.valid_orders);
   return p;

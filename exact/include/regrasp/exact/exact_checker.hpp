@@ -10,6 +10,7 @@
 namespace regrasp::exact {
 
 class ProblemGeometry;
+class MotionEnds;
 
 /// Limits of the certified search. A sign that is not settled within them is `degenerate`.
 struct ExactOptions {
@@ -58,6 +59,14 @@ class ExactChecker final : public StagewiseChecker {
   /// balls at rising precision otherwise (a pair at a constant distance by its start). Its
   /// witnesses name exact rational instants (precision 0: exact arithmetic).
   RegraspAnswer check_stage_validity(const Stage& stage) const override;
+  /// As StagewiseChecker decides them, stage by stage; the stages of one regrasp share the
+  /// filter's states at the ends of the fingers' travels.
+  RegraspAnswer check_parallel(const RegraspMotion& motion) const override;
+  RegraspAnswer check_sequential(const RegraspMotion& motion, const Order& order) const override;
+  SequentialAnswer check_all_orders(const RegraspMotion& motion) const override;
+  /// The same verdicts, found sooner: a few instants are probed for a certain failure first.
+  Verdict parallel_verdict(const RegraspMotion& motion) const override;
+  OrderVerdicts all_orders_verdicts(const RegraspMotion& motion) const override;
   /// The body's collision question with certified enclosures at rising precision (touching
   /// counts as collision; `degenerate` when the body touches to within the enclosures' width at
   /// the highest precision).
@@ -75,6 +84,10 @@ class ExactChecker final : public StagewiseChecker {
  private:
   GraspAnswer check_contact_grasp(const Grasp& grasp) const;
   RegraspAnswer check_contact_stage(const Stage& stage) const;
+  /// One stage; `ends`, if given, holds the shared states of the stage's motion. Without
+  /// `proofs` the answer carries no witness or certificate, and its search looks for a certain
+  /// failure first.
+  RegraspAnswer check_stage(const Stage& stage, const MotionEnds* ends, bool proofs) const;
   /// The shared geometry (and this thread's release of Arb's caches when it ends).
   const ProblemGeometry& geometry() const;
 

@@ -84,6 +84,16 @@ class EnclosureText {
   Formatter format_ = nullptr;
 };
 
+/// The earlier instant of a loss of form closure proved by continuity (docs/model.md §8): the
+/// witness's cofactor has the certified sign `sign` here and the opposite sign at the witness's
+/// t, so it is exactly zero at some instant strictly between.
+struct SignChange {
+  std::string t_exact;  ///< the earlier instant, exact
+  int sign = 0;         ///< ±1
+  EnclosureText enclosure;
+  long precision = 0;
+};
+
 /// Where a regrasp is not valid: a stage, a local t there, and the condition that fails.
 struct Witness {
   int stage = 0;
@@ -95,6 +105,9 @@ struct Witness {
   std::optional<Order> order;    ///< for a sequential regrasp: the order the stage belongs to
   EnclosureText enclosure;       ///< certified backends: the failing condition's enclosure at t
   long precision = 0;            ///< certified backends: bits used at t
+  /// A certified backend's proof by a sign change: the state at t itself may be in form
+  /// closure (all four cofactors of the opposite sign), the loss lies between.
+  std::optional<SignChange> sign_change;
 };
 
 /// One stage of a certificate: on every listed t-range, every cofactor has the certified sign
@@ -131,6 +144,12 @@ struct SequentialAnswer {
   std::optional<Witness> witness;      ///< when none is valid: the failure of the first order
   std::optional<Certificate> certificate;  ///< certified backends: the first valid order's
   std::optional<Degeneracy> degeneracy;    ///< when none is valid and some is undecided
+};
+
+/// What a grasp graph keeps of a sequential regrasp: SequentialAnswer without its proofs.
+struct OrderVerdicts {
+  Verdict verdict = Verdict::invalid;
+  std::vector<Order> valid_orders;  ///< in lexicographic order
 };
 
 }  // namespace regrasp

@@ -40,6 +40,10 @@ class Checker {
   virtual RegraspAnswer check_parallel(const RegraspMotion& motion) const = 0;
   virtual RegraspAnswer check_sequential(const RegraspMotion& motion, const Order& order) const = 0;
   virtual SequentialAnswer check_all_orders(const RegraspMotion& motion) const = 0;
+  /// The verdicts alone, as a grasp graph keeps them: what check_parallel and check_all_orders
+  /// answer, without the witnesses and certificates, which a backend may then skip making.
+  virtual Verdict parallel_verdict(const RegraspMotion& motion) const { return check_parallel(motion).verdict; }
+  virtual OrderVerdicts all_orders_verdicts(const RegraspMotion& motion) const;
   /// The roadmap's collision question (docs/model.md §10): is the body — the polygon and the four finger
   /// discs at offset-boundary parameters `fingers` — at `placement` clear of every obstacle and
   /// strictly inside the workspace?
