@@ -28,6 +28,7 @@ add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
   unit/conclusion_thresholds_test.cpp
   unit/convex_polygon_test.cpp
+  unit/degenerate_with_cause_test.cpp
   unit/environment_test.cpp
   unit/exact_checker_test.cpp
   unit/finger_mapping_test.cpp

@@ -5,6 +5,7 @@
 
 #include <gmpxx.h>
 
+#include "algebraic_separation.hpp"
 #include "certified_boundary.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
@@ -65,17 +66,6 @@ struct Failure {
   long precision;  // 0: exact rational arithmetic
 };
 
-// The cofactors of an exact contact grasp, in rationals (wrenches with unnormalised normals,
-// docs/model.md §3: positive scaling keeps every sign).
-std::array<Rational, 4> exact_cofactors(const Problem& p, const Grasp& g) {
-  std::array<WrenchT<Rational>, 4> w;
-  for (int i = 0; i < 4; ++i) {
-    const RationalPoint c = exact_contact_point(p.polygon, g[i]);
-    const RationalPoint n = exact_inward_normal(p.polygon, g[i]);
-    w[i] = make_wrench(c.x, c.y, n.x, n.y);
-  }
-  return cofactors(w);
-}
 
 // The failing cofactor of a state whose cofactors are not all of one non-zero sign, or −1, by
 // the rule every backend applies (form_closure_failure).
@@ -183,6 +173,16 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
         const BallPoint a1 = centre_ball(c1[i], radius, prec), b1 = centre_ball(c1[j], radius, prec);
         outcome = ball_distance({sub(a0.x, b0.x, prec), sub(a0.y, b0.y, prec)},
                                 {sub(a1.x, b1.x, prec), sub(a1.y, b1.y, prec)}, change, four_r2, prec, f);
+      }
+    }
+    if (outcome == Outcome::undecided) {
+      // Square roots the balls cannot see past (exactly 2r apart, say): decided exactly.
+      const StageSeparation exact = stage_separation(contact_centre(problem, start[i]), contact_centre(problem, start[j]),
+                                                     contact_centre(problem, end[i]), contact_centre(problem, end[j]), r2);
+      if (exact.outcome == StageSeparation::Outcome::apart) outcome = Outcome::apart;
+      if (exact.outcome == StageSeparation::Outcome::fails) {
+        outcome = Outcome::fails;
+        f = {exact.t, 4 + q, exact.value, 0};
       }
     }
     if (outcome == Outcome::fails) consider(f);

@@ -19,6 +19,7 @@
 #include <CGAL/mpq_class.h>
 #include <flint/flint.h>
 
+#include "algebraic_separation.hpp"
 #include "certified_boundary.hpp"
 #include "interval_filter.hpp"
 #include "problem_geometry.hpp"
@@ -655,7 +656,7 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
       }
     }
   }
-  return settle_grasp(
+  GraspAnswer answer = settle_grasp(
       [&](slong prec) {
         const CertifiedBoundary& b = shared->boundary(prec);
         std::array<Finger, 4> f;
@@ -679,6 +680,23 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
         return e;
       },
       options_);
+  if (answer.verdict != Verdict::degenerate || !all_exact) return answer;
+  // Every contact exact, yet undecided: a separation the balls cannot see past (exactly 2r, with
+  // square roots in the centres). Every sign is decided exactly instead: the cofactors are
+  // rational, the separations algebraic.
+  const std::array<Rational, 4> mu = exact_cofactors(problem, contacts);
+  Signs s;
+  for (int k = 0; k < 4; ++k) s[k] = static_cast<Sign>(sgn(mu[k]));
+  for (int q = 0; q < 6; ++q) {
+    const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
+    s[4 + q] = exact_distance[q] ? static_cast<Sign>(sgn(*exact_distance[q]))
+                                 : static_cast<Sign>(separation_sign(contact_centre(problem, contacts[i]),
+                                                                     contact_centre(problem, contacts[j]),
+                                                                     problem.squared_radius()));
+  }
+  bool settled = false;
+  int open = -1;
+  return grasp_answer(s, settled, open);
 }
 
 RegraspAnswer ExactChecker::check_stage_validity(const Stage& stage) const { return check_stage(stage, nullptr, true); }
@@ -950,6 +968,37 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
       }
       for (int q = 0; q < 6; ++q)
         if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));
+    }
+    // The end-based rules of the filter's pieces, with ball enclosures of the two ends at
+    // rising precision: a cofactor affine in t, or one sinusoid over less than π, keeps on the
+    // piece the strict sign its ends share (proofs/affine_cofactors.md, proofs/arc_sinusoid.md).
+    // This settles a cofactor constant or nearly zero at an end, which no range enclosure can.
+    const unsigned open_cofactors = r.open & 0xfu;
+    if (open_cofactors != 0 && !opposite && !r.junction && a_known && b_known) {
+      const auto rule = fast.piece_rule(stage, left, right);
+      if (rule == IntervalBoundary::PieceRule::affine || rule == IntervalBoundary::PieceRule::sinusoid) {
+        std::array<Enclosures, 2> end;
+        std::array<unsigned, 2> settled{0, 0};
+        unsigned flips = 0;
+        for (slong p = prec; p <= options_.max_precision && (settled[0] & settled[1]) != open_cofactors; p *= 2) {
+          for (int side = 0; side < 2; ++side) {
+            const Rational& t = side == 0 ? t0 : t1;
+            end[side] = eval.evaluate(t, t, p, open_cofactors & ~settled[side]);
+            for (int k = 0; k < 4; ++k)
+              if ((open_cofactors & ~settled[side] & (1u << k)) && end[side].cofactor[k].sign() != Sign::undecided &&
+                  end[side].cofactor[k].sign() != Sign::zero) {
+                settled[side] |= 1u << k;
+                // The opposite sign at an end proves a loss; the search goes on for an instant.
+                if (static_cast<int>(end[side].cofactor[k].sign()) == -sign) {
+                  flips |= 1u << k;
+                  record_sign_change(k, side == 0 ? r.t0 : r.t1, end[side].cofactor[k].text(), static_cast<long>(p));
+                }
+              }
+          }
+          highest = std::max(highest, p);
+        }
+        r.open &= ~(settled[0] & settled[1] & ~flips);
+      }
     }
     if (r.open == 0) {
       ranges.push_back({r.t0, r.t1});

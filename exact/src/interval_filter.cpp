@@ -312,10 +312,7 @@ std::vector<std::array<double, 2>> IntervalBoundary::junction_brackets(const Sta
   return merged;
 }
 
-IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, const Instant& a, const Instant& b,
-                                                          double t0, double t1, unsigned wanted, FilteredSigns& out,
-                                                          double& candidate) const {
-  candidate = std::nan("");
+IntervalBoundary::PieceRule IntervalBoundary::piece_rule(const Stage& stage, const Instant& a, const Instant& b) const {
   int movers = 0, arc_mover = -1;
   for (int i = 0; i < 4; ++i) {
     if (!stage.fingers[i].moves()) continue;
@@ -325,7 +322,15 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
     if (a.feature[i] < 0 || a.feature[i] != b.feature[i]) return PieceRule::none;
     if (!features_[a.feature[i]].segment) arc_mover = i;
   }
-  const PieceRule rule = arc_mover < 0 ? PieceRule::affine : movers == 1 ? PieceRule::sinusoid : PieceRule::derivative;
+  return arc_mover < 0 ? PieceRule::affine : movers == 1 ? PieceRule::sinusoid : PieceRule::derivative;
+}
+
+IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, const Instant& a, const Instant& b,
+                                                          double t0, double t1, unsigned wanted, FilteredSigns& out,
+                                                          double& candidate) const {
+  candidate = std::nan("");
+  const PieceRule rule = piece_rule(stage, a, b);
+  if (rule == PieceRule::none) return rule;
   if (rule == PieceRule::derivative) return derivative_signs(stage, a, b, t0, t1, wanted, out) ? rule : PieceRule::none;
   CGAL::Protect_FPU_rounding<true> upward;
   // Cofactors: affine in t (proofs/affine_cofactors.md) or a sinusoid over less than π of arc

@@ -104,6 +104,9 @@ class IntervalBoundary {
   /// mean-value bounds from both ends do. `none` when some moving finger is not certainly on one
   /// feature over the piece (nothing is set then). `candidate` is set
   /// to an instant where a distance probably falls below 2r inside the piece, else to NaN.
+  /// The rule that covers the piece between instants a and b (`none` when some moving finger is
+  /// not certainly on one feature over it), without deciding anything.
+  PieceRule piece_rule(const Stage& stage, const Instant& a, const Instant& b) const;
   PieceRule piece_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, unsigned wanted,
                         FilteredSigns& out, double& candidate) const;
 

@@ -485,6 +485,9 @@ std::optional<std::array<Q, 10>> rational_contact_conditions(const Query& q, con
 struct Conditions {
   std::array<int, 10> sign{};  // +1, −1, 0 (exactly zero), 2 (not settled)
   std::array<std::optional<Iv>, 10> value;
+  // Every moving finger certainly on one segment over the range: each cofactor is then affine
+  // in t (proofs/affine_cofactors.md), so the strict sign its two ends share holds throughout.
+  bool affine_cofactors = false;
 };
 
 // det of the three wrenches (n_x, n_y, τ) of fingers a, b, c, expanded along the torque column.
@@ -516,6 +519,9 @@ Conditions conditions(const Query& q, const Boundary& b, const std::optional<Ord
   std::array<Iv, 4> torque{Iv(prec), Iv(prec), Iv(prec), Iv(prec)};
   for (int i = 0; i < 4; ++i) torque[i] = f[i].contact.x * f[i].normal.y - f[i].contact.y * f[i].normal.x;
   Conditions out;
+  out.affine_cofactors = true;
+  for (int i = 0; i < 4; ++i)
+    if (role[i] == Role::moving && !tr[i].stands && f[i].segment < 0) out.affine_cofactors = false;
   const std::array<std::array<int, 3>, 4> without{{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
   for (int k = 0; k < 4; ++k) {
     const auto& w = without[k];
@@ -600,6 +606,21 @@ std::string check_regrasp(const Query& q, const json& a, long prec, int extra_de
     if (stage < 0 || stage >= (q.sequential ? 4 : 1)) return "no such stage";
     const Q t = parse_text(w.at("t_exact").get<std::string>());
     if (t < 0 || t > 1) return "the instant is outside [0, 1]";
+    if (w.contains("sign_change")) {
+      // A loss by continuity (docs/model.md §8): the cofactor is certainly of one sign at the
+      // earlier instant and certainly of the other at t, so it is zero in between.
+      const Q from = parse_text(w["sign_change"].at("t_exact").get<std::string>());
+      const int sign = w["sign_change"].at("sign").get<int>();
+      const int k = w.at("cofactor").get<int>();
+      if (k < 0 || k > 3) return "no such cofactor";
+      if (sign != 1 && sign != -1) return "the sign change's sign is not +1 or -1";
+      if (from < 0 || from >= t) return "the sign change's instants are not ordered in [0, 1]";
+      if (conditions(q, b, order, stage, from, from).sign[k] != sign)
+        return "sign change: the cofactor's sign at " + from.get_str() + " is not certainly the one claimed";
+      if (conditions(q, b, order, stage, t, t).sign[k] != -sign)
+        return "sign change: the cofactor's sign at " + t.get_str() + " is not certainly the opposite";
+      return "";
+    }
     const std::string why = check_failure(conditions(q, b, order, stage, t, t), w);
     return why.empty() ? "" : "witness at stage " + std::to_string(stage) + ", t = " + t.get_str() + ": " + why;
   }
@@ -630,6 +651,14 @@ std::string check_regrasp(const Query& q, const json& a, long prec, int extra_de
         bool holds = true;
         for (int k = 0; k < 4; ++k) holds = holds && c.sign[k] == sign;
         for (int p = 0; p < 6; ++p) holds = holds && c.sign[4 + p] == 1;
+        if (!holds && c.affine_cofactors) {
+          // A cofactor too near zero for a range enclosure: its two ends decide.
+          const Conditions a = conditions(q, b, order, stage, range.first, range.first);
+          const Conditions z = conditions(q, b, order, stage, range.second, range.second);
+          holds = true;
+          for (int k = 0; k < 4; ++k) holds = holds && (c.sign[k] == sign || (a.sign[k] == sign && z.sign[k] == sign));
+          for (int p = 0; p < 6; ++p) holds = holds && c.sign[4 + p] == 1;
+        }
         if (holds) continue;
         if (depth >= extra_depth)
           return "stage " + std::to_string(stage) + ": [" + t0.get_str() + ", " + t1.get_str() + "] does not re-check";

@@ -1,0 +1,48 @@
+// Exact signs of finger separations between exact contacts where square roots enter (private
+// to exact/). A finger's centre is c + r·u/|u| (c the rational contact, u the rational outward
+// direction): r = √(r²) and |u| = √(u·u) are square roots of rationals, so |c_i − c_j|² − 4r²
+// lies in a field of square roots over the rationals, where signs are decidable exactly. CORE's
+// Expr decides them (floating-point filters first, then root separation bounds), so a touch at
+// exactly 2r is a touch, not an enclosure that shrinks around zero for ever.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "regrasp/model/rational.hpp"
+#include "regrasp/model/finger_position.hpp"
+#include "regrasp/model/grasp.hpp"
+#include "regrasp/model/problem.hpp"
+
+namespace regrasp::exact {
+
+/// A finger centre of an exact contact: the contact and the outward direction (rational; not
+/// unit), as docs/model.md §2 defines them.
+struct ContactCentre {
+  RationalPoint contact, outward;
+};
+ContactCentre contact_centre(const Problem& problem, const FingerPosition& contact);
+
+/// The cofactors of a grasp of exact contacts, in rationals (wrenches with unnormalised normals,
+/// docs/model.md §3: positive scaling keeps every sign).
+std::array<Rational, 4> exact_cofactors(const Problem& problem, const Grasp& contacts);
+
+/// The exact sign (−1, 0, +1) of |c_a − c_b|² − 4r².
+int separation_sign(const ContactCentre& a, const ContactCentre& b, const Rational& squared_radius);
+
+/// Two fingers over a stage between exact contacts: each contact moves linearly (its edge's
+/// outward direction fixed), from a0 to a1 and from b0 to b1, so Δ(t) = c_a − c_b is affine in t
+/// and |Δ(t)|² − 4r² a convex quadratic (proofs/affine_cofactors.md).
+struct StageSeparation {
+  enum class Outcome { apart, fails, touches_inside, undecided };
+  Outcome outcome = Outcome::apart;
+  Rational t;             ///< fails: an exact instant where the separation is at most 2r
+  std::string value;      ///< fails: |Δ(t)|² − 4r² there ("0" when exactly zero, else a decimal)
+};
+/// Decided exactly. `touches_inside`: the least separation is exactly 2r, at an irrational
+/// instant strictly inside — the one case with no rational instant to name. `undecided` only
+/// when a loss narrower than 2^-4096 about its instant holds no rational the search tries.
+StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b0, const ContactCentre& a1,
+                                 const ContactCentre& b1, const Rational& squared_radius);
+
+}  // namespace regrasp::exact

@@ -1,0 +1,183 @@
+// docs/model.md §8's guarantee: the exact backend answers `degenerate` only where the truth
+// hinges on an exact zero it cannot name. Each case here once came back degenerate (or took
+// seconds) although its truth is clear; each answer is re-checked independently
+// (tests/recheck/), and the verdict-only path a grasp graph takes agrees with the full one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
+#include "algebraic_separation.hpp"
+#include "model_fixtures.hpp"
+#include "recheck.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/builtin_data.hpp"
+#include "regrasp/io/oracle.hpp"
+#include "regrasp/model/finger_mapping.hpp"
+#include "regrasp/plan/random_grasps.hpp"
+
+namespace regrasp {
+namespace {
+
+using nlohmann::json;
+
+const json kRectangle = json::parse(R"([[0, 0], [4, 0], [4, 2], [0, 2]])");
+
+json exact_answer(const json& query) {
+  const exact::ExactBackend backend;
+  Oracle oracle(backend);
+  return oracle.answer(query);
+}
+
+json regrasp_query(const json& polygon, const json& radius, const json& from, const json& to) {
+  return {{"query", "regrasp"}, {"polygon", polygon}, {"radius", radius}, {"method", "parallel"}, {"from", from}, {"to", to}};
+}
+
+// One finger per edge of the rectangle [0,4]×[0,2] with r = 1/10, by arc length (docs/model.md §2).
+json one_per_edge(double xb, double yr, double xt, double yl) {
+  const double q = std::numbers::pi / 20, L = 12 + 4 * q;
+  return {xb / L, (4 + q + yr) / L, (6 + 2 * q + 4 - xt) / L, (10 + 3 * q + 2 - yl) / L};
+}
+
+void expect_rechecks(const json& query, const json& answer) {
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(query), answer), "") << answer.dump();
+}
+
+// Exact contacts, r = d/25 = 2√5/25 irrational: fingers 1–3 stand, so every separation of a
+// standing pair is constant, its change exactly zero (balls for it would only shrink to zero).
+TEST(DegenerateWithCause, ContactRegraspsWithConstantSeparationsAreValid) {
+  const json from = json::parse(R"([{"edge":0,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  const json to = json::parse(R"([{"edge":0,"lambda":"1/3"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  const json q = regrasp_query(kRectangle, {{"factor", 25}}, from, to);
+  const json a = exact_answer(q);
+  EXPECT_EQ(a["verdict"], "valid");
+  expect_rechecks(q, a);
+}
+
+// Exact contacts whose centres are exactly 2r apart on different edges: c_0 = (3.98, −0.1) and
+// c_1 = (4.1, 0.06), |c_0 − c_1|² = 0.12² + 0.16² = 0.04 = 4r². Touching: infeasible, decided in
+// the algebraic numbers the centres are (balls would shrink around zero for ever). The regrasp
+// ending there fails at t = 1 with the same pair: the two paths agree.
+TEST(DegenerateWithCause, ExactContactsExactlyTwoRApartOverlap) {
+  const json grasp = json::parse(R"([{"edge":0,"lambda":"199/200"},{"edge":1,"lambda":"3/100"},{"edge":2,"lambda":"3/4"},{"edge":3,"lambda":"1/2"}])");
+  const json a = exact_answer({{"query", "grasp"}, {"polygon", kRectangle}, {"radius", "1/10"}, {"grasp", grasp}});
+  EXPECT_EQ(a["verdict"], "invalid");
+  EXPECT_EQ(a["feasible"], false);
+  EXPECT_EQ(a["form_closure"], true);
+  EXPECT_EQ(a["overlapping_fingers"], json({0, 1}));
+  json from = grasp;
+  from[0]["lambda"] = "3/4";
+  const json q = regrasp_query(kRectangle, "1/10", from, grasp);
+  const json r = exact_answer(q);
+  ASSERT_EQ(r["verdict"], "invalid");
+  EXPECT_EQ(r["witness"]["t_exact"], "1");
+  EXPECT_EQ(r["witness"]["fingers"], json({0, 1}));
+  expect_rechecks(q, r);
+}
+
+// The square [0,4]²: fingers at x = a (bottom), y = b (right), x = c (top), y = d (left) push
+// along the lines x = a, y = b, x = c, y = d, which meet in one point when a = c and b = d. From
+// (1, 3, 3, 1) to (2.35, 1.65, 1.65, 2.35) both differences reach zero at t = 20/27 (up to the
+// doubles' rounding), and the cofactors go from (2, 2, 2, 2) to −0.7: they change sign within a
+// window far narrower than any subdivision, so no instant with two certified opposite signs is
+// found — but the two certified signs at the ends prove a zero in between: invalid.
+TEST(DegenerateWithCause, ASignChangeProvesInvalidity) {
+  const double r = 0.1, L = 16 + 2 * std::numbers::pi * r, arc = std::numbers::pi * r / 2;
+  auto s = [&](int edge, double lambda) { return (4 * edge + 4 * lambda + edge * arc) / L; };
+  auto grasp = [&](double a, double b, double c, double d) {
+    return json{s(0, a / 4), s(1, b / 4), s(2, (4 - c) / 4), s(3, (4 - d) / 4)};
+  };
+  const json square = json::parse(R"([[0, 0], [4, 0], [4, 4], [0, 4]])");
+  const json q = regrasp_query(square, "1/10", grasp(1, 3, 3, 1), grasp(2.35, 1.65, 1.65, 2.35));
+  const json a = exact_answer(q);
+  ASSERT_EQ(a["verdict"], "invalid") << a.dump();
+  const json& w = a["witness"];
+  ASSERT_TRUE(w.contains("sign_change")) << a.dump();
+  EXPECT_EQ(w["reason"], "form_closure");
+  EXPECT_EQ(w["sign_change"]["t_exact"], "0");
+  EXPECT_EQ(w["sign_change"]["sign"], 1);
+  expect_rechecks(q, a);
+  // The re-checker refuses the proof with the wrong sign, or with the later instant at the start.
+  json wrong_sign = a;
+  wrong_sign["witness"]["sign_change"]["sign"] = -1;
+  EXPECT_NE(recheck::check_answer(recheck::read_query(q), wrong_sign), "");
+  json wrong_instant = a;
+  wrong_instant["witness"]["t_exact"] = "1/1000";
+  EXPECT_NE(recheck::check_answer(recheck::read_query(q), wrong_instant), "");
+}
+
+// Fingers 1 and 3 move in exact lockstep with their normal lines 1e-15 apart: cofactor 0 stays
+// within about 1e-15 of zero all along. No range enclosure certifies its sign; the ends do, in
+// balls, and with every moving finger on a segment the cofactor is affine in t
+// (proofs/affine_cofactors.md): their common sign holds throughout. It was degenerate after
+// 200 000 range enclosures (seconds); now both directions are valid.
+TEST(DegenerateWithCause, ConstantCofactorsAreDecidedByTheirEnds) {
+  const json c = one_per_edge(1, 1.0, 3, 1.0 - 1e-15), d = one_per_edge(1.3, 1.3, 2.6, 1.3 - 1e-15);
+  for (const auto& [from, to] : {std::pair{c, d}, std::pair{d, c}}) {
+    const json q = regrasp_query(kRectangle, "1/10", from, to);
+    const json a = exact_answer(q);
+    EXPECT_EQ(a["verdict"], "valid") << a.dump();
+    expect_rechecks(q, a);
+  }
+}
+
+// An end about 1e-13 from losing form closure: the same verdict forwards and backwards.
+TEST(DegenerateWithCause, AnEndNearAZeroGivesOneVerdictBothWays) {
+  const json a = one_per_edge(1, 1.2, 3, 1.0), b = one_per_edge(1.2, 1.1, 2.8, 1.1 - 1e-13);
+  const json forwards = exact_answer(regrasp_query(kRectangle, "1/10", a, b));
+  const json backwards = exact_answer(regrasp_query(kRectangle, "1/10", b, a));
+  EXPECT_EQ(forwards["verdict"], "valid");
+  EXPECT_EQ(backwards["verdict"], forwards["verdict"]);
+}
+
+// The algebra of exact separations (algebraic_separation.hpp) on hand-made centres: the same
+// contact with opposite outward directions (1, 1) and (−1, −1), |u| = √2: the centres are
+// r√2 · (1, 1) apart, exactly 2r, with irrational coordinates.
+TEST(DegenerateWithCause, AlgebraicSeparationsAreExact) {
+  using exact::ContactCentre;
+  using exact::StageSeparation;
+  const Rational r2(1, 100);
+  const ContactCentre a{{0, 0}, {1, 1}}, b{{0, 0}, {-1, -1}};
+  EXPECT_EQ(exact::separation_sign(a, b, r2), 0);
+  const ContactCentre far{{1, 0}, {-1, -1}};
+  EXPECT_EQ(exact::separation_sign(a, far, r2), 1);
+  // a moves from (−1, 1) to (1, −1), along (1, −1) ⟂ (1, 1): |Δ(t)|² − 4r² = 2(2t − 1)², a touch
+  // at t = 1/2 only; from (−1, 1) to (2, −2) the touch is at t = 1/3.
+  const ContactCentre a0{{-1, 1}, {1, 1}}, a1{{1, -1}, {1, 1}}, a2{{2, -2}, {1, 1}};
+  const StageSeparation half = exact::stage_separation(a0, b, a1, b, r2);
+  EXPECT_EQ(half.outcome, StageSeparation::Outcome::fails);
+  EXPECT_EQ(half.t, Rational(1, 2));
+  EXPECT_EQ(half.value, "0");
+  const StageSeparation third = exact::stage_separation(a0, b, a2, b, r2);
+  EXPECT_EQ(third.outcome, StageSeparation::Outcome::fails);
+  EXPECT_EQ(third.t, Rational(1, 3));
+  // Passing by at distance 0.3 > 2r: apart.
+  const ContactCentre c0{{-1, Rational(13, 10)}, {0, 1}}, c1{{1, Rational(13, 10)}, {0, 1}}, o{{0, 0}, {0, -1}};
+  EXPECT_EQ(exact::stage_separation(c0, o, c1, o, r2).outcome, StageSeparation::Outcome::apart);
+}
+
+// The verdicts without proofs (Checker::parallel_verdict, all_orders_verdicts), which a grasp
+// graph uses and the exact backend finds by probing for a certain failure first, are those of
+// the full answers, on random grasps of every built-in polygon.
+TEST(DegenerateWithCause, VerdictsWithoutProofsAreTheFullAnswersVerdicts) {
+  for (const char* name : {"P1", "P2", "P3", "P4"}) {
+    const Problem p(*builtin_polygon(name), FingerRadius::relative(Rational(25)));
+    const exact::ExactChecker checker(p);
+    Rng rng(7);
+    const std::vector<Grasp> grasps = generate_valid_grasps(checker, 12, rng, 100000).grasps;
+    for (std::size_t i = 0; i < grasps.size(); ++i)
+      for (std::size_t j = i + 1; j < grasps.size(); ++j) {
+        const RegraspMotion m = RegraspMotion::make(grasps[i], grasps[j], Permutation{0, 1, 2, 3}, Interpolation::shortest);
+        EXPECT_EQ(checker.parallel_verdict(m), checker.check_parallel(m).verdict) << name << " " << i << "," << j;
+        const SequentialAnswer full = checker.check_all_orders(m);
+        const OrderVerdicts fast = checker.all_orders_verdicts(m);
+        EXPECT_EQ(fast.verdict, full.verdict) << name << " " << i << "," << j;
+        EXPECT_EQ(fast.valid_orders, full.valid_orders) << name << " " << i << "," << j;
+      }
+  }
+}
+
+}  // namespace
+}  // namespace regrasp
