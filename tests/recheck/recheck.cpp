@@ -653,10 +653,11 @@ std::string check_regrasp(const Query& q, const json& a, long prec, int extra_de
         for (int p = 0; p < 6; ++p) holds = holds && c.sign[4 + p] == 1;
         if (!holds && c.affine_cofactors) {
           // A cofactor too near zero for a range enclosure: its two ends decide.
-          const Conditions a = conditions(q, b, order, stage, range.first, range.first);
-          const Conditions z = conditions(q, b, order, stage, range.second, range.second);
+          const Conditions lower = conditions(q, b, order, stage, range.first, range.first);
+          const Conditions upper = conditions(q, b, order, stage, range.second, range.second);
           holds = true;
-          for (int k = 0; k < 4; ++k) holds = holds && (c.sign[k] == sign || (a.sign[k] == sign && z.sign[k] == sign));
+          for (int k = 0; k < 4; ++k)
+            holds = holds && (c.sign[k] == sign || (lower.sign[k] == sign && upper.sign[k] == sign));
           for (int p = 0; p < 6; ++p) holds = holds && c.sign[4 + p] == 1;
         }
         if (holds) continue;
