@@ -729,10 +729,6 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   if (stage.between_contacts()) return check_contact_stage(stage);
   const ProblemGeometry* shared = &geometry();
   StageEvaluator eval(*shared, stage);
-  // Both ends first, each at rising precision: a motion cannot be valid if its ends are not.
-  // A state is settled by the double-interval filter when it can (precision 53), else by balls
-  // at rising precision.
-  // The filter's instant at t = 0: its standing fingers' states serve every later instant.
   // The filter's instants: at the stage's ends from the motion's shared states where there are
   // any, else with the standing fingers' states of t = 0.
   const IntervalBoundary& fast = shared->fast();
@@ -744,6 +740,8 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   IntervalBoundary::Instant origin;
   const bool origin_known = instant_at(0.0, 0.0, origin);
   if (origin_known) standing = &origin;
+  // A state is settled by the double-interval filter when it can (precision 53), else by balls
+  // at rising precision.
   auto settle_point = [&](const Rational& t) {
     SettledPoint p;
     IntervalBoundary::Instant filtered;
@@ -782,6 +780,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   RegraspAnswer answer;
   int sign = 0;
   slong highest = options_.start_precision;
+  // Both ends first: a motion cannot be valid if its ends are not.
   // A loss proved by continuity: a cofactor certified of one sign at t = 0 and of the other
   // at a later instant (docs/model.md §8). Kept for when no instant of failure is found.
   std::optional<Witness> sign_change;

@@ -123,7 +123,10 @@ TEST(DegenerateWithCause, ConstantCofactorsAreDecidedByTheirEnds) {
   }
 }
 
-// An end about 1e-13 from losing form closure: the same verdict forwards and backwards.
+// An end about 1e-13 from losing form closure: the same verdict forwards and backwards. (The
+// issue's own case, degenerate one way and valid the other, was not reproduced by this
+// construction, which was valid both ways before the end rule in balls too; it guards the
+// symmetry, ConstantCofactorsAreDecidedByTheirEnds the mechanism.)
 TEST(DegenerateWithCause, AnEndNearAZeroGivesOneVerdictBothWays) {
   const json a = one_per_edge(1, 1.2, 3, 1.0), b = one_per_edge(1.2, 1.1, 2.8, 1.1 - 1e-13);
   const json forwards = exact_answer(regrasp_query(kRectangle, "1/10", a, b));

@@ -418,13 +418,7 @@ RawCollisionStudy parse_raw_collision_study(const std::string& content, const st
       content, file, "collision-study",
       [&](const json& j) {
         raw_study.spec = spec_from(j);
-        raw_study.header = j;
-        raw_study.header.erase("shard");
-        raw_study.shard = parse_shard(text(field(j, "shard", ""), "shard"));
-        const std::int64_t units = count(field(j, "units", ""), "units");
-        if (units != collision_unit_count(raw_study.spec))
-          throw InputError("units: " + std::to_string(units) + ", but the spec makes " +
-                           std::to_string(collision_unit_count(raw_study.spec)));
+        read_raw_header(raw_study, j, collision_unit_count(raw_study.spec));
       },
       [&](const json& j) { raw_study.units.push_back(unit_from(j, raw_study.spec)); });
   return raw_study;

@@ -109,6 +109,18 @@ void read_raw_lines(const std::string& content, const std::string& file, const c
   if (!seen_header) throw InputError(file + ": empty, not a " + kind + " file");
 }
 
+// A raw file's header beside its spec, into `file` (which has header and shard): the header
+// less its shard (what the shards of one study share), the shard, and the unit count, which must
+// be `made`, the count the spec makes.
+template <class Raw>
+void read_raw_header(Raw& file, const nlohmann::json& j, std::int64_t made) {
+  file.header = j;
+  file.header.erase("shard");
+  file.shard = parse_shard(raw::text(raw::field(j, "shard", ""), "shard"));
+  const std::int64_t units = raw::count(raw::field(j, "units", ""), "units");
+  if (units != made) throw InputError("units: " + std::to_string(units) + ", but the spec makes " + std::to_string(made));
+}
+
 // The units of all N shards of one study (each given once, headers equal, every unit of the
 // `total` present once and in its own shard), in unit order. `Raw` has header, shard and units;
 // a unit has `unit`. Units are kept by number as the files hold them: a header's count alone

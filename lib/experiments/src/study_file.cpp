@@ -262,12 +262,8 @@ RawStudy parse_raw_study(const std::string& content, const std::string& file) {
       content, file, "sampling-study",
       [&](const json& j) {
         raw.spec = spec_from_json(j);
-        raw.header = j;
-        raw.header.erase("shard");
-        raw.shard = parse_shard(text(field(j, "shard", ""), "shard"));
-        const std::int64_t units = count(field(j, "units", ""), "units");
-        const std::int64_t made = static_cast<std::int64_t>(raw.spec.polygons.size() * raw.spec.radius_factors.size()) * raw.spec.runs;
-        if (units != made) throw InputError("units: " + std::to_string(units) + ", but the spec makes " + std::to_string(made));
+        read_raw_header(raw, j,
+                        static_cast<std::int64_t>(raw.spec.polygons.size() * raw.spec.radius_factors.size()) * raw.spec.runs);
       },
       [&](const json& j) { raw.units.push_back(unit_from_json(j, raw.spec)); });
   return raw;
