@@ -13,8 +13,11 @@ RegraspAnswer along_order(const Order& order, StageAnswer&& stage_answer) {
     const RegraspAnswer& a = stage_answer(order[k], moved);
     if (a.verdict == Verdict::invalid) {
       RegraspAnswer out = a;
-      out.witness->stage = k;
-      out.witness->order = order;
+      // A stage decided for its verdict alone (Checker::all_orders_verdicts) has no witness.
+      if (out.witness) {
+        out.witness->stage = k;
+        out.witness->order = order;
+      }
       return out;
     }
     if (a.verdict == Verdict::degenerate && !result.degeneracy) {
