@@ -801,6 +801,30 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     w.sign_change = SignChange{"0", sign, cofactor_text(*start, k), static_cast<long>(start->precision)};
     sign_change = std::move(w);
   };
+  // A few instants, coarse to fine, where the filter may show a certain failure at once: most
+  // invalid stages of a grasp graph fail at the first. For verdicts alone they come first, even
+  // before the end t = 1 (a failure anywhere decides, and no witness is reported, so which is
+  // found first does not matter); otherwise only before giving up, so that the witnesses the
+  // search below finds stay the same.
+  // `far_end`: the end t = 1 first, as the sampled backend begins.
+  auto probe = [&](bool far_end) -> std::optional<RegraspAnswer> {
+    IntervalBoundary::Instant at;
+    for (int depth = far_end ? 0 : 1; depth <= kProbeDepth; ++depth)
+      for (int k = 1; k < std::max(2, 1 << depth); k += 2) {
+        const double t = std::ldexp(k, -depth);  // depth 0: t = 1
+        if (!instant_at(t, t, at) || !filter_fails(at.value)) continue;
+        SettledPoint p;
+        p.judgement = judge(signs_of(at.value));
+        p.precision = kFilterPrecision;
+        p.filtered = at.value;
+        if (!p.judgement.failed) p = settle_point(Rational(t));
+        if (p.judgement.failed) return invalid_at(Rational(t), p);
+      }
+    return std::nullopt;
+  };
+  if (!proofs)
+    if (auto failed = probe(true)) return *failed;
+
   for (const Rational& t : {Rational(0), Rational(1)}) {
     const SettledPoint p = settle_point(t);
     const PointJudgement& j = p.judgement;
@@ -834,27 +858,6 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     }
   }
 
-  // A few instants, coarse to fine, where the filter may show a certain failure at once: most
-  // invalid stages of a grasp graph fail at the first. Only for verdicts first (a witness is
-  // then not reported, so which failure is found first does not matter); otherwise only before
-  // giving up, so that the witnesses the search below finds stay the same.
-  auto probe = [&]() -> std::optional<RegraspAnswer> {
-    IntervalBoundary::Instant at;
-    for (int depth = 1; depth <= kProbeDepth; ++depth)
-      for (int k = 1; k < (1 << depth); k += 2) {
-        const double t = std::ldexp(k, -depth);
-        if (!fast.instant(stage, t, t, at, standing) || !filter_fails(at.value)) continue;
-        SettledPoint p;
-        p.judgement = judge(signs_of(at.value));
-        p.precision = kFilterPrecision;
-        p.filtered = at.value;
-        if (!p.judgement.failed) p = settle_point(Rational(t));
-        if (p.judgement.failed) return invalid_at(Rational(t), p);
-      }
-    return std::nullopt;
-  };
-  if (!proofs)
-    if (auto failed = probe()) return *failed;
 
   // Pieces (docs/model.md §8): the stage is cut where a moving finger passes a junction. A piece is
   // decided from its two ends where a lemma covers it (affine cofactors on segments, one arc
@@ -1029,7 +1032,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   // instants the search did not visit may show one.
   if (sign_change) return invalid(*sign_change);
   if (unsettled || flipped)
-    if (auto failed = probe()) return *failed;
+    if (auto failed = probe(false)) return *failed;
   if (unsettled || flipped) {
     answer.verdict = Verdict::degenerate;
     answer.degeneracy = unsettled ? unsettled

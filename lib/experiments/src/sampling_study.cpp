@@ -133,19 +133,23 @@ struct Backends {
 MethodOutcome decide_parallel(const Backends& b, const Problem& problem, const RegraspMotion& motion,
                               const std::vector<double>& overlaps, bool timing) {
   MethodOutcome out;
+  // Timed as a grasp graph asks (the verdict alone); the witness only where a false accept
+  // needs it, outside the timing.
   const Stopwatch clock(timing);
-  const RegraspAnswer exact = b.exact.check_parallel(motion);
+  out.exact = b.exact.parallel_verdict(motion);
   out.exact_ns = clock.ns();
-  out.exact = exact.verdict;
+  std::optional<RegraspAnswer> exact;
   for (std::size_t o = 0; o < overlaps.size(); ++o) {
     const Stopwatch c(timing);
     const Verdict v = b.sampled[o].check_parallel(motion).verdict;
     auto& here = out.at.emplace_back();
     here.sampled_ns = c.ns();
     here.sampled = v;
-    if (v == Verdict::valid && exact.verdict == Verdict::invalid)
+    if (v == Verdict::valid && out.exact == Verdict::invalid) {
+      if (!exact) exact = b.exact.check_parallel(motion);
       here.missed.push_back(
-          missed_interval(b.sampled[o], problem, parallel_stage(motion), exact.witness->t, overlaps[o]));
+          missed_interval(b.sampled[o], problem, parallel_stage(motion), exact->witness->t, overlaps[o]));
+    }
   }
   return out;
 }
@@ -154,7 +158,7 @@ MethodOutcome decide_sequential(const Backends& b, const Problem& problem, const
                                 const std::vector<double>& overlaps, bool timing) {
   MethodOutcome out;
   const Stopwatch clock(timing);
-  const SequentialAnswer exact = b.exact.check_all_orders(motion);
+  const OrderVerdicts exact = b.exact.all_orders_verdicts(motion);
   out.exact_ns = clock.ns();
   out.exact = exact.verdict;
   out.exact_orders = order_mask(exact.valid_orders);
