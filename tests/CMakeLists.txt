@@ -48,7 +48,8 @@ add_executable(regrasp_unit_tests
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp
   unit/roadmap_test.cpp
-  unit/sampled_checker_test.cpp)
+  unit/sampled_checker_test.cpp
+  unit/span_index_test.cpp)
 target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_exact_internals regrasp::experiments regrasp_options)
 target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

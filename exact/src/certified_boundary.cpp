@@ -22,6 +22,8 @@ CertifiedBoundary::CertifiedBoundary(const Problem& problem, slong prec) : prec_
   // of the polygon keep enclosures tight for a small polygon far from the origin, where the
   // lever arm would multiply every error in a normal.
   origin_ = poly.exact_vertex(0);
+  vertices_.reserve(n);
+  features_.reserve(2 * n);
   for (std::size_t i = 0; i < n; ++i)
     vertices_.push_back({Ball::of(poly.exact_vertex(i).x - origin_.x, prec), Ball::of(poly.exact_vertex(i).y - origin_.y, prec)});
   const FingerRadius& spec = problem.radius_spec;
@@ -52,10 +54,14 @@ CertifiedBoundary::CertifiedBoundary(const Problem& problem, slong prec) : prec_
   }
   // L = Σ|e_i| + 2πr: the arcs' angles sum to exactly 2π.
   length_ = add(edges_total, mul(mul(Ball(2), pi(prec), prec), r_, prec), prec);
+  std::vector<std::pair<double, double>> extents;
+  extents.reserve(features_.size());
   for (Feature& f : features_) {
     f.start_lower = f.start.lower();
     f.end_upper = add(f.start, f.length, prec).upper();
+    extents.emplace_back(f.start_lower, f.end_upper);
   }
+  extents_ = SpanIndex(extents);
 }
 
 FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& hi, int* segment) const {
@@ -66,9 +72,12 @@ FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& h
   bool any = false;
   int candidates = 0, last_segment = -1;
   const Ball zero(0);
-  // Outward double bounds of the positions rule most features out before any ball arithmetic.
+  // Outward double bounds of the positions rule most features out before any ball arithmetic
+  // (and, through the index, without looking at them: a polygon may have 10^5 vertices).
   const double position_lower = position.lower(), position_upper = position.upper();
-  for (const Feature& f : features_) {
+  const auto [first, last] = extents_.candidates(position_lower, position_upper);
+  for (std::size_t m = first; m < last; ++m) {
+    const Feature& f = features_[m];
     if (position_lower > f.end_upper || position_upper < f.start_lower) continue;
     Ball local;
     if (!intersect(local, sub(position, f.start, p), zero, f.length, p)) continue;
@@ -90,8 +99,7 @@ FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& h
       here.normal = {neg(u.x), neg(u.y)};
       here.centre = plus_scaled(v, r_, u, p);
     }
-    if (segment) *segment = candidates == 1 ? last_segment : -1;
-  if (!any) {
+    if (!any) {
       out = here;
       any = true;
     } else {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ball.hpp"
+#include "span_index.hpp"
 #include "regrasp/model/problem.hpp"
 
 namespace regrasp::exact {
@@ -55,6 +56,7 @@ class CertifiedBoundary {
   RationalPoint origin_;
   std::vector<BallPoint> vertices_;
   std::vector<Feature> features_;
+  SpanIndex extents_;  // the features' [start_lower, end_upper], for enclose
   Ball r_, length_;
 };
 

@@ -113,23 +113,26 @@ IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
   }
   CGAL::Protect_FPU_rounding<true> upward;
   inverse_radius_ = Interval(1) / radius_;
+  std::vector<std::pair<double, double>> extents, junctions;
   for (Feature& f : features_) {
-    ends_.push_back(f.end_upper);
+    extents.emplace_back(f.start_lower, f.end_upper);
     sigma_.push_back(f.start / length_);
+    junctions.emplace_back(sigma_.back().inf(), sigma_.back().sup());
     if (f.segment) f.tangent = {f.direction.x / f.length, f.direction.y / f.length};
   }
+  extents_ = SpanIndex(extents);
+  junctions_ = SpanIndex(junctions);
 }
 
 bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) const {
   const Interval position = parameter * length_;
   bool any = false;
   int met = 0, which = -1;
-  // Features lie in order along [0, L]: start at the first that may reach the position.
-  const std::size_t first = std::lower_bound(ends_.begin(), ends_.end(), position.inf()) - ends_.begin();
-  for (std::size_t m = first; m < features_.size(); ++m) {
+  // Features lie in order along [0, L]: only those the index names may hold the position.
+  const auto [first, last] = extents_.candidates(position.inf(), position.sup());
+  for (std::size_t m = first; m < last; ++m) {
     const Feature& f = features_[m];
-    if (position.sup() < f.start_lower) break;
-    if (position.inf() > f.end_upper) continue;
+    if (position.sup() < f.start_lower || position.inf() > f.end_upper) continue;
     const Interval raw = position - f.start;
     const double lo = std::max(raw.inf(), 0.0), hi = std::min(raw.sup(), f.length.sup());
     if (!(lo <= hi)) continue;
@@ -293,9 +296,14 @@ std::vector<std::array<double, 2>> IntervalBoundary::junction_brackets(const Sta
     if (!f.moves()) continue;
     const Interval a = widen(f.start().parameter().value), d = widen(f.delta_value());
     // s(t) = a + tδ ∈ (−1/2, 3/2): the junctions at σ_m + k, k ∈ {−1, 0, 1}, with σ_m = start_m / L.
-    for (const Interval& sigma : sigma_) {
-      for (int k = -1; k <= 1; ++k) {
-        const Interval t = (sigma + Interval(k) - a) / d;
+    // A crossing at t ∈ [0, 1] has σ_m + k between a and a + δ: only the junctions the index
+    // names for that range (outward) can have one.
+    const Interval travel = join(a, a + d);
+    for (int k = -1; k <= 1; ++k) {
+      const Interval wanted = travel - Interval(k);
+      const auto [first, last] = junctions_.candidates(wanted.inf(), wanted.sup());
+      for (std::size_t m = first; m < last; ++m) {
+        const Interval t = (sigma_[m] + Interval(k) - a) / d;
         if (t.sup() < 0 || t.inf() > 1) continue;
         out.push_back({std::max(0.0, t.inf() - kMargin), std::min(1.0, t.sup() + kMargin)});
       }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "certified_boundary.hpp"
+#include "span_index.hpp"
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/regrasp_motion.hpp"
 
@@ -123,8 +124,9 @@ class IntervalBoundary {
                         FilteredSigns& out) const;
 
   std::vector<Feature> features_;
-  std::vector<double> ends_;  // features_[m].end_upper, ascending: where a lookup starts
+  SpanIndex extents_;  // the features' [start_lower, end_upper]: where a lookup starts and stops
   std::vector<Interval> sigma_;  // features_[m].start / L, the junctions' parameters
+  SpanIndex junctions_;  // sigma_ as spans: the junctions a travel may cross
   Interval radius_, length_, inverse_radius_;
 };
 

@@ -2,8 +2,8 @@
 #pragma once
 
 #include <algorithm>
-#include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,8 +14,10 @@
 
 namespace regrasp::exact {
 
-// What the exact decisions of one problem share, built when the checker is made and never
-// changed: the boundary at each precision the options allow, and which edges are parallel.
+// What the exact decisions of one problem share, never changed once built: the boundary at each
+// precision the options allow (the filter's source when the checker is made, each other on its
+// first use: most problems never need more than 64 bits, and a boundary of 10^4 vertices at
+// 1024 bits costs more than a line's decision), and which edges are parallel.
 //
 // Exact zeros: a ball that is exactly zero (radius 0) certifies a zero, since every input in
 // the input balls gives it. And three fingers on segments whose edges are pairwise parallel
@@ -25,15 +27,22 @@ namespace regrasp::exact {
 class ProblemGeometry {
  public:
   /// `problem` must outlive the geometry; `precisions` are all the precisions boundary() is
-  /// asked for (ExactOptions::precisions), each built here.
+  /// asked for (ExactOptions::precisions).
   ProblemGeometry(const Problem& problem, const std::vector<slong>& precisions)
-      : fast_(built(problem, precisions)), direction_class_(direction_classes(problem.polygon)),
+      : problem_(problem),
+        slots_(slots(precisions)),
+        fast_(boundary(kFilterSourcePrecision)),
+        direction_class_(direction_classes(problem.polygon)),
         placement_(placement_data(problem, boundary(kFilterSourcePrecision))) {}
-  /// The certified boundary at `prec`, one of the precisions given at construction.
+  /// The certified boundary at `prec`, one of the precisions given at construction; built on
+  /// the first call (safe from any number of threads at once).
   const CertifiedBoundary& boundary(slong prec) const {
-    const auto it = boundaries_.find(prec);
-    if (it == boundaries_.end()) throw std::logic_error("exact: no boundary built at precision " + std::to_string(prec));
-    return *it->second;
+    for (const auto& slot : slots_) {
+      if (slot->prec != prec) continue;
+      std::call_once(slot->once, [&] { slot->boundary = std::make_unique<const CertifiedBoundary>(problem_, prec); });
+      return *slot->boundary;
+    }
+    throw std::logic_error("exact: no boundary at precision " + std::to_string(prec));
   }
   bool parallel(int i, int j) const { return direction_class_[i] == direction_class_[j]; }
   const IntervalBoundary& fast() const { return fast_; }
@@ -51,12 +60,23 @@ class ProblemGeometry {
 
  private:
   static constexpr slong kFilterSourcePrecision = 64;
-  // Builds every boundary (the filter's source precision too) and returns the filter's source.
-  const CertifiedBoundary& built(const Problem& problem, std::vector<slong> precisions) {
+  // One precision's boundary, made on first use.
+  struct Slot {
+    slong prec;
+    mutable std::once_flag once;
+    mutable std::unique_ptr<const CertifiedBoundary> boundary;
+  };
+  // A slot per precision asked for and for the filter's source.
+  static std::vector<std::unique_ptr<Slot>> slots(std::vector<slong> precisions) {
     precisions.push_back(kFilterSourcePrecision);
-    for (slong prec : precisions)
-      if (!boundaries_.count(prec)) boundaries_.emplace(prec, std::make_unique<CertifiedBoundary>(problem, prec));
-    return *boundaries_.at(kFilterSourcePrecision);
+    std::sort(precisions.begin(), precisions.end());
+    precisions.erase(std::unique(precisions.begin(), precisions.end()), precisions.end());
+    std::vector<std::unique_ptr<Slot>> out;
+    for (slong prec : precisions) {
+      out.push_back(std::make_unique<Slot>());
+      out.back()->prec = prec;
+    }
+    return out;
   }
 
   // Edges i and j are parallel (exactly; either way round) iff their classes are equal. Linear
@@ -65,23 +85,35 @@ class ProblemGeometry {
     const std::size_t n = poly.size();
     struct Direction {
       Rational x, y;
+      Interval ix, iy;  // enclosures of x and y: most comparisons are settled by them
       std::size_t edge;
     };
+    CGAL::Protect_FPU_rounding<true> upward;
     std::vector<Direction> d;
+    d.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       const auto& a = poly.exact_vertex(i);
       const auto& b = poly.exact_vertex((i + 1) % n);
-      Direction e{b.x - a.x, b.y - a.y, i};
+      Direction e{b.x - a.x, b.y - a.y, {}, {}, i};
       // Folded into the half-turn [0, π): an edge and its antiparallel partner meet there.
       if (sgn(e.y) < 0 || (sgn(e.y) == 0 && sgn(e.x) < 0)) e.x = -e.x, e.y = -e.y;
+      e.ix = Interval(CGAL::to_interval(e.x));
+      e.iy = Interval(CGAL::to_interval(e.y));
       d.push_back(std::move(e));
     }
-    // Within [0, π) the angle order is the sign of the cross product.
-    std::sort(d.begin(), d.end(), [](const Direction& a, const Direction& b) { return a.x * b.y > a.y * b.x; });
+    // Within [0, π) the angle order is the sign of the cross product: its enclosure when that
+    // excludes zero, else the exact product.
+    const auto cross_sign = [](const Direction& a, const Direction& b) {
+      const Interval c = a.ix * b.iy - a.iy * b.ix;
+      if (c.inf() > 0) return 1;
+      if (c.sup() < 0) return -1;
+      return sgn(a.x * b.y - a.y * b.x);
+    };
+    std::sort(d.begin(), d.end(), [&](const Direction& a, const Direction& b) { return cross_sign(a, b) > 0; });
     std::vector<int> cls(n);
     int current = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      if (k > 0 && d[k - 1].x * d[k].y != d[k - 1].y * d[k].x) ++current;
+      if (k > 0 && cross_sign(d[k - 1], d[k]) != 0) ++current;
       cls[d[k].edge] = current;
     }
     return cls;
@@ -89,8 +121,9 @@ class ProblemGeometry {
 
   static PlacementData placement_data(const Problem& problem, const CertifiedBoundary& boundary);
 
-  std::map<slong, std::unique_ptr<CertifiedBoundary>> boundaries_;
-  IntervalBoundary fast_;  // after boundaries_: built from boundary(64)
+  const Problem& problem_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  IntervalBoundary fast_;  // after slots_: built from boundary(64)
   std::vector<int> direction_class_;
   PlacementData placement_;
 };

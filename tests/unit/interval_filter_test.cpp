@@ -50,6 +50,24 @@ void expect_inside(const exact::Interval& iv, const exact::Ball& truth, const ch
   EXPECT_GE(iv.sup(), truth.mid()) << what << " at s = " << s;
 }
 
+// The filter's enclosure of the parameters [lo, hi] holds the 256-bit state at five of them;
+// false when the filter could not enclose the range.
+bool expect_encloses(const IntervalBoundary& filter, const CertifiedBoundary& b256, double lo, double hi) {
+  IntervalBoundary::Finger f;
+  if (!filter.enclose_parameters(lo, hi, f)) return false;
+  for (int j = 0; j <= 4; ++j) {
+    const double s = lo + (hi - lo) * j / 4;
+    const exact::FingerEnclosure t = b256.enclose(exact_rational(s), exact_rational(s));
+    expect_inside(f.contact.x, t.contact.x, "contact.x", s);
+    expect_inside(f.contact.y, t.contact.y, "contact.y", s);
+    expect_inside(f.normal.x, t.normal.x, "normal.x", s);
+    expect_inside(f.normal.y, t.normal.y, "normal.y", s);
+    expect_inside(f.centre.x, t.centre.x, "centre.x", s);
+    expect_inside(f.centre.y, t.centre.y, "centre.y", s);
+  }
+  return true;
+}
+
 void check_problem(const Problem& p, std::uint64_t seed) {
   const CertifiedBoundary b64(p, 64), b256(p, 256);
   const IntervalBoundary filter(b64);
@@ -60,21 +78,25 @@ void check_problem(const Problem& p, std::uint64_t seed) {
     const double w = widths[k % 5];
     double lo = rng.uniform01(), hi = std::min(1.0, lo + w);
     if (k % 97 == 0) lo = 0.0, hi = w;  // at the origin
-    IntervalBoundary::Finger f;
-    if (!filter.enclose_parameters(lo, hi, f)) continue;
-    ++enclosed;
-    for (int j = 0; j <= 4; ++j) {
-      const double s = lo + (hi - lo) * j / 4;
-      const exact::FingerEnclosure t = b256.enclose(exact_rational(s), exact_rational(s));
-      expect_inside(f.contact.x, t.contact.x, "contact.x", s);
-      expect_inside(f.contact.y, t.contact.y, "contact.y", s);
-      expect_inside(f.normal.x, t.normal.x, "normal.x", s);
-      expect_inside(f.normal.y, t.normal.y, "normal.y", s);
-      expect_inside(f.centre.x, t.centre.x, "centre.x", s);
-      expect_inside(f.centre.y, t.centre.y, "centre.y", s);
-    }
+    if (expect_encloses(filter, b256, lo, hi)) ++enclosed;
   }
   EXPECT_GT(enclosed, 2900);
+}
+
+// Ranges at and around every junction σ_m = start_m / L, of widths from none to a few ulps up:
+// where a lookup must find the feature before and the one after.
+void check_junctions(const Problem& p) {
+  const CertifiedBoundary b64(p, 64), b256(p, 256);
+  const IntervalBoundary filter(b64);
+  int enclosed = 0, asked = 0;
+  for (const auto& feature : b64.features()) {
+    const double sigma = feature.start.mid() / b64.length().mid();
+    for (double w : {0.0, 1e-17, 1e-12}) {
+      ++asked;
+      if (expect_encloses(filter, b256, std::max(0.0, sigma - w), std::min(1.0, sigma + w))) ++enclosed;
+    }
+  }
+  EXPECT_EQ(enclosed, asked);
 }
 
 TEST(IntervalFilter, EnclosesTheStatesOfTheBuiltInPolygons) {
@@ -91,6 +113,33 @@ TEST(IntervalFilter, EnclosesArcsWiderThanAQuarterTurn) {
   // arcs are a large share of the boundary.
   const Problem p(ConvexPolygon(test::points({{"0", "0"}, {"10", "0"}, {"5", "1"}})), FingerRadius::absolute(Rational(2)));
   check_problem(p, 42);
+}
+
+// A polygon of 2000 vertices: lookups go by the index, not by every feature (span_index.hpp).
+TEST(IntervalFilter, EnclosesTheStatesOfAPolygonOfTwoThousandVertices) {
+  std::vector<RationalPoint> round;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = 2 * std::numbers::pi * i / 2000;
+    round.push_back({Rational(std::round(1e9 * std::cos(a))), Rational(std::round(1e9 * std::sin(a)))});
+  }
+  const Problem p(ConvexPolygon(round), FingerRadius::relative(Rational(25)));
+  check_problem(p, 7);
+  check_junctions(p);
+}
+
+// An edge of length √2·2⁻⁵⁰ (an ulp of 4) next to edges of length 2: the filter's double bounds
+// of the features around it are about as wide as the edge, so they overlap, and their ends need
+// not even ascend. Every junction must still be found.
+TEST(IntervalFilter, FindsTheFeaturesAroundAnEdgeShorterThanTheEnclosures) {
+  const Rational tiny = Rational(1) / Rational(mpz_class(1) << 50);
+  const Problem p(ConvexPolygon({{Rational(0), Rational(0)},
+                                 {Rational(4), Rational(0)},
+                                 {Rational(4), Rational(2)},
+                                 {Rational(4) - tiny, Rational(2) + tiny},
+                                 {Rational(0), Rational(2)}}),
+                  FingerRadius::absolute(Rational(1, 10)));
+  check_problem(p, 11);
+  check_junctions(p);
 }
 
 }  // namespace
