@@ -801,17 +801,17 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     w.sign_change = SignChange{"0", sign, cofactor_text(*start, k), static_cast<long>(start->precision)};
     sign_change = std::move(w);
   };
-  // A few instants, coarse to fine, where the filter may show a certain failure at once: most
-  // invalid stages of a grasp graph fail at the first. For verdicts alone they come first, even
-  // before the end t = 1 (a failure anywhere decides, and no witness is reported, so which is
-  // found first does not matter); otherwise only before giving up, so that the witnesses the
-  // search below finds stay the same.
-  // `far_end`: the end t = 1 first, as the sampled backend begins.
-  auto probe = [&](bool far_end) -> std::optional<RegraspAnswer> {
+  // A few dyadic instants, coarse to fine, where the filter may show a certain failure at once.
+  // For verdicts alone they are visited before the first subdivision (most stages of a grasp
+  // graph are valid and settled by their pieces alone, which need no extra instant; most
+  // invalid ones show a failure at an end or a piece's end, or a sign change, on the way);
+  // with proofs only before giving up, so that the witnesses the search below finds stay the
+  // same.
+  auto probe = [&]() -> std::optional<RegraspAnswer> {
     IntervalBoundary::Instant at;
-    for (int depth = far_end ? 0 : 1; depth <= kProbeDepth; ++depth)
-      for (int k = 1; k < std::max(2, 1 << depth); k += 2) {
-        const double t = std::ldexp(k, -depth);  // depth 0: t = 1
+    for (int depth = 1; depth <= kProbeDepth; ++depth)
+      for (int k = 1; k < (1 << depth); k += 2) {
+        const double t = std::ldexp(k, -depth);
         if (!instant_at(t, t, at) || !filter_fails(at.value)) continue;
         SettledPoint p;
         p.judgement = judge(signs_of(at.value));
@@ -822,8 +822,9 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
       }
     return std::nullopt;
   };
-  if (!proofs)
-    if (auto failed = probe(true)) return *failed;
+  // For verdicts alone a sign change decides at once: it proves the loss as an instant does
+  // (proofs/certified_subdivision.md), and the answer with proofs is then invalid too.
+  auto decided_by_sign_change = [&] { return !proofs && sign_change; };
 
   for (const Rational& t : {Rational(0), Rational(1)}) {
     const SettledPoint p = settle_point(t);
@@ -857,6 +858,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
       record_sign_change(0, 1.0, cofactor_text(p, 0), static_cast<long>(p.precision));
     }
   }
+  if (decided_by_sign_change()) return invalid(Witness{});
 
 
   // Pieces (docs/model.md §8): the stage is cut where a moving finger passes a junction. A piece is
@@ -921,6 +923,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     bool opposite = false;
     double candidate;
     filter_range(span, left_known ? &left : nullptr, right_known ? &right : nullptr, opposite, candidate);
+    if (decided_by_sign_change()) return invalid(Witness{});
     if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
     if (span.open == 0)
       ranges.push_back({span.t0, span.t1});
@@ -935,11 +938,14 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   // some cofactor is certified to have the sign opposite to t = 0 is not searched further: the
   // motion is certainly not valid there (a sign change means a zero in between), and the
   // witness is to be found where the signs disagree.
+  if (!proofs && !residual.empty())
+    if (auto failed = probe()) return *failed;
   std::vector<Range> todo(residual.rbegin(), residual.rend());
   std::optional<Degeneracy> unsettled;
   bool flipped = false;
   std::int64_t evaluations = 0;
   while (!todo.empty()) {
+    if (decided_by_sign_change()) return invalid(Witness{});
     Range r = todo.back();
     todo.pop_back();
     // Precision grows with depth: narrow ranges need more bits to see their width.
@@ -1031,8 +1037,8 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   // No instant of failure found: a sign change proves the loss all the same; else a few
   // instants the search did not visit may show one.
   if (sign_change) return invalid(*sign_change);
-  if (unsettled || flipped)
-    if (auto failed = probe(false)) return *failed;
+  if (proofs && (unsettled || flipped))
+    if (auto failed = probe()) return *failed;
   if (unsettled || flipped) {
     answer.verdict = Verdict::degenerate;
     answer.degeneracy = unsettled ? unsettled

@@ -56,9 +56,59 @@ void taylor_sin_cos(const Interval& x, Interval& s, Interval& c) {
   s = x * sn + Interval(-rs, rs);
 }
 
-// cos and sin over an interval x ⊂ [0, π] (used for narrow ones): the series is evaluated in
-// interval arithmetic, so it encloses the values at every point of x.
+// sin and cos at the anchors a_j = j/16, j = 0…51 (a_51 = 3.1875 > π), enclosed from 128-bit
+// balls once: every x ∈ [0, π] is within 1/32 of one, where four terms of each series leave a
+// remainder below 1e-21, far under an ulp (a quarter of the full series' work, no divisions).
+struct SinCosAnchors {
+  static constexpr int kCount = 52;
+  static constexpr double kStep = 1.0 / 16;
+  // |h| ≤ this is where the short series below holds with the remainder kRemainder.
+  static constexpr double kReach = 0.032;
+  // Lagrange: |R_cos| ≤ m^10/10!, |R_sin| ≤ m^11/11!; 0.032^10/10! < 3.2e-22.
+  static constexpr double kRemainder = 1e-21;
+  std::array<Interval, kCount> sin_a, cos_a;
+  // 1 / ((2k−1)·2k) and 1 / (2k·(2k+1)) for k = 1…4.
+  std::array<Interval, 5> cos_term, sin_term;
+  SinCosAnchors() {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (int j = 0; j < kCount; ++j) {
+      Ball sn, cs;
+      sin_cos(sn, cs, Ball::of(Rational(j, 16), 128), 128);
+      sin_a[j] = outward(sn);
+      cos_a[j] = outward(cs);
+    }
+    for (int k = 1; k <= 4; ++k) {
+      cos_term[k] = Interval(1) / Interval(static_cast<double>((2 * k - 1) * (2 * k)));
+      sin_term[k] = Interval(1) / Interval(static_cast<double>((2 * k) * (2 * k + 1)));
+    }
+  }
+};
+
+// cos and sin over an interval x ⊂ [0, π] (used for narrow ones): x = a_j + h with the nearest
+// anchor, the short series at h in interval arithmetic, then the addition theorems; so it
+// encloses the values at every point of x. Must run with upward rounding.
 void point_sin_cos(const Interval& x, Interval& s, Interval& c) {
+  static const SinCosAnchors anchor;
+  const double mid = x.inf() + (x.sup() - x.inf()) / 2;
+  const int j = std::clamp(static_cast<int>(std::lround(mid * 16)), 0, SinCosAnchors::kCount - 1);
+  const Interval h = x - Interval(j * SinCosAnchors::kStep);  // j/16: an exact double
+  const double m = std::max(std::fabs(h.inf()), std::fabs(h.sup()));
+  if (m <= SinCosAnchors::kReach) {
+    const Interval h2 = h * h;
+    Interval ch(1), sh(1);
+    for (int k = 4; k >= 1; --k) {
+      ch = Interval(1) - h2 * anchor.cos_term[k] * ch;
+      sh = Interval(1) - h2 * anchor.sin_term[k] * sh;
+    }
+    const Interval tail(-SinCosAnchors::kRemainder, SinCosAnchors::kRemainder);
+    ch += tail;
+    sh = h * sh + tail;
+    s = anchor.sin_a[j] * ch + anchor.cos_a[j] * sh;
+    c = anchor.cos_a[j] * ch - anchor.sin_a[j] * sh;
+    return;
+  }
+  // An x too wide for the anchors' reach (the callers ask for narrow ones): the full series,
+  // reflected past π/2.
   if (x.sup() <= kHalfPiUpper) {
     taylor_sin_cos(x, s, c);
     return;
