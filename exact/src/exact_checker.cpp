@@ -159,24 +159,37 @@ class MotionEnds {
 
   /// The stage's instant at t = 0 or t = 1 (`at_end`); false when a finger could not be
   /// enclosed or does not follow one of the motion's travels.
+  /// A finger is then at its travel's start or end, moving or not (a moving finger's parameter
+  /// at t = 0 is the start's exactly, at t = 1 the end's, the travel's δ being their exact
+  /// difference), so every stage end of the motion is one of the 16 states "these travels at
+  /// their ends, the others at their starts": each is enclosed and completed once.
   bool instant(const Stage& stage, bool at_end, IntervalBoundary::Instant& out) const {
+    unsigned key = 0;
     for (int i = 0; i < 4; ++i) {
       const StageFinger& f = stage.fingers[i];
-      int travel = 0;
-      while (travel < 4 && &motion_.fingers[travel] != f.travel) ++travel;
-      if (travel == 4) return false;
-      // Which state: standing at the travel's start or end, or moving, at the stage's t = 0 or 1.
-      const int kind = f.moves() ? (at_end ? 3 : 2) : f.role == StageFinger::Role::at_end ? 1 : 0;
-      Slot& slot = slots_[travel][kind];
-      if (!slot.tried) {
-        slot.tried = true;
-        slot.known = fast_.stage_finger_at(f, at_end, slot.finger, slot.feature);
-      }
-      if (!slot.known) return false;
-      out.finger[i] = slot.finger;
-      out.feature[i] = slot.feature;
+      if (&motion_.fingers[i] != f.travel) return false;
+      const bool ended = f.role == StageFinger::Role::at_end || (f.role == StageFinger::Role::moving && at_end);
+      if (ended) key |= 1u << i;
     }
-    fast_.complete(out);
+    State& state = states_[key];
+    if (!state.tried) {
+      state.tried = true;
+      state.known = true;
+      for (int i = 0; i < 4 && state.known; ++i) {
+        Slot& slot = slots_[i][(key >> i) & 1u];
+        if (!slot.tried) {
+          slot.tried = true;
+          const StageFinger standing{&motion_.fingers[i], (key >> i) & 1u ? StageFinger::Role::at_end : StageFinger::Role::at_start};
+          slot.known = fast_.stage_finger_at(standing, false, slot.finger, slot.feature);
+        }
+        state.known = slot.known;
+        state.instant.finger[i] = slot.finger;
+        state.instant.feature[i] = slot.feature;
+      }
+      if (state.known) fast_.complete(state.instant);
+    }
+    if (!state.known) return false;
+    out = state.instant;
     return true;
   }
 
@@ -186,9 +199,14 @@ class MotionEnds {
     IntervalBoundary::Finger finger;
     int feature = -1;
   };
+  struct State {
+    bool tried = false, known = false;
+    IntervalBoundary::Instant instant;
+  };
   const IntervalBoundary& fast_;
   const RegraspMotion& motion_;
-  mutable std::array<std::array<Slot, 4>, 4> slots_;  // [travel][kind]: see instant()
+  mutable std::array<std::array<Slot, 2>, 4> slots_;  // [travel][at its end]
+  mutable std::array<State, 16> states_;              // [bit i: travel i at its end]
 };
 
 namespace {
@@ -390,7 +408,9 @@ constexpr int kProbeDepth = 3;
 struct SettledPoint {
   PointJudgement judgement;
   slong precision = 0;
-  Enclosures balls;
+  // The balls of the conditions when the filter did not settle the point (most points never
+  // need them: ten balls to make and free per point were a tenth of a graph's time).
+  std::optional<Enclosures> balls;
   std::optional<std::array<Interval, 10>> filtered;
 };
 
@@ -410,7 +430,7 @@ Witness make_witness(const Rational& t, const SettledPoint& p) {
   if (p.filtered)
     w.enclosure = EnclosureText((*p.filtered)[j.failing].inf(), (*p.filtered)[j.failing].sup(), interval_text);
   else
-    w.enclosure = (j.failing < 4 ? p.balls.cofactor[j.failing] : p.balls.distance[j.failing - 4]).text();
+    w.enclosure = (j.failing < 4 ? p.balls->cofactor[j.failing] : p.balls->distance[j.failing - 4]).text();
   return w;
 }
 
@@ -762,7 +782,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     }
     for (slong prec = options_.start_precision;; prec *= 2) {
       p.balls = eval.evaluate(t, t, prec);
-      p.judgement = judge_point(p.balls);
+      p.judgement = judge_point(*p.balls);
       p.precision = prec;
       if (p.judgement.failed || p.judgement.settled || prec * 2 > options_.max_precision) return p;
     }
@@ -787,7 +807,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   std::optional<SettledPoint> start;
   auto cofactor_text = [](const SettledPoint& p, int k) {
     return p.filtered ? EnclosureText((*p.filtered)[k].inf(), (*p.filtered)[k].sup(), interval_text)
-                      : EnclosureText(p.balls.cofactor[k].text());
+                      : EnclosureText(p.balls->cofactor[k].text());
   };
   auto record_sign_change = [&](int k, double t, EnclosureText enclosure, long precision) {
     if (sign_change) return;
@@ -829,11 +849,11 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   for (const Rational& t : {Rational(0), Rational(1)}) {
     const SettledPoint p = settle_point(t);
     const PointJudgement& j = p.judgement;
-    const Enclosures& e = p.balls;
     const slong prec = p.precision;
     highest = std::max(highest, prec);
     if (j.failed) return invalid_at(t, p);
     if (!j.settled) {
+      const Enclosures& e = *p.balls;  // a point the filter did not settle has its balls
       answer.verdict = Verdict::degenerate;
       int open = 0;
       // The first cofactor not certified positive or negative.

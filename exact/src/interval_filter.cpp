@@ -280,6 +280,34 @@ void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval
   }
 }
 
+// The conditions that only standing fingers enter (bits as in `wanted`): a cofactor whose three
+// fingers all stand, a pair of standing fingers. Their values are the same at every instant of
+// the stage, so an instant that reuses the standing fingers' states copies them too.
+unsigned constant_conditions(const Stage& stage) {
+  unsigned moving = 0;
+  for (int i = 0; i < 4; ++i)
+    if (stage.fingers[i].moves()) moving |= 1u << i;
+  unsigned out = 0;
+  for (int k = 0; k < 4; ++k)
+    if ((moving & ~(1u << k)) == 0) out |= 1u << k;
+  for (int q = 0; q < 6; ++q)
+    if (!(moving & (1u << kFingerPairs[q][0])) && !(moving & (1u << kFingerPairs[q][1]))) out |= 1u << (4 + q);
+  return out;
+}
+
+// The conditions in `wanted`, those in `constant` copied from `standing` (its states of the
+// standing fingers are the ones in `f`, so the copies equal what computing them would give).
+void conditions_reusing(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, unsigned wanted,
+                        const IntervalBoundary::Instant* standing, unsigned constant, FilteredSigns& out) {
+  if (!standing) constant = 0;
+  conditions(f, radius, wanted & ~constant, out);
+  for (int c = 0; c < 10; ++c)
+    if (wanted & constant & (1u << c)) {
+      out.value[c] = standing->value[c];
+      out.sign[c] = strict_sign(out.value[c]);
+    }
+}
+
 }  // namespace
 
 bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out,
@@ -292,7 +320,7 @@ bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned 
     else if (!finger(stage.fingers[i], t0, t1, f[i]))
       return false;
   }
-  conditions(f, radius_, wanted, out);
+  conditions_reusing(f, radius_, wanted, standing, constant_conditions(stage), out);
   return true;
 }
 
@@ -308,7 +336,7 @@ bool IntervalBoundary::instant(const Stage& stage, double t_lo, double t_hi, Ins
     }
   }
   FilteredSigns fs;
-  conditions(out.finger, radius_, 0x3ffu, fs);
+  conditions_reusing(out.finger, radius_, 0x3ffu, standing, constant_conditions(stage), fs);
   out.value = fs.value;
   return true;
 }
