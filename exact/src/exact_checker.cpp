@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <CGAL/mpq_class.h>
+#include <boost/container/small_vector.hpp>
 #include <flint/flint.h>
 
 #include "algebraic_separation.hpp"
@@ -29,6 +30,11 @@
 
 namespace regrasp::exact {
 namespace {
+
+// Held in place while small: most stages have a few spans and nothing left to subdivide, and a
+// heap allocation per list was a tenth of a stage's time.
+template <class T>
+using Few = boost::container::small_vector<T, 16>;
 
 // A finger's wrench (docs/model.md §3) in balls at working precision p; the cofactors are then
 // form_closure.hpp's expression, the one every number type uses.
@@ -892,7 +898,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     unsigned open;  // bits 0–3 cofactors, 4–9 pairs still to certify on this range
     bool junction;  // around a junction crossing: no piece rule applies
   };
-  std::vector<Range> spans;
+  Few<Range> spans;
   double at = 0;
   for (const auto& b : fast.junction_brackets(stage)) {
     if (b[0] > at) spans.push_back({at, b[0], 0, 0x3ffu, false});
@@ -932,8 +938,8 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     return p.judgement.failed;
   };
 
-  std::vector<std::array<double, 2>> ranges;
-  std::vector<Range> residual;
+  Few<std::array<double, 2>> ranges;
+  Few<Range> residual;
   IntervalBoundary::Instant left, right;
   bool left_known = origin_known;
   left = origin;
@@ -960,7 +966,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   // witness is to be found where the signs disagree.
   if (!proofs && !residual.empty())
     if (auto failed = probe()) return *failed;
-  std::vector<Range> todo(residual.rbegin(), residual.rend());
+  Few<Range> todo(residual.rbegin(), residual.rend());
   std::optional<Degeneracy> unsettled;
   bool flipped = false;
   std::int64_t evaluations = 0;
@@ -1068,7 +1074,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   }
   std::sort(ranges.begin(), ranges.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
   CertifiedStage certified{0, sign, {}, static_cast<long>(highest)};
-  certified.ranges = std::move(ranges);
+  certified.ranges.assign(ranges.begin(), ranges.end());
   answer.verdict = Verdict::valid;
   if (proofs) answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
   return answer;

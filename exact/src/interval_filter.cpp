@@ -364,12 +364,12 @@ bool IntervalBoundary::grasp(const std::array<double, 4>& parameters, Instant& o
   return true;
 }
 
-std::vector<std::array<double, 2>> IntervalBoundary::junction_brackets(const Stage& stage) const {
+IntervalBoundary::Brackets IntervalBoundary::junction_brackets(const Stage& stage) const {
   CGAL::Protect_FPU_rounding<true> upward;
   // Margin around each crossing's enclosure, so that an instant outside every bracket is
   // located on one feature despite the width of its own enclosure (a few ulps of L).
   constexpr double kMargin = 1e-12;
-  std::vector<std::array<double, 2>> out;
+  Brackets out;
   for (const StageFinger& f : stage.fingers) {
     if (!f.moves()) continue;
     const Interval a = widen(f.start().parameter().value), d = widen(f.delta_value());
@@ -388,7 +388,7 @@ std::vector<std::array<double, 2>> IntervalBoundary::junction_brackets(const Sta
     }
   }
   std::sort(out.begin(), out.end());
-  std::vector<std::array<double, 2>> merged;
+  Brackets merged;
   for (const auto& b : out) {
     if (!merged.empty() && b[0] <= merged.back()[1])
       merged.back()[1] = std::max(merged.back()[1], b[1]);

@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "certified_boundary.hpp"
 #include "span_index.hpp"
 #include "regrasp/model/form_closure.hpp"
@@ -90,7 +92,9 @@ class IntervalBoundary {
   /// disjoint, sorted t-ranges ⊂ [0, 1], each holding one or more crossings, with every t outside
   /// them certainly away from every crossing. Between two brackets every finger stays on one
   /// feature (a piece, docs/model.md §8).
-  std::vector<std::array<double, 2>> junction_brackets(const Stage& stage) const;
+  /// Held in place up to eight (a stage rarely crosses more), so most stages allocate nothing.
+  using Brackets = boost::container::small_vector<std::array<double, 2>, 8>;
+  Brackets junction_brackets(const Stage& stage) const;
 
   /// Which rule settled a piece: a lemma (proofs/affine_cofactors.md, proofs/arc_sinusoid.md)
   /// or the derivative bound (proofs/certified_subdivision.md).
