@@ -941,22 +941,43 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   Few<std::array<double, 2>> ranges;
   Few<Range> residual;
   IntervalBoundary::Instant left, right;
-  bool left_known = origin_known;
-  left = origin;
-  for (Range& span : spans) {
-    const bool right_known = instant_at(span.t1, span.t1, right);
-    if (right_known && span.t1 < 1 && filter_fails(right.value) && try_witness(span.t1)) return *failure;
+  // The instants at the current span's ends: the previous span's far end, or t = 0.
+  const IntervalBoundary::Instant* left_end = origin_known ? &origin : nullptr;
+  const IntervalBoundary::Instant* right_end = nullptr;
+  // For verdicts alone, every span's far end first: an invalid stage most often fails at one of
+  // them, and then no piece before it needs its rule (with proofs the spans go in order, so that
+  // the witness found first stays the same).
+  Few<IntervalBoundary::Instant> far_end;
+  Few<bool> far_end_known;
+  if (!proofs)
+    for (const Range& span : spans) {
+      far_end.emplace_back();
+      far_end_known.push_back(instant_at(span.t1, span.t1, far_end.back()));
+      if (!far_end_known.back() || span.t1 == 1 || !filter_fails(far_end.back().value)) continue;
+      // The filter's own verdict at the instant when it settles it (no witness to report).
+      if (judge(signs_of(far_end.back().value)).failed) return invalid(Witness{});
+      if (try_witness(span.t1)) return *failure;
+    }
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    Range& span = spans[k];
+    if (proofs) {
+      // Alternate between the two buffers: the far end of this span is the near end of the next.
+      IntervalBoundary::Instant& out = left_end == &right ? left : right;
+      right_end = instant_at(span.t1, span.t1, out) ? &out : nullptr;
+      if (right_end && span.t1 < 1 && filter_fails(right_end->value) && try_witness(span.t1)) return *failure;
+    } else {
+      right_end = far_end_known[k] ? &far_end[k] : nullptr;
+    }
     bool opposite = false;
     double candidate;
-    filter_range(span, left_known ? &left : nullptr, right_known ? &right : nullptr, opposite, candidate);
+    filter_range(span, left_end, right_end, opposite, candidate);
     if (decided_by_sign_change()) return invalid(Witness{});
     if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
     if (span.open == 0)
       ranges.push_back({span.t0, span.t1});
     else
       residual.push_back(span);
-    std::swap(left, right);
-    left_known = right_known;
+    left_end = right_end;
   }
 
   // Depth-first, left halves first. A range that cannot be settled at the depth limit is
