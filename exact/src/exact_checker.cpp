@@ -945,19 +945,28 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   const IntervalBoundary::Instant* left_end = origin_known ? &origin : nullptr;
   const IntervalBoundary::Instant* right_end = nullptr;
   // For verdicts alone, every span's far end first: an invalid stage most often fails at one of
-  // them, and then no piece before it needs its rule (with proofs the spans go in order, so that
-  // the witness found first stays the same).
-  Few<IntervalBoundary::Instant> far_end;
-  Few<bool> far_end_known;
-  if (!proofs)
-    for (const Range& span : spans) {
-      far_end.emplace_back();
-      far_end_known.push_back(instant_at(span.t1, span.t1, far_end.back()));
-      if (!far_end_known.back() || span.t1 == 1 || !filter_fails(far_end.back().value)) continue;
+  // them, and then no piece needs its rule. They are visited coarse to fine (the middle span's
+  // first, then the middles of the halves, as the sampled backend visits its samples), so that
+  // a failure inside a stage of many pieces is met early. With proofs the spans go in order,
+  // so that the witness found first stays the same.
+  Few<IntervalBoundary::Instant> far_end(proofs ? 0 : spans.size());
+  Few<bool> far_end_known(proofs ? 0 : spans.size(), false);
+  if (!proofs) {
+    Few<std::array<std::size_t, 2>> halves{{0, spans.size()}};
+    for (std::size_t next = 0; next < halves.size(); ++next) {
+      const auto [lo, hi] = halves[next];
+      if (lo >= hi) continue;
+      const std::size_t k = lo + (hi - lo) / 2;
+      halves.push_back({lo, k});
+      halves.push_back({k + 1, hi});
+      const Range& span = spans[k];
+      far_end_known[k] = instant_at(span.t1, span.t1, far_end[k]);
+      if (!far_end_known[k] || span.t1 == 1 || !filter_fails(far_end[k].value)) continue;
       // The filter's own verdict at the instant when it settles it (no witness to report).
-      if (judge(signs_of(far_end.back().value)).failed) return invalid(Witness{});
+      if (judge(signs_of(far_end[k].value)).failed) return invalid(Witness{});
       if (try_witness(span.t1)) return *failure;
     }
+  }
   for (std::size_t k = 0; k < spans.size(); ++k) {
     Range& span = spans[k];
     if (proofs) {
