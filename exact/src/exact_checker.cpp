@@ -159,9 +159,47 @@ std::string interval_text(double lo, double hi) {
 // of one decision: a sequential regrasp's 32 distinct stages start and end at eight positions.
 // Each state is enclosed when first asked for, by the call IntervalBoundary::instant makes for
 // that stage finger, so sharing changes no enclosure. It lives for one decision only.
+// A grasp's filter states, made once and reused by every regrasp from or to it (a grasp graph's
+// pairs): each finger's state and feature as a standing finger's, and the four completed in
+// order, the instant at t = 0 of every regrasp that starts from it.
+class ExactPreparedGrasp final : public PreparedGrasp {
+ public:
+  ExactPreparedGrasp(const IntervalBoundary& fast, const Grasp& grasp) : grasp_(grasp) {
+    all_known_ = true;
+    for (int i = 0; i < 4; ++i) {
+      const FingerTravel standing{grasp[i], grasp[i], Rational(0), 0.0};
+      known_[i] = fast.stage_finger_at(StageFinger{&standing, StageFinger::Role::at_start}, false, instant_.finger[i],
+                                       instant_.feature[i]);
+      all_known_ = all_known_ && known_[i];
+    }
+    if (all_known_) fast.complete(instant_);
+  }
+  /// Finger i's state if it is at `position`.
+  const IntervalBoundary::Finger* finger_at(int i, const FingerPosition& position, int& feature) const {
+    if (!known_[i] || !same_position(grasp_[i], position)) return nullptr;
+    feature = instant_.feature[i];
+    return &instant_.finger[i];
+  }
+  /// The completed instant of the four fingers in order, if each is at `positions`' finger.
+  const IntervalBoundary::Instant* instant_at(const std::array<const FingerPosition*, 4>& positions) const {
+    if (!all_known_) return nullptr;
+    for (int i = 0; i < 4; ++i)
+      if (!same_position(grasp_[i], *positions[i])) return nullptr;
+    return &instant_;
+  }
+
+ private:
+  Grasp grasp_;
+  std::array<bool, 4> known_{};
+  bool all_known_ = false;
+  IntervalBoundary::Instant instant_;
+};
+
 class MotionEnds {
  public:
   MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion) : fast_(fast), motion_(motion) {}
+  /// With the states of prepared start and end grasps, where they are the motion's.
+  MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion, PreparedEnds prepared);
 
   /// The stage's instant at t = 0 or t = 1 (`at_end`); false when a finger could not be
   /// enclosed or does not follow one of the motion's travels.
@@ -214,6 +252,37 @@ class MotionEnds {
   mutable std::array<std::array<Slot, 2>, 4> slots_;  // [travel][at its end]
   mutable std::array<State, 16> states_;              // [bit i: travel i at its end]
 };
+
+MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion, PreparedEnds prepared)
+    : MotionEnds(fast, motion) {
+  const auto* from = dynamic_cast<const ExactPreparedGrasp*>(prepared.from);
+  const auto* to = dynamic_cast<const ExactPreparedGrasp*>(prepared.to);
+  std::array<const FingerPosition*, 4> starts{};
+  for (int i = 0; i < 4; ++i) {
+    const FingerTravel& travel = motion.fingers[i];
+    starts[i] = &travel.start;
+    // Travel i starts at the start grasp's finger i and ends at the end grasp's finger
+    // mapping[i] (RegraspMotion::make); each is checked, not assumed.
+    const std::array<const ExactPreparedGrasp*, 2> grasp{from, to};
+    const std::array<int, 2> index{i, motion.mapping[i]};
+    const std::array<const FingerPosition*, 2> position{&travel.start, &travel.end};
+    for (int end = 0; end < 2; ++end) {
+      if (!grasp[end]) continue;
+      int feature = -1;
+      if (const IntervalBoundary::Finger* f = grasp[end]->finger_at(index[end], *position[end], feature)) {
+        Slot& slot = slots_[i][end];
+        slot.tried = slot.known = true;
+        slot.finger = *f;
+        slot.feature = feature;
+      }
+    }
+  }
+  if (from)
+    if (const IntervalBoundary::Instant* start = from->instant_at(starts)) {
+      states_[0].tried = states_[0].known = true;
+      states_[0].instant = *start;
+    }
+}
 
 namespace {
 
@@ -741,14 +810,20 @@ SequentialAnswer ExactChecker::check_all_orders(const RegraspMotion& motion) con
   return decide_all_orders(motion, [&](const Stage& s) { return check_stage(s, &ends, true); });
 }
 
-Verdict ExactChecker::parallel_verdict(const RegraspMotion& motion) const {
-  return check_stage(parallel_stage(motion), nullptr, false).verdict;
+Verdict ExactChecker::parallel_verdict(const RegraspMotion& motion, PreparedEnds prepared) const {
+  const MotionEnds ends(geometry().fast(), motion, prepared);
+  return check_stage(parallel_stage(motion), &ends, false).verdict;
 }
 
-OrderVerdicts ExactChecker::all_orders_verdicts(const RegraspMotion& motion) const {
-  const MotionEnds ends(geometry().fast(), motion);
+OrderVerdicts ExactChecker::all_orders_verdicts(const RegraspMotion& motion, PreparedEnds prepared) const {
+  const MotionEnds ends(geometry().fast(), motion, prepared);
   SequentialAnswer a = decide_all_orders(motion, [&](const Stage& s) { return check_stage(s, &ends, false); });
   return OrderVerdicts{a.verdict, std::move(a.valid_orders)};
+}
+
+std::unique_ptr<const PreparedGrasp> ExactChecker::prepare(const Grasp& grasp) const {
+  if (!all_parameters(grasp)) return nullptr;  // exact contacts: decided apart (contact_regrasp.cpp)
+  return std::make_unique<const ExactPreparedGrasp>(geometry().fast(), grasp);
 }
 
 RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* ends, bool proofs) const {

@@ -163,22 +163,44 @@ TEST(DegenerateWithCause, AlgebraicSeparationsAreExact) {
 
 // The verdicts without proofs (Checker::parallel_verdict, all_orders_verdicts), which a grasp
 // graph uses and the exact backend finds by probing for a certain failure first, are those of
-// the full answers, on random grasps of every built-in polygon.
+// the full answers, on random grasps of every built-in polygon: without prepared grasps, with
+// the motion's own (the thesis mapping permutes the end grasp's fingers), and with prepared
+// grasps that are not the motion's (they must be ignored, not trusted).
 TEST(DegenerateWithCause, VerdictsWithoutProofsAreTheFullAnswersVerdicts) {
   for (const char* name : {"P1", "P2", "P3", "P4"}) {
     const Problem p(*builtin_polygon(name), FingerRadius::relative(Rational(25)));
     const exact::ExactChecker checker(p);
     Rng rng(7);
     const std::vector<Grasp> grasps = generate_valid_grasps(checker, 12, rng, 100000).grasps;
+    std::vector<std::unique_ptr<const PreparedGrasp>> prepared;
+    for (const Grasp& g : grasps) prepared.push_back(checker.prepare(g));
+    ASSERT_NE(prepared.front(), nullptr);
+    int permuted = 0;
     for (std::size_t i = 0; i < grasps.size(); ++i)
-      for (std::size_t j = i + 1; j < grasps.size(); ++j) {
-        const RegraspMotion m = RegraspMotion::make(grasps[i], grasps[j], Permutation{0, 1, 2, 3}, Interpolation::shortest);
-        EXPECT_EQ(checker.parallel_verdict(m), checker.check_parallel(m).verdict) << name << " " << i << "," << j;
-        const SequentialAnswer full = checker.check_all_orders(m);
-        const OrderVerdicts fast = checker.all_orders_verdicts(m);
-        EXPECT_EQ(fast.verdict, full.verdict) << name << " " << i << "," << j;
-        EXPECT_EQ(fast.valid_orders, full.valid_orders) << name << " " << i << "," << j;
-      }
+      for (std::size_t j = i + 1; j < grasps.size(); ++j)
+        for (Method method : {Method::parallel, Method::sequential}) {
+          const Permutation mapping =
+              choose_mapping(grasps[i], grasps[j], Interpolation::shortest, method, MappingRule::thesis);
+          permuted += mapping != Permutation{0, 1, 2, 3};
+          const RegraspMotion m = RegraspMotion::make(grasps[i], grasps[j], mapping, Interpolation::shortest);
+          const std::string what = std::string(name) + " " + std::to_string(i) + "," + std::to_string(j);
+          const PreparedEnds own{prepared[i].get(), prepared[j].get()};
+          const PreparedEnds wrong{prepared[j].get(), prepared[(j + 1) % grasps.size()].get()};
+          if (method == Method::parallel) {
+            const Verdict full = checker.check_parallel(m).verdict;
+            EXPECT_EQ(checker.parallel_verdict(m), full) << what;
+            EXPECT_EQ(checker.parallel_verdict(m, own), full) << what;
+            EXPECT_EQ(checker.parallel_verdict(m, wrong), full) << what;
+            continue;
+          }
+          const SequentialAnswer full = checker.check_all_orders(m);
+          for (const PreparedEnds ends : {PreparedEnds{}, own, wrong}) {
+            const OrderVerdicts fast = checker.all_orders_verdicts(m, ends);
+            EXPECT_EQ(fast.verdict, full.verdict) << what;
+            EXPECT_EQ(fast.valid_orders, full.valid_orders) << what;
+          }
+        }
+    EXPECT_GT(permuted, 0) << name << ": no pair tried a mapping that permutes the fingers";
   }
 }
 

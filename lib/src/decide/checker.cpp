@@ -2,7 +2,8 @@
 
 namespace regrasp {
 
-OrderVerdicts Checker::all_orders_verdicts(const RegraspMotion& motion) const {
+OrderVerdicts Checker::all_orders_verdicts(const RegraspMotion& motion, PreparedEnds ends) const {
+  (void)ends;
   SequentialAnswer a = check_all_orders(motion);
   return OrderVerdicts{a.verdict, std::move(a.valid_orders)};
 }

@@ -53,15 +53,26 @@ std::vector<std::array<int, 2>> GraspGraph::edges(bool parallel_edges, bool sequ
 
 namespace {
 
-GraspPair decide_pair(const Checker& checker, const std::vector<Grasp>& grasps, int i, int j,
-                      const GraspGraphOptions& options) {
+// Each grasp's prepared form (Checker::prepare), made once for its n − 1 pairs.
+using PreparedGrasps = std::vector<std::unique_ptr<const PreparedGrasp>>;
+
+PreparedGrasps prepared_grasps(const Checker& checker, const std::vector<Grasp>& grasps, int threads) {
+  PreparedGrasps out(grasps.size());
+  parallel_for(static_cast<std::int64_t>(grasps.size()), threads,
+               [&](std::int64_t k) { out[static_cast<std::size_t>(k)] = checker.prepare(grasps[static_cast<std::size_t>(k)]); });
+  return out;
+}
+
+GraspPair decide_pair(const Checker& checker, const std::vector<Grasp>& grasps, const PreparedGrasps& prepared, int i,
+                      int j, const GraspGraphOptions& options) {
   GraspPair p{i, j, Verdict::invalid, Verdict::invalid, {}};
   const Grasp& a = grasps[i];
   const Grasp& b = grasps[j];
+  const PreparedEnds ends{prepared[static_cast<std::size_t>(i)].get(), prepared[static_cast<std::size_t>(j)].get()};
   const Permutation par = choose_mapping(a, b, options.interpolation, Method::parallel, options.mapping);
-  p.parallel = checker.parallel_verdict(RegraspMotion::make(a, b, par, options.interpolation));
+  p.parallel = checker.parallel_verdict(RegraspMotion::make(a, b, par, options.interpolation), ends);
   const Permutation seq = choose_mapping(a, b, options.interpolation, Method::sequential, options.mapping);
-  OrderVerdicts s = checker.all_orders_verdicts(RegraspMotion::make(a, b, seq, options.interpolation));
+  OrderVerdicts s = checker.all_orders_verdicts(RegraspMotion::make(a, b, seq, options.interpolation), ends);
   p.sequential = s.verdict;
   p.orders = OrderSet(s.valid_orders);
   return p;
@@ -90,9 +101,11 @@ GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph,
   options.mapping = graph.mapping;
   const std::vector<std::array<int, 2>> index = grasp_pairs(n);
   g.pairs.resize(index.size());
+  const PreparedGrasps prepared = prepared_grasps(checker, g.grasps, threads);
   parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
     const auto [i, j] = index[static_cast<std::size_t>(k)];
-    g.pairs[static_cast<std::size_t>(k)] = j < old_n ? graph.pair(i, j) : decide_pair(checker, g.grasps, i, j, options);
+    g.pairs[static_cast<std::size_t>(k)] =
+        j < old_n ? graph.pair(i, j) : decide_pair(checker, g.grasps, prepared, i, j, options);
   });
   g.parallel = summarise_components(n, g.edges(true, false));
   g.sequential = summarise_components(n, g.edges(false, true));
@@ -113,8 +126,9 @@ GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps generated,
 
   // A checker may refuse a pair (InputError, e.g. too many samples): parallel_for stops every
   // worker and rethrows it here.
+  const PreparedGrasps prepared = prepared_grasps(checker, g.grasps, options.threads);
   parallel_for(static_cast<std::int64_t>(index.size()), options.threads, [&](std::int64_t k) {
-    g.pairs[k] = decide_pair(checker, g.grasps, index[k][0], index[k][1], options);
+    g.pairs[k] = decide_pair(checker, g.grasps, prepared, index[k][0], index[k][1], options);
   }, options.progress);
 
   g.parallel = summarise_components(n, g.edges(true, false));

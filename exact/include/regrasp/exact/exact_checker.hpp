@@ -64,9 +64,12 @@ class ExactChecker final : public StagewiseChecker {
   RegraspAnswer check_parallel(const RegraspMotion& motion) const override;
   RegraspAnswer check_sequential(const RegraspMotion& motion, const Order& order) const override;
   SequentialAnswer check_all_orders(const RegraspMotion& motion) const override;
-  /// The same verdicts, found sooner: a few instants are probed for a certain failure first.
-  Verdict parallel_verdict(const RegraspMotion& motion) const override;
-  OrderVerdicts all_orders_verdicts(const RegraspMotion& motion) const override;
+  /// The same verdicts, found sooner (no witness or certificate is built, and the search looks
+  /// for a certain failure first); prepared grasps lend their fingers' filter states.
+  Verdict parallel_verdict(const RegraspMotion& motion, PreparedEnds ends = {}) const override;
+  OrderVerdicts all_orders_verdicts(const RegraspMotion& motion, PreparedEnds ends = {}) const override;
+  /// A grasp between parameters: its fingers' filter states and its completed instant.
+  std::unique_ptr<const PreparedGrasp> prepare(const Grasp& grasp) const override;
   /// The body's collision question with certified enclosures at rising precision (touching
   /// counts as collision; `degenerate` when the body touches to within the enclosures' width at
   /// the highest precision).

@@ -19,6 +19,21 @@
 
 namespace regrasp {
 
+/// What a backend works out once about a grasp and reuses in every regrasp from or to it (a
+/// grasp graph decides each of its n grasps in n − 1 pairs): made by Checker::prepare, opaque
+/// to everyone but the backend that made it.
+class PreparedGrasp {
+ public:
+  virtual ~PreparedGrasp() = default;
+};
+
+/// The prepared forms of a regrasp's start and end grasps (either may be missing). `to` is the
+/// end grasp as given, before the motion's mapping.
+struct PreparedEnds {
+  const PreparedGrasp* from = nullptr;
+  const PreparedGrasp* to = nullptr;
+};
+
 /// A backend's decisions about one problem. The problem must outlive the checker. A checker is
 /// immutable after construction, so it is safe to call from several threads at once (the grasp
 /// graph does) without locks.
@@ -42,8 +57,18 @@ class Checker {
   virtual SequentialAnswer check_all_orders(const RegraspMotion& motion) const = 0;
   /// The verdicts alone, as a grasp graph keeps them: what check_parallel and check_all_orders
   /// answer, without the witnesses and certificates, which a backend may then skip making.
-  virtual Verdict parallel_verdict(const RegraspMotion& motion) const { return check_parallel(motion).verdict; }
-  virtual OrderVerdicts all_orders_verdicts(const RegraspMotion& motion) const;
+  /// `ends`: the prepared start and end grasps of `motion`, if the caller has them (a backend
+  /// checks that they are the motion's and ignores them otherwise); the verdicts are the same.
+  virtual Verdict parallel_verdict(const RegraspMotion& motion, PreparedEnds ends = {}) const {
+    (void)ends;
+    return check_parallel(motion).verdict;
+  }
+  virtual OrderVerdicts all_orders_verdicts(const RegraspMotion& motion, PreparedEnds ends = {}) const;
+  /// A grasp's prepared form for the verdicts above, or null when the backend has none to gain.
+  virtual std::unique_ptr<const PreparedGrasp> prepare(const Grasp& grasp) const {
+    (void)grasp;
+    return nullptr;
+  }
   /// The roadmap's collision question (docs/model.md §10): is the body — the polygon and the four finger
   /// discs at offset-boundary parameters `fingers` — at `placement` clear of every obstacle and
   /// strictly inside the workspace?
