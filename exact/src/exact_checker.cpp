@@ -180,13 +180,9 @@ class ExactPreparedGrasp final : public PreparedGrasp {
     feature = instant_.feature[i];
     return &instant_.finger[i];
   }
-  /// The completed instant of the four fingers in order, if each is at `positions`' finger.
-  const IntervalBoundary::Instant* instant_at(const std::array<const FingerPosition*, 4>& positions) const {
-    if (!all_known_) return nullptr;
-    for (int i = 0; i < 4; ++i)
-      if (!same_position(grasp_[i], *positions[i])) return nullptr;
-    return &instant_;
-  }
+  /// The completed instant of the four fingers in order (null if one could not be enclosed):
+  /// the caller has checked, finger by finger (finger_at), that it is the state it wants.
+  const IntervalBoundary::Instant* instant() const { return all_known_ ? &instant_ : nullptr; }
 
  private:
   Grasp grasp_;
@@ -215,25 +211,28 @@ class MotionEnds {
       const bool ended = f.role == StageFinger::Role::at_end || (f.role == StageFinger::Role::moving && at_end);
       if (ended) key |= 1u << i;
     }
-    State& state = states_[key];
-    if (!state.tried) {
-      state.tried = true;
-      state.known = true;
-      for (int i = 0; i < 4 && state.known; ++i) {
+    State* state = nullptr;
+    for (State& s : states_)
+      if (s.key == key) state = &s;
+    if (!state) {
+      state = &states_.emplace_back();
+      state->key = key;
+      state->known = true;
+      for (int i = 0; i < 4 && state->known; ++i) {
         Slot& slot = slots_[i][(key >> i) & 1u];
         if (!slot.tried) {
           slot.tried = true;
           const StageFinger standing{&motion_.fingers[i], (key >> i) & 1u ? StageFinger::Role::at_end : StageFinger::Role::at_start};
           slot.known = fast_.stage_finger_at(standing, false, slot.finger, slot.feature);
         }
-        state.known = slot.known;
-        state.instant.finger[i] = slot.finger;
-        state.instant.feature[i] = slot.feature;
+        state->known = slot.known;
+        state->instant.finger[i] = slot.finger;
+        state->instant.feature[i] = slot.feature;
       }
-      if (state.known) fast_.complete(state.instant);
+      if (state->known) fast_.complete(state->instant);
     }
-    if (!state.known) return false;
-    out = state.instant;
+    if (!state->known) return false;
+    out = state->instant;
     return true;
   }
 
@@ -244,23 +243,25 @@ class MotionEnds {
     int feature = -1;
   };
   struct State {
-    bool tried = false, known = false;
+    unsigned key = 0;
+    bool known = false;
     IntervalBoundary::Instant instant;
   };
   const IntervalBoundary& fast_;
   const RegraspMotion& motion_;
   mutable std::array<std::array<Slot, 2>, 4> slots_;  // [travel][at its end]
-  mutable std::array<State, 16> states_;              // [bit i: travel i at its end]
+  // The states made so far, by key (bit i: travel i at its end): a few of the 16 for most
+  // motions, held in place (an array of all 16 cost more to clear than to use).
+  mutable boost::container::small_vector<State, 16> states_;
 };
 
 MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion, PreparedEnds prepared)
     : MotionEnds(fast, motion) {
   const auto* from = dynamic_cast<const ExactPreparedGrasp*>(prepared.from);
   const auto* to = dynamic_cast<const ExactPreparedGrasp*>(prepared.to);
-  std::array<const FingerPosition*, 4> starts{};
+  int starts_matched = 0;
   for (int i = 0; i < 4; ++i) {
     const FingerTravel& travel = motion.fingers[i];
-    starts[i] = &travel.start;
     // Travel i starts at the start grasp's finger i and ends at the end grasp's finger
     // mapping[i] (RegraspMotion::make); each is checked, not assumed.
     const std::array<const ExactPreparedGrasp*, 2> grasp{from, to};
@@ -274,13 +275,16 @@ MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion
         slot.tried = slot.known = true;
         slot.finger = *f;
         slot.feature = feature;
+        starts_matched += end == 0;
       }
     }
   }
-  if (from)
-    if (const IntervalBoundary::Instant* start = from->instant_at(starts)) {
-      states_[0].tried = states_[0].known = true;
-      states_[0].instant = *start;
+  if (from && starts_matched == 4)
+    if (const IntervalBoundary::Instant* start = from->instant()) {
+      State& state = states_.emplace_back();
+      state.key = 0;
+      state.known = true;
+      state.instant = *start;
     }
 }
 

@@ -131,12 +131,12 @@ struct Backends {
 };
 
 MethodOutcome decide_parallel(const Backends& b, const Problem& problem, const RegraspMotion& motion,
-                              const std::vector<double>& overlaps, bool timing) {
+                              PreparedEnds prepared, const std::vector<double>& overlaps, bool timing) {
   MethodOutcome out;
-  // Timed as a grasp graph asks (the verdict alone); the witness only where a false accept
-  // needs it, outside the timing.
+  // Timed as a grasp graph asks (the verdict alone, from prepared grasps); the witness only
+  // where a false accept needs it, outside the timing.
   const Stopwatch clock(timing);
-  out.exact = b.exact.parallel_verdict(motion);
+  out.exact = b.exact.parallel_verdict(motion, prepared);
   out.exact_ns = clock.ns();
   std::optional<RegraspAnswer> exact;
   for (std::size_t o = 0; o < overlaps.size(); ++o) {
@@ -155,10 +155,10 @@ MethodOutcome decide_parallel(const Backends& b, const Problem& problem, const R
 }
 
 MethodOutcome decide_sequential(const Backends& b, const Problem& problem, const RegraspMotion& motion,
-                                const std::vector<double>& overlaps, bool timing) {
+                                PreparedEnds prepared, const std::vector<double>& overlaps, bool timing) {
   MethodOutcome out;
   const Stopwatch clock(timing);
-  const OrderVerdicts exact = b.exact.all_orders_verdicts(motion);
+  const OrderVerdicts exact = b.exact.all_orders_verdicts(motion, prepared);
   out.exact_ns = clock.ns();
   out.exact = exact.verdict;
   out.exact_orders = order_mask(exact.valid_orders);
@@ -277,10 +277,21 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
 
   const int n = static_cast<int>(drawn.grasps.size());
   const std::vector<std::array<int, 2>> index = grasp_pairs(n);
+  // The exact backend's prepared grasps, as a grasp graph makes them: their time is added in
+  // full to every method's exact total below.
+  std::vector<std::unique_ptr<const PreparedGrasp>> prepared;
+  std::int64_t prepare_ns = 0;
+  {
+    const Stopwatch clock(spec.timing);
+    for (const Grasp& g : drawn.grasps) prepared.push_back(backends.exact.prepare(g));
+    prepare_ns = clock.ns();
+  }
   std::vector<PairOutcome> outcomes(index.size());
   parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
     const Grasp& a = drawn.grasps[static_cast<std::size_t>(index[k][0])];
     const Grasp& b = drawn.grasps[static_cast<std::size_t>(index[k][1])];
+    const PreparedEnds ends{prepared[static_cast<std::size_t>(index[k][0])].get(),
+                            prepared[static_cast<std::size_t>(index[k][1])].get()};
     PairOutcome& out = outcomes[static_cast<std::size_t>(k)];
     std::array<std::vector<RegraspMotion>, 2> motions;
     for (Interpolation interp : spec.interpolations) {
@@ -295,8 +306,8 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
         if (same != motions[m].end())
           decided[m] = out.by_interpolation[static_cast<std::size_t>(same - motions[m].begin())][m];
         else
-          decided[m] = m == 0 ? decide_parallel(backends, problem, motion, spec.overlaps, spec.timing)
-                              : decide_sequential(backends, problem, motion, spec.overlaps, spec.timing);
+          decided[m] = m == 0 ? decide_parallel(backends, problem, motion, ends, spec.overlaps, spec.timing)
+                              : decide_sequential(backends, problem, motion, ends, spec.overlaps, spec.timing);
         motions[m].push_back(std::move(motion));
       }
     }
@@ -348,6 +359,7 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
       for (std::size_t o = 0; o < overlaps; ++o) {
         by_method[m][o].sampled_graph = figures(n, sampled_edges[m][o]);
         by_method[m][o].exact_graph = exact_graph;
+        if (m < 2) by_method[m][o].exact_ns += prepare_ns;
       }
     }
   }
