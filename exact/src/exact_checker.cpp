@@ -183,6 +183,36 @@ class ExactPreparedGrasp final : public PreparedGrasp {
   /// The completed instant of the four fingers in order (null if one could not be enclosed):
   /// the caller has checked, finger by finger (finger_at), that it is the state it wants.
   const IntervalBoundary::Instant* instant() const { return all_known_ ? &instant_ : nullptr; }
+  /// The completed instant of the four fingers reordered: finger i of `out` is finger
+  /// mapping[i] here (a regrasp's end, RegraspMotion::make). Nothing is computed again: the
+  /// states and distances are copied, and cofactor k is cofactor mapping[k] times the sign the
+  /// reordering of the wrench rows gives, exactly. Cofactor k is (−1)^k det of the rows other
+  /// than k in order (form_closure.hpp); the reordered rows other than k are the original rows
+  /// other than mapping[k] in the order (mapping[j])_{j≠k}, whose determinant is the parity of
+  /// that order times the one in ascending order. False if a finger could not be enclosed.
+  bool reordered(const Permutation& mapping, IntervalBoundary::Instant& out) const {
+    if (!all_known_) return false;
+    for (int i = 0; i < 4; ++i) {
+      out.finger[i] = instant_.finger[mapping[i]];
+      out.feature[i] = instant_.feature[mapping[i]];
+    }
+    for (int k = 0; k < 4; ++k) {
+      int inversions = 0;
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b)
+          if (a != k && b != k && mapping[a] > mapping[b]) ++inversions;
+      const bool negate = (k + mapping[k] + inversions) % 2 != 0;
+      const Interval& v = instant_.value[mapping[k]];
+      out.value[k] = negate ? -v : v;
+    }
+    for (int q = 0; q < 6; ++q) {
+      const int a = mapping[kFingerPairs[q][0]], b = mapping[kFingerPairs[q][1]];
+      int original = 0;
+      while (kFingerPairs[original] != std::array<int, 2>{std::min(a, b), std::max(a, b)}) ++original;
+      out.value[4 + q] = instant_.value[4 + original];
+    }
+    return true;
+  }
 
  private:
   Grasp grasp_;
@@ -259,7 +289,7 @@ MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion
     : MotionEnds(fast, motion) {
   const auto* from = dynamic_cast<const ExactPreparedGrasp*>(prepared.from);
   const auto* to = dynamic_cast<const ExactPreparedGrasp*>(prepared.to);
-  int starts_matched = 0;
+  int starts_matched = 0, ends_matched = 0;
   for (int i = 0; i < 4; ++i) {
     const FingerTravel& travel = motion.fingers[i];
     // Travel i starts at the start grasp's finger i and ends at the end grasp's finger
@@ -275,7 +305,7 @@ MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion
         slot.tried = slot.known = true;
         slot.finger = *f;
         slot.feature = feature;
-        starts_matched += end == 0;
+        (end == 0 ? starts_matched : ends_matched) += 1;
       }
     }
   }
@@ -286,6 +316,13 @@ MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion
       state.known = true;
       state.instant = *start;
     }
+  // Every travel at its end: the end grasp's instant with its fingers in the motion's order.
+  if (to && ends_matched == 4) {
+    State finished;
+    finished.key = 15;
+    finished.known = true;
+    if (to->reordered(motion.mapping, finished.instant)) states_.push_back(finished);
+  }
 }
 
 namespace {
