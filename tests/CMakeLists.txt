@@ -99,7 +99,8 @@ if(REGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(regrasp_benchmarks benchmark/regrasp_benchmarks.cpp)
   target_link_libraries(regrasp_benchmarks PRIVATE regrasp::core regrasp::sampled regrasp::exact benchmark::benchmark regrasp_options)
-  target_compile_definitions(regrasp_benchmarks PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+  target_compile_definitions(regrasp_benchmarks PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
+                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   set_target_properties(regrasp_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/benchmark)
 endif()
 

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/builtin_data.hpp"
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/io/json_format.hpp"
@@ -316,7 +317,73 @@ void BM_MoveQueries1000(benchmark::State& state) {
 }
 BENCHMARK(BM_MoveQueries1000)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// `check` throughput (docs/speed.md), lines answered by the oracle in one process as the program
+// answers them (parse, decide, serialise): the public conformance cases (every line of the three
+// files, grasps, regrasps, moves and regrasps among obstacles), and 10^5 regrasp lines on P1-P4
+// at d/25, parallel and sequential alternating, between random parameters (arg 1 = 0; most
+// start from an invalid grasp) or between valid grasps (arg 1 = 1). Items are lines.
+std::unique_ptr<Backend> backend_named(std::int64_t which) {
+  if (which == 0) return std::make_unique<sampled::SampledBackend>(0.95);
+  return std::make_unique<exact::ExactBackend>();
+}
+
+void answer_lines(benchmark::State& state, const std::vector<std::string>& lines) {
+  const std::unique_ptr<Backend> b = backend_named(state.range(0));
+  name_backend(state);
+  for (auto _ : state) {
+    Oracle oracle(*b, 0.1);
+    std::int64_t n = 0;
+    for (const std::string& l : lines)
+      // A benchmark of errors would measure nothing: every line must be answered.
+      if (oracle.answer_line(l, ++n).error) state.SkipWithError(("line " + std::to_string(n) + " was refused").c_str());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(lines.size()));
+}
+
+void BM_CheckConformanceCases(benchmark::State& state) {
+  static const std::vector<std::string> lines = [] {
+    std::vector<std::string> out;
+    for (const char* file : {"cases.jsonl", "motions_cases.jsonl", "regrasps_among_obstacles_cases.jsonl"}) {
+      std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/" + file);
+      for (std::string line; std::getline(in, line);)
+        if (!line.empty()) out.push_back(line);
+    }
+    return out;
+  }();
+  answer_lines(state, lines);
+}
+BENCHMARK(BM_CheckConformanceCases)->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+void BM_CheckRegraspLines100k(benchmark::State& state) {
+  static const std::array<std::vector<std::string>, 2> lines = [] {
+    std::array<std::vector<std::string>, 2> out;
+    const std::vector<std::string> names{"P1", "P2", "P3", "P4"};
+    for (int kind = 0; kind < 2; ++kind) {
+      Rng rng(static_cast<std::uint64_t>(11 + kind));
+      std::vector<std::vector<Grasp>> valid;
+      for (const std::string& name : names) {
+        const Problem p(*builtin_polygon(name), FingerRadius::relative(Rational(25)));
+        valid.push_back(generate_valid_grasps(sampled::SampledChecker(p, 0.95), 64, rng, 1000000).grasps);
+      }
+      for (int k = 0; k < 100000; ++k) {
+        const std::size_t polygon = static_cast<std::size_t>(k) % names.size();
+        const auto pick = [&] {
+          const auto& v = valid[polygon];
+          return kind == 0 ? random_grasp(rng) : v[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(v.size())) % v.size()];
+        };
+        const Grasp a = pick(), b = pick();
+        const nlohmann::json q{{"id", std::to_string(k)}, {"query", "regrasp"}, {"polygon", names[polygon]}, {"radius", {{"factor", 25}}},
+                               {"method", k % 2 == 0 ? "parallel" : "sequential"},
+                               {"from", parameter_values(a)}, {"to", parameter_values(b)}};
+        out[static_cast<std::size_t>(kind)].push_back(q.dump());
+      }
+    }
+    return out;
+  }();
+  answer_lines(state, lines[static_cast<std::size_t>(state.range(1))]);
+}
+BENCHMARK(BM_CheckRegraspLines100k)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace regrasp
-
 BENCHMARK_MAIN();
