@@ -45,7 +45,9 @@ TEST(SpanIndex, NeverLeavesOutAnEnclosureThatMeetsTheQuery) {
       ASSERT_LE(last, spans.size());
       for (std::size_t k = 0; k < spans.size(); ++k) {
         const bool meets = spans[k].second >= a && spans[k].first <= b;
-        if (meets) EXPECT_TRUE(k >= first && k < last) << "span " << k << " left out of [" << a << ", " << b << "]";
+        if (meets) {
+          EXPECT_TRUE(k >= first && k < last) << "span " << k << " left out of [" << a << ", " << b << "]";
+        }
       }
     }
   }
