@@ -8,6 +8,8 @@
 #include <functional>
 #include <optional>
 
+#include <boost/container/static_vector.hpp>
+
 #include "regrasp/decide/answers.hpp"
 #include "regrasp/model/regrasp_motion.hpp"
 
@@ -33,10 +35,23 @@ class StageAnswers {
   static constexpr std::size_t kParallel = 4 * 16;
   template <class Decide>
   const Answer& get(std::size_t slot, Decide& decide) {
-    if (!slots_[slot]) slots_[slot] = decide();
-    return *slots_[slot];
+    if (where_[slot] < 0) {
+      answers_.push_back(decide());
+      where_[slot] = static_cast<signed char>(answers_.size() - 1);
+    }
+    return answers_[static_cast<std::size_t>(where_[slot])];
   }
-  std::array<std::optional<Answer>, kParallel + 1> slots_;
+  // Where each slot's answer is in answers_ (−1: not decided). The answers are held in place,
+  // in storage that is not cleared, and made only when decided: an array of 65 optional answers
+  // was cleared for every regrasp, a sixth of a grasp graph's time. Room for every slot, so
+  // answers_ never moves and the references handed out stay valid.
+  std::array<signed char, kParallel + 1> where_ = filled_with_minus_one();
+  boost::container::static_vector<Answer, kParallel + 1> answers_;
+  static constexpr std::array<signed char, kParallel + 1> filled_with_minus_one() {
+    std::array<signed char, kParallel + 1> out{};
+    for (auto& w : out) w = -1;
+    return out;
+  }
 };
 
 /// A stage of a sequential regrasp named by its moving finger and the set already moved (bit i
