@@ -46,6 +46,8 @@ class CertifiedBoundary {
     double start_lower, end_upper;  // outward double bounds of [start, start + length]
   };
   const std::vector<Feature>& features() const { return features_; }
+  /// The index of the features' [start_lower, end_upper] (for lookups by position).
+  const SpanIndex& extents() const { return extents_; }
   /// The vertices relative to origin() = v_0: every position here (contacts, centres) is
   /// relative to it, so exact contacts must be shifted by it too.
   const std::vector<BallPoint>& vertices() const { return vertices_; }

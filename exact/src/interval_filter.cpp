@@ -146,7 +146,7 @@ bool range_sin_cos(const Interval& phi, Interval& s, Interval& c) {
 }  // namespace
 
 IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
-    : radius_(outward(b.radius())), length_(outward(b.length())) {
+    : extents_(b.extents()), radius_(outward(b.radius())), length_(outward(b.length())) {
   for (const auto& f : b.features()) {
     const BallPoint& v = b.vertices()[f.vertex];
     Feature g{f.segment,
@@ -163,14 +163,14 @@ IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
   }
   CGAL::Protect_FPU_rounding<true> upward;
   inverse_radius_ = Interval(1) / radius_;
-  std::vector<std::pair<double, double>> extents, junctions;
+  // The features' extents are the source boundary's (extents_, copied above); the junctions'
+  // parameters are enclosed here.
+  std::vector<std::pair<double, double>> junctions;
   for (Feature& f : features_) {
-    extents.emplace_back(f.start_lower, f.end_upper);
     sigma_.push_back(f.start / length_);
     junctions.emplace_back(sigma_.back().inf(), sigma_.back().sup());
     if (f.segment) f.tangent = {f.direction.x / f.length, f.direction.y / f.length};
   }
-  extents_ = SpanIndex(extents);
   junctions_ = SpanIndex(junctions);
 }
 
