@@ -132,16 +132,6 @@ Degeneracy degeneracy_of(const Enclosures& e, int open, const Rational& t0, cons
                     open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
 }
 
-// The doubles just below and above q (equal when q is a double). An instant handed to the
-// filter is widened outward to them, which only weakens what it certifies.
-std::array<double, 2> outward_doubles(const Rational& q) {
-  const double d = to_double(q);
-  const int c = cmp(q, Rational(d));
-  if (c == 0) return {d, d};
-  return c < 0 ? std::array<double, 2>{std::nextafter(d, -HUGE_VAL), d}
-               : std::array<double, 2>{d, std::nextafter(d, HUGE_VAL)};
-}
-
 // The text of a filter's enclosure [lo, hi], as a ball's (exact conversions of the ends); an
 // enclosure the filter could not make reads as indeterminate.
 std::string interval_text(double lo, double hi) {
@@ -152,6 +142,68 @@ std::string interval_text(double lo, double hi) {
     arb_indeterminate(b.get());
   return b.text();
 }
+
+// The verdict on one state from its enclosures: certified failure, certified validity, or not
+// settled (which conditions are open).
+struct PointJudgement {
+  bool failed = false, settled = false;
+  int failing = -1;  // condition index: 0–3 cofactors, 4–9 pairs
+  int sign = 0;      // the common cofactor sign when settled
+};
+
+// What the enclosures certify about the ten conditions' signs (Sign, form_closure.hpp).
+using Signs = std::array<Sign, 10>;  // 0–3 cofactors, 4–9 pairs
+
+Signs signs_of(const Enclosures& e) {
+  Signs s;
+  for (int k = 0; k < 4; ++k) s[k] = e.cofactor[k].sign();
+  for (int q = 0; q < 6; ++q) s[4 + q] = e.distance[q].sign();
+  return s;
+}
+Signs signs_of(const std::array<Interval, 10>& v) {
+  Signs s;
+  for (int c = 0; c < 10; ++c) s[c] = sign_of(v[c]);
+  return s;
+}
+
+// The cofactors' signs, as form_closure_failure takes them.
+std::array<Sign, 4> cofactor_signs(const Signs& s) { return {s[0], s[1], s[2], s[3]}; }
+
+PointJudgement judge(const Signs& s) {
+  PointJudgement j;
+  int pos = -1, negc = -1;
+  bool open = false;
+  for (int k = 0; k < 4; ++k) {
+    if (s[k] == Sign::zero) {
+      // A certified zero cofactor: not form closure (docs/model.md §3).
+      j.failed = true;
+      j.failing = k;
+      return j;
+    }
+    if (s[k] == Sign::positive && pos < 0) pos = k;
+    if (s[k] == Sign::negative && negc < 0) negc = k;
+    open |= s[k] == Sign::undecided;
+  }
+  for (int q = 4; q < 10; ++q) {
+    if (s[q] == Sign::negative || s[q] == Sign::zero) {
+      j.failed = true;
+      j.failing = q;
+      return j;
+    }
+    open |= s[q] == Sign::undecided;
+  }
+  if (pos >= 0 && negc >= 0) {
+    // Two certified opposite signs: not form closure; the cofactor named by the one rule.
+    j.failed = true;
+    j.failing = form_closure_failure(cofactor_signs(s));
+    return j;
+  }
+  j.settled = !open;
+  j.sign = pos >= 0 ? 1 : -1;
+  return j;
+}
+
+PointJudgement judge_point(const Enclosures& e) { return judge(signs_of(e)); }
 
 }  // namespace
 
@@ -227,23 +279,70 @@ class MotionEnds {
   /// With the states of prepared start and end grasps, where they are the motion's.
   MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion, PreparedEnds prepared);
 
-  /// The stage's instant at t = 0 or t = 1 (`at_end`); false when a finger could not be
-  /// enclosed or does not follow one of the motion's travels.
+  /// The stage's instant at t = 0 or t = 1 (`at_end`), kept here; null when a finger could not
+  /// be enclosed or does not follow one of the motion's travels.
   /// A finger is then at its travel's start or end, moving or not (a moving finger's parameter
   /// at t = 0 is the start's exactly, at t = 1 the end's, the travel's δ being their exact
   /// difference), so every stage end of the motion is one of the 16 states "these travels at
-  /// their ends, the others at their starts": each is enclosed and completed once.
-  bool instant(const Stage& stage, bool at_end, IntervalBoundary::Instant& out) const {
+  /// their ends, the others at their starts": each is enclosed and completed once, and stays
+  /// where it is while others are made.
+  const IntervalBoundary::Instant* instant(const Stage& stage, bool at_end) const {
+    const State* s = state(stage, at_end);
+    return s ? &s->instant : nullptr;
+  }
+  /// The filter's judgement of that instant, made once per state: a sequential regrasp's 32
+  /// stages end in 16 shared states, and a state that fails fails every stage that starts or
+  /// ends in it. Null where `instant` is.
+  const PointJudgement* judgement(const Stage& stage, bool at_end) const {
+    const State* s = state(stage, at_end);
+    if (!s) return nullptr;
+    if (!s->judgement) s->judgement = judge(signs_of(s->instant.value));
+    return &*s->judgement;
+  }
+
+  /// The junction brackets of a stage in which one of the motion's travels moves alone (every
+  /// stage of a sequential regrasp), made once per travel: a travel's brackets depend on it
+  /// alone. Null for other stages.
+  const IntervalBoundary::Brackets* brackets(const Stage& stage) const {
+    int mover = -1;
+    for (int i = 0; i < 4; ++i) {
+      const StageFinger& f = stage.fingers[i];
+      if (&motion_.fingers[i] != f.travel) return nullptr;
+      if (!f.moves()) continue;
+      if (mover >= 0) return nullptr;
+      mover = i;
+    }
+    if (mover < 0) return nullptr;
+    auto& slot = brackets_[mover];
+    if (!slot) slot = fast_.junction_brackets(stage);
+    return &*slot;
+  }
+
+ private:
+  struct Slot {
+    bool tried = false, known = false;
+    IntervalBoundary::Finger finger;
+    int feature = -1;
+  };
+  struct State {
+    unsigned key = 0;
+    bool known = false;
+    IntervalBoundary::Instant instant;
+    mutable std::optional<PointJudgement> judgement;
+  };
+
+  // The state of the stage at t = 0 or 1, made on first use; null as for `instant`.
+  const State* state(const Stage& stage, bool at_end) const {
     unsigned key = 0;
     for (int i = 0; i < 4; ++i) {
       const StageFinger& f = stage.fingers[i];
-      if (&motion_.fingers[i] != f.travel) return false;
+      if (&motion_.fingers[i] != f.travel) return nullptr;
       const bool ended = f.role == StageFinger::Role::at_end || (f.role == StageFinger::Role::moving && at_end);
       if (ended) key |= 1u << i;
     }
     State* state = nullptr;
-    for (State& s : states_)
-      if (s.key == key) state = &s;
+    for (State& candidate : states_)
+      if (candidate.key == key) state = &candidate;
     if (!state) {
       state = &states_.emplace_back();
       state->key = key;
@@ -261,28 +360,17 @@ class MotionEnds {
       }
       if (state->known) fast_.complete(state->instant);
     }
-    if (!state->known) return false;
-    out = state->instant;
-    return true;
+    return state->known ? state : nullptr;
   }
 
- private:
-  struct Slot {
-    bool tried = false, known = false;
-    IntervalBoundary::Finger finger;
-    int feature = -1;
-  };
-  struct State {
-    unsigned key = 0;
-    bool known = false;
-    IntervalBoundary::Instant instant;
-  };
   const IntervalBoundary& fast_;
   const RegraspMotion& motion_;
   mutable std::array<std::array<Slot, 2>, 4> slots_;  // [travel][at its end]
   // The states made so far, by key (bit i: travel i at its end): a few of the 16 for most
-  // motions, held in place (an array of all 16 cost more to clear than to use).
+  // motions, held in place (an array of all 16 cost more to clear than to use). There are at
+  // most 16 keys, so the storage never moves.
   mutable boost::container::small_vector<State, 16> states_;
+  mutable std::array<std::optional<IntervalBoundary::Brackets>, 4> brackets_;  // [travel], moving alone
 };
 
 MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion, PreparedEnds prepared)
@@ -332,14 +420,6 @@ class StageEvaluator {
  public:
   StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
 
-  /// The filter's values at t; false if it could not run.
-  /// `standing`, if given, is an instant of this stage whose standing fingers' states are reused.
-  bool instant(const Rational& t, IntervalBoundary::Instant& out,
-               const IntervalBoundary::Instant* standing = nullptr) const {
-    const auto d = outward_doubles(t);
-    return geometry_.fast().instant(stage_, d[0], d[1], out, standing);
-  }
-
   /// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) over [t0, t1]; the others are
   /// left indeterminate (they certify nothing).
   Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec, unsigned wanted = 0x3ffu) {
@@ -387,68 +467,6 @@ class StageEvaluator {
   const Stage& stage_;
   std::array<std::map<slong, std::optional<Finger>>, 4> standing_;
 };
-
-// The verdict on one state from its enclosures: certified failure, certified validity, or not
-// settled (which conditions are open).
-struct PointJudgement {
-  bool failed = false, settled = false;
-  int failing = -1;  // condition index: 0–3 cofactors, 4–9 pairs
-  int sign = 0;      // the common cofactor sign when settled
-};
-
-// What the enclosures certify about the ten conditions' signs (Sign, form_closure.hpp).
-using Signs = std::array<Sign, 10>;  // 0–3 cofactors, 4–9 pairs
-
-Signs signs_of(const Enclosures& e) {
-  Signs s;
-  for (int k = 0; k < 4; ++k) s[k] = e.cofactor[k].sign();
-  for (int q = 0; q < 6; ++q) s[4 + q] = e.distance[q].sign();
-  return s;
-}
-Signs signs_of(const std::array<Interval, 10>& v) {
-  Signs s;
-  for (int c = 0; c < 10; ++c) s[c] = sign_of(v[c]);
-  return s;
-}
-
-// The cofactors' signs, as form_closure_failure takes them.
-std::array<Sign, 4> cofactor_signs(const Signs& s) { return {s[0], s[1], s[2], s[3]}; }
-
-PointJudgement judge(const Signs& s) {
-  PointJudgement j;
-  int pos = -1, negc = -1;
-  bool open = false;
-  for (int k = 0; k < 4; ++k) {
-    if (s[k] == Sign::zero) {
-      // A certified zero cofactor: not form closure (docs/model.md §3).
-      j.failed = true;
-      j.failing = k;
-      return j;
-    }
-    if (s[k] == Sign::positive && pos < 0) pos = k;
-    if (s[k] == Sign::negative && negc < 0) negc = k;
-    open |= s[k] == Sign::undecided;
-  }
-  for (int q = 4; q < 10; ++q) {
-    if (s[q] == Sign::negative || s[q] == Sign::zero) {
-      j.failed = true;
-      j.failing = q;
-      return j;
-    }
-    open |= s[q] == Sign::undecided;
-  }
-  if (pos >= 0 && negc >= 0) {
-    // Two certified opposite signs: not form closure; the cofactor named by the one rule.
-    j.failed = true;
-    j.failing = form_closure_failure(cofactor_signs(s));
-    return j;
-  }
-  j.settled = !open;
-  j.sign = pos >= 0 ? 1 : -1;
-  return j;
-}
-
-PointJudgement judge_point(const Enclosures& e) { return judge(signs_of(e)); }
 
 // The answer for a static state from what its enclosures certify; `settled` when both form
 // closure and feasibility are known (the verdict may be known earlier, but the answer reports
@@ -525,9 +543,11 @@ struct SettledPoint {
   PointJudgement judgement;
   slong precision = 0;
   // The balls of the conditions when the filter did not settle the point (most points never
-  // need them: ten balls to make and free per point were a tenth of a graph's time).
-  std::optional<Enclosures> balls;
-  std::optional<std::array<Interval, 10>> filtered;
+  // need them: ten balls to make and free per point were a tenth of a graph's time, and an
+  // optional in place was cleared for every point).
+  std::unique_ptr<Enclosures> balls;
+  bool by_filter = false;  // settled by the filter: its values are `filtered`
+  std::array<Interval, 10> filtered;
 };
 
 Witness make_witness(const Rational& t, const SettledPoint& p) {
@@ -543,8 +563,8 @@ Witness make_witness(const Rational& t, const SettledPoint& p) {
     w.reason = FailureReason::finger_overlap;
     w.fingers = kFingerPairs[j.failing - 4];
   }
-  if (p.filtered)
-    w.enclosure = EnclosureText((*p.filtered)[j.failing].inf(), (*p.filtered)[j.failing].sup(), interval_text);
+  if (p.by_filter)
+    w.enclosure = EnclosureText(p.filtered[j.failing].inf(), p.filtered[j.failing].sup(), interval_text);
   else
     w.enclosure = (j.failing < 4 ? p.balls->cofactor[j.failing] : p.balls->distance[j.failing - 4]).text();
   return w;
@@ -869,79 +889,122 @@ std::unique_ptr<const PreparedGrasp> ExactChecker::prepare(const Grasp& grasp) c
 
 RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* ends, bool proofs) const {
   if (stage.between_contacts()) return check_contact_stage(stage);
+  // For verdicts alone, the motion's shared end states decide a stage that fails at an end, or
+  // whose ends the filter settles with opposite signs (a sign change), at once: as the ends'
+  // settlement below would, with each state judged once for all the stages it bounds.
+  if (ends && !proofs) {
+    const PointJudgement* const a = ends->judgement(stage, false);
+    if (a && (a->failed || a->settled)) {
+      const PointJudgement* const b = a->failed ? nullptr : ends->judgement(stage, true);
+      if (a->failed || (b && (b->failed || (b->settled && b->sign != a->sign)))) {
+        RegraspAnswer invalid;
+        invalid.verdict = Verdict::invalid;
+        return invalid;
+      }
+    }
+  }
   const ProblemGeometry* shared = &geometry();
   StageEvaluator eval(*shared, stage);
   // The filter's instants: at the stage's ends from the motion's shared states where there are
   // any, else with the standing fingers' states of t = 0.
   const IntervalBoundary& fast = shared->fast();
   const IntervalBoundary::Instant* standing = nullptr;
-  auto instant_at = [&](double lo, double hi, IntervalBoundary::Instant& out) {
-    if (ends && lo == hi && (lo == 0 || lo == 1) && ends->instant(stage, lo == 1, out)) return true;
-    return fast.instant(stage, lo, hi, out, standing);
+  // The instant at t (an exact double): the motion's shared state at a stage end where there is
+  // one (no copy), else made in `buffer`; null when it could not be enclosed.
+  auto instant_at = [&](double t, IntervalBoundary::Instant& buffer) -> const IntervalBoundary::Instant* {
+    if (ends && (t == 0 || t == 1))
+      if (const IntervalBoundary::Instant* shared_end = ends->instant(stage, t == 1)) return shared_end;
+    return fast.instant(stage, t, t, buffer, standing) ? &buffer : nullptr;
   };
-  IntervalBoundary::Instant origin;
-  const bool origin_known = instant_at(0.0, 0.0, origin);
-  if (origin_known) standing = &origin;
+  IntervalBoundary::Instant origin_buffer;
+  const IntervalBoundary::Instant* const origin = instant_at(0.0, origin_buffer);
+  standing = origin;
   // A state is settled by the double-interval filter when it can (precision 53), else by balls
-  // at rising precision.
-  auto settle_point = [&](const Rational& t) {
+  // at rising precision. Instants are exact doubles; a rational is made only for the balls.
+  auto settle_point = [&](double t) {
     SettledPoint p;
-    IntervalBoundary::Instant filtered;
-    bool known = origin_known;
-    if (sgn(t) == 0)
-      filtered = origin;
-    else if (t == 1)
-      known = instant_at(1.0, 1.0, filtered);
-    else
-      known = eval.instant(t, filtered, standing);
-    if (known) {
-      p.judgement = judge(signs_of(filtered.value));
+    IntervalBoundary::Instant buffer;
+    const IntervalBoundary::Instant* filtered = t == 0 ? origin : instant_at(t, buffer);
+    if (filtered) {
+      p.judgement = judge(signs_of(filtered->value));
       if (p.judgement.failed || p.judgement.settled) {
         p.precision = kFilterPrecision;
-        p.filtered = filtered.value;
+        p.by_filter = true;
+        p.filtered = filtered->value;
         return p;
       }
     }
+    const Rational exact(t);
     for (slong prec = options_.start_precision;; prec *= 2) {
-      p.balls = eval.evaluate(t, t, prec);
+      p.balls = std::make_unique<Enclosures>(eval.evaluate(exact, exact, prec));
       p.judgement = judge_point(*p.balls);
       p.precision = prec;
       if (p.judgement.failed || p.judgement.settled || prec * 2 > options_.max_precision) return p;
     }
   };
-  // An invalid answer, with its witness when proofs are wanted.
+  // An invalid answer, with its witness when proofs are wanted (the verdict alone otherwise:
+  // no witness is made to be dropped).
   auto invalid = [&](const Witness& w) {
     RegraspAnswer a;
     a.verdict = Verdict::invalid;
     if (proofs) a.witness = w;
     return a;
   };
-  auto invalid_at = [&](const Rational& t, const SettledPoint& p) {
-    return proofs ? RegraspAnswer::invalid(make_witness(t, p)) : invalid(Witness{});
+  auto invalid_verdict = [] {
+    RegraspAnswer a;
+    a.verdict = Verdict::invalid;
+    return a;
   };
-  RegraspAnswer answer;
-  int sign = 0;
+  auto invalid_at = [&](double t, const SettledPoint& p) {
+    return proofs ? RegraspAnswer::invalid(make_witness(Rational(t), p)) : invalid_verdict();
+  };
   slong highest = options_.start_precision;
+  // An end that fails or cannot be settled decides the stage.
+  auto end_answer = [&](double t, const SettledPoint& p) {
+    if (p.judgement.failed) return invalid_at(t, p);
+    const Enclosures& e = *p.balls;  // a point the filter did not settle has its balls
+    RegraspAnswer answer;
+    answer.verdict = Verdict::degenerate;
+    int open = 0;
+    // The first cofactor not certified positive or negative.
+    auto certain = [](Sign c) { return c == Sign::positive || c == Sign::negative; };
+    while (open < 4 && certain(e.cofactor[open].sign())) ++open;
+    if (open == 4)
+      for (int q = 0; q < 6; ++q)
+        if (!e.distance[q].positive()) {
+          open = 4 + q;
+          break;
+        }
+    const Rational exact(t);
+    answer.degeneracy = degeneracy_of(e, open, exact, exact, p.precision);
+    prove_nearby_zero(*shared, parameters_at(stage, exact), open, options_, *answer.degeneracy);
+    return answer;
+  };
   // Both ends first: a motion cannot be valid if its ends are not.
+  const SettledPoint start = settle_point(0.0);
+  highest = std::max(highest, start.precision);
+  if (start.judgement.failed || !start.judgement.settled) return end_answer(0.0, start);
+  const int sign = start.judgement.sign;
+
   // A loss proved by continuity: a cofactor certified of one sign at t = 0 and of the other
-  // at a later instant (docs/model.md §8). Kept for when no instant of failure is found.
-  std::optional<Witness> sign_change;
-  std::optional<SettledPoint> start;
+  // at a later instant (docs/model.md §8). Kept for when no instant of failure is found; made
+  // only when found (most stages have none).
+  std::unique_ptr<Witness> sign_change;
   auto cofactor_text = [](const SettledPoint& p, int k) {
-    return p.filtered ? EnclosureText((*p.filtered)[k].inf(), (*p.filtered)[k].sup(), interval_text)
-                      : EnclosureText(p.balls->cofactor[k].text());
+    return p.by_filter ? EnclosureText(p.filtered[k].inf(), p.filtered[k].sup(), interval_text)
+                       : EnclosureText(p.balls->cofactor[k].text());
   };
   auto record_sign_change = [&](int k, double t, EnclosureText enclosure, long precision) {
     if (sign_change) return;
-    Witness w;
+    sign_change = std::make_unique<Witness>();
+    Witness& w = *sign_change;
     w.t = t;
     w.t_exact = exact_text(Rational(t));
     w.reason = FailureReason::form_closure;
     w.cofactor = k;
     w.enclosure = std::move(enclosure);
     w.precision = precision;
-    w.sign_change = SignChange{"0", sign, cofactor_text(*start, k), static_cast<long>(start->precision)};
-    sign_change = std::move(w);
+    w.sign_change = SignChange{"0", sign, cofactor_text(start, k), static_cast<long>(start.precision)};
   };
   // A few dyadic instants, coarse to fine, where the filter may show a certain failure at once.
   // For verdicts alone they are visited before the first subdivision (most stages of a grasp
@@ -954,13 +1017,15 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     for (int depth = 1; depth <= kProbeDepth; ++depth)
       for (int k = 1; k < (1 << depth); k += 2) {
         const double t = std::ldexp(k, -depth);
-        if (!instant_at(t, t, at) || !filter_fails(at.value)) continue;
+        const IntervalBoundary::Instant* known = instant_at(t, at);
+        if (!known || !filter_fails(known->value)) continue;
         SettledPoint p;
-        p.judgement = judge(signs_of(at.value));
+        p.judgement = judge(signs_of(known->value));
         p.precision = kFilterPrecision;
-        p.filtered = at.value;
-        if (!p.judgement.failed) p = settle_point(Rational(t));
-        if (p.judgement.failed) return invalid_at(Rational(t), p);
+        p.by_filter = true;
+        p.filtered = known->value;
+        if (!p.judgement.failed) p = settle_point(t);
+        if (p.judgement.failed) return invalid_at(t, p);
       }
     return std::nullopt;
   };
@@ -968,39 +1033,16 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   // (proofs/certified_subdivision.md), and the answer with proofs is then invalid too.
   auto decided_by_sign_change = [&] { return !proofs && sign_change; };
 
-  for (const Rational& t : {Rational(0), Rational(1)}) {
-    const SettledPoint p = settle_point(t);
-    const PointJudgement& j = p.judgement;
-    const slong prec = p.precision;
-    highest = std::max(highest, prec);
-    if (j.failed) return invalid_at(t, p);
-    if (!j.settled) {
-      const Enclosures& e = *p.balls;  // a point the filter did not settle has its balls
-      answer.verdict = Verdict::degenerate;
-      int open = 0;
-      // The first cofactor not certified positive or negative.
-      auto certain = [](Sign c) { return c == Sign::positive || c == Sign::negative; };
-      while (open < 4 && certain(e.cofactor[open].sign())) ++open;
-      if (open == 4)
-        for (int q = 0; q < 6; ++q)
-          if (!e.distance[q].positive()) {
-            open = 4 + q;
-            break;
-          }
-      answer.degeneracy = degeneracy_of(e, open, t, t, prec);
-      prove_nearby_zero(*shared, parameters_at(stage, t), open, options_, *answer.degeneracy);
-      return answer;
-    }
+  {
+    const SettledPoint finish = settle_point(1.0);
+    highest = std::max(highest, finish.precision);
+    if (finish.judgement.failed || !finish.judgement.settled) return end_answer(1.0, finish);
     // The ends may be in form closure with opposite signs: then every cofactor crosses zero in
     // between (a sign change), and the search below looks for an instant where two disagree.
-    if (sign == 0) {
-      sign = j.sign;
-      start = p;
-    } else if (j.sign != sign) {
-      record_sign_change(0, 1.0, cofactor_text(p, 0), static_cast<long>(p.precision));
-    }
+    if (finish.judgement.sign != sign)
+      record_sign_change(0, 1.0, cofactor_text(finish, 0), static_cast<long>(finish.precision));
   }
-  if (decided_by_sign_change()) return invalid(Witness{});
+  if (decided_by_sign_change()) return invalid_verdict();
 
 
   // Pieces (docs/model.md §8): the stage is cut where a moving finger passes a junction. A piece is
@@ -1016,7 +1058,9 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   };
   Few<Range> spans;
   double at = 0;
-  for (const auto& b : fast.junction_brackets(stage)) {
+  const IntervalBoundary::Brackets* shared_brackets = ends ? ends->brackets(stage) : nullptr;
+  const IntervalBoundary::Brackets brackets = shared_brackets ? IntervalBoundary::Brackets() : fast.junction_brackets(stage);
+  for (const auto& b : shared_brackets ? *shared_brackets : brackets) {
     if (b[0] > at) spans.push_back({at, b[0], 0, 0x3ffu, false});
     if (b[1] > std::max(at, b[0])) spans.push_back({std::max(at, b[0]), b[1], 0, 0x3ffu, true});
     at = std::max(at, b[1]);
@@ -1045,12 +1089,12 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     return true;
   };
   // A candidate instant becomes a witness only when certified.
-  std::optional<RegraspAnswer> failure;
+  // The answer for the witness found (made only then).
+  std::unique_ptr<RegraspAnswer> failure;
   auto try_witness = [&](double t) {
-    const Rational q(t);
-    const SettledPoint p = settle_point(q);
+    const SettledPoint p = settle_point(t);
     highest = std::max(highest, p.precision);
-    if (p.judgement.failed) failure = invalid_at(q, p);
+    if (p.judgement.failed) failure = std::make_unique<RegraspAnswer>(invalid_at(t, p));
     return p.judgement.failed;
   };
 
@@ -1058,15 +1102,15 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   Few<Range> residual;
   IntervalBoundary::Instant left, right;
   // The instants at the current span's ends: the previous span's far end, or t = 0.
-  const IntervalBoundary::Instant* left_end = origin_known ? &origin : nullptr;
+  const IntervalBoundary::Instant* left_end = origin;
   const IntervalBoundary::Instant* right_end = nullptr;
   // For verdicts alone, every span's far end first: an invalid stage most often fails at one of
   // them, and then no piece needs its rule. They are visited coarse to fine (the middle span's
   // first, then the middles of the halves, as the sampled backend visits its samples), so that
   // a failure inside a stage of many pieces is met early. With proofs the spans go in order,
   // so that the witness found first stays the same.
-  Few<IntervalBoundary::Instant> far_end(proofs ? 0 : spans.size());
-  Few<bool> far_end_known(proofs ? 0 : spans.size(), false);
+  Few<IntervalBoundary::Instant> far_end_buffer(proofs ? 0 : spans.size(), boost::container::default_init);
+  Few<const IntervalBoundary::Instant*> far_end(proofs ? 0 : spans.size(), nullptr);
   if (!proofs) {
     Few<std::array<std::size_t, 2>> halves{{0, spans.size()}};
     for (std::size_t next = 0; next < halves.size(); ++next) {
@@ -1076,10 +1120,10 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
       halves.push_back({lo, k});
       halves.push_back({k + 1, hi});
       const Range& span = spans[k];
-      far_end_known[k] = instant_at(span.t1, span.t1, far_end[k]);
-      if (!far_end_known[k] || span.t1 == 1 || !filter_fails(far_end[k].value)) continue;
+      far_end[k] = instant_at(span.t1, far_end_buffer[k]);
+      if (!far_end[k] || span.t1 == 1 || !filter_fails(far_end[k]->value)) continue;
       // The filter's own verdict at the instant when it settles it (no witness to report).
-      if (judge(signs_of(far_end[k].value)).failed) return invalid(Witness{});
+      if (judge(signs_of(far_end[k]->value)).failed) return invalid_verdict();
       if (try_witness(span.t1)) return *failure;
     }
   }
@@ -1088,15 +1132,15 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     if (proofs) {
       // Alternate between the two buffers: the far end of this span is the near end of the next.
       IntervalBoundary::Instant& out = left_end == &right ? left : right;
-      right_end = instant_at(span.t1, span.t1, out) ? &out : nullptr;
+      right_end = instant_at(span.t1, out);
       if (right_end && span.t1 < 1 && filter_fails(right_end->value) && try_witness(span.t1)) return *failure;
     } else {
-      right_end = far_end_known[k] ? &far_end[k] : nullptr;
+      right_end = far_end[k];
     }
     bool opposite = false;
     double candidate;
     filter_range(span, left_end, right_end, opposite, candidate);
-    if (decided_by_sign_change()) return invalid(Witness{});
+    if (decided_by_sign_change()) return invalid_verdict();
     if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
     if (span.open == 0)
       ranges.push_back({span.t0, span.t1});
@@ -1113,11 +1157,11 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   if (!proofs && !residual.empty())
     if (auto failed = probe()) return *failed;
   Few<Range> todo(residual.rbegin(), residual.rend());
-  std::optional<Degeneracy> unsettled;
+  std::unique_ptr<Degeneracy> unsettled;  // the first range left open (rare)
   bool flipped = false;
   std::int64_t evaluations = 0;
   while (!todo.empty()) {
-    if (decided_by_sign_change()) return invalid(Witness{});
+    if (decided_by_sign_change()) return invalid_verdict();
     Range r = todo.back();
     todo.pop_back();
     // Precision grows with depth: narrow ranges need more bits to see their width.
@@ -1126,9 +1170,9 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     ++evaluations;
     bool opposite = false;
     double candidate;
-    const bool a_known = instant_at(r.t0, r.t0, left);
-    const bool b_known = instant_at(r.t1, r.t1, right);
-    const bool filtered = filter_range(r, a_known ? &left : nullptr, b_known ? &right : nullptr, opposite, candidate);
+    const IntervalBoundary::Instant* a = instant_at(r.t0, left);
+    const IntervalBoundary::Instant* b = instant_at(r.t1, right);
+    const bool filtered = filter_range(r, a, b, opposite, candidate);
     if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
     // Balls only for what the filter leaves open once the range is narrow: on wide ranges the
     // enclosures' width comes from the range, not from the precision.
@@ -1154,8 +1198,8 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     // piece the strict sign its ends share (proofs/affine_cofactors.md, proofs/arc_sinusoid.md).
     // This settles a cofactor constant or nearly zero at an end, which no range enclosure can.
     const unsigned open_cofactors = r.open & 0xfu;
-    if (open_cofactors != 0 && !opposite && !r.junction && a_known && b_known) {
-      const auto rule = fast.piece_rule(stage, left, right);
+    if (open_cofactors != 0 && !opposite && !r.junction && a && b) {
+      const auto rule = fast.piece_rule(stage, *a, *b);
       if (rule == IntervalBoundary::PieceRule::affine || rule == IntervalBoundary::PieceRule::sinusoid) {
         std::array<Enclosures, 2> end;
         std::array<unsigned, 2> settled{0, 0};
@@ -1197,7 +1241,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
         int open = 0;
         while (!(r.open & (1u << open))) ++open;
         if (!balls) e = eval.evaluate(t0, t1, prec, r.open);
-        unsettled = degeneracy_of(e, open, t0, t1, prec);
+        unsettled = std::make_unique<Degeneracy>(degeneracy_of(e, open, t0, t1, prec));
         prove_nearby_zero(*shared, parameters_at(stage, (t0 + t1) / 2), open, options_, *unsettled);
       }
       if (evaluations >= options_.max_evaluations) break;
@@ -1211,9 +1255,10 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
   if (sign_change) return invalid(*sign_change);
   if (proofs && (unsettled || flipped))
     if (auto failed = probe()) return *failed;
+  RegraspAnswer answer;
   if (unsettled || flipped) {
     answer.verdict = Verdict::degenerate;
-    answer.degeneracy = unsettled ? unsettled
+    answer.degeneracy = unsettled ? *unsettled
                                   : Degeneracy{0, "0", "1", "all four cofactors change sign at one instant",
                                                static_cast<long>(highest), "", std::nullopt};
     return answer;
