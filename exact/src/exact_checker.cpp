@@ -18,6 +18,7 @@
 
 #include <CGAL/mpq_class.h>
 #include <boost/container/small_vector.hpp>
+#include <boost/container/static_vector.hpp>
 #include <flint/flint.h>
 
 #include "algebraic_separation.hpp"
@@ -313,18 +314,24 @@ class MotionEnds {
       mover = i;
     }
     if (mover < 0) return nullptr;
-    auto& slot = brackets_[mover];
-    if (!slot) slot = fast_.junction_brackets(stage);
-    return &*slot;
+    if (bracket_index_[mover] < 0) {
+      bracket_index_[mover] = static_cast<signed char>(brackets_.size());
+      brackets_.push_back(fast_.junction_brackets(stage));
+    }
+    return &brackets_[bracket_index_[mover]];
   }
 
  private:
+  // Members are set where they are made: the storage of a decision's ends is not cleared first
+  // (clearing it cost more than using it).
   struct Slot {
+    Slot() {}
     bool tried = false, known = false;
     IntervalBoundary::Finger finger;
     int feature = -1;
   };
   struct State {
+    State() {}
     unsigned key = 0;
     bool known = false;
     IntervalBoundary::Instant instant;
@@ -340,10 +347,9 @@ class MotionEnds {
       const bool ended = f.role == StageFinger::Role::at_end || (f.role == StageFinger::Role::moving && at_end);
       if (ended) key |= 1u << i;
     }
-    State* state = nullptr;
-    for (State& candidate : states_)
-      if (candidate.key == key) state = &candidate;
+    State* state = where_[key] < 0 ? nullptr : &states_[where_[key]];
     if (!state) {
+      where_[key] = static_cast<signed char>(states_.size());
       state = &states_.emplace_back();
       state->key = key;
       state->known = true;
@@ -370,7 +376,10 @@ class MotionEnds {
   // motions, held in place (an array of all 16 cost more to clear than to use). There are at
   // most 16 keys, so the storage never moves.
   mutable boost::container::small_vector<State, 16> states_;
-  mutable std::array<std::optional<IntervalBoundary::Brackets>, 4> brackets_;  // [travel], moving alone
+  mutable std::array<signed char, 16> where_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+  // The brackets of travels moving alone, in the order made, and where each travel's are.
+  mutable boost::container::static_vector<IntervalBoundary::Brackets, 4> brackets_;
+  mutable std::array<signed char, 4> bracket_index_{-1, -1, -1, -1};
 };
 
 MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion, PreparedEnds prepared)
@@ -399,6 +408,7 @@ MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion
   }
   if (from && starts_matched == 4)
     if (const IntervalBoundary::Instant* start = from->instant()) {
+      where_[0] = static_cast<signed char>(states_.size());
       State& state = states_.emplace_back();
       state.key = 0;
       state.known = true;
@@ -406,10 +416,13 @@ MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion
     }
   // Every travel at its end: the end grasp's instant with its fingers in the motion's order.
   if (to && ends_matched == 4) {
-    State finished;
+    State& finished = states_.emplace_back();
     finished.key = 15;
     finished.known = true;
-    if (to->reordered(motion.mapping, finished.instant)) states_.push_back(finished);
+    if (to->reordered(motion.mapping, finished.instant))
+      where_[15] = static_cast<signed char>(states_.size() - 1);
+    else
+      states_.pop_back();
   }
 }
 
