@@ -25,6 +25,7 @@ add_library(regrasp_core
   src/io/svg_plot.cpp
   src/io/text_table.cpp
   src/model/finger_position.cpp
+  src/model/contact_route.cpp
   src/model/convex_polygon.cpp
   src/model/environment.cpp
   src/model/finger_mapping.cpp

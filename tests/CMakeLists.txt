@@ -27,6 +27,7 @@ target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled
 add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
   unit/conclusion_thresholds_test.cpp
+  unit/contact_route_test.cpp
   unit/convex_polygon_test.cpp
   unit/degenerate_with_cause_test.cpp
   unit/environment_test.cpp

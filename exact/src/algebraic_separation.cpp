@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <utility>
 
 #include "regrasp/model/finger_position.hpp"
 #include "regrasp/model/form_closure.hpp"
@@ -41,6 +43,17 @@ std::string decimal(const Expr& v) {
   return text;
 }
 
+// The first end (t = 0, then 1) where the separation condition q(t) = |Δ|² − 4r² is at most
+// zero, with its value's decimal.
+template <class Condition>
+std::optional<std::pair<int, std::string>> failing_end(const Condition& q) {
+  for (int end = 0; end < 2; ++end) {
+    const Expr v = q(end);
+    if (v.sign() <= 0) return std::pair<int, std::string>{end, decimal(v)};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 ContactCentre contact_centre(const Problem& problem, const FingerPosition& contact) {
@@ -75,14 +88,11 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
     return dot(d, d) - four_r2;
   };
   // The ends first: most failures are there, at rational instants.
-  for (int end = 0; end < 2; ++end) {
-    const Expr q = at(Expr(end));
-    if (q.sign() <= 0) {
-      out.outcome = StageSeparation::Outcome::fails;
-      out.t = Rational(end);
-      out.value = decimal(q);
-      return out;
-    }
+  if (const auto end = failing_end([&](int t) { return at(Expr(t)); })) {
+    out.outcome = StageSeparation::Outcome::fails;
+    out.t = Rational(end->first);
+    out.value = end->second;
+    return out;
   }
   const Expr dd = dot(change, change), along0 = dot(d0, change), along1 = dot(d1, change);
   // No change, or |Δ|² monotone on [0, 1]: the nearest point is an end, and both are apart.
@@ -121,10 +131,11 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
       const Rational h = Rational(a) * p1 + p0, k = Rational(a) * q1 + q0;
       p0 = p1, q0 = q1, p1 = h, q1 = k;
       const Rational t = h / k;
-      if (t > 0 && t < 1 && at(expr(t)).sign() == 0) {
+      const Expr value = at(expr(t));
+      if (t > 0 && t < 1 && value.sign() == 0) {
         out.outcome = StageSeparation::Outcome::fails;
         out.t = t;
-        out.value = "0";
+        out.value = decimal(value);
         return out;
       }
       if (x == a) break;
@@ -132,6 +143,29 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
     }
   }
   out.outcome = least.sign() == 0 ? StageSeparation::Outcome::touches_inside : StageSeparation::Outcome::undecided;
+  return out;
+}
+
+ArcSeparation arc_separation(const RationalPoint& vertex, const RationalPoint& d0, const RationalPoint& d1,
+                             const ContactCentre& other, const Rational& squared_radius) {
+  const Expr radius = CORE::sqrt(expr(squared_radius)), four_r2 = 4 * expr(squared_radius);
+  const ExprPoint q = centre(other, radius);
+  // |c(t) − q|² − 4r² at the rational local instant t, c(t) = v + r·d(t)/|d(t)|.
+  auto at = [&](const Rational& t) {
+    const RationalPoint d{(1 - t) * d0.x + t * d1.x, (1 - t) * d0.y + t * d1.y};
+    const Expr k = radius / CORE::sqrt(expr(d.x * d.x + d.y * d.y));
+    const ExprPoint diff{expr(vertex.x) + k * expr(d.x) - q.x, expr(vertex.y) + k * expr(d.y) - q.y};
+    return dot(diff, diff) - four_r2;
+  };
+  // The ends decide (proofs/contact_routes.md, claim 2): the nearest point of the arc to q is an
+  // end unless the direction from v to q lies within the leg, and then q is itself on the arc,
+  // within 2r of both ends.
+  ArcSeparation out;
+  if (const auto end = failing_end([&](int t) { return at(Rational(t)); })) {
+    out.outcome = ArcSeparation::Outcome::fails;
+    out.t = Rational(end->first);
+    out.value = end->second;
+  }
   return out;
 }
 

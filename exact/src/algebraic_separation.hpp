@@ -45,4 +45,16 @@ struct StageSeparation {
 StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b0, const ContactCentre& a1,
                                  const ContactCentre& b1, const Rational& squared_radius);
 
+/// A finger turning at vertex v over an arc leg (centre v + r·d/|d|, d from d0 to d1, both
+/// rational and turning by less than π; the model's route, contact_route.hpp) against a
+/// standing finger's centre, decided exactly: by the leg's two ends (proofs/contact_routes.md).
+struct ArcSeparation {
+  enum class Outcome { apart, fails };
+  Outcome outcome = Outcome::apart;
+  Rational t;         ///< fails: the end (0 or 1) at most 2r apart
+  std::string value;  ///< fails: |c − c_other|² − 4r² there
+};
+ArcSeparation arc_separation(const RationalPoint& vertex, const RationalPoint& d0, const RationalPoint& d1,
+                             const ContactCentre& other, const Rational& squared_radius);
+
 }  // namespace regrasp::exact

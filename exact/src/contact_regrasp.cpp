@@ -126,21 +126,33 @@ Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const RationalPo
   return Outcome::fails;
 }
 
-}  // namespace
+// A finger turning at a vertex over one leg of its route: centre v + r·d/|d|, d from d0 to d1
+// (unnormalised, turning by less than π).
+struct ArcMover {
+  int finger = -1;
+  RationalPoint vertex, d0, d1;
+};
 
-RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
-  const Problem& problem = this->problem();
-  // One description per point (a junction as its segment's end): see canonical_contact.
-  Grasp start = stage.at(Rational(0)), end = stage.at(Rational(1));
-  for (int i = 0; i < 4; ++i) {
-    start[i] = canonical_contact(problem.polygon, start[i]);
-    end[i] = canonical_contact(problem.polygon, end[i]);
-  }
+// What one piece of a stage proves: its earliest certain failure (local instant), or a pair it
+// could not settle, and the cofactors' common sign at its start.
+struct Piece {
   std::optional<Failure> first;
+  std::optional<Degeneracy> open;
+  long highest = 0;
+  int sign = 0;
+};
+
+// A piece between two exact contact states in which every moving finger stays on one edge, or
+// one finger turns at a vertex (`arc`): the cofactors are affine in the piece's time either way
+// (proofs/affine_cofactors.md; on the arc the wrench is linear in d), so the ends decide them;
+// the separations by the rules for a segment, or for the arc (arc_separation).
+Piece decide_piece(const Problem& problem, const ExactOptions& options, const Grasp& start, const Grasp& end,
+                   const std::optional<ArcMover>& arc) {
+  Piece piece;
+  std::optional<Failure>& first = piece.first;
   auto consider = [&](const Failure& f) {
     if (!first || f.t < first->t) first = f;
   };
-  // Cofactors: affine in t (every moving finger stays on one edge), so the two ends decide.
   const std::array<Rational, 4> mu0 = exact_cofactors(problem, start), mu1 = exact_cofactors(problem, end);
   for (const auto& [mu, t] : {std::pair<const std::array<Rational, 4>&, int>{mu0, 0}, {mu1, 1}}) {
     const int k = failing_cofactor(mu);
@@ -151,43 +163,99 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     // is exactly zero at its crossing.
     consider({mu0[0] / (mu0[0] - mu1[0]), 0, "0", 0});
   }
+  piece.sign = sgn(mu0[0]);
   // Distances: in rationals where the centres are, else by balls at rising precision.
   const Rational r2 = problem.squared_radius();
   const std::optional<Rational> r = rational_sqrt(r2);
   std::array<Centre, 4> c0, c1;
   for (int i = 0; i < 4; ++i) c0[i] = centre_of(problem, start[i], r), c1[i] = centre_of(problem, end[i], r);
-  std::optional<Degeneracy> open;
-  long highest = 0;
   for (int q = 0; q < 6; ++q) {
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
     Failure f{Rational(0), 4 + q, "", 0};
     Outcome outcome = Outcome::undecided;
-    if (c0[i].exact && c0[j].exact && c1[i].exact && c1[j].exact) {
+    if (arc && (arc->finger == i || arc->finger == j)) {
+      // The turning finger against one that stands (a sequential stage moves one finger).
+      const int other = arc->finger == i ? j : i;
+      const ArcSeparation exact = arc_separation(arc->vertex, arc->d0, arc->d1, contact_centre(problem, start[other]), r2);
+      outcome = exact.outcome == ArcSeparation::Outcome::apart ? Outcome::apart : Outcome::fails;
+      if (outcome == Outcome::fails) f = {exact.t, 4 + q, exact.value, 0};
+    } else if (c0[i].exact && c0[j].exact && c1[i].exact && c1[j].exact) {
       outcome = exact_distance(minus(*c0[i].exact, *c0[j].exact), minus(*c1[i].exact, *c1[j].exact), 4 * r2, f);
     } else {
       const RationalPoint change = minus(minus(c1[i].contact, c0[i].contact), minus(c1[j].contact, c0[j].contact));
-      for (slong prec = options_.start_precision; prec <= options_.max_precision && outcome == Outcome::undecided; prec *= 2) {
-        highest = std::max(highest, static_cast<long>(prec));
+      for (slong prec = options.start_precision; prec <= options.max_precision && outcome == Outcome::undecided; prec *= 2) {
+        piece.highest = std::max(piece.highest, static_cast<long>(prec));
         const Ball radius = sqrt(Ball::of(r2, prec), prec), four_r2 = mul(Ball(4), Ball::of(r2, prec), prec);
         const BallPoint a0 = centre_ball(c0[i], radius, prec), b0 = centre_ball(c0[j], radius, prec);
         const BallPoint a1 = centre_ball(c1[i], radius, prec), b1 = centre_ball(c1[j], radius, prec);
         outcome = ball_distance({sub(a0.x, b0.x, prec), sub(a0.y, b0.y, prec)},
                                 {sub(a1.x, b1.x, prec), sub(a1.y, b1.y, prec)}, change, four_r2, prec, f);
       }
-    }
-    if (outcome == Outcome::undecided) {
-      // Square roots the balls cannot see past (exactly 2r apart, say): decided exactly.
-      const StageSeparation exact = stage_separation(contact_centre(problem, start[i]), contact_centre(problem, start[j]),
-                                                     contact_centre(problem, end[i]), contact_centre(problem, end[j]), r2);
-      if (exact.outcome == StageSeparation::Outcome::apart) outcome = Outcome::apart;
-      if (exact.outcome == StageSeparation::Outcome::fails) {
-        outcome = Outcome::fails;
-        f = {exact.t, 4 + q, exact.value, 0};
+      if (outcome == Outcome::undecided) {
+        // Square roots the balls cannot see past (exactly 2r apart, say): decided exactly.
+        const StageSeparation exact = stage_separation(contact_centre(problem, start[i]), contact_centre(problem, start[j]),
+                                                       contact_centre(problem, end[i]), contact_centre(problem, end[j]), r2);
+        if (exact.outcome == StageSeparation::Outcome::apart) outcome = Outcome::apart;
+        if (exact.outcome == StageSeparation::Outcome::fails) {
+          outcome = Outcome::fails;
+          f = {exact.t, 4 + q, exact.value, 0};
+        }
       }
     }
     if (outcome == Outcome::fails) consider(f);
-    if (outcome == Outcome::undecided && !open)
-      open = Degeneracy{0, "0", "1", "fingers " + std::to_string(i) + "," + std::to_string(j), highest, "", std::nullopt};
+    if (outcome == Outcome::undecided && !piece.open)
+      piece.open = Degeneracy{0, "0", "1", "fingers " + std::to_string(i) + "," + std::to_string(j), piece.highest, "",
+                              std::nullopt};
+  }
+  return piece;
+}
+
+Grasp canonical(const Problem& problem, Grasp g) {
+  for (FingerPosition& f : g) f = canonical_contact(problem.polygon, f);
+  return g;
+}
+
+}  // namespace
+
+RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
+  const Problem& problem = this->problem();
+  // A finger on a route (a sequential stage: it moves alone) passes its legs in equal shares of
+  // the stage, leg k during [k/m, (k+1)/m]; any other stage is one piece.
+  int routed = -1;
+  for (int i = 0; i < 4; ++i)
+    if (stage.fingers[i].moves() && stage.fingers[i].travel->route) routed = i;
+  std::vector<std::pair<Rational, Rational>> spans{{Rational(0), Rational(1)}};
+  if (routed >= 0) {
+    const std::size_t m = stage.fingers[routed].travel->route->legs.size();
+    spans.clear();
+    for (std::size_t k = 0; k < m; ++k)
+      spans.emplace_back(Rational(static_cast<long>(k)) / static_cast<long>(m),
+                         Rational(static_cast<long>(k + 1)) / static_cast<long>(m));
+  }
+  // One description per point (a junction as its segment's end): see canonical_contact.
+  std::optional<Failure> first;
+  std::optional<Degeneracy> open;
+  long highest = 0;
+  int sign = 0;
+  for (std::size_t k = 0; k < spans.size() && !first; ++k) {
+    const auto& [t0, t1] = spans[k];
+    std::optional<ArcMover> arc;
+    if (routed >= 0) {
+      const ContactLeg& leg = stage.fingers[routed].travel->route->legs[k];
+      if (leg.arc) arc = ArcMover{routed, problem.polygon.exact_vertex(leg.index), leg.d0, leg.d1};
+    }
+    Piece piece = decide_piece(problem, options_, canonical(problem, stage.at(t0)), canonical(problem, stage.at(t1)), arc);
+    highest = std::max(highest, piece.highest);
+    if (k == 0) sign = piece.sign;
+    if (piece.first) {
+      first = piece.first;
+      first->t = t0 + first->t * (t1 - t0);  // the piece's local instant on the stage
+    }
+    if (piece.open && !open) {
+      open = piece.open;
+      open->t0 = to_string(t0);
+      open->t1 = to_string(t1);
+    }
   }
   if (first) {
     Witness w;
@@ -211,7 +279,7 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     return answer;
   }
   answer.verdict = Verdict::valid;
-  answer.certificate = Certificate{{CertifiedStage{0, sgn(mu0[0]), {{0.0, 1.0}}, highest}}, std::nullopt};
+  answer.certificate = Certificate{{CertifiedStage{0, sign, {{0.0, 1.0}}, highest}}, std::nullopt};
   return answer;
 }
 

@@ -18,7 +18,6 @@
 
 #include <CGAL/mpq_class.h>
 #include <boost/container/small_vector.hpp>
-#include <boost/container/static_vector.hpp>
 #include <flint/flint.h>
 
 #include "algebraic_separation.hpp"
@@ -220,7 +219,7 @@ class ExactPreparedGrasp final : public PreparedGrasp {
   ExactPreparedGrasp(const IntervalBoundary& fast, const Grasp& grasp) : grasp_(grasp) {
     all_known_ = true;
     for (int i = 0; i < 4; ++i) {
-      const FingerTravel standing{grasp[i], grasp[i], Rational(0), 0.0};
+      const FingerTravel standing = FingerTravel::standing(grasp[i]);
       known_[i] = fast.stage_finger_at(StageFinger{&standing, StageFinger::Role::at_start}, false, instant_.finger[i],
                                        instant_.feature[i]);
       all_known_ = all_known_ && known_[i];
@@ -314,11 +313,11 @@ class MotionEnds {
       mover = i;
     }
     if (mover < 0) return nullptr;
-    if (bracket_index_[mover] < 0) {
-      bracket_index_[mover] = static_cast<signed char>(brackets_.size());
-      brackets_.push_back(fast_.junction_brackets(stage));
+    if (!bracketed_[mover]) {
+      bracketed_[mover] = true;
+      brackets_[mover] = fast_.junction_brackets(stage);
     }
-    return &brackets_[bracket_index_[mover]];
+    return &brackets_[mover];
   }
 
  private:
@@ -377,9 +376,9 @@ class MotionEnds {
   // most 16 keys, so the storage never moves.
   mutable boost::container::small_vector<State, 16> states_;
   mutable std::array<signed char, 16> where_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
-  // The brackets of travels moving alone, in the order made, and where each travel's are.
-  mutable boost::container::static_vector<IntervalBoundary::Brackets, 4> brackets_;
-  mutable std::array<signed char, 4> bracket_index_{-1, -1, -1, -1};
+  // The brackets of each travel moving alone, once made.
+  mutable std::array<IntervalBoundary::Brackets, 4> brackets_;
+  mutable std::array<bool, 4> bracketed_{};
 };
 
 MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion, PreparedEnds prepared)

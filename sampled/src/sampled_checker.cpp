@@ -102,8 +102,18 @@ FingerState finger_state(const Problem& p, const FingerPosition& c) {
 FingerTravel approximate_travel(const OffsetBoundary& b, const FingerTravel& travel) {
   const FingerParameter from = FingerParameter::make(approximate_parameter(b, travel.start), "from");
   if (!travel.moves()) return FingerTravel::standing(from);
-  return FingerTravel::between(from, FingerParameter::make(approximate_parameter(b, travel.end), "to"),
-                               Interpolation::shortest);
+  FingerTravel t = FingerTravel::between(from, FingerParameter::make(approximate_parameter(b, travel.end), "to"),
+                                         Interpolation::shortest);
+  if (travel.route) {
+    // The way round is the route's (decided exactly); the doubles could take the other one
+    // near a half-turn tie.
+    const bool counter_clockwise = sgn(t.delta) > 0;
+    if (counter_clockwise != travel.route->counter_clockwise) {
+      t.delta += counter_clockwise ? -1 : 1;
+      t.delta_value = to_double(t.delta);
+    }
+  }
+  return t;
 }
 
 }  // namespace

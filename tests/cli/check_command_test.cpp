@@ -169,12 +169,16 @@ TEST(CheckCommand, AcceptsExactContactsInRegraspQueries) {
   input += line(R"("id":"touch",)" + r + R"("method":"sequential","order":[0,1,2,3],)" + from + to);
   input += line(R"("id":"orders",)" + r + R"("method":"sequential",)" + from + to);
   input += line(R"("id":"thesis",)" + r + R"("method":"parallel","mapping":"thesis",)" + from + to);
-  input += line(R"("id":"corner",)" + r + R"("method":"parallel",)" + from +
-                R"("to":[{"edge":1,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}])");
+  const std::string corner_to =
+      R"("to":[{"edge":1,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}])";
+  input += line(R"("id":"corner",)" + r + R"("method":"parallel",)" + from + corner_to);
+  // Finger 0 passes vertex 1 after finger 2 has moved (finger 2 is the one on edge 1 ahead of
+  // it): a sequential regrasp across a vertex is decided (docs/model.md §6).
+  input += line(R"("id":"corner order",)" + r + R"("method":"sequential","order":[1,0,2,3],)" + from + corner_to);
   const auto run = run_regrasp("check --backend exact", input);
   EXPECT_EQ(run.status, 1);
   const auto lines = run.lines();
-  ASSERT_EQ(lines.size(), 5u) << run.out;
+  ASSERT_EQ(lines.size(), 6u) << run.out;
   const json parallel = json::parse(lines[0]), touch = json::parse(lines[1]), orders = json::parse(lines[2]);
   EXPECT_EQ(parallel["verdict"], "valid") << lines[0];
   EXPECT_EQ(parallel["certificate"]["stages"][0]["ranges"], json::parse(R"([["0","1"]])")) << lines[0];
@@ -185,7 +189,10 @@ TEST(CheckCommand, AcceptsExactContactsInRegraspQueries) {
   EXPECT_EQ(orders["verdict"], "valid") << lines[2];
   EXPECT_EQ(orders["valid_orders"].size(), 12u) << lines[2];
   EXPECT_NE(json::parse(lines[3])["error"].get<std::string>().find("given order"), std::string::npos) << lines[3];
-  EXPECT_NE(json::parse(lines[4])["error"].get<std::string>().find("within one edge"), std::string::npos) << lines[4];
+  EXPECT_NE(json::parse(lines[4])["error"].get<std::string>().find("would pass a vertex"), std::string::npos) << lines[4];
+  const json corner = json::parse(lines[5]);
+  EXPECT_FALSE(corner.contains("error")) << lines[5];
+  EXPECT_TRUE(corner["verdict"] == "valid" || corner["verdict"] == "invalid") << lines[5];
 }
 
 TEST(CheckCommand, InvalidRegraspsCarryAWitness) {

@@ -191,19 +191,20 @@ json Oracle::answer(const json& q) {
   if (contacts && environment)
     throw InputError("environment: a regrasp among obstacles takes its fingers as parameters, not exact contacts");
   if (contacts) {
-    // Between exact contacts each finger stands or moves within one edge, to the target given
-    // in its place (regrasp_motion.hpp).
+    // Between exact contacts each finger stands or moves along the boundary, to the target
+    // given in its place (regrasp_motion.hpp, contact_route.hpp).
     if (string_field(q, "mapping", "given") != "given")
       throw InputError("mapping: a regrasp between exact contacts takes its targets in the given order (\"given\")");
     if (string_field(q, "interpolation", "shortest") != "shortest")
-      throw InputError("interpolation: between exact contacts a finger moves within one edge (\"shortest\")");
+      throw InputError("interpolation: between exact contacts a finger moves the shorter way round (\"shortest\")");
   }
   const Grasp from = grasp_from_json(required(q, "from"), problem.polygon, "from");
   const Grasp to = grasp_from_json(required(q, "to"), problem.polygon, "to");
   const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
   const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
   const Permutation pi = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(from, to, interpolation, method, rule);
-  const RegraspMotion motion = RegraspMotion::make(from, to, pi, interpolation, "from/to");
+  const RegraspMotion motion = contacts ? RegraspMotion::make(from, to, pi, interpolation, "from/to", problem)
+                                        : RegraspMotion::make(from, to, pi, interpolation, "from/to");
   out["mapping"] = pi;
   // The collision answer among obstacles, for the regrasp in `o`: {"verdict", witness...}.
   auto collision = [&](const std::optional<Order>& o) {

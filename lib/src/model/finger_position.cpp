@@ -7,15 +7,12 @@
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
-namespace {
 
-RationalPoint edge_vector(const ConvexPolygon& p, std::size_t i) {
+RationalPoint exact_edge_vector(const ConvexPolygon& p, std::size_t i) {
   const auto& a = p.exact_vertex(i);
   const auto& b = p.exact_vertex((i + 1) % p.size());
   return {b.x - a.x, b.y - a.y};
 }
-
-}  // namespace
 
 FingerParameter FingerParameter::make(Rational s, std::string_view what) {
   if (sgn(s) < 0 || s >= 1)
@@ -51,7 +48,7 @@ FingerPosition FingerPosition::at_vertex(const ConvexPolygon& p, long vertex, Ra
   if (sgn(dx) == 0 && sgn(dy) == 0) throw InputError(std::string(what) + ": direction (0, 0) has no direction");
   const std::size_t j = static_cast<std::size_t>(vertex);
   // Outward normals of the edges before and after v_j, unnormalised: (e_y, −e_x).
-  const RationalPoint before = edge_vector(p, (j + n - 1) % n), after = edge_vector(p, j);
+  const RationalPoint before = exact_edge_vector(p, (j + n - 1) % n), after = exact_edge_vector(p, j);
   const RationalPoint o_before{before.y, -before.x}, o_after{after.y, -after.x};
   // d is in the cone turning counter-clockwise from o_{j−1} to o_j (an angle below π).
   const Rational c1 = o_before.x * dy - o_before.y * dx;  // cross(o_{j−1}, d) ≥ 0
@@ -68,7 +65,7 @@ FingerPosition FingerPosition::at_vertex(const ConvexPolygon& p, long vertex, Ra
 
 RationalPoint exact_inward_normal(const ConvexPolygon& p, const FingerPosition& c) {
   if (c.kind() == FingerPosition::Kind::edge) {
-    const RationalPoint e = edge_vector(p, c.index());
+    const RationalPoint e = exact_edge_vector(p, c.index());
     return {-e.y, e.x};
   }
   return {-c.dx(), -c.dy()};
@@ -78,7 +75,7 @@ FingerPosition canonical_contact(const ConvexPolygon& p, const FingerPosition& c
   if (c.kind() != FingerPosition::Kind::vertex) return c;
   const std::size_t n = p.size(), j = c.index(), before = (j + n - 1) % n;
   auto along = [&](std::size_t edge) {
-    const RationalPoint e = edge_vector(p, edge);
+    const RationalPoint e = exact_edge_vector(p, edge);
     const RationalPoint o{e.y, -e.x};
     return sgn(o.x * c.dy() - o.y * c.dx()) == 0 && sgn(o.x * c.dx() + o.y * c.dy()) > 0;
   };
@@ -90,7 +87,7 @@ FingerPosition canonical_contact(const ConvexPolygon& p, const FingerPosition& c
 RationalPoint exact_contact_point(const ConvexPolygon& p, const FingerPosition& c) {
   const auto& v = p.exact_vertex(c.index());
   if (c.kind() == FingerPosition::Kind::edge) {
-    const RationalPoint e = edge_vector(p, c.index());
+    const RationalPoint e = exact_edge_vector(p, c.index());
     return {v.x + c.lambda() * e.x, v.y + c.lambda() * e.y};
   }
   return v;

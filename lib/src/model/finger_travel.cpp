@@ -31,22 +31,35 @@ FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition
   if (a.is_parameter() && b.is_parameter()) {
     Rational d = signed_travel(a.parameter().exact, b.parameter().exact, interpolation);
     const double dv = to_double(d);
-    return {a, b, std::move(d), dv};
+    return {a, b, std::move(d), dv, nullptr};
   }
   if (a.is_parameter() || b.is_parameter())
     throw InputError(std::string(what) + ": a regrasp between exact contacts needs every finger given exactly (or every "
                                          "finger by parameter)");
-  if (same_position(a, b)) return {a, b, Rational(0), 0.0};
+  if (same_position(a, b)) return {a, b, Rational(0), 0.0, nullptr};
   if (a.kind() != FingerPosition::Kind::edge || b.kind() != FingerPosition::Kind::edge || a.index() != b.index())
     throw InputError(std::string(what) + ": between exact contacts a finger stands or moves within one edge (both "
                                          "contacts on the same edge); give the regrasp by parameters to pass a vertex");
   Rational d = b.lambda() - a.lambda();
   const double dv = to_double(d);
-  return {a, b, std::move(d), dv};
+  return {a, b, std::move(d), dv, nullptr};
+}
+
+FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
+                                   std::string_view what, const ConvexPolygon& polygon, const Rational& squared_radius) {
+  const bool on_one_edge = a.is_contact() && b.is_contact() && a.kind() == FingerPosition::Kind::edge &&
+                           b.kind() == FingerPosition::Kind::edge && a.index() == b.index();
+  if (a.is_parameter() || b.is_parameter() || on_one_edge || same_position(a, b)) return between(a, b, interpolation, what);
+  // Two descriptions of one junction (a segment's end, the arc's end direction) stand too.
+  if (same_position(canonical_contact(polygon, a), canonical_contact(polygon, b))) return {a, b, Rational(0), 0.0, nullptr};
+  auto route = std::make_shared<const ContactRoute>(contact_route(polygon, squared_radius, a, b, what));
+  const int sign = route->counter_clockwise ? 1 : -1;
+  return {a, b, Rational(sign), static_cast<double>(sign), std::move(route)};
 }
 
 FingerPosition FingerTravel::at(const Rational& t) const {
   if (!moves()) return start;
+  if (route) return route->at(t);
   if (between_contacts()) return start.with_lambda(start.lambda() + t * delta);
   Rational s = start.parameter().exact + t * delta;
   if (sgn(s) < 0) s += 1;

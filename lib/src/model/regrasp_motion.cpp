@@ -8,8 +8,10 @@
 
 namespace regrasp {
 
-RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Permutation& mapping,
-                                  Interpolation interpolation, std::string_view what) {
+namespace {
+
+RegraspMotion make_motion(const Grasp& from, const Grasp& to, const Permutation& mapping, Interpolation interpolation,
+                          std::string_view what, const Problem* problem) {
   RegraspMotion m;
   m.mapping = mapping;
   m.interpolation = interpolation;
@@ -21,9 +23,22 @@ RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Perm
     if (contacts && (a.is_parameter() || b.is_parameter()))
       throw InputError(finger + ": a regrasp between exact contacts needs every finger given exactly (or every "
                                 "finger by parameter)");
-    m.fingers[i] = FingerTravel::between(a, b, interpolation, finger);
+    m.fingers[i] = problem ? FingerTravel::between(a, b, interpolation, finger, problem->polygon, problem->squared_radius())
+                           : FingerTravel::between(a, b, interpolation, finger);
   }
   return m;
+}
+
+}  // namespace
+
+RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Permutation& mapping,
+                                  Interpolation interpolation, std::string_view what) {
+  return make_motion(from, to, mapping, interpolation, what, nullptr);
+}
+
+RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Permutation& mapping,
+                                  Interpolation interpolation, std::string_view what, const Problem& problem) {
+  return make_motion(from, to, mapping, interpolation, what, &problem);
 }
 
 Grasp RegraspMotion::start() const {
@@ -51,6 +66,14 @@ double Stage::travel_length(const OffsetBoundary& boundary) const {
 }
 
 Stage parallel_stage(const RegraspMotion& motion) {
+  // A parallel regrasp between exact contacts moves its fingers within their edges: where one
+  // passes a vertex (or turns at one) the others' conditions meet it in terms the exact backend
+  // does not yet decide exactly (docs/model.md §6).
+  for (int i = 0; i < 4; ++i)
+    if (motion.fingers[i].route)
+      throw InputError("from/to: finger " + std::to_string(i) +
+                       " would pass a vertex between exact contacts: a parallel regrasp between exact contacts moves "
+                       "every finger within its edge; give it by parameters, or as a sequential regrasp");
   Stage s;
   for (int i = 0; i < 4; ++i) s.fingers[i] = {&motion.fingers[i], StageFinger::Role::moving};
   return s;

@@ -82,6 +82,8 @@ bool same_position(const FingerPosition& a, const FingerPosition& b);
 /// (docs/model.md §3: form closure does not change under positive scaling): (−e_y, e_x) on edge i,
 /// −d at a vertex.
 RationalPoint exact_inward_normal(const ConvexPolygon& p, const FingerPosition& c);
+/// The edge vector e_i = v_{i+1} − v_i, exactly.
+RationalPoint exact_edge_vector(const ConvexPolygon& p, std::size_t i);
 /// The contact point of an exact contact: v_i + λ e_i, or v_j.
 RationalPoint exact_contact_point(const ConvexPolygon& p, const FingerPosition& c);
 

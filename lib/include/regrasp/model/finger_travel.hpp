@@ -1,8 +1,10 @@
 // How one finger travels from a to b along the boundary (docs/model.md §6).
 #pragma once
 
+#include <memory>
 #include <string_view>
 
+#include "regrasp/model/contact_route.hpp"
 #include "regrasp/model/finger_position.hpp"
 #include "regrasp/model/rational.hpp"
 
@@ -27,14 +29,21 @@ Rational signed_travel(const Rational& a, const Rational& b, Interpolation inter
 struct FingerTravel {
   FingerPosition start;
   FingerPosition end;
-  Rational delta;           ///< the change of s (parameters) or of λ (an edge contact)
+  Rational delta;           ///< the change of s (parameters) or of λ (an edge contact); ±1 on a route
   double delta_value = 0;   ///< δ in double
+  /// Between exact contacts not on one edge: the way along the boundary (contact_route.hpp),
+  /// δ = +1 counter-clockwise, −1 clockwise. Shared by the copies of a motion.
+  std::shared_ptr<const ContactRoute> route;
 
   /// Throws InputError naming `what` when a and b are not both parameters, or are exact
   /// contacts that neither are equal nor lie on one edge.
   static FingerTravel between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
                               std::string_view what = "travel");
-  static FingerTravel standing(const FingerPosition& at) { return {at, at, Rational(0), 0.0}; }
+  /// Between exact contacts on a polygon, also across vertices (a route); parameters as
+  /// `between` takes them. Throws InputError naming `what` as `between` and contact_route do.
+  static FingerTravel between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
+                              std::string_view what, const ConvexPolygon& polygon, const Rational& squared_radius);
+  static FingerTravel standing(const FingerPosition& at) { return {at, at, Rational(0), 0.0, nullptr}; }
   bool moves() const { return sgn(delta) != 0; }
   /// Between parameters or between exact contacts.
   bool between_contacts() const { return start.is_contact(); }

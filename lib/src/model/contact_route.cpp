@@ -1,0 +1,276 @@
+#include "regrasp/model/contact_route.hpp"
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+#include "regrasp/model/input_error.hpp"
+
+namespace regrasp {
+namespace {
+
+RationalPoint outward_of_edge(const ConvexPolygon& p, std::size_t i) {
+  const RationalPoint e = exact_edge_vector(p, i);
+  return {e.y, -e.x};
+}
+Rational cross(const RationalPoint& a, const RationalPoint& b) { return a.x * b.y - a.y * b.x; }
+Rational dot(const RationalPoint& a, const RationalPoint& b) { return a.x * b.x + a.y * b.y; }
+bool same_direction(const RationalPoint& a, const RationalPoint& b) { return sgn(cross(a, b)) == 0 && sgn(dot(a, b)) > 0; }
+
+// A point of the offset boundary as the walk sees it: on an edge at λ, or on a vertex's arc
+// with an outward direction.
+struct Spot {
+  bool arc = false;
+  std::size_t index = 0;
+  Rational lambda;
+  RationalPoint d;
+};
+
+// Where a counter-clockwise walk from a canonical contact starts: the end of an edge is the
+// start of the next arc.
+Spot start_spot(const ConvexPolygon& p, const FingerPosition& c) {
+  const std::size_t n = p.size();
+  if (c.kind() == FingerPosition::Kind::vertex) return {true, c.index(), Rational(0), {c.dx(), c.dy()}};
+  if (c.lambda() == 1) return {true, (c.index() + 1) % n, Rational(0), outward_of_edge(p, c.index())};
+  return {false, c.index(), c.lambda(), {}};
+}
+
+// The legs of the counter-clockwise walk from a to b (canonical, on different features or
+// behind one another), zero-length legs left out.
+std::vector<ContactLeg> counter_clockwise_legs(const ConvexPolygon& p, const FingerPosition& a, const FingerPosition& b) {
+  const std::size_t n = p.size();
+  std::vector<ContactLeg> legs;
+  Spot at = start_spot(p, a);
+  auto push_edge = [&](std::size_t i, const Rational& from, const Rational& to) {
+    if (from != to) legs.push_back({false, i, from, to, {}, {}});
+  };
+  auto push_arc = [&](std::size_t j, const RationalPoint& from, const RationalPoint& to) {
+    if (!same_direction(from, to)) legs.push_back({true, j, Rational(0), Rational(0), from, to});
+  };
+  // At most every feature once, and the one it started on again.
+  for (std::size_t step = 0; step <= 2 * n + 1; ++step) {
+    if (!at.arc) {
+      const std::size_t i = at.index;
+      if (b.kind() == FingerPosition::Kind::edge && b.index() == i && b.lambda() >= at.lambda) {
+        push_edge(i, at.lambda, b.lambda());
+        return legs;
+      }
+      push_edge(i, at.lambda, Rational(1));
+      at = {true, (i + 1) % n, Rational(0), outward_of_edge(p, i)};
+    } else {
+      const std::size_t j = at.index;
+      const RationalPoint end = outward_of_edge(p, j);
+      if (b.kind() == FingerPosition::Kind::vertex && b.index() == j) {
+        const RationalPoint db{b.dx(), b.dy()};
+        if (sgn(cross(at.d, db)) >= 0) {
+          push_arc(j, at.d, db);
+          return legs;
+        }
+      }
+      push_arc(j, at.d, end);
+      at = {false, j, Rational(0), {}};
+    }
+  }
+  throw std::logic_error("contact_route: the walk did not reach its target");
+}
+
+std::vector<ContactLeg> reversed(std::vector<ContactLeg> legs) {
+  std::reverse(legs.begin(), legs.end());
+  for (ContactLeg& l : legs) {
+    std::swap(l.lambda0, l.lambda1);
+    std::swap(l.d0, l.d1);
+  }
+  return legs;
+}
+
+// Rigorous bounds [lo, hi] in MPFR at one precision (directed rounding throughout).
+class Bounds {
+ public:
+  explicit Bounds(mpfr_prec_t prec) {
+    mpfr_init2(lo_, prec);
+    mpfr_init2(hi_, prec);
+    mpfr_set_zero(lo_, 1);
+    mpfr_set_zero(hi_, 1);
+  }
+  Bounds(const Bounds&) = delete;
+  Bounds& operator=(const Bounds&) = delete;
+  ~Bounds() {
+    mpfr_clear(lo_);
+    mpfr_clear(hi_);
+  }
+  void set(const Rational& q) {
+    mpfr_set_q(lo_, q.get_mpq_t(), MPFR_RNDD);
+    mpfr_set_q(hi_, q.get_mpq_t(), MPFR_RNDU);
+  }
+  void set_pi() {
+    mpfr_const_pi(lo_, MPFR_RNDD);
+    mpfr_const_pi(hi_, MPFR_RNDU);
+  }
+  // √q, q ≥ 0.
+  void set_sqrt(const Rational& q) {
+    set(q);
+    mpfr_sqrt(lo_, lo_, MPFR_RNDD);
+    mpfr_sqrt(hi_, hi_, MPFR_RNDU);
+  }
+  // The angle in (0, π) from a to b counter-clockwise, cross(a, b) > 0: π/2 − atan(a·b / a×b).
+  void set_angle(const RationalPoint& a, const RationalPoint& b, const Bounds& pi) {
+    Bounds t(mpfr_get_prec(lo_));
+    t.set(dot(a, b) / cross(a, b));
+    mpfr_atan(t.lo_, t.lo_, MPFR_RNDD);
+    mpfr_atan(t.hi_, t.hi_, MPFR_RNDU);
+    mpfr_div_2ui(lo_, pi.lo_, 1, MPFR_RNDD);
+    mpfr_sub(lo_, lo_, t.hi_, MPFR_RNDD);
+    mpfr_div_2ui(hi_, pi.hi_, 1, MPFR_RNDU);
+    mpfr_sub(hi_, hi_, t.lo_, MPFR_RNDU);
+  }
+  void add(const Bounds& x) {
+    mpfr_add(lo_, lo_, x.lo_, MPFR_RNDD);
+    mpfr_add(hi_, hi_, x.hi_, MPFR_RNDU);
+  }
+  void subtract(const Bounds& x) {
+    mpfr_sub(lo_, lo_, x.hi_, MPFR_RNDD);
+    mpfr_sub(hi_, hi_, x.lo_, MPFR_RNDU);
+  }
+  // this += u·v, any signs: the least and greatest of the four end products, each rounded
+  // outward.
+  void add_product(const Bounds& u, const Bounds& v) {
+    const mpfr_prec_t prec = mpfr_get_prec(lo_);
+    Bounds t(prec), low(prec), high(prec);
+    bool first = true;
+    for (const mpfr_t* x : {&u.lo_, &u.hi_})
+      for (const mpfr_t* y : {&v.lo_, &v.hi_}) {
+        mpfr_mul(t.lo_, *x, *y, MPFR_RNDD);
+        mpfr_mul(t.hi_, *x, *y, MPFR_RNDU);
+        if (first || mpfr_less_p(t.lo_, low.lo_)) mpfr_set(low.lo_, t.lo_, MPFR_RNDD);
+        if (first || mpfr_greater_p(t.hi_, high.hi_)) mpfr_set(high.hi_, t.hi_, MPFR_RNDU);
+        first = false;
+      }
+    mpfr_add(lo_, lo_, low.lo_, MPFR_RNDD);
+    mpfr_add(hi_, hi_, high.hi_, MPFR_RNDU);
+  }
+  // +1 or −1 when the sign is certain, else 0.
+  int sign() const {
+    if (mpfr_sgn(lo_) > 0) return 1;
+    if (mpfr_sgn(hi_) < 0) return -1;
+    return 0;
+  }
+
+ private:
+  mpfr_t lo_, hi_;
+};
+
+// Whether Σ c_k √q_k (q_k > 0) is exactly zero: square roots of rationals whose ratios are not
+// squares of rationals are linearly independent over the rationals, so the sum is zero iff
+// each class of q's with square ratios has coefficients summing to zero (with √(q_k/q_l)
+// rational inside a class).
+bool sum_of_roots_is_zero(const std::vector<std::pair<Rational, Rational>>& terms) {
+  std::vector<std::pair<Rational, Rational>> classes;  // (q of the class, coefficient of √q)
+  for (const auto& [c, q] : terms) {
+    bool placed = false;
+    for (auto& [q0, sum] : classes) {
+      const Rational ratio = q / q0;
+      const mpz_class& num = ratio.get_num();
+      const mpz_class& den = ratio.get_den();
+      if (!mpz_perfect_square_p(num.get_mpz_t()) || !mpz_perfect_square_p(den.get_mpz_t())) continue;
+      mpz_class rn, rd;
+      mpz_sqrt(rn.get_mpz_t(), num.get_mpz_t());
+      mpz_sqrt(rd.get_mpz_t(), den.get_mpz_t());
+      sum += c * Rational(rn, rd);
+      placed = true;
+      break;
+    }
+    if (!placed) classes.emplace_back(q, c);
+  }
+  return std::all_of(classes.begin(), classes.end(), [](const auto& k) { return sgn(k.second) == 0; });
+}
+
+RationalPoint outward_at(const ConvexPolygon& p, const FingerPosition& c) {
+  if (c.kind() == FingerPosition::Kind::vertex) return {c.dx(), c.dy()};
+  return outward_of_edge(p, c.index());
+}
+
+}  // namespace
+
+FingerPosition ContactLeg::at(const ConvexPolygon& p, const Rational& tau) const {
+  if (!arc) return FingerPosition::on_edge(p, static_cast<long>(index), lambda0 + tau * (lambda1 - lambda0), "route");
+  const Rational s = 1 - tau;
+  return canonical_contact(
+      p, FingerPosition::at_vertex(p, static_cast<long>(index), s * d0.x + tau * d1.x, s * d0.y + tau * d1.y, "route"));
+}
+
+std::size_t ContactRoute::leg_of(const Rational& t, Rational& tau) const {
+  const Rational scaled = t * static_cast<long>(legs.size());
+  // The whole part of t·m, less one at a junction instant (the earlier leg holds it).
+  mpz_class k;
+  mpz_cdiv_q(k.get_mpz_t(), scaled.get_num().get_mpz_t(), scaled.get_den().get_mpz_t());
+  long leg = std::clamp(k.get_si() - 1, 0L, static_cast<long>(legs.size()) - 1);
+  tau = scaled - leg;
+  return static_cast<std::size_t>(leg);
+}
+
+FingerPosition ContactRoute::at(const Rational& t) const {
+  Rational tau;
+  const std::size_t k = leg_of(t, tau);
+  return legs[k].at(*polygon, tau);
+}
+
+ContactRoute contact_route(const ConvexPolygon& p, const Rational& squared_radius, const FingerPosition& a0,
+                           const FingerPosition& b0, std::string_view what) {
+  const FingerPosition a = canonical_contact(p, a0), b = canonical_contact(p, b0);
+  ContactRoute route;
+  route.polygon = &p;
+  route.legs = counter_clockwise_legs(p, a, b);
+  // Within one arc (b ahead of a) the way round the other side is longer than the rest of the
+  // boundary, which is longer than half of it: no comparison needed.
+  if (route.legs.size() == 1 && route.legs[0].arc) return route;
+  const std::size_t n = p.size();
+  // Counter-clockwise length S + r·B (S on segments, B the angle turned on arcs) against the
+  // whole L = P + 2πr: the way is counter-clockwise iff D = 2(S + rB) − L ≤ 0.
+  std::vector<std::pair<Rational, Rational>> twice_s_minus_p;  // (coefficient, |e|²)
+  std::vector<Rational> covered(n, Rational(0));
+  for (const ContactLeg& l : route.legs)
+    if (!l.arc) covered[l.index] += l.lambda1 - l.lambda0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const RationalPoint e = exact_edge_vector(p, i);
+    twice_s_minus_p.emplace_back(2 * covered[i] - 1, dot(e, e));
+  }
+  const RationalPoint na = outward_at(p, a), nb = outward_at(p, b);
+  int sign = 0;
+  if (sgn(cross(na, nb)) == 0 && sgn(dot(na, nb)) < 0) {
+    // B = π: D = 2S − P, algebraic; an exact zero is a tie.
+    if (sum_of_roots_is_zero(twice_s_minus_p)) return route;
+  }
+  for (mpfr_prec_t prec = 64; prec <= 4096 && sign == 0; prec *= 2) {
+    // D = (2S − P) + 2r(B − π).
+    Bounds d(prec), c(prec), root(prec), pi(prec), angle(prec), b_minus_pi(prec), twice_r(prec), two(prec), r(prec);
+    for (const auto& [k, q] : twice_s_minus_p) {
+      c.set(k);
+      root.set_sqrt(q);
+      d.add_product(c, root);
+    }
+    pi.set_pi();
+    for (const ContactLeg& l : route.legs)
+      if (l.arc) {
+        angle.set_angle(l.d0, l.d1, pi);
+        b_minus_pi.add(angle);
+      }
+    b_minus_pi.subtract(pi);
+    two.set(Rational(2));
+    r.set_sqrt(squared_radius);
+    twice_r.add_product(two, r);
+    d.add_product(twice_r, b_minus_pi);
+    sign = d.sign();
+  }
+  if (sign == 0)
+    throw InputError(std::string(what) + ": the two ways round between these contacts are too close in length to choose "
+                                         "the shorter (at 4096 bits)");
+  if (sign > 0) {
+    route.counter_clockwise = false;
+    route.legs = reversed(counter_clockwise_legs(p, b, a));
+  }
+  return route;
+}
+
+}  // namespace regrasp

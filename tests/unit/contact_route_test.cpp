@@ -1,0 +1,166 @@
+// docs/model.md §6, regrasps between exact contacts that pass vertices: the route (the shorter
+// way round, legs in equal shares of time), and the exact decision of sequential stages on it
+// (proofs/contact_routes.md), against the sampled backend.
+#include <gtest/gtest.h>
+
+#include "model_fixtures.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/model/contact_route.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/model/regrasp_motion.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp {
+namespace {
+
+using test::edge_contact;
+using test::vertex_contact;
+
+// Rectangle [0,4] × [0,2], r = 1/10: L = 12 + π/5.
+class ContactRoute_ : public ::testing::Test {
+ protected:
+  ConvexPolygon rect = test::rectangle_4x2();
+  Rational r2{1, 100};
+  FingerPosition edge(long i, const char* lambda) const { return edge_contact(rect, i, lambda); }
+};
+using ContactRouteTest = ContactRoute_;
+
+TEST_F(ContactRouteTest, PassingOneVertexTakesThreeLegsInEqualShares) {
+  // From (3, 0) on edge 0 to (4, 1/2) on edge 1: 1 + π/20 + 1/2 counter-clockwise, the rest
+  // clockwise.
+  const ContactRoute route = contact_route(rect, r2, edge(0, "3/4"), edge(1, "1/4"), "c");
+  EXPECT_TRUE(route.counter_clockwise);
+  ASSERT_EQ(route.legs.size(), 3u);
+  EXPECT_FALSE(route.legs[0].arc);
+  EXPECT_EQ(route.legs[0].lambda0, Rational(3, 4));
+  EXPECT_EQ(route.legs[0].lambda1, Rational(1));
+  EXPECT_TRUE(route.legs[1].arc);
+  EXPECT_EQ(route.legs[1].index, 1u);
+  EXPECT_EQ(route.legs[2].lambda1, Rational(1, 4));
+  // t = 1/3 is the junction S_0|A_1 (the end of edge 0); t = 1/2 halfway round the arc, where the
+  // direction is the mean of the unnormalised normals (0, −4) of edge 0 and (2, 0) of edge 1;
+  // t = 5/6 halfway along the last leg.
+  const FingerPosition j = route.at(Rational(1, 3));
+  EXPECT_EQ(j.kind(), FingerPosition::Kind::edge);
+  EXPECT_EQ(j.index(), 0u);
+  EXPECT_EQ(j.lambda(), Rational(1));
+  const FingerPosition mid = route.at(Rational(1, 2));
+  ASSERT_EQ(mid.kind(), FingerPosition::Kind::vertex);
+  EXPECT_EQ(mid.index(), 1u);
+  EXPECT_EQ(mid.dx(), 1);
+  EXPECT_EQ(mid.dy(), -2);
+  EXPECT_EQ(route.at(Rational(5, 6)).lambda(), Rational(1, 8));
+  EXPECT_TRUE(same_position(route.at(Rational(0)), edge(0, "3/4")));
+  EXPECT_TRUE(same_position(route.at(Rational(1)), edge(1, "1/4")));
+}
+
+TEST_F(ContactRouteTest, TheShorterWayRoundIsTakenAndAnExactTieGoesCounterClockwise) {
+  // From (1/2, 0) to (0, 3/2): counter-clockwise 3.5 + 4 + 0.5 + 3π/20, clockwise 0.5 + 0.5 + π/20.
+  const ContactRoute cw = contact_route(rect, r2, edge(0, "1/8"), edge(3, "1/4"), "c");
+  EXPECT_FALSE(cw.counter_clockwise);
+  ASSERT_EQ(cw.legs.size(), 3u);
+  EXPECT_EQ(cw.legs[0].lambda0, Rational(1, 8));
+  EXPECT_EQ(cw.legs[0].lambda1, Rational(0));
+  EXPECT_TRUE(cw.legs[1].arc);
+  EXPECT_EQ(cw.legs[1].index, 0u);
+  EXPECT_EQ(cw.legs[2].lambda0, Rational(1));
+  EXPECT_EQ(cw.legs[2].lambda1, Rational(1, 4));
+  // The middles of the long edges: both ways are 6 + π/10, exactly (opposite normals, equal
+  // sums of square roots); the tie goes counter-clockwise, over five legs.
+  const ContactRoute tie = contact_route(rect, r2, edge(0, "1/2"), edge(2, "1/2"), "c");
+  EXPECT_TRUE(tie.counter_clockwise);
+  EXPECT_EQ(tie.legs.size(), 5u);
+  // Off the middle one way is shorter by a rational amount (no π involved): edge 2 runs from
+  // (4, 2) to (0, 2), so λ = 1/3 is nearer counter-clockwise, λ = 2/3 clockwise.
+  EXPECT_TRUE(contact_route(rect, r2, edge(0, "1/2"), edge(2, "1/3"), "c").counter_clockwise);
+  EXPECT_FALSE(contact_route(rect, r2, edge(0, "1/2"), edge(2, "2/3"), "c").counter_clockwise);
+}
+
+TEST_F(ContactRouteTest, LegsOfTheSameVertexAndJunctionsAsVertexContacts) {
+  // Turning at vertex 1 from (0, −1) to (1, −1): one arc leg, the route of a finger at a vertex.
+  const ContactRoute turn = contact_route(rect, r2, vertex_contact(rect, 1, 0, -1), vertex_contact(rect, 1, 1, -1), "c");
+  ASSERT_EQ(turn.legs.size(), 1u);
+  EXPECT_TRUE(turn.legs[0].arc);
+  // A vertex contact along o_0 is the end of edge 0: no zero-length leg is made.
+  const ContactRoute from_junction = contact_route(rect, r2, vertex_contact(rect, 1, 0, -1), edge(1, "1/2"), "c");
+  ASSERT_EQ(from_junction.legs.size(), 2u);
+  EXPECT_TRUE(from_junction.legs[0].arc);
+  EXPECT_FALSE(from_junction.legs[1].arc);
+}
+
+class RoutedContactRegrasp : public ::testing::Test {
+ protected:
+  // The quadrilateral of issue 15's exact-contact cases, r = 1/10.
+  Problem problem = test::problem_with_radius(
+      ConvexPolygon(test::points({{"0", "0"}, {"4", "1"}, {"3", "3"}, {"0", "2"}})), "1/10");
+  const ConvexPolygon& p = problem.polygon;
+  Grasp contacts(const char* a, const char* b, const char* c, const char* d) const {
+    return {edge_contact(p, 0, a), edge_contact(p, 1, b), edge_contact(p, 2, c), edge_contact(p, 3, d)};
+  }
+  RegraspMotion motion(const Grasp& from, const Grasp& to) const {
+    return RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", problem);
+  }
+};
+
+TEST_F(RoutedContactRegrasp, AValidSequentialRegraspAcrossAVertexIsCertifiedAndSamplingAgrees) {
+  // Finger 2 goes from the middle of edge 2 counter-clockwise round vertex 3 to edge 3 at
+  // λ = 21/64, before finger 3.
+  const Grasp from = contacts("1/8", "5/8", "1/2", "7/8");
+  Grasp to = from;
+  to[2] = edge_contact(p, 3, "21/64");
+  const RegraspMotion m = motion(from, to);
+  ASSERT_TRUE(m.fingers[2].route);
+  EXPECT_TRUE(m.fingers[2].route->counter_clockwise);
+  EXPECT_EQ(m.fingers[2].route->legs.size(), 3u);
+  const auto exact = exact::ExactBackend().checker(problem);
+  const auto sampled = sampled::SampledBackend(0.95).checker(problem);
+  const SequentialAnswer e = exact->check_all_orders(m);
+  ASSERT_EQ(e.verdict, Verdict::valid);
+  ASSERT_TRUE(e.certificate);
+  EXPECT_EQ(e.certificate->stages.size(), 4u);
+  // Exact valid ⇒ sampled valid, order by order (proofs/exact_valid_implies_sampled_valid.md).
+  const SequentialAnswer s = sampled->check_all_orders(m);
+  for (const Order& o : e.valid_orders)
+    EXPECT_NE(std::find(s.valid_orders.begin(), s.valid_orders.end(), o), s.valid_orders.end());
+}
+
+TEST_F(RoutedContactRegrasp, AZeroCofactorExactlyAtAJunctionIsInvalidThoughSamplingMissesIt) {
+  // Finger 3 goes clockwise from edge 3 at λ = 7/8 round vertex 3 = (0, 2) to edge 2 at 3/4. At
+  // t = 1/3 it is at the vertex pushing along edge 3's normal, the line y = 2, which meets the
+  // normal lines of finger 0 (at (2, 1/2)) and finger 1 (at (25/8, 11/4)) in (13/8, 2): the
+  // cofactor without finger 2 is exactly zero there (not form closure, docs/model.md §3).
+  const Grasp from = contacts("1/2", "7/8", "1/2", "7/8");
+  Grasp to = from;
+  to[3] = edge_contact(p, 2, "3/4");
+  to[2] = edge_contact(p, 2, "3/8");
+  to[1] = edge_contact(p, 1, "1/2");
+  const RegraspMotion m = motion(from, to);
+  const Order order{3, 2, 1, 0};
+  const RegraspAnswer e = exact::ExactBackend().checker(problem)->check_sequential(m, order);
+  ASSERT_EQ(e.verdict, Verdict::invalid);
+  ASSERT_TRUE(e.witness);
+  EXPECT_EQ(e.witness->stage, 0);
+  EXPECT_EQ(e.witness->t_exact, "1/3");
+  EXPECT_EQ(e.witness->cofactor, 2);
+  EXPECT_EQ(e.witness->enclosure.text(), "0");
+  EXPECT_EQ(sampled::SampledBackend(0.95).checker(problem)->check_sequential(m, order).verdict, Verdict::valid);
+}
+
+TEST_F(RoutedContactRegrasp, AParallelRegraspPassingAVertexIsRefusedNamingTheFinger) {
+  const Grasp from = contacts("1/8", "5/8", "1/2", "7/8");
+  Grasp to = from;
+  to[2] = edge_contact(p, 3, "21/64");
+  const RegraspMotion m = motion(from, to);
+  try {
+    (void)exact::ExactBackend().checker(problem)->check_parallel(m);
+    FAIL() << "no refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("finger 2 would pass a vertex"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)sampled::SampledBackend(0.95).checker(problem)->check_parallel(m), InputError);
+  // Without the problem the motion is refused as before (no route can be made).
+  EXPECT_THROW((void)RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest), InputError);
+}
+
+}  // namespace
+}  // namespace regrasp
