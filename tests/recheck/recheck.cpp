@@ -11,6 +11,8 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace recheck {
 namespace {
@@ -136,11 +138,25 @@ bool rotation_of(const std::array<int, 4>& a, const std::array<int, 4>& b) {
 // One finger's part in one stage.
 enum class Role { moving, at_start, at_end };
 
+// One leg of a route between exact contacts: edge `index` from λ = l0 to l1, or the arc at
+// vertex `index` with outward directions from d0 to d1 (unnormalised).
+struct Leg {
+  bool arc = false;
+  std::size_t index = 0;
+  Q l0, l1;
+  std::array<Q, 2> d0, d1;
+};
+
 struct Travel {
   Finger start, end;
   Q a, delta;  // the parameter (or λ) at t = 0 and its change
   bool stands = false;
+  std::vector<Leg> legs;  // between exact contacts not on one edge: the route, leg k in [k/m, (k+1)/m]
 };
+
+// The route of a finger between exact contacts that are not on one edge (defined below, where
+// the intervals are).
+std::vector<Leg> route(const Query& q, const Finger& a, const Finger& b);
 
 std::array<Travel, 4> travels(const Query& q) {
   const Order pi = mapping_of(q);
@@ -157,7 +173,11 @@ std::array<Travel, 4> travels(const Query& q) {
       t.a = t.start.lambda;
       t.delta = t.end.lambda - t.start.lambda;
     } else {
-      throw std::runtime_error("finger " + std::to_string(i) + " would leave its edge");
+      t.legs = route(q, t.start, t.end);
+      if (t.legs.empty()) t.stands = true;  // two descriptions of one junction
+      if (!q.sequential && !t.legs.empty())
+        throw std::runtime_error("finger " + std::to_string(i) + " would pass a vertex in a parallel regrasp");
+      t.delta = 1;
     }
     t.stands = t.stands || t.delta == 0;
   }
@@ -349,6 +369,16 @@ class Boundary {
     return {c, {-o.x, -o.y}, {c.x + r_ * o.x, c.y + r_ * o.y}, static_cast<int>(i),
             std::array<Q, 2>{Q(a[1] - b[1]), Q(b[0] - a[0])}};
   }
+  // A finger turning at vertex j, its outward direction (1 − τ)d0 + τ d1 for τ ∈ [lo, hi].
+  State turning(std::size_t j, const std::array<Q, 2>& d0, const std::array<Q, 2>& d1, const Q& lo, const Q& hi) const {
+    if (lo == hi) return at_vertex(j, (1 - lo) * d0[0] + lo * d1[0], (1 - lo) * d0[1] + lo * d1[1]);
+    const Iv tau = Iv::range(lo, hi, prec_);
+    const Iv x = Iv::of(d0[0], prec_) + tau * Iv::of(d1[0] - d0[0], prec_);
+    const Iv y = Iv::of(d0[1], prec_) + tau * Iv::of(d1[1] - d0[1], prec_);
+    const Iv len = root(x * x + y * y);
+    const Point u{x / len, y / len};
+    return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt};
+  }
   // A finger at vertex j pushing along −d.
   State at_vertex(std::size_t j, const Q& dx, const Q& dy) const {
     const Iv x = Iv::of(dx, prec_), y = Iv::of(dy, prec_);
@@ -372,6 +402,177 @@ class Boundary {
   std::vector<Iv> len_, start_, arc_start_, arc_len_;
   Iv r_, length_;
 };
+
+// ---- Routes between exact contacts (docs/model.md §6, "passing vertices") ----
+
+using Vec = std::array<Q, 2>;
+Q cross(const Vec& a, const Vec& b) { return a[0] * b[1] - a[1] * b[0]; }
+Q dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1]; }
+Vec edge_of(const Query& q, std::size_t i) {
+  const auto& a = q.vertices[i];
+  const auto& b = q.vertices[(i + 1) % q.vertices.size()];
+  return {b[0] - a[0], b[1] - a[1]};
+}
+Vec outward_of(const Query& q, std::size_t i) {
+  const Vec e = edge_of(q, i);
+  return {e[1], -e[0]};
+}
+
+// A place on the boundary: piece 2i is edge i (at λ), piece 2i + 1 the arc at vertex i + 1 (at
+// an outward direction).
+struct Place {
+  std::size_t piece = 0;
+  Q lambda;
+  Vec d;
+};
+
+// Where a finger at contact f is, on the first piece a counter-clockwise walk from it meets.
+Place place_of(const Query& q, const Finger& f) {
+  const std::size_t n = q.vertices.size();
+  if (f.kind == Finger::Kind::edge) {
+    if (f.lambda == 1) return {2 * f.index + 1, 0, outward_of(q, f.index)};
+    return {2 * f.index, f.lambda, {}};
+  }
+  const Vec d{f.dx, f.dy};
+  const std::size_t before = (f.index + n - 1) % n;
+  const Vec o = outward_of(q, f.index);
+  // The end of its cone is the next edge's start.
+  if (cross(o, d) == 0 && dot(o, d) > 0) return {2 * f.index, 0, {}};
+  return {2 * before + 1, 0, d};
+}
+
+// Whether the walk, standing at `at`, reaches b on the same piece.
+bool reaches(const Query& q, const Place& at, const Finger& b) {
+  const std::size_t n = q.vertices.size();
+  if (at.piece % 2 == 0)
+    return b.kind == Finger::Kind::edge && 2 * b.index == at.piece && b.lambda >= at.lambda;
+  const std::size_t vertex = (at.piece / 2 + 1) % n;
+  Vec d;
+  if (b.kind == Finger::Kind::vertex && b.index == vertex) d = {b.dx, b.dy};
+  else if (b.kind == Finger::Kind::edge && b.index == vertex && b.lambda == 0) d = outward_of(q, vertex);
+  else if (b.kind == Finger::Kind::edge && (b.index + 1) % n == vertex && b.lambda == 1) d = outward_of(q, b.index);
+  else return false;
+  return cross(at.d, d) >= 0 && !(cross(at.d, d) == 0 && dot(at.d, d) < 0);
+}
+
+// The counter-clockwise legs from a to b, zero-length ones left out.
+std::vector<Leg> walk(const Query& q, const Finger& a, const Finger& b) {
+  const std::size_t n = q.vertices.size();
+  std::vector<Leg> legs;
+  Place at = place_of(q, a);
+  auto add = [&](Leg l) {
+    const bool empty = l.arc ? cross(l.d0, l.d1) == 0 && dot(l.d0, l.d1) > 0 : l.l0 == l.l1;
+    if (!empty) legs.push_back(std::move(l));
+  };
+  for (std::size_t steps = 0; steps < 2 * n + 2; ++steps) {
+    const bool arc = at.piece % 2 == 1;
+    const std::size_t index = arc ? (at.piece / 2 + 1) % n : at.piece / 2;
+    if (reaches(q, at, b)) {
+      Leg l{arc, index, at.lambda, at.lambda, at.d, at.d};
+      if (arc) {
+        // A vertex contact's direction, or the junction's (λ = 0 on the next edge, λ = 1 on
+        // the one before: that edge's normal either way).
+        l.d1 = b.kind == Finger::Kind::vertex ? Vec{b.dx, b.dy} : outward_of(q, b.index);
+      } else {
+        l.l1 = b.lambda;
+      }
+      add(l);
+      return legs;
+    }
+    if (arc) {
+      add({true, index, 0, 0, at.d, outward_of(q, index)});
+      at = {2 * index, 0, {}};
+    } else {
+      add({false, index, at.lambda, 1, {}, {}});
+      at = {(2 * index + 1) % (2 * n), 0, outward_of(q, index)};
+    }
+  }
+  throw std::runtime_error("route: the walk does not reach the target");
+}
+
+// Whether Σ c_k √q_k = 0 for positive q_k: roots whose radicands' product is not a rational square
+// are independent over the rationals, so the sum vanishes iff it does within each class.
+bool roots_sum_to_zero(const std::vector<std::pair<Q, Q>>& terms) {
+  std::vector<std::pair<Q, Q>> classes;  // (radicand, coefficient of its root)
+  for (const auto& [c, r] : terms) {
+    bool found = false;
+    for (auto& [r0, sum] : classes) {
+      const Q product = r * r0;
+      mpz_class num = product.get_num(), den = product.get_den();
+      if (!mpz_perfect_square_p(num.get_mpz_t()) || !mpz_perfect_square_p(den.get_mpz_t())) continue;
+      mpz_sqrt(num.get_mpz_t(), num.get_mpz_t());
+      mpz_sqrt(den.get_mpz_t(), den.get_mpz_t());
+      sum += c * Q(num, den) / r0;  // √r = √(r·r0) / √r0 = (√(r·r0) / r0) √r0
+      found = true;
+      break;
+    }
+    if (!found) classes.emplace_back(r, c);
+  }
+  for (const auto& k : classes)
+    if (k.second != 0) return false;
+  return true;
+}
+
+std::vector<Leg> route(const Query& q, const Finger& a, const Finger& b) {
+  std::vector<Leg> ccw = walk(q, a, b);
+  if (ccw.empty() || (ccw.size() == 1 && ccw[0].arc)) return ccw;  // within one arc: always shorter
+  const std::size_t n = q.vertices.size();
+  // The counter-clockwise way's length against half the boundary's: 2(S + rB) − (P + 2πr).
+  std::vector<std::pair<Q, Q>> terms;  // 2S − P as Σ c_k |e_k|
+  std::vector<Q> share(n, Q(0));
+  for (const Leg& l : ccw)
+    if (!l.arc) share[l.index] += l.l1 - l.l0;
+  for (std::size_t i = 0; i < n; ++i) terms.emplace_back(2 * share[i] - 1, dot(edge_of(q, i), edge_of(q, i)));
+  const Vec na = ccw.front().arc ? ccw.front().d0 : outward_of(q, ccw.front().index);
+  const Vec nb = ccw.back().arc ? ccw.back().d1 : outward_of(q, ccw.back().index);
+  const bool half_turn = cross(na, nb) == 0 && dot(na, nb) < 0;
+  if (half_turn && roots_sum_to_zero(terms)) return ccw;  // a tie: counter-clockwise
+  for (long prec = 128; prec <= 8192; prec *= 2) {
+    Iv d = Iv::of(Q(0), prec);
+    for (const auto& [c, r] : terms) d = d + Iv::of(c, prec) * root(Iv::of(r, prec));
+    Iv turned = Iv::of(Q(0), prec);
+    for (const Leg& l : ccw)
+      if (l.arc) {
+        Iv cosine = Iv::of(dot(l.d0, l.d1), prec) / root(Iv::of(dot(l.d0, l.d0) * dot(l.d1, l.d1), prec));
+        Iv unit(prec);
+        mpfi_interv_si(unit.p(), -1, 1);
+        mpfi_intersect(cosine.p(), cosine.p(), unit.p());
+        Iv angle(prec);
+        mpfi_acos(angle.p(), cosine.p());
+        turned = turned + angle;
+      }
+    Iv pi(prec);
+    mpfi_const_pi(pi.p());
+    const Iv r = root(Iv::of(squared_radius(q), prec));
+    d = d + Iv::of(Q(2), prec) * r * (turned - pi);
+    const int sign = d.sign();
+    if (sign == -1) return ccw;
+    if (sign == 1) {
+      std::vector<Leg> cw = walk(q, b, a);
+      std::reverse(cw.begin(), cw.end());
+      for (Leg& l : cw) std::swap(l.l0, l.l1), std::swap(l.d0, l.d1);
+      return cw;
+    }
+  }
+  throw std::runtime_error("route: the two ways round are not separated at 8192 bits");
+}
+
+// The contact and unnormalised outward direction on a leg at local time τ.
+std::pair<Vec, Vec> on_leg(const Query& q, const Leg& l, const Q& tau) {
+  if (l.arc) return {q.vertices[l.index], {(1 - tau) * l.d0[0] + tau * l.d1[0], (1 - tau) * l.d0[1] + tau * l.d1[1]}};
+  const Q lambda = l.l0 + tau * (l.l1 - l.l0);
+  const Vec e = edge_of(q, l.index);
+  const auto& v = q.vertices[l.index];
+  return {{v[0] + lambda * e[0], v[1] + lambda * e[1]}, outward_of(q, l.index)};
+}
+
+// The leg of m that holds t (the earlier at a junction) and t's local time there.
+std::size_t leg_at(std::size_t m, const Q& t, Q& tau) {
+  std::size_t k = 0;
+  while (k + 1 < m && Q(t * static_cast<long>(m)) > static_cast<long>(k + 1)) ++k;
+  tau = t * static_cast<long>(m) - static_cast<long>(k);
+  return k;
+}
 
 // ---- Exact contacts in rationals (docs/model.md §3: unnormalised normals) ----
 
@@ -401,7 +602,11 @@ std::array<ContactRow, 4> contact_rows(const Query& q, const std::optional<Order
     if (!is_contact(f)) throw std::runtime_error("not an exact contact");
     const auto& v = q.vertices[f.index];
     std::array<Q, 2> c = v, u;
-    if (f.kind == Finger::Kind::edge) {
+    if (role[i] == Role::moving && !tr[i].stands && !tr[i].legs.empty()) {
+      Q tau;
+      const Leg& leg = tr[i].legs[leg_at(tr[i].legs.size(), t, tau)];
+      std::tie(c, u) = on_leg(q, leg, tau);
+    } else if (f.kind == Finger::Kind::edge) {
       const Q lambda = role[i] == Role::moving && !tr[i].stands ? Q(tr[i].a + t * tr[i].delta) : f.lambda;
       const auto& v1 = q.vertices[(f.index + 1) % n];
       c = {v[0] + lambda * (v1[0] - v[0]), v[1] + lambda * (v1[1] - v[1])};
@@ -427,8 +632,18 @@ std::array<Q, 4> contact_cofactors(const std::array<ContactRow, 4>& w) {
 
 constexpr std::array<std::array<int, 2>, 6> kPairs{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
 
+// Adds the states s encloses to those `out` encloses (the first one taken as it is).
+void absorb(std::optional<State>& out, State s) {
+  if (!out) {
+    out = std::move(s);
+    return;
+  }
+  out->contact = join(out->contact, s.contact), out->normal = join(out->normal, s.normal);
+  out->centre = join(out->centre, s.centre), out->segment = -1, out->exact_normal.reset();
+}
+
 // The positions a finger takes over [t0, t1] (at most two parameter ranges when it passes the
-// origin).
+// origin; the legs of a route it passes).
 State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, const Q& t1) {
   const long prec = b.prec();
   const Finger& f = role == Role::at_end ? tr.end : tr.start;
@@ -442,12 +657,23 @@ State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, 
       const Q a = std::max(Q(lo + shift), Q(0)), z = std::min(Q(hi + shift), Q(1));
       if (a > z) continue;
       State s = b.at_parameters(a, z);
-      if (!out) {
-        out = std::move(s);
-      } else {
-        out->contact = join(out->contact, s.contact), out->normal = join(out->normal, s.normal);
-        out->centre = join(out->centre, s.centre), out->segment = -1, out->exact_normal.reset();
-      }
+      absorb(out, std::move(s));
+    }
+    return *out;
+  }
+  if (moves && !tr.legs.empty()) {
+    // Every leg [k/m, (k+1)/m] that meets [t0, t1], enclosed over their common part.
+    const long m = static_cast<long>(tr.legs.size());
+    std::optional<State> out;
+    for (long k = 0; k < m; ++k) {
+      const Q lo = std::max(t0, Q(Q(k) / m)), hi = std::min(t1, Q(Q(k + 1) / m));
+      if (lo > hi) continue;
+      const Leg& l = tr.legs[static_cast<std::size_t>(k)];
+      const Q a = lo * m - k, z = hi * m - k;  // local times
+      State s = l.arc ? b.turning(l.index, l.d0, l.d1, a, z)
+                      : b.on_edge(l.index, Iv::range(std::min(Q(l.l0 + a * (l.l1 - l.l0)), Q(l.l0 + z * (l.l1 - l.l0))),
+                                                     std::max(Q(l.l0 + a * (l.l1 - l.l0)), Q(l.l0 + z * (l.l1 - l.l0))), prec));
+      absorb(out, std::move(s));
     }
     return *out;
   }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -180,6 +181,76 @@ TEST(Recheck, RefusesTamperedMoveAnswers) {
   json slow = free;
   for (json& c : slow["certificate"]["clearances"]) c[5] = c[5].get<double>() / 2;  // speeds understated
   EXPECT_NE(recheck::check_move_answer(q, slow), "");
+}
+
+}  // namespace
+}  // namespace regrasp
+
+namespace regrasp {
+namespace {
+
+// Sequential regrasps between exact contacts across vertices (docs/model.md §6, routes): on the
+// quadrilateral of issue 15 with r = 1/10, one finger sent onto a neighbouring edge before or
+// after its neighbour, between valid contact grasps of a grid. Every answer — certificates over
+// arc legs, witnesses at junctions (zero cofactors exactly there among them) — re-checks with
+// the re-checker's own routes (its own walk, its own comparison of the two ways round).
+TEST(Recheck, SequentialRegraspsAcrossVerticesRecheck) {
+  const json polygon = json::parse(R"([[0, 0], [4, 1], [3, 3], [0, 2]])");
+  const std::vector<recheck::Q> grid{{1, 8}, {3, 8}, {1, 2}, {5, 8}, {7, 8}};
+  const exact::ExactBackend backend;
+  Oracle oracle(backend);
+  int valid = 0, invalid = 0, asked = 0;
+  std::uint64_t state = 12345;
+  auto next = [&](std::uint64_t n) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<long>((state >> 33) % n);
+  };
+  auto contact = [](int edge, const recheck::Q& lambda) { return json{{"edge", edge}, {"lambda", lambda.get_str()}}; };
+  while (asked < 200) {
+    std::array<recheck::Q, 4> lambda;
+    json from = json::array();
+    for (int i = 0; i < 4; ++i) from.push_back(contact(i, lambda[i] = grid[static_cast<std::size_t>(next(5))]));
+    const json start{{"polygon", polygon}, {"radius", "1/10"}, {"query", "grasp"}, {"grasp", from}};
+    if (oracle.answer(start)["verdict"] != "valid") continue;
+    // Finger k onto the next edge before the finger there, or onto the previous one after it.
+    json to = from;
+    const int k = static_cast<int>(next(4));
+    if (next(2) == 0) {
+      const int e = (k + 1) % 4;
+      to[k] = contact(e, recheck::Q(lambda[e] * next(8) / 8));
+    } else {
+      const int e = (k + 3) % 4;
+      to[k] = contact(e, recheck::Q(lambda[e] + (1 - lambda[e]) * (next(8) + 1) / 8));
+    }
+    if (oracle.answer(json{{"polygon", polygon}, {"radius", "1/10"}, {"query", "grasp"}, {"grasp", to}})["verdict"] != "valid")
+      continue;
+    json q{{"polygon", polygon}, {"radius", "1/10"}, {"query", "regrasp"}, {"method", "sequential"},
+           {"from", from}, {"to", to}};
+    if (asked % 2 == 1) q["order"] = json::array({k, (k + 1) % 4, (k + 2) % 4, (k + 3) % 4});
+    ++asked;
+    const json a = oracle.answer(q);
+    ASSERT_FALSE(a.contains("error")) << q.dump() << "\n" << a.dump();
+    const std::string why = recheck::check_answer(recheck::read_query(q), a);
+    EXPECT_EQ(why, "") << q.dump() << "\n" << a.dump();
+    if (a["verdict"] == "valid" && valid == 0) {
+      // Tampered with, the certificate of the stage that moves finger k must fail: the
+      // re-checker really follows the route.
+      json tampered = a;
+      const int moving_stage = asked % 2 == 1 ? 0 : [&] {
+        const auto order = a["certificate"]["order"].get<recheck::Order>();
+        return static_cast<int>(std::find(order.begin(), order.end(), k) - order.begin());
+      }();
+      json& stage = tampered["certificate"]["stages"][static_cast<std::size_t>(moving_stage)];
+      stage["cofactor_sign"] = -stage["cofactor_sign"].get<int>();
+      EXPECT_NE(recheck::check_answer(recheck::read_query(q), tampered), "") << tampered.dump();
+    }
+    valid += a["verdict"] == "valid";
+    invalid += a["verdict"] == "invalid";
+    EXPECT_NE(a["verdict"], "degenerate") << q.dump();
+  }
+  // The grid gives both kinds (counts of this seed, so that the test keeps meaning something).
+  EXPECT_GT(valid, 10) << invalid;
+  EXPECT_GT(invalid, 10) << valid;
 }
 
 }  // namespace
