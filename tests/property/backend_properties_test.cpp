@@ -630,6 +630,88 @@ TEST(BackendProperties, RegraspsBetweenExactContactsRecheckExactly) {
   });
 }
 
+// Sequential regrasps between exact contacts across vertices (docs/model.md §6, routes) on a
+// triangle, two quadrilaterals and a pentagon at random radii: the fingers on the edges in turn
+// (two on one edge of the triangle), one or two of them sent round a corner onto the next or the
+// previous edge (or, now and then, to a vertex contact of that corner, its direction the sum of
+// the two edges' outward normals). Never degenerate; every answer re-checks along the
+// re-checker's own routes; an order asked alone agrees with the set of valid orders; and the
+// regrasp run backwards (the order reversed) has the same verdict unless a route is an exact
+// half-turn tie (which goes counter-clockwise both ways, so the paths differ).
+TEST(BackendProperties, SequentialRegraspsAcrossVerticesAreDecidedAndRecheck) {
+  const std::vector<std::vector<std::array<long, 2>>> shapes{{{0, 0}, {4, 0}, {1, 3}},
+                                                             {{0, 0}, {4, 1}, {3, 3}, {0, 2}},
+                                                             {{0, 0}, {5, 0}, {6, 3}, {1, 4}},
+                                                             {{0, 0}, {4, 0}, {5, 3}, {2, 5}, {-1, 3}}};
+  check_reaching({"valid", "invalid"}, [&](Reached& reached) {
+    const auto& shape = *rc::gen::elementOf(shapes);
+    std::vector<RationalPoint> vertices;
+    for (const auto& v : shape) vertices.push_back({Rational(v[0]), Rational(v[1])});
+    const Problem p(ConvexPolygon(vertices), FingerRadius::absolute(ratio(1, test::uniform(6, 30))));
+    const int n = static_cast<int>(shape.size());
+    auto outward = [&](int edge) {
+      const RationalPoint& a = vertices[static_cast<std::size_t>(edge)];
+      const RationalPoint& b = vertices[static_cast<std::size_t>((edge + 1) % n)];
+      return RationalPoint{b.y - a.y, a.x - b.x};
+    };
+    Grasp from, to;
+    std::array<int, 4> edge{};
+    for (int i = 0; i < 4; ++i) {
+      edge[i] = n == 3 ? std::min(i, 2) : i % n;
+      from[i] = FingerPosition::on_edge(p.polygon, edge[i], ratio(test::uniform(1, 16), 16), "from");
+    }
+    // From a valid grasp (most random ones are not; a regrasp from them says little).
+    static const exact::ExactBackend backend;
+    RC_PRE(backend.checker(p)->check_grasp(from).verdict == Verdict::valid);
+    to = from;
+    const int moves = test::uniform(1, 3);
+    for (int m = 0; m < moves; ++m) {
+      const int k = test::uniform(0, 4);
+      const bool forward = *rc::gen::arbitrary<bool>();
+      const int target = forward ? (edge[k] + 1) % n : (edge[k] + n - 1) % n;
+      if (test::uniform(0, 8) == 0) {
+        const int v = forward ? target : edge[k];  // the corner between the two edges
+        const RationalPoint d0 = outward((v + n - 1) % n), d1 = outward(v);
+        to[k] = FingerPosition::at_vertex(p.polygon, v, d0.x + d1.x, d0.y + d1.y, "to");
+      } else {
+        // Short of the first finger it meets there, mostly (else it passes it: invalid).
+        Rational limit = forward ? Rational(1) : Rational(0);
+        for (int j = 0; j < 4; ++j)
+          if (j != k && to[j].kind() == FingerPosition::Kind::edge && static_cast<int>(to[j].index()) == target)
+            limit = forward ? std::min(limit, to[j].lambda()) : std::max(limit, to[j].lambda());
+        const Rational u = ratio(test::uniform(0, 17), 16);
+        to[k] = FingerPosition::on_edge(p.polygon, target, forward ? Rational(u * limit) : Rational(limit + u * (1 - limit)), "to");
+      }
+    }
+    const test::ProblemCase c{p.polygon.exact_vertices(), p.radius_spec, "corners"};
+    const nlohmann::json q = regrasp_query(c, from, to, Method::sequential, std::nullopt, MappingRule::given,
+                                           Interpolation::shortest);
+    const nlohmann::json a = exact_oracle_answer(q);
+    RC_ASSERT(!a.contains("error"));
+    RC_ASSERT(a["verdict"] != "degenerate");
+    reached("valid", a["verdict"] == "valid");
+    reached("invalid", a["verdict"] == "invalid");
+    assert_rechecks(q, a);
+    const auto valid = a["valid_orders"].get<std::vector<Order>>();
+    const Order order = *rc::gen::elementOf(all_permutations());
+    nlohmann::json one = q;
+    one["order"] = order;
+    const nlohmann::json single = exact_oracle_answer(one);
+    assert_rechecks(one, single);
+    RC_ASSERT((single["verdict"] == "valid") == (std::find(valid.begin(), valid.end(), order) != valid.end()));
+    // Backwards: the same paths, each stage run the other way.
+    const RegraspMotion ahead = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
+    const RegraspMotion back = RegraspMotion::make(to, from, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
+    for (int i = 0; i < 4; ++i)
+      if (ahead.fingers[i].route && back.fingers[i].route &&
+          ahead.fingers[i].route->counter_clockwise == back.fingers[i].route->counter_clockwise)
+        return;  // a tie: the two ways round are different paths
+    nlohmann::json reversed = regrasp_query(c, to, from, Method::sequential, Order{order[3], order[2], order[1], order[0]},
+                                            MappingRule::given, Interpolation::shortest);
+    RC_ASSERT(exact_oracle_answer(reversed)["verdict"] == single["verdict"]);
+  });
+}
+
 // The problem with its vertex list started at vertex `shift` instead of 0.
 Problem starting_at(const test::ProblemCase& c, std::size_t shift) {
   test::ProblemCase rotated = c;

@@ -683,6 +683,18 @@ State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, 
                                       std::max(Q(tr.a + t0 * tr.delta), Q(tr.a + t1 * tr.delta)), prec));
 }
 
+// Whether two exact contacts' centres c + r·u/|u| are exactly 2r apart. With a = r²/|u_i|² and
+// b = r²/|u_j|² (rationals), Δ = X + √a·u_i − √b·u_j for the rational X = c_i − c_j, so
+// |Δ|² − 4r² = (|X|² + a|u_i|² + b|u_j|² − 4r²) + 2X·u_i √a − 2X·u_j √b − 2u_i·u_j √(ab): a sum of
+// square roots of rationals, zero exactly when roots_sum_to_zero says so.
+bool touch_is_exact(const ContactRow& i, const ContactRow& j, const Q& r2) {
+  const Vec x{i.contact[0] - j.contact[0], i.contact[1] - j.contact[1]};
+  const Q a = r2 / dot(i.outward, i.outward), b = r2 / dot(j.outward, j.outward);
+  const Q constant = dot(x, x) + a * dot(i.outward, i.outward) + b * dot(j.outward, j.outward) - 4 * r2;
+  return roots_sum_to_zero({{constant, Q(1)}, {2 * dot(x, i.outward), a}, {-2 * dot(x, j.outward), b},
+                            {-2 * dot(i.outward, j.outward), Q(a * b)}});
+}
+
 // The ten conditions of an exact contact state in rationals, when its centres are rational.
 std::optional<std::array<Q, 10>> rational_contact_conditions(const Query& q, const std::optional<Order>& order,
                                                              int stage, const Q& t) {
@@ -773,8 +785,15 @@ Conditions conditions(const Query& q, const Boundary& b, const std::optional<Ord
     const std::array<Q, 4> exact = contact_cofactors(contact_rows(q, order, stage, t0));
     for (int k = 0; k < 4; ++k) out.sign[k] = sgn(exact[k]);
     // Where the centres are rational too (r and the |u| involved rational), so are the distances.
-    if (const auto all = rational_contact_conditions(q, order, stage, t0))
+    if (const auto all = rational_contact_conditions(q, order, stage, t0)) {
       for (int p = 0; p < 6; ++p) out.sign[4 + p] = sgn((*all)[4 + p]);
+    } else {
+      // Otherwise a distance the intervals leave open may be exactly 2r: |Δ|² − 4r² is a sum of
+      // square roots of rationals (touch_is_exact).
+      const std::array<ContactRow, 4> w = contact_rows(q, order, stage, t0);
+      for (int p = 0; p < 6; ++p)
+        if (out.sign[4 + p] == 2 && touch_is_exact(w[kPairs[p][0]], w[kPairs[p][1]], squared_radius(q))) out.sign[4 + p] = 0;
+    }
   }
   return out;
 }

@@ -255,3 +255,24 @@ TEST(Recheck, SequentialRegraspsAcrossVerticesRecheck) {
 
 }  // namespace
 }  // namespace regrasp
+
+namespace regrasp {
+namespace {
+
+// The long run's failing case (docs/testing.md): fingers 2 and 3 end exactly √53/2 = 2r apart
+// (r = d_P/4, d_P = √53), decided in the square roots it lives in: invalid at t = 1, exactly.
+TEST(Recheck, FingersEndingExactlyTwoRadiiApartAtAnIrrationalRadiusAreInvalid) {
+  const json q = json::parse(
+      R"({"query":"regrasp","polygon":[[-4,-3],[3,-1],[-3,-1],[-4,-2]],"radius":{"factor":4},"method":"parallel",
+          "from":[{"edge":1,"lambda":0},{"edge":2,"lambda":0},{"edge":0,"lambda":0},{"edge":0,"lambda":"7/8"}],
+          "to":[{"edge":1,"lambda":0},{"edge":2,"lambda":0},{"edge":0,"lambda":"3/8"},{"edge":0,"lambda":"7/8"}]})");
+  const json a = exact_answer(q);
+  ASSERT_EQ(a["verdict"], "invalid") << a.dump();
+  EXPECT_EQ(a["witness"]["fingers"], json::parse("[2, 3]"));
+  EXPECT_EQ(a["witness"]["t_exact"], "1");
+  EXPECT_EQ(a["witness"]["enclosure"], "0");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(q), a), "");
+}
+
+}  // namespace
+}  // namespace regrasp
