@@ -88,6 +88,20 @@ TEST_F(ContactRouteTest, LegsOfTheSameVertexAndJunctionsAsVertexContacts) {
   EXPECT_FALSE(from_junction.legs[1].arc);
 }
 
+TEST_F(ContactRouteTest, AVertexContactAtTheEndOfItsConeMovesWithinThatEdge) {
+  // Vertex 1 = (4, 0) with direction (0, −1) is the end of edge 0: to (2, 0) is a move within
+  // edge 0 (λ from 1 to 1/2), no route, so a parallel regrasp takes it.
+  const Problem problem = test::problem_with_radius(rect, "1/10");
+  const Grasp from{vertex_contact(problem.polygon, 1, 0, -1), edge_contact(problem.polygon, 1, "1/2"),
+                   edge_contact(problem.polygon, 2, "1/2"), edge_contact(problem.polygon, 3, "1/2")};
+  Grasp to = from;
+  to[0] = edge_contact(problem.polygon, 0, "1/2");
+  const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", problem);
+  EXPECT_FALSE(m.fingers[0].route);
+  EXPECT_EQ(m.fingers[0].delta, Rational(-1, 2));
+  EXPECT_NO_THROW((void)parallel_stage(m));
+}
+
 class RoutedContactRegrasp : public ::testing::Test {
  protected:
   // The quadrilateral of issue 15's exact-contact cases, r = 1/10.

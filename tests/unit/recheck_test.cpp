@@ -276,3 +276,21 @@ TEST(Recheck, FingersEndingExactlyTwoRadiiApartAtAnIrrationalRadiusAreInvalid) {
 
 }  // namespace
 }  // namespace regrasp
+
+namespace regrasp {
+namespace {
+
+// A vertex contact at the end of its cone moving along that edge is a move within one edge for
+// the re-checker too (docs/model.md §6): a parallel regrasp from it is answered and re-checks.
+TEST(Recheck, AJunctionGivenAsAVertexContactMovesWithinItsEdge) {
+  const json from = json::parse(R"([{"vertex":1,"direction":[0,-1]},{"edge":1,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  json to = from;
+  to[0] = json::parse(R"({"edge":0,"lambda":"1/2"})");
+  const json q = regrasp_query(from, to, "parallel");
+  const json a = exact_answer(q);
+  ASSERT_FALSE(a.contains("error")) << a.dump();
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(q), a), "") << a.dump();
+}
+
+}  // namespace
+}  // namespace regrasp

@@ -47,11 +47,13 @@ FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition
 
 FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
                                    std::string_view what, const ConvexPolygon& polygon, const Rational& squared_radius) {
-  const bool on_one_edge = a.is_contact() && b.is_contact() && a.kind() == FingerPosition::Kind::edge &&
-                           b.kind() == FingerPosition::Kind::edge && a.index() == b.index();
-  if (a.is_parameter() || b.is_parameter() || on_one_edge || same_position(a, b)) return between(a, b, interpolation, what);
-  // Two descriptions of one junction (a segment's end, the arc's end direction) stand too.
-  if (same_position(canonical_contact(polygon, a), canonical_contact(polygon, b))) return {a, b, Rational(0), 0.0, nullptr};
+  if (a.is_parameter() || b.is_parameter() || same_position(a, b)) return between(a, b, interpolation, what);
+  // Two descriptions of one junction (a segment's end, the arc's end direction) stand; a vertex
+  // contact at an end of its cone moves within the edge it ends, as that edge's contact.
+  const FingerPosition ca = canonical_contact(polygon, a), cb = canonical_contact(polygon, b);
+  if (same_position(ca, cb)) return {a, b, Rational(0), 0.0, nullptr};
+  if (ca.kind() == FingerPosition::Kind::edge && cb.kind() == FingerPosition::Kind::edge && ca.index() == cb.index())
+    return between(ca, cb, interpolation, what);
   auto route = std::make_shared<const ContactRoute>(contact_route(polygon, squared_radius, a, b, what));
   const int sign = route->counter_clockwise ? 1 : -1;
   return {a, b, Rational(sign), static_cast<double>(sign), std::move(route)};
