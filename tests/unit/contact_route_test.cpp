@@ -160,18 +160,28 @@ TEST_F(RoutedContactRegrasp, AZeroCofactorExactlyAtAJunctionIsInvalidThoughSampl
   EXPECT_EQ(sampled::SampledBackend(0.95).checker(problem)->check_sequential(m, order).verdict, Verdict::valid);
 }
 
-TEST_F(RoutedContactRegrasp, AParallelRegraspPassingAVertexIsRefusedNamingTheFinger) {
+TEST_F(RoutedContactRegrasp, AParallelRegraspPassesAVertexOnlyWhileTheOthersStand) {
   const Grasp from = contacts("1/8", "5/8", "1/2", "7/8");
   Grasp to = from;
   to[2] = edge_contact(p, 3, "21/64");
-  const RegraspMotion m = motion(from, to);
+  const auto exact = exact::ExactBackend().checker(problem);
+  // Finger 2 alone: the parallel regrasp is its one stage, the sequential regrasp's stage that
+  // moves it with the others standing where they are.
+  const RegraspMotion alone = motion(from, to);
+  const RegraspAnswer parallel = exact->check_parallel(alone);
+  EXPECT_EQ(parallel.verdict, Verdict::valid);
+  EXPECT_EQ(parallel.verdict, exact->check_sequential(alone, {2, 0, 1, 3}).verdict);
+  // With finger 0 moving too, refused, naming finger 2.
+  to[0] = edge_contact(p, 0, "1/4");
+  const RegraspMotion both = motion(from, to);
   try {
-    (void)exact::ExactBackend().checker(problem)->check_parallel(m);
+    (void)exact->check_parallel(both);
     FAIL() << "no refusal";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("finger 2 would pass a vertex"), std::string::npos) << e.what();
   }
-  EXPECT_THROW((void)sampled::SampledBackend(0.95).checker(problem)->check_parallel(m), InputError);
+  EXPECT_THROW((void)sampled::SampledBackend(0.95).checker(problem)->check_parallel(both), InputError);
+  EXPECT_NO_THROW((void)exact->check_sequential(both, {0, 1, 2, 3}));
   // Without the problem the motion is refused as before (no route can be made).
   EXPECT_THROW((void)RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest), InputError);
 }

@@ -193,7 +193,8 @@ namespace {
 // quadrilateral of issue 15 with r = 1/10, one finger sent onto a neighbouring edge before or
 // after its neighbour, between valid contact grasps of a grid. Every answer — certificates over
 // arc legs, witnesses at junctions (zero cofactors exactly there among them) — re-checks with
-// the re-checker's own routes (its own walk, its own comparison of the two ways round).
+// the re-checker's own routes (its own walk, its own comparison of the two ways round), and the
+// same regrasp asked as a parallel one (one finger moves) gets the same verdict and re-checks.
 TEST(Recheck, SequentialRegraspsAcrossVerticesRecheck) {
   const json polygon = json::parse(R"([[0, 0], [4, 1], [3, 3], [0, 2]])");
   const std::vector<recheck::Q> grid{{1, 8}, {3, 8}, {1, 2}, {5, 8}, {7, 8}};
@@ -247,6 +248,15 @@ TEST(Recheck, SequentialRegraspsAcrossVerticesRecheck) {
     valid += a["verdict"] == "valid";
     invalid += a["verdict"] == "invalid";
     EXPECT_NE(a["verdict"], "degenerate") << q.dump();
+    // One finger moves, so the parallel regrasp is the same single stage: the same verdict,
+    // and it re-checks too.
+    json parallel = q;
+    parallel["method"] = "parallel";
+    parallel.erase("order");
+    const json p = oracle.answer(parallel);
+    ASSERT_FALSE(p.contains("error")) << parallel.dump() << "\n" << p.dump();
+    EXPECT_EQ(p["verdict"], a["verdict"]) << parallel.dump();
+    EXPECT_EQ(recheck::check_answer(recheck::read_query(parallel), p), "") << parallel.dump() << "\n" << p.dump();
   }
   // The grid gives both kinds (counts of this seed, so that the test keeps meaning something).
   EXPECT_GT(valid, 10) << invalid;
