@@ -2,6 +2,7 @@
 // decided from its two ends, in rational arithmetic wherever the data are rational.
 #include <algorithm>
 #include <optional>
+#include <string>
 
 #include <gmpxx.h>
 
@@ -10,6 +11,7 @@
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/form_closure.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp::exact {
 namespace {
@@ -219,11 +221,19 @@ Grasp canonical(const Problem& problem, Grasp g) {
 
 RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   const Problem& problem = this->problem();
-  // A finger on a route (a sequential stage: it moves alone) passes its legs in equal shares of
-  // the stage, leg k during [k/m, (k+1)/m]; any other stage is one piece.
-  int routed = -1;
-  for (int i = 0; i < 4; ++i)
+  // A finger on a route passes its legs in equal shares of the stage, leg k during
+  // [k/m, (k+1)/m]; any other stage is one piece. It must move alone (a sequential stage, or a
+  // parallel one whose other fingers stand: parallel_stage refuses the rest, and so does this
+  // for a stage made by hand), since the arc legs' separations are decided against fingers
+  // that stand.
+  int routed = -1, moving = 0;
+  for (int i = 0; i < 4; ++i) {
+    moving += stage.fingers[i].moves();
     if (stage.fingers[i].moves() && stage.fingers[i].travel->route) routed = i;
+  }
+  if (routed >= 0 && moving > 1)
+    throw InputError("stage: finger " + std::to_string(routed) +
+                     " passes a vertex between exact contacts while other fingers move; such a stage is not decided");
   std::vector<std::pair<Rational, Rational>> spans{{Rational(0), Rational(1)}};
   if (routed >= 0) {
     const std::size_t m = stage.fingers[routed].travel->route->legs.size();

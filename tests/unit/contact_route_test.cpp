@@ -182,6 +182,10 @@ TEST_F(RoutedContactRegrasp, AParallelRegraspPassesAVertexOnlyWhileTheOthersStan
   }
   EXPECT_THROW((void)sampled::SampledBackend(0.95).checker(problem)->check_parallel(both), InputError);
   EXPECT_NO_THROW((void)exact->check_sequential(both, {0, 1, 2, 3}));
+  // A stage made by hand with both moving is refused by the exact stage check itself.
+  Stage by_hand;
+  for (int i = 0; i < 4; ++i) by_hand.fingers[i] = {&both.fingers[i], StageFinger::Role::moving};
+  EXPECT_THROW((void)dynamic_cast<const StagewiseChecker&>(*exact).check_stage_validity(by_hand), InputError);
   // Without the problem the motion is refused as before (no route can be made).
   EXPECT_THROW((void)RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest), InputError);
 }
