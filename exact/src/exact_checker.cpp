@@ -331,7 +331,6 @@ class MotionEnds {
   };
   struct State {
     State() {}
-    unsigned key = 0;
     bool known = false;
     IntervalBoundary::Instant instant;
     mutable std::optional<PointJudgement> judgement;
@@ -350,7 +349,6 @@ class MotionEnds {
     if (!state) {
       where_[key] = static_cast<signed char>(states_.size());
       state = &states_.emplace_back();
-      state->key = key;
       state->known = true;
       for (int i = 0; i < 4 && state->known; ++i) {
         Slot& slot = slots_[i][(key >> i) & 1u];
@@ -371,9 +369,9 @@ class MotionEnds {
   const IntervalBoundary& fast_;
   const RegraspMotion& motion_;
   mutable std::array<std::array<Slot, 2>, 4> slots_;  // [travel][at its end]
-  // The states made so far, by key (bit i: travel i at its end): a few of the 16 for most
-  // motions, held in place (an array of all 16 cost more to clear than to use). There are at
-  // most 16 keys, so the storage never moves.
+  // The states made so far, a few of the 16 for most motions, held in place (an array of all 16
+  // cost more to clear than to use); at most 16, so the storage never moves. `where_` finds
+  // each by its key (bit i: travel i at its end), −1 where none is made yet.
   mutable boost::container::small_vector<State, 16> states_;
   mutable std::array<signed char, 16> where_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
   // The brackets of each travel moving alone, once made.
@@ -409,14 +407,12 @@ MotionEnds::MotionEnds(const IntervalBoundary& fast, const RegraspMotion& motion
     if (const IntervalBoundary::Instant* start = from->instant()) {
       where_[0] = static_cast<signed char>(states_.size());
       State& state = states_.emplace_back();
-      state.key = 0;
       state.known = true;
       state.instant = *start;
     }
   // Every travel at its end: the end grasp's instant with its fingers in the motion's order.
   if (to && ends_matched == 4) {
     State& finished = states_.emplace_back();
-    finished.key = 15;
     finished.known = true;
     if (to->reordered(motion.mapping, finished.instant))
       where_[15] = static_cast<signed char>(states_.size() - 1);
@@ -561,6 +557,13 @@ struct SettledPoint {
   bool by_filter = false;  // settled by the filter: its values are `filtered`
   std::array<Interval, 10> filtered;
 };
+
+// `invalid` without a witness, for verdicts alone (no witness is made to be dropped).
+RegraspAnswer invalid_verdict() {
+  RegraspAnswer a;
+  a.verdict = Verdict::invalid;
+  return a;
+}
 
 Witness make_witness(const Rational& t, const SettledPoint& p) {
   const PointJudgement& j = p.judgement;
@@ -908,11 +911,7 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     const PointJudgement* const a = ends->judgement(stage, false);
     if (a && (a->failed || a->settled)) {
       const PointJudgement* const b = a->failed ? nullptr : ends->judgement(stage, true);
-      if (a->failed || (b && (b->failed || (b->settled && b->sign != a->sign)))) {
-        RegraspAnswer invalid;
-        invalid.verdict = Verdict::invalid;
-        return invalid;
-      }
+      if (a->failed || (b && (b->failed || (b->settled && b->sign != a->sign)))) return invalid_verdict();
     }
   }
   const ProblemGeometry* shared = &geometry();
@@ -954,19 +953,8 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
       if (p.judgement.failed || p.judgement.settled || prec * 2 > options_.max_precision) return p;
     }
   };
-  // An invalid answer, with its witness when proofs are wanted (the verdict alone otherwise:
-  // no witness is made to be dropped).
-  auto invalid = [&](const Witness& w) {
-    RegraspAnswer a;
-    a.verdict = Verdict::invalid;
-    if (proofs) a.witness = w;
-    return a;
-  };
-  auto invalid_verdict = [] {
-    RegraspAnswer a;
-    a.verdict = Verdict::invalid;
-    return a;
-  };
+  // An invalid answer, with its witness when proofs are wanted.
+  auto invalid = [&](const Witness& w) { return proofs ? RegraspAnswer::invalid(w) : invalid_verdict(); };
   auto invalid_at = [&](double t, const SettledPoint& p) {
     return proofs ? RegraspAnswer::invalid(make_witness(Rational(t), p)) : invalid_verdict();
   };

@@ -11,10 +11,6 @@
 namespace regrasp {
 namespace {
 
-RationalPoint outward_of_edge(const ConvexPolygon& p, std::size_t i) {
-  const RationalPoint e = exact_edge_vector(p, i);
-  return {e.y, -e.x};
-}
 Rational cross(const RationalPoint& a, const RationalPoint& b) { return a.x * b.y - a.y * b.x; }
 Rational dot(const RationalPoint& a, const RationalPoint& b) { return a.x * b.x + a.y * b.y; }
 bool same_direction(const RationalPoint& a, const RationalPoint& b) { return sgn(cross(a, b)) == 0 && sgn(dot(a, b)) > 0; }
@@ -33,7 +29,7 @@ struct Spot {
 Spot start_spot(const ConvexPolygon& p, const FingerPosition& c) {
   const std::size_t n = p.size();
   if (c.kind() == FingerPosition::Kind::vertex) return {true, c.index(), Rational(0), {c.dx(), c.dy()}};
-  if (c.lambda() == 1) return {true, (c.index() + 1) % n, Rational(0), outward_of_edge(p, c.index())};
+  if (c.lambda() == 1) return {true, (c.index() + 1) % n, Rational(0), exact_outward_normal(p, c.index())};
   return {false, c.index(), c.lambda(), {}};
 }
 
@@ -58,10 +54,10 @@ std::vector<ContactLeg> counter_clockwise_legs(const ConvexPolygon& p, const Fin
         return legs;
       }
       push_edge(i, at.lambda, Rational(1));
-      at = {true, (i + 1) % n, Rational(0), outward_of_edge(p, i)};
+      at = {true, (i + 1) % n, Rational(0), exact_outward_normal(p, i)};
     } else {
       const std::size_t j = at.index;
-      const RationalPoint end = outward_of_edge(p, j);
+      const RationalPoint end = exact_outward_normal(p, j);
       if (b.kind() == FingerPosition::Kind::vertex && b.index() == j) {
         const RationalPoint db{b.dx(), b.dy()};
         if (sgn(cross(at.d, db)) >= 0) {
@@ -188,7 +184,7 @@ bool sum_of_roots_is_zero(const std::vector<std::pair<Rational, Rational>>& term
 
 RationalPoint outward_at(const ConvexPolygon& p, const FingerPosition& c) {
   if (c.kind() == FingerPosition::Kind::vertex) return {c.dx(), c.dy()};
-  return outward_of_edge(p, c.index());
+  return exact_outward_normal(p, c.index());
 }
 
 }  // namespace

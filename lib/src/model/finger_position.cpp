@@ -14,6 +14,11 @@ RationalPoint exact_edge_vector(const ConvexPolygon& p, std::size_t i) {
   return {b.x - a.x, b.y - a.y};
 }
 
+RationalPoint exact_outward_normal(const ConvexPolygon& p, std::size_t i) {
+  const RationalPoint e = exact_edge_vector(p, i);
+  return {e.y, -e.x};
+}
+
 FingerParameter FingerParameter::make(Rational s, std::string_view what) {
   if (sgn(s) < 0 || s >= 1)
     throw InputError(std::string(what) + ": finger parameter " + to_message_string(s) +
@@ -75,8 +80,7 @@ FingerPosition canonical_contact(const ConvexPolygon& p, const FingerPosition& c
   if (c.kind() != FingerPosition::Kind::vertex) return c;
   const std::size_t n = p.size(), j = c.index(), before = (j + n - 1) % n;
   auto along = [&](std::size_t edge) {
-    const RationalPoint e = exact_edge_vector(p, edge);
-    const RationalPoint o{e.y, -e.x};
+    const RationalPoint o = exact_outward_normal(p, edge);
     return sgn(o.x * c.dy() - o.y * c.dx()) == 0 && sgn(o.x * c.dx() + o.y * c.dy()) > 0;
   };
   if (along(before)) return FingerPosition::on_edge(p, static_cast<long>(before), Rational(1), "contact");

@@ -84,6 +84,8 @@ bool same_position(const FingerPosition& a, const FingerPosition& b);
 RationalPoint exact_inward_normal(const ConvexPolygon& p, const FingerPosition& c);
 /// The edge vector e_i = v_{i+1} − v_i, exactly.
 RationalPoint exact_edge_vector(const ConvexPolygon& p, std::size_t i);
+/// The unnormalised outward normal of edge i, (e_i.y, −e_i.x): a positive multiple of o_i.
+RationalPoint exact_outward_normal(const ConvexPolygon& p, std::size_t i);
 /// The contact point of an exact contact: v_i + λ e_i, or v_j.
 RationalPoint exact_contact_point(const ConvexPolygon& p, const FingerPosition& c);
 
