@@ -45,6 +45,7 @@ add_executable(regrasp_unit_tests
   unit/piece_rules_test.cpp
   unit/random_polygon_test.cpp
   unit/random_test.cpp
+  unit/rational_polynomial_test.cpp
   unit/recheck_test.cpp
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp

@@ -3,11 +3,14 @@
 
 #include <CGAL/CORE_Expr.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <utility>
 
+#include "ball.hpp"
+#include "rational_polynomial.hpp"
 #include "regrasp/model/finger_position.hpp"
 #include "regrasp/model/form_closure.hpp"
 
@@ -165,6 +168,109 @@ ArcSeparation arc_separation(const RationalPoint& vertex, const RationalPoint& d
     out.outcome = ArcSeparation::Outcome::fails;
     out.t = Rational(end->first);
     out.value = end->second;
+  }
+  return out;
+}
+
+ContactCentre PieceCentre::at(const Rational& s) const {
+  const Rational r = 1 - s;
+  return {{r * c0.x + s * c1.x, r * c0.y + s * c1.y}, {r * u0.x + s * u1.x, r * u0.y + s * u1.y}};
+}
+
+namespace {
+
+// q(s) and q'(s) of a piece's pair over the range S (a ball), at `prec` bits: with
+// c(s) = c + r·u/|u|, c'(s) = Δc + r(Δu/|u| − u(u·Δu)/|u|³) for the fixed changes Δc, Δu.
+struct PairBalls {
+  Ball q, dq;
+};
+
+PairBalls pair_balls(const PieceCentre& a, const PieceCentre& b, const Ball& radius, const Ball& four_r2, const Ball& s,
+                     slong prec) {
+  auto lin = [&](const Rational& v0, const Rational& v1) {
+    return add(Ball::of(v0, prec), mul(s, Ball::of(v1 - v0, prec), prec), prec);
+  };
+  struct Moving {
+    Ball x, y, dx, dy;
+  };
+  auto centre_of = [&](const PieceCentre& f) {
+    const Ball ux = lin(f.u0.x, f.u1.x), uy = lin(f.u0.y, f.u1.y);
+    const Ball dux = Ball::of(f.u1.x - f.u0.x, prec), duy = Ball::of(f.u1.y - f.u0.y, prec);
+    const Ball uu = add(mul(ux, ux, prec), mul(uy, uy, prec), prec);
+    const Ball length = sqrt(uu, prec);
+    const Ball k = div(radius, length, prec);
+    const Ball along = div(add(mul(ux, dux, prec), mul(uy, duy, prec), prec), uu, prec);
+    // r(Δu − u·(u·Δu)/|u|²)/|u|
+    const Ball tx = mul(k, sub(dux, mul(ux, along, prec), prec), prec), ty = mul(k, sub(duy, mul(uy, along, prec), prec), prec);
+    return Moving{add(lin(f.c0.x, f.c1.x), mul(k, ux, prec), prec), add(lin(f.c0.y, f.c1.y), mul(k, uy, prec), prec),
+                  add(Ball::of(f.c1.x - f.c0.x, prec), tx, prec), add(Ball::of(f.c1.y - f.c0.y, prec), ty, prec)};
+  };
+  const Moving p = centre_of(a), o = centre_of(b);
+  const Ball dx = sub(p.x, o.x, prec), dy = sub(p.y, o.y, prec);
+  const Ball ddx = sub(p.dx, o.dx, prec), ddy = sub(p.dy, o.dy, prec);
+  return {sub(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), four_r2, prec),
+          mul(Ball(2), add(mul(dx, ddx, prec), mul(dy, ddy, prec), prec), prec)};
+}
+
+}  // namespace
+
+MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius,
+                                   int max_depth, int max_ranges) {
+  const Expr radius = CORE::sqrt(expr(squared_radius)), four_r2 = 4 * expr(squared_radius);
+  auto exact_at = [&](const Rational& s) {
+    const ExprPoint d = difference(a.at(s), b.at(s), radius);
+    return dot(d, d) - four_r2;
+  };
+  MovingSeparation out;
+  auto fails = [&](const Rational& s, std::string value, long precision) {
+    out.outcome = MovingSeparation::Outcome::fails, out.t = s, out.value = std::move(value);
+    out.precision = std::max(out.precision, precision);
+    return out;
+  };
+  if (const auto end = failing_end([&](int s) { return exact_at(Rational(s)); })) return fails(end->first, end->second, 0);
+  // Ranges are taken earliest first, and both ends of each are known apart.
+  struct Range {
+    Rational lo, hi;
+    int depth;
+  };
+  std::vector<Range> todo{{Rational(0), Rational(1), 0}};
+  int ranges = 0;
+  while (!todo.empty()) {
+    const Range range = todo.back();
+    todo.pop_back();
+    const slong prec = 128 + 2 * range.depth;
+    out.precision = std::max(out.precision, static_cast<long>(prec));
+    const Rational mid = (range.lo + range.hi) / 2;
+    if (++ranges > max_ranges) {
+      out.outcome = MovingSeparation::Outcome::undecided, out.t = mid;
+      return out;
+    }
+    const Ball r = sqrt(Ball::of(squared_radius, prec), prec), four = mul(Ball(4), Ball::of(squared_radius, prec), prec);
+    const Ball s = hull(Ball::of(range.lo, prec), Ball::of(range.hi, prec), prec);
+    const PairBalls over = pair_balls(a, b, r, four, s, prec);
+    // Apart throughout; or monotone, so the nearer end (apart) is the least.
+    if (over.q.positive() || over.dq.positive() || over.dq.negative()) continue;
+    const Ball m = Ball::of(mid, prec);
+    const PairBalls at_mid = pair_balls(a, b, r, four, m, prec);
+    if (at_mid.q.negative()) return fails(mid, at_mid.q.text(), prec);
+    // The mean-value form: q(S) ⊂ q(m) + q'(S)·(S − m).
+    if (add(at_mid.q, mul(over.dq, sub(s, m, prec), prec), prec).positive()) continue;
+    if (!at_mid.q.positive()) {
+      const Expr v = exact_at(mid);
+      if (v.sign() <= 0) return fails(mid, decimal(v), 0);
+    }
+    if (range.depth >= max_depth) {
+      // A touch at a rational instant of modest denominator is named exactly; else open. The
+      // ranges beside a touch's are as hard to settle, so the touch may lie in a neighbour.
+      const Rational w = 2 * (range.hi - range.lo);
+      const Rational simple = simplest_between(std::max(Rational(0), Rational(range.lo - w)), std::min(Rational(1), Rational(range.hi + w)));
+      const Expr v = exact_at(simple);
+      if (v.sign() <= 0) return fails(simple, decimal(v), 0);
+      out.outcome = MovingSeparation::Outcome::undecided, out.t = mid;
+      return out;
+    }
+    todo.push_back({mid, range.hi, range.depth + 1});
+    todo.push_back({range.lo, mid, range.depth + 1});
   }
   return out;
 }

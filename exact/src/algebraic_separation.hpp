@@ -57,4 +57,29 @@ struct ArcSeparation {
 ArcSeparation arc_separation(const RationalPoint& vertex, const RationalPoint& d0, const RationalPoint& d1,
                              const ContactCentre& other, const Rational& squared_radius);
 
+/// A finger over one piece of a stage between exact contacts, s ∈ [0, 1]: contact
+/// c0 + s(c1 − c0) and unnormalised outward direction u0 + s(u1 − u0) — on an edge (u fixed)
+/// or turning at a vertex (c fixed at the vertex, u turning by less than π).
+struct PieceCentre {
+  RationalPoint c0, c1, u0, u1;
+  ContactCentre at(const Rational& s) const;
+};
+
+/// Two fingers of one piece, at least one turning and both moving (a parallel regrasp: the
+/// separation is an algebraic function of s, not a quadratic), decided by subdividing [0, 1]:
+/// a range is apart when the ball enclosure of q(s) = |c_a − c_b|² − 4r² there, its mean-value
+/// form, or the sign of q' with both ends apart shows it; a rational instant where q ≤ 0,
+/// decided exactly, is a failure. `undecided` is left only where the ranges narrow below
+/// 2^-max_depth about an instant the search cannot settle (a touch at exactly 2r at an
+/// irrational instant), or after `max_ranges` ranges.
+struct MovingSeparation {
+  enum class Outcome { apart, fails, undecided };
+  Outcome outcome = Outcome::apart;
+  Rational t;            ///< fails: the instant (piece time); undecided: where the search stopped
+  std::string value;     ///< fails: q there ("0" when exactly zero, else a decimal)
+  long precision = 0;    ///< the highest ball precision used, bits
+};
+MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius,
+                                   int max_depth = 120, int max_ranges = 20000);
+
 }  // namespace regrasp::exact

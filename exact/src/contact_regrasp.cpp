@@ -1,6 +1,7 @@
 // Regrasps between exact contacts (ExactChecker::check_contact_stage): the whole stage is
 // decided from its two ends, in rational arithmetic wherever the data are rational.
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -8,10 +9,11 @@
 
 #include "algebraic_separation.hpp"
 #include "certified_boundary.hpp"
+#include "rational_polynomial.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/contact_route.hpp"
 #include "regrasp/model/form_closure.hpp"
-#include "regrasp/model/input_error.hpp"
 
 namespace regrasp::exact {
 namespace {
@@ -66,6 +68,11 @@ struct Failure {
   int condition;  // 0–3 cofactors, 4–9 pairs
   std::string enclosure;
   long precision;  // 0: exact rational arithmetic
+  // A loss of form closure by continuity: the cofactor is of the sign `before_sign` at
+  // `before` (its value `before_value`) and of the other at t.
+  std::optional<Rational> before{};
+  int before_sign = 0;
+  std::string before_value{};
 };
 
 
@@ -128,12 +135,43 @@ Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const RationalPo
   return Outcome::fails;
 }
 
-// A finger turning at a vertex over one leg of its route: centre v + r·d/|d|, d from d0 to d1
-// (unnormalised, turning by less than π).
-struct ArcMover {
-  int finger = -1;
-  RationalPoint vertex, d0, d1;
+// Every finger over one piece (piece time s ∈ [0, 1]): its contact and unnormalised outward
+// direction, each affine in s (PieceCentre). `turns`: the direction changes (an arc leg).
+struct PieceFinger {
+  PieceCentre centre;
+  bool moves = false, turns = false;
 };
+
+// The cofactors over a piece on which a finger turns while another moves: each wrench
+// (−u, c × −u) is affine in s (c or u fixed), so each cofactor is a cubic in rationals
+// (proofs/contact_routes.md, claim 5); its first zero inside is a loss of form closure, named
+// exactly where it is rational (a repeated zero always is), else by the sign change about it.
+void polynomial_cofactors(const std::array<PieceFinger, 4>& fingers, const std::function<void(const Failure&)>& consider) {
+  std::array<WrenchT<RationalPolynomial>, 4> w;
+  for (int i = 0; i < 4; ++i) {
+    const PieceCentre& f = fingers[i].centre;
+    auto lin = [](const Rational& v0, const Rational& v1) { return RationalPolynomial::affine(v0, v1); };
+    w[i] = make_wrench(lin(f.c0.x, f.c1.x), lin(f.c0.y, f.c1.y), lin(-f.u0.x, -f.u1.x), lin(-f.u0.y, -f.u1.y));
+  }
+  const std::array<RationalPolynomial, 4> mu = cofactors(w);
+  auto values_at = [&](const Rational& s) {
+    return std::array<Rational, 4>{mu[0].at(s), mu[1].at(s), mu[2].at(s), mu[3].at(s)};
+  };
+  std::optional<Failure> first;
+  for (int k = 0; k < 4; ++k) {
+    const FirstZero z = first_zero(mu[k]);
+    if (z.kind == FirstZero::Kind::none || (first && first->t <= z.t)) continue;
+    if (z.kind == FirstZero::Kind::exact) {
+      const std::array<Rational, 4> v = values_at(z.t);
+      const int j = failing_cofactor(v);
+      first = Failure{z.t, j, to_string(v[j]), 0};
+    } else {
+      const Rational before = mu[k].at(z.before);
+      first = Failure{z.t, k, to_string(mu[k].at(z.t)), 0, z.before, sgn(before), to_string(before)};
+    }
+  }
+  if (first) consider(*first);
+}
 
 // What one piece of a stage proves: its earliest certain failure (local instant), or a pair it
 // could not settle, and the cofactors' common sign at its start.
@@ -144,12 +182,15 @@ struct Piece {
   int sign = 0;
 };
 
-// A piece between two exact contact states in which every moving finger stays on one edge, or
-// one finger turns at a vertex (`arc`): the cofactors are affine in the piece's time either way
-// (proofs/affine_cofactors.md; on the arc the wrench is linear in d), so the ends decide them;
-// the separations by the rules for a segment, or for the arc (arc_separation).
+// A piece between two exact contact states (`start`, `end`) in which every moving finger stays
+// on one edge, or one finger turns at a vertex alone: the cofactors are affine in the piece's
+// time either way (proofs/affine_cofactors.md; on the arc the wrench is linear in d), so the
+// ends decide them; the separations by the rules for a segment, or for the arc
+// (arc_separation). With a finger turning while another moves (a parallel regrasp passing a
+// vertex), the cofactors are cubics (polynomial_cofactors) and the turning finger's separations
+// from moving fingers are decided by moving_separation.
 Piece decide_piece(const Problem& problem, const ExactOptions& options, const Grasp& start, const Grasp& end,
-                   const std::optional<ArcMover>& arc) {
+                   const std::array<PieceFinger, 4>& fingers) {
   Piece piece;
   std::optional<Failure>& first = piece.first;
   auto consider = [&](const Failure& f) {
@@ -160,7 +201,13 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
     const int k = failing_cofactor(mu);
     if (k >= 0) consider({Rational(t), k, to_string(mu[k]), 0});
   }
-  if (failing_cofactor(mu0) < 0 && failing_cofactor(mu1) < 0 && sgn(mu0[0]) != sgn(mu1[0])) {
+  int moving = 0;
+  bool turning = false;
+  for (const PieceFinger& f : fingers) moving += f.moves, turning = turning || f.turns;
+  const bool cubic = turning && moving > 1;
+  if (cubic && failing_cofactor(mu0) < 0 && failing_cofactor(mu1) < 0) {
+    polynomial_cofactors(fingers, consider);
+  } else if (failing_cofactor(mu0) < 0 && failing_cofactor(mu1) < 0 && sgn(mu0[0]) != sgn(mu1[0])) {
     // Both ends in form closure with opposite signs: every cofactor crosses zero; cofactor 0
     // is exactly zero at its crossing.
     consider({mu0[0] / (mu0[0] - mu1[0]), 0, "0", 0});
@@ -175,10 +222,16 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
     Failure f{Rational(0), 4 + q, "", 0};
     Outcome outcome = Outcome::undecided;
-    if (arc && (arc->finger == i || arc->finger == j)) {
-      // The turning finger against one that stands (a sequential stage moves one finger).
-      const int other = arc->finger == i ? j : i;
-      const ArcSeparation exact = arc_separation(arc->vertex, arc->d0, arc->d1, contact_centre(problem, start[other]), r2);
+    if ((fingers[i].turns || fingers[j].turns) && fingers[i].moves && fingers[j].moves) {
+      const MovingSeparation m = moving_separation(fingers[i].centre, fingers[j].centre, r2);
+      piece.highest = std::max(piece.highest, m.precision);
+      if (m.outcome == MovingSeparation::Outcome::apart) outcome = Outcome::apart;
+      if (m.outcome == MovingSeparation::Outcome::fails) outcome = Outcome::fails, f = {m.t, 4 + q, m.value, m.precision};
+    } else if (fingers[i].turns || fingers[j].turns) {
+      // A finger turning at its vertex (centre v + r·u/|u|) against one that stands.
+      const int turner = fingers[i].turns ? i : j, other = turner == i ? j : i;
+      const PieceCentre& arc = fingers[turner].centre;
+      const ArcSeparation exact = arc_separation(arc.c0, arc.u0, arc.u1, contact_centre(problem, start[other]), r2);
       outcome = exact.outcome == ArcSeparation::Outcome::apart ? Outcome::apart : Outcome::fails;
       if (outcome == Outcome::fails) f = {exact.t, 4 + q, exact.value, 0};
     } else if (c0[i].exact && c0[j].exact && c1[i].exact && c1[j].exact) {
@@ -222,44 +275,64 @@ Grasp canonical(const Problem& problem, Grasp g) {
 RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   const Problem& problem = this->problem();
   // A finger on a route passes its legs in equal shares of the stage, leg k during
-  // [k/m, (k+1)/m]; any other stage is one piece. It must move alone (a sequential stage, or a
-  // parallel one whose other fingers stand: parallel_stage refuses the rest, and so does this
-  // for a stage made by hand), since the arc legs' separations are decided against fingers
-  // that stand.
-  int routed = -1, moving = 0;
-  for (int i = 0; i < 4; ++i) {
-    moving += stage.fingers[i].moves();
-    if (stage.fingers[i].moves() && stage.fingers[i].travel->route) routed = i;
-  }
-  if (routed >= 0 && moving > 1)
-    throw InputError("stage: finger " + std::to_string(routed) +
-                     " passes a vertex between exact contacts while other fingers move; such a stage is not decided");
-  std::vector<std::pair<Rational, Rational>> spans{{Rational(0), Rational(1)}};
-  if (routed >= 0) {
-    const std::size_t m = stage.fingers[routed].travel->route->legs.size();
-    spans.clear();
-    for (std::size_t k = 0; k < m; ++k)
-      spans.emplace_back(Rational(static_cast<long>(k)) / static_cast<long>(m),
-                         Rational(static_cast<long>(k + 1)) / static_cast<long>(m));
-  }
+  // [k/m, (k+1)/m]: the pieces are cut at every routed mover's junctions, so that on each one
+  // every finger stays on one feature (any other stage is one piece).
+  std::vector<Rational> cuts{Rational(0), Rational(1)};
+  for (const StageFinger& f : stage.fingers)
+    if (f.moves() && f.travel->route) {
+      const long m = static_cast<long>(f.travel->route->legs.size());
+      for (long k = 1; k < m; ++k) cuts.push_back(Rational(k) / m);
+    }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  // Each finger over [t0, t1] as a PieceCentre: for a route, from its leg's own affine terms
+  // (so that the piece's ends interpolate it exactly); otherwise the contact moves on one edge
+  // and the direction stays.
+  auto piece_finger = [&](const StageFinger& f, const Rational& t0, const Rational& t1) {
+    PieceFinger out;
+    out.moves = f.moves();
+    if (out.moves && f.travel->route) {
+      const ContactRoute& route = *f.travel->route;
+      Rational tau0, tau1, mid_tau;
+      const std::size_t k = route.leg_of((t0 + t1) / 2, mid_tau);
+      const long m = static_cast<long>(route.legs.size());
+      tau0 = t0 * m - static_cast<long>(k), tau1 = t1 * m - static_cast<long>(k);
+      const ContactLeg& leg = route.legs[k];
+      if (leg.arc) {
+        const RationalPoint& v = problem.polygon.exact_vertex(leg.index);
+        auto d = [&](const Rational& tau) {
+          return RationalPoint{(1 - tau) * leg.d0.x + tau * leg.d1.x, (1 - tau) * leg.d0.y + tau * leg.d1.y};
+        };
+        out.centre = {v, v, d(tau0), d(tau1)};
+        out.turns = true;
+      } else {
+        const RationalPoint u = exact_outward_normal(problem.polygon, leg.index);
+        out.centre = {exact_contact_point(problem.polygon, leg.at(problem.polygon, tau0)),
+                      exact_contact_point(problem.polygon, leg.at(problem.polygon, tau1)), u, u};
+      }
+      return out;
+    }
+    const ContactCentre a = contact_centre(problem, f.at(t0));
+    out.centre = {a.contact, exact_contact_point(problem.polygon, f.at(t1)), a.outward, a.outward};
+    return out;
+  };
   // One description per point (a junction as its segment's end): see canonical_contact.
   std::optional<Failure> first;
   std::optional<Degeneracy> open;
   long highest = 0;
   int sign = 0;
-  for (std::size_t k = 0; k < spans.size() && !first; ++k) {
-    const auto& [t0, t1] = spans[k];
-    std::optional<ArcMover> arc;
-    if (routed >= 0) {
-      const ContactLeg& leg = stage.fingers[routed].travel->route->legs[k];
-      if (leg.arc) arc = ArcMover{routed, problem.polygon.exact_vertex(leg.index), leg.d0, leg.d1};
-    }
-    Piece piece = decide_piece(problem, options_, canonical(problem, stage.at(t0)), canonical(problem, stage.at(t1)), arc);
+  for (std::size_t k = 0; k + 1 < cuts.size() && !first; ++k) {
+    const Rational &t0 = cuts[k], &t1 = cuts[k + 1];
+    std::array<PieceFinger, 4> fingers;
+    for (int i = 0; i < 4; ++i) fingers[i] = piece_finger(stage.fingers[i], t0, t1);
+    Piece piece = decide_piece(problem, options_, canonical(problem, stage.at(t0)), canonical(problem, stage.at(t1)), fingers);
     highest = std::max(highest, piece.highest);
     if (k == 0) sign = piece.sign;
     if (piece.first) {
+      // The piece's local instants on the stage.
       first = piece.first;
-      first->t = t0 + first->t * (t1 - t0);  // the piece's local instant on the stage
+      first->t = t0 + first->t * (t1 - t0);
+      if (first->before) first->before = t0 + *first->before * (t1 - t0);
     }
     if (piece.open && !open) {
       open = piece.open;
@@ -273,6 +346,8 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     w.t_exact = to_string(first->t);
     w.precision = first->precision;
     w.enclosure = first->enclosure;
+    if (first->before)
+      w.sign_change = SignChange{to_string(*first->before), first->before_sign, first->before_value, 0};
     if (first->condition < 4) {
       w.reason = FailureReason::form_closure;
       w.cofactor = first->condition;

@@ -1,11 +1,13 @@
 #include "regrasp/sampled/sampled_checker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
 
 #include "regrasp/decide/body_collision.hpp"
+#include "regrasp/model/contact_route.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -116,34 +118,12 @@ FingerTravel approximate_travel(const OffsetBoundary& b, const FingerTravel& tra
   return t;
 }
 
-}  // namespace
-
-GraspAnswer SampledChecker::check_grasp(const Grasp& grasp) const {
-  const Problem& problem = this->problem();
-  std::array<FingerState, 4> f;
-  for (int i = 0; i < 4; ++i) f[i] = finger_state(problem, grasp[i]);
-  return grasp_answer(f, problem.radius);
-}
-
-CollisionAnswer SampledChecker::check_body(const Environment& environment, const Placement& placement,
-                                           const std::array<double, 4>& fingers) const {
-  return double_body_collision(problem(), environment, placement, fingers);
-}
-
-RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
-  const Problem& problem = this->problem();
+// Samples a stage at t = k/n (the far end first, then coarse to fine), finger i of a moving
+// kind at the parameter parameter(i, k); the rest stand at their start's. The first failing
+// sample is the witness.
+template <class Parameter>
+RegraspAnswer sample_stage(const Problem& problem, const Stage& stage, std::int64_t n, Parameter&& parameter) {
   const OffsetBoundary& b = problem.boundary;
-  if (stage.between_contacts()) {
-    // Exact contacts are sampled at their approximate parameters, stage by stage.
-    std::array<FingerTravel, 4> travels;
-    Stage approximate;
-    for (int i = 0; i < 4; ++i) {
-      travels[i] = approximate_travel(b, *stage.fingers[i].travel);
-      approximate.fingers[i] = {&travels[i], stage.fingers[i].role};
-    }
-    return check_stage_validity(approximate);
-  }
-  const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_);
   std::array<FingerState, 4> f;
   unsigned moving = 0;
   for (int i = 0; i < 4; ++i) {
@@ -184,10 +164,9 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
   const double per_diameter = 0.5 / problem.radius;
 
   auto sample_fails = [&](std::int64_t k) -> std::optional<RegraspAnswer> {
-    const double t = static_cast<double>(k) / static_cast<double>(n);
     for (int i = 0; i < 4; ++i)
       if (moving & (1u << i)) {
-        f[i] = b.state(stage.parameter(i, t));
+        f[i] = b.state(parameter(i, k));
         w[i] = wrench(f[i]);
       }
     for (int k2 = 0; k2 < 4; ++k2)
@@ -211,6 +190,83 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
     for (std::int64_t k = step; k < n; k += 2 * step)
       if (auto r = sample_fails(k)) return *r;
   return RegraspAnswer::valid();
+}
+
+// The fastest a finger's centre moves along its route per unit of stage time, under the model's
+// timing (docs/model.md §6: leg k of m in [k/m, (k+1)/m]): m·|Δλ|·|e| on an edge leg; on an arc
+// leg, with d(τ) = d0 + τ(d1 − d0), the angle's rate is |d0 × d1|/|d(τ)|², greatest where |d(τ)|
+// is least.
+double route_speed(const Problem& problem, const ContactRoute& route) {
+  const double m = static_cast<double>(route.legs.size());
+  const ConvexPolygon& p = problem.polygon;
+  double fastest = 0;
+  for (const ContactLeg& leg : route.legs) {
+    double speed = 0;
+    if (!leg.arc) {
+      const RationalPoint& a = p.exact_vertex(leg.index);
+      const RationalPoint& z = p.exact_vertex((leg.index + 1) % p.size());
+      speed = std::fabs(to_double(leg.lambda1 - leg.lambda0)) * std::hypot(to_double(z.x - a.x), to_double(z.y - a.y));
+    } else {
+      const double x0 = to_double(leg.d0.x), y0 = to_double(leg.d0.y), x1 = to_double(leg.d1.x), y1 = to_double(leg.d1.y);
+      const double ex = x1 - x0, ey = y1 - y0;
+      const double a = ex * ex + ey * ey, b = 2 * (x0 * ex + y0 * ey), c = x0 * x0 + y0 * y0;
+      const double tau = a > 0 ? std::clamp(-b / (2 * a), 0.0, 1.0) : 0.0;
+      const double least = (a * tau + b) * tau + c;
+      speed = problem.radius * std::fabs(x0 * y1 - y0 * x1) / least;
+    }
+    fastest = std::max(fastest, m * speed);
+  }
+  return fastest;
+}
+
+}  // namespace
+
+GraspAnswer SampledChecker::check_grasp(const Grasp& grasp) const {
+  const Problem& problem = this->problem();
+  std::array<FingerState, 4> f;
+  for (int i = 0; i < 4; ++i) f[i] = finger_state(problem, grasp[i]);
+  return grasp_answer(f, problem.radius);
+}
+
+CollisionAnswer SampledChecker::check_body(const Environment& environment, const Placement& placement,
+                                           const std::array<double, 4>& fingers) const {
+  return double_body_collision(problem(), environment, placement, fingers);
+}
+
+RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
+  const Problem& problem = this->problem();
+  const OffsetBoundary& b = problem.boundary;
+  if (stage.between_contacts()) {
+    // Exact contacts are sampled at their approximate parameters, stage by stage.
+    std::array<FingerTravel, 4> travels;
+    Stage approximate;
+    int moving = 0;
+    bool routed = false;
+    for (int i = 0; i < 4; ++i) {
+      travels[i] = approximate_travel(b, *stage.fingers[i].travel);
+      approximate.fingers[i] = {&travels[i], stage.fingers[i].role};
+      moving += stage.fingers[i].moves();
+      routed = routed || (stage.fingers[i].moves() && stage.fingers[i].travel->route);
+    }
+    // One finger moving: its path alone decides, sampled at equal steps of arc length. A
+    // finger passing a vertex while others move: the timing matters, so the model's own
+    // motion is sampled, each position at t = k/n exact and then taken to its parameter, n
+    // from the fastest centre speed (the step rule of §7 for the fastest finger at its fastest).
+    if (!routed || moving < 2) return check_stage_validity(approximate);
+    double fastest = 0;
+    for (int i = 0; i < 4; ++i)
+      if (stage.fingers[i].moves())
+        fastest = std::max(fastest, stage.fingers[i].travel->route ? route_speed(problem, *stage.fingers[i].travel->route)
+                                                                   : std::fabs(travels[i].delta_value) * b.length());
+    const std::int64_t n = sample_intervals(fastest, problem.radius, overlap_);
+    return sample_stage(problem, approximate, n, [&](int i, std::int64_t k) {
+      return approximate_parameter(b, stage.fingers[i].at(Rational(k) / Rational(n)));
+    });
+  }
+  const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_);
+  return sample_stage(problem, stage, n, [&](int i, std::int64_t k) {
+    return stage.parameter(i, static_cast<double>(k) / static_cast<double>(n));
+  });
 }
 
 }  // namespace regrasp::sampled

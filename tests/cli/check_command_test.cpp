@@ -189,7 +189,16 @@ TEST(CheckCommand, AcceptsExactContactsInRegraspQueries) {
   EXPECT_EQ(orders["verdict"], "valid") << lines[2];
   EXPECT_EQ(orders["valid_orders"].size(), 12u) << lines[2];
   EXPECT_NE(json::parse(lines[3])["error"].get<std::string>().find("given order"), std::string::npos) << lines[3];
-  EXPECT_NE(json::parse(lines[4])["error"].get<std::string>().find("would pass a vertex"), std::string::npos) << lines[4];
+  // Finger 0 round vertex 1 while finger 1 moves (decided, docs/model.md §6): at t = 1/3 finger
+  // 0 pushes up at (4, 0) and finger 1 down at (7/3, 2), finger 2 left at (4, 3/2) and finger 3
+  // right at (0, 1/2); both pairs turn the body the same way, so no opposite torque: not form
+  // closure at that end of finger 0's first leg, which is the witness. (The loss begins at
+  // t = 1/8, where the vertical pair's lever x_0 − x_1 = (1 + 9t) − (2 + t) vanishes; a witness
+  // is an instant of failure, not the first.)
+  const json corner_parallel = json::parse(lines[4]);
+  EXPECT_EQ(corner_parallel["verdict"], "invalid") << lines[4];
+  EXPECT_EQ(corner_parallel["witness"]["t_exact"], "1/3") << lines[4];
+  EXPECT_EQ(corner_parallel["witness"]["reason"], "form_closure") << lines[4];
   const json corner = json::parse(lines[5]);
   EXPECT_FALSE(corner.contains("error")) << lines[5];
   EXPECT_TRUE(corner["verdict"] == "valid" || corner["verdict"] == "invalid") << lines[5];

@@ -630,6 +630,18 @@ TEST(BackendProperties, RegraspsBetweenExactContactsRecheckExactly) {
   });
 }
 
+// Whether a finger's route from `from` to `to` and its route back go the same way round: an
+// exact half-turn tie (counter-clockwise both ways), so the regrasp backwards is another path.
+bool a_route_ties(const Problem& p, const Grasp& from, const Grasp& to) {
+  const RegraspMotion ahead = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
+  const RegraspMotion back = RegraspMotion::make(to, from, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
+  for (int i = 0; i < 4; ++i)
+    if (ahead.fingers[i].route && back.fingers[i].route &&
+        ahead.fingers[i].route->counter_clockwise == back.fingers[i].route->counter_clockwise)
+      return true;
+  return false;
+}
+
 // Sequential regrasps between exact contacts across vertices (docs/model.md §6, routes) on a
 // triangle, two quadrilaterals and a pentagon at random radii: the fingers on the edges in turn
 // (two on one edge of the triangle), one or two of them sent round a corner onto the next or the
@@ -700,15 +712,97 @@ TEST(BackendProperties, SequentialRegraspsAcrossVerticesAreDecidedAndRecheck) {
     assert_rechecks(one, single);
     RC_ASSERT((single["verdict"] == "valid") == (std::find(valid.begin(), valid.end(), order) != valid.end()));
     // Backwards: the same paths, each stage run the other way.
-    const RegraspMotion ahead = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
-    const RegraspMotion back = RegraspMotion::make(to, from, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
-    for (int i = 0; i < 4; ++i)
-      if (ahead.fingers[i].route && back.fingers[i].route &&
-          ahead.fingers[i].route->counter_clockwise == back.fingers[i].route->counter_clockwise)
-        return;  // a tie: the two ways round are different paths
+    if (a_route_ties(p, from, to)) return;  // the two ways round are different paths
     nlohmann::json reversed = regrasp_query(c, to, from, Method::sequential, Order{order[3], order[2], order[1], order[0]},
                                             MappingRule::given, Interpolation::shortest);
     RC_ASSERT(exact_oracle_answer(reversed)["verdict"] == single["verdict"]);
+  });
+}
+
+// 4c. Parallel regrasps between exact contacts in which a finger passes a vertex while others
+// move (docs/model.md §6): the cofactors on a piece are cubics, the turning finger's
+// separations from the other movers algebraic (proofs/contact_routes.md, claim 5). Two or three
+// fingers move, one of them round a corner; every answer re-checks along the re-checker's own
+// routes, is never degenerate here, and the regrasp run backwards has the same verdict (the
+// same path, unless a route is a half-turn tie).
+TEST(BackendProperties, ParallelRegraspsAcrossVerticesWhileOthersMoveAreDecidedAndRecheck) {
+  const std::vector<std::vector<std::array<long, 2>>> shapes{{{0, 0}, {4, 1}, {3, 3}, {0, 2}},
+                                                             {{0, 0}, {4, 0}, {5, 3}, {2, 5}, {-1, 3}},
+                                                             {{0, 0}, {3, 0}, {5, 2}, {4, 4}, {1, 5}, {-1, 2}}};
+  check_reaching({"valid", "invalid", "by a sign change"}, [&](Reached& reached) {
+    const auto& shape = *rc::gen::elementOf(shapes);
+    std::vector<RationalPoint> vertices;
+    for (const auto& v : shape) vertices.push_back({Rational(v[0]), Rational(v[1])});
+    const Problem p(ConvexPolygon(vertices), FingerRadius::absolute(ratio(1, test::uniform(6, 30))));
+    const int n = static_cast<int>(shape.size());
+    // Four fingers on four of the edges, in order round the polygon.
+    std::array<int, 4> edge{};
+    const int skip = test::uniform(0, n);
+    for (int i = 0, e = 0; i < 4; ++i, ++e) {
+      if (n > 4 && e == skip) ++e;
+      edge[i] = e % n;
+    }
+    // Between valid grasps (a regrasp from or to an invalid one fails at an end, which says
+    // little): each drawn until valid, a few times at most.
+    static const exact::ExactBackend backend;
+    const auto checker = backend.checker(p);
+    // Finger k round a corner, from near it (most longer ways lose form closure) to short of
+    // the finger on the edge it reaches (else it passes it); one or two others along their own
+    // edges.
+    const int k = test::uniform(0, 4);
+    const bool forward = *rc::gen::arbitrary<bool>();
+    const int target = forward ? (edge[k] + 1) % n : (edge[k] + n - 1) % n;
+    Grasp from, to;
+    bool found = false;
+    for (int attempt = 0; attempt < 20 && !found; ++attempt) {
+      for (int i = 0; i < 4; ++i) from[i] = FingerPosition::on_edge(p.polygon, edge[i], ratio(test::uniform(1, 16), 16), "from");
+      const Rational near = ratio(test::uniform(1, 5), 16);
+      from[k] = FingerPosition::on_edge(p.polygon, edge[k], forward ? Rational(1 - near) : near, "from");
+      found = checker->check_grasp(from).verdict == Verdict::valid;
+    }
+    RC_PRE(found);
+    Rational limit = forward ? Rational(1) : Rational(0);
+    for (int j = 0; j < 4; ++j)
+      if (j != k && edge[j] == target) limit = forward ? std::min(limit, from[j].lambda()) : std::max(limit, from[j].lambda());
+    found = false;
+    for (int attempt = 0; attempt < 20 && !found; ++attempt) {
+      to = from;
+      const Rational u = ratio(test::uniform(1, 8), 16);
+      to[k] = FingerPosition::on_edge(p.polygon, target, forward ? Rational(u * limit) : Rational(limit + u * (1 - limit)), "to");
+      const int others = test::uniform(1, 3);
+      for (int m = 0; m < others; ++m) {
+        const int j = (k + 1 + test::uniform(0, 3)) % 4;
+        to[j] = FingerPosition::on_edge(p.polygon, edge[j], ratio(test::uniform(1, 16), 16), "to");
+      }
+      // Now and then the finger on the edge reached crowds towards the corner meanwhile.
+      const int crowding = forward ? (k + 1) % 4 : (k + 3) % 4;
+      if (edge[crowding] == target && test::uniform(0, 3) == 0)
+        to[crowding] = FingerPosition::on_edge(p.polygon, target, forward ? ratio(test::uniform(1, 4), 16)
+                                                                          : ratio(test::uniform(13, 16), 16), "to");
+      found = checker->check_grasp(to).verdict == Verdict::valid;
+    }
+    RC_PRE(found);
+    const test::ProblemCase c{p.polygon.exact_vertices(), p.radius_spec, "corners"};
+    const nlohmann::json q =
+        regrasp_query(c, from, to, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
+    const nlohmann::json a = exact_oracle_answer(q);
+    RC_ASSERT(!a.contains("error"));
+    RC_ASSERT(a["verdict"] != "degenerate");
+    reached("valid", a["verdict"] == "valid");
+    reached("invalid", a["verdict"] == "invalid");
+    reached("by a sign change", a.contains("witness") && a["witness"].contains("sign_change"));
+    reached("fingers too close", a.contains("witness") && a["witness"]["reason"] == "finger_overlap");
+    assert_rechecks(q, a);
+    // Exact valid ⇒ sampled valid (proofs/exact_valid_implies_sampled_valid.md).
+    if (a["verdict"] == "valid") {
+      static const sampled::SampledBackend sampled(0.95);
+      const nlohmann::json answer = Oracle(sampled).answer(q);
+      if (answer["verdict"] != "valid") RC_FAIL("sampled not valid\nquery " + q.dump() + "\nanswer " + answer.dump());
+    }
+    if (a_route_ties(p, from, to)) return;  // the two ways round are different paths
+    const nlohmann::json reversed =
+        regrasp_query(c, to, from, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
+    RC_ASSERT(exact_oracle_answer(reversed)["verdict"] == a["verdict"]);
   });
 }
 

@@ -179,17 +179,6 @@ std::array<Travel, 4> travels(const Query& q) {
     }
     t.stands = t.stands || t.delta == 0;
   }
-  // One edge leg (a vertex contact at the end of its cone, moving along that edge) is a move
-  // within one edge; anything else passes or turns at a vertex, which a parallel regrasp takes
-  // only while the other fingers stand.
-  int moving = 0;
-  for (const Travel& t : out) moving += !t.stands;
-  for (int i = 0; i < 4; ++i) {
-    const Travel& t = out[static_cast<std::size_t>(i)];
-    const bool within_edge = t.legs.size() == 1 && !t.legs[0].arc;
-    if (!q.sequential && !t.stands && !t.legs.empty() && !within_edge && moving > 1)
-      throw std::runtime_error("finger " + std::to_string(i) + " would pass a vertex in a parallel regrasp");
-  }
   return out;
 }
 

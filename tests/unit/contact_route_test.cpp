@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
+#include "motion_query.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/contact_route.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -160,7 +161,7 @@ TEST_F(RoutedContactRegrasp, AZeroCofactorExactlyAtAJunctionIsInvalidThoughSampl
   EXPECT_EQ(sampled::SampledBackend(0.95).checker(problem)->check_sequential(m, order).verdict, Verdict::valid);
 }
 
-TEST_F(RoutedContactRegrasp, AParallelRegraspPassesAVertexOnlyWhileTheOthersStand) {
+TEST_F(RoutedContactRegrasp, AParallelRegraspPassesAVertexWhileOthersMoveOrStand) {
   const Grasp from = contacts("1/8", "5/8", "1/2", "7/8");
   Grasp to = from;
   to[2] = edge_contact(p, 3, "21/64");
@@ -171,23 +172,69 @@ TEST_F(RoutedContactRegrasp, AParallelRegraspPassesAVertexOnlyWhileTheOthersStan
   const RegraspAnswer parallel = exact->check_parallel(alone);
   EXPECT_EQ(parallel.verdict, Verdict::valid);
   EXPECT_EQ(parallel.verdict, exact->check_sequential(alone, {2, 0, 1, 3}).verdict);
-  // With finger 0 moving too, refused, naming finger 2.
+  // With finger 0 moving too (edge 0 from λ = 1/8 to 1/4), decided: at t = 1/3, the end of
+  // finger 2's first leg, finger 2 pushes at vertex 3 = (0, 2) along edge 2's normal and finger
+  // 0 is at λ = 1/6; that grasp is not in form closure (its cofactor 1 is −3/2 with the others
+  // positive), which the state there shows by itself.
   to[0] = edge_contact(p, 0, "1/4");
   const RegraspMotion both = motion(from, to);
-  try {
-    (void)exact->check_parallel(both);
-    FAIL() << "no refusal";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("finger 2 would pass a vertex"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW((void)sampled::SampledBackend(0.95).checker(problem)->check_parallel(both), InputError);
-  EXPECT_NO_THROW((void)exact->check_sequential(both, {0, 1, 2, 3}));
-  // A stage made by hand with both moving is refused by the exact stage check itself.
+  const RegraspAnswer e = exact->check_parallel(both);
+  ASSERT_EQ(e.verdict, Verdict::invalid);
+  EXPECT_EQ(e.witness->t_exact, "1/3");
+  EXPECT_EQ(e.witness->cofactor, 1);
+  EXPECT_EQ(e.witness->enclosure.text(), "-3/2");
+  const Grasp at_junction{edge_contact(p, 0, "1/6"), edge_contact(p, 1, "5/8"), edge_contact(p, 2, "1"),
+                          edge_contact(p, 3, "7/8")};
+  EXPECT_EQ(exact->check_grasp(at_junction).verdict, Verdict::invalid);
+  EXPECT_EQ(test::recheck_answer(problem, both, e, std::nullopt), "");
+  EXPECT_EQ(sampled::SampledBackend(0.95).checker(problem)->check_parallel(both).verdict, Verdict::invalid);
+  // A stage made by hand with both moving is the parallel regrasp's stage.
   Stage by_hand;
   for (int i = 0; i < 4; ++i) by_hand.fingers[i] = {&both.fingers[i], StageFinger::Role::moving};
-  EXPECT_THROW((void)dynamic_cast<const StagewiseChecker&>(*exact).check_stage_validity(by_hand), InputError);
+  EXPECT_EQ(dynamic_cast<const StagewiseChecker&>(*exact).check_stage_validity(by_hand).verdict, Verdict::invalid);
   // Without the problem the motion is refused as before (no route can be made).
   EXPECT_THROW((void)RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest), InputError);
+}
+
+TEST_F(RoutedContactRegrasp, AParallelRegraspRoundAVertexWithAnotherMoverIsCertified) {
+  // r = 1/18: finger 2 from near the end of edge 2 round vertex 3 = (0, 2) onto edge 3 at
+  // λ = 11/128, while finger 3 below it moves down edge 3 from λ = 11/16 to 3/4, away from it.
+  const Problem q = test::problem_with_radius(p, "1/18");
+  const ConvexPolygon& g = q.polygon;
+  const Grasp from{edge_contact(g, 0, "1/16"), edge_contact(g, 1, "13/16"), edge_contact(g, 2, "15/16"),
+                   edge_contact(g, 3, "11/16")};
+  const Grasp to{from[0], from[1], edge_contact(g, 3, "11/128"), edge_contact(g, 3, "3/4")};
+  const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", q);
+  ASSERT_TRUE(m.fingers[2].route);
+  EXPECT_EQ(m.fingers[2].route->legs.size(), 3u);
+  const RegraspAnswer e = exact::ExactBackend().checker(q)->check_parallel(m);
+  ASSERT_EQ(e.verdict, Verdict::valid);
+  ASSERT_TRUE(e.certificate);
+  EXPECT_EQ(test::recheck_answer(q, m, e, std::nullopt), "");
+  // Exact valid ⇒ sampled valid (proofs/exact_valid_implies_sampled_valid.md).
+  EXPECT_EQ(sampled::SampledBackend(0.95).checker(q)->check_parallel(m).verdict, Verdict::valid);
+}
+
+TEST_F(RoutedContactRegrasp, AParallelLossOfFormClosureMidTurnIsProvedByASignChange) {
+  // Finger 2 from λ = 15/16 on edge 2 round vertex 3 onto edge 3 at 1/64, while finger 1 moves
+  // up edge 1 (1/8 to 13/16) and finger 3 down edge 3 (1/16 to 11/16): during the turn
+  // (t ∈ [1/3, 2/3]) a cofactor, a cubic there, crosses zero at an irrational instant.
+  const Grasp from = contacts("3/8", "1/8", "15/16", "1/16");
+  const Grasp to{from[0], edge_contact(p, 1, "13/16"), edge_contact(p, 3, "1/64"), edge_contact(p, 3, "11/16")};
+  const RegraspMotion m = motion(from, to);
+  const auto exact = exact::ExactBackend().checker(problem);
+  const RegraspAnswer e = exact->check_parallel(m);
+  ASSERT_EQ(e.verdict, Verdict::invalid);
+  ASSERT_TRUE(e.witness && e.witness->sign_change);
+  const Rational before = parse_rational(e.witness->sign_change->t_exact, "t"),
+                 after = parse_rational(e.witness->t_exact, "t");
+  EXPECT_GT(before, Rational(1, 3));
+  EXPECT_LT(after, Rational(2, 3));
+  EXPECT_LE(after - before, Rational(1, 3) / Rational(mpz_class(1) << 32));
+  // The states at both instants are exact contact grasps, and the named cofactor's signs there
+  // are opposite: one of them is a failing grasp or both are in form closure with opposite signs.
+  EXPECT_EQ(test::recheck_answer(problem, m, e, std::nullopt), "");
+  EXPECT_EQ(exact->check_parallel(motion(to, from)).verdict, Verdict::invalid);
 }
 
 }  // namespace

@@ -161,6 +161,56 @@ TEST(DegenerateWithCause, AlgebraicSeparationsAreExact) {
   EXPECT_EQ(exact::stage_separation(c0, o, c1, o, r2).outcome, StageSeparation::Outcome::apart);
 }
 
+// A finger turning at the vertex (0, 0), its outward direction from (0, −1) to d1, against a
+// finger moving on a line (moving_separation): the separation is an algebraic function of s.
+// With the mover's outward direction (1, −1), the centres differ by the mover's contact c where
+// the turning direction is (1, −1) too; there c = (1/5, −1/5) is 2r from the vertex for
+// r² = 1/50, and both c' and the turning centre's velocity are along (1, 1) ⟂ c, so q' = 0: a
+// touch, the least separation (checked numerically).
+TEST(DegenerateWithCause, SeparationsOfATurningFingerFromAMovingOneAreExact) {
+  using exact::MovingSeparation;
+  using exact::PieceCentre;
+  const Rational r2(1, 50);
+  const RationalPoint vertex{0, 0};
+  // d1 = (1, 0): the direction is (1, −1) at s = 1/2; the contact (1/5, −1/5) + (s − 1/2)(1, 1).
+  auto expect_touch = [&](const PieceCentre& turning, const PieceCentre& mover, const Rational& at) {
+    const MovingSeparation touch = exact::moving_separation(turning, mover, r2);
+    EXPECT_EQ(touch.outcome, MovingSeparation::Outcome::fails);
+    EXPECT_EQ(touch.t, at);
+    EXPECT_EQ(touch.value, "0");
+  };
+  expect_touch({vertex, vertex, {0, -1}, {1, 0}},
+               {{Rational(-3, 10), Rational(-7, 10)}, {Rational(7, 10), Rational(3, 10)}, {1, -1}, {1, -1}}, Rational(1, 2));
+  // d1 = (2, 0): (1, −1) at s = 1/3, not dyadic; the touch is named as the simplest rational of
+  // the narrowest range.
+  const PieceCentre turning_third{vertex, vertex, {0, -1}, {2, 0}};
+  const PieceCentre mover_third{{Rational(-2, 15), Rational(-8, 15)}, {Rational(13, 15), Rational(7, 15)}, {1, -1}, {1, -1}};
+  expect_touch(turning_third, mover_third, Rational(1, 3));
+  // The same path moved out by 2^-30 along (1, −1): apart by about 7.5e-10 in q at the least.
+  const Rational e = Rational(1) / Rational(mpz_class(1) << 30);
+  const PieceCentre mover_near{{mover_third.c0.x + e, mover_third.c0.y - e}, {mover_third.c1.x + e, mover_third.c1.y - e},
+                               {1, -1}, {1, -1}};
+  EXPECT_EQ(exact::moving_separation(turning_third, mover_near, r2).outcome, MovingSeparation::Outcome::apart);
+  // Moved in by 2^-30: overlapping about the same instant.
+  const PieceCentre mover_in{{mover_third.c0.x - e, mover_third.c0.y + e}, {mover_third.c1.x - e, mover_third.c1.y + e},
+                             {1, -1}, {1, -1}};
+  const MovingSeparation in = exact::moving_separation(turning_third, mover_in, r2);
+  ASSERT_EQ(in.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_LT(std::fabs(to_double(in.t) - 1.0 / 3), 1e-3);
+  // r = 1/10 and a mover on the line x = 3/20 (centre x = 1/4) from y = −3/10 to 3/10: both
+  // ends apart (q ≈ 0.064 and 0.072), within 2r in between (q ≈ −0.003 near s = 0.47).
+  const PieceCentre turning{vertex, vertex, {0, -1}, {1, 0}};
+  const PieceCentre line{{Rational(3, 20), Rational(-3, 10)}, {Rational(3, 20), Rational(3, 10)}, {1, 0}, {1, 0}};
+  const MovingSeparation through = exact::moving_separation(turning, line, Rational(1, 100));
+  ASSERT_EQ(through.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_GT(through.t, 0);
+  EXPECT_LT(through.t, 1);
+  EXPECT_LT(std::stod(through.value.substr(through.value.find_first_of("-0123456789"))), 0);
+  // Far from the vertex (the mover's centre at x = 1): apart at once.
+  const PieceCentre far{{Rational(9, 10), Rational(-3, 10)}, {Rational(9, 10), Rational(3, 10)}, {1, 0}, {1, 0}};
+  EXPECT_EQ(exact::moving_separation(turning, far, Rational(1, 100)).outcome, MovingSeparation::Outcome::apart);
+}
+
 // The verdicts without proofs (Checker::parallel_verdict, all_orders_verdicts), which a grasp
 // graph uses and the exact backend finds by probing for a certain failure first, are those of
 // the full answers, on random grasps of every built-in polygon: without prepared grasps, with

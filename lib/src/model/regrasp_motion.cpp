@@ -66,17 +66,6 @@ double Stage::travel_length(const OffsetBoundary& boundary) const {
 }
 
 Stage parallel_stage(const RegraspMotion& motion) {
-  // In a parallel regrasp between exact contacts a finger passes a vertex (or turns at one) only
-  // while the others stand: a moving finger's conditions against it would be in terms the exact
-  // backend does not yet decide exactly (docs/model.md §6).
-  int moving = 0;
-  for (const FingerTravel& f : motion.fingers) moving += f.moves();
-  for (int i = 0; i < 4; ++i)
-    if (motion.fingers[i].route && moving > 1)
-      throw InputError("from/to: finger " + std::to_string(i) +
-                       " would pass a vertex between exact contacts while other fingers move: a parallel regrasp "
-                       "between exact contacts moves a finger past a vertex only when the others stand; give it by "
-                       "parameters, or as a sequential regrasp");
   Stage s;
   for (int i = 0; i < 4; ++i) s.fingers[i] = {&motion.fingers[i], StageFinger::Role::moving};
   return s;

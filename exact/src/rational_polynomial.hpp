@@ -1,0 +1,61 @@
+// Polynomials in one variable with rational coefficients, and the first zero of one inside
+// (0, 1) (private to exact/). On a piece of a parallel regrasp between exact contacts in which a
+// finger turns at a vertex while others move, every wrench is affine in the piece's time and
+// every cofactor a cubic with rational coefficients (proofs/contact_routes.md, claim 5): its
+// zeros decide form closure on the piece, and a cubic's repeated zeros are rational.
+#pragma once
+
+#include <vector>
+
+#include "regrasp/model/rational.hpp"
+
+namespace regrasp::exact {
+
+class RationalPolynomial {
+ public:
+  RationalPolynomial() = default;
+  RationalPolynomial(const Rational& constant);  // NOLINT: a constant is a polynomial
+  /// The affine polynomial worth `at0` at 0 and `at1` at 1.
+  static RationalPolynomial affine(const Rational& at0, const Rational& at1);
+
+  /// −1 for the zero polynomial.
+  int degree() const { return static_cast<int>(c_.size()) - 1; }
+  /// The coefficient of s^k (0 beyond the degree).
+  const Rational& coefficient(int k) const;
+  Rational at(const Rational& s) const;
+  RationalPolynomial derivative() const;
+
+  friend RationalPolynomial operator+(const RationalPolynomial& a, const RationalPolynomial& b);
+  friend RationalPolynomial operator-(const RationalPolynomial& a, const RationalPolynomial& b);
+  friend RationalPolynomial operator-(const RationalPolynomial& a);
+  friend RationalPolynomial operator*(const RationalPolynomial& a, const RationalPolynomial& b);
+  /// Euclidean division: a = q·b + r with deg r < deg b (b not zero).
+  static void divide(const RationalPolynomial& a, const RationalPolynomial& b, RationalPolynomial& q,
+                     RationalPolynomial& r);
+
+ private:
+  void trim();
+  std::vector<Rational> c_;  // c_[k]: the coefficient of s^k; no zero leading coefficient
+};
+
+/// The simplest rational (least denominator, then least numerator) in [lo, hi], 0 ≤ lo ≤ hi:
+/// an exact zero of modest denominator inside a narrow enclosure is found by testing it.
+Rational simplest_between(const Rational& lo, const Rational& hi);
+
+/// Where a polynomial first vanishes strictly inside (0, 1).
+struct FirstZero {
+  enum class Kind { none, exact, sign_change };
+  Kind kind = Kind::none;
+  /// exact: the zero itself (rational). sign_change: the zero lies in (before, t], where the
+  /// polynomial has opposite non-zero signs at both ends and no other zero.
+  Rational before, t;
+};
+
+/// The first zero of p in (0, 1), for p of degree at most 3, not zero at 0 or 1 (std::logic_error
+/// otherwise). A repeated zero (where p touches 0 without changing sign) is rational for such a
+/// degree and found exactly, and so is a simple one that is the simplest rational of its
+/// isolating interval once that is at most 2^-bits wide; any other simple zero is isolated to
+/// that width.
+FirstZero first_zero(const RationalPolynomial& p, int bits = 32);
+
+}  // namespace regrasp::exact
