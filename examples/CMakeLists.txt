@@ -7,6 +7,8 @@ add_executable(regrasp
   regrasp/main.cpp
   regrasp/cli_common.cpp
   regrasp/check_command.cpp
+  regrasp/explain_command.cpp
+  regrasp/oracle_lines.cpp
   regrasp/graph_command.cpp
   regrasp/graph_options.cpp
   regrasp/output_files.cpp

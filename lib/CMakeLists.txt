@@ -16,6 +16,7 @@ add_library(regrasp_core
   src/decide/body_motion.cpp
   src/decide/checker.cpp
   src/decide/sequential_orders.cpp
+  src/decide/state_report.cpp
   src/io/answer_json.cpp
   src/io/graph_report.cpp
   src/io/json_format.cpp
@@ -30,6 +31,7 @@ add_library(regrasp_core
   src/model/environment.cpp
   src/model/finger_mapping.cpp
   src/model/finger_radius.cpp
+  src/model/finger_state.cpp
   src/model/finger_travel.cpp
   src/model/grasp.cpp
   src/model/offset_boundary.cpp

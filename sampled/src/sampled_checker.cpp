@@ -9,6 +9,7 @@
 #include "regrasp/decide/body_collision.hpp"
 #include "regrasp/model/contact_route.hpp"
 #include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/finger_state.hpp"
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/input_error.hpp"
 
@@ -75,28 +76,6 @@ GraspAnswer grasp_answer(const std::array<FingerState, 4>& f, double radius) {
   return a;
 }
 
-// A finger state in double: a parameter's from the offset boundary, an exact contact's
-// contact, unit normal and centre from the exact data.
-FingerState finger_state(const Problem& p, const FingerPosition& c) {
-  if (c.is_parameter()) return p.boundary.state(c.parameter().value);
-  FingerState st;
-  const std::size_t n = p.polygon.size();
-  Vec2 o;
-  if (c.kind() == FingerPosition::Kind::edge) {
-    const Vec2 v = p.polygon.vertex(c.index()), w = p.polygon.vertex((c.index() + 1) % n);
-    st.contact = v + to_double(c.lambda()) * (w - v);
-    o = p.boundary.outward_normal(c.index());
-    st.feature = static_cast<int>(2 * c.index());
-  } else {
-    const Vec2 d{to_double(c.dx()), to_double(c.dy())};
-    o = (1 / norm(d)) * d;
-    st.contact = p.polygon.vertex(c.index());
-    st.feature = static_cast<int>((2 * c.index() + 2 * n - 1) % (2 * n));
-  }
-  st.normal = {-o.x, -o.y};
-  st.centre = st.contact + p.radius * o;
-  return st;
-}
 
 // A travel between exact contacts as the travel between their approximate parameters
 // (`shortest`; a standing finger stands at its start's): what a double-precision backend
@@ -224,7 +203,7 @@ double route_speed(const Problem& problem, const ContactRoute& route) {
 GraspAnswer SampledChecker::check_grasp(const Grasp& grasp) const {
   const Problem& problem = this->problem();
   std::array<FingerState, 4> f;
-  for (int i = 0; i < 4; ++i) f[i] = finger_state(problem, grasp[i]);
+  for (int i = 0; i < 4; ++i) f[i] = approximate_state(problem, grasp[i]);
   return grasp_answer(f, problem.radius);
 }
 

@@ -1,5 +1,6 @@
-// Fuzz target: one line of `regrasp check`, answered by both backends. Whatever the bytes, the
-// answer is one line of valid JSON (an answer or an error naming the line), never a crash.
+// Fuzz target: one line of `regrasp check`, answered by both backends, and explained (`regrasp
+// explain` reads the same lines). Whatever the bytes, each answer is one line of valid JSON (an
+// answer or an error naming the line), never a crash.
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string_view>
@@ -15,11 +16,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view line(reinterpret_cast<const char*>(data), size);
   for (const regrasp::Backend* backend : {static_cast<const regrasp::Backend*>(&sampled), static_cast<const regrasp::Backend*>(&exact)}) {
     regrasp::Oracle oracle(*backend);
-    const regrasp::Oracle::Line answer = oracle.answer_line(line, 1);
-    // The answer line must itself be JSON, one line, with a verdict or an error.
-    if (answer.text.find('\n') != std::string::npos) std::abort();
-    const nlohmann::json parsed = nlohmann::json::parse(answer.text);
-    if (!parsed.is_object() || (parsed.contains("error") != answer.error)) std::abort();
+    for (const regrasp::Oracle::Line& answer : {oracle.answer_line(line, 1), oracle.explain_line(line, 1)}) {
+      // The answer line must itself be JSON, one line, with a verdict or an error.
+      if (answer.text.find('\n') != std::string::npos) std::abort();
+      const nlohmann::json parsed = nlohmann::json::parse(answer.text);
+      if (!parsed.is_object() || (parsed.contains("error") != answer.error)) std::abort();
+    }
   }
   return 0;
 }

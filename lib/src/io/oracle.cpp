@@ -7,6 +7,8 @@
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/io/json_input.hpp"
+#include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/finger_mapping.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
@@ -117,6 +119,47 @@ void check_fields(const json& q, const std::set<std::string>& allowed) {
     if (!allowed.count(key)) throw InputError("unknown field \"" + key + "\"");
 }
 
+// A regrasp query's motion: method, order, the fingers' ends, the mapping and the motion
+// (docs/cli.md), as `check` and `explain` read them.
+struct RegraspRequest {
+  Method method;
+  std::optional<Order> order;
+  bool contacts;
+  Grasp from, to;
+  MappingRule rule;
+  Interpolation interpolation;
+  Permutation mapping;
+  RegraspMotion motion;
+};
+
+RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among_obstacles) {
+  const Method method = parse_method(string_field(q, "method", ""), "method");
+  std::optional<Order> order;
+  if (q.contains("order")) {
+    if (method != Method::sequential) throw InputError("order: only a sequential regrasp has an order");
+    order = permutation_from_json(q["order"], "order");
+  }
+  const bool contacts = has_exact_contacts(required(q, "from")) || has_exact_contacts(required(q, "to"));
+  if (contacts && among_obstacles)
+    throw InputError("environment: a regrasp among obstacles takes its fingers as parameters, not exact contacts");
+  if (contacts) {
+    // Between exact contacts each finger stands or moves along the boundary, to the target
+    // given in its place (regrasp_motion.hpp, contact_route.hpp).
+    if (string_field(q, "mapping", "given") != "given")
+      throw InputError("mapping: a regrasp between exact contacts takes its targets in the given order (\"given\")");
+    if (string_field(q, "interpolation", "shortest") != "shortest")
+      throw InputError("interpolation: between exact contacts a finger moves the shorter way round (\"shortest\")");
+  }
+  const Grasp from = grasp_from_json(required(q, "from"), problem.polygon, "from");
+  const Grasp to = grasp_from_json(required(q, "to"), problem.polygon, "to");
+  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
+  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
+  const Permutation pi = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(from, to, interpolation, method, rule);
+  return {method, order, contacts, from, to, rule, interpolation, pi,
+          contacts ? RegraspMotion::make(from, to, pi, interpolation, "from/to", problem)
+                   : RegraspMotion::make(from, to, pi, interpolation, "from/to")};
+}
+
 }  // namespace
 
 Oracle::Oracle(const Backend& backend, double sd) : backend_(backend), sd_(sd) {
@@ -180,31 +223,12 @@ json Oracle::answer(const json& q) {
     environment.emplace(environment_from_query(q["environment"], "environment"));
     placement = placement_from_json(q["placement"], "placement");
   }
-  const Method method = parse_method(string_field(q, "method", ""), "method");
-  std::optional<Order> order;
-  if (q.contains("order")) {
-    if (method != Method::sequential) throw InputError("order: only a sequential regrasp has an order");
-    order = permutation_from_json(q["order"], "order");
-  }
+  const RegraspRequest r = regrasp_request(q, problem, environment.has_value());
+  const Method method = r.method;
+  const std::optional<Order>& order = r.order;
+  const Permutation& pi = r.mapping;
+  const RegraspMotion& motion = r.motion;
   out["method"] = to_string(method);
-  const bool contacts = has_exact_contacts(required(q, "from")) || has_exact_contacts(required(q, "to"));
-  if (contacts && environment)
-    throw InputError("environment: a regrasp among obstacles takes its fingers as parameters, not exact contacts");
-  if (contacts) {
-    // Between exact contacts each finger stands or moves along the boundary, to the target
-    // given in its place (regrasp_motion.hpp, contact_route.hpp).
-    if (string_field(q, "mapping", "given") != "given")
-      throw InputError("mapping: a regrasp between exact contacts takes its targets in the given order (\"given\")");
-    if (string_field(q, "interpolation", "shortest") != "shortest")
-      throw InputError("interpolation: between exact contacts a finger moves the shorter way round (\"shortest\")");
-  }
-  const Grasp from = grasp_from_json(required(q, "from"), problem.polygon, "from");
-  const Grasp to = grasp_from_json(required(q, "to"), problem.polygon, "to");
-  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
-  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
-  const Permutation pi = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(from, to, interpolation, method, rule);
-  const RegraspMotion motion = contacts ? RegraspMotion::make(from, to, pi, interpolation, "from/to", problem)
-                                        : RegraspMotion::make(from, to, pi, interpolation, "from/to");
   out["mapping"] = pi;
   // The collision answer among obstacles, for the regrasp in `o`: {"verdict", witness...}.
   auto collision = [&](const std::optional<Order>& o) {
@@ -250,7 +274,136 @@ json Oracle::answer(const json& q) {
   return out;
 }
 
+namespace {
+
+// A quantity as {"value", "enclosure"}; the enclosure only where the checker gives one.
+json quantity(double value, const std::string& enclosure) {
+  json out{{"value", value}};
+  if (!enclosure.empty()) out["enclosure"] = enclosure;
+  return out;
+}
+json point(const std::array<double, 2>& value, const std::array<std::string, 2>& enclosure) {
+  json out{{"value", value}};
+  if (!enclosure[0].empty()) out["enclosure"] = enclosure;
+  return out;
+}
+
+json report_to_json(const StateReport& r, const Problem& problem) {
+  json out;
+  out["radius"] = quantity(problem.radius, r.radius_enclosure);
+  out["L"] = quantity(problem.boundary.length(), r.length_enclosure);
+  if (r.precision > 0) out["precision"] = r.precision;
+  json fingers = json::array();
+  for (int i = 0; i < 4; ++i) {
+    const StateReport::Finger& f = r.fingers[i];
+    json one{{"finger", i}, {"feature", (f.on_arc ? "arc " : "edge ") + std::to_string(f.index)}};
+    if (f.parameter) one["parameter"] = *f.parameter;
+    one["contact"] = point(f.contact, f.contact_enclosure);
+    one["normal"] = point(f.normal, f.normal_enclosure);
+    one["centre"] = point(f.centre, f.centre_enclosure);
+    one["wrench"] = f.wrench;
+    fingers.push_back(std::move(one));
+  }
+  out["fingers"] = std::move(fingers);
+  json mu = json::array(), margins = json::array();
+  for (int k = 0; k < 4; ++k) mu.push_back(quantity(r.cofactor[k], r.cofactor_enclosure[k]));
+  for (int p = 0; p < 6; ++p) {
+    json m = quantity(r.margin[p], r.margin_enclosure[p]);
+    m["fingers"] = kFingerPairs[p];
+    margins.push_back(std::move(m));
+  }
+  out["cofactors"] = std::move(mu);
+  out["margins"] = std::move(margins);
+  return out;
+}
+
+// The thesis rule's key for each of the 24 mappings (docs/model.md §6): the largest and the
+// summed travel |δ_i| (exact, shown in double) and whether the cyclic order is kept.
+json mapping_candidates(const RegraspRequest& r) {
+  json out = json::array();
+  for (const Permutation& pi : all_permutations()) {
+    Rational largest(0), sum(0);
+    for (int i = 0; i < 4; ++i) {
+      const Rational d = abs(signed_travel(r.from[i].parameter().exact, r.to[pi[i]].parameter().exact, r.interpolation));
+      largest = std::max(largest, d);
+      sum += d;
+    }
+    out.push_back({{"mapping", pi},
+                   {"largest", to_double(largest)},
+                   {"sum", to_double(sum)},
+                   {"keeps_cyclic_order", keeps_cyclic_order(r.from, r.to, pi)}});
+  }
+  return out;
+}
+
+}  // namespace
+
+json Oracle::explain(const json& q) {
+  if (!q.is_object()) throw InputError("a query must be a JSON object");
+  const std::string query = string_field(q, "query", "");
+  if (query != "grasp" && query != "regrasp")
+    throw InputError(q.contains("query") ? "query: explain takes a \"grasp\" or a \"regrasp\" query, not \"" + query + "\""
+                                         : "missing field \"query\" (\"grasp\" or \"regrasp\")");
+  if (q.contains("environment") || q.contains("placement"))
+    throw InputError("environment: explain takes a regrasp without obstacles");
+  // The query itself, answered as `check` answers it (every field checked there), then its
+  // state; `t` and `stage` belong to explain alone.
+  json plain = q;
+  plain.erase("t");
+  plain.erase("stage");
+  if (query == "grasp" && (q.contains("t") || q.contains("stage")))
+    throw InputError(std::string(q.contains("t") ? "t" : "stage") + ": a grasp has no instant");
+  json answer = this->answer(plain);
+  const Checker& checker = this->checker(q["polygon"], q["radius"]);
+  const Problem& problem = checker.problem();
+  json out{{"id", q.value("id", json())}, {"backend", checker.name()}, {"query", query}};
+  if (query == "grasp") {
+    out.update(report_to_json(checker.explain_state(grasp_from_json(q["grasp"], problem.polygon, "grasp")), problem));
+    answer.erase("id");
+    answer.erase("backend");
+    out["answer"] = std::move(answer);
+    return out;
+  }
+  const RegraspRequest r = regrasp_request(q, problem, false);
+  if (r.method == Method::sequential && !r.order)
+    throw InputError("order: explain takes a sequential regrasp in one order (its stages depend on it)");
+  if (!q.contains("t")) throw InputError("missing field \"t\" (the instant of the stage to explain, in [0, 1])");
+  const Rational t = rational_from_json(q["t"], "t");
+  if (sgn(t) < 0 || t > 1) throw InputError("t: " + to_string(t) + " is not in [0, 1]");
+  long stage_index = 0;
+  if (q.contains("stage")) {
+    if (!q["stage"].is_number_integer()) throw InputError("stage: expected an integer");
+    stage_index = q["stage"].get<long>();
+    const long stages = r.method == Method::parallel ? 1 : 4;
+    if (stage_index < 0 || stage_index >= stages)
+      throw InputError("stage: " + std::to_string(stage_index) + " is not a stage of this regrasp (" +
+                       (stages > 1 ? "a sequential one has stages 0-3" : "a parallel one has stage 0 only") + ")");
+  }
+  const std::vector<Stage> stages = regrasp_stages(r.motion, r.method, r.order);
+  const Grasp state = stages[static_cast<std::size_t>(stage_index)].at(t);
+  out["method"] = to_string(r.method);
+  if (r.order) out["order"] = *r.order;
+  out["stage"] = stage_index;
+  out["t"] = to_string(t);
+  out.update(report_to_json(checker.explain_state(state), problem));
+  json mapping{{"rule", to_string(r.contacts ? MappingRule::given : r.rule)}, {"chosen", r.mapping}};
+  if (!r.contacts) mapping["candidates"] = mapping_candidates(r);
+  out["mapping"] = std::move(mapping);
+  answer.erase("id");
+  answer.erase("backend");
+  out["answer"] = std::move(answer);
+  return out;
+}
+
 Oracle::Line Oracle::answer_line(std::string_view line, std::int64_t number) {
+  return respond_line(line, number, &Oracle::answer);
+}
+
+Oracle::Line Oracle::explain_line(std::string_view line, std::int64_t number) {
+  return respond_line(line, number, &Oracle::explain);
+}
+
+Oracle::Line Oracle::respond_line(std::string_view line, std::int64_t number, json (Oracle::*respond)(const json&)) {
   const std::string where = "line " + std::to_string(number);
   json query;
   auto failed = [&](const std::string& message) {
@@ -261,7 +414,7 @@ Oracle::Line Oracle::answer_line(std::string_view line, std::int64_t number) {
   try {
     QueryShape shape(where);
     query = parse_json(line, where, &shape);
-    return Line{answer(query).dump(-1, ' ', false, json::error_handler_t::replace), false};
+    return Line{(this->*respond)(query).dump(-1, ' ', false, json::error_handler_t::replace), false};
   } catch (const InputError& e) {
     // parse_json's messages name the line already.
     const std::string message = e.what();

@@ -83,6 +83,9 @@ class ExactChecker final : public StagewiseChecker {
   MotionClearance check_motion(const Environment& environment, const BodyMotion& motion, double sd,
                                MotionCertificate* certificate = nullptr) const override;
   bool continuous_motions() const override { return true; }
+  /// The doubles of approximate_report, with Arb enclosures of every quantity at the lowest
+  /// precision (64, 128, … 1024 bits) at which every cofactor's and margin's sign is certain.
+  StateReport explain_state(const Grasp& grasp) const override;
 
  private:
   GraspAnswer check_contact_grasp(const Grasp& grasp) const;

@@ -11,6 +11,7 @@
 #include "regrasp/decide/answers.hpp"
 #include "regrasp/decide/body_motion.hpp"
 #include "regrasp/decide/sequential_orders.hpp"
+#include "regrasp/decide/state_report.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/model/placement.hpp"
@@ -85,6 +86,9 @@ class Checker {
   }
   /// Whether check_motion decides the continuum (true) or samples (false).
   virtual bool continuous_motions() const { return false; }
+  /// One state's quantities, for `regrasp explain`: in double, and — from a certified backend —
+  /// as enclosures.
+  virtual StateReport explain_state(const Grasp& grasp) const { return approximate_report(problem(), grasp); }
 
  private:
   const Problem& problem_;

@@ -35,6 +35,14 @@ class Oracle {
   };
   Line answer_line(std::string_view line, std::int64_t number);
 
+  /// `regrasp explain` (docs/cli.md): the quantities of one state — a grasp query's, or a
+  /// regrasp query's at its field `t` (in stage `stage` of a sequential regrasp in an `order`)
+  /// — as the checker's StateReport, with the mapping's 24 candidates and the query's own
+  /// answer. Throws as answer() does.
+  nlohmann::json explain(const nlohmann::json& query);
+  /// One line of `regrasp explain`, as answer_line is one of `check`.
+  Line explain_line(std::string_view line, std::int64_t number);
+
  private:
   struct Bound {
     std::unique_ptr<Problem> problem;
@@ -43,6 +51,9 @@ class Oracle {
   /// The checker of a query's polygon and radius. Kept by their JSON text: a query file usually
   /// asks many questions of one polygon (at most 65 are kept).
   const Checker& checker(const nlohmann::json& polygon, const nlohmann::json& radius);
+
+  /// A line answered by `respond` (answer or explain), its failures caught as answer_line says.
+  Line respond_line(std::string_view line, std::int64_t number, nlohmann::json (Oracle::*respond)(const nlohmann::json&));
 
   /// A motion's answer: {"verdict", "witness" | "certificate" | "degenerate"}.
   nlohmann::json motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const;

@@ -13,4 +13,10 @@ struct FingerState {
   int feature = 0;  ///< index into OffsetBoundary::features()
 };
 
+struct Problem;
+class FingerPosition;
+/// A finger's state in double: a parameter's from the offset boundary, an exact contact's
+/// contact, unit normal and centre from its exact data, each rounded.
+FingerState approximate_state(const Problem& problem, const FingerPosition& position);
+
 }  // namespace regrasp

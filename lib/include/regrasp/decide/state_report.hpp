@@ -1,0 +1,41 @@
+// One state's quantities, for a person comparing their own code with the oracle (`regrasp
+// explain`, docs/cli.md): each finger's feature, contact, normal, centre and wrench, the four
+// cofactors and the six distance margins (docs/model.md §2–§4), in double and, from a certified
+// backend, as enclosures.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "regrasp/model/grasp.hpp"
+#include "regrasp/model/problem.hpp"
+
+namespace regrasp {
+
+struct StateReport {
+  struct Finger {
+    /// The feature: an edge i (segment S_i) or the arc at vertex j (A_j).
+    bool on_arc = false;
+    std::size_t index = 0;
+    std::optional<double> parameter;  ///< s, for a finger given by its parameter
+    std::array<double, 2> contact{}, normal{}, centre{};  ///< normal: the unit inward normal
+    std::array<double, 3> wrench{};                        ///< (n_x, n_y, c × n)
+    /// Certified enclosures (the backend's notation), empty where the backend has none.
+    std::array<std::string, 2> contact_enclosure, normal_enclosure, centre_enclosure;
+  };
+  std::array<Finger, 4> fingers;
+  /// μ_1…μ_4 of the unit-normal wrenches (docs/model.md §3).
+  std::array<double, 4> cofactor{};
+  std::array<std::string, 4> cofactor_enclosure;
+  /// |c_i − c_j| − 2r for the pairs (0,1), (0,2), (0,3), (1,2), (1,3), (2,3): positive apart.
+  std::array<double, 6> margin{};
+  std::array<std::string, 6> margin_enclosure;
+  std::string radius_enclosure, length_enclosure;  ///< r and L
+  long precision = 0;                               ///< bits of the enclosures (0: none)
+};
+
+/// The report in double alone, from the model (approximate_state and the cofactor rule).
+StateReport approximate_report(const Problem& problem, const Grasp& grasp);
+
+}  // namespace regrasp

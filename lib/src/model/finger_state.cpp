@@ -1,0 +1,30 @@
+// A finger's state in double (finger_state.hpp).
+#include "regrasp/model/finger_state.hpp"
+
+#include "regrasp/model/finger_position.hpp"
+#include "regrasp/model/problem.hpp"
+
+namespace regrasp {
+
+FingerState approximate_state(const Problem& p, const FingerPosition& c) {
+  if (c.is_parameter()) return p.boundary.state(c.parameter().value);
+  FingerState st;
+  const std::size_t n = p.polygon.size();
+  Vec2 o;
+  if (c.kind() == FingerPosition::Kind::edge) {
+    const Vec2 v = p.polygon.vertex(c.index()), w = p.polygon.vertex((c.index() + 1) % n);
+    st.contact = v + to_double(c.lambda()) * (w - v);
+    o = p.boundary.outward_normal(c.index());
+    st.feature = static_cast<int>(2 * c.index());
+  } else {
+    const Vec2 d{to_double(c.dx()), to_double(c.dy())};
+    o = (1 / norm(d)) * d;
+    st.contact = p.polygon.vertex(c.index());
+    st.feature = static_cast<int>((2 * c.index() + 2 * n - 1) % (2 * n));
+  }
+  st.normal = {-o.x, -o.y};
+  st.centre = st.contact + p.radius * o;
+  return st;
+}
+
+}  // namespace regrasp
