@@ -6,12 +6,15 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries link into the Python module too (examples/python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(REGRASP_BUILD_TESTS "Build the test suite" ON)
 option(REGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(REGRASP_WERROR "Treat warnings as errors" OFF)
 option(REGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REGRASP_FUZZ "Build the fuzz targets with clang's libFuzzer, everything with ASan and UBSan" OFF)
+option(REGRASP_PYTHON "Build the Python module when Python and pybind11 are found (not with sanitizers)" ON)
 
 include(GNUInstallDirs)
 include(cmake/EmbedFiles.cmake)

@@ -25,3 +25,6 @@ install(TARGETS regrasp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The library-use example: builds here against the targets, and in tests/ against an install.
 add_executable(regrasp_api_example consumer/api_example.cpp)
 target_link_libraries(regrasp_api_example PRIVATE regrasp::core regrasp::sampled regrasp::exact regrasp::experiments regrasp_options)
+
+# The Python module (docs/python.md).
+add_subdirectory(python)

@@ -20,12 +20,14 @@ int graph_command(int argc, char** argv) {
   add_graph_options(options);
   options.add_options()
     ("json", "print a JSON object instead of a table")
+    ("full", "with --json: also the grasps (parameters, exact) and every edge with its mappings and valid orders")
     ("edges", po::value<std::string>(), "write the edge list (CSV: i,j,parallel,sequential,orders) to this file");
   auto vm = parse_subcommand(argc, argv, options, "regrasp graph [options]",
                              "Generates --grasps valid random grasps (seeded) and decides every pair with\n"
                              "both methods, using the thesis's finger mapping by default. Output is\n"
                              "identical for every --threads.");
   if (!vm) return kExitOk;
+  if (vm->count("full") && !vm->count("json")) throw UsageError("--full: only with --json");
   std::string polygon_name;
   const Problem problem = problem_from_options(*vm, &polygon_name);
   const auto checker = backend_from_options(*vm)->checker(problem);
@@ -40,7 +42,7 @@ int graph_command(int argc, char** argv) {
                         {"interpolation", to_string(settings.options.interpolation)},
                         {"mapping", to_string(settings.options.mapping)}};
   if (checker->name() == "sampled") report["overlap"] = (*vm)["overlap"].as<double>();
-  report.update(graph_json(graph));
+  report.update(vm->count("full") ? graph_full_json(graph) : graph_json(graph));
   if (vm->count("json"))
     std::cout << report.dump(2) << '\n';
   else

@@ -34,6 +34,33 @@ nlohmann::json graph_json(const GraspGraph& graph) {
           {"combined", summary_json(graph.combined)}};
 }
 
+nlohmann::json graph_full_json(const GraspGraph& graph) {
+  nlohmann::json out = graph_json(graph);
+  nlohmann::json grasps = nlohmann::json::array();
+  for (const Grasp& g : graph.grasps) {
+    nlohmann::json one{{"parameters", nlohmann::json::array()}, {"exact", nlohmann::json::array()}};
+    for (const FingerPosition& f : g) {
+      one["parameters"].push_back(f.parameter().value);
+      one["exact"].push_back(to_string(f.parameter().exact));
+    }
+    grasps.push_back(std::move(one));
+  }
+  nlohmann::json edges = nlohmann::json::array();
+  for (const auto& p : graph.pairs) {
+    if (p.parallel != Verdict::valid && p.sequential != Verdict::valid) continue;
+    edges.push_back({{"i", p.i},
+                     {"j", p.j},
+                     {"parallel", p.parallel == Verdict::valid},
+                     {"sequential", p.sequential == Verdict::valid},
+                     {"parallel_mapping", graph_motion(graph, p.i, p.j, Method::parallel).mapping},
+                     {"sequential_mapping", graph_motion(graph, p.i, p.j, Method::sequential).mapping},
+                     {"orders", p.orders.list()}});
+  }
+  out["grasp_list"] = std::move(grasps);
+  out["edge_list"] = std::move(edges);
+  return out;
+}
+
 std::string edge_list_csv(const GraspGraph& graph) {
   std::ostringstream out;
   out << "i,j,parallel,sequential,orders\n";

@@ -12,11 +12,10 @@
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
-namespace {
 
 using nlohmann::json;
 
-Problem make_problem(const json& polygon, const json& radius) {
+Problem problem_from_json(const json& polygon, const json& radius) {
   ConvexPolygon poly = [&] {
     if (polygon.is_string()) {
       auto builtin = builtin_polygon(polygon.get<std::string>());
@@ -32,6 +31,8 @@ Problem make_problem(const json& polygon, const json& radius) {
   }
   return Problem(std::move(poly), FingerRadius::absolute(rational_from_json(radius, "radius")));
 }
+
+namespace {
 
 const std::set<std::string> kGraspFields{"id", "polygon", "radius", "query", "grasp"};
 const std::set<std::string> kRegraspFields{"id",    "polygon", "radius",        "query",       "method",   "from",
@@ -178,7 +179,7 @@ const Checker& Oracle::checker(const json& polygon, const json& radius) {
   std::string key = polygon.dump() + '|' + radius.dump();
   if (auto it = problems_.find(key); it != problems_.end()) return *it->second.checker;
   if (problems_.size() > 64) problems_.clear();
-  Bound bound{std::make_unique<Problem>(make_problem(polygon, radius)), nullptr};
+  Bound bound{std::make_unique<Problem>(problem_from_json(polygon, radius)), nullptr};
   bound.checker = backend_.checker(*bound.problem);
   return *problems_.emplace(std::move(key), std::move(bound)).first->second.checker;
 }

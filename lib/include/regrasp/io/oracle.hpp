@@ -13,6 +13,10 @@
 
 namespace regrasp {
 
+/// A query's problem: `polygon` a built-in name ("P1"–"P4"), [[x, y], …] or {"vertices": …};
+/// `radius` r or {"factor": K} (r = d_P / K). InputError naming the field otherwise.
+Problem problem_from_json(const nlohmann::json& polygon, const nlohmann::json& radius);
+
 /// Answers queries with one backend, binding a checker to each problem it is asked about.
 /// Not safe to share between threads (it keeps the problems it has met); use one per thread.
 class Oracle {

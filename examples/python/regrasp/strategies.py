@@ -1,0 +1,101 @@
+"""Hypothesis strategies for property tests against the oracle (docs/python.md).
+
+Another project's tests draw cases here and ask :func:`regrasp.check` for the truth::
+
+    from hypothesis import given
+    import regrasp
+    from regrasp.strategies import regrasps
+
+    @given(regrasps(method="parallel"))
+    def test_my_checker_agrees(query):
+        assert my_checker(query) == (regrasp.check(query)["verdict"] == "valid")
+
+Polygons are convex with integer vertices on a grid (counter-clockwise, no three collinear);
+radii are relative, ``{"factor": K}`` (r = d_P / K); grasps are four parameters in [0, 1).
+"""
+
+from hypothesis import assume
+from hypothesis import strategies as st
+
+import regrasp
+
+__all__ = ["convex_polygons", "radii", "grasps", "valid_grasps", "regrasps"]
+
+
+def _cross(o, a, b):
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def _strict_hull(points):
+    """The convex hull, counter-clockwise, without collinear vertices (Andrew's monotone chain)."""
+    pts = sorted(set(points))
+    if len(pts) < 3:
+        return pts
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and _cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and _cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def _accepted(polygon, radius):
+    # The oracle's own validation of the polygon and radius (docs/model.md §1).
+    try:
+        regrasp.check_grasp(polygon, radius, [0.1, 0.35, 0.6, 0.85], backend="sampled")
+    except regrasp.InputError:
+        return False
+    return True
+
+
+@st.composite
+def convex_polygons(draw, min_vertices=3, max_vertices=8, grid=20):
+    """Convex polygons as ``[[x, y], ...]``: the strict hull of random points of an integer grid,
+    kept when it has between ``min_vertices`` and ``max_vertices`` vertices and the oracle
+    accepts it."""
+    points = draw(st.lists(st.tuples(st.integers(0, grid), st.integers(0, grid)), min_size=max(3, min_vertices),
+                           max_size=3 * max_vertices, unique=True))
+    hull = _strict_hull(points)
+    assume(min_vertices <= len(hull) <= max_vertices)
+    polygon = [list(p) for p in hull]
+    assume(_accepted(polygon, {"factor": 25}))
+    return polygon
+
+
+def radii(min_factor=10, max_factor=40):
+    """Relative radii ``{"factor": K}``, K an integer in [min_factor, max_factor]."""
+    return st.integers(min_factor, max_factor).map(lambda k: {"factor": k})
+
+
+def grasps():
+    """Any grasp: four sorted parameters in [0, 1) (most are not valid)."""
+    parameter = st.floats(0, 1, exclude_max=True, allow_nan=False)
+    return st.lists(parameter, min_size=4, max_size=4).map(sorted)
+
+
+@st.composite
+def valid_grasps(draw, polygon, radius, count=1, backend="exact"):
+    """``count`` valid grasps of one polygon and radius, drawn as ``regrasp graph`` draws them
+    from a seed the strategy chooses (a list of grasps when ``count`` > 1)."""
+    seed = draw(st.integers(0, 2**32 - 1))
+    found = regrasp.sample_grasps(polygon, radius, count, seed, backend)
+    return found[0] if count == 1 else found
+
+
+@st.composite
+def regrasps(draw, polygon=None, radius=None, method=None, mapping="thesis"):
+    """Regrasp queries between two valid grasps (dicts for :func:`regrasp.check`), on a drawn
+    polygon and radius unless given; ``method`` "parallel", "sequential" or either."""
+    if polygon is None:
+        polygon = draw(convex_polygons())
+    if radius is None:
+        radius = draw(radii())
+    start, goal = draw(valid_grasps(polygon, radius, count=2))
+    if method is None:
+        method = draw(st.sampled_from(["parallel", "sequential"]))
+    return {"query": "regrasp", "polygon": polygon, "radius": radius, "method": method, "from": start, "to": goal,
+            "mapping": mapping}

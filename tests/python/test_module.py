@@ -1,0 +1,99 @@
+"""The Python module against the program: the same answers, field for field, the same errors,
+and the graph and grasp sampling it shares with `regrasp graph` (docs/python.md)."""
+
+import json
+import os
+import subprocess
+from fractions import Fraction
+
+import pytest
+
+import regrasp
+
+PROGRAM = os.environ.get("REGRASP_PROGRAM", "regrasp")
+
+RECTANGLE = [[0, 0], [4, 0], [4, 2], [0, 2]]
+# Fingers 0 and 1 exactly 2r apart (centres (3.98, -0.1) and (4.1, 0.06), r = 1/10).
+TOUCHING = [{"edge": 0, "lambda": "199/200"}, {"edge": 1, "lambda": "3/100"}, {"edge": 2, "lambda": "3/4"},
+            {"edge": 3, "lambda": "1/2"}]
+
+
+def program_answers(lines, *args):
+    run = subprocess.run([PROGRAM, "check", *args], input="".join(json.dumps(q) + "\n" for q in lines),
+                         capture_output=True, text=True, check=False)
+    return [json.loads(line) for line in run.stdout.splitlines()]
+
+
+def test_answers_are_the_programs_field_for_field():
+    queries = [
+        {"id": "touch", "query": "grasp", "polygon": RECTANGLE, "radius": "1/10", "grasp": TOUCHING},
+        {"id": "p1", "query": "grasp", "polygon": "P1", "radius": {"factor": 25}, "grasp": [0.1, 0.35, 0.55, 0.8]},
+        {"id": "seq", "query": "regrasp", "polygon": "P1", "radius": {"factor": 25}, "method": "sequential",
+         "mapping": "thesis", "from": [0.1, 0.3, 0.55, 0.8], "to": [0.15, 0.35, 0.6, 0.85]},
+    ]
+    for backend in ("exact", "sampled"):
+        expected = program_answers(queries, "--backend", backend)
+        assert [regrasp.check(q, backend=backend) for q in queries] == expected
+    touch = regrasp.check(queries[0])
+    assert touch["verdict"] == "invalid" and touch["overlapping_fingers"] == [0, 1]
+
+
+def test_the_helpers_build_the_queries_check_reads():
+    assert regrasp.check_grasp("P1", {"factor": 25}, [0.1, 0.35, 0.55, 0.8]) == regrasp.check(
+        {"query": "grasp", "polygon": "P1", "radius": {"factor": 25}, "grasp": [0.1, 0.35, 0.55, 0.8]})
+    a = regrasp.check_regrasp("P1", {"factor": 25}, [0.1, 0.3, 0.55, 0.8], [0.15, 0.35, 0.6, 0.85],
+                              method="sequential", order=[0, 1, 2, 3])
+    assert a["order"] == [0, 1, 2, 3] and a["method"] == "sequential"
+    # A Fraction is its exact text.
+    assert regrasp.check_grasp(RECTANGLE, Fraction(1, 10), TOUCHING) == regrasp.check_grasp(RECTANGLE, "1/10",
+                                                                                             TOUCHING)
+    # In the open workspace (200 × 120, obstacles near (47, 35), (100, 20), (145, 85)): clear at
+    # (20, 100); into the first obstacle at (47, 37).
+    grasp = [0.1, 0.35, 0.55, 0.8]
+    assert regrasp.check_move("P1", {"factor": 25}, grasp, [20, 100, 0], [24, 100, 0.1], "open")["verdict"] == "valid"
+    into = regrasp.check_move("P1", {"factor": 25}, grasp, [20, 37, 0], [47, 37, 0], "open")
+    assert into["verdict"] == "invalid" and into["witness"]["reason"] == "collision"
+
+
+def test_errors_are_input_errors_with_the_programs_message():
+    bad = {"query": "grasp", "polygon": [[0, 0], [1, 0], [2, 0], [1, 1]], "radius": 0.1, "grasp": [0.1, 0.2, 0.3, 0.4]}
+    expected = program_answers([bad])[0]["error"]
+    assert expected.startswith("line 1: ")
+    with pytest.raises(regrasp.InputError) as raised:
+        regrasp.check(bad)
+    assert str(raised.value) == expected[len("line 1: "):]
+    assert isinstance(raised.value, ValueError)
+    with pytest.raises(regrasp.InputError, match="backend"):
+        regrasp.check_grasp("P1", {"factor": 25}, [0.1, 0.35, 0.55, 0.8], backend="fast")
+    with pytest.raises(regrasp.InputError, match="missing field \"t\""):
+        regrasp.explain({"query": "regrasp", "polygon": "P1", "radius": {"factor": 25}, "method": "parallel",
+                         "from": [0.1, 0.3, 0.55, 0.8], "to": [0.15, 0.35, 0.6, 0.85]})
+
+
+def test_explain_gives_the_state_at_an_instant():
+    e = regrasp.explain({"query": "regrasp", "polygon": "P1", "radius": {"factor": 25}, "method": "parallel",
+                         "from": ["1/10", "3/10", "11/20", "4/5"], "to": ["3/20", "7/20", "3/5", "17/20"],
+                         "t": "1/2"})
+    assert [f["parameter"] for f in e["fingers"]] == pytest.approx([0.125, 0.325, 0.575, 0.825], abs=1e-16)
+    assert len(e["mapping"]["candidates"]) == 24 and len(e["margins"]) == 6
+
+
+def test_graphs_and_sampled_grasps_are_the_programs_and_repeat():
+    graph = regrasp.grasp_graph("P1", {"factor": 25}, grasps=8, seed=3)
+    run = subprocess.run([PROGRAM, "graph", "--polygon", "P1", "--grasps", "8", "--seed", "3", "--json", "--full"],
+                         capture_output=True, text=True, check=True)
+    program = json.loads(run.stdout)
+    for key in ("grasp_list", "edge_list", "parallel", "sequential", "combined", "attempts"):
+        assert graph[key] == program[key], key
+    assert regrasp.grasp_graph("P1", {"factor": 25}, grasps=8, seed=3, threads=2) == graph
+    # An edge is the regrasp check answers valid, with the graph's mapping.
+    edge = graph["edge_list"][0]
+    start, goal = (graph["grasp_list"][k]["exact"] for k in (edge["i"], edge["j"]))
+    method = "parallel" if edge["parallel"] else "sequential"
+    a = regrasp.check_regrasp("P1", {"factor": 25}, start, goal, method=method, mapping="thesis")
+    assert a["verdict"] == "valid" and a["mapping"] == edge[method + "_mapping"]
+    grasps = regrasp.sample_grasps("P1", {"factor": 25}, 5, seed=3)
+    assert grasps == [g["parameters"] for g in graph["grasp_list"][:5]]
+    assert all(regrasp.check_grasp("P1", {"factor": 25}, g)["verdict"] == "valid" for g in grasps)
+    assert regrasp.version() == subprocess.run([PROGRAM, "--version"], capture_output=True, text=True,
+                                               check=True).stdout.strip()
