@@ -114,7 +114,7 @@ add_subdirectory(fuzz)
 # python3-hypothesis), against the package assembled in the build tree and the program. Nothing
 # is written beside the tests: no bytecode, no pytest cache, no Hypothesis database.
 if(REGRASP_PYTHON_DIR)
-  execute_process(COMMAND ${REGRASP_PYTHON_EXECUTABLE} -c "import pytest, hypothesis" RESULT_VARIABLE python_test_modules
+  execute_process(COMMAND ${REGRASP_PYTHON_EXECUTABLE} -c "import pytest, hypothesis, jsonschema" RESULT_VARIABLE python_test_modules
                   OUTPUT_QUIET ERROR_QUIET)
   if(python_test_modules EQUAL 0)
     add_test(NAME python_module COMMAND ${REGRASP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
@@ -122,6 +122,6 @@ if(REGRASP_PYTHON_DIR)
     set_tests_properties(python_module PROPERTIES LABELS python WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                          ENVIRONMENT "PYTHONPATH=${REGRASP_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;REGRASP_PROGRAM=$<TARGET_FILE:regrasp>")
   else()
-    message(STATUS "regrasp: the Python module's tests need python3-pytest and python3-hypothesis")
+    message(STATUS "regrasp: the Python module's tests need python3-pytest, python3-hypothesis and python3-jsonschema")
   endif()
 endif()
