@@ -6,6 +6,7 @@
 #include "output_files.hpp"
 #include "commands.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/io/svg_drawing.hpp"
 #include "roadmap_cli.hpp"
@@ -49,6 +50,46 @@ int draw_command(int argc, char** argv) {
   }
   const std::string out = (*vm)["out"].as<std::string>();
   if (out != "-") check_output_file(out, "--out");
+  if (!vm->count("environment") && request.grasp) {
+    // What the exact backend says, in the picture and on a line of its own.
+    const exact::ExactChecker checker(problem);
+    if (request.motion) {
+      const Method method = parse_method((*vm)["method"].as<std::string>(), "--method");
+      const RegraspMotion& m = *request.motion;
+      const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(m) : [&] {
+        const SequentialAnswer all = checker.check_all_orders(m);
+        return RegraspAnswer{all.verdict, all.witness, all.certificate, all.degeneracy};
+      }();
+      request.verdict = "exact: " + std::string(to_string(a.verdict));
+      if (a.witness) {
+        const Witness& w = *a.witness;
+        const std::vector<Stage> stages = regrasp_stages(m, method, w.order);
+        DrawingRequest::Witness mark;
+        mark.state = stages[static_cast<std::size_t>(w.stage)].at(parse_rational(w.t_exact, "witness"));
+        char what[160];
+        if (w.reason == FailureReason::form_closure)
+          std::snprintf(what, sizeof what, "form closure fails (cofactor %d)%s", w.cofactor,
+                        w.sign_change ? ", by a sign change before" : "");
+        else
+          std::snprintf(what, sizeof what, "fingers %d and %d closer than 2r", w.fingers[0], w.fingers[1]);
+        mark.fingers = w.reason == FailureReason::finger_overlap ? w.fingers : std::array<int, 2>{-1, -1};
+        char at[96];
+        std::snprintf(at, sizeof at, " at stage %d, t = %.6g (red)", w.stage, w.t);
+        mark.label = what + std::string(at);
+        request.verdict += ": " + mark.label;
+        request.witness = std::move(mark);
+      }
+    } else {
+      const GraspAnswer g = checker.check_grasp(*request.grasp);
+      request.verdict = "exact: " + std::string(to_string(g.verdict));
+      if (g.failing_cofactor >= 0) {
+        request.verdict += ": not form closure (cofactor " + std::to_string(g.failing_cofactor) + ")";
+      } else if (g.overlapping_pair >= 0) {
+        const auto& pair = kFingerPairs[static_cast<std::size_t>(g.overlapping_pair)];
+        request.verdict += ": fingers " + std::to_string(pair[0]) + " and " + std::to_string(pair[1]) + " closer than 2r";
+      }
+    }
+  }
   std::string svg;
   if (vm->count("environment")) {
     if (request.motion) throw UsageError("--to cannot be drawn in a scene yet; give --grasp alone");
@@ -80,6 +121,8 @@ int draw_command(int argc, char** argv) {
     std::cout << svg;
   else
     write_file_atomically(out, svg);
+  // The verdict on a line of its own: on stdout beside a file, on stderr beside the SVG.
+  if (!request.verdict.empty()) (out == "-" ? std::cerr : std::cout) << request.title << ": " << request.verdict << '\n';
   return kExitOk;
 }
 

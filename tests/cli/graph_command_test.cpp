@@ -1,10 +1,11 @@
-// End-to-end: `regrasp graph` is deterministic for any thread count, and its edge list recounts.
+// End-to-end: `regrasp graph` is deterministic for any thread count, and its edge list recounts;
+// `regrasp draw` draws what it is asked and says what the exact backend decides.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <cstdio>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "component_search.hpp"
@@ -123,6 +124,37 @@ TEST(DrawCommand, WritesAnSvgWithFingersAndTracks) {
   EXPECT_NE(svg.find("<polyline"), std::string::npos);  // the tracks
   EXPECT_EQ(run_regrasp("draw --to 0.1,0.2,0.3,0.4").status, 2);
   EXPECT_EQ(run_regrasp("draw --grasp 0.1,0.2,0.3").status, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DrawCommand, SaysTheVerdictAndMarksAnInvalidRegraspsWitness) {
+  const auto dir = test::scratch("draw_verdict");
+  const auto file = (dir / "w.svg").string();
+  // Every finger half-way round P1: the exact backend's witness, as `check` gives it.
+  const auto run = run_regrasp("draw --polygon P1 --grasp 0.1,0.3,0.55,0.8 --to 0.6,0.85,0.1,0.35 --out " + file);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto check = run_regrasp(
+      "check", R"({"query":"regrasp","polygon":"P1","radius":{"factor":25},"method":"parallel","from":[0.1,0.3,0.55,0.8],"to":[0.6,0.85,0.1,0.35]})"
+               "\n");
+  const nlohmann::json witness = nlohmann::json::parse(check.lines().at(0))["witness"];
+  char t[32];
+  std::snprintf(t, sizeof t, "t = %.6g", witness["t"].get<double>());
+  const std::string expected = "P1, r = d/25, parallel regrasp (shortest): exact: invalid: form closure fails (cofactor " +
+                               std::to_string(witness["cofactor"].get<int>()) + ") at stage 0, " + t + " (red)\n";
+  EXPECT_EQ(run.out, expected);
+  const std::string svg = test::read_text(file);
+  EXPECT_NE(svg.find(">exact: invalid: form closure fails"), std::string::npos);
+  std::size_t marks = 0;
+  for (std::size_t at = svg.find("at the witness"); at != std::string::npos; at = svg.find("at the witness", at + 1)) ++marks;
+  EXPECT_EQ(marks, 4u);
+  // A valid regrasp: the verdict alone; an invalid grasp: its failing condition; with the SVG
+  // on stdout the line goes to stderr.
+  const auto valid = run_regrasp("draw --polygon P1 --grasp 0.03,0.30,0.52,0.74 --to 0.08,0.34,0.55,0.80 --out " + file);
+  EXPECT_EQ(valid.out, "P1, r = d/25, parallel regrasp (shortest): exact: valid\n");
+  EXPECT_EQ(test::read_text(file).find("at the witness"), std::string::npos);
+  const auto grasp = run_regrasp("draw --polygon P1 --grasp 0.1,0.11,0.55,0.8");
+  EXPECT_EQ(grasp.out.rfind("<svg", 0), 0u);
+  EXPECT_NE(grasp.err.find("P1, r = d/25: exact: invalid: "), std::string::npos) << grasp.err;
   std::filesystem::remove_all(dir);
 }
 

@@ -63,12 +63,16 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
   const double width = (max_x - min_x) * scale + 2 * kMargin, height = (max_y - min_y) * scale + 2 * kMargin;
 
   std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height + 20)
-    << "\" viewBox=\"0 0 " << num(width) << ' ' << num(height + 20) << "\">\n";
+  const double footer = request.verdict.empty() ? 20 : 38;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height + footer)
+    << "\" viewBox=\"0 0 " << num(width) << ' ' << num(height + footer) << "\">\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!request.title.empty())
     s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12)
       << "\" font-family=\"sans-serif\" font-size=\"13\">" << escape(request.title) << "</text>\n";
+  if (!request.verdict.empty())
+    s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 30) << "\" font-family=\"sans-serif\" font-size=\"13\""
+      << (request.witness ? " fill=\"#c00\"" : "") << ">" << escape(request.verdict) << "</text>\n";
 
   s << "<polygon fill=\"#e8e8e8\" stroke=\"black\" stroke-width=\"1.5\" points=\"";
   for (const Vec2& v : problem.polygon.vertices()) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
@@ -122,6 +126,20 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
   }
   if (request.grasp)
     for (int i = 0; i < 4; ++i) finger((*request.grasp)[i], i, false);
+  if (request.witness) {
+    // The fingers where the witness says the regrasp fails, over everything else.
+    const DrawingRequest::Witness& w = *request.witness;
+    for (int i = 0; i < 4; ++i) {
+      const FingerState st = b.state(approximate_parameter(b, w.state[i]));
+      const bool named = i == w.fingers[0] || i == w.fingers[1];
+      s << "<circle cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\"" << num(r * scale)
+        << "\" fill=\"" << (named ? "#c00" : "none") << "\" fill-opacity=\"0.3\" stroke=\"#c00\" stroke-width=\"2\"><title>finger "
+        << i << " at the witness: " << escape(w.label) << "</title></circle>\n";
+      const Vec2 tip = st.contact + (2.5 * r) * st.normal;
+      s << "<line x1=\"" << num(f.x(st.contact.x)) << "\" y1=\"" << num(f.y(st.contact.y)) << "\" x2=\"" << num(f.x(tip.x))
+        << "\" y2=\"" << num(f.y(tip.y)) << "\" stroke=\"#c00\" stroke-width=\"1.5\" stroke-dasharray=\"2 2\"/>\n";
+    }
+  }
   s << "</svg>\n";
   return s.str();
 }

@@ -18,6 +18,16 @@ struct DrawingRequest {
   std::optional<Grasp> grasp;          ///< finger discs with inward normals
   std::optional<RegraspMotion> motion; ///< finger tracks from the motion's start to its end (between parameters)
   std::string title;
+  /// A second line under the title: what a backend says of the grasp or regrasp.
+  std::string verdict;
+  /// An invalid regrasp's witness: the fingers at its instant, outlined in red (the failing
+  /// pair's discs filled), labelled.
+  struct Witness {
+    Grasp state;
+    std::array<int, 2> fingers{-1, -1};  ///< a pair too close, if that is the failure
+    std::string label;
+  };
+  std::optional<Witness> witness;
 };
 
 /// A self-contained SVG document (y axis up, as in the model).
