@@ -7,6 +7,7 @@ add_executable(regrasp
   regrasp/main.cpp
   regrasp/cli_common.cpp
   regrasp/check_command.cpp
+  regrasp/conformance_command.cpp
   regrasp/explain_command.cpp
   regrasp/oracle_lines.cpp
   regrasp/graph_command.cpp

@@ -27,6 +27,7 @@ target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled
 add_executable(regrasp_unit_tests
   unit/builtin_polygons_test.cpp
   unit/conclusion_thresholds_test.cpp
+  unit/conformance_kit_test.cpp
   unit/contact_route_test.cpp
   unit/convex_polygon_test.cpp
   unit/degenerate_with_cause_test.cpp
@@ -66,7 +67,7 @@ set(REGRASP_PROPERTY_PARAMS "seed=20261214 max_success=500" CACHE STRING "RC_PAR
 gtest_discover_tests(regrasp_property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${REGRASP_PROPERTY_PARAMS}"
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/explain_command_test.cpp cli/graph_command_test.cpp cli/hostile_input_test.cpp
+add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/conformance_command_test.cpp cli/explain_command_test.cpp cli/graph_command_test.cpp cli/hostile_input_test.cpp
                                  cli/study_command_test.cpp)
 target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support regrasp_options)
 target_compile_definitions(regrasp_cli_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"

@@ -5,6 +5,7 @@ namespace regrasp::cli {
 
 int check_command(int argc, char** argv);
 int explain_command(int argc, char** argv);
+int conformance_command(int argc, char** argv);
 int graph_command(int argc, char** argv);
 int draw_command(int argc, char** argv);
 int reproduce_command(int argc, char** argv);

@@ -19,6 +19,8 @@ constexpr const char* kUsage =
     "commands:\n"
     "  check      the oracle: JSON-lines queries in, one verdict per line out\n"
     "  explain    what a verdict rests on: one state's quantities, in double and certified\n"
+    "  conformance  generate: a graded suite of hard cases with the oracle's answers;\n"
+    "             score: another program's answers to it, per category\n"
     "  graph      build one grasp graph and print its statistics\n"
     "  draw       an SVG of a polygon, its offset boundary, a grasp and a regrasp\n"
     "  reproduce  the thesis's Tables 3.1-3.3 and 4.1-4.5 beside this project's numbers, both backends\n"
@@ -58,6 +60,7 @@ int main(int argc, char** argv) {
   try {
     int (*const run)(int, char**) = command == "check"       ? check_command
                                     : command == "explain"   ? explain_command
+                                    : command == "conformance" ? conformance_command
                                     : command == "graph"     ? graph_command
                                     : command == "draw"      ? draw_command
                                     : command == "reproduce" ? reproduce_command

@@ -1,0 +1,106 @@
+// `regrasp conformance generate` and `regrasp conformance score`: the conformance kit
+// (docs/conformance.md) — a graded suite of hard cases with the oracle's answers, and the
+// scorecard of another program's answers to it.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "output_files.hpp"
+#include "regrasp/experiments/conformance_kit.hpp"
+#include "regrasp/model/input_error.hpp"
+
+namespace regrasp::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: regrasp conformance <generate|score> [options]   (regrasp conformance <kind> --help for each)\n\n"
+    "  generate   write a graded suite of cases with the exact backend's answers, by category\n"
+    "  score      score another program's answers to a suite: per category agreed, false accepts,\n"
+    "             false rejects, undecided, missing, malformed\n";
+
+int generate(int argc, char** argv) {
+  po::options_description options("conformance generate options");
+  options.add_options()
+    ("out", po::value<std::string>(), "the suite's directory (created): cases.jsonl, expected.jsonl, manifest.json")
+    ("seed", po::value<std::uint64_t>()->default_value(1), "seed of the drawn cases")
+    ("size", po::value<int>()->default_value(10), "cases per category (a built category may hold fewer)");
+  auto vm = parse_subcommand(argc, argv, options, "regrasp conformance generate --out DIR [options]",
+                             "Writes a graded suite of oracle queries (cases.jsonl, the lines `regrasp check` reads) and\n"
+                             "the exact backend's answers (expected.jsonl), with the categories and their counts in\n"
+                             "manifest.json. The same seed and size give the same suite.");
+  if (!vm) return kExitOk;
+  if (!vm->count("out")) throw UsageError("--out: the suite's directory is required");
+  const int size = (*vm)["size"].as<int>();
+  if (size < 1 || size > 10000) throw UsageError("--size: between 1 and 10000 cases per category");
+  const std::filesystem::path dir = (*vm)["out"].as<std::string>();
+  Progress progress("conformance: categories");
+  const auto suite = generate_conformance_suite((*vm)["seed"].as<std::uint64_t>(), size,
+                                                [&](int done, int total) { progress.update(done, total); });
+  write_conformance_suite(suite, dir, (*vm)["seed"].as<std::uint64_t>(), size);
+  std::cout << "conformance: " << suite.size() << " cases in " << dir.string() << '\n';
+  return kExitOk;
+}
+
+int score(int argc, char** argv) {
+  po::options_description options("conformance score options");
+  options.add_options()
+    ("suite", po::value<std::string>(), "the suite's directory (from `conformance generate`)")
+    ("answers", po::value<std::string>(), "the other program's answers, one JSON line per case ('-': stdin)")
+    ("out", po::value<std::string>(), "write scorecard.md and scorecard.json here (default: the suite's directory)")
+    ("worst", po::value<int>()->default_value(20), "disagreements listed as check lines");
+  po::positional_options_description positional;
+  positional.add("suite", 1).add("answers", 1);
+  auto vm = parse_subcommand(argc, argv, options, "regrasp conformance score [options] DIR ANSWERS.jsonl",
+                             "Compares another program's answers (lines with \"id\" and \"verdict\", any order) with\n"
+                             "the suite's, prints the scorecard (Markdown) and writes it as scorecard.md and\n"
+                             "scorecard.json. Exit status: 0 every verdict agrees, 1 some does not, 2 usage error or\n"
+                             "unreadable files.",
+                             &positional);
+  if (!vm) return kExitOk;
+  if (!vm->count("suite") || !vm->count("answers")) throw UsageError("give the suite's directory and the answers file");
+  const std::filesystem::path dir = (*vm)["suite"].as<std::string>();
+  std::vector<ConformanceCase> suite;
+  try {
+    suite = read_conformance_suite(dir);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+  const std::string answers_path = (*vm)["answers"].as<std::string>();
+  std::ifstream file;
+  if (answers_path != "-") {
+    file.open(answers_path);
+    if (!file) throw UsageError("cannot read " + answers_path);
+  }
+  std::istream& in = answers_path == "-" ? std::cin : file;
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const ConformanceScore s = score_conformance(suite, lines);
+  const std::string markdown = scorecard_markdown(s, (*vm)["worst"].as<int>());
+  const std::filesystem::path out = vm->count("out") ? std::filesystem::path((*vm)["out"].as<std::string>()) : dir;
+  std::filesystem::create_directories(out);
+  write_file_atomically((out / "scorecard.md").string(), markdown);
+  write_file_atomically((out / "scorecard.json").string(), scorecard_json(s).dump(2) + "\n");
+  std::cout << markdown;
+  return s.all_agree() ? kExitOk : kExitInvalidInput;
+}
+
+}  // namespace
+
+int conformance_command(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return kExitUsage;
+  }
+  const std::string kind = argv[1];
+  if (kind == "--help" || kind == "-h") {
+    std::cout << kUsage;
+    return kExitOk;
+  }
+  if (kind == "generate") return generate(argc - 1, argv + 1);
+  if (kind == "score") return score(argc - 1, argv + 1);
+  throw UsageError("unknown conformance command \"" + kind + "\" (generate or score)\n\n" + kUsage);
+}
+
+}  // namespace regrasp::cli

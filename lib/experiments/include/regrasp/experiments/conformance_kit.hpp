@@ -1,0 +1,69 @@
+// The conformance kit (docs/conformance.md): a graded suite of oracle queries with the exact
+// backend's answers, by category, for scoring another implementation; and the scorecard of
+// another program's answers to it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace regrasp {
+
+/// One case: its category, the query (a `check` line, with its "id") and the exact backend's
+/// answer to it, and the sampled backend's verdict at o = 0.95 (what the thesis's sampling says).
+struct ConformanceCase {
+  std::string category;
+  nlohmann::json query;
+  nlohmann::json answer;
+  std::string sampled095;
+};
+
+/// The categories, in the order the suite holds them, each with what it tests.
+const std::vector<std::pair<std::string, std::string>>& conformance_categories();
+
+/// Up to `size` cases of every category from `seed` (a category built from a fixed construction
+/// may give fewer; the manifest says how many). No case's exact answer is `degenerate`. The
+/// same seed and size give the same suite. `progress(done, total)` counts categories.
+std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int size,
+                                                        const std::function<void(int, int)>& progress = {});
+
+/// Writes DIR/cases.jsonl (the queries), DIR/expected.jsonl ({"id", "category", "verdict",
+/// "sampled095", "answer"}) and DIR/manifest.json (program, seed, size, the categories with
+/// their descriptions and counts). DIR is created; files are written whole or not at all.
+void write_conformance_suite(const std::vector<ConformanceCase>& suite, const std::filesystem::path& dir,
+                             std::uint64_t seed, int size);
+
+/// The suite in DIR, read back (InputError naming the file and line when it is not one).
+std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path& dir);
+
+/// How another program's answers compare, per category and in all.
+struct ConformanceScore {
+  struct Counts {
+    int cases = 0, agreed = 0, false_accepts = 0, false_rejects = 0, undecided = 0, missing = 0, malformed = 0;
+  };
+  std::map<std::string, Counts> by_category;
+  Counts total;
+  /// The disagreements, false accepts first, each with its query as a ready `check` line.
+  struct Disagreement {
+    std::string id, category, kind, expected, answered, line;
+  };
+  std::vector<Disagreement> worst;
+  bool all_agree() const { return total.agreed == total.cases; }
+};
+
+/// Scores `answers` (the lines of the other program's output: JSON objects with "id" and
+/// "verdict", in any order) against the suite. A verdict is "valid" or "invalid" ("degenerate"
+/// counts as undecided); a line that is not such an object is malformed; a case without an
+/// answer is missing.
+ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, const std::vector<std::string>& answers);
+
+/// The scorecard as Markdown (a table per category, then at most `worst` disagreements as
+/// `check` lines) and as JSON.
+std::string scorecard_markdown(const ConformanceScore& score, int worst = 20);
+nlohmann::json scorecard_json(const ConformanceScore& score);
+
+}  // namespace regrasp

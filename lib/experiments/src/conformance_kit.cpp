@@ -1,0 +1,438 @@
+// The conformance kit (conformance_kit.hpp, docs/conformance.md): categories of hard cases, each
+// drawn or built from the seed and answered by the exact backend, and the scorecard.
+#include "regrasp/experiments/conformance_kit.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/builtin_data.hpp"
+#include "regrasp/io/json_input.hpp"
+#include "regrasp/io/oracle.hpp"
+#include "regrasp/io/program_version.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/model/random.hpp"
+#include "regrasp/plan/random_grasps.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
+
+namespace regrasp {
+namespace {
+
+using nlohmann::json;
+
+const char* const kBuiltins[] = {"P1", "P2", "P3", "P4"};
+
+// A built-in polygon by its exact vertices: a suite is for other programs, which know no names.
+json vertices_of(const char* name) {
+  const ConvexPolygon polygon = *builtin_polygon(name);
+  json out = json::array();
+  for (const RationalPoint& v : polygon.exact_vertices()) out.push_back({to_string(v.x), to_string(v.y)});
+  return out;
+}
+
+// The suite being built: each query answered by both backends, kept unless degenerate.
+class SuiteBuilder {
+ public:
+  SuiteBuilder() : exact_oracle_(exact_), sampled_oracle_(sampled_) {}
+
+  // Adds the case (named category-N) and returns its exact answer, or null when it is not kept
+  // (degenerate, or refused as input).
+  json add(const std::string& category, json query) {
+    query["id"] = category + "-" + std::to_string(count_[category]);
+    json answer;
+    try {
+      answer = exact_oracle_.answer(query);
+    } catch (const InputError&) {
+      return json();
+    }
+    if (answer["verdict"] == "degenerate") return json();
+    const std::string sampled = sampled_oracle_.answer(query)["verdict"].get<std::string>();
+    ++count_[category];
+    cases_.push_back({category, std::move(query), answer, sampled});
+    return answer;
+  }
+  // The same query's exact answer and sampled verdict, without keeping it.
+  std::pair<json, std::string> answers(const json& query) {
+    return {exact_oracle_.answer(query), sampled_oracle_.answer(query)["verdict"].get<std::string>()};
+  }
+  int count(const std::string& category) { return count_[category]; }
+  std::vector<ConformanceCase> take() { return std::move(cases_); }
+
+ private:
+  exact::ExactBackend exact_;
+  sampled::SampledBackend sampled_{0.95};
+  Oracle exact_oracle_, sampled_oracle_;
+  std::map<std::string, int> count_;
+  std::vector<ConformanceCase> cases_;
+};
+
+json grasp_query(const json& polygon, const json& radius, const json& grasp) {
+  return {{"query", "grasp"}, {"polygon", polygon}, {"radius", radius}, {"grasp", grasp}};
+}
+
+json regrasp_query(const json& polygon, const json& radius, const json& from, const json& to, const std::string& method,
+                   const std::string& mapping = "thesis") {
+  return {{"query", "regrasp"}, {"polygon", polygon}, {"radius", radius}, {"method", method},
+          {"from", from},       {"to", to},           {"mapping", mapping}};
+}
+
+json parameters(const Grasp& g) {
+  json out = json::array();
+  for (const FingerPosition& f : g) out.push_back(f.parameter().value);
+  return out;
+}
+
+// Valid grasps of a built-in polygon at d/25, drawn as `graph` draws them.
+std::vector<Grasp> valid_grasps(const char* name, int count, Rng& rng) {
+  const Problem problem(*builtin_polygon(name), FingerRadius::relative(Rational(25)));
+  const exact::ExactChecker checker(problem);
+  return generate_valid_grasps(checker, count, rng, 1000000).grasps;
+}
+
+std::string text(const Rational& q) { return to_string(q); }
+
+// Random regrasps between valid grasps of the built-in polygons, kept by `keep(exact answer,
+// sampled verdict)`; at most `attempts` tried.
+void regrasps_where(SuiteBuilder& b, const std::string& category, int size, Rng& rng, int attempts,
+                    const std::function<bool(const json&, const std::string&)>& keep, bool sequential_orders) {
+  for (int k = 0; k < attempts && b.count(category) < size; ++k) {
+    const char* name = kBuiltins[k % 4];
+    const std::vector<Grasp> g = valid_grasps(name, 2, rng);
+    json q = regrasp_query(vertices_of(name), {{"factor", 25}}, parameters(g[0]), parameters(g[1]),
+                           sequential_orders || (k / 4) % 2 ? "sequential" : "parallel");
+    if (!sequential_orders && q["method"] == "sequential") q["order"] = json::array({0, 1, 2, 3});
+    const auto [exact_answer, sampled] = b.answers(q);
+    if (exact_answer["verdict"] != "degenerate" && keep(exact_answer, sampled)) b.add(category, q);
+  }
+}
+
+// The rectangle [0, w] × [0, h]'s exact contacts: edge 0 bottom (from (0,0)), 1 right, 2 top
+// (from (w,h)), 3 left (from (0,h)).
+json contact(int edge, const Rational& lambda) { return {{"edge", edge}, {"lambda", text(lambda)}}; }
+
+}  // namespace
+
+const std::vector<std::pair<std::string, std::string>>& conformance_categories() {
+  static const std::vector<std::pair<std::string, std::string>> categories{
+      {"clear_grasps", "static grasps of P1-P4 at d/25, half valid, half not, both backends agreeing"},
+      {"clear_regrasps", "regrasps between valid grasps of P1-P4 (parallel, and sequential in order 0123), both backends agreeing"},
+      {"short_losses", "regrasps that lose form closure or touch for less than one o = 0.95 step: exact invalid, sampled valid"},
+      {"sequential_order_sets", "sequential regrasps over all 24 orders whose valid orders are some but not all"},
+      {"half_turn_ties", "regrasps in which a finger travels exactly half the boundary (the shortest interpolation's tie)"},
+      {"extreme_scales", "P1 scaled by 1e-12 and 1e12 (exact vertices): grasps and regrasps, verdicts as unscaled"},
+      {"exact_contacts", "grasps and regrasps given by exact contacts on a quadrilateral, within edges and round vertices"},
+      {"touching", "fingers exactly 2r apart: statically, and at the end of a regrasp (a touch is invalid)"},
+      {"junction_zeros", "a cofactor exactly zero at a stage end or where a finger passes a vertex, translated copies"},
+      {"parallel_edges", "rectangles held at opposite points of parallel edges: cofactors exactly zero"},
+      {"mapping_ties", "equally spaced grasps of a square moved by an eighth: two mappings tie, the rule decides"}};
+  return categories;
+}
+
+std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int size,
+                                                        const std::function<void(int, int)>& progress) {
+  if (size < 1) throw InputError("size: at least 1 case per category");
+  SuiteBuilder b;
+  const int total = static_cast<int>(conformance_categories().size());
+  int done = 0;
+  auto next = [&] {
+    if (progress) progress(++done, total);
+  };
+  Rng rng = Rng::stream(seed, 0);
+  const json d25{{"factor", 25}};
+
+  // clear_grasps: random draws, kept while their kind (valid or not) is short of half.
+  {
+    int valid = 0, invalid = 0;
+    for (int k = 0; k < 1000 * size && valid + invalid < size; ++k) {
+      std::array<double, 4> s{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
+      std::sort(s.begin(), s.end());
+      const json q = grasp_query(vertices_of(kBuiltins[k % 4]), d25, s);
+      const auto [answer, sm] = b.answers(q);
+      const std::string e = answer["verdict"].get<std::string>();
+      if (e != sm || e == "degenerate") continue;
+      int& kind = e == "valid" ? valid : invalid;
+      if (kind >= (size + 1) / 2) continue;
+      if (!b.add("clear_grasps", q).is_null()) ++kind;
+    }
+    next();
+  }
+  regrasps_where(b, "clear_regrasps", size, rng, 50 * size,
+                 [](const json& a, const std::string& s) { return a["verdict"] == s; }, false);
+  next();
+  regrasps_where(b, "short_losses", size, rng, 3000 * size,
+                 [](const json& a, const std::string& s) { return a["verdict"] == "invalid" && s == "valid"; }, false);
+  next();
+  regrasps_where(b, "sequential_order_sets", size, rng, 100 * size,
+                 [](const json& a, const std::string&) {
+                   const std::size_t n = a.value("valid_orders", json::array()).size();
+                   return n > 0 && n < 24;
+                 },
+                 true);
+  next();
+  // half_turn_ties: one finger sent to the antipode of its parameter, exactly (s + 1/2 mod 1).
+  for (int k = 0; k < 20 * size && b.count("half_turn_ties") < size; ++k) {
+    const char* name = kBuiltins[k % 4];
+    const Grasp g = valid_grasps(name, 1, rng)[0];
+    json from = json::array(), to = json::array();
+    const int moved = static_cast<int>(rng.next() % 4);
+    for (int i = 0; i < 4; ++i) {
+      const Rational s = g[i].parameter().exact;
+      Rational t = s + Rational(1, 2);
+      if (t >= 1) t -= 1;
+      from.push_back(text(s));
+      to.push_back(text(i == moved ? t : s));
+    }
+    b.add("half_turn_ties", regrasp_query(vertices_of(name), d25, from, to, k % 2 ? "sequential" : "parallel", "given"));
+  }
+  next();
+  // extreme_scales: P1's vertices times 10^-12 and 10^12, as exact texts.
+  {
+    const ConvexPolygon p1 = *builtin_polygon("P1");
+    for (int k = 0; b.count("extreme_scales") < size && k < 10 * size; ++k) {
+      const Rational scale = k % 2 ? Rational(mpz_class("1000000000000")) : Rational(1) / Rational(mpz_class("1000000000000"));
+      json polygon = json::array();
+      for (const RationalPoint& v : p1.exact_vertices()) polygon.push_back({text(v.x * scale), text(v.y * scale)});
+      const std::vector<Grasp> g = valid_grasps("P1", 2, rng);
+      if (k % 4 < 2)
+        b.add("extreme_scales", grasp_query(polygon, d25, parameters(g[0])));
+      else
+        b.add("extreme_scales", regrasp_query(polygon, d25, parameters(g[0]), parameters(g[1]), "parallel"));
+    }
+    next();
+  }
+  // exact_contacts: one finger per edge of a quadrilateral on a 1/16 grid; the target moves
+  // some fingers within their edge or onto the next one.
+  {
+    const json quad = json::parse("[[0,0],[4,1],[3,3],[0,2]]");
+    for (int k = 0; k < 40 * size && b.count("exact_contacts") < size; ++k) {
+      json from = json::array(), to = json::array();
+      for (int i = 0; i < 4; ++i) from.push_back(contact(i, Rational(1 + static_cast<long>(rng.next() % 15), 16)));
+      to = from;
+      const int moved = 1 + static_cast<int>(rng.next() % 2);
+      for (int m = 0; m < moved; ++m) {
+        const int i = static_cast<int>(rng.next() % 4);
+        const bool next_edge = rng.next() % 3 == 0;
+        to[i] = contact(next_edge ? (i + 1) % 4 : i, Rational(1 + static_cast<long>(rng.next() % 15), 16));
+      }
+      const json q = k % 3 == 0 ? grasp_query(quad, "1/10", from)
+                                : regrasp_query(quad, "1/10", from, to, k % 3 == 1 ? "parallel" : "sequential", "given");
+      b.add("exact_contacts", q);
+    }
+    next();
+  }
+  // touching: two fingers on the bottom edge of [0,4] × [0,2] (r = 1/10) exactly 2r = λ-gap
+  // 1/20 apart, statically and at the end of a regrasp; and two on either side of a corner.
+  {
+    const json rect = json::parse("[[0,0],[4,0],[4,2],[0,2]]");
+    for (int k = 0; b.count("touching") < size && k < 4 * size; ++k) {
+      const Rational a(1 + static_cast<long>(rng.next() % 24), 32);
+      const json others{contact(2, Rational(1, 2)), contact(3, Rational(1, 2))};
+      const json touch{contact(0, a), contact(0, a + Rational(1, 20)), others[0], others[1]};
+      json apart = touch;
+      apart[1] = contact(0, a + Rational(1, 10));
+      if (k % 3 == 0) b.add("touching", grasp_query(rect, "1/10", touch));
+      else if (k % 3 == 1) b.add("touching", regrasp_query(rect, "1/10", apart, touch, "parallel", "given"));
+      else
+        b.add("touching", grasp_query(rect, "1/10",
+                                      json{contact(0, Rational(199, 200)), contact(1, Rational(3, 100)),
+                                           contact(2, Rational(3, 4)), contact(3, Rational(1, 2))}));
+    }
+    next();
+  }
+  // junction_zeros: a cofactor touching zero at the end of stage 0 (two fingers pushing along
+  // one line), and exactly at a route's vertex junction (docs/cli.md's examples), translated.
+  {
+    for (int k = 0; b.count("junction_zeros") < size && k < 4 * size; ++k) {
+      const long dx = static_cast<long>(rng.next() % 101) - 50, dy = static_cast<long>(rng.next() % 101) - 50;
+      auto moved = [&](const json& poly) {
+        json out = json::array();
+        for (const json& v : poly) out.push_back({v[0].get<long>() + dx, v[1].get<long>() + dy});
+        return out;
+      };
+      json q;
+      if (k % 2 == 0) {
+        q = regrasp_query(moved(json::parse("[[0,0],[4,0],[4,2],[0,2]]")), "1/10",
+                          json{contact(0, Rational(1, 4)), contact(2, Rational(1, 2)), contact(1, Rational(3, 4)),
+                               contact(3, Rational(3, 4))},
+                          json{contact(0, Rational(1, 2)), contact(2, Rational(1, 4)), contact(1, Rational(3, 4)),
+                               contact(3, Rational(3, 4))},
+                          "sequential", "given");
+      } else {
+        q = regrasp_query(moved(json::parse("[[0,0],[4,1],[3,3],[0,2]]")), "1/10",
+                          json{contact(0, Rational(1, 2)), contact(1, Rational(7, 8)), contact(2, Rational(1, 2)),
+                               contact(3, Rational(7, 8))},
+                          json{contact(0, Rational(1, 2)), contact(1, Rational(1, 2)), contact(2, Rational(3, 8)),
+                               contact(2, Rational(3, 4))},
+                          "sequential", "given");
+      }
+      q["order"] = k % 2 == 0 ? json::array({0, 1, 2, 3}) : json::array({3, 2, 1, 0});
+      b.add("junction_zeros", q);
+    }
+    next();
+  }
+  // parallel_edges: [0, w] × [0, h], fingers at (x, 0) and (x, h), (0, y) and (w, y).
+  for (int k = 0; b.count("parallel_edges") < size && k < 4 * size; ++k) {
+    const long w = 2 + static_cast<long>(rng.next() % 5), h = 2 + static_cast<long>(rng.next() % 5);
+    const Rational x(1 + static_cast<long>(rng.next() % 7), 8), y(1 + static_cast<long>(rng.next() % 7), 8);
+    const json rect{{0, 0}, {w, 0}, {w, h}, {0, h}};
+    b.add("parallel_edges",
+          grasp_query(rect, {{"factor", 25}}, json{contact(0, x), contact(1, y), contact(2, 1 - x), contact(3, 1 - y)}));
+  }
+  next();
+  // mapping_ties: s_i = a + i/4 on the square [0,4]², to s_i + 1/8: the identity and the
+  // shift by one finger both travel 1/8 per finger.
+  for (int k = 0; b.count("mapping_ties") < size && k < 4 * size; ++k) {
+    const Rational a(static_cast<long>(rng.next() % 64), 256);
+    json from = json::array(), to = json::array();
+    for (int i = 0; i < 4; ++i) {
+      from.push_back(text(a + Rational(i, 4)));
+      to.push_back(text(a + Rational(i, 4) + Rational(1, 8)));
+    }
+    b.add("mapping_ties", regrasp_query(json::parse("[[0,0],[4,0],[4,4],[0,4]]"), d25, from, to,
+                                        k % 2 ? "sequential" : "parallel"));
+  }
+  next();
+  return b.take();
+}
+
+void write_conformance_suite(const std::vector<ConformanceCase>& suite, const std::filesystem::path& dir,
+                             std::uint64_t seed, int size) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream cases, expected;
+  json counts = json::object();
+  for (const auto& [name, what] : conformance_categories()) counts[name] = {{"description", what}, {"cases", 0}};
+  for (const ConformanceCase& c : suite) {
+    cases << c.query.dump() << '\n';
+    expected << json{{"id", c.query["id"]}, {"category", c.category}, {"verdict", c.answer["verdict"]},
+                     {"sampled095", c.sampled095}, {"answer", c.answer}}
+                    .dump()
+             << '\n';
+    counts[c.category]["cases"] = counts[c.category]["cases"].get<int>() + 1;
+  }
+  const json manifest{{"program", program_json()}, {"seed", seed}, {"size", size}, {"cases", suite.size()},
+                      {"categories", counts}};
+  // Each file whole or not at all: written beside, then renamed.
+  for (const auto& [name, body] : {std::pair<std::string, std::string>{"cases.jsonl", cases.str()},
+                                   {"expected.jsonl", expected.str()},
+                                   {"manifest.json", manifest.dump(2) + "\n"}}) {
+    const std::filesystem::path path = dir / name, part = dir / (name + ".part");
+    {
+      std::ofstream out(part, std::ios::binary);
+      out << body;
+      if (!out.flush()) throw InputError("cannot write " + path.string());
+    }
+    std::filesystem::rename(part, path);
+  }
+}
+
+std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path& dir) {
+  auto lines_of = [&](const std::string& name) {
+    std::ifstream in(dir / name);
+    if (!in) throw InputError("cannot read " + (dir / name).string());
+    std::vector<json> out;
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n)
+      if (!line.empty()) out.push_back(parse_json(line, (dir / name).string() + ": line " + std::to_string(n)));
+    return out;
+  };
+  const std::vector<json> queries = lines_of("cases.jsonl"), expected = lines_of("expected.jsonl");
+  if (queries.size() != expected.size())
+    throw InputError((dir / "expected.jsonl").string() + ": " + std::to_string(expected.size()) + " lines for " +
+                     std::to_string(queries.size()) + " cases");
+  std::vector<ConformanceCase> out;
+  for (std::size_t k = 0; k < queries.size(); ++k) {
+    const json& e = expected[k];
+    if (!e.is_object() || !e.contains("id") || e["id"] != queries[k].value("id", json()) || !e.contains("category") ||
+        !e.contains("answer"))
+      throw InputError((dir / "expected.jsonl").string() + ": line " + std::to_string(k + 1) +
+                       ": not the expected answer of case " + queries[k].value("id", json()).dump());
+    out.push_back({e["category"].get<std::string>(), queries[k], e["answer"], e.value("sampled095", "")});
+  }
+  return out;
+}
+
+ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, const std::vector<std::string>& answers) {
+  std::map<std::string, std::string> verdict;  // by id; "" for a malformed answer
+  for (const std::string& line : answers) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    json a;
+    try {
+      a = json::parse(line);
+    } catch (const json::exception&) {
+      continue;  // an answer without a readable id cannot be matched: its case is missing
+    }
+    if (!a.is_object() || !a.contains("id") || !a["id"].is_string()) continue;
+    const json v = a.value("verdict", json());
+    verdict[a["id"].get<std::string>()] =
+        v.is_string() && (v == "valid" || v == "invalid" || v == "degenerate") ? v.get<std::string>() : "";
+  }
+  ConformanceScore score;
+  std::vector<ConformanceScore::Disagreement> accepts, rejects, others;
+  for (const ConformanceCase& c : suite) {
+    ConformanceScore::Counts& counts = score.by_category[c.category];
+    ++counts.cases, ++score.total.cases;
+    const std::string id = c.query["id"].get<std::string>(), expected = c.answer["verdict"].get<std::string>();
+    const auto it = verdict.find(id);
+    std::string kind;
+    if (it == verdict.end()) kind = "missing";
+    else if (it->second.empty()) kind = "malformed";
+    else if (it->second == expected) kind = "agreed";
+    else if (it->second == "degenerate") kind = "undecided";
+    else kind = it->second == "valid" ? "false accept" : "false reject";
+    int ConformanceScore::Counts::*field = kind == "agreed"         ? &ConformanceScore::Counts::agreed
+                                           : kind == "missing"      ? &ConformanceScore::Counts::missing
+                                           : kind == "malformed"    ? &ConformanceScore::Counts::malformed
+                                           : kind == "undecided"    ? &ConformanceScore::Counts::undecided
+                                           : kind == "false accept" ? &ConformanceScore::Counts::false_accepts
+                                                                    : &ConformanceScore::Counts::false_rejects;
+    ++(counts.*field), ++(score.total.*field);
+    if (kind == "agreed") continue;
+    ConformanceScore::Disagreement d{id, c.category, kind, expected, it == verdict.end() ? "" : it->second, c.query.dump()};
+    (kind == "false accept" ? accepts : kind == "false reject" ? rejects : others).push_back(std::move(d));
+  }
+  for (auto* list : {&accepts, &rejects, &others}) score.worst.insert(score.worst.end(), list->begin(), list->end());
+  return score;
+}
+
+std::string scorecard_markdown(const ConformanceScore& score, int worst) {
+  std::ostringstream out;
+  out << "# Conformance scorecard\n\n"
+      << (score.all_agree() ? "Every verdict agrees with the oracle's.\n\n"
+                            : std::to_string(score.total.cases - score.total.agreed) + " of " +
+                                  std::to_string(score.total.cases) + " verdicts disagree with the oracle's.\n\n")
+      << "| category | cases | agreed | false accepts | false rejects | undecided | missing | malformed |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  auto row = [&](const std::string& name, const ConformanceScore::Counts& c) {
+    out << "| " << name << " | " << c.cases << " | " << c.agreed << " | " << c.false_accepts << " | " << c.false_rejects
+        << " | " << c.undecided << " | " << c.missing << " | " << c.malformed << " |\n";
+  };
+  for (const auto& [name, what] : conformance_categories())
+    if (auto it = score.by_category.find(name); it != score.by_category.end()) row(name, it->second);
+  row("**all**", score.total);
+  if (!score.worst.empty()) {
+    out << "\nA false accept calls valid what is not; a false reject the converse. The first "
+        << std::min<std::size_t>(score.worst.size(), static_cast<std::size_t>(worst))
+        << " disagreements, false accepts first, each a line for `regrasp check` (and `regrasp explain`, with \"t\"):\n\n```\n";
+    for (std::size_t k = 0; k < score.worst.size() && k < static_cast<std::size_t>(worst); ++k) out << score.worst[k].line << '\n';
+    out << "```\n";
+  }
+  return out.str();
+}
+
+json scorecard_json(const ConformanceScore& score) {
+  auto counts = [](const ConformanceScore::Counts& c) {
+    return json{{"cases", c.cases},           {"agreed", c.agreed},       {"false_accepts", c.false_accepts},
+                {"false_rejects", c.false_rejects}, {"undecided", c.undecided}, {"missing", c.missing},
+                {"malformed", c.malformed}};
+  };
+  json by = json::object();
+  for (const auto& [name, c] : score.by_category) by[name] = counts(c);
+  json worst = json::array();
+  for (const auto& d : score.worst)
+    worst.push_back({{"id", d.id}, {"category", d.category}, {"kind", d.kind}, {"expected", d.expected},
+                     {"answered", d.answered}, {"query", json::parse(d.line)}});
+  return {{"all_agree", score.all_agree()}, {"total", counts(score.total)}, {"categories", by}, {"disagreements", worst}};
+}
+
+}  // namespace regrasp

@@ -1,0 +1,54 @@
+// End-to-end: `regrasp conformance generate` and `score` — a suite written, the program's own
+// exact answers scored as agreeing, the sampled backend's false accepts counted, usage errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_program.hpp"
+
+namespace regrasp {
+namespace {
+
+using nlohmann::json;
+using test::run_regrasp;
+
+TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
+  const auto dir = test::scratch("kit");
+  const std::string suite = (dir / "suite").string();
+  const auto gen = run_regrasp("conformance generate --out " + suite + " --size 3 --seed 5");
+  ASSERT_EQ(gen.status, 0) << gen.err;
+  const json manifest = json::parse(test::read_text(dir / "suite" / "manifest.json"));
+  EXPECT_EQ(manifest["seed"], 5);
+  EXPECT_EQ(manifest["cases"], 33);
+  EXPECT_EQ(manifest["categories"]["short_losses"]["cases"], 3);
+  for (const char* backend : {"exact", "sampled"}) {
+    const auto answers = run_regrasp(std::string("check --backend ") + backend + " " + suite + "/cases.jsonl");
+    ASSERT_EQ(answers.status, 0) << answers.err;
+    const std::string file = (dir / (std::string(backend) + ".jsonl")).string();
+    std::ofstream(file) << answers.out;
+    const auto score = run_regrasp("conformance score " + suite + " " + file + " --out " + (dir / backend).string());
+    const json card = json::parse(test::read_text(dir / backend / "scorecard.json"));
+    EXPECT_EQ(test::read_text(dir / backend / "scorecard.md"), score.out);
+    if (std::string(backend) == "exact") {
+      EXPECT_EQ(score.status, 0) << score.out;
+      EXPECT_EQ(card["all_agree"], true);
+      EXPECT_EQ(card["total"]["agreed"], 33);
+    } else {
+      // The short losses are exactly what sampling at o = 0.95 accepts wrongly.
+      EXPECT_EQ(score.status, 1) << score.out;
+      EXPECT_EQ(card["categories"]["short_losses"]["false_accepts"], 3);
+      EXPECT_EQ(card["disagreements"][0]["kind"], "false accept");
+      EXPECT_NE(score.out.find("| short_losses | 3 | 0 | 3 |"), std::string::npos) << score.out;
+    }
+  }
+  // Unreadable inputs are usage errors.
+  EXPECT_EQ(run_regrasp("conformance score " + (dir / "nowhere").string() + " " + suite + "/cases.jsonl").status, 2);
+  EXPECT_EQ(run_regrasp("conformance generate").status, 2);
+  EXPECT_EQ(run_regrasp("conformance judge").status, 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace regrasp
