@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "graph_options.hpp"
 #include "regrasp/io/graph_report.hpp"
+#include "regrasp/io/roadmap_report.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/plan/roadmap.hpp"
 #include "roadmap_cli.hpp"
@@ -36,12 +37,14 @@ int roadmap_command(int argc, char** argv) {
   add_roadmap_options(options, "cluttered", 50);
   options.add_options()
     ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
-    ("json", "print a JSON object instead of a table");
+    ("json", "print a JSON object instead of a table")
+    ("full", "with --json: also the grasp graph's grasps and edges, and each roadmap's nodes and edges");
   auto vm = parse_subcommand(argc, argv, options, "regrasp roadmap [options]",
                              "Builds a grasp graph (--grasps, with the chosen backend), then for each connection\n"
                              "method a roadmap of --nodes nodes on the same nodes, and prints its edges, components,\n"
                              "and the connections refused because the grasps are not adjacent or by a collision.");
   if (!vm) return kExitOk;
+  if (vm->count("full") && !vm->count("json")) throw UsageError("--full: only with --json");
   std::string polygon_name;
   const Problem problem = problem_from_options(*vm, &polygon_name);
   const auto checker = backend_from_options(*vm)->checker(problem);
@@ -79,6 +82,7 @@ int roadmap_command(int argc, char** argv) {
                        {"regrasps", map.regrasps},
                        {"changed_grasps", map.changed_grasps},
                        {"placement_draws", map.placement_draws}});
+    if (vm->count("full")) results.back().update(roadmap_full_json(map));
     std::snprintf(line, sizeof line, "%-7s %7zu %7zu %11lld %8lld %10lld %13lld %10lld\n", m.name.c_str(),
                   map.nodes.size(), map.edges.size(), static_cast<long long>(map.components.components),
                   static_cast<long long>(map.components.largest), static_cast<long long>(map.collisions),
@@ -90,7 +94,8 @@ int roadmap_command(int argc, char** argv) {
                           {"backend", checker->name()}, {"environment", (*vm)["environment"].as<std::string>()},
                           {"seed", settings.seed}, {"sd", base.sd}, {"neighbourhood", (*vm)["neighbourhood"].as<std::string>()},
                           {"max_regrasps", base.regrasps}, {"grasp_choice", (*vm)["grasp-choice"].as<std::string>()},
-                          {"grasp_graph", graph_json(graph)}, {"roadmaps", results}};
+                          {"grasp_graph", vm->count("full") ? graph_full_json(graph) : graph_json(graph)},
+                          {"roadmaps", results}};
     std::cout << report.dump(2) << '\n';
   } else {
     std::cout << "Roadmaps: " << polygon_name << ", r = " << radius_label(*vm) << ", " << checker->name()

@@ -7,6 +7,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <set>
 
 #include "component_search.hpp"
 #include "run_program.hpp"
@@ -211,6 +212,41 @@ TEST(RoadmapCommand, BuildsEveryMethodOnTheSameNodesWhateverTheThreadCount) {
     EXPECT_EQ(k.at("roadmaps")[m].at("placement_draws"), j.at("roadmaps")[m].at("placement_draws"));
   EXPECT_EQ(run_regrasp("roadmap --regrasps 0").status, 2);
   EXPECT_EQ(run_regrasp("roadmap --grasp-choice best").status, 2);
+}
+
+TEST(RoadmapCommand, TheFullExportJoinsNodesEdgesAndTheGraspGraphsEdges) {
+  const auto run = run_regrasp("roadmap --backend sampled --polygon P1 --grasps 12 --nodes 12 --methods Sp,Ms --json --full");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json r = nlohmann::json::parse(run.out);
+  const nlohmann::json& graph = r["grasp_graph"];
+  ASSERT_EQ(graph["grasp_list"].size(), 12u);
+  // The grasp graph's edges by method, as (i, j) with i < j.
+  std::set<std::pair<int, int>> parallel, sequential;
+  for (const auto& e : graph["edge_list"]) {
+    const std::pair<int, int> ij{e["i"].get<int>(), e["j"].get<int>()};
+    if (e["parallel"].get<bool>()) parallel.insert(ij);
+    if (e["sequential"].get<bool>()) sequential.insert(ij);
+  }
+  for (const auto& map : r["roadmaps"]) {
+    const bool sequential_method = map["method"] == "Ms";
+    ASSERT_EQ(map["edge_list"].size(), map["edges"].get<std::size_t>());
+    ASSERT_EQ(map["node_list"].size(), map["nodes"].get<std::size_t>());
+    for (const auto& e : map["edge_list"]) {
+      // The hops lead from node a's grasp to node b's, each along a grasp-graph edge of the method.
+      int grasp = map["node_list"][e["a"].get<std::size_t>()]["grasp"].get<int>();
+      for (const auto& h : e["regrasps"]) {
+        EXPECT_EQ(h["from"].get<int>(), grasp);
+        const int to = h["to"].get<int>();
+        const std::pair<int, int> ij{std::min(grasp, to), std::max(grasp, to)};
+        EXPECT_TRUE((sequential_method ? sequential : parallel).count(ij)) << h.dump();
+        EXPECT_EQ(h["order"].is_null(), !sequential_method);
+        grasp = to;
+      }
+      EXPECT_EQ(grasp, map["node_list"][e["b"].get<std::size_t>()]["grasp"].get<int>()) << e.dump();
+      EXPECT_EQ(e["regrasp_at"].is_null(), e["regrasps"].empty()) << e.dump();
+    }
+  }
+  EXPECT_EQ(run_regrasp("roadmap --full").status, 2);
 }
 
 TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
