@@ -1,15 +1,22 @@
 // `regrasp plan`: a query on a roadmap — connect a start and a goal (placement and grasp) and
 // print the path as moves and regrasps (JSON), optionally drawn as SVG.
+#include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "cli_common.hpp"
 #include "output_files.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/json_format.hpp"
+#include "regrasp/io/json_input.hpp"
+#include "regrasp/io/oracle.hpp"
 #include "regrasp/plan/roadmap_query.hpp"
 #include "regrasp/io/svg_drawing.hpp"
+#include "regrasp/sampled/sampled_checker.hpp"
 #include "roadmap_cli.hpp"
 
 namespace regrasp::cli {
@@ -18,6 +25,47 @@ namespace {
 nlohmann::json placement_json(const Placement& p) { return {p.x, p.y, p.theta}; }
 
 nlohmann::json grasp_values(const Grasp& g) { return parameter_values(g); }
+
+// --queries: one query per line, {"id", "start", "start_grasp", "goal", "goal_grasp"}, each
+// answered with one JSON line (the report of a single query, with its "id"), or {"id", "error":
+// "line N: …"}; the next lines are still answered. Exit status 1 when some line was an error.
+template <class Answer>
+int answer_queries(const po::variables_map& vm, const Problem& problem, const Answer& answer) {
+  const std::string file = vm["queries"].as<std::string>();
+  std::ifstream in(file);
+  if (!in) throw UsageError("cannot read " + file);
+  int status = kExitOk;
+  std::string line;
+  for (std::int64_t number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = "line " + std::to_string(number);
+    nlohmann::json id;
+    try {
+      const nlohmann::json q = parse_json(line, where);
+      if (!q.is_object()) throw InputError("a query must be a JSON object");
+      if (q.contains("id")) id = q["id"];
+      for (const auto& [key, value] : q.items())
+        if (key != "id" && key != "start" && key != "start_grasp" && key != "goal" && key != "goal_grasp")
+          throw InputError("unknown field \"" + key + "\"");
+      auto field = [&](const char* name) -> const nlohmann::json& {
+        if (!q.contains(name)) throw InputError(std::string("missing field \"") + name + "\"");
+        return q[name];
+      };
+      const auto a = answer(placement_from_json(field("start"), "start"), grasp_from_json(field("start_grasp"), problem.polygon, "start_grasp"),
+                            placement_from_json(field("goal"), "goal"), grasp_from_json(field("goal_grasp"), problem.polygon, "goal_grasp"),
+                            "start_grasp", "goal_grasp");
+      nlohmann::json out = a.report;
+      out["id"] = id;
+      std::cout << out.dump() << '\n' << std::flush;
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      status = kExitInvalidInput;
+      std::cout << nlohmann::json{{"id", id}, {"error", message.rfind(where, 0) == 0 ? message : where + ": " + message}}.dump()
+                << '\n' << std::flush;
+    }
+  }
+  return status;
+}
 
 }  // namespace
 
@@ -34,79 +82,136 @@ int plan_command(int argc, char** argv) {
     ("goal", po::value<std::string>(), "goal placement x,y,theta (theta in radians)")
     ("goal-grasp", po::value<std::string>(), "goal grasp: four finger parameters")
     ("svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file")
-    ("animate", po::value<std::string>(), "also write the path as an animated SVG (the body moving and regrasping) into this file");
+    ("animate", po::value<std::string>(), "also write the path as an animated SVG (the body moving and regrasping) into this file")
+    ("roadmap", po::value<std::string>(), "answer on this saved roadmap (`roadmap --out`) instead of building one: its polygon, radius, backend, workspace, method and grasp graph")
+    ("queries", po::value<std::string>(), "several queries, one JSON line each {\"id\", \"start\", \"start_grasp\", \"goal\", \"goal_grasp\"}: one JSON line out for each");
   auto vm = parse_subcommand(argc, argv, options, "regrasp plan --start X,Y,T --start-grasp G --goal X,Y,T --goal-grasp G [options]",
                              "Builds a grasp graph and a roadmap (--nodes, --method), connects the start and the goal\n"
                              "to every roadmap node, and prints the shortest path by placement distance as steps:\n"
                              "moves (grasp kept), regrasps (placement kept; method and order), combined steps (C).");
   if (!vm) return kExitOk;
-  for (const char* required : {"start", "start-grasp", "goal", "goal-grasp"})
-    if (!vm->count(required)) throw UsageError(std::string("--") + required + " is required");
+  const bool many = vm->count("queries");
+  for (const char* required : {"start", "start-grasp", "goal", "goal-grasp"}) {
+    if (!many && !vm->count(required)) throw UsageError(std::string("--") + required + " is required (or --queries)");
+    if (many && vm->count(required)) throw UsageError(std::string("--") + required + ": the queries come from --queries");
+  }
+  if (many)
+    for (const char* option : {"svg", "animate"})
+      if (vm->count(option)) throw UsageError(std::string("--") + option + ": draws one query; not with --queries");
+  // The roadmap: read from a file, or built from the options.
+  std::optional<SavedRoadmap> saved;
+  if (vm->count("roadmap")) {
+    for (const char* fixed : {"polygon", "radius", "radius-factor", "backend", "overlap", "environment", "method", "nodes",
+                              "grasps", "seed", "sd", "neighbourhood", "nearest", "regrasps", "grasp-choice", "mapping",
+                              "interpolation", "max-attempts"})
+      if (vm->count(fixed) && !(*vm)[fixed].defaulted())
+        throw UsageError(std::string("--") + fixed + ": the roadmap file fixes it");
+    const std::string file = (*vm)["roadmap"].as<std::string>();
+    std::ifstream in(file);
+    if (!in) throw UsageError("cannot read " + file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    saved = saved_roadmap_from_json(parse_json(text.str(), file), file);
+  }
   std::string polygon_name;
-  const Problem problem = problem_from_options(*vm, &polygon_name);
-  const auto checker = backend_from_options(*vm)->checker(problem);
+  const Problem problem = saved ? problem_from_json(saved->polygon, saved->radius) : problem_from_options(*vm, &polygon_name);
+  if (saved) polygon_name = saved->polygon_name;
+  const std::unique_ptr<Backend> backend =
+      !saved ? backend_from_options(*vm)
+      : saved->backend == "sampled" ? std::unique_ptr<Backend>(std::make_unique<sampled::SampledBackend>(saved->overlap))
+                                    : std::unique_ptr<Backend>(std::make_unique<exact::ExactBackend>());
+  const auto checker = backend->checker(problem);
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
-  const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
-  RoadmapOptions o = roadmap_options_from(*vm, settings.options.threads);
-  const std::string method = (*vm)["method"].as<std::string>();
-  const MethodChoice choice = parse_method_choice(method, "--method");
-  o.connection = choice.connection, o.method = choice.method;
+  const std::string environment_name = saved ? saved->environment_name : (*vm)["environment"].as<std::string>();
+  const std::string radius_text = saved ? saved->radius_label : radius_label(*vm);
+  const Environment environment =
+      saved ? environment_from_query(saved->environment, "environment") : resolve_environment(environment_name);
+  RoadmapOptions o = saved ? saved->options : roadmap_options_from(*vm, settings.options.threads);
+  o.threads = settings.options.threads;
+  const std::string method = saved ? saved->method : (*vm)["method"].as<std::string>();
+  if (!saved) {
+    const MethodChoice choice = parse_method_choice(method, "--method");
+    o.connection = choice.connection, o.method = choice.method;
+  }
+  for (const char* option : {"svg", "animate"})
+    if (vm->count(option)) check_output_file((*vm)[option].as<std::string>(), std::string("--") + option);
+
+  Progress progress("plan");
+  GraspGraph graph;
+  Roadmap map;
+  if (saved) {
+    graph = std::move(saved->graph), map = std::move(saved->roadmap);
+  } else {
+    graph = build_random_grasp_graph(*checker, settings, settings.seed,
+                                     [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
+    Rng rng = Rng::stream(settings.seed, 1);
+    map = build_roadmap(*checker, environment, graph, o, rng,
+                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "roadmap"); });
+  }
+  const int n = static_cast<int>(graph.grasps.size());
+
+  // One query: its start and goal connected to the roadmap, the path as steps (JSON).
+  struct Answer {
+    GraspGraph extended;
+    PlanResult plan;
+    nlohmann::json report;
+    int regrasps = 0;
+  };
+  auto answer = [&](const Placement& start, const Grasp& start_grasp, const Placement& goal, const Grasp& goal_grasp,
+                    const std::string& start_what, const std::string& goal_what) {
+    for (const auto& [g, what] : {std::pair{&start_grasp, start_what}, std::pair{&goal_grasp, goal_what}})
+      if (checker->check_grasp(*g).verdict != Verdict::valid)
+        throw InputError(what + ": not a valid grasp (form closure and fingers apart) for the " + checker->name() +
+                         " backend");
+    Answer a;
+    a.extended = extend_grasp_graph(*checker, graph, {start_grasp, goal_grasp}, o.threads);
+    a.plan = plan_path(*checker, environment, a.extended, map, {start, n}, {goal, n + 1}, o);
+    nlohmann::json steps = nlohmann::json::array();
+    for (const PathStep& s : a.plan.steps) {
+      nlohmann::json j{{"kind", std::string(to_string(s.kind))}};
+      const Grasp& from = a.extended.grasps[static_cast<std::size_t>(s.grasp_from)];
+      const Grasp& to = a.extended.grasps[static_cast<std::size_t>(s.grasp_to)];
+      if (s.kind == PathStep::Kind::move) {
+        j["from"] = placement_json(s.from), j["to"] = placement_json(s.to), j["grasp"] = grasp_values(from);
+      } else {
+        if (s.kind == PathStep::Kind::regrasp)
+          j["at"] = placement_json(s.from);
+        else
+          j["from"] = placement_json(s.from), j["to"] = placement_json(s.to);
+        j["from_grasp"] = grasp_values(from), j["to_grasp"] = grasp_values(to);
+        j["method"] = std::string(to_string(s.method));
+        j["mapping"] = s.mapping;
+        if (s.order) j["order"] = *s.order;
+      }
+      steps.push_back(j);
+    }
+    for (const auto& s : a.plan.steps) a.regrasps += s.kind != PathStep::Kind::move;
+    a.report = {{"found", a.plan.found},
+                {"polygon", polygon_name},
+                {"radius_spec", radius_text},
+                {"backend", checker->name()},
+                {"environment", environment_name},
+                {"method", method},
+                {"length", a.plan.length},
+                {"regrasps", a.regrasps},
+                {"roadmap", {{"nodes", map.nodes.size()}, {"edges", map.edges.size()}, {"components", map.components.components}}},
+                {"start_connections", a.plan.start_connections},
+                {"goal_connections", a.plan.goal_connections},
+                {"steps", steps}};
+    return a;
+  };
+  if (many) return answer_queries(*vm, problem, answer);
+
   const Placement start = parse_placement((*vm)["start"].as<std::string>(), "--start");
   const Placement goal = parse_placement((*vm)["goal"].as<std::string>(), "--goal");
   const Grasp start_grasp = parse_grasp_list((*vm)["start-grasp"].as<std::string>(), "--start-grasp");
   const Grasp goal_grasp = parse_grasp_list((*vm)["goal-grasp"].as<std::string>(), "--goal-grasp");
-  for (const char* option : {"svg", "animate"})
-    if (vm->count(option)) check_output_file((*vm)[option].as<std::string>(), std::string("--") + option);
-  for (const auto& [g, what] : {std::pair{&start_grasp, "--start-grasp"}, std::pair{&goal_grasp, "--goal-grasp"}})
-    if (checker->check_grasp(*g).verdict != Verdict::valid)
-      throw InputError(std::string(what) + ": not a valid grasp (form closure and fingers apart) for the " +
-                       checker->name() + " backend");
-
-  Progress progress("plan");
-  const GraspGraph graph = build_random_grasp_graph(*checker, settings, settings.seed,
-                                       [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
-  Rng rng = Rng::stream(settings.seed, 1);
-  const Roadmap map = build_roadmap(*checker, environment, graph, o, rng,
-                                    [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "roadmap"); });
-  const GraspGraph extended = extend_grasp_graph(*checker, graph, {start_grasp, goal_grasp}, o.threads);
-  const int n = static_cast<int>(graph.grasps.size());
-  const PlanResult plan = plan_path(*checker, environment, extended, map, {start, n}, {goal, n + 1}, o);
-
-  nlohmann::json steps = nlohmann::json::array();
-  for (const PathStep& s : plan.steps) {
-    nlohmann::json j{{"kind", std::string(to_string(s.kind))}};
-    const Grasp& from = extended.grasps[static_cast<std::size_t>(s.grasp_from)];
-    const Grasp& to = extended.grasps[static_cast<std::size_t>(s.grasp_to)];
-    if (s.kind == PathStep::Kind::move) {
-      j["from"] = placement_json(s.from), j["to"] = placement_json(s.to), j["grasp"] = grasp_values(from);
-    } else {
-      if (s.kind == PathStep::Kind::regrasp)
-        j["at"] = placement_json(s.from);
-      else
-        j["from"] = placement_json(s.from), j["to"] = placement_json(s.to);
-      j["from_grasp"] = grasp_values(from), j["to_grasp"] = grasp_values(to);
-      j["method"] = std::string(to_string(s.method));
-      j["mapping"] = s.mapping;
-      if (s.order) j["order"] = *s.order;
-    }
-    steps.push_back(j);
-  }
-  int regrasps = 0;
-  for (const auto& s : plan.steps) regrasps += s.kind != PathStep::Kind::move;
-  const nlohmann::json report{{"found", plan.found},
-                              {"polygon", polygon_name},
-                              {"radius_spec", radius_label(*vm)},
-                              {"backend", checker->name()},
-                              {"environment", (*vm)["environment"].as<std::string>()},
-                              {"method", method},
-                              {"length", plan.length},
-                              {"regrasps", regrasps},
-                              {"roadmap", {{"nodes", map.nodes.size()}, {"edges", map.edges.size()},
-                                           {"components", map.components.components}}},
-                              {"start_connections", plan.start_connections},
-                              {"goal_connections", plan.goal_connections},
-                              {"steps", steps}};
-  const std::string title = (*vm)["environment"].as<std::string>() + ": " + polygon_name + ", " + method + ", " +
+  const Answer a = answer(start, start_grasp, goal, goal_grasp, "--start-grasp", "--goal-grasp");
+  const PlanResult& plan = a.plan;
+  const GraspGraph& extended = a.extended;
+  const nlohmann::json& report = a.report;
+  const int regrasps = a.regrasps;
+  const std::string title = environment_name + ": " + polygon_name + ", " + method + ", " +
                             (plan.found ? "path with " + std::to_string(regrasps) + " regrasp(s)" : "no path");
   auto values = [&](int g) { return parameter_values(extended.grasps[static_cast<std::size_t>(g)]); };
   std::vector<std::pair<std::filesystem::path, std::string>> pictures;  // written together, or neither

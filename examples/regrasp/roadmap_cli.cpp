@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "regrasp/io/json_format.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp::cli {
@@ -61,6 +62,22 @@ RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads) {
     throw UsageError("--grasp-choice: \"" + choice + "\" is not random or first-connection");
   o.threads = threads;
   return o;
+}
+
+SavedRoadmap saved_roadmap(const Problem& problem, const po::variables_map& vm, const std::string& polygon_name,
+                           const std::string& backend, const Environment& environment, const RoadmapOptions& options,
+                           const std::string& method, GraspGraph graph, Roadmap roadmap) {
+  SavedRoadmap s;
+  s.polygon = nlohmann::json::array();
+  for (const RationalPoint& v : problem.polygon.exact_vertices()) s.polygon.push_back({to_string(v.x), to_string(v.y)});
+  const std::string r = to_string(problem.radius_spec.value());
+  s.radius = problem.radius_spec.is_relative() ? nlohmann::json{{"factor", r}} : nlohmann::json(r);
+  s.polygon_name = polygon_name, s.radius_label = radius_label(vm), s.backend = backend;
+  s.overlap = vm["overlap"].as<double>();
+  s.environment = environment_to_json(environment);
+  s.environment_name = vm["environment"].as<std::string>();
+  s.method = method, s.options = options, s.graph = std::move(graph), s.roadmap = std::move(roadmap);
+  return s;
 }
 
 }  // namespace regrasp::cli

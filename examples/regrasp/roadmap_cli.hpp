@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "regrasp/io/roadmap_report.hpp"
 #include "regrasp/plan/roadmap.hpp"
 
 namespace regrasp::cli {
@@ -26,5 +27,10 @@ Placement parse_placement(const std::string& text, const std::string& what);
 void add_roadmap_options(po::options_description& options, const std::string& default_environment, int default_nodes);
 /// The roadmap options those give (threads from `threads`).
 RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads);
+
+/// A built roadmap with what `plan --roadmap` needs to answer queries on it (`roadmap --out`).
+SavedRoadmap saved_roadmap(const Problem& problem, const po::variables_map& vm, const std::string& polygon_name,
+                           const std::string& backend, const Environment& environment, const RoadmapOptions& options,
+                           const std::string& method, GraspGraph graph, Roadmap roadmap);
 
 }  // namespace regrasp::cli

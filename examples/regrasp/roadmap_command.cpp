@@ -6,6 +6,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
+#include "output_files.hpp"
 #include "regrasp/io/graph_report.hpp"
 #include "regrasp/io/roadmap_report.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -38,7 +39,8 @@ int roadmap_command(int argc, char** argv) {
   options.add_options()
     ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
     ("json", "print a JSON object instead of a table")
-    ("full", "with --json: also the grasp graph's grasps and edges, and each roadmap's nodes and edges");
+    ("full", "with --json: also the grasp graph's grasps and edges, and each roadmap's nodes and edges")
+    ("out", po::value<std::string>(), "save the roadmap (one --methods) with its grasp graph, for `plan --roadmap FILE`");
   auto vm = parse_subcommand(argc, argv, options, "regrasp roadmap [options]",
                              "Builds a grasp graph (--grasps, with the chosen backend), then for each connection\n"
                              "method a roadmap of --nodes nodes on the same nodes, and prints its edges, components,\n"
@@ -52,6 +54,10 @@ int roadmap_command(int argc, char** argv) {
   const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
   RoadmapOptions base = roadmap_options_from(*vm, settings.options.threads);
   const auto methods = parse_methods((*vm)["methods"].as<std::string>());
+  if (vm->count("out")) {
+    if (methods.size() != 1) throw UsageError("--out: saves one roadmap; give one --methods");
+    check_output_file((*vm)["out"].as<std::string>(), "--out");
+  }
 
   Progress progress("roadmap");
   const GraspGraph graph = build_random_grasp_graph(*checker, settings, settings.seed,
@@ -83,6 +89,12 @@ int roadmap_command(int argc, char** argv) {
                        {"changed_grasps", map.changed_grasps},
                        {"placement_draws", map.placement_draws}});
     if (vm->count("full")) results.back().update(roadmap_full_json(map));
+    if (vm->count("out"))
+      write_file_atomically((*vm)["out"].as<std::string>(),
+                            saved_roadmap_json(saved_roadmap(problem, *vm, polygon_name, checker->name(), environment, o,
+                                                             m.name, graph, map))
+                                    .dump() +
+                                "\n");
     std::snprintf(line, sizeof line, "%-7s %7zu %7zu %11lld %8lld %10lld %13lld %10lld\n", m.name.c_str(),
                   map.nodes.size(), map.edges.size(), static_cast<long long>(map.components.components),
                   static_cast<long long>(map.components.largest), static_cast<long long>(map.collisions),

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -280,6 +281,45 @@ TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
 // The narrow-passage query of docs/roadmaps.md: the start and goal grasp is too wide for the gap in every
 // orientation (tests/unit/narrow_passage_test.cpp), so the path must regrasp before the wall,
 // cross it with another grasp and regrasp back.
+TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
+  const auto dir = test::scratch("saved_roadmap");
+  const std::string file = (dir / "map.json").string();
+  const std::string build = "--backend sampled --environment narrow_passage --nodes 80 --grasps 20";
+  ASSERT_EQ(run_regrasp("roadmap " + build + " --methods Mp --out " + file).status, 0);
+  EXPECT_EQ(run_regrasp("roadmap " + build + " --out " + file).status, 2);  // several methods
+  const std::string query = "--start 15,20,0 --goal 85,20,0 --start-grasp 0.1654,0.3491,0.5813,0.6663 "
+                            "--goal-grasp 0.1654,0.3491,0.5813,0.6663";
+  const auto built = run_regrasp("plan " + build + " --method Mp " + query);
+  const auto loaded = run_regrasp("plan --roadmap " + file + " " + query);
+  ASSERT_EQ(built.status, 0) << built.err;
+  ASSERT_EQ(loaded.status, 0) << loaded.err;
+  EXPECT_EQ(loaded.out, built.out);  // the same path, step for step
+  // Several queries in one run: each line answered as the single query is, errors by line.
+  std::ofstream(dir / "q.jsonl")
+      << R"({"id":"a","start":[15,20,0],"goal":[85,20,0],"start_grasp":[0.1654,0.3491,0.5813,0.6663],"goal_grasp":[0.1654,0.3491,0.5813,0.6663]})"
+      << "\n"
+      << R"({"id":"b","start":[15,20,0],"goal":[85,20,0],"start_grasp":[0.1,0.11,0.5,0.7],"goal_grasp":[0.1654,0.3491,0.5813,0.6663]})"
+      << "\n{\"id\":\"c\",\"colour\":1}\n";
+  const auto many = run_regrasp("plan --roadmap " + file + " --queries " + (dir / "q.jsonl").string());
+  EXPECT_EQ(many.status, 1);
+  const auto lines = many.lines();
+  ASSERT_EQ(lines.size(), 3u) << many.out;
+  nlohmann::json first = nlohmann::json::parse(lines[0]);
+  EXPECT_EQ(first["id"], "a");
+  first.erase("id");
+  EXPECT_EQ(first, nlohmann::json::parse(built.out));
+  EXPECT_EQ(nlohmann::json::parse(lines[1])["error"], "line 2: start_grasp: not a valid grasp (form closure and fingers apart) for the sampled backend");
+  EXPECT_EQ(nlohmann::json::parse(lines[2])["error"], "line 3: unknown field \"colour\"");
+  // The file fixes the problem and the roadmap: options that would change them are refused.
+  EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --polygon P2 " + query).status, 2);
+  EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --queries " + (dir / "q.jsonl").string() + " --svg x.svg").status, 2);
+  std::ofstream(dir / "not.json") << "{\"format\": \"something else\"}";
+  const auto bad = run_regrasp("plan --roadmap " + (dir / "not.json").string() + " " + query);
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("not a roadmap file"), std::string::npos) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {
   const std::string grasp = "0.1654,0.3491,0.5813,0.6663";
   const auto dir = test::scratch("plan_passage");
