@@ -94,11 +94,26 @@ int reproduce_command(int argc, char** argv) {
     printed += "chapter 4: " +
                fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) + " s\n";
   }
+  if (quick) {
+    // A quick run says so under each report's title: its counts are small, its verdicts indicative.
+    std::string what;
+    if (chapter3) what += std::to_string(runs) + " runs of chapter 3";
+    if (chapter4) what += std::string(chapter3 ? ", " : "") + std::to_string(roadmap_runs) + " run of chapter 4 with the sampled backend alone";
+    const std::string note = "> **A quick run** (`regrasp reproduce --quick`): " + what +
+                             ". Its figures are noisy and its verdicts on the thesis's conclusions indicative; the "
+                             "full runs' reports are in examples/results/.\n\n";
+    for (auto& [name, content] : files)
+      if (name.size() > 3 && name.compare(name.size() - 3, 3, ".md") == 0)
+        if (const std::size_t title = content.find("\n\n"); content.rfind("# ", 0) == 0 && title != std::string::npos)
+          content.insert(title + 2, note);
+    printed = note + printed;
+  }
   // Everything is computed before anything is written.
   std::vector<std::pair<std::filesystem::path, std::string>> paths;
   for (auto& [name, content] : files) paths.emplace_back(out_dir / name, std::move(content));
   write_files_atomically(paths);
-  std::cout << printed << "written to " << out_dir.string() << "/ (" << files.size() << " files)\n";
+  std::cout << printed << "written to " << out_dir.string() << "/ (" << files.size()
+            << " files: the reports printed above and their tables as Markdown and CSV)\n";
   return kExitOk;
 }
 

@@ -177,13 +177,20 @@ double connection_spread(const std::function<double(std::size_t)>& edges, std::s
   return sum > 0 ? (hi - lo) / (sum / 4) : 0;
 }
 
+// Which runs the exact backend made, as the reports say it: none at all in a quick run.
+std::string exact_runs_text(const RoadmapReproductionSpec& spec) {
+  if (spec.exact_runs == 0)
+    return "no run with the exact backend (its columns are empty)";
+  return "the exact backend on the first " + std::to_string(spec.exact_runs) + " of those runs (same grasps, same nodes)";
+}
+
 std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, const std::vector<CsvTable>& thesis) {
   std::ostringstream out;
   out << "# The thesis's chapter-4 conclusions under this model\n\n"
       << "Roadmaps in the built-in `" << spec.environment << "` workspace (the thesis's is not published), grasp "
       << "graphs of " << spec.graph.grasps << " grasps; sampled: the thesis's decisions (o = 0.95), means over "
-      << spec.runs << " runs; exact: the exact backend on the first " << spec.exact_runs
-      << " of those runs (same grasps, same nodes). Trends and ratios are compared, not digits.\n\n";
+      << spec.runs << " runs; exact: " << exact_runs_text(spec)
+      << ". Trends and ratios are compared, not digits.\n\n";
   if (std::none_of(x.covered.begin(), x.covered.end(), [](bool c) { return c; }))
     out << "None of the polygons is one of the thesis's P1-P4 (compared by their vertices, not their names), and "
            "its chapter-4 tables are of those alone: no roadmap was built, and no conclusion is applicable.\n\n";
@@ -253,10 +260,10 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
     }
     out << "3. **M (regrasp where the move is blocked) connects slightly more; C (regrasp while moving) no more than "
            "S** (§4.3, Table 4.5: M ahead for P1 and P2). M has the most edges among S, E, M, C in "
-        << m_best << " of " << cases << " (setting, regrasp method) cases: "
-        << holds_text(static_cast<std::size_t>(cases), m_best * 2 >= cases) << " (at least half); C has more than S in "
-        << c_over_s << " of " << cases << ": " << holds_text(static_cast<std::size_t>(cases), c_over_s * 2 < cases)
-        << " (fewer than half).\n";
+        << m_best << " of " << cases << " (setting, regrasp method) cases, and the claim needs at least half: "
+        << holds_text(static_cast<std::size_t>(cases), m_best * 2 >= cases) << "; C has more than S in " << c_over_s
+        << " of " << cases << ", and the claim needs fewer than half: "
+        << holds_text(static_cast<std::size_t>(cases), c_over_s * 2 < cases) << ".\n";
   }
   // 4. sd hardly matters (Table 4.1).
   if (x.covered[kP3Sd01] && x.covered[kP3Sd05] && x.covered[kP3Sd09]) {
@@ -511,8 +518,8 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
          << "Roadmaps in the built-in `" << spec.environment << "` workspace, " << spec.graph.grasps
          << " grasps per grasp graph (valid for the exact backend; sampled decisions at o = 0.95), neighbourhood: all "
             "pairs (the thesis's runs). Sampled: means over "
-         << spec.runs << " runs; exact: the first " << spec.exact_runs
-         << " runs with the exact backend on the same grasps and nodes. All eight methods of a run share their nodes; "
+         << spec.runs << " runs; exact: " << exact_runs_text(spec)
+         << ". All eight methods of a run share their nodes; "
             "seed "
          << spec.graph.seed << ". The thesis's polygons and workspace are not published: compare trends, not digits. "
          << "Collisions include undecided connections (none in a sampled run). What holds of the thesis's conclusions: "
