@@ -405,12 +405,17 @@ TEST(ReproduceCommand, WritesTheRoadmapTablesBesideTheThesisNumbers) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   EXPECT_FALSE(std::filesystem::exists(dir / "table_3_1.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir / "table_5_2.csv"));
-  // Table 4.5: the other polygons were not asked for, so only the thesis's numbers stand there
-  // (P1's 200.56 edges for Sp); P3's 135.88 has ours beside it (sampled, exact).
+  // Table 4.5 (tidy CSV, a value a row): the other polygons were not asked for, so only the
+  // thesis's numbers stand there (P1's 200.56 edges for Sp), ours empty; P3's 135.88 has ours
+  // beside it (sampled, exact).
   const std::string t45 = test::read_text(dir / "table_4_5.csv");
-  EXPECT_NE(t45.find("Sp,200.56,-,-,149.88,-,-,135.88,"), std::string::npos) << t45;
-  EXPECT_EQ(t45.find("135.88,-"), std::string::npos) << t45;
-  EXPECT_NE(test::read_text(dir / "table_4_1.csv").find("Sp,135.88,"), std::string::npos);
+  EXPECT_EQ(t45.rfind("method,quantity,source,value\n", 0), 0u) << t45;
+  EXPECT_NE(t45.find("Sp,P1 edges,thesis,200.56\nSp,P1 edges,sampled,\nSp,P1 edges,exact,\n"), std::string::npos) << t45;
+  EXPECT_NE(t45.find("Sp,P3 edges,thesis,135.88\nSp,P3 edges,sampled,"), std::string::npos) << t45;
+  EXPECT_EQ(t45.find("Sp,P3 edges,sampled,\n"), std::string::npos) << t45;
+  EXPECT_EQ(t45.find("Sp,P3 edges,exact,\n"), std::string::npos) << t45;
+  EXPECT_NE(test::read_text(dir / "table_4_1.csv").find("Sp,edges (sd 0.1),thesis,135.88\n"), std::string::npos);
+  EXPECT_NE(test::read_text(dir / "table_4_1.md").find("| thesis: edges (sd 0.1) | sampled | exact |"), std::string::npos);
   const std::string compared = test::read_text(dir / "comparison_chapter4.md");
   EXPECT_NE(compared.find("about twice the edges"), std::string::npos);
   EXPECT_NE(compared.find("Sampling the regrasps"), std::string::npos);

@@ -137,6 +137,7 @@ std::string cell(double v, int digits = 2) { return std::isnan(v) ? std::string(
 // A quantity in one of the thesis's columns: which setting, what, and as a share of all pairs.
 struct Column {
   std::string thesis;  // the thesis CSV's column
+  std::string label;   // what the reports call it
   std::size_t setting;
   double Tally::*field;
   bool percent = false;
@@ -144,7 +145,7 @@ struct Column {
 
 TextTable roadmap_table(const Results& x, const CsvTable& thesis, const std::vector<Column>& columns) {
   std::vector<std::string> header{"method"};
-  for (const Column& c : columns) header.insert(header.end(), {"thesis " + c.thesis, "sampled", "exact"});
+  for (const Column& c : columns) header.insert(header.end(), {"thesis: " + c.label, "sampled", "exact"});
   TextTable t(header, 1);
   for (std::size_t m = 0; m < kMethods.size(); ++m) {
     std::vector<std::string> row{kMethods[m].name};
@@ -157,6 +158,26 @@ TextTable roadmap_table(const Results& x, const CsvTable& thesis, const std::vec
     t.row(row);
   }
   return t;
+}
+
+// The same table as tidy CSV, one value a row (method, quantity, source, value), a missing value
+// an empty cell: loadable by pandas as it is.
+std::string roadmap_tidy_csv(const Results& x, const CsvTable& thesis, const std::vector<Column>& columns) {
+  std::ostringstream out;
+  out << "method,quantity,source,value\n";
+  auto number = [](double v) { return std::isnan(v) ? std::string() : fixed(v, 2); };
+  for (std::size_t m = 0; m < kMethods.size(); ++m) {
+    const auto* th = thesis.find({kMethods[m].name});
+    for (const Column& c : columns) {
+      const double scale = c.percent ? 100 / pairs(kSettings[c.setting]) : 1;
+      const std::string t = thesis_cell(th, thesis.column(c.thesis));
+      out << kMethods[m].name << ',' << c.label << ",thesis," << (t == "-" ? "" : t) << '\n';
+      for (int b : {kSampled, kExact})
+        out << kMethods[m].name << ',' << c.label << ',' << (b == kSampled ? "sampled" : "exact") << ','
+            << number(x.mean(c.setting, b, m, c.field) * scale) << '\n';
+    }
+  }
+  return out.str();
 }
 
 double thesis_value(const CsvTable& t, std::size_t method, const std::string& column) {
@@ -469,23 +490,31 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
 
   std::vector<CsvTable> thesis;
   for (const char* name : {"4_1", "4_2", "4_3", "4_4", "4_5"}) thesis.push_back(thesis_table(name));
-  const std::vector<TextTable> tables{
-      roadmap_table(x, thesis[0],
-                   {{"sd_0.1_edges", kP3Sd01, &Tally::edges}, {"sd_0.1_coll", kP3Sd01, &Tally::collisions},
-                    {"sd_0.5_edges", kP3Sd05, &Tally::edges}, {"sd_0.5_coll", kP3Sd05, &Tally::collisions},
-                    {"sd_0.9_edges", kP3Sd09, &Tally::edges}, {"sd_0.9_coll", kP3Sd09, &Tally::collisions}}),
-      roadmap_table(x, thesis[1],
-                   {{"r25_edges", kP2R25, &Tally::edges}, {"r25_no_regrasp", kP2R25, &Tally::not_adjacent},
-                    {"r75_edges", kP2R75, &Tally::edges}, {"r75_no_regrasp", kP2R75, &Tally::not_adjacent}}),
-      roadmap_table(x, thesis[2],
-                   {{"n50_edges", kP4N50, &Tally::edges}, {"n50_percent", kP4N50, &Tally::edges, true},
-                    {"n100_edges", kP4N100, &Tally::edges}, {"n100_percent", kP4N100, &Tally::edges, true}}),
-      roadmap_table(x, thesis[3],
-                   {{"n50_collisions", kP4N50, &Tally::collisions}, {"n50_percent", kP4N50, &Tally::collisions, true},
-                    {"n100_collisions", kP4N100, &Tally::collisions}, {"n100_percent", kP4N100, &Tally::collisions, true}}),
-      roadmap_table(x, thesis[4],
-                   {{"P1", kP1D75, &Tally::edges}, {"P2", kP2D75, &Tally::edges}, {"P3", kP3Sd01, &Tally::edges},
-                    {"P4", kP4D75, &Tally::edges}})};
+  const std::vector<std::vector<Column>> columns{
+      {{"sd_0.1_edges", "edges (sd 0.1)", kP3Sd01, &Tally::edges},
+       {"sd_0.1_coll", "collisions (sd 0.1)", kP3Sd01, &Tally::collisions},
+       {"sd_0.5_edges", "edges (sd 0.5)", kP3Sd05, &Tally::edges},
+       {"sd_0.5_coll", "collisions (sd 0.5)", kP3Sd05, &Tally::collisions},
+       {"sd_0.9_edges", "edges (sd 0.9)", kP3Sd09, &Tally::edges},
+       {"sd_0.9_coll", "collisions (sd 0.9)", kP3Sd09, &Tally::collisions}},
+      {{"r25_edges", "edges (d/25)", kP2R25, &Tally::edges},
+       {"r25_no_regrasp", "not adjacent (d/25)", kP2R25, &Tally::not_adjacent},
+       {"r75_edges", "edges (d/75)", kP2R75, &Tally::edges},
+       {"r75_no_regrasp", "not adjacent (d/75)", kP2R75, &Tally::not_adjacent}},
+      {{"n50_edges", "edges (50 nodes)", kP4N50, &Tally::edges},
+       {"n50_percent", "% of pairs (50 nodes)", kP4N50, &Tally::edges, true},
+       {"n100_edges", "edges (100 nodes)", kP4N100, &Tally::edges},
+       {"n100_percent", "% of pairs (100 nodes)", kP4N100, &Tally::edges, true}},
+      {{"n50_collisions", "collisions (50 nodes)", kP4N50, &Tally::collisions},
+       {"n50_percent", "% of pairs (50 nodes)", kP4N50, &Tally::collisions, true},
+       {"n100_collisions", "collisions (100 nodes)", kP4N100, &Tally::collisions},
+       {"n100_percent", "% of pairs (100 nodes)", kP4N100, &Tally::collisions, true}},
+      {{"P1", "P1 edges", kP1D75, &Tally::edges},
+       {"P2", "P2 edges", kP2D75, &Tally::edges},
+       {"P3", "P3 edges", kP3Sd01, &Tally::edges},
+       {"P4", "P4 edges", kP4D75, &Tally::edges}}};
+  std::vector<TextTable> tables;
+  for (std::size_t k = 0; k < columns.size(); ++k) tables.push_back(roadmap_table(x, thesis[k], columns[k]));
   const std::vector<std::string> captions{
       "Table 4.1: P3, d/75, 50 nodes: edges and connections refused by a collision, per sd",
       "Table 4.2: P2, 100 nodes, sd 0.1: edges and connections refused because the grasps are not adjacent",
@@ -529,7 +558,7 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
     const std::string name = "table_4_" + std::to_string(k + 1);
     report << "## " << captions[k] << "\n\n" << tables[k].markdown() << '\n';
     files.push_back({name + ".md", tables[k].markdown()});
-    files.push_back({name + ".csv", tables[k].csv()});
+    files.push_back({name + ".csv", roadmap_tidy_csv(x, thesis[k], columns[k])});
   }
   if (t52.rows()) {
     report << "## Thesis §5.2 measured: edges per method (sampled, the first " << spec.improvement_runs
