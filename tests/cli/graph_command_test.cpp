@@ -374,10 +374,14 @@ TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumber
   EXPECT_NE(t31.find("23.28"), std::string::npos);
   EXPECT_NE(t32.find("683.28"), std::string::npos);
   EXPECT_NE(t33.find("49.12"), std::string::npos);
-  // Both backends have their columns.
-  EXPECT_NE(t31.substr(0, t31.find('\n')).find("exact"), std::string::npos);
-  EXPECT_NE(t32.substr(0, t32.find('\n')).find("sampled o=0.95"), std::string::npos);
-  EXPECT_NE(t32.substr(0, t32.find('\n')).find("exact"), std::string::npos);
+  // Tidy CSV, a value a row, both backends beside the thesis; the Markdown side by side.
+  for (const std::string* t : {&t31, &t32, &t33})
+    EXPECT_NE(t->substr(0, t->find('\n')).find(",quantity,source,value"), std::string::npos) << *t;
+  EXPECT_NE(t31.find("P1,d/25,draws per valid grasp,thesis,23.28\n"), std::string::npos) << t31;
+  EXPECT_NE(t31.find("P1,d/25,draws per valid grasp,exact,"), std::string::npos) << t31;
+  EXPECT_NE(t32.find("P1,d/25,parallel,edges (o = 0.95),sampled,"), std::string::npos) << t32;
+  EXPECT_NE(t32.find("P1,d/25,parallel,edges,exact,"), std::string::npos) << t32;
+  EXPECT_NE(test::read_text(dir / "table_3_2.md").find("sampled o=0.95"), std::string::npos);
   EXPECT_NE(test::read_text(dir / "report.md").find("## Table 3.2"), std::string::npos);
   const std::string comparison = test::read_text(dir / "comparison.md");
   EXPECT_NE(comparison.find("twice the edges"), std::string::npos);

@@ -315,7 +315,22 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
   Chapter3Reproduction result;
   result.report = report.str();
   result.comparison = comparison(x);
-  result.files = {{"table_3_1.csv", m31.csv()}, {"table_3_2.csv", m32.csv()}, {"table_3_3.csv", m33.csv()},
+  // The CSVs tidy, a value a row: (quantity, source) of each value column.
+  std::vector<std::array<std::string, 2>> v31, v32, v33;
+  for (const char* q : {"draws per valid grasp", "rejected by form closure", "rejected by distance", "rejected by both"})
+    for (const char* source : {"thesis", "sampled", "exact"}) v31.push_back({q, source});
+  for (double o : kThesisOverlaps)
+    for (const char* source : {"thesis", "sampled"}) v32.push_back({"edges (o = " + fixed(o) + ")", source});
+  v32.push_back({"edges", "exact"});
+  for (std::size_t r = 0; r < kRadiusFactors.size(); ++r) {
+    const std::string at = " (d/" + std::to_string(kRadiusFactors[r]) + ")";
+    v33.push_back({"largest component mean" + at, "thesis"});
+    for (const char* source : {"sampled", "exact"})
+      for (const char* what : {"largest component mean", "largest component min", "largest component max"})
+        v33.push_back({what + at, source});
+  }
+  result.files = {{"table_3_1.csv", m31.tidy_csv(v31)}, {"table_3_2.csv", m32.tidy_csv(v32)},
+                  {"table_3_3.csv", m33.tidy_csv(v33)},
                              {"table_3_1.md", m31.markdown()}, {"table_3_2.md", m32.markdown()},
                              {"table_3_3.md", m33.markdown()}, {"report.md", result.report}, {"comparison.md", result.comparison}};
   return result;

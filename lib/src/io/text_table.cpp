@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 namespace regrasp {
 
@@ -44,6 +45,21 @@ std::string TextTable::csv() const {
   };
   line(header_);
   for (const auto& r : rows_) line(r);
+  return out.str();
+}
+
+std::string TextTable::tidy_csv(const std::vector<std::array<std::string, 2>>& value_columns) const {
+  if (value_columns.size() + text_columns_ != header_.size())
+    throw std::logic_error("TextTable::tidy_csv: one (quantity, source) per value column");
+  std::ostringstream out;
+  for (std::size_t k = 0; k < text_columns_; ++k) out << header_[k] << ',';
+  out << "quantity,source,value\n";
+  for (const auto& r : rows_)
+    for (std::size_t k = 0; k < value_columns.size(); ++k) {
+      for (std::size_t c = 0; c < text_columns_; ++c) out << r[c] << ',';
+      const std::string& v = r[text_columns_ + k];
+      out << value_columns[k][0] << ',' << value_columns[k][1] << ',' << (v == "-" ? "" : v) << '\n';
+    }
   return out.str();
 }
 

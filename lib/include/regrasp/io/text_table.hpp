@@ -2,6 +2,7 @@
 // thesis's tables read from CSV.
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,10 @@ class TextTable {
   std::string markdown() const;
   /// CSV with the header; cells are written as given (they hold no commas or quotes).
   std::string csv() const;
+  /// The same values as tidy CSV, one a row: the first `text_columns` columns (the keys) as they
+  /// are, then `quantity,source,value` with `value_columns[k]` the (quantity, source) of the k-th
+  /// other column; a missing value ("-") is an empty cell.
+  std::string tidy_csv(const std::vector<std::array<std::string, 2>>& value_columns) const;
   std::size_t rows() const { return rows_.size(); }
 
  private:
