@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "regrasp/exact/exact_checker.hpp"
@@ -36,25 +37,26 @@ class SuiteBuilder {
  public:
   SuiteBuilder() : exact_oracle_(exact_), sampled_oracle_(sampled_) {}
 
-  // Adds the case (named category-N) and returns its exact answer, or null when it is not kept
-  // (degenerate, or refused as input).
-  json add(const std::string& category, json query) {
-    query["id"] = category + "-" + std::to_string(count_[category]);
-    json answer;
+  // A query's exact answer and sampled verdict, or nothing when it is refused as input.
+  std::optional<std::pair<json, std::string>> answers(const json& query) {
     try {
-      answer = exact_oracle_.answer(query);
+      return std::pair<json, std::string>{exact_oracle_.answer(query),
+                                          sampled_oracle_.answer(query)["verdict"].get<std::string>()};
     } catch (const InputError&) {
-      return json();
+      return std::nullopt;
     }
-    if (answer["verdict"] == "degenerate") return json();
-    const std::string sampled = sampled_oracle_.answer(query)["verdict"].get<std::string>();
-    ++count_[category];
-    cases_.push_back({category, std::move(query), answer, sampled});
-    return answer;
   }
-  // The same query's exact answer and sampled verdict, without keeping it.
-  std::pair<json, std::string> answers(const json& query) {
-    return {exact_oracle_.answer(query), sampled_oracle_.answer(query)["verdict"].get<std::string>()};
+  // Keeps the case (named category-N) with its answers, unless degenerate; returns whether kept.
+  bool keep(const std::string& category, json query, std::pair<json, std::string> answered) {
+    if (answered.first["verdict"] == "degenerate") return false;
+    query["id"] = answered.first["id"] = category + "-" + std::to_string(count_[category]++);
+    cases_.push_back({category, std::move(query), std::move(answered.first), std::move(answered.second)});
+    return true;
+  }
+  // Answers the query and keeps it (keep's rules).
+  bool add(const std::string& category, const json& query) {
+    auto answered = answers(query);
+    return answered && keep(category, query, std::move(*answered));
   }
   int count(const std::string& category) { return count_[category]; }
   std::vector<ConformanceCase> take() { return std::move(cases_); }
@@ -102,8 +104,9 @@ void regrasps_where(SuiteBuilder& b, const std::string& category, int size, Rng&
     json q = regrasp_query(vertices_of(name), {{"factor", 25}}, parameters(g[0]), parameters(g[1]),
                            sequential_orders || (k / 4) % 2 ? "sequential" : "parallel");
     if (!sequential_orders && q["method"] == "sequential") q["order"] = json::array({0, 1, 2, 3});
-    const auto [exact_answer, sampled] = b.answers(q);
-    if (exact_answer["verdict"] != "degenerate" && keep(exact_answer, sampled)) b.add(category, q);
+    auto answered = b.answers(q);
+    if (answered && answered->first["verdict"] != "degenerate" && keep(answered->first, answered->second))
+      b.keep(category, q, std::move(*answered));
   }
 }
 
@@ -148,12 +151,13 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
       std::array<double, 4> s{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
       std::sort(s.begin(), s.end());
       const json q = grasp_query(vertices_of(kBuiltins[k % 4]), d25, s);
-      const auto [answer, sm] = b.answers(q);
-      const std::string e = answer["verdict"].get<std::string>();
-      if (e != sm || e == "degenerate") continue;
+      auto answered = b.answers(q);
+      if (!answered) continue;
+      const std::string e = answered->first["verdict"].get<std::string>();
+      if (e != answered->second || e == "degenerate") continue;
       int& kind = e == "valid" ? valid : invalid;
       if (kind >= (size + 1) / 2) continue;
-      if (!b.add("clear_grasps", q).is_null()) ++kind;
+      if (b.keep("clear_grasps", q, std::move(*answered))) ++kind;
     }
     next();
   }
