@@ -22,6 +22,7 @@ add_library(regrasp_core
   src/io/json_format.cpp
   src/io/json_input.cpp
   src/io/oracle.cpp
+  src/io/report_html.cpp
   src/io/roadmap_report.cpp
   src/io/svg_drawing.cpp
   src/io/svg_plot.cpp

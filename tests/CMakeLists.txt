@@ -50,6 +50,7 @@ add_executable(regrasp_unit_tests
   unit/recheck_test.cpp
   unit/rational_test.cpp
   unit/regrasp_motion_test.cpp
+  unit/report_html_test.cpp
   unit/roadmap_test.cpp
   unit/sampled_checker_test.cpp
   unit/span_index_test.cpp)
@@ -71,15 +72,16 @@ add_executable(regrasp_cli_tests cli/check_command_test.cpp cli/conformance_comm
                                  cli/study_command_test.cpp)
 target_link_libraries(regrasp_cli_tests PRIVATE regrasp_test_support regrasp_options)
 target_compile_definitions(regrasp_cli_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"
-                                                     REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                                     REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                     REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(regrasp_cli_tests regrasp)
 gtest_discover_tests(regrasp_cli_tests PROPERTIES LABELS cli)
 
 # The program's outputs against the golden files, and the commands of the README and docs/ as
 # shown. Release builds only: the sanitizer build runs the same commands in the cli tests, and
 # these compare bytes, which a slower instrumented program prints alike.
-add_executable(regrasp_output_tests cli/golden_output_test.cpp cli/docs_examples_test.cpp)
-target_link_libraries(regrasp_output_tests PRIVATE GTest::gtest_main regrasp_options)
+add_executable(regrasp_output_tests cli/golden_output_test.cpp cli/docs_examples_test.cpp cli/conformance_suite_test.cpp)
+target_link_libraries(regrasp_output_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json regrasp_options)
 target_compile_definitions(regrasp_output_tests PRIVATE REGRASP_PROGRAM="$<TARGET_FILE:regrasp>"
                                                         REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                         REGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

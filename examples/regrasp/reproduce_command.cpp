@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "regrasp/io/report_html.hpp"
 #include "output_files.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
@@ -108,6 +109,11 @@ int reproduce_command(int argc, char** argv) {
           content.insert(title + 2, note);
     printed = note + printed;
   }
+  // One page with every report of the run, beside the Markdown.
+  std::vector<std::string> reports;
+  for (const char* name : {"report.md", "comparison.md", "chapter4.md", "comparison_chapter4.md"})
+    if (std::any_of(files.begin(), files.end(), [&](const auto& f) { return f.first == name; })) reports.push_back(name);
+  files.push_back({"report.html", report_html(files, reports)});
   // Everything is computed before anything is written.
   std::vector<std::pair<std::filesystem::path, std::string>> paths;
   for (auto& [name, content] : files) paths.emplace_back(out_dir / name, std::move(content));

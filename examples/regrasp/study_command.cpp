@@ -114,7 +114,8 @@ int sampling(int argc, char** argv) {
       "For every polygon, radius and run, draws --grasps grasps valid for the exact backend and decides\n"
       "every pair with both methods and interpolations: by the sampled backend at every overlap and\n"
       "by the exact backend. Writes into --out: study.jsonl (raw), sampling.csv, graphs.csv,\n"
-      "timing.csv, report.md, false_accepts.svg, time_per_decision.svg. With --shard K/N only\n"
+      "timing.csv, report.md, report.html (the report and its plots as one page), false_accepts.svg,\n"
+      "time_per_decision.svg. With --shard K/N only\n"
       "study-shard-K-of-N.jsonl is written; `regrasp study merge` makes the rest.");
   if (!vm) return kExitOk;
 
@@ -170,7 +171,7 @@ int sampling(int argc, char** argv) {
     return kExitOk;
   }
   write_files(out, study_files(StudyData{std::move(spec), std::move(results)}));
-  std::cout << "written to " << out.string() << "/ (report.md, sampling.csv, graphs.csv, study.jsonl, plots)\n";
+  std::cout << "written to " << out.string() << "/ (report.md, report.html, sampling.csv, graphs.csv, study.jsonl, plots)\n";
   return kExitOk;
 }
 
@@ -197,7 +198,8 @@ int collision(int argc, char** argv) {
       "exact roadmap, recording every motion it attempts decided by the samples at every --sds value and\n"
       "for every t; then the sampled roadmap at each sd, each of its edges decided exactly. Writes into\n"
       "--out: collision.jsonl (raw), collision.csv, collision_by_motion.csv, collision_edges.csv,\n"
-      "report.md, false_free.svg. With --shard K/N only collision-shard-K-of-N.jsonl is written.");
+      "report.md, report.html (the report and its plot as one page), false_free.svg. With --shard K/N\n"
+      "only collision-shard-K-of-N.jsonl is written.");
   if (!vm) return kExitOk;
   CollisionStudySpec spec;
   for (const auto& name : split_commas((*vm)["polygons"].as<std::string>()))
@@ -239,7 +241,7 @@ int collision(int argc, char** argv) {
     return kExitOk;
   }
   write_files(out, collision_study_files(CollisionStudy{std::move(spec), std::move(units)}));
-  std::cout << "written to " << out.string() << "/ (report.md, collision.csv, collision_by_motion.csv, collision_edges.csv, "
+  std::cout << "written to " << out.string() << "/ (report.md, report.html, collision.csv, collision_by_motion.csv, collision_edges.csv, "
             << "collision.jsonl, false_free.svg)\n";
   return kExitOk;
 }

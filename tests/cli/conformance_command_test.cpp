@@ -21,7 +21,8 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
   ASSERT_EQ(gen.status, 0) << gen.err;
   const json manifest = json::parse(test::read_text(dir / "suite" / "manifest.json"));
   EXPECT_EQ(manifest["seed"], 5);
-  EXPECT_EQ(manifest["cases"], 33);
+  EXPECT_EQ(manifest["cases"], 36);
+  EXPECT_EQ(manifest["suite"], "regrasp conformance suite");
   EXPECT_EQ(manifest["categories"]["short_losses"]["cases"], 3);
   for (const char* backend : {"exact", "sampled"}) {
     const auto answers = run_regrasp(std::string("check --backend ") + backend + " " + suite + "/cases.jsonl");
@@ -34,13 +35,16 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
     if (std::string(backend) == "exact") {
       EXPECT_EQ(score.status, 0) << score.out;
       EXPECT_EQ(card["all_agree"], true);
-      EXPECT_EQ(card["total"]["agreed"], 33);
+      EXPECT_EQ(card["total"]["agreed"], 36);
     } else {
       // The short losses are exactly what sampling at o = 0.95 accepts wrongly.
       EXPECT_EQ(score.status, 1) << score.out;
       EXPECT_EQ(card["categories"]["short_losses"]["false_accepts"], 3);
       EXPECT_EQ(card["disagreements"][0]["kind"], "false accept");
       EXPECT_NE(score.out.find("| short_losses | 3 | 0 | 3 |"), std::string::npos) << score.out;
+      // And the moves through a sliver between its sd = 0.1 samples (two of the three; one clear).
+      EXPECT_EQ(card["categories"]["thin_obstacles"]["false_accepts"], 2);
+      EXPECT_EQ(card["categories"]["thin_obstacles"]["agreed"], 1);
     }
   }
   // Unreadable inputs are usage errors.

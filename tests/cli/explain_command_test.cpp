@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -114,6 +115,53 @@ TEST(ExplainCommand, ARegraspAtAnInstantIsTheStateOfThatStageAndItsMappingsAreLi
   EXPECT_EQ(best, e["mapping"]["chosen"]);
   EXPECT_EQ(best, json::parse("[0,1,2,3]"));
   EXPECT_NEAR(least, 0.2, 1e-15);  // four travels of 1/20
+}
+
+// Finger 1 slides down the right edge of the rectangle into F2's touch: its centre (4.1, 0.2 −
+// 0.14t) is more than 2r from finger 0's (3.98, −0.1) until t = 1 exactly, form closure holding
+// throughout. So the regrasp fails at t = 1 alone: the bisection from the stage's valid start
+// halves towards 1 twenty times, and the stage's end fails.
+TEST(ExplainCommand, AnInvalidRegraspsFailingIntervalIsBracketedByCheckedStates) {
+  const std::string touch_at_the_end =
+      R"({"id":"T","query":"regrasp","polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":"1/10","method":"parallel",)"
+      R"("from":[{"edge":0,"lambda":"199/200"},{"edge":1,"lambda":"1/10"},{"edge":2,"lambda":"3/4"},{"edge":3,"lambda":"1/2"}],)"
+      R"("to":[{"edge":0,"lambda":"199/200"},{"edge":1,"lambda":"3/100"},{"edge":2,"lambda":"3/4"},{"edge":3,"lambda":"1/2"}],"t":"1/2"})";
+  for (const char* backend : {"exact", "sampled"}) {
+    const json e = explain_one(backend, touch_at_the_end);
+    EXPECT_EQ(e["failing_interval"],
+              json::parse(R"({"stage":0,"holds":["1048575/1048576",null],"fails":["1","1"],)"
+                          R"("holds_t":[0.9999990463256836,null],"fails_t":[1.0,1.0]})"))
+        << backend;
+  }
+  // Lost mid-turn (docs/cli.md's example): the states at the `holds` instants are valid (four
+  // cofactors of one sign, every margin positive), those at the `fails` instants are not, and
+  // they bracket the witness.
+  std::ifstream in(std::string(REGRASP_SOURCE_DIR) + "/examples/queries/parallel_contact_routes.jsonl");
+  std::string line;
+  std::getline(in, line), std::getline(in, line);
+  json q = json::parse(line);
+  q["t"] = "1/2";
+  const json e = explain_one("exact", q.dump());
+  const json& f = e["failing_interval"];
+  const double t = e["answer"]["witness"]["t"].get<double>();
+  ASSERT_TRUE(f["holds"][0].is_string() && f["holds"][1].is_string()) << f;
+  EXPECT_LT(f["holds_t"][0].get<double>(), f["fails_t"][0].get<double>());
+  EXPECT_LE(f["fails_t"][0].get<double>(), t);
+  EXPECT_LE(t, f["fails_t"][1].get<double>());
+  EXPECT_LT(f["fails_t"][1].get<double>(), f["holds_t"][1].get<double>());
+  auto valid_state = [&](const json& at) {
+    json s = q;
+    s["t"] = at;
+    const json state = explain_one("exact", s.dump());
+    bool positive = true, negative = true, apart = true;
+    for (const json& c : state["cofactors"]) positive &= c["value"] > 0.0, negative &= c["value"] < 0.0;
+    for (const json& m : state["margins"]) apart &= m["value"] > 0.0;
+    return (positive || negative) && apart;
+  };
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_TRUE(valid_state(f["holds"][k])) << f["holds"][k];
+    EXPECT_FALSE(valid_state(f["fails"][k])) << f["fails"][k];
+  }
 }
 
 TEST(ExplainCommand, BadQueriesAreNamedAndTheOthersStillExplained) {

@@ -25,7 +25,7 @@ def validator(name):
     return jsonschema.Draft202012Validator(store[name], resolver=resolver)
 
 
-QUERY_FILES = sorted((ROOT / "tests" / "data" / "conformance").glob("*cases.jsonl")) + sorted(
+QUERY_FILES = sorted((ROOT / "tests" / "data" / "conformance").glob("**/*cases.jsonl")) + sorted(
     (ROOT / "examples" / "queries").glob("*.jsonl"))
 
 
@@ -34,7 +34,7 @@ def run(command, path, *args):
     return [json.loads(line) for line in done.stdout.splitlines()]
 
 
-@pytest.mark.parametrize("path", QUERY_FILES, ids=lambda p: p.name)
+@pytest.mark.parametrize("path", QUERY_FILES, ids=lambda p: str(p.relative_to(ROOT)))
 def test_queries_and_answers_validate(path):
     queries = [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
     query_schema, answer_schema = validator("query.schema.json"), validator("answer.schema.json")
@@ -63,6 +63,11 @@ def test_explanations_validate(tmp_path):
                    {"edge": 3, "lambda": "1/2"}]},
         {"query": "regrasp", "polygon": "P1", "radius": {"factor": 25}, "method": "sequential", "order": [0, 1, 2, 3],
          "mapping": "thesis", "from": [0.1, 0.3, 0.55, 0.8], "to": [0.15, 0.35, 0.6, 0.85], "t": "1/2", "stage": 1},
+        {"query": "regrasp", "polygon": [[0, 0], [4, 0], [4, 2], [0, 2]], "radius": "1/10", "method": "parallel",
+         "from": [{"edge": 0, "lambda": "199/200"}, {"edge": 1, "lambda": "1/10"}, {"edge": 2, "lambda": "3/4"},
+                  {"edge": 3, "lambda": "1/2"}],
+         "to": [{"edge": 0, "lambda": "199/200"}, {"edge": 1, "lambda": "3/100"}, {"edge": 2, "lambda": "3/4"},
+                {"edge": 3, "lambda": "1/2"}], "t": "1/2"},
         {"query": "regrasp", "polygon": "P1", "radius": {"factor": 25}, "method": "parallel",
          "from": [0.1, 0.3, 0.55, 0.8], "to": [0.15, 0.35, 0.6, 0.85]},
     ]
@@ -71,6 +76,7 @@ def test_explanations_validate(tmp_path):
     schema = validator("explain.schema.json")
     for backend in ("exact", "sampled"):
         answers = run("explain", path, "--backend", backend)
-        assert len(answers) == 3 and "error" in answers[2]
+        assert len(answers) == 4 and "error" in answers[3]
+        assert "failing_interval" in answers[2]  # an invalid regrasp's
         for answer in answers:
             schema.validate(answer)

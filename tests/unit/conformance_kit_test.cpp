@@ -29,18 +29,19 @@ TEST(ConformanceKit, EveryCategoryIsFilledAndEveryExpectedAnswerRechecks) {
     EXPECT_TRUE(ids.insert(c.query["id"].get<std::string>()).second) << c.query["id"];
     EXPECT_NE(c.answer["verdict"], "degenerate") << c.query.dump();
     EXPECT_EQ(c.answer["backend"], "exact");
-    EXPECT_EQ(recheck::check_answer(recheck::read_query(c.query), c.answer), "") << c.query.dump() << "\n"
-                                                                                   << c.answer.dump();
+    const std::string recheck = c.query["query"] == "move" ? recheck::check_move_answer(c.query, c.answer)
+                                                           : recheck::check_answer(recheck::read_query(c.query), c.answer);
+    EXPECT_EQ(recheck, "") << c.query.dump() << "\n" << c.answer.dump();
   }
   for (const auto& [name, what] : conformance_categories()) EXPECT_EQ(count[name], 4) << name;
   // What each category promises of its cases.
   for (const ConformanceCase& c : suite()) {
     if (c.category == "short_losses") {
       EXPECT_EQ(c.answer["verdict"], "invalid");
-      EXPECT_EQ(c.sampled095, "valid");
+      EXPECT_EQ(c.sampled, "valid");
     }
     if (c.category == "clear_grasps" || c.category == "clear_regrasps") {
-      EXPECT_EQ(c.answer["verdict"], c.sampled095);
+      EXPECT_EQ(c.answer["verdict"], c.sampled);
     }
     if (c.category == "sequential_order_sets") {
       const std::size_t n = c.answer["valid_orders"].size();
@@ -48,6 +49,11 @@ TEST(ConformanceKit, EveryCategoryIsFilledAndEveryExpectedAnswerRechecks) {
     }
     if (c.category == "touching" || c.category == "parallel_edges") {
       EXPECT_EQ(c.answer["verdict"], "invalid");
+    }
+    if (c.category == "thin_obstacles") {
+      EXPECT_EQ(c.query["query"], "move");
+      EXPECT_EQ(c.sampled, "valid");  // the samples step over the sliver, through it or not
+      EXPECT_TRUE(c.answer["verdict"] == "valid" || c.answer["witness"]["reason"] == "collision") << c.answer.dump();
     }
     if (c.category == "mapping_ties") {
       EXPECT_EQ(c.answer["mapping"], json::parse("[0,1,2,3]"));  // the tie's rule

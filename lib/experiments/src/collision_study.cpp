@@ -9,6 +9,7 @@
 #include "raw_fields.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/json_format.hpp"
+#include "regrasp/io/report_html.hpp"
 #include "regrasp/io/svg_plot.hpp"
 #include "regrasp/io/text_table.hpp"
 #include "regrasp/plan/parallel_for.hpp"
@@ -542,8 +543,10 @@ std::vector<std::pair<std::string, std::string>> collision_study_files(const Col
   report << "The sampled roadmaps (the same nodes and grasp graph, motions checked at each sd), each edge's motions "
             "then decided exactly: a *false edge* passes through an obstacle. The exact roadmaps have "
          << exact_edges << " edges in all.\n\n"
-         << edge_table.markdown() << "\nFiles: collision.csv (per polygon, radius, environment, method and sd), "
-         << "collision_by_motion.csv (also per kind of motion), collision_edges.csv, collision.jsonl (raw), false_free.svg.\n";
+         << edge_table.markdown() << "\n![false free motions against sd](false_free.svg)\n\n"
+         << "Files: report.html (this report and its plot as one page), collision.csv (per polygon, radius, environment, "
+         << "method and sd), collision_by_motion.csv (also per kind of motion), collision_edges.csv, collision.jsonl (raw), "
+         << "false_free.svg.\n";
   // The plot: false free motions per motion, against sd, one series per kind.
   PlotPanel panel{"all polygons, radii, environments and methods", {}};
   const std::array<const char*, kMotionCategories> colours{"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"};
@@ -567,12 +570,14 @@ std::vector<std::pair<std::string, std::string>> collision_study_files(const Col
   layout.note = "the exact backend decides every t; the samples follow the thesis's sd rule";
   for (double sd : spec.sds) layout.x_ticks.emplace_back(std::log10(sd), number_text(sd));
   layout.columns = 1;
-  return {{"collision.jsonl", raw_collision_text(spec, Shard{}, study.units)},
-          {"collision.csv", csv.str()},
-          {"collision_by_motion.csv", by_motion.str()},
-          {"collision_edges.csv", edges.str()},
-          {"report.md", report.str()},
-          {"false_free.svg", svg_panel_grid({panel}, layout)}};
+  std::vector<std::pair<std::string, std::string>> files{{"collision.jsonl", raw_collision_text(spec, Shard{}, study.units)},
+                                                          {"collision.csv", csv.str()},
+                                                          {"collision_by_motion.csv", by_motion.str()},
+                                                          {"collision_edges.csv", edges.str()},
+                                                          {"report.md", report.str()},
+                                                          {"false_free.svg", svg_panel_grid({panel}, layout)}};
+  files.push_back({"report.html", report_html(files, {"report.md"})});
+  return files;
 }
 
 }  // namespace regrasp::experiments

@@ -3,6 +3,7 @@
 #include "regrasp/experiments/conformance_kit.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "regrasp/io/oracle.hpp"
 #include "regrasp/io/program_version.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/placement.hpp"
 #include "regrasp/model/random.hpp"
 #include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
@@ -114,6 +116,58 @@ void regrasps_where(SuiteBuilder& b, const std::string& category, int size, Rng&
 // (from (w,h)), 3 left (from (0,h)).
 json contact(int edge, const Rational& lambda) { return {{"edge", edge}, {"lambda", text(lambda)}}; }
 
+// The expected answer's key for the sampled verdict, named for the sampling it used: the thesis's
+// overlap 0.95 for grasps and regrasps, its sample distance 0.1 for motions among obstacles.
+std::string sampled_key(const json& query) { return query.value("query", "") == "move" ? "sampled_sd01" : "sampled095"; }
+
+// A number rounded to 6 decimals, as a JSON number: the suite's obstacles and placements are
+// short decimals a person can read (each taken as the double it is, docs/model.md §10).
+double decimal6(double v) { return std::round(v * 1e6) / 1e6; }
+
+// A move of a built-in polygon at d/25 held by a valid grasp, past a thin sliver whose tip is a
+// hair inside (`through`) or outside the path of one body point (a vertex, or a disc's outermost
+// point) at an instant midway between two of the thesis's sd = 0.1 samples (docs/model.md §10):
+// the samples step over it either way, so only the continuum tells the two apart.
+json thin_obstacle_move(const char* name, Rng& rng, bool through) {
+  const Problem problem(*builtin_polygon(name), FingerRadius::relative(Rational(25)));
+  const Grasp grasp = valid_grasps(name, 1, rng)[0];
+  std::array<double, 4> fingers{};
+  for (int i = 0; i < 4; ++i) fingers[i] = grasp[i].parameter().value;
+  const double r = problem.radius, pi = std::acos(-1.0);
+  // A turn in place, a translation, or both (the thesis's three motion kinds).
+  const int kind = static_cast<int>(rng.next() % 3);
+  const Placement from{decimal6(50 * rng.uniform01()), decimal6(50 * rng.uniform01()), decimal6(2 * pi * rng.uniform01())};
+  const double heading = 2 * pi * rng.uniform01(), length = kind == 0 ? 0 : 2 + 4 * rng.uniform01();
+  const double turn = kind == 1 ? 0 : (rng.next() % 2 ? 1 : -1) * (0.3 + 0.9 * rng.uniform01());
+  const Placement to{decimal6(from.x + length * std::cos(heading)), decimal6(from.y + length * std::sin(heading)),
+                     decimal6(from.theta + turn)};
+  const int n = std::max(1, static_cast<int>(std::ceil(placement_distance(from, to) / 0.1)));
+  const double t = (static_cast<double>(rng.next() % static_cast<unsigned>(n)) + 0.5) / n;
+  const Placement at = interpolate(from, to, t);
+  const PlacedBody body = place_body(problem, fingers, at);
+  // The body point: a polygon vertex or a finger's outermost point, away from the centre.
+  const std::size_t pick = rng.next() % (body.polygon.size() + 4);
+  Vec2 point = pick < body.polygon.size() ? body.polygon[pick] : body.centres[pick - body.polygon.size()];
+  Vec2 out{point.x - at.x, point.y - at.y};
+  const double norm = std::hypot(out.x, out.y);
+  out = {out.x / norm, out.y / norm};
+  if (pick >= body.polygon.size()) point = {point.x + r * out.x, point.y + r * out.y};
+  // A sliver r/50 wide and 3r long pointing at the body, its tip r/20 inside or outside.
+  const double depth = (through ? -1 : 1) * r / 20, width = r / 50, reach = 3 * r;
+  const Vec2 tip{point.x + depth * out.x, point.y + depth * out.y}, across{-out.y * width / 2, out.x * width / 2};
+  const Vec2 base{tip.x + reach * out.x, tip.y + reach * out.y};
+  const json sliver{{decimal6(tip.x), decimal6(tip.y)},
+                    {decimal6(base.x - across.x), decimal6(base.y - across.y)},
+                    {decimal6(base.x + across.x), decimal6(base.y + across.y)}};
+  return {{"query", "move"},
+          {"polygon", vertices_of(name)},
+          {"radius", {{"factor", 25}}},
+          {"grasp", fingers},
+          {"environment", {{"bounds", {{-20, -20}, {80, 80}}}, {"obstacles", {sliver}}}},
+          {"from", {from.x, from.y, from.theta}},
+          {"to", {to.x, to.y, to.theta}}};
+}
+
 }  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& conformance_categories() {
@@ -128,7 +182,8 @@ const std::vector<std::pair<std::string, std::string>>& conformance_categories()
       {"touching", "fingers exactly 2r apart: statically, and at the end of a regrasp (a touch is invalid)"},
       {"junction_zeros", "a cofactor exactly zero at a stage end or where a finger passes a vertex, translated copies"},
       {"parallel_edges", "rectangles held at opposite points of parallel edges: cofactors exactly zero"},
-      {"mapping_ties", "equally spaced grasps of a square moved by an eighth: two mappings tie, the rule decides"}};
+      {"mapping_ties", "equally spaced grasps of a square moved by an eighth: two mappings tie, the rule decides"},
+      {"thin_obstacles", "moves past a thin sliver between two sd = 0.1 samples: half sweep through it (exact invalid, sampled valid), half pass it clear"}};
   return categories;
 }
 
@@ -297,6 +352,18 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
                                         k % 2 ? "sequential" : "parallel"));
   }
   next();
+  // thin_obstacles: as clear_grasps, half of each kind, each kind only where the samples miss it.
+  {
+    int hit = 0, clear = 0;
+    for (int k = 0; k < 200 * size && hit + clear < size; ++k) {
+      const bool through = hit <= clear;
+      const json q = thin_obstacle_move(kBuiltins[k % 4], rng, through);
+      auto answered = b.answers(q);
+      if (!answered || answered->second != "valid" || answered->first["verdict"] != (through ? "invalid" : "valid")) continue;
+      if (b.keep("thin_obstacles", q, std::move(*answered))) ++(through ? hit : clear);
+    }
+  }
+  next();
   return b.take();
 }
 
@@ -309,12 +376,13 @@ void write_conformance_suite(const std::vector<ConformanceCase>& suite, const st
   for (const ConformanceCase& c : suite) {
     cases << c.query.dump() << '\n';
     expected << json{{"id", c.query["id"]}, {"category", c.category}, {"verdict", c.answer["verdict"]},
-                     {"sampled095", c.sampled095}, {"answer", c.answer}}
+                     {sampled_key(c.query), c.sampled}, {"answer", c.answer}}
                     .dump()
              << '\n';
     counts[c.category]["cases"] = counts[c.category]["cases"].get<int>() + 1;
   }
-  const json manifest{{"program", program_json()}, {"seed", seed}, {"size", size}, {"cases", suite.size()},
+  const json manifest{{"suite", "regrasp conformance suite"}, {"version", kConformanceSuiteVersion},
+                      {"program", program_json()}, {"seed", seed}, {"size", size}, {"cases", suite.size()},
                       {"categories", counts}};
   // Each file whole or not at all: written beside, then renamed.
   for (const auto& [name, body] : {std::pair<std::string, std::string>{"cases.jsonl", cases.str()},
@@ -351,7 +419,7 @@ std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path&
         !e.contains("answer"))
       throw InputError((dir / "expected.jsonl").string() + ": line " + std::to_string(k + 1) +
                        ": not the expected answer of case " + queries[k].value("id", json()).dump());
-    out.push_back({e["category"].get<std::string>(), queries[k], e["answer"], e.value("sampled095", "")});
+    out.push_back({e["category"].get<std::string>(), queries[k], e["answer"], e.value(sampled_key(queries[k]), "")});
   }
   return out;
 }

@@ -11,6 +11,7 @@
 
 #include "regrasp/experiments/study_file.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/io/report_html.hpp"
 #include "regrasp/io/svg_plot.hpp"
 #include "regrasp/io/text_table.hpp"
 
@@ -470,6 +471,7 @@ std::vector<std::pair<std::string, std::string>> study_files(const StudyData& da
     w.time_plot();
   }
   w.report();
+  w.files.push_back({"report.html", report_html(w.files, {"report.md"})});
   return w.files;
 }
 

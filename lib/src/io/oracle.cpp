@@ -339,6 +339,49 @@ json mapping_candidates(const RegraspRequest& r) {
 
 }  // namespace
 
+namespace {
+
+// Where an invalid regrasp's failure lies, around its witness (`regrasp explain`, docs/cli.md):
+// bisected from the witness's failing instant towards each end of its stage, 20 halvings each,
+// every instant decided as a static grasp by the checker. The state is valid at `holds` (null
+// where the failure reaches the stage's end) and invalid at `fails`, which bracket the
+// witness's instant: the stretch of failure that holds it lies inside the `holds` instants, and
+// each of its ends within 2^-20 of the stage of a `fails` instant. (Exact texts, and as doubles.) A sign-change witness whose
+// own state is valid brackets its zero by its two instants instead.
+json failing_interval(const Checker& checker, const Stage& stage, const json& witness) {
+  const Rational at = rational_from_json(witness["t_exact"], "t_exact");
+  auto verdict = [&](const Rational& u) { return checker.check_grasp(stage.at(u)).verdict; };
+  json out{{"stage", witness["stage"]}};
+  if (verdict(at) != Verdict::invalid) {
+    if (witness.contains("sign_change")) out["zero_between"] = {witness["sign_change"]["t_exact"], witness["t_exact"]};
+    return out;
+  }
+  json holds = json::array(), fails = json::array(), holds_t = json::array(), fails_t = json::array();
+  for (const Rational& end : {Rational(0), Rational(1)}) {
+    if (verdict(end) != Verdict::valid) {
+      holds.push_back(nullptr), holds_t.push_back(nullptr);
+      fails.push_back(to_string(end)), fails_t.push_back(end.get_d());
+      continue;
+    }
+    Rational valid = end, invalid = at;
+    for (int k = 0; k < 20; ++k) {
+      const Rational middle = (valid + invalid) / 2;
+      const Verdict v = verdict(middle);
+      if (v == Verdict::degenerate) break;
+      (v == Verdict::valid ? valid : invalid) = middle;
+    }
+    holds.push_back(to_string(valid)), holds_t.push_back(valid.get_d());
+    fails.push_back(to_string(invalid)), fails_t.push_back(invalid.get_d());
+  }
+  out["holds"] = std::move(holds);
+  out["fails"] = std::move(fails);
+  out["holds_t"] = std::move(holds_t);  // the same instants as doubles, to read
+  out["fails_t"] = std::move(fails_t);
+  return out;
+}
+
+}  // namespace
+
 json Oracle::explain(const json& q) {
   if (!q.is_object()) throw InputError("a query must be a JSON object");
   const std::string query = string_field(q, "query", "");
@@ -390,6 +433,11 @@ json Oracle::explain(const json& q) {
   json mapping{{"rule", to_string(r.contacts ? MappingRule::given : r.rule)}, {"chosen", r.mapping}};
   if (!r.contacts) mapping["candidates"] = mapping_candidates(r);
   out["mapping"] = std::move(mapping);
+  if (answer.value("verdict", "") == "invalid" && answer.contains("witness") && answer["witness"].contains("stage")) {
+    // The witness's stage is one of the stages above: a sequential query here gives its order.
+    const json& witness = answer["witness"];
+    out["failing_interval"] = failing_interval(checker, stages.at(witness["stage"].get<std::size_t>()), witness);
+  }
   answer.erase("id");
   answer.erase("backend");
   out["answer"] = std::move(answer);

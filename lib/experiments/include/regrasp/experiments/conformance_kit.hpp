@@ -14,13 +14,19 @@
 namespace regrasp {
 
 /// One case: its category, the query (a `check` line, with its "id") and the exact backend's
-/// answer to it, and the sampled backend's verdict at o = 0.95 (what the thesis's sampling says).
+/// answer to it, and the sampled backend's verdict (what the thesis's sampling says: at overlap
+/// o = 0.95, or for a move among obstacles at sample distance sd = 0.1).
 struct ConformanceCase {
   std::string category;
   nlohmann::json query;
   nlohmann::json answer;
-  std::string sampled095;
+  std::string sampled;
 };
+
+/// The suite's version, in its manifest: raised whenever a category is added or a seed's cases
+/// change, so that a suite on disk says which generator it is (tests/data/conformance/suite/ is
+/// the committed one, and a test fails when the generator no longer makes it).
+inline constexpr int kConformanceSuiteVersion = 2;
 
 /// The categories, in the order the suite holds them, each with what it tests.
 const std::vector<std::pair<std::string, std::string>>& conformance_categories();
@@ -32,7 +38,7 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
                                                         const std::function<void(int, int)>& progress = {});
 
 /// Writes DIR/cases.jsonl (the queries), DIR/expected.jsonl ({"id", "category", "verdict",
-/// "sampled095", "answer"}) and DIR/manifest.json (program, seed, size, the categories with
+/// "sampled095" or for a move "sampled_sd01", "answer"}) and DIR/manifest.json (program, seed, size, the categories with
 /// their descriptions and counts). DIR is created; files are written whole or not at all.
 void write_conformance_suite(const std::vector<ConformanceCase>& suite, const std::filesystem::path& dir,
                              std::uint64_t seed, int size);
