@@ -337,17 +337,15 @@ json mapping_candidates(const RegraspRequest& r) {
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // Where an invalid regrasp's failure lies, around its witness (`regrasp explain`, docs/cli.md):
 // bisected from the witness's failing instant towards each end of its stage, 20 halvings each,
-// every instant decided as a static grasp by the checker. The state is valid at `holds` (null
-// where the failure reaches the stage's end) and invalid at `fails`, which bracket the
-// witness's instant: the stretch of failure that holds it lies inside the `holds` instants, and
-// each of its ends within 2^-20 of the stage of a `fails` instant. (Exact texts, and as doubles.) A sign-change witness whose
-// own state is valid brackets its zero by its two instants instead.
+// every instant decided as a static grasp by the checker. The state is valid at `holds` and
+// invalid at `fails`, which bracket the witness's instant: the stretch of failure that holds it
+// lies inside the `holds` instants, each of its ends within 2^-20 of the stage of a `fails`
+// instant (exact texts, and as doubles). `holds` is null where the stage's end itself fails
+// (`fails` is then that end), or where the end is undecided (`fails` is then the witness's
+// instant). A sign-change witness whose own state is valid brackets its zero by its two
+// instants instead.
 json failing_interval(const Checker& checker, const Stage& stage, const json& witness) {
   const Rational at = rational_from_json(witness["t_exact"], "t_exact");
   auto verdict = [&](const Rational& u) { return checker.check_grasp(stage.at(u)).verdict; };
@@ -358,9 +356,10 @@ json failing_interval(const Checker& checker, const Stage& stage, const json& wi
   }
   json holds = json::array(), fails = json::array(), holds_t = json::array(), fails_t = json::array();
   for (const Rational& end : {Rational(0), Rational(1)}) {
-    if (verdict(end) != Verdict::valid) {
+    if (const Verdict v = verdict(end); v != Verdict::valid) {
+      const Rational& failing = v == Verdict::invalid ? end : at;
       holds.push_back(nullptr), holds_t.push_back(nullptr);
-      fails.push_back(to_string(end)), fails_t.push_back(end.get_d());
+      fails.push_back(to_string(failing)), fails_t.push_back(failing.get_d());
       continue;
     }
     Rational valid = end, invalid = at;
