@@ -138,7 +138,9 @@ json thin_obstacle_move(const char* name, Rng& rng, bool through) {
   const int kind = static_cast<int>(rng.next() % 3);
   const Placement from{decimal6(50 * rng.uniform01()), decimal6(50 * rng.uniform01()), decimal6(2 * pi * rng.uniform01())};
   const double heading = 2 * pi * rng.uniform01(), length = kind == 0 ? 0 : 2 + 4 * rng.uniform01();
-  const double turn = kind == 1 ? 0 : (rng.next() % 2 ? 1 : -1) * (0.3 + 0.9 * rng.uniform01());
+  // (Each draw its own statement: the order of two draws in one expression is unspecified.)
+  const double sense = kind == 1 ? 0 : rng.next() % 2 ? 1 : -1;
+  const double turn = kind == 1 ? 0 : sense * (0.3 + 0.9 * rng.uniform01());
   const Placement to{decimal6(from.x + length * std::cos(heading)), decimal6(from.y + length * std::sin(heading)),
                      decimal6(from.theta + turn)};
   const int n = std::max(1, static_cast<int>(std::ceil(placement_distance(from, to) / 0.1)));
