@@ -16,6 +16,8 @@ TEST(ReportHtml, RendersHeadingsParagraphsAndInlineMarks) {
             "<h2>A <code>x &lt; y</code> <strong>bold</strong> and <em>emphasis</em></h2>\n");
   // A lone star is text, and markup in the text is escaped, never passed on.
   EXPECT_EQ(html("2 * 3 <script>\"&\""), "<p>2 * 3 &lt;script&gt;&quot;&amp;&quot;</p>\n");
+  // Lines that look like a block's start but are none are text (and end a paragraph before them).
+  EXPECT_EQ(html("#1 of 3\n>x\n"), "<p>#1 of 3</p>\n<p>&gt;x</p>\n");
   EXPECT_EQ(html("> **A quick run**: indicative.\n"), "<blockquote><p><strong>A quick run</strong>: indicative.</p></blockquote>\n");
 }
 

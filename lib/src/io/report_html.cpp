@@ -108,7 +108,8 @@ class Renderer {
       } else if (item(line)) {
         out << list(lines, k, indent(line));
       } else {
-        std::string text;
+        // The first line is the paragraph's whatever it starts with ("#1", ">x" begin no block).
+        std::string text = lines[k++];
         for (; k < lines.size() && !blank(lines[k]) && !starts_block(lines[k]); ++k) join(text, '\n', lines[k]);
         // A plot on its own is a figure, which a paragraph may not hold.
         const bool figure = text.rfind("![", 0) == 0 && text.back() == ')' && text.find("](") == text.rfind("](");
