@@ -5,24 +5,15 @@
 #include <cctype>
 #include <sstream>
 
+#include "regrasp/io/markup_text.hpp"
+
 namespace regrasp {
 namespace {
 
 using Files = std::vector<std::pair<std::string, std::string>>;
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// Every text is escaped, quotes too: some of it goes into attributes (links, image sources).
+std::string escaped(const std::string& text) { return markup_escaped(text, true); }
 
 // A document's section id: its file name with the dot made a dash ("comparison.md" → "comparison-md").
 std::string section_id(std::string name) {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "regrasp/io/markup_text.hpp"
+
 namespace regrasp {
 namespace {
 
@@ -33,17 +35,6 @@ std::string fraction(double v) {
   return buf;
 }
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
@@ -69,10 +60,10 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!request.title.empty())
     s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12)
-      << "\" font-family=\"sans-serif\" font-size=\"13\">" << escape(request.title) << "</text>\n";
+      << "\" font-family=\"sans-serif\" font-size=\"13\">" << markup_escaped(request.title) << "</text>\n";
   if (!request.verdict.empty())
     s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 30) << "\" font-family=\"sans-serif\" font-size=\"13\""
-      << (request.witness ? " fill=\"#c00\"" : "") << ">" << escape(request.verdict) << "</text>\n";
+      << (request.witness ? " fill=\"#c00\"" : "") << ">" << markup_escaped(request.verdict) << "</text>\n";
 
   s << "<polygon fill=\"#e8e8e8\" stroke=\"black\" stroke-width=\"1.5\" points=\"";
   for (const Vec2& v : problem.polygon.vertices()) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
@@ -134,7 +125,7 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
       const bool named = i == w.fingers[0] || i == w.fingers[1];
       s << "<circle cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\"" << num(r * scale)
         << "\" fill=\"" << (named ? "#c00" : "none") << "\" fill-opacity=\"0.3\" stroke=\"#c00\" stroke-width=\"2\"><title>finger "
-        << i << " at the witness: " << escape(w.label) << "</title></circle>\n";
+        << i << " at the witness: " << markup_escaped(w.label) << "</title></circle>\n";
       const Vec2 tip = st.contact + (2.5 * r) * st.normal;
       s << "<line x1=\"" << num(f.x(st.contact.x)) << "\" y1=\"" << num(f.y(st.contact.y)) << "\" x2=\"" << num(f.x(tip.x))
         << "\" y2=\"" << num(f.y(tip.y)) << "\" stroke=\"#c00\" stroke-width=\"1.5\" stroke-dasharray=\"2 2\"/>\n";
@@ -158,11 +149,11 @@ std::string svg_scene(const Problem& problem, const Environment& environment, co
     << "\" height=\"" << num((b[3] - b[1]) * scale) << "\" fill=\"none\" stroke=\"black\" stroke-width=\"2\"/>\n";
   if (!title.empty())
     s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12) << "\" font-family=\"sans-serif\" font-size=\"13\">"
-      << escape(title) << "</text>\n";
+      << markup_escaped(title) << "</text>\n";
   auto polygon = [&](const std::vector<Vec2>& points, const char* fill, const std::string& tip) {
     s << "<polygon fill=\"" << fill << "\" stroke=\"black\" stroke-width=\"1\" points=\"";
     for (const Vec2& v : points) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
-    s << "\">" << (tip.empty() ? "" : "<title>" + escape(tip) + "</title>") << "</polygon>\n";
+    s << "\">" << (tip.empty() ? "" : "<title>" + markup_escaped(tip) + "</title>") << "</polygon>\n";
   };
   for (std::size_t k = 0; k < environment.obstacles().size(); ++k)
     polygon(environment.obstacles()[k].vertices(), "#9a9a9a", "obstacle " + std::to_string(k));

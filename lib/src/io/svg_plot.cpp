@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "regrasp/io/markup_text.hpp"
 #include "regrasp/io/text_table.hpp"
 
 namespace regrasp {
@@ -13,21 +14,6 @@ namespace {
 constexpr double kPanelWidth = 360, kPanelHeight = 240;
 constexpr double kLeft = 62, kRight = 24, kTop = 28, kBottom = 44;
 constexpr double kHeader = 64, kLegendRow = 18;
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
 
 std::string num(double v) {
   char buf[32];
@@ -77,9 +63,9 @@ std::string svg_panel_grid(const std::vector<PlotPanel>& panels, const PlotLayou
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height)
       << "\" viewBox=\"0 0 " << num(width) << ' ' << num(height) << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << num(width / 2) << "\" y=\"20\" text-anchor=\"middle\" font-size=\"15\">" << escape(layout.title)
+      << "<text x=\"" << num(width / 2) << "\" y=\"20\" text-anchor=\"middle\" font-size=\"15\">" << markup_escaped(layout.title)
       << "</text>\n<text x=\"" << num(width / 2) << "\" y=\"38\" text-anchor=\"middle\" fill=\"#555\">"
-      << escape(layout.note) << "</text>\n";
+      << markup_escaped(layout.note) << "</text>\n";
 
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const double ox = static_cast<double>(k % columns) * kPanelWidth;
@@ -92,7 +78,7 @@ std::string svg_panel_grid(const std::vector<PlotPanel>& panels, const PlotLayou
     };
     const double floor_y = layout.log_y ? Y(std::pow(10.0, e0)) : Y(ymin);
     svg << "<g>\n<text x=\"" << num(ox + kLeft + pw / 2) << "\" y=\"" << num(oy + 16)
-        << "\" text-anchor=\"middle\" font-size=\"12\">" << escape(panels[k].title) << "</text>\n"
+        << "\" text-anchor=\"middle\" font-size=\"12\">" << markup_escaped(panels[k].title) << "</text>\n"
         << "<rect x=\"" << num(ox + kLeft) << "\" y=\"" << num(oy + kTop) << "\" width=\"" << num(pw) << "\" height=\""
         << num(ph) << "\" fill=\"none\" stroke=\"#999\"/>\n";
     if (layout.log_y)
@@ -110,11 +96,11 @@ std::string svg_panel_grid(const std::vector<PlotPanel>& panels, const PlotLayou
       }
     for (const auto& [x, label] : layout.x_ticks)
       svg << "<text x=\"" << num(X(x)) << "\" y=\"" << num(oy + kTop + ph + 14) << "\" text-anchor=\"middle\">"
-          << escape(label) << "</text>\n";
+          << markup_escaped(label) << "</text>\n";
     svg << "<text x=\"" << num(ox + kLeft + pw / 2) << "\" y=\"" << num(oy + kTop + ph + 32)
-        << "\" text-anchor=\"middle\" fill=\"#555\">" << escape(layout.x_label) << "</text>\n"
+        << "\" text-anchor=\"middle\" fill=\"#555\">" << markup_escaped(layout.x_label) << "</text>\n"
         << "<text transform=\"translate(" << num(ox + 14) << ',' << num(oy + kTop + ph / 2)
-        << ") rotate(-90)\" text-anchor=\"middle\" fill=\"#555\">" << escape(layout.y_label) << "</text>\n";
+        << ") rotate(-90)\" text-anchor=\"middle\" fill=\"#555\">" << markup_escaped(layout.y_label) << "</text>\n";
     for (const auto& s : panels[k].series) {
       std::ostringstream path;
       for (std::size_t i = 0; i < s.points.size(); ++i) {
@@ -139,7 +125,7 @@ std::string svg_panel_grid(const std::vector<PlotPanel>& panels, const PlotLayou
       const double x = 20 + static_cast<double>(k % 2) * (width / 2), y = ly + kLegendRow * static_cast<double>(k / 2);
       svg << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 28) << "\" y2=\"" << num(y)
           << "\" stroke=\"" << s.colour << "\" stroke-width=\"1.6\"" << (s.dashed ? " stroke-dasharray=\"5 3\"" : "")
-          << "/>\n<text x=\"" << num(x + 34) << "\" y=\"" << num(y + 4) << "\">" << escape(s.label) << "</text>\n";
+          << "/>\n<text x=\"" << num(x + 34) << "\" y=\"" << num(y + 4) << "\">" << markup_escaped(s.label) << "</text>\n";
     }
   }
   svg << "</svg>\n";
