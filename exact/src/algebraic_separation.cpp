@@ -59,6 +59,17 @@ std::optional<std::pair<int, std::string>> failing_end(const Condition& q) {
 
 }  // namespace
 
+std::optional<Rational> rational_sqrt(const Rational& q) {
+  if (sgn(q) < 0) return std::nullopt;
+  const mpz_class& n = q.get_num();
+  const mpz_class& d = q.get_den();
+  if (!mpz_perfect_square_p(n.get_mpz_t()) || !mpz_perfect_square_p(d.get_mpz_t())) return std::nullopt;
+  mpz_class rn, rd;
+  mpz_sqrt(rn.get_mpz_t(), n.get_mpz_t());
+  mpz_sqrt(rd.get_mpz_t(), d.get_mpz_t());
+  return Rational(rn, rd);
+}
+
 ContactCentre contact_centre(const Problem& problem, const FingerPosition& contact) {
   const RationalPoint n = exact_inward_normal(problem.polygon, contact);
   return {exact_contact_point(problem.polygon, contact), {-n.x, -n.y}};
@@ -214,6 +225,183 @@ PairBalls pair_balls(const PieceCentre& a, const PieceCentre& b, const Ball& rad
 
 }  // namespace
 
+namespace {
+
+// x + √R·y with rational polynomials x and y: the separation of a finger turning at a vertex
+// from one on an edge lies in Q(√R)[s], R = r²/|u|² for the edge's outward direction u
+// (proofs/contact_routes.md, claim 6).
+struct SurdPolynomial {
+  RationalPolynomial x, y;
+};
+
+SurdPolynomial times(const SurdPolynomial& a, const SurdPolynomial& b, const Rational& R) {
+  return {a.x * b.x + RationalPolynomial(R) * a.y * b.y, a.x * b.y + a.y * b.x};
+}
+
+SurdPolynomial scaled(const SurdPolynomial& a, const RationalPolynomial& k) { return {k * a.x, k * a.y}; }
+
+SurdPolynomial minus(const SurdPolynomial& a, const SurdPolynomial& b) { return {a.x - b.x, a.y - b.y}; }
+
+// What a turning finger's pair with one on an edge shares: the vertex v, the edge's outward
+// direction w, r², |w|², R = r²/|w|² and √R when it is rational.
+struct PairSetting {
+  PairSetting(const PieceCentre& turning, const PieceCentre& mover, const Rational& squared_radius)
+      : v(turning.c0), w(mover.u0), r2(squared_radius), ww(w.x * w.x + w.y * w.y), R(r2 / ww), root_R(rational_sqrt(R)) {}
+  RationalPoint v, w;
+  Rational r2, ww, R;
+  std::optional<Rational> root_R;
+};
+
+// The dyadic rational k/2^j (an end of a range made by halving [0, 1]) as an exact BigFloat.
+CORE::BigFloat exact_dyadic(const Rational& q) {
+  CORE::BigFloat f(CORE::BigInt(q.get_num().get_mpz_t()));
+  for (std::size_t j = mpz_sizeinbase(q.get_den().get_mpz_t(), 2) - 1; j > 0; --j) f = f.div2();
+  return f;
+}
+
+// p with integer coefficients (scaled by the denominators' least common multiple), for CORE.
+CORE::Polynomial<CORE::BigInt> integer_polynomial(const RationalPolynomial& p) {
+  mpz_class scale(1);
+  for (int k = 0; k <= p.degree(); ++k) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), p.coefficient(k).get_den().get_mpz_t());
+  std::vector<CORE::BigInt> c;
+  for (int k = 0; k <= p.degree(); ++k) {
+    const mpz_class v = p.coefficient(k).get_num() * (scale / p.coefficient(k).get_den());
+    c.emplace_back(v.get_mpz_t());
+  }
+  return CORE::Polynomial<CORE::BigInt>(p.degree(), c.data());
+}
+
+}  // namespace
+
+RationalPolynomial separation_polynomial(const PieceCentre& turning, const PieceCentre& mover,
+                                         const Rational& squared_radius) {
+  // The turning finger's centre is v + r·u/|u| (v the vertex, u(s) affine); the other's is
+  // c(s) + √R·w, with w its edge's fixed outward direction and √R = r/|w|. With X = v − c(s),
+  // the difference is X − √R·w + r·u/|u|, so q = F + 2r·G/|u| with F = |X − √R·w|² − 3r² and
+  // G = (X − √R·w)·u, and q·|u| = F|u| + 2rG vanishes only where P = F²|u|² − 4r²G² does.
+  const PairSetting setting(turning, mover, squared_radius);
+  const RationalPoint &v = setting.v, &w = setting.w;
+  const Rational &r2 = setting.r2, &R = setting.R;
+  const RationalPolynomial ux = RationalPolynomial::affine(turning.u0.x, turning.u1.x);
+  const RationalPolynomial uy = RationalPolynomial::affine(turning.u0.y, turning.u1.y);
+  const RationalPolynomial Xx = RationalPolynomial::affine(v.x - mover.c0.x, v.x - mover.c1.x);
+  const RationalPolynomial Xy = RationalPolynomial::affine(v.y - mover.c0.y, v.y - mover.c1.y);
+  const RationalPolynomial Xw = RationalPolynomial(w.x) * Xx + RationalPolynomial(w.y) * Xy;
+  // |X − √R·w|² = X·X + R|w|² − 2√R X·w, and R|w|² = r².
+  const SurdPolynomial F{Xx * Xx + Xy * Xy - RationalPolynomial(2 * r2), RationalPolynomial(Rational(-2)) * Xw};
+  const SurdPolynomial G{Xx * ux + Xy * uy, -(RationalPolynomial(w.x) * ux + RationalPolynomial(w.y) * uy)};
+  const RationalPolynomial uu = ux * ux + uy * uy;
+  const SurdPolynomial P = minus(scaled(times(F, F, R), uu), scaled(times(G, G, R), RationalPolynomial(4 * r2)));
+  // In rationals: P itself when √R is rational, else P times its conjugate (√R → −√R).
+  return setting.root_R ? P.x + RationalPolynomial(*setting.root_R) * P.y : P.x * P.x - RationalPolynomial(R) * P.y * P.y;
+}
+
+MovingSeparation algebraic_moving_separation(const PieceCentre& turning, const PieceCentre& mover,
+                                             const Rational& squared_radius) {
+  const PairSetting setting(turning, mover, squared_radius);
+  const RationalPoint &v = setting.v, &w = setting.w;
+  const Rational &r2 = setting.r2, &R = setting.R;
+  const std::optional<Rational>& root_R = setting.root_R;
+  const RationalPolynomial N = separation_polynomial(turning, mover, squared_radius);
+  MovingSeparation out;
+  if (N.degree() < 0) {
+    out.outcome = MovingSeparation::Outcome::undecided, out.t = Rational(1, 2);
+    return out;
+  }
+  const Expr radius = CORE::sqrt(expr(r2)), four_r2 = 4 * expr(r2);
+  auto q_at = [&](const Expr& s) {
+    auto lin = [&](const Rational& a0, const Rational& a1) { return expr(a0) + s * expr(a1 - a0); };
+    const ExprPoint u{lin(turning.u0.x, turning.u1.x), lin(turning.u0.y, turning.u1.y)};
+    const Expr k = radius / CORE::sqrt(dot(u, u)), kw = radius / CORE::sqrt(expr(setting.ww));
+    const ExprPoint d{expr(v.x) + k * u.x - lin(mover.c0.x, mover.c1.x) - kw * expr(w.x),
+                      expr(v.y) + k * u.y - lin(mover.c0.y, mover.c1.y) - kw * expr(w.y)};
+    return dot(d, d) - four_r2;
+  };
+  // q's sign at the one zero of N in (lo, hi), in balls over the range: q·|u| = F|u| + 2rG is
+  // one of N's factors, the others its mirror F|u| − 2rG and, when √R is irrational, the same
+  // two with −√R. q's enclosure gives its sign when it excludes 0; when it holds 0 and every
+  // other factor's excludes 0, q is zero there, as their product is. Else not known.
+  auto sign_at_zero = [&](const ZeroRange& z, slong prec) -> std::optional<int> {
+    const Ball s = hull(Ball::of(z.lo, prec), Ball::of(z.hi, prec), prec);
+    auto lin = [&](const Rational& a0, const Rational& a1) {
+      return add(Ball::of(a0, prec), mul(s, Ball::of(a1 - a0, prec), prec), prec);
+    };
+    auto dot2 = [&](const Ball& ax, const Ball& ay, const Ball& bx, const Ball& by) {
+      return add(mul(ax, bx, prec), mul(ay, by, prec), prec);
+    };
+    const Ball ux = lin(turning.u0.x, turning.u1.x), uy = lin(turning.u0.y, turning.u1.y);
+    const Ball length = sqrt(dot2(ux, uy, ux, uy), prec), two_r = mul(Ball(2), sqrt(Ball::of(r2, prec), prec), prec);
+    const Ball Bx = lin(v.x - mover.c0.x, v.x - mover.c1.x), By = lin(v.y - mover.c0.y, v.y - mover.c1.y);
+    const Ball root = root_R ? Ball::of(*root_R, prec) : sqrt(Ball::of(R, prec), prec);
+    // (F|u| + 2rG, F|u| − 2rG) with ±√R: the first with +√R is q·|u|.
+    auto factors = [&](const Ball& k) {
+      const Ball Wx = sub(Bx, mul(k, Ball::of(w.x, prec), prec), prec), Wy = sub(By, mul(k, Ball::of(w.y, prec), prec), prec);
+      const Ball Fu = mul(sub(dot2(Wx, Wy, Wx, Wy), Ball::of(3 * r2, prec), prec), length, prec);
+      const Ball rG = mul(two_r, dot2(Wx, Wy, ux, uy), prec);
+      return std::pair<Ball, Ball>{add(Fu, rG, prec), sub(Fu, rG, prec)};
+    };
+    const auto [q_factor, mirror] = factors(root);
+    std::vector<Ball> others{mirror};
+    if (!root_R) {  // N = P·P̄: the conjugate's two as well
+      const auto [conjugate, conjugate_mirror] = factors(neg(root));
+      others.push_back(conjugate), others.push_back(conjugate_mirror);
+    }
+    if (q_factor.positive()) return 1;
+    if (q_factor.negative()) return -1;
+    for (const Ball& o : others)
+      if (!o.positive() && !o.negative()) return std::nullopt;
+    return 0;
+  };
+  const RationalPolynomial zeros = squarefree_part(N);
+  // q > 0 at both ends (the caller's), so its first zero is the first zero of N at which q
+  // vanishes; q keeps its sign between consecutive zeros of N.
+  for (ZeroRange z : isolated_zeros(zeros, Rational(0), Rational(1), Rational(1, 1 << 20))) {
+    if (sgn(zeros.at(z.hi)) == 0) {
+      if (z.hi == 1) break;
+      const Expr value = q_at(expr(z.hi));
+      if (value.sign() > 0) continue;
+      out.outcome = MovingSeparation::Outcome::fails, out.t = z.hi, out.value = decimal(value);
+      return out;
+    }
+    // Move lo off a rational zero of N before it, keeping the one irrational zero inside, and
+    // narrow the range to 2^-64 (opposite signs at its ends), so that its end shows the state.
+    while (sgn(zeros.at(z.lo)) == 0 || z.hi - z.lo > Rational(1, mpz_class(1) << 64)) {
+      const Rational mid = (z.lo + z.hi) / 2;
+      (sgn(zeros.at(mid)) == sgn(zeros.at(z.hi)) ? z.hi : z.lo) = mid;
+    }
+    // A rational zero of modest denominator is the simplest rational of so narrow a range.
+    if (const Rational simple = simplest_between(z.lo, z.hi); sgn(zeros.at(simple)) == 0) {
+      const Expr value = q_at(expr(simple));
+      if (value.sign() > 0) continue;
+      out.outcome = MovingSeparation::Outcome::fails, out.t = simple, out.value = decimal(value);
+      return out;
+    }
+    // q's sign at the zero: by balls over ever narrower ranges, else in CORE at the root itself.
+    std::optional<int> sign;
+    for (slong prec = 128; prec <= 1024 && !sign; prec *= 2) {
+      while (z.hi - z.lo > Rational(1, mpz_class(1) << (prec / 2))) {
+        const Rational mid = (z.lo + z.hi) / 2;
+        (sgn(zeros.at(mid)) == sgn(zeros.at(z.hi)) ? z.hi : z.lo) = mid;
+      }
+      sign = sign_at_zero(z, prec);
+    }
+    if (!sign)
+      sign = q_at(CORE::rootOf(integer_polynomial(zeros), CORE::BFInterval(exact_dyadic(z.lo), exact_dyadic(z.hi)))).sign();
+    if (*sign != 0) continue;
+    // q vanishes at the root: just after it (hi is before the next zero of N) q < 0 for a
+    // crossing, a rational failure; q > 0 for a touch, and the root is the only failing instant.
+    const Expr after = q_at(expr(z.hi));
+    if (after.sign() < 0) {
+      out.outcome = MovingSeparation::Outcome::fails, out.t = z.hi, out.value = decimal(after);
+      return out;
+    }
+    out.outcome = MovingSeparation::Outcome::touches, out.t = z.lo, out.value = "0";
+    out.instant = IrrationalZero{zeros, z.lo, z.hi};
+    return out;
+  }
+  return out;
+}
+
 MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius,
                                    int max_depth, int max_ranges) {
   const Expr radius = CORE::sqrt(expr(squared_radius)), four_r2 = 4 * expr(squared_radius);
@@ -228,6 +416,20 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
     return out;
   };
   if (const auto end = failing_end([&](int s) { return exact_at(Rational(s)); })) return fails(end->first, end->second, 0);
+  // Where the ranges stall: one turning finger and one on an edge are decided algebraically over
+  // the whole piece (claim 6; the ranges before are apart, so q's first zero is not among them);
+  // two turning at once are left open about `at`.
+  auto stalled = [&](const Rational& at) {
+    const bool a_turns = !(a.u0 == a.u1), b_turns = !(b.u0 == b.u1);
+    if (a_turns == b_turns) {
+      out.outcome = MovingSeparation::Outcome::undecided, out.t = at;
+      return out;
+    }
+    MovingSeparation exact = a_turns ? algebraic_moving_separation(a, b, squared_radius)
+                                     : algebraic_moving_separation(b, a, squared_radius);
+    exact.precision = out.precision;
+    return exact;
+  };
   // Ranges are taken earliest first, and both ends of each are known apart.
   struct Range {
     Rational lo, hi;
@@ -241,10 +443,7 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
     const slong prec = 128 + 2 * range.depth;
     out.precision = std::max(out.precision, static_cast<long>(prec));
     const Rational mid = (range.lo + range.hi) / 2;
-    if (++ranges > max_ranges) {
-      out.outcome = MovingSeparation::Outcome::undecided, out.t = mid;
-      return out;
-    }
+    if (++ranges > max_ranges) return stalled(mid);
     const Ball r = sqrt(Ball::of(squared_radius, prec), prec), four = mul(Ball(4), Ball::of(squared_radius, prec), prec);
     const Ball s = hull(Ball::of(range.lo, prec), Ball::of(range.hi, prec), prec);
     const PairBalls over = pair_balls(a, b, r, four, s, prec);
@@ -266,8 +465,7 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
       const Rational simple = simplest_between(std::max(Rational(0), Rational(range.lo - w)), std::min(Rational(1), Rational(range.hi + w)));
       const Expr v = exact_at(simple);
       if (v.sign() <= 0) return fails(simple, decimal(v), 0);
-      out.outcome = MovingSeparation::Outcome::undecided, out.t = mid;
-      return out;
+      return stalled(mid);
     }
     todo.push_back({mid, range.hi, range.depth + 1});
     todo.push_back({range.lo, mid, range.depth + 1});

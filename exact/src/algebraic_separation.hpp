@@ -7,12 +7,14 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "regrasp/model/rational.hpp"
 #include "regrasp/model/finger_position.hpp"
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/model/problem.hpp"
+#include "rational_polynomial.hpp"
 
 namespace regrasp::exact {
 
@@ -26,6 +28,9 @@ ContactCentre contact_centre(const Problem& problem, const FingerPosition& conta
 /// The cofactors of a grasp of exact contacts, in rationals (wrenches with unnormalised normals,
 /// docs/model.md §3: positive scaling keeps every sign).
 std::array<Rational, 4> exact_cofactors(const Problem& problem, const Grasp& contacts);
+
+/// √q when it is rational.
+std::optional<Rational> rational_sqrt(const Rational& q);
 
 /// The exact sign (−1, 0, +1) of |c_a − c_b|² − 4r².
 int separation_sign(const ContactCentre& a, const ContactCentre& b, const Rational& squared_radius);
@@ -67,21 +72,49 @@ struct PieceCentre {
   ContactCentre at(const Rational& s) const;
 };
 
+/// An instant that is no rational number: the only zero of `polynomial` in (lo, hi], not hi.
+struct IrrationalZero {
+  RationalPolynomial polynomial;  ///< square-free
+  Rational lo, hi;
+};
+
 /// Two fingers of one piece, at least one turning and both moving (a parallel regrasp: the
 /// separation is an algebraic function of s, not a quadratic), decided by subdividing [0, 1]:
 /// a range is apart when the ball enclosure of q(s) = |c_a − c_b|² − 4r² there, its mean-value
 /// form, or the sign of q' with both ends apart shows it; a rational instant where q ≤ 0,
-/// decided exactly, is a failure. `undecided` is left only where the ranges narrow below
-/// 2^-max_depth about an instant the search cannot settle (a touch at exactly 2r at an
-/// irrational instant), or after `max_ranges` ranges.
+/// decided exactly, is a failure. Where the ranges narrow below 2^-max_depth about an instant
+/// the balls cannot settle, one turning finger against one on an edge is decided algebraically
+/// (algebraic_moving_separation), and so after `max_ranges` ranges. `undecided` is left for two
+/// fingers turning at once there.
 struct MovingSeparation {
-  enum class Outcome { apart, fails, undecided };
+  enum class Outcome { apart, fails, touches, undecided };
   Outcome outcome = Outcome::apart;
-  Rational t;            ///< fails: the instant (piece time); undecided: where the search stopped
-  std::string value;     ///< fails: q there ("0" when exactly zero, else a decimal)
+  Rational t;            ///< fails: the instant (piece time); touches: instant->lo; undecided: where the search stopped
+  std::string value;     ///< fails: q there ("0" when exactly zero, else a decimal); touches: "0"
   long precision = 0;    ///< the highest ball precision used, bits
+  /// touches: the fingers are exactly 2r apart at this irrational instant (piece time) and
+  /// farther apart on either side of it.
+  std::optional<IrrationalZero> instant;
 };
 MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius,
                                    int max_depth = 120, int max_ranges = 20000);
+
+/// The same pair decided exactly, without subdivision, for `turning` at a vertex (c fixed) and
+/// `mover` on an edge (u fixed), both apart at s = 0 and 1 (proofs/contact_routes.md, claim
+/// 6): q's zeros are among those of a polynomial with rational coefficients (q squared out, and
+/// its conjugate multiplied in when r/|u| is irrational), isolated by Sturm sequences; the sign
+/// of q at each, in CORE's Expr at the algebraic instant, names the first. A crossing gives a
+/// rational instant just after it (`fails`), a touch without crossing the irrational instant
+/// itself (`touches`), or a rational one (`fails`, value "0"). `undecided` only when the
+/// squared-out polynomial vanishes identically.
+/// The polynomial with rational coefficients among whose zeros (in the piece's s) are those of
+/// q for `turning` at a vertex against `mover` on an edge: q·|u| = F|u| + 2rG times its mirror
+/// F|u| − 2rG, times the conjugate of both when r/|u_mover| is irrational
+/// (proofs/contact_routes.md, claim 6).
+RationalPolynomial separation_polynomial(const PieceCentre& turning, const PieceCentre& mover,
+                                         const Rational& squared_radius);
+
+MovingSeparation algebraic_moving_separation(const PieceCentre& turning, const PieceCentre& mover,
+                                             const Rational& squared_radius);
 
 }  // namespace regrasp::exact

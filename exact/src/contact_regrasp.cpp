@@ -18,18 +18,6 @@
 namespace regrasp::exact {
 namespace {
 
-// √q when it is rational.
-std::optional<Rational> rational_sqrt(const Rational& q) {
-  if (sgn(q) < 0) return std::nullopt;
-  const mpz_class& n = q.get_num();
-  const mpz_class& d = q.get_den();
-  if (!mpz_perfect_square_p(n.get_mpz_t()) || !mpz_perfect_square_p(d.get_mpz_t())) return std::nullopt;
-  mpz_class rn, rd;
-  mpz_sqrt(rn.get_mpz_t(), n.get_mpz_t());
-  mpz_sqrt(rd.get_mpz_t(), d.get_mpz_t());
-  return Rational(rn, rd);
-}
-
 Rational dot(const RationalPoint& a, const RationalPoint& b) { return a.x * b.x + a.y * b.y; }
 RationalPoint minus(const RationalPoint& a, const RationalPoint& b) { return {a.x - b.x, a.y - b.y}; }
 
@@ -73,6 +61,9 @@ struct Failure {
   std::optional<Rational> before{};
   int before_sign = 0;
   std::string before_value{};
+  // Two fingers exactly 2r apart at an irrational instant, the one zero of `root` in its
+  // range (algebraic_moving_separation); t is then the range's lower end.
+  std::optional<IrrationalZero> root{};
 };
 
 
@@ -227,6 +218,11 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
       piece.highest = std::max(piece.highest, m.precision);
       if (m.outcome == MovingSeparation::Outcome::apart) outcome = Outcome::apart;
       if (m.outcome == MovingSeparation::Outcome::fails) outcome = Outcome::fails, f = {m.t, 4 + q, m.value, m.precision};
+      if (m.outcome == MovingSeparation::Outcome::touches) {
+        outcome = Outcome::fails;
+        f = {m.t, 4 + q, m.value, m.precision};
+        f.root = m.instant;
+      }
     } else if (fingers[i].turns || fingers[j].turns) {
       // A finger turning at its vertex (centre v + r·u/|u|) against one that stands.
       const int turner = fingers[i].turns ? i : j, other = turner == i ? j : i;
@@ -333,6 +329,12 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
       first = piece.first;
       first->t = t0 + first->t * (t1 - t0);
       if (first->before) first->before = t0 + *first->before * (t1 - t0);
+      if (first->root) {
+        // p(s) with s = (t − t0)/(t1 − t0): the same zero in the stage's time.
+        IrrationalZero& z = *first->root;
+        z.polynomial = z.polynomial.of_affine(1 / (t1 - t0), -t0 / (t1 - t0));
+        z.lo = t0 + z.lo * (t1 - t0), z.hi = t0 + z.hi * (t1 - t0);
+      }
     }
     if (piece.open && !open) {
       open = piece.open;
@@ -344,6 +346,12 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     Witness w;
     w.t = to_double(first->t);
     w.t_exact = to_string(first->t);
+    if (first->root) {
+      AlgebraicInstant& at = w.root_of.emplace();
+      for (int k = 0; k <= first->root->polynomial.degree(); ++k) at.polynomial.push_back(to_string(first->root->polynomial.coefficient(k)));
+      at.lo = to_string(first->root->lo), at.hi = to_string(first->root->hi);
+      w.t = to_double(first->root->hi), w.t_exact = at.hi;
+    }
     w.precision = first->precision;
     w.enclosure = first->enclosure;
     if (first->before)

@@ -39,6 +39,14 @@ RationalPolynomial RationalPolynomial::derivative() const {
   return d;
 }
 
+RationalPolynomial RationalPolynomial::of_affine(const Rational& a, const Rational& b) const {
+  RationalPolynomial inner, out;
+  inner.c_ = {b, a};
+  inner.trim();
+  for (auto k = c_.rbegin(); k != c_.rend(); ++k) out = out * inner + RationalPolynomial(*k);
+  return out;
+}
+
 RationalPolynomial operator+(const RationalPolynomial& a, const RationalPolynomial& b) {
   RationalPolynomial s;
   const int n = std::max(a.degree(), b.degree());
@@ -83,8 +91,6 @@ void RationalPolynomial::divide(const RationalPolynomial& a, const RationalPolyn
   q.trim();
 }
 
-namespace {
-
 RationalPolynomial gcd(RationalPolynomial a, RationalPolynomial b) {
   while (b.degree() >= 0) {
     RationalPolynomial q, r;
@@ -93,6 +99,26 @@ RationalPolynomial gcd(RationalPolynomial a, RationalPolynomial b) {
     b = std::move(r);
   }
   return a;
+}
+
+RationalPolynomial squarefree_part(const RationalPolynomial& p) {
+  RationalPolynomial q, rest;
+  RationalPolynomial::divide(p, gcd(p, p.derivative()), q, rest);
+  return q;
+}
+
+namespace {
+
+// The Sturm sequence of a square-free q: q, q', then the negated remainders.
+std::vector<RationalPolynomial> sturm_sequence(const RationalPolynomial& q) {
+  std::vector<RationalPolynomial> sturm{q, q.derivative()};
+  while (sturm.back().degree() > 0) {
+    RationalPolynomial quotient, r;
+    RationalPolynomial::divide(sturm[sturm.size() - 2], sturm.back(), quotient, r);
+    if (r.degree() < 0) break;
+    sturm.push_back(-r);
+  }
+  return sturm;
 }
 
 // The sign variations of a Sturm sequence at s, zeros skipped.
@@ -119,6 +145,35 @@ Rational simplest_between(const Rational& lo, const Rational& hi) {
   return w + 1 / simplest_between(1 / (hi - w), 1 / (lo - w));
 }
 
+std::vector<ZeroRange> isolated_zeros(const RationalPolynomial& p, const Rational& lo, const Rational& hi,
+                                      const Rational& width) {
+  std::vector<ZeroRange> out;
+  if (p.degree() <= 0) return out;
+  const std::vector<RationalPolynomial> sturm = sturm_sequence(p);
+  // V(a) − V(b) zeros in (a, b], also when a or b is one (just after a simple zero, p and p'
+  // agree in sign, so V there is V at the zero); earliest range first.
+  struct Range {
+    Rational lo, hi;
+    int v_lo, v_hi;
+  };
+  std::vector<Range> todo{{lo, hi, variations(sturm, lo), variations(sturm, hi)}};
+  while (!todo.empty()) {
+    const Range r = todo.back();
+    todo.pop_back();
+    const int count = r.v_lo - r.v_hi;
+    if (count == 0) continue;
+    if (count == 1 && (r.hi - r.lo <= width || sgn(p.at(r.hi)) == 0)) {
+      out.push_back({r.lo, r.hi});
+      continue;
+    }
+    Rational mid = (r.lo + r.hi) / 2;
+    const int v_mid = variations(sturm, mid);
+    todo.push_back({mid, r.hi, v_mid, r.v_hi});
+    todo.push_back({r.lo, mid, r.v_lo, v_mid});
+  }
+  return out;
+}
+
 FirstZero first_zero(const RationalPolynomial& p, int bits) {
   if (p.degree() > 3) throw std::logic_error("first_zero: degree above 3");
   if (sgn(p.at(Rational(0))) == 0 || sgn(p.at(Rational(1))) == 0) throw std::logic_error("first_zero: zero at an end");
@@ -135,13 +190,7 @@ FirstZero first_zero(const RationalPolynomial& p, int bits) {
   // V(a) − V(b), for a not a zero.
   RationalPolynomial q, rest;
   RationalPolynomial::divide(p, g, q, rest);
-  std::vector<RationalPolynomial> sturm{q, q.derivative()};
-  while (sturm.back().degree() > 0) {
-    RationalPolynomial quotient, r;
-    RationalPolynomial::divide(sturm[sturm.size() - 2], sturm.back(), quotient, r);
-    if (r.degree() < 0) break;
-    sturm.push_back(-r);
-  }
+  const std::vector<RationalPolynomial> sturm = sturm_sequence(q);
   Rational lo(0), hi(1);
   int v_lo = variations(sturm, lo), v_hi = variations(sturm, hi);
   if (v_lo == v_hi) return out;

@@ -2,7 +2,9 @@
 // (0, 1) (private to exact/). On a piece of a parallel regrasp between exact contacts in which a
 // finger turns at a vertex while others move, every wrench is affine in the piece's time and
 // every cofactor a cubic with rational coefficients (proofs/contact_routes.md, claim 5): its
-// zeros decide form closure on the piece, and a cubic's repeated zeros are rational.
+// zeros decide form closure on the piece, and a cubic's repeated zeros are rational. The zeros
+// of a polynomial of any degree are isolated too: a separation squared out to a polynomial
+// (proofs/contact_routes.md, claim 6) has its candidate zeros among them.
 #pragma once
 
 #include <vector>
@@ -24,6 +26,8 @@ class RationalPolynomial {
   const Rational& coefficient(int k) const;
   Rational at(const Rational& s) const;
   RationalPolynomial derivative() const;
+  /// x ↦ p(a·x + b): the same polynomial in another variable affine in this one.
+  RationalPolynomial of_affine(const Rational& a, const Rational& b) const;
 
   friend RationalPolynomial operator+(const RationalPolynomial& a, const RationalPolynomial& b);
   friend RationalPolynomial operator-(const RationalPolynomial& a, const RationalPolynomial& b);
@@ -37,6 +41,24 @@ class RationalPolynomial {
   void trim();
   std::vector<Rational> c_;  // c_[k]: the coefficient of s^k; no zero leading coefficient
 };
+
+/// The greatest common divisor (up to a rational factor; the zero polynomial only for a = b = 0).
+RationalPolynomial gcd(RationalPolynomial a, RationalPolynomial b);
+
+/// p / gcd(p, p'): the same zeros, each simple (p not zero).
+RationalPolynomial squarefree_part(const RationalPolynomial& p);
+
+/// A range (lo, hi] holding exactly one zero of a polynomial; the zero is hi itself when the
+/// polynomial vanishes there.
+struct ZeroRange {
+  Rational lo, hi;
+};
+
+/// The zeros of a square-free p (squarefree_part) in (lo, hi], lo < hi, in increasing order,
+/// each in a range of its own made by halving (lo, hi] (so the ends are lo + k(hi − lo)/2^j) and
+/// at most `width` wide — Sturm's theorem counts them.
+std::vector<ZeroRange> isolated_zeros(const RationalPolynomial& p, const Rational& lo, const Rational& hi,
+                                      const Rational& width);
 
 /// The simplest rational (least denominator, then least numerator) in [lo, hi], 0 ≤ lo ≤ hi:
 /// an exact zero of modest denominator inside a narrow enclosure is found by testing it.

@@ -822,6 +822,151 @@ std::string check_failure(const Conditions& c, const json& w) {
   return "no cofactor is certainly of the opposite sign";
 }
 
+// ---- A touch at an irrational instant (docs/model.md §8, `root_of`) ----
+
+// Polynomials in the stage's t with rational coefficients, lowest degree first.
+using Poly = std::vector<Q>;
+
+Poly trimmed(Poly p) {
+  while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
+  return p;
+}
+Poly plus(const Poly& a, const Poly& b) {
+  Poly s(std::max(a.size(), b.size()));
+  for (std::size_t k = 0; k < s.size(); ++k) s[k] = (k < a.size() ? a[k] : Q(0)) + (k < b.size() ? b[k] : Q(0));
+  return trimmed(s);
+}
+Poly times(const Poly& a, const Poly& b) {
+  if (a.empty() || b.empty()) return {};
+  Poly m(a.size() + b.size() - 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) m[i + j] += a[i] * b[j];
+  return trimmed(m);
+}
+Poly times(const Q& k, const Poly& a) { return times(Poly{k}, a); }
+// The remainder of a divided by b (b not zero).
+Poly remainder(Poly a, const Poly& b) {
+  a = trimmed(a);
+  while (a.size() >= b.size()) {
+    const Q k = a.back() / b.back();
+    const std::size_t shift = a.size() - b.size();
+    for (std::size_t j = 0; j < b.size(); ++j) a[shift + j] -= k * b[j];
+    a.pop_back();
+    a = trimmed(a);
+  }
+  return a;
+}
+Q value(const Poly& p, const Q& t) {
+  Q v(0);
+  for (auto k = p.rbegin(); k != p.rend(); ++k) v = v * t + *k;
+  return v;
+}
+Iv value(const Poly& p, const Iv& t) {
+  Iv v = Iv::of(Q(0), t.prec());
+  for (auto k = p.rbegin(); k != p.rend(); ++k) v = v * t + Iv::of(*k, t.prec());
+  return v;
+}
+
+// a + √R·b, a and b polynomials.
+struct SurdPoly {
+  Poly a, b;
+};
+SurdPoly operator+(const SurdPoly& x, const SurdPoly& y) { return {plus(x.a, y.a), plus(x.b, y.b)}; }
+SurdPoly mul(const SurdPoly& x, const SurdPoly& y, const Q& R) {
+  return {plus(times(x.a, y.a), times(R, times(x.b, y.b))), plus(times(x.a, y.b), times(x.b, y.a))};
+}
+
+// Re-checks a `root_of` witness: the named pair is exactly 2r apart at the one zero z of the
+// witness's polynomial φ in (lo, hi]. On (lo, hi) each finger keeps its leg, so its contact c
+// and outward direction u are affine in t; one of the pair turns (u varies), the other does not.
+// Its centre is c + √R·w (R = r²/|w|²), the turner's v + r·u/|u|; with D = v − c − √R·w,
+// q = |D|² − 3r² + 2r(D·u)/|u|, so q|u| = A + B and the product of A ± B over both signs of √R
+// (A = (|D|² − 3r²)|u|, B = 2r D·u) is the polynomial N = (A² − B²)·conj(A² − B²), or A² − B²
+// when √R is rational. φ dividing N puts z among N's zeros; enclosures at z with every other
+// factor certainly non-zero then leave q(z) = 0.
+std::string check_touch(const Query& q, const std::optional<Order>& order, int stage, const json& w) {
+  if (w.at("reason") != "finger_overlap") return "root_of: not a finger overlap";
+  const std::array<int, 2> pair = w.at("fingers").get<std::array<int, 2>>();
+  if (pair[0] < 0 || pair[0] > 3 || pair[1] < 0 || pair[1] > 3 || pair[0] == pair[1]) return "no such finger pair";
+  Poly phi;
+  for (const json& c : w["root_of"].at("polynomial")) phi.push_back(parse_text(c.get<std::string>()));
+  phi = trimmed(phi);
+  Q lo = parse_text(w["root_of"].at("interval").at(0).get<std::string>());
+  Q hi = parse_text(w["root_of"].at("interval").at(1).get<std::string>());
+  if (phi.size() < 2 || !(0 <= lo && lo < hi && hi <= 1)) return "root_of: not a polynomial with a range in [0, 1]";
+  // Exactly one zero in (lo, hi): opposite signs at the ends, φ' of one sign between.
+  Poly dphi;
+  for (std::size_t k = 1; k < phi.size(); ++k) dphi.push_back(phi[k] * static_cast<long>(k));
+  if (sgn(value(phi, lo)) * sgn(value(phi, hi)) >= 0) return "root_of: no sign change over the range";
+  if (const int d = value(dphi, Iv::range(lo, hi, 256)).sign(); d != 1 && d != -1)
+    return "root_of: more than one zero may lie in the range";
+  // Both fingers keep their legs on [lo, hi] (no leg end strictly inside).
+  const std::array<Travel, 4> tr = travels(q);
+  for (int i : pair) {
+    const long m = static_cast<long>(tr[i].legs.size());
+    if (m == 0) continue;
+    mpz_class a, b;
+    const Q lm = lo * m, hm = hi * m;
+    mpz_fdiv_q(a.get_mpz_t(), lm.get_num().get_mpz_t(), lm.get_den().get_mpz_t());
+    mpz_cdiv_q(b.get_mpz_t(), hm.get_num().get_mpz_t(), hm.get_den().get_mpz_t());
+    if (b - a > 1) return "root_of: a finger changes leg inside the range";
+  }
+  // Affine c and u from two instants inside the range.
+  const Q ta = lo + (hi - lo) / 3, tb = lo + 2 * (hi - lo) / 3;
+  const std::array<ContactRow, 4> ra = contact_rows(q, order, stage, ta), rb = contact_rows(q, order, stage, tb);
+  auto affine = [&](const Q& xa, const Q& xb) {
+    const Q slope = (xb - xa) / (tb - ta);
+    return trimmed(Poly{xa - slope * ta, slope});
+  };
+  auto turns = [&](int i) { return ra[i].outward != rb[i].outward; };
+  if (turns(pair[0]) == turns(pair[1])) return "root_of: the pair is not one turning finger and one that does not turn";
+  const int t = turns(pair[0]) ? pair[0] : pair[1], e = t == pair[0] ? pair[1] : pair[0];
+  if (ra[t].contact != rb[t].contact) return "root_of: the turning finger's contact moves";
+  const Q r2 = squared_radius(q);
+  const Vec wv = ra[e].outward;
+  const Q R = r2 / dot(wv, wv);
+  const Poly ux = affine(ra[t].outward[0], rb[t].outward[0]), uy = affine(ra[t].outward[1], rb[t].outward[1]);
+  const Poly uu = plus(times(ux, ux), times(uy, uy));
+  // D = (v − c) − √R·w
+  const SurdPoly dx{affine(ra[t].contact[0] - ra[e].contact[0], rb[t].contact[0] - rb[e].contact[0]), {-wv[0]}};
+  const SurdPoly dy{affine(ra[t].contact[1] - ra[e].contact[1], rb[t].contact[1] - rb[e].contact[1]), {-wv[1]}};
+  const SurdPoly dd = mul(dx, dx, R) + mul(dy, dy, R);
+  const SurdPoly f = dd + SurdPoly{{-3 * r2}, {}};                                    // |D|² − 3r²
+  const SurdPoly g = mul(dx, SurdPoly{ux, {}}, R) + mul(dy, SurdPoly{uy, {}}, R);  // D·u
+  // A² − B² = f²|u|² − 4r² g²
+  const SurdPoly ff = mul(f, f, R), gg = mul(g, g, R);
+  const SurdPoly p{plus(times(ff.a, uu), times(-4 * r2, gg.a)), plus(times(ff.b, uu), times(-4 * r2, gg.b))};
+  const std::optional<Q> root_R = rational_root(R);
+  const Poly n = root_R ? plus(p.a, times(*root_R, p.b)) : plus(times(p.a, p.a), times(-R, times(p.b, p.b)));
+  if (n.empty()) return "root_of: the pair's squared-out separation vanishes identically";
+  if (!remainder(n, phi).empty()) return "root_of: the polynomial's zero is not one of the pair's squared-out separation";
+  // At z: q|u| certainly contains 0 and every other factor certainly not, at rising precision.
+  for (long prec = 256; prec <= 2048; prec *= 2) {
+    while (hi - lo > Q(1, mpz_class(1) << static_cast<unsigned long>(prec / 2))) {
+      const Q mid = (lo + hi) / 2;
+      (sgn(value(phi, mid)) == sgn(value(phi, hi)) ? hi : lo) = mid;
+    }
+    const Iv z = Iv::range(lo, hi, prec);
+    const Iv vux = value(ux, z), vuy = value(uy, z);
+    const Iv length = root(vux * vux + vuy * vuy), two_r = Iv::of(Q(2), prec) * root(Iv::of(r2, prec));
+    const Iv k = root_R ? Iv::of(*root_R, prec) : root(Iv::of(R, prec));
+    std::vector<Iv> others;
+    std::optional<Iv> q_factor;
+    for (const Iv& sign_k : {k, -k}) {
+      const Iv x = value(dx.a, z) - sign_k * Iv::of(wv[0], prec), y = value(dy.a, z) - sign_k * Iv::of(wv[1], prec);
+      const Iv a = (x * x + y * y - Iv::of(3 * r2, prec)) * length, b = two_r * (x * vux + y * vuy);
+      if (!q_factor) q_factor = a + b; else others.push_back(a + b);
+      others.push_back(a - b);
+      if (root_R) break;
+    }
+    if (q_factor->sign() == 1 || q_factor->sign() == -1) return "root_of: the pair's separation is not 2r at the zero";
+    bool settled = true;
+    for (const Iv& o : others) settled = settled && (o.sign() == 1 || o.sign() == -1);
+    if (settled) return "";
+  }
+  return "root_of: the other factors are not certainly non-zero at the zero";
+}
+
 std::optional<Order> order_of(const json& v) {
   if (v.is_null()) return std::nullopt;
   return v.get<Order>();
@@ -849,6 +994,10 @@ std::string check_regrasp(const Query& q, const json& a, long prec, int extra_de
     if (stage < 0 || stage >= (q.sequential ? 4 : 1)) return "no such stage";
     const Q t = parse_text(w.at("t_exact").get<std::string>());
     if (t < 0 || t > 1) return "the instant is outside [0, 1]";
+    if (w.contains("root_of")) {
+      const std::string why = check_touch(q, order, stage, w);
+      return why.empty() ? "" : "witness at stage " + std::to_string(stage) + ": " + why;
+    }
     if (w.contains("sign_change")) {
       // A loss by continuity (docs/model.md §8): the cofactor is certainly of one sign at the
       // earlier instant and certainly of the other at t, so it is zero in between.

@@ -7,12 +7,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
+#include <random>
 #include <string>
 
 #include "algebraic_separation.hpp"
 #include "model_fixtures.hpp"
 #include "recheck.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/answer_json.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/oracle.hpp"
 #include "regrasp/model/finger_mapping.hpp"
@@ -209,6 +212,164 @@ TEST(DegenerateWithCause, SeparationsOfATurningFingerFromAMovingOneAreExact) {
   // Far from the vertex (the mover's centre at x = 1): apart at once.
   const PieceCentre far{{Rational(9, 10), Rational(-3, 10)}, {Rational(9, 10), Rational(3, 10)}, {1, 0}, {1, 0}};
   EXPECT_EQ(exact::moving_separation(turning, far, Rational(1, 100)).outcome, MovingSeparation::Outcome::apart);
+}
+
+// The same pairs decided algebraically (proofs/contact_routes.md, claim 6): the separation
+// squared out to a polynomial, its zeros isolated, q's sign at each decided exactly. The touches
+// at 1/2 and 1/3 are named, the near miss 2^-30 outside is apart, the one 2^-30 inside and the
+// line through fail just after q's first zero, where q < 0.
+TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically) {
+  using exact::MovingSeparation;
+  using exact::PieceCentre;
+  const RationalPoint vertex{0, 0};
+  auto decide = [](const PieceCentre& turning, const PieceCentre& mover, const Rational& r2) {
+    return exact::algebraic_moving_separation(turning, mover, r2);
+  };
+  const Rational r2(1, 50);
+  const PieceCentre half{vertex, vertex, {0, -1}, {1, 0}};
+  const MovingSeparation at_half =
+      decide(half, {{Rational(-3, 10), Rational(-7, 10)}, {Rational(7, 10), Rational(3, 10)}, {1, -1}, {1, -1}}, r2);
+  EXPECT_EQ(at_half.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_EQ(at_half.t, Rational(1, 2));
+  EXPECT_EQ(at_half.value, "0");
+  const PieceCentre turning_third{vertex, vertex, {0, -1}, {2, 0}};
+  const PieceCentre mover_third{{Rational(-2, 15), Rational(-8, 15)}, {Rational(13, 15), Rational(7, 15)}, {1, -1}, {1, -1}};
+  const MovingSeparation at_third = decide(turning_third, mover_third, r2);
+  EXPECT_EQ(at_third.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_EQ(at_third.t, Rational(1, 3));
+  EXPECT_EQ(at_third.value, "0");
+  const Rational e = Rational(1) / Rational(mpz_class(1) << 30);
+  auto shifted = [&](const Rational& k) {
+    return PieceCentre{{mover_third.c0.x + k, mover_third.c0.y - k}, {mover_third.c1.x + k, mover_third.c1.y - k}, {1, -1}, {1, -1}};
+  };
+  EXPECT_EQ(decide(turning_third, shifted(e), r2).outcome, MovingSeparation::Outcome::apart);
+  const MovingSeparation in = decide(turning_third, shifted(-e), r2);
+  ASSERT_EQ(in.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_LT(std::fabs(to_double(in.t) - 1.0 / 3), 1e-3);
+  EXPECT_LT(exact::separation_sign(turning_third.at(in.t), shifted(-e).at(in.t), r2), 0);
+  const PieceCentre turning{vertex, vertex, {0, -1}, {1, 0}};
+  const PieceCentre line{{Rational(3, 20), Rational(-3, 10)}, {Rational(3, 20), Rational(3, 10)}, {1, 0}, {1, 0}};
+  const MovingSeparation through = decide(turning, line, Rational(1, 100));
+  ASSERT_EQ(through.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_LT(exact::separation_sign(turning.at(through.t), line.at(through.t), Rational(1, 100)), 0);
+  const PieceCentre far{{Rational(9, 10), Rational(-3, 10)}, {Rational(9, 10), Rational(3, 10)}, {1, 0}, {1, 0}};
+  EXPECT_EQ(decide(turning, far, Rational(1, 100)).outcome, MovingSeparation::Outcome::apart);
+  // The subdivision hands a stalled pair to the algebraic decision: cut short at depth 3 or
+  // after 4 ranges, the touch at 1/3 is still named, and the near miss still apart.
+  for (const auto& [depth, ranges] : {std::pair{3, 20000}, std::pair{120, 4}}) {
+    const MovingSeparation stalled = exact::moving_separation(turning_third, mover_third, r2, depth, ranges);
+    EXPECT_EQ(stalled.outcome, MovingSeparation::Outcome::fails);
+    EXPECT_EQ(stalled.t, Rational(1, 3));
+    EXPECT_EQ(exact::moving_separation(turning_third, shifted(e), r2, depth, ranges).outcome, MovingSeparation::Outcome::apart);
+  }
+  // Two fingers turning at once are not squared out: a stalled pair of them stays undecided
+  // (here stopped before its first range; the subdivision itself finds it apart).
+  const PieceCentre other_corner{{1, 0}, {1, 0}, {0, -1}, {-1, 0}};
+  EXPECT_EQ(exact::moving_separation(half, other_corner, r2, 120, 0).outcome, MovingSeparation::Outcome::undecided);
+  EXPECT_EQ(exact::moving_separation(half, other_corner, r2).outcome, MovingSeparation::Outcome::apart);
+}
+
+// On random pairs (a turning finger at the origin, a finger moving along a line with a fixed
+// outward direction, r² rational but √(r²/|u|²) mostly irrational, both ends apart), the
+// algebraic decision and the subdivision in balls agree on apart or not, and every failing
+// instant either names is one where the fingers are at most 2r apart, decided exactly.
+TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
+  using exact::MovingSeparation;
+  using exact::PieceCentre;
+  std::mt19937 random(20261222);
+  auto small = [&](long range) { return ratio(static_cast<long>(random() % static_cast<unsigned long>(2 * range + 1)) - range, range); };
+  const std::array<Rational, 4> radii{Rational(1, 100), Rational(1, 50), Rational(1, 30), Rational(2, 75)};
+  int apart = 0, failing = 0;
+  for (int k = 0; k < 120; ++k) {
+    const RationalPoint d0{small(4), small(4)}, d1{small(4), small(4)};
+    if (sgn(d0.x * d1.y - d0.y * d1.x) == 0) continue;  // turning through the origin or not at all
+    const PieceCentre turning{{0, 0}, {0, 0}, d0, d1};
+    const RationalPoint u{small(3), small(3)};
+    if (sgn(u.x) == 0 && sgn(u.y) == 0) continue;
+    const Rational scale(1, 4);
+    const PieceCentre mover{{scale * small(8), scale * small(8)}, {scale * small(8), scale * small(8)}, u, u};
+    const Rational& r2 = radii[static_cast<std::size_t>(k % 4)];
+    if (exact::separation_sign(turning.at(0), mover.at(0), r2) <= 0 || exact::separation_sign(turning.at(1), mover.at(1), r2) <= 0)
+      continue;
+    const MovingSeparation balls = exact::moving_separation(turning, mover, r2);
+    const MovingSeparation algebra = exact::algebraic_moving_separation(turning, mover, r2);
+    ASSERT_NE(balls.outcome, MovingSeparation::Outcome::undecided);
+    ASSERT_NE(algebra.outcome, MovingSeparation::Outcome::undecided);
+    EXPECT_EQ(balls.outcome == MovingSeparation::Outcome::apart, algebra.outcome == MovingSeparation::Outcome::apart)
+        << "case " << k;
+    for (const MovingSeparation* m : {&balls, &algebra}) {
+      if (m->outcome != MovingSeparation::Outcome::fails) continue;
+      EXPECT_LE(exact::separation_sign(turning.at(m->t), mover.at(m->t), r2), 0) << "case " << k;
+    }
+    ++(algebra.outcome == MovingSeparation::Outcome::apart ? apart : failing);
+  }
+  // Both kinds drawn.
+  EXPECT_GE(apart, 5);
+  EXPECT_GE(failing, 5);
+}
+
+// A `root_of` witness (docs/model.md §8) re-checked by the independent checker, which builds
+// the pair's squared-out separation itself. On the square [0, 4]² with r = 1/10, finger 0 goes
+// from the bottom edge round the corner (4, 0) to the right edge (three legs, the arc for
+// t ∈ [1/3, 2/3]) while finger 1 comes down the right edge: during the arc their centres come
+// within 2r, crossing it at an irrational instant. That instant, given as the zero of the
+// library's separation polynomial, re-checks; the same polynomial shifted, or a range that holds
+// no zero, does not.
+TEST(DegenerateWithCause, ATouchAtAnIrrationalInstantRechecks) {
+  using exact::PieceCentre;
+  const json query = json::parse(R"({"query":"regrasp","polygon":[[0,0],[4,0],[4,4],[0,4]],"radius":"1/10",
+    "method":"parallel","from":[{"edge":0,"lambda":"9/10"},{"edge":1,"lambda":"9/80"},{"edge":2,"lambda":"1/2"},
+    {"edge":3,"lambda":"1/2"}],"to":[{"edge":1,"lambda":"1/10"},{"edge":1,"lambda":"3/400"},{"edge":2,"lambda":"1/2"},
+    {"edge":3,"lambda":"1/2"}]})");
+  const exact::ExactBackend backend;
+  Oracle oracle(backend);
+  const json answer = oracle.answer(query);
+  ASSERT_EQ(answer["mapping"], json::parse("[0,1,2,3]"));
+  // The arc leg as one piece: finger 0 at the corner, its outward direction from the bottom
+  // edge's (0, −4) to the right edge's (4, 0); finger 1 at y = 9/20 − 21t/50 on x = 4.
+  const Rational r2(1, 100);
+  const PieceCentre turning{{4, 0}, {4, 0}, {0, -4}, {4, 0}};
+  auto y = [](const Rational& t) -> Rational { return Rational(9, 20) - Rational(21, 50) * t; };
+  const PieceCentre mover{{4, y(Rational(1, 3))}, {4, y(Rational(2, 3))}, {4, 0}, {4, 0}};
+  const exact::RationalPolynomial n = exact::squarefree_part(exact::separation_polynomial(turning, mover, r2));
+  // The zero where the separation crosses 2r: apart just before, within 2r just after.
+  std::optional<exact::ZeroRange> crossing;
+  for (const exact::ZeroRange& z : exact::isolated_zeros(n, Rational(0), Rational(1), Rational(1, 1 << 30)))
+    if (!crossing && sgn(n.at(z.hi)) != 0 && exact::separation_sign(turning.at(z.lo), mover.at(z.lo), r2) > 0 &&
+        exact::separation_sign(turning.at(z.hi), mover.at(z.hi), r2) < 0)
+      crossing = z;
+  ASSERT_TRUE(crossing);
+  // In the stage's t = (1 + s)/3.
+  const exact::RationalPolynomial phi = n.of_affine(Rational(3), Rational(-1));
+  const Rational lo = (1 + crossing->lo) / 3, hi = (1 + crossing->hi) / 3;
+  auto witness_answer = [&](const exact::RationalPolynomial& p, const Rational& a, const Rational& b) {
+    json coefficients = json::array();
+    for (int k = 0; k <= p.degree(); ++k) coefficients.push_back(to_string(p.coefficient(k)));
+    json w{{"stage", 0}, {"t", to_double(b)}, {"t_exact", to_string(b)}, {"reason", "finger_overlap"}, {"fingers", {0, 1}},
+           {"root_of", {{"polynomial", coefficients}, {"interval", {to_string(a), to_string(b)}}}}};
+    return json{{"verdict", "invalid"}, {"mapping", answer["mapping"]}, {"witness", w}};
+  };
+  const recheck::Query q = recheck::read_query(query);
+  EXPECT_EQ(recheck::check_answer(q, witness_answer(phi, lo, hi)), "");
+  const exact::RationalPolynomial shifted = phi + exact::RationalPolynomial(Rational(1) / Rational(mpz_class(1) << 40));
+  auto refused_for = [&](const json& a, const std::string& why) {
+    const std::string message = recheck::check_answer(q, a);
+    EXPECT_NE(message.find(why), std::string::npos) << message;
+  };
+  refused_for(witness_answer(shifted, lo, hi), "not one of the pair's");
+  refused_for(witness_answer(phi, hi, hi + (hi - lo)), "no sign change");
+  // The other pair (fingers 0 and 2) is far apart: refused.
+  json other = witness_answer(phi, lo, hi);
+  other["witness"]["fingers"] = {0, 2};
+  refused_for(other, "not one of the pair's");
+  // As the oracle writes such a witness (docs/model.md §8 answer fields).
+  Witness touch;
+  touch.reason = FailureReason::finger_overlap, touch.fingers = {0, 1};
+  touch.t_exact = to_string(hi), touch.t = to_double(hi);
+  touch.root_of = AlgebraicInstant{{"-1", "0", "2"}, "181/256", "91/128"};
+  const json written = witness_to_json(touch);
+  EXPECT_EQ(written["root_of"], json::parse(R"({"polynomial":["-1","0","2"],"interval":["181/256","91/128"]})"));
+  EXPECT_EQ(written["fingers"], json::parse("[0,1]"));
 }
 
 // The verdicts without proofs (Checker::parallel_verdict, all_orders_verdicts), which a grasp

@@ -73,5 +73,49 @@ TEST(RationalPolynomial, TheFirstZeroInsideTheUnitInterval) {
                std::logic_error);
 }
 
+TEST(RationalPolynomial, SquareFreePartsAndIsolatedZeros) {
+  // p = (s − 1/3)²(s − 1/2)(2s² − 1): gcd(p, p') = s − 1/3 up to a factor, and the square-free
+  // part (s − 1/3)(s − 1/2)(2s² − 1) has the zeros 1/3, 1/2, 1/√2 in (0, 1] and −1/√2 outside.
+  const RationalPolynomial two_s2_1 = RationalPolynomial(Rational(-1)) + RationalPolynomial(Rational(2)) * root(0) * root(0);
+  const RationalPolynomial p = root(Rational(1, 3)) * root(Rational(1, 3)) * root(Rational(1, 2)) * two_s2_1;
+  const RationalPolynomial g = gcd(p, p.derivative());
+  ASSERT_EQ(g.degree(), 1);
+  EXPECT_EQ(-g.coefficient(0) / g.coefficient(1), Rational(1, 3));
+  const RationalPolynomial q = squarefree_part(p);
+  ASSERT_EQ(q.degree(), 4);
+  EXPECT_EQ(q.at(Rational(1, 3)), 0);
+  EXPECT_EQ(q.at(Rational(1, 2)), 0);
+  const Rational width = Rational(1, 1 << 16);
+  const std::vector<ZeroRange> zeros = isolated_zeros(q, Rational(0), Rational(1), width);
+  ASSERT_EQ(zeros.size(), 3u);
+  // 1/3 is no halving point: its range is 2^-16 wide at most; 1/2 is one, its range ends there.
+  EXPECT_LT(zeros[0].lo, Rational(1, 3));
+  EXPECT_GE(zeros[0].hi, Rational(1, 3));
+  EXPECT_LE(zeros[0].hi - zeros[0].lo, width);
+  EXPECT_EQ(zeros[1].hi, Rational(1, 2));
+  EXPECT_LT(two_s2_1.at(zeros[2].lo), 0);
+  EXPECT_GT(two_s2_1.at(zeros[2].hi), 0);
+  EXPECT_LE(zeros[2].hi - zeros[2].lo, width);
+  // Ordered, disjoint.
+  EXPECT_LE(zeros[0].hi, zeros[1].lo);
+  EXPECT_LE(zeros[1].hi, zeros[2].lo);
+  // A zero at the range's upper end counts, one at its lower end does not.
+  EXPECT_EQ(isolated_zeros(q, Rational(1, 2), Rational(1), width).size(), 1u);
+  EXPECT_EQ(isolated_zeros(q, Rational(0), Rational(1, 2), width).size(), 2u);
+  EXPECT_TRUE(isolated_zeros(RationalPolynomial(Rational(3)), Rational(0), Rational(1), width).empty());
+}
+
+TEST(RationalPolynomial, ChangeOfVariable) {
+  // p(s) = s² − 1/4 with s = 2t − 1: 4t² − 4t + 3/4, zero at t = 1/4 and 3/4.
+  const RationalPolynomial p = root(Rational(1, 2)) * root(Rational(-1, 2));
+  const RationalPolynomial in_t = p.of_affine(Rational(2), Rational(-1));
+  ASSERT_EQ(in_t.degree(), 2);
+  EXPECT_EQ(in_t.coefficient(2), Rational(4));
+  EXPECT_EQ(in_t.coefficient(1), Rational(-4));
+  EXPECT_EQ(in_t.coefficient(0), Rational(3, 4));
+  EXPECT_EQ(in_t.at(Rational(3, 4)), 0);
+  EXPECT_EQ(RationalPolynomial(Rational(5)).of_affine(Rational(2), Rational(1)).at(Rational(7)), Rational(5));
+}
+
 }  // namespace
 }  // namespace regrasp::exact

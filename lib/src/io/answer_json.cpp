@@ -25,6 +25,7 @@ json witness_to_json(const Witness& w) {
                           {"sign", w.sign_change->sign},
                           {"enclosure", w.sign_change->enclosure.text()},
                           {"precision", w.sign_change->precision}};
+  if (w.root_of) out["root_of"] = {{"polynomial", w.root_of->polynomial}, {"interval", {w.root_of->lo, w.root_of->hi}}};
   return out;
 }
 

@@ -345,13 +345,14 @@ json mapping_candidates(const RegraspRequest& r) {
 // instant (exact texts, and as doubles). `holds` is null where the stage's end itself fails
 // (`fails` is then that end), or where the end is undecided (`fails` is then the witness's
 // instant). A sign-change witness whose own state is valid brackets its zero by its two
-// instants instead.
+// instants instead; a touch at an irrational instant (`root_of`) is given as that instant.
 json failing_interval(const Checker& checker, const Stage& stage, const json& witness) {
   const Rational at = rational_from_json(witness["t_exact"], "t_exact");
   auto verdict = [&](const Rational& u) { return checker.check_grasp(stage.at(u)).verdict; };
   json out{{"stage", witness["stage"]}};
   if (verdict(at) != Verdict::invalid) {
     if (witness.contains("sign_change")) out["zero_between"] = {witness["sign_change"]["t_exact"], witness["t_exact"]};
+    if (witness.contains("root_of")) out["touch_at"] = witness["root_of"];
     return out;
   }
   json holds = json::array(), fails = json::array(), holds_t = json::array(), fails_t = json::array();

@@ -94,6 +94,13 @@ struct SignChange {
   long precision = 0;
 };
 
+/// An instant that is no rational number (docs/model.md §8): the only zero of a polynomial with
+/// rational coefficients in the stage's local t in the range (lo, hi], not hi itself.
+struct AlgebraicInstant {
+  std::vector<std::string> polynomial;  ///< exact coefficients, lowest degree first
+  std::string lo, hi;                   ///< exact texts
+};
+
 /// Where a regrasp is not valid: a stage, a local t there, and the condition that fails.
 struct Witness {
   int stage = 0;
@@ -108,6 +115,10 @@ struct Witness {
   /// A certified backend's proof by a sign change: the state at t itself may be in form
   /// closure (all four cofactors of the opposite sign), the loss lies between.
   std::optional<SignChange> sign_change;
+  /// A certified backend's touch at an irrational instant: two fingers exactly 2r apart there
+  /// and farther apart on both sides, so no rational instant fails. `t` and `t_exact` are then
+  /// a rational in its range, within 2^-64 of it, to show the state; the instant is this one.
+  std::optional<AlgebraicInstant> root_of;
 };
 
 /// One stage of a certificate: on every listed t-range, every cofactor has the certified sign
