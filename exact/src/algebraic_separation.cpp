@@ -227,30 +227,93 @@ PairBalls pair_balls(const PieceCentre& a, const PieceCentre& b, const Ball& rad
 
 namespace {
 
-// x + √R·y with rational polynomials x and y: the separation of a finger turning at a vertex
-// from one on an edge lies in Q(√R)[s], R = r²/|u|² for the edge's outward direction u
-// (proofs/contact_routes.md, claim 6).
-struct SurdPolynomial {
-  RationalPolynomial x, y;
+// The pair's separation times αβ as an element of Q[s][α, β] (proofs/contact_routes.md, claim 6):
+// Σ c_m·α^m₀·β^m₁ over m = (m₀, m₁) ∈ {0, 1}² (bit k of the index), with α = |u_a(s)|/r and
+// β = |u_b(s)|/r, square roots of polynomials in s with rational coefficients (r² is rational;
+// r itself never enters). A root whose square is the square of a rational is that rational
+// inside the coefficients instead, and never appears.
+constexpr int kRoots = 2, kTerms = 1 << kRoots;
+
+struct RootedPolynomial {
+  std::array<RationalPolynomial, kTerms> c;
 };
 
-SurdPolynomial times(const SurdPolynomial& a, const SurdPolynomial& b, const Rational& R) {
-  return {a.x * b.x + RationalPolynomial(R) * a.y * b.y, a.x * b.y + a.y * b.x};
+struct Roots {
+  std::array<RationalPolynomial, kRoots> square;
+  std::array<std::optional<Rational>, kRoots> rational;  // the root itself, when rational
+};
+
+RootedPolynomial product(const RootedPolynomial& x, const RootedPolynomial& y, const Roots& roots) {
+  RootedPolynomial out;
+  for (int i = 0; i < kTerms; ++i)
+    for (int j = 0; j < kTerms; ++j) {
+      if (x.c[i].degree() < 0 || y.c[j].degree() < 0) continue;
+      RationalPolynomial term = x.c[i] * y.c[j];
+      for (int k = 0; k < kRoots; ++k)
+        if ((i & j) >> k & 1) term = term * roots.square[k];
+      out.c[i ^ j] = out.c[i ^ j] + term;
+    }
+  return out;
 }
 
-SurdPolynomial scaled(const SurdPolynomial& a, const RationalPolynomial& k) { return {k * a.x, k * a.y}; }
+// The root k's sign flipped: a ring homomorphism, as the root only enters through its square.
+RootedPolynomial flipped(RootedPolynomial x, int k) {
+  for (int m = 0; m < kTerms; ++m)
+    if (m >> k & 1) x.c[m] = -x.c[m];
+  return x;
+}
 
-SurdPolynomial minus(const SurdPolynomial& a, const SurdPolynomial& b) { return {a.x - b.x, a.y - b.y}; }
+bool involves(const RootedPolynomial& x, int k) {
+  for (int m = 0; m < kTerms; ++m)
+    if ((m >> k & 1) && x.c[m].degree() >= 0) return true;
+  return false;
+}
 
-// What a turning finger's pair with one on an edge shares: the vertex v, the edge's outward
-// direction w, r², |w|², R = r²/|w|² and √R when it is rational.
-struct PairSetting {
-  PairSetting(const PieceCentre& turning, const PieceCentre& mover, const Rational& squared_radius)
-      : v(turning.c0), w(mover.u0), r2(squared_radius), ww(w.x * w.x + w.y * w.y), R(r2 / ww), root_R(rational_sqrt(R)) {}
-  RationalPoint v, w;
-  Rational r2, ww, R;
-  std::optional<Rational> root_R;
+// The pair's setting: q·αβ, the roots, and which roots the norm multiplies out.
+struct SquaredOut {
+  Roots roots;
+  RootedPolynomial x;
+  std::array<bool, kRoots> normed{};
+  RationalPolynomial n;
 };
+
+SquaredOut squared_out(const PieceCentre& a, const PieceCentre& b, const Rational& r2) {
+  SquaredOut out;
+  auto lin = [](const Rational& v0, const Rational& v1) { return RationalPolynomial::affine(v0, v1); };
+  const RationalPolynomial uax = lin(a.u0.x, a.u1.x), uay = lin(a.u0.y, a.u1.y);
+  const RationalPolynomial ubx = lin(b.u0.x, b.u1.x), uby = lin(b.u0.y, b.u1.y);
+  const RationalPolynomial cx = lin(a.c0.x - b.c0.x, a.c1.x - b.c1.x), cy = lin(a.c0.y - b.c0.y, a.c1.y - b.c1.y);
+  Roots& roots = out.roots;
+  const RationalPolynomial per_r2(1 / r2);
+  roots.square = {per_r2 * (uax * uax + uay * uay), per_r2 * (ubx * ubx + uby * uby)};
+  for (int k = 0; k < kRoots; ++k)
+    if (roots.square[k].degree() <= 0) roots.rational[k] = rational_sqrt(roots.square[k].coefficient(0));
+  // c·α^m₀β^m₁, the rational roots multiplied into c.
+  auto term = [&](RationalPolynomial c, int m) {
+    RootedPolynomial t;
+    for (int k = 0; k < kRoots; ++k)
+      if ((m >> k & 1) && roots.rational[k]) c = RationalPolynomial(*roots.rational[k]) * c, m &= ~(1 << k);
+    t.c[m] = std::move(c);
+    return t;
+  };
+  auto sum = [](const std::initializer_list<RootedPolynomial>& terms) {
+    RootedPolynomial s;
+    for (const RootedPolynomial& t : terms)
+      for (int m = 0; m < kTerms; ++m) s.c[m] = s.c[m] + t.c[m];
+    return s;
+  };
+  // Δ = C + u_a/α − u_b/β (u/α = r·u/|u|): q = |Δ|² − 4r² = |C|² − 2r² + 2(C·u_a)/α − 2(C·u_b)/β
+  // − 2(u_a·u_b)/(αβ), so x = q·αβ = (|C|² − 2r²)αβ + 2(C·u_a)β − 2(C·u_b)α − 2(u_a·u_b).
+  const RationalPolynomial two(Rational(2));
+  out.x = sum({term(cx * cx + cy * cy - RationalPolynomial(2 * r2), 0b11), term(two * (cx * uax + cy * uay), 0b10),
+               term(-(two * (cx * ubx + cy * uby)), 0b01), term(-(two * (uax * ubx + uay * uby)), 0)});
+  // N: x times its conjugates, one root at a time, until no root is left.
+  RootedPolynomial y = out.x;
+  for (int k = 0; k < kRoots; ++k)
+    if (involves(y, k)) y = product(y, flipped(y, k), roots), out.normed[k] = true;
+  out.n = y.c[0];
+  return out;
+}
 
 // The dyadic rational k/2^j (an end of a range made by halving [0, 1]) as an exact BigFloat.
 CORE::BigFloat exact_dyadic(const Rational& q) {
@@ -273,90 +336,72 @@ CORE::Polynomial<CORE::BigInt> integer_polynomial(const RationalPolynomial& p) {
 
 }  // namespace
 
-RationalPolynomial separation_polynomial(const PieceCentre& turning, const PieceCentre& mover,
-                                         const Rational& squared_radius) {
-  // The turning finger's centre is v + r·u/|u| (v the vertex, u(s) affine); the other's is
-  // c(s) + √R·w, with w its edge's fixed outward direction and √R = r/|w|. With X = v − c(s),
-  // the difference is X − √R·w + r·u/|u|, so q = F + 2r·G/|u| with F = |X − √R·w|² − 3r² and
-  // G = (X − √R·w)·u, and q·|u| = F|u| + 2rG vanishes only where P = F²|u|² − 4r²G² does.
-  const PairSetting setting(turning, mover, squared_radius);
-  const RationalPoint &v = setting.v, &w = setting.w;
-  const Rational &r2 = setting.r2, &R = setting.R;
-  const RationalPolynomial ux = RationalPolynomial::affine(turning.u0.x, turning.u1.x);
-  const RationalPolynomial uy = RationalPolynomial::affine(turning.u0.y, turning.u1.y);
-  const RationalPolynomial Xx = RationalPolynomial::affine(v.x - mover.c0.x, v.x - mover.c1.x);
-  const RationalPolynomial Xy = RationalPolynomial::affine(v.y - mover.c0.y, v.y - mover.c1.y);
-  const RationalPolynomial Xw = RationalPolynomial(w.x) * Xx + RationalPolynomial(w.y) * Xy;
-  // |X − √R·w|² = X·X + R|w|² − 2√R X·w, and R|w|² = r².
-  const SurdPolynomial F{Xx * Xx + Xy * Xy - RationalPolynomial(2 * r2), RationalPolynomial(Rational(-2)) * Xw};
-  const SurdPolynomial G{Xx * ux + Xy * uy, -(RationalPolynomial(w.x) * ux + RationalPolynomial(w.y) * uy)};
-  const RationalPolynomial uu = ux * ux + uy * uy;
-  const SurdPolynomial P = minus(scaled(times(F, F, R), uu), scaled(times(G, G, R), RationalPolynomial(4 * r2)));
-  // In rationals: P itself when √R is rational, else P times its conjugate (√R → −√R).
-  return setting.root_R ? P.x + RationalPolynomial(*setting.root_R) * P.y : P.x * P.x - RationalPolynomial(R) * P.y * P.y;
+RationalPolynomial separation_polynomial(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius) {
+  return squared_out(a, b, squared_radius).n;
 }
 
-MovingSeparation algebraic_moving_separation(const PieceCentre& turning, const PieceCentre& mover,
-                                             const Rational& squared_radius) {
-  const PairSetting setting(turning, mover, squared_radius);
-  const RationalPoint &v = setting.v, &w = setting.w;
-  const Rational &r2 = setting.r2, &R = setting.R;
-  const std::optional<Rational>& root_R = setting.root_R;
-  const RationalPolynomial N = separation_polynomial(turning, mover, squared_radius);
+MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius) {
+  const Rational& r2 = squared_radius;
+  const SquaredOut pair = squared_out(a, b, r2);
   MovingSeparation out;
-  if (N.degree() < 0) {
+  if (pair.n.degree() < 0) {
     out.outcome = MovingSeparation::Outcome::undecided, out.t = Rational(1, 2);
     return out;
   }
   const Expr radius = CORE::sqrt(expr(r2)), four_r2 = 4 * expr(r2);
   auto q_at = [&](const Expr& s) {
-    auto lin = [&](const Rational& a0, const Rational& a1) { return expr(a0) + s * expr(a1 - a0); };
-    const ExprPoint u{lin(turning.u0.x, turning.u1.x), lin(turning.u0.y, turning.u1.y)};
-    const Expr k = radius / CORE::sqrt(dot(u, u)), kw = radius / CORE::sqrt(expr(setting.ww));
-    const ExprPoint d{expr(v.x) + k * u.x - lin(mover.c0.x, mover.c1.x) - kw * expr(w.x),
-                      expr(v.y) + k * u.y - lin(mover.c0.y, mover.c1.y) - kw * expr(w.y)};
+    auto centre_at = [&](const PieceCentre& f) {
+      auto lin = [&](const Rational& a0, const Rational& a1) { return expr(a0) + s * expr(a1 - a0); };
+      const ExprPoint u{lin(f.u0.x, f.u1.x), lin(f.u0.y, f.u1.y)};
+      const Expr k = radius / CORE::sqrt(dot(u, u));
+      return ExprPoint{lin(f.c0.x, f.c1.x) + k * u.x, lin(f.c0.y, f.c1.y) + k * u.y};
+    };
+    const ExprPoint ca = centre_at(a), cb = centre_at(b);
+    const ExprPoint d{ca.x - cb.x, ca.y - cb.y};
     return dot(d, d) - four_r2;
   };
-  // q's sign at the one zero of N in (lo, hi), in balls over the range: q·|u| = F|u| + 2rG is
-  // one of N's factors, the others its mirror F|u| − 2rG and, when √R is irrational, the same
-  // two with −√R. q's enclosure gives its sign when it excludes 0; when it holds 0 and every
-  // other factor's excludes 0, q is zero there, as their product is. Else not known.
+  // q's sign at the one zero of N in (lo, hi), in balls over the range: N is the product of x =
+  // q·αβ and its conjugates (the normed roots' signs flipped). q's enclosure gives its sign when
+  // it excludes 0; when it holds 0 and every conjugate's excludes 0, q is zero there, as their
+  // product is. Else not known.
   auto sign_at_zero = [&](const ZeroRange& z, slong prec) -> std::optional<int> {
     const Ball s = hull(Ball::of(z.lo, prec), Ball::of(z.hi, prec), prec);
-    auto lin = [&](const Rational& a0, const Rational& a1) {
-      return add(Ball::of(a0, prec), mul(s, Ball::of(a1 - a0, prec), prec), prec);
+    auto value = [&](const RationalPolynomial& p) {
+      Ball v(0);
+      for (int k = p.degree(); k >= 0; --k) v = add(mul(v, s, prec), Ball::of(p.coefficient(k), prec), prec);
+      return v;
     };
-    auto dot2 = [&](const Ball& ax, const Ball& ay, const Ball& bx, const Ball& by) {
-      return add(mul(ax, bx, prec), mul(ay, by, prec), prec);
+    std::array<Ball, kTerms> c;
+    for (int m = 0; m < kTerms; ++m) c[m] = value(pair.x.c[m]);
+    std::array<Ball, kRoots> root;
+    for (int k = 0; k < kRoots; ++k) root[k] = sqrt(value(pair.roots.square[k]), prec);
+    auto conjugate = [&](int flips) {
+      Ball v(0);
+      for (int m = 0; m < kTerms; ++m) {
+        Ball t = c[m];
+        for (int k = 0; k < kRoots; ++k)
+          if (m >> k & 1) t = mul(t, (flips >> k & 1) ? neg(root[k]) : root[k], prec);
+        v = add(v, t, prec);
+      }
+      return v;
     };
-    const Ball ux = lin(turning.u0.x, turning.u1.x), uy = lin(turning.u0.y, turning.u1.y);
-    const Ball length = sqrt(dot2(ux, uy, ux, uy), prec), two_r = mul(Ball(2), sqrt(Ball::of(r2, prec), prec), prec);
-    const Ball Bx = lin(v.x - mover.c0.x, v.x - mover.c1.x), By = lin(v.y - mover.c0.y, v.y - mover.c1.y);
-    const Ball root = root_R ? Ball::of(*root_R, prec) : sqrt(Ball::of(R, prec), prec);
-    // (F|u| + 2rG, F|u| − 2rG) with ±√R: the first with +√R is q·|u|.
-    auto factors = [&](const Ball& k) {
-      const Ball Wx = sub(Bx, mul(k, Ball::of(w.x, prec), prec), prec), Wy = sub(By, mul(k, Ball::of(w.y, prec), prec), prec);
-      const Ball Fu = mul(sub(dot2(Wx, Wy, Wx, Wy), Ball::of(3 * r2, prec), prec), length, prec);
-      const Ball rG = mul(two_r, dot2(Wx, Wy, ux, uy), prec);
-      return std::pair<Ball, Ball>{add(Fu, rG, prec), sub(Fu, rG, prec)};
-    };
-    const auto [q_factor, mirror] = factors(root);
-    std::vector<Ball> others{mirror};
-    if (!root_R) {  // N = P·P̄: the conjugate's two as well
-      const auto [conjugate, conjugate_mirror] = factors(neg(root));
-      others.push_back(conjugate), others.push_back(conjugate_mirror);
-    }
+    const Ball q_factor = conjugate(0);
     if (q_factor.positive()) return 1;
     if (q_factor.negative()) return -1;
-    for (const Ball& o : others)
-      if (!o.positive() && !o.negative()) return std::nullopt;
+    for (int flips = 1; flips < kTerms; ++flips) {
+      bool counted = true;  // a conjugate of N's product: only normed roots flipped
+      for (int k = 0; k < kRoots; ++k) counted = counted && (!(flips >> k & 1) || pair.normed[k]);
+      if (!counted) continue;
+      const Ball other = conjugate(flips);
+      if (!other.positive() && !other.negative()) return std::nullopt;
+    }
     return 0;
   };
-  const RationalPolynomial zeros = squarefree_part(N);
+  const RationalPolynomial zeros = squarefree_part(pair.n);
   // q > 0 at both ends (the caller's), so its first zero is the first zero of N at which q
   // vanishes; q keeps its sign between consecutive zeros of N.
   for (ZeroRange z : isolated_zeros(zeros, Rational(0), Rational(1), Rational(1, 1 << 20))) {
-    if (sgn(zeros.at(z.hi)) == 0) {
+    if (sign_at(zeros, z.hi) == 0) {
       if (z.hi == 1) break;
       const Expr value = q_at(expr(z.hi));
       if (value.sign() > 0) continue;
@@ -365,12 +410,12 @@ MovingSeparation algebraic_moving_separation(const PieceCentre& turning, const P
     }
     // Move lo off a rational zero of N before it, keeping the one irrational zero inside, and
     // narrow the range to 2^-64 (opposite signs at its ends), so that its end shows the state.
-    while (sgn(zeros.at(z.lo)) == 0 || z.hi - z.lo > Rational(1, mpz_class(1) << 64)) {
+    while (sign_at(zeros, z.lo) == 0 || z.hi - z.lo > Rational(1, mpz_class(1) << 64)) {
       const Rational mid = (z.lo + z.hi) / 2;
-      (sgn(zeros.at(mid)) == sgn(zeros.at(z.hi)) ? z.hi : z.lo) = mid;
+      (sign_at(zeros, mid) == sign_at(zeros, z.hi) ? z.hi : z.lo) = mid;
     }
     // A rational zero of modest denominator is the simplest rational of so narrow a range.
-    if (const Rational simple = simplest_between(z.lo, z.hi); sgn(zeros.at(simple)) == 0) {
+    if (const Rational simple = simplest_between(z.lo, z.hi); sign_at(zeros, simple) == 0) {
       const Expr value = q_at(expr(simple));
       if (value.sign() > 0) continue;
       out.outcome = MovingSeparation::Outcome::fails, out.t = simple, out.value = decimal(value);
@@ -381,7 +426,7 @@ MovingSeparation algebraic_moving_separation(const PieceCentre& turning, const P
     for (slong prec = 128; prec <= 1024 && !sign; prec *= 2) {
       while (z.hi - z.lo > Rational(1, mpz_class(1) << (prec / 2))) {
         const Rational mid = (z.lo + z.hi) / 2;
-        (sgn(zeros.at(mid)) == sgn(zeros.at(z.hi)) ? z.hi : z.lo) = mid;
+        (sign_at(zeros, mid) == sign_at(zeros, z.hi) ? z.hi : z.lo) = mid;
       }
       sign = sign_at_zero(z, prec);
     }
@@ -416,17 +461,9 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
     return out;
   };
   if (const auto end = failing_end([&](int s) { return exact_at(Rational(s)); })) return fails(end->first, end->second, 0);
-  // Where the ranges stall: one turning finger and one on an edge are decided algebraically over
-  // the whole piece (claim 6; the ranges before are apart, so q's first zero is not among them);
-  // two turning at once are left open about `at`.
-  auto stalled = [&](const Rational& at) {
-    const bool a_turns = !(a.u0 == a.u1), b_turns = !(b.u0 == b.u1);
-    if (a_turns == b_turns) {
-      out.outcome = MovingSeparation::Outcome::undecided, out.t = at;
-      return out;
-    }
-    MovingSeparation exact = a_turns ? algebraic_moving_separation(a, b, squared_radius)
-                                     : algebraic_moving_separation(b, a, squared_radius);
+  // Where the ranges stall, the pair is decided algebraically over the whole piece (claim 6).
+  auto stalled = [&]() {
+    MovingSeparation exact = algebraic_moving_separation(a, b, squared_radius);
     exact.precision = out.precision;
     return exact;
   };
@@ -443,7 +480,7 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
     const slong prec = 128 + 2 * range.depth;
     out.precision = std::max(out.precision, static_cast<long>(prec));
     const Rational mid = (range.lo + range.hi) / 2;
-    if (++ranges > max_ranges) return stalled(mid);
+    if (++ranges > max_ranges) return stalled();
     const Ball r = sqrt(Ball::of(squared_radius, prec), prec), four = mul(Ball(4), Ball::of(squared_radius, prec), prec);
     const Ball s = hull(Ball::of(range.lo, prec), Ball::of(range.hi, prec), prec);
     const PairBalls over = pair_balls(a, b, r, four, s, prec);
@@ -465,7 +502,7 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
       const Rational simple = simplest_between(std::max(Rational(0), Rational(range.lo - w)), std::min(Rational(1), Rational(range.hi + w)));
       const Expr v = exact_at(simple);
       if (v.sign() <= 0) return fails(simple, decimal(v), 0);
-      return stalled(mid);
+      return stalled();
     }
     todo.push_back({mid, range.hi, range.depth + 1});
     todo.push_back({range.lo, mid, range.depth + 1});

@@ -83,9 +83,8 @@ struct IrrationalZero {
 /// a range is apart when the ball enclosure of q(s) = |c_a − c_b|² − 4r² there, its mean-value
 /// form, or the sign of q' with both ends apart shows it; a rational instant where q ≤ 0,
 /// decided exactly, is a failure. Where the ranges narrow below 2^-max_depth about an instant
-/// the balls cannot settle, one turning finger against one on an edge is decided algebraically
-/// (algebraic_moving_separation), and so after `max_ranges` ranges. `undecided` is left for two
-/// fingers turning at once there.
+/// the balls cannot settle, or after `max_ranges` ranges, the pair is decided algebraically
+/// (algebraic_moving_separation).
 struct MovingSeparation {
   enum class Outcome { apart, fails, touches, undecided };
   Outcome outcome = Outcome::apart;
@@ -99,22 +98,18 @@ struct MovingSeparation {
 MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius,
                                    int max_depth = 120, int max_ranges = 20000);
 
-/// The same pair decided exactly, without subdivision, for `turning` at a vertex (c fixed) and
-/// `mover` on an edge (u fixed), both apart at s = 0 and 1 (proofs/contact_routes.md, claim
-/// 6): q's zeros are among those of a polynomial with rational coefficients (q squared out, and
-/// its conjugate multiplied in when r/|u| is irrational), isolated by Sturm sequences; the sign
-/// of q at each, in CORE's Expr at the algebraic instant, names the first. A crossing gives a
-/// rational instant just after it (`fails`), a touch without crossing the irrational instant
-/// itself (`touches`), or a rational one (`fails`, value "0"). `undecided` only when the
-/// squared-out polynomial vanishes identically.
 /// The polynomial with rational coefficients among whose zeros (in the piece's s) are those of
-/// q for `turning` at a vertex against `mover` on an edge: q·|u| = F|u| + 2rG times its mirror
-/// F|u| − 2rG, times the conjugate of both when r/|u_mover| is irrational
-/// (proofs/contact_routes.md, claim 6).
-RationalPolynomial separation_polynomial(const PieceCentre& turning, const PieceCentre& mover,
-                                         const Rational& squared_radius);
+/// q for two fingers of a piece (proofs/contact_routes.md, claim 6): x = q·αβ written over the
+/// square roots α = |u_a(s)|/r and β = |u_b(s)|/r, times its conjugates (those roots' signs
+/// flipped, one root at a time, for each root still present).
+RationalPolynomial separation_polynomial(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius);
 
-MovingSeparation algebraic_moving_separation(const PieceCentre& turning, const PieceCentre& mover,
-                                             const Rational& squared_radius);
+/// The same pair decided exactly, without subdivision, both apart at s = 0 and 1 (claim 6):
+/// q's zeros are among separation_polynomial's, isolated by Sturm sequences; the sign of q at
+/// each, by balls (its factor holds 0 while every conjugate factor excludes it) or by CORE's
+/// Expr at the algebraic instant, names the first. A crossing gives a rational instant just
+/// after it (`fails`), a touch without crossing the irrational instant itself (`touches`), or a
+/// rational one (`fails`, value "0"). `undecided` only when the polynomial vanishes identically.
+MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius);
 
 }  // namespace regrasp::exact

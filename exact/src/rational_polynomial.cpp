@@ -101,22 +101,51 @@ RationalPolynomial gcd(RationalPolynomial a, RationalPolynomial b) {
   return a;
 }
 
+RationalPolynomial primitive(const RationalPolynomial& p) {
+  mpz_class scale(1), common(0);
+  for (int k = 0; k <= p.degree(); ++k) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), p.coefficient(k).get_den().get_mpz_t());
+  for (int k = 0; k <= p.degree(); ++k) {
+    const mpz_class v = p.coefficient(k).get_num() * (scale / p.coefficient(k).get_den());
+    mpz_gcd(common.get_mpz_t(), common.get_mpz_t(), v.get_mpz_t());
+  }
+  if (p.degree() < 0) return p;
+  Rational factor(scale, common);
+  factor.canonicalize();
+  return RationalPolynomial(factor) * p;
+}
+
+int sign_at(const RationalPolynomial& p, const Rational& x) {
+  bool integral = true;
+  for (int k = 0; k <= p.degree() && integral; ++k) integral = p.coefficient(k).get_den() == 1;
+  if (!integral) return sgn(p.at(x));
+  if (p.degree() < 0) return 0;
+  // Σ c_k a^k b^(n−k) for x = a/b (b > 0): p(x)·b^n, by Horner in integers.
+  const mpz_class &a = x.get_num(), &b = x.get_den();
+  mpz_class v = p.coefficient(p.degree()).get_num(), power(1);
+  for (int k = p.degree() - 1; k >= 0; --k) {
+    power *= b;
+    v = v * a + p.coefficient(k).get_num() * power;
+  }
+  return sgn(v);
+}
+
 RationalPolynomial squarefree_part(const RationalPolynomial& p) {
   RationalPolynomial q, rest;
   RationalPolynomial::divide(p, gcd(p, p.derivative()), q, rest);
-  return q;
+  return primitive(q);
 }
 
 namespace {
 
-// The Sturm sequence of a square-free q: q, q', then the negated remainders.
+// The Sturm sequence of a square-free q: q, q', then the negated remainders, each primitive
+// (a positive factor changes no sign, and keeps the coefficients from growing).
 std::vector<RationalPolynomial> sturm_sequence(const RationalPolynomial& q) {
-  std::vector<RationalPolynomial> sturm{q, q.derivative()};
+  std::vector<RationalPolynomial> sturm{primitive(q), primitive(q.derivative())};
   while (sturm.back().degree() > 0) {
     RationalPolynomial quotient, r;
     RationalPolynomial::divide(sturm[sturm.size() - 2], sturm.back(), quotient, r);
     if (r.degree() < 0) break;
-    sturm.push_back(-r);
+    sturm.push_back(primitive(-r));
   }
   return sturm;
 }
@@ -125,7 +154,7 @@ std::vector<RationalPolynomial> sturm_sequence(const RationalPolynomial& q) {
 int variations(const std::vector<RationalPolynomial>& sturm, const Rational& s) {
   int count = 0, last = 0;
   for (const RationalPolynomial& p : sturm) {
-    const int v = sgn(p.at(s));
+    const int v = sign_at(p, s);
     if (v == 0) continue;
     if (last != 0 && v != last) ++count;
     last = v;
@@ -162,7 +191,7 @@ std::vector<ZeroRange> isolated_zeros(const RationalPolynomial& p, const Rationa
     todo.pop_back();
     const int count = r.v_lo - r.v_hi;
     if (count == 0) continue;
-    if (count == 1 && (r.hi - r.lo <= width || sgn(p.at(r.hi)) == 0)) {
+    if (count == 1 && (r.hi - r.lo <= width || sign_at(p, r.hi) == 0)) {
       out.push_back({r.lo, r.hi});
       continue;
     }

@@ -45,7 +45,14 @@ class RationalPolynomial {
 /// The greatest common divisor (up to a rational factor; the zero polynomial only for a = b = 0).
 RationalPolynomial gcd(RationalPolynomial a, RationalPolynomial b);
 
-/// p / gcd(p, p'): the same zeros, each simple (p not zero).
+/// p times the positive rational that makes its coefficients integers without a common factor
+/// (the zero polynomial for p = 0): the same signs everywhere, cheaper to evaluate.
+RationalPolynomial primitive(const RationalPolynomial& p);
+
+/// The sign (−1, 0, +1) of p(x), in integers when p's coefficients are (primitive's).
+int sign_at(const RationalPolynomial& p, const Rational& x);
+
+/// p / gcd(p, p'), primitive: the same zeros, each simple (p not zero).
 RationalPolynomial squarefree_part(const RationalPolynomial& p);
 
 /// A range (lo, hi] holding exactly one zero of a polynomial; the zero is hi itself when the

@@ -867,23 +867,42 @@ Iv value(const Poly& p, const Iv& t) {
   return v;
 }
 
-// a + √R·b, a and b polynomials.
-struct SurdPoly {
-  Poly a, b;
+// Σ_m k_m·∏_{j ∈ m} ρ_j over the subsets m of three square roots ρ_j of polynomials (bit j of
+// the index): ρ_0 = |u_i(t)|, ρ_1 = |u_j(t)|, ρ_2 = r.
+struct Rooted {
+  std::array<Poly, 8> k;
 };
-SurdPoly operator+(const SurdPoly& x, const SurdPoly& y) { return {plus(x.a, y.a), plus(x.b, y.b)}; }
-SurdPoly mul(const SurdPoly& x, const SurdPoly& y, const Q& R) {
-  return {plus(times(x.a, y.a), times(R, times(x.b, y.b))), plus(times(x.a, y.b), times(x.b, y.a))};
+Rooted mul(const Rooted& x, const Rooted& y, const std::array<Poly, 3>& squares) {
+  Rooted out;
+  for (int m = 0; m < 8; ++m)
+    for (int n = 0; n < 8; ++n) {
+      Poly term = times(x.k[m], y.k[n]);
+      for (int j = 0; j < 3; ++j)
+        if ((m & n) >> j & 1) term = times(term, squares[j]);
+      out.k[m ^ n] = plus(out.k[m ^ n], term);
+    }
+  return out;
+}
+Rooted with_sign_flipped(Rooted x, int j) {
+  for (int m = 0; m < 8; ++m)
+    if (m >> j & 1) x.k[m] = times(Q(-1), x.k[m]);
+  return x;
+}
+// The conjugate of x with the roots in `flips` negated.
+Rooted conjugate_of(const Rooted& x, int flips) {
+  Rooted y = x;
+  for (int j = 0; j < 3; ++j)
+    if (flips >> j & 1) y = with_sign_flipped(y, j);
+  return y;
 }
 
 // Re-checks a `root_of` witness: the named pair is exactly 2r apart at the one zero z of the
 // witness's polynomial φ in (lo, hi]. On (lo, hi) each finger keeps its leg, so its contact c
-// and outward direction u are affine in t; one of the pair turns (u varies), the other does not.
-// Its centre is c + √R·w (R = r²/|w|²), the turner's v + r·u/|u|; with D = v − c − √R·w,
-// q = |D|² − 3r² + 2r(D·u)/|u|, so q|u| = A + B and the product of A ± B over both signs of √R
-// (A = (|D|² − 3r²)|u|, B = 2r D·u) is the polynomial N = (A² − B²)·conj(A² − B²), or A² − B²
-// when √R is rational. φ dividing N puts z among N's zeros; enclosures at z with every other
-// factor certainly non-zero then leave q(z) = 0.
+// and outward direction u are affine in t. With Δ = (c_i − c_j) + r·u_i/|u_i| − r·u_j/|u_j|,
+// X = (|Δ|² − 4r²)·|u_i||u_j| = (|c_i − c_j|² − 2r²)|u_i||u_j| + 2r(c_i − c_j)·u_i |u_j|
+// − 2r(c_i − c_j)·u_j |u_i| − 2r²(u_i·u_j), written over the roots |u_i|, |u_j| and r; the
+// product of its eight conjugates is a polynomial N in t. φ dividing N puts z among N's zeros;
+// enclosures at z with every conjugate other than X's own form certainly non-zero leave X(z) = 0.
 std::string check_touch(const Query& q, const std::optional<Order>& order, int stage, const json& w) {
   if (w.at("reason") != "finger_overlap") return "root_of: not a finger overlap";
   const std::array<int, 2> pair = w.at("fingers").get<std::array<int, 2>>();
@@ -918,50 +937,53 @@ std::string check_touch(const Query& q, const std::optional<Order>& order, int s
     const Q slope = (xb - xa) / (tb - ta);
     return trimmed(Poly{xa - slope * ta, slope});
   };
-  auto turns = [&](int i) { return ra[i].outward != rb[i].outward; };
-  if (turns(pair[0]) == turns(pair[1])) return "root_of: the pair is not one turning finger and one that does not turn";
-  const int t = turns(pair[0]) ? pair[0] : pair[1], e = t == pair[0] ? pair[1] : pair[0];
-  if (ra[t].contact != rb[t].contact) return "root_of: the turning finger's contact moves";
+  const int i = pair[0], j = pair[1];
   const Q r2 = squared_radius(q);
-  const Vec wv = ra[e].outward;
-  const Q R = r2 / dot(wv, wv);
-  const Poly ux = affine(ra[t].outward[0], rb[t].outward[0]), uy = affine(ra[t].outward[1], rb[t].outward[1]);
-  const Poly uu = plus(times(ux, ux), times(uy, uy));
-  // D = (v − c) − √R·w
-  const SurdPoly dx{affine(ra[t].contact[0] - ra[e].contact[0], rb[t].contact[0] - rb[e].contact[0]), {-wv[0]}};
-  const SurdPoly dy{affine(ra[t].contact[1] - ra[e].contact[1], rb[t].contact[1] - rb[e].contact[1]), {-wv[1]}};
-  const SurdPoly dd = mul(dx, dx, R) + mul(dy, dy, R);
-  const SurdPoly f = dd + SurdPoly{{-3 * r2}, {}};                                    // |D|² − 3r²
-  const SurdPoly g = mul(dx, SurdPoly{ux, {}}, R) + mul(dy, SurdPoly{uy, {}}, R);  // D·u
-  // A² − B² = f²|u|² − 4r² g²
-  const SurdPoly ff = mul(f, f, R), gg = mul(g, g, R);
-  const SurdPoly p{plus(times(ff.a, uu), times(-4 * r2, gg.a)), plus(times(ff.b, uu), times(-4 * r2, gg.b))};
-  const std::optional<Q> root_R = rational_root(R);
-  const Poly n = root_R ? plus(p.a, times(*root_R, p.b)) : plus(times(p.a, p.a), times(-R, times(p.b, p.b)));
-  if (n.empty()) return "root_of: the pair's squared-out separation vanishes identically";
-  if (!remainder(n, phi).empty()) return "root_of: the polynomial's zero is not one of the pair's squared-out separation";
-  // At z: q|u| certainly contains 0 and every other factor certainly not, at rising precision.
+  const std::array<Poly, 2> ui{affine(ra[i].outward[0], rb[i].outward[0]), affine(ra[i].outward[1], rb[i].outward[1])};
+  const std::array<Poly, 2> uj{affine(ra[j].outward[0], rb[j].outward[0]), affine(ra[j].outward[1], rb[j].outward[1])};
+  const std::array<Poly, 2> cij{affine(ra[i].contact[0] - ra[j].contact[0], rb[i].contact[0] - rb[j].contact[0]),
+                                affine(ra[i].contact[1] - ra[j].contact[1], rb[i].contact[1] - rb[j].contact[1])};
+  auto dot2 = [](const std::array<Poly, 2>& a, const std::array<Poly, 2>& b) {
+    return plus(times(a[0], b[0]), times(a[1], b[1]));
+  };
+  const std::array<Poly, 3> squares{dot2(ui, ui), dot2(uj, uj), Poly{r2}};
+  Rooted x;
+  x.k[0b011] = plus(dot2(cij, cij), Poly{-2 * r2});
+  x.k[0b110] = times(Q(2), dot2(cij, ui));
+  x.k[0b101] = times(Q(-2), dot2(cij, uj));
+  x.k[0] = times(-2 * r2, dot2(ui, uj));
+  Rooted n = x;
+  for (int k = 0; k < 3; ++k) n = mul(n, with_sign_flipped(n, k), squares);
+  for (int m = 1; m < 8; ++m)
+    if (!n.k[m].empty()) return "root_of: the product of the conjugates is not a polynomial";  // cannot happen
+  if (n.k[0].empty()) return "root_of: the pair's squared-out separation vanishes identically";
+  if (!remainder(n.k[0], phi).empty()) return "root_of: the polynomial's zero is not one of the pair's squared-out separation";
+  // At z: X certainly holds 0 and every other conjugate certainly not, at rising precision.
   for (long prec = 256; prec <= 2048; prec *= 2) {
     while (hi - lo > Q(1, mpz_class(1) << static_cast<unsigned long>(prec / 2))) {
       const Q mid = (lo + hi) / 2;
       (sgn(value(phi, mid)) == sgn(value(phi, hi)) ? hi : lo) = mid;
     }
     const Iv z = Iv::range(lo, hi, prec);
-    const Iv vux = value(ux, z), vuy = value(uy, z);
-    const Iv length = root(vux * vux + vuy * vuy), two_r = Iv::of(Q(2), prec) * root(Iv::of(r2, prec));
-    const Iv k = root_R ? Iv::of(*root_R, prec) : root(Iv::of(R, prec));
-    std::vector<Iv> others;
-    std::optional<Iv> q_factor;
-    for (const Iv& sign_k : {k, -k}) {
-      const Iv x = value(dx.a, z) - sign_k * Iv::of(wv[0], prec), y = value(dy.a, z) - sign_k * Iv::of(wv[1], prec);
-      const Iv a = (x * x + y * y - Iv::of(3 * r2, prec)) * length, b = two_r * (x * vux + y * vuy);
-      if (!q_factor) q_factor = a + b; else others.push_back(a + b);
-      others.push_back(a - b);
-      if (root_R) break;
-    }
-    if (q_factor->sign() == 1 || q_factor->sign() == -1) return "root_of: the pair's separation is not 2r at the zero";
+    const std::array<Iv, 3> roots{root(value(squares[0], z)), root(value(squares[1], z)), root(Iv::of(r2, prec))};
+    auto at_z = [&](const Rooted& y) {
+      Iv v = Iv::of(Q(0), prec);
+      for (int m = 0; m < 8; ++m) {
+        Iv term = value(y.k[m], z);
+        for (int k = 0; k < 3; ++k)
+          if (m >> k & 1) term = term * roots[k];
+        v = v + term;
+      }
+      return v;
+    };
+    if (const int sx = at_z(x).sign(); sx == 1 || sx == -1) return "root_of: the pair's separation is not 2r at the zero";
     bool settled = true;
-    for (const Iv& o : others) settled = settled && (o.sign() == 1 || o.sign() == -1);
+    for (int flips = 1; flips < 8 && settled; ++flips) {
+      const Rooted y = conjugate_of(x, flips);
+      if (y.k == x.k) continue;  // X itself (an even number of roots in every term)
+      const int sy = at_z(y).sign();
+      settled = sy == 1 || sy == -1;
+    }
     if (settled) return "";
   }
   return "root_of: the other factors are not certainly non-zero at the zero";

@@ -262,15 +262,22 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
     EXPECT_EQ(stalled.t, Rational(1, 3));
     EXPECT_EQ(exact::moving_separation(turning_third, shifted(e), r2, depth, ranges).outcome, MovingSeparation::Outcome::apart);
   }
-  // Two fingers turning at once are not squared out: a stalled pair of them stays undecided
-  // (here stopped before its first range; the subdivision itself finds it apart).
+  // Two fingers turning at once, at corners 1 apart (r = √2/10): apart, whether the
+  // subdivision decides it or, stopped before its first range, the algebra; at corners 2/5
+  // apart their centres, 0.4 apart at the start, come within 2r before the end.
   const PieceCentre other_corner{{1, 0}, {1, 0}, {0, -1}, {-1, 0}};
-  EXPECT_EQ(exact::moving_separation(half, other_corner, r2, 120, 0).outcome, MovingSeparation::Outcome::undecided);
+  EXPECT_EQ(exact::moving_separation(half, other_corner, r2, 120, 0).outcome, MovingSeparation::Outcome::apart);
   EXPECT_EQ(exact::moving_separation(half, other_corner, r2).outcome, MovingSeparation::Outcome::apart);
+  const PieceCentre near_corner{{Rational(2, 5), 0}, {Rational(2, 5), 0}, {0, -1}, {-1, 0}};
+  const MovingSeparation closing = decide(half, near_corner, r2);
+  ASSERT_EQ(closing.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_LE(exact::separation_sign(half.at(closing.t), near_corner.at(closing.t), r2), 0);
+  EXPECT_GT(exact::separation_sign(half.at(closing.t / 2), near_corner.at(closing.t / 2), r2), 0);
 }
 
 // On random pairs (a turning finger at the origin, a finger moving along a line with a fixed
-// outward direction, r² rational but √(r²/|u|²) mostly irrational, both ends apart), the
+// outward direction or turning at a vertex of its own, r² rational, r/|u| mostly irrational,
+// both ends apart), the
 // algebraic decision and the subdivision in balls agree on apart or not, and every failing
 // instant either names is one where the fingers are at most 2r apart, decided exactly.
 TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
@@ -279,15 +286,20 @@ TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
   std::mt19937 random(20261222);
   auto small = [&](long range) { return ratio(static_cast<long>(random() % static_cast<unsigned long>(2 * range + 1)) - range, range); };
   const std::array<Rational, 4> radii{Rational(1, 100), Rational(1, 50), Rational(1, 30), Rational(2, 75)};
-  int apart = 0, failing = 0;
-  for (int k = 0; k < 120; ++k) {
+  int apart = 0, failing = 0, both_turning = 0;
+  for (int k = 0; k < 600; ++k) {
     const RationalPoint d0{small(4), small(4)}, d1{small(4), small(4)};
     if (sgn(d0.x * d1.y - d0.y * d1.x) == 0) continue;  // turning through the origin or not at all
     const PieceCentre turning{{0, 0}, {0, 0}, d0, d1};
     const RationalPoint u{small(3), small(3)};
     if (sgn(u.x) == 0 && sgn(u.y) == 0) continue;
     const Rational scale(1, 4);
-    const PieceCentre mover{{scale * small(8), scale * small(8)}, {scale * small(8), scale * small(8)}, u, u};
+    // Every third pair: the other finger turns too, at a vertex of its own.
+    const RationalPoint c{scale * small(8), scale * small(8)}, e0{small(3), small(3)}, e1{small(3), small(3)};
+    const bool both_turn = k % 3 == 2;
+    if (both_turn && sgn(e0.x * e1.y - e0.y * e1.x) == 0) continue;
+    const PieceCentre mover = both_turn ? PieceCentre{c, c, e0, e1}
+                                        : PieceCentre{c, {scale * small(8), scale * small(8)}, u, u};
     const Rational& r2 = radii[static_cast<std::size_t>(k % 4)];
     if (exact::separation_sign(turning.at(0), mover.at(0), r2) <= 0 || exact::separation_sign(turning.at(1), mover.at(1), r2) <= 0)
       continue;
@@ -302,10 +314,12 @@ TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
       EXPECT_LE(exact::separation_sign(turning.at(m->t), mover.at(m->t), r2), 0) << "case " << k;
     }
     ++(algebra.outcome == MovingSeparation::Outcome::apart ? apart : failing);
+    both_turning += both_turn;
   }
-  // Both kinds drawn.
-  EXPECT_GE(apart, 5);
-  EXPECT_GE(failing, 5);
+  // Both kinds drawn, and pairs of turning fingers among them.
+  EXPECT_GE(apart, 20);
+  EXPECT_GE(failing, 20);
+  EXPECT_GE(both_turning, 20);
 }
 
 // A `root_of` witness (docs/model.md §8) re-checked by the independent checker, which builds
