@@ -288,9 +288,25 @@ SquaredOut squared_out(const PieceCentre& a, const PieceCentre& b, const Rationa
   roots.square = {per_r2 * (uax * uax + uay * uay), per_r2 * (ubx * ubx + uby * uby)};
   for (int k = 0; k < kRoots; ++k)
     if (roots.square[k].degree() <= 0) roots.rational[k] = rational_sqrt(roots.square[k].coefficient(0));
-  // c·α^m₀β^m₁, the rational roots multiplied into c.
+  // Two turning fingers whose |u|² are in the ratio of a rational square μ² (u_b a rotation of
+  // u_a, say): α = μβ, so α is that multiple of β, not a root of its own — otherwise the ring
+  // would have zero divisors, (α − μβ)(α + μβ) = 0, and N could vanish identically.
+  std::optional<Rational> alpha_per_beta;
+  if (!roots.rational[0] && !roots.rational[1] && roots.square[0].degree() == roots.square[1].degree()) {
+    const int d = roots.square[0].degree();
+    const Rational ratio = roots.square[0].coefficient(d) / roots.square[1].coefficient(d);
+    if ((roots.square[0] - RationalPolynomial(ratio) * roots.square[1]).degree() < 0) alpha_per_beta = rational_sqrt(ratio);
+  }
+  // c·α^m₀β^m₁, the rational roots multiplied into c, and α as μβ where it is.
   auto term = [&](RationalPolynomial c, int m) {
     RootedPolynomial t;
+    if ((m & 1) && alpha_per_beta) {
+      c = RationalPolynomial(*alpha_per_beta) * c, m &= ~1;
+      if (m & 2)
+        c = c * roots.square[1], m &= ~2;
+      else
+        m |= 2;
+    }
     for (int k = 0; k < kRoots; ++k)
       if ((m >> k & 1) && roots.rational[k]) c = RationalPolynomial(*roots.rational[k]) * c, m &= ~(1 << k);
     t.c[m] = std::move(c);

@@ -109,7 +109,8 @@ RationalPolynomial separation_polynomial(const PieceCentre& a, const PieceCentre
 /// each, by balls (its factor holds 0 while every conjugate factor excludes it) or by CORE's
 /// Expr at the algebraic instant, names the first. A crossing gives a rational instant just
 /// after it (`fails`), a touch without crossing the irrational instant itself (`touches`), or a
-/// rational one (`fails`, value "0"). `undecided` only when the polynomial vanishes identically.
+/// rational one (`fails`, value "0"). `undecided` only when the polynomial vanishes identically,
+/// which claim 6 shows it never does (kept as a guard).
 MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius);
 
 }  // namespace regrasp::exact

@@ -273,6 +273,15 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   ASSERT_EQ(closing.outcome, MovingSeparation::Outcome::fails);
   EXPECT_LE(exact::separation_sign(half.at(closing.t), near_corner.at(closing.t), r2), 0);
   EXPECT_GT(exact::separation_sign(half.at(closing.t / 2), near_corner.at(closing.t / 2), r2), 0);
+  // Two turning fingers with |u_a|² = |u_b|² at every s (the second turning from (−1, 0) to
+  // (0, −1)): α = β, one root, not two. At (2/5, 0) they come within 2r mid-piece (q ≈ −0.04)
+  // with q ≈ 0.007 at both ends; at (1, 0) they stay apart.
+  const PieceCentre mirrored{{Rational(2, 5), 0}, {Rational(2, 5), 0}, {-1, 0}, {0, -1}};
+  const MovingSeparation through_mirrored = exact::moving_separation(half, mirrored, r2, 120, 0);
+  ASSERT_EQ(through_mirrored.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_LT(exact::separation_sign(half.at(through_mirrored.t), mirrored.at(through_mirrored.t), r2), 0);
+  const PieceCentre mirrored_far{{1, 0}, {1, 0}, {-1, 0}, {0, -1}};
+  EXPECT_EQ(exact::moving_separation(half, mirrored_far, r2, 120, 0).outcome, MovingSeparation::Outcome::apart);
 }
 
 // On random pairs (a turning finger at the origin, a finger moving along a line with a fixed
