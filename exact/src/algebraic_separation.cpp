@@ -115,10 +115,12 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
   const Expr least = dot(d0, d0) - along0 * along0 / dd - four_r2;
   if (least.sign() > 0) return out;
   // At most 2r at t*: bisect on the sign of q'(t) = 2(Δ_0·D + t|D|²), which brackets t*, until
-  // a rational midpoint falls where q ≤ 0. Below 2r that set has positive width about t*, so a
-  // midpoint reaches it; exactly 2r, only t* itself is in it, reached when it is dyadic.
+  // a rational midpoint falls where q ≤ 0 (64 halvings). Below 2r that set has positive width
+  // about t*, so a midpoint reaches it when it is wider than 2^-64, and a close enough rational
+  // approximation of t* when it is narrower; exactly 2r, only t* itself is in it, reached when
+  // it is dyadic or a rational of modest denominator.
   Rational lo(0), hi(1);
-  for (int step = 0; step < 4096; ++step) {
+  for (int step = 0; step < 64; ++step) {
     const Rational mid = (lo + hi) / 2;
     const Expr q = at(expr(mid));
     if (q.sign() <= 0) {
@@ -131,8 +133,23 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
       lo = mid;
     else
       hi = mid;
-    // A touch at an instant that is not dyadic: no midpoint will reach it.
-    if (least.sign() == 0 && step >= 64) break;
+  }
+  if (least.sign() < 0) {
+    // Below 2r on a stretch narrower than 2^-64 about t*: a rational within 2^-bits of t*
+    // (CORE's approximation of −Δ_0·D/|D|², to `bits` bits) falls inside it once 2^-bits is
+    // less than its half-width √(−least/|D|²) > 0.
+    const Expr t_star = -along0 / dd;
+    for (long bits = 128; bits <= (1L << 22); bits *= 2) {
+      Rational t(t_star.approx(bits, bits).BigRatValue().get_mp());
+      t = std::clamp(t, Rational(0), Rational(1));
+      const Expr q = at(expr(t));
+      if (q.sign() <= 0) {
+        out.outcome = StageSeparation::Outcome::fails;
+        out.t = t;
+        out.value = decimal(q);
+        return out;
+      }
+    }
   }
   if (least.sign() == 0) {
     // A touch at t*: when t* is a rational of modest denominator, it is a convergent of its

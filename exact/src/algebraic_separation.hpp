@@ -48,7 +48,7 @@ struct StageSeparation {
 /// instant strictly inside — a case with no rational instant to name, which
 /// proofs/no_irrational_touch.md shows cannot arise for fingers on a convex polygon's edges (it
 /// stays as a guard, answered degenerate). `undecided` only
-/// when a loss narrower than 2^-4096 about its instant holds no rational the search tries.
+/// when a loss narrower than 2^-4194304 about its instant holds no rational the search tries.
 StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b0, const ContactCentre& a1,
                                  const ContactCentre& b1, const Rational& squared_radius);
 

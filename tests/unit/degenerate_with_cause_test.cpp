@@ -164,6 +164,23 @@ TEST(DegenerateWithCause, AlgebraicSeparationsAreExact) {
   EXPECT_EQ(exact::stage_separation(c0, o, c1, o, r2).outcome, StageSeparation::Outcome::apart);
 }
 
+// Two fingers within their edges whose separation dips below 2r by 2^-9000 at t* = 1/3 (a
+// finger passing one that stands, its contact 2^-9000 below the other's line): the stretch
+// within 2r is about 2^-4500 wide, far narrower than the bisection's 2^-64, and t* is no halving
+// point; a rational close enough to t* (CORE's approximation of it) names the loss.
+TEST(DegenerateWithCause, ALossNarrowerThanTheBisectionIsNamed) {
+  using exact::ContactCentre;
+  using exact::StageSeparation;
+  const Rational e = Rational(1) / Rational(mpz_class(1) << 9000);
+  const ContactCentre a0{{-1, -e}, {0, 1}}, a1{{2, -e}, {0, 1}}, b{{0, 0}, {0, -1}};
+  const StageSeparation loss = exact::stage_separation(a0, b, a1, b, Rational(1, 100));
+  ASSERT_EQ(loss.outcome, StageSeparation::Outcome::fails);
+  EXPECT_LT(std::fabs(to_double(loss.t) - 1.0 / 3), 1e-9);
+  const Rational& t = loss.t;
+  const ContactCentre at{{-1 + 3 * t, -e}, {0, 1}};
+  EXPECT_LT(exact::separation_sign(at, b, Rational(1, 100)), 0);
+}
+
 // A finger turning at the vertex (0, 0), its outward direction from (0, −1) to d1, against a
 // finger moving on a line (moving_separation): the separation is an algebraic function of s.
 // With the mover's outward direction (1, −1), the centres differ by the mover's contact c where
