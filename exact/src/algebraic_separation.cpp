@@ -97,6 +97,10 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
   const ExprPoint d0 = difference(a0, b0, radius), d1 = difference(a1, b1, radius);
   const ExprPoint change{d1.x - d0.x, d1.y - d0.y};
   StageSeparation out;
+  auto fails_at = [&](const Rational& t, const Expr& value) {
+    out.outcome = StageSeparation::Outcome::fails, out.t = t, out.value = decimal(value);
+    return out;
+  };
   auto at = [&](const Expr& t) {
     const ExprPoint d{d0.x + t * change.x, d0.y + t * change.y};
     return dot(d, d) - four_r2;
@@ -122,13 +126,7 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
   Rational lo(0), hi(1);
   for (int step = 0; step < 64; ++step) {
     const Rational mid = (lo + hi) / 2;
-    const Expr q = at(expr(mid));
-    if (q.sign() <= 0) {
-      out.outcome = StageSeparation::Outcome::fails;
-      out.t = mid;
-      out.value = decimal(q);
-      return out;
-    }
+    if (const Expr q = at(expr(mid)); q.sign() <= 0) return fails_at(mid, q);
     if ((along0 + expr(mid) * dd).sign() < 0)
       lo = mid;
     else
@@ -142,13 +140,7 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
     for (long bits = 128; bits <= (1L << 22); bits *= 2) {
       Rational t(t_star.approx(bits, bits).BigRatValue().get_mp());
       t = std::clamp(t, Rational(0), Rational(1));
-      const Expr q = at(expr(t));
-      if (q.sign() <= 0) {
-        out.outcome = StageSeparation::Outcome::fails;
-        out.t = t;
-        out.value = decimal(q);
-        return out;
-      }
+      if (const Expr q = at(expr(t)); q.sign() <= 0) return fails_at(t, q);
     }
   }
   if (least.sign() == 0) {
@@ -162,13 +154,7 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
       const Rational h = Rational(a) * p1 + p0, k = Rational(a) * q1 + q0;
       p0 = p1, q0 = q1, p1 = h, q1 = k;
       const Rational t = h / k;
-      const Expr value = at(expr(t));
-      if (t > 0 && t < 1 && value.sign() == 0) {
-        out.outcome = StageSeparation::Outcome::fails;
-        out.t = t;
-        out.value = decimal(value);
-        return out;
-      }
+      if (const Expr value = at(expr(t)); t > 0 && t < 1 && value.sign() == 0) return fails_at(t, value);
       if (x == a) break;
       x = 1 / (x - a);
     }
