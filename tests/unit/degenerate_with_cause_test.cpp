@@ -260,6 +260,13 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
     return PieceCentre{{mover_third.c0.x + k, mover_third.c0.y - k}, {mover_third.c1.x + k, mover_third.c1.y - k}, {1, -1}, {1, -1}};
   };
   EXPECT_EQ(decide(turning_third, shifted(e), r2).outcome, MovingSeparation::Outcome::apart);
+  // 2^-70 off: q, about 2^-70 at its least, is within a first enclosure's width of 0 near
+  // zeros of the squared-out polynomial, as the mirror factor is; narrower ranges settle it.
+  const Rational tiny = Rational(1) / Rational(mpz_class(1) << 70);
+  EXPECT_EQ(decide(turning_third, shifted(tiny), r2).outcome, MovingSeparation::Outcome::apart);
+  const MovingSeparation tiny_in = decide(turning_third, shifted(-tiny), r2);
+  ASSERT_EQ(tiny_in.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_LT(exact::separation_sign(turning_third.at(tiny_in.t), shifted(-tiny).at(tiny_in.t), r2), 0);
   const MovingSeparation in = decide(turning_third, shifted(-e), r2);
   ASSERT_EQ(in.outcome, MovingSeparation::Outcome::fails);
   EXPECT_LT(std::fabs(to_double(in.t) - 1.0 / 3), 1e-3);
