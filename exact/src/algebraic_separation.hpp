@@ -72,7 +72,8 @@ struct PieceCentre {
   ContactCentre at(const Rational& s) const;
 };
 
-/// An instant that is no rational number: the only zero of `polynomial` in (lo, hi], not hi.
+/// An instant given as the only zero of `polynomial` in (lo, hi], not hi: irrational, or a
+/// rational of denominator above 2^32 (no simplest rational of the 2^-64 range is a zero).
 struct IrrationalZero {
   RationalPolynomial polynomial;  ///< square-free
   Rational lo, hi;

@@ -94,8 +94,9 @@ struct SignChange {
   long precision = 0;
 };
 
-/// An instant that is no rational number (docs/model.md §8): the only zero of a polynomial with
-/// rational coefficients in the stage's local t in the range (lo, hi], not hi itself.
+/// An instant given as the only zero of a polynomial with rational coefficients in the stage's
+/// local t in the range (lo, hi], not hi itself (docs/model.md §8): irrational, or a rational of
+/// denominator above 2^32 that the search does not name.
 struct AlgebraicInstant {
   std::vector<std::string> polynomial;  ///< exact coefficients, lowest degree first
   std::string lo, hi;                   ///< exact texts
@@ -115,8 +116,8 @@ struct Witness {
   /// A certified backend's proof by a sign change: the state at t itself may be in form
   /// closure (all four cofactors of the opposite sign), the loss lies between.
   std::optional<SignChange> sign_change;
-  /// A certified backend's touch at an irrational instant: two fingers exactly 2r apart there
-  /// and farther apart on both sides, so no rational instant fails. `t` and `t_exact` are then
+  /// A certified backend's touch at an instant it names only so: two fingers exactly 2r apart
+  /// there and farther apart on both sides, so no other instant fails. `t` and `t_exact` are then
   /// a rational in its range, within 2^-64 of it, to show the state; the instant is this one.
   std::optional<AlgebraicInstant> root_of;
 };
