@@ -867,6 +867,31 @@ Iv value(const Poly& p, const Iv& t) {
   return v;
 }
 
+// The number of distinct zeros of p in (a, b] (p(a) ≠ 0): Sturm's theorem, on the chain p, p',
+// −rem, … (p's repeated zeros divide every member and change no count).
+int distinct_zeros(const Poly& p, const Q& a, const Q& b) {
+  std::vector<Poly> chain{trimmed(p)};
+  Poly d;
+  for (std::size_t k = 1; k < p.size(); ++k) d.push_back(p[k] * static_cast<long>(k));
+  chain.push_back(trimmed(d));
+  while (chain.back().size() > 1) {
+    Poly r = remainder(chain[chain.size() - 2], chain.back());
+    if (r.empty()) break;
+    chain.push_back(times(Q(-1), r));
+  }
+  auto changes = [&](const Q& x) {
+    int count = 0, last = 0;
+    for (const Poly& c : chain) {
+      const int v = sgn(value(c, x));
+      if (v == 0) continue;
+      count += last != 0 && v != last;
+      last = v;
+    }
+    return count;
+  };
+  return changes(a) - changes(b);
+}
+
 // Σ_m k_m·∏_{j ∈ m} ρ_j over the subsets m of three square roots ρ_j of polynomials (bit j of
 // the index): ρ_0 = |u_i(t)|, ρ_1 = |u_j(t)|, ρ_2 = r.
 struct Rooted {
@@ -913,12 +938,9 @@ std::string check_touch(const Query& q, const std::optional<Order>& order, int s
   Q lo = parse_text(w["root_of"].at("interval").at(0).get<std::string>());
   Q hi = parse_text(w["root_of"].at("interval").at(1).get<std::string>());
   if (phi.size() < 2 || !(0 <= lo && lo < hi && hi <= 1)) return "root_of: not a polynomial with a range in [0, 1]";
-  // Exactly one zero in (lo, hi): opposite signs at the ends, φ' of one sign between.
-  Poly dphi;
-  for (std::size_t k = 1; k < phi.size(); ++k) dphi.push_back(phi[k] * static_cast<long>(k));
+  // Exactly one zero in (lo, hi): opposite signs at the ends, and one zero by Sturm's count.
   if (sgn(value(phi, lo)) * sgn(value(phi, hi)) >= 0) return "root_of: no sign change over the range";
-  if (const int d = value(dphi, Iv::range(lo, hi, 256)).sign(); d != 1 && d != -1)
-    return "root_of: more than one zero may lie in the range";
+  if (distinct_zeros(phi, lo, hi) != 1) return "root_of: more than one zero lies in the range";
   // Both fingers keep their legs on [lo, hi] (no leg end strictly inside).
   const std::array<Travel, 4> tr = travels(q);
   for (int i : pair) {

@@ -355,6 +355,32 @@ TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
   EXPECT_GE(both_turning, 20);
 }
 
+// Where the separation of two fingers of a piece, the middle third [1/3, 2/3] of a stage, first
+// crosses 2r (apart just before, within 2r just after): the zero of the squared-out polynomial
+// there, in the stage's t = (1 + s)/3, and a range holding it.
+struct Crossing {
+  bool found = false;
+  exact::RationalPolynomial phi;
+  Rational lo, hi;
+};
+Crossing crossing_in_middle_third(const exact::PieceCentre& a, const exact::PieceCentre& b, const Rational& r2) {
+  const exact::RationalPolynomial n = exact::squarefree_part(exact::separation_polynomial(a, b, r2));
+  for (const exact::ZeroRange& z : exact::isolated_zeros(n, Rational(0), Rational(1), Rational(1, 1 << 30)))
+    if (exact::sign_at(n, z.hi) != 0 && exact::separation_sign(a.at(z.lo), b.at(z.lo), r2) > 0 &&
+        exact::separation_sign(a.at(z.hi), b.at(z.hi), r2) < 0)
+      return {true, n.of_affine(Rational(3), Rational(-1)), (1 + z.lo) / 3, (1 + z.hi) / 3};
+  return {};
+}
+
+// An invalid answer whose witness is fingers 0 and 1 exactly 2r apart at the zero of p in (lo, hi].
+json root_of_answer(const json& mapping, const exact::RationalPolynomial& p, const Rational& lo, const Rational& hi) {
+  json coefficients = json::array();
+  for (int k = 0; k <= p.degree(); ++k) coefficients.push_back(to_string(p.coefficient(k)));
+  json w{{"stage", 0}, {"t", to_double(hi)}, {"t_exact", to_string(hi)}, {"reason", "finger_overlap"}, {"fingers", {0, 1}},
+         {"root_of", {{"polynomial", coefficients}, {"interval", {to_string(lo), to_string(hi)}}}}};
+  return json{{"verdict", "invalid"}, {"mapping", mapping}, {"witness", w}};
+}
+
 // A `root_of` witness (docs/model.md §8) re-checked by the independent checker, which builds
 // the pair's squared-out separation itself. On the square [0, 4]² with r = 1/10, finger 0 goes
 // from the bottom edge round the corner (4, 0) to the right edge (three legs, the arc for
@@ -363,7 +389,6 @@ TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
 // library's separation polynomial, re-checks; the same polynomial shifted, or a range that holds
 // no zero, does not.
 TEST(DegenerateWithCause, ATouchAtAnIrrationalInstantRechecks) {
-  using exact::PieceCentre;
   const json query = json::parse(R"({"query":"regrasp","polygon":[[0,0],[4,0],[4,4],[0,4]],"radius":"1/10",
     "method":"parallel","from":[{"edge":0,"lambda":"9/10"},{"edge":1,"lambda":"9/80"},{"edge":2,"lambda":"1/2"},
     {"edge":3,"lambda":"1/2"}],"to":[{"edge":1,"lambda":"1/10"},{"edge":1,"lambda":"3/400"},{"edge":2,"lambda":"1/2"},
@@ -375,26 +400,15 @@ TEST(DegenerateWithCause, ATouchAtAnIrrationalInstantRechecks) {
   // The arc leg as one piece: finger 0 at the corner, its outward direction from the bottom
   // edge's (0, −4) to the right edge's (4, 0); finger 1 at y = 9/20 − 21t/50 on x = 4.
   const Rational r2(1, 100);
-  const PieceCentre turning{{4, 0}, {4, 0}, {0, -4}, {4, 0}};
+  const exact::PieceCentre turning{{4, 0}, {4, 0}, {0, -4}, {4, 0}};
   auto y = [](const Rational& t) -> Rational { return Rational(9, 20) - Rational(21, 50) * t; };
-  const PieceCentre mover{{4, y(Rational(1, 3))}, {4, y(Rational(2, 3))}, {4, 0}, {4, 0}};
-  const exact::RationalPolynomial n = exact::squarefree_part(exact::separation_polynomial(turning, mover, r2));
-  // The zero where the separation crosses 2r: apart just before, within 2r just after.
-  std::optional<exact::ZeroRange> crossing;
-  for (const exact::ZeroRange& z : exact::isolated_zeros(n, Rational(0), Rational(1), Rational(1, 1 << 30)))
-    if (!crossing && sgn(n.at(z.hi)) != 0 && exact::separation_sign(turning.at(z.lo), mover.at(z.lo), r2) > 0 &&
-        exact::separation_sign(turning.at(z.hi), mover.at(z.hi), r2) < 0)
-      crossing = z;
-  ASSERT_TRUE(crossing);
-  // In the stage's t = (1 + s)/3.
-  const exact::RationalPolynomial phi = n.of_affine(Rational(3), Rational(-1));
-  const Rational lo = (1 + crossing->lo) / 3, hi = (1 + crossing->hi) / 3;
+  const exact::PieceCentre mover{{4, y(Rational(1, 3))}, {4, y(Rational(2, 3))}, {4, 0}, {4, 0}};
+  const Crossing crossing = crossing_in_middle_third(turning, mover, r2);
+  ASSERT_TRUE(crossing.found);
+  const exact::RationalPolynomial& phi = crossing.phi;
+  const Rational &lo = crossing.lo, &hi = crossing.hi;
   auto witness_answer = [&](const exact::RationalPolynomial& p, const Rational& a, const Rational& b) {
-    json coefficients = json::array();
-    for (int k = 0; k <= p.degree(); ++k) coefficients.push_back(to_string(p.coefficient(k)));
-    json w{{"stage", 0}, {"t", to_double(b)}, {"t_exact", to_string(b)}, {"reason", "finger_overlap"}, {"fingers", {0, 1}},
-           {"root_of", {{"polynomial", coefficients}, {"interval", {to_string(a), to_string(b)}}}}};
-    return json{{"verdict", "invalid"}, {"mapping", answer["mapping"]}, {"witness", w}};
+    return root_of_answer(answer["mapping"], p, a, b);
   };
   const recheck::Query q = recheck::read_query(query);
   EXPECT_EQ(recheck::check_answer(q, witness_answer(phi, lo, hi)), "");
@@ -417,6 +431,31 @@ TEST(DegenerateWithCause, ATouchAtAnIrrationalInstantRechecks) {
   const json written = witness_to_json(touch);
   EXPECT_EQ(written["root_of"], json::parse(R"({"polynomial":["-1","0","2"],"interval":["181/256","91/128"]})"));
   EXPECT_EQ(written["fingers"], json::parse("[0,1]"));
+}
+
+// The same for two fingers turning at once, at the ends of a short edge: on
+// [[0,0],[4,0],[4,3/20],[0,2]] with r = 1/10, finger 0 goes round (4, 0) from the bottom onto the
+// short edge while finger 1 comes round (4, 3/20) from the top edge onto it (both arcs for
+// t ∈ [1/3, 2/3], counter-clockwise and clockwise), their centres 0.34 apart at the arcs'
+// start and 0.15 at their end.
+TEST(DegenerateWithCause, ATouchOfTwoTurningFingersRechecks) {
+  const json query = json::parse(R"({"query":"regrasp","polygon":[[0,0],[4,0],[4,"3/20"],[0,2]],"radius":"1/10",
+    "method":"parallel","mapping":"given","from":[{"edge":0,"lambda":"19/20"},{"edge":2,"lambda":"1/50"},
+    {"edge":2,"lambda":"1/2"},{"edge":3,"lambda":"1/2"}],"to":[{"edge":1,"lambda":"1/2"},{"edge":1,"lambda":"9/10"},
+    {"edge":2,"lambda":"1/2"},{"edge":3,"lambda":"1/2"}]})");
+  const exact::ExactBackend backend;
+  Oracle oracle(backend);
+  const json answer = oracle.answer(query);
+  ASSERT_EQ(answer["mapping"], json::parse("[0,1,2,3]"));
+  const Rational r2(1, 100);
+  const exact::PieceCentre first{{4, 0}, {4, 0}, {0, -4}, {Rational(3, 20), 0}};
+  const exact::PieceCentre second{{4, Rational(3, 20)}, {4, Rational(3, 20)}, {Rational(37, 20), 4}, {Rational(3, 20), 0}};
+  const Crossing crossing = crossing_in_middle_third(first, second, r2);
+  ASSERT_TRUE(crossing.found);
+  const recheck::Query q = recheck::read_query(query);
+  EXPECT_EQ(recheck::check_answer(q, root_of_answer(answer["mapping"], crossing.phi, crossing.lo, crossing.hi)), "");
+  const exact::RationalPolynomial shifted = crossing.phi + exact::RationalPolynomial(Rational(1, 1 << 30));
+  EXPECT_NE(recheck::check_answer(q, root_of_answer(answer["mapping"], shifted, crossing.lo, crossing.hi)), "");
 }
 
 // The verdicts without proofs (Checker::parallel_verdict, all_orders_verdicts), which a grasp
