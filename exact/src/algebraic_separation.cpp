@@ -417,38 +417,52 @@ MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCe
     return 0;
   };
   const RationalPolynomial zeros = squarefree_part(pair.n);
+  // Halves (lo, hi] towards its one zero until it is at most `width` wide and lo is no zero
+  // (lo may be the zero before); the zero itself when a halving point hits it.
+  auto narrow = [&](ZeroRange& z, const Rational& width) -> std::optional<Rational> {
+    while (sign_at(zeros, z.lo) == 0 || z.hi - z.lo > width) {
+      const Rational mid = (z.lo + z.hi) / 2;
+      const int at_mid = sign_at(zeros, mid);
+      if (at_mid == 0) return mid;
+      (at_mid == sign_at(zeros, z.hi) ? z.hi : z.lo) = mid;
+    }
+    return std::nullopt;
+  };
+  // A rational zero of N: a failure when q ≤ 0 there.
+  auto fails_at = [&](const Rational& t) {
+    const Expr value = q_at(expr(t));
+    if (value.sign() > 0) return false;
+    out.outcome = MovingSeparation::Outcome::fails, out.t = t, out.value = decimal(value);
+    return true;
+  };
   // q > 0 at both ends (the caller's), so its first zero is the first zero of N at which q
   // vanishes; q keeps its sign between consecutive zeros of N.
   for (ZeroRange z : isolated_zeros(zeros, Rational(0), Rational(1), Rational(1, 1 << 20))) {
     if (sign_at(zeros, z.hi) == 0) {
       if (z.hi == 1) break;
-      const Expr value = q_at(expr(z.hi));
-      if (value.sign() > 0) continue;
-      out.outcome = MovingSeparation::Outcome::fails, out.t = z.hi, out.value = decimal(value);
-      return out;
+      if (fails_at(z.hi)) return out;
+      continue;
     }
-    // Move lo off a rational zero of N before it, keeping the one irrational zero inside, and
-    // narrow the range to 2^-64 (opposite signs at its ends), so that its end shows the state.
-    while (sign_at(zeros, z.lo) == 0 || z.hi - z.lo > Rational(1, mpz_class(1) << 64)) {
-      const Rational mid = (z.lo + z.hi) / 2;
-      (sign_at(zeros, mid) == sign_at(zeros, z.hi) ? z.hi : z.lo) = mid;
+    // Narrowed to 2^-64, so that its end shows the state; a rational zero of modest
+    // denominator is then the simplest rational of the range.
+    if (const std::optional<Rational> hit = narrow(z, Rational(1, mpz_class(1) << 64))) {
+      if (fails_at(*hit)) return out;
+      continue;
     }
-    // A rational zero of modest denominator is the simplest rational of so narrow a range.
     if (const Rational simple = simplest_between(z.lo, z.hi); sign_at(zeros, simple) == 0) {
-      const Expr value = q_at(expr(simple));
-      if (value.sign() > 0) continue;
-      out.outcome = MovingSeparation::Outcome::fails, out.t = simple, out.value = decimal(value);
-      return out;
+      if (fails_at(simple)) return out;
+      continue;
     }
     // q's sign at the zero: by balls over ever narrower ranges, else in CORE at the root itself.
     std::optional<int> sign;
     for (slong prec = 128; prec <= 1024 && !sign; prec *= 2) {
-      while (z.hi - z.lo > Rational(1, mpz_class(1) << (prec / 2))) {
-        const Rational mid = (z.lo + z.hi) / 2;
-        (sign_at(zeros, mid) == sign_at(zeros, z.hi) ? z.hi : z.lo) = mid;
+      if (const std::optional<Rational> hit = narrow(z, Rational(1, mpz_class(1) << (prec / 2)))) {
+        sign = fails_at(*hit) ? 0 : 1;  // a dyadic zero finer than 2^-64
+        break;
       }
       sign = sign_at_zero(z, prec);
     }
+    if (out.outcome == MovingSeparation::Outcome::fails) return out;
     if (!sign)
       sign = q_at(CORE::rootOf(integer_polynomial(zeros), CORE::BFInterval(exact_dyadic(z.lo), exact_dyadic(z.hi)))).sign();
     if (*sign != 0) continue;

@@ -278,6 +278,18 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   EXPECT_LT(exact::separation_sign(turning.at(through.t), line.at(through.t), Rational(1, 100)), 0);
   const PieceCentre far{{Rational(9, 10), Rational(-3, 10)}, {Rational(9, 10), Rational(3, 10)}, {1, 0}, {1, 0}};
   EXPECT_EQ(decide(turning, far, Rational(1, 100)).outcome, MovingSeparation::Outcome::apart);
+  // A touch at the dyadic s* = 5/2^22, finer than the zeros' first ranges (2^-20): the direction
+  // (s·λ, s − 1) is along (1, −1) at s* for λ = (2^22 − 5)/5, the contact passes (1/5, −1/5)
+  // along (1, 1) then; a halving point lands on it.
+  const Rational fine(5, 1 << 22), lambda = (1 - fine) / fine;
+  const PieceCentre turning_fast{vertex, vertex, {0, -1}, {lambda, 0}};
+  const PieceCentre mover_fine{{Rational(1, 5) - fine, Rational(-1, 5) - fine}, {Rational(6, 5) - fine, Rational(4, 5) - fine},
+                               {1, -1}, {1, -1}};
+  const MovingSeparation at_fine = decide(turning_fast, mover_fine, r2);
+  ASSERT_EQ(at_fine.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_LE(exact::separation_sign(turning_fast.at(at_fine.t), mover_fine.at(at_fine.t), r2), 0);
+  EXPECT_EQ(at_fine.t, fine);
+  EXPECT_EQ(at_fine.value, "0");
   // The subdivision hands a stalled pair to the algebraic decision: cut short at depth 3 or
   // after 4 ranges, the touch at 1/3 is still named, and the near miss still apart.
   for (const auto& [depth, ranges] : {std::pair{3, 20000}, std::pair{120, 4}}) {
