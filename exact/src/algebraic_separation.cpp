@@ -341,16 +341,12 @@ CORE::BigFloat exact_dyadic(const Rational& q) {
   return f;
 }
 
-// p with integer coefficients (scaled by the denominators' least common multiple), for CORE.
+// p with integer coefficients (primitive: a positive multiple, the same zeros), for CORE.
 CORE::Polynomial<CORE::BigInt> integer_polynomial(const RationalPolynomial& p) {
-  mpz_class scale(1);
-  for (int k = 0; k <= p.degree(); ++k) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), p.coefficient(k).get_den().get_mpz_t());
+  const RationalPolynomial integral = primitive(p);
   std::vector<CORE::BigInt> c;
-  for (int k = 0; k <= p.degree(); ++k) {
-    const mpz_class v = p.coefficient(k).get_num() * (scale / p.coefficient(k).get_den());
-    c.emplace_back(v.get_mpz_t());
-  }
-  return CORE::Polynomial<CORE::BigInt>(p.degree(), c.data());
+  for (int k = 0; k <= integral.degree(); ++k) c.emplace_back(integral.coefficient(k).get_num().get_mpz_t());
+  return CORE::Polynomial<CORE::BigInt>(integral.degree(), c.data());
 }
 
 }  // namespace
