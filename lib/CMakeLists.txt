@@ -38,6 +38,7 @@ add_library(regrasp_core
   src/model/grasp.cpp
   src/model/offset_boundary.cpp
   src/model/placement.cpp
+  src/model/placement_turn.cpp
   src/model/random.cpp
   src/model/random_polygon.cpp
   src/model/rational.cpp

@@ -24,7 +24,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
 
 #include "problem_geometry.hpp"
@@ -102,15 +101,10 @@ class ContinuousMotion {
       for (const StageFinger& f : s.fingers)
         if (f.travel->between_contacts())
           throw InputError("motion: a regrasp among obstacles takes its fingers as parameters, not exact contacts");
-    // The turn: θ(t) = θ_a + tΔθ, Δθ the double difference, or under `shortest` the difference
-    // less 2πk for the whole k the double computation wraps by (so |Δθ| ≤ π up to rounding).
-    const double d = motion.to.theta - motion.from.theta;
-    const double wraps = motion.rotation == Rotation::shortest ? std::round((d - std::remainder(d, 2 * std::numbers::pi)) /
-                                                                (2 * std::numbers::pi))
-                                                   : 0.0;
-    const Interval two_pi_k = wraps == 0 ? Interval(0) : of_ball(mul(pi(64), Ball::of_double(2 * wraps), 64));
+    // The turn: θ(t) = θ_a + tΔθ, Δθ enclosed with its whole turns decided exactly (placement.hpp).
+    const Turn turn = turn_between(motion.from, motion.to, motion.rotation);
     CGAL::Protect_FPU_rounding<true> upward;
-    dtheta_ = Interval(motion.to.theta) - Interval(motion.from.theta) - two_pi_k;
+    dtheta_ = Interval(turn.enclosure[0], turn.enclosure[1]);
     dx_ = Interval(motion.to.x) - Interval(motion.from.x);
     dy_ = Interval(motion.to.y) - Interval(motion.from.y);
     turns_ = !(dtheta_.inf() == 0 && dtheta_.sup() == 0);

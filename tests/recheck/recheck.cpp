@@ -1228,9 +1228,14 @@ class MotionCheck {
     mpfi_const_pi(pi.p());
     Iv d = Iv::of(Q(to_[2] - from_[2]), prec);
     if (shortest_) {
-      const Iv turns = d / (Iv::of(Q(2), prec) * pi);
-      const double mid = mpfr_get_d(&turns.p()->left, MPFR_RNDN);
-      d = d - Iv::of(Q(static_cast<long>(std::llround(mid))), prec) * Iv::of(Q(2), prec) * pi;
+      // k = ⌊d/(2π) + 1/2⌋, the same whole number at both ends of the enclosure (never a tie:
+      // d is rational); where the enclosure cannot tell, the re-check refuses.
+      const Iv turns = d / (Iv::of(Q(2), prec) * pi) + Iv::of(Q(1, 2), prec);
+      mpz_class lo, hi;
+      mpfr_get_z(lo.get_mpz_t(), &turns.p()->left, MPFR_RNDD);
+      mpfr_get_z(hi.get_mpz_t(), &turns.p()->right, MPFR_RNDD);
+      if (lo != hi) throw std::runtime_error("rotation: the whole turns are not settled at this precision");
+      d = d - Iv::of(Q(lo), prec) * Iv::of(Q(2), prec) * pi;
     }
     dtheta_ = d;
   }

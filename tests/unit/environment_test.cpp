@@ -124,6 +124,61 @@ TEST(Placement, DistanceAndInterpolationFollowModelSection10) {
   EXPECT_EQ(interpolate(a, b, 1.0), b);
 }
 
+// docs/model.md §10: the shorter rotation's whole turns k are decided exactly, with π enclosed.
+// The cases are the two wraps where the double reduction (std::remainder on the rounded
+// difference) took the wrong k; their truths computed with π to 100 digits.
+TEST(Placement, ShortestTurnTakesTheExactWholeTurns) {
+  auto expect_turn = [](double from, double to, int sign, const char* why) {
+    const Placement a{0, 0, from}, b{0, 0, to};
+    const Turn t = turn_between(a, b, Rotation::shortest);
+    EXPECT_LE(t.enclosure[0], t.value) << why;
+    EXPECT_LE(t.value, t.enclosure[1]) << why;
+    EXPECT_LE(t.enclosure[1] - t.enclosure[0], 2 * std::nextafter(std::numbers::pi, 4.0) - 2 * std::numbers::pi) << why;
+    // A half turn, the way the exact k says (both ends of the enclosure on that side).
+    for (double end : t.enclosure) {
+      EXPECT_GT(sign * end, 3.14159265358979) << why;
+      EXPECT_LE(std::fabs(end), std::nextafter(std::numbers::pi, 4.0)) << why;
+    }
+    EXPECT_EQ(turn_value(a, b, Rotation::shortest), t.value) << why;
+    EXPECT_DOUBLE_EQ(placement_distance(a, b, Rotation::shortest), 0.5 * std::fabs(t.value)) << why;
+    EXPECT_EQ(interpolate(a, b, 0.5, Rotation::shortest).theta, from + 0.5 * t.value) << why;
+  };
+  // θ_b − θ_a = π + 9.96e-17 exactly (rounded to fl(π) < π): k = 1, clockwise just under π.
+  expect_turn(-1.5707963267948966, 1.5707963267948968, -1, "the wrap at π");
+  expect_turn(1.5707963267948968, -1.5707963267948966, 1, "the wrap at −π");
+  // θ_b − θ_a = 33π − 4.89e-16: k = 16, counter-clockwise just under π (the double took 17).
+  expect_turn(0.0, 103.67255756846318, 1, "the wrap at 33π");
+  expect_turn(-51.83627878423159, 51.83627878423159, 1, "the wrap at 33π, from −33π/2");
+  expect_turn(0.0, -103.67255756846318, -1, "the wrap at −33π");
+}
+
+TEST(Placement, TurnEnclosesTheExactDifference) {
+  // Direct: θ_b − θ_a = fl(π) + 2^-52 exactly, between two doubles; the value is its rounding.
+  const Placement a{0, 0, -1.5707963267948966}, b{0, 0, 1.5707963267948968};
+  const Turn direct = turn_between(a, b, Rotation::direct);
+  EXPECT_EQ(direct.value, b.theta - a.theta);
+  EXPECT_EQ(direct.enclosure[0], std::numbers::pi);
+  EXPECT_EQ(direct.enclosure[1], std::nextafter(std::numbers::pi, 4.0));
+  // No turn: exactly zero either way.
+  for (Rotation r : {Rotation::direct, Rotation::shortest}) {
+    const Turn none = turn_between(b, b, r);
+    EXPECT_EQ(none.enclosure[0], 0.0);
+    EXPECT_EQ(none.enclosure[1], 0.0);
+  }
+  // Far from the origin the whole turns are many, and the difference overflows a double: the
+  // shorter turn is still within [−π, π] and ≡ θ_b − θ_a (mod 2π) where that can be checked.
+  const Turn far = turn_between({0, 0, -1e308}, {0, 0, 1.7e308}, Rotation::shortest);
+  EXPECT_GE(far.enclosure[0], -std::nextafter(std::numbers::pi, 4.0));
+  EXPECT_LE(far.enclosure[1], std::nextafter(std::numbers::pi, 4.0));
+  EXPECT_LE(far.enclosure[1] - far.enclosure[0], 1e-15);
+  for (double to : {7.0, -7.0, 1e6 + 0.5, -12345.678}) {
+    const Turn t = turn_between({0, 0, 0.25}, {0, 0, to}, Rotation::shortest);
+    const double whole = (to - 0.25 - t.value) / (2 * std::numbers::pi);
+    EXPECT_NEAR(whole, std::round(whole), 1e-9) << to;
+    EXPECT_LE(std::fabs(t.value), std::numbers::pi) << to;
+  }
+}
+
 // The 2 × 2 square [0,2]², r = 1/4, with a finger at the middle of each edge: centres (1, −1/4),
 // (9/4, 1), (1, 9/4), (−1/4, 1) at the identity placement about its mean (1, 1).
 struct SquareScene {

@@ -88,6 +88,29 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollision) {
   }
 }
 
+// docs/model.md §10: the shorter rotation turns by θ_b − θ_a − 2πk for the exact whole k. A needle
+// (base 2 behind its vertex mean, tip 4 ahead) turns a half turn at the origin; an obstacle on one
+// side is met only by turning that way. The differences are π + 9.96e-17 (k = 1: clockwise, through
+// the left box) and 33π − 4.89e-16 (k = 16: counter-clockwise, clear of the box below; k = 17
+// would sweep it), where the double reduction took k = 0 and k = 17.
+TEST_P(MotionCollisionTest, TheShorterRotationTurnsTheWayItsExactWholeTurnsSay) {
+  const Problem needle = test::problem_with_radius(ConvexPolygon(points({{"0", "-1/2"}, {"6", "0"}, {"0", "1/2"}})), "1/20");
+  const std::array<double, 4> f{0.93, 0.95, 0.97, 0.99};
+  const Environment left = scene("[[[-3.5, -0.5], [-2.5, -0.5], [-2.5, 0.5], [-3.5, 0.5]]]");
+  const Environment below = scene("[[[-0.5, -3.5], [0.5, -3.5], [0.5, -2.5], [-0.5, -2.5]]]");
+  const Placement down{0, 0, -1.5707963267948966}, up{0, 0, 1.5707963267948968};
+  const auto c = checker(needle);
+  EXPECT_EQ(move_clearance(*c, left, down, up, f, 0.1, Rotation::shortest).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c, left, down, up, f, 0.1, Rotation::direct).clearance, Clearance::free);
+  // Back the same way (k = −1: counter-clockwise through the left), or directly (clockwise).
+  EXPECT_EQ(move_clearance(*c, left, up, down, f, 0.1, Rotation::shortest).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c, left, up, down, f, 0.1, Rotation::direct).clearance, Clearance::free);
+  const Placement right{0, 0, 0}, ahead{0, 0, 103.67255756846318}, behind{0, 0, -103.67255756846318};
+  EXPECT_EQ(move_clearance(*c, below, right, ahead, f, 0.1, Rotation::shortest).clearance, Clearance::free);
+  EXPECT_EQ(move_clearance(*c, below, right, behind, f, 0.1, Rotation::shortest).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c, below, right, ahead, f, 0.1, Rotation::direct).clearance, Clearance::collides);
+}
+
 // Every finger moves on to the next edge's middle (parallel) or one by one (sequential): finger 0
 // goes round the corner (2, 0) at distance r from it. A small obstacle 0.495 from the corner,
 // at 45°, is met by its disc half-way round, though both ends are free.

@@ -183,6 +183,32 @@ TEST(Recheck, RefusesTamperedMoveAnswers) {
   EXPECT_NE(recheck::check_move_answer(q, slow), "");
 }
 
+// The shorter rotation at its wraps (docs/model.md §10): a needle turning a half turn, where
+// the exact whole turns differ from the double reduction's. Each answer re-checks with the
+// re-checker's own k (π in MPFI); each answer with the other way's k claimed in its place does not.
+TEST(Recheck, ShorterRotationsAtTheWrapsRecheck) {
+  const json needle = json::parse(R"([[0, "-1/2"], [6, 0], [0, "1/2"]])");
+  auto query = [&](const char* box, double from, double to) {
+    return json{{"query", "move"}, {"polygon", needle}, {"radius", "1/20"}, {"grasp", {0.93, 0.95, 0.97, 0.99}},
+                {"environment", json::parse(std::string(R"({"bounds": [[-10, -10], [10, 10]], "obstacles": [)") + box + "]}")},
+                {"from", {0, 0, from}}, {"to", {0, 0, to}}, {"rotation", "shortest"}};
+  };
+  const char* left = "[[-3.5, -0.5], [-2.5, -0.5], [-2.5, 0.5], [-3.5, 0.5]]";
+  const char* below = "[[-0.5, -3.5], [0.5, -3.5], [0.5, -2.5], [-0.5, -2.5]]";
+  // θ_b − θ_a = π + 9.96e-17: clockwise through the left box.
+  const json hit_q = query(left, -1.5707963267948966, 1.5707963267948968);
+  const json hit = exact_answer(hit_q);
+  ASSERT_EQ(hit["verdict"], "invalid");
+  EXPECT_EQ(recheck::check_move_answer(hit_q, hit), "");
+  // 33π − 4.89e-16: counter-clockwise, clear of the box below.
+  const json free_q = query(below, 0.0, 103.67255756846318);
+  const json free = exact_answer(free_q);
+  ASSERT_EQ(free["verdict"], "valid");
+  EXPECT_EQ(recheck::check_move_answer(free_q, free), "");
+  // The same certificate for the motion turning the other way (to −33π) does not hold.
+  EXPECT_NE(recheck::check_move_answer(query(below, 0.0, -103.67255756846318), free), "");
+}
+
 }  // namespace
 }  // namespace regrasp
 

@@ -1,15 +1,16 @@
 #include "regrasp/model/contact_route.hpp"
 
-#include <mpfr.h>
-
 #include <algorithm>
 #include <string>
 #include <utility>
 
+#include "mpfr_bounds.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
 namespace {
+
+using model_detail::Bounds;
 
 Rational cross(const RationalPoint& a, const RationalPoint& b) { return a.x * b.y - a.y * b.x; }
 Rational dot(const RationalPoint& a, const RationalPoint& b) { return a.x * b.x + a.y * b.y; }
@@ -80,82 +81,6 @@ std::vector<ContactLeg> reversed(std::vector<ContactLeg> legs) {
   }
   return legs;
 }
-
-// Rigorous bounds [lo, hi] in MPFR at one precision (directed rounding throughout).
-class Bounds {
- public:
-  explicit Bounds(mpfr_prec_t prec) {
-    mpfr_init2(lo_, prec);
-    mpfr_init2(hi_, prec);
-    mpfr_set_zero(lo_, 1);
-    mpfr_set_zero(hi_, 1);
-  }
-  Bounds(const Bounds&) = delete;
-  Bounds& operator=(const Bounds&) = delete;
-  ~Bounds() {
-    mpfr_clear(lo_);
-    mpfr_clear(hi_);
-  }
-  void set(const Rational& q) {
-    mpfr_set_q(lo_, q.get_mpq_t(), MPFR_RNDD);
-    mpfr_set_q(hi_, q.get_mpq_t(), MPFR_RNDU);
-  }
-  void set_pi() {
-    mpfr_const_pi(lo_, MPFR_RNDD);
-    mpfr_const_pi(hi_, MPFR_RNDU);
-  }
-  // √q, q ≥ 0.
-  void set_sqrt(const Rational& q) {
-    set(q);
-    mpfr_sqrt(lo_, lo_, MPFR_RNDD);
-    mpfr_sqrt(hi_, hi_, MPFR_RNDU);
-  }
-  // The angle in (0, π) from a to b counter-clockwise, cross(a, b) > 0: π/2 − atan(a·b / a×b).
-  void set_angle(const RationalPoint& a, const RationalPoint& b, const Bounds& pi) {
-    Bounds t(mpfr_get_prec(lo_));
-    t.set(dot(a, b) / cross(a, b));
-    mpfr_atan(t.lo_, t.lo_, MPFR_RNDD);
-    mpfr_atan(t.hi_, t.hi_, MPFR_RNDU);
-    mpfr_div_2ui(lo_, pi.lo_, 1, MPFR_RNDD);
-    mpfr_sub(lo_, lo_, t.hi_, MPFR_RNDD);
-    mpfr_div_2ui(hi_, pi.hi_, 1, MPFR_RNDU);
-    mpfr_sub(hi_, hi_, t.lo_, MPFR_RNDU);
-  }
-  void add(const Bounds& x) {
-    mpfr_add(lo_, lo_, x.lo_, MPFR_RNDD);
-    mpfr_add(hi_, hi_, x.hi_, MPFR_RNDU);
-  }
-  void subtract(const Bounds& x) {
-    mpfr_sub(lo_, lo_, x.hi_, MPFR_RNDD);
-    mpfr_sub(hi_, hi_, x.lo_, MPFR_RNDU);
-  }
-  // this += u·v, any signs: the least and greatest of the four end products, each rounded
-  // outward.
-  void add_product(const Bounds& u, const Bounds& v) {
-    const mpfr_prec_t prec = mpfr_get_prec(lo_);
-    Bounds t(prec), low(prec), high(prec);
-    bool first = true;
-    for (const mpfr_t* x : {&u.lo_, &u.hi_})
-      for (const mpfr_t* y : {&v.lo_, &v.hi_}) {
-        mpfr_mul(t.lo_, *x, *y, MPFR_RNDD);
-        mpfr_mul(t.hi_, *x, *y, MPFR_RNDU);
-        if (first || mpfr_less_p(t.lo_, low.lo_)) mpfr_set(low.lo_, t.lo_, MPFR_RNDD);
-        if (first || mpfr_greater_p(t.hi_, high.hi_)) mpfr_set(high.hi_, t.hi_, MPFR_RNDU);
-        first = false;
-      }
-    mpfr_add(lo_, lo_, low.lo_, MPFR_RNDD);
-    mpfr_add(hi_, hi_, high.hi_, MPFR_RNDU);
-  }
-  // +1 or −1 when the sign is certain, else 0.
-  int sign() const {
-    if (mpfr_sgn(lo_) > 0) return 1;
-    if (mpfr_sgn(hi_) < 0) return -1;
-    return 0;
-  }
-
- private:
-  mpfr_t lo_, hi_;
-};
 
 // Whether Σ c_k √q_k (q_k > 0) is exactly zero: square roots of rationals whose ratios are not
 // squares of rationals are linearly independent over the rationals, so the sum is zero iff

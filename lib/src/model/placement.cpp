@@ -1,32 +1,19 @@
 #include "regrasp/model/placement.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace regrasp {
 
 const RationalPoint& vertex_mean(const ConvexPolygon& polygon) { return polygon.vertex_mean(); }
 
-namespace {
-
-double angle_change(const Placement& a, const Placement& b, Rotation rotation) {
-  double d = b.theta - a.theta;
-  if (rotation == Rotation::shortest) {
-    d = std::remainder(d, 2 * std::numbers::pi);  // into [−π, π]
-  }
-  return d;
-}
-
-}  // namespace
-
 double placement_distance(const Placement& a, const Placement& b, Rotation rotation) {
-  return std::hypot(b.x - a.x, b.y - a.y) + 0.5 * std::abs(angle_change(a, b, rotation));
+  return std::hypot(b.x - a.x, b.y - a.y) + 0.5 * std::abs(turn_value(a, b, rotation));
 }
 
 Placement interpolate(const Placement& a, const Placement& b, double t, Rotation rotation) {
   if (t == 0) return a;
   if (t == 1 && rotation == Rotation::direct) return b;
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.theta + t * angle_change(a, b, rotation)};
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.theta + t * turn_value(a, b, rotation)};
 }
 
 PlacedBody place_body(const Problem& problem, const std::array<double, 4>& fingers, const Placement& placement) {
