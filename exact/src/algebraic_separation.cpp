@@ -439,26 +439,23 @@ MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCe
       if (fails_at(z.hi)) return out;
       continue;
     }
-    // Narrowed to 2^-64, so that its end shows the state; a rational zero of modest
-    // denominator is then the simplest rational of the range.
+    // Narrowed to 2^-64, so that its end shows the state; a rational zero, whatever its
+    // denominator, is then named as itself (rational_zero decides whether it is one).
     if (const std::optional<Rational> hit = narrow(z, Rational(1, mpz_class(1) << 64))) {
       if (fails_at(*hit)) return out;
       continue;
     }
-    if (const Rational simple = simplest_between(z.lo, z.hi); sign_at(zeros, simple) == 0) {
-      if (fails_at(simple)) return out;
+    if (const std::optional<Rational> rational = rational_zero(zeros, z)) {
+      if (fails_at(*rational)) return out;
       continue;
     }
-    // q's sign at the zero: by balls over ever narrower ranges, else in CORE at the root itself.
+    // The zero is irrational (no halving point can hit it). q's sign there: by balls over ever
+    // narrower ranges, else in CORE at the root itself.
     std::optional<int> sign;
     for (slong prec = 128; prec <= 1024 && !sign; prec *= 2) {
-      if (const std::optional<Rational> hit = narrow(z, Rational(1, mpz_class(1) << (prec / 2)))) {
-        sign = fails_at(*hit) ? 0 : 1;  // a dyadic zero finer than 2^-64
-        break;
-      }
+      (void)narrow(z, Rational(1, mpz_class(1) << (prec / 2)));
       sign = sign_at_zero(z, prec);
     }
-    if (out.outcome == MovingSeparation::Outcome::fails) return out;
     if (!sign)
       sign = q_at(CORE::rootOf(integer_polynomial(zeros), CORE::BFInterval(exact_dyadic(z.lo), exact_dyadic(z.hi)))).sign();
     if (*sign != 0) continue;

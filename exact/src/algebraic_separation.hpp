@@ -72,8 +72,8 @@ struct PieceCentre {
   ContactCentre at(const Rational& s) const;
 };
 
-/// An instant given as the only zero of `polynomial` in (lo, hi], not hi: irrational, or a
-/// rational of denominator above 2^32 (no simplest rational of the 2^-64 range is a zero).
+/// An instant given as the only zero of `polynomial` in (lo, hi], not hi: irrational (a rational
+/// zero is named as itself; rational_zero decides which).
 struct IrrationalZero {
   RationalPolynomial polynomial;  ///< square-free
   Rational lo, hi;

@@ -174,6 +174,22 @@ Rational simplest_between(const Rational& lo, const Rational& hi) {
   return w + 1 / simplest_between(1 / (hi - w), 1 / (lo - w));
 }
 
+std::optional<Rational> rational_zero(const RationalPolynomial& p, ZeroRange& range) {
+  if (sign_at(p, range.hi) == 0) return range.hi;
+  const mpz_class& lead = p.coefficient(p.degree()).get_num();
+  const Rational width(1, lead * lead);
+  const int at_hi = sign_at(p, range.hi);
+  while (range.hi - range.lo >= width) {
+    const Rational mid = (range.lo + range.hi) / 2;
+    const int at_mid = sign_at(p, mid);
+    if (at_mid == 0) return mid;
+    (at_mid == at_hi ? range.hi : range.lo) = mid;
+  }
+  const Rational simple = simplest_between(range.lo, range.hi);
+  if (sign_at(p, simple) == 0) return simple;
+  return std::nullopt;
+}
+
 std::vector<ZeroRange> isolated_zeros(const RationalPolynomial& p, const Rational& lo, const Rational& hi,
                                       const Rational& width) {
   std::vector<ZeroRange> out;

@@ -7,6 +7,7 @@
 // (proofs/contact_routes.md, claim 6) has its candidate zeros among them.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "regrasp/model/rational.hpp"
@@ -70,6 +71,13 @@ std::vector<ZeroRange> isolated_zeros(const RationalPolynomial& p, const Rationa
 /// The simplest rational (least denominator, then least numerator) in [lo, hi], 0 ≤ lo ≤ hi:
 /// an exact zero of modest denominator inside a narrow enclosure is found by testing it.
 Rational simplest_between(const Rational& lo, const Rational& hi);
+
+/// The zero of a square-free primitive p (squarefree_part) in `range` when it is rational, else
+/// nothing: decided, not searched. A rational zero a/b in lowest terms has b dividing p's leading
+/// coefficient A, and two rationals of denominators at most |A| differ by at least 1/A², so once
+/// the range is narrower than that the simplest rational in it is the zero if any rational is.
+/// `range` is narrowed (by halving) on the way and still holds its one zero.
+std::optional<Rational> rational_zero(const RationalPolynomial& p, ZeroRange& range);
 
 /// Where a polynomial first vanishes strictly inside (0, 1).
 struct FirstZero {

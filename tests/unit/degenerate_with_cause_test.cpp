@@ -290,6 +290,21 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   EXPECT_LE(exact::separation_sign(turning_fast.at(at_fine.t), mover_fine.at(at_fine.t), r2), 0);
   EXPECT_EQ(at_fine.t, fine);
   EXPECT_EQ(at_fine.value, "0");
+  // The same touch at s* = 1/p and 2/p for the prime p = 2^32 + 15, and at 3/2^70 + 1/3: a
+  // rational zero of any denominator is named as itself (docs/model.md §8), where a 2^-64 range
+  // about 1/p holds simpler rationals.
+  const mpz_class p("4294967311");
+  for (const Rational& at : {Rational(mpz_class(1), p), Rational(mpz_class(2), p),
+                             Rational(Rational(3) / Rational(mpz_class(1) << 70) + Rational(1, 3))}) {
+    const PieceCentre turning_at{vertex, vertex, {0, -1}, {(1 - at) / at, 0}};
+    const PieceCentre mover_at{{Rational(1, 5) - at, Rational(-1, 5) - at}, {Rational(6, 5) - at, Rational(4, 5) - at},
+                               {1, -1}, {1, -1}};
+    const MovingSeparation touch = decide(turning_at, mover_at, r2);
+    ASSERT_EQ(touch.outcome, MovingSeparation::Outcome::fails) << at;
+    EXPECT_EQ(touch.t, at);
+    EXPECT_EQ(touch.value, "0");
+    EXPECT_FALSE(touch.instant.has_value());
+  }
   // The subdivision hands a stalled pair to the algebraic decision: cut short at depth 3 or
   // after 4 ranges, the touch at 1/3 is still named, and the near miss still apart.
   for (const auto& [depth, ranges] : {std::pair{3, 20000}, std::pair{120, 4}}) {

@@ -105,6 +105,26 @@ TEST(RationalPolynomial, SquareFreePartsAndIsolatedZeros) {
   EXPECT_TRUE(isolated_zeros(RationalPolynomial(Rational(3)), Rational(0), Rational(1), width).empty());
 }
 
+// rational_zero decides whether an isolated zero is rational: (s − 1/p)(s − 2/p)(2s² − 1) for
+// the prime p = 2^32 + 15 has the rational zeros 1/p and 2/p, closer together than a 2^-64 range
+// could tell from simpler rationals, and the irrational 1/√2.
+TEST(RationalPolynomial, RationalZerosAreNamedWhateverTheirDenominator) {
+  const mpz_class prime("4294967311");
+  const Rational one(mpz_class(1), prime), two(mpz_class(2), prime);
+  const RationalPolynomial q =
+      squarefree_part(root(one) * root(two) * (RationalPolynomial(Rational(-1)) + RationalPolynomial(Rational(2)) * root(0) * root(0)));
+  std::vector<ZeroRange> zeros = isolated_zeros(q, Rational(0), Rational(1), Rational(1, 1 << 20));
+  ASSERT_EQ(zeros.size(), 3u);
+  EXPECT_EQ(rational_zero(q, zeros[0]), one);
+  EXPECT_EQ(rational_zero(q, zeros[1]), two);
+  ZeroRange root_half = zeros[2];
+  EXPECT_EQ(rational_zero(q, root_half), std::nullopt);
+  // Narrowed on the way, and still about 1/√2.
+  EXPECT_LT(root_half.hi - root_half.lo, zeros[2].hi - zeros[2].lo);
+  EXPECT_LT(2 * root_half.lo * root_half.lo, 1);
+  EXPECT_GT(2 * root_half.hi * root_half.hi, 1);
+}
+
 TEST(RationalPolynomial, ChangeOfVariable) {
   // p(s) = s² − 1/4 with s = 2t − 1: 4t² − 4t + 3/4, zero at t = 1/4 and 3/4.
   const RationalPolynomial p = root(Rational(1, 2)) * root(Rational(-1, 2));

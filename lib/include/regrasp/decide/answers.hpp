@@ -95,8 +95,8 @@ struct SignChange {
 };
 
 /// An instant given as the only zero of a polynomial with rational coefficients in the stage's
-/// local t in the range (lo, hi], not hi itself (docs/model.md §8): irrational, or a rational of
-/// denominator above 2^32 that the search does not name.
+/// local t in the range (lo, hi], not hi itself (docs/model.md §8): irrational (a rational instant
+/// is named as itself).
 struct AlgebraicInstant {
   std::vector<std::string> polynomial;  ///< exact coefficients, lowest degree first
   std::string lo, hi;                   ///< exact texts
