@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "run_program.hpp"
@@ -297,6 +298,42 @@ TEST(CheckCommand, MoveQueriesAnswerWithWitnessesAndCertificates) {
   // N = 20 intervals of 1/2: the first sample at or beyond x = −2 is k = 6 (x = −2).
   EXPECT_EQ(s["witness"]["sample"], 6);
   EXPECT_EQ(s["witness"]["t"], 0.3);
+}
+
+// docs/model.md §11: among obstacles a regrasp is invalid when either the regrasp or its
+// collision check fails, whatever the other says. The square's edge middles are no grasp (the
+// cofactor 1 certainly negative, about −5e-17, at t = 0); turning every finger on to the next
+// edge's middle takes finger 0 round the corner (2, 0), its disc sweeping within 2r = 1/2 of the
+// corner. A triangle pointing at the corner from exactly 1/2 away, along (3/5, −4/5), is touched
+// once, at an instant the finger's transcendental parameters leave undecided: the collision is
+// degenerate, the answer invalid by form closure.
+TEST(CheckCommand, AnInvalidRegraspStaysInvalidWhenItsCollisionIsDegenerate) {
+  const double arc = 3.141592653589793 / 8, L = 8 + 4 * arc;
+  auto grasp = [&](int shift) {
+    const double at[4] = {1 / L, (3 + arc) / L, (5 + 2 * arc) / L, (7 + 3 * arc) / L};
+    std::ostringstream g;
+    g.precision(17);
+    g << '[' << at[shift % 4] << ',' << at[(shift + 1) % 4] << ',' << at[(shift + 2) % 4] << ',' << at[(shift + 3) % 4] << ']';
+    return g.str();
+  };
+  const std::string regrasp = R"("query":"regrasp","polygon":[[0,0],[2,0],[2,2],[0,2]],"radius":"1/4","from":)" + grasp(0) +
+                              R"(,"to":)" + grasp(1) +
+                              R"(,"environment":{"bounds":[[-20,-20],[20,20]],"obstacles":[[[2.3,-0.4],[2.56,-0.58],[2.4,-0.7]]]},"placement":[1,1,0])";
+  const std::string input = line(R"("id":"p",)" + regrasp + R"(,"method":"parallel")") +
+                            line(R"("id":"s",)" + regrasp + R"(,"method":"sequential","order":[0,1,2,3])") +
+                            line(R"("id":"all",)" + regrasp + R"(,"method":"sequential")");
+  const auto exact = run_regrasp("check", input);
+  ASSERT_EQ(exact.status, 0) << exact.err;
+  for (const std::string& l : exact.lines()) {
+    const json a = json::parse(l);
+    EXPECT_EQ(a["verdict"], "invalid") << l;
+    if (a["id"] != "all") {
+      // What makes the case: the collision check itself is degenerate.
+      EXPECT_EQ(a["collision"]["verdict"], "degenerate") << l;
+      EXPECT_EQ(a["witness"]["reason"], "form_closure") << l;
+      EXPECT_EQ(a["witness"]["t_exact"], "0") << l;
+    }
+  }
 }
 
 // Motion queries' errors name the field; nothing else on the line is answered.

@@ -348,6 +348,30 @@ TEST_P(Connections, APlanGoesAroundTheWallAndRegrasps) {
   EXPECT_THROW(plan_path(*checker(s.problem), e, s.graph, map, {{5, 0, 0}, 0}, goal, o), InputError);
 }
 
+// Culling (proofs/conservative_advancement.md): a target is set aside only beyond the body's
+// reach ρ + 2r from the vertex mean, a finger's far side. The square turns by π/2 in place at
+// (10, 10) with finger 0 half-way round the corner (2, 0), its centre √2 + r from the mean: at
+// θ = π/4 it points along +x, its centre at x ≈ 11.66 and its far side at 11.91, over a triangle
+// whose nearest point is (11.8, 10), beyond ρ + r (11.66) though within ρ + 2r. The polygon
+// reaches 11.41 and the other fingers 11.5. No plan turns through it.
+TEST_P(Connections, APureTurnMeetsAnObstacleWithAFingersFarSide) {
+  Scene s;
+  const double arc = s.problem.radius * std::numbers::pi / 2;
+  Grasp g = s.graph.grasps[0];
+  g[0] = FingerParameter::make(test::at_length(s.problem, 2 + arc / 2), "corner");
+  s.graph.grasps = {g};
+  s.graph.pairs.clear();
+  const Environment e = s.environment("[[[11.8, 10], [12.5, 9.5], [12.5, 10.5]]]");
+  const RoadmapNode start{{10, 10, 0}, 0}, goal{{10, 10, std::numbers::pi / 2}, 0};
+  for (Connection c : {Connection::start, Connection::continuous}) {
+    RoadmapOptions o;
+    o.connection = c, o.sd = 0.1;
+    EXPECT_FALSE(plan_path(*checker(s.problem), e, s.graph, Roadmap{}, start, goal, o).found) << to_string(c);
+    // Without the triangle the turn is free.
+    EXPECT_TRUE(plan_path(*checker(s.problem), s.environment("[]"), s.graph, Roadmap{}, start, goal, o).found) << to_string(c);
+  }
+}
+
 // C's intermediate grasps are not S's: grasp B moves only finger 1, from the right edge's middle
 // up and round the corner (2, 2) to the top edge at x = 1.5 (relative to the placement point:
 // from (5/4, 0) over (1 + cos φ / 4, 1 + sin φ / 4) to (1/2, 5/4); 1.89 of travel, the corner
