@@ -36,7 +36,65 @@ struct IntervalArith {
   std::array<double, 2> bounds(const Interval& v) const { return {v.inf(), v.sup()}; }
 };
 
+// Exact rationals as the number type: the polygon at θ = 0, where every coordinate is rational.
+struct RationalArith {
+  Rational of(const Rational& q) const { return q; }
+  Sign sign(const Rational& q) const { return sgn(q) > 0 ? Sign::positive : sgn(q) < 0 ? Sign::negative : Sign::zero; }
+  std::array<double, 2> bounds(const Rational& q) const {
+    const auto i = CGAL::to_interval(q);
+    return {i.first, i.second};
+  }
+};
+
 Interval of_ball(const Ball& b) { return Interval(b.lower(), b.upper()); }
+
+// The polygon at a placement with θ = 0, exactly (its discs left at the origin: not asked).
+BodyGeometry<Rational> exact_polygon(const Problem& problem, const RationalPoint& mean, const Placement& placement) {
+  BodyGeometry<Rational> body;
+  const Rational x = exact_rational(placement.x), y = exact_rational(placement.y);
+  for (const auto& v : problem.polygon.exact_vertices()) body.polygon.push_back({x + v.x - mean.x, y + v.y - mean.y});
+  body.centres.fill({Rational(0), Rational(0)});
+  return body;
+}
+
+// The polygon at θ = 0 against the bounds and the obstacles, exactly: the first certain
+// collision (a touch included), in body_collision's order, or nothing.
+std::optional<CollisionAnswer> exact_polygon_collision(const Problem& problem, const RationalPoint& mean,
+                                                       const Placement& placement, const Environment& environment) {
+  using namespace collision_detail;
+  const RationalArith a;
+  const BodyGeometry<Rational> body = exact_polygon(problem, mean, placement);
+  const std::array<Rational, 4> box = bounds_of<Rational>(environment, a);
+  for (const auto& v : body.polygon)
+    if (strictly_inside(v, Rational(0), box, a) == Truth::no) return CollisionAnswer{Clearance::collides, -1, -1, 0};
+  for (std::size_t k = 0; k < environment.obstacles().size(); ++k) {
+    std::vector<Point<Rational>> poly;
+    for (const auto& v : environment.obstacles()[k].exact_vertices()) poly.push_back({v.x, v.y});
+    if (polygons_meet(body.polygon, poly, a) == Truth::yes) return CollisionAnswer{Clearance::collides, static_cast<int>(k), -1, 0};
+  }
+  return std::nullopt;
+}
+
+// Takes the settled answers of `found` into `out` where `out` is unsettled; whether every pair
+// asked is settled then.
+bool settle(SweptPairs& out, const SweptPairs& found, const std::array<bool, 5>& asked) {
+  bool all = true;
+  for (std::size_t j = 0; j < out.size(); ++j)
+    for (int k = 0; k < 5; ++k) {
+      if (!asked[k]) continue;
+      if (out[j][k] == Truth::undecided) out[j][k] = found[j][k];
+      all &= out[j][k] != Truth::undecided;
+    }
+  return all;
+}
+
+// The parts with a pair still unsettled.
+std::array<bool, 5> open_parts(const SweptPairs& s) {
+  std::array<bool, 5> open{};
+  for (const auto& row : s)
+    for (int k = 0; k < 5; ++k) open[k] |= row[k] == Truth::undecided;
+  return open;
+}
 
 // The body in double intervals, or nothing when a finger's state could not be enclosed.
 // `c`, `s` enclose cos θ and sin θ, `r` the radius; call under upward rounding.
@@ -111,12 +169,52 @@ CollisionAnswer ExactChecker::check_body(const Environment& environment,
       if (filtered.clearance != Clearance::undecided) return filtered;
     }
   }
+  // At θ = 0 the polygon is rational: a touch of it is decided exactly, before any ball.
+  if (placement.theta == 0)
+    if (const auto touch = exact_polygon_collision(problem, mean, placement, environment)) return *touch;
   CollisionAnswer answer;
   for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
     answer = body_collision(placed_body(problem, g->boundary(prec), mean, placement, fingers, prec), environment,
                             BallArith{prec});
     answer.precision = prec;
     if (answer.clearance != Clearance::undecided || prec >= options_.max_precision) return answer;
+  }
+}
+
+SweptPairs ExactChecker::swept_translation(const Environment& environment, const Placement& from, const Placement& to,
+                                           const std::array<double, 4>& fingers) const {
+  if (from.theta != to.theta) throw std::logic_error("swept_translation: the ends of a translation share θ");
+  const Problem& problem = this->problem();
+  const ProblemGeometry* g = &geometry();
+  const RationalPoint& mean = vertex_mean(problem.polygon);
+  SweptPairs out(environment.obstacles().size() + 1);
+  for (auto& row : out) row.fill(Truth::undecided);
+  const std::array<bool, 5> every{true, true, true, true, true};
+  {
+    Ball sn, cs;
+    sin_cos(sn, cs, Ball::of_double(from.theta), 64);
+    const Interval c = of_ball(cs), s = of_ball(sn), r = of_ball(g->boundary(64).radius());
+    CGAL::Protect_FPU_rounding<true> upward;
+    const auto at0 = placed_body(problem, *g, mean, from, fingers, c, s, r);
+    const auto at1 = placed_body(problem, *g, mean, to, fingers, c, s, r);
+    if (at0 && at1 && settle(out, swept_collision(*at0, *at1, environment, IntervalArith{}), every)) return out;
+  }
+  // At θ = 0 the polygon's coordinates are rational: decided exactly, a touch included.
+  if (from.theta == 0 && open_parts(out)[0]) {
+    const std::array<bool, 5> polygon{true, false, false, false, false};
+    settle(out, swept_collision(exact_polygon(problem, mean, from), exact_polygon(problem, mean, to), environment,
+                                RationalArith{}, polygon),
+           polygon);
+  }
+  for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+    const std::array<bool, 5> open = open_parts(out);
+    if (open == std::array<bool, 5>{}) return out;
+    const CertifiedBoundary& boundary = g->boundary(prec);
+    if (settle(out, swept_collision(placed_body(problem, boundary, mean, from, fingers, prec),
+                                    placed_body(problem, boundary, mean, to, fingers, prec), environment, BallArith{prec}, open),
+               open) ||
+        prec >= options_.max_precision)
+      return out;
   }
 }
 

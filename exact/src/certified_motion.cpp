@@ -176,6 +176,9 @@ class ContinuousMotion {
 
   // The clearance lower bound of `part` from `target` at the placed body (0: none certified).
   double clearance(Placed& p, int part, int target, double horizon) const;
+  // A lower bound of the distance between the region `part` sweeps from `a` to `b` (a
+  // translation's ends) and `target`, for a pair already shown apart (0: none certified).
+  double swept_gap(Placed& a, Placed& b, int part, int target) const;
   // Whether `part` certainly meets `target` at the placed body.
   Truth meets(Placed& p, int part, int target) const;
 
@@ -332,6 +335,46 @@ double ContinuousMotion::clearance(Placed& p, int part, int target, double horiz
   return std::max(bound, lower_sqrt(least));
 }
 
+double ContinuousMotion::swept_gap(Placed& a, Placed& b, int part, int target) const {
+  if (part < 0 ? !polygon(a) || !polygon(b) : !centre(a, part) || !centre(b, part)) return 0;
+  CGAL::Protect_FPU_rounding<true> upward;
+  // The swept region's boundary lies on these segments: the polygon's edges at both ends and
+  // the paths of its vertices, or the disc centre's path.
+  std::vector<std::array<IPoint, 2>> segments;
+  if (part >= 0) {
+    segments.push_back({a.centre[part], b.centre[part]});
+  } else {
+    const std::size_t n = a.polygon.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      segments.push_back({a.polygon[i], a.polygon[(i + 1) % n]});
+      segments.push_back({b.polygon[i], b.polygon[(i + 1) % n]});
+      segments.push_back({a.polygon[i], b.polygon[i]});
+    }
+  }
+  const Interval margin = part >= 0 ? radius_ : Interval(0);
+  Interval least(std::numeric_limits<double>::infinity());
+  if (target < 0) {
+    // The region is convex: its least slack inside the rectangle is at an end's point.
+    const auto& bd = bounds_;
+    for (const auto& seg : segments)
+      for (const IPoint& v : seg)
+        least = CGAL::min(least, CGAL::min(CGAL::min(v[0] - bd[0], bd[2] - v[0]), CGAL::min(v[1] - bd[1], bd[3] - v[1])));
+    return (least - margin).inf();
+  }
+  // Two disjoint sets of segments are as far apart as an end of one from a segment of the other.
+  const std::vector<IPoint>& poly = obstacles_[static_cast<std::size_t>(target)];
+  const std::size_t m = poly.size();
+  for (const auto& seg : segments)
+    for (std::size_t j = 0; j < m; ++j) {
+      const IPoint& p = poly[j];
+      const IPoint& q = poly[(j + 1) % m];
+      for (const Interval& d2 : {squared_distance_lower(seg[0], p, q), squared_distance_lower(seg[1], p, q),
+                                 squared_distance_lower(p, seg[0], seg[1]), squared_distance_lower(q, seg[0], seg[1])})
+        if (d2.inf() < least.inf()) least = d2;
+    }
+  return std::max(0.0, (Interval(lower_sqrt(least)) - margin).inf());
+}
+
 Truth ContinuousMotion::meets(Placed& p, int part, int target) const {
   if (part < 0 ? !polygon(p) : !centre(p, part)) return Truth::undecided;
   CGAL::Protect_FPU_rounding<true> upward;
@@ -410,6 +453,21 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
   }
   bool polygon_stands = true;
   for (const MotionPiece& piece : pieces_) polygon_stands &= piece.poly_speed == 0;
+  // A translation with standing fingers: each pair's swept region is decided at once
+  // (proofs/swept_translation.md); a pair certainly apart there is free throughout and is not
+  // advanced, however close it passes.
+  SweptPairs swept;
+  if (motion_.kind == BodyMotion::Kind::move && motion_.from.theta == motion_.to.theta)
+    swept = checker.swept_translation(env_, motion_.from, {motion_.to.x, motion_.to.y, motion_.from.theta}, motion_.fingers);
+  Placed start_body, end_body;
+  at(0, start_body);
+  at(1, end_body);
+  auto swept_apart = [&](int part, int target) {
+    if (swept.empty() || swept[static_cast<std::size_t>(target + 1)][static_cast<std::size_t>(part + 1)] != Truth::no)
+      return false;
+    if (certificate) certificate->swept.push_back({target, part, swept_gap(start_body, end_body, part, target)});
+    return true;
+  };
   for (int target = -1; target < targets; ++target) {
     bool apart = false;
     if (cull && target < 0) {
@@ -421,7 +479,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     }
     if (apart) continue;
     for (int part = -1; part < 4; ++part)
-      if (!(cull && part < 0 && polygon_stands)) pairs.push_back({part, target});
+      if (!(cull && part < 0 && polygon_stands) && !swept_apart(part, target)) pairs.push_back({part, target});
   }
   constexpr std::int64_t kMaxEvaluations = 200000;
   // Enclosing a first contact more finely than this many extra evaluations would cost is not

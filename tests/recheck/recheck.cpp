@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -1140,6 +1141,40 @@ std::string check_grasp(const Query& q, const json& a, long prec) {
 // ---- Motions among obstacles (docs/model.md §10): placed bodies and their certain contacts ----
 
 // A placed body: the polygon's vertices and the four disc centres, enclosed, and the radius.
+// Exact rational geometry, for a polygon that does not turn (θ = 0), where a touch must be
+// decided exactly: orientation signs, closed segments meeting, a point in a closed polygon.
+using QPoint = std::array<Q, 2>;
+int orient_exactly(const QPoint& p, const QPoint& q, const QPoint& r) {
+  return sgn(Q((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])));
+}
+bool on_segment_exactly(const QPoint& p, const QPoint& q, const QPoint& r) {
+  return orient_exactly(p, q, r) == 0 && std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) &&
+         std::min(p[1], q[1]) <= r[1] && r[1] <= std::max(p[1], q[1]);
+}
+bool segments_meet_exactly(const QPoint& p, const QPoint& q, const QPoint& r, const QPoint& s) {
+  const int o1 = orient_exactly(p, q, r), o2 = orient_exactly(p, q, s), o3 = orient_exactly(r, s, p), o4 = orient_exactly(r, s, q);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return on_segment_exactly(p, q, r) || on_segment_exactly(p, q, s) || on_segment_exactly(r, s, p) || on_segment_exactly(r, s, q);
+}
+// Inside or on the closed simple polygon (either orientation): on an edge, or an odd crossing
+// number of the ray to +x.
+bool inside_exactly(const QPoint& x, const std::vector<QPoint>& poly) {
+  bool in = false;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const QPoint& a = poly[i];
+    const QPoint& b = poly[(i + 1) % poly.size()];
+    if (on_segment_exactly(a, b, x)) return true;
+    if ((a[1] > x[1]) != (b[1] > x[1]) && x[0] < a[0] + (x[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])) in = !in;
+  }
+  return in;
+}
+bool polygons_meet_exactly(const std::vector<QPoint>& a, const std::vector<QPoint>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      if (segments_meet_exactly(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;
+  return inside_exactly(a[0], b) || inside_exactly(b[0], a);
+}
+
 struct Placed {
   std::vector<Point> polygon;
   std::array<std::optional<Point>, 4> centre;
@@ -1215,6 +1250,9 @@ class MotionCheck {
       std::vector<Point> poly;
       for (const json& v : o) poly.push_back({Iv::of(number(v.at(0)), prec), Iv::of(number(v.at(1)), prec)});
       obstacles_.push_back(std::move(poly));
+      std::vector<QPoint> exact;
+      for (const json& v : o) exact.push_back({number(v.at(0)), number(v.at(1))});
+      obstacles_exact_.push_back(std::move(exact));
     }
     for (int k = 0; k < 3; ++k) from_[k] = number(j.at("from").at(k)), to_[k] = number(j.at("to").at(k));
     shortest_ = j.value("rotation", "direct") == "shortest";
@@ -1261,6 +1299,7 @@ class MotionCheck {
 
   // Whether part (−1 the polygon, 0–3 a disc) certainly meets target (−1 the bounds) at t.
   bool meets(const Q& t, int part, int target) const {
+    if (part < 0 && from_[2] == 0 && to_[2] == 0) return polygon_meets_exactly(t, target);
     const Placed b = at(t, part < 0, part);
     if (target < 0) {
       auto out_of_bounds = [&](const Point& v, const Iv& margin) {
@@ -1285,6 +1324,20 @@ class MotionCheck {
     for (const Point& v : o)
       if (inside(v, b.polygon) == std::optional<bool>(true)) return true;
     return edges_cross(b.polygon, o, true);
+  }
+
+  // The polygon not turning (θ = 0 throughout): its vertices at t are rational, and whether it
+  // meets the target (a touch included) is decided exactly.
+  bool polygon_meets_exactly(const Q& t, int target) const {
+    std::vector<QPoint> poly;
+    for (const auto& o : offsets_)
+      poly.push_back({Q(from_[0] + t * (to_[0] - from_[0]) + o[0]), Q(from_[1] + t * (to_[1] - from_[1]) + o[1])});
+    if (target < 0) {
+      for (const QPoint& v : poly)
+        if (v[0] <= bounds_[0] || v[1] <= bounds_[1] || v[0] >= bounds_[2] || v[1] >= bounds_[3]) return true;
+      return false;
+    }
+    return polygons_meet_exactly(poly, obstacles_exact_.at(static_cast<std::size_t>(target)));
   }
 
   // Whether part is certainly at least c away from target at t.
@@ -1325,6 +1378,66 @@ class MotionCheck {
     return true;
   }
 
+  // Whether the region `part` sweeps over the move is certainly at least c away from `target`
+  // (c > 0), or certainly apart from it (c = 0). Only a translation (θ the same at both ends)
+  // sweeps by one vector D: the region is then the hull of the part at both ends, bounded by
+  // segments of the part's edges at both ends and its vertices' paths (a disc: its centre's
+  // path, widened by r). Apart: no such segment crosses an edge of the target, each end of one
+  // is far enough from the other, and neither lies inside the other.
+  bool swept_clear(int part, int target, const Q& c) const {
+    if (from_[2] != to_[2]) return false;
+    const Placed a = at(Q(0), part < 0, part), b = at(Q(1), part < 0, part);
+    std::vector<std::array<const Point*, 2>> paths;
+    if (part >= 0) {
+      paths.push_back({&*a.centre[part], &*b.centre[part]});
+    } else {
+      const std::size_t n = a.polygon.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        paths.push_back({&a.polygon[i], &a.polygon[(i + 1) % n]});
+        paths.push_back({&b.polygon[i], &b.polygon[(i + 1) % n]});
+        paths.push_back({&a.polygon[i], &b.polygon[i]});
+      }
+    }
+    const Iv zero = Iv::of(Q(0), prec_), gap = Iv::of(c, prec_), margin = part >= 0 ? a.r : zero;
+    auto beyond = [&](const Iv& d, const Iv& need) { return sgn(c) > 0 ? certainly_ge(d, need) : (d - need).sign() == 1; };
+    if (target < 0) {
+      for (const auto& path : paths)
+        for (const Point* v : path)
+          for (const Iv& slack : {v->x - Iv::of(bounds_[0], prec_), v->y - Iv::of(bounds_[1], prec_),
+                                  Iv::of(bounds_[2], prec_) - v->x, Iv::of(bounds_[3], prec_) - v->y})
+            if (!beyond(slack - margin, gap)) return false;
+      return true;
+    }
+    const std::vector<Point>& o = obstacles_.at(static_cast<std::size_t>(target));
+    const Iv need = (gap + margin) * (gap + margin);
+    for (const auto& path : paths)
+      for (std::size_t j = 0; j < o.size(); ++j) {
+        const Point &p = *path[0], &q = *path[1], &r = o[j], &s = o[(j + 1) % o.size()];
+        const int o1 = orient(p, q, r), o2 = orient(p, q, s), o3 = orient(r, s, p), o4 = orient(r, s, q);
+        if (o1 == 2 || o2 == 2 || o3 == 2 || o4 == 2 || (o1 * o2 < 0 && o3 * o4 < 0)) return false;
+        for (const Iv& d2 : {squared_distance_below(p, r, s), squared_distance_below(q, r, s), squared_distance_below(r, p, q),
+                             squared_distance_below(s, p, q)})
+          if (!beyond(d2, need)) return false;
+      }
+    if (part >= 0) return inside(*a.centre[part], o) == std::optional<bool>(false);
+    if (inside(a.polygon[0], o) != std::optional<bool>(false)) return false;
+    // No vertex of the target in the region: q − tD is outside the part at its start for every t.
+    const Iv dx = b.polygon[0].x - a.polygon[0].x, dy = b.polygon[0].y - a.polygon[0].y;
+    const std::size_t n = a.polygon.size();
+    for (const Point& q : o) {
+      const Point back{q.x - dx, q.y - dy};
+      if (inside(q, a.polygon) != std::optional<bool>(false) || inside(back, a.polygon) != std::optional<bool>(false))
+        return false;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Point &p = a.polygon[i], &e = a.polygon[(i + 1) % n];
+        const int o1 = orient(back, q, p), o2 = orient(back, q, e), o3 = orient(p, e, back), o4 = orient(p, e, q);
+        const bool apart = (o1 != 2 && o2 != 2 && o1 * o2 > 0) || (o3 != 2 && o4 != 2 && o3 * o4 > 0);
+        if (!apart) return false;
+      }
+    }
+    return true;
+  }
+
   // How fast the part's distance to anything can change per unit t: at most |ΔX| + |Δθ|·ρ, with ρ
   // the largest distance from the vertex mean of a polygon point (a vertex: the polygon is
   // convex) or, for a disc, of its centre (the disc's distance is its centre's less r; a centre
@@ -1361,6 +1474,7 @@ class MotionCheck {
   std::optional<Boundary> boundary_;
   std::array<Q, 4> grasp_, bounds_;
   std::vector<std::vector<Point>> obstacles_;
+  std::vector<std::vector<QPoint>> obstacles_exact_;
   std::array<Q, 3> from_, to_;
   bool shortest_ = false;
   std::vector<std::array<Q, 2>> offsets_;
@@ -1389,8 +1503,15 @@ std::string check_move(const json& query, const json& answer, long prec) {
     if (!m.clear(t, part, target, clearance)) return "a certificate check's clearance does not hold: " + c.dump();
     ranges[{target, part}].push_back({t, until});
   }
+  std::set<std::pair<int, int>> swept;
+  for (const json& c : answer.at("certificate").value("swept", json::array())) {
+    const int target = c.at(0), part = c.at(1);
+    if (!m.swept_clear(part, target, number(c.at(2)))) return "a certificate's swept pair is not apart: " + c.dump();
+    swept.insert({target, part});
+  }
+  for (const auto& [key, r] : ranges) swept.erase(key);
   const std::size_t pairs = 5 * (query.at("environment").at("obstacles").size() + 1);
-  if (ranges.size() != pairs) return "the certificate does not check every part against every target";
+  if (ranges.size() + swept.size() != pairs) return "the certificate does not check every part against every target";
   for (auto& [key, r] : ranges) {
     std::sort(r.begin(), r.end());
     Q covered = 0;

@@ -300,9 +300,12 @@ namespace {
 
 // A touch at coordinates no binary ball holds exactly: the triangle (0,0), (1,0), (0,1) turns
 // about its mean (1/3, 1/3), so at (1/2, 1/2, 0) its corner sits at (1/6, 1/6), where an obstacle
-// given in exact thirds touches it. The enclosures shrink around zero without reaching it: the
-// exact backend says `degenerate` at its highest precision instead of guessing.
-TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsDegenerateNotGuessed) {
+// given in exact thirds touches it. At θ = 0 the polygon's coordinates are rational and the touch
+// is decided exactly (a collision, precision 0). A finger's disc is placed through L, which holds
+// π: its disc on the bottom edge, tangent to a box whose top is at 1/6 − 2r = 19/150, is a touch
+// the enclosures shrink around without reaching: `degenerate` at the highest precision instead of
+// a guess.
+TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndDegenerateForADisc) {
   const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"1", "0"}, {"0", "1"}})), "1/50");
   const exact::ExactChecker exact(p);
   const Environment e = environment_from_json(
@@ -310,11 +313,22 @@ TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsDegenerateNotGuessed) {
   // Fingers on the long edge, away from the touching corner.
   const std::array<double, 4> f{0.40, 0.45, 0.55, 0.60};
   const CollisionAnswer a = exact.check_body(e, {0.5, 0.5, 0}, f);
-  EXPECT_EQ(a.clearance, Clearance::undecided);
-  EXPECT_EQ(a.precision, exact.options().max_precision);
+  EXPECT_EQ(a.clearance, Clearance::collides);
+  EXPECT_EQ(a.part, -1);
+  EXPECT_EQ(a.precision, 0);
   // Moved by 2^-20 either way the answer is certain.
   EXPECT_EQ(exact.check_body(e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).clearance, Clearance::collides);
   EXPECT_EQ(exact.check_body(e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).clearance, Clearance::free);
+  // Finger 0 on the bottom edge, its centre at y = 1/6 − 1/50, over the box's top at 19/150.
+  const Environment under = environment_from_json(
+      nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[[0.3, "19/150"], [0.3, -1], [0.7, -1], [0.7, "19/150"]]]})"),
+      "under");
+  const std::array<double, 4> g{0.1, 0.45, 0.55, 0.60};
+  const CollisionAnswer disc = exact.check_body(under, {0.5, 0.5, 0}, g);
+  EXPECT_EQ(disc.clearance, Clearance::undecided);
+  EXPECT_EQ(disc.precision, exact.options().max_precision);
+  EXPECT_EQ(exact.check_body(under, {0.5, 0.5 + 0x1p-20, 0}, g).clearance, Clearance::free);
+  EXPECT_EQ(exact.check_body(under, {0.5, 0.5 - 0x1p-20, 0}, g).clearance, Clearance::collides);
 }
 
 }  // namespace

@@ -168,19 +168,63 @@ TEST(Recheck, RefusesTamperedMoveAnswers) {
   other["witness"]["finger"] = 3;  // the left finger is far from the wall
   EXPECT_NE(recheck::check_move_answer(q, other), "");
 
+  // A certificate with one field of every entry of `list` scaled, or with its last entry dropped.
+  auto scaled = [](json a, const char* list, int field, double factor) {
+    for (json& c : a["certificate"][list]) c[field] = c[field].get<double>() * factor;
+    return a;
+  };
+  auto dropped = [](json a, const char* list) {
+    a["certificate"][list].erase(a["certificate"][list].size() - 1);
+    return a;
+  };
+  // Stopping short: a translation, every pair settled by its swept region with a gap.
   q["to"] = {-2.2, 1, 0};
+  const json swept = exact_answer(q);
+  ASSERT_EQ(swept["verdict"], "valid");
+  ASSERT_EQ(swept["certificate"]["swept"].size(), 10u);
+  EXPECT_EQ(recheck::check_move_answer(q, swept), "");
+  EXPECT_NE(recheck::check_move_answer(q, scaled(swept, "swept", 2, 10)), "");  // gaps overstated
+  EXPECT_NE(recheck::check_move_answer(q, dropped(swept, "swept")), "");        // a pair dropped
+  json turned = q;
+  turned["to"] = {-2.2, 1, 0.01};  // the same certificate for a motion that turns
+  EXPECT_NE(recheck::check_move_answer(turned, swept), "");
+  // Turning a little on the way: clearance checks.
+  q["to"] = {-2.2, 1, 0.01};
   const json free = exact_answer(q);
   ASSERT_EQ(free["verdict"], "valid");
+  ASSERT_FALSE(free["certificate"].contains("swept"));
   EXPECT_EQ(recheck::check_move_answer(q, free), "");
-  json larger = free;
-  for (json& c : larger["certificate"]["clearances"]) c[4] = c[4].get<double>() * 10;  // clearances overstated
-  EXPECT_NE(recheck::check_move_answer(q, larger), "");
-  json gap = free;
-  gap["certificate"]["clearances"].erase(gap["certificate"]["clearances"].size() - 1);  // a check dropped
-  EXPECT_NE(recheck::check_move_answer(q, gap), "");
-  json slow = free;
-  for (json& c : slow["certificate"]["clearances"]) c[5] = c[5].get<double>() / 2;  // speeds understated
-  EXPECT_NE(recheck::check_move_answer(q, slow), "");
+  EXPECT_NE(recheck::check_move_answer(q, scaled(free, "clearances", 4, 10)), "");   // clearances overstated
+  EXPECT_NE(recheck::check_move_answer(q, dropped(free, "clearances")), "");         // a check dropped
+  EXPECT_NE(recheck::check_move_answer(q, scaled(free, "clearances", 5, 0.5)), "");  // speeds understated
+}
+
+// Translations are decided by their swept regions (docs/model.md §10, proofs/swept_translation.md)
+// at any scale and any positive gap: the square [0, 2s]² (r = s/20, fingers on its bottom and
+// left edges) slides along x under a slab whose underside is a gap g·s above its top edge, over
+// a stretch of 10s. Passing is valid and re-checks; g = 0 touches along the whole stretch.
+TEST(Recheck, TranslationsPastAGapAreDecidedAtEveryScale) {
+  for (const char* scale : {"1e-6", "1", "1e6", "1e12", "1e15"}) {
+    for (const char* gap : {"1e-5", "1e-7", "1e-10", "0"}) {
+      const Rational s = parse_rational(scale, "scale"), g = parse_rational(gap, "gap");
+      auto n = [](const Rational& q) { return json(to_string(q)); };
+      auto point = [&](const Rational& x, const Rational& y) { return json::array({n(x), n(y)}); };
+      json q;
+      q["query"] = "move";
+      q["polygon"] = json::array({point(0, 0), point(2 * s, 0), point(2 * s, 2 * s), point(0, 2 * s)});
+      q["radius"] = n(s / 20);
+      q["grasp"] = {0.05, 0.15, 0.85, 0.95};
+      q["environment"]["bounds"] = json::array({point(-20 * s, -20 * s), point(20 * s, 20 * s)});
+      q["environment"]["obstacles"] = json::array({json::array(
+          {point(-10 * s, s * (1 + g)), point(10 * s, s * (1 + g)), point(10 * s, 3 * s), point(-10 * s, 3 * s)})});
+      json moved = q;
+      moved["from"] = {to_double(-5 * s), 0, 0};
+      moved["to"] = {to_double(5 * s), 0, 0};
+      const json a = exact_answer(moved);
+      EXPECT_EQ(a["verdict"], sgn(g) > 0 ? "valid" : "invalid") << scale << " " << gap << " " << a.dump();
+      EXPECT_EQ(recheck::check_move_answer(moved, a), "") << scale << " " << gap;
+    }
+  }
 }
 
 // The shorter rotation at its wraps (docs/model.md §10): a needle turning a half turn, where

@@ -97,13 +97,20 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
     out["degenerate"] = d;
   } else if (m.continuous && certificate) {
     json clearances = json::array();
-    double least = certificate->checks.empty() ? 0 : certificate->checks.front().clearance;
+    double least = certificate->checks.empty() ? certificate->swept.empty() ? 0 : certificate->swept.front().gap
+                                               : certificate->checks.front().clearance;
     for (const ClearanceCheck& c : certificate->checks) {
       least = std::min(least, c.clearance);
       clearances.push_back({c.t, c.until, c.target, c.part, c.clearance, c.speed});
     }
+    for (const SweptCheck& c : certificate->swept) least = std::min(least, c.gap);
     out["certificate"] = {{"checks", certificate->checks.size()}, {"least_clearance", least},
                           {"clearances", clearances}};
+    if (!certificate->swept.empty()) {
+      json swept = json::array();
+      for (const SweptCheck& c : certificate->swept) swept.push_back({c.target, c.part, c.gap});
+      out["certificate"]["swept"] = swept;
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "regrasp/decide/checker.hpp"
+#include "regrasp/decide/swept_collision.hpp"
 
 namespace regrasp::exact {
 
@@ -83,6 +84,12 @@ class ExactChecker final : public StagewiseChecker {
   MotionClearance check_motion(const Environment& environment, const BodyMotion& motion, double sd,
                                MotionCertificate* certificate = nullptr) const override;
   bool continuous_motions() const override { return true; }
+  /// A translation's swept regions (swept_collision.hpp): the body at `from` moved to `to` (the
+  /// same θ) with its fingers standing, each (part, target) pair decided in double intervals,
+  /// exactly for the polygon at θ = 0 (rational data), and in balls at rising precision up to
+  /// the highest; `undecided` only for a pair still unsettled there.
+  SweptPairs swept_translation(const Environment& environment, const Placement& from, const Placement& to,
+                               const std::array<double, 4>& fingers) const;
   /// The doubles of approximate_report, with Arb enclosures of every quantity at the lowest
   /// precision (64, 128, … 1024 bits) at which every cofactor's and margin's sign is certain.
   StateReport explain_state(const Grasp& grasp) const override;

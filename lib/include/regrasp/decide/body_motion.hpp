@@ -85,10 +85,21 @@ struct ClearanceCheck {
   double clearance = 0, speed = 0;
 };
 
-/// What a continuous decision needs to be re-checked: every clearance it used. For each target,
-/// the [t, until] ranges of its checks cover [0, 1].
+/// A (part, target) pair of a translation whose swept region is certainly apart from the
+/// target (swept_collision.hpp): free of it for every t, without clearance checks. `gap` is a
+/// certified lower bound of their distance (0 when the double intervals could not show one:
+/// the region is then only shown disjoint, at a higher precision).
+struct SweptCheck {
+  int target = -1, part = -1;
+  double gap = 0;
+};
+
+/// What a continuous decision needs to be re-checked: every clearance it used, and the pairs
+/// settled by their swept regions. For each (part, target) pair, either it is swept apart or the
+/// [t, until] ranges of its checks cover [0, 1].
 struct MotionCertificate {
   std::vector<ClearanceCheck> checks;
+  std::vector<SweptCheck> swept;
 };
 
 /// Sample intervals of a move over `distance`: N = max(1, ⌈distance / sd⌉) (N + 1 samples).

@@ -110,6 +110,27 @@ Truth disc_meets_polygon(const Point<Num>& c, const Num& r2, const std::vector<P
   return undecided || in == Truth::undecided ? Truth::undecided : Truth::no;
 }
 
+// Whether p lies at least `margin` inside the open rectangle {xmin, ymin, xmax, ymax}, strictly.
+template <class Num, class Arith>
+Truth strictly_inside(const Point<Num>& p, const Num& margin, const std::array<Num, 4>& box, const Arith& a) {
+  const int s[4] = {sign(p[0] - margin - box[0], a), sign(box[2] - p[0] - margin, a), sign(p[1] - margin - box[1], a),
+                    sign(box[3] - p[1] - margin, a)};
+  bool u = false;
+  for (int v : s) {
+    if (v == kUndecided)
+      u = true;
+    else if (v <= 0)
+      return Truth::no;
+  }
+  return u ? Truth::undecided : Truth::yes;
+}
+
+template <class Num, class Arith>
+std::array<Num, 4> bounds_of(const Environment& env, const Arith& a) {
+  const auto& b = env.bounds();
+  return {a.of(b.xmin), a.of(b.ymin), a.of(b.xmax), a.of(b.ymax)};
+}
+
 template <class Num, class Arith>
 Truth polygons_meet(const std::vector<Point<Num>>& p, const std::vector<Point<Num>>& q, const Arith& a) {
   bool undecided = false;
@@ -141,28 +162,15 @@ CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment&
     return hit;
   };
   // The boundary: every vertex strictly inside the rectangle, every disc too.
-  const auto& b = env.bounds();
-  const Num xmin = a.of(b.xmin), ymin = a.of(b.ymin), xmax = a.of(b.xmax), ymax = a.of(b.ymax);
-  auto strictly_inside = [&](const Point<Num>& p, const Num& margin) {
-    const int s[4] = {sign(p[0] - margin - xmin, a), sign(xmax - p[0] - margin, a), sign(p[1] - margin - ymin, a),
-                      sign(ymax - p[1] - margin, a)};
-    bool u = false;
-    for (int v : s) {
-      if (v == kUndecided)
-        u = true;
-      else if (v <= 0)
-        return Truth::no;
-    }
-    return u ? Truth::undecided : Truth::yes;
-  };
+  const std::array<Num, 4> box = bounds_of<Num>(env, a);
   const Num zero = a.of(Rational(0));
   for (const auto& v : body.polygon) {
-    const Truth t = strictly_inside(v, zero);
+    const Truth t = strictly_inside(v, zero, box, a);
     if (t == Truth::no) return found(-1, -1);
     undecided |= t == Truth::undecided;
   }
   for (int f = 0; f < 4; ++f) {
-    const Truth t = strictly_inside(body.centres[f], body.radius);
+    const Truth t = strictly_inside(body.centres[f], body.radius, box, a);
     if (t == Truth::no) return found(-1, f);
     undecided |= t == Truth::undecided;
   }
