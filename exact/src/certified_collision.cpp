@@ -57,22 +57,69 @@ BodyGeometry<Rational> exact_polygon(const Problem& problem, const RationalPoint
   return body;
 }
 
+// Whether the polygon, at rational coordinates, meets `target` (−1: leaves the open
+// rectangle), exactly: a touch counts.
+bool polygon_meets(const BodyGeometry<Rational>& body, const Environment& environment, int target) {
+  using namespace collision_detail;
+  const RationalArith a;
+  if (target < 0) {
+    const std::array<Rational, 4> box = bounds_of<Rational>(environment, a);
+    return std::any_of(body.polygon.begin(), body.polygon.end(),
+                       [&](const auto& v) { return strictly_inside(v, Rational(0), box, a) == Truth::no; });
+  }
+  std::vector<Point<Rational>> poly;
+  for (const auto& v : environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices()) poly.push_back({v.x, v.y});
+  return polygons_meet(body.polygon, poly, a) == Truth::yes;
+}
+
 // The polygon at θ = 0 against the bounds and the obstacles, exactly: the first certain
 // collision (a touch included), in body_collision's order, or nothing.
 std::optional<CollisionAnswer> exact_polygon_collision(const Problem& problem, const RationalPoint& mean,
                                                        const Placement& placement, const Environment& environment) {
-  using namespace collision_detail;
-  const RationalArith a;
   const BodyGeometry<Rational> body = exact_polygon(problem, mean, placement);
-  const std::array<Rational, 4> box = bounds_of<Rational>(environment, a);
-  for (const auto& v : body.polygon)
-    if (strictly_inside(v, Rational(0), box, a) == Truth::no) return CollisionAnswer{Clearance::collides, -1, -1, 0};
-  for (std::size_t k = 0; k < environment.obstacles().size(); ++k) {
-    std::vector<Point<Rational>> poly;
-    for (const auto& v : environment.obstacles()[k].exact_vertices()) poly.push_back({v.x, v.y});
-    if (polygons_meet(body.polygon, poly, a) == Truth::yes) return CollisionAnswer{Clearance::collides, static_cast<int>(k), -1, 0};
-  }
+  for (int target = -1; target < static_cast<int>(environment.obstacles().size()); ++target)
+    if (polygon_meets(body, environment, target)) return CollisionAnswer{Clearance::collides, target, -1, 0};
   return std::nullopt;
+}
+
+// The least t in [0, 1] at which the polygon p0 + tD touches a target, over the events at which
+// two polygons first meet: a vertex of one reaching an edge of the other (proofs/swept_translation.md,
+// claim 7); against the workspace, a vertex reaching a side.
+std::optional<Rational> first_exact_contact(const std::vector<std::array<Rational, 2>>& p0, const std::array<Rational, 2>& d,
+                                            const Environment& environment, int target) {
+  std::optional<Rational> first;
+  auto keep = [&](const Rational& t) {
+    if (t >= 0 && t <= 1 && (!first || t < *first)) first = t;
+  };
+  auto cross = [](const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by) { return Rational(ax * by - ay * bx); };
+  if (target < 0) {
+    const auto& b = environment.bounds();
+    for (const auto& w : p0)
+      for (int k = 0; k < 2; ++k)
+        if (sgn(d[k]) != 0)
+          for (const Rational& side : {k == 0 ? b.xmin : b.ymin, k == 0 ? b.xmax : b.ymax}) keep((side - w[k]) / d[k]);
+    return first;
+  }
+  const auto& o = environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices();
+  // The point m + tD (or m − tD) on the segment [a, b], for t where it crosses that line.
+  auto reach = [&](const std::array<Rational, 2>& m, int way, const std::array<Rational, 2>& a, const std::array<Rational, 2>& b) {
+    const Rational ex = b[0] - a[0], ey = b[1] - a[1];
+    const Rational den = cross(ex, ey, d[0], d[1]) * way;
+    if (sgn(den) == 0) return;  // along the edge: the contact begins at an end, another event
+    const Rational t = -cross(ex, ey, m[0] - a[0], m[1] - a[1]) / den;
+    const Rational px = m[0] + way * t * d[0] - a[0], py = m[1] + way * t * d[1] - a[1];
+    const Rational along = px * ex + py * ey;
+    if (sgn(along) >= 0 && along <= ex * ex + ey * ey) keep(t);
+  };
+  const std::size_t n = p0.size(), m = o.size();
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::array<Rational, 2> a{o[j].x, o[j].y}, b{o[(j + 1) % m].x, o[(j + 1) % m].y};
+    for (std::size_t i = 0; i < n; ++i) {
+      reach(p0[i], 1, a, b);
+      reach(a, -1, p0[i], p0[(i + 1) % n]);
+    }
+  }
+  return first;
 }
 
 // Takes the settled answers of `found` into `out` where `out` is unsettled; whether every pair
@@ -216,6 +263,29 @@ SweptPairs ExactChecker::swept_translation(const Environment& environment, const
         prec >= options_.max_precision)
       return out;
   }
+}
+
+std::optional<ExactChecker::PolygonContact> ExactChecker::first_polygon_contact(const Environment& environment, const Placement& from,
+                                                                   const Placement& to, int target) const {
+  if (from.theta != 0 || to.theta != 0) throw std::logic_error("first_polygon_contact: a translation at θ = 0");
+  const Problem& problem = this->problem();
+  const RationalPoint& mean = vertex_mean(problem.polygon);
+  const BodyGeometry<Rational> start = exact_polygon(problem, mean, from);
+  const std::array<Rational, 2> d{exact_rational(to.x) - exact_rational(from.x), exact_rational(to.y) - exact_rational(from.y)};
+  const std::optional<Rational> t = first_exact_contact(start.polygon, d, environment, target);
+  if (!t) return std::nullopt;
+  PolygonContact out{*t, *t};
+  // A double instant shows the contact itself; otherwise the double just after it does when the
+  // polygon is then across the target (a crossing), and the exact instant is the witness (a touch).
+  if (exact_rational(to_double(*t)) == *t) return out;
+  double after = to_double(*t);
+  if (exact_rational(after) < *t) after = std::nextafter(after, 2.0);
+  const Rational at = exact_rational(after);
+  if (at > 1) return out;
+  BodyGeometry<Rational> moved = start;
+  for (auto& v : moved.polygon) v = {v[0] + at * d[0], v[1] + at * d[1]};
+  if (polygon_meets(moved, environment, target)) out.witness = at;
+  return out;
 }
 
 }  // namespace regrasp::exact

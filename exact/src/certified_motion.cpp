@@ -91,6 +91,15 @@ struct Pair {
   double next = 0;  // certainly free on [.., next)
   double last_t = -1, last_clearance = 0;
   double probed_to = -1;  // the furthest probe made
+  bool settled = false;   // its first contact is known exactly: free on [0, next), never advanced
+};
+
+// A certain collision found: at `t`, and the pairs are then advanced only up to it. `exact`: the
+// instant itself when it is a rational that no double is (t is then the double just after it).
+struct Hit {
+  double t = 2;
+  int part = -1, target = -1;
+  std::optional<Rational> exact;
 };
 
 class ContinuousMotion {
@@ -149,6 +158,13 @@ class ContinuousMotion {
   MotionClearance run(const ExactChecker& checker, double sd, MotionCertificate* certificate);
 
  private:
+  // The (part, target) pairs to advance: all but those culled (without a certificate), those a
+  // translation's swept regions show apart, and, at θ = 0, the polygon's, whose first contact is
+  // then known exactly (settled; the earliest is `hit`).
+  std::vector<Pair> make_pairs(const ExactChecker& checker, MotionCertificate* certificate, Hit& hit) const;
+  // Whether a target is certainly out of the body's reach over the whole motion.
+  bool culled(const std::array<double, 4>& capsule, int target) const;
+
   // The piece that holds t: the later one at a boundary, the last at t = 1.
   std::size_t piece_of(double t) const {
     std::size_t k = 0;
@@ -397,6 +413,71 @@ Truth ContinuousMotion::meets(Placed& p, int part, int target) const {
   return collision_detail::polygons_meet(p.polygon, poly, a);
 }
 
+bool ContinuousMotion::culled(const std::array<double, 4>& capsule, int target) const {
+  if (target < 0)
+    return capsule[0] > bounds_[0].sup() && capsule[1] > bounds_[1].sup() && capsule[2] < bounds_[2].inf() &&
+           capsule[3] < bounds_[3].inf();
+  const auto& box = env_.obstacles()[static_cast<std::size_t>(target)].box();
+  return capsule[2] < box[0] || box[2] < capsule[0] || capsule[3] < box[1] || box[3] < capsule[1];
+}
+
+std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, MotionCertificate* certificate, Hit& hit) const {
+  // Without a certificate to write, whole targets are settled at once: every point of the body
+  // lies within ρ + 2r of the vertex mean (a disc's centre within ρ + r), and the mean moves on
+  // the segment from (x_a, y_a) to (x_b, y_b); a target whose box is apart from that capsule's is
+  // never met. A polygon that stands still is free throughout (it is free at t = 0).
+  const bool cull = certificate == nullptr;
+  std::array<double, 4> capsule{};
+  if (cull) {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const Interval reach = Interval(placing_.rho) + Interval(2) * radius_;
+    const Interval xa(motion_.from.x), xb(motion_.to.x), ya(motion_.from.y), yb(motion_.to.y);
+    capsule = {(CGAL::min(xa, xb) - reach).inf(), (CGAL::min(ya, yb) - reach).inf(), (CGAL::max(xa, xb) + reach).sup(),
+               (CGAL::max(ya, yb) + reach).sup()};
+  }
+  bool polygon_stands = true;
+  for (const MotionPiece& piece : pieces_) polygon_stands &= piece.poly_speed == 0;
+  // A translation with standing fingers: each pair's swept region is decided at once
+  // (proofs/swept_translation.md); a pair certainly apart there is free throughout and is not
+  // advanced, however close it passes. At θ = 0 the polygon's other pairs have their first
+  // contact computed exactly (claim 7).
+  const bool translation = motion_.kind == BodyMotion::Kind::move && motion_.from.theta == motion_.to.theta;
+  const Placement end{motion_.to.x, motion_.to.y, motion_.from.theta};
+  SweptPairs swept;
+  if (translation) swept = checker.swept_translation(env_, motion_.from, end, motion_.fingers);
+  Placed start_body, end_body;
+  at(0, start_body);
+  at(1, end_body);
+  auto swept_apart = [&](int part, int target) {
+    if (swept.empty() || swept[static_cast<std::size_t>(target + 1)][static_cast<std::size_t>(part + 1)] != Truth::no)
+      return false;
+    if (certificate) certificate->swept.push_back({target, part, swept_gap(start_body, end_body, part, target)});
+    return true;
+  };
+  std::vector<Pair> pairs;
+  for (int target = -1; target < static_cast<int>(env_.obstacles().size()); ++target) {
+    if (cull && culled(capsule, target)) continue;
+    for (int part = -1; part < 4; ++part) {
+      if ((cull && part < 0 && polygon_stands) || swept_apart(part, target)) continue;
+      Pair q{part, target};
+      if (translation && part < 0 && motion_.from.theta == 0)
+        if (const auto contact = checker.first_polygon_contact(env_, motion_.from, end, target)) {
+          q.settled = true;
+          q.next = to_double(contact->first);
+          if (exact_rational(q.next) > contact->first) q.next = std::nextafter(q.next, -1.0);
+          double at_witness = to_double(contact->witness);
+          if (exact_rational(at_witness) < contact->witness) at_witness = std::nextafter(at_witness, 2.0);
+          if (at_witness < hit.t) {
+            hit = {at_witness, part, target, std::nullopt};
+            if (exact_rational(at_witness) != contact->witness) hit.exact = contact->witness;
+          }
+        }
+      pairs.push_back(q);
+    }
+  }
+  return pairs;
+}
+
 MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate) {
   MotionClearance out;
   out.continuous = true;
@@ -436,62 +517,14 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     return finish();
   }
 
-  const int targets = static_cast<int>(env_.obstacles().size());
-  std::vector<Pair> pairs;
-  // Without a certificate to write, whole targets are settled at once: every point of the body
-  // lies within ρ + 2r of the vertex mean (a disc's centre within ρ + r), and the mean moves on
-  // the segment from (x_a, y_a) to (x_b, y_b); a target whose box is apart from that capsule's is
-  // never met. A polygon that stands still is free throughout (it is free at t = 0).
-  const bool cull = certificate == nullptr;
-  std::array<double, 4> capsule{};
-  if (cull) {
-    CGAL::Protect_FPU_rounding<true> upward;
-    const Interval reach = Interval(placing_.rho) + Interval(2) * radius_;
-    const Interval xa(motion_.from.x), xb(motion_.to.x), ya(motion_.from.y), yb(motion_.to.y);
-    capsule = {(CGAL::min(xa, xb) - reach).inf(), (CGAL::min(ya, yb) - reach).inf(), (CGAL::max(xa, xb) + reach).sup(),
-               (CGAL::max(ya, yb) + reach).sup()};
-  }
-  bool polygon_stands = true;
-  for (const MotionPiece& piece : pieces_) polygon_stands &= piece.poly_speed == 0;
-  // A translation with standing fingers: each pair's swept region is decided at once
-  // (proofs/swept_translation.md); a pair certainly apart there is free throughout and is not
-  // advanced, however close it passes.
-  SweptPairs swept;
-  if (motion_.kind == BodyMotion::Kind::move && motion_.from.theta == motion_.to.theta)
-    swept = checker.swept_translation(env_, motion_.from, {motion_.to.x, motion_.to.y, motion_.from.theta}, motion_.fingers);
-  Placed start_body, end_body;
-  at(0, start_body);
-  at(1, end_body);
-  auto swept_apart = [&](int part, int target) {
-    if (swept.empty() || swept[static_cast<std::size_t>(target + 1)][static_cast<std::size_t>(part + 1)] != Truth::no)
-      return false;
-    if (certificate) certificate->swept.push_back({target, part, swept_gap(start_body, end_body, part, target)});
-    return true;
-  };
-  for (int target = -1; target < targets; ++target) {
-    bool apart = false;
-    if (cull && target < 0) {
-      apart = capsule[0] > bounds_[0].sup() && capsule[1] > bounds_[1].sup() && capsule[2] < bounds_[2].inf() &&
-              capsule[3] < bounds_[3].inf();
-    } else if (cull) {
-      const auto& box = env_.obstacles()[static_cast<std::size_t>(target)].box();
-      apart = capsule[2] < box[0] || box[2] < capsule[0] || capsule[3] < box[1] || box[3] < capsule[1];
-    }
-    if (apart) continue;
-    for (int part = -1; part < 4; ++part)
-      if (!(cull && part < 0 && polygon_stands) && !swept_apart(part, target)) pairs.push_back({part, target});
-  }
+  Hit hit;
+  std::vector<Pair> pairs = make_pairs(checker, certificate, hit);
   constexpr std::int64_t kMaxEvaluations = 200000;
   // Enclosing a first contact more finely than this many extra evaluations would cost is not
   // pursued: the enclosure then starts earlier, which only moves M's step-back earlier.
   constexpr std::int64_t kMaxRefinement = 2000;
   constexpr double kStall = 0x1p-44;
   std::int64_t evaluations = 0, refinement = 0;
-  // A certain collision found: at `hit.t`, and the pairs are then advanced only up to it.
-  struct Hit {
-    double t = 2;
-    int part = -1, target = -1;
-  } hit;
   auto least_horizon = [&]() {
     double least = hit.t;
     for (const Pair& q : pairs) least = std::min(least, q.next);
@@ -499,11 +532,12 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
   };
   auto collided = [&]() {
     out.clearance = Clearance::collides, out.t = hit.t, out.free_until = std::min(least_horizon(), hit.t);
-    out.answer = CollisionAnswer{Clearance::collides, hit.target, hit.part, 53};
+    out.answer = CollisionAnswer{Clearance::collides, hit.target, hit.part, hit.exact ? 0 : 53};
+    out.t_exact = hit.exact;
     return finish();
   };
   auto note_hit = [&](double t, const Pair& q) {
-    if (t < hit.t) hit = {t, q.part, q.target};
+    if (t < hit.t) hit = {t, q.part, q.target, std::nullopt};
   };
   // Whether the first contact is enclosed well enough: no grid point between the least horizon
   // and the hit (for motions without a grid, the hit alone suffices).
@@ -516,7 +550,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
   for (;;) {
     double t = 2;
     for (const Pair& q : pairs)
-      if (q.next <= 1 && q.next < hit.t) t = std::min(t, q.next);
+      if (!q.settled && q.next <= 1 && q.next < hit.t) t = std::min(t, q.next);
     if (t > 1) {
       if (hit.t <= 1) return collided();
       out.free_until = 1;
@@ -526,7 +560,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     if (placed.t != t) at(t, placed);
     const MotionPiece& piece = pieces_[piece_of(t)];
     for (Pair& q : pairs) {
-      if (q.next != t) continue;
+      if (q.next != t || q.settled) continue;
       if (++evaluations > kMaxEvaluations) {
         if (hit.t <= 1) return collided();
         out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;

@@ -1488,7 +1488,7 @@ std::string check_move(const json& query, const json& answer, long prec) {
   auto target_of = [](const json& w) { return w.at("obstacle") == "bounds" ? -1 : w.at("obstacle").get<int>(); };
   if (verdict == "invalid") {
     const json& w = answer.at("witness");
-    const Q t = number(w.at("t"));
+    const Q t = number(w.contains("t_exact") ? w.at("t_exact") : w.at("t"));
     if (!m.meets(t, part_of(w), target_of(w))) return "the witness's part does not certainly meet its target at t = " + w.at("t").dump();
     return "";
   }

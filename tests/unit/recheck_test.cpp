@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -225,6 +226,49 @@ TEST(Recheck, TranslationsPastAGapAreDecidedAtEveryScale) {
       EXPECT_EQ(recheck::check_move_answer(moved, a), "") << scale << " " << gap;
     }
   }
+}
+
+// A translating polygon at θ = 0 is decided exactly (proofs/swept_translation.md, claim 7): the
+// square [0, 2]² placed about its mean, its corner (1, 1) moving by D. Down-right by (4, −4) it
+// grazes the corner (3, −1) of a box at t = 1/2 and is apart on both sides; by (3, −3) it grazes
+// (2, 0) at t = 1/3, an instant no double is (t_exact); right by (3, 0) it runs into a wall at
+// x = 2 at t = 1/3, the double just after it showing the crossing. Each answer re-checks; the
+// box moved away by 2^-40 is passed.
+TEST(Recheck, TouchesOfATranslatingPolygonAreNamedExactly) {
+  auto query = [](const std::string& box, const json& to) {
+    json q = json::parse(R"({"query": "move", "polygon": [[0, 0], [2, 0], [2, 2], [0, 2]], "radius": "1/20",
+                             "grasp": [0.05, 0.15, 0.85, 0.95], "from": [0, 0, 0]})");
+    q["environment"] = json::parse(R"({"bounds": [[-20, -20], [20, 20]], "obstacles": [)" + box + "]}");
+    q["to"] = to;
+    return q;
+  };
+  const json corner_q = query("[[3, -1], [4, -1], [4, 0], [3, 0]]", {4, -4, 0});
+  const json corner = exact_answer(corner_q);
+  ASSERT_EQ(corner["verdict"], "invalid") << corner.dump();
+  EXPECT_EQ(corner["witness"]["t"], 0.5);
+  EXPECT_EQ(corner["witness"]["part"], "polygon");
+  EXPECT_FALSE(corner["witness"].contains("t_exact"));
+  EXPECT_EQ(recheck::check_move_answer(corner_q, corner), "");
+  const json third_q = query("[[2, 0], [3, 0], [3, 1], [2, 1]]", {3, -3, 0});
+  const json third = exact_answer(third_q);
+  ASSERT_EQ(third["verdict"], "invalid") << third.dump();
+  EXPECT_EQ(third["witness"]["t_exact"], "1/3");
+  EXPECT_GT(third["witness"]["t"].get<double>(), 1.0 / 3);
+  EXPECT_LE(third["witness"]["first_contact"][0].get<double>(), 1.0 / 3);
+  EXPECT_EQ(recheck::check_move_answer(third_q, third), "");
+  json early = third;
+  early["witness"]["t_exact"] = "1/4";  // before the touch
+  EXPECT_NE(recheck::check_move_answer(third_q, early), "");
+  const json wall_q = query("[[2, -10], [5, -10], [5, 10], [2, 10]]", {3, 0, 0});
+  const json wall = exact_answer(wall_q);
+  ASSERT_EQ(wall["verdict"], "invalid") << wall.dump();
+  EXPECT_FALSE(wall["witness"].contains("t_exact"));
+  EXPECT_EQ(wall["witness"]["t"], std::nextafter(1.0 / 3, 1.0));
+  EXPECT_EQ(recheck::check_move_answer(wall_q, wall), "");
+  const json missed_q = query("[[3.0000000000009095, -1], [4, -1], [4, 0], [3.0000000000009095, 0]]", {4, -4, 0});
+  const json missed = exact_answer(missed_q);
+  EXPECT_EQ(missed["verdict"], "valid") << missed.dump();
+  EXPECT_EQ(recheck::check_move_answer(missed_q, missed), "");
 }
 
 // The shorter rotation at its wraps (docs/model.md §10): a needle turning a half turn, where

@@ -90,6 +90,7 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
       w["first_contact"] = {m.free_until, m.t};
     else
       w["sample"] = m.at;
+    if (m.t_exact) w["t_exact"] = to_string(*m.t_exact);
     out["witness"] = w;
   } else if (m.clearance == Clearance::undecided) {
     json d{{"open", {m.open_from, m.open_to}}, {"reason", m.open}};

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "regrasp/decide/checker.hpp"
@@ -90,6 +91,16 @@ class ExactChecker final : public StagewiseChecker {
   /// the highest; `undecided` only for a pair still unsettled there.
   SweptPairs swept_translation(const Environment& environment, const Placement& from, const Placement& to,
                                const std::array<double, 4>& fingers) const;
+  /// The polygon's first contact with `target` (−1: the workspace's boundary) in a translation
+  /// at θ = 0, exactly (proofs/swept_translation.md, claim 7): `first`, the least t in [0, 1]
+  /// where it touches the target, and `witness`, an instant where it certainly meets it —
+  /// `first` itself, or the double just after it when the polygon is across the target there.
+  /// Nothing when it never touches it.
+  struct PolygonContact {
+    Rational first, witness;
+  };
+  std::optional<PolygonContact> first_polygon_contact(const Environment& environment, const Placement& from,
+                                                      const Placement& to, int target) const;
   /// The doubles of approximate_report, with Arb enclosures of every quantity at the lowest
   /// precision (64, 128, … 1024 bits) at which every cofactor's and margin's sign is certain.
   StateReport explain_state(const Grasp& grasp) const override;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,9 @@ struct MotionClearance {
   /// enclosure of the first contact time starts there; it ends at the witness's t).
   bool continuous = false;
   double free_until = 0;
+  /// A continuous decision's witness instant when it is a rational no double is (a touch
+  /// without crossing, decided exactly); `t` is then the double just after it.
+  std::optional<Rational> t_exact;
   /// A continuous decision left undecided: the t-range it could not settle, and why.
   double open_from = 0, open_to = 0;
   std::string open;
