@@ -288,4 +288,104 @@ std::optional<ExactChecker::PolygonContact> ExactChecker::first_polygon_contact(
   return out;
 }
 
+namespace {
+
+// The parameter ranges [lo, hi] of a finger's travel over its stage, within [0, 1), that lie
+// certainly on one edge: the travel's range cut by each segment feature's (its ends pulled in
+// to exact rationals inside the feature), checked by the boundary itself.
+std::vector<std::array<Rational, 2>> edge_ranges(const CertifiedBoundary& boundary, const Rational& a, const Rational& d) {
+  std::vector<std::array<Rational, 2>> out;
+  const Rational lo = sgn(d) < 0 ? Rational(a + d) : a, hi = sgn(d) < 0 ? a : Rational(a + d);
+  const Rational length_lo = exact_rational(boundary.length().lower()), length_hi = exact_rational(boundary.length().upper());
+  for (std::size_t j = 0; j < boundary.features().size(); ++j) {
+    const CertifiedBoundary::Feature& f = boundary.features()[j];
+    if (!f.segment) continue;
+    const Rational start = exact_rational(f.start.upper()) / length_lo;
+    const Rational end = exact_rational((f.start + f.length).lower()) / length_hi;
+    for (int shift = -1; shift <= 1; ++shift) {
+      const Rational from = std::max(lo, Rational(start + shift)), to = std::min(hi, Rational(end + shift));
+      if (from >= to) continue;
+      int segment = -1;
+      (void)boundary.enclose(from - shift, to - shift, &segment);
+      if (segment >= 0) out.push_back({from, to});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ExactChecker::Slide> ExactChecker::sliding_stretches(const Environment& environment, const BodyMotion& motion,
+                                                                 int finger) const {
+  if (motion.from.theta != motion.to.theta) throw std::logic_error("sliding_stretches: a motion that does not turn");
+  using namespace collision_detail;
+  const Problem& problem = this->problem();
+  const RationalPoint& mean = vertex_mean(problem.polygon);
+  const int n = static_cast<int>(motion.stages.size());
+  const Rational x0 = exact_rational(motion.from.x), y0 = exact_rational(motion.from.y);
+  const Rational dx = exact_rational(motion.to.x) - x0, dy = exact_rational(motion.to.y) - y0;
+  std::vector<Slide> out;
+  for (int w = 0; w < n; ++w) {
+    const StageFinger& sf = motion.stages[static_cast<std::size_t>(motion.backwards ? n - 1 - w : w)].fingers[finger];
+    if (!sf.moves()) continue;
+    const Rational& a = sf.travel->start.parameter().exact;
+    const Rational& d = sf.travel->delta;
+    for (const auto& range : edge_ranges(geometry().boundary(64), a, d)) {
+      // The motion's t at each end: local u = (s − a)/δ, walked backwards as 1 − u.
+      std::array<Rational, 2> t;
+      for (int e = 0; e < 2; ++e) {
+        Rational u = (range[e] - a) / d;
+        if (motion.backwards) u = 1 - u;
+        t[e] = (w + u) / n;
+      }
+      const Rational& first = std::min(t[0], t[1]);
+      const Rational& last = std::max(t[0], t[1]);
+      Slide slide{to_double(first), to_double(last), {}};
+      if (exact_rational(slide.t0) < first) slide.t0 = std::nextafter(slide.t0, 2.0);
+      if (exact_rational(slide.t1) > last) slide.t1 = std::nextafter(slide.t1, -1.0);
+      if (!(slide.t0 < slide.t1)) continue;
+      slide.apart.assign(environment.obstacles().size() + 1, Truth::undecided);
+      // The centre at both ends, in balls at rising precision, and its capsule against each target.
+      for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+        const CertifiedBoundary& boundary = geometry().boundary(prec);
+        const BallArith arith{prec};
+        Ball sn, cs;
+        sin_cos(sn, cs, Ball::of_double(motion.from.theta), prec);
+        std::array<Point<Ball>, 2> c;
+        for (int e = 0; e < 2; ++e) {
+          const Rational s = range[e] - (range[e] >= 1 ? 1 : 0);
+          const Rational p = s < 0 ? Rational(s + 1) : s;
+          const FingerEnclosure f = boundary.enclose(p, p);
+          Ball ox = f.centre.x + Ball::of(boundary.origin().x - mean.x, prec), oy = f.centre.y + Ball::of(boundary.origin().y - mean.y, prec);
+          ox.at_precision(prec), oy.at_precision(prec);
+          const Rational& at = t[e];
+          c[e] = {Ball::of(x0 + at * dx, prec) + cs * ox - sn * oy, Ball::of(y0 + at * dy, prec) + sn * ox + cs * oy};
+        }
+        Ball r = boundary.radius();
+        r.at_precision(prec);
+        const Ball r2 = Ball::of(problem.squared_radius(), prec);
+        bool open = false;
+        for (int target = -1; target < static_cast<int>(environment.obstacles().size()); ++target) {
+          Truth& apart = slide.apart[static_cast<std::size_t>(target + 1)];
+          if (apart != Truth::undecided) continue;
+          Truth meets;
+          if (target < 0) {
+            meets = swept_outside_bounds<Ball>({&c[0], &c[1]}, r, bounds_of<Ball>(environment, arith), arith);
+          } else {
+            std::vector<Point<Ball>> poly;
+            for (const auto& v : environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices())
+              poly.push_back({Ball::of(v.x, prec), Ball::of(v.y, prec)});
+            meets = swept_disc_meets(c[0], c[1], r2, poly, arith);
+          }
+          apart = meets == Truth::no ? Truth::yes : meets == Truth::yes ? Truth::no : Truth::undecided;
+          open |= apart == Truth::undecided;
+        }
+        if (!open || prec >= options_.max_precision) break;
+      }
+      out.push_back(std::move(slide));
+    }
+  }
+  return out;
+}
+
 }  // namespace regrasp::exact

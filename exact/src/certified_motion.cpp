@@ -92,6 +92,7 @@ struct Pair {
   double last_t = -1, last_clearance = 0;
   double probed_to = -1;  // the furthest probe made
   bool settled = false;   // its first contact is known exactly: free on [0, next), never advanced
+  std::vector<std::array<double, 2>> free;  // stretches shown free by their swept regions
 };
 
 // A certain collision found: at `t`, and the pairs are then advanced only up to it. `exact`: the
@@ -451,15 +452,24 @@ std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, Moti
   auto swept_apart = [&](int part, int target) {
     if (swept.empty() || swept[static_cast<std::size_t>(target + 1)][static_cast<std::size_t>(part + 1)] != Truth::no)
       return false;
-    if (certificate) certificate->swept.push_back({target, part, swept_gap(start_body, end_body, part, target)});
+    if (certificate) certificate->swept.push_back({0, 1, target, part, swept_gap(start_body, end_body, part, target)});
     return true;
   };
+  // A motion with stages that does not turn: a finger sliding along one edge sweeps a capsule
+  // (claim 8); the stretches whose capsule is apart from a target are not advanced.
+  std::array<std::vector<ExactChecker::Slide>, 4> slides;
+  if (!turns_ && motion_.kind != BodyMotion::Kind::move)
+    for (int f = 0; f < 4; ++f) slides[f] = checker.sliding_stretches(env_, motion_, f);
   std::vector<Pair> pairs;
   for (int target = -1; target < static_cast<int>(env_.obstacles().size()); ++target) {
     if (cull && culled(capsule, target)) continue;
     for (int part = -1; part < 4; ++part) {
       if ((cull && part < 0 && polygon_stands) || swept_apart(part, target)) continue;
-      Pair q{part, target};
+      Pair q;
+      q.part = part, q.target = target;
+      if (part >= 0)
+        for (const ExactChecker::Slide& slide : slides[part])
+          if (slide.apart[static_cast<std::size_t>(target + 1)] == Truth::yes) q.free.push_back({slide.t0, slide.t1});
       if (translation && part < 0 && motion_.from.theta == 0)
         if (const auto contact = checker.first_polygon_contact(env_, motion_.from, end, target)) {
           q.settled = true;
@@ -561,6 +571,17 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     const MotionPiece& piece = pieces_[piece_of(t)];
     for (Pair& q : pairs) {
       if (q.next != t || q.settled) continue;
+      if (const auto stretch = std::find_if(q.free.begin(), q.free.end(), [&](const auto& f) { return f[0] <= t && t < f[1]; });
+          stretch != q.free.end()) {
+        if (certificate) {
+          Placed a, b;
+          at((*stretch)[0], a);
+          at((*stretch)[1], b);
+          certificate->swept.push_back({(*stretch)[0], (*stretch)[1], q.target, q.part, swept_gap(a, b, q.part, q.target)});
+        }
+        q.next = (*stretch)[1] == 1 ? std::nextafter(1.0, 2.0) : (*stretch)[1];
+        continue;
+      }
       if (++evaluations > kMaxEvaluations) {
         if (hit.t <= 1) return collided();
         out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;

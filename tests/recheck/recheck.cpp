@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -1378,15 +1377,15 @@ class MotionCheck {
     return true;
   }
 
-  // Whether the region `part` sweeps over the move is certainly at least c away from `target`
-  // (c > 0), or certainly apart from it (c = 0). Only a translation (θ the same at both ends)
+  // Whether the region `part` sweeps over [t0, t1] of the move is certainly at least c away from
+  // `target` (c > 0), or certainly apart from it (c = 0). Only a translation (θ the same at both ends)
   // sweeps by one vector D: the region is then the hull of the part at both ends, bounded by
   // segments of the part's edges at both ends and its vertices' paths (a disc: its centre's
   // path, widened by r). Apart: no such segment crosses an edge of the target, each end of one
   // is far enough from the other, and neither lies inside the other.
-  bool swept_clear(int part, int target, const Q& c) const {
+  bool swept_clear(const Q& t0, const Q& t1, int part, int target, const Q& c) const {
     if (from_[2] != to_[2]) return false;
-    const Placed a = at(Q(0), part < 0, part), b = at(Q(1), part < 0, part);
+    const Placed a = at(t0, part < 0, part), b = at(t1, part < 0, part);
     std::vector<std::array<const Point*, 2>> paths;
     if (part >= 0) {
       paths.push_back({&*a.centre[part], &*b.centre[part]});
@@ -1503,15 +1502,15 @@ std::string check_move(const json& query, const json& answer, long prec) {
     if (!m.clear(t, part, target, clearance)) return "a certificate check's clearance does not hold: " + c.dump();
     ranges[{target, part}].push_back({t, until});
   }
-  std::set<std::pair<int, int>> swept;
   for (const json& c : answer.at("certificate").value("swept", json::array())) {
-    const int target = c.at(0), part = c.at(1);
-    if (!m.swept_clear(part, target, number(c.at(2)))) return "a certificate's swept pair is not apart: " + c.dump();
-    swept.insert({target, part});
+    const Q t = number(c.at(0)), until = number(c.at(1));
+    const int target = c.at(2), part = c.at(3);
+    if (until < t || !m.swept_clear(t, until, part, target, number(c.at(4))))
+      return "a certificate's swept stretch is not apart: " + c.dump();
+    ranges[{target, part}].push_back({t, until});
   }
-  for (const auto& [key, r] : ranges) swept.erase(key);
   const std::size_t pairs = 5 * (query.at("environment").at("obstacles").size() + 1);
-  if (ranges.size() + swept.size() != pairs) return "the certificate does not check every part against every target";
+  if (ranges.size() != pairs) return "the certificate does not check every part against every target";
   for (auto& [key, r] : ranges) {
     std::sort(r.begin(), r.end());
     Q covered = 0;

@@ -311,6 +311,53 @@ TEST_F(ContinuousMotionTest, SpeedsBoundTheTurn) {
   }
 }
 
+// docs/model.md §10, proofs/swept_translation.md claim 8: a finger sliding along one edge at a
+// placement sweeps a capsule, decided at once against each target. The square [0, 2s]² at its
+// centre (θ = 0), r = s/4, fingers at the edge middles; finger 0 slides along the bottom edge from
+// x = s/2 to 3s/2 (its disc's lowest point at y = −s/2) over a box whose top is a gap g·s below.
+// Every gap, at every scale, is free (the advancement alone needed a step per gap's worth of
+// travel); a box raised into the path collides.
+TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
+  using nlohmann::json;
+  for (const char* scale : {"1/1000000", "1", "1000000", "1000000000000", "1000000000000000"}) {
+    const Rational k = parse_rational(scale, "scale");
+    auto n = [](const Rational& q) { return json(to_string(q)); };
+    // A box [x0, x1] × [−3s, top] in a workspace of ±20s.
+    auto scene_with_box = [&](const Rational& x0, const Rational& x1, const Rational& top) {
+      json e;
+      e["bounds"] = json::array({json::array({n(-20 * k), n(-20 * k)}), json::array({n(20 * k), n(20 * k)})});
+      e["obstacles"] = json::array({json::array({json::array({n(x0), n(top)}), json::array({n(x0), n(-3 * k)}),
+                                                 json::array({n(x1), n(-3 * k)}), json::array({n(x1), n(top)})})});
+      return environment_from_json(e, "scene");
+    };
+    const Problem p = test::problem_with_radius(
+        ConvexPolygon({{Rational(0), Rational(0)}, {Rational(2 * k), Rational(0)}, {Rational(2 * k), Rational(2 * k)},
+                       {Rational(0), Rational(2 * k)}}),
+        to_string(Rational(k / 4)).c_str());
+    const exact::ExactChecker exact(p);
+    const double arc = p.radius * std::numbers::pi / 2, unit = to_double(k);
+    Grasp from, to;
+    for (int i = 0; i < 4; ++i) from[i] = to[i] = FingerParameter::make(test::at_length(p, (2 * i + 1) * unit + i * arc), "g");
+    from[0] = FingerParameter::make(test::at_length(p, 0.5 * unit), "g");
+    to[0] = FingerParameter::make(test::at_length(p, 1.5 * unit), "g");
+    const RegraspMotion slide = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
+    const Placement home{unit, unit, 0};
+    for (const char* gap : {"1/100000", "1/10000000", "1/1000000000", "1/1000000000000"}) {
+      const Environment e = scene_with_box(-2 * k, 4 * k, -k / 2 - k * parse_rational(gap, "gap"));
+      for (const auto& [method, order] : {std::pair{Method::parallel, std::optional<Order>{}},
+                                          std::pair{Method::sequential, std::optional<Order>{Order{0, 1, 2, 3}}}}) {
+        const MotionClearance m = regrasp_clearance_at(exact, e, home, slide, method, order, 0.1);
+        EXPECT_EQ(m.clearance, Clearance::free) << scale << " " << gap << " " << m.open;
+      }
+    }
+    // Raised to y = −s/4 over x ≥ s: finger 0 reaches it half-way.
+    const MotionClearance hit =
+        regrasp_clearance_at(exact, scene_with_box(k, 4 * k, -k / 4), home, slide, Method::parallel, std::nullopt, 0.1);
+    EXPECT_EQ(hit.clearance, Clearance::collides) << scale;
+    EXPECT_EQ(hit.answer.part, 0) << scale;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(SampledAndExact, MotionCollisionTest, ::testing::Values(0, 1));
 
 }  // namespace

@@ -184,7 +184,7 @@ TEST(Recheck, RefusesTamperedMoveAnswers) {
   ASSERT_EQ(swept["verdict"], "valid");
   ASSERT_EQ(swept["certificate"]["swept"].size(), 10u);
   EXPECT_EQ(recheck::check_move_answer(q, swept), "");
-  EXPECT_NE(recheck::check_move_answer(q, scaled(swept, "swept", 2, 10)), "");  // gaps overstated
+  EXPECT_NE(recheck::check_move_answer(q, scaled(swept, "swept", 4, 10)), "");  // gaps overstated
   EXPECT_NE(recheck::check_move_answer(q, dropped(swept, "swept")), "");        // a pair dropped
   json turned = q;
   turned["to"] = {-2.2, 1, 0.01};  // the same certificate for a motion that turns

@@ -109,7 +109,7 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
                           {"clearances", clearances}};
     if (!certificate->swept.empty()) {
       json swept = json::array();
-      for (const SweptCheck& c : certificate->swept) swept.push_back({c.target, c.part, c.gap});
+      for (const SweptCheck& c : certificate->swept) swept.push_back({c.t, c.until, c.target, c.part, c.gap});
       out["certificate"]["swept"] = swept;
     }
   }

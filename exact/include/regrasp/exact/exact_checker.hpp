@@ -101,6 +101,17 @@ class ExactChecker final : public StagewiseChecker {
   };
   std::optional<PolygonContact> first_polygon_contact(const Environment& environment, const Placement& from,
                                                       const Placement& to, int target) const;
+  /// The stretches [t0, t1] of a motion that does not turn (a regrasp at a placement, or a
+  /// combined motion whose placements share θ) over which finger `finger` slides along one edge:
+  /// its centre then moves affinely, and `apart[target + 1]` says whether the capsule it sweeps
+  /// is certainly apart from that target (yes), certainly meets it (no), or neither was shown at
+  /// the highest precision (proofs/swept_translation.md, claim 8). t0 and t1 are doubles inside
+  /// the exact stretch.
+  struct Slide {
+    double t0 = 0, t1 = 0;
+    std::vector<Truth> apart;
+  };
+  std::vector<Slide> sliding_stretches(const Environment& environment, const BodyMotion& motion, int finger) const;
   /// The doubles of approximate_report, with Arb enclosures of every quantity at the lowest
   /// precision (64, 128, … 1024 bits) at which every cofactor's and margin's sign is certain.
   StateReport explain_state(const Grasp& grasp) const override;

@@ -89,18 +89,21 @@ struct ClearanceCheck {
   double clearance = 0, speed = 0;
 };
 
-/// A (part, target) pair of a translation whose swept region is certainly apart from the
-/// target (swept_collision.hpp): free of it for every t, without clearance checks. `gap` is a
-/// certified lower bound of their distance (0 when the double intervals could not show one:
-/// the region is then only shown disjoint, at a higher precision).
+/// A stretch [t, until] over which a part moves by a translation (the whole body in a move whose
+/// placements share θ; a finger sliding along one edge at a placement, or while the body
+/// translates) and the region it sweeps is certainly apart from `target` (swept_collision.hpp):
+/// free of it there, without clearance checks. `gap` is a certified lower bound of their distance
+/// (0 when the double intervals could not show one: the region is then only shown disjoint, at a
+/// higher precision).
 struct SweptCheck {
+  double t = 0, until = 1;
   int target = -1, part = -1;
   double gap = 0;
 };
 
-/// What a continuous decision needs to be re-checked: every clearance it used, and the pairs
-/// settled by their swept regions. For each (part, target) pair, either it is swept apart or the
-/// [t, until] ranges of its checks cover [0, 1].
+/// What a continuous decision needs to be re-checked: every clearance it used, and the stretches
+/// settled by their swept regions. For each (part, target) pair, the [t, until] ranges of its
+/// checks and swept stretches cover [0, 1].
 struct MotionCertificate {
   std::vector<ClearanceCheck> checks;
   std::vector<SweptCheck> swept;
