@@ -8,6 +8,7 @@
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/decide/body_collision.hpp"
+#include "regrasp/decide/swept_collision.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/random.hpp"
@@ -297,6 +298,52 @@ TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
 
 namespace regrasp {
 namespace {
+
+// proofs/swept_translation.md, claims 2–4, by hand in doubles (every value below is exact in
+// binary): the square [−1, 1]² swept by (10, 0) from x = −5 (the region [−6, 6] × [−1, 1]), its
+// discs (r = 1/4) at its edges' middles, their centres' paths at y = −5/4, 0, 5/4, 0. Indexed
+// [target + 1][part + 1].
+TEST(SweptCollision, EachPartsSweptRegionMeetsWhatItCrosses) {
+  struct Exactly {
+    double of(const Rational& q) const { return to_double(q); }
+    Sign sign(double v) const { return sign_of(v); }
+    std::array<double, 2> bounds(double v) const { return {v, v}; }
+  };
+  auto body_at = [](double x) {
+    BodyGeometry<double> b;
+    b.polygon = {{x - 1, -1}, {x + 1, -1}, {x + 1, 1}, {x - 1, 1}};
+    b.centres = {{{x, -1.25}, {x + 1.25, 0}, {x, 1.25}, {x - 1.25, 0}}};
+    b.radius = 0.25, b.squared_radius = 0.0625;
+    return b;
+  };
+  auto swept_in = [&](const std::string& bounds, const std::string& obstacles) {
+    const Environment e = environment_from_json(
+        nlohmann::json::parse(R"({"bounds": )" + bounds + R"(, "obstacles": )" + obstacles + "}"), "swept");
+    return swept_collision(body_at(-5), body_at(5), e, Exactly{});
+  };
+  const std::string wide = "[[-12, -12], [12, 12]]";
+  // A wall x ∈ [0, 1/8], y ∈ [−9/8, 3/2] between the ends: of the polygon's region only the
+  // vertices' paths (y = ±1) cross it — its corners lie above and below the region. The bottom
+
+  const SweptPairs wall = swept_in(wide, "[[[0, -1.125], [0.125, -1.125], [0.125, 1.5], [0, 1.5]]]");
+  EXPECT_EQ(wall[1][0], Truth::yes);
+  EXPECT_EQ(wall[1][1], Truth::yes);
+  EXPECT_EQ(wall[1][2], Truth::yes);
+  EXPECT_EQ(wall[0][0], Truth::no);
+  // A box inside the region: no path crosses it, the region holds its corners; the bottom
+  // disc's path passes 3/4 below it.
+  const SweptPairs box = swept_in(wide, "[[[0, -0.5], [0.5, -0.5], [0.5, 0.5], [0, 0.5]]]");
+  EXPECT_EQ(box[1][0], Truth::yes);
+  EXPECT_EQ(box[1][1], Truth::no);
+  // Above everything: the top disc's capsule ends 1/2 below it.
+  const SweptPairs above = swept_in(wide, "[[[-3, 2], [3, 2], [3, 3], [-3, 3]]]");
+  for (std::size_t part = 0; part < 5; ++part) EXPECT_EQ(above[1][part], Truth::no) << part;
+  // The workspace's side at x = 49/8: the polygon ends at 6 inside it, the right disc at 13/2 beyond.
+  const SweptPairs side = swept_in("[[-12, -12], [6.125, 12]]", "[]");
+  EXPECT_EQ(side[0][0], Truth::no);
+  EXPECT_EQ(side[0][2], Truth::yes);
+  EXPECT_EQ(side[0][3], Truth::no);
+}
 
 // A touch at coordinates no binary ball holds exactly: the triangle (0,0), (1,0), (0,1) turns
 // about its mean (1/3, 1/3), so at (1/2, 1/2, 0) its corner sits at (1/6, 1/6), where an obstacle
