@@ -25,6 +25,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <queue>
 
 #include "problem_geometry.hpp"
 #include "regrasp/decide/body_collision.hpp"
@@ -92,6 +93,7 @@ struct Pair {
   double last_t = -1, last_clearance = 0;
   double probed_to = -1;  // the furthest probe made
   bool settled = false;   // its first contact is known exactly: free on [0, next), never advanced
+  std::int64_t evaluations = 0;
   std::vector<std::array<double, 2>> free;  // stretches shown free by their swept regions
 };
 
@@ -529,17 +531,33 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
 
   Hit hit;
   std::vector<Pair> pairs = make_pairs(checker, certificate, hit);
-  constexpr std::int64_t kMaxEvaluations = 200000;
+  // Budgets: a pair that needs more evaluations than this is a pass too close to tell (a
+  // tangency, or a Zeno approach), and so is a motion beyond the total; the total grows with
+  // the pairs, so that many targets near the path each get their share.
+  constexpr std::int64_t kPairEvaluations = 20000;
+  const std::int64_t max_evaluations = 200000 + 100 * static_cast<std::int64_t>(pairs.size());
   // Enclosing a first contact more finely than this many extra evaluations would cost is not
   // pursued: the enclosure then starts earlier, which only moves M's step-back earlier.
   constexpr std::int64_t kMaxRefinement = 2000;
   constexpr double kStall = 0x1p-44;
   std::int64_t evaluations = 0, refinement = 0;
-  auto least_horizon = [&]() {
-    double least = hit.t;
-    for (const Pair& q : pairs) least = std::min(least, q.next);
-    return least;
+  // The pairs due next, least `next` first (an entry is stale once its pair has moved on); the
+  // settled pairs are never due.
+  using Due = std::pair<double, std::size_t>;
+  std::priority_queue<Due, std::vector<Due>, std::greater<>> due;
+  double settled_least = 2;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (pairs[k].settled) settled_least = std::min(settled_least, pairs[k].next);
+    else if (pairs[k].next <= 1) due.push({pairs[k].next, k});
+  }
+  auto next_due = [&]() {
+    while (!due.empty() && due.top().first != pairs[due.top().second].next) due.pop();
+    return due.empty() ? 2.0 : due.top().first;
   };
+  // The least horizon: the body is certainly free before it. `during`: an instant whose pairs
+  // are being advanced (some still have it as their horizon).
+  double during = 2;
+  auto least_horizon = [&]() { return std::min({hit.t, settled_least, during, next_due()}); };
   auto collided = [&]() {
     out.clearance = Clearance::collides, out.t = hit.t, out.free_until = std::min(least_horizon(), hit.t);
     out.answer = CollisionAnswer{Clearance::collides, hit.target, hit.part, hit.exact ? 0 : 53};
@@ -557,11 +575,11 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     return static_cast<double>(k) / static_cast<double>(grid) >= hit.t;
   };
   Placed placed;
+  std::vector<std::size_t> now;
   for (;;) {
-    double t = 2;
-    for (const Pair& q : pairs)
-      if (!q.settled && q.next <= 1 && q.next < hit.t) t = std::min(t, q.next);
-    if (t > 1) {
+    during = 2;
+    double t = next_due();
+    if (t > 1 || t >= hit.t) {
       if (hit.t <= 1) return collided();
       out.free_until = 1;
       return out;
@@ -569,8 +587,25 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     if (hit.t <= 1 && enclosed()) return collided();
     if (placed.t != t) at(t, placed);
     const MotionPiece& piece = pieces_[piece_of(t)];
-    for (Pair& q : pairs) {
-      if (q.next != t || q.settled) continue;
+    // Every pair due at t, in their order.
+    now.clear();
+    while (next_due() == t) {
+      now.push_back(due.top().second);
+      due.pop();
+    }
+    std::sort(now.begin(), now.end());
+    during = t;
+    for (const std::size_t index : now) {
+      Pair& q = pairs[index];
+      // Its horizon moves on (and it is due again) whichever way the step below ends.
+      struct Requeue {
+        decltype(due)& queue;
+        const Pair& pair;
+        std::size_t index;
+        ~Requeue() {
+          if (pair.next <= 1) queue.push({pair.next, index});
+        }
+      } requeue{due, q, index};
       if (const auto stretch = std::find_if(q.free.begin(), q.free.end(), [&](const auto& f) { return f[0] <= t && t < f[1]; });
           stretch != q.free.end()) {
         if (certificate) {
@@ -582,10 +617,13 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
         q.next = (*stretch)[1] == 1 ? std::nextafter(1.0, 2.0) : (*stretch)[1];
         continue;
       }
-      if (++evaluations > kMaxEvaluations) {
+      if (++evaluations > max_evaluations || ++q.evaluations > kPairEvaluations) {
         if (hit.t <= 1) return collided();
         out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
-        out.open_to = 1, out.open = "more than " + std::to_string(kMaxEvaluations) + " clearance evaluations";
+        out.open_to = 1;
+        out.open = evaluations > max_evaluations
+                       ? "more than " + std::to_string(max_evaluations) + " clearance evaluations"
+                       : "more than " + std::to_string(kPairEvaluations) + " clearance evaluations of one part against one target";
         return finish();
       }
       if (hit.t <= 1) ++refinement;

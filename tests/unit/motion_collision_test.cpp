@@ -358,6 +358,32 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
   }
 }
 
+// Many targets near the path each get their share of the continuous decision's evaluations:
+// the square (r = 1/20, fingers on its left and bottom edges) runs 1,490 along a corridor of
+// 3,000 boxes 1/10 clear of it on both sides while turning by 1/20. It needs about 270,000
+// clearance evaluations, more than the motion's old total of 200,000 (then `degenerate`).
+TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
+  using nlohmann::json;
+  const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/20");
+  const exact::ExactChecker exact(p);
+  json e;
+  e["bounds"] = {{-760, -10}, {760, 10}};
+  e["obstacles"] = json::array();
+  for (int i = 0; i < 1500; ++i) {
+    const double x = -750 + i;
+    e["obstacles"].push_back({{x, 1.1}, {x + 0.5, 1.1}, {x + 0.5, 2.1}, {x, 2.1}});
+    e["obstacles"].push_back({{x, -2.2}, {x + 0.5, -2.2}, {x + 0.5, -1.2}, {x, -1.2}});
+  }
+  const Environment corridor = environment_from_json(e, "corridor");
+  MotionCertificate certificate;
+  const MotionClearance m =
+      exact.check_motion(corridor, BodyMotion::move({-745, 0, 0}, {745, 0, 0.05}, {0.05, 0.15, 0.85, 0.95}), 0.1, &certificate);
+  EXPECT_EQ(m.clearance, Clearance::free) << m.open;
+  EXPECT_GT(certificate.checks.size(), 200000u);
+  // Each box is checked against each part a bounded number of times (about 18 on average).
+  EXPECT_LT(certificate.checks.size(), 5u * 3000u * 40u);
+}
+
 INSTANTIATE_TEST_SUITE_P(SampledAndExact, MotionCollisionTest, ::testing::Values(0, 1));
 
 }  // namespace
