@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "problem_geometry.hpp"
+#include "swept_rotation.hpp"
 #include "regrasp/decide/body_collision.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 
@@ -386,6 +387,48 @@ std::vector<ExactChecker::Slide> ExactChecker::sliding_stretches(const Environme
     }
   }
   return out;
+}
+
+SweptPairs ExactChecker::swept_rotation(const Environment& environment, const Placement& at, const std::array<double, 2>& turn,
+                                        const std::array<double, 4>& fingers) const {
+  const Problem& problem = this->problem();
+  const RationalPoint& mean = vertex_mean(problem.polygon);
+  SweptPairs out(environment.obstacles().size() + 1);
+  for (auto& row : out) row.fill(Truth::undecided);
+  for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+    const TurnBalls turning(Ball::between(turn[0], turn[1]), prec);
+    if (turning.sign == 0) return out;
+    // The body at the start, relative to the centre it turns about.
+    const BodyGeometry<Ball> body = placed_body(problem, geometry().boundary(prec), mean, at, fingers, prec);
+    const Ball mx = Ball::of_double(at.x), my = Ball::of_double(at.y);
+    auto relative = [&](const std::array<Ball, 2>& p) { return BallXY{p[0] - mx, p[1] - my}; };
+    std::vector<BallXY> poly;
+    for (const auto& v : body.polygon) poly.push_back(relative(v));
+    std::array<BallXY, 4> centres;
+    for (int f = 0; f < 4; ++f) centres[f] = relative(body.centres[f]);
+    const auto& b = environment.bounds();
+    const std::array<Ball, 4> box{Ball::of(b.xmin, prec) - mx, Ball::of(b.ymin, prec) - my, Ball::of(b.xmax, prec) - mx,
+                                  Ball::of(b.ymax, prec) - my};
+    bool open = false;
+    for (int target = -1; target < static_cast<int>(environment.obstacles().size()); ++target) {
+      std::vector<BallXY> o;
+      if (target >= 0)
+        for (const auto& v : environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices())
+          o.push_back({Ball::of(v.x, prec) - mx, Ball::of(v.y, prec) - my});
+      for (int part = -1; part < 4; ++part) {
+        Truth& t = out[static_cast<std::size_t>(target + 1)][static_cast<std::size_t>(part + 1)];
+        if (t != Truth::undecided) continue;
+        if (target < 0)
+          t = part < 0 ? turned_points_leave(poly, Ball(0), turning, box, prec)
+                       : turned_points_leave({centres[part]}, body.radius, turning, box, prec);
+        else
+          t = part < 0 ? turned_polygon_meets(poly, turning, o, prec)
+                       : turned_disc_meets(centres[part], body.radius, turning, o, prec);
+        open |= t == Truth::undecided;
+      }
+    }
+    if (!open || prec >= options_.max_precision) return out;
+  }
 }
 
 }  // namespace regrasp::exact

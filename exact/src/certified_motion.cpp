@@ -554,6 +554,21 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     while (!due.empty() && due.top().first != pairs[due.top().second].next) due.pop();
     return due.empty() ? 2.0 : due.top().first;
   };
+  // A turn in place whose pair advances slowly (a pass close to a vertex's arc: a step per gap's
+  // worth of arc) is decided by the regions its parts sweep instead (proofs/swept_rotation.md),
+  // once for all pairs, when the first such pair asks: shown apart, the pair is free throughout.
+  const bool in_place = motion_.kind == BodyMotion::Kind::move && turns_ && motion_.from.x == motion_.to.x &&
+                        motion_.from.y == motion_.to.y;
+  constexpr std::int64_t kSweepAfter = 1000;
+  std::optional<SweptPairs> turned;
+  auto swept_free = [&](Pair& q) {
+    if (!in_place) return false;
+    if (!turned) turned = checker.swept_rotation(env_, motion_.from, {dtheta_.inf(), dtheta_.sup()}, motion_.fingers);
+    if ((*turned)[static_cast<std::size_t>(q.target + 1)][static_cast<std::size_t>(q.part + 1)] != Truth::no) return false;
+    if (certificate) certificate->swept.push_back({0, 1, q.target, q.part, 0});
+    q.next = std::nextafter(1.0, 2.0);
+    return true;
+  };
   // The least horizon: the body is certainly free before it. `during`: an instant whose pairs
   // are being advanced (some still have it as their horizon).
   double during = 2;
@@ -617,6 +632,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
         q.next = (*stretch)[1] == 1 ? std::nextafter(1.0, 2.0) : (*stretch)[1];
         continue;
       }
+      if (q.evaluations == kSweepAfter && swept_free(q)) continue;
       if (++evaluations > max_evaluations || ++q.evaluations > kPairEvaluations) {
         if (hit.t <= 1) return collided();
         out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
@@ -646,6 +662,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
       if (certificate && c > 0) certificate->checks.push_back({t, std::min(next, 1.0), q.target, q.part, c, v});
       const double previous_t = q.last_t, previous_c = q.last_clearance;
       q.last_t = t, q.last_clearance = c;
+      if (next - t < kStall && next < piece.t1 && swept_free(q)) continue;
       if (next - t < kStall && next < piece.t1) {
         // No progress: a look for a collision just ahead, else the motion stays open from here.
         if (hit.t > 1)

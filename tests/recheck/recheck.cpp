@@ -1167,6 +1167,16 @@ bool inside_exactly(const QPoint& x, const std::vector<QPoint>& poly) {
   }
   return in;
 }
+// The squared distance from x to the closed segment [a, b], exactly.
+Q squared_distance_exactly(const QPoint& x, const QPoint& a, const QPoint& b) {
+  const Q dx = b[0] - a[0], dy = b[1] - a[1], wx = x[0] - a[0], wy = x[1] - a[1];
+  const Q u = wx * dx + wy * dy, dd = dx * dx + dy * dy;
+  if (u <= 0) return wx * wx + wy * wy;
+  if (u >= dd) return Q((x[0] - b[0]) * (x[0] - b[0]) + (x[1] - b[1]) * (x[1] - b[1]));
+  const Q cr = wx * dy - wy * dx;
+  return cr * cr / dd;
+}
+
 bool polygons_meet_exactly(const std::vector<QPoint>& a, const std::vector<QPoint>& b) {
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j)
@@ -1230,6 +1240,56 @@ bool disc_meets_segment(const Point& c, const Iv& r, const Point& a, const Point
   const Iv u = wx * dx + wy * dy, dd = dx * dx + dy * dy;
   const Iv cr = wx * dy - wy * dx;
   return u.sign() == 1 && (dd - u).sign() == 1 && certainly_le(cr * cr, r2 * dd);
+}
+
+// ---- Turns in place: arcs about a centre (proofs/swept_rotation.md), by angles ----
+
+// Whether the point w (relative to the centre, on the circle the arc lies on) is certainly off
+// the arc from angle a0 over the turn d (either sign): its angle less a0, shifted by every whole
+// turn that could matter, certainly outside [0, d] (or [d, 0]).
+bool off_arc(const Point& w, const Iv& a0, const Iv& d) {
+  Iv angle(a0.prec()), two_pi(a0.prec());
+  mpfi_atan2(angle.p(), w.y.p(), w.x.p());
+  mpfi_const_pi(two_pi.p());
+  two_pi = two_pi + two_pi;
+  if (d.sign() == 2) return false;
+  const Iv lo = d.sign() < 0 ? d : Iv::of(Q(0), d.prec()), hi = d.sign() < 0 ? Iv::of(Q(0), d.prec()) : d;
+  // A whole turn or more holds every point; within one, the shifts by −2π to 2π are all that matter.
+  if ((hi - lo - two_pi).sign() != -1) return false;
+  const Iv off = angle - a0;
+  for (int k = -2; k <= 2; ++k) {
+    const Iv shifted = off + Iv::of(Q(k), d.prec()) * two_pi;
+    if (!((shifted - lo).sign() == -1 || (shifted - hi).sign() == 1)) return false;
+  }
+  return true;
+}
+
+// Whether the arc of w0 (radius |w0|) over the turn certainly misses the closed segment [a, b]:
+// the circle misses its line's stretch, or each meeting point is certainly off the arc.
+bool arc_misses_segment(const Point& w0, const Iv& a0, const Iv& d, const Point& a, const Point& b) {
+  const Iv ex = b.x - a.x, ey = b.y - a.y;
+  const Iv A = ex * ex + ey * ey, B = a.x * ex + a.y * ey, C = a.x * a.x + a.y * a.y - (w0.x * w0.x + w0.y * w0.y);
+  const Iv disc = B * B - A * C;
+  if (disc.sign() == -1) return true;
+  if (disc.sign() != 1 && disc.sign() != 0) return false;
+  const Iv r = root(disc);
+  for (const Iv& s : {(-B - r) / A, (-B + r) / A}) {
+    if (s.sign() == -1 || (s - Iv::of(Q(1), s.prec())).sign() == 1) continue;
+    if (!off_arc({a.x + s * ex, a.y + s * ey}, a0, d)) return false;
+  }
+  return true;
+}
+
+// Whether the arc certainly misses the circle of radius r about c.
+bool arc_misses_circle(const Point& w0, const Iv& a0, const Iv& d, const Point& c, const Iv& r) {
+  const Iv cc = c.x * c.x + c.y * c.y, R2 = w0.x * w0.x + w0.y * w0.y;
+  if (cc.sign() != 1) return false;
+  const Iv len = root(cc);
+  const Iv k = (R2 - r * r + cc) / (Iv::of(Q(2), cc.prec()) * len), h2 = R2 - k * k;
+  if (h2.sign() == -1) return true;
+  if (h2.sign() != 1 && h2.sign() != 0) return false;
+  const Iv h = root(h2), ux = c.x / len, uy = c.y / len;
+  return off_arc({k * ux - h * uy, k * uy + h * ux}, a0, d) && off_arc({k * ux + h * uy, k * uy - h * ux}, a0, d);
 }
 
 class MotionCheck {
@@ -1339,8 +1399,27 @@ class MotionCheck {
     return polygons_meet_exactly(poly, obstacles_exact_.at(static_cast<std::size_t>(target)));
   }
 
+  // Whether the polygon, not turned at t (θ(t) = 0: rational), is at least c away from an
+  // obstacle, exactly: apart, and every vertex–edge distance at least c (the distance between
+  // disjoint polygons is one).
+  bool polygon_clear_exactly(const Q& t, int target, const Q& c) const {
+    if (polygon_meets_exactly(t, target)) return false;
+    std::vector<QPoint> poly;
+    for (const auto& o : offsets_)
+      poly.push_back({Q(from_[0] + t * (to_[0] - from_[0]) + o[0]), Q(from_[1] + t * (to_[1] - from_[1]) + o[1])});
+    const std::vector<QPoint>& o = obstacles_exact_.at(static_cast<std::size_t>(target));
+    const Q need = c * c;
+    for (std::size_t i = 0; i < poly.size(); ++i)
+      for (std::size_t j = 0; j < o.size(); ++j)
+        if (squared_distance_exactly(poly[i], o[j], o[(j + 1) % o.size()]) < need ||
+            squared_distance_exactly(o[j], poly[i], poly[(i + 1) % poly.size()]) < need)
+          return false;
+    return true;
+  }
+
   // Whether part is certainly at least c away from target at t.
   bool clear(const Q& t, int part, int target, const Q& c) const {
+    if (part < 0 && target >= 0 && from_[2] == 0 && (t == 0 || to_[2] == 0)) return polygon_clear_exactly(t, target, c);
     const Placed b = at(t, part < 0, part);
     const Iv gap = Iv::of(c, prec_);
     if (target < 0) {
@@ -1365,7 +1444,7 @@ class MotionCheck {
     // Disjoint (no vertex of one inside the other, no edges crossing) and every vertex–edge
     // distance at least c: the distance between two disjoint polygons is a vertex–edge one.
     if (inside(b.polygon[0], o) != std::optional<bool>(false) || inside(o[0], b.polygon) != std::optional<bool>(false) ||
-        edges_cross(b.polygon, o, false))
+        may_cross_properly(b.polygon, o))
       return false;
     const Iv need = gap * gap;
     for (std::size_t i = 0; i < b.polygon.size(); ++i)
@@ -1384,7 +1463,7 @@ class MotionCheck {
   // path, widened by r). Apart: no such segment crosses an edge of the target, each end of one
   // is far enough from the other, and neither lies inside the other.
   bool swept_clear(const Q& t0, const Q& t1, int part, int target, const Q& c) const {
-    if (from_[2] != to_[2]) return false;
+    if (from_[2] != to_[2]) return t0 == 0 && t1 == 1 && turned_clear(part, target);
     const Placed a = at(t0, part < 0, part), b = at(t1, part < 0, part);
     std::vector<std::array<const Point*, 2>> paths;
     if (part >= 0) {
@@ -1437,6 +1516,93 @@ class MotionCheck {
     return true;
   }
 
+  // Whether the region `part` sweeps in a turn in place (x, y fixed) is certainly apart from
+  // `target`: every point of the part moves on an arc about the placement's point; the polygon's
+  // region is bounded by its vertices' arcs and its edges at both ends, a disc's is its
+  // centre's arc widened by r.
+  bool turned_clear(int part, int target) const {
+    if (from_[0] != to_[0] || from_[1] != to_[1]) return false;
+    const Q x = from_[0], y = from_[1];
+    const Placed a = at(Q(0), part < 0, part), b = at(Q(1), part < 0, part);
+    auto rel = [&](const Point& p) { return Point{p.x - Iv::of(x, prec_), p.y - Iv::of(y, prec_)}; };
+    auto angle = [&](const Point& w) {
+      Iv out(prec_);
+      mpfi_atan2(out.p(), w.y.p(), w.x.p());
+      return out;
+    };
+    std::vector<Point> start, end;
+    if (part < 0) {
+      for (const Point& v : a.polygon) start.push_back(rel(v));
+      for (const Point& v : b.polygon) end.push_back(rel(v));
+    } else {
+      start.push_back(rel(*a.centre[part]));
+      end.push_back(rel(*b.centre[part]));
+    }
+    const Iv zero = Iv::of(Q(0), prec_), margin = part >= 0 ? a.r : zero;
+    if (target < 0) {
+      // Along each axis the arc reaches its radius where it holds that direction, else an end.
+      const std::array<Iv, 4> side{Iv::of(x - bounds_[0], prec_), Iv::of(y - bounds_[1], prec_), Iv::of(bounds_[2] - x, prec_),
+                                   Iv::of(bounds_[3] - y, prec_)};
+      const std::array<std::array<int, 2>, 4> axis{{{-1, 0}, {0, -1}, {1, 0}, {0, 1}}};
+      for (std::size_t i = 0; i < start.size(); ++i) {
+        const Iv radius = root(start[i].x * start[i].x + start[i].y * start[i].y);
+        for (int k = 0; k < 4; ++k) {
+          const Iv ax = Iv::of(Q(axis[k][0]), prec_), ay = Iv::of(Q(axis[k][1]), prec_);
+          for (const Point* w : {&start[i], &end[i]})
+            if ((side[k] - (ax * w->x + ay * w->y) - margin).sign() != 1) return false;
+          if (!off_arc({ax * radius, ay * radius}, angle(start[i]), dtheta_) && (side[k] - radius - margin).sign() != 1)
+            return false;
+        }
+      }
+      return true;
+    }
+    std::vector<Point> o;
+    for (const Point& v : obstacles_.at(static_cast<std::size_t>(target))) o.push_back(rel(v));
+    const std::size_t m = o.size();
+    if (part >= 0) {
+      const Point& c0 = start[0];
+      if (inside(*a.centre[part], obstacles_.at(static_cast<std::size_t>(target))) != std::optional<bool>(false)) return false;
+      for (std::size_t j = 0; j < m; ++j) {
+        const Point &p = o[j], &q = o[(j + 1) % m];
+        for (const Point* e : {&c0, static_cast<const Point*>(&end[0])})
+          if ((squared_distance_below(*e, p, q) - a.r * a.r).sign() != 1) return false;
+        const Iv a0 = angle(c0);
+        if (!arc_misses_segment(c0, a0, dtheta_, p, q) || !arc_misses_circle(c0, a0, dtheta_, p, a.r)) return false;
+        const Iv ex = q.x - p.x, ey = q.y - p.y, len = root(ex * ex + ey * ey);
+        const Iv nx = -ey / len * a.r, ny = ex / len * a.r;
+        if (!arc_misses_segment(c0, a0, dtheta_, {p.x + nx, p.y + ny}, {q.x + nx, q.y + ny}) ||
+            !arc_misses_segment(c0, a0, dtheta_, {p.x - nx, p.y - ny}, {q.x - nx, q.y - ny}))
+          return false;
+      }
+      return true;
+    }
+    const std::size_t n = start.size();
+    auto edges_apart = [&](const std::vector<Point>& poly) {
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < m; ++j) {
+          const int o1 = orient(poly[i], poly[(i + 1) % n], o[j]), o2 = orient(poly[i], poly[(i + 1) % n], o[(j + 1) % m]);
+          const int o3 = orient(o[j], o[(j + 1) % m], poly[i]), o4 = orient(o[j], o[(j + 1) % m], poly[(i + 1) % n]);
+          const bool apart = (o1 != 2 && o2 != 2 && o1 * o2 > 0) || (o3 != 2 && o4 != 2 && o3 * o4 > 0);
+          if (!apart) return false;
+        }
+      return true;
+    };
+    // The start exactly where it does not turn (θ = 0: rational), where a collinear pair of
+    // edges cannot be told apart by intervals.
+    if (from_[2] == 0 ? polygon_meets_exactly(Q(0), target) : !edges_apart(start)) return false;
+    if (!edges_apart(end)) return false;
+    const Iv back = -dtheta_;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < m; ++j) {
+        if (!arc_misses_segment(start[i], angle(start[i]), dtheta_, o[j], o[(j + 1) % m])) return false;
+        if (!arc_misses_segment(o[j], angle(o[j]), back, start[i], start[(i + 1) % n])) return false;
+      }
+    for (const Point& q : o)
+      if ((from_[2] != 0 && inside(q, start) != std::optional<bool>(false)) || inside(q, end) != std::optional<bool>(false))
+        return false;
+    return from_[2] == 0 || inside(start[0], o) == std::optional<bool>(false);
+  }
+
   // How fast the part's distance to anything can change per unit t: at most |ΔX| + |Δθ|·ρ, with ρ
   // the largest distance from the vertex mean of a polygon point (a vertex: the polygon is
   // convex) or, for a disc, of its centre (the disc's distance is its centre's less r; a centre
@@ -1453,6 +1619,20 @@ class MotionCheck {
   }
 
  private:
+  // Whether some edge of a may cross some edge of b at an inner point of both (their ends on
+  // either side of each other's line). Touching and overlapping along a line are not crossings:
+  // they put an end at distance 0 from the other edge, which the distance checks catch.
+  static bool may_cross_properly(const std::vector<Point>& a, const std::vector<Point>& b) {
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j) {
+        const Point &p = a[i], &q = a[(i + 1) % a.size()], &r = b[j], &s = b[(j + 1) % b.size()];
+        const int o1 = orient(p, q, r), o2 = orient(p, q, s), o3 = orient(r, s, p), o4 = orient(r, s, q);
+        const bool certain = o1 != 2 && o2 != 2 && o3 != 2 && o4 != 2;
+        if (!certain || (o1 * o2 < 0 && o3 * o4 < 0)) return true;
+      }
+    return false;
+  }
+
   // Whether some edge of a certainly properly crosses some edge of b (want = true), or whether
   // some pair of edges may meet (want = false: true unless every pair certainly does not).
   static bool edges_cross(const std::vector<Point>& a, const std::vector<Point>& b, bool want) {

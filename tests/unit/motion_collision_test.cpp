@@ -298,14 +298,15 @@ TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
   }
 }
 
-// The speed bound, by hand: a pure turn by Δθ = 2 moves the polygon's corner (at √2 from the
-// centre) 2√2 per unit t; a disc, whose centre is at most √2 + r from the centre, 2(√2 + 1/4).
+// The speed bound, by hand: a turn by Δθ = 2 moves the polygon's corner (at √2 from the centre)
+// 2√2 per unit t and a disc, whose centre is at most √2 + r from the centre, 2(√2 + 1/4); moving
+// by 1/2 meanwhile adds 1/2. (A turn in place is decided by its arcs, without speeds.)
 TEST_F(ContinuousMotionTest, SpeedsBoundTheTurn) {
   MotionCertificate certificate;
-  (void)exact.check_motion(scene("[]"), BodyMotion::move({0, 0, 0}, {0, 0, 2}, s.middles), 0.1, &certificate);
+  (void)exact.check_motion(scene("[]"), BodyMotion::move({0, 0, 0}, {0.5, 0, 2}, s.middles), 0.1, &certificate);
   ASSERT_FALSE(certificate.checks.empty());
   for (const ClearanceCheck& c : certificate.checks) {
-    const double expected = c.part < 0 ? 2 * std::sqrt(2.0) : 2 * (std::sqrt(2.0) + 0.25);
+    const double expected = 0.5 + (c.part < 0 ? 2 * std::sqrt(2.0) : 2 * (std::sqrt(2.0) + 0.25));
     EXPECT_NEAR(c.speed, expected, 1e-12);
     EXPECT_GE(c.speed, expected);
   }

@@ -200,6 +200,23 @@ TEST(Recheck, RefusesTamperedMoveAnswers) {
   EXPECT_NE(recheck::check_move_answer(q, scaled(free, "clearances", 5, 0.5)), "");  // speeds understated
 }
 
+// A move query in exact texts: the rectangle [0, w] × [0, h] with radius r and the fingers
+// `grasp`, in the workspace [−b, b]², with one box {x0, y0, x1, y1}; no placements yet.
+json rectangle_move_query(const Rational& w, const Rational& h, const Rational& r, const json& grasp, const Rational& b,
+                          const std::array<Rational, 4>& box) {
+  auto n = [](const Rational& q) { return json(to_string(q)); };
+  auto point = [&](const Rational& x, const Rational& y) { return json::array({n(x), n(y)}); };
+  json q;
+  q["query"] = "move";
+  q["polygon"] = json::array({point(0, 0), point(w, 0), point(w, h), point(0, h)});
+  q["radius"] = n(r);
+  q["grasp"] = grasp;
+  q["environment"]["bounds"] = json::array({point(-b, -b), point(b, b)});
+  q["environment"]["obstacles"] = json::array(
+      {json::array({point(box[0], box[1]), point(box[2], box[1]), point(box[2], box[3]), point(box[0], box[3])})});
+  return q;
+}
+
 // Translations are decided by their swept regions (docs/model.md §10, proofs/swept_translation.md)
 // at any scale and any positive gap: the square [0, 2s]² (r = s/20, fingers on its bottom and
 // left edges) slides along x under a slab whose underside is a gap g·s above its top edge, over
@@ -208,16 +225,8 @@ TEST(Recheck, TranslationsPastAGapAreDecidedAtEveryScale) {
   for (const char* scale : {"1e-6", "1", "1e6", "1e12", "1e15"}) {
     for (const char* gap : {"1e-5", "1e-7", "1e-10", "0"}) {
       const Rational s = parse_rational(scale, "scale"), g = parse_rational(gap, "gap");
-      auto n = [](const Rational& q) { return json(to_string(q)); };
-      auto point = [&](const Rational& x, const Rational& y) { return json::array({n(x), n(y)}); };
-      json q;
-      q["query"] = "move";
-      q["polygon"] = json::array({point(0, 0), point(2 * s, 0), point(2 * s, 2 * s), point(0, 2 * s)});
-      q["radius"] = n(s / 20);
-      q["grasp"] = {0.05, 0.15, 0.85, 0.95};
-      q["environment"]["bounds"] = json::array({point(-20 * s, -20 * s), point(20 * s, 20 * s)});
-      q["environment"]["obstacles"] = json::array({json::array(
-          {point(-10 * s, s * (1 + g)), point(10 * s, s * (1 + g)), point(10 * s, 3 * s), point(-10 * s, 3 * s)})});
+      const json q = rectangle_move_query(2 * s, 2 * s, s / 20, {0.05, 0.15, 0.85, 0.95}, 20 * s,
+                                          {-10 * s, s * (1 + g), 10 * s, 3 * s});
       json moved = q;
       moved["from"] = {to_double(-5 * s), 0, 0};
       moved["to"] = {to_double(5 * s), 0, 0};
@@ -269,6 +278,38 @@ TEST(Recheck, TouchesOfATranslatingPolygonAreNamedExactly) {
   const json missed = exact_answer(missed_q);
   EXPECT_EQ(missed["verdict"], "valid") << missed.dump();
   EXPECT_EQ(recheck::check_move_answer(missed_q, missed), "");
+}
+
+// A turn in place is decided by its parts' arcs (docs/model.md §10, proofs/swept_rotation.md): the
+// rectangle [0, 6s] × [0, 8s] turns a quarter about its mean, its corners on the circle of radius
+// 5s, under an obstacle's edge g·s above the circle's top (the advancement alone needed a step
+// per gap's worth of arc: 1e-10 was degenerate; a pair slow to advance is settled by its arcs).
+// Passing is valid and re-checks; an edge 1e-4·s into the circle is met, and the passing
+// certificate does not re-check for it.
+TEST(Recheck, TurnsInPlaceAreDecidedByTheirArcs) {
+  for (const char* scale : {"1/1000", "1", "1000000"}) {
+    const Rational k = parse_rational(scale, "scale");
+    auto query = [&](const Rational& gap) {
+      json q = rectangle_move_query(6 * k, 8 * k, k / 20, {0.05, 0.15, 0.3, 0.45}, 20 * k, {-3 * k, k * (5 + gap), 3 * k, 7 * k});
+      q["from"] = {0, 0, 0};
+      q["to"] = {0, 0, 1.5707963267948966};
+      return q;
+    };
+    for (const char* gap : {"1/10000000000", "1/10000000"}) {
+      const json q = query(parse_rational(gap, "gap"));
+      const json a = exact_answer(q);
+      ASSERT_EQ(a["verdict"], "valid") << scale << " " << gap << " " << a.dump();
+      // The pairs that pass the edge closely are settled by their arcs.
+      EXPECT_TRUE(a["certificate"].contains("swept")) << scale << " " << gap;
+      EXPECT_EQ(recheck::check_move_answer(q, a), "") << scale << " " << gap;
+      const json into = query(Rational(-1, 10000));
+      EXPECT_NE(recheck::check_move_answer(into, a), "") << scale << " " << gap;
+    }
+    const json into = query(Rational(-1, 10000));
+    const json hit = exact_answer(into);
+    EXPECT_EQ(hit["verdict"], "invalid") << scale;
+    EXPECT_EQ(recheck::check_move_answer(into, hit), "") << scale;
+  }
 }
 
 // The shorter rotation at its wraps (docs/model.md §10): a needle turning a half turn, where

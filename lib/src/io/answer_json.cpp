@@ -1,6 +1,7 @@
 #include "regrasp/io/answer_json.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/rational.hpp"
@@ -98,13 +99,16 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
     out["degenerate"] = d;
   } else if (m.continuous && certificate) {
     json clearances = json::array();
-    double least = certificate->checks.empty() ? certificate->swept.empty() ? 0 : certificate->swept.front().gap
-                                               : certificate->checks.front().clearance;
+    // The least clearance or gap shown (a swept pair shown apart without a bound adds none; 0
+    // when none is).
+    double least = std::numeric_limits<double>::infinity();
     for (const ClearanceCheck& c : certificate->checks) {
       least = std::min(least, c.clearance);
       clearances.push_back({c.t, c.until, c.target, c.part, c.clearance, c.speed});
     }
-    for (const SweptCheck& c : certificate->swept) least = std::min(least, c.gap);
+    for (const SweptCheck& c : certificate->swept)
+      if (c.gap > 0) least = std::min(least, c.gap);
+    if (least == std::numeric_limits<double>::infinity()) least = 0;
     out["certificate"] = {{"checks", certificate->checks.size()}, {"least_clearance", least},
                           {"clearances", clearances}};
     if (!certificate->swept.empty()) {

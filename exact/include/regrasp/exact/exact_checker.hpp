@@ -91,6 +91,12 @@ class ExactChecker final : public StagewiseChecker {
   /// the highest; `undecided` only for a pair still unsettled there.
   SweptPairs swept_translation(const Environment& environment, const Placement& from, const Placement& to,
                                const std::array<double, 4>& fingers) const;
+  /// A turn in place's swept regions (proofs/swept_rotation.md): the body at `at` turned by Δ,
+  /// enclosed by `turn` (certainly not zero), about the placement's point with its fingers
+  /// standing; each (part, target) pair in balls at rising precision (`yes`: they meet). The
+  /// body at `at` must be certainly free (check_body): the start's own predicates are not asked.
+  SweptPairs swept_rotation(const Environment& environment, const Placement& at, const std::array<double, 2>& turn,
+                            const std::array<double, 4>& fingers) const;
   /// The polygon's first contact with `target` (−1: the workspace's boundary) in a translation
   /// at θ = 0, exactly (proofs/swept_translation.md, claim 7): `first`, the least t in [0, 1]
   /// where it touches the target, and `witness`, an instant where it certainly meets it —
