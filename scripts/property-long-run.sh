@@ -33,7 +33,8 @@ ParallelRegraspsAcrossVerticesWhileOthersMoveAreDecidedAndRecheck:50000
 FingersSentPastEachOtherAreInvalid:100000
 JsonRoundTripsExactly:100000
 TravelGoesTheWayTheModelSays:100000
-CollisionVerdictsAgreeAwayFromTouching:100000"
+CollisionVerdictsAgreeAwayFromTouching:100000
+TurnsInPlaceSweptAgreeWithTheAdvancement:100000"
 echo "$plan" | xargs -P 2 -I{} bash -c '
   name=${1%%:*}; cases=${1##*:}
   start=$(date +%s)

@@ -1027,6 +1027,40 @@ TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
 // same verdict; and an exact collision's witness collides in double too (but within rounding).
 // Moves (rotations, translations and both), regrasps at a placement (parallel, or sequential in
 // a random order) and combined motions are drawn; a collision the samples step over is reached.
+// The swept regions of a turn in place (proofs/swept_rotation.md) against the advancement and
+// fine samples: every pair apart ⇒ the motion is not found colliding and no sample collides;
+// some pair meeting ⇒ the motion is not found free.
+TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
+  check_reaching({"every pair apart", "some pair meets"}, [&](Reached& reached) {
+    const test::ProblemCase c = *test::problems();
+    const Problem p = c.problem();
+    const std::optional<Environment> env = random_environment(p);
+    if (!env) RC_DISCARD("an invalid random environment");
+    const std::array<double, 4> f = parameter_values(*test::grasps());
+    const Placement a = random_placement(p, 3.0);
+    const exact::ExactChecker exact(p);
+    if (exact.check_body(*env, a, f).clearance != Clearance::free) RC_DISCARD("not free at the start");
+    const Placement b{a.x, a.y, a.theta + between(-3.0, 3.0)};
+    if (b.theta == a.theta) RC_DISCARD("no turn");
+    const Turn turn = turn_between(a, b, Rotation::direct);
+    const SweptPairs swept = exact.swept_rotation(*env, a, turn.enclosure, f);
+    bool apart = true, meets = false;
+    for (const auto& row : swept)
+      for (Truth t : row) apart &= t == Truth::no, meets |= t == Truth::yes;
+    reached("every pair apart", apart);
+    reached("some pair meets", meets);
+    const MotionClearance m = exact.check_motion(*env, BodyMotion::move(a, b, f), 0.1);
+    if (apart) {
+      RC_ASSERT(m.clearance != Clearance::collides);
+      const sampled::SampledChecker samples(p, 0.95);
+      // 50 steps over the turn (sd against the placement distance, 0.5|Δθ| here).
+      RC_ASSERT(sampled_motion_clearance(samples, *env, BodyMotion::move(a, b, f), placement_distance(a, b) / 50).clearance !=
+                Clearance::collides);
+    }
+    if (meets) RC_ASSERT(m.clearance != Clearance::free);
+  });
+}
+
 TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
   check_reaching({"free", "collides", "samples step over a collision", "pure rotation", "pure translation",
                   "regrasp at a placement", "combined"},
