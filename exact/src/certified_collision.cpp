@@ -291,98 +291,133 @@ std::optional<ExactChecker::PolygonContact> ExactChecker::first_polygon_contact(
 
 namespace {
 
-// The parameter ranges [lo, hi] of a finger's travel over its stage, within [0, 1), that lie
-// certainly on one edge: the travel's range cut by each segment feature's (its ends pulled in
-// to exact rationals inside the feature), checked by the boundary itself.
-std::vector<std::array<Rational, 2>> edge_ranges(const CertifiedBoundary& boundary, const Rational& a, const Rational& d) {
-  std::vector<std::array<Rational, 2>> out;
+// A stretch of a finger's travel on one feature: parameters [from, to] (shifted by a whole turn
+// where the travel wraps), and for an arc its vertex's index (−1: an edge).
+struct FeatureRange {
+  Rational from, to;
+  long arc_vertex = -1;
+};
+
+// The parameter ranges of a finger's travel over its stage, from a to a + d, that lie certainly on
+// one feature: the travel's range cut by each feature's, pulled in to rationals inside it (a
+// parameter p with p·L between start↑·L/L↓ and end↓·L/L↑ lies between the feature's ends). Arcs
+// only when `arcs`.
+std::vector<FeatureRange> feature_ranges(const CertifiedBoundary& boundary, const Rational& a, const Rational& d, bool arcs) {
+  std::vector<FeatureRange> out;
   const Rational lo = sgn(d) < 0 ? Rational(a + d) : a, hi = sgn(d) < 0 ? a : Rational(a + d);
   const Rational length_lo = exact_rational(boundary.length().lower()), length_hi = exact_rational(boundary.length().upper());
-  for (std::size_t j = 0; j < boundary.features().size(); ++j) {
-    const CertifiedBoundary::Feature& f = boundary.features()[j];
-    if (!f.segment) continue;
+  for (const CertifiedBoundary::Feature& f : boundary.features()) {
+    if (!f.segment && !arcs) continue;
     const Rational start = exact_rational(f.start.upper()) / length_lo;
     const Rational end = exact_rational((f.start + f.length).lower()) / length_hi;
     for (int shift = -1; shift <= 1; ++shift) {
       const Rational from = std::max(lo, Rational(start + shift)), to = std::min(hi, Rational(end + shift));
-      if (from >= to) continue;
-      int segment = -1;
-      (void)boundary.enclose(from - shift, to - shift, &segment);
-      if (segment >= 0) out.push_back({from, to});
+      if (from < to) out.push_back({from, to, f.segment ? -1 : static_cast<long>(f.vertex)});
     }
   }
   return out;
 }
 
+// A parameter shifted by a whole turn into [0, 1).
+Rational wrapped(const Rational& s) {
+  const Rational in = s - (s >= 1 ? 1 : 0);
+  return in < 0 ? Rational(in + 1) : in;
+}
+
 }  // namespace
+
+std::vector<Truth> ExactChecker::slide_apart(const Environment& environment, const BodyMotion& motion,
+                                             const std::array<Rational, 2>& range, const std::array<Rational, 2>& t,
+                                             long arc_vertex) const {
+  using namespace collision_detail;
+  const Problem& problem = this->problem();
+  const RationalPoint& mean = vertex_mean(problem.polygon);
+  const Rational x0 = exact_rational(motion.from.x), y0 = exact_rational(motion.from.y);
+  const Rational dx = exact_rational(motion.to.x) - x0, dy = exact_rational(motion.to.y) - y0;
+  std::vector<Truth> apart(environment.obstacles().size() + 1, Truth::undecided);
+  for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+    const CertifiedBoundary& boundary = geometry().boundary(prec);
+    const BallArith arith{prec};
+    Ball sn, cs;
+    sin_cos(sn, cs, Ball::of_double(motion.from.theta), prec);
+    // A point relative to the boundary's origin, placed at the motion's t.
+    auto place = [&](const BallPoint& q, const Rational& at) {
+      Ball ox = q.x + Ball::of(boundary.origin().x - mean.x, prec), oy = q.y + Ball::of(boundary.origin().y - mean.y, prec);
+      ox.at_precision(prec), oy.at_precision(prec);
+      return Point<Ball>{Ball::of(x0 + at * dx, prec) + cs * ox - sn * oy, Ball::of(y0 + at * dy, prec) + sn * ox + cs * oy};
+    };
+    std::array<Point<Ball>, 2> c;
+    for (int e = 0; e < 2; ++e) c[e] = place(boundary.enclose(wrapped(range[e]), wrapped(range[e])).centre, t[e]);
+    Ball r = boundary.radius();
+    r.at_precision(prec);
+    const Ball r2 = Ball::of(problem.squared_radius(), prec);
+    // An arc stretch (the placement fixed): the centre turns about the vertex by the stretch's
+    // length over r, counter-clockwise from its end of lesser parameter (proofs/swept_rotation.md).
+    std::optional<TurnBalls> turn;
+    Point<Ball> vertex;
+    if (arc_vertex >= 0) {
+      vertex = place(boundary.vertices()[static_cast<std::size_t>(arc_vertex)], t[0]);
+      turn.emplace(div(mul(Ball::of(range[1] - range[0], prec), boundary.length(), prec), r, prec), prec);
+    }
+    auto from_vertex = [&](const Point<Ball>& q) { return BallXY{q[0] - vertex[0], q[1] - vertex[1]}; };
+    bool open = false;
+    for (int target = -1; target < static_cast<int>(environment.obstacles().size()); ++target) {
+      Truth& out = apart[static_cast<std::size_t>(target + 1)];
+      if (out != Truth::undecided) continue;
+      Truth meets;
+      if (target < 0) {
+        const std::array<Ball, 4> box = bounds_of<Ball>(environment, arith);
+        meets = !turn ? swept_outside_bounds<Ball>({&c[0], &c[1]}, r, box, arith)
+                      : turned_points_leave({from_vertex(c[0])}, r, *turn,
+                                            {box[0] - vertex[0], box[1] - vertex[1], box[2] - vertex[0], box[3] - vertex[1]}, prec);
+      } else {
+        std::vector<Point<Ball>> poly;
+        for (const auto& v : environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices())
+          poly.push_back({Ball::of(v.x, prec), Ball::of(v.y, prec)});
+        if (!turn) {
+          meets = swept_disc_meets(c[0], c[1], r2, poly, arith);
+        } else {
+          std::vector<BallXY> o;
+          for (const auto& v : poly) o.push_back(from_vertex(v));
+          // The start of the stretch is not certified free here: asked too.
+          meets = disc_meets_polygon(c[0], r2, poly, arith);
+          if (meets != Truth::yes) fold(meets, turned_disc_meets(from_vertex(c[0]), r, *turn, o, prec));
+        }
+      }
+      out = meets == Truth::no ? Truth::yes : meets == Truth::yes ? Truth::no : Truth::undecided;
+      open |= out == Truth::undecided;
+    }
+    if (!open || prec >= options_.max_precision) return apart;
+  }
+}
 
 std::vector<ExactChecker::Slide> ExactChecker::sliding_stretches(const Environment& environment, const BodyMotion& motion,
                                                                  int finger) const {
   if (motion.from.theta != motion.to.theta) throw std::logic_error("sliding_stretches: a motion that does not turn");
-  using namespace collision_detail;
-  const Problem& problem = this->problem();
-  const RationalPoint& mean = vertex_mean(problem.polygon);
   const int n = static_cast<int>(motion.stages.size());
-  const Rational x0 = exact_rational(motion.from.x), y0 = exact_rational(motion.from.y);
-  const Rational dx = exact_rational(motion.to.x) - x0, dy = exact_rational(motion.to.y) - y0;
+  // Arcs only where the body stands: with the body moving, a turning centre's path is no arc.
+  const bool stands = motion.from.x == motion.to.x && motion.from.y == motion.to.y;
   std::vector<Slide> out;
   for (int w = 0; w < n; ++w) {
     const StageFinger& sf = motion.stages[static_cast<std::size_t>(motion.backwards ? n - 1 - w : w)].fingers[finger];
     if (!sf.moves()) continue;
     const Rational& a = sf.travel->start.parameter().exact;
     const Rational& d = sf.travel->delta;
-    for (const auto& range : edge_ranges(geometry().boundary(64), a, d)) {
+    for (const FeatureRange& range : feature_ranges(geometry().boundary(64), a, d, stands)) {
       // The motion's t at each end: local u = (s − a)/δ, walked backwards as 1 − u.
       std::array<Rational, 2> t;
       for (int e = 0; e < 2; ++e) {
-        Rational u = (range[e] - a) / d;
+        Rational u = ((e == 0 ? range.from : range.to) - a) / d;
         if (motion.backwards) u = 1 - u;
         t[e] = (w + u) / n;
       }
       const Rational& first = std::min(t[0], t[1]);
       const Rational& last = std::max(t[0], t[1]);
-      Slide slide{to_double(first), to_double(last), {}};
+      Slide slide{to_double(first), to_double(last), range.arc_vertex >= 0, {}};
       if (exact_rational(slide.t0) < first) slide.t0 = std::nextafter(slide.t0, 2.0);
       if (exact_rational(slide.t1) > last) slide.t1 = std::nextafter(slide.t1, -1.0);
       if (!(slide.t0 < slide.t1)) continue;
-      slide.apart.assign(environment.obstacles().size() + 1, Truth::undecided);
-      // The centre at both ends, in balls at rising precision, and its capsule against each target.
-      for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
-        const CertifiedBoundary& boundary = geometry().boundary(prec);
-        const BallArith arith{prec};
-        Ball sn, cs;
-        sin_cos(sn, cs, Ball::of_double(motion.from.theta), prec);
-        std::array<Point<Ball>, 2> c;
-        for (int e = 0; e < 2; ++e) {
-          const Rational s = range[e] - (range[e] >= 1 ? 1 : 0);
-          const Rational p = s < 0 ? Rational(s + 1) : s;
-          const FingerEnclosure f = boundary.enclose(p, p);
-          Ball ox = f.centre.x + Ball::of(boundary.origin().x - mean.x, prec), oy = f.centre.y + Ball::of(boundary.origin().y - mean.y, prec);
-          ox.at_precision(prec), oy.at_precision(prec);
-          const Rational& at = t[e];
-          c[e] = {Ball::of(x0 + at * dx, prec) + cs * ox - sn * oy, Ball::of(y0 + at * dy, prec) + sn * ox + cs * oy};
-        }
-        Ball r = boundary.radius();
-        r.at_precision(prec);
-        const Ball r2 = Ball::of(problem.squared_radius(), prec);
-        bool open = false;
-        for (int target = -1; target < static_cast<int>(environment.obstacles().size()); ++target) {
-          Truth& apart = slide.apart[static_cast<std::size_t>(target + 1)];
-          if (apart != Truth::undecided) continue;
-          Truth meets;
-          if (target < 0) {
-            meets = swept_outside_bounds<Ball>({&c[0], &c[1]}, r, bounds_of<Ball>(environment, arith), arith);
-          } else {
-            std::vector<Point<Ball>> poly;
-            for (const auto& v : environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices())
-              poly.push_back({Ball::of(v.x, prec), Ball::of(v.y, prec)});
-            meets = swept_disc_meets(c[0], c[1], r2, poly, arith);
-          }
-          apart = meets == Truth::no ? Truth::yes : meets == Truth::yes ? Truth::no : Truth::undecided;
-          open |= apart == Truth::undecided;
-        }
-        if (!open || prec >= options_.max_precision) break;
-      }
+      slide.apart = slide_apart(environment, motion, {range.from, range.to}, t, range.arc_vertex);
       out.push_back(std::move(slide));
     }
   }

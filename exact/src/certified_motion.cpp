@@ -94,7 +94,7 @@ struct Pair {
   double probed_to = -1;  // the furthest probe made
   bool settled = false;   // its first contact is known exactly: free on [0, next), never advanced
   std::int64_t evaluations = 0;
-  std::vector<std::array<double, 2>> free;  // stretches shown free by their swept regions
+  std::vector<std::array<double, 3>> free;  // stretches shown free by their swept regions: t0, t1, on an arc (1)
 };
 
 // A certain collision found: at `t`, and the pairs are then advanced only up to it. `exact`: the
@@ -471,7 +471,7 @@ std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, Moti
       q.part = part, q.target = target;
       if (part >= 0)
         for (const ExactChecker::Slide& slide : slides[part])
-          if (slide.apart[static_cast<std::size_t>(target + 1)] == Truth::yes) q.free.push_back({slide.t0, slide.t1});
+          if (slide.apart[static_cast<std::size_t>(target + 1)] == Truth::yes) q.free.push_back({slide.t0, slide.t1, slide.arc ? 1.0 : 0.0});
       if (translation && part < 0 && motion_.from.theta == 0)
         if (const auto contact = checker.first_polygon_contact(env_, motion_.from, end, target)) {
           q.settled = true;
@@ -627,7 +627,9 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
           Placed a, b;
           at((*stretch)[0], a);
           at((*stretch)[1], b);
-          certificate->swept.push_back({(*stretch)[0], (*stretch)[1], q.target, q.part, swept_gap(a, b, q.part, q.target)});
+          // An arc's chord is no bound of its distance: shown apart, without a gap.
+          const double gap = (*stretch)[2] != 0 ? 0 : swept_gap(a, b, q.part, q.target);
+          certificate->swept.push_back({(*stretch)[0], (*stretch)[1], q.target, q.part, gap});
         }
         q.next = (*stretch)[1] == 1 ? std::nextafter(1.0, 2.0) : (*stretch)[1];
         continue;

@@ -359,6 +359,34 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
   }
 }
 
+// proofs/swept_rotation.md, claim 6: a finger turning at a vertex while the body stands sweeps its
+// centre's arc widened by r. The square at its centre, r = 1/4, fingers at the edge middles, each
+// moving on to the next edge's middle (sequential, finger 0 first): finger 0 turns round the corner
+// (2, 0). A triangle pointing at the corner along (3/5, −4/5) from 1/2 + g away is passed at
+// every gap g (the advancement alone needed a step per gap's worth of arc), met at g < 0.
+TEST_F(ContinuousMotionTest, AFingerTurningAtAVertexPassesAtAnyGap) {
+  const RegraspMotion turn = RegraspMotion::make(s.grasp(0), s.grasp(1), {0, 1, 2, 3}, Interpolation::shortest);
+  auto past = [&](const Rational& gap) {
+    const Rational d = Rational(1, 2) + gap, x = 2 + Rational(3, 5) * d, y = -Rational(4, 5) * d;
+    nlohmann::json o = nlohmann::json::array();
+    for (const auto& [u, v] : {std::pair{Rational(0), Rational(0)}, std::pair{Rational(3, 10), Rational(1, 10)},
+                               std::pair{Rational(3, 10), Rational(-1, 10)}})
+      o.push_back({to_string(Rational(x + Rational(3, 5) * u + Rational(4, 5) * v)),
+                   to_string(Rational(y - Rational(4, 5) * u + Rational(3, 5) * v))});
+    nlohmann::json e;
+    e["bounds"] = {{-20, -20}, {20, 20}};
+    e["obstacles"] = nlohmann::json::array({o});
+    return regrasp_clearance_at(exact, environment_from_json(e, "corner"), {1, 1, 0}, turn, Method::sequential,
+                                Order{0, 1, 2, 3}, 0.1);
+  };
+  for (const Rational& gap : {Rational(1, 100000), Rational(1, 1000000000), parse_rational("1/1000000000000", "gap")})
+    EXPECT_EQ(past(gap).clearance, Clearance::free) << gap;
+  const MotionClearance hit = past(Rational(-1, 1000));
+  EXPECT_EQ(hit.clearance, Clearance::collides);
+  EXPECT_EQ(hit.answer.part, 0);
+  EXPECT_EQ(hit.stage, 0);
+}
+
 // Many targets near the path each get their share of the continuous decision's evaluations:
 // the square (r = 1/20, fingers on its left and bottom edges) runs 1,490 along a corridor of
 // 3,000 boxes 1/10 clear of it on both sides while turning by 1/20. It needs about 270,000

@@ -95,6 +95,11 @@ class ExactChecker final : public StagewiseChecker {
   /// enclosed by `turn` (certainly not zero), about the placement's point with its fingers
   /// standing; each (part, target) pair in balls at rising precision (`yes`: they meet). The
   /// body at `at` must be certainly free (check_body): the start's own predicates are not asked.
+  /// One stretch's answer per target (index target + 1): the finger over parameters `range`
+  /// (exact, at the motion's instants `t`), on an edge (arc_vertex −1: its capsule) or turning on
+  /// the arc of vertex `arc_vertex` (the body standing: its arc widened by r).
+  std::vector<Truth> slide_apart(const Environment& environment, const BodyMotion& motion, const std::array<Rational, 2>& range,
+                                 const std::array<Rational, 2>& t, long arc_vertex) const;
   SweptPairs swept_rotation(const Environment& environment, const Placement& at, const std::array<double, 2>& turn,
                             const std::array<double, 4>& fingers) const;
   /// The polygon's first contact with `target` (−1: the workspace's boundary) in a translation
@@ -108,13 +113,15 @@ class ExactChecker final : public StagewiseChecker {
   std::optional<PolygonContact> first_polygon_contact(const Environment& environment, const Placement& from,
                                                       const Placement& to, int target) const;
   /// The stretches [t0, t1] of a motion that does not turn (a regrasp at a placement, or a
-  /// combined motion whose placements share θ) over which finger `finger` slides along one edge:
-  /// its centre then moves affinely, and `apart[target + 1]` says whether the capsule it sweeps
-  /// is certainly apart from that target (yes), certainly meets it (no), or neither was shown at
-  /// the highest precision (proofs/swept_translation.md, claim 8). t0 and t1 are doubles inside
-  /// the exact stretch.
+  /// combined motion whose placements share θ) over which finger `finger` slides along one edge
+  /// (its centre then moves affinely: a capsule; proofs/swept_translation.md, claim 8) or, the
+  /// body standing, turns on one vertex's arc (proofs/swept_rotation.md, claim 6): `apart[target +
+  /// 1]` says whether its swept region is certainly apart from that target (yes), certainly meets
+  /// it (no), or neither was shown at the highest precision. t0 and t1 are doubles inside the
+  /// exact stretch.
   struct Slide {
     double t0 = 0, t1 = 0;
+    bool arc = false;  ///< on a vertex's arc (the body standing): no capsule, no gap bound
     std::vector<Truth> apart;
   };
   std::vector<Slide> sliding_stretches(const Environment& environment, const BodyMotion& motion, int finger) const;
