@@ -457,11 +457,6 @@ std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, Moti
     if (certificate) certificate->swept.push_back({0, 1, target, part, swept_gap(start_body, end_body, part, target)});
     return true;
   };
-  // A motion with stages that does not turn: a finger sliding along one edge sweeps a capsule
-  // (claim 8); the stretches whose capsule is apart from a target are not advanced.
-  std::array<std::vector<ExactChecker::Slide>, 4> slides;
-  if (!turns_ && motion_.kind != BodyMotion::Kind::move)
-    for (int f = 0; f < 4; ++f) slides[f] = checker.sliding_stretches(env_, motion_, f);
   std::vector<Pair> pairs;
   for (int target = -1; target < static_cast<int>(env_.obstacles().size()); ++target) {
     if (cull && culled(capsule, target)) continue;
@@ -469,9 +464,6 @@ std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, Moti
       if ((cull && part < 0 && polygon_stands) || swept_apart(part, target)) continue;
       Pair q;
       q.part = part, q.target = target;
-      if (part >= 0)
-        for (const ExactChecker::Slide& slide : slides[part])
-          if (slide.apart[static_cast<std::size_t>(target + 1)] == Truth::yes) q.free.push_back({slide.t0, slide.t1, slide.arc ? 1.0 : 0.0});
       if (translation && part < 0 && motion_.from.theta == 0)
         if (const auto contact = checker.first_polygon_contact(env_, motion_.from, end, target)) {
           q.settled = true;
@@ -569,6 +561,41 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     q.next = std::nextafter(1.0, 2.0);
     return true;
   };
+  // Likewise in a motion with stages that does not turn: a finger sliding along one edge (or,
+  // the body standing, turning at a vertex) sweeps a capsule (or an arc widened by r;
+  // proofs/swept_translation.md claim 8, proofs/swept_rotation.md claim 6). Once one of a
+  // finger's pairs advances slowly, the finger's stretches are decided against every target, and
+  // a pair is not advanced over a stretch shown apart from its target.
+  const bool slides = !turns_ && motion_.kind != BodyMotion::Kind::move;
+  std::array<bool, 4> slid{};
+  auto add_slides = [&](int finger) {
+    if (!slides || finger < 0 || slid[static_cast<std::size_t>(finger)]) return;
+    slid[static_cast<std::size_t>(finger)] = true;
+    for (const ExactChecker::Slide& slide : checker.sliding_stretches(env_, motion_, finger))
+      for (Pair& p : pairs)
+        if (p.part == finger && slide.apart[static_cast<std::size_t>(p.target + 1)] == Truth::yes)
+          p.free.push_back({slide.t0, slide.t1, slide.arc ? 1.0 : 0.0});
+  };
+  // Over a stretch shown free that holds t, the pair jumps to its end.
+  auto jump = [&](Pair& q, double t) {
+    const auto stretch = std::find_if(q.free.begin(), q.free.end(), [&](const auto& f) { return f[0] <= t && t < f[1]; });
+    if (stretch == q.free.end()) return false;
+    if (certificate) {
+      Placed a, b;
+      at((*stretch)[0], a);
+      at((*stretch)[1], b);
+      // An arc's chord is no bound of its distance: shown apart, without a gap.
+      const double gap = (*stretch)[2] != 0 ? 0 : swept_gap(a, b, q.part, q.target);
+      certificate->swept.push_back({(*stretch)[0], (*stretch)[1], q.target, q.part, gap});
+    }
+    q.next = (*stretch)[1] == 1 ? std::nextafter(1.0, 2.0) : (*stretch)[1];
+    return true;
+  };
+  // A pair advancing slowly at t: its swept regions asked, if the motion has any.
+  auto slow = [&](Pair& q, double t) {
+    add_slides(q.part);
+    return jump(q, t) || swept_free(q);
+  };
   // The least horizon: the body is certainly free before it. `during`: an instant whose pairs
   // are being advanced (some still have it as their horizon).
   double during = 2;
@@ -621,20 +648,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
           if (pair.next <= 1) queue.push({pair.next, index});
         }
       } requeue{due, q, index};
-      if (const auto stretch = std::find_if(q.free.begin(), q.free.end(), [&](const auto& f) { return f[0] <= t && t < f[1]; });
-          stretch != q.free.end()) {
-        if (certificate) {
-          Placed a, b;
-          at((*stretch)[0], a);
-          at((*stretch)[1], b);
-          // An arc's chord is no bound of its distance: shown apart, without a gap.
-          const double gap = (*stretch)[2] != 0 ? 0 : swept_gap(a, b, q.part, q.target);
-          certificate->swept.push_back({(*stretch)[0], (*stretch)[1], q.target, q.part, gap});
-        }
-        q.next = (*stretch)[1] == 1 ? std::nextafter(1.0, 2.0) : (*stretch)[1];
-        continue;
-      }
-      if (q.evaluations == kSweepAfter && swept_free(q)) continue;
+      if (jump(q, t) || (q.evaluations == kSweepAfter && slow(q, t))) continue;
       if (++evaluations > max_evaluations || ++q.evaluations > kPairEvaluations) {
         if (hit.t <= 1) return collided();
         out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
@@ -664,7 +678,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
       if (certificate && c > 0) certificate->checks.push_back({t, std::min(next, 1.0), q.target, q.part, c, v});
       const double previous_t = q.last_t, previous_c = q.last_clearance;
       q.last_t = t, q.last_clearance = c;
-      if (next - t < kStall && next < piece.t1 && swept_free(q)) continue;
+      if (next - t < kStall && next < piece.t1 && slow(q, t)) continue;
       if (next - t < kStall && next < piece.t1) {
         // No progress: a look for a collision just ahead, else the motion stays open from here.
         if (hit.t > 1)
