@@ -168,6 +168,22 @@ class ContinuousMotion {
   // Whether a target is certainly out of the body's reach over the whole motion.
   bool culled(const std::array<double, 4>& capsule, int target) const;
 
+  // The swept regions a slowly advancing pair falls back on, each decided once per motion: a
+  // turn in place's (proofs/swept_rotation.md), and, in a motion with stages that does not turn,
+  // a finger's stretches along an edge or (the body standing) round a vertex
+  // (proofs/swept_translation.md claim 8, proofs/swept_rotation.md claim 6).
+  struct Fallback {
+    std::optional<SweptPairs> turned;
+    std::array<bool, 4> slid{};
+  };
+  // Over a stretch shown free that holds t, the pair jumps to its end (listed in the certificate).
+  bool jump(Pair& q, double t, MotionCertificate* certificate) const;
+  // A pair advancing slowly at t: its finger's stretches decided (for every pair of the finger),
+  // then a jump over one, or the turn in place's region shown apart from its target (free
+  // throughout).
+  bool slow(const ExactChecker& checker, std::vector<Pair>& pairs, Pair& q, double t, Fallback& fallback,
+            MotionCertificate* certificate) const;
+
   // The piece that holds t: the later one at a boundary, the last at t = 1.
   std::size_t piece_of(double t) const {
     std::size_t k = 0;
@@ -482,6 +498,42 @@ std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, Moti
   return pairs;
 }
 
+bool ContinuousMotion::jump(Pair& q, double t, MotionCertificate* certificate) const {
+  const auto stretch = std::find_if(q.free.begin(), q.free.end(), [&](const auto& f) { return f[0] <= t && t < f[1]; });
+  if (stretch == q.free.end()) return false;
+  if (certificate) {
+    Placed a, b;
+    at((*stretch)[0], a);
+    at((*stretch)[1], b);
+    // An arc's chord is no bound of its distance: shown apart, without a gap.
+    const double gap = (*stretch)[2] != 0 ? 0 : swept_gap(a, b, q.part, q.target);
+    certificate->swept.push_back({(*stretch)[0], (*stretch)[1], q.target, q.part, gap});
+  }
+  q.next = (*stretch)[1] == 1 ? std::nextafter(1.0, 2.0) : (*stretch)[1];
+  return true;
+}
+
+bool ContinuousMotion::slow(const ExactChecker& checker, std::vector<Pair>& pairs, Pair& q, double t, Fallback& fallback,
+                            MotionCertificate* certificate) const {
+  const bool stages_without_turn = !turns_ && motion_.kind != BodyMotion::Kind::move;
+  if (stages_without_turn && q.part >= 0 && !fallback.slid[static_cast<std::size_t>(q.part)]) {
+    fallback.slid[static_cast<std::size_t>(q.part)] = true;
+    for (const ExactChecker::Slide& slide : checker.sliding_stretches(env_, motion_, q.part))
+      for (Pair& p : pairs)
+        if (p.part == q.part && slide.apart[static_cast<std::size_t>(p.target + 1)] == Truth::yes)
+          p.free.push_back({slide.t0, slide.t1, slide.arc ? 1.0 : 0.0});
+    if (jump(q, t, certificate)) return true;
+  }
+  const bool in_place = motion_.kind == BodyMotion::Kind::move && turns_ && motion_.from.x == motion_.to.x &&
+                        motion_.from.y == motion_.to.y;
+  if (!in_place) return false;
+  if (!fallback.turned) fallback.turned = checker.swept_rotation(env_, motion_.from, {dtheta_.inf(), dtheta_.sup()}, motion_.fingers);
+  if ((*fallback.turned)[static_cast<std::size_t>(q.target + 1)][static_cast<std::size_t>(q.part + 1)] != Truth::no) return false;
+  if (certificate) certificate->swept.push_back({0, 1, q.target, q.part, 0});
+  q.next = std::nextafter(1.0, 2.0);
+  return true;
+}
+
 MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate) {
   MotionClearance out;
   out.continuous = true;
@@ -546,56 +598,9 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     while (!due.empty() && due.top().first != pairs[due.top().second].next) due.pop();
     return due.empty() ? 2.0 : due.top().first;
   };
-  // A turn in place whose pair advances slowly (a pass close to a vertex's arc: a step per gap's
-  // worth of arc) is decided by the regions its parts sweep instead (proofs/swept_rotation.md),
-  // once for all pairs, when the first such pair asks: shown apart, the pair is free throughout.
-  const bool in_place = motion_.kind == BodyMotion::Kind::move && turns_ && motion_.from.x == motion_.to.x &&
-                        motion_.from.y == motion_.to.y;
+  // A pair this slow falls back on its swept regions, where the motion has them.
   constexpr std::int64_t kSweepAfter = 1000;
-  std::optional<SweptPairs> turned;
-  auto swept_free = [&](Pair& q) {
-    if (!in_place) return false;
-    if (!turned) turned = checker.swept_rotation(env_, motion_.from, {dtheta_.inf(), dtheta_.sup()}, motion_.fingers);
-    if ((*turned)[static_cast<std::size_t>(q.target + 1)][static_cast<std::size_t>(q.part + 1)] != Truth::no) return false;
-    if (certificate) certificate->swept.push_back({0, 1, q.target, q.part, 0});
-    q.next = std::nextafter(1.0, 2.0);
-    return true;
-  };
-  // Likewise in a motion with stages that does not turn: a finger sliding along one edge (or,
-  // the body standing, turning at a vertex) sweeps a capsule (or an arc widened by r;
-  // proofs/swept_translation.md claim 8, proofs/swept_rotation.md claim 6). Once one of a
-  // finger's pairs advances slowly, the finger's stretches are decided against every target, and
-  // a pair is not advanced over a stretch shown apart from its target.
-  const bool slides = !turns_ && motion_.kind != BodyMotion::Kind::move;
-  std::array<bool, 4> slid{};
-  auto add_slides = [&](int finger) {
-    if (!slides || finger < 0 || slid[static_cast<std::size_t>(finger)]) return;
-    slid[static_cast<std::size_t>(finger)] = true;
-    for (const ExactChecker::Slide& slide : checker.sliding_stretches(env_, motion_, finger))
-      for (Pair& p : pairs)
-        if (p.part == finger && slide.apart[static_cast<std::size_t>(p.target + 1)] == Truth::yes)
-          p.free.push_back({slide.t0, slide.t1, slide.arc ? 1.0 : 0.0});
-  };
-  // Over a stretch shown free that holds t, the pair jumps to its end.
-  auto jump = [&](Pair& q, double t) {
-    const auto stretch = std::find_if(q.free.begin(), q.free.end(), [&](const auto& f) { return f[0] <= t && t < f[1]; });
-    if (stretch == q.free.end()) return false;
-    if (certificate) {
-      Placed a, b;
-      at((*stretch)[0], a);
-      at((*stretch)[1], b);
-      // An arc's chord is no bound of its distance: shown apart, without a gap.
-      const double gap = (*stretch)[2] != 0 ? 0 : swept_gap(a, b, q.part, q.target);
-      certificate->swept.push_back({(*stretch)[0], (*stretch)[1], q.target, q.part, gap});
-    }
-    q.next = (*stretch)[1] == 1 ? std::nextafter(1.0, 2.0) : (*stretch)[1];
-    return true;
-  };
-  // A pair advancing slowly at t: its swept regions asked, if the motion has any.
-  auto slow = [&](Pair& q, double t) {
-    add_slides(q.part);
-    return jump(q, t) || swept_free(q);
-  };
+  Fallback fallback;
   // The least horizon: the body is certainly free before it. `during`: an instant whose pairs
   // are being advanced (some still have it as their horizon).
   double during = 2;
@@ -648,7 +653,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
           if (pair.next <= 1) queue.push({pair.next, index});
         }
       } requeue{due, q, index};
-      if (jump(q, t) || (q.evaluations == kSweepAfter && slow(q, t))) continue;
+      if (jump(q, t, certificate) || (q.evaluations == kSweepAfter && slow(checker, pairs, q, t, fallback, certificate))) continue;
       if (++evaluations > max_evaluations || ++q.evaluations > kPairEvaluations) {
         if (hit.t <= 1) return collided();
         out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
@@ -678,7 +683,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
       if (certificate && c > 0) certificate->checks.push_back({t, std::min(next, 1.0), q.target, q.part, c, v});
       const double previous_t = q.last_t, previous_c = q.last_clearance;
       q.last_t = t, q.last_clearance = c;
-      if (next - t < kStall && next < piece.t1 && slow(q, t)) continue;
+      if (next - t < kStall && next < piece.t1 && slow(checker, pairs, q, t, fallback, certificate)) continue;
       if (next - t < kStall && next < piece.t1) {
         // No progress: a look for a collision just ahead, else the motion stays open from here.
         if (hit.t > 1)
