@@ -19,6 +19,11 @@
 // the probe). A pair that stops advancing (a horizon less than 2^-44 ahead, or too many
 // evaluations) leaves the motion undecided from there on: a tangency, or a pass closer than the
 // enclosures can tell.
+//
+// Where a part moves rigidly along a simple path, the region it sweeps decides it at once,
+// however close it passes: a translation's pairs up front (proofs/swept_translation.md), and, for
+// a pair advancing slowly, a finger's stretches along an edge or round a vertex and a turn in
+// place's arcs (proofs/swept_rotation.md).
 #include <CGAL/mpq_class.h>
 
 #include <algorithm>
