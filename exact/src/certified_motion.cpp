@@ -470,8 +470,7 @@ std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, Moti
   SweptPairs swept;
   if (translation) swept = checker.swept_translation(env_, motion_.from, end, motion_.fingers);
   Placed start_body, end_body;
-  at(0, start_body);
-  at(1, end_body);
+  if (translation && certificate) at(0, start_body), at(1, end_body);
   auto swept_apart = [&](int part, int target) {
     if (swept.empty() || swept[static_cast<std::size_t>(target + 1)][static_cast<std::size_t>(part + 1)] != Truth::no)
       return false;
