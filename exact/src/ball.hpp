@@ -7,6 +7,7 @@
 
 #include <arb.h>
 
+#include <array>
 #include <string>
 
 #include "regrasp/model/form_closure.hpp"
@@ -107,5 +108,14 @@ inline Ball operator+(const Ball& a, const Ball& b) { return add(a, b, working_p
 inline Ball operator-(const Ball& a, const Ball& b) { return sub(a, b, working_precision(a, b)); }
 inline Ball operator*(const Ball& a, const Ball& b) { return mul(a, b, working_precision(a, b)); }
 inline Ball operator-(const Ball& a) { return neg(a); }
+
+/// Balls at one working precision as the number type of the collision predicates
+/// (decide/body_collision.hpp's CollisionArithmetic).
+struct BallArith {
+  slong prec;
+  Ball of(const Rational& q) const { return Ball::of(q, prec); }
+  Sign sign(const Ball& b) const { return b.sign(); }
+  std::array<double, 2> bounds(const Ball& b) const { return {b.lower(), b.upper()}; }
+};
 
 }  // namespace regrasp::exact

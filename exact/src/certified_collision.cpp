@@ -22,14 +22,6 @@
 namespace regrasp::exact {
 namespace {
 
-// Balls at one working precision as the number type (their operators, ball.hpp).
-struct BallArith {
-  slong prec;
-  Ball of(const Rational& q) const { return Ball::of(q, prec); }
-  Sign sign(const Ball& b) const { return b.sign(); }
-  std::array<double, 2> bounds(const Ball& b) const { return {b.lower(), b.upper()}; }
-};
-
 // Double intervals as the number type (under upward rounding, which the caller sets).
 struct IntervalArith {
   Interval of(const Rational& q) const { return Interval(CGAL::to_interval(q)); }

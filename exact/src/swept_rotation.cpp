@@ -6,14 +6,6 @@ namespace {
 
 using collision_detail::fold;
 
-// Balls at one working precision as the number type of body_collision.hpp's predicates.
-struct BallArith {
-  slong prec;
-  Ball of(const Rational& q) const { return Ball::of(q, prec); }
-  Sign sign(const Ball& b) const { return b.sign(); }
-  std::array<double, 2> bounds(const Ball& b) const { return {b.lower(), b.upper()}; }
-};
-
 Ball cross(const BallXY& u, const BallXY& v) { return u[0] * v[1] - u[1] * v[0]; }
 Ball dot(const BallXY& u, const BallXY& v) { return u[0] * v[0] + u[1] * v[1]; }
 BallXY minus(const BallXY& u, const BallXY& v) { return {u[0] - v[0], u[1] - v[1]}; }

@@ -1020,14 +1020,7 @@ TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
   });
 }
 
-// 20. Motions among obstacles (docs/model.md §10, proofs/conservative_advancement.md): the
-// continuous decision bounds every sampled one. Wherever the exact backend says collision-free,
-// samples at any sd say so too; wherever samples find a collision, the exact backend says the
-// motion collides (but for a sample touching to within rounding); the motion backwards gets the
-// same verdict; and an exact collision's witness collides in double too (but within rounding).
-// Moves (rotations, translations and both), regrasps at a placement (parallel, or sequential in
-// a random order) and combined motions are drawn; a collision the samples step over is reached.
-// The swept regions of a turn in place (proofs/swept_rotation.md) against the advancement and
+// 23. The swept regions of a turn in place (proofs/swept_rotation.md) against the advancement and
 // fine samples: every pair apart ⇒ the motion is not found colliding and no sample collides;
 // some pair meeting ⇒ the motion is not found free.
 TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
@@ -1061,6 +1054,13 @@ TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
   });
 }
 
+// 20. Motions among obstacles (docs/model.md §10, proofs/conservative_advancement.md): the
+// continuous decision bounds every sampled one. Wherever the exact backend says collision-free,
+// samples at any sd say so too; wherever samples find a collision, the exact backend says the
+// motion collides (but for a sample touching to within rounding); the motion backwards gets the
+// same verdict; and an exact collision's witness collides in double too (but within rounding).
+// Moves (rotations, translations and both), regrasps at a placement (parallel, or sequential in
+// a random order) and combined motions are drawn; a collision the samples step over is reached.
 TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
   check_reaching({"free", "collides", "samples step over a collision", "pure rotation", "pure translation",
                   "regrasp at a placement", "combined"},
