@@ -163,13 +163,18 @@ class ContinuousMotion {
     }
   }
 
-  MotionClearance run(const ExactChecker& checker, double sd, MotionCertificate* certificate);
+  /// The decision for the pairs of `parts` alone (index part + 1: the polygon, then the discs);
+  /// with `start_free` the body at t = 0 is known to be certainly free (check_body), and is not
+  /// asked again.
+  MotionClearance run(const ExactChecker& checker, double sd, MotionCertificate* certificate, const MotionParts& parts,
+                      bool start_free);
 
  private:
   // The (part, target) pairs to advance: all but those culled (without a certificate), those a
   // translation's swept regions show apart, and, at θ = 0, the polygon's, whose first contact is
   // then known exactly (settled; the earliest is `hit`).
-  std::vector<Pair> make_pairs(const ExactChecker& checker, MotionCertificate* certificate, Hit& hit) const;
+  std::vector<Pair> make_pairs(const ExactChecker& checker, MotionCertificate* certificate, const MotionParts& parts,
+                               Hit& hit) const;
   // Whether a target is certainly out of the body's reach over the whole motion.
   bool culled(const std::array<double, 4>& capsule, int target) const;
 
@@ -445,7 +450,8 @@ bool ContinuousMotion::culled(const std::array<double, 4>& capsule, int target) 
   return capsule[2] < box[0] || box[2] < capsule[0] || capsule[3] < box[1] || box[3] < capsule[1];
 }
 
-std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, MotionCertificate* certificate, Hit& hit) const {
+std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, MotionCertificate* certificate,
+                                               const MotionParts& parts, Hit& hit) const {
   // Without a certificate to write, whole targets are settled at once: every point of the body
   // lies within ρ + 2r of the vertex mean (a disc's centre within ρ + r), and the mean moves on
   // the segment from (x_a, y_a) to (x_b, y_b); a target whose box is apart from that capsule's is
@@ -481,6 +487,7 @@ std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, Moti
   for (int target = -1; target < static_cast<int>(env_.obstacles().size()); ++target) {
     if (cull && culled(capsule, target)) continue;
     for (int part = -1; part < 4; ++part) {
+      if (!parts[static_cast<std::size_t>(part + 1)]) continue;
       if ((cull && part < 0 && polygon_stands) || swept_apart(part, target)) continue;
       Pair q;
       q.part = part, q.target = target;
@@ -538,7 +545,8 @@ bool ContinuousMotion::slow(const ExactChecker& checker, std::vector<Pair>& pair
   return true;
 }
 
-MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate) {
+MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate,
+                                      const MotionParts& parts, bool start_free) {
   MotionClearance out;
   out.continuous = true;
   // A move's sd grid: `blocked` names its first point not certainly free, and a collision's
@@ -568,8 +576,9 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
   };
   // t = 0: the static question, certified (Arb where the intervals do not settle it). Free
   // there means disjoint from every target, which every advance then keeps.
-  const CollisionAnswer start = checker.check_body(env_, motion_.from, motion_.fingers_at(0));
-  ++out.samples;
+  const CollisionAnswer start =
+      start_free ? CollisionAnswer{} : checker.check_body(env_, motion_.from, motion_.fingers_at(0));
+  if (!start_free) ++out.samples;
   if (start.clearance != Clearance::free) {
     out.clearance = start.clearance, out.answer = start, out.t = 0, out.free_until = 0;
     if (start.clearance == Clearance::undecided)
@@ -578,7 +587,7 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
   }
 
   Hit hit;
-  std::vector<Pair> pairs = make_pairs(checker, certificate, hit);
+  std::vector<Pair> pairs = make_pairs(checker, certificate, parts, hit);
   // Budgets: a pair that needs more evaluations than this is a pass too close to tell (a
   // tangency, or a Zeno approach), and so is a motion beyond the total; the total grows with
   // the pairs, so that many targets near the path each get their share.
@@ -757,8 +766,14 @@ MotionClearance ExactChecker::check_motion(const Environment& environment, const
   if (!(sd > 0)) throw InputError("sd: the sample distance must be positive");
   for (double f : motion.fingers)
     if (!(f >= 0 && f < 1)) (void)FingerParameter::make(f, "fingers");
+  return decide_parts(environment, motion, sd, certificate, kAllParts, false);
+}
+
+MotionClearance ExactChecker::decide_parts(const Environment& environment, const BodyMotion& motion, double sd,
+                                           MotionCertificate* certificate, const MotionParts& parts,
+                                           bool start_free) const {
   ContinuousMotion decision(geometry(), environment, motion);
-  return decision.run(*this, sd, certificate);
+  return decision.run(*this, sd, certificate, parts, start_free);
 }
 
 }  // namespace regrasp::exact

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <tuple>
 
 #include "backends.hpp"
 #include "model_fixtures.hpp"
@@ -385,6 +386,85 @@ TEST_F(ContinuousMotionTest, AFingerTurningAtAVertexPassesAtAnyGap) {
   EXPECT_EQ(hit.clearance, Clearance::collides);
   EXPECT_EQ(hit.answer.part, 0);
   EXPECT_EQ(hit.stage, 0);
+}
+
+// docs/model.md §10: at a fixed placement what a part sweeps does not depend on the order, only
+// when it sweeps it, so all 24 orders are decided at once from the polygon's pairs and each
+// finger's in each stage (Checker::check_orders_motion). The square's fingers move on to the next
+// edge's middle, each turning at a corner: a triangle 10^-9 from finger 2's arc round (0, 2) is
+// passed; one across finger 0's arc round (2, 0) is met, in the stage where finger 0 moves (with
+// finger 2's moved across too: in the stage of whichever moves first). Each order's answer is the
+// one it gets alone: the same verdict, witness part and stage, certificate and evaluations.
+TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
+  const RegraspMotion turn = RegraspMotion::make(s.grasp(0), s.grasp(1), {0, 1, 2, 3}, Interpolation::shortest);
+  // The triangle pointing at corner (cx, cy) along ±(3/5, −4/5) (sign), 1/2 + gap from it.
+  auto triangle = [](int cx, int cy, int sign, const Rational& gap) {
+    const Rational d = Rational(1, 2) + gap, x = cx + sign * Rational(3, 5) * d, y = cy - sign * Rational(4, 5) * d;
+    nlohmann::json o = nlohmann::json::array();
+    for (const auto& [u, v] : {std::pair{Rational(0), Rational(0)}, std::pair{Rational(3, 10), Rational(1, 10)},
+                               std::pair{Rational(3, 10), Rational(-1, 10)}})
+      o.push_back({to_string(Rational(x + sign * (Rational(3, 5) * u + Rational(4, 5) * v))),
+                   to_string(Rational(y + sign * (-Rational(4, 5) * u + Rational(3, 5) * v)))});
+    return o;
+  };
+  const Rational near = parse_rational("1/1000000000", "gap");
+  // Collision alone: every order (the fingers at edge middles are not in form closure).
+  std::vector<Order> orders;
+  Order o{0, 1, 2, 3};
+  do orders.push_back(o);
+  while (std::next_permutation(o.begin(), o.end()));
+  const Placement home{1, 1, 0};
+  // Finger 2's triangle passed or (both) also met: the witness is then the finger that moves first.
+  for (const auto& [hit, both] : {std::pair{false, false}, std::pair{true, false}, std::pair{true, true}}) {
+    nlohmann::json e;
+    e["bounds"] = {{-20, -20}, {20, 20}};
+    e["obstacles"] = nlohmann::json::array({triangle(0, 2, -1, both ? Rational(-1, 1000) : near)});
+    if (hit) e["obstacles"].push_back(triangle(2, 0, 1, Rational(-1, 1000)));
+    const Environment scene = environment_from_json(e, "scene");
+    std::vector<MotionCertificate> certificates;
+    const std::vector<MotionClearance> at_once = exact.check_orders_motion(scene, home, turn, orders, 0.1, &certificates);
+    ASSERT_EQ(at_once.size(), orders.size());
+    ASSERT_EQ(certificates.size(), orders.size());
+    for (std::size_t k = 0; k < orders.size(); ++k) {
+      MotionCertificate own;
+      const MotionClearance alone =
+          exact.check_motion(scene, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])), 0.1, &own);
+      const MotionClearance& m = at_once[k];
+      ASSERT_EQ(m.clearance, hit ? Clearance::collides : Clearance::free) << k << " " << m.open;
+      EXPECT_EQ(alone.clearance, m.clearance) << k;
+      if (hit) {
+        auto stage_of = [&](int finger) {
+          return static_cast<int>(std::find(orders[k].begin(), orders[k].end(), finger) - orders[k].begin());
+        };
+        const int finger = both && stage_of(2) < stage_of(0) ? 2 : 0, stage = stage_of(finger);
+        EXPECT_EQ(m.answer.part, finger);
+        EXPECT_EQ(alone.answer.part, finger);
+        EXPECT_EQ(m.answer.obstacle, finger == 0 ? 1 : 0);
+        EXPECT_EQ(m.stage, stage);
+        EXPECT_EQ(alone.stage, stage);
+        EXPECT_LE(m.free_until, m.t);
+        EXPECT_GE(m.free_until, stage / 4.0);
+        EXPECT_LE(m.t, (stage + 1) / 4.0);
+        continue;
+      }
+      // The same clearances and swept stretches, in another order.
+      auto sorted = [](std::vector<ClearanceCheck> c) {
+        std::sort(c.begin(), c.end(), [](const ClearanceCheck& a, const ClearanceCheck& b) {
+          return std::tie(a.t, a.target, a.part, a.until, a.clearance) < std::tie(b.t, b.target, b.part, b.until, b.clearance);
+        });
+        return c;
+      };
+      const std::vector<ClearanceCheck> mine = sorted(certificates[k].checks), theirs = sorted(own.checks);
+      ASSERT_EQ(mine.size(), theirs.size()) << k;
+      for (std::size_t c = 0; c < mine.size(); ++c) {
+        EXPECT_EQ(std::tie(mine[c].t, mine[c].until, mine[c].target, mine[c].part, mine[c].clearance, mine[c].speed),
+                  std::tie(theirs[c].t, theirs[c].until, theirs[c].target, theirs[c].part, theirs[c].clearance, theirs[c].speed));
+      }
+      EXPECT_EQ(certificates[k].swept.size(), own.swept.size()) << k;
+      EXPECT_FALSE(certificates[k].swept.empty()) << k;  // finger 2's arc, decided as a whole
+      EXPECT_EQ(m.samples, alone.samples) << k;
+    }
+  }
 }
 
 // Many targets near the path each get their share of the continuous decision's evaluations:

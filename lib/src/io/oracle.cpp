@@ -255,16 +255,21 @@ json Oracle::answer(const json& q) {
   out["valid_orders"] = a.valid_orders;
   add_proof_to_json(out, a);
   if (environment) {
-    // The orders that are valid and collision-free; each valid order's collision answer.
+    // The orders that are valid and collision-free; each valid order's collision answer, all
+    // decided together (the parts' sweeps do not depend on the order).
     std::vector<Order> free_orders;
     bool undecided = false;
     json per_order = json::array();
-    for (const Order& o : a.valid_orders) {
-      json c = collision(o);
-      const std::string v = c["verdict"].get<std::string>();
-      if (v == "valid") free_orders.push_back(o);
-      undecided |= v == "degenerate";
-      c["order"] = o;
+    std::vector<MotionCertificate> certificates;
+    const std::vector<MotionClearance> answers =
+        checker.check_orders_motion(*environment, *placement, motion, a.valid_orders, sd_, &certificates);
+    for (std::size_t k = 0; k < a.valid_orders.size(); ++k) {
+      const Verdict v = motion_verdict(answers[k]);
+      if (v == Verdict::valid) free_orders.push_back(a.valid_orders[k]);
+      undecided |= v == Verdict::degenerate;
+      json c{{"verdict", to_string(v)}};
+      add_motion_answer_to_json(c, answers[k], &certificates[k]);
+      c["order"] = a.valid_orders[k];
       per_order.push_back(std::move(c));
     }
     out["collision"] = {{"orders", per_order}};

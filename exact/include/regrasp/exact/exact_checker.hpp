@@ -1,6 +1,7 @@
 // The certified backend (docs/model.md §8): decisions for the whole continuum of t, never wrong.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -13,6 +14,11 @@ namespace regrasp::exact {
 
 class ProblemGeometry;
 class MotionEnds;
+
+/// Which of a body's parts a motion decision covers (index part + 1: the polygon, then the four
+/// finger discs).
+using MotionParts = std::array<bool, 5>;
+inline constexpr MotionParts kAllParts{true, true, true, true, true};
 
 /// Limits of the certified search. A sign that is not settled within them is `degenerate`.
 struct ExactOptions {
@@ -84,6 +90,14 @@ class ExactChecker final : public StagewiseChecker {
   /// closer to a target than the enclosures tell. `sd` serves only MotionClearance::blocked.
   MotionClearance check_motion(const Environment& environment, const BodyMotion& motion, double sd,
                                MotionCertificate* certificate = nullptr) const override;
+  /// Every order at once, each part's sweep decided once (order_sweeps.cpp): the polygon's
+  /// pairs, and each finger's in each stage it moves in among the orders (at most 16 finger
+  /// sweeps for 24 orders). Each order's answer combines its five parts' answers: it collides
+  /// where one part does first, else is undecided where one is, else is free; each part's
+  /// decision has its own evaluation budget.
+  std::vector<MotionClearance> check_orders_motion(const Environment& environment, const Placement& at,
+                                                   const RegraspMotion& motion, const std::vector<Order>& orders, double sd,
+                                                   std::vector<MotionCertificate>* certificates = nullptr) const override;
   bool continuous_motions() const override { return true; }
   /// A translation's swept regions (swept_collision.hpp): the body at `from` moved to `to` (the
   /// same θ) with its fingers standing, each (part, target) pair decided in double intervals,
@@ -136,6 +150,11 @@ class ExactChecker final : public StagewiseChecker {
   /// `proofs` the answer carries no witness or certificate, and its search looks for a certain
   /// failure first.
   RegraspAnswer check_stage(const Stage& stage, const MotionEnds* ends, bool proofs) const;
+  /// check_motion for the pairs of `parts` alone (index part + 1: the polygon, then the four
+  /// discs); with `start_free` the body at t = 0 is known to be certainly free and is not asked
+  /// again.
+  MotionClearance decide_parts(const Environment& environment, const BodyMotion& motion, double sd,
+                               MotionCertificate* certificate, const MotionParts& parts, bool start_free) const;
   /// The shared geometry (and this thread's release of Arb's caches when it ends).
   const ProblemGeometry& geometry() const;
 

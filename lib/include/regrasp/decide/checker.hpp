@@ -84,6 +84,15 @@ class Checker {
     (void)certificate;
     return sampled_motion_clearance(*this, environment, motion, sd);
   }
+  /// A sequential regrasp at the placement `at` in each of `orders` (regrasp_stages): one
+  /// check_motion answer per order, and its certificate in `certificates` (if given; one per
+  /// order). By default each order is decided on its own; a backend may decide each part's sweep
+  /// once for all of them, since at a fixed placement what a part sweeps does not depend on the
+  /// order, only when it does (docs/model.md §10).
+  virtual std::vector<MotionClearance> check_orders_motion(const Environment& environment, const Placement& at,
+                                                           const RegraspMotion& motion, const std::vector<Order>& orders,
+                                                           double sd,
+                                                           std::vector<MotionCertificate>* certificates = nullptr) const;
   /// Whether check_motion decides the continuum (true) or samples (false).
   virtual bool continuous_motions() const { return false; }
   /// One state's quantities, for `regrasp explain`: in double, and — from a certified backend —
