@@ -88,6 +88,19 @@ struct MotionPiece {
   bool backwards = false;
   double poly_speed = 0;
   std::array<double, 4> finger_speed{};
+  // The same less the translation's |ΔX|: what turning (and sliding) adds to a point's speed in
+  // any direction.
+  double poly_turn = 0;
+  std::array<double, 4> finger_turn{};
+};
+
+// A direction `n` (a double vector, not unit) separating a part from a target at an instant:
+// the target lies at least `gap` beyond the part along n (min n·q over the target less max n·p
+// over the part), and the part's extent along n moves at most `speed` per unit t
+// (proofs/conservative_advancement.md, separating directions).
+struct Separation {
+  double gap = 0, speed = 0;
+  std::array<double, 2> n{};
 };
 
 // A (part, target) pair's advance.
@@ -139,12 +152,14 @@ class ContinuousMotion {
     const Interval w = CGAL::abs(dtheta_);
     const double poly_speed = (translation + w * Interval(rho)).sup();
     const double disc_speed = (translation + w * (Interval(rho) + radius_)).sup();
+    const Interval poly_turn = w * Interval(rho), disc_turn = w * (Interval(rho) + radius_);
     // The pieces, in the order walked.
     const int n = static_cast<int>(motion.stages.size());
     if (n == 0) {
       MotionPiece p;
-      p.poly_speed = poly_speed;
+      p.poly_speed = poly_speed, p.poly_turn = poly_turn.sup();
       p.finger_speed.fill(disc_speed);
+      p.finger_turn.fill(disc_turn.sup());
       pieces_.push_back(p);
     }
     for (int w_k = 0; w_k < n; ++w_k) {
@@ -153,12 +168,13 @@ class ContinuousMotion {
       p.stage_index = motion.backwards ? n - 1 - w_k : w_k;
       p.stage = &motion.stages[static_cast<std::size_t>(p.stage_index)];
       p.backwards = motion.backwards;
-      p.poly_speed = poly_speed;
-      for (int i = 0; i < 4; ++i)
-        p.finger_speed[i] =
-            (Interval(disc_speed) + Interval(n) * Interval(std::fabs(p.stage->fingers[i].delta_value())) *
-                                        Interval(length) * Interval(1 + 0x1p-40))
-                .sup();
+      p.poly_speed = poly_speed, p.poly_turn = poly_turn.sup();
+      for (int i = 0; i < 4; ++i) {
+        const Interval sliding =
+            Interval(n) * Interval(std::fabs(p.stage->fingers[i].delta_value())) * Interval(length) * Interval(1 + 0x1p-40);
+        p.finger_speed[i] = (Interval(disc_speed) + sliding).sup();
+        p.finger_turn[i] = (disc_turn + sliding).sup();
+      }
       pieces_.push_back(p);
     }
   }
@@ -226,6 +242,9 @@ class ContinuousMotion {
   double swept_gap(Placed& a, Placed& b, int part, int target) const;
   // Whether `part` certainly meets `target` at the placed body.
   Truth meets(Placed& p, int part, int target) const;
+  // The best of a few directions separating `part` from the obstacle `target` at the placed body
+  // (gap 0: none shown): across the translation, along the axes and the obstacle's edge normals.
+  Separation separation(Placed& p, const MotionPiece& piece, int part, int target) const;
 
   const ProblemGeometry& g_;
   const Environment& env_;
@@ -440,6 +459,53 @@ Truth ContinuousMotion::meets(Placed& p, int part, int target) const {
   const std::vector<IPoint>& poly = obstacles_[static_cast<std::size_t>(target)];
   if (part >= 0) return collision_detail::disc_meets_polygon(p.centre[part], radius_ * radius_, poly, a);
   return collision_detail::polygons_meet(p.polygon, poly, a);
+}
+
+Separation ContinuousMotion::separation(Placed& p, const MotionPiece& piece, int part, int target) const {
+  Separation best;
+  if (target < 0 || (part < 0 ? !polygon(p) : !centre(p, part))) return best;
+  CGAL::Protect_FPU_rounding<true> upward;
+  const std::vector<IPoint>& poly = obstacles_[static_cast<std::size_t>(target)];
+  const double turn = part < 0 ? piece.poly_turn : piece.finger_turn[static_cast<std::size_t>(part)];
+  double best_time = 0;
+  auto consider = [&](const std::array<double, 2>& n) {
+    if (n[0] == 0 && n[1] == 0) return;
+    const Interval nx(n[0]), ny(n[1]);
+    auto along = [&](const IPoint& v) { return nx * v[0] + ny * v[1]; };
+    const Interval length = CGAL::sqrt(nx * nx + ny * ny);
+    Interval lo_part, hi_part;
+    if (part >= 0) {
+      const Interval c = along(p.centre[static_cast<std::size_t>(part)]), reach = radius_ * length;
+      lo_part = c - reach, hi_part = c + reach;
+    } else {
+      lo_part = hi_part = along(p.polygon.front());
+      for (const IPoint& v : p.polygon) lo_part = CGAL::min(lo_part, along(v)), hi_part = CGAL::max(hi_part, along(v));
+    }
+    Interval lo_target = along(poly.front()), hi_target = lo_target;
+    for (const IPoint& v : poly) lo_target = CGAL::min(lo_target, along(v)), hi_target = CGAL::max(hi_target, along(v));
+    const double ahead = (lo_target - hi_part).inf(), behind = (lo_part - hi_target).inf();
+    const double gap = std::max(ahead, behind);
+    if (!(gap > 0)) return;
+    const double speed = (CGAL::abs(nx * dx_ + ny * dy_) + length * Interval(turn)).sup();
+    const double time = speed == 0 ? std::numeric_limits<double>::infinity() : (Interval(gap) / Interval(speed)).inf();
+    if (time <= best_time) return;
+    best_time = time;
+    best.gap = gap, best.speed = speed;
+    best.n = ahead >= behind ? n : std::array<double, 2>{-n[0], -n[1]};
+  };
+  // Across the translation (where a pass alongside an edge keeps its gap), the axes, and the
+  // normals of a small obstacle's edges.
+  consider({-dy_.inf() / 2 - dy_.sup() / 2, dx_.inf() / 2 + dx_.sup() / 2});
+  consider({1, 0});
+  consider({0, 1});
+  constexpr std::size_t kEdgeNormals = 8;
+  if (poly.size() <= kEdgeNormals)
+    for (std::size_t j = 0; j < poly.size(); ++j) {
+      const IPoint& a = poly[j];
+      const IPoint& b = poly[(j + 1) % poly.size()];
+      consider({a[1].inf() - b[1].inf(), b[0].inf() - a[0].inf()});
+    }
+  return best;
 }
 
 bool ContinuousMotion::culled(const std::array<double, 4>& capsule, int target) const {
@@ -682,18 +748,32 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
       // The rest of this piece at full speed; beyond it the next piece's speed holds.
       const double rest = (Interval(piece.t1) - Interval(t)).sup() * v;
       const double c = clearance(placed, q.part, q.target, rest);
-      double next = t;
-      if (c > 0 && v == 0) {
-        next = piece.t1;
-      } else if (c > 0) {
+      // How far a gap lasts at a speed: gap / speed rounded down, less a margin so that the part
+      // stays strictly apart; then t + step rounded down (−(−a − b) under upward rounding).
+      auto horizon = [&](double gap, double speed) {
+        if (speed == 0) return piece.t1;
         CGAL::Protect_FPU_rounding<true> upward;
-        // c / V rounded down, less a margin so that the part stays strictly apart; then t + step
-        // rounded down (−(−a − b) under upward rounding).
-        const double step = -((-c) / v) * (1 - 0x1p-30);
-        next = -((-t) - step);
+        const double step = -((-gap) / speed) * (1 - 0x1p-30);
+        return -((-t) - step);
+      };
+      double next = c > 0 ? horizon(c, v) : t;
+      // A part passing alongside a target keeps a gap across the translation much longer than
+      // its distance lasts at full speed.
+      // (Its range is at most the distance over what turning adds to the speed, V − |ΔX|: it is
+      // tried only where that is well below the translation's part.)
+      Separation along;
+      const double turn = q.part < 0 ? piece.poly_turn : piece.finger_turn[static_cast<std::size_t>(q.part)];
+      if (c > 0 && next < piece.t1 && q.target >= 0 && 4 * turn < v - turn) {
+        const Separation sep = separation(placed, piece, q.part, q.target);
+        if (sep.gap > 0 && horizon(sep.gap, sep.speed) > next) along = sep, next = horizon(sep.gap, sep.speed);
       }
       if (next >= piece.t1) next = piece.t1 == 1 ? std::nextafter(1.0, 2.0) : piece.t1;
-      if (certificate && c > 0) certificate->checks.push_back({t, std::min(next, 1.0), q.target, q.part, c, v});
+      if (certificate && c > 0) {
+        if (along.gap > 0)
+          certificate->separations.push_back({t, std::min(next, 1.0), q.target, q.part, along.gap, along.speed, along.n});
+        else
+          certificate->checks.push_back({t, std::min(next, 1.0), q.target, q.part, c, v});
+      }
       const double previous_t = q.last_t, previous_c = q.last_clearance;
       q.last_t = t, q.last_clearance = c;
       if (next - t < kStall && next < piece.t1 && slow(checker, pairs, q, t, fallback, certificate)) continue;

@@ -53,6 +53,7 @@ MotionParts only(int part) {
 void append(MotionCertificate& to, const MotionCertificate& from) {
   to.checks.insert(to.checks.end(), from.checks.begin(), from.checks.end());
   to.swept.insert(to.swept.end(), from.swept.begin(), from.swept.end());
+  to.separations.insert(to.separations.end(), from.separations.begin(), from.separations.end());
 }
 
 }  // namespace

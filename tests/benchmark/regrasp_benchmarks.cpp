@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
 
@@ -279,6 +280,12 @@ void BM_Roadmap50OneThread(benchmark::State& state) {
 }
 BENCHMARK(BM_Roadmap50OneThread)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kSecond);
 
+// The backend of a benchmark's first argument: 0 sampled (o = 0.95), 1 exact.
+std::unique_ptr<Backend> backend_named(std::int64_t which) {
+  if (which == 0) return std::make_unique<sampled::SampledBackend>(0.95);
+  return std::make_unique<exact::ExactBackend>();
+}
+
 // `check` on 1000 move queries among the first 10 obstacles of the cluttered workspace (P1, d/25,
 // a random grasp, moves of up to 30 in x and y and up to π in θ from random placements), as the
 // oracle answers the lines; items are queries.
@@ -302,11 +309,7 @@ void BM_MoveQueries1000(benchmark::State& state) {
     }
     return out;
   }();
-  std::unique_ptr<Backend> b;
-  if (state.range(0) == 0)
-    b = std::make_unique<sampled::SampledBackend>(0.95);
-  else
-    b = std::make_unique<exact::ExactBackend>();
+  const std::unique_ptr<Backend> b = backend_named(state.range(0));
   name_backend(state);
   for (auto _ : state) {
     Oracle oracle(*b, 0.1);
@@ -317,16 +320,43 @@ void BM_MoveQueries1000(benchmark::State& state) {
 }
 BENCHMARK(BM_MoveQueries1000)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// One move line through a corridor of 3,000 boxes (1/2 × 1, 1.1 above and 1.2 below the path),
+// run 1,490 long, answer written (docs/exact-backend.md): arg 1 = 0, the square [0,2]² (r = 1/20)
+// turning by 1/20; arg 1 = 1, a regular octagon of circumradius 1 turning by 400, boxes 1.2 away
+// on both sides.
+void BM_CorridorMove3000(benchmark::State& state) {
+  const bool octagon = state.range(1) == 1;
+  nlohmann::json obstacles = nlohmann::json::array();
+  const double above = octagon ? 1.2 : 1.1, below = 1.2;
+  for (int i = 0; i < 1500; ++i) {
+    const double x = -750 + i;
+    obstacles.push_back({{x, above}, {x + 0.5, above}, {x + 0.5, above + 1}, {x, above + 1}});
+    obstacles.push_back({{x, -below - 1}, {x + 0.5, -below - 1}, {x + 0.5, -below}, {x, -below}});
+  }
+  nlohmann::json polygon = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  if (octagon) {
+    polygon = nlohmann::json::array();
+    for (int k = 0; k < 8; ++k) polygon.push_back({std::cos(k * 0.7853981633974483), std::sin(k * 0.7853981633974483)});
+  }
+  const nlohmann::json q{{"query", "move"}, {"polygon", polygon}, {"radius", "1/20"},
+                         {"grasp", octagon ? nlohmann::json{0.05, 0.3, 0.55, 0.8} : nlohmann::json{0.05, 0.15, 0.85, 0.95}},
+                         {"environment", {{"bounds", {{-760, -10}, {760, 10}}}, {"obstacles", obstacles}}},
+                         {"from", {-745, 0, 0}}, {"to", {745, 0, octagon ? 400 : 0.05}}};
+  const std::string line = q.dump();
+  const std::unique_ptr<Backend> b = backend_named(state.range(0));
+  state.SetLabel(std::string(state.range(0) == 0 ? "sampled sd=0.1" : "exact") + (octagon ? " octagon turning 400" : " square"));
+  for (auto _ : state) {
+    Oracle oracle(*b, 0.1);
+    benchmark::DoNotOptimize(oracle.answer_line(line, 1));
+  }
+}
+BENCHMARK(BM_CorridorMove3000)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(3)->Unit(benchmark::kMillisecond);
+
 // `check` throughput (docs/speed.md), lines answered by the oracle in one process as the program
 // answers them (parse, decide, serialise): the public conformance cases (every line of the three
 // files, grasps, regrasps, moves and regrasps among obstacles), and 10^5 regrasp lines on P1-P4
 // at d/25, parallel and sequential alternating, between random parameters (arg 1 = 0; most
 // start from an invalid grasp) or between valid grasps (arg 1 = 1). Items are lines.
-std::unique_ptr<Backend> backend_named(std::int64_t which) {
-  if (which == 0) return std::make_unique<sampled::SampledBackend>(0.95);
-  return std::make_unique<exact::ExactBackend>();
-}
-
 void answer_lines(benchmark::State& state, const std::vector<std::string>& lines) {
   const std::unique_ptr<Backend> b = backend_named(state.range(0));
   name_backend(state);

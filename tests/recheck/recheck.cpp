@@ -1456,6 +1456,33 @@ class MotionCheck {
     return true;
   }
 
+  // Whether at t the obstacle `target` lies certainly at least `gap` beyond the part along n (n
+  // not unit): min n·q over its vertices less max n·p over the part's points (a disc: its
+  // centre's, plus r|n|).
+  bool separated(const Q& t, int part, int target, const std::array<Q, 2>& n, const Q& gap) const {
+    const Placed b = at(t, part < 0, part);
+    const Iv nx = Iv::of(n[0], prec_), ny = Iv::of(n[1], prec_);
+    auto along = [&](const Point& v) { return nx * v.x + ny * v.y; };
+    const Iv need = Iv::of(gap, prec_);
+    std::vector<Iv> reach;
+    if (part >= 0) reach.push_back(along(*b.centre[part]) + b.r * root(nx * nx + ny * ny));
+    for (const Point& v : b.polygon) reach.push_back(along(v));
+    for (const QPoint& q : obstacles_exact_.at(static_cast<std::size_t>(target)))
+      for (const Iv& r : reach)
+        if (!certainly_ge(Iv::of(Q(n[0] * q[0] + n[1] * q[1]), prec_) - r, need)) return false;
+    return true;
+  }
+
+  // How fast the part's extent along n can change per unit t: at most |n·ΔX| + |n|·|Δθ|·ρ (ρ as
+  // for speed()).
+  Iv speed_along(int part, const std::array<Q, 2>& n) const {
+    Iv w = dtheta_;
+    mpfi_abs(w.p(), dtheta_.p());
+    Iv across = Iv::of(Q(n[0] * (to_[0] - from_[0]) + n[1] * (to_[1] - from_[1])), prec_);
+    mpfi_abs(across.p(), across.p());
+    return across + root(Iv::of(Q(n[0] * n[0] + n[1] * n[1]), prec_)) * w * reach_radius(part);
+  }
+
   // Whether the region `part` sweeps over [t0, t1] of the move is certainly at least c away from
   // `target` (c > 0), or certainly apart from it (c = 0). Only a translation (θ the same at both ends)
   // sweeps by one vector D: the region is then the hull of the part at both ends, bounded by
@@ -1608,14 +1635,18 @@ class MotionCheck {
   // convex) or, for a disc, of its centre (the disc's distance is its centre's less r; a centre
   // lies r from the polygon, so within ρ + r of the mean).
   Iv speed(int part) const {
+    const Q dx = to_[0] - from_[0], dy = to_[1] - from_[1];
+    Iv w = dtheta_;
+    mpfi_abs(w.p(), dtheta_.p());
+    return root(Iv::of(Q(dx * dx + dy * dy), prec_)) + w * reach_radius(part);
+  }
+  // The largest distance from the vertex mean of a point of the part (ρ), or of a disc's centre (ρ + r).
+  Iv reach_radius(int part) const {
     Q rho2 = 0;
     for (const auto& o : offsets_) rho2 = std::max(rho2, Q(o[0] * o[0] + o[1] * o[1]));
     Iv rho = root(Iv::of(rho2, prec_));
     if (part >= 0) rho = rho + boundary_->radius();
-    const Q dx = to_[0] - from_[0], dy = to_[1] - from_[1];
-    Iv w = dtheta_;
-    mpfi_abs(w.p(), dtheta_.p());
-    return root(Iv::of(Q(dx * dx + dy * dy), prec_)) + w * rho;
+    return rho;
   }
 
  private:
@@ -1680,6 +1711,16 @@ std::string check_move(const json& query, const json& answer, long prec) {
     if (!certainly_ge(Iv::of(speed, prec), m.speed(part))) return "a certificate check's speed is below the motion's: " + c.dump();
     if ((until - t) * speed > clearance) return "a certificate check's range is longer than its clearance allows: " + c.dump();
     if (!m.clear(t, part, target, clearance)) return "a certificate check's clearance does not hold: " + c.dump();
+    ranges[{target, part}].push_back({t, until});
+  }
+  for (const json& c : answer.at("certificate").value("separations", json::array())) {
+    const Q t = number(c.at(0)), until = number(c.at(1)), gap = number(c.at(4)), speed = number(c.at(5));
+    const int target = c.at(2), part = c.at(3);
+    const std::array<Q, 2> n{number(c.at(6)), number(c.at(7))};
+    if (target < 0 || sgn(gap) <= 0 || until < t) return "a separation with no gap, no obstacle or an empty range: " + c.dump();
+    if (!certainly_ge(Iv::of(speed, prec), m.speed_along(part, n))) return "a separation's speed is below the motion's: " + c.dump();
+    if ((until - t) * speed > gap) return "a separation's range is longer than its gap allows: " + c.dump();
+    if (!m.separated(t, part, target, n, gap)) return "a separation does not hold: " + c.dump();
     ranges[{target, part}].push_back({t, until});
   }
   for (const json& c : answer.at("certificate").value("swept", json::array())) {

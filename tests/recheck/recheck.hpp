@@ -60,8 +60,9 @@ std::string check_answer(const Query& q, const nlohmann::json& answer, long prec
 /// environment as an object): for `invalid`, that at the witness's t the part it names certainly
 /// meets the obstacle or bounds it names; for `valid`, that every clearance of the certificate
 /// holds at its t, that its speed is at least this checker's bound on the part's point speed and
-/// its range no longer than clearance over speed, and that every (target, part) is covered on
-/// [0, 1]. "" when every claim holds.
+/// its range no longer than clearance over speed (a separation's gap along its direction, against
+/// the obstacle's exact vertices, and its speed along it, the same way), and that every (target,
+/// part) is covered on [0, 1]. "" when every claim holds.
 std::string check_move_answer(const nlohmann::json& query, const nlohmann::json& answer, long precision = 256);
 
 /// Whether the state of stage `stage` (of `order` when sequential) certainly fails at every t of

@@ -254,48 +254,67 @@ TEST_F(ContinuousMotionTest, ATouchAtOneInstantIsNeverFree) {
   EXPECT_EQ(both_ways(e, {2 - 0x1p-20, 0, 0}, {-0x1p-20, 2, 0}).clearance, Clearance::free);
 }
 
-// A free answer's certificate: for each target and part its checks cover [0, 1], each check's
-// clearance is at most the distance a plain double computation finds there, and each range is
-// no longer than the clearance over the speed.
+// A free answer's certificate: for each target and part its checks and separations cover [0, 1],
+// each check's clearance is at most the distance a plain double computation finds there (each
+// separation's gap at most the gap between the projections), and each range is no longer than
+// the clearance (gap) over the speed.
 TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
   const Environment e = scene("[[[4, 4], [6, 4], [5, 6]], [[-6, -3], [-4, -3], [-4, 8]]]");
-  MotionCertificate certificate;
-  const MotionClearance m =
-      exact.check_motion(e, BodyMotion::move({0, 0, 0.3}, {1, 0.5, 2.5}, s.middles), 0.1, &certificate);
-  ASSERT_EQ(m.clearance, Clearance::free);
-  std::map<std::pair<int, int>, std::vector<std::pair<double, double>>> ranges;
-  for (const ClearanceCheck& c : certificate.checks) {
-    EXPECT_GT(c.clearance, 0);
-    EXPECT_LE((c.until - c.t) * c.speed, c.clearance * (1 + 1e-12));
-    ranges[{c.target, c.part}].push_back({c.t, c.until});
-    // The distance in double at t, for the obstacle checks of the polygon: at least the clearance.
-    if (c.target >= 0 && c.part < 0) {
-      const PlacedBody body = place_body(s.problem, s.middles, BodyMotion::move({0, 0, 0.3}, {1, 0.5, 2.5}, s.middles).placement(c.t));
-      double least = 1e300;
-      const auto& o = e.obstacles()[static_cast<std::size_t>(c.target)].vertices();
-      auto segment = [](Vec2 x, Vec2 p, Vec2 q) {
-        const Vec2 d = q - p;
-        const double u = std::clamp(((x - p).x * d.x + (x - p).y * d.y) / (d.x * d.x + d.y * d.y), 0.0, 1.0);
-        const Vec2 n{p.x + u * d.x - x.x, p.y + u * d.y - x.y};
-        return std::hypot(n.x, n.y);
-      };
-      for (std::size_t i = 0; i < body.polygon.size(); ++i)
-        for (std::size_t j = 0; j < o.size(); ++j) {
-          least = std::min(least, segment(body.polygon[i], o[j], o[(j + 1) % o.size()]));
-          least = std::min(least, segment(o[j], body.polygon[i], body.polygon[(i + 1) % body.polygon.size()]));
-        }
-      EXPECT_LE(c.clearance, least + 1e-9);
+  // A turn and a move, and a run to the right turning little (its pairs held by separations).
+  for (const BodyMotion& motion : {BodyMotion::move({0, 0, 0.3}, {1, 0.5, 2.5}, s.middles),
+                                   BodyMotion::move({-1.5, 1, 0}, {2, 0.8, 0.05}, s.middles)}) {
+    MotionCertificate certificate;
+    const MotionClearance m = exact.check_motion(e, motion, 0.1, &certificate);
+    ASSERT_EQ(m.clearance, Clearance::free);
+    std::map<std::pair<int, int>, std::vector<std::pair<double, double>>> ranges;
+    for (const ClearanceCheck& c : certificate.checks) {
+      EXPECT_GT(c.clearance, 0);
+      EXPECT_LE((c.until - c.t) * c.speed, c.clearance * (1 + 1e-12));
+      ranges[{c.target, c.part}].push_back({c.t, c.until});
+      // The distance in double at t, for the obstacle checks of the polygon: at least the clearance.
+      if (c.target >= 0 && c.part < 0) {
+        const PlacedBody body = place_body(s.problem, s.middles, motion.placement(c.t));
+        double least = 1e300;
+        const auto& o = e.obstacles()[static_cast<std::size_t>(c.target)].vertices();
+        auto segment = [](Vec2 x, Vec2 p, Vec2 q) {
+          const Vec2 d = q - p;
+          const double u = std::clamp(((x - p).x * d.x + (x - p).y * d.y) / (d.x * d.x + d.y * d.y), 0.0, 1.0);
+          const Vec2 n{p.x + u * d.x - x.x, p.y + u * d.y - x.y};
+          return std::hypot(n.x, n.y);
+        };
+        for (std::size_t i = 0; i < body.polygon.size(); ++i)
+          for (std::size_t j = 0; j < o.size(); ++j) {
+            least = std::min(least, segment(body.polygon[i], o[j], o[(j + 1) % o.size()]));
+            least = std::min(least, segment(o[j], body.polygon[i], body.polygon[(i + 1) % body.polygon.size()]));
+          }
+        EXPECT_LE(c.clearance, least + 1e-9);
+      }
     }
-  }
-  EXPECT_EQ(ranges.size(), 3u * 5u);
-  for (auto& [key, r] : ranges) {
-    std::sort(r.begin(), r.end());
-    double covered = 0;
-    for (const auto& [t0, t1] : r) {
-      EXPECT_LE(t0, covered) << "target " << key.first << " part " << key.second;
-      covered = std::max(covered, t1);
+    // A separation: along n, the obstacle's least projection less the polygon's greatest, in double,
+    // is at least the gap.
+    for (const SeparationCheck& c : certificate.separations) {
+      EXPECT_GT(c.gap, 0);
+      EXPECT_LE((c.until - c.t) * c.speed, c.gap * (1 + 1e-12));
+      ranges[{c.target, c.part}].push_back({c.t, c.until});
+      if (c.part >= 0) continue;
+      const PlacedBody body = place_body(s.problem, s.middles, motion.placement(c.t));
+      double reach = -1e300, beyond = 1e300;
+      for (const Vec2& v : body.polygon) reach = std::max(reach, c.n[0] * v.x + c.n[1] * v.y);
+      for (const Vec2& q : e.obstacles()[static_cast<std::size_t>(c.target)].vertices())
+        beyond = std::min(beyond, c.n[0] * q.x + c.n[1] * q.y);
+      EXPECT_GE(beyond - reach, c.gap - 1e-9);
     }
-    EXPECT_GE(covered, 1.0);
+    EXPECT_EQ(certificate.separations.empty(), motion.to.theta == 2.5);
+    EXPECT_EQ(ranges.size(), 3u * 5u);
+    for (auto& [key, r] : ranges) {
+      std::sort(r.begin(), r.end());
+      double covered = 0;
+      for (const auto& [t0, t1] : r) {
+        EXPECT_LE(t0, covered) << "target " << key.first << " part " << key.second;
+        covered = std::max(covered, t1);
+      }
+      EXPECT_GE(covered, 1.0);
+    }
   }
 }
 
@@ -467,30 +486,50 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
   }
 }
 
-// Many targets near the path each get their share of the continuous decision's evaluations:
-// the square (r = 1/20, fingers on its left and bottom edges) runs 1,490 along a corridor of
-// 3,000 boxes 1/10 clear of it on both sides while turning by 1/20. It needs about 270,000
-// clearance evaluations, more than the motion's old total of 200,000 (then `degenerate`).
+// Many targets near the path: a body runs 1,490 along a corridor of 3,000 boxes (1/2 × 1) 1/10
+// or more clear of it on either side. The square (r = 1/20, fingers on its left and bottom
+// edges) turning by 1/20 keeps a gap across the corridor that lasts: each (part, box) pair needs
+// a separating direction or two, not a check per tenth of a box (the certificate is linear in
+// the boxes). A regular octagon turning by 400 turns too fast for a separation to outlast its
+// distance: about 300,000 checks, more than a motion's old total of 200,000 (then `degenerate`):
+// each pair gets its share.
 TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
   using nlohmann::json;
-  const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/20");
-  const exact::ExactChecker exact(p);
-  json e;
-  e["bounds"] = {{-760, -10}, {760, 10}};
-  e["obstacles"] = json::array();
-  for (int i = 0; i < 1500; ++i) {
-    const double x = -750 + i;
-    e["obstacles"].push_back({{x, 1.1}, {x + 0.5, 1.1}, {x + 0.5, 2.1}, {x, 2.1}});
-    e["obstacles"].push_back({{x, -2.2}, {x + 0.5, -2.2}, {x + 0.5, -1.2}, {x, -1.2}});
+  // Boxes from y = above to above + 1, and from −below − 1 to −below.
+  auto corridor = [](double above, double below) {
+    json e;
+    e["bounds"] = {{-760, -10}, {760, 10}};
+    e["obstacles"] = json::array();
+    for (int i = 0; i < 1500; ++i) {
+      const double x = -750 + i;
+      e["obstacles"].push_back({{x, above}, {x + 0.5, above}, {x + 0.5, above + 1}, {x, above + 1}});
+      e["obstacles"].push_back({{x, -below - 1}, {x + 0.5, -below - 1}, {x + 0.5, -below}, {x, -below}});
+    }
+    return environment_from_json(e, "corridor");
+  };
+  const std::size_t pairs = 5 * 3001;
+  {
+    const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/20");
+    const exact::ExactChecker exact(p);
+    MotionCertificate certificate;
+    const MotionClearance m = exact.check_motion(corridor(1.1, 1.2), BodyMotion::move({-745, 0, 0}, {745, 0, 0.05}, {0.05, 0.15, 0.85, 0.95}),
+                                                 0.1, &certificate);
+    EXPECT_EQ(m.clearance, Clearance::free) << m.open;
+    EXPECT_GT(certificate.separations.size(), pairs / 2);
+    EXPECT_LT(certificate.checks.size() + certificate.separations.size(), 2 * pairs);
   }
-  const Environment corridor = environment_from_json(e, "corridor");
+  std::vector<RationalPoint> octagon;
+  for (int k = 0; k < 8; ++k)
+    octagon.push_back({exact_rational(std::cos(k * std::numbers::pi / 4)), exact_rational(std::sin(k * std::numbers::pi / 4))});
+  const Problem p = test::problem_with_radius(ConvexPolygon(octagon), "1/20");
+  const exact::ExactChecker exact(p);
   MotionCertificate certificate;
   const MotionClearance m =
-      exact.check_motion(corridor, BodyMotion::move({-745, 0, 0}, {745, 0, 0.05}, {0.05, 0.15, 0.85, 0.95}), 0.1, &certificate);
+      exact.check_motion(corridor(1.2, 1.2), BodyMotion::move({-745, 0, 0}, {745, 0, 400}, {0.05, 0.3, 0.55, 0.8}), 0.1, &certificate);
   EXPECT_EQ(m.clearance, Clearance::free) << m.open;
-  EXPECT_GT(certificate.checks.size(), 200000u);
-  // Each box is checked against each part a bounded number of times (about 18 on average).
-  EXPECT_LT(certificate.checks.size(), 5u * 3000u * 40u);
+  EXPECT_GT(certificate.checks.size() + certificate.separations.size(), 200000u);
+  // Each box is checked against each part a bounded number of times (about 20 on average).
+  EXPECT_LT(certificate.checks.size() + certificate.separations.size(), 40 * pairs);
 }
 
 INSTANTIATE_TEST_SUITE_P(SampledAndExact, MotionCollisionTest, ::testing::Values(0, 1));

@@ -178,26 +178,39 @@ TEST(Recheck, RefusesTamperedMoveAnswers) {
     a["certificate"][list].erase(a["certificate"][list].size() - 1);
     return a;
   };
+  // The exact answer to q: valid, with a `list` in its certificate, and re-checked as it is.
+  auto rechecked = [&](const char* list) {
+    const json a = exact_answer(q);
+    EXPECT_EQ(a["verdict"], "valid");
+    EXPECT_TRUE(a["certificate"].contains(list)) << list;
+    EXPECT_EQ(recheck::check_move_answer(q, a), "");
+    return a;
+  };
+  auto refused = [&](const json& a) { return !recheck::check_move_answer(q, a).empty(); };
   // Stopping short: a translation, every pair settled by its swept region with a gap.
   q["to"] = {-2.2, 1, 0};
-  const json swept = exact_answer(q);
-  ASSERT_EQ(swept["verdict"], "valid");
-  ASSERT_EQ(swept["certificate"]["swept"].size(), 10u);
-  EXPECT_EQ(recheck::check_move_answer(q, swept), "");
-  EXPECT_NE(recheck::check_move_answer(q, scaled(swept, "swept", 4, 10)), "");  // gaps overstated
-  EXPECT_NE(recheck::check_move_answer(q, dropped(swept, "swept")), "");        // a pair dropped
+  const json swept = rechecked("swept");
+  EXPECT_EQ(swept["certificate"]["swept"].size(), 10u);
+  EXPECT_TRUE(refused(scaled(swept, "swept", 4, 10)));  // gaps overstated
+  EXPECT_TRUE(refused(dropped(swept, "swept")));        // a pair dropped
   json turned = q;
   turned["to"] = {-2.2, 1, 0.01};  // the same certificate for a motion that turns
   EXPECT_NE(recheck::check_move_answer(turned, swept), "");
   // Turning a little on the way: clearance checks.
   q["to"] = {-2.2, 1, 0.01};
-  const json free = exact_answer(q);
-  ASSERT_EQ(free["verdict"], "valid");
-  ASSERT_FALSE(free["certificate"].contains("swept"));
-  EXPECT_EQ(recheck::check_move_answer(q, free), "");
-  EXPECT_NE(recheck::check_move_answer(q, scaled(free, "clearances", 4, 10)), "");   // clearances overstated
-  EXPECT_NE(recheck::check_move_answer(q, dropped(free, "clearances")), "");         // a check dropped
-  EXPECT_NE(recheck::check_move_answer(q, scaled(free, "clearances", 5, 0.5)), "");  // speeds understated
+  const json free = rechecked("clearances");
+  EXPECT_FALSE(free["certificate"].contains("swept"));
+  EXPECT_TRUE(refused(scaled(free, "clearances", 4, 10)));   // clearances overstated
+  EXPECT_TRUE(refused(dropped(free, "clearances")));         // a check dropped
+  EXPECT_TRUE(refused(scaled(free, "clearances", 5, 0.5)));  // speeds understated
+  // Up alongside the wall, 0.2 clear of it, turning a little: separations across the run.
+  q["from"] = {-2.2, -5, 0};
+  q["to"] = {-2.2, 5, 0.01};
+  const json alongside = rechecked("separations");
+  EXPECT_TRUE(refused(scaled(alongside, "separations", 4, 10)));                                   // gaps overstated
+  EXPECT_TRUE(refused(scaled(alongside, "separations", 5, 0.5)));                                  // speeds understated
+  EXPECT_TRUE(refused(scaled(scaled(alongside, "separations", 6, -1), "separations", 7, -1)));  // n reversed
+  EXPECT_TRUE(refused(dropped(alongside, "separations")));                                         // a pair dropped
 }
 
 // A move query in exact texts: the rectangle [0, w] × [0, h] with radius r and the fingers

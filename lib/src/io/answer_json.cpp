@@ -108,6 +108,9 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
     }
     for (const SweptCheck& c : certificate->swept)
       if (c.gap > 0) least = std::min(least, c.gap);
+    // A separation's gap along n, over |n|, bounds the distance too (rounded down a little).
+    for (const SeparationCheck& c : certificate->separations)
+      least = std::min(least, c.gap / std::hypot(c.n[0], c.n[1]) * (1 - 0x1p-40));
     if (least == std::numeric_limits<double>::infinity()) least = 0;
     out["certificate"] = {{"checks", certificate->checks.size()}, {"least_clearance", least},
                           {"clearances", clearances}};
@@ -115,6 +118,12 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
       json swept = json::array();
       for (const SweptCheck& c : certificate->swept) swept.push_back({c.t, c.until, c.target, c.part, c.gap});
       out["certificate"]["swept"] = swept;
+    }
+    if (!certificate->separations.empty()) {
+      json separations = json::array();
+      for (const SeparationCheck& c : certificate->separations)
+        separations.push_back({c.t, c.until, c.target, c.part, c.gap, c.speed, c.n[0], c.n[1]});
+      out["certificate"]["separations"] = separations;
     }
   }
 }

@@ -101,12 +101,24 @@ struct SweptCheck {
   double gap = 0;
 };
 
-/// What a continuous decision needs to be re-checked: every clearance it used, and the stretches
-/// settled by their swept regions. For each (part, target) pair, the [t, until] ranges of its
-/// checks and swept stretches cover [0, 1].
+/// A direction separating a part from an obstacle: at `t` the obstacle lies at least `gap`
+/// beyond the part along `n` (a vector, not unit: min n·q over the obstacle less max n·p over the
+/// part), and the part's extent along n moves at most `speed` per unit of t (|n·ΔX| plus |n|
+/// times what turning and sliding add), so they stay apart until `until`.
+struct SeparationCheck {
+  double t = 0, until = 0;
+  int target = -1, part = -1;
+  double gap = 0, speed = 0;
+  std::array<double, 2> n{};
+};
+
+/// What a continuous decision needs to be re-checked: every clearance and separating direction
+/// it used, and the stretches settled by their swept regions. For each (part, target) pair, the
+/// [t, until] ranges of its checks, separations and swept stretches cover [0, 1].
 struct MotionCertificate {
   std::vector<ClearanceCheck> checks;
   std::vector<SweptCheck> swept;
+  std::vector<SeparationCheck> separations;
 };
 
 /// Sample intervals of a move over `distance`: N = max(1, ⌈distance / sd⌉) (N + 1 samples).
