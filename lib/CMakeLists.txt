@@ -31,6 +31,7 @@ add_library(regrasp_core
   src/model/contact_route.cpp
   src/model/convex_polygon.cpp
   src/model/environment.cpp
+  src/model/obstacle_index.cpp
   src/model/finger_mapping.cpp
   src/model/finger_radius.cpp
   src/model/finger_state.cpp

@@ -186,13 +186,15 @@ class ContinuousMotion {
                       bool start_free);
 
  private:
-  // The (part, target) pairs to advance: all but those culled (without a certificate), those a
-  // translation's swept regions show apart, and, at θ = 0, the polygon's, whose first contact is
-  // then known exactly (settled; the earliest is `hit`).
+  // The (part, target) pairs to advance: all but the targets out of the body's reach, a
+  // standing polygon's (without a certificate), those a translation's swept regions show apart,
+  // and, at θ = 0, the polygon's, whose first contact is then known exactly (settled; the
+  // earliest is `hit`).
   std::vector<Pair> make_pairs(const ExactChecker& checker, MotionCertificate* certificate, const MotionParts& parts,
                                Hit& hit) const;
-  // Whether a target is certainly out of the body's reach over the whole motion.
-  bool culled(const std::array<double, 4>& capsule, int target) const;
+  // Whether the workspace's boundary is certainly out of the body's reach over the whole motion:
+  // the box of its reach lies inside the open rectangle.
+  bool bounds_out_of_reach(const std::array<double, 4>& capsule) const;
 
   // The swept regions a slowly advancing pair falls back on, each decided once per motion: a
   // turn in place's (proofs/swept_rotation.md), and, in a motion with stages that does not turn,
@@ -508,28 +510,37 @@ Separation ContinuousMotion::separation(Placed& p, const MotionPiece& piece, int
   return best;
 }
 
-bool ContinuousMotion::culled(const std::array<double, 4>& capsule, int target) const {
-  if (target < 0)
-    return capsule[0] > bounds_[0].sup() && capsule[1] > bounds_[1].sup() && capsule[2] < bounds_[2].inf() &&
-           capsule[3] < bounds_[3].inf();
-  const auto& box = env_.obstacles()[static_cast<std::size_t>(target)].box();
-  return capsule[2] < box[0] || box[2] < capsule[0] || capsule[3] < box[1] || box[3] < capsule[1];
+bool ContinuousMotion::bounds_out_of_reach(const std::array<double, 4>& capsule) const {
+  return capsule[0] > bounds_[0].sup() && capsule[1] > bounds_[1].sup() && capsule[2] < bounds_[2].inf() &&
+         capsule[3] < bounds_[3].inf();
 }
 
 std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, MotionCertificate* certificate,
                                                const MotionParts& parts, Hit& hit) const {
-  // Without a certificate to write, whole targets are settled at once: every point of the body
-  // lies within ρ + 2r of the vertex mean (a disc's centre within ρ + r), and the mean moves on
-  // the segment from (x_a, y_a) to (x_b, y_b); a target whose box is apart from that capsule's is
-  // never met. A polygon that stands still is free throughout (it is free at t = 0).
+  // Whole targets are settled at once: every point of the body lies within ρ + 2r of the vertex
+  // mean (a disc's centre within ρ + r), and the mean moves on the segment from (x_a, y_a) to
+  // (x_b, y_b); a target whose box is apart from that capsule's box is never met
+  // (proofs/conservative_advancement.md, claim 6). The index gives the obstacles whose boxes
+  // meet it; a certificate records the reach, against which each target left out is re-checked.
+  // Without a certificate to write, a polygon that stands still is free throughout (it is free
+  // at t = 0).
   const bool cull = certificate == nullptr;
   std::array<double, 4> capsule{};
-  if (cull) {
+  double reach_bound = 0;
+  {
     CGAL::Protect_FPU_rounding<true> upward;
     const Interval reach = Interval(placing_.rho) + Interval(2) * radius_;
     const Interval xa(motion_.from.x), xb(motion_.to.x), ya(motion_.from.y), yb(motion_.to.y);
     capsule = {(CGAL::min(xa, xb) - reach).inf(), (CGAL::min(ya, yb) - reach).inf(), (CGAL::max(xa, xb) + reach).sup(),
                (CGAL::max(ya, yb) + reach).sup()};
+    reach_bound = reach.sup();
+  }
+  std::vector<int> targets;
+  if (!bounds_out_of_reach(capsule)) targets.push_back(-1);
+  for (const int k : env_.index().meeting(capsule)) targets.push_back(k);
+  if (certificate) {
+    certificate->reach = reach_bound;
+    certificate->out_of_reach = static_cast<int>(env_.obstacles().size() + 1 - targets.size());
   }
   bool polygon_stands = true;
   for (const MotionPiece& piece : pieces_) polygon_stands &= piece.poly_speed == 0;
@@ -550,8 +561,7 @@ std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, Moti
     return true;
   };
   std::vector<Pair> pairs;
-  for (int target = -1; target < static_cast<int>(env_.obstacles().size()); ++target) {
-    if (cull && culled(capsule, target)) continue;
+  for (const int target : targets) {
     for (int part = -1; part < 4; ++part) {
       if (!parts[static_cast<std::size_t>(part + 1)]) continue;
       if ((cull && part < 0 && polygon_stands) || swept_apart(part, target)) continue;

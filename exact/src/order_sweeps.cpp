@@ -54,6 +54,8 @@ void append(MotionCertificate& to, const MotionCertificate& from) {
   to.checks.insert(to.checks.end(), from.checks.begin(), from.checks.end());
   to.swept.insert(to.swept.end(), from.swept.begin(), from.swept.end());
   to.separations.insert(to.separations.end(), from.separations.begin(), from.separations.end());
+  // Every part's decision culls the same targets (the motion's capsule).
+  to.reach = from.reach, to.out_of_reach = from.out_of_reach;
 }
 
 }  // namespace

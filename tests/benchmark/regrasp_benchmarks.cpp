@@ -322,12 +322,12 @@ BENCHMARK(BM_MoveQueries1000)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kM
 
 // One move line through a corridor of 3,000 boxes (1/2 × 1, 1.1 above and 1.2 below the path),
 // run 1,490 long, answer written (docs/exact-backend.md): arg 1 = 0, the square [0,2]² (r = 1/20)
-// turning by 1/20; arg 1 = 1, a regular octagon of circumradius 1 turning by 400, boxes 1.2 away
-// on both sides.
+// turning by 1/20; arg 1 = 1, a regular octagon of circumradius 1 turning by 400, boxes 1.09 away
+// on both sides (within its reach, 1.1).
 void BM_CorridorMove3000(benchmark::State& state) {
   const bool octagon = state.range(1) == 1;
   nlohmann::json obstacles = nlohmann::json::array();
-  const double above = octagon ? 1.2 : 1.1, below = 1.2;
+  const double above = octagon ? 1.09 : 1.1, below = octagon ? 1.09 : 1.2;
   for (int i = 0; i < 1500; ++i) {
     const double x = -750 + i;
     obstacles.push_back({{x, above}, {x + 0.5, above}, {x + 0.5, above + 1}, {x, above + 1}});

@@ -1456,6 +1456,21 @@ class MotionCheck {
     return true;
   }
 
+  // Whether `target` (−1 the bounds) is out of reach over the whole move: every body point lies
+  // within ρ + 2r ≤ reach of the vertex mean, which moves on the segment between the placements,
+  // so a target whose box is apart from that segment's box widened by reach is never met (the
+  // bounds: the widened box inside the open rectangle).
+  bool out_of_reach(int target, const Q& reach) const {
+    if (!certainly_le(reach_radius(-1) + Iv::of(Q(2), prec_) * boundary_->radius(), Iv::of(reach, prec_))) return false;
+    const Q x0 = std::min(from_[0], to_[0]) - reach, y0 = std::min(from_[1], to_[1]) - reach;
+    const Q x1 = std::max(from_[0], to_[0]) + reach, y1 = std::max(from_[1], to_[1]) + reach;
+    if (target < 0) return x0 > bounds_[0] && y0 > bounds_[1] && x1 < bounds_[2] && y1 < bounds_[3];
+    const std::vector<QPoint>& o = obstacles_exact_.at(static_cast<std::size_t>(target));
+    auto all = [&](auto&& pred) { return std::all_of(o.begin(), o.end(), pred); };
+    return all([&](const QPoint& v) { return v[0] < x0; }) || all([&](const QPoint& v) { return v[0] > x1; }) ||
+           all([&](const QPoint& v) { return v[1] < y0; }) || all([&](const QPoint& v) { return v[1] > y1; });
+  }
+
   // Whether at t the obstacle `target` lies certainly at least `gap` beyond the part along n (n
   // not unit): min n·q over its vertices less max n·p over the part's points (a disc: its
   // centre's, plus r|n|).
@@ -1730,8 +1745,22 @@ std::string check_move(const json& query, const json& answer, long prec) {
       return "a certificate's swept stretch is not apart: " + c.dump();
     ranges[{target, part}].push_back({t, until});
   }
-  const std::size_t pairs = 5 * (query.at("environment").at("obstacles").size() + 1);
-  if (ranges.size() != pairs) return "the certificate does not check every part against every target";
+  // A target without ranges must be out of the certificate's reach: its box apart from the box
+  // of the capsule of radius `reach` about the vertex mean's path, `reach` at least ρ + 2r.
+  const json& cert = answer.at("certificate");
+  const int targets = static_cast<int>(query.at("environment").at("obstacles").size());
+  int out_of_reach = 0;
+  for (int target = -1; target < targets; ++target) {
+    bool listed = false;
+    for (int part = -1; part < 4; ++part) listed |= ranges.count({target, part}) > 0;
+    if (listed) continue;
+    if (!cert.contains("reach") || !m.out_of_reach(target, number(cert.at("reach"))))
+      return "the certificate does not check every part against target " + std::to_string(target);
+    ++out_of_reach;
+  }
+  if (out_of_reach != cert.value("out_of_reach", 0)) return "the certificate's out_of_reach does not count the targets left out";
+  if (ranges.size() != 5 * static_cast<std::size_t>(targets + 1 - out_of_reach))
+    return "the certificate does not check every part against every target";
   for (auto& [key, r] : ranges) {
     std::sort(r.begin(), r.end());
     Q covered = 0;

@@ -10,6 +10,7 @@
 #include "regrasp/decide/body_collision.hpp"
 #include "regrasp/decide/swept_collision.hpp"
 #include "regrasp/model/environment.hpp"
+#include "regrasp/model/obstacle_index.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/random.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
@@ -64,6 +65,30 @@ TEST(Environment, ErrorsNameTheObstacleAndWhatIsWrong) {
       // An edge touching a non-neighbouring vertex is not simple either.
       {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[0, 0], [4, 0], [4, 4], [2, 0], [0, 4]]]})", "cross or touch"}};
   for (const auto& [text, message] : cases) EXPECT_NE(error_of(text).find(message), std::string::npos) << text;
+}
+
+// The obstacles' R-tree answers which boxes meet a query box (touching counts), in index order,
+// as a scan over every box does: a 30 × 30 grid of unit boxes at even coordinates, and a random
+// box of queries against the scan.
+TEST(ObstacleIndex, FindsTheBoxesThatMeetAQueryAsAScanDoes) {
+  std::vector<std::array<double, 4>> boxes;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j) boxes.push_back({2.0 * i, 2.0 * j, 2.0 * i + 1, 2.0 * j + 1});
+  const ObstacleIndex index(boxes);
+  // [1, 2] × [0, 0.5]: touches box (0, 0) at x = 1 and box (1, 0) at x = 2.
+  EXPECT_EQ(index.meeting({1, 0, 2, 0.5}), (std::vector<int>{0, 30}));
+  // Strictly between the columns: nothing.
+  EXPECT_TRUE(index.meeting({1.25, -5, 1.75, 100}).empty());
+  EXPECT_TRUE(ObstacleIndex().meeting({0, 0, 1, 1}).empty());
+  Rng rng(7);
+  for (int k = 0; k < 200; ++k) {
+    const double x = 70 * rng.uniform01() - 5, y = 70 * rng.uniform01() - 5, w = 10 * rng.uniform01(), h = 10 * rng.uniform01();
+    const std::array<double, 4> q{x, y, x + w, y + h};
+    std::vector<int> scan;
+    for (std::size_t b = 0; b < boxes.size(); ++b)
+      if (boxes[b][0] <= q[2] && q[0] <= boxes[b][2] && boxes[b][1] <= q[3] && q[1] <= boxes[b][3]) scan.push_back(static_cast<int>(b));
+    EXPECT_EQ(index.meeting(q), scan) << k;
+  }
 }
 
 TEST(Placement, TurnsAboutTheVertexMeanThenMovesIt) {

@@ -259,10 +259,12 @@ TEST_F(ContinuousMotionTest, ATouchAtOneInstantIsNeverFree) {
 // separation's gap at most the gap between the projections), and each range is no longer than
 // the clearance (gap) over the speed.
 TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
-  const Environment e = scene("[[[4, 4], [6, 4], [5, 6]], [[-6, -3], [-4, -3], [-4, 8]]]");
+  // Two small triangles, each within the box of the body's reach (ρ + 2r = √2 + 1/2 about the
+  // vertex mean's path) of the first motion and never met; the second passes the lower one.
+  const Environment e = scene("[[[2.5, -1.9], [2.9, -1.9], [2.7, -1.7]], [[-1.9, 2.2], [-1.7, 2.2], [-1.8, 2.4]]]");
   // A turn and a move, and a run to the right turning little (its pairs held by separations).
   for (const BodyMotion& motion : {BodyMotion::move({0, 0, 0.3}, {1, 0.5, 2.5}, s.middles),
-                                   BodyMotion::move({-1.5, 1, 0}, {2, 0.8, 0.05}, s.middles)}) {
+                                   BodyMotion::move({-1.5, 0, 0}, {2, -0.2, 0.05}, s.middles)}) {
     MotionCertificate certificate;
     const MotionClearance m = exact.check_motion(e, motion, 0.1, &certificate);
     ASSERT_EQ(m.clearance, Clearance::free);
@@ -305,7 +307,18 @@ TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
       EXPECT_GE(beyond - reach, c.gap - 1e-9);
     }
     EXPECT_EQ(certificate.separations.empty(), motion.to.theta == 2.5);
-    EXPECT_EQ(ranges.size(), 3u * 5u);
+    // The targets whose boxes meet the box of the reach are checked, the others (the bounds, at
+    // ±20, among them) counted out of reach.
+    const double reach = std::sqrt(2.0) + 0.5;
+    const std::array<double, 4> capsule{std::min(motion.from.x, motion.to.x) - reach, std::min(motion.from.y, motion.to.y) - reach,
+                                        std::max(motion.from.x, motion.to.x) + reach, std::max(motion.from.y, motion.to.y) + reach};
+    std::size_t near = 0;
+    for (const Obstacle& o : e.obstacles())
+      near += o.box()[0] <= capsule[2] && capsule[0] <= o.box()[2] && o.box()[1] <= capsule[3] && capsule[1] <= o.box()[3];
+    EXPECT_EQ(near, motion.to.theta == 2.5 ? 2u : 1u);
+    EXPECT_EQ(ranges.size(), 5 * near);
+    EXPECT_EQ(certificate.out_of_reach, static_cast<int>(3 - near));
+    EXPECT_GE(certificate.reach, reach);
     for (auto& [key, r] : ranges) {
       std::sort(r.begin(), r.end());
       double covered = 0;
@@ -323,7 +336,9 @@ TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
 // by 1/2 meanwhile adds 1/2. (A turn in place is decided by its arcs, without speeds.)
 TEST_F(ContinuousMotionTest, SpeedsBoundTheTurn) {
   MotionCertificate certificate;
-  (void)exact.check_motion(scene("[]"), BodyMotion::move({0, 0, 0}, {0.5, 0, 2}, s.middles), 0.1, &certificate);
+  // Bounds within the box of the body's reach (ρ + 2r ≈ 1.91 about the path), never met.
+  const Environment near_bounds = environment_from_json(nlohmann::json::parse(R"({"bounds": [[-1.8, -1.8], [2.3, 1.8]], "obstacles": []})"), "near");
+  (void)exact.check_motion(near_bounds, BodyMotion::move({0, 0, 0}, {0.5, 0, 2}, s.middles), 0.1, &certificate);
   ASSERT_FALSE(certificate.checks.empty());
   for (const ClearanceCheck& c : certificate.checks) {
     const double expected = 0.5 + (c.part < 0 ? 2 * std::sqrt(2.0) : 2 * (std::sqrt(2.0) + 0.25));
@@ -490,9 +505,9 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
 // or more clear of it on either side. The square (r = 1/20, fingers on its left and bottom
 // edges) turning by 1/20 keeps a gap across the corridor that lasts: each (part, box) pair needs
 // a separating direction or two, not a check per tenth of a box (the certificate is linear in
-// the boxes). A regular octagon turning by 400 turns too fast for a separation to outlast its
-// distance: about 300,000 checks, more than a motion's old total of 200,000 (then `degenerate`):
-// each pair gets its share.
+// the boxes). A regular octagon (circumradius 1) turning by 400, boxes 1.09 away, within its
+// reach ρ + 2r = 1.1, turns too fast for a separation to outlast its distance: about 340,000
+// checks, more than a motion's old total of 200,000 (then `degenerate`): each pair gets its share.
 TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
   using nlohmann::json;
   // Boxes from y = above to above + 1, and from −below − 1 to −below.
@@ -525,10 +540,10 @@ TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
   const exact::ExactChecker exact(p);
   MotionCertificate certificate;
   const MotionClearance m =
-      exact.check_motion(corridor(1.2, 1.2), BodyMotion::move({-745, 0, 0}, {745, 0, 400}, {0.05, 0.3, 0.55, 0.8}), 0.1, &certificate);
+      exact.check_motion(corridor(1.09, 1.09), BodyMotion::move({-745, 0, 0}, {745, 0, 400}, {0.05, 0.3, 0.55, 0.8}), 0.1, &certificate);
   EXPECT_EQ(m.clearance, Clearance::free) << m.open;
   EXPECT_GT(certificate.checks.size() + certificate.separations.size(), 200000u);
-  // Each box is checked against each part a bounded number of times (about 20 on average).
+  // Each box is checked against each part a bounded number of times (about 23 on average).
   EXPECT_LT(certificate.checks.size() + certificate.separations.size(), 40 * pairs);
 }
 

@@ -190,7 +190,14 @@ TEST(Recheck, RefusesTamperedMoveAnswers) {
   // Stopping short: a translation, every pair settled by its swept region with a gap.
   q["to"] = {-2.2, 1, 0};
   const json swept = rechecked("swept");
-  EXPECT_EQ(swept["certificate"]["swept"].size(), 10u);
+  EXPECT_EQ(swept["certificate"]["swept"].size(), 5u);  // the wall's; the bounds are out of reach
+  EXPECT_EQ(swept["certificate"]["out_of_reach"], 1);
+  json near = swept;
+  near["certificate"]["reach"] = 1.5;  // below ρ + 2r = √2 + 1/2
+  EXPECT_TRUE(refused(near));
+  json uncounted = swept;
+  uncounted["certificate"]["out_of_reach"] = 0;
+  EXPECT_TRUE(refused(uncounted));
   EXPECT_TRUE(refused(scaled(swept, "swept", 4, 10)));  // gaps overstated
   EXPECT_TRUE(refused(dropped(swept, "swept")));        // a pair dropped
   json turned = q;

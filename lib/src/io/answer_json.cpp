@@ -119,6 +119,10 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
       for (const SweptCheck& c : certificate->swept) swept.push_back({c.t, c.until, c.target, c.part, c.gap});
       out["certificate"]["swept"] = swept;
     }
+    if (certificate->out_of_reach > 0) {
+      out["certificate"]["reach"] = certificate->reach;
+      out["certificate"]["out_of_reach"] = certificate->out_of_reach;
+    }
     if (!certificate->separations.empty()) {
       json separations = json::array();
       for (const SeparationCheck& c : certificate->separations)

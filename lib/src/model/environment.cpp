@@ -107,6 +107,9 @@ Environment::Environment(BoundingRectangle bounds, std::vector<Obstacle> obstacl
         throw InputError(w + ": obstacle " + std::to_string(k) + " " + vertex_text(obstacles_[k].exact_vertices(), i) +
                          " lies outside the bounds");
     }
+  std::vector<std::array<double, 4>> boxes;
+  for (const Obstacle& o : obstacles_) boxes.push_back(o.box());
+  index_ = ObstacleIndex(boxes);
 }
 
 std::array<double, 4> Environment::bounds_double() const {

@@ -114,11 +114,15 @@ struct SeparationCheck {
 
 /// What a continuous decision needs to be re-checked: every clearance and separating direction
 /// it used, and the stretches settled by their swept regions. For each (part, target) pair, the
-/// [t, until] ranges of its checks, separations and swept stretches cover [0, 1].
+/// [t, until] ranges of its checks, separations and swept stretches cover [0, 1] — but for the
+/// `out_of_reach` targets, each wholly apart from the box of the capsule of radius `reach` (at
+/// least ρ + 2r: every body point lies within it of the vertex mean) about the mean's segment.
 struct MotionCertificate {
   std::vector<ClearanceCheck> checks;
   std::vector<SweptCheck> swept;
   std::vector<SeparationCheck> separations;
+  double reach = 0;
+  int out_of_reach = 0;
 };
 
 /// Sample intervals of a move over `distance`: N = max(1, ⌈distance / sd⌉) (N + 1 samples).

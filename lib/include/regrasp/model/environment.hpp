@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/obstacle_index.hpp"
 
 namespace regrasp {
 
@@ -57,11 +58,14 @@ class Environment {
   std::array<double, 4> bounds_double() const;
   /// The rectangle's xmin, ymin, xmax, ymax each enclosed in doubles: {down, up}.
   const std::array<std::array<double, 2>, 4>& bounds_enclosures() const { return bounds_enclosures_; }
+  /// The obstacles by their boxes (Obstacle::box).
+  const ObstacleIndex& index() const { return index_; }
 
  private:
   BoundingRectangle bounds_;
   std::vector<Obstacle> obstacles_;
   std::array<std::array<double, 2>, 4> bounds_enclosures_{};
+  ObstacleIndex index_;
 };
 
 }  // namespace regrasp
