@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "parallel_touch.hpp"
 #include "problem_geometry.hpp"
 #include "swept_rotation.hpp"
 #include "regrasp/decide/body_collision.hpp"
@@ -72,6 +73,27 @@ std::optional<CollisionAnswer> exact_polygon_collision(const Problem& problem, c
   const BodyGeometry<Rational> body = exact_polygon(problem, mean, placement);
   for (int target = -1; target < static_cast<int>(environment.obstacles().size()); ++target)
     if (polygon_meets(body, environment, target)) return CollisionAnswer{Clearance::collides, target, -1, 0};
+  return std::nullopt;
+}
+
+// At θ = 0, a finger's disc touching a side of the workspace or an obstacle edge parallel to
+// its own, decided exactly (parallel_touch.hpp): the first such (target, finger), the bounds
+// first, among the obstacles within the body's reach (ρ + 2r, with a margin for the double
+// bounds), or nothing.
+std::optional<CollisionAnswer> exact_disc_touch(const Problem& problem, const ProblemGeometry& g, const Placement& placement,
+                                                const std::array<double, 4>& fingers, const Environment& environment) {
+  std::array<std::optional<FingerOnEdge>, 4> on_edge;
+  for (std::size_t i = 0; i < 4; ++i)
+    on_edge[i] = finger_on_edge(problem, g.boundary(64), {exact_rational(placement.x), exact_rational(placement.y)}, fingers[i]);
+  for (int finger = 0; finger < 4; ++finger)
+    if (const auto& f = on_edge[static_cast<std::size_t>(finger)]; f && disc_leaves_by_parallel_side(*f, environment.bounds()))
+      return CollisionAnswer{Clearance::collides, -1, finger, 0};
+  const double reach = (g.placement_data().rho + 2 * problem.radius) * (1 + 0x1p-20);
+  for (const int target : environment.index().meeting({placement.x - reach, placement.y - reach, placement.x + reach, placement.y + reach}))
+    for (int finger = 0; finger < 4; ++finger)
+      if (const auto& f = on_edge[static_cast<std::size_t>(finger)];
+          f && disc_meets_parallel_edge(*f, environment.obstacles()[static_cast<std::size_t>(target)]))
+        return CollisionAnswer{Clearance::collides, target, finger, 0};
   return std::nullopt;
 }
 
@@ -210,8 +232,10 @@ CollisionAnswer ExactChecker::check_body(const Environment& environment,
     }
   }
   // At θ = 0 the polygon is rational: a touch of it is decided exactly, before any ball.
-  if (placement.theta == 0)
+  if (placement.theta == 0) {
     if (const auto touch = exact_polygon_collision(problem, mean, placement, environment)) return *touch;
+    if (const auto touch = exact_disc_touch(problem, *g, placement, fingers, environment)) return *touch;
+  }
   CollisionAnswer answer;
   for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
     answer = body_collision(placed_body(problem, g->boundary(prec), mean, placement, fingers, prec), environment,

@@ -32,6 +32,7 @@
 #include <optional>
 #include <queue>
 
+#include "parallel_touch.hpp"
 #include "problem_geometry.hpp"
 #include "regrasp/decide/body_collision.hpp"
 #include "regrasp/exact/exact_checker.hpp"
@@ -125,8 +126,9 @@ struct Hit {
 
 class ContinuousMotion {
  public:
-  ContinuousMotion(const ProblemGeometry& geometry, const Environment& environment, const BodyMotion& motion)
-      : g_(geometry), env_(environment), motion_(motion), placing_(geometry.placement_data()) {
+  ContinuousMotion(const Problem& problem, const ProblemGeometry& geometry, const Environment& environment,
+                   const BodyMotion& motion)
+      : problem_(problem), g_(geometry), env_(environment), motion_(motion), placing_(geometry.placement_data()) {
     for (const Stage& s : motion.stages)
       for (const StageFinger& f : s.fingers)
         if (f.travel->between_contacts())
@@ -248,6 +250,7 @@ class ContinuousMotion {
   // (gap 0: none shown): across the translation, along the axes and the obstacle's edge normals.
   Separation separation(Placed& p, const MotionPiece& piece, int part, int target) const;
 
+  const Problem& problem_;
   const ProblemGeometry& g_;
   const Environment& env_;
   const BodyMotion& motion_;
@@ -443,24 +446,42 @@ double ContinuousMotion::swept_gap(Placed& a, Placed& b, int part, int target) c
 
 Truth ContinuousMotion::meets(Placed& p, int part, int target) const {
   if (part < 0 ? !polygon(p) : !centre(p, part)) return Truth::undecided;
-  CGAL::Protect_FPU_rounding<true> upward;
-  const IntervalArith a;
-  if (target < 0) {
-    const auto& b = bounds_;
-    auto outside = [&](const IPoint& v, const Interval& margin) {
-      const Interval s[4] = {v[0] - margin - b[0], b[2] - v[0] - margin, v[1] - margin - b[1], b[3] - v[1] - margin};
-      for (const Interval& x : s)
-        if (x.sup() <= 0) return true;
-      return false;
-    };
-    if (part >= 0) return outside(p.centre[part], radius_) ? Truth::yes : Truth::undecided;
-    for (const auto& v : p.polygon)
-      if (outside(v, Interval(0))) return Truth::yes;
-    return Truth::undecided;
+  Truth in_intervals = Truth::undecided;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const IntervalArith a;
+    if (target < 0) {
+      const auto& b = bounds_;
+      auto outside = [&](const IPoint& v, const Interval& margin) {
+        const Interval s[4] = {v[0] - margin - b[0], b[2] - v[0] - margin, v[1] - margin - b[1], b[3] - v[1] - margin};
+        for (const Interval& x : s)
+          if (x.sup() <= 0) return true;
+        return false;
+      };
+      if (part < 0) {
+        for (const auto& v : p.polygon)
+          if (outside(v, Interval(0))) return Truth::yes;
+        return Truth::undecided;
+      }
+      if (outside(p.centre[part], radius_)) return Truth::yes;
+    } else {
+      const std::vector<IPoint>& poly = obstacles_[static_cast<std::size_t>(target)];
+      if (part < 0) return collision_detail::polygons_meet(p.polygon, poly, a);
+      in_intervals = collision_detail::disc_meets_polygon(p.centre[part], radius_ * radius_, poly, a);
+    }
   }
-  const std::vector<IPoint>& poly = obstacles_[static_cast<std::size_t>(target)];
-  if (part >= 0) return collision_detail::disc_meets_polygon(p.centre[part], radius_ * radius_, poly, a);
-  return collision_detail::polygons_meet(p.polygon, poly, a);
+  // A move at θ = 0: a disc touching an edge or side parallel to its own is decided exactly (in
+  // rationals and Arb, outside the upward rounding).
+  const bool unturned = motion_.kind == BodyMotion::Kind::move && !turns_ && motion_.from.theta == 0;
+  if (in_intervals != Truth::undecided || !unturned) return in_intervals;
+  auto along = [&](double a0, double a1) {
+    return Rational(exact_rational(a0) + exact_rational(p.t) * (exact_rational(a1) - exact_rational(a0)));
+  };
+  const auto f = finger_on_edge(problem_, g_.boundary(64), {along(motion_.from.x, motion_.to.x), along(motion_.from.y, motion_.to.y)},
+                                motion_.fingers[static_cast<std::size_t>(part)]);
+  const bool touches = f && (target < 0 ? disc_leaves_by_parallel_side(*f, env_.bounds())
+                                        : disc_meets_parallel_edge(*f, env_.obstacles()[static_cast<std::size_t>(target)]));
+  return touches ? Truth::yes : Truth::undecided;
 }
 
 Separation ContinuousMotion::separation(Placed& p, const MotionPiece& piece, int part, int target) const {
@@ -710,6 +731,23 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
     const std::int64_t k = first_grid_point_from(least_horizon());
     return static_cast<double>(k) / static_cast<double>(grid) >= hit.t;
   };
+  // A pair that stops advancing at t: a look for a collision just ahead (a touch the pair
+  // approaches without end, or one it has reached).
+  auto look_ahead = [&](const Pair& q, double t) {
+    if (hit.t <= 1) return;
+    for (double ahead = 0x1p-40; ahead <= 0x1p-8; ahead *= 4) {
+      const double tp = std::min(1.0, t + ahead);
+      Placed probe;
+      at(tp, probe);
+      if (meets(probe, q.part, q.target) == Truth::yes) return note_hit(tp, q);
+    }
+  };
+  // Undecided from t on, and why.
+  auto open_from = [&](double t, std::string why) {
+    out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
+    out.open_to = 1, out.open = std::move(why);
+    return finish();
+  };
   Placed placed;
   std::vector<std::size_t> now;
   for (;;) {
@@ -744,13 +782,12 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
       } requeue{due, q, index};
       if (jump(q, t, certificate) || (q.evaluations == kSweepAfter && slow(checker, pairs, q, t, fallback, certificate))) continue;
       if (++evaluations > max_evaluations || ++q.evaluations > kPairEvaluations) {
+        look_ahead(q, t);
         if (hit.t <= 1) return collided();
-        out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
-        out.open_to = 1;
-        out.open = evaluations > max_evaluations
-                       ? "more than " + std::to_string(max_evaluations) + " clearance evaluations"
-                       : "more than " + std::to_string(kPairEvaluations) + " clearance evaluations of one part against one target";
-        return finish();
+        return open_from(t, evaluations > max_evaluations
+                                ? "more than " + std::to_string(max_evaluations) + " clearance evaluations"
+                                : "more than " + std::to_string(kPairEvaluations) +
+                                      " clearance evaluations of one part against one target");
       }
       if (hit.t <= 1) ++refinement;
       ++out.samples;
@@ -789,20 +826,9 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
       if (next - t < kStall && next < piece.t1 && slow(checker, pairs, q, t, fallback, certificate)) continue;
       if (next - t < kStall && next < piece.t1) {
         // No progress: a look for a collision just ahead, else the motion stays open from here.
-        if (hit.t > 1)
-          for (double ahead = 0x1p-40; ahead <= 0x1p-8; ahead *= 4) {
-            const double tp = std::min(1.0, t + ahead);
-            Placed probe;
-            at(tp, probe);
-            if (meets(probe, q.part, q.target) == Truth::yes) {
-              note_hit(tp, q);
-              break;
-            }
-          }
+        look_ahead(q, t);
         if (hit.t <= 1) return collided();
-        out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
-        out.open_to = 1, out.open = "a part comes closer to a target than the enclosures can tell (a tangency?)";
-        return finish();
+        return open_from(t, "a part comes closer to a target than the enclosures can tell (a tangency?)");
       }
       q.next = next;
       // Closing in: probe past the contact that the secant of the last two clearances predicts,
@@ -862,7 +888,7 @@ MotionClearance ExactChecker::check_motion(const Environment& environment, const
 MotionClearance ExactChecker::decide_parts(const Environment& environment, const BodyMotion& motion, double sd,
                                            MotionCertificate* certificate, const MotionParts& parts,
                                            bool start_free) const {
-  ContinuousMotion decision(geometry(), environment, motion);
+  ContinuousMotion decision(problem(), geometry(), environment, motion);
   return decision.run(*this, sd, certificate, parts, start_free);
 }
 

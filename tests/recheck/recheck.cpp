@@ -1365,7 +1365,8 @@ class MotionCheck {
         return certainly_le(v.x - margin, Iv::of(bounds_[0], prec_)) || certainly_le(v.y - margin, Iv::of(bounds_[1], prec_)) ||
                certainly_ge(v.x + margin, Iv::of(bounds_[2], prec_)) || certainly_ge(v.y + margin, Iv::of(bounds_[3], prec_));
       };
-      if (part >= 0) return out_of_bounds(*b.centre[part], b.r);
+      if (part >= 0)
+        return out_of_bounds(*b.centre[part], b.r) || (from_[2] == 0 && to_[2] == 0 && disc_leaves_by_parallel_side(t, part));
       for (const Point& v : b.polygon)
         if (out_of_bounds(v, Iv::of(Q(0), prec_))) return true;
       return false;
@@ -1376,13 +1377,64 @@ class MotionCheck {
       if (inside(c, o) == std::optional<bool>(true)) return true;
       for (std::size_t j = 0; j < o.size(); ++j)
         if (disc_meets_segment(c, b.r, o[j], o[(j + 1) % o.size()])) return true;
-      return false;
+      return from_[2] == 0 && to_[2] == 0 && disc_touches_parallel_edge(t, part, target, c);
     }
     for (const Point& v : b.polygon)
       if (inside(v, o) == std::optional<bool>(true)) return true;
     for (const Point& v : o)
       if (inside(v, b.polygon) == std::optional<bool>(true)) return true;
     return edges_cross(b.polygon, o, true);
+  }
+
+  // The body not turning (θ = 0 throughout), a disc on polygon edge e against a line through q
+  // along u parallel to e: its centre is the contact plus r times e's unit outward normal n, so
+  // its coordinate across the line (normal m = (−u_y, u_x)) is m·(v_e − mean + X(t) − q) ± r|m|,
+  // the sign that of m·n, and how far it is from the line is a question in rationals. `across`
+  // gives that k and sign (0: e is not parallel, or the finger not on one edge).
+  struct Across {
+    Q k;
+    int sign = 0;
+  };
+  Across across(const Q& t, int part, const QPoint& q, const Q& ux, const Q& uy) const {
+    const int e = boundary_->at_parameters(grasp_[part], grasp_[part]).segment;
+    if (e < 0) return {};
+    const std::size_t i = static_cast<std::size_t>(e), n = offsets_.size();
+    const Q dx = offsets_[(i + 1) % n][0] - offsets_[i][0], dy = offsets_[(i + 1) % n][1] - offsets_[i][1];
+    if (sgn(Q(ux * dy - uy * dx)) != 0) return {};
+    const Q ax = offsets_[i][0] + from_[0] + t * (to_[0] - from_[0]), ay = offsets_[i][1] + from_[1] + t * (to_[1] - from_[1]);
+    return {Q(-uy * (ax - q[0]) + ux * (ay - q[1])), sgn(Q(-uy * dy - ux * dx))};
+  }
+
+  // A disc touching an obstacle edge parallel to its own: it reaches the edge's line
+  // (|k ± r|m|| ≤ r|m|) and its centre's enclosure `c` projects onto the edge itself.
+  bool disc_touches_parallel_edge(const Q& t, int part, int target, const Point& c) const {
+    const Q four_r2 = 4 * squared_radius(problem_);
+    const std::vector<QPoint>& o = obstacles_exact_.at(static_cast<std::size_t>(target));
+    for (std::size_t j = 0; j < o.size(); ++j) {
+      const QPoint& q = o[j];
+      const Q ux = o[(j + 1) % o.size()][0] - q[0], uy = o[(j + 1) % o.size()][1] - q[1];
+      const Across a = across(t, part, q, ux, uy);
+      const bool reaches = a.sign != 0 && sgn(a.k) != a.sign && a.k * a.k <= four_r2 * (ux * ux + uy * uy);
+      const Iv foot = Iv::of(ux, prec_) * (c.x - Iv::of(q[0], prec_)) + Iv::of(uy, prec_) * (c.y - Iv::of(q[1], prec_));
+      if (reaches && certainly_ge(foot, Iv::of(Q(0), prec_)) && certainly_le(foot, Iv::of(Q(ux * ux + uy * uy), prec_)))
+        return true;
+    }
+    return false;
+  }
+
+  // A disc reaching a side of the workspace parallel to its edge, or beyond: each side a line
+  // along a unit u counter-clockwise round the rectangle (m points inward), k ± r ≤ r.
+  bool disc_leaves_by_parallel_side(const Q& t, int part) const {
+    const Q four_r2 = 4 * squared_radius(problem_);
+    const std::array<std::pair<QPoint, std::array<Q, 2>>, 4> sides{{{{bounds_[0], bounds_[1]}, {Q(1), Q(0)}},
+                                                                    {{bounds_[2], bounds_[1]}, {Q(0), Q(1)}},
+                                                                    {{bounds_[2], bounds_[3]}, {Q(-1), Q(0)}},
+                                                                    {{bounds_[0], bounds_[3]}, {Q(0), Q(-1)}}}};
+    for (const auto& [q, u] : sides) {
+      const Across a = across(t, part, q, u[0], u[1]);
+      if (a.sign != 0 && (sgn(a.k) <= 0 || (a.sign < 0 && a.k * a.k <= four_r2))) return true;
+    }
+    return false;
   }
 
   // The polygon not turning (θ = 0 throughout): its vertices at t are rational, and whether it

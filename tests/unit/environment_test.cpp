@@ -374,10 +374,10 @@ TEST(SweptCollision, EachPartsSweptRegionMeetsWhatItCrosses) {
 // about its mean (1/3, 1/3), so at (1/2, 1/2, 0) its corner sits at (1/6, 1/6), where an obstacle
 // given in exact thirds touches it. At θ = 0 the polygon's coordinates are rational and the touch
 // is decided exactly (a collision, precision 0). A finger's disc is placed through L, which holds
-// π: its disc on the bottom edge, tangent to a box whose top is at 1/6 − 2r = 19/150, is a touch
-// the enclosures shrink around without reaching: `degenerate` at the highest precision instead of
-// a guess.
-TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndDegenerateForADisc) {
+// π, but on the bottom edge its centre's height is rational: its disc, tangent to a box whose top
+// is at 1/6 − 2r = 19/150, or to the workspace's bottom there, touches it exactly (parallel
+// edges, proofs/swept_translation.md claim 9); balls alone only shrink around it.
+TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndADiscOnAParallelEdge) {
   const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"1", "0"}, {"0", "1"}})), "1/50");
   const exact::ExactChecker exact(p);
   const Environment e = environment_from_json(
@@ -397,8 +397,16 @@ TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndDegenerat
       "under");
   const std::array<double, 4> g{0.1, 0.45, 0.55, 0.60};
   const CollisionAnswer disc = exact.check_body(under, {0.5, 0.5, 0}, g);
-  EXPECT_EQ(disc.clearance, Clearance::undecided);
-  EXPECT_EQ(disc.precision, exact.options().max_precision);
+  EXPECT_EQ(disc.clearance, Clearance::collides);
+  EXPECT_EQ(disc.part, 0);
+  EXPECT_EQ(disc.obstacle, 0);
+  EXPECT_EQ(disc.precision, 0);
+  const Environment floor = environment_from_json(nlohmann::json::parse(R"({"bounds": [[-2, "19/150"], [2, 2]], "obstacles": []})"), "floor");
+  const CollisionAnswer side = exact.check_body(floor, {0.5, 0.5, 0}, g);
+  EXPECT_EQ(side.clearance, Clearance::collides);
+  EXPECT_EQ(side.part, 0);
+  EXPECT_EQ(side.obstacle, -1);
+  EXPECT_EQ(exact.check_body(floor, {0.5, 0.5 + 0x1p-20, 0}, g).clearance, Clearance::free);
   EXPECT_EQ(exact.check_body(under, {0.5, 0.5 + 0x1p-20, 0}, g).clearance, Clearance::free);
   EXPECT_EQ(exact.check_body(under, {0.5, 0.5 - 0x1p-20, 0}, g).clearance, Clearance::collides);
 }

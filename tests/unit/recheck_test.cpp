@@ -300,6 +300,63 @@ TEST(Recheck, TouchesOfATranslatingPolygonAreNamedExactly) {
   EXPECT_EQ(recheck::check_move_answer(missed_q, missed), "");
 }
 
+// proofs/swept_translation.md claim 9: at θ = 0 a disc on a polygon edge touching an obstacle
+// edge parallel to it is decided exactly, whatever its coordinates. The quadrilateral (0, 0),
+// (2, 0), (2, 2), (0, 11/5) has its vertex mean at (1, 21/20), so its bottom fingers' centres
+// (r = 1/4, on edge 0) are 13/10 below the mean and their discs reach 31/20 below it: placed at
+// y = 5, exactly the top 69/20 of a box under them (not a double). Standing there, moving along
+// it, and sliding onto it from the side all touch (`invalid`, re-checked); the box lowered by
+// 10^-9 is passed (`valid`), raised by 10^-9 is met. The square [0, 2]² onto a box at 7/2 (the
+// dyadic twin) is met too.
+TEST(Recheck, ADiscTouchingAParallelEdgeIsDecidedExactly) {
+  auto query = [](const char* polygon, const std::string& top, double from_x) {
+    json q = json::parse(R"({"query": "move", "radius": "1/4", "grasp": [0.05, 0.1, 0.55, 0.8], "to": [6, 5, 0]})");
+    q["polygon"] = json::parse(polygon);
+    q["environment"] = json::parse(R"({"bounds": [[-10, -10], [10, 10]], "obstacles": [[[0, 1], [10, 1], [10, )" + top +
+                                   R"(], [0, )" + top + "]]]}");
+    q["from"] = {from_x, 5, 0};
+    return q;
+  };
+  const char* quadrilateral = R"([[0, 0], [2, 0], [2, 2], [0, "11/5"]])";
+  for (const double from_x : {5.0, 5.5, -3.0}) {
+    const json q = query(quadrilateral, "\"69/20\"", from_x);
+    const json a = exact_answer(q);
+    ASSERT_EQ(a["verdict"], "invalid") << from_x << " " << a.dump();
+    EXPECT_EQ(a["witness"]["part"], "finger");
+    EXPECT_EQ(recheck::check_move_answer(q, a), "") << from_x;
+    // Standing on the box at the start: the static question's touch.
+    if (from_x > 0) {
+      EXPECT_EQ(a["witness"]["t"], 0.0);
+    }
+    // From the side, finger 1 (the right one, x = 0.978 in the polygon) reaches the box's corner first.
+    if (from_x < 0) {
+      EXPECT_EQ(a["witness"]["finger"], 1);
+    }
+  }
+  const json lowered = exact_answer(query(quadrilateral, "\"3449999999/1000000000\"", -3));
+  EXPECT_EQ(lowered["verdict"], "valid") << lowered.dump();
+  EXPECT_EQ(recheck::check_move_answer(query(quadrilateral, "\"3449999999/1000000000\"", -3), lowered), "");
+  EXPECT_EQ(exact_answer(query(quadrilateral, "\"3450000001/1000000000\"", -3))["verdict"], "invalid");
+  const json q = query("[[0, 0], [2, 0], [2, 2], [0, 2]]", "3.5", -3);
+  const json twin = exact_answer(q);
+  ASSERT_EQ(twin["verdict"], "invalid") << twin.dump();
+  EXPECT_EQ(recheck::check_move_answer(q, twin), "");
+  // The witness re-checks only through the exact touch: moved back before the corner, it is refused.
+  json early = twin;
+  early["witness"]["t"] = 0.3;
+  EXPECT_NE(recheck::check_move_answer(q, early), "");
+  // Along the workspace's floor at −171/20, the quadrilateral's mean at y = −7: the bottom discs
+  // touch it throughout.
+  json floor = query(quadrilateral, "\"69/20\"", -3);
+  floor["environment"]["bounds"][0][1] = "-171/20";
+  floor["from"][1] = -7, floor["to"][1] = -7;
+  const json along = exact_answer(floor);
+  ASSERT_EQ(along["verdict"], "invalid") << along.dump();
+  EXPECT_EQ(along["witness"]["obstacle"], "bounds");
+  EXPECT_EQ(along["witness"]["t"], 0.0);
+  EXPECT_EQ(recheck::check_move_answer(floor, along), "");
+}
+
 // A turn in place is decided by its parts' arcs (docs/model.md §10, proofs/swept_rotation.md): the
 // rectangle [0, 6s] × [0, 8s] turns a quarter about its mean, its corners on the circle of radius
 // 5s, under an obstacle's edge g·s above the circle's top (the advancement alone needed a step
