@@ -84,7 +84,8 @@ std::optional<CollisionAnswer> exact_disc_touch(const Problem& problem, const Pr
                                                 const std::array<double, 4>& fingers, const Environment& environment) {
   std::array<std::optional<FingerOnEdge>, 4> on_edge;
   for (std::size_t i = 0; i < 4; ++i)
-    on_edge[i] = finger_on_edge(problem, g.boundary(64), {exact_rational(placement.x), exact_rational(placement.y)}, fingers[i]);
+    on_edge[i] =
+        finger_on_edge(problem, g.boundary(64), {exact_rational(placement.x), exact_rational(placement.y)}, fingers[i], fingers[i]);
   for (int finger = 0; finger < 4; ++finger)
     if (const auto& f = on_edge[static_cast<std::size_t>(finger)]; f && disc_leaves_by_parallel_side(*f, environment.bounds()))
       return CollisionAnswer{Clearance::collides, -1, finger, 0};

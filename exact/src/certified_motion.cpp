@@ -236,7 +236,10 @@ class ContinuousMotion {
   void at(double t, Placed& out) const;
   bool polygon(Placed& p) const;
   bool centre(Placed& p, int finger) const;
-  // Finger i's parameter over the instant t in piece p, as one or two ranges inside [0, 1].
+  // Finger i's parameter over the instant t in piece p (not wrapped into [0, 1)).
+  Interval parameter_at(const MotionPiece& piece, double t, int finger) const;
+  // Finger i's centre over the instant t in piece p, its parameter wrapped into [0, 1) (one or
+  // two ranges).
   bool finger_centre(const MotionPiece& piece, double t, int finger, IPoint& centre) const;
 
   // The clearance lower bound of `part` from `target` at the placed body (0: none certified).
@@ -295,27 +298,22 @@ bool ContinuousMotion::polygon(Placed& p) const {
   return true;
 }
 
+Interval ContinuousMotion::parameter_at(const MotionPiece& piece, double t, int finger) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  if (!piece.stage) return Interval(motion_.fingers[finger]);
+  const StageFinger& sf = piece.stage->fingers[finger];
+  if (!sf.moves()) return Interval(sf.start().parameter().value);
+  // Local time u = n(t − t0) (exact: n is 1 or 4), walked backwards as 1 − u.
+  const double n = static_cast<double>(pieces_.size());
+  Interval u = Interval(n) * (Interval(t) - Interval(piece.t0));
+  u = CGAL::min(CGAL::max(u, Interval(0)), Interval(1));
+  if (piece.backwards) u = Interval(1) - u;
+  return Interval(sf.travel->start.parameter().value) + u * of(sf.travel->delta);
+}
+
 bool ContinuousMotion::finger_centre(const MotionPiece& piece, double t, int finger, IPoint& centre) const {
   IntervalBoundary::Finger f;
-  Interval s;
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    if (!piece.stage) {
-      s = Interval(motion_.fingers[finger]);
-    } else {
-      const StageFinger& sf = piece.stage->fingers[finger];
-      if (!sf.moves()) {
-        s = Interval(sf.start().parameter().value);
-      } else {
-        // Local time u = n(t − t0) (exact: n is 1 or 4), walked backwards as 1 − u.
-        const double n = static_cast<double>(pieces_.size());
-        Interval u = Interval(n) * (Interval(t) - Interval(piece.t0));
-        u = CGAL::min(CGAL::max(u, Interval(0)), Interval(1));
-        if (piece.backwards) u = Interval(1) - u;
-        s = Interval(sf.travel->start.parameter().value) + u * of(sf.travel->delta);
-      }
-    }
-  }
+  const Interval s = parameter_at(piece, t, finger);
   // Wrapped into [0, 1): a range across the origin is enclosed from both sides.
   const double shift = std::floor(s.inf());
   Interval w;
@@ -470,15 +468,16 @@ Truth ContinuousMotion::meets(Placed& p, int part, int target) const {
       in_intervals = collision_detail::disc_meets_polygon(p.centre[part], radius_ * radius_, poly, a);
     }
   }
-  // A move at θ = 0: a disc touching an edge or side parallel to its own is decided exactly (in
-  // rationals and Arb, outside the upward rounding).
-  const bool unturned = motion_.kind == BodyMotion::Kind::move && !turns_ && motion_.from.theta == 0;
-  if (in_intervals != Truth::undecided || !unturned) return in_intervals;
+  // At θ = 0 throughout: a disc touching an edge or side parallel to its own is decided exactly
+  // (in rationals and Arb, outside the upward rounding), wherever the finger is along its edge.
+  if (in_intervals != Truth::undecided || turns_ || motion_.from.theta != 0) return in_intervals;
+  const Interval s = parameter_at(pieces_[piece_of(p.t)], p.t, part);
+  if (!(s.inf() >= 0 && s.sup() < 1)) return Truth::undecided;
   auto along = [&](double a0, double a1) {
     return Rational(exact_rational(a0) + exact_rational(p.t) * (exact_rational(a1) - exact_rational(a0)));
   };
   const auto f = finger_on_edge(problem_, g_.boundary(64), {along(motion_.from.x, motion_.to.x), along(motion_.from.y, motion_.to.y)},
-                                motion_.fingers[static_cast<std::size_t>(part)]);
+                                s.inf(), s.sup());
   const bool touches = f && (target < 0 ? disc_leaves_by_parallel_side(*f, env_.bounds())
                                         : disc_meets_parallel_edge(*f, env_.obstacles()[static_cast<std::size_t>(target)]));
   return touches ? Truth::yes : Truth::undecided;

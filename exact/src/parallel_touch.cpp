@@ -5,10 +5,9 @@
 namespace regrasp::exact {
 
 std::optional<FingerOnEdge> finger_on_edge(const Problem& problem, const CertifiedBoundary& boundary,
-                                           const RationalPoint& at, double parameter) {
-  const Rational s = exact_rational(parameter);
+                                           const RationalPoint& at, double lo, double hi) {
   int segment = -1;
-  const FingerEnclosure f = boundary.enclose(s, s, &segment);
+  const FingerEnclosure f = boundary.enclose(exact_rational(lo), exact_rational(hi), &segment);
   if (segment < 0) return std::nullopt;
   const auto& v = problem.polygon.exact_vertices();
   const std::size_t n = v.size(), i = static_cast<std::size_t>(segment);

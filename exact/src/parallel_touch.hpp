@@ -24,10 +24,10 @@ struct FingerOnEdge {
   std::array<Rational, 2> cx, cy;
   Rational four_r2;
 };
-/// The finger at `parameter` with the body's vertex mean at `at` (θ = 0), or nothing when it is
-/// not certainly on one edge.
+/// A finger whose parameter lies in [lo, hi] with the body's vertex mean at `at` (θ = 0), or
+/// nothing when it is not certainly on one edge over the whole range.
 std::optional<FingerOnEdge> finger_on_edge(const Problem& problem, const CertifiedBoundary& boundary,
-                                           const RationalPoint& at, double parameter);
+                                           const RationalPoint& at, double lo, double hi);
 /// Whether its disc certainly meets `obstacle` through an edge parallel to its own: the centre at
 /// most r from that edge's line (exactly) and its projection on the closed edge.
 bool disc_meets_parallel_edge(const FingerOnEdge& f, const Obstacle& obstacle);

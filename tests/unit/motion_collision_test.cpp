@@ -394,6 +394,36 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
   }
 }
 
+// proofs/swept_translation.md, claim 9, at a placement: the quadrilateral (0, 0), (2, 0), (2, 2),
+// (0, 11/5) (vertex mean (1, 21/20), r = 1/4) at (5, 5, 0) has its bottom finger's disc reaching
+// down to 69/20 exactly; finger 0 slides from x = 4.489 to 4.880 onto a box whose top is there
+// from x = 4.8 on: it touches from about t = 0.795 (its centre 1/4 past x = 4.8 less the slack of
+// the corner), `collides`, though no ball separates the touch; 10^-9 lower it is passed.
+TEST(SlidingFingers, ATouchOfAParallelEdgeAtAPlacementIsDecidedExactly) {
+  const Problem p = test::problem_with_radius(
+      ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "11/5"}})), "1/4");
+  const exact::ExactChecker exact(p);
+  Grasp from, to;
+  const std::array<double, 4> a{0.05, 0.3, 0.55, 0.8};
+  for (int i = 0; i < 4; ++i) from[i] = to[i] = FingerParameter::make(a[i], "g");
+  to[0] = FingerParameter::make(0.09, "g");
+  const RegraspMotion slide = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
+  auto box = [](const char* top) {
+    return environment_from_json(nlohmann::json::parse(std::string(R"({"bounds": [[-10, -10], [10, 10]], "obstacles": [[[4.8, 1], [10, 1], [10, ")") +
+                                                       top + R"("], [4.8, ")" + top + R"("]]]})"),
+                                 "box");
+  };
+  const MotionClearance touch = regrasp_clearance_at(exact, box("69/20"), {5, 5, 0}, slide, Method::parallel, std::nullopt, 0.1);
+  ASSERT_EQ(touch.clearance, Clearance::collides) << touch.open;
+  EXPECT_EQ(touch.answer.part, 0);
+  EXPECT_GT(touch.free_until, 0.79);
+  EXPECT_LT(touch.t, 0.8);
+  EXPECT_EQ(regrasp_clearance_at(exact, box("3449999999/1000000000"), {5, 5, 0}, slide, Method::parallel, std::nullopt, 0.1).clearance,
+            Clearance::free);
+  EXPECT_EQ(regrasp_clearance_at(exact, box("3450000001/1000000000"), {5, 5, 0}, slide, Method::parallel, std::nullopt, 0.1).clearance,
+            Clearance::collides);
+}
+
 // proofs/swept_rotation.md, claim 6: a finger turning at a vertex while the body stands sweeps its
 // centre's arc widened by r. The square at its centre, r = 1/4, fingers at the edge middles, each
 // moving on to the next edge's middle (sequential, finger 0 first): finger 0 turns round the corner
