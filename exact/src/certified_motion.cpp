@@ -242,6 +242,12 @@ class ContinuousMotion {
   // two ranges).
   bool finger_centre(const MotionPiece& piece, double t, int finger, IPoint& centre) const;
 
+  // One evaluation of pair q at t, the body placed there: its clearance `c` (0: none certified)
+  // and the horizon it certifies — the clearance over the part's speed, or a separating
+  // direction's gap over its speed along it where that lasts longer — clamped to the piece, with
+  // the certificate's entry.
+  double advance(Placed& placed, const MotionPiece& piece, const Pair& q, double t, double& c,
+                 MotionCertificate* certificate) const;
   // The clearance lower bound of `part` from `target` at the placed body (0: none certified).
   double clearance(Placed& p, int part, int target, double horizon) const;
   // A lower bound of the distance between the region `part` sweeps from `a` to `b` (a
@@ -641,6 +647,40 @@ bool ContinuousMotion::slow(const ExactChecker& checker, std::vector<Pair>& pair
   return true;
 }
 
+double ContinuousMotion::advance(Placed& placed, const MotionPiece& piece, const Pair& q, double t, double& c,
+                                 MotionCertificate* certificate) const {
+  const double v = speed(piece, q.part);
+  // The rest of this piece at full speed; beyond it the next piece's speed holds.
+  const double rest = (Interval(piece.t1) - Interval(t)).sup() * v;
+  c = clearance(placed, q.part, q.target, rest);
+  // How far a gap lasts at a speed: gap / speed rounded down, less a margin so that the part
+  // stays strictly apart; then t + step rounded down (−(−a − b) under upward rounding).
+  auto horizon = [&](double gap, double speed) {
+    if (speed == 0) return piece.t1;
+    CGAL::Protect_FPU_rounding<true> upward;
+    const double step = -((-gap) / speed) * (1 - 0x1p-30);
+    return -((-t) - step);
+  };
+  double next = c > 0 ? horizon(c, v) : t;
+  // A part passing alongside a target keeps a gap across the translation much longer than its
+  // distance lasts at full speed. (Such a range is at most the distance over what turning adds
+  // to the speed, V − |ΔX|: it is tried only where that is well below the translation's part.)
+  Separation along;
+  const double turn = q.part < 0 ? piece.poly_turn : piece.finger_turn[static_cast<std::size_t>(q.part)];
+  if (c > 0 && next < piece.t1 && q.target >= 0 && 4 * turn < v - turn) {
+    const Separation sep = separation(placed, piece, q.part, q.target);
+    if (sep.gap > 0 && horizon(sep.gap, sep.speed) > next) along = sep, next = horizon(sep.gap, sep.speed);
+  }
+  if (next >= piece.t1) next = piece.t1 == 1 ? std::nextafter(1.0, 2.0) : piece.t1;
+  if (certificate && c > 0) {
+    if (along.gap > 0)
+      certificate->separations.push_back({t, std::min(next, 1.0), q.target, q.part, along.gap, along.speed, along.n});
+    else
+      certificate->checks.push_back({t, std::min(next, 1.0), q.target, q.part, c, v});
+  }
+  return next;
+}
+
 MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate,
                                       const MotionParts& parts, bool start_free) {
   MotionClearance out;
@@ -790,36 +830,8 @@ MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, Mo
       }
       if (hit.t <= 1) ++refinement;
       ++out.samples;
-      const double v = speed(piece, q.part);
-      // The rest of this piece at full speed; beyond it the next piece's speed holds.
-      const double rest = (Interval(piece.t1) - Interval(t)).sup() * v;
-      const double c = clearance(placed, q.part, q.target, rest);
-      // How far a gap lasts at a speed: gap / speed rounded down, less a margin so that the part
-      // stays strictly apart; then t + step rounded down (−(−a − b) under upward rounding).
-      auto horizon = [&](double gap, double speed) {
-        if (speed == 0) return piece.t1;
-        CGAL::Protect_FPU_rounding<true> upward;
-        const double step = -((-gap) / speed) * (1 - 0x1p-30);
-        return -((-t) - step);
-      };
-      double next = c > 0 ? horizon(c, v) : t;
-      // A part passing alongside a target keeps a gap across the translation much longer than
-      // its distance lasts at full speed.
-      // (Its range is at most the distance over what turning adds to the speed, V − |ΔX|: it is
-      // tried only where that is well below the translation's part.)
-      Separation along;
-      const double turn = q.part < 0 ? piece.poly_turn : piece.finger_turn[static_cast<std::size_t>(q.part)];
-      if (c > 0 && next < piece.t1 && q.target >= 0 && 4 * turn < v - turn) {
-        const Separation sep = separation(placed, piece, q.part, q.target);
-        if (sep.gap > 0 && horizon(sep.gap, sep.speed) > next) along = sep, next = horizon(sep.gap, sep.speed);
-      }
-      if (next >= piece.t1) next = piece.t1 == 1 ? std::nextafter(1.0, 2.0) : piece.t1;
-      if (certificate && c > 0) {
-        if (along.gap > 0)
-          certificate->separations.push_back({t, std::min(next, 1.0), q.target, q.part, along.gap, along.speed, along.n});
-        else
-          certificate->checks.push_back({t, std::min(next, 1.0), q.target, q.part, c, v});
-      }
+      double c = 0;
+      const double next = advance(placed, piece, q, t, c, certificate);
       const double previous_t = q.last_t, previous_c = q.last_clearance;
       q.last_t = t, q.last_clearance = c;
       if (next - t < kStall && next < piece.t1 && slow(checker, pairs, q, t, fallback, certificate)) continue;
