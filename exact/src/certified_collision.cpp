@@ -238,12 +238,13 @@ CollisionAnswer ExactChecker::check_body(const Environment& environment,
     if (const auto touch = exact_disc_touch(problem, *g, placement, fingers, environment)) return *touch;
   }
   CollisionAnswer answer;
-  for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+  options_.escalate([&](slong prec) {
     answer = body_collision(placed_body(problem, g->boundary(prec), mean, placement, fingers, prec), environment,
                             BallArith{prec});
     answer.precision = prec;
-    if (answer.clearance != Clearance::undecided || prec >= options_.max_precision) return answer;
-  }
+    return answer.clearance != Clearance::undecided;
+  });
+  return answer;
 }
 
 SweptPairs ExactChecker::swept_translation(const Environment& environment, const Placement& from, const Placement& to,
@@ -271,16 +272,15 @@ SweptPairs ExactChecker::swept_translation(const Environment& environment, const
                                 RationalArith{}, polygon),
            polygon);
   }
-  for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+  options_.escalate([&](slong prec) {
     const std::array<bool, 5> open = open_parts(out);
-    if (open == std::array<bool, 5>{}) return out;
+    if (open == std::array<bool, 5>{}) return true;
     const CertifiedBoundary& boundary = g->boundary(prec);
-    if (settle(out, swept_collision(placed_body(problem, boundary, mean, from, fingers, prec),
-                                    placed_body(problem, boundary, mean, to, fingers, prec), environment, BallArith{prec}, open),
-               open) ||
-        prec >= options_.max_precision)
-      return out;
-  }
+    return settle(out, swept_collision(placed_body(problem, boundary, mean, from, fingers, prec),
+                                       placed_body(problem, boundary, mean, to, fingers, prec), environment, BallArith{prec}, open),
+                  open);
+  });
+  return out;
 }
 
 std::optional<ExactChecker::PolygonContact> ExactChecker::first_polygon_contact(const Environment& environment, const Placement& from,
@@ -352,7 +352,7 @@ std::vector<Truth> ExactChecker::slide_apart(const Environment& environment, con
   const Rational x0 = exact_rational(motion.from.x), y0 = exact_rational(motion.from.y);
   const Rational dx = exact_rational(motion.to.x) - x0, dy = exact_rational(motion.to.y) - y0;
   std::vector<Truth> apart(environment.obstacles().size() + 1, Truth::undecided);
-  for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+  options_.escalate([&](slong prec) {
     const CertifiedBoundary& boundary = geometry().boundary(prec);
     const BallArith arith{prec};
     Ball sn, cs;
@@ -404,8 +404,9 @@ std::vector<Truth> ExactChecker::slide_apart(const Environment& environment, con
       out = meets == Truth::no ? Truth::yes : meets == Truth::yes ? Truth::no : Truth::undecided;
       open |= out == Truth::undecided;
     }
-    if (!open || prec >= options_.max_precision) return apart;
-  }
+    return !open;
+  });
+  return apart;
 }
 
 std::vector<ExactChecker::Slide> ExactChecker::sliding_stretches(const Environment& environment, const BodyMotion& motion,
@@ -447,9 +448,10 @@ SweptPairs ExactChecker::swept_rotation(const Environment& environment, const Pl
   const RationalPoint& mean = vertex_mean(problem.polygon);
   SweptPairs out(environment.obstacles().size() + 1);
   for (auto& row : out) row.fill(Truth::undecided);
-  for (slong prec = options_.start_precision;; prec = std::min<slong>(2 * prec, options_.max_precision)) {
+  options_.escalate([&](slong prec) {
     const TurnBalls turning(Ball::between(turn[0], turn[1]), prec);
-    if (turning.sign == 0) return out;
+    // The turn's direction unknown at this precision: nothing is decided.
+    if (turning.sign == 0) return true;
     // The body at the start, relative to the centre it turns about.
     const BodyGeometry<Ball> body = placed_body(problem, geometry().boundary(prec), mean, at, fingers, prec);
     const Ball mx = Ball::of_double(at.x), my = Ball::of_double(at.y);
@@ -479,8 +481,9 @@ SweptPairs ExactChecker::swept_rotation(const Environment& environment, const Pl
         open |= t == Truth::undecided;
       }
     }
-    if (!open || prec >= options_.max_precision) return out;
-  }
+    return !open;
+  });
+  return out;
 }
 
 }  // namespace regrasp::exact

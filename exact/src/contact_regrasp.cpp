@@ -234,14 +234,15 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
       outcome = exact_distance(minus(*c0[i].exact, *c0[j].exact), minus(*c1[i].exact, *c1[j].exact), 4 * r2, f);
     } else {
       const RationalPoint change = minus(minus(c1[i].contact, c0[i].contact), minus(c1[j].contact, c0[j].contact));
-      for (slong prec = options.start_precision; prec <= options.max_precision && outcome == Outcome::undecided; prec *= 2) {
+      options.escalate([&](slong prec) {
         piece.highest = std::max(piece.highest, static_cast<long>(prec));
         const Ball radius = sqrt(Ball::of(r2, prec), prec), four_r2 = mul(Ball(4), Ball::of(r2, prec), prec);
         const BallPoint a0 = centre_ball(c0[i], radius, prec), b0 = centre_ball(c0[j], radius, prec);
         const BallPoint a1 = centre_ball(c1[i], radius, prec), b1 = centre_ball(c1[j], radius, prec);
         outcome = ball_distance({sub(a0.x, b0.x, prec), sub(a0.y, b0.y, prec)},
                                 {sub(a1.x, b1.x, prec), sub(a1.y, b1.y, prec)}, change, four_r2, prec, f);
-      }
+        return outcome != Outcome::undecided;
+      });
       if (outcome == Outcome::undecided) {
         // Square roots the balls cannot see past (exactly 2r apart, say): decided exactly.
         const StageSeparation exact = stage_separation(contact_centre(problem, start[i]), contact_centre(problem, start[j]),

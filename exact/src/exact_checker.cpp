@@ -656,12 +656,13 @@ Sign certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 
   }
   StageEvaluator eval(geometry, still);
   const Rational zero(0);
-  for (slong prec = options.start_precision; prec <= options.max_precision; prec *= 2) {
+  Sign sign = Sign::undecided;
+  options.escalate([&](slong prec) {
     const Enclosures e = eval.evaluate(zero, zero, prec, 1u << condition);
-    const Sign sign = (condition < 4 ? e.cofactor[condition] : e.distance[condition - 4]).sign();
-    if (sign != Sign::undecided) return sign;
-  }
-  return Sign::undecided;
+    sign = (condition < 4 ? e.cofactor[condition] : e.distance[condition - 4]).sign();
+    return sign != Sign::undecided;
+  });
+  return sign;
 }
 
 // docs/model.md §8's contract for a degenerate answer at the configuration `s`: a configuration where
@@ -715,16 +716,17 @@ int condition_index(const Degeneracy& d) {
 // Settles a static state from its enclosures at rising precision, until both conditions are
 // known or the highest precision.
 GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, const ExactOptions& options) {
-  for (slong prec = options.start_precision;; prec *= 2) {
+  GraspAnswer a;
+  options.escalate([&](slong prec) {
     const Enclosures e = at(prec);
     bool settled = false;
     int open = -1;
-    GraspAnswer a = grasp_answer(signs_of(e), settled, open);
-    if (settled || prec * 2 > options.max_precision) {
-      if (a.verdict == Verdict::degenerate) a.degeneracy = degeneracy_of(e, open, Rational(0), Rational(0), prec);
-      return a;
-    }
-  }
+    a = grasp_answer(signs_of(e), settled, open);
+    if (!settled && prec < options.max_precision) return false;
+    if (a.verdict == Verdict::degenerate) a.degeneracy = degeneracy_of(e, open, Rational(0), Rational(0), prec);
+    return true;
+  });
+  return a;
 }
 
 // One exact contact enclosed at `prec`: the contact point is rational; the unit normal and the
@@ -946,12 +948,13 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
       }
     }
     const Rational exact(t);
-    for (slong prec = options_.start_precision;; prec *= 2) {
+    options_.escalate([&](slong prec) {
       p.balls = std::make_unique<Enclosures>(eval.evaluate(exact, exact, prec));
       p.judgement = judge_point(*p.balls);
       p.precision = prec;
-      if (p.judgement.failed || p.judgement.settled || prec * 2 > options_.max_precision) return p;
-    }
+      return p.judgement.failed || p.judgement.settled;
+    });
+    return p;
   };
   // An invalid answer, with its witness when proofs are wanted.
   auto invalid = [&](const Witness& w) { return proofs ? RegraspAnswer::invalid(w) : invalid_verdict(); };

@@ -186,6 +186,11 @@ TEST_F(ExactRectangle, ADegenerateAnswerProvesAZeroNearby) {
   EXPECT_EQ(a.degeneracy->nearby_bits, 40);
   // At the default 1024 bits the same grasp is decided.
   EXPECT_NE(checker.check_grasp(g).verdict, Verdict::degenerate);
+  // A highest precision that is no power-of-two multiple of the start is reached all the same:
+  // 64 bits, then 100.
+  const GraspAnswer at_100 = ExactChecker(p, exact::ExactOptions{64, 100, 40, 200000}).check_grasp(g);
+  ASSERT_EQ(at_100.verdict, Verdict::degenerate);
+  EXPECT_EQ(at_100.degeneracy->precision, 100);
 }
 
 TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
@@ -205,6 +210,21 @@ TEST(ExactOptions, NameEveryPrecisionADecisionMayUse) {
   // The collision question doubles up to the maximum and then uses it: 64, then 100.
   EXPECT_EQ((exact::ExactOptions{64, 100, 40, 200000}.precisions()), (std::vector<long>{64, 100}));
   EXPECT_EQ((exact::ExactOptions{96, 96, 40, 200000}.precisions()), (std::vector<long>{96}));
+  // escalate asks them in turn until one settles, the highest included.
+  for (const exact::ExactOptions& o : {exact::ExactOptions{}, exact::ExactOptions{64, 100, 40, 200000}, exact::ExactOptions{96, 96, 40, 200000}}) {
+    std::vector<long> asked;
+    EXPECT_EQ(o.escalate([&](long prec) {
+      asked.push_back(prec);
+      return false;
+    }), o.max_precision);
+    EXPECT_EQ(asked, o.precisions());
+    asked.clear();
+    EXPECT_EQ(o.escalate([&](long prec) {
+      asked.push_back(prec);
+      return true;
+    }), o.start_precision);
+    EXPECT_EQ(asked, std::vector<long>{o.start_precision});
+  }
   const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
   EXPECT_THROW(ExactChecker(p, exact::ExactOptions{16, 64, 40, 200000}), InputError);
   EXPECT_THROW(exact::ExactBackend(exact::ExactOptions{64, 32, 40, 200000}), InputError);

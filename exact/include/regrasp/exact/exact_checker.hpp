@@ -1,6 +1,7 @@
 // The certified backend (docs/model.md §8): decisions for the whole continuum of t, never wrong.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -32,6 +33,14 @@ struct ExactOptions {
   /// The precisions an exact decision may use: start_precision doubled while it stays at most
   /// max_precision, and max_precision itself.
   std::vector<long> precisions() const;
+  /// Calls `attempt(prec)` at each of precisions() in turn until it returns true (settled) or
+  /// max_precision has been tried; returns the precision of the last call. Every escalation of
+  /// the exact backend goes through it, so each reaches max_precision exactly.
+  template <class Attempt>
+  long escalate(Attempt&& attempt) const {
+    for (long prec = start_precision;; prec = std::min(2 * prec, max_precision))
+      if (attempt(prec) || prec >= max_precision) return prec;
+  }
 };
 
 /// Certified decisions: double intervals first, Arb balls at rising precision where they do not
