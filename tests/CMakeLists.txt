@@ -25,6 +25,7 @@ target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled
                       rapidcheck ${MPFI_LIBRARY} MPFR::mpfr regrasp_recheck PRIVATE regrasp_options)
 
 add_executable(regrasp_unit_tests
+  unit/backend_by_name_test.cpp
   unit/builtin_polygons_test.cpp
   unit/conclusion_thresholds_test.cpp
   unit/conformance_kit_test.cpp

@@ -10,28 +10,21 @@
 #include <string>
 #include <tuple>
 
-#include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/graph_report.hpp"
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/io/oracle.hpp"
 #include "regrasp/io/program_version.hpp"
+#include "regrasp/experiments/backend_by_name.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/model/random.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/plan/random_grasps.hpp"
-#include "regrasp/sampled/sampled_checker.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;
 
 namespace regrasp {
 namespace {
-
-std::unique_ptr<Backend> make_backend(const std::string& name, double overlap) {
-  if (name == "exact") return std::make_unique<exact::ExactBackend>();
-  if (name == "sampled") return std::make_unique<sampled::SampledBackend>(overlap);
-  throw InputError("backend: \"" + name + "\" is not a backend; use \"exact\" or \"sampled\"");
-}
 
 // One oracle per (backend, overlap, sd), kept for the process: an oracle keeps the checkers of
 // the problems it has met, which a script asking many questions of one polygon reuses. Python

@@ -12,8 +12,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "regrasp/experiments/backend_by_name.hpp"
 #include "regrasp/model/input_error.hpp"
-#include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/io/json_input.hpp"
@@ -95,15 +95,11 @@ std::unique_ptr<Backend> backend_from_options(const po::variables_map& vm) {
   // The overlap is checked whichever backend is chosen: a bad value is a mistake either way.
   if (const double o = vm["overlap"].as<double>(); !(o >= 0 && o < 1))
     throw UsageError("--overlap: must be in [0, 1), got " + std::to_string(o));
-  if (backend == "sampled") {
-    try {
-      return std::make_unique<sampled::SampledBackend>(vm["overlap"].as<double>());
-    } catch (const InputError& e) {
-      throw UsageError(std::string("--") + e.what());
-    }
+  try {
+    return make_backend(backend, vm["overlap"].as<double>());
+  } catch (const InputError& e) {
+    throw UsageError(std::string("--") + e.what());
   }
-  if (backend == "exact") return std::make_unique<exact::ExactBackend>();
-  throw UsageError("--backend: \"" + backend + "\" is not a backend; use sampled or exact");
 }
 
 std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const po::options_description& options,

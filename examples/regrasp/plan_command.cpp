@@ -9,14 +9,13 @@
 #include "output_files.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
+#include "regrasp/experiments/backend_by_name.hpp"
 #include "regrasp/model/input_error.hpp"
-#include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/io/oracle.hpp"
 #include "regrasp/plan/roadmap_query.hpp"
 #include "regrasp/io/svg_drawing.hpp"
-#include "regrasp/sampled/sampled_checker.hpp"
 #include "roadmap_cli.hpp"
 
 namespace regrasp::cli {
@@ -116,10 +115,7 @@ int plan_command(int argc, char** argv) {
   std::string polygon_name;
   const Problem problem = saved ? problem_from_json(saved->polygon, saved->radius) : problem_from_options(*vm, &polygon_name);
   if (saved) polygon_name = saved->polygon_name;
-  const std::unique_ptr<Backend> backend =
-      !saved ? backend_from_options(*vm)
-      : saved->backend == "sampled" ? std::unique_ptr<Backend>(std::make_unique<sampled::SampledBackend>(saved->overlap))
-                                    : std::unique_ptr<Backend>(std::make_unique<exact::ExactBackend>());
+  const std::unique_ptr<Backend> backend = saved ? make_backend(saved->backend, saved->overlap) : backend_from_options(*vm);
   const auto checker = backend->checker(problem);
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
   const std::string environment_name = saved ? saved->environment_name : (*vm)["environment"].as<std::string>();

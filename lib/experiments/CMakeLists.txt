@@ -7,6 +7,7 @@ embed_files(THRESHOLD_ENTRIES THRESHOLD_COUNT ${PROJECT_SOURCE_DIR}/examples/dat
 configure_file(src/thesis_tables.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_tables.cpp @ONLY)
 
 add_library(regrasp_experiments
+  src/backend_by_name.cpp
   src/chapter3_reproduction.cpp
   src/chapter4_reproduction.cpp
   src/collision_study.cpp
