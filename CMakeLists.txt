@@ -47,6 +47,8 @@ find_package(Arb REQUIRED)
 add_subdirectory(lib)
 add_subdirectory(sampled)
 add_subdirectory(exact)
+# The studies and reproductions, over the library and both backends: defined after them.
+add_subdirectory(lib/experiments)
 add_subdirectory(examples)
 if(REGRASP_BUILD_TESTS)
   enable_testing()

@@ -63,4 +63,3 @@ target_link_libraries(regrasp_core
 install(TARGETS regrasp_core EXPORT regraspTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/regrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-add_subdirectory(experiments)
