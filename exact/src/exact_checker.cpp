@@ -904,239 +904,275 @@ std::unique_ptr<const PreparedGrasp> ExactChecker::prepare(const Grasp& grasp) c
   return std::make_unique<const ExactPreparedGrasp>(geometry().fast(), grasp);
 }
 
-RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* ends, bool proofs) const {
-  if (stage.between_contacts()) return check_contact_stage(stage);
-  // For verdicts alone, the motion's shared end states decide a stage that fails at an end, or
-  // whose ends the filter settles with opposite signs (a sign change), at once: as the ends'
-  // settlement below would, with each state judged once for all the stages it bounds.
-  if (ends && !proofs) {
-    const PointJudgement* const a = ends->judgement(stage, false);
-    if (a && (a->failed || a->settled)) {
-      const PointJudgement* const b = a->failed ? nullptr : ends->judgement(stage, true);
-      if (a->failed || (b && (b->failed || (b->settled && b->sign != a->sign)))) return invalid_verdict();
-    }
-  }
-  const ProblemGeometry* shared = &geometry();
-  StageEvaluator eval(*shared, stage);
-  // The filter's instants: at the stage's ends from the motion's shared states where there are
-  // any, else with the standing fingers' states of t = 0.
-  const IntervalBoundary& fast = shared->fast();
-  const IntervalBoundary::Instant* standing = nullptr;
-  // The instant at t (an exact double): the motion's shared state at a stage end where there is
-  // one (no copy), else made in `buffer`; null when it could not be enclosed.
-  auto instant_at = [&](double t, IntervalBoundary::Instant& buffer) -> const IntervalBoundary::Instant* {
-    if (ends && (t == 0 || t == 1))
-      if (const IntervalBoundary::Instant* shared_end = ends->instant(stage, t == 1)) return shared_end;
-    return fast.instant(stage, t, t, buffer, standing) ? &buffer : nullptr;
-  };
-  IntervalBoundary::Instant origin_buffer;
-  const IntervalBoundary::Instant* const origin = instant_at(0.0, origin_buffer);
-  standing = origin;
-  // A state is settled by the double-interval filter when it can (precision 53), else by balls
-  // at rising precision. Instants are exact doubles; a rational is made only for the balls.
-  auto settle_point = [&](double t) {
-    SettledPoint p;
-    IntervalBoundary::Instant buffer;
-    const IntervalBoundary::Instant* filtered = t == 0 ? origin : instant_at(t, buffer);
-    if (filtered) {
-      p.judgement = judge(signs_of(filtered->value));
-      if (p.judgement.failed || p.judgement.settled) {
-        p.precision = kFilterPrecision;
-        p.by_filter = true;
-        p.filtered = filtered->value;
-        return p;
-      }
-    }
-    const Rational exact(t);
-    options_.escalate([&](slong prec) {
-      p.balls = std::make_unique<Enclosures>(eval.evaluate(exact, exact, prec));
-      p.judgement = judge_point(*p.balls);
-      p.precision = prec;
-      return p.judgement.failed || p.judgement.settled;
-    });
-    return p;
-  };
-  // An invalid answer, with its witness when proofs are wanted.
-  auto invalid = [&](const Witness& w) { return proofs ? RegraspAnswer::invalid(w) : invalid_verdict(); };
-  auto invalid_at = [&](double t, const SettledPoint& p) {
-    return proofs ? RegraspAnswer::invalid(make_witness(Rational(t), p)) : invalid_verdict();
-  };
-  slong highest = options_.start_precision;
-  // An end that fails or cannot be settled decides the stage.
-  auto end_answer = [&](double t, const SettledPoint& p) {
-    if (p.judgement.failed) return invalid_at(t, p);
-    const Enclosures& e = *p.balls;  // a point the filter did not settle has its balls
-    RegraspAnswer answer;
-    answer.verdict = Verdict::degenerate;
-    int open = 0;
-    // The first cofactor not certified positive or negative.
-    auto certain = [](Sign c) { return c == Sign::positive || c == Sign::negative; };
-    while (open < 4 && certain(e.cofactor[open].sign())) ++open;
-    if (open == 4)
-      for (int q = 0; q < 6; ++q)
-        if (!e.distance[q].positive()) {
-          open = 4 + q;
-          break;
-        }
-    const Rational exact(t);
-    answer.degeneracy = degeneracy_of(e, open, exact, exact, p.precision);
-    prove_nearby_zero(*shared, parameters_at(stage, exact), open, options_, *answer.degeneracy);
-    return answer;
-  };
-  // Both ends first: a motion cannot be valid if its ends are not.
-  const SettledPoint start = settle_point(0.0);
-  highest = std::max(highest, start.precision);
-  if (start.judgement.failed || !start.judgement.settled) return end_answer(0.0, start);
-  const int sign = start.judgement.sign;
+namespace {
 
-  // A loss proved by continuity: a cofactor certified of one sign at t = 0 and of the other
-  // at a later instant (docs/model.md §8). Kept for when no instant of failure is found; made
-  // only when found (most stages have none).
-  std::unique_ptr<Witness> sign_change;
-  auto cofactor_text = [](const SettledPoint& p, int k) {
-    return p.by_filter ? EnclosureText(p.filtered[k].inf(), p.filtered[k].sup(), interval_text)
-                       : EnclosureText(p.balls->cofactor[k].text());
-  };
-  auto record_sign_change = [&](int k, double t, EnclosureText enclosure, long precision) {
-    if (sign_change) return;
-    sign_change = std::make_unique<Witness>();
-    Witness& w = *sign_change;
-    w.t = t;
-    w.t_exact = exact_text(Rational(t));
-    w.reason = FailureReason::form_closure;
-    w.cofactor = k;
-    w.enclosure = std::move(enclosure);
-    w.precision = precision;
-    w.sign_change = SignChange{"0", sign, cofactor_text(start, k), static_cast<long>(start.precision)};
-  };
-  // A few dyadic instants, coarse to fine, where the filter may show a certain failure at once.
-  // For verdicts alone they are visited before the first subdivision (most stages of a grasp
-  // graph are valid and settled by their pieces alone, which need no extra instant; most
-  // invalid ones show a failure at an end or a piece's end, or a sign change, on the way);
-  // with proofs only before giving up, so that the witnesses the search below finds stay the
-  // same.
-  auto probe = [&]() -> std::optional<RegraspAnswer> {
-    IntervalBoundary::Instant at;
-    for (int depth = 1; depth <= kProbeDepth; ++depth)
-      for (int k = 1; k < (1 << depth); k += 2) {
-        const double t = std::ldexp(k, -depth);
-        const IntervalBoundary::Instant* known = instant_at(t, at);
-        if (!known || !filter_fails(known->value)) continue;
-        SettledPoint p;
-        p.judgement = judge(signs_of(known->value));
-        p.precision = kFilterPrecision;
-        p.by_filter = true;
-        p.filtered = known->value;
-        if (!p.judgement.failed) p = settle_point(t);
-        if (p.judgement.failed) return invalid_at(t, p);
-      }
-    return std::nullopt;
-  };
-  // For verdicts alone a sign change decides at once: it proves the loss as an instant does
-  // (proofs/certified_subdivision.md), and the answer with proofs is then invalid too.
-  auto decided_by_sign_change = [&] { return !proofs && sign_change; };
+// The search of one stage between parameters (docs/model.md §8, proofs/certified_subdivision.md):
+// its ends settled first, then the pieces between junction crossings decided by their rules, then
+// what stays open subdivided, with the double-interval filter first and balls where it does not
+// suffice. A witness is a certified instant of failure; a sign change of a cofactor proves a loss
+// by continuity; a range that cannot be settled makes the stage `degenerate`.
+class StageSearch {
+ public:
+  // How the search goes. `witnesses_in_order`: with proofs, the spans in order, so that the
+  // witness found first stays the same, and the probe of a few dyadic instants only before
+  // giving up. `failures_first`: for verdicts alone, every span's far end first, coarse to fine
+  // (an invalid stage most often fails at one of them), the probe before subdividing, and a sign
+  // change decides at once; no witness or certificate is made.
+  enum class Order { witnesses_in_order, failures_first };
 
-  {
-    const SettledPoint finish = settle_point(1.0);
-    highest = std::max(highest, finish.precision);
-    if (finish.judgement.failed || !finish.judgement.settled) return end_answer(1.0, finish);
-    // The ends may be in form closure with opposite signs: then every cofactor crosses zero in
-    // between (a sign change), and the search below looks for an instant where two disagree.
-    if (finish.judgement.sign != sign)
-      record_sign_change(0, 1.0, cofactor_text(finish, 0), static_cast<long>(finish.precision));
-  }
-  if (decided_by_sign_change()) return invalid_verdict();
+  StageSearch(const ProblemGeometry& geometry, const ExactOptions& options, const Stage& stage, const MotionEnds* ends,
+              Order order)
+      : geometry_(geometry), options_(options), stage_(stage), ends_(ends), order_(order), eval_(geometry, stage),
+        fast_(geometry.fast()), highest_(options.start_precision) {}
 
+  RegraspAnswer run();
 
-  // Pieces (docs/model.md §8): the stage is cut where a moving finger passes a junction. A piece is
-  // decided from its two ends where a lemma covers it (affine cofactors on segments, one arc
-  // sinusoid), else by derivative bounds; the short spans around the junctions by enclosures
-  // over the whole span. What stays open is subdivided, with balls where doubles do not suffice.
-  // Range ends are doubles (exact dyadic rationals), so the filter sees them exactly.
+ private:
+  // A stretch of t to settle. Range ends are doubles (exact dyadic rationals), so the filter
+  // sees them exactly.
   struct Range {
     double t0, t1;
     int depth;
     unsigned open;  // bits 0–3 cofactors, 4–9 pairs still to certify on this range
     bool junction;  // around a junction crossing: no piece rule applies
   };
-  Few<Range> spans;
-  double at = 0;
-  const IntervalBoundary::Brackets* shared_brackets = ends ? ends->brackets(stage) : nullptr;
-  const IntervalBoundary::Brackets brackets = shared_brackets ? IntervalBoundary::Brackets() : fast.junction_brackets(stage);
-  for (const auto& b : shared_brackets ? *shared_brackets : brackets) {
-    if (b[0] > at) spans.push_back({at, b[0], 0, 0x3ffu, false});
-    if (b[1] > std::max(at, b[0])) spans.push_back({std::max(at, b[0]), b[1], 0, 0x3ffu, true});
-    at = std::max(at, b[1]);
+
+  bool proofs() const { return order_ == Order::witnesses_in_order; }
+  // The instant at t (an exact double): the motion's shared state at a stage end where there is
+  // one (no copy), else made in `buffer`; null when it could not be enclosed.
+  const IntervalBoundary::Instant* instant_at(double t, IntervalBoundary::Instant& buffer) const;
+  // A state settled by the double-interval filter when it can (precision 53), else by balls at
+  // rising precision. Instants are exact doubles; a rational is made only for the balls.
+  SettledPoint settle_point(double t) const;
+  // An invalid answer, with its witness when proofs are wanted.
+  RegraspAnswer invalid(const Witness& w) const { return proofs() ? RegraspAnswer::invalid(w) : invalid_verdict(); }
+  RegraspAnswer invalid_at(double t, const SettledPoint& p) const {
+    return proofs() ? RegraspAnswer::invalid(make_witness(Rational(t), p)) : invalid_verdict();
   }
-  if (at < 1) spans.push_back({at, 1.0, 0, 0x3ffu, false});
-
-  // The filter on one range, given the instants at its ends; the open conditions it settles are
-  // cleared. `opposite`: some cofactor certainly has the sign opposite to the stage's.
+  // An end that fails or cannot be settled decides the stage.
+  RegraspAnswer end_answer(double t, const SettledPoint& p) const;
+  // A loss proved by continuity: a cofactor certified of one sign at t = 0 and of the other at
+  // a later instant (docs/model.md §8). Kept for when no instant of failure is found; made only
+  // when found (most stages have none).
+  void record_sign_change(int k, double t, EnclosureText enclosure, long precision);
+  // For verdicts alone a sign change decides at once: it proves the loss as an instant does
+  // (proofs/certified_subdivision.md), and the answer with proofs is then invalid too.
+  bool decided_by_sign_change() const { return !proofs() && sign_change_; }
+  // A few dyadic instants, coarse to fine, where the filter may show a certain failure at once.
+  std::optional<RegraspAnswer> probe() const;
+  // Pieces (docs/model.md §8): the stage cut where a moving finger passes a junction, the
+  // short spans around the junctions apart.
+  Few<Range> spans() const;
+  // The filter on one range, given the instants at its ends; the open conditions it settles
+  // are cleared. `opposite`: some cofactor certainly has the sign opposite to the stage's.
   // `candidate`: an instant where a distance probably fails.
-  auto filter_range = [&](Range& r, const IntervalBoundary::Instant* a, const IntervalBoundary::Instant* b,
-                          bool& opposite, double& candidate) {
-    FilteredSigns fs;
-    candidate = std::nan("");
-    bool known = !r.junction && a && b &&
-                 fast.piece_signs(stage, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
-    if (!known) known = fast.signs(stage, r.t0, r.t1, r.open, fs, standing);
-    if (!known) return false;
-    for (int k = 0; k < 4; ++k)
-      if ((r.open & (1u << k)) && static_cast<int>(fs.sign[k]) == -sign) {
-        opposite = true;
-        // The sign holds on all of [t0, t1], so at t0; the range's enclosure holds there too.
-        record_sign_change(k, r.t0, EnclosureText(fs.value[k].inf(), fs.value[k].sup(), interval_text),
-                           kFilterPrecision);
-      }
-    r.open = still_open(fs, r.open, sign);
-    return true;
-  };
-  // A candidate instant becomes a witness only when certified.
-  // The answer for the witness found (made only then).
-  std::unique_ptr<RegraspAnswer> failure;
-  auto try_witness = [&](double t) {
-    const SettledPoint p = settle_point(t);
-    highest = std::max(highest, p.precision);
-    if (p.judgement.failed) failure = std::make_unique<RegraspAnswer>(invalid_at(t, p));
-    return p.judgement.failed;
-  };
+  bool filter_range(Range& r, const IntervalBoundary::Instant* a, const IntervalBoundary::Instant* b, bool& opposite,
+                    double& candidate);
+  // A candidate instant becomes a witness only when certified (the answer in `failure_`).
+  bool try_witness(double t);
+  // The spans' far ends, coarse to fine, for verdicts alone (`far_end[k]` the instant at span
+  // k's far end): a failure there decides the stage.
+  std::optional<RegraspAnswer> far_ends_first(const Few<Range>& spans, Few<IntervalBoundary::Instant>& buffers,
+                                              Few<const IntervalBoundary::Instant*>& far_end);
+  // Each span by the filter and its piece rule: settled spans into ranges_, the others into
+  // `residual`.
+  std::optional<RegraspAnswer> pieces(Few<Range>& spans, Few<Range>& residual);
+  // The end-based rules of the filter's pieces, with ball enclosures of the two ends at rising
+  // precision from `prec`: a cofactor affine in t, or one sinusoid over less than π, keeps on the
+  // piece the strict sign its ends share (proofs/affine_cofactors.md, proofs/arc_sinusoid.md).
+  // This settles a cofactor constant or nearly zero at an end, which no range enclosure can.
+  void settle_by_ends(Range& r, slong prec, const IntervalBoundary::Instant* a, const IntervalBoundary::Instant* b,
+                      bool opposite);
+  // Depth-first, left halves first, what the pieces left open.
+  std::optional<RegraspAnswer> subdivide(const Few<Range>& residual);
+  // The answer once the search is over: a sign change's loss, a probe's failure, `degenerate`
+  // for a range left open, else valid with the ranges certified.
+  RegraspAnswer conclusion();
 
-  Few<std::array<double, 2>> ranges;
-  Few<Range> residual;
-  IntervalBoundary::Instant left, right;
-  // The instants at the current span's ends: the previous span's far end, or t = 0.
-  const IntervalBoundary::Instant* left_end = origin;
-  const IntervalBoundary::Instant* right_end = nullptr;
-  // For verdicts alone, every span's far end first: an invalid stage most often fails at one of
-  // them, and then no piece needs its rule. They are visited coarse to fine (the middle span's
-  // first, then the middles of the halves, as the sampled backend visits its samples), so that
-  // a failure inside a stage of many pieces is met early. With proofs the spans go in order,
-  // so that the witness found first stays the same.
-  Few<IntervalBoundary::Instant> far_end_buffer(proofs ? 0 : spans.size(), boost::container::default_init);
-  Few<const IntervalBoundary::Instant*> far_end(proofs ? 0 : spans.size(), nullptr);
-  if (!proofs) {
-    Few<std::array<std::size_t, 2>> halves{{0, spans.size()}};
-    for (std::size_t next = 0; next < halves.size(); ++next) {
-      const auto [lo, hi] = halves[next];
-      if (lo >= hi) continue;
-      const std::size_t k = lo + (hi - lo) / 2;
-      halves.push_back({lo, k});
-      halves.push_back({k + 1, hi});
-      const Range& span = spans[k];
-      far_end[k] = instant_at(span.t1, far_end_buffer[k]);
-      if (!far_end[k] || span.t1 == 1 || !filter_fails(far_end[k]->value)) continue;
-      // The filter's own verdict at the instant when it settles it (no witness to report).
-      if (judge(signs_of(far_end[k]->value)).failed) return invalid_verdict();
-      if (try_witness(span.t1)) return *failure;
+  const ProblemGeometry& geometry_;
+  const ExactOptions& options_;
+  const Stage& stage_;
+  const MotionEnds* ends_;
+  const Order order_;
+  // Its cache of the standing fingers' balls fills as points are settled.
+  mutable StageEvaluator eval_;
+  const IntervalBoundary& fast_;
+  // The filter's standing fingers' states: those of t = 0.
+  const IntervalBoundary::Instant* standing_ = nullptr;
+  IntervalBoundary::Instant origin_buffer_, left_, right_;
+  const IntervalBoundary::Instant* origin_ = nullptr;
+  SettledPoint start_;
+  int sign_ = 0;  // the cofactors' sign at t = 0
+  slong highest_;
+  std::unique_ptr<Witness> sign_change_;
+  std::unique_ptr<RegraspAnswer> failure_;
+  Few<std::array<double, 2>> ranges_;    // certified
+  std::unique_ptr<Degeneracy> unsettled_;  // the first range left open (rare)
+  bool flipped_ = false;                   // a range where a cofactor certainly changed sign
+};
+
+const IntervalBoundary::Instant* StageSearch::instant_at(double t, IntervalBoundary::Instant& buffer) const {
+  if (ends_ && (t == 0 || t == 1))
+    if (const IntervalBoundary::Instant* shared_end = ends_->instant(stage_, t == 1)) return shared_end;
+  return fast_.instant(stage_, t, t, buffer, standing_) ? &buffer : nullptr;
+}
+
+SettledPoint StageSearch::settle_point(double t) const {
+  SettledPoint p;
+  IntervalBoundary::Instant buffer;
+  const IntervalBoundary::Instant* filtered = t == 0 ? origin_ : instant_at(t, buffer);
+  if (filtered) {
+    p.judgement = judge(signs_of(filtered->value));
+    if (p.judgement.failed || p.judgement.settled) {
+      p.precision = kFilterPrecision;
+      p.by_filter = true;
+      p.filtered = filtered->value;
+      return p;
     }
   }
+  const Rational exact(t);
+  options_.escalate([&](slong prec) {
+    p.balls = std::make_unique<Enclosures>(eval_.evaluate(exact, exact, prec));
+    p.judgement = judge_point(*p.balls);
+    p.precision = prec;
+    return p.judgement.failed || p.judgement.settled;
+  });
+  return p;
+}
+
+RegraspAnswer StageSearch::end_answer(double t, const SettledPoint& p) const {
+  if (p.judgement.failed) return invalid_at(t, p);
+  const Enclosures& e = *p.balls;  // a point the filter did not settle has its balls
+  RegraspAnswer answer;
+  answer.verdict = Verdict::degenerate;
+  int open = 0;
+  // The first cofactor not certified positive or negative.
+  auto certain = [](Sign c) { return c == Sign::positive || c == Sign::negative; };
+  while (open < 4 && certain(e.cofactor[open].sign())) ++open;
+  if (open == 4)
+    for (int q = 0; q < 6; ++q)
+      if (!e.distance[q].positive()) {
+        open = 4 + q;
+        break;
+      }
+  const Rational exact(t);
+  answer.degeneracy = degeneracy_of(e, open, exact, exact, p.precision);
+  prove_nearby_zero(geometry_, parameters_at(stage_, exact), open, options_, *answer.degeneracy);
+  return answer;
+}
+
+// The text of a settled point's cofactor k: the filter's interval or the ball.
+EnclosureText cofactor_text(const SettledPoint& p, int k) {
+  return p.by_filter ? EnclosureText(p.filtered[k].inf(), p.filtered[k].sup(), interval_text)
+                     : EnclosureText(p.balls->cofactor[k].text());
+}
+
+void StageSearch::record_sign_change(int k, double t, EnclosureText enclosure, long precision) {
+  if (sign_change_) return;
+  sign_change_ = std::make_unique<Witness>();
+  Witness& w = *sign_change_;
+  w.t = t;
+  w.t_exact = exact_text(Rational(t));
+  w.reason = FailureReason::form_closure;
+  w.cofactor = k;
+  w.enclosure = std::move(enclosure);
+  w.precision = precision;
+  w.sign_change = SignChange{"0", sign_, cofactor_text(start_, k), static_cast<long>(start_.precision)};
+}
+
+std::optional<RegraspAnswer> StageSearch::probe() const {
+  IntervalBoundary::Instant at;
+  for (int depth = 1; depth <= kProbeDepth; ++depth)
+    for (int k = 1; k < (1 << depth); k += 2) {
+      const double t = std::ldexp(k, -depth);
+      const IntervalBoundary::Instant* known = instant_at(t, at);
+      if (!known || !filter_fails(known->value)) continue;
+      SettledPoint p;
+      p.judgement = judge(signs_of(known->value));
+      p.precision = kFilterPrecision;
+      p.by_filter = true;
+      p.filtered = known->value;
+      if (!p.judgement.failed) p = settle_point(t);
+      if (p.judgement.failed) return invalid_at(t, p);
+    }
+  return std::nullopt;
+}
+
+Few<StageSearch::Range> StageSearch::spans() const {
+  Few<Range> out;
+  double at = 0;
+  const IntervalBoundary::Brackets* shared_brackets = ends_ ? ends_->brackets(stage_) : nullptr;
+  const IntervalBoundary::Brackets brackets = shared_brackets ? IntervalBoundary::Brackets() : fast_.junction_brackets(stage_);
+  for (const auto& b : shared_brackets ? *shared_brackets : brackets) {
+    if (b[0] > at) out.push_back({at, b[0], 0, 0x3ffu, false});
+    if (b[1] > std::max(at, b[0])) out.push_back({std::max(at, b[0]), b[1], 0, 0x3ffu, true});
+    at = std::max(at, b[1]);
+  }
+  if (at < 1) out.push_back({at, 1.0, 0, 0x3ffu, false});
+  return out;
+}
+
+bool StageSearch::filter_range(Range& r, const IntervalBoundary::Instant* a, const IntervalBoundary::Instant* b,
+                               bool& opposite, double& candidate) {
+  FilteredSigns fs;
+  candidate = std::nan("");
+  bool known = !r.junction && a && b &&
+               fast_.piece_signs(stage_, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
+  if (!known) known = fast_.signs(stage_, r.t0, r.t1, r.open, fs, standing_);
+  if (!known) return false;
+  for (int k = 0; k < 4; ++k)
+    if ((r.open & (1u << k)) && static_cast<int>(fs.sign[k]) == -sign_) {
+      opposite = true;
+      // The sign holds on all of [t0, t1], so at t0; the range's enclosure holds there too.
+      record_sign_change(k, r.t0, EnclosureText(fs.value[k].inf(), fs.value[k].sup(), interval_text), kFilterPrecision);
+    }
+  r.open = still_open(fs, r.open, sign_);
+  return true;
+}
+
+bool StageSearch::try_witness(double t) {
+  const SettledPoint p = settle_point(t);
+  highest_ = std::max(highest_, p.precision);
+  if (p.judgement.failed) failure_ = std::make_unique<RegraspAnswer>(invalid_at(t, p));
+  return p.judgement.failed;
+}
+
+std::optional<RegraspAnswer> StageSearch::far_ends_first(const Few<Range>& spans, Few<IntervalBoundary::Instant>& buffers,
+                                                         Few<const IntervalBoundary::Instant*>& far_end) {
+  // The middle span's first, then the middles of the halves, as the sampled backend visits its
+  // samples, so that a failure inside a stage of many pieces is met early.
+  Few<std::array<std::size_t, 2>> halves{{0, spans.size()}};
+  for (std::size_t next = 0; next < halves.size(); ++next) {
+    const auto [lo, hi] = halves[next];
+    if (lo >= hi) continue;
+    const std::size_t k = lo + (hi - lo) / 2;
+    halves.push_back({lo, k});
+    halves.push_back({k + 1, hi});
+    const Range& span = spans[k];
+    far_end[k] = instant_at(span.t1, buffers[k]);
+    if (!far_end[k] || span.t1 == 1 || !filter_fails(far_end[k]->value)) continue;
+    // The filter's own verdict at the instant when it settles it (no witness to report).
+    if (judge(signs_of(far_end[k]->value)).failed) return invalid_verdict();
+    if (try_witness(span.t1)) return *failure_;
+  }
+  return std::nullopt;
+}
+
+std::optional<RegraspAnswer> StageSearch::pieces(Few<Range>& spans, Few<Range>& residual) {
+  // The instants at the current span's ends: the previous span's far end, or t = 0.
+  const IntervalBoundary::Instant* left_end = origin_;
+  const IntervalBoundary::Instant* right_end = nullptr;
+  Few<IntervalBoundary::Instant> far_end_buffer(proofs() ? 0 : spans.size(), boost::container::default_init);
+  Few<const IntervalBoundary::Instant*> far_end(proofs() ? 0 : spans.size(), nullptr);
+  if (!proofs())
+    if (auto failed = far_ends_first(spans, far_end_buffer, far_end)) return failed;
   for (std::size_t k = 0; k < spans.size(); ++k) {
     Range& span = spans[k];
-    if (proofs) {
+    if (proofs()) {
       // Alternate between the two buffers: the far end of this span is the near end of the next.
-      IntervalBoundary::Instant& out = left_end == &right ? left : right;
+      IntervalBoundary::Instant& out = left_end == &right_ ? left_ : right_;
       right_end = instant_at(span.t1, out);
-      if (right_end && span.t1 < 1 && filter_fails(right_end->value) && try_witness(span.t1)) return *failure;
+      if (right_end && span.t1 < 1 && filter_fails(right_end->value) && try_witness(span.t1)) return *failure_;
     } else {
       right_end = far_end[k];
     }
@@ -1144,24 +1180,54 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     double candidate;
     filter_range(span, left_end, right_end, opposite, candidate);
     if (decided_by_sign_change()) return invalid_verdict();
-    if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
+    if (!std::isnan(candidate) && try_witness(candidate)) return *failure_;
     if (span.open == 0)
-      ranges.push_back({span.t0, span.t1});
+      ranges_.push_back({span.t0, span.t1});
     else
       residual.push_back(span);
     left_end = right_end;
   }
+  return std::nullopt;
+}
 
-  // Depth-first, left halves first. A range that cannot be settled at the depth limit is
-  // recorded and skipped: a witness elsewhere still makes the answer `invalid`. A range where
-  // some cofactor is certified to have the sign opposite to t = 0 is not searched further: the
-  // motion is certainly not valid there (a sign change means a zero in between), and the
-  // witness is to be found where the signs disagree.
-  if (!proofs && !residual.empty())
-    if (auto failed = probe()) return *failed;
+void StageSearch::settle_by_ends(Range& r, slong prec, const IntervalBoundary::Instant* a,
+                                 const IntervalBoundary::Instant* b, bool opposite) {
+  const unsigned open_cofactors = r.open & 0xfu;
+  if (open_cofactors == 0 || opposite || r.junction || !a || !b) return;
+  const auto rule = fast_.piece_rule(stage_, *a, *b);
+  if (rule != IntervalBoundary::PieceRule::affine && rule != IntervalBoundary::PieceRule::sinusoid) return;
+  const Rational t0(r.t0), t1(r.t1);
+  std::array<Enclosures, 2> end;
+  std::array<unsigned, 2> settled{0, 0};
+  unsigned flips = 0;
+  options_.escalate_from(prec, [&](slong p) {
+    for (int side = 0; side < 2; ++side) {
+      const Rational& t = side == 0 ? t0 : t1;
+      end[side] = eval_.evaluate(t, t, p, open_cofactors & ~settled[side]);
+      for (int k = 0; k < 4; ++k)
+        if ((open_cofactors & ~settled[side] & (1u << k)) && end[side].cofactor[k].sign() != Sign::undecided &&
+            end[side].cofactor[k].sign() != Sign::zero) {
+          settled[side] |= 1u << k;
+          // The opposite sign at an end proves a loss; the search goes on for an instant.
+          if (static_cast<int>(end[side].cofactor[k].sign()) == -sign_) {
+            flips |= 1u << k;
+            record_sign_change(k, side == 0 ? r.t0 : r.t1, end[side].cofactor[k].text(), static_cast<long>(p));
+          }
+        }
+    }
+    highest_ = std::max(highest_, p);
+    return (settled[0] & settled[1]) == open_cofactors;
+  });
+  r.open &= ~(settled[0] & settled[1] & ~flips);
+}
+
+std::optional<RegraspAnswer> StageSearch::subdivide(const Few<Range>& residual) {
+  // A range that cannot be settled at the depth limit is recorded and skipped: a witness
+  // elsewhere still makes the answer `invalid`. A range where some cofactor is certified to have
+  // the sign opposite to t = 0 is not searched further: the motion is certainly not valid there
+  // (a sign change means a zero in between), and the witness is to be found where the signs
+  // disagree.
   Few<Range> todo(residual.rbegin(), residual.rend());
-  std::unique_ptr<Degeneracy> unsettled;  // the first range left open (rare)
-  bool flipped = false;
   std::int64_t evaluations = 0;
   while (!todo.empty()) {
     if (decided_by_sign_change()) return invalid_verdict();
@@ -1169,26 +1235,26 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     todo.pop_back();
     // Precision grows with depth: narrow ranges need more bits to see their width.
     const slong prec = std::min<slong>(options_.max_precision, options_.start_precision << (r.depth / 24));
-    highest = std::max(highest, prec);
+    highest_ = std::max(highest_, prec);
     ++evaluations;
     bool opposite = false;
     double candidate;
-    const IntervalBoundary::Instant* a = instant_at(r.t0, left);
-    const IntervalBoundary::Instant* b = instant_at(r.t1, right);
+    const IntervalBoundary::Instant* a = instant_at(r.t0, left_);
+    const IntervalBoundary::Instant* b = instant_at(r.t1, right_);
     const bool filtered = filter_range(r, a, b, opposite, candidate);
-    if (!std::isnan(candidate) && try_witness(candidate)) return *failure;
+    if (!std::isnan(candidate) && try_witness(candidate)) return *failure_;
     // Balls only for what the filter leaves open once the range is narrow: on wide ranges the
     // enclosures' width comes from the range, not from the precision.
     Enclosures e;
     bool balls = false;
     const Rational t0(r.t0), t1(r.t1);
     if (r.open != 0 && !opposite && (!filtered || r.depth >= kBallDepth)) {
-      e = eval.evaluate(t0, t1, prec, r.open);
+      e = eval_.evaluate(t0, t1, prec, r.open);
       balls = true;
       for (int k = 0; k < 4; ++k) {
         const int certified = static_cast<int>(e.cofactor[k].sign());  // ±1 only when certified so
-        if ((r.open & (1u << k)) && certified == sign) r.open &= ~(1u << k);
-        if (certified == -sign) {
+        if ((r.open & (1u << k)) && certified == sign_) r.open &= ~(1u << k);
+        if (certified == -sign_) {
           opposite = true;
           record_sign_change(k, r.t0, e.cofactor[k].text(), static_cast<long>(prec));
         }
@@ -1196,56 +1262,26 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
       for (int q = 0; q < 6; ++q)
         if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));
     }
-    // The end-based rules of the filter's pieces, with ball enclosures of the two ends at
-    // rising precision: a cofactor affine in t, or one sinusoid over less than π, keeps on the
-    // piece the strict sign its ends share (proofs/affine_cofactors.md, proofs/arc_sinusoid.md).
-    // This settles a cofactor constant or nearly zero at an end, which no range enclosure can.
-    const unsigned open_cofactors = r.open & 0xfu;
-    if (open_cofactors != 0 && !opposite && !r.junction && a && b) {
-      const auto rule = fast.piece_rule(stage, *a, *b);
-      if (rule == IntervalBoundary::PieceRule::affine || rule == IntervalBoundary::PieceRule::sinusoid) {
-        std::array<Enclosures, 2> end;
-        std::array<unsigned, 2> settled{0, 0};
-        unsigned flips = 0;
-        for (slong p = prec; p <= options_.max_precision && (settled[0] & settled[1]) != open_cofactors; p *= 2) {
-          for (int side = 0; side < 2; ++side) {
-            const Rational& t = side == 0 ? t0 : t1;
-            end[side] = eval.evaluate(t, t, p, open_cofactors & ~settled[side]);
-            for (int k = 0; k < 4; ++k)
-              if ((open_cofactors & ~settled[side] & (1u << k)) && end[side].cofactor[k].sign() != Sign::undecided &&
-                  end[side].cofactor[k].sign() != Sign::zero) {
-                settled[side] |= 1u << k;
-                // The opposite sign at an end proves a loss; the search goes on for an instant.
-                if (static_cast<int>(end[side].cofactor[k].sign()) == -sign) {
-                  flips |= 1u << k;
-                  record_sign_change(k, side == 0 ? r.t0 : r.t1, end[side].cofactor[k].text(), static_cast<long>(p));
-                }
-              }
-          }
-          highest = std::max(highest, p);
-        }
-        r.open &= ~(settled[0] & settled[1] & ~flips);
-      }
-    }
+    settle_by_ends(r, prec, a, b, opposite);
     if (r.open == 0) {
-      ranges.push_back({r.t0, r.t1});
+      ranges_.push_back({r.t0, r.t1});
       continue;
     }
     // The split point: a double strictly inside, near the middle.
     const double mid = r.t0 + (r.t1 - r.t0) / 2;
     const bool splittable = r.t0 < mid && mid < r.t1;
-    if (splittable && try_witness(mid)) return *failure;
+    if (splittable && try_witness(mid)) return *failure_;
     if (opposite) {
-      flipped = true;
+      flipped_ = true;
       continue;
     }
     if (!splittable || r.depth >= options_.max_depth || evaluations >= options_.max_evaluations) {
-      if (!unsettled) {
+      if (!unsettled_) {
         int open = 0;
         while (!(r.open & (1u << open))) ++open;
-        if (!balls) e = eval.evaluate(t0, t1, prec, r.open);
-        unsettled = std::make_unique<Degeneracy>(degeneracy_of(e, open, t0, t1, prec));
-        prove_nearby_zero(*shared, parameters_at(stage, (t0 + t1) / 2), open, options_, *unsettled);
+        if (!balls) e = eval_.evaluate(t0, t1, prec, r.open);
+        unsettled_ = std::make_unique<Degeneracy>(degeneracy_of(e, open, t0, t1, prec));
+        prove_nearby_zero(geometry_, parameters_at(stage_, (t0 + t1) / 2), open, options_, *unsettled_);
       }
       if (evaluations >= options_.max_evaluations) break;
       continue;
@@ -1253,25 +1289,81 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
     todo.push_back({mid, r.t1, r.depth + 1, r.open, r.junction});
     todo.push_back({r.t0, mid, r.depth + 1, r.open, r.junction});
   }
+  return std::nullopt;
+}
+
+RegraspAnswer StageSearch::conclusion() {
   // No instant of failure found: a sign change proves the loss all the same; else a few
   // instants the search did not visit may show one.
-  if (sign_change) return invalid(*sign_change);
-  if (proofs && (unsettled || flipped))
+  if (sign_change_) return invalid(*sign_change_);
+  if (proofs() && (unsettled_ || flipped_))
     if (auto failed = probe()) return *failed;
   RegraspAnswer answer;
-  if (unsettled || flipped) {
+  if (unsettled_ || flipped_) {
     answer.verdict = Verdict::degenerate;
-    answer.degeneracy = unsettled ? *unsettled
-                                  : Degeneracy{0, "0", "1", "all four cofactors change sign at one instant",
-                                               static_cast<long>(highest), "", std::nullopt};
+    answer.degeneracy = unsettled_ ? *unsettled_
+                                   : Degeneracy{0, "0", "1", "all four cofactors change sign at one instant",
+                                                static_cast<long>(highest_), "", std::nullopt};
     return answer;
   }
-  std::sort(ranges.begin(), ranges.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
-  CertifiedStage certified{0, sign, {}, static_cast<long>(highest)};
-  certified.ranges.assign(ranges.begin(), ranges.end());
+  std::sort(ranges_.begin(), ranges_.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
+  CertifiedStage certified{0, sign_, {}, static_cast<long>(highest_)};
+  certified.ranges.assign(ranges_.begin(), ranges_.end());
   answer.verdict = Verdict::valid;
-  if (proofs) answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
+  if (proofs()) answer.certificate = Certificate{{std::move(certified)}, std::nullopt};
   return answer;
+}
+
+RegraspAnswer StageSearch::run() {
+  // The filter's instants: at the stage's ends from the motion's shared states where there are
+  // any, else with the standing fingers' states of t = 0.
+  origin_ = instant_at(0.0, origin_buffer_);
+  standing_ = origin_;
+  // Both ends first: a motion cannot be valid if its ends are not.
+  start_ = settle_point(0.0);
+  highest_ = std::max(highest_, start_.precision);
+  if (start_.judgement.failed || !start_.judgement.settled) return end_answer(0.0, start_);
+  sign_ = start_.judgement.sign;
+  {
+    const SettledPoint finish = settle_point(1.0);
+    highest_ = std::max(highest_, finish.precision);
+    if (finish.judgement.failed || !finish.judgement.settled) return end_answer(1.0, finish);
+    // The ends may be in form closure with opposite signs: then every cofactor crosses zero in
+    // between (a sign change), and the search looks for an instant where two disagree.
+    if (finish.judgement.sign != sign_) record_sign_change(0, 1.0, cofactor_text(finish, 0), static_cast<long>(finish.precision));
+  }
+  if (decided_by_sign_change()) return invalid_verdict();
+  // Pieces (docs/model.md §8): each decided from its two ends where a lemma covers it (affine
+  // cofactors on segments, one arc sinusoid), else by derivative bounds; the short spans around
+  // the junctions by enclosures over the whole span. What stays open is subdivided.
+  Few<Range> all = spans(), residual;
+  if (auto failed = pieces(all, residual)) return *failed;
+  // For verdicts alone, a few dyadic instants before subdividing (most invalid stages show a
+  // failure at an end, a piece's end or a sign change on the way); with proofs only before
+  // giving up, so that the witnesses the search finds stay the same.
+  if (!proofs() && !residual.empty())
+    if (auto failed = probe()) return *failed;
+  if (auto failed = subdivide(residual)) return *failed;
+  return conclusion();
+}
+
+}  // namespace
+
+RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* ends, bool proofs) const {
+  if (stage.between_contacts()) return check_contact_stage(stage);
+  // For verdicts alone, the motion's shared end states decide a stage that fails at an end, or
+  // whose ends the filter settles with opposite signs (a sign change), at once: as the ends'
+  // settlement would, with each state judged once for all the stages it bounds.
+  if (ends && !proofs) {
+    const PointJudgement* const a = ends->judgement(stage, false);
+    if (a && (a->failed || a->settled)) {
+      const PointJudgement* const b = a->failed ? nullptr : ends->judgement(stage, true);
+      if (a->failed || (b && (b->failed || (b->settled && b->sign != a->sign)))) return invalid_verdict();
+    }
+  }
+  return StageSearch(geometry(), options_, stage, ends,
+                     proofs ? StageSearch::Order::witnesses_in_order : StageSearch::Order::failures_first)
+      .run();
 }
 
 }  // namespace regrasp::exact

@@ -38,7 +38,12 @@ struct ExactOptions {
   /// the exact backend goes through it, so each reaches max_precision exactly.
   template <class Attempt>
   long escalate(Attempt&& attempt) const {
-    for (long prec = start_precision;; prec = std::min(2 * prec, max_precision))
+    return escalate_from(start_precision, attempt);
+  }
+  /// The same from `first` (one of precisions()) on.
+  template <class Attempt>
+  long escalate_from(long first, Attempt&& attempt) const {
+    for (long prec = first;; prec = std::min(2 * prec, max_precision))
       if (attempt(prec) || prec >= max_precision) return prec;
   }
 };
