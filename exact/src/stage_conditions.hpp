@@ -1,0 +1,128 @@
+// The ten conditions of a state (docs/model.md §3–§4: four cofactors, six finger distances
+// |c_i − c_j|² − 4r²): enclosed in balls over a t-range of a stage, their signs judged, and a
+// failure or an open condition reported. Shared by the grasp decision, the stage search and the
+// proofs of a zero nearby.
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CGAL/mpq_class.h>
+#include <boost/container/small_vector.hpp>
+
+#include "certified_boundary.hpp"
+#include "interval_filter.hpp"
+#include "problem_geometry.hpp"
+#include "regrasp/decide/answers.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/model/feasibility.hpp"
+#include "regrasp/model/form_closure.hpp"
+#include "regrasp/model/regrasp_motion.hpp"
+
+namespace regrasp::exact {
+
+// Held in place while small: most stages have a few spans and nothing left to subdivide, and a
+// heap allocation per list was a tenth of a stage's time.
+template <class T>
+using Few = boost::container::small_vector<T, 16>;
+
+// One finger's enclosures at one precision.
+struct Finger {
+  FingerEnclosure state;
+  WrenchT<Ball> wrench;
+  int segment = -1;  // the edge, when certainly on one segment over the range
+};
+
+// The conditions enclosed over a t-range: 4 cofactors, 6 finger distances (positive when the
+// pair is apart).
+struct Enclosures {
+  std::array<Ball, 4> cofactor;
+  std::array<Ball, 6> distance;
+};
+
+// A finger's wrench (docs/model.md §3) in balls at working precision p; the cofactors are then
+// form_closure.hpp's expression, the one every number type uses.
+WrenchT<Ball> wrench_of(const FingerEnclosure& f, slong p);
+// The exact parameter range of one finger over t ∈ [t0, t1], as at most two ranges in [0, 1]
+// (a moving finger may cross the origin).
+std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, const Rational& t0, const Rational& t1);
+// "cofactor k" or "fingers i,j" for condition 0–9.
+std::string condition_name(int index);
+// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) from four fingers' enclosures;
+// the others are left indeterminate (they certify nothing).
+Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeometry& geometry, const Ball& radius,
+                         slong prec, unsigned wanted);
+// The report of a condition (0–3 cofactors, 4–9 pairs) that could not be settled on [t0, t1].
+Degeneracy degeneracy_of(const Enclosures& e, int open, const Rational& t0, const Rational& t1, slong prec);
+// The text of a filter's enclosure [lo, hi], as a ball's (exact conversions of the ends); an
+// enclosure the filter could not make reads as indeterminate.
+std::string interval_text(double lo, double hi);
+inline std::string exact_text(const Rational& q) { return to_string(q); }
+
+// The verdict on one state from its enclosures: certified failure, certified validity, or not
+// settled (which conditions are open).
+struct PointJudgement {
+  bool failed = false, settled = false;
+  int failing = -1;  // condition index: 0–3 cofactors, 4–9 pairs
+  int sign = 0;      // the common cofactor sign when settled
+};
+
+// What the enclosures certify about the ten conditions' signs (Sign, form_closure.hpp).
+using Signs = std::array<Sign, 10>;  // 0–3 cofactors, 4–9 pairs
+Signs signs_of(const Enclosures& e);
+Signs signs_of(const std::array<Interval, 10>& v);
+// The cofactors' signs, as form_closure_failure takes them.
+inline std::array<Sign, 4> cofactor_signs(const Signs& s) { return {s[0], s[1], s[2], s[3]}; }
+PointJudgement judge(const Signs& s);
+inline PointJudgement judge_point(const Enclosures& e) { return judge(signs_of(e)); }
+
+// Evaluates the conditions of one stage over t-ranges, at a given precision.
+class StageEvaluator {
+ public:
+  StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
+
+  /// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) over [t0, t1]; the others are
+  /// left indeterminate (they certify nothing).
+  Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec, unsigned wanted = 0x3ffu);
+
+ private:
+  Finger enclose(const CertifiedBoundary& b, int i, const Rational& t0, const Rational& t1, slong prec) const;
+
+  const ProblemGeometry& geometry_;
+  const Stage& stage_;
+  std::array<std::map<slong, std::optional<Finger>>, 4> standing_;
+};
+
+// The precision reported for what the double-interval filter settled.
+inline constexpr slong kFilterPrecision = 53;
+
+// A state's judgement, at the precision that settled it, with what a witness at it needs: the
+// filter's values when the filter settled it (precision 53), else the balls.
+struct SettledPoint {
+  PointJudgement judgement;
+  slong precision = 0;
+  // The balls of the conditions when the filter did not settle the point (most points never
+  // need them: ten balls to make and free per point were a tenth of a graph's time, and an
+  // optional in place was cleared for every point).
+  std::unique_ptr<Enclosures> balls;
+  bool by_filter = false;  // settled by the filter: its values are `filtered`
+  std::array<Interval, 10> filtered;
+};
+
+// `invalid` without a witness, for verdicts alone (no witness is made to be dropped).
+RegraspAnswer invalid_verdict();
+// The witness of a failure at t.
+Witness make_witness(const Rational& t, const SettledPoint& p);
+
+// docs/model.md §8's contract for a degenerate answer at the configuration `s`: a configuration
+// where `condition` is exactly zero lies within 2^-40 in some finger's parameter (the finger
+// and the bits are set in `d` when shown).
+void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
+                       const ExactOptions& options, Degeneracy& d);
+// The four exact parameters of a stage at t.
+std::array<Rational, 4> parameters_at(const Stage& stage, const Rational& t);
+
+}  // namespace regrasp::exact
