@@ -188,6 +188,8 @@ class ContinuousMotion {
                       bool start_free);
 
  private:
+  class Run;
+
   // The (part, target) pairs to advance: all but the targets out of the body's reach, a
   // standing polygon's (without a certificate), those a translation's swept regions show apart,
   // and, at θ = 0, the polygon's, whose first contact is then known exactly (settled; the
@@ -681,191 +683,246 @@ double ContinuousMotion::advance(Placed& placed, const MotionPiece& piece, const
   return next;
 }
 
-MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate,
-                                      const MotionParts& parts, bool start_free) {
-  MotionClearance out;
-  out.continuous = true;
+// One call of ContinuousMotion::run: the pairs and the queue of those due next, the hit found,
+// the budgets' counters and the answer being made.
+class ContinuousMotion::Run {
+ public:
+  Run(const ContinuousMotion& motion, const ExactChecker& checker, double sd, MotionCertificate* certificate);
+  MotionClearance decide(const MotionParts& parts, bool start_free);
+
+ private:
+  // Budgets: a pair that needs more evaluations than this is a pass too close to tell (a
+  // tangency, or a Zeno approach), and so is a motion beyond the total; the total grows with the
+  // pairs, so that many targets near the path each get their share.
+  static constexpr std::int64_t kPairEvaluations = 20000;
+  // Enclosing a first contact more finely than this many extra evaluations would cost is not
+  // pursued: the enclosure then starts earlier, which only moves M's step-back earlier.
+  static constexpr std::int64_t kMaxRefinement = 2000;
+  static constexpr double kStall = 0x1p-44;
+  // A pair this slow falls back on its swept regions, where the motion has them.
+  static constexpr std::int64_t kSweepAfter = 1000;
+  using Due = std::pair<double, std::size_t>;
+
+  // The first point k/N of the move's sd grid at or after t.
+  std::int64_t first_grid_point_from(double t) const;
+  // The answer as it stands, with the grid point and stage of a motion not found free.
+  MotionClearance finish();
+  // The least `next` of the pairs due (2 when none is).
+  double next_due();
+  // The least horizon: the body is certainly free before it.
+  double least_horizon() { return std::min({hit_.t, settled_least_, during_, next_due()}); }
+  MotionClearance collided();
+  void note_hit(double t, const Pair& q) {
+    if (t < hit_.t) hit_ = {t, q.part, q.target, std::nullopt};
+  }
+  // Whether the first contact is enclosed well enough: no grid point between the least horizon
+  // and the hit (for motions without a grid, the hit alone suffices).
+  bool enclosed();
+  // A pair that stops advancing at t: a look for a collision just ahead (a touch the pair
+  // approaches without end, or one it has reached).
+  void look_ahead(const Pair& q, double t);
+  // Undecided from t on, and why.
+  MotionClearance open_from(double t, std::string why);
+  // The pair `index`, due at t (the body placed there, in `piece`), advanced: its answer when
+  // the motion is decided by it.
+  std::optional<MotionClearance> step(std::size_t index, double t, Placed& placed, const MotionPiece& piece);
+  // Closing in: a probe past the contact that the secant of the pair's last two clearances
+  // predicts, and, once a hit is known, at the last grid point before it.
+  void probe_closing_in(Pair& q, double t, double c, double previous_t, double previous_c, double next);
+  void probe(Pair& q, double tp);
+
+  const ContinuousMotion& m_;
+  const ExactChecker& checker_;
+  MotionCertificate* certificate_;
+  MotionClearance out_;
   // A move's sd grid: `blocked` names its first point not certainly free, and a collision's
-  // first contact is enclosed until no grid point lies between the enclosure's ends.
-  // A grid finer than the sd rule allows (InputError there) is not refined to: `blocked` is then 0.
-  std::int64_t grid = 0;
-  if (motion_.kind == BodyMotion::Kind::move) {
+  // first contact is enclosed until no grid point lies between the enclosure's ends. A grid
+  // finer than the sd rule allows (InputError there) is not refined to: `blocked` is then 0.
+  std::int64_t grid_ = 0;
+  Hit hit_;
+  std::vector<Pair> pairs_;
+  std::int64_t max_evaluations_ = 0, evaluations_ = 0, refinement_ = 0;
+  // The pairs due next, least `next` first (an entry is stale once its pair has moved on); the
+  // settled pairs are never due.
+  std::priority_queue<Due, std::vector<Due>, std::greater<>> due_;
+  double settled_least_ = 2;
+  // An instant whose pairs are being advanced (some still have it as their horizon).
+  double during_ = 2;
+  Fallback fallback_;
+};
+
+ContinuousMotion::Run::Run(const ContinuousMotion& motion, const ExactChecker& checker, double sd,
+                           MotionCertificate* certificate)
+    : m_(motion), checker_(checker), certificate_(certificate) {
+  out_.continuous = true;
+  if (m_.motion_.kind == BodyMotion::Kind::move) {
     try {
-      grid = move_intervals(placement_distance(motion_.from, motion_.to, motion_.rotation), sd);
+      grid_ = move_intervals(placement_distance(m_.motion_.from, m_.motion_.to, m_.motion_.rotation), sd);
     } catch (const InputError&) {
-      grid = 0;
+      grid_ = 0;
     }
   }
-  auto first_grid_point_from = [&](double t) {
-    const double n = static_cast<double>(grid);
-    auto k = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(t * n)), 0, grid);
-    while (k > 0 && static_cast<double>(k - 1) / n >= t) --k;
-    while (k < grid && static_cast<double>(k) / n < t) ++k;
-    return k;
-  };
-  auto finish = [&]() {
-    if (out.clearance != Clearance::free) {
-      if (motion_.kind == BodyMotion::Kind::move) out.blocked = grid > 0 ? first_grid_point_from(out.free_until) : 0;
-      if (!motion_.stages.empty()) std::tie(out.stage, out.stage_t) = motion_.stage_at(out.t);
+}
+
+std::int64_t ContinuousMotion::Run::first_grid_point_from(double t) const {
+  const double n = static_cast<double>(grid_);
+  auto k = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(t * n)), 0, grid_);
+  while (k > 0 && static_cast<double>(k - 1) / n >= t) --k;
+  while (k < grid_ && static_cast<double>(k) / n < t) ++k;
+  return k;
+}
+
+MotionClearance ContinuousMotion::Run::finish() {
+  if (out_.clearance != Clearance::free) {
+    if (m_.motion_.kind == BodyMotion::Kind::move) out_.blocked = grid_ > 0 ? first_grid_point_from(out_.free_until) : 0;
+    if (!m_.motion_.stages.empty()) std::tie(out_.stage, out_.stage_t) = m_.motion_.stage_at(out_.t);
+  }
+  return out_;
+}
+
+double ContinuousMotion::Run::next_due() {
+  while (!due_.empty() && due_.top().first != pairs_[due_.top().second].next) due_.pop();
+  return due_.empty() ? 2.0 : due_.top().first;
+}
+
+MotionClearance ContinuousMotion::Run::collided() {
+  out_.clearance = Clearance::collides, out_.t = hit_.t, out_.free_until = std::min(least_horizon(), hit_.t);
+  out_.answer = CollisionAnswer{Clearance::collides, hit_.target, hit_.part, hit_.exact ? 0 : 53};
+  out_.t_exact = hit_.exact;
+  return finish();
+}
+
+bool ContinuousMotion::Run::enclosed() {
+  if (grid_ == 0 || refinement_ > kMaxRefinement) return true;
+  const std::int64_t k = first_grid_point_from(least_horizon());
+  return static_cast<double>(k) / static_cast<double>(grid_) >= hit_.t;
+}
+
+void ContinuousMotion::Run::probe(Pair& q, double tp) {
+  q.probed_to = tp;
+  Placed at;
+  m_.at(tp, at);
+  if (m_.meets(at, q.part, q.target) == Truth::yes) note_hit(tp, q);
+}
+
+void ContinuousMotion::Run::look_ahead(const Pair& q, double t) {
+  if (hit_.t <= 1) return;
+  for (double ahead = 0x1p-40; ahead <= 0x1p-8; ahead *= 4) {
+    const double tp = std::min(1.0, t + ahead);
+    Placed at;
+    m_.at(tp, at);
+    if (m_.meets(at, q.part, q.target) == Truth::yes) return note_hit(tp, q);
+  }
+}
+
+MotionClearance ContinuousMotion::Run::open_from(double t, std::string why) {
+  out_.clearance = Clearance::undecided, out_.t = t, out_.free_until = least_horizon(), out_.open_from = t;
+  out_.open_to = 1, out_.open = std::move(why);
+  return finish();
+}
+
+void ContinuousMotion::Run::probe_closing_in(Pair& q, double t, double c, double previous_t, double previous_c,
+                                             double next) {
+  if (previous_t >= 0 && c < previous_c && t > previous_t) {
+    const double rate = (previous_c - c) / (t - previous_t);
+    const double tp = std::min({1.0, t + 1.5 * c / rate, hit_.t});
+    if (tp > next && tp > q.probed_to && tp < hit_.t) probe(q, tp);
+  }
+  if (hit_.t <= 1 && grid_ > 0 && hit_.part == q.part && hit_.target == q.target) {
+    const std::int64_t k = first_grid_point_from(hit_.t) - 1;
+    const double g = static_cast<double>(k) / static_cast<double>(grid_);
+    if (k >= 0 && g > next && g > q.probed_to) probe(q, g);
+  }
+}
+
+std::optional<MotionClearance> ContinuousMotion::Run::step(std::size_t index, double t, Placed& placed,
+                                                           const MotionPiece& piece) {
+  Pair& q = pairs_[index];
+  // Its horizon moves on (and it is due again) whichever way the step ends.
+  struct Requeue {
+    decltype(due_)& queue;
+    const Pair& pair;
+    std::size_t index;
+    ~Requeue() {
+      if (pair.next <= 1) queue.push({pair.next, index});
     }
-    return out;
-  };
+  } requeue{due_, q, index};
+  if (m_.jump(q, t, certificate_) ||
+      (q.evaluations == kSweepAfter && m_.slow(checker_, pairs_, q, t, fallback_, certificate_)))
+    return std::nullopt;
+  if (++evaluations_ > max_evaluations_ || ++q.evaluations > kPairEvaluations) {
+    look_ahead(q, t);
+    if (hit_.t <= 1) return collided();
+    return open_from(t, evaluations_ > max_evaluations_
+                            ? "more than " + std::to_string(max_evaluations_) + " clearance evaluations"
+                            : "more than " + std::to_string(kPairEvaluations) +
+                                  " clearance evaluations of one part against one target");
+  }
+  if (hit_.t <= 1) ++refinement_;
+  ++out_.samples;
+  double c = 0;
+  const double next = m_.advance(placed, piece, q, t, c, certificate_);
+  const double previous_t = q.last_t, previous_c = q.last_clearance;
+  q.last_t = t, q.last_clearance = c;
+  if (next - t < kStall && next < piece.t1) {
+    if (m_.slow(checker_, pairs_, q, t, fallback_, certificate_)) return std::nullopt;
+    // No progress: a look for a collision just ahead, else the motion stays open from here.
+    look_ahead(q, t);
+    if (hit_.t <= 1) return collided();
+    return open_from(t, "a part comes closer to a target than the enclosures can tell (a tangency?)");
+  }
+  q.next = next;
+  probe_closing_in(q, t, c, previous_t, previous_c, next);
+  return std::nullopt;
+}
+
+MotionClearance ContinuousMotion::Run::decide(const MotionParts& parts, bool start_free) {
   // t = 0: the static question, certified (Arb where the intervals do not settle it). Free
   // there means disjoint from every target, which every advance then keeps.
   const CollisionAnswer start =
-      start_free ? CollisionAnswer{} : checker.check_body(env_, motion_.from, motion_.fingers_at(0));
-  if (!start_free) ++out.samples;
+      start_free ? CollisionAnswer{} : checker_.check_body(m_.env_, m_.motion_.from, m_.motion_.fingers_at(0));
+  if (!start_free) ++out_.samples;
   if (start.clearance != Clearance::free) {
-    out.clearance = start.clearance, out.answer = start, out.t = 0, out.free_until = 0;
+    out_.clearance = start.clearance, out_.answer = start, out_.t = 0, out_.free_until = 0;
     if (start.clearance == Clearance::undecided)
-      out.open_to = 0, out.open = "the body touches a target at t = 0 to within the enclosures";
+      out_.open_to = 0, out_.open = "the body touches a target at t = 0 to within the enclosures";
     return finish();
   }
-
-  Hit hit;
-  std::vector<Pair> pairs = make_pairs(checker, certificate, parts, hit);
-  // Budgets: a pair that needs more evaluations than this is a pass too close to tell (a
-  // tangency, or a Zeno approach), and so is a motion beyond the total; the total grows with
-  // the pairs, so that many targets near the path each get their share.
-  constexpr std::int64_t kPairEvaluations = 20000;
-  const std::int64_t max_evaluations = 200000 + 100 * static_cast<std::int64_t>(pairs.size());
-  // Enclosing a first contact more finely than this many extra evaluations would cost is not
-  // pursued: the enclosure then starts earlier, which only moves M's step-back earlier.
-  constexpr std::int64_t kMaxRefinement = 2000;
-  constexpr double kStall = 0x1p-44;
-  std::int64_t evaluations = 0, refinement = 0;
-  // The pairs due next, least `next` first (an entry is stale once its pair has moved on); the
-  // settled pairs are never due.
-  using Due = std::pair<double, std::size_t>;
-  std::priority_queue<Due, std::vector<Due>, std::greater<>> due;
-  double settled_least = 2;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    if (pairs[k].settled) settled_least = std::min(settled_least, pairs[k].next);
-    else if (pairs[k].next <= 1) due.push({pairs[k].next, k});
+  pairs_ = m_.make_pairs(checker_, certificate_, parts, hit_);
+  max_evaluations_ = 200000 + 100 * static_cast<std::int64_t>(pairs_.size());
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (pairs_[k].settled) settled_least_ = std::min(settled_least_, pairs_[k].next);
+    else if (pairs_[k].next <= 1) due_.push({pairs_[k].next, k});
   }
-  auto next_due = [&]() {
-    while (!due.empty() && due.top().first != pairs[due.top().second].next) due.pop();
-    return due.empty() ? 2.0 : due.top().first;
-  };
-  // A pair this slow falls back on its swept regions, where the motion has them.
-  constexpr std::int64_t kSweepAfter = 1000;
-  Fallback fallback;
-  // The least horizon: the body is certainly free before it. `during`: an instant whose pairs
-  // are being advanced (some still have it as their horizon).
-  double during = 2;
-  auto least_horizon = [&]() { return std::min({hit.t, settled_least, during, next_due()}); };
-  auto collided = [&]() {
-    out.clearance = Clearance::collides, out.t = hit.t, out.free_until = std::min(least_horizon(), hit.t);
-    out.answer = CollisionAnswer{Clearance::collides, hit.target, hit.part, hit.exact ? 0 : 53};
-    out.t_exact = hit.exact;
-    return finish();
-  };
-  auto note_hit = [&](double t, const Pair& q) {
-    if (t < hit.t) hit = {t, q.part, q.target, std::nullopt};
-  };
-  // Whether the first contact is enclosed well enough: no grid point between the least horizon
-  // and the hit (for motions without a grid, the hit alone suffices).
-  auto enclosed = [&]() {
-    if (grid == 0 || refinement > kMaxRefinement) return true;
-    const std::int64_t k = first_grid_point_from(least_horizon());
-    return static_cast<double>(k) / static_cast<double>(grid) >= hit.t;
-  };
-  // A pair that stops advancing at t: a look for a collision just ahead (a touch the pair
-  // approaches without end, or one it has reached).
-  auto look_ahead = [&](const Pair& q, double t) {
-    if (hit.t <= 1) return;
-    for (double ahead = 0x1p-40; ahead <= 0x1p-8; ahead *= 4) {
-      const double tp = std::min(1.0, t + ahead);
-      Placed probe;
-      at(tp, probe);
-      if (meets(probe, q.part, q.target) == Truth::yes) return note_hit(tp, q);
-    }
-  };
-  // Undecided from t on, and why.
-  auto open_from = [&](double t, std::string why) {
-    out.clearance = Clearance::undecided, out.t = t, out.free_until = least_horizon(), out.open_from = t;
-    out.open_to = 1, out.open = std::move(why);
-    return finish();
-  };
   Placed placed;
   std::vector<std::size_t> now;
   for (;;) {
-    during = 2;
-    double t = next_due();
-    if (t > 1 || t >= hit.t) {
-      if (hit.t <= 1) return collided();
-      out.free_until = 1;
-      return out;
+    during_ = 2;
+    const double t = next_due();
+    if (t > 1 || t >= hit_.t) {
+      if (hit_.t <= 1) return collided();
+      out_.free_until = 1;
+      return out_;
     }
-    if (hit.t <= 1 && enclosed()) return collided();
-    if (placed.t != t) at(t, placed);
-    const MotionPiece& piece = pieces_[piece_of(t)];
+    if (hit_.t <= 1 && enclosed()) return collided();
+    if (placed.t != t) m_.at(t, placed);
+    const MotionPiece& piece = m_.pieces_[m_.piece_of(t)];
     // Every pair due at t, in their order.
     now.clear();
     while (next_due() == t) {
-      now.push_back(due.top().second);
-      due.pop();
+      now.push_back(due_.top().second);
+      due_.pop();
     }
     std::sort(now.begin(), now.end());
-    during = t;
-    for (const std::size_t index : now) {
-      Pair& q = pairs[index];
-      // Its horizon moves on (and it is due again) whichever way the step below ends.
-      struct Requeue {
-        decltype(due)& queue;
-        const Pair& pair;
-        std::size_t index;
-        ~Requeue() {
-          if (pair.next <= 1) queue.push({pair.next, index});
-        }
-      } requeue{due, q, index};
-      if (jump(q, t, certificate) || (q.evaluations == kSweepAfter && slow(checker, pairs, q, t, fallback, certificate))) continue;
-      if (++evaluations > max_evaluations || ++q.evaluations > kPairEvaluations) {
-        look_ahead(q, t);
-        if (hit.t <= 1) return collided();
-        return open_from(t, evaluations > max_evaluations
-                                ? "more than " + std::to_string(max_evaluations) + " clearance evaluations"
-                                : "more than " + std::to_string(kPairEvaluations) +
-                                      " clearance evaluations of one part against one target");
-      }
-      if (hit.t <= 1) ++refinement;
-      ++out.samples;
-      double c = 0;
-      const double next = advance(placed, piece, q, t, c, certificate);
-      const double previous_t = q.last_t, previous_c = q.last_clearance;
-      q.last_t = t, q.last_clearance = c;
-      if (next - t < kStall && next < piece.t1 && slow(checker, pairs, q, t, fallback, certificate)) continue;
-      if (next - t < kStall && next < piece.t1) {
-        // No progress: a look for a collision just ahead, else the motion stays open from here.
-        look_ahead(q, t);
-        if (hit.t <= 1) return collided();
-        return open_from(t, "a part comes closer to a target than the enclosures can tell (a tangency?)");
-      }
-      q.next = next;
-      // Closing in: probe past the contact that the secant of the last two clearances predicts,
-      // and, once a hit is known, at the last grid point before it.
-      if (previous_t >= 0 && c < previous_c && t > previous_t) {
-        const double rate = (previous_c - c) / (t - previous_t);
-        const double tp = std::min({1.0, t + 1.5 * c / rate, hit.t});
-        if (tp > next && tp > q.probed_to && tp < hit.t) {
-          q.probed_to = tp;
-          Placed probe;
-          at(tp, probe);
-          if (meets(probe, q.part, q.target) == Truth::yes) note_hit(tp, q);
-        }
-      }
-      if (hit.t <= 1 && grid > 0 && hit.part == q.part && hit.target == q.target) {
-        const std::int64_t k = first_grid_point_from(hit.t) - 1;
-        const double g = static_cast<double>(k) / static_cast<double>(grid);
-        if (k >= 0 && g > next && g > q.probed_to) {
-          q.probed_to = g;
-          Placed probe;
-          at(g, probe);
-          if (meets(probe, q.part, q.target) == Truth::yes) note_hit(g, q);
-        }
-      }
-    }
+    during_ = t;
+    for (const std::size_t index : now)
+      if (auto decided = step(index, t, placed, piece)) return *decided;
   }
+}
+
+MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate,
+                                      const MotionParts& parts, bool start_free) {
+  return Run(*this, checker, sd, certificate).decide(parts, start_free);
 }
 
 }  // namespace
