@@ -386,18 +386,20 @@ ConnectionOutcome connect_nodes(const Checker& checker, const Environment& envir
   return o;
 }
 
-Roadmap build_roadmap(const Checker& checker, const Environment& environment,
-                      const GraspGraph& graph, const RoadmapOptions& options, Rng& rng,
-                      const std::function<void(std::int64_t, std::int64_t)>& progress) {
-  if (graph.grasps.empty()) throw InputError("roadmap: the grasp graph has no grasps");
-  if (options.nodes < 1) throw InputError("roadmap: needs at least one node");
-  if (options.regrasps < 1) throw InputError("roadmap: an edge needs to allow at least one regrasp");
-  Roadmap map;
+namespace {
+
+// Whether the body with grasp `grasp` is certainly free at p.
+bool body_free(const Checker& checker, const Environment& environment, const GraspGraph& graph, const Placement& p,
+               int grasp) {
+  return checker.check_body(environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)])).clearance ==
+         Clearance::free;
+}
+
+// The nodes (docs/model.md §10): a grasp drawn from the graph, then placements until the body is
+// certainly free.
+void draw_nodes(const Checker& checker, const Environment& environment, const GraspGraph& graph,
+                const RoadmapOptions& options, Rng& rng, Roadmap& map) {
   const auto b = environment.bounds_double();
-  auto free = [&](const Placement& p, int grasp) {
-    return checker.check_body(environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)]))
-               .clearance == Clearance::free;
-  };
   for (int i = 0; i < options.nodes; ++i) {
     RoadmapNode node;
     node.grasp = static_cast<int>(rng.uniform01() * static_cast<double>(graph.grasps.size()));
@@ -408,16 +410,24 @@ Roadmap build_roadmap(const Checker& checker, const Environment& environment,
       node.placement = {b[0] + (b[2] - b[0]) * rng.uniform01(), b[1] + (b[3] - b[1]) * rng.uniform01(),
                         2 * std::numbers::pi * rng.uniform01()};
       ++map.placement_draws;
-      if (free(node.placement, node.grasp)) break;
+      if (body_free(checker, environment, graph, node.placement, node.grasp)) break;
     }
     map.nodes.push_back(node);
   }
+}
 
-  // The attempts, in Algorithm 1's order: node i tries nodes j < i.
-  std::vector<std::array<int, 2>> attempts;
-  std::vector<std::size_t> first_of(static_cast<std::size_t>(options.nodes) + 1, 0);  // node i's attempts begin here
+// The attempts, in Algorithm 1's order: node i tries nodes j < i (its nearest, with that
+// neighbourhood); node i's attempts begin at first_of[i].
+struct Attempts {
+  std::vector<std::array<int, 2>> pairs;
+  std::vector<std::size_t> first_of;
+};
+
+Attempts attempts_of(const Roadmap& map, const RoadmapOptions& options) {
+  Attempts out;
+  out.first_of.assign(static_cast<std::size_t>(options.nodes) + 1, 0);
   for (int i = 1; i < options.nodes; ++i) {
-    first_of[static_cast<std::size_t>(i)] = attempts.size();
+    out.first_of[static_cast<std::size_t>(i)] = out.pairs.size();
     std::vector<int> js(static_cast<std::size_t>(i));
     for (int j = 0; j < i; ++j) js[static_cast<std::size_t>(j)] = j;
     if (options.neighbourhood == Neighbourhood::nearest && static_cast<int>(js.size()) > options.nearest) {
@@ -428,107 +438,156 @@ Roadmap build_roadmap(const Checker& checker, const Environment& environment,
       js.resize(static_cast<std::size_t>(options.nearest));
       std::sort(js.begin(), js.end());
     }
-    for (int j : js) attempts.push_back({i, j});
+    for (int j : js) out.pairs.push_back({i, j});
   }
-  first_of[static_cast<std::size_t>(options.nodes)] = attempts.size();
-  std::vector<ConnectionOutcome> outcomes(attempts.size(), ConnectionOutcome::skipped);
-  std::vector<RoadmapEdge> made(attempts.size());
-  auto attempt = [&](std::size_t k) {
-    const auto [i, j] = attempts[k];
-    made[k].a = i, made[k].b = j;
-    outcomes[k] = connect_nodes(checker, environment, graph, map.nodes[static_cast<std::size_t>(i)],
-                                map.nodes[static_cast<std::size_t>(j)], options, &made[k]);
-  };
-  std::int64_t done = 0;
-  auto tick = [&](std::int64_t more) {
-    done += more;
-    if (progress) progress(done, static_cast<std::int64_t>(attempts.size()));
-  };
+  out.first_of[static_cast<std::size_t>(options.nodes)] = out.pairs.size();
+  return out;
+}
 
-  // Thesis §5.2: node i's grasp is settled by its first connection, tried in order with its drawn
-  // grasp, then node j's, then the grasps adjacent to node j's (each where the body is free).
-  auto settle_grasp = [&](int i, std::size_t k) {
-    const int drawn = map.nodes[static_cast<std::size_t>(i)].grasp;
-    const int theirs = map.nodes[static_cast<std::size_t>(attempts[k][1])].grasp;
-    std::vector<int> candidates{drawn};
-    if (theirs != drawn) candidates.push_back(theirs);
-    const GraspHops around(graph, options.method, theirs);
-    for (int v : around.neighbours[static_cast<std::size_t>(theirs)])
-      if (v != drawn) candidates.push_back(v);
-    // The candidates are tried at once; the first in this order that connects is taken, as if
-    // they were tried one after another.
-    const RoadmapNode& node = map.nodes[static_cast<std::size_t>(i)];
-    std::vector<ConnectionOutcome> tried(candidates.size(), ConnectionOutcome::skipped);
-    RoadmapEdge blank;
-    blank.a = i, blank.b = attempts[k][1];
-    std::vector<RoadmapEdge> edges(candidates.size(), blank);
-    parallel_for(static_cast<std::int64_t>(candidates.size()), options.threads, [&](std::int64_t q) {
-      const int c = candidates[static_cast<std::size_t>(q)];
-      if (c != drawn && !free(node.placement, c)) return;
-      tried[static_cast<std::size_t>(q)] =
-          connect_nodes(checker, environment, graph, {node.placement, c},
-                        map.nodes[static_cast<std::size_t>(attempts[k][1])], options, &edges[static_cast<std::size_t>(q)]);
-    }, {}, 1);
-    for (std::size_t q = 0; q < candidates.size(); ++q)
-      if (tried[q] == ConnectionOutcome::connected) {
-        map.nodes[static_cast<std::size_t>(i)].grasp = candidates[q];
-        outcomes[k] = tried[q], made[k] = edges[q];
-        return true;
-      }
-    outcomes[k] = tried[0];  // the drawn grasp's answer
-    return false;
-  };
+// The attempts made, each's outcome and edge, independent ones on the worker threads.
+class AttemptRun {
+ public:
+  AttemptRun(const Checker& checker, const Environment& environment, const GraspGraph& graph, const RoadmapOptions& options,
+             Roadmap& map, const Attempts& attempts, const std::function<void(std::int64_t, std::int64_t)>& progress)
+      : checker_(checker), environment_(environment), graph_(graph), options_(options), map_(map), attempts_(attempts),
+        progress_(progress), outcomes_(attempts.pairs.size(), ConnectionOutcome::skipped), made_(attempts.pairs.size()) {}
 
-  const bool choose = options.grasp_choice == GraspChoice::first_connection;
-  if (!choose && options.neighbourhood != Neighbourhood::skip_connected) {
-    parallel_for(static_cast<std::int64_t>(attempts.size()), options.threads,
-                 [&](std::int64_t k) { attempt(static_cast<std::size_t>(k)); }, progress, 4);
-  } else {
-    // Each node's attempts depend on the ones before: its grasp is settled by the first
-    // connection, and skip-connected skips nodes already in its component.
-    UnionFind components(options.nodes);
-    for (int i = 1; i < options.nodes; ++i) {
-      std::size_t k = first_of[static_cast<std::size_t>(i)];
-      const std::size_t end = first_of[static_cast<std::size_t>(i) + 1];
-      bool settled = !choose;
-      const int drawn = map.nodes[static_cast<std::size_t>(i)].grasp;
-      for (; k < end && (!settled || options.neighbourhood == Neighbourhood::skip_connected); ++k) {
-        const int j = attempts[k][1];
-        if (options.neighbourhood == Neighbourhood::skip_connected && components.connected(i, j)) {
-          tick(1);
-          continue;
-        }
-        if (settled)
-          attempt(k);
-        else
-          settled = settle_grasp(i, k);
-        if (outcomes[k] == ConnectionOutcome::connected) components.unite(i, j);
+  void run() {
+    const bool choose = options_.grasp_choice == GraspChoice::first_connection;
+    if (!choose && options_.neighbourhood != Neighbourhood::skip_connected)
+      parallel_for(static_cast<std::int64_t>(attempts_.pairs.size()), options_.threads,
+                   [&](std::int64_t k) { attempt(static_cast<std::size_t>(k)); }, progress_, 4);
+    else
+      in_order(choose);
+  }
+  // The counts, the edges made and their components, into the map.
+  void tally();
+
+ private:
+  void attempt(std::size_t k) {
+    const auto [i, j] = attempts_.pairs[k];
+    made_[k].a = i, made_[k].b = j;
+    outcomes_[k] = connect_nodes(checker_, environment_, graph_, map_.nodes[static_cast<std::size_t>(i)],
+                                 map_.nodes[static_cast<std::size_t>(j)], options_, &made_[k]);
+  }
+  void tick(std::int64_t more) {
+    done_ += more;
+    if (progress_) progress_(done_, static_cast<std::int64_t>(attempts_.pairs.size()));
+  }
+  // Thesis §5.2: node i's grasp is settled by its first connection, tried in order with its
+  // drawn grasp, then node j's, then the grasps adjacent to node j's (each where the body is free).
+  bool settle_grasp(int i, std::size_t k);
+  // Each node's attempts depend on the ones before: its grasp is settled by the first
+  // connection, and skip-connected skips nodes already in its component.
+  void in_order(bool choose);
+
+  const Checker& checker_;
+  const Environment& environment_;
+  const GraspGraph& graph_;
+  const RoadmapOptions& options_;
+  Roadmap& map_;
+  const Attempts& attempts_;
+  const std::function<void(std::int64_t, std::int64_t)>& progress_;
+  std::vector<ConnectionOutcome> outcomes_;
+  std::vector<RoadmapEdge> made_;
+  std::int64_t done_ = 0;
+};
+
+bool AttemptRun::settle_grasp(int i, std::size_t k) {
+  const int j = attempts_.pairs[k][1];
+  const int drawn = map_.nodes[static_cast<std::size_t>(i)].grasp;
+  const int theirs = map_.nodes[static_cast<std::size_t>(j)].grasp;
+  std::vector<int> candidates{drawn};
+  if (theirs != drawn) candidates.push_back(theirs);
+  const GraspHops around(graph_, options_.method, theirs);
+  for (int v : around.neighbours[static_cast<std::size_t>(theirs)])
+    if (v != drawn) candidates.push_back(v);
+  // The candidates are tried at once; the first in this order that connects is taken, as if
+  // they were tried one after another.
+  const RoadmapNode& node = map_.nodes[static_cast<std::size_t>(i)];
+  std::vector<ConnectionOutcome> tried(candidates.size(), ConnectionOutcome::skipped);
+  RoadmapEdge blank;
+  blank.a = i, blank.b = j;
+  std::vector<RoadmapEdge> edges(candidates.size(), blank);
+  parallel_for(static_cast<std::int64_t>(candidates.size()), options_.threads, [&](std::int64_t q) {
+    const int c = candidates[static_cast<std::size_t>(q)];
+    if (c != drawn && !body_free(checker_, environment_, graph_, node.placement, c)) return;
+    tried[static_cast<std::size_t>(q)] = connect_nodes(checker_, environment_, graph_, {node.placement, c},
+                                                       map_.nodes[static_cast<std::size_t>(j)], options_,
+                                                       &edges[static_cast<std::size_t>(q)]);
+  }, {}, 1);
+  for (std::size_t q = 0; q < candidates.size(); ++q)
+    if (tried[q] == ConnectionOutcome::connected) {
+      map_.nodes[static_cast<std::size_t>(i)].grasp = candidates[q];
+      outcomes_[k] = tried[q], made_[k] = edges[q];
+      return true;
+    }
+  outcomes_[k] = tried[0];  // the drawn grasp's answer
+  return false;
+}
+
+void AttemptRun::in_order(bool choose) {
+  UnionFind components(options_.nodes);
+  for (int i = 1; i < options_.nodes; ++i) {
+    std::size_t k = attempts_.first_of[static_cast<std::size_t>(i)];
+    const std::size_t end = attempts_.first_of[static_cast<std::size_t>(i) + 1];
+    bool settled = !choose;
+    const int drawn = map_.nodes[static_cast<std::size_t>(i)].grasp;
+    for (; k < end && (!settled || options_.neighbourhood == Neighbourhood::skip_connected); ++k) {
+      const int j = attempts_.pairs[k][1];
+      if (options_.neighbourhood == Neighbourhood::skip_connected && components.connected(i, j)) {
         tick(1);
+        continue;
       }
-      if (map.nodes[static_cast<std::size_t>(i)].grasp != drawn) ++map.changed_grasps;
-      // Settled, the rest of node i's attempts are independent of each other.
-      const std::size_t rest = k;
-      parallel_for(static_cast<std::int64_t>(end - rest), options.threads,
-                   [&](std::int64_t q) { attempt(rest + static_cast<std::size_t>(q)); });
-      tick(static_cast<std::int64_t>(end - rest));
+      if (settled)
+        attempt(k);
+      else
+        settled = settle_grasp(i, k);
+      if (outcomes_[k] == ConnectionOutcome::connected) components.unite(i, j);
+      tick(1);
     }
+    if (map_.nodes[static_cast<std::size_t>(i)].grasp != drawn) ++map_.changed_grasps;
+    // Settled, the rest of node i's attempts are independent of each other.
+    const std::size_t rest = k;
+    parallel_for(static_cast<std::int64_t>(end - rest), options_.threads,
+                 [&](std::int64_t q) { attempt(rest + static_cast<std::size_t>(q)); });
+    tick(static_cast<std::int64_t>(end - rest));
   }
+}
+
+void AttemptRun::tally() {
   std::vector<std::array<int, 2>> edges;
-  for (std::size_t k = 0; k < attempts.size(); ++k) {
-    switch (outcomes[k]) {
+  for (std::size_t k = 0; k < attempts_.pairs.size(); ++k) {
+    switch (outcomes_[k]) {
       case ConnectionOutcome::connected:
-        map.regrasps += static_cast<std::int64_t>(made[k].regrasps.size());
-        map.edges.push_back(made[k]);
-        edges.push_back(attempts[k]);
+        map_.regrasps += static_cast<std::int64_t>(made_[k].regrasps.size());
+        map_.edges.push_back(made_[k]);
+        edges.push_back(attempts_.pairs[k]);
         break;
-      case ConnectionOutcome::not_adjacent: ++map.not_adjacent; break;
-      case ConnectionOutcome::collision: ++map.collisions; break;
-      case ConnectionOutcome::undecided: ++map.undecided; break;
-      case ConnectionOutcome::skipped: ++map.skipped; break;
+      case ConnectionOutcome::not_adjacent: ++map_.not_adjacent; break;
+      case ConnectionOutcome::collision: ++map_.collisions; break;
+      case ConnectionOutcome::undecided: ++map_.undecided; break;
+      case ConnectionOutcome::skipped: ++map_.skipped; break;
     }
-    if (outcomes[k] != ConnectionOutcome::skipped) ++map.attempts;
+    if (outcomes_[k] != ConnectionOutcome::skipped) ++map_.attempts;
   }
-  map.components = summarise_components(options.nodes, edges);
+  map_.components = summarise_components(options_.nodes, edges);
+}
+
+}  // namespace
+
+Roadmap build_roadmap(const Checker& checker, const Environment& environment,
+                      const GraspGraph& graph, const RoadmapOptions& options, Rng& rng,
+                      const std::function<void(std::int64_t, std::int64_t)>& progress) {
+  if (graph.grasps.empty()) throw InputError("roadmap: the grasp graph has no grasps");
+  if (options.nodes < 1) throw InputError("roadmap: needs at least one node");
+  if (options.regrasps < 1) throw InputError("roadmap: an edge needs to allow at least one regrasp");
+  Roadmap map;
+  draw_nodes(checker, environment, graph, options, rng, map);
+  const Attempts attempts = attempts_of(map, options);
+  AttemptRun run(checker, environment, graph, options, map, attempts, progress);
+  run.run();
+  run.tally();
   return map;
 }
 
