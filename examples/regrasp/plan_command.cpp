@@ -66,6 +66,187 @@ int answer_queries(const po::variables_map& vm, const Problem& problem, const An
   return status;
 }
 
+// Where plan queries are answered: the problem and its checker, the workspace, the roadmap's
+// options, its grasp graph and the roadmap itself (read from a saved roadmap or built), and the
+// names the report gives them.
+struct PlanSetting {
+  std::unique_ptr<const Problem> problem;  // at a fixed address: the checker refers to it
+  std::unique_ptr<Backend> backend;
+  std::unique_ptr<Checker> checker;
+  std::unique_ptr<const Environment> environment;
+  RoadmapOptions options;
+  std::string method, polygon_name, radius_text, environment_name;
+  GraspGraph graph;
+  Roadmap map;
+};
+
+// The usage rules: one query from the options or several from --queries; drawings of one only.
+void check_plan_usage(const po::variables_map& vm) {
+  const bool many = vm.count("queries");
+  for (const char* required : {"start", "start-grasp", "goal", "goal-grasp"}) {
+    if (!many && !vm.count(required)) throw UsageError(std::string("--") + required + " is required (or --queries)");
+    if (many && vm.count(required)) throw UsageError(std::string("--") + required + ": the queries come from --queries");
+  }
+  if (many)
+    for (const char* option : {"svg", "animate"})
+      if (vm.count(option)) throw UsageError(std::string("--") + option + ": draws one query; not with --queries");
+}
+
+// --roadmap FILE: the saved roadmap, the options it fixes refused.
+std::optional<SavedRoadmap> saved_roadmap(const po::variables_map& vm) {
+  if (!vm.count("roadmap")) return std::nullopt;
+  for (const char* fixed : {"polygon", "radius", "radius-factor", "backend", "overlap", "environment", "method", "nodes",
+                            "grasps", "seed", "sd", "neighbourhood", "nearest", "regrasps", "grasp-choice", "mapping",
+                            "interpolation", "max-attempts"})
+    if (vm.count(fixed) && !vm[fixed].defaulted()) throw UsageError(std::string("--") + fixed + ": the roadmap file fixes it");
+  const std::string file = vm["roadmap"].as<std::string>();
+  std::ifstream in(file);
+  if (!in) throw UsageError("cannot read " + file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return saved_roadmap_from_json(parse_json(text.str(), file), file);
+}
+
+// The setting: from the saved roadmap, or from the options, its grasp graph and roadmap built.
+PlanSetting plan_setting(const po::variables_map& vm) {
+  std::optional<SavedRoadmap> saved = saved_roadmap(vm);
+  PlanSetting p;
+  p.problem = std::make_unique<const Problem>(saved ? problem_from_json(saved->polygon, saved->radius)
+                                                    : problem_from_options(vm, &p.polygon_name));
+  if (saved) p.polygon_name = saved->polygon_name;
+  p.backend = saved ? make_backend(saved->backend, saved->overlap) : backend_from_options(vm);
+  p.checker = p.backend->checker(*p.problem);
+  const RandomGraphSpec settings = graph_spec_from_options(vm);
+  p.environment_name = saved ? saved->environment_name : vm["environment"].as<std::string>();
+  p.radius_text = saved ? saved->radius_label : radius_label(vm);
+  p.environment = std::make_unique<const Environment>(
+      saved ? environment_from_query(saved->environment, "environment") : resolve_environment(p.environment_name));
+  p.options = saved ? saved->options : roadmap_options_from(vm, settings.options.threads);
+  p.options.threads = settings.options.threads;
+  p.method = saved ? saved->method : vm["method"].as<std::string>();
+  if (!saved) {
+    const MethodChoice choice = parse_method_choice(p.method, "--method");
+    p.options.connection = choice.connection, p.options.method = choice.method;
+  }
+  // The drawings' files, before any work is done.
+  for (const char* option : {"svg", "animate"})
+    if (vm.count(option)) check_output_file(vm[option].as<std::string>(), std::string("--") + option);
+  if (saved) {
+    p.graph = std::move(saved->graph), p.map = std::move(saved->roadmap);
+    return p;
+  }
+  Progress progress("plan");
+  p.graph = build_random_grasp_graph(*p.checker, settings, settings.seed,
+                                     [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
+  Rng rng = Rng::stream(settings.seed, 1);
+  p.map = build_roadmap(*p.checker, *p.environment, p.graph, p.options, rng,
+                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "roadmap"); });
+  return p;
+}
+
+// The path's steps as JSON: moves (grasp kept), regrasps (placement kept; method and order),
+// combined steps.
+nlohmann::json steps_json(const GraspGraph& extended, const PlanResult& plan) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const PathStep& s : plan.steps) {
+    nlohmann::json j{{"kind", std::string(to_string(s.kind))}};
+    const Grasp& from = extended.grasps[static_cast<std::size_t>(s.grasp_from)];
+    const Grasp& to = extended.grasps[static_cast<std::size_t>(s.grasp_to)];
+    if (s.kind == PathStep::Kind::move) {
+      j["from"] = placement_json(s.from), j["to"] = placement_json(s.to), j["grasp"] = grasp_values(from);
+    } else {
+      if (s.kind == PathStep::Kind::regrasp)
+        j["at"] = placement_json(s.from);
+      else
+        j["from"] = placement_json(s.from), j["to"] = placement_json(s.to);
+      j["from_grasp"] = grasp_values(from), j["to_grasp"] = grasp_values(to);
+      j["method"] = std::string(to_string(s.method));
+      j["mapping"] = s.mapping;
+      if (s.order) j["order"] = *s.order;
+    }
+    steps.push_back(j);
+  }
+  return steps;
+}
+
+// One query's answer: its start and goal connected to the roadmap, the path, and its report.
+struct PlanAnswer {
+  GraspGraph extended;
+  PlanResult plan;
+  nlohmann::json report;
+  int regrasps = 0;
+};
+
+PlanAnswer answer_plan(const PlanSetting& p, const Placement& start, const Grasp& start_grasp, const Placement& goal,
+                       const Grasp& goal_grasp, const std::string& start_what, const std::string& goal_what) {
+  for (const auto& [g, what] : {std::pair{&start_grasp, start_what}, std::pair{&goal_grasp, goal_what}})
+    if (p.checker->check_grasp(*g).verdict != Verdict::valid)
+      throw InputError(what + ": not a valid grasp (form closure and fingers apart) for the " + p.checker->name() +
+                       " backend");
+  const int n = static_cast<int>(p.graph.grasps.size());
+  PlanAnswer a;
+  a.extended = extend_grasp_graph(*p.checker, p.graph, {start_grasp, goal_grasp}, p.options.threads);
+  a.plan = plan_path(*p.checker, *p.environment, a.extended, p.map, {start, n}, {goal, n + 1}, p.options);
+  for (const auto& s : a.plan.steps) a.regrasps += s.kind != PathStep::Kind::move;
+  a.report = {{"found", a.plan.found},
+              {"polygon", p.polygon_name},
+              {"radius_spec", p.radius_text},
+              {"backend", p.checker->name()},
+              {"environment", p.environment_name},
+              {"method", p.method},
+              {"length", a.plan.length},
+              {"regrasps", a.regrasps},
+              {"roadmap", {{"nodes", p.map.nodes.size()}, {"edges", p.map.edges.size()}, {"components", p.map.components.components}}},
+              {"start_connections", a.plan.start_connections},
+              {"goal_connections", a.plan.goal_connections},
+              {"steps", steps_json(a.extended, a.plan)}};
+  return a;
+}
+
+// --animate and --svg of one query's path, written together or neither.
+void draw_plan(const po::variables_map& vm, const PlanSetting& p, const PlanAnswer& a, const Placement& start,
+               const Placement& goal) {
+  const PlanResult& plan = a.plan;
+  const int n = static_cast<int>(p.graph.grasps.size());
+  const std::string title = p.environment_name + ": " + p.polygon_name + ", " + p.method + ", " +
+                            (plan.found ? "path with " + std::to_string(a.regrasps) + " regrasp(s)" : "no path");
+  auto values = [&](int g) { return parameter_values(a.extended.grasps[static_cast<std::size_t>(g)]); };
+  std::vector<std::pair<std::filesystem::path, std::string>> pictures;
+  if (vm.count("animate")) {
+    // The path drawn still, and the body going along it: 4 frames per unit of distance, 24 per
+    // regrasp (6 per sequential stage), 25 frames a second.
+    SceneOverlay overlay;
+    overlay.path.push_back({start.x, start.y});
+    for (const auto& s : plan.steps) overlay.path.push_back({s.to.x, s.to.y});
+    SceneAnimation animation;
+    for (const PathFrame& f : path_frames(a.extended, plan.steps, 4, 24, p.options.rotation))
+      animation.frames.push_back({f.state.placement, f.state.fingers, false, "step " + std::to_string(f.step), f.who});
+    if (animation.frames.empty()) animation.frames.push_back({start, values(n), false, "start"});
+    pictures.emplace_back(vm["animate"].as<std::string>(), svg_scene(*p.problem, *p.environment,
+                                                                     {{goal, values(n + 1), false, "goal"}}, title, overlay,
+                                                                     animation));
+  }
+  if (vm.count("svg")) {
+    SceneOverlay overlay;
+    for (const auto& node : p.map.nodes) overlay.nodes.push_back({node.placement.x, node.placement.y});
+    for (const auto& e : p.map.edges)
+      overlay.edges.push_back({Vec2{p.map.nodes[e.a].placement.x, p.map.nodes[e.a].placement.y},
+                               Vec2{p.map.nodes[e.b].placement.x, p.map.nodes[e.b].placement.y}});
+    std::vector<SceneBody> bodies;
+    bodies.push_back({start, values(n), false, "start"});
+    if (plan.found) {
+      overlay.path.push_back({start.x, start.y});
+      for (const auto& s : plan.steps) {
+        overlay.path.push_back({s.to.x, s.to.y});
+        if (s.kind != PathStep::Kind::move) bodies.push_back({s.to, values(s.grasp_to), false, "after a regrasp"});
+      }
+    }
+    bodies.push_back({goal, values(n + 1), false, "goal"});
+    pictures.emplace_back(vm["svg"].as<std::string>(), svg_scene(*p.problem, *p.environment, bodies, title, overlay));
+  }
+  write_files_atomically(pictures);
+}
+
 }  // namespace
 
 int plan_command(int argc, char** argv) {
@@ -89,165 +270,26 @@ int plan_command(int argc, char** argv) {
                              "to every roadmap node, and prints the shortest path by placement distance as steps:\n"
                              "moves (grasp kept), regrasps (placement kept; method and order), combined steps (C).");
   if (!vm) return kExitOk;
-  const bool many = vm->count("queries");
-  for (const char* required : {"start", "start-grasp", "goal", "goal-grasp"}) {
-    if (!many && !vm->count(required)) throw UsageError(std::string("--") + required + " is required (or --queries)");
-    if (many && vm->count(required)) throw UsageError(std::string("--") + required + ": the queries come from --queries");
-  }
-  if (many)
-    for (const char* option : {"svg", "animate"})
-      if (vm->count(option)) throw UsageError(std::string("--") + option + ": draws one query; not with --queries");
-  // The roadmap: read from a file, or built from the options.
-  std::optional<SavedRoadmap> saved;
-  if (vm->count("roadmap")) {
-    for (const char* fixed : {"polygon", "radius", "radius-factor", "backend", "overlap", "environment", "method", "nodes",
-                              "grasps", "seed", "sd", "neighbourhood", "nearest", "regrasps", "grasp-choice", "mapping",
-                              "interpolation", "max-attempts"})
-      if (vm->count(fixed) && !(*vm)[fixed].defaulted())
-        throw UsageError(std::string("--") + fixed + ": the roadmap file fixes it");
-    const std::string file = (*vm)["roadmap"].as<std::string>();
-    std::ifstream in(file);
-    if (!in) throw UsageError("cannot read " + file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    saved = saved_roadmap_from_json(parse_json(text.str(), file), file);
-  }
-  std::string polygon_name;
-  const Problem problem = saved ? problem_from_json(saved->polygon, saved->radius) : problem_from_options(*vm, &polygon_name);
-  if (saved) polygon_name = saved->polygon_name;
-  const std::unique_ptr<Backend> backend = saved ? make_backend(saved->backend, saved->overlap) : backend_from_options(*vm);
-  const auto checker = backend->checker(problem);
-  const RandomGraphSpec settings = graph_spec_from_options(*vm);
-  const std::string environment_name = saved ? saved->environment_name : (*vm)["environment"].as<std::string>();
-  const std::string radius_text = saved ? saved->radius_label : radius_label(*vm);
-  const Environment environment =
-      saved ? environment_from_query(saved->environment, "environment") : resolve_environment(environment_name);
-  RoadmapOptions o = saved ? saved->options : roadmap_options_from(*vm, settings.options.threads);
-  o.threads = settings.options.threads;
-  const std::string method = saved ? saved->method : (*vm)["method"].as<std::string>();
-  if (!saved) {
-    const MethodChoice choice = parse_method_choice(method, "--method");
-    o.connection = choice.connection, o.method = choice.method;
-  }
-  for (const char* option : {"svg", "animate"})
-    if (vm->count(option)) check_output_file((*vm)[option].as<std::string>(), std::string("--") + option);
-
-  Progress progress("plan");
-  GraspGraph graph;
-  Roadmap map;
-  if (saved) {
-    graph = std::move(saved->graph), map = std::move(saved->roadmap);
-  } else {
-    graph = build_random_grasp_graph(*checker, settings, settings.seed,
-                                     [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
-    Rng rng = Rng::stream(settings.seed, 1);
-    map = build_roadmap(*checker, environment, graph, o, rng,
-                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "roadmap"); });
-  }
-  const int n = static_cast<int>(graph.grasps.size());
-
-  // One query: its start and goal connected to the roadmap, the path as steps (JSON).
-  struct Answer {
-    GraspGraph extended;
-    PlanResult plan;
-    nlohmann::json report;
-    int regrasps = 0;
-  };
+  check_plan_usage(*vm);
+  const PlanSetting setting = plan_setting(*vm);
   auto answer = [&](const Placement& start, const Grasp& start_grasp, const Placement& goal, const Grasp& goal_grasp,
                     const std::string& start_what, const std::string& goal_what) {
-    for (const auto& [g, what] : {std::pair{&start_grasp, start_what}, std::pair{&goal_grasp, goal_what}})
-      if (checker->check_grasp(*g).verdict != Verdict::valid)
-        throw InputError(what + ": not a valid grasp (form closure and fingers apart) for the " + checker->name() +
-                         " backend");
-    Answer a;
-    a.extended = extend_grasp_graph(*checker, graph, {start_grasp, goal_grasp}, o.threads);
-    a.plan = plan_path(*checker, environment, a.extended, map, {start, n}, {goal, n + 1}, o);
-    nlohmann::json steps = nlohmann::json::array();
-    for (const PathStep& s : a.plan.steps) {
-      nlohmann::json j{{"kind", std::string(to_string(s.kind))}};
-      const Grasp& from = a.extended.grasps[static_cast<std::size_t>(s.grasp_from)];
-      const Grasp& to = a.extended.grasps[static_cast<std::size_t>(s.grasp_to)];
-      if (s.kind == PathStep::Kind::move) {
-        j["from"] = placement_json(s.from), j["to"] = placement_json(s.to), j["grasp"] = grasp_values(from);
-      } else {
-        if (s.kind == PathStep::Kind::regrasp)
-          j["at"] = placement_json(s.from);
-        else
-          j["from"] = placement_json(s.from), j["to"] = placement_json(s.to);
-        j["from_grasp"] = grasp_values(from), j["to_grasp"] = grasp_values(to);
-        j["method"] = std::string(to_string(s.method));
-        j["mapping"] = s.mapping;
-        if (s.order) j["order"] = *s.order;
-      }
-      steps.push_back(j);
-    }
-    for (const auto& s : a.plan.steps) a.regrasps += s.kind != PathStep::Kind::move;
-    a.report = {{"found", a.plan.found},
-                {"polygon", polygon_name},
-                {"radius_spec", radius_text},
-                {"backend", checker->name()},
-                {"environment", environment_name},
-                {"method", method},
-                {"length", a.plan.length},
-                {"regrasps", a.regrasps},
-                {"roadmap", {{"nodes", map.nodes.size()}, {"edges", map.edges.size()}, {"components", map.components.components}}},
-                {"start_connections", a.plan.start_connections},
-                {"goal_connections", a.plan.goal_connections},
-                {"steps", steps}};
-    return a;
+    return answer_plan(setting, start, start_grasp, goal, goal_grasp, start_what, goal_what);
   };
-  if (many) return answer_queries(*vm, problem, answer);
+  if (vm->count("queries")) return answer_queries(*vm, *setting.problem, answer);
 
   const Placement start = parse_placement((*vm)["start"].as<std::string>(), "--start");
   const Placement goal = parse_placement((*vm)["goal"].as<std::string>(), "--goal");
   const Grasp start_grasp = parse_grasp_list((*vm)["start-grasp"].as<std::string>(), "--start-grasp");
   const Grasp goal_grasp = parse_grasp_list((*vm)["goal-grasp"].as<std::string>(), "--goal-grasp");
-  const Answer a = answer(start, start_grasp, goal, goal_grasp, "--start-grasp", "--goal-grasp");
-  const PlanResult& plan = a.plan;
-  const GraspGraph& extended = a.extended;
-  const nlohmann::json& report = a.report;
-  const int regrasps = a.regrasps;
-  const std::string title = environment_name + ": " + polygon_name + ", " + method + ", " +
-                            (plan.found ? "path with " + std::to_string(regrasps) + " regrasp(s)" : "no path");
-  auto values = [&](int g) { return parameter_values(extended.grasps[static_cast<std::size_t>(g)]); };
-  std::vector<std::pair<std::filesystem::path, std::string>> pictures;  // written together, or neither
-  if (vm->count("animate")) {
-    // The path drawn still, and the body going along it: 4 frames per unit of distance, 24 per
-    // regrasp (6 per sequential stage), 25 frames a second.
-    SceneOverlay overlay;
-    overlay.path.push_back({start.x, start.y});
-    for (const auto& s : plan.steps) overlay.path.push_back({s.to.x, s.to.y});
-    SceneAnimation animation;
-    for (const PathFrame& f : path_frames(extended, plan.steps, 4, 24, o.rotation))
-      animation.frames.push_back({f.state.placement, f.state.fingers, false, "step " + std::to_string(f.step), f.who});
-    if (animation.frames.empty()) animation.frames.push_back({start, values(n), false, "start"});
-    pictures.emplace_back((*vm)["animate"].as<std::string>(),
-                          svg_scene(problem, environment, {{goal, values(n + 1), false, "goal"}}, title, overlay, animation));
-  }
-  if (vm->count("svg")) {
-    SceneOverlay overlay;
-    for (const auto& node : map.nodes) overlay.nodes.push_back({node.placement.x, node.placement.y});
-    for (const auto& e : map.edges)
-      overlay.edges.push_back({Vec2{map.nodes[e.a].placement.x, map.nodes[e.a].placement.y},
-                               Vec2{map.nodes[e.b].placement.x, map.nodes[e.b].placement.y}});
-    std::vector<SceneBody> bodies;
-    bodies.push_back({start, values(n), false, "start"});
-    if (plan.found) {
-      overlay.path.push_back({start.x, start.y});
-      for (const auto& s : plan.steps) {
-        overlay.path.push_back({s.to.x, s.to.y});
-        if (s.kind != PathStep::Kind::move) bodies.push_back({s.to, values(s.grasp_to), false, "after a regrasp"});
-      }
-    }
-    bodies.push_back({goal, values(n + 1), false, "goal"});
-    pictures.emplace_back((*vm)["svg"].as<std::string>(), svg_scene(problem, environment, bodies, title, overlay));
-  }
-  write_files_atomically(pictures);
-  std::cout << report.dump() << '\n';
-  if (!plan.found)
-    std::cerr << "regrasp plan: no path (the start joins " << plan.start_connections << " of the " << map.nodes.size()
-              << " nodes, the goal " << plan.goal_connections << "); try more --nodes, another --method (Mp and Ms "
-              << "regrasp where a move is blocked), more --grasps, or a finer --sd\n";
+  const PlanAnswer a = answer(start, start_grasp, goal, goal_grasp, "--start-grasp", "--goal-grasp");
+  draw_plan(*vm, setting, a, start, goal);
+  std::cout << a.report.dump() << '\n';
+  if (!a.plan.found)
+    std::cerr << "regrasp plan: no path (the start joins " << a.plan.start_connections << " of the "
+              << setting.map.nodes.size() << " nodes, the goal " << a.plan.goal_connections
+              << "); try more --nodes, another --method (Mp and Ms regrasp where a move is blocked), more --grasps, or a "
+                 "finer --sd\n";
   return kExitOk;
 }
 
