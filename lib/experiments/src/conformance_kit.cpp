@@ -189,49 +189,33 @@ const std::vector<std::pair<std::string, std::string>>& conformance_categories()
   return categories;
 }
 
-std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int size,
-                                                        const std::function<void(int, int)>& progress) {
-  if (size < 1) throw InputError("size: at least 1 case per category");
-  SuiteBuilder b;
-  const int total = static_cast<int>(conformance_categories().size());
-  int done = 0;
-  auto next = [&] {
-    if (progress) progress(++done, total);
-  };
-  Rng rng = Rng::stream(seed, 0);
-  const json d25{{"factor", 25}};
+namespace {
 
-  // clear_grasps: random draws, kept while their kind (valid or not) is short of half.
-  {
-    int valid = 0, invalid = 0;
-    for (int k = 0; k < 1000 * size && valid + invalid < size; ++k) {
-      std::array<double, 4> s{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
-      std::sort(s.begin(), s.end());
-      const json q = grasp_query(vertices_of(kBuiltins[k % 4]), d25, s);
-      auto answered = b.answers(q);
-      if (!answered) continue;
-      const std::string e = answered->first["verdict"].get<std::string>();
-      if (e != answered->second || e == "degenerate") continue;
-      int& kind = e == "valid" ? valid : invalid;
-      if (kind >= (size + 1) / 2) continue;
-      if (b.keep("clear_grasps", q, std::move(*answered))) ++kind;
-    }
-    next();
+// The radius of most drawn cases: r = d_P / 25.
+const json& d25() {
+  static const json radius{{"factor", 25}};
+  return radius;
+}
+
+// clear_grasps: random draws, kept while their kind (valid or not) is short of half.
+void add_clear_grasps(SuiteBuilder& b, int size, Rng& rng) {
+  int valid = 0, invalid = 0;
+  for (int k = 0; k < 1000 * size && valid + invalid < size; ++k) {
+    std::array<double, 4> s{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
+    std::sort(s.begin(), s.end());
+    const json q = grasp_query(vertices_of(kBuiltins[k % 4]), d25(), s);
+    auto answered = b.answers(q);
+    if (!answered) continue;
+    const std::string e = answered->first["verdict"].get<std::string>();
+    if (e != answered->second || e == "degenerate") continue;
+    int& kind = e == "valid" ? valid : invalid;
+    if (kind >= (size + 1) / 2) continue;
+    if (b.keep("clear_grasps", q, std::move(*answered))) ++kind;
   }
-  regrasps_where(b, "clear_regrasps", size, rng, 50 * size,
-                 [](const json& a, const std::string& s) { return a["verdict"] == s; }, false);
-  next();
-  regrasps_where(b, "short_losses", size, rng, 3000 * size,
-                 [](const json& a, const std::string& s) { return a["verdict"] == "invalid" && s == "valid"; }, false);
-  next();
-  regrasps_where(b, "sequential_order_sets", size, rng, 100 * size,
-                 [](const json& a, const std::string&) {
-                   const std::size_t n = a.value("valid_orders", json::array()).size();
-                   return n > 0 && n < 24;
-                 },
-                 true);
-  next();
-  // half_turn_ties: one finger sent to the antipode of its parameter, exactly (s + 1/2 mod 1).
+}
+
+// half_turn_ties: one finger sent to the antipode of its parameter, exactly (s + 1/2 mod 1).
+void add_half_turn_ties(SuiteBuilder& b, int size, Rng& rng) {
   for (int k = 0; k < 20 * size && b.count("half_turn_ties") < size; ++k) {
     const char* name = kBuiltins[k % 4];
     const Grasp g = valid_grasps(name, 1, rng)[0];
@@ -244,95 +228,99 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
       from.push_back(text(s));
       to.push_back(text(i == moved ? t : s));
     }
-    b.add("half_turn_ties", regrasp_query(vertices_of(name), d25, from, to, k % 2 ? "sequential" : "parallel", "given"));
+    b.add("half_turn_ties", regrasp_query(vertices_of(name), d25(), from, to, k % 2 ? "sequential" : "parallel", "given"));
   }
-  next();
-  // extreme_scales: P1's vertices times 10^-12 and 10^12, as exact texts.
-  {
-    const ConvexPolygon p1 = *builtin_polygon("P1");
-    for (int k = 0; b.count("extreme_scales") < size && k < 10 * size; ++k) {
-      const Rational scale = k % 2 ? Rational(mpz_class("1000000000000")) : Rational(1) / Rational(mpz_class("1000000000000"));
-      json polygon = json::array();
-      for (const RationalPoint& v : p1.exact_vertices()) polygon.push_back({text(v.x * scale), text(v.y * scale)});
-      const std::vector<Grasp> g = valid_grasps("P1", 2, rng);
-      if (k % 4 < 2)
-        b.add("extreme_scales", grasp_query(polygon, d25, parameters(g[0])));
-      else
-        b.add("extreme_scales", regrasp_query(polygon, d25, parameters(g[0]), parameters(g[1]), "parallel"));
+}
+
+// extreme_scales: P1's vertices times 10^-12 and 10^12, as exact texts.
+void add_extreme_scales(SuiteBuilder& b, int size, Rng& rng) {
+  const ConvexPolygon p1 = *builtin_polygon("P1");
+  for (int k = 0; b.count("extreme_scales") < size && k < 10 * size; ++k) {
+    const Rational scale = k % 2 ? Rational(mpz_class("1000000000000")) : Rational(1) / Rational(mpz_class("1000000000000"));
+    json polygon = json::array();
+    for (const RationalPoint& v : p1.exact_vertices()) polygon.push_back({text(v.x * scale), text(v.y * scale)});
+    const std::vector<Grasp> g = valid_grasps("P1", 2, rng);
+    if (k % 4 < 2)
+      b.add("extreme_scales", grasp_query(polygon, d25(), parameters(g[0])));
+    else
+      b.add("extreme_scales", regrasp_query(polygon, d25(), parameters(g[0]), parameters(g[1]), "parallel"));
+  }
+}
+
+// exact_contacts: one finger per edge of a quadrilateral on a 1/16 grid; the target moves
+// some fingers within their edge or onto the next one.
+void add_exact_contacts(SuiteBuilder& b, int size, Rng& rng) {
+  const json quad = json::parse("[[0,0],[4,1],[3,3],[0,2]]");
+  for (int k = 0; k < 40 * size && b.count("exact_contacts") < size; ++k) {
+    json from = json::array(), to = json::array();
+    for (int i = 0; i < 4; ++i) from.push_back(contact(i, Rational(1 + static_cast<long>(rng.next() % 15), 16)));
+    to = from;
+    const int moved = 1 + static_cast<int>(rng.next() % 2);
+    for (int m = 0; m < moved; ++m) {
+      const int i = static_cast<int>(rng.next() % 4);
+      const bool next_edge = rng.next() % 3 == 0;
+      to[i] = contact(next_edge ? (i + 1) % 4 : i, Rational(1 + static_cast<long>(rng.next() % 15), 16));
     }
-    next();
+    const json q = k % 3 == 0 ? grasp_query(quad, "1/10", from)
+                              : regrasp_query(quad, "1/10", from, to, k % 3 == 1 ? "parallel" : "sequential", "given");
+    b.add("exact_contacts", q);
   }
-  // exact_contacts: one finger per edge of a quadrilateral on a 1/16 grid; the target moves
-  // some fingers within their edge or onto the next one.
-  {
-    const json quad = json::parse("[[0,0],[4,1],[3,3],[0,2]]");
-    for (int k = 0; k < 40 * size && b.count("exact_contacts") < size; ++k) {
-      json from = json::array(), to = json::array();
-      for (int i = 0; i < 4; ++i) from.push_back(contact(i, Rational(1 + static_cast<long>(rng.next() % 15), 16)));
-      to = from;
-      const int moved = 1 + static_cast<int>(rng.next() % 2);
-      for (int m = 0; m < moved; ++m) {
-        const int i = static_cast<int>(rng.next() % 4);
-        const bool next_edge = rng.next() % 3 == 0;
-        to[i] = contact(next_edge ? (i + 1) % 4 : i, Rational(1 + static_cast<long>(rng.next() % 15), 16));
-      }
-      const json q = k % 3 == 0 ? grasp_query(quad, "1/10", from)
-                                : regrasp_query(quad, "1/10", from, to, k % 3 == 1 ? "parallel" : "sequential", "given");
-      b.add("exact_contacts", q);
-    }
-    next();
+}
+
+// touching: two fingers on the bottom edge of [0,4] × [0,2] (r = 1/10) exactly 2r = λ-gap
+// 1/20 apart, statically and at the end of a regrasp; and two on either side of a corner.
+void add_touching(SuiteBuilder& b, int size, Rng& rng) {
+  const json rect = json::parse("[[0,0],[4,0],[4,2],[0,2]]");
+  for (int k = 0; b.count("touching") < size && k < 4 * size; ++k) {
+    const Rational a(1 + static_cast<long>(rng.next() % 24), 32);
+    const json others{contact(2, Rational(1, 2)), contact(3, Rational(1, 2))};
+    const json touch{contact(0, a), contact(0, a + Rational(1, 20)), others[0], others[1]};
+    json apart = touch;
+    apart[1] = contact(0, a + Rational(1, 10));
+    if (k % 3 == 0) b.add("touching", grasp_query(rect, "1/10", touch));
+    else if (k % 3 == 1) b.add("touching", regrasp_query(rect, "1/10", apart, touch, "parallel", "given"));
+    else
+      b.add("touching", grasp_query(rect, "1/10",
+                                    json{contact(0, Rational(199, 200)), contact(1, Rational(3, 100)),
+                                         contact(2, Rational(3, 4)), contact(3, Rational(1, 2))}));
   }
-  // touching: two fingers on the bottom edge of [0,4] × [0,2] (r = 1/10) exactly 2r = λ-gap
-  // 1/20 apart, statically and at the end of a regrasp; and two on either side of a corner.
-  {
-    const json rect = json::parse("[[0,0],[4,0],[4,2],[0,2]]");
-    for (int k = 0; b.count("touching") < size && k < 4 * size; ++k) {
-      const Rational a(1 + static_cast<long>(rng.next() % 24), 32);
-      const json others{contact(2, Rational(1, 2)), contact(3, Rational(1, 2))};
-      const json touch{contact(0, a), contact(0, a + Rational(1, 20)), others[0], others[1]};
-      json apart = touch;
-      apart[1] = contact(0, a + Rational(1, 10));
-      if (k % 3 == 0) b.add("touching", grasp_query(rect, "1/10", touch));
-      else if (k % 3 == 1) b.add("touching", regrasp_query(rect, "1/10", apart, touch, "parallel", "given"));
-      else
-        b.add("touching", grasp_query(rect, "1/10",
-                                      json{contact(0, Rational(199, 200)), contact(1, Rational(3, 100)),
-                                           contact(2, Rational(3, 4)), contact(3, Rational(1, 2))}));
-    }
-    next();
+}
+
+// junction_zeros: a cofactor touching zero at the end of stage 0 (two fingers pushing along
+// one line), and exactly at a route's vertex junction (docs/cli.md's examples), translated.
+void add_junction_zeros(SuiteBuilder& b, int size, Rng& rng) {
+  for (int k = 0; b.count("junction_zeros") < size && k < 4 * size; ++k) {
+    const long dx = static_cast<long>(rng.next() % 101) - 50, dy = static_cast<long>(rng.next() % 101) - 50;
+    auto moved = [&](const json& poly) {
+      json out = json::array();
+      for (const json& v : poly) out.push_back({v[0].get<long>() + dx, v[1].get<long>() + dy});
+      return out;
+    };
+    // The rectangle's zero at stage 0's end, or the quadrilateral's at a vertex junction.
+    struct Zero {
+      const char* polygon;
+      std::array<std::array<long, 3>, 4> from, to;  // (edge, λ's numerator, its denominator)
+    };
+    static const std::array<Zero, 2> zeros{{{"[[0,0],[4,0],[4,2],[0,2]]",
+                                             {{{0, 1, 4}, {2, 1, 2}, {1, 3, 4}, {3, 3, 4}}},
+                                             {{{0, 1, 2}, {2, 1, 4}, {1, 3, 4}, {3, 3, 4}}}},
+                                            {"[[0,0],[4,1],[3,3],[0,2]]",
+                                             {{{0, 1, 2}, {1, 7, 8}, {2, 1, 2}, {3, 7, 8}}},
+                                             {{{0, 1, 2}, {1, 1, 2}, {2, 3, 8}, {2, 3, 4}}}}}};
+    auto contacts = [](const std::array<std::array<long, 3>, 4>& list) {
+      json out = json::array();
+      for (const auto& c : list) out.push_back(contact(static_cast<int>(c[0]), Rational(c[1], c[2])));
+      return out;
+    };
+    const Zero& z = zeros[static_cast<std::size_t>(k % 2)];
+    json q = regrasp_query(moved(json::parse(z.polygon)), "1/10", contacts(z.from), contacts(z.to), "sequential", "given");
+    q["order"] = k % 2 == 0 ? json::array({0, 1, 2, 3}) : json::array({3, 2, 1, 0});
+    b.add("junction_zeros", q);
   }
-  // junction_zeros: a cofactor touching zero at the end of stage 0 (two fingers pushing along
-  // one line), and exactly at a route's vertex junction (docs/cli.md's examples), translated.
-  {
-    for (int k = 0; b.count("junction_zeros") < size && k < 4 * size; ++k) {
-      const long dx = static_cast<long>(rng.next() % 101) - 50, dy = static_cast<long>(rng.next() % 101) - 50;
-      auto moved = [&](const json& poly) {
-        json out = json::array();
-        for (const json& v : poly) out.push_back({v[0].get<long>() + dx, v[1].get<long>() + dy});
-        return out;
-      };
-      json q;
-      if (k % 2 == 0) {
-        q = regrasp_query(moved(json::parse("[[0,0],[4,0],[4,2],[0,2]]")), "1/10",
-                          json{contact(0, Rational(1, 4)), contact(2, Rational(1, 2)), contact(1, Rational(3, 4)),
-                               contact(3, Rational(3, 4))},
-                          json{contact(0, Rational(1, 2)), contact(2, Rational(1, 4)), contact(1, Rational(3, 4)),
-                               contact(3, Rational(3, 4))},
-                          "sequential", "given");
-      } else {
-        q = regrasp_query(moved(json::parse("[[0,0],[4,1],[3,3],[0,2]]")), "1/10",
-                          json{contact(0, Rational(1, 2)), contact(1, Rational(7, 8)), contact(2, Rational(1, 2)),
-                               contact(3, Rational(7, 8))},
-                          json{contact(0, Rational(1, 2)), contact(1, Rational(1, 2)), contact(2, Rational(3, 8)),
-                               contact(2, Rational(3, 4))},
-                          "sequential", "given");
-      }
-      q["order"] = k % 2 == 0 ? json::array({0, 1, 2, 3}) : json::array({3, 2, 1, 0});
-      b.add("junction_zeros", q);
-    }
-    next();
-  }
-  // parallel_edges: [0, w] × [0, h], fingers at (x, 0) and (x, h), (0, y) and (w, y).
+}
+
+// parallel_edges: [0, w] × [0, h], fingers at (x, 0) and (x, h), (0, y) and (w, y).
+void add_parallel_edges(SuiteBuilder& b, int size, Rng& rng) {
   for (int k = 0; b.count("parallel_edges") < size && k < 4 * size; ++k) {
     const long w = 2 + static_cast<long>(rng.next() % 5), h = 2 + static_cast<long>(rng.next() % 5);
     const Rational x(1 + static_cast<long>(rng.next() % 7), 8), y(1 + static_cast<long>(rng.next() % 7), 8);
@@ -340,9 +328,11 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
     b.add("parallel_edges",
           grasp_query(rect, {{"factor", 25}}, json{contact(0, x), contact(1, y), contact(2, 1 - x), contact(3, 1 - y)}));
   }
-  next();
-  // mapping_ties: s_i = a + i/4 on the square [0,4]², to s_i + 1/8: the identity and the
-  // shift by one finger both travel 1/8 per finger.
+}
+
+// mapping_ties: s_i = a + i/4 on the square [0,4]², to s_i + 1/8: the identity and the
+// shift by one finger both travel 1/8 per finger.
+void add_mapping_ties(SuiteBuilder& b, int size, Rng& rng) {
   for (int k = 0; b.count("mapping_ties") < size && k < 4 * size; ++k) {
     const Rational a(static_cast<long>(rng.next() % 64), 256);
     json from = json::array(), to = json::array();
@@ -350,22 +340,57 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
       from.push_back(text(a + Rational(i, 4)));
       to.push_back(text(a + Rational(i, 4) + Rational(1, 8)));
     }
-    b.add("mapping_ties", regrasp_query(json::parse("[[0,0],[4,0],[4,4],[0,4]]"), d25, from, to,
+    b.add("mapping_ties", regrasp_query(json::parse("[[0,0],[4,0],[4,4],[0,4]]"), d25(), from, to,
                                         k % 2 ? "sequential" : "parallel"));
   }
-  next();
-  // thin_obstacles: as clear_grasps, half of each kind, each kind only where the samples miss it.
-  {
-    int hit = 0, clear = 0;
-    for (int k = 0; k < 200 * size && hit + clear < size; ++k) {
-      const bool through = hit <= clear;
-      const json q = thin_obstacle_move(kBuiltins[k % 4], rng, through);
-      auto answered = b.answers(q);
-      if (!answered || answered->second != "valid" || answered->first["verdict"] != (through ? "invalid" : "valid")) continue;
-      if (b.keep("thin_obstacles", q, std::move(*answered))) ++(through ? hit : clear);
-    }
+}
+
+// thin_obstacles: as clear_grasps, half of each kind, each kind only where the samples miss it.
+void add_thin_obstacles(SuiteBuilder& b, int size, Rng& rng) {
+  int hit = 0, clear = 0;
+  for (int k = 0; k < 200 * size && hit + clear < size; ++k) {
+    const bool through = hit <= clear;
+    const json q = thin_obstacle_move(kBuiltins[k % 4], rng, through);
+    auto answered = b.answers(q);
+    if (!answered || answered->second != "valid" || answered->first["verdict"] != (through ? "invalid" : "valid")) continue;
+    if (b.keep("thin_obstacles", q, std::move(*answered))) ++(through ? hit : clear);
   }
-  next();
+}
+
+}  // namespace
+
+std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int size,
+                                                        const std::function<void(int, int)>& progress) {
+  if (size < 1) throw InputError("size: at least 1 case per category");
+  SuiteBuilder b;
+  Rng rng = Rng::stream(seed, 0);
+  // The categories in the suite's order, each drawing from the one stream in turn.
+  using Category = std::function<void(SuiteBuilder&, int, Rng&)>;
+  const std::vector<Category> categories{
+      add_clear_grasps,
+      [](SuiteBuilder& s, int n, Rng& r) {
+        regrasps_where(s, "clear_regrasps", n, r, 50 * n, [](const json& a, const std::string& v) { return a["verdict"] == v; }, false);
+      },
+      [](SuiteBuilder& s, int n, Rng& r) {
+        regrasps_where(s, "short_losses", n, r, 3000 * n,
+                       [](const json& a, const std::string& v) { return a["verdict"] == "invalid" && v == "valid"; }, false);
+      },
+      [](SuiteBuilder& s, int n, Rng& r) {
+        regrasps_where(s, "sequential_order_sets", n, r, 100 * n,
+                       [](const json& a, const std::string&) {
+                         const std::size_t orders = a.value("valid_orders", json::array()).size();
+                         return orders > 0 && orders < 24;
+                       },
+                       true);
+      },
+      add_half_turn_ties, add_extreme_scales, add_exact_contacts, add_touching, add_junction_zeros, add_parallel_edges,
+      add_mapping_ties, add_thin_obstacles};
+  const int total = static_cast<int>(conformance_categories().size());
+  int done = 0;
+  for (const Category& category : categories) {
+    category(b, size, rng);
+    if (progress) progress(++done, total);
+  }
   return b.take();
 }
 
