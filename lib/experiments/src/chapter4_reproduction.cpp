@@ -205,23 +205,40 @@ std::string exact_runs_text(const RoadmapReproductionSpec& spec) {
   return "the exact backend on the first " + std::to_string(spec.exact_runs) + " of those runs (same grasps, same nodes)";
 }
 
-std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, const std::vector<CsvTable>& thesis) {
-  std::ostringstream out;
-  out << "# The thesis's chapter-4 conclusions under this model\n\n"
-      << "Roadmaps in the built-in `" << spec.environment << "` workspace (the thesis's is not published), grasp "
-      << "graphs of " << spec.graph.grasps << " grasps; sampled: the thesis's decisions (o = 0.95), means over "
-      << spec.runs << " runs; exact: " << exact_runs_text(spec)
-      << ". Trends and ratios are compared, not digits.\n\n";
-  if (std::none_of(x.covered.begin(), x.covered.end(), [](bool c) { return c; }))
-    out << "None of the polygons is one of the thesis's P1-P4 (compared by their vertices, not their names), and "
-           "its chapter-4 tables are of those alone: no roadmap was built, and no conclusion is applicable.\n\n";
-  // Where each setting's thesis figures are: Table 4.5 has every polygon at d/75, 50 nodes, sd 0.1.
-  const CsvTable& t45 = thesis[4];
-  const std::vector<std::pair<std::size_t, std::string>> per_polygon{{7, "P1"}, {8, "P2"}, {0, "P3"}, {9, "P4"}};
-  auto edges_of = [&](std::size_t s, int b) { return [&x, s, b](std::size_t m) { return x.mean(s, b, m, &Tally::edges); }; };
+// Chapter 4's conclusions (docs/reproductions.md), each checked against the runs and written as
+// one numbered paragraph.
+class Chapter4Conclusions {
+ public:
+  Chapter4Conclusions(const Results& results, const RoadmapReproductionSpec& setup, const std::vector<CsvTable>& tables,
+                      std::ostream& stream)
+      : x(results), spec(setup), thesis(tables), out(stream), t45(tables[4]) {}
 
+  void write() {
+    out << "# The thesis's chapter-4 conclusions under this model\n\n"
+        << "Roadmaps in the built-in `" << spec.environment << "` workspace (the thesis's is not published), grasp "
+        << "graphs of " << spec.graph.grasps << " grasps; sampled: the thesis's decisions (o = 0.95), means over "
+        << spec.runs << " runs; exact: " << exact_runs_text(spec)
+        << ". Trends and ratios are compared, not digits.\n\n";
+    if (std::none_of(x.covered.begin(), x.covered.end(), [](bool c) { return c; }))
+      out << "None of the polygons is one of the thesis's P1-P4 (compared by their vertices, not their names), and "
+             "its chapter-4 tables are of those alone: no roadmap was built, and no conclusion is applicable.\n\n";
+    density();
+    connection_methods();
+    midway_and_continuous();
+    sample_distance();
+    node_count();
+    refusals();
+    sampled_against_exact();
+    improvements();
+  }
+
+ private:
+  // A setting's mean edges with backend b, by method.
+  auto edges_of(std::size_t s, int b) const {
+    return [this, s, b](std::size_t m) { return x.mean(s, b, m, &Tally::edges); };
+  }
   // 1. M_p about twice as dense as M_s.
-  {
+  void density() {
     const ConclusionThreshold about_twice = conclusion_threshold("ch4_edges_parallel_over_sequential");
     std::ostringstream cells;
     bool denser = true, twice = true;
@@ -241,7 +258,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         << significant(*about_twice.high) << "): " << holds_text(polygons, twice) << ".\n";
   }
   // 2. The four connection methods differ little for one regrasp method.
-  {
+  void connection_methods() {
     // Only where there are edges enough for a share to mean something (20 on average).
     const ConclusionThreshold little = conclusion_threshold("ch4_connection_spread");
     const double enough = *conclusion_threshold("ch4_connection_spread_edges").low;
@@ -268,7 +285,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         << significant(100 * *little.high) << " %).\n";
   }
   // 3. M slightly better; C no better than S.
-  {
+  void midway_and_continuous() {
     int m_best = 0, c_over_s = 0, cases = 0;
     for (std::size_t s = 0; s < kSettings.size(); ++s) {
       if (!x.covered[s]) continue;
@@ -287,44 +304,48 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         << holds_text(static_cast<std::size_t>(cases), c_over_s * 2 < cases) << ".\n";
   }
   // 4. sd hardly matters (Table 4.1).
-  if (x.covered[kP3Sd01] && x.covered[kP3Sd05] && x.covered[kP3Sd09]) {
-    const ConclusionThreshold hardly = conclusion_threshold("ch4_sd_change");
-    double spread = 0, thesis_spread = 0, mean = 0, thesis_mean = 0;
-    const CsvTable& t41 = thesis[0];
-    for (std::size_t m = 0; m < 8; ++m) {
-      double lo = 1e300, hi = -1e300, tlo = 1e300, thi = -1e300;
-      for (std::size_t k = 0; k < 3; ++k) {
-        const double v = x.mean(kSdSettings[k], kSampled, m, &Tally::edges);
-        lo = std::min(lo, v), hi = std::max(hi, v), mean += v / 24;
-        const double t = thesis_value(t41, m, "sd_" + fixed(kSettings[kSdSettings[k]].sd, 1) + "_edges");
-        tlo = std::min(tlo, t), thi = std::max(thi, t), thesis_mean += t / 24;
+  void sample_distance() {
+    if (x.covered[kP3Sd01] && x.covered[kP3Sd05] && x.covered[kP3Sd09]) {
+      const ConclusionThreshold hardly = conclusion_threshold("ch4_sd_change");
+      double spread = 0, thesis_spread = 0, mean = 0, thesis_mean = 0;
+      const CsvTable& t41 = thesis[0];
+      for (std::size_t m = 0; m < 8; ++m) {
+        double lo = 1e300, hi = -1e300, tlo = 1e300, thi = -1e300;
+        for (std::size_t k = 0; k < 3; ++k) {
+          const double v = x.mean(kSdSettings[k], kSampled, m, &Tally::edges);
+          lo = std::min(lo, v), hi = std::max(hi, v), mean += v / 24;
+          const double t = thesis_value(t41, m, "sd_" + fixed(kSettings[kSdSettings[k]].sd, 1) + "_edges");
+          tlo = std::min(tlo, t), thi = std::max(thi, t), thesis_mean += t / 24;
+        }
+        spread += (hi - lo) / 8, thesis_spread += (thi - tlo) / 8;
       }
-      spread += (hi - lo) / 8, thesis_spread += (thi - tlo) / 8;
+      out << "4. **The sample distance sd (0.1, 0.5, 0.9) hardly changes the roadmap** (Table 4.1, P3). Edges move by "
+          << fixed(spread) << " on average between the three sd (of " << fixed(mean, 1) << "; thesis: "
+          << fixed(thesis_spread) << " of " << fixed(thesis_mean, 1) << "): " << holds_text(mean > 0 ? hardly.holds(spread / mean) : true)
+          << " (within " << significant(100 * *hardly.high) << " %). A coarser sd may only accept more: it checks fewer "
+             "placements.\n";
     }
-    out << "4. **The sample distance sd (0.1, 0.5, 0.9) hardly changes the roadmap** (Table 4.1, P3). Edges move by "
-        << fixed(spread) << " on average between the three sd (of " << fixed(mean, 1) << "; thesis: "
-        << fixed(thesis_spread) << " of " << fixed(thesis_mean, 1) << "): " << holds_text(mean > 0 ? hardly.holds(spread / mean) : true)
-        << " (within " << significant(100 * *hardly.high) << " %). A coarser sd may only accept more: it checks fewer "
-           "placements.\n";
   }
   // 5. The edge share is about the same for 50 and 100 nodes (Table 4.3).
-  if (x.covered[kP4N50] && x.covered[kP4N100]) {
-    const ConclusionThreshold same = conclusion_threshold("ch4_nodes_share_change");
-    double a = 0, b = 0, thesis_a = 0, thesis_b = 0;
-    for (std::size_t m = 0; m < 8; ++m)
-      a += x.mean(kP4N50, kSampled, m, &Tally::edges) / pairs(kSettings[kP4N50]) / 8,
-          b += x.mean(kP4N100, kSampled, m, &Tally::edges) / pairs(kSettings[kP4N100]) / 8;
-    // The thesis's shares with M_p: its Table 4.3's percentages, mean over S, E, M, C.
-    const CsvTable& t43 = thesis[2];
-    for (std::size_t m = 0; m < 4; ++m)
-      thesis_a += thesis_value(t43, m, "n50_percent") / 4, thesis_b += thesis_value(t43, m, "n100_percent") / 4;
-    out << "5. **The share of node pairs joined is about the same for 50 and 100 nodes** (Table 4.3, P4 d/25; thesis "
-        << fixed(thesis_a, 1) << " % and " << fixed(thesis_b, 1) << " % with M_p). Here (all eight methods) "
-        << fixed(100 * a) << " % and " << fixed(100 * b) << " %: " << holds_text(a > 0 && same.holds(std::abs(a - b) / a))
-        << " (within " << significant(100 * *same.high) << " % of each other).\n";
+  void node_count() {
+    if (x.covered[kP4N50] && x.covered[kP4N100]) {
+      const ConclusionThreshold same = conclusion_threshold("ch4_nodes_share_change");
+      double a = 0, b = 0, thesis_a = 0, thesis_b = 0;
+      for (std::size_t m = 0; m < 8; ++m)
+        a += x.mean(kP4N50, kSampled, m, &Tally::edges) / pairs(kSettings[kP4N50]) / 8,
+            b += x.mean(kP4N100, kSampled, m, &Tally::edges) / pairs(kSettings[kP4N100]) / 8;
+      // The thesis's shares with M_p: its Table 4.3's percentages, mean over S, E, M, C.
+      const CsvTable& t43 = thesis[2];
+      for (std::size_t m = 0; m < 4; ++m)
+        thesis_a += thesis_value(t43, m, "n50_percent") / 4, thesis_b += thesis_value(t43, m, "n100_percent") / 4;
+      out << "5. **The share of node pairs joined is about the same for 50 and 100 nodes** (Table 4.3, P4 d/25; thesis "
+          << fixed(thesis_a, 1) << " % and " << fixed(thesis_b, 1) << " % with M_p). Here (all eight methods) "
+          << fixed(100 * a) << " % and " << fixed(100 * b) << " %: " << holds_text(a > 0 && same.holds(std::abs(a - b) / a))
+          << " (within " << significant(100 * *same.high) << " % of each other).\n";
+    }
   }
   // 6. What refuses connections.
-  {
+  void refusals() {
     double na = 0, co = 0, all = 0;
     for (std::size_t s = 0; s < kSettings.size(); ++s)
       if (x.covered[s])
@@ -353,7 +374,7 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
         << fixed(100 * co / std::max(1.0, all), 1) << " % collide: " << holds_text(all > 0 ? 1u : 0u, na > co) << ".\n";
   }
   // 7. Sampled against exact.
-  {
+  void sampled_against_exact() {
     double diff = 0, total = 0, sampled_edges = 0, false_edges = 0, undecided_edges = 0;
     int n = 0;
     for (std::size_t s = 0; s < kSettings.size(); ++s)
@@ -381,28 +402,43 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
           << (undecided_edges > 0 ? " and " + fixed(undecided_edges, 0) + " are undecided" : std::string()) << ".\n\n";
   }
   // 8. §5.2.
-  if (spec.improvement_runs > 0 && std::any_of(kImprovementSettings.begin(), kImprovementSettings.end(),
-                                               [&](std::size_t s) { return x.covered[s]; })) {
-    out << "8. **Thesis §5.2: more regrasps per edge, and the node's grasp chosen at its first connection** (the "
-           "thesis expects both to connect the roadmap better). Mean edges and largest component with Mp "
-           "(table_5_2.md has all methods; the first " << spec.improvement_runs << " runs):";
-    for (std::size_t s : kImprovementSettings) {
-      if (!x.covered[s]) continue;
-      out << ' ' << kSettings[s].polygon << ':';
-      for (std::size_t v = 0; v < kVariants.size(); ++v)
-        out << (v ? "," : "") << ' ' << kVariants[v].name << ' ' << cell(x.mean(s, kSampled, kMp, &Tally::edges, slot(v)), 1)
-            << " (" << cell(x.mean(s, kSampled, kMp, &Tally::largest, slot(v)), 1) << ")";
-      out << ';';
+  void improvements() {
+    if (spec.improvement_runs > 0 && std::any_of(kImprovementSettings.begin(), kImprovementSettings.end(),
+                                                 [&](std::size_t s) { return x.covered[s]; })) {
+      out << "8. **Thesis §5.2: more regrasps per edge, and the node's grasp chosen at its first connection** (the "
+             "thesis expects both to connect the roadmap better). Mean edges and largest component with Mp "
+             "(table_5_2.md has all methods; the first " << spec.improvement_runs << " runs):";
+      for (std::size_t s : kImprovementSettings) {
+        if (!x.covered[s]) continue;
+        out << ' ' << kSettings[s].polygon << ':';
+        for (std::size_t v = 0; v < kVariants.size(); ++v)
+          out << (v ? "," : "") << ' ' << kVariants[v].name << ' ' << cell(x.mean(s, kSampled, kMp, &Tally::edges, slot(v)), 1)
+              << " (" << cell(x.mean(s, kSampled, kMp, &Tally::largest, slot(v)), 1) << ")";
+        out << ';';
+      }
+      out << " the expectation " << [&] {
+        bool better = true;
+        for (std::size_t s : kImprovementSettings)
+          if (x.covered[s])
+            for (std::size_t v = 1; v < kVariants.size(); ++v)
+              better &= x.mean(s, kSampled, kMp, &Tally::edges, v) >= x.mean(s, kSampled, kMp, &Tally::edges, slot(0));
+        return holds_text(better);
+      }() << " (no variant loses edges).\n";
     }
-    out << " the expectation " << [&] {
-      bool better = true;
-      for (std::size_t s : kImprovementSettings)
-        if (x.covered[s])
-          for (std::size_t v = 1; v < kVariants.size(); ++v)
-            better &= x.mean(s, kSampled, kMp, &Tally::edges, v) >= x.mean(s, kSampled, kMp, &Tally::edges, slot(0));
-      return holds_text(better);
-    }() << " (no variant loses edges).\n";
   }
+
+  const Results& x;
+  const RoadmapReproductionSpec& spec;
+  const std::vector<CsvTable>& thesis;
+  std::ostream& out;
+  // Where each setting's thesis figures are: Table 4.5 has every polygon at d/75, 50 nodes, sd 0.1.
+  const CsvTable& t45;
+  const std::vector<std::pair<std::size_t, std::string>> per_polygon{{7, "P1"}, {8, "P2"}, {0, "P3"}, {9, "P4"}};
+};
+
+std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, const std::vector<CsvTable>& thesis) {
+  std::ostringstream out;
+  Chapter4Conclusions(x, spec, thesis, out).write();
   out << "\nWhy the numbers differ from the thesis's is discussed in docs/reproductions.md.\n";
   return out.str();
 }
