@@ -74,19 +74,31 @@ bool thesis_polygons(const SamplingStudySpec& spec) {
 }
 
 // The thesis's conclusions of §3.7–3.8, each checked against both backends.
-std::string comparison(const Reproduction& x) {
-  const auto& spec = x.spec;
-  const std::size_t ordering = thesis_polygons(spec) ? 1 : 0;  // cases for the ordering claims
-  const std::size_t np = spec.polygons.size(), nr = spec.radius_factors.size();
-  std::ostringstream out;
-  out << "# The thesis's chapter-3 conclusions under this model\n\n"
-      << "Sampled figures at o = 0.95 (the thesis's choice), exact figures for the continuum; means over " << spec.runs
-      << " runs of " << spec.grasps << " grasps, interpolation " << to_string(spec.interpolations.front())
-      << ". The thesis's polygons are not published, so P1-P4 match its descriptions only: trends and ratios are "
-         "compared, not digits.\n\n";
+// Chapter 3's conclusions (docs/reproductions.md), each checked against the study and written
+// as one numbered paragraph.
+class Chapter3Conclusions {
+ public:
+  Chapter3Conclusions(const Reproduction& reproduction, std::ostream& stream)
+      : x(reproduction), spec(reproduction.spec), ordering(thesis_polygons(spec) ? 1 : 0), np(spec.polygons.size()),
+        nr(spec.radius_factors.size()), out(stream) {}
 
+  void write() {
+    out << "# The thesis's chapter-3 conclusions under this model\n\n"
+        << "Sampled figures at o = 0.95 (the thesis's choice), exact figures for the continuum; means over " << spec.runs
+        << " runs of " << spec.grasps << " grasps, interpolation " << to_string(spec.interpolations.front())
+        << ". The thesis's polygons are not published, so P1-P4 match its descriptions only: trends and ratios are "
+           "compared, not digits.\n\n";
+    density();
+    finger_size();
+    shape();
+    overlap();
+    components();
+    radius_and_draws();
+  }
+
+ private:
   // 1. M_p about twice as dense as M_s.
-  {
+  void density() {
     const ConclusionThreshold about_twice = conclusion_threshold("ch3_edges_parallel_over_sequential");
     bool denser_s = true, denser_e = true, twice = true;
     std::ostringstream cells;
@@ -105,22 +117,24 @@ std::string comparison(const Reproduction& x) {
         << holds_text(twice) << ".\n";
   }
   // 2. Smaller fingers give denser graphs.
-  if (nr >= 2) {
-    bool smaller_denser = true;
-    std::ostringstream cells;
-    for (std::size_t p = 0; p < np; ++p)
-      for (int m = 0; m < 2; ++m) {
-        const double a = x.exact_edges(p, 0, m), b = x.exact_edges(p, nr - 1, m);
-        smaller_denser &= b > a;
-        cells << (cells.tellp() ? "; " : "") << spec.polygons[p].name << ' ' << (m ? "M_s" : "M_p") << ": "
-              << fixed(a, 1) << " → " << fixed(b, 1);
-      }
-    out << "2. **Smaller fingers give denser graphs** (§3.7.2, thesis: every polygon and method). Exact edges d/"
-        << spec.radius_factors.front() << " → d/" << spec.radius_factors.back() << ": " << cells.str() << ". "
-        << holds_text(smaller_denser) << ".\n";
+  void finger_size() {
+    if (nr >= 2) {
+      bool smaller_denser = true;
+      std::ostringstream cells;
+      for (std::size_t p = 0; p < np; ++p)
+        for (int m = 0; m < 2; ++m) {
+          const double a = x.exact_edges(p, 0, m), b = x.exact_edges(p, nr - 1, m);
+          smaller_denser &= b > a;
+          cells << (cells.tellp() ? "; " : "") << spec.polygons[p].name << ' ' << (m ? "M_s" : "M_p") << ": "
+                << fixed(a, 1) << " → " << fixed(b, 1);
+        }
+      out << "2. **Smaller fingers give denser graphs** (§3.7.2, thesis: every polygon and method). Exact edges d/"
+          << spec.radius_factors.front() << " → d/" << spec.radius_factors.back() << ": " << cells.str() << ". "
+          << holds_text(smaller_denser) << ".\n";
+    }
   }
   // 3. Polygon shape: P1 best, then P2, then P3 ≈ P4.
-  {
+  void shape() {
     std::vector<std::pair<double, std::string>> rank;
     for (std::size_t p = 0; p < np; ++p) {
       double e = 0;
@@ -136,7 +150,7 @@ std::string comparison(const Reproduction& x) {
         << order << ". P1 first: " << holds_text(ordering, p1_first) << (ordering ? "" : " (the polygons are not P1-P4)") << ".\n";
   }
   // 4. Overlap.
-  {
+  void overlap() {
     int changed = 0, increasing = 0, configs = 0;
     double drop = 0, gap = 0, thesis_spread = 0;
     const std::size_t last = spec.overlaps.size() - 1;
@@ -166,7 +180,7 @@ std::string comparison(const Reproduction& x) {
         << holds_text(changed == 0) << "; the effect exists and is small (`regrasp study sampling` measures it).\n";
   }
   // 5. Largest components: M_p > M_s; both slightly more than M_p.
-  {
+  void components() {
     bool p_over_s = true, both_over_p = true;
     std::ostringstream cells;
     for (std::size_t p = 0; p < np; ++p)
@@ -183,42 +197,55 @@ std::string comparison(const Reproduction& x) {
         << "; the union at least M_p (true by construction): " << holds_text(both_over_p) << ".\n";
   }
   // 6. Finger radius and the largest component; Table 3.1's trends.
-  if (nr >= 2) {
-    double diff = 0;
-    int n = 0;
-    bool more_attempts = true, p1_fewest = true;
-    std::vector<double> att(np);
-    for (std::size_t p = 0; p < np; ++p) {
-      for (int m = 0; m < 3; ++m, ++n)
-        diff += std::abs(mean_largest(x.at(p, nr - 1, m, 0).exact_runs) - mean_largest(x.at(p, 0, m, 0).exact_runs));
-      std::int64_t v0 = 0, v1 = 0;
-      const auto a = x.draws(p, 0, true, v0), b = x.draws(p, nr - 1, true, v1);
-      const double a0 = double(a.attempts) / double(std::max<std::int64_t>(1, v0));
-      const double a1 = double(b.attempts) / double(std::max<std::int64_t>(1, v1));
-      more_attempts &= a1 > a0;
-      att[p] = a0;
-    }
-    for (std::size_t p = 0; p < np; ++p)
-      if (spec.polygons[p].name != "P1")
-        for (std::size_t q = 0; q < np; ++q)
-          if (spec.polygons[q].name == "P1") p1_fewest &= att[q] < att[p];
-    const ConclusionThreshold hardly = conclusion_threshold("ch3_largest_component_change");
-    out << "6. **The finger radius hardly changes the largest component** (§3.7.2): mean change "
-        << fixed(diff / std::max(1, n)) << " grasps (exact). " << holds_text(hardly.holds(diff / std::max(1, n)))
-        << " (within " << significant(*hardly.high) << " of " << spec.grasps << ").\n";
-    out << "7. **Table 3.1: smaller fingers need more draws; P1 the fewest.** More draws at d/"
-        << spec.radius_factors.back() << ": " << holds_text(more_attempts) << "; P1 fewest: " << holds_text(ordering, p1_fewest)
-        << " (draws per valid grasp at d/" << spec.radius_factors.front() << ":";
-    for (std::size_t p = 0; p < np; ++p) out << ' ' << spec.polygons[p].name << ' ' << fixed(att[p]);
-    // The thesis's range: its Table 3.1's draws per valid grasp of P1-P4 at the same radius.
-    double lo = 1e300, hi = -1e300;
-    for (const auto& row : x.t31.rows)
-      if (row[0] != "average" && row[1] == std::to_string(spec.radius_factors.front())) {
-        const double v = x.t31.number({row[0], row[1]}, x.t31.column("attempts"));
-        lo = std::min(lo, v), hi = std::max(hi, v);
+  void radius_and_draws() {
+    if (nr >= 2) {
+      double diff = 0;
+      int n = 0;
+      bool more_attempts = true, p1_fewest = true;
+      std::vector<double> att(np);
+      for (std::size_t p = 0; p < np; ++p) {
+        for (int m = 0; m < 3; ++m, ++n)
+          diff += std::abs(mean_largest(x.at(p, nr - 1, m, 0).exact_runs) - mean_largest(x.at(p, 0, m, 0).exact_runs));
+        std::int64_t v0 = 0, v1 = 0;
+        const auto a = x.draws(p, 0, true, v0), b = x.draws(p, nr - 1, true, v1);
+        const double a0 = double(a.attempts) / double(std::max<std::int64_t>(1, v0));
+        const double a1 = double(b.attempts) / double(std::max<std::int64_t>(1, v1));
+        more_attempts &= a1 > a0;
+        att[p] = a0;
       }
-    out << "; thesis " << fixed(lo, 0) << "-" << fixed(hi, 0) << ").\n";
+      for (std::size_t p = 0; p < np; ++p)
+        if (spec.polygons[p].name != "P1")
+          for (std::size_t q = 0; q < np; ++q)
+            if (spec.polygons[q].name == "P1") p1_fewest &= att[q] < att[p];
+      const ConclusionThreshold hardly = conclusion_threshold("ch3_largest_component_change");
+      out << "6. **The finger radius hardly changes the largest component** (§3.7.2): mean change "
+          << fixed(diff / std::max(1, n)) << " grasps (exact). " << holds_text(hardly.holds(diff / std::max(1, n)))
+          << " (within " << significant(*hardly.high) << " of " << spec.grasps << ").\n";
+      out << "7. **Table 3.1: smaller fingers need more draws; P1 the fewest.** More draws at d/"
+          << spec.radius_factors.back() << ": " << holds_text(more_attempts) << "; P1 fewest: " << holds_text(ordering, p1_fewest)
+          << " (draws per valid grasp at d/" << spec.radius_factors.front() << ":";
+      for (std::size_t p = 0; p < np; ++p) out << ' ' << spec.polygons[p].name << ' ' << fixed(att[p]);
+      // The thesis's range: its Table 3.1's draws per valid grasp of P1-P4 at the same radius.
+      double lo = 1e300, hi = -1e300;
+      for (const auto& row : x.t31.rows)
+        if (row[0] != "average" && row[1] == std::to_string(spec.radius_factors.front())) {
+          const double v = x.t31.number({row[0], row[1]}, x.t31.column("attempts"));
+          lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+      out << "; thesis " << fixed(lo, 0) << "-" << fixed(hi, 0) << ").\n";
+    }
   }
+
+  const Reproduction& x;
+  const SamplingStudySpec& spec;
+  const std::size_t ordering;  // cases for the ordering claims
+  const std::size_t np, nr;
+  std::ostream& out;
+};
+
+std::string comparison(const Reproduction& x) {
+  std::ostringstream out;
+  Chapter3Conclusions(x, out).write();
   out << "\nWhy the numbers differ from the thesis's is discussed in docs/reproductions.md.\n";
   return out.str();
 }
