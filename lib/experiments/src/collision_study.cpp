@@ -432,51 +432,67 @@ CollisionStudy merge_collision_shards(std::vector<RawCollisionStudy> shards) {
   return study;
 }
 
-std::vector<std::pair<std::string, std::string>> collision_study_files(const CollisionStudy& study) {
+namespace {
+
+// The study's units summed: per polygon, radius, environment, method and sd; per sd and kind
+// of motion; the sampled roadmaps' edges per sd; the probes per sd and kind.
+struct StudyTotals {
+  // totals[polygon][radius][environment][method][sd]
+  std::vector<std::vector<std::vector<std::vector<std::vector<Totals>>>>> totals;
+  std::vector<std::array<MotionTally, kMotionCategories>> by_sd;  // everything, per sd and category
+  std::vector<EdgeTally> edges_by_sd;
+  std::vector<std::array<MotionTally, kMotionCategories>> probes_by_sd;
+  std::int64_t exact_edges = 0;
+};
+
+StudyTotals study_totals(const CollisionStudy& study) {
   const CollisionStudySpec& spec = study.spec;
   const std::size_t methods = spec.methods.size(), sds = spec.sds.size();
-  // totals[polygon][radius][environment][method][sd]
-  std::vector<std::vector<std::vector<std::vector<std::vector<Totals>>>>> totals(
-      spec.polygons.size(),
-      std::vector<std::vector<std::vector<std::vector<Totals>>>>(
-          spec.radius_factors.size(), std::vector<std::vector<std::vector<Totals>>>(
-                                          spec.environments.size(), std::vector<std::vector<Totals>>(methods, std::vector<Totals>(sds)))));
-  std::vector<std::array<MotionTally, kMotionCategories>> by_sd(sds);  // everything, per sd and category
-  std::vector<EdgeTally> edges_by_sd(sds);
-  std::vector<std::array<MotionTally, kMotionCategories>> probes_by_sd(sds);
-  std::int64_t exact_edges = 0;
+  StudyTotals all;
+  all.totals.assign(spec.polygons.size(),
+                    std::vector<std::vector<std::vector<std::vector<Totals>>>>(
+                        spec.radius_factors.size(),
+                        std::vector<std::vector<std::vector<Totals>>>(spec.environments.size(),
+                                                                      std::vector<std::vector<Totals>>(methods, std::vector<Totals>(sds)))));
+  all.by_sd.resize(sds), all.edges_by_sd.resize(sds), all.probes_by_sd.resize(sds);
   for (const CollisionUnit& u : study.units) {
     const UnitPlace at = place_of(spec, u.unit);
     for (std::size_t k = 0; k < sds; ++k)
-      for (std::size_t q = 0; q < kMotionCategories; ++q) add(probes_by_sd[k][q], u.probes[k][q]);
+      for (std::size_t q = 0; q < kMotionCategories; ++q) add(all.probes_by_sd[k][q], u.probes[k][q]);
     for (std::size_t m = 0; m < methods; ++m) {
-      exact_edges += u.exact_edges[m];
+      all.exact_edges += u.exact_edges[m];
       for (std::size_t k = 0; k < sds; ++k) {
-        Totals& t = totals[at.polygon][at.radius][at.environment][m][k];
+        Totals& t = all.totals[at.polygon][at.radius][at.environment][m][k];
         for (std::size_t q = 0; q < kMotionCategories; ++q) {
           add(t.motions, u.motions[m][k][q]);
           add(t.by_category[q], u.motions[m][k][q]);
-          add(by_sd[k][q], u.motions[m][k][q]);
+          add(all.by_sd[k][q], u.motions[m][k][q]);
         }
         t.edges.edges += u.edges[m][k].edges, t.edges.false_edges += u.edges[m][k].false_edges;
         t.edges.undecided += u.edges[m][k].undecided;
-        edges_by_sd[k].edges += u.edges[m][k].edges, edges_by_sd[k].false_edges += u.edges[m][k].false_edges;
-        edges_by_sd[k].undecided += u.edges[m][k].undecided;
+        all.edges_by_sd[k].edges += u.edges[m][k].edges, all.edges_by_sd[k].false_edges += u.edges[m][k].false_edges;
+        all.edges_by_sd[k].undecided += u.edges[m][k].undecided;
         t.exact_edges += u.exact_edges[m];
       }
     }
   }
+  return all;
+}
+
+// collision.csv, collision_by_motion.csv and collision_edges.csv.
+std::array<std::string, 3> study_tables(const CollisionStudySpec& spec, const StudyTotals& all) {
+  const std::size_t methods = spec.methods.size(), sds = spec.sds.size();
   std::ostringstream csv, by_motion, edges;
   csv << "polygon,radius_factor,environment,connection,method,sd,motions,false_free,false_collision,degenerate,colliding\n";
   by_motion << "polygon,radius_factor,environment,connection,method,sd,motion,motions,false_free,false_collision,degenerate,"
                "colliding\n";
-  edges << "polygon,radius_factor,environment,connection,method,sd,sampled_edges,false_edges,undecided_edges,exact_edges\n";
+  edges << "polygon,radius_factor,environment,connection,method,sd,sampled_edges,false_edges,undecided_edges,all.exact_edges\n";
   for (std::size_t p = 0; p < spec.polygons.size(); ++p)
     for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
       for (std::size_t e = 0; e < spec.environments.size(); ++e)
         for (std::size_t m = 0; m < methods; ++m)
           for (std::size_t k = 0; k < sds; ++k) {
-            const Totals& t = totals[p][r][e][m][k];
+            const Totals& t = all.totals[p][r][e][m][k];
             const std::string head = spec.polygons[p].name + "," + std::to_string(spec.radius_factors[r]) + "," +
                                      spec.environments[e].name + "," + std::string(to_string(spec.methods[m].first)) + "," +
                                      std::string(to_string(spec.methods[m].second)) + "," + number_text(spec.sds[k]) + ",";
@@ -491,11 +507,16 @@ std::vector<std::pair<std::string, std::string>> collision_study_files(const Col
           }
   for (std::size_t k = 0; k < sds; ++k)
     for (const MotionCategory c : {MotionCategory::rotation, MotionCategory::translation}) {
-      const MotionTally& t = probes_by_sd[k][static_cast<std::size_t>(c)];
+      const MotionTally& t = all.probes_by_sd[k][static_cast<std::size_t>(c)];
       by_motion << "all,all,all,probe,-," << number_text(spec.sds[k]) << ',' << to_string(c) << ',' << t.motions << ','
                 << t.false_free << ',' << t.false_collision << ',' << t.degenerate << ',' << t.colliding << '\n';
     }
-  // The report: every motion at each sd, by kind; the sampled roadmaps' false edges.
+  return {csv.str(), by_motion.str(), edges.str()};
+}
+
+// report.md: every motion at each sd, by kind; the probes; the sampled roadmaps' false edges.
+std::string study_report(const CollisionStudySpec& spec, const StudyTotals& all) {
+  const std::size_t sds = spec.sds.size();
   std::ostringstream report;
   report << "# What sd misses: the collision study\n\n"
          << "Made by regrasp " << spec.program_version << " (commit " << spec.program_commit << "). "
@@ -517,9 +538,9 @@ std::vector<std::pair<std::string, std::string>> collision_study_files(const Col
     for (std::size_t q = 0; q <= kMotionCategories; ++q) {
       // The last row of each sd: every kind together.
       MotionTally t;
-      if (q < kMotionCategories) t = by_sd[k][q];
+      if (q < kMotionCategories) t = all.by_sd[k][q];
       else
-        for (const auto& c : by_sd[k]) add(t, c);
+        for (const auto& c : all.by_sd[k]) add(t, c);
       motions_table.row({number_text(spec.sds[k]), q < kMotionCategories ? std::string(to_string(kCategories[q])) : "all",
                              std::to_string(t.motions), std::to_string(t.colliding), std::to_string(t.false_free),
                              share(t.false_free, t.colliding), std::to_string(t.false_collision), std::to_string(t.degenerate)});
@@ -528,7 +549,7 @@ std::vector<std::pair<std::string, std::string>> collision_study_files(const Col
   TextTable probe_table({"sd", "motion", "motions", "colliding", "false free", "share of colliding"});
   for (std::size_t k = 0; k < sds; ++k)
     for (const MotionCategory c : {MotionCategory::rotation, MotionCategory::translation}) {
-      const MotionTally& t = probes_by_sd[k][static_cast<std::size_t>(c)];
+      const MotionTally& t = all.probes_by_sd[k][static_cast<std::size_t>(c)];
       probe_table.row({number_text(spec.sds[k]), std::string(to_string(c)), std::to_string(t.motions),
                        std::to_string(t.colliding), std::to_string(t.false_free), share(t.false_free, t.colliding)});
     }
@@ -538,23 +559,28 @@ std::vector<std::pair<std::string, std::string>> collision_study_files(const Col
          << probe_table.markdown() << "\n";
   TextTable edge_table({"sd", "sampled edges", "false edges", "share", "undecided"});
   for (std::size_t k = 0; k < sds; ++k)
-    edge_table.row({number_text(spec.sds[k]), std::to_string(edges_by_sd[k].edges), std::to_string(edges_by_sd[k].false_edges),
-                        share(edges_by_sd[k].false_edges, edges_by_sd[k].edges), std::to_string(edges_by_sd[k].undecided)});
+    edge_table.row({number_text(spec.sds[k]), std::to_string(all.edges_by_sd[k].edges), std::to_string(all.edges_by_sd[k].false_edges),
+                        share(all.edges_by_sd[k].false_edges, all.edges_by_sd[k].edges), std::to_string(all.edges_by_sd[k].undecided)});
   report << "The sampled roadmaps (the same nodes and grasp graph, motions checked at each sd), each edge's motions "
             "then decided exactly: a *false edge* passes through an obstacle. The exact roadmaps have "
-         << exact_edges << " edges in all.\n\n"
+         << all.exact_edges << " edges in all.\n\n"
          << edge_table.markdown() << "\n![false free motions against sd](false_free.svg)\n\n"
          << "Files: report.html (this report and its plot as one page), collision.csv (per polygon, radius, environment, "
          << "method and sd), collision_by_motion.csv (also per kind of motion), collision_edges.csv, collision.jsonl (raw), "
          << "false_free.svg.\n";
-  // The plot: false free motions per motion, against sd, one series per kind.
+  return report.str();
+}
+
+// false_free.svg: false free motions per motion, against sd, one series per kind.
+std::string false_free_plot(const CollisionStudySpec& spec, const StudyTotals& all) {
+  const std::size_t sds = spec.sds.size();
   PlotPanel panel{"all polygons, radii, environments and methods", {}};
   const std::array<const char*, kMotionCategories> colours{"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"};
   // The roadmaps' motions by kind, and the probes' pure rotations and translations (dashed).
   for (std::size_t q = 0; q < kMotionCategories + 2; ++q) {
     const bool probe = q >= kMotionCategories;
     const std::size_t c = probe ? q - kMotionCategories : q;
-    const auto& source = probe ? probes_by_sd : by_sd;
+    const auto& source = probe ? all.probes_by_sd : all.by_sd;
     PlotSeries s{probe ? "pure " + std::string(to_string(kCategories[c])) + " (probes)" : std::string(to_string(kCategories[c])),
                  colours[c], probe, {}};
     for (std::size_t k = 0; k < sds; ++k)
@@ -570,12 +596,21 @@ std::vector<std::pair<std::string, std::string>> collision_study_files(const Col
   layout.note = "the exact backend decides every t; the samples follow the thesis's sd rule";
   for (double sd : spec.sds) layout.x_ticks.emplace_back(std::log10(sd), number_text(sd));
   layout.columns = 1;
+  return svg_panel_grid({panel}, layout);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> collision_study_files(const CollisionStudy& study) {
+  const CollisionStudySpec& spec = study.spec;
+  const StudyTotals all = study_totals(study);
+  const std::array<std::string, 3> tables = study_tables(spec, all);
   std::vector<std::pair<std::string, std::string>> files{{"collision.jsonl", raw_collision_text(spec, Shard{}, study.units)},
-                                                          {"collision.csv", csv.str()},
-                                                          {"collision_by_motion.csv", by_motion.str()},
-                                                          {"collision_edges.csv", edges.str()},
-                                                          {"report.md", report.str()},
-                                                          {"false_free.svg", svg_panel_grid({panel}, layout)}};
+                                                          {"collision.csv", tables[0]},
+                                                          {"collision_by_motion.csv", tables[1]},
+                                                          {"collision_edges.csv", tables[2]},
+                                                          {"report.md", study_report(spec, all)},
+                                                          {"false_free.svg", false_free_plot(spec, all)}};
   files.push_back({"report.html", report_html(files, {"report.md"})});
   return files;
 }
