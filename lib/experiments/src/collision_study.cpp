@@ -486,7 +486,7 @@ std::array<std::string, 3> study_tables(const CollisionStudySpec& spec, const St
   csv << "polygon,radius_factor,environment,connection,method,sd,motions,false_free,false_collision,degenerate,colliding\n";
   by_motion << "polygon,radius_factor,environment,connection,method,sd,motion,motions,false_free,false_collision,degenerate,"
                "colliding\n";
-  edges << "polygon,radius_factor,environment,connection,method,sd,sampled_edges,false_edges,undecided_edges,all.exact_edges\n";
+  edges << "polygon,radius_factor,environment,connection,method,sd,sampled_edges,false_edges,undecided_edges,exact_edges\n";
   for (std::size_t p = 0; p < spec.polygons.size(); ++p)
     for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
       for (std::size_t e = 0; e < spec.environments.size(); ++e)
