@@ -445,20 +445,54 @@ std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, co
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const RoadmapReproductionSpec& spec,
-                                                                    const ProgressCallback& progress) {
-  const std::optional<Environment> environment = builtin_environment(spec.environment);
-  if (!environment) throw InputError("environment: \"" + spec.environment + "\" is not a built-in workspace");
+namespace {
+
+// How many §5.2 variants a setting is measured with in a run (the thesis's rule alone but for
+// the sampled backend's first improvement runs of the improvement settings).
+std::size_t variants_of(const RoadmapReproductionSpec& spec, std::size_t s, int backend, int run) {
+  const bool measured = run < spec.improvement_runs && backend == kSampled &&
+                        std::find(kImprovementSettings.begin(), kImprovementSettings.end(), s) != kImprovementSettings.end();
+  return measured ? kVariants.size() : 1;
+}
+
+// One roadmap of setting s, backend b, variant v, method m in a run: its tally, and for the
+// sampled backend each edge decided again by the exact one.
+void add_roadmap(Results& x, const RoadmapReproductionSpec& spec, const Checker& checker, const exact::ExactChecker& exact_checker,
+                 const Environment& environment, const GraspGraph& graph, const std::string& key, std::size_t s, int b,
+                 std::size_t v, std::size_t m, int run) {
+  RoadmapOptions o;
+  o.nodes = kSettings[s].nodes, o.sd = kSettings[s].sd;
+  o.connection = kMethods[m].connection, o.method = kMethods[m].method;
+  o.regrasps = kVariants[v].regrasps, o.grasp_choice = kVariants[v].choice;
+  o.threads = spec.graph.options.threads;
+  // The same nodes for every setting, method and backend of this polygon, radius and run
+  // (a 50-node roadmap's nodes are the first 50 of the 100-node one's).
+  Rng rng = Rng::stream(spec.graph.seed, stream_key("chapter4/nodes/" + key));
+  const Roadmap map = build_roadmap(checker, environment, graph, o, rng);
+  Tally& tally = x.tallies[{s, static_cast<std::size_t>(b), v, m}];
+  tally.add(map);
+  if (b == kSampled)
+    for (const RoadmapEdge& e : map.edges) {
+      bool collides = false, undecided = false;
+      for (const PathStep& step : edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)],
+                                             map.nodes[static_cast<std::size_t>(e.b)], o)) {
+        const Clearance c = step_clearance(exact_checker, environment, graph, step, o.sd, o.rotation).clearance;
+        collides |= c == Clearance::collides, undecided |= c == Clearance::undecided;
+      }
+      tally.false_edges += collides, tally.undecided_edges += !collides && undecided;
+    }
+  // The §5.2 table compares the variants on the same runs: the thesis's rule again.
+  if (v == 0 && variants_of(spec, s, b, run) > 1) x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);
+}
+
+// Every roadmap of the covered settings, both backends (the exact one for its first runs), all
+// eight methods and the §5.2 variants, tallied.
+Results run_roadmaps(const RoadmapReproductionSpec& spec, const Environment& environment, const ProgressCallback& progress) {
   Results x;
   for (std::size_t s = 0; s < kSettings.size(); ++s)
     x.covered[s] = std::any_of(spec.polygons.begin(), spec.polygons.end(), [&](const StudyPolygon& p) {
       return p.name == kSettings[s].polygon && is_thesis_polygon(p.name, p.polygon);
     });
-  auto variants_of = [&](std::size_t s, int backend, int run) -> std::size_t {
-    const bool measured = run < spec.improvement_runs && backend == kSampled &&
-                          std::find(kImprovementSettings.begin(), kImprovementSettings.end(), s) != kImprovementSettings.end();
-    return measured ? kVariants.size() : 1;
-  };
   // The (polygon, radius) groups: one set of grasps and one node stream per run serve them all.
   std::vector<std::pair<std::string, int>> groups;
   for (std::size_t s = 0; s < kSettings.size(); ++s)
@@ -469,7 +503,7 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
     for (std::size_t s = 0; s < kSettings.size(); ++s)
       if (x.covered[s])
         for (int b : {kSampled, kExact})
-          if (b == kSampled || run < spec.exact_runs) total += static_cast<std::int64_t>(8 * variants_of(s, b, run));
+          if (b == kSampled || run < spec.exact_runs) total += static_cast<std::int64_t>(8 * variants_of(spec, s, b, run));
 
   GraspGraphOptions graph_options = spec.graph.options;
   graph_options.progress = {};
@@ -492,41 +526,22 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
         const GraspGraph graph = build_grasp_graph(*checkers[b], grasps, graph_options);
         for (std::size_t s = 0; s < kSettings.size(); ++s) {
           if (!x.covered[s] || kSettings[s].polygon != polygon || kSettings[s].radius != radius) continue;
-          for (std::size_t v = 0; v < variants_of(s, b, run); ++v)
+          for (std::size_t v = 0; v < variants_of(spec, s, b, run); ++v)
             for (std::size_t m = 0; m < 8; ++m) {
-              RoadmapOptions o;
-              o.nodes = kSettings[s].nodes, o.sd = kSettings[s].sd;
-              o.connection = kMethods[m].connection, o.method = kMethods[m].method;
-              o.regrasps = kVariants[v].regrasps, o.grasp_choice = kVariants[v].choice;
-              o.threads = spec.graph.options.threads;
-              // The same nodes for every setting, method and backend of this polygon, radius and run
-              // (a 50-node roadmap's nodes are the first 50 of the 100-node one's).
-              Rng rng = Rng::stream(spec.graph.seed, stream_key("chapter4/nodes/" + key));
-              const Roadmap map = build_roadmap(*checkers[b], *environment, graph, o, rng);
-              Tally& tally = x.tallies[{s, static_cast<std::size_t>(b), v, m}];
-              tally.add(map);
-              if (b == kSampled)
-                for (const RoadmapEdge& e : map.edges) {
-                  bool collides = false, undecided = false;
-                  for (const PathStep& step : edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)],
-                                                         map.nodes[static_cast<std::size_t>(e.b)], o)) {
-                    const Clearance c = step_clearance(exact_checker, *environment, graph, step, o.sd, o.rotation).clearance;
-                    collides |= c == Clearance::collides, undecided |= c == Clearance::undecided;
-                  }
-                  tally.false_edges += collides, tally.undecided_edges += !collides && undecided;
-                }
-              // The §5.2 table compares the variants on the same runs: the thesis's rule again.
-              if (v == 0 && variants_of(s, b, run) > 1) x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);
+              add_roadmap(x, spec, *checkers[b], exact_checker, environment, graph, key, s, b, v, m, run);
               ++done;
               if (progress) progress(done, total, "roadmaps, run " + std::to_string(run + 1) + " " + polygon);
             }
         }
       }
     }
+  return x;
+}
 
-  std::vector<CsvTable> thesis;
-  for (const char* name : {"4_1", "4_2", "4_3", "4_4", "4_5"}) thesis.push_back(thesis_table(name));
-  const std::vector<std::vector<Column>> columns{
+// The thesis's Tables 4.1-4.5: each column's name in the thesis's CSV, its caption, the setting
+// and the tally it shows.
+const std::vector<std::vector<Column>>& table_columns() {
+  static const std::vector<std::vector<Column>> columns{
       {{"sd_0.1_edges", "edges (sd 0.1)", kP3Sd01, &Tally::edges},
        {"sd_0.1_coll", "collisions (sd 0.1)", kP3Sd01, &Tally::collisions},
        {"sd_0.5_edges", "edges (sd 0.5)", kP3Sd05, &Tally::edges},
@@ -549,15 +564,12 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
        {"P2", "P2 edges", kP2D75, &Tally::edges},
        {"P3", "P3 edges", kP3Sd01, &Tally::edges},
        {"P4", "P4 edges", kP4D75, &Tally::edges}}};
-  std::vector<TextTable> tables;
-  for (std::size_t k = 0; k < columns.size(); ++k) tables.push_back(roadmap_table(x, thesis[k], columns[k]));
-  const std::vector<std::string> captions{
-      "Table 4.1: P3, d/75, 50 nodes: edges and connections refused by a collision, per sd",
-      "Table 4.2: P2, 100 nodes, sd 0.1: edges and connections refused because the grasps are not adjacent",
-      "Table 4.3: P4, d/25, sd 0.1: edges and their share of all node pairs (%)",
-      "Table 4.4: P4, d/25, sd 0.1: connections refused by a collision and their share of all node pairs (%)",
-      "Table 4.5: edges per polygon, d/75, 50 nodes, sd 0.1"};
+  return columns;
+}
 
+// Thesis §5.2 measured: edges per method with several regrasps per edge and the grasp chosen at
+// a node's first connection.
+TextTable improvements_table(const Results& x, const RoadmapReproductionSpec& spec) {
   std::vector<std::string> head52{"polygon", "variant"};
   for (const MethodRow& m : kMethods) head52.push_back(m.name);
   head52.insert(head52.end(), {"largest Mp", "largest Ms", "regrasps/edge Mp", "grasps changed Mp"});
@@ -576,6 +588,28 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
         t52.row(row);
       }
     }
+  return t52;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const RoadmapReproductionSpec& spec,
+                                                                    const ProgressCallback& progress) {
+  const std::optional<Environment> environment = builtin_environment(spec.environment);
+  if (!environment) throw InputError("environment: \"" + spec.environment + "\" is not a built-in workspace");
+  const Results x = run_roadmaps(spec, *environment, progress);
+  std::vector<CsvTable> thesis;
+  for (const char* name : {"4_1", "4_2", "4_3", "4_4", "4_5"}) thesis.push_back(thesis_table(name));
+  const std::vector<std::vector<Column>>& columns = table_columns();
+  std::vector<TextTable> tables;
+  for (std::size_t k = 0; k < columns.size(); ++k) tables.push_back(roadmap_table(x, thesis[k], columns[k]));
+  const std::vector<std::string> captions{
+      "Table 4.1: P3, d/75, 50 nodes: edges and connections refused by a collision, per sd",
+      "Table 4.2: P2, 100 nodes, sd 0.1: edges and connections refused because the grasps are not adjacent",
+      "Table 4.3: P4, d/25, sd 0.1: edges and their share of all node pairs (%)",
+      "Table 4.4: P4, d/25, sd 0.1: connections refused by a collision and their share of all node pairs (%)",
+      "Table 4.5: edges per polygon, d/75, 50 nodes, sd 0.1"};
+  const TextTable t52 = improvements_table(x, spec);
 
   std::ostringstream report;
   report << "# Thesis Tables 4.1-4.5 reproduced with both backends\n\n"
