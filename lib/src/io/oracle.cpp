@@ -167,12 +167,16 @@ Oracle::Oracle(const Backend& backend, double sd) : backend_(backend), sd_(sd) {
   if (!(sd > 0 && std::isfinite(sd))) throw InputError("sd: the sample distance must be a positive finite number");
 }
 
-json Oracle::motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const {
-  MotionCertificate certificate;
-  const MotionClearance m = checker.check_motion(environment, motion, sd_, &certificate);
+json Oracle::motion_json(const MotionClearance& m, const MotionCertificate& certificate) {
   json out{{"verdict", to_string(motion_verdict(m))}};
   add_motion_answer_to_json(out, m, &certificate);
   return out;
+}
+
+json Oracle::motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const {
+  MotionCertificate certificate;
+  const MotionClearance m = checker.check_motion(environment, motion, sd_, &certificate);
+  return motion_json(m, certificate);
 }
 
 const Checker& Oracle::checker(const json& polygon, const json& radius) {
@@ -197,23 +201,29 @@ json Oracle::answer(const json& q) {
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
   if (!checker.continuous_motions() && (query == "move" || q.contains("environment"))) out["sd"] = sd_;
-  if (query == "grasp") {
+  if (query == "grasp")
     add_grasp_answer_to_json(out, checker.check_grasp(grasp_from_json(required(q, "grasp"), problem.polygon, "grasp")));
-    return out;
-  }
-  if (query == "move") {
-    const Grasp grasp = grasp_from_json(required(q, "grasp"), problem.polygon, "grasp");
-    if (!all_parameters(grasp)) throw InputError("grasp: a move takes its fingers as parameters, not exact contacts");
-    const Environment environment = environment_from_query(required(q, "environment"), "environment");
-    const std::string rotation = string_field(q, "rotation", "direct");
-    if (rotation != "direct" && rotation != "shortest")
-      throw InputError("rotation: \"" + rotation + "\" is not a rotation; use \"direct\" or \"shortest\"");
-    const BodyMotion motion =
-        BodyMotion::move(placement_from_json(required(q, "from"), "from"), placement_from_json(required(q, "to"), "to"),
-                         parameter_values(grasp), rotation == "direct" ? Rotation::direct : Rotation::shortest);
-    out.update(motion_answer(checker, environment, motion));
-    return out;
-  }
+  else if (query == "move")
+    answer_move(q, checker, out);
+  else
+    answer_regrasp(q, checker, out);
+  return out;
+}
+
+void Oracle::answer_move(const json& q, const Checker& checker, json& out) const {
+  const Grasp grasp = grasp_from_json(required(q, "grasp"), checker.problem().polygon, "grasp");
+  if (!all_parameters(grasp)) throw InputError("grasp: a move takes its fingers as parameters, not exact contacts");
+  const Environment environment = environment_from_query(required(q, "environment"), "environment");
+  const std::string rotation = string_field(q, "rotation", "direct");
+  if (rotation != "direct" && rotation != "shortest")
+    throw InputError("rotation: \"" + rotation + "\" is not a rotation; use \"direct\" or \"shortest\"");
+  const BodyMotion motion =
+      BodyMotion::move(placement_from_json(required(q, "from"), "from"), placement_from_json(required(q, "to"), "to"),
+                       parameter_values(grasp), rotation == "direct" ? Rotation::direct : Rotation::shortest);
+  out.update(motion_answer(checker, environment, motion));
+}
+
+void Oracle::answer_regrasp(const json& q, const Checker& checker, json& out) const {
   // Among obstacles a regrasp is asked at a placement; both fields or neither.
   std::optional<Environment> environment;
   std::optional<Placement> placement;
@@ -224,60 +234,51 @@ json Oracle::answer(const json& q) {
     environment.emplace(environment_from_query(q["environment"], "environment"));
     placement = placement_from_json(q["placement"], "placement");
   }
-  const RegraspRequest r = regrasp_request(q, problem, environment.has_value());
-  const Method method = r.method;
-  const std::optional<Order>& order = r.order;
-  const Permutation& pi = r.mapping;
-  const RegraspMotion& motion = r.motion;
-  out["method"] = to_string(method);
-  out["mapping"] = pi;
-  // The collision answer among obstacles, for the regrasp in `o`: {"verdict", witness...}.
-  auto collision = [&](const std::optional<Order>& o) {
-    return motion_answer(checker, *environment, BodyMotion::regrasp(*placement, regrasp_stages(motion, method, o)));
-  };
-  if (method == Method::parallel || order) {
-    const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(motion)
-                                                       : checker.check_sequential(motion, *order);
+  const RegraspRequest r = regrasp_request(q, checker.problem(), environment.has_value());
+  out["method"] = to_string(r.method);
+  out["mapping"] = r.mapping;
+  if (r.method == Method::parallel || r.order) {
+    const RegraspAnswer a = r.method == Method::parallel ? checker.check_parallel(r.motion)
+                                                         : checker.check_sequential(r.motion, *r.order);
     out["verdict"] = to_string(a.verdict);
-    if (order) out["order"] = *order;
+    if (r.order) out["order"] = *r.order;
     add_proof_to_json(out, a);
     if (environment) {
       // Invalid if either fails; degenerate if either is, and the other does not fail.
-      const json c = collision(order);
+      const json c = motion_answer(checker, *environment, BodyMotion::regrasp(*placement, regrasp_stages(r.motion, r.method, r.order)));
       out["collision"] = c;
       const std::string v = c["verdict"].get<std::string>();
       if (v == "invalid" || (v == "degenerate" && a.verdict == Verdict::valid)) out["verdict"] = v;
     }
-    return out;
+    return;
   }
-  const SequentialAnswer a = checker.check_all_orders(motion);
+  const SequentialAnswer a = checker.check_all_orders(r.motion);
   out["verdict"] = to_string(a.verdict);
   out["valid_orders"] = a.valid_orders;
   add_proof_to_json(out, a);
-  if (environment) {
-    // The orders that are valid and collision-free; each valid order's collision answer, all
-    // decided together (the parts' sweeps do not depend on the order).
-    std::vector<Order> free_orders;
-    bool undecided = false;
-    json per_order = json::array();
-    std::vector<MotionCertificate> certificates;
-    const std::vector<MotionClearance> answers =
-        checker.check_orders_motion(*environment, *placement, motion, a.valid_orders, sd_, &certificates);
-    for (std::size_t k = 0; k < a.valid_orders.size(); ++k) {
-      const Verdict v = motion_verdict(answers[k]);
-      if (v == Verdict::valid) free_orders.push_back(a.valid_orders[k]);
-      undecided |= v == Verdict::degenerate;
-      json c{{"verdict", to_string(v)}};
-      add_motion_answer_to_json(c, answers[k], &certificates[k]);
-      c["order"] = a.valid_orders[k];
-      per_order.push_back(std::move(c));
-    }
-    out["collision"] = {{"orders", per_order}};
-    out["valid_orders"] = free_orders;
-    if (a.verdict == Verdict::valid)
-      out["verdict"] = !free_orders.empty() ? "valid" : undecided ? "degenerate" : "invalid";
+  if (environment) answer_orders(checker, *environment, *placement, r.motion, a, out);
+}
+
+void Oracle::answer_orders(const Checker& checker, const Environment& environment, const Placement& placement,
+                           const RegraspMotion& motion, const SequentialAnswer& a, json& out) const {
+  // The orders' collisions decided together (the parts' sweeps do not depend on the order).
+  std::vector<Order> free_orders;
+  bool undecided = false;
+  json per_order = json::array();
+  std::vector<MotionCertificate> certificates;
+  const std::vector<MotionClearance> answers =
+      checker.check_orders_motion(environment, placement, motion, a.valid_orders, sd_, &certificates);
+  for (std::size_t k = 0; k < a.valid_orders.size(); ++k) {
+    const Verdict v = motion_verdict(answers[k]);
+    if (v == Verdict::valid) free_orders.push_back(a.valid_orders[k]);
+    undecided |= v == Verdict::degenerate;
+    json c = motion_json(answers[k], certificates[k]);
+    c["order"] = a.valid_orders[k];
+    per_order.push_back(std::move(c));
   }
-  return out;
+  out["collision"] = {{"orders", per_order}};
+  out["valid_orders"] = free_orders;
+  if (a.verdict == Verdict::valid) out["verdict"] = !free_orders.empty() ? "valid" : undecided ? "degenerate" : "invalid";
 }
 
 namespace {

@@ -61,6 +61,15 @@ class Oracle {
 
   /// A motion's answer: {"verdict", "witness" | "certificate" | "degenerate"}.
   nlohmann::json motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const;
+  /// A motion's answer from its clearance and certificate, as motion_answer gives it.
+  static nlohmann::json motion_json(const MotionClearance& m, const MotionCertificate& certificate);
+  /// The fields a "move" query adds to `out`, and a "regrasp" query's.
+  void answer_move(const nlohmann::json& q, const Checker& checker, nlohmann::json& out) const;
+  void answer_regrasp(const nlohmann::json& q, const Checker& checker, nlohmann::json& out) const;
+  /// A sequential regrasp's valid orders among obstacles: each order's collision answer, all
+  /// decided together; `out`'s verdict and valid orders then keep the collision-free ones.
+  void answer_orders(const Checker& checker, const Environment& environment, const Placement& placement,
+                     const RegraspMotion& motion, const SequentialAnswer& a, nlohmann::json& out) const;
 
   const Backend& backend_;
   double sd_;
