@@ -13,6 +13,78 @@
 
 namespace regrasp::cli {
 
+namespace {
+
+// What the exact backend says of the grasp or the regrasp: in the picture and on a line of its own.
+void add_exact_verdict(const po::variables_map& vm, const Problem& problem, DrawingRequest& request) {
+  const exact::ExactChecker checker(problem);
+  if (request.motion) {
+    const Method method = parse_method(vm["method"].as<std::string>(), "--method");
+    const RegraspMotion& m = *request.motion;
+    const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(m) : [&] {
+      const SequentialAnswer all = checker.check_all_orders(m);
+      return RegraspAnswer{all.verdict, all.witness, all.certificate, all.degeneracy};
+    }();
+    request.verdict = "exact: " + std::string(to_string(a.verdict));
+    if (a.witness) {
+      const Witness& w = *a.witness;
+      const std::vector<Stage> stages = regrasp_stages(m, method, w.order);
+      DrawingRequest::Witness mark;
+      mark.state = stages[static_cast<std::size_t>(w.stage)].at(parse_rational(w.t_exact, "witness"));
+      char what[160];
+      if (w.reason == FailureReason::form_closure)
+        std::snprintf(what, sizeof what, "form closure fails (cofactor %d)%s", w.cofactor,
+                      w.sign_change ? ", by a sign change before" : "");
+      else
+        std::snprintf(what, sizeof what, "fingers %d and %d closer than 2r", w.fingers[0], w.fingers[1]);
+      mark.fingers = w.reason == FailureReason::finger_overlap ? w.fingers : std::array<int, 2>{-1, -1};
+      char at[96];
+      std::snprintf(at, sizeof at, " at stage %d, t = %.6g (red)", w.stage, w.t);
+      mark.label = what + std::string(at);
+      request.verdict += ": " + mark.label;
+      request.witness = std::move(mark);
+    }
+  } else {
+    const GraspAnswer g = checker.check_grasp(*request.grasp);
+    request.verdict = "exact: " + std::string(to_string(g.verdict));
+    if (g.failing_cofactor >= 0) {
+      request.verdict += ": not form closure (cofactor " + std::to_string(g.failing_cofactor) + ")";
+    } else if (g.overlapping_pair >= 0) {
+      const auto& pair = kFingerPairs[static_cast<std::size_t>(g.overlapping_pair)];
+      request.verdict += ": fingers " + std::to_string(pair[0]) + " and " + std::to_string(pair[1]) + " closer than 2r";
+    }
+  }
+}
+
+// The body in a workspace at a placement (the middle, θ = 0, by default), with the exact
+// backend's collision answer in the title.
+std::string scene_drawing(const po::variables_map& vm, const Problem& problem, const DrawingRequest& request) {
+  if (request.motion) throw UsageError("--to cannot be drawn in a scene yet; give --grasp alone");
+  const Environment environment = resolve_environment(vm["environment"].as<std::string>());
+  const auto b = environment.bounds_double();
+  Placement at{(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, 0};
+  if (vm.count("placement")) at = parse_placement(vm["placement"].as<std::string>(), "--placement");
+  std::vector<SceneBody> bodies;
+  std::string title = vm["environment"].as<std::string>();
+  if (request.grasp) {
+    const std::array<double, 4> fingers = parameter_values(*request.grasp);
+    const CollisionAnswer c = exact::ExactChecker(problem).check_body(environment, at, fingers);
+    std::string answer = c.clearance == Clearance::free       ? "collision-free"
+                         : c.clearance == Clearance::collides ? "collides with " +
+                                                               (c.obstacle < 0 ? std::string("the boundary")
+                                                                               : "obstacle " + std::to_string(c.obstacle)) +
+                                                               (c.part < 0 ? "" : " (finger " + std::to_string(c.part) + ")")
+                                                         : "undecided (degenerate)";
+    bodies.push_back({at, fingers, c.clearance != Clearance::free, request.title});
+    char where[96];
+    std::snprintf(where, sizeof where, " at (%g, %g, %g)", at.x, at.y, at.theta);
+    title += ": " + request.title + where + ", exact: " + answer;
+  }
+  return svg_scene(problem, environment, bodies, title);
+}
+
+}  // namespace
+
 int draw_command(int argc, char** argv) {
   po::options_description options("draw options");
   add_problem_options(options);
@@ -50,73 +122,8 @@ int draw_command(int argc, char** argv) {
   }
   const std::string out = (*vm)["out"].as<std::string>();
   if (out != "-") check_output_file(out, "--out");
-  if (!vm->count("environment") && request.grasp) {
-    // What the exact backend says, in the picture and on a line of its own.
-    const exact::ExactChecker checker(problem);
-    if (request.motion) {
-      const Method method = parse_method((*vm)["method"].as<std::string>(), "--method");
-      const RegraspMotion& m = *request.motion;
-      const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(m) : [&] {
-        const SequentialAnswer all = checker.check_all_orders(m);
-        return RegraspAnswer{all.verdict, all.witness, all.certificate, all.degeneracy};
-      }();
-      request.verdict = "exact: " + std::string(to_string(a.verdict));
-      if (a.witness) {
-        const Witness& w = *a.witness;
-        const std::vector<Stage> stages = regrasp_stages(m, method, w.order);
-        DrawingRequest::Witness mark;
-        mark.state = stages[static_cast<std::size_t>(w.stage)].at(parse_rational(w.t_exact, "witness"));
-        char what[160];
-        if (w.reason == FailureReason::form_closure)
-          std::snprintf(what, sizeof what, "form closure fails (cofactor %d)%s", w.cofactor,
-                        w.sign_change ? ", by a sign change before" : "");
-        else
-          std::snprintf(what, sizeof what, "fingers %d and %d closer than 2r", w.fingers[0], w.fingers[1]);
-        mark.fingers = w.reason == FailureReason::finger_overlap ? w.fingers : std::array<int, 2>{-1, -1};
-        char at[96];
-        std::snprintf(at, sizeof at, " at stage %d, t = %.6g (red)", w.stage, w.t);
-        mark.label = what + std::string(at);
-        request.verdict += ": " + mark.label;
-        request.witness = std::move(mark);
-      }
-    } else {
-      const GraspAnswer g = checker.check_grasp(*request.grasp);
-      request.verdict = "exact: " + std::string(to_string(g.verdict));
-      if (g.failing_cofactor >= 0) {
-        request.verdict += ": not form closure (cofactor " + std::to_string(g.failing_cofactor) + ")";
-      } else if (g.overlapping_pair >= 0) {
-        const auto& pair = kFingerPairs[static_cast<std::size_t>(g.overlapping_pair)];
-        request.verdict += ": fingers " + std::to_string(pair[0]) + " and " + std::to_string(pair[1]) + " closer than 2r";
-      }
-    }
-  }
-  std::string svg;
-  if (vm->count("environment")) {
-    if (request.motion) throw UsageError("--to cannot be drawn in a scene yet; give --grasp alone");
-    const Environment environment = resolve_environment((*vm)["environment"].as<std::string>());
-    const auto b = environment.bounds_double();
-    Placement at{(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, 0};
-    if (vm->count("placement")) at = parse_placement((*vm)["placement"].as<std::string>(), "--placement");
-    std::vector<SceneBody> bodies;
-    std::string title = (*vm)["environment"].as<std::string>();
-    if (request.grasp) {
-      const std::array<double, 4> fingers = parameter_values(*request.grasp);
-      const CollisionAnswer c = exact::ExactChecker(problem).check_body(environment, at, fingers);
-      std::string answer = c.clearance == Clearance::free       ? "collision-free"
-                           : c.clearance == Clearance::collides ? "collides with " +
-                                                                 (c.obstacle < 0 ? std::string("the boundary")
-                                                                                 : "obstacle " + std::to_string(c.obstacle)) +
-                                                                 (c.part < 0 ? "" : " (finger " + std::to_string(c.part) + ")")
-                                                           : "undecided (degenerate)";
-      bodies.push_back({at, fingers, c.clearance != Clearance::free, request.title});
-      char where[96];
-      std::snprintf(where, sizeof where, " at (%g, %g, %g)", at.x, at.y, at.theta);
-      title += ": " + request.title + where + ", exact: " + answer;
-    }
-    svg = svg_scene(problem, environment, bodies, title);
-  } else {
-    svg = svg_drawing(problem, request);
-  }
+  if (!vm->count("environment") && request.grasp) add_exact_verdict(*vm, problem, request);
+  const std::string svg = vm->count("environment") ? scene_drawing(*vm, problem, request) : svg_drawing(problem, request);
   if (out == "-")
     std::cout << svg;
   else
