@@ -17,6 +17,52 @@
 
 namespace regrasp::cli {
 
+namespace {
+
+// --chapters: which of chapters 3 and 4 are reproduced.
+std::pair<bool, bool> chapters_of(const po::variables_map& vm) {
+  bool chapter3 = false, chapter4 = false;
+  for (const auto& c : split_commas(vm["chapters"].as<std::string>())) {
+    if (c == "3")
+      chapter3 = true;
+    else if (c == "4")
+      chapter4 = true;
+    else
+      throw UsageError("--chapters: \"" + c + "\" is not 3 or 4");
+  }
+  if (!chapter3 && !chapter4) throw UsageError("--chapters: give 3, 4 or 3,4");
+  return {chapter3, chapter4};
+}
+
+// --polygons: each by name or file. A file named after a thesis polygon but holding other
+// vertices is labelled by its path: it is compared with nothing of the thesis's.
+std::vector<experiments::StudyPolygon> polygons_of(const po::variables_map& vm) {
+  std::vector<experiments::StudyPolygon> polygons;
+  for (const auto& name : split_commas(vm["polygons"].as<std::string>()))
+    if (!name.empty()) {
+      NamedPolygon p = resolve_polygon(name);
+      if (p.name != name && !experiments::is_thesis_polygon(p.name, p.polygon) && builtin_polygon(p.name)) p.name = name;
+      polygons.push_back({p.name, std::move(p.polygon)});
+    }
+  if (polygons.empty()) throw UsageError("--polygons: give at least one polygon");
+  return polygons;
+}
+
+// A quick run says so under each report's title, and above what is printed: its counts are
+// small, its verdicts indicative.
+void mark_quick(const std::string& what, std::vector<std::pair<std::string, std::string>>& files, std::string& printed) {
+  const std::string note = "> **A quick run** (`regrasp reproduce --quick`): " + what +
+                           ". Its figures are noisy and its verdicts on the thesis's conclusions indicative; the "
+                           "full runs' reports are in examples/results/.\n\n";
+  for (auto& [name, content] : files)
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, ".md") == 0)
+      if (const std::size_t title = content.find("\n\n"); content.rfind("# ", 0) == 0 && title != std::string::npos)
+        content.insert(title + 2, note);
+  printed = note + printed;
+}
+
+}  // namespace
+
 int reproduce_command(int argc, char** argv) {
   po::options_description options("reproduce options");
   options.add_options()
@@ -44,28 +90,10 @@ int reproduce_command(int argc, char** argv) {
   if (exact_runs < 0) throw UsageError("--exact-runs: must not be negative");
   const int improvement_runs = std::min(roadmap_runs, quick ? 0 : (*vm)["improvement-runs"].as<int>());
   if (improvement_runs < 0) throw UsageError("--improvement-runs: must not be negative");
-  bool chapter3 = false, chapter4 = false;
-  for (const auto& c : split_commas((*vm)["chapters"].as<std::string>())) {
-    if (c == "3")
-      chapter3 = true;
-    else if (c == "4")
-      chapter4 = true;
-    else
-      throw UsageError("--chapters: \"" + c + "\" is not 3 or 4");
-  }
-  if (!chapter3 && !chapter4) throw UsageError("--chapters: give 3, 4 or 3,4");
+  const auto [chapter3, chapter4] = chapters_of(*vm);
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
   if (settings.grasps < 2) throw UsageError("--grasps: must be at least 2");
-  std::vector<experiments::StudyPolygon> polygons;
-  for (const auto& name : split_commas((*vm)["polygons"].as<std::string>()))
-    if (!name.empty()) {
-      NamedPolygon p = resolve_polygon(name);
-      // A file named after a thesis polygon but holding other vertices is labelled by its path:
-      // it is compared with nothing of the thesis's.
-      if (p.name != name && !experiments::is_thesis_polygon(p.name, p.polygon) && builtin_polygon(p.name)) p.name = name;
-      polygons.push_back({p.name, std::move(p.polygon)});
-    }
-  if (polygons.empty()) throw UsageError("--polygons: give at least one polygon");
+  const std::vector<experiments::StudyPolygon> polygons = polygons_of(*vm);
   const std::filesystem::path out_dir((*vm)["out"].as<std::string>());
   prepare_output_directory(out_dir, "--out");
 
@@ -96,18 +124,10 @@ int reproduce_command(int argc, char** argv) {
                fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) + " s\n";
   }
   if (quick) {
-    // A quick run says so under each report's title: its counts are small, its verdicts indicative.
     std::string what;
     if (chapter3) what += std::to_string(runs) + " runs of chapter 3";
     if (chapter4) what += std::string(chapter3 ? ", " : "") + std::to_string(roadmap_runs) + " run of chapter 4 with the sampled backend alone";
-    const std::string note = "> **A quick run** (`regrasp reproduce --quick`): " + what +
-                             ". Its figures are noisy and its verdicts on the thesis's conclusions indicative; the "
-                             "full runs' reports are in examples/results/.\n\n";
-    for (auto& [name, content] : files)
-      if (name.size() > 3 && name.compare(name.size() - 3, 3, ".md") == 0)
-        if (const std::size_t title = content.find("\n\n"); content.rfind("# ", 0) == 0 && title != std::string::npos)
-          content.insert(title + 2, note);
-    printed = note + printed;
+    mark_quick(what, files, printed);
   }
   // One page with every report of the run, beside the Markdown.
   std::vector<std::string> reports;
