@@ -75,19 +75,7 @@ int roadmap_command(int argc, char** argv) {
     const Roadmap map = build_roadmap(*checker, environment, graph, o, rng, [&](std::int64_t d, std::int64_t t) {
       progress.update(d, t, m.name);
     });
-    results.push_back({{"method", m.name},
-                       {"nodes", map.nodes.size()},
-                       {"edges", map.edges.size()},
-                       {"components", map.components.components},
-                       {"largest_component", map.components.largest},
-                       {"component_sizes", map.components.sizes},
-                       {"attempts", map.attempts},
-                       {"collisions", map.collisions},
-                       {"not_adjacent", map.not_adjacent},
-                       {"undecided", map.undecided},
-                       {"regrasps", map.regrasps},
-                       {"changed_grasps", map.changed_grasps},
-                       {"placement_draws", map.placement_draws}});
+    results.push_back(roadmap_summary_json(m.name, map));
     if (vm->count("full")) results.back().update(roadmap_full_json(map));
     if (vm->count("out"))
       write_file_atomically((*vm)["out"].as<std::string>(),

@@ -7,6 +7,22 @@
 
 namespace regrasp {
 
+nlohmann::json roadmap_summary_json(const std::string& method, const Roadmap& map) {
+  return {{"method", method},
+          {"nodes", map.nodes.size()},
+          {"edges", map.edges.size()},
+          {"components", map.components.components},
+          {"largest_component", map.components.largest},
+          {"component_sizes", map.components.sizes},
+          {"attempts", map.attempts},
+          {"collisions", map.collisions},
+          {"not_adjacent", map.not_adjacent},
+          {"undecided", map.undecided},
+          {"regrasps", map.regrasps},
+          {"changed_grasps", map.changed_grasps},
+          {"placement_draws", map.placement_draws}};
+}
+
 nlohmann::json roadmap_full_json(const Roadmap& roadmap) {
   auto placement = [](const Placement& p) { return nlohmann::json::array({p.x, p.y, p.theta}); };
   nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();

@@ -16,6 +16,12 @@ namespace regrasp {
 /// grasps are indices into the grasp graph's grasp_list, orders null for M_p.
 nlohmann::json roadmap_full_json(const Roadmap& roadmap);
 
+/// One roadmap's statistics under its method's name, as `roadmap --json` lists them:
+/// {"method", "nodes", "edges", "components", "largest_component", "component_sizes",
+/// "attempts", "collisions", "not_adjacent", "undecided", "regrasps", "changed_grasps",
+/// "placement_draws"}.
+nlohmann::json roadmap_summary_json(const std::string& method, const Roadmap& roadmap);
+
 /// A roadmap saved whole (`roadmap --out FILE`), for `plan --roadmap FILE` to answer queries on
 /// it without building it again: the problem (as a query gives it), the backend, the workspace,
 /// the options, the grasp graph (every pair's verdicts and valid orders) and the roadmap.
