@@ -90,6 +90,31 @@ std::string shard_file_name(const Shard& s) {
   return "study-shard-" + std::to_string(s.index) + "-of-" + std::to_string(s.count) + ".jsonl";
 }
 
+// --polygons and --random: the study's polygons. A file is labelled by its stem, or by its path
+// as given where two files share a stem.
+std::vector<StudyPolygon> study_polygons(const po::variables_map& vm) {
+  std::vector<StudyPolygon> polygons;
+  std::vector<std::string> given;
+  for (const auto& name : split_commas(vm["polygons"].as<std::string>()))
+    if (!name.empty()) {
+      NamedPolygon p = resolve_polygon(name);
+      polygons.push_back({p.name, std::move(p.polygon)});
+      given.push_back(name);
+    }
+  std::map<std::string, int> uses;
+  for (const auto& p : polygons) ++uses[p.name];
+  for (std::size_t k = 0; k < polygons.size(); ++k)
+    if (uses[polygons[k].name] > 1 && given[k] != polygons[k].name) polygons[k].name = given[k];
+  const int random = vm["random"].as<int>();
+  if (random < 0 || random > 1000) throw UsageError("--random: must be between 0 and 1000");
+  for (int k = 1; k <= random; ++k) {
+    Rng rng = Rng::stream(seed_option(vm), stream_key("random polygon " + std::to_string(k)));
+    polygons.push_back({std::string("R").append(std::to_string(k)), random_convex_polygon(rng)});
+  }
+  if (polygons.empty()) throw UsageError("--polygons/--random: no polygon to study");
+  return polygons;
+}
+
 int sampling(int argc, char** argv) {
   po::options_description options("study sampling options");
   options.add_options()
@@ -120,25 +145,7 @@ int sampling(int argc, char** argv) {
   if (!vm) return kExitOk;
 
   SamplingStudySpec spec;
-  // A file is labelled by its stem, or by its path as given where two files share a stem.
-  std::vector<std::string> given;
-  for (const auto& name : split_commas((*vm)["polygons"].as<std::string>()))
-    if (!name.empty()) {
-      NamedPolygon p = resolve_polygon(name);
-      spec.polygons.push_back({p.name, std::move(p.polygon)});
-      given.push_back(name);
-    }
-  std::map<std::string, int> uses;
-  for (const auto& p : spec.polygons) ++uses[p.name];
-  for (std::size_t k = 0; k < spec.polygons.size(); ++k)
-    if (uses[spec.polygons[k].name] > 1 && given[k] != spec.polygons[k].name) spec.polygons[k].name = given[k];
-  const int random = (*vm)["random"].as<int>();
-  if (random < 0 || random > 1000) throw UsageError("--random: must be between 0 and 1000");
-  for (int k = 1; k <= random; ++k) {
-    Rng rng = Rng::stream(seed_option(*vm), stream_key("random polygon " + std::to_string(k)));
-    spec.polygons.push_back({std::string("R").append(std::to_string(k)), random_convex_polygon(rng)});
-  }
-  if (spec.polygons.empty()) throw UsageError("--polygons/--random: no polygon to study");
+  spec.polygons = study_polygons(*vm);
   spec.radius_factors = parse_whole_numbers((*vm)["radius-factors"].as<std::string>(), "--radius-factors");
   spec.overlaps = parse_numbers((*vm)["overlaps"].as<std::string>(), "--overlaps");
   spec.interpolations.clear();
