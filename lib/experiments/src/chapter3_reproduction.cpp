@@ -267,12 +267,12 @@ SamplingStudySpec chapter3_study_spec(std::vector<StudyPolygon> polygons, int ru
   return spec;
 }
 
-Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threads, const ProgressCallback& progress) {
-  const StudyData data{spec, run_units(spec, Shard{}, threads, progress)};
-  const Reproduction x{spec, data, summarise(data), thesis_table("3_1"), thesis_table("3_2"),
-                       thesis_table("3_3")};
-  const std::size_t np = spec.polygons.size();
+namespace {
 
+// Table 3.1: tries per valid grasp and rejections per valid grasp, thesis / sampled / exact.
+TextTable table_3_1(const Reproduction& x) {
+  const SamplingStudySpec& spec = x.spec;
+  const std::size_t np = spec.polygons.size();
   TextTable m31({"polygon", "radius", "thesis attempts", "sampled", "exact", "thesis fc", "sampled", "exact",
                  "thesis dist", "sampled", "exact", "thesis both", "sampled", "exact"},
                 2);
@@ -286,7 +286,13 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
                per(e.form_closure, ve), thesis_cell(th, 4), per(s.distance, vs), per(e.distance, ve),
                thesis_cell(th, 5), per(s.both, vs), per(e.both, ve)});
     }
+  return m31;
+}
 
+// Table 3.2: grasp-graph edges per overlap, thesis / sampled, and exact.
+TextTable table_3_2(const Reproduction& x) {
+  const SamplingStudySpec& spec = x.spec;
+  const std::size_t np = spec.polygons.size();
   std::vector<std::string> head32{"polygon", "radius", "method"};
   for (double o : kThesisOverlaps) {
     head32.push_back("thesis o=" + fixed(o));
@@ -306,7 +312,13 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
         row.push_back(fixed(x.exact_edges(p, r, m)));
         m32.row(row);
       }
+  return m32;
+}
 
+// Table 3.3: the largest connected component, sampled at o = 0.95 and exact.
+TextTable table_3_3(const Reproduction& x) {
+  const SamplingStudySpec& spec = x.spec;
+  const std::size_t np = spec.polygons.size();
   TextTable m33({"polygon", "method", "thesis d/25 avg", "sampled avg", "min", "max", "exact avg", "min", "max",
                  "thesis d/75 avg", "sampled avg", "min", "max", "exact avg", "min", "max"},
                 2);
@@ -323,7 +335,19 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
       }
       m33.row(row);
     }
+  return m33;
+}
 
+}  // namespace
+
+Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threads, const ProgressCallback& progress) {
+  const StudyData data{spec, run_units(spec, Shard{}, threads, progress)};
+  const Reproduction x{spec, data, summarise(data), thesis_table("3_1"), thesis_table("3_2"),
+                       thesis_table("3_3")};
+
+  const TextTable m31 = table_3_1(x);
+  const TextTable m32 = table_3_2(x);
+  const TextTable m33 = table_3_3(x);
   std::ostringstream report;
   report << "# Thesis Tables 3.1-3.3 reproduced with both backends\n\n"
          << "Made by " << program_text() << ".\n\n"
