@@ -38,7 +38,7 @@ int main() {
   const Problem p1(*builtin_polygon("P1"), FingerRadius::relative(Rational(25)));
   RandomGraphSpec spec;
   spec.grasps = 10;
-  const GraspGraph graph = build_random_grasp_graph(exact::ExactChecker(p1), spec, spec.seed);
+  const GraspGraph graph = build_random_grasp_graph(exact::ExactChecker(p1), spec);
   std::cout << "P1 grasp graph: " << graph.parallel.edges << " parallel edges of " << graph.pairs.size() << '\n';
   // The oracle binds a checker of its backend to each problem it is asked about.
   const exact::ExactBackend backend;

@@ -67,7 +67,7 @@ std::string grasp_graph(const std::string& polygon, const std::string& radius, i
   GraspGraph graph;
   {
     py::gil_scoped_release unlocked;  // the pairs may be decided on several threads
-    graph = build_random_grasp_graph(*checker, spec, seed);
+    graph = build_random_grasp_graph(*checker, spec);
   }
   json out{{"backend", checker->name()}, {"radius", problem.radius}, {"seed", seed}, {"mapping", mapping},
            {"interpolation", interpolation}};

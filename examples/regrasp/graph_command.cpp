@@ -34,7 +34,7 @@ int graph_command(int argc, char** argv) {
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
   if (vm->count("edges")) check_output_file((*vm)["edges"].as<std::string>(), "--edges");
   Progress progress("graph: pairs");
-  const GraspGraph graph = build_random_grasp_graph(*checker, settings, settings.seed,
+  const GraspGraph graph = build_random_grasp_graph(*checker, settings,
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t); });
   if (vm->count("edges")) write_file_atomically((*vm)["edges"].as<std::string>(), edge_list_csv(graph));
   nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},

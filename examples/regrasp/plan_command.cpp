@@ -136,7 +136,7 @@ PlanSetting plan_setting(const po::variables_map& vm) {
     return p;
   }
   Progress progress("plan");
-  p.graph = build_random_grasp_graph(*p.checker, settings, settings.seed,
+  p.graph = build_random_grasp_graph(*p.checker, settings,
                                      [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
   Rng rng = Rng::stream(settings.seed, 1);
   p.map = build_roadmap(*p.checker, *p.environment, p.graph, p.options, rng,

@@ -60,7 +60,7 @@ int roadmap_command(int argc, char** argv) {
   }
 
   Progress progress("roadmap");
-  const GraspGraph graph = build_random_grasp_graph(*checker, settings, settings.seed,
+  const GraspGraph graph = build_random_grasp_graph(*checker, settings,
                                        [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
   nlohmann::json results = nlohmann::json::array();
   char line[200];

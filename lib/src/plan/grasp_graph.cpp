@@ -138,8 +138,8 @@ GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps generated,
 }
 
 GraspGraph build_random_grasp_graph(const Checker& checker, const RandomGraphSpec& spec,
-                                    std::uint64_t seed, std::function<void(std::int64_t, std::int64_t)> progress) {
-  Rng rng(seed);
+                                    std::function<void(std::int64_t, std::int64_t)> progress) {
+  Rng rng(spec.seed);
   GeneratedGrasps grasps = generate_valid_grasps(checker, spec.grasps, rng, spec.max_attempts);
   GraspGraphOptions options = spec.options;
   options.progress = std::move(progress);

@@ -76,10 +76,10 @@ struct RandomGraphSpec {
   GraspGraphOptions options;
 };
 
-/// Generates `spec.grasps` grasps valid for `checker` from Rng(seed) and decides every pair;
-/// `progress(done, total)` counts pairs.
+/// Generates `spec.grasps` grasps valid for `checker` from Rng(spec.seed) and decides every
+/// pair; `progress(done, total)` counts pairs.
 GraspGraph build_random_grasp_graph(const Checker& checker, const RandomGraphSpec& spec,
-                                    std::uint64_t seed, std::function<void(std::int64_t, std::int64_t)> progress = {});
+                                    std::function<void(std::int64_t, std::int64_t)> progress = {});
 
 /// The regrasp between grasps i ≠ j as the graph decided it: from the lower-numbered grasp to the
 /// higher one, with the graph's interpolation and `method`'s mapping. Going from the higher to
