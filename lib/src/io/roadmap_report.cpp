@@ -141,9 +141,7 @@ SavedRoadmap saved_roadmap_from_json(const nlohmann::json& f, std::string_view w
                      verdict_of(p.at(1).get<std::string>(), where), OrderSet(p.at(2).get<std::vector<Order>>())};
       s.graph.pairs.push_back(pair);
     }
-    s.graph.parallel = summarise_components(n, s.graph.edges(true, false));
-    s.graph.sequential = summarise_components(n, s.graph.edges(false, true));
-    s.graph.combined = summarise_components(n, s.graph.edges(true, true));
+    s.graph.summarise();
     const nlohmann::json& m = f.at("roadmap");
     for (const nlohmann::json& node : m.at("node_list")) {
       const int grasp = node.at("grasp");

@@ -43,12 +43,20 @@ const GraspPair& GraspGraph::pair(int i, int j) const {
   return pairs[static_cast<std::size_t>(i * n - static_cast<std::int64_t>(i) * (i + 1) / 2 + (j - i - 1))];
 }
 
-std::vector<std::array<int, 2>> GraspGraph::edges(bool parallel_edges, bool sequential_edges) const {
+std::vector<std::array<int, 2>> GraspGraph::edges(GraphKind kind) const {
+  const bool parallel_edges = kind != GraphKind::sequential, sequential_edges = kind != GraphKind::parallel;
   std::vector<std::array<int, 2>> out;
   for (const auto& p : pairs)
     if ((parallel_edges && p.parallel == Verdict::valid) || (sequential_edges && p.sequential == Verdict::valid))
       out.push_back({p.i, p.j});
   return out;
+}
+
+void GraspGraph::summarise() {
+  const int n = static_cast<int>(grasps.size());
+  parallel = summarise_components(n, edges(GraphKind::parallel));
+  sequential = summarise_components(n, edges(GraphKind::sequential));
+  combined = summarise_components(n, edges(GraphKind::combined));
 }
 
 namespace {
@@ -107,9 +115,7 @@ GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph,
     g.pairs[static_cast<std::size_t>(k)] =
         j < old_n ? graph.pair(i, j) : decide_pair(checker, g.grasps, prepared, i, j, options);
   });
-  g.parallel = summarise_components(n, g.edges(true, false));
-  g.sequential = summarise_components(n, g.edges(false, true));
-  g.combined = summarise_components(n, g.edges(true, true));
+  g.summarise();
   return g;
 }
 
@@ -131,9 +137,7 @@ GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps generated,
     g.pairs[k] = decide_pair(checker, g.grasps, prepared, index[k][0], index[k][1], options);
   }, options.progress);
 
-  g.parallel = summarise_components(n, g.edges(true, false));
-  g.sequential = summarise_components(n, g.edges(false, true));
-  g.combined = summarise_components(n, g.edges(true, true));
+  g.summarise();
   return g;
 }
 

@@ -59,8 +59,10 @@ struct GraspGraph {
   ComponentSummary parallel, sequential, combined;
   /// The pair of grasps i ≠ j (either order).
   const GraspPair& pair(int i, int j) const;
-  /// Edges of one method (`combined`: either), as (i, j) with i < j in pair order.
-  std::vector<std::array<int, 2>> edges(bool parallel_edges, bool sequential_edges) const;
+  /// Edges of one kind (`combined`: either method's), as (i, j) with i < j in pair order.
+  std::vector<std::array<int, 2>> edges(GraphKind kind) const;
+  /// `parallel`, `sequential` and `combined` summarised from the pairs.
+  void summarise();
 };
 
 /// Decides every pair of `grasps` with `checker` on `options.threads` threads. The result does
