@@ -8,6 +8,15 @@
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
+
+std::string_view to_string(MotionKind kind) {
+  switch (kind) {
+    case MotionKind::move: return "move";
+    case MotionKind::regrasp: return "regrasp";
+    case MotionKind::combined: return "combined";
+  }
+  return "?";
+}
 namespace {
 
 // More samples than this in one motion are refused (a too small sd for the distance).

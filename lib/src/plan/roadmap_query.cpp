@@ -10,15 +10,6 @@
 
 namespace regrasp {
 
-std::string_view to_string(PathStep::Kind k) {
-  switch (k) {
-    case PathStep::Kind::move: return "move";
-    case PathStep::Kind::regrasp: return "regrasp";
-    case PathStep::Kind::combined: return "combined";
-  }
-  return "?";
-}
-
 BodyState body_state(const GraspGraph& graph, const PathStep& step, double t, Rotation rotation) {
   BodyState state{step.kind == PathStep::Kind::regrasp ? step.from : interpolate(step.from, step.to, t, rotation), {}};
   if (step.kind == PathStep::Kind::move) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "regrasp/decide/answers.hpp"
@@ -20,13 +21,19 @@ namespace regrasp {
 
 class Checker;
 
+/// What a motion of the grasped body does: move with its fingers standing, regrasp at a
+/// placement, or both at once (the roadmap's C). A path's steps are of the same kinds.
+enum class MotionKind { move, regrasp, combined };
+/// "move", "regrasp" or "combined".
+std::string_view to_string(MotionKind kind);
+
 /// A motion over t ∈ [0, 1]. The placement goes linearly from `from` to `to` in x, y and θ
 /// (θ directly, or the shorter way round); the fingers stand at `fingers` (a move), or follow
 /// `stages` one after another, stage k over t ∈ [k/n, (k+1)/n] of the n stages (a regrasp at a
 /// placement, from = to, or a combined motion). Stages are views of their RegraspMotion, which
 /// must outlive the motion; they must be between parameters.
 struct BodyMotion {
-  enum class Kind { move, regrasp, combined };
+  using Kind = MotionKind;
   Kind kind = Kind::move;
   Placement from, to;
   Rotation rotation = Rotation::direct;

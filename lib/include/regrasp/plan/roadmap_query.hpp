@@ -13,7 +13,7 @@ namespace regrasp {
 /// One step of a path. A move keeps the grasp; a regrasp keeps the placement; a combined step
 /// (method C) changes both over one t.
 struct PathStep {
-  enum class Kind { move, regrasp, combined };
+  using Kind = MotionKind;
   Kind kind = Kind::move;
   Placement from, to;
   int grasp_from = 0, grasp_to = 0;  ///< indices into the (extended) grasp graph's grasps
@@ -21,7 +21,6 @@ struct PathStep {
   std::optional<Order> order;        ///< M_s: the from grasp's fingers in the order they move
   Permutation mapping{0, 1, 2, 3};   ///< finger i of the from grasp becomes finger mapping[i] of the to grasp
 };
-std::string_view to_string(PathStep::Kind k);
 
 /// The body during a step at t ∈ [0,1]: its placement and the parameters of the from grasp's
 /// fingers (finger i ends as the to grasp's finger mapping[i]). Moves interpolate the placement;
