@@ -68,10 +68,10 @@ std::vector<MotionClearance> ExactChecker::check_orders_motion(const Environment
   if (orders.empty()) return {};
   std::vector<BodyMotion> motions;
   for (const Order& o : orders) motions.push_back(BodyMotion::regrasp(at, regrasp_stages(motion, Method::sequential, o)));
-  // Every order starts with the fingers at `from`: a start that is not free is every order's answer.
-  const CollisionAnswer start = check_body(environment, at, motions[0].fingers_at(0));
-  if (start.clearance != Clearance::free)
-    return std::vector<MotionClearance>(orders.size(), check_motion(environment, motions[0], sd));
+  // Every order starts with the fingers at `from`: the start alone (no pairs to advance) is
+  // asked once, and a start that is not free is every order's answer.
+  const MotionClearance start = decide_parts(environment, motions[0], sd, nullptr, MotionParts{}, false);
+  if (start.clearance != Clearance::free) return std::vector<MotionClearance>(orders.size(), start);
   struct Sweep {
     MotionClearance answer;
     MotionCertificate certificate;

@@ -529,6 +529,19 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
       EXPECT_EQ(m.samples, alone.samples) << k;
     }
   }
+  // A box across the polygon where it stands: every order collides at t = 0, as alone.
+  const Environment blocked = scene("[[[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]]]");
+  const std::vector<MotionClearance> at_start = exact.check_orders_motion(blocked, home, turn, orders, 0.1);
+  ASSERT_EQ(at_start.size(), orders.size());
+  for (std::size_t k = 0; k < orders.size(); ++k) {
+    const MotionClearance alone =
+        exact.check_motion(blocked, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])), 0.1);
+    EXPECT_EQ(at_start[k].clearance, Clearance::collides);
+    EXPECT_EQ(alone.clearance, Clearance::collides);
+    EXPECT_EQ(at_start[k].t, 0);
+    EXPECT_EQ(at_start[k].answer.part, alone.answer.part);
+    EXPECT_EQ(at_start[k].stage, alone.stage);
+  }
 }
 
 // Many targets near the path: a body runs 1,490 along a corridor of 3,000 boxes (1/2 × 1) 1/10
