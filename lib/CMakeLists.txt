@@ -21,7 +21,9 @@ add_library(regrasp_core
   src/io/graph_report.cpp
   src/io/json_format.cpp
   src/io/json_input.cpp
+  src/io/json_lines.cpp
   src/io/oracle.cpp
+  src/io/plan_report.cpp
   src/io/report_html.cpp
   src/io/roadmap_report.cpp
   src/io/svg_drawing.cpp

@@ -3,7 +3,7 @@
 // read, so that a later failure (or a kill) never loses an answer already given.
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "oracle_lines.hpp"
+#include "query_lines.hpp"
 #include "regrasp/io/oracle.hpp"
 
 namespace regrasp::cli {

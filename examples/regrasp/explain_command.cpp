@@ -2,7 +2,7 @@
 // oracle (docs/cli.md). The same query lines as `check`, answered with what the verdict rests on.
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "oracle_lines.hpp"
+#include "query_lines.hpp"
 #include "regrasp/io/oracle.hpp"
 
 namespace regrasp::cli {

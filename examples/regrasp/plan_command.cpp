@@ -1,5 +1,7 @@
 // `regrasp plan`: a query on a roadmap — connect a start and a goal (placement and grasp) and
 // print the path as moves and regrasps (JSON), optionally drawn as SVG.
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -14,57 +16,14 @@
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/io/oracle.hpp"
+#include "regrasp/io/plan_report.hpp"
 #include "regrasp/plan/roadmap_query.hpp"
 #include "regrasp/io/svg_drawing.hpp"
+#include "query_lines.hpp"
 #include "roadmap_cli.hpp"
 
 namespace regrasp::cli {
 namespace {
-
-nlohmann::json placement_json(const Placement& p) { return {p.x, p.y, p.theta}; }
-
-nlohmann::json grasp_values(const Grasp& g) { return parameter_values(g); }
-
-// --queries: one query per line, {"id", "start", "start_grasp", "goal", "goal_grasp"}, each
-// answered with one JSON line (the report of a single query, with its "id"), or {"id", "error":
-// "line N: …"}; the next lines are still answered. Exit status 1 when some line was an error.
-template <class Answer>
-int answer_queries(const po::variables_map& vm, const Problem& problem, const Answer& answer) {
-  const std::string file = vm["queries"].as<std::string>();
-  std::ifstream in(file);
-  if (!in) throw UsageError("cannot read " + file);
-  int status = kExitOk;
-  std::string line;
-  for (std::int64_t number = 1; std::getline(in, line); ++number) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = "line " + std::to_string(number);
-    nlohmann::json id;
-    try {
-      const nlohmann::json q = parse_json(line, where);
-      if (!q.is_object()) throw InputError("a query must be a JSON object");
-      if (q.contains("id")) id = q["id"];
-      for (const auto& [key, value] : q.items())
-        if (key != "id" && key != "start" && key != "start_grasp" && key != "goal" && key != "goal_grasp")
-          throw InputError("unknown field \"" + key + "\"");
-      auto field = [&](const char* name) -> const nlohmann::json& {
-        if (!q.contains(name)) throw InputError(std::string("missing field \"") + name + "\"");
-        return q[name];
-      };
-      const auto a = answer(placement_from_json(field("start"), "start"), grasp_from_json(field("start_grasp"), problem.polygon, "start_grasp"),
-                            placement_from_json(field("goal"), "goal"), grasp_from_json(field("goal_grasp"), problem.polygon, "goal_grasp"),
-                            "start_grasp", "goal_grasp");
-      nlohmann::json out = a.report;
-      out["id"] = id;
-      std::cout << out.dump() << '\n' << std::flush;
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      status = kExitInvalidInput;
-      std::cout << nlohmann::json{{"id", id}, {"error", message.rfind(where, 0) == 0 ? message : where + ": " + message}}.dump()
-                << '\n' << std::flush;
-    }
-  }
-  return status;
-}
 
 // Where plan queries are answered: the problem and its checker, the workspace, the roadmap's
 // options, its grasp graph and the roadmap itself (read from a saved roadmap or built), and the
@@ -87,9 +46,12 @@ void check_plan_usage(const po::variables_map& vm) {
     if (!many && !vm.count(required)) throw UsageError(std::string("--") + required + " is required (or --queries)");
     if (many && vm.count(required)) throw UsageError(std::string("--") + required + ": the queries come from --queries");
   }
-  if (many)
-    for (const char* option : {"svg", "animate"})
-      if (vm.count(option)) throw UsageError(std::string("--") + option + ": draws one query; not with --queries");
+  if (!many) return;
+  for (const char* option : {"svg", "animate"})
+    if (vm.count(option)) throw UsageError(std::string("--") + option + ": draws one query; not with --queries");
+  // Before the roadmap is built, not after.
+  const std::string file = vm["queries"].as<std::string>();
+  if (file != "-" && !std::ifstream(file)) throw UsageError("cannot read " + file + ": " + std::strerror(errno));
 }
 
 // --roadmap FILE: the saved roadmap, the options it fixes refused.
@@ -144,37 +106,11 @@ PlanSetting plan_setting(const po::variables_map& vm) {
   return p;
 }
 
-// The path's steps as JSON: moves (grasp kept), regrasps (placement kept; method and order),
-// combined steps.
-nlohmann::json steps_json(const GraspGraph& extended, const PlanResult& plan) {
-  nlohmann::json steps = nlohmann::json::array();
-  for (const PathStep& s : plan.steps) {
-    nlohmann::json j{{"kind", std::string(to_string(s.kind))}};
-    const Grasp& from = extended.grasps[static_cast<std::size_t>(s.grasp_from)];
-    const Grasp& to = extended.grasps[static_cast<std::size_t>(s.grasp_to)];
-    if (s.kind == PathStep::Kind::move) {
-      j["from"] = placement_json(s.from), j["to"] = placement_json(s.to), j["grasp"] = grasp_values(from);
-    } else {
-      if (s.kind == PathStep::Kind::regrasp)
-        j["at"] = placement_json(s.from);
-      else
-        j["from"] = placement_json(s.from), j["to"] = placement_json(s.to);
-      j["from_grasp"] = grasp_values(from), j["to_grasp"] = grasp_values(to);
-      j["method"] = std::string(to_string(s.method));
-      j["mapping"] = s.mapping;
-      if (s.order) j["order"] = *s.order;
-    }
-    steps.push_back(j);
-  }
-  return steps;
-}
-
 // One query's answer: its start and goal connected to the roadmap, the path, and its report.
 struct PlanAnswer {
   GraspGraph extended;
   PlanResult plan;
   nlohmann::json report;
-  int regrasps = 0;
 };
 
 PlanAnswer answer_plan(const PlanSetting& p, const Placement& start, const Grasp& start_grasp, const Placement& goal,
@@ -187,20 +123,23 @@ PlanAnswer answer_plan(const PlanSetting& p, const Placement& start, const Grasp
   PlanAnswer a;
   a.extended = extend_grasp_graph(*p.checker, p.graph, {start_grasp, goal_grasp}, p.options.threads);
   a.plan = plan_path(*p.checker, *p.environment, a.extended, p.map, {start, n}, {goal, n + 1}, p.options);
-  for (const auto& s : a.plan.steps) a.regrasps += s.kind != PathStep::Kind::move;
-  a.report = {{"found", a.plan.found},
-              {"polygon", p.polygon_name},
-              {"radius_spec", p.radius_text},
-              {"backend", p.checker->name()},
-              {"environment", p.environment_name},
-              {"method", p.method},
-              {"length", a.plan.length},
-              {"regrasps", a.regrasps},
-              {"roadmap", {{"nodes", p.map.nodes.size()}, {"edges", p.map.edges.size()}, {"components", p.map.components.components}}},
-              {"start_connections", a.plan.start_connections},
-              {"goal_connections", a.plan.goal_connections},
-              {"steps", steps_json(a.extended, a.plan)}};
+  a.report = plan_report_json({p.polygon_name, p.radius_text, p.checker->name(), p.environment_name, p.method}, p.map,
+                              a.extended, a.plan);
   return a;
+}
+
+// --queries: one query per line (plan_query_from_json), each answered with the report of a
+// single query and its "id", by the line loop of `check` (its limits and per-line errors).
+int answer_queries(const po::variables_map& vm, const PlanSetting& p) {
+  return answer_lines(vm, vm["queries"].as<std::string>(), [&](std::string_view line, std::int64_t number) {
+    return answer_json_line(line, number, [&](const nlohmann::json& q) {
+      const PlanQuery query = plan_query_from_json(q, p.problem->polygon);
+      nlohmann::json out =
+          answer_plan(p, query.start, query.start_grasp, query.goal, query.goal_grasp, "start_grasp", "goal_grasp").report;
+      out["id"] = query.id;
+      return out;
+    });
+  });
 }
 
 // --animate and --svg of one query's path, written together or neither.
@@ -209,7 +148,7 @@ void draw_plan(const po::variables_map& vm, const PlanSetting& p, const PlanAnsw
   const PlanResult& plan = a.plan;
   const int n = static_cast<int>(p.graph.grasps.size());
   const std::string title = p.environment_name + ": " + p.polygon_name + ", " + p.method + ", " +
-                            (plan.found ? "path with " + std::to_string(a.regrasps) + " regrasp(s)" : "no path");
+                            (plan.found ? "path with " + std::to_string(path_regrasps(plan)) + " regrasp(s)" : "no path");
   auto values = [&](int g) { return parameter_values(a.extended.grasps[static_cast<std::size_t>(g)]); };
   std::vector<std::pair<std::filesystem::path, std::string>> pictures;
   if (vm.count("animate")) {
@@ -264,7 +203,8 @@ int plan_command(int argc, char** argv) {
     ("svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file")
     ("animate", po::value<std::string>(), "also write the path as an animated SVG (the body moving and regrasping) into this file")
     ("roadmap", po::value<std::string>(), "answer on this saved roadmap (`roadmap --out`) instead of building one: its polygon, radius, backend, workspace, method and grasp graph")
-    ("queries", po::value<std::string>(), "several queries, one JSON line each {\"id\", \"start\", \"start_grasp\", \"goal\", \"goal_grasp\"}: one JSON line out for each");
+    ("queries", po::value<std::string>(), "several queries, one JSON line each {\"id\", \"start\", \"start_grasp\", \"goal\", \"goal_grasp\"} ('-': stdin): one JSON line out for each");
+  add_max_line_option(options);
   auto vm = parse_subcommand(argc, argv, options, "regrasp plan --start X,Y,T --start-grasp G --goal X,Y,T --goal-grasp G [options]",
                              "Builds a grasp graph and a roadmap (--nodes, --method), connects the start and the goal\n"
                              "to every roadmap node, and prints the shortest path by placement distance as steps:\n"
@@ -272,17 +212,13 @@ int plan_command(int argc, char** argv) {
   if (!vm) return kExitOk;
   check_plan_usage(*vm);
   const PlanSetting setting = plan_setting(*vm);
-  auto answer = [&](const Placement& start, const Grasp& start_grasp, const Placement& goal, const Grasp& goal_grasp,
-                    const std::string& start_what, const std::string& goal_what) {
-    return answer_plan(setting, start, start_grasp, goal, goal_grasp, start_what, goal_what);
-  };
-  if (vm->count("queries")) return answer_queries(*vm, *setting.problem, answer);
+  if (vm->count("queries")) return answer_queries(*vm, setting);
 
   const Placement start = parse_placement((*vm)["start"].as<std::string>(), "--start");
   const Placement goal = parse_placement((*vm)["goal"].as<std::string>(), "--goal");
   const Grasp start_grasp = parse_grasp_list((*vm)["start-grasp"].as<std::string>(), "--start-grasp");
   const Grasp goal_grasp = parse_grasp_list((*vm)["goal-grasp"].as<std::string>(), "--goal-grasp");
-  const PlanAnswer a = answer(start, start_grasp, goal, goal_grasp, "--start-grasp", "--goal-grasp");
+  const PlanAnswer a = answer_plan(setting, start, start_grasp, goal, goal_grasp, "--start-grasp", "--goal-grasp");
   draw_plan(*vm, setting, a, start, goal);
   std::cout << a.report.dump() << '\n';
   if (!a.plan.found)

@@ -310,6 +310,23 @@ TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
   EXPECT_EQ(first, nlohmann::json::parse(built.out));
   EXPECT_EQ(nlohmann::json::parse(lines[1])["error"], "line 2: start_grasp: not a valid grasp (form closure and fingers apart) for the sampled backend");
   EXPECT_EQ(nlohmann::json::parse(lines[2])["error"], "line 3: unknown field \"colour\"");
+  // The line loop of `check`: its limits and per-line errors, the queries read from stdin too.
+  const std::string good = R"({"id":"a","start":[15,20,0],"goal":[85,20,0],"start_grasp":[0.1654,0.3491,0.5813,0.6663],"goal_grasp":[0.1654,0.3491,0.5813,0.6663]})";
+  const auto limited = run_regrasp("plan --roadmap " + file + " --queries - --max-line-bytes 200",
+                                   good + "\n" + R"({"id":"long","start":[15,20,0)" + std::string(300, ' ') + "]}\n" +
+                                       R"({"id":"wide","start":[1,2,3,4,5,6,7,8,9]})" + "\n" + R"({"id":7})" + "\n[1,\n");
+  EXPECT_EQ(limited.status, 1);
+  const auto answers = limited.lines();
+  ASSERT_EQ(answers.size(), 5u) << limited.out;
+  EXPECT_EQ(nlohmann::json::parse(answers[0]), nlohmann::json::parse(lines[0]));
+  EXPECT_EQ(nlohmann::json::parse(answers[1]),
+            (nlohmann::json{{"id", nullptr}, {"error", "line 2: longer than 200 bytes (--max-line-bytes)"}}));
+  EXPECT_EQ(nlohmann::json::parse(answers[2]),
+            (nlohmann::json{{"id", nullptr}, {"error", "line 3: start: an array of more than 8 entries"}}));
+  EXPECT_EQ(nlohmann::json::parse(answers[3]), (nlohmann::json{{"id", nullptr}, {"error", "line 4: id: expected a string"}}));
+  EXPECT_EQ(nlohmann::json::parse(answers[4])["id"], nullptr);
+  EXPECT_EQ(nlohmann::json::parse(answers[4])["error"].get<std::string>().rfind("line 5: ", 0), 0u);
+  EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --queries " + (dir / "missing.jsonl").string()).status, 2);
   // The file fixes the problem and the roadmap: options that would change them are refused.
   EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --polygon P2 " + query).status, 2);
   EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --queries " + (dir / "q.jsonl").string() + " --svg x.svg").status, 2);

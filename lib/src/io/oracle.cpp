@@ -7,6 +7,7 @@
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/io/json_input.hpp"
+#include "regrasp/io/json_lines.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/finger_mapping.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -50,70 +51,6 @@ std::string string_field(const json& q, const char* field, const char* fallback)
   if (!q[field].is_string()) throw InputError(std::string(field) + ": expected a string");
   return q[field].get<std::string>();
 }
-
-// The shape a query may have, checked over the text before any of it is parsed (a first pass):
-// arrays of at most 8 entries and objects of at most 32 fields, but for the lists that can be
-// long — a polygon's vertices, and anything under "environment". A line of 100 MB of numbers in
-// another place is refused here, costing nothing, where parsing it would take 18 bytes a byte.
-class QueryShape : public nlohmann::json_sax<json> {
- public:
-  explicit QueryShape(std::string where) : where_(std::move(where)) {}
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(json::number_integer_t) override { return value(); }
-  bool number_unsigned(json::number_unsigned_t) override { return value(); }
-  bool number_float(json::number_float_t, const json::string_t&) override { return value(); }
-  bool string(json::string_t&) override { return value(); }
-  bool binary(json::binary_t&) override { return value(); }
-  bool start_object(std::size_t) override {
-    value();
-    levels_.push_back({false, long_inside(), 0});
-    return true;
-  }
-  bool key(json::string_t& k) override {
-    Level& top = levels_.back();
-    if (++top.count > 32) fail("an object of more than 32 fields");
-    if (levels_.size() == 1) field_ = k;
-    top.key = k;
-    return true;
-  }
-  bool end_object() override {
-    levels_.pop_back();
-    return true;
-  }
-  bool start_array(std::size_t) override {
-    value();
-    const bool vertices = levels_.size() == 1 ? field_ == "polygon"
-                                              : levels_.size() == 2 && field_ == "polygon" && levels_.back().key == "vertices";
-    levels_.push_back({true, long_inside() || vertices, 0});
-    return true;
-  }
-  bool end_array() override {
-    levels_.pop_back();
-    return true;
-  }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
-
- private:
-  struct Level {
-    bool array;
-    bool long_allowed;  // a list that may be long (its entries are bounded as usual)
-    std::size_t count;
-    std::string key = {};
-  };
-  bool long_inside() const { return field_ == "environment" && !levels_.empty(); }
-  // One more entry in the enclosing array.
-  bool value() {
-    if (!levels_.empty() && levels_.back().array && ++levels_.back().count > 8 && !levels_.back().long_allowed)
-      fail("an array of more than 8 entries");
-    return true;
-  }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(where_ + ": " + (field_.empty() ? std::string("the query") : field_) + ": " + what);
-  }
-  std::string where_, field_;
-  std::vector<Level> levels_;
-};
 
 void check_fields(const json& q, const std::set<std::string>& allowed) {
   for (const auto& [key, value] : q.items())
@@ -450,38 +387,12 @@ json Oracle::explain(const json& q) {
   return out;
 }
 
-Oracle::Line Oracle::answer_line(std::string_view line, std::int64_t number) {
-  return respond_line(line, number, &Oracle::answer);
+LineAnswer Oracle::answer_line(std::string_view line, std::int64_t number) {
+  return answer_json_line(line, number, [this](const json& query) { return answer(query); });
 }
 
-Oracle::Line Oracle::explain_line(std::string_view line, std::int64_t number) {
-  return respond_line(line, number, &Oracle::explain);
-}
-
-Oracle::Line Oracle::respond_line(std::string_view line, std::int64_t number, json (Oracle::*respond)(const json&)) {
-  const std::string where = "line " + std::to_string(number);
-  json query;
-  auto failed = [&](const std::string& message) {
-    const json id = query.is_object() && query.contains("id") && query["id"].is_string() ? query["id"] : json();
-    const json out{{"id", id}, {"error", where + ": " + message}};
-    return Line{out.dump(-1, ' ', false, json::error_handler_t::replace), true};
-  };
-  try {
-    QueryShape shape(where);
-    query = parse_json(line, where, &shape);
-    return Line{(this->*respond)(query).dump(-1, ' ', false, json::error_handler_t::replace), false};
-  } catch (const InputError& e) {
-    // parse_json's messages name the line already.
-    const std::string message = e.what();
-    return failed(message.rfind(where + ": ", 0) == 0 ? message.substr(where.size() + 2) : message);
-  } catch (const json::exception& e) {
-    return failed(std::string("malformed query: ") + printable(e.what()));
-  } catch (const std::bad_alloc&) {
-    query = json();
-    return failed("out of memory answering this line");
-  } catch (const std::exception& e) {
-    return failed(std::string("internal error: ") + printable(e.what()));
-  }
+LineAnswer Oracle::explain_line(std::string_view line, std::int64_t number) {
+  return answer_json_line(line, number, [this](const json& query) { return explain(query); });
 }
 
 }  // namespace regrasp

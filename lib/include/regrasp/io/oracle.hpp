@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "regrasp/decide/checker.hpp"
+#include "regrasp/io/json_lines.hpp"
 
 namespace regrasp {
 
@@ -28,15 +29,9 @@ class Oracle {
   /// answered throws InputError (or nlohmann::json::exception for a field of the wrong type).
   nlohmann::json answer(const nlohmann::json& query);
 
-  /// One line of `regrasp check`, answered: `text` is the answer's JSON (no newline), or for a
-  /// line that cannot be answered {"id", "error": "line N: …"} (the id when the line has a string
-  /// one, else null) with `error` set. Never throws: whatever goes wrong on one line — bad JSON
-  /// (parse_json's rules), a bad query, running out of memory — is that line's error, and the
-  /// next line is answered afresh. Invalid UTF-8 in an error message is written escaped.
-  struct Line {
-    std::string text;
-    bool error = false;
-  };
+  /// One line of `regrasp check`, answered by answer_json_line (json_lines.hpp): never throws,
+  /// whatever goes wrong on one line is that line's error, and the next line is answered afresh.
+  using Line = LineAnswer;
   Line answer_line(std::string_view line, std::int64_t number);
 
   /// `regrasp explain` (docs/cli.md): the quantities of one state — a grasp query's, or a
@@ -55,9 +50,6 @@ class Oracle {
   /// The checker of a query's polygon and radius. Kept by their JSON text: a query file usually
   /// asks many questions of one polygon (at most 65 are kept).
   const Checker& checker(const nlohmann::json& polygon, const nlohmann::json& radius);
-
-  /// A line answered by `respond` (answer or explain), its failures caught as answer_line says.
-  Line respond_line(std::string_view line, std::int64_t number, nlohmann::json (Oracle::*respond)(const nlohmann::json&));
 
   /// A motion's answer: {"verdict", "witness" | "certificate" | "degenerate"}.
   nlohmann::json motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const;

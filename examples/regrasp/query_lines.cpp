@@ -1,5 +1,5 @@
-// The line loop of `regrasp check` and `regrasp explain` (oracle_lines.hpp).
-#include "oracle_lines.hpp"
+// The line loop of the commands that answer JSON lines (query_lines.hpp).
+#include "query_lines.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -42,16 +42,23 @@ bool read_line(std::istream& in, std::string& line, std::size_t max, bool& too_l
 }  // namespace
 
 void add_line_options(po::options_description& options) {
+  options.add_options()("input", po::value<std::string>()->default_value("-"), "JSON-lines file of queries ('-': stdin)");
+  add_max_line_option(options);
+}
+
+void add_max_line_option(po::options_description& options) {
   options.add_options()
-    ("input", po::value<std::string>()->default_value("-"), "JSON-lines file of queries ('-': stdin)")
     ("max-line-bytes", po::value<std::int64_t>()->default_value(kDefaultMaxLineBytes),
      "longest input line answered; a longer one is answered with an error (default 16 MiB)");
 }
 
-int answer_lines(const po::variables_map& vm, const std::function<Oracle::Line(std::string_view, std::int64_t)>& respond) {
+int answer_lines(const po::variables_map& vm, const LineResponder& respond) {
+  return answer_lines(vm, vm["input"].as<std::string>(), respond);
+}
+
+int answer_lines(const po::variables_map& vm, const std::string& input, const LineResponder& respond) {
   const std::int64_t max_line = vm["max-line-bytes"].as<std::int64_t>();
   if (max_line < 1) throw UsageError("--max-line-bytes: must be at least 1, got " + std::to_string(max_line));
-  const std::string input = vm["input"].as<std::string>();
   std::ifstream file;
   if (input != "-") {
     if (std::filesystem::is_directory(input)) throw UsageError("cannot read " + input + ": it is a directory");
@@ -73,12 +80,9 @@ int answer_lines(const po::variables_map& vm, const std::function<Oracle::Line(s
     }
     ++number;
     if (!too_long && blank(line)) continue;
-    Oracle::Line answer = too_long ? Oracle::Line{nlohmann::json{{"id", nullptr},
-                                                                 {"error", "line " + std::to_string(number) +
-                                                                               ": longer than " + std::to_string(max_line) +
-                                                                               " bytes (--max-line-bytes)"}}.dump(),
-                                                  true}
-                                   : respond(line, number);
+    const LineAnswer answer =
+        too_long ? line_error(number, "longer than " + std::to_string(max_line) + " bytes (--max-line-bytes)")
+                 : respond(line, number);
     if (answer.error) status = kExitInvalidInput;
     std::cout << answer.text << '\n' << std::flush;
     if (!std::cout) throw UsageError("cannot write the answers: " + std::string(std::strerror(errno)));

@@ -1,0 +1,32 @@
+// The line loop of `regrasp check`, `regrasp explain` and `regrasp plan --queries`: one JSON
+// query per input line, one JSON line out for each, in order, each written before the next line
+// is read (so that a later failure, or a kill, never loses an answer already given).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "cli_common.hpp"
+#include "regrasp/io/json_lines.hpp"
+
+namespace regrasp::cli {
+
+/// --input (positional FILE, '-' for stdin) and --max-line-bytes.
+void add_line_options(po::options_description& options);
+/// --max-line-bytes alone (a command whose input file is another option's).
+void add_max_line_option(po::options_description& options);
+
+/// What a line is answered with: answer_json_line (json_lines.hpp) with the command's responder.
+using LineResponder = std::function<LineAnswer(std::string_view line, std::int64_t number)>;
+
+/// Reads the lines of `input` ('-': stdin), at most --max-line-bytes each, and writes
+/// respond(line, number) for each non-blank one (a longer line is that line's error). Exit
+/// status: 0 every line answered, 1 some line was an error; UsageError for unreadable input or
+/// unwritable output.
+int answer_lines(const po::variables_map& vm, const std::string& input, const LineResponder& respond);
+/// The same with the input of --input.
+int answer_lines(const po::variables_map& vm, const LineResponder& respond);
+
+}  // namespace regrasp::cli
