@@ -15,6 +15,7 @@ add_library(regrasp_core
   src/decide/body_collision.cpp
   src/decide/body_motion.cpp
   src/decide/checker.cpp
+  src/decide/motion_validator.cpp
   src/decide/sequential_orders.cpp
   src/decide/state_report.cpp
   src/io/answer_json.cpp

@@ -18,7 +18,7 @@
 #include "problem_geometry.hpp"
 #include "swept_rotation.hpp"
 #include "regrasp/decide/body_collision.hpp"
-#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/exact/exact_motion_validator.hpp"
 
 namespace regrasp::exact {
 namespace {
@@ -212,7 +212,7 @@ BodyGeometry<Ball> placed_body(const Problem& problem, const CertifiedBoundary& 
 
 }  // namespace
 
-CollisionAnswer ExactChecker::check_body(const Environment& environment,
+CollisionAnswer ExactMotionValidator::check_body(const Environment& environment,
                                          const Placement& placement, const std::array<double, 4>& fingers) const {
   const Problem& problem = this->problem();
   // A parameter outside [0, 1) gets FingerParameter's message (InputError); the rest go on.
@@ -238,7 +238,7 @@ CollisionAnswer ExactChecker::check_body(const Environment& environment,
     if (const auto touch = exact_disc_touch(problem, *g, placement, fingers, environment)) return *touch;
   }
   CollisionAnswer answer;
-  options_.escalate([&](slong prec) {
+  options().escalate([&](slong prec) {
     answer = body_collision(placed_body(problem, g->boundary(prec), mean, placement, fingers, prec), environment,
                             BallArith{prec});
     answer.precision = prec;
@@ -247,7 +247,7 @@ CollisionAnswer ExactChecker::check_body(const Environment& environment,
   return answer;
 }
 
-SweptPairs ExactChecker::swept_translation(const Environment& environment, const Placement& from, const Placement& to,
+SweptPairs ExactMotionValidator::swept_translation(const Environment& environment, const Placement& from, const Placement& to,
                                            const std::array<double, 4>& fingers) const {
   if (from.theta != to.theta) throw std::logic_error("swept_translation: the ends of a translation share θ");
   const Problem& problem = this->problem();
@@ -272,7 +272,7 @@ SweptPairs ExactChecker::swept_translation(const Environment& environment, const
                                 RationalArith{}, polygon),
            polygon);
   }
-  options_.escalate([&](slong prec) {
+  options().escalate([&](slong prec) {
     const std::array<bool, 5> open = open_parts(out);
     if (open == std::array<bool, 5>{}) return true;
     const CertifiedBoundary& boundary = g->boundary(prec);
@@ -283,7 +283,7 @@ SweptPairs ExactChecker::swept_translation(const Environment& environment, const
   return out;
 }
 
-std::optional<ExactChecker::PolygonContact> ExactChecker::first_polygon_contact(const Environment& environment, const Placement& from,
+std::optional<ExactMotionValidator::PolygonContact> ExactMotionValidator::first_polygon_contact(const Environment& environment, const Placement& from,
                                                                    const Placement& to, int target) const {
   if (from.theta != 0 || to.theta != 0) throw std::logic_error("first_polygon_contact: a translation at θ = 0");
   const Problem& problem = this->problem();
@@ -343,7 +343,7 @@ Rational wrapped(const Rational& s) {
 
 }  // namespace
 
-std::vector<Truth> ExactChecker::slide_apart(const Environment& environment, const BodyMotion& motion,
+std::vector<Truth> ExactMotionValidator::slide_apart(const Environment& environment, const BodyMotion& motion,
                                              const std::array<Rational, 2>& range, const std::array<Rational, 2>& t,
                                              long arc_vertex) const {
   using namespace collision_detail;
@@ -352,7 +352,7 @@ std::vector<Truth> ExactChecker::slide_apart(const Environment& environment, con
   const Rational x0 = exact_rational(motion.from.x), y0 = exact_rational(motion.from.y);
   const Rational dx = exact_rational(motion.to.x) - x0, dy = exact_rational(motion.to.y) - y0;
   std::vector<Truth> apart(environment.obstacles().size() + 1, Truth::undecided);
-  options_.escalate([&](slong prec) {
+  options().escalate([&](slong prec) {
     const CertifiedBoundary& boundary = geometry().boundary(prec);
     const BallArith arith{prec};
     Ball sn, cs;
@@ -409,7 +409,7 @@ std::vector<Truth> ExactChecker::slide_apart(const Environment& environment, con
   return apart;
 }
 
-std::vector<ExactChecker::Slide> ExactChecker::sliding_stretches(const Environment& environment, const BodyMotion& motion,
+std::vector<ExactMotionValidator::Slide> ExactMotionValidator::sliding_stretches(const Environment& environment, const BodyMotion& motion,
                                                                  int finger) const {
   if (motion.from.theta != motion.to.theta) throw std::logic_error("sliding_stretches: a motion that does not turn");
   const int n = static_cast<int>(motion.stages.size());
@@ -442,13 +442,13 @@ std::vector<ExactChecker::Slide> ExactChecker::sliding_stretches(const Environme
   return out;
 }
 
-SweptPairs ExactChecker::swept_rotation(const Environment& environment, const Placement& at, const std::array<double, 2>& turn,
+SweptPairs ExactMotionValidator::swept_rotation(const Environment& environment, const Placement& at, const std::array<double, 2>& turn,
                                         const std::array<double, 4>& fingers) const {
   const Problem& problem = this->problem();
   const RationalPoint& mean = vertex_mean(problem.polygon);
   SweptPairs out(environment.obstacles().size() + 1);
   for (auto& row : out) row.fill(Truth::undecided);
-  options_.escalate([&](slong prec) {
+  options().escalate([&](slong prec) {
     const TurnBalls turning(Ball::between(turn[0], turn[1]), prec);
     // The turn's direction unknown at this precision: nothing is decided.
     if (turning.sign == 0) return true;

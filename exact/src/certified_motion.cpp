@@ -39,7 +39,7 @@
 #include "parallel_touch.hpp"
 #include "problem_geometry.hpp"
 #include "regrasp/decide/body_collision.hpp"
-#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/exact/exact_motion_validator.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp::exact {
@@ -423,19 +423,25 @@ ProblemGeometry::PlacementData ProblemGeometry::placement_data(const Problem& pr
   return out;
 }
 
-MotionClearance ExactChecker::check_motion(const Environment& environment, const BodyMotion& motion, double sd,
-                                           MotionCertificate* certificate) const {
-  if (!(sd > 0)) throw InputError("sd: the sample distance must be positive");
-  for (double f : motion.fingers)
-    if (!(f >= 0 && f < 1)) (void)FingerParameter::make(f, "fingers");
-  return decide_parts(environment, motion, sd, certificate, kAllParts, false);
+ExactMotionValidator::ExactMotionValidator(const ExactChecker& checker, double sd)
+    : MotionValidator(checker.problem(), sd), checker_(checker) {}
+
+std::unique_ptr<MotionValidator> ExactChecker::motion_validator(double sd) const {
+  return std::make_unique<ExactMotionValidator>(*this, sd);
 }
 
-MotionClearance ExactChecker::decide_parts(const Environment& environment, const BodyMotion& motion, double sd,
-                                           MotionCertificate* certificate, const MotionParts& parts,
-                                           bool start_free) const {
+MotionClearance ExactMotionValidator::check_motion(const Environment& environment, const BodyMotion& motion,
+                                                   MotionCertificate* certificate) const {
+  for (double f : motion.fingers)
+    if (!(f >= 0 && f < 1)) (void)FingerParameter::make(f, "fingers");
+  return decide_parts(environment, motion, certificate, kAllParts, false);
+}
+
+MotionClearance ExactMotionValidator::decide_parts(const Environment& environment, const BodyMotion& motion,
+                                                   MotionCertificate* certificate, const MotionParts& parts,
+                                                   bool start_free) const {
   ContinuousMotion decision(problem(), geometry(), environment, motion);
-  return decision.run(*this, sd, certificate, parts, start_free);
+  return decision.run(*this, sd(), certificate, parts, start_free);
 }
 
 }  // namespace regrasp::exact

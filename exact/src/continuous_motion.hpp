@@ -14,7 +14,7 @@
 #include "problem_geometry.hpp"
 #include "regrasp/decide/body_motion.hpp"
 #include "regrasp/decide/swept_collision.hpp"
-#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/exact/exact_motion_validator.hpp"
 
 namespace regrasp::exact {
 
@@ -74,7 +74,7 @@ class ContinuousMotion {
   /// The decision for the pairs of `parts` alone (index part + 1: the polygon, then the discs);
   /// with `start_free` the body at t = 0 is known to be certainly free (check_body), and is not
   /// asked again.
-  MotionClearance run(const ExactChecker& checker, double sd, MotionCertificate* certificate, const MotionParts& parts,
+  MotionClearance run(const ExactMotionValidator& checker, double sd, MotionCertificate* certificate, const MotionParts& parts,
                       bool start_free);
 
  private:
@@ -84,7 +84,7 @@ class ContinuousMotion {
   // standing polygon's (without a certificate), those a translation's swept regions show apart,
   // and, at θ = 0, the polygon's, whose first contact is then known exactly (settled; the
   // earliest is `hit`).
-  std::vector<Pair> make_pairs(const ExactChecker& checker, MotionCertificate* certificate, const MotionParts& parts,
+  std::vector<Pair> make_pairs(const ExactMotionValidator& checker, MotionCertificate* certificate, const MotionParts& parts,
                                Hit& hit) const;
   // Whether the workspace's boundary is certainly out of the body's reach over the whole motion:
   // the box of its reach lies inside the open rectangle.
@@ -103,7 +103,7 @@ class ContinuousMotion {
   // A pair advancing slowly at t: its finger's stretches decided (for every pair of the finger),
   // then a jump over one, or the turn in place's region shown apart from its target (free
   // throughout).
-  bool slow(const ExactChecker& checker, std::vector<Pair>& pairs, Pair& q, double t, Fallback& fallback,
+  bool slow(const ExactMotionValidator& checker, std::vector<Pair>& pairs, Pair& q, double t, Fallback& fallback,
             MotionCertificate* certificate) const;
 
   // The piece that holds t: the later one at a boundary, the last at t = 1.

@@ -15,7 +15,7 @@ bool ContinuousMotion::bounds_out_of_reach(const std::array<double, 4>& capsule)
          capsule[3] < bounds_[3].inf();
 }
 
-std::vector<Pair> ContinuousMotion::make_pairs(const ExactChecker& checker, MotionCertificate* certificate,
+std::vector<Pair> ContinuousMotion::make_pairs(const ExactMotionValidator& checker, MotionCertificate* certificate,
                                                const MotionParts& parts, Hit& hit) const {
   // Whole targets are settled at once: every point of the body lies within ρ + 2r of the vertex
   // mean (a disc's centre within ρ + r), and the mean moves on the segment from (x_a, y_a) to
@@ -100,12 +100,12 @@ bool ContinuousMotion::jump(Pair& q, double t, MotionCertificate* certificate) c
   return true;
 }
 
-bool ContinuousMotion::slow(const ExactChecker& checker, std::vector<Pair>& pairs, Pair& q, double t, Fallback& fallback,
+bool ContinuousMotion::slow(const ExactMotionValidator& checker, std::vector<Pair>& pairs, Pair& q, double t, Fallback& fallback,
                             MotionCertificate* certificate) const {
   const bool stages_without_turn = !turns_ && motion_.kind != BodyMotion::Kind::move;
   if (stages_without_turn && q.part >= 0 && !fallback.slid[static_cast<std::size_t>(q.part)]) {
     fallback.slid[static_cast<std::size_t>(q.part)] = true;
-    for (const ExactChecker::Slide& slide : checker.sliding_stretches(env_, motion_, q.part))
+    for (const ExactMotionValidator::Slide& slide : checker.sliding_stretches(env_, motion_, q.part))
       for (Pair& p : pairs)
         if (p.part == q.part && slide.apart[static_cast<std::size_t>(p.target + 1)] == Truth::yes)
           p.free.push_back({slide.t0, slide.t1, slide.arc ? 1.0 : 0.0});
@@ -159,7 +159,7 @@ double ContinuousMotion::advance(Placed& placed, const MotionPiece& piece, const
 // the budgets' counters and the answer being made.
 class ContinuousMotion::Run {
  public:
-  Run(const ContinuousMotion& motion, const ExactChecker& checker, double sd, MotionCertificate* certificate);
+  Run(const ContinuousMotion& motion, const ExactMotionValidator& checker, double sd, MotionCertificate* certificate);
   MotionClearance decide(const MotionParts& parts, bool start_free);
 
  private:
@@ -204,7 +204,7 @@ class ContinuousMotion::Run {
   void probe(Pair& q, double tp);
 
   const ContinuousMotion& m_;
-  const ExactChecker& checker_;
+  const ExactMotionValidator& checker_;
   MotionCertificate* certificate_;
   MotionClearance out_;
   // A move's sd grid: `blocked` names its first point not certainly free, and a collision's
@@ -223,7 +223,7 @@ class ContinuousMotion::Run {
   Fallback fallback_;
 };
 
-ContinuousMotion::Run::Run(const ContinuousMotion& motion, const ExactChecker& checker, double sd,
+ContinuousMotion::Run::Run(const ContinuousMotion& motion, const ExactMotionValidator& checker, double sd,
                            MotionCertificate* certificate)
     : m_(motion), checker_(checker), certificate_(certificate) {
   out_.continuous = true;
@@ -392,7 +392,7 @@ MotionClearance ContinuousMotion::Run::decide(const MotionParts& parts, bool sta
   }
 }
 
-MotionClearance ContinuousMotion::run(const ExactChecker& checker, double sd, MotionCertificate* certificate,
+MotionClearance ContinuousMotion::run(const ExactMotionValidator& checker, double sd, MotionCertificate* certificate,
                                       const MotionParts& parts, bool start_free) {
   return Run(*this, checker, sd, certificate).decide(parts, start_free);
 }

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/exact/exact_motion_validator.hpp"
 
 namespace regrasp::exact {
 namespace {
@@ -60,17 +60,17 @@ void append(MotionCertificate& to, const MotionCertificate& from) {
 
 }  // namespace
 
-std::vector<MotionClearance> ExactChecker::check_orders_motion(const Environment& environment, const Placement& at,
+std::vector<MotionClearance> ExactMotionValidator::check_orders_motion(const Environment& environment, const Placement& at,
                                                                const RegraspMotion& motion,
-                                                               const std::vector<Order>& orders, double sd,
-                                                               std::vector<MotionCertificate>* certificates) const {
+                                                                       const std::vector<Order>& orders,
+                                                                       std::vector<MotionCertificate>* certificates) const {
   if (certificates) certificates->assign(orders.size(), {});
   if (orders.empty()) return {};
   std::vector<BodyMotion> motions;
   for (const Order& o : orders) motions.push_back(BodyMotion::regrasp(at, regrasp_stages(motion, Method::sequential, o)));
   // Every order starts with the fingers at `from`: the start alone (no pairs to advance) is
   // asked once, and a start that is not free is every order's answer.
-  const MotionClearance start = decide_parts(environment, motions[0], sd, nullptr, MotionParts{}, false);
+  const MotionClearance start = decide_parts(environment, motions[0], nullptr, MotionParts{}, false);
   if (start.clearance != Clearance::free) return std::vector<MotionClearance>(orders.size(), start);
   struct Sweep {
     MotionClearance answer;
@@ -78,7 +78,7 @@ std::vector<MotionClearance> ExactChecker::check_orders_motion(const Environment
   };
   auto decide = [&](const BodyMotion& m, int part) {
     Sweep s;
-    s.answer = decide_parts(environment, m, sd, certificates ? &s.certificate : nullptr, only(part), true);
+    s.answer = decide_parts(environment, m, certificates ? &s.certificate : nullptr, only(part), true);
     return s;
   };
   const Sweep polygon = decide(motions[0], -1);

@@ -68,7 +68,8 @@ std::string scene_drawing(const po::variables_map& vm, const Problem& problem, c
   std::string title = vm["environment"].as<std::string>();
   if (request.grasp) {
     const std::array<double, 4> fingers = parameter_values(*request.grasp);
-    const CollisionAnswer c = exact::ExactChecker(problem).check_body(environment, at, fingers);
+    // A placement, no motion: the validator's sample distance plays no part.
+    const CollisionAnswer c = exact::ExactChecker(problem).motion_validator(0.1)->check_body(environment, at, fingers);
     std::string answer = c.clearance == Clearance::free       ? "collision-free"
                          : c.clearance == Clearance::collides ? "collides with " +
                                                                (c.obstacle < 0 ? std::string("the boundary")

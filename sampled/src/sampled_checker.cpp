@@ -207,9 +207,13 @@ GraspAnswer SampledChecker::check_grasp(const Grasp& grasp) const {
   return grasp_answer(f, problem.radius);
 }
 
-CollisionAnswer SampledChecker::check_body(const Environment& environment, const Placement& placement,
-                                           const std::array<double, 4>& fingers) const {
+CollisionAnswer SampledMotionValidator::check_body(const Environment& environment, const Placement& placement,
+                                                   const std::array<double, 4>& fingers) const {
   return double_body_collision(problem(), environment, placement, fingers);
+}
+
+std::unique_ptr<MotionValidator> SampledChecker::motion_validator(double sd) const {
+  return std::make_unique<SampledMotionValidator>(problem(), sd);
 }
 
 RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {

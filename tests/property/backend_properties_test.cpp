@@ -23,6 +23,7 @@
 #include "motion_query.hpp"
 #include "recheck.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/exact/exact_motion_validator.hpp"
 #include "regrasp/decide/body_collision.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/finger_travel.hpp"
@@ -1007,7 +1008,7 @@ TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
     if (!env) RC_DISCARD("an invalid random environment");
     const Placement at = random_placement(p, 3.6);
     const std::array<double, 4> f = parameter_values(*test::grasps());
-    const CollisionAnswer e = exact::ExactChecker(p).check_body(*env, at, f);
+    const CollisionAnswer e = exact::ExactChecker(p).motion_validator(0.1)->check_body(*env, at, f);
     const CollisionAnswer d = double_body_collision(p, *env, at, f);
     RC_TAG(c.kind);
     reached("free", e.clearance == Clearance::free);
@@ -1031,7 +1032,8 @@ TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
     if (!env) RC_DISCARD("an invalid random environment");
     const std::array<double, 4> f = parameter_values(*test::grasps());
     const Placement a = random_placement(p, 3.0);
-    const exact::ExactChecker exact(p);
+    const exact::ExactChecker checker(p);
+    const exact::ExactMotionValidator exact(checker, 0.1);
     if (exact.check_body(*env, a, f).clearance != Clearance::free) RC_DISCARD("not free at the start");
     const Placement b{a.x, a.y, a.theta + between(-3.0, 3.0)};
     if (b.theta == a.theta) RC_DISCARD("no turn");
@@ -1042,13 +1044,14 @@ TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
       for (Truth t : row) apart &= t == Truth::no, meets |= t == Truth::yes;
     reached("every pair apart", apart);
     reached("some pair meets", meets);
-    const MotionClearance m = exact.check_motion(*env, BodyMotion::move(a, b, f), 0.1);
+    const MotionClearance m = exact.check_motion(*env, BodyMotion::move(a, b, f));
     if (apart) {
       RC_ASSERT(m.clearance != Clearance::collides);
       const sampled::SampledChecker samples(p, 0.95);
       // 50 steps over the turn (sd against the placement distance, 0.5|Δθ| here).
-      RC_ASSERT(sampled_motion_clearance(samples, *env, BodyMotion::move(a, b, f), placement_distance(a, b) / 50).clearance !=
-                Clearance::collides);
+      RC_ASSERT(sampled_motion_clearance(*samples.motion_validator(placement_distance(a, b) / 50), *env,
+                                         BodyMotion::move(a, b, f))
+                    .clearance != Clearance::collides);
     }
     if (meets) RC_ASSERT(m.clearance != Clearance::free);
   });
@@ -1100,8 +1103,8 @@ TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
     double reach = placement_distance(a, b);
     for (const Stage& st : stages) reach = std::max(reach, st.travel_length(p.boundary));
     if (!(reach > 0)) RC_DISCARD("no motion");
-    const MotionClearance e = exact.check_motion(*env, motion(false), reach / 10);
-    const MotionClearance back = exact.check_motion(*env, motion(true), reach / 10);
+    const MotionClearance e = exact.motion_validator(reach / 10)->check_motion(*env, motion(false));
+    const MotionClearance back = exact.motion_validator(reach / 10)->check_motion(*env, motion(true));
     RC_ASSERT(e.clearance != Clearance::undecided);
     RC_ASSERT(back.clearance == e.clearance);
     reached("free", e.clearance == Clearance::free);
@@ -1138,7 +1141,7 @@ TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
       RC_ASSERT(e.free_until <= e.t);
     }
     for (const int steps : {2, 10, 50}) {
-      const MotionClearance s = samples.check_motion(*env, m, reach / steps);
+      const MotionClearance s = samples.motion_validator(reach / steps)->check_motion(*env, m);
       if (e.clearance == Clearance::free) {
         RC_ASSERT(s.clearance == Clearance::free || near_touch(m.placement(s.t), m.fingers_at(s.t)));
       } else if (s.clearance == Clearance::collides) {

@@ -12,9 +12,9 @@ namespace {
 TEST(BackendByName, NamesEachBackendAndRefusesOthers) {
   const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
   EXPECT_EQ(make_backend("exact")->checker(p)->name(), "exact");
-  EXPECT_TRUE(make_backend("exact")->checker(p)->continuous_motions());
+  EXPECT_TRUE(make_backend("exact")->checker(p)->motion_validator(0.1)->continuous());
   EXPECT_EQ(make_backend("sampled", 0.5)->checker(p)->name(), "sampled");
-  EXPECT_FALSE(make_backend("sampled")->checker(p)->continuous_motions());
+  EXPECT_FALSE(make_backend("sampled")->checker(p)->motion_validator(0.1)->continuous());
   try {
     (void)make_backend("Exact");
     ADD_FAILURE() << "a name in another case is not a backend";

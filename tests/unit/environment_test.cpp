@@ -220,7 +220,7 @@ struct SquareScene {
                      const Placement* where = nullptr) const {
     const std::string text = std::string(R"({"bounds": )") + bounds + R"(, "obstacles": )" + obstacles + "}";
     const Environment e = scene(text.c_str());
-    return checker ? checker->check_body(e, where ? *where : home, fingers)
+    return checker ? checker->motion_validator(0.1)->check_body(e, where ? *where : home, fingers)
                    : double_body_collision(problem, e, where ? *where : home, fingers);
   }
 };
@@ -306,7 +306,7 @@ TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
   for (int k = 0; k < 1500; ++k) {
     const Placement pl{100 * rng.uniform01(), 100 * rng.uniform01(), 2 * std::numbers::pi * rng.uniform01()};
     std::array<double, 4> f{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
-    const CollisionAnswer d = double_body_collision(p, e, pl, f), x = exact.check_body(e, pl, f);
+    const CollisionAnswer d = double_body_collision(p, e, pl, f), x = exact.motion_validator(0.1)->check_body(e, pl, f);
     ASSERT_EQ(x.clearance, d.clearance) << k;
     EXPECT_EQ(x.obstacle, d.obstacle) << k;
     EXPECT_EQ(x.part, d.part) << k;
@@ -384,31 +384,31 @@ TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndADiscOnAP
       nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[["1/6", "1/6"], [-1, 0], [0, -1]]]})"), "touch");
   // Fingers on the long edge, away from the touching corner.
   const std::array<double, 4> f{0.40, 0.45, 0.55, 0.60};
-  const CollisionAnswer a = exact.check_body(e, {0.5, 0.5, 0}, f);
+  const CollisionAnswer a = exact.motion_validator(0.1)->check_body(e, {0.5, 0.5, 0}, f);
   EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.part, -1);
   EXPECT_EQ(a.precision, 0);
   // Moved by 2^-20 either way the answer is certain.
-  EXPECT_EQ(exact.check_body(e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).clearance, Clearance::collides);
-  EXPECT_EQ(exact.check_body(e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).clearance, Clearance::free);
+  EXPECT_EQ(exact.motion_validator(0.1)->check_body(e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).clearance, Clearance::collides);
+  EXPECT_EQ(exact.motion_validator(0.1)->check_body(e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).clearance, Clearance::free);
   // Finger 0 on the bottom edge, its centre at y = 1/6 − 1/50, over the box's top at 19/150.
   const Environment under = environment_from_json(
       nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[[0.3, "19/150"], [0.3, -1], [0.7, -1], [0.7, "19/150"]]]})"),
       "under");
   const std::array<double, 4> g{0.1, 0.45, 0.55, 0.60};
-  const CollisionAnswer disc = exact.check_body(under, {0.5, 0.5, 0}, g);
+  const CollisionAnswer disc = exact.motion_validator(0.1)->check_body(under, {0.5, 0.5, 0}, g);
   EXPECT_EQ(disc.clearance, Clearance::collides);
   EXPECT_EQ(disc.part, 0);
   EXPECT_EQ(disc.obstacle, 0);
   EXPECT_EQ(disc.precision, 0);
   const Environment floor = environment_from_json(nlohmann::json::parse(R"({"bounds": [[-2, "19/150"], [2, 2]], "obstacles": []})"), "floor");
-  const CollisionAnswer side = exact.check_body(floor, {0.5, 0.5, 0}, g);
+  const CollisionAnswer side = exact.motion_validator(0.1)->check_body(floor, {0.5, 0.5, 0}, g);
   EXPECT_EQ(side.clearance, Clearance::collides);
   EXPECT_EQ(side.part, 0);
   EXPECT_EQ(side.obstacle, -1);
-  EXPECT_EQ(exact.check_body(floor, {0.5, 0.5 + 0x1p-20, 0}, g).clearance, Clearance::free);
-  EXPECT_EQ(exact.check_body(under, {0.5, 0.5 + 0x1p-20, 0}, g).clearance, Clearance::free);
-  EXPECT_EQ(exact.check_body(under, {0.5, 0.5 - 0x1p-20, 0}, g).clearance, Clearance::collides);
+  EXPECT_EQ(exact.motion_validator(0.1)->check_body(floor, {0.5, 0.5 + 0x1p-20, 0}, g).clearance, Clearance::free);
+  EXPECT_EQ(exact.motion_validator(0.1)->check_body(under, {0.5, 0.5 + 0x1p-20, 0}, g).clearance, Clearance::free);
+  EXPECT_EQ(exact.motion_validator(0.1)->check_body(under, {0.5, 0.5 - 0x1p-20, 0}, g).clearance, Clearance::collides);
 }
 
 }  // namespace

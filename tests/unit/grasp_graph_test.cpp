@@ -138,9 +138,7 @@ class RefusingChecker final : public Checker {
   SequentialAnswer check_all_orders(const RegraspMotion& m) const override {
     return inner_.check_all_orders(m);
   }
-  CollisionAnswer check_body(const Environment& e, const Placement& at, const std::array<double, 4>& fingers) const override {
-    return inner_.check_body(e, at, fingers);
-  }
+  std::unique_ptr<MotionValidator> motion_validator(double sd) const override { return inner_.motion_validator(sd); }
 
  private:
   const Checker& inner_;

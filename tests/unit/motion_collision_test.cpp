@@ -64,7 +64,7 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollision) {
   const Square s;
   const Environment wall = scene("[[[-0.5, -10], [10, -10], [10, 10], [-0.5, 10]]]");
   std::array<double, 4> f = s.middles;
-  const MotionClearance m = move_clearance(*checker(s.problem), wall, {-5, 1, 0}, {5, 1, 0}, f, 0.4);
+  const MotionClearance m = move_clearance(*checker(s.problem)->motion_validator(0.4), wall, {-5, 1, 0}, {5, 1, 0}, f);
   EXPECT_EQ(m.clearance, Clearance::collides);
   EXPECT_EQ(m.answer.obstacle, 0);
   EXPECT_EQ(m.answer.part, 1);
@@ -81,7 +81,7 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollision) {
     EXPECT_GT(m.free_until, 7.0 / 25);
   }
   // Stopping short of it: free (every sample checked, for the sampled backend).
-  const MotionClearance ok = move_clearance(*checker(s.problem), wall, {-5, 1, 0}, {-2.2, 1, 0}, f, 0.4);
+  const MotionClearance ok = move_clearance(*checker(s.problem)->motion_validator(0.4), wall, {-5, 1, 0}, {-2.2, 1, 0}, f);
   EXPECT_EQ(ok.clearance, Clearance::free);
   EXPECT_EQ(ok.blocked, -1);
   if (GetParam() == 0) {
@@ -101,15 +101,15 @@ TEST_P(MotionCollisionTest, TheShorterRotationTurnsTheWayItsExactWholeTurnsSay) 
   const Environment below = scene("[[[-0.5, -3.5], [0.5, -3.5], [0.5, -2.5], [-0.5, -2.5]]]");
   const Placement down{0, 0, -1.5707963267948966}, up{0, 0, 1.5707963267948968};
   const auto c = checker(needle);
-  EXPECT_EQ(move_clearance(*c, left, down, up, f, 0.1, Rotation::shortest).clearance, Clearance::collides);
-  EXPECT_EQ(move_clearance(*c, left, down, up, f, 0.1, Rotation::direct).clearance, Clearance::free);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Rotation::shortest).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Rotation::direct).clearance, Clearance::free);
   // Back the same way (k = −1: counter-clockwise through the left), or directly (clockwise).
-  EXPECT_EQ(move_clearance(*c, left, up, down, f, 0.1, Rotation::shortest).clearance, Clearance::collides);
-  EXPECT_EQ(move_clearance(*c, left, up, down, f, 0.1, Rotation::direct).clearance, Clearance::free);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Rotation::shortest).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Rotation::direct).clearance, Clearance::free);
   const Placement right{0, 0, 0}, ahead{0, 0, 103.67255756846318}, behind{0, 0, -103.67255756846318};
-  EXPECT_EQ(move_clearance(*c, below, right, ahead, f, 0.1, Rotation::shortest).clearance, Clearance::free);
-  EXPECT_EQ(move_clearance(*c, below, right, behind, f, 0.1, Rotation::shortest).clearance, Clearance::collides);
-  EXPECT_EQ(move_clearance(*c, below, right, ahead, f, 0.1, Rotation::direct).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Rotation::shortest).clearance, Clearance::free);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, behind, f, Rotation::shortest).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Rotation::direct).clearance, Clearance::collides);
 }
 
 // Every finger moves on to the next edge's middle (parallel) or one by one (sequential): finger 0
@@ -119,16 +119,16 @@ TEST_P(MotionCollisionTest, ARegraspAtAFixedPlacementSweepsTheMovingFingers) {
   const Square s;
   const Environment corner = scene("[[[2.35, -0.35], [2.6, -0.35], [2.6, -0.6]]]");
   const Placement home{1, 1, 0};
-  EXPECT_EQ(checker(s.problem)->check_body(corner, home, s.middles).clearance, Clearance::free);
+  EXPECT_EQ(checker(s.problem)->motion_validator(0.1)->check_body(corner, home, s.middles).clearance, Clearance::free);
   const RegraspMotion turn = RegraspMotion::make(s.grasp(0), s.grasp(1), {0, 1, 2, 3}, Interpolation::shortest);
-  const MotionClearance par = regrasp_clearance_at(*checker(s.problem), corner, home, turn, Method::parallel, std::nullopt, 0.05);
+  const MotionClearance par = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn, Method::parallel, std::nullopt);
   EXPECT_EQ(par.clearance, Clearance::collides);
   EXPECT_EQ(par.answer.part, 0);
   EXPECT_GT(par.t, 0.3);
   EXPECT_LT(par.t, 0.7);
   // Sequentially, finger 0 moving first meets it in stage 0; moving last, in stage 3.
-  const MotionClearance first = regrasp_clearance_at(*checker(s.problem), corner, home, turn, Method::sequential, Order{0, 1, 2, 3}, 0.05);
-  const MotionClearance last = regrasp_clearance_at(*checker(s.problem), corner, home, turn, Method::sequential, Order{1, 2, 3, 0}, 0.05);
+  const MotionClearance first = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn, Method::sequential, Order{0, 1, 2, 3});
+  const MotionClearance last = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn, Method::sequential, Order{1, 2, 3, 0});
   EXPECT_EQ(first.clearance, Clearance::collides);
   EXPECT_EQ(last.clearance, Clearance::collides);
   EXPECT_EQ(first.answer.part, 0);
@@ -136,19 +136,19 @@ TEST_P(MotionCollisionTest, ARegraspAtAFixedPlacementSweepsTheMovingFingers) {
   EXPECT_EQ(last.stage, 3);
   EXPECT_LT(first.t, last.t);
   // Without the obstacle every regrasp is free.
-  EXPECT_EQ(regrasp_clearance_at(*checker(s.problem), scene("[]"), home, turn, Method::parallel, std::nullopt, 0.05).clearance,
+  EXPECT_EQ(regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), scene("[]"), home, turn, Method::parallel, std::nullopt).clearance,
             Clearance::free);
   // A combined motion that does not move the body is the regrasp at that placement.
-  const MotionClearance c = combined_clearance(*checker(s.problem), corner, home, home, turn, Method::parallel, std::nullopt, 0.05);
+  const MotionClearance c = combined_clearance(*checker(s.problem)->motion_validator(0.05), corner, home, home, turn, Method::parallel, std::nullopt);
   EXPECT_EQ(c.clearance, Clearance::collides);
   EXPECT_EQ(c.answer.part, 0);
   // Moving the body up by 1 while regrasping carries finger 0 clear of the obstacle at the
   // corner, since by half-way the body has risen by 1/2.
-  const MotionClearance up = combined_clearance(*checker(s.problem), corner, home, {1, 2, 0}, turn, Method::parallel, std::nullopt, 0.05);
+  const MotionClearance up = combined_clearance(*checker(s.problem)->motion_validator(0.05), corner, home, {1, 2, 0}, turn, Method::parallel, std::nullopt);
   EXPECT_EQ(up.clearance, Clearance::free);
   // Sequential combined motions take quarters of t: N is a multiple of 4.
-  const MotionClearance seq = combined_clearance(*checker(s.problem), scene("[]"), home, {1, 2, 0}, turn, Method::sequential,
-                                             Order{0, 1, 2, 3}, 0.05);
+  const MotionClearance seq = combined_clearance(*checker(s.problem)->motion_validator(0.05), scene("[]"), home, {1, 2, 0}, turn, Method::sequential,
+                                             Order{0, 1, 2, 3});
   EXPECT_EQ(seq.clearance, Clearance::free);
   EXPECT_EQ((seq.samples - 1) % 4, 0);
 }
@@ -164,8 +164,8 @@ class ContinuousMotionTest : public ::testing::Test {
 
   // The motion both ways: the same verdict (and the reversed witness within the reversed window).
   MotionClearance both_ways(const Environment& e, const Placement& a, const Placement& b, double sd = 0.1) {
-    const MotionClearance there = move_clearance(exact, e, a, b, s.middles, sd);
-    const MotionClearance back = move_clearance(exact, e, b, a, s.middles, sd);
+    const MotionClearance there = move_clearance(*exact.motion_validator(sd), e, a, b, s.middles);
+    const MotionClearance back = move_clearance(*exact.motion_validator(sd), e, b, a, s.middles);
     EXPECT_EQ(there.clearance, back.clearance);
     return there;
   }
@@ -189,7 +189,7 @@ TEST_F(ContinuousMotionTest, SamplesStepOverASliverAcrossARotation) {
   auto at = [&](double radius, double angle) { return point(1 + radius * std::cos(angle), 1 + radius * std::sin(angle)); };
   const Environment e = scene("[[" + at(1.39, phi) + ", " + at(1.45, phi - 0.001) + ", " + at(1.45, phi + 0.001) + "]]");
   const Placement a{1, 1, 0}, b{1, 1, std::numbers::pi / 8};
-  EXPECT_EQ(move_clearance(samples, e, a, b, s.middles, 0.1).clearance, Clearance::free);
+  EXPECT_EQ(move_clearance(*samples.motion_validator(0.1), e, a, b, s.middles).clearance, Clearance::free);
   const MotionClearance m = both_ways(e, a, b);
   EXPECT_EQ(m.clearance, Clearance::collides);
   EXPECT_EQ(m.answer.part, -1);
@@ -198,7 +198,7 @@ TEST_F(ContinuousMotionTest, SamplesStepOverASliverAcrossARotation) {
   EXPECT_LT(m.t, 0.293);
   EXPECT_LE(m.free_until, m.t);
   // The sampled backend at a finer sd finds it too: 1/8 of the old step puts a sample in the window.
-  EXPECT_EQ(move_clearance(samples, e, a, b, s.middles, 0.0125).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*samples.motion_validator(0.0125), e, a, b, s.middles).clearance, Clearance::collides);
 }
 
 // The square turned by 45° (a diamond; its top vertex at √2 above the centre) moving right by 1,
@@ -210,7 +210,7 @@ TEST_F(ContinuousMotionTest, SamplesStepOverASmallObstacleOnACornersPath) {
   const Environment e = scene("[[" + point(0.125, top - 0.01) + ", " + point(0.135, top + 0.05) + ", " +
                               point(0.115, top + 0.05) + "]]");
   const Placement a{0, 0, std::numbers::pi / 4}, b{1, 0, std::numbers::pi / 4};
-  EXPECT_EQ(move_clearance(samples, e, a, b, s.middles, 0.25).clearance, Clearance::free);
+  EXPECT_EQ(move_clearance(*samples.motion_validator(0.25), e, a, b, s.middles).clearance, Clearance::free);
   const MotionClearance m = both_ways(e, a, b, 0.25);
   EXPECT_EQ(m.clearance, Clearance::collides);
   EXPECT_EQ(m.answer.part, -1);
@@ -266,7 +266,7 @@ TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
   for (const BodyMotion& motion : {BodyMotion::move({0, 0, 0.3}, {1, 0.5, 2.5}, s.middles),
                                    BodyMotion::move({-1.5, 0, 0}, {2, -0.2, 0.05}, s.middles)}) {
     MotionCertificate certificate;
-    const MotionClearance m = exact.check_motion(e, motion, 0.1, &certificate);
+    const MotionClearance m = exact.motion_validator(0.1)->check_motion(e, motion, &certificate);
     ASSERT_EQ(m.clearance, Clearance::free);
     std::map<std::pair<int, int>, std::vector<std::pair<double, double>>> ranges;
     for (const ClearanceCheck& c : certificate.checks) {
@@ -338,7 +338,7 @@ TEST_F(ContinuousMotionTest, SpeedsBoundTheTurn) {
   MotionCertificate certificate;
   // Bounds within the box of the body's reach (ρ + 2r ≈ 1.91 about the path), never met.
   const Environment near_bounds = environment_from_json(nlohmann::json::parse(R"({"bounds": [[-1.8, -1.8], [2.3, 1.8]], "obstacles": []})"), "near");
-  (void)exact.check_motion(near_bounds, BodyMotion::move({0, 0, 0}, {0.5, 0, 2}, s.middles), 0.1, &certificate);
+  (void)exact.motion_validator(0.1)->check_motion(near_bounds, BodyMotion::move({0, 0, 0}, {0.5, 0, 2}, s.middles), &certificate);
   ASSERT_FALSE(certificate.checks.empty());
   for (const ClearanceCheck& c : certificate.checks) {
     const double expected = 0.5 + (c.part < 0 ? 2 * std::sqrt(2.0) : 2 * (std::sqrt(2.0) + 0.25));
@@ -382,13 +382,13 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
       const Environment e = scene_with_box(-2 * k, 4 * k, -k / 2 - k * parse_rational(gap, "gap"));
       for (const auto& [method, order] : {std::pair{Method::parallel, std::optional<Order>{}},
                                           std::pair{Method::sequential, std::optional<Order>{Order{0, 1, 2, 3}}}}) {
-        const MotionClearance m = regrasp_clearance_at(exact, e, home, slide, method, order, 0.1);
+        const MotionClearance m = regrasp_clearance_at(*exact.motion_validator(0.1), e, home, slide, method, order);
         EXPECT_EQ(m.clearance, Clearance::free) << scale << " " << gap << " " << m.open;
       }
     }
     // Raised to y = −s/4 over x ≥ s: finger 0 reaches it half-way.
     const MotionClearance hit =
-        regrasp_clearance_at(exact, scene_with_box(k, 4 * k, -k / 4), home, slide, Method::parallel, std::nullopt, 0.1);
+        regrasp_clearance_at(*exact.motion_validator(0.1), scene_with_box(k, 4 * k, -k / 4), home, slide, Method::parallel, std::nullopt);
     EXPECT_EQ(hit.clearance, Clearance::collides) << scale;
     EXPECT_EQ(hit.answer.part, 0) << scale;
   }
@@ -413,14 +413,14 @@ TEST(SlidingFingers, ATouchOfAParallelEdgeAtAPlacementIsDecidedExactly) {
                                                        top + R"("], [4.8, ")" + top + R"("]]]})"),
                                  "box");
   };
-  const MotionClearance touch = regrasp_clearance_at(exact, box("69/20"), {5, 5, 0}, slide, Method::parallel, std::nullopt, 0.1);
+  const MotionClearance touch = regrasp_clearance_at(*exact.motion_validator(0.1), box("69/20"), {5, 5, 0}, slide, Method::parallel, std::nullopt);
   ASSERT_EQ(touch.clearance, Clearance::collides) << touch.open;
   EXPECT_EQ(touch.answer.part, 0);
   EXPECT_GT(touch.free_until, 0.79);
   EXPECT_LT(touch.t, 0.8);
-  EXPECT_EQ(regrasp_clearance_at(exact, box("3449999999/1000000000"), {5, 5, 0}, slide, Method::parallel, std::nullopt, 0.1).clearance,
+  EXPECT_EQ(regrasp_clearance_at(*exact.motion_validator(0.1), box("3449999999/1000000000"), {5, 5, 0}, slide, Method::parallel, std::nullopt).clearance,
             Clearance::free);
-  EXPECT_EQ(regrasp_clearance_at(exact, box("3450000001/1000000000"), {5, 5, 0}, slide, Method::parallel, std::nullopt, 0.1).clearance,
+  EXPECT_EQ(regrasp_clearance_at(*exact.motion_validator(0.1), box("3450000001/1000000000"), {5, 5, 0}, slide, Method::parallel, std::nullopt).clearance,
             Clearance::collides);
 }
 
@@ -441,8 +441,8 @@ TEST_F(ContinuousMotionTest, AFingerTurningAtAVertexPassesAtAnyGap) {
     nlohmann::json e;
     e["bounds"] = {{-20, -20}, {20, 20}};
     e["obstacles"] = nlohmann::json::array({o});
-    return regrasp_clearance_at(exact, environment_from_json(e, "corner"), {1, 1, 0}, turn, Method::sequential,
-                                Order{0, 1, 2, 3}, 0.1);
+    return regrasp_clearance_at(*exact.motion_validator(0.1), environment_from_json(e, "corner"), {1, 1, 0}, turn, Method::sequential,
+                                Order{0, 1, 2, 3});
   };
   for (const Rational& gap : {Rational(1, 100000), Rational(1, 1000000000), parse_rational("1/1000000000000", "gap")})
     EXPECT_EQ(past(gap).clearance, Clearance::free) << gap;
@@ -486,13 +486,13 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
     if (hit) e["obstacles"].push_back(triangle(2, 0, 1, Rational(-1, 1000)));
     const Environment scene = environment_from_json(e, "scene");
     std::vector<MotionCertificate> certificates;
-    const std::vector<MotionClearance> at_once = exact.check_orders_motion(scene, home, turn, orders, 0.1, &certificates);
+    const std::vector<MotionClearance> at_once = exact.motion_validator(0.1)->check_orders_motion(scene, home, turn, orders, &certificates);
     ASSERT_EQ(at_once.size(), orders.size());
     ASSERT_EQ(certificates.size(), orders.size());
     for (std::size_t k = 0; k < orders.size(); ++k) {
       MotionCertificate own;
       const MotionClearance alone =
-          exact.check_motion(scene, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])), 0.1, &own);
+          exact.motion_validator(0.1)->check_motion(scene, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])), &own);
       const MotionClearance& m = at_once[k];
       ASSERT_EQ(m.clearance, hit ? Clearance::collides : Clearance::free) << k << " " << m.open;
       EXPECT_EQ(alone.clearance, m.clearance) << k;
@@ -531,11 +531,11 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
   }
   // A box across the polygon where it stands: every order collides at t = 0, as alone.
   const Environment blocked = scene("[[[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]]]");
-  const std::vector<MotionClearance> at_start = exact.check_orders_motion(blocked, home, turn, orders, 0.1);
+  const std::vector<MotionClearance> at_start = exact.motion_validator(0.1)->check_orders_motion(blocked, home, turn, orders);
   ASSERT_EQ(at_start.size(), orders.size());
   for (std::size_t k = 0; k < orders.size(); ++k) {
     const MotionClearance alone =
-        exact.check_motion(blocked, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])), 0.1);
+        exact.motion_validator(0.1)->check_motion(blocked, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])));
     EXPECT_EQ(at_start[k].clearance, Clearance::collides);
     EXPECT_EQ(alone.clearance, Clearance::collides);
     EXPECT_EQ(at_start[k].t, 0);
@@ -570,8 +570,7 @@ TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
     const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/20");
     const exact::ExactChecker exact(p);
     MotionCertificate certificate;
-    const MotionClearance m = exact.check_motion(corridor(1.1, 1.2), BodyMotion::move({-745, 0, 0}, {745, 0, 0.05}, {0.05, 0.15, 0.85, 0.95}),
-                                                 0.1, &certificate);
+    const MotionClearance m = exact.motion_validator(0.1)->check_motion(corridor(1.1, 1.2), BodyMotion::move({-745, 0, 0}, {745, 0, 0.05}, {0.05, 0.15, 0.85, 0.95}), &certificate);
     EXPECT_EQ(m.clearance, Clearance::free) << m.open;
     EXPECT_GT(certificate.separations.size(), pairs / 2);
     EXPECT_LT(certificate.checks.size() + certificate.separations.size(), 2 * pairs);
@@ -583,7 +582,7 @@ TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
   const exact::ExactChecker exact(p);
   MotionCertificate certificate;
   const MotionClearance m =
-      exact.check_motion(corridor(1.09, 1.09), BodyMotion::move({-745, 0, 0}, {745, 0, 400}, {0.05, 0.3, 0.55, 0.8}), 0.1, &certificate);
+      exact.motion_validator(0.1)->check_motion(corridor(1.09, 1.09), BodyMotion::move({-745, 0, 0}, {745, 0, 400}, {0.05, 0.3, 0.55, 0.8}), &certificate);
   EXPECT_EQ(m.clearance, Clearance::free) << m.open;
   EXPECT_GT(certificate.checks.size() + certificate.separations.size(), 200000u);
   // Each box is checked against each part a bounded number of times (about 23 on average).

@@ -98,7 +98,7 @@ TEST(NarrowPassage, TheReadmeGraspCannotPassInAnyOrientation) {
   EXPECT_GT(least.bound, kGap);
   // Centred in the gap at its best orientation, it touches both walls.
   const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
-  EXPECT_EQ(exact::ExactChecker(problem).check_body(e, centred_in_gap(problem, parameter_values(g), least.theta),
+  EXPECT_EQ(exact::ExactChecker(problem).motion_validator(0.1)->check_body(e, centred_in_gap(problem, parameter_values(g), least.theta),
                                              parameter_values(g)).clearance,
             Clearance::collides);
 }
@@ -125,7 +125,7 @@ TEST(NarrowPassage, SomeGraspsPassAndOthersCannot) {
   const auto f = parameter_values(grasps[lowest->second]);
   const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
   EXPECT_LT(lowest->first, 11.5);
-  EXPECT_EQ(exact::ExactChecker(problem).check_body(e, centred_in_gap(problem, f, least_height(problem, f).theta), f).clearance,
+  EXPECT_EQ(exact::ExactChecker(problem).motion_validator(0.1)->check_body(e, centred_in_gap(problem, f, least_height(problem, f).theta), f).clearance,
             Clearance::free);
 }
 

@@ -63,7 +63,7 @@ class Connections : public ::testing::TestWithParam<int> {
                             Method m = Method::parallel, RoadmapEdge* edge = nullptr) const {
     RoadmapOptions o;
     o.connection = c, o.method = m, o.sd = 0.1;
-    return connect_nodes(*checker(s.problem), e, s.graph, a, b, o, edge);
+    return connect_nodes(*checker(s.problem)->motion_validator(o.sd), e, s.graph, a, b, o, edge);
   }
 };
 
@@ -114,7 +114,7 @@ TEST_P(Connections, MidwayRegraspsWhereTheMoveIsBlocked) {
   const Environment e = s.environment(
       "[[[9.9, -5], [10.1, -5], [10.1, -1.42], [9.9, -1.42]], [[9.75, 11.45], [10, 12.5], [9.5, 12.5]]]");
   const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
-  EXPECT_EQ(checker(s.problem)->check_body(e, top.placement, parameter_values(s.graph.grasps[0])).clearance, Clearance::free);
+  EXPECT_EQ(checker(s.problem)->motion_validator(0.1)->check_body(e, top.placement, parameter_values(s.graph.grasps[0])).clearance, Clearance::free);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::start), ConnectionOutcome::collision);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::end), ConnectionOutcome::collision);
   RoadmapEdge edge;
@@ -149,10 +149,10 @@ TEST_P(Connections, SeveralRegraspsFollowAGraspGraphPath) {
   for (Connection how : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
     for (Method m : {Method::parallel, Method::sequential}) {
       o.connection = how, o.method = m, o.regrasps = 1;
-      EXPECT_EQ(connect_nodes(*checker(s.problem), e, s.graph, a, goal, o), ConnectionOutcome::not_adjacent);
+      EXPECT_EQ(connect_nodes(*checker(s.problem)->motion_validator(o.sd), e, s.graph, a, goal, o), ConnectionOutcome::not_adjacent);
       o.regrasps = 2;
       RoadmapEdge edge;
-      ASSERT_EQ(connect_nodes(*checker(s.problem), e, s.graph, a, goal, o, &edge), ConnectionOutcome::connected);
+      ASSERT_EQ(connect_nodes(*checker(s.problem)->motion_validator(o.sd), e, s.graph, a, goal, o, &edge), ConnectionOutcome::connected);
       ASSERT_EQ(edge.regrasps.size(), 2u);
       EXPECT_EQ(edge.regrasps[0].from, 0);
       EXPECT_EQ(edge.regrasps[0].to, 1);
@@ -230,7 +230,7 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
     }
   }
   for (const auto& n : m.nodes) {
-    EXPECT_EQ(checker.check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
+    EXPECT_EQ(checker.motion_validator(0.1)->check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
   }
   // Skipping nodes already connected tries fewer pairs; since each connection's outcome does not
   // depend on the roadmap, the components come out the same.
@@ -295,7 +295,7 @@ TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
     EXPECT_GT(chosen.changed_grasps, 0);
     for (std::size_t i = 0; i < chosen.nodes.size(); ++i) {
       const RoadmapNode& n = chosen.nodes[i];
-      EXPECT_EQ(checker.check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
+      EXPECT_EQ(checker.motion_validator(0.1)->check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
       if (n.grasp == one.nodes[i].grasp) continue;
       // Changed: joined to its first connected node j by a grasp equal or adjacent to j's.
       int first = -1;

@@ -471,16 +471,18 @@ void add_roadmap(Results& x, const RoadmapReproductionSpec& spec, const Checker&
   const Roadmap map = build_roadmap(checker, environment, graph, o, rng);
   Tally& tally = x.tallies[{s, static_cast<std::size_t>(b), v, m}];
   tally.add(map);
-  if (b == kSampled)
+  if (b == kSampled) {
+    const auto exact_motions = exact_checker.motion_validator(o.sd);
     for (const RoadmapEdge& e : map.edges) {
       bool collides = false, undecided = false;
       for (const PathStep& step : edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)],
                                              map.nodes[static_cast<std::size_t>(e.b)], o)) {
-        const Clearance c = step_clearance(exact_checker, environment, graph, step, o.sd, o.rotation).clearance;
+        const Clearance c = step_clearance(*exact_motions, environment, graph, step, o.rotation).clearance;
         collides |= c == Clearance::collides, undecided |= c == Clearance::undecided;
       }
       tally.false_edges += collides, tally.undecided_edges += !collides && undecided;
     }
+  }
   // The §5.2 table compares the variants on the same runs: the thesis's rule again.
   if (v == 0 && variants_of(spec, s, b, run) > 1) x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);
 }

@@ -44,30 +44,24 @@ std::string method_label(const std::pair<Connection, Method>& m) {
   return std::string(to_string(m.first)) + (m.second == Method::parallel ? "p" : "s");
 }
 
-// The exact checker, recording how the samples at every sd would have decided each motion it
-// is asked (the motions of the exact roadmap's attempts). Safe to call from several threads.
-class RecordingChecker final : public Checker {
+// The exact motion validator, recording how the samples at every sd would have decided each
+// motion it is asked (the motions of the exact roadmap's attempts). Safe to call from several
+// threads.
+class RecordingValidator final : public MotionValidator {
  public:
-  RecordingChecker(const Checker& exact, const Checker& sampled, const std::vector<double>& sds,
-                   std::vector<std::array<MotionTally, kMotionCategories>>& tallies)
-      : Checker(exact.problem()), exact_(exact), sampled_(sampled), sds_(sds), tallies_(tallies) {}
-  std::string name() const override { return exact_.name(); }
-  GraspAnswer check_grasp(const Grasp& g) const override { return exact_.check_grasp(g); }
-  RegraspAnswer check_parallel(const RegraspMotion& m) const override { return exact_.check_parallel(m); }
-  RegraspAnswer check_sequential(const RegraspMotion& m, const Order& o) const override {
-    return exact_.check_sequential(m, o);
-  }
-  SequentialAnswer check_all_orders(const RegraspMotion& m) const override { return exact_.check_all_orders(m); }
+  RecordingValidator(const MotionValidator& exact, const std::vector<std::unique_ptr<MotionValidator>>& sampled,
+                     std::vector<std::array<MotionTally, kMotionCategories>>& tallies)
+      : MotionValidator(exact.problem(), exact.sd()), exact_(exact), sampled_(sampled), tallies_(tallies) {}
   CollisionAnswer check_body(const Environment& e, const Placement& p, const std::array<double, 4>& f) const override {
     return exact_.check_body(e, p, f);
   }
-  bool continuous_motions() const override { return true; }
-  MotionClearance check_motion(const Environment& e, const BodyMotion& motion, double sd,
+  bool continuous() const override { return true; }
+  MotionClearance check_motion(const Environment& e, const BodyMotion& motion,
                                MotionCertificate* certificate) const override {
-    const MotionClearance exact = exact_.check_motion(e, motion, sd, certificate);
-    std::vector<MotionTally> add(sds_.size());
-    for (std::size_t k = 0; k < sds_.size(); ++k) {
-      const Clearance s = sampled_.check_motion(e, motion, sds_[k]).clearance;
+    const MotionClearance exact = exact_.check_motion(e, motion, certificate);
+    std::vector<MotionTally> add(sampled_.size());
+    for (std::size_t k = 0; k < sampled_.size(); ++k) {
+      const Clearance s = sampled_[k]->check_motion(e, motion).clearance;
       add[k].motions = 1;
       add[k].degenerate = exact.clearance == Clearance::undecided;
       add[k].false_free = s == Clearance::free && exact.clearance == Clearance::collides;
@@ -76,7 +70,7 @@ class RecordingChecker final : public Checker {
     }
     const auto c = static_cast<std::size_t>(motion_category(motion));
     const std::lock_guard<std::mutex> lock(mutex_);
-    for (std::size_t k = 0; k < sds_.size(); ++k) {
+    for (std::size_t k = 0; k < sampled_.size(); ++k) {
       MotionTally& t = tallies_[k][c];
       t.motions += add[k].motions, t.degenerate += add[k].degenerate;
       t.false_free += add[k].false_free, t.false_collision += add[k].false_collision;
@@ -86,9 +80,8 @@ class RecordingChecker final : public Checker {
   }
 
  private:
-  const Checker& exact_;
-  const Checker& sampled_;
-  const std::vector<double>& sds_;
+  const MotionValidator& exact_;
+  const std::vector<std::unique_ptr<MotionValidator>>& sampled_;  // one per sd
   std::vector<std::array<MotionTally, kMotionCategories>>& tallies_;
   mutable std::mutex mutex_;
 };
@@ -326,28 +319,33 @@ CollisionUnit run_collision_unit(const CollisionStudySpec& spec, std::int64_t un
   const Rng roadmap_rng = Rng::stream(spec.seed, stream_key(key + "/roadmap"));
   CollisionUnit out;
   out.unit = unit;
+  // The exact validator at the last sd (its motions are continuous; the sd is the exact
+  // roadmap's M grid), and the samples at every sd.
+  const auto exact_motions = exact.motion_validator(spec.sds.back());
+  std::vector<std::unique_ptr<MotionValidator>> sampled_motions;
+  for (double sd : spec.sds) sampled_motions.push_back(samples.motion_validator(sd));
   std::vector<RoadmapNode> nodes;
   for (const auto& [connection, method] : spec.methods) {
     RoadmapOptions o;
     o.nodes = spec.nodes, o.connection = connection, o.method = method, o.threads = threads;
     auto& tallies = out.motions.emplace_back(spec.sds.size());
-    const RecordingChecker recorder(exact, samples, spec.sds, tallies);
+    const RecordingValidator recorder(*exact_motions, sampled_motions, tallies);
     Rng rng = roadmap_rng;
-    o.sd = spec.sds.back();  // the exact roadmap's M grid (its motions are continuous)
+    o.sd = spec.sds.back();
     const Roadmap exact_map = build_roadmap(recorder, environment, graph, o, rng);
     out.exact_edges.push_back(static_cast<std::int64_t>(exact_map.edges.size()));
     nodes = exact_map.nodes;
     auto& edges = out.edges.emplace_back();
-    for (double sd : spec.sds) {
-      o.sd = sd;
+    for (std::size_t k = 0; k < spec.sds.size(); ++k) {
+      o.sd = spec.sds[k];
       Rng srng = roadmap_rng;
-      const Roadmap map = build_roadmap(samples, environment, graph, o, srng);
+      const Roadmap map = build_roadmap(*sampled_motions[k], environment, graph, o, srng);
       EdgeTally t;
       for (const RoadmapEdge& e : map.edges) {
         ++t.edges;
         bool collides = false, undecided = false;
         for (const PathStep& step : edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)], map.nodes[static_cast<std::size_t>(e.b)], o)) {
-          const Clearance c = step_clearance(exact, environment, graph, step, sd, o.rotation).clearance;
+          const Clearance c = step_clearance(*exact_motions, environment, graph, step, o.rotation).clearance;
           collides |= c == Clearance::collides, undecided |= c == Clearance::undecided;
         }
         t.false_edges += collides, t.undecided += !collides && undecided;
@@ -358,7 +356,7 @@ CollisionUnit run_collision_unit(const CollisionStudySpec& spec, std::int64_t un
   // The probes, on the last roadmap's nodes, in pair order (decided on `threads` threads, the
   // tallies being sums).
   out.probes.resize(spec.sds.size());
-  const RecordingChecker probe(exact, samples, spec.sds, out.probes);
+  const RecordingValidator probe(*exact_motions, sampled_motions, out.probes);
   std::vector<BodyMotion> probes;
   for (std::size_t i = 0; i < nodes.size(); ++i)
     for (std::size_t j = i + 1; j < nodes.size(); ++j) {
@@ -369,7 +367,7 @@ CollisionUnit run_collision_unit(const CollisionStudySpec& spec, std::int64_t un
       probes.push_back(BodyMotion::move(a, {b.x, b.y, a.theta}, fingers));
     }
   parallel_for(static_cast<std::int64_t>(probes.size()), threads, [&](std::int64_t k) {
-    (void)probe.check_motion(environment, probes[static_cast<std::size_t>(k)], spec.sds.back(), nullptr);
+    (void)probe.check_motion(environment, probes[static_cast<std::size_t>(k)], nullptr);
   });
   return out;
 }

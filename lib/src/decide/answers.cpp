@@ -24,4 +24,11 @@ std::string_view to_string(FailureReason r) {
   return r == FailureReason::form_closure ? "form_closure" : "finger_overlap";
 }
 
+Verdict both_hold(Verdict a, Verdict b) {
+  // The weaker of the two, in the order invalid < degenerate < valid.
+  if (a == Verdict::invalid) return a;
+  if (b == Verdict::invalid) return b;
+  return a == Verdict::degenerate ? a : b;
+}
+
 }  // namespace regrasp

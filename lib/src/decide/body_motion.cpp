@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-#include "regrasp/decide/checker.hpp"
+#include "regrasp/decide/motion_validator.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
@@ -44,11 +44,11 @@ struct Sample {
 // first blocked sample and the first collision, numbered from `first`). True when the walk met
 // a certain collision (and stopped there).
 template <class SampleAt>
-bool walk(const Checker& checker, const Environment& environment, std::int64_t n, std::int64_t first,
+bool walk(const MotionValidator& validator, const Environment& environment, std::int64_t n, std::int64_t first,
           SampleAt&& sample, MotionClearance& out) {
   for (std::int64_t k = 0; k <= n; ++k) {
     const Sample s = sample(k);
-    const CollisionAnswer a = checker.check_body(environment, s.placement, s.fingers);
+    const CollisionAnswer a = validator.check_body(environment, s.placement, s.fingers);
     ++out.samples;
     if (a.clearance == Clearance::free) continue;
     if (out.blocked < 0) out.blocked = first + k;
@@ -111,19 +111,25 @@ std::array<double, 4> BodyMotion::fingers_at(double t) const {
   return f;
 }
 
+Verdict motion_verdict(const MotionClearance& m) {
+  return m.clearance == Clearance::free ? Verdict::valid : m.clearance == Clearance::collides ? Verdict::invalid
+                                                                                               : Verdict::degenerate;
+}
+
 std::int64_t move_intervals(double distance, double sd) { return intervals(distance, sd, "move"); }
 std::int64_t regrasp_intervals(double travel_length, double sd) { return intervals(travel_length, sd, "regrasp"); }
 
-MotionClearance sampled_motion_clearance(const Checker& checker, const Environment& environment,
-                                         const BodyMotion& motion, double sd) {
+MotionClearance sampled_motion_clearance(const MotionValidator& validator, const Environment& environment,
+                                         const BodyMotion& motion) {
   MotionClearance out;
-  const OffsetBoundary& boundary = checker.problem().boundary;
+  const double sd = validator.sd();
+  const OffsetBoundary& boundary = validator.problem().boundary;
   const double distance = placement_distance(motion.from, motion.to, motion.rotation);
   const auto parts = static_cast<std::int64_t>(motion.stages.size());
   switch (motion.kind) {
     case BodyMotion::Kind::move: {
       const std::int64_t n = move_intervals(distance, sd);
-      walk(checker, environment, n, 0, [&](std::int64_t k) {
+      walk(validator, environment, n, 0, [&](std::int64_t k) {
         const double t = fraction(k, n);
         return Sample{motion.placement(t), motion.fingers, t};
       }, out);
@@ -139,7 +145,7 @@ MotionClearance sampled_motion_clearance(const Checker& checker, const Environme
           const double u = fraction(motion.backwards ? n - j : j, n);
           return Sample{motion.from, stage_fingers(stage, u), fraction(w * n + j, parts * n), static_cast<int>(k), u};
         };
-        if (walk(checker, environment, n, out.samples, sample, out)) return out;
+        if (walk(validator, environment, n, out.samples, sample, out)) return out;
       }
       return out;
     }
@@ -149,7 +155,7 @@ MotionClearance sampled_motion_clearance(const Checker& checker, const Environme
       std::int64_t n = std::max(move_intervals(distance, sd), parts * regrasp);
       n = (n + parts - 1) / parts * parts;
       const std::int64_t per_part = n / parts;
-      walk(checker, environment, n, 0, [&](std::int64_t k) {
+      walk(validator, environment, n, 0, [&](std::int64_t k) {
         // The regrasp's own sample j lies in stage ⌊j / per_part⌋ (the last sample ends the last stage).
         const std::int64_t j = motion.backwards ? n - k : k;
         const std::int64_t s = std::min(parts - 1, j / per_part);

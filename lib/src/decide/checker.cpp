@@ -8,18 +8,6 @@ OrderVerdicts Checker::all_orders_verdicts(const RegraspMotion& motion, Prepared
   return OrderVerdicts{a.verdict, std::move(a.valid_orders)};
 }
 
-std::vector<MotionClearance> Checker::check_orders_motion(const Environment& environment, const Placement& at,
-                                                          const RegraspMotion& motion, const std::vector<Order>& orders,
-                                                          double sd, std::vector<MotionCertificate>* certificates) const {
-  std::vector<MotionClearance> out;
-  if (certificates) certificates->assign(orders.size(), {});
-  for (std::size_t k = 0; k < orders.size(); ++k) {
-    const BodyMotion m = BodyMotion::regrasp(at, regrasp_stages(motion, Method::sequential, orders[k]));
-    out.push_back(check_motion(environment, m, sd, certificates ? &(*certificates)[k] : nullptr));
-  }
-  return out;
-}
-
 RegraspAnswer StagewiseChecker::check_parallel(const RegraspMotion& motion) const {
   return check_stage_validity(parallel_stage(motion));
 }

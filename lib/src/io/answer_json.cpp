@@ -76,11 +76,6 @@ void add_grasp_answer_to_json(json& out, const GraspAnswer& a) {
   if (a.overlapping_pair >= 0) out["overlapping_fingers"] = kFingerPairs[a.overlapping_pair];
 }
 
-Verdict motion_verdict(const MotionClearance& m) {
-  return m.clearance == Clearance::free ? Verdict::valid : m.clearance == Clearance::collides ? Verdict::invalid
-                                                                                               : Verdict::degenerate;
-}
-
 void add_motion_answer_to_json(json& out, const MotionClearance& m, const MotionCertificate* certificate) {
   if (m.clearance == Clearance::collides) {
     json w{{"t", m.t}, {"reason", "collision"}, {"part", m.answer.part < 0 ? "polygon" : "finger"}};

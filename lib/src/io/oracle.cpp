@@ -110,19 +110,20 @@ json Oracle::motion_json(const MotionClearance& m, const MotionCertificate& cert
   return out;
 }
 
-json Oracle::motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const {
+json Oracle::motion_answer(const MotionValidator& motions, const Environment& environment, const BodyMotion& motion) {
   MotionCertificate certificate;
-  const MotionClearance m = checker.check_motion(environment, motion, sd_, &certificate);
+  const MotionClearance m = motions.check_motion(environment, motion, &certificate);
   return motion_json(m, certificate);
 }
 
-const Checker& Oracle::checker(const json& polygon, const json& radius) {
+const Oracle::Bound& Oracle::bound(const json& polygon, const json& radius) {
   std::string key = polygon.dump() + '|' + radius.dump();
-  if (auto it = problems_.find(key); it != problems_.end()) return *it->second.checker;
+  if (auto it = problems_.find(key); it != problems_.end()) return it->second;
   if (problems_.size() > 64) problems_.clear();
-  Bound bound{std::make_unique<Problem>(problem_from_json(polygon, radius)), nullptr};
+  Bound bound{std::make_unique<Problem>(problem_from_json(polygon, radius)), nullptr, nullptr};
   bound.checker = backend_.checker(*bound.problem);
-  return *problems_.emplace(std::move(key), std::move(bound)).first->second.checker;
+  bound.motions = bound.checker->motion_validator(sd_);
+  return problems_.emplace(std::move(key), std::move(bound)).first->second;
 }
 
 json Oracle::answer(const json& q) {
@@ -134,21 +135,22 @@ json Oracle::answer(const json& q) {
                          ? "query: \"" + query + "\" is not a query; use \"grasp\", \"regrasp\" or \"move\""
                          : "missing field \"query\" (\"grasp\", \"regrasp\" or \"move\")");
   check_fields(q, query == "grasp" ? kGraspFields : query == "move" ? kMoveFields : kRegraspFields);
-  const Checker& checker = this->checker(required(q, "polygon"), required(q, "radius"));
+  const Bound& bound = this->bound(required(q, "polygon"), required(q, "radius"));
+  const Checker& checker = *bound.checker;
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
-  if (!checker.continuous_motions() && (query == "move" || q.contains("environment"))) out["sd"] = sd_;
+  if (!bound.motions->continuous() && (query == "move" || q.contains("environment"))) out["sd"] = sd_;
   if (query == "grasp")
     add_grasp_answer_to_json(out, checker.check_grasp(grasp_from_json(required(q, "grasp"), problem.polygon, "grasp")));
   else if (query == "move")
-    answer_move(q, checker, out);
+    answer_move(q, *bound.motions, out);
   else
-    answer_regrasp(q, checker, out);
+    answer_regrasp(q, bound, out);
   return out;
 }
 
-void Oracle::answer_move(const json& q, const Checker& checker, json& out) const {
-  const Grasp grasp = grasp_from_json(required(q, "grasp"), checker.problem().polygon, "grasp");
+void Oracle::answer_move(const json& q, const MotionValidator& motions, json& out) {
+  const Grasp grasp = grasp_from_json(required(q, "grasp"), motions.problem().polygon, "grasp");
   if (!all_parameters(grasp)) throw InputError("grasp: a move takes its fingers as parameters, not exact contacts");
   const Environment environment = environment_from_query(required(q, "environment"), "environment");
   const std::string rotation = string_field(q, "rotation", "direct");
@@ -157,10 +159,11 @@ void Oracle::answer_move(const json& q, const Checker& checker, json& out) const
   const BodyMotion motion =
       BodyMotion::move(placement_from_json(required(q, "from"), "from"), placement_from_json(required(q, "to"), "to"),
                        parameter_values(grasp), rotation == "direct" ? Rotation::direct : Rotation::shortest);
-  out.update(motion_answer(checker, environment, motion));
+  out.update(motion_answer(motions, environment, motion));
 }
 
-void Oracle::answer_regrasp(const json& q, const Checker& checker, json& out) const {
+void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
+  const Checker& checker = *bound.checker;
   // Among obstacles a regrasp is asked at a placement; both fields or neither.
   std::optional<Environment> environment;
   std::optional<Placement> placement;
@@ -181,11 +184,11 @@ void Oracle::answer_regrasp(const json& q, const Checker& checker, json& out) co
     if (r.order) out["order"] = *r.order;
     add_proof_to_json(out, a);
     if (environment) {
-      // Invalid if either fails; degenerate if either is, and the other does not fail.
-      const json c = motion_answer(checker, *environment, BodyMotion::regrasp(*placement, regrasp_stages(r.motion, r.method, r.order)));
-      out["collision"] = c;
-      const std::string v = c["verdict"].get<std::string>();
-      if (v == "invalid" || (v == "degenerate" && a.verdict == Verdict::valid)) out["verdict"] = v;
+      MotionCertificate certificate;
+      const MotionClearance m = bound.motions->check_motion(
+          *environment, BodyMotion::regrasp(*placement, regrasp_stages(r.motion, r.method, r.order)), &certificate);
+      out["collision"] = motion_json(m, certificate);
+      out["verdict"] = to_string(both_hold(a.verdict, motion_verdict(m)));
     }
     return;
   }
@@ -193,18 +196,18 @@ void Oracle::answer_regrasp(const json& q, const Checker& checker, json& out) co
   out["verdict"] = to_string(a.verdict);
   out["valid_orders"] = a.valid_orders;
   add_proof_to_json(out, a);
-  if (environment) answer_orders(checker, *environment, *placement, r.motion, a, out);
+  if (environment) answer_orders(*bound.motions, *environment, *placement, r.motion, a, out);
 }
 
-void Oracle::answer_orders(const Checker& checker, const Environment& environment, const Placement& placement,
-                           const RegraspMotion& motion, const SequentialAnswer& a, json& out) const {
+void Oracle::answer_orders(const MotionValidator& motions, const Environment& environment, const Placement& placement,
+                           const RegraspMotion& motion, const SequentialAnswer& a, json& out) {
   // The orders' collisions decided together (the parts' sweeps do not depend on the order).
   std::vector<Order> free_orders;
   bool undecided = false;
   json per_order = json::array();
   std::vector<MotionCertificate> certificates;
   const std::vector<MotionClearance> answers =
-      checker.check_orders_motion(environment, placement, motion, a.valid_orders, sd_, &certificates);
+      motions.check_orders_motion(environment, placement, motion, a.valid_orders, &certificates);
   for (std::size_t k = 0; k < a.valid_orders.size(); ++k) {
     const Verdict v = motion_verdict(answers[k]);
     if (v == Verdict::valid) free_orders.push_back(a.valid_orders[k]);
@@ -215,7 +218,8 @@ void Oracle::answer_orders(const Checker& checker, const Environment& environmen
   }
   out["collision"] = {{"orders", per_order}};
   out["valid_orders"] = free_orders;
-  if (a.verdict == Verdict::valid) out["verdict"] = !free_orders.empty() ? "valid" : undecided ? "degenerate" : "invalid";
+  if (a.verdict == Verdict::valid)
+    out["verdict"] = to_string(!free_orders.empty() ? Verdict::valid : undecided ? Verdict::degenerate : Verdict::invalid);
 }
 
 namespace {
@@ -341,7 +345,7 @@ json Oracle::explain(const json& q) {
   if (query == "grasp" && (q.contains("t") || q.contains("stage")))
     throw InputError(std::string(q.contains("t") ? "t" : "stage") + ": a grasp has no instant");
   json answer = this->answer(plain);
-  const Checker& checker = this->checker(q["polygon"], q["radius"]);
+  const Checker& checker = *bound(q["polygon"], q["radius"]).checker;
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}, {"query", query}};
   if (query == "grasp") {

@@ -4,28 +4,27 @@
 
 namespace regrasp {
 
-MotionClearance move_clearance(const Checker& checker, const Environment& environment,
-                           const Placement& a, const Placement& b, const std::array<double, 4>& fingers, double sd,
-                           Rotation rotation) {
-  return checker.check_motion(environment, BodyMotion::move(a, b, fingers, rotation), sd);
+MotionClearance move_clearance(const MotionValidator& validator, const Environment& environment, const Placement& a,
+                               const Placement& b, const std::array<double, 4>& fingers, Rotation rotation) {
+  return validator.check_motion(environment, BodyMotion::move(a, b, fingers, rotation));
 }
 
-MotionClearance stage_clearance_at(const Checker& checker, const Environment& environment,
-                               const Placement& at, const Stage& stage, double sd) {
-  return checker.check_motion(environment, BodyMotion::regrasp(at, {stage}), sd);
+MotionClearance stage_clearance_at(const MotionValidator& validator, const Environment& environment,
+                                   const Placement& at, const Stage& stage) {
+  return validator.check_motion(environment, BodyMotion::regrasp(at, {stage}));
 }
 
-MotionClearance regrasp_clearance_at(const Checker& checker, const Environment& environment,
-                                 const Placement& at, const RegraspMotion& motion, Method method,
-                                 const std::optional<Order>& order, double sd) {
-  return checker.check_motion(environment, BodyMotion::regrasp(at, regrasp_stages(motion, method, order)), sd);
+MotionClearance regrasp_clearance_at(const MotionValidator& validator, const Environment& environment,
+                                     const Placement& at, const RegraspMotion& motion, Method method,
+                                     const std::optional<Order>& order) {
+  return validator.check_motion(environment, BodyMotion::regrasp(at, regrasp_stages(motion, method, order)));
 }
 
-MotionClearance combined_clearance(const Checker& checker, const Environment& environment,
-                               const Placement& a, const Placement& b, const RegraspMotion& motion, Method method,
-                               const std::optional<Order>& order, double sd, Rotation rotation, bool backwards) {
-  return checker.check_motion(environment,
-                              BodyMotion::combined(a, b, regrasp_stages(motion, method, order), rotation, backwards), sd);
+MotionClearance combined_clearance(const MotionValidator& validator, const Environment& environment, const Placement& a,
+                                   const Placement& b, const RegraspMotion& motion, Method method,
+                                   const std::optional<Order>& order, Rotation rotation, bool backwards) {
+  return validator.check_motion(environment,
+                                BodyMotion::combined(a, b, regrasp_stages(motion, method, order), rotation, backwards));
 }
 
 }  // namespace regrasp

@@ -93,9 +93,9 @@ struct GraspHops {
 // One connection attempt (docs/model.md §10), with the thesis §5.2 extension to several regrasps.
 class Connector {
  public:
-  Connector(const Checker& checker, const Environment& environment, const GraspGraph& graph,
+  Connector(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
             const RoadmapOptions& options)
-      : checker_(checker), environment_(environment), graph_(graph), options_(options) {}
+      : motions_(motions), environment_(environment), graph_(graph), options_(options) {}
 
   ConnectionOutcome connect(const RoadmapNode& from, const RoadmapNode& to, RoadmapEdge& made) {
     const int g1 = from.grasp, g2 = to.grasp;
@@ -148,9 +148,9 @@ class Connector {
 
  private:
   MotionClearance move(const Placement& a, const Placement& b, int grasp) {
-    const MotionClearance m = move_clearance(checker_, environment_, a, b,
-                                         parameter_values(graph_.grasps[static_cast<std::size_t>(grasp)]), options_.sd,
-                                         options_.rotation);
+    const MotionClearance m = move_clearance(motions_, environment_, a, b,
+                                             parameter_values(graph_.grasps[static_cast<std::size_t>(grasp)]),
+                                             options_.rotation);
     note(m.clearance);
     return m;
   }
@@ -173,7 +173,7 @@ class Connector {
   Clearance regrasp_clearance(const Placement& at, const RegraspMotion& motion, const std::optional<Order>& o,
                               StageClearances& known) {
     auto clearance = [&](const Stage& stage) {
-      return stage_clearance_at(checker_, environment_, at, stage, options_.sd).clearance;
+      return stage_clearance_at(motions_, environment_, at, stage).clearance;
     };
     auto noted = [&](Clearance c) {
       note(c);
@@ -206,8 +206,8 @@ class Connector {
   std::optional<RegraspHop> hop_moving(const Placement& a, const Placement& b, int u, int v) {
     const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
     for (const auto& o : orders(u, v)) {
-      const Clearance c = combined_clearance(checker_, environment_, a, b, motion, options_.method, o, options_.sd,
-                                       options_.rotation, u > v)
+      const Clearance c = combined_clearance(motions_, environment_, a, b, motion, options_.method, o,
+                                             options_.rotation, u > v)
                               .clearance;
       note(c);
       if (c == Clearance::free) return make_hop(graph_, u, v, options_.method, o);
@@ -225,7 +225,7 @@ class Connector {
   template <class Candidate, class Regrasp>
   bool step_back(const std::vector<Candidate>& candidates, const Placement& p1, const Placement& p2, int g1, int g2,
                  const MotionClearance& m, Regrasp&& regrasp, RoadmapEdge& made) {
-    const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
+    const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), motions_.sd());
     auto connected = [&](std::vector<RegraspHop> chain, const Placement& at) {
       made.regrasps = std::move(chain), made.regrasp_at = at;
       return true;
@@ -243,7 +243,7 @@ class Connector {
         const auto [on, fresh] = move_on.try_emplace(k, Clearance::free);
         if (fresh) {
           on->second = move(at, p2, g2).clearance;
-          if (on->second == Clearance::free && k > 0 && checker_.continuous_motions()) on->second = move(p1, at, g1).clearance;
+          if (on->second == Clearance::free && k > 0 && motions_.continuous()) on->second = move(p1, at, g1).clearance;
         }
         if (on->second == Clearance::free) return connected(std::move(*chain), at);
         break;  // regrasped at the first free placement; the rest of the way is blocked
@@ -327,7 +327,7 @@ class Connector {
         return it->second;
       };
     };
-    const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), options_.sd);
+    const std::int64_t n = move_intervals(placement_distance(p1, p2, options_.rotation), motions_.sd());
     switch (options_.connection) {
       case Connection::start:
       case Connection::end: {
@@ -365,7 +365,7 @@ class Connector {
     return false;
   }
 
-  const Checker& checker_;
+  const MotionValidator& motions_;
   const Environment& environment_;
   const GraspGraph& graph_;
   const RoadmapOptions& options_;
@@ -374,11 +374,11 @@ class Connector {
 
 }  // namespace
 
-ConnectionOutcome connect_nodes(const Checker& checker, const Environment& environment,
+ConnectionOutcome connect_nodes(const MotionValidator& motions, const Environment& environment,
                                 const GraspGraph& graph, const RoadmapNode& from, const RoadmapNode& to,
                                 const RoadmapOptions& options, RoadmapEdge* edge) {
   RoadmapEdge made;
-  const ConnectionOutcome o = Connector(checker, environment, graph, options).connect(from, to, made);
+  const ConnectionOutcome o = Connector(motions, environment, graph, options).connect(from, to, made);
   if (o == ConnectionOutcome::connected && edge) {
     made.a = edge->a, made.b = edge->b;
     *edge = std::move(made);
@@ -389,15 +389,15 @@ ConnectionOutcome connect_nodes(const Checker& checker, const Environment& envir
 namespace {
 
 // Whether the body with grasp `grasp` is certainly free at p.
-bool body_free(const Checker& checker, const Environment& environment, const GraspGraph& graph, const Placement& p,
+bool body_free(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph, const Placement& p,
                int grasp) {
-  return checker.check_body(environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)])).clearance ==
+  return motions.check_body(environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)])).clearance ==
          Clearance::free;
 }
 
 // The nodes (docs/model.md §10): a grasp drawn from the graph, then placements until the body is
 // certainly free.
-void draw_nodes(const Checker& checker, const Environment& environment, const GraspGraph& graph,
+void draw_nodes(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
                 const RoadmapOptions& options, Rng& rng, Roadmap& map) {
   const auto b = environment.bounds_double();
   for (int i = 0; i < options.nodes; ++i) {
@@ -410,7 +410,7 @@ void draw_nodes(const Checker& checker, const Environment& environment, const Gr
       node.placement = {b[0] + (b[2] - b[0]) * rng.uniform01(), b[1] + (b[3] - b[1]) * rng.uniform01(),
                         2 * std::numbers::pi * rng.uniform01()};
       ++map.placement_draws;
-      if (body_free(checker, environment, graph, node.placement, node.grasp)) break;
+      if (body_free(motions, environment, graph, node.placement, node.grasp)) break;
     }
     map.nodes.push_back(node);
   }
@@ -447,9 +447,9 @@ Attempts attempts_of(const Roadmap& map, const RoadmapOptions& options) {
 // The attempts made, each's outcome and edge, independent ones on the worker threads.
 class AttemptRun {
  public:
-  AttemptRun(const Checker& checker, const Environment& environment, const GraspGraph& graph, const RoadmapOptions& options,
+  AttemptRun(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph, const RoadmapOptions& options,
              Roadmap& map, const Attempts& attempts, const std::function<void(std::int64_t, std::int64_t)>& progress)
-      : checker_(checker), environment_(environment), graph_(graph), options_(options), map_(map), attempts_(attempts),
+      : motions_(motions), environment_(environment), graph_(graph), options_(options), map_(map), attempts_(attempts),
         progress_(progress), outcomes_(attempts.pairs.size(), ConnectionOutcome::skipped), made_(attempts.pairs.size()) {}
 
   void run() {
@@ -467,7 +467,7 @@ class AttemptRun {
   void attempt(std::size_t k) {
     const auto [i, j] = attempts_.pairs[k];
     made_[k].a = i, made_[k].b = j;
-    outcomes_[k] = connect_nodes(checker_, environment_, graph_, map_.nodes[static_cast<std::size_t>(i)],
+    outcomes_[k] = connect_nodes(motions_, environment_, graph_, map_.nodes[static_cast<std::size_t>(i)],
                                  map_.nodes[static_cast<std::size_t>(j)], options_, &made_[k]);
   }
   void tick(std::int64_t more) {
@@ -481,7 +481,7 @@ class AttemptRun {
   // connection, and skip-connected skips nodes already in its component.
   void in_order(bool choose);
 
-  const Checker& checker_;
+  const MotionValidator& motions_;
   const Environment& environment_;
   const GraspGraph& graph_;
   const RoadmapOptions& options_;
@@ -511,8 +511,8 @@ bool AttemptRun::settle_grasp(int i, std::size_t k) {
   std::vector<RoadmapEdge> edges(candidates.size(), blank);
   parallel_for(static_cast<std::int64_t>(candidates.size()), options_.threads, [&](std::int64_t q) {
     const int c = candidates[static_cast<std::size_t>(q)];
-    if (c != drawn && !body_free(checker_, environment_, graph_, node.placement, c)) return;
-    tried[static_cast<std::size_t>(q)] = connect_nodes(checker_, environment_, graph_, {node.placement, c},
+    if (c != drawn && !body_free(motions_, environment_, graph_, node.placement, c)) return;
+    tried[static_cast<std::size_t>(q)] = connect_nodes(motions_, environment_, graph_, {node.placement, c},
                                                        map_.nodes[static_cast<std::size_t>(j)], options_,
                                                        &edges[static_cast<std::size_t>(q)]);
   }, {}, 1);
@@ -576,19 +576,25 @@ void AttemptRun::tally() {
 
 }  // namespace
 
-Roadmap build_roadmap(const Checker& checker, const Environment& environment,
+Roadmap build_roadmap(const MotionValidator& motions, const Environment& environment,
                       const GraspGraph& graph, const RoadmapOptions& options, Rng& rng,
                       const std::function<void(std::int64_t, std::int64_t)>& progress) {
   if (graph.grasps.empty()) throw InputError("roadmap: the grasp graph has no grasps");
   if (options.nodes < 1) throw InputError("roadmap: needs at least one node");
   if (options.regrasps < 1) throw InputError("roadmap: an edge needs to allow at least one regrasp");
+  if (motions.sd() != options.sd) throw InputError("roadmap: options.sd differs from the motion validator's sd");
   Roadmap map;
-  draw_nodes(checker, environment, graph, options, rng, map);
+  draw_nodes(motions, environment, graph, options, rng, map);
   const Attempts attempts = attempts_of(map, options);
-  AttemptRun run(checker, environment, graph, options, map, attempts, progress);
+  AttemptRun run(motions, environment, graph, options, map, attempts, progress);
   run.run();
   run.tally();
   return map;
+}
+
+Roadmap build_roadmap(const Checker& checker, const Environment& environment, const GraspGraph& graph,
+                      const RoadmapOptions& options, Rng& rng, const std::function<void(std::int64_t, std::int64_t)>& progress) {
+  return build_roadmap(*checker.motion_validator(options.sd), environment, graph, options, rng, progress);
 }
 
 }  // namespace regrasp

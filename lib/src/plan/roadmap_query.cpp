@@ -76,23 +76,20 @@ std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, con
   return s;
 }
 
-MotionClearance step_clearance(const Checker& checker, const Environment& environment, const GraspGraph& graph,
-                               const PathStep& step, double sd, Rotation rotation) {
+MotionClearance step_clearance(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
+                               const PathStep& step, Rotation rotation) {
   if (step.kind == PathStep::Kind::move)
-    return checker.check_motion(
+    return motions.check_motion(
         environment,
         BodyMotion::move(step.from, step.to, parameter_values(graph.grasps[static_cast<std::size_t>(step.grasp_from)]),
-                         rotation),
-        sd);
+                         rotation));
   const RegraspHop hop{step.grasp_from, step.grasp_to, step.mapping, step.order};
   const RegraspMotion motion = graph_motion(graph, std::min(hop.from, hop.to), std::max(hop.from, hop.to), step.method);
   std::vector<Stage> stages = regrasp_stages(motion, step.method, motion_order(hop));
   const bool backwards = hop.from > hop.to;
-  return checker.check_motion(environment,
-                              step.kind == PathStep::Kind::regrasp
-                                  ? BodyMotion::regrasp(step.from, std::move(stages), backwards)
-                                  : BodyMotion::combined(step.from, step.to, std::move(stages), rotation, backwards),
-                              sd);
+  return motions.check_motion(environment, step.kind == PathStep::Kind::regrasp
+                                               ? BodyMotion::regrasp(step.from, std::move(stages), backwards)
+                                               : BodyMotion::combined(step.from, step.to, std::move(stages), rotation, backwards));
 }
 
 namespace {
@@ -111,16 +108,17 @@ std::vector<PathStep> reversed(std::vector<PathStep> steps) {
 
 }  // namespace
 
-PlanResult plan_path(const Checker& checker, const Environment& environment,
+PlanResult plan_path(const MotionValidator& motions, const Environment& environment,
                      const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
                      const RoadmapOptions& options) {
+  if (motions.sd() != options.sd) throw InputError("plan: options.sd differs from the motion validator's sd");
   const int n = static_cast<int>(map.nodes.size());
   const int s_id = n, g_id = n + 1;
   for (const auto& [node, what] : {std::pair{&start, "start"}, std::pair{&goal, "goal"}}) {
     if (node->grasp < 0 || node->grasp >= static_cast<int>(graph.grasps.size()))
       throw InputError(std::string(what) + ": its grasp is not in the grasp graph");
     const CollisionAnswer c =
-        checker.check_body(environment, node->placement, parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
+        motions.check_body(environment, node->placement, parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
     if (c.clearance != Clearance::free)
       throw InputError(std::string(what) + ": the body is not collision-free there (" +
                        (c.clearance == Clearance::undecided ? std::string("undecided")
@@ -141,7 +139,7 @@ PlanResult plan_path(const Checker& checker, const Environment& environment,
   parallel_for(static_cast<std::int64_t>(attempts.size()), options.threads, [&](std::int64_t k) {
     const auto [a, b] = attempts[static_cast<std::size_t>(k)];
     outcome[static_cast<std::size_t>(k)] =
-        connect_nodes(checker, environment, graph, nodes[static_cast<std::size_t>(a)],
+        connect_nodes(motions, environment, graph, nodes[static_cast<std::size_t>(a)],
                       nodes[static_cast<std::size_t>(b)], options, &made[static_cast<std::size_t>(k)]);
     made[static_cast<std::size_t>(k)].a = a, made[static_cast<std::size_t>(k)].b = b;
   });
@@ -207,6 +205,11 @@ PlanResult plan_path(const Checker& checker, const Environment& environment,
   }
   for (int id : path) result.nodes.push_back(id == s_id ? -1 : id == g_id ? -2 : id);
   return result;
+}
+
+PlanResult plan_path(const Checker& checker, const Environment& environment, const GraspGraph& graph, const Roadmap& map,
+                     const RoadmapNode& start, const RoadmapNode& goal, const RoadmapOptions& options) {
+  return plan_path(*checker.motion_validator(options.sd), environment, graph, map, start, goal, options);
 }
 
 }  // namespace regrasp

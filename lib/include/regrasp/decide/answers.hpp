@@ -20,6 +20,9 @@ enum class Verdict { valid, invalid, degenerate };
 enum class FailureReason { form_closure, finger_overlap };
 
 std::string_view to_string(Verdict v);
+/// The verdict of two conditions that must both hold (a regrasp among obstacles: valid and
+/// collision-free): invalid if either fails, else degenerate if either is undecided, else valid.
+Verdict both_hold(Verdict a, Verdict b);
 std::string_view to_string(FailureReason r);
 
 /// Where a certified backend could not settle a sign at its highest precision (docs/model.md §8).

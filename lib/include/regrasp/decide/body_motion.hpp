@@ -19,7 +19,7 @@
 
 namespace regrasp {
 
-class Checker;
+class MotionValidator;
 
 /// What a motion of the grasped body does: move with its fingers standing, regrasp at a
 /// placement, or both at once (the roadmap's C). A path's steps are of the same kinds.
@@ -87,6 +87,9 @@ struct MotionClearance {
   std::string open;
 };
 
+/// The verdict a motion's clearance gives: free valid, collides invalid, undecided degenerate.
+Verdict motion_verdict(const MotionClearance& m);
+
 /// One clearance a continuous decision certified: at `t` the part `part` (−1: the polygon, 0–3
 /// a finger's disc) is at least `clearance` away from `target` (−1: the workspace's boundary,
 /// else an obstacle), and so stays free of it until `until`, moving at most `speed` per unit of t.
@@ -138,13 +141,13 @@ std::int64_t move_intervals(double distance, double sd);
 /// Sample intervals of a stage whose largest finger travel is `travel_length`, by the same rule.
 std::int64_t regrasp_intervals(double travel_length, double sd);
 
-/// The motion decided by the thesis's samples (docs/model.md §10), each sample one
-/// checker.check_body question. A move has N = move_intervals(d, sd) intervals; a regrasp at a
+/// The motion decided by the thesis's samples at validator.sd() (docs/model.md §10), each sample
+/// one validator.check_body question. A move has N = move_intervals(d, sd) intervals; a regrasp at a
 /// placement samples each stage so that every finger centre moves at most sd between samples
 /// (its own count per stage); a combined motion takes the larger of the move's count and n × the
 /// stages' largest count, rounded up to a multiple of n so that the stages' ends are samples.
 /// Samples are checked in the motion's order and the check stops at the first collision.
-MotionClearance sampled_motion_clearance(const Checker& checker, const Environment& environment,
-                                         const BodyMotion& motion, double sd);
+MotionClearance sampled_motion_clearance(const MotionValidator& validator, const Environment& environment,
+                                         const BodyMotion& motion);
 
 }  // namespace regrasp

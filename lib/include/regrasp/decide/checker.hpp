@@ -1,5 +1,6 @@
 // The one interface both backends implement: is a grasp valid, is a regrasp valid (parallel, or
-// sequential in one order or in any), and the roadmap's collision question (docs/library.md).
+// sequential in one order or in any), and the validator of the body's motions among obstacles
+// that the roadmap asks (motion_validator.hpp; docs/library.md).
 // A checker is bound to one problem when it is made, as OMPL binds a state validity checker to
 // its space: what it derives from the problem is built then, and nothing changes afterwards.
 #pragma once
@@ -10,6 +11,7 @@
 
 #include "regrasp/decide/answers.hpp"
 #include "regrasp/decide/body_motion.hpp"
+#include "regrasp/decide/motion_validator.hpp"
 #include "regrasp/decide/sequential_orders.hpp"
 #include "regrasp/decide/state_report.hpp"
 #include "regrasp/model/environment.hpp"
@@ -70,31 +72,10 @@ class Checker {
     (void)grasp;
     return nullptr;
   }
-  /// The roadmap's collision question (docs/model.md §10): is the body — the polygon and the four finger
-  /// discs at offset-boundary parameters `fingers` — at `placement` clear of every obstacle and
-  /// strictly inside the workspace?
-  virtual CollisionAnswer check_body(const Environment& environment, const Placement& placement,
-                                     const std::array<double, 4>& fingers) const = 0;
-  /// A motion of the body (body_motion.hpp): collision-free over all of it? By default the
-  /// thesis's samples at `sd` (sampled_motion_clearance); a backend that decides every t of the
-  /// continuum overrides it, ignores `sd` except for MotionClearance::blocked, and fills
-  /// `certificate` (if given) with the clearances a `free` answer rests on.
-  virtual MotionClearance check_motion(const Environment& environment, const BodyMotion& motion, double sd,
-                                       MotionCertificate* certificate = nullptr) const {
-    (void)certificate;
-    return sampled_motion_clearance(*this, environment, motion, sd);
-  }
-  /// A sequential regrasp at the placement `at` in each of `orders` (regrasp_stages): one
-  /// check_motion answer per order, and its certificate in `certificates` (if given; one per
-  /// order). By default each order is decided on its own; a backend may decide each part's sweep
-  /// once for all of them, since at a fixed placement what a part sweeps does not depend on the
-  /// order, only when it does (docs/model.md §10).
-  virtual std::vector<MotionClearance> check_orders_motion(const Environment& environment, const Placement& at,
-                                                           const RegraspMotion& motion, const std::vector<Order>& orders,
-                                                           double sd,
-                                                           std::vector<MotionCertificate>* certificates = nullptr) const;
-  /// Whether check_motion decides the continuum (true) or samples (false).
-  virtual bool continuous_motions() const { return false; }
+  /// The body's collision questions among obstacles (motion_validator.hpp), at the sample
+  /// distance `sd` (InputError unless positive and finite); the validator must not outlive this
+  /// checker.
+  virtual std::unique_ptr<MotionValidator> motion_validator(double sd) const = 0;
   /// One state's quantities, for `regrasp explain`: in double, and — from a certified backend —
   /// as enclosures.
   virtual StateReport explain_state(const Grasp& grasp) const { return approximate_report(problem(), grasp); }

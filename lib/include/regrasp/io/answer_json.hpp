@@ -30,7 +30,5 @@ void add_grasp_answer_to_json(nlohmann::json& out, const GraspAnswer& a);
 /// {"checks", "least_clearance", "clearances": [[t, until, target, part, clearance, speed], …]};
 /// for an undecided one "degenerate" {"open": [from, to], "reason"}.
 void add_motion_answer_to_json(nlohmann::json& out, const MotionClearance& m, const MotionCertificate* certificate);
-/// The verdict a motion's clearance gives: free valid, collides invalid, undecided degenerate.
-Verdict motion_verdict(const MotionClearance& m);
 
 }  // namespace regrasp

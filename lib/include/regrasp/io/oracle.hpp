@@ -45,23 +45,25 @@ class Oracle {
  private:
   struct Bound {
     std::unique_ptr<Problem> problem;
-    std::unique_ptr<Checker> checker;  // bound to *problem
+    std::unique_ptr<Checker> checker;          // bound to *problem
+    std::unique_ptr<MotionValidator> motions;  // the checker's, at the oracle's sd
   };
-  /// The checker of a query's polygon and radius. Kept by their JSON text: a query file usually
-  /// asks many questions of one polygon (at most 65 are kept).
-  const Checker& checker(const nlohmann::json& polygon, const nlohmann::json& radius);
+  /// The checker and motion validator of a query's polygon and radius. Kept by their JSON text:
+  /// a query file usually asks many questions of one polygon (at most 65 are kept).
+  const Bound& bound(const nlohmann::json& polygon, const nlohmann::json& radius);
 
   /// A motion's answer: {"verdict", "witness" | "certificate" | "degenerate"}.
-  nlohmann::json motion_answer(const Checker& checker, const Environment& environment, const BodyMotion& motion) const;
+  static nlohmann::json motion_answer(const MotionValidator& motions, const Environment& environment,
+                                      const BodyMotion& motion);
   /// A motion's answer from its clearance and certificate, as motion_answer gives it.
   static nlohmann::json motion_json(const MotionClearance& m, const MotionCertificate& certificate);
   /// The fields a "move" query adds to `out`, and a "regrasp" query's.
-  void answer_move(const nlohmann::json& q, const Checker& checker, nlohmann::json& out) const;
-  void answer_regrasp(const nlohmann::json& q, const Checker& checker, nlohmann::json& out) const;
+  static void answer_move(const nlohmann::json& q, const MotionValidator& motions, nlohmann::json& out);
+  static void answer_regrasp(const nlohmann::json& q, const Bound& bound, nlohmann::json& out);
   /// A sequential regrasp's valid orders among obstacles: each order's collision answer, all
   /// decided together; `out`'s verdict and valid orders then keep the collision-free ones.
-  void answer_orders(const Checker& checker, const Environment& environment, const Placement& placement,
-                     const RegraspMotion& motion, const SequentialAnswer& a, nlohmann::json& out) const;
+  static void answer_orders(const MotionValidator& motions, const Environment& environment, const Placement& placement,
+                            const RegraspMotion& motion, const SequentialAnswer& a, nlohmann::json& out);
 
   const Backend& backend_;
   double sd_;

@@ -109,7 +109,7 @@ struct Roadmap {
 /// cannot make is tried along grasp-graph paths of at most k edges (the first options.paths,
 /// fewest regrasps first), their regrasps made where the method makes its regrasp (S, E, M) or
 /// each over its share of the way (C).
-ConnectionOutcome connect_nodes(const Checker& checker, const Environment& environment,
+ConnectionOutcome connect_nodes(const MotionValidator& motions, const Environment& environment,
                                 const GraspGraph& grasps, const RoadmapNode& from, const RoadmapNode& to,
                                 const RoadmapOptions& options, RoadmapEdge* edge = nullptr);
 
@@ -117,7 +117,13 @@ ConnectionOutcome connect_nodes(const Checker& checker, const Environment& envir
 /// uniformly in the rectangle × [0, 2π) until the body is certainly collision-free, and is then
 /// connected to the existing nodes of its neighbourhood in index order (thesis Algorithm 1).
 /// Under GraspChoice::first_connection the node's grasp is settled by its first connection.
-/// The same generator state gives the same roadmap for any thread count.
+/// The same generator state gives the same roadmap for any thread count. Every collision question
+/// is `motions`'s, whose sd must be options.sd (InputError otherwise): the sampled backend's
+/// samples, and the grid of midway placements for every backend.
+Roadmap build_roadmap(const MotionValidator& motions, const Environment& environment,
+                      const GraspGraph& grasps, const RoadmapOptions& options, Rng& rng,
+                      const std::function<void(std::int64_t, std::int64_t)>& progress = {});
+/// The same with `checker`'s motion validator at options.sd.
 Roadmap build_roadmap(const Checker& checker, const Environment& environment,
                       const GraspGraph& grasps, const RoadmapOptions& options, Rng& rng,
                       const std::function<void(std::int64_t, std::int64_t)>& progress = {});

@@ -48,10 +48,9 @@ std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<Pa
 /// and move (S, E, M), or its combined steps (C).
 std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, const RoadmapNode& b,
                                  const RoadmapOptions& options);
-/// A step decided for collision as the motion it is (docs/model.md §10): by `checker`, at `sd`
-/// for a sampling backend.
-MotionClearance step_clearance(const Checker& checker, const Environment& environment, const GraspGraph& graph,
-                               const PathStep& step, double sd, Rotation rotation = Rotation::direct);
+/// A step decided for collision as the motion it is (docs/model.md §10), by `motions`.
+MotionClearance step_clearance(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
+                               const PathStep& step, Rotation rotation = Rotation::direct);
 
 struct PlanResult {
   bool found = false;
@@ -64,7 +63,11 @@ struct PlanResult {
 /// Connects `start` and `goal` (their grasps are indices into `graph`, which must hold them) to
 /// every node of `map` with the roadmap's own connection method, then finds the shortest path by
 /// placement distance (Dijkstra, ties by node order). InputError when the start or the goal is
-/// not certainly collision-free.
+/// not certainly collision-free, or when motions.sd() is not options.sd.
+PlanResult plan_path(const MotionValidator& motions, const Environment& environment,
+                     const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
+                     const RoadmapOptions& options);
+/// The same with `checker`'s motion validator at options.sd.
 PlanResult plan_path(const Checker& checker, const Environment& environment,
                      const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
                      const RoadmapOptions& options);

@@ -34,12 +34,20 @@ class SampledChecker final : public StagewiseChecker {
   /// the contacts' approximate parameters (approximate_parameter), each finger moving the
   /// `shortest` way.
   RegraspAnswer check_stage_validity(const Stage& stage) const override;
-  /// The collision question in double precision (double_body_collision).
-  CollisionAnswer check_body(const Environment& environment, const Placement& placement,
-                             const std::array<double, 4>& fingers) const override;
+  /// A SampledMotionValidator at `sd`.
+  std::unique_ptr<MotionValidator> motion_validator(double sd) const override;
 
  private:
   double overlap_;
+};
+
+/// The thesis's motions (docs/model.md §10): the body's collision question in double precision
+/// (double_body_collision), and a motion by its samples at sd (sampled_motion_clearance).
+class SampledMotionValidator final : public MotionValidator {
+ public:
+  using MotionValidator::MotionValidator;
+  CollisionAnswer check_body(const Environment& environment, const Placement& placement,
+                             const std::array<double, 4>& fingers) const override;
 };
 
 /// The sampled backend at one overlap: a SampledChecker for each problem.
