@@ -28,6 +28,7 @@ add_executable(regrasp_unit_tests
   unit/backend_by_name_test.cpp
   unit/builtin_polygons_test.cpp
   unit/conclusion_thresholds_test.cpp
+  unit/condition_test.cpp
   unit/conformance_kit_test.cpp
   unit/contact_route_test.cpp
   unit/convex_polygon_test.cpp

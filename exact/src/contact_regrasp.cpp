@@ -53,7 +53,7 @@ BallPoint centre_ball(const Centre& c, const Ball& radius, slong prec) {
 // One certain failure of a condition at an exact instant.
 struct Failure {
   Rational t;
-  int condition;  // 0–3 cofactors, 4–9 pairs
+  Condition condition;
   std::string enclosure;
   long precision;  // 0: exact rational arithmetic
   // A loss of form closure by continuity: the cofactor is of the sign `before_sign` at
@@ -155,10 +155,10 @@ void polynomial_cofactors(const std::array<PieceFinger, 4>& fingers, const std::
     if (z.kind == FirstZero::Kind::exact) {
       const std::array<Rational, 4> v = values_at(z.t);
       const int j = failing_cofactor(v);
-      first = Failure{z.t, j, to_string(v[j]), 0};
+      first = Failure{z.t, cofactor_condition(j), to_string(v[j]), 0};
     } else {
       const Rational before = mu[k].at(z.before);
-      first = Failure{z.t, k, to_string(mu[k].at(z.t)), 0, z.before, sgn(before), to_string(before)};
+      first = Failure{z.t, cofactor_condition(k), to_string(mu[k].at(z.t)), 0, z.before, sgn(before), to_string(before)};
     }
   }
   if (first) consider(*first);
@@ -190,7 +190,7 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
   const std::array<Rational, 4> mu0 = exact_cofactors(problem, start), mu1 = exact_cofactors(problem, end);
   for (const auto& [mu, t] : {std::pair<const std::array<Rational, 4>&, int>{mu0, 0}, {mu1, 1}}) {
     const int k = failing_cofactor(mu);
-    if (k >= 0) consider({Rational(t), k, to_string(mu[k]), 0});
+    if (k >= 0) consider({Rational(t), cofactor_condition(k), to_string(mu[k]), 0});
   }
   int moving = 0;
   bool turning = false;
@@ -201,7 +201,7 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
   } else if (failing_cofactor(mu0) < 0 && failing_cofactor(mu1) < 0 && sgn(mu0[0]) != sgn(mu1[0])) {
     // Both ends in form closure with opposite signs: every cofactor crosses zero; cofactor 0
     // is exactly zero at its crossing.
-    consider({mu0[0] / (mu0[0] - mu1[0]), 0, "0", 0});
+    consider({mu0[0] / (mu0[0] - mu1[0]), Condition::cofactor0, "0", 0});
   }
   piece.sign = sgn(mu0[0]);
   // Distances: in rationals where the centres are, else by balls at rising precision.
@@ -211,16 +211,16 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
   for (int i = 0; i < 4; ++i) c0[i] = centre_of(problem, start[i], r), c1[i] = centre_of(problem, end[i], r);
   for (int q = 0; q < 6; ++q) {
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
-    Failure f{Rational(0), 4 + q, "", 0};
+    Failure f{Rational(0), pair_condition(q), "", 0};
     Outcome outcome = Outcome::undecided;
     if ((fingers[i].turns || fingers[j].turns) && fingers[i].moves && fingers[j].moves) {
       const MovingSeparation m = moving_separation(fingers[i].centre, fingers[j].centre, r2);
       piece.highest = std::max(piece.highest, m.precision);
       if (m.outcome == MovingSeparation::Outcome::apart) outcome = Outcome::apart;
-      if (m.outcome == MovingSeparation::Outcome::fails) outcome = Outcome::fails, f = {m.t, 4 + q, m.value, m.precision};
+      if (m.outcome == MovingSeparation::Outcome::fails) outcome = Outcome::fails, f = {m.t, pair_condition(q), m.value, m.precision};
       if (m.outcome == MovingSeparation::Outcome::touches) {
         outcome = Outcome::fails;
-        f = {m.t, 4 + q, m.value, m.precision};
+        f = {m.t, pair_condition(q), m.value, m.precision};
         f.root = m.instant;
       }
     } else if (fingers[i].turns || fingers[j].turns) {
@@ -229,7 +229,7 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
       const PieceCentre& arc = fingers[turner].centre;
       const ArcSeparation exact = arc_separation(arc.c0, arc.u0, arc.u1, contact_centre(problem, start[other]), r2);
       outcome = exact.outcome == ArcSeparation::Outcome::apart ? Outcome::apart : Outcome::fails;
-      if (outcome == Outcome::fails) f = {exact.t, 4 + q, exact.value, 0};
+      if (outcome == Outcome::fails) f = {exact.t, pair_condition(q), exact.value, 0};
     } else if (c0[i].exact && c0[j].exact && c1[i].exact && c1[j].exact) {
       outcome = exact_distance(minus(*c0[i].exact, *c0[j].exact), minus(*c1[i].exact, *c1[j].exact), 4 * r2, f);
     } else {
@@ -250,14 +250,13 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
         if (exact.outcome == StageSeparation::Outcome::apart) outcome = Outcome::apart;
         if (exact.outcome == StageSeparation::Outcome::fails) {
           outcome = Outcome::fails;
-          f = {exact.t, 4 + q, exact.value, 0};
+          f = {exact.t, pair_condition(q), exact.value, 0};
         }
       }
     }
     if (outcome == Outcome::fails) consider(f);
     if (outcome == Outcome::undecided && !piece.open)
-      piece.open = Degeneracy{0, "0", "1", "fingers " + std::to_string(i) + "," + std::to_string(j), piece.highest, "",
-                              std::nullopt};
+      piece.open = Degeneracy{0, "0", "1", pair_condition(q), piece.highest, "", std::nullopt};
   }
   return piece;
 }
@@ -357,12 +356,12 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     w.enclosure = first->enclosure;
     if (first->before)
       w.sign_change = SignChange{to_string(*first->before), first->before_sign, first->before_value, 0};
-    if (first->condition < 4) {
+    if (is_cofactor(first->condition)) {
       w.reason = FailureReason::form_closure;
-      w.cofactor = first->condition;
+      w.cofactor = cofactor_of(first->condition);
     } else {
       w.reason = FailureReason::finger_overlap;
-      w.fingers = kFingerPairs[first->condition - 4];
+      w.fingers = fingers_of(first->condition);
     }
     return RegraspAnswer::invalid(w);
   }

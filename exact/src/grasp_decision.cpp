@@ -49,12 +49,6 @@ GraspAnswer grasp_answer(const Signs& s, bool& settled, int& open) {
   return a;
 }
 
-// The index (0–9) of the condition a degeneracy names.
-int condition_index(const Degeneracy& d) {
-  for (int c = 0; c < 10; ++c)
-    if (condition_name(c) == d.condition) return c;
-  return -1;
-}
 
 // Settles a static state from its enclosures at rising precision, until both conditions are
 // known or the highest precision.
@@ -120,7 +114,7 @@ GraspAnswer ExactChecker::check_grasp(const Grasp& grasp) const {
     prove_nearby_zero(*shared,
                       {grasp[0].parameter().exact, grasp[1].parameter().exact, grasp[2].parameter().exact,
                        grasp[3].parameter().exact},
-                      condition_index(*a.degeneracy), options_, *a.degeneracy);
+                      a.degeneracy->condition ? index_of(*a.degeneracy->condition) : -1, options_, *a.degeneracy);
   return a;
 }
 

@@ -60,12 +60,6 @@ std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, cons
   return out;
 }
 
-std::string condition_name(int index) {
-  if (index < 4) return "cofactor " + std::to_string(index);
-  const auto& pr = kFingerPairs[index - 4];
-  return "fingers " + std::to_string(pr[0]) + "," + std::to_string(pr[1]);
-}
-
 Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeometry& geometry, const Ball& radius,
                          slong prec, unsigned wanted) {
   Enclosures out;
@@ -100,8 +94,8 @@ Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeo
 }
 
 Degeneracy degeneracy_of(const Enclosures& e, int open, const Rational& t0, const Rational& t1, slong prec) {
-  return Degeneracy{0, to_string(t0), to_string(t1), condition_name(open), static_cast<long>(prec),
-                    open < 4 ? e.cofactor[open].text() : e.distance[open - 4].text(), std::nullopt};
+  return Degeneracy{0, to_string(t0), to_string(t1), condition_at(open), static_cast<long>(prec),
+                    e.of(condition_at(open)).text(), std::nullopt};
 }
 
 std::string interval_text(double lo, double hi) {
@@ -133,7 +127,7 @@ PointJudgement judge(const Signs& s) {
     if (s[k] == Sign::zero) {
       // A certified zero cofactor: not form closure (docs/model.md §3).
       j.failed = true;
-      j.failing = k;
+      j.failing = cofactor_condition(k);
       return j;
     }
     if (s[k] == Sign::positive && pos < 0) pos = k;
@@ -143,7 +137,7 @@ PointJudgement judge(const Signs& s) {
   for (int q = 4; q < 10; ++q) {
     if (s[q] == Sign::negative || s[q] == Sign::zero) {
       j.failed = true;
-      j.failing = q;
+      j.failing = condition_at(q);
       return j;
     }
     open |= s[q] == Sign::undecided;
@@ -151,7 +145,7 @@ PointJudgement judge(const Signs& s) {
   if (pos >= 0 && negc >= 0) {
     // Two certified opposite signs: not form closure; the cofactor named by the one rule.
     j.failed = true;
-    j.failing = form_closure_failure(cofactor_signs(s));
+    j.failing = cofactor_condition(form_closure_failure(cofactor_signs(s)));
     return j;
   }
   j.settled = !open;
@@ -210,17 +204,18 @@ Witness make_witness(const Rational& t, const SettledPoint& p) {
   w.t = to_double(t);
   w.t_exact = exact_text(t);
   w.precision = p.precision;
-  if (j.failing < 4) {
+  if (is_cofactor(j.failing)) {
     w.reason = FailureReason::form_closure;
-    w.cofactor = j.failing;
+    w.cofactor = cofactor_of(j.failing);
   } else {
     w.reason = FailureReason::finger_overlap;
-    w.fingers = kFingerPairs[j.failing - 4];
+    w.fingers = fingers_of(j.failing);
   }
+  const auto k = static_cast<std::size_t>(index_of(j.failing));
   if (p.by_filter)
-    w.enclosure = EnclosureText(p.filtered[j.failing].inf(), p.filtered[j.failing].sup(), interval_text);
+    w.enclosure = EnclosureText(p.filtered[k].inf(), p.filtered[k].sup(), interval_text);
   else
-    w.enclosure = (j.failing < 4 ? p.balls->cofactor[j.failing] : p.balls->distance[j.failing - 4]).text();
+    w.enclosure = p.balls->of(j.failing).text();
   return w;
 }
 

@@ -41,6 +41,9 @@ struct Finger {
 struct Enclosures {
   std::array<Ball, 4> cofactor;
   std::array<Ball, 6> distance;
+  const Ball& of(Condition c) const {
+    return is_cofactor(c) ? cofactor[static_cast<std::size_t>(cofactor_of(c))] : distance[static_cast<std::size_t>(pair_of(c))];
+  }
 };
 
 // A finger's wrench (docs/model.md §3) in balls at working precision p; the cofactors are then
@@ -49,8 +52,6 @@ WrenchT<Ball> wrench_of(const FingerEnclosure& f, slong p);
 // The exact parameter range of one finger over t ∈ [t0, t1], as at most two ranges in [0, 1]
 // (a moving finger may cross the origin).
 std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, const Rational& t0, const Rational& t1);
-// "cofactor k" or "fingers i,j" for condition 0–9.
-std::string condition_name(int index);
 // The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) from four fingers' enclosures;
 // the others are left indeterminate (they certify nothing).
 Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeometry& geometry, const Ball& radius,
@@ -66,7 +67,7 @@ inline std::string exact_text(const Rational& q) { return to_string(q); }
 // settled (which conditions are open).
 struct PointJudgement {
   bool failed = false, settled = false;
-  int failing = -1;  // condition index: 0–3 cofactors, 4–9 pairs
+  Condition failing = Condition::cofactor0;  // when failed
   int sign = 0;      // the common cofactor sign when settled
 };
 

@@ -328,9 +328,12 @@ RegraspAnswer StageSearch::conclusion() {
   RegraspAnswer answer;
   if (unsettled_ || flipped_) {
     answer.verdict = Verdict::degenerate;
-    answer.degeneracy = unsettled_ ? *unsettled_
-                                   : Degeneracy{0, "0", "1", "all four cofactors change sign at one instant",
-                                                static_cast<long>(highest_), "", std::nullopt};
+    if (unsettled_) {
+      answer.degeneracy = *unsettled_;
+    } else {
+      answer.degeneracy = Degeneracy{0, "0", "1", std::nullopt, static_cast<long>(highest_), "", std::nullopt};
+      answer.degeneracy->all_cofactors_flip = true;
+    }
     return answer;
   }
   std::sort(ranges_.begin(), ranges_.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });

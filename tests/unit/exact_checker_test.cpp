@@ -181,7 +181,7 @@ TEST_F(ExactRectangle, ADegenerateAnswerProvesAZeroNearby) {
   const GraspAnswer a = coarse.check_grasp(g);
   ASSERT_EQ(a.verdict, Verdict::degenerate);
   ASSERT_TRUE(a.degeneracy);
-  EXPECT_TRUE(a.degeneracy->condition == "cofactor 1" || a.degeneracy->condition == "cofactor 3") << a.degeneracy->condition;
+  EXPECT_TRUE(a.degeneracy->condition == Condition::cofactor1 || a.degeneracy->condition == Condition::cofactor3);
   EXPECT_GE(a.degeneracy->nearby_finger, 0);
   EXPECT_EQ(a.degeneracy->nearby_bits, 40);
   // At the default 1024 bits the same grasp is decided.

@@ -43,8 +43,17 @@ json certificate_to_json(const Certificate& c) {
   return out;
 }
 
+std::string condition_text(Condition c) {
+  if (is_cofactor(c)) return "cofactor " + std::to_string(cofactor_of(c));
+  const auto pair = fingers_of(c);
+  return "fingers " + std::to_string(pair[0]) + "," + std::to_string(pair[1]);
+}
+
 json degeneracy_to_json(const Degeneracy& d) {
-  json out{{"stage", d.stage}, {"t_range", {d.t0, d.t1}}, {"condition", d.condition}, {"precision", d.precision},
+  const std::string condition = d.condition           ? condition_text(*d.condition)
+                                : d.all_cofactors_flip ? "all four cofactors change sign at one instant"
+                                                       : "";
+  json out{{"stage", d.stage}, {"t_range", {d.t0, d.t1}}, {"condition", condition}, {"precision", d.precision},
            {"enclosure", d.enclosure}};
   if (d.order) out["order"] = *d.order;
   out["zero_nearby"] = d.nearby_finger < 0 ? json()

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "regrasp/model/condition.hpp"
 #include "regrasp/model/grasp.hpp"
 
 namespace regrasp {
@@ -29,7 +30,9 @@ std::string_view to_string(FailureReason r);
 struct Degeneracy {
   int stage = 0;
   std::string t0, t1;     ///< the t-range (exact texts; equal for a single state)
-  std::string condition;  ///< e.g. "cofactor 2" or "fingers 0,1"
+  /// The condition left unsettled; none when it is whether all four cofactors change sign at
+  /// one instant (`all_cofactors_flip`, docs/model.md §8).
+  std::optional<Condition> condition;
   long precision = 0;     ///< bits
   std::string enclosure;  ///< the last enclosure of the condition
   std::optional<Order> order;
@@ -39,6 +42,7 @@ struct Degeneracy {
   /// between). −1 when no finger's shift changes the sign (a zero of even order, or no zero).
   int nearby_finger = -1;
   int nearby_bits = 0;
+  bool all_cofactors_flip = false;
 };
 
 /// Whether the grasped body is clear of the obstacles and the workspace's bounds (docs/model.md

@@ -15,6 +15,8 @@ nlohmann::json witness_to_json(const Witness& w);
 nlohmann::json certificate_to_json(const Certificate& c);
 /// {"stage", "t_range", "condition", "precision", "enclosure", "order"?, "zero_nearby"}
 nlohmann::json degeneracy_to_json(const Degeneracy& d);
+/// "cofactor k" or "fingers i,j".
+std::string condition_text(Condition c);
 
 /// Adds "witness", "certificate" and "degenerate" where the answer has them.
 void add_proof_to_json(nlohmann::json& out, const RegraspAnswer& a);
