@@ -60,7 +60,9 @@ GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, const Exact
     int open = -1;
     a = grasp_answer(signs_of(e), settled, open);
     if (!settled && prec < options.max_precision) return false;
-    if (a.verdict == Verdict::degenerate) a.degeneracy = degeneracy_of(e, open, Rational(0), Rational(0), prec);
+    // Undecided, some condition is open (a cofactor, or a pair once form closure is named).
+    if (a.verdict == Verdict::degenerate && open >= 0)
+      a.degeneracy = degeneracy_of(e, condition_at(open), Rational(0), Rational(0), prec);
     return true;
   });
   return a;
@@ -114,7 +116,7 @@ GraspAnswer ExactChecker::check_grasp(const Grasp& grasp) const {
     prove_nearby_zero(*shared,
                       {grasp[0].parameter().exact, grasp[1].parameter().exact, grasp[2].parameter().exact,
                        grasp[3].parameter().exact},
-                      a.degeneracy->condition ? index_of(*a.degeneracy->condition) : -1, options_, *a.degeneracy);
+                      options_, *a.degeneracy);
   return a;
 }
 
@@ -178,7 +180,7 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
             f[i].wrench = wrench_of(f[i].state, prec);
           }
         }
-        Enclosures e = conditions_of({&f[0], &f[1], &f[2], &f[3]}, *shared, b.radius(), prec, 0x3ffu);
+        Enclosures e = conditions_of({&f[0], &f[1], &f[2], &f[3]}, *shared, b.radius(), prec, ConditionSet::all());
         for (int k = 0; k < 4; ++k)
           if (exact_cofactor[k])
             e.cofactor[k] = Ball::of(*exact_cofactor[k], prec);

@@ -257,14 +257,14 @@ bool IntervalBoundary::enclose_parameters(double lo, double hi, Finger& out) con
 namespace {
 
 // The ten conditions from four fingers' enclosures (docs/model.md §3–§4); upward rounding required.
-void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, unsigned wanted,
+void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, ConditionSet wanted,
                 FilteredSigns& out) {
   std::array<WrenchT<Interval>, 4> w;
   for (int i = 0; i < 4; ++i) w[i] = make_wrench(f[i].contact.x, f[i].contact.y, f[i].normal.x, f[i].normal.y);
   const CofactorMinors<Interval> minors(w);
   for (int k = 0; k < 4; ++k) {
     out.sign[k] = Sign::undecided;
-    if (!(wanted & (1u << k))) continue;
+    if (!wanted.contains(cofactor_condition(k))) continue;
     Interval v = minors.cofactor(k);
     out.value[k] = v;
     out.sign[k] = strict_sign(v);
@@ -272,7 +272,7 @@ void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval
   const Interval four_r2 = Interval(4) * radius * radius;
   for (int q = 0; q < 6; ++q) {
     out.sign[4 + q] = Sign::undecided;
-    if (!(wanted & (1u << (4 + q)))) continue;
+    if (!wanted.contains(pair_condition(q))) continue;
     const auto& pr = kFingerPairs[q];
     const Interval dx = f[pr[0]].centre.x - f[pr[1]].centre.x, dy = f[pr[0]].centre.y - f[pr[1]].centre.y;
     out.value[4 + q] = dx * dx + dy * dy - four_r2;
@@ -280,29 +280,29 @@ void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval
   }
 }
 
-// The conditions that only standing fingers enter (bits as in `wanted`): a cofactor whose three
+// The conditions that only standing fingers enter: a cofactor whose three
 // fingers all stand, a pair of standing fingers. Their values are the same at every instant of
 // the stage, so an instant that reuses the standing fingers' states copies them too.
-unsigned constant_conditions(const Stage& stage) {
-  unsigned moving = 0;
+ConditionSet constant_conditions(const Stage& stage) {
+  unsigned moving = 0;  // a bit per moving finger
   for (int i = 0; i < 4; ++i)
     if (stage.fingers[i].moves()) moving |= 1u << i;
-  unsigned out = 0;
+  ConditionSet out;
   for (int k = 0; k < 4; ++k)
-    if ((moving & ~(1u << k)) == 0) out |= 1u << k;
+    if ((moving & ~(1u << k)) == 0) out.insert(cofactor_condition(k));
   for (int q = 0; q < 6; ++q)
-    if (!(moving & (1u << kFingerPairs[q][0])) && !(moving & (1u << kFingerPairs[q][1]))) out |= 1u << (4 + q);
+    if (!(moving & (1u << kFingerPairs[q][0])) && !(moving & (1u << kFingerPairs[q][1]))) out.insert(pair_condition(q));
   return out;
 }
 
 // The conditions in `wanted`, those in `constant` copied from `standing` (its states of the
 // standing fingers are the ones in `f`, so the copies equal what computing them would give).
-void conditions_reusing(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, unsigned wanted,
-                        const IntervalBoundary::Instant* standing, unsigned constant, FilteredSigns& out) {
-  if (!standing) constant = 0;
-  conditions(f, radius, wanted & ~constant, out);
-  for (int c = 0; c < 10; ++c)
-    if (wanted & constant & (1u << c)) {
+void conditions_reusing(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, ConditionSet wanted,
+                        const IntervalBoundary::Instant* standing, ConditionSet constant, FilteredSigns& out) {
+  if (!standing) constant = {};
+  conditions(f, radius, wanted - constant, out);
+  for (int c = 0; c < kConditionCount; ++c)
+    if ((wanted & constant).contains(condition_at(c))) {
       out.value[c] = standing->value[c];
       out.sign[c] = strict_sign(out.value[c]);
     }
@@ -310,7 +310,7 @@ void conditions_reusing(const std::array<IntervalBoundary::Finger, 4>& f, const 
 
 }  // namespace
 
-bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out,
+bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, ConditionSet wanted, FilteredSigns& out,
                              const Instant* standing) const {
   CGAL::Protect_FPU_rounding<true> upward;
   std::array<Finger, 4> f;
@@ -336,7 +336,7 @@ bool IntervalBoundary::instant(const Stage& stage, double t_lo, double t_hi, Ins
     }
   }
   FilteredSigns fs;
-  conditions_reusing(out.finger, radius_, 0x3ffu, standing, constant_conditions(stage), fs);
+  conditions_reusing(out.finger, radius_, ConditionSet::all(), standing, constant_conditions(stage), fs);
   out.value = fs.value;
   return true;
 }
@@ -350,7 +350,7 @@ bool IntervalBoundary::stage_finger_at(const StageFinger& f, bool at_end, Finger
 void IntervalBoundary::complete(Instant& out) const {
   CGAL::Protect_FPU_rounding<true> upward;
   FilteredSigns fs;
-  conditions(out.finger, radius_, 0x3ffu, fs);
+  conditions(out.finger, radius_, ConditionSet::all(), fs);
   out.value = fs.value;
 }
 
@@ -359,7 +359,7 @@ bool IntervalBoundary::grasp(const std::array<double, 4>& parameters, Instant& o
   for (int i = 0; i < 4; ++i)
     if (!enclose(widen(parameters[i]), out.finger[i], &out.feature[i])) return false;
   FilteredSigns fs;
-  conditions(out.finger, radius_, 0x3ffu, fs);
+  conditions(out.finger, radius_, ConditionSet::all(), fs);
   out.value = fs.value;
   return true;
 }
@@ -412,7 +412,7 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_rule(const Stage& stage, con
 }
 
 IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, const Instant& a, const Instant& b,
-                                                          double t0, double t1, unsigned wanted, FilteredSigns& out,
+                                                          double t0, double t1, ConditionSet wanted, FilteredSigns& out,
                                                           double& candidate) const {
   candidate = std::nan("");
   const PieceRule rule = piece_rule(stage, a, b);
@@ -423,7 +423,7 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
   // angle (proofs/arc_sinusoid.md); in both, equal strict signs at the ends hold throughout.
   for (int k = 0; k < 4; ++k) {
     const Sign sa = strict_sign(a.value[k]);
-    out.sign[k] = (wanted & (1u << k)) && sa == strict_sign(b.value[k]) ? sa : Sign::undecided;
+    out.sign[k] = wanted.contains(cofactor_condition(k)) && sa == strict_sign(b.value[k]) ? sa : Sign::undecided;
   }
   const Interval four_r2 = Interval(4) * radius_ * radius_;
   auto minus = [](const Point& p, const Point& q) { return Point{p.x - q.x, p.y - q.y}; };
@@ -431,7 +431,7 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
   auto cross = [](const Point& p, const Point& q) { return p.x * q.y - p.y * q.x; };
   for (int q = 0; q < 6; ++q) {
     out.sign[4 + q] = Sign::undecided;
-    if (!(wanted & (1u << (4 + q)))) continue;
+    if (!wanted.contains(pair_condition(q))) continue;
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
     const bool ends_apart = a.value[4 + q].inf() > 0 && b.value[4 + q].inf() > 0;
     if (!ends_apart) continue;
@@ -485,7 +485,7 @@ IntervalBoundary::PieceRule IntervalBoundary::piece_signs(const Stage& stage, co
 namespace regrasp::exact {
 
 bool IntervalBoundary::derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1,
-                                        unsigned wanted, FilteredSigns& out) const {
+                                        ConditionSet wanted, FilteredSigns& out) const {
   CGAL::Protect_FPU_rounding<true> upward;
   // The states over the whole piece, and their derivatives in t. A finger moves at arc-length
   // speed δL; its centre along the tangent (n_y, −n_x); on a segment its contact with it (so
@@ -534,7 +534,7 @@ bool IntervalBoundary::derivative_signs(const Stage& stage, const Instant& a, co
   };
   for (int k = 0; k < 4; ++k) {
     out.sign[k] = Sign::undecided;
-    if (!(wanted & (1u << k))) continue;
+    if (!wanted.contains(cofactor_condition(k))) continue;
     std::array<int, 3> o{};
     for (int i = 0, m = 0; i < 4; ++i)
       if (i != k) o[m++] = i;
@@ -552,7 +552,7 @@ bool IntervalBoundary::derivative_signs(const Stage& stage, const Instant& a, co
   }
   for (int q = 0; q < 6; ++q) {
     out.sign[4 + q] = Sign::undecided;
-    if (!(wanted & (1u << (4 + q)))) continue;
+    if (!wanted.contains(pair_condition(q))) continue;
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
     const Interval dx = f[i].centre.x - f[j].centre.x, dy = f[i].centre.y - f[j].centre.y;
     const Interval ddx = d[i].centre.x - d[j].centre.x, ddy = d[i].centre.y - d[j].centre.y;

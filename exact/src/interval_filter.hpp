@@ -13,6 +13,7 @@
 
 #include "certified_boundary.hpp"
 #include "span_index.hpp"
+#include "regrasp/model/condition.hpp"
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/regrasp_motion.hpp"
 
@@ -32,8 +33,8 @@ inline Sign strict_sign(const Interval& v) {
   return v.inf() > 0 ? Sign::positive : v.sup() < 0 ? Sign::negative : Sign::undecided;
 }
 
-/// What the filter certified for one t-range or instant about the ten conditions (0–3 the
-/// cofactors, 4–9 the finger pairs' |c_i − c_j|² − 4r²): a strict sign, or `undecided` (never
+/// What the filter certified for one t-range or instant about the ten conditions (indexed by
+/// index_of(Condition): the cofactors, then the finger pairs' |c_i − c_j|² − 4r²): a strict sign, or `undecided` (never
 /// `zero`: an interval holding zero settles nothing here).
 struct FilteredSigns {
   std::array<Sign, 10> sign{Sign::undecided, Sign::undecided, Sign::undecided, Sign::undecided, Sign::undecided,
@@ -51,7 +52,7 @@ class IntervalBoundary {
   /// and restores the rounding mode itself; false when some finger's enclosure failed (an arc
   /// angle outside [0, π], say) and nothing was certified.
   /// `standing`, if given, is an instant of the stage whose standing fingers' states are reused.
-  bool signs(const Stage& stage, double t0, double t1, unsigned wanted, FilteredSigns& out,
+  bool signs(const Stage& stage, double t0, double t1, ConditionSet wanted, FilteredSigns& out,
              const Instant* standing = nullptr) const;
 
   struct Point {
@@ -66,7 +67,7 @@ class IntervalBoundary {
 
   /// One instant of a stage: every finger's state, the feature it is certainly on (an index
   /// into the boundary's 2n features; −1 when it may be at or beyond a junction) and the ten
-  /// conditions (0–3 cofactors, 4–9 the pairs' |c_i − c_j|² − 4r²).
+  /// conditions (indexed by index_of(Condition)).
   struct Instant {
     std::array<Finger, 4> finger;
     std::array<int, 4> feature{-1, -1, -1, -1};
@@ -112,7 +113,7 @@ class IntervalBoundary {
   /// The rule that covers the piece between instants a and b (`none` when some moving finger is
   /// not certainly on one feature over it), without deciding anything.
   PieceRule piece_rule(const Stage& stage, const Instant& a, const Instant& b) const;
-  PieceRule piece_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, unsigned wanted,
+  PieceRule piece_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, ConditionSet wanted,
                         FilteredSigns& out, double& candidate) const;
 
  private:
@@ -124,7 +125,7 @@ class IntervalBoundary {
   };
   bool enclose(Interval parameter, Finger& out, int* feature = nullptr) const;
   bool finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature = nullptr) const;
-  bool derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, unsigned wanted,
+  bool derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, ConditionSet wanted,
                         FilteredSigns& out) const;
 
   std::vector<Feature> features_;

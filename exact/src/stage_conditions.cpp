@@ -11,9 +11,9 @@ namespace {
 // How far the proximity proof moves one finger: the same 2^-40 as the narrowest t-range.
 constexpr int kNearbyBits = 40;
 
-// The certified sign of one condition (0–3 cofactors, 4–9 pairs) at a static configuration of
-// exact parameters, at rising precision (`undecided` when not settled at the highest).
-Sign certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
+// The certified sign of one condition at a static configuration of exact parameters, at rising
+// precision (`undecided` when not settled at the highest).
+Sign certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, Condition condition,
                     const ExactOptions& options) {
   std::array<FingerTravel, 4> standing;
   Stage still;
@@ -25,8 +25,7 @@ Sign certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 
   const Rational zero(0);
   Sign sign = Sign::undecided;
   options.escalate([&](slong prec) {
-    const Enclosures e = eval.evaluate(zero, zero, prec, 1u << condition);
-    sign = (condition < 4 ? e.cofactor[condition] : e.distance[condition - 4]).sign();
+    sign = eval.evaluate(zero, zero, prec, condition).of(condition).sign();
     return sign != Sign::undecided;
   });
   return sign;
@@ -61,12 +60,12 @@ std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, cons
 }
 
 Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeometry& geometry, const Ball& radius,
-                         slong prec, unsigned wanted) {
+                         slong prec, ConditionSet wanted) {
   Enclosures out;
   Ball unknown;
   arb_indeterminate(unknown.get());
   for (int k = 0; k < 4; ++k) {
-    if (!(wanted & (1u << k))) {
+    if (!wanted.contains(cofactor_condition(k))) {
       out.cofactor[k] = unknown;
       continue;
     }
@@ -81,7 +80,7 @@ Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeo
   }
   const Ball four_r2 = mul(Ball(4), mul(radius, radius, prec), prec);
   for (int q = 0; q < 6; ++q) {
-    if (!(wanted & (1u << (4 + q)))) {
+    if (!wanted.contains(pair_condition(q))) {
       out.distance[q] = unknown;
       continue;
     }
@@ -93,9 +92,8 @@ Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeo
   return out;
 }
 
-Degeneracy degeneracy_of(const Enclosures& e, int open, const Rational& t0, const Rational& t1, slong prec) {
-  return Degeneracy{0, to_string(t0), to_string(t1), condition_at(open), static_cast<long>(prec),
-                    e.of(condition_at(open)).text(), std::nullopt};
+Degeneracy degeneracy_of(const Enclosures& e, Condition open, const Rational& t0, const Rational& t1, slong prec) {
+  return Degeneracy{0, to_string(t0), to_string(t1), open, static_cast<long>(prec), e.of(open).text(), std::nullopt};
 }
 
 std::string interval_text(double lo, double hi) {
@@ -153,7 +151,7 @@ PointJudgement judge(const Signs& s) {
   return j;
 }
 
-Enclosures StageEvaluator::evaluate(const Rational& t0, const Rational& t1, slong prec, unsigned wanted) {
+Enclosures StageEvaluator::evaluate(const Rational& t0, const Rational& t1, slong prec, ConditionSet wanted) {
   const CertifiedBoundary& b = geometry_.boundary(prec);
   std::array<const Finger*, 4> f{};
   std::array<Finger, 4> moving;
@@ -219,9 +217,10 @@ Witness make_witness(const Rational& t, const SettledPoint& p) {
   return w;
 }
 
-void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
-                       const ExactOptions& options, Degeneracy& d) {
-  if (condition < 0 || condition > 9) return;
+void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, const ExactOptions& options,
+                       Degeneracy& d) {
+  if (!d.condition) return;
+  const Condition condition = *d.condition;
   const Rational step(mpq_class(1, mpz_class(1) << kNearbyBits));
   auto wrap = [](Rational q) {
     if (q < 0) q += 1;

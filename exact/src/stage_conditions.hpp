@@ -52,12 +52,12 @@ WrenchT<Ball> wrench_of(const FingerEnclosure& f, slong p);
 // The exact parameter range of one finger over t ∈ [t0, t1], as at most two ranges in [0, 1]
 // (a moving finger may cross the origin).
 std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, const Rational& t0, const Rational& t1);
-// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) from four fingers' enclosures;
+// The conditions in `wanted` from four fingers' enclosures;
 // the others are left indeterminate (they certify nothing).
 Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeometry& geometry, const Ball& radius,
-                         slong prec, unsigned wanted);
-// The report of a condition (0–3 cofactors, 4–9 pairs) that could not be settled on [t0, t1].
-Degeneracy degeneracy_of(const Enclosures& e, int open, const Rational& t0, const Rational& t1, slong prec);
+                         slong prec, ConditionSet wanted);
+// The report of a condition that could not be settled on [t0, t1].
+Degeneracy degeneracy_of(const Enclosures& e, Condition open, const Rational& t0, const Rational& t1, slong prec);
 // The text of a filter's enclosure [lo, hi], as a ball's (exact conversions of the ends); an
 // enclosure the filter could not make reads as indeterminate.
 std::string interval_text(double lo, double hi);
@@ -72,7 +72,7 @@ struct PointJudgement {
 };
 
 // What the enclosures certify about the ten conditions' signs (Sign, form_closure.hpp).
-using Signs = std::array<Sign, 10>;  // 0–3 cofactors, 4–9 pairs
+using Signs = std::array<Sign, kConditionCount>;  // indexed by index_of(Condition)
 Signs signs_of(const Enclosures& e);
 Signs signs_of(const std::array<Interval, 10>& v);
 // The cofactors' signs, as form_closure_failure takes them.
@@ -85,9 +85,9 @@ class StageEvaluator {
  public:
   StageEvaluator(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
 
-  /// The conditions in `wanted` (bits 0–3 cofactors, 4–9 pairs) over [t0, t1]; the others are
+  /// The conditions in `wanted` over [t0, t1]; the others are
   /// left indeterminate (they certify nothing).
-  Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec, unsigned wanted = 0x3ffu);
+  Enclosures evaluate(const Rational& t0, const Rational& t1, slong prec, ConditionSet wanted = ConditionSet::all());
 
  private:
   Finger enclose(const CertifiedBoundary& b, int i, const Rational& t0, const Rational& t1, slong prec) const;
@@ -119,10 +119,10 @@ RegraspAnswer invalid_verdict();
 Witness make_witness(const Rational& t, const SettledPoint& p);
 
 // docs/model.md §8's contract for a degenerate answer at the configuration `s`: a configuration
-// where `condition` is exactly zero lies within 2^-40 in some finger's parameter (the finger
+// where d's condition is exactly zero lies within 2^-40 in some finger's parameter (the finger
 // and the bits are set in `d` when shown).
-void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, int condition,
-                       const ExactOptions& options, Degeneracy& d);
+void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rational, 4>& s, const ExactOptions& options,
+                       Degeneracy& d);
 // The four exact parameters of a stage at t.
 std::array<Rational, 4> parameters_at(const Stage& stage, const Rational& t);
 

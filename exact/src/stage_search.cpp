@@ -8,11 +8,11 @@ namespace {
 
 // The conditions in `open` that the filter's signs leave unsettled: a cofactor is settled by
 // the stage's sign, a distance by a positive sign.
-unsigned still_open(const FilteredSigns& fs, unsigned open, int sign) {
+ConditionSet still_open(const FilteredSigns& fs, ConditionSet open, int sign) {
   for (int k = 0; k < 4; ++k)
-    if (static_cast<int>(fs.sign[k]) == sign) open &= ~(1u << k);
+    if (static_cast<int>(fs.sign[k]) == sign) open.erase(cofactor_condition(k));
   for (int q = 0; q < 6; ++q)
-    if (fs.sign[4 + q] == Sign::positive) open &= ~(1u << (4 + q));
+    if (fs.sign[4 + q] == Sign::positive) open.erase(pair_condition(q));
   return open;
 }
 
@@ -88,8 +88,8 @@ RegraspAnswer StageSearch::end_answer(double t, const SettledPoint& p) const {
         break;
       }
   const Rational exact(t);
-  answer.degeneracy = degeneracy_of(e, open, exact, exact, p.precision);
-  prove_nearby_zero(geometry_, parameters_at(stage_, exact), open, options_, *answer.degeneracy);
+  answer.degeneracy = degeneracy_of(e, condition_at(open), exact, exact, p.precision);
+  prove_nearby_zero(geometry_, parameters_at(stage_, exact), options_, *answer.degeneracy);
   return answer;
 }
 
@@ -131,11 +131,11 @@ Few<StageSearch::Range> StageSearch::spans() const {
   const IntervalBoundary::Brackets* shared_brackets = ends_ ? ends_->brackets(stage_) : nullptr;
   const IntervalBoundary::Brackets brackets = shared_brackets ? IntervalBoundary::Brackets() : fast_.junction_brackets(stage_);
   for (const auto& b : shared_brackets ? *shared_brackets : brackets) {
-    if (b[0] > at) out.push_back({at, b[0], 0, 0x3ffu, false});
-    if (b[1] > std::max(at, b[0])) out.push_back({std::max(at, b[0]), b[1], 0, 0x3ffu, true});
+    if (b[0] > at) out.push_back({at, b[0], 0, ConditionSet::all(), false});
+    if (b[1] > std::max(at, b[0])) out.push_back({std::max(at, b[0]), b[1], 0, ConditionSet::all(), true});
     at = std::max(at, b[1]);
   }
-  if (at < 1) out.push_back({at, 1.0, 0, 0x3ffu, false});
+  if (at < 1) out.push_back({at, 1.0, 0, ConditionSet::all(), false});
   return out;
 }
 
@@ -148,7 +148,7 @@ bool StageSearch::filter_range(Range& r, const IntervalBoundary::Instant* a, con
   if (!known) known = fast_.signs(stage_, r.t0, r.t1, r.open, fs, standing_);
   if (!known) return false;
   for (int k = 0; k < 4; ++k)
-    if ((r.open & (1u << k)) && static_cast<int>(fs.sign[k]) == -sign_) {
+    if (r.open.contains(cofactor_condition(k)) && static_cast<int>(fs.sign[k]) == -sign_) {
       opposite = true;
       // The sign holds on all of [t0, t1], so at t0; the range's enclosure holds there too.
       record_sign_change(k, r.t0, EnclosureText(fs.value[k].inf(), fs.value[k].sup(), interval_text), kFilterPrecision);
@@ -208,7 +208,7 @@ std::optional<RegraspAnswer> StageSearch::pieces(Few<Range>& spans, Few<Range>& 
     filter_range(span, left_end, right_end, opposite, candidate);
     if (decided_by_sign_change()) return invalid_verdict();
     if (!std::isnan(candidate) && try_witness(candidate)) return *failure_;
-    if (span.open == 0)
+    if (span.open.empty())
       ranges_.push_back({span.t0, span.t1});
     else
       residual.push_back(span);
@@ -219,25 +219,25 @@ std::optional<RegraspAnswer> StageSearch::pieces(Few<Range>& spans, Few<Range>& 
 
 void StageSearch::settle_by_ends(Range& r, slong prec, const IntervalBoundary::Instant* a,
                                  const IntervalBoundary::Instant* b, bool opposite) {
-  const unsigned open_cofactors = r.open & 0xfu;
-  if (open_cofactors == 0 || opposite || r.junction || !a || !b) return;
+  const ConditionSet open_cofactors = r.open & ConditionSet::cofactors();
+  if (open_cofactors.empty() || opposite || r.junction || !a || !b) return;
   const auto rule = fast_.piece_rule(stage_, *a, *b);
   if (rule != IntervalBoundary::PieceRule::affine && rule != IntervalBoundary::PieceRule::sinusoid) return;
   const Rational t0(r.t0), t1(r.t1);
   std::array<Enclosures, 2> end;
-  std::array<unsigned, 2> settled{0, 0};
-  unsigned flips = 0;
+  std::array<ConditionSet, 2> settled{};
+  ConditionSet flips;
   options_.escalate_from(prec, [&](slong p) {
     for (int side = 0; side < 2; ++side) {
       const Rational& t = side == 0 ? t0 : t1;
-      end[side] = eval_.evaluate(t, t, p, open_cofactors & ~settled[side]);
+      end[side] = eval_.evaluate(t, t, p, open_cofactors - settled[side]);
       for (int k = 0; k < 4; ++k)
-        if ((open_cofactors & ~settled[side] & (1u << k)) && end[side].cofactor[k].sign() != Sign::undecided &&
-            end[side].cofactor[k].sign() != Sign::zero) {
-          settled[side] |= 1u << k;
+        if ((open_cofactors - settled[side]).contains(cofactor_condition(k)) &&
+            end[side].cofactor[k].sign() != Sign::undecided && end[side].cofactor[k].sign() != Sign::zero) {
+          settled[side].insert(cofactor_condition(k));
           // The opposite sign at an end proves a loss; the search goes on for an instant.
           if (static_cast<int>(end[side].cofactor[k].sign()) == -sign_) {
-            flips |= 1u << k;
+            flips.insert(cofactor_condition(k));
             record_sign_change(k, side == 0 ? r.t0 : r.t1, end[side].cofactor[k].text(), static_cast<long>(p));
           }
         }
@@ -245,7 +245,7 @@ void StageSearch::settle_by_ends(Range& r, slong prec, const IntervalBoundary::I
     highest_ = std::max(highest_, p);
     return (settled[0] & settled[1]) == open_cofactors;
   });
-  r.open &= ~(settled[0] & settled[1] & ~flips);
+  r.open.erase((settled[0] & settled[1]) - flips);
 }
 
 std::optional<RegraspAnswer> StageSearch::subdivide(const Few<Range>& residual) {
@@ -275,22 +275,22 @@ std::optional<RegraspAnswer> StageSearch::subdivide(const Few<Range>& residual) 
     Enclosures e;
     bool balls = false;
     const Rational t0(r.t0), t1(r.t1);
-    if (r.open != 0 && !opposite && (!filtered || r.depth >= kBallDepth)) {
+    if (!r.open.empty() && !opposite && (!filtered || r.depth >= kBallDepth)) {
       e = eval_.evaluate(t0, t1, prec, r.open);
       balls = true;
       for (int k = 0; k < 4; ++k) {
         const int certified = static_cast<int>(e.cofactor[k].sign());  // ±1 only when certified so
-        if ((r.open & (1u << k)) && certified == sign_) r.open &= ~(1u << k);
+        if (r.open.contains(cofactor_condition(k)) && certified == sign_) r.open.erase(cofactor_condition(k));
         if (certified == -sign_) {
           opposite = true;
           record_sign_change(k, r.t0, e.cofactor[k].text(), static_cast<long>(prec));
         }
       }
       for (int q = 0; q < 6; ++q)
-        if ((r.open & (1u << (4 + q))) && e.distance[q].positive()) r.open &= ~(1u << (4 + q));
+        if (r.open.contains(pair_condition(q)) && e.distance[q].positive()) r.open.erase(pair_condition(q));
     }
     settle_by_ends(r, prec, a, b, opposite);
-    if (r.open == 0) {
+    if (r.open.empty()) {
       ranges_.push_back({r.t0, r.t1});
       continue;
     }
@@ -304,11 +304,9 @@ std::optional<RegraspAnswer> StageSearch::subdivide(const Few<Range>& residual) 
     }
     if (!splittable || r.depth >= options_.max_depth || evaluations >= options_.max_evaluations) {
       if (!unsettled_) {
-        int open = 0;
-        while (!(r.open & (1u << open))) ++open;
         if (!balls) e = eval_.evaluate(t0, t1, prec, r.open);
-        unsettled_ = std::make_unique<Degeneracy>(degeneracy_of(e, open, t0, t1, prec));
-        prove_nearby_zero(geometry_, parameters_at(stage_, (t0 + t1) / 2), open, options_, *unsettled_);
+        unsettled_ = std::make_unique<Degeneracy>(degeneracy_of(e, r.open.first(), t0, t1, prec));
+        prove_nearby_zero(geometry_, parameters_at(stage_, (t0 + t1) / 2), options_, *unsettled_);
       }
       if (evaluations >= options_.max_evaluations) break;
       continue;

@@ -39,7 +39,7 @@ class StageSearch {
   struct Range {
     double t0, t1;
     int depth;
-    unsigned open;  // bits 0–3 cofactors, 4–9 pairs still to certify on this range
+    ConditionSet open;  // the conditions still to certify on this range
     bool junction;  // around a junction crossing: no piece rule applies
   };
 

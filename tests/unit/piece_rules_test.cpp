@@ -125,7 +125,7 @@ void check_rules_on(const Problem& p, std::uint64_t seed, std::array<int, 4>& us
         if (!filter.instant(stage, span[0], span[0], a) || !filter.instant(stage, span[1], span[1], z)) continue;
         exact::FilteredSigns fs;
         double candidate = 0;
-        const auto rule = filter.piece_signs(stage, a, z, span[0], span[1], 0x3ffu, fs, candidate);
+        const auto rule = filter.piece_signs(stage, a, z, span[0], span[1], ConditionSet::all(), fs, candidate);
         ++used[static_cast<int>(rule)];
         if (rule == IntervalBoundary::PieceRule::none) continue;
         for (int k = 0; k <= 8; ++k) {
