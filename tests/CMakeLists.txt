@@ -64,7 +64,13 @@ gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)
 # Property-based cross-checks of the two backends. CI's budget and seed are fixed
 # here; RC_PARAMS in the environment of a direct run of the binary overrides them, e.g.
 #   RC_PARAMS="max_success=100000 seed=7" build/release/tests/regrasp_property_tests
-add_executable(regrasp_property_tests property/backend_properties_test.cpp)
+add_executable(regrasp_property_tests
+  property/invariance_test.cpp
+  property/model_properties_test.cpp
+  property/obstacle_properties_test.cpp
+  property/recheck_properties_test.cpp
+  property/sampling_bounds_test.cpp
+  property/static_agreement_test.cpp)
 target_link_libraries(regrasp_property_tests PRIVATE regrasp_test_support regrasp_options)
 set(REGRASP_PROPERTY_PARAMS "seed=20261214 max_success=500" CACHE STRING "RC_PARAMS for the property tests under CTest")
 gtest_discover_tests(regrasp_property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${REGRASP_PROPERTY_PARAMS}"

@@ -1,0 +1,100 @@
+// Sampling against the exact truth: exact valid implies sampled valid, sampling finds every
+// failure longer than its step, and a sampled witness is a sample of the step rule. Each property
+// runs under the CTest label `property` with a fixed seed (RC_PARAMS in tests/CMakeLists.txt);
+// property_support.hpp holds what they share, docs/testing.md lists them.
+#include "property_support.hpp"
+
+namespace regrasp {
+namespace {
+
+// 2. No false rejections: exact valid ⇒ sampled valid at every overlap
+// (proofs/exact_valid_implies_sampled_valid.md), but for samples inside the band. Half the cases
+// end with two fingers just apart, so that a sample (t = 1) lies in the band while the regrasp is
+// valid: "a sample inside the band" is asserted reached. That the sampled backend then rejects
+// ("sampled rejects inside the band", the tolerance) is only reported: at 10⁻⁹ of the scale its
+// double arithmetic still gets the sign right, so a correct sampled backend hardly ever takes it.
+TEST(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap) {
+  check_reaching({"exact valid", "a sample inside the band"}, [&](Reached& reached) {
+    const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+    const bool just_apart = *rc::gen::arbitrary<bool>();
+    const std::optional<RegraspCase> r = just_apart ? ending_just_apart() : std::optional<RegraspCase>(regrasp_case(method));
+    if (!r) return;
+    const Order order = *rc::gen::elementOf(all_permutations());
+    const RegraspAnswer e = exact_regrasp(r->problem, r->motion, method, order);
+    reached("exact valid", e.verdict == Verdict::valid);
+    if (e.verdict != Verdict::valid) return;
+    reached("a sample inside the band", double_state(r->problem, parameter_values(r->motion.end())).in_band);
+    for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
+      const sampled::SampledChecker sampled(r->problem, o);
+      const RegraspAnswer s = method == Method::parallel ? sampled.check_parallel(r->motion)
+                                                         : sampled.check_sequential(r->motion, order);
+      if (s.verdict == Verdict::valid) continue;
+      RC_ASSERT(s.witness.has_value());
+      const Stage stage = method == Method::parallel ? parallel_stage(r->motion)
+                                                     : sequential_stages(r->motion, order)[s.witness->stage];
+      const DoubleState d = double_state(r->problem, state_at(stage, s.witness->t));
+      RC_ASSERT(d.in_band);
+      RC_TAG("sampled rejects inside the band");
+    }
+  });
+}
+
+// 4. Convergence: a certified failing interval of length w ⇒ sampled invalid at every overlap
+// whose step 1/N in t is shorter than w (some sample falls inside it).
+TEST(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep) {
+  check_reaching({"a failure longer than a step"}, [&](Reached& reached) {
+    const RegraspCase r = regrasp_case(Method::parallel);
+    const RegraspAnswer e = exact::ExactChecker(r.problem).check_parallel(r.motion);
+    if (e.verdict != Verdict::invalid) return;
+    const Stage stage = parallel_stage(r.motion);
+    // The widest dyadic interval [t* − w/2, t* + w/2] ∩ [0, 1] the independent checker certifies
+    // as failing throughout.
+    const Rational t = parse_rational(e.witness->t_exact, "t");
+    Rational w;
+    for (int k = 1; k <= 30; ++k) {
+      const Rational half(mpq_class(1, mpz_class(1) << (k + 1)));
+      const Rational lo = t - half < 0 ? Rational(0) : Rational(t - half), hi = t + half > 1 ? Rational(1) : Rational(t + half);
+      if (recheck::certainly_invalid(test::recheck_query(r.problem, r.motion, Method::parallel, std::nullopt), std::nullopt,
+                                     0, lo, hi, 128)) {
+        w = hi - lo;
+        break;
+      }
+    }
+    RC_CLASSIFY(w > 0, "failing interval certified");
+    if (!(w > 0)) return;
+    for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
+      // N of docs/model.md §7, computed here rather than asked of the sampled backend.
+      const double d = stage.travel_length(r.problem.boundary);
+      const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
+      if (Rational(1) / n >= w) continue;
+      reached("a failure longer than a step", true);
+      RC_ASSERT(sampled::SampledChecker(r.problem, o).check_parallel(r.motion).verdict == Verdict::invalid);
+    }
+  });
+}
+
+// 4. (continued) The sampled backend checks exactly docs/model.md §7's samples: a sampled witness is a
+// state k/N with N computed here by the rule, and it fails by the double state check.
+TEST(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule) {
+  check_reaching({"sampled invalid"}, [&](Reached& reached) {
+    const RegraspCase r = regrasp_case(Method::parallel);
+    const double o = *rc::gen::element(0.5, 0.8, 0.9, 0.95, 0.97, 0.99);
+    const RegraspAnswer s = sampled::SampledChecker(r.problem, o).check_parallel(r.motion);
+    reached("sampled invalid", s.verdict == Verdict::invalid);
+    if (s.verdict != Verdict::invalid) return;
+    const Stage stage = parallel_stage(r.motion);
+    const double d = stage.travel_length(r.problem.boundary);
+    const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
+    const std::string& text = s.witness->t_exact;
+    const std::size_t slash = text.find('/');
+    RC_ASSERT(slash != std::string::npos);
+    const std::int64_t k = std::stoll(text.substr(0, slash)), big_n = std::stoll(text.substr(slash + 1));
+    RC_ASSERT(big_n == n);
+    RC_ASSERT(k >= 0 && k <= n);
+    const DoubleState state = double_state(r.problem, state_at(stage, static_cast<double>(k) / static_cast<double>(n)));
+    RC_ASSERT(!state.valid || state.in_band);
+  });
+}
+
+}  // namespace
+}  // namespace regrasp
