@@ -9,7 +9,12 @@ find_package(rapidcheck REQUIRED)
 # The independent re-checker: its own model of the specification, linked against GMP, MPFR,
 # MPFI and nlohmann-json only (tests/recheck/recheck.hpp). The boundary is enforced here and by
 # the test recheck_is_independent.
-add_library(regrasp_recheck STATIC recheck/recheck.cpp)
+add_library(regrasp_recheck STATIC
+  recheck/answer_checks.cpp
+  recheck/conditions.cpp
+  recheck/motion_checks.cpp
+  recheck/motions.cpp
+  recheck/reading.cpp)
 target_include_directories(regrasp_recheck PUBLIC recheck)
 target_link_libraries(regrasp_recheck PUBLIC GMP::gmpxx ${MPFI_LIBRARY} MPFR::mpfr nlohmann_json::nlohmann_json
                       PRIVATE regrasp_options)

@@ -1,0 +1,296 @@
+// The re-checker's own parts (recheck.hpp says what it is): the types and functions its files
+// share, written from docs/model.md alone. Nothing outside tests/recheck/ includes this header,
+// and it includes no regrasp header.
+#pragma once
+
+#include <mpfi.h>
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "recheck.hpp"
+
+namespace recheck::detail {
+
+using nlohmann::json;
+
+// One finger's part in one stage.
+enum class Role { moving, at_start, at_end };
+
+// One leg of a route between exact contacts: edge `index` from λ = l0 to l1, or the arc at
+// vertex `index` with outward directions from d0 to d1 (unnormalised).
+struct Leg {
+  bool arc = false;
+  std::size_t index = 0;
+  Q l0, l1;
+  std::array<Q, 2> d0, d1;
+};
+
+struct Travel {
+  Finger start, end;
+  Q a, delta;  // the parameter (or λ) at t = 0 and its change
+  bool stands = false;
+  std::vector<Leg> legs;  // between exact contacts not on one edge: the route, leg k in [k/m, (k+1)/m]
+};
+
+// ---- MPFI intervals and the offset boundary (docs/model.md §2) ----
+
+class Iv {
+ public:
+  explicit Iv(long prec) { mpfi_init2(x_, prec); }
+  Iv(const Iv& o) {
+    mpfi_init2(x_, mpfi_get_prec(o.x_));
+    mpfi_set(x_, o.x_);
+  }
+  Iv& operator=(const Iv& o) {
+    mpfi_set_prec(x_, mpfi_get_prec(o.x_));
+    mpfi_set(x_, o.x_);
+    return *this;
+  }
+  ~Iv() { mpfi_clear(x_); }
+  mpfi_ptr p() { return x_; }
+  mpfi_srcptr p() const { return x_; }
+  long prec() const { return static_cast<long>(mpfi_get_prec(x_)); }
+  static Iv of(const Q& q, long prec) {
+    Iv r(prec);
+    mpfi_set_q(r.x_, q.get_mpq_t());
+    return r;
+  }
+  static Iv range(const Q& a, const Q& b, long prec) {
+    Iv r(prec);
+    mpfi_interv_q(r.x_, a.get_mpq_t(), b.get_mpq_t());
+    return r;
+  }
+  // The sign it certifies: +1, −1, 0 for exactly [0, 0], 2 when it holds zero and more.
+  int sign() const {
+    if (mpfi_is_strictly_pos(x_) > 0) return 1;
+    if (mpfi_is_strictly_neg(x_) > 0) return -1;
+    return mpfi_is_zero(x_) > 0 ? 0 : 2;
+  }
+
+ private:
+  mpfi_t x_;
+};
+
+inline Iv operator+(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_add(r.p(), a.p(), b.p()); return r; }
+
+inline Iv operator-(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_sub(r.p(), a.p(), b.p()); return r; }
+
+inline Iv operator*(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_mul(r.p(), a.p(), b.p()); return r; }
+
+inline Iv operator/(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_div(r.p(), a.p(), b.p()); return r; }
+
+inline Iv operator-(const Iv& a) { Iv r(a.prec()); mpfi_neg(r.p(), a.p()); return r; }
+
+inline Iv join(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_union(r.p(), a.p(), b.p()); return r; }
+
+inline Iv root(const Iv& a) { Iv r(a.prec()); mpfi_sqrt(r.p(), a.p()); return r; }
+
+struct Point {
+  Iv x, y;
+};
+
+// One finger's state enclosed: contact, inward unit normal, centre; the edge when it is certainly
+// on one segment, with that edge's direction exactly (for exact zeros, below).
+struct State {
+  Point contact, normal, centre;
+  int segment = -1;
+  std::optional<std::array<Q, 2>> exact_normal;  // a positive multiple of the normal, exactly
+};
+
+inline Point join(const Point& a, const Point& b) { return {join(a.x, b.x), join(a.y, b.y)}; }
+
+// ---- Routes between exact contacts (docs/model.md §6, "passing vertices") ----
+
+using Vec = std::array<Q, 2>;
+inline Q cross(const Vec& a, const Vec& b) { return a[0] * b[1] - a[1] * b[0]; }
+
+inline Q dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1]; }
+
+// A place on the boundary: piece 2i is edge i (at λ), piece 2i + 1 the arc at vertex i + 1 (at
+// an outward direction).
+struct Place {
+  std::size_t piece = 0;
+  Q lambda;
+  Vec d;
+};
+
+// One exact contact's wrench (inward normal −u unnormalised, torque c × n), contact point and
+// outward direction u.
+struct ContactRow {
+  Q fx, fy, torque;
+  std::array<Q, 2> contact, outward;
+};
+
+// ---- One stage's conditions over [t0, t1] (docs/model.md §3, §4) ----
+
+constexpr std::array<std::array<int, 2>, 6> kPairs{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+
+struct Conditions {
+  std::array<int, 10> sign{};  // +1, −1, 0 (exactly zero), 2 (not settled)
+  std::array<std::optional<Iv>, 10> value;
+  // Every moving finger certainly on one segment over the range: each cofactor is then affine
+  // in t (proofs/affine_cofactors.md), so the strict sign its two ends share holds throughout.
+  bool affine_cofactors = false;
+};
+
+class Boundary;
+
+// reading.cpp
+Q parse_text(const std::string& text);
+Q number(const json& v);
+std::optional<Order> order_of(const json& v);
+
+// motions.cpp
+bool is_contact(const Finger& f);
+std::array<Travel, 4> travels(const Query& q);
+std::array<Role, 4> roles(const Query& q, const std::optional<Order>& order, int stage);
+Q squared_radius(const Query& q);
+bool roots_sum_to_zero(const std::vector<std::pair<Q, Q>>& terms);
+std::vector<Leg> route(const Query& q, const Finger& a, const Finger& b);
+std::pair<Vec, Vec> on_leg(const Query& q, const Leg& l, const Q& tau);
+std::size_t leg_at(std::size_t m, const Q& t, Q& tau);
+
+// conditions.cpp
+std::array<ContactRow, 4> contact_rows(const Query& q, const std::optional<Order>& order, int stage, const Q& t);
+Conditions conditions(const Query& q, const Boundary& b, const std::optional<Order>& order, int stage, const Q& t0,
+                      const Q& t1);
+
+class Boundary {
+ public:
+  Boundary(const Query& q, long prec) : prec_(prec), r_(root(Iv::of(squared_radius(q), prec))), length_(prec) {
+    n_ = q.vertices.size();
+    // Coordinates about the vertices' centroid: no cofactor depends on the moment centre, and a
+    // near one keeps a small polygon far from the origin from magnifying the normals' errors.
+    Q cx = 0, cy = 0;
+    for (const auto& v : q.vertices) cx += v[0], cy += v[1];
+    cx /= static_cast<long>(n_), cy /= static_cast<long>(n_);
+    for (const auto& v : q.vertices) {
+      exact_.push_back({v[0] - cx, v[1] - cy});
+      v_.push_back({Iv::of(exact_.back()[0], prec), Iv::of(exact_.back()[1], prec)});
+    }
+    Iv at = Iv::of(Q(0), prec);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const Point e{v_[(i + 1) % n_].x - v_[i].x, v_[(i + 1) % n_].y - v_[i].y};
+      const Iv len = root(e.x * e.x + e.y * e.y);
+      edge_.push_back(e);
+      len_.push_back(len);
+      out_.push_back({e.y / len, -e.x / len});
+    }
+    Iv edges = at;
+    for (std::size_t i = 0; i < n_; ++i) {
+      start_.push_back(at);
+      at = at + len_[i];
+      edges = edges + len_[i];
+      // The exterior angle at vertex i + 1 by acos of the outward normals' dot product.
+      const std::size_t j = (i + 1) % n_;
+      Iv dot = out_[i].x * out_[j].x + out_[i].y * out_[j].y;
+      Iv unit(prec);
+      mpfi_interv_si(unit.p(), -1, 1);
+      mpfi_intersect(dot.p(), dot.p(), unit.p());
+      Iv beta(prec);
+      mpfi_acos(beta.p(), dot.p());
+      arc_start_.push_back(at);
+      arc_len_.push_back(r_ * beta);
+      at = at + arc_len_.back();
+    }
+    Iv pi(prec);
+    mpfi_const_pi(pi.p());
+    length_ = edges + Iv::of(Q(2), prec) * pi * r_;
+  }
+  const Iv& radius() const { return r_; }
+  long prec() const { return prec_; }
+
+  // The states of the parameters in [lo, hi] ⊂ [0, 1], enclosed together.
+  State at_parameters(const Q& lo, const Q& hi) const {
+    const Iv pos = Iv::range(lo, hi, prec_) * length_;
+    std::optional<State> out;
+    int on_segment = -1, features = 0;
+    auto take = [&](State s) {
+      ++features;
+      if (!out) {
+        out = std::move(s);
+        return;
+      }
+      out->contact = join(out->contact, s.contact), out->normal = join(out->normal, s.normal);
+      out->centre = join(out->centre, s.centre);
+    };
+    for (std::size_t i = 0; i < n_; ++i) {
+      Iv local = pos - start_[i];
+      if (clip(local, len_[i])) {
+        const Iv lambda = local / len_[i];
+        take(on_edge(i, lambda));
+        on_segment = static_cast<int>(i);
+      }
+      Iv along = pos - arc_start_[i];
+      if (clip(along, arc_len_[i])) {
+        const std::size_t j = (i + 1) % n_;
+        const Iv phi = along / r_;
+        Iv c(prec_), s(prec_);
+        mpfi_cos(c.p(), phi.p());
+        mpfi_sin(s.p(), phi.p());
+        // The outward direction turns from o_i by φ counter-clockwise.
+        const Point& o = out_[i];
+        const Point u{c * o.x - s * o.y, c * o.y + s * o.x};
+        take({v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt});
+        on_segment = -2;
+      }
+    }
+    if (!out) {
+      // Enclosures too wide to place the finger: everything.
+      Iv all(prec_);
+      mpfr_set_inf(&all.p()->left, -1);
+      mpfr_set_inf(&all.p()->right, 1);
+      return {{all, all}, {all, all}, {all, all}, -1, std::nullopt};
+    }
+    if (features != 1 || on_segment < 0) out->segment = -1, out->exact_normal.reset();
+    return *out;
+  }
+  // A finger on edge i at λ (an interval within [0, 1]).
+  State on_edge(std::size_t i, const Iv& lambda) const {
+    const Point c{v_[i].x + lambda * edge_[i].x, v_[i].y + lambda * edge_[i].y};
+    const Point& o = out_[i];
+    const auto& a = exact_[i];
+    const auto& b = exact_[(i + 1) % n_];
+    return {c, {-o.x, -o.y}, {c.x + r_ * o.x, c.y + r_ * o.y}, static_cast<int>(i),
+            std::array<Q, 2>{Q(a[1] - b[1]), Q(b[0] - a[0])}};
+  }
+  // A finger turning at vertex j, its outward direction (1 − τ)d0 + τ d1 for τ ∈ [lo, hi].
+  State turning(std::size_t j, const std::array<Q, 2>& d0, const std::array<Q, 2>& d1, const Q& lo, const Q& hi) const {
+    if (lo == hi) return at_vertex(j, (1 - lo) * d0[0] + lo * d1[0], (1 - lo) * d0[1] + lo * d1[1]);
+    const Iv tau = Iv::range(lo, hi, prec_);
+    const Iv x = Iv::of(d0[0], prec_) + tau * Iv::of(d1[0] - d0[0], prec_);
+    const Iv y = Iv::of(d0[1], prec_) + tau * Iv::of(d1[1] - d0[1], prec_);
+    const Iv len = root(x * x + y * y);
+    const Point u{x / len, y / len};
+    return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt};
+  }
+  // A finger at vertex j pushing along −d.
+  State at_vertex(std::size_t j, const Q& dx, const Q& dy) const {
+    const Iv x = Iv::of(dx, prec_), y = Iv::of(dy, prec_);
+    const Iv len = root(x * x + y * y);
+    const Point u{x / len, y / len};
+    return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::array<Q, 2>{Q(-dx), Q(-dy)}};
+  }
+
+ private:
+  bool clip(Iv& local, const Iv& len) const {
+    Iv window(prec_);
+    mpfr_set_zero(&window.p()->left, 1);
+    mpfr_set(&window.p()->right, &len.p()->right, MPFR_RNDU);
+    mpfi_intersect(local.p(), local.p(), window.p());
+    return !mpfi_is_empty(local.p());
+  }
+  long prec_;
+  std::size_t n_ = 0;
+  std::vector<std::array<Q, 2>> exact_;
+  std::vector<Point> v_, edge_, out_;
+  std::vector<Iv> len_, start_, arc_start_, arc_len_;
+  Iv r_, length_;
+};
+
+}  // namespace recheck::detail
