@@ -215,7 +215,8 @@ PairBalls pair_balls(const PieceCentre& a, const PieceCentre& b, const Ball& rad
     const Ball k = div(radius, length, prec);
     const Ball along = div(add(mul(ux, dux, prec), mul(uy, duy, prec), prec), uu, prec);
     // r(Δu − u·(u·Δu)/|u|²)/|u|
-    const Ball tx = mul(k, sub(dux, mul(ux, along, prec), prec), prec), ty = mul(k, sub(duy, mul(uy, along, prec), prec), prec);
+    const Ball tx = mul(k, sub(dux, mul(ux, along, prec), prec), prec),
+               ty = mul(k, sub(duy, mul(uy, along, prec), prec), prec);
     return Moving{add(lin(f.c0.x, f.c1.x), mul(k, ux, prec), prec), add(lin(f.c0.y, f.c1.y), mul(k, uy, prec), prec),
                   add(Ball::of(f.c1.x - f.c0.x, prec), tx, prec), add(Ball::of(f.c1.y - f.c0.y, prec), ty, prec)};
   };
@@ -298,7 +299,8 @@ SquaredOut squared_out(const PieceCentre& a, const PieceCentre& b, const Rationa
   if (!roots.rational[0] && !roots.rational[1] && roots.square[0].degree() == roots.square[1].degree()) {
     const int d = roots.square[0].degree();
     const Rational ratio = roots.square[0].coefficient(d) / roots.square[1].coefficient(d);
-    if ((roots.square[0] - RationalPolynomial(ratio) * roots.square[1]).degree() < 0) alpha_per_beta = rational_sqrt(ratio);
+    if ((roots.square[0] - RationalPolynomial(ratio) * roots.square[1]).degree() < 0)
+      alpha_per_beta = rational_sqrt(ratio);
   }
   // c·α^m₀β^m₁, the rational roots multiplied into c, and α as μβ where it is.
   auto term = [&](RationalPolynomial c, int m) {
@@ -355,7 +357,8 @@ RationalPolynomial separation_polynomial(const PieceCentre& a, const PieceCentre
   return squared_out(a, b, squared_radius).n;
 }
 
-MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius) {
+MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCentre& b,
+                                             const Rational& squared_radius) {
   const Rational& r2 = squared_radius;
   const SquaredOut pair = squared_out(a, b, r2);
   MovingSeparation out;
@@ -457,7 +460,8 @@ MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCe
       sign = sign_at_zero(z, prec);
     }
     if (!sign)
-      sign = q_at(CORE::rootOf(integer_polynomial(zeros), CORE::BFInterval(exact_dyadic(z.lo), exact_dyadic(z.hi)))).sign();
+      sign = q_at(CORE::rootOf(integer_polynomial(zeros), CORE::BFInterval(exact_dyadic(z.lo), exact_dyadic(z.hi))))
+                 .sign();
     if (*sign != 0) continue;
     // q vanishes at the root: just after it (hi is before the next zero of N) q < 0 for a
     // crossing, a rational failure; q > 0 for a touch, and the root is the only failing instant.
@@ -486,7 +490,8 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
     out.precision = std::max(out.precision, precision);
     return out;
   };
-  if (const auto end = failing_end([&](int s) { return exact_at(Rational(s)); })) return fails(end->first, end->second, 0);
+  if (const auto end = failing_end([&](int s) { return exact_at(Rational(s)); }))
+    return fails(end->first, end->second, 0);
   // Where the ranges stall, the pair is decided algebraically over the whole piece (claim 6).
   auto stalled = [&]() {
     MovingSeparation exact = algebraic_moving_separation(a, b, squared_radius);
@@ -507,7 +512,8 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
     out.precision = std::max(out.precision, static_cast<long>(prec));
     const Rational mid = (range.lo + range.hi) / 2;
     if (++ranges > max_ranges) return stalled();
-    const Ball r = sqrt(Ball::of(squared_radius, prec), prec), four = mul(Ball(4), Ball::of(squared_radius, prec), prec);
+    const Ball r = sqrt(Ball::of(squared_radius, prec), prec),
+               four = mul(Ball(4), Ball::of(squared_radius, prec), prec);
     const Ball s = hull(Ball::of(range.lo, prec), Ball::of(range.hi, prec), prec);
     const PairBalls over = pair_balls(a, b, r, four, s, prec);
     // Apart throughout; or monotone, so the nearer end (apart) is the least.
@@ -525,7 +531,8 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
       // A touch at a rational instant of modest denominator is named exactly; else open. The
       // ranges beside a touch's are as hard to settle, so the touch may lie in a neighbour.
       const Rational w = 2 * (range.hi - range.lo);
-      const Rational simple = simplest_between(std::max(Rational(0), Rational(range.lo - w)), std::min(Rational(1), Rational(range.hi + w)));
+      const Rational simple = simplest_between(std::max(Rational(0), Rational(range.lo - w)),
+                                               std::min(Rational(1), Rational(range.hi + w)));
       const Expr v = exact_at(simple);
       if (v.sign() <= 0) return fails(simple, decimal(v), 0);
       return stalled();

@@ -41,8 +41,8 @@ int separation_sign(const ContactCentre& a, const ContactCentre& b, const Ration
 struct StageSeparation {
   enum class Outcome { apart, fails, touches_inside, undecided };
   Outcome outcome = Outcome::apart;
-  Rational t;             ///< fails: an exact instant where the separation is at most 2r
-  std::string value;      ///< fails: |Δ(t)|² − 4r² there ("0" when exactly zero, else a decimal)
+  Rational t;         ///< fails: an exact instant where the separation is at most 2r
+  std::string value;  ///< fails: |Δ(t)|² − 4r² there ("0" when exactly zero, else a decimal)
 };
 /// Decided exactly. `touches_inside`: the least separation is exactly 2r, at an irrational
 /// instant strictly inside — a case with no rational instant to name, which
@@ -89,9 +89,9 @@ struct IrrationalZero {
 struct MovingSeparation {
   enum class Outcome { apart, fails, touches, undecided };
   Outcome outcome = Outcome::apart;
-  Rational t;            ///< fails: the instant (piece time); touches: instant->lo; undecided: where the search stopped
-  std::string value;     ///< fails: q there ("0" when exactly zero, else a decimal); touches: "0"
-  long precision = 0;    ///< the highest ball precision used, bits
+  Rational t;          ///< fails: the instant (piece time); touches: instant->lo; undecided: where the search stopped
+  std::string value;   ///< fails: q there ("0" when exactly zero, else a decimal); touches: "0"
+  long precision = 0;  ///< the highest ball precision used, bits
   /// touches: the fingers are exactly 2r apart at this irrational instant (piece time) and
   /// farther apart on either side of it.
   std::optional<IrrationalZero> instant;
@@ -112,6 +112,7 @@ RationalPolynomial separation_polynomial(const PieceCentre& a, const PieceCentre
 /// after it (`fails`), a touch without crossing the irrational instant itself (`touches`), or a
 /// rational one (`fails`, value "0"). `undecided` only when the polynomial vanishes identically,
 /// which claim 6 shows it never does (kept as a guard).
-MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCentre& b, const Rational& squared_radius);
+MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCentre& b,
+                                             const Rational& squared_radius);
 
 }  // namespace regrasp::exact

@@ -25,7 +25,8 @@ CertifiedBoundary::CertifiedBoundary(const Problem& problem, slong prec) : prec_
   vertices_.reserve(n);
   features_.reserve(2 * n);
   for (std::size_t i = 0; i < n; ++i)
-    vertices_.push_back({Ball::of(poly.exact_vertex(i).x - origin_.x, prec), Ball::of(poly.exact_vertex(i).y - origin_.y, prec)});
+    vertices_.push_back(
+        {Ball::of(poly.exact_vertex(i).x - origin_.x, prec), Ball::of(poly.exact_vertex(i).y - origin_.y, prec)});
   const FingerRadius& spec = problem.radius_spec;
   r_ = spec.is_relative() ? sqrt(Ball::of(poly.squared_diameter() / (spec.value() * spec.value()), prec), prec)
                           : Ball::of(spec.value(), prec);

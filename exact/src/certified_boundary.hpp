@@ -41,8 +41,8 @@ class CertifiedBoundary {
     bool segment;
     std::size_t vertex;  // v_i for S_i, v_j for A_j
     Ball start, length;
-    BallPoint direction;  // e_i (segment) or o_{j-1}, where the arc starts (arc)
-    BallPoint outward;    // o_i (segment)
+    BallPoint direction;            // e_i (segment) or o_{j-1}, where the arc starts (arc)
+    BallPoint outward;              // o_i (segment)
     double start_lower, end_upper;  // outward double bounds of [start, start + length]
   };
   const std::vector<Feature>& features() const { return features_; }

@@ -62,7 +62,8 @@ bool polygon_meets(const BodyGeometry<Rational>& body, const Environment& enviro
                        [&](const auto& v) { return strictly_inside(v, Rational(0), box, a) == Truth::no; });
   }
   std::vector<Point<Rational>> poly;
-  for (const auto& v : environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices()) poly.push_back({v.x, v.y});
+  for (const auto& v : environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices())
+    poly.push_back({v.x, v.y});
   return polygons_meet(body.polygon, poly, a) == Truth::yes;
 }
 
@@ -80,17 +81,20 @@ std::optional<CollisionAnswer> exact_polygon_collision(const Problem& problem, c
 // its own, decided exactly (parallel_touch.hpp): the first such (target, finger), the bounds
 // first, among the obstacles within the body's reach (ρ + 2r, with a margin for the double
 // bounds), or nothing.
-std::optional<CollisionAnswer> exact_disc_touch(const Problem& problem, const ProblemGeometry& g, const Placement& placement,
-                                                const std::array<double, 4>& fingers, const Environment& environment) {
+std::optional<CollisionAnswer> exact_disc_touch(const Problem& problem, const ProblemGeometry& g,
+                                                const Placement& placement, const std::array<double, 4>& fingers,
+                                                const Environment& environment) {
   std::array<std::optional<FingerOnEdge>, 4> on_edge;
   for (std::size_t i = 0; i < 4; ++i)
-    on_edge[i] =
-        finger_on_edge(problem, g.boundary(64), {exact_rational(placement.x), exact_rational(placement.y)}, fingers[i], fingers[i]);
+    on_edge[i] = finger_on_edge(problem, g.boundary(64), {exact_rational(placement.x), exact_rational(placement.y)},
+                                fingers[i], fingers[i]);
   for (int finger = 0; finger < 4; ++finger)
-    if (const auto& f = on_edge[static_cast<std::size_t>(finger)]; f && disc_leaves_by_parallel_side(*f, environment.bounds()))
+    if (const auto& f = on_edge[static_cast<std::size_t>(finger)];
+        f && disc_leaves_by_parallel_side(*f, environment.bounds()))
       return CollisionAnswer{Clearance::collides, -1, finger, 0};
   const double reach = (g.placement_data().rho + 2 * problem.radius) * (1 + 0x1p-20);
-  for (const int target : environment.index().meeting({placement.x - reach, placement.y - reach, placement.x + reach, placement.y + reach}))
+  for (const int target : environment.index().meeting(
+           {placement.x - reach, placement.y - reach, placement.x + reach, placement.y + reach}))
     for (int finger = 0; finger < 4; ++finger)
       if (const auto& f = on_edge[static_cast<std::size_t>(finger)];
           f && disc_meets_parallel_edge(*f, environment.obstacles()[static_cast<std::size_t>(target)]))
@@ -101,13 +105,16 @@ std::optional<CollisionAnswer> exact_disc_touch(const Problem& problem, const Pr
 // The least t in [0, 1] at which the polygon p0 + tD touches a target, over the events at which
 // two polygons first meet: a vertex of one reaching an edge of the other (proofs/swept_translation.md,
 // claim 7); against the workspace, a vertex reaching a side.
-std::optional<Rational> first_exact_contact(const std::vector<std::array<Rational, 2>>& p0, const std::array<Rational, 2>& d,
-                                            const Environment& environment, int target) {
+std::optional<Rational> first_exact_contact(const std::vector<std::array<Rational, 2>>& p0,
+                                            const std::array<Rational, 2>& d, const Environment& environment,
+                                            int target) {
   std::optional<Rational> first;
   auto keep = [&](const Rational& t) {
     if (t >= 0 && t <= 1 && (!first || t < *first)) first = t;
   };
-  auto cross = [](const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by) { return Rational(ax * by - ay * bx); };
+  auto cross = [](const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by) {
+    return Rational(ax * by - ay * bx);
+  };
   if (target < 0) {
     const auto& b = environment.bounds();
     for (const auto& w : p0)
@@ -118,7 +125,8 @@ std::optional<Rational> first_exact_contact(const std::vector<std::array<Rationa
   }
   const auto& o = environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices();
   // The point m + tD (or m − tD) on the segment [a, b], for t where it crosses that line.
-  auto reach = [&](const std::array<Rational, 2>& m, int way, const std::array<Rational, 2>& a, const std::array<Rational, 2>& b) {
+  auto reach = [&](const std::array<Rational, 2>& m, int way, const std::array<Rational, 2>& a,
+                   const std::array<Rational, 2>& b) {
     const Rational ex = b[0] - a[0], ey = b[1] - a[1];
     const Rational den = cross(ex, ey, d[0], d[1]) * way;
     if (sgn(den) == 0) return;  // along the edge: the contact begins at an end, another event
@@ -171,7 +179,8 @@ std::optional<BodyGeometry<Interval>> placed_body(const Problem& problem, const 
     return std::array<Interval, 2>{x + c * dx - s * dy, y + s * dx + c * dy};
   };
   BodyGeometry<Interval> body;
-  for (const auto& v : problem.polygon.exact_vertices()) body.polygon.push_back(place(a.of(v.x - mean.x), a.of(v.y - mean.y)));
+  for (const auto& v : problem.polygon.exact_vertices())
+    body.polygon.push_back(place(a.of(v.x - mean.x), a.of(v.y - mean.y)));
   const CertifiedBoundary& boundary = g.boundary(64);
   const Interval ox = a.of(boundary.origin().x - mean.x), oy = a.of(boundary.origin().y - mean.y);
   for (int i = 0; i < 4; ++i) {
@@ -194,7 +203,9 @@ BodyGeometry<Ball> placed_body(const Problem& problem, const CertifiedBoundary& 
   Ball s, c;
   sin_cos(s, c, Ball::of_double(placement.theta), prec);
   const Ball x = at(Ball::of_double(placement.x)), y = at(Ball::of_double(placement.y));
-  auto place = [&](const Ball& dx, const Ball& dy) { return std::array<Ball, 2>{x + c * dx - s * dy, y + s * dx + c * dy}; };
+  auto place = [&](const Ball& dx, const Ball& dy) {
+    return std::array<Ball, 2>{x + c * dx - s * dy, y + s * dx + c * dy};
+  };
   BodyGeometry<Ball> body;
   for (const auto& v : problem.polygon.exact_vertices())
     body.polygon.push_back(place(Ball::of(v.x - mean.x, prec), Ball::of(v.y - mean.y, prec)));
@@ -212,8 +223,8 @@ BodyGeometry<Ball> placed_body(const Problem& problem, const CertifiedBoundary& 
 
 }  // namespace
 
-CollisionAnswer ExactMotionValidator::check_body(const Environment& environment,
-                                         const Placement& placement, const std::array<double, 4>& fingers) const {
+CollisionAnswer ExactMotionValidator::check_body(const Environment& environment, const Placement& placement,
+                                                 const std::array<double, 4>& fingers) const {
   const Problem& problem = this->problem();
   // A parameter outside [0, 1) gets FingerParameter's message (InputError); the rest go on.
   for (double f : fingers)
@@ -247,8 +258,8 @@ CollisionAnswer ExactMotionValidator::check_body(const Environment& environment,
   return answer;
 }
 
-SweptPairs ExactMotionValidator::swept_translation(const Environment& environment, const Placement& from, const Placement& to,
-                                           const std::array<double, 4>& fingers) const {
+SweptPairs ExactMotionValidator::swept_translation(const Environment& environment, const Placement& from,
+                                                   const Placement& to, const std::array<double, 4>& fingers) const {
   if (from.theta != to.theta) throw std::logic_error("swept_translation: the ends of a translation share θ");
   const Problem& problem = this->problem();
   const ProblemGeometry* g = &geometry();
@@ -268,28 +279,32 @@ SweptPairs ExactMotionValidator::swept_translation(const Environment& environmen
   // At θ = 0 the polygon's coordinates are rational: decided exactly, a touch included.
   if (from.theta == 0 && open_parts(out)[0]) {
     const std::array<bool, 5> polygon{true, false, false, false, false};
-    settle(out, swept_collision(exact_polygon(problem, mean, from), exact_polygon(problem, mean, to), environment,
-                                RationalArith{}, polygon),
+    settle(out,
+           swept_collision(exact_polygon(problem, mean, from), exact_polygon(problem, mean, to), environment,
+                           RationalArith{}, polygon),
            polygon);
   }
   options().escalate([&](slong prec) {
     const std::array<bool, 5> open = open_parts(out);
     if (open == std::array<bool, 5>{}) return true;
     const CertifiedBoundary& boundary = g->boundary(prec);
-    return settle(out, swept_collision(placed_body(problem, boundary, mean, from, fingers, prec),
-                                       placed_body(problem, boundary, mean, to, fingers, prec), environment, BallArith{prec}, open),
-                  open);
+    return settle(
+        out,
+        swept_collision(placed_body(problem, boundary, mean, from, fingers, prec),
+                        placed_body(problem, boundary, mean, to, fingers, prec), environment, BallArith{prec}, open),
+        open);
   });
   return out;
 }
 
-std::optional<ExactMotionValidator::PolygonContact> ExactMotionValidator::first_polygon_contact(const Environment& environment, const Placement& from,
-                                                                   const Placement& to, int target) const {
+std::optional<ExactMotionValidator::PolygonContact> ExactMotionValidator::first_polygon_contact(
+    const Environment& environment, const Placement& from, const Placement& to, int target) const {
   if (from.theta != 0 || to.theta != 0) throw std::logic_error("first_polygon_contact: a translation at θ = 0");
   const Problem& problem = this->problem();
   const RationalPoint& mean = vertex_mean(problem.polygon);
   const BodyGeometry<Rational> start = exact_polygon(problem, mean, from);
-  const std::array<Rational, 2> d{exact_rational(to.x) - exact_rational(from.x), exact_rational(to.y) - exact_rational(from.y)};
+  const std::array<Rational, 2> d{exact_rational(to.x) - exact_rational(from.x),
+                                  exact_rational(to.y) - exact_rational(from.y)};
   const std::optional<Rational> t = first_exact_contact(start.polygon, d, environment, target);
   if (!t) return std::nullopt;
   PolygonContact out{*t, *t};
@@ -319,10 +334,12 @@ struct FeatureRange {
 // one feature: the travel's range cut by each feature's, pulled in to rationals inside it (a
 // parameter p with p·L between start↑·L/L↓ and end↓·L/L↑ lies between the feature's ends). Arcs
 // only when `arcs`.
-std::vector<FeatureRange> feature_ranges(const CertifiedBoundary& boundary, const Rational& a, const Rational& d, bool arcs) {
+std::vector<FeatureRange> feature_ranges(const CertifiedBoundary& boundary, const Rational& a, const Rational& d,
+                                         bool arcs) {
   std::vector<FeatureRange> out;
   const Rational lo = sgn(d) < 0 ? Rational(a + d) : a, hi = sgn(d) < 0 ? a : Rational(a + d);
-  const Rational length_lo = exact_rational(boundary.length().lower()), length_hi = exact_rational(boundary.length().upper());
+  const Rational length_lo = exact_rational(boundary.length().lower()),
+                 length_hi = exact_rational(boundary.length().upper());
   for (const CertifiedBoundary::Feature& f : boundary.features()) {
     if (!f.segment && !arcs) continue;
     const Rational start = exact_rational(f.start.upper()) / length_lo;
@@ -344,8 +361,8 @@ Rational wrapped(const Rational& s) {
 }  // namespace
 
 std::vector<Truth> ExactMotionValidator::slide_apart(const Environment& environment, const BodyMotion& motion,
-                                             const std::array<Rational, 2>& range, const std::array<Rational, 2>& t,
-                                             long arc_vertex) const {
+                                                     const std::array<Rational, 2>& range,
+                                                     const std::array<Rational, 2>& t, long arc_vertex) const {
   using namespace collision_detail;
   const Problem& problem = this->problem();
   const RationalPoint& mean = vertex_mean(problem.polygon);
@@ -359,9 +376,11 @@ std::vector<Truth> ExactMotionValidator::slide_apart(const Environment& environm
     sin_cos(sn, cs, Ball::of_double(motion.from.theta), prec);
     // A point relative to the boundary's origin, placed at the motion's t.
     auto place = [&](const BallPoint& q, const Rational& at) {
-      Ball ox = q.x + Ball::of(boundary.origin().x - mean.x, prec), oy = q.y + Ball::of(boundary.origin().y - mean.y, prec);
+      Ball ox = q.x + Ball::of(boundary.origin().x - mean.x, prec),
+           oy = q.y + Ball::of(boundary.origin().y - mean.y, prec);
       ox.at_precision(prec), oy.at_precision(prec);
-      return Point<Ball>{Ball::of(x0 + at * dx, prec) + cs * ox - sn * oy, Ball::of(y0 + at * dy, prec) + sn * ox + cs * oy};
+      return Point<Ball>{Ball::of(x0 + at * dx, prec) + cs * ox - sn * oy,
+                         Ball::of(y0 + at * dy, prec) + sn * ox + cs * oy};
     };
     std::array<Point<Ball>, 2> c;
     for (int e = 0; e < 2; ++e) c[e] = place(boundary.enclose(wrapped(range[e]), wrapped(range[e])).centre, t[e]);
@@ -385,8 +404,9 @@ std::vector<Truth> ExactMotionValidator::slide_apart(const Environment& environm
       if (target < 0) {
         const std::array<Ball, 4> box = bounds_of<Ball>(environment, arith);
         meets = !turn ? swept_outside_bounds<Ball>({&c[0], &c[1]}, r, box, arith)
-                      : turned_points_leave({from_vertex(c[0])}, r, *turn,
-                                            {box[0] - vertex[0], box[1] - vertex[1], box[2] - vertex[0], box[3] - vertex[1]}, prec);
+                      : turned_points_leave(
+                            {from_vertex(c[0])}, r, *turn,
+                            {box[0] - vertex[0], box[1] - vertex[1], box[2] - vertex[0], box[3] - vertex[1]}, prec);
       } else {
         std::vector<Point<Ball>> poly;
         for (const auto& v : environment.obstacles()[static_cast<std::size_t>(target)].exact_vertices())
@@ -409,8 +429,9 @@ std::vector<Truth> ExactMotionValidator::slide_apart(const Environment& environm
   return apart;
 }
 
-std::vector<ExactMotionValidator::Slide> ExactMotionValidator::sliding_stretches(const Environment& environment, const BodyMotion& motion,
-                                                                 int finger) const {
+std::vector<ExactMotionValidator::Slide> ExactMotionValidator::sliding_stretches(const Environment& environment,
+                                                                                 const BodyMotion& motion,
+                                                                                 int finger) const {
   if (motion.from.theta != motion.to.theta) throw std::logic_error("sliding_stretches: a motion that does not turn");
   const int n = static_cast<int>(motion.stages.size());
   // Arcs only where the body stands: with the body moving, a turning centre's path is no arc.
@@ -442,8 +463,9 @@ std::vector<ExactMotionValidator::Slide> ExactMotionValidator::sliding_stretches
   return out;
 }
 
-SweptPairs ExactMotionValidator::swept_rotation(const Environment& environment, const Placement& at, const std::array<double, 2>& turn,
-                                        const std::array<double, 4>& fingers) const {
+SweptPairs ExactMotionValidator::swept_rotation(const Environment& environment, const Placement& at,
+                                                const std::array<double, 2>& turn,
+                                                const std::array<double, 4>& fingers) const {
   const Problem& problem = this->problem();
   const RationalPoint& mean = vertex_mean(problem.polygon);
   SweptPairs out(environment.obstacles().size() + 1);

@@ -45,7 +45,6 @@
 namespace regrasp::exact {
 namespace {
 
-
 // Interval operations under upward rounding (the caller holds it).
 Interval of(const Rational& q) { return Interval(CGAL::to_interval(q)); }
 Interval of_ball(const Ball& b) { return Interval(b.lower(), b.upper()); }
@@ -85,8 +84,8 @@ struct IntervalArith {
 
 }  // namespace
 
-ContinuousMotion::ContinuousMotion(const Problem& problem, const ProblemGeometry& geometry, const Environment& environment,
-                 const BodyMotion& motion)
+ContinuousMotion::ContinuousMotion(const Problem& problem, const ProblemGeometry& geometry,
+                                   const Environment& environment, const BodyMotion& motion)
     : problem_(problem), g_(geometry), env_(environment), motion_(motion), placing_(geometry.placement_data()) {
   for (const Stage& s : motion.stages)
     for (const StageFinger& f : s.fingers)
@@ -131,8 +130,8 @@ ContinuousMotion::ContinuousMotion(const Problem& problem, const ProblemGeometry
     p.backwards = motion.backwards;
     p.poly_speed = poly_speed, p.poly_turn = poly_turn.sup();
     for (int i = 0; i < 4; ++i) {
-      const Interval sliding =
-          Interval(n) * Interval(std::fabs(p.stage->fingers[i].delta_value())) * Interval(length) * Interval(1 + 0x1p-40);
+      const Interval sliding = Interval(n) * Interval(std::fabs(p.stage->fingers[i].delta_value())) * Interval(length) *
+                               Interval(1 + 0x1p-40);
       p.finger_speed[i] = (Interval(disc_speed) + sliding).sup();
       p.finger_turn[i] = (disc_turn + sliding).sup();
     }
@@ -241,10 +240,9 @@ double ContinuousMotion::clearance(Placed& p, int part, int target, double horiz
     return least;
   }
   const Obstacle& o = env_.obstacles()[static_cast<std::size_t>(target)];
-  const std::array<double, 4> box =
-      part < 0 ? p.polygon_box
-               : std::array<double, 4>{p.centre[part][0].inf(), p.centre[part][1].inf(), p.centre[part][0].sup(),
-                                       p.centre[part][1].sup()};
+  const std::array<double, 4> box = part < 0 ? p.polygon_box
+                                             : std::array<double, 4>{p.centre[part][0].inf(), p.centre[part][1].inf(),
+                                                                     p.centre[part][0].sup(), p.centre[part][1].sup()};
   double bound = box_distance(box, o.box());
   if (part >= 0) bound = (Interval(bound) - radius_).inf();
   // A box far enough for the rest of the motion, or for a long stride, is enough.
@@ -300,7 +298,8 @@ double ContinuousMotion::swept_gap(Placed& a, Placed& b, int part, int target) c
     const auto& bd = bounds_;
     for (const auto& seg : segments)
       for (const IPoint& v : seg)
-        least = CGAL::min(least, CGAL::min(CGAL::min(v[0] - bd[0], bd[2] - v[0]), CGAL::min(v[1] - bd[1], bd[3] - v[1])));
+        least =
+            CGAL::min(least, CGAL::min(CGAL::min(v[0] - bd[0], bd[2] - v[0]), CGAL::min(v[1] - bd[1], bd[3] - v[1])));
     return (least - margin).inf();
   }
   // Two disjoint sets of segments are as far apart as an end of one from a segment of the other.
@@ -351,10 +350,12 @@ Truth ContinuousMotion::meets(Placed& p, int part, int target) const {
   auto along = [&](double a0, double a1) {
     return Rational(exact_rational(a0) + exact_rational(p.t) * (exact_rational(a1) - exact_rational(a0)));
   };
-  const auto f = finger_on_edge(problem_, g_.boundary(64), {along(motion_.from.x, motion_.to.x), along(motion_.from.y, motion_.to.y)},
-                                s.inf(), s.sup());
-  const bool touches = f && (target < 0 ? disc_leaves_by_parallel_side(*f, env_.bounds())
-                                        : disc_meets_parallel_edge(*f, env_.obstacles()[static_cast<std::size_t>(target)]));
+  const auto f =
+      finger_on_edge(problem_, g_.boundary(64),
+                     {along(motion_.from.x, motion_.to.x), along(motion_.from.y, motion_.to.y)}, s.inf(), s.sup());
+  const bool touches =
+      f && (target < 0 ? disc_leaves_by_parallel_side(*f, env_.bounds())
+                       : disc_meets_parallel_edge(*f, env_.obstacles()[static_cast<std::size_t>(target)]));
   return touches ? Truth::yes : Truth::undecided;
 }
 
@@ -405,7 +406,8 @@ Separation ContinuousMotion::separation(Placed& p, const MotionPiece& piece, int
   return best;
 }
 
-ProblemGeometry::PlacementData ProblemGeometry::placement_data(const Problem& problem, const CertifiedBoundary& boundary) {
+ProblemGeometry::PlacementData ProblemGeometry::placement_data(const Problem& problem,
+                                                               const CertifiedBoundary& boundary) {
   PlacementData out;
   const RationalPoint& mean = vertex_mean(problem.polygon);
   const Interval radius = of_ball(boundary.radius());
@@ -414,7 +416,8 @@ ProblemGeometry::PlacementData ProblemGeometry::placement_data(const Problem& pr
   Interval rho2(0);
   for (const auto& v : problem.polygon.exact_vertices()) {
     out.offsets.push_back({of(v.x - mean.x), of(v.y - mean.y)});
-    rho2 = CGAL::max(rho2, out.offsets.back()[0] * out.offsets.back()[0] + out.offsets.back()[1] * out.offsets.back()[1]);
+    rho2 =
+        CGAL::max(rho2, out.offsets.back()[0] * out.offsets.back()[0] + out.offsets.back()[1] * out.offsets.back()[1]);
   }
   out.rho = upper_sqrt(rho2);
   out.origin = {of(boundary.origin().x - mean.x), of(boundary.origin().y - mean.y)};

@@ -66,7 +66,6 @@ struct Failure {
   std::optional<IrrationalZero> root{};
 };
 
-
 // The failing cofactor of a state whose cofactors are not all of one non-zero sign, or −1, by
 // the rule every backend applies (form_closure_failure).
 int failing_cofactor(const std::array<Rational, 4>& mu) {
@@ -95,9 +94,11 @@ Outcome exact_distance(const RationalPoint& d0, const RationalPoint& d1, const R
 // `change` is Δ_1 − Δ_0 exactly: each finger keeps its edge's normal, so the centres' offsets
 // cancel and only the contact points' rational motion is left. Where it is zero the distance is
 // constant and its start decides (balls for Δ_1 − Δ_0 would only shrink towards zero).
-Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const RationalPoint& change, const Ball& four_r2, slong prec,
-                      Failure& failure) {
-  auto dot_b = [&](const BallPoint& a, const BallPoint& b) { return add(mul(a.x, b.x, prec), mul(a.y, b.y, prec), prec); };
+Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const RationalPoint& change, const Ball& four_r2,
+                      slong prec, Failure& failure) {
+  auto dot_b = [&](const BallPoint& a, const BallPoint& b) {
+    return add(mul(a.x, b.x, prec), mul(a.y, b.y, prec), prec);
+  };
   const BallPoint d{Ball::of(change.x, prec), Ball::of(change.y, prec)};
   const Ball q0 = sub(dot_b(d0, d0), four_r2, prec), q1 = sub(dot_b(d1, d1), four_r2, prec);
   for (const auto& [q, t] : {std::pair<const Ball&, int>{q0, 0}, {q1, 1}}) {
@@ -137,7 +138,8 @@ struct PieceFinger {
 // (−u, c × −u) is affine in s (c or u fixed), so each cofactor is a cubic in rationals
 // (proofs/contact_routes.md, claim 5); its first zero inside is a loss of form closure, named
 // exactly where it is rational (a repeated zero always is), else by the sign change about it.
-void polynomial_cofactors(const std::array<PieceFinger, 4>& fingers, const std::function<void(const Failure&)>& consider) {
+void polynomial_cofactors(const std::array<PieceFinger, 4>& fingers,
+                          const std::function<void(const Failure&)>& consider) {
   std::array<WrenchT<RationalPolynomial>, 4> w;
   for (int i = 0; i < 4; ++i) {
     const PieceCentre& f = fingers[i].centre;
@@ -158,7 +160,8 @@ void polynomial_cofactors(const std::array<PieceFinger, 4>& fingers, const std::
       first = Failure{z.t, cofactor_condition(j), to_string(v[j]), 0};
     } else {
       const Rational before = mu[k].at(z.before);
-      first = Failure{z.t, cofactor_condition(k), to_string(mu[k].at(z.t)), 0, z.before, sgn(before), to_string(before)};
+      first =
+          Failure{z.t, cofactor_condition(k), to_string(mu[k].at(z.t)), 0, z.before, sgn(before), to_string(before)};
     }
   }
   if (first) consider(*first);
@@ -217,7 +220,8 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
       const MovingSeparation m = moving_separation(fingers[i].centre, fingers[j].centre, r2);
       piece.highest = std::max(piece.highest, m.precision);
       if (m.outcome == MovingSeparation::Outcome::apart) outcome = Outcome::apart;
-      if (m.outcome == MovingSeparation::Outcome::fails) outcome = Outcome::fails, f = {m.t, pair_condition(q), m.value, m.precision};
+      if (m.outcome == MovingSeparation::Outcome::fails)
+        outcome = Outcome::fails, f = {m.t, pair_condition(q), m.value, m.precision};
       if (m.outcome == MovingSeparation::Outcome::touches) {
         outcome = Outcome::fails;
         f = {m.t, pair_condition(q), m.value, m.precision};
@@ -245,8 +249,9 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
       });
       if (outcome == Outcome::undecided) {
         // Square roots the balls cannot see past (exactly 2r apart, say): decided exactly.
-        const StageSeparation exact = stage_separation(contact_centre(problem, start[i]), contact_centre(problem, start[j]),
-                                                       contact_centre(problem, end[i]), contact_centre(problem, end[j]), r2);
+        const StageSeparation exact =
+            stage_separation(contact_centre(problem, start[i]), contact_centre(problem, start[j]),
+                             contact_centre(problem, end[i]), contact_centre(problem, end[j]), r2);
         if (exact.outcome == StageSeparation::Outcome::apart) outcome = Outcome::apart;
         if (exact.outcome == StageSeparation::Outcome::fails) {
           outcome = Outcome::fails;
@@ -321,7 +326,8 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     const Rational &t0 = cuts[k], &t1 = cuts[k + 1];
     std::array<PieceFinger, 4> fingers;
     for (int i = 0; i < 4; ++i) fingers[i] = piece_finger(stage.fingers[i], t0, t1);
-    Piece piece = decide_piece(problem, options_, canonical(problem, stage.at(t0)), canonical(problem, stage.at(t1)), fingers);
+    Piece piece =
+        decide_piece(problem, options_, canonical(problem, stage.at(t0)), canonical(problem, stage.at(t1)), fingers);
     highest = std::max(highest, piece.highest);
     if (k == 0) sign = piece.sign;
     if (piece.first) {
@@ -348,7 +354,8 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     w.t_exact = to_string(first->t);
     if (first->root) {
       AlgebraicInstant& at = w.root_of.emplace();
-      for (int k = 0; k <= first->root->polynomial.degree(); ++k) at.polynomial.push_back(to_string(first->root->polynomial.coefficient(k)));
+      for (int k = 0; k <= first->root->polynomial.degree(); ++k)
+        at.polynomial.push_back(to_string(first->root->polynomial.coefficient(k)));
       at.lo = to_string(first->root->lo), at.hi = to_string(first->root->hi);
       w.t = to_double(first->root->hi), w.t_exact = at.hi;
     }

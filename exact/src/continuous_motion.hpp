@@ -64,18 +64,16 @@ struct Hit {
   std::optional<Rational> exact;
 };
 
-
 class ContinuousMotion {
  public:
   ContinuousMotion(const Problem& problem, const ProblemGeometry& geometry, const Environment& environment,
                    const BodyMotion& motion);
 
-
   /// The decision for the pairs of `parts` alone (index part + 1: the polygon, then the discs);
   /// with `start_free` the body at t = 0 is known to be certainly free (check_body), and is not
   /// asked again.
-  MotionClearance run(const ExactMotionValidator& checker, double sd, MotionCertificate* certificate, const MotionParts& parts,
-                      bool start_free);
+  MotionClearance run(const ExactMotionValidator& checker, double sd, MotionCertificate* certificate,
+                      const MotionParts& parts, bool start_free);
 
  private:
   class Run;
@@ -84,8 +82,8 @@ class ContinuousMotion {
   // standing polygon's (without a certificate), those a translation's swept regions show apart,
   // and, at θ = 0, the polygon's, whose first contact is then known exactly (settled; the
   // earliest is `hit`).
-  std::vector<Pair> make_pairs(const ExactMotionValidator& checker, MotionCertificate* certificate, const MotionParts& parts,
-                               Hit& hit) const;
+  std::vector<Pair> make_pairs(const ExactMotionValidator& checker, MotionCertificate* certificate,
+                               const MotionParts& parts, Hit& hit) const;
   // Whether the workspace's boundary is certainly out of the body's reach over the whole motion:
   // the box of its reach lies inside the open rectangle.
   bool bounds_out_of_reach(const std::array<double, 4>& capsule) const;

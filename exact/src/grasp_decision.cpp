@@ -49,7 +49,6 @@ GraspAnswer grasp_answer(const Signs& s, bool& settled, int& open) {
   return a;
 }
 
-
 // Settles a static state from its enclosures at rising precision, until both conditions are
 // known or the highest precision.
 GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, const ExactOptions& options) {
@@ -200,10 +199,10 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
   for (int k = 0; k < 4; ++k) s[k] = static_cast<Sign>(sgn(mu[k]));
   for (int q = 0; q < 6; ++q) {
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
-    s[4 + q] = exact_distance[q] ? static_cast<Sign>(sgn(*exact_distance[q]))
-                                 : static_cast<Sign>(separation_sign(contact_centre(problem, contacts[i]),
-                                                                     contact_centre(problem, contacts[j]),
-                                                                     problem.squared_radius()));
+    s[4 + q] = exact_distance[q]
+                   ? static_cast<Sign>(sgn(*exact_distance[q]))
+                   : static_cast<Sign>(separation_sign(contact_centre(problem, contacts[i]),
+                                                       contact_centre(problem, contacts[j]), problem.squared_radius()));
   }
   bool settled = false;
   int open = -1;

@@ -24,8 +24,10 @@ using Interval = CGAL::Interval_nt<false>;
 /// The sign an interval certifies. [0, 0] certifies a zero as a zero-radius ball does: every
 /// input in the input intervals gives zero.
 inline Sign sign_of(const Interval& v) {
-  return v.inf() > 0 ? Sign::positive : v.sup() < 0 ? Sign::negative
-         : v.inf() == 0 && v.sup() == 0 ? Sign::zero : Sign::undecided;
+  return v.inf() > 0                    ? Sign::positive
+         : v.sup() < 0                  ? Sign::negative
+         : v.inf() == 0 && v.sup() == 0 ? Sign::zero
+                                        : Sign::undecided;
 }
 
 /// The sign an interval certifies strictly: positive, negative, or `undecided` (it holds zero).
@@ -113,8 +115,8 @@ class IntervalBoundary {
   /// The rule that covers the piece between instants a and b (`none` when some moving finger is
   /// not certainly on one feature over it), without deciding anything.
   PieceRule piece_rule(const Stage& stage, const Instant& a, const Instant& b) const;
-  PieceRule piece_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, ConditionSet wanted,
-                        FilteredSigns& out, double& candidate) const;
+  PieceRule piece_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1,
+                        ConditionSet wanted, FilteredSigns& out, double& candidate) const;
 
  private:
   struct Feature {
@@ -125,13 +127,13 @@ class IntervalBoundary {
   };
   bool enclose(Interval parameter, Finger& out, int* feature = nullptr) const;
   bool finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature = nullptr) const;
-  bool derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1, ConditionSet wanted,
-                        FilteredSigns& out) const;
+  bool derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1,
+                        ConditionSet wanted, FilteredSigns& out) const;
 
   std::vector<Feature> features_;
-  SpanIndex extents_;  // the features' [start_lower, end_upper]: where a lookup starts and stops
+  SpanIndex extents_;            // the features' [start_lower, end_upper]: where a lookup starts and stops
   std::vector<Interval> sigma_;  // features_[m].start / L, the junctions' parameters
-  SpanIndex junctions_;  // sigma_ as spans: the junctions a travel may cross
+  SpanIndex junctions_;          // sigma_ as spans: the junctions a travel may cross
   Interval radius_, length_, inverse_radius_;
 };
 

@@ -100,8 +100,8 @@ bool ContinuousMotion::jump(Pair& q, double t, MotionCertificate* certificate) c
   return true;
 }
 
-bool ContinuousMotion::slow(const ExactMotionValidator& checker, std::vector<Pair>& pairs, Pair& q, double t, Fallback& fallback,
-                            MotionCertificate* certificate) const {
+bool ContinuousMotion::slow(const ExactMotionValidator& checker, std::vector<Pair>& pairs, Pair& q, double t,
+                            Fallback& fallback, MotionCertificate* certificate) const {
   const bool stages_without_turn = !turns_ && motion_.kind != BodyMotion::Kind::move;
   if (stages_without_turn && q.part >= 0 && !fallback.slid[static_cast<std::size_t>(q.part)]) {
     fallback.slid[static_cast<std::size_t>(q.part)] = true;
@@ -114,8 +114,10 @@ bool ContinuousMotion::slow(const ExactMotionValidator& checker, std::vector<Pai
   const bool in_place = motion_.kind == BodyMotion::Kind::move && turns_ && motion_.from.x == motion_.to.x &&
                         motion_.from.y == motion_.to.y;
   if (!in_place) return false;
-  if (!fallback.turned) fallback.turned = checker.swept_rotation(env_, motion_.from, {dtheta_.inf(), dtheta_.sup()}, motion_.fingers);
-  if ((*fallback.turned)[static_cast<std::size_t>(q.target + 1)][static_cast<std::size_t>(q.part + 1)] != Truth::no) return false;
+  if (!fallback.turned)
+    fallback.turned = checker.swept_rotation(env_, motion_.from, {dtheta_.inf(), dtheta_.sup()}, motion_.fingers);
+  if ((*fallback.turned)[static_cast<std::size_t>(q.target + 1)][static_cast<std::size_t>(q.part + 1)] != Truth::no)
+    return false;
   if (certificate) certificate->swept.push_back({0, 1, q.target, q.part, 0});
   q.next = std::nextafter(1.0, 2.0);
   return true;
@@ -246,7 +248,8 @@ std::int64_t ContinuousMotion::Run::first_grid_point_from(double t) const {
 
 MotionClearance ContinuousMotion::Run::finish() {
   if (out_.clearance != Clearance::free) {
-    if (m_.motion_.kind == BodyMotion::Kind::move) out_.blocked = grid_ > 0 ? first_grid_point_from(out_.free_until) : 0;
+    if (m_.motion_.kind == BodyMotion::Kind::move)
+      out_.blocked = grid_ > 0 ? first_grid_point_from(out_.free_until) : 0;
     if (!m_.motion_.stages.empty()) std::tie(out_.stage, out_.stage_t) = m_.motion_.stage_at(out_.t);
   }
   return out_;
@@ -363,8 +366,10 @@ MotionClearance ContinuousMotion::Run::decide(const MotionParts& parts, bool sta
   pairs_ = m_.make_pairs(checker_, certificate_, parts, hit_);
   max_evaluations_ = 200000 + 100 * static_cast<std::int64_t>(pairs_.size());
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    if (pairs_[k].settled) settled_least_ = std::min(settled_least_, pairs_[k].next);
-    else if (pairs_[k].next <= 1) due_.push({pairs_[k].next, k});
+    if (pairs_[k].settled)
+      settled_least_ = std::min(settled_least_, pairs_[k].next);
+    else if (pairs_[k].next <= 1)
+      due_.push({pairs_[k].next, k});
   }
   Placed placed;
   std::vector<std::size_t> now;

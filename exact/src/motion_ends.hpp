@@ -161,7 +161,8 @@ class MotionEnds {
         Slot& slot = slots_[i][(key >> i) & 1u];
         if (!slot.tried) {
           slot.tried = true;
-          const StageFinger standing{&motion_.fingers[i], (key >> i) & 1u ? StageFinger::Role::at_end : StageFinger::Role::at_start};
+          const StageFinger standing{&motion_.fingers[i],
+                                     (key >> i) & 1u ? StageFinger::Role::at_end : StageFinger::Role::at_start};
           slot.known = fast_.stage_finger_at(standing, false, slot.finger, slot.feature);
         }
         state->known = slot.known;

@@ -60,14 +60,14 @@ void append(MotionCertificate& to, const MotionCertificate& from) {
 
 }  // namespace
 
-std::vector<MotionClearance> ExactMotionValidator::check_orders_motion(const Environment& environment, const Placement& at,
-                                                               const RegraspMotion& motion,
-                                                                       const std::vector<Order>& orders,
-                                                                       std::vector<MotionCertificate>* certificates) const {
+std::vector<MotionClearance> ExactMotionValidator::check_orders_motion(
+    const Environment& environment, const Placement& at, const RegraspMotion& motion, const std::vector<Order>& orders,
+    std::vector<MotionCertificate>* certificates) const {
   if (certificates) certificates->assign(orders.size(), {});
   if (orders.empty()) return {};
   std::vector<BodyMotion> motions;
-  for (const Order& o : orders) motions.push_back(BodyMotion::regrasp(at, regrasp_stages(motion, Method::sequential, o)));
+  for (const Order& o : orders)
+    motions.push_back(BodyMotion::regrasp(at, regrasp_stages(motion, Method::sequential, o)));
   // Every order starts with the fingers at `from`: the start alone (no pairs to advance) is
   // asked once, and a start that is not free is every order's answer.
   const MotionClearance start = decide_parts(environment, motions[0], nullptr, MotionParts{}, false);

@@ -103,7 +103,8 @@ RationalPolynomial gcd(RationalPolynomial a, RationalPolynomial b) {
 
 RationalPolynomial primitive(const RationalPolynomial& p) {
   mpz_class scale(1), common(0);
-  for (int k = 0; k <= p.degree(); ++k) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), p.coefficient(k).get_den().get_mpz_t());
+  for (int k = 0; k <= p.degree(); ++k)
+    mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), p.coefficient(k).get_den().get_mpz_t());
   for (int k = 0; k <= p.degree(); ++k) {
     const mpz_class v = p.coefficient(k).get_num() * (scale / p.coefficient(k).get_den());
     mpz_gcd(common.get_mpz_t(), common.get_mpz_t(), v.get_mpz_t());

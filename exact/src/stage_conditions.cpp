@@ -169,7 +169,8 @@ Enclosures StageEvaluator::evaluate(const Rational& t0, const Rational& t1, slon
   return conditions_of(f, geometry_, b.radius(), prec, wanted);
 }
 
-Finger StageEvaluator::enclose(const CertifiedBoundary& b, int i, const Rational& t0, const Rational& t1, slong prec) const {
+Finger StageEvaluator::enclose(const CertifiedBoundary& b, int i, const Rational& t0, const Rational& t1,
+                               slong prec) const {
   Finger out;
   bool first = true;
   const auto ranges = parameter_ranges(stage_.fingers[i], t0, t1);

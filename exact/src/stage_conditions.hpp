@@ -42,7 +42,8 @@ struct Enclosures {
   std::array<Ball, 4> cofactor;
   std::array<Ball, 6> distance;
   const Ball& of(Condition c) const {
-    return is_cofactor(c) ? cofactor[static_cast<std::size_t>(cofactor_of(c))] : distance[static_cast<std::size_t>(pair_of(c))];
+    return is_cofactor(c) ? cofactor[static_cast<std::size_t>(cofactor_of(c))]
+                          : distance[static_cast<std::size_t>(pair_of(c))];
   }
 };
 
@@ -68,7 +69,7 @@ inline std::string exact_text(const Rational& q) { return to_string(q); }
 struct PointJudgement {
   bool failed = false, settled = false;
   Condition failing = Condition::cofactor0;  // when failed
-  int sign = 0;      // the common cofactor sign when settled
+  int sign = 0;                              // the common cofactor sign when settled
 };
 
 // What the enclosures certify about the ten conditions' signs (Sign, form_closure.hpp).

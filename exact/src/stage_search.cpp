@@ -93,7 +93,6 @@ RegraspAnswer StageSearch::end_answer(double t, const SettledPoint& p) const {
   return answer;
 }
 
-
 void StageSearch::record_sign_change(int k, double t, EnclosureText enclosure, long precision) {
   if (sign_change_) return;
   sign_change_ = std::make_unique<Witness>();
@@ -129,7 +128,8 @@ Few<StageSearch::Range> StageSearch::spans() const {
   Few<Range> out;
   double at = 0;
   const IntervalBoundary::Brackets* shared_brackets = ends_ ? ends_->brackets(stage_) : nullptr;
-  const IntervalBoundary::Brackets brackets = shared_brackets ? IntervalBoundary::Brackets() : fast_.junction_brackets(stage_);
+  const IntervalBoundary::Brackets brackets =
+      shared_brackets ? IntervalBoundary::Brackets() : fast_.junction_brackets(stage_);
   for (const auto& b : shared_brackets ? *shared_brackets : brackets) {
     if (b[0] > at) out.push_back({at, b[0], 0, ConditionSet::all(), false});
     if (b[1] > std::max(at, b[0])) out.push_back({std::max(at, b[0]), b[1], 0, ConditionSet::all(), true});
@@ -143,8 +143,9 @@ bool StageSearch::filter_range(Range& r, const IntervalBoundary::Instant* a, con
                                bool& opposite, double& candidate) {
   FilteredSigns fs;
   candidate = std::nan("");
-  bool known = !r.junction && a && b &&
-               fast_.piece_signs(stage_, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
+  bool known =
+      !r.junction && a && b &&
+      fast_.piece_signs(stage_, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
   if (!known) known = fast_.signs(stage_, r.t0, r.t1, r.open, fs, standing_);
   if (!known) return false;
   for (int k = 0; k < 4; ++k)
@@ -164,7 +165,8 @@ bool StageSearch::try_witness(double t) {
   return p.judgement.failed;
 }
 
-std::optional<RegraspAnswer> StageSearch::far_ends_first(const Few<Range>& spans, Few<IntervalBoundary::Instant>& buffers,
+std::optional<RegraspAnswer> StageSearch::far_ends_first(const Few<Range>& spans,
+                                                         Few<IntervalBoundary::Instant>& buffers,
                                                          Few<const IntervalBoundary::Instant*>& far_end) {
   // The middle span's first, then the middles of the halves, as the sampled backend visits its
   // samples, so that a failure inside a stage of many pieces is met early.
@@ -358,7 +360,8 @@ RegraspAnswer StageSearch::run() {
     if (finish.judgement.failed || !finish.judgement.settled) return end_answer(1.0, finish);
     // The ends may be in form closure with opposite signs: then every cofactor crosses zero in
     // between (a sign change), and the search looks for an instant where two disagree.
-    if (finish.judgement.sign != sign_) record_sign_change(0, 1.0, cofactor_text(finish, 0), static_cast<long>(finish.precision));
+    if (finish.judgement.sign != sign_)
+      record_sign_change(0, 1.0, cofactor_text(finish, 0), static_cast<long>(finish.precision));
   }
   if (decided_by_sign_change()) return invalid_verdict();
   // Pieces (docs/model.md §8): each decided from its two ends where a lemma covers it (affine

@@ -28,8 +28,14 @@ class StageSearch {
 
   StageSearch(const ProblemGeometry& geometry, const ExactOptions& options, const Stage& stage, const MotionEnds* ends,
               Order order)
-      : geometry_(geometry), options_(options), stage_(stage), ends_(ends), order_(order), eval_(geometry, stage),
-        fast_(geometry.fast()), highest_(options.start_precision) {}
+      : geometry_(geometry),
+        options_(options),
+        stage_(stage),
+        ends_(ends),
+        order_(order),
+        eval_(geometry, stage),
+        fast_(geometry.fast()),
+        highest_(options.start_precision) {}
 
   RegraspAnswer run();
 
@@ -40,7 +46,7 @@ class StageSearch {
     double t0, t1;
     int depth;
     ConditionSet open;  // the conditions still to certify on this range
-    bool junction;  // around a junction crossing: no piece rule applies
+    bool junction;      // around a junction crossing: no piece rule applies
   };
 
   bool proofs() const { return order_ == Order::witnesses_in_order; }
@@ -112,7 +118,7 @@ class StageSearch {
   slong highest_;
   std::unique_ptr<Witness> sign_change_;
   std::unique_ptr<RegraspAnswer> failure_;
-  Few<std::array<double, 2>> ranges_;    // certified
+  Few<std::array<double, 2>> ranges_;      // certified
   std::unique_ptr<Degeneracy> unsettled_;  // the first range left open (rare)
   bool flipped_ = false;                   // a range where a cofactor certainly changed sign
 };

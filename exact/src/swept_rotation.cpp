@@ -13,7 +13,9 @@ BallXY rotated(const BallXY& u, const TurnBalls& turn) {
   return {turn.cos * u[0] - turn.sin * u[1], turn.sin * u[0] + turn.cos * u[1]};
 }
 Truth not_(Truth t) { return t == Truth::yes ? Truth::no : t == Truth::no ? Truth::yes : t; }
-Truth at_least_zero(const Ball& b) { return b.positive() || b.exactly_zero() ? Truth::yes : b.negative() ? Truth::no : Truth::undecided; }
+Truth at_least_zero(const Ball& b) {
+  return b.positive() || b.exactly_zero() ? Truth::yes : b.negative() ? Truth::no : Truth::undecided;
+}
 Truth either(Truth a, Truth b) {
   if (a == Truth::yes || b == Truth::yes) return Truth::yes;
   return a == Truth::no && b == Truth::no ? Truth::no : Truth::undecided;
@@ -25,9 +27,13 @@ Truth both(Truth a, Truth b) { return not_(either(not_(a), not_(b))); }
 Truth on_arc(const BallXY& w0, const TurnBalls& turn, const BallXY& w) {
   if (turn.whole == Truth::yes) return Truth::yes;
   const Ball s(turn.sign);
-  const Truth after_start = at_least_zero(s * cross(w0, w)), before_end = at_least_zero(s * cross(w, rotated(w0, turn)));
+  const Truth after_start = at_least_zero(s * cross(w0, w)),
+              before_end = at_least_zero(s * cross(w, rotated(w0, turn)));
   const Truth within = both(after_start, before_end), beyond = either(after_start, before_end);
-  Truth out = turn.within_half == Truth::yes ? within : turn.within_half == Truth::no ? beyond : within == beyond ? within : Truth::undecided;
+  Truth out = turn.within_half == Truth::yes  ? within
+              : turn.within_half == Truth::no ? beyond
+              : within == beyond              ? within
+                                              : Truth::undecided;
   if (turn.whole == Truth::undecided && out != Truth::yes) out = Truth::undecided;
   return out;
 }
@@ -84,7 +90,8 @@ Truth arc_meets_circle(const BallXY& w0, const TurnBalls& turn, const BallXY& c,
   return some_on_arc(w0, turn, points);
 }
 
-Truth turned_polygon_meets(const std::vector<BallXY>& poly, const TurnBalls& turn, const std::vector<BallXY>& o, slong prec) {
+Truth turned_polygon_meets(const std::vector<BallXY>& poly, const TurnBalls& turn, const std::vector<BallXY>& o,
+                           slong prec) {
   using namespace collision_detail;
   const BallArith a{prec};
   std::vector<BallXY> end;
@@ -106,12 +113,14 @@ Truth turned_polygon_meets(const std::vector<BallXY>& poly, const TurnBalls& tur
   // A vertex of `o` in the region: turned back over the turn, it meets the polygon at the start.
   for (std::size_t j = 0; j < m && out != Truth::yes; ++j) {
     fold(out, inside(o[j], end, a));
-    for (std::size_t i = 0; i < n && out != Truth::yes; ++i) fold(out, arc_meets_segment(o[j], back, poly[i], poly[(i + 1) % n], prec));
+    for (std::size_t i = 0; i < n && out != Truth::yes; ++i)
+      fold(out, arc_meets_segment(o[j], back, poly[i], poly[(i + 1) % n], prec));
   }
   return out;
 }
 
-Truth turned_disc_meets(const BallXY& centre, const Ball& r, const TurnBalls& turn, const std::vector<BallXY>& o, slong prec) {
+Truth turned_disc_meets(const BallXY& centre, const Ball& r, const TurnBalls& turn, const std::vector<BallXY>& o,
+                        slong prec) {
   using namespace collision_detail;
   const BallArith a{prec};
   const Ball r2 = r * r;
@@ -138,7 +147,7 @@ Truth turned_disc_meets(const BallXY& centre, const Ball& r, const TurnBalls& tu
 }
 
 Truth turned_points_leave(const std::vector<BallXY>& points, const Ball& margin, const TurnBalls& turn,
-                         const std::array<Ball, 4>& box, slong prec) {
+                          const std::array<Ball, 4>& box, slong prec) {
   // Each point's arc reaches along each axis direction its radius when the arc holds that
   // direction, else as far as an end.
   Truth out = Truth::no;

@@ -36,9 +36,11 @@ Truth arc_meets_circle(const BallXY& w0, const TurnBalls& turn, const BallXY& c,
 /// rectangle `box` {xmin, ymin, xmax, ymax} (all relative to the centre): `yes` when they meet.
 /// The part at the start must be apart from `o` (certified by the caller): its own edges and
 /// containments are not asked again.
-Truth turned_polygon_meets(const std::vector<BallXY>& poly, const TurnBalls& turn, const std::vector<BallXY>& o, slong prec);
-Truth turned_disc_meets(const BallXY& centre, const Ball& r, const TurnBalls& turn, const std::vector<BallXY>& o, slong prec);
+Truth turned_polygon_meets(const std::vector<BallXY>& poly, const TurnBalls& turn, const std::vector<BallXY>& o,
+                           slong prec);
+Truth turned_disc_meets(const BallXY& centre, const Ball& r, const TurnBalls& turn, const std::vector<BallXY>& o,
+                        slong prec);
 Truth turned_points_leave(const std::vector<BallXY>& points, const Ball& margin, const TurnBalls& turn,
-                         const std::array<Ball, 4>& box, slong prec);
+                          const std::array<Ball, 4>& box, slong prec);
 
 }  // namespace regrasp::exact

@@ -14,8 +14,8 @@
 
 int main() {
   using namespace regrasp;
-  const ConvexPolygon rectangle({{Rational(0), Rational(0)}, {Rational(4), Rational(0)},
-                                 {Rational(4), Rational(2)}, {Rational(0), Rational(2)}});
+  const ConvexPolygon rectangle(
+      {{Rational(0), Rational(0)}, {Rational(4), Rational(0)}, {Rational(4), Rational(2)}, {Rational(0), Rational(2)}});
   const Problem problem(rectangle, FingerRadius::absolute(Rational(1, 10)));
   // A checker is bound to its problem (which must outlive it).
   const sampled::SampledChecker checker(problem, 0.95);

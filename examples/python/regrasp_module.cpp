@@ -69,7 +69,10 @@ std::string grasp_graph(const std::string& polygon, const std::string& radius, i
     py::gil_scoped_release unlocked;  // the pairs may be decided on several threads
     graph = build_random_grasp_graph(*checker, spec);
   }
-  json out{{"backend", checker->name()}, {"radius", problem.radius}, {"seed", seed}, {"mapping", mapping},
+  json out{{"backend", checker->name()},
+           {"radius", problem.radius},
+           {"seed", seed},
+           {"mapping", mapping},
            {"interpolation", interpolation}};
   if (backend == "sampled") out["overlap"] = overlap;
   out.update(graph_full_json(graph));

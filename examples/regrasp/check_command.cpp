@@ -12,19 +12,21 @@ int check_command(int argc, char** argv) {
   po::options_description options("check options");
   add_backend_options(options);
   add_line_options(options);
-  options.add_options()
-    ("sd", po::value<std::string>()->default_value("0.1"),
-     "sampled backend: largest sample distance of motions (move queries, regrasps among obstacles)");
+  options.add_options()("sd", po::value<std::string>()->default_value("0.1"),
+                        "sampled backend: largest sample distance of motions (move queries, regrasps among obstacles)");
   po::positional_options_description positional;
   positional.add("input", 1);
   auto vm = parse_subcommand(
       argc, argv, options, "regrasp check [options] [FILE]",
       "Answers one JSON query per input line with one JSON line, in order (blank lines are skipped).\n"
-      "A query: {\"id\", \"polygon\" ([[x,y],...], {\"vertices\": [[x,y],...]} or \"P1\"), \"radius\" (r or {\"factor\": K}),\n"
+      "A query: {\"id\", \"polygon\" ([[x,y],...], {\"vertices\": [[x,y],...]} or \"P1\"), \"radius\" (r or "
+      "{\"factor\": K}),\n"
       "  \"query\": \"grasp\", \"grasp\": [s1,s2,s3,s4]}  or\n"
       "  \"query\": \"regrasp\", \"method\": \"parallel\"|\"sequential\", \"from\", \"to\",\n"
-      "  optional \"order\" [i,j,k,l], \"mapping\" (\"given\"|\"thesis\"), \"interpolation\" (\"shortest\"|\"direct\"),\n"
-      "  and among obstacles \"environment\" (a built-in name or {\"bounds\", \"obstacles\"}) with \"placement\" [x,y,theta]}  or\n"
+      "  optional \"order\" [i,j,k,l], \"mapping\" (\"given\"|\"thesis\"), \"interpolation\" "
+      "(\"shortest\"|\"direct\"),\n"
+      "  and among obstacles \"environment\" (a built-in name or {\"bounds\", \"obstacles\"}) with \"placement\" "
+      "[x,y,theta]}  or\n"
       "  \"query\": \"move\", \"grasp\", \"environment\", \"from\" and \"to\" [x,y,theta], optional \"rotation\"\n"
       "  (\"direct\"|\"shortest\")}: is the body collision-free for every t (exact) or at the sd samples (sampled)?\n"
       "A finger may be an exact contact, {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}\n"
@@ -39,7 +41,8 @@ int check_command(int argc, char** argv) {
   const double sd = parse_finite((*vm)["sd"].as<std::string>(), "--sd");
   if (!(sd > 0)) throw UsageError("--sd: must be a positive finite number");
   Oracle oracle(*backend, sd);
-  return answer_lines(*vm, [&](std::string_view line, std::int64_t number) { return oracle.answer_line(line, number); });
+  return answer_lines(*vm,
+                      [&](std::string_view line, std::int64_t number) { return oracle.answer_line(line, number); });
 }
 
 }  // namespace regrasp::cli

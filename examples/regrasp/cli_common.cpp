@@ -53,16 +53,15 @@ NamedPolygon resolve_polygon(const std::string& name_or_file) {
 
 Environment resolve_environment(const std::string& name_or_file) {
   if (auto builtin = builtin_environment(name_or_file)) return std::move(*builtin);
-  const nlohmann::json j =
-      json_file(name_or_file, builtin_environment_names(), "--environment", "environment");
+  const nlohmann::json j = json_file(name_or_file, builtin_environment_names(), "--environment", "environment");
   return environment_from_json(j, name_or_file);
 }
 
 void add_problem_options(po::options_description& options) {
-  options.add_options()
-    ("polygon", po::value<std::string>()->default_value("P1"), "built-in polygon (P1-P4) or a JSON file: [[x,y],...] or {\"vertices\": [...]}")
-    ("radius", po::value<std::string>(), "finger radius r (a number or exact \"p/q\")")
-    ("radius-factor", po::value<std::string>(), "finger radius r = d_P / K (default K = 25)");
+  options.add_options()("polygon", po::value<std::string>()->default_value("P1"),
+                        "built-in polygon (P1-P4) or a JSON file: [[x,y],...] or {\"vertices\": [...]}")(
+      "radius", po::value<std::string>(), "finger radius r (a number or exact \"p/q\")")(
+      "radius-factor", po::value<std::string>(), "finger radius r = d_P / K (default K = 25)");
 }
 
 Problem problem_from_options(const po::variables_map& vm, std::string* polygon_name) {
@@ -71,8 +70,10 @@ Problem problem_from_options(const po::variables_map& vm, std::string* polygon_n
   if (vm.count("radius") && vm.count("radius-factor")) throw UsageError("give --radius or --radius-factor, not both");
   try {
     if (vm.count("radius"))
-      return Problem(std::move(p.polygon), FingerRadius::absolute(parse_rational(vm["radius"].as<std::string>(), "--radius")));
-    Rational k = vm.count("radius-factor") ? parse_rational(vm["radius-factor"].as<std::string>(), "--radius-factor") : Rational(25);
+      return Problem(std::move(p.polygon),
+                     FingerRadius::absolute(parse_rational(vm["radius"].as<std::string>(), "--radius")));
+    Rational k = vm.count("radius-factor") ? parse_rational(vm["radius-factor"].as<std::string>(), "--radius-factor")
+                                           : Rational(25);
     return Problem(std::move(p.polygon), FingerRadius::relative(k));
   } catch (const InputError& e) {
     throw UsageError(e.what());
@@ -85,9 +86,10 @@ std::string radius_label(const po::variables_map& vm) {
 }
 
 void add_backend_options(po::options_description& options) {
-  options.add_options()
-    ("backend", po::value<std::string>()->default_value("exact"), "decision backend: exact (certified, the default) or sampled (the thesis's, at --overlap)")
-    ("overlap", po::value<double>()->default_value(0.95, "0.95"), "sampled backend: sample overlap o in [0,1) (docs/model.md section 7)");
+  options.add_options()("backend", po::value<std::string>()->default_value("exact"),
+                        "decision backend: exact (certified, the default) or sampled (the thesis's, at --overlap)")(
+      "overlap", po::value<double>()->default_value(0.95, "0.95"),
+      "sampled backend: sample overlap o in [0,1) (docs/model.md section 7)");
 }
 
 std::unique_ptr<Backend> backend_from_options(const po::variables_map& vm) {
@@ -126,7 +128,8 @@ std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const p
 
 Grasp parse_grasp_list(const std::string& text, const std::string& what) {
   auto parts = split_commas(text);
-  if (parts.size() != 4) throw UsageError(what + ": expected four comma-separated finger parameters, got \"" + text + "\"");
+  if (parts.size() != 4)
+    throw UsageError(what + ": expected four comma-separated finger parameters, got \"" + text + "\"");
   try {
     Grasp g;
     for (int i = 0; i < 4; ++i) {
@@ -184,7 +187,8 @@ std::uint64_t seed_option(const po::variables_map& vm) {
 int thread_count_option(const po::variables_map& vm) {
   const int threads = vm["threads"].as<int>();
   if (threads < 0 || threads > kMaxThreads)
-    throw UsageError("--threads: must be 0 (all cores) to " + std::to_string(kMaxThreads) + ", got " + std::to_string(threads));
+    throw UsageError("--threads: must be 0 (all cores) to " + std::to_string(kMaxThreads) + ", got " +
+                     std::to_string(threads));
   return threads;
 }
 
@@ -207,7 +211,9 @@ std::string read_input_file(const std::filesystem::path& file, const std::string
 }
 
 Progress::Progress(std::string label)
-    : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()),
+    : label_(std::move(label)),
+      enabled_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
 Progress::~Progress() {

@@ -70,12 +70,13 @@ std::string scene_drawing(const po::variables_map& vm, const Problem& problem, c
     const std::array<double, 4> fingers = parameter_values(*request.grasp);
     // A placement, no motion: the validator's sample distance plays no part.
     const CollisionAnswer c = exact::ExactChecker(problem).motion_validator(0.1)->check_body(environment, at, fingers);
-    std::string answer = c.clearance == Clearance::free       ? "collision-free"
-                         : c.clearance == Clearance::collides ? "collides with " +
-                                                               (c.obstacle < 0 ? std::string("the boundary")
-                                                                               : "obstacle " + std::to_string(c.obstacle)) +
-                                                               (c.part < 0 ? "" : " (finger " + std::to_string(c.part) + ")")
-                                                         : "undecided (degenerate)";
+    std::string answer =
+        c.clearance == Clearance::free ? "collision-free"
+        : c.clearance == Clearance::collides
+            ? "collides with " +
+                  (c.obstacle < 0 ? std::string("the boundary") : "obstacle " + std::to_string(c.obstacle)) +
+                  (c.part < 0 ? "" : " (finger " + std::to_string(c.part) + ")")
+            : "undecided (degenerate)";
     bodies.push_back({at, fingers, c.clearance != Clearance::free, request.title});
     char where[96];
     std::snprintf(where, sizeof where, " at (%g, %g, %g)", at.x, at.y, at.theta);
@@ -89,15 +90,16 @@ std::string scene_drawing(const po::variables_map& vm, const Problem& problem, c
 int draw_command(int argc, char** argv) {
   po::options_description options("draw options");
   add_problem_options(options);
-  options.add_options()
-    ("grasp", po::value<std::string>(), "a grasp to draw: four comma-separated parameters")
-    ("to", po::value<std::string>(), "also draw the regrasp from --grasp to this grasp as finger tracks")
-    ("method", po::value<std::string>()->default_value("parallel"), "regrasp method, for --mapping thesis")
-    ("mapping", po::value<std::string>()->default_value("given"), "finger mapping: given or thesis")
-    ("interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")
-    ("environment", po::value<std::string>(), "draw the body in this workspace instead: open, cluttered, narrow_passage or a file")
-    ("placement", po::value<std::string>(), "with --environment: the placement x,y,theta, theta in radians (default: the middle, theta 0)")
-    ("out", po::value<std::string>()->default_value("-"), "SVG file to write ('-': stdout)");
+  options.add_options()("grasp", po::value<std::string>(), "a grasp to draw: four comma-separated parameters")(
+      "to", po::value<std::string>(), "also draw the regrasp from --grasp to this grasp as finger tracks")(
+      "method", po::value<std::string>()->default_value("parallel"), "regrasp method, for --mapping thesis")(
+      "mapping", po::value<std::string>()->default_value("given"), "finger mapping: given or thesis")(
+      "interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")(
+      "environment", po::value<std::string>(),
+      "draw the body in this workspace instead: open, cluttered, narrow_passage or a file")(
+      "placement", po::value<std::string>(),
+      "with --environment: the placement x,y,theta, theta in radians (default: the middle, theta 0)")(
+      "out", po::value<std::string>()->default_value("-"), "SVG file to write ('-': stdout)");
   auto vm = parse_subcommand(argc, argv, options, "regrasp draw [options]",
                              "Draws the polygon, its offset boundary with the origin (s = 0) marked, a grasp\n"
                              "(finger discs and inward normals) and, with --to, the fingers' tracks and targets.");
@@ -111,12 +113,14 @@ int draw_command(int argc, char** argv) {
     if (!request.grasp) throw UsageError("--to needs --grasp (the regrasp's start)");
     const Grasp to = parse_grasp_list((*vm)["to"].as<std::string>(), "--to");
     try {
-      const Interpolation interpolation = parse_interpolation((*vm)["interpolation"].as<std::string>(), "--interpolation");
+      const Interpolation interpolation =
+          parse_interpolation((*vm)["interpolation"].as<std::string>(), "--interpolation");
       const Method method = parse_method((*vm)["method"].as<std::string>(), "--method");
       const MappingRule rule = parse_mapping_rule((*vm)["mapping"].as<std::string>(), "--mapping");
       const Permutation pi = choose_mapping(*request.grasp, to, interpolation, method, rule);
       request.motion = RegraspMotion::make(*request.grasp, to, pi, interpolation);
-      request.title += ", " + std::string(to_string(method)) + " regrasp (" + std::string(to_string(interpolation)) + ")";
+      request.title +=
+          ", " + std::string(to_string(method)) + " regrasp (" + std::string(to_string(interpolation)) + ")";
     } catch (const InputError& e) {
       throw UsageError(e.what());
     }
@@ -124,13 +128,15 @@ int draw_command(int argc, char** argv) {
   const std::string out = (*vm)["out"].as<std::string>();
   if (out != "-") check_output_file(out, "--out");
   if (!vm->count("environment") && request.grasp) add_exact_verdict(*vm, problem, request);
-  const std::string svg = vm->count("environment") ? scene_drawing(*vm, problem, request) : svg_drawing(problem, request);
+  const std::string svg =
+      vm->count("environment") ? scene_drawing(*vm, problem, request) : svg_drawing(problem, request);
   if (out == "-")
     std::cout << svg;
   else
     write_file_atomically(out, svg);
   // The verdict on a line of its own: on stdout beside a file, on stderr beside the SVG.
-  if (!request.verdict.empty()) (out == "-" ? std::cerr : std::cout) << request.title << ": " << request.verdict << '\n';
+  if (!request.verdict.empty())
+    (out == "-" ? std::cerr : std::cout) << request.title << ": " << request.verdict << '\n';
   return kExitOk;
 }
 

@@ -27,7 +27,8 @@ int explain_command(int argc, char** argv) {
   if (!vm) return kExitOk;
   const auto backend = backend_from_options(*vm);
   Oracle oracle(*backend);
-  return answer_lines(*vm, [&](std::string_view line, std::int64_t number) { return oracle.explain_line(line, number); });
+  return answer_lines(*vm,
+                      [&](std::string_view line, std::int64_t number) { return oracle.explain_line(line, number); });
 }
 
 }  // namespace regrasp::cli

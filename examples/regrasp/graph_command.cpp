@@ -18,10 +18,9 @@ int graph_command(int argc, char** argv) {
   add_problem_options(options);
   add_backend_options(options);
   add_graph_options(options);
-  options.add_options()
-    ("json", "print a JSON object instead of a table")
-    ("full", "with --json: also the grasps (parameters, exact) and every edge with its mappings and valid orders")
-    ("edges", po::value<std::string>(), "write the edge list (CSV: i,j,parallel,sequential,orders) to this file");
+  options.add_options()("json", "print a JSON object instead of a table")(
+      "full", "with --json: also the grasps (parameters, exact) and every edge with its mappings and valid orders")(
+      "edges", po::value<std::string>(), "write the edge list (CSV: i,j,parallel,sequential,orders) to this file");
   auto vm = parse_subcommand(argc, argv, options, "regrasp graph [options]",
                              "Generates --grasps valid random grasps (seeded) and decides every pair with\n"
                              "both methods, using the thesis's finger mapping by default. Output is\n"
@@ -34,11 +33,15 @@ int graph_command(int argc, char** argv) {
   const RandomGraphSpec settings = graph_spec_from_options(*vm);
   if (vm->count("edges")) check_output_file((*vm)["edges"].as<std::string>(), "--edges");
   Progress progress("graph: pairs");
-  const GraspGraph graph = build_random_grasp_graph(*checker, settings,
-                                       [&](std::int64_t d, std::int64_t t) { progress.update(d, t); });
+  const GraspGraph graph =
+      build_random_grasp_graph(*checker, settings, [&](std::int64_t d, std::int64_t t) { progress.update(d, t); });
   if (vm->count("edges")) write_file_atomically((*vm)["edges"].as<std::string>(), edge_list_csv(graph));
-  nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},
-                        {"backend", checker->name()}, {"seed", settings.seed}, {"program", program_json()},
+  nlohmann::json report{{"polygon", polygon_name},
+                        {"radius", problem.radius},
+                        {"radius_spec", radius_label(*vm)},
+                        {"backend", checker->name()},
+                        {"seed", settings.seed},
+                        {"program", program_json()},
                         {"interpolation", to_string(settings.options.interpolation)},
                         {"mapping", to_string(settings.options.mapping)}};
   if (checker->name() == "sampled") report["overlap"] = (*vm)["overlap"].as<double>();

@@ -58,16 +58,16 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   try {
-    int (*const run)(int, char**) = command == "check"       ? check_command
-                                    : command == "explain"   ? explain_command
+    int (*const run)(int, char**) = command == "check"         ? check_command
+                                    : command == "explain"     ? explain_command
                                     : command == "conformance" ? conformance_command
-                                    : command == "graph"     ? graph_command
-                                    : command == "draw"      ? draw_command
-                                    : command == "reproduce" ? reproduce_command
-                                    : command == "study"     ? study_command
-                                    : command == "roadmap"   ? roadmap_command
-                                    : command == "plan"      ? plan_command
-                                                             : nullptr;
+                                    : command == "graph"       ? graph_command
+                                    : command == "draw"        ? draw_command
+                                    : command == "reproduce"   ? reproduce_command
+                                    : command == "study"       ? study_command
+                                    : command == "roadmap"     ? roadmap_command
+                                    : command == "plan"        ? plan_command
+                                                               : nullptr;
     if (run) {
       const int status = run(argc - 1, argv + 1);
       // What a command printed must have reached its reader: a full disk or a closed pipe is

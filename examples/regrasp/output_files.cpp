@@ -18,11 +18,11 @@ std::string reason() { return errno ? std::string(std::strerror(errno)) : std::s
 
 // Where a target's bytes go: the file itself (a link followed), and how.
 struct Destination {
-  fs::path shown;              // the path as given, for messages
-  fs::path real;               // a symbolic link followed
-  bool direct = false;         // not a regular file: written to, never replaced
+  fs::path shown;                 // the path as given, for messages
+  fs::path real;                  // a symbolic link followed
+  bool direct = false;            // not a regular file: written to, never replaced
   std::optional<fs::perms> mode;  // an existing regular file's, kept
-  fs::path temporary;          // beside `real`, while the set is written
+  fs::path temporary;             // beside `real`, while the set is written
 };
 
 Destination destination(const fs::path& target) {
@@ -74,7 +74,8 @@ void prepare_output_directory(const fs::path& dir, const std::string& option) {
   fs::create_directories(dir, ec);
   if (ec) throw UsageError(option + ": cannot create " + dir.string() + ": " + ec.message());
   if (!fs::is_directory(dir, ec)) throw UsageError(option + ": " + dir.string() + " is not a directory");
-  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(option + ": cannot write into " + dir.string() + ": " + std::strerror(errno));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError(option + ": cannot write into " + dir.string() + ": " + std::strerror(errno));
 }
 
 void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>& files) {

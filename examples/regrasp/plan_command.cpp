@@ -44,7 +44,8 @@ void check_plan_usage(const po::variables_map& vm) {
   const bool many = vm.count("queries");
   for (const char* required : {"start", "start-grasp", "goal", "goal-grasp"}) {
     if (!many && !vm.count(required)) throw UsageError(std::string("--") + required + " is required (or --queries)");
-    if (many && vm.count(required)) throw UsageError(std::string("--") + required + ": the queries come from --queries");
+    if (many && vm.count(required))
+      throw UsageError(std::string("--") + required + ": the queries come from --queries");
   }
   if (!many) return;
   for (const char* option : {"svg", "animate"})
@@ -57,10 +58,11 @@ void check_plan_usage(const po::variables_map& vm) {
 // --roadmap FILE: the saved roadmap, the options it fixes refused.
 std::optional<SavedRoadmap> saved_roadmap(const po::variables_map& vm) {
   if (!vm.count("roadmap")) return std::nullopt;
-  for (const char* fixed : {"polygon", "radius", "radius-factor", "backend", "overlap", "environment", "method", "nodes",
-                            "grasps", "seed", "sd", "neighbourhood", "nearest", "regrasps", "grasp-choice", "mapping",
-                            "interpolation", "max-attempts"})
-    if (vm.count(fixed) && !vm[fixed].defaulted()) throw UsageError(std::string("--") + fixed + ": the roadmap file fixes it");
+  for (const char* fixed :
+       {"polygon", "radius", "radius-factor", "backend", "overlap", "environment", "method", "nodes", "grasps", "seed",
+        "sd", "neighbourhood", "nearest", "regrasps", "grasp-choice", "mapping", "interpolation", "max-attempts"})
+    if (vm.count(fixed) && !vm[fixed].defaulted())
+      throw UsageError(std::string("--") + fixed + ": the roadmap file fixes it");
   const std::string file = vm["roadmap"].as<std::string>();
   std::ifstream in(file);
   if (!in) throw UsageError("cannot read " + file);
@@ -81,8 +83,8 @@ PlanSetting plan_setting(const po::variables_map& vm) {
   const RandomGraphSpec settings = graph_spec_from_options(vm);
   p.environment_name = saved ? saved->environment_name : vm["environment"].as<std::string>();
   p.radius_text = saved ? saved->radius_label : radius_label(vm);
-  p.environment = std::make_unique<const Environment>(
-      saved ? environment_from_query(saved->environment, "environment") : resolve_environment(p.environment_name));
+  p.environment = std::make_unique<const Environment>(saved ? environment_from_query(saved->environment, "environment")
+                                                            : resolve_environment(p.environment_name));
   p.options = saved ? saved->options : roadmap_options_from(vm, settings.options.threads);
   p.options.threads = settings.options.threads;
   p.method = saved ? saved->method : vm["method"].as<std::string>();
@@ -135,7 +137,8 @@ int answer_queries(const po::variables_map& vm, const PlanSetting& p) {
     return answer_json_line(line, number, [&](const nlohmann::json& q) {
       const PlanQuery query = plan_query_from_json(q, p.problem->polygon);
       nlohmann::json out =
-          answer_plan(p, query.start, query.start_grasp, query.goal, query.goal_grasp, "start_grasp", "goal_grasp").report;
+          answer_plan(p, query.start, query.start_grasp, query.goal, query.goal_grasp, "start_grasp", "goal_grasp")
+              .report;
       out["id"] = query.id;
       return out;
     });
@@ -147,8 +150,9 @@ void draw_plan(const po::variables_map& vm, const PlanSetting& p, const PlanAnsw
                const Placement& goal) {
   const PlanResult& plan = a.plan;
   const int n = static_cast<int>(p.graph.grasps.size());
-  const std::string title = p.environment_name + ": " + p.polygon_name + ", " + p.method + ", " +
-                            (plan.found ? "path with " + std::to_string(path_regrasps(plan)) + " regrasp(s)" : "no path");
+  const std::string title =
+      p.environment_name + ": " + p.polygon_name + ", " + p.method + ", " +
+      (plan.found ? "path with " + std::to_string(path_regrasps(plan)) + " regrasp(s)" : "no path");
   auto values = [&](int g) { return parameter_values(a.extended.grasps[static_cast<std::size_t>(g)]); };
   std::vector<std::pair<std::filesystem::path, std::string>> pictures;
   if (vm.count("animate")) {
@@ -161,9 +165,9 @@ void draw_plan(const po::variables_map& vm, const PlanSetting& p, const PlanAnsw
     for (const PathFrame& f : path_frames(a.extended, plan.steps, 4, 24, p.options.rotation))
       animation.frames.push_back({f.state.placement, f.state.fingers, false, "step " + std::to_string(f.step), f.who});
     if (animation.frames.empty()) animation.frames.push_back({start, values(n), false, "start"});
-    pictures.emplace_back(vm["animate"].as<std::string>(), svg_scene(*p.problem, *p.environment,
-                                                                     {{goal, values(n + 1), false, "goal"}}, title, overlay,
-                                                                     animation));
+    pictures.emplace_back(
+        vm["animate"].as<std::string>(),
+        svg_scene(*p.problem, *p.environment, {{goal, values(n + 1), false, "goal"}}, title, overlay, animation));
   }
   if (vm.count("svg")) {
     SceneOverlay overlay;
@@ -194,18 +198,23 @@ int plan_command(int argc, char** argv) {
   add_backend_options(options);
   add_graph_options(options);
   add_roadmap_options(options, "narrow_passage", 200);
-  options.add_options()
-    ("method", po::value<std::string>()->default_value("Sp"), "connection method: S, E, M or C, then p or s (e.g. Mp)")
-    ("start", po::value<std::string>(), "start placement x,y,theta (theta in radians)")
-    ("start-grasp", po::value<std::string>(), "start grasp: four finger parameters")
-    ("goal", po::value<std::string>(), "goal placement x,y,theta (theta in radians)")
-    ("goal-grasp", po::value<std::string>(), "goal grasp: four finger parameters")
-    ("svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file")
-    ("animate", po::value<std::string>(), "also write the path as an animated SVG (the body moving and regrasping) into this file")
-    ("roadmap", po::value<std::string>(), "answer on this saved roadmap (`roadmap --out`) instead of building one: its polygon, radius, backend, workspace, method and grasp graph")
-    ("queries", po::value<std::string>(), "several queries, one JSON line each {\"id\", \"start\", \"start_grasp\", \"goal\", \"goal_grasp\"} ('-': stdin): one JSON line out for each");
+  options.add_options()("method", po::value<std::string>()->default_value("Sp"),
+                        "connection method: S, E, M or C, then p or s (e.g. Mp)")(
+      "start", po::value<std::string>(), "start placement x,y,theta (theta in radians)")(
+      "start-grasp", po::value<std::string>(), "start grasp: four finger parameters")(
+      "goal", po::value<std::string>(), "goal placement x,y,theta (theta in radians)")(
+      "goal-grasp", po::value<std::string>(), "goal grasp: four finger parameters")(
+      "svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file")(
+      "animate", po::value<std::string>(),
+      "also write the path as an animated SVG (the body moving and regrasping) into this file")(
+      "roadmap", po::value<std::string>(),
+      "answer on this saved roadmap (`roadmap --out`) instead of building one: its polygon, radius, backend, "
+      "workspace, method and grasp graph")("queries", po::value<std::string>(),
+                                           "several queries, one JSON line each {\"id\", \"start\", \"start_grasp\", "
+                                           "\"goal\", \"goal_grasp\"} ('-': stdin): one JSON line out for each");
   add_max_line_option(options);
-  auto vm = parse_subcommand(argc, argv, options, "regrasp plan --start X,Y,T --start-grasp G --goal X,Y,T --goal-grasp G [options]",
+  auto vm = parse_subcommand(argc, argv, options,
+                             "regrasp plan --start X,Y,T --start-grasp G --goal X,Y,T --goal-grasp G [options]",
                              "Builds a grasp graph and a roadmap (--nodes, --method), connects the start and the goal\n"
                              "to every roadmap node, and prints the shortest path by placement distance as steps:\n"
                              "moves (grasp kept), regrasps (placement kept; method and order), combined steps (C).");
@@ -222,10 +231,11 @@ int plan_command(int argc, char** argv) {
   draw_plan(*vm, setting, a, start, goal);
   std::cout << a.report.dump() << '\n';
   if (!a.plan.found)
-    std::cerr << "regrasp plan: no path (the start joins " << a.plan.start_connections << " of the "
-              << setting.map.nodes.size() << " nodes, the goal " << a.plan.goal_connections
-              << "); try more --nodes, another --method (Mp and Ms regrasp where a move is blocked), more --grasps, or a "
-                 "finer --sd\n";
+    std::cerr
+        << "regrasp plan: no path (the start joins " << a.plan.start_connections << " of the "
+        << setting.map.nodes.size() << " nodes, the goal " << a.plan.goal_connections
+        << "); try more --nodes, another --method (Mp and Ms regrasp where a move is blocked), more --grasps, or a "
+           "finer --sd\n";
   return kExitOk;
 }
 

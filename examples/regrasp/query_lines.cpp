@@ -34,22 +34,24 @@ bool read_line(std::istream& in, std::string& line, std::size_t max, bool& too_l
     }
     any = true;
     if (c == '\n') return true;
-    if (line.size() < max) line.push_back(static_cast<char>(c));
-    else too_long = true;
+    if (line.size() < max)
+      line.push_back(static_cast<char>(c));
+    else
+      too_long = true;
   }
 }
 
 }  // namespace
 
 void add_line_options(po::options_description& options) {
-  options.add_options()("input", po::value<std::string>()->default_value("-"), "JSON-lines file of queries ('-': stdin)");
+  options.add_options()("input", po::value<std::string>()->default_value("-"),
+                        "JSON-lines file of queries ('-': stdin)");
   add_max_line_option(options);
 }
 
 void add_max_line_option(po::options_description& options) {
-  options.add_options()
-    ("max-line-bytes", po::value<std::int64_t>()->default_value(kDefaultMaxLineBytes),
-     "longest input line answered; a longer one is answered with an error (default 16 MiB)");
+  options.add_options()("max-line-bytes", po::value<std::int64_t>()->default_value(kDefaultMaxLineBytes),
+                        "longest input line answered; a longer one is answered with an error (default 16 MiB)");
 }
 
 int answer_lines(const po::variables_map& vm, const LineResponder& respond) {
@@ -76,7 +78,8 @@ int answer_lines(const po::variables_map& vm, const std::string& input, const Li
     try {
       if (!read_line(in, line, static_cast<std::size_t>(max_line), too_long)) break;
     } catch (const std::ios_base::failure& e) {
-      throw UsageError("error reading " + (input == "-" ? std::string("the standard input") : input) + ": " + e.code().message());
+      throw UsageError("error reading " + (input == "-" ? std::string("the standard input") : input) + ": " +
+                       e.code().message());
     }
     ++number;
     if (!too_long && blank(line)) continue;

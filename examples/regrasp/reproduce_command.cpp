@@ -41,7 +41,8 @@ std::vector<experiments::StudyPolygon> polygons_of(const po::variables_map& vm) 
   for (const auto& name : split_commas(vm["polygons"].as<std::string>()))
     if (!name.empty()) {
       NamedPolygon p = resolve_polygon(name);
-      if (p.name != name && !experiments::is_thesis_polygon(p.name, p.polygon) && builtin_polygon(p.name)) p.name = name;
+      if (p.name != name && !experiments::is_thesis_polygon(p.name, p.polygon) && builtin_polygon(p.name))
+        p.name = name;
       polygons.push_back({p.name, std::move(p.polygon)});
     }
   if (polygons.empty()) throw UsageError("--polygons: give at least one polygon");
@@ -50,7 +51,8 @@ std::vector<experiments::StudyPolygon> polygons_of(const po::variables_map& vm) 
 
 // A quick run says so under each report's title, and above what is printed: its counts are
 // small, its verdicts indicative.
-void mark_quick(const std::string& what, std::vector<std::pair<std::string, std::string>>& files, std::string& printed) {
+void mark_quick(const std::string& what, std::vector<std::pair<std::string, std::string>>& files,
+                std::string& printed) {
   const std::string note = "> **A quick run** (`regrasp reproduce --quick`): " + what +
                            ". Its figures are noisy and its verdicts on the thesis's conclusions indicative; the "
                            "full runs' reports are in examples/results/.\n\n";
@@ -65,14 +67,17 @@ void mark_quick(const std::string& what, std::vector<std::pair<std::string, std:
 
 int reproduce_command(int argc, char** argv) {
   po::options_description options("reproduce options");
-  options.add_options()
-    ("runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius (the thesis: 25)")
-    ("quick", "a short run (overrides the run counts): chapter 3 with 3 runs, chapter 4 with 1 run, sampled only")
-    ("out", po::value<std::string>()->default_value("reproduce"), "directory for the Markdown and CSV tables")
-    ("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"), "comma-separated polygons")
-    ("chapters", po::value<std::string>()->default_value("3,4"), "which chapters' tables: 3 (grasp graphs), 4 (roadmaps), or both")
-    ("exact-runs", po::value<int>()->default_value(3), "chapter 4: of the runs, how many also with the exact backend (--quick: none)")
-    ("improvement-runs", po::value<int>()->default_value(3), "chapter 4: of the runs, how many also measure the section 5.2 options (--quick: none)");
+  options.add_options()("runs", po::value<int>()->default_value(25),
+                        "grasp graphs per polygon and radius (the thesis: 25)")(
+      "quick", "a short run (overrides the run counts): chapter 3 with 3 runs, chapter 4 with 1 run, sampled only")(
+      "out", po::value<std::string>()->default_value("reproduce"), "directory for the Markdown and CSV tables")(
+      "polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"), "comma-separated polygons")(
+      "chapters", po::value<std::string>()->default_value("3,4"),
+      "which chapters' tables: 3 (grasp graphs), 4 (roadmaps), or both")(
+      "exact-runs", po::value<int>()->default_value(3),
+      "chapter 4: of the runs, how many also with the exact backend (--quick: none)")(
+      "improvement-runs", po::value<int>()->default_value(3),
+      "chapter 4: of the runs, how many also measure the section 5.2 options (--quick: none)");
   add_graph_options(options);
   auto vm = parse_subcommand(argc, argv, options, "regrasp reproduce [options]",
                              "Rebuilds the thesis's Tables 3.1 (tries per valid grasp), 3.2 (grasp-graph edges per\n"
@@ -103,8 +108,7 @@ int reproduce_command(int argc, char** argv) {
     const auto started = std::chrono::steady_clock::now();
     Progress progress("reproduce: pairs");
     const experiments::Chapter3Reproduction reproduced = experiments::reproduce_chapter3(
-        experiments::chapter3_study_spec(polygons, runs, settings), settings.options.threads,
-        progress.callback());
+        experiments::chapter3_study_spec(polygons, runs, settings), settings.options.threads, progress.callback());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     files.insert(files.end(), reproduced.files.begin(), reproduced.files.end());
     printed += reproduced.report + '\n' + reproduced.comparison + "\nchapter 3: " + fixed(seconds, 1) + " s\n\n";
@@ -120,19 +124,23 @@ int reproduce_command(int argc, char** argv) {
       if (file.first == "chapter4.md" || file.first == "comparison_chapter4.md") printed += file.second + '\n';
       files.push_back(std::move(file));
     }
-    printed += "chapter 4: " +
-               fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) + " s\n";
+    printed +=
+        "chapter 4: " + fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) +
+        " s\n";
   }
   if (quick) {
     std::string what;
     if (chapter3) what += std::to_string(runs) + " runs of chapter 3";
-    if (chapter4) what += std::string(chapter3 ? ", " : "") + std::to_string(roadmap_runs) + " run of chapter 4 with the sampled backend alone";
+    if (chapter4)
+      what += std::string(chapter3 ? ", " : "") + std::to_string(roadmap_runs) +
+              " run of chapter 4 with the sampled backend alone";
     mark_quick(what, files, printed);
   }
   // One page with every report of the run, beside the Markdown.
   std::vector<std::string> reports;
   for (const char* name : {"report.md", "comparison.md", "chapter4.md", "comparison_chapter4.md"})
-    if (std::any_of(files.begin(), files.end(), [&](const auto& f) { return f.first == name; })) reports.push_back(name);
+    if (std::any_of(files.begin(), files.end(), [&](const auto& f) { return f.first == name; }))
+      reports.push_back(name);
   files.push_back({"report.html", report_html(files, reports)});
   // Everything is computed before anything is written.
   std::vector<std::pair<std::filesystem::path, std::string>> paths;

@@ -20,18 +20,22 @@ MethodChoice parse_method_choice(const std::string& name, const std::string& wha
 Placement parse_placement(const std::string& text, const std::string& what) {
   const auto parts = split_commas(text);
   if (parts.size() != 3) throw UsageError(what + ": expected x,y,theta, got \"" + text + "\"");
-  return {parse_finite(parts[0], what + " x"), parse_finite(parts[1], what + " y"), parse_finite(parts[2], what + " theta")};
+  return {parse_finite(parts[0], what + " x"), parse_finite(parts[1], what + " y"),
+          parse_finite(parts[2], what + " theta")};
 }
 
 void add_roadmap_options(po::options_description& options, const std::string& default_environment, int default_nodes) {
-  options.add_options()
-    ("environment", po::value<std::string>()->default_value(default_environment), "workspace: open, cluttered, narrow_passage or a file")
-    ("nodes", po::value<int>()->default_value(default_nodes), "roadmap nodes")
-    ("sd", po::value<double>()->default_value(0.1, "0.1"), "largest sample distance of motions (docs/model.md section 10)")
-    ("neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")
-    ("nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")
-    ("regrasps", po::value<int>()->default_value(1), "most regrasps per edge: 1 (the thesis) or more along grasp-graph paths (thesis section 5.2)")
-    ("grasp-choice", po::value<std::string>()->default_value("random"), "a node's grasp: random (the thesis) or first-connection (thesis section 5.2)");
+  options.add_options()("environment", po::value<std::string>()->default_value(default_environment),
+                        "workspace: open, cluttered, narrow_passage or a file")(
+      "nodes", po::value<int>()->default_value(default_nodes), "roadmap nodes")(
+      "sd", po::value<double>()->default_value(0.1, "0.1"),
+      "largest sample distance of motions (docs/model.md section 10)")(
+      "neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")(
+      "nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")(
+      "regrasps", po::value<int>()->default_value(1),
+      "most regrasps per edge: 1 (the thesis) or more along grasp-graph paths (thesis section 5.2)")(
+      "grasp-choice", po::value<std::string>()->default_value("random"),
+      "a node's grasp: random (the thesis) or first-connection (thesis section 5.2)");
 }
 
 RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads) {

@@ -36,11 +36,12 @@ int roadmap_command(int argc, char** argv) {
   add_backend_options(options);
   add_graph_options(options);
   add_roadmap_options(options, "cluttered", 50);
-  options.add_options()
-    ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
-    ("json", "print a JSON object instead of a table")
-    ("full", "with --json: also the grasp graph's grasps and edges, and each roadmap's nodes and edges")
-    ("out", po::value<std::string>(), "save the roadmap (one --methods) with its grasp graph, for `plan --roadmap FILE`");
+  options.add_options()("methods", po::value<std::string>()->default_value("all"),
+                        "connection methods: all, or a list such as Sp,Mp,Cs")(
+      "json", "print a JSON object instead of a table")(
+      "full", "with --json: also the grasp graph's grasps and edges, and each roadmap's nodes and edges")(
+      "out", po::value<std::string>(),
+      "save the roadmap (one --methods) with its grasp graph, for `plan --roadmap FILE`");
   auto vm = parse_subcommand(argc, argv, options, "regrasp roadmap [options]",
                              "Builds a grasp graph (--grasps, with the chosen backend), then for each connection\n"
                              "method a roadmap of --nodes nodes on the same nodes, and prints its edges, components,\n"
@@ -60,8 +61,8 @@ int roadmap_command(int argc, char** argv) {
   }
 
   Progress progress("roadmap");
-  const GraspGraph graph = build_random_grasp_graph(*checker, settings,
-                                       [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
+  const GraspGraph graph = build_random_grasp_graph(
+      *checker, settings, [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
   nlohmann::json results = nlohmann::json::array();
   char line[200];
   std::string table;
@@ -72,15 +73,14 @@ int roadmap_command(int argc, char** argv) {
     RoadmapOptions o = base;
     o.connection = m.connection, o.method = m.method;
     Rng rng = Rng::stream(settings.seed, 1);  // the same nodes for every method
-    const Roadmap map = build_roadmap(*checker, environment, graph, o, rng, [&](std::int64_t d, std::int64_t t) {
-      progress.update(d, t, m.name);
-    });
+    const Roadmap map = build_roadmap(*checker, environment, graph, o, rng,
+                                      [&](std::int64_t d, std::int64_t t) { progress.update(d, t, m.name); });
     results.push_back(roadmap_summary_json(m.name, map));
     if (vm->count("full")) results.back().update(roadmap_full_json(map));
     if (vm->count("out"))
       write_file_atomically((*vm)["out"].as<std::string>(),
-                            saved_roadmap_json(saved_roadmap(problem, *vm, polygon_name, checker->name(), environment, o,
-                                                             m.name, graph, map))
+                            saved_roadmap_json(saved_roadmap(problem, *vm, polygon_name, checker->name(), environment,
+                                                             o, m.name, graph, map))
                                     .dump() +
                                 "\n");
     std::snprintf(line, sizeof line, "%-7s %7zu %7zu %11lld %8lld %10lld %13lld %10lld\n", m.name.c_str(),
@@ -90,10 +90,16 @@ int roadmap_command(int argc, char** argv) {
     table += line;
   }
   if (vm->count("json")) {
-    nlohmann::json report{{"polygon", polygon_name}, {"radius", problem.radius}, {"radius_spec", radius_label(*vm)},
-                          {"backend", checker->name()}, {"environment", (*vm)["environment"].as<std::string>()},
-                          {"seed", settings.seed}, {"sd", base.sd}, {"neighbourhood", (*vm)["neighbourhood"].as<std::string>()},
-                          {"max_regrasps", base.regrasps}, {"grasp_choice", (*vm)["grasp-choice"].as<std::string>()},
+    nlohmann::json report{{"polygon", polygon_name},
+                          {"radius", problem.radius},
+                          {"radius_spec", radius_label(*vm)},
+                          {"backend", checker->name()},
+                          {"environment", (*vm)["environment"].as<std::string>()},
+                          {"seed", settings.seed},
+                          {"sd", base.sd},
+                          {"neighbourhood", (*vm)["neighbourhood"].as<std::string>()},
+                          {"max_regrasps", base.regrasps},
+                          {"grasp_choice", (*vm)["grasp-choice"].as<std::string>()},
                           {"grasp_graph", vm->count("full") ? graph_full_json(graph) : graph_json(graph)},
                           {"roadmaps", results}};
     std::cout << report.dump(2) << '\n';

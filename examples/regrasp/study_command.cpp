@@ -117,22 +117,22 @@ std::vector<StudyPolygon> study_polygons(const po::variables_map& vm) {
 
 int sampling(int argc, char** argv) {
   po::options_description options("study sampling options");
-  options.add_options()
-    ("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"),
-     "comma-separated built-in names or polygon files (\"\" for none)")
-    ("random", po::value<int>()->default_value(0), "add this many seeded random convex polygons (R1, R2, ...)")
-    ("radius-factors", po::value<std::string>()->default_value("25,75"), "finger radii r = d_P / K, comma-separated K")
-    ("overlaps", po::value<std::string>()->default_value("0.5,0.8,0.9,0.95,0.97,0.99,0.999"),
-     "sample overlaps in [0, 1), increasing")
-    ("interpolations", po::value<std::string>()->default_value("shortest,direct"), "finger travels to study")
-    ("runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius")
-    ("grasps", po::value<int>()->default_value(50), "valid grasps per graph")
-    ("mapping", po::value<std::string>()->default_value("thesis"), "finger mapping: thesis or given")
-    ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")
-    ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")
-    ("shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")
-    ("no-timing", "do not measure time: every output file is then reproducible byte for byte")
-    ("out", po::value<std::string>()->default_value("study"), "output directory");
+  options.add_options()("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"),
+                        "comma-separated built-in names or polygon files (\"\" for none)")(
+      "random", po::value<int>()->default_value(0), "add this many seeded random convex polygons (R1, R2, ...)")(
+      "radius-factors", po::value<std::string>()->default_value("25,75"),
+      "finger radii r = d_P / K, comma-separated K")(
+      "overlaps", po::value<std::string>()->default_value("0.5,0.8,0.9,0.95,0.97,0.99,0.999"),
+      "sample overlaps in [0, 1), increasing")(
+      "interpolations", po::value<std::string>()->default_value("shortest,direct"), "finger travels to study")(
+      "runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius")(
+      "grasps", po::value<int>()->default_value(50), "valid grasps per graph")(
+      "mapping", po::value<std::string>()->default_value("thesis"), "finger mapping: thesis or given")(
+      "max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")(
+      "threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")(
+      "shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")(
+      "no-timing", "do not measure time: every output file is then reproducible byte for byte")(
+      "out", po::value<std::string>()->default_value("study"), "output directory");
   add_seed_option(options);
   auto vm = parse_subcommand(
       argc, argv, options, "regrasp study sampling [options]",
@@ -172,32 +172,34 @@ int sampling(int argc, char** argv) {
   if (shard.count > 1) {
     write_files(out, {{shard_file_name(shard), raw_study_text(spec, shard, results)}});
     std::cout << "shard " << shard.index << "/" << shard.count << ": " << results.size() << " of "
-              << study_units(spec).size()
-              << " units written to " << (out / shard_file_name(shard)).string()
+              << study_units(spec).size() << " units written to " << (out / shard_file_name(shard)).string()
               << "; combine the shards with `regrasp study merge`\n";
     return kExitOk;
   }
   write_files(out, study_files(StudyData{std::move(spec), std::move(results)}));
-  std::cout << "written to " << out.string() << "/ (report.md, report.html, sampling.csv, graphs.csv, study.jsonl, plots)\n";
+  std::cout << "written to " << out.string()
+            << "/ (report.md, report.html, sampling.csv, graphs.csv, study.jsonl, plots)\n";
   return kExitOk;
 }
 
 int collision(int argc, char** argv) {
   po::options_description options("study collision options");
-  options.add_options()
-    ("polygons", po::value<std::string>()->default_value("P1,P2"), "comma-separated built-in names or polygon files")
-    ("radius-factors", po::value<std::string>()->default_value("25,75"), "finger radii r = d_P / K, comma-separated K")
-    ("environments", po::value<std::string>()->default_value("cluttered"),
-     "comma-separated built-in workspaces (open, cluttered, narrow_passage) or environment files")
-    ("sds", po::value<std::string>()->default_value("0.9,0.5,0.1,0.05,0.01"), "largest sample distances, comma-separated")
-    ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
-    ("runs", po::value<int>()->default_value(3), "roadmaps per polygon, radius and environment")
-    ("nodes", po::value<int>()->default_value(20), "roadmap nodes")
-    ("grasps", po::value<int>()->default_value(20), "valid grasps per grasp graph")
-    ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")
-    ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")
-    ("shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")
-    ("out", po::value<std::string>()->default_value("collision-study"), "output directory");
+  options.add_options()("polygons", po::value<std::string>()->default_value("P1,P2"),
+                        "comma-separated built-in names or polygon files")(
+      "radius-factors", po::value<std::string>()->default_value("25,75"),
+      "finger radii r = d_P / K, comma-separated K")(
+      "environments", po::value<std::string>()->default_value("cluttered"),
+      "comma-separated built-in workspaces (open, cluttered, narrow_passage) or environment files")(
+      "sds", po::value<std::string>()->default_value("0.9,0.5,0.1,0.05,0.01"),
+      "largest sample distances, comma-separated")("methods", po::value<std::string>()->default_value("all"),
+                                                   "connection methods: all, or a list such as Sp,Mp,Cs")(
+      "runs", po::value<int>()->default_value(3), "roadmaps per polygon, radius and environment")(
+      "nodes", po::value<int>()->default_value(20), "roadmap nodes")("grasps", po::value<int>()->default_value(20),
+                                                                     "valid grasps per grasp graph")(
+      "max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")(
+      "threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")(
+      "shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")(
+      "out", po::value<std::string>()->default_value("collision-study"), "output directory");
   add_seed_option(options);
   auto vm = parse_subcommand(
       argc, argv, options, "regrasp study collision [options]",
@@ -240,7 +242,8 @@ int collision(int argc, char** argv) {
   Progress progress("study collision: units");
   std::vector<CollisionUnit> units = run_collision_units(spec, shard, threads, progress.callback());
   if (shard.count > 1) {
-    const std::string name = "collision-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl";
+    const std::string name =
+        "collision-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl";
     write_files(out, {{name, raw_collision_text(spec, shard, units)}});
     std::cout << "shard " << shard.index << "/" << shard.count << ": " << units.size() << " of "
               << collision_unit_count(spec) << " units written to " << (out / name).string()
@@ -248,24 +251,25 @@ int collision(int argc, char** argv) {
     return kExitOk;
   }
   write_files(out, collision_study_files(CollisionStudy{std::move(spec), std::move(units)}));
-  std::cout << "written to " << out.string() << "/ (report.md, report.html, collision.csv, collision_by_motion.csv, collision_edges.csv, "
+  std::cout << "written to " << out.string()
+            << "/ (report.md, report.html, collision.csv, collision_by_motion.csv, collision_edges.csv, "
             << "collision.jsonl, false_free.svg)\n";
   return kExitOk;
 }
 
 int merge(int argc, char** argv) {
   po::options_description options("study merge options");
-  options.add_options()
-    ("out", po::value<std::string>()->default_value("study"), "output directory")
-    ("inputs", po::value<std::vector<std::string>>()->multitoken(),
-     "shard files, or directories holding study-shard-*.jsonl files");
+  options.add_options()("out", po::value<std::string>()->default_value("study"), "output directory")(
+      "inputs", po::value<std::vector<std::string>>()->multitoken(),
+      "shard files, or directories holding study-shard-*.jsonl files");
   po::positional_options_description positional;
   positional.add("inputs", -1);
-  auto vm = parse_subcommand(argc, argv, options, "regrasp study merge [--out DIR] INPUT...",
-                             "Reads the raw files of `study sampling --shard K/N` or `study collision --shard K/N` runs\n"
-                             "(all N of them) and writes exactly what one unsharded run writes. Inputs are files or\n"
-                             "directories (their study-shard-*.jsonl or collision-shard-*.jsonl files).",
-                             &positional);
+  auto vm =
+      parse_subcommand(argc, argv, options, "regrasp study merge [--out DIR] INPUT...",
+                       "Reads the raw files of `study sampling --shard K/N` or `study collision --shard K/N` runs\n"
+                       "(all N of them) and writes exactly what one unsharded run writes. Inputs are files or\n"
+                       "directories (their study-shard-*.jsonl or collision-shard-*.jsonl files).",
+                       &positional);
   if (!vm) return kExitOk;
   if (!vm->count("inputs")) throw UsageError("give the shard files or directories to merge");
   std::vector<std::filesystem::path> files;
@@ -275,10 +279,12 @@ int merge(int argc, char** argv) {
       std::vector<std::filesystem::path> found;
       for (const auto& e : std::filesystem::directory_iterator(p)) {
         const std::string name = e.path().filename().string();
-        if ((name.rfind("study-shard-", 0) == 0 || name.rfind("collision-shard-", 0) == 0) && e.path().extension() == ".jsonl")
+        if ((name.rfind("study-shard-", 0) == 0 || name.rfind("collision-shard-", 0) == 0) &&
+            e.path().extension() == ".jsonl")
           found.push_back(e.path());
       }
-      if (found.empty()) throw UsageError(input + ": no study-shard-*.jsonl or collision-shard-*.jsonl file in this directory");
+      if (found.empty())
+        throw UsageError(input + ": no study-shard-*.jsonl or collision-shard-*.jsonl file in this directory");
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else {
@@ -292,7 +298,8 @@ int merge(int argc, char** argv) {
   std::vector<std::pair<std::string, std::string>> merged;
   if (collisions) {
     std::vector<RawCollisionStudy> shards;
-    for (std::size_t k = 0; k < files.size(); ++k) shards.push_back(parse_raw_collision_study(texts[k], files[k].string()));
+    for (std::size_t k = 0; k < files.size(); ++k)
+      shards.push_back(parse_raw_collision_study(texts[k], files[k].string()));
     merged = collision_study_files(merge_collision_shards(std::move(shards)));
   } else {
     std::vector<RawStudy> shards;

@@ -26,7 +26,8 @@ struct StateCheck {
 StateCheck check_state(const std::array<FingerState, 4>& fingers, double radius) {
   const std::array<Wrench, 4> w{wrench(fingers[0]), wrench(fingers[1]), wrench(fingers[2]), wrench(fingers[3])};
   const int cofactor = form_closure_failure(signs_of(cofactors(w)));
-  const int pair = overlapping_pair({fingers[0].centre, fingers[1].centre, fingers[2].centre, fingers[3].centre}, radius);
+  const int pair =
+      overlapping_pair({fingers[0].centre, fingers[1].centre, fingers[2].centre, fingers[3].centre}, radius);
   return {cofactor < 0, pair < 0, cofactor, pair};
 }
 
@@ -75,7 +76,6 @@ GraspAnswer grasp_answer(const std::array<FingerState, 4>& f, double radius) {
   a.overlapping_pair = c.pair;
   return a;
 }
-
 
 // A travel between exact contacts as the travel between their approximate parameters
 // (`shortest`; a standing finger stands at its start's): what a double-precision backend
@@ -186,7 +186,8 @@ double route_speed(const Problem& problem, const ContactRoute& route) {
       const RationalPoint& z = p.exact_vertex((leg.index + 1) % p.size());
       speed = std::fabs(to_double(leg.lambda1 - leg.lambda0)) * std::hypot(to_double(z.x - a.x), to_double(z.y - a.y));
     } else {
-      const double x0 = to_double(leg.d0.x), y0 = to_double(leg.d0.y), x1 = to_double(leg.d1.x), y1 = to_double(leg.d1.y);
+      const double x0 = to_double(leg.d0.x), y0 = to_double(leg.d0.y), x1 = to_double(leg.d1.x),
+                   y1 = to_double(leg.d1.y);
       const double ex = x1 - x0, ey = y1 - y0;
       const double a = ex * ex + ey * ey, b = 2 * (x0 * ex + y0 * ey), c = x0 * x0 + y0 * y0;
       const double tau = a > 0 ? std::clamp(-b / (2 * a), 0.0, 1.0) : 0.0;
@@ -239,8 +240,9 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
     double fastest = 0;
     for (int i = 0; i < 4; ++i)
       if (stage.fingers[i].moves())
-        fastest = std::max(fastest, stage.fingers[i].travel->route ? route_speed(problem, *stage.fingers[i].travel->route)
-                                                                   : std::fabs(travels[i].delta_value) * b.length());
+        fastest =
+            std::max(fastest, stage.fingers[i].travel->route ? route_speed(problem, *stage.fingers[i].travel->route)
+                                                             : std::fabs(travels[i].delta_value) * b.length());
     const std::int64_t n = sample_intervals(fastest, problem.radius, overlap_);
     return sample_stage(problem, approximate, n, [&](int i, std::int64_t k) {
       return approximate_parameter(b, stage.fingers[i].at(Rational(k) / Rational(n)));

@@ -214,8 +214,7 @@ void roadmaps_all_methods(benchmark::State& state, int nodes, int regrasps, Gras
   GraspGraphOptions go;
   go.threads = 0;
   Rng grng(1);
-  const GraspGraph graph =
-      build_grasp_graph(checker, generate_valid_grasps(checker, 50, grng, 1000000), go);
+  const GraspGraph graph = build_grasp_graph(checker, generate_valid_grasps(checker, 50, grng, 1000000), go);
   std::int64_t edges = 0;
   for (auto _ : state) {
     edges = 0;
@@ -240,13 +239,12 @@ BENCHMARK(BM_Roadmap100AllMethods)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmar
 void BM_Roadmap50Improvements(benchmark::State& state) {
   const int v = static_cast<int>(state.range(1));
   roadmaps_all_methods(state, 50, v % 2 ? 3 : 1, v >= 2 ? GraspChoice::first_connection : GraspChoice::random);
-  state.SetLabel(std::string(state.range(0) ? "exact" : "sampled") +
-                 (v == 0 ? " thesis" : v == 1 ? " regrasps<=3" : v == 2 ? " first-connection" : " both"));
+  state.SetLabel(std::string(state.range(0) ? "exact" : "sampled") + (v == 0   ? " thesis"
+                                                                      : v == 1 ? " regrasps<=3"
+                                                                      : v == 2 ? " first-connection"
+                                                                               : " both"));
 }
-BENCHMARK(BM_Roadmap50Improvements)
-    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+BENCHMARK(BM_Roadmap50Improvements)->ArgsProduct({{0, 1}, {0, 1, 2, 3}})->Iterations(1)->Unit(benchmark::kSecond);
 
 // The exact backend's continuous motions against the sampled backend's sd = 0.1 samples
 // (docs/model.md §10): a grasp graph of 50 grasps and the eight roadmaps of 50 nodes on one
@@ -255,7 +253,8 @@ void BM_Roadmap50OneThread(benchmark::State& state) {
   const bool p1 = state.range(1) == 1;
   static const Problem p1_d25 = [] {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
-    return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), "P1")), FingerRadius::relative(Rational(25)));
+    return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), "P1")),
+                   FingerRadius::relative(Rational(25)));
   }();
   const Problem& problem = p1 ? p1_d25 : p2_d75();
   std::int64_t edges = 0;
@@ -276,7 +275,8 @@ void BM_Roadmap50OneThread(benchmark::State& state) {
       }
   }
   state.counters["edges_all_methods"] = static_cast<double>(edges);
-  state.SetLabel(std::string(state.range(0) ? "exact (continuous)" : "sampled sd=0.1") + (p1 ? " P1 d/25" : " P2 d/75"));
+  state.SetLabel(std::string(state.range(0) ? "exact (continuous)" : "sampled sd=0.1") +
+                 (p1 ? " P1 d/25" : " P2 d/75"));
 }
 BENCHMARK(BM_Roadmap50OneThread)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kSecond);
 
@@ -300,11 +300,15 @@ void BM_MoveQueries1000(benchmark::State& state) {
     std::vector<std::string> out;
     for (int k = 0; k < 1000; ++k) {
       const double x = 200 * rng.uniform01(), y = 120 * rng.uniform01(), th = 6.283185307179586 * rng.uniform01();
-      const nlohmann::json q{{"query", "move"}, {"polygon", "P1"}, {"radius", {{"factor", 25}}},
-                             {"grasp", parameter_values(g)}, {"environment", env},
-                             {"from", nlohmann::json::array({x, y, th})},
-                             {"to", nlohmann::json::array({x + 60 * rng.uniform01() - 30, y + 60 * rng.uniform01() - 30,
-                                                           th + 6.283185307179586 * rng.uniform01() - 3.141592653589793})}};
+      const nlohmann::json q{
+          {"query", "move"},
+          {"polygon", "P1"},
+          {"radius", {{"factor", 25}}},
+          {"grasp", parameter_values(g)},
+          {"environment", env},
+          {"from", nlohmann::json::array({x, y, th})},
+          {"to", nlohmann::json::array({x + 60 * rng.uniform01() - 30, y + 60 * rng.uniform01() - 30,
+                                        th + 6.283185307179586 * rng.uniform01() - 3.141592653589793})}};
       out.push_back(q.dump());
     }
     return out;
@@ -338,13 +342,18 @@ void BM_CorridorMove3000(benchmark::State& state) {
     polygon = nlohmann::json::array();
     for (int k = 0; k < 8; ++k) polygon.push_back({std::cos(k * 0.7853981633974483), std::sin(k * 0.7853981633974483)});
   }
-  const nlohmann::json q{{"query", "move"}, {"polygon", polygon}, {"radius", "1/20"},
-                         {"grasp", octagon ? nlohmann::json{0.05, 0.3, 0.55, 0.8} : nlohmann::json{0.05, 0.15, 0.85, 0.95}},
-                         {"environment", {{"bounds", {{-760, -10}, {760, 10}}}, {"obstacles", obstacles}}},
-                         {"from", {-745, 0, 0}}, {"to", {745, 0, octagon ? 400 : 0.05}}};
+  const nlohmann::json q{
+      {"query", "move"},
+      {"polygon", polygon},
+      {"radius", "1/20"},
+      {"grasp", octagon ? nlohmann::json{0.05, 0.3, 0.55, 0.8} : nlohmann::json{0.05, 0.15, 0.85, 0.95}},
+      {"environment", {{"bounds", {{-760, -10}, {760, 10}}}, {"obstacles", obstacles}}},
+      {"from", {-745, 0, 0}},
+      {"to", {745, 0, octagon ? 400 : 0.05}}};
   const std::string line = q.dump();
   const std::unique_ptr<Backend> b = backend_named(state.range(0));
-  state.SetLabel(std::string(state.range(0) == 0 ? "sampled sd=0.1" : "exact") + (octagon ? " octagon turning 400" : " square"));
+  state.SetLabel(std::string(state.range(0) == 0 ? "sampled sd=0.1" : "exact") +
+                 (octagon ? " octagon turning 400" : " square"));
   for (auto _ : state) {
     Oracle oracle(*b, 0.1);
     benchmark::DoNotOptimize(oracle.answer_line(line, 1));
@@ -399,12 +408,17 @@ void BM_CheckRegraspLines100k(benchmark::State& state) {
         const std::size_t polygon = static_cast<std::size_t>(k) % names.size();
         const auto pick = [&] {
           const auto& v = valid[polygon];
-          return kind == 0 ? random_grasp(rng) : v[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(v.size())) % v.size()];
+          return kind == 0 ? random_grasp(rng)
+                           : v[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(v.size())) % v.size()];
         };
         const Grasp a = pick(), b = pick();
-        const nlohmann::json q{{"id", std::to_string(k)}, {"query", "regrasp"}, {"polygon", names[polygon]}, {"radius", {{"factor", 25}}},
+        const nlohmann::json q{{"id", std::to_string(k)},
+                               {"query", "regrasp"},
+                               {"polygon", names[polygon]},
+                               {"radius", {{"factor", 25}}},
                                {"method", k % 2 == 0 ? "parallel" : "sequential"},
-                               {"from", parameter_values(a)}, {"to", parameter_values(b)}};
+                               {"from", parameter_values(a)},
+                               {"to", parameter_values(b)}};
         out[static_cast<std::size_t>(kind)].push_back(q.dump());
       }
     }

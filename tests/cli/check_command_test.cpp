@@ -37,20 +37,31 @@ std::string mixed_input() {
   input += line(R"("id":"g1",)" + r + R"(,"query":"grasp","grasp":)" + rectangle_grasp(1, 1.5, 3, 0.5) + "");
   input += "this is not json\n";
   input += line(R"("id":"b1",)" + r + R"(,"query":"grasp","grasp":[0.1,0.2,0.3])");
-  input += line(R"("id":"g2","polygon":"P1","radius":{"factor":25},"query":"regrasp","method":"parallel","from":[0.1,0.3,0.5,0.7],"to":["1/10","3/10","1/2","7/10"])");
-  input += line(R"("id":"b2","polygon":[[0,0],[1,0],[2,0],[1,1]],"radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
+  input += line(
+      R"("id":"g2","polygon":"P1","radius":{"factor":25},"query":"regrasp","method":"parallel","from":[0.1,0.3,0.5,0.7],"to":["1/10","3/10","1/2","7/10"])");
+  input +=
+      line(R"("id":"b2","polygon":[[0,0],[1,0],[2,0],[1,1]],"radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
   input += "\n";  // blank lines are skipped, not answered
-  input += line(R"("id":"g3","polygon":"P2","radius":{"factor":75},"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.12,0.32,0.52,0.72],"order":[3,2,1,0],"mapping":"thesis","interpolation":"direct")");
+  input += line(
+      R"("id":"g3","polygon":"P2","radius":{"factor":75},"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.12,0.32,0.52,0.72],"order":[3,2,1,0],"mapping":"thesis","interpolation":"direct")");
   input += line(R"("id":"b3",)" + r + R"(,"query":"grasp","grasp":[0.1,0.2,0.3,1.0])");
-  input += line(R"("id":"b4",)" + r + R"(,"query":"regrasp","method":"sideways","from":[0.1,0.2,0.3,0.4],"to":[0.1,0.2,0.3,0.4])");
+  input += line(R"("id":"b4",)" + r +
+                R"(,"query":"regrasp","method":"sideways","from":[0.1,0.2,0.3,0.4],"to":[0.1,0.2,0.3,0.4])");
   input += line(R"("id":"b5",)" + r + R"(,"query":"grasp","grasp":[0.1,0.2,0.3,0.4],"colour":"red")");
-  input += line(R"("id":"g4",)" + r + R"(,"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71])");
-  input += line(R"("id":"b6","polygon":[[0,0],[0,2],[4,2],[4,0]],"radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
-  input += line(R"("id":"b7",)" + r + R"(,"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,1,2])");
+  input += line(R"("id":"g4",)" + r +
+                R"(,"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71])");
+  input +=
+      line(R"("id":"b6","polygon":[[0,0],[0,2],[4,2],[4,0]],"radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
+  input += line(
+      R"("id":"b7",)" + r +
+      R"(,"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,1,2])");
   input += line(R"("id":"b8","polygon":"P9","radius":0.1,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
-  input += line(R"("id":"b9",)" + std::string(R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":-1)") + R"(,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
+  input += line(R"("id":"b9",)" + std::string(R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":-1)") +
+                R"(,"query":"grasp","grasp":[0.1,0.2,0.3,0.4])");
   input += line(R"("id":"b11",)" + r + R"(,"query":"grasp","grasp":[1e400,0.2,0.3,0.4])");
-  input += line(R"("id":"b10",)" + r + R"(,"query":"regrasp","method":"parallel","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,2,3])");
+  input += line(
+      R"("id":"b10",)" + r +
+      R"(,"query":"regrasp","method":"parallel","from":[0.1,0.3,0.5,0.7],"to":[0.11,0.31,0.51,0.71],"order":[0,1,2,3])");
 
   return input;
 }
@@ -60,7 +71,8 @@ TEST(CheckCommand, AnswersAFileMixingGoodAndMalformedLinesInOrder) {
   const auto run = run_regrasp("check --backend sampled", input);
   EXPECT_EQ(run.status, 1) << run.err;
   const auto lines = run.lines();
-  const std::vector<std::string> ids{"g1", "", "b1", "g2", "b2", "g3", "b3", "b4", "b5", "g4", "b6", "b7", "b8", "b9", "", "b10"};
+  const std::vector<std::string> ids{"g1", "",   "b1", "g2", "b2", "g3", "b3", "b4",
+                                     "b5", "g4", "b6", "b7", "b8", "b9", "",   "b10"};
   ASSERT_EQ(lines.size(), ids.size()) << run.out;
   const std::map<std::string, std::string> errors{
       {"", "not valid JSON"},  // line 2, and line 16 (a number beyond the double range)
@@ -138,12 +150,22 @@ TEST(CheckCommand, ExactAnswersTheMixedFileWithCertificatesAndWitnesses) {
 TEST(CheckCommand, AcceptsExactContactsInGraspQueries) {
   const std::string r = R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":"1/10","query":"grasp")";
   std::string input;
-  input += line(R"("id":"fc",)" + r + R"(,"grasp":[{"edge":0,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
-  input += line(R"("id":"touch",)" + r + R"(,"grasp":[{"edge":0,"lambda":"1/4"},{"edge":0,"lambda":"3/10"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
-  input += line(R"("id":"corner",)" + r + R"(,"grasp":[{"vertex":1,"direction":[1,-1]},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
-  input += line(R"("id":"cone",)" + r + R"(,"grasp":[{"vertex":1,"direction":[-1,-1]},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
-  input += line(R"("id":"shape",)" + r + R"(,"grasp":[{"edge":0},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
-  input += line(R"("id":"moving","polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":"1/10","query":"regrasp","method":"parallel","from":[{"edge":0,"lambda":"1/4"},0.3,0.5,0.8],"to":[0.1,0.3,0.5,0.8])");
+  input += line(
+      R"("id":"fc",)" + r +
+      R"(,"grasp":[{"edge":0,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  input += line(
+      R"("id":"touch",)" + r +
+      R"(,"grasp":[{"edge":0,"lambda":"1/4"},{"edge":0,"lambda":"3/10"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  input +=
+      line(R"("id":"corner",)" + r +
+           R"(,"grasp":[{"vertex":1,"direction":[1,-1]},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
+  input +=
+      line(R"("id":"cone",)" + r +
+           R"(,"grasp":[{"vertex":1,"direction":[-1,-1]},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
+  input +=
+      line(R"("id":"shape",)" + r + R"(,"grasp":[{"edge":0},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"3/4"},0.9])");
+  input += line(
+      R"("id":"moving","polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":"1/10","query":"regrasp","method":"parallel","from":[{"edge":0,"lambda":"1/4"},0.3,0.5,0.8],"to":[0.1,0.3,0.5,0.8])");
   for (const char* backend : {"exact", "sampled"}) {
     const auto run = run_regrasp(std::string("check --backend ") + backend, input);
     EXPECT_EQ(run.status, 1);
@@ -153,7 +175,8 @@ TEST(CheckCommand, AcceptsExactContactsInGraspQueries) {
     EXPECT_EQ(json::parse(lines[1])["feasible"], false) << lines[1];  // centres exactly 2r apart
     EXPECT_TRUE(json::parse(lines[2]).contains("verdict")) << lines[2];
     EXPECT_NE(json::parse(lines[3])["error"].get<std::string>().find("normal cone"), std::string::npos) << lines[3];
-    EXPECT_NE(json::parse(lines[4])["error"].get<std::string>().find("an exact contact is"), std::string::npos) << lines[4];
+    EXPECT_NE(json::parse(lines[4])["error"].get<std::string>().find("an exact contact is"), std::string::npos)
+        << lines[4];
     EXPECT_NE(json::parse(lines[5])["error"].get<std::string>().find("every finger given exactly"), std::string::npos)
         << lines[5];
   }
@@ -163,8 +186,10 @@ TEST(CheckCommand, AcceptsExactContactsInRegraspQueries) {
   // The touching cofactor of unit/exact_checker_test.cpp (ExactContactMotions): fingers 0 and
   // 1 push along one line at the end of stage 0 when finger 0 moves first.
   const std::string r = R"("polygon":[[0,0],[4,0],[4,2],[0,2]],"radius":"1/10","query":"regrasp",)";
-  const std::string from = R"("from":[{"edge":0,"lambda":"1/4"},{"edge":2,"lambda":"1/2"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}],)";
-  const std::string to = R"("to":[{"edge":0,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}])";
+  const std::string from =
+      R"("from":[{"edge":0,"lambda":"1/4"},{"edge":2,"lambda":"1/2"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}],)";
+  const std::string to =
+      R"("to":[{"edge":0,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":3,"lambda":"3/4"}])";
   std::string input;
   input += line(R"("id":"parallel",)" + r + R"("method":"parallel",)" + from + to);
   input += line(R"("id":"touch",)" + r + R"("method":"sequential","order":[0,1,2,3],)" + from + to);
@@ -207,8 +232,9 @@ TEST(CheckCommand, AcceptsExactContactsInRegraspQueries) {
 
 TEST(CheckCommand, InvalidRegraspsCarryAWitness) {
   // Form closure is lost for t in [1/4, 1/2] (see unit/sampled_checker_test.cpp).
-  const std::string query = line(R"("id":"w",)" + std::string(kRectangle) + R"(,"query":"regrasp","method":"parallel","from":)" +
-                                 rectangle_grasp(1.5, 1.75, 2.5, 0.25) + R"(,"to":)" + rectangle_grasp(3.5, 0.25, 0.5, 1.75));
+  const std::string query =
+      line(R"("id":"w",)" + std::string(kRectangle) + R"(,"query":"regrasp","method":"parallel","from":)" +
+           rectangle_grasp(1.5, 1.75, 2.5, 0.25) + R"(,"to":)" + rectangle_grasp(3.5, 0.25, 0.5, 1.75));
   const auto run = run_regrasp("check", query);
   ASSERT_EQ(run.status, 0) << run.err;
   const json a = json::parse(run.lines().at(0));
@@ -222,7 +248,8 @@ TEST(CheckCommand, InvalidRegraspsCarryAWitness) {
 }
 
 std::map<std::string, json> conformance_expectations(const std::string& set = "") {
-  const std::string expected = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/" + set + "expected.jsonl");
+  const std::string expected =
+      test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/" + set + "expected.jsonl");
   std::map<std::string, json> want;
   std::istringstream in(expected);
   for (std::string l; std::getline(in, l);) {
@@ -271,9 +298,12 @@ TEST(CheckCommand, MoveQueriesAnswerWithWitnessesAndCertificates) {
   grasp.precision(17);
   grasp << '[' << 1 / L << ',' << (3 + arc) / L << ',' << (5 + 2 * arc) / L << ',' << (7 + 3 * arc) / L << ']';
   const std::string square = R"("polygon":[[0,0],[2,0],[2,2],[0,2]],"radius":"1/4","grasp":)" + grasp.str();
-  const std::string wall = R"("environment":{"bounds":[[-20,-20],[20,20]],"obstacles":[[[-0.5,-10],[10,-10],[10,10],[-0.5,10]]]})";
-  const std::string input = line(R"("id":"hit","query":"move",)" + square + "," + wall + R"(,"from":[-5,1,0],"to":[5,1,0])") +
-                            line(R"("id":"short","query":"move",)" + square + "," + wall + R"(,"from":[-5,1,0],"to":[-2.2,1,0],"rotation":"shortest")");
+  const std::string wall =
+      R"("environment":{"bounds":[[-20,-20],[20,20]],"obstacles":[[[-0.5,-10],[10,-10],[10,10],[-0.5,10]]]})";
+  const std::string input =
+      line(R"("id":"hit","query":"move",)" + square + "," + wall + R"(,"from":[-5,1,0],"to":[5,1,0])") +
+      line(R"("id":"short","query":"move",)" + square + "," + wall +
+           R"(,"from":[-5,1,0],"to":[-2.2,1,0],"rotation":"shortest")");
   const auto exact = run_regrasp("check", input);
   ASSERT_EQ(exact.status, 0) << exact.err;
   const json hit = json::parse(exact.lines().at(0)), free = json::parse(exact.lines().at(1));
@@ -313,12 +343,14 @@ TEST(CheckCommand, AnInvalidRegraspStaysInvalidWhenItsCollisionIsDegenerate) {
     const double at[4] = {1 / L, (3 + arc) / L, (5 + 2 * arc) / L, (7 + 3 * arc) / L};
     std::ostringstream g;
     g.precision(17);
-    g << '[' << at[shift % 4] << ',' << at[(shift + 1) % 4] << ',' << at[(shift + 2) % 4] << ',' << at[(shift + 3) % 4] << ']';
+    g << '[' << at[shift % 4] << ',' << at[(shift + 1) % 4] << ',' << at[(shift + 2) % 4] << ',' << at[(shift + 3) % 4]
+      << ']';
     return g.str();
   };
-  const std::string regrasp = R"("query":"regrasp","polygon":[[0,0],[2,0],[2,2],[0,2]],"radius":"1/4","from":)" + grasp(0) +
-                              R"(,"to":)" + grasp(1) +
-                              R"(,"environment":{"bounds":[[-20,-20],[20,20]],"obstacles":[[[2.3,-0.4],[2.56,-0.58],[2.4,-0.7]]]},"placement":[1,1,0])";
+  const std::string regrasp =
+      R"("query":"regrasp","polygon":[[0,0],[2,0],[2,2],[0,2]],"radius":"1/4","from":)" + grasp(0) + R"(,"to":)" +
+      grasp(1) +
+      R"(,"environment":{"bounds":[[-20,-20],[20,20]],"obstacles":[[[2.3,-0.4],[2.56,-0.58],[2.4,-0.7]]]},"placement":[1,1,0])";
   const std::string input = line(R"("id":"p",)" + regrasp + R"(,"method":"parallel")") +
                             line(R"("id":"s",)" + regrasp + R"(,"method":"sequential","order":[0,1,2,3])") +
                             line(R"("id":"all",)" + regrasp + R"(,"method":"sequential")");
@@ -341,22 +373,29 @@ TEST(CheckCommand, MotionQueryErrorsNameTheField) {
   const std::string p = R"("polygon":"P1","radius":{"factor":25})";
   const std::string g = R"("grasp":[0.1,0.3,0.55,0.8])";
   const std::string move = R"("query":"move",)" + p + "," + g;
-  const std::string regrasp = R"("query":"regrasp",)" + p + R"(,"method":"parallel","from":[0.1,0.3,0.55,0.8],"to":[0.11,0.31,0.56,0.81])";
+  const std::string regrasp =
+      R"("query":"regrasp",)" + p + R"(,"method":"parallel","from":[0.1,0.3,0.55,0.8],"to":[0.11,0.31,0.56,0.81])";
   const std::vector<std::pair<std::string, std::string>> cases{
-      {move + R"(,"environment":"nowhere","from":[1,1,0],"to":[2,2,0])", "environment: \"nowhere\" is not a built-in environment"},
+      {move + R"(,"environment":"nowhere","from":[1,1,0],"to":[2,2,0])",
+       "environment: \"nowhere\" is not a built-in environment"},
       {move + R"(,"environment":"open","from":[1,1],"to":[2,2,0])", "from: expected a placement [x, y, theta]"},
       {move + R"(,"environment":"open","from":[1,1,"0"],"to":[2,2,0])", "from.theta: expected a finite number"},
-      {move + R"(,"environment":"open","from":[1,1,0],"to":[2,2,0],"rotation":"sideways")", "rotation: \"sideways\" is not a rotation"},
+      {move + R"(,"environment":"open","from":[1,1,0],"to":[2,2,0],"rotation":"sideways")",
+       "rotation: \"sideways\" is not a rotation"},
       {move + R"(,"from":[1,1,0],"to":[2,2,0])", "missing field \"environment\""},
-      {move + R"(,"environment":{"bounds":[[0,0],[9,9]],"obstacles":[],"colour":1},"from":[1,1,0],"to":[2,2,0])", "colour"},
-      {move + R"(,"environment":"open","from":[1,1,0],"to":[2,2,0],"placement":[1,1,0])", "unknown field \"placement\""},
-      {R"("query":"move",)" + p + R"(,"grasp":[{"edge":0,"lambda":0.5},0.3,0.55,0.8],"environment":"open","from":[1,1,0],"to":[2,2,0])",
+      {move + R"(,"environment":{"bounds":[[0,0],[9,9]],"obstacles":[],"colour":1},"from":[1,1,0],"to":[2,2,0])",
+       "colour"},
+      {move + R"(,"environment":"open","from":[1,1,0],"to":[2,2,0],"placement":[1,1,0])",
+       "unknown field \"placement\""},
+      {R"("query":"move",)" + p +
+           R"(,"grasp":[{"edge":0,"lambda":0.5},0.3,0.55,0.8],"environment":"open","from":[1,1,0],"to":[2,2,0])",
        "grasp: a move takes its fingers as parameters"},
       {regrasp + R"(,"environment":"open")", "missing field \"placement\""},
       {regrasp + R"(,"placement":[1,1,0])", "missing field \"environment\""},
   };
   std::string input;
-  for (std::size_t k = 0; k < cases.size(); ++k) input += line(R"("id":"e)" + std::to_string(k) + R"(",)" + cases[k].first);
+  for (std::size_t k = 0; k < cases.size(); ++k)
+    input += line(R"("id":"e)" + std::to_string(k) + R"(",)" + cases[k].first);
   const auto run = run_regrasp("check", input);
   EXPECT_EQ(run.status, 1);
   const auto lines = run.lines();
@@ -433,15 +472,20 @@ TEST(Program, VersionAndCommitAreRecordedInTheOutputs) {
   EXPECT_EQ(std::count(version.begin(), version.end(), '.'), 2) << version;
   EXPECT_EQ(version.find_first_not_of("0123456789."), std::string::npos) << version;
   const std::string hex = commit.size() > 40 ? commit.substr(0, 40) : commit;
-  EXPECT_TRUE(commit == "unknown" || (hex.size() == 40 && hex.find_first_not_of("0123456789abcdef") == std::string::npos &&
-                                      (commit.size() == 40 || commit.substr(40) == "-dirty")))
+  EXPECT_TRUE(commit == "unknown" ||
+              (hex.size() == 40 && hex.find_first_not_of("0123456789abcdef") == std::string::npos &&
+               (commit.size() == 40 || commit.substr(40) == "-dirty")))
       << commit;
   const json graph = json::parse(run_regrasp("graph --grasps 4 --json").out);
   EXPECT_EQ(graph["program"]["version"], version);
   EXPECT_EQ(graph["program"]["commit"], commit);
   const auto dir = test::scratch("version_study");
-  ASSERT_EQ(run_regrasp("study sampling --polygons P1 --radius-factors 25 --runs 1 --grasps 3 --overlaps 0.9 --no-timing --out " +
-                        dir.string()).status, 0);
+  ASSERT_EQ(
+      run_regrasp(
+          "study sampling --polygons P1 --radius-factors 25 --runs 1 --grasps 3 --overlaps 0.9 --no-timing --out " +
+          dir.string())
+          .status,
+      0);
   const std::string raw = test::read_text(dir / "study.jsonl");
   const json header = json::parse(raw.substr(0, raw.find('\n')));
   EXPECT_EQ(header["program"]["commit"], commit);

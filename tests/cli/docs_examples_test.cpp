@@ -36,7 +36,7 @@ struct DocCommand {
 std::vector<DocCommand> doc_commands(const fs::path& page) {
   std::ifstream in(page);
   std::vector<DocCommand> commands;
-  std::string fence;  // "sh", "console", or another language while inside a block
+  std::string fence;       // "sh", "console", or another language while inside a block
   std::size_t indent = 0;  // of the fence: a block in a list item is indented with it
   bool inside = false, continued = false;
   int number = 0;
@@ -50,8 +50,9 @@ std::vector<DocCommand> doc_commands(const fs::path& page) {
       continued = false;
       continue;
     }
-    if (inside) line.erase(0, std::min(indent, line.find_first_not_of(' ') == std::string::npos ? line.size()
-                                                                                                 : line.find_first_not_of(' ')));
+    if (inside)
+      line.erase(0, std::min(indent, line.find_first_not_of(' ') == std::string::npos ? line.size()
+                                                                                      : line.find_first_not_of(' ')));
     if (!inside || (fence != "sh" && fence != "console")) continue;
     if (continued) {
       commands.back().command += '\n' + line;
@@ -98,7 +99,8 @@ TEST_P(DocsExamples, EveryCommandRunsAsShown) {
   for (const DocCommand& c : doc_commands(page)) {
     {
       std::ofstream script(dir / "command.sh");
-      script << "cd '" << dir.string() << "' && PATH='" << (dir / "bin").string() << "':\"$PATH\"\n" << c.command << '\n';
+      script << "cd '" << dir.string() << "' && PATH='" << (dir / "bin").string() << "':\"$PATH\"\n"
+             << c.command << '\n';
     }
     const std::string run = "sh '" + (dir / "command.sh").string() + "' > '" + (dir / "out").string() + "' 2> '" +
                             (dir / "err").string() + "'";

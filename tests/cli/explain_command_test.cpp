@@ -59,8 +59,8 @@ TEST(ExplainCommand, AGraspsQuantitiesAreTheHandComputedOnesAndHoldTheirDoubles)
     // w = (n, c × n).
     const json& c = f[i]["contact"]["value"];
     const json& n = f[i]["normal"]["value"];
-    EXPECT_NEAR(f[i]["wrench"][2].get<double>(), c[0].get<double>() * n[1].get<double>() - c[1].get<double>() * n[0].get<double>(),
-                1e-14);
+    EXPECT_NEAR(f[i]["wrench"][2].get<double>(),
+                c[0].get<double>() * n[1].get<double>() - c[1].get<double>() * n[0].get<double>(), 1e-14);
   }
   // The pair (0, 1) is exactly 2r apart: its margin is 0, enclosed about 0 however fine; the
   // others are apart, e.g. fingers 1 and 3 by |(4.2, −0.94)| − 0.2.
@@ -128,9 +128,8 @@ TEST(ExplainCommand, AnInvalidRegraspsFailingIntervalIsBracketedByCheckedStates)
       R"("to":[{"edge":0,"lambda":"199/200"},{"edge":1,"lambda":"3/100"},{"edge":2,"lambda":"3/4"},{"edge":3,"lambda":"1/2"}],"t":"1/2"})";
   for (const char* backend : {"exact", "sampled"}) {
     const json e = explain_one(backend, touch_at_the_end);
-    EXPECT_EQ(e["failing_interval"],
-              json::parse(R"({"stage":0,"holds":["1048575/1048576",null],"fails":["1","1"],)"
-                          R"("holds_t":[0.9999990463256836,null],"fails_t":[1.0,1.0]})"))
+    EXPECT_EQ(e["failing_interval"], json::parse(R"({"stage":0,"holds":["1048575/1048576",null],"fails":["1","1"],)"
+                                                 R"("holds_t":[0.9999990463256836,null],"fails_t":[1.0,1.0]})"))
         << backend;
   }
   // Lost mid-turn (docs/cli.md's example): the states at the `holds` instants are valid (four

@@ -76,7 +76,8 @@ std::map<std::string, std::string> files_under(const fs::path& root) {
   std::map<std::string, std::string> files;
   if (!fs::exists(root)) return files;
   for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_regular_file()) files[fs::relative(entry.path(), root).string()] = without_commit(read_text(entry.path()));
+    if (entry.is_regular_file())
+      files[fs::relative(entry.path(), root).string()] = without_commit(read_text(entry.path()));
   return files;
 }
 

@@ -136,22 +136,26 @@ TEST(DrawCommand, SaysTheVerdictAndMarksAnInvalidRegraspsWitness) {
   const auto run = run_regrasp("draw --polygon P1 --grasp 0.1,0.3,0.55,0.8 --to 0.6,0.85,0.1,0.35 --out " + file);
   ASSERT_EQ(run.status, 0) << run.err;
   const auto check = run_regrasp(
-      "check", R"({"query":"regrasp","polygon":"P1","radius":{"factor":25},"method":"parallel","from":[0.1,0.3,0.55,0.8],"to":[0.6,0.85,0.1,0.35]})"
-               "\n");
+      "check",
+      R"({"query":"regrasp","polygon":"P1","radius":{"factor":25},"method":"parallel","from":[0.1,0.3,0.55,0.8],"to":[0.6,0.85,0.1,0.35]})"
+      "\n");
   const nlohmann::json witness = nlohmann::json::parse(check.lines().at(0))["witness"];
   char t[32];
   std::snprintf(t, sizeof t, "t = %.6g", witness["t"].get<double>());
-  const std::string expected = "P1, r = d/25, parallel regrasp (shortest): exact: invalid: form closure fails (cofactor " +
-                               std::to_string(witness["cofactor"].get<int>()) + ") at stage 0, " + t + " (red)\n";
+  const std::string expected =
+      "P1, r = d/25, parallel regrasp (shortest): exact: invalid: form closure fails (cofactor " +
+      std::to_string(witness["cofactor"].get<int>()) + ") at stage 0, " + t + " (red)\n";
   EXPECT_EQ(run.out, expected);
   const std::string svg = test::read_text(file);
   EXPECT_NE(svg.find(">exact: invalid: form closure fails"), std::string::npos);
   std::size_t marks = 0;
-  for (std::size_t at = svg.find("at the witness"); at != std::string::npos; at = svg.find("at the witness", at + 1)) ++marks;
+  for (std::size_t at = svg.find("at the witness"); at != std::string::npos; at = svg.find("at the witness", at + 1))
+    ++marks;
   EXPECT_EQ(marks, 4u);
   // A valid regrasp: the verdict alone; an invalid grasp: its failing condition; with the SVG
   // on stdout the line goes to stderr.
-  const auto valid = run_regrasp("draw --polygon P1 --grasp 0.03,0.30,0.52,0.74 --to 0.08,0.34,0.55,0.80 --out " + file);
+  const auto valid =
+      run_regrasp("draw --polygon P1 --grasp 0.03,0.30,0.52,0.74 --to 0.08,0.34,0.55,0.80 --out " + file);
   EXPECT_EQ(valid.out, "P1, r = d/25, parallel regrasp (shortest): exact: valid\n");
   EXPECT_EQ(test::read_text(file).find("at the witness"), std::string::npos);
   const auto grasp = run_regrasp("draw --polygon P1 --grasp 0.1,0.11,0.55,0.8");
@@ -161,20 +165,25 @@ TEST(DrawCommand, SaysTheVerdictAndMarksAnInvalidRegraspsWitness) {
 }
 
 TEST(DrawCommand, DrawsABodyInAWorkspaceWithTheExactCollisionAnswer) {
-  const auto free = run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 20,20,0");
+  const auto free =
+      run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 20,20,0");
   ASSERT_EQ(free.status, 0) << free.err;
   EXPECT_NE(free.out.find("<svg"), std::string::npos);
   EXPECT_NE(free.out.find("obstacle 1"), std::string::npos);  // both walls drawn
   EXPECT_NE(free.out.find("exact: collision-free"), std::string::npos);
   // In the lower wall (x 49-51, y 0-13.75).
-  const auto hit = run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 50,8,0");
+  const auto hit =
+      run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 50,8,0");
   ASSERT_EQ(hit.status, 0) << hit.err;
   EXPECT_NE(hit.out.find("exact: collides with obstacle 0"), std::string::npos);
   // Bad names are usage errors; a bad environment file is a validation error naming the obstacle.
   EXPECT_EQ(run_regrasp("draw --environment nowhere").status, 2);
   EXPECT_EQ(run_regrasp("draw --environment open --placement 1,2").status, 2);
   const auto dir = test::scratch("bad_env");
-  { std::ofstream(dir / "bad.json") << R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [3, 3], [3, 1], [1, 3]]]})"; }
+  {
+    std::ofstream(dir / "bad.json")
+        << R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [3, 3], [3, 1], [1, 3]]]})";
+  }
   const auto bad = run_regrasp("draw --environment " + (dir / "bad.json").string());
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("obstacles[0]: edges 0 and 2 cross"), std::string::npos) << bad.err;
@@ -216,7 +225,8 @@ TEST(RoadmapCommand, BuildsEveryMethodOnTheSameNodesWhateverTheThreadCount) {
 }
 
 TEST(RoadmapCommand, TheFullExportJoinsNodesEdgesAndTheGraspGraphsEdges) {
-  const auto run = run_regrasp("roadmap --backend sampled --polygon P1 --grasps 12 --nodes 12 --methods Sp,Ms --json --full");
+  const auto run =
+      run_regrasp("roadmap --backend sampled --polygon P1 --grasps 12 --nodes 12 --methods Sp,Ms --json --full");
   ASSERT_EQ(run.status, 0) << run.err;
   const nlohmann::json r = nlohmann::json::parse(run.out);
   const nlohmann::json& graph = r["grasp_graph"];
@@ -252,8 +262,9 @@ TEST(RoadmapCommand, TheFullExportJoinsNodesEdgesAndTheGraspGraphsEdges) {
 
 TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
   const auto dir = test::scratch("plan");
-  const std::string base = "plan --polygon P1 --environment open --nodes 30 --sd 0.5 --start-grasp 0.05,0.3,0.55,0.8 "
-                           "--goal-grasp 0.06,0.32,0.56,0.82 --start 30,60,0";
+  const std::string base =
+      "plan --polygon P1 --environment open --nodes 30 --sd 0.5 --start-grasp 0.05,0.3,0.55,0.8 "
+      "--goal-grasp 0.06,0.32,0.56,0.82 --start 30,60,0";
   const auto run = run_regrasp(base + " --goal 170,60,1 --svg " + (dir / "plan.svg").string());
   ASSERT_EQ(run.status, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
@@ -287,8 +298,9 @@ TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
   const std::string build = "--backend sampled --environment narrow_passage --nodes 80 --grasps 20";
   ASSERT_EQ(run_regrasp("roadmap " + build + " --methods Mp --out " + file).status, 0);
   EXPECT_EQ(run_regrasp("roadmap " + build + " --out " + file).status, 2);  // several methods
-  const std::string query = "--start 15,20,0 --goal 85,20,0 --start-grasp 0.1654,0.3491,0.5813,0.6663 "
-                            "--goal-grasp 0.1654,0.3491,0.5813,0.6663";
+  const std::string query =
+      "--start 15,20,0 --goal 85,20,0 --start-grasp 0.1654,0.3491,0.5813,0.6663 "
+      "--goal-grasp 0.1654,0.3491,0.5813,0.6663";
   const auto built = run_regrasp("plan " + build + " --method Mp " + query);
   const auto loaded = run_regrasp("plan --roadmap " + file + " " + query);
   ASSERT_EQ(built.status, 0) << built.err;
@@ -308,13 +320,16 @@ TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
   EXPECT_EQ(first["id"], "a");
   first.erase("id");
   EXPECT_EQ(first, nlohmann::json::parse(built.out));
-  EXPECT_EQ(nlohmann::json::parse(lines[1])["error"], "line 2: start_grasp: not a valid grasp (form closure and fingers apart) for the sampled backend");
+  EXPECT_EQ(nlohmann::json::parse(lines[1])["error"],
+            "line 2: start_grasp: not a valid grasp (form closure and fingers apart) for the sampled backend");
   EXPECT_EQ(nlohmann::json::parse(lines[2])["error"], "line 3: unknown field \"colour\"");
   // The line loop of `check`: its limits and per-line errors, the queries read from stdin too.
-  const std::string good = R"({"id":"a","start":[15,20,0],"goal":[85,20,0],"start_grasp":[0.1654,0.3491,0.5813,0.6663],"goal_grasp":[0.1654,0.3491,0.5813,0.6663]})";
-  const auto limited = run_regrasp("plan --roadmap " + file + " --queries - --max-line-bytes 200",
-                                   good + "\n" + R"({"id":"long","start":[15,20,0)" + std::string(300, ' ') + "]}\n" +
-                                       R"({"id":"wide","start":[1,2,3,4,5,6,7,8,9]})" + "\n" + R"({"id":7})" + "\n[1,\n");
+  const std::string good =
+      R"({"id":"a","start":[15,20,0],"goal":[85,20,0],"start_grasp":[0.1654,0.3491,0.5813,0.6663],"goal_grasp":[0.1654,0.3491,0.5813,0.6663]})";
+  const auto limited =
+      run_regrasp("plan --roadmap " + file + " --queries - --max-line-bytes 200",
+                  good + "\n" + R"({"id":"long","start":[15,20,0)" + std::string(300, ' ') + "]}\n" +
+                      R"({"id":"wide","start":[1,2,3,4,5,6,7,8,9]})" + "\n" + R"({"id":7})" + "\n[1,\n");
   EXPECT_EQ(limited.status, 1);
   const auto answers = limited.lines();
   ASSERT_EQ(answers.size(), 5u) << limited.out;
@@ -323,13 +338,15 @@ TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
             (nlohmann::json{{"id", nullptr}, {"error", "line 2: longer than 200 bytes (--max-line-bytes)"}}));
   EXPECT_EQ(nlohmann::json::parse(answers[2]),
             (nlohmann::json{{"id", nullptr}, {"error", "line 3: start: an array of more than 8 entries"}}));
-  EXPECT_EQ(nlohmann::json::parse(answers[3]), (nlohmann::json{{"id", nullptr}, {"error", "line 4: id: expected a string"}}));
+  EXPECT_EQ(nlohmann::json::parse(answers[3]),
+            (nlohmann::json{{"id", nullptr}, {"error", "line 4: id: expected a string"}}));
   EXPECT_EQ(nlohmann::json::parse(answers[4])["id"], nullptr);
   EXPECT_EQ(nlohmann::json::parse(answers[4])["error"].get<std::string>().rfind("line 5: ", 0), 0u);
   EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --queries " + (dir / "missing.jsonl").string()).status, 2);
   // The file fixes the problem and the roadmap: options that would change them are refused.
   EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --polygon P2 " + query).status, 2);
-  EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --queries " + (dir / "q.jsonl").string() + " --svg x.svg").status, 2);
+  EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --queries " + (dir / "q.jsonl").string() + " --svg x.svg").status,
+            2);
   std::ofstream(dir / "not.json") << "{\"format\": \"something else\"}";
   const auto bad = run_regrasp("plan --roadmap " + (dir / "not.json").string() + " " + query);
   EXPECT_EQ(bad.status, 1);
@@ -406,7 +423,9 @@ TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumber
   EXPECT_NE(comparison.find("overlap"), std::string::npos);
   // The tables do not depend on the thread count (no times in them).
   const auto again = test::scratch("reproduce_again");
-  ASSERT_EQ(run_regrasp("reproduce --chapters 3 --runs 1 --grasps 8 --polygons P1 --threads 1 --out " + again.string()).status, 0);
+  ASSERT_EQ(run_regrasp("reproduce --chapters 3 --runs 1 --grasps 8 --polygons P1 --threads 1 --out " + again.string())
+                .status,
+            0);
   for (const char* f : {"table_3_1.csv", "table_3_2.csv", "table_3_3.csv", "report.md", "comparison.md"})
     EXPECT_EQ(test::read_text(dir / f), test::read_text(again / f)) << f;
   std::filesystem::remove_all(dir);
@@ -418,8 +437,10 @@ TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumber
 // would take minutes.)
 TEST(ReproduceCommand, WritesTheRoadmapTablesBesideTheThesisNumbers) {
   const auto dir = test::scratch("reproduce4");
-  const auto run = run_regrasp("reproduce --chapters 4 --runs 1 --exact-runs 1 --improvement-runs 0 --grasps 8 "
-                               "--polygons P3 --threads 2 --out " + dir.string());
+  const auto run = run_regrasp(
+      "reproduce --chapters 4 --runs 1 --exact-runs 1 --improvement-runs 0 --grasps 8 "
+      "--polygons P3 --threads 2 --out " +
+      dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
   for (const char* f : {"table_4_1.md", "table_4_2.csv", "table_4_3.md", "table_4_4.csv", "table_4_5.csv",
                         "chapter4.md", "comparison_chapter4.md"})
@@ -431,21 +452,26 @@ TEST(ReproduceCommand, WritesTheRoadmapTablesBesideTheThesisNumbers) {
   // beside it (sampled, exact).
   const std::string t45 = test::read_text(dir / "table_4_5.csv");
   EXPECT_EQ(t45.rfind("method,quantity,source,value\n", 0), 0u) << t45;
-  EXPECT_NE(t45.find("Sp,P1 edges,thesis,200.56\nSp,P1 edges,sampled,\nSp,P1 edges,exact,\n"), std::string::npos) << t45;
+  EXPECT_NE(t45.find("Sp,P1 edges,thesis,200.56\nSp,P1 edges,sampled,\nSp,P1 edges,exact,\n"), std::string::npos)
+      << t45;
   EXPECT_NE(t45.find("Sp,P3 edges,thesis,135.88\nSp,P3 edges,sampled,"), std::string::npos) << t45;
   EXPECT_EQ(t45.find("Sp,P3 edges,sampled,\n"), std::string::npos) << t45;
   EXPECT_EQ(t45.find("Sp,P3 edges,exact,\n"), std::string::npos) << t45;
   EXPECT_NE(test::read_text(dir / "table_4_1.csv").find("Sp,edges (sd 0.1),thesis,135.88\n"), std::string::npos);
-  EXPECT_NE(test::read_text(dir / "table_4_1.md").find("| thesis: edges (sd 0.1) | sampled | exact |"), std::string::npos);
+  EXPECT_NE(test::read_text(dir / "table_4_1.md").find("| thesis: edges (sd 0.1) | sampled | exact |"),
+            std::string::npos);
   const std::string compared = test::read_text(dir / "comparison_chapter4.md");
   EXPECT_NE(compared.find("about twice the edges"), std::string::npos);
   EXPECT_NE(compared.find("Sampling the regrasps"), std::string::npos);
   // Byte-identical on one thread.
   const auto again = test::scratch("reproduce4_again");
   ASSERT_EQ(run_regrasp("reproduce --chapters 4 --runs 1 --exact-runs 1 --improvement-runs 0 --grasps 8 --polygons P3 "
-                        "--threads 1 --out " + again.string()).status, 0);
-  for (const char* f : {"table_4_1.csv", "table_4_2.csv", "table_4_3.csv", "table_4_4.csv", "table_4_5.csv", "chapter4.md",
-                        "comparison_chapter4.md"})
+                        "--threads 1 --out " +
+                        again.string())
+                .status,
+            0);
+  for (const char* f : {"table_4_1.csv", "table_4_2.csv", "table_4_3.csv", "table_4_4.csv", "table_4_5.csv",
+                        "chapter4.md", "comparison_chapter4.md"})
     EXPECT_EQ(test::read_text(dir / f), test::read_text(again / f)) << f;
   std::filesystem::remove_all(again);
   EXPECT_EQ(run_regrasp("reproduce --chapters 5").status, 2);

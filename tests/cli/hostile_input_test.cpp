@@ -133,10 +133,11 @@ TEST(HostileCheckLine, AnIdThatIsNotAString) {
 
 TEST(HostileCheckLine, APolygonObjectWithVerticesAsInPolygonFiles) {
   const auto run = run_regrasp(
-      "check", R"({"id":"v","query":"grasp","polygon":{"vertices":[[0,0],[4,0],[4,2],[0,2]]},"radius":"1/10","grasp":[0.1,0.3,0.6,0.8]})"
-               "\n"
-               R"({"id":"w","query":"grasp","polygon":{"vertex":[[0,0],[4,0],[4,2],[0,2]]},"radius":"1/10","grasp":[0.1,0.3,0.6,0.8]})"
-               "\n");
+      "check",
+      R"({"id":"v","query":"grasp","polygon":{"vertices":[[0,0],[4,0],[4,2],[0,2]]},"radius":"1/10","grasp":[0.1,0.3,0.6,0.8]})"
+      "\n"
+      R"({"id":"w","query":"grasp","polygon":{"vertex":[[0,0],[4,0],[4,2],[0,2]]},"radius":"1/10","grasp":[0.1,0.3,0.6,0.8]})"
+      "\n");
   const auto lines = run.lines();
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_TRUE(json::parse(lines[0]).contains("verdict")) << lines[0];
@@ -147,7 +148,8 @@ TEST(HostileCheckLine, APolygonObjectWithVerticesAsInPolygonFiles) {
 // A shell command run with the program as `$R`, its exit status and its stderr.
 test::ProgramRun run_shell(const std::string& command) {
   const auto dir = test::scratch("shell");
-  const std::string cmd = "R='" + std::string(REGRASP_PROGRAM) + "'; " + command + " 2> '" + (dir / "err").string() + "'";
+  const std::string cmd =
+      "R='" + std::string(REGRASP_PROGRAM) + "'; " + command + " 2> '" + (dir / "err").string() + "'";
   const int raw = std::system(cmd.c_str());
   test::ProgramRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -174,7 +176,8 @@ TEST(HostileCheckStream, AnOutputThatCannotBeWritten) {
     input += '\n';
   }
   { std::ofstream(dir / "in") << input; }
-  const auto run = run_shell("ulimit -f 1; trap '' XFSZ; \"$R\" check '" + (dir / "in").string() + "' > '" + (dir / "out").string() + "'");
+  const auto run = run_shell("ulimit -f 1; trap '' XFSZ; \"$R\" check '" + (dir / "in").string() + "' > '" +
+                             (dir / "out").string() + "'");
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("cannot write the answers"), std::string::npos) << run.err;
   std::filesystem::remove_all(dir);
@@ -200,9 +203,10 @@ TEST(HostileCheckStream, ADirectoryAsTheInputFile) {
 
 TEST(HostileFiles, ADirectoryAsPolygonEnvironmentOrStudyPolygon) {
   const auto dir = test::scratch("dir_files");
-  for (const std::string& args : {"draw --polygon " + dir.string() + " --out " + (dir / "x.svg").string(),
-                                  "draw --environment " + dir.string() + " --out " + (dir / "x.svg").string(),
-                                  "study sampling --polygons " + dir.string() + " --runs 1 --grasps 4 --out " + (dir / "s").string()}) {
+  for (const std::string& args :
+       {"draw --polygon " + dir.string() + " --out " + (dir / "x.svg").string(),
+        "draw --environment " + dir.string() + " --out " + (dir / "x.svg").string(),
+        "study sampling --polygons " + dir.string() + " --runs 1 --grasps 4 --out " + (dir / "s").string()}) {
     const auto run = run_regrasp(args);
     EXPECT_EQ(run.status, 2) << args << "\n" << run.err;
     EXPECT_NE(run.err.find(dir.string() + ": is a directory, not a file"), std::string::npos) << run.err;
@@ -222,7 +226,8 @@ TEST(HostileFiles, ASymlinkLoopAndAnOverlongPathInStudyMerge) {
   const auto polygon = run_regrasp("draw --polygon " + (dir / "a").string() + " --out " + (dir / "x.svg").string());
   EXPECT_EQ(polygon.status, 2) << polygon.err;
   EXPECT_NE(polygon.err.find("Too many levels of symbolic links"), std::string::npos) << polygon.err;
-  const auto overlong = run_regrasp("study merge " + (dir / std::string(300, 'x')).string() + " --out " + (dir / "m").string());
+  const auto overlong =
+      run_regrasp("study merge " + (dir / std::string(300, 'x')).string() + " --out " + (dir / "m").string());
   EXPECT_EQ(overlong.status, 2) << overlong.err;
   EXPECT_NE(overlong.err.find("File name too long"), std::string::npos) << overlong.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "m"));
@@ -240,7 +245,8 @@ TEST(HostileOptions, TenThousandThreads) {
 TEST(HostileOptions, NanPlacementsHexStartsInfiniteSdNegativeSeedsAndRepeatedMethods) {
   const std::string grasps = " --start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8";
   const std::vector<std::pair<std::string, std::string>> cases{
-      {"draw --environment cluttered --placement nan,nan,nan --out never.svg", "--placement x: \"nan\" is not a finite decimal number"},
+      {"draw --environment cluttered --placement nan,nan,nan --out never.svg",
+       "--placement x: \"nan\" is not a finite decimal number"},
       {"plan --start 15,20,0x --goal 1,1,0" + grasps, "--start theta: \"0x\" is not a finite decimal number"},
       {"plan --start 15,20,0 --goal 1,1,inf" + grasps, "--goal theta: \"inf\" is not a finite decimal number"},
       {"plan --sd inf --start 15,20,0 --goal 1,1,0" + grasps, "--sd: must be a positive finite number"},
@@ -257,7 +263,8 @@ TEST(HostileOptions, NanPlacementsHexStartsInfiniteSdNegativeSeedsAndRepeatedMet
 TEST(HostileFiles, EnvironmentBoundsOf1e400) {
   const auto dir = test::scratch("bounds");
   { std::ofstream(dir / "env.json") << R"({"bounds": [[0, 0], ["1e400", 100]], "obstacles": []})"; }
-  const auto run = run_regrasp("draw --environment " + (dir / "env.json").string() + " --out " + (dir / "x.svg").string());
+  const auto run =
+      run_regrasp("draw --environment " + (dir / "env.json").string() + " --out " + (dir / "x.svg").string());
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("bounds xmax ≈1e+400 is too large for double precision"), std::string::npos) << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.svg"));
@@ -273,10 +280,11 @@ TEST(HostileFiles, ReproduceWithPolygonFilesOneNamedP1) {
   { std::ofstream(dir / "P1.json") << "[[0,0],[20,0],[19,4],[16,7.5],[11,10],[6,9.5],[2,6]]"; }
   { std::ofstream(dir / "box.json") << "[[0,0],[4,0],[4,2],[0,2]]"; }
   const std::string p1 = (dir / "P1.json").string();
-  const auto run = run_regrasp("reproduce --quick --grasps 10 --polygons " + p1 + "," + (dir / "box.json").string() + " --out " +
-                               (dir / "out").string());
+  const auto run = run_regrasp("reproduce --quick --grasps 10 --polygons " + p1 + "," + (dir / "box.json").string() +
+                               " --out " + (dir / "out").string());
   ASSERT_EQ(run.status, 0) << run.err;
-  const std::string ch3 = test::read_text(dir / "out" / "comparison.md"), ch4 = test::read_text(dir / "out" / "comparison_chapter4.md");
+  const std::string ch3 = test::read_text(dir / "out" / "comparison.md"),
+                    ch4 = test::read_text(dir / "out" / "comparison_chapter4.md");
   EXPECT_NE(ch3.find("P1 first: **not applicable**"), std::string::npos) << ch3;
   EXPECT_NE(ch3.find("P1 fewest: **not applicable**"), std::string::npos) << ch3;
   EXPECT_NE(ch3.find(p1 + " d/25"), std::string::npos) << ch3;
@@ -292,8 +300,9 @@ TEST(HostileFiles, ReproduceWithPolygonFilesOneNamedP1) {
 TEST(HostilePlan, AStartThatIsTheGoal) {
   // --start 15,20,0 --goal 15,20,0 with one grasp: nothing to do, no regrasp (the copy of the
   // start grasp that is the goal grasp used to count as one).
-  const auto run = run_regrasp("plan --backend sampled --grasps 20 --nodes 20 --start 15,20,0 --goal 15,20,0 "
-                               "--start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8");
+  const auto run = run_regrasp(
+      "plan --backend sampled --grasps 20 --nodes 20 --start 15,20,0 --goal 15,20,0 "
+      "--start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8");
   ASSERT_EQ(run.status, 0) << run.err;
   const json a = json::parse(run.out);
   EXPECT_TRUE(a["found"].get<bool>());
@@ -303,8 +312,9 @@ TEST(HostilePlan, AStartThatIsTheGoal) {
 }
 
 TEST(HostilePlan, ThreeNodesAndNoPath) {
-  const auto run = run_regrasp("plan --backend sampled --grasps 20 --nodes 3 --start 15,20,0 --goal 85,20,0 "
-                               "--start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8");
+  const auto run = run_regrasp(
+      "plan --backend sampled --grasps 20 --nodes 3 --start 15,20,0 --goal 85,20,0 "
+      "--start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_FALSE(json::parse(run.out)["found"].get<bool>());
   EXPECT_NE(run.err.find("no path"), std::string::npos) << run.err;
@@ -327,14 +337,15 @@ TEST(HostileOutputs, ASymlinkAFifoAndAFileWithItsOwnMode) {
   // A FIFO is written to, not replaced by a file.
   const auto fifo = dir / "pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const auto run = run_shell("cat '" + fifo.string() + "' > '" + (dir / "from_pipe").string() + "' & \"$R\" draw --out '" +
-                             fifo.string() + "'; wait");
+  const auto run = run_shell("cat '" + fifo.string() + "' > '" + (dir / "from_pipe").string() +
+                             "' & \"$R\" draw --out '" + fifo.string() + "'; wait");
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(std::filesystem::status(fifo).type(), std::filesystem::file_type::fifo);
   EXPECT_EQ(test::read_text(dir / "from_pipe").rfind("<svg", 0), 0u);
   // A rewritten file keeps its mode.
   { std::ofstream(dir / "private.svg") << "old"; }
-  std::filesystem::permissions(dir / "private.svg", std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  std::filesystem::permissions(dir / "private.svg",
+                               std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   ASSERT_EQ(run_regrasp("draw --out " + (dir / "private.svg").string()).status, 0);
   EXPECT_EQ(std::filesystem::status(dir / "private.svg").permissions(),
             std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
@@ -353,12 +364,14 @@ TEST(HostileOutputs, AStudyThatRunsOutOfRoomLeavesTheOldFilesAsTheyWere) {
                             (dir / "s").string() + "'";
   ASSERT_EQ(run_regrasp(study).status, 0);
   std::map<std::string, std::string> before;
-  for (const auto& e : std::filesystem::directory_iterator(dir / "s")) before[e.path().filename().string()] = test::read_text(e.path());
+  for (const auto& e : std::filesystem::directory_iterator(dir / "s"))
+    before[e.path().filename().string()] = test::read_text(e.path());
   const auto full = run_shell("ulimit -f 2; \"$R\" " + study + " --seed 2 > '" + (dir / "printed").string() + "'");
   EXPECT_EQ(full.status, 2) << full.err;
   EXPECT_NE(full.err.find("cannot write"), std::string::npos) << full.err;
   std::map<std::string, std::string> after;
-  for (const auto& e : std::filesystem::directory_iterator(dir / "s")) after[e.path().filename().string()] = test::read_text(e.path());
+  for (const auto& e : std::filesystem::directory_iterator(dir / "s"))
+    after[e.path().filename().string()] = test::read_text(e.path());
   EXPECT_EQ(after.size(), before.size());
   for (const auto& [name, text] : before) EXPECT_TRUE(after[name] == text) << name << " changed";
   std::filesystem::remove_all(dir);
@@ -368,16 +381,18 @@ TEST(HostileOutputs, AnUnusableOutIsRefusedBeforeTheWork) {
   const auto dir = test::scratch("bad_out");
   { std::ofstream(dir / "file") << "x"; }
   const std::string under_a_file = (dir / "file" / "sub").string();
-  for (const std::string& args : {"study sampling --runs 1 --grasps 4 --out " + under_a_file,
-                                  "reproduce --quick --out " + under_a_file,
-                                  "draw --out " + (dir / "no" / "such" / "x.svg").string(),
-                                  "graph --grasps 4 --edges " + (dir / "no" / "e.csv").string(),
-                                  "plan --start 15,20,0 --goal 85,20,0 --start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8 --svg " +
-                                      (dir / "no" / "p.svg").string()}) {
+  for (const std::string& args :
+       {"study sampling --runs 1 --grasps 4 --out " + under_a_file, "reproduce --quick --out " + under_a_file,
+        "draw --out " + (dir / "no" / "such" / "x.svg").string(),
+        "graph --grasps 4 --edges " + (dir / "no" / "e.csv").string(),
+        "plan --start 15,20,0 --goal 85,20,0 --start-grasp 0.1,0.3,0.6,0.8 --goal-grasp 0.1,0.3,0.6,0.8 --svg " +
+            (dir / "no" / "p.svg").string()}) {
     const auto run = run_regrasp(args);
     EXPECT_EQ(run.status, 2) << args << "\n" << run.err;
-    EXPECT_TRUE(run.err.find("cannot create") != std::string::npos || run.err.find("is not a directory") != std::string::npos)
-        << args << "\n" << run.err;
+    EXPECT_TRUE(run.err.find("cannot create") != std::string::npos ||
+                run.err.find("is not a directory") != std::string::npos)
+        << args << "\n"
+        << run.err;
     EXPECT_TRUE(run.out.empty()) << args << ": the work ran\n" << run.out;
   }
   std::filesystem::remove_all(dir);
@@ -385,12 +400,17 @@ TEST(HostileOutputs, AnUnusableOutIsRefusedBeforeTheWork) {
 
 TEST(HostileFiles, AnEnvironmentFileWithTheTypoObstacle) {
   const auto dir = test::scratch("typo");
-  { std::ofstream(dir / "env.json") << R"({"bounds": [[0, 0], [100, 100]], "obstacle": [[[10, 10], [90, 10], [50, 90]]]})"; }
+  {
+    std::ofstream(dir / "env.json")
+        << R"({"bounds": [[0, 0], [100, 100]], "obstacle": [[[10, 10], [90, 10], [50, 90]]]})";
+  }
   { std::ofstream(dir / "poly.json") << R"({"vertice": [[0, 0], [1, 0], [0, 1]]})"; }
-  const auto env = run_regrasp("draw --environment " + (dir / "env.json").string() + " --out " + (dir / "x.svg").string());
+  const auto env =
+      run_regrasp("draw --environment " + (dir / "env.json").string() + " --out " + (dir / "x.svg").string());
   EXPECT_EQ(env.status, 1);
   EXPECT_NE(env.err.find("unknown key \"obstacle\""), std::string::npos) << env.err;
-  const auto poly = run_regrasp("draw --polygon " + (dir / "poly.json").string() + " --out " + (dir / "x.svg").string());
+  const auto poly =
+      run_regrasp("draw --polygon " + (dir / "poly.json").string() + " --out " + (dir / "x.svg").string());
   EXPECT_EQ(poly.status, 1);
   EXPECT_NE(poly.err.find("unknown key \"vertice\""), std::string::npos) << poly.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.svg"));

@@ -41,9 +41,7 @@ inline std::filesystem::path scratch(const std::string& name) {
 /// Runs `regrasp <args>` with `input` on stdin.
 inline ProgramRun run_regrasp(const std::string& args, const std::string& input = "") {
   const auto dir = scratch("run");
-  {
-    std::ofstream(dir / "in") << input;
-  }
+  { std::ofstream(dir / "in") << input; }
   const std::string cmd = std::string(REGRASP_PROGRAM) + " " + args + " < " + (dir / "in").string() + " > " +
                           (dir / "out").string() + " 2> " + (dir / "err").string();
   const int raw = std::system(cmd.c_str());

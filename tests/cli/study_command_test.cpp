@@ -25,7 +25,8 @@ const std::string kSmall = kStudy + " --overlaps 0.5,0.9,0.99";
 
 std::map<std::string, std::string> files_in(const std::filesystem::path& dir) {
   std::map<std::string, std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) out[e.path().filename().string()] = test::read_text(e.path());
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    out[e.path().filename().string()] = test::read_text(e.path());
   return out;
 }
 
@@ -55,7 +56,8 @@ std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text
 }
 
 TEST(StudyCommand, TwoShardsMergedEqualOneRunByteForByte) {
-  const auto one = test::scratch("study_one"), shards = test::scratch("study_shards"), merged = test::scratch("study_merged");
+  const auto one = test::scratch("study_one"), shards = test::scratch("study_shards"),
+             merged = test::scratch("study_merged");
   ASSERT_EQ(run_regrasp(kSmall + " --no-timing --out " + one.string()).status, 0);
   // The shards run with different thread counts: the result may not depend on it.
   const auto s1 = run_regrasp(kSmall + " --no-timing --threads 1 --shard 1/2 --out " + shards.string());
@@ -77,10 +79,11 @@ TEST(StudyCommand, TwoShardsMergedEqualOneRunByteForByte) {
   // Three shards named one by one, in another order, merge to the same bytes too.
   const auto three = test::scratch("study_three"), merged3 = test::scratch("study_merged3");
   for (int k = 1; k <= 3; ++k)
-    ASSERT_EQ(run_regrasp(kSmall + " --no-timing --shard " + std::to_string(k) + "/3 --out " + three.string()).status, 0);
-  const auto m3 = run_regrasp("study merge --out " + merged3.string() + " " + (three / "study-shard-3-of-3.jsonl").string() +
-                              " " + (three / "study-shard-1-of-3.jsonl").string() + " " +
-                              (three / "study-shard-2-of-3.jsonl").string());
+    ASSERT_EQ(run_regrasp(kSmall + " --no-timing --shard " + std::to_string(k) + "/3 --out " + three.string()).status,
+              0);
+  const auto m3 =
+      run_regrasp("study merge --out " + merged3.string() + " " + (three / "study-shard-3-of-3.jsonl").string() + " " +
+                  (three / "study-shard-1-of-3.jsonl").string() + " " + (three / "study-shard-2-of-3.jsonl").string());
   ASSERT_EQ(m3.status, 0) << m3.err;
   EXPECT_EQ(files_in(merged3), expected);
   for (const auto& d : {one, shards, merged, three, merged3}) std::filesystem::remove_all(d);
@@ -154,7 +157,8 @@ TEST(StudyCommand, CountsAreConsistentAndNothingValidIsRejected) {
 
 TEST(StudyCommand, MergeRefusesMissingRepeatedAndForeignShards) {
   const auto a = test::scratch("study_a"), b = test::scratch("study_b"), out = test::scratch("study_out");
-  const std::string base = "study sampling --polygons P1 --radius-factors 25 --runs 2 --grasps 5 --overlaps 0.9 --no-timing";
+  const std::string base =
+      "study sampling --polygons P1 --radius-factors 25 --runs 2 --grasps 5 --overlaps 0.9 --no-timing";
   ASSERT_EQ(run_regrasp(base + " --shard 1/2 --out " + a.string()).status, 0);
   ASSERT_EQ(run_regrasp(base + " --seed 9 --shard 2/2 --out " + b.string()).status, 0);
   const auto s1 = (a / "study-shard-1-of-2.jsonl").string(), s2 = (b / "study-shard-2-of-2.jsonl").string();
@@ -181,13 +185,19 @@ TEST(StudyCommand, MergeRefusesMissingRepeatedAndForeignShards) {
 TEST(StudyCommand, BadOptionsAreUsageErrorsNamingTheOption) {
   const std::string base = "study sampling --runs 1 --grasps 4 --out /nonexistent-never";
   const std::vector<std::pair<std::string, std::string>> cases{
-      {" --shard 3/2", "--shard"},          {" --shard two", "--shard"},
-      {" --overlaps 0.5,1", "--overlaps"},  {" --overlaps 0.9,0.5", "--overlaps"},
-      {" --radius-factors 0", "--radius-factors"}, {" --interpolations sideways", "--interpolations"},
-      {" --polygons P9", "P9"},             {" --runs 0", "--runs"},
-      {" --polygons \"\"", "no polygon"},   {" --radius-factors 25,25", "--radius-factors: the value at 2 repeats"},
+      {" --shard 3/2", "--shard"},
+      {" --shard two", "--shard"},
+      {" --overlaps 0.5,1", "--overlaps"},
+      {" --overlaps 0.9,0.5", "--overlaps"},
+      {" --radius-factors 0", "--radius-factors"},
+      {" --interpolations sideways", "--interpolations"},
+      {" --polygons P9", "P9"},
+      {" --runs 0", "--runs"},
+      {" --polygons \"\"", "no polygon"},
+      {" --radius-factors 25,25", "--radius-factors: the value at 2 repeats"},
       {" --interpolations shortest,shortest", "--interpolations: the value at 2 repeats"},
-      {" --polygons P1,P1", "--polygons (names): the value at 2 repeats"}, {" --threads 5000", "--threads"}};
+      {" --polygons P1,P1", "--polygons (names): the value at 2 repeats"},
+      {" --threads 5000", "--threads"}};
   for (const auto& [extra, named] : cases) {
     const auto r = run_regrasp(base + extra);
     EXPECT_EQ(r.status, 2) << extra;
@@ -211,25 +221,35 @@ std::vector<nlohmann::json> shard_lines(const std::filesystem::path& file) {
 TEST(StudyCommand, MergeRefusesEveryDamagedFieldNamingFileLineAndField) {
   const auto dir = test::scratch("study_damage"), out = dir / "merged";
   ASSERT_EQ(run_regrasp("study sampling --polygons P1 --radius-factors 25 --runs 1 --grasps 5 --overlaps 0.5,0.9 "
-                        "--interpolations shortest --no-timing --out " + dir.string()).status, 0);
+                        "--interpolations shortest --no-timing --out " +
+                        dir.string())
+                .status,
+            0);
   const auto good = shard_lines(dir / "study.jsonl");
   ASSERT_EQ(good.size(), 2u);
   using Edit = std::function<void(std::vector<nlohmann::json>&)>;
   // The parallel method's first tally.
   const auto t = [](std::vector<nlohmann::json>& l) -> nlohmann::json& { return l[1]["tallies"][0][0][0]; };
   const std::vector<std::tuple<std::string, Edit, std::string>> cases{
-      {"empty tallies", [](auto& l) { l[1]["tallies"] = nlohmann::json::array(); }, "line 2: tallies: expected 1 entries"},
-      {"empty overlaps", [](auto& l) { l[0]["overlaps"] = nlohmann::json::array(); }, "line 1: overlaps: give at least one"},
-      {"a unit with fewer overlaps", [](auto& l) { l[1]["tallies"][0][1].erase(1); }, "line 2: tallies[0][1]: expected 2 entries"},
+      {"empty tallies", [](auto& l) { l[1]["tallies"] = nlohmann::json::array(); },
+       "line 2: tallies: expected 1 entries"},
+      {"empty overlaps", [](auto& l) { l[0]["overlaps"] = nlohmann::json::array(); },
+       "line 1: overlaps: give at least one"},
+      {"a unit with fewer overlaps", [](auto& l) { l[1]["tallies"][0][1].erase(1); },
+       "line 2: tallies[0][1]: expected 2 entries"},
       {"two billion runs", [](auto& l) { l[0]["runs"] = 2000000000; }, "line 1: runs: must be between 1 and 100000"},
       {"a negative count", [&](auto& l) { t(l)[1] = -3; }, "line 2: tallies[0][0][0] sampled_valid: -3 is negative"},
-      {"false accepts above the invalid pairs", [&](auto& l) { t(l)[3] = 11; }, "tallies[0][0][0] false_accepts: 11 is more than"},
-      {"an overlap outside [0, 1)", [](auto& l) { l[0]["overlaps"][1] = 1.5; }, "line 1: overlaps: 1.5 is not an overlap in [0, 1)"},
-      {"radius factor 0", [](auto& l) { l[0]["radius_factors"][0] = 0; }, "line 1: radius_factors: 0 is not a whole number in [2, 100000]"},
+      {"false accepts above the invalid pairs", [&](auto& l) { t(l)[3] = 11; },
+       "tallies[0][0][0] false_accepts: 11 is more than"},
+      {"an overlap outside [0, 1)", [](auto& l) { l[0]["overlaps"][1] = 1.5; },
+       "line 1: overlaps: 1.5 is not an overlap in [0, 1)"},
+      {"radius factor 0", [](auto& l) { l[0]["radius_factors"][0] = 0; },
+       "line 1: radius_factors: 0 is not a whole number in [2, 100000]"},
       {"negative grasps", [](auto& l) { l[0]["grasps"] = -5; }, "line 1: grasps: -5 is negative"},
       {"a fractional unit", [](auto& l) { l[1]["unit"] = 0.5; }, "line 2: unit: expected a whole number, got 0.5"},
       {"an unknown field", [](auto& l) { l[1]["colour"] = "red"; }, "line 2: unit line: unknown key \"colour\""},
-      {"a units count the spec does not make", [](auto& l) { l[0]["units"] = 7; }, "line 1: units: 7, but the spec makes 1"}};
+      {"a units count the spec does not make", [](auto& l) { l[0]["units"] = 7; },
+       "line 1: units: 7, but the spec makes 1"}};
   for (const auto& [name, edit, expected] : cases) {
     auto lines = good;
     edit(lines);
@@ -240,7 +260,7 @@ TEST(StudyCommand, MergeRefusesEveryDamagedFieldNamingFileLineAndField) {
     }
     const auto r = run_regrasp("study merge --out " + out.string() + " " + file.string());
     EXPECT_EQ(r.status, 1) << name << ": " << r.err;
-    EXPECT_NE(r.err.find(file.string() + " " ), std::string::npos) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(file.string() + " "), std::string::npos) << name << ": " << r.err;
     EXPECT_NE(r.err.find(expected), std::string::npos) << name << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << name;
   }
@@ -254,9 +274,10 @@ TEST(StudyCommand, TwoPolygonFilesWithOneStemGetDistinctLabels) {
     std::ofstream(dir / sub / "p.json") << (sub[0] == 'a' ? "[[0,0],[4,0],[4,2],[0,2]]" : "[[0,0],[3,0],[0,3]]");
   }
   const auto a = (dir / "a" / "p.json").string(), b = (dir / "b" / "p.json").string();
-  const auto r = run_regrasp("study sampling --polygons " + a + "," + b +
-                             " --radius-factors 25 --runs 1 --grasps 4 --overlaps 0.9 --interpolations shortest --no-timing --out " +
-                             (dir / "s").string());
+  const auto r = run_regrasp(
+      "study sampling --polygons " + a + "," + b +
+      " --radius-factors 25 --runs 1 --grasps 4 --overlaps 0.9 --interpolations shortest --no-timing --out " +
+      (dir / "s").string());
   ASSERT_EQ(r.status, 0) << r.err;
   std::set<std::string> labels;
   for (const auto& row : csv_rows(test::read_text(dir / "s" / "sampling.csv"))) labels.insert(row.at("polygon"));
@@ -272,7 +293,8 @@ const std::string kCollision =
     "study collision --polygons P1 --radius-factors 25 --runs 2 --nodes 8 --grasps 8 --sds 0.9,0.5,0.1 --methods Sp,Ms";
 
 TEST(CollisionStudy, TwoShardsMergedEqualOneRunByteForByte) {
-  const auto one = test::scratch("coll_one"), shards = test::scratch("coll_shards"), merged = test::scratch("coll_merged");
+  const auto one = test::scratch("coll_one"), shards = test::scratch("coll_shards"),
+             merged = test::scratch("coll_merged");
   const auto r = run_regrasp(kCollision + " --threads 2 --out " + one.string());
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(run_regrasp(kCollision + " --threads 1 --shard 1/2 --out " + shards.string()).status, 0);
@@ -280,16 +302,16 @@ TEST(CollisionStudy, TwoShardsMergedEqualOneRunByteForByte) {
   const auto m = run_regrasp("study merge --out " + merged.string() + " " + shards.string());
   ASSERT_EQ(m.status, 0) << m.err;
   const auto expected = files_in(one), got = files_in(merged);
-  for (const char* f : {"collision.jsonl", "collision.csv", "collision_by_motion.csv", "collision_edges.csv", "report.md",
-                        "false_free.svg"})
+  for (const char* f : {"collision.jsonl", "collision.csv", "collision_by_motion.csv", "collision_edges.csv",
+                        "report.md", "false_free.svg"})
     EXPECT_TRUE(expected.count(f)) << f;
   EXPECT_EQ(got, expected);
   // The counts' invariants, and the columns the study promises.
   const auto rows = csv_rows(expected.at("collision.csv"));
   ASSERT_EQ(rows.size(), 2u * 3u);  // two methods × three sds
   for (const auto& row : rows) {
-    for (const char* c : {"polygon", "radius_factor", "environment", "connection", "method", "sd", "motions", "false_free",
-                          "false_collision", "degenerate"})
+    for (const char* c : {"polygon", "radius_factor", "environment", "connection", "method", "sd", "motions",
+                          "false_free", "false_collision", "degenerate"})
       EXPECT_TRUE(row.count(c)) << c;
     const long motions = std::stol(row.at("motions")), ff = std::stol(row.at("false_free")),
                colliding = std::stol(row.at("colliding"));
@@ -311,9 +333,12 @@ TEST(CollisionStudy, TwoShardsMergedEqualOneRunByteForByte) {
 
 TEST(CollisionStudy, BadOptionsAndDamagedShardsAreRefused) {
   const auto out = test::scratch("coll_bad");
-  const std::vector<std::pair<std::string, std::string>> bad{
-      {"--sds 0.1,0", "--sds"}, {"--sds 0.1,0.1", "--sds"}, {"--methods Sp,Xq", "--methods"}, {"--runs 0", "--runs"},
-      {"--environments nowhere", "nowhere"}, {"--nodes 1", "--nodes"}};
+  const std::vector<std::pair<std::string, std::string>> bad{{"--sds 0.1,0", "--sds"},
+                                                             {"--sds 0.1,0.1", "--sds"},
+                                                             {"--methods Sp,Xq", "--methods"},
+                                                             {"--runs 0", "--runs"},
+                                                             {"--environments nowhere", "nowhere"},
+                                                             {"--nodes 1", "--nodes"}};
   for (const auto& [args, named] : bad) {
     const auto r = run_regrasp("study collision --polygons P1 --radius-factors 25 " + args + " --out " + out.string());
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;

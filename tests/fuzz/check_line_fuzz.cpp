@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const regrasp::sampled::SampledBackend sampled(0.95);
   static const regrasp::exact::ExactBackend exact;
   const std::string_view line(reinterpret_cast<const char*>(data), size);
-  for (const regrasp::Backend* backend : {static_cast<const regrasp::Backend*>(&sampled), static_cast<const regrasp::Backend*>(&exact)}) {
+  for (const regrasp::Backend* backend :
+       {static_cast<const regrasp::Backend*>(&sampled), static_cast<const regrasp::Backend*>(&exact)}) {
     regrasp::Oracle oracle(*backend);
     for (const regrasp::Oracle::Line& answer : {oracle.answer_line(line, 1), oracle.explain_line(line, 1)}) {
       // The answer line must itself be JSON, one line, with a verdict or an error.

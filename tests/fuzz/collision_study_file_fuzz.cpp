@@ -13,7 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<RawCollisionStudy> shards;
     shards.push_back(parse_raw_collision_study(std::string(reinterpret_cast<const char*>(data), size), "fuzz"));
     (void)collision_study_files(merge_collision_shards(std::move(shards)));
-  } catch (const regrasp::InputError&) {
-  }
+  } catch (const regrasp::InputError&) {}
   return 0;
 }

@@ -9,10 +9,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const regrasp::Environment e =
-        regrasp::environment_from_json(regrasp::parse_json(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz"), "fuzz");
+    const regrasp::Environment e = regrasp::environment_from_json(
+        regrasp::parse_json(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz"), "fuzz");
     (void)e.bounds_double();
-  } catch (const regrasp::InputError&) {
-  }
+  } catch (const regrasp::InputError&) {}
   return 0;
 }

@@ -14,7 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<RawStudy> shards;
     shards.push_back(parse_raw_study(std::string(reinterpret_cast<const char*>(data), size), "fuzz"));
     (void)study_files(merge_shards(std::move(shards)));
-  } catch (const regrasp::InputError&) {
-  }
+  } catch (const regrasp::InputError&) {}
   return 0;
 }

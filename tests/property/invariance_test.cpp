@@ -113,14 +113,17 @@ TEST(BackendProperties, ExactContactVerdictsAreInvariantUnderStartingTheVertexLi
     for (int i = 0; i < 4; ++i) {
       const long e = test::uniform<long>(0, static_cast<long>(n));
       from[i] = FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "from");
-      to[i] = *rc::gen::arbitrary<bool>() ? from[i] : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "to");
+      to[i] = *rc::gen::arbitrary<bool>()
+                  ? from[i]
+                  : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 17), 16), "to");
       from2[i] = moved(from[i]);
       to2[i] = moved(to[i]);
     }
     const exact::ExactChecker at_p(p), at_q(q);
     const GraspAnswer g1 = at_p.check_grasp(from), g2 = at_q.check_grasp(from2);
     if (g1.verdict != Verdict::degenerate && g2.verdict != Verdict::degenerate) RC_ASSERT(g1.verdict == g2.verdict);
-    const RegraspMotion m1 = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m"), m2 = RegraspMotion::make(from2, to2, {0, 1, 2, 3}, Interpolation::shortest, "m");
+    const RegraspMotion m1 = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m"),
+                        m2 = RegraspMotion::make(from2, to2, {0, 1, 2, 3}, Interpolation::shortest, "m");
     const RegraspAnswer r1 = at_p.check_parallel(m1);
     const RegraspAnswer r2 = at_q.check_parallel(m2);
     classify_verdict(reached, g1.verdict);

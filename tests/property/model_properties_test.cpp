@@ -29,8 +29,8 @@ TEST(BackendProperties, GraspGraphsEqualAnIndependentRecount) {
       for (int j = i + 1; j < n; ++j) {
         const Grasp& a = g.grasps[i];
         const Grasp& b = g.grasps[j];
-        const RegraspMotion mp = RegraspMotion::make(a, b, thesis_mapping(a, b, Interpolation::shortest, Method::parallel),
-                                                     Interpolation::shortest);
+        const RegraspMotion mp = RegraspMotion::make(
+            a, b, thesis_mapping(a, b, Interpolation::shortest, Method::parallel), Interpolation::shortest);
         const RegraspMotion ms = RegraspMotion::make(
             a, b, thesis_mapping(a, b, Interpolation::shortest, Method::sequential), Interpolation::shortest);
         const bool ep = checker.check_parallel(mp).verdict == Verdict::valid;
@@ -38,7 +38,9 @@ TEST(BackendProperties, GraspGraphsEqualAnIndependentRecount) {
         for (auto [edge, edges] : {std::pair{ep, &edges_p}, std::pair{es, &edges_s}, std::pair{ep || es, &edges_u}})
           if (edge) edges->push_back({i, j});
       }
-    auto largest = [&](const std::vector<std::pair<int, int>>& edges) { return test::component_sizes(n, edges).front(); };
+    auto largest = [&](const std::vector<std::pair<int, int>>& edges) {
+      return test::component_sizes(n, edges).front();
+    };
     RC_ASSERT(graph.parallel.edges == static_cast<std::int64_t>(edges_p.size()));
     RC_ASSERT(graph.sequential.edges == static_cast<std::int64_t>(edges_s.size()));
     RC_ASSERT(graph.combined.edges == static_cast<std::int64_t>(edges_u.size()));
@@ -59,7 +61,8 @@ TEST(BackendProperties, TravelGoesTheWayTheModelSays) {
   check_reaching({"half-turn tie", "through the origin"}, [&](Reached& reached) {
     const bool grid = *rc::gen::arbitrary<bool>();
     auto parameter = [&] {
-      return grid ? FingerParameter::make(ratio(test::uniform(0, 16), 16), "s") : (*test::grasps())[test::uniform(0, 4)].parameter();
+      return grid ? FingerParameter::make(ratio(test::uniform(0, 16), 16), "s")
+                  : (*test::grasps())[test::uniform(0, 4)].parameter();
     };
     const FingerParameter a = parameter(), b = parameter();
     const Rational d = b.exact - a.exact, half(1, 2);

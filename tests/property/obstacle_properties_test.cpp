@@ -54,7 +54,8 @@ bool touches_within_rounding(const Problem& p, const Environment& env, const Pla
   const double size = p.polygon.diameter();
   const Clearance d = double_body_collision(p, env, at, fingers).clearance;
   for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}})
-    if (double_body_collision(p, env, {at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta}, fingers).clearance != d)
+    if (double_body_collision(p, env, {at.x + 1e-9 * size * dx, at.y + 1e-9 * size * dy, at.theta}, fingers)
+            .clearance != d)
       return true;
   return false;
 }
@@ -128,91 +129,101 @@ TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
 // Moves (rotations, translations and both), regrasps at a placement (parallel, or sequential in
 // a random order) and combined motions are drawn; a collision the samples step over is reached.
 TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
-  check_reaching({"free", "collides", "samples step over a collision", "pure rotation", "pure translation",
-                  "regrasp at a placement", "combined"},
-                 [&](Reached& reached) {
-    const test::ProblemCase c = *test::problems();
-    const Problem p = c.problem();
-    const double size = p.polygon.diameter();
-    const std::optional<Environment> env = random_environment(p);
-    if (!env) RC_DISCARD("an invalid random environment");
-    const Grasp g1 = *test::grasps(), g2 = *test::grasps();
-    const std::array<double, 4> f = parameter_values(g1);
-    const Placement a = random_placement(p, 3.0);
-    const int kind = test::uniform(0, 5);  // moves: 0 rotation, 1 translation, 2 both; 3 regrasp; 4 combined
-    Placement b = a;
-    if (kind == 0 || kind == 2 || kind == 4) b.theta = a.theta + between(-3.0, 3.0);
-    if (kind == 1 || kind == 2 || kind == 4) b.x = a.x + size * between(-1.5, 1.5), b.y = a.y + size * between(-1.5, 1.5);
-    reached("pure rotation", kind == 0);
-    reached("pure translation", kind == 1);
-    reached("regrasp at a placement", kind == 3);
-    reached("combined", kind == 4);
-    const RegraspMotion regrasp = RegraspMotion::make(g1, g2, {0, 1, 2, 3}, Interpolation::shortest);
-    const bool sequential = test::uniform(0, 2) == 1;
-    const std::optional<Order> order = sequential ? std::optional<Order>(all_permutations()[static_cast<std::size_t>(test::uniform(0, 24))]) : std::nullopt;
-    const std::vector<Stage> stages = regrasp_stages(regrasp, sequential ? Method::sequential : Method::parallel, order);
-    const bool backwards = test::uniform(0, 2) == 1;
-    auto motion = [&](bool reversed) {
-      const Placement& from = reversed ? b : a;
-      const Placement& to = reversed ? a : b;
-      if (kind < 3) return BodyMotion::move(from, to, f);
-      if (kind == 3) return BodyMotion::regrasp(a, stages, backwards != reversed);
-      return BodyMotion::combined(from, to, stages, Rotation::direct, backwards != reversed);
-    };
-    const exact::ExactChecker exact(p);
-    const sampled::SampledChecker samples(p, 0.95);
-    // sd as a share of the larger of the move's distance (which mixes lengths with 0.5|Δθ|) and
-    // the fingers' largest travel: 2, 10, 50 steps.
-    double reach = placement_distance(a, b);
-    for (const Stage& st : stages) reach = std::max(reach, st.travel_length(p.boundary));
-    if (!(reach > 0)) RC_DISCARD("no motion");
-    const MotionClearance e = exact.motion_validator(reach / 10)->check_motion(*env, motion(false));
-    const MotionClearance back = exact.motion_validator(reach / 10)->check_motion(*env, motion(true));
-    RC_ASSERT(e.clearance != Clearance::undecided);
-    RC_ASSERT(back.clearance == e.clearance);
-    reached("free", e.clearance == Clearance::free);
-    reached("collides", e.clearance == Clearance::collides);
-    auto near_touch = [&](const Placement& at, const std::array<double, 4>& fingers) {
-      return touches_within_rounding(p, *env, at, fingers);
-    };
-    const BodyMotion m = motion(false);
-    if (kind < 3) {
-      // The move through the oracle, re-checked by the independent checker: the witness's part
-      // meets its target there; a free answer's every clearance and its coverage of [0, 1].
-      nlohmann::json obstacles = nlohmann::json::array();
-      for (const Obstacle& o : env->obstacles()) obstacles.push_back(vertices_to_json(o.exact_vertices()));
-      const BoundingRectangle& bb = env->bounds();
-      const nlohmann::json environment{
-          {"bounds", nlohmann::json::array({nlohmann::json::array({to_string(bb.xmin), to_string(bb.ymin)}),
-                                            nlohmann::json::array({to_string(bb.xmax), to_string(bb.ymax)})})},
-          {"obstacles", obstacles}};
-      nlohmann::json radius = c.radius.is_relative() ? nlohmann::json{{"factor", to_string(c.radius.value())}}
-                                                     : nlohmann::json(to_string(c.radius.value()));
-      const nlohmann::json query{{"query", "move"}, {"polygon", vertices_to_json(c.vertices)}, {"radius", radius},
-                                 {"grasp", grasp_to_json(g1)}, {"environment", environment},
-                                 {"from", nlohmann::json::array({a.x, a.y, a.theta})},
-                                 {"to", nlohmann::json::array({b.x, b.y, b.theta})}};
-      const nlohmann::json answer = exact_oracle_answer(query);
-      RC_ASSERT(answer["verdict"] == to_string(e.clearance == Clearance::free ? Verdict::valid : Verdict::invalid));
-      const std::string problem = recheck::check_move_answer(query, answer);
-      if (!problem.empty()) RC_FAIL(problem);
-    }
-    if (e.clearance == Clearance::collides) {
-      const Placement w = m.placement(e.t);
-      const std::array<double, 4> fw = m.fingers_at(e.t);
-      RC_ASSERT(double_body_collision(p, *env, w, fw).clearance == Clearance::collides || near_touch(w, fw));
-      RC_ASSERT(e.free_until <= e.t);
-    }
-    for (const int steps : {2, 10, 50}) {
-      const MotionClearance s = samples.motion_validator(reach / steps)->check_motion(*env, m);
-      if (e.clearance == Clearance::free) {
-        RC_ASSERT(s.clearance == Clearance::free || near_touch(m.placement(s.t), m.fingers_at(s.t)));
-      } else if (s.clearance == Clearance::collides) {
-        RC_ASSERT(e.clearance == Clearance::collides);
-      }
-      if (steps == 2) reached("samples step over a collision", e.clearance == Clearance::collides && s.clearance == Clearance::free);
-    }
-  });
+  check_reaching(
+      {"free", "collides", "samples step over a collision", "pure rotation", "pure translation",
+       "regrasp at a placement", "combined"},
+      [&](Reached& reached) {
+        const test::ProblemCase c = *test::problems();
+        const Problem p = c.problem();
+        const double size = p.polygon.diameter();
+        const std::optional<Environment> env = random_environment(p);
+        if (!env) RC_DISCARD("an invalid random environment");
+        const Grasp g1 = *test::grasps(), g2 = *test::grasps();
+        const std::array<double, 4> f = parameter_values(g1);
+        const Placement a = random_placement(p, 3.0);
+        const int kind = test::uniform(0, 5);  // moves: 0 rotation, 1 translation, 2 both; 3 regrasp; 4 combined
+        Placement b = a;
+        if (kind == 0 || kind == 2 || kind == 4) b.theta = a.theta + between(-3.0, 3.0);
+        if (kind == 1 || kind == 2 || kind == 4)
+          b.x = a.x + size * between(-1.5, 1.5), b.y = a.y + size * between(-1.5, 1.5);
+        reached("pure rotation", kind == 0);
+        reached("pure translation", kind == 1);
+        reached("regrasp at a placement", kind == 3);
+        reached("combined", kind == 4);
+        const RegraspMotion regrasp = RegraspMotion::make(g1, g2, {0, 1, 2, 3}, Interpolation::shortest);
+        const bool sequential = test::uniform(0, 2) == 1;
+        const std::optional<Order> order =
+            sequential ? std::optional<Order>(all_permutations()[static_cast<std::size_t>(test::uniform(0, 24))])
+                       : std::nullopt;
+        const std::vector<Stage> stages =
+            regrasp_stages(regrasp, sequential ? Method::sequential : Method::parallel, order);
+        const bool backwards = test::uniform(0, 2) == 1;
+        auto motion = [&](bool reversed) {
+          const Placement& from = reversed ? b : a;
+          const Placement& to = reversed ? a : b;
+          if (kind < 3) return BodyMotion::move(from, to, f);
+          if (kind == 3) return BodyMotion::regrasp(a, stages, backwards != reversed);
+          return BodyMotion::combined(from, to, stages, Rotation::direct, backwards != reversed);
+        };
+        const exact::ExactChecker exact(p);
+        const sampled::SampledChecker samples(p, 0.95);
+        // sd as a share of the larger of the move's distance (which mixes lengths with 0.5|Δθ|) and
+        // the fingers' largest travel: 2, 10, 50 steps.
+        double reach = placement_distance(a, b);
+        for (const Stage& st : stages) reach = std::max(reach, st.travel_length(p.boundary));
+        if (!(reach > 0)) RC_DISCARD("no motion");
+        const MotionClearance e = exact.motion_validator(reach / 10)->check_motion(*env, motion(false));
+        const MotionClearance back = exact.motion_validator(reach / 10)->check_motion(*env, motion(true));
+        RC_ASSERT(e.clearance != Clearance::undecided);
+        RC_ASSERT(back.clearance == e.clearance);
+        reached("free", e.clearance == Clearance::free);
+        reached("collides", e.clearance == Clearance::collides);
+        auto near_touch = [&](const Placement& at, const std::array<double, 4>& fingers) {
+          return touches_within_rounding(p, *env, at, fingers);
+        };
+        const BodyMotion m = motion(false);
+        if (kind < 3) {
+          // The move through the oracle, re-checked by the independent checker: the witness's part
+          // meets its target there; a free answer's every clearance and its coverage of [0, 1].
+          nlohmann::json obstacles = nlohmann::json::array();
+          for (const Obstacle& o : env->obstacles()) obstacles.push_back(vertices_to_json(o.exact_vertices()));
+          const BoundingRectangle& bb = env->bounds();
+          const nlohmann::json environment{
+              {"bounds", nlohmann::json::array({nlohmann::json::array({to_string(bb.xmin), to_string(bb.ymin)}),
+                                                nlohmann::json::array({to_string(bb.xmax), to_string(bb.ymax)})})},
+              {"obstacles", obstacles}};
+          nlohmann::json radius = c.radius.is_relative() ? nlohmann::json{{"factor", to_string(c.radius.value())}}
+                                                         : nlohmann::json(to_string(c.radius.value()));
+          const nlohmann::json query{{"query", "move"},
+                                     {"polygon", vertices_to_json(c.vertices)},
+                                     {"radius", radius},
+                                     {"grasp", grasp_to_json(g1)},
+                                     {"environment", environment},
+                                     {"from", nlohmann::json::array({a.x, a.y, a.theta})},
+                                     {"to", nlohmann::json::array({b.x, b.y, b.theta})}};
+          const nlohmann::json answer = exact_oracle_answer(query);
+          RC_ASSERT(answer["verdict"] == to_string(e.clearance == Clearance::free ? Verdict::valid : Verdict::invalid));
+          const std::string problem = recheck::check_move_answer(query, answer);
+          if (!problem.empty()) RC_FAIL(problem);
+        }
+        if (e.clearance == Clearance::collides) {
+          const Placement w = m.placement(e.t);
+          const std::array<double, 4> fw = m.fingers_at(e.t);
+          RC_ASSERT(double_body_collision(p, *env, w, fw).clearance == Clearance::collides || near_touch(w, fw));
+          RC_ASSERT(e.free_until <= e.t);
+        }
+        for (const int steps : {2, 10, 50}) {
+          const MotionClearance s = samples.motion_validator(reach / steps)->check_motion(*env, m);
+          if (e.clearance == Clearance::free) {
+            RC_ASSERT(s.clearance == Clearance::free || near_touch(m.placement(s.t), m.fingers_at(s.t)));
+          } else if (s.clearance == Clearance::collides) {
+            RC_ASSERT(e.clearance == Clearance::collides);
+          }
+          if (steps == 2)
+            reached("samples step over a collision",
+                    e.clearance == Clearance::collides && s.clearance == Clearance::free);
+        }
+      });
 }
 
 }  // namespace

@@ -34,10 +34,8 @@
 #include "regrasp/io/oracle.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
 
-
 namespace regrasp {
 namespace {
-
 
 // The state of four parameters in double, and whether it lies in the degeneracy band.
 struct DoubleState {
@@ -50,8 +48,8 @@ inline DoubleState double_state(const Problem& p, const std::array<double, 4>& s
   double m = 0;
   for (int i = 0; i < 4; ++i) {
     f[i] = p.boundary.state(s[i]);
-    m = std::max({m, std::fabs(f[i].contact.x), std::fabs(f[i].contact.y), std::fabs(f[i].centre.x),
-                  std::fabs(f[i].centre.y)});
+    m = std::max(
+        {m, std::fabs(f[i].contact.x), std::fabs(f[i].contact.y), std::fabs(f[i].centre.x), std::fabs(f[i].centre.y)});
   }
   const std::array<Wrench, 4> w{wrench(f[0]), wrench(f[1]), wrench(f[2]), wrench(f[3])};
   const std::array<double, 4> mu = cofactors(w);
@@ -82,7 +80,6 @@ inline void assert_same_verdict(const RegraspAnswer& a, const RegraspAnswer& b) 
   RC_ASSERT(a.verdict == b.verdict);
 }
 
-
 inline std::array<double, 4> state_at(const Stage& stage, double t) {
   return {stage.parameter(0, t), stage.parameter(1, t), stage.parameter(2, t), stage.parameter(3, t)};
 }
@@ -100,7 +97,8 @@ class Reached {
     if (hit && it != classes_.end()) ++counts_[static_cast<std::size_t>(it - classes_.begin())];
   }
   void expect_all() const {
-    for (std::size_t k = 0; k < classes_.size(); ++k) EXPECT_GT(counts_[k], 0) << "\"" << classes_[k] << "\" was never reached";
+    for (std::size_t k = 0; k < classes_.size(); ++k)
+      EXPECT_GT(counts_[k], 0) << "\"" << classes_[k] << "\" was never reached";
   }
 
  private:
@@ -157,12 +155,17 @@ inline std::optional<RegraspCase> ending_just_apart() {
 
 // The query of a regrasp as the oracle takes it (docs/cli.md), for the problem case `c`.
 inline nlohmann::json regrasp_query(const test::ProblemCase& c, const Grasp& a, const Grasp& b, Method method,
-                             const std::optional<Order>& order, MappingRule rule, Interpolation interpolation) {
+                                    const std::optional<Order>& order, MappingRule rule, Interpolation interpolation) {
   nlohmann::json radius = c.radius.is_relative() ? nlohmann::json{{"factor", to_string(c.radius.value())}}
                                                  : nlohmann::json(to_string(c.radius.value()));
-  nlohmann::json q{{"polygon", vertices_to_json(c.vertices)}, {"radius", radius}, {"query", "regrasp"},
-                   {"method", to_string(method)}, {"from", grasp_to_json(a)}, {"to", grasp_to_json(b)},
-                   {"mapping", to_string(rule)}, {"interpolation", to_string(interpolation)}};
+  nlohmann::json q{{"polygon", vertices_to_json(c.vertices)},
+                   {"radius", radius},
+                   {"query", "regrasp"},
+                   {"method", to_string(method)},
+                   {"from", grasp_to_json(a)},
+                   {"to", grasp_to_json(b)},
+                   {"mapping", to_string(rule)},
+                   {"interpolation", to_string(interpolation)}};
   if (order) q["order"] = *order;
   return q;
 }

@@ -26,7 +26,8 @@ TEST(BackendProperties, ExactAnswersRecheckIndependently) {
     const Interpolation interpolation = *rc::gen::element(Interpolation::shortest, Interpolation::direct);
     const nlohmann::json q = regrasp_query(c, a, b, method, order, rule, interpolation);
     const nlohmann::json answer = exact_oracle_answer(q);
-    RC_TAG(std::string(to_string(method)) + (method == Method::sequential ? (one_order ? ", one order" : ", all orders") : ""));
+    RC_TAG(std::string(to_string(method)) +
+           (method == Method::sequential ? (one_order ? ", one order" : ", all orders") : ""));
     reached("exact valid", answer["verdict"] == "valid");
     reached("exact invalid", answer["verdict"] == "invalid");
     assert_rechecks(q, answer);
@@ -34,8 +35,9 @@ TEST(BackendProperties, ExactAnswersRecheckIndependently) {
       // The witness's state in double: not valid, but for the band.
       const RegraspMotion m = RegraspMotion::make(a, b, answer["mapping"].get<Permutation>(), interpolation);
       const nlohmann::json& w = answer["witness"];
-      const Stage stage = method == Method::parallel ? parallel_stage(m)
-                                                     : sequential_stages(m, w["order"].get<Order>())[w["stage"].get<std::size_t>()];
+      const Stage stage = method == Method::parallel
+                              ? parallel_stage(m)
+                              : sequential_stages(m, w["order"].get<Order>())[w["stage"].get<std::size_t>()];
       const DoubleState d = double_state(p, state_at(stage, w["t"].get<double>()));
       RC_ASSERT(!d.valid || d.in_band);
     }
@@ -67,10 +69,12 @@ TEST(BackendProperties, RegraspsEndingAtTwoRadiiAreDecided) {
     const Grasp a = test::valid_grasp(exact);
     const int i = test::uniform(0, 4);
     const bool overlap = *rc::gen::arbitrary<bool>();
-    const std::optional<Grasp> end = test::ending_at_separation(p, a, i, test::next_finger(a, i), overlap ? 1 - 1e-9 : 1 + 1e-9);
+    const std::optional<Grasp> end =
+        test::ending_at_separation(p, a, i, test::next_finger(a, i), overlap ? 1 - 1e-9 : 1 + 1e-9);
     if (!end) RC_DISCARD("the two fingers start too close");
     const Grasp& b = *end;
-    const nlohmann::json q = regrasp_query(c, a, b, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
+    const nlohmann::json q =
+        regrasp_query(c, a, b, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
     const nlohmann::json answer = exact_oracle_answer(q);
     reached("ends overlapping", overlap);
     reached("ends apart", !overlap);
@@ -106,7 +110,8 @@ TEST(BackendProperties, RegraspsGrazingABoundaryMidMotionAreDecided) {
     if (!graze) return;
     const std::string side = graze->condition.name() + (through ? " just through" : " just clear");
     for (const std::string& name : sides) reached(name, name == side);
-    const nlohmann::json q = regrasp_query(c, graze->from, graze->to, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
+    const nlohmann::json q = regrasp_query(c, graze->from, graze->to, Method::parallel, std::nullopt,
+                                           MappingRule::given, Interpolation::shortest);
     const nlohmann::json answer = exact_oracle_answer(q);
     RC_ASSERT(answer["verdict"] != "degenerate");
     if (through) {
@@ -134,7 +139,9 @@ RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
   to[j] = from[i];
   const RegraspMotion m = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
   const RegraspAnswer e = exact.check_parallel(m);
-  RC_TAG(p.boundary.feature_at(from[i].parameter().value) == p.boundary.feature_at(from[j].parameter().value) ? "one feature" : "two features");
+  RC_TAG(p.boundary.feature_at(from[i].parameter().value) == p.boundary.feature_at(from[j].parameter().value)
+             ? "one feature"
+             : "two features");
   RC_ASSERT(e.verdict == Verdict::invalid);
   const std::string why = test::recheck_answer(p, m, e, std::nullopt);
   if (!why.empty()) RC_FAIL(why);
@@ -145,7 +152,9 @@ RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
 TEST(BackendProperties, RegraspsBetweenExactContactsRecheckExactly) {
   check_reaching({"valid", "invalid"}, [&](Reached& reached) {
     const long w = test::uniform(1, 9), h = test::uniform(1, 9);
-    const Problem p(ConvexPolygon({{Rational(0), Rational(0)}, {Rational(w), Rational(0)}, {Rational(w), Rational(h)},
+    const Problem p(ConvexPolygon({{Rational(0), Rational(0)},
+                                   {Rational(w), Rational(0)},
+                                   {Rational(w), Rational(h)},
                                    {Rational(0), Rational(h)}}),
                     FingerRadius::absolute(ratio(1, test::uniform(5, 40))));
     Grasp from, to;
@@ -154,7 +163,9 @@ TEST(BackendProperties, RegraspsBetweenExactContactsRecheckExactly) {
     for (int i = 0; i < 4; ++i) {
       const long e = spread ? i : test::uniform(0, 4);
       from[i] = FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "from");
-      to[i] = *rc::gen::arbitrary<bool>() ? from[i] : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "to");
+      to[i] = *rc::gen::arbitrary<bool>()
+                  ? from[i]
+                  : FingerPosition::on_edge(p.polygon, e, ratio(test::uniform(0, 33), 32), "to");
     }
     const bool parallel = *rc::gen::arbitrary<bool>();
     const std::optional<Order> order =
@@ -241,12 +252,13 @@ TEST(BackendProperties, SequentialRegraspsAcrossVerticesAreDecidedAndRecheck) {
           if (j != k && to[j].kind() == FingerPosition::Kind::edge && static_cast<int>(to[j].index()) == target)
             limit = forward ? std::min(limit, to[j].lambda()) : std::max(limit, to[j].lambda());
         const Rational u = ratio(test::uniform(0, 17), 16);
-        to[k] = FingerPosition::on_edge(p.polygon, target, forward ? Rational(u * limit) : Rational(limit + u * (1 - limit)), "to");
+        to[k] = FingerPosition::on_edge(p.polygon, target,
+                                        forward ? Rational(u * limit) : Rational(limit + u * (1 - limit)), "to");
       }
     }
     const test::ProblemCase c{p.polygon.exact_vertices(), p.radius_spec, "corners"};
-    const nlohmann::json q = regrasp_query(c, from, to, Method::sequential, std::nullopt, MappingRule::given,
-                                           Interpolation::shortest);
+    const nlohmann::json q =
+        regrasp_query(c, from, to, Method::sequential, std::nullopt, MappingRule::given, Interpolation::shortest);
     const nlohmann::json a = exact_oracle_answer(q);
     RC_ASSERT(!a.contains("error"));
     RC_ASSERT(a["verdict"] != "degenerate");
@@ -262,8 +274,9 @@ TEST(BackendProperties, SequentialRegraspsAcrossVerticesAreDecidedAndRecheck) {
     RC_ASSERT((single["verdict"] == "valid") == (std::find(valid.begin(), valid.end(), order) != valid.end()));
     // Backwards: the same paths, each stage run the other way.
     if (a_route_ties(p, from, to)) return;  // the two ways round are different paths
-    nlohmann::json reversed = regrasp_query(c, to, from, Method::sequential, Order{order[3], order[2], order[1], order[0]},
-                                            MappingRule::given, Interpolation::shortest);
+    nlohmann::json reversed =
+        regrasp_query(c, to, from, Method::sequential, Order{order[3], order[2], order[1], order[0]},
+                      MappingRule::given, Interpolation::shortest);
     RC_ASSERT(exact_oracle_answer(reversed)["verdict"] == single["verdict"]);
   });
 }
@@ -304,7 +317,8 @@ TEST(BackendProperties, ParallelRegraspsAcrossVerticesWhileOthersMoveAreDecidedA
     Grasp from, to;
     bool found = false;
     for (int attempt = 0; attempt < 20 && !found; ++attempt) {
-      for (int i = 0; i < 4; ++i) from[i] = FingerPosition::on_edge(p.polygon, edge[i], ratio(test::uniform(1, 16), 16), "from");
+      for (int i = 0; i < 4; ++i)
+        from[i] = FingerPosition::on_edge(p.polygon, edge[i], ratio(test::uniform(1, 16), 16), "from");
       const Rational near = ratio(test::uniform(1, 5), 16);
       from[k] = FingerPosition::on_edge(p.polygon, edge[k], forward ? Rational(1 - near) : near, "from");
       found = checker->check_grasp(from).verdict == Verdict::valid;
@@ -312,12 +326,14 @@ TEST(BackendProperties, ParallelRegraspsAcrossVerticesWhileOthersMoveAreDecidedA
     RC_PRE(found);
     Rational limit = forward ? Rational(1) : Rational(0);
     for (int j = 0; j < 4; ++j)
-      if (j != k && edge[j] == target) limit = forward ? std::min(limit, from[j].lambda()) : std::max(limit, from[j].lambda());
+      if (j != k && edge[j] == target)
+        limit = forward ? std::min(limit, from[j].lambda()) : std::max(limit, from[j].lambda());
     found = false;
     for (int attempt = 0; attempt < 20 && !found; ++attempt) {
       to = from;
       const Rational u = ratio(test::uniform(1, 8), 16);
-      to[k] = FingerPosition::on_edge(p.polygon, target, forward ? Rational(u * limit) : Rational(limit + u * (1 - limit)), "to");
+      to[k] = FingerPosition::on_edge(p.polygon, target,
+                                      forward ? Rational(u * limit) : Rational(limit + u * (1 - limit)), "to");
       const int others = test::uniform(1, 3);
       for (int m = 0; m < others; ++m) {
         const int j = (k + 1 + test::uniform(0, 3)) % 4;
@@ -326,8 +342,8 @@ TEST(BackendProperties, ParallelRegraspsAcrossVerticesWhileOthersMoveAreDecidedA
       // Now and then the finger on the edge reached crowds towards the corner meanwhile.
       const int crowding = forward ? (k + 1) % 4 : (k + 3) % 4;
       if (edge[crowding] == target && test::uniform(0, 3) == 0)
-        to[crowding] = FingerPosition::on_edge(p.polygon, target, forward ? ratio(test::uniform(1, 4), 16)
-                                                                          : ratio(test::uniform(13, 16), 16), "to");
+        to[crowding] = FingerPosition::on_edge(
+            p.polygon, target, forward ? ratio(test::uniform(1, 4), 16) : ratio(test::uniform(13, 16), 16), "to");
       found = checker->check_grasp(to).verdict == Verdict::valid;
     }
     RC_PRE(found);

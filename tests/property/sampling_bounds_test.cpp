@@ -17,7 +17,8 @@ TEST(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap) {
   check_reaching({"exact valid", "a sample inside the band"}, [&](Reached& reached) {
     const Method method = *rc::gen::element(Method::parallel, Method::sequential);
     const bool just_apart = *rc::gen::arbitrary<bool>();
-    const std::optional<RegraspCase> r = just_apart ? ending_just_apart() : std::optional<RegraspCase>(regrasp_case(method));
+    const std::optional<RegraspCase> r =
+        just_apart ? ending_just_apart() : std::optional<RegraspCase>(regrasp_case(method));
     if (!r) return;
     const Order order = *rc::gen::elementOf(all_permutations());
     const RegraspAnswer e = exact_regrasp(r->problem, r->motion, method, order);
@@ -26,8 +27,8 @@ TEST(BackendProperties, ExactValidImpliesSampledValidAtEveryOverlap) {
     reached("a sample inside the band", double_state(r->problem, parameter_values(r->motion.end())).in_band);
     for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
       const sampled::SampledChecker sampled(r->problem, o);
-      const RegraspAnswer s = method == Method::parallel ? sampled.check_parallel(r->motion)
-                                                         : sampled.check_sequential(r->motion, order);
+      const RegraspAnswer s =
+          method == Method::parallel ? sampled.check_parallel(r->motion) : sampled.check_sequential(r->motion, order);
       if (s.verdict == Verdict::valid) continue;
       RC_ASSERT(s.witness.has_value());
       const Stage stage = method == Method::parallel ? parallel_stage(r->motion)
@@ -53,9 +54,10 @@ TEST(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep) {
     Rational w;
     for (int k = 1; k <= 30; ++k) {
       const Rational half(mpq_class(1, mpz_class(1) << (k + 1)));
-      const Rational lo = t - half < 0 ? Rational(0) : Rational(t - half), hi = t + half > 1 ? Rational(1) : Rational(t + half);
-      if (recheck::certainly_invalid(test::recheck_query(r.problem, r.motion, Method::parallel, std::nullopt), std::nullopt,
-                                     0, lo, hi, 128)) {
+      const Rational lo = t - half < 0 ? Rational(0) : Rational(t - half),
+                     hi = t + half > 1 ? Rational(1) : Rational(t + half);
+      if (recheck::certainly_invalid(test::recheck_query(r.problem, r.motion, Method::parallel, std::nullopt),
+                                     std::nullopt, 0, lo, hi, 128)) {
         w = hi - lo;
         break;
       }
@@ -65,7 +67,8 @@ TEST(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep) {
     for (double o : {0.5, 0.8, 0.9, 0.95, 0.97, 0.99}) {
       // N of docs/model.md §7, computed here rather than asked of the sampled backend.
       const double d = stage.travel_length(r.problem.boundary);
-      const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
+      const std::int64_t n =
+          std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
       if (Rational(1) / n >= w) continue;
       reached("a failure longer than a step", true);
       RC_ASSERT(sampled::SampledChecker(r.problem, o).check_parallel(r.motion).verdict == Verdict::invalid);
@@ -84,7 +87,8 @@ TEST(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule) {
     if (s.verdict != Verdict::invalid) return;
     const Stage stage = parallel_stage(r.motion);
     const double d = stage.travel_length(r.problem.boundary);
-    const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
+    const std::int64_t n =
+        std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
     const std::string& text = s.witness->t_exact;
     const std::size_t slash = text.find('/');
     RC_ASSERT(slash != std::string::npos);

@@ -41,10 +41,13 @@ TEST(BackendProperties, GraspsSolvedOntoTheFormClosureBoundaryAreNotFormClosure)
   check_reaching({"double says form closure"}, [&](Reached& reached) {
     const Problem p = (*test::problems("grid")).problem();
     const std::size_t n = p.polygon.size();
-    auto edge = [&](std::size_t i, const Rational& l) { return FingerPosition::on_edge(p.polygon, static_cast<long>(i), l, "c"); };
+    auto edge = [&](std::size_t i, const Rational& l) {
+      return FingerPosition::on_edge(p.polygon, static_cast<long>(i), l, "c");
+    };
     Grasp g;
     for (int i = 0; i < 3; ++i)
-      g[i] = edge(static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n))), ratio(test::uniform(0, 17), 16));
+      g[i] =
+          edge(static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n))), ratio(test::uniform(0, 17), 16));
     const std::size_t e3 = static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(n)));
     // det(w_1, w_2, w_3(λ)) = A + Bλ: evaluate at λ = 0 and 1.
     auto mu0 = [&](const Rational& l) {

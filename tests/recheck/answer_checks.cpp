@@ -23,7 +23,8 @@ std::string check_failure(const Conditions& c, const json& w) {
   if (w.at("reason") == "finger_overlap") {
     const std::array<int, 2> pair = w.at("fingers").get<std::array<int, 2>>();
     for (int p = 0; p < 6; ++p)
-      if (kPairs[p] == pair) return c.sign[4 + p] == -1 || c.sign[4 + p] == 0 ? "" : "the pair is not certainly within 2r";
+      if (kPairs[p] == pair)
+        return c.sign[4 + p] == -1 || c.sign[4 + p] == 0 ? "" : "the pair is not certainly within 2r";
     return "no such finger pair";
   }
   const int k = w.at("cofactor").get<int>();
@@ -192,7 +193,8 @@ std::string check_touch(const Query& q, const std::optional<Order>& order, int s
   for (int m = 1; m < 8; ++m)
     if (!n.k[m].empty()) return "root_of: the product of the conjugates is not a polynomial";  // cannot happen
   if (n.k[0].empty()) return "root_of: the pair's squared-out separation vanishes identically";
-  if (!remainder(n.k[0], phi).empty()) return "root_of: the polynomial's zero is not one of the pair's squared-out separation";
+  if (!remainder(n.k[0], phi).empty())
+    return "root_of: the polynomial's zero is not one of the pair's squared-out separation";
   // At z: X certainly holds 0 and every other conjugate certainly not, at rising precision.
   for (long prec = 256; prec <= 2048; prec *= 2) {
     while (hi - lo > Q(1, mpz_class(1) << static_cast<unsigned long>(prec / 2))) {
@@ -211,7 +213,8 @@ std::string check_touch(const Query& q, const std::optional<Order>& order, int s
       }
       return v;
     };
-    if (const int sx = at_z(x).sign(); sx == 1 || sx == -1) return "root_of: the pair's separation is not 2r at the zero";
+    if (const int sx = at_z(x).sign(); sx == 1 || sx == -1)
+      return "root_of: the pair's separation is not 2r at the zero";
     bool settled = true;
     for (int flips = 1; flips < 8 && settled; ++flips) {
       const Rooted y = conjugate_of(x, flips);
@@ -275,7 +278,8 @@ std::string check_regrasp(const Query& q, const json& a, long prec, int extra_de
   if (all_orders) {
     order = order_of(cert.value("order", json()));
     const auto valid = a.at("valid_orders").get<std::vector<Order>>();
-    if (!order || std::find(valid.begin(), valid.end(), *order) == valid.end()) return "the certified order is not valid";
+    if (!order || std::find(valid.begin(), valid.end(), *order) == valid.end())
+      return "the certified order is not valid";
   }
   const std::size_t stages = q.sequential ? 4 : 1;
   if (cert.at("stages").size() != stages) return "the certificate does not cover every stage";

@@ -105,8 +105,9 @@ State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, 
       const Leg& l = tr.legs[static_cast<std::size_t>(k)];
       const Q a = lo * m - k, z = hi * m - k;  // local times
       State s = l.arc ? b.turning(l.index, l.d0, l.d1, a, z)
-                      : b.on_edge(l.index, Iv::range(std::min(Q(l.l0 + a * (l.l1 - l.l0)), Q(l.l0 + z * (l.l1 - l.l0))),
-                                                     std::max(Q(l.l0 + a * (l.l1 - l.l0)), Q(l.l0 + z * (l.l1 - l.l0))), prec));
+                      : b.on_edge(l.index,
+                                  Iv::range(std::min(Q(l.l0 + a * (l.l1 - l.l0)), Q(l.l0 + z * (l.l1 - l.l0))),
+                                            std::max(Q(l.l0 + a * (l.l1 - l.l0)), Q(l.l0 + z * (l.l1 - l.l0))), prec));
       absorb(out, std::move(s));
     }
     return *out;
@@ -125,7 +126,9 @@ bool touch_is_exact(const ContactRow& i, const ContactRow& j, const Q& r2) {
   const Vec x{i.contact[0] - j.contact[0], i.contact[1] - j.contact[1]};
   const Q a = r2 / dot(i.outward, i.outward), b = r2 / dot(j.outward, j.outward);
   const Q constant = dot(x, x) + a * dot(i.outward, i.outward) + b * dot(j.outward, j.outward) - 4 * r2;
-  return roots_sum_to_zero({{constant, Q(1)}, {2 * dot(x, i.outward), a}, {-2 * dot(x, j.outward), b},
+  return roots_sum_to_zero({{constant, Q(1)},
+                            {2 * dot(x, i.outward), a},
+                            {-2 * dot(x, j.outward), b},
                             {-2 * dot(i.outward, j.outward), Q(a * b)}});
 }
 
@@ -140,7 +143,8 @@ std::optional<std::array<Q, 10>> rational_contact_conditions(const Query& q, con
   if (!r) return std::nullopt;
   std::array<std::array<Q, 2>, 4> centre;
   for (int i = 0; i < 4; ++i) {
-    const std::optional<Q> length = rational_root(w[i].outward[0] * w[i].outward[0] + w[i].outward[1] * w[i].outward[1]);
+    const std::optional<Q> length =
+        rational_root(w[i].outward[0] * w[i].outward[0] + w[i].outward[1] * w[i].outward[1]);
     if (!length) return std::nullopt;
     const Q k = *r / *length;
     centre[i] = {w[i].contact[0] + k * w[i].outward[0], w[i].contact[1] + k * w[i].outward[1]};
@@ -220,7 +224,8 @@ Conditions conditions(const Query& q, const Boundary& b, const std::optional<Ord
       // square roots of rationals (touch_is_exact).
       const std::array<ContactRow, 4> w = contact_rows(q, order, stage, t0);
       for (int p = 0; p < 6; ++p)
-        if (out.sign[4 + p] == 2 && touch_is_exact(w[kPairs[p][0]], w[kPairs[p][1]], squared_radius(q))) out.sign[4 + p] = 0;
+        if (out.sign[4 + p] == 2 && touch_is_exact(w[kPairs[p][0]], w[kPairs[p][1]], squared_radius(q)))
+          out.sign[4 + p] = 0;
     }
   }
   return out;

@@ -29,9 +29,11 @@ bool on_segment_exactly(const QPoint& p, const QPoint& q, const QPoint& r) {
          std::min(p[1], q[1]) <= r[1] && r[1] <= std::max(p[1], q[1]);
 }
 bool segments_meet_exactly(const QPoint& p, const QPoint& q, const QPoint& r, const QPoint& s) {
-  const int o1 = orient_exactly(p, q, r), o2 = orient_exactly(p, q, s), o3 = orient_exactly(r, s, p), o4 = orient_exactly(r, s, q);
+  const int o1 = orient_exactly(p, q, r), o2 = orient_exactly(p, q, s), o3 = orient_exactly(r, s, p),
+            o4 = orient_exactly(r, s, q);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return on_segment_exactly(p, q, r) || on_segment_exactly(p, q, s) || on_segment_exactly(r, s, p) || on_segment_exactly(r, s, q);
+  return on_segment_exactly(p, q, r) || on_segment_exactly(p, q, s) || on_segment_exactly(r, s, p) ||
+         on_segment_exactly(r, s, q);
 }
 // Inside or on the closed simple polygon (either orientation): on an edge, or an odd crossing
 // number of the ray to +x.
@@ -72,8 +74,14 @@ struct Placed {
 int orient(const Point& p, const Point& q, const Point& x) {
   return ((q.x - p.x) * (x.y - p.y) - (q.y - p.y) * (x.x - p.x)).sign();
 }
-bool certainly_le(const Iv& a, const Iv& b) { const int s = (a - b).sign(); return s == -1 || s == 0; }
-bool certainly_ge(const Iv& a, const Iv& b) { const int s = (a - b).sign(); return s == 1 || s == 0; }
+bool certainly_le(const Iv& a, const Iv& b) {
+  const int s = (a - b).sign();
+  return s == -1 || s == 0;
+}
+bool certainly_ge(const Iv& a, const Iv& b) {
+  const int s = (a - b).sign();
+  return s == 1 || s == 0;
+}
 
 // Whether x is certainly inside (or on) the simple polygon `poly` (either orientation), or
 // certainly outside: the crossing number along +x, every comparison certain. nullopt: unsure.
@@ -217,7 +225,8 @@ class MotionCheck {
 
   // The body at t (exact), placed: turned by θ(t) about the vertex mean, the mean moved to (x(t), y(t)).
   Placed at(const Q& t, bool polygon, int finger) const {
-    const Iv x = Iv::of(Q(from_[0] + t * (to_[0] - from_[0])), prec_), y = Iv::of(Q(from_[1] + t * (to_[1] - from_[1])), prec_);
+    const Iv x = Iv::of(Q(from_[0] + t * (to_[0] - from_[0])), prec_),
+             y = Iv::of(Q(from_[1] + t * (to_[1] - from_[1])), prec_);
     const Iv theta = Iv::of(from_[2], prec_) + Iv::of(t, prec_) * dtheta_;
     Iv c(prec_), s(prec_);
     mpfi_cos(c.p(), theta.p());
@@ -240,11 +249,14 @@ class MotionCheck {
     const Placed b = at(t, part < 0, part);
     if (target < 0) {
       auto out_of_bounds = [&](const Point& v, const Iv& margin) {
-        return certainly_le(v.x - margin, Iv::of(bounds_[0], prec_)) || certainly_le(v.y - margin, Iv::of(bounds_[1], prec_)) ||
-               certainly_ge(v.x + margin, Iv::of(bounds_[2], prec_)) || certainly_ge(v.y + margin, Iv::of(bounds_[3], prec_));
+        return certainly_le(v.x - margin, Iv::of(bounds_[0], prec_)) ||
+               certainly_le(v.y - margin, Iv::of(bounds_[1], prec_)) ||
+               certainly_ge(v.x + margin, Iv::of(bounds_[2], prec_)) ||
+               certainly_ge(v.y + margin, Iv::of(bounds_[3], prec_));
       };
       if (part >= 0)
-        return out_of_bounds(*b.centre[part], b.r) || (from_[2] == 0 && to_[2] == 0 && disc_leaves_by_parallel_side(t, part));
+        return out_of_bounds(*b.centre[part], b.r) ||
+               (from_[2] == 0 && to_[2] == 0 && disc_leaves_by_parallel_side(t, part));
       for (const Point& v : b.polygon)
         if (out_of_bounds(v, Iv::of(Q(0), prec_))) return true;
       return false;
@@ -279,7 +291,8 @@ class MotionCheck {
     const std::size_t i = static_cast<std::size_t>(e), n = offsets_.size();
     const Q dx = offsets_[(i + 1) % n][0] - offsets_[i][0], dy = offsets_[(i + 1) % n][1] - offsets_[i][1];
     if (sgn(Q(ux * dy - uy * dx)) != 0) return {};
-    const Q ax = offsets_[i][0] + from_[0] + t * (to_[0] - from_[0]), ay = offsets_[i][1] + from_[1] + t * (to_[1] - from_[1]);
+    const Q ax = offsets_[i][0] + from_[0] + t * (to_[0] - from_[0]),
+            ay = offsets_[i][1] + from_[1] + t * (to_[1] - from_[1]);
     return {Q(-uy * (ax - q[0]) + ux * (ay - q[1])), sgn(Q(-uy * dy - ux * dx))};
   }
 
@@ -354,8 +367,10 @@ class MotionCheck {
     const Iv gap = Iv::of(c, prec_);
     if (target < 0) {
       auto inside_by = [&](const Point& v, const Iv& margin) {
-        return certainly_ge(v.x - margin - Iv::of(bounds_[0], prec_), gap) && certainly_ge(v.y - margin - Iv::of(bounds_[1], prec_), gap) &&
-               certainly_ge(Iv::of(bounds_[2], prec_) - v.x - margin, gap) && certainly_ge(Iv::of(bounds_[3], prec_) - v.y - margin, gap);
+        return certainly_ge(v.x - margin - Iv::of(bounds_[0], prec_), gap) &&
+               certainly_ge(v.y - margin - Iv::of(bounds_[1], prec_), gap) &&
+               certainly_ge(Iv::of(bounds_[2], prec_) - v.x - margin, gap) &&
+               certainly_ge(Iv::of(bounds_[3], prec_) - v.y - margin, gap);
       };
       if (part >= 0) return inside_by(*b.centre[part], b.r);
       for (const Point& v : b.polygon)
@@ -373,8 +388,8 @@ class MotionCheck {
     }
     // Disjoint (no vertex of one inside the other, no edges crossing) and every vertex–edge
     // distance at least c: the distance between two disjoint polygons is a vertex–edge one.
-    if (inside(b.polygon[0], o) != std::optional<bool>(false) || inside(o[0], b.polygon) != std::optional<bool>(false) ||
-        may_cross_properly(b.polygon, o))
+    if (inside(b.polygon[0], o) != std::optional<bool>(false) ||
+        inside(o[0], b.polygon) != std::optional<bool>(false) || may_cross_properly(b.polygon, o))
       return false;
     const Iv need = gap * gap;
     for (std::size_t i = 0; i < b.polygon.size(); ++i)
@@ -449,7 +464,9 @@ class MotionCheck {
       }
     }
     const Iv zero = Iv::of(Q(0), prec_), gap = Iv::of(c, prec_), margin = part >= 0 ? a.r : zero;
-    auto beyond = [&](const Iv& d, const Iv& need) { return sgn(c) > 0 ? certainly_ge(d, need) : (d - need).sign() == 1; };
+    auto beyond = [&](const Iv& d, const Iv& need) {
+      return sgn(c) > 0 ? certainly_ge(d, need) : (d - need).sign() == 1;
+    };
     if (target < 0) {
       for (const auto& path : paths)
         for (const Point* v : path)
@@ -465,8 +482,8 @@ class MotionCheck {
         const Point &p = *path[0], &q = *path[1], &r = o[j], &s = o[(j + 1) % o.size()];
         const int o1 = orient(p, q, r), o2 = orient(p, q, s), o3 = orient(r, s, p), o4 = orient(r, s, q);
         if (o1 == 2 || o2 == 2 || o3 == 2 || o4 == 2 || (o1 * o2 < 0 && o3 * o4 < 0)) return false;
-        for (const Iv& d2 : {squared_distance_below(p, r, s), squared_distance_below(q, r, s), squared_distance_below(r, p, q),
-                             squared_distance_below(s, p, q)})
+        for (const Iv& d2 : {squared_distance_below(p, r, s), squared_distance_below(q, r, s),
+                             squared_distance_below(r, p, q), squared_distance_below(s, p, q)})
           if (!beyond(d2, need)) return false;
       }
     if (part >= 0) return inside(*a.centre[part], o) == std::optional<bool>(false);
@@ -513,8 +530,8 @@ class MotionCheck {
     const Iv zero = Iv::of(Q(0), prec_), margin = part >= 0 ? a.r : zero;
     if (target < 0) {
       // Along each axis the arc reaches its radius where it holds that direction, else an end.
-      const std::array<Iv, 4> side{Iv::of(x - bounds_[0], prec_), Iv::of(y - bounds_[1], prec_), Iv::of(bounds_[2] - x, prec_),
-                                   Iv::of(bounds_[3] - y, prec_)};
+      const std::array<Iv, 4> side{Iv::of(x - bounds_[0], prec_), Iv::of(y - bounds_[1], prec_),
+                                   Iv::of(bounds_[2] - x, prec_), Iv::of(bounds_[3] - y, prec_)};
       const std::array<std::array<int, 2>, 4> axis{{{-1, 0}, {0, -1}, {1, 0}, {0, 1}}};
       for (std::size_t i = 0; i < start.size(); ++i) {
         const Iv radius = root(start[i].x * start[i].x + start[i].y * start[i].y);
@@ -533,7 +550,8 @@ class MotionCheck {
     const std::size_t m = o.size();
     if (part >= 0) {
       const Point& c0 = start[0];
-      if (inside(*a.centre[part], obstacles_.at(static_cast<std::size_t>(target))) != std::optional<bool>(false)) return false;
+      if (inside(*a.centre[part], obstacles_.at(static_cast<std::size_t>(target))) != std::optional<bool>(false))
+        return false;
       for (std::size_t j = 0; j < m; ++j) {
         const Point &p = o[j], &q = o[(j + 1) % m];
         for (const Point* e : {&c0, static_cast<const Point*>(&end[0])})
@@ -552,7 +570,8 @@ class MotionCheck {
     auto edges_apart = [&](const std::vector<Point>& poly) {
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = 0; j < m; ++j) {
-          const int o1 = orient(poly[i], poly[(i + 1) % n], o[j]), o2 = orient(poly[i], poly[(i + 1) % n], o[(j + 1) % m]);
+          const int o1 = orient(poly[i], poly[(i + 1) % n], o[j]),
+                    o2 = orient(poly[i], poly[(i + 1) % n], o[(j + 1) % m]);
           const int o3 = orient(o[j], o[(j + 1) % m], poly[i]), o4 = orient(o[j], o[(j + 1) % m], poly[(i + 1) % n]);
           const bool apart = (o1 != 2 && o2 != 2 && o1 * o2 > 0) || (o3 != 2 && o4 != 2 && o3 * o4 > 0);
           if (!apart) return false;
@@ -570,7 +589,8 @@ class MotionCheck {
         if (!arc_misses_segment(o[j], angle(o[j]), back, start[i], start[(i + 1) % n])) return false;
       }
     for (const Point& q : o)
-      if ((from_[2] != 0 && inside(q, start) != std::optional<bool>(false)) || inside(q, end) != std::optional<bool>(false))
+      if ((from_[2] != 0 && inside(q, start) != std::optional<bool>(false)) ||
+          inside(q, end) != std::optional<bool>(false))
         return false;
     return from_[2] == 0 || inside(start[0], o) == std::optional<bool>(false);
   }
@@ -644,7 +664,8 @@ std::string check_move(const json& query, const json& answer, long prec) {
   if (verdict == "invalid") {
     const json& w = answer.at("witness");
     const Q t = number(w.contains("t_exact") ? w.at("t_exact") : w.at("t"));
-    if (!m.meets(t, part_of(w), target_of(w))) return "the witness's part does not certainly meet its target at t = " + w.at("t").dump();
+    if (!m.meets(t, part_of(w), target_of(w)))
+      return "the witness's part does not certainly meet its target at t = " + w.at("t").dump();
     return "";
   }
   if (verdict != "valid") return "";
@@ -653,8 +674,10 @@ std::string check_move(const json& query, const json& answer, long prec) {
     const Q t = number(c.at(0)), until = number(c.at(1)), clearance = number(c.at(4)), speed = number(c.at(5));
     const int target = c.at(2), part = c.at(3);
     if (sgn(clearance) <= 0 || until < t) return "a certificate check with no clearance or an empty range: " + c.dump();
-    if (!certainly_ge(Iv::of(speed, prec), m.speed(part))) return "a certificate check's speed is below the motion's: " + c.dump();
-    if ((until - t) * speed > clearance) return "a certificate check's range is longer than its clearance allows: " + c.dump();
+    if (!certainly_ge(Iv::of(speed, prec), m.speed(part)))
+      return "a certificate check's speed is below the motion's: " + c.dump();
+    if ((until - t) * speed > clearance)
+      return "a certificate check's range is longer than its clearance allows: " + c.dump();
     if (!m.clear(t, part, target, clearance)) return "a certificate check's clearance does not hold: " + c.dump();
     ranges[{target, part}].push_back({t, until});
   }
@@ -662,8 +685,10 @@ std::string check_move(const json& query, const json& answer, long prec) {
     const Q t = number(c.at(0)), until = number(c.at(1)), gap = number(c.at(4)), speed = number(c.at(5));
     const int target = c.at(2), part = c.at(3);
     const std::array<Q, 2> n{number(c.at(6)), number(c.at(7))};
-    if (target < 0 || sgn(gap) <= 0 || until < t) return "a separation with no gap, no obstacle or an empty range: " + c.dump();
-    if (!certainly_ge(Iv::of(speed, prec), m.speed_along(part, n))) return "a separation's speed is below the motion's: " + c.dump();
+    if (target < 0 || sgn(gap) <= 0 || until < t)
+      return "a separation with no gap, no obstacle or an empty range: " + c.dump();
+    if (!certainly_ge(Iv::of(speed, prec), m.speed_along(part, n)))
+      return "a separation's speed is below the motion's: " + c.dump();
     if ((until - t) * speed > gap) return "a separation's range is longer than its gap allows: " + c.dump();
     if (!m.separated(t, part, target, n, gap)) return "a separation does not hold: " + c.dump();
     ranges[{target, part}].push_back({t, until});
@@ -688,7 +713,8 @@ std::string check_move(const json& query, const json& answer, long prec) {
       return "the certificate does not check every part against target " + std::to_string(target);
     ++out_of_reach;
   }
-  if (out_of_reach != cert.value("out_of_reach", 0)) return "the certificate's out_of_reach does not count the targets left out";
+  if (out_of_reach != cert.value("out_of_reach", 0))
+    return "the certificate's out_of_reach does not count the targets left out";
   if (ranges.size() != 5 * static_cast<std::size_t>(targets + 1 - out_of_reach))
     return "the certificate does not check every part against every target";
   for (auto& [key, r] : ranges) {

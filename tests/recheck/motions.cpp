@@ -147,14 +147,17 @@ Place place_of(const Query& q, const Finger& f) {
 // Whether the walk, standing at `at`, reaches b on the same piece.
 bool reaches(const Query& q, const Place& at, const Finger& b) {
   const std::size_t n = q.vertices.size();
-  if (at.piece % 2 == 0)
-    return b.kind == Finger::Kind::edge && 2 * b.index == at.piece && b.lambda >= at.lambda;
+  if (at.piece % 2 == 0) return b.kind == Finger::Kind::edge && 2 * b.index == at.piece && b.lambda >= at.lambda;
   const std::size_t vertex = (at.piece / 2 + 1) % n;
   Vec d;
-  if (b.kind == Finger::Kind::vertex && b.index == vertex) d = {b.dx, b.dy};
-  else if (b.kind == Finger::Kind::edge && b.index == vertex && b.lambda == 0) d = outward_of(q, vertex);
-  else if (b.kind == Finger::Kind::edge && (b.index + 1) % n == vertex && b.lambda == 1) d = outward_of(q, b.index);
-  else return false;
+  if (b.kind == Finger::Kind::vertex && b.index == vertex)
+    d = {b.dx, b.dy};
+  else if (b.kind == Finger::Kind::edge && b.index == vertex && b.lambda == 0)
+    d = outward_of(q, vertex);
+  else if (b.kind == Finger::Kind::edge && (b.index + 1) % n == vertex && b.lambda == 1)
+    d = outward_of(q, b.index);
+  else
+    return false;
   return cross(at.d, d) >= 0 && !(cross(at.d, d) == 0 && dot(at.d, d) < 0);
 }
 

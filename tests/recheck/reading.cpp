@@ -47,8 +47,10 @@ Q parse_text(const std::string& text) {
     if (point) --scale;
   }
   if (digits.empty()) throw std::runtime_error("not a number: \"" + text + "\"");
-  if (k < text.size() && (text[k] == 'e' || text[k] == 'E')) scale += std::stol(text.substr(k + 1));
-  else if (k != text.size()) throw std::runtime_error("not a number: \"" + text + "\"");
+  if (k < text.size() && (text[k] == 'e' || text[k] == 'E'))
+    scale += std::stol(text.substr(k + 1));
+  else if (k != text.size())
+    throw std::runtime_error("not a number: \"" + text + "\"");
   mpz_class n(digits, 10), p;
   mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(std::labs(scale)));
   Q q = scale >= 0 ? Q(n * p) : Q(n, p);

@@ -25,17 +25,17 @@ using Order = std::array<int, 4>;
 struct Finger {
   enum class Kind { parameter, edge, vertex };
   Kind kind = Kind::parameter;
-  Q s;                 // parameter
+  Q s;                    // parameter
   std::size_t index = 0;  // edge or vertex
-  Q lambda;            // edge
-  Q dx, dy;            // vertex: the direction
+  Q lambda;               // edge
+  Q dx, dy;               // vertex: the direction
 };
 
 /// A query of the oracle, read by this checker's own code. Polygons must be given by their
 /// vertices (the built-in names are the library's data).
 struct Query {
   std::vector<std::array<Q, 2>> vertices;
-  Q radius;              // r, or the factor K of r = d_P / K
+  Q radius;  // r, or the factor K of r = d_P / K
   bool relative = false;
   bool regrasp = false;  // else a grasp query
   std::array<Finger, 4> grasp, from, to;

@@ -76,19 +76,47 @@ class Iv {
   mpfi_t x_;
 };
 
-inline Iv operator+(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_add(r.p(), a.p(), b.p()); return r; }
+inline Iv operator+(const Iv& a, const Iv& b) {
+  Iv r(a.prec());
+  mpfi_add(r.p(), a.p(), b.p());
+  return r;
+}
 
-inline Iv operator-(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_sub(r.p(), a.p(), b.p()); return r; }
+inline Iv operator-(const Iv& a, const Iv& b) {
+  Iv r(a.prec());
+  mpfi_sub(r.p(), a.p(), b.p());
+  return r;
+}
 
-inline Iv operator*(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_mul(r.p(), a.p(), b.p()); return r; }
+inline Iv operator*(const Iv& a, const Iv& b) {
+  Iv r(a.prec());
+  mpfi_mul(r.p(), a.p(), b.p());
+  return r;
+}
 
-inline Iv operator/(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_div(r.p(), a.p(), b.p()); return r; }
+inline Iv operator/(const Iv& a, const Iv& b) {
+  Iv r(a.prec());
+  mpfi_div(r.p(), a.p(), b.p());
+  return r;
+}
 
-inline Iv operator-(const Iv& a) { Iv r(a.prec()); mpfi_neg(r.p(), a.p()); return r; }
+inline Iv operator-(const Iv& a) {
+  Iv r(a.prec());
+  mpfi_neg(r.p(), a.p());
+  return r;
+}
 
-inline Iv join(const Iv& a, const Iv& b) { Iv r(a.prec()); mpfi_union(r.p(), a.p(), b.p()); return r; }
+inline Iv join(const Iv& a, const Iv& b) {
+  Iv r(a.prec());
+  mpfi_union(r.p(), a.p(), b.p());
+  return r;
+}
 
-inline Iv root(const Iv& a) { Iv r(a.prec()); mpfi_sqrt(r.p(), a.p()); return r; }
+inline Iv root(const Iv& a) {
+  Iv r(a.prec());
+  mpfi_sqrt(r.p(), a.p());
+  return r;
+}
 
 struct Point {
   Iv x, y;
@@ -256,7 +284,10 @@ class Boundary {
     const Point& o = out_[i];
     const auto& a = exact_[i];
     const auto& b = exact_[(i + 1) % n_];
-    return {c, {-o.x, -o.y}, {c.x + r_ * o.x, c.y + r_ * o.y}, static_cast<int>(i),
+    return {c,
+            {-o.x, -o.y},
+            {c.x + r_ * o.x, c.y + r_ * o.y},
+            static_cast<int>(i),
             std::array<Q, 2>{Q(a[1] - b[1]), Q(b[0] - a[0])}};
   }
   // A finger turning at vertex j, its outward direction (1 − τ)d0 + τ d1 for τ ∈ [lo, hi].

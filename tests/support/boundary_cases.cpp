@@ -108,7 +108,8 @@ struct Trial {
 
 Trial trial_of(const ConditionValue& value, const DoubleMotion& m, double margin) {
   Trial out{least_over_t([&](double t) { return value(m.at(t)); }), false};
-  out.inside = out.least.t > 0.02 && out.least.t < 0.98 && value(m.at(0)) > margin + 1e-3 && value(m.at(1)) > margin + 1e-3;
+  out.inside =
+      out.least.t > 0.02 && out.least.t < 0.98 && value(m.at(0)) > margin + 1e-3 && value(m.at(1)) > margin + 1e-3;
   return out;
 }
 
@@ -184,7 +185,8 @@ std::optional<Graze> separation_graze(const Problem& p, const Grasp& a, double m
   const double travel = 2 * (ahead - 0.75 * g0);  // the pair's midpoint on the arc's at t = 1/2, for G = 1.5·g0
   if (!(travel < 0.45)) return std::nullopt;
   const std::size_t pair = static_cast<std::size_t>(
-      std::find(kFingerPairs.begin(), kFingerPairs.end(), std::array<int, 2>{std::min(i, j), std::max(i, j)}) - kFingerPairs.begin());
+      std::find(kFingerPairs.begin(), kFingerPairs.end(), std::array<int, 2>{std::min(i, j), std::max(i, j)}) -
+      kFingerPairs.begin());
   const Condition c{Condition::Kind::separation, static_cast<int>(pair)};
   auto ends = [&](double gap) {
     std::array<double, 4> from = sa;
@@ -221,7 +223,8 @@ Grasp onto_a_cofactor_zero(const Problem& p, Grasp g) {
     for (int i = 0; i < 4; ++i) w[i] = wrench(p.boundary.state(i == k ? s : g[i].parameter().value));
     return cofactor(w, j);
   };
-  double lo = std::max(0.0, g[k].parameter().value - 0.05), hi = std::min(std::nextafter(1.0, 0.0), g[k].parameter().value + 0.05);
+  double lo = std::max(0.0, g[k].parameter().value - 0.05),
+         hi = std::min(std::nextafter(1.0, 0.0), g[k].parameter().value + 0.05);
   if ((mu(lo) > 0) == (mu(hi) > 0)) return g;
   for (int step = 0; step < 80 && lo < hi; ++step) {
     const double mid = lo + (hi - lo) / 2;
@@ -265,7 +268,8 @@ std::optional<Grasp> ending_at_separation(const Problem& p, const Grasp& a, int 
 std::optional<Graze> grazing_mid_motion(const Problem& p, const Grasp& a, const Grasp& b, Condition::Kind kind,
                                         double margin) {
   for (int attempt = 0; attempt < 6; ++attempt) {
-    std::optional<Graze> g = kind == Condition::Kind::separation ? separation_graze(p, a, margin) : cofactor_graze(p, a, b, margin);
+    std::optional<Graze> g =
+        kind == Condition::Kind::separation ? separation_graze(p, a, margin) : cofactor_graze(p, a, b, margin);
     if (g) return g;
   }
   return std::nullopt;

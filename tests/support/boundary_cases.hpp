@@ -39,9 +39,9 @@ struct Condition {
 
 /// A parallel regrasp (mapping given, shortest travel) whose condition grazes zero inside it.
 struct Graze {
-  Grasp from, to;     ///< `a` and `b` with one finger's path shifted
+  Grasp from, to;  ///< `a` and `b` with one finger's path shifted
   Condition condition;
-  double t = 0;       ///< where the condition is least, in (0.02, 0.98)
+  double t = 0;  ///< where the condition is least, in (0.02, 0.98)
 };
 
 /// A graze of a condition of `kind` whose least value over the motion, relative to its scale (a

@@ -16,12 +16,11 @@ namespace {
 
 // The convex hull of integer points (Andrew's monotone chain, exact), without collinear points.
 std::vector<RationalPoint> hull(std::vector<RationalPoint> p) {
-  std::sort(p.begin(), p.end(), [](const RationalPoint& a, const RationalPoint& b) {
-    return a.x < b.x || (a.x == b.x && a.y < b.y);
-  });
-  p.erase(std::unique(p.begin(), p.end(), [](const RationalPoint& a, const RationalPoint& b) {
-            return a.x == b.x && a.y == b.y;
-          }), p.end());
+  std::sort(p.begin(), p.end(),
+            [](const RationalPoint& a, const RationalPoint& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  p.erase(std::unique(p.begin(), p.end(),
+                      [](const RationalPoint& a, const RationalPoint& b) { return a.x == b.x && a.y == b.y; }),
+          p.end());
   if (p.size() < 3) return {};
   std::vector<RationalPoint> h(2 * p.size());
   std::size_t k = 0;
@@ -69,8 +68,7 @@ std::vector<RationalPoint> polygon_of_kind(const std::string& kind) {
     const int g = uniform(2, 21);
     const int n = uniform(3, 17);
     std::vector<RationalPoint> pts;
-    for (int k = 0; k < n; ++k)
-      pts.push_back({Rational(uniform(-g, g + 1)), Rational(uniform(-g, g + 1))});
+    for (int k = 0; k < n; ++k) pts.push_back({Rational(uniform(-g, g + 1)), Rational(uniform(-g, g + 1))});
     return hull(pts);
   }
   if (kind == "symmetric") {
@@ -132,11 +130,13 @@ rc::Gen<ProblemCase> problems(const std::string& kind) {
       try {
         (void)c.problem();
         return c;
-      } catch (const InputError&) {
-      }
+      } catch (const InputError&) {}
     }
     // A fallback that is always valid: the unit square, r = d/25.
-    c = ProblemCase{{{Rational(0), Rational(0)}, {Rational(1), Rational(0)}, {Rational(1), Rational(1)}, {Rational(0), Rational(1)}},
+    c = ProblemCase{{{Rational(0), Rational(0)},
+                     {Rational(1), Rational(0)},
+                     {Rational(1), Rational(1)},
+                     {Rational(0), Rational(1)}},
                     FingerRadius::relative(Rational(25)),
                     "square"};
     return c;

@@ -19,7 +19,8 @@ namespace regrasp::test {
 /// and the order. The re-checker builds the travels, stages and instants from it itself.
 nlohmann::json motion_query(const Problem& p, const RegraspMotion& m, Method method, const std::optional<Order>& order);
 /// The same query as the re-checker reads it.
-recheck::Query recheck_query(const Problem& p, const RegraspMotion& m, Method method, const std::optional<Order>& order);
+recheck::Query recheck_query(const Problem& p, const RegraspMotion& m, Method method,
+                             const std::optional<Order>& order);
 
 /// An answer of the exact backend about `m` (parallel when `order` is empty, else sequential
 /// in that order), re-checked independently: "" when it holds, else what does not.

@@ -24,8 +24,11 @@ TEST(BackendByName, NamesEachBackendAndRefusesOthers) {
   EXPECT_THROW((void)make_backend("sampled", 1.0), InputError);
   // The exact backend's limits are checked as ExactBackend checks them.
   EXPECT_THROW((void)make_backend("exact", 0.95, exact::ExactOptions{16, 64, 40, 200000}), InputError);
-  EXPECT_EQ(dynamic_cast<const exact::ExactBackend&>(*make_backend("exact", 0.95, exact::ExactOptions{64, 100, 40, 200000})).options().max_precision,
-            100);
+  EXPECT_EQ(
+      dynamic_cast<const exact::ExactBackend&>(*make_backend("exact", 0.95, exact::ExactOptions{64, 100, 40, 200000}))
+          .options()
+          .max_precision,
+      100);
 }
 
 }  // namespace

@@ -46,8 +46,14 @@ std::vector<double> sorted_edges(const ConvexPolygon& p) {
 
 bool thin(const ConvexPolygon& p) { return narrowest_box_aspect(p) > 1.8 && narrowest_box_aspect(p) < 2.3; }
 bool fat(const ConvexPolygon& p) { return narrowest_box_aspect(p) < 1.25; }
-bool one_long_edge(const ConvexPolygon& p) { auto e = sorted_edges(p); return e[0] > 1.8 * e[1]; }
-bool about_equal_edges(const ConvexPolygon& p) { auto e = sorted_edges(p); return e.front() < 1.6 * e.back(); }
+bool one_long_edge(const ConvexPolygon& p) {
+  auto e = sorted_edges(p);
+  return e[0] > 1.8 * e[1];
+}
+bool about_equal_edges(const ConvexPolygon& p) {
+  auto e = sorted_edges(p);
+  return e.front() < 1.6 * e.back();
+}
 
 TEST(BuiltinPolygons, P1IsThinWithOneLongEdge) {
   const auto p = load("P1");
@@ -77,7 +83,8 @@ TEST(BuiltinPolygons, P4IsThinWithAboutEqualEdges) {
 
 TEST(BuiltinPolygons, TheCheckBitesOnARectangle) {
   // A 2:1 rectangle is thin, and its edges are neither about equal nor one long.
-  const ConvexPolygon r({{Rational(0), Rational(0)}, {Rational(2), Rational(0)}, {Rational(2), Rational(1)}, {Rational(0), Rational(1)}});
+  const ConvexPolygon r(
+      {{Rational(0), Rational(0)}, {Rational(2), Rational(0)}, {Rational(2), Rational(1)}, {Rational(0), Rational(1)}});
   EXPECT_NEAR(narrowest_box_aspect(r), 2.0, 1e-12);
   EXPECT_FALSE(fat(r));
   EXPECT_FALSE(one_long_edge(r));
@@ -95,8 +102,8 @@ TEST(BuiltinEnvironments, AreValidAndDescribed) {
     const Environment e = environment_from_json(j, name);
     EXPECT_GT(e.bounds().xmax, e.bounds().xmin) << name;
     if (std::string(name) == "cluttered") {
-      const auto non_convex = std::count_if(e.obstacles().begin(), e.obstacles().end(),
-                                            [](const Obstacle& o) { return !o.convex(); });
+      const auto non_convex =
+          std::count_if(e.obstacles().begin(), e.obstacles().end(), [](const Obstacle& o) { return !o.convex(); });
       EXPECT_EQ(non_convex, 3);  // two Ls and a U
     }
   }

@@ -29,8 +29,9 @@ TEST(ConformanceKit, EveryCategoryIsFilledAndEveryExpectedAnswerRechecks) {
     EXPECT_TRUE(ids.insert(c.query["id"].get<std::string>()).second) << c.query["id"];
     EXPECT_NE(c.answer["verdict"], "degenerate") << c.query.dump();
     EXPECT_EQ(c.answer["backend"], "exact");
-    const std::string recheck = c.query["query"] == "move" ? recheck::check_move_answer(c.query, c.answer)
-                                                           : recheck::check_answer(recheck::read_query(c.query), c.answer);
+    const std::string recheck = c.query["query"] == "move"
+                                    ? recheck::check_move_answer(c.query, c.answer)
+                                    : recheck::check_answer(recheck::read_query(c.query), c.answer);
     EXPECT_EQ(recheck, "") << c.query.dump() << "\n" << c.answer.dump();
   }
   for (const auto& [name, what] : conformance_categories()) EXPECT_EQ(count[name], 4) << name;
@@ -71,7 +72,8 @@ TEST(ConformanceKit, TheSuiteRepeatsForASeedAndReadsBackAsWritten) {
     s << in.rdbuf();
     return s.str();
   };
-  for (const char* f : {"cases.jsonl", "expected.jsonl", "manifest.json"}) EXPECT_EQ(text(dir / "a" / f), text(dir / "b" / f)) << f;
+  for (const char* f : {"cases.jsonl", "expected.jsonl", "manifest.json"})
+    EXPECT_EQ(text(dir / "a" / f), text(dir / "b" / f)) << f;
   const auto back = read_conformance_suite(dir / "a");
   ASSERT_EQ(back.size(), suite().size());
   for (std::size_t k = 0; k < back.size(); ++k) {

@@ -79,7 +79,8 @@ TEST_F(ContactRouteTest, TheShorterWayRoundIsTakenAndAnExactTieGoesCounterClockw
 
 TEST_F(ContactRouteTest, LegsOfTheSameVertexAndJunctionsAsVertexContacts) {
   // Turning at vertex 1 from (0, −1) to (1, −1): one arc leg, the route of a finger at a vertex.
-  const ContactRoute turn = contact_route(rect, r2, vertex_contact(rect, 1, 0, -1), vertex_contact(rect, 1, 1, -1), "c");
+  const ContactRoute turn =
+      contact_route(rect, r2, vertex_contact(rect, 1, 0, -1), vertex_contact(rect, 1, 1, -1), "c");
   ASSERT_EQ(turn.legs.size(), 1u);
   EXPECT_TRUE(turn.legs[0].arc);
   // A vertex contact along o_0 is the end of edge 0: no zero-length leg is made.
@@ -106,8 +107,8 @@ TEST_F(ContactRouteTest, AVertexContactAtTheEndOfItsConeMovesWithinThatEdge) {
 class RoutedContactRegrasp : public ::testing::Test {
  protected:
   // The quadrilateral of issue 15's exact-contact cases, r = 1/10.
-  Problem problem = test::problem_with_radius(
-      ConvexPolygon(test::points({{"0", "0"}, {"4", "1"}, {"3", "3"}, {"0", "2"}})), "1/10");
+  Problem problem =
+      test::problem_with_radius(ConvexPolygon(test::points({{"0", "0"}, {"4", "1"}, {"3", "3"}, {"0", "2"}})), "1/10");
   const ConvexPolygon& p = problem.polygon;
   Grasp contacts(const char* a, const char* b, const char* c, const char* d) const {
     return {edge_contact(p, 0, a), edge_contact(p, 1, b), edge_contact(p, 2, c), edge_contact(p, 3, d)};

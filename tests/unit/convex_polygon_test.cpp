@@ -69,7 +69,8 @@ TEST(ConvexPolygon, RejectsAPentagramWhoseTurnsAreAllLeft) {
 
 TEST(ConvexPolygon, RejectsWhatDoublePrecisionCannotCarry) {
   // Exactly valid, but the double-precision parts could not use them.
-  EXPECT_NE(rejection({{"0", "0"}, {"1e400", "0"}, {"0", "1"}}).find("vertex 1 (≈1e+400, 0) is too large for double precision"),
+  EXPECT_NE(rejection({{"0", "0"}, {"1e400", "0"}, {"0", "1"}})
+                .find("vertex 1 (≈1e+400, 0) is too large for double precision"),
             std::string::npos);
   EXPECT_NE(rejection({{"0", "0"}, {"1", "0"}, {"1", "1e-400"}}).find("edge 1 (vertex 1 to vertex 2) is too short"),
             std::string::npos);

@@ -35,7 +35,8 @@ json exact_answer(const json& query) {
 }
 
 json regrasp_query(const json& polygon, const json& radius, const json& from, const json& to) {
-  return {{"query", "regrasp"}, {"polygon", polygon}, {"radius", radius}, {"method", "parallel"}, {"from", from}, {"to", to}};
+  return {{"query", "regrasp"},   {"polygon", polygon}, {"radius", radius},
+          {"method", "parallel"}, {"from", from},       {"to", to}};
 }
 
 // One finger per edge of the rectangle [0,4]×[0,2] with r = 1/10, by arc length (docs/model.md §2).
@@ -51,8 +52,10 @@ void expect_rechecks(const json& query, const json& answer) {
 // Exact contacts, r = d/25 = 2√5/25 irrational: fingers 1–3 stand, so every separation of a
 // standing pair is constant, its change exactly zero (balls for it would only shrink to zero).
 TEST(DegenerateWithCause, ContactRegraspsWithConstantSeparationsAreValid) {
-  const json from = json::parse(R"([{"edge":0,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
-  const json to = json::parse(R"([{"edge":0,"lambda":"1/3"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  const json from = json::parse(
+      R"([{"edge":0,"lambda":"1/4"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  const json to = json::parse(
+      R"([{"edge":0,"lambda":"1/3"},{"edge":1,"lambda":"3/4"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
   const json q = regrasp_query(kRectangle, {{"factor", 25}}, from, to);
   const json a = exact_answer(q);
   EXPECT_EQ(a["verdict"], "valid");
@@ -64,7 +67,8 @@ TEST(DegenerateWithCause, ContactRegraspsWithConstantSeparationsAreValid) {
 // the algebraic numbers the centres are (balls would shrink around zero for ever). The regrasp
 // ending there fails at t = 1 with the same pair: the two paths agree.
 TEST(DegenerateWithCause, ExactContactsExactlyTwoRApartOverlap) {
-  const json grasp = json::parse(R"([{"edge":0,"lambda":"199/200"},{"edge":1,"lambda":"3/100"},{"edge":2,"lambda":"3/4"},{"edge":3,"lambda":"1/2"}])");
+  const json grasp = json::parse(
+      R"([{"edge":0,"lambda":"199/200"},{"edge":1,"lambda":"3/100"},{"edge":2,"lambda":"3/4"},{"edge":3,"lambda":"1/2"}])");
   const json a = exact_answer({{"query", "grasp"}, {"polygon", kRectangle}, {"radius", "1/10"}, {"grasp", grasp}});
   EXPECT_EQ(a["verdict"], "invalid");
   EXPECT_EQ(a["feasible"], false);
@@ -200,20 +204,22 @@ TEST(DegenerateWithCause, SeparationsOfATurningFingerFromAMovingOneAreExact) {
     EXPECT_EQ(touch.value, "0");
   };
   expect_touch({vertex, vertex, {0, -1}, {1, 0}},
-               {{Rational(-3, 10), Rational(-7, 10)}, {Rational(7, 10), Rational(3, 10)}, {1, -1}, {1, -1}}, Rational(1, 2));
+               {{Rational(-3, 10), Rational(-7, 10)}, {Rational(7, 10), Rational(3, 10)}, {1, -1}, {1, -1}},
+               Rational(1, 2));
   // d1 = (2, 0): (1, −1) at s = 1/3, not dyadic; the touch is named as the simplest rational of
   // the narrowest range.
   const PieceCentre turning_third{vertex, vertex, {0, -1}, {2, 0}};
-  const PieceCentre mover_third{{Rational(-2, 15), Rational(-8, 15)}, {Rational(13, 15), Rational(7, 15)}, {1, -1}, {1, -1}};
+  const PieceCentre mover_third{
+      {Rational(-2, 15), Rational(-8, 15)}, {Rational(13, 15), Rational(7, 15)}, {1, -1}, {1, -1}};
   expect_touch(turning_third, mover_third, Rational(1, 3));
   // The same path moved out by 2^-30 along (1, −1): apart by about 7.5e-10 in q at the least.
   const Rational e = Rational(1) / Rational(mpz_class(1) << 30);
-  const PieceCentre mover_near{{mover_third.c0.x + e, mover_third.c0.y - e}, {mover_third.c1.x + e, mover_third.c1.y - e},
-                               {1, -1}, {1, -1}};
+  const PieceCentre mover_near{
+      {mover_third.c0.x + e, mover_third.c0.y - e}, {mover_third.c1.x + e, mover_third.c1.y - e}, {1, -1}, {1, -1}};
   EXPECT_EQ(exact::moving_separation(turning_third, mover_near, r2).outcome, MovingSeparation::Outcome::apart);
   // Moved in by 2^-30: overlapping about the same instant.
-  const PieceCentre mover_in{{mover_third.c0.x - e, mover_third.c0.y + e}, {mover_third.c1.x - e, mover_third.c1.y + e},
-                             {1, -1}, {1, -1}};
+  const PieceCentre mover_in{
+      {mover_third.c0.x - e, mover_third.c0.y + e}, {mover_third.c1.x - e, mover_third.c1.y + e}, {1, -1}, {1, -1}};
   const MovingSeparation in = exact::moving_separation(turning_third, mover_in, r2);
   ASSERT_EQ(in.outcome, MovingSeparation::Outcome::fails);
   EXPECT_LT(std::fabs(to_double(in.t) - 1.0 / 3), 1e-3);
@@ -250,14 +256,16 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   EXPECT_EQ(at_half.t, Rational(1, 2));
   EXPECT_EQ(at_half.value, "0");
   const PieceCentre turning_third{vertex, vertex, {0, -1}, {2, 0}};
-  const PieceCentre mover_third{{Rational(-2, 15), Rational(-8, 15)}, {Rational(13, 15), Rational(7, 15)}, {1, -1}, {1, -1}};
+  const PieceCentre mover_third{
+      {Rational(-2, 15), Rational(-8, 15)}, {Rational(13, 15), Rational(7, 15)}, {1, -1}, {1, -1}};
   const MovingSeparation at_third = decide(turning_third, mover_third, r2);
   EXPECT_EQ(at_third.outcome, MovingSeparation::Outcome::fails);
   EXPECT_EQ(at_third.t, Rational(1, 3));
   EXPECT_EQ(at_third.value, "0");
   const Rational e = Rational(1) / Rational(mpz_class(1) << 30);
   auto shifted = [&](const Rational& k) {
-    return PieceCentre{{mover_third.c0.x + k, mover_third.c0.y - k}, {mover_third.c1.x + k, mover_third.c1.y - k}, {1, -1}, {1, -1}};
+    return PieceCentre{
+        {mover_third.c0.x + k, mover_third.c0.y - k}, {mover_third.c1.x + k, mover_third.c1.y - k}, {1, -1}, {1, -1}};
   };
   EXPECT_EQ(decide(turning_third, shifted(e), r2).outcome, MovingSeparation::Outcome::apart);
   // 2^-70 off: q, about 2^-70 at its least, is within a first enclosure's width of 0 near
@@ -283,8 +291,10 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   // along (1, 1) then; a halving point lands on it.
   const Rational fine(5, 1 << 22), lambda = (1 - fine) / fine;
   const PieceCentre turning_fast{vertex, vertex, {0, -1}, {lambda, 0}};
-  const PieceCentre mover_fine{{Rational(1, 5) - fine, Rational(-1, 5) - fine}, {Rational(6, 5) - fine, Rational(4, 5) - fine},
-                               {1, -1}, {1, -1}};
+  const PieceCentre mover_fine{{Rational(1, 5) - fine, Rational(-1, 5) - fine},
+                               {Rational(6, 5) - fine, Rational(4, 5) - fine},
+                               {1, -1},
+                               {1, -1}};
   const MovingSeparation at_fine = decide(turning_fast, mover_fine, r2);
   ASSERT_EQ(at_fine.outcome, MovingSeparation::Outcome::fails);
   EXPECT_LE(exact::separation_sign(turning_fast.at(at_fine.t), mover_fine.at(at_fine.t), r2), 0);
@@ -297,8 +307,8 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   for (const Rational& at : {Rational(mpz_class(1), p), Rational(mpz_class(2), p),
                              Rational(Rational(3) / Rational(mpz_class(1) << 70) + Rational(1, 3))}) {
     const PieceCentre turning_at{vertex, vertex, {0, -1}, {(1 - at) / at, 0}};
-    const PieceCentre mover_at{{Rational(1, 5) - at, Rational(-1, 5) - at}, {Rational(6, 5) - at, Rational(4, 5) - at},
-                               {1, -1}, {1, -1}};
+    const PieceCentre mover_at{
+        {Rational(1, 5) - at, Rational(-1, 5) - at}, {Rational(6, 5) - at, Rational(4, 5) - at}, {1, -1}, {1, -1}};
     const MovingSeparation touch = decide(turning_at, mover_at, r2);
     ASSERT_EQ(touch.outcome, MovingSeparation::Outcome::fails) << at;
     EXPECT_EQ(touch.t, at);
@@ -311,7 +321,8 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
     const MovingSeparation stalled = exact::moving_separation(turning_third, mover_third, r2, depth, ranges);
     EXPECT_EQ(stalled.outcome, MovingSeparation::Outcome::fails);
     EXPECT_EQ(stalled.t, Rational(1, 3));
-    EXPECT_EQ(exact::moving_separation(turning_third, shifted(e), r2, depth, ranges).outcome, MovingSeparation::Outcome::apart);
+    EXPECT_EQ(exact::moving_separation(turning_third, shifted(e), r2, depth, ranges).outcome,
+              MovingSeparation::Outcome::apart);
   }
   // Two fingers turning at once, at corners 1 apart (r = √2/10): apart, whether the
   // subdivision decides it or, stopped before its first range, the algebra; at corners 2/5
@@ -344,7 +355,9 @@ TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
   using exact::MovingSeparation;
   using exact::PieceCentre;
   std::mt19937 random(20261222);
-  auto small = [&](long range) { return ratio(static_cast<long>(random() % static_cast<unsigned long>(2 * range + 1)) - range, range); };
+  auto small = [&](long range) {
+    return ratio(static_cast<long>(random() % static_cast<unsigned long>(2 * range + 1)) - range, range);
+  };
   const std::array<Rational, 4> radii{Rational(1, 100), Rational(1, 50), Rational(1, 30), Rational(2, 75)};
   int apart = 0, failing = 0, both_turning = 0;
   for (int k = 0; k < 600; ++k) {
@@ -358,10 +371,11 @@ TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
     const RationalPoint c{scale * small(8), scale * small(8)}, e0{small(3), small(3)}, e1{small(3), small(3)};
     const bool both_turn = k % 3 == 2;
     if (both_turn && sgn(e0.x * e1.y - e0.y * e1.x) == 0) continue;
-    const PieceCentre mover = both_turn ? PieceCentre{c, c, e0, e1}
-                                        : PieceCentre{c, {scale * small(8), scale * small(8)}, u, u};
+    const PieceCentre mover =
+        both_turn ? PieceCentre{c, c, e0, e1} : PieceCentre{c, {scale * small(8), scale * small(8)}, u, u};
     const Rational& r2 = radii[static_cast<std::size_t>(k % 4)];
-    if (exact::separation_sign(turning.at(0), mover.at(0), r2) <= 0 || exact::separation_sign(turning.at(1), mover.at(1), r2) <= 0)
+    if (exact::separation_sign(turning.at(0), mover.at(0), r2) <= 0 ||
+        exact::separation_sign(turning.at(1), mover.at(1), r2) <= 0)
       continue;
     const MovingSeparation balls = exact::moving_separation(turning, mover, r2);
     const MovingSeparation algebra = exact::algebraic_moving_separation(turning, mover, r2);
@@ -403,7 +417,11 @@ Crossing crossing_in_middle_third(const exact::PieceCentre& a, const exact::Piec
 json root_of_answer(const json& mapping, const exact::RationalPolynomial& p, const Rational& lo, const Rational& hi) {
   json coefficients = json::array();
   for (int k = 0; k <= p.degree(); ++k) coefficients.push_back(to_string(p.coefficient(k)));
-  json w{{"stage", 0}, {"t", to_double(hi)}, {"t_exact", to_string(hi)}, {"reason", "finger_overlap"}, {"fingers", {0, 1}},
+  json w{{"stage", 0},
+         {"t", to_double(hi)},
+         {"t_exact", to_string(hi)},
+         {"reason", "finger_overlap"},
+         {"fingers", {0, 1}},
          {"root_of", {{"polynomial", coefficients}, {"interval", {to_string(lo), to_string(hi)}}}}};
   return json{{"verdict", "invalid"}, {"mapping", mapping}, {"witness", w}};
 }
@@ -476,7 +494,8 @@ TEST(DegenerateWithCause, ATouchOfTwoTurningFingersRechecks) {
   ASSERT_EQ(answer["mapping"], json::parse("[0,1,2,3]"));
   const Rational r2(1, 100);
   const exact::PieceCentre first{{4, 0}, {4, 0}, {0, -4}, {Rational(3, 20), 0}};
-  const exact::PieceCentre second{{4, Rational(3, 20)}, {4, Rational(3, 20)}, {Rational(37, 20), 4}, {Rational(3, 20), 0}};
+  const exact::PieceCentre second{
+      {4, Rational(3, 20)}, {4, Rational(3, 20)}, {Rational(37, 20), 4}, {Rational(3, 20), 0}};
   const Crossing crossing = crossing_in_middle_third(first, second, r2);
   ASSERT_TRUE(crossing.found);
   const recheck::Query q = recheck::read_query(query);

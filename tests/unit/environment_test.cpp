@@ -56,7 +56,8 @@ TEST(Environment, ErrorsNameTheObstacleAndWhatIsWrong) {
        "obstacles[0]: edges 0 and 2 cross or touch"},
       {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [2, 2]], [[1, 1], [2, 1], [1, 1]]]})",
        "obstacles[1]: vertex 2 (1, 1) repeats vertex 0"},
-      {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [3, 1], [2, 2]]]})", "vertex 1 (2, 1) is collinear"},
+      {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [2, 1], [3, 1], [2, 2]]]})",
+       "vertex 1 (2, 1) is collinear"},
       {R"({"bounds": [[0, 0], [10, 10]], "obstacles": [[[1, 1], [12, 1], [2, 2]]]})",
        "obstacle 0 vertex 1 (12, 1) lies outside the bounds"},
       {R"({"bounds": [[0, 0], [0, 10]]})", "xmin < xmax"},
@@ -82,11 +83,13 @@ TEST(ObstacleIndex, FindsTheBoxesThatMeetAQueryAsAScanDoes) {
   EXPECT_TRUE(ObstacleIndex().meeting({0, 0, 1, 1}).empty());
   Rng rng(7);
   for (int k = 0; k < 200; ++k) {
-    const double x = 70 * rng.uniform01() - 5, y = 70 * rng.uniform01() - 5, w = 10 * rng.uniform01(), h = 10 * rng.uniform01();
+    const double x = 70 * rng.uniform01() - 5, y = 70 * rng.uniform01() - 5, w = 10 * rng.uniform01(),
+                 h = 10 * rng.uniform01();
     const std::array<double, 4> q{x, y, x + w, y + h};
     std::vector<int> scan;
     for (std::size_t b = 0; b < boxes.size(); ++b)
-      if (boxes[b][0] <= q[2] && q[0] <= boxes[b][2] && boxes[b][1] <= q[3] && q[1] <= boxes[b][3]) scan.push_back(static_cast<int>(b));
+      if (boxes[b][0] <= q[2] && q[0] <= boxes[b][2] && boxes[b][1] <= q[3] && q[1] <= boxes[b][3])
+        scan.push_back(static_cast<int>(b));
     EXPECT_EQ(index.meeting(q), scan) << k;
   }
 }
@@ -208,7 +211,8 @@ TEST(Placement, TurnEnclosesTheExactDifference) {
 // The 2 × 2 square [0,2]², r = 1/4, with a finger at the middle of each edge: centres (1, −1/4),
 // (9/4, 1), (1, 9/4), (−1/4, 1) at the identity placement about its mean (1, 1).
 struct SquareScene {
-  Problem problem = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
+  Problem problem =
+      test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
   std::array<double, 4> fingers{};
   Placement home{1, 1, 0};
   SquareScene() {
@@ -266,7 +270,8 @@ TEST_P(BodyCollision, HandMadeScenes) {
   EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.part, -1);
   // A U around the body, clear of it: the disc centres are inside the U's hull, not in the U.
-  EXPECT_EQ(s.at("[[[-3, -3], [5, -3], [5, 5], [4, 5], [4, -2], [-2, -2], [-2, 5], [-3, 5]]]").clearance, Clearance::free);
+  EXPECT_EQ(s.at("[[[-3, -3], [5, -3], [5, 5], [4, 5], [4, -2], [-2, -2], [-2, 5], [-3, 5]]]").clearance,
+            Clearance::free);
   // The boundary: the polygon touching it, or a disc crossing it.
   a = s.at("[]", "[[0, -1], [5, 5]]");
   EXPECT_EQ(a.clearance, Clearance::collides);
@@ -282,7 +287,8 @@ TEST_P(BodyCollision, HandMadeScenes) {
   a = s.at("[[[6.4, 4], [7, 4], [7, 6], [6.4, 6]]]", "[[-10, -10], [10, 10]]", &turned);
   EXPECT_EQ(a.clearance, Clearance::collides);
   EXPECT_EQ(a.part, 0);
-  EXPECT_EQ(s.at("[[[6.6, 4], [7, 4], [7, 6], [6.6, 6]]]", "[[-10, -10], [10, 10]]", &turned).clearance, Clearance::free);
+  EXPECT_EQ(s.at("[[[6.6, 4], [7, 4], [7, 6], [6.6, 6]]]", "[[-10, -10], [10, 10]]", &turned).clearance,
+            Clearance::free);
 }
 
 INSTANTIATE_TEST_SUITE_P(DoubleSampledExact, BodyCollision, ::testing::Values(0, 1, 2));
@@ -292,7 +298,8 @@ INSTANTIATE_TEST_SUITE_P(DoubleSampledExact, BodyCollision, ::testing::Values(0,
 // is settled by its double-interval filter.
 TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
   const Problem p = test::problem_with_radius(
-      ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+      ConvexPolygon(
+          points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
       "1");
   const exact::ExactChecker exact(p);
   Rng rng(11);
@@ -381,7 +388,8 @@ TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndADiscOnAP
   const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"1", "0"}, {"0", "1"}})), "1/50");
   const exact::ExactChecker exact(p);
   const Environment e = environment_from_json(
-      nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[["1/6", "1/6"], [-1, 0], [0, -1]]]})"), "touch");
+      nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[["1/6", "1/6"], [-1, 0], [0, -1]]]})"),
+      "touch");
   // Fingers on the long edge, away from the touching corner.
   const std::array<double, 4> f{0.40, 0.45, 0.55, 0.60};
   const CollisionAnswer a = exact.motion_validator(0.1)->check_body(e, {0.5, 0.5, 0}, f);
@@ -389,11 +397,14 @@ TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndADiscOnAP
   EXPECT_EQ(a.part, -1);
   EXPECT_EQ(a.precision, 0);
   // Moved by 2^-20 either way the answer is certain.
-  EXPECT_EQ(exact.motion_validator(0.1)->check_body(e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).clearance, Clearance::collides);
-  EXPECT_EQ(exact.motion_validator(0.1)->check_body(e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).clearance, Clearance::free);
+  EXPECT_EQ(exact.motion_validator(0.1)->check_body(e, {0.5 - 0x1p-20, 0.5 - 0x1p-20, 0}, f).clearance,
+            Clearance::collides);
+  EXPECT_EQ(exact.motion_validator(0.1)->check_body(e, {0.5 + 0x1p-20, 0.5 + 0x1p-20, 0}, f).clearance,
+            Clearance::free);
   // Finger 0 on the bottom edge, its centre at y = 1/6 − 1/50, over the box's top at 19/150.
   const Environment under = environment_from_json(
-      nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[[0.3, "19/150"], [0.3, -1], [0.7, -1], [0.7, "19/150"]]]})"),
+      nlohmann::json::parse(
+          R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[[0.3, "19/150"], [0.3, -1], [0.7, -1], [0.7, "19/150"]]]})"),
       "under");
   const std::array<double, 4> g{0.1, 0.45, 0.55, 0.60};
   const CollisionAnswer disc = exact.motion_validator(0.1)->check_body(under, {0.5, 0.5, 0}, g);
@@ -401,7 +412,8 @@ TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndADiscOnAP
   EXPECT_EQ(disc.part, 0);
   EXPECT_EQ(disc.obstacle, 0);
   EXPECT_EQ(disc.precision, 0);
-  const Environment floor = environment_from_json(nlohmann::json::parse(R"({"bounds": [[-2, "19/150"], [2, 2]], "obstacles": []})"), "floor");
+  const Environment floor =
+      environment_from_json(nlohmann::json::parse(R"({"bounds": [[-2, "19/150"], [2, 2]], "obstacles": []})"), "floor");
   const CollisionAnswer side = exact.motion_validator(0.1)->check_body(floor, {0.5, 0.5, 0}, g);
   EXPECT_EQ(side.clearance, Clearance::collides);
   EXPECT_EQ(side.part, 0);

@@ -87,9 +87,10 @@ TEST(BothBackends, TheRectangleAtEveryScaleFrom1e_150To1e300) {
   const Grasp shifted = test::grasp(1.2 / L, (4 + q + 1.4) / L, (6 + 2 * q + 1.1) / L, (10 + 3 * q + 1.5) / L);
   for (const int e : {-150, -100, 0, 100, 150, 155, 200, 300}) {
     const std::string s = "e" + std::to_string(e);
-    const Problem p(ConvexPolygon(test::points({{"0", "0"}, {("4" + s).c_str(), "0"}, {("4" + s).c_str(), ("2" + s).c_str()},
-                                               {"0", ("2" + s).c_str()}})),
-                    FingerRadius::absolute(parse_rational("1e" + std::to_string(e - 1), "r")));
+    const Problem p(
+        ConvexPolygon(test::points(
+            {{"0", "0"}, {("4" + s).c_str(), "0"}, {("4" + s).c_str(), ("2" + s).c_str()}, {"0", ("2" + s).c_str()}})),
+        FingerRadius::absolute(parse_rational("1e" + std::to_string(e - 1), "r")));
     const ExactChecker exact(p);
     const sampled::SampledChecker sampled(p, 0.95);
     for (const Checker* c : std::initializer_list<const Checker*>{&exact, &sampled}) {
@@ -200,8 +201,9 @@ TEST_F(ExactRectangle, AFingerExactlyAtTheOrigin) {
   EXPECT_NE(a.verdict, Verdict::degenerate);
   EXPECT_EQ(a.verdict, sampled::SampledChecker(p, 0.95).check_grasp(g).verdict);
   // Moving a finger away from the origin and back along the bottom edge.
-  const RegraspMotion m = RegraspMotion::make(g, test::grasp(0.5 / L, g[1].parameter().value, g[2].parameter().value, g[3].parameter().value),
-                                              {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspMotion m = RegraspMotion::make(
+      g, test::grasp(0.5 / L, g[1].parameter().value, g[2].parameter().value, g[3].parameter().value), {0, 1, 2, 3},
+      Interpolation::shortest);
   expect_rechecks(p, m, checker.check_parallel(m), std::nullopt);
 }
 
@@ -211,18 +213,21 @@ TEST(ExactOptions, NameEveryPrecisionADecisionMayUse) {
   EXPECT_EQ((exact::ExactOptions{64, 100, 40, 200000}.precisions()), (std::vector<long>{64, 100}));
   EXPECT_EQ((exact::ExactOptions{96, 96, 40, 200000}.precisions()), (std::vector<long>{96}));
   // escalate asks them in turn until one settles, the highest included.
-  for (const exact::ExactOptions& o : {exact::ExactOptions{}, exact::ExactOptions{64, 100, 40, 200000}, exact::ExactOptions{96, 96, 40, 200000}}) {
+  for (const exact::ExactOptions& o :
+       {exact::ExactOptions{}, exact::ExactOptions{64, 100, 40, 200000}, exact::ExactOptions{96, 96, 40, 200000}}) {
     std::vector<long> asked;
     EXPECT_EQ(o.escalate([&](long prec) {
       asked.push_back(prec);
       return false;
-    }), o.max_precision);
+    }),
+              o.max_precision);
     EXPECT_EQ(asked, o.precisions());
     asked.clear();
     EXPECT_EQ(o.escalate([&](long prec) {
       asked.push_back(prec);
       return true;
-    }), o.start_precision);
+    }),
+              o.start_precision);
     EXPECT_EQ(asked, std::vector<long>{o.start_precision});
   }
   const Problem p = test::problem_with_radius(test::rectangle_4x2(), "1/10");
@@ -258,12 +263,14 @@ TEST(ExactChecker, AnswersFromSeveralThreadsAtOnceAsFromOne) {
   const std::vector<Grasp> g = generate_valid_grasps(checker, 33, rng, 100000).grasps;
   std::vector<RegraspMotion> motions;
   for (std::size_t k = 0; k + 1 < g.size(); ++k)
-    motions.push_back(RegraspMotion::make(g[k], g[k + 1], thesis_mapping(g[k], g[k + 1], Interpolation::shortest, Method::parallel),
+    motions.push_back(RegraspMotion::make(g[k], g[k + 1],
+                                          thesis_mapping(g[k], g[k + 1], Interpolation::shortest, Method::parallel),
                                           Interpolation::shortest));
   std::vector<Verdict> serial(motions.size()), threaded(motions.size());
   for (std::size_t k = 0; k < motions.size(); ++k) serial[k] = checker.check_parallel(motions[k]).verdict;
-  parallel_for(static_cast<std::int64_t>(motions.size()), 4,
-               [&](std::int64_t k) { threaded[k] = checker.check_parallel(motions[k]).verdict; }, {}, 1);
+  parallel_for(
+      static_cast<std::int64_t>(motions.size()), 4,
+      [&](std::int64_t k) { threaded[k] = checker.check_parallel(motions[k]).verdict; }, {}, 1);
   EXPECT_EQ(threaded, serial);
   // Certified motions (the subdivision runs on every thread) and witnesses both occur.
   EXPECT_GT(std::count(serial.begin(), serial.end(), Verdict::valid), 0);
@@ -353,7 +360,9 @@ TEST_F(ExactContacts, BadContactsAreRefusedWithTheirReason) {
 // x = 4 − 4λ on edge 2, y = 2 − 2λ on edge 3; r = 1/10, so every centre is rational).
 class ExactContactMotions : public ExactContacts {
  protected:
-  RegraspMotion motion(const Grasp& from, const Grasp& to) const { return RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m"); }
+  RegraspMotion motion(const Grasp& from, const Grasp& to) const {
+    return RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "m");
+  }
   // An invalid answer whose witness is an exact zero of `reason`'s condition at t = `t`.
   static void expect_exact_zero(const RegraspAnswer& a, FailureReason reason, const char* t) {
     ASSERT_EQ(a.verdict, Verdict::invalid);
@@ -379,7 +388,8 @@ class ExactContactMotions : public ExactContacts {
   }
   // The ten conditions at t of a parallel contact motion, exactly.
   std::array<recheck::Q, 10> conditions_at(const RegraspMotion& m, const recheck::Q& t) const {
-    return recheck::exact_contact_conditions(test::recheck_query(p, m, Method::parallel, std::nullopt), std::nullopt, 0, t);
+    return recheck::exact_contact_conditions(test::recheck_query(p, m, Method::parallel, std::nullopt), std::nullopt, 0,
+                                             t);
   }
 };
 
@@ -547,8 +557,9 @@ TEST(ExactTranslated, ASmallPolygonFarFromTheOriginIsDecidedAsNearIt) {
   Rng rng(5);
   const auto g = generate_valid_grasps(at_near, 30, rng, 100000).grasps;
   for (std::size_t k = 0; k + 1 < g.size(); ++k) {
-    const RegraspMotion m = RegraspMotion::make(
-        g[k], g[k + 1], thesis_mapping(g[k], g[k + 1], Interpolation::shortest, Method::parallel), Interpolation::shortest);
+    const RegraspMotion m =
+        RegraspMotion::make(g[k], g[k + 1], thesis_mapping(g[k], g[k + 1], Interpolation::shortest, Method::parallel),
+                            Interpolation::shortest);
     const RegraspAnswer a = at_near.check_parallel(m), b = at_far.check_parallel(m);
     EXPECT_NE(b.verdict, Verdict::degenerate) << "pair " << k;
     EXPECT_EQ(a.verdict, b.verdict) << "pair " << k;

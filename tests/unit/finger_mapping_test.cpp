@@ -15,7 +15,8 @@ using test::grasp;
 
 TEST(FingerMapping, GivenIsTheIdentity) {
   const Grasp a = grasp("0", "1/4", "1/2", "3/4"), b = grasp("3/4", "0", "1/4", "1/2");
-  EXPECT_EQ(choose_mapping(a, b, Interpolation::shortest, Method::parallel, MappingRule::given), (Permutation{0, 1, 2, 3}));
+  EXPECT_EQ(choose_mapping(a, b, Interpolation::shortest, Method::parallel, MappingRule::given),
+            (Permutation{0, 1, 2, 3}));
 }
 
 TEST(FingerMapping, ParallelMinimisesTheLargestTravel) {
@@ -80,7 +81,8 @@ Permutation brute_force_mapping(const Grasp& a, const Grasp& b, Interpolation in
       if (t > largest) largest = t;
     }
     const bool breaks = !keeps_cyclic_order(a, b, pi);
-    auto key = method == Method::parallel ? std::make_tuple(largest, sum, breaks) : std::make_tuple(sum, largest, breaks);
+    auto key =
+        method == Method::parallel ? std::make_tuple(largest, sum, breaks) : std::make_tuple(sum, largest, breaks);
     if (!best_key || key < *best_key) best_key = key, best = pi;
   }
   return best;

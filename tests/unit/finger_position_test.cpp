@@ -91,7 +91,8 @@ TEST_F(FingerPositions, ApproximateParametersAreArcLengthOverL) {
 TEST_F(FingerPositions, AMixedGraspReadsBackFromItsJson) {
   const Grasp g{edge(0, "1/3"), test::param("1/7"), vertex(1, 1, -1), edge(3, "1")};
   const nlohmann::json j = grasp_to_json(g);
-  EXPECT_EQ(j.dump(), R"([{"edge":0,"lambda":"1/3"},"1/7",{"direction":[1.0,-1.0],"vertex":1},{"edge":3,"lambda":1.0}])");
+  EXPECT_EQ(j.dump(),
+            R"([{"edge":0,"lambda":"1/3"},"1/7",{"direction":[1.0,-1.0],"vertex":1},{"edge":3,"lambda":1.0}])");
   const Grasp back = grasp_from_json(j, p.polygon, "g");
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(same_position(back[i], g[i])) << i;
 }

@@ -135,9 +135,7 @@ class RefusingChecker final : public Checker {
   RegraspAnswer check_sequential(const RegraspMotion& m, const Order& o) const override {
     return inner_.check_sequential(m, o);
   }
-  SequentialAnswer check_all_orders(const RegraspMotion& m) const override {
-    return inner_.check_all_orders(m);
-  }
+  SequentialAnswer check_all_orders(const RegraspMotion& m) const override { return inner_.check_all_orders(m); }
   std::unique_ptr<MotionValidator> motion_validator(double sd) const override { return inner_.motion_validator(sd); }
 
  private:

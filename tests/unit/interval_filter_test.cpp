@@ -111,7 +111,8 @@ TEST(IntervalFilter, EnclosesTheStatesOfTheBuiltInPolygons) {
 TEST(IntervalFilter, EnclosesArcsWiderThanAQuarterTurn) {
   // A triangle with a sharp vertex: exterior angles up to ~170°, and a large radius so that the
   // arcs are a large share of the boundary.
-  const Problem p(ConvexPolygon(test::points({{"0", "0"}, {"10", "0"}, {"5", "1"}})), FingerRadius::absolute(Rational(2)));
+  const Problem p(ConvexPolygon(test::points({{"0", "0"}, {"10", "0"}, {"5", "1"}})),
+                  FingerRadius::absolute(Rational(2)));
   check_problem(p, 42);
 }
 

@@ -26,24 +26,32 @@ TEST(JsonFormat, NumbersAreTheirDoublesAndStringsAreExact) {
 }
 
 TEST(JsonFormat, ErrorsNameTheVertexAndCoordinate) {
-  EXPECT_NE(error_of([] { vertices_from_json(json::parse(R"([[0,0],[1,"x"],[0,1]])"), "polygon"); })
-                .find("polygon: vertex 1 y"),
+  EXPECT_NE(error_of([] {
+              vertices_from_json(json::parse(R"([[0,0],[1,"x"],[0,1]])"), "polygon");
+            }).find("polygon: vertex 1 y"),
             std::string::npos);
-  EXPECT_NE(error_of([] { vertices_from_json(json::parse(R"([[0,0],[1],[0,1]])"), "polygon"); }).find("vertex 1: expected [x, y]"),
+  EXPECT_NE(error_of([] {
+              vertices_from_json(json::parse(R"([[0,0],[1],[0,1]])"), "polygon");
+            }).find("vertex 1: expected [x, y]"),
             std::string::npos);
   EXPECT_NE(error_of([] { vertices_from_json(json::parse(R"({"a":1})"), "polygon"); }).find("expected an array"),
             std::string::npos);
-  EXPECT_NE(error_of([] { rational_from_json(json(true), "radius"); }).find("radius: expected a number"), std::string::npos);
+  EXPECT_NE(error_of([] { rational_from_json(json(true), "radius"); }).find("radius: expected a number"),
+            std::string::npos);
 }
 
 TEST(JsonFormat, GraspsNeedFourParametersInTheUnitInterval) {
   EXPECT_NE(error_of([] { grasp_from_json(json::parse("[0.1,0.2,0.3]"), "from"); }).find("four finger parameters"),
             std::string::npos);
-  EXPECT_NE(error_of([] { grasp_from_json(json::parse("[0.1,0.2,0.3,1.5]"), "to"); }).find("to[3]: finger parameter 3/2 is outside [0, 1)"),
+  EXPECT_NE(error_of([] {
+              grasp_from_json(json::parse("[0.1,0.2,0.3,1.5]"), "to");
+            }).find("to[3]: finger parameter 3/2 is outside [0, 1)"),
             std::string::npos);
   EXPECT_NE(error_of([] { permutation_from_json(json::parse("[0,1,1,3]"), "order"); }).find("finger 1 appears twice"),
             std::string::npos);
-  EXPECT_NE(error_of([] { permutation_from_json(json::parse("[0,1,2,7]"), "order"); }).find("order[3]: 7 is not a finger index"),
+  EXPECT_NE(error_of([] {
+              permutation_from_json(json::parse("[0,1,2,7]"), "order");
+            }).find("order[3]: 7 is not a finger index"),
             std::string::npos);
 }
 

@@ -24,7 +24,8 @@ using test::points;
 // The 2 × 2 square [0,2]², r = 1/4, fingers at the middles of edges 0–3: centres (1, −1/4),
 // (9/4, 1), (1, 9/4), (−1/4, 1) at the identity placement (1, 1, 0).
 struct Square {
-  Problem problem = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
+  Problem problem =
+      test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
   std::array<double, 4> middles{};
   Square() {
     const double arc = problem.radius * std::numbers::pi / 2;
@@ -38,8 +39,8 @@ struct Square {
 };
 
 Environment scene(const std::string& obstacles) {
-  return environment_from_json(nlohmann::json::parse(R"({"bounds": [[-20, -20], [20, 20]], "obstacles": )" + obstacles + "}"),
-                               "scene");
+  return environment_from_json(
+      nlohmann::json::parse(R"({"bounds": [[-20, -20], [20, 20]], "obstacles": )" + obstacles + "}"), "scene");
 }
 
 class MotionCollisionTest : public ::testing::TestWithParam<int> {
@@ -81,7 +82,8 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollision) {
     EXPECT_GT(m.free_until, 7.0 / 25);
   }
   // Stopping short of it: free (every sample checked, for the sampled backend).
-  const MotionClearance ok = move_clearance(*checker(s.problem)->motion_validator(0.4), wall, {-5, 1, 0}, {-2.2, 1, 0}, f);
+  const MotionClearance ok =
+      move_clearance(*checker(s.problem)->motion_validator(0.4), wall, {-5, 1, 0}, {-2.2, 1, 0}, f);
   EXPECT_EQ(ok.clearance, Clearance::free);
   EXPECT_EQ(ok.blocked, -1);
   if (GetParam() == 0) {
@@ -95,21 +97,27 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollision) {
 // the left box) and 33π − 4.89e-16 (k = 16: counter-clockwise, clear of the box below; k = 17
 // would sweep it), where the double reduction took k = 0 and k = 17.
 TEST_P(MotionCollisionTest, TheShorterRotationTurnsTheWayItsExactWholeTurnsSay) {
-  const Problem needle = test::problem_with_radius(ConvexPolygon(points({{"0", "-1/2"}, {"6", "0"}, {"0", "1/2"}})), "1/20");
+  const Problem needle =
+      test::problem_with_radius(ConvexPolygon(points({{"0", "-1/2"}, {"6", "0"}, {"0", "1/2"}})), "1/20");
   const std::array<double, 4> f{0.93, 0.95, 0.97, 0.99};
   const Environment left = scene("[[[-3.5, -0.5], [-2.5, -0.5], [-2.5, 0.5], [-3.5, 0.5]]]");
   const Environment below = scene("[[[-0.5, -3.5], [0.5, -3.5], [0.5, -2.5], [-0.5, -2.5]]]");
   const Placement down{0, 0, -1.5707963267948966}, up{0, 0, 1.5707963267948968};
   const auto c = checker(needle);
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Rotation::shortest).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Rotation::shortest).clearance,
+            Clearance::collides);
   EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Rotation::direct).clearance, Clearance::free);
   // Back the same way (k = −1: counter-clockwise through the left), or directly (clockwise).
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Rotation::shortest).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Rotation::shortest).clearance,
+            Clearance::collides);
   EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Rotation::direct).clearance, Clearance::free);
   const Placement right{0, 0, 0}, ahead{0, 0, 103.67255756846318}, behind{0, 0, -103.67255756846318};
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Rotation::shortest).clearance, Clearance::free);
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, behind, f, Rotation::shortest).clearance, Clearance::collides);
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Rotation::direct).clearance, Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Rotation::shortest).clearance,
+            Clearance::free);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, behind, f, Rotation::shortest).clearance,
+            Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Rotation::direct).clearance,
+            Clearance::collides);
 }
 
 // Every finger moves on to the next edge's middle (parallel) or one by one (sequential): finger 0
@@ -121,14 +129,17 @@ TEST_P(MotionCollisionTest, ARegraspAtAFixedPlacementSweepsTheMovingFingers) {
   const Placement home{1, 1, 0};
   EXPECT_EQ(checker(s.problem)->motion_validator(0.1)->check_body(corner, home, s.middles).clearance, Clearance::free);
   const RegraspMotion turn = RegraspMotion::make(s.grasp(0), s.grasp(1), {0, 1, 2, 3}, Interpolation::shortest);
-  const MotionClearance par = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn, Method::parallel, std::nullopt);
+  const MotionClearance par = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn,
+                                                   Method::parallel, std::nullopt);
   EXPECT_EQ(par.clearance, Clearance::collides);
   EXPECT_EQ(par.answer.part, 0);
   EXPECT_GT(par.t, 0.3);
   EXPECT_LT(par.t, 0.7);
   // Sequentially, finger 0 moving first meets it in stage 0; moving last, in stage 3.
-  const MotionClearance first = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn, Method::sequential, Order{0, 1, 2, 3});
-  const MotionClearance last = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn, Method::sequential, Order{1, 2, 3, 0});
+  const MotionClearance first = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn,
+                                                     Method::sequential, Order{0, 1, 2, 3});
+  const MotionClearance last = regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), corner, home, turn,
+                                                    Method::sequential, Order{1, 2, 3, 0});
   EXPECT_EQ(first.clearance, Clearance::collides);
   EXPECT_EQ(last.clearance, Clearance::collides);
   EXPECT_EQ(first.answer.part, 0);
@@ -136,19 +147,23 @@ TEST_P(MotionCollisionTest, ARegraspAtAFixedPlacementSweepsTheMovingFingers) {
   EXPECT_EQ(last.stage, 3);
   EXPECT_LT(first.t, last.t);
   // Without the obstacle every regrasp is free.
-  EXPECT_EQ(regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), scene("[]"), home, turn, Method::parallel, std::nullopt).clearance,
+  EXPECT_EQ(regrasp_clearance_at(*checker(s.problem)->motion_validator(0.05), scene("[]"), home, turn, Method::parallel,
+                                 std::nullopt)
+                .clearance,
             Clearance::free);
   // A combined motion that does not move the body is the regrasp at that placement.
-  const MotionClearance c = combined_clearance(*checker(s.problem)->motion_validator(0.05), corner, home, home, turn, Method::parallel, std::nullopt);
+  const MotionClearance c = combined_clearance(*checker(s.problem)->motion_validator(0.05), corner, home, home, turn,
+                                               Method::parallel, std::nullopt);
   EXPECT_EQ(c.clearance, Clearance::collides);
   EXPECT_EQ(c.answer.part, 0);
   // Moving the body up by 1 while regrasping carries finger 0 clear of the obstacle at the
   // corner, since by half-way the body has risen by 1/2.
-  const MotionClearance up = combined_clearance(*checker(s.problem)->motion_validator(0.05), corner, home, {1, 2, 0}, turn, Method::parallel, std::nullopt);
+  const MotionClearance up = combined_clearance(*checker(s.problem)->motion_validator(0.05), corner, home, {1, 2, 0},
+                                                turn, Method::parallel, std::nullopt);
   EXPECT_EQ(up.clearance, Clearance::free);
   // Sequential combined motions take quarters of t: N is a multiple of 4.
-  const MotionClearance seq = combined_clearance(*checker(s.problem)->motion_validator(0.05), scene("[]"), home, {1, 2, 0}, turn, Method::sequential,
-                                             Order{0, 1, 2, 3});
+  const MotionClearance seq = combined_clearance(*checker(s.problem)->motion_validator(0.05), scene("[]"), home,
+                                                 {1, 2, 0}, turn, Method::sequential, Order{0, 1, 2, 3});
   EXPECT_EQ(seq.clearance, Clearance::free);
   EXPECT_EQ((seq.samples - 1) % 4, 0);
 }
@@ -186,8 +201,11 @@ std::string point(double x, double y) {
 // for relative directions within 44.0°–46.0°, so for θ in 4.6°–6.6°: t in 0.205–0.293.
 TEST_F(ContinuousMotionTest, SamplesStepOverASliverAcrossARotation) {
   const double phi = std::numbers::pi / 4 + std::numbers::pi / 32;
-  auto at = [&](double radius, double angle) { return point(1 + radius * std::cos(angle), 1 + radius * std::sin(angle)); };
-  const Environment e = scene("[[" + at(1.39, phi) + ", " + at(1.45, phi - 0.001) + ", " + at(1.45, phi + 0.001) + "]]");
+  auto at = [&](double radius, double angle) {
+    return point(1 + radius * std::cos(angle), 1 + radius * std::sin(angle));
+  };
+  const Environment e =
+      scene("[[" + at(1.39, phi) + ", " + at(1.45, phi - 0.001) + ", " + at(1.45, phi + 0.001) + "]]");
   const Placement a{1, 1, 0}, b{1, 1, std::numbers::pi / 8};
   EXPECT_EQ(move_clearance(*samples.motion_validator(0.1), e, a, b, s.middles).clearance, Clearance::free);
   const MotionClearance m = both_ways(e, a, b);
@@ -207,8 +225,8 @@ TEST_F(ContinuousMotionTest, SamplesStepOverASliverAcrossARotation) {
 // first touches the obstacle at x = 1/8 − 0.01 (t = 0.115) and leaves it at t = 0.135.
 TEST_F(ContinuousMotionTest, SamplesStepOverASmallObstacleOnACornersPath) {
   const double top = std::sqrt(2.0);
-  const Environment e = scene("[[" + point(0.125, top - 0.01) + ", " + point(0.135, top + 0.05) + ", " +
-                              point(0.115, top + 0.05) + "]]");
+  const Environment e =
+      scene("[[" + point(0.125, top - 0.01) + ", " + point(0.135, top + 0.05) + ", " + point(0.115, top + 0.05) + "]]");
   const Placement a{0, 0, std::numbers::pi / 4}, b{1, 0, std::numbers::pi / 4};
   EXPECT_EQ(move_clearance(*samples.motion_validator(0.25), e, a, b, s.middles).clearance, Clearance::free);
   const MotionClearance m = both_ways(e, a, b, 0.25);
@@ -310,11 +328,13 @@ TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
     // The targets whose boxes meet the box of the reach are checked, the others (the bounds, at
     // ±20, among them) counted out of reach.
     const double reach = std::sqrt(2.0) + 0.5;
-    const std::array<double, 4> capsule{std::min(motion.from.x, motion.to.x) - reach, std::min(motion.from.y, motion.to.y) - reach,
-                                        std::max(motion.from.x, motion.to.x) + reach, std::max(motion.from.y, motion.to.y) + reach};
+    const std::array<double, 4> capsule{
+        std::min(motion.from.x, motion.to.x) - reach, std::min(motion.from.y, motion.to.y) - reach,
+        std::max(motion.from.x, motion.to.x) + reach, std::max(motion.from.y, motion.to.y) + reach};
     std::size_t near = 0;
     for (const Obstacle& o : e.obstacles())
-      near += o.box()[0] <= capsule[2] && capsule[0] <= o.box()[2] && o.box()[1] <= capsule[3] && capsule[1] <= o.box()[3];
+      near +=
+          o.box()[0] <= capsule[2] && capsule[0] <= o.box()[2] && o.box()[1] <= capsule[3] && capsule[1] <= o.box()[3];
     EXPECT_EQ(near, motion.to.theta == 2.5 ? 2u : 1u);
     EXPECT_EQ(ranges.size(), 5 * near);
     EXPECT_EQ(certificate.out_of_reach, static_cast<int>(3 - near));
@@ -337,8 +357,10 @@ TEST_F(ContinuousMotionTest, AFreeAnswersCertificateCoversTheMotion) {
 TEST_F(ContinuousMotionTest, SpeedsBoundTheTurn) {
   MotionCertificate certificate;
   // Bounds within the box of the body's reach (ρ + 2r ≈ 1.91 about the path), never met.
-  const Environment near_bounds = environment_from_json(nlohmann::json::parse(R"({"bounds": [[-1.8, -1.8], [2.3, 1.8]], "obstacles": []})"), "near");
-  (void)exact.motion_validator(0.1)->check_motion(near_bounds, BodyMotion::move({0, 0, 0}, {0.5, 0, 2}, s.middles), &certificate);
+  const Environment near_bounds = environment_from_json(
+      nlohmann::json::parse(R"({"bounds": [[-1.8, -1.8], [2.3, 1.8]], "obstacles": []})"), "near");
+  (void)exact.motion_validator(0.1)->check_motion(near_bounds, BodyMotion::move({0, 0, 0}, {0.5, 0, 2}, s.middles),
+                                                  &certificate);
   ASSERT_FALSE(certificate.checks.empty());
   for (const ClearanceCheck& c : certificate.checks) {
     const double expected = 0.5 + (c.part < 0 ? 2 * std::sqrt(2.0) : 2 * (std::sqrt(2.0) + 0.25));
@@ -366,14 +388,16 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
                                                  json::array({n(x1), n(-3 * k)}), json::array({n(x1), n(top)})})});
       return environment_from_json(e, "scene");
     };
-    const Problem p = test::problem_with_radius(
-        ConvexPolygon({{Rational(0), Rational(0)}, {Rational(2 * k), Rational(0)}, {Rational(2 * k), Rational(2 * k)},
-                       {Rational(0), Rational(2 * k)}}),
-        to_string(Rational(k / 4)).c_str());
+    const Problem p = test::problem_with_radius(ConvexPolygon({{Rational(0), Rational(0)},
+                                                               {Rational(2 * k), Rational(0)},
+                                                               {Rational(2 * k), Rational(2 * k)},
+                                                               {Rational(0), Rational(2 * k)}}),
+                                                to_string(Rational(k / 4)).c_str());
     const exact::ExactChecker exact(p);
     const double arc = p.radius * std::numbers::pi / 2, unit = to_double(k);
     Grasp from, to;
-    for (int i = 0; i < 4; ++i) from[i] = to[i] = FingerParameter::make(test::at_length(p, (2 * i + 1) * unit + i * arc), "g");
+    for (int i = 0; i < 4; ++i)
+      from[i] = to[i] = FingerParameter::make(test::at_length(p, (2 * i + 1) * unit + i * arc), "g");
     from[0] = FingerParameter::make(test::at_length(p, 0.5 * unit), "g");
     to[0] = FingerParameter::make(test::at_length(p, 1.5 * unit), "g");
     const RegraspMotion slide = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
@@ -387,8 +411,8 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
       }
     }
     // Raised to y = −s/4 over x ≥ s: finger 0 reaches it half-way.
-    const MotionClearance hit =
-        regrasp_clearance_at(*exact.motion_validator(0.1), scene_with_box(k, 4 * k, -k / 4), home, slide, Method::parallel, std::nullopt);
+    const MotionClearance hit = regrasp_clearance_at(*exact.motion_validator(0.1), scene_with_box(k, 4 * k, -k / 4),
+                                                     home, slide, Method::parallel, std::nullopt);
     EXPECT_EQ(hit.clearance, Clearance::collides) << scale;
     EXPECT_EQ(hit.answer.part, 0) << scale;
   }
@@ -400,8 +424,8 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
 // from x = 4.8 on: it touches from about t = 0.795 (its centre 1/4 past x = 4.8 less the slack of
 // the corner), `collides`, though no ball separates the touch; 10^-9 lower it is passed.
 TEST(SlidingFingers, ATouchOfAParallelEdgeAtAPlacementIsDecidedExactly) {
-  const Problem p = test::problem_with_radius(
-      ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "11/5"}})), "1/4");
+  const Problem p =
+      test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "11/5"}})), "1/4");
   const exact::ExactChecker exact(p);
   Grasp from, to;
   const std::array<double, 4> a{0.05, 0.3, 0.55, 0.8};
@@ -409,18 +433,25 @@ TEST(SlidingFingers, ATouchOfAParallelEdgeAtAPlacementIsDecidedExactly) {
   to[0] = FingerParameter::make(0.09, "g");
   const RegraspMotion slide = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest);
   auto box = [](const char* top) {
-    return environment_from_json(nlohmann::json::parse(std::string(R"({"bounds": [[-10, -10], [10, 10]], "obstacles": [[[4.8, 1], [10, 1], [10, ")") +
-                                                       top + R"("], [4.8, ")" + top + R"("]]]})"),
-                                 "box");
+    return environment_from_json(
+        nlohmann::json::parse(
+            std::string(R"({"bounds": [[-10, -10], [10, 10]], "obstacles": [[[4.8, 1], [10, 1], [10, ")") + top +
+            R"("], [4.8, ")" + top + R"("]]]})"),
+        "box");
   };
-  const MotionClearance touch = regrasp_clearance_at(*exact.motion_validator(0.1), box("69/20"), {5, 5, 0}, slide, Method::parallel, std::nullopt);
+  const MotionClearance touch = regrasp_clearance_at(*exact.motion_validator(0.1), box("69/20"), {5, 5, 0}, slide,
+                                                     Method::parallel, std::nullopt);
   ASSERT_EQ(touch.clearance, Clearance::collides) << touch.open;
   EXPECT_EQ(touch.answer.part, 0);
   EXPECT_GT(touch.free_until, 0.79);
   EXPECT_LT(touch.t, 0.8);
-  EXPECT_EQ(regrasp_clearance_at(*exact.motion_validator(0.1), box("3449999999/1000000000"), {5, 5, 0}, slide, Method::parallel, std::nullopt).clearance,
+  EXPECT_EQ(regrasp_clearance_at(*exact.motion_validator(0.1), box("3449999999/1000000000"), {5, 5, 0}, slide,
+                                 Method::parallel, std::nullopt)
+                .clearance,
             Clearance::free);
-  EXPECT_EQ(regrasp_clearance_at(*exact.motion_validator(0.1), box("3450000001/1000000000"), {5, 5, 0}, slide, Method::parallel, std::nullopt).clearance,
+  EXPECT_EQ(regrasp_clearance_at(*exact.motion_validator(0.1), box("3450000001/1000000000"), {5, 5, 0}, slide,
+                                 Method::parallel, std::nullopt)
+                .clearance,
             Clearance::collides);
 }
 
@@ -441,8 +472,8 @@ TEST_F(ContinuousMotionTest, AFingerTurningAtAVertexPassesAtAnyGap) {
     nlohmann::json e;
     e["bounds"] = {{-20, -20}, {20, 20}};
     e["obstacles"] = nlohmann::json::array({o});
-    return regrasp_clearance_at(*exact.motion_validator(0.1), environment_from_json(e, "corner"), {1, 1, 0}, turn, Method::sequential,
-                                Order{0, 1, 2, 3});
+    return regrasp_clearance_at(*exact.motion_validator(0.1), environment_from_json(e, "corner"), {1, 1, 0}, turn,
+                                Method::sequential, Order{0, 1, 2, 3});
   };
   for (const Rational& gap : {Rational(1, 100000), Rational(1, 1000000000), parse_rational("1/1000000000000", "gap")})
     EXPECT_EQ(past(gap).clearance, Clearance::free) << gap;
@@ -486,13 +517,14 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
     if (hit) e["obstacles"].push_back(triangle(2, 0, 1, Rational(-1, 1000)));
     const Environment scene = environment_from_json(e, "scene");
     std::vector<MotionCertificate> certificates;
-    const std::vector<MotionClearance> at_once = exact.motion_validator(0.1)->check_orders_motion(scene, home, turn, orders, &certificates);
+    const std::vector<MotionClearance> at_once =
+        exact.motion_validator(0.1)->check_orders_motion(scene, home, turn, orders, &certificates);
     ASSERT_EQ(at_once.size(), orders.size());
     ASSERT_EQ(certificates.size(), orders.size());
     for (std::size_t k = 0; k < orders.size(); ++k) {
       MotionCertificate own;
-      const MotionClearance alone =
-          exact.motion_validator(0.1)->check_motion(scene, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])), &own);
+      const MotionClearance alone = exact.motion_validator(0.1)->check_motion(
+          scene, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])), &own);
       const MotionClearance& m = at_once[k];
       ASSERT_EQ(m.clearance, hit ? Clearance::collides : Clearance::free) << k << " " << m.open;
       EXPECT_EQ(alone.clearance, m.clearance) << k;
@@ -514,7 +546,8 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
       // The same clearances and swept stretches, in another order.
       auto sorted = [](std::vector<ClearanceCheck> c) {
         std::sort(c.begin(), c.end(), [](const ClearanceCheck& a, const ClearanceCheck& b) {
-          return std::tie(a.t, a.target, a.part, a.until, a.clearance) < std::tie(b.t, b.target, b.part, b.until, b.clearance);
+          return std::tie(a.t, a.target, a.part, a.until, a.clearance) <
+                 std::tie(b.t, b.target, b.part, b.until, b.clearance);
         });
         return c;
       };
@@ -522,7 +555,8 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
       ASSERT_EQ(mine.size(), theirs.size()) << k;
       for (std::size_t c = 0; c < mine.size(); ++c) {
         EXPECT_EQ(std::tie(mine[c].t, mine[c].until, mine[c].target, mine[c].part, mine[c].clearance, mine[c].speed),
-                  std::tie(theirs[c].t, theirs[c].until, theirs[c].target, theirs[c].part, theirs[c].clearance, theirs[c].speed));
+                  std::tie(theirs[c].t, theirs[c].until, theirs[c].target, theirs[c].part, theirs[c].clearance,
+                           theirs[c].speed));
       }
       EXPECT_EQ(certificates[k].swept.size(), own.swept.size()) << k;
       EXPECT_FALSE(certificates[k].swept.empty()) << k;  // finger 2's arc, decided as a whole
@@ -531,11 +565,12 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
   }
   // A box across the polygon where it stands: every order collides at t = 0, as alone.
   const Environment blocked = scene("[[[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]]]");
-  const std::vector<MotionClearance> at_start = exact.motion_validator(0.1)->check_orders_motion(blocked, home, turn, orders);
+  const std::vector<MotionClearance> at_start =
+      exact.motion_validator(0.1)->check_orders_motion(blocked, home, turn, orders);
   ASSERT_EQ(at_start.size(), orders.size());
   for (std::size_t k = 0; k < orders.size(); ++k) {
-    const MotionClearance alone =
-        exact.motion_validator(0.1)->check_motion(blocked, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])));
+    const MotionClearance alone = exact.motion_validator(0.1)->check_motion(
+        blocked, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])));
     EXPECT_EQ(at_start[k].clearance, Clearance::collides);
     EXPECT_EQ(alone.clearance, Clearance::collides);
     EXPECT_EQ(at_start[k].t, 0);
@@ -567,22 +602,25 @@ TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
   };
   const std::size_t pairs = 5 * 3001;
   {
-    const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/20");
+    const Problem p =
+        test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/20");
     const exact::ExactChecker exact(p);
     MotionCertificate certificate;
-    const MotionClearance m = exact.motion_validator(0.1)->check_motion(corridor(1.1, 1.2), BodyMotion::move({-745, 0, 0}, {745, 0, 0.05}, {0.05, 0.15, 0.85, 0.95}), &certificate);
+    const MotionClearance m = exact.motion_validator(0.1)->check_motion(
+        corridor(1.1, 1.2), BodyMotion::move({-745, 0, 0}, {745, 0, 0.05}, {0.05, 0.15, 0.85, 0.95}), &certificate);
     EXPECT_EQ(m.clearance, Clearance::free) << m.open;
     EXPECT_GT(certificate.separations.size(), pairs / 2);
     EXPECT_LT(certificate.checks.size() + certificate.separations.size(), 2 * pairs);
   }
   std::vector<RationalPoint> octagon;
   for (int k = 0; k < 8; ++k)
-    octagon.push_back({exact_rational(std::cos(k * std::numbers::pi / 4)), exact_rational(std::sin(k * std::numbers::pi / 4))});
+    octagon.push_back(
+        {exact_rational(std::cos(k * std::numbers::pi / 4)), exact_rational(std::sin(k * std::numbers::pi / 4))});
   const Problem p = test::problem_with_radius(ConvexPolygon(octagon), "1/20");
   const exact::ExactChecker exact(p);
   MotionCertificate certificate;
-  const MotionClearance m =
-      exact.motion_validator(0.1)->check_motion(corridor(1.09, 1.09), BodyMotion::move({-745, 0, 0}, {745, 0, 400}, {0.05, 0.3, 0.55, 0.8}), &certificate);
+  const MotionClearance m = exact.motion_validator(0.1)->check_motion(
+      corridor(1.09, 1.09), BodyMotion::move({-745, 0, 0}, {745, 0, 400}, {0.05, 0.3, 0.55, 0.8}), &certificate);
   EXPECT_EQ(m.clearance, Clearance::free) << m.open;
   EXPECT_GT(certificate.checks.size() + certificate.separations.size(), 200000u);
   // Each box is checked against each part a bounded number of times (about 23 on average).

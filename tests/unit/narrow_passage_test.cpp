@@ -25,7 +25,9 @@ nlohmann::json data(const std::string& file) {
   return nlohmann::json::parse(in);
 }
 
-Problem p1() { return {ConvexPolygon(polygon_from_json(data("polygons/P1.json"), "P1")), FingerRadius::relative(Rational(25))}; }
+Problem p1() {
+  return {ConvexPolygon(polygon_from_json(data("polygons/P1.json"), "P1")), FingerRadius::relative(Rational(25))};
+}
 
 struct Span {
   double lo, hi;
@@ -36,7 +38,8 @@ Span vertical_span(const Problem& problem, const std::array<double, 4>& fingers,
   const PlacedBody b = place_body(problem, fingers, {0, 0, theta});
   Span s{1e300, -1e300};
   for (const Vec2& v : b.polygon) s.lo = std::min(s.lo, v.y), s.hi = std::max(s.hi, v.y);
-  for (const Vec2& c : b.centres) s.lo = std::min(s.lo, c.y - problem.radius), s.hi = std::max(s.hi, c.y + problem.radius);
+  for (const Vec2& c : b.centres)
+    s.lo = std::min(s.lo, c.y - problem.radius), s.hi = std::max(s.hi, c.y + problem.radius);
   return s;
 }
 
@@ -98,8 +101,10 @@ TEST(NarrowPassage, TheReadmeGraspCannotPassInAnyOrientation) {
   EXPECT_GT(least.bound, kGap);
   // Centred in the gap at its best orientation, it touches both walls.
   const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
-  EXPECT_EQ(exact::ExactChecker(problem).motion_validator(0.1)->check_body(e, centred_in_gap(problem, parameter_values(g), least.theta),
-                                             parameter_values(g)).clearance,
+  EXPECT_EQ(exact::ExactChecker(problem)
+                .motion_validator(0.1)
+                ->check_body(e, centred_in_gap(problem, parameter_values(g), least.theta), parameter_values(g))
+                .clearance,
             Clearance::collides);
 }
 
@@ -125,7 +130,10 @@ TEST(NarrowPassage, SomeGraspsPassAndOthersCannot) {
   const auto f = parameter_values(grasps[lowest->second]);
   const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
   EXPECT_LT(lowest->first, 11.5);
-  EXPECT_EQ(exact::ExactChecker(problem).motion_validator(0.1)->check_body(e, centred_in_gap(problem, f, least_height(problem, f).theta), f).clearance,
+  EXPECT_EQ(exact::ExactChecker(problem)
+                .motion_validator(0.1)
+                ->check_body(e, centred_in_gap(problem, f, least_height(problem, f).theta), f)
+                .clearance,
             Clearance::free);
 }
 

@@ -32,7 +32,9 @@ RegraspMotion random_motion(Rng& rng) {
 // `finger` moves first, evaluated by the independent re-checker (MPFI, its own stages).
 recheck::ConditionValues values_at(const Problem& p, const RegraspMotion& m, int finger, const Rational& t,
                                    long precision = 256) {
-  if (finger < 0) return recheck::condition_values(test::recheck_query(p, m, Method::parallel, std::nullopt), std::nullopt, 0, t, precision);
+  if (finger < 0)
+    return recheck::condition_values(test::recheck_query(p, m, Method::parallel, std::nullopt), std::nullopt, 0, t,
+                                     precision);
   Order o{finger, 0, 0, 0};
   for (int i = 0, k = 1; i < 4; ++i)
     if (i != finger) o[k++] = i;
@@ -92,8 +94,10 @@ TEST(PieceLemmas, OneFingerMovingOnAnArcGivesASinusoid) {
         for (int k = 0; k < 4; ++k) v[k] = values_at(p, motion, finger, Rational(piece.t0) + (k + 1) * Rational(h));
         for (int c = 0; c < 4; ++c) {
           if (c == finger) continue;  // the cofactor without the moving finger is constant
-          const Rational residual = (v[0].mid[c] + v[2].mid[c]) * v[2].mid[c] - (v[1].mid[c] + v[3].mid[c]) * v[1].mid[c];
-          EXPECT_LT(to_double(magnitude(residual)), 1e-60) << "cofactor " << c << " with finger " << finger << " on an arc";
+          const Rational residual =
+              (v[0].mid[c] + v[2].mid[c]) * v[2].mid[c] - (v[1].mid[c] + v[3].mid[c]) * v[1].mid[c];
+          EXPECT_LT(to_double(magnitude(residual)), 1e-60)
+              << "cofactor " << c << " with finger " << finger << " on an arc";
         }
         ++pieces_checked;
       }

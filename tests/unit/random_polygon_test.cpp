@@ -41,8 +41,9 @@ TEST(ParallelFor, VisitsEveryIndexOnceForAnyThreadCountAndReportsTheEnd) {
   for (int threads : {1, 2, 3, 8}) {
     std::vector<std::atomic<int>> hits(1000);
     std::int64_t last_done = -1, last_total = -1;
-    parallel_for(1000, threads, [&](std::int64_t k) { ++hits[static_cast<std::size_t>(k)]; },
-                 [&](std::int64_t d, std::int64_t t) { last_done = d, last_total = t; }, 7);
+    parallel_for(
+        1000, threads, [&](std::int64_t k) { ++hits[static_cast<std::size_t>(k)]; },
+        [&](std::int64_t d, std::int64_t t) { last_done = d, last_total = t; }, 7);
     for (const auto& h : hits) ASSERT_EQ(h.load(), 1) << threads;
     EXPECT_EQ(last_done, 1000);
     EXPECT_EQ(last_total, 1000);
@@ -53,9 +54,10 @@ TEST(ParallelFor, VisitsEveryIndexOnceForAnyThreadCountAndReportsTheEnd) {
 }
 
 TEST(ParallelFor, RethrowsTheFirstFailureOnTheCallingThread) {
-  EXPECT_THROW(parallel_for(500, 2, [](std::int64_t k) {
-                 if (k == 123) throw std::runtime_error("refused");
-               }),
+  EXPECT_THROW(parallel_for(500, 2,
+                            [](std::int64_t k) {
+                              if (k == 123) throw std::runtime_error("refused");
+                            }),
                std::runtime_error);
 }
 

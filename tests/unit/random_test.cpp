@@ -37,7 +37,8 @@ TEST(RandomGrasps, AreSortedAndInTheUnitInterval) {
       EXPECT_LT(g[i].parameter().value, 1.0);
       EXPECT_EQ(exact_rational(g[i].parameter().value), g[i].parameter().exact);
     }
-    EXPECT_TRUE(std::is_sorted(g.begin(), g.end(), [](auto& a, auto& b) { return a.parameter().exact < b.parameter().exact; }));
+    EXPECT_TRUE(
+        std::is_sorted(g.begin(), g.end(), [](auto& a, auto& b) { return a.parameter().exact < b.parameter().exact; }));
   }
 }
 
@@ -58,10 +59,14 @@ TEST(RandomGrasps, CountEveryRejectionInExactlyOneClass) {
   while (valid < 20) {
     const GraspAnswer a = checker.check_grasp(random_grasp(replay));
     ++recount.attempts;
-    if (a.verdict == Verdict::valid) ++valid;
-    else if (!a.form_closure && !a.feasible) ++recount.both;
-    else if (!a.form_closure) ++recount.form_closure;
-    else ++recount.distance;
+    if (a.verdict == Verdict::valid)
+      ++valid;
+    else if (!a.form_closure && !a.feasible)
+      ++recount.both;
+    else if (!a.form_closure)
+      ++recount.form_closure;
+    else
+      ++recount.distance;
   }
   EXPECT_EQ(recount.attempts, c.attempts);
   EXPECT_EQ(recount.form_closure, c.form_closure);

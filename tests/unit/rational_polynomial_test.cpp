@@ -56,7 +56,8 @@ TEST(RationalPolynomial, TheFirstZeroInsideTheUnitInterval) {
   EXPECT_EQ(quarter.t, Rational(1, 4));
   EXPECT_EQ(first_zero(RationalPolynomial::affine(Rational(-1), Rational(2))).t, Rational(1, 3));
   // 2s² − 1: the zero 1/√2 lies in (before, t], at most 2^-32 wide, the signs opposite there.
-  const RationalPolynomial half = RationalPolynomial(Rational(-1)) + RationalPolynomial(Rational(2)) * root(0) * root(0);
+  const RationalPolynomial half =
+      RationalPolynomial(Rational(-1)) + RationalPolynomial(Rational(2)) * root(0) * root(0);
   const FirstZero irrational = first_zero(half);
   ASSERT_EQ(irrational.kind, FirstZero::Kind::sign_change);
   EXPECT_LT(half.at(irrational.before), 0);
@@ -76,7 +77,8 @@ TEST(RationalPolynomial, TheFirstZeroInsideTheUnitInterval) {
 TEST(RationalPolynomial, SquareFreePartsAndIsolatedZeros) {
   // p = (s − 1/3)²(s − 1/2)(2s² − 1): gcd(p, p') = s − 1/3 up to a factor, and the square-free
   // part (s − 1/3)(s − 1/2)(2s² − 1) has the zeros 1/3, 1/2, 1/√2 in (0, 1] and −1/√2 outside.
-  const RationalPolynomial two_s2_1 = RationalPolynomial(Rational(-1)) + RationalPolynomial(Rational(2)) * root(0) * root(0);
+  const RationalPolynomial two_s2_1 =
+      RationalPolynomial(Rational(-1)) + RationalPolynomial(Rational(2)) * root(0) * root(0);
   const RationalPolynomial p = root(Rational(1, 3)) * root(Rational(1, 3)) * root(Rational(1, 2)) * two_s2_1;
   const RationalPolynomial g = gcd(p, p.derivative());
   ASSERT_EQ(g.degree(), 1);
@@ -111,8 +113,8 @@ TEST(RationalPolynomial, SquareFreePartsAndIsolatedZeros) {
 TEST(RationalPolynomial, RationalZerosAreNamedWhateverTheirDenominator) {
   const mpz_class prime("4294967311");
   const Rational one(mpz_class(1), prime), two(mpz_class(2), prime);
-  const RationalPolynomial q =
-      squarefree_part(root(one) * root(two) * (RationalPolynomial(Rational(-1)) + RationalPolynomial(Rational(2)) * root(0) * root(0)));
+  const RationalPolynomial q = squarefree_part(
+      root(one) * root(two) * (RationalPolynomial(Rational(-1)) + RationalPolynomial(Rational(2)) * root(0) * root(0)));
   std::vector<ZeroRange> zeros = isolated_zeros(q, Rational(0), Rational(1), Rational(1, 1 << 20));
   ASSERT_EQ(zeros.size(), 3u);
   EXPECT_EQ(rational_zero(q, zeros[0]), one);

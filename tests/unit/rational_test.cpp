@@ -45,7 +45,7 @@ TEST(Rational, RoundsToNearestDouble) {
 
 TEST(Rational, SquareRootsRoundToTheNearestDouble) {
   EXPECT_EQ(sqrt_to_double(Rational(20)), std::sqrt(20.0));  // IEEE sqrt is correctly rounded
-  EXPECT_EQ(sqrt_to_double(Rational(9, 4)), 1.5);  // exact squares are exact
+  EXPECT_EQ(sqrt_to_double(Rational(9, 4)), 1.5);            // exact squares are exact
   // (1 + 2^-53)², whose root is the midpoint between 1 and its successor: ties to even, 1.
   const Rational m = Rational(1) + Rational(1, mpz_class(1) << 53);
   EXPECT_EQ(sqrt_to_double(m * m), 1.0);
@@ -54,7 +54,8 @@ TEST(Rational, SquareRootsRoundToTheNearestDouble) {
 }
 
 TEST(Rational, RejectsMalformedTextNamingTheField) {
-  for (const char* bad : {"", "abc", "1/0", "1/-2", "1.2.3", "--1", "1e", "0x10", "1/2/3", "1e99999999", "nan", "inf"}) {
+  for (const char* bad :
+       {"", "abc", "1/0", "1/-2", "1.2.3", "--1", "1e", "0x10", "1/2/3", "1e99999999", "nan", "inf"}) {
     try {
       parse_rational(bad, "grasp[2]");
       ADD_FAILURE() << "accepted \"" << bad << "\"";

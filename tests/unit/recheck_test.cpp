@@ -23,7 +23,7 @@ const json kRectangle = json::parse(R"([[0, 0], [4, 0], [4, 2], [0, 2]])");
 
 json regrasp_query(const json& from, const json& to, const char* method, const char* mapping = "given") {
   return {{"polygon", kRectangle}, {"radius", "1/10"}, {"query", "regrasp"}, {"method", method},
-          {"from", from}, {"to", to}, {"mapping", mapping}};
+          {"from", from},          {"to", to},         {"mapping", mapping}};
 }
 
 json exact_answer(const json& query) {
@@ -33,7 +33,8 @@ json exact_answer(const json& query) {
 }
 
 TEST(Recheck, ReadsNumbersExactly) {
-  const recheck::Query q = recheck::read_query(regrasp_query({0.1, "1/3", "0.25", "-1.5e-2"}, {0, 0, 0, 0}, "parallel"));
+  const recheck::Query q =
+      recheck::read_query(regrasp_query({0.1, "1/3", "0.25", "-1.5e-2"}, {0, 0, 0, 0}, "parallel"));
   recheck::Q tenth;
   mpq_set_d(tenth.get_mpq_t(), 0.1);
   EXPECT_EQ(q.from[0].s, tenth);  // a JSON double is its binary value, not 1/10
@@ -51,7 +52,8 @@ TEST(Recheck, ChoosesTheThesisMappingByItsOwnRules) {
   const json from{"1/10", "3/10", "5/10", "7/10"}, to{"3/10", "5/10", "7/10", "1/10"};
   EXPECT_EQ(recheck::mapping_of(recheck::read_query(regrasp_query(from, to, "parallel", "thesis"))),
             (recheck::Order{3, 0, 1, 2}));
-  EXPECT_EQ(recheck::mapping_of(recheck::read_query(regrasp_query(from, to, "parallel"))), (recheck::Order{0, 1, 2, 3}));
+  EXPECT_EQ(recheck::mapping_of(recheck::read_query(regrasp_query(from, to, "parallel"))),
+            (recheck::Order{0, 1, 2, 3}));
   // All four move +1/10: every assignment that keeps them in place ties on both keys with the
   // identity, and the lexicographically smallest keeping the cyclic order wins: the identity.
   const json shifted{"2/10", "4/10", "6/10", "8/10"};
@@ -68,7 +70,8 @@ json one_per_edge(double xb, double yr, double xt, double yl) {
 TEST(Recheck, AcceptsTheExactBackendsAnswersAndRefusesTamperedOnes) {
   // Valid: small shifts (a certificate); invalid: form closure lost on t ∈ [1/4, 1/2] (a witness).
   const json valid_q = regrasp_query(one_per_edge(1, 1.5, 3, 0.5), one_per_edge(1.2, 1.3, 2.8, 0.7), "parallel");
-  const json invalid_q = regrasp_query(one_per_edge(1.5, 1.75, 2.5, 0.25), one_per_edge(3.5, 0.25, 0.5, 1.75), "parallel");
+  const json invalid_q =
+      regrasp_query(one_per_edge(1.5, 1.75, 2.5, 0.25), one_per_edge(3.5, 0.25, 0.5, 1.75), "parallel");
   const json valid = exact_answer(valid_q), invalid = exact_answer(invalid_q);
   ASSERT_EQ(valid["verdict"], "valid");
   ASSERT_EQ(invalid["verdict"], "invalid");
@@ -105,8 +108,10 @@ TEST(Recheck, ChecksSequentialAndExactContactAnswers) {
   EXPECT_EQ(recheck::check_answer(recheck::read_query(one), exact_answer(one)), "");
   // Exact contacts: fingers 0 and 1 on the bottom edge slide towards each other, x from 1 and
   // 1.6 to 1.2 and 1.4, so their centres end exactly 2r = 0.2 apart (touching: infeasible).
-  const json from = json::parse(R"([{"edge": 0, "lambda": "1/4"}, {"edge": 0, "lambda": "2/5"}, {"edge": 2, "lambda": "1/4"}, {"edge": 3, "lambda": "1/2"}])");
-  const json to = json::parse(R"([{"edge": 0, "lambda": "3/10"}, {"edge": 0, "lambda": "7/20"}, {"edge": 2, "lambda": "1/4"}, {"edge": 3, "lambda": "1/2"}])");
+  const json from = json::parse(
+      R"([{"edge": 0, "lambda": "1/4"}, {"edge": 0, "lambda": "2/5"}, {"edge": 2, "lambda": "1/4"}, {"edge": 3, "lambda": "1/2"}])");
+  const json to = json::parse(
+      R"([{"edge": 0, "lambda": "3/10"}, {"edge": 0, "lambda": "7/20"}, {"edge": 2, "lambda": "1/4"}, {"edge": 3, "lambda": "1/2"}])");
   const json contact_q = regrasp_query(from, to, "parallel");
   const json answer = exact_answer(contact_q);
   ASSERT_EQ(answer["verdict"], "invalid");
@@ -155,10 +160,12 @@ TEST(Recheck, EveryMotionConformanceAnswerRechecks) {
 TEST(Recheck, RefusesTamperedMoveAnswers) {
   const double arc = 3.141592653589793 / 8, L = 8 + 4 * arc;
   const json square = json::parse(R"([[0, 0], [2, 0], [2, 2], [0, 2]])");
-  const json wall = json::parse(R"({"bounds": [[-20, -20], [20, 20]], "obstacles": [[[-0.5, -10], [10, -10], [10, 10], [-0.5, 10]]]})");
-  json q{{"query", "move"}, {"polygon", square}, {"radius", "1/4"},
-         {"grasp", {1 / L, (3 + arc) / L, (5 + 2 * arc) / L, (7 + 3 * arc) / L}}, {"environment", wall},
-         {"from", {-5, 1, 0}}, {"to", {5, 1, 0}}};
+  const json wall = json::parse(
+      R"({"bounds": [[-20, -20], [20, 20]], "obstacles": [[[-0.5, -10], [10, -10], [10, 10], [-0.5, 10]]]})");
+  json q{{"query", "move"},     {"polygon", square},
+         {"radius", "1/4"},     {"grasp", {1 / L, (3 + arc) / L, (5 + 2 * arc) / L, (7 + 3 * arc) / L}},
+         {"environment", wall}, {"from", {-5, 1, 0}},
+         {"to", {5, 1, 0}}};
   json hit = exact_answer(q);
   ASSERT_EQ(hit["verdict"], "invalid");
   EXPECT_EQ(recheck::check_move_answer(q, hit), "");
@@ -214,10 +221,10 @@ TEST(Recheck, RefusesTamperedMoveAnswers) {
   q["from"] = {-2.2, -5, 0};
   q["to"] = {-2.2, 5, 0.01};
   const json alongside = rechecked("separations");
-  EXPECT_TRUE(refused(scaled(alongside, "separations", 4, 10)));                                   // gaps overstated
-  EXPECT_TRUE(refused(scaled(alongside, "separations", 5, 0.5)));                                  // speeds understated
+  EXPECT_TRUE(refused(scaled(alongside, "separations", 4, 10)));                                // gaps overstated
+  EXPECT_TRUE(refused(scaled(alongside, "separations", 5, 0.5)));                               // speeds understated
   EXPECT_TRUE(refused(scaled(scaled(alongside, "separations", 6, -1), "separations", 7, -1)));  // n reversed
-  EXPECT_TRUE(refused(dropped(alongside, "separations")));                                         // a pair dropped
+  EXPECT_TRUE(refused(dropped(alongside, "separations")));                                      // a pair dropped
 }
 
 // A move query in exact texts: the rectangle [0, w] × [0, h] with radius r and the fingers
@@ -367,7 +374,8 @@ TEST(Recheck, TurnsInPlaceAreDecidedByTheirArcs) {
   for (const char* scale : {"1/1000", "1", "1000000"}) {
     const Rational k = parse_rational(scale, "scale");
     auto query = [&](const Rational& gap) {
-      json q = rectangle_move_query(6 * k, 8 * k, k / 20, {0.05, 0.15, 0.3, 0.45}, 20 * k, {-3 * k, k * (5 + gap), 3 * k, 7 * k});
+      json q = rectangle_move_query(6 * k, 8 * k, k / 20, {0.05, 0.15, 0.3, 0.45}, 20 * k,
+                                    {-3 * k, k * (5 + gap), 3 * k, 7 * k});
       q["from"] = {0, 0, 0};
       q["to"] = {0, 0, 1.5707963267948966};
       return q;
@@ -395,9 +403,15 @@ TEST(Recheck, TurnsInPlaceAreDecidedByTheirArcs) {
 TEST(Recheck, ShorterRotationsAtTheWrapsRecheck) {
   const json needle = json::parse(R"([[0, "-1/2"], [6, 0], [0, "1/2"]])");
   auto query = [&](const char* box, double from, double to) {
-    return json{{"query", "move"}, {"polygon", needle}, {"radius", "1/20"}, {"grasp", {0.93, 0.95, 0.97, 0.99}},
-                {"environment", json::parse(std::string(R"({"bounds": [[-10, -10], [10, 10]], "obstacles": [)") + box + "]}")},
-                {"from", {0, 0, from}}, {"to", {0, 0, to}}, {"rotation", "shortest"}};
+    return json{
+        {"query", "move"},
+        {"polygon", needle},
+        {"radius", "1/20"},
+        {"grasp", {0.93, 0.95, 0.97, 0.99}},
+        {"environment", json::parse(std::string(R"({"bounds": [[-10, -10], [10, 10]], "obstacles": [)") + box + "]}")},
+        {"from", {0, 0, from}},
+        {"to", {0, 0, to}},
+        {"rotation", "shortest"}};
   };
   const char* left = "[[-3.5, -0.5], [-2.5, -0.5], [-2.5, 0.5], [-3.5, 0.5]]";
   const char* below = "[[-0.5, -3.5], [0.5, -3.5], [0.5, -2.5], [-0.5, -2.5]]";
@@ -455,10 +469,11 @@ TEST(Recheck, SequentialRegraspsAcrossVerticesRecheck) {
       const int e = (k + 3) % 4;
       to[k] = contact(e, recheck::Q(lambda[e] + (1 - lambda[e]) * (next(8) + 1) / 8));
     }
-    if (oracle.answer(json{{"polygon", polygon}, {"radius", "1/10"}, {"query", "grasp"}, {"grasp", to}})["verdict"] != "valid")
+    if (oracle.answer(json{{"polygon", polygon}, {"radius", "1/10"}, {"query", "grasp"}, {"grasp", to}})["verdict"] !=
+        "valid")
       continue;
-    json q{{"polygon", polygon}, {"radius", "1/10"}, {"query", "regrasp"}, {"method", "sequential"},
-           {"from", from}, {"to", to}};
+    json q{{"polygon", polygon},     {"radius", "1/10"}, {"query", "regrasp"},
+           {"method", "sequential"}, {"from", from},     {"to", to}};
     if (asked % 2 == 1) q["order"] = json::array({k, (k + 1) % 4, (k + 2) % 4, (k + 3) % 4});
     ++asked;
     const json a = oracle.answer(q);
@@ -525,7 +540,8 @@ namespace {
 // A vertex contact at the end of its cone moving along that edge is a move within one edge for
 // the re-checker too (docs/model.md §6): a parallel regrasp from it is answered and re-checks.
 TEST(Recheck, AJunctionGivenAsAVertexContactMovesWithinItsEdge) {
-  const json from = json::parse(R"([{"vertex":1,"direction":[0,-1]},{"edge":1,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
+  const json from = json::parse(
+      R"([{"vertex":1,"direction":[0,-1]},{"edge":1,"lambda":"1/2"},{"edge":2,"lambda":"1/4"},{"edge":3,"lambda":"3/4"}])");
   json to = from;
   to[0] = json::parse(R"({"edge":0,"lambda":"1/2"})");
   const json q = regrasp_query(from, to, "parallel");

@@ -18,7 +18,8 @@ TEST(ReportHtml, RendersHeadingsParagraphsAndInlineMarks) {
   EXPECT_EQ(html("2 * 3 <script>\"&\""), "<p>2 * 3 &lt;script&gt;&quot;&amp;&quot;</p>\n");
   // Lines that look like a block's start but are none are text (and end a paragraph before them).
   EXPECT_EQ(html("#1 of 3\n>x\n"), "<p>#1 of 3</p>\n<p>&gt;x</p>\n");
-  EXPECT_EQ(html("> **A quick run**: indicative.\n"), "<blockquote><p><strong>A quick run</strong>: indicative.</p></blockquote>\n");
+  EXPECT_EQ(html("> **A quick run**: indicative.\n"),
+            "<blockquote><p><strong>A quick run</strong>: indicative.</p></blockquote>\n");
 }
 
 TEST(ReportHtml, RendersTablesWithTheirAlignment) {
@@ -40,8 +41,9 @@ TEST(ReportHtml, KeepsCodeBlocksAsTheyAre) {
 
 TEST(ReportHtml, DrawsTheRunsPlotsAndLinksItsReportsInsideThePage) {
   const std::vector<std::pair<std::string, std::string>> files{
-      {"report.md", "# Study\n\nSee [the comparison](comparison.md) and [the data](sampling.csv).\n\n"
-                    "![rate against overlap](plot.svg)\n\n![elsewhere](other.svg)\n"},
+      {"report.md",
+       "# Study\n\nSee [the comparison](comparison.md) and [the data](sampling.csv).\n\n"
+       "![rate against overlap](plot.svg)\n\n![elsewhere](other.svg)\n"},
       {"comparison.md", "# Comparison\n"},
       {"plot.svg", "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"><rect/></svg>\n"}};
   const std::string page = report_html(files, {"report.md", "comparison.md"});
@@ -52,7 +54,8 @@ TEST(ReportHtml, DrawsTheRunsPlotsAndLinksItsReportsInsideThePage) {
   EXPECT_NE(page.find("<a href=\"#comparison-md\">the comparison</a>"), std::string::npos);
   EXPECT_NE(page.find("<a href=\"sampling.csv\">the data</a>"), std::string::npos);
   // The plot inline, without its XML declaration; an SVG not among the files stays a reference.
-  EXPECT_NE(page.find("<figure><svg xmlns=\"http://www.w3.org/2000/svg\"><rect/></svg>\n<figcaption>rate against overlap</figcaption></figure>"),
+  EXPECT_NE(page.find("<figure><svg xmlns=\"http://www.w3.org/2000/svg\"><rect/></svg>\n<figcaption>rate against "
+                      "overlap</figcaption></figure>"),
             std::string::npos);
   EXPECT_EQ(page.find("<?xml"), std::string::npos);
   EXPECT_NE(page.find("<img src=\"other.svg\" alt=\"elsewhere\">"), std::string::npos);

@@ -24,7 +24,8 @@ using test::points;
 // (1/2, −5/4) and finger 2 (top) from (0, 5/4) to (−1/2, 5/4). The grasp graph is made by hand:
 // A and B adjacent for both methods, with every sequential order valid.
 struct Scene {
-  Problem problem = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
+  Problem problem =
+      test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
   GraspGraph graph;
   Scene() {
     const double arc = problem.radius * std::numbers::pi / 2;
@@ -111,10 +112,14 @@ TEST_P(Connections, EndConnectsWhereStartDoesNot) {
 // clears the post by 0.02, regrasps, and moves on with B, whose finger 0 is 1/2 to the side.
 TEST_P(Connections, MidwayRegraspsWhereTheMoveIsBlocked) {
   const Scene s;
-  const Environment e = s.environment(
-      "[[[9.9, -5], [10.1, -5], [10.1, -1.42], [9.9, -1.42]], [[9.75, 11.45], [10, 12.5], [9.5, 12.5]]]");
+  const Environment e =
+      s.environment("[[[9.9, -5], [10.1, -5], [10.1, -1.42], [9.9, -1.42]], [[9.75, 11.45], [10, 12.5], [9.5, 12.5]]]");
   const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
-  EXPECT_EQ(checker(s.problem)->motion_validator(0.1)->check_body(e, top.placement, parameter_values(s.graph.grasps[0])).clearance, Clearance::free);
+  EXPECT_EQ(checker(s.problem)
+                ->motion_validator(0.1)
+                ->check_body(e, top.placement, parameter_values(s.graph.grasps[0]))
+                .clearance,
+            Clearance::free);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::start), ConnectionOutcome::collision);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::end), ConnectionOutcome::collision);
   RoadmapEdge edge;
@@ -149,10 +154,12 @@ TEST_P(Connections, SeveralRegraspsFollowAGraspGraphPath) {
   for (Connection how : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
     for (Method m : {Method::parallel, Method::sequential}) {
       o.connection = how, o.method = m, o.regrasps = 1;
-      EXPECT_EQ(connect_nodes(*checker(s.problem)->motion_validator(o.sd), e, s.graph, a, goal, o), ConnectionOutcome::not_adjacent);
+      EXPECT_EQ(connect_nodes(*checker(s.problem)->motion_validator(o.sd), e, s.graph, a, goal, o),
+                ConnectionOutcome::not_adjacent);
       o.regrasps = 2;
       RoadmapEdge edge;
-      ASSERT_EQ(connect_nodes(*checker(s.problem)->motion_validator(o.sd), e, s.graph, a, goal, o, &edge), ConnectionOutcome::connected);
+      ASSERT_EQ(connect_nodes(*checker(s.problem)->motion_validator(o.sd), e, s.graph, a, goal, o, &edge),
+                ConnectionOutcome::connected);
       ASSERT_EQ(edge.regrasps.size(), 2u);
       EXPECT_EQ(edge.regrasps[0].from, 0);
       EXPECT_EQ(edge.regrasps[0].to, 1);
@@ -195,7 +202,8 @@ INSTANTIATE_TEST_SUITE_P(SampledAndExact, Connections, ::testing::Values(0, 1));
 // A roadmap over a real grasp graph: the counts add up, every edge joins grasps that are equal or
 // adjacent, and the roadmap is the same for any thread count.
 TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
-  const Problem p(ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+  const Problem p(ConvexPolygon(points(
+                      {{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
                   FingerRadius::relative(Rational(25)));
   const sampled::SampledChecker checker(p, 0.95);
   Rng grng(3);
@@ -230,7 +238,8 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
     }
   }
   for (const auto& n : m.nodes) {
-    EXPECT_EQ(checker.motion_validator(0.1)->check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
+    EXPECT_EQ(checker.motion_validator(0.1)->check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance,
+              Clearance::free);
   }
   // Skipping nodes already connected tries fewer pairs; since each connection's outcome does not
   // depend on the roadmap, the components come out the same.
@@ -248,7 +257,8 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
 // takes the first connected node's grasp or a neighbour of it, where the body is free; both
 // options give the same roadmap on any number of threads.
 TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
-  const Problem p(ConvexPolygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+  const Problem p(ConvexPolygon(points(
+                      {{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
                   FingerRadius::relative(Rational(25)));
   const sampled::SampledChecker checker(p, 0.95);
   Rng grng(3);
@@ -258,58 +268,60 @@ TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
                                                                         [[50, 50], [60, 50], [60, 80], [50, 80]]]})"),
       "wall");
   for (Connection how : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
-  for (Method method : {Method::parallel, Method::sequential}) {
-    SCOPED_TRACE(std::string(to_string(how)) + " " + std::string(to_string(method)));
-    auto adjacent = [&](int a, int b) {
-      const GraspPair& pair = g.pair(a, b);
-      return (method == Method::parallel ? pair.parallel : pair.sequential) == Verdict::valid;
-    };
-    RoadmapOptions o;
-    o.nodes = 12, o.connection = how, o.method = method, o.sd = 0.5;
-    auto build = [&](int regrasps, GraspChoice choice, int threads) {
-      o.regrasps = regrasps, o.grasp_choice = choice, o.threads = threads;
-      Rng rng(5);
-      return build_roadmap(checker, e, g, o, rng);
-    };
-    const Roadmap one = build(1, GraspChoice::random, 2), three = build(3, GraspChoice::random, 2);
-    std::set<std::array<int, 2>> kept;
-    for (const auto& edge : three.edges) kept.insert({edge.a, edge.b});
-    for (const auto& edge : one.edges) EXPECT_TRUE(kept.count({edge.a, edge.b})) << edge.a << "-" << edge.b;
-    EXPECT_GT(three.edges.size(), one.edges.size());
-    EXPECT_LT(three.not_adjacent, one.not_adjacent);
-    for (const auto& edge : three.edges) {
-      int grasp = three.nodes[edge.a].grasp;
-      EXPECT_LE(edge.regrasps.size(), 3u);
-      for (const auto& hop : edge.regrasps) {
-        EXPECT_EQ(hop.from, grasp);
-        EXPECT_TRUE(adjacent(hop.from, hop.to));
-        EXPECT_EQ(hop.order.has_value(), method == Method::sequential);
-        grasp = hop.to;
+    for (Method method : {Method::parallel, Method::sequential}) {
+      SCOPED_TRACE(std::string(to_string(how)) + " " + std::string(to_string(method)));
+      auto adjacent = [&](int a, int b) {
+        const GraspPair& pair = g.pair(a, b);
+        return (method == Method::parallel ? pair.parallel : pair.sequential) == Verdict::valid;
+      };
+      RoadmapOptions o;
+      o.nodes = 12, o.connection = how, o.method = method, o.sd = 0.5;
+      auto build = [&](int regrasps, GraspChoice choice, int threads) {
+        o.regrasps = regrasps, o.grasp_choice = choice, o.threads = threads;
+        Rng rng(5);
+        return build_roadmap(checker, e, g, o, rng);
+      };
+      const Roadmap one = build(1, GraspChoice::random, 2), three = build(3, GraspChoice::random, 2);
+      std::set<std::array<int, 2>> kept;
+      for (const auto& edge : three.edges) kept.insert({edge.a, edge.b});
+      for (const auto& edge : one.edges) EXPECT_TRUE(kept.count({edge.a, edge.b})) << edge.a << "-" << edge.b;
+      EXPECT_GT(three.edges.size(), one.edges.size());
+      EXPECT_LT(three.not_adjacent, one.not_adjacent);
+      for (const auto& edge : three.edges) {
+        int grasp = three.nodes[edge.a].grasp;
+        EXPECT_LE(edge.regrasps.size(), 3u);
+        for (const auto& hop : edge.regrasps) {
+          EXPECT_EQ(hop.from, grasp);
+          EXPECT_TRUE(adjacent(hop.from, hop.to));
+          EXPECT_EQ(hop.order.has_value(), method == Method::sequential);
+          grasp = hop.to;
+        }
+        EXPECT_EQ(grasp, three.nodes[edge.b].grasp);
       }
-      EXPECT_EQ(grasp, three.nodes[edge.b].grasp);
-    }
 
-    const Roadmap chosen = build(1, GraspChoice::first_connection, 2);
-    EXPECT_EQ(chosen.attempts, static_cast<std::int64_t>(chosen.edges.size()) + chosen.not_adjacent + chosen.collisions +
-                                   chosen.undecided);
-    EXPECT_GT(chosen.changed_grasps, 0);
-    for (std::size_t i = 0; i < chosen.nodes.size(); ++i) {
-      const RoadmapNode& n = chosen.nodes[i];
-      EXPECT_EQ(checker.motion_validator(0.1)->check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance, Clearance::free);
-      if (n.grasp == one.nodes[i].grasp) continue;
-      // Changed: joined to its first connected node j by a grasp equal or adjacent to j's.
-      int first = -1;
-      for (const auto& edge : chosen.edges)
-        if (edge.a == static_cast<int>(i) && (first < 0 || edge.b < first)) first = edge.b;
-      ASSERT_GE(first, 0) << i;
-      const int theirs = chosen.nodes[first].grasp;
-      EXPECT_TRUE(n.grasp == theirs || adjacent(n.grasp, theirs)) << i;
+      const Roadmap chosen = build(1, GraspChoice::first_connection, 2);
+      EXPECT_EQ(chosen.attempts, static_cast<std::int64_t>(chosen.edges.size()) + chosen.not_adjacent +
+                                     chosen.collisions + chosen.undecided);
+      EXPECT_GT(chosen.changed_grasps, 0);
+      for (std::size_t i = 0; i < chosen.nodes.size(); ++i) {
+        const RoadmapNode& n = chosen.nodes[i];
+        EXPECT_EQ(
+            checker.motion_validator(0.1)->check_body(e, n.placement, parameter_values(g.grasps[n.grasp])).clearance,
+            Clearance::free);
+        if (n.grasp == one.nodes[i].grasp) continue;
+        // Changed: joined to its first connected node j by a grasp equal or adjacent to j's.
+        int first = -1;
+        for (const auto& edge : chosen.edges)
+          if (edge.a == static_cast<int>(i) && (first < 0 || edge.b < first)) first = edge.b;
+        ASSERT_GE(first, 0) << i;
+        const int theirs = chosen.nodes[first].grasp;
+        EXPECT_TRUE(n.grasp == theirs || adjacent(n.grasp, theirs)) << i;
+      }
+      const Roadmap again = build(1, GraspChoice::first_connection, 1);
+      ASSERT_EQ(again.edges.size(), chosen.edges.size());
+      for (std::size_t k = 0; k < chosen.edges.size(); ++k)
+        EXPECT_EQ(again.edges[k].regrasps, chosen.edges[k].regrasps);
     }
-    const Roadmap again = build(1, GraspChoice::first_connection, 1);
-    ASSERT_EQ(again.edges.size(), chosen.edges.size());
-    for (std::size_t k = 0; k < chosen.edges.size(); ++k)
-      EXPECT_EQ(again.edges[k].regrasps, chosen.edges[k].regrasps);
-  }
 }
 
 // A query around a wall (x = 4 to 6, up to y = 10): the start (0, 0) with grasp A and the goal
@@ -368,7 +380,8 @@ TEST_P(Connections, APureTurnMeetsAnObstacleWithAFingersFarSide) {
     o.connection = c, o.sd = 0.1;
     EXPECT_FALSE(plan_path(*checker(s.problem), e, s.graph, Roadmap{}, start, goal, o).found) << to_string(c);
     // Without the triangle the turn is free.
-    EXPECT_TRUE(plan_path(*checker(s.problem), s.environment("[]"), s.graph, Roadmap{}, start, goal, o).found) << to_string(c);
+    EXPECT_TRUE(plan_path(*checker(s.problem), s.environment("[]"), s.graph, Roadmap{}, start, goal, o).found)
+        << to_string(c);
   }
 }
 
@@ -432,8 +445,8 @@ TEST(RegraspHops, WalkedBackInvertTheMappingAndReverseTheOrder) {
 TEST_P(Connections, MidwayConnectsWhereStartEndAndContinuousFail) {
   Scene s;
   s.take_finger_1_round_the_corner();
-  const Environment e = s.environment(
-      "[[[11.3, 11.3], [11.9, 11.5], [11.5, 11.9]], [[11.3, 5], [11.9, 4.6], [11.9, 5.4]]]");
+  const Environment e =
+      s.environment("[[[11.3, 11.3], [11.9, 11.5], [11.5, 11.9]], [[11.3, 5], [11.9, 4.6], [11.9, 5.4]]]");
   const RoadmapNode top{{10, 10, 0}, 0}, bottom{{10, 0, 0}, 1};
   EXPECT_EQ(connect(s, e, top, bottom, Connection::start), ConnectionOutcome::collision);
   EXPECT_EQ(connect(s, e, top, bottom, Connection::end), ConnectionOutcome::collision);

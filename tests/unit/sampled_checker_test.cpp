@@ -125,10 +125,10 @@ TEST_F(RectangleRegrasp, FingersThatWouldPassEachOtherOverlap) {
 
 TEST(SampleIntervals, FollowTheOverlapRule) {
   // N = max(1, ⌈D / ((1 − o)·2r)⌉).
-  EXPECT_EQ(sampled::sample_intervals(1.0, 0.25, 0.5), 4);     // step 0.25
+  EXPECT_EQ(sampled::sample_intervals(1.0, 0.25, 0.5), 4);  // step 0.25
   EXPECT_EQ(sampled::sample_intervals(1.01, 0.25, 0.5), 5);
-  EXPECT_EQ(sampled::sample_intervals(3.0, 1.0, 0.75), 6);     // step 0.5
-  EXPECT_EQ(sampled::sample_intervals(0.0, 1.0, 0.95), 1);     // a standing finger: both ends
+  EXPECT_EQ(sampled::sample_intervals(3.0, 1.0, 0.75), 6);  // step 0.5
+  EXPECT_EQ(sampled::sample_intervals(0.0, 1.0, 0.95), 1);  // a standing finger: both ends
   EXPECT_EQ(sampled::sample_intervals(0.1, 1.0, 0.0), 1);
 }
 
@@ -136,7 +136,8 @@ TEST_F(RectangleRegrasp, TheWitnessNamesItsSample) {
   // At o = 0.5 the step is 2r·0.5 = 0.1 and the largest travel D = 2 (x moves 2): N = 20, or
   // 21 if D/step rounds just above 20 in double (the thesis's rule is computed in double).
   const Grasp a = one_per_edge(1.5, 1.75, 2.5, 0.25), b = one_per_edge(3.5, 0.25, 0.5, 1.75);
-  const std::int64_t n = sampled::sample_intervals(parallel_stage(motion(a, b)).travel_length(p.boundary), p.radius, 0.5);
+  const std::int64_t n =
+      sampled::sample_intervals(parallel_stage(motion(a, b)).travel_length(p.boundary), p.radius, 0.5);
   EXPECT_TRUE(n == 20 || n == 21) << n;
   const RegraspAnswer r = SampledChecker(p, 0.5).check_parallel(motion(a, b));
   ASSERT_TRUE(r.witness);
@@ -176,7 +177,8 @@ TEST(AllOrders, EachOfThe32StagesIsDecidedAtMostOnce) {
   // A stage that always fails when finger 2 moves first: every order starting with 2 is out.
   const SequentialAnswer some = decide_all_orders(m, [&](const Stage& s) {
     const bool first_is_2 = s.fingers[2].moves() && s.fingers[0].start().parameter().exact == a[0].parameter().exact &&
-                            s.fingers[1].start().parameter().exact == a[1].parameter().exact && s.fingers[3].start().parameter().exact == a[3].parameter().exact;
+                            s.fingers[1].start().parameter().exact == a[1].parameter().exact &&
+                            s.fingers[3].start().parameter().exact == a[3].parameter().exact;
     if (!first_is_2) return RegraspAnswer::valid();
     return RegraspAnswer::invalid(Witness{});
   });

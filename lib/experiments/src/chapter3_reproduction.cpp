@@ -13,11 +13,9 @@
 namespace regrasp::experiments {
 namespace {
 
-
 const std::vector<double> kThesisOverlaps{0.80, 0.90, 0.95, 0.97};
 const std::vector<int> kRadiusFactors{25, 75};
 constexpr std::size_t kComponentOverlap = 2;  // Tables 3.3 and the comparison are at o = 0.95 (thesis §3.7.2)
-
 
 // Everything the tables and the comparison read, for one polygon and radius.
 struct Reproduction {
@@ -41,7 +39,8 @@ struct Reproduction {
   // The thesis's figure for polygon p, NaN when p is not the thesis's polygon of that name.
   double thesis_edges(std::size_t p, std::size_t r, int m, std::size_t o = kComponentOverlap) const {
     if (!is_thesis_polygon(spec.polygons[p].name, spec.polygons[p].polygon)) return std::nan("");
-    return t32.number({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m))}, 3 + o);
+    return t32.number({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m))},
+                      3 + o);
   }
   // Rejection counts summed over runs.
   RejectionCounts draws(std::size_t p, std::size_t r, bool exact, std::int64_t& valid) const {
@@ -63,7 +62,6 @@ std::string per(std::int64_t n, std::int64_t valid) {
   return valid ? fixed(static_cast<double>(n) / static_cast<double>(valid)) : std::string("-");
 }
 
-
 // Whether the study's polygons are the thesis's four, P1–P4 (each exactly the built-in): its
 // claims about their order ("P1 first") say nothing about other polygons.
 bool thesis_polygons(const SamplingStudySpec& spec) {
@@ -79,13 +77,18 @@ bool thesis_polygons(const SamplingStudySpec& spec) {
 class Chapter3Conclusions {
  public:
   Chapter3Conclusions(const Reproduction& reproduction, std::ostream& stream)
-      : x(reproduction), spec(reproduction.spec), ordering(thesis_polygons(spec) ? 1 : 0), np(spec.polygons.size()),
-        nr(spec.radius_factors.size()), out(stream) {}
+      : x(reproduction),
+        spec(reproduction.spec),
+        ordering(thesis_polygons(spec) ? 1 : 0),
+        np(spec.polygons.size()),
+        nr(spec.radius_factors.size()),
+        out(stream) {}
 
   void write() {
     out << "# The thesis's chapter-3 conclusions under this model\n\n"
-        << "Sampled figures at o = 0.95 (the thesis's choice), exact figures for the continuum; means over " << spec.runs
-        << " runs of " << spec.grasps << " grasps, interpolation " << to_string(spec.interpolations.front())
+        << "Sampled figures at o = 0.95 (the thesis's choice), exact figures for the continuum; means over "
+        << spec.runs << " runs of " << spec.grasps << " grasps, interpolation "
+        << to_string(spec.interpolations.front())
         << ". The thesis's polygons are not published, so P1-P4 match its descriptions only: trends and ratios are "
            "compared, not digits.\n\n";
     density();
@@ -147,7 +150,8 @@ class Chapter3Conclusions {
     const bool p1_first = !rank.empty() && rank.front().second == "P1";
     out << "3. **P1 suits regrasping best, then P2; P3 and P4 alike** (§3.7.2: one long edge helps, fat or thin "
            "does not matter). Exact edges, both methods and radii averaged: "
-        << order << ". P1 first: " << holds_text(ordering, p1_first) << (ordering ? "" : " (the polygons are not P1-P4)") << ".\n";
+        << order << ". P1 first: " << holds_text(ordering, p1_first)
+        << (ordering ? "" : " (the polygons are not P1-P4)") << ".\n";
   }
   // 4. Overlap.
   void overlap() {
@@ -175,7 +179,8 @@ class Chapter3Conclusions {
         << "; from o = " << significant(spec.overlaps.front()) << " to " << significant(spec.overlaps.back())
         << " a graph loses " << fixed(drop / n) << " edges on average, and at o = " << significant(spec.overlaps.back())
         << " it still has " << fixed(gap / n) << " more than the exact graph. The thesis's tables move by "
-        << fixed(thesis_spread / n, 1) << " edges between overlaps on average: noise of other grasps, far larger "
+        << fixed(thesis_spread / n, 1)
+        << " edges between overlaps on average: noise of other grasps, far larger "
            "than the effect. As a statement about the decision it "
         << holds_text(changed == 0) << "; the effect exists and is small (`regrasp study sampling` measures it).\n";
   }
@@ -222,8 +227,9 @@ class Chapter3Conclusions {
           << fixed(diff / std::max(1, n)) << " grasps (exact). " << holds_text(hardly.holds(diff / std::max(1, n)))
           << " (within " << significant(*hardly.high) << " of " << spec.grasps << ").\n";
       out << "7. **Table 3.1: smaller fingers need more draws; P1 the fewest.** More draws at d/"
-          << spec.radius_factors.back() << ": " << holds_text(more_attempts) << "; P1 fewest: " << holds_text(ordering, p1_fewest)
-          << " (draws per valid grasp at d/" << spec.radius_factors.front() << ":";
+          << spec.radius_factors.back() << ": " << holds_text(more_attempts)
+          << "; P1 fewest: " << holds_text(ordering, p1_fewest) << " (draws per valid grasp at d/"
+          << spec.radius_factors.front() << ":";
       for (std::size_t p = 0; p < np; ++p) out << ' ' << spec.polygons[p].name << ' ' << fixed(att[p]);
       // The thesis's range: its Table 3.1's draws per valid grasp of P1-P4 at the same radius.
       double lo = 1e300, hi = -1e300;
@@ -281,10 +287,10 @@ TextTable table_3_1(const Reproduction& x) {
       std::int64_t vs = 0, ve = 0;
       const RejectionCounts s = x.draws(p, r, false, vs), e = x.draws(p, r, true, ve);
       const auto* th = x.thesis_row(x.t31, p, {std::to_string(kRadiusFactors[r])});
-      m31.row({spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), thesis_cell(th, 2),
-               per(s.attempts, vs), per(e.attempts, ve), thesis_cell(th, 3), per(s.form_closure, vs),
-               per(e.form_closure, ve), thesis_cell(th, 4), per(s.distance, vs), per(e.distance, ve),
-               thesis_cell(th, 5), per(s.both, vs), per(e.both, ve)});
+      m31.row({spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), thesis_cell(th, 2), per(s.attempts, vs),
+               per(e.attempts, ve), thesis_cell(th, 3), per(s.form_closure, vs), per(e.form_closure, ve),
+               thesis_cell(th, 4), per(s.distance, vs), per(e.distance, ve), thesis_cell(th, 5), per(s.both, vs),
+               per(e.both, ve)});
     }
   return m31;
 }
@@ -304,7 +310,8 @@ TextTable table_3_2(const Reproduction& x) {
     for (std::size_t r = 0; r < kRadiusFactors.size(); ++r)
       for (int m = 0; m < 2; ++m) {
         const auto* th = x.thesis_row(x.t32, p, {std::to_string(kRadiusFactors[r]), std::string(method_name(m))});
-        std::vector<std::string> row{spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]), std::string(method_name(m))};
+        std::vector<std::string> row{spec.polygons[p].name, "d/" + std::to_string(kRadiusFactors[r]),
+                                     std::string(method_name(m))};
         for (std::size_t o = 0; o < kThesisOverlaps.size(); ++o) {
           row.push_back(thesis_cell(th, 3 + o));
           row.push_back(fixed(x.sampled_edges(p, r, m, o)));
@@ -342,8 +349,7 @@ TextTable table_3_3(const Reproduction& x) {
 
 Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threads, const ProgressCallback& progress) {
   const StudyData data{spec, run_units(spec, Shard{}, threads, progress)};
-  const Reproduction x{spec, data, summarise(data), thesis_table("3_1"), thesis_table("3_2"),
-                       thesis_table("3_3")};
+  const Reproduction x{spec, data, summarise(data), thesis_table("3_1"), thesis_table("3_2"), thesis_table("3_3")};
 
   const TextTable m31 = table_3_1(x);
   const TextTable m32 = table_3_2(x);
@@ -352,8 +358,8 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
   report << "# Thesis Tables 3.1-3.3 reproduced with both backends\n\n"
          << "Made by " << program_text() << ".\n\n"
          << spec.runs << " runs of " << spec.grasps << " grasps per polygon and radius; seed " << spec.seed
-         << "; interpolation " << to_string(spec.interpolations.front()) << "; mapping "
-         << to_string(spec.mapping) << ". Grasps are drawn until they are valid for the exact backend; "
+         << "; interpolation " << to_string(spec.interpolations.front()) << "; mapping " << to_string(spec.mapping)
+         << ". Grasps are drawn until they are valid for the exact backend; "
          << "each run's grasps serve every overlap and the exact backend (paired design). The thesis's polygons are "
          << "not published, so P1-P4 here match its descriptions only: compare trends, not digits. "
          << "What holds of the thesis's conclusions: [comparison.md](comparison.md).\n\n"
@@ -368,7 +374,8 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
   result.comparison = comparison(x);
   // The CSVs tidy, a value a row: (quantity, source) of each value column.
   std::vector<std::array<std::string, 2>> v31, v32, v33;
-  for (const char* q : {"draws per valid grasp", "rejected by form closure", "rejected by distance", "rejected by both"})
+  for (const char* q :
+       {"draws per valid grasp", "rejected by form closure", "rejected by distance", "rejected by both"})
     for (const char* source : {"thesis", "sampled", "exact"}) v31.push_back({q, source});
   for (double o : kThesisOverlaps)
     for (const char* source : {"thesis", "sampled"}) v32.push_back({"edges (o = " + fixed(o) + ")", source});
@@ -381,9 +388,9 @@ Chapter3Reproduction reproduce_chapter3(const SamplingStudySpec& spec, int threa
         v33.push_back({what + at, source});
   }
   result.files = {{"table_3_1.csv", m31.tidy_csv(v31)}, {"table_3_2.csv", m32.tidy_csv(v32)},
-                  {"table_3_3.csv", m33.tidy_csv(v33)},
-                             {"table_3_1.md", m31.markdown()}, {"table_3_2.md", m32.markdown()},
-                             {"table_3_3.md", m33.markdown()}, {"report.md", result.report}, {"comparison.md", result.comparison}};
+                  {"table_3_3.csv", m33.tidy_csv(v33)}, {"table_3_1.md", m31.markdown()},
+                  {"table_3_2.md", m32.markdown()},     {"table_3_3.md", m33.markdown()},
+                  {"report.md", result.report},         {"comparison.md", result.comparison}};
   return result;
 }
 

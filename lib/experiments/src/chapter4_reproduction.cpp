@@ -48,10 +48,10 @@ struct Setting {
   }
 };
 const std::vector<Setting> kSettings{
-    {"P3", 75, 50, 0.1}, {"P3", 75, 50, 0.5}, {"P3", 75, 50, 0.9},   // Table 4.1 (and 4.5's P3)
-    {"P2", 25, 100, 0.1}, {"P2", 75, 100, 0.1},                      // Table 4.2
-    {"P4", 25, 50, 0.1}, {"P4", 25, 100, 0.1},                       // Tables 4.3, 4.4
-    {"P1", 75, 50, 0.1}, {"P2", 75, 50, 0.1}, {"P4", 75, 50, 0.1}};  // Table 4.5
+    {"P3", 75, 50, 0.1},  {"P3", 75, 50, 0.5},  {"P3", 75, 50, 0.9},   // Table 4.1 (and 4.5's P3)
+    {"P2", 25, 100, 0.1}, {"P2", 75, 100, 0.1},                        // Table 4.2
+    {"P4", 25, 50, 0.1},  {"P4", 25, 100, 0.1},                        // Tables 4.3, 4.4
+    {"P1", 75, 50, 0.1},  {"P2", 75, 50, 0.1},  {"P4", 75, 50, 0.1}};  // Table 4.5
 // A setting's place in kSettings, by what it is (the tables name their settings so).
 std::size_t setting_index(const char* polygon, int radius, int nodes, double sd) {
   for (std::size_t s = 0; s < kSettings.size(); ++s)
@@ -124,7 +124,8 @@ struct Results {
     const auto it = tallies.find({setting, static_cast<std::size_t>(backend), variant, method});
     return it == tallies.end() || it->second.runs == 0 ? nullptr : &it->second;
   }
-  double mean(std::size_t setting, int backend, std::size_t method, double Tally::*field, std::size_t variant = 0) const {
+  double mean(std::size_t setting, int backend, std::size_t method, double Tally::*field,
+              std::size_t variant = 0) const {
     const Tally* t = find(setting, backend, method, variant);
     return t ? t->mean(field) : std::nan("");
   }
@@ -194,15 +195,16 @@ double parallel_over_sequential(const std::function<double(std::size_t)>& edges)
 // (max − min) / mean over the four connection methods of one regrasp method.
 double connection_spread(const std::function<double(std::size_t)>& edges, std::size_t first) {
   double lo = 1e300, hi = -1e300, sum = 0;
-  for (std::size_t c = first; c < first + 4; ++c) lo = std::min(lo, edges(c)), hi = std::max(hi, edges(c)), sum += edges(c);
+  for (std::size_t c = first; c < first + 4; ++c)
+    lo = std::min(lo, edges(c)), hi = std::max(hi, edges(c)), sum += edges(c);
   return sum > 0 ? (hi - lo) / (sum / 4) : 0;
 }
 
 // Which runs the exact backend made, as the reports say it: none at all in a quick run.
 std::string exact_runs_text(const RoadmapReproductionSpec& spec) {
-  if (spec.exact_runs == 0)
-    return "no run with the exact backend (its columns are empty)";
-  return "the exact backend on the first " + std::to_string(spec.exact_runs) + " of those runs (same grasps, same nodes)";
+  if (spec.exact_runs == 0) return "no run with the exact backend (its columns are empty)";
+  return "the exact backend on the first " + std::to_string(spec.exact_runs) +
+         " of those runs (same grasps, same nodes)";
 }
 
 // Chapter 4's conclusions (docs/reproductions.md), each checked against the runs and written as
@@ -248,14 +250,16 @@ class Chapter4Conclusions {
       ++polygons;
       const std::string& polygon = name;  // (a structured binding is not captured by clang 14)
       const double th = parallel_over_sequential([&](std::size_t m) { return thesis_value(t45, m, polygon); });
-      const double sa = parallel_over_sequential(edges_of(s, kSampled)), ex = parallel_over_sequential(edges_of(s, kExact));
+      const double sa = parallel_over_sequential(edges_of(s, kSampled)),
+                   ex = parallel_over_sequential(edges_of(s, kExact));
       denser &= sa > 1, twice &= about_twice.holds(sa);
       cells << (cells.tellp() ? "; " : "") << name << ": " << cell(th) << " / " << cell(sa) << " / " << cell(ex);
     }
     out << "1. **Roadmaps with M_p have about twice the edges of those with M_s** (§4.3, §4.4). Edges M_p / M_s "
            "(mean over S, E, M, C) at d/75, 50 nodes, thesis / sampled / exact: "
-        << cells.str() << ". M_p denser: " << holds_text(polygons, denser) << "; about twice (" << significant(*about_twice.low) << "-"
-        << significant(*about_twice.high) << "): " << holds_text(polygons, twice) << ".\n";
+        << cells.str() << ". M_p denser: " << holds_text(polygons, denser) << "; about twice ("
+        << significant(*about_twice.low) << "-" << significant(*about_twice.high)
+        << "): " << holds_text(polygons, twice) << ".\n";
   }
   // 2. The four connection methods differ little for one regrasp method.
   void connection_methods() {
@@ -275,14 +279,15 @@ class Chapter4Conclusions {
         }
     for (const auto& entry : per_polygon)
       for (std::size_t first : {0u, 4u})
-        thesis_worst =
-            std::max(thesis_worst, connection_spread([&](std::size_t m) { return thesis_value(t45, m, entry.second); }, first));
+        thesis_worst = std::max(
+            thesis_worst, connection_spread([&](std::size_t m) { return thesis_value(t45, m, entry.second); }, first));
     out << "2. **For one regrasp method the connection methods S, E, M, C differ little** (§4.4). The largest "
            "spread (max − min over their mean) of edges is "
         << fixed(100 * worst, 1) << " % here (sampled, over the " << counted
         << " (setting, regrasp method) cases with at least " << significant(enough) << " edges on average) and "
-        << fixed(100 * thesis_worst, 1) << " % in the thesis's Table 4.5: " << holds_text(static_cast<std::size_t>(counted), little.holds(worst)) << " (under "
-        << significant(100 * *little.high) << " %).\n";
+        << fixed(100 * thesis_worst, 1)
+        << " % in the thesis's Table 4.5: " << holds_text(static_cast<std::size_t>(counted), little.holds(worst))
+        << " (under " << significant(100 * *little.high) << " %).\n";
   }
   // 3. M slightly better; C no better than S.
   void midway_and_continuous() {
@@ -320,9 +325,11 @@ class Chapter4Conclusions {
         spread += (hi - lo) / 8, thesis_spread += (thi - tlo) / 8;
       }
       out << "4. **The sample distance sd (0.1, 0.5, 0.9) hardly changes the roadmap** (Table 4.1, P3). Edges move by "
-          << fixed(spread) << " on average between the three sd (of " << fixed(mean, 1) << "; thesis: "
-          << fixed(thesis_spread) << " of " << fixed(thesis_mean, 1) << "): " << holds_text(mean > 0 ? hardly.holds(spread / mean) : true)
-          << " (within " << significant(100 * *hardly.high) << " %). A coarser sd may only accept more: it checks fewer "
+          << fixed(spread) << " on average between the three sd (of " << fixed(mean, 1)
+          << "; thesis: " << fixed(thesis_spread) << " of " << fixed(thesis_mean, 1)
+          << "): " << holds_text(mean > 0 ? hardly.holds(spread / mean) : true) << " (within "
+          << significant(100 * *hardly.high)
+          << " %). A coarser sd may only accept more: it checks fewer "
              "placements.\n";
     }
   }
@@ -340,8 +347,9 @@ class Chapter4Conclusions {
         thesis_a += thesis_value(t43, m, "n50_percent") / 4, thesis_b += thesis_value(t43, m, "n100_percent") / 4;
       out << "5. **The share of node pairs joined is about the same for 50 and 100 nodes** (Table 4.3, P4 d/25; thesis "
           << fixed(thesis_a, 1) << " % and " << fixed(thesis_b, 1) << " % with M_p). Here (all eight methods) "
-          << fixed(100 * a) << " % and " << fixed(100 * b) << " %: " << holds_text(a > 0 && same.holds(std::abs(a - b) / a))
-          << " (within " << significant(100 * *same.high) << " % of each other).\n";
+          << fixed(100 * a) << " % and " << fixed(100 * b)
+          << " %: " << holds_text(a > 0 && same.holds(std::abs(a - b) / a)) << " (within "
+          << significant(100 * *same.high) << " % of each other).\n";
     }
   }
   // 6. What refuses connections.
@@ -369,9 +377,10 @@ class Chapter4Conclusions {
       }
     out << "6. **Most refused connections are refused because the grasps are not adjacent** (Tables 4.1, 4.2: P3 "
         << fixed(100 * p3_not_adjacent, 0) << " %, P2 " << fixed(100 * p2_lo, 0) << "-" << fixed(100 * p2_hi, 0)
-        << " % of all pairs, collisions " << fixed(100 * p3_collisions, 0) << " %). Here, over all settings and methods, "
-        << fixed(100 * na / std::max(1.0, all), 1) << " % of the pairs are not adjacent and "
-        << fixed(100 * co / std::max(1.0, all), 1) << " % collide: " << holds_text(all > 0 ? 1u : 0u, na > co) << ".\n";
+        << " % of all pairs, collisions " << fixed(100 * p3_collisions, 0)
+        << " %). Here, over all settings and methods, " << fixed(100 * na / std::max(1.0, all), 1)
+        << " % of the pairs are not adjacent and " << fixed(100 * co / std::max(1.0, all), 1)
+        << " % collide: " << holds_text(all > 0 ? 1u : 0u, na > co) << ".\n";
   }
   // 7. Sampled against exact.
   void sampled_against_exact() {
@@ -392,7 +401,8 @@ class Chapter4Conclusions {
           << " (setting, method) roadmaps the sampled backend has " << fixed(diff / n, 2)
           << " edges more than the exact one on average (exact mean " << fixed(total / n, 1)
           << " edges; the sampled means cover all " << spec.runs << " runs, the exact ones the first "
-          << spec.exact_runs << "). The sampled backend checks motions at the sd samples, the exact one for every t; "
+          << spec.exact_runs
+          << "). The sampled backend checks motions at the sd samples, the exact one for every t; "
              "they differ in the grasp graph (sampled false accepts) and in the motions.\n";
     if (sampled_edges > 0)
       out << "\n**Sampled edges through obstacles.** Each edge of the sampled roadmaps (all runs, the thesis's "
@@ -407,13 +417,15 @@ class Chapter4Conclusions {
                                                  [&](std::size_t s) { return x.covered[s]; })) {
       out << "8. **Thesis §5.2: more regrasps per edge, and the node's grasp chosen at its first connection** (the "
              "thesis expects both to connect the roadmap better). Mean edges and largest component with Mp "
-             "(table_5_2.md has all methods; the first " << spec.improvement_runs << " runs):";
+             "(table_5_2.md has all methods; the first "
+          << spec.improvement_runs << " runs):";
       for (std::size_t s : kImprovementSettings) {
         if (!x.covered[s]) continue;
         out << ' ' << kSettings[s].polygon << ':';
         for (std::size_t v = 0; v < kVariants.size(); ++v)
-          out << (v ? "," : "") << ' ' << kVariants[v].name << ' ' << cell(x.mean(s, kSampled, kMp, &Tally::edges, slot(v)), 1)
-              << " (" << cell(x.mean(s, kSampled, kMp, &Tally::largest, slot(v)), 1) << ")";
+          out << (v ? "," : "") << ' ' << kVariants[v].name << ' '
+              << cell(x.mean(s, kSampled, kMp, &Tally::edges, slot(v)), 1) << " ("
+              << cell(x.mean(s, kSampled, kMp, &Tally::largest, slot(v)), 1) << ")";
         out << ';';
       }
       out << " the expectation " << [&] {
@@ -450,16 +462,17 @@ namespace {
 // How many §5.2 variants a setting is measured with in a run (the thesis's rule alone but for
 // the sampled backend's first improvement runs of the improvement settings).
 std::size_t variants_of(const RoadmapReproductionSpec& spec, std::size_t s, int backend, int run) {
-  const bool measured = run < spec.improvement_runs && backend == kSampled &&
-                        std::find(kImprovementSettings.begin(), kImprovementSettings.end(), s) != kImprovementSettings.end();
+  const bool measured =
+      run < spec.improvement_runs && backend == kSampled &&
+      std::find(kImprovementSettings.begin(), kImprovementSettings.end(), s) != kImprovementSettings.end();
   return measured ? kVariants.size() : 1;
 }
 
 // One roadmap of setting s, backend b, variant v, method m in a run: its tally, and for the
 // sampled backend each edge decided again by the exact one.
-void add_roadmap(Results& x, const RoadmapReproductionSpec& spec, const Checker& checker, const exact::ExactChecker& exact_checker,
-                 const Environment& environment, const GraspGraph& graph, const std::string& key, std::size_t s, int b,
-                 std::size_t v, std::size_t m, int run) {
+void add_roadmap(Results& x, const RoadmapReproductionSpec& spec, const Checker& checker,
+                 const exact::ExactChecker& exact_checker, const Environment& environment, const GraspGraph& graph,
+                 const std::string& key, std::size_t s, int b, std::size_t v, std::size_t m, int run) {
   RoadmapOptions o;
   o.nodes = kSettings[s].nodes, o.sd = kSettings[s].sd;
   o.connection = kMethods[m].connection, o.method = kMethods[m].method;
@@ -475,8 +488,8 @@ void add_roadmap(Results& x, const RoadmapReproductionSpec& spec, const Checker&
     const auto exact_motions = exact_checker.motion_validator(o.sd);
     for (const RoadmapEdge& e : map.edges) {
       bool collides = false, undecided = false;
-      for (const PathStep& step : edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)],
-                                             map.nodes[static_cast<std::size_t>(e.b)], o)) {
+      for (const PathStep& step :
+           edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)], map.nodes[static_cast<std::size_t>(e.b)], o)) {
         const Clearance c = step_clearance(*exact_motions, environment, graph, step, o.rotation).clearance;
         collides |= c == Clearance::collides, undecided |= c == Clearance::undecided;
       }
@@ -484,12 +497,14 @@ void add_roadmap(Results& x, const RoadmapReproductionSpec& spec, const Checker&
     }
   }
   // The §5.2 table compares the variants on the same runs: the thesis's rule again.
-  if (v == 0 && variants_of(spec, s, b, run) > 1) x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);
+  if (v == 0 && variants_of(spec, s, b, run) > 1)
+    x.tallies[{s, static_cast<std::size_t>(b), kThesisOnImprovementRuns, m}].add(map);
 }
 
 // Every roadmap of the covered settings, both backends (the exact one for its first runs), all
 // eight methods and the §5.2 variants, tallied.
-Results run_roadmaps(const RoadmapReproductionSpec& spec, const Environment& environment, const ProgressCallback& progress) {
+Results run_roadmaps(const RoadmapReproductionSpec& spec, const Environment& environment,
+                     const ProgressCallback& progress) {
   Results x;
   for (std::size_t s = 0; s < kSettings.size(); ++s)
     x.covered[s] = std::any_of(spec.polygons.begin(), spec.polygons.end(), [&](const StudyPolygon& p) {
@@ -498,14 +513,16 @@ Results run_roadmaps(const RoadmapReproductionSpec& spec, const Environment& env
   // The (polygon, radius) groups: one set of grasps and one node stream per run serve them all.
   std::vector<std::pair<std::string, int>> groups;
   for (std::size_t s = 0; s < kSettings.size(); ++s)
-    if (x.covered[s] && std::find(groups.begin(), groups.end(), std::pair{kSettings[s].polygon, kSettings[s].radius}) == groups.end())
+    if (x.covered[s] &&
+        std::find(groups.begin(), groups.end(), std::pair{kSettings[s].polygon, kSettings[s].radius}) == groups.end())
       groups.push_back({kSettings[s].polygon, kSettings[s].radius});
   std::int64_t total = 0, done = 0;
   for (int run = 0; run < spec.runs; ++run)
     for (std::size_t s = 0; s < kSettings.size(); ++s)
       if (x.covered[s])
         for (int b : {kSampled, kExact})
-          if (b == kSampled || run < spec.exact_runs) total += static_cast<std::int64_t>(8 * variants_of(spec, s, b, run));
+          if (b == kSampled || run < spec.exact_runs)
+            total += static_cast<std::int64_t>(8 * variants_of(spec, s, b, run));
 
   GraspGraphOptions graph_options = spec.graph.options;
   graph_options.progress = {};
@@ -584,7 +601,8 @@ TextTable improvements_table(const Results& x, const RoadmapReproductionSpec& sp
         const std::size_t at = slot(v);
         for (std::size_t m = 0; m < 8; ++m) row.push_back(cell(x.mean(s, kSampled, m, &Tally::edges, at)));
         const double e = x.mean(s, kSampled, kMp, &Tally::edges, at);
-        row.insert(row.end(), {cell(x.mean(s, kSampled, kMp, &Tally::largest, at)), cell(x.mean(s, kSampled, kMs, &Tally::largest, at)),
+        row.insert(row.end(), {cell(x.mean(s, kSampled, kMp, &Tally::largest, at)),
+                               cell(x.mean(s, kSampled, kMs, &Tally::largest, at)),
                                e > 0 ? fixed(x.mean(s, kSampled, kMp, &Tally::regrasps, at) / e) : std::string("-"),
                                cell(x.mean(s, kSampled, kMp, &Tally::changed, at), 1)});
         t52.row(row);

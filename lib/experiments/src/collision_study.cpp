@@ -23,9 +23,9 @@ namespace {
 using nlohmann::json;
 using namespace raw;
 
-constexpr std::array<MotionCategory, kMotionCategories> kCategories{
-    MotionCategory::rotation, MotionCategory::translation, MotionCategory::both, MotionCategory::regrasp,
-    MotionCategory::combined};
+constexpr std::array<MotionCategory, kMotionCategories> kCategories{MotionCategory::rotation,
+                                                                    MotionCategory::translation, MotionCategory::both,
+                                                                    MotionCategory::regrasp, MotionCategory::combined};
 
 struct UnitPlace {
   std::size_t polygon, radius, environment;
@@ -90,18 +90,28 @@ class RecordingValidator final : public MotionValidator {
 
 json spec_json(const CollisionStudySpec& s) {
   json polygons = json::array(), environments = json::array(), methods = json::array();
-  for (const auto& p : s.polygons) polygons.push_back({{"name", p.name}, {"vertices", vertices_to_json(p.polygon.exact_vertices())}});
+  for (const auto& p : s.polygons)
+    polygons.push_back({{"name", p.name}, {"vertices", vertices_to_json(p.polygon.exact_vertices())}});
   for (const auto& e : s.environments) environments.push_back({{"name", e.name}, {"environment", e.json}});
   for (const auto& m : s.methods) methods.push_back(method_label(m));
-  return {{"study", "collision"}, {"polygons", polygons}, {"radius_factors", s.radius_factors},
-          {"environments", environments}, {"sds", s.sds}, {"methods", methods}, {"runs", s.runs},
-          {"nodes", s.nodes}, {"grasps", s.grasps}, {"seed", s.seed}, {"max_attempts", s.max_attempts},
+  return {{"study", "collision"},
+          {"polygons", polygons},
+          {"radius_factors", s.radius_factors},
+          {"environments", environments},
+          {"sds", s.sds},
+          {"methods", methods},
+          {"runs", s.runs},
+          {"nodes", s.nodes},
+          {"grasps", s.grasps},
+          {"seed", s.seed},
+          {"max_attempts", s.max_attempts},
           {"program", {{"name", "regrasp"}, {"version", s.program_version}, {"commit", s.program_commit}}}};
 }
 
 CollisionStudySpec spec_from(const json& j) {
-  check_keys(j, {"study", "polygons", "radius_factors", "environments", "sds", "methods", "runs", "nodes", "grasps",
-                 "seed", "max_attempts", "program", "shard", "units"},
+  check_keys(j,
+             {"study", "polygons", "radius_factors", "environments", "sds", "methods", "runs", "nodes", "grasps",
+              "seed", "max_attempts", "program", "shard", "units"},
              "header");
   CollisionStudySpec s;
   if (text(field(j, "study", ""), "study") != "collision") throw InputError("study: not a collision study");
@@ -122,8 +132,10 @@ CollisionStudySpec spec_from(const json& j) {
   for (const json& v : field(j, "sds", "")) s.sds.push_back(measure(v, "sds"));
   for (const json& m : field(j, "methods", "")) {
     const std::string label = text(m, "methods");
-    if (label.size() != 2 || (label[1] != 'p' && label[1] != 's')) throw InputError("methods: \"" + label + "\" is not a method");
-    s.methods.emplace_back(parse_connection(label.substr(0, 1), "methods"), label[1] == 'p' ? Method::parallel : Method::sequential);
+    if (label.size() != 2 || (label[1] != 'p' && label[1] != 's'))
+      throw InputError("methods: \"" + label + "\" is not a method");
+    s.methods.emplace_back(parse_connection(label.substr(0, 1), "methods"),
+                           label[1] == 'p' ? Method::parallel : Method::sequential);
   }
   s.runs = small_count(field(j, "runs", ""), "runs");
   s.nodes = small_count(field(j, "nodes", ""), "nodes");
@@ -144,7 +156,8 @@ json unit_json(const CollisionUnit& u) {
     json m = json::array();
     for (const auto& cats : by_sd) {
       json c = json::array();
-      for (const MotionTally& t : cats) c.push_back({t.motions, t.false_free, t.false_collision, t.degenerate, t.colliding});
+      for (const MotionTally& t : cats)
+        c.push_back({t.motions, t.false_free, t.false_collision, t.degenerate, t.colliding});
       m.push_back(c);
     }
     motions.push_back(m);
@@ -157,7 +170,8 @@ json unit_json(const CollisionUnit& u) {
   json probes = json::array();
   for (const auto& cats : u.probes) {
     json c = json::array();
-    for (const MotionTally& t : cats) c.push_back({t.motions, t.false_free, t.false_collision, t.degenerate, t.colliding});
+    for (const MotionTally& t : cats)
+      c.push_back({t.motions, t.false_free, t.false_collision, t.degenerate, t.colliding});
     probes.push_back(c);
   }
   return {{"unit", u.unit}, {"motions", motions}, {"edges", edges}, {"exact_edges", u.exact_edges}, {"probes", probes}};
@@ -201,7 +215,8 @@ CollisionUnit unit_from(const json& j, const CollisionStudySpec& spec) {
       cats = categories_from(c, "motions" + w);
       const std::string ew = "edges" + w;
       const json& e = array_of(array_of(edges[m], sds, "edges" + mw)[k], 3, ew);
-      const EdgeTally t{count(e[0], ew + " (edges)"), count(e[1], ew + " (false_edges)"), count(e[2], ew + " (undecided)")};
+      const EdgeTally t{count(e[0], ew + " (edges)"), count(e[1], ew + " (false_edges)"),
+                        count(e[2], ew + " (undecided)")};
       at_most(t.false_edges + t.undecided, ew + " false and undecided", t.edges, "the edges");
       at_most(t.edges, ew + " (edges)", static_cast<std::int64_t>(spec.nodes) * spec.nodes, "nodes²");
       edge_sd.push_back(t);
@@ -224,7 +239,8 @@ struct Totals {
 };
 
 void add(MotionTally& a, const MotionTally& b) {
-  a.motions += b.motions, a.false_free += b.false_free, a.false_collision += b.false_collision, a.degenerate += b.degenerate;
+  a.motions += b.motions, a.false_free += b.false_free, a.false_collision += b.false_collision,
+      a.degenerate += b.degenerate;
   a.colliding += b.colliding;
 }
 
@@ -246,11 +262,16 @@ std::string share(std::int64_t part, std::int64_t whole) {
 
 std::string_view to_string(MotionCategory c) {
   switch (c) {
-    case MotionCategory::rotation: return "rotation";
-    case MotionCategory::translation: return "translation";
-    case MotionCategory::both: return "rotation and translation";
-    case MotionCategory::regrasp: return "regrasp at a placement";
-    case MotionCategory::combined: return "combined";
+    case MotionCategory::rotation:
+      return "rotation";
+    case MotionCategory::translation:
+      return "translation";
+    case MotionCategory::both:
+      return "rotation and translation";
+    case MotionCategory::regrasp:
+      return "regrasp at a placement";
+    case MotionCategory::combined:
+      return "combined";
   }
   return "?";
 }
@@ -266,12 +287,14 @@ MotionCategory motion_category(const BodyMotion& m) {
 std::vector<std::pair<Connection, Method>> all_connection_methods() {
   std::vector<std::pair<Connection, Method>> out;
   for (Method m : {Method::parallel, Method::sequential})
-    for (Connection c : {Connection::start, Connection::end, Connection::midway, Connection::continuous}) out.emplace_back(c, m);
+    for (Connection c : {Connection::start, Connection::end, Connection::midway, Connection::continuous})
+      out.emplace_back(c, m);
   return out;
 }
 
 std::int64_t collision_unit_count(const CollisionStudySpec& spec) {
-  return static_cast<std::int64_t>(spec.polygons.size() * spec.radius_factors.size() * spec.environments.size()) * spec.runs;
+  return static_cast<std::int64_t>(spec.polygons.size() * spec.radius_factors.size() * spec.environments.size()) *
+         spec.runs;
 }
 
 void check_collision_spec(const CollisionStudySpec& spec) {
@@ -295,9 +318,12 @@ void check_collision_spec(const CollisionStudySpec& spec) {
   distinct(spec.sds, "sds");
   if (spec.methods.empty()) throw InputError("methods: at least one");
   distinct(spec.methods, "methods");
-  if (spec.runs < 1 || spec.runs > 10000) throw InputError("runs: " + std::to_string(spec.runs) + " is not within 1–10000");
-  if (spec.nodes < 2 || spec.nodes > 100000) throw InputError("nodes: " + std::to_string(spec.nodes) + " is not within 2–100000");
-  if (spec.grasps < 2 || spec.grasps > 5000) throw InputError("grasps: " + std::to_string(spec.grasps) + " is not within 2–5000");
+  if (spec.runs < 1 || spec.runs > 10000)
+    throw InputError("runs: " + std::to_string(spec.runs) + " is not within 1–10000");
+  if (spec.nodes < 2 || spec.nodes > 100000)
+    throw InputError("nodes: " + std::to_string(spec.nodes) + " is not within 2–100000");
+  if (spec.grasps < 2 || spec.grasps > 5000)
+    throw InputError("grasps: " + std::to_string(spec.grasps) + " is not within 2–5000");
   if (spec.max_attempts < 1) throw InputError("max_attempts: at least one");
   if (collision_unit_count(spec) > 1000000) throw InputError("runs: more than 10^6 units in all");
 }
@@ -311,11 +337,13 @@ CollisionUnit run_collision_unit(const CollisionStudySpec& spec, std::int64_t un
   const Problem problem(polygon.polygon, FingerRadius::relative(Rational(factor)));
   const exact::ExactChecker exact(problem);
   const sampled::SampledChecker samples(problem, 0.95);
-  const std::string key = polygon.name + "/" + std::to_string(factor) + "/" + env_spec.name + "/" + std::to_string(at.run);
+  const std::string key =
+      polygon.name + "/" + std::to_string(factor) + "/" + env_spec.name + "/" + std::to_string(at.run);
   Rng grasp_rng = Rng::stream(spec.seed, stream_key(key + "/grasps"));
   GraspGraphOptions go;
   go.threads = threads;
-  const GraspGraph graph = build_grasp_graph(exact, generate_valid_grasps(exact, spec.grasps, grasp_rng, spec.max_attempts), go);
+  const GraspGraph graph =
+      build_grasp_graph(exact, generate_valid_grasps(exact, spec.grasps, grasp_rng, spec.max_attempts), go);
   const Rng roadmap_rng = Rng::stream(spec.seed, stream_key(key + "/roadmap"));
   CollisionUnit out;
   out.unit = unit;
@@ -344,7 +372,8 @@ CollisionUnit run_collision_unit(const CollisionStudySpec& spec, std::int64_t un
       for (const RoadmapEdge& e : map.edges) {
         ++t.edges;
         bool collides = false, undecided = false;
-        for (const PathStep& step : edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)], map.nodes[static_cast<std::size_t>(e.b)], o)) {
+        for (const PathStep& step :
+             edge_steps(e, map.nodes[static_cast<std::size_t>(e.a)], map.nodes[static_cast<std::size_t>(e.b)], o)) {
           const Clearance c = step_clearance(*exact_motions, environment, graph, step, o.rotation).clearance;
           collides |= c == Clearance::collides, undecided |= c == Clearance::undecided;
         }
@@ -382,8 +411,9 @@ std::vector<CollisionUnit> run_collision_units(const CollisionStudySpec& spec, c
     if (!shard.contains(u)) continue;
     if (progress) {
       const UnitPlace at = place_of(spec, u);
-      progress(done, mine, spec.polygons[at.polygon].name + " d/" + std::to_string(spec.radius_factors[at.radius]) + " " +
-                               spec.environments[at.environment].name + " run " + std::to_string(at.run + 1));
+      progress(done, mine,
+               spec.polygons[at.polygon].name + " d/" + std::to_string(spec.radius_factors[at.radius]) + " " +
+                   spec.environments[at.environment].name + " run " + std::to_string(at.run + 1));
     }
     out.push_back(run_collision_unit(spec, u, threads));
     ++done;
@@ -392,7 +422,8 @@ std::vector<CollisionUnit> run_collision_units(const CollisionStudySpec& spec, c
   return out;
 }
 
-std::string raw_collision_text(const CollisionStudySpec& spec, const Shard& shard, const std::vector<CollisionUnit>& units) {
+std::string raw_collision_text(const CollisionStudySpec& spec, const Shard& shard,
+                               const std::vector<CollisionUnit>& units) {
   json header = spec_json(spec);
   header["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
   header["units"] = collision_unit_count(spec);
@@ -447,11 +478,12 @@ StudyTotals study_totals(const CollisionStudy& study) {
   const CollisionStudySpec& spec = study.spec;
   const std::size_t methods = spec.methods.size(), sds = spec.sds.size();
   StudyTotals all;
-  all.totals.assign(spec.polygons.size(),
-                    std::vector<std::vector<std::vector<std::vector<Totals>>>>(
-                        spec.radius_factors.size(),
-                        std::vector<std::vector<std::vector<Totals>>>(spec.environments.size(),
-                                                                      std::vector<std::vector<Totals>>(methods, std::vector<Totals>(sds)))));
+  all.totals.assign(
+      spec.polygons.size(),
+      std::vector<std::vector<std::vector<std::vector<Totals>>>>(
+          spec.radius_factors.size(),
+          std::vector<std::vector<std::vector<Totals>>>(
+              spec.environments.size(), std::vector<std::vector<Totals>>(methods, std::vector<Totals>(sds)))));
   all.by_sd.resize(sds), all.edges_by_sd.resize(sds), all.probes_by_sd.resize(sds);
   for (const CollisionUnit& u : study.units) {
     const UnitPlace at = place_of(spec, u.unit);
@@ -481,10 +513,13 @@ StudyTotals study_totals(const CollisionStudy& study) {
 std::array<std::string, 3> study_tables(const CollisionStudySpec& spec, const StudyTotals& all) {
   const std::size_t methods = spec.methods.size(), sds = spec.sds.size();
   std::ostringstream csv, by_motion, edges;
-  csv << "polygon,radius_factor,environment,connection,method,sd,motions,false_free,false_collision,degenerate,colliding\n";
-  by_motion << "polygon,radius_factor,environment,connection,method,sd,motion,motions,false_free,false_collision,degenerate,"
-               "colliding\n";
-  edges << "polygon,radius_factor,environment,connection,method,sd,sampled_edges,false_edges,undecided_edges,exact_edges\n";
+  csv << "polygon,radius_factor,environment,connection,method,sd,motions,false_free,false_collision,degenerate,"
+         "colliding\n";
+  by_motion
+      << "polygon,radius_factor,environment,connection,method,sd,motion,motions,false_free,false_collision,degenerate,"
+         "colliding\n";
+  edges << "polygon,radius_factor,environment,connection,method,sd,sampled_edges,false_edges,undecided_edges,exact_"
+           "edges\n";
   for (std::size_t p = 0; p < spec.polygons.size(); ++p)
     for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
       for (std::size_t e = 0; e < spec.environments.size(); ++e)
@@ -492,8 +527,9 @@ std::array<std::string, 3> study_tables(const CollisionStudySpec& spec, const St
           for (std::size_t k = 0; k < sds; ++k) {
             const Totals& t = all.totals[p][r][e][m][k];
             const std::string head = spec.polygons[p].name + "," + std::to_string(spec.radius_factors[r]) + "," +
-                                     spec.environments[e].name + "," + std::string(to_string(spec.methods[m].first)) + "," +
-                                     std::string(to_string(spec.methods[m].second)) + "," + number_text(spec.sds[k]) + ",";
+                                     spec.environments[e].name + "," + std::string(to_string(spec.methods[m].first)) +
+                                     "," + std::string(to_string(spec.methods[m].second)) + "," +
+                                     number_text(spec.sds[k]) + ",";
             csv << head << t.motions.motions << ',' << t.motions.false_free << ',' << t.motions.false_collision << ','
                 << t.motions.degenerate << ',' << t.motions.colliding << '\n';
             for (std::size_t q = 0; q < kMotionCategories; ++q) {
@@ -501,7 +537,8 @@ std::array<std::string, 3> study_tables(const CollisionStudySpec& spec, const St
               by_motion << head << to_string(kCategories[q]) << ',' << c.motions << ',' << c.false_free << ','
                         << c.false_collision << ',' << c.degenerate << ',' << c.colliding << '\n';
             }
-            edges << head << t.edges.edges << ',' << t.edges.false_edges << ',' << t.edges.undecided << ',' << t.exact_edges << '\n';
+            edges << head << t.edges.edges << ',' << t.edges.false_edges << ',' << t.edges.undecided << ','
+                  << t.exact_edges << '\n';
           }
   for (std::size_t k = 0; k < sds; ++k)
     for (const MotionCategory c : {MotionCategory::rotation, MotionCategory::translation}) {
@@ -530,18 +567,20 @@ std::string study_report(const CollisionStudySpec& spec, const StudyTotals& all)
             "call it collision-free, yet it collides (an obstacle between two samples). *False collision*: the "
             "samples find a collision the exact backend does not (a touch within rounding). The share is of the "
             "motions that truly collide: how often sampling at that sd lets a collision through.\n\n";
-  TextTable motions_table({"sd", "motion", "motions", "colliding", "false free", "share of colliding", "false collision",
-                           "degenerate"});
+  TextTable motions_table(
+      {"sd", "motion", "motions", "colliding", "false free", "share of colliding", "false collision", "degenerate"});
   for (std::size_t k = 0; k < sds; ++k)
     for (std::size_t q = 0; q <= kMotionCategories; ++q) {
       // The last row of each sd: every kind together.
       MotionTally t;
-      if (q < kMotionCategories) t = all.by_sd[k][q];
+      if (q < kMotionCategories)
+        t = all.by_sd[k][q];
       else
         for (const auto& c : all.by_sd[k]) add(t, c);
-      motions_table.row({number_text(spec.sds[k]), q < kMotionCategories ? std::string(to_string(kCategories[q])) : "all",
-                             std::to_string(t.motions), std::to_string(t.colliding), std::to_string(t.false_free),
-                             share(t.false_free, t.colliding), std::to_string(t.false_collision), std::to_string(t.degenerate)});
+      motions_table.row(
+          {number_text(spec.sds[k]), q < kMotionCategories ? std::string(to_string(kCategories[q])) : "all",
+           std::to_string(t.motions), std::to_string(t.colliding), std::to_string(t.false_free),
+           share(t.false_free, t.colliding), std::to_string(t.false_collision), std::to_string(t.degenerate)});
     }
   report << motions_table.markdown() << "\n";
   TextTable probe_table({"sd", "motion", "motions", "colliding", "false free", "share of colliding"});
@@ -557,15 +596,19 @@ std::string study_report(const CollisionStudySpec& spec, const StudyTotals& all)
          << probe_table.markdown() << "\n";
   TextTable edge_table({"sd", "sampled edges", "false edges", "share", "undecided"});
   for (std::size_t k = 0; k < sds; ++k)
-    edge_table.row({number_text(spec.sds[k]), std::to_string(all.edges_by_sd[k].edges), std::to_string(all.edges_by_sd[k].false_edges),
-                        share(all.edges_by_sd[k].false_edges, all.edges_by_sd[k].edges), std::to_string(all.edges_by_sd[k].undecided)});
-  report << "The sampled roadmaps (the same nodes and grasp graph, motions checked at each sd), each edge's motions "
-            "then decided exactly: a *false edge* passes through an obstacle. The exact roadmaps have "
-         << all.exact_edges << " edges in all.\n\n"
-         << edge_table.markdown() << "\n![false free motions against sd](false_free.svg)\n\n"
-         << "Files: report.html (this report and its plot as one page), collision.csv (per polygon, radius, environment, "
-         << "method and sd), collision_by_motion.csv (also per kind of motion), collision_edges.csv, collision.jsonl (raw), "
-         << "false_free.svg.\n";
+    edge_table.row({number_text(spec.sds[k]), std::to_string(all.edges_by_sd[k].edges),
+                    std::to_string(all.edges_by_sd[k].false_edges),
+                    share(all.edges_by_sd[k].false_edges, all.edges_by_sd[k].edges),
+                    std::to_string(all.edges_by_sd[k].undecided)});
+  report
+      << "The sampled roadmaps (the same nodes and grasp graph, motions checked at each sd), each edge's motions "
+         "then decided exactly: a *false edge* passes through an obstacle. The exact roadmaps have "
+      << all.exact_edges << " edges in all.\n\n"
+      << edge_table.markdown() << "\n![false free motions against sd](false_free.svg)\n\n"
+      << "Files: report.html (this report and its plot as one page), collision.csv (per polygon, radius, environment, "
+      << "method and sd), collision_by_motion.csv (also per kind of motion), collision_edges.csv, collision.jsonl "
+         "(raw), "
+      << "false_free.svg.\n";
   return report.str();
 }
 
@@ -579,12 +622,15 @@ std::string false_free_plot(const CollisionStudySpec& spec, const StudyTotals& a
     const bool probe = q >= kMotionCategories;
     const std::size_t c = probe ? q - kMotionCategories : q;
     const auto& source = probe ? all.probes_by_sd : all.by_sd;
-    PlotSeries s{probe ? "pure " + std::string(to_string(kCategories[c])) + " (probes)" : std::string(to_string(kCategories[c])),
-                 colours[c], probe, {}};
+    PlotSeries s{
+        probe ? "pure " + std::string(to_string(kCategories[c])) + " (probes)" : std::string(to_string(kCategories[c])),
+        colours[c],
+        probe,
+        {}};
     for (std::size_t k = 0; k < sds; ++k)
       if (source[k][c].colliding > 0)
-        s.points.emplace_back(std::log10(spec.sds[k]),
-                              static_cast<double>(source[k][c].false_free) / static_cast<double>(source[k][c].colliding));
+        s.points.emplace_back(std::log10(spec.sds[k]), static_cast<double>(source[k][c].false_free) /
+                                                           static_cast<double>(source[k][c].colliding));
     if (!s.points.empty()) panel.series.push_back(std::move(s));
   }
   PlotLayout layout;
@@ -603,12 +649,13 @@ std::vector<std::pair<std::string, std::string>> collision_study_files(const Col
   const CollisionStudySpec& spec = study.spec;
   const StudyTotals all = study_totals(study);
   const std::array<std::string, 3> tables = study_tables(spec, all);
-  std::vector<std::pair<std::string, std::string>> files{{"collision.jsonl", raw_collision_text(spec, Shard{}, study.units)},
-                                                          {"collision.csv", tables[0]},
-                                                          {"collision_by_motion.csv", tables[1]},
-                                                          {"collision_edges.csv", tables[2]},
-                                                          {"report.md", study_report(spec, all)},
-                                                          {"false_free.svg", false_free_plot(spec, all)}};
+  std::vector<std::pair<std::string, std::string>> files{
+      {"collision.jsonl", raw_collision_text(spec, Shard{}, study.units)},
+      {"collision.csv", tables[0]},
+      {"collision_by_motion.csv", tables[1]},
+      {"collision_edges.csv", tables[2]},
+      {"report.md", study_report(spec, all)},
+      {"false_free.svg", false_free_plot(spec, all)}};
   files.push_back({"report.html", report_html(files, {"report.md"})});
   return files;
 }

@@ -77,7 +77,7 @@ json grasp_query(const json& polygon, const json& radius, const json& grasp) {
 
 json regrasp_query(const json& polygon, const json& radius, const json& from, const json& to, const std::string& method,
                    const std::string& mapping = "thesis") {
-  return {{"query", "regrasp"}, {"polygon", polygon}, {"radius", radius}, {"method", method},
+  return {{"query", "regrasp"}, {"polygon", polygon}, {"radius", radius},  {"method", method},
           {"from", from},       {"to", to},           {"mapping", mapping}};
 }
 
@@ -118,7 +118,9 @@ json contact(int edge, const Rational& lambda) { return {{"edge", edge}, {"lambd
 
 // The expected answer's key for the sampled verdict, named for the sampling it used: the thesis's
 // overlap 0.95 for grasps and regrasps, its sample distance 0.1 for motions among obstacles.
-std::string sampled_key(const json& query) { return query.value("query", "") == "move" ? "sampled_sd01" : "sampled095"; }
+std::string sampled_key(const json& query) {
+  return query.value("query", "") == "move" ? "sampled_sd01" : "sampled095";
+}
 
 // A number rounded to 6 decimals, as a JSON number: the suite's obstacles and placements are
 // short decimals a person can read (each taken as the double it is, docs/model.md §10).
@@ -136,7 +138,8 @@ json thin_obstacle_move(const char* name, Rng& rng, bool through) {
   const double r = problem.radius, pi = std::acos(-1.0);
   // A turn in place, a translation, or both (the thesis's three motion kinds).
   const int kind = static_cast<int>(rng.next() % 3);
-  const Placement from{decimal6(50 * rng.uniform01()), decimal6(50 * rng.uniform01()), decimal6(2 * pi * rng.uniform01())};
+  const Placement from{decimal6(50 * rng.uniform01()), decimal6(50 * rng.uniform01()),
+                       decimal6(2 * pi * rng.uniform01())};
   const double heading = 2 * pi * rng.uniform01(), length = kind == 0 ? 0 : 2 + 4 * rng.uniform01();
   // (Each draw its own statement: the order of two draws in one expression is unspecified.)
   const double sense = kind == 1 ? 0 : rng.next() % 2 ? 1 : -1;
@@ -175,17 +178,23 @@ json thin_obstacle_move(const char* name, Rng& rng, bool through) {
 const std::vector<std::pair<std::string, std::string>>& conformance_categories() {
   static const std::vector<std::pair<std::string, std::string>> categories{
       {"clear_grasps", "static grasps of P1-P4 at d/25, half valid, half not, both backends agreeing"},
-      {"clear_regrasps", "regrasps between valid grasps of P1-P4 (parallel, and sequential in order 0123), both backends agreeing"},
-      {"short_losses", "regrasps that lose form closure or touch for less than one o = 0.95 step: exact invalid, sampled valid"},
+      {"clear_regrasps",
+       "regrasps between valid grasps of P1-P4 (parallel, and sequential in order 0123), both backends agreeing"},
+      {"short_losses",
+       "regrasps that lose form closure or touch for less than one o = 0.95 step: exact invalid, sampled valid"},
       {"sequential_order_sets", "sequential regrasps over all 24 orders whose valid orders are some but not all"},
-      {"half_turn_ties", "regrasps in which a finger travels exactly half the boundary (the shortest interpolation's tie)"},
+      {"half_turn_ties",
+       "regrasps in which a finger travels exactly half the boundary (the shortest interpolation's tie)"},
       {"extreme_scales", "P1 scaled by 1e-12 and 1e12 (exact vertices): grasps and regrasps, verdicts as unscaled"},
-      {"exact_contacts", "grasps and regrasps given by exact contacts on a quadrilateral, within edges and round vertices"},
+      {"exact_contacts",
+       "grasps and regrasps given by exact contacts on a quadrilateral, within edges and round vertices"},
       {"touching", "fingers exactly 2r apart: statically, and at the end of a regrasp (a touch is invalid)"},
       {"junction_zeros", "a cofactor exactly zero at a stage end or where a finger passes a vertex, translated copies"},
       {"parallel_edges", "rectangles held at opposite points of parallel edges: cofactors exactly zero"},
       {"mapping_ties", "equally spaced grasps of a square moved by an eighth: two mappings tie, the rule decides"},
-      {"thin_obstacles", "moves past a thin sliver between two sd = 0.1 samples: half sweep through it (exact invalid, sampled valid), half pass it clear"}};
+      {"thin_obstacles",
+       "moves past a thin sliver between two sd = 0.1 samples: half sweep through it (exact invalid, sampled valid), "
+       "half pass it clear"}};
   return categories;
 }
 
@@ -228,7 +237,8 @@ void add_half_turn_ties(SuiteBuilder& b, int size, Rng& rng) {
       from.push_back(text(s));
       to.push_back(text(i == moved ? t : s));
     }
-    b.add("half_turn_ties", regrasp_query(vertices_of(name), d25(), from, to, k % 2 ? "sequential" : "parallel", "given"));
+    b.add("half_turn_ties",
+          regrasp_query(vertices_of(name), d25(), from, to, k % 2 ? "sequential" : "parallel", "given"));
   }
 }
 
@@ -236,7 +246,8 @@ void add_half_turn_ties(SuiteBuilder& b, int size, Rng& rng) {
 void add_extreme_scales(SuiteBuilder& b, int size, Rng& rng) {
   const ConvexPolygon p1 = *builtin_polygon("P1");
   for (int k = 0; b.count("extreme_scales") < size && k < 10 * size; ++k) {
-    const Rational scale = k % 2 ? Rational(mpz_class("1000000000000")) : Rational(1) / Rational(mpz_class("1000000000000"));
+    const Rational scale =
+        k % 2 ? Rational(mpz_class("1000000000000")) : Rational(1) / Rational(mpz_class("1000000000000"));
     json polygon = json::array();
     for (const RationalPoint& v : p1.exact_vertices()) polygon.push_back({text(v.x * scale), text(v.y * scale)});
     const std::vector<Grasp> g = valid_grasps("P1", 2, rng);
@@ -277,8 +288,10 @@ void add_touching(SuiteBuilder& b, int size, Rng& rng) {
     const json touch{contact(0, a), contact(0, a + Rational(1, 20)), others[0], others[1]};
     json apart = touch;
     apart[1] = contact(0, a + Rational(1, 10));
-    if (k % 3 == 0) b.add("touching", grasp_query(rect, "1/10", touch));
-    else if (k % 3 == 1) b.add("touching", regrasp_query(rect, "1/10", apart, touch, "parallel", "given"));
+    if (k % 3 == 0)
+      b.add("touching", grasp_query(rect, "1/10", touch));
+    else if (k % 3 == 1)
+      b.add("touching", regrasp_query(rect, "1/10", apart, touch, "parallel", "given"));
     else
       b.add("touching", grasp_query(rect, "1/10",
                                     json{contact(0, Rational(199, 200)), contact(1, Rational(3, 100)),
@@ -313,7 +326,8 @@ void add_junction_zeros(SuiteBuilder& b, int size, Rng& rng) {
       return out;
     };
     const Zero& z = zeros[static_cast<std::size_t>(k % 2)];
-    json q = regrasp_query(moved(json::parse(z.polygon)), "1/10", contacts(z.from), contacts(z.to), "sequential", "given");
+    json q =
+        regrasp_query(moved(json::parse(z.polygon)), "1/10", contacts(z.from), contacts(z.to), "sequential", "given");
     q["order"] = k % 2 == 0 ? json::array({0, 1, 2, 3}) : json::array({3, 2, 1, 0});
     b.add("junction_zeros", q);
   }
@@ -325,8 +339,8 @@ void add_parallel_edges(SuiteBuilder& b, int size, Rng& rng) {
     const long w = 2 + static_cast<long>(rng.next() % 5), h = 2 + static_cast<long>(rng.next() % 5);
     const Rational x(1 + static_cast<long>(rng.next() % 7), 8), y(1 + static_cast<long>(rng.next() % 7), 8);
     const json rect{{0, 0}, {w, 0}, {w, h}, {0, h}};
-    b.add("parallel_edges",
-          grasp_query(rect, {{"factor", 25}}, json{contact(0, x), contact(1, y), contact(2, 1 - x), contact(3, 1 - y)}));
+    b.add("parallel_edges", grasp_query(rect, {{"factor", 25}},
+                                        json{contact(0, x), contact(1, y), contact(2, 1 - x), contact(3, 1 - y)}));
   }
 }
 
@@ -340,8 +354,8 @@ void add_mapping_ties(SuiteBuilder& b, int size, Rng& rng) {
       from.push_back(text(a + Rational(i, 4)));
       to.push_back(text(a + Rational(i, 4) + Rational(1, 8)));
     }
-    b.add("mapping_ties", regrasp_query(json::parse("[[0,0],[4,0],[4,4],[0,4]]"), d25(), from, to,
-                                        k % 2 ? "sequential" : "parallel"));
+    b.add("mapping_ties",
+          regrasp_query(json::parse("[[0,0],[4,0],[4,4],[0,4]]"), d25(), from, to, k % 2 ? "sequential" : "parallel"));
   }
 }
 
@@ -352,7 +366,8 @@ void add_thin_obstacles(SuiteBuilder& b, int size, Rng& rng) {
     const bool through = hit <= clear;
     const json q = thin_obstacle_move(kBuiltins[k % 4], rng, through);
     auto answered = b.answers(q);
-    if (!answered || answered->second != "valid" || answered->first["verdict"] != (through ? "invalid" : "valid")) continue;
+    if (!answered || answered->second != "valid" || answered->first["verdict"] != (through ? "invalid" : "valid"))
+      continue;
     if (b.keep("thin_obstacles", q, std::move(*answered))) ++(through ? hit : clear);
   }
 }
@@ -369,22 +384,32 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
   const std::vector<Category> categories{
       add_clear_grasps,
       [](SuiteBuilder& s, int n, Rng& r) {
-        regrasps_where(s, "clear_regrasps", n, r, 50 * n, [](const json& a, const std::string& v) { return a["verdict"] == v; }, false);
+        regrasps_where(
+            s, "clear_regrasps", n, r, 50 * n, [](const json& a, const std::string& v) { return a["verdict"] == v; },
+            false);
       },
       [](SuiteBuilder& s, int n, Rng& r) {
-        regrasps_where(s, "short_losses", n, r, 3000 * n,
-                       [](const json& a, const std::string& v) { return a["verdict"] == "invalid" && v == "valid"; }, false);
+        regrasps_where(
+            s, "short_losses", n, r, 3000 * n,
+            [](const json& a, const std::string& v) { return a["verdict"] == "invalid" && v == "valid"; }, false);
       },
       [](SuiteBuilder& s, int n, Rng& r) {
-        regrasps_where(s, "sequential_order_sets", n, r, 100 * n,
-                       [](const json& a, const std::string&) {
-                         const std::size_t orders = a.value("valid_orders", json::array()).size();
-                         return orders > 0 && orders < 24;
-                       },
-                       true);
+        regrasps_where(
+            s, "sequential_order_sets", n, r, 100 * n,
+            [](const json& a, const std::string&) {
+              const std::size_t orders = a.value("valid_orders", json::array()).size();
+              return orders > 0 && orders < 24;
+            },
+            true);
       },
-      add_half_turn_ties, add_extreme_scales, add_exact_contacts, add_touching, add_junction_zeros, add_parallel_edges,
-      add_mapping_ties, add_thin_obstacles};
+      add_half_turn_ties,
+      add_extreme_scales,
+      add_exact_contacts,
+      add_touching,
+      add_junction_zeros,
+      add_parallel_edges,
+      add_mapping_ties,
+      add_thin_obstacles};
   const int total = static_cast<int>(conformance_categories().size());
   int done = 0;
   for (const Category& category : categories) {
@@ -402,14 +427,21 @@ void write_conformance_suite(const std::vector<ConformanceCase>& suite, const st
   for (const auto& [name, what] : conformance_categories()) counts[name] = {{"description", what}, {"cases", 0}};
   for (const ConformanceCase& c : suite) {
     cases << c.query.dump() << '\n';
-    expected << json{{"id", c.query["id"]}, {"category", c.category}, {"verdict", c.answer["verdict"]},
-                     {sampled_key(c.query), c.sampled}, {"answer", c.answer}}
+    expected << json{{"id", c.query["id"]},
+                     {"category", c.category},
+                     {"verdict", c.answer["verdict"]},
+                     {sampled_key(c.query), c.sampled},
+                     {"answer", c.answer}}
                     .dump()
              << '\n';
     counts[c.category]["cases"] = counts[c.category]["cases"].get<int>() + 1;
   }
-  const json manifest{{"suite", "regrasp conformance suite"}, {"version", kConformanceSuiteVersion},
-                      {"program", program_json()}, {"seed", seed}, {"size", size}, {"cases", suite.size()},
+  const json manifest{{"suite", "regrasp conformance suite"},
+                      {"version", kConformanceSuiteVersion},
+                      {"program", program_json()},
+                      {"seed", seed},
+                      {"size", size},
+                      {"cases", suite.size()},
                       {"categories", counts}};
   // Each file whole or not at all: written beside, then renamed.
   for (const auto& [name, body] : {std::pair<std::string, std::string>{"cases.jsonl", cases.str()},
@@ -474,11 +506,16 @@ ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, co
     const std::string id = c.query["id"].get<std::string>(), expected = c.answer["verdict"].get<std::string>();
     const auto it = verdict.find(id);
     std::string kind;
-    if (it == verdict.end()) kind = "missing";
-    else if (it->second.empty()) kind = "malformed";
-    else if (it->second == expected) kind = "agreed";
-    else if (it->second == "degenerate") kind = "undecided";
-    else kind = it->second == "valid" ? "false accept" : "false reject";
+    if (it == verdict.end())
+      kind = "missing";
+    else if (it->second.empty())
+      kind = "malformed";
+    else if (it->second == expected)
+      kind = "agreed";
+    else if (it->second == "degenerate")
+      kind = "undecided";
+    else
+      kind = it->second == "valid" ? "false accept" : "false reject";
     int ConformanceScore::Counts::*field = kind == "agreed"         ? &ConformanceScore::Counts::agreed
                                            : kind == "missing"      ? &ConformanceScore::Counts::missing
                                            : kind == "malformed"    ? &ConformanceScore::Counts::malformed
@@ -487,7 +524,8 @@ ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, co
                                                                     : &ConformanceScore::Counts::false_rejects;
     ++(counts.*field), ++(score.total.*field);
     if (kind == "agreed") continue;
-    ConformanceScore::Disagreement d{id, c.category, kind, expected, it == verdict.end() ? "" : it->second, c.query.dump()};
+    ConformanceScore::Disagreement d{
+        id, c.category, kind, expected, it == verdict.end() ? "" : it->second, c.query.dump()};
     (kind == "false accept" ? accepts : kind == "false reject" ? rejects : others).push_back(std::move(d));
   }
   for (auto* list : {&accepts, &rejects, &others}) score.worst.insert(score.worst.end(), list->begin(), list->end());
@@ -512,8 +550,10 @@ std::string scorecard_markdown(const ConformanceScore& score, int worst) {
   if (!score.worst.empty()) {
     out << "\nA false accept calls valid what is not; a false reject the converse. The first "
         << std::min<std::size_t>(score.worst.size(), static_cast<std::size_t>(worst))
-        << " disagreements, false accepts first, each a line for `regrasp check` (and `regrasp explain`, with \"t\"):\n\n```\n";
-    for (std::size_t k = 0; k < score.worst.size() && k < static_cast<std::size_t>(worst); ++k) out << score.worst[k].line << '\n';
+        << " disagreements, false accepts first, each a line for `regrasp check` (and `regrasp explain`, with "
+           "\"t\"):\n\n```\n";
+    for (std::size_t k = 0; k < score.worst.size() && k < static_cast<std::size_t>(worst); ++k)
+      out << score.worst[k].line << '\n';
     out << "```\n";
   }
   return out.str();
@@ -521,17 +561,26 @@ std::string scorecard_markdown(const ConformanceScore& score, int worst) {
 
 json scorecard_json(const ConformanceScore& score) {
   auto counts = [](const ConformanceScore::Counts& c) {
-    return json{{"cases", c.cases},           {"agreed", c.agreed},       {"false_accepts", c.false_accepts},
-                {"false_rejects", c.false_rejects}, {"undecided", c.undecided}, {"missing", c.missing},
+    return json{{"cases", c.cases},
+                {"agreed", c.agreed},
+                {"false_accepts", c.false_accepts},
+                {"false_rejects", c.false_rejects},
+                {"undecided", c.undecided},
+                {"missing", c.missing},
                 {"malformed", c.malformed}};
   };
   json by = json::object();
   for (const auto& [name, c] : score.by_category) by[name] = counts(c);
   json worst = json::array();
   for (const auto& d : score.worst)
-    worst.push_back({{"id", d.id}, {"category", d.category}, {"kind", d.kind}, {"expected", d.expected},
-                     {"answered", d.answered}, {"query", json::parse(d.line)}});
-  return {{"all_agree", score.all_agree()}, {"total", counts(score.total)}, {"categories", by}, {"disagreements", worst}};
+    worst.push_back({{"id", d.id},
+                     {"category", d.category},
+                     {"kind", d.kind},
+                     {"expected", d.expected},
+                     {"answered", d.answered},
+                     {"query", json::parse(d.line)}});
+  return {
+      {"all_agree", score.all_agree()}, {"total", counts(score.total)}, {"categories", by}, {"disagreements", worst}};
 }
 
 }  // namespace regrasp

@@ -28,12 +28,15 @@ inline const json& field(const json& object, const char* key, const std::string&
   return *it;
 }
 
-inline std::string named(const std::string& where, const std::string& name) { return where.empty() ? name : where + "." + name; }
+inline std::string named(const std::string& where, const std::string& name) {
+  return where.empty() ? name : where + "." + name;
+}
 
 // A whole number ≥ 0 (a fraction, a negative number or a text is an error).
 inline std::int64_t count(const json& j, const std::string& what) {
   if (!j.is_number_integer()) throw InputError(what + ": expected a whole number, got " + printable(j.dump()));
-  if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+  if (j.is_number_unsigned() &&
+      j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
     throw InputError(what + ": " + j.dump() + " is too large");
   const auto v = j.get<std::int64_t>();
   if (v < 0) throw InputError(what + ": " + std::to_string(v) + " is negative");
@@ -57,7 +60,8 @@ inline double measure(const json& j, const std::string& what) {
 inline const json& array_of(const json& j, std::size_t size, const std::string& what) {
   if (!j.is_array()) throw InputError(what + ": expected an array");
   if (j.size() != size)
-    throw InputError(what + ": expected " + std::to_string(size) + " entries (as the header says), got " + std::to_string(j.size()));
+    throw InputError(what + ": expected " + std::to_string(size) + " entries (as the header says), got " +
+                     std::to_string(j.size()));
   return j;
 }
 
@@ -68,20 +72,24 @@ inline std::string text(const json& j, const std::string& what) {
 
 // `a ≤ b`, or an error naming both.
 inline void at_most(std::int64_t a, const std::string& what, std::int64_t b, const std::string& bound) {
-  if (a > b) throw InputError(what + ": " + std::to_string(a) + " is more than " + bound + " (" + std::to_string(b) + ")");
+  if (a > b)
+    throw InputError(what + ": " + std::to_string(a) + " is more than " + bound + " (" + std::to_string(b) + ")");
 }
 
 template <class T>
 void distinct(const std::vector<T>& values, const std::string& what) {
   for (std::size_t i = 0; i < values.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
-      if (values[i] == values[k]) throw InputError(what + ": the value at " + std::to_string(i + 1) + " repeats the one at " + std::to_string(k + 1));
+      if (values[i] == values[k])
+        throw InputError(what + ": the value at " + std::to_string(i + 1) + " repeats the one at " +
+                         std::to_string(k + 1));
 }
 
 // Reads a raw file: `header(j)` for its first line, `unit(j)` for each further one (blank lines
 // skipped). Any error becomes an InputError naming the file and line.
 template <class Header, class Unit>
-void read_raw_lines(const std::string& content, const std::string& file, const char* kind, Header&& header, Unit&& unit) {
+void read_raw_lines(const std::string& content, const std::string& file, const char* kind, Header&& header,
+                    Unit&& unit) {
   std::size_t start = 0;
   int number = 0;
   bool seen_header = false;
@@ -118,7 +126,8 @@ void read_raw_header(Raw& file, const nlohmann::json& j, std::int64_t made) {
   file.header.erase("shard");
   file.shard = parse_shard(raw::text(raw::field(j, "shard", ""), "shard"));
   const std::int64_t units = raw::count(raw::field(j, "units", ""), "units");
-  if (units != made) throw InputError("units: " + std::to_string(units) + ", but the spec makes " + std::to_string(made));
+  if (units != made)
+    throw InputError("units: " + std::to_string(units) + ", but the spec makes " + std::to_string(made));
 }
 
 // The units of all N shards of one study (each given once, headers equal, every unit of the
@@ -134,17 +143,19 @@ auto merge_shard_units(std::vector<Raw>& shards, std::size_t total) {
   std::map<std::int64_t, Unit> units;
   for (auto& s : shards) {
     if (s.header != first.header)
-      throw InputError("merge: shard " + name(s.shard) + " comes from a different study (its settings differ from shard " +
-                       name(first.shard) + "'s)");
+      throw InputError("merge: shard " + name(s.shard) +
+                       " comes from a different study (its settings differ from shard " + name(first.shard) + "'s)");
     if (s.shard.count != first.shard.count)
       throw InputError("merge: shards of " + std::to_string(first.shard.count) + " and of " +
                        std::to_string(s.shard.count) + " parts cannot be mixed");
-    if (!seen_shards.insert(s.shard.index).second) throw InputError("merge: shard " + name(s.shard) + " is given twice");
+    if (!seen_shards.insert(s.shard.index).second)
+      throw InputError("merge: shard " + name(s.shard) + " is given twice");
     for (auto& u : s.units) {
       if (u.unit < 0 || static_cast<std::size_t>(u.unit) >= total || !s.shard.contains(u.unit))
         throw InputError("merge: unit " + std::to_string(u.unit) + " does not belong to shard " + name(s.shard));
       const std::int64_t number = u.unit;
-      if (!units.emplace(number, std::move(u)).second) throw InputError("merge: unit " + std::to_string(number) + " appears twice");
+      if (!units.emplace(number, std::move(u)).second)
+        throw InputError("merge: unit " + std::to_string(number) + " appears twice");
     }
   }
   for (int k = 1; k <= first.shard.count; ++k)
@@ -157,7 +168,8 @@ auto merge_shard_units(std::vector<Raw>& shards, std::size_t total) {
     out.push_back(std::move(unit));
     ++expected;
   }
-  if (out.size() != total) throw InputError("merge: unit " + std::to_string(expected) + " is missing (an unfinished shard?)");
+  if (out.size() != total)
+    throw InputError("merge: unit " + std::to_string(expected) + " is missing (an unfinished shard?)");
   return out;
 }
 

@@ -200,13 +200,13 @@ struct PairedGrasps {
 
 PairedGrasps paired_grasps(const Backends& b, int count, Rng& rng, std::int64_t max_attempts) {
   PairedGrasps out;
-  GeneratedGrasps drawn = generate_valid_grasps(b.exact, count, rng, max_attempts,
-                                                [&](const Grasp& g, const GraspAnswer& e) {
-                                                  const GraspAnswer s = b.sampled.front().check_grasp(g);
-                                                  count_draw(out.sampled, s);
-                                                  out.sampled_valid += s.verdict == Verdict::valid;
-                                                  out.disagreements += e.verdict != s.verdict;
-                                                });
+  GeneratedGrasps drawn =
+      generate_valid_grasps(b.exact, count, rng, max_attempts, [&](const Grasp& g, const GraspAnswer& e) {
+        const GraspAnswer s = b.sampled.front().check_grasp(g);
+        count_draw(out.sampled, s);
+        out.sampled_valid += s.verdict == Verdict::valid;
+        out.disagreements += e.verdict != s.verdict;
+      });
   out.grasps = std::move(drawn.grasps);
   out.exact = drawn.counts;
   return out;
@@ -254,8 +254,8 @@ std::vector<StudyUnit> study_units(const SamplingStudySpec& spec) {
 
 std::uint64_t unit_stream(const SamplingStudySpec& spec, const StudyUnit& unit) {
   return stream_key(spec.polygons[static_cast<std::size_t>(unit.polygon)].name + "/" +
-               std::to_string(spec.radius_factors[static_cast<std::size_t>(unit.radius)]) + "/" +
-               std::to_string(unit.run));
+                    std::to_string(spec.radius_factors[static_cast<std::size_t>(unit.radius)]) + "/" +
+                    std::to_string(unit.run));
 }
 
 UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int threads,
@@ -287,31 +287,35 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
     prepare_ns = clock.ns();
   }
   std::vector<PairOutcome> outcomes(index.size());
-  parallel_for(static_cast<std::int64_t>(index.size()), threads, [&](std::int64_t k) {
-    const Grasp& a = drawn.grasps[static_cast<std::size_t>(index[k][0])];
-    const Grasp& b = drawn.grasps[static_cast<std::size_t>(index[k][1])];
-    const PreparedEnds ends{prepared[static_cast<std::size_t>(index[k][0])].get(),
-                            prepared[static_cast<std::size_t>(index[k][1])].get()};
-    PairOutcome& out = outcomes[static_cast<std::size_t>(k)];
-    std::array<std::vector<RegraspMotion>, 2> motions;
-    for (Interpolation interp : spec.interpolations) {
-      auto& decided = out.by_interpolation.emplace_back();
-      for (int m = 0; m < 2; ++m) {
-        const Method method = m == 0 ? Method::parallel : Method::sequential;
-        RegraspMotion motion = RegraspMotion::make(a, b, choose_mapping(a, b, interp, method, spec.mapping), interp);
-        // Where no finger passes the origin the two interpolations give the same motion: its
-        // decisions (and their measured times) are those already made.
-        const auto same = std::find_if(motions[m].begin(), motions[m].end(),
-                                       [&](const RegraspMotion& o) { return same_motion(o, motion); });
-        if (same != motions[m].end())
-          decided[m] = out.by_interpolation[static_cast<std::size_t>(same - motions[m].begin())][m];
-        else
-          decided[m] = m == 0 ? decide_parallel(backends, problem, motion, ends, spec.overlaps, spec.timing)
-                              : decide_sequential(backends, problem, motion, ends, spec.overlaps, spec.timing);
-        motions[m].push_back(std::move(motion));
-      }
-    }
-  }, progress, 4);
+  parallel_for(
+      static_cast<std::int64_t>(index.size()), threads,
+      [&](std::int64_t k) {
+        const Grasp& a = drawn.grasps[static_cast<std::size_t>(index[k][0])];
+        const Grasp& b = drawn.grasps[static_cast<std::size_t>(index[k][1])];
+        const PreparedEnds ends{prepared[static_cast<std::size_t>(index[k][0])].get(),
+                                prepared[static_cast<std::size_t>(index[k][1])].get()};
+        PairOutcome& out = outcomes[static_cast<std::size_t>(k)];
+        std::array<std::vector<RegraspMotion>, 2> motions;
+        for (Interpolation interp : spec.interpolations) {
+          auto& decided = out.by_interpolation.emplace_back();
+          for (int m = 0; m < 2; ++m) {
+            const Method method = m == 0 ? Method::parallel : Method::sequential;
+            RegraspMotion motion =
+                RegraspMotion::make(a, b, choose_mapping(a, b, interp, method, spec.mapping), interp);
+            // Where no finger passes the origin the two interpolations give the same motion: its
+            // decisions (and their measured times) are those already made.
+            const auto same = std::find_if(motions[m].begin(), motions[m].end(),
+                                           [&](const RegraspMotion& o) { return same_motion(o, motion); });
+            if (same != motions[m].end())
+              decided[m] = out.by_interpolation[static_cast<std::size_t>(same - motions[m].begin())][m];
+            else
+              decided[m] = m == 0 ? decide_parallel(backends, problem, motion, ends, spec.overlaps, spec.timing)
+                                  : decide_sequential(backends, problem, motion, ends, spec.overlaps, spec.timing);
+            motions[m].push_back(std::move(motion));
+          }
+        }
+      },
+      progress, 4);
 
   const std::size_t overlaps = spec.overlaps.size();
   for (std::size_t in = 0; in < spec.interpolations.size(); ++in) {

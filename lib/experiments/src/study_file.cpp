@@ -38,25 +38,65 @@ RejectionCounts counts_from(const json& j, const std::string& what) {
 // A tally as a flat array, in the order of DecisionTally's fields; doubles keep every bit
 // (nlohmann::json writes the shortest text that reads back to the same double).
 json tally_json(const DecisionTally& t) {
-  return {t.pairs, t.sampled_valid, t.exact_valid, t.false_accepts, t.false_rejects, t.degenerate,
-          t.order_false_accepts, t.order_false_rejects, t.order_degenerate, t.missed,
-          t.missed_steps_sum, t.missed_steps_max, t.missed_radii_sum, t.missed_radii_max,
-          t.sampled_graph.edges, t.sampled_graph.components, t.sampled_graph.largest,
-          t.exact_graph.edges, t.exact_graph.components, t.exact_graph.largest, t.sampled_ns, t.exact_ns};
+  return {t.pairs,
+          t.sampled_valid,
+          t.exact_valid,
+          t.false_accepts,
+          t.false_rejects,
+          t.degenerate,
+          t.order_false_accepts,
+          t.order_false_rejects,
+          t.order_degenerate,
+          t.missed,
+          t.missed_steps_sum,
+          t.missed_steps_max,
+          t.missed_radii_sum,
+          t.missed_radii_max,
+          t.sampled_graph.edges,
+          t.sampled_graph.components,
+          t.sampled_graph.largest,
+          t.exact_graph.edges,
+          t.exact_graph.components,
+          t.exact_graph.largest,
+          t.sampled_ns,
+          t.exact_ns};
 }
 
-constexpr const char* kTallyFields[22] = {
-    "pairs", "sampled_valid", "exact_valid", "false_accepts", "false_rejects", "degenerate", "order_false_accepts",
-    "order_false_rejects", "order_degenerate", "missed", "missed_steps_sum", "missed_steps_max", "missed_radii_sum",
-    "missed_radii_max", "sampled_graph.edges", "sampled_graph.components", "sampled_graph.largest",
-    "exact_graph.edges", "exact_graph.components", "exact_graph.largest", "sampled_ns", "exact_ns"};
+constexpr const char* kTallyFields[22] = {"pairs",
+                                          "sampled_valid",
+                                          "exact_valid",
+                                          "false_accepts",
+                                          "false_rejects",
+                                          "degenerate",
+                                          "order_false_accepts",
+                                          "order_false_rejects",
+                                          "order_degenerate",
+                                          "missed",
+                                          "missed_steps_sum",
+                                          "missed_steps_max",
+                                          "missed_radii_sum",
+                                          "missed_radii_max",
+                                          "sampled_graph.edges",
+                                          "sampled_graph.components",
+                                          "sampled_graph.largest",
+                                          "exact_graph.edges",
+                                          "exact_graph.components",
+                                          "exact_graph.largest",
+                                          "sampled_ns",
+                                          "exact_ns"};
 
 DecisionTally tally_from(const json& j, const std::string& what, int grasps) {
   array_of(j, 22, what);
   std::size_t k = 0;
   auto name = [&](std::size_t i) { return what + " " + kTallyFields[i]; };
-  auto i = [&] { const std::size_t at = k++; return count(j[at], name(at)); };
-  auto d = [&] { const std::size_t at = k++; return measure(j[at], name(at)); };
+  auto i = [&] {
+    const std::size_t at = k++;
+    return count(j[at], name(at));
+  };
+  auto d = [&] {
+    const std::size_t at = k++;
+    return measure(j[at], name(at));
+  };
   DecisionTally t;
   t.pairs = i(), t.sampled_valid = i(), t.exact_valid = i(), t.false_accepts = i(), t.false_rejects = i();
   t.degenerate = i(), t.order_false_accepts = i(), t.order_false_rejects = i(), t.order_degenerate = i();
@@ -71,11 +111,12 @@ DecisionTally tally_from(const json& j, const std::string& what, int grasps) {
   at_most(t.pairs, name(0), pairs, "the pairs of " + std::to_string(g) + " grasps");
   at_most(t.sampled_valid, name(1), t.pairs, "the pairs");
   at_most(t.exact_valid + t.degenerate, what + " exact_valid + degenerate", t.pairs, "the pairs");
-  at_most(t.false_accepts, name(3), t.pairs - t.exact_valid - t.degenerate, "the pairs the exact backend finds invalid");
+  at_most(t.false_accepts, name(3), t.pairs - t.exact_valid - t.degenerate,
+          "the pairs the exact backend finds invalid");
   at_most(t.false_accepts, name(3), t.sampled_valid, "the pairs the sampled backend accepts");
   at_most(t.false_rejects, name(4), t.exact_valid, "the pairs the exact backend finds valid");
-  for (const auto& [value, field] : {std::pair{t.order_false_accepts, 6}, std::pair{t.order_false_rejects, 7},
-                                     std::pair{t.order_degenerate, 8}})
+  for (const auto& [value, field] :
+       {std::pair{t.order_false_accepts, 6}, std::pair{t.order_false_rejects, 7}, std::pair{t.order_degenerate, 8}})
     at_most(value, name(static_cast<std::size_t>(field)), 24 * t.pairs, "24 orders of every pair");
   at_most(t.missed, name(9), std::max(t.false_accepts, t.order_false_accepts), "the false accepts");
   if (t.missed_steps_max > t.missed_steps_sum || t.missed_radii_max > t.missed_radii_sum)
@@ -101,7 +142,8 @@ void check_spec(const SamplingStudySpec& spec) {
   distinct(names, "polygons (names)");
   if (spec.radius_factors.empty()) throw InputError("radius_factors: give at least one");
   for (const int k : spec.radius_factors)
-    if (k < 2 || k > 100000) throw InputError("radius_factors: " + std::to_string(k) + " is not a whole number in [2, 100000]");
+    if (k < 2 || k > 100000)
+      throw InputError("radius_factors: " + std::to_string(k) + " is not a whole number in [2, 100000]");
   distinct(spec.radius_factors, "radius_factors");
   if (spec.overlaps.empty()) throw InputError("overlaps: give at least one");
   for (std::size_t k = 0; k < spec.overlaps.size(); ++k) {
@@ -114,7 +156,8 @@ void check_spec(const SamplingStudySpec& spec) {
   if (spec.runs < 1 || spec.runs > 100000) throw InputError("runs: must be between 1 and 100000");
   if (spec.grasps < 2 || spec.grasps > 5000) throw InputError("grasps: must be between 2 and 5000");
   if (spec.max_attempts < 1) throw InputError("max_attempts: must be at least 1");
-  const double units = static_cast<double>(spec.polygons.size()) * static_cast<double>(spec.radius_factors.size()) * spec.runs;
+  const double units =
+      static_cast<double>(spec.polygons.size()) * static_cast<double>(spec.radius_factors.size()) * spec.runs;
   if (units > 1e6) throw InputError("runs: polygons × radius factors × runs must be at most 10^6 units");
 }
 
@@ -144,8 +187,9 @@ json spec_json(const SamplingStudySpec& spec) {
 SamplingStudySpec spec_from_json(const json& j) {
   if (!j.is_object() || !j.contains("format") || j["format"] != "regrasp-study-sampling/1")
     throw InputError("not a sampling-study file (its first line has no \"format\": \"regrasp-study-sampling/1\")");
-  check_keys(j, {"format", "polygons", "radius_factors", "overlaps", "interpolations", "runs", "grasps", "seed",
-                 "max_attempts", "mapping", "timing", "shard", "units", "program"},
+  check_keys(j,
+             {"format", "polygons", "radius_factors", "overlaps", "interpolations", "runs", "grasps", "seed",
+              "max_attempts", "mapping", "timing", "shard", "units", "program"},
              "header");
   SamplingStudySpec s;
   s.polygons.clear();
@@ -154,17 +198,20 @@ SamplingStudySpec spec_from_json(const json& j) {
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     const std::string here = "polygons[" + std::to_string(k) + "]";
     check_keys(polygons[k], {"name", "vertices"}, here);
-    s.polygons.push_back({text(field(polygons[k], "name", here), named(here, "name")),
-                          ConvexPolygon(vertices_from_json(field(polygons[k], "vertices", here), named(here, "vertices")))});
+    s.polygons.push_back(
+        {text(field(polygons[k], "name", here), named(here, "name")),
+         ConvexPolygon(vertices_from_json(field(polygons[k], "vertices", here), named(here, "vertices")))});
   }
   s.radius_factors.clear();
   const json& radii = field(j, "radius_factors", "");
   if (!radii.is_array()) throw InputError("radius_factors: expected an array");
-  for (std::size_t k = 0; k < radii.size(); ++k) s.radius_factors.push_back(small_count(radii[k], "radius_factors[" + std::to_string(k) + "]"));
+  for (std::size_t k = 0; k < radii.size(); ++k)
+    s.radius_factors.push_back(small_count(radii[k], "radius_factors[" + std::to_string(k) + "]"));
   s.overlaps.clear();
   const json& overlaps = field(j, "overlaps", "");
   if (!overlaps.is_array()) throw InputError("overlaps: expected an array");
-  for (std::size_t k = 0; k < overlaps.size(); ++k) s.overlaps.push_back(measure(overlaps[k], "overlaps[" + std::to_string(k) + "]"));
+  for (std::size_t k = 0; k < overlaps.size(); ++k)
+    s.overlaps.push_back(measure(overlaps[k], "overlaps[" + std::to_string(k) + "]"));
   s.interpolations.clear();
   const json& interpolations = field(j, "interpolations", "");
   if (!interpolations.is_array()) throw InputError("interpolations: expected an array");
@@ -218,7 +265,9 @@ json unit_json(const UnitResult& r) {
 
 UnitResult unit_from_json(const json& j, const SamplingStudySpec& spec) {
   if (!j.is_object()) throw InputError("expected a unit object");
-  check_keys(j, {"unit", "exact_draws", "sampled_draws", "sampled_valid_draws", "grasp_disagreements", "wall_ns", "threads", "tallies"},
+  check_keys(j,
+             {"unit", "exact_draws", "sampled_draws", "sampled_valid_draws", "grasp_disagreements", "wall_ns",
+              "threads", "tallies"},
              "unit line");
   UnitResult r;
   r.unit = count(field(j, "unit", ""), "unit");
@@ -262,8 +311,9 @@ RawStudy parse_raw_study(const std::string& content, const std::string& file) {
       content, file, "sampling-study",
       [&](const json& j) {
         raw.spec = spec_from_json(j);
-        read_raw_header(raw, j,
-                        static_cast<std::int64_t>(raw.spec.polygons.size() * raw.spec.radius_factors.size()) * raw.spec.runs);
+        read_raw_header(
+            raw, j,
+            static_cast<std::int64_t>(raw.spec.polygons.size() * raw.spec.radius_factors.size()) * raw.spec.runs);
       },
       [&](const json& j) { raw.units.push_back(unit_from_json(j, raw.spec)); });
   return raw;

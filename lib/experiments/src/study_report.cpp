@@ -18,7 +18,6 @@
 namespace regrasp::experiments {
 namespace {
 
-
 std::string radius_text(int k) { return "d/" + std::to_string(k); }
 
 void add(DecisionTally& a, const DecisionTally& b) {
@@ -84,8 +83,8 @@ StudySummary summarise(const StudyData& data) {
   const auto& spec = data.spec;
   StudySummary s(spec.polygons.size(),
                  std::vector<std::vector<std::array<std::vector<ConfigSummary>, 3>>>(
-                     spec.radius_factors.size(), std::vector<std::array<std::vector<ConfigSummary>, 3>>(
-                                                     spec.interpolations.size())));
+                     spec.radius_factors.size(),
+                     std::vector<std::array<std::vector<ConfigSummary>, 3>>(spec.interpolations.size())));
   for (auto& by_radius : s)
     for (auto& by_interp : by_radius)
       for (auto& by_method : by_interp)
@@ -148,20 +147,48 @@ struct Writer {
   }
 
   void sampling_csv() {
-    TextTable t({"polygon", "radius_factor", "method", "interpolation", "overlap", "pairs", "false_accepts",
-                 "false_rejects", "degenerate", "sampled_valid", "exact_valid", "false_accept_rate",
-                 "order_false_accepts", "order_false_rejects", "order_degenerate", "missed", "missed_mean_radii",
-                 "missed_max_radii", "missed_mean_steps", "missed_max_steps"});
+    TextTable t({"polygon",
+                 "radius_factor",
+                 "method",
+                 "interpolation",
+                 "overlap",
+                 "pairs",
+                 "false_accepts",
+                 "false_rejects",
+                 "degenerate",
+                 "sampled_valid",
+                 "exact_valid",
+                 "false_accept_rate",
+                 "order_false_accepts",
+                 "order_false_rejects",
+                 "order_degenerate",
+                 "missed",
+                 "missed_mean_radii",
+                 "missed_max_radii",
+                 "missed_mean_steps",
+                 "missed_max_steps"});
     for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
       const DecisionTally& d = at(p, r, i, m, o).total;
       const double n = d.missed > 0 ? static_cast<double>(d.missed) : 1.0;
-      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m)),
-             std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]), std::to_string(d.pairs),
-             std::to_string(d.false_accepts), std::to_string(d.false_rejects), std::to_string(d.degenerate),
-             std::to_string(d.sampled_valid), std::to_string(d.exact_valid), significant(false_accept_rate(d), 6),
-             std::to_string(d.order_false_accepts), std::to_string(d.order_false_rejects),
-             std::to_string(d.order_degenerate), std::to_string(d.missed), significant(d.missed_radii_sum / n, 6),
-             significant(d.missed_radii_max, 6), significant(d.missed_steps_sum / n, 6),
+      t.row({spec.polygons[p].name,
+             std::to_string(spec.radius_factors[r]),
+             std::string(method_name(m)),
+             std::string(to_string(spec.interpolations[i])),
+             overlap_text(spec.overlaps[o]),
+             std::to_string(d.pairs),
+             std::to_string(d.false_accepts),
+             std::to_string(d.false_rejects),
+             std::to_string(d.degenerate),
+             std::to_string(d.sampled_valid),
+             std::to_string(d.exact_valid),
+             significant(false_accept_rate(d), 6),
+             std::to_string(d.order_false_accepts),
+             std::to_string(d.order_false_rejects),
+             std::to_string(d.order_degenerate),
+             std::to_string(d.missed),
+             significant(d.missed_radii_sum / n, 6),
+             significant(d.missed_radii_max, 6),
+             significant(d.missed_steps_sum / n, 6),
              significant(d.missed_steps_max, 6)});
     });
     files.push_back({"sampling.csv", t.csv()});
@@ -171,15 +198,18 @@ struct Writer {
     TextTable t({"polygon", "radius_factor", "method", "interpolation", "overlap", "runs", "edges_sampled",
                  "edges_exact", "largest_sampled", "largest_exact", "largest_sampled_min", "largest_sampled_max",
                  "largest_exact_min", "largest_exact_max", "components_sampled", "components_exact"});
-    for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
-      const ConfigSummary& c = at(p, r, i, m, o);
-      const LargestFigures ls = largest_figures(c.sampled_runs), le = largest_figures(c.exact_runs);
-      t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m)),
-             std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]),
-             std::to_string(c.sampled_runs.size()), fixed(mean_edges(c.sampled_runs)), fixed(mean_edges(c.exact_runs)),
-             fixed(ls.mean), fixed(le.mean), fixed(ls.min, 0), fixed(ls.max, 0), fixed(le.min, 0), fixed(le.max, 0),
-             fixed(mean_components(c.sampled_runs)), fixed(mean_components(c.exact_runs))});
-    }, 3);
+    for_each_config(
+        [&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
+          const ConfigSummary& c = at(p, r, i, m, o);
+          const LargestFigures ls = largest_figures(c.sampled_runs), le = largest_figures(c.exact_runs);
+          t.row({spec.polygons[p].name, std::to_string(spec.radius_factors[r]), std::string(method_name(m)),
+                 std::string(to_string(spec.interpolations[i])), overlap_text(spec.overlaps[o]),
+                 std::to_string(c.sampled_runs.size()), fixed(mean_edges(c.sampled_runs)),
+                 fixed(mean_edges(c.exact_runs)), fixed(ls.mean), fixed(le.mean), fixed(ls.min, 0), fixed(ls.max, 0),
+                 fixed(le.min, 0), fixed(le.max, 0), fixed(mean_components(c.sampled_runs)),
+                 fixed(mean_components(c.exact_runs))});
+        },
+        3);
     files.push_back({"graphs.csv", t.csv()});
   }
 
@@ -220,15 +250,20 @@ struct Writer {
         for (int m = 0; m < 2; ++m)
           for (std::size_t i = 0; i < spec.interpolations.size(); ++i) {
             PlotSeries s{std::string(m == 0 ? "M_p" : "M_s") + ", " + std::string(to_string(spec.interpolations[i])),
-                         kColours[m], i > 0, {}};
+                         kColours[m],
+                         i > 0,
+                         {}};
             for (std::size_t o = 0; o < spec.overlaps.size(); ++o)
               s.points.push_back({overlap_x(spec.overlaps[o]), false_accept_rate(at(p, r, i, m, o).total)});
             ps[k].series.push_back(std::move(s));
           }
-    PlotLayout layout{"False accepts of the sampled decision against the exact oracle", "sample overlap o",
+    PlotLayout layout{"False accepts of the sampled decision against the exact oracle",
+                      "sample overlap o",
                       "false accepts / truly invalid regrasps",
                       "the same pairs at every overlap; x spaced by -log10(1-o); hollow markers on the floor: none",
-                      overlap_ticks(spec.overlaps), true, static_cast<int>(std::max<std::size_t>(1, spec.radius_factors.size()))};
+                      overlap_ticks(spec.overlaps),
+                      true,
+                      static_cast<int>(std::max<std::size_t>(1, spec.radius_factors.size()))};
     files.push_back({"false_accepts.svg", svg_panel_grid(ps, layout)});
   }
 
@@ -248,9 +283,13 @@ struct Writer {
           ps[k].series.push_back(std::move(sampled));
           ps[k].series.push_back(std::move(exact));
         }
-    PlotLayout layout{"Time per regrasp decision", "sample overlap o", "microseconds per pair",
+    PlotLayout layout{"Time per regrasp decision",
+                      "sample overlap o",
+                      "microseconds per pair",
                       "M_s: all 24 orders; both interpolations pooled; dashed: the exact backend (no overlap)",
-                      overlap_ticks(spec.overlaps), true, static_cast<int>(std::max<std::size_t>(1, spec.radius_factors.size()))};
+                      overlap_ticks(spec.overlaps),
+                      true,
+                      static_cast<int>(std::max<std::size_t>(1, spec.radius_factors.size()))};
     files.push_back({"time_per_decision.svg", svg_panel_grid(ps, layout)});
   }
 
@@ -310,16 +349,17 @@ struct Writer {
         << ", " << b.false_accepts << " at o = " << overlap_text(spec.overlaps[no - 1]) << ".\n";
     }
     f << "- **False rejects** (sampled invalid, exact valid): " << all.false_rejects
-      << (all.false_rejects == 0 ? " — none, as docs/model.md §8's contract and the sampling proof say" : " — see below")
+      << (all.false_rejects == 0 ? " — none, as docs/model.md §8's contract and the sampling proof say"
+                                 : " — see below")
       << "; (pair, order) false rejects: " << all.order_false_rejects << ".\n";
     f << "- **Degenerate** exact answers: " << first.degenerate << " of " << first.pairs
       << " decisions (excluded from both counts); orders found degenerate while checking false accepts: "
       << all.order_degenerate << ".\n";
     f << "- **Missed failing intervals** (" << all.missed << " measured): longest "
-      << significant(all.missed_radii_max, 3) << " r of finger travel, at most "
-      << significant(all.missed_steps_max, 3) << " of a sample step (a missed interval lies between two "
-      << "samples, so it is always shorter than one step); mean " << significant(all.missed ? all.missed_radii_sum / static_cast<double>(all.missed) : 0, 3)
-      << " r.\n";
+      << significant(all.missed_radii_max, 3) << " r of finger travel, at most " << significant(all.missed_steps_max, 3)
+      << " of a sample step (a missed interval lies between two "
+      << "samples, so it is always shorter than one step); mean "
+      << significant(all.missed ? all.missed_radii_sum / static_cast<double>(all.missed) : 0, 3) << " r.\n";
     f << "- **Proportional to the step.** False-accept rate divided by (1 − o):";
     for (std::size_t o = 0; o < no; ++o)
       f << (o ? "," : "") << ' ' << significant(false_accept_rate(pooled(o)) / (1 - spec.overlaps[o]), 3);
@@ -376,15 +416,16 @@ struct Writer {
       for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
         for (int m = 0; m < 2; ++m)
           for (std::size_t i = 0; i < spec.interpolations.size(); ++i) {
-            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), std::string(method_name(m)),
-                                         std::string(to_string(spec.interpolations[i])),
+            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]),
+                                         std::string(method_name(m)), std::string(to_string(spec.interpolations[i])),
                                          std::to_string(exact_invalid(at(p, r, i, m, 0).total))};
-            for (std::size_t o = 0; o < spec.overlaps.size(); ++o) row.push_back(std::to_string(at(p, r, i, m, o).total.false_accepts));
+            for (std::size_t o = 0; o < spec.overlaps.size(); ++o)
+              row.push_back(std::to_string(at(p, r, i, m, o).total.false_accepts));
             fa.row(row);
           }
     md << "\n## False accepts per configuration\n\nCounts of pairs over all runs; `invalid` is the number of truly "
-          "invalid pairs (the rate's base).\n\n" << fa.markdown()
-       << "\n![false-accept rate against overlap](false_accepts.svg)\n";
+          "invalid pairs (the rate's base).\n\n"
+       << fa.markdown() << "\n![false-accept rate against overlap](false_accepts.svg)\n";
 
     // Missed intervals.
     std::vector<std::string> mhead{"polygon", "radius", "method"};
@@ -393,18 +434,20 @@ struct Writer {
     for (std::size_t p = 0; p < spec.polygons.size(); ++p)
       for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
         for (int m = 0; m < 2; ++m) {
-          std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), std::string(method_name(m))};
+          std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]),
+                                       std::string(method_name(m))};
           for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
             DecisionTally t;
             for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(t, at(p, r, i, m, o).total);
-            row.push_back(t.missed ? significant(t.missed_radii_max, 2) + " (" + significant(t.missed_steps_max, 2) + ")"
-                                   : "-");
+            row.push_back(
+                t.missed ? significant(t.missed_radii_max, 2) + " (" + significant(t.missed_steps_max, 2) + ")" : "-");
           }
           mt.row(row);
         }
     md << "\n## Missed failing intervals\n\nThe longest failing interval the samples stepped over, as the fastest "
           "finger's travel over it in units of r, and in brackets as a fraction of the sample step (both "
-          "interpolations; `-`: none missed).\n\n" << mt.markdown();
+          "interpolations; `-`: none missed).\n\n"
+       << mt.markdown();
 
     // Graph effects.
     std::vector<std::string> ghead{"polygon", "radius", "method", "interpolation", "exact"};
@@ -415,7 +458,8 @@ struct Writer {
         for (int m = 0; m < 3; ++m)
           for (std::size_t i = 0; i < spec.interpolations.size(); ++i) {
             const std::vector<std::string> lead{spec.polygons[p].name, radius_text(spec.radius_factors[r]),
-                                                std::string(method_name(m)), std::string(to_string(spec.interpolations[i]))};
+                                                std::string(method_name(m)),
+                                                std::string(to_string(spec.interpolations[i]))};
             std::vector<std::string> e = lead, l = lead;
             e.push_back(fixed(mean_edges(at(p, r, i, m, 0).exact_runs)));
             l.push_back(fixed(mean_largest(at(p, r, i, m, 0).exact_runs)));
@@ -427,9 +471,10 @@ struct Writer {
             gl.row(l);
           }
     md << "\n## Grasp-graph edges (the quantity of Table 3.2)\n\nMean over runs, of "
-       << spec.grasps * (spec.grasps - 1) / 2 << "; `combined` is the union graph M_p + M_s.\n\n" << ge.markdown()
-       << "\n## Largest connected component (the quantity of Table 3.3)\n\nMean over runs, of " << spec.grasps
-       << " grasps.\n\n" << gl.markdown();
+       << spec.grasps * (spec.grasps - 1) / 2 << "; `combined` is the union graph M_p + M_s.\n\n"
+       << ge.markdown() << "\n## Largest connected component (the quantity of Table 3.3)\n\nMean over runs, of "
+       << spec.grasps << " grasps.\n\n"
+       << gl.markdown();
 
     if (spec.timing) {
       std::vector<std::string> thead{"polygon", "radius", "method", "exact µs"};
@@ -441,8 +486,8 @@ struct Writer {
             DecisionTally base;
             for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(base, at(p, r, i, m, 0).total);
             const double exact = per_decision_us(base.exact_ns, base.pairs);
-            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]), std::string(method_name(m)),
-                                         significant(exact, 3)};
+            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]),
+                                         std::string(method_name(m)), significant(exact, 3)};
             for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
               DecisionTally t;
               for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(t, at(p, r, i, m, o).total);

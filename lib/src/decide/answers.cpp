@@ -4,18 +4,24 @@ namespace regrasp {
 
 std::string_view to_string(Verdict v) {
   switch (v) {
-    case Verdict::valid: return "valid";
-    case Verdict::invalid: return "invalid";
-    case Verdict::degenerate: return "degenerate";
+    case Verdict::valid:
+      return "valid";
+    case Verdict::invalid:
+      return "invalid";
+    case Verdict::degenerate:
+      return "degenerate";
   }
   return "invalid";
 }
 
 std::string_view to_string(Clearance c) {
   switch (c) {
-    case Clearance::free: return "free";
-    case Clearance::collides: return "collides";
-    case Clearance::undecided: return "undecided";
+    case Clearance::free:
+      return "free";
+    case Clearance::collides:
+      return "collides";
+    case Clearance::undecided:
+      return "undecided";
   }
   return "undecided";
 }

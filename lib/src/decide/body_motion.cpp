@@ -11,9 +11,12 @@ namespace regrasp {
 
 std::string_view to_string(MotionKind kind) {
   switch (kind) {
-    case MotionKind::move: return "move";
-    case MotionKind::regrasp: return "regrasp";
-    case MotionKind::combined: return "combined";
+    case MotionKind::move:
+      return "move";
+    case MotionKind::regrasp:
+      return "regrasp";
+    case MotionKind::combined:
+      return "combined";
   }
   return "?";
 }
@@ -112,8 +115,9 @@ std::array<double, 4> BodyMotion::fingers_at(double t) const {
 }
 
 Verdict motion_verdict(const MotionClearance& m) {
-  return m.clearance == Clearance::free ? Verdict::valid : m.clearance == Clearance::collides ? Verdict::invalid
-                                                                                               : Verdict::degenerate;
+  return m.clearance == Clearance::free       ? Verdict::valid
+         : m.clearance == Clearance::collides ? Verdict::invalid
+                                              : Verdict::degenerate;
 }
 
 std::int64_t move_intervals(double distance, double sd) { return intervals(distance, sd, "move"); }
@@ -129,10 +133,13 @@ MotionClearance sampled_motion_clearance(const MotionValidator& validator, const
   switch (motion.kind) {
     case BodyMotion::Kind::move: {
       const std::int64_t n = move_intervals(distance, sd);
-      walk(validator, environment, n, 0, [&](std::int64_t k) {
-        const double t = fraction(k, n);
-        return Sample{motion.placement(t), motion.fingers, t};
-      }, out);
+      walk(
+          validator, environment, n, 0,
+          [&](std::int64_t k) {
+            const double t = fraction(k, n);
+            return Sample{motion.placement(t), motion.fingers, t};
+          },
+          out);
       return out;
     }
     case BodyMotion::Kind::regrasp: {
@@ -151,19 +158,23 @@ MotionClearance sampled_motion_clearance(const MotionValidator& validator, const
     }
     case BodyMotion::Kind::combined: {
       std::int64_t regrasp = 0;
-      for (const Stage& s : motion.stages) regrasp = std::max(regrasp, regrasp_intervals(s.travel_length(boundary), sd));
+      for (const Stage& s : motion.stages)
+        regrasp = std::max(regrasp, regrasp_intervals(s.travel_length(boundary), sd));
       std::int64_t n = std::max(move_intervals(distance, sd), parts * regrasp);
       n = (n + parts - 1) / parts * parts;
       const std::int64_t per_part = n / parts;
-      walk(validator, environment, n, 0, [&](std::int64_t k) {
-        // The regrasp's own sample j lies in stage ⌊j / per_part⌋ (the last sample ends the last stage).
-        const std::int64_t j = motion.backwards ? n - k : k;
-        const std::int64_t s = std::min(parts - 1, j / per_part);
-        const double u = fraction(j - s * per_part, per_part);
-        const double t = fraction(k, n);
-        return Sample{motion.placement(t), stage_fingers(motion.stages[static_cast<std::size_t>(s)], u), t,
-                      static_cast<int>(s), u};
-      }, out);
+      walk(
+          validator, environment, n, 0,
+          [&](std::int64_t k) {
+            // The regrasp's own sample j lies in stage ⌊j / per_part⌋ (the last sample ends the last stage).
+            const std::int64_t j = motion.backwards ? n - k : k;
+            const std::int64_t s = std::min(parts - 1, j / per_part);
+            const double u = fraction(j - s * per_part, per_part);
+            const double t = fraction(k, n);
+            return Sample{motion.placement(t), stage_fingers(motion.stages[static_cast<std::size_t>(s)], u), t,
+                          static_cast<int>(s), u};
+          },
+          out);
       return out;
     }
   }

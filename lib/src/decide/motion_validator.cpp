@@ -17,7 +17,8 @@ MotionClearance MotionValidator::check_motion(const Environment& environment, co
 }
 
 std::vector<MotionClearance> MotionValidator::check_orders_motion(const Environment& environment, const Placement& at,
-                                                                  const RegraspMotion& motion, const std::vector<Order>& orders,
+                                                                  const RegraspMotion& motion,
+                                                                  const std::vector<Order>& orders,
                                                                   std::vector<MotionCertificate>* certificates) const {
   std::vector<MotionClearance> out;
   if (certificates) certificates->assign(orders.size(), {});

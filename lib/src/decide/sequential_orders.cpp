@@ -78,7 +78,8 @@ SequentialAnswer decide_all_orders(const SequentialStageDecision& decide) {
 
 RegraspAnswer decide_order(const RegraspMotion& motion, const Order& order,
                            const std::function<RegraspAnswer(const Stage&)>& decide) {
-  return decide_order(order, [&](int finger, unsigned moved) { return decide(sequential_stage(motion, finger, moved)); });
+  return decide_order(order,
+                      [&](int finger, unsigned moved) { return decide(sequential_stage(motion, finger, moved)); });
 }
 
 SequentialAnswer decide_all_orders(const RegraspMotion& motion,

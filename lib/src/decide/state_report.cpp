@@ -21,7 +21,8 @@ StateReport approximate_report(const Problem& problem, const Grasp& grasp) {
     StateReport::Finger& r = out.fingers[i];
     // Features alternate S_0, A_1, S_1, A_2, …: feature 2i is edge i, 2j − 1 the arc at vertex j.
     r.on_arc = f[i].feature % 2 == 1;
-    r.index = r.on_arc ? static_cast<std::size_t>((f[i].feature + 1) / 2) % n : static_cast<std::size_t>(f[i].feature / 2);
+    r.index =
+        r.on_arc ? static_cast<std::size_t>((f[i].feature + 1) / 2) % n : static_cast<std::size_t>(f[i].feature / 2);
     if (grasp[i].is_parameter()) r.parameter = grasp[i].parameter().value;
     r.contact = {f[i].contact.x, f[i].contact.y};
     r.normal = {f[i].normal.x, f[i].normal.y};

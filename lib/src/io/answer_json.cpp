@@ -35,8 +35,11 @@ json certificate_to_json(const Certificate& c) {
   for (const CertifiedStage& s : c.stages) {
     json ranges = json::array();
     for (const auto& r : s.ranges) ranges.push_back({to_string(Rational(r[0])), to_string(Rational(r[1]))});
-    stages.push_back({{"stage", s.stage}, {"cofactor_sign", s.cofactor_sign}, {"distances", "above 2r"},
-                      {"precision", s.precision}, {"ranges", ranges}});
+    stages.push_back({{"stage", s.stage},
+                      {"cofactor_sign", s.cofactor_sign},
+                      {"distances", "above 2r"},
+                      {"precision", s.precision},
+                      {"ranges", ranges}});
   }
   json out{{"stages", stages}};
   if (c.order) out["order"] = *c.order;
@@ -50,14 +53,18 @@ std::string condition_text(Condition c) {
 }
 
 json degeneracy_to_json(const Degeneracy& d) {
-  const std::string condition = d.condition           ? condition_text(*d.condition)
+  const std::string condition = d.condition            ? condition_text(*d.condition)
                                 : d.all_cofactors_flip ? "all four cofactors change sign at one instant"
                                                        : "";
-  json out{{"stage", d.stage}, {"t_range", {d.t0, d.t1}}, {"condition", condition}, {"precision", d.precision},
+  json out{{"stage", d.stage},
+           {"t_range", {d.t0, d.t1}},
+           {"condition", condition},
+           {"precision", d.precision},
            {"enclosure", d.enclosure}};
   if (d.order) out["order"] = *d.order;
-  out["zero_nearby"] = d.nearby_finger < 0 ? json()
-                                           : json{{"finger", d.nearby_finger}, {"within", "2^-" + std::to_string(d.nearby_bits)}};
+  out["zero_nearby"] = d.nearby_finger < 0
+                           ? json()
+                           : json{{"finger", d.nearby_finger}, {"within", "2^-" + std::to_string(d.nearby_bits)}};
   return out;
 }
 
@@ -116,8 +123,8 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
     for (const SeparationCheck& c : certificate->separations)
       least = std::min(least, c.gap / std::hypot(c.n[0], c.n[1]) * (1 - 0x1p-40));
     if (least == std::numeric_limits<double>::infinity()) least = 0;
-    out["certificate"] = {{"checks", certificate->checks.size()}, {"least_clearance", least},
-                          {"clearances", clearances}};
+    out["certificate"] = {
+        {"checks", certificate->checks.size()}, {"least_clearance", least}, {"clearances", clearances}};
     if (!certificate->swept.empty()) {
       json swept = json::array();
       for (const SweptCheck& c : certificate->swept) swept.push_back({c.t, c.until, c.target, c.part, c.gap});

@@ -3,17 +3,18 @@
 #include <cstdio>
 #include <sstream>
 
-
 namespace regrasp {
 
 namespace {
 
 nlohmann::json summary_json(const ComponentSummary& s) {
-  return {{"edges", s.edges}, {"components", s.components}, {"largest_component", s.largest},
-          {"component_sizes", s.sizes}};
+  return {
+      {"edges", s.edges}, {"components", s.components}, {"largest_component", s.largest}, {"component_sizes", s.sizes}};
 }
 
-double per(std::int64_t count, std::size_t valid) { return valid ? static_cast<double>(count) / static_cast<double>(valid) : 0.0; }
+double per(std::int64_t count, std::size_t valid) {
+  return valid ? static_cast<double>(count) / static_cast<double>(valid) : 0.0;
+}
 
 }  // namespace
 
@@ -23,12 +24,14 @@ nlohmann::json graph_json(const GraspGraph& graph) {
   nlohmann::json seq = summary_json(graph.sequential);
   std::int64_t orders = 0;
   for (const auto& p : graph.pairs) orders += static_cast<std::int64_t>(p.orders.size());
-  seq["valid_orders_per_edge"] = graph.sequential.edges ? static_cast<double>(orders) / static_cast<double>(graph.sequential.edges) : 0.0;
+  seq["valid_orders_per_edge"] =
+      graph.sequential.edges ? static_cast<double>(orders) / static_cast<double>(graph.sequential.edges) : 0.0;
   return {{"grasps", n},
           {"pairs", graph.pairs.size()},
           {"attempts", c.attempts},
           {"attempts_per_grasp", per(c.attempts, n)},
-          {"rejected", {{"form_closure", per(c.form_closure, n)}, {"distance", per(c.distance, n)}, {"both", per(c.both, n)}}},
+          {"rejected",
+           {{"form_closure", per(c.form_closure, n)}, {"distance", per(c.distance, n)}, {"both", per(c.both, n)}}},
           {"parallel", summary_json(graph.parallel)},
           {"sequential", seq},
           {"combined", summary_json(graph.combined)}};
@@ -84,7 +87,8 @@ std::string graph_table(const GraspGraph& graph, const std::string& title) {
   std::ostringstream out;
   char buf[200];
   out << "Grasp graph: " << title << '\n';
-  std::snprintf(buf, sizeof buf, "%zu grasps from %lld draws: %.2f attempts per grasp; rejected per grasp: "
+  std::snprintf(buf, sizeof buf,
+                "%zu grasps from %lld draws: %.2f attempts per grasp; rejected per grasp: "
                 "form closure %.2f, distance %.2f, both %.2f\n\n",
                 n, static_cast<long long>(c.attempts), per(c.attempts, n), per(c.form_closure, n), per(c.distance, n),
                 per(c.both, n));

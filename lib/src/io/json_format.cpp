@@ -28,7 +28,8 @@ Rational rational_from_json(const nlohmann::json& value, std::string_view what) 
 }
 
 std::vector<RationalPoint> vertices_from_json(const nlohmann::json& value, std::string_view what) {
-  if (!value.is_array()) throw InputError(std::string(what) + ": expected an array of [x, y] vertices, got " + type_name(value));
+  if (!value.is_array())
+    throw InputError(std::string(what) + ": expected an array of [x, y] vertices, got " + type_name(value));
   std::vector<RationalPoint> out;
   out.reserve(value.size());
   for (std::size_t i = 0; i < value.size(); ++i) {
@@ -62,7 +63,8 @@ Grasp grasp_from_json(const nlohmann::json& value, std::string_view what) {
   if (!value.is_array() || value.size() != 4)
     throw InputError(std::string(what) + ": expected an array of four finger parameters");
   Grasp g;
-  for (std::size_t i = 0; i < 4; ++i) g[i] = FingerParameter::make(rational_from_json(value[i], at(what, i)), at(what, i));
+  for (std::size_t i = 0; i < 4; ++i)
+    g[i] = FingerParameter::make(rational_from_json(value[i], at(what, i)), at(what, i));
   return g;
 }
 
@@ -98,7 +100,8 @@ Grasp grasp_from_json(const nlohmann::json& value, const ConvexPolygon& polygon,
       g[i] = FingerPosition::at_vertex(polygon, integer("vertex"), rational_from_json(d[0], here + ".direction[0]"),
                                        rational_from_json(d[1], here + ".direction[1]"), here);
     } else {
-      throw InputError(here + ": an exact contact is {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}");
+      throw InputError(
+          here + ": an exact contact is {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}");
     }
   }
   return g;
@@ -128,8 +131,12 @@ nlohmann::json grasp_to_json(const Grasp& g) {
   nlohmann::json out = nlohmann::json::array();
   for (const FingerPosition& p : g) {
     switch (p.kind()) {
-      case FingerPosition::Kind::parameter: out.push_back(rational_to_json(p.parameter().exact)); break;
-      case FingerPosition::Kind::edge: out.push_back({{"edge", p.index()}, {"lambda", rational_to_json(p.lambda())}}); break;
+      case FingerPosition::Kind::parameter:
+        out.push_back(rational_to_json(p.parameter().exact));
+        break;
+      case FingerPosition::Kind::edge:
+        out.push_back({{"edge", p.index()}, {"lambda", rational_to_json(p.lambda())}});
+        break;
       case FingerPosition::Kind::vertex:
         out.push_back({{"vertex", p.index()}, {"direction", {rational_to_json(p.dx()), rational_to_json(p.dy())}}});
         break;
@@ -174,9 +181,10 @@ nlohmann::json environment_to_json(const Environment& e) {
       poly.push_back(nlohmann::json::array({rational_to_json(v.x), rational_to_json(v.y)}));
     obstacles.push_back(poly);
   }
-  return {{"bounds", nlohmann::json::array({nlohmann::json::array({rational_to_json(b.xmin), rational_to_json(b.ymin)}),
-                                            nlohmann::json::array({rational_to_json(b.xmax), rational_to_json(b.ymax)})})},
-          {"obstacles", obstacles}};
+  return {
+      {"bounds", nlohmann::json::array({nlohmann::json::array({rational_to_json(b.xmin), rational_to_json(b.ymin)}),
+                                        nlohmann::json::array({rational_to_json(b.xmax), rational_to_json(b.ymax)})})},
+      {"obstacles", obstacles}};
 }
 
 }  // namespace regrasp

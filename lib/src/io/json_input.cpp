@@ -19,12 +19,16 @@ void scan(std::string_view text, std::string_view what) {
     const char c = text[i];
     if (c == '\0') throw InputError(std::string(what) + ": a NUL byte at byte " + std::to_string(i + 1));
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
-    if (c == '"') in_string = true;
+    if (c == '"')
+      in_string = true;
     else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth)
         throw InputError(std::string(what) + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
@@ -53,7 +57,8 @@ std::string printable(std::string_view text) {
   return out;
 }
 
-nlohmann::json parse_json(std::string_view text, std::string_view what, nlohmann::json_sax<nlohmann::json>* first_pass) {
+nlohmann::json parse_json(std::string_view text, std::string_view what,
+                          nlohmann::json_sax<nlohmann::json>* first_pass) {
   using nlohmann::json;
   scan(text, what);
   // A syntax error stops the first pass quietly; the parse below names it.
@@ -62,15 +67,20 @@ nlohmann::json parse_json(std::string_view text, std::string_view what, nlohmann
   std::vector<std::set<std::string>> keys;
   auto callback = [&](int, json::parse_event_t event, json& parsed) {
     switch (event) {
-      case json::parse_event_t::object_start: keys.emplace_back(); break;
-      case json::parse_event_t::object_end: keys.pop_back(); break;
+      case json::parse_event_t::object_start:
+        keys.emplace_back();
+        break;
+      case json::parse_event_t::object_end:
+        keys.pop_back();
+        break;
       case json::parse_event_t::key: {
         const std::string& key = parsed.get_ref<const std::string&>();
         if (!keys.back().insert(key).second)
           throw InputError(std::string(what) + ": the key \"" + printable(key) + "\" appears twice in one object");
         break;
       }
-      default: break;
+      default:
+        break;
     }
     return true;
   };

@@ -44,8 +44,9 @@ class QueryShape : public nlohmann::json_sax<json> {
   }
   bool start_array(std::size_t) override {
     value();
-    const bool vertices = levels_.size() == 1 ? field_ == "polygon"
-                                              : levels_.size() == 2 && field_ == "polygon" && levels_.back().key == "vertices";
+    const bool vertices = levels_.size() == 1
+                              ? field_ == "polygon"
+                              : levels_.size() == 2 && field_ == "polygon" && levels_.back().key == "vertices";
     levels_.push_back({true, long_inside() || vertices, 0});
     return true;
   }

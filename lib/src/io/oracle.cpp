@@ -20,7 +20,8 @@ Problem problem_from_json(const json& polygon, const json& radius) {
   ConvexPolygon poly = [&] {
     if (polygon.is_string()) {
       auto builtin = builtin_polygon(polygon.get<std::string>());
-      if (!builtin) throw InputError("polygon: \"" + polygon.get<std::string>() + "\" is not a built-in polygon (P1-P4)");
+      if (!builtin)
+        throw InputError("polygon: \"" + polygon.get<std::string>() + "\" is not a built-in polygon (P1-P4)");
       return std::move(*builtin);
     }
     return ConvexPolygon(polygon_from_json(polygon, "polygon"));
@@ -36,10 +37,10 @@ Problem problem_from_json(const json& polygon, const json& radius) {
 namespace {
 
 const std::set<std::string> kGraspFields{"id", "polygon", "radius", "query", "grasp"};
-const std::set<std::string> kRegraspFields{"id",    "polygon", "radius",        "query",       "method",   "from",
-                                           "to",    "order",   "mapping",       "interpolation", "environment",
-                                           "placement"};
-const std::set<std::string> kMoveFields{"id", "polygon", "radius", "query", "grasp", "from", "to", "environment", "rotation"};
+const std::set<std::string> kRegraspFields{"id", "polygon", "radius",  "query",         "method",      "from",
+                                           "to", "order",   "mapping", "interpolation", "environment", "placement"};
+const std::set<std::string> kMoveFields{"id",   "polygon", "radius",      "query",   "grasp",
+                                        "from", "to",      "environment", "rotation"};
 
 const json& required(const json& q, const char* field) {
   if (!q.contains(field)) throw InputError(std::string("missing field \"") + field + "\"");
@@ -91,9 +92,17 @@ RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among
   const Grasp from = grasp_from_json(required(q, "from"), problem.polygon, "from");
   const Grasp to = grasp_from_json(required(q, "to"), problem.polygon, "to");
   const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
-  const Interpolation interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
+  const Interpolation interpolation =
+      parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
   const Permutation pi = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(from, to, interpolation, method, rule);
-  return {method, order, contacts, from, to, rule, interpolation, pi,
+  return {method,
+          order,
+          contacts,
+          from,
+          to,
+          rule,
+          interpolation,
+          pi,
           contacts ? RegraspMotion::make(from, to, pi, interpolation, "from/to", problem)
                    : RegraspMotion::make(from, to, pi, interpolation, "from/to")};
 }
@@ -168,8 +177,9 @@ void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
   std::optional<Environment> environment;
   std::optional<Placement> placement;
   if (q.contains("environment") != q.contains("placement"))
-    throw InputError(q.contains("environment") ? "missing field \"placement\" (a regrasp among obstacles is made at one)"
-                                               : "missing field \"environment\" (a placement places the body among obstacles)");
+    throw InputError(q.contains("environment")
+                         ? "missing field \"placement\" (a regrasp among obstacles is made at one)"
+                         : "missing field \"environment\" (a placement places the body among obstacles)");
   if (q.contains("environment")) {
     environment.emplace(environment_from_query(q["environment"], "environment"));
     placement = placement_from_json(q["placement"], "placement");
@@ -178,8 +188,8 @@ void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
   out["method"] = to_string(r.method);
   out["mapping"] = r.mapping;
   if (r.method == Method::parallel || r.order) {
-    const RegraspAnswer a = r.method == Method::parallel ? checker.check_parallel(r.motion)
-                                                         : checker.check_sequential(r.motion, *r.order);
+    const RegraspAnswer a =
+        r.method == Method::parallel ? checker.check_parallel(r.motion) : checker.check_sequential(r.motion, *r.order);
     out["verdict"] = to_string(a.verdict);
     if (r.order) out["order"] = *r.order;
     add_proof_to_json(out, a);
@@ -219,7 +229,9 @@ void Oracle::answer_orders(const MotionValidator& motions, const Environment& en
   out["collision"] = {{"orders", per_order}};
   out["valid_orders"] = free_orders;
   if (a.verdict == Verdict::valid)
-    out["verdict"] = to_string(!free_orders.empty() ? Verdict::valid : undecided ? Verdict::degenerate : Verdict::invalid);
+    out["verdict"] = to_string(!free_orders.empty() ? Verdict::valid
+                               : undecided          ? Verdict::degenerate
+                                                    : Verdict::invalid);
 }
 
 namespace {
@@ -272,7 +284,8 @@ json mapping_candidates(const RegraspRequest& r) {
   for (const Permutation& pi : all_permutations()) {
     Rational largest(0), sum(0);
     for (int i = 0; i < 4; ++i) {
-      const Rational d = abs(signed_travel(r.from[i].parameter().exact, r.to[pi[i]].parameter().exact, r.interpolation));
+      const Rational d =
+          abs(signed_travel(r.from[i].parameter().exact, r.to[pi[i]].parameter().exact, r.interpolation));
       largest = std::max(largest, d);
       sum += d;
     }
@@ -333,8 +346,9 @@ json Oracle::explain(const json& q) {
   if (!q.is_object()) throw InputError("a query must be a JSON object");
   const std::string query = string_field(q, "query", "");
   if (query != "grasp" && query != "regrasp")
-    throw InputError(q.contains("query") ? "query: explain takes a \"grasp\" or a \"regrasp\" query, not \"" + query + "\""
-                                         : "missing field \"query\" (\"grasp\" or \"regrasp\")");
+    throw InputError(q.contains("query")
+                         ? "query: explain takes a \"grasp\" or a \"regrasp\" query, not \"" + query + "\""
+                         : "missing field \"query\" (\"grasp\" or \"regrasp\")");
   if (q.contains("environment") || q.contains("placement"))
     throw InputError("environment: explain takes a regrasp without obstacles");
   // The query itself, answered as `check` answers it (every field checked there), then its

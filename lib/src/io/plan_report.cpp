@@ -39,7 +39,8 @@ int path_regrasps(const PlanResult& plan) {
   return regrasps;
 }
 
-json plan_report_json(const PlanLabels& labels, const Roadmap& map, const GraspGraph& extended, const PlanResult& plan) {
+json plan_report_json(const PlanLabels& labels, const Roadmap& map, const GraspGraph& extended,
+                      const PlanResult& plan) {
   json steps = json::array();
   for (const PathStep& s : plan.steps) steps.push_back(step_json(extended, s));
   return {{"found", plan.found},
@@ -50,7 +51,8 @@ json plan_report_json(const PlanLabels& labels, const Roadmap& map, const GraspG
           {"method", labels.method},
           {"length", plan.length},
           {"regrasps", path_regrasps(plan)},
-          {"roadmap", {{"nodes", map.nodes.size()}, {"edges", map.edges.size()}, {"components", map.components.components}}},
+          {"roadmap",
+           {{"nodes", map.nodes.size()}, {"edges", map.edges.size()}, {"components", map.components.components}}},
           {"start_connections", plan.start_connections},
           {"goal_connections", plan.goal_connections},
           {"steps", std::move(steps)}};

@@ -143,7 +143,8 @@ class Renderer {
       for (++k; k < lines.size() && !blank(lines[k]) && !item(lines[k]) && indent(lines[k]) > depth; ++k)
         join(text, '\n', lines[k].substr(indent(lines[k])));
       out.append("<li>").append(inline_text(text));
-      if (k < lines.size() && item(lines[k]) && indent(lines[k]) > depth) out.append("\n").append(list(lines, k, indent(lines[k])));
+      if (k < lines.size() && item(lines[k]) && indent(lines[k]) > depth)
+        out.append("\n").append(list(lines, k, indent(lines[k])));
       out += "</li>\n";
     }
     return out.append("</").append(tag).append(">\n");
@@ -238,7 +239,8 @@ std::string report_html(const Files& files, const std::vector<std::string>& docu
       << "th, td { border: 1px solid #bbb; padding: 0.2em 0.5em; }\n"
       << "th { background: #eee; } .right { text-align: right; } .center { text-align: center; }\n"
       << "blockquote { border-left: 4px solid #c93; margin: 1em 0; padding: 0.1em 1em; background: #fdf6e8; }\n"
-      << "code { background: #f3f3f3; padding: 0 0.2em; } pre { background: #f3f3f3; padding: 0.5em; overflow-x: auto; }\n"
+      << "code { background: #f3f3f3; padding: 0 0.2em; } pre { background: #f3f3f3; padding: 0.5em; overflow-x: auto; "
+         "}\n"
       << "figure { margin: 1em 0; } figcaption { font-size: 0.9em; color: #555; }\n"
       << "section + section { border-top: 2px solid #ddd; margin-top: 2em; }\n"
       << "</style>\n</head>\n<body>\n";
@@ -251,7 +253,8 @@ std::string report_html(const Files& files, const std::vector<std::string>& docu
   for (const std::string& name : documents) {
     const auto it = std::find_if(files.begin(), files.end(), [&](const auto& f) { return f.first == name; });
     if (it == files.end()) continue;
-    out << "<section id=\"" << section_id(name) << "\">\n" << markdown_html(it->second, svgs, documents) << "</section>\n";
+    out << "<section id=\"" << section_id(name) << "\">\n"
+        << markdown_html(it->second, svgs, documents) << "</section>\n";
   }
   out << "</body>\n</html>\n";
   return out.str();

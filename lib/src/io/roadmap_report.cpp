@@ -26,11 +26,14 @@ nlohmann::json roadmap_summary_json(const std::string& method, const Roadmap& ma
 nlohmann::json roadmap_full_json(const Roadmap& roadmap) {
   auto placement = [](const Placement& p) { return nlohmann::json::array({p.x, p.y, p.theta}); };
   nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();
-  for (const RoadmapNode& n : roadmap.nodes) nodes.push_back({{"placement", placement(n.placement)}, {"grasp", n.grasp}});
+  for (const RoadmapNode& n : roadmap.nodes)
+    nodes.push_back({{"placement", placement(n.placement)}, {"grasp", n.grasp}});
   for (const RoadmapEdge& e : roadmap.edges) {
     nlohmann::json hops = nlohmann::json::array();
     for (const RegraspHop& h : e.regrasps)
-      hops.push_back({{"from", h.from}, {"to", h.to}, {"mapping", h.mapping},
+      hops.push_back({{"from", h.from},
+                      {"to", h.to},
+                      {"mapping", h.mapping},
                       {"order", h.order ? nlohmann::json(*h.order) : nlohmann::json()}});
     edges.push_back({{"a", e.a},
                      {"b", e.b},
@@ -106,8 +109,8 @@ SavedRoadmap saved_roadmap_from_json(const nlohmann::json& f, std::string_view w
   if (!f.is_object() || f.value("format", "") != "regrasp roadmap")
     throw InputError(where + ": not a roadmap file (written by `regrasp roadmap --out`)");
   if (f.value("version", 0) != kVersion)
-    throw InputError(where + ": roadmap file version " + f.value("version", nlohmann::json()).dump() + ", this program reads " +
-                     std::to_string(kVersion));
+    throw InputError(where + ": roadmap file version " + f.value("version", nlohmann::json()).dump() +
+                     ", this program reads " + std::to_string(kVersion));
   try {
     SavedRoadmap s;
     s.polygon = f.at("polygon"), s.radius = f.at("radius");
@@ -127,7 +130,8 @@ SavedRoadmap saved_roadmap_from_json(const nlohmann::json& f, std::string_view w
     for (const nlohmann::json& one : g.at("grasps")) {
       Grasp grasp;
       for (int i = 0; i < 4; ++i)
-        grasp[i] = FingerParameter::make(parse_rational(one.at(i).get<std::string>(), "grasp_graph.grasps"), "grasp_graph.grasps");
+        grasp[i] = FingerParameter::make(parse_rational(one.at(i).get<std::string>(), "grasp_graph.grasps"),
+                                         "grasp_graph.grasps");
       s.graph.grasps.push_back(grasp);
     }
     const int n = static_cast<int>(s.graph.grasps.size());
@@ -145,7 +149,8 @@ SavedRoadmap saved_roadmap_from_json(const nlohmann::json& f, std::string_view w
     const nlohmann::json& m = f.at("roadmap");
     for (const nlohmann::json& node : m.at("node_list")) {
       const int grasp = node.at("grasp");
-      if (grasp < 0 || grasp >= n) throw InputError(where + ": roadmap.node_list: grasp " + std::to_string(grasp) + " is not one");
+      if (grasp < 0 || grasp >= n)
+        throw InputError(where + ": roadmap.node_list: grasp " + std::to_string(grasp) + " is not one");
       s.roadmap.nodes.push_back({placement_of(node.at("placement")), grasp});
     }
     const int nodes = static_cast<int>(s.roadmap.nodes.size());

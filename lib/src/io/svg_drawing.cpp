@@ -62,8 +62,9 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
     s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12)
       << "\" font-family=\"sans-serif\" font-size=\"13\">" << markup_escaped(request.title) << "</text>\n";
   if (!request.verdict.empty())
-    s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 30) << "\" font-family=\"sans-serif\" font-size=\"13\""
-      << (request.witness ? " fill=\"#c00\"" : "") << ">" << markup_escaped(request.verdict) << "</text>\n";
+    s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 30)
+      << "\" font-family=\"sans-serif\" font-size=\"13\"" << (request.witness ? " fill=\"#c00\"" : "") << ">"
+      << markup_escaped(request.verdict) << "</text>\n";
 
   s << "<polygon fill=\"#e8e8e8\" stroke=\"black\" stroke-width=\"1.5\" points=\"";
   for (const Vec2& v : problem.polygon.vertices()) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
@@ -92,8 +93,8 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
   auto finger = [&](const FingerPosition& p, int i, bool hollow) {
     const double at = approximate_parameter(b, p);
     const FingerState st = b.state(at);
-    s << "<circle cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\""
-      << num(r * scale) << "\" fill=\"" << (hollow ? "none" : kFingerColours[i]) << "\" fill-opacity=\"0.35\" stroke=\""
+    s << "<circle cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\"" << num(r * scale)
+      << "\" fill=\"" << (hollow ? "none" : kFingerColours[i]) << "\" fill-opacity=\"0.35\" stroke=\""
       << kFingerColours[i] << "\"" << (hollow ? " stroke-dasharray=\"3 2\"" : "") << "><title>finger " << i
       << " s=" << at << "</title></circle>\n";
     if (hollow) return;
@@ -123,12 +124,14 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
     for (int i = 0; i < 4; ++i) {
       const FingerState st = b.state(approximate_parameter(b, w.state[i]));
       const bool named = i == w.fingers[0] || i == w.fingers[1];
-      s << "<circle cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\"" << num(r * scale)
-        << "\" fill=\"" << (named ? "#c00" : "none") << "\" fill-opacity=\"0.3\" stroke=\"#c00\" stroke-width=\"2\"><title>finger "
-        << i << " at the witness: " << markup_escaped(w.label) << "</title></circle>\n";
+      s << "<circle cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\""
+        << num(r * scale) << "\" fill=\"" << (named ? "#c00" : "none")
+        << "\" fill-opacity=\"0.3\" stroke=\"#c00\" stroke-width=\"2\"><title>finger " << i
+        << " at the witness: " << markup_escaped(w.label) << "</title></circle>\n";
       const Vec2 tip = st.contact + (2.5 * r) * st.normal;
-      s << "<line x1=\"" << num(f.x(st.contact.x)) << "\" y1=\"" << num(f.y(st.contact.y)) << "\" x2=\"" << num(f.x(tip.x))
-        << "\" y2=\"" << num(f.y(tip.y)) << "\" stroke=\"#c00\" stroke-width=\"1.5\" stroke-dasharray=\"2 2\"/>\n";
+      s << "<line x1=\"" << num(f.x(st.contact.x)) << "\" y1=\"" << num(f.y(st.contact.y)) << "\" x2=\""
+        << num(f.x(tip.x)) << "\" y2=\"" << num(f.y(tip.y))
+        << "\" stroke=\"#c00\" stroke-width=\"1.5\" stroke-dasharray=\"2 2\"/>\n";
     }
   }
   s << "</svg>\n";
@@ -148,8 +151,8 @@ std::string svg_scene(const Problem& problem, const Environment& environment, co
     << "<rect x=\"" << num(f.x(b[0])) << "\" y=\"" << num(f.y(b[3])) << "\" width=\"" << num((b[2] - b[0]) * scale)
     << "\" height=\"" << num((b[3] - b[1]) * scale) << "\" fill=\"none\" stroke=\"black\" stroke-width=\"2\"/>\n";
   if (!title.empty())
-    s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12) << "\" font-family=\"sans-serif\" font-size=\"13\">"
-      << markup_escaped(title) << "</text>\n";
+    s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height + 12)
+      << "\" font-family=\"sans-serif\" font-size=\"13\">" << markup_escaped(title) << "</text>\n";
   auto polygon = [&](const std::vector<Vec2>& points, const char* fill, const std::string& tip) {
     s << "<polygon fill=\"" << fill << "\" stroke=\"black\" stroke-width=\"1\" points=\"";
     for (const Vec2& v : points) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
@@ -185,9 +188,12 @@ std::string svg_scene(const Problem& problem, const Environment& environment, co
     const std::string on = fraction(static_cast<double>(k) / static_cast<double>(n));
     const std::string off = fraction(static_cast<double>(k + 1) / static_cast<double>(n));
     const std::string times = k == 0 ? (n == 1 ? "0" : "0;" + off) : k + 1 == n ? "0;" + on : "0;" + on + ";" + off;
-    const std::string values = k == 0 ? (n == 1 ? "inline" : "inline;none") : k + 1 == n ? "none;inline" : "none;inline;none";
-    s << "<g display=\"" << (k == 0 ? "inline" : "none") << "\"><animate attributeName=\"display\" calcMode=\"discrete\" dur=\""
-      << cycle << "\" repeatCount=\"indefinite\" keyTimes=\"" << times << "\" values=\"" << values << "\"/>\n";
+    const std::string values = k == 0       ? (n == 1 ? "inline" : "inline;none")
+                               : k + 1 == n ? "none;inline"
+                                            : "none;inline;none";
+    s << "<g display=\"" << (k == 0 ? "inline" : "none")
+      << "\"><animate attributeName=\"display\" calcMode=\"discrete\" dur=\"" << cycle
+      << "\" repeatCount=\"indefinite\" keyTimes=\"" << times << "\" values=\"" << values << "\"/>\n";
     body(animation.frames[k]);
     s << "</g>\n";
   }

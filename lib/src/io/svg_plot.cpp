@@ -63,9 +63,9 @@ std::string svg_panel_grid(const std::vector<PlotPanel>& panels, const PlotLayou
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height)
       << "\" viewBox=\"0 0 " << num(width) << ' ' << num(height) << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << num(width / 2) << "\" y=\"20\" text-anchor=\"middle\" font-size=\"15\">" << markup_escaped(layout.title)
-      << "</text>\n<text x=\"" << num(width / 2) << "\" y=\"38\" text-anchor=\"middle\" fill=\"#555\">"
-      << markup_escaped(layout.note) << "</text>\n";
+      << "<text x=\"" << num(width / 2) << "\" y=\"20\" text-anchor=\"middle\" font-size=\"15\">"
+      << markup_escaped(layout.title) << "</text>\n<text x=\"" << num(width / 2)
+      << "\" y=\"38\" text-anchor=\"middle\" fill=\"#555\">" << markup_escaped(layout.note) << "</text>\n";
 
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const double ox = static_cast<double>(k % columns) * kPanelWidth;
@@ -125,7 +125,8 @@ std::string svg_panel_grid(const std::vector<PlotPanel>& panels, const PlotLayou
       const double x = 20 + static_cast<double>(k % 2) * (width / 2), y = ly + kLegendRow * static_cast<double>(k / 2);
       svg << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 28) << "\" y2=\"" << num(y)
           << "\" stroke=\"" << s.colour << "\" stroke-width=\"1.6\"" << (s.dashed ? " stroke-dasharray=\"5 3\"" : "")
-          << "/>\n<text x=\"" << num(x + 34) << "\" y=\"" << num(y + 4) << "\">" << markup_escaped(s.label) << "</text>\n";
+          << "/>\n<text x=\"" << num(x + 34) << "\" y=\"" << num(y + 4) << "\">" << markup_escaped(s.label)
+          << "</text>\n";
     }
   }
   svg << "</svg>\n";

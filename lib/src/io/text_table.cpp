@@ -16,7 +16,6 @@ std::vector<std::string> split_commas(const std::string& text) {
   return parts;
 }
 
-
 TextTable::TextTable(std::vector<std::string> header, std::size_t text_columns)
     : header_(std::move(header)), text_columns_(text_columns) {}
 

@@ -14,7 +14,9 @@ using model_detail::Bounds;
 
 Rational cross(const RationalPoint& a, const RationalPoint& b) { return a.x * b.y - a.y * b.x; }
 Rational dot(const RationalPoint& a, const RationalPoint& b) { return a.x * b.x + a.y * b.y; }
-bool same_direction(const RationalPoint& a, const RationalPoint& b) { return sgn(cross(a, b)) == 0 && sgn(dot(a, b)) > 0; }
+bool same_direction(const RationalPoint& a, const RationalPoint& b) {
+  return sgn(cross(a, b)) == 0 && sgn(dot(a, b)) > 0;
+}
 
 // A point of the offset boundary as the walk sees it: on an edge at λ, or on a vertex's arc
 // with an outward direction.
@@ -36,7 +38,8 @@ Spot start_spot(const ConvexPolygon& p, const FingerPosition& c) {
 
 // The legs of the counter-clockwise walk from a to b (canonical, on different features or
 // behind one another), zero-length legs left out.
-std::vector<ContactLeg> counter_clockwise_legs(const ConvexPolygon& p, const FingerPosition& a, const FingerPosition& b) {
+std::vector<ContactLeg> counter_clockwise_legs(const ConvexPolygon& p, const FingerPosition& a,
+                                               const FingerPosition& b) {
   const std::size_t n = p.size();
   std::vector<ContactLeg> legs;
   Spot at = start_spot(p, a);
@@ -185,8 +188,9 @@ ContactRoute contact_route(const ConvexPolygon& p, const Rational& squared_radiu
     sign = d.sign();
   }
   if (sign == 0)
-    throw InputError(std::string(what) + ": the two ways round between these contacts are too close in length to choose "
-                                         "the shorter (at 4096 bits)");
+    throw InputError(std::string(what) +
+                     ": the two ways round between these contacts are too close in length to choose "
+                     "the shorter (at 4096 bits)");
   if (sign > 0) {
     route.counter_clockwise = false;
     route.legs = reversed(counter_clockwise_legs(p, b, a));

@@ -52,8 +52,7 @@ int orientation(const RationalPoint& a, const RationalPoint& b, const RationalPo
 
 ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::move(vertices)) {
   const std::size_t n = exact_.size();
-  if (n < 3)
-    throw InputError("polygon: needs at least 3 vertices, got " + std::to_string(n));
+  if (n < 3) throw InputError("polygon: needs at least 3 vertices, got " + std::to_string(n));
   // Linear in n (docs/model.md §1): every turn strictly left, and the edge directions going round
   // exactly once — which together are strict convexity (so the vertices are distinct), and also
   // reject a pentagram, whose consecutive turns are all left but go round twice.
@@ -64,7 +63,8 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
     auto before = [&](std::size_t a, std::size_t b) {
       return exact_[a].x < exact_[b].x || (exact_[a].x == exact_[b].x && exact_[a].y < exact_[b].y);
     };
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return before(a, b) || (!before(b, a) && a < b); });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return before(a, b) || (!before(b, a) && a < b); });
     for (std::size_t k = 0; k + 1 < n; ++k)
       if (exact_[order[k]] == exact_[order[k + 1]])
         throw InputError("polygon: " + describe(exact_, order[k + 1]) + " repeats vertex " + std::to_string(order[k]));

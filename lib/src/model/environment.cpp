@@ -53,7 +53,8 @@ Obstacle::Obstacle(std::vector<RationalPoint> vertices, std::string_view what) :
   if (n < 3) throw InputError(w + ": an obstacle needs at least 3 vertices, got " + std::to_string(n));
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
-      if (exact_[i] == exact_[j]) throw InputError(w + ": " + vertex_text(exact_, j) + " repeats vertex " + std::to_string(i));
+      if (exact_[i] == exact_[j])
+        throw InputError(w + ": " + vertex_text(exact_, j) + " repeats vertex " + std::to_string(i));
   for (std::size_t i = 0; i < n; ++i)
     if (orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]) == 0)
       throw InputError(w + ": " + vertex_text(exact_, i) + " is collinear with its neighbours; remove it");
@@ -96,7 +97,8 @@ Environment::Environment(BoundingRectangle bounds, std::vector<Obstacle> obstacl
       {{"xmin", &bounds_.xmin}, {"ymin", &bounds_.ymin}, {"xmax", &bounds_.xmax}, {"ymax", &bounds_.ymax}}};
   for (const auto& [name, value] : corners)
     if (!(std::fabs(to_double(*value)) <= 1e300))
-      throw InputError(w + ": bounds " + name + " " + to_message_string(*value) + " is too large for double precision (at most 1e300)");
+      throw InputError(w + ": bounds " + name + " " + to_message_string(*value) +
+                       " is too large for double precision (at most 1e300)");
   for (std::size_t k = 0; k < 4; ++k) bounds_enclosures_[k] = {down(*corners[k].second), up(*corners[k].second)};
   if (!(to_double(bounds_.xmin) < to_double(bounds_.xmax)) || !(to_double(bounds_.ymin) < to_double(bounds_.ymax)))
     throw InputError(w + ": bounds are too narrow for double precision (their ends round to one double)");

@@ -57,8 +57,10 @@ std::array<int, 4> standing_order(const std::array<int, 4>& rank) {
 }  // namespace
 
 bool keeps_cyclic_order(const Grasp& from, const Grasp& to, const Permutation& pi) {
-  const auto before = standing_order(ranks({&from[0].parameter().exact, &from[1].parameter().exact, &from[2].parameter().exact, &from[3].parameter().exact}));
-  const auto to_rank = ranks({&to[0].parameter().exact, &to[1].parameter().exact, &to[2].parameter().exact, &to[3].parameter().exact});
+  const auto before = standing_order(ranks({&from[0].parameter().exact, &from[1].parameter().exact,
+                                            &from[2].parameter().exact, &from[3].parameter().exact}));
+  const auto to_rank =
+      ranks({&to[0].parameter().exact, &to[1].parameter().exact, &to[2].parameter().exact, &to[3].parameter().exact});
   const auto after = standing_order({to_rank[pi[0]], to_rank[pi[1]], to_rank[pi[2]], to_rank[pi[3]]});
   return same_cycle(before, after);
 }
@@ -89,12 +91,15 @@ Permutation thesis_mapping(const Grasp& from, const Grasp& to, Interpolation int
     }
   std::array<std::array<std::optional<Rational>, 4>, 4> exact;
   auto travel = [&](int i, int j) -> const Rational& {
-    if (!exact[i][j]) exact[i][j] = abs(signed_travel(from[i].parameter().exact, to[j].parameter().exact, interpolation));
+    if (!exact[i][j])
+      exact[i][j] = abs(signed_travel(from[i].parameter().exact, to[j].parameter().exact, interpolation));
     return *exact[i][j];
   };
   // The cyclic-order test needs only the ranks of the parameters, computed once exactly.
-  const std::array<int, 4> from_rank = ranks({&from[0].parameter().exact, &from[1].parameter().exact, &from[2].parameter().exact, &from[3].parameter().exact});
-  const std::array<int, 4> to_rank = ranks({&to[0].parameter().exact, &to[1].parameter().exact, &to[2].parameter().exact, &to[3].parameter().exact});
+  const std::array<int, 4> from_rank = ranks(
+      {&from[0].parameter().exact, &from[1].parameter().exact, &from[2].parameter().exact, &from[3].parameter().exact});
+  const std::array<int, 4> to_rank =
+      ranks({&to[0].parameter().exact, &to[1].parameter().exact, &to[2].parameter().exact, &to[3].parameter().exact});
   const std::array<int, 4> by_from = standing_order(from_rank);
 
   const auto& perms = all_permutations();
@@ -106,7 +111,8 @@ Permutation thesis_mapping(const Grasp& from, const Grasp& to, Interpolation int
       key.sum += approx[i][pi[i]];
       key.largest = std::max(key.largest, approx[i][pi[i]]);
     }
-    key.breaks_cycle = !same_cycle(by_from, standing_order({to_rank[pi[0]], to_rank[pi[1]], to_rank[pi[2]], to_rank[pi[3]]}));
+    key.breaks_cycle =
+        !same_cycle(by_from, standing_order({to_rank[pi[0]], to_rank[pi[1]], to_rank[pi[2]], to_rank[pi[3]]}));
     return key;
   };
   auto exact_sum = [&](MappingKey& key) -> const Rational& {

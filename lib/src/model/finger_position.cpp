@@ -36,8 +36,8 @@ FingerParameter FingerParameter::make(double s, std::string_view what) {
 
 FingerPosition FingerPosition::on_edge(const ConvexPolygon& p, long edge, Rational lambda, std::string_view what) {
   if (edge < 0 || static_cast<std::size_t>(edge) >= p.size())
-    throw InputError(std::string(what) + ": edge " + std::to_string(edge) + " does not exist; the polygon has edges 0-" +
-                     std::to_string(p.size() - 1));
+    throw InputError(std::string(what) + ": edge " + std::to_string(edge) +
+                     " does not exist; the polygon has edges 0-" + std::to_string(p.size() - 1));
   if (sgn(lambda) < 0 || lambda > 1)
     throw InputError(std::string(what) + ": lambda " + to_message_string(lambda) + " is outside [0, 1]");
   FingerPosition c;
@@ -45,11 +45,12 @@ FingerPosition FingerPosition::on_edge(const ConvexPolygon& p, long edge, Ration
   return c;
 }
 
-FingerPosition FingerPosition::at_vertex(const ConvexPolygon& p, long vertex, Rational dx, Rational dy, std::string_view what) {
+FingerPosition FingerPosition::at_vertex(const ConvexPolygon& p, long vertex, Rational dx, Rational dy,
+                                         std::string_view what) {
   const std::size_t n = p.size();
   if (vertex < 0 || static_cast<std::size_t>(vertex) >= n)
-    throw InputError(std::string(what) + ": vertex " + std::to_string(vertex) + " does not exist; the polygon has vertices 0-" +
-                     std::to_string(n - 1));
+    throw InputError(std::string(what) + ": vertex " + std::to_string(vertex) +
+                     " does not exist; the polygon has vertices 0-" + std::to_string(n - 1));
   if (sgn(dx) == 0 && sgn(dy) == 0) throw InputError(std::string(what) + ": direction (0, 0) has no direction");
   const std::size_t j = static_cast<std::size_t>(vertex);
   // Outward normals of the edges before and after v_j, unnormalised: (e_y, −e_x).
@@ -106,8 +107,10 @@ FingerPosition FingerPosition::with_lambda(Rational lambda) const {
 bool same_position(const FingerPosition& a, const FingerPosition& b) {
   if (a.kind() != b.kind()) return false;
   switch (a.kind()) {
-    case FingerPosition::Kind::parameter: return a.parameter().exact == b.parameter().exact;
-    case FingerPosition::Kind::edge: return a.index() == b.index() && a.lambda() == b.lambda();
+    case FingerPosition::Kind::parameter:
+      return a.parameter().exact == b.parameter().exact;
+    case FingerPosition::Kind::edge:
+      return a.index() == b.index() && a.lambda() == b.lambda();
     case FingerPosition::Kind::vertex:
       // Directions are equal as directions: parallel and pointing the same way.
       return a.index() == b.index() && a.dx() * b.dy() == a.dy() * b.dx() && sgn(a.dx() * b.dx() + a.dy() * b.dy()) > 0;

@@ -28,8 +28,11 @@ double Problem::checked_radius(const FingerRadius& spec, const ConvexPolygon& po
   // r must be a positive normal double, and not so far from the polygon's size that the arcs
   // vanish in rounding or the boundary length overflows.
   if (!(r >= 1e-300) || !std::isfinite(r * 8) || !(r > polygon.diameter() * 1e-12))
-    throw InputError("radius: " + std::string(spec.is_relative() ? "d_P / " + to_message_string(spec.value()) : to_message_string(spec.value())) +
-                     " is outside what double precision can represent for this polygon (it must be at least 1e-300 and more than 1e-12 d_P, and 8r finite)");
+    throw InputError(
+        "radius: " +
+        std::string(spec.is_relative() ? "d_P / " + to_message_string(spec.value()) : to_message_string(spec.value())) +
+        " is outside what double precision can represent for this polygon (it must be at least 1e-300 and more than "
+        "1e-12 d_P, and 8r finite)");
   return r;
 }
 

@@ -11,7 +11,8 @@ std::string_view to_string(Interpolation i) { return i == Interpolation::shortes
 Interpolation parse_interpolation(std::string_view text, std::string_view what) {
   if (text == "shortest") return Interpolation::shortest;
   if (text == "direct") return Interpolation::direct;
-  throw InputError(std::string(what) + ": \"" + std::string(text) + "\" is not an interpolation; use \"shortest\" or \"direct\"");
+  throw InputError(std::string(what) + ": \"" + std::string(text) +
+                   "\" is not an interpolation; use \"shortest\" or \"direct\"");
 }
 
 Rational signed_travel(const Rational& a, const Rational& b, Interpolation interpolation) {
@@ -34,19 +35,22 @@ FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition
     return {a, b, std::move(d), dv, nullptr};
   }
   if (a.is_parameter() || b.is_parameter())
-    throw InputError(std::string(what) + ": a regrasp between exact contacts needs every finger given exactly (or every "
-                                         "finger by parameter)");
+    throw InputError(std::string(what) +
+                     ": a regrasp between exact contacts needs every finger given exactly (or every "
+                     "finger by parameter)");
   if (same_position(a, b)) return {a, b, Rational(0), 0.0, nullptr};
   if (a.kind() != FingerPosition::Kind::edge || b.kind() != FingerPosition::Kind::edge || a.index() != b.index())
-    throw InputError(std::string(what) + ": between exact contacts a finger stands or moves within one edge (both "
-                                         "contacts on the same edge); give the regrasp by parameters to pass a vertex");
+    throw InputError(std::string(what) +
+                     ": between exact contacts a finger stands or moves within one edge (both "
+                     "contacts on the same edge); give the regrasp by parameters to pass a vertex");
   Rational d = b.lambda() - a.lambda();
   const double dv = to_double(d);
   return {a, b, std::move(d), dv, nullptr};
 }
 
 FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
-                                   std::string_view what, const ConvexPolygon& polygon, const Rational& squared_radius) {
+                                   std::string_view what, const ConvexPolygon& polygon,
+                                   const Rational& squared_radius) {
   if (a.is_parameter() || b.is_parameter() || same_position(a, b)) return between(a, b, interpolation, what);
   // Two descriptions of one junction (a segment's end, the arc's end direction) stand; a vertex
   // contact at an end of its cone moves within the edge it ends, as that edge's contact.

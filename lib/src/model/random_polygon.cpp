@@ -10,7 +10,7 @@
 namespace regrasp {
 namespace {
 
-constexpr double kGrid = 1024.0;       // coordinates are multiples of 1/kGrid
+constexpr double kGrid = 1024.0;  // coordinates are multiples of 1/kGrid
 constexpr double kShortestEdge = 0.05;
 
 Rational on_grid(double v) { return ratio(std::lround(v * kGrid), static_cast<long>(kGrid)); }

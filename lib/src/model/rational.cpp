@@ -20,8 +20,8 @@ bool all_digits(std::string_view s) {
 }
 
 [[noreturn]] void bad_number(std::string_view text, std::string_view what, std::string_view why) {
-  throw InputError(std::string(what) + ": \"" + std::string(text) + "\" is not an exact number (" +
-                   std::string(why) + "); write an integer, a decimal such as \"-1.25\" or a fraction \"p/q\"");
+  throw InputError(std::string(what) + ": \"" + std::string(text) + "\" is not an exact number (" + std::string(why) +
+                   "); write an integer, a decimal such as \"-1.25\" or a fraction \"p/q\"");
 }
 
 mpz_class pow10(unsigned long e) {
@@ -45,7 +45,8 @@ Rational parse_rational(std::string_view text, std::string_view what) {
   if (auto slash = s.find('/'); slash != std::string_view::npos) {
     std::string_view num = s.substr(0, slash), den = s.substr(slash + 1);
     std::string_view num_digits = (!num.empty() && (num[0] == '-' || num[0] == '+')) ? num.substr(1) : num;
-    if (!all_digits(num_digits) || !all_digits(den)) bad_number(text, what, "a fraction needs integers on both sides of '/'");
+    if (!all_digits(num_digits) || !all_digits(den))
+      bad_number(text, what, "a fraction needs integers on both sides of '/'");
     mpz_class n(std::string(num_digits), 10), d(std::string(den), 10);
     if (d == 0) bad_number(text, what, "zero denominator");
     if (!num.empty() && num[0] == '-') n = -n;

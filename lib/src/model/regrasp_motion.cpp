@@ -21,10 +21,12 @@ RegraspMotion make_motion(const Grasp& from, const Grasp& to, const Permutation&
     const FingerPosition& a = from[i];
     const FingerPosition& b = to[mapping[i]];
     if (contacts && (a.is_parameter() || b.is_parameter()))
-      throw InputError(finger + ": a regrasp between exact contacts needs every finger given exactly (or every "
-                                "finger by parameter)");
-    m.fingers[i] = problem ? FingerTravel::between(a, b, interpolation, finger, problem->polygon, problem->squared_radius())
-                           : FingerTravel::between(a, b, interpolation, finger);
+      throw InputError(finger +
+                       ": a regrasp between exact contacts needs every finger given exactly (or every "
+                       "finger by parameter)");
+    m.fingers[i] = problem
+                       ? FingerTravel::between(a, b, interpolation, finger, problem->polygon, problem->squared_radius())
+                       : FingerTravel::between(a, b, interpolation, finger);
   }
   return m;
 }

@@ -9,9 +9,12 @@ namespace regrasp {
 
 std::string_view to_string(GraphKind kind) {
   switch (kind) {
-    case GraphKind::parallel: return "parallel";
-    case GraphKind::sequential: return "sequential";
-    default: return "combined";
+    case GraphKind::parallel:
+      return "parallel";
+    case GraphKind::sequential:
+      return "sequential";
+    default:
+      return "combined";
   }
 }
 
@@ -66,8 +69,9 @@ using PreparedGrasps = std::vector<std::unique_ptr<const PreparedGrasp>>;
 
 PreparedGrasps prepared_grasps(const Checker& checker, const std::vector<Grasp>& grasps, int threads) {
   PreparedGrasps out(grasps.size());
-  parallel_for(static_cast<std::int64_t>(grasps.size()), threads,
-               [&](std::int64_t k) { out[static_cast<std::size_t>(k)] = checker.prepare(grasps[static_cast<std::size_t>(k)]); });
+  parallel_for(static_cast<std::int64_t>(grasps.size()), threads, [&](std::int64_t k) {
+    out[static_cast<std::size_t>(k)] = checker.prepare(grasps[static_cast<std::size_t>(k)]);
+  });
   return out;
 }
 
@@ -95,8 +99,8 @@ RegraspMotion graph_motion(const GraspGraph& graph, int i, int j, Method method)
                              graph.interpolation);
 }
 
-GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph,
-                              const std::vector<Grasp>& extra, int threads) {
+GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph, const std::vector<Grasp>& extra,
+                              int threads) {
   GraspGraph g;
   g.grasps = graph.grasps;
   g.grasps.insert(g.grasps.end(), extra.begin(), extra.end());
@@ -119,8 +123,7 @@ GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph,
   return g;
 }
 
-GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps generated,
-                             const GraspGraphOptions& options) {
+GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps generated, const GraspGraphOptions& options) {
   GraspGraph g;
   g.grasps = std::move(generated.grasps);
   g.counts = generated.counts;
@@ -133,9 +136,10 @@ GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps generated,
   // A checker may refuse a pair (InputError, e.g. too many samples): parallel_for stops every
   // worker and rethrows it here.
   const PreparedGrasps prepared = prepared_grasps(checker, g.grasps, options.threads);
-  parallel_for(static_cast<std::int64_t>(index.size()), options.threads, [&](std::int64_t k) {
-    g.pairs[k] = decide_pair(checker, g.grasps, prepared, index[k][0], index[k][1], options);
-  }, options.progress);
+  parallel_for(
+      static_cast<std::int64_t>(index.size()), options.threads,
+      [&](std::int64_t k) { g.pairs[k] = decide_pair(checker, g.grasps, prepared, index[k][0], index[k][1], options); },
+      options.progress);
 
   g.summarise();
   return g;

@@ -45,8 +45,7 @@ void parallel_for(std::int64_t total, int threads, const std::function<void(std:
     // depend on the count).
     try {
       for (int t = 1; t < n; ++t) pool.emplace_back(work, false);
-    } catch (const std::system_error&) {
-    }
+    } catch (const std::system_error&) {}
     work(true);
   }
   if (failure) std::rethrow_exception(failure);

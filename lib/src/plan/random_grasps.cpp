@@ -29,8 +29,7 @@ void count_draw(RejectionCounts& c, const GraspAnswer& a) {
     ++c.distance;
 }
 
-GeneratedGrasps generate_valid_grasps(const Checker& checker, int count, Rng& rng,
-                                      std::int64_t max_attempts,
+GeneratedGrasps generate_valid_grasps(const Checker& checker, int count, Rng& rng, std::int64_t max_attempts,
                                       const std::function<void(const Grasp&, const GraspAnswer&)>& observe) {
   GeneratedGrasps out;
   out.grasps.reserve(static_cast<std::size_t>(std::max(count, 0)));

@@ -18,10 +18,14 @@ namespace regrasp {
 
 std::string_view to_string(Connection c) {
   switch (c) {
-    case Connection::start: return "S";
-    case Connection::end: return "E";
-    case Connection::midway: return "M";
-    case Connection::continuous: return "C";
+    case Connection::start:
+      return "S";
+    case Connection::end:
+      return "E";
+    case Connection::midway:
+      return "M";
+    case Connection::continuous:
+      return "C";
   }
   return "?";
 }
@@ -34,7 +38,8 @@ Connection parse_connection(std::string_view text, std::string_view what) {
   throw InputError(std::string(what) + ": \"" + std::string(text) + "\" is not a connection method (S, E, M or C)");
 }
 
-RegraspHop make_hop(const GraspGraph& graph, int from, int to, Method method, const std::optional<Order>& motion_order) {
+RegraspHop make_hop(const GraspGraph& graph, int from, int to, Method method,
+                    const std::optional<Order>& motion_order) {
   // The graph's motion runs from the lower-numbered grasp to the higher: finger j of the lower
   // becomes finger π(j) of the higher, and moves k-th under motion_order.
   const Permutation pi = graph_motion(graph, from, to, method).mapping;
@@ -48,15 +53,15 @@ RegraspHop reversed(const RegraspHop& hop) {
   for (int i = 0; i < 4; ++i) back.mapping[static_cast<std::size_t>(hop.mapping[static_cast<std::size_t>(i)])] = i;
   if (hop.order) {
     Order o;
-    for (int k = 0; k < 4; ++k) o[static_cast<std::size_t>(k)] = hop.mapping[static_cast<std::size_t>((*hop.order)[static_cast<std::size_t>(3 - k)])];
+    for (int k = 0; k < 4; ++k)
+      o[static_cast<std::size_t>(k)] =
+          hop.mapping[static_cast<std::size_t>((*hop.order)[static_cast<std::size_t>(3 - k)])];
     back.order = o;
   }
   return back;
 }
 
-std::optional<Order> motion_order(const RegraspHop& hop) {
-  return hop.from < hop.to ? hop.order : reversed(hop).order;
-}
+std::optional<Order> motion_order(const RegraspHop& hop) { return hop.from < hop.to ? hop.order : reversed(hop).order; }
 
 namespace {
 
@@ -72,7 +77,8 @@ ConnectionOutcome outcome_of(Clearance c) {
 struct GraspHops {
   std::vector<std::vector<int>> neighbours;
   std::vector<int> distance;
-  GraspHops(const GraspGraph& graph, Method method, int target) : neighbours(graph.grasps.size()), distance(graph.grasps.size(), -1) {
+  GraspHops(const GraspGraph& graph, Method method, int target)
+      : neighbours(graph.grasps.size()), distance(graph.grasps.size(), -1) {
     for (const GraspPair& p : graph.pairs)
       if ((method == Method::parallel ? p.parallel : p.sequential) == Verdict::valid) {
         neighbours[static_cast<std::size_t>(p.i)].push_back(p.j);
@@ -148,9 +154,9 @@ class Connector {
 
  private:
   MotionClearance move(const Placement& a, const Placement& b, int grasp) {
-    const MotionClearance m = move_clearance(motions_, environment_, a, b,
-                                             parameter_values(graph_.grasps[static_cast<std::size_t>(grasp)]),
-                                             options_.rotation);
+    const MotionClearance m =
+        move_clearance(motions_, environment_, a, b, parameter_values(graph_.grasps[static_cast<std::size_t>(grasp)]),
+                       options_.rotation);
     note(m.clearance);
     return m;
   }
@@ -206,9 +212,9 @@ class Connector {
   std::optional<RegraspHop> hop_moving(const Placement& a, const Placement& b, int u, int v) {
     const RegraspMotion motion = graph_motion(graph_, u, v, options_.method);
     for (const auto& o : orders(u, v)) {
-      const Clearance c = combined_clearance(motions_, environment_, a, b, motion, options_.method, o,
-                                             options_.rotation, u > v)
-                              .clearance;
+      const Clearance c =
+          combined_clearance(motions_, environment_, a, b, motion, options_.method, o, options_.rotation, u > v)
+              .clearance;
       note(c);
       if (c == Clearance::free) return make_hop(graph_, u, v, options_.method, o);
     }
@@ -261,7 +267,8 @@ class Connector {
     std::map<std::int64_t, StageClearances> stages_at;
     return step_back(
         orders(g1, g2), p1, p2, g1, g2, m,
-        [&](const std::optional<Order>& o, std::int64_t k, const Placement& at) -> std::optional<std::vector<RegraspHop>> {
+        [&](const std::optional<Order>& o, std::int64_t k,
+            const Placement& at) -> std::optional<std::vector<RegraspHop>> {
           if (regrasp_clearance(at, motion, o, stages_at[k]) != Clearance::free) return std::nullopt;
           return std::vector<RegraspHop>{make_hop(graph_, g1, g2, options_.method, o)};
         },
@@ -291,7 +298,8 @@ class Connector {
         path.pop_back();
       }
     };
-    for (int length = hops.distance[static_cast<std::size_t>(g1)]; length <= options_.regrasps; ++length) extend(length);
+    for (int length = hops.distance[static_cast<std::size_t>(g1)]; length <= options_.regrasps; ++length)
+      extend(length);
     return found;
   }
 
@@ -334,7 +342,8 @@ class Connector {
         const bool at_start = options_.connection == Connection::start;
         const Placement& at = at_start ? p1 : p2;
         for (const auto& path : paths)
-          if (auto chain = walk_path(path, hop_at_index(at_start ? -1 : n, at))) return connected(std::move(*chain), at);
+          if (auto chain = walk_path(path, hop_at_index(at_start ? -1 : n, at)))
+            return connected(std::move(*chain), at);
         return false;
       }
       case Connection::midway:
@@ -374,9 +383,9 @@ class Connector {
 
 }  // namespace
 
-ConnectionOutcome connect_nodes(const MotionValidator& motions, const Environment& environment,
-                                const GraspGraph& graph, const RoadmapNode& from, const RoadmapNode& to,
-                                const RoadmapOptions& options, RoadmapEdge* edge) {
+ConnectionOutcome connect_nodes(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
+                                const RoadmapNode& from, const RoadmapNode& to, const RoadmapOptions& options,
+                                RoadmapEdge* edge) {
   RoadmapEdge made;
   const ConnectionOutcome o = Connector(motions, environment, graph, options).connect(from, to, made);
   if (o == ConnectionOutcome::connected && edge) {
@@ -389,10 +398,10 @@ ConnectionOutcome connect_nodes(const MotionValidator& motions, const Environmen
 namespace {
 
 // Whether the body with grasp `grasp` is certainly free at p.
-bool body_free(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph, const Placement& p,
-               int grasp) {
-  return motions.check_body(environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)])).clearance ==
-         Clearance::free;
+bool body_free(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
+               const Placement& p, int grasp) {
+  return motions.check_body(environment, p, parameter_values(graph.grasps[static_cast<std::size_t>(grasp)]))
+             .clearance == Clearance::free;
 }
 
 // The nodes (docs/model.md §10): a grasp drawn from the graph, then placements until the body is
@@ -447,16 +456,25 @@ Attempts attempts_of(const Roadmap& map, const RoadmapOptions& options) {
 // The attempts made, each's outcome and edge, independent ones on the worker threads.
 class AttemptRun {
  public:
-  AttemptRun(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph, const RoadmapOptions& options,
-             Roadmap& map, const Attempts& attempts, const std::function<void(std::int64_t, std::int64_t)>& progress)
-      : motions_(motions), environment_(environment), graph_(graph), options_(options), map_(map), attempts_(attempts),
-        progress_(progress), outcomes_(attempts.pairs.size(), ConnectionOutcome::skipped), made_(attempts.pairs.size()) {}
+  AttemptRun(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
+             const RoadmapOptions& options, Roadmap& map, const Attempts& attempts,
+             const std::function<void(std::int64_t, std::int64_t)>& progress)
+      : motions_(motions),
+        environment_(environment),
+        graph_(graph),
+        options_(options),
+        map_(map),
+        attempts_(attempts),
+        progress_(progress),
+        outcomes_(attempts.pairs.size(), ConnectionOutcome::skipped),
+        made_(attempts.pairs.size()) {}
 
   void run() {
     const bool choose = options_.grasp_choice == GraspChoice::first_connection;
     if (!choose && options_.neighbourhood != Neighbourhood::skip_connected)
-      parallel_for(static_cast<std::int64_t>(attempts_.pairs.size()), options_.threads,
-                   [&](std::int64_t k) { attempt(static_cast<std::size_t>(k)); }, progress_, 4);
+      parallel_for(
+          static_cast<std::int64_t>(attempts_.pairs.size()), options_.threads,
+          [&](std::int64_t k) { attempt(static_cast<std::size_t>(k)); }, progress_, 4);
     else
       in_order(choose);
   }
@@ -509,13 +527,16 @@ bool AttemptRun::settle_grasp(int i, std::size_t k) {
   RoadmapEdge blank;
   blank.a = i, blank.b = j;
   std::vector<RoadmapEdge> edges(candidates.size(), blank);
-  parallel_for(static_cast<std::int64_t>(candidates.size()), options_.threads, [&](std::int64_t q) {
-    const int c = candidates[static_cast<std::size_t>(q)];
-    if (c != drawn && !body_free(motions_, environment_, graph_, node.placement, c)) return;
-    tried[static_cast<std::size_t>(q)] = connect_nodes(motions_, environment_, graph_, {node.placement, c},
-                                                       map_.nodes[static_cast<std::size_t>(j)], options_,
-                                                       &edges[static_cast<std::size_t>(q)]);
-  }, {}, 1);
+  parallel_for(
+      static_cast<std::int64_t>(candidates.size()), options_.threads,
+      [&](std::int64_t q) {
+        const int c = candidates[static_cast<std::size_t>(q)];
+        if (c != drawn && !body_free(motions_, environment_, graph_, node.placement, c)) return;
+        tried[static_cast<std::size_t>(q)] =
+            connect_nodes(motions_, environment_, graph_, {node.placement, c}, map_.nodes[static_cast<std::size_t>(j)],
+                          options_, &edges[static_cast<std::size_t>(q)]);
+      },
+      {}, 1);
   for (std::size_t q = 0; q < candidates.size(); ++q)
     if (tried[q] == ConnectionOutcome::connected) {
       map_.nodes[static_cast<std::size_t>(i)].grasp = candidates[q];
@@ -564,10 +585,18 @@ void AttemptRun::tally() {
         map_.edges.push_back(made_[k]);
         edges.push_back(attempts_.pairs[k]);
         break;
-      case ConnectionOutcome::not_adjacent: ++map_.not_adjacent; break;
-      case ConnectionOutcome::collision: ++map_.collisions; break;
-      case ConnectionOutcome::undecided: ++map_.undecided; break;
-      case ConnectionOutcome::skipped: ++map_.skipped; break;
+      case ConnectionOutcome::not_adjacent:
+        ++map_.not_adjacent;
+        break;
+      case ConnectionOutcome::collision:
+        ++map_.collisions;
+        break;
+      case ConnectionOutcome::undecided:
+        ++map_.undecided;
+        break;
+      case ConnectionOutcome::skipped:
+        ++map_.skipped;
+        break;
     }
     if (outcomes_[k] != ConnectionOutcome::skipped) ++map_.attempts;
   }
@@ -576,8 +605,8 @@ void AttemptRun::tally() {
 
 }  // namespace
 
-Roadmap build_roadmap(const MotionValidator& motions, const Environment& environment,
-                      const GraspGraph& graph, const RoadmapOptions& options, Rng& rng,
+Roadmap build_roadmap(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
+                      const RoadmapOptions& options, Rng& rng,
                       const std::function<void(std::int64_t, std::int64_t)>& progress) {
   if (graph.grasps.empty()) throw InputError("roadmap: the grasp graph has no grasps");
   if (options.nodes < 1) throw InputError("roadmap: needs at least one node");
@@ -593,7 +622,8 @@ Roadmap build_roadmap(const MotionValidator& motions, const Environment& environ
 }
 
 Roadmap build_roadmap(const Checker& checker, const Environment& environment, const GraspGraph& graph,
-                      const RoadmapOptions& options, Rng& rng, const std::function<void(std::int64_t, std::int64_t)>& progress) {
+                      const RoadmapOptions& options, Rng& rng,
+                      const std::function<void(std::int64_t, std::int64_t)>& progress) {
   return build_roadmap(*checker.motion_validator(options.sd), environment, graph, options, rng, progress);
 }
 

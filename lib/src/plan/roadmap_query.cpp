@@ -38,12 +38,14 @@ std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<Pa
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const PathStep& s = steps[k];
     const double moving = std::ceil(placement_distance(s.from, s.to, rotation) * per_unit);
-    const int n = std::max({1, static_cast<int>(std::min(moving, 1e6)), s.kind == PathStep::Kind::move ? 1 : per_regrasp});
+    const int n =
+        std::max({1, static_cast<int>(std::min(moving, 1e6)), s.kind == PathStep::Kind::move ? 1 : per_regrasp});
     for (int q = 0; q < n; ++q) frames.push_back({body_state(graph, s, static_cast<double>(q) / n, rotation), who, k});
     if (k + 1 == steps.size()) frames.push_back({body_state(graph, s, 1, rotation), who, k});
     // The from grasp's finger i is the to grasp's finger mapping[i] from here on.
     std::array<int, 4> next{};
-    for (int i = 0; i < 4; ++i) next[static_cast<std::size_t>(s.mapping[static_cast<std::size_t>(i)])] = who[static_cast<std::size_t>(i)];
+    for (int i = 0; i < 4; ++i)
+      next[static_cast<std::size_t>(s.mapping[static_cast<std::size_t>(i)])] = who[static_cast<std::size_t>(i)];
     who = next;
   }
   return frames;
@@ -63,9 +65,9 @@ std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, con
   if (options.connection == Connection::continuous) {
     const double n = static_cast<double>(e.regrasps.size());
     for (std::size_t k = 0; k < e.regrasps.size(); ++k)
-      s.push_back(regrasp(K::combined, interpolate(a.placement, b.placement, static_cast<double>(k) / n, options.rotation),
-                          interpolate(a.placement, b.placement, static_cast<double>(k + 1) / n, options.rotation),
-                          e.regrasps[k]));
+      s.push_back(regrasp(
+          K::combined, interpolate(a.placement, b.placement, static_cast<double>(k) / n, options.rotation),
+          interpolate(a.placement, b.placement, static_cast<double>(k + 1) / n, options.rotation), e.regrasps[k]));
     s.front().from = a.placement, s.back().to = b.placement;
     return s;
   }
@@ -87,9 +89,10 @@ MotionClearance step_clearance(const MotionValidator& motions, const Environment
   const RegraspMotion motion = graph_motion(graph, std::min(hop.from, hop.to), std::max(hop.from, hop.to), step.method);
   std::vector<Stage> stages = regrasp_stages(motion, step.method, motion_order(hop));
   const bool backwards = hop.from > hop.to;
-  return motions.check_motion(environment, step.kind == PathStep::Kind::regrasp
-                                               ? BodyMotion::regrasp(step.from, std::move(stages), backwards)
-                                               : BodyMotion::combined(step.from, step.to, std::move(stages), rotation, backwards));
+  return motions.check_motion(environment,
+                              step.kind == PathStep::Kind::regrasp
+                                  ? BodyMotion::regrasp(step.from, std::move(stages), backwards)
+                                  : BodyMotion::combined(step.from, step.to, std::move(stages), rotation, backwards));
 }
 
 namespace {
@@ -108,8 +111,8 @@ std::vector<PathStep> reversed(std::vector<PathStep> steps) {
 
 }  // namespace
 
-PlanResult plan_path(const MotionValidator& motions, const Environment& environment,
-                     const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
+PlanResult plan_path(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
+                     const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
                      const RoadmapOptions& options) {
   if (motions.sd() != options.sd) throw InputError("plan: options.sd differs from the motion validator's sd");
   const int n = static_cast<int>(map.nodes.size());
@@ -117,13 +120,13 @@ PlanResult plan_path(const MotionValidator& motions, const Environment& environm
   for (const auto& [node, what] : {std::pair{&start, "start"}, std::pair{&goal, "goal"}}) {
     if (node->grasp < 0 || node->grasp >= static_cast<int>(graph.grasps.size()))
       throw InputError(std::string(what) + ": its grasp is not in the grasp graph");
-    const CollisionAnswer c =
-        motions.check_body(environment, node->placement, parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
+    const CollisionAnswer c = motions.check_body(environment, node->placement,
+                                                 parameter_values(graph.grasps[static_cast<std::size_t>(node->grasp)]));
     if (c.clearance != Clearance::free)
       throw InputError(std::string(what) + ": the body is not collision-free there (" +
                        (c.clearance == Clearance::undecided ? std::string("undecided")
-                                                         : c.obstacle < 0 ? std::string("it meets the boundary")
-                                                                          : "it meets obstacle " + std::to_string(c.obstacle)) +
+                        : c.obstacle < 0                    ? std::string("it meets the boundary")
+                                                            : "it meets obstacle " + std::to_string(c.obstacle)) +
                        ")");
   }
   std::vector<RoadmapNode> nodes = map.nodes;
@@ -199,7 +202,8 @@ PlanResult plan_path(const MotionValidator& motions, const Environment& environm
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const int u = path[k], v = path[k + 1];
     const RoadmapEdge& e = edges[via[static_cast<std::size_t>(v)]];
-    const auto steps = edge_steps(e, nodes[static_cast<std::size_t>(e.a)], nodes[static_cast<std::size_t>(e.b)], options);
+    const auto steps =
+        edge_steps(e, nodes[static_cast<std::size_t>(e.a)], nodes[static_cast<std::size_t>(e.b)], options);
     for (const PathStep& s : e.a == u ? steps : reversed(steps))
       if (changes_something(s)) result.steps.push_back(s);
   }
@@ -207,8 +211,9 @@ PlanResult plan_path(const MotionValidator& motions, const Environment& environm
   return result;
 }
 
-PlanResult plan_path(const Checker& checker, const Environment& environment, const GraspGraph& graph, const Roadmap& map,
-                     const RoadmapNode& start, const RoadmapNode& goal, const RoadmapOptions& options) {
+PlanResult plan_path(const Checker& checker, const Environment& environment, const GraspGraph& graph,
+                     const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
+                     const RoadmapOptions& options) {
   return plan_path(*checker.motion_validator(options.sd), environment, graph, map, start, goal, options);
 }
 

@@ -18,9 +18,9 @@ class ExactMotionValidator;
 
 /// Limits of the certified search. A sign that is not settled within them is `degenerate`.
 struct ExactOptions {
-  long start_precision = 64;  ///< bits for the first enclosures
-  long max_precision = 1024;  ///< bits beyond which a point's sign is not pursued
-  int max_depth = 40;         ///< t-ranges are halved at most this often: widths ≥ 2^-40
+  long start_precision = 64;              ///< bits for the first enclosures
+  long max_precision = 1024;              ///< bits beyond which a point's sign is not pursued
+  int max_depth = 40;                     ///< t-ranges are halved at most this often: widths ≥ 2^-40
   std::int64_t max_evaluations = 200000;  ///< range enclosures per stage before giving up
 
   /// Throws InputError unless 32 ≤ start ≤ max precision and 1 ≤ depth ≤ 200.

@@ -44,9 +44,9 @@ class ExactMotionValidator final : public MotionValidator {
   /// sweeps for 24 orders). Each order's answer combines its five parts' answers: it collides
   /// where one part does first, else is undecided where one is, else is free; each part's
   /// decision has its own evaluation budget.
-  std::vector<MotionClearance> check_orders_motion(const Environment& environment, const Placement& at,
-                                                   const RegraspMotion& motion, const std::vector<Order>& orders,
-                                                   std::vector<MotionCertificate>* certificates = nullptr) const override;
+  std::vector<MotionClearance> check_orders_motion(
+      const Environment& environment, const Placement& at, const RegraspMotion& motion,
+      const std::vector<Order>& orders, std::vector<MotionCertificate>* certificates = nullptr) const override;
   bool continuous() const override { return true; }
   /// A translation's swept regions (swept_collision.hpp): the body at `from` moved to `to` (the
   /// same θ) with its fingers standing, each (part, target) pair decided in double intervals,
@@ -63,8 +63,9 @@ class ExactMotionValidator final : public MotionValidator {
   /// One stretch's answer per target (index target + 1): the finger over parameters `range`
   /// (exact, at the motion's instants `t`), on an edge (arc_vertex −1: its capsule) or turning on
   /// the arc of vertex `arc_vertex` (the body standing: its arc widened by r).
-  std::vector<Truth> slide_apart(const Environment& environment, const BodyMotion& motion, const std::array<Rational, 2>& range,
-                                 const std::array<Rational, 2>& t, long arc_vertex) const;
+  std::vector<Truth> slide_apart(const Environment& environment, const BodyMotion& motion,
+                                 const std::array<Rational, 2>& range, const std::array<Rational, 2>& t,
+                                 long arc_vertex) const;
   /// The polygon's first contact with `target` (−1: the workspace's boundary) in a translation
   /// at θ = 0, exactly (proofs/swept_translation.md, claim 7): `first`, the least t in [0, 1]
   /// where it touches the target, and `witness`, an instant where it certainly meets it —

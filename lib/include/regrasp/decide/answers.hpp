@@ -29,7 +29,7 @@ std::string_view to_string(FailureReason r);
 /// Where a certified backend could not settle a sign at its highest precision (docs/model.md §8).
 struct Degeneracy {
   int stage = 0;
-  std::string t0, t1;     ///< the t-range (exact texts; equal for a single state)
+  std::string t0, t1;  ///< the t-range (exact texts; equal for a single state)
   /// The condition left unsettled; none when it is whether all four cofactors change sign at
   /// one instant (`all_cofactors_flip`, docs/model.md §8).
   std::optional<Condition> condition;
@@ -64,8 +64,8 @@ struct GraspAnswer {
   Verdict verdict = Verdict::invalid;
   bool form_closure = false;
   bool feasible = false;
-  int failing_cofactor = -1;  ///< a cofactor (0–3) that shows the lack of form closure, or −1
-  int overlapping_pair = -1;  ///< index into kFingerPairs of an overlapping pair, or −1
+  int failing_cofactor = -1;         ///< a cofactor (0–3) that shows the lack of form closure, or −1
+  int overlapping_pair = -1;         ///< index into kFingerPairs of an overlapping pair, or −1
   bool form_closure_decided = true;  ///< false: a certified backend could not settle it
   bool feasible_decided = true;
   std::optional<Degeneracy> degeneracy;
@@ -80,7 +80,7 @@ class EnclosureText {
   using Formatter = std::string (*)(double lo, double hi);
   EnclosureText() = default;
   EnclosureText(std::string text) : text_(std::move(text)) {}  // NOLINT: a text is an enclosure text
-  EnclosureText(const char* text) : text_(text) {}              // NOLINT
+  EnclosureText(const char* text) : text_(text) {}             // NOLINT
   EnclosureText(double lo, double hi, Formatter format) : lo_(lo), hi_(hi), format_(format) {}
   bool empty() const { return !format_ && text_.empty(); }
   std::string text() const { return format_ ? format_(lo_, hi_) : text_; }
@@ -115,11 +115,11 @@ struct Witness {
   double t = 0;
   std::string t_exact;  ///< t as an exact or decimal text ("k/N" for a sample)
   FailureReason reason = FailureReason::form_closure;
-  int cofactor = -1;             ///< for form_closure: a failing cofactor 0–3
+  int cofactor = -1;                   ///< for form_closure: a failing cofactor 0–3
   std::array<int, 2> fingers{-1, -1};  ///< for finger_overlap: the pair
-  std::optional<Order> order;    ///< for a sequential regrasp: the order the stage belongs to
-  EnclosureText enclosure;       ///< certified backends: the failing condition's enclosure at t
-  long precision = 0;            ///< certified backends: bits used at t
+  std::optional<Order> order;          ///< for a sequential regrasp: the order the stage belongs to
+  EnclosureText enclosure;             ///< certified backends: the failing condition's enclosure at t
+  long precision = 0;                  ///< certified backends: bits used at t
   /// A certified backend's proof by a sign change: the state at t itself may be in form
   /// closure (all four cofactors of the opposite sign), the loss lies between.
   std::optional<SignChange> sign_change;
@@ -148,7 +148,9 @@ struct Certificate {
 /// The answer for one regrasp (parallel, or sequential in one order).
 struct RegraspAnswer {
   static RegraspAnswer valid() { return RegraspAnswer{Verdict::valid, std::nullopt, std::nullopt, std::nullopt}; }
-  static RegraspAnswer invalid(Witness w) { return RegraspAnswer{Verdict::invalid, std::move(w), std::nullopt, std::nullopt}; }
+  static RegraspAnswer invalid(Witness w) {
+    return RegraspAnswer{Verdict::invalid, std::move(w), std::nullopt, std::nullopt};
+  }
 
   Verdict verdict = Verdict::invalid;
   std::optional<Witness> witness;          ///< present iff verdict is invalid
@@ -158,9 +160,9 @@ struct RegraspAnswer {
 
 /// The answer for a sequential regrasp over all 24 orders.
 struct SequentialAnswer {
-  Verdict verdict = Verdict::invalid;  ///< valid iff some order is valid
-  std::vector<Order> valid_orders;     ///< in lexicographic order
-  std::optional<Witness> witness;      ///< when none is valid: the failure of the first order
+  Verdict verdict = Verdict::invalid;      ///< valid iff some order is valid
+  std::vector<Order> valid_orders;         ///< in lexicographic order
+  std::optional<Witness> witness;          ///< when none is valid: the failure of the first order
   std::optional<Certificate> certificate;  ///< certified backends: the first valid order's
   std::optional<Degeneracy> degeneracy;    ///< when none is valid and some is undecided
 };

@@ -39,7 +39,7 @@ template <class Arith, class Num>
 concept CollisionArithmetic = requires(const Arith& a, const Num& x, const Rational& q) {
   { x + x } -> std::convertible_to<Num>;
   { x - x } -> std::convertible_to<Num>;
-  { x * x } -> std::convertible_to<Num>;
+  { x* x } -> std::convertible_to<Num>;
   { a.of(q) } -> std::convertible_to<Num>;
   { a.sign(x) } -> std::same_as<Sign>;
   { a.bounds(x) } -> std::convertible_to<std::array<double, 2>>;
@@ -50,8 +50,8 @@ concept CollisionArithmetic = requires(const Arith& a, const Num& x, const Ratio
 /// 0–3); else any unsettled predicate gives `undecided`; else `free`
 /// (proofs/body_collision.md).
 template <class Num, class Arith>
-  requires CollisionArithmetic<Arith, Num>
-CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment& env, const Arith& a);
+requires CollisionArithmetic<Arith, Num> CollisionAnswer body_collision(const BodyGeometry<Num>& body,
+                                                                        const Environment& env, const Arith& a);
 
 /// The question in double precision (the thesis's way, and what the sampled backend answers):
 /// the body placed by place_body, every predicate evaluated in doubles.

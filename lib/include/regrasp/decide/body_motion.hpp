@@ -66,15 +66,15 @@ struct MotionClearance {
   Clearance clearance = Clearance::free;
   /// Sampled: the samples checked. Continuous: the clearance evaluations made.
   std::int64_t samples = 0;
-  std::int64_t at = -1;       ///< sampled: the first colliding (or undecided) sample, 0-based
+  std::int64_t at = -1;  ///< sampled: the first colliding (or undecided) sample, 0-based
   /// The first sample of the motion's sd grid not certainly free (−1: every one is): for a
   /// sampled decision the first colliding or undecided sample; for a continuous one the first
   /// grid point at or after `free_until` (a move's grid, N = move_intervals(d, sd)).
   std::int64_t blocked = -1;
-  double t = 0;               ///< the motion's t of `at` (sampled) or of the witness (continuous)
-  int stage = -1;             ///< regrasp and combined motions: the stage holding t (−1: a move)
-  double stage_t = 0;         ///< t within that stage
-  CollisionAnswer answer;     ///< the body's answer there
+  double t = 0;            ///< the motion's t of `at` (sampled) or of the witness (continuous)
+  int stage = -1;          ///< regrasp and combined motions: the stage holding t (−1: a move)
+  double stage_t = 0;      ///< t within that stage
+  CollisionAnswer answer;  ///< the body's answer there
   /// A continuous decision: the body is certainly free for every t in [0, free_until) (the
   /// enclosure of the first contact time starts there; it ends at the witness's t).
   bool continuous = false;

@@ -50,9 +50,9 @@ class MotionValidator {
   /// order). By default each order is decided on its own; a validator may decide each part's
   /// sweep once for all of them, since at a fixed placement what a part sweeps does not depend on
   /// the order, only when it does (docs/model.md §10).
-  virtual std::vector<MotionClearance> check_orders_motion(const Environment& environment, const Placement& at,
-                                                           const RegraspMotion& motion, const std::vector<Order>& orders,
-                                                           std::vector<MotionCertificate>* certificates = nullptr) const;
+  virtual std::vector<MotionClearance> check_orders_motion(
+      const Environment& environment, const Placement& at, const RegraspMotion& motion,
+      const std::vector<Order>& orders, std::vector<MotionCertificate>* certificates = nullptr) const;
   /// Whether check_motion decides the continuum (true) or samples (false).
   virtual bool continuous() const { return false; }
 

@@ -18,9 +18,9 @@ struct StateReport {
     /// The feature: an edge i (segment S_i) or the arc at vertex j (A_j).
     bool on_arc = false;
     std::size_t index = 0;
-    std::optional<double> parameter;  ///< s, for a finger given by its parameter
+    std::optional<double> parameter;                      ///< s, for a finger given by its parameter
     std::array<double, 2> contact{}, normal{}, centre{};  ///< normal: the unit inward normal
-    std::array<double, 3> wrench{};                        ///< (n_x, n_y, c × n)
+    std::array<double, 3> wrench{};                       ///< (n_x, n_y, c × n)
     /// Certified enclosures (the backend's notation), empty where the backend has none.
     std::array<std::string, 2> contact_enclosure, normal_enclosure, centre_enclosure;
   };
@@ -32,7 +32,7 @@ struct StateReport {
   std::array<double, 6> margin{};
   std::array<std::string, 6> margin_enclosure;
   std::string radius_enclosure, length_enclosure;  ///< r and L
-  long precision = 0;                               ///< bits of the enclosures (0: none)
+  long precision = 0;                              ///< bits of the enclosures (0: none)
 };
 
 /// The report in double alone, from the model (approximate_state and the cofactor rule).

@@ -22,9 +22,9 @@ using SweptPairs = std::vector<std::array<Truth, 5>>;
 /// finger positions), against the environment's bounds and obstacles. `parts` says which parts
 /// to decide (index part + 1); the others are `undecided`.
 template <class Num, class Arith>
-  requires CollisionArithmetic<Arith, Num>
-SweptPairs swept_collision(const BodyGeometry<Num>& at0, const BodyGeometry<Num>& at1, const Environment& env,
-                           const Arith& a, const std::array<bool, 5>& parts = {true, true, true, true, true});
+requires CollisionArithmetic<Arith, Num> SweptPairs
+swept_collision(const BodyGeometry<Num>& at0, const BodyGeometry<Num>& at1, const Environment& env, const Arith& a,
+                const std::array<bool, 5>& parts = {true, true, true, true, true});
 
 }  // namespace regrasp
 

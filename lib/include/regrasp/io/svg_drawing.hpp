@@ -15,8 +15,8 @@ namespace regrasp {
 
 /// What to draw over the polygon and its offset boundary.
 struct DrawingRequest {
-  std::optional<Grasp> grasp;          ///< finger discs with inward normals
-  std::optional<RegraspMotion> motion; ///< finger tracks from the motion's start to its end (between parameters)
+  std::optional<Grasp> grasp;           ///< finger discs with inward normals
+  std::optional<RegraspMotion> motion;  ///< finger tracks from the motion's start to its end (between parameters)
   std::string title;
   /// A second line under the title: what a backend says of the grasp or regrasp.
   std::string verdict;
@@ -37,8 +37,8 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request);
 struct SceneBody {
   Placement placement;
   std::array<double, 4> fingers{};
-  bool colliding = false;  ///< drawn in red
-  std::string label;       ///< a tooltip
+  bool colliding = false;                  ///< drawn in red
+  std::string label;                       ///< a tooltip
   std::array<int, 4> colours{0, 1, 2, 3};  ///< finger i is drawn in finger colour colours[i]
 };
 

@@ -2,7 +2,6 @@
 // obstacles, convex or not, validated with exact orientation tests.
 #pragma once
 
-
 #include <array>
 #include <string_view>
 #include <vector>

@@ -9,8 +9,7 @@ namespace regrasp {
 
 /// The six finger pairs in the fixed order used to name a failing pair:
 /// (0,1), (0,2), (0,3), (1,2), (1,3), (2,3).
-inline constexpr std::array<std::array<int, 2>, 6> kFingerPairs{
-    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+inline constexpr std::array<std::array<int, 2>, 6> kFingerPairs{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
 
 /// Whether two finger centres are more than 2r apart (strictly), given 1/(2r). The difference
 /// is taken in units of the diameter before squaring: docs/model.md §1 bounds r against the

@@ -29,8 +29,8 @@ Rational signed_travel(const Rational& a, const Rational& b, Interpolation inter
 struct FingerTravel {
   FingerPosition start;
   FingerPosition end;
-  Rational delta;           ///< the change of s (parameters) or of λ (an edge contact); ±1 on a route
-  double delta_value = 0;   ///< δ in double
+  Rational delta;          ///< the change of s (parameters) or of λ (an edge contact); ±1 on a route
+  double delta_value = 0;  ///< δ in double
   /// Between exact contacts not on one edge: the way along the boundary (contact_route.hpp),
   /// δ = +1 counter-clockwise, −1 clockwise. Shared by the copies of a motion.
   std::shared_ptr<const ContactRoute> route;

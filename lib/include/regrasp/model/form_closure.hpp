@@ -21,10 +21,14 @@ T det3(const WrenchT<T>& a, const WrenchT<T>& b, const WrenchT<T>& c) {
 template <class T>
 T cofactor(const std::array<WrenchT<T>, 4>& w, int k) {
   switch (k) {
-    case 0: return det3(w[1], w[2], w[3]);
-    case 1: return -det3(w[0], w[2], w[3]);
-    case 2: return det3(w[0], w[1], w[3]);
-    default: return -det3(w[0], w[1], w[2]);
+    case 0:
+      return det3(w[1], w[2], w[3]);
+    case 1:
+      return -det3(w[0], w[2], w[3]);
+    case 2:
+      return det3(w[0], w[1], w[3]);
+    default:
+      return -det3(w[0], w[1], w[2]);
   }
 }
 
@@ -41,10 +45,14 @@ class CofactorMinors {
   /// Cofactor k (0–3), as cofactor(w, k).
   T cofactor(int k) const {
     switch (k) {
-      case 0: return det3(1, 2, 3);
-      case 1: return -det3(0, 2, 3);
-      case 2: return det3(0, 1, 3);
-      default: return -det3(0, 1, 2);
+      case 0:
+        return det3(1, 2, 3);
+      case 1:
+        return -det3(0, 2, 3);
+      case 2:
+        return det3(0, 1, 3);
+      default:
+        return -det3(0, 1, 2);
     }
   }
 

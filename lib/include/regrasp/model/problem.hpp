@@ -11,7 +11,9 @@ namespace regrasp {
 struct Problem {
   /// Throws InputError when r, or the boundary length L, does not survive rounding to double.
   Problem(ConvexPolygon p, FingerRadius spec)
-      : polygon(std::move(p)), radius_spec(std::move(spec)), radius(checked_radius(radius_spec, polygon)),
+      : polygon(std::move(p)),
+        radius_spec(std::move(spec)),
+        radius(checked_radius(radius_spec, polygon)),
         boundary(polygon, radius) {}
 
   /// r² exactly: r is a rational, or d_P / K with d_P² rational.

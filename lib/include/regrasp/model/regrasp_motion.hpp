@@ -24,12 +24,12 @@ struct RegraspMotion {
 
   /// Throws InputError naming `what` and the finger when exact contacts and parameters are
   /// mixed, or a finger between exact contacts would leave its edge.
-  static RegraspMotion make(const Grasp& from, const Grasp& to, const Permutation& mapping,
-                            Interpolation interpolation, std::string_view what = "from/to");
+  static RegraspMotion make(const Grasp& from, const Grasp& to, const Permutation& mapping, Interpolation interpolation,
+                            std::string_view what = "from/to");
   /// The same on `problem`, where a finger between exact contacts may also pass vertices (its
   /// route, contact_route.hpp); the problem must outlive the motion.
-  static RegraspMotion make(const Grasp& from, const Grasp& to, const Permutation& mapping,
-                            Interpolation interpolation, std::string_view what, const Problem& problem);
+  static RegraspMotion make(const Grasp& from, const Grasp& to, const Permutation& mapping, Interpolation interpolation,
+                            std::string_view what, const Problem& problem);
   /// Whether the fingers are exact contacts (else parameters).
   bool between_contacts() const { return fingers[0].between_contacts(); }
   /// The state before (from) and after (to, mapped) as grasps indexed by finger.

@@ -19,8 +19,6 @@ WrenchT<T> make_wrench(const T& cx, const T& cy, const T& nx, const T& ny) {
   return {nx, ny, cx * ny - cy * nx};
 }
 
-inline Wrench wrench(const FingerState& f) {
-  return make_wrench(f.contact.x, f.contact.y, f.normal.x, f.normal.y);
-}
+inline Wrench wrench(const FingerState& f) { return make_wrench(f.contact.x, f.contact.y, f.normal.x, f.normal.y); }
 
 }  // namespace regrasp

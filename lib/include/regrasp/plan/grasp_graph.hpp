@@ -67,8 +67,7 @@ struct GraspGraph {
 
 /// Decides every pair of `grasps` with `checker` on `options.threads` threads. The result does
 /// not depend on the thread count: each pair's answer is stored at the pair's own index.
-GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps grasps,
-                             const GraspGraphOptions& options);
+GraspGraph build_grasp_graph(const Checker& checker, GeneratedGrasps grasps, const GraspGraphOptions& options);
 
 /// A grasp graph over seeded random grasps: how many valid grasps, drawn how, decided how.
 struct RandomGraphSpec {
@@ -91,7 +90,7 @@ RegraspMotion graph_motion(const GraspGraph& graph, int i, int j, Method method)
 /// The graph with `extra` grasps appended as vertices n, n+1, … (a query's start and goal): the
 /// pairs among the existing grasps are copied, those with a new grasp decided by `checker` with
 /// the graph's interpolation and mapping.
-GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph,
-                              const std::vector<Grasp>& extra, int threads = 1);
+GraspGraph extend_grasp_graph(const Checker& checker, const GraspGraph& graph, const std::vector<Grasp>& extra,
+                              int threads = 1);
 
 }  // namespace regrasp

@@ -12,8 +12,7 @@ namespace regrasp {
 /// calling thread only. The first exception thrown by any body stops every worker and is
 /// rethrown here.
 void parallel_for(std::int64_t total, int threads, const std::function<void(std::int64_t)>& body,
-                  const std::function<void(std::int64_t, std::int64_t)>& progress = {},
-                  std::int64_t chunk = 16);
+                  const std::function<void(std::int64_t, std::int64_t)>& progress = {}, std::int64_t chunk = 16);
 
 /// The number of threads `threads` means (0: all hardware threads, at least 1).
 int resolve_thread_count(int threads);

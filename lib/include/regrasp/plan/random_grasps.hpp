@@ -12,11 +12,11 @@ namespace regrasp {
 
 /// Counts of the draws made to get the valid grasps (thesis Table 3.1).
 struct RejectionCounts {
-  std::int64_t attempts = 0;         ///< all draws, the accepted ones included
-  std::int64_t form_closure = 0;     ///< rejected: not in form closure, fingers apart
-  std::int64_t distance = 0;         ///< rejected: in form closure, fingers overlap
-  std::int64_t both = 0;             ///< rejected: neither
-  std::int64_t undecided = 0;        ///< rejected: the checker answered degenerate
+  std::int64_t attempts = 0;      ///< all draws, the accepted ones included
+  std::int64_t form_closure = 0;  ///< rejected: not in form closure, fingers apart
+  std::int64_t distance = 0;      ///< rejected: in form closure, fingers overlap
+  std::int64_t both = 0;          ///< rejected: neither
+  std::int64_t undecided = 0;     ///< rejected: the checker answered degenerate
 };
 
 struct GeneratedGrasps {
@@ -33,8 +33,7 @@ void count_draw(RejectionCounts& counts, const GraspAnswer& a);
 /// Draws until `count` grasps are valid for `checker`. Throws InputError when `max_attempts`
 /// draws do not give them (a polygon and radius where valid grasps are that rare). `observe`,
 /// if given, sees every draw and its answer (a study classifies it by a second backend too).
-GeneratedGrasps generate_valid_grasps(const Checker& checker, int count, Rng& rng,
-                                      std::int64_t max_attempts,
+GeneratedGrasps generate_valid_grasps(const Checker& checker, int count, Rng& rng, std::int64_t max_attempts,
                                       const std::function<void(const Grasp&, const GraspAnswer&)>& observe = {});
 
 }  // namespace regrasp

@@ -52,7 +52,7 @@ struct RoadmapOptions {
   int paths = 8;
   GraspChoice grasp_choice = GraspChoice::random;
   std::int64_t max_placement_draws = 1000000;  ///< per node
-  int threads = 1;  ///< 0: all cores; the roadmap does not depend on it
+  int threads = 1;                             ///< 0: all cores; the roadmap does not depend on it
 };
 
 /// A node: a collision-free placement and a grasp (an index into the grasp graph's grasps).
@@ -120,12 +120,12 @@ ConnectionOutcome connect_nodes(const MotionValidator& motions, const Environmen
 /// The same generator state gives the same roadmap for any thread count. Every collision question
 /// is `motions`'s, whose sd must be options.sd (InputError otherwise): the sampled backend's
 /// samples, and the grid of midway placements for every backend.
-Roadmap build_roadmap(const MotionValidator& motions, const Environment& environment,
-                      const GraspGraph& grasps, const RoadmapOptions& options, Rng& rng,
+Roadmap build_roadmap(const MotionValidator& motions, const Environment& environment, const GraspGraph& grasps,
+                      const RoadmapOptions& options, Rng& rng,
                       const std::function<void(std::int64_t, std::int64_t)>& progress = {});
 /// The same with `checker`'s motion validator at options.sd.
-Roadmap build_roadmap(const Checker& checker, const Environment& environment,
-                      const GraspGraph& grasps, const RoadmapOptions& options, Rng& rng,
+Roadmap build_roadmap(const Checker& checker, const Environment& environment, const GraspGraph& grasps,
+                      const RoadmapOptions& options, Rng& rng,
                       const std::function<void(std::int64_t, std::int64_t)>& progress = {});
 
 }  // namespace regrasp

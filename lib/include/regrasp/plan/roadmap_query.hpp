@@ -64,12 +64,12 @@ struct PlanResult {
 /// every node of `map` with the roadmap's own connection method, then finds the shortest path by
 /// placement distance (Dijkstra, ties by node order). InputError when the start or the goal is
 /// not certainly collision-free, or when motions.sd() is not options.sd.
-PlanResult plan_path(const MotionValidator& motions, const Environment& environment,
-                     const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
+PlanResult plan_path(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
+                     const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
                      const RoadmapOptions& options);
 /// The same with `checker`'s motion validator at options.sd.
-PlanResult plan_path(const Checker& checker, const Environment& environment,
-                     const GraspGraph& graph, const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
+PlanResult plan_path(const Checker& checker, const Environment& environment, const GraspGraph& graph,
+                     const Roadmap& map, const RoadmapNode& start, const RoadmapNode& goal,
                      const RoadmapOptions& options);
 
 }  // namespace regrasp

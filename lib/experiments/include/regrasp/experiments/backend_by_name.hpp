@@ -13,6 +13,7 @@ namespace regrasp {
 /// "exact" (certified, with `limits`) or "sampled" (the thesis's, at sample overlap `overlap`).
 /// InputError for another name ("backend: \"…\" is not a backend; …") or, for "sampled", an
 /// overlap outside [0, 1).
-std::unique_ptr<Backend> make_backend(std::string_view name, double overlap = 0.95, const exact::ExactOptions& limits = {});
+std::unique_ptr<Backend> make_backend(std::string_view name, double overlap = 0.95,
+                                      const exact::ExactOptions& limits = {});
 
 }  // namespace regrasp

@@ -16,11 +16,11 @@ struct RoadmapReproductionSpec {
   /// The polygons to cover, by the names of the thesis's tables (P1–P4); the settings of
   /// other polygons are left out.
   std::vector<StudyPolygon> polygons;
-  int runs = 25;        ///< roadmaps per setting and method with the sampled backend (the thesis: 25)
-  int exact_runs = 3;   ///< the first this many runs also with the exact backend, on the same grasps and nodes
+  int runs = 25;          ///< roadmaps per setting and method with the sampled backend (the thesis: 25)
+  int exact_runs = 3;     ///< the first this many runs also with the exact backend, on the same grasps and nodes
   RandomGraphSpec graph;  ///< grasps per graph, seed, interpolation, mapping, threads
   std::string environment = "cluttered";  ///< a built-in workspace
-  int improvement_runs = 3;  ///< the first this many runs also measure the §5.2 options (sampled backend)
+  int improvement_runs = 3;               ///< the first this many runs also measure the §5.2 options (sampled backend)
 };
 
 /// Builds the roadmaps and returns the files to write, as (name, content): table_4_1 …

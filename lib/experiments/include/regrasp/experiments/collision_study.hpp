@@ -88,7 +88,8 @@ std::vector<CollisionUnit> run_collision_units(const CollisionStudySpec& spec, c
                                                const ProgressCallback& progress = {});
 
 /// The raw file (a header line with "study": "collision", then one line per unit).
-std::string raw_collision_text(const CollisionStudySpec& spec, const Shard& shard, const std::vector<CollisionUnit>& units);
+std::string raw_collision_text(const CollisionStudySpec& spec, const Shard& shard,
+                               const std::vector<CollisionUnit>& units);
 /// Whether a raw file's first line is a collision study's header.
 bool is_collision_study(const std::string& text);
 /// A raw file read back, trusting nothing: every field against the header's shape and the

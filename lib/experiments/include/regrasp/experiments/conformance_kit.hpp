@@ -38,8 +38,8 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
                                                         const std::function<void(int, int)>& progress = {});
 
 /// Writes DIR/cases.jsonl (the queries), DIR/expected.jsonl ({"id", "category", "verdict",
-/// "sampled095" or for a move "sampled_sd01", "answer"}) and DIR/manifest.json (program, seed, size, the categories with
-/// their descriptions and counts). DIR is created; files are written whole or not at all.
+/// "sampled095" or for a move "sampled_sd01", "answer"}) and DIR/manifest.json (program, seed, size, the categories
+/// with their descriptions and counts). DIR is created; files are written whole or not at all.
 void write_conformance_suite(const std::vector<ConformanceCase>& suite, const std::filesystem::path& dir,
                              std::uint64_t seed, int size);
 

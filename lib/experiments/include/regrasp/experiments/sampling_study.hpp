@@ -126,5 +126,4 @@ std::uint64_t stream_key(const std::string& text);
 /// which other polygons are in the study.
 std::uint64_t unit_stream(const SamplingStudySpec& spec, const StudyUnit& unit);
 
-
 }  // namespace regrasp::experiments

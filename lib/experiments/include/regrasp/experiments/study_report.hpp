@@ -11,8 +11,6 @@
 
 namespace regrasp::experiments {
 
-
-
 /// One configuration summed over its runs (polygon × radius × interpolation × method × overlap).
 struct ConfigSummary {
   DecisionTally total;                     ///< counts summed, maxima taken

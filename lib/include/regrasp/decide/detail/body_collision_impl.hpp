@@ -33,7 +33,8 @@ Truth within_box(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, 
 
 // Whether the closed segments pq and rs meet.
 template <class Num, class Arith>
-Truth segments_meet(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, const Point<Num>& s, const Arith& a) {
+Truth segments_meet(const Point<Num>& p, const Point<Num>& q, const Point<Num>& r, const Point<Num>& s,
+                    const Arith& a) {
   const int o1 = orient(p, q, r, a), o2 = orient(p, q, s, a), o3 = orient(r, s, p, a), o4 = orient(r, s, q, a);
   if (o1 == kUndecided || o2 == kUndecided || o3 == kUndecided || o4 == kUndecided) return Truth::undecided;
   if (o1 * o2 < 0 && o3 * o4 < 0) return Truth::yes;
@@ -151,8 +152,8 @@ Truth polygons_meet(const std::vector<Point<Num>>& p, const std::vector<Point<Nu
 }  // namespace collision_detail
 
 template <class Num, class Arith>
-  requires CollisionArithmetic<Arith, Num>
-CollisionAnswer body_collision(const BodyGeometry<Num>& body, const Environment& env, const Arith& a) {
+requires CollisionArithmetic<Arith, Num> CollisionAnswer body_collision(const BodyGeometry<Num>& body,
+                                                                        const Environment& env, const Arith& a) {
   using namespace collision_detail;
   bool undecided = false;
   CollisionAnswer hit;

@@ -39,7 +39,8 @@ Truth swept_polygon_meets(const std::vector<Point<Num>>& p0, const std::vector<P
   for (std::size_t j = 0; j < m && out != Truth::yes; ++j) {
     const Point<Num> back{o[j][0] - d[0], o[j][1] - d[1]};
     fold(out, inside(o[j], p0, a));
-    for (std::size_t i = 0; i < n && out != Truth::yes; ++i) fold(out, segments_meet(back, o[j], p0[i], p0[(i + 1) % n], a));
+    for (std::size_t i = 0; i < n && out != Truth::yes; ++i)
+      fold(out, segments_meet(back, o[j], p0[i], p0[(i + 1) % n], a));
   }
   if (out != Truth::yes) fold(out, inside(p0[0], o, a));
   return out;
@@ -95,15 +96,17 @@ std::array<double, 4> box_around(const std::vector<const Point<Num>*>& points, d
 }  // namespace collision_detail
 
 template <class Num, class Arith>
-  requires CollisionArithmetic<Arith, Num>
-SweptPairs swept_collision(const BodyGeometry<Num>& at0, const BodyGeometry<Num>& at1, const Environment& env,
-                           const Arith& a, const std::array<bool, 5>& parts) {
+requires CollisionArithmetic<Arith, Num> SweptPairs swept_collision(const BodyGeometry<Num>& at0,
+                                                                    const BodyGeometry<Num>& at1,
+                                                                    const Environment& env, const Arith& a,
+                                                                    const std::array<bool, 5>& parts) {
   using namespace collision_detail;
   SweptPairs out(env.obstacles().size() + 1);
   for (auto& row : out) row.fill(Truth::undecided);
   // Each part's points at both ends: the polygon's vertices, or a disc's two centres.
   std::array<std::vector<const Point<Num>*>, 5> ends;
-  for (std::size_t i = 0; i < at0.polygon.size(); ++i) ends[0].insert(ends[0].end(), {&at0.polygon[i], &at1.polygon[i]});
+  for (std::size_t i = 0; i < at0.polygon.size(); ++i)
+    ends[0].insert(ends[0].end(), {&at0.polygon[i], &at1.polygon[i]});
   for (int f = 0; f < 4; ++f) ends[f + 1] = {&at0.centres[f], &at1.centres[f]};
   const std::array<Num, 4> box = bounds_of<Num>(env, a);
   const Num zero = a.of(Rational(0));
