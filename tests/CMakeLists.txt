@@ -30,37 +30,37 @@ target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled
                       rapidcheck ${MPFI_LIBRARY} MPFR::mpfr regrasp_recheck PRIVATE regrasp_options)
 
 add_executable(regrasp_unit_tests
-  unit/backend_by_name_test.cpp
-  unit/builtin_polygons_test.cpp
-  unit/conclusion_thresholds_test.cpp
-  unit/condition_test.cpp
-  unit/conformance_kit_test.cpp
-  unit/contact_route_test.cpp
-  unit/convex_polygon_test.cpp
-  unit/degenerate_with_cause_test.cpp
-  unit/environment_test.cpp
-  unit/exact_checker_test.cpp
-  unit/finger_mapping_test.cpp
-  unit/finger_position_test.cpp
-  unit/finger_travel_test.cpp
-  unit/form_closure_test.cpp
-  unit/grasp_graph_test.cpp
-  unit/interval_filter_test.cpp
-  unit/json_format_test.cpp
-  unit/motion_collision_test.cpp
-  unit/narrow_passage_test.cpp
-  unit/offset_boundary_test.cpp
-  unit/piece_rules_test.cpp
-  unit/random_polygon_test.cpp
-  unit/random_test.cpp
-  unit/rational_polynomial_test.cpp
-  unit/recheck_test.cpp
-  unit/rational_test.cpp
-  unit/regrasp_motion_test.cpp
-  unit/report_html_test.cpp
-  unit/roadmap_test.cpp
-  unit/sampled_checker_test.cpp
-  unit/span_index_test.cpp)
+  unit/exact/degenerate_with_cause_test.cpp
+  unit/exact/exact_checker_test.cpp
+  unit/exact/interval_filter_test.cpp
+  unit/exact/piece_rules_test.cpp
+  unit/exact/rational_polynomial_test.cpp
+  unit/exact/span_index_test.cpp
+  unit/experiments/backend_by_name_test.cpp
+  unit/experiments/conclusion_thresholds_test.cpp
+  unit/experiments/conformance_kit_test.cpp
+  unit/io/builtin_polygons_test.cpp
+  unit/io/json_format_test.cpp
+  unit/io/report_html_test.cpp
+  unit/model/condition_test.cpp
+  unit/model/contact_route_test.cpp
+  unit/model/convex_polygon_test.cpp
+  unit/model/environment_test.cpp
+  unit/model/finger_mapping_test.cpp
+  unit/model/finger_position_test.cpp
+  unit/model/finger_travel_test.cpp
+  unit/model/form_closure_test.cpp
+  unit/model/offset_boundary_test.cpp
+  unit/model/random_polygon_test.cpp
+  unit/model/rational_test.cpp
+  unit/model/regrasp_motion_test.cpp
+  unit/plan/grasp_graph_test.cpp
+  unit/plan/motion_collision_test.cpp
+  unit/plan/narrow_passage_test.cpp
+  unit/plan/random_test.cpp
+  unit/plan/roadmap_test.cpp
+  unit/recheck/recheck_test.cpp
+  unit/sampled/sampled_checker_test.cpp)
 target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_exact_internals regrasp::experiments regrasp_options)
 target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -104,7 +104,9 @@ gtest_discover_tests(regrasp_output_tests PROPERTIES LABELS output)
 
 # The library's layers hold (docs/library.md).
 add_test(NAME library_layers_hold COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)
-set_tests_properties(library_layers_hold PROPERTIES LABELS unit)
+# Every source file's tests findable by name (tests/source_tests.md).
+add_test(NAME source_tests_are_findable COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/source_tests_test.cmake)
+set_tests_properties(library_layers_hold source_tests_are_findable PROPERTIES LABELS unit)
 
 # The library as another project uses it: install to a scratch prefix, build examples/consumer.
 add_test(NAME consumer_builds_against_installed_package

@@ -290,7 +290,7 @@ TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
 }
 
 // The narrow-passage query of docs/roadmaps.md: the start and goal grasp is too wide for the gap in every
-// orientation (tests/unit/narrow_passage_test.cpp), so the path must regrasp before the wall,
+// orientation (tests/unit/plan/narrow_passage_test.cpp), so the path must regrasp before the wall,
 // cross it with another grasp and regrasp back.
 TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
   const auto dir = test::scratch("saved_roadmap");
