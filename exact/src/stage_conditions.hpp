@@ -25,7 +25,7 @@
 namespace regrasp::exact {
 
 // Held in place while small: most stages have a few spans and nothing left to subdivide, and a
-// heap allocation per list was a tenth of a stage's time.
+// heap allocation per list would cost as much as deciding a short stage.
 template <class T>
 using Few = boost::container::small_vector<T, 16>;
 
@@ -106,9 +106,9 @@ inline constexpr slong kFilterPrecision = 53;
 struct SettledPoint {
   PointJudgement judgement;
   slong precision = 0;
-  // The balls of the conditions when the filter did not settle the point (most points never
-  // need them: ten balls to make and free per point were a tenth of a graph's time, and an
-  // optional in place was cleared for every point).
+  // The balls of the conditions when the filter did not settle the point: most points never
+  // need them, and ten balls made and freed per point (or an optional in place, which is
+  // cleared whenever it is made) would be paid at every point.
   std::unique_ptr<Enclosures> balls;
   bool by_filter = false;  // settled by the filter: its values are `filtered`
   std::array<Interval, 10> filtered;

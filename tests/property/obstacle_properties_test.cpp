@@ -101,7 +101,7 @@ TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
     if (exact.check_body(*env, a, f).clearance != Clearance::free) RC_DISCARD("not free at the start");
     const Placement b{a.x, a.y, a.theta + between(-3.0, 3.0)};
     if (b.theta == a.theta) RC_DISCARD("no turn");
-    const Turn turn = turn_between(a, b, Rotation::direct);
+    const Turn turn = turn_between(a, b, Interpolation::direct);
     const SweptPairs swept = exact.swept_rotation(*env, a, turn.enclosure, f);
     bool apart = true, meets = false;
     for (const auto& row : swept)
@@ -163,7 +163,7 @@ TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
           const Placement& to = reversed ? a : b;
           if (kind < 3) return BodyMotion::move(from, to, f);
           if (kind == 3) return BodyMotion::regrasp(a, stages, backwards != reversed);
-          return BodyMotion::combined(from, to, stages, Rotation::direct, backwards != reversed);
+          return BodyMotion::combined(from, to, stages, Interpolation::direct, backwards != reversed);
         };
         const exact::ExactChecker exact(p);
         const sampled::SampledChecker samples(p, 0.95);

@@ -76,7 +76,7 @@ std::array<double, 4> stage_fingers(const Stage& stage, double u) {
 }  // namespace
 
 BodyMotion BodyMotion::move(const Placement& from, const Placement& to, const std::array<double, 4>& fingers,
-                            Rotation rotation) {
+                            Interpolation rotation) {
   BodyMotion m;
   m.kind = Kind::move, m.from = from, m.to = to, m.rotation = rotation, m.fingers = fingers;
   return m;
@@ -89,7 +89,7 @@ BodyMotion BodyMotion::regrasp(const Placement& at, std::vector<Stage> stages, b
 }
 
 BodyMotion BodyMotion::combined(const Placement& from, const Placement& to, std::vector<Stage> stages,
-                                Rotation rotation, bool backwards) {
+                                Interpolation rotation, bool backwards) {
   BodyMotion m;
   m.kind = Kind::combined, m.from = from, m.to = to, m.rotation = rotation, m.stages = std::move(stages);
   m.backwards = backwards;

@@ -167,7 +167,7 @@ void Oracle::answer_move(const json& q, const MotionValidator& motions, json& ou
     throw InputError("rotation: \"" + rotation + "\" is not a rotation; use \"direct\" or \"shortest\"");
   const BodyMotion motion =
       BodyMotion::move(placement_from_json(required(q, "from"), "from"), placement_from_json(required(q, "to"), "to"),
-                       parameter_values(grasp), rotation == "direct" ? Rotation::direct : Rotation::shortest);
+                       parameter_values(grasp), rotation == "direct" ? Interpolation::direct : Interpolation::shortest);
   out.update(motion_answer(motions, environment, motion));
 }
 

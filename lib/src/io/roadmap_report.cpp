@@ -93,7 +93,7 @@ nlohmann::json saved_roadmap_json(const SavedRoadmap& s) {
             {"connection", to_string(o.connection)},
             {"regrasp_method", to_string(o.method)},
             {"sd", o.sd},
-            {"rotation", o.rotation == Rotation::direct ? "direct" : "shortest"},
+            {"rotation", to_string(o.rotation)},
             {"regrasps", o.regrasps},
             {"paths", o.paths}}},
           {"grasp_graph",
@@ -122,7 +122,7 @@ SavedRoadmap saved_roadmap_from_json(const nlohmann::json& f, std::string_view w
     s.options.connection = parse_connection(o.at("connection").get<std::string>(), "options.connection");
     s.options.method = parse_method(o.at("regrasp_method").get<std::string>(), "options.regrasp_method");
     s.options.sd = o.at("sd");
-    s.options.rotation = o.at("rotation") == "shortest" ? Rotation::shortest : Rotation::direct;
+    s.options.rotation = o.at("rotation") == "shortest" ? Interpolation::shortest : Interpolation::direct;
     s.options.regrasps = o.at("regrasps"), s.options.paths = o.at("paths");
     const nlohmann::json& g = f.at("grasp_graph");
     s.graph.interpolation = parse_interpolation(g.at("interpolation").get<std::string>(), "grasp_graph.interpolation");

@@ -6,13 +6,13 @@ namespace regrasp {
 
 const RationalPoint& vertex_mean(const ConvexPolygon& polygon) { return polygon.vertex_mean(); }
 
-double placement_distance(const Placement& a, const Placement& b, Rotation rotation) {
+double placement_distance(const Placement& a, const Placement& b, Interpolation rotation) {
   return std::hypot(b.x - a.x, b.y - a.y) + 0.5 * std::abs(turn_value(a, b, rotation));
 }
 
-Placement interpolate(const Placement& a, const Placement& b, double t, Rotation rotation) {
+Placement interpolate(const Placement& a, const Placement& b, double t, Interpolation rotation) {
   if (t == 0) return a;
-  if (t == 1 && rotation == Rotation::direct) return b;
+  if (t == 1 && rotation == Interpolation::direct) return b;
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.theta + t * turn_value(a, b, rotation)};
 }
 

@@ -77,9 +77,9 @@ Rational difference_of(const Placement& a, const Placement& b) {
 
 }  // namespace
 
-double turn_value(const Placement& a, const Placement& b, Rotation rotation) {
+double turn_value(const Placement& a, const Placement& b, Interpolation rotation) {
   const double d = b.theta - a.theta;
-  if (rotation == Rotation::direct) return d;
+  if (rotation == Interpolation::direct) return d;
   // Where the filter settles k, x and the exact quotient lie on one side of every
   // half-integer, and so does hi / kTwoPi (within |x|·2^-53 of x): std::remainder's whole number,
   // the one nearest hi / kTwoPi, is k. Its result is then the samples' turn as it was before k
@@ -89,9 +89,10 @@ double turn_value(const Placement& a, const Placement& b, Rotation rotation) {
   return turn_bounds(difference, wraps(a, b, difference)).nearest();
 }
 
-Turn turn_between(const Placement& a, const Placement& b, Rotation rotation) {
+Turn turn_between(const Placement& a, const Placement& b, Interpolation rotation) {
   const Rational difference = difference_of(a, b);
-  const Bounds turn = turn_bounds(difference, rotation == Rotation::shortest ? wraps(a, b, difference) : mpz_class(0));
+  const Bounds turn =
+      turn_bounds(difference, rotation == Interpolation::shortest ? wraps(a, b, difference) : mpz_class(0));
   return {turn_value(a, b, rotation), {turn.lower(), turn.upper()}};
 }
 

@@ -5,7 +5,7 @@
 namespace regrasp {
 
 MotionClearance move_clearance(const MotionValidator& validator, const Environment& environment, const Placement& a,
-                               const Placement& b, const std::array<double, 4>& fingers, Rotation rotation) {
+                               const Placement& b, const std::array<double, 4>& fingers, Interpolation rotation) {
   return validator.check_motion(environment, BodyMotion::move(a, b, fingers, rotation));
 }
 
@@ -22,7 +22,7 @@ MotionClearance regrasp_clearance_at(const MotionValidator& validator, const Env
 
 MotionClearance combined_clearance(const MotionValidator& validator, const Environment& environment, const Placement& a,
                                    const Placement& b, const RegraspMotion& motion, Method method,
-                                   const std::optional<Order>& order, Rotation rotation, bool backwards) {
+                                   const std::optional<Order>& order, Interpolation rotation, bool backwards) {
   return validator.check_motion(environment,
                                 BodyMotion::combined(a, b, regrasp_stages(motion, method, order), rotation, backwards));
 }

@@ -10,7 +10,7 @@
 
 namespace regrasp {
 
-BodyState body_state(const GraspGraph& graph, const PathStep& step, double t, Rotation rotation) {
+BodyState body_state(const GraspGraph& graph, const PathStep& step, double t, Interpolation rotation) {
   BodyState state{step.kind == PathStep::Kind::regrasp ? step.from : interpolate(step.from, step.to, t, rotation), {}};
   if (step.kind == PathStep::Kind::move) {
     state.fingers = parameter_values(graph.grasps[static_cast<std::size_t>(step.grasp_from)]);
@@ -32,7 +32,7 @@ BodyState body_state(const GraspGraph& graph, const PathStep& step, double t, Ro
 }
 
 std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<PathStep>& steps, double per_unit,
-                                   int per_regrasp, Rotation rotation) {
+                                   int per_regrasp, Interpolation rotation) {
   std::vector<PathFrame> frames;
   std::array<int, 4> who{0, 1, 2, 3};
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -79,7 +79,7 @@ std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, con
 }
 
 MotionClearance step_clearance(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
-                               const PathStep& step, Rotation rotation) {
+                               const PathStep& step, Interpolation rotation) {
   if (step.kind == PathStep::Kind::move)
     return motions.check_motion(
         environment,

@@ -146,10 +146,10 @@ TEST(Placement, DistanceAndInterpolationFollowModelSection10) {
   // Direct: the full angle difference; shortest: the wrapped one.
   const Placement a{0, 0, 0.1}, b{0, 0, 2 * std::numbers::pi - 0.1};
   EXPECT_NEAR(placement_distance(a, b), 0.5 * (2 * std::numbers::pi - 0.2), 1e-12);
-  EXPECT_NEAR(placement_distance(a, b, Rotation::shortest), 0.1, 1e-12);
+  EXPECT_NEAR(placement_distance(a, b, Interpolation::shortest), 0.1, 1e-12);
   const Placement mid = interpolate({0, 0, 0}, {2, 4, 1}, 0.5);
   EXPECT_EQ(mid, (Placement{1, 2, 0.5}));
-  EXPECT_NEAR(interpolate(a, b, 0.5, Rotation::shortest).theta, 0.0, 1e-12);
+  EXPECT_NEAR(interpolate(a, b, 0.5, Interpolation::shortest).theta, 0.0, 1e-12);
   EXPECT_EQ(interpolate(a, b, 1.0), b);
 }
 
@@ -159,7 +159,7 @@ TEST(Placement, DistanceAndInterpolationFollowModelSection10) {
 TEST(Placement, ShortestTurnTakesTheExactWholeTurns) {
   auto expect_turn = [](double from, double to, int sign, const char* why) {
     const Placement a{0, 0, from}, b{0, 0, to};
-    const Turn t = turn_between(a, b, Rotation::shortest);
+    const Turn t = turn_between(a, b, Interpolation::shortest);
     EXPECT_LE(t.enclosure[0], t.value) << why;
     EXPECT_LE(t.value, t.enclosure[1]) << why;
     EXPECT_LE(t.enclosure[1] - t.enclosure[0], 2 * std::nextafter(std::numbers::pi, 4.0) - 2 * std::numbers::pi) << why;
@@ -168,9 +168,9 @@ TEST(Placement, ShortestTurnTakesTheExactWholeTurns) {
       EXPECT_GT(sign * end, 3.14159265358979) << why;
       EXPECT_LE(std::fabs(end), std::nextafter(std::numbers::pi, 4.0)) << why;
     }
-    EXPECT_EQ(turn_value(a, b, Rotation::shortest), t.value) << why;
-    EXPECT_DOUBLE_EQ(placement_distance(a, b, Rotation::shortest), 0.5 * std::fabs(t.value)) << why;
-    EXPECT_EQ(interpolate(a, b, 0.5, Rotation::shortest).theta, from + 0.5 * t.value) << why;
+    EXPECT_EQ(turn_value(a, b, Interpolation::shortest), t.value) << why;
+    EXPECT_DOUBLE_EQ(placement_distance(a, b, Interpolation::shortest), 0.5 * std::fabs(t.value)) << why;
+    EXPECT_EQ(interpolate(a, b, 0.5, Interpolation::shortest).theta, from + 0.5 * t.value) << why;
   };
   // θ_b − θ_a = π + 9.96e-17 exactly (rounded to fl(π) < π): k = 1, clockwise just under π.
   expect_turn(-1.5707963267948966, 1.5707963267948968, -1, "the wrap at π");
@@ -184,24 +184,24 @@ TEST(Placement, ShortestTurnTakesTheExactWholeTurns) {
 TEST(Placement, TurnEnclosesTheExactDifference) {
   // Direct: θ_b − θ_a = fl(π) + 2^-52 exactly, between two doubles; the value is its rounding.
   const Placement a{0, 0, -1.5707963267948966}, b{0, 0, 1.5707963267948968};
-  const Turn direct = turn_between(a, b, Rotation::direct);
+  const Turn direct = turn_between(a, b, Interpolation::direct);
   EXPECT_EQ(direct.value, b.theta - a.theta);
   EXPECT_EQ(direct.enclosure[0], std::numbers::pi);
   EXPECT_EQ(direct.enclosure[1], std::nextafter(std::numbers::pi, 4.0));
   // No turn: exactly zero either way.
-  for (Rotation r : {Rotation::direct, Rotation::shortest}) {
+  for (Interpolation r : {Interpolation::direct, Interpolation::shortest}) {
     const Turn none = turn_between(b, b, r);
     EXPECT_EQ(none.enclosure[0], 0.0);
     EXPECT_EQ(none.enclosure[1], 0.0);
   }
   // Far from the origin the whole turns are many, and the difference overflows a double: the
   // shorter turn is still within [−π, π] and ≡ θ_b − θ_a (mod 2π) where that can be checked.
-  const Turn far = turn_between({0, 0, -1e308}, {0, 0, 1.7e308}, Rotation::shortest);
+  const Turn far = turn_between({0, 0, -1e308}, {0, 0, 1.7e308}, Interpolation::shortest);
   EXPECT_GE(far.enclosure[0], -std::nextafter(std::numbers::pi, 4.0));
   EXPECT_LE(far.enclosure[1], std::nextafter(std::numbers::pi, 4.0));
   EXPECT_LE(far.enclosure[1] - far.enclosure[0], 1e-15);
   for (double to : {7.0, -7.0, 1e6 + 0.5, -12345.678}) {
-    const Turn t = turn_between({0, 0, 0.25}, {0, 0, to}, Rotation::shortest);
+    const Turn t = turn_between({0, 0, 0.25}, {0, 0, to}, Interpolation::shortest);
     const double whole = (to - 0.25 - t.value) / (2 * std::numbers::pi);
     EXPECT_NEAR(whole, std::round(whole), 1e-9) << to;
     EXPECT_LE(std::fabs(t.value), std::numbers::pi) << to;

@@ -104,19 +104,21 @@ TEST_P(MotionCollisionTest, TheShorterRotationTurnsTheWayItsExactWholeTurnsSay) 
   const Environment below = scene("[[[-0.5, -3.5], [0.5, -3.5], [0.5, -2.5], [-0.5, -2.5]]]");
   const Placement down{0, 0, -1.5707963267948966}, up{0, 0, 1.5707963267948968};
   const auto c = checker(needle);
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Rotation::shortest).clearance,
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Interpolation::shortest).clearance,
             Clearance::collides);
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Rotation::direct).clearance, Clearance::free);
-  // Back the same way (k = −1: counter-clockwise through the left), or directly (clockwise).
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Rotation::shortest).clearance,
-            Clearance::collides);
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Rotation::direct).clearance, Clearance::free);
-  const Placement right{0, 0, 0}, ahead{0, 0, 103.67255756846318}, behind{0, 0, -103.67255756846318};
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Rotation::shortest).clearance,
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, down, up, f, Interpolation::direct).clearance,
             Clearance::free);
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, behind, f, Rotation::shortest).clearance,
+  // Back the same way (k = −1: counter-clockwise through the left), or directly (clockwise).
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Interpolation::shortest).clearance,
             Clearance::collides);
-  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Rotation::direct).clearance,
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), left, up, down, f, Interpolation::direct).clearance,
+            Clearance::free);
+  const Placement right{0, 0, 0}, ahead{0, 0, 103.67255756846318}, behind{0, 0, -103.67255756846318};
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Interpolation::shortest).clearance,
+            Clearance::free);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, behind, f, Interpolation::shortest).clearance,
+            Clearance::collides);
+  EXPECT_EQ(move_clearance(*c->motion_validator(0.1), below, right, ahead, f, Interpolation::direct).clearance,
             Clearance::collides);
 }
 

@@ -36,7 +36,7 @@ struct BodyMotion {
   using Kind = MotionKind;
   Kind kind = Kind::move;
   Placement from, to;
-  Rotation rotation = Rotation::direct;
+  Interpolation rotation = Interpolation::direct;
   std::array<double, 4> fingers{};
   std::vector<Stage> stages;
   /// The fingers follow the stages from their end to their start (the last stage first, each
@@ -44,10 +44,10 @@ struct BodyMotion {
   bool backwards = false;
 
   static BodyMotion move(const Placement& from, const Placement& to, const std::array<double, 4>& fingers,
-                         Rotation rotation = Rotation::direct);
+                         Interpolation rotation = Interpolation::direct);
   static BodyMotion regrasp(const Placement& at, std::vector<Stage> stages, bool backwards = false);
   static BodyMotion combined(const Placement& from, const Placement& to, std::vector<Stage> stages,
-                             Rotation rotation = Rotation::direct, bool backwards = false);
+                             Interpolation rotation = Interpolation::direct, bool backwards = false);
 
   /// The placement at t (in double, as the samples take it).
   Placement placement(double t) const { return interpolate(from, to, t, rotation); }

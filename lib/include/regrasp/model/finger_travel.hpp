@@ -6,17 +6,10 @@
 
 #include "regrasp/model/contact_route.hpp"
 #include "regrasp/model/finger_position.hpp"
+#include "regrasp/model/interpolation.hpp"
 #include "regrasp/model/rational.hpp"
 
 namespace regrasp {
-
-/// `shortest` (default): the signed change reduced into (−1/2, 1/2], a tie going
-/// counter-clockwise. `direct` (the thesis read literally): b − a, never through the origin.
-enum class Interpolation { shortest, direct };
-
-std::string_view to_string(Interpolation i);
-/// "shortest" or "direct"; throws InputError naming `what` otherwise.
-Interpolation parse_interpolation(std::string_view text, std::string_view what);
 
 /// The exact signed change δ of a finger moving from a to b (both in [0,1)).
 Rational signed_travel(const Rational& a, const Rational& b, Interpolation interpolation);

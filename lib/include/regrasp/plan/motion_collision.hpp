@@ -15,7 +15,7 @@ namespace regrasp {
 /// Moving the body with fixed fingers from `a` to `b` (linear in x, y, θ).
 MotionClearance move_clearance(const MotionValidator& validator, const Environment& environment, const Placement& a,
                                const Placement& b, const std::array<double, 4>& fingers,
-                               Rotation rotation = Rotation::direct);
+                               Interpolation rotation = Interpolation::direct);
 
 /// One stage of a regrasp at a fixed placement (sampled: every finger centre moves at most `sd`
 /// between samples).
@@ -37,7 +37,7 @@ MotionClearance regrasp_clearance_at(const MotionValidator& validator, const Env
 /// the higher-numbered grasp of a grasp-graph edge to the lower one).
 MotionClearance combined_clearance(const MotionValidator& validator, const Environment& environment, const Placement& a,
                                    const Placement& b, const RegraspMotion& motion, Method method,
-                                   const std::optional<Order>& order, Rotation rotation = Rotation::direct,
+                                   const std::optional<Order>& order, Interpolation rotation = Interpolation::direct,
                                    bool backwards = false);
 
 }  // namespace regrasp

@@ -42,7 +42,7 @@ struct RoadmapOptions {
   Connection connection = Connection::start;
   Method method = Method::parallel;
   double sd = 0.1;  ///< the largest sample distance (docs/model.md §10)
-  Rotation rotation = Rotation::direct;
+  Interpolation rotation = Interpolation::direct;
   Neighbourhood neighbourhood = Neighbourhood::all;
   int nearest = 10;
   /// The most regrasps one edge may make (thesis §5.2's second improvement): 1 is the thesis's

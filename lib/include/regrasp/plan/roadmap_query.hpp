@@ -30,7 +30,8 @@ struct BodyState {
   Placement placement;
   std::array<double, 4> fingers{};
 };
-BodyState body_state(const GraspGraph& graph, const PathStep& step, double t, Rotation rotation = Rotation::direct);
+BodyState body_state(const GraspGraph& graph, const PathStep& step, double t,
+                     Interpolation rotation = Interpolation::direct);
 
 /// A state along a path, for pictures: `fingers[i]` is the state's finger i, `who[i]` which of
 /// the start grasp's fingers it is (followed through the regrasps' mappings).
@@ -42,7 +43,7 @@ struct PathFrame {
 /// The path's states at every step's start and then evenly in t: at least `per_unit` per unit
 /// of placement distance and `per_regrasp` per regrasp; the last frame is the path's end.
 std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<PathStep>& steps, double per_unit,
-                                   int per_regrasp, Rotation rotation = Rotation::direct);
+                                   int per_regrasp, Interpolation rotation = Interpolation::direct);
 
 /// The steps of edge `e` made from node `a` to node `b`, in that direction: its move, regrasps
 /// and move (S, E, M), or its combined steps (C).
@@ -50,7 +51,7 @@ std::vector<PathStep> edge_steps(const RoadmapEdge& e, const RoadmapNode& a, con
                                  const RoadmapOptions& options);
 /// A step decided for collision as the motion it is (docs/model.md §10), by `motions`.
 MotionClearance step_clearance(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
-                               const PathStep& step, Rotation rotation = Rotation::direct);
+                               const PathStep& step, Interpolation rotation = Interpolation::direct);
 
 struct PlanResult {
   bool found = false;
