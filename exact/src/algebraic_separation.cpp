@@ -98,7 +98,7 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
   const ExprPoint change{d1.x - d0.x, d1.y - d0.y};
   StageSeparation out;
   auto fails_at = [&](const Rational& t, const Expr& value) {
-    out.outcome = StageSeparation::Outcome::fails, out.t = t, out.value = decimal(value);
+    out.outcome = PairSeparation::fails, out.t = t, out.value = decimal(value);
     return out;
   };
   auto at = [&](const Expr& t) {
@@ -107,7 +107,7 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
   };
   // The ends first: most failures are there, at rational instants.
   if (const auto end = failing_end([&](int t) { return at(Expr(t)); })) {
-    out.outcome = StageSeparation::Outcome::fails;
+    out.outcome = PairSeparation::fails;
     out.t = Rational(end->first);
     out.value = end->second;
     return out;
@@ -159,7 +159,7 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
       x = 1 / (x - a);
     }
   }
-  out.outcome = least.sign() == 0 ? StageSeparation::Outcome::touches_inside : StageSeparation::Outcome::undecided;
+  out.outcome = least.sign() == 0 ? PairSeparation::touches : PairSeparation::undecided;
   return out;
 }
 
@@ -179,7 +179,7 @@ ArcSeparation arc_separation(const RationalPoint& vertex, const RationalPoint& d
   // within 2r of both ends.
   ArcSeparation out;
   if (const auto end = failing_end([&](int t) { return at(Rational(t)); })) {
-    out.outcome = ArcSeparation::Outcome::fails;
+    out.outcome = PairSeparation::fails;
     out.t = Rational(end->first);
     out.value = end->second;
   }
@@ -363,7 +363,7 @@ MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCe
   const SquaredOut pair = squared_out(a, b, r2);
   MovingSeparation out;
   if (pair.n.degree() < 0) {
-    out.outcome = MovingSeparation::Outcome::undecided, out.t = Rational(1, 2);
+    out.outcome = PairSeparation::undecided, out.t = Rational(1, 2);
     return out;
   }
   const Expr radius = CORE::sqrt(expr(r2)), four_r2 = 4 * expr(r2);
@@ -431,7 +431,7 @@ MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCe
   auto fails_at = [&](const Rational& t) {
     const Expr value = q_at(expr(t));
     if (value.sign() > 0) return false;
-    out.outcome = MovingSeparation::Outcome::fails, out.t = t, out.value = decimal(value);
+    out.outcome = PairSeparation::fails, out.t = t, out.value = decimal(value);
     return true;
   };
   // q > 0 at both ends (the caller's), so its first zero is the first zero of N at which q
@@ -467,10 +467,10 @@ MovingSeparation algebraic_moving_separation(const PieceCentre& a, const PieceCe
     // crossing, a rational failure; q > 0 for a touch, and the root is the only failing instant.
     const Expr after = q_at(expr(z.hi));
     if (after.sign() < 0) {
-      out.outcome = MovingSeparation::Outcome::fails, out.t = z.hi, out.value = decimal(after);
+      out.outcome = PairSeparation::fails, out.t = z.hi, out.value = decimal(after);
       return out;
     }
-    out.outcome = MovingSeparation::Outcome::touches, out.t = z.lo, out.value = "0";
+    out.outcome = PairSeparation::touches, out.t = z.lo, out.value = "0";
     out.instant = IrrationalZero{zeros, z.lo, z.hi};
     return out;
   }
@@ -486,7 +486,7 @@ MovingSeparation moving_separation(const PieceCentre& a, const PieceCentre& b, c
   };
   MovingSeparation out;
   auto fails = [&](const Rational& s, std::string value, long precision) {
-    out.outcome = MovingSeparation::Outcome::fails, out.t = s, out.value = std::move(value);
+    out.outcome = PairSeparation::fails, out.t = s, out.value = std::move(value);
     out.precision = std::max(out.precision, precision);
     return out;
   };

@@ -35,16 +35,20 @@ std::optional<Rational> rational_sqrt(const Rational& q);
 /// The exact sign (−1, 0, +1) of |c_a − c_b|² − 4r².
 int separation_sign(const ContactCentre& a, const ContactCentre& b, const Rational& squared_radius);
 
+/// What a decision of two fingers' separation over a stretch shows (docs/model.md §4): more than
+/// 2r apart throughout (`apart`); at most 2r at a rational instant (`fails`); exactly 2r at one
+/// irrational instant and farther apart on either side (`touches`); or neither was shown.
+enum class PairSeparation { apart, fails, touches, undecided };
+
 /// Two fingers over a stage between exact contacts: each contact moves linearly (its edge's
 /// outward direction fixed), from a0 to a1 and from b0 to b1, so Δ(t) = c_a − c_b is affine in t
 /// and |Δ(t)|² − 4r² a convex quadratic (proofs/affine_cofactors.md).
 struct StageSeparation {
-  enum class Outcome { apart, fails, touches_inside, undecided };
-  Outcome outcome = Outcome::apart;
+  PairSeparation outcome = PairSeparation::apart;
   Rational t;         ///< fails: an exact instant where the separation is at most 2r
   std::string value;  ///< fails: |Δ(t)|² − 4r² there ("0" when exactly zero, else a decimal)
 };
-/// Decided exactly. `touches_inside`: the least separation is exactly 2r, at an irrational
+/// Decided exactly. `touches`: the least separation is exactly 2r, at an irrational
 /// instant strictly inside — a case with no rational instant to name, which
 /// proofs/no_irrational_touch.md shows cannot arise for fingers on a convex polygon's edges (it
 /// stays as a guard, answered degenerate). `undecided` only
@@ -56,10 +60,9 @@ StageSeparation stage_separation(const ContactCentre& a0, const ContactCentre& b
 /// rational and turning by less than π; the model's route, contact_route.hpp) against a
 /// standing finger's centre, decided exactly: by the leg's two ends (proofs/contact_routes.md).
 struct ArcSeparation {
-  enum class Outcome { apart, fails };
-  Outcome outcome = Outcome::apart;
-  Rational t;         ///< fails: the end (0 or 1) at most 2r apart
-  std::string value;  ///< fails: |c − c_other|² − 4r² there
+  PairSeparation outcome = PairSeparation::apart;  ///< apart or fails
+  Rational t;                                      ///< fails: the end (0 or 1) at most 2r apart
+  std::string value;                               ///< fails: |c − c_other|² − 4r² there
 };
 ArcSeparation arc_separation(const RationalPoint& vertex, const RationalPoint& d0, const RationalPoint& d1,
                              const ContactCentre& other, const Rational& squared_radius);
@@ -87,8 +90,7 @@ struct IrrationalZero {
 /// the balls cannot settle, or after `max_ranges` ranges, the pair is decided algebraically
 /// (algebraic_moving_separation).
 struct MovingSeparation {
-  enum class Outcome { apart, fails, touches, undecided };
-  Outcome outcome = Outcome::apart;
+  PairSeparation outcome = PairSeparation::apart;
   Rational t;          ///< fails: the instant (piece time); touches: instant->lo; undecided: where the search stopped
   std::string value;   ///< fails: q there ("0" when exactly zero, else a decimal); touches: "0"
   long precision = 0;  ///< the highest ball precision used, bits

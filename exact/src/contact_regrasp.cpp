@@ -75,27 +75,26 @@ int failing_cofactor(const std::array<Rational, 4>& mu) {
 
 // The distance condition of one pair over t ∈ [0, 1]: Δ(t) = Δ_0 + t(Δ_1 − Δ_0), and
 // q(t) = |Δ(t)|² − 4r² is a convex quadratic (proofs/affine_cofactors.md).
-enum class Outcome { apart, fails, undecided };
-
-Outcome exact_distance(const RationalPoint& d0, const RationalPoint& d1, const Rational& four_r2, Failure& failure) {
+PairSeparation exact_distance(const RationalPoint& d0, const RationalPoint& d1, const Rational& four_r2,
+                              Failure& failure) {
   const RationalPoint d = minus(d1, d0);
   const Rational dd = dot(d, d);
   Rational t = 0;
   if (sgn(dd) > 0) t = std::clamp(Rational(-dot(d0, d) / dd), Rational(0), Rational(1));
   const RationalPoint at{d0.x + t * d.x, d0.y + t * d.y};
   const Rational q = dot(at, at) - four_r2;
-  if (sgn(q) > 0) return Outcome::apart;
+  if (sgn(q) > 0) return PairSeparation::apart;
   failure.t = t;
   failure.enclosure = to_string(q);
   failure.precision = 0;
-  return Outcome::fails;
+  return PairSeparation::fails;
 }
 
 // `change` is Δ_1 − Δ_0 exactly: each finger keeps its edge's normal, so the centres' offsets
 // cancel and only the contact points' rational motion is left. Where it is zero the distance is
 // constant and its start decides (balls for Δ_1 − Δ_0 would only shrink towards zero).
-Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const RationalPoint& change, const Ball& four_r2,
-                      slong prec, Failure& failure) {
+PairSeparation ball_distance(const BallPoint& d0, const BallPoint& d1, const RationalPoint& change, const Ball& four_r2,
+                             slong prec, Failure& failure) {
   auto dot_b = [&](const BallPoint& a, const BallPoint& b) {
     return add(mul(a.x, b.x, prec), mul(a.y, b.y, prec), prec);
   };
@@ -104,27 +103,28 @@ Outcome ball_distance(const BallPoint& d0, const BallPoint& d1, const RationalPo
   for (const auto& [q, t] : {std::pair<const Ball&, int>{q0, 0}, {q1, 1}}) {
     if (q.negative() || q.exactly_zero()) {
       failure = {Rational(t), failure.condition, q.text(), static_cast<long>(prec)};
-      return Outcome::fails;
+      return PairSeparation::fails;
     }
   }
-  if (!q0.positive() || !q1.positive()) return Outcome::undecided;
-  if (sgn(change.x) == 0 && sgn(change.y) == 0) return Outcome::apart;
+  if (!q0.positive() || !q1.positive()) return PairSeparation::undecided;
+  if (sgn(change.x) == 0 && sgn(change.y) == 0) return PairSeparation::apart;
   const Ball along0 = dot_b(d0, d), along1 = dot_b(d1, d), dd = dot_b(d, d);
   // Δ_0·D ≥ 0 or Δ_1·D ≤ 0: |Δ|² is monotone on [0, 1], the nearest point is an end.
-  if (along0.positive() || along0.exactly_zero() || along1.negative() || along1.exactly_zero()) return Outcome::apart;
-  if (!dd.positive()) return Outcome::undecided;
+  if (along0.positive() || along0.exactly_zero() || along1.negative() || along1.exactly_zero())
+    return PairSeparation::apart;
+  if (!dd.positive()) return PairSeparation::undecided;
   const Ball cross = sub(mul(d0.x, d.y, prec), mul(d0.y, d.x, prec), prec);
   const Ball perpendicular = sub(div(mul(cross, cross, prec), dd, prec), four_r2, prec);
-  if (perpendicular.positive()) return Outcome::apart;
-  if (!perpendicular.negative()) return Outcome::undecided;
+  if (perpendicular.positive()) return PairSeparation::apart;
+  if (!perpendicular.negative()) return PairSeparation::undecided;
   // Certainly closer than 2r somewhere inside: test the dyadic nearest the foot.
   const Rational t(std::clamp(neg(div(along0, dd, prec)).mid(), 0.0, 1.0));
   const Ball tb = Ball::of(t, prec);
   const BallPoint at{add(d0.x, mul(tb, d.x, prec), prec), add(d0.y, mul(tb, d.y, prec), prec)};
   const Ball q = sub(dot_b(at, at), four_r2, prec);
-  if (!q.negative()) return Outcome::undecided;
+  if (!q.negative()) return PairSeparation::undecided;
   failure = {t, failure.condition, q.text(), static_cast<long>(prec)};
-  return Outcome::fails;
+  return PairSeparation::fails;
 }
 
 // Every finger over one piece (piece time s ∈ [0, 1]): its contact and unnormalised outward
@@ -215,15 +215,15 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
   for (int q = 0; q < 6; ++q) {
     const int i = kFingerPairs[q][0], j = kFingerPairs[q][1];
     Failure f{Rational(0), pair_condition(q), "", 0};
-    Outcome outcome = Outcome::undecided;
+    PairSeparation outcome = PairSeparation::undecided;
     if ((fingers[i].turns || fingers[j].turns) && fingers[i].moves && fingers[j].moves) {
       const MovingSeparation m = moving_separation(fingers[i].centre, fingers[j].centre, r2);
       piece.highest = std::max(piece.highest, m.precision);
-      if (m.outcome == MovingSeparation::Outcome::apart) outcome = Outcome::apart;
-      if (m.outcome == MovingSeparation::Outcome::fails)
-        outcome = Outcome::fails, f = {m.t, pair_condition(q), m.value, m.precision};
-      if (m.outcome == MovingSeparation::Outcome::touches) {
-        outcome = Outcome::fails;
+      if (m.outcome == PairSeparation::apart) outcome = PairSeparation::apart;
+      if (m.outcome == PairSeparation::fails)
+        outcome = PairSeparation::fails, f = {m.t, pair_condition(q), m.value, m.precision};
+      if (m.outcome == PairSeparation::touches) {
+        outcome = PairSeparation::fails;
         f = {m.t, pair_condition(q), m.value, m.precision};
         f.root = m.instant;
       }
@@ -232,8 +232,8 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
       const int turner = fingers[i].turns ? i : j, other = turner == i ? j : i;
       const PieceCentre& arc = fingers[turner].centre;
       const ArcSeparation exact = arc_separation(arc.c0, arc.u0, arc.u1, contact_centre(problem, start[other]), r2);
-      outcome = exact.outcome == ArcSeparation::Outcome::apart ? Outcome::apart : Outcome::fails;
-      if (outcome == Outcome::fails) f = {exact.t, pair_condition(q), exact.value, 0};
+      outcome = exact.outcome == PairSeparation::apart ? PairSeparation::apart : PairSeparation::fails;
+      if (outcome == PairSeparation::fails) f = {exact.t, pair_condition(q), exact.value, 0};
     } else if (c0[i].exact && c0[j].exact && c1[i].exact && c1[j].exact) {
       outcome = exact_distance(minus(*c0[i].exact, *c0[j].exact), minus(*c1[i].exact, *c1[j].exact), 4 * r2, f);
     } else {
@@ -245,22 +245,22 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
         const BallPoint a1 = centre_ball(c1[i], radius, prec), b1 = centre_ball(c1[j], radius, prec);
         outcome = ball_distance({sub(a0.x, b0.x, prec), sub(a0.y, b0.y, prec)},
                                 {sub(a1.x, b1.x, prec), sub(a1.y, b1.y, prec)}, change, four_r2, prec, f);
-        return outcome != Outcome::undecided;
+        return outcome != PairSeparation::undecided;
       });
-      if (outcome == Outcome::undecided) {
+      if (outcome == PairSeparation::undecided) {
         // Square roots the balls cannot see past (exactly 2r apart, say): decided exactly.
         const StageSeparation exact =
             stage_separation(contact_centre(problem, start[i]), contact_centre(problem, start[j]),
                              contact_centre(problem, end[i]), contact_centre(problem, end[j]), r2);
-        if (exact.outcome == StageSeparation::Outcome::apart) outcome = Outcome::apart;
-        if (exact.outcome == StageSeparation::Outcome::fails) {
-          outcome = Outcome::fails;
+        if (exact.outcome == PairSeparation::apart) outcome = PairSeparation::apart;
+        if (exact.outcome == PairSeparation::fails) {
+          outcome = PairSeparation::fails;
           f = {exact.t, pair_condition(q), exact.value, 0};
         }
       }
     }
-    if (outcome == Outcome::fails) consider(f);
-    if (outcome == Outcome::undecided && !piece.open)
+    if (outcome == PairSeparation::fails) consider(f);
+    if (outcome == PairSeparation::undecided && !piece.open)
       piece.open = Degeneracy{0, "0", "1", pair_condition(q), piece.highest, "", std::nullopt};
   }
   return piece;

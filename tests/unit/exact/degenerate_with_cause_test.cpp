@@ -157,15 +157,15 @@ TEST(DegenerateWithCause, AlgebraicSeparationsAreExact) {
   // at t = 1/2 only; from (−1, 1) to (2, −2) the touch is at t = 1/3.
   const ContactCentre a0{{-1, 1}, {1, 1}}, a1{{1, -1}, {1, 1}}, a2{{2, -2}, {1, 1}};
   const StageSeparation half = exact::stage_separation(a0, b, a1, b, r2);
-  EXPECT_EQ(half.outcome, StageSeparation::Outcome::fails);
+  EXPECT_EQ(half.outcome, exact::PairSeparation::fails);
   EXPECT_EQ(half.t, Rational(1, 2));
   EXPECT_EQ(half.value, "0");
   const StageSeparation third = exact::stage_separation(a0, b, a2, b, r2);
-  EXPECT_EQ(third.outcome, StageSeparation::Outcome::fails);
+  EXPECT_EQ(third.outcome, exact::PairSeparation::fails);
   EXPECT_EQ(third.t, Rational(1, 3));
   // Passing by at distance 0.3 > 2r: apart.
   const ContactCentre c0{{-1, Rational(13, 10)}, {0, 1}}, c1{{1, Rational(13, 10)}, {0, 1}}, o{{0, 0}, {0, -1}};
-  EXPECT_EQ(exact::stage_separation(c0, o, c1, o, r2).outcome, StageSeparation::Outcome::apart);
+  EXPECT_EQ(exact::stage_separation(c0, o, c1, o, r2).outcome, exact::PairSeparation::apart);
 }
 
 // Two fingers within their edges whose separation dips below 2r by 2^-9000 at t* = 1/3 (a
@@ -178,7 +178,7 @@ TEST(DegenerateWithCause, ALossNarrowerThanTheBisectionIsNamed) {
   const Rational e = Rational(1) / Rational(mpz_class(1) << 9000);
   const ContactCentre a0{{-1, -e}, {0, 1}}, a1{{2, -e}, {0, 1}}, b{{0, 0}, {0, -1}};
   const StageSeparation loss = exact::stage_separation(a0, b, a1, b, Rational(1, 100));
-  ASSERT_EQ(loss.outcome, StageSeparation::Outcome::fails);
+  ASSERT_EQ(loss.outcome, exact::PairSeparation::fails);
   EXPECT_LT(std::fabs(to_double(loss.t) - 1.0 / 3), 1e-9);
   const Rational& t = loss.t;
   const ContactCentre at{{-1 + 3 * t, -e}, {0, 1}};
@@ -199,7 +199,7 @@ TEST(DegenerateWithCause, SeparationsOfATurningFingerFromAMovingOneAreExact) {
   // d1 = (1, 0): the direction is (1, −1) at s = 1/2; the contact (1/5, −1/5) + (s − 1/2)(1, 1).
   auto expect_touch = [&](const PieceCentre& turning, const PieceCentre& mover, const Rational& at) {
     const MovingSeparation touch = exact::moving_separation(turning, mover, r2);
-    EXPECT_EQ(touch.outcome, MovingSeparation::Outcome::fails);
+    EXPECT_EQ(touch.outcome, exact::PairSeparation::fails);
     EXPECT_EQ(touch.t, at);
     EXPECT_EQ(touch.value, "0");
   };
@@ -216,25 +216,25 @@ TEST(DegenerateWithCause, SeparationsOfATurningFingerFromAMovingOneAreExact) {
   const Rational e = Rational(1) / Rational(mpz_class(1) << 30);
   const PieceCentre mover_near{
       {mover_third.c0.x + e, mover_third.c0.y - e}, {mover_third.c1.x + e, mover_third.c1.y - e}, {1, -1}, {1, -1}};
-  EXPECT_EQ(exact::moving_separation(turning_third, mover_near, r2).outcome, MovingSeparation::Outcome::apart);
+  EXPECT_EQ(exact::moving_separation(turning_third, mover_near, r2).outcome, exact::PairSeparation::apart);
   // Moved in by 2^-30: overlapping about the same instant.
   const PieceCentre mover_in{
       {mover_third.c0.x - e, mover_third.c0.y + e}, {mover_third.c1.x - e, mover_third.c1.y + e}, {1, -1}, {1, -1}};
   const MovingSeparation in = exact::moving_separation(turning_third, mover_in, r2);
-  ASSERT_EQ(in.outcome, MovingSeparation::Outcome::fails);
+  ASSERT_EQ(in.outcome, exact::PairSeparation::fails);
   EXPECT_LT(std::fabs(to_double(in.t) - 1.0 / 3), 1e-3);
   // r = 1/10 and a mover on the line x = 3/20 (centre x = 1/4) from y = −3/10 to 3/10: both
   // ends apart (q ≈ 0.064 and 0.072), within 2r in between (q ≈ −0.003 near s = 0.47).
   const PieceCentre turning{vertex, vertex, {0, -1}, {1, 0}};
   const PieceCentre line{{Rational(3, 20), Rational(-3, 10)}, {Rational(3, 20), Rational(3, 10)}, {1, 0}, {1, 0}};
   const MovingSeparation through = exact::moving_separation(turning, line, Rational(1, 100));
-  ASSERT_EQ(through.outcome, MovingSeparation::Outcome::fails);
+  ASSERT_EQ(through.outcome, exact::PairSeparation::fails);
   EXPECT_GT(through.t, 0);
   EXPECT_LT(through.t, 1);
   EXPECT_LT(std::stod(through.value.substr(through.value.find_first_of("-0123456789"))), 0);
   // Far from the vertex (the mover's centre at x = 1): apart at once.
   const PieceCentre far{{Rational(9, 10), Rational(-3, 10)}, {Rational(9, 10), Rational(3, 10)}, {1, 0}, {1, 0}};
-  EXPECT_EQ(exact::moving_separation(turning, far, Rational(1, 100)).outcome, MovingSeparation::Outcome::apart);
+  EXPECT_EQ(exact::moving_separation(turning, far, Rational(1, 100)).outcome, exact::PairSeparation::apart);
 }
 
 // The same pairs decided algebraically (proofs/contact_routes.md, claim 6): the separation
@@ -252,14 +252,14 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   const PieceCentre half{vertex, vertex, {0, -1}, {1, 0}};
   const MovingSeparation at_half =
       decide(half, {{Rational(-3, 10), Rational(-7, 10)}, {Rational(7, 10), Rational(3, 10)}, {1, -1}, {1, -1}}, r2);
-  EXPECT_EQ(at_half.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_EQ(at_half.outcome, exact::PairSeparation::fails);
   EXPECT_EQ(at_half.t, Rational(1, 2));
   EXPECT_EQ(at_half.value, "0");
   const PieceCentre turning_third{vertex, vertex, {0, -1}, {2, 0}};
   const PieceCentre mover_third{
       {Rational(-2, 15), Rational(-8, 15)}, {Rational(13, 15), Rational(7, 15)}, {1, -1}, {1, -1}};
   const MovingSeparation at_third = decide(turning_third, mover_third, r2);
-  EXPECT_EQ(at_third.outcome, MovingSeparation::Outcome::fails);
+  EXPECT_EQ(at_third.outcome, exact::PairSeparation::fails);
   EXPECT_EQ(at_third.t, Rational(1, 3));
   EXPECT_EQ(at_third.value, "0");
   const Rational e = Rational(1) / Rational(mpz_class(1) << 30);
@@ -267,25 +267,25 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
     return PieceCentre{
         {mover_third.c0.x + k, mover_third.c0.y - k}, {mover_third.c1.x + k, mover_third.c1.y - k}, {1, -1}, {1, -1}};
   };
-  EXPECT_EQ(decide(turning_third, shifted(e), r2).outcome, MovingSeparation::Outcome::apart);
+  EXPECT_EQ(decide(turning_third, shifted(e), r2).outcome, exact::PairSeparation::apart);
   // 2^-70 off: q, about 2^-70 at its least, is within a first enclosure's width of 0 near
   // zeros of the squared-out polynomial, as the mirror factor is; narrower ranges settle it.
   const Rational tiny = Rational(1) / Rational(mpz_class(1) << 70);
-  EXPECT_EQ(decide(turning_third, shifted(tiny), r2).outcome, MovingSeparation::Outcome::apart);
+  EXPECT_EQ(decide(turning_third, shifted(tiny), r2).outcome, exact::PairSeparation::apart);
   const MovingSeparation tiny_in = decide(turning_third, shifted(-tiny), r2);
-  ASSERT_EQ(tiny_in.outcome, MovingSeparation::Outcome::fails);
+  ASSERT_EQ(tiny_in.outcome, exact::PairSeparation::fails);
   EXPECT_LT(exact::separation_sign(turning_third.at(tiny_in.t), shifted(-tiny).at(tiny_in.t), r2), 0);
   const MovingSeparation in = decide(turning_third, shifted(-e), r2);
-  ASSERT_EQ(in.outcome, MovingSeparation::Outcome::fails);
+  ASSERT_EQ(in.outcome, exact::PairSeparation::fails);
   EXPECT_LT(std::fabs(to_double(in.t) - 1.0 / 3), 1e-3);
   EXPECT_LT(exact::separation_sign(turning_third.at(in.t), shifted(-e).at(in.t), r2), 0);
   const PieceCentre turning{vertex, vertex, {0, -1}, {1, 0}};
   const PieceCentre line{{Rational(3, 20), Rational(-3, 10)}, {Rational(3, 20), Rational(3, 10)}, {1, 0}, {1, 0}};
   const MovingSeparation through = decide(turning, line, Rational(1, 100));
-  ASSERT_EQ(through.outcome, MovingSeparation::Outcome::fails);
+  ASSERT_EQ(through.outcome, exact::PairSeparation::fails);
   EXPECT_LT(exact::separation_sign(turning.at(through.t), line.at(through.t), Rational(1, 100)), 0);
   const PieceCentre far{{Rational(9, 10), Rational(-3, 10)}, {Rational(9, 10), Rational(3, 10)}, {1, 0}, {1, 0}};
-  EXPECT_EQ(decide(turning, far, Rational(1, 100)).outcome, MovingSeparation::Outcome::apart);
+  EXPECT_EQ(decide(turning, far, Rational(1, 100)).outcome, exact::PairSeparation::apart);
   // A touch at the dyadic s* = 5/2^22, finer than the zeros' first ranges (2^-20): the direction
   // (s·λ, s − 1) is along (1, −1) at s* for λ = (2^22 − 5)/5, the contact passes (1/5, −1/5)
   // along (1, 1) then; a halving point lands on it.
@@ -296,7 +296,7 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
                                {1, -1},
                                {1, -1}};
   const MovingSeparation at_fine = decide(turning_fast, mover_fine, r2);
-  ASSERT_EQ(at_fine.outcome, MovingSeparation::Outcome::fails);
+  ASSERT_EQ(at_fine.outcome, exact::PairSeparation::fails);
   EXPECT_LE(exact::separation_sign(turning_fast.at(at_fine.t), mover_fine.at(at_fine.t), r2), 0);
   EXPECT_EQ(at_fine.t, fine);
   EXPECT_EQ(at_fine.value, "0");
@@ -310,7 +310,7 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
     const PieceCentre mover_at{
         {Rational(1, 5) - at, Rational(-1, 5) - at}, {Rational(6, 5) - at, Rational(4, 5) - at}, {1, -1}, {1, -1}};
     const MovingSeparation touch = decide(turning_at, mover_at, r2);
-    ASSERT_EQ(touch.outcome, MovingSeparation::Outcome::fails) << at;
+    ASSERT_EQ(touch.outcome, exact::PairSeparation::fails) << at;
     EXPECT_EQ(touch.t, at);
     EXPECT_EQ(touch.value, "0");
     EXPECT_FALSE(touch.instant.has_value());
@@ -319,20 +319,20 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   // after 4 ranges, the touch at 1/3 is still named, and the near miss still apart.
   for (const auto& [depth, ranges] : {std::pair{3, 20000}, std::pair{120, 4}}) {
     const MovingSeparation stalled = exact::moving_separation(turning_third, mover_third, r2, depth, ranges);
-    EXPECT_EQ(stalled.outcome, MovingSeparation::Outcome::fails);
+    EXPECT_EQ(stalled.outcome, exact::PairSeparation::fails);
     EXPECT_EQ(stalled.t, Rational(1, 3));
     EXPECT_EQ(exact::moving_separation(turning_third, shifted(e), r2, depth, ranges).outcome,
-              MovingSeparation::Outcome::apart);
+              exact::PairSeparation::apart);
   }
   // Two fingers turning at once, at corners 1 apart (r = √2/10): apart, whether the
   // subdivision decides it or, stopped before its first range, the algebra; at corners 2/5
   // apart their centres, 0.4 apart at the start, come within 2r before the end.
   const PieceCentre other_corner{{1, 0}, {1, 0}, {0, -1}, {-1, 0}};
-  EXPECT_EQ(exact::moving_separation(half, other_corner, r2, 120, 0).outcome, MovingSeparation::Outcome::apart);
-  EXPECT_EQ(exact::moving_separation(half, other_corner, r2).outcome, MovingSeparation::Outcome::apart);
+  EXPECT_EQ(exact::moving_separation(half, other_corner, r2, 120, 0).outcome, exact::PairSeparation::apart);
+  EXPECT_EQ(exact::moving_separation(half, other_corner, r2).outcome, exact::PairSeparation::apart);
   const PieceCentre near_corner{{Rational(2, 5), 0}, {Rational(2, 5), 0}, {0, -1}, {-1, 0}};
   const MovingSeparation closing = decide(half, near_corner, r2);
-  ASSERT_EQ(closing.outcome, MovingSeparation::Outcome::fails);
+  ASSERT_EQ(closing.outcome, exact::PairSeparation::fails);
   EXPECT_LE(exact::separation_sign(half.at(closing.t), near_corner.at(closing.t), r2), 0);
   EXPECT_GT(exact::separation_sign(half.at(closing.t / 2), near_corner.at(closing.t / 2), r2), 0);
   // Two turning fingers with |u_a|² = |u_b|² at every s (the second turning from (−1, 0) to
@@ -340,10 +340,10 @@ TEST(DegenerateWithCause, TurningAgainstMovingSeparationsAreDecidedAlgebraically
   // with q ≈ 0.007 at both ends; at (1, 0) they stay apart.
   const PieceCentre mirrored{{Rational(2, 5), 0}, {Rational(2, 5), 0}, {-1, 0}, {0, -1}};
   const MovingSeparation through_mirrored = exact::moving_separation(half, mirrored, r2, 120, 0);
-  ASSERT_EQ(through_mirrored.outcome, MovingSeparation::Outcome::fails);
+  ASSERT_EQ(through_mirrored.outcome, exact::PairSeparation::fails);
   EXPECT_LT(exact::separation_sign(half.at(through_mirrored.t), mirrored.at(through_mirrored.t), r2), 0);
   const PieceCentre mirrored_far{{1, 0}, {1, 0}, {-1, 0}, {0, -1}};
-  EXPECT_EQ(exact::moving_separation(half, mirrored_far, r2, 120, 0).outcome, MovingSeparation::Outcome::apart);
+  EXPECT_EQ(exact::moving_separation(half, mirrored_far, r2, 120, 0).outcome, exact::PairSeparation::apart);
 }
 
 // On random pairs (a turning finger at the origin, a finger moving along a line with a fixed
@@ -379,15 +379,15 @@ TEST(DegenerateWithCause, AlgebraicAndBallSeparationsAgreeOnRandomPairs) {
       continue;
     const MovingSeparation balls = exact::moving_separation(turning, mover, r2);
     const MovingSeparation algebra = exact::algebraic_moving_separation(turning, mover, r2);
-    ASSERT_NE(balls.outcome, MovingSeparation::Outcome::undecided);
-    ASSERT_NE(algebra.outcome, MovingSeparation::Outcome::undecided);
-    EXPECT_EQ(balls.outcome == MovingSeparation::Outcome::apart, algebra.outcome == MovingSeparation::Outcome::apart)
+    ASSERT_NE(balls.outcome, exact::PairSeparation::undecided);
+    ASSERT_NE(algebra.outcome, exact::PairSeparation::undecided);
+    EXPECT_EQ(balls.outcome == exact::PairSeparation::apart, algebra.outcome == exact::PairSeparation::apart)
         << "case " << k;
     for (const MovingSeparation* m : {&balls, &algebra}) {
-      if (m->outcome != MovingSeparation::Outcome::fails) continue;
+      if (m->outcome != exact::PairSeparation::fails) continue;
       EXPECT_LE(exact::separation_sign(turning.at(m->t), mover.at(m->t), r2), 0) << "case " << k;
     }
-    ++(algebra.outcome == MovingSeparation::Outcome::apart ? apart : failing);
+    ++(algebra.outcome == exact::PairSeparation::apart ? apart : failing);
     both_turning += both_turn;
   }
   // Both kinds drawn, and pairs of turning fingers among them.
