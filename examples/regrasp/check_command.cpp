@@ -12,8 +12,10 @@ int check_command(int argc, char** argv) {
   po::options_description options("check options");
   add_backend_options(options);
   add_line_options(options);
-  options.add_options()("sd", po::value<std::string>()->default_value("0.1"),
-                        "sampled backend: largest sample distance of motions (move queries, regrasps among obstacles)");
+  // clang-format off
+  options.add_options()
+    ("sd", po::value<std::string>()->default_value("0.1"), "sampled backend: largest sample distance of motions (move queries, regrasps among obstacles)");
+  // clang-format on
   po::positional_options_description positional;
   positional.add("input", 1);
   auto vm = parse_subcommand(

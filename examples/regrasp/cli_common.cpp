@@ -58,10 +58,12 @@ Environment resolve_environment(const std::string& name_or_file) {
 }
 
 void add_problem_options(po::options_description& options) {
-  options.add_options()("polygon", po::value<std::string>()->default_value("P1"),
-                        "built-in polygon (P1-P4) or a JSON file: [[x,y],...] or {\"vertices\": [...]}")(
-      "radius", po::value<std::string>(), "finger radius r (a number or exact \"p/q\")")(
-      "radius-factor", po::value<std::string>(), "finger radius r = d_P / K (default K = 25)");
+  // clang-format off
+  options.add_options()
+    ("polygon", po::value<std::string>()->default_value("P1"), "built-in polygon (P1-P4) or a JSON file: [[x,y],...] or {\"vertices\": [...]}")
+    ("radius", po::value<std::string>(), "finger radius r (a number or exact \"p/q\")")
+    ("radius-factor", po::value<std::string>(), "finger radius r = d_P / K (default K = 25)");
+  // clang-format on
 }
 
 Problem problem_from_options(const po::variables_map& vm, std::string* polygon_name) {
@@ -86,10 +88,11 @@ std::string radius_label(const po::variables_map& vm) {
 }
 
 void add_backend_options(po::options_description& options) {
-  options.add_options()("backend", po::value<std::string>()->default_value("exact"),
-                        "decision backend: exact (certified, the default) or sampled (the thesis's, at --overlap)")(
-      "overlap", po::value<double>()->default_value(0.95, "0.95"),
-      "sampled backend: sample overlap o in [0,1) (docs/model.md section 7)");
+  // clang-format off
+  options.add_options()
+    ("backend", po::value<std::string>()->default_value("exact"), "decision backend: exact (certified, the default) or sampled (the thesis's, at --overlap)")
+    ("overlap", po::value<double>()->default_value(0.95, "0.95"), "sampled backend: sample overlap o in [0,1) (docs/model.md section 7)");
+  // clang-format on
 }
 
 std::unique_ptr<Backend> backend_from_options(const po::variables_map& vm) {
@@ -109,7 +112,10 @@ std::optional<po::variables_map> parse_subcommand(int argc, char** argv, const p
                                                   const po::positional_options_description* positional) {
   po::options_description all;
   all.add(options);
-  all.add_options()("help,h", "show this help");
+  // clang-format off
+  all.add_options()
+    ("help,h", "show this help");
+  // clang-format on
   po::variables_map vm;
   try {
     auto parser = po::command_line_parser(argc, argv).options(all);
@@ -171,7 +177,10 @@ double parse_finite(const std::string& text, const std::string& what) {
 }
 
 void add_seed_option(po::options_description& options) {
-  options.add_options()("seed", po::value<std::string>()->default_value("1"), "random seed, 0 to 2^64-1");
+  // clang-format off
+  options.add_options()
+    ("seed", po::value<std::string>()->default_value("1"), "random seed, 0 to 2^64-1");
+  // clang-format on
 }
 
 std::uint64_t seed_option(const po::variables_map& vm) {

@@ -22,10 +22,12 @@ constexpr const char* kUsage =
 
 int generate(int argc, char** argv) {
   po::options_description options("conformance generate options");
-  options.add_options()("out", po::value<std::string>(),
-                        "the suite's directory (created): cases.jsonl, expected.jsonl, manifest.json")(
-      "seed", po::value<std::uint64_t>()->default_value(1), "seed of the drawn cases")(
-      "size", po::value<int>()->default_value(10), "cases per category (a built category may hold fewer)");
+  // clang-format off
+  options.add_options()
+    ("out", po::value<std::string>(), "the suite's directory (created): cases.jsonl, expected.jsonl, manifest.json")
+    ("seed", po::value<std::uint64_t>()->default_value(1), "seed of the drawn cases")
+    ("size", po::value<int>()->default_value(10), "cases per category (a built category may hold fewer)");
+  // clang-format on
   auto vm =
       parse_subcommand(argc, argv, options, "regrasp conformance generate --out DIR [options]",
                        "Writes a graded suite of oracle queries (cases.jsonl, the lines `regrasp check` reads) and\n"
@@ -46,10 +48,13 @@ int generate(int argc, char** argv) {
 
 int score(int argc, char** argv) {
   po::options_description options("conformance score options");
-  options.add_options()("suite", po::value<std::string>(), "the suite's directory (from `conformance generate`)")(
-      "answers", po::value<std::string>(), "the other program's answers, one JSON line per case ('-': stdin)")(
-      "out", po::value<std::string>(), "write scorecard.md and scorecard.json here (default: the suite's directory)")(
-      "worst", po::value<int>()->default_value(20), "disagreements listed as check lines");
+  // clang-format off
+  options.add_options()
+    ("suite", po::value<std::string>(), "the suite's directory (from `conformance generate`)")
+    ("answers", po::value<std::string>(), "the other program's answers, one JSON line per case ('-': stdin)")
+    ("out", po::value<std::string>(), "write scorecard.md and scorecard.json here (default: the suite's directory)")
+    ("worst", po::value<int>()->default_value(20), "disagreements listed as check lines");
+  // clang-format on
   po::positional_options_description positional;
   positional.add("suite", 1).add("answers", 1);
   auto vm = parse_subcommand(argc, argv, options, "regrasp conformance score [options] DIR ANSWERS.jsonl",

@@ -90,16 +90,17 @@ std::string scene_drawing(const po::variables_map& vm, const Problem& problem, c
 int draw_command(int argc, char** argv) {
   po::options_description options("draw options");
   add_problem_options(options);
-  options.add_options()("grasp", po::value<std::string>(), "a grasp to draw: four comma-separated parameters")(
-      "to", po::value<std::string>(), "also draw the regrasp from --grasp to this grasp as finger tracks")(
-      "method", po::value<std::string>()->default_value("parallel"), "regrasp method, for --mapping thesis")(
-      "mapping", po::value<std::string>()->default_value("given"), "finger mapping: given or thesis")(
-      "interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")(
-      "environment", po::value<std::string>(),
-      "draw the body in this workspace instead: open, cluttered, narrow_passage or a file")(
-      "placement", po::value<std::string>(),
-      "with --environment: the placement x,y,theta, theta in radians (default: the middle, theta 0)")(
-      "out", po::value<std::string>()->default_value("-"), "SVG file to write ('-': stdout)");
+  // clang-format off
+  options.add_options()
+    ("grasp", po::value<std::string>(), "a grasp to draw: four comma-separated parameters")
+    ("to", po::value<std::string>(), "also draw the regrasp from --grasp to this grasp as finger tracks")
+    ("method", po::value<std::string>()->default_value("parallel"), "regrasp method, for --mapping thesis")
+    ("mapping", po::value<std::string>()->default_value("given"), "finger mapping: given or thesis")
+    ("interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")
+    ("environment", po::value<std::string>(), "draw the body in this workspace instead: open, cluttered, narrow_passage or a file")
+    ("placement", po::value<std::string>(), "with --environment: the placement x,y,theta, theta in radians (default: the middle, theta 0)")
+    ("out", po::value<std::string>()->default_value("-"), "SVG file to write ('-': stdout)");
+  // clang-format on
   auto vm = parse_subcommand(argc, argv, options, "regrasp draw [options]",
                              "Draws the polygon, its offset boundary with the origin (s = 0) marked, a grasp\n"
                              "(finger discs and inward normals) and, with --to, the fingers' tracks and targets.");

@@ -18,9 +18,12 @@ int graph_command(int argc, char** argv) {
   add_problem_options(options);
   add_backend_options(options);
   add_graph_options(options);
-  options.add_options()("json", "print a JSON object instead of a table")(
-      "full", "with --json: also the grasps (parameters, exact) and every edge with its mappings and valid orders")(
-      "edges", po::value<std::string>(), "write the edge list (CSV: i,j,parallel,sequential,orders) to this file");
+  // clang-format off
+  options.add_options()
+    ("json", "print a JSON object instead of a table")
+    ("full", "with --json: also the grasps (parameters, exact) and every edge with its mappings and valid orders")
+    ("edges", po::value<std::string>(), "write the edge list (CSV: i,j,parallel,sequential,orders) to this file");
+  // clang-format on
   auto vm = parse_subcommand(argc, argv, options, "regrasp graph [options]",
                              "Generates --grasps valid random grasps (seeded) and decides every pair with\n"
                              "both methods, using the thesis's finger mapping by default. Output is\n"

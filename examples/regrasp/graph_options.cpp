@@ -8,13 +8,14 @@
 namespace regrasp::cli {
 
 void add_graph_options(po::options_description& options) {
-  options.add_options()("grasps", po::value<int>()->default_value(50),
-                        "number of valid random grasps (graph vertices)")(
-      "interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")(
-      "mapping", po::value<std::string>()->default_value("thesis"),
-      "finger mapping: thesis (chosen per method) or given")(
-      "threads", po::value<int>()->default_value(0), "worker threads (0: all cores); output is the same for any count")(
-      "max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many random draws");
+  // clang-format off
+  options.add_options()
+    ("grasps", po::value<int>()->default_value(50), "number of valid random grasps (graph vertices)")
+    ("interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")
+    ("mapping", po::value<std::string>()->default_value("thesis"), "finger mapping: thesis (chosen per method) or given")
+    ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); output is the same for any count")
+    ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many random draws");
+  // clang-format on
   add_seed_option(options);
 }
 

@@ -198,20 +198,18 @@ int plan_command(int argc, char** argv) {
   add_backend_options(options);
   add_graph_options(options);
   add_roadmap_options(options, "narrow_passage", 200);
-  options.add_options()("method", po::value<std::string>()->default_value("Sp"),
-                        "connection method: S, E, M or C, then p or s (e.g. Mp)")(
-      "start", po::value<std::string>(), "start placement x,y,theta (theta in radians)")(
-      "start-grasp", po::value<std::string>(), "start grasp: four finger parameters")(
-      "goal", po::value<std::string>(), "goal placement x,y,theta (theta in radians)")(
-      "goal-grasp", po::value<std::string>(), "goal grasp: four finger parameters")(
-      "svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file")(
-      "animate", po::value<std::string>(),
-      "also write the path as an animated SVG (the body moving and regrasping) into this file")(
-      "roadmap", po::value<std::string>(),
-      "answer on this saved roadmap (`roadmap --out`) instead of building one: its polygon, radius, backend, "
-      "workspace, method and grasp graph")("queries", po::value<std::string>(),
-                                           "several queries, one JSON line each {\"id\", \"start\", \"start_grasp\", "
-                                           "\"goal\", \"goal_grasp\"} ('-': stdin): one JSON line out for each");
+  // clang-format off
+  options.add_options()
+    ("method", po::value<std::string>()->default_value("Sp"), "connection method: S, E, M or C, then p or s (e.g. Mp)")
+    ("start", po::value<std::string>(), "start placement x,y,theta (theta in radians)")
+    ("start-grasp", po::value<std::string>(), "start grasp: four finger parameters")
+    ("goal", po::value<std::string>(), "goal placement x,y,theta (theta in radians)")
+    ("goal-grasp", po::value<std::string>(), "goal grasp: four finger parameters")
+    ("svg", po::value<std::string>(), "also draw the scene, the roadmap and the path into this SVG file")
+    ("animate", po::value<std::string>(), "also write the path as an animated SVG (the body moving and regrasping) into this file")
+    ("roadmap", po::value<std::string>(), "answer on this saved roadmap (`roadmap --out`) instead of building one: its polygon, radius, backend, workspace, method and grasp graph")
+    ("queries", po::value<std::string>(), "several queries, one JSON line each {\"id\", \"start\", \"start_grasp\", \"goal\", \"goal_grasp\"} ('-': stdin): one JSON line out for each");
+  // clang-format on
   add_max_line_option(options);
   auto vm = parse_subcommand(argc, argv, options,
                              "regrasp plan --start X,Y,T --start-grasp G --goal X,Y,T --goal-grasp G [options]",

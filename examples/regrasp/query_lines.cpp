@@ -44,14 +44,18 @@ bool read_line(std::istream& in, std::string& line, std::size_t max, bool& too_l
 }  // namespace
 
 void add_line_options(po::options_description& options) {
-  options.add_options()("input", po::value<std::string>()->default_value("-"),
-                        "JSON-lines file of queries ('-': stdin)");
+  // clang-format off
+  options.add_options()
+    ("input", po::value<std::string>()->default_value("-"), "JSON-lines file of queries ('-': stdin)");
+  // clang-format on
   add_max_line_option(options);
 }
 
 void add_max_line_option(po::options_description& options) {
-  options.add_options()("max-line-bytes", po::value<std::int64_t>()->default_value(kDefaultMaxLineBytes),
-                        "longest input line answered; a longer one is answered with an error (default 16 MiB)");
+  // clang-format off
+  options.add_options()
+    ("max-line-bytes", po::value<std::int64_t>()->default_value(kDefaultMaxLineBytes), "longest input line answered; a longer one is answered with an error (default 16 MiB)");
+  // clang-format on
 }
 
 int answer_lines(const po::variables_map& vm, const LineResponder& respond) {

@@ -63,21 +63,45 @@ void mark_quick(const std::string& what, std::vector<std::pair<std::string, std:
   printed = note + printed;
 }
 
+// Chapter 3's tables into `files`, its reports and time into `printed`.
+void run_chapter3(const std::vector<experiments::StudyPolygon>& polygons, int runs, const RandomGraphSpec& settings,
+                  std::vector<std::pair<std::string, std::string>>& files, std::string& printed) {
+  const auto started = std::chrono::steady_clock::now();
+  Progress progress("reproduce: pairs");
+  const experiments::Chapter3Reproduction reproduced = experiments::reproduce_chapter3(
+      experiments::chapter3_study_spec(polygons, runs, settings), settings.options.threads, progress.callback());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  files.insert(files.end(), reproduced.files.begin(), reproduced.files.end());
+  printed += reproduced.report + '\n' + reproduced.comparison + "\nchapter 3: " + fixed(seconds, 1) + " s\n\n";
+}
+
+// Chapter 4's tables into `files`, its reports and time into `printed`.
+void run_chapter4(const experiments::RoadmapReproductionSpec& roadmaps,
+                  std::vector<std::pair<std::string, std::string>>& files, std::string& printed) {
+  const auto started = std::chrono::steady_clock::now();
+  Progress progress("reproduce: roadmaps");
+  for (auto& file : experiments::reproduce_chapter4(roadmaps, progress.callback())) {
+    if (file.first == "chapter4.md" || file.first == "comparison_chapter4.md") printed += file.second + '\n';
+    files.push_back(std::move(file));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  printed += "chapter 4: " + fixed(seconds, 1) + " s\n";
+}
+
 }  // namespace
 
 int reproduce_command(int argc, char** argv) {
   po::options_description options("reproduce options");
-  options.add_options()("runs", po::value<int>()->default_value(25),
-                        "grasp graphs per polygon and radius (the thesis: 25)")(
-      "quick", "a short run (overrides the run counts): chapter 3 with 3 runs, chapter 4 with 1 run, sampled only")(
-      "out", po::value<std::string>()->default_value("reproduce"), "directory for the Markdown and CSV tables")(
-      "polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"), "comma-separated polygons")(
-      "chapters", po::value<std::string>()->default_value("3,4"),
-      "which chapters' tables: 3 (grasp graphs), 4 (roadmaps), or both")(
-      "exact-runs", po::value<int>()->default_value(3),
-      "chapter 4: of the runs, how many also with the exact backend (--quick: none)")(
-      "improvement-runs", po::value<int>()->default_value(3),
-      "chapter 4: of the runs, how many also measure the section 5.2 options (--quick: none)");
+  // clang-format off
+  options.add_options()
+    ("runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius (the thesis: 25)")
+    ("quick", "a short run (overrides the run counts): chapter 3 with 3 runs, chapter 4 with 1 run, sampled only")
+    ("out", po::value<std::string>()->default_value("reproduce"), "directory for the Markdown and CSV tables")
+    ("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"), "comma-separated polygons")
+    ("chapters", po::value<std::string>()->default_value("3,4"), "which chapters' tables: 3 (grasp graphs), 4 (roadmaps), or both")
+    ("exact-runs", po::value<int>()->default_value(3), "chapter 4: of the runs, how many also with the exact backend (--quick: none)")
+    ("improvement-runs", po::value<int>()->default_value(3), "chapter 4: of the runs, how many also measure the section 5.2 options (--quick: none)");
+  // clang-format on
   add_graph_options(options);
   auto vm = parse_subcommand(argc, argv, options, "regrasp reproduce [options]",
                              "Rebuilds the thesis's Tables 3.1 (tries per valid grasp), 3.2 (grasp-graph edges per\n"
@@ -104,29 +128,13 @@ int reproduce_command(int argc, char** argv) {
 
   std::vector<std::pair<std::string, std::string>> files;
   std::string printed;
-  if (chapter3) {
-    const auto started = std::chrono::steady_clock::now();
-    Progress progress("reproduce: pairs");
-    const experiments::Chapter3Reproduction reproduced = experiments::reproduce_chapter3(
-        experiments::chapter3_study_spec(polygons, runs, settings), settings.options.threads, progress.callback());
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    files.insert(files.end(), reproduced.files.begin(), reproduced.files.end());
-    printed += reproduced.report + '\n' + reproduced.comparison + "\nchapter 3: " + fixed(seconds, 1) + " s\n\n";
-  }
+  if (chapter3) run_chapter3(polygons, runs, settings, files, printed);
   if (chapter4) {
-    const auto started = std::chrono::steady_clock::now();
     experiments::RoadmapReproductionSpec roadmaps;
     roadmaps.polygons = polygons;
     roadmaps.runs = roadmap_runs, roadmaps.exact_runs = exact_runs, roadmaps.improvement_runs = improvement_runs;
     roadmaps.graph = settings;
-    Progress progress("reproduce: roadmaps");
-    for (auto& file : experiments::reproduce_chapter4(roadmaps, progress.callback())) {
-      if (file.first == "chapter4.md" || file.first == "comparison_chapter4.md") printed += file.second + '\n';
-      files.push_back(std::move(file));
-    }
-    printed +=
-        "chapter 4: " + fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1) +
-        " s\n";
+    run_chapter4(roadmaps, files, printed);
   }
   if (quick) {
     std::string what;

@@ -25,17 +25,16 @@ Placement parse_placement(const std::string& text, const std::string& what) {
 }
 
 void add_roadmap_options(po::options_description& options, const std::string& default_environment, int default_nodes) {
-  options.add_options()("environment", po::value<std::string>()->default_value(default_environment),
-                        "workspace: open, cluttered, narrow_passage or a file")(
-      "nodes", po::value<int>()->default_value(default_nodes), "roadmap nodes")(
-      "sd", po::value<double>()->default_value(0.1, "0.1"),
-      "largest sample distance of motions (docs/model.md section 10)")(
-      "neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")(
-      "nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")(
-      "regrasps", po::value<int>()->default_value(1),
-      "most regrasps per edge: 1 (the thesis) or more along grasp-graph paths (thesis section 5.2)")(
-      "grasp-choice", po::value<std::string>()->default_value("random"),
-      "a node's grasp: random (the thesis) or first-connection (thesis section 5.2)");
+  // clang-format off
+  options.add_options()
+    ("environment", po::value<std::string>()->default_value(default_environment), "workspace: open, cluttered, narrow_passage or a file")
+    ("nodes", po::value<int>()->default_value(default_nodes), "roadmap nodes")
+    ("sd", po::value<double>()->default_value(0.1, "0.1"), "largest sample distance of motions (docs/model.md section 10)")
+    ("neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")
+    ("nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")
+    ("regrasps", po::value<int>()->default_value(1), "most regrasps per edge: 1 (the thesis) or more along grasp-graph paths (thesis section 5.2)")
+    ("grasp-choice", po::value<std::string>()->default_value("random"), "a node's grasp: random (the thesis) or first-connection (thesis section 5.2)");
+  // clang-format on
 }
 
 RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads) {

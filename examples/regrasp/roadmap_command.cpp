@@ -28,6 +28,17 @@ std::vector<MethodChoice> parse_methods(const std::string& text) {
   return out;
 }
 
+// One line of the table: the method left-aligned, the counts right-aligned in their columns.
+std::string table_line(const std::string& method, const std::string& nodes, const std::string& edges,
+                       const std::string& components, const std::string& largest, const std::string& collision,
+                       const std::string& not_adjacent, const std::string& undecided) {
+  char line[200];
+  std::snprintf(line, sizeof line, "%-7s %7s %7s %11s %8s %10s %13s %10s\n", method.c_str(), nodes.c_str(),
+                edges.c_str(), components.c_str(), largest.c_str(), collision.c_str(), not_adjacent.c_str(),
+                undecided.c_str());
+  return line;
+}
+
 }  // namespace
 
 int roadmap_command(int argc, char** argv) {
@@ -36,12 +47,13 @@ int roadmap_command(int argc, char** argv) {
   add_backend_options(options);
   add_graph_options(options);
   add_roadmap_options(options, "cluttered", 50);
-  options.add_options()("methods", po::value<std::string>()->default_value("all"),
-                        "connection methods: all, or a list such as Sp,Mp,Cs")(
-      "json", "print a JSON object instead of a table")(
-      "full", "with --json: also the grasp graph's grasps and edges, and each roadmap's nodes and edges")(
-      "out", po::value<std::string>(),
-      "save the roadmap (one --methods) with its grasp graph, for `plan --roadmap FILE`");
+  // clang-format off
+  options.add_options()
+    ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
+    ("json", "print a JSON object instead of a table")
+    ("full", "with --json: also the grasp graph's grasps and edges, and each roadmap's nodes and edges")
+    ("out", po::value<std::string>(), "save the roadmap (one --methods) with its grasp graph, for `plan --roadmap FILE`");
+  // clang-format on
   auto vm = parse_subcommand(argc, argv, options, "regrasp roadmap [options]",
                              "Builds a grasp graph (--grasps, with the chosen backend), then for each connection\n"
                              "method a roadmap of --nodes nodes on the same nodes, and prints its edges, components,\n"
@@ -64,11 +76,8 @@ int roadmap_command(int argc, char** argv) {
   const GraspGraph graph = build_random_grasp_graph(
       *checker, settings, [&](std::int64_t d, std::int64_t t) { progress.update(d, t, "grasp graph"); });
   nlohmann::json results = nlohmann::json::array();
-  char line[200];
-  std::string table;
-  std::snprintf(line, sizeof line, "%-7s %7s %7s %11s %8s %10s %13s %10s\n", "method", "nodes", "edges", "components",
-                "largest", "collision", "not adjacent", "undecided");
-  table += line;
+  std::string table =
+      table_line("method", "nodes", "edges", "components", "largest", "collision", "not adjacent", "undecided");
   for (const auto& m : methods) {
     RoadmapOptions o = base;
     o.connection = m.connection, o.method = m.method;
@@ -83,11 +92,10 @@ int roadmap_command(int argc, char** argv) {
                                                              o, m.name, graph, map))
                                     .dump() +
                                 "\n");
-    std::snprintf(line, sizeof line, "%-7s %7zu %7zu %11lld %8lld %10lld %13lld %10lld\n", m.name.c_str(),
-                  map.nodes.size(), map.edges.size(), static_cast<long long>(map.components.components),
-                  static_cast<long long>(map.components.largest), static_cast<long long>(map.collisions),
-                  static_cast<long long>(map.not_adjacent), static_cast<long long>(map.undecided));
-    table += line;
+    auto text = [](auto n) { return std::to_string(n); };
+    table +=
+        table_line(m.name, text(map.nodes.size()), text(map.edges.size()), text(map.components.components),
+                   text(map.components.largest), text(map.collisions), text(map.not_adjacent), text(map.undecided));
   }
   if (vm->count("json")) {
     nlohmann::json report{{"polygon", polygon_name},

@@ -117,22 +117,22 @@ std::vector<StudyPolygon> study_polygons(const po::variables_map& vm) {
 
 int sampling(int argc, char** argv) {
   po::options_description options("study sampling options");
-  options.add_options()("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"),
-                        "comma-separated built-in names or polygon files (\"\" for none)")(
-      "random", po::value<int>()->default_value(0), "add this many seeded random convex polygons (R1, R2, ...)")(
-      "radius-factors", po::value<std::string>()->default_value("25,75"),
-      "finger radii r = d_P / K, comma-separated K")(
-      "overlaps", po::value<std::string>()->default_value("0.5,0.8,0.9,0.95,0.97,0.99,0.999"),
-      "sample overlaps in [0, 1), increasing")(
-      "interpolations", po::value<std::string>()->default_value("shortest,direct"), "finger travels to study")(
-      "runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius")(
-      "grasps", po::value<int>()->default_value(50), "valid grasps per graph")(
-      "mapping", po::value<std::string>()->default_value("thesis"), "finger mapping: thesis or given")(
-      "max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")(
-      "threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")(
-      "shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")(
-      "no-timing", "do not measure time: every output file is then reproducible byte for byte")(
-      "out", po::value<std::string>()->default_value("study"), "output directory");
+  // clang-format off
+  options.add_options()
+    ("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"), "comma-separated built-in names or polygon files (\"\" for none)")
+    ("random", po::value<int>()->default_value(0), "add this many seeded random convex polygons (R1, R2, ...)")
+    ("radius-factors", po::value<std::string>()->default_value("25,75"), "finger radii r = d_P / K, comma-separated K")
+    ("overlaps", po::value<std::string>()->default_value("0.5,0.8,0.9,0.95,0.97,0.99,0.999"), "sample overlaps in [0, 1), increasing")
+    ("interpolations", po::value<std::string>()->default_value("shortest,direct"), "finger travels to study")
+    ("runs", po::value<int>()->default_value(25), "grasp graphs per polygon and radius")
+    ("grasps", po::value<int>()->default_value(50), "valid grasps per graph")
+    ("mapping", po::value<std::string>()->default_value("thesis"), "finger mapping: thesis or given")
+    ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")
+    ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")
+    ("shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")
+    ("no-timing", "do not measure time: every output file is then reproducible byte for byte")
+    ("out", po::value<std::string>()->default_value("study"), "output directory");
+  // clang-format on
   add_seed_option(options);
   auto vm = parse_subcommand(
       argc, argv, options, "regrasp study sampling [options]",
@@ -184,22 +184,21 @@ int sampling(int argc, char** argv) {
 
 int collision(int argc, char** argv) {
   po::options_description options("study collision options");
-  options.add_options()("polygons", po::value<std::string>()->default_value("P1,P2"),
-                        "comma-separated built-in names or polygon files")(
-      "radius-factors", po::value<std::string>()->default_value("25,75"),
-      "finger radii r = d_P / K, comma-separated K")(
-      "environments", po::value<std::string>()->default_value("cluttered"),
-      "comma-separated built-in workspaces (open, cluttered, narrow_passage) or environment files")(
-      "sds", po::value<std::string>()->default_value("0.9,0.5,0.1,0.05,0.01"),
-      "largest sample distances, comma-separated")("methods", po::value<std::string>()->default_value("all"),
-                                                   "connection methods: all, or a list such as Sp,Mp,Cs")(
-      "runs", po::value<int>()->default_value(3), "roadmaps per polygon, radius and environment")(
-      "nodes", po::value<int>()->default_value(20), "roadmap nodes")("grasps", po::value<int>()->default_value(20),
-                                                                     "valid grasps per grasp graph")(
-      "max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")(
-      "threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")(
-      "shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")(
-      "out", po::value<std::string>()->default_value("collision-study"), "output directory");
+  // clang-format off
+  options.add_options()
+    ("polygons", po::value<std::string>()->default_value("P1,P2"), "comma-separated built-in names or polygon files")
+    ("radius-factors", po::value<std::string>()->default_value("25,75"), "finger radii r = d_P / K, comma-separated K")
+    ("environments", po::value<std::string>()->default_value("cluttered"), "comma-separated built-in workspaces (open, cluttered, narrow_passage) or environment files")
+    ("sds", po::value<std::string>()->default_value("0.9,0.5,0.1,0.05,0.01"), "largest sample distances, comma-separated")
+    ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
+    ("runs", po::value<int>()->default_value(3), "roadmaps per polygon, radius and environment")
+    ("nodes", po::value<int>()->default_value(20), "roadmap nodes")
+    ("grasps", po::value<int>()->default_value(20), "valid grasps per grasp graph")
+    ("max-attempts", po::value<std::int64_t>()->default_value(1000000), "give up after this many draws per graph")
+    ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores); results do not depend on it")
+    ("shard", po::value<std::string>(), "K/N: run only part K of N and write its raw file for `study merge`")
+    ("out", po::value<std::string>()->default_value("collision-study"), "output directory");
+  // clang-format on
   add_seed_option(options);
   auto vm = parse_subcommand(
       argc, argv, options, "regrasp study collision [options]",
@@ -259,9 +258,11 @@ int collision(int argc, char** argv) {
 
 int merge(int argc, char** argv) {
   po::options_description options("study merge options");
-  options.add_options()("out", po::value<std::string>()->default_value("study"), "output directory")(
-      "inputs", po::value<std::vector<std::string>>()->multitoken(),
-      "shard files, or directories holding study-shard-*.jsonl files");
+  // clang-format off
+  options.add_options()
+    ("out", po::value<std::string>()->default_value("study"), "output directory")
+    ("inputs", po::value<std::vector<std::string>>()->multitoken(), "shard files, or directories holding study-shard-*.jsonl files");
+  // clang-format on
   po::positional_options_description positional;
   positional.add("inputs", -1);
   auto vm =

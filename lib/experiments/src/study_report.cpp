@@ -377,7 +377,8 @@ struct Writer {
     return f.str();
   }
 
-  void report() {
+  // What the study ran, and its grasp draws (and time).
+  std::string introduction() {
     std::ostringstream md;
     std::string names;
     for (const auto& p : spec.polygons) names += (names.empty() ? "" : ", ") + p.name;
@@ -406,9 +407,12 @@ struct Writer {
     } else {
       md << "\nGrasp draws: " << draws_summary() << ".\n";
     }
-    md << "\n## Findings\n\n" << findings() << "\n" << graph_effect();
+    return md.str();
+  }
 
-    // False accepts per configuration.
+  // False accepts per configuration.
+  std::string false_accepts_section() {
+    std::ostringstream md;
     std::vector<std::string> head{"polygon", "radius", "method", "interpolation", "invalid"};
     for (double o : spec.overlaps) head.push_back("o=" + overlap_text(o));
     TextTable fa(head, 4);
@@ -427,7 +431,12 @@ struct Writer {
           "invalid pairs (the rate's base).\n\n"
        << fa.markdown() << "\n![false-accept rate against overlap](false_accepts.svg)\n";
 
-    // Missed intervals.
+    return md.str();
+  }
+
+  // The longest failing intervals the samples stepped over.
+  std::string missed_section() {
+    std::ostringstream md;
     std::vector<std::string> mhead{"polygon", "radius", "method"};
     for (double o : spec.overlaps) mhead.push_back("o=" + overlap_text(o));
     TextTable mt(mhead, 3);
@@ -449,7 +458,12 @@ struct Writer {
           "interpolations; `-`: none missed).\n\n"
        << mt.markdown();
 
-    // Graph effects.
+    return md.str();
+  }
+
+  // The grasp graphs: edges and largest components (Tables 3.2 and 3.3).
+  std::string graph_sections() {
+    std::ostringstream md;
     std::vector<std::string> ghead{"polygon", "radius", "method", "interpolation", "exact"};
     for (double o : spec.overlaps) ghead.push_back("o=" + overlap_text(o));
     TextTable ge(ghead, 4), gl(ghead, 4);
@@ -476,29 +490,42 @@ struct Writer {
        << spec.grasps << " grasps.\n\n"
        << gl.markdown();
 
-    if (spec.timing) {
-      std::vector<std::string> thead{"polygon", "radius", "method", "exact µs"};
-      for (double o : spec.overlaps) thead.push_back("o=" + overlap_text(o));
-      TextTable tt(thead, 3);
-      for (std::size_t p = 0; p < spec.polygons.size(); ++p)
-        for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
-          for (int m = 0; m < 2; ++m) {
-            DecisionTally base;
-            for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(base, at(p, r, i, m, 0).total);
-            const double exact = per_decision_us(base.exact_ns, base.pairs);
-            std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]),
-                                         std::string(method_name(m)), significant(exact, 3)};
-            for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
-              DecisionTally t;
-              for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(t, at(p, r, i, m, o).total);
-              row.push_back(significant(exact > 0 ? per_decision_us(t.sampled_ns, t.pairs) / exact : 0, 3));
-            }
-            tt.row(row);
+    return md.str();
+  }
+
+  // Time per decision (a timed study only).
+  std::string timing_section() {
+    std::ostringstream md;
+    std::vector<std::string> thead{"polygon", "radius", "method", "exact µs"};
+    for (double o : spec.overlaps) thead.push_back("o=" + overlap_text(o));
+    TextTable tt(thead, 3);
+    for (std::size_t p = 0; p < spec.polygons.size(); ++p)
+      for (std::size_t r = 0; r < spec.radius_factors.size(); ++r)
+        for (int m = 0; m < 2; ++m) {
+          DecisionTally base;
+          for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(base, at(p, r, i, m, 0).total);
+          const double exact = per_decision_us(base.exact_ns, base.pairs);
+          std::vector<std::string> row{spec.polygons[p].name, radius_text(spec.radius_factors[r]),
+                                       std::string(method_name(m)), significant(exact, 3)};
+          for (std::size_t o = 0; o < spec.overlaps.size(); ++o) {
+            DecisionTally t;
+            for (std::size_t i = 0; i < spec.interpolations.size(); ++i) add(t, at(p, r, i, m, o).total);
+            row.push_back(significant(exact > 0 ? per_decision_us(t.sampled_ns, t.pairs) / exact : 0, 3));
           }
-      md << "\n## Time per decision\n\nThe exact backend's time per pair, and the sampled backend's as a multiple of "
-            "it (M_s: all 24 orders; both interpolations pooled; measured while both threads worked).\n\n"
-         << tt.markdown() << "\n![time per decision against overlap](time_per_decision.svg)\n";
-    }
+          tt.row(row);
+        }
+    md << "\n## Time per decision\n\nThe exact backend's time per pair, and the sampled backend's as a multiple of "
+          "it (M_s: all 24 orders; both interpolations pooled; measured while both threads worked).\n\n"
+       << tt.markdown() << "\n![time per decision against overlap](time_per_decision.svg)\n";
+    return md.str();
+  }
+
+  void report() {
+    std::ostringstream md;
+    md << introduction() << "\n## Findings\n\n"
+       << findings() << "\n"
+       << graph_effect() << false_accepts_section() << missed_section() << graph_sections();
+    if (spec.timing) md << timing_section();
     files.push_back({"report.md", md.str()});
   }
 };

@@ -109,6 +109,55 @@ std::vector<PathStep> reversed(std::vector<PathStep> steps) {
   return steps;
 }
 
+// The shortest path from node `from` to node `to` by placement distance (Dijkstra, ties by node
+// order), an edge walked in either direction: its nodes in order, its length, and for each node
+// the edge it was reached by.
+struct ShortestPath {
+  std::vector<int> nodes;
+  double length = 0;
+  std::vector<std::size_t> via;
+};
+std::optional<ShortestPath> shortest_path(const std::vector<RoadmapNode>& nodes, const std::vector<RoadmapEdge>& edges,
+                                          int from, int to, Interpolation rotation) {
+  const std::size_t n = nodes.size();
+  std::vector<std::vector<std::pair<int, std::size_t>>> adjacent(n);
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    adjacent[static_cast<std::size_t>(edges[k].a)].push_back({edges[k].b, k});
+    adjacent[static_cast<std::size_t>(edges[k].b)].push_back({edges[k].a, k});
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> dist(n, inf);
+  ShortestPath out;
+  out.via.assign(n, edges.size());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[static_cast<std::size_t>(from)] = 0;
+  queue.push({0, from});
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<std::size_t>(u)]) continue;
+    for (const auto& [v, k] : adjacent[static_cast<std::size_t>(u)]) {
+      const double w = placement_distance(nodes[static_cast<std::size_t>(u)].placement,
+                                          nodes[static_cast<std::size_t>(v)].placement, rotation);
+      if (d + w < dist[static_cast<std::size_t>(v)]) {
+        dist[static_cast<std::size_t>(v)] = d + w;
+        out.via[static_cast<std::size_t>(v)] = k;
+        queue.push({d + w, v});
+      }
+    }
+  }
+  if (dist[static_cast<std::size_t>(to)] == inf) return std::nullopt;
+  out.length = dist[static_cast<std::size_t>(to)];
+  out.nodes = {to};
+  while (out.nodes.back() != from) {
+    const RoadmapEdge& e = edges[out.via[static_cast<std::size_t>(out.nodes.back())]];
+    out.nodes.push_back(e.a == out.nodes.back() ? e.b : e.a);
+  }
+  std::reverse(out.nodes.begin(), out.nodes.end());
+  return out;
+}
+
 }  // namespace
 
 PlanResult plan_path(const MotionValidator& motions, const Environment& environment, const GraspGraph& graph,
@@ -153,42 +202,12 @@ PlanResult plan_path(const MotionValidator& motions, const Environment& environm
       edges.push_back(made[k]);
       if (attempts[k][1] != g_id) (attempts[k][0] == s_id ? result.start_connections : result.goal_connections) += 1;
     }
-  // Dijkstra by placement distance; an edge is walked in either direction.
-  std::vector<std::vector<std::pair<int, std::size_t>>> adjacent(static_cast<std::size_t>(n + 2));
-  for (std::size_t k = 0; k < edges.size(); ++k) {
-    adjacent[static_cast<std::size_t>(edges[k].a)].push_back({edges[k].b, k});
-    adjacent[static_cast<std::size_t>(edges[k].b)].push_back({edges[k].a, k});
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> dist(static_cast<std::size_t>(n + 2), inf);
-  std::vector<std::size_t> via(static_cast<std::size_t>(n + 2), edges.size());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[static_cast<std::size_t>(s_id)] = 0;
-  queue.push({0, s_id});
-  while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
-    if (d > dist[static_cast<std::size_t>(u)]) continue;
-    for (const auto& [v, k] : adjacent[static_cast<std::size_t>(u)]) {
-      const double w = placement_distance(nodes[static_cast<std::size_t>(u)].placement,
-                                          nodes[static_cast<std::size_t>(v)].placement, options.rotation);
-      if (d + w < dist[static_cast<std::size_t>(v)]) {
-        dist[static_cast<std::size_t>(v)] = d + w;
-        via[static_cast<std::size_t>(v)] = k;
-        queue.push({d + w, v});
-      }
-    }
-  }
-  if (dist[static_cast<std::size_t>(g_id)] == inf) return result;
+  const std::optional<ShortestPath> shortest = shortest_path(nodes, edges, s_id, g_id, options.rotation);
+  if (!shortest) return result;
   result.found = true;
-  result.length = dist[static_cast<std::size_t>(g_id)];
-  std::vector<int> path{g_id};
-  while (path.back() != s_id) {
-    const RoadmapEdge& e = edges[via[static_cast<std::size_t>(path.back())]];
-    path.push_back(e.a == path.back() ? e.b : e.a);
-  }
-  std::reverse(path.begin(), path.end());
+  result.length = shortest->length;
+  const std::vector<int>& path = shortest->nodes;
+  const std::vector<std::size_t>& via = shortest->via;
   // A step that changes nothing (a regrasp between two copies of one grasp, as from a start grasp
   // to an equal goal grasp; a move of no length) is not a step of the plan.
   auto changes_something = [&](const PathStep& s) {
