@@ -351,18 +351,17 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   if (first) {
     Witness w;
     w.t = to_double(first->t);
-    w.t_exact = to_string(first->t);
+    w.t_exact = first->t;
     if (first->root) {
       AlgebraicInstant& at = w.root_of.emplace();
       for (int k = 0; k <= first->root->polynomial.degree(); ++k)
-        at.polynomial.push_back(to_string(first->root->polynomial.coefficient(k)));
-      at.lo = to_string(first->root->lo), at.hi = to_string(first->root->hi);
+        at.polynomial.push_back(first->root->polynomial.coefficient(k));
+      at.lo = first->root->lo, at.hi = first->root->hi;
       w.t = to_double(first->root->hi), w.t_exact = at.hi;
     }
     w.precision = first->precision;
     w.enclosure = first->enclosure;
-    if (first->before)
-      w.sign_change = SignChange{to_string(*first->before), first->before_sign, first->before_value, 0};
+    if (first->before) w.sign_change = SignChange{*first->before, first->before_sign, first->before_value, 0};
     if (is_cofactor(first->condition)) {
       w.reason = FailureReason::form_closure;
       w.cofactor = cofactor_of(first->condition);

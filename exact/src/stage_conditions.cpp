@@ -201,7 +201,7 @@ Witness make_witness(const Rational& t, const SettledPoint& p) {
   const PointJudgement& j = p.judgement;
   Witness w;
   w.t = to_double(t);
-  w.t_exact = exact_text(t);
+  w.t_exact = t;
   w.precision = p.precision;
   if (is_cofactor(j.failing)) {
     w.reason = FailureReason::form_closure;

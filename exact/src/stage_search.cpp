@@ -98,12 +98,12 @@ void StageSearch::record_sign_change(int k, double t, EnclosureText enclosure, l
   sign_change_ = std::make_unique<Witness>();
   Witness& w = *sign_change_;
   w.t = t;
-  w.t_exact = exact_text(Rational(t));
+  w.t_exact = Rational(t);
   w.reason = FailureReason::form_closure;
   w.cofactor = k;
   w.enclosure = std::move(enclosure);
   w.precision = precision;
-  w.sign_change = SignChange{"0", sign_, cofactor_text(start_, k), static_cast<long>(start_.precision)};
+  w.sign_change = SignChange{Rational(0), sign_, cofactor_text(start_, k), static_cast<long>(start_.precision)};
 }
 
 std::optional<RegraspAnswer> StageSearch::probe() const {

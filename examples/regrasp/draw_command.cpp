@@ -30,7 +30,7 @@ void add_exact_verdict(const po::variables_map& vm, const Problem& problem, Draw
       const Witness& w = *a.witness;
       const std::vector<Stage> stages = regrasp_stages(m, method, w.order);
       DrawingRequest::Witness mark;
-      mark.state = stages[static_cast<std::size_t>(w.stage)].at(parse_rational(w.t_exact, "witness"));
+      mark.state = stages[static_cast<std::size_t>(w.stage)].at(w.t_exact);
       char what[160];
       if (w.reason == FailureReason::form_closure)
         std::snprintf(what, sizeof what, "form closure fails (cofactor %d)%s", w.cofactor,

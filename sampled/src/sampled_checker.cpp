@@ -113,7 +113,8 @@ RegraspAnswer sample_stage(const Problem& problem, const Stage& stage, std::int6
   auto witness = [&](std::int64_t k, const StateCheck& c) {
     Witness w;
     w.t = static_cast<double>(k) / static_cast<double>(n);
-    w.t_exact = std::to_string(k) + "/" + std::to_string(n);
+    w.t_exact = ratio(k, n);
+    w.sample = {{k, n}};
     if (!c.form_closure) {
       w.reason = FailureReason::form_closure;
       w.cofactor = c.cofactor;

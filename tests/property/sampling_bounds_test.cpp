@@ -50,7 +50,7 @@ TEST(BackendProperties, SamplingFindsEveryFailureLongerThanItsStep) {
     const Stage stage = parallel_stage(r.motion);
     // The widest dyadic interval [t* − w/2, t* + w/2] ∩ [0, 1] the independent checker certifies
     // as failing throughout.
-    const Rational t = parse_rational(e.witness->t_exact, "t");
+    const Rational t = e.witness->t_exact;
     Rational w;
     for (int k = 1; k <= 30; ++k) {
       const Rational half(mpq_class(1, mpz_class(1) << (k + 1)));
@@ -89,10 +89,9 @@ TEST(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule) {
     const double d = stage.travel_length(r.problem.boundary);
     const std::int64_t n =
         std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(d / ((1 - o) * 2 * r.problem.radius))));
-    const std::string& text = s.witness->t_exact;
-    const std::size_t slash = text.find('/');
-    RC_ASSERT(slash != std::string::npos);
-    const std::int64_t k = std::stoll(text.substr(0, slash)), big_n = std::stoll(text.substr(slash + 1));
+    RC_ASSERT(s.witness->sample.has_value());
+    const auto [k, big_n] = *s.witness->sample;
+    RC_ASSERT(s.witness->t_exact == ratio(k, big_n));
     RC_ASSERT(big_n == n);
     RC_ASSERT(k >= 0 && k <= n);
     const DoubleState state = double_state(r.problem, state_at(stage, static_cast<double>(k) / static_cast<double>(n)));

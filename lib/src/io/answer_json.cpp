@@ -11,7 +11,9 @@ namespace regrasp {
 using nlohmann::json;
 
 json witness_to_json(const Witness& w) {
-  json out{{"stage", w.stage}, {"t", w.t}, {"t_exact", w.t_exact}, {"reason", to_string(w.reason)}};
+  const std::string t_exact =
+      w.sample ? std::to_string((*w.sample)[0]) + "/" + std::to_string((*w.sample)[1]) : to_string(w.t_exact);
+  json out{{"stage", w.stage}, {"t", w.t}, {"t_exact", t_exact}, {"reason", to_string(w.reason)}};
   if (w.reason == FailureReason::form_closure)
     out["cofactor"] = w.cofactor;
   else
@@ -22,11 +24,15 @@ json witness_to_json(const Witness& w) {
     out["precision"] = w.precision;
   }
   if (w.sign_change)
-    out["sign_change"] = {{"t_exact", w.sign_change->t_exact},
+    out["sign_change"] = {{"t_exact", to_string(w.sign_change->t_exact)},
                           {"sign", w.sign_change->sign},
                           {"enclosure", w.sign_change->enclosure.text()},
                           {"precision", w.sign_change->precision}};
-  if (w.root_of) out["root_of"] = {{"polynomial", w.root_of->polynomial}, {"interval", {w.root_of->lo, w.root_of->hi}}};
+  if (w.root_of) {
+    json polynomial = json::array();
+    for (const Rational& c : w.root_of->polynomial) polynomial.push_back(to_string(c));
+    out["root_of"] = {{"polynomial", polynomial}, {"interval", {to_string(w.root_of->lo), to_string(w.root_of->hi)}}};
+  }
   return out;
 }
 

@@ -109,6 +109,18 @@ RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among
 
 }  // namespace
 
+namespace {
+
+// The answer of a parallel regrasp or of one order: {"verdict", "order"?, and its witness,
+// certificate or degeneracy}.
+void add_stage_answer(json& out, const RegraspRequest& r, const RegraspAnswer& a) {
+  out["verdict"] = to_string(a.verdict);
+  if (r.order) out["order"] = *r.order;
+  add_proof_to_json(out, a);
+}
+
+}  // namespace
+
 Oracle::Oracle(const Backend& backend, double sd) : backend_(backend), sd_(sd) {
   if (!(sd > 0 && std::isfinite(sd))) throw InputError("sd: the sample distance must be a positive finite number");
 }
@@ -190,9 +202,7 @@ void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
   if (r.method == Method::parallel || r.order) {
     const RegraspAnswer a =
         r.method == Method::parallel ? checker.check_parallel(r.motion) : checker.check_sequential(r.motion, *r.order);
-    out["verdict"] = to_string(a.verdict);
-    if (r.order) out["order"] = *r.order;
-    add_proof_to_json(out, a);
+    add_stage_answer(out, r, a);
     if (environment) {
       MotionCertificate certificate;
       const MotionClearance m = bound.motions->check_motion(
@@ -306,13 +316,13 @@ json mapping_candidates(const RegraspRequest& r) {
 // (`fails` is then that end), or where the end is undecided (`fails` is then the witness's
 // instant). A sign-change witness whose own state is valid brackets its zero by its two
 // instants instead; a touch at an irrational instant (`root_of`) is given as that instant.
-json failing_interval(const Checker& checker, const Stage& stage, const json& witness) {
-  const Rational at = rational_from_json(witness["t_exact"], "t_exact");
+json failing_interval(const Checker& checker, const Stage& stage, const Witness& witness) {
+  const Rational& at = witness.t_exact;
   auto verdict = [&](const Rational& u) { return checker.check_grasp(stage.at(u)).verdict; };
-  json out{{"stage", witness["stage"]}};
+  json out{{"stage", witness.stage}};
   if (verdict(at) != Verdict::invalid) {
-    if (witness.contains("sign_change")) out["zero_between"] = {witness["sign_change"]["t_exact"], witness["t_exact"]};
-    if (witness.contains("root_of")) out["touch_at"] = witness["root_of"];
+    if (witness.sign_change) out["zero_between"] = {to_string(witness.sign_change->t_exact), to_string(at)};
+    if (witness.root_of) out["touch_at"] = witness_to_json(witness)["root_of"];
     return out;
   }
   json holds = json::array(), fails = json::array(), holds_t = json::array(), fails_t = json::array();
@@ -342,6 +352,18 @@ json failing_interval(const Checker& checker, const Stage& stage, const json& wi
 
 }  // namespace
 
+json Oracle::explain_grasp(const json& q, const json& plain) {
+  json answer = this->answer(plain);
+  const Checker& checker = *bound(q["polygon"], q["radius"]).checker;
+  const Problem& problem = checker.problem();
+  json out{{"id", q.value("id", json())}, {"backend", checker.name()}, {"query", "grasp"}};
+  out.update(report_to_json(checker.explain_state(grasp_from_json(q["grasp"], problem.polygon, "grasp")), problem));
+  answer.erase("id");
+  answer.erase("backend");
+  out["answer"] = std::move(answer);
+  return out;
+}
+
 json Oracle::explain(const json& q) {
   if (!q.is_object()) throw InputError("a query must be a JSON object");
   const std::string query = string_field(q, "query", "");
@@ -358,20 +380,21 @@ json Oracle::explain(const json& q) {
   plain.erase("stage");
   if (query == "grasp" && (q.contains("t") || q.contains("stage")))
     throw InputError(std::string(q.contains("t") ? "t" : "stage") + ": a grasp has no instant");
-  json answer = this->answer(plain);
-  const Checker& checker = *bound(q["polygon"], q["radius"]).checker;
+  if (query == "grasp") return explain_grasp(q, plain);
+  // A regrasp: checked as `check` checks it and decided once; its answer is written as `check`
+  // writes it, and its witness bounds the failing interval.
+  if (q.contains("id") && !q["id"].is_string()) throw InputError("id: expected a string");
+  check_fields(plain, kRegraspFields);
+  const Checker& checker = *bound(required(q, "polygon"), required(q, "radius")).checker;
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}, {"query", query}};
-  if (query == "grasp") {
-    out.update(report_to_json(checker.explain_state(grasp_from_json(q["grasp"], problem.polygon, "grasp")), problem));
-    answer.erase("id");
-    answer.erase("backend");
-    out["answer"] = std::move(answer);
-    return out;
-  }
   const RegraspRequest r = regrasp_request(q, problem, false);
   if (r.method == Method::sequential && !r.order)
     throw InputError("order: explain takes a sequential regrasp in one order (its stages depend on it)");
+  const RegraspAnswer decided =
+      r.method == Method::parallel ? checker.check_parallel(r.motion) : checker.check_sequential(r.motion, *r.order);
+  json answer{{"method", to_string(r.method)}, {"mapping", r.mapping}};
+  add_stage_answer(answer, r, decided);
   if (!q.contains("t")) throw InputError("missing field \"t\" (the instant of the stage to explain, in [0, 1])");
   const Rational t = rational_from_json(q["t"], "t");
   if (sgn(t) < 0 || t > 1) throw InputError("t: " + to_string(t) + " is not in [0, 1]");
@@ -394,13 +417,10 @@ json Oracle::explain(const json& q) {
   json mapping{{"rule", to_string(r.contacts ? MappingRule::given : r.rule)}, {"chosen", r.mapping}};
   if (!r.contacts) mapping["candidates"] = mapping_candidates(r);
   out["mapping"] = std::move(mapping);
-  if (answer.value("verdict", "") == "invalid" && answer.contains("witness") && answer["witness"].contains("stage")) {
+  if (decided.verdict == Verdict::invalid && decided.witness)
     // The witness's stage is one of the stages above: a sequential query here gives its order.
-    const json& witness = answer["witness"];
-    out["failing_interval"] = failing_interval(checker, stages.at(witness["stage"].get<std::size_t>()), witness);
-  }
-  answer.erase("id");
-  answer.erase("backend");
+    out["failing_interval"] =
+        failing_interval(checker, stages.at(static_cast<std::size_t>(decided.witness->stage)), *decided.witness);
   out["answer"] = std::move(answer);
   return out;
 }

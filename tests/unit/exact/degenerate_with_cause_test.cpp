@@ -471,8 +471,8 @@ TEST(DegenerateWithCause, ATouchAtAnIrrationalInstantRechecks) {
   // As the oracle writes such a witness (docs/model.md §8 answer fields).
   Witness touch;
   touch.reason = FailureReason::finger_overlap, touch.fingers = {0, 1};
-  touch.t_exact = to_string(hi), touch.t = to_double(hi);
-  touch.root_of = AlgebraicInstant{{"-1", "0", "2"}, "181/256", "91/128"};
+  touch.t_exact = hi, touch.t = to_double(hi);
+  touch.root_of = AlgebraicInstant{{Rational(-1), Rational(0), Rational(2)}, Rational(181, 256), Rational(91, 128)};
   const json written = witness_to_json(touch);
   EXPECT_EQ(written["root_of"], json::parse(R"({"polynomial":["-1","0","2"],"interval":["181/256","91/128"]})"));
   EXPECT_EQ(written["fingers"], json::parse("[0,1]"));

@@ -367,7 +367,7 @@ class ExactContactMotions : public ExactContacts {
   static void expect_exact_zero(const RegraspAnswer& a, FailureReason reason, const char* t) {
     ASSERT_EQ(a.verdict, Verdict::invalid);
     EXPECT_EQ(a.witness->reason, reason);
-    EXPECT_EQ(a.witness->t_exact, t);
+    EXPECT_EQ(to_string(a.witness->t_exact), t);
     EXPECT_EQ(a.witness->enclosure.text(), "0");
     EXPECT_EQ(a.witness->precision, 0);  // exact rational arithmetic
   }

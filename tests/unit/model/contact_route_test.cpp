@@ -156,7 +156,7 @@ TEST_F(RoutedContactRegrasp, AZeroCofactorExactlyAtAJunctionIsInvalidThoughSampl
   ASSERT_EQ(e.verdict, Verdict::invalid);
   ASSERT_TRUE(e.witness);
   EXPECT_EQ(e.witness->stage, 0);
-  EXPECT_EQ(e.witness->t_exact, "1/3");
+  EXPECT_EQ(e.witness->t_exact, Rational(1, 3));
   EXPECT_EQ(e.witness->cofactor, 2);
   EXPECT_EQ(e.witness->enclosure.text(), "0");
   EXPECT_EQ(sampled::SampledBackend(0.95).checker(problem)->check_sequential(m, order).verdict, Verdict::valid);
@@ -181,7 +181,7 @@ TEST_F(RoutedContactRegrasp, AParallelRegraspPassesAVertexWhileOthersMoveOrStand
   const RegraspMotion both = motion(from, to);
   const RegraspAnswer e = exact->check_parallel(both);
   ASSERT_EQ(e.verdict, Verdict::invalid);
-  EXPECT_EQ(e.witness->t_exact, "1/3");
+  EXPECT_EQ(e.witness->t_exact, Rational(1, 3));
   EXPECT_EQ(e.witness->cofactor, 1);
   EXPECT_EQ(e.witness->enclosure.text(), "-3/2");
   const Grasp at_junction{edge_contact(p, 0, "1/6"), edge_contact(p, 1, "5/8"), edge_contact(p, 2, "1"),
@@ -227,8 +227,7 @@ TEST_F(RoutedContactRegrasp, AParallelLossOfFormClosureMidTurnIsProvedByASignCha
   const RegraspAnswer e = exact->check_parallel(m);
   ASSERT_EQ(e.verdict, Verdict::invalid);
   ASSERT_TRUE(e.witness && e.witness->sign_change);
-  const Rational before = parse_rational(e.witness->sign_change->t_exact, "t"),
-                 after = parse_rational(e.witness->t_exact, "t");
+  const Rational before = e.witness->sign_change->t_exact, after = e.witness->t_exact;
   EXPECT_GT(before, Rational(1, 3));
   EXPECT_LT(after, Rational(2, 3));
   EXPECT_LE(after - before, Rational(1, 3) / Rational(mpz_class(1) << 32));

@@ -141,9 +141,11 @@ TEST_F(RectangleRegrasp, TheWitnessNamesItsSample) {
   EXPECT_TRUE(n == 20 || n == 21) << n;
   const RegraspAnswer r = SampledChecker(p, 0.5).check_parallel(motion(a, b));
   ASSERT_TRUE(r.witness);
-  const std::string& t = r.witness->t_exact;
-  EXPECT_EQ(t.substr(t.find('/') + 1), std::to_string(n));
-  EXPECT_DOUBLE_EQ(r.witness->t, std::stod(t.substr(0, t.find('/'))) / static_cast<double>(n));
+  ASSERT_TRUE(r.witness->sample);
+  const auto [k, of] = *r.witness->sample;
+  EXPECT_EQ(of, n);
+  EXPECT_EQ(r.witness->t_exact, ratio(k, of));
+  EXPECT_DOUBLE_EQ(r.witness->t, static_cast<double>(k) / static_cast<double>(n));
 }
 
 TEST(SampleIntervals, RefuseMoreThanABillionSamples) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -95,8 +96,8 @@ class EnclosureText {
 /// witness's cofactor has the certified sign `sign` here and the opposite sign at the witness's
 /// t, so it is exactly zero at some instant strictly between.
 struct SignChange {
-  std::string t_exact;  ///< the earlier instant, exact
-  int sign = 0;         ///< ±1
+  Rational t_exact;  ///< the earlier instant
+  int sign = 0;      ///< ±1
   EnclosureText enclosure;
   long precision = 0;
 };
@@ -105,15 +106,17 @@ struct SignChange {
 /// local t in the range (lo, hi], not hi itself (docs/model.md §8): irrational (a rational instant
 /// is named as itself).
 struct AlgebraicInstant {
-  std::vector<std::string> polynomial;  ///< exact coefficients, lowest degree first
-  std::string lo, hi;                   ///< exact texts
+  std::vector<Rational> polynomial;  ///< coefficients, lowest degree first
+  Rational lo, hi;
 };
 
 /// Where a regrasp is not valid: a stage, a local t there, and the condition that fails.
 struct Witness {
   int stage = 0;
   double t = 0;
-  std::string t_exact;  ///< t as an exact or decimal text ("k/N" for a sample)
+  Rational t_exact;  ///< t exactly
+  /// The sampled backend's witness is its sample k of N (t_exact = k/N), written "k/N" as it is.
+  std::optional<std::array<std::int64_t, 2>> sample;
   FailureReason reason = FailureReason::form_closure;
   int cofactor = -1;                   ///< for form_closure: a failing cofactor 0–3
   std::array<int, 2> fingers{-1, -1};  ///< for finger_overlap: the pair

@@ -52,6 +52,8 @@ class Oracle {
   /// a query file usually asks many questions of one polygon (at most 65 are kept).
   const Bound& bound(const nlohmann::json& polygon, const nlohmann::json& radius);
 
+  /// explain() of a grasp query (`plain`: the query without explain's own fields).
+  nlohmann::json explain_grasp(const nlohmann::json& q, const nlohmann::json& plain);
   /// A motion's answer: {"verdict", "witness" | "certificate" | "degenerate"}.
   static nlohmann::json motion_answer(const MotionValidator& motions, const Environment& environment,
                                       const BodyMotion& motion);
