@@ -196,7 +196,7 @@ class ContinuousMotion::Run {
   // approaches without end, or one it has reached).
   void look_ahead(const Pair& q, double t);
   // Undecided from t on, and why.
-  MotionClearance open_from(double t, std::string why);
+  MotionClearance open_from(double t, Unsettled why, std::int64_t limit = 0);
   // The pair `index`, due at t (the body placed there, in `piece`), advanced: its answer when
   // the motion is decided by it.
   std::optional<MotionClearance> step(std::size_t index, double t, Placed& placed, const MotionPiece& piece);
@@ -228,7 +228,7 @@ class ContinuousMotion::Run {
 ContinuousMotion::Run::Run(const ContinuousMotion& motion, const ExactMotionValidator& checker, double sd,
                            MotionCertificate* certificate)
     : m_(motion), checker_(checker), certificate_(certificate) {
-  out_.continuous = true;
+  out_.continuous.emplace();
   if (m_.motion_.kind == BodyMotion::Kind::move) {
     try {
       grid_ = move_intervals(placement_distance(m_.motion_.from, m_.motion_.to, m_.motion_.rotation), sd);
@@ -249,7 +249,7 @@ std::int64_t ContinuousMotion::Run::first_grid_point_from(double t) const {
 MotionClearance ContinuousMotion::Run::finish() {
   if (out_.clearance != Clearance::free) {
     if (m_.motion_.kind == BodyMotion::Kind::move)
-      out_.blocked = grid_ > 0 ? first_grid_point_from(out_.free_until) : 0;
+      out_.blocked = grid_ > 0 ? first_grid_point_from(out_.continuous->free_until) : 0;
     if (!m_.motion_.stages.empty()) std::tie(out_.stage, out_.stage_t) = m_.motion_.stage_at(out_.t);
   }
   return out_;
@@ -261,7 +261,8 @@ double ContinuousMotion::Run::next_due() {
 }
 
 MotionClearance ContinuousMotion::Run::collided() {
-  out_.clearance = Clearance::collides, out_.t = hit_.t, out_.free_until = std::min(least_horizon(), hit_.t);
+  out_.clearance = Clearance::collides, out_.t = hit_.t;
+  out_.continuous->free_until = std::min(least_horizon(), hit_.t);
   out_.answer = CollisionAnswer{Clearance::collides, hit_.target, hit_.part, hit_.exact ? 0 : 53};
   out_.t_exact = hit_.exact;
   return finish();
@@ -290,9 +291,9 @@ void ContinuousMotion::Run::look_ahead(const Pair& q, double t) {
   }
 }
 
-MotionClearance ContinuousMotion::Run::open_from(double t, std::string why) {
-  out_.clearance = Clearance::undecided, out_.t = t, out_.free_until = least_horizon(), out_.open_from = t;
-  out_.open_to = 1, out_.open = std::move(why);
+MotionClearance ContinuousMotion::Run::open_from(double t, Unsettled why, std::int64_t limit) {
+  out_.clearance = Clearance::undecided, out_.t = t;
+  *out_.continuous = ContinuousExtent{least_horizon(), t, 1, why, limit};
   return finish();
 }
 
@@ -328,10 +329,8 @@ std::optional<MotionClearance> ContinuousMotion::Run::step(std::size_t index, do
   if (++evaluations_ > max_evaluations_ || ++q.evaluations > kPairEvaluations) {
     look_ahead(q, t);
     if (hit_.t <= 1) return collided();
-    return open_from(t, evaluations_ > max_evaluations_
-                            ? "more than " + std::to_string(max_evaluations_) + " clearance evaluations"
-                            : "more than " + std::to_string(kPairEvaluations) +
-                                  " clearance evaluations of one part against one target");
+    return evaluations_ > max_evaluations_ ? open_from(t, Unsettled::evaluations, max_evaluations_)
+                                           : open_from(t, Unsettled::pair_evaluations, kPairEvaluations);
   }
   if (hit_.t <= 1) ++refinement_;
   ++out_.samples;
@@ -344,7 +343,7 @@ std::optional<MotionClearance> ContinuousMotion::Run::step(std::size_t index, do
     // No progress: a look for a collision just ahead, else the motion stays open from here.
     look_ahead(q, t);
     if (hit_.t <= 1) return collided();
-    return open_from(t, "a part comes closer to a target than the enclosures can tell (a tangency?)");
+    return open_from(t, Unsettled::tangency);
   }
   q.next = next;
   probe_closing_in(q, t, c, previous_t, previous_c, next);
@@ -358,9 +357,8 @@ MotionClearance ContinuousMotion::Run::decide(const MotionParts& parts, bool sta
       start_free ? CollisionAnswer{} : checker_.check_body(m_.env_, m_.motion_.from, m_.motion_.fingers_at(0));
   if (!start_free) ++out_.samples;
   if (start.clearance != Clearance::free) {
-    out_.clearance = start.clearance, out_.answer = start, out_.t = 0, out_.free_until = 0;
-    if (start.clearance == Clearance::undecided)
-      out_.open_to = 0, out_.open = "the body touches a target at t = 0 to within the enclosures";
+    out_.clearance = start.clearance, out_.answer = start, out_.t = 0, out_.continuous->free_until = 0;
+    if (start.clearance == Clearance::undecided) out_.continuous->why = Unsettled::touch_at_start;
     return finish();
   }
   pairs_ = m_.make_pairs(checker_, certificate_, parts, hit_);
@@ -378,7 +376,7 @@ MotionClearance ContinuousMotion::Run::decide(const MotionParts& parts, bool sta
     const double t = next_due();
     if (t > 1 || t >= hit_.t) {
       if (hit_.t <= 1) return collided();
-      out_.free_until = 1;
+      out_.continuous->free_until = 1;
       return out_;
     }
     if (hit_.t <= 1 && enclosed()) return collided();

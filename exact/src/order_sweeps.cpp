@@ -21,7 +21,7 @@ bool comes_first(const MotionClearance& a, const MotionClearance& b) {
     return m.clearance == Clearance::collides ? 0 : m.clearance == Clearance::undecided ? 1 : 2;
   };
   if (rank(a) != rank(b)) return rank(a) < rank(b);
-  return a.clearance == Clearance::collides ? a.t < b.t : a.open_from < b.open_from;
+  return a.clearance == Clearance::collides ? a.t < b.t : a.continuous->open_from < b.continuous->open_from;
 }
 
 // The motion's answer from its parts' answers (the start, certainly free, counted once): the
@@ -33,14 +33,14 @@ MotionClearance combined(const std::vector<const MotionClearance*>& parts) {
   double free_until = 1;
   for (const MotionClearance* p : parts) {
     samples += p->samples;
-    free_until = std::min(free_until, p->free_until);
+    free_until = std::min(free_until, p->continuous->free_until);
     if (p->clearance != Clearance::free && (first == nullptr || comes_first(*p, *first))) first = p;
   }
   MotionClearance out;
   if (first != nullptr) out = *first;
-  out.continuous = true;
+  if (!out.continuous) out.continuous.emplace();
   out.samples = samples;
-  out.free_until = free_until;
+  out.continuous->free_until = free_until;
   return out;
 }
 

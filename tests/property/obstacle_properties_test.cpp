@@ -210,7 +210,7 @@ TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
           const Placement w = m.placement(e.t);
           const std::array<double, 4> fw = m.fingers_at(e.t);
           RC_ASSERT(double_body_collision(p, *env, w, fw).clearance == Clearance::collides || near_touch(w, fw));
-          RC_ASSERT(e.free_until <= e.t);
+          RC_ASSERT(e.continuous && e.continuous->free_until <= e.t);
         }
         for (const int steps : {2, 10, 50}) {
           const MotionClearance s = samples.motion_validator(reach / steps)->check_motion(*env, m);

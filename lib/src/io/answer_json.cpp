@@ -98,6 +98,22 @@ void add_grasp_answer_to_json(json& out, const GraspAnswer& a) {
   if (a.overlapping_pair >= 0) out["overlapping_fingers"] = kFingerPairs[a.overlapping_pair];
 }
 
+std::string unsettled_text(const ContinuousExtent& e) {
+  switch (e.why) {
+    case Unsettled::evaluations:
+      return "more than " + std::to_string(e.limit) + " clearance evaluations";
+    case Unsettled::pair_evaluations:
+      return "more than " + std::to_string(e.limit) + " clearance evaluations of one part against one target";
+    case Unsettled::tangency:
+      return "a part comes closer to a target than the enclosures can tell (a tangency?)";
+    case Unsettled::touch_at_start:
+      return "the body touches a target at t = 0 to within the enclosures";
+    case Unsettled::none:
+      break;
+  }
+  return "";
+}
+
 void add_motion_answer_to_json(json& out, const MotionClearance& m, const MotionCertificate* certificate) {
   if (m.clearance == Clearance::collides) {
     json w{{"t", m.t}, {"reason", "collision"}, {"part", m.answer.part < 0 ? "polygon" : "finger"}};
@@ -105,14 +121,15 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
     w["obstacle"] = m.answer.obstacle < 0 ? json("bounds") : json(m.answer.obstacle);
     if (m.stage >= 0) w["stage"] = m.stage, w["stage_t"] = m.stage_t;
     if (m.continuous)
-      w["first_contact"] = {m.free_until, m.t};
+      w["first_contact"] = {m.continuous->free_until, m.t};
     else
       w["sample"] = m.at;
     if (m.t_exact) w["t_exact"] = to_string(*m.t_exact);
     out["witness"] = w;
   } else if (m.clearance == Clearance::undecided) {
-    json d{{"open", {m.open_from, m.open_to}}, {"reason", m.open}};
-    if (!m.continuous) d = {{"sample", m.at}, {"t", m.t}, {"reason", "a sample could not be decided"}};
+    const json d = m.continuous ? json{{"open", {m.continuous->open_from, m.continuous->open_to}},
+                                       {"reason", unsettled_text(*m.continuous)}}
+                                : json{{"sample", m.at}, {"t", m.t}, {"reason", "a sample could not be decided"}};
     out["degenerate"] = d;
   } else if (m.continuous && certificate) {
     json clearances = json::array();

@@ -11,6 +11,7 @@
 
 #include "backends.hpp"
 #include "model_fixtures.hpp"
+#include "regrasp/io/answer_json.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/plan/motion_collision.hpp"
@@ -75,11 +76,11 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollision) {
     EXPECT_EQ(m.samples, 9);
     EXPECT_DOUBLE_EQ(m.t, 8.0 / 25);
   } else {
-    EXPECT_TRUE(m.continuous);
+    EXPECT_TRUE(m.continuous.has_value());
     EXPECT_GT(m.t, 0.3);
     EXPECT_LT(m.t, 8.0 / 25);
-    EXPECT_LE(m.free_until, 0.3);
-    EXPECT_GT(m.free_until, 7.0 / 25);
+    EXPECT_LE(m.continuous->free_until, 0.3);
+    EXPECT_GT(m.continuous->free_until, 7.0 / 25);
   }
   // Stopping short of it: free (every sample checked, for the sampled backend).
   const MotionClearance ok =
@@ -216,7 +217,7 @@ TEST_F(ContinuousMotionTest, SamplesStepOverASliverAcrossARotation) {
   EXPECT_EQ(m.answer.obstacle, 0);
   EXPECT_GT(m.t, 0.205);
   EXPECT_LT(m.t, 0.293);
-  EXPECT_LE(m.free_until, m.t);
+  EXPECT_LE(m.continuous->free_until, m.t);
   // The sampled backend at a finer sd finds it too: 1/8 of the old step puts a sample in the window.
   EXPECT_EQ(move_clearance(*samples.motion_validator(0.0125), e, a, b, s.middles).clearance, Clearance::collides);
 }
@@ -236,7 +237,7 @@ TEST_F(ContinuousMotionTest, SamplesStepOverASmallObstacleOnACornersPath) {
   EXPECT_EQ(m.answer.part, -1);
   EXPECT_GT(m.t, 0.114);
   EXPECT_LT(m.t, 0.136);
-  EXPECT_LE(m.free_until, 0.1151);
+  EXPECT_LE(m.continuous->free_until, 0.1151);
   // Passing 0.02 higher, the tip clears it: free for both.
   const Placement a2{0, -0.02, std::numbers::pi / 4}, b2{1, -0.02, std::numbers::pi / 4};
   EXPECT_EQ(both_ways(e, a2, b2, 0.25).clearance, Clearance::free);
@@ -252,7 +253,7 @@ TEST_F(ContinuousMotionTest, ASlidingTouchIsACollision) {
   EXPECT_EQ(m.clearance, Clearance::collides);
   EXPECT_EQ(m.answer.part, -1);
   EXPECT_GE(m.t, 15.0 / 16);
-  EXPECT_LE(m.free_until, 15.0 / 16);
+  EXPECT_LE(m.continuous->free_until, 15.0 / 16);
   // 2^-10 lower, the square passes beneath: free (the advance takes about gap / speed per step).
   EXPECT_EQ(both_ways(e, {1, 1 - 0x1p-10, 0}, {4.2, 1 - 0x1p-10, 0}).clearance, Clearance::free);
   // 2^-20 lower the pass is too long and too close for the evaluation limit: never a collision.
@@ -267,8 +268,8 @@ TEST_F(ContinuousMotionTest, ATouchAtOneInstantIsNeverFree) {
   const MotionClearance m = both_ways(e, {2, 0, 0}, {0, 2, 0});
   EXPECT_NE(m.clearance, Clearance::free);
   if (m.clearance == Clearance::undecided) {
-    EXPECT_LE(m.open_from, 0.5);
-    EXPECT_FALSE(m.open.empty());
+    EXPECT_LE(m.continuous->open_from, 0.5);
+    EXPECT_NE(m.continuous->why, Unsettled::none);
   }
   // Moved 2^-20 away from the line, they pass: free.
   EXPECT_EQ(both_ways(e, {2 - 0x1p-20, 0, 0}, {-0x1p-20, 2, 0}).clearance, Clearance::free);
@@ -409,7 +410,8 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
       for (const auto& [method, order] : {std::pair{Method::parallel, std::optional<Order>{}},
                                           std::pair{Method::sequential, std::optional<Order>{Order{0, 1, 2, 3}}}}) {
         const MotionClearance m = regrasp_clearance_at(*exact.motion_validator(0.1), e, home, slide, method, order);
-        EXPECT_EQ(m.clearance, Clearance::free) << scale << " " << gap << " " << m.open;
+        EXPECT_EQ(m.clearance, Clearance::free)
+            << scale << " " << gap << " " << (m.continuous ? unsettled_text(*m.continuous) : std::string());
       }
     }
     // Raised to y = −s/4 over x ≥ s: finger 0 reaches it half-way.
@@ -443,9 +445,10 @@ TEST(SlidingFingers, ATouchOfAParallelEdgeAtAPlacementIsDecidedExactly) {
   };
   const MotionClearance touch = regrasp_clearance_at(*exact.motion_validator(0.1), box("69/20"), {5, 5, 0}, slide,
                                                      Method::parallel, std::nullopt);
-  ASSERT_EQ(touch.clearance, Clearance::collides) << touch.open;
+  ASSERT_EQ(touch.clearance, Clearance::collides)
+      << (touch.continuous ? unsettled_text(*touch.continuous) : std::string());
   EXPECT_EQ(touch.answer.part, 0);
-  EXPECT_GT(touch.free_until, 0.79);
+  EXPECT_GT(touch.continuous->free_until, 0.79);
   EXPECT_LT(touch.t, 0.8);
   EXPECT_EQ(regrasp_clearance_at(*exact.motion_validator(0.1), box("3449999999/1000000000"), {5, 5, 0}, slide,
                                  Method::parallel, std::nullopt)
@@ -528,7 +531,8 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
       const MotionClearance alone = exact.motion_validator(0.1)->check_motion(
           scene, BodyMotion::regrasp(home, regrasp_stages(turn, Method::sequential, orders[k])), &own);
       const MotionClearance& m = at_once[k];
-      ASSERT_EQ(m.clearance, hit ? Clearance::collides : Clearance::free) << k << " " << m.open;
+      ASSERT_EQ(m.clearance, hit ? Clearance::collides : Clearance::free)
+          << k << " " << (m.continuous ? unsettled_text(*m.continuous) : std::string());
       EXPECT_EQ(alone.clearance, m.clearance) << k;
       if (hit) {
         auto stage_of = [&](int finger) {
@@ -540,8 +544,8 @@ TEST_F(ContinuousMotionTest, AllOrdersAtOnceAnswerAsEachOrderAlone) {
         EXPECT_EQ(m.answer.obstacle, finger == 0 ? 1 : 0);
         EXPECT_EQ(m.stage, stage);
         EXPECT_EQ(alone.stage, stage);
-        EXPECT_LE(m.free_until, m.t);
-        EXPECT_GE(m.free_until, stage / 4.0);
+        EXPECT_LE(m.continuous->free_until, m.t);
+        EXPECT_GE(m.continuous->free_until, stage / 4.0);
         EXPECT_LE(m.t, (stage + 1) / 4.0);
         continue;
       }
@@ -610,7 +614,7 @@ TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
     MotionCertificate certificate;
     const MotionClearance m = exact.motion_validator(0.1)->check_motion(
         corridor(1.1, 1.2), BodyMotion::move({-745, 0, 0}, {745, 0, 0.05}, {0.05, 0.15, 0.85, 0.95}), &certificate);
-    EXPECT_EQ(m.clearance, Clearance::free) << m.open;
+    EXPECT_EQ(m.clearance, Clearance::free) << (m.continuous ? unsettled_text(*m.continuous) : std::string());
     EXPECT_GT(certificate.separations.size(), pairs / 2);
     EXPECT_LT(certificate.checks.size() + certificate.separations.size(), 2 * pairs);
   }
@@ -623,7 +627,7 @@ TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
   MotionCertificate certificate;
   const MotionClearance m = exact.motion_validator(0.1)->check_motion(
       corridor(1.09, 1.09), BodyMotion::move({-745, 0, 0}, {745, 0, 400}, {0.05, 0.3, 0.55, 0.8}), &certificate);
-  EXPECT_EQ(m.clearance, Clearance::free) << m.open;
+  EXPECT_EQ(m.clearance, Clearance::free) << (m.continuous ? unsettled_text(*m.continuous) : std::string());
   EXPECT_GT(certificate.checks.size() + certificate.separations.size(), 200000u);
   // Each box is checked against each part a bounded number of times (about 23 on average).
   EXPECT_LT(certificate.checks.size() + certificate.separations.size(), 40 * pairs);

@@ -58,6 +58,25 @@ struct BodyMotion {
   std::array<double, 4> fingers_at(double t) const;
 };
 
+/// Why a continuous decision left a motion undecided (docs/model.md §10).
+enum class Unsettled {
+  none,
+  evaluations,       ///< more than the motion's budget of clearance evaluations (`limit`)
+  pair_evaluations,  ///< more than `limit` evaluations of one part against one target
+  tangency,          ///< a part comes closer to a target than the enclosures can tell
+  touch_at_start,    ///< the body touches a target at t = 0 to within the enclosures
+};
+
+/// What a decision for every t of the continuum adds to its answer: the body is certainly free
+/// for every t in [0, free_until) (the enclosure of the first contact time starts there; it ends
+/// at the witness's t), and an undecided answer's open t-range and why.
+struct ContinuousExtent {
+  double free_until = 0;
+  double open_from = 0, open_to = 0;
+  Unsettled why = Unsettled::none;
+  std::int64_t limit = 0;  ///< the evaluation limit passed (Unsettled::evaluations, pair_evaluations)
+};
+
 /// A motion's collision answer. `free` when the body is certainly collision-free over the whole
 /// motion (at every sample, for the sampled rule; at every t, for a continuous decision);
 /// `collides` with an instant where it certainly collides; `undecided` when neither could be
@@ -66,25 +85,23 @@ struct MotionClearance {
   Clearance clearance = Clearance::free;
   /// Sampled: the samples checked. Continuous: the clearance evaluations made.
   std::int64_t samples = 0;
-  std::int64_t at = -1;  ///< sampled: the first colliding (or undecided) sample, 0-based
   /// The first sample of the motion's sd grid not certainly free (−1: every one is): for a
   /// sampled decision the first colliding or undecided sample; for a continuous one the first
   /// grid point at or after `free_until` (a move's grid, N = move_intervals(d, sd)).
   std::int64_t blocked = -1;
-  double t = 0;            ///< the motion's t of `at` (sampled) or of the witness (continuous)
-  int stage = -1;          ///< regrasp and combined motions: the stage holding t (−1: a move)
-  double stage_t = 0;      ///< t within that stage
-  CollisionAnswer answer;  ///< the body's answer there
-  /// A continuous decision: the body is certainly free for every t in [0, free_until) (the
-  /// enclosure of the first contact time starts there; it ends at the witness's t).
-  bool continuous = false;
-  double free_until = 0;
+  /// Where the motion is not certainly free (collides or undecided): its t (of the sample, or of
+  /// the witness), the stage holding it and t within it (regrasp and combined motions; −1 for a
+  /// move), and the body's answer there.
+  double t = 0;
+  int stage = -1;
+  double stage_t = 0;
+  CollisionAnswer answer;
+  std::int64_t at = -1;  ///< sampled: that sample, 0-based
   /// A continuous decision's witness instant when it is a rational no double is (a touch
   /// without crossing, decided exactly); `t` is then the double just after it.
   std::optional<Rational> t_exact;
-  /// A continuous decision left undecided: the t-range it could not settle, and why.
-  double open_from = 0, open_to = 0;
-  std::string open;
+  /// A continuous decision's extent; none for the sampled rule.
+  std::optional<ContinuousExtent> continuous;
 };
 
 /// The verdict a motion's clearance gives: free valid, collides invalid, undecided degenerate.

@@ -15,6 +15,8 @@ nlohmann::json witness_to_json(const Witness& w);
 nlohmann::json certificate_to_json(const Certificate& c);
 /// {"stage", "t_range", "condition", "precision", "enclosure", "order"?, "zero_nearby"}
 nlohmann::json degeneracy_to_json(const Degeneracy& d);
+/// Why a continuous decision left a motion undecided, as the answer's "reason" says it.
+std::string unsettled_text(const ContinuousExtent& e);
 /// "cofactor k" or "fingers i,j".
 std::string condition_text(Condition c);
 
