@@ -261,7 +261,7 @@ Piece decide_piece(const Problem& problem, const ExactOptions& options, const Gr
     }
     if (outcome == PairSeparation::fails) consider(f);
     if (outcome == PairSeparation::undecided && !piece.open)
-      piece.open = Degeneracy{0, "0", "1", pair_condition(q), piece.highest, "", std::nullopt};
+      piece.open = Degeneracy{0, Rational(0), Rational(1), pair_condition(q), piece.highest, "", std::nullopt};
   }
   return piece;
 }
@@ -344,8 +344,8 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     }
     if (piece.open && !open) {
       open = piece.open;
-      open->t0 = to_string(t0);
-      open->t1 = to_string(t1);
+      open->t0 = t0;
+      open->t1 = t1;
     }
   }
   if (first) {

@@ -93,7 +93,7 @@ Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeo
 }
 
 Degeneracy degeneracy_of(const Enclosures& e, Condition open, const Rational& t0, const Rational& t1, slong prec) {
-  return Degeneracy{0, to_string(t0), to_string(t1), open, static_cast<long>(prec), e.of(open).text(), std::nullopt};
+  return Degeneracy{0, t0, t1, open, static_cast<long>(prec), e.of(open).text(), std::nullopt};
 }
 
 std::string interval_text(double lo, double hi) {

@@ -331,7 +331,8 @@ RegraspAnswer StageSearch::conclusion() {
     if (unsettled_) {
       answer.degeneracy = *unsettled_;
     } else {
-      answer.degeneracy = Degeneracy{0, "0", "1", std::nullopt, static_cast<long>(highest_), "", std::nullopt};
+      answer.degeneracy =
+          Degeneracy{0, Rational(0), Rational(1), std::nullopt, static_cast<long>(highest_), "", std::nullopt};
       answer.degeneracy->all_cofactors_flip = true;
     }
     return answer;

@@ -63,6 +63,7 @@ SequentialAnswer decide_all_orders(const SequentialStageDecision& decide) {
       if (!out.certificate) out.certificate = std::move(a.certificate);
     } else if (a.verdict == Verdict::degenerate) {
       if (!out.degeneracy) out.degeneracy = std::move(a.degeneracy);
+      // An order undecided without a degeneracy of its own: somewhere in its stages.
       if (!out.degeneracy) out.degeneracy = Degeneracy{};
     } else if (!out.witness) {
       out.witness = a.witness;

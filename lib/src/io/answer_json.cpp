@@ -63,10 +63,10 @@ json degeneracy_to_json(const Degeneracy& d) {
                                 : d.all_cofactors_flip ? "all four cofactors change sign at one instant"
                                                        : "";
   json out{{"stage", d.stage},
-           {"t_range", {d.t0, d.t1}},
+           {"t_range", {to_string(d.t0), to_string(d.t1)}},
            {"condition", condition},
            {"precision", d.precision},
-           {"enclosure", d.enclosure}};
+           {"enclosure", d.enclosure.text()}};
   if (d.order) out["order"] = *d.order;
   out["zero_nearby"] = d.nearby_finger < 0
                            ? json()

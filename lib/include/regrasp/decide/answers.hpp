@@ -27,15 +27,37 @@ std::string_view to_string(Verdict v);
 Verdict both_hold(Verdict a, Verdict b);
 std::string_view to_string(FailureReason r);
 
+/// A certified enclosure in its backend's own notation (an Arb ball's, a double interval's): the
+/// one part of an answer a backend writes as text, since the core has no number type that holds
+/// an Arb ball; io writes it as given. An enclosure found in double intervals keeps its two ends
+/// and is formatted only when read: a search meets many witnesses that nobody reports (a grasp graph
+/// wants verdicts), and formatting one costs more than finding it. Nothing is stored on reading.
+class EnclosureText {
+ public:
+  /// Formats the interval [lo, hi] (the backend's own notation).
+  using Formatter = std::string (*)(double lo, double hi);
+  EnclosureText() = default;
+  EnclosureText(std::string text) : text_(std::move(text)) {}  // NOLINT: a text is an enclosure text
+  EnclosureText(const char* text) : text_(text) {}             // NOLINT
+  EnclosureText(double lo, double hi, Formatter format) : lo_(lo), hi_(hi), format_(format) {}
+  bool empty() const { return !format_ && text_.empty(); }
+  std::string text() const { return format_ ? format_(lo_, hi_) : text_; }
+
+ private:
+  std::string text_;
+  double lo_ = 0, hi_ = 0;
+  Formatter format_ = nullptr;
+};
+
 /// Where a certified backend could not settle a sign at its highest precision (docs/model.md §8).
 struct Degeneracy {
   int stage = 0;
-  std::string t0, t1;  ///< the t-range (exact texts; equal for a single state)
+  Rational t0 = 0, t1 = 1;  ///< the t-range (equal for a single state)
   /// The condition left unsettled; none when it is whether all four cofactors change sign at
   /// one instant (`all_cofactors_flip`, docs/model.md §8).
   std::optional<Condition> condition;
-  long precision = 0;     ///< bits
-  std::string enclosure;  ///< the last enclosure of the condition
+  long precision = 0;       ///< bits
+  EnclosureText enclosure;  ///< the last enclosure of the condition
   std::optional<Order> order;
   /// docs/model.md §8's contract, proved where it could be: moving finger `nearby_finger`'s parameter
   /// by at most 2^-`nearby_bits` (the others fixed, at the stalled instant) reaches a
@@ -70,26 +92,6 @@ struct GraspAnswer {
   bool form_closure_decided = true;  ///< false: a certified backend could not settle it
   bool feasible_decided = true;
   std::optional<Degeneracy> degeneracy;
-};
-
-/// A certified enclosure as text. An enclosure found in double intervals keeps its two ends and
-/// is formatted only when read: a search meets many witnesses that nobody reports (a grasp graph
-/// wants verdicts), and formatting one costs more than finding it. Nothing is stored on reading.
-class EnclosureText {
- public:
-  /// Formats the interval [lo, hi] (the backend's own notation).
-  using Formatter = std::string (*)(double lo, double hi);
-  EnclosureText() = default;
-  EnclosureText(std::string text) : text_(std::move(text)) {}  // NOLINT: a text is an enclosure text
-  EnclosureText(const char* text) : text_(text) {}             // NOLINT
-  EnclosureText(double lo, double hi, Formatter format) : lo_(lo), hi_(hi), format_(format) {}
-  bool empty() const { return !format_ && text_.empty(); }
-  std::string text() const { return format_ ? format_(lo_, hi_) : text_; }
-
- private:
-  std::string text_;
-  double lo_ = 0, hi_ = 0;
-  Formatter format_ = nullptr;
 };
 
 /// The earlier instant of a loss of form closure proved by continuity (docs/model.md §8): the
