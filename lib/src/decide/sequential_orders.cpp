@@ -64,7 +64,7 @@ SequentialAnswer decide_all_orders(const SequentialStageDecision& decide) {
     } else if (a.verdict == Verdict::degenerate) {
       if (!out.degeneracy) out.degeneracy = std::move(a.degeneracy);
       // An order undecided without a degeneracy of its own: somewhere in its stages.
-      if (!out.degeneracy) out.degeneracy = Degeneracy{};
+      if (!out.degeneracy) out.degeneracy.emplace().t1 = 1;
     } else if (!out.witness) {
       out.witness = a.witness;
     }

@@ -52,7 +52,7 @@ class EnclosureText {
 /// Where a certified backend could not settle a sign at its highest precision (docs/model.md §8).
 struct Degeneracy {
   int stage = 0;
-  Rational t0 = 0, t1 = 1;  ///< the t-range (equal for a single state)
+  Rational t0, t1;  ///< the t-range (equal for a single state)
   /// The condition left unsettled; none when it is whether all four cofactors change sign at
   /// one instant (`all_cofactors_flip`, docs/model.md §8).
   std::optional<Condition> condition;
