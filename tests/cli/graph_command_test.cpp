@@ -347,6 +347,17 @@ TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
   EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --polygon P2 " + query).status, 2);
   EXPECT_EQ(run_regrasp("plan --roadmap " + file + " --queries " + (dir / "q.jsonl").string() + " --svg x.svg").status,
             2);
+  // A tampered file is refused naming the field, not followed (a hop to grasp 99999999 crashed).
+  nlohmann::json tampered = nlohmann::json::parse(test::read_text(file));
+  tampered["roadmap"]["edge_list"].push_back(
+      {{"a", 0},
+       {"b", 1},
+       {"regrasps", {{{"from", 99999999}, {"to", 1}, {"mapping", {0, 1, 2, 3}}, {"order", nullptr}}}},
+       {"regrasp_at", nullptr}});
+  std::ofstream(dir / "tampered.json") << tampered.dump();
+  const auto hop = run_regrasp("plan --roadmap " + (dir / "tampered.json").string() + " " + query);
+  EXPECT_EQ(hop.status, 1);
+  EXPECT_NE(hop.err.find("roadmap.edge_list.regrasps.from: 99999999 is not in"), std::string::npos) << hop.err;
   std::ofstream(dir / "not.json") << "{\"format\": \"something else\"}";
   const auto bad = run_regrasp("plan --roadmap " + (dir / "not.json").string() + " " + query);
   EXPECT_EQ(bad.status, 1);
