@@ -49,13 +49,11 @@ int main(int argc, char** argv) {
   // command can clean up and say what happened.
   std::signal(SIGXFSZ, SIG_IGN);
   const std::string command = argv[1];
-  if (command == "--version") {
-    std::cout << regrasp::program_text() << '\n';
-    return kExitOk;
-  }
-  if (command == "--help" || command == "-h" || command == "help") {
-    std::cout << kUsage;
-    return kExitOk;
+  if (command == "--version" || command == "--help" || command == "-h" || command == "help") {
+    std::cout << (command == "--version" ? regrasp::program_text() + '\n' : std::string(kUsage)) << std::flush;
+    if (std::cout) return kExitOk;
+    std::cerr << "regrasp: cannot write the output: " << std::strerror(errno ? errno : EIO) << '\n';
+    return kExitUsage;
   }
   try {
     int (*const run)(int, char**) = command == "check"         ? check_command

@@ -2,12 +2,12 @@
 #include "query_lines.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 namespace regrasp::cli {
@@ -19,27 +19,53 @@ bool blank(const std::string& line) { return line.find_first_not_of(" \t\r") == 
 // a runaway line cannot take the memory of the machine.
 constexpr std::int64_t kDefaultMaxLineBytes = std::int64_t(16) << 20;
 
-// The next line of `in` into `line` (without its newline), at most `max` bytes of it kept: a
-// longer line is read to its end and dropped (`too_long`). False at the end of the input.
-bool read_line(std::istream& in, std::string& line, std::size_t max, bool& too_long) {
-  line.clear();
-  too_long = false;
-  std::streambuf* buf = in.rdbuf();
-  bool any = false;
-  for (;;) {
-    const int c = buf->sbumpc();
-    if (c == std::char_traits<char>::eof()) {
-      in.setstate(std::ios::eofbit);
-      return any;
+// The lines of a file descriptor, read by read(2) so that a read error (EIO, EISDIR) is seen
+// as one: a stream would end quietly and the input would read as empty.
+class LineSource {
+ public:
+  LineSource(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
+  // The next line into `line` (without its newline), at most `max` bytes of it kept: a longer
+  // line is read to its end and dropped (`too_long`). False at the end of the input.
+  bool next(std::string& line, std::size_t max, bool& too_long) {
+    line.clear();
+    too_long = false;
+    bool any = false;
+    for (;;) {
+      if (at_ == end_ && !fill()) return any;
+      any = true;
+      const char c = buffer_[at_++];
+      if (c == '\n') return true;
+      if (line.size() < max)
+        line.push_back(c);
+      else
+        too_long = true;
     }
-    any = true;
-    if (c == '\n') return true;
-    if (line.size() < max)
-      line.push_back(static_cast<char>(c));
-    else
-      too_long = true;
   }
-}
+
+ private:
+  bool fill() {
+    for (;;) {
+      const ssize_t n = ::read(fd_, buffer_, sizeof buffer_);
+      if (n >= 0) {
+        at_ = 0, end_ = static_cast<std::size_t>(n);
+        return n > 0;
+      }
+      if (errno != EINTR) throw UsageError("error reading " + name_ + ": " + std::strerror(errno));
+    }
+  }
+  int fd_;
+  std::string name_;
+  char buffer_[1 << 16];
+  std::size_t at_ = 0, end_ = 0;
+};
+
+// Closes a descriptor it opened.
+struct OpenFile {
+  int fd = -1;
+  ~OpenFile() {
+    if (fd >= 0) ::close(fd);
+  }
+};
 
 }  // namespace
 
@@ -65,26 +91,23 @@ int answer_lines(const po::variables_map& vm, const LineResponder& respond) {
 int answer_lines(const po::variables_map& vm, const std::string& input, const LineResponder& respond) {
   const std::int64_t max_line = vm["max-line-bytes"].as<std::int64_t>();
   if (max_line < 1) throw UsageError("--max-line-bytes: must be at least 1, got " + std::to_string(max_line));
-  std::ifstream file;
+  OpenFile file;
+  const std::string name = input == "-" ? "the standard input" : input;
   if (input != "-") {
     if (std::filesystem::is_directory(input)) throw UsageError("cannot read " + input + ": it is a directory");
-    file.open(input);
-    if (!file) throw UsageError("cannot read " + input + ": " + std::strerror(errno));
-  } else if (::fcntl(STDIN_FILENO, F_GETFD) == -1) {
-    throw UsageError("cannot read the standard input: it is closed");
+    file.fd = ::open(input.c_str(), O_RDONLY | O_CLOEXEC);
+    if (file.fd < 0) throw UsageError("cannot read " + input + ": " + std::strerror(errno));
+  } else {
+    struct stat st {};
+    if (::fstat(STDIN_FILENO, &st) == -1) throw UsageError("cannot read the standard input: it is closed");
+    if (S_ISDIR(st.st_mode)) throw UsageError("cannot read the standard input: it is a directory");
   }
-  std::istream& in = input == "-" ? std::cin : file;
+  LineSource in(input == "-" ? STDIN_FILENO : file.fd, name);
   int status = kExitOk;
   std::string line;
   std::int64_t number = 0;
   bool too_long = false;
-  for (;;) {
-    try {
-      if (!read_line(in, line, static_cast<std::size_t>(max_line), too_long)) break;
-    } catch (const std::ios_base::failure& e) {
-      throw UsageError("error reading " + (input == "-" ? std::string("the standard input") : input) + ": " +
-                       e.code().message());
-    }
+  while (in.next(line, static_cast<std::size_t>(max_line), too_long)) {
     ++number;
     if (!too_long && blank(line)) continue;
     const LineAnswer answer =
@@ -94,7 +117,6 @@ int answer_lines(const po::variables_map& vm, const std::string& input, const Li
     std::cout << answer.text << '\n' << std::flush;
     if (!std::cout) throw UsageError("cannot write the answers: " + std::string(std::strerror(errno)));
   }
-  if (in.bad()) throw UsageError("error reading " + (input == "-" ? std::string("the standard input") : input));
   return status;
 }
 

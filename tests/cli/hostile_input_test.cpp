@@ -201,6 +201,26 @@ TEST(HostileCheckStream, ADirectoryAsTheInputFile) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(HostileCheckStream, ADirectoryAsTheStandardInput) {
+  // `check < DIR` read as an empty input exited 0; every line-reading command says so instead.
+  const auto dir = test::scratch("dir_stdin");
+  for (const std::string command : {"check", "explain"}) {
+    const auto run = run_shell("\"$R\" " + command + " < '" + dir.string() + "' > /dev/null");
+    EXPECT_EQ(run.status, 2) << command;
+    EXPECT_NE(run.err.find("cannot read the standard input: it is a directory"), std::string::npos) << run.err;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileCheckStream, VersionAndHelpIntoAFullDevice) {
+  // Written to /dev/full (every write fails with ENOSPC): exit 2 and a message, not a silent 0.
+  for (const std::string flag : {"--version", "--help"}) {
+    const auto run = run_shell("\"$R\" " + flag + " > /dev/full");
+    EXPECT_EQ(run.status, 2) << flag;
+    EXPECT_NE(run.err.find("cannot write the output"), std::string::npos) << run.err;
+  }
+}
+
 TEST(HostileFiles, ADirectoryAsPolygonEnvironmentOrStudyPolygon) {
   const auto dir = test::scratch("dir_files");
   for (const std::string& args :
