@@ -3,7 +3,7 @@
 # "Fuzzing"): builds the `fuzz` preset, then runs each target for SECONDS (default 60), one
 # after the other, starting from its committed corpus in tests/fuzz/corpus/. New inputs and
 # any crash reproducer go to a scratch directory (printed), never into the source tree.
-#   scripts/fuzz.sh [SECONDS] [TARGET ...]   targets: check_line environment_file polygon_file study_file collision_study_file saved_roadmap
+#   scripts/fuzz.sh [SECONDS] [TARGET ...]   targets: check_line environment_file polygon_file study_file collision_study_file saved_roadmap conformance_answers
 # Exit 0 when no target found anything; 1 with the reproducer's path otherwise. A reproducer is
 # re-run without clang by build/<preset>/tests/fuzz/<target>_corpus FILE; commit it to the
 # corpus with the fix.
@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(check_line environment_file polygon_file study_file collision_study_file saved_roadmap)
+[ ${#targets[@]} -gt 0 ] || targets=(check_line environment_file polygon_file study_file collision_study_file saved_roadmap conformance_answers)
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz
 work=$(mktemp -d)

@@ -57,12 +57,15 @@ int score(int argc, char** argv) {
   // clang-format on
   po::positional_options_description positional;
   positional.add("suite", 1).add("answers", 1);
-  auto vm = parse_subcommand(argc, argv, options, "regrasp conformance score [options] DIR ANSWERS.jsonl",
-                             "Compares another program's answers (lines with \"id\" and \"verdict\", any order) with\n"
-                             "the suite's, prints the scorecard (Markdown) and writes it as scorecard.md and\n"
-                             "scorecard.json. Exit status: 0 every verdict agrees, 1 some does not, 2 usage error or\n"
-                             "unreadable files.",
-                             &positional);
+  auto vm =
+      parse_subcommand(argc, argv, options, "regrasp conformance score [options] DIR ANSWERS.jsonl",
+                       "Compares another program's answers (lines with \"id\" and \"verdict\", any order) with\n"
+                       "the suite's, prints the scorecard (Markdown) and writes it as scorecard.md and\n"
+                       "scorecard.json. Both files are read strictly: a suite whose lines are not its own is\n"
+                       "refused; answer lines that are not JSON, name no case or answer a case twice are listed\n"
+                       "(a case answered twice counts as malformed). Exit status: 0 every verdict agrees and every\n"
+                       "line was scored, 1 otherwise, 2 usage error or unreadable files.",
+                       &positional);
   if (!vm) return kExitOk;
   if (!vm->count("suite") || !vm->count("answers")) throw UsageError("give the suite's directory and the answers file");
   const std::filesystem::path dir = (*vm)["suite"].as<std::string>();
@@ -75,12 +78,15 @@ int score(int argc, char** argv) {
   const std::string answers_path = (*vm)["answers"].as<std::string>();
   std::ifstream file;
   if (answers_path != "-") {
+    if (std::filesystem::is_directory(answers_path))
+      throw UsageError("cannot read " + answers_path + ": it is a directory");
     file.open(answers_path);
     if (!file) throw UsageError("cannot read " + answers_path);
   }
   std::istream& in = answers_path == "-" ? std::cin : file;
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
+  if (in.bad()) throw UsageError("error reading " + answers_path);
   const ConformanceScore s = score_conformance(suite, lines);
   const std::string markdown = scorecard_markdown(s, (*vm)["worst"].as<int>());
   const std::filesystem::path out = vm->count("out") ? std::filesystem::path((*vm)["out"].as<std::string>()) : dir;

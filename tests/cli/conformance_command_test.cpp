@@ -49,6 +49,22 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
   }
   // Unreadable inputs are usage errors.
   EXPECT_EQ(run_regrasp("conformance score " + (dir / "nowhere").string() + " " + suite + "/cases.jsonl").status, 2);
+  const auto into_dir = run_regrasp("conformance score " + suite + " " + dir.string());
+  EXPECT_EQ(into_dir.status, 2);  // the answers' path is a directory: not "every case missing"
+  EXPECT_NE(into_dir.err.find("it is a directory"), std::string::npos) << into_dir.err;
+  // Answers given twice, the first wrong: not agreed; exit 1 with the case listed.
+  {
+    std::string twice = test::read_text(dir / "exact.jsonl");
+    json first = json::parse(twice.substr(0, twice.find('\n')));
+    first["verdict"] = first["verdict"] == "valid" ? "invalid" : "valid";
+    std::ofstream(dir / "twice.jsonl") << first.dump() << '\n' << twice;
+    const auto again = run_regrasp("conformance score " + suite + " " + (dir / "twice.jsonl").string() + " --out " +
+                                   (dir / "t").string());
+    EXPECT_EQ(again.status, 1);
+    EXPECT_NE(again.out.find("answered more than once (counted malformed): " + first["id"].get<std::string>()),
+              std::string::npos)
+        << again.out;
+  }
   EXPECT_EQ(run_regrasp("conformance generate").status, 2);
   EXPECT_EQ(run_regrasp("conformance judge").status, 2);
   std::filesystem::remove_all(dir);

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/builtin_data.hpp"
+#include "regrasp/io/json_format.hpp"
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/io/oracle.hpp"
 #include "regrasp/io/program_version.hpp"
@@ -457,48 +460,125 @@ void write_conformance_suite(const std::vector<ConformanceCase>& suite, const st
   }
 }
 
+namespace {
+
+// The lines of one of the suite's files, each read by the strict reader.
+std::vector<json> suite_lines(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read " + file.string());
+  std::vector<json> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (!line.empty()) out.push_back(parse_json(line, file.string() + ": line " + std::to_string(n)));
+  if (in.bad()) throw InputError("error reading " + file.string());
+  return out;
+}
+
+// A verdict a case may expect: a suite holds no degenerate answer.
+bool settled_verdict(const json& v) { return v.is_string() && (v == "valid" || v == "invalid"); }
+
+// One case from its query and its line of expected.jsonl, every field checked.
+ConformanceCase suite_case(const json& query, const json& e, const std::string& where) {
+  if (!query.is_object() || !query.contains("id") || !query["id"].is_string())
+    throw InputError(where + ": the case has no string \"id\"");
+  const std::string id = query["id"].get<std::string>();
+  if (!e.is_object()) throw InputError(where + ": expected an object");
+  check_keys(e, {"id", "category", "verdict", "sampled095", "sampled_sd01", "answer"}, where);
+  if (!e.contains("id") || e["id"] != id) throw InputError(where + ": not the expected answer of case \"" + id + "\"");
+  if (!e.contains("category") || !e["category"].is_string())
+    throw InputError(where + ": case \"" + id + "\": \"category\" is not a string");
+  const std::string category = e["category"].get<std::string>();
+  const auto& known = conformance_categories();
+  if (std::none_of(known.begin(), known.end(), [&](const auto& c) { return c.first == category; }))
+    throw InputError(where + ": case \"" + id + "\": \"" + category + "\" is not a category");
+  if (!e.contains("answer") || !e["answer"].is_object() || !settled_verdict(e["answer"].value("verdict", json())))
+    throw InputError(where + ": case \"" + id + "\": the answer has no verdict \"valid\" or \"invalid\"");
+  if (e.contains("verdict") && e["verdict"] != e["answer"]["verdict"])
+    throw InputError(where + ": case \"" + id + "\": \"verdict\" is not the answer's");
+  const std::string key = sampled_key(query);
+  if (e.contains(key) && !settled_verdict(e[key]))
+    throw InputError(where + ": case \"" + id + "\": \"" + key + "\" is not \"valid\" or \"invalid\"");
+  return {category, query, e["answer"], e.contains(key) ? e[key].get<std::string>() : ""};
+}
+
+// The manifest must be the suite's own: its version, and its counts those of the cases.
+void check_manifest(const std::filesystem::path& dir, const std::vector<ConformanceCase>& cases) {
+  const std::filesystem::path file = dir / "manifest.json";
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read " + file.string() + " (a suite has its manifest)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const json m = parse_json(text.str(), file.string());
+  if (!m.is_object() || m.value("suite", json()) != "regrasp conformance suite")
+    throw InputError(file.string() + ": not a conformance suite's manifest");
+  if (m.value("version", json()) != kConformanceSuiteVersion)
+    throw InputError(file.string() + ": suite version " + m.value("version", json()).dump() + ", this program reads " +
+                     std::to_string(kConformanceSuiteVersion));
+  std::map<std::string, int> counted;
+  for (const ConformanceCase& c : cases) ++counted[c.category];
+  const json categories = m.value("categories", json());
+  if (!categories.is_object()) throw InputError(file.string() + ": no \"categories\"");
+  for (const auto& [name, count] : counted)
+    if (!categories.contains(name) || categories[name].value("cases", json()) != count)
+      throw InputError(file.string() + ": category \"" + name + "\" holds " + std::to_string(count) +
+                       " cases, not the manifest's");
+  if (m.value("cases", json()) != cases.size())
+    throw InputError(file.string() + ": " + std::to_string(cases.size()) + " cases, not the manifest's");
+}
+
+}  // namespace
+
 std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path& dir) {
-  auto lines_of = [&](const std::string& name) {
-    std::ifstream in(dir / name);
-    if (!in) throw InputError("cannot read " + (dir / name).string());
-    std::vector<json> out;
-    std::string line;
-    for (int n = 1; std::getline(in, line); ++n)
-      if (!line.empty()) out.push_back(parse_json(line, (dir / name).string() + ": line " + std::to_string(n)));
-    return out;
-  };
-  const std::vector<json> queries = lines_of("cases.jsonl"), expected = lines_of("expected.jsonl");
+  const std::vector<json> queries = suite_lines(dir / "cases.jsonl"), expected = suite_lines(dir / "expected.jsonl");
   if (queries.size() != expected.size())
     throw InputError((dir / "expected.jsonl").string() + ": " + std::to_string(expected.size()) + " lines for " +
                      std::to_string(queries.size()) + " cases");
   std::vector<ConformanceCase> out;
+  std::set<std::string> ids;
   for (std::size_t k = 0; k < queries.size(); ++k) {
-    const json& e = expected[k];
-    if (!e.is_object() || !e.contains("id") || e["id"] != queries[k].value("id", json()) || !e.contains("category") ||
-        !e.contains("answer"))
-      throw InputError((dir / "expected.jsonl").string() + ": line " + std::to_string(k + 1) +
-                       ": not the expected answer of case " + queries[k].value("id", json()).dump());
-    out.push_back({e["category"].get<std::string>(), queries[k], e["answer"], e.value(sampled_key(queries[k]), "")});
+    out.push_back(
+        suite_case(queries[k], expected[k], (dir / "expected.jsonl").string() + ": line " + std::to_string(k + 1)));
+    if (!ids.insert(out.back().query["id"].get<std::string>()).second)
+      throw InputError((dir / "cases.jsonl").string() + ": line " + std::to_string(k + 1) + ": case \"" +
+                       out.back().query["id"].get<std::string>() + "\" is given twice");
   }
+  check_manifest(dir, out);
   return out;
 }
 
 ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, const std::vector<std::string>& answers) {
-  std::map<std::string, std::string> verdict;  // by id; "" for a malformed answer
-  for (const std::string& line : answers) {
+  ConformanceScore score;
+  std::set<std::string> ids;
+  for (const ConformanceCase& c : suite) ids.insert(c.query["id"].get<std::string>());
+  // By id: the verdict, "" for a malformed one, and the ids answered more than once.
+  std::map<std::string, std::string> verdict;
+  std::set<std::string> repeated;
+  for (std::size_t n = 0; n < answers.size(); ++n) {
+    const std::string& line = answers[n];
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     json a;
     try {
-      a = json::parse(line);
-    } catch (const json::exception&) {
-      continue;  // an answer without a readable id cannot be matched: its case is missing
+      a = parse_json(line, "line " + std::to_string(n + 1));
+    } catch (const InputError&) {
+      score.malformed_lines.push_back(static_cast<std::int64_t>(n + 1));
+      continue;
     }
-    if (!a.is_object() || !a.contains("id") || !a["id"].is_string()) continue;
+    if (!a.is_object() || !a.contains("id") || !a["id"].is_string()) {
+      score.malformed_lines.push_back(static_cast<std::int64_t>(n + 1));
+      continue;
+    }
+    const std::string id = a["id"].get<std::string>();
+    if (!ids.count(id)) {
+      score.unknown_ids.push_back(id);
+      continue;
+    }
     const json v = a.value("verdict", json());
-    verdict[a["id"].get<std::string>()] =
+    const std::string said =
         v.is_string() && (v == "valid" || v == "invalid" || v == "degenerate") ? v.get<std::string>() : "";
+    // An id answered twice is a conflict, whatever the answers: its case counts as malformed.
+    if (!verdict.emplace(id, said).second && repeated.insert(id).second) score.repeated_ids.push_back(id);
   }
-  ConformanceScore score;
+  for (const std::string& id : repeated) verdict[id] = "";
   std::vector<ConformanceScore::Disagreement> accepts, rejects, others;
   for (const ConformanceCase& c : suite) {
     ConformanceScore::Counts& counts = score.by_category[c.category];
@@ -532,6 +612,35 @@ ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, co
   return score;
 }
 
+namespace {
+
+// The answer lines that were not scored, if any (ConformanceScore's three lists).
+std::string unscored_markdown(const ConformanceScore& score) {
+  if (score.malformed_lines.empty() && score.unknown_ids.empty() && score.repeated_ids.empty()) return "";
+  auto list = [](const auto& items) {
+    std::string out;
+    for (std::size_t k = 0; k < items.size() && k < 20; ++k) {
+      std::ostringstream one;
+      one << items[k];
+      out += (k ? ", " : "") + one.str();
+    }
+    return out + (items.size() > 20 ? ", …" : "");
+  };
+  std::ostringstream out;
+  out << "\nAnswer lines not scored:\n\n";
+  if (!score.malformed_lines.empty())
+    out << "- " << score.malformed_lines.size() << " not an answer (not JSON the strict reader takes, or no string "
+        << "\"id\"): lines " << list(score.malformed_lines) << "\n";
+  if (!score.unknown_ids.empty())
+    out << "- " << score.unknown_ids.size() << " for no case of the suite: " << list(score.unknown_ids) << "\n";
+  if (!score.repeated_ids.empty())
+    out << "- " << score.repeated_ids.size()
+        << " cases answered more than once (counted malformed): " << list(score.repeated_ids) << "\n";
+  return out.str();
+}
+
+}  // namespace
+
 std::string scorecard_markdown(const ConformanceScore& score, int worst) {
   std::ostringstream out;
   out << "# Conformance scorecard\n\n"
@@ -556,6 +665,7 @@ std::string scorecard_markdown(const ConformanceScore& score, int worst) {
       out << score.worst[k].line << '\n';
     out << "```\n";
   }
+  out << unscored_markdown(score);
   return out.str();
 }
 
@@ -579,8 +689,13 @@ json scorecard_json(const ConformanceScore& score) {
                      {"expected", d.expected},
                      {"answered", d.answered},
                      {"query", json::parse(d.line)}});
-  return {
-      {"all_agree", score.all_agree()}, {"total", counts(score.total)}, {"categories", by}, {"disagreements", worst}};
+  return {{"all_agree", score.all_agree()},
+          {"total", counts(score.total)},
+          {"categories", by},
+          {"disagreements", worst},
+          {"malformed_lines", score.malformed_lines},
+          {"unknown_ids", score.unknown_ids},
+          {"repeated_ids", score.repeated_ids}};
 }
 
 }  // namespace regrasp

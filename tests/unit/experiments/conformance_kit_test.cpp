@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "recheck.hpp"
 #include "regrasp/experiments/conformance_kit.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
 namespace {
@@ -116,6 +118,104 @@ TEST(ConformanceKit, TheScorecardCountsEachKindOfDisagreement) {
   EXPECT_EQ(j["all_agree"], false);
   EXPECT_EQ(j["total"]["missing"], 1);
   EXPECT_EQ(j["disagreements"].size(), 4u);
+}
+
+// A suite tampered with line by line (issue 31's inputs): each refused naming its file, line and
+// what is wrong, where a tampered answer read out of bounds and ended in an internal error.
+TEST(ConformanceKit, ATamperedSuiteIsRefusedNamingTheLine) {
+  const auto dir = std::filesystem::temp_directory_path() / ("regrasp_kit_tampered_" + std::to_string(::getpid()));
+  write_conformance_suite(suite(), dir / "good", 7, 4);
+  auto lines_of = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::vector<std::string> out;
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  };
+  const std::vector<std::string> cases = lines_of(dir / "good" / "cases.jsonl");
+  const std::vector<std::string> expected = lines_of(dir / "good" / "expected.jsonl");
+  // The message of reading the suite with line 1 of `file` replaced by `line` (or the manifest gone).
+  auto refusal = [&](const std::string& file, const std::function<void(json&)>& tamper) {
+    const auto bad = dir / "bad";
+    std::filesystem::remove_all(bad);
+    std::filesystem::copy(dir / "good", bad);
+    std::vector<std::string> lines = file == "cases.jsonl" ? cases : expected;
+    json first = json::parse(lines[0]);
+    tamper(first);
+    lines[0] = first.dump();
+    std::ofstream out(bad / file);
+    for (const std::string& l : lines) out << l << '\n';
+    out.close();
+    try {
+      (void)read_conformance_suite(bad);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  auto says = [](const std::string& message, const std::string& part) {
+    return message.find(part) != std::string::npos;
+  };
+  EXPECT_TRUE(says(
+      refusal("expected.jsonl", [](json& e) { e["answer"] = json::object(); }),
+      "expected.jsonl: line 1: case \"" + suite()[0].query["id"].get<std::string>() + "\": the answer has no verdict"));
+  EXPECT_TRUE(says(refusal("expected.jsonl", [](json& e) { e["category"] = 5; }), "\"category\" is not a string"));
+  EXPECT_TRUE(
+      says(refusal("expected.jsonl", [](json& e) { e["category"] = "colours"; }), "\"colours\" is not a category"));
+  EXPECT_TRUE(says(refusal("expected.jsonl", [](json& e) { e["answer"]["verdict"] = "banana"; }), "has no verdict"));
+  EXPECT_TRUE(says(refusal("cases.jsonl", [](json& q) { q.erase("id"); }), "the case has no string \"id\""));
+  EXPECT_TRUE(says(refusal("expected.jsonl", [](json& e) { e["colour"] = 1; }), "unknown key \"colour\""));
+  // The second case given the first's id (in both files): a case twice.
+  {
+    const auto bad = dir / "twice";
+    std::filesystem::remove_all(bad);
+    std::filesystem::copy(dir / "good", bad);
+    std::vector<std::string> c = cases, e = expected;
+    c[1] = c[0], e[1] = e[0];
+    std::ofstream oc(bad / "cases.jsonl"), oe(bad / "expected.jsonl");
+    for (const std::string& l : c) oc << l << '\n';
+    for (const std::string& l : e) oe << l << '\n';
+    oc.close(), oe.close();
+    EXPECT_THROW(
+        {
+          try {
+            (void)read_conformance_suite(bad);
+          } catch (const InputError& x) {
+            EXPECT_TRUE(says(x.what(), "is given twice")) << x.what();
+            throw;
+          }
+        },
+        InputError);
+  }
+  std::filesystem::remove(dir / "good" / "manifest.json");
+  EXPECT_THROW((void)read_conformance_suite(dir / "good"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// Answers that must not score as agreed: one case answered twice (wrong, then right), a line
+// with "verdict" twice, a verdict nested 200,000 deep (it overflowed the stack), an unknown id.
+TEST(ConformanceKit, ConflictingAndHostileAnswersAreReportedNotScored) {
+  std::vector<std::string> answers;
+  for (const ConformanceCase& c : suite()) answers.push_back(c.answer.dump());
+  json wrong = suite()[0].answer;
+  wrong["verdict"] = wrong["verdict"] == "valid" ? "invalid" : "valid";
+  answers.insert(answers.begin(), wrong.dump());  // then the right one, as before
+  const std::string id1 = suite()[1].query["id"].get<std::string>();
+  answers[2] = "{\"id\":\"" + id1 + "\",\"verdict\":\"invalid\",\"verdict\":\"valid\"}";
+  answers.push_back("{\"id\":\"deep\",\"verdict\":" + std::string(200000, '[') + std::string(200000, ']') + "}");
+  answers.push_back(json{{"id", "no-such-case"}, {"verdict", "valid"}}.dump());
+  const ConformanceScore s = score_conformance(suite(), answers);
+  EXPECT_FALSE(s.all_agree());
+  EXPECT_EQ(s.repeated_ids, std::vector<std::string>{suite()[0].query["id"].get<std::string>()});
+  EXPECT_EQ(s.malformed_lines, (std::vector<std::int64_t>{3, static_cast<std::int64_t>(answers.size() - 1)}));
+  EXPECT_EQ(s.unknown_ids, std::vector<std::string>{"no-such-case"});
+  EXPECT_EQ(s.total.malformed, 1);  // the case answered twice
+  EXPECT_EQ(s.total.missing, 1);    // the case whose only line was refused
+  EXPECT_EQ(s.total.agreed, s.total.cases - 2);
+  const std::string md = scorecard_markdown(s);
+  EXPECT_NE(md.find("cases answered more than once (counted malformed): " + suite()[0].query["id"].get<std::string>()),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(scorecard_json(s)["unknown_ids"], json::parse("[\"no-such-case\"]"));
 }
 
 }  // namespace

@@ -58,13 +58,22 @@ struct ConformanceScore {
     std::string id, category, kind, expected, answered, line;
   };
   std::vector<Disagreement> worst;
-  bool all_agree() const { return total.agreed == total.cases; }
+  /// Answer lines that could not be scored: not readable by the strict reader or not an object
+  /// with a string "id" (their numbers, 1-based), an id no case has, an id answered more than
+  /// once (its case counts as malformed, the answers being in conflict).
+  std::vector<std::int64_t> malformed_lines;
+  std::vector<std::string> unknown_ids, repeated_ids;
+  /// Every case agreed, and every answer line was one case's only answer.
+  bool all_agree() const {
+    return total.agreed == total.cases && malformed_lines.empty() && unknown_ids.empty() && repeated_ids.empty();
+  }
 };
 
 /// Scores `answers` (the lines of the other program's output: JSON objects with "id" and
-/// "verdict", in any order) against the suite. A verdict is "valid" or "invalid" ("degenerate"
-/// counts as undecided); a line that is not such an object is malformed; a case without an
-/// answer is missing.
+/// "verdict", in any order, each read by the strict reader of `check`) against the suite. A
+/// verdict is "valid" or "invalid" ("degenerate" counts as undecided, anything else as
+/// malformed); a case without an answer is missing; lines that name no case, or a case twice,
+/// are reported (ConformanceScore's malformed_lines, unknown_ids, repeated_ids).
 ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, const std::vector<std::string>& answers);
 
 /// The scorecard as Markdown (a table per category, then at most `worst` disagreements as
