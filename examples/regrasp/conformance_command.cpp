@@ -25,9 +25,9 @@ int generate(int argc, char** argv) {
   // clang-format off
   options.add_options()
     ("out", po::value<std::string>(), "the suite's directory (created): cases.jsonl, expected.jsonl, manifest.json")
-    ("seed", po::value<std::uint64_t>()->default_value(1), "seed of the drawn cases")
     ("size", po::value<int>()->default_value(10), "cases per category (a built category may hold fewer)");
   // clang-format on
+  add_seed_option(options);
   auto vm =
       parse_subcommand(argc, argv, options, "regrasp conformance generate --out DIR [options]",
                        "Writes a graded suite of oracle queries (cases.jsonl, the lines `regrasp check` reads) and\n"
@@ -38,10 +38,10 @@ int generate(int argc, char** argv) {
   const int size = (*vm)["size"].as<int>();
   if (size < 1 || size > 10000) throw UsageError("--size: between 1 and 10000 cases per category");
   const std::filesystem::path dir = (*vm)["out"].as<std::string>();
+  const std::uint64_t seed = seed_option(*vm);  // -1 wrapped to 2^64 - 1 as a std::uint64_t option
   Progress progress("conformance: categories");
-  const auto suite = generate_conformance_suite((*vm)["seed"].as<std::uint64_t>(), size,
-                                                [&](int done, int total) { progress.update(done, total); });
-  write_conformance_suite(suite, dir, (*vm)["seed"].as<std::uint64_t>(), size);
+  const auto suite = generate_conformance_suite(seed, size, [&](int done, int total) { progress.update(done, total); });
+  write_conformance_suite(suite, dir, seed, size);
   std::cout << "conformance: " << suite.size() << " cases in " << dir.string() << '\n';
   return kExitOk;
 }

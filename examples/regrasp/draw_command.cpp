@@ -126,6 +126,8 @@ int draw_command(int argc, char** argv) {
       throw UsageError(e.what());
     }
   }
+  if (vm->count("placement") && !vm->count("environment"))
+    throw UsageError("--placement: places the body in a workspace; give --environment too");
   const std::string out = (*vm)["out"].as<std::string>();
   if (out != "-") check_output_file(out, "--out");
   if (!vm->count("environment") && request.grasp) add_exact_verdict(*vm, problem, request);

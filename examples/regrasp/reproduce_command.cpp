@@ -43,6 +43,8 @@ std::vector<experiments::StudyPolygon> polygons_of(const po::variables_map& vm) 
       NamedPolygon p = resolve_polygon(name);
       if (p.name != name && !experiments::is_thesis_polygon(p.name, p.polygon) && builtin_polygon(p.name))
         p.name = name;
+      for (const auto& other : polygons)
+        if (other.name == p.name) throw UsageError("--polygons: " + p.name + " is given twice");
       polygons.push_back({p.name, std::move(p.polygon)});
     }
   if (polygons.empty()) throw UsageError("--polygons: give at least one polygon");

@@ -52,6 +52,8 @@ RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads) {
     o.neighbourhood = Neighbourhood::nearest;
   else
     throw UsageError("--neighbourhood: \"" + nb + "\" is not all, skip-connected or nearest");
+  if (!vm["nearest"].defaulted() && o.neighbourhood != Neighbourhood::nearest)
+    throw UsageError("--nearest: only with --neighbourhood nearest");
   o.nearest = vm["nearest"].as<int>();
   if (o.nearest < 1) throw UsageError("--nearest: must be at least 1");
   o.regrasps = vm["regrasps"].as<int>();

@@ -272,7 +272,14 @@ TEST(HostileOptions, NanPlacementsHexStartsInfiniteSdNegativeSeedsAndRepeatedMet
       {"plan --sd inf --start 15,20,0 --goal 1,1,0" + grasps, "--sd: must be a positive finite number"},
       {"graph --seed -1", "--seed: \"-1\" is not a whole number from 0 to 2^64 - 1"},
       {"study sampling --seed 18446744073709551616 --out never", "--seed: 18446744073709551616 is more than 2^64 - 1"},
-      {"roadmap --methods Sp,Mp,Sp", "--methods: Sp is given twice"}};
+      {"roadmap --methods Sp,Mp,Sp", "--methods: Sp is given twice"},
+      // Options that were taken and ignored or wrapped (issue 31's silent values).
+      {"conformance generate --out never --seed -1 --size 1",
+       "--seed: \"-1\" is not a whole number from 0 to 2^64 - 1"},
+      {"reproduce --quick --polygons P1,P1 --out never", "--polygons: P1 is given twice"},
+      {"draw --polygon P1 --grasp 0.1,0.3,0.5,0.7 --placement 1,2,3 --out never.svg",
+       "--placement: places the body in a workspace; give --environment too"},
+      {"roadmap --backend sampled --nearest 5", "--nearest: only with --neighbourhood nearest"}};
   for (const auto& [args, message] : cases) {
     const auto run = run_regrasp(args);
     EXPECT_EQ(run.status, 2) << args << "\n" << run.err;
