@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -170,9 +171,17 @@ double parse_finite(const std::string& text, const std::string& what) {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || !std::isfinite(v) || errno == ERANGE ||
+  // A long text is quoted by its start: a 10^5-digit number is not echoed whole.
+  const std::string shown =
+      text.size() > 40 ? text.substr(0, 40) + "…\" (" + std::to_string(text.size()) + " characters)" : text + "\"";
+  // Whitespace is refused at either end alike (strtod would skip it before the number only).
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || end != begin + text.size() ||
       text.find_first_of("xXnNiI") != std::string::npos)
-    throw UsageError(what + ": \"" + text + "\" is not a finite decimal number");
+    throw UsageError(what + ": \"" + shown + " is not a finite decimal number");
+  if (errno == ERANGE || !std::isfinite(v))
+    throw UsageError(what + ": \"" + shown +
+                     (std::isfinite(v) ? " is nearer zero than a double holds in full (below 2.2e-308)"
+                                       : " is beyond the range of a double (about 1.8e308)"));
   return v;
 }
 

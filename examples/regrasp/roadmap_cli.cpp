@@ -29,7 +29,7 @@ void add_roadmap_options(po::options_description& options, const std::string& de
   options.add_options()
     ("environment", po::value<std::string>()->default_value(default_environment), "workspace: open, cluttered, narrow_passage or a file")
     ("nodes", po::value<int>()->default_value(default_nodes), "roadmap nodes")
-    ("sd", po::value<double>()->default_value(0.1, "0.1"), "largest sample distance of motions (docs/model.md section 10)")
+    ("sd", po::value<std::string>()->default_value("0.1"), "largest sample distance of motions (docs/model.md section 10)")
     ("neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")
     ("nearest", po::value<int>()->default_value(10), "with --neighbourhood nearest: how many")
     ("regrasps", po::value<int>()->default_value(1), "most regrasps per edge: 1 (the thesis) or more along grasp-graph paths (thesis section 5.2)")
@@ -41,7 +41,7 @@ RoadmapOptions roadmap_options_from(const po::variables_map& vm, int threads) {
   RoadmapOptions o;
   o.nodes = vm["nodes"].as<int>();
   if (o.nodes < 1 || o.nodes > 100000) throw UsageError("--nodes: must be between 1 and 100000");
-  o.sd = vm["sd"].as<double>();
+  o.sd = parse_finite(vm["sd"].as<std::string>(), "--sd");
   if (!(o.sd > 0 && std::isfinite(o.sd))) throw UsageError("--sd: must be a positive finite number");
   const std::string nb = vm["neighbourhood"].as<std::string>();
   if (nb == "all")

@@ -269,7 +269,8 @@ TEST(HostileOptions, NanPlacementsHexStartsInfiniteSdNegativeSeedsAndRepeatedMet
        "--placement x: \"nan\" is not a finite decimal number"},
       {"plan --start 15,20,0x --goal 1,1,0" + grasps, "--start theta: \"0x\" is not a finite decimal number"},
       {"plan --start 15,20,0 --goal 1,1,inf" + grasps, "--goal theta: \"inf\" is not a finite decimal number"},
-      {"plan --sd inf --start 15,20,0 --goal 1,1,0" + grasps, "--sd: must be a positive finite number"},
+      {"plan --sd inf --start 15,20,0 --goal 1,1,0" + grasps, "--sd: \"inf\" is not a finite decimal number"},
+      {"plan --sd -1 --start 15,20,0 --goal 1,1,0" + grasps, "--sd: must be a positive finite number"},
       {"graph --seed -1", "--seed: \"-1\" is not a whole number from 0 to 2^64 - 1"},
       {"study sampling --seed 18446744073709551616 --out never", "--seed: 18446744073709551616 is more than 2^64 - 1"},
       {"roadmap --methods Sp,Mp,Sp", "--methods: Sp is given twice"},
@@ -279,7 +280,12 @@ TEST(HostileOptions, NanPlacementsHexStartsInfiniteSdNegativeSeedsAndRepeatedMet
       {"reproduce --quick --polygons P1,P1 --out never", "--polygons: P1 is given twice"},
       {"draw --polygon P1 --grasp 0.1,0.3,0.5,0.7 --placement 1,2,3 --out never.svg",
        "--placement: places the body in a workspace; give --environment too"},
-      {"roadmap --backend sampled --nearest 5", "--nearest: only with --neighbourhood nearest"}};
+      {"roadmap --backend sampled --nearest 5", "--nearest: only with --neighbourhood nearest"},
+      // Numbers' messages say what is wrong, and quote a long number by its start.
+      {"check --sd 5e-324", "--sd: \"5e-324\" is nearer zero than a double holds in full"},
+      {"check --sd ' 0.1'", "--sd: \" 0.1\" is not a finite decimal number"},
+      {"plan --sd " + std::string(1000, '1') + " --start 15,20,0 --goal 1,1,0" + grasps,
+       "--sd: \"" + std::string(40, '1') + "…\" (1000 characters) is beyond the range of a double"}};
   for (const auto& [args, message] : cases) {
     const auto run = run_regrasp(args);
     EXPECT_EQ(run.status, 2) << args << "\n" << run.err;

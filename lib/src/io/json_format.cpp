@@ -210,6 +210,10 @@ Placement placement_from_json(const nlohmann::json& value, std::string_view what
   std::array<double, 3> v{};
   static constexpr const char* kNames[] = {"x", "y", "theta"};
   for (std::size_t k = 0; k < 3; ++k) {
+    if (value[k].is_string())
+      throw InputError(std::string(what) + "." + kNames[k] +
+                       ": expected a number, not a string (a placement is in "
+                       "doubles, written as JSON numbers)");
     if (!value[k].is_number() || !std::isfinite(value[k].get<double>()))
       throw InputError(std::string(what) + "." + kNames[k] + ": expected a finite number");
     v[k] = value[k].get<double>();
