@@ -63,7 +63,14 @@ std::string scene_drawing(const po::variables_map& vm, const Problem& problem, c
   const Environment environment = resolve_environment(vm["environment"].as<std::string>());
   const auto b = environment.bounds_double();
   Placement at{(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, 0};
-  if (vm.count("placement")) at = parse_placement(vm["placement"].as<std::string>(), "--placement");
+  if (vm.count("placement")) {
+    at = parse_placement(vm["placement"].as<std::string>(), "--placement");
+    // The picture is of the workspace: a point far outside it has no place on it (and would be
+    // drawn at coordinates past the range of a double).
+    if (!(at.x >= b[0] && at.x <= b[2] && at.y >= b[1] && at.y <= b[3]))
+      throw UsageError("--placement: the point (" + vm["placement"].as<std::string>() +
+                       ") lies outside the workspace's bounds");
+  }
   std::vector<SceneBody> bodies;
   std::string title = vm["environment"].as<std::string>();
   if (request.grasp) {

@@ -2,6 +2,7 @@
 // print the path as moves and regrasps (JSON), optionally drawn as SVG.
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -52,6 +53,8 @@ void check_plan_usage(const po::variables_map& vm) {
     if (vm.count(option)) throw UsageError(std::string("--") + option + ": draws one query; not with --queries");
   // Before the roadmap is built, not after.
   const std::string file = vm["queries"].as<std::string>();
+  if (file != "-" && std::filesystem::is_directory(file))
+    throw UsageError("cannot read " + file + ": it is a directory");
   if (file != "-" && !std::ifstream(file)) throw UsageError("cannot read " + file + ": " + std::strerror(errno));
 }
 

@@ -281,6 +281,8 @@ TEST(HostileOptions, NanPlacementsHexStartsInfiniteSdNegativeSeedsAndRepeatedMet
       {"draw --polygon P1 --grasp 0.1,0.3,0.5,0.7 --placement 1,2,3 --out never.svg",
        "--placement: places the body in a workspace; give --environment too"},
       {"roadmap --backend sampled --nearest 5", "--nearest: only with --neighbourhood nearest"},
+      {"draw --environment cluttered --grasp 0.1,0.3,0.5,0.7 --placement -1e308,0,0 --out never.svg",
+       "--placement: the point (-1e308,0,0) lies outside the workspace's bounds"},
       // Numbers' messages say what is wrong, and quote a long number by its start.
       {"check --sd 5e-324", "--sd: \"5e-324\" is nearer zero than a double holds in full"},
       {"check --sd ' 0.1'", "--sd: \" 0.1\" is not a finite decimal number"},
