@@ -62,7 +62,6 @@ Degeneracy degeneracy_of(const Enclosures& e, Condition open, const Rational& t0
 // The text of a filter's enclosure [lo, hi], as a ball's (exact conversions of the ends); an
 // enclosure the filter could not make reads as indeterminate.
 std::string interval_text(double lo, double hi);
-inline std::string exact_text(const Rational& q) { return to_string(q); }
 
 // The verdict on one state from its enclosures: certified failure, certified validity, or not
 // settled (which conditions are open).
