@@ -25,12 +25,14 @@ add_library(regrasp_core
   src/io/json_lines.cpp
   src/io/oracle.cpp
   src/io/plan_report.cpp
+  src/io/problem_cache.cpp
   src/io/report_html.cpp
   src/io/roadmap_report.cpp
   src/io/svg_drawing.cpp
   src/io/svg_plot.cpp
   src/io/text_table.cpp
   src/model/finger_position.cpp
+  src/model/number_allocation.cpp
   src/model/contact_route.cpp
   src/model/convex_polygon.cpp
   src/model/environment.cpp
@@ -46,6 +48,7 @@ add_library(regrasp_core
   src/model/random.cpp
   src/model/random_polygon.cpp
   src/model/rational.cpp
+  src/model/simple_polygon.cpp
   src/model/regrasp_motion.cpp
   src/plan/grasp_graph.cpp
   src/plan/motion_collision.cpp

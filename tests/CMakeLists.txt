@@ -30,6 +30,7 @@ target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled
                       rapidcheck ${MPFI_LIBRARY} MPFR::mpfr regrasp_recheck PRIVATE regrasp_options)
 
 add_executable(regrasp_unit_tests
+  unit/exact/allocation_failures_test.cpp
   unit/exact/degenerate_with_cause_test.cpp
   unit/exact/exact_checker_test.cpp
   unit/exact/interval_filter_test.cpp
@@ -41,6 +42,7 @@ add_executable(regrasp_unit_tests
   unit/experiments/conformance_kit_test.cpp
   unit/io/builtin_polygons_test.cpp
   unit/io/json_format_test.cpp
+  unit/io/problem_cache_test.cpp
   unit/io/report_html_test.cpp
   unit/io/roadmap_report_test.cpp
   unit/model/condition_test.cpp
@@ -55,6 +57,7 @@ add_executable(regrasp_unit_tests
   unit/model/random_polygon_test.cpp
   unit/model/rational_test.cpp
   unit/model/regrasp_motion_test.cpp
+  unit/model/simple_polygon_test.cpp
   unit/plan/grasp_graph_test.cpp
   unit/plan/motion_collision_test.cpp
   unit/plan/narrow_passage_test.cpp

@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include "regrasp/exact/allocation_failures.hpp"
 #include "regrasp/io/graph_report.hpp"
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/io/oracle.hpp"
@@ -101,6 +102,9 @@ std::string sample_grasps(const std::string& polygon, const std::string& radius,
 PYBIND11_MODULE(_regrasp, m) {
   m.doc() = "regrasp's oracle and grasp graphs (C++), over JSON texts; use the regrasp package";
   py::register_exception<regrasp::InputError>(m, "InputError", PyExc_ValueError);
+  // GMP, MPFR and Arb out of memory as std::bad_alloc, which pybind11 raises as MemoryError,
+  // rather than abort() taking the interpreter with it.
+  regrasp::exact::route_allocation_failures();
   m.def(
       "answer",
       [](const std::string& q, const std::string& backend, double overlap, double sd) {

@@ -12,6 +12,7 @@ int check_command(int argc, char** argv) {
   po::options_description options("check options");
   add_backend_options(options);
   add_line_options(options);
+  add_oracle_limit_options(options);
   // clang-format off
   options.add_options()
     ("sd", po::value<std::string>()->default_value("0.1"), "sampled backend: largest sample distance of motions (move queries, regrasps among obstacles)");
@@ -35,14 +36,15 @@ int check_command(int argc, char** argv) {
       "  (in a regrasp all eight, each finger standing or going the shorter way round, past vertices too).\n"
       "Numbers may be exact strings (\"1/3\", \"0.1\"). A line that cannot be decided is answered with\n"
       "{\"id\", \"error\": \"line N: ...\"}: bad JSON, invalid UTF-8, a NUL byte, a key given twice, nesting\n"
-      "deeper than 64, a line longer than --max-line-bytes. Exit status: 0 every line answered, 1 some line\n"
+      "deeper than 64, a line longer than --max-line-bytes, a number longer than --max-digits. Exit status: 0 every "
+      "line answered, 1 some line\n"
       "was an error, 2 usage error, unreadable input or unwritable output.",
       &positional);
   if (!vm) return kExitOk;
   const auto backend = backend_from_options(*vm);
   const double sd = parse_finite((*vm)["sd"].as<std::string>(), "--sd");
   if (!(sd > 0)) throw UsageError("--sd: must be a positive finite number");
-  Oracle oracle(*backend, sd);
+  Oracle oracle(*backend, sd, oracle_limits(*vm));
   return answer_lines(*vm,
                       [&](std::string_view line, std::int64_t number) { return oracle.answer_line(line, number); });
 }

@@ -102,7 +102,10 @@ std::unique_ptr<Backend> backend_from_options(const po::variables_map& vm) {
   if (const double o = vm["overlap"].as<double>(); !(o >= 0 && o < 1))
     throw UsageError("--overlap: must be in [0, 1), got " + std::to_string(o));
   try {
-    return make_backend(backend, vm["overlap"].as<double>());
+    // `check` and `explain` bound a sampled stage's samples per line (--max-samples).
+    const std::int64_t max_samples =
+        vm.count("max-samples") ? vm["max-samples"].as<std::int64_t>() : sampled::kMaxSampleIntervals;
+    return make_backend(backend, vm["overlap"].as<double>(), {}, max_samples);
   } catch (const InputError& e) {
     throw UsageError(std::string("--") + e.what());
   }

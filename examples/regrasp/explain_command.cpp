@@ -11,6 +11,7 @@ int explain_command(int argc, char** argv) {
   po::options_description options("explain options");
   add_backend_options(options);
   add_line_options(options);
+  add_oracle_limit_options(options);
   po::positional_options_description positional;
   positional.add("input", 1);
   auto vm = parse_subcommand(
@@ -26,7 +27,7 @@ int explain_command(int argc, char** argv) {
       &positional);
   if (!vm) return kExitOk;
   const auto backend = backend_from_options(*vm);
-  Oracle oracle(*backend);
+  Oracle oracle(*backend, 0.1, oracle_limits(*vm));
   return answer_lines(*vm,
                       [&](std::string_view line, std::int64_t number) { return oracle.explain_line(line, number); });
 }

@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "regrasp/exact/allocation_failures.hpp"
 #include "regrasp/io/program_version.hpp"
 #include "regrasp/model/input_error.hpp"
 
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
   // A file-size limit makes a write fail (EFBIG) instead of killing the process, so that a
   // command can clean up and say what happened.
   std::signal(SIGXFSZ, SIG_IGN);
+  // Memory exhausted inside GMP, MPFR or Arb is std::bad_alloc, one line's error, not an abort.
+  regrasp::exact::route_allocation_failures();
   const std::string command = argv[1];
   if (command == "--version" || command == "--help" || command == "-h" || command == "help") {
     std::cout << (command == "--version" ? regrasp::program_text() + '\n' : std::string(kUsage)) << std::flush;

@@ -84,6 +84,26 @@ void add_max_line_option(po::options_description& options) {
   // clang-format on
 }
 
+void add_oracle_limit_options(po::options_description& options) {
+  const OracleLimits defaults;
+  // clang-format off
+  options.add_options()
+    ("cache-bytes", po::value<std::int64_t>()->default_value(static_cast<std::int64_t>(defaults.cache_bytes)), "bytes of problems (polygon, radius and their bound checker) kept between lines, least recently used dropped first (default 1 GiB)")
+    ("max-digits", po::value<std::int64_t>()->default_value(static_cast<std::int64_t>(defaults.max_digits)), "most decimal digits of one exact number in a query, and of the common denominator of a polygon's vertices; more is that line's error")
+    ("max-samples", po::value<std::int64_t>()->default_value(1000000), "sampled backend: most sample intervals of one stage (at most 10^9); more is that line's error");
+  // clang-format on
+}
+
+OracleLimits oracle_limits(const po::variables_map& vm) {
+  const std::int64_t cache = vm["cache-bytes"].as<std::int64_t>(), digits = vm["max-digits"].as<std::int64_t>();
+  if (cache < 0) throw UsageError("--cache-bytes: must be at least 0, got " + std::to_string(cache));
+  if (digits < 1) throw UsageError("--max-digits: must be at least 1, got " + std::to_string(digits));
+  // (--max-samples is the sampled backend's: backend_from_options reads it; checked here for both.)
+  if (const std::int64_t samples = vm["max-samples"].as<std::int64_t>(); samples < 1 || samples > 1000000000)
+    throw UsageError("--max-samples: must be in [1, 10^9], got " + std::to_string(samples));
+  return OracleLimits{static_cast<std::size_t>(cache), static_cast<std::size_t>(digits)};
+}
+
 int answer_lines(const po::variables_map& vm, const LineResponder& respond) {
   return answer_lines(vm, vm["input"].as<std::string>(), respond);
 }

@@ -10,6 +10,7 @@
 
 #include "cli_common.hpp"
 #include "regrasp/io/json_lines.hpp"
+#include "regrasp/io/oracle.hpp"
 
 namespace regrasp::cli {
 
@@ -17,6 +18,10 @@ namespace regrasp::cli {
 void add_line_options(po::options_description& options);
 /// --max-line-bytes alone (a command whose input file is another option's).
 void add_max_line_option(po::options_description& options);
+
+/// --cache-bytes and --max-digits, the oracle's limits (OracleLimits), and their values.
+void add_oracle_limit_options(po::options_description& options);
+OracleLimits oracle_limits(const po::variables_map& vm);
 
 /// What a line is answered with: answer_json_line (json_lines.hpp) with the command's responder.
 using LineResponder = std::function<LineAnswer(std::string_view line, std::int64_t number)>;

@@ -33,14 +33,20 @@ StateCheck check_state(const std::array<FingerState, 4>& fingers, double radius)
 
 }  // namespace
 
-std::int64_t sample_intervals(double travel_length, double radius, double overlap) {
+std::int64_t sample_intervals(double travel_length, double radius, double overlap, std::int64_t max_intervals) {
   const double n = std::ceil(travel_length / ((1.0 - overlap) * 2.0 * radius));
-  if (!(n <= static_cast<double>(kMaxSampleIntervals))) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "overlap: the sampling rule asks for %.3g samples in one stage (travel %.6g, radius %.6g); "
-                  "more than 10^9 is refused: lower the overlap or enlarge the radius",
-                  n, travel_length, radius);
+  if (!(n <= static_cast<double>(max_intervals))) {
+    char buf[240];
+    if (max_intervals == kMaxSampleIntervals)
+      std::snprintf(buf, sizeof buf,
+                    "overlap: the sampling rule asks for %.3g samples in one stage (travel %.6g, radius %.6g); "
+                    "more than 10^9 is refused: lower the overlap or enlarge the radius",
+                    n, travel_length, radius);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "overlap: the sampling rule asks for %.3g samples in one stage (travel %.6g, radius %.6g); "
+                    "more than %lld is refused (--max-samples): lower the overlap or enlarge the radius",
+                    n, travel_length, radius, static_cast<long long>(max_intervals));
     throw InputError(buf);
   }
   return n < 1 ? 1 : static_cast<std::int64_t>(n);
@@ -55,13 +61,17 @@ double checked_overlap(double overlap) {
 
 }  // namespace
 
-SampledChecker::SampledChecker(const Problem& problem, double overlap)
-    : StagewiseChecker(problem), overlap_(checked_overlap(overlap)) {}
+SampledChecker::SampledChecker(const Problem& problem, double overlap, std::int64_t max_intervals)
+    : StagewiseChecker(problem), overlap_(checked_overlap(overlap)), max_intervals_(max_intervals) {}
 
-SampledBackend::SampledBackend(double overlap) : overlap_(checked_overlap(overlap)) {}
+SampledBackend::SampledBackend(double overlap, std::int64_t max_intervals)
+    : overlap_(checked_overlap(overlap)), max_intervals_(max_intervals) {
+  if (max_intervals < 1 || max_intervals > kMaxSampleIntervals)
+    throw InputError("max-samples: must be in [1, 10^9], got " + std::to_string(max_intervals));
+}
 
 std::unique_ptr<Checker> SampledBackend::checker(const Problem& problem) const {
-  return std::make_unique<SampledChecker>(problem, overlap_);
+  return std::make_unique<SampledChecker>(problem, overlap_, max_intervals_);
 }
 
 namespace {
@@ -244,12 +254,12 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
         fastest =
             std::max(fastest, stage.fingers[i].travel->route ? route_speed(problem, *stage.fingers[i].travel->route)
                                                              : std::fabs(travels[i].delta_value) * b.length());
-    const std::int64_t n = sample_intervals(fastest, problem.radius, overlap_);
+    const std::int64_t n = sample_intervals(fastest, problem.radius, overlap_, max_intervals_);
     return sample_stage(problem, approximate, n, [&](int i, std::int64_t k) {
       return approximate_parameter(b, stage.fingers[i].at(Rational(k) / Rational(n)));
     });
   }
-  const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_);
+  const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_, max_intervals_);
   return sample_stage(problem, stage, n, [&](int i, std::int64_t k) {
     return stage.parameter(i, static_cast<double>(k) / static_cast<double>(n));
   });

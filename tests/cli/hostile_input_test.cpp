@@ -64,6 +64,54 @@ TEST(HostileCheckLine, ALineLongerThanMaxLineBytes) {
   EXPECT_EQ(run_regrasp("check --max-line-bytes 0", "").status, 2);
 }
 
+TEST(HostileCheckLine, ANumberOfAHundredThousandDigits) {
+  // 10^5 digits took 88 s a line; over --max-digits (4000) the line is refused at once, naming
+  // the field and the limit, and a raised limit lets it through.
+  const std::string line = R"({"id":"big","query":"grasp","polygon":"P1","radius":{"factor":")" +
+                           std::string(100000, '7') + R"("},"grasp":[0.1,0.3,0.6,0.8]})";
+  const json a = answer_between_good_lines(line);
+  EXPECT_EQ(a["id"], "big");
+  EXPECT_EQ(a["error"],
+            "line 2: radius.factor: an exact number of 100000 digits, over the limit of 4000 (--max-digits)");
+  const json e = answer_between_good_lines(R"({"id":"e","query":"grasp","polygon":"P1","radius":"1e-5000",)"
+                                           R"("grasp":[0.1,0.3,0.6,0.8]})");
+  EXPECT_NE(e["error"].get<std::string>().find("5001 digits"), std::string::npos) << e;
+  const auto raised = run_regrasp("check --max-digits 200000", line + "\n");
+  EXPECT_EQ(raised.status, 1) << raised.err;  // answered: a radius factor too large for P1's fingers
+  EXPECT_EQ(raised.out.find("--max-digits"), std::string::npos) << raised.out;
+  EXPECT_EQ(run_regrasp("check --max-digits 0", "").status, 2);
+}
+
+TEST(HostileCheckLine, FortyVerticesWithDistinctFourThousandDigitDenominators) {
+  // Each coordinate within --max-digits, but their common denominator — the vertex mean's —
+  // grows with every distinct one (2,000 such vertices: 8·10^6 digits, 165 s a line): refused,
+  // naming the polygon.
+  std::string polygon = "[";
+  for (int k = 0; k < 40; ++k) {
+    // Denominators 10^3990 + 10 + k: far from sharing their factors, they multiply past 4000 digits.
+    const std::string den = "1" + std::string(3988, '0') + std::to_string(10 + k);
+    polygon += std::string(k ? "," : "") + "[\"" + std::to_string(k * k) + "/" + den + "\",\"" + std::to_string(k) +
+               "/" + den + "\"]";
+  }
+  polygon += "]";
+  const json a = answer_between_good_lines(R"({"id":"p","query":"grasp","polygon":)" + polygon +
+                                           R"(,"radius":{"factor":25},"grasp":[0.1,0.3,0.6,0.8]})");
+  EXPECT_EQ(a["error"],
+            "line 2: polygon: the vertices' common denominator (the vertex mean's, the centre of rotation) "
+            "has more than 4000 digits (--max-digits)");
+}
+
+TEST(HostileCheckLine, ASampledSequentialRegraspAtRadiusFactor1e7) {
+  // Millions of samples in each of 96 stages: over --max-samples, an error naming it.
+  const json a = answer_between_good_lines(
+      R"({"id":"s","query":"regrasp","method":"sequential","polygon":"P1","radius":{"factor":1e7},)"
+      R"("from":[0.03,0.30,0.52,0.74],"to":[0.05,0.32,0.55,0.76]})",
+      "--backend sampled");
+  EXPECT_NE(a["error"].get<std::string>().find("more than 1000000 is refused (--max-samples)"), std::string::npos) << a;
+  EXPECT_EQ(run_regrasp("check --max-samples 0", "").status, 2);
+  EXPECT_EQ(run_regrasp("check --cache-bytes -1", "").status, 2);
+}
+
 // The peak resident memory (kB) of running `command` in a shell, measured in a child process of
 // its own so that no earlier run of this test binary counts.
 long peak_kilobytes(const std::string& command) {

@@ -7,9 +7,10 @@
 
 namespace regrasp {
 
-std::unique_ptr<Backend> make_backend(std::string_view name, double overlap, const exact::ExactOptions& limits) {
+std::unique_ptr<Backend> make_backend(std::string_view name, double overlap, const exact::ExactOptions& limits,
+                                      std::int64_t max_sample_intervals) {
   if (name == "exact") return std::make_unique<exact::ExactBackend>(limits);
-  if (name == "sampled") return std::make_unique<sampled::SampledBackend>(overlap);
+  if (name == "sampled") return std::make_unique<sampled::SampledBackend>(overlap, max_sample_intervals);
   throw InputError("backend: \"" + std::string(name) + "\" is not a backend; use \"exact\" or \"sampled\"");
 }
 

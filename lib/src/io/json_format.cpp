@@ -27,6 +27,44 @@ Rational rational_from_json(const nlohmann::json& value, std::string_view what) 
   throw InputError(std::string(what) + ": expected a number or an exact number string, got " + type_name(value));
 }
 
+namespace {
+
+// The digits of the first string under `value` over `max_digits` (0 if none), its path below
+// `value` built in `path` as the search unwinds: nothing is built for a query within the limit.
+std::size_t oversized_number(const nlohmann::json& value, std::size_t max_digits, std::string& path) {
+  if (value.is_string()) {
+    const std::size_t digits = decimal_size(value.get_ref<const std::string&>());
+    return digits > max_digits ? digits : 0;
+  }
+  if (value.is_array())
+    for (std::size_t k = 0; k < value.size(); ++k)
+      if (const std::size_t digits = oversized_number(value[k], max_digits, path)) {
+        path.insert(0, "[" + std::to_string(k) + "]");
+        return digits;
+      }
+  if (value.is_object())
+    for (const auto& [key, field] : value.items())
+      if (key != "id")
+        if (const std::size_t digits = oversized_number(field, max_digits, path)) {
+          path.insert(0, "." + key);
+          return digits;
+        }
+  return 0;
+}
+
+}  // namespace
+
+void check_number_sizes(const nlohmann::json& value, std::size_t max_digits, const std::string& what) {
+  std::string path;
+  if (const std::size_t digits = oversized_number(value, max_digits, path)) {
+    if (what.empty() && !path.empty() && path[0] == '.') path.erase(0, 1);
+    path.insert(0, what);
+    throw InputError((path.empty() ? std::string("the query") : path) + ": an exact number of " +
+                     std::to_string(digits) + " digits, over the limit of " + std::to_string(max_digits) +
+                     " (--max-digits)");
+  }
+}
+
 std::vector<RationalPoint> vertices_from_json(const nlohmann::json& value, std::string_view what) {
   if (!value.is_array())
     throw InputError(std::string(what) + ": expected an array of [x, y] vertices, got " + type_name(value));

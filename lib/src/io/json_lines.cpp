@@ -86,15 +86,16 @@ LineAnswer line_error(std::int64_t number, const std::string& message) {
 
 LineAnswer answer_json_line(std::string_view line, std::int64_t number, const QueryResponder& respond) {
   const std::string where = "line " + std::to_string(number);
-  json query;
+  // The line's id, taken as soon as the line is read: out of memory drops the query but not it.
+  json id;
   auto failed = [&](const std::string& message) {
-    const json id = query.is_object() && query.contains("id") && query["id"].is_string() ? query["id"] : json();
     const json out{{"id", id}, {"error", where + ": " + message}};
     return LineAnswer{out.dump(-1, ' ', false, json::error_handler_t::replace), true};
   };
   try {
     QueryShape shape(where);
-    query = parse_json(line, where, &shape);
+    json query = parse_json(line, where, &shape);
+    if (query.is_object() && query.contains("id") && query["id"].is_string()) id = query["id"];
     return LineAnswer{respond(query).dump(-1, ' ', false, json::error_handler_t::replace), false};
   } catch (const InputError& e) {
     // parse_json's messages name the line already.
@@ -103,8 +104,9 @@ LineAnswer answer_json_line(std::string_view line, std::int64_t number, const Qu
   } catch (const json::exception& e) {
     return failed(std::string("malformed query: ") + printable(e.what()));
   } catch (const std::bad_alloc&) {
-    query = json();
-    return failed("out of memory answering this line");
+    LineAnswer answer = failed("out of memory answering this line");
+    answer.out_of_memory = true;
+    return answer;
   } catch (const std::exception& e) {
     return failed(std::string("internal error: ") + printable(e.what()));
   }

@@ -16,7 +16,7 @@ namespace regrasp {
 
 using nlohmann::json;
 
-Problem problem_from_json(const json& polygon, const json& radius) {
+Problem problem_from_json(const json& polygon, const json& radius, std::size_t max_digits) {
   ConvexPolygon poly = [&] {
     if (polygon.is_string()) {
       auto builtin = builtin_polygon(polygon.get<std::string>());
@@ -24,7 +24,15 @@ Problem problem_from_json(const json& polygon, const json& radius) {
         throw InputError("polygon: \"" + polygon.get<std::string>() + "\" is not a built-in polygon (P1-P4)");
       return std::move(*builtin);
     }
-    return ConvexPolygon(polygon_from_json(polygon, "polygon"));
+    std::vector<RationalPoint> vertices = polygon_from_json(polygon, "polygon");
+    std::vector<const Rational*> coordinates;
+    for (const RationalPoint& v : vertices) coordinates.insert(coordinates.end(), {&v.x, &v.y});
+    if (const std::size_t digits = common_denominator_digits(coordinates, max_digits); digits > max_digits)
+      throw InputError(
+          "polygon: the vertices' common denominator (the vertex mean's, the centre of rotation) has "
+          "more than " +
+          std::to_string(max_digits) + " digits (--max-digits)");
+    return ConvexPolygon(std::move(vertices));
   }();
   if (radius.is_object()) {
     if (radius.size() != 1 || !radius.contains("factor"))
@@ -121,7 +129,8 @@ void add_stage_answer(json& out, const RegraspRequest& r, const RegraspAnswer& a
 
 }  // namespace
 
-Oracle::Oracle(const Backend& backend, double sd) : backend_(backend), sd_(sd) {
+Oracle::Oracle(const Backend& backend, double sd, OracleLimits limits)
+    : backend_(backend), sd_(sd), limits_(limits), problems_(limits.cache_bytes) {
   if (!(sd > 0 && std::isfinite(sd))) throw InputError("sd: the sample distance must be a positive finite number");
 }
 
@@ -137,14 +146,13 @@ json Oracle::motion_answer(const MotionValidator& motions, const Environment& en
   return motion_json(m, certificate);
 }
 
-const Oracle::Bound& Oracle::bound(const json& polygon, const json& radius) {
-  std::string key = polygon.dump() + '|' + radius.dump();
-  if (auto it = problems_.find(key); it != problems_.end()) return it->second;
-  if (problems_.size() > 64) problems_.clear();
-  Bound bound{std::make_unique<Problem>(problem_from_json(polygon, radius)), nullptr, nullptr};
-  bound.checker = backend_.checker(*bound.problem);
-  bound.motions = bound.checker->motion_validator(sd_);
-  return problems_.emplace(std::move(key), std::move(bound)).first->second;
+ProblemCache::Entry& Oracle::entry(const json& polygon, const json& radius) {
+  return problems_.find_or_build(polygon.dump() + '|' + radius.dump(), [&] {
+    Bound bound{std::make_unique<Problem>(problem_from_json(polygon, radius, limits_.max_digits)), nullptr, nullptr};
+    bound.checker = backend_.checker(*bound.problem);
+    bound.motions = bound.checker->motion_validator(sd_);
+    return bound;
+  });
 }
 
 json Oracle::answer(const json& q) {
@@ -156,7 +164,20 @@ json Oracle::answer(const json& q) {
                          ? "query: \"" + query + "\" is not a query; use \"grasp\", \"regrasp\" or \"move\""
                          : "missing field \"query\" (\"grasp\", \"regrasp\" or \"move\")");
   check_fields(q, query == "grasp" ? kGraspFields : query == "move" ? kMoveFields : kRegraspFields);
-  const Bound& bound = this->bound(required(q, "polygon"), required(q, "radius"));
+  check_number_sizes(q, limits_.max_digits);
+  ProblemCache::Entry& entry = this->entry(required(q, "polygon"), required(q, "radius"));
+  // A checker builds some of its parts when first asked a kind of query: what that kept is
+  // measured once per kind (ProblemCache).
+  const unsigned kind = query == "grasp" ? 1u : query == "move" ? 2u : q.contains("environment") ? 4u : 8u;
+  if (entry.measured & kind) return answer_checked(q, query, entry.bound);
+  const std::size_t before = ProblemCache::heap_bytes();
+  json out = answer_checked(q, query, entry.bound);
+  problems_.grew(entry, kind,
+                 static_cast<std::ptrdiff_t>(ProblemCache::heap_bytes()) - static_cast<std::ptrdiff_t>(before));
+  return out;
+}
+
+json Oracle::answer_checked(const json& q, const std::string& query, const Bound& bound) {
   const Checker& checker = *bound.checker;
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
@@ -373,6 +394,7 @@ json Oracle::explain(const json& q) {
                          : "missing field \"query\" (\"grasp\" or \"regrasp\")");
   if (q.contains("environment") || q.contains("placement"))
     throw InputError("environment: explain takes a regrasp without obstacles");
+  check_number_sizes(q, limits_.max_digits);
   // The query itself, answered as `check` answers it (every field checked there), then its
   // state; `t` and `stage` belong to explain alone.
   json plain = q;
@@ -425,12 +447,22 @@ json Oracle::explain(const json& q) {
   return out;
 }
 
-LineAnswer Oracle::answer_line(std::string_view line, std::int64_t number) {
-  return answer_json_line(line, number, [this](const json& query) { return answer(query); });
+LineAnswer Oracle::line(std::string_view text, std::int64_t number, const QueryResponder& respond) {
+  LineAnswer answer = answer_json_line(text, number, respond);
+  if (answer.out_of_memory && problems_.size() > 0) {
+    // The kept problems may be what left too little: a line that fits alone is answered.
+    problems_.clear();
+    answer = answer_json_line(text, number, respond);
+  }
+  return answer;
 }
 
-LineAnswer Oracle::explain_line(std::string_view line, std::int64_t number) {
-  return answer_json_line(line, number, [this](const json& query) { return explain(query); });
+LineAnswer Oracle::answer_line(std::string_view text, std::int64_t number) {
+  return line(text, number, [this](const json& query) { return answer(query); });
+}
+
+LineAnswer Oracle::explain_line(std::string_view text, std::int64_t number) {
+  return line(text, number, [this](const json& query) { return explain(query); });
 }
 
 }  // namespace regrasp

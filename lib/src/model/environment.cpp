@@ -5,24 +5,13 @@
 #include <string>
 
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/simple_polygon.hpp"
 
 namespace regrasp {
 namespace {
 
 std::string vertex_text(const std::vector<RationalPoint>& v, std::size_t i) {
   return "vertex " + std::to_string(i) + " (" + to_message_string(v[i].x) + ", " + to_message_string(v[i].y) + ")";
-}
-
-// Whether the closed segments ab and cd have a point in common (exact).
-bool segments_meet(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c, const RationalPoint& d) {
-  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;  // a proper crossing
-  // Otherwise they meet only where an end of one lies on the other.
-  auto on = [](const RationalPoint& p, const RationalPoint& q, const RationalPoint& r) {
-    return orientation(p, q, r) == 0 && std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) &&
-           std::min(p.y, q.y) <= r.y && r.y <= std::max(p.y, q.y);
-  };
-  return on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b);
 }
 
 Rational twice_signed_area(const std::vector<RationalPoint>& v) {
@@ -51,23 +40,17 @@ Obstacle::Obstacle(std::vector<RationalPoint> vertices, std::string_view what) :
   const std::string w(what);
   const std::size_t n = exact_.size();
   if (n < 3) throw InputError(w + ": an obstacle needs at least 3 vertices, got " + std::to_string(n));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (exact_[i] == exact_[j])
-        throw InputError(w + ": " + vertex_text(exact_, j) + " repeats vertex " + std::to_string(i));
+  if (const auto repeated = repeated_vertex(exact_))
+    throw InputError(w + ": " + vertex_text(exact_, repeated->second) + " repeats vertex " +
+                     std::to_string(repeated->first));
   for (std::size_t i = 0; i < n; ++i)
     if (orientation(exact_[(i + n - 1) % n], exact_[i], exact_[(i + 1) % n]) == 0)
       throw InputError(w + ": " + vertex_text(exact_, i) + " is collinear with its neighbours; remove it");
-  // Simple: edges i and j meet only when they are neighbours (and then only at their vertex,
-  // which the collinearity check above already guarantees).
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const bool neighbours = j == i + 1 || (i == 0 && j == n - 1);
-      if (neighbours) continue;
-      if (segments_meet(exact_[i], exact_[(i + 1) % n], exact_[j], exact_[(j + 1) % n]))
-        throw InputError(w + ": edges " + std::to_string(i) + " and " + std::to_string(j) +
-                         " cross or touch; an obstacle must be a simple polygon");
-    }
+  // Simple: edges meet only when they are neighbours, and then only at their vertex (which the
+  // collinearity check above guarantees). O(n log n): simple_polygon.hpp.
+  if (const auto meeting = meeting_edges(exact_))
+    throw InputError(w + ": edges " + std::to_string(meeting->first) + " and " + std::to_string(meeting->second) +
+                     " cross or touch; an obstacle must be a simple polygon");
   if (sgn(twice_signed_area(exact_)) < 0) {
     std::reverse(exact_.begin(), exact_.end());
     reversed_ = true;

@@ -1,5 +1,6 @@
 #include "regrasp/model/rational.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <mpfr.h>
 
@@ -91,6 +92,39 @@ Rational parse_rational(std::string_view text, std::string_view what) {
     q = Rational(mantissa, pow10(static_cast<unsigned long>(-exponent)));
   q.canonicalize();
   return negative ? Rational(-q) : q;
+}
+
+std::size_t decimal_size(std::string_view text) {
+  std::size_t digits = 0;
+  for (const char c : text) digits += c >= '0' && c <= '9';
+  const std::size_t e = text.find_first_of("eE");
+  if (text.find('/') != std::string_view::npos || e == std::string_view::npos) return digits;
+  std::string_view exp = text.substr(e + 1);
+  const bool negative = !exp.empty() && exp[0] == '-';
+  if (!exp.empty() && (exp[0] == '-' || exp[0] == '+')) exp.remove_prefix(1);
+  if (exp.empty() || exp.size() > 7 || !all_digits(exp)) return digits;
+  const std::size_t exp_digits = exp.size();
+  const long exponent = std::stol(std::string(exp));
+  // The digits after a point shift the exponent down, as parse_rational reads it.
+  const std::size_t dot = text.find('.');
+  const long fraction = dot == std::string_view::npos || dot > e
+                            ? 0
+                            : static_cast<long>(std::count_if(text.begin() + static_cast<long>(dot) + 1,
+                                                              text.begin() + static_cast<long>(e),
+                                                              [](char c) { return c >= '0' && c <= '9'; }));
+  const long shift = (negative ? -exponent : exponent) - fraction;
+  return digits - exp_digits + static_cast<std::size_t>(shift < 0 ? -shift : shift);
+}
+
+std::size_t common_denominator_digits(const std::vector<const Rational*>& values, std::size_t stop_above) {
+  mpz_class multiple(1);
+  for (const Rational* q : values) {
+    const mpz_class& d = q->get_den();
+    if (mpz_divisible_p(multiple.get_mpz_t(), d.get_mpz_t())) continue;
+    mpz_lcm(multiple.get_mpz_t(), multiple.get_mpz_t(), d.get_mpz_t());
+    if (mpz_sizeinbase(multiple.get_mpz_t(), 10) > stop_above) break;
+  }
+  return mpz_sizeinbase(multiple.get_mpz_t(), 10);
 }
 
 double to_double(const Rational& q) {

@@ -71,6 +71,32 @@ TEST(Environment, ErrorsNameTheObstacleAndWhatIsWrong) {
 // The obstacles' R-tree answers which boxes meet a query box (touching counts), in index order,
 // as a scan over every box does: a 30 × 30 grid of unit boxes at even coordinates, and a random
 // box of queries against the scan.
+TEST(Environment, AnObstacleOfTenThousandVerticesIsValidatedAtOnce) {
+  // A star of 5,000 points in exact rationals (its inner and outer vertices alternate): all pairs
+  // of edges compared took 93 s at 4,000 vertices; the sweep takes milliseconds.
+  const std::size_t n = 10000;
+  std::vector<RationalPoint> v;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
+    const double r = k % 2 ? 40 : 36;
+    v.push_back({exact_rational(50 + r * std::cos(a)), exact_rational(50 + r * std::sin(a))});
+  }
+  const Obstacle star(v, "scene.obstacles[0]");
+  EXPECT_EQ(star.size(), n);
+  EXPECT_FALSE(star.convex());
+  // One outer vertex pulled across the star's middle: its edges cross others.
+  v[1] = {Rational(50 - 45), Rational(50)};
+  const std::string m = [&] {
+    try {
+      Obstacle(v, "scene.obstacles[0]");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(m.find("cross or touch"), std::string::npos) << m;
+}
+
 TEST(ObstacleIndex, FindsTheBoxesThatMeetAQueryAsAScanDoes) {
   std::vector<std::array<double, 4>> boxes;
   for (int i = 0; i < 30; ++i)

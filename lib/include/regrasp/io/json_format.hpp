@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <initializer_list>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -18,6 +19,11 @@ namespace regrasp {
 /// A JSON number (its exact binary double) or a string "p/q", "-1.25", "3e-2" (that exact
 /// rational). Throws InputError naming `what` for anything else or a non-finite number.
 Rational rational_from_json(const nlohmann::json& value, std::string_view what);
+
+/// InputError naming the first string under `value` (keys "id" left out) whose number would
+/// have more than `max_digits` digits (decimal_size): "polygon.vertices[3][0]: an exact number of
+/// 100001 digits, over the limit of 4000". `what` is the path of `value` itself ("" for a query).
+void check_number_sizes(const nlohmann::json& value, std::size_t max_digits, const std::string& what = "");
 
 /// An array of [x, y] pairs; throws InputError naming the vertex and coordinate at fault.
 std::vector<RationalPoint> vertices_from_json(const nlohmann::json& value, std::string_view what);

@@ -15,6 +15,7 @@ namespace regrasp {
 struct LineAnswer {
   std::string text;
   bool error = false;
+  bool out_of_memory = false;  // the error is "out of memory answering this line"
 };
 
 /// The answer to a query object (InputError or nlohmann::json::exception for a bad one).
@@ -25,7 +26,7 @@ using QueryResponder = std::function<nlohmann::json(const nlohmann::json& query)
 /// fields, but for a polygon's vertices and anything under "environment" (a long list elsewhere
 /// is refused before it is parsed). Never throws: a bad line, a bad query, running out of memory
 /// or an internal error is the line's error, {"id", "error": "line N: …"} with the line's id when
-/// it is a string (else null), invalid UTF-8 in the message written escaped.
+/// it is a string (else null; kept when memory runs out), invalid UTF-8 in the message written escaped.
 LineAnswer answer_json_line(std::string_view line, std::int64_t number, const QueryResponder& respond);
 
 /// The error answer of line `number` that could not be read at all (too long, say): id null.

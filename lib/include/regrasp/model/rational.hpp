@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace regrasp {
 
@@ -25,6 +26,18 @@ inline Rational ratio(long p, long q) {
 /// Parses "p/q", an integer, or a decimal with optional exponent ("-1.25", "3e-2") exactly.
 /// Throws InputError naming `what` when the text is not such a number.
 Rational parse_rational(std::string_view text, std::string_view what);
+
+/// How many decimal digits parse_rational's value of `text` would hold: a fraction's digits on
+/// both sides, a decimal's digits and its exponent's zeros ("1e-5000": 5001). Counts the digits
+/// of any other text, which parse_rational refuses anyway. Cheap: a bound checked before the
+/// value is built (docs/cli.md, "Input limits").
+std::size_t decimal_size(std::string_view text);
+
+/// The decimal digits of the least common multiple of the denominators of `values`, or a number
+/// above `stop_above` as soon as it exceeds it (then cheap: the multiple only grows). A sum of
+/// rationals — the vertex mean, say — has a denominator of that size: a polygon of 2,000 vertices
+/// with distinct 4,000-digit denominators has a mean of 8·10^6 digits.
+std::size_t common_denominator_digits(const std::vector<const Rational*>& values, std::size_t stop_above);
 
 /// The double nearest to `q` (ties to even), as used by the double-precision backend.
 double to_double(const Rational& q);

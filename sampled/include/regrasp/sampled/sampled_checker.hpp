@@ -13,8 +13,10 @@ inline constexpr std::int64_t kMaxSampleIntervals = 1000000000;
 
 /// The number of sample intervals N for a stage whose largest finger travel is `travel_length`:
 /// N = max(1, ⌈D / ((1 − o)·2r)⌉), computed in double as the thesis did (docs/model.md §7). Throws
-/// InputError when N would exceed kMaxSampleIntervals.
-std::int64_t sample_intervals(double travel_length, double radius, double overlap);
+/// InputError when N would exceed `max_intervals` (at most kMaxSampleIntervals; `check
+/// --max-samples` lowers it so that a line is answered within seconds).
+std::int64_t sample_intervals(double travel_length, double radius, double overlap,
+                              std::int64_t max_intervals = kMaxSampleIntervals);
 
 /// The sampled checker: a stage is valid iff each of its N + 1 samples t = k/N is in form
 /// closure and feasible. Samples are visited coarse to fine (k with the largest power of two
@@ -22,8 +24,9 @@ std::int64_t sample_intervals(double travel_length, double radius, double overla
 /// It never answers `degenerate`.
 class SampledChecker final : public StagewiseChecker {
  public:
-  /// Throws InputError unless 0 ≤ overlap < 1. `problem` must outlive the checker.
-  SampledChecker(const Problem& problem, double overlap);
+  /// Throws InputError unless 0 ≤ overlap < 1, and (checking) when a stage would ask for more
+  /// than `max_intervals` sample intervals. `problem` must outlive the checker.
+  SampledChecker(const Problem& problem, double overlap, std::int64_t max_intervals = kMaxSampleIntervals);
 
   double overlap() const { return overlap_; }
   std::string name() const override { return "sampled"; }
@@ -39,6 +42,7 @@ class SampledChecker final : public StagewiseChecker {
 
  private:
   double overlap_;
+  std::int64_t max_intervals_;
 };
 
 /// The thesis's motions (docs/model.md §10): the body's collision question in double precision
@@ -53,14 +57,15 @@ class SampledMotionValidator final : public MotionValidator {
 /// The sampled backend at one overlap: a SampledChecker for each problem.
 class SampledBackend final : public Backend {
  public:
-  /// Throws InputError unless 0 ≤ overlap < 1.
-  explicit SampledBackend(double overlap);
+  /// Throws InputError unless 0 ≤ overlap < 1 and 1 ≤ max_intervals ≤ kMaxSampleIntervals.
+  explicit SampledBackend(double overlap, std::int64_t max_intervals = kMaxSampleIntervals);
   double overlap() const { return overlap_; }
   std::string name() const override { return "sampled"; }
   std::unique_ptr<Checker> checker(const Problem& problem) const override;
 
  private:
   double overlap_;
+  std::int64_t max_intervals_;
 };
 
 }  // namespace regrasp::sampled
