@@ -32,6 +32,8 @@ add_library(regrasp_core
   src/io/svg_plot.cpp
   src/io/text_table.cpp
   src/model/finger_position.cpp
+  src/model/interruption.cpp
+  src/model/memory_reserve.cpp
   src/model/number_allocation.cpp
   src/model/contact_route.cpp
   src/model/convex_polygon.cpp

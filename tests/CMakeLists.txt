@@ -53,6 +53,7 @@ add_executable(regrasp_unit_tests
   unit/model/finger_position_test.cpp
   unit/model/finger_travel_test.cpp
   unit/model/form_closure_test.cpp
+  unit/model/interruption_test.cpp
   unit/model/offset_boundary_test.cpp
   unit/model/random_polygon_test.cpp
   unit/model/rational_test.cpp

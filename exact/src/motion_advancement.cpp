@@ -7,6 +7,7 @@
 
 #include "continuous_motion.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/interruption.hpp"
 
 namespace regrasp::exact {
 
@@ -371,7 +372,9 @@ MotionClearance ContinuousMotion::Run::decide(const MotionParts& parts, bool sta
   }
   Placed placed;
   std::vector<std::size_t> now;
+  long polled = 0;
   for (;;) {
+    poll_interrupt_every(polled);
     during_ = 2;
     const double t = next_due();
     if (t > 1 || t >= hit_.t) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "regrasp/model/interruption.hpp"
 
 namespace regrasp::exact {
 namespace {
@@ -258,7 +259,9 @@ std::optional<RegraspAnswer> StageSearch::subdivide(const Few<Range>& residual) 
   // disagree.
   Few<Range> todo(residual.rbegin(), residual.rend());
   std::int64_t evaluations = 0;
+  long polled = 0;
   while (!todo.empty()) {
+    poll_interrupt_every(polled);
     if (decided_by_sign_change()) return invalid_verdict();
     Range r = todo.back();
     todo.pop_back();

@@ -4,7 +4,8 @@
 // regrasp.InputError (a ValueError) with the same message.
 #include <pybind11/pybind11.h>
 
-#include <map>
+#include <cmath>
+#include <list>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -17,6 +18,8 @@
 #include "regrasp/io/program_version.hpp"
 #include "regrasp/experiments/backend_by_name.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/interruption.hpp"
+#include "regrasp/model/memory_reserve.hpp"
 #include "regrasp/model/random.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
 #include "regrasp/plan/random_grasps.hpp"
@@ -27,30 +30,82 @@ using nlohmann::json;
 namespace regrasp {
 namespace {
 
-// One oracle per (backend, overlap, sd), kept for the process: an oracle keeps the checkers of
-// the problems it has met, which a script asking many questions of one polygon reuses. Python
-// calls hold the GIL, so one oracle is never used by two threads at once.
-Oracle& oracle(const std::string& backend, double overlap, double sd) {
+// The oracles of the (backend, overlap, sd) asked for, each keeping the checkers of the problems
+// it has met (a script asking many questions of one polygon reuses them), least recently used
+// first dropped while their problems' bytes together exceed the limit (set_cache_bytes; 1 GiB,
+// as `check --cache-bytes`). Python calls hold the GIL: one oracle is never used by two threads.
+class Oracles {
+ public:
+  Oracle& get(const std::string& backend, double overlap, double sd) {
+    // Checked before the lookup: a NaN key would compare equal to every other.
+    if (!(overlap >= 0 && overlap < 1)) throw InputError("overlap: must be in [0, 1), got " + std::to_string(overlap));
+    if (!(sd > 0 && std::isfinite(sd))) throw InputError("sd: the sample distance must be a positive finite number");
+    const auto key = std::make_tuple(backend, backend == "sampled" ? overlap : 0.0, sd);
+    for (auto it = kept_.begin(); it != kept_.end(); ++it)
+      if (it->key == key) {
+        kept_.splice(kept_.begin(), kept_, it);
+        return *kept_.front().oracle;
+      }
+    Kept k{key, make_backend(backend, overlap), nullptr};
+    k.oracle = std::make_unique<Oracle>(*k.backend, sd, OracleLimits{limit_, OracleLimits{}.max_digits});
+    kept_.push_front(std::move(k));
+    return *kept_.front().oracle;
+  }
+  // After an answer: the oracles beyond the first dropped while all together hold too much.
+  void trim() {
+    std::size_t bytes = 0;
+    for (const Kept& k : kept_) bytes += k.oracle->cached_bytes();
+    while (bytes > limit_ && kept_.size() > 1) {
+      bytes -= kept_.back().oracle->cached_bytes();
+      kept_.pop_back();
+    }
+  }
+  void set_limit(std::size_t bytes) {
+    limit_ = bytes;
+    kept_.clear();  // each oracle holds its limit from its making
+  }
+  std::size_t limit() const { return limit_; }
+  std::size_t bytes() const {
+    std::size_t bytes = 0;
+    for (const Kept& k : kept_) bytes += k.oracle->cached_bytes();
+    return bytes;
+  }
+
+ private:
   struct Kept {
+    std::tuple<std::string, double, double> key;
     std::unique_ptr<Backend> backend;
     std::unique_ptr<Oracle> oracle;
   };
-  static std::map<std::tuple<std::string, double, double>, Kept> kept;
-  const auto key = std::make_tuple(backend, backend == "sampled" ? overlap : 0.0, sd);
-  auto it = kept.find(key);
-  if (it == kept.end()) {
-    Kept k{make_backend(backend, overlap), nullptr};
-    k.oracle = std::make_unique<Oracle>(*k.backend, sd);
-    it = kept.emplace(key, std::move(k)).first;
-  }
-  return *it->second.oracle;
+  std::list<Kept> kept_;  // most recently used first
+  std::size_t limit_ = OracleLimits{}.cache_bytes;
+};
+
+Oracles& oracles() {
+  static Oracles kept;
+  return kept;
+}
+
+// Ctrl-C: Python's handler only notes SIGINT until the interpreter runs again; polled from the
+// decisions' loops (interruption.hpp), this runs the handlers and unwinds with KeyboardInterrupt.
+void python_poll() {
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
 }
 
 // A query given as JSON text, its answer as JSON text.
 std::string respond(const std::string& query, const std::string& backend, double overlap, double sd, bool explain) {
-  const json q = parse_json(query, "query");
-  Oracle& o = oracle(backend, overlap, sd);
-  return (explain ? o.explain(q) : o.answer(q)).dump();
+  const InterruptScope interruptible(python_poll);
+  try {
+    const json q = parse_json(query, "query");
+    Oracle& o = oracles().get(backend, overlap, sd);
+    std::string answer = (explain ? o.explain(q) : o.answer(q)).dump();
+    oracles().trim();
+    return answer;
+  } catch (const std::bad_alloc&) {
+    // Unwound (pybind11 raises MemoryError): the reserve for the next failure comes back.
+    restore_memory_reserve();
+    throw;
+  }
 }
 
 std::string grasp_graph(const std::string& polygon, const std::string& radius, int grasps, std::uint64_t seed,
@@ -85,6 +140,7 @@ std::string sample_grasps(const std::string& polygon, const std::string& radius,
   const Problem problem = problem_from_json(parse_json(polygon, "polygon"), parse_json(radius, "radius"));
   const auto checker = make_backend(backend, overlap)->checker(problem);
   if (count < 0) throw InputError("count: must be at least 0");
+  const InterruptScope interruptible(python_poll);
   Rng rng(seed);
   const GeneratedGrasps g = generate_valid_grasps(*checker, count, rng, 1000000);
   json out = json::array();
@@ -122,4 +178,12 @@ PYBIND11_MODULE(_regrasp, m) {
   m.def("sample_grasps", &regrasp::sample_grasps, py::arg("polygon"), py::arg("radius"), py::arg("count"),
         py::arg("seed"), py::arg("backend"), py::arg("overlap"));
   m.def("version", [] { return regrasp::program_text(); });
+  m.def(
+      "set_cache_bytes",
+      [](std::int64_t bytes) {
+        if (bytes < 0) throw regrasp::InputError("cache_bytes: must be at least 0, got " + std::to_string(bytes));
+        regrasp::oracles().set_limit(static_cast<std::size_t>(bytes));
+      },
+      py::arg("bytes"));
+  m.def("cache_bytes", [] { return std::make_pair(regrasp::oracles().bytes(), regrasp::oracles().limit()); });
 }

@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -228,6 +229,25 @@ std::string read_input_file(const std::filesystem::path& file, const std::string
     return s.str();
   } catch (const std::ios_base::failure& e) {
     throw UsageError(where + ": error reading it: " + e.code().message());
+  }
+}
+
+std::string read_input_text(const std::string& file, const std::string& option) {
+  if (file != "-") return read_input_file(file, option);
+  const std::string where = (option.empty() ? "" : option + ": ") + "the standard input";
+  struct stat st {};
+  if (::fstat(STDIN_FILENO, &st) == -1) throw UsageError("cannot read " + where + ": it is closed");
+  if (S_ISDIR(st.st_mode)) throw UsageError("cannot read " + where + ": it is a directory");
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(STDIN_FILENO, buffer, sizeof buffer);
+    if (got == 0) return text;
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      throw UsageError("error reading " + where + ": " + std::strerror(errno));
+    }
+    text.append(buffer, static_cast<std::size_t>(got));
   }
 }
 

@@ -90,6 +90,9 @@ std::uint64_t seed_option(const po::variables_map& vm);
 /// The whole of a file the user gave (with `option`, when an option names it): UsageError naming
 /// the option, the file and the reason (missing, a directory, unreadable, a read error).
 std::string read_input_file(const std::filesystem::path& file, const std::string& option);
+/// The same, "-" being the standard input (read by read(2): a closed one, a directory or a read
+/// error such as EIO is an error, not an empty input).
+std::string read_input_text(const std::string& file, const std::string& option);
 
 /// A one-line progress display on stderr, shown only when stderr is a terminal.
 class Progress {

@@ -3,6 +3,7 @@
 // scorecard of another program's answers to it.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -38,10 +39,15 @@ int generate(int argc, char** argv) {
   const int size = (*vm)["size"].as<int>();
   if (size < 1 || size > 10000) throw UsageError("--size: between 1 and 10000 cases per category");
   const std::filesystem::path dir = (*vm)["out"].as<std::string>();
-  const std::uint64_t seed = seed_option(*vm);  // -1 wrapped to 2^64 - 1 as a std::uint64_t option
+  const std::uint64_t seed = seed_option(*vm);
+  // The directory checked before the work; the three files then written as one set.
+  prepare_output_directory(dir, "--out");
   Progress progress("conformance: categories");
   const auto suite = generate_conformance_suite(seed, size, [&](int done, int total) { progress.update(done, total); });
-  write_conformance_suite(suite, dir, seed, size);
+  const ConformanceSuiteFiles files = conformance_suite_files(suite, seed, size);
+  write_files_atomically({{dir / "cases.jsonl", files.cases},
+                          {dir / "expected.jsonl", files.expected},
+                          {dir / "manifest.json", files.manifest}});
   std::cout << "conformance: " << suite.size() << " cases in " << dir.string() << '\n';
   return kExitOk;
 }
@@ -75,24 +81,20 @@ int score(int argc, char** argv) {
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
+  // The output set checked before the answers are read and scored.
+  const std::filesystem::path out = vm->count("out") ? std::filesystem::path((*vm)["out"].as<std::string>()) : dir;
+  prepare_output_directory(out, "--out");
   const std::string answers_path = (*vm)["answers"].as<std::string>();
-  std::ifstream file;
-  if (answers_path != "-") {
-    if (std::filesystem::is_directory(answers_path))
-      throw UsageError("cannot read " + answers_path + ": it is a directory");
-    file.open(answers_path);
-    if (!file) throw UsageError("cannot read " + answers_path);
-  }
-  std::istream& in = answers_path == "-" ? std::cin : file;
   std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  if (in.bad()) throw UsageError("error reading " + answers_path);
+  {
+    std::istringstream in(read_input_text(answers_path, ""));
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
   const ConformanceScore s = score_conformance(suite, lines);
   const std::string markdown = scorecard_markdown(s, (*vm)["worst"].as<int>());
-  const std::filesystem::path out = vm->count("out") ? std::filesystem::path((*vm)["out"].as<std::string>()) : dir;
-  std::filesystem::create_directories(out);
-  write_file_atomically((out / "scorecard.md").string(), markdown);
-  write_file_atomically((out / "scorecard.json").string(), scorecard_json(s).dump(2) + "\n");
+  // Both files or neither (output_files.hpp): never a new scorecard.md beside an old .json.
+  write_files_atomically(
+      {{out / "scorecard.md", markdown}, {out / "scorecard.json", scorecard_json(s).dump(2) + "\n"}});
   std::cout << markdown;
   return s.all_agree() ? kExitOk : kExitInvalidInput;
 }

@@ -1,6 +1,12 @@
 #include "output_files.hpp"
 
+#include <fcntl.h>
+#include <pthread.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
 
 #include <cerrno>
 #include <cstring>
@@ -56,37 +62,14 @@ bool write_all(const fs::path& file, const std::string& content, std::ios::openm
   return static_cast<bool>(out);
 }
 
-}  // namespace
-
-void check_output_file(const fs::path& file, const std::string& option) {
-  const Destination d = destination(file);
-  if (d.direct) return;
-  const fs::path dir = d.real.has_parent_path() ? d.real.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw UsageError(option + ": cannot write " + file.string() + ": " + dir.string() + " is not a directory");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw UsageError(option + ": cannot write " + file.string() + ": " + std::strerror(errno));
-}
-
-void prepare_output_directory(const fs::path& dir, const std::string& option) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw UsageError(option + ": cannot create " + dir.string() + ": " + ec.message());
-  if (!fs::is_directory(dir, ec)) throw UsageError(option + ": " + dir.string() + " is not a directory");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw UsageError(option + ": cannot write into " + dir.string() + ": " + std::strerror(errno));
-}
-
-void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::vector<Destination> set;
-  for (const auto& [target, content] : files) set.push_back(destination(target));
+// The set written once locked and with the signals held: every regular target in full beside
+// itself first, then the renames (write_files_atomically).
+void write_locked_set(std::vector<Destination>& set, const std::vector<std::pair<fs::path, std::string>>& files) {
   auto remove_temporaries = [&] {
     std::error_code ec;
     for (const Destination& d : set)
       if (!d.temporary.empty()) fs::remove(d.temporary, ec);
   };
-  // First every regular target in full beside itself; nothing is in place yet.
   for (std::size_t k = 0; k < set.size(); ++k) {
     Destination& d = set[k];
     if (d.direct) continue;
@@ -122,6 +105,92 @@ void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>&
     }
     d.temporary.clear();
   }
+}
+
+}  // namespace
+
+void check_output_file(const fs::path& file, const std::string& option) {
+  const Destination d = destination(file);
+  if (d.direct) return;
+  const fs::path dir = d.real.has_parent_path() ? d.real.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw UsageError(option + ": cannot write " + file.string() + ": " + dir.string() + " is not a directory");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError(option + ": cannot write " + file.string() + ": " + std::strerror(errno));
+}
+
+void prepare_output_directory(const fs::path& dir, const std::string& option) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw UsageError(option + ": cannot create " + dir.string() + ": " + ec.message());
+  if (!fs::is_directory(dir, ec)) throw UsageError(option + ": " + dir.string() + " is not a directory");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError(option + ": cannot write into " + dir.string() + ": " + std::strerror(errno));
+}
+
+namespace {
+
+// The signals that end a run (Ctrl-C, kill, a closed terminal) held back while a set of files is
+// written: one arriving then takes effect once the set is whole and its temporaries are gone.
+class HeldSignals {
+ public:
+  HeldSignals() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&held, s);
+    pthread_sigmask(SIG_BLOCK, &held, &previous_);
+  }
+  ~HeldSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  HeldSignals(const HeldSignals&) = delete;
+  HeldSignals& operator=(const HeldSignals&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
+// An exclusive lock on each directory the set is written into (flock on the directory itself:
+// no lock file is left behind), so that two runs into one --out write their sets one after the
+// other, never interleaved. Released when destroyed.
+class DirectoryLocks {
+ public:
+  explicit DirectoryLocks(std::vector<fs::path> dirs) {
+    std::sort(dirs.begin(), dirs.end());  // one order for every run: no deadlock
+    dirs.erase(std::unique(dirs.begin(), dirs.end()), dirs.end());
+    for (const fs::path& dir : dirs) {
+      const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      if (fd < 0) continue;  // the rename will say what is wrong with it
+      while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {}
+      fds_.push_back(fd);
+    }
+  }
+  ~DirectoryLocks() {
+    for (const int fd : fds_) ::close(fd);
+  }
+  DirectoryLocks(const DirectoryLocks&) = delete;
+  DirectoryLocks& operator=(const DirectoryLocks&) = delete;
+
+ private:
+  std::vector<int> fds_;
+};
+
+}  // namespace
+
+void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>& files) {
+  std::vector<Destination> set;
+  for (const auto& [target, content] : files) set.push_back(destination(target));
+  // A set is swapped in whole: a device or FIFO among several targets could be half written.
+  if (set.size() > 1)
+    for (const Destination& d : set)
+      if (d.direct)
+        throw UsageError("cannot write " + d.shown.string() +
+                         ": it is not a regular file (a device or a FIFO), and it is one of a set of files written "
+                         "whole; choose another place for them");
+  std::vector<fs::path> dirs;
+  for (const Destination& d : set) dirs.push_back(d.real.has_parent_path() ? d.real.parent_path() : fs::path("."));
+  const DirectoryLocks locked(dirs);
+  const HeldSignals held;
+  write_locked_set(set, files);
 }
 
 }  // namespace regrasp::cli

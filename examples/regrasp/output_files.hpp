@@ -23,8 +23,11 @@ void prepare_output_directory(const std::filesystem::path& dir, const std::strin
 /// its target; only when all are written are they renamed into place. A failure (a full disk,
 /// a file-size limit) removes the temporary files and leaves the targets as they were; a
 /// rewritten file keeps its mode. A target that is a symbolic link is written where it points;
-/// one that is not a regular file (a FIFO, a device) is written to directly, never replaced.
-/// UsageError naming the file and the reason.
+/// a single one that is not a regular file (a FIFO, a device) is written to directly, never
+/// replaced, and among several files is refused before anything is written. While the set is
+/// written its directories are locked (two runs into one place write one after the other) and
+/// SIGINT, SIGTERM, SIGHUP and SIGQUIT are held back, so that no interrupt leaves a mixed set or
+/// a temporary file. UsageError naming the file and the reason.
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 inline void write_file_atomically(const std::filesystem::path& file, const std::string& content) {

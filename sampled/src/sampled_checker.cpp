@@ -12,6 +12,7 @@
 #include "regrasp/model/finger_state.hpp"
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/interruption.hpp"
 
 namespace regrasp::sampled {
 namespace {
@@ -176,9 +177,12 @@ RegraspAnswer sample_stage(const Problem& problem, const Stage& stage, std::int6
   if (auto r = sample_fails(n)) return *r;
   std::int64_t step = 1;
   while (step * 2 < n) step *= 2;
+  long polled = 0;
   for (; step >= 1; step /= 2)
-    for (std::int64_t k = step; k < n; k += 2 * step)
+    for (std::int64_t k = step; k < n; k += 2 * step) {
       if (auto r = sample_fails(k)) return *r;
+      poll_interrupt_every(polled, 4096);
+    }
   return RegraspAnswer::valid();
 }
 

@@ -51,7 +51,7 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
   EXPECT_EQ(run_regrasp("conformance score " + (dir / "nowhere").string() + " " + suite + "/cases.jsonl").status, 2);
   const auto into_dir = run_regrasp("conformance score " + suite + " " + dir.string());
   EXPECT_EQ(into_dir.status, 2);  // the answers' path is a directory: not "every case missing"
-  EXPECT_NE(into_dir.err.find("it is a directory"), std::string::npos) << into_dir.err;
+  EXPECT_NE(into_dir.err.find("is a directory"), std::string::npos) << into_dir.err;
   // Answers given twice, the first wrong: not agreed; exit 1 with the case listed.
   {
     std::string twice = test::read_text(dir / "exact.jsonl");

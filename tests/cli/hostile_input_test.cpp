@@ -14,6 +14,7 @@
 #include <string>
 
 #include "run_program.hpp"
+#include "under_sanitizer.hpp"
 
 namespace regrasp {
 namespace {
@@ -62,6 +63,16 @@ TEST(HostileCheckLine, ALineLongerThanMaxLineBytes) {
   const json a = answer_between_good_lines("[" + std::string(5000, '1') + "]", "--max-line-bytes 1000");
   EXPECT_EQ(a["error"], "line 2: longer than 1000 bytes (--max-line-bytes)");
   EXPECT_EQ(run_regrasp("check --max-line-bytes 0", "").status, 2);
+}
+
+TEST(HostileCheckLine, AListOfMoreThanAMillionEntries) {
+  // Long lists are bounded as well (destroying a parsed value needs room in proportion to its
+  // longest list, kept in reserve for after a failure): refused before it is parsed.
+  std::string zeros;
+  for (int k = 0; k <= 1000000; ++k) zeros += k ? ",0" : "0";
+  const json a = answer_between_good_lines(R"({"id":"long","query":"grasp","polygon":[)" + zeros + "]}");
+  EXPECT_EQ(a["error"], "line 2: polygon: a list of more than 10^6 entries");
+  EXPECT_EQ(a["id"], nullptr);  // refused before the line is parsed: its id is not read
 }
 
 TEST(HostileCheckLine, ANumberOfAHundredThousandDigits) {
@@ -204,6 +215,30 @@ test::ProgramRun run_shell(const std::string& command) {
   r.err = test::read_text(dir / "err");
   std::filesystem::remove_all(dir);
   return r;
+}
+
+TEST(HostileCheckStream, ALineThatExhaustsAnAddressSpaceLimit) {
+#ifdef REGRASP_UNDER_ASAN
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no ulimit -v can be set under it";
+#endif
+  // A polygon of 9·10^5 vertices under a 300 MB address space: the line is "out of memory" with
+  // its id — not the abort of a library's allocator, and not "id": null — and the next one is
+  // answered.
+  const auto dir = test::scratch("oom");
+  {
+    std::ofstream in(dir / "in");
+    in << R"({"id":"huge","query":"grasp","radius":1,"grasp":[0.1,0.35,0.55,0.8],"polygon":[)";
+    for (long k = 0; k < 900000; ++k) in << (k ? ",[" : "[") << k << ',' << k * k << ']';
+    in << "]}\n" << good("after") << '\n';
+  }
+  const auto run = run_shell("ulimit -v 300000; \"$R\" check --max-line-bytes 30000000 '" + (dir / "in").string() +
+                             "' > '" + (dir / "out").string() + "'");
+  const auto lines = test::ProgramRun{run.status, test::read_text(dir / "out"), run.err}.lines();
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(run.status, 1) << run.err;
+  ASSERT_EQ(lines.size(), 2u) << run.err;
+  EXPECT_EQ(lines[0], R"({"error":"line 1: out of memory answering this line","id":"huge"})");
+  EXPECT_EQ(json::parse(lines[1])["verdict"], "valid");
 }
 
 TEST(HostileCheckStream, AClosedStandardInput) {
@@ -457,6 +492,62 @@ TEST(HostileOutputs, AStudyThatRunsOutOfRoomLeavesTheOldFilesAsTheyWere) {
     after[e.path().filename().string()] = test::read_text(e.path());
   EXPECT_EQ(after.size(), before.size());
   for (const auto& [name, text] : before) EXPECT_TRUE(after[name] == text) << name << " changed";
+  std::filesystem::remove_all(dir);
+}
+
+// The files of `dir` by name, with their contents.
+std::map<std::string, std::string> files_in(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    out[e.path().filename().string()] = test::read_text(e.path());
+  return out;
+}
+
+TEST(HostileOutputs, AConformanceSuiteThatRunsOutOfRoomLeavesTheOldSuiteWhole) {
+  // A second suite whose cases.jsonl (8 kB) fits a 10 kB file-size limit but whose
+  // expected.jsonl (13 kB) does not: exit 2, and the three files are still the first suite's —
+  // not a new cases.jsonl beside the old expected.jsonl — with no temporary left.
+  const auto dir = test::scratch("suite_full");
+  const std::string out = (dir / "suite").string();
+  ASSERT_EQ(run_regrasp("conformance generate --size 1 --seed 5 --out '" + out + "'").status, 0);
+  const auto before = files_in(dir / "suite");
+  const auto full =
+      run_shell("ulimit -f 10; \"$R\" conformance generate --size 2 --seed 6 --out '" + out + "' > /dev/null");
+  EXPECT_EQ(full.status, 2) << full.err;
+  EXPECT_NE(full.err.find("cannot write"), std::string::npos) << full.err;
+  EXPECT_EQ(files_in(dir / "suite"), before);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileOutputs, AConformanceOutThatCannotBeMadeIsRefusedBeforeTheWork) {
+  const auto dir = test::scratch("suite_out");
+  { std::ofstream(dir / "file") << "x"; }
+  const auto gen = run_regrasp("conformance generate --size 1 --out '" + (dir / "file" / "suite").string() + "'");
+  EXPECT_EQ(gen.status, 2);
+  EXPECT_NE(gen.err.find("--out: cannot create"), std::string::npos) << gen.err;
+  EXPECT_EQ(gen.out, "");  // refused before the suite was generated
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileOutputs, AScorecardPairWithADeviceSymlinkAmongThem) {
+  // scorecard.md a link to /dev/null: a set written whole cannot half-go to a device, so the
+  // score is refused before either file is written (scorecard.json is not made).
+  const auto dir = test::scratch("score_device");
+  const std::string suite = std::string(REGRASP_TEST_DATA) + "/conformance/suite";
+  const auto answers = run_regrasp("check " + suite + "/cases.jsonl");
+  { std::ofstream(dir / "answers.jsonl") << answers.out; }
+  std::filesystem::create_directories(dir / "out");
+  std::filesystem::create_symlink("/dev/null", dir / "out" / "scorecard.md");
+  const auto score = run_regrasp("conformance score " + suite + " '" + (dir / "answers.jsonl").string() + "' --out '" +
+                                 (dir / "out").string() + "'");
+  EXPECT_EQ(score.status, 2);
+  EXPECT_NE(score.err.find("not a regular file"), std::string::npos) << score.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "scorecard.json"));
+  // Answers from a standard input that is a directory: an error, not every case missing.
+  const auto from_dir = run_shell("\"$R\" conformance score " + suite + " - --out '" + (dir / "out2").string() +
+                                  "' < '" + dir.string() + "' > /dev/null");
+  EXPECT_EQ(from_dir.status, 2);
+  EXPECT_NE(from_dir.err.find("the standard input: it is a directory"), std::string::npos) << from_dir.err;
   std::filesystem::remove_all(dir);
 }
 

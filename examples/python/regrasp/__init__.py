@@ -14,6 +14,8 @@ strategies that draw polygons, grasps and regrasps.
 """
 
 import json
+import math
+import numbers
 from fractions import Fraction
 
 from . import _regrasp
@@ -29,18 +31,37 @@ __all__ = [
     "grasp_graph",
     "sample_grasps",
     "version",
+    "set_cache_bytes",
+    "cache_info",
 ]
 
 
-def _encode(value):
-    # A Fraction as its exact text, which the oracle reads exactly.
+def _plain(value, where):
+    # The query as JSON's own types: a Fraction as its exact text (read exactly), numpy scalars
+    # and arrays (or anything registered as a number, or with .tolist()) as Python's, and NaN or
+    # an infinity refused here, naming the field, rather than as a JSON parse error.
+    if isinstance(value, (str, bool)) or value is None:
+        return value
     if isinstance(value, Fraction):
         return f"{value.numerator}/{value.denominator}"
-    raise TypeError(f"{type(value).__name__} is not a JSON value or a Fraction")
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    if isinstance(value, numbers.Real):
+        number = float(value)
+        if not math.isfinite(number):
+            raise InputError(f"{where or 'the query'}: {number} is not a finite number")
+        return number
+    if isinstance(value, dict):
+        return {key: _plain(item, f"{where}.{key}" if where else str(key)) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(item, f"{where}[{k}]") for k, item in enumerate(value)]
+    if hasattr(value, "tolist") and hasattr(value, "shape"):
+        return _plain(value.tolist(), where)
+    raise TypeError(f"{where or 'the query'}: {type(value).__name__} is not a JSON value, a number or a Fraction")
 
 
-def _dumps(value):
-    return json.dumps(value, default=_encode, allow_nan=True)
+def _dumps(value, where=""):
+    return json.dumps(_plain(value, where), allow_nan=False)
 
 
 def check(query, backend="exact", overlap=0.95, sd=0.1):
@@ -93,16 +114,31 @@ def grasp_graph(polygon, radius, grasps=50, seed=1, backend="exact", overlap=0.9
     --full``): the statistics, ``grasp_list`` (each grasp's parameters and their exact texts) and
     ``edge_list`` (each pair joined by either method, with its mappings and valid orders). The
     same seed gives the same graph whatever ``threads``."""
-    return json.loads(_regrasp.grasp_graph(_dumps(polygon), _dumps(radius), grasps, seed, backend, overlap, threads,
-                                           mapping, interpolation))
+    return json.loads(_regrasp.grasp_graph(_dumps(polygon, "polygon"), _dumps(radius, "radius"), grasps, seed, backend,
+                                           overlap, threads, mapping, interpolation))
 
 
 def sample_grasps(polygon, radius, count, seed=1, backend="exact", overlap=0.95):
     """``count`` valid grasps drawn from the seed as ``regrasp graph`` draws them (four sorted
     uniform parameters, kept when ``backend`` says valid), as lists of four floats."""
-    return json.loads(_regrasp.sample_grasps(_dumps(polygon), _dumps(radius), count, seed, backend, overlap))
+    return json.loads(_regrasp.sample_grasps(_dumps(polygon, "polygon"), _dumps(radius, "radius"), count, seed, backend,
+                                             overlap))
 
 
 def version():
     """The program's version text (as ``regrasp --version`` prints it)."""
     return _regrasp.version()
+
+
+def set_cache_bytes(limit):
+    """Bounds the memory the module keeps between calls: the checkers of the problems met, for
+    each (backend, overlap, sd) asked, least recently used dropped first (default 1 GiB, as
+    ``regrasp check --cache-bytes``). Setting it drops everything kept."""
+    _regrasp.set_cache_bytes(int(limit))
+
+
+def cache_info():
+    """What the module keeps between calls: ``{"bytes": held, "limit": limit}`` (approximate: the
+    heap's growth while each problem's checker was built and first used)."""
+    held, limit = _regrasp.cache_bytes()
+    return {"bytes": held, "limit": limit}

@@ -67,7 +67,10 @@ def convex_polygons(draw, min_vertices=3, max_vertices=8, grid=20):
 
 
 def radii(min_factor=10, max_factor=40):
-    """Relative radii ``{"factor": K}``, K an integer in [min_factor, max_factor]."""
+    """Relative radii ``{"factor": K}``, K an integer in [min_factor, max_factor] (1 ≤ min ≤ max:
+    a factor the oracle refuses is refused here, when the strategy is made)."""
+    if not 1 <= min_factor <= max_factor:
+        raise regrasp.InputError(f"radii: need 1 <= min_factor <= max_factor, got {min_factor} and {max_factor}")
     return st.integers(min_factor, max_factor).map(lambda k: {"factor": k})
 
 
@@ -86,10 +89,20 @@ def valid_grasps(draw, polygon, radius, count=1, backend="exact"):
     return found[0] if count == 1 else found
 
 
-@st.composite
-def regrasps(draw, polygon=None, radius=None, method=None, mapping="thesis"):
+def regrasps(polygon=None, radius=None, method=None, mapping="thesis"):
     """Regrasp queries between two valid grasps (dicts for :func:`regrasp.check`), on a drawn
-    polygon and radius unless given; ``method`` "parallel", "sequential" or either."""
+    polygon and radius unless given; ``method`` "parallel", "sequential" or either (None), and
+    ``mapping`` "thesis" or "given" (another is refused when the strategy is made, not drawn into
+    every case)."""
+    if method not in (None, "parallel", "sequential"):
+        raise regrasp.InputError(f'regrasps: method "{method}" is not a method; use "parallel", "sequential" or None')
+    if mapping not in ("thesis", "given"):
+        raise regrasp.InputError(f'regrasps: mapping "{mapping}" is not a mapping rule; use "thesis" or "given"')
+    return _regrasps(polygon, radius, method, mapping)
+
+
+@st.composite
+def _regrasps(draw, polygon, radius, method, mapping):
     if polygon is None:
         polygon = draw(convex_polygons())
     if radius is None:

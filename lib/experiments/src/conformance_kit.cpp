@@ -422,9 +422,7 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
   return b.take();
 }
 
-void write_conformance_suite(const std::vector<ConformanceCase>& suite, const std::filesystem::path& dir,
-                             std::uint64_t seed, int size) {
-  std::filesystem::create_directories(dir);
+ConformanceSuiteFiles conformance_suite_files(const std::vector<ConformanceCase>& suite, std::uint64_t seed, int size) {
   std::ostringstream cases, expected;
   json counts = json::object();
   for (const auto& [name, what] : conformance_categories()) counts[name] = {{"description", what}, {"cases", 0}};
@@ -446,14 +444,21 @@ void write_conformance_suite(const std::vector<ConformanceCase>& suite, const st
                       {"size", size},
                       {"cases", suite.size()},
                       {"categories", counts}};
+  return {cases.str(), expected.str(), manifest.dump(2) + "\n"};
+}
+
+void write_conformance_suite(const std::vector<ConformanceCase>& suite, const std::filesystem::path& dir,
+                             std::uint64_t seed, int size) {
+  std::filesystem::create_directories(dir);
+  const ConformanceSuiteFiles files = conformance_suite_files(suite, seed, size);
   // Each file whole or not at all: written beside, then renamed.
-  for (const auto& [name, body] : {std::pair<std::string, std::string>{"cases.jsonl", cases.str()},
-                                   {"expected.jsonl", expected.str()},
-                                   {"manifest.json", manifest.dump(2) + "\n"}}) {
+  for (const auto& [name, body] : {std::pair<std::string, const std::string*>{"cases.jsonl", &files.cases},
+                                   {"expected.jsonl", &files.expected},
+                                   {"manifest.json", &files.manifest}}) {
     const std::filesystem::path path = dir / name, part = dir / (name + ".part");
     {
       std::ofstream out(part, std::ios::binary);
-      out << body;
+      out << *body;
       if (!out.flush()) throw InputError("cannot write " + path.string());
     }
     std::filesystem::rename(part, path);
@@ -463,15 +468,25 @@ void write_conformance_suite(const std::vector<ConformanceCase>& suite, const st
 namespace {
 
 // The lines of one of the suite's files, each read by the strict reader.
-std::vector<json> suite_lines(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read " + file.string());
+std::vector<json> suite_lines(const std::string& text, const std::filesystem::path& file) {
   std::vector<json> out;
+  std::istringstream in(text);
   std::string line;
   for (int n = 1; std::getline(in, line); ++n)
     if (!line.empty()) out.push_back(parse_json(line, file.string() + ": line " + std::to_string(n)));
-  if (in.bad()) throw InputError("error reading " + file.string());
   return out;
+}
+
+// A suite file's text; InputError when it cannot be read (missing, a directory, a read error).
+std::string suite_file_text(const std::filesystem::path& file, const char* missing) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError("cannot read " + file.string() + ": it is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read " + file.string() + missing);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError("error reading " + file.string());
+  return text.str();
 }
 
 // A verdict a case may expect: a suite holds no degenerate answer.
@@ -502,13 +517,9 @@ ConformanceCase suite_case(const json& query, const json& e, const std::string& 
 }
 
 // The manifest must be the suite's own: its version, and its counts those of the cases.
-void check_manifest(const std::filesystem::path& dir, const std::vector<ConformanceCase>& cases) {
-  const std::filesystem::path file = dir / "manifest.json";
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read " + file.string() + " (a suite has its manifest)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const json m = parse_json(text.str(), file.string());
+void check_manifest(const std::string& text, const std::filesystem::path& file,
+                    const std::vector<ConformanceCase>& cases) {
+  const json m = parse_json(text, file.string());
   if (!m.is_object() || m.value("suite", json()) != "regrasp conformance suite")
     throw InputError(file.string() + ": not a conformance suite's manifest");
   if (m.value("version", json()) != kConformanceSuiteVersion)
@@ -528,8 +539,10 @@ void check_manifest(const std::filesystem::path& dir, const std::vector<Conforma
 
 }  // namespace
 
-std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path& dir) {
-  const std::vector<json> queries = suite_lines(dir / "cases.jsonl"), expected = suite_lines(dir / "expected.jsonl");
+std::vector<ConformanceCase> conformance_suite_from_files(const ConformanceSuiteFiles& files,
+                                                          const std::filesystem::path& dir) {
+  const std::vector<json> queries = suite_lines(files.cases, dir / "cases.jsonl"),
+                          expected = suite_lines(files.expected, dir / "expected.jsonl");
   if (queries.size() != expected.size())
     throw InputError((dir / "expected.jsonl").string() + ": " + std::to_string(expected.size()) + " lines for " +
                      std::to_string(queries.size()) + " cases");
@@ -542,8 +555,15 @@ std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path&
       throw InputError((dir / "cases.jsonl").string() + ": line " + std::to_string(k + 1) + ": case \"" +
                        out.back().query["id"].get<std::string>() + "\" is given twice");
   }
-  check_manifest(dir, out);
+  check_manifest(files.manifest, dir / "manifest.json", out);
   return out;
+}
+
+std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path& dir) {
+  const ConformanceSuiteFiles files{suite_file_text(dir / "cases.jsonl", ""),
+                                    suite_file_text(dir / "expected.jsonl", ""),
+                                    suite_file_text(dir / "manifest.json", " (a suite has its manifest)")};
+  return conformance_suite_from_files(files, dir);
 }
 
 ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, const std::vector<std::string>& answers) {

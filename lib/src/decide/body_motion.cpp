@@ -6,6 +6,7 @@
 
 #include "regrasp/decide/motion_validator.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/interruption.hpp"
 
 namespace regrasp {
 
@@ -49,7 +50,9 @@ struct Sample {
 template <class SampleAt>
 bool walk(const MotionValidator& validator, const Environment& environment, std::int64_t n, std::int64_t first,
           SampleAt&& sample, MotionClearance& out) {
+  long polled = 0;
   for (std::int64_t k = 0; k <= n; ++k) {
+    poll_interrupt_every(polled);
     const Sample s = sample(k);
     const CollisionAnswer a = validator.check_body(environment, s.placement, s.fingers);
     ++out.samples;

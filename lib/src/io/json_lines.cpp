@@ -5,12 +5,15 @@
 
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/memory_reserve.hpp"
 
 namespace regrasp {
 
 using nlohmann::json;
 
 namespace {
+
+constexpr std::size_t kMaxListEntries = 1000000;
 
 // The shape a query may have, checked over the text before any of it is parsed (a first pass):
 // arrays of at most 8 entries and objects of at most 32 fields, but for the lists that can be
@@ -66,8 +69,12 @@ class QueryShape : public nlohmann::json_sax<json> {
   bool long_inside() const { return field_ == "environment" && !levels_.empty(); }
   // One more entry in the enclosing array.
   bool value() {
-    if (!levels_.empty() && levels_.back().array && ++levels_.back().count > 8 && !levels_.back().long_allowed)
-      fail("an array of more than 8 entries");
+    if (levels_.empty() || !levels_.back().array) return true;
+    const std::size_t count = ++levels_.back().count;
+    if (count > 8 && !levels_.back().long_allowed) fail("an array of more than 8 entries");
+    // A long list is bounded too: destroying a parsed value takes room in proportion to its
+    // longest list, which the memory reserve must hold after a failure (memory_reserve.hpp).
+    if (count > kMaxListEntries) fail("a list of more than 10^6 entries");
     return true;
   }
   [[noreturn]] void fail(const std::string& what) const {
@@ -104,6 +111,8 @@ LineAnswer answer_json_line(std::string_view line, std::int64_t number, const Qu
   } catch (const json::exception& e) {
     return failed(std::string("malformed query: ") + printable(e.what()));
   } catch (const std::bad_alloc&) {
+    // The query is unwound and freed: the reserve for the next failure's unwinding comes back.
+    restore_memory_reserve();
     LineAnswer answer = failed("out of memory answering this line");
     answer.out_of_memory = true;
     return answer;

@@ -1,5 +1,7 @@
 #include "regrasp/model/number_allocation.hpp"
 
+#include "regrasp/model/memory_reserve.hpp"
+
 #include <gmp.h>
 
 #include <cstdlib>
@@ -9,16 +11,22 @@ namespace regrasp {
 
 namespace {
 
+// As operator new fails (memory_reserve.hpp): the reserve released for the unwinding, then throw.
+[[noreturn]] void fail() {
+  release_memory_reserve();
+  throw std::bad_alloc();
+}
+
 void* allocate(std::size_t bytes) {
   void* p = std::malloc(bytes);
-  if (p == nullptr) throw std::bad_alloc();
+  if (p == nullptr) fail();
   return p;
 }
 
 void* reallocate(void* p, std::size_t /*old_bytes*/, std::size_t bytes) {
   // On failure realloc leaves the old block as it was: the number that owns it stays intact.
   void* q = std::realloc(p, bytes);
-  if (q == nullptr) throw std::bad_alloc();
+  if (q == nullptr) fail();
   return q;
 }
 

@@ -2,6 +2,7 @@
 // (allocation_failures.hpp), and the process goes on: each case runs in a child process under an
 // address-space limit (a death test's fork), where the library's default would print and abort.
 #include "regrasp/exact/allocation_failures.hpp"
+#include "under_sanitizer.hpp"
 
 #include <arb.h>
 #include <flint/flint.h>
@@ -15,14 +16,6 @@
 #include <cstdlib>
 #include <functional>
 #include <new>
-
-#if defined(__SANITIZE_ADDRESS__)
-#define REGRASP_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define REGRASP_UNDER_ASAN 1
-#endif
-#endif
 
 namespace regrasp {
 namespace {

@@ -37,13 +37,27 @@ const std::vector<std::pair<std::string, std::string>>& conformance_categories()
 std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int size,
                                                         const std::function<void(int, int)>& progress = {});
 
-/// Writes DIR/cases.jsonl (the queries), DIR/expected.jsonl ({"id", "category", "verdict",
-/// "sampled095" or for a move "sampled_sd01", "answer"}) and DIR/manifest.json (program, seed, size, the categories
-/// with their descriptions and counts). DIR is created; files are written whole or not at all.
+/// A suite's three files as texts: cases.jsonl (the queries), expected.jsonl ({"id", "category",
+/// "verdict", "sampled095" or for a move "sampled_sd01", "answer"}) and manifest.json (program,
+/// seed, size, the categories with their descriptions and counts).
+struct ConformanceSuiteFiles {
+  std::string cases, expected, manifest;
+};
+ConformanceSuiteFiles conformance_suite_files(const std::vector<ConformanceCase>& suite, std::uint64_t seed, int size);
+
+/// Writes the suite's files into DIR (created), each whole or not at all (the program writes the
+/// three as one set: output_files.hpp).
 void write_conformance_suite(const std::vector<ConformanceCase>& suite, const std::filesystem::path& dir,
                              std::uint64_t seed, int size);
 
-/// The suite in DIR, read back (InputError naming the file and line when it is not one).
+/// The suite of `files`, read by the strict reader and validated: every case's query and expected
+/// answer, no id twice, the manifest's counts those of the cases. InputError naming the file
+/// (under `dir`, for messages) and line otherwise.
+std::vector<ConformanceCase> conformance_suite_from_files(const ConformanceSuiteFiles& files,
+                                                          const std::filesystem::path& dir);
+
+/// The suite in DIR, read back as conformance_suite_from_files reads it (InputError also for a
+/// file that cannot be read: missing, a directory, a read error).
 std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path& dir);
 
 /// How another program's answers compare, per category and in all.
