@@ -12,7 +12,8 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(check_line environment_file polygon_file study_file collision_study_file saved_roadmap conformance_answers)
+[ ${#targets[@]} -gt 0 ] || targets=(check_line environment_file polygon_file study_file collision_study_file saved_roadmap conformance_answers
+                                     conformance_suite python_call)
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz
 work=$(mktemp -d)

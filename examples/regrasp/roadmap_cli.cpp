@@ -20,8 +20,15 @@ MethodChoice parse_method_choice(const std::string& name, const std::string& wha
 Placement parse_placement(const std::string& text, const std::string& what) {
   const auto parts = split_commas(text);
   if (parts.size() != 3) throw UsageError(what + ": expected x,y,theta, got \"" + text + "\"");
-  return {parse_finite(parts[0], what + " x"), parse_finite(parts[1], what + " y"),
-          parse_finite(parts[2], what + " theta")};
+  const double x = parse_finite(parts[0], what + " x"), y = parse_finite(parts[1], what + " y");
+  const double theta = parse_finite(parts[2], what + " theta");
+  // θ is taken as given, and a direct motion from it turns through every turn in between: a
+  // start of 10^308 radians planned a spin of 5·10^307. Beyond 10^6 radians (159,155 turns) an
+  // angle on the command line is a mistake; normalised, it is the same placement.
+  if (!(std::fabs(theta) <= kMaxOptionTheta))
+    throw UsageError(what + " theta: " + parts[2] +
+                     " radians is beyond 10^6 (159,155 turns); give the angle within a few turns, e.g. in [0, 2 pi)");
+  return {x, y, theta};
 }
 
 void add_roadmap_options(po::options_description& options, const std::string& default_environment, int default_nodes) {

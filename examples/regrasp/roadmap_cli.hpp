@@ -19,7 +19,10 @@ struct MethodChoice {
 /// One name (UsageError naming `what` otherwise).
 MethodChoice parse_method_choice(const std::string& name, const std::string& what);
 
-/// "x,y,theta" (UsageError naming `what` otherwise).
+/// The largest |θ| a placement option takes (radians; a JSON query takes any finite θ).
+inline constexpr double kMaxOptionTheta = 1e6;
+
+/// "x,y,theta", |theta| at most kMaxOptionTheta (UsageError naming `what` otherwise).
 Placement parse_placement(const std::string& text, const std::string& what);
 
 /// Adds --environment and --nodes (with these defaults), --sd, --neighbourhood, --nearest,

@@ -296,6 +296,11 @@ int merge(int argc, char** argv) {
   for (const auto& f : files) texts.push_back(read_input_file(f, ""));
   // The first file's header says which study; every file must be of that one.
   const bool collisions = is_collision_study(texts.front());
+  auto kind = [](bool collision) { return collision ? "a collision-study shard" : "a sampling-study shard"; };
+  for (std::size_t k = 1; k < files.size(); ++k)
+    if (is_collision_study(texts[k]) != collisions)
+      throw UsageError(files[k].string() + " is not " + kind(collisions) + " as " + files.front().string() +
+                       " is: merge the shards of one study at a time");
   std::vector<std::pair<std::string, std::string>> merged;
   if (collisions) {
     std::vector<RawCollisionStudy> shards;

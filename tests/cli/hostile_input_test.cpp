@@ -429,6 +429,24 @@ TEST(HostilePlan, AStartThatIsTheGoal) {
   EXPECT_EQ(a["length"], 0.0);
 }
 
+TEST(HostilePlan, AStartTurned1e308Radians) {
+  // A direct motion from θ = 10^308 spins 5·10^307 radians: refused on the command line, naming
+  // the option; at 10^6 radians (allowed) the animation keeps to 20,000 distance frames — 18 MB,
+  // where frame by frame it took 0.9 GB.
+  const std::string common =
+      "plan --environment open --grasps 10 --nodes 20 --start-grasp 0.03,0.30,0.52,0.74 "
+      "--goal 80,20,0 --goal-grasp 0.03,0.30,0.52,0.74 --start 15,20,";
+  const auto refused = run_regrasp(common + "1e308");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("--start theta: 1e308 radians is beyond 10^6"), std::string::npos) << refused.err;
+  const auto dir = test::scratch("spin");
+  const auto spun = run_regrasp(common + "999999 --animate '" + (dir / "a.svg").string() + "'");
+  ASSERT_EQ(spun.status, 0) << spun.err;
+  EXPECT_GT(json::parse(spun.out)["length"].get<double>(), 999999 / 2.0);
+  EXPECT_LT(std::filesystem::file_size(dir / "a.svg"), std::uintmax_t{25} << 20);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HostilePlan, ThreeNodesAndNoPath) {
   const auto run = run_regrasp(
       "plan --backend sampled --grasps 20 --nodes 3 --start 15,20,0 --goal 85,20,0 "
@@ -501,6 +519,54 @@ std::map<std::string, std::string> files_in(const std::filesystem::path& dir) {
   for (const auto& e : std::filesystem::directory_iterator(dir))
     out[e.path().filename().string()] = test::read_text(e.path());
   return out;
+}
+
+TEST(HostileFiles, MergingACollisionShardWithASamplingShard) {
+  const auto dir = test::scratch("merge_kinds");
+  const std::string d = dir.string();
+  ASSERT_EQ(run_regrasp("study sampling --polygons P1 --radius-factors 25 --runs 1 --grasps 4 --no-timing --shard 1/2 "
+                        "--out '" +
+                        d + "/s'")
+                .status,
+            0);
+  ASSERT_EQ(run_regrasp("study collision --polygons P1 --radius-factors 25 --sds 0.5 --methods Sp --runs 1 --nodes 4 "
+                        "--grasps 4 --shard 2/2 --out '" +
+                        d + "/c'")
+                .status,
+            0);
+  const auto merged = run_regrasp("study merge '" + d + "/s/study-shard-1-of-2.jsonl' '" + d +
+                                  "/c/collision-shard-2-of-2.jsonl' --out '" + d + "/m'");
+  EXPECT_EQ(merged.status, 2);
+  EXPECT_NE(merged.err.find("is not a sampling-study shard as"), std::string::npos) << merged.err;
+  EXPECT_EQ(merged.err.find("unknown key"), std::string::npos) << merged.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileCheckLine, IndicesBeyondTheInt64Range) {
+  // 2^64 - 1 as an edge and 2^63 as a stage: too large, said so — not read as -1 or -2^63.
+  const json a = answer_between_good_lines(R"({"id":"e","query":"grasp","polygon":"P1","radius":{"factor":25},)"
+                                           R"("grasp":[{"edge":18446744073709551615,"lambda":0.5},0.3,0.5,0.7]})");
+  EXPECT_EQ(a["error"], "line 2: grasp[0].edge: 18446744073709551615 is too large (expected an integer index)");
+  const auto explained = run_regrasp(
+      "explain", R"({"query":"regrasp","polygon":"P1","radius":{"factor":25},"method":"sequential","order":[0,1,2,3],)"
+                 R"("from":[0.03,0.30,0.52,0.74],"to":[0.05,0.32,0.55,0.76],"t":0.5,"stage":9223372036854775808})"
+                 "\n");
+  EXPECT_EQ(json::parse(explained.out)["error"],
+            "line 1: stage: 9223372036854775808 is too large (expected an integer)");
+}
+
+TEST(HostileCheckLine, AFarButEmptyMove) {
+  // From (-1e299, -1e299) to (1e299, 1e299) in ±1e300 bounds with nothing in the way: valid,
+  // not "degenerate (a tangency?)" — both ends far from the one obstacle and from the bounds.
+  const json a = json::parse(
+      run_regrasp(
+          "check",
+          R"({"id":"far","query":"move","polygon":"P1","radius":{"factor":25},"grasp":[0.03,0.30,0.52,0.74],)"
+          R"("from":[-1e299,-1e299,0],"to":[1e299,1e299,0],"environment":{"bounds":[[-1e300,-1e300],[1e300,1e300]],)"
+          R"("obstacles":[[[0,5e299],[1,5e299],[0,5.0000001e299]]]}})"
+          "\n")
+          .out);
+  EXPECT_EQ(a["verdict"], "valid") << a;
 }
 
 TEST(HostileOutputs, AConformanceSuiteThatRunsOutOfRoomLeavesTheOldSuiteWhole) {

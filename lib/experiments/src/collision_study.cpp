@@ -435,9 +435,10 @@ std::string raw_collision_text(const CollisionStudySpec& spec, const Shard& shar
 bool is_collision_study(const std::string& text) {
   const std::string first = text.substr(0, text.find('\n'));
   try {
-    const json j = json::parse(first);
+    // The strict reader: a hostile first line (nested 10^5 deep, say) is no collision study.
+    const json j = parse_json(first, "header");
     return j.is_object() && j.contains("study") && j["study"] == "collision";
-  } catch (const json::exception&) {
+  } catch (const InputError&) {
     return false;
   }
 }

@@ -27,6 +27,14 @@ Rational rational_from_json(const nlohmann::json& value, std::string_view what) 
   throw InputError(std::string(what) + ": expected a number or an exact number string, got " + type_name(value));
 }
 
+std::int64_t integer_from_json(const nlohmann::json& value, std::string_view what, std::string_view expected) {
+  if (!value.is_number_integer()) throw InputError(std::string(what) + ": expected " + std::string(expected));
+  if (value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+    throw InputError(std::string(what) + ": " + value.dump() + " is too large (expected " + std::string(expected) +
+                     ")");
+  return value.get<std::int64_t>();
+}
+
 namespace {
 
 // The digits of the first string under `value` over `max_digits` (0 if none), its path below
@@ -127,8 +135,7 @@ Grasp grasp_from_json(const nlohmann::json& value, const ConvexPolygon& polygon,
       continue;
     }
     auto integer = [&](const char* key) -> long {
-      if (!v[key].is_number_integer()) throw InputError(here + "." + key + ": expected an integer index");
-      return static_cast<long>(v[key].get<std::int64_t>());
+      return static_cast<long>(integer_from_json(v[key], here + "." + key, "an integer index"));
     };
     if (v.contains("edge") && v.contains("lambda") && v.size() == 2) {
       g[i] = FingerPosition::on_edge(polygon, integer("edge"), rational_from_json(v["lambda"], here + ".lambda"), here);
@@ -150,8 +157,7 @@ std::array<int, 4> permutation_from_json(const nlohmann::json& value, std::strin
     throw InputError(std::string(what) + ": expected an array of the four finger indices 0-3");
   std::array<int, 4> p{};
   for (std::size_t i = 0; i < 4; ++i) {
-    if (!value[i].is_number_integer()) throw InputError(at(what, i) + ": expected an integer finger index 0-3");
-    const auto k = value[i].get<std::int64_t>();
+    const std::int64_t k = integer_from_json(value[i], at(what, i), "an integer finger index 0-3");
     if (k < 0 || k > 3) throw InputError(at(what, i) + ": " + std::to_string(k) + " is not a finger index 0-3");
     p[i] = static_cast<int>(k);
   }

@@ -422,8 +422,7 @@ json Oracle::explain(const json& q) {
   if (sgn(t) < 0 || t > 1) throw InputError("t: " + to_string(t) + " is not in [0, 1]");
   long stage_index = 0;
   if (q.contains("stage")) {
-    if (!q["stage"].is_number_integer()) throw InputError("stage: expected an integer");
-    stage_index = q["stage"].get<long>();
+    stage_index = static_cast<long>(integer_from_json(q["stage"], "stage", "an integer"));
     const long stages = r.method == Method::parallel ? 1 : 4;
     if (stage_index < 0 || stage_index >= stages)
       throw InputError("stage: " + std::to_string(stage_index) + " is not a stage of this regrasp (" +

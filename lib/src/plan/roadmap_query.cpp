@@ -35,6 +35,9 @@ std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<Pa
                                    int per_regrasp, Interpolation rotation) {
   std::vector<PathFrame> frames;
   std::array<int, 4> who{0, 1, 2, 3};
+  double distance = 0;
+  for (const PathStep& s : steps) distance += placement_distance(s.from, s.to, rotation);
+  if (distance * per_unit > kMaxDistanceFrames) per_unit = kMaxDistanceFrames / distance;
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const PathStep& s = steps[k];
     const double moving = std::ceil(placement_distance(s.from, s.to, rotation) * per_unit);

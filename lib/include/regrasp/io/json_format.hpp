@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -19,6 +20,10 @@ namespace regrasp {
 /// A JSON number (its exact binary double) or a string "p/q", "-1.25", "3e-2" (that exact
 /// rational). Throws InputError naming `what` for anything else or a non-finite number.
 Rational rational_from_json(const nlohmann::json& value, std::string_view what);
+
+/// A JSON integer as an int64: InputError naming `what` ("`what`: expected `expected`") for another
+/// value, and for an integer beyond the int64 range (2^63 is not read as -2^63).
+std::int64_t integer_from_json(const nlohmann::json& value, std::string_view what, std::string_view expected);
 
 /// InputError naming the first string under `value` (keys "id" left out) whose number would
 /// have more than `max_digits` digits (decimal_size): "polygon.vertices[3][0]: an exact number of

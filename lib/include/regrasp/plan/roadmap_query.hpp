@@ -40,8 +40,13 @@ struct PathFrame {
   std::array<int, 4> who{0, 1, 2, 3};
   std::size_t step = 0;
 };
+/// The most frames path_frames gives for the distance moved (an animation of a path of length
+/// 5·10^307, a start turned 10^308 radians, would otherwise be written frame by frame).
+inline constexpr double kMaxDistanceFrames = 20000;
+
 /// The path's states at every step's start and then evenly in t: at least `per_unit` per unit
-/// of placement distance and `per_regrasp` per regrasp; the last frame is the path's end.
+/// of placement distance (fewer, evenly, where the whole path would take more than
+/// kMaxDistanceFrames) and `per_regrasp` per regrasp; the last frame is the path's end.
 std::vector<PathFrame> path_frames(const GraspGraph& graph, const std::vector<PathStep>& steps, double per_unit,
                                    int per_regrasp, Interpolation rotation = Interpolation::direct);
 
