@@ -62,6 +62,15 @@ TEST(SimplePolygon, VerticalEdgesCrossingAHorizontalOne) {
   EXPECT_EQ(*m, std::make_pair(std::size_t{0}, std::size_t{3}));
 }
 
+TEST(SimplePolygon, ACrossingFoundOnlyWhenTheEdgesBetweenLeave) {
+  // Edges 0 (0,0)-(20,10) and 2 (20,0)-(0,10) cross at (10, 5), but from x = 0 to x = 3 edges 5
+  // and 4 lie between them: they become neighbours in the sweep only when edge 5 leaves at
+  // (3, 5), and no later event compares them.
+  const auto m = meeting_edges(chain({{0, 0}, {20, 10}, {20, 0}, {0, 10}, {1, 5}, {3, 5}}));
+  ASSERT_TRUE(m);
+  EXPECT_EQ(*m, std::make_pair(std::size_t{0}, std::size_t{2}));
+}
+
 TEST(SimplePolygon, RepeatedVertexNamesTheFirstRepeat) {
   const auto r = repeated_vertex(chain({{0, 0}, {4, 0}, {1, 1}, {4, 0}, {0, 4}, {1, 1}}));
   ASSERT_TRUE(r);
