@@ -55,6 +55,7 @@ add_executable(regrasp_unit_tests
   unit/model/form_closure_test.cpp
   unit/model/interruption_test.cpp
   unit/model/offset_boundary_test.cpp
+  unit/model/positive_span_test.cpp
   unit/model/random_polygon_test.cpp
   unit/model/rational_test.cpp
   unit/model/regrasp_motion_test.cpp
