@@ -4,6 +4,9 @@
 #include <array>
 #include <numeric>
 #include <set>
+#include <string>
+
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
 
@@ -64,6 +67,29 @@ bool segments_meet(const RationalPoint& a, const RationalPoint& b, const Rationa
            std::min(p.y, q.y) <= r.y && r.y <= std::max(p.y, q.y);
   };
   return on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b);
+}
+
+void validate_simple_polygon(const std::vector<RationalPoint>& v, std::string_view what) {
+  const std::string w(what);
+  const std::size_t n = v.size();
+  auto vertex = [&](std::size_t i) {
+    return "vertex " + std::to_string(i) + " (" + to_message_string(v[i].x) + ", " + to_message_string(v[i].y) + ")";
+  };
+  if (n < 3) throw InputError(w + ": needs at least 3 vertices, got " + std::to_string(n));
+  if (const auto r = repeated_vertex(v))
+    throw InputError(w + ": " + vertex(r->second) + " repeats vertex " + std::to_string(r->first));
+  for (std::size_t i = 0; i < n; ++i)
+    if (orientation(v[(i + n - 1) % n], v[i], v[(i + 1) % n]) == 0)
+      throw InputError(w + ": " + vertex(i) + " is collinear with its neighbours, vertices " +
+                       std::to_string((i + n - 1) % n) + " and " + std::to_string((i + 1) % n) + "; remove it");
+  // Simple first: the signed area of a self-crossing chain says nothing about its orientation.
+  if (const auto m = meeting_edges(v))
+    throw InputError(w + ": edges " + std::to_string(m->first) + " and " + std::to_string(m->second) +
+                     " cross or touch; a polygon must be simple");
+  Rational twice_area = 0;
+  for (std::size_t i = 0; i < n; ++i) twice_area += v[i].x * v[(i + 1) % n].y - v[i].y * v[(i + 1) % n].x;
+  if (sgn(twice_area) < 0)
+    throw InputError(w + ": the vertices are listed clockwise; list them counter-clockwise (reverse the order)");
 }
 
 std::optional<std::pair<std::size_t, std::size_t>> repeated_vertex(const std::vector<RationalPoint>& v) {

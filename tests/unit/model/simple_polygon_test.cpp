@@ -7,6 +7,9 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <string>
+
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
 namespace {
@@ -93,6 +96,48 @@ TEST(SimplePolygon, TenThousandVerticesAreDecidedAtOnce) {
   // Moving one tooth's top into its neighbour makes two edges cross.
   v[4 * 1000 + 3].x = Rational(2 * 1000 + 4);
   EXPECT_TRUE(meeting_edges(v));
+}
+
+// The message validate_simple_polygon gives, or "" for a polygon it accepts.
+std::string refusal(const std::vector<RationalPoint>& v) {
+  try {
+    validate_simple_polygon(v, "polygon");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SimplePolygon, ValidationAcceptsAUAndNamesWhatIsWrongOtherwise) {
+  const auto u = chain({{0, 0}, {6, 0}, {6, 5}, {4, 5}, {4, 2}, {2, 2}, {2, 5}, {0, 5}});
+  EXPECT_EQ(refusal(u), "");
+  EXPECT_EQ(refusal(std::vector<RationalPoint>(u.rbegin(), u.rend())),
+            "polygon: the vertices are listed clockwise; list them counter-clockwise (reverse the order)");
+  EXPECT_EQ(refusal(chain({{0, 0}, {4, 4}, {4, 0}, {0, 4}})),
+            "polygon: edges 0 and 2 cross or touch; a polygon must be simple");
+  EXPECT_EQ(refusal(chain({{0, 0}, {4, 0}, {4, 4}, {4, 0}, {0, 4}})), "polygon: vertex 3 (4, 0) repeats vertex 1");
+  EXPECT_EQ(refusal(chain({{0, 0}, {2, 0}, {4, 0}, {0, 4}})),
+            "polygon: vertex 1 (2, 0) is collinear with its neighbours, vertices 0 and 2; remove it");
+  EXPECT_EQ(refusal(chain({{0, 0}, {1, 0}})), "polygon: needs at least 3 vertices, got 2");
+}
+
+TEST(SimplePolygon, ATenThousandVertexCombIsValidated) {
+  // Counter-clockwise: the bottom left to right, up the right end, then from right to left down
+  // and up between teeth of width 1 (gaps down to y = 10), and back down the left end.
+  const long width = 4999;
+  std::vector<RationalPoint> v{
+      {Rational(0), Rational(0)}, {Rational(width), Rational(0)}, {Rational(width), Rational(20)}};
+  for (long x = width - 1; x >= 1; --x) {
+    const bool down = (width - 1 - x) % 2 == 0;
+    v.push_back({Rational(x), Rational(down ? 20 : 10)});
+    v.push_back({Rational(x), Rational(down ? 10 : 20)});
+  }
+  v.push_back({Rational(0), Rational(20)});
+  ASSERT_EQ(v.size(), 10000u);
+  EXPECT_EQ(refusal(v), "");
+  // One gap's floor pushed below the bottom edge: its walls cross it.
+  v[3 + 2 * 1000 + 1].y = Rational(-1);
+  EXPECT_NE(refusal(v).find("cross or touch"), std::string::npos) << refusal(v);
 }
 
 RC_GTEST_PROP(SimplePolygon, TheSweepAgreesWithAllPairs, ()) {

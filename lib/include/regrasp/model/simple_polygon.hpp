@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -22,6 +23,13 @@ std::optional<std::pair<std::size_t, std::size_t>> repeated_vertex(const std::ve
 /// meet at their common vertex only: then nullopt means `v` is a simple polygon. Which pair is
 /// named when several meet is the sweep's first find (a pair, not all of them).
 std::optional<std::pair<std::size_t, std::size_t>> meeting_edges(const std::vector<RationalPoint>& v);
+
+/// Validates `v` as a simple polygon listed counter-clockwise (the polygons the oracle is to take
+/// beside convex ones, docs/model.md §3's note): at least 3 vertices, none repeated, none
+/// collinear with its two neighbours, no two edges meeting but neighbours at their shared vertex,
+/// and counter-clockwise (by its exact signed area, once it is known to be simple). InputError
+/// naming `what` and the vertex or the two edges at fault, in that order of checks. O(n log n).
+void validate_simple_polygon(const std::vector<RationalPoint>& v, std::string_view what);
 
 /// Whether the closed segments ab and cd have a point in common (exact).
 bool segments_meet(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c, const RationalPoint& d);
