@@ -1,4 +1,4 @@
-// Seeded random convex polygons (lib/include/regrasp/model/random_polygon.hpp) and the shared
+// Seeded random convex and simple polygons (lib/include/regrasp/model/random_polygon.hpp) and the shared
 // deterministic work loop (parallel_for.hpp).
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 
 #include "regrasp/plan/parallel_for.hpp"
 #include "regrasp/model/random_polygon.hpp"
+#include "regrasp/model/simple_polygon.hpp"
 
 namespace regrasp {
 namespace {
@@ -35,6 +36,28 @@ TEST(RandomConvexPolygon, IsValidOnTheGridWithLongEnoughEdgesAndRepeatsForASeed)
     }
   }
   EXPECT_EQ(sizes_seen, 7);  // every size from 4 to 10 occurs in 200 draws
+}
+
+TEST(RandomSimplePolygon, IsSimpleNotConvexOnTheGridAndRepeatsForASeed) {
+  std::vector<bool> seen(13, false);
+  for (std::uint64_t k = 0; k < 200; ++k) {
+    Rng rng = Rng::stream(7, k), again = Rng::stream(7, k);
+    const std::vector<RationalPoint> v = random_simple_polygon(rng);
+    EXPECT_EQ(v, random_simple_polygon(again)) << k;
+    EXPECT_NO_THROW(validate_simple_polygon(v, "drawn")) << k;
+    ASSERT_GE(v.size(), 5u);
+    ASSERT_LE(v.size(), 12u);
+    seen[v.size()] = true;
+    int reflex = 0;
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      reflex += orientation(v[(i + n - 1) % n], v[i], v[(i + 1) % n]) < 0;
+      EXPECT_EQ(v[i].x * 1024, Rational(mpz_class(v[i].x * 1024))) << "on the 2^-10 grid";
+      EXPECT_GE(std::hypot(to_double(v[(i + 1) % n].x - v[i].x), to_double(v[(i + 1) % n].y - v[i].y)), 0.05);
+    }
+    EXPECT_GE(reflex, 1) << k;
+  }
+  for (std::size_t n = 5; n <= 12; ++n) EXPECT_TRUE(seen[n]) << n << " vertices never drawn";
 }
 
 TEST(ParallelFor, VisitsEveryIndexOnceForAnyThreadCountAndReportsTheEnd) {
