@@ -39,6 +39,7 @@ add_library(regrasp_core
   src/model/convex_polygon.cpp
   src/model/environment.cpp
   src/model/obstacle_index.cpp
+  src/model/finger_locus.cpp
   src/model/finger_mapping.cpp
   src/model/finger_radius.cpp
   src/model/finger_state.cpp

@@ -1,0 +1,49 @@
+// The finger locus Γ of a simple polygon, in double precision: the outer boundary of P ⊕ D_r,
+// the curve a finger's centre follows (the offset boundary of §2, generalised; docs/model.md §3's
+// note on simple polygons). Pieces of offset segments and of arcs about convex vertices, in
+// order; where two pieces meet at a corner, a notch — the disc touching P at two points. A
+// pocket whose mouth is narrower than 2r is closed off: its pieces bound a hole of P ⊕ D_r, not
+// Γ. The first step of the oracle's simple polygons (issue 32): the sampled reading, and the
+// reference the exact construction is to be checked against; not yet taken by the oracle.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "regrasp/model/vec2.hpp"
+
+namespace regrasp {
+
+/// One piece of Γ: part of the offset segment of edge `feature` (λ from `from` to `to` along the
+/// edge, increasing), or part of the arc of radius r about vertex `feature` (angle from `from`
+/// to `to`, counter-clockwise, to > from).
+struct LocusPiece {
+  enum class Kind { segment, arc };
+  Kind kind;
+  std::size_t feature;
+  double from, to;
+  Vec2 start, end;
+  double length;
+};
+
+/// Γ from its origin, counter-clockwise: the pieces in order, each starting where the previous
+/// one ends (the last ending where the first starts).
+struct FingerLocus {
+  std::vector<LocusPiece> pieces;
+  /// The pieces k that start at a notch: a corner of Γ between piece k − 1 and piece k, where
+  /// the disc touches P at the two features at once.
+  std::vector<std::size_t> notches;
+  double length = 0;
+};
+
+/// Γ of the simple counter-clockwise polygon `vertices` (validated: validate_simple_polygon) at
+/// finger radius r > 0. The origin is the start of the first piece on the offset segment of the
+/// lowest-numbered edge that has one, at its smallest λ. Points closer than a relative 10^-9 of
+/// the polygon's size are taken to coincide (double precision: a mouth within that of 2r wide is
+/// read either way). O(n²) in the number of vertices.
+FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r);
+
+/// The point of piece `p` at its own parameter (λ on a segment, the angle on an arc).
+Vec2 locus_point(const std::vector<Vec2>& vertices, double r, const LocusPiece& p, double at);
+
+}  // namespace regrasp

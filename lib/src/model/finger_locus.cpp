@@ -1,0 +1,223 @@
+#include "regrasp/model/finger_locus.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace regrasp {
+
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+struct Polygon {
+  const std::vector<Vec2>& v;
+  double r;
+  double tol;  // lengths this close are one
+  std::size_t size() const { return v.size(); }
+  Vec2 at(std::size_t i) const { return v[i % v.size()]; }
+  Vec2 edge(std::size_t i) const { return at(i + 1) - at(i); }
+  // The unit outward normal of edge i (the polygon counter-clockwise: the edge's right side).
+  Vec2 outward(std::size_t i) const {
+    const Vec2 e = edge(i);
+    return (1 / norm(e)) * Vec2{e.y, -e.x};
+  }
+  bool convex(std::size_t j) const { return cross(edge(j + v.size() - 1), edge(j)) > 0; }
+};
+
+double segment_distance(Vec2 q, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double u = std::clamp(dot(q - a, d) / squared_norm(d), 0.0, 1.0);
+  return norm(q - (a + u * d));
+}
+
+// Whether q is inside the polygon (crossing number; the boundary itself is never asked).
+bool inside(const Polygon& p, Vec2 q) {
+  bool in = false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 a = p.at(i), b = p.at(i + 1);
+    if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x)) in = !in;
+  }
+  return in;
+}
+
+// Whether a finger centred at q lies on ∂(P ⊕ D_r): outside P and nowhere nearer than r.
+bool free_centre(const Polygon& p, Vec2 q) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (segment_distance(q, p.at(i), p.at(i + 1)) < p.r - p.tol) return false;
+  return !inside(p, q);
+}
+
+// The parameters u in (0, 1) where the segment a + u d meets the line through c with unit
+// normal n, and the circle about c of radius r.
+void line_meets(Vec2 a, Vec2 d, Vec2 c, Vec2 n, std::vector<double>& out) {
+  const double den = dot(d, n);
+  if (den != 0) out.push_back(dot(c - a, n) / den);
+}
+void circle_meets(Vec2 a, Vec2 d, Vec2 c, double r, std::vector<double>& out) {
+  const Vec2 f = a - c;
+  const double A = squared_norm(d), B = 2 * dot(f, d), C = squared_norm(f) - r * r, disc = B * B - 4 * A * C;
+  if (disc < 0) return;
+  out.push_back((-B - std::sqrt(disc)) / (2 * A));
+  out.push_back((-B + std::sqrt(disc)) / (2 * A));
+}
+// The angles where the circle about o of radius r meets the line through c with unit normal n,
+// and the circle about c of radius r.
+void arc_line_meets(Vec2 o, double r, Vec2 c, Vec2 n, std::vector<double>& out) {
+  // n · (o + r (cos φ, sin φ) − c) = 0:  r (n_x cos φ + n_y sin φ) = n · (c − o).
+  const double k = dot(n, c - o) / r;
+  if (std::fabs(k) > 1) return;
+  const double base = std::atan2(n.y, n.x), spread = std::acos(k);
+  out.push_back(base - spread);
+  out.push_back(base + spread);
+}
+void arc_circle_meets(Vec2 o, double r, Vec2 c, std::vector<double>& out) {
+  const Vec2 d = c - o;
+  const double dist = norm(d);
+  if (dist == 0 || dist > 2 * r) return;
+  const double base = std::atan2(d.y, d.x), spread = std::acos(dist / (2 * r));
+  out.push_back(base - spread);
+  out.push_back(base + spread);
+}
+
+// The free parts of one candidate piece (an offset segment or a convex vertex's arc): its
+// parameter range cut where it meets another edge's capsule boundary, each part kept when its
+// middle is a free centre.
+std::vector<LocusPiece> free_parts(const Polygon& p, LocusPiece candidate) {
+  std::vector<double> cuts{candidate.from, candidate.to};
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec2 a = p.at(k), b = p.at(k + 1), n = p.outward(k);
+    std::vector<double> at;
+    if (candidate.kind == LocusPiece::Kind::segment) {
+      const Vec2 s = p.at(candidate.feature) + p.r * p.outward(candidate.feature);
+      const Vec2 d = p.edge(candidate.feature);
+      line_meets(s, d, a + p.r * n, n, at);
+      line_meets(s, d, a - p.r * n, n, at);
+      circle_meets(s, d, a, p.r, at);
+      circle_meets(s, d, b, p.r, at);
+    } else {
+      const Vec2 o = p.at(candidate.feature);
+      arc_line_meets(o, p.r, a + p.r * n, n, at);
+      arc_line_meets(o, p.r, a - p.r * n, n, at);
+      arc_circle_meets(o, p.r, a, at);
+      arc_circle_meets(o, p.r, b, at);
+      // Angles into the arc's own turn [from, from + 2π).
+      for (double& phi : at) phi = candidate.from + std::fmod(std::fmod(phi - candidate.from, kTwoPi) + kTwoPi, kTwoPi);
+    }
+    for (const double u : at)
+      if (u > candidate.from && u < candidate.to) cuts.push_back(u);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<LocusPiece> parts;
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    LocusPiece part = candidate;
+    part.from = cuts[k], part.to = cuts[k + 1];
+    if (part.to - part.from <= 0) continue;
+    if (!free_centre(p, locus_point(p.v, p.r, part, (part.from + part.to) / 2))) continue;
+    // Consecutive free parts of one candidate are one piece.
+    if (!parts.empty() && parts.back().to == part.from)
+      parts.back().to = part.to;
+    else
+      parts.push_back(part);
+  }
+  for (LocusPiece& part : parts) {
+    part.start = locus_point(p.v, p.r, part, part.from);
+    part.end = locus_point(p.v, p.r, part, part.to);
+    part.length = part.kind == LocusPiece::Kind::arc ? p.r * (part.to - part.from)
+                                                     : (part.to - part.from) * norm(p.edge(part.feature));
+  }
+  return parts;
+}
+
+// The closed chains the free parts make, each part followed by the one starting where it ends.
+std::vector<std::vector<LocusPiece>> chains(std::vector<LocusPiece> parts, double tol) {
+  std::vector<std::vector<LocusPiece>> out;
+  std::vector<bool> used(parts.size(), false);
+  for (std::size_t first = 0; first < parts.size(); ++first) {
+    if (used[first]) continue;
+    std::vector<LocusPiece> chain{parts[first]};
+    used[first] = true;
+    for (;;) {
+      std::optional<std::size_t> next;
+      double best = tol;
+      for (std::size_t k = 0; k < parts.size(); ++k)
+        if (!used[k] && norm(parts[k].start - chain.back().end) <= best)
+          best = norm(parts[k].start - chain.back().end), next = k;
+      if (!next) break;
+      used[*next] = true;
+      chain.push_back(parts[*next]);
+    }
+    out.push_back(std::move(chain));
+  }
+  return out;
+}
+
+double twice_area(const std::vector<LocusPiece>& chain) {
+  double a = 0;
+  for (const LocusPiece& piece : chain) a += cross(piece.start, piece.end);
+  return a;
+}
+
+}  // namespace
+
+Vec2 locus_point(const std::vector<Vec2>& vertices, double r, const LocusPiece& piece, double at) {
+  const Polygon p{vertices, r, 0};
+  if (piece.kind == LocusPiece::Kind::segment)
+    return p.at(piece.feature) + at * p.edge(piece.feature) + r * p.outward(piece.feature);
+  return p.at(piece.feature) + r * Vec2{std::cos(at), std::sin(at)};
+}
+
+FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {
+  double size = 0;
+  for (const Vec2& v : vertices) size = std::max({size, std::fabs(v.x), std::fabs(v.y)});
+  const Polygon p{vertices, r, 1e-9 * (size + r)};
+  const std::size_t n = vertices.size();
+  std::vector<LocusPiece> parts;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const LocusPiece& part : free_parts(p, {LocusPiece::Kind::segment, i, 0, 1, {}, {}, 0})) parts.push_back(part);
+    const std::size_t j = (i + 1) % n;  // the arc at the edge's end vertex, from its normal to the next
+    if (!p.convex(j)) continue;
+    const Vec2 from = p.outward(i), to = p.outward(j);
+    const double start = std::atan2(from.y, from.x);
+    double turn = std::atan2(cross(from, to), dot(from, to));
+    for (const LocusPiece& part : free_parts(p, {LocusPiece::Kind::arc, j, start, start + turn, {}, {}, 0}))
+      parts.push_back(part);
+  }
+  // Γ is the chain that turns counter-clockwise round everything (the holes' chains turn the
+  // other way, or enclose less): the one of greatest signed area.
+  std::vector<std::vector<LocusPiece>> all = chains(std::move(parts), 100 * p.tol);
+  FingerLocus locus;
+  if (all.empty()) return locus;
+  std::vector<LocusPiece>& outer = *std::max_element(
+      all.begin(), all.end(), [](const auto& a, const auto& b) { return twice_area(a) < twice_area(b); });
+  // From the origin: the segment piece of the lowest edge, at its smallest λ.
+  std::size_t origin = 0;
+  for (std::size_t k = 0; k < outer.size(); ++k) {
+    const LocusPiece &c = outer[k], &o = outer[origin];
+    const bool better_o = o.kind == LocusPiece::Kind::segment;
+    const bool better_c = c.kind == LocusPiece::Kind::segment;
+    if (better_c && (!better_o || c.feature < o.feature || (c.feature == o.feature && c.from < o.from))) origin = k;
+  }
+  std::rotate(outer.begin(), outer.begin() + static_cast<long>(origin), outer.end());
+  locus.pieces = std::move(outer);
+  for (std::size_t k = 0; k < locus.pieces.size(); ++k) {
+    locus.length += locus.pieces[k].length;
+    // A corner: the incoming and outgoing directions differ (segments and arcs meet tangentially
+    // only where the arc continues its own edge's offset).
+    const LocusPiece& before = locus.pieces[(k + locus.pieces.size() - 1) % locus.pieces.size()];
+    const LocusPiece& piece = locus.pieces[k];
+    auto direction = [&](const LocusPiece& q, bool at_end) {
+      if (q.kind == LocusPiece::Kind::segment) {
+        const Vec2 e = p.edge(q.feature);
+        return (1 / norm(e)) * e;
+      }
+      const double phi = at_end ? q.to : q.from;
+      return Vec2{-std::sin(phi), std::cos(phi)};
+    };
+    if (std::fabs(cross(direction(before, true), direction(piece, false))) > 1e-7) locus.notches.push_back(k);
+  }
+  return locus;
+}
+
+}  // namespace regrasp

@@ -1,0 +1,163 @@
+// The finger locus Γ of a simple polygon in double precision (finger_locus.hpp): hand-computed
+// lengths and notches on a square and a U (a pocket open and closed off), and on random simple
+// polygons the offset of CGAL's own Minkowski-sum package (approximated_offset_2): the same
+// length and the same notches.
+#include "regrasp/model/finger_locus.hpp"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Gps_circle_segment_traits_2.h>
+#include <CGAL/approximated_offset_2.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#include "regrasp/model/random.hpp"
+#include "regrasp/model/random_polygon.hpp"
+
+namespace regrasp {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+std::vector<Vec2> u_shape() { return {{0, 0}, {6, 0}, {6, 5}, {4, 5}, {4, 2}, {2, 2}, {2, 5}, {0, 5}}; }
+
+// Γ is closed and each piece starts where the one before ends, at distance r from the polygon.
+void expect_closed(const FingerLocus& g) {
+  ASSERT_FALSE(g.pieces.empty());
+  for (std::size_t k = 0; k < g.pieces.size(); ++k) {
+    const LocusPiece& before = g.pieces[(k + g.pieces.size() - 1) % g.pieces.size()];
+    EXPECT_LT(norm(g.pieces[k].start - before.end), 1e-9) << k;
+  }
+}
+
+TEST(FingerLocus, ASquareIsItsOffsetBoundary) {
+  const std::vector<Vec2> square{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const FingerLocus g = finger_locus(square, 0.5);
+  expect_closed(g);
+  EXPECT_EQ(g.pieces.size(), 8u);
+  EXPECT_TRUE(g.notches.empty());
+  EXPECT_NEAR(g.length, 16 + 2 * pi * 0.5, 1e-12);
+  // The origin: edge 0's offset segment at λ = 0, v_0 + r o_0.
+  EXPECT_EQ(g.pieces[0].kind, LocusPiece::Kind::segment);
+  EXPECT_EQ(g.pieces[0].feature, 0u);
+  EXPECT_NEAR(g.pieces[0].start.x, 0, 1e-15);
+  EXPECT_NEAR(g.pieces[0].start.y, -0.5, 1e-15);
+}
+
+TEST(FingerLocus, AUWithAWidePocketHasANotchAtEachReflexCorner) {
+  // r = 0.4 in a pocket 2 wide: the offsets of the pocket's walls and floor meet at the two
+  // reflex corners (4, 2) and (2, 2), at (3.6, 2.4) and (2.4, 2.4). Edges 6 + 5 + 2 + 2.6 + 1.2
+  // + 2.6 + 2 + 5 of offset segments and six quarter turns of arc.
+  const FingerLocus g = finger_locus(u_shape(), 0.4);
+  expect_closed(g);
+  EXPECT_NEAR(g.length, 26.4 + 6 * (pi / 2) * 0.4, 1e-9);
+  ASSERT_EQ(g.notches.size(), 2u);
+  EXPECT_NEAR(g.pieces[g.notches[0]].start.x, 3.6, 1e-12);
+  EXPECT_NEAR(g.pieces[g.notches[0]].start.y, 2.4, 1e-12);
+  EXPECT_NEAR(g.pieces[g.notches[1]].start.x, 2.4, 1e-12);
+}
+
+TEST(FingerLocus, AUWhosePocketMouthIsNarrowerThan2rIsClosedOff) {
+  // r = 1.2 over a mouth 2 wide: the arcs about the mouth's corners (4, 5) and (2, 5) meet at
+  // (3, 5 + √(1.44 − 1)); nothing of the pocket is on Γ.
+  const double r = 1.2, h = std::sqrt(r * r - 1), spread = std::atan2(h, 1);
+  const FingerLocus g = finger_locus(u_shape(), r);
+  expect_closed(g);
+  EXPECT_NEAR(g.length, 20 + 2 * r * (pi / 2 - spread) + 4 * (pi / 2) * r, 1e-9);
+  ASSERT_EQ(g.notches.size(), 1u);
+  EXPECT_NEAR(g.pieces[g.notches[0]].start.x, 3, 1e-12);
+  EXPECT_NEAR(g.pieces[g.notches[0]].start.y, 5 + h, 1e-12);
+  for (const LocusPiece& p : g.pieces)
+    if (p.kind == LocusPiece::Kind::segment) {
+      EXPECT_TRUE(p.feature < 3 || p.feature > 5) << "edge " << p.feature;
+    }
+}
+
+// CGAL's offset: the outer boundary's length (segments and arcs of its circles) and its corners.
+struct CgalOffset {
+  double length = 0;
+  std::size_t corners = 0;
+};
+
+CgalOffset cgal_offset(const std::vector<Vec2>& vertices, double r) {
+  using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+  CGAL::Polygon_2<Kernel> polygon;
+  for (const Vec2& v : vertices) polygon.push_back(Kernel::Point_2(v.x, v.y));
+  const auto offset = CGAL::approximated_offset_2(polygon, r, 1e-12);
+  const auto& outer = offset.outer_boundary();
+  CgalOffset out;
+  // Each x-monotone curve's length and its tangents at both ends, in the boundary's order.
+  std::vector<std::pair<Vec2, Vec2>> tangents;
+  for (auto c = outer.curves_begin(); c != outer.curves_end(); ++c) {
+    const Vec2 a{CGAL::to_double(c->source().x()), CGAL::to_double(c->source().y())};
+    const Vec2 b{CGAL::to_double(c->target().x()), CGAL::to_double(c->target().y())};
+    if (c->is_linear()) {
+      out.length += norm(b - a);
+      tangents.push_back({(1 / norm(b - a)) * (b - a), (1 / norm(b - a)) * (b - a)});
+      continue;
+    }
+    const auto& circle = c->supporting_circle();
+    const Vec2 o{CGAL::to_double(circle.center().x()), CGAL::to_double(circle.center().y())};
+    const double radius = std::sqrt(CGAL::to_double(circle.squared_radius()));
+    const bool ccw = c->orientation() == CGAL::COUNTERCLOCKWISE;
+    double turn = std::atan2(cross(a - o, b - o), dot(a - o, b - o));
+    if (ccw && turn < 0) turn += 2 * pi;
+    if (!ccw && turn > 0) turn -= 2 * pi;
+    out.length += radius * std::fabs(turn);
+    auto tangent = [&](Vec2 p) {
+      const Vec2 d = (1 / radius) * (p - o);
+      return ccw ? Vec2{-d.y, d.x} : Vec2{d.y, -d.x};
+    };
+    tangents.push_back({tangent(a), tangent(b)});
+  }
+  for (std::size_t k = 0; k < tangents.size(); ++k)
+    out.corners +=
+        std::fabs(cross(tangents[(k + tangents.size() - 1) % tangents.size()].second, tangents[k].first)) > 1e-6;
+  return out;
+}
+
+TEST(FingerLocus, AgreesWithCgalsOffsetOnRandomSimplePolygons) {
+  // Not vacuous: notches on most of them, and pockets closing as r grows (fewer notches).
+  std::size_t with_notches = 0, closing = 0;
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    Rng rng = Rng::stream(11, k);
+    std::vector<Vec2> v;
+    for (const RationalPoint& p : random_simple_polygon(rng)) v.push_back({to_double(p.x), to_double(p.y)});
+    std::size_t smallest_radius_notches = 0;
+    for (const double r : {0.02, 0.08, 0.2, 0.4}) {
+      const FingerLocus g = finger_locus(v, r);
+      if (r == 0.02) smallest_radius_notches = g.notches.size(), with_notches += !g.notches.empty();
+      if (r == 0.4) closing += g.notches.size() < smallest_radius_notches;
+      expect_closed(g);
+      const CgalOffset c = cgal_offset(v, r);
+      EXPECT_NEAR(g.length, c.length, 1e-6) << "polygon " << k << ", r = " << r;
+      EXPECT_EQ(g.notches.size(), c.corners) << "polygon " << k << ", r = " << r;
+    }
+  }
+  EXPECT_GE(with_notches, 30u);
+  EXPECT_GE(closing, 1u);
+  std::cout << with_notches << " of 40 with notches at r = 0.02; " << closing << " with fewer at r = 0.4\n";
+}
+
+TEST(FingerLocus, AgreesWithCgalsOffsetOnPocketsOpenAndClosed) {
+  // A comb of three pockets 1, 2 and 3 wide (depth 4), the U, and a flask (a chamber 4 wide
+  // behind a neck 1 wide), from every pocket open to all closed: a chamber left behind a closed
+  // neck is a hole of the offset, not part of Γ.
+  const std::vector<Vec2> comb{{0, 0}, {12, 0}, {12, 5}, {11, 5}, {11, 1}, {8, 1}, {8, 5}, {7, 5},
+                               {7, 1}, {5, 1},  {5, 5},  {4, 5},  {4, 1},  {3, 1}, {3, 5}, {0, 5}};
+  const std::vector<Vec2> flask{{0, 0}, {10, 0}, {10, 8}, {5.5, 8}, {5.5, 6}, {7, 6},
+                                {7, 2}, {3, 2},  {3, 6},  {4.5, 6}, {4.5, 8}, {0, 8}};
+  for (const auto& shape : {comb, u_shape(), flask})
+    for (const double r : {0.3, 0.7, 1.2, 1.7, 2.5}) {
+      const FingerLocus g = finger_locus(shape, r);
+      expect_closed(g);
+      const CgalOffset c = cgal_offset(shape, r);
+      EXPECT_NEAR(g.length, c.length, 1e-6) << shape.size() << " vertices, r = " << r;
+      EXPECT_EQ(g.notches.size(), c.corners) << shape.size() << " vertices, r = " << r;
+    }
+}
+
+}  // namespace
+}  // namespace regrasp
