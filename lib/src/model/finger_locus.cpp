@@ -5,6 +5,9 @@
 #include <numbers>
 #include <optional>
 
+#include "regrasp/model/positive_span.hpp"
+#include "regrasp/model/wrench.hpp"
+
 namespace regrasp {
 
 namespace {
@@ -166,6 +169,56 @@ Vec2 locus_point(const std::vector<Vec2>& vertices, double r, const LocusPiece& 
   if (piece.kind == LocusPiece::Kind::segment)
     return p.at(piece.feature) + at * p.edge(piece.feature) + r * p.outward(piece.feature);
   return p.at(piece.feature) + r * Vec2{std::cos(at), std::sin(at)};
+}
+
+namespace {
+
+// The contact of a finger centred at `centre` on piece `p`: the foot on its edge, or its vertex.
+LocusContact piece_contact(const std::vector<Vec2>& vertices, double r, const LocusPiece& p, Vec2 centre) {
+  const Vec2 point =
+      p.kind == LocusPiece::Kind::arc ? vertices[p.feature] : centre - r * Polygon{vertices, r, 0}.outward(p.feature);
+  return {point, (1 / r) * (point - centre)};
+}
+
+}  // namespace
+
+LocusState locus_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, double s) {
+  double remaining = std::clamp(s, 0.0, 1.0) * locus.length;
+  std::size_t k = 0;
+  // Within 10^-12 L of a junction the finger is at it (s·L is rounded): the later piece's.
+  const double at_junction = 1e-12 * locus.length;
+  while (k + 1 < locus.pieces.size() && remaining >= locus.pieces[k].length - at_junction)
+    remaining = std::max(0.0, remaining - locus.pieces[k].length), ++k;
+  const LocusPiece& piece = locus.pieces[k];
+  const double along = std::min(remaining / piece.length, 1.0);
+  LocusState st;
+  st.piece = k;
+  st.centre = locus_point(vertices, r, piece, piece.from + along * (piece.to - piece.from));
+  st.contacts.push_back(piece_contact(vertices, r, piece, st.centre));
+  if (remaining <= at_junction && std::find(locus.notches.begin(), locus.notches.end(), k) != locus.notches.end()) {
+    const LocusPiece& before = locus.pieces[(k + locus.pieces.size() - 1) % locus.pieces.size()];
+    st.contacts.insert(st.contacts.begin(), piece_contact(vertices, r, before, st.centre));
+  }
+  return st;
+}
+
+LocusGrasp locus_grasp(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus,
+                       const std::array<double, 4>& s) {
+  std::vector<Wrench> wrenches;
+  std::array<Vec2, 4> centres;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const LocusState st = locus_state(vertices, r, locus, s[i]);
+    centres[i] = st.centre;
+    for (const LocusContact& c : st.contacts)
+      wrenches.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
+  }
+  LocusGrasp out;
+  out.contacts = wrenches.size();
+  out.form_closure = positive_span(wrenches).spans;
+  out.feasible = true;
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j) out.feasible = out.feasible && norm(centres[i] - centres[j]) > 2 * r;
+  return out;
 }
 
 FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {

@@ -13,7 +13,11 @@
 #include <iostream>
 #include <numbers>
 
+#include "regrasp/io/builtin_data.hpp"
+#include "regrasp/model/offset_boundary.hpp"
+#include "regrasp/model/positive_span.hpp"
 #include "regrasp/model/random.hpp"
+#include "regrasp/model/wrench.hpp"
 #include "regrasp/model/random_polygon.hpp"
 
 namespace regrasp {
@@ -73,6 +77,69 @@ TEST(FingerLocus, AUWhosePocketMouthIsNarrowerThan2rIsClosedOff) {
     if (p.kind == LocusPiece::Kind::segment) {
       EXPECT_TRUE(p.feature < 3 || p.feature > 5) << "edge " << p.feature;
     }
+}
+
+TEST(FingerLocus, OnAConvexPolygonItsStatesAreTheOffsetBoundarys) {
+  // P1's vertices: every s gives the centre, contact and normal of OffsetBoundary::state.
+  const ConvexPolygon p1 = *builtin_polygon("P1");
+  const double r = p1.diameter() / 25;
+  const OffsetBoundary boundary(p1, r);
+  const FingerLocus g = finger_locus(p1.vertices(), r);
+  EXPECT_NEAR(g.length, boundary.length(), 1e-12);
+  for (int k = 0; k < 1000; ++k) {
+    const double s = k / 1000.0;
+    const FingerState expected = boundary.state(s);
+    const LocusState got = locus_state(p1.vertices(), r, g, s);
+    ASSERT_EQ(got.contacts.size(), 1u) << s;
+    EXPECT_LT(norm(got.centre - expected.centre), 1e-12) << s;
+    EXPECT_LT(norm(got.contacts[0].point - expected.contact), 1e-12) << s;
+    EXPECT_LT(norm(got.contacts[0].normal - expected.normal), 1e-12) << s;
+  }
+}
+
+TEST(FingerLocus, AFingerAtANotchTouchesBothFeatures) {
+  // The U at r = 0.4: the notch at (3.6, 2.4) touches the pocket's wall x = 4 at (4, 2.4) and its
+  // floor y = 2 at (3.6, 2), pushing right and down.
+  const FingerLocus g = finger_locus(u_shape(), 0.4);
+  double s = 0;
+  for (std::size_t k = 0; k < g.notches[0]; ++k) s += g.pieces[k].length;
+  const LocusState at = locus_state(u_shape(), 0.4, g, s / g.length);
+  EXPECT_LT(norm(at.centre - Vec2{3.6, 2.4}), 1e-12);
+  ASSERT_EQ(at.contacts.size(), 2u);
+  EXPECT_LT(norm(at.contacts[0].point - Vec2{4, 2.4}), 1e-12);
+  EXPECT_LT(norm(at.contacts[0].normal - Vec2{1, 0}), 1e-12);
+  EXPECT_LT(norm(at.contacts[1].point - Vec2{3.6, 2}), 1e-12);
+  EXPECT_LT(norm(at.contacts[1].normal - Vec2{0, -1}), 1e-12);
+  // Just after, one contact: the floor's.
+  const LocusState after = locus_state(u_shape(), 0.4, g, (s + 1e-6) / g.length);
+  ASSERT_EQ(after.contacts.size(), 1u);
+  EXPECT_LT(norm(after.contacts[0].normal - Vec2{0, -1}), 1e-12);
+}
+
+TEST(FingerLocus, AGraspInFormClosureOnlyBecauseAFingerAtANotchPushesAtBothContacts) {
+  // The U at r = 0.4: fingers 1 and 2 under the bottom edge push up, finger 3 on the right side
+  // pushes left; finger 0 at the pocket's notch pushes right on the wall and down on the floor.
+  // Five wrenches span; without either of the notch's two, nothing pushes down or nothing right.
+  const double r = 0.4;
+  const FingerLocus g = finger_locus(u_shape(), r);
+  double notch = 0;
+  for (std::size_t k = 0; k < g.notches[0]; ++k) notch += g.pieces[k].length;
+  const std::array<double, 4> s{notch / g.length, 0, 0.03, 0.35};
+  const LocusGrasp grasp = locus_grasp(u_shape(), r, g, s);
+  EXPECT_TRUE(grasp.form_closure);
+  EXPECT_TRUE(grasp.feasible);
+  EXPECT_EQ(grasp.contacts, 5u);
+  std::vector<Wrench> others;
+  for (std::size_t i = 1; i < 4; ++i)
+    for (const LocusContact& c : locus_state(u_shape(), r, g, s[i]).contacts)
+      others.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
+  ASSERT_EQ(others.size(), 3u);
+  for (const LocusContact& c : locus_state(u_shape(), r, g, s[0]).contacts) {
+    std::vector<Wrench> four = others;
+    four.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
+    EXPECT_FALSE(positive_span(four).spans)
+        << "the notch's contact at (" << c.point.x << ", " << c.point.y << ") alone";
+  }
 }
 
 // CGAL's offset: the outer boundary's length (segments and arcs of its circles) and its corners.

@@ -7,6 +7,7 @@
 // reference the exact construction is to be checked against; not yet taken by the oracle.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -36,6 +37,19 @@ struct FingerLocus {
   double length = 0;
 };
 
+/// One contact point of a finger and its unit inward normal n = (p − c) / r (docs/model.md §3).
+struct LocusContact {
+  Vec2 point, normal;
+};
+
+/// A finger centred on Γ: its centre and every point where it touches the polygon — one on a
+/// piece, both of the features that meet at a notch when it is exactly there.
+struct LocusState {
+  Vec2 centre;
+  std::vector<LocusContact> contacts;
+  std::size_t piece = 0;  // the piece holding the centre (the one that starts there at a junction)
+};
+
 /// Γ of the simple counter-clockwise polygon `vertices` (validated: validate_simple_polygon) at
 /// finger radius r > 0. The origin is the start of the first piece on the offset segment of the
 /// lowest-numbered edge that has one, at its smallest λ. Points closer than a relative 10^-9 of
@@ -45,5 +59,20 @@ FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r);
 
 /// The point of piece `p` at its own parameter (λ on a segment, the angle on an arc).
 Vec2 locus_point(const std::vector<Vec2>& vertices, double r, const LocusPiece& p, double at);
+
+/// The finger at parameter s ∈ [0, 1) of Γ (arc length s·L from the origin, counter-clockwise):
+/// pieces are half-open, so a finger at a junction (within 10^-12 L of it) belongs to the piece
+/// that starts there, and at a notch it has the previous piece's contact and that piece's.
+LocusState locus_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, double s);
+
+/// Four fingers on Γ read in double, as the sampled backend reads a grasp: form closure with every
+/// contact (the wrenches of all contact points positively span R³: positive_span.hpp) and
+/// feasibility (every two centres more than 2r apart, docs/model.md §4).
+struct LocusGrasp {
+  bool form_closure = false, feasible = false;
+  std::size_t contacts = 0;  // all four fingers' contact points
+};
+LocusGrasp locus_grasp(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus,
+                       const std::array<double, 4>& s);
 
 }  // namespace regrasp
