@@ -185,20 +185,24 @@ LocusContact piece_contact(const std::vector<Vec2>& vertices, double r, const Lo
 LocusState locus_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, double s) {
   double remaining = std::clamp(s, 0.0, 1.0) * locus.length;
   std::size_t k = 0;
-  // Within 10^-12 L of a junction the finger is at it (s·L is rounded): the later piece's.
-  const double at_junction = 1e-12 * locus.length;
-  while (k + 1 < locus.pieces.size() && remaining >= locus.pieces[k].length - at_junction)
-    remaining = std::max(0.0, remaining - locus.pieces[k].length), ++k;
+  while (k + 1 < locus.pieces.size() && remaining >= locus.pieces[k].length) remaining -= locus.pieces[k].length, ++k;
   const LocusPiece& piece = locus.pieces[k];
   const double along = std::min(remaining / piece.length, 1.0);
   LocusState st;
   st.piece = k;
   st.centre = locus_point(vertices, r, piece, piece.from + along * (piece.to - piece.from));
   st.contacts.push_back(piece_contact(vertices, r, piece, st.centre));
-  if (remaining <= at_junction && std::find(locus.notches.begin(), locus.notches.end(), k) != locus.notches.end()) {
-    const LocusPiece& before = locus.pieces[(k + locus.pieces.size() - 1) % locus.pieces.size()];
-    st.contacts.insert(st.contacts.begin(), piece_contact(vertices, r, before, st.centre));
-  }
+  return st;
+}
+
+LocusState notch_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, std::size_t notch) {
+  const std::size_t k = locus.notches.at(notch);
+  const LocusPiece& piece = locus.pieces[k];
+  const LocusPiece& before = locus.pieces[(k + locus.pieces.size() - 1) % locus.pieces.size()];
+  LocusState st;
+  st.piece = k;
+  st.centre = piece.start;
+  st.contacts = {piece_contact(vertices, r, before, st.centre), piece_contact(vertices, r, piece, st.centre)};
   return st;
 }
 

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <iostream>
 #include <numbers>
 
@@ -101,18 +103,21 @@ TEST(FingerLocus, AFingerAtANotchTouchesBothFeatures) {
   // The U at r = 0.4: the notch at (3.6, 2.4) touches the pocket's wall x = 4 at (4, 2.4) and its
   // floor y = 2 at (3.6, 2), pushing right and down.
   const FingerLocus g = finger_locus(u_shape(), 0.4);
-  double s = 0;
-  for (std::size_t k = 0; k < g.notches[0]; ++k) s += g.pieces[k].length;
-  const LocusState at = locus_state(u_shape(), 0.4, g, s / g.length);
+  const LocusState at = notch_state(u_shape(), 0.4, g, 0);
   EXPECT_LT(norm(at.centre - Vec2{3.6, 2.4}), 1e-12);
   ASSERT_EQ(at.contacts.size(), 2u);
   EXPECT_LT(norm(at.contacts[0].point - Vec2{4, 2.4}), 1e-12);
   EXPECT_LT(norm(at.contacts[0].normal - Vec2{1, 0}), 1e-12);
   EXPECT_LT(norm(at.contacts[1].point - Vec2{3.6, 2}), 1e-12);
   EXPECT_LT(norm(at.contacts[1].normal - Vec2{0, -1}), 1e-12);
-  // Just after, one contact: the floor's.
+  // Just before and just after, one contact each: the wall's, then the floor's.
+  double s = 0;
+  for (std::size_t k = 0; k < g.notches[0]; ++k) s += g.pieces[k].length;
+  const LocusState before = locus_state(u_shape(), 0.4, g, (s - 1e-6) / g.length);
   const LocusState after = locus_state(u_shape(), 0.4, g, (s + 1e-6) / g.length);
+  ASSERT_EQ(before.contacts.size(), 1u);
   ASSERT_EQ(after.contacts.size(), 1u);
+  EXPECT_LT(norm(before.contacts[0].normal - Vec2{1, 0}), 1e-12);
   EXPECT_LT(norm(after.contacts[0].normal - Vec2{0, -1}), 1e-12);
 }
 
@@ -125,21 +130,50 @@ TEST(FingerLocus, AGraspInFormClosureOnlyBecauseAFingerAtANotchPushesAtBothConta
   double notch = 0;
   for (std::size_t k = 0; k < g.notches[0]; ++k) notch += g.pieces[k].length;
   const std::array<double, 4> s{notch / g.length, 0, 0.03, 0.35};
-  const LocusGrasp grasp = locus_grasp(u_shape(), r, g, s);
-  EXPECT_TRUE(grasp.form_closure);
-  EXPECT_TRUE(grasp.feasible);
-  EXPECT_EQ(grasp.contacts, 5u);
   std::vector<Wrench> others;
   for (std::size_t i = 1; i < 4; ++i)
     for (const LocusContact& c : locus_state(u_shape(), r, g, s[i]).contacts)
       others.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
   ASSERT_EQ(others.size(), 3u);
-  for (const LocusContact& c : locus_state(u_shape(), r, g, s[0]).contacts) {
+  std::vector<Wrench> five = others;
+  for (const LocusContact& c : notch_state(u_shape(), r, g, 0).contacts)
+    five.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
+  EXPECT_TRUE(positive_span(five).spans);
+  // Feasible too: the centres apart (the notch's centre is finger 0's).
+  EXPECT_TRUE(locus_grasp(u_shape(), r, g, {(notch + 1e-9) / g.length, 0, 0.03, 0.35}).feasible);
+  for (const LocusContact& c : notch_state(u_shape(), r, g, 0).contacts) {
     std::vector<Wrench> four = others;
     four.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
     EXPECT_FALSE(positive_span(four).spans)
         << "the notch's contact at (" << c.point.x << ", " << c.point.y << ") alone";
   }
+}
+
+TEST(FingerLocus, ConformanceGraspsAwayFromNotchesAgree) {
+  // The independent implementation's grasps on simple polygons (tests/data/conformance/), those
+  // with no finger at a notch — which side of a notch a double lies on is for the exact locus —
+  // read in double: the same verdict, each with a margin of at least 2.5e-4.
+  std::ifstream cases(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_cases.jsonl"),
+      expected(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_expected.jsonl");
+  std::size_t checked = 0, valid = 0;
+  for (std::string q, e; std::getline(cases, q) && std::getline(expected, e);) {
+    const nlohmann::json query = nlohmann::json::parse(q), answer = nlohmann::json::parse(e);
+    ASSERT_EQ(query["id"], answer["id"]);
+    if (query["query"] != "grasp" || answer["notch"].get<bool>()) continue;
+    std::vector<Vec2> v;
+    for (const auto& p : query["polygon"]) v.push_back({p[0].get<double>(), p[1].get<double>()});
+    double diameter = 0;
+    for (const Vec2& a : v)
+      for (const Vec2& b : v) diameter = std::max(diameter, norm(a - b));
+    const double r = diameter / query["radius"]["factor"].get<double>();
+    const std::array<double, 4> s = query["grasp"].get<std::array<double, 4>>();
+    const LocusGrasp g = locus_grasp(v, r, finger_locus(v, r), s);
+    EXPECT_EQ(g.form_closure && g.feasible ? "valid" : "invalid", answer["verdict"].get<std::string>()) << query["id"];
+    ++checked;
+    valid += answer["verdict"] == "valid";
+  }
+  EXPECT_EQ(checked, 13u);
+  EXPECT_GE(valid, 5u);
 }
 
 // CGAL's offset: the outer boundary's length (segments and arcs of its circles) and its corners.

@@ -43,7 +43,7 @@ struct LocusContact {
 };
 
 /// A finger centred on Γ: its centre and every point where it touches the polygon — one on a
-/// piece, both of the features that meet at a notch when it is exactly there.
+/// piece, both of the features that meet at a notch (notch_state).
 struct LocusState {
   Vec2 centre;
   std::vector<LocusContact> contacts;
@@ -60,12 +60,18 @@ FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r);
 /// The point of piece `p` at its own parameter (λ on a segment, the angle on an arc).
 Vec2 locus_point(const std::vector<Vec2>& vertices, double r, const LocusPiece& p, double at);
 
-/// The finger at parameter s ∈ [0, 1) of Γ (arc length s·L from the origin, counter-clockwise):
-/// pieces are half-open, so a finger at a junction (within 10^-12 L of it) belongs to the piece
-/// that starts there, and at a notch it has the previous piece's contact and that piece's.
+/// The finger at parameter s ∈ [0, 1) of Γ (arc length s·L from the origin, counter-clockwise),
+/// with its one contact: pieces are half-open, a finger at a junction belonging to the piece
+/// that starts there. A notch's s is irrational in general, and which side of it a double lies
+/// on is not for double precision to say: the exact construction will decide it.
 LocusState locus_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, double s);
 
-/// Four fingers on Γ read in double, as the sampled backend reads a grasp: form closure with every
+/// The finger exactly at notch `notch` (an index into locus.notches): both contacts, the
+/// previous piece's first.
+LocusState notch_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, std::size_t notch);
+
+/// Four fingers on Γ read in double, as the sampled backend reads a grasp (locus_state: one
+/// contact each; a finger at a notch through notch_state elsewhere): form closure with every
 /// contact (the wrenches of all contact points positively span R³: positive_span.hpp) and
 /// feasibility (every two centres more than 2r apart, docs/model.md §4).
 struct LocusGrasp {
