@@ -1,5 +1,5 @@
 # regrasp::sampled — the thesis's sampled decisions (docs/model.md §7), plain double precision.
-add_library(regrasp_sampled src/sampled_checker.cpp)
+add_library(regrasp_sampled src/locus_sampling.cpp src/sampled_checker.cpp)
 add_library(regrasp::sampled ALIAS regrasp_sampled)
 set_target_properties(regrasp_sampled PROPERTIES EXPORT_NAME sampled OUTPUT_NAME regrasp_sampled)
 target_include_directories(regrasp_sampled PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -67,6 +67,7 @@ add_executable(regrasp_unit_tests
   unit/plan/random_test.cpp
   unit/plan/roadmap_test.cpp
   unit/recheck/recheck_test.cpp
+  unit/sampled/locus_sampling_test.cpp
   unit/sampled/sampled_checker_test.cpp)
 target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_exact_internals regrasp::experiments regrasp_options)
 target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"

@@ -10,11 +10,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <iostream>
 #include <numbers>
 
+#include "nonconvex_cases.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/model/offset_boundary.hpp"
 #include "regrasp/model/positive_span.hpp"
@@ -153,25 +152,16 @@ TEST(FingerLocus, ConformanceGraspsAwayFromNotchesAgree) {
   // The independent implementation's grasps on simple polygons (tests/data/conformance/), those
   // with no finger at a notch — which side of a notch a double lies on is for the exact locus —
   // read in double: the same verdict, each with a margin of at least 2.5e-4.
-  std::ifstream cases(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_cases.jsonl"),
-      expected(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_expected.jsonl");
   std::size_t checked = 0, valid = 0;
-  for (std::string q, e; std::getline(cases, q) && std::getline(expected, e);) {
-    const nlohmann::json query = nlohmann::json::parse(q), answer = nlohmann::json::parse(e);
-    ASSERT_EQ(query["id"], answer["id"]);
-    if (query["query"] != "grasp" || answer["notch"].get<bool>()) continue;
-    std::vector<Vec2> v;
-    for (const auto& p : query["polygon"]) v.push_back({p[0].get<double>(), p[1].get<double>()});
-    double diameter = 0;
-    for (const Vec2& a : v)
-      for (const Vec2& b : v) diameter = std::max(diameter, norm(a - b));
-    const double r = diameter / query["radius"]["factor"].get<double>();
-    const std::array<double, 4> s = query["grasp"].get<std::array<double, 4>>();
-    const LocusGrasp g = locus_grasp(v, r, finger_locus(v, r), s);
-    EXPECT_EQ(g.form_closure && g.feasible ? "valid" : "invalid", answer["verdict"].get<std::string>()) << query["id"];
+  test::for_each_nonconvex_case([&](const test::NonconvexCase& c) {
+    if (c.query["query"] != "grasp" || c.expected["notch"].get<bool>()) return;
+    const LocusGrasp g =
+        locus_grasp(c.vertices, c.r, finger_locus(c.vertices, c.r), c.query["grasp"].get<std::array<double, 4>>());
+    EXPECT_EQ(g.form_closure && g.feasible ? "valid" : "invalid", c.expected["verdict"].get<std::string>())
+        << c.query["id"];
     ++checked;
-    valid += answer["verdict"] == "valid";
-  }
+    valid += c.expected["verdict"] == "valid";
+  });
   EXPECT_EQ(checked, 13u);
   EXPECT_GE(valid, 5u);
 }
