@@ -1,10 +1,12 @@
 #include "regrasp/model/finger_locus.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
 
+#include "regrasp/model/obstacle_index.hpp"
 #include "regrasp/model/positive_span.hpp"
 #include "regrasp/model/wrench.hpp"
 
@@ -17,7 +19,8 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 struct Polygon {
   const std::vector<Vec2>& v;
   double r;
-  double tol;  // lengths this close are one
+  double tol;                // lengths this close are one
+  ObstacleIndex near_edges;  // each edge's box widened by r: the edges a finger there may touch
   std::size_t size() const { return v.size(); }
   Vec2 at(std::size_t i) const { return v[i % v.size()]; }
   Vec2 edge(std::size_t i) const { return at(i + 1) - at(i); }
@@ -35,21 +38,20 @@ double segment_distance(Vec2 q, Vec2 a, Vec2 b) {
   return norm(q - (a + u * d));
 }
 
-// Whether q is inside the polygon (crossing number; the boundary itself is never asked).
-bool inside(const Polygon& p, Vec2 q) {
-  bool in = false;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2 a = p.at(i), b = p.at(i + 1);
-    if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x)) in = !in;
-  }
-  return in;
+// The edges whose widened boxes meet the box of corners lo and hi.
+std::vector<int> edges_near(const Polygon& p, Vec2 lo, Vec2 hi) {
+  return p.near_edges.meeting({lo.x, lo.y, hi.x, hi.y});
 }
 
-// Whether a finger centred at q lies on ∂(P ⊕ D_r): outside P and nowhere nearer than r.
+// Whether a finger centred at q, at distance r from the feature of its candidate piece, lies on
+// ∂(P ⊕ D_r): no edge nearer than r. It is then outside P too: the open disc about q holds no
+// boundary point, so the segment from its contact to q, which leaves P at the contact (on the
+// outer side of an edge, or in a convex vertex's normal cone), stays outside.
 bool free_centre(const Polygon& p, Vec2 q) {
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (segment_distance(q, p.at(i), p.at(i + 1)) < p.r - p.tol) return false;
-  return !inside(p, q);
+  for (const int i : edges_near(p, q, q))
+    if (segment_distance(q, p.at(static_cast<std::size_t>(i)), p.at(static_cast<std::size_t>(i) + 1)) < p.r - p.tol)
+      return false;
+  return true;
 }
 
 // The parameters u in (0, 1) where the segment a + u d meets the line through c with unit
@@ -89,7 +91,15 @@ void arc_circle_meets(Vec2 o, double r, Vec2 c, std::vector<double>& out) {
 // middle is a free centre.
 std::vector<LocusPiece> free_parts(const Polygon& p, LocusPiece candidate) {
   std::vector<double> cuts{candidate.from, candidate.to};
-  for (std::size_t k = 0; k < p.size(); ++k) {
+  // Only the edges near the candidate can cut it: its box (an arc's, its whole circle's).
+  const bool segment = candidate.kind == LocusPiece::Kind::segment;
+  const Vec2 c = p.at(candidate.feature), e = segment ? p.edge(candidate.feature) : Vec2{};
+  const Vec2 shift = segment ? p.r * p.outward(candidate.feature) : Vec2{};
+  const double reach = segment ? 0 : p.r;
+  const Vec2 lo{std::min(c.x, c.x + e.x) + shift.x - reach, std::min(c.y, c.y + e.y) + shift.y - reach};
+  const Vec2 hi{std::max(c.x, c.x + e.x) + shift.x + reach, std::max(c.y, c.y + e.y) + shift.y + reach};
+  for (const int near : edges_near(p, lo, hi)) {
+    const std::size_t k = static_cast<std::size_t>(near);
     const Vec2 a = p.at(k), b = p.at(k + 1), n = p.outward(k);
     std::vector<double> at;
     if (candidate.kind == LocusPiece::Kind::segment) {
@@ -137,6 +147,10 @@ std::vector<LocusPiece> free_parts(const Polygon& p, LocusPiece candidate) {
 std::vector<std::vector<LocusPiece>> chains(std::vector<LocusPiece> parts, double tol) {
   std::vector<std::vector<LocusPiece>> out;
   std::vector<bool> used(parts.size(), false);
+  std::vector<std::size_t> by_x(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) by_x[k] = k;
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t a, std::size_t b) { return parts[a].start.x < parts[b].start.x; });
   for (std::size_t first = 0; first < parts.size(); ++first) {
     if (used[first]) continue;
     std::vector<LocusPiece> chain{parts[first]};
@@ -144,9 +158,12 @@ std::vector<std::vector<LocusPiece>> chains(std::vector<LocusPiece> parts, doubl
     for (;;) {
       std::optional<std::size_t> next;
       double best = tol;
-      for (std::size_t k = 0; k < parts.size(); ++k)
-        if (!used[k] && norm(parts[k].start - chain.back().end) <= best)
-          best = norm(parts[k].start - chain.back().end), next = k;
+      const Vec2 end = chain.back().end;
+      // The starts within tol of the end in x, by binary search over the starts sorted by x.
+      auto k = std::lower_bound(by_x.begin(), by_x.end(), end.x - tol,
+                                [&](std::size_t a, double x) { return parts[a].start.x < x; });
+      for (; k != by_x.end() && parts[*k].start.x <= end.x + tol; ++k)
+        if (!used[*k] && norm(parts[*k].start - end) <= best) best = norm(parts[*k].start - end), next = *k;
       if (!next) break;
       used[*next] = true;
       chain.push_back(parts[*next]);
@@ -165,7 +182,7 @@ double twice_area(const std::vector<LocusPiece>& chain) {
 }  // namespace
 
 Vec2 locus_point(const std::vector<Vec2>& vertices, double r, const LocusPiece& piece, double at) {
-  const Polygon p{vertices, r, 0};
+  const Polygon p{vertices, r, 0, {}};
   if (piece.kind == LocusPiece::Kind::segment)
     return p.at(piece.feature) + at * p.edge(piece.feature) + r * p.outward(piece.feature);
   return p.at(piece.feature) + r * Vec2{std::cos(at), std::sin(at)};
@@ -175,8 +192,8 @@ namespace {
 
 // The contact of a finger centred at `centre` on piece `p`: the foot on its edge, or its vertex.
 LocusContact piece_contact(const std::vector<Vec2>& vertices, double r, const LocusPiece& p, Vec2 centre) {
-  const Vec2 point =
-      p.kind == LocusPiece::Kind::arc ? vertices[p.feature] : centre - r * Polygon{vertices, r, 0}.outward(p.feature);
+  const Vec2 point = p.kind == LocusPiece::Kind::arc ? vertices[p.feature]
+                                                     : centre - r * Polygon{vertices, r, 0, {}}.outward(p.feature);
   return {point, (1 / r) * (point - centre)};
 }
 
@@ -228,8 +245,15 @@ LocusGrasp locus_grasp(const std::vector<Vec2>& vertices, double r, const Finger
 FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {
   double size = 0;
   for (const Vec2& v : vertices) size = std::max({size, std::fabs(v.x), std::fabs(v.y)});
-  const Polygon p{vertices, r, 1e-9 * (size + r)};
+  const double tol = 1e-9 * (size + r);
   const std::size_t n = vertices.size();
+  std::vector<std::array<double, 4>> boxes;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = vertices[i], b = vertices[(i + 1) % n];
+    const double w = r + tol;
+    boxes.push_back({std::min(a.x, b.x) - w, std::min(a.y, b.y) - w, std::max(a.x, b.x) + w, std::max(a.y, b.y) + w});
+  }
+  const Polygon p{vertices, r, tol, ObstacleIndex(boxes)};
   std::vector<LocusPiece> parts;
   for (std::size_t i = 0; i < n; ++i) {
     for (const LocusPiece& part : free_parts(p, {LocusPiece::Kind::segment, i, 0, 1, {}, {}, 0})) parts.push_back(part);

@@ -166,6 +166,28 @@ TEST(FingerLocus, ConformanceGraspsAwayFromNotchesAgree) {
   EXPECT_GE(valid, 5u);
 }
 
+TEST(FingerLocus, ATenThousandVertexCombHasANotchAtEveryReflexCorner) {
+  // Teeth and gaps of width 1 at r = 0.3: every gap open (2r < 1), so each reflex corner of a gap's
+  // floor is a notch and each convex corner an arc (an R-tree keeps this near-linear: 15 ms here,
+  // where comparing every piece with every edge took 7.5 s).
+  const long width = 4999;
+  std::vector<Vec2> v{{0, 0}, {double(width), 0}, {double(width), 20}};
+  for (long x = width - 1; x >= 1; --x) {
+    const bool down = (width - 1 - x) % 2 == 0;
+    v.push_back({double(x), down ? 20.0 : 10.0});
+    v.push_back({double(x), down ? 10.0 : 20.0});
+  }
+  v.push_back({0, 20});
+  ASSERT_EQ(v.size(), 10000u);
+  std::size_t reflex = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    reflex += cross(v[i] - v[(i + v.size() - 1) % v.size()], v[(i + 1) % v.size()] - v[i]) < 0;
+  const FingerLocus g = finger_locus(v, 0.3);
+  expect_closed(g);
+  EXPECT_EQ(g.notches.size(), reflex);
+  EXPECT_EQ(g.pieces.size(), v.size() + (v.size() - reflex));  // every edge's segment, every convex corner's arc
+}
+
 // CGAL's offset: the outer boundary's length (segments and arcs of its circles) and its corners.
 struct CgalOffset {
   double length = 0;

@@ -54,7 +54,8 @@ struct LocusState {
 /// finger radius r > 0. The origin is the start of the first piece on the offset segment of the
 /// lowest-numbered edge that has one, at its smallest λ. Points closer than a relative 10^-9 of
 /// the polygon's size are taken to coincide (double precision: a mouth within that of 2r wide is
-/// read either way). O(n²) in the number of vertices.
+/// read either way). Near-linear where each edge has few others within r of it (an R-tree of the
+/// edges widened by r picks the ones that can cut a piece); quadratic at worst.
 FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r);
 
 /// The point of piece `p` at its own parameter (λ on a segment, the angle on an arc).
