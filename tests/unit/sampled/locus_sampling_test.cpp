@@ -17,13 +17,13 @@
 namespace regrasp {
 namespace {
 
-TEST(LocusSampling, OnAConvexPolygonItIsTheSampledCheckersParallelRegrasp) {
+TEST(LocusSampling, OnAConvexPolygonItIsTheSampledCheckersRegrasps) {
   const Problem problem(*builtin_polygon("P1"), FingerRadius::relative(Rational(25)));
   const sampled::SampledChecker checker(problem, 0.95);
   const FingerLocus locus = finger_locus(problem.polygon.vertices(), problem.radius);
   Rng rng(3);
   const GeneratedGrasps g = generate_valid_grasps(checker, 40, rng, 100000);
-  int valid = 0;
+  int valid = 0, sequential_valid = 0;
   for (std::size_t k = 0; k + 1 < g.grasps.size(); ++k) {
     const Grasp& a = g.grasps[k];
     const Grasp& b = g.grasps[k + 1];
@@ -34,6 +34,16 @@ TEST(LocusSampling, OnAConvexPolygonItIsTheSampledCheckersParallelRegrasp) {
     const auto got = sampled::sample_locus_parallel_regrasp(problem.polygon.vertices(), problem.radius, locus, from, to,
                                                             Interpolation::shortest, 0.95);
     EXPECT_EQ(got.valid, expected) << k;
+    // And one at a time, in a few of the 24 orders.
+    for (const Order& order : {Order{0, 1, 2, 3}, Order{3, 1, 0, 2}, Order{2, 3, 1, 0}}) {
+      const bool sequential = checker.check_sequential(motion, order).verdict == Verdict::valid;
+      EXPECT_EQ(sampled::sample_locus_sequential_regrasp(problem.polygon.vertices(), problem.radius, locus, from, to,
+                                                         Interpolation::shortest, order, 0.95)
+                    .valid,
+                sequential)
+          << k;
+      sequential_valid += sequential;
+    }
     EXPECT_EQ(got.samples,
               sampled::sample_intervals(parallel_stage(motion).travel_length(problem.boundary), problem.radius, 0.95))
         << k;
@@ -41,6 +51,8 @@ TEST(LocusSampling, OnAConvexPolygonItIsTheSampledCheckersParallelRegrasp) {
   }
   EXPECT_GT(valid, 0);
   EXPECT_LT(valid, 39);
+  EXPECT_GT(sequential_valid, 0);
+  EXPECT_LT(sequential_valid, 3 * 39);
 }
 
 TEST(LocusSampling, DenseSamplesFindTheExactVerdictOfConformanceRegraspsThatCrossNoNotch) {
