@@ -45,6 +45,7 @@ add_executable(regrasp_unit_tests
   unit/io/problem_cache_test.cpp
   unit/io/report_html_test.cpp
   unit/io/roadmap_report_test.cpp
+  unit/io/svg_drawing_test.cpp
   unit/model/condition_test.cpp
   unit/model/contact_route_test.cpp
   unit/model/convex_polygon_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 #include "regrasp/io/markup_text.hpp"
@@ -134,6 +135,70 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
         << "\" stroke=\"#c00\" stroke-width=\"1.5\" stroke-dasharray=\"2 2\"/>\n";
     }
   }
+  s << "</svg>\n";
+  return s.str();
+}
+
+namespace {
+
+// What a locus piece is drawn from, for a notch's title.
+std::string feature_name(const LocusPiece& p) {
+  return (p.kind == LocusPiece::Kind::segment ? "edge " : "vertex ") + std::to_string(p.feature);
+}
+
+}  // namespace
+
+std::string svg_locus(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, const std::string& title) {
+  double min_x = 1e300, max_x = -1e300, min_y = 1e300, max_y = -1e300;
+  for (const Vec2& v : vertices) {
+    min_x = std::min(min_x, v.x - r), max_x = std::max(max_x, v.x + r);
+    min_y = std::min(min_y, v.y - r), max_y = std::max(max_y, v.y + r);
+  }
+  const double scale = kCanvas / std::max(max_x - min_x, max_y - min_y);
+  const Frame f{min_x, max_y, scale};
+  const double width = (max_x - min_x) * scale + 2 * kMargin, height = (max_y - min_y) * scale + 2 * kMargin;
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height + 56)
+    << "\" viewBox=\"0 0 " << num(width) << ' ' << num(height + 56) << "\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s << "<polygon fill=\"#e8e8e8\" stroke=\"black\" stroke-width=\"1.5\" points=\"";
+  for (const Vec2& v : vertices) s << num(f.x(v.x)) << ',' << num(f.y(v.y)) << ' ';
+  s << "\"/>\n";
+  if (!locus.pieces.empty()) {
+    // Γ as one path: lines along offset segments, arcs about convex vertices (counter-clockwise
+    // in the model, so clockwise on the flipped page: sweep flag 1).
+    const Vec2 o = locus.pieces.front().start;
+    s << "<path class=\"locus\" fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"2\" d=\"M " << num(f.x(o.x)) << ' '
+      << num(f.y(o.y));
+    for (const LocusPiece& p : locus.pieces) {
+      if (p.kind == LocusPiece::Kind::segment)
+        s << " L ";
+      else
+        s << " A " << num(r * scale) << ' ' << num(r * scale) << " 0 " << (p.to - p.from > std::numbers::pi ? 1 : 0)
+          << " 1 ";
+      s << num(f.x(p.end.x)) << ' ' << num(f.y(p.end.y));
+    }
+    s << " Z\"><title>the finger locus: length " << num(locus.length) << ", " << locus.pieces.size()
+      << " pieces</title></path>\n";
+    s << "<circle cx=\"" << num(f.x(o.x)) << "\" cy=\"" << num(f.y(o.y)) << "\" r=\"3\" fill=\"#1f77b4\"/>\n"
+      << "<text x=\"" << num(f.x(o.x) + 5) << "\" y=\"" << num(f.y(o.y) + 14)
+      << "\" font-family=\"sans-serif\" font-size=\"11\">s=0</text>\n";
+  }
+  for (std::size_t k = 0; k < locus.notches.size(); ++k) {
+    const LocusPiece& after = locus.pieces[locus.notches[k]];
+    const LocusPiece& before = locus.pieces[(locus.notches[k] + locus.pieces.size() - 1) % locus.pieces.size()];
+    s << "<circle class=\"notch\" cx=\"" << num(f.x(after.start.x)) << "\" cy=\"" << num(f.y(after.start.y))
+      << "\" r=\"4\" fill=\"#d62728\"><title>notch " << k << ": touches " << feature_name(before) << " and "
+      << feature_name(after) << "</title></circle>\n";
+  }
+  const double y = height + 16;
+  s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(y) << "\" font-family=\"sans-serif\" font-size=\"13\">"
+    << markup_escaped(title) << "</text>\n";
+  s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(y + 18)
+    << "\" font-family=\"sans-serif\" font-size=\"11\">grey: the polygon; blue: the finger locus (where a finger's "
+       "centre can be, r = "
+    << num(r) << "); red: its " << locus.notches.size() << (locus.notches.size() == 1 ? " notch" : " notches")
+    << " (a finger there touches two features)</text>\n";
   s << "</svg>\n";
   return s.str();
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "regrasp/model/environment.hpp"
+#include "regrasp/model/finger_locus.hpp"
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/model/placement.hpp"
 #include "regrasp/model/problem.hpp"
@@ -32,6 +33,10 @@ struct DrawingRequest {
 
 /// A self-contained SVG document (y axis up, as in the model).
 std::string svg_drawing(const Problem& problem, const DrawingRequest& request);
+
+/// A simple polygon (filled) and its finger locus Γ (finger_locus.hpp): the curve, its origin
+/// (s = 0) and its notches (red, each titled with the features it touches), with a legend; y up.
+std::string svg_locus(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, const std::string& title);
 
 /// One body to draw in a scene: the polygon and its finger discs at a placement.
 struct SceneBody {
