@@ -7,6 +7,10 @@
 #include <cstdlib>
 #include <new>
 
+// GMP's own allocators (exported by libgmp, declared in its internal gmp-impl.h): the ones that
+// print "GNU MP: Cannot allocate memory" and abort.
+extern "C" void* __gmp_default_allocate(std::size_t);
+
 namespace regrasp {
 
 namespace {
@@ -34,6 +38,15 @@ void release(void* p, std::size_t /*bytes*/) { std::free(p); }
 
 }  // namespace
 
-void route_gmp_allocation_failures() { mp_set_memory_functions(allocate, reallocate, release); }
+bool route_gmp_allocation_failures() {
+  void* (*current)(std::size_t) = nullptr;
+  mp_get_memory_functions(&current, nullptr, nullptr);
+  // Another library's allocators (gmpy2's, say, in a Python process) own the blocks GMP holds
+  // now: replacing them would free those blocks with the wrong function. Only GMP's defaults,
+  // which abort, are replaced.
+  if (current != __gmp_default_allocate && current != allocate) return false;
+  mp_set_memory_functions(allocate, reallocate, release);
+  return true;
+}
 
 }  // namespace regrasp

@@ -2,6 +2,7 @@
 // (allocation_failures.hpp), and the process goes on: each case runs in a child process under an
 // address-space limit (a death test's fork), where the library's default would print and abort.
 #include "regrasp/exact/allocation_failures.hpp"
+#include "regrasp/model/number_allocation.hpp"
 #include "under_sanitizer.hpp"
 
 #include <arb.h>
@@ -84,6 +85,26 @@ TEST_F(AllocationFailures, ArbAndFlintThrowBadAlloc) {
                 fmpz_ui_pow_ui(x, 3, 10000000000UL);
               }),
               ::testing::ExitedWithCode(0), "");
+}
+
+// Another library's GMP allocators (a Python process with gmpy2's, say): malloc with a count.
+int foreign_allocations = 0;
+void* foreign_allocate(std::size_t n) { return ++foreign_allocations, std::malloc(n); }
+void* foreign_reallocate(void* p, std::size_t, std::size_t n) { return std::realloc(p, n); }
+void foreign_free(void* p, std::size_t) { std::free(p); }
+
+TEST_F(AllocationFailures, AnotherLibrarysGmpAllocatorsAreLeftInPlace) {
+  EXPECT_EXIT(
+      {
+        mp_set_memory_functions(foreign_allocate, foreign_reallocate, foreign_free);
+        const bool routed = route_gmp_allocation_failures();
+        mpz_t x;
+        mpz_init_set_ui(x, 7);
+        mpz_mul_2exp(x, x, 1000);
+        mpz_clear(x);
+        std::_Exit(!routed && foreign_allocations > 0 ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace

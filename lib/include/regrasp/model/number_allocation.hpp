@@ -8,10 +8,11 @@
 namespace regrasp {
 
 /// GMP's allocation functions become malloc/realloc/free that throw std::bad_alloc where those
-/// return null. Process-wide and idempotent; call it before any GMP number exists or after, as
-/// the blocks stay malloc's either way. An exception then unwinds through GMP's C frames (built
-/// with unwind tables on every Debian target): the number being computed is lost and its
-/// temporaries may leak, but the numbers already held stay valid.
-void route_gmp_allocation_failures();
+/// return null — if they are GMP's defaults (malloc's too, so the blocks already allocated stay
+/// valid); another library's own allocators are left in place (false). Process-wide and
+/// idempotent. An exception then unwinds through GMP's C frames (built with unwind tables on every
+/// Debian target): the number being computed is lost and its temporaries may leak, but the
+/// numbers already held stay valid.
+bool route_gmp_allocation_failures();
 
 }  // namespace regrasp
