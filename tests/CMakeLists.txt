@@ -34,6 +34,7 @@ add_executable(regrasp_unit_tests
   unit/exact/degenerate_with_cause_test.cpp
   unit/exact/exact_checker_test.cpp
   unit/exact/interval_filter_test.cpp
+  unit/exact/locus_junction_test.cpp
   unit/exact/piece_rules_test.cpp
   unit/exact/rational_polynomial_test.cpp
   unit/exact/span_index_test.cpp

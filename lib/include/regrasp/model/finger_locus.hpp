@@ -52,9 +52,10 @@ struct LocusState {
 
 /// Γ of the simple counter-clockwise polygon `vertices` (validated: validate_simple_polygon) at
 /// finger radius r > 0. The origin is the start of the first piece on the offset segment of the
-/// lowest-numbered edge that has one, at its smallest λ. Points closer than a relative 10^-9 of
-/// the polygon's size are taken to coincide (double precision: a mouth within that of 2r wide is
-/// read either way). Near-linear where each edge has few others within r of it (an R-tree of the
+/// lowest-numbered edge that has one, at its smallest λ. In double precision: a centre nearer to an
+/// edge than r by less than 10^-12 of the polygon's size is taken as r away (a mouth within that
+/// of 2r wide is read either way), and pieces' ends within 10^-7 of it as one point; InputError
+/// if the pieces then do not close up. Near-linear where each edge has few others within r of it (an R-tree of the
 /// edges widened by r picks the ones that can cut a piece); quadratic at worst.
 FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r);
 
