@@ -90,6 +90,44 @@ std::optional<BallPoint> junction_centre(const std::vector<RationalPoint>& verti
   return nearer(*candidates, near);
 }
 
+namespace {
+
+// A lower bound of the squared distance from q to the segment ab: the squared distance to the
+// line where the foot may fall inside, else the nearer end's.
+Ball squared_distance_below(const BallPoint& q, const BallPoint& a, const BallPoint& b, slong prec) {
+  const BallPoint d{sub(b.x, a.x, prec), sub(b.y, a.y, prec)}, f{sub(q.x, a.x, prec), sub(q.y, a.y, prec)};
+  const Ball d2 = add(mul(d.x, d.x, prec), mul(d.y, d.y, prec), prec);
+  const Ball along = add(mul(f.x, d.x, prec), mul(f.y, d.y, prec), prec);  // t·|d|²
+  const bool before = along.negative(), after = sub(along, d2, prec).positive();
+  if (before || after) {
+    const BallPoint& end = before ? a : b;
+    const Ball ex = sub(q.x, end.x, prec), ey = sub(q.y, end.y, prec);
+    return add(mul(ex, ex, prec), mul(ey, ey, prec), prec);
+  }
+  const Ball c = sub(mul(f.x, d.y, prec), mul(f.y, d.x, prec), prec);  // |f × d|
+  return div(mul(c, c, prec), d2, prec);
+}
+
+}  // namespace
+
+bool notch_is_isolated(const std::vector<RationalPoint>& vertices, const Rational& squared_radius,
+                       const BallPoint& centre, const std::array<TouchedFeature, 2>& touched, slong prec) {
+  const std::size_t n = vertices.size();
+  auto touches = [&](std::size_t edge) {
+    for (const TouchedFeature& f : touched)
+      if (f.edge ? f.index == edge : f.index == edge || f.index == (edge + 1) % n) return true;
+    return false;
+  };
+  const Ball r2 = Ball::of(squared_radius, prec);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (touches(i)) continue;
+    const Ball d2 =
+        squared_distance_below(centre, vertex(vertices, i, prec), vertex(vertices, (i + 1) % n, prec), prec);
+    if (!sub(d2, r2, prec).positive()) return false;
+  }
+  return true;
+}
+
 std::array<TouchedFeature, 2> notch_features(const FingerLocus& locus, std::size_t k) {
   const std::size_t at = locus.notches.at(k);
   const LocusPiece& before = locus.pieces[(at + locus.pieces.size() - 1) % locus.pieces.size()];

@@ -32,6 +32,14 @@ struct TouchedFeature {
 std::optional<BallPoint> junction_centre(const std::vector<RationalPoint>& vertices, const Rational& squared_radius,
                                          TouchedFeature a, TouchedFeature b, Vec2 near, slong prec);
 
+/// Whether every edge but those of `touched` (and, for a touched vertex, its two edges) is
+/// certainly farther than r from `centre` at `prec` bits: the notch is then a corner of ∂(P ⊕ D_r)
+/// with exactly those contacts (proofs/finger_locus.md, 3). False where some edge may be exactly
+/// r away — three features at r at once, as at the floor of a pocket exactly 2r wide — or the
+/// enclosures are too wide to tell.
+bool notch_is_isolated(const std::vector<RationalPoint>& vertices, const Rational& squared_radius,
+                       const BallPoint& centre, const std::array<TouchedFeature, 2>& touched, slong prec);
+
 /// The features the two pieces of a double locus meet at, at its notch k.
 std::array<TouchedFeature, 2> notch_features(const FingerLocus& locus, std::size_t k);
 

@@ -1,6 +1,7 @@
 // The notches of a simple polygon's finger locus enclosed exactly (locus_junction.hpp): hand-made
-// centres (two edges, two vertices) and, on random simple polygons, every notch the double locus
-// finds — of all three kinds — enclosed within a hair of its double point.
+// centres (two edges, two vertices), a degenerate corner with three features at r, and, on random
+// simple polygons, every notch the double locus finds — of all three kinds — enclosed within a
+// hair of its double point and certified to touch those two features alone.
 #include "locus_junction.hpp"
 
 #include <gtest/gtest.h>
@@ -46,6 +47,20 @@ TEST(LocusJunction, TwoVerticesAcrossAFlasksNeckMeetAboveIt) {
   EXPECT_FALSE(junction_centre(exact(flask), ratio(1, 4), {false, 3}, {false, 10}, {5, 8}, 128));
 }
 
+TEST(LocusJunction, APocketExactly2rWideHasThreeFeaturesAtROnItsFloor) {
+  // The U's pocket is 2 wide: at r = 1 the offsets of both walls and of the floor meet at (3, 3),
+  // r from all three — no isolated notch (the exact locus must decide it as a degenerate corner).
+  const std::vector<Vec2> u{{0, 0}, {6, 0}, {6, 5}, {4, 5}, {4, 2}, {2, 2}, {2, 5}, {0, 5}};
+  const auto c = junction_centre(exact(u), Rational(1), {true, 3}, {true, 4}, {3, 3}, 128);
+  ASSERT_TRUE(c);
+  EXPECT_TRUE(holds(c->x, 3) && holds(c->y, 3));
+  EXPECT_FALSE(notch_is_isolated(exact(u), Rational(1), *c, {TouchedFeature{true, 3}, TouchedFeature{true, 4}}, 128));
+  // At r = 2/5 the same corner is a notch with those two contacts alone.
+  const auto d = junction_centre(exact(u), ratio(4, 25), {true, 3}, {true, 4}, {3.6, 2.4}, 128);
+  ASSERT_TRUE(d);
+  EXPECT_TRUE(notch_is_isolated(exact(u), ratio(4, 25), *d, {TouchedFeature{true, 3}, TouchedFeature{true, 4}}, 128));
+}
+
 TEST(LocusJunction, EveryNotchOfTheDoubleLocusIsEnclosedExactly) {
   std::array<int, 3> kinds{};  // two edges, an edge and a vertex, two vertices
   for (std::uint64_t k = 0; k < 60; ++k) {
@@ -63,6 +78,7 @@ TEST(LocusJunction, EveryNotchOfTheDoubleLocusIsEnclosedExactly) {
         ASSERT_TRUE(c) << "polygon " << k << ", r " << r << ", notch " << n;
         EXPECT_LT(std::hypot(c->x.mid() - at.x, c->y.mid() - at.y), 1e-9) << "polygon " << k << ", r " << r;
         EXPECT_LT(radius(c->x), 1e-25);
+        EXPECT_TRUE(notch_is_isolated(polygon, r2, *c, {a, b}, 128)) << "polygon " << k << ", r " << r;
         ++kinds[a.edge && b.edge ? 0 : a.edge || b.edge ? 1 : 2];
       }
     }
