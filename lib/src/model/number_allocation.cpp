@@ -5,7 +5,6 @@
 #include <gmp.h>
 
 #include <cstdlib>
-#include <new>
 
 // GMP's own allocators (exported by libgmp, declared in its internal gmp-impl.h): the ones that
 // print "GNU MP: Cannot allocate memory" and abort.
@@ -15,25 +14,8 @@ namespace regrasp {
 
 namespace {
 
-// As operator new fails (memory_reserve.hpp): the reserve released for the unwinding, then throw.
-[[noreturn]] void fail() {
-  release_memory_reserve();
-  throw std::bad_alloc();
-}
-
-void* allocate(std::size_t bytes) {
-  void* p = std::malloc(bytes);
-  if (p == nullptr) fail();
-  return p;
-}
-
-void* reallocate(void* p, std::size_t /*old_bytes*/, std::size_t bytes) {
-  // On failure realloc leaves the old block as it was: the number that owns it stays intact.
-  void* q = std::realloc(p, bytes);
-  if (q == nullptr) fail();
-  return q;
-}
-
+// GMP's signatures, with the old size that realloc and free do not need.
+void* reallocate(void* p, std::size_t /*old_bytes*/, std::size_t bytes) { return realloc_or_throw(p, bytes); }
 void release(void* p, std::size_t /*bytes*/) { std::free(p); }
 
 }  // namespace
@@ -44,8 +26,8 @@ bool route_gmp_allocation_failures() {
   // Another library's allocators (gmpy2's, say, in a Python process) own the blocks GMP holds
   // now: replacing them would free those blocks with the wrong function. Only GMP's defaults,
   // which abort, are replaced.
-  if (current != __gmp_default_allocate && current != allocate) return false;
-  mp_set_memory_functions(allocate, reallocate, release);
+  if (current != __gmp_default_allocate && current != malloc_or_throw) return false;
+  mp_set_memory_functions(malloc_or_throw, reallocate, release);
   return true;
 }
 

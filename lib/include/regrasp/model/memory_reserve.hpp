@@ -27,4 +27,12 @@ void release_memory_reserve();
 /// after an out-of-memory failure has been unwound and answered.
 void restore_memory_reserve();
 
+/// malloc, calloc and realloc that never return null: where those fail, the reserve is released
+/// and std::bad_alloc thrown, as operator new fails with the handler installed. The number
+/// libraries' allocators (number_allocation.hpp for GMP, exact/allocation_failures.hpp for FLINT).
+/// On failure realloc leaves the old block as it was: the number that owns it stays intact.
+void* malloc_or_throw(std::size_t bytes);
+void* calloc_or_throw(std::size_t count, std::size_t size);
+void* realloc_or_throw(void* p, std::size_t bytes);
+
 }  // namespace regrasp
