@@ -75,6 +75,11 @@ target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_ex
 target_compile_definitions(regrasp_unit_tests PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
                                                       REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(regrasp_unit_tests PROPERTIES LABELS unit)
+# CGAL 5.5's arrangement iterators (in the offset the finger locus is checked against) downcast
+# list nodes in a way UBSan's vptr check flags, inside CGAL's headers: off for that one file.
+if(REGRASP_SANITIZE OR REGRASP_FUZZ)
+  set_source_files_properties(unit/model/finger_locus_test.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 # Property-based cross-checks of the two backends. CI's budget and seed are fixed
 # here; RC_PARAMS in the environment of a direct run of the binary overrides them, e.g.
