@@ -15,7 +15,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace regrasp;
-  static const sampled::SampledBackend sampled(0.95);
+  // Samples bounded as `check --max-samples` bounds them (the module's own bound is 10^9, with
+  // Ctrl-C to stop a long call): a fuzzer's input of minutes is a time-out, not a finding.
+  static const sampled::SampledBackend sampled(0.95, 1000000);
   static const exact::ExactBackend exact;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   nlohmann::json q;
