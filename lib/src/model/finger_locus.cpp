@@ -265,7 +265,7 @@ FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {
     if (!p.convex(j)) continue;
     const Vec2 from = p.outward(i), to = p.outward(j);
     const double start = std::atan2(from.y, from.x);
-    double turn = std::atan2(cross(from, to), dot(from, to));
+    const double turn = std::atan2(cross(from, to), dot(from, to));
     for (const LocusPiece& part : free_parts(p, {LocusPiece::Kind::arc, j, start, start + turn, {}, {}, 0}))
       parts.push_back(part);
   }
@@ -280,9 +280,8 @@ FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {
   std::size_t origin = 0;
   for (std::size_t k = 0; k < outer.size(); ++k) {
     const LocusPiece &c = outer[k], &o = outer[origin];
-    const bool better_o = o.kind == LocusPiece::Kind::segment;
-    const bool better_c = c.kind == LocusPiece::Kind::segment;
-    if (better_c && (!better_o || c.feature < o.feature || (c.feature == o.feature && c.from < o.from))) origin = k;
+    const bool c_segment = c.kind == LocusPiece::Kind::segment, o_segment = o.kind == LocusPiece::Kind::segment;
+    if (c_segment && (!o_segment || c.feature < o.feature || (c.feature == o.feature && c.from < o.from))) origin = k;
   }
   std::rotate(outer.begin(), outer.begin() + static_cast<long>(origin), outer.end());
   // Closed, or double precision lost the curve (edges at angles too shallow for it): said, not
