@@ -36,7 +36,7 @@ add_library(regrasp_core
   src/model/memory_reserve.cpp
   src/model/number_allocation.cpp
   src/model/contact_route.cpp
-  src/model/convex_polygon.cpp
+  src/model/polygon.cpp
   src/model/environment.cpp
   src/model/obstacle_index.cpp
   src/model/finger_locus.cpp

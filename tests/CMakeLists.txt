@@ -49,7 +49,7 @@ add_executable(regrasp_unit_tests
   unit/io/svg_drawing_test.cpp
   unit/model/condition_test.cpp
   unit/model/contact_route_test.cpp
-  unit/model/convex_polygon_test.cpp
+  unit/model/polygon_test.cpp
   unit/model/environment_test.cpp
   unit/model/finger_locus_test.cpp
   unit/model/finger_mapping_test.cpp

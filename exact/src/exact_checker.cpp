@@ -54,10 +54,19 @@ const ExactOptions& checked(const ExactOptions& options) {
   return options;
 }
 
+// The certified boundary and every decision on it are built for a convex polygon's offset
+// boundary (docs/model.md §2, §8); Γ of a simple polygon is not yet certified.
+const Problem& convex_only(const Problem& problem) {
+  if (!problem.polygon.is_convex())
+    throw InputError(
+        "polygon: not convex; the exact backend takes convex polygons only (for now): use the sampled one");
+  return problem;
+}
+
 }  // namespace
 
 ExactChecker::ExactChecker(const Problem& problem, ExactOptions options)
-    : StagewiseChecker(problem),
+    : StagewiseChecker(convex_only(problem)),
       options_(checked(options)),
       geometry_(std::make_unique<const ProblemGeometry>(problem, options_.precisions())) {}
 

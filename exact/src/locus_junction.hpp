@@ -11,7 +11,7 @@
 
 #include "ball.hpp"
 #include "certified_boundary.hpp"
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/finger_locus.hpp"
 
 namespace regrasp::exact {

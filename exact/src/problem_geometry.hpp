@@ -81,7 +81,7 @@ class ProblemGeometry {
 
   // Edges i and j are parallel (exactly; either way round) iff their classes are equal. Linear
   // storage and n log n to build: a pairwise table would be quadratic in both.
-  static std::vector<int> direction_classes(const ConvexPolygon& poly) {
+  static std::vector<int> direction_classes(const Polygon& poly) {
     const std::size_t n = poly.size();
     struct Direction {
       Rational x, y;

@@ -14,7 +14,7 @@
 
 int main() {
   using namespace regrasp;
-  const ConvexPolygon rectangle(
+  const Polygon rectangle(
       {{Rational(0), Rational(0)}, {Rational(4), Rational(0)}, {Rational(4), Rational(2)}, {Rational(0), Rational(2)}});
   const Problem problem(rectangle, FingerRadius::absolute(Rational(1, 10)));
   // A checker is bound to its problem (which must outlive it).

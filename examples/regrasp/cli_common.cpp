@@ -50,7 +50,7 @@ nlohmann::json json_file(const std::string& name_or_file, const std::vector<std:
 NamedPolygon resolve_polygon(const std::string& name_or_file) {
   if (auto p = builtin_polygon(name_or_file)) return {name_or_file, std::move(*p)};
   const nlohmann::json j = json_file(name_or_file, builtin_polygon_names(), "--polygon", "polygon");
-  return {std::filesystem::path(name_or_file).stem().string(), ConvexPolygon(polygon_from_json(j, name_or_file))};
+  return {std::filesystem::path(name_or_file).stem().string(), Polygon(polygon_from_json(j, name_or_file))};
 }
 
 Environment resolve_environment(const std::string& name_or_file) {

@@ -38,7 +38,7 @@ namespace po = boost::program_options;
 /// A polygon named on the command line: a built-in name (P1–P4) or a JSON file.
 struct NamedPolygon {
   std::string name;
-  ConvexPolygon polygon;
+  Polygon polygon;
 };
 
 /// Resolves a built-in name or reads a polygon file. Unknown names and unreadable files are

@@ -192,7 +192,7 @@ RegraspAnswer sample_stage(const Problem& problem, const Stage& stage, std::int6
 // is least.
 double route_speed(const Problem& problem, const ContactRoute& route) {
   const double m = static_cast<double>(route.legs.size());
-  const ConvexPolygon& p = problem.polygon;
+  const Polygon& p = problem.polygon;
   double fastest = 0;
   for (const ContactLeg& leg : route.legs) {
     double speed = 0;

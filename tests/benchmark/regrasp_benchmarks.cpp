@@ -24,8 +24,7 @@ namespace {
 const Problem& p1_d75() {
   static const Problem p = [] {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
-    return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), "P1")),
-                   FingerRadius::relative(Rational(75)));
+    return Problem(Polygon(polygon_from_json(nlohmann::json::parse(in), "P1")), FingerRadius::relative(Rational(75)));
   }();
   return p;
 }
@@ -113,13 +112,13 @@ std::vector<RationalPoint> many_sided(std::int64_t n) {
 // checker's parallel-edge classes n log n), where both were quadratic.
 void BM_ValidatePolygon(benchmark::State& state) {
   const auto v = many_sided(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(ConvexPolygon(v));
+  for (auto _ : state) benchmark::DoNotOptimize(Polygon(v));
   state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_ValidatePolygon)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond)->Complexity();
 
 void BM_BindChecker(benchmark::State& state) {
-  const Problem problem(ConvexPolygon(many_sided(state.range(1))), FingerRadius::relative(Rational(25)));
+  const Problem problem(Polygon(many_sided(state.range(1))), FingerRadius::relative(Rational(25)));
   name_backend(state);
   for (auto _ : state) benchmark::DoNotOptimize(backend(state.range(0), problem));
 }
@@ -191,8 +190,7 @@ BENCHMARK(BM_GraspGraph50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 const Problem& p2_d75() {
   static const Problem p2 = [] {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P2.json");
-    return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), "P2")),
-                   FingerRadius::relative(Rational(75)));
+    return Problem(Polygon(polygon_from_json(nlohmann::json::parse(in), "P2")), FingerRadius::relative(Rational(75)));
   }();
   return p2;
 }
@@ -253,8 +251,7 @@ void BM_Roadmap50OneThread(benchmark::State& state) {
   const bool p1 = state.range(1) == 1;
   static const Problem p1_d25 = [] {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
-    return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), "P1")),
-                   FingerRadius::relative(Rational(25)));
+    return Problem(Polygon(polygon_from_json(nlohmann::json::parse(in), "P1")), FingerRadius::relative(Rational(25)));
   }();
   const Problem& problem = p1 ? p1_d25 : p2_d75();
   std::int64_t edges = 0;

@@ -105,10 +105,15 @@ TEST(GraphCommand, BadOptionsAreUsageErrorsAndABadPolygonFileIsAValidationError)
   EXPECT_EQ(run_regrasp("graph --grasps 0").status, 2);
   EXPECT_EQ(run_regrasp("graph --interpolation sideways").status, 2);
   const auto dir = test::scratch("badpoly");
-  std::ofstream(dir / "bent.json") << "[[0,0],[4,0],[2,1],[2,4]]";
-  const auto bent = run_regrasp("graph --polygon " + (dir / "bent.json").string());
-  EXPECT_EQ(bent.status, 1);
-  EXPECT_NE(bent.err.find("not convex"), std::string::npos) << bent.err;
+  std::ofstream(dir / "bowtie.json") << "[[0,0],[2,2],[2,0],[0,2]]";
+  const auto bowtie = run_regrasp("graph --polygon " + (dir / "bowtie.json").string());
+  EXPECT_EQ(bowtie.status, 1);
+  EXPECT_NE(bowtie.err.find("edges 0 and 2 cross or touch"), std::string::npos) << bowtie.err;
+  // A simple dart is a polygon, which the exact backend does not take yet (docs/library.md).
+  std::ofstream(dir / "dart.json") << "[[0,0],[4,0],[2,1],[2,4]]";
+  const auto dart = run_regrasp("graph --polygon " + (dir / "dart.json").string());
+  EXPECT_EQ(dart.status, 1);
+  EXPECT_NE(dart.err.find("the exact backend takes convex polygons only"), std::string::npos) << dart.err;
   std::filesystem::remove_all(dir);
 }
 

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto vertices =
         polygon_from_json(parse_json(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz"), "fuzz");
-    const Problem problem(ConvexPolygon(vertices), FingerRadius::relative(Rational(25)));
+    const Problem problem(Polygon(vertices), FingerRadius::relative(Rational(25)));
     const sampled::SampledChecker checker(problem, 0.95);
     (void)checker.check_grasp({FingerParameter::make(0.1, "s"), FingerParameter::make(0.35, "s"),
                                FingerParameter::make(0.6, "s"), FingerParameter::make(0.85, "s")});

@@ -163,7 +163,7 @@ TEST(BackendProperties, ExactVerdictsAreInvariantUnderStartingTheVertexListElsew
 TEST(BackendProperties, BothDescriptionsOfAJunctionGiveOneVerdict) {
   check_reaching({"valid", "not valid"}, [&](Reached& reached) {
     const Problem p = (*test::problems("grid")).problem();
-    const ConvexPolygon& poly = p.polygon;
+    const Polygon& poly = p.polygon;
     const std::size_t n = poly.size();
     auto outward = [&](std::size_t e) {
       const RationalPoint& a = poly.exact_vertex(e);

@@ -152,10 +152,10 @@ RC_GTEST_PROP(BackendProperties, FingersSentPastEachOtherAreInvalid, ()) {
 TEST(BackendProperties, RegraspsBetweenExactContactsRecheckExactly) {
   check_reaching({"valid", "invalid"}, [&](Reached& reached) {
     const long w = test::uniform(1, 9), h = test::uniform(1, 9);
-    const Problem p(ConvexPolygon({{Rational(0), Rational(0)},
-                                   {Rational(w), Rational(0)},
-                                   {Rational(w), Rational(h)},
-                                   {Rational(0), Rational(h)}}),
+    const Problem p(Polygon({{Rational(0), Rational(0)},
+                             {Rational(w), Rational(0)},
+                             {Rational(w), Rational(h)},
+                             {Rational(0), Rational(h)}}),
                     FingerRadius::absolute(ratio(1, test::uniform(5, 40))));
     Grasp from, to;
     // Mostly one finger per edge (a rectangle's form closure needs all four edges).
@@ -219,7 +219,7 @@ TEST(BackendProperties, SequentialRegraspsAcrossVerticesAreDecidedAndRecheck) {
     const auto& shape = *rc::gen::elementOf(shapes);
     std::vector<RationalPoint> vertices;
     for (const auto& v : shape) vertices.push_back({Rational(v[0]), Rational(v[1])});
-    const Problem p(ConvexPolygon(vertices), FingerRadius::absolute(ratio(1, test::uniform(6, 30))));
+    const Problem p(Polygon(vertices), FingerRadius::absolute(ratio(1, test::uniform(6, 30))));
     const int n = static_cast<int>(shape.size());
     auto outward = [&](int edge) {
       const RationalPoint& a = vertices[static_cast<std::size_t>(edge)];
@@ -295,7 +295,7 @@ TEST(BackendProperties, ParallelRegraspsAcrossVerticesWhileOthersMoveAreDecidedA
     const auto& shape = *rc::gen::elementOf(shapes);
     std::vector<RationalPoint> vertices;
     for (const auto& v : shape) vertices.push_back({Rational(v[0]), Rational(v[1])});
-    const Problem p(ConvexPolygon(vertices), FingerRadius::absolute(ratio(1, test::uniform(6, 30))));
+    const Problem p(Polygon(vertices), FingerRadius::absolute(ratio(1, test::uniform(6, 30))));
     const int n = static_cast<int>(shape.size());
     // Four fingers on four of the edges, in order round the polygon.
     std::array<int, 4> edge{};

@@ -44,7 +44,7 @@ std::vector<RationalPoint> on_ellipse(const std::vector<double>& angles, double 
 
 bool valid_polygon(const std::vector<RationalPoint>& v) {
   try {
-    ConvexPolygon p(v);
+    Polygon p(v);
     return true;
   } catch (const InputError&) {
     return false;
@@ -101,7 +101,7 @@ FingerRadius radius_for(const std::vector<RationalPoint>& v) {
   // A quarter of the cases have large fingers (d/3 to d/10), which stay close to each other.
   if (uniform(0, 4) == 0) return FingerRadius::relative(Rational(uniform(3, 11)));
   if (uniform(0, 2) == 0) return FingerRadius::relative(Rational(uniform(10, 201)));
-  const double d = ConvexPolygon(v).diameter();
+  const double d = Polygon(v).diameter();
   return FingerRadius::absolute(Rational(d / uniform(10, 201)));
 }
 

@@ -22,7 +22,7 @@ struct ProblemCase {
   std::vector<RationalPoint> vertices;
   FingerRadius radius = FingerRadius::relative(Rational(25));
   std::string kind;  ///< "grid", "ellipse", "thin", "symmetric", "near-collinear", "short-edge"
-  Problem problem() const { return Problem(ConvexPolygon(vertices), radius); }
+  Problem problem() const { return Problem(Polygon(vertices), radius); }
 };
 void showValue(const ProblemCase& c, std::ostream& os);
 

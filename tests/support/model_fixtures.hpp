@@ -20,18 +20,18 @@ inline std::vector<RationalPoint> points(std::initializer_list<std::pair<const c
 }
 
 /// The rectangle [0,4] × [0,2]: edges 4, 2, 4, 2; perimeter 12.
-inline ConvexPolygon rectangle_4x2() { return ConvexPolygon(points({{"0", "0"}, {"4", "0"}, {"4", "2"}, {"0", "2"}})); }
+inline Polygon rectangle_4x2() { return Polygon(points({{"0", "0"}, {"4", "0"}, {"4", "2"}, {"0", "2"}})); }
 
 /// A problem with an absolute radius given exactly.
-inline Problem problem_with_radius(ConvexPolygon polygon, const char* r) {
+inline Problem problem_with_radius(Polygon polygon, const char* r) {
   return Problem(std::move(polygon), FingerRadius::absolute(parse_rational(r, "r")));
 }
 
 /// Exact contacts: on edge i at λ (integer or "p/q"), at vertex j with direction (dx, dy).
-inline FingerPosition edge_contact(const ConvexPolygon& p, long i, const char* lambda) {
+inline FingerPosition edge_contact(const Polygon& p, long i, const char* lambda) {
   return FingerPosition::on_edge(p, i, parse_rational(lambda, "lambda"), "c");
 }
-inline FingerPosition vertex_contact(const ConvexPolygon& p, long j, long dx, long dy) {
+inline FingerPosition vertex_contact(const Polygon& p, long j, long dx, long dy) {
   return FingerPosition::at_vertex(p, j, Rational(dx), Rational(dy), "c");
 }
 

@@ -118,7 +118,7 @@ CollisionStudySpec spec_from(const json& j) {
   for (const json& p : field(j, "polygons", "")) {
     check_keys(p, {"name", "vertices"}, "polygons");
     s.polygons.push_back({text(field(p, "name", "polygons"), "polygons.name"),
-                          ConvexPolygon(vertices_from_json(field(p, "vertices", "polygons"), "polygons.vertices"))});
+                          Polygon(vertices_from_json(field(p, "vertices", "polygons"), "polygons.vertices"))});
   }
   s.radius_factors.clear();
   for (const json& f : field(j, "radius_factors", "")) s.radius_factors.push_back(small_count(f, "radius_factors"));

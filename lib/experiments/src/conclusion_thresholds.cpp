@@ -25,8 +25,8 @@ std::string holds_text(bool yes) { return yes ? "**holds**" : "**does not hold**
 
 std::string holds_text(std::size_t cases, bool yes) { return cases == 0 ? "**not applicable**" : holds_text(yes); }
 
-bool is_thesis_polygon(std::string_view name, const ConvexPolygon& polygon) {
-  const std::optional<ConvexPolygon> builtin = builtin_polygon(std::string(name));
+bool is_thesis_polygon(std::string_view name, const Polygon& polygon) {
+  const std::optional<Polygon> builtin = builtin_polygon(std::string(name));
   return builtin && builtin->exact_vertices() == polygon.exact_vertices();
 }
 

@@ -31,7 +31,7 @@ const char* const kBuiltins[] = {"P1", "P2", "P3", "P4"};
 
 // A built-in polygon by its exact vertices: a suite is for other programs, which know no names.
 json vertices_of(const char* name) {
-  const ConvexPolygon polygon = *builtin_polygon(name);
+  const Polygon polygon = *builtin_polygon(name);
   json out = json::array();
   for (const RationalPoint& v : polygon.exact_vertices()) out.push_back({to_string(v.x), to_string(v.y)});
   return out;
@@ -247,7 +247,7 @@ void add_half_turn_ties(SuiteBuilder& b, int size, Rng& rng) {
 
 // extreme_scales: P1's vertices times 10^-12 and 10^12, as exact texts.
 void add_extreme_scales(SuiteBuilder& b, int size, Rng& rng) {
-  const ConvexPolygon p1 = *builtin_polygon("P1");
+  const Polygon p1 = *builtin_polygon("P1");
   for (int k = 0; b.count("extreme_scales") < size && k < 10 * size; ++k) {
     const Rational scale =
         k % 2 ? Rational(mpz_class("1000000000000")) : Rational(1) / Rational(mpz_class("1000000000000"));

@@ -198,9 +198,8 @@ SamplingStudySpec spec_from_json(const json& j) {
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     const std::string here = "polygons[" + std::to_string(k) + "]";
     check_keys(polygons[k], {"name", "vertices"}, here);
-    s.polygons.push_back(
-        {text(field(polygons[k], "name", here), named(here, "name")),
-         ConvexPolygon(vertices_from_json(field(polygons[k], "vertices", here), named(here, "vertices")))});
+    s.polygons.push_back({text(field(polygons[k], "name", here), named(here, "name")),
+                          Polygon(vertices_from_json(field(polygons[k], "vertices", here), named(here, "vertices")))});
   }
   s.radius_factors.clear();
   const json& radii = field(j, "radius_factors", "");

@@ -121,7 +121,7 @@ bool has_exact_contacts(const nlohmann::json& value) {
   return false;
 }
 
-Grasp grasp_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what) {
+Grasp grasp_from_json(const nlohmann::json& value, const Polygon& polygon, std::string_view what) {
   // Without an exact contact it is a grasp of parameters, read (and its errors named) as such.
   if (!has_exact_contacts(value)) return grasp_from_json(value, what);
   if (value.size() != 4)

@@ -17,7 +17,7 @@ namespace regrasp {
 using nlohmann::json;
 
 Problem problem_from_json(const json& polygon, const json& radius, std::size_t max_digits) {
-  ConvexPolygon poly = [&] {
+  Polygon poly = [&] {
     if (polygon.is_string()) {
       auto builtin = builtin_polygon(polygon.get<std::string>());
       if (!builtin)
@@ -32,7 +32,7 @@ Problem problem_from_json(const json& polygon, const json& radius, std::size_t m
           "polygon: the vertices' common denominator (the vertex mean's, the centre of rotation) has "
           "more than " +
           std::to_string(max_digits) + " digits (--max-digits)");
-    return ConvexPolygon(std::move(vertices));
+    return Polygon(std::move(vertices));
   }();
   if (radius.is_object()) {
     if (radius.size() != 1 || !radius.contains("factor"))
@@ -150,7 +150,7 @@ ProblemCache::Entry& Oracle::entry(const json& polygon, const json& radius) {
   return problems_.find_or_build(polygon.dump() + '|' + radius.dump(), [&] {
     Bound bound{std::make_unique<Problem>(problem_from_json(polygon, radius, limits_.max_digits)), nullptr, nullptr};
     bound.checker = backend_.checker(*bound.problem);
-    bound.motions = bound.checker->motion_validator(sd_);
+    if (bound.problem->polygon.is_convex()) bound.motions = bound.checker->motion_validator(sd_);
     return bound;
   });
 }
@@ -181,7 +181,10 @@ json Oracle::answer_checked(const json& q, const std::string& query, const Bound
   const Checker& checker = *bound.checker;
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
-  if (!bound.motions->continuous() && (query == "move" || q.contains("environment"))) out["sd"] = sd_;
+  if (query == "move" || q.contains("environment")) {
+    if (!bound.motions) require_convex_body(problem);
+    if (!bound.motions->continuous()) out["sd"] = sd_;
+  }
   if (query == "grasp")
     add_grasp_answer_to_json(out, checker.check_grasp(grasp_from_json(required(q, "grasp"), problem.polygon, "grasp")));
   else if (query == "move")

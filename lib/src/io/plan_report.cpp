@@ -58,7 +58,7 @@ json plan_report_json(const PlanLabels& labels, const Roadmap& map, const GraspG
           {"steps", std::move(steps)}};
 }
 
-PlanQuery plan_query_from_json(const json& q, const ConvexPolygon& polygon) {
+PlanQuery plan_query_from_json(const json& q, const Polygon& polygon) {
   if (!q.is_object()) throw InputError("a query must be a JSON object");
   for (const auto& [key, value] : q.items())
     if (key != "id" && key != "start" && key != "start_grasp" && key != "goal" && key != "goal_grasp")

@@ -29,7 +29,7 @@ struct Spot {
 
 // Where a counter-clockwise walk from a canonical contact starts: the end of an edge is the
 // start of the next arc.
-Spot start_spot(const ConvexPolygon& p, const FingerPosition& c) {
+Spot start_spot(const Polygon& p, const FingerPosition& c) {
   const std::size_t n = p.size();
   if (c.kind() == FingerPosition::Kind::vertex) return {true, c.index(), Rational(0), {c.dx(), c.dy()}};
   if (c.lambda() == 1) return {true, (c.index() + 1) % n, Rational(0), exact_outward_normal(p, c.index())};
@@ -38,8 +38,7 @@ Spot start_spot(const ConvexPolygon& p, const FingerPosition& c) {
 
 // The legs of the counter-clockwise walk from a to b (canonical, on different features or
 // behind one another), zero-length legs left out.
-std::vector<ContactLeg> counter_clockwise_legs(const ConvexPolygon& p, const FingerPosition& a,
-                                               const FingerPosition& b) {
+std::vector<ContactLeg> counter_clockwise_legs(const Polygon& p, const FingerPosition& a, const FingerPosition& b) {
   const std::size_t n = p.size();
   std::vector<ContactLeg> legs;
   Spot at = start_spot(p, a);
@@ -110,14 +109,14 @@ bool sum_of_roots_is_zero(const std::vector<std::pair<Rational, Rational>>& term
   return std::all_of(classes.begin(), classes.end(), [](const auto& k) { return sgn(k.second) == 0; });
 }
 
-RationalPoint outward_at(const ConvexPolygon& p, const FingerPosition& c) {
+RationalPoint outward_at(const Polygon& p, const FingerPosition& c) {
   if (c.kind() == FingerPosition::Kind::vertex) return {c.dx(), c.dy()};
   return exact_outward_normal(p, c.index());
 }
 
 }  // namespace
 
-FingerPosition ContactLeg::at(const ConvexPolygon& p, const Rational& tau) const {
+FingerPosition ContactLeg::at(const Polygon& p, const Rational& tau) const {
   if (!arc) return FingerPosition::on_edge(p, static_cast<long>(index), lambda0 + tau * (lambda1 - lambda0), "route");
   const Rational s = 1 - tau;
   return canonical_contact(
@@ -140,7 +139,7 @@ FingerPosition ContactRoute::at(const Rational& t) const {
   return legs[k].at(*polygon, tau);
 }
 
-ContactRoute contact_route(const ConvexPolygon& p, const Rational& squared_radius, const FingerPosition& a0,
+ContactRoute contact_route(const Polygon& p, const Rational& squared_radius, const FingerPosition& a0,
                            const FingerPosition& b0, std::string_view what) {
   const FingerPosition a = canonical_contact(p, a0), b = canonical_contact(p, b0);
   ContactRoute route;

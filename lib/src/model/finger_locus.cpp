@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-struct Polygon {
+struct LocusGeometry {
   const std::vector<Vec2>& v;
   double r;
   double tol;                // distances this close to r are r (rounding in the distance itself)
@@ -40,7 +40,7 @@ double segment_distance(Vec2 q, Vec2 a, Vec2 b) {
 }
 
 // The edges whose widened boxes meet the box of corners lo and hi.
-std::vector<int> edges_near(const Polygon& p, Vec2 lo, Vec2 hi) {
+std::vector<int> edges_near(const LocusGeometry& p, Vec2 lo, Vec2 hi) {
   return p.near_edges.meeting({lo.x, lo.y, hi.x, hi.y});
 }
 
@@ -48,7 +48,7 @@ std::vector<int> edges_near(const Polygon& p, Vec2 lo, Vec2 hi) {
 // ∂(P ⊕ D_r): no edge nearer than r. It is then outside P too: the open disc about q holds no
 // boundary point, so the segment from its contact to q, which leaves P at the contact (on the
 // outer side of an edge, or in a convex vertex's normal cone), stays outside.
-bool free_centre(const Polygon& p, Vec2 q) {
+bool free_centre(const LocusGeometry& p, Vec2 q) {
   for (const int i : edges_near(p, q, q))
     if (segment_distance(q, p.at(static_cast<std::size_t>(i)), p.at(static_cast<std::size_t>(i) + 1)) < p.r - p.tol)
       return false;
@@ -90,7 +90,7 @@ void arc_circle_meets(Vec2 o, double r, Vec2 c, std::vector<double>& out) {
 // The free parts of one candidate piece (an offset segment or a convex vertex's arc): its
 // parameter range cut where it meets another edge's capsule boundary, each part kept when its
 // middle is a free centre.
-std::vector<LocusPiece> free_parts(const Polygon& p, LocusPiece candidate) {
+std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate) {
   std::vector<double> cuts{candidate.from, candidate.to};
   // Only the edges near the candidate can cut it: its box (an arc's, its whole circle's).
   const bool segment = candidate.kind == LocusPiece::Kind::segment;
@@ -183,7 +183,7 @@ double twice_area(const std::vector<LocusPiece>& chain) {
 }  // namespace
 
 Vec2 locus_point(const std::vector<Vec2>& vertices, double r, const LocusPiece& piece, double at) {
-  const Polygon p{vertices, r, 0, {}};
+  const LocusGeometry p{vertices, r, 0, {}};
   if (piece.kind == LocusPiece::Kind::segment)
     return p.at(piece.feature) + at * p.edge(piece.feature) + r * p.outward(piece.feature);
   return p.at(piece.feature) + r * Vec2{std::cos(at), std::sin(at)};
@@ -193,8 +193,9 @@ namespace {
 
 // The contact of a finger centred at `centre` on piece `p`: the foot on its edge, or its vertex.
 LocusContact piece_contact(const std::vector<Vec2>& vertices, double r, const LocusPiece& p, Vec2 centre) {
-  const Vec2 point = p.kind == LocusPiece::Kind::arc ? vertices[p.feature]
-                                                     : centre - r * Polygon{vertices, r, 0, {}}.outward(p.feature);
+  const Vec2 point = p.kind == LocusPiece::Kind::arc
+                         ? vertices[p.feature]
+                         : centre - r * LocusGeometry{vertices, r, 0, {}}.outward(p.feature);
   return {point, (1 / r) * (point - centre)};
 }
 
@@ -257,7 +258,7 @@ FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {
     const double w = r + tol;
     boxes.push_back({std::min(a.x, b.x) - w, std::min(a.y, b.y) - w, std::max(a.x, b.x) + w, std::max(a.y, b.y) + w});
   }
-  const Polygon p{vertices, r, tol, ObstacleIndex(boxes)};
+  const LocusGeometry p{vertices, r, tol, ObstacleIndex(boxes)};
   std::vector<LocusPiece> parts;
   for (std::size_t i = 0; i < n; ++i) {
     for (const LocusPiece& part : free_parts(p, {LocusPiece::Kind::segment, i, 0, 1, {}, {}, 0})) parts.push_back(part);

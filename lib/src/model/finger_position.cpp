@@ -8,13 +8,13 @@
 
 namespace regrasp {
 
-RationalPoint exact_edge_vector(const ConvexPolygon& p, std::size_t i) {
+RationalPoint exact_edge_vector(const Polygon& p, std::size_t i) {
   const auto& a = p.exact_vertex(i);
   const auto& b = p.exact_vertex((i + 1) % p.size());
   return {b.x - a.x, b.y - a.y};
 }
 
-RationalPoint exact_outward_normal(const ConvexPolygon& p, std::size_t i) {
+RationalPoint exact_outward_normal(const Polygon& p, std::size_t i) {
   const RationalPoint e = exact_edge_vector(p, i);
   return {e.y, -e.x};
 }
@@ -34,7 +34,7 @@ FingerParameter FingerParameter::make(double s, std::string_view what) {
   return make(exact_rational(s), what);
 }
 
-FingerPosition FingerPosition::on_edge(const ConvexPolygon& p, long edge, Rational lambda, std::string_view what) {
+FingerPosition FingerPosition::on_edge(const Polygon& p, long edge, Rational lambda, std::string_view what) {
   if (edge < 0 || static_cast<std::size_t>(edge) >= p.size())
     throw InputError(std::string(what) + ": edge " + std::to_string(edge) +
                      " does not exist; the polygon has edges 0-" + std::to_string(p.size() - 1));
@@ -45,7 +45,7 @@ FingerPosition FingerPosition::on_edge(const ConvexPolygon& p, long edge, Ration
   return c;
 }
 
-FingerPosition FingerPosition::at_vertex(const ConvexPolygon& p, long vertex, Rational dx, Rational dy,
+FingerPosition FingerPosition::at_vertex(const Polygon& p, long vertex, Rational dx, Rational dy,
                                          std::string_view what) {
   const std::size_t n = p.size();
   if (vertex < 0 || static_cast<std::size_t>(vertex) >= n)
@@ -69,7 +69,7 @@ FingerPosition FingerPosition::at_vertex(const ConvexPolygon& p, long vertex, Ra
   return c;
 }
 
-RationalPoint exact_inward_normal(const ConvexPolygon& p, const FingerPosition& c) {
+RationalPoint exact_inward_normal(const Polygon& p, const FingerPosition& c) {
   if (c.kind() == FingerPosition::Kind::edge) {
     const RationalPoint e = exact_edge_vector(p, c.index());
     return {-e.y, e.x};
@@ -77,7 +77,7 @@ RationalPoint exact_inward_normal(const ConvexPolygon& p, const FingerPosition& 
   return {-c.dx(), -c.dy()};
 }
 
-FingerPosition canonical_contact(const ConvexPolygon& p, const FingerPosition& c) {
+FingerPosition canonical_contact(const Polygon& p, const FingerPosition& c) {
   if (c.kind() != FingerPosition::Kind::vertex) return c;
   const std::size_t n = p.size(), j = c.index(), before = (j + n - 1) % n;
   auto along = [&](std::size_t edge) {
@@ -89,7 +89,7 @@ FingerPosition canonical_contact(const ConvexPolygon& p, const FingerPosition& c
   return c;
 }
 
-RationalPoint exact_contact_point(const ConvexPolygon& p, const FingerPosition& c) {
+RationalPoint exact_contact_point(const Polygon& p, const FingerPosition& c) {
   const auto& v = p.exact_vertex(c.index());
   if (c.kind() == FingerPosition::Kind::edge) {
     const RationalPoint e = exact_edge_vector(p, c.index());
@@ -120,19 +120,20 @@ bool same_position(const FingerPosition& a, const FingerPosition& b) {
 
 double approximate_parameter(const OffsetBoundary& b, const FingerPosition& c) {
   if (c.is_parameter()) return c.parameter().value;
-  const std::size_t n = b.features().size() / 2;
-  double position;
+  const std::size_t n = b.vertices().size();
+  double along;  // arc length from the start of S_i or A_j
+  BoundaryFeature::Kind kind;
   if (c.kind() == FingerPosition::Kind::edge) {
-    const BoundaryFeature& f = b.features()[2 * c.index()];
-    position = f.start + to_double(c.lambda()) * f.length;
+    kind = BoundaryFeature::Kind::segment;
+    along = to_double(c.lambda()) * b.edge_length(c.index());
   } else {
-    // A_j is feature 2j − 1 (A_0 the last); it starts at o_{j−1}.
-    const std::size_t m = c.index() == 0 ? 2 * n - 1 : 2 * c.index() - 1;
+    kind = BoundaryFeature::Kind::arc;  // A_j starts at o_{j−1}
     const Vec2 o = b.outward_normal((c.index() + n - 1) % n);
     const double dx = to_double(c.dx()), dy = to_double(c.dy());
-    position = b.features()[m].start + b.radius() * std::atan2(o.x * dy - o.y * dx, o.x * dx + o.y * dy);
+    along = b.radius() * std::atan2(o.x * dy - o.y * dx, o.x * dx + o.y * dy);
   }
-  const double s = position / b.length();
+  const std::size_t m = b.feature_of(kind, c.index(), along);
+  const double s = (b.features()[m].start + (along - b.features()[m].offset)) / b.length();
   return s >= 1.0 ? 0.0 : std::max(0.0, s);
 }
 

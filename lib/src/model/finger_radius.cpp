@@ -17,13 +17,13 @@ FingerRadius FingerRadius::relative(Rational k) {
   return FingerRadius(true, std::move(k));
 }
 
-double FingerRadius::resolve(const ConvexPolygon& polygon) const {
+double FingerRadius::resolve(const Polygon& polygon) const {
   if (!relative_) return to_double(value_);
   // r = √(d_P² / k²): one square root of an exact rational.
   return sqrt_to_double(polygon.squared_diameter() / (value_ * value_));
 }
 
-double Problem::checked_radius(const FingerRadius& spec, const ConvexPolygon& polygon) {
+double Problem::checked_radius(const FingerRadius& spec, const Polygon& polygon) {
   const double r = spec.resolve(polygon);
   // r must be a positive normal double, and not so far from the polygon's size that the arcs
   // vanish in rounding or the boundary length overflows.

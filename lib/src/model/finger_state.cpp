@@ -24,6 +24,9 @@ FingerState approximate_state(const Problem& p, const FingerPosition& c) {
   }
   st.normal = {-o.x, -o.y};
   st.centre = st.contact + p.radius * o;
+  // On a simple polygon the piece of Γ that holds it (and InputError when none does).
+  if (!p.polygon.is_convex())
+    st.feature = static_cast<int>(p.boundary.feature_at(approximate_parameter(p.boundary, c)));
   return st;
 }
 

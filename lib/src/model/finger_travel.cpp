@@ -49,8 +49,7 @@ FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition
 }
 
 FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
-                                   std::string_view what, const ConvexPolygon& polygon,
-                                   const Rational& squared_radius) {
+                                   std::string_view what, const Polygon& polygon, const Rational& squared_radius) {
   if (a.is_parameter() || b.is_parameter() || same_position(a, b)) return between(a, b, interpolation, what);
   // Two descriptions of one junction (a segment's end, the arc's end direction) stand; a vertex
   // contact at an end of its cone moves within the edge it ends, as that edge's contact.

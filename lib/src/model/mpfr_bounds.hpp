@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "regrasp/model/rational.hpp"
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 
 namespace regrasp::model_detail {
 

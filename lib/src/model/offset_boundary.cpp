@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "regrasp/model/finger_locus.hpp"
+#include "regrasp/model/input_error.hpp"
+
 namespace regrasp {
 
-OffsetBoundary::OffsetBoundary(const ConvexPolygon& polygon, double radius)
-    : vertices_(polygon.vertices()), radius_(radius) {
+OffsetBoundary::OffsetBoundary(const Polygon& polygon, double radius) : vertices_(polygon.vertices()), radius_(radius) {
   const std::size_t n = polygon.size();
   outward_.resize(n);
   edge_length_.resize(n);
@@ -20,23 +22,73 @@ OffsetBoundary::OffsetBoundary(const ConvexPolygon& polygon, double radius)
     Vec2 before = outward_[(j + n - 1) % n], after = outward_[j];
     exterior_[j] = std::atan2(cross(before, after), dot(before, after));
   }
+  if (polygon.is_convex())
+    convex_features();
+  else
+    locus_features(finger_locus(vertices_, radius));
+  for (const BoundaryFeature& f : features_) {
+    if (f.kind == BoundaryFeature::Kind::segment) {
+      const Vec2 v = vertices_[f.index], w = vertices_[(f.index + 1) % n];
+      geometry_.push_back({v, w - v, outward_[f.index], 1.0 / edge_length_[f.index]});
+    } else {
+      geometry_.push_back({vertices_[f.index], outward_[(f.index + n - 1) % n], {}, 1.0 / radius});
+    }
+  }
+}
+
+void OffsetBoundary::convex_features() {
+  const std::size_t n = vertices_.size();
   double at = 0;
   for (std::size_t i = 0; i < n; ++i) {
     features_.push_back({BoundaryFeature::Kind::segment, i, at, edge_length_[i]});
     at += edge_length_[i];
     const std::size_t j = (i + 1) % n;
-    features_.push_back({BoundaryFeature::Kind::arc, j, at, radius * exterior_[j]});
-    at += radius * exterior_[j];
+    features_.push_back({BoundaryFeature::Kind::arc, j, at, radius_ * exterior_[j]});
+    at += radius_ * exterior_[j];
   }
   length_ = at;
-  for (const BoundaryFeature& f : features_) {
+}
+
+void OffsetBoundary::locus_features(const FingerLocus& locus) {
+  if (locus.pieces.empty()) throw InputError("polygon: its finger locus is empty in double precision");
+  convex_ = false;
+  const std::size_t n = vertices_.size();
+  std::vector<bool> notch(locus.pieces.size(), false);
+  for (std::size_t k : locus.notches) notch[k] = true;
+  double at = 0;
+  for (std::size_t k = 0; k < locus.pieces.size(); ++k) {
+    const LocusPiece& p = locus.pieces[k];
+    BoundaryFeature f{p.kind == LocusPiece::Kind::segment ? BoundaryFeature::Kind::segment : BoundaryFeature::Kind::arc,
+                      p.feature, at, p.length};
     if (f.kind == BoundaryFeature::Kind::segment) {
-      const Vec2 v = vertices_[f.index], w = vertices_[(f.index + 1) % n];
-      geometry_.push_back({v, w - v, outward_[f.index], 1.0 / f.length});
+      f.offset = p.from * edge_length_[p.feature];
     } else {
-      geometry_.push_back({vertices_[f.index], outward_[(f.index + n - 1) % n], {}, 1.0 / radius});
+      // The piece's angle from o_{j−1}, where the vertex's whole arc starts, in [0, 2π).
+      const Vec2 o = outward_[(p.feature + n - 1) % n];
+      double turn = p.from - std::atan2(o.y, o.x);
+      turn -= 2 * M_PI * std::floor(turn / (2 * M_PI));
+      f.offset = radius_ * turn;
     }
+    f.notch = notch[k];
+    features_.push_back(f);
+    at += p.length;
   }
+  length_ = at;
+}
+
+std::size_t OffsetBoundary::feature_of(BoundaryFeature::Kind kind, std::size_t index, double along) const {
+  const std::size_t n = vertices_.size();
+  const bool segment = kind == BoundaryFeature::Kind::segment;
+  if (convex_) return segment ? 2 * index : (index == 0 ? 2 * n - 1 : 2 * index - 1);
+  const double slack = 1e-9 * length_;
+  for (std::size_t m = 0; m < features_.size(); ++m) {
+    const BoundaryFeature& f = features_[m];
+    if (f.kind == kind && f.index == index && along >= f.offset - slack && along <= f.offset + f.length + slack)
+      return m;
+  }
+  throw InputError(std::string(segment ? "edge " : "vertex ") + std::to_string(index) +
+                   ": a finger there is not on the finger locus (it would overlap the polygon, or lie in a pocket "
+                   "closed at this radius)");
 }
 
 std::size_t OffsetBoundary::feature_at(double s) const {
@@ -54,7 +106,7 @@ FingerState OffsetBoundary::state(double s) const {
 FingerState OffsetBoundary::state_on_feature(std::size_t m, double local) const {
   const BoundaryFeature& f = features_[m];
   const Geometry& g = geometry_[m];
-  local = std::clamp(local, 0.0, f.length);
+  local = std::clamp(local, 0.0, f.length) + f.offset;
   FingerState st;
   st.feature = static_cast<int>(m);
   if (f.kind == BoundaryFeature::Kind::segment) {

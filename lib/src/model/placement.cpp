@@ -4,7 +4,7 @@
 
 namespace regrasp {
 
-const RationalPoint& vertex_mean(const ConvexPolygon& polygon) { return polygon.vertex_mean(); }
+const RationalPoint& vertex_mean(const Polygon& polygon) { return polygon.vertex_mean(); }
 
 double placement_distance(const Placement& a, const Placement& b, Interpolation rotation) {
   return std::hypot(b.x - a.x, b.y - a.y) + 0.5 * std::abs(turn_value(a, b, rotation));

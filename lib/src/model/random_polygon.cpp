@@ -51,7 +51,7 @@ std::vector<RationalPoint> random_simple_polygon(Rng& rng) {
   }
 }
 
-ConvexPolygon random_convex_polygon(Rng& rng) {
+Polygon random_convex_polygon(Rng& rng) {
   for (;;) {
     const int n = 4 + static_cast<int>(rng.next() % 7);
     const double b = 0.25 + 0.75 * rng.uniform01();
@@ -69,7 +69,7 @@ ConvexPolygon random_convex_polygon(Rng& rng) {
     }
     if (has_short_edge(approx)) continue;
     try {
-      return ConvexPolygon(std::move(vertices));
+      return Polygon(std::move(vertices));
     } catch (const InputError&) {
       // Rounding made three vertices collinear or the polygon non-convex: draw again.
     }

@@ -88,7 +88,7 @@ TEST(BothBackends, TheRectangleAtEveryScaleFrom1e_150To1e300) {
   for (const int e : {-150, -100, 0, 100, 150, 155, 200, 300}) {
     const std::string s = "e" + std::to_string(e);
     const Problem p(
-        ConvexPolygon(test::points(
+        Polygon(test::points(
             {{"0", "0"}, {("4" + s).c_str(), "0"}, {("4" + s).c_str(), ("2" + s).c_str()}, {"0", ("2" + s).c_str()}})),
         FingerRadius::absolute(parse_rational("1e" + std::to_string(e - 1), "r")));
     const ExactChecker exact(p);
@@ -474,7 +474,7 @@ TEST_F(ExactContactMotions, RandomMotionsRecheck) {
 // its normal), so a constant distance is decided by its start.
 TEST(ExactContactMotionsWithIrrationalCentres, APairAtAConstantDistanceIsDecided) {
   const Problem p = test::problem_with_radius(
-      ConvexPolygon(test::points({{"-18", "-18"}, {"0", "-18"}, {"1", "-15"}, {"-9", "8"}, {"-18", "3"}})), "1");
+      Polygon(test::points({{"-18", "-18"}, {"0", "-18"}, {"1", "-15"}, {"-9", "8"}, {"-18", "3"}})), "1");
   const Problem q(p.polygon, FingerRadius::relative(Rational(26)));
   const exact::ExactChecker checker(q);
   auto edge = [&](long i, const char* l) { return test::edge_contact(q.polygon, i, l); };
@@ -521,7 +521,7 @@ TEST(ExactNarrow, ALossShorterThanTheSampleStepIsFoundWhereSamplingMissesIt) {
   for (std::string line; std::getline(in, line);)
     if (line.find("\"pr97\"") != std::string::npos) q = nlohmann::json::parse(line);
   ASSERT_FALSE(q.is_null());
-  const Problem p(ConvexPolygon(vertices_from_json(q["polygon"], "polygon")),
+  const Problem p(Polygon(vertices_from_json(q["polygon"], "polygon")),
                   FingerRadius::absolute(rational_from_json(q["radius"], "radius")));
   const Grasp from = grasp_from_json(q["from"], "from"), to = grasp_from_json(q["to"], "to");
   const Order order = permutation_from_json(q["order"], "order");
@@ -550,7 +550,7 @@ TEST(ExactTranslated, ASmallPolygonFarFromTheOriginIsDecidedAsNearIt) {
     std::vector<RationalPoint> w = vertices;
     const Rational scale = parse_rational("1e-6", "scale"), d = parse_rational(shift, "shift");
     for (auto& v : w) v = {v.x * scale + d, v.y * scale + d};
-    return Problem(ConvexPolygon(w), FingerRadius::relative(Rational(25)));
+    return Problem(Polygon(w), FingerRadius::relative(Rational(25)));
   };
   const Problem near = moved("0"), far = moved("100");
   const ExactChecker at_near(near), at_far(far);
@@ -571,7 +571,7 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
   std::vector<Problem> problems;
   for (const char* name : {"P1", "P2", "P3", "P4"}) {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
-    problems.emplace_back(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), name)),
+    problems.emplace_back(Polygon(polygon_from_json(nlohmann::json::parse(in), name)),
                           FingerRadius::relative(Rational(25)));
   }
   problems.push_back(test::problem_with_radius(test::rectangle_4x2(), "1/5"));

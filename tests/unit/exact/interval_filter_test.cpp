@@ -102,17 +102,16 @@ void check_junctions(const Problem& p) {
 TEST(IntervalFilter, EnclosesTheStatesOfTheBuiltInPolygons) {
   for (const char* name : {"P1", "P2", "P3", "P4"}) {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
-    check_problem(Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), name)),
-                          FingerRadius::relative(Rational(25))),
-                  name[1]);
+    check_problem(
+        Problem(Polygon(polygon_from_json(nlohmann::json::parse(in), name)), FingerRadius::relative(Rational(25))),
+        name[1]);
   }
 }
 
 TEST(IntervalFilter, EnclosesArcsWiderThanAQuarterTurn) {
   // A triangle with a sharp vertex: exterior angles up to ~170°, and a large radius so that the
   // arcs are a large share of the boundary.
-  const Problem p(ConvexPolygon(test::points({{"0", "0"}, {"10", "0"}, {"5", "1"}})),
-                  FingerRadius::absolute(Rational(2)));
+  const Problem p(Polygon(test::points({{"0", "0"}, {"10", "0"}, {"5", "1"}})), FingerRadius::absolute(Rational(2)));
   check_problem(p, 42);
 }
 
@@ -123,7 +122,7 @@ TEST(IntervalFilter, EnclosesTheStatesOfAPolygonOfTwoThousandVertices) {
     const double a = 2 * std::numbers::pi * i / 2000;
     round.push_back({Rational(std::round(1e9 * std::cos(a))), Rational(std::round(1e9 * std::sin(a)))});
   }
-  const Problem p(ConvexPolygon(round), FingerRadius::relative(Rational(25)));
+  const Problem p(Polygon(round), FingerRadius::relative(Rational(25)));
   check_problem(p, 7);
   check_junctions(p);
 }
@@ -133,11 +132,11 @@ TEST(IntervalFilter, EnclosesTheStatesOfAPolygonOfTwoThousandVertices) {
 // not even ascend. Every junction must still be found.
 TEST(IntervalFilter, FindsTheFeaturesAroundAnEdgeShorterThanTheEnclosures) {
   const Rational tiny = Rational(1) / Rational(mpz_class(1) << 50);
-  const Problem p(ConvexPolygon({{Rational(0), Rational(0)},
-                                 {Rational(4), Rational(0)},
-                                 {Rational(4), Rational(2)},
-                                 {Rational(4) - tiny, Rational(2) + tiny},
-                                 {Rational(0), Rational(2)}}),
+  const Problem p(Polygon({{Rational(0), Rational(0)},
+                           {Rational(4), Rational(0)},
+                           {Rational(4), Rational(2)},
+                           {Rational(4) - tiny, Rational(2) + tiny},
+                           {Rational(0), Rational(2)}}),
                   FingerRadius::absolute(Rational(1, 10)));
   check_problem(p, 11);
   check_junctions(p);

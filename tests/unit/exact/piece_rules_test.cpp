@@ -20,7 +20,7 @@ using exact::IntervalBoundary;
 
 Problem builtin(const char* name, const char* k) {
   std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
-  return Problem(ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), name)),
+  return Problem(Polygon(polygon_from_json(nlohmann::json::parse(in), name)),
                  FingerRadius::relative(parse_rational(k, "k")));
 }
 

@@ -6,21 +6,21 @@
 #include <algorithm>
 #include <fstream>
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/io/json_format.hpp"
 
 namespace regrasp {
 namespace {
 
-ConvexPolygon load(const std::string& name) {
+Polygon load(const std::string& name) {
   std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
-  return ConvexPolygon(polygon_from_json(nlohmann::json::parse(in), name));
+  return Polygon(polygon_from_json(nlohmann::json::parse(in), name));
 }
 
 // The narrowest bounding box of a convex polygon has a side on an edge (rotating calipers):
 // its aspect is length / width for the edge direction of least width.
-double narrowest_box_aspect(const ConvexPolygon& p) {
+double narrowest_box_aspect(const Polygon& p) {
   double best_width = 1e300, best_length = 0;
   const auto& v = p.vertices();
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -37,20 +37,20 @@ double narrowest_box_aspect(const ConvexPolygon& p) {
   return best_length / best_width;
 }
 
-std::vector<double> sorted_edges(const ConvexPolygon& p) {
+std::vector<double> sorted_edges(const Polygon& p) {
   std::vector<double> e;
   for (std::size_t i = 0; i < p.size(); ++i) e.push_back(norm(p.vertex((i + 1) % p.size()) - p.vertex(i)));
   std::sort(e.rbegin(), e.rend());
   return e;
 }
 
-bool thin(const ConvexPolygon& p) { return narrowest_box_aspect(p) > 1.8 && narrowest_box_aspect(p) < 2.3; }
-bool fat(const ConvexPolygon& p) { return narrowest_box_aspect(p) < 1.25; }
-bool one_long_edge(const ConvexPolygon& p) {
+bool thin(const Polygon& p) { return narrowest_box_aspect(p) > 1.8 && narrowest_box_aspect(p) < 2.3; }
+bool fat(const Polygon& p) { return narrowest_box_aspect(p) < 1.25; }
+bool one_long_edge(const Polygon& p) {
   auto e = sorted_edges(p);
   return e[0] > 1.8 * e[1];
 }
-bool about_equal_edges(const ConvexPolygon& p) {
+bool about_equal_edges(const Polygon& p) {
   auto e = sorted_edges(p);
   return e.front() < 1.6 * e.back();
 }
@@ -83,7 +83,7 @@ TEST(BuiltinPolygons, P4IsThinWithAboutEqualEdges) {
 
 TEST(BuiltinPolygons, TheCheckBitesOnARectangle) {
   // A 2:1 rectangle is thin, and its edges are neither about equal nor one long.
-  const ConvexPolygon r(
+  const Polygon r(
       {{Rational(0), Rational(0)}, {Rational(2), Rational(0)}, {Rational(2), Rational(1)}, {Rational(0), Rational(1)}});
   EXPECT_NEAR(narrowest_box_aspect(r), 2.0, 1e-12);
   EXPECT_FALSE(fat(r));

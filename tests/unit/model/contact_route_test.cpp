@@ -20,7 +20,7 @@ using test::vertex_contact;
 // Rectangle [0,4] × [0,2], r = 1/10: L = 12 + π/5.
 class ContactRoute_ : public ::testing::Test {
  protected:
-  ConvexPolygon rect = test::rectangle_4x2();
+  Polygon rect = test::rectangle_4x2();
   Rational r2{1, 100};
   FingerPosition edge(long i, const char* lambda) const { return edge_contact(rect, i, lambda); }
 };
@@ -108,8 +108,8 @@ class RoutedContactRegrasp : public ::testing::Test {
  protected:
   // The quadrilateral of issue 15's exact-contact cases, r = 1/10.
   Problem problem =
-      test::problem_with_radius(ConvexPolygon(test::points({{"0", "0"}, {"4", "1"}, {"3", "3"}, {"0", "2"}})), "1/10");
-  const ConvexPolygon& p = problem.polygon;
+      test::problem_with_radius(Polygon(test::points({{"0", "0"}, {"4", "1"}, {"3", "3"}, {"0", "2"}})), "1/10");
+  const Polygon& p = problem.polygon;
   Grasp contacts(const char* a, const char* b, const char* c, const char* d) const {
     return {edge_contact(p, 0, a), edge_contact(p, 1, b), edge_contact(p, 2, c), edge_contact(p, 3, d)};
   }
@@ -201,7 +201,7 @@ TEST_F(RoutedContactRegrasp, AParallelRegraspRoundAVertexWithAnotherMoverIsCerti
   // r = 1/18: finger 2 from near the end of edge 2 round vertex 3 = (0, 2) onto edge 3 at
   // λ = 11/128, while finger 3 below it moves down edge 3 from λ = 11/16 to 3/4, away from it.
   const Problem q = test::problem_with_radius(p, "1/18");
-  const ConvexPolygon& g = q.polygon;
+  const Polygon& g = q.polygon;
   const Grasp from{edge_contact(g, 0, "1/16"), edge_contact(g, 1, "13/16"), edge_contact(g, 2, "15/16"),
                    edge_contact(g, 3, "11/16")};
   const Grasp to{from[0], from[1], edge_contact(g, 3, "11/128"), edge_contact(g, 3, "3/4")};

@@ -237,8 +237,7 @@ TEST(Placement, TurnEnclosesTheExactDifference) {
 // The 2 × 2 square [0,2]², r = 1/4, with a finger at the middle of each edge: centres (1, −1/4),
 // (9/4, 1), (1, 9/4), (−1/4, 1) at the identity placement about its mean (1, 1).
 struct SquareScene {
-  Problem problem =
-      test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
+  Problem problem = test::problem_with_radius(Polygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
   std::array<double, 4> fingers{};
   Placement home{1, 1, 0};
   SquareScene() {
@@ -324,8 +323,7 @@ INSTANTIATE_TEST_SUITE_P(DoubleSampledExact, BodyCollision, ::testing::Values(0,
 // is settled by its double-interval filter.
 TEST(BodyCollision, ExactAgreesWithDoubleOnRandomPlacements) {
   const Problem p = test::problem_with_radius(
-      ConvexPolygon(
-          points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+      Polygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
       "1");
   const exact::ExactChecker exact(p);
   Rng rng(11);
@@ -411,7 +409,7 @@ TEST(SweptCollision, EachPartsSweptRegionMeetsWhatItCrosses) {
 // is at 1/6 − 2r = 19/150, or to the workspace's bottom there, touches it exactly (parallel
 // edges, proofs/swept_translation.md claim 9); balls alone only shrink around it.
 TEST(BodyCollision, ATouchAtNonDyadicCoordinatesIsExactForThePolygonAndADiscOnAParallelEdge) {
-  const Problem p = test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"1", "0"}, {"0", "1"}})), "1/50");
+  const Problem p = test::problem_with_radius(Polygon(points({{"0", "0"}, {"1", "0"}, {"0", "1"}})), "1/50");
   const exact::ExactChecker exact(p);
   const Environment e = environment_from_json(
       nlohmann::json::parse(R"({"bounds": [[-2, -2], [2, 2]], "obstacles": [[["1/6", "1/6"], [-1, 0], [0, -1]]]})"),

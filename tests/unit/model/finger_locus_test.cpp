@@ -82,7 +82,7 @@ TEST(FingerLocus, AUWhosePocketMouthIsNarrowerThan2rIsClosedOff) {
 
 TEST(FingerLocus, OnAConvexPolygonItsStatesAreTheOffsetBoundarys) {
   // P1's vertices: every s gives the centre, contact and normal of OffsetBoundary::state.
-  const ConvexPolygon p1 = *builtin_polygon("P1");
+  const Polygon p1 = *builtin_polygon("P1");
   const double r = p1.diameter() / 25;
   const OffsetBoundary boundary(p1, r);
   const FingerLocus g = finger_locus(p1.vertices(), r);

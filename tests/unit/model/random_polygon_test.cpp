@@ -19,7 +19,7 @@ TEST(RandomConvexPolygon, IsValidOnTheGridWithLongEnoughEdgesAndRepeatsForASeed)
   std::vector<bool> seen(11, false);
   for (std::uint64_t k = 0; k < 200; ++k) {
     Rng rng = Rng::stream(5, k), again = Rng::stream(5, k);
-    const ConvexPolygon p = random_convex_polygon(rng);  // the constructor validated strict convexity
+    const Polygon p = random_convex_polygon(rng);  // the constructor validated strict convexity
     EXPECT_EQ(p.exact_vertices(), random_convex_polygon(again).exact_vertices());
     ASSERT_GE(p.size(), 4u);
     ASSERT_LE(p.size(), 10u);

@@ -25,8 +25,7 @@ using test::points;
 // The 2 × 2 square [0,2]², r = 1/4, fingers at the middles of edges 0–3: centres (1, −1/4),
 // (9/4, 1), (1, 9/4), (−1/4, 1) at the identity placement (1, 1, 0).
 struct Square {
-  Problem problem =
-      test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
+  Problem problem = test::problem_with_radius(Polygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
   std::array<double, 4> middles{};
   Square() {
     const double arc = problem.radius * std::numbers::pi / 2;
@@ -98,8 +97,7 @@ TEST_P(MotionCollisionTest, AMoveStopsAtItsFirstCollision) {
 // the left box) and 33π − 4.89e-16 (k = 16: counter-clockwise, clear of the box below; k = 17
 // would sweep it), where the double reduction took k = 0 and k = 17.
 TEST_P(MotionCollisionTest, TheShorterRotationTurnsTheWayItsExactWholeTurnsSay) {
-  const Problem needle =
-      test::problem_with_radius(ConvexPolygon(points({{"0", "-1/2"}, {"6", "0"}, {"0", "1/2"}})), "1/20");
+  const Problem needle = test::problem_with_radius(Polygon(points({{"0", "-1/2"}, {"6", "0"}, {"0", "1/2"}})), "1/20");
   const std::array<double, 4> f{0.93, 0.95, 0.97, 0.99};
   const Environment left = scene("[[[-3.5, -0.5], [-2.5, -0.5], [-2.5, 0.5], [-3.5, 0.5]]]");
   const Environment below = scene("[[[-0.5, -3.5], [0.5, -3.5], [0.5, -2.5], [-0.5, -2.5]]]");
@@ -391,10 +389,10 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
                                                  json::array({n(x1), n(-3 * k)}), json::array({n(x1), n(top)})})});
       return environment_from_json(e, "scene");
     };
-    const Problem p = test::problem_with_radius(ConvexPolygon({{Rational(0), Rational(0)},
-                                                               {Rational(2 * k), Rational(0)},
-                                                               {Rational(2 * k), Rational(2 * k)},
-                                                               {Rational(0), Rational(2 * k)}}),
+    const Problem p = test::problem_with_radius(Polygon({{Rational(0), Rational(0)},
+                                                         {Rational(2 * k), Rational(0)},
+                                                         {Rational(2 * k), Rational(2 * k)},
+                                                         {Rational(0), Rational(2 * k)}}),
                                                 to_string(Rational(k / 4)).c_str());
     const exact::ExactChecker exact(p);
     const double arc = p.radius * std::numbers::pi / 2, unit = to_double(k);
@@ -429,7 +427,7 @@ TEST(SlidingFingers, APassAtAnyGapIsDecidedAtAnyScale) {
 // the corner), `collides`, though no ball separates the touch; 10^-9 lower it is passed.
 TEST(SlidingFingers, ATouchOfAParallelEdgeAtAPlacementIsDecidedExactly) {
   const Problem p =
-      test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "11/5"}})), "1/4");
+      test::problem_with_radius(Polygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "11/5"}})), "1/4");
   const exact::ExactChecker exact(p);
   Grasp from, to;
   const std::array<double, 4> a{0.05, 0.3, 0.55, 0.8};
@@ -609,7 +607,7 @@ TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
   const std::size_t pairs = 5 * 3001;
   {
     const Problem p =
-        test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/20");
+        test::problem_with_radius(Polygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/20");
     const exact::ExactChecker exact(p);
     MotionCertificate certificate;
     const MotionClearance m = exact.motion_validator(0.1)->check_motion(
@@ -622,7 +620,7 @@ TEST(ManyObstacles, EveryBoxAlongTheCorridorIsPassed) {
   for (int k = 0; k < 8; ++k)
     octagon.push_back(
         {exact_rational(std::cos(k * std::numbers::pi / 4)), exact_rational(std::sin(k * std::numbers::pi / 4))});
-  const Problem p = test::problem_with_radius(ConvexPolygon(octagon), "1/20");
+  const Problem p = test::problem_with_radius(Polygon(octagon), "1/20");
   const exact::ExactChecker exact(p);
   MotionCertificate certificate;
   const MotionClearance m = exact.motion_validator(0.1)->check_motion(

@@ -26,7 +26,7 @@ nlohmann::json data(const std::string& file) {
 }
 
 Problem p1() {
-  return {ConvexPolygon(polygon_from_json(data("polygons/P1.json"), "P1")), FingerRadius::relative(Rational(25))};
+  return {Polygon(polygon_from_json(data("polygons/P1.json"), "P1")), FingerRadius::relative(Rational(25))};
 }
 
 struct Span {

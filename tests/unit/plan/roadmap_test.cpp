@@ -24,8 +24,7 @@ using test::points;
 // (1/2, −5/4) and finger 2 (top) from (0, 5/4) to (−1/2, 5/4). The grasp graph is made by hand:
 // A and B adjacent for both methods, with every sequential order valid.
 struct Scene {
-  Problem problem =
-      test::problem_with_radius(ConvexPolygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
+  Problem problem = test::problem_with_radius(Polygon(points({{"0", "0"}, {"2", "0"}, {"2", "2"}, {"0", "2"}})), "1/4");
   GraspGraph graph;
   Scene() {
     const double arc = problem.radius * std::numbers::pi / 2;
@@ -202,9 +201,9 @@ INSTANTIATE_TEST_SUITE_P(SampledAndExact, Connections, ::testing::Values(0, 1));
 // A roadmap over a real grasp graph: the counts add up, every edge joins grasps that are equal or
 // adjacent, and the roadmap is the same for any thread count.
 TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
-  const Problem p(ConvexPolygon(points(
-                      {{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
-                  FingerRadius::relative(Rational(25)));
+  const Problem p(
+      Polygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+      FingerRadius::relative(Rational(25)));
   const sampled::SampledChecker checker(p, 0.95);
   Rng grng(3);
   GraspGraphOptions go;
@@ -257,9 +256,9 @@ TEST(Roadmap, CountsAddUpAndDoNotDependOnTheThreadCount) {
 // takes the first connected node's grasp or a neighbour of it, where the body is free; both
 // options give the same roadmap on any number of threads.
 TEST(Roadmap, TheImprovementsOfSection5_2KeepTheirPromises) {
-  const Problem p(ConvexPolygon(points(
-                      {{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
-                  FingerRadius::relative(Rational(25)));
+  const Problem p(
+      Polygon(points({{"0", "0"}, {"16", "0"}, {"17", "7"}, {"14", "13"}, {"8", "16"}, {"2", "14"}, {"-1", "8"}})),
+      FingerRadius::relative(Rational(25)));
   const sampled::SampledChecker checker(p, 0.95);
   Rng grng(3);
   const GraspGraph g = build_grasp_graph(checker, generate_valid_grasps(checker, 12, grng, 100000), {});

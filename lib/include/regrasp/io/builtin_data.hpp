@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/environment.hpp"
 
 namespace regrasp {
@@ -15,7 +15,7 @@ namespace regrasp {
 /// The JSON text of built-in polygon `name` ("P1" … "P4"), if there is one.
 std::optional<std::string_view> builtin_polygon_text(std::string_view name);
 /// Built-in polygon `name`, validated, if there is one.
-std::optional<ConvexPolygon> builtin_polygon(std::string_view name);
+std::optional<Polygon> builtin_polygon(std::string_view name);
 /// The built-in polygon names, in order.
 std::vector<std::string> builtin_polygon_names();
 

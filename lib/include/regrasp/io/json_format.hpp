@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/model/placement.hpp"
@@ -46,7 +46,7 @@ Grasp grasp_from_json(const nlohmann::json& value, std::string_view what);
 
 /// Four fingers, each a parameter or an exact contact of `polygon`: {"edge": i, "lambda": λ}
 /// or {"vertex": j, "direction": [dx, dy]} (numbers or exact strings), in any mix.
-Grasp grasp_from_json(const nlohmann::json& value, const ConvexPolygon& polygon, std::string_view what);
+Grasp grasp_from_json(const nlohmann::json& value, const Polygon& polygon, std::string_view what);
 /// True iff some entry of a four-finger array is an object (an exact contact).
 bool has_exact_contacts(const nlohmann::json& value);
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/model/placement.hpp"
 #include "regrasp/plan/grasp_graph.hpp"
@@ -38,6 +38,6 @@ struct PlanQuery {
   Placement start, goal;
   Grasp start_grasp, goal_grasp;
 };
-PlanQuery plan_query_from_json(const nlohmann::json& query, const ConvexPolygon& polygon);
+PlanQuery plan_query_from_json(const nlohmann::json& query, const Polygon& polygon);
 
 }  // namespace regrasp

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/finger_position.hpp"
 #include "regrasp/model/rational.hpp"
 
@@ -23,7 +23,7 @@ struct ContactLeg {
   Rational lambda0, lambda1;
   RationalPoint d0, d1;
   /// The position at local time τ ∈ [0, 1], as one description (canonical_contact).
-  FingerPosition at(const ConvexPolygon& p, const Rational& tau) const;
+  FingerPosition at(const Polygon& p, const Rational& tau) const;
 };
 
 /// A finger's whole way: leg k of m during t ∈ [k/m, (k+1)/m].
@@ -31,7 +31,7 @@ struct ContactRoute {
   bool counter_clockwise = true;
   std::vector<ContactLeg> legs;
   /// The polygon the route was made on (a Problem's, which outlives the motions made on it).
-  const ConvexPolygon* polygon = nullptr;
+  const Polygon* polygon = nullptr;
   /// The leg that holds t (the earlier one at a junction instant k/m) and t's local time in it.
   std::size_t leg_of(const Rational& t, Rational& tau) const;
   FingerPosition at(const Rational& t) const;
@@ -43,7 +43,7 @@ struct ContactRoute {
 /// it lives in (sums of square roots); otherwise the lengths differ by a transcendental amount
 /// and rigorous enclosures at rising precision separate them. A tie goes counter-clockwise.
 /// Throws InputError naming `what` if the enclosures do not separate them at 4096 bits.
-ContactRoute contact_route(const ConvexPolygon& p, const Rational& squared_radius, const FingerPosition& a,
+ContactRoute contact_route(const Polygon& p, const Rational& squared_radius, const FingerPosition& a,
                            const FingerPosition& b, std::string_view what);
 
 }  // namespace regrasp

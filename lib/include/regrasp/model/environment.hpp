@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/obstacle_index.hpp"
 
 namespace regrasp {

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <variant>
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/offset_boundary.hpp"
 #include "regrasp/model/rational.hpp"
 
@@ -37,9 +37,9 @@ class FingerPosition {
   /// A parameter is a position (implicit: a grasp can be filled with parameters).
   FingerPosition(FingerParameter s) : data_(std::move(s)) {}
   /// Throws InputError naming `what` unless edge < n and 0 ≤ λ ≤ 1.
-  static FingerPosition on_edge(const ConvexPolygon& p, long edge, Rational lambda, std::string_view what);
+  static FingerPosition on_edge(const Polygon& p, long edge, Rational lambda, std::string_view what);
   /// Throws InputError naming `what` unless vertex < n and d ≠ 0 lies in the normal cone.
-  static FingerPosition at_vertex(const ConvexPolygon& p, long vertex, Rational dx, Rational dy, std::string_view what);
+  static FingerPosition at_vertex(const Polygon& p, long vertex, Rational dx, Rational dy, std::string_view what);
 
   Kind kind() const { return static_cast<Kind>(data_.index()); }
   bool is_parameter() const { return kind() == Kind::parameter; }
@@ -81,19 +81,19 @@ bool same_position(const FingerPosition& a, const FingerPosition& b);
 /// The unnormalised inward normal of an exact contact, a positive multiple of the unit one
 /// (docs/model.md §3: form closure does not change under positive scaling): (−e_y, e_x) on edge i,
 /// −d at a vertex.
-RationalPoint exact_inward_normal(const ConvexPolygon& p, const FingerPosition& c);
+RationalPoint exact_inward_normal(const Polygon& p, const FingerPosition& c);
 /// The edge vector e_i = v_{i+1} − v_i, exactly.
-RationalPoint exact_edge_vector(const ConvexPolygon& p, std::size_t i);
+RationalPoint exact_edge_vector(const Polygon& p, std::size_t i);
 /// The unnormalised outward normal of edge i, (e_i.y, −e_i.x): a positive multiple of o_i.
-RationalPoint exact_outward_normal(const ConvexPolygon& p, std::size_t i);
+RationalPoint exact_outward_normal(const Polygon& p, std::size_t i);
 /// The contact point of an exact contact: v_i + λ e_i, or v_j.
-RationalPoint exact_contact_point(const ConvexPolygon& p, const FingerPosition& c);
+RationalPoint exact_contact_point(const Polygon& p, const FingerPosition& c);
 
 /// One description per point: a vertex contact at an end of its normal cone (direction along
 /// o_{j−1} or o_j) is the junction with a segment, returned as that segment's end (λ = 1 on
 /// edge j−1, λ = 0 on edge j); every other position is returned unchanged. Exact decisions see
 /// the edge then (two fingers on one edge have an exactly rational distance).
-FingerPosition canonical_contact(const ConvexPolygon& p, const FingerPosition& c);
+FingerPosition canonical_contact(const Polygon& p, const FingerPosition& c);
 
 /// A position's finger parameter in double: a parameter's own, an exact contact's arc length
 /// / L within a few ulps (how a double-precision backend places an exact contact).

@@ -1,7 +1,7 @@
 // The finger radius of docs/model.md §1: absolute, or relative to the polygon's diameter.
 #pragma once
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/rational.hpp"
 
 namespace regrasp {
@@ -18,7 +18,7 @@ class FingerRadius {
   /// r (absolute) or k (relative), exactly as given.
   const Rational& value() const { return value_; }
   /// r for `polygon`, correctly rounded to double (d_P / k is irrational in general).
-  double resolve(const ConvexPolygon& polygon) const;
+  double resolve(const Polygon& polygon) const;
 
  private:
   FingerRadius(bool relative, Rational value) : relative_(relative), value_(std::move(value)) {}

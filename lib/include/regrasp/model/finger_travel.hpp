@@ -35,7 +35,7 @@ struct FingerTravel {
   /// Between exact contacts on a polygon, also across vertices (a route); parameters as
   /// `between` takes them. Throws InputError naming `what` as `between` and contact_route do.
   static FingerTravel between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
-                              std::string_view what, const ConvexPolygon& polygon, const Rational& squared_radius);
+                              std::string_view what, const Polygon& polygon, const Rational& squared_radius);
   static FingerTravel standing(const FingerPosition& at) { return {at, at, Rational(0), 0.0, nullptr}; }
   bool moves() const { return sgn(delta) != 0; }
   /// Between parameters or between exact contacts.

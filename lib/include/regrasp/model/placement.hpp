@@ -17,7 +17,7 @@ struct Placement {
 };
 
 /// The mean of the polygon's vertices, exactly: the point placements turn about.
-const RationalPoint& vertex_mean(const ConvexPolygon& polygon);
+const RationalPoint& vertex_mean(const Polygon& polygon);
 
 /// How placements turn (docs/model.md §10): θ directly (Interpolation::direct, the thesis), or the
 /// shorter way round (an option; the distance then uses the wrapped difference too).

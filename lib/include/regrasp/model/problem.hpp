@@ -1,7 +1,7 @@
 // One grasping problem: a polygon, a finger radius, and the offset boundary they make.
 #pragma once
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/finger_radius.hpp"
 #include "regrasp/model/offset_boundary.hpp"
 
@@ -10,7 +10,7 @@ namespace regrasp {
 /// The fixed data every question about grasps of one polygon shares.
 struct Problem {
   /// Throws InputError when r, or the boundary length L, does not survive rounding to double.
-  Problem(ConvexPolygon p, FingerRadius spec)
+  Problem(Polygon p, FingerRadius spec)
       : polygon(std::move(p)),
         radius_spec(std::move(spec)),
         radius(checked_radius(radius_spec, polygon)),
@@ -22,13 +22,13 @@ struct Problem {
     return radius_spec.is_relative() ? Rational(polygon.squared_diameter() / (v * v)) : Rational(v * v);
   }
 
-  ConvexPolygon polygon;
+  Polygon polygon;
   FingerRadius radius_spec;
   double radius;  ///< r, correctly rounded
   OffsetBoundary boundary;
 
  private:
-  static double checked_radius(const FingerRadius& spec, const ConvexPolygon& polygon);
+  static double checked_radius(const FingerRadius& spec, const Polygon& polygon);
 };
 
 }  // namespace regrasp

@@ -1,7 +1,7 @@
 // Seeded random convex polygons, for studies beyond the thesis's four (`study --random N`).
 #pragma once
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 #include "regrasp/model/random.hpp"
 
 #include <vector>
@@ -13,7 +13,7 @@ namespace regrasp {
 /// 2^-10 (so the vertices are exact and short to print). Draws are repeated until the rounded
 /// polygon is strictly convex and no edge is shorter than 1/20, so the result depends only on
 /// the generator's state.
-ConvexPolygon random_convex_polygon(Rng& rng);
+Polygon random_convex_polygon(Rng& rng);
 
 /// A random simple polygon that is not convex: 5–12 vertices at sorted uniform angles about the
 /// origin at uniform distances in [2/5, 1] (a star-shaped polygon, so simple), coordinates rounded

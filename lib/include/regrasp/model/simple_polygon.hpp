@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 
 namespace regrasp {
 

@@ -30,7 +30,7 @@ inline std::string_view method_name(std::size_t m) { return to_string(kGraphKind
 
 struct StudyPolygon {
   std::string name;
-  ConvexPolygon polygon;
+  Polygon polygon;
 };
 
 /// What a study decides. Everything here goes into the raw file's header; shards must agree on

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "regrasp/io/text_table.hpp"
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 
 namespace regrasp::experiments {
 
@@ -37,6 +37,6 @@ std::string holds_text(std::size_t cases, bool yes);
 
 /// Whether a study polygon is the thesis's P1–P4 (docs/reproductions.md): named so and with
 /// exactly the built-in's vertices. A file that is merely called P1.json is not.
-bool is_thesis_polygon(std::string_view name, const ConvexPolygon& polygon);
+bool is_thesis_polygon(std::string_view name, const Polygon& polygon);
 
 }  // namespace regrasp::experiments

@@ -1,4 +1,4 @@
-// The validated, strictly convex, counter-clockwise polygon of docs/model.md §1.
+// The validated counter-clockwise polygon: strictly convex (docs/model.md §1) or simple (§11).
 #pragma once
 
 #include <cstddef>
@@ -15,15 +15,20 @@ struct RationalPoint {
   friend bool operator==(const RationalPoint&, const RationalPoint&) = default;
 };
 
-/// A strictly convex polygon listed counter-clockwise, validated with exact orientation tests.
-/// Keeps the exact vertices (for exact predicates) and their nearest doubles (for sampling).
-class ConvexPolygon {
+/// A simple polygon listed counter-clockwise, validated with exact orientation tests: strictly
+/// convex (docs/model.md §1), or any simple polygon (§11). Keeps the exact vertices (for exact
+/// predicates) and their nearest doubles (for sampling).
+class Polygon {
  public:
-  /// Validates `vertices` against docs/model.md §1; throws InputError naming the vertex (0-based) or
-  /// edge at fault: fewer than 3 vertices, a repeated vertex, collinear consecutive vertices,
-  /// clockwise order, or a vertex on the wrong side of an edge (non-convex, self-intersecting).
-  explicit ConvexPolygon(std::vector<RationalPoint> vertices);
+  /// Validates `vertices` against docs/model.md §1 and §11; throws InputError naming the vertex
+  /// (0-based) or edges at fault: fewer than 3 vertices, a repeated vertex, collinear consecutive
+  /// vertices, clockwise order, or two edges that cross or touch. Linear for a convex polygon,
+  /// O(n log n) for another (simple_polygon.hpp).
+  explicit Polygon(std::vector<RationalPoint> vertices);
   std::size_t size() const { return exact_.size(); }
+  /// Strictly convex: every turn left, the edges going round once. Everything of §1–§10 is
+  /// defined on these; the finger locus of §11 reduces to the offset boundary on them.
+  bool is_convex() const { return convex_; }
   const RationalPoint& exact_vertex(std::size_t i) const { return exact_[i]; }
   const std::vector<RationalPoint>& exact_vertices() const { return exact_; }
   Vec2 vertex(std::size_t i) const { return approx_[i]; }
@@ -41,6 +46,7 @@ class ConvexPolygon {
   std::vector<Vec2> approx_;
   Rational squared_diameter_;
   double diameter_ = 0;
+  bool convex_ = true;
   RationalPoint vertex_mean_;
 };
 

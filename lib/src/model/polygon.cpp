@@ -1,4 +1,4 @@
-#include "regrasp/model/convex_polygon.hpp"
+#include "regrasp/model/polygon.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,6 +6,7 @@
 #include <string>
 
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/simple_polygon.hpp"
 
 namespace regrasp {
 namespace {
@@ -43,6 +44,24 @@ Rational calipers_squared_diameter(const std::vector<RationalPoint>& v) {
   return best;
 }
 
+// The vertices of the convex hull of `v`, counter-clockwise, by Andrew's monotone chain with
+// exact orientation tests (collinear points dropped): the diameter of a polygon is its hull's.
+std::vector<RationalPoint> convex_hull(std::vector<RationalPoint> v) {
+  std::sort(v.begin(), v.end(),
+            [](const RationalPoint& a, const RationalPoint& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::vector<RationalPoint> hull(2 * v.size());
+  std::size_t k = 0;
+  const auto add = [&](const RationalPoint& p, std::size_t floor) {
+    while (k >= floor + 2 && sgn(cross(hull[k - 2], hull[k - 1], p)) <= 0) --k;
+    hull[k++] = p;
+  };
+  for (const auto& p : v) add(p, 0);
+  const std::size_t lower = k - 1;
+  for (std::size_t i = v.size() - 1; i-- > 0;) add(v[i], lower);
+  hull.resize(k - 1);
+  return hull;
+}
+
 }  // namespace
 
 int orientation(const RationalPoint& a, const RationalPoint& b, const RationalPoint& c) {
@@ -50,7 +69,7 @@ int orientation(const RationalPoint& a, const RationalPoint& b, const RationalPo
   return sgn(det);
 }
 
-ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::move(vertices)) {
+Polygon::Polygon(std::vector<RationalPoint> vertices) : exact_(std::move(vertices)) {
   const std::size_t n = exact_.size();
   if (n < 3) throw InputError("polygon: needs at least 3 vertices, got " + std::to_string(n));
   // Linear in n (docs/model.md §1): every turn strictly left, and the edge directions going round
@@ -80,8 +99,6 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
     right += turn[i] < 0;
   }
   if (right == n) refuse("polygon: the vertices are listed clockwise; list them counter-clockwise (reverse the order)");
-  for (std::size_t i = 0; i < n; ++i)
-    if (turn[i] < 0) refuse("polygon: not convex: it turns right at " + describe(exact_, i));
   // Each left turn is less than a half-turn, so the direction angle passes 0 (from the lower half
   // of the circle of directions, [π, 2π), to the upper, [0, π)) once per revolution. The half of
   // edge a → b by comparisons alone: upper iff b is above a, or level with it and to its right.
@@ -97,9 +114,10 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
     revolutions += !previous && now;
     previous = now;
   }
-  if (revolutions != 1)
-    refuse("polygon: not convex: its edges turn round " + std::to_string(revolutions) +
-           " times (a star polygon); a convex polygon's turn round once");
+  // Not convex: a simple polygon is taken too (docs/model.md §11), validated in O(n log n); a
+  // chain whose turns are all left but go round more than once (a pentagram) crosses itself.
+  convex_ = right == 0 && revolutions == 1;
+  if (!convex_) validate_simple_polygon(exact_, "polygon");
   approx_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 v{to_double(exact_[i].x), to_double(exact_[i].y)};
@@ -115,7 +133,7 @@ ConvexPolygon::ConvexPolygon(std::vector<RationalPoint> vertices) : exact_(std::
       throw InputError("polygon: edge " + std::to_string(i) + " (vertex " + std::to_string(i) + " to vertex " +
                        std::to_string((i + 1) % n) + ") is too short or too long for double precision");
   }
-  squared_diameter_ = calipers_squared_diameter(exact_);
+  squared_diameter_ = calipers_squared_diameter(convex_ ? exact_ : convex_hull(exact_));
   diameter_ = sqrt_to_double(squared_diameter_);
   for (const auto& v : exact_) vertex_mean_.x += v.x, vertex_mean_.y += v.y;
   vertex_mean_.x /= static_cast<long>(n);
