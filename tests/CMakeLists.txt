@@ -34,6 +34,7 @@ add_executable(regrasp_unit_tests
   unit/exact/degenerate_with_cause_test.cpp
   unit/exact/exact_checker_test.cpp
   unit/exact/interval_filter_test.cpp
+  unit/exact/certified_locus_test.cpp
   unit/exact/locus_junction_test.cpp
   unit/exact/piece_rules_test.cpp
   unit/exact/rational_polynomial_test.cpp
@@ -134,6 +135,8 @@ if(REGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(regrasp_benchmarks benchmark/regrasp_benchmarks.cpp)
   target_link_libraries(regrasp_benchmarks PRIVATE regrasp::core regrasp::sampled regrasp::exact benchmark::benchmark regrasp_options)
+  # The exact backend's private headers, for the parts benchmarked before the oracle takes them.
+  target_include_directories(regrasp_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/exact/src)
   target_compile_definitions(regrasp_benchmarks PRIVATE REGRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
                                                        REGRASP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   set_target_properties(regrasp_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/benchmark)

@@ -90,10 +90,6 @@ std::optional<BallPoint> junction_centre(const std::vector<RationalPoint>& verti
   return nearer(*candidates, near);
 }
 
-namespace {
-
-// A lower bound of the squared distance from q to the segment ab: the squared distance to the
-// line where the foot may fall inside, else the nearer end's.
 Ball squared_distance_below(const BallPoint& q, const BallPoint& a, const BallPoint& b, slong prec) {
   const BallPoint d{sub(b.x, a.x, prec), sub(b.y, a.y, prec)}, f{sub(q.x, a.x, prec), sub(q.y, a.y, prec)};
   const Ball d2 = add(mul(d.x, d.x, prec), mul(d.y, d.y, prec), prec);
@@ -107,8 +103,6 @@ Ball squared_distance_below(const BallPoint& q, const BallPoint& a, const BallPo
   const Ball c = sub(mul(f.x, d.y, prec), mul(f.y, d.x, prec), prec);  // |f × d|
   return div(mul(c, c, prec), d2, prec);
 }
-
-}  // namespace
 
 bool notch_is_isolated(const std::vector<RationalPoint>& vertices, const Rational& squared_radius,
                        const BallPoint& centre, const std::array<TouchedFeature, 2>& touched, slong prec) {

@@ -40,6 +40,10 @@ std::optional<BallPoint> junction_centre(const std::vector<RationalPoint>& verti
 bool notch_is_isolated(const std::vector<RationalPoint>& vertices, const Rational& squared_radius,
                        const BallPoint& centre, const std::array<TouchedFeature, 2>& touched, slong prec);
 
+/// A lower bound of the squared distance from q to the segment ab: the squared distance to the
+/// line where the foot may fall inside, else the nearer end's (an enclosure of the true one).
+Ball squared_distance_below(const BallPoint& q, const BallPoint& a, const BallPoint& b, slong prec);
+
 /// The features the two pieces of a double locus meet at, at its notch k.
 std::array<TouchedFeature, 2> notch_features(const FingerLocus& locus, std::size_t k);
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 
+#include "certified_locus.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/model/form_closure.hpp"
@@ -123,6 +124,34 @@ void BM_BindChecker(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(backend(state.range(0), problem));
 }
 BENCHMARK(BM_BindChecker)->ArgsProduct({{0, 1}, {1000, 10000, 100000}})->Unit(benchmark::kMillisecond);
+
+// A star of n vertices, alternately on circles of radius 1000 and 800 (exact from their doubles):
+// n/2 reflex vertices, and at d/75 a notch between every two spikes.
+std::vector<RationalPoint> spiked_star(std::int64_t n) {
+  std::vector<RationalPoint> v;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double angle = 2 * M_PI * static_cast<double>(k) / static_cast<double>(n), radius = k % 2 ? 800 : 1000;
+    v.push_back({exact_rational(std::round(radius * std::cos(angle) * 1024) / 1024),
+                 exact_rational(std::round(radius * std::sin(angle) * 1024) / 1024)});
+  }
+  return v;
+}
+
+// The finger locus Γ of a simple polygon (issue 32: under 2 s at 10^4 vertices): Arg 0 the double
+// construction alone, Arg 1 with its exact certificate (exact/src/certified_locus.hpp).
+void BM_FingerLocus(benchmark::State& state) {
+  const Polygon p(spiked_star(state.range(1)));
+  const double r = p.diameter() / 75;
+  const Rational r2 = p.squared_diameter() / Rational(75 * 75);
+  state.SetLabel(state.range(0) ? "double + certificate" : "double");
+  for (auto _ : state) {
+    const FingerLocus locus = finger_locus(p.vertices(), r);
+    if (state.range(0))
+      if (const auto c = exact::certify_locus(p, r2, locus, 128); !c.locus) state.SkipWithError(c.failure.c_str());
+    benchmark::DoNotOptimize(locus);
+  }
+}
+BENCHMARK(BM_FingerLocus)->ArgsProduct({{0, 1}, {1000, 10000}})->Unit(benchmark::kMillisecond);
 
 // Regrasp pairs between valid grasps with the thesis's mapping, as the grasp graph makes them.
 std::vector<RegraspMotion> motions(Method method) {

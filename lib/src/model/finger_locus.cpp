@@ -45,11 +45,12 @@ std::vector<int> edges_near(const LocusGeometry& p, Vec2 lo, Vec2 hi) {
 }
 
 // Whether a finger centred at q, at distance r from the feature of its candidate piece, lies on
-// ∂(P ⊕ D_r): no edge nearer than r. It is then outside P too: the open disc about q holds no
+// ∂(P ⊕ D_r): no edge nearer than r (of `near`, the edges whose widened boxes meet the
+// candidate's box, which hold every edge that can be). It is then outside P too: the open disc about q holds no
 // boundary point, so the segment from its contact to q, which leaves P at the contact (on the
 // outer side of an edge, or in a convex vertex's normal cone), stays outside.
-bool free_centre(const LocusGeometry& p, Vec2 q) {
-  for (const int i : edges_near(p, q, q))
+bool free_centre(const LocusGeometry& p, Vec2 q, const std::vector<int>& near) {
+  for (const int i : near)
     if (segment_distance(q, p.at(static_cast<std::size_t>(i)), p.at(static_cast<std::size_t>(i) + 1)) < p.r - p.tol)
       return false;
   return true;
@@ -99,7 +100,9 @@ std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate)
   const double reach = segment ? 0 : p.r;
   const Vec2 lo{std::min(c.x, c.x + e.x) + shift.x - reach, std::min(c.y, c.y + e.y) + shift.y - reach};
   const Vec2 hi{std::max(c.x, c.x + e.x) + shift.x + reach, std::max(c.y, c.y + e.y) + shift.y + reach};
-  for (const int near : edges_near(p, lo, hi)) {
+  // They are also all the edges that can be nearer than r to a point of it.
+  const std::vector<int> near_edges = edges_near(p, lo, hi);
+  for (const int near : near_edges) {
     const std::size_t k = static_cast<std::size_t>(near);
     const Vec2 a = p.at(k), b = p.at(k + 1), n = p.outward(k);
     std::vector<double> at;
@@ -128,7 +131,7 @@ std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate)
     LocusPiece part = candidate;
     part.from = cuts[k], part.to = cuts[k + 1];
     if (part.to - part.from <= 0) continue;
-    if (!free_centre(p, locus_point(p.v, p.r, part, (part.from + part.to) / 2))) continue;
+    if (!free_centre(p, locus_point(p.v, p.r, part, (part.from + part.to) / 2), near_edges)) continue;
     // Consecutive free parts of one candidate are one piece.
     if (!parts.empty() && parts.back().to == part.from)
       parts.back().to = part.to;
@@ -277,12 +280,15 @@ FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {
   if (all.empty()) return locus;
   std::vector<LocusPiece>& outer = *std::max_element(
       all.begin(), all.end(), [](const auto& a, const auto& b) { return twice_area(a) < twice_area(b); });
-  // From the origin: the segment piece of the lowest edge, at its smallest λ.
+  // From the origin: the segment piece of the lowest edge, at its smallest λ; where no offset
+  // segment reaches Γ (a star whose pockets are all closed), the arc piece of the lowest vertex,
+  // at its smallest angle (docs/model.md §3's note on simple polygons).
   std::size_t origin = 0;
   for (std::size_t k = 0; k < outer.size(); ++k) {
     const LocusPiece &c = outer[k], &o = outer[origin];
     const bool c_segment = c.kind == LocusPiece::Kind::segment, o_segment = o.kind == LocusPiece::Kind::segment;
-    if (c_segment && (!o_segment || c.feature < o.feature || (c.feature == o.feature && c.from < o.from))) origin = k;
+    if (c_segment != o_segment ? c_segment : c.feature < o.feature || (c.feature == o.feature && c.from < o.from))
+      origin = k;
   }
   std::rotate(outer.begin(), outer.begin() + static_cast<long>(origin), outer.end());
   // Closed, or double precision lost the curve (edges at angles too shallow for it): said, not

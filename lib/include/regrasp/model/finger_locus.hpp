@@ -52,7 +52,9 @@ struct LocusState {
 
 /// Γ of the simple counter-clockwise polygon `vertices` (validated: validate_simple_polygon) at
 /// finger radius r > 0. The origin is the start of the first piece on the offset segment of the
-/// lowest-numbered edge that has one, at its smallest λ. In double precision: a centre nearer to an
+/// lowest-numbered edge that has one, at its smallest λ (where no offset segment has a piece, as
+/// on a star whose pockets are all closed: of the arc of the lowest-numbered vertex, at its
+/// smallest angle). In double precision: a centre nearer to an
 /// edge than r by less than 10^-12 of the polygon's size is taken as r away (a mouth within that
 /// of 2r wide is read either way), and pieces' ends within 10^-7 of it as one point; InputError
 /// if the pieces then do not close up. Near-linear where each edge has few others within r of it (an R-tree of the
