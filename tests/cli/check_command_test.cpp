@@ -419,6 +419,43 @@ TEST(CheckCommand, ExactAgreesWithTheConformanceTruthIncludingTheNarrowCases) {
   expect_conformance("--backend exact", "verdict");
 }
 
+// Simple polygons (docs/library.md, "Simple polygons"): the sampled backend reads them on Γ and
+// agrees with the independent implementation wherever no finger is at or crosses a notch — grasps
+// exactly, regrasps in the direction sampling allows (truly valid ⇒ sampled valid; sampled
+// invalid ⇒ truly invalid); the exact backend refuses each line, naming why.
+TEST(CheckCommand, SampledAnswersSimplePolygonsAndExactRefusesThemForNow) {
+  const std::string cases = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_cases.jsonl");
+  const auto want = conformance_expectations("nonconvex_");
+  const auto sampled = run_regrasp("check --backend sampled --overlap 0.999", cases);
+  ASSERT_EQ(sampled.status, 0) << sampled.err;
+  int grasps = 0, regrasps = 0;
+  for (const auto& l : sampled.lines()) {
+    const json a = json::parse(l);
+    const json& e = want.at(a["id"]);
+    ASSERT_TRUE(a.contains("verdict")) << l;
+    if (e["notch"].get<bool>()) continue;
+    if (e["kind"] == "grasp") {
+      EXPECT_EQ(a["verdict"], e["verdict"]) << l;
+      ++grasps;
+    } else {
+      if (e["verdict"] == "valid") {
+        EXPECT_EQ(a["verdict"], "valid") << l;
+      }
+      if (a["verdict"] == "invalid") {
+        EXPECT_EQ(e["verdict"], "invalid") << l;
+      }
+      ++regrasps;
+    }
+  }
+  EXPECT_GE(grasps, 10);
+  EXPECT_GE(regrasps, 10);
+  const auto exact = run_regrasp("check --backend exact", cases);
+  EXPECT_EQ(exact.status, 1) << exact.err;  // some line was refused (docs/model.md §13)
+  EXPECT_EQ(exact.lines().size(), want.size());
+  for (const auto& l : exact.lines())
+    EXPECT_NE(l.find("the exact backend takes convex polygons only"), std::string::npos) << l;
+}
+
 // One rule names the failing cofactor in every backend (docs/model.md §3): always a cofactor
 // 0–3, also when the fingers overlap too, and the same one wherever both backends see the same
 // cofactor signs. They see different signs only where a cofactor is exactly zero, which the
