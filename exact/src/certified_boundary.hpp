@@ -1,6 +1,7 @@
 // The offset boundary in ball arithmetic (docs/model.md §2): every quantity encloses its true value.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "ball.hpp"
@@ -13,13 +14,19 @@ struct BallPoint {
   Ball x, y;
 };
 
-/// Enclosures of a finger's contact, inward unit normal and centre.
+/// Enclosures of a finger's contact, inward unit normal and centre. `at_notch`: the enclosure
+/// may hold a notch of Γ (docs/model.md §2's note on simple polygons), where the true finger
+/// has more contacts than the one enclosed: a form-closure failure of the enclosed state proves
+/// nothing there (its validity does: the notch's state holds either side's contact).
 struct FingerEnclosure {
   BallPoint contact, normal, centre;
+  bool at_notch = false;
 };
 
 /// The offset boundary of a problem at `prec` bits: vertices (exact rationals enclosed), edge
-/// vectors and lengths, unit outward normals, exterior angles, r, feature starts, and L.
+/// vectors and lengths, unit outward normals, exterior angles, r, feature starts, and L. Of a
+/// convex polygon, its 2n features; of a simple one, the pieces of its finger locus Γ, certified
+/// (certified_locus.hpp), some starting at a notch.
 class CertifiedBoundary {
  public:
   CertifiedBoundary(const Problem& problem, slong prec);
@@ -39,12 +46,23 @@ class CertifiedBoundary {
   /// One feature's enclosures (for building faster, coarser enclosures from them).
   struct Feature {
     bool segment;
-    std::size_t vertex;  // v_i for S_i, v_j for A_j
+    std::size_t vertex;  // i for S_i, j for A_j
     Ball start, length;
-    BallPoint direction;            // e_i (segment) or o_{j-1}, where the arc starts (arc)
+    BallPoint direction;            // the feature's e_i (segment) or its first direction (arc)
     BallPoint outward;              // o_i (segment)
     double start_lower, end_upper;  // outward double bounds of [start, start + length]
+    // The first contact point (segment) or the vertex (arc): the vertex v_i or v_j of a convex
+    // polygon's feature, and a piece of Γ's own (relative to origin()).
+    BallPoint base;
+    bool notch = false;  // a notch of Γ at its start
   };
+  /// Whether the features are a convex polygon's 2n (else Γ's pieces).
+  bool convex() const { return convex_; }
+  /// The features that start at a notch, in order.
+  const std::vector<std::size_t>& notches() const { return notches_; }
+  /// The finger exactly at the notch where feature m starts: its two contacts, the previous
+  /// feature's end first (the same centre).
+  std::array<FingerEnclosure, 2> notch_contacts(std::size_t m) const;
   const std::vector<Feature>& features() const { return features_; }
   /// The index of the features' [start_lower, end_upper] (for lookups by position).
   const SpanIndex& extents() const { return extents_; }
@@ -60,6 +78,14 @@ class CertifiedBoundary {
   std::vector<Feature> features_;
   SpanIndex extents_;  // the features' [start_lower, end_upper], for enclose
   Ball r_, length_;
+  bool convex_ = true;
+  std::vector<std::size_t> notches_;
+
+  void convex_features(const Polygon& poly);
+  void locus_features(const Problem& problem);
+  void index_extents();
+  // The state at arc length `local` from the feature's start.
+  FingerEnclosure at_local(const Feature& f, const Ball& local) const;
 };
 
 }  // namespace regrasp::exact

@@ -148,7 +148,7 @@ bool range_sin_cos(const Interval& phi, Interval& s, Interval& c) {
 IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
     : extents_(b.extents()), radius_(outward(b.radius())), length_(outward(b.length())) {
   for (const auto& f : b.features()) {
-    const BallPoint& v = b.vertices()[f.vertex];
+    const BallPoint& v = f.base;
     Feature g{f.segment,
               {outward(v.x), outward(v.y)},
               {outward(f.direction.x), outward(f.direction.y)},
@@ -157,7 +157,9 @@ IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
               outward(f.start),
               outward(f.length),
               f.start_lower,
-              f.end_upper};
+              f.end_upper,
+              f.notch};
+    has_notches_ = has_notches_ || f.notch;
     if (f.segment) g.outward = {outward(f.outward.x), outward(f.outward.y)};
     features_.push_back(g);
   }
@@ -201,6 +203,12 @@ bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) co
       here.normal = {-u.x, -u.y};
       here.centre = {f.vertex.x + radius_ * u.x, f.vertex.y + radius_ * u.y};
     }
+    // As CertifiedBoundary::enclose: a position that may reach a notch may be at it.
+    if (has_notches_) {
+      const Feature& next = features_[(m + 1) % features_.size()];
+      here.at_notch = (f.notch && position.inf() <= f.start.sup()) ||
+                      (next.notch && position.sup() >= (f.start + f.length).inf());
+    }
     ++met;
     which = static_cast<int>(m);
     if (!any) {
@@ -210,6 +218,7 @@ bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) co
       out.contact = {join(out.contact.x, here.contact.x), join(out.contact.y, here.contact.y)};
       out.normal = {join(out.normal.x, here.normal.x), join(out.normal.y, here.normal.y)};
       out.centre = {join(out.centre.x, here.centre.x), join(out.centre.y, here.centre.y)};
+      out.at_notch = out.at_notch || here.at_notch;
     }
   }
   // Only one feature can hold the position: the true position, which lies on some feature,
@@ -246,6 +255,7 @@ bool IntervalBoundary::finger(const StageFinger& f, double t0, double t1, Finger
   out.contact = {join(first.contact.x, second.contact.x), join(first.contact.y, second.contact.y)};
   out.normal = {join(first.normal.x, second.normal.x), join(first.normal.y, second.normal.y)};
   out.centre = {join(first.centre.x, second.centre.x), join(first.centre.y, second.centre.y)};
+  out.at_notch = first.at_notch || second.at_notch;
   return true;
 }
 
@@ -255,6 +265,25 @@ bool IntervalBoundary::enclose_parameters(double lo, double hi, Finger& out) con
 }
 
 namespace {
+
+// A finger that may be at a notch has more contacts than its enclosure holds (docs/model.md §2's
+// note on simple polygons): cofactors of one strict sign still prove form closure (the notch's
+// state holds each side's wrench, and more wrenches only add to their span), but mixed or zero
+// ones prove nothing, so they are forgotten.
+void forget_mixed_cofactors(ConditionSet wanted, FilteredSigns& out) {
+  bool all_positive = true, all_negative = true;
+  for (int k = 0; k < 4; ++k)
+    if (wanted.contains(cofactor_condition(k))) {
+      all_positive = all_positive && out.sign[k] == Sign::positive;
+      all_negative = all_negative && out.sign[k] == Sign::negative;
+    }
+  if (all_positive || all_negative) return;
+  for (int k = 0; k < 4; ++k)
+    if (wanted.contains(cofactor_condition(k))) {
+      out.value[k] = Interval::largest();
+      out.sign[k] = Sign::undecided;
+    }
+}
 
 // The ten conditions from four fingers' enclosures (docs/model.md §3–§4); upward rounding required.
 void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval& radius, ConditionSet wanted,
@@ -269,6 +298,7 @@ void conditions(const std::array<IntervalBoundary::Finger, 4>& f, const Interval
     out.value[k] = v;
     out.sign[k] = strict_sign(v);
   }
+  if (f[0].at_notch || f[1].at_notch || f[2].at_notch || f[3].at_notch) forget_mixed_cofactors(wanted, out);
   const Interval four_r2 = Interval(4) * radius * radius;
   for (int q = 0; q < 6; ++q) {
     out.sign[4 + q] = Sign::undecided;
@@ -365,6 +395,15 @@ bool IntervalBoundary::grasp(const std::array<double, 4>& parameters, Instant& o
 }
 
 IntervalBoundary::Brackets IntervalBoundary::junction_brackets(const Stage& stage) const {
+  return brackets(stage, false);
+}
+
+IntervalBoundary::Brackets IntervalBoundary::notch_brackets(const Stage& stage) const {
+  if (!has_notches_) return {};
+  return brackets(stage, true);
+}
+
+IntervalBoundary::Brackets IntervalBoundary::brackets(const Stage& stage, bool notches_only) const {
   CGAL::Protect_FPU_rounding<true> upward;
   // Margin around each crossing's enclosure, so that an instant outside every bracket is
   // located on one feature despite the width of its own enclosure (a few ulps of L).
@@ -381,6 +420,7 @@ IntervalBoundary::Brackets IntervalBoundary::junction_brackets(const Stage& stag
       const Interval wanted = travel - Interval(k);
       const auto [first, last] = junctions_.candidates(wanted.inf(), wanted.sup());
       for (std::size_t m = first; m < last; ++m) {
+        if (notches_only && !features_[m].notch) continue;
         const Interval t = (sigma_[m] + Interval(k) - a) / d;
         if (t.sup() < 0 || t.inf() > 1) continue;
         out.push_back({std::max(0.0, t.inf() - kMargin), std::min(1.0, t.sup() + kMargin)});

@@ -60,8 +60,10 @@ class IntervalBoundary {
   struct Point {
     Interval x, y;
   };
+  /// `at_notch`: the enclosure may hold a notch of Γ (FingerEnclosure::at_notch).
   struct Finger {
     Point contact, normal, centre;
+    bool at_notch = false;
   };
   /// The state of every parameter in [lo, hi] ⊂ [0, 1]; false when it could not be enclosed.
   /// Sets and restores the rounding mode itself.
@@ -98,6 +100,11 @@ class IntervalBoundary {
   /// Held in place up to eight (a stage rarely crosses more), so most stages allocate nothing.
   using Brackets = boost::container::small_vector<std::array<double, 2>, 8>;
   Brackets junction_brackets(const Stage& stage) const;
+  /// The same for the notches of Γ alone (none for a convex polygon): between two of these
+  /// brackets no moving finger passes a notch, so every condition is continuous in t.
+  Brackets notch_brackets(const Stage& stage) const;
+  /// Whether the polygon's boundary has notches (a simple, non-convex polygon's Γ may).
+  bool has_notches() const { return has_notches_; }
 
   /// Which rule settled a piece: a lemma (proofs/affine_cofactors.md, proofs/arc_sinusoid.md)
   /// or the derivative bound (proofs/certified_subdivision.md).
@@ -121,12 +128,14 @@ class IntervalBoundary {
  private:
   struct Feature {
     bool segment;
-    Point vertex, direction, outward, tangent;  // tangent: e_i / |e_i| (segment)
+    Point vertex, direction, outward, tangent;  // vertex: the base (CertifiedBoundary); tangent: e_i / |e_i|
     Interval start, length;
     double start_lower, end_upper;
+    bool notch = false;  // a notch at its start
   };
   bool enclose(Interval parameter, Finger& out, int* feature = nullptr) const;
   bool finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature = nullptr) const;
+  Brackets brackets(const Stage& stage, bool notches_only) const;
   bool derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1,
                         ConditionSet wanted, FilteredSigns& out) const;
 
@@ -135,6 +144,7 @@ class IntervalBoundary {
   std::vector<Interval> sigma_;  // features_[m].start / L, the junctions' parameters
   SpanIndex junctions_;          // sigma_ as spans: the junctions a travel may cross
   Interval radius_, length_, inverse_radius_;
+  bool has_notches_ = false;
 };
 
 }  // namespace regrasp::exact

@@ -44,6 +44,8 @@ class ProblemGeometry {
     }
     throw std::logic_error("exact: no boundary at precision " + std::to_string(prec));
   }
+  /// The boundary at the filter's source precision (always built).
+  const CertifiedBoundary& source() const { return boundary(kFilterSourcePrecision); }
   bool parallel(int i, int j) const { return direction_class_[i] == direction_class_[j]; }
   const IntervalBoundary& fast() const { return fast_; }
 

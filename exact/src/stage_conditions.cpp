@@ -31,6 +31,15 @@ Sign certified_sign(const ProblemGeometry& geometry, const std::array<Rational, 
   return sign;
 }
 
+// Whether a finger moving from parameter a up to b (across the origin when b < a) may pass a
+// notch of Γ or stand at one.
+bool may_pass_a_notch(const ProblemGeometry& geometry, const Rational& a, const Rational& b) {
+  const CertifiedBoundary& boundary = geometry.source();
+  if (boundary.notches().empty()) return false;
+  if (a <= b) return boundary.enclose(a, b).at_notch;
+  return boundary.enclose(a, Rational(1)).at_notch || boundary.enclose(Rational(0), b).at_notch;
+}
+
 }  // namespace
 
 WrenchT<Ball> wrench_of(const FingerEnclosure& f, slong p) {
@@ -77,6 +86,19 @@ Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeo
       out.cofactor[k] = Ball(0);
     else
       out.cofactor[k] = cofactor(std::array{f[0]->wrench, f[1]->wrench, f[2]->wrench, f[3]->wrench}, k);
+  }
+  // A finger that may be at a notch: mixed or zero cofactors prove nothing there (as
+  // IntervalBoundary's forget_mixed_cofactors says why); one strict sign still proves closure.
+  if (f[0]->state.at_notch || f[1]->state.at_notch || f[2]->state.at_notch || f[3]->state.at_notch) {
+    bool all_positive = true, all_negative = true;
+    for (int k = 0; k < 4; ++k)
+      if (wanted.contains(cofactor_condition(k))) {
+        all_positive = all_positive && out.cofactor[k].sign() == Sign::positive;
+        all_negative = all_negative && out.cofactor[k].sign() == Sign::negative;
+      }
+    if (!all_positive && !all_negative)
+      for (int k = 0; k < 4; ++k)
+        if (wanted.contains(cofactor_condition(k))) out.cofactor[k] = unknown;
   }
   const Ball four_r2 = mul(Ball(4), mul(radius, radius, prec), prec);
   for (int q = 0; q < 6; ++q) {
@@ -184,6 +206,7 @@ Finger StageEvaluator::enclose(const CertifiedBoundary& b, int i, const Rational
       f.contact = {hull(f.contact.x, e.contact.x, prec), hull(f.contact.y, e.contact.y, prec)};
       f.normal = {hull(f.normal.x, e.normal.x, prec), hull(f.normal.y, e.normal.y, prec)};
       f.centre = {hull(f.centre.x, e.centre.x, prec), hull(f.centre.y, e.centre.y, prec)};
+      f.at_notch = f.at_notch || e.at_notch;
     }
   }
   if (ranges.size() > 1) out.segment = -1;
@@ -232,6 +255,8 @@ void prove_nearby_zero(const ProblemGeometry& geometry, const std::array<Rationa
     std::array<Rational, 4> below = s, above = s;
     below[i] = wrap(s[i] - step);
     above[i] = wrap(s[i] + step);
+    // Across a notch of Γ a sign change shows no zero (the normal jumps there).
+    if (may_pass_a_notch(geometry, below[i], above[i])) continue;
     const Sign lo = certified_sign(geometry, below, condition, options);
     const Sign hi = certified_sign(geometry, above, condition, options);
     if ((lo == Sign::positive && hi == Sign::negative) || (lo == Sign::negative && hi == Sign::positive) ||

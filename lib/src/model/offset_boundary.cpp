@@ -25,7 +25,7 @@ OffsetBoundary::OffsetBoundary(const Polygon& polygon, double radius) : vertices
   if (polygon.is_convex())
     convex_features();
   else
-    locus_features(finger_locus(vertices_, radius));
+    locus_features(locus_ = finger_locus(vertices_, radius));
   for (const BoundaryFeature& f : features_) {
     if (f.kind == BoundaryFeature::Kind::segment) {
       const Vec2 v = vertices_[f.index], w = vertices_[(f.index + 1) % n];

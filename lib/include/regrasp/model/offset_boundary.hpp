@@ -61,6 +61,9 @@ class OffsetBoundary {
   double exterior_angle(std::size_t vertex) const { return exterior_[vertex]; }
   /// The polygon's vertices (double), as the boundary was built from them.
   const std::vector<Vec2>& vertices() const { return vertices_; }
+  /// Γ in double precision, whose pieces the features are (empty for a convex polygon): the
+  /// proposal the exact backend certifies (exact/src/certified_locus.hpp).
+  const FingerLocus& locus() const { return locus_; }
 
  private:
   void convex_features();
@@ -69,6 +72,7 @@ class OffsetBoundary {
   double radius_;
   double length_ = 0;
   bool convex_ = true;  // the features are the 2n of a convex polygon
+  FingerLocus locus_;
   std::vector<Vec2> outward_;
   std::vector<double> edge_length_;
   std::vector<double> exterior_;
