@@ -166,11 +166,22 @@ std::array<FingerEnclosure, 2> CertifiedBoundary::notch_contacts(std::size_t m) 
 }
 
 FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& hi, int* segment) const {
+  Sides out;
+  enclose_into(lo, hi, false, out, segment);
+  return std::move(out.front());
+}
+
+CertifiedBoundary::Sides CertifiedBoundary::enclose_sides(const Rational& lo, const Rational& hi) const {
+  Sides out;
+  enclose_into(lo, hi, true, out, nullptr);
+  return out;
+}
+
+void CertifiedBoundary::enclose_into(const Rational& lo, const Rational& hi, bool split_at_notches, Sides& out,
+                                     int* segment) const {
   const slong p = prec_;
   const Ball s = lo == hi ? Ball::of(lo, p) : hull(Ball::of(lo, p), Ball::of(hi, p), p);
   const Ball position = mul(s, length_, p);
-  FingerEnclosure out;
-  bool any = false;
   int candidates = 0, last_segment = -1;
   const Ball zero(0);
   // Outward double bounds of the positions rule most features out before any ball arithmetic
@@ -185,32 +196,31 @@ FingerEnclosure CertifiedBoundary::enclose(const Rational& lo, const Rational& h
     ++candidates;
     last_segment = f.segment ? static_cast<int>(f.vertex) : -1;
     FingerEnclosure here = at_local(f, local);
-    // A position that may reach a notch (this feature's start, or its end where the next
-    // starts at one) may be the notch itself, with more contacts than the one enclosed.
     if (!convex_) {
+      // A position that may reach a notch (this feature's start, or its end where the next
+      // starts at one) may be the notch itself, with more contacts than the one enclosed.
       const Feature& next = features_[(m + 1) % features_.size()];
-      here.at_notch = (f.notch && position_lower <= f.start.upper()) ||
-                      (next.notch && position_upper >= add(f.start, f.length, p).lower());
+      here.at_notch = (f.notch && !sub(position, f.start, p).positive()) ||
+                      (next.notch && !sub(add(f.start, f.length, p), position, p).positive());
     }
-    if (!any) {
-      out = here;
-      any = true;
-    } else {
-      hull_into(out.contact, here.contact, p);
-      hull_into(out.normal, here.normal, p);
-      hull_into(out.centre, here.centre, p);
+    if (out.empty() || (split_at_notches && f.notch)) {
+      out.push_back(std::move(here));
+      continue;
     }
-    out.at_notch = out.at_notch || here.at_notch;
+    FingerEnclosure& acc = out.back();
+    hull_into(acc.contact, here.contact, p);
+    hull_into(acc.normal, here.normal, p);
+    hull_into(acc.centre, here.centre, p);
+    acc.at_notch = acc.at_notch || here.at_notch;
   }
   if (segment) *segment = candidates == 1 ? last_segment : -1;
-  if (!any) {
+  if (out.empty()) {
     // Rounding cannot leave a parameter of [0, 1] off every feature unless the enclosures are
     // too wide to say anything: return a state that decides nothing.
     Ball everything;
     arb_indeterminate(everything.get());
-    out.contact = out.normal = out.centre = {everything, everything};
+    out.push_back({{everything, everything}, {everything, everything}, {everything, everything}, false});
   }
-  return out;
 }
 
 }  // namespace regrasp::exact

@@ -4,6 +4,8 @@
 #include <array>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "ball.hpp"
 #include "span_index.hpp"
 #include "regrasp/model/problem.hpp"
@@ -41,6 +43,12 @@ class CertifiedBoundary {
   /// `segment`, if given, is set to the edge index when every parameter of the range is
   /// certainly on that one segment feature (its ends included), else to −1.
   FingerEnclosure enclose(const Rational& lo, const Rational& hi, int* segment = nullptr) const;
+  /// The same range's states side by side: one hull per run of features between notches, so
+  /// that each holds single-contact states whose conditions are continuous (a convex polygon's,
+  /// or a range that passes no notch: one). A finger at a notch inside the range has, besides,
+  /// the contacts of the two sides that meet there.
+  using Sides = boost::container::small_vector<FingerEnclosure, 2>;
+  Sides enclose_sides(const Rational& lo, const Rational& hi) const;
 
  public:
   /// One feature's enclosures (for building faster, coarser enclosures from them).
@@ -84,6 +92,7 @@ class CertifiedBoundary {
   void convex_features(const Polygon& poly);
   void locus_features(const Problem& problem);
   void index_extents();
+  void enclose_into(const Rational& lo, const Rational& hi, bool split_at_notches, Sides& out, int* segment) const;
   // The state at arc length `local` from the feature's start.
   FingerEnclosure at_local(const Feature& f, const Ball& local) const;
 };

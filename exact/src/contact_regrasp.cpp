@@ -9,6 +9,7 @@
 
 #include "algebraic_separation.hpp"
 #include "certified_boundary.hpp"
+#include "problem_geometry.hpp"
 #include "rational_polynomial.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
@@ -275,6 +276,7 @@ Grasp canonical(const Problem& problem, Grasp g) {
 
 RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   const Problem& problem = this->problem();
+  require_convex_for_contacts(problem);
   // A finger on a route passes its legs in equal shares of the stage, leg k during
   // [k/m, (k+1)/m]: the pieces are cut at every routed mover's junctions, so that on each one
   // every finger stays on one feature (any other stage is one piece).

@@ -11,6 +11,7 @@
 #include <flint/flint.h>
 
 #include "motion_ends.hpp"
+#include "notch_crossing.hpp"
 #include "problem_geometry.hpp"
 #include "stage_search.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -54,19 +55,10 @@ const ExactOptions& checked(const ExactOptions& options) {
   return options;
 }
 
-// The certified boundary and every decision on it are built for a convex polygon's offset
-// boundary (docs/model.md §2, §8); Γ of a simple polygon is not yet certified.
-const Problem& convex_only(const Problem& problem) {
-  if (!problem.polygon.is_convex())
-    throw InputError(
-        "polygon: not convex; the exact backend takes convex polygons only (for now): use the sampled one");
-  return problem;
-}
-
 }  // namespace
 
 ExactChecker::ExactChecker(const Problem& problem, ExactOptions options)
-    : StagewiseChecker(convex_only(problem)),
+    : StagewiseChecker(problem),
       options_(checked(options)),
       geometry_(std::make_unique<const ProblemGeometry>(problem, options_.precisions())) {}
 
@@ -122,9 +114,13 @@ RegraspAnswer ExactChecker::check_stage(const Stage& stage, const MotionEnds* en
       if (a->failed || (b && (b->failed || (b->settled && b->sign != a->sign)))) return invalid_verdict();
     }
   }
-  return StageSearch(geometry(), options_, stage, ends,
-                     proofs ? StageSearch::Order::witnesses_in_order : StageSearch::Order::failures_first)
-      .run();
+  const StageSearch::Order order = proofs ? StageSearch::Order::witnesses_in_order : StageSearch::Order::failures_first;
+  // A simple polygon's stage whose fingers may pass or stand at notches of Γ: cut there, since
+  // the conditions jump at a notch (docs/model.md §8).
+  if (!geometry().source().convex())
+    if (const NotchCuts cuts = notch_cuts(geometry(), stage); !cuts.empty())
+      return decide_across_notches(geometry(), options_, stage, cuts, order);
+  return StageSearch(geometry(), options_, stage, ends, order).run();
 }
 
 }  // namespace regrasp::exact

@@ -8,11 +8,23 @@
 #include <string>
 #include <vector>
 
+#include <CGAL/mpq_class.h>
+
 #include "interval_filter.hpp"
 #include "certified_boundary.hpp"
+#include "regrasp/model/input_error.hpp"
 #include "regrasp/model/problem.hpp"
 
 namespace regrasp::exact {
+
+/// Exact contacts on a simple, non-convex polygon are not decided yet (their place on Γ and the
+/// notch form are to come): an InputError saying so.
+inline void require_convex_for_contacts(const Problem& problem) {
+  if (!problem.polygon.is_convex())
+    throw InputError(
+        "exact contacts: the exact backend takes them on convex polygons only (for now); give parameters s, or use "
+        "the sampled backend");
+}
 
 // What the exact decisions of one problem share, never changed once built: the boundary at each
 // precision the options allow (the filter's source when the checker is made, each other on its

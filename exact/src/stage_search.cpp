@@ -53,7 +53,7 @@ const IntervalBoundary::Instant* StageSearch::instant_at(double t, IntervalBound
 SettledPoint StageSearch::settle_point(double t) const {
   SettledPoint p;
   IntervalBoundary::Instant buffer;
-  const IntervalBoundary::Instant* filtered = t == 0 ? origin_ : instant_at(t, buffer);
+  const IntervalBoundary::Instant* filtered = t == begin_ ? origin_ : instant_at(t, buffer);
   if (filtered) {
     p.judgement = judge(signs_of(filtered->value));
     if (p.judgement.failed || p.judgement.settled) {
@@ -104,14 +104,15 @@ void StageSearch::record_sign_change(int k, double t, EnclosureText enclosure, l
   w.cofactor = k;
   w.enclosure = std::move(enclosure);
   w.precision = precision;
-  w.sign_change = SignChange{Rational(0), sign_, cofactor_text(start_, k), static_cast<long>(start_.precision)};
+  w.sign_change = SignChange{Rational(begin_), sign_, cofactor_text(start_, k), static_cast<long>(start_.precision)};
 }
 
 std::optional<RegraspAnswer> StageSearch::probe() const {
   IntervalBoundary::Instant at;
   for (int depth = 1; depth <= kProbeDepth; ++depth)
     for (int k = 1; k < (1 << depth); k += 2) {
-      const double t = std::ldexp(k, -depth);
+      const double t = begin_ + std::ldexp(k, -depth) * (end_ - begin_);
+      if (!(begin_ < t && t < end_)) continue;
       const IntervalBoundary::Instant* known = instant_at(t, at);
       if (!known || !filter_fails(known->value)) continue;
       SettledPoint p;
@@ -127,16 +128,19 @@ std::optional<RegraspAnswer> StageSearch::probe() const {
 
 Few<StageSearch::Range> StageSearch::spans() const {
   Few<Range> out;
-  double at = 0;
+  double at = begin_;
   const IntervalBoundary::Brackets* shared_brackets = ends_ ? ends_->brackets(stage_) : nullptr;
   const IntervalBoundary::Brackets brackets =
       shared_brackets ? IntervalBoundary::Brackets() : fast_.junction_brackets(stage_);
   for (const auto& b : shared_brackets ? *shared_brackets : brackets) {
-    if (b[0] > at) out.push_back({at, b[0], 0, ConditionSet::all(), false});
-    if (b[1] > std::max(at, b[0])) out.push_back({std::max(at, b[0]), b[1], 0, ConditionSet::all(), true});
-    at = std::max(at, b[1]);
+    // Clipped to the searched range [begin, end] (all of [0, 1] but for a stage cut at notches).
+    const double lo = std::max(b[0], begin_), hi = std::min(b[1], end_);
+    if (lo >= end_) break;
+    if (lo > at) out.push_back({at, lo, 0, ConditionSet::all(), false});
+    if (hi > std::max(at, lo)) out.push_back({std::max(at, lo), hi, 0, ConditionSet::all(), true});
+    at = std::max(at, hi);
   }
-  if (at < 1) out.push_back({at, 1.0, 0, ConditionSet::all(), false});
+  if (at < end_) out.push_back({at, end_, 0, ConditionSet::all(), false});
   return out;
 }
 
@@ -180,7 +184,7 @@ std::optional<RegraspAnswer> StageSearch::far_ends_first(const Few<Range>& spans
     halves.push_back({k + 1, hi});
     const Range& span = spans[k];
     far_end[k] = instant_at(span.t1, buffers[k]);
-    if (!far_end[k] || span.t1 == 1 || !filter_fails(far_end[k]->value)) continue;
+    if (!far_end[k] || span.t1 == end_ || !filter_fails(far_end[k]->value)) continue;
     // The filter's own verdict at the instant when it settles it (no witness to report).
     if (judge(signs_of(far_end[k]->value)).failed) return invalid_verdict();
     if (try_witness(span.t1)) return *failure_;
@@ -202,7 +206,7 @@ std::optional<RegraspAnswer> StageSearch::pieces(Few<Range>& spans, Few<Range>& 
       // Alternate between the two buffers: the far end of this span is the near end of the next.
       IntervalBoundary::Instant& out = left_end == &right_ ? left_ : right_;
       right_end = instant_at(span.t1, out);
-      if (right_end && span.t1 < 1 && filter_fails(right_end->value) && try_witness(span.t1)) return *failure_;
+      if (right_end && span.t1 < end_ && filter_fails(right_end->value) && try_witness(span.t1)) return *failure_;
     } else {
       right_end = far_end[k];
     }
@@ -335,7 +339,7 @@ RegraspAnswer StageSearch::conclusion() {
       answer.degeneracy = *unsettled_;
     } else {
       answer.degeneracy =
-          Degeneracy{0, Rational(0), Rational(1), std::nullopt, static_cast<long>(highest_), "", std::nullopt};
+          Degeneracy{0, Rational(begin_), Rational(end_), std::nullopt, static_cast<long>(highest_), "", std::nullopt};
       answer.degeneracy->all_cofactors_flip = true;
     }
     return answer;
@@ -351,21 +355,21 @@ RegraspAnswer StageSearch::conclusion() {
 RegraspAnswer StageSearch::run() {
   // The filter's instants: at the stage's ends from the motion's shared states where there are
   // any, else with the standing fingers' states of t = 0.
-  origin_ = instant_at(0.0, origin_buffer_);
+  origin_ = instant_at(begin_, origin_buffer_);
   standing_ = origin_;
   // Both ends first: a motion cannot be valid if its ends are not.
-  start_ = settle_point(0.0);
+  start_ = settle_point(begin_);
   highest_ = std::max(highest_, start_.precision);
-  if (start_.judgement.failed || !start_.judgement.settled) return end_answer(0.0, start_);
+  if (start_.judgement.failed || !start_.judgement.settled) return end_answer(begin_, start_);
   sign_ = start_.judgement.sign;
   {
-    const SettledPoint finish = settle_point(1.0);
+    const SettledPoint finish = settle_point(end_);
     highest_ = std::max(highest_, finish.precision);
-    if (finish.judgement.failed || !finish.judgement.settled) return end_answer(1.0, finish);
+    if (finish.judgement.failed || !finish.judgement.settled) return end_answer(end_, finish);
     // The ends may be in form closure with opposite signs: then every cofactor crosses zero in
     // between (a sign change), and the search looks for an instant where two disagree.
     if (finish.judgement.sign != sign_)
-      record_sign_change(0, 1.0, cofactor_text(finish, 0), static_cast<long>(finish.precision));
+      record_sign_change(0, end_, cofactor_text(finish, 0), static_cast<long>(finish.precision));
   }
   if (decided_by_sign_change()) return invalid_verdict();
   // Pieces (docs/model.md §8): each decided from its two ends where a lemma covers it (affine

@@ -26,9 +26,14 @@ class StageSearch {
   // change decides at once; no witness or certificate is made.
   enum class Order { witnesses_in_order, failures_first };
 
+  /// The search of the stage's t ∈ [begin, end] (exact doubles; a part between notch crossings,
+  /// notch_crossing.hpp, or the whole stage), every condition continuous there: its ends are
+  /// settled as a stage's, and a sign change is one within it.
   StageSearch(const ProblemGeometry& geometry, const ExactOptions& options, const Stage& stage, const MotionEnds* ends,
-              Order order)
-      : geometry_(geometry),
+              Order order, double begin = 0, double end = 1)
+      : begin_(begin),
+        end_(end),
+        geometry_(geometry),
         options_(options),
         stage_(stage),
         ends_(ends),
@@ -101,6 +106,7 @@ class StageSearch {
   // for a range left open, else valid with the ranges certified.
   RegraspAnswer conclusion();
 
+  const double begin_, end_;
   const ProblemGeometry& geometry_;
   const ExactOptions& options_;
   const Stage& stage_;

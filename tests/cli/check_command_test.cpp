@@ -423,7 +423,11 @@ TEST(CheckCommand, ExactAgreesWithTheConformanceTruthIncludingTheNarrowCases) {
 // agrees with the independent implementation wherever no finger is at or crosses a notch — grasps
 // exactly, regrasps in the direction sampling allows (truly valid ⇒ sampled valid; sampled
 // invalid ⇒ truly invalid); the exact backend refuses each line, naming why.
-TEST(CheckCommand, SampledAnswersSimplePolygonsAndExactRefusesThemForNow) {
+// The 51 simple-polygon cases (an independent reading of docs/model.md §2's note): the exact
+// backend gives every verdict the suite expects — near notches, at the origin's notch with both
+// contacts, and across notch crossings (certified side by side, "across_notch") — and sampling
+// agrees where no finger is at a notch (grasps exactly; regrasps as sampling may).
+TEST(CheckCommand, BothBackendsAnswerSimplePolygons) {
   const std::string cases = test::read_text(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_cases.jsonl");
   const auto want = conformance_expectations("nonconvex_");
   const auto sampled = run_regrasp("check --backend sampled --overlap 0.999", cases);
@@ -450,10 +454,23 @@ TEST(CheckCommand, SampledAnswersSimplePolygonsAndExactRefusesThemForNow) {
   EXPECT_GE(grasps, 10);
   EXPECT_GE(regrasps, 10);
   const auto exact = run_regrasp("check --backend exact", cases);
-  EXPECT_EQ(exact.status, 1) << exact.err;  // some line was refused (docs/model.md §13)
+  ASSERT_EQ(exact.status, 0) << exact.err;
   EXPECT_EQ(exact.lines().size(), want.size());
-  for (const auto& l : exact.lines())
-    EXPECT_NE(l.find("the exact backend takes convex polygons only"), std::string::npos) << l;
+  int across = 0, notch_cases = 0;
+  for (const auto& l : exact.lines()) {
+    const json a = json::parse(l);
+    const json& e = want.at(a["id"]);
+    EXPECT_EQ(a["verdict"], e["verdict"]) << l;
+    notch_cases += e["notch"].get<bool>();
+    if (a.contains("certificate"))
+      for (const json& s : a["certificate"]["stages"])
+        if (s.contains("across_notch")) {
+          EXPECT_EQ(s["cofactor_sign"], 0) << l;
+          ++across;
+        }
+  }
+  EXPECT_GE(notch_cases, 10);
+  EXPECT_GE(across, 5);  // valid regrasps whose fingers pass notches
 }
 
 // One rule names the failing cofactor in every backend (docs/model.md §3): always a cofactor

@@ -109,11 +109,11 @@ TEST(GraphCommand, BadOptionsAreUsageErrorsAndABadPolygonFileIsAValidationError)
   const auto bowtie = run_regrasp("graph --polygon " + (dir / "bowtie.json").string());
   EXPECT_EQ(bowtie.status, 1);
   EXPECT_NE(bowtie.err.find("edges 0 and 2 cross or touch"), std::string::npos) << bowtie.err;
-  // A simple dart is a polygon, which the exact backend does not take yet (docs/library.md).
+  // A simple dart is a polygon: the exact backend builds its graph on Γ (docs/library.md).
   std::ofstream(dir / "dart.json") << "[[0,0],[4,0],[2,1],[2,4]]";
   const auto dart = run_regrasp("graph --polygon " + (dir / "dart.json").string());
-  EXPECT_EQ(dart.status, 1);
-  EXPECT_NE(dart.err.find("the exact backend takes convex polygons only"), std::string::npos) << dart.err;
+  EXPECT_EQ(dart.status, 0) << dart.err;
+  EXPECT_NE(dart.out.find("parallel"), std::string::npos) << dart.out;
   std::filesystem::remove_all(dir);
 }
 

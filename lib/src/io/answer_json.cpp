@@ -41,11 +41,13 @@ json certificate_to_json(const Certificate& c) {
   for (const CertifiedStage& s : c.stages) {
     json ranges = json::array();
     for (const auto& r : s.ranges) ranges.push_back({to_string(Rational(r[0])), to_string(Rational(r[1]))});
-    stages.push_back({{"stage", s.stage},
-                      {"cofactor_sign", s.cofactor_sign},
-                      {"distances", "above 2r"},
-                      {"precision", s.precision},
-                      {"ranges", ranges}});
+    json stage{{"stage", s.stage},
+               {"cofactor_sign", s.cofactor_sign},
+               {"distances", "above 2r"},
+               {"precision", s.precision},
+               {"ranges", ranges}};
+    if (s.across_notch) stage["across_notch"] = true;
+    stages.push_back(std::move(stage));
   }
   json out{{"stages", stages}};
   if (c.order) out["order"] = *c.order;
@@ -61,6 +63,7 @@ std::string condition_text(Condition c) {
 json degeneracy_to_json(const Degeneracy& d) {
   const std::string condition = d.condition            ? condition_text(*d.condition)
                                 : d.all_cofactors_flip ? "all four cofactors change sign at one instant"
+                                : d.at_notch           ? "form closure where a finger may be at a notch"
                                                        : "";
   json out{{"stage", d.stage},
            {"t_range", {to_string(d.t0), to_string(d.t1)}},

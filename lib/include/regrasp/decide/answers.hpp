@@ -66,6 +66,9 @@ struct Degeneracy {
   int nearby_finger = -1;
   int nearby_bits = 0;
   bool all_cofactors_flip = false;
+  /// None of the ten conditions: form closure where a finger may be at a notch of Γ (a simple
+  /// polygon), with every contact of each side, could not be settled (docs/model.md §8).
+  bool at_notch = false;
 };
 
 /// Whether the grasped body is clear of the obstacles and the workspace's bounds (docs/model.md
@@ -137,11 +140,20 @@ struct Witness {
 /// One stage of a certificate: on every listed t-range, every cofactor has the certified sign
 /// `cofactor_sign` and every finger distance exceeds 2r. Range ends are doubles taken as the
 /// exact dyadic rationals they are (written as exact "p/q" texts in JSON).
+///
+/// `across_notch` (a simple polygon's stage where fingers pass notches of Γ, docs/model.md §8):
+/// the ranges are short spans around the crossings, and on them every state is in form closure
+/// with the contacts it has: each choice of side for each finger that may pass a notch (its
+/// piece before the notch, or after, the notch itself included) has its four cofactors of one
+/// strict sign, which may differ between choices (`cofactor_sign` is 0), and every finger
+/// distance exceeds 2r. A finger at the notch has both sides' contacts, so its state holds
+/// either side's and is in form closure too.
 struct CertifiedStage {
   int stage = 0;
   int cofactor_sign = 0;
   std::vector<std::array<double, 2>> ranges;
   long precision = 0;  ///< the highest precision used, bits
+  bool across_notch = false;
 };
 
 /// What a certified backend proves for a valid regrasp (docs/model.md §8).
