@@ -12,6 +12,7 @@
 #include "regrasp/model/finger_state.hpp"
 #include "regrasp/model/form_closure.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "regrasp/model/positive_span.hpp"
 #include "regrasp/model/interruption.hpp"
 
 namespace regrasp::sampled {
@@ -216,8 +217,50 @@ double route_speed(const Problem& problem, const ContactRoute& route) {
 
 }  // namespace
 
+namespace {
+
+// A grasp with a finger at exactly s = 0 where Γ's origin is a notch (a simple polygon whose
+// v_0 is reflex, docs/model.md §2's note): that finger has both contacts, and form closure is the
+// positive span of every contact's wrench (positive_span.hpp, in double as this backend reads
+// everything); none when no finger is there.
+std::optional<GraspAnswer> origin_notch_grasp(const Problem& problem, const Grasp& grasp) {
+  const FingerLocus& locus = problem.boundary.locus();
+  if (locus.notches.empty() || locus.notches.front() != 0) return std::nullopt;
+  bool any = false;
+  for (const FingerPosition& p : grasp) any = any || (p.is_parameter() && sgn(p.parameter().exact) == 0);
+  if (!any) return std::nullopt;
+  const std::vector<Vec2>& v = problem.boundary.vertices();
+  std::vector<Wrench> wrenches;
+  std::array<Vec2, 4> centres;
+  for (int i = 0; i < 4; ++i) {
+    if (grasp[i].is_parameter() && sgn(grasp[i].parameter().exact) == 0) {
+      const LocusState at = notch_state(v, problem.radius, locus, 0);
+      for (const LocusContact& c : at.contacts) wrenches.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
+      centres[i] = at.centre;
+      continue;
+    }
+    const FingerState f = approximate_state(problem, grasp[i]);
+    wrenches.push_back(make_wrench(f.contact.x, f.contact.y, f.normal.x, f.normal.y));
+    centres[i] = f.centre;
+  }
+  GraspAnswer a;
+  a.form_closure = positive_span(wrenches).spans;
+  a.feasible = true;
+  for (int q = 0; q < 6 && a.feasible; ++q)
+    if (norm(centres[kFingerPairs[q][0]] - centres[kFingerPairs[q][1]]) <= 2 * problem.radius) {
+      a.feasible = false;
+      a.overlapping_pair = q;
+    }
+  a.verdict = a.form_closure && a.feasible ? Verdict::valid : Verdict::invalid;
+  return a;
+}
+
+}  // namespace
+
 GraspAnswer SampledChecker::check_grasp(const Grasp& grasp) const {
   const Problem& problem = this->problem();
+  if (!problem.polygon.is_convex())
+    if (auto at_notch = origin_notch_grasp(problem, grasp)) return *at_notch;
   std::array<FingerState, 4> f;
   for (int i = 0; i < 4; ++i) f[i] = approximate_state(problem, grasp[i]);
   return grasp_answer(f, problem.radius);
