@@ -4,6 +4,8 @@
 // property_support.hpp holds what they share, docs/testing.md lists them.
 #include "property_support.hpp"
 
+#include "regrasp/model/random_polygon.hpp"
+
 namespace regrasp {
 namespace {
 
@@ -96,6 +98,40 @@ TEST(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule) {
     RC_ASSERT(k >= 0 && k <= n);
     const DoubleState state = double_state(r.problem, state_at(stage, static_cast<double>(k) / static_cast<double>(n)));
     RC_ASSERT(!state.valid || state.in_band);
+  });
+}
+
+// 2 and 3 on simple polygons (docs/model.md §2's note): random star-shaped polygons with reflex
+// vertices (random_simple_polygon) at d/25 and d/75. Grasps: both backends give one verdict
+// (random parameters are never at a notch). Parallel regrasps from a valid grasp, its fingers
+// passing notches as they come: exact valid ⇒ sampled valid, sampled invalid ⇒ exact invalid.
+// The cases where a finger passes a notch are asserted reached, and `degenerate` is counted.
+TEST(BackendProperties, SimplePolygonsExactAndSampledAgreeThroughNotches) {
+  check_reaching({"exact valid", "a finger passes a notch", "valid through a notch"}, [&](Reached& reached) {
+    Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
+    const Problem p(Polygon(random_simple_polygon(rng)),
+                    FingerRadius::relative(Rational(*rc::gen::element(25, 75))));
+    const exact::ExactChecker exact(p);
+    const sampled::SampledChecker sampled(p, 0.95);
+    const Grasp g = *test::grasps();
+    RC_ASSERT(exact.check_grasp(g).verdict == sampled.check_grasp(g).verdict);
+    const Grasp a = test::valid_grasp(exact);
+    const Grasp b = test::partner_grasp(exact, a);
+    const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
+    bool passes = false;  // some finger goes from one piece into the next across a notch
+    const std::vector<Piece> parts = pieces(parallel_stage(m), p.boundary);
+    for (std::size_t k = 1; k < parts.size(); ++k)
+      for (int i = 0; i < 4; ++i)
+        passes = passes || (parts[k].feature[i] != parts[k - 1].feature[i] &&
+                            p.boundary.features()[static_cast<std::size_t>(parts[k].feature[i])].notch);
+    reached("a finger passes a notch", passes);
+    const RegraspAnswer e = exact.check_parallel(m);
+    const RegraspAnswer s = sampled.check_parallel(m);
+    RC_CLASSIFY(e.verdict == Verdict::degenerate, "exact degenerate");
+    reached("exact valid", e.verdict == Verdict::valid);
+    reached("valid through a notch", passes && e.verdict == Verdict::valid);
+    if (e.verdict == Verdict::valid) RC_ASSERT(s.verdict == Verdict::valid);
+    if (s.verdict == Verdict::invalid) RC_ASSERT(e.verdict == Verdict::invalid);
   });
 }
 
