@@ -107,8 +107,9 @@ void CertifiedBoundary::locus_features(const Problem& problem) {
     Ball from = p.from, to = p.to;
     from.at_precision(prec);
     to.at_precision(prec);
-    Feature f{p.feature.edge, i, at, mul(sub(to, from, prec), p.feature.edge ? edge_length[i] : r_, prec), {}, {},
-              0, 0, vertices_[i], p.notch};
+    Feature f{
+        p.feature.edge, i,      at, mul(sub(to, from, prec), p.feature.edge ? edge_length[i] : r_, prec), {}, {}, 0, 0,
+        vertices_[i],   p.notch};
     if (f.segment) {
       // The piece from λ = from to λ = to: its first contact, and the vector to its last.
       f.base = plus_scaled(vertices_[i], from, edge[i], prec);
@@ -119,7 +120,8 @@ void CertifiedBoundary::locus_features(const Problem& problem) {
       Ball sn, c;
       sin_cos(sn, c, from, prec);
       const BallPoint& o = outward[(i + n - 1) % n];
-      f.direction = {sub(mul(c, o.x, prec), mul(sn, o.y, prec), prec), add(mul(sn, o.x, prec), mul(c, o.y, prec), prec)};
+      f.direction = {sub(mul(c, o.x, prec), mul(sn, o.y, prec), prec),
+                     add(mul(sn, o.x, prec), mul(c, o.y, prec), prec)};
     }
     if (f.notch) notches_.push_back(features_.size());
     at = add(at, f.length, prec);

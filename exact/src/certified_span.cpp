@@ -19,8 +19,8 @@ CertifiedSpan certified_positive_span(const std::vector<WrenchT<Ball>>& w, slong
       bool positive = false, negative = false, maybe_positive = false, maybe_negative = false;
       for (std::size_t k = 0; k < m; ++k) {
         if (k == i || k == j) continue;  // det(w_i, w_j, w_i) = 0 exactly
-        const Ball d = add(add(mul(y[0], w[k].fx, prec), mul(y[1], w[k].fy, prec), prec), mul(y[2], w[k].torque, prec),
-                           prec);
+        const Ball d =
+            add(add(mul(y[0], w[k].fx, prec), mul(y[1], w[k].fy, prec), prec), mul(y[2], w[k].torque, prec), prec);
         const Sign s = d.sign();
         positive = positive || s == Sign::positive;
         negative = negative || s == Sign::negative;

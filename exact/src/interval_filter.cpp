@@ -206,8 +206,8 @@ bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) co
     // As CertifiedBoundary::enclose: a position that may reach a notch may be at it.
     if (has_notches_) {
       const Feature& next = features_[(m + 1) % features_.size()];
-      here.at_notch = (f.notch && position.inf() <= f.start.sup()) ||
-                      (next.notch && position.sup() >= (f.start + f.length).inf());
+      here.at_notch =
+          (f.notch && position.inf() <= f.start.sup()) || (next.notch && position.sup() >= (f.start + f.length).inf());
     }
     ++met;
     which = static_cast<int>(m);

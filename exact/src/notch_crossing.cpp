@@ -34,9 +34,9 @@ bool every_side_valid(const ProblemGeometry& geometry, const Stage& stage, const
     for (const FingerEnclosure& e : sides[i]) fingers[i].push_back(Finger{e, wrench_of(e, prec), -1});
   std::array<std::size_t, 4> pick{};
   for (;;) {
-    const Enclosures e = conditions_of({&fingers[0][pick[0]], &fingers[1][pick[1]], &fingers[2][pick[2]],
-                                        &fingers[3][pick[3]]},
-                                       geometry, b.radius(), prec, ConditionSet::all());
+    const Enclosures e =
+        conditions_of({&fingers[0][pick[0]], &fingers[1][pick[1]], &fingers[2][pick[2]], &fingers[3][pick[3]]},
+                      geometry, b.radius(), prec, ConditionSet::all());
     const PointJudgement j = judge_point(e);
     if (!j.settled || j.failed) return false;
     int i = 0;

@@ -235,7 +235,8 @@ std::optional<GraspAnswer> origin_notch_grasp(const Problem& problem, const Gras
   for (int i = 0; i < 4; ++i) {
     if (grasp[i].is_parameter() && sgn(grasp[i].parameter().exact) == 0) {
       const LocusState at = notch_state(v, problem.radius, locus, 0);
-      for (const LocusContact& c : at.contacts) wrenches.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
+      for (const LocusContact& c : at.contacts)
+        wrenches.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
       centres[i] = at.centre;
       continue;
     }

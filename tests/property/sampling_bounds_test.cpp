@@ -109,8 +109,7 @@ TEST(BackendProperties, SampledWitnessesAreTheSamplesOfTheStepRule) {
 TEST(BackendProperties, SimplePolygonsExactAndSampledAgreeThroughNotches) {
   check_reaching({"exact valid", "a finger passes a notch", "valid through a notch"}, [&](Reached& reached) {
     Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
-    const Problem p(Polygon(random_simple_polygon(rng)),
-                    FingerRadius::relative(Rational(*rc::gen::element(25, 75))));
+    const Problem p(Polygon(random_simple_polygon(rng)), FingerRadius::relative(Rational(*rc::gen::element(25, 75))));
     const exact::ExactChecker exact(p);
     const sampled::SampledChecker sampled(p, 0.95);
     const Grasp g = *test::grasps();

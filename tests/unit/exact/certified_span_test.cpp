@@ -29,7 +29,8 @@ const WrenchT<Ball> kBottom = w("0", "1", "3"), kLeft = w("1", "0", "-2"), kCorn
 TEST(CertifiedSpan, BothNotchContactsSpanAndEitherAloneDoesNot) {
   EXPECT_EQ(certified_positive_span({kBottom, kLeft, kCorner, kDown, kLeftward}, kPrec).verdict,
             CertifiedSpan::Verdict::spans);
-  for (const auto& four : {std::vector{kBottom, kLeft, kCorner, kDown}, std::vector{kBottom, kLeft, kCorner, kLeftward}}) {
+  for (const auto& four :
+       {std::vector{kBottom, kLeft, kCorner, kDown}, std::vector{kBottom, kLeft, kCorner, kLeftward}}) {
     const CertifiedSpan c = certified_positive_span(four, kPrec);
     ASSERT_EQ(c.verdict, CertifiedSpan::Verdict::separated);
     // The pair named separates: every determinant with it has one sign (or vanishes).
@@ -53,7 +54,8 @@ TEST(CertifiedSpan, FourWrenchesAgreeWithTheCofactorRule) {
   // a·(bottom + top) + b·(right + left) has torque a(1 − 1/2) + b(3/2 − 1/2) > 0: no null
   // combination, not form closure.
   for (const char* top : {"-3", "-1/2"}) {
-    const std::array<WrenchT<Ball>, 4> four{w("0", "1", "1"), w("-1", "0", "3/2"), w("0", "-1", top), w("1", "0", "-1/2")};
+    const std::array<WrenchT<Ball>, 4> four{w("0", "1", "1"), w("-1", "0", "3/2"), w("0", "-1", top),
+                                            w("1", "0", "-1/2")};
     std::array<Sign, 4> signs;
     for (int k = 0; k < 4; ++k) signs[k] = cofactor(four, k).sign();
     const bool rule = signs[0] == signs[1] && signs[1] == signs[2] && signs[2] == signs[3] &&

@@ -23,15 +23,15 @@ Polygon an_l() {
 }
 
 // Arc-length positions on the L's Γ (r = 1/5).
-constexpr double kNotch = 7.8 + 0.2 * kPi;          // (1.2, 1.2): contacts (1.2, 1) and (1, 1.2)
-constexpr double kBottomHalf = 0.5;                  // contact (0.5, 0), pushing up
-constexpr double kBottomTwo = 2;                     // contact (2, 0)
-constexpr double kTopCorner = 9.6 + 0.25 * kPi;      // the arc about (1, 3) at 45°: pushing down-left
-constexpr double kLeftTwo = 11.6 + 0.4 * kPi;        // contact (0, 2), pushing right
-constexpr double kLeftOneHalf = 12.1 + 0.4 * kPi;    // contact (0, 1.5)
-constexpr double kRightHalf = 4.5 + 0.1 * kPi;       // contact (4, 0.5), pushing left
-constexpr double kFootTop = kNotch - 0.3;            // contact (1.5, 1), pushing down
-constexpr double kInnerSide = kNotch + 0.3;          // contact (1, 1.5), pushing left
+constexpr double kNotch = 7.8 + 0.2 * kPi;         // (1.2, 1.2): contacts (1.2, 1) and (1, 1.2)
+constexpr double kBottomHalf = 0.5;                // contact (0.5, 0), pushing up
+constexpr double kBottomTwo = 2;                   // contact (2, 0)
+constexpr double kTopCorner = 9.6 + 0.25 * kPi;    // the arc about (1, 3) at 45°: pushing down-left
+constexpr double kLeftTwo = 11.6 + 0.4 * kPi;      // contact (0, 2), pushing right
+constexpr double kLeftOneHalf = 12.1 + 0.4 * kPi;  // contact (0, 1.5)
+constexpr double kRightHalf = 4.5 + 0.1 * kPi;     // contact (4, 0.5), pushing left
+constexpr double kFootTop = kNotch - 0.3;          // contact (1.5, 1), pushing down
+constexpr double kInnerSide = kNotch + 0.3;        // contact (1, 1.5), pushing left
 
 class NotchCrossing : public ::testing::Test {
  protected:
