@@ -57,10 +57,22 @@ std::optional<RegraspAnswer> settle_span(const ProblemGeometry& geometry, const 
   std::vector<Part> todo{{span[0], span[1], 0}};
   StageEvaluator eval(geometry, stage);
   long polled = 0;
+  auto record_open = [&](double t0, double t1) {
+    open = std::make_unique<Degeneracy>();
+    open->t0 = Rational(t0);
+    open->t1 = Rational(t1);
+    open->precision = static_cast<long>(options.max_precision);
+    open->at_notch = true;
+  };
+  std::int64_t evaluations = 0;  // bounded as the stage search's (ExactOptions::max_evaluations)
   while (!todo.empty()) {
     poll_interrupt_every(polled);
     const Part part = todo.back();
     todo.pop_back();
+    if (++evaluations > options.max_evaluations) {
+      todo.push_back(part);
+      break;
+    }
     const Rational t0(part.t0), t1(part.t1);
     bool valid = false;
     options.escalate([&](slong prec) {
@@ -91,14 +103,9 @@ std::optional<RegraspAnswer> settle_span(const ProblemGeometry& geometry, const 
         continue;
       }
     }
-    if (!open) {
-      open = std::make_unique<Degeneracy>();
-      open->t0 = t0;
-      open->t1 = t1;
-      open->precision = static_cast<long>(options.max_precision);
-      open->at_notch = true;
-    }
+    if (!open) record_open(part.t0, part.t1);
   }
+  if (!todo.empty() && !open) record_open(todo.back().t0, todo.back().t1);
   return std::nullopt;
 }
 
