@@ -37,6 +37,7 @@ add_executable(regrasp_unit_tests
   unit/exact/certified_locus_test.cpp
   unit/exact/certified_span_test.cpp
   unit/exact/notch_crossing_test.cpp
+  unit/exact/notch_state_test.cpp
   unit/exact/locus_junction_test.cpp
   unit/exact/piece_rules_test.cpp
   unit/exact/rational_polynomial_test.cpp

@@ -5,7 +5,7 @@
 #include <CGAL/mpq_class.h>
 
 #include "algebraic_separation.hpp"
-#include "certified_span.hpp"
+#include "notch_state.hpp"
 #include "stage_conditions.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
@@ -90,77 +90,17 @@ Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const Fi
   return f;
 }
 
-// Whether finger parameter s is exactly the origin of Γ and a notch is there (docs/model.md §2's
-// note on simple polygons: the origin's notch, where s = 0 has both contacts). Other notches lie
-// at parameters that are not rational in general, and a finger given by one is near, not at, it.
-bool at_origin_notch(const ProblemGeometry& geometry, const FingerPosition& p) {
-  const CertifiedBoundary& b = geometry.source();
-  return !b.convex() && b.features().front().notch && sgn(p.parameter().exact) == 0;
-}
-
-// A grasp with a finger exactly at the origin's notch: every contact's wrench (two at the notch),
-// positive span by the certified pair test (proofs/positive_span.md), the distances between the
-// centres as ever; at rising precision. A finger of the others that may be at a notch leaves form
-// closure undecided (which side it is on, or whether it is at it, is not known).
-GraspAnswer notch_grasp(const ProblemGeometry& geometry, const Grasp& grasp, const ExactOptions& options) {
-  GraspAnswer a;
-  options.escalate([&](slong prec) {
-    const CertifiedBoundary& b = geometry.boundary(prec);
-    std::vector<WrenchT<Ball>> wrenches;
-    std::array<BallPoint, 4> centre;
-    bool known = true;
-    for (int i = 0; i < 4; ++i) {
-      if (at_origin_notch(geometry, grasp[i])) {
-        const auto both = b.notch_contacts(0);
-        for (const FingerEnclosure& e : both) wrenches.push_back(wrench_of(e, prec));
-        centre[i] = both[1].centre;
-        continue;
-      }
-      const Rational& s = grasp[i].parameter().exact;
-      const FingerEnclosure e = b.enclose(s, s);
-      known = known && !e.at_notch;
-      wrenches.push_back(wrench_of(e, prec));
-      centre[i] = e.centre;
-    }
-    const CertifiedSpan span = known ? certified_positive_span(wrenches, prec) : CertifiedSpan{};
-    a.form_closure = span.verdict == CertifiedSpan::Verdict::spans;
-    a.form_closure_decided = span.verdict != CertifiedSpan::Verdict::undecided;
-    const Ball four_r2 = mul(Ball(4), mul(b.radius(), b.radius(), prec), prec);
-    int open_pair = -1;
-    a.overlapping_pair = -1;
-    for (int q = 0; q < 6; ++q) {
-      const BallPoint &p = centre[kFingerPairs[q][0]], &r = centre[kFingerPairs[q][1]];
-      const Ball dx = sub(p.x, r.x, prec), dy = sub(p.y, r.y, prec);
-      const Ball d = sub(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), four_r2, prec);
-      if (!d.positive() && (d.negative() || d.exactly_zero()) && a.overlapping_pair < 0) a.overlapping_pair = q;
-      if (d.sign() == Sign::undecided && open_pair < 0) open_pair = q;
-    }
-    a.feasible = a.overlapping_pair < 0 && open_pair < 0;
-    a.feasible_decided = a.feasible || a.overlapping_pair >= 0;
-    const bool invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
-    const bool settled = a.form_closure_decided && a.feasible_decided;
-    a.verdict = invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
-    a.degeneracy.reset();
-    if (a.verdict == Verdict::degenerate) {
-      a.degeneracy = Degeneracy{};
-      a.degeneracy->precision = static_cast<long>(prec);
-      if (a.form_closure_decided)
-        a.degeneracy->condition = pair_condition(open_pair);
-      else
-        a.degeneracy->at_notch = true;
-    }
-    return settled;
-  });
-  return a;
-}
-
 }  // namespace
 
 GraspAnswer ExactChecker::check_grasp(const Grasp& grasp) const {
   if (!all_parameters(grasp)) return check_contact_grasp(grasp);
   const ProblemGeometry* shared = &geometry();
   for (int i = 0; i < 4; ++i)
-    if (at_origin_notch(*shared, grasp[i])) return notch_grasp(*shared, grasp, options_);
+    if (at_origin_notch(*shared, grasp[i].parameter().exact))
+      return decide_notch_state(*shared,
+                                {grasp[0].parameter().exact, grasp[1].parameter().exact, grasp[2].parameter().exact,
+                                 grasp[3].parameter().exact},
+                                options_);
   // The filter first (most grasps are settled in double intervals), balls for the rest.
   IntervalBoundary::Instant filtered;
   if (shared->fast().grasp(parameter_values(grasp), filtered)) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <memory>
 
+#include "certified_span.hpp"
+#include "notch_state.hpp"
 #include "regrasp/model/interruption.hpp"
 
 namespace regrasp::exact {
@@ -22,27 +24,80 @@ CertifiedBoundary::Sides sides_of(const CertifiedBoundary& b, const StageFinger&
   return out;
 }
 
-// Whether every choice of side for every finger has its four cofactors of one strict sign and
-// every distance above 2r, over [t0, t1] at `prec` bits.
+// Whether finger f stands exactly at the origin's notch through the stage (both contacts).
+bool standing_at_origin_notch(const ProblemGeometry& geometry, const StageFinger& f) {
+  return !f.moves() && at_origin_notch(geometry, f.start().parameter().exact);
+}
+
+// One choice of side for each finger, valid at `prec`: the four cofactors of one strict sign
+// and every distance above 2r; with fingers standing at the origin's notch (`notch_wrenches`,
+// both their contacts' wrenches; their entry in `f` gives the centre) positive span by the
+// pair test instead (proofs/positive_span.md: a finger of the others at a notch has one
+// side's contact among its contacts, and spanning with fewer wrenches spans with more).
+bool side_valid(const std::array<const Finger*, 4>& f, const std::vector<WrenchT<Ball>>& notch_wrenches,
+                const std::array<bool, 4>& at_notch, const ProblemGeometry& geometry, const Ball& radius, slong prec) {
+  if (notch_wrenches.empty()) {
+    const PointJudgement j = judge_point(conditions_of(f, geometry, radius, prec, ConditionSet::all()));
+    return j.settled && !j.failed;
+  }
+  const Signs s = signs_of(conditions_of(f, geometry, radius, prec, ConditionSet::pairs()));
+  for (int q = 0; q < 6; ++q)
+    if (s[4 + q] != Sign::positive) return false;
+  std::vector<WrenchT<Ball>> w = notch_wrenches;
+  for (int i = 0; i < 4; ++i)
+    if (!at_notch[i]) w.push_back(f[i]->wrench);
+  return certified_positive_span(w, prec).verdict == CertifiedSpan::Verdict::spans;
+}
+
+// Whether every choice of side for every finger is valid over [t0, t1] at `prec` bits.
 bool every_side_valid(const ProblemGeometry& geometry, const Stage& stage, const Rational& t0, const Rational& t1,
                       slong prec) {
   const CertifiedBoundary& b = geometry.boundary(prec);
-  std::array<CertifiedBoundary::Sides, 4> sides;
-  for (int i = 0; i < 4; ++i) sides[i] = sides_of(b, stage.fingers[i], t0, t1);
   std::array<std::vector<Finger>, 4> fingers;
-  for (int i = 0; i < 4; ++i)
-    for (const FingerEnclosure& e : sides[i]) fingers[i].push_back(Finger{e, wrench_of(e, prec), -1});
+  std::vector<WrenchT<Ball>> notch_wrenches;
+  std::array<bool, 4> at_notch{};
+  for (int i = 0; i < 4; ++i) {
+    if ((at_notch[i] = standing_at_origin_notch(geometry, stage.fingers[i]))) {
+      const auto both = b.notch_contacts(0);
+      for (const FingerEnclosure& e : both) notch_wrenches.push_back(wrench_of(e, prec));
+      fingers[i].push_back(Finger{both[1], wrench_of(both[1], prec), -1});
+      continue;
+    }
+    for (FingerEnclosure& e : sides_of(b, stage.fingers[i], t0, t1))
+      fingers[i].push_back(Finger{e, wrench_of(e, prec), -1});
+  }
   std::array<std::size_t, 4> pick{};
   for (;;) {
-    const Enclosures e =
-        conditions_of({&fingers[0][pick[0]], &fingers[1][pick[1]], &fingers[2][pick[2]], &fingers[3][pick[3]]},
-                      geometry, b.radius(), prec, ConditionSet::all());
-    const PointJudgement j = judge_point(e);
-    if (!j.settled || j.failed) return false;
+    if (!side_valid({&fingers[0][pick[0]], &fingers[1][pick[1]], &fingers[2][pick[2]], &fingers[3][pick[3]]},
+                    notch_wrenches, at_notch, geometry, b.radius(), prec))
+      return false;
     int i = 0;
     while (i < 4 && ++pick[i] == fingers[i].size()) pick[i++] = 0;
     if (i == 4) return true;
   }
+}
+
+// A failure at the instant `at`, if one is certain there: the state with every contact when a
+// finger stands at the origin's notch (decide_notch_state), else the conditions' balls (their
+// enclosures forget a form-closure failure wherever a finger may be at a notch, so what fails
+// here fails for the true state).
+std::optional<Witness> failure_at(const ProblemGeometry& geometry, const ExactOptions& options, const Stage& stage,
+                                  StageEvaluator& eval, const Rational& at) {
+  for (const StageFinger& f : stage.fingers)
+    if (standing_at_origin_notch(geometry, f)) {
+      const GraspAnswer state = decide_notch_state(geometry, parameters_at(stage, at), options);
+      if (state.verdict != Verdict::invalid) return std::nullopt;
+      return notch_witness(at, state);
+    }
+  SettledPoint p;
+  options.escalate([&](slong prec) {
+    p.balls = std::make_unique<Enclosures>(eval.evaluate(at, at, prec));
+    p.judgement = judge_point(*p.balls);
+    p.precision = prec;
+    return p.judgement.failed || p.judgement.settled;
+  });
+  if (!p.judgement.failed) return std::nullopt;
+  return make_witness(at, p);
 }
 
 // One span around crossings, subdivided: certified ranges into `certified`, an instant of
@@ -86,17 +141,8 @@ std::optional<RegraspAnswer> settle_span(const ProblemGeometry& geometry, const 
     }
     const double mid = part.t0 + (part.t1 - part.t0) / 2;
     if (part.t0 < mid && mid < part.t1) {
-      // An instant of failure: its enclosures forget a form-closure failure wherever a finger may
-      // be at a notch, so what fails here fails for the true state.
-      SettledPoint p;
-      const Rational at(mid);
-      options.escalate([&](slong prec) {
-        p.balls = std::make_unique<Enclosures>(eval.evaluate(at, at, prec));
-        p.judgement = judge_point(*p.balls);
-        p.precision = prec;
-        return p.judgement.failed || p.judgement.settled;
-      });
-      if (p.judgement.failed) return proofs ? RegraspAnswer::invalid(make_witness(at, p)) : invalid_verdict();
+      if (auto w = failure_at(geometry, options, stage, eval, Rational(mid)))
+        return proofs ? RegraspAnswer::invalid(std::move(*w)) : invalid_verdict();
       if (part.depth < kSpanDepth) {
         todo.push_back({mid, part.t1, part.depth + 1});
         todo.push_back({part.t0, mid, part.depth + 1});

@@ -89,6 +89,46 @@ GraspAnswer grasp_answer(const std::array<FingerState, 4>& f, double radius) {
   return a;
 }
 
+// A grasp with a finger at exactly s = 0 where Γ's origin is a notch (a simple polygon whose
+// v_0 is reflex, docs/model.md §2's note): that finger has both contacts, and form closure is the
+// positive span of every contact's wrench (positive_span.hpp, in double as this backend reads
+// everything); none when no finger is there.
+std::optional<GraspAnswer> origin_notch_grasp(const Problem& problem, const Grasp& grasp) {
+  const FingerLocus& locus = problem.boundary.locus();
+  if (locus.notches.empty() || locus.notches.front() != 0) return std::nullopt;
+  bool any = false;
+  for (const FingerPosition& p : grasp) any = any || (p.is_parameter() && sgn(p.parameter().exact) == 0);
+  if (!any) return std::nullopt;
+  const std::vector<Vec2>& v = problem.boundary.vertices();
+  std::vector<Wrench> wrenches;
+  std::array<Vec2, 4> centres;
+  GraspAnswer a;
+  for (int i = 0; i < 4; ++i) {
+    if (grasp[i].is_parameter() && sgn(grasp[i].parameter().exact) == 0) {
+      const LocusState at = notch_state(v, problem.radius, locus, 0);
+      for (const LocusContact& c : at.contacts)
+        wrenches.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
+      centres[i] = at.centre;
+      a.wrenches.contacts[i] = static_cast<int>(at.contacts.size());
+      continue;
+    }
+    const FingerState f = approximate_state(problem, grasp[i]);
+    wrenches.push_back(make_wrench(f.contact.x, f.contact.y, f.normal.x, f.normal.y));
+    centres[i] = f.centre;
+  }
+  const PositiveSpan<double> span = positive_span(wrenches);
+  a.form_closure = span.spans;
+  if (!span.spans) a.wrenches.separating_pair = span.pair;
+  a.feasible = true;
+  for (int q = 0; q < 6 && a.feasible; ++q)
+    if (norm(centres[kFingerPairs[q][0]] - centres[kFingerPairs[q][1]]) <= 2 * problem.radius) {
+      a.feasible = false;
+      a.overlapping_pair = q;
+    }
+  a.verdict = a.form_closure && a.feasible ? Verdict::valid : Verdict::invalid;
+  return a;
+}
+
 // A travel between exact contacts as the travel between their approximate parameters
 // (`shortest`; a standing finger stands at its start's): what a double-precision backend
 // can decide.
@@ -109,6 +149,66 @@ FingerTravel approximate_travel(const OffsetBoundary& b, const FingerTravel& tra
   return t;
 }
 
+// The witness of sample k of n: the failing cofactor when form closure fails, else the pair.
+Witness sample_witness(std::int64_t k, std::int64_t n, bool form_closure, int cofactor, int pair) {
+  Witness w;
+  w.t = static_cast<double>(k) / static_cast<double>(n);
+  w.t_exact = ratio(k, n);
+  w.sample = {{k, n}};
+  if (!form_closure) {
+    w.reason = FailureReason::form_closure;
+    w.cofactor = cofactor;
+  } else {
+    w.reason = FailureReason::finger_overlap;
+    w.fingers = kFingerPairs[pair];
+  }
+  return w;
+}
+
+// The samples after t = 0 in the thesis's order (coarse to fine: the far end, then the k whose
+// lowest set bit is the largest power of two); the first failing one's answer, else valid.
+template <class Fails>
+RegraspAnswer coarse_to_fine(std::int64_t n, Fails&& fails) {
+  if (auto r = fails(n)) return *r;
+  std::int64_t step = 1;
+  while (step * 2 < n) step *= 2;
+  long polled = 0;
+  for (; step >= 1; step /= 2)
+    for (std::int64_t k = step; k < n; k += 2 * step) {
+      if (auto r = fails(k)) return *r;
+      poll_interrupt_every(polled, 4096);
+    }
+  return RegraspAnswer::valid();
+}
+
+// Whether a finger of the stage stands exactly at the origin's notch (origin_notch_grasp).
+bool stands_at_origin_notch(const Problem& problem, const Stage& stage) {
+  const FingerLocus& locus = problem.boundary.locus();
+  if (locus.notches.empty() || locus.notches.front() != 0) return false;
+  for (const StageFinger& f : stage.fingers)
+    if (!f.moves() && sgn(f.start().parameter().exact) == 0) return true;
+  return false;
+}
+
+// A stage with a finger standing exactly at the origin's notch: it has both contacts at every
+// sample, so each sample is decided as such a grasp is (origin_notch_grasp), in the same order.
+template <class Parameter>
+RegraspAnswer sample_notch_stage(const Problem& problem, const Stage& stage, std::int64_t n, Parameter&& parameter) {
+  Grasp g;
+  for (int i = 0; i < 4; ++i) g[i] = stage.fingers[i].start();
+  auto fails = [&](std::int64_t k) -> std::optional<RegraspAnswer> {
+    for (int i = 0; i < 4; ++i)
+      if (stage.fingers[i].moves()) g[i] = FingerParameter::make(parameter(i, k), "s");
+    const GraspAnswer a = *origin_notch_grasp(problem, g);
+    if (a.verdict == Verdict::valid) return std::nullopt;
+    Witness w = sample_witness(k, n, a.form_closure, -1, a.overlapping_pair);
+    w.wrenches = a.wrenches;
+    return RegraspAnswer::invalid(std::move(w));
+  };
+  if (auto r = fails(0)) return *r;
+  return coarse_to_fine(n, fails);
+}
+
 // Samples a stage at t = k/n (the far end first, then coarse to fine), finger i of a moving
 // kind at the parameter parameter(i, k); the rest stand at their start's. The first failing
 // sample is the witness.
@@ -123,18 +223,7 @@ RegraspAnswer sample_stage(const Problem& problem, const Stage& stage, std::int6
   }
 
   auto witness = [&](std::int64_t k, const StateCheck& c) {
-    Witness w;
-    w.t = static_cast<double>(k) / static_cast<double>(n);
-    w.t_exact = ratio(k, n);
-    w.sample = {{k, n}};
-    if (!c.form_closure) {
-      w.reason = FailureReason::form_closure;
-      w.cofactor = c.cofactor;
-    } else {
-      w.reason = FailureReason::finger_overlap;
-      w.fingers = kFingerPairs[c.pair];
-    }
-    return RegraspAnswer::invalid(w);
+    return RegraspAnswer::invalid(sample_witness(k, n, c.form_closure, c.cofactor, c.pair));
   };
 
   // The first sample is checked in full. After it, what involves only standing fingers is
@@ -174,17 +263,7 @@ RegraspAnswer sample_stage(const Problem& problem, const Stage& stage, std::int6
     return witness(k, c);
   };
 
-  // Coarse to fine: the far end, then the k whose lowest set bit is the largest power of two.
-  if (auto r = sample_fails(n)) return *r;
-  std::int64_t step = 1;
-  while (step * 2 < n) step *= 2;
-  long polled = 0;
-  for (; step >= 1; step /= 2)
-    for (std::int64_t k = step; k < n; k += 2 * step) {
-      if (auto r = sample_fails(k)) return *r;
-      poll_interrupt_every(polled, 4096);
-    }
-  return RegraspAnswer::valid();
+  return coarse_to_fine(n, sample_fails);
 }
 
 // The fastest a finger's centre moves along its route per unit of stage time, under the model's
@@ -213,47 +292,6 @@ double route_speed(const Problem& problem, const ContactRoute& route) {
     fastest = std::max(fastest, m * speed);
   }
   return fastest;
-}
-
-}  // namespace
-
-namespace {
-
-// A grasp with a finger at exactly s = 0 where Γ's origin is a notch (a simple polygon whose
-// v_0 is reflex, docs/model.md §2's note): that finger has both contacts, and form closure is the
-// positive span of every contact's wrench (positive_span.hpp, in double as this backend reads
-// everything); none when no finger is there.
-std::optional<GraspAnswer> origin_notch_grasp(const Problem& problem, const Grasp& grasp) {
-  const FingerLocus& locus = problem.boundary.locus();
-  if (locus.notches.empty() || locus.notches.front() != 0) return std::nullopt;
-  bool any = false;
-  for (const FingerPosition& p : grasp) any = any || (p.is_parameter() && sgn(p.parameter().exact) == 0);
-  if (!any) return std::nullopt;
-  const std::vector<Vec2>& v = problem.boundary.vertices();
-  std::vector<Wrench> wrenches;
-  std::array<Vec2, 4> centres;
-  for (int i = 0; i < 4; ++i) {
-    if (grasp[i].is_parameter() && sgn(grasp[i].parameter().exact) == 0) {
-      const LocusState at = notch_state(v, problem.radius, locus, 0);
-      for (const LocusContact& c : at.contacts)
-        wrenches.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
-      centres[i] = at.centre;
-      continue;
-    }
-    const FingerState f = approximate_state(problem, grasp[i]);
-    wrenches.push_back(make_wrench(f.contact.x, f.contact.y, f.normal.x, f.normal.y));
-    centres[i] = f.centre;
-  }
-  GraspAnswer a;
-  a.form_closure = positive_span(wrenches).spans;
-  a.feasible = true;
-  for (int q = 0; q < 6 && a.feasible; ++q)
-    if (norm(centres[kFingerPairs[q][0]] - centres[kFingerPairs[q][1]]) <= 2 * problem.radius) {
-      a.feasible = false;
-      a.overlapping_pair = q;
-    }
-  a.verdict = a.form_closure && a.feasible ? Verdict::valid : Verdict::invalid;
-  return a;
 }
 
 }  // namespace
@@ -308,9 +346,12 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
     });
   }
   const std::int64_t n = sample_intervals(stage.travel_length(b), problem.radius, overlap_, max_intervals_);
-  return sample_stage(problem, stage, n, [&](int i, std::int64_t k) {
+  auto parameter = [&](int i, std::int64_t k) {
     return stage.parameter(i, static_cast<double>(k) / static_cast<double>(n));
-  });
+  };
+  if (!problem.polygon.is_convex() && stands_at_origin_notch(problem, stage))
+    return sample_notch_stage(problem, stage, n, parameter);
+  return sample_stage(problem, stage, n, parameter);
 }
 
 }  // namespace regrasp::sampled

@@ -10,14 +10,27 @@ namespace regrasp {
 
 using nlohmann::json;
 
+namespace {
+
+// A state with more than four wrenches (docs/model.md §3): every finger's number of contacts, and
+// the separating pair when there is one; nothing for four wrenches.
+void add_contact_wrenches(json& out, const ContactWrenches& w) {
+  if (!w.many()) return;
+  out["contacts"] = w.contacts;
+  if (w.separating_pair[0] >= 0) out["separating_pair"] = w.separating_pair;
+}
+
+}  // namespace
+
 json witness_to_json(const Witness& w) {
   const std::string t_exact =
       w.sample ? std::to_string((*w.sample)[0]) + "/" + std::to_string((*w.sample)[1]) : to_string(w.t_exact);
   json out{{"stage", w.stage}, {"t", w.t}, {"t_exact", t_exact}, {"reason", to_string(w.reason)}};
-  if (w.reason == FailureReason::form_closure)
-    out["cofactor"] = w.cofactor;
-  else
+  if (w.reason != FailureReason::form_closure)
     out["fingers"] = w.fingers;
+  else if (!w.wrenches.many())
+    out["cofactor"] = w.cofactor;
+  add_contact_wrenches(out, w.wrenches);
   if (w.order) out["order"] = *w.order;
   if (!w.enclosure.empty()) {
     out["enclosure"] = w.enclosure.text();
@@ -99,6 +112,7 @@ void add_grasp_answer_to_json(json& out, const GraspAnswer& a) {
   if (a.degeneracy) out["degenerate"] = degeneracy_to_json(*a.degeneracy);
   if (a.failing_cofactor >= 0) out["failing_cofactor"] = a.failing_cofactor;
   if (a.overlapping_pair >= 0) out["overlapping_fingers"] = kFingerPairs[a.overlapping_pair];
+  add_contact_wrenches(out, a.wrenches);
 }
 
 std::string unsettled_text(const ContinuousExtent& e) {

@@ -1,7 +1,8 @@
 // The certified pair test (certified_span.hpp, proofs/positive_span.md) on wrenches whose
 // answers are known by hand: the five of a grasp at a notch that needs both contacts, each
 // four-wrench subset that lacks one of them, three coplanar wrenches, the cofactor rule's four,
-// and enclosures too wide to say.
+// enclosures too wide to say, and opposite wrenches (a pair's cross product a ball about 0),
+// which the hull test settles when the origin is inside and never when it is on the boundary.
 #include "certified_span.hpp"
 
 #include <gtest/gtest.h>
@@ -81,6 +82,29 @@ TEST(CertifiedSpan, EnclosuresTooWideDecideNothing) {
   vague.torque = Ball::between(-10, 10);
   EXPECT_EQ(certified_positive_span({vague, kLeft, kCorner, kDown, kLeftward}, kPrec).verdict,
             CertifiedSpan::Verdict::undecided);
+}
+
+// An octahedron ±(1/3)e_k: every opposite pair's cross product is a ball about 0 (1/3 is not
+// dyadic), so the pair test cannot finish; the hull's eight faces each have the other three
+// vertices and the origin strictly inside, and each of its twelve edges lies on two faces.
+TEST(CertifiedSpan, OppositeWrenchesSpanByTheHull) {
+  const std::vector<WrenchT<Ball>> octahedron{w("1/3", "0", "0"),  w("-1/3", "0", "0"), w("0", "1/3", "0"),
+                                              w("0", "-1/3", "0"), w("0", "0", "1/3"),  w("0", "0", "-1/3")};
+  EXPECT_EQ(certified_positive_span(octahedron, kPrec).verdict, CertifiedSpan::Verdict::spans);
+}
+
+// A finger pushing up at (6/5, 0) straight against the notch's downward contact at (6/5, 1)
+// (the two wrenches opposite), with the leftward contact, the left finger, and a finger at the
+// origin pushing along (2, 1): the null combination 3 down + 1 up + 7 leftward + 3 left + 2 at
+// the origin is positive (forces −7 + 3 + 4, −3 + 1 + 2; torque −18/5 + 6/5 + 42/5 − 6), so they
+// span, and only the hull test can tell. With the origin's finger along (1, 1) instead, down +
+// leftward + (1, 1) = 0 as well: the origin lies on the hull's boundary, not form closure.
+TEST(CertifiedSpan, AFingerStraightAgainstANotchContact) {
+  const WrenchT<Ball> up = w("0", "1", "6/5");
+  EXPECT_EQ(certified_positive_span({kDown, up, kLeftward, kLeft, w("2", "1", "0")}, kPrec).verdict,
+            CertifiedSpan::Verdict::spans);
+  EXPECT_NE(certified_positive_span({kDown, up, kLeftward, kLeft, kCorner}, kPrec).verdict,
+            CertifiedSpan::Verdict::spans);
 }
 
 }  // namespace

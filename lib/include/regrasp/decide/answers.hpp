@@ -85,6 +85,14 @@ struct CollisionAnswer {
   long precision = 0;  ///< certified backends: bits used
 };
 
+/// The wrenches of a state with more than four (docs/model.md §3): contacts per finger, and
+/// the separating pair found by the pair test, or −1s. `many()` is false for four wrenches.
+struct ContactWrenches {
+  std::array<int, 4> contacts{1, 1, 1, 1};
+  std::array<int, 2> separating_pair{-1, -1};
+  bool many() const { return contacts[0] + contacts[1] + contacts[2] + contacts[3] > 4; }
+};
+
 /// The answer for one static grasp.
 struct GraspAnswer {
   Verdict verdict = Verdict::invalid;
@@ -95,6 +103,10 @@ struct GraspAnswer {
   bool form_closure_decided = true;  ///< false: a certified backend could not settle it
   bool feasible_decided = true;
   std::optional<Degeneracy> degeneracy;
+  /// More than four wrenches (a finger at a notch of a simple polygon's Γ, docs/model.md §3):
+  /// how many contacts each finger has, and without form closure the pair of wrenches (numbered
+  /// finger by finger, a notch's contacts in Γ's order) whose cross product separates them all.
+  ContactWrenches wrenches;
 };
 
 /// The earlier instant of a loss of form closure proved by continuity (docs/model.md §8): the
@@ -135,6 +147,9 @@ struct Witness {
   /// there and farther apart on both sides, so no other instant fails. `t` and `t_exact` are then
   /// a rational in its range, within 2^-64 of it, to show the state; the instant is this one.
   std::optional<AlgebraicInstant> root_of;
+  /// A state with more than four wrenches that lacks form closure: no cofactor is named, the
+  /// separating pair is (`cofactor` stays −1).
+  ContactWrenches wrenches;
 };
 
 /// One stage of a certificate: on every listed t-range, every cofactor has the certified sign

@@ -23,6 +23,9 @@ template <class T>
 struct PositiveSpan {
   bool spans = false;
   std::optional<WrenchDirection<T>> separating;  // when not
+  /// The pair i < j whose cross product gave `separating` (−1s when the wrenches have rank at
+  /// most 1, or span).
+  std::array<int, 2> pair{-1, -1};
 };
 
 /// The pair test of proofs/positive_span.md: the wrenches positively span R³ iff, for every pair
@@ -58,16 +61,16 @@ PositiveSpan<T> positive_span(const std::vector<WrenchT<T>>& w) {
       // Every y · w_k ≤ 0: y separates; every one ≥ 0: −y does.
       if (positive)
         for (T& c : y) c = -c;
-      return {false, y};
+      return {false, y, {static_cast<int>(i), static_cast<int>(j)}};
     }
-  if (independent_pair) return {true, std::nullopt};
+  if (independent_pair) return {true, std::nullopt, {-1, -1}};
   // Rank at most 1: a direction orthogonal to the one line the wrenches lie on (or any, if none).
   for (const WrenchT<T>& v : w)
     for (const WrenchT<T>& axis : {WrenchT<T>{T(1), zero, zero}, WrenchT<T>{zero, T(1), zero}}) {
       const WrenchDirection<T> y = cross(v, axis);
-      if (!is_zero(y)) return {false, y};
+      if (!is_zero(y)) return {false, y, {-1, -1}};
     }
-  return {false, WrenchDirection<T>{T(1), zero, zero}};
+  return {false, WrenchDirection<T>{T(1), zero, zero}, {-1, -1}};
 }
 
 }  // namespace regrasp

@@ -1,0 +1,31 @@
+// A state with a finger exactly at the origin's notch of Γ (docs/model.md §3's note on more than
+// four wrenches, proofs/positive_span.md): that finger pushes at both its contacts, so the
+// state has five or more wrenches and is decided by the certified pair test, not by §3's
+// cofactor rule. A grasp given so, and every instant of a stage in which a finger stands there.
+#pragma once
+
+#include <array>
+
+#include "problem_geometry.hpp"
+#include "regrasp/decide/answers.hpp"
+#include "regrasp/exact/exact_checker.hpp"
+
+namespace regrasp::exact {
+
+/// Whether finger parameter s is exactly the origin of Γ and a notch is there (docs/model.md
+/// §2's note on simple polygons: s = 0 then has both contacts). Other notches lie at parameters
+/// that are not rational in general, and a finger given by one is near, not at, it.
+bool at_origin_notch(const ProblemGeometry& geometry, const Rational& s);
+
+/// The state of fingers at parameters `s`, some of them at the origin's notch, decided at
+/// rising precision: every contact's wrench, positive span by the certified pair test, the
+/// distances between centres as ever. A finger of the others that may be at a notch leaves form
+/// closure undecided (which side it is on, or whether it is at it, is not known). The answer
+/// names every finger's contacts and, without form closure, the separating pair.
+GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const std::array<Rational, 4>& s,
+                               const ExactOptions& options);
+
+/// The witness of a failure at the instant t from that state's answer (invalid).
+Witness notch_witness(const Rational& t, const GraspAnswer& state);
+
+}  // namespace regrasp::exact
