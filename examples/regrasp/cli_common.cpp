@@ -62,7 +62,7 @@ Environment resolve_environment(const std::string& name_or_file) {
 void add_problem_options(po::options_description& options) {
   // clang-format off
   options.add_options()
-    ("polygon", po::value<std::string>()->default_value("P1"), "built-in polygon (P1-P4) or a JSON file: [[x,y],...] or {\"vertices\": [...]}")
+    ("polygon", po::value<std::string>()->default_value("P1"), "built-in polygon (P1-P4, L, U, star, comb) or a JSON file: [[x,y],...] or {\"vertices\": [...]}")
     ("radius", po::value<std::string>(), "finger radius r (a number or exact \"p/q\")")
     ("radius-factor", po::value<std::string>(), "finger radius r = d_P / K (default K = 25)");
   // clang-format on

@@ -35,7 +35,7 @@ class UsageError : public std::runtime_error {
 
 namespace po = boost::program_options;
 
-/// A polygon named on the command line: a built-in name (P1–P4) or a JSON file.
+/// A polygon named on the command line: a built-in name (P1–P4, L, U, star, comb) or a JSON file.
 struct NamedPolygon {
   std::string name;
   Polygon polygon;

@@ -1,6 +1,7 @@
 // The built-in polygons match the thesis's descriptions (§3.5): P1 thin with one long edge,
 // P2 fat with one long edge, P3 fat with about equal edges, P4 thin with about equal edges;
-// "thin" is a narrowest-bounding-box aspect near 2, "fat" near 1.
+// "thin" is a narrowest-bounding-box aspect near 2, "fat" near 1. Beside them, the non-convex
+// L, U, star and comb.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +9,9 @@
 
 #include "regrasp/model/polygon.hpp"
 #include "regrasp/model/environment.hpp"
+#include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
+#include "regrasp/model/problem.hpp"
 
 namespace regrasp {
 namespace {
@@ -89,6 +92,54 @@ TEST(BuiltinPolygons, TheCheckBitesOnARectangle) {
   EXPECT_FALSE(fat(r));
   EXPECT_FALSE(one_long_edge(r));
   EXPECT_FALSE(about_equal_edges(r));
+}
+
+// The non-convex built-ins (docs/model.md §1), each a shape a reader knows, with its notches of Γ
+// counted by hand at the thesis's radii: the L's one reflex vertex; the U's slot (0.7 wide)
+// bridged by one notch above its mouth at d/25 (2r = 1.13) and open at d/75 (2r = 0.38), a notch
+// at each of its two reflex bottom corners; the star's four inner vertices; the comb's wide gap
+// (2) open at both radii and its narrow one (0.4) bridged at d/25 (2r = 0.49), open at d/75.
+int notches(const char* name, long factor) {
+  const Problem p(*builtin_polygon(name), FingerRadius::relative(Rational(factor)));
+  return static_cast<int>(p.boundary.locus().notches.size());
+}
+
+TEST(BuiltinPolygons, NonConvexShapesHaveTheirNotches) {
+  for (const char* name : {"L", "U", "star", "comb"}) {
+    ASSERT_TRUE(builtin_polygon(name)) << name;
+    EXPECT_FALSE(builtin_polygon(name)->is_convex()) << name;
+    const Polygon file = load(name);
+    ASSERT_EQ(builtin_polygon(name)->size(), file.size()) << name;
+    for (std::size_t i = 0; i < file.size(); ++i) EXPECT_EQ(builtin_polygon(name)->exact_vertex(i), file.exact_vertex(i));
+  }
+  EXPECT_EQ(notches("L", 25), 1);
+  EXPECT_EQ(notches("L", 75), 1);
+  EXPECT_EQ(notches("U", 25), 1);
+  EXPECT_EQ(notches("U", 75), 2);
+  EXPECT_EQ(notches("star", 25), 4);
+  EXPECT_EQ(notches("star", 75), 4);
+  EXPECT_EQ(notches("comb", 25), 3);
+  EXPECT_EQ(notches("comb", 75), 4);
+  // The U's slot walls (some 7 deep each) are on Γ only when the slot is open: even against the
+  // larger radius's longer arcs (2π · 0.38 more), Γ is more than 10 longer.
+  const Problem closed(*builtin_polygon("U"), FingerRadius::relative(Rational(25)));
+  const Problem open(*builtin_polygon("U"), FingerRadius::relative(Rational(75)));
+  EXPECT_GT(open.boundary.length(), closed.boundary.length() + 10);
+}
+
+// The star is symmetric under quarter turns, so its notches lie exactly a quarter of Γ apart.
+TEST(BuiltinPolygons, TheStarsNotchesAreAQuarterApart) {
+  const Problem p(*builtin_polygon("star"), FingerRadius::relative(Rational(25)));
+  const FingerLocus& locus = p.boundary.locus();
+  ASSERT_EQ(locus.notches.size(), 4u);
+  std::vector<double> at;  // where each notch's piece starts, as a fraction of Γ
+  double position = 0;
+  for (std::size_t k = 0; k < locus.pieces.size(); ++k) {
+    if (std::find(locus.notches.begin(), locus.notches.end(), k) != locus.notches.end())
+      at.push_back(position / locus.length);
+    position += locus.pieces[k].length;
+  }
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_NEAR(at[k] - at[k - 1], 0.25, 1e-12) << k;
 }
 
 // The built-in workspaces are valid described environments (the narrow passage has its own

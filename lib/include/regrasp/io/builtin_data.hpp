@@ -1,5 +1,6 @@
-// Data compiled into the library: the polygons P1–P4 (the thesis's four shapes, §3.7) and the
-// workspaces of the roadmaps (open, cluttered, narrow_passage), from examples/data/.
+// Data compiled into the library: the polygons P1–P4 (the thesis's four shapes, §3.5), the
+// non-convex L, U, star and comb (docs/model.md §1), and the workspaces of the roadmaps (open,
+// cluttered, narrow_passage), from examples/data/.
 #pragma once
 
 #include <optional>
@@ -12,7 +13,7 @@
 
 namespace regrasp {
 
-/// The JSON text of built-in polygon `name` ("P1" … "P4"), if there is one.
+/// The JSON text of built-in polygon `name` ("P1" … "P4", "L", "U", "star", "comb"), if there is one.
 std::optional<std::string_view> builtin_polygon_text(std::string_view name);
 /// Built-in polygon `name`, validated, if there is one.
 std::optional<Polygon> builtin_polygon(std::string_view name);

@@ -25,7 +25,8 @@ struct OracleLimits {
   std::size_t max_digits = 4000;
 };
 
-/// A query's problem: `polygon` a built-in name ("P1"–"P4"), [[x, y], …] or {"vertices": …};
+/// A query's problem: `polygon` a built-in name ("P1"–"P4", "L", "U", "star", "comb"), [[x, y], …]
+/// or {"vertices": …};
 /// `radius` r or {"factor": K} (r = d_P / K). InputError naming the field otherwise, and when the
 /// vertices' common denominator — the vertex mean's, the centre of rotation — would have more than
 /// `max_digits` digits (common_denominator_digits: the model's numbers grow with it).
