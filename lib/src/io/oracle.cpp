@@ -21,7 +21,8 @@ Problem problem_from_json(const json& polygon, const json& radius, std::size_t m
     if (polygon.is_string()) {
       auto builtin = builtin_polygon(polygon.get<std::string>());
       if (!builtin)
-        throw InputError("polygon: \"" + polygon.get<std::string>() + "\" is not a built-in polygon (P1-P4, L, U, star, comb)");
+        throw InputError("polygon: \"" + polygon.get<std::string>() +
+                         "\" is not a built-in polygon (P1-P4, L, U, star, comb)");
       return std::move(*builtin);
     }
     std::vector<RationalPoint> vertices = polygon_from_json(polygon, "polygon");

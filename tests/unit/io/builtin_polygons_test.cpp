@@ -110,7 +110,8 @@ TEST(BuiltinPolygons, NonConvexShapesHaveTheirNotches) {
     EXPECT_FALSE(builtin_polygon(name)->is_convex()) << name;
     const Polygon file = load(name);
     ASSERT_EQ(builtin_polygon(name)->size(), file.size()) << name;
-    for (std::size_t i = 0; i < file.size(); ++i) EXPECT_EQ(builtin_polygon(name)->exact_vertex(i), file.exact_vertex(i));
+    for (std::size_t i = 0; i < file.size(); ++i)
+      EXPECT_EQ(builtin_polygon(name)->exact_vertex(i), file.exact_vertex(i));
   }
   EXPECT_EQ(notches("L", 25), 1);
   EXPECT_EQ(notches("L", 75), 1);
