@@ -61,6 +61,14 @@ StateReport ExactChecker::explain_state(const Grasp& grasp) const {
       o.contact_enclosure = {f[i].contact.x.text(kDigits), f[i].contact.y.text(kDigits)};
       o.normal_enclosure = {f[i].normal.x.text(kDigits), f[i].normal.y.text(kDigits)};
       o.centre_enclosure = {f[i].centre.x.text(kDigits), f[i].centre.y.text(kDigits)};
+      if (o.contacts.empty()) continue;
+      // A finger at the origin's notch (approximate_report listed both its contacts).
+      const auto both = b.notch_contacts(0);
+      for (std::size_t k = 0; k < o.contacts.size(); ++k) {
+        const Ball x = add(both[k].contact.x, origin.x, prec), y = add(both[k].contact.y, origin.y, prec);
+        o.contacts[k].contact_enclosure = {x.text(kDigits), y.text(kDigits)};
+        o.contacts[k].normal_enclosure = {both[k].normal.x.text(kDigits), both[k].normal.y.text(kDigits)};
+      }
     }
     for (int k = 0; k < 4; ++k) out.cofactor_enclosure[k] = mu[k].text(kDigits);
     for (int p = 0; p < 6; ++p) out.margin_enclosure[p] = margin[p].text(kDigits);

@@ -15,6 +15,15 @@ namespace regrasp::cli {
 
 namespace {
 
+// Why form closure fails, for the caption: the failing cofactor, or with more than four wrenches
+// (a finger at a notch) the separating pair (docs/model.md, "Answer fields").
+std::string closure_failure(int cofactor, const ContactWrenches& w) {
+  if (w.many() && w.separating_pair[0] >= 0)
+    return "wrenches " + std::to_string(w.separating_pair[0]) + " and " + std::to_string(w.separating_pair[1]) +
+           " separate";
+  return "cofactor " + std::to_string(cofactor);
+}
+
 // What the exact backend says of the grasp or the regrasp: in the picture and on a line of its own.
 void add_exact_verdict(const po::variables_map& vm, const Problem& problem, DrawingRequest& request) {
   const exact::ExactChecker checker(problem);
@@ -33,7 +42,7 @@ void add_exact_verdict(const po::variables_map& vm, const Problem& problem, Draw
       mark.state = stages[static_cast<std::size_t>(w.stage)].at(w.t_exact);
       char what[160];
       if (w.reason == FailureReason::form_closure)
-        std::snprintf(what, sizeof what, "form closure fails (cofactor %d)%s", w.cofactor,
+        std::snprintf(what, sizeof what, "form closure fails (%s)%s", closure_failure(w.cofactor, w.wrenches).c_str(),
                       w.sign_change ? ", by a sign change before" : "");
       else
         std::snprintf(what, sizeof what, "fingers %d and %d closer than 2r", w.fingers[0], w.fingers[1]);
@@ -47,8 +56,8 @@ void add_exact_verdict(const po::variables_map& vm, const Problem& problem, Draw
   } else {
     const GraspAnswer g = checker.check_grasp(*request.grasp);
     request.verdict = "exact: " + std::string(to_string(g.verdict));
-    if (g.failing_cofactor >= 0) {
-      request.verdict += ": not form closure (cofactor " + std::to_string(g.failing_cofactor) + ")";
+    if (g.failing_cofactor >= 0 || g.wrenches.separating_pair[0] >= 0) {
+      request.verdict += ": not form closure (" + closure_failure(g.failing_cofactor, g.wrenches) + ")";
     } else if (g.overlapping_pair >= 0) {
       const auto& pair = kFingerPairs[static_cast<std::size_t>(g.overlapping_pair)];
       request.verdict += ": fingers " + std::to_string(pair[0]) + " and " + std::to_string(pair[1]) + " closer than 2r";

@@ -94,27 +94,18 @@ GraspAnswer grasp_answer(const std::array<FingerState, 4>& f, double radius) {
 // positive span of every contact's wrench (positive_span.hpp, in double as this backend reads
 // everything); none when no finger is there.
 std::optional<GraspAnswer> origin_notch_grasp(const Problem& problem, const Grasp& grasp) {
-  const FingerLocus& locus = problem.boundary.locus();
-  if (locus.notches.empty() || locus.notches.front() != 0) return std::nullopt;
   bool any = false;
-  for (const FingerPosition& p : grasp) any = any || (p.is_parameter() && sgn(p.parameter().exact) == 0);
+  for (const FingerPosition& p : grasp) any = any || at_origin_notch(problem, p);
   if (!any) return std::nullopt;
-  const std::vector<Vec2>& v = problem.boundary.vertices();
   std::vector<Wrench> wrenches;
   std::array<Vec2, 4> centres;
   GraspAnswer a;
   for (int i = 0; i < 4; ++i) {
-    if (grasp[i].is_parameter() && sgn(grasp[i].parameter().exact) == 0) {
-      const LocusState at = notch_state(v, problem.radius, locus, 0);
-      for (const LocusContact& c : at.contacts)
-        wrenches.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
-      centres[i] = at.centre;
-      a.wrenches.contacts[i] = static_cast<int>(at.contacts.size());
-      continue;
-    }
-    const FingerState f = approximate_state(problem, grasp[i]);
-    wrenches.push_back(make_wrench(f.contact.x, f.contact.y, f.normal.x, f.normal.y));
-    centres[i] = f.centre;
+    const std::vector<LocusContact> contacts = finger_contacts(problem, grasp[i]);
+    for (const LocusContact& c : contacts)
+      wrenches.push_back(make_wrench(c.point.x, c.point.y, c.normal.x, c.normal.y));
+    centres[i] = approximate_state(problem, grasp[i]).centre;
+    a.wrenches.contacts[i] = static_cast<int>(contacts.size());
   }
   const PositiveSpan<double> span = positive_span(wrenches);
   a.form_closure = span.spans;
@@ -183,10 +174,8 @@ RegraspAnswer coarse_to_fine(std::int64_t n, Fails&& fails) {
 
 // Whether a finger of the stage stands exactly at the origin's notch (origin_notch_grasp).
 bool stands_at_origin_notch(const Problem& problem, const Stage& stage) {
-  const FingerLocus& locus = problem.boundary.locus();
-  if (locus.notches.empty() || locus.notches.front() != 0) return false;
   for (const StageFinger& f : stage.fingers)
-    if (!f.moves() && sgn(f.start().parameter().exact) == 0) return true;
+    if (!f.moves() && at_origin_notch(problem, f.start())) return true;
   return false;
 }
 
@@ -349,8 +338,7 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
   auto parameter = [&](int i, std::int64_t k) {
     return stage.parameter(i, static_cast<double>(k) / static_cast<double>(n));
   };
-  if (!problem.polygon.is_convex() && stands_at_origin_notch(problem, stage))
-    return sample_notch_stage(problem, stage, n, parameter);
+  if (stands_at_origin_notch(problem, stage)) return sample_notch_stage(problem, stage, n, parameter);
   return sample_stage(problem, stage, n, parameter);
 }
 

@@ -134,6 +134,32 @@ TEST(DrawCommand, WritesAnSvgWithFingersAndTracks) {
   std::filesystem::remove_all(dir);
 }
 
+// On a simple polygon the picture marks Γ's notches, and a finger exactly at the origin's notch
+// shows both its contacts' normals: the L listed from its reflex vertex (1, 1) at r = 1/5, whose
+// origin is the notch (1.2, 1.2) (the grasp of NotchState's tests, valid only with both).
+TEST(DrawCommand, MarksNotchesAndBothContactsOfAFingerAtOne) {
+  const auto dir = test::scratch("draw_notch");
+  std::ofstream(dir / "l.json") << "[[1,1],[1,3],[0,3],[0,0],[4,0],[4,1]]";
+  const auto file = (dir / "l.svg").string();
+  const std::string polygon = "draw --polygon " + (dir / "l.json").string() + " --radius 1/5 ";
+  const auto run = run_regrasp(polygon + "--grasp 0,0.2773,0.4329,0.6457 --out " + file);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "l, r = 1/5: exact: valid\n");
+  const std::string svg = test::read_text(file);
+  EXPECT_NE(svg.find("notch 0: touches edge 5 and edge 0"), std::string::npos) << svg;
+  std::size_t normals = 0;
+  for (std::size_t at = svg.find("<line"); at != std::string::npos; at = svg.find("<line", at + 1)) ++normals;
+  EXPECT_EQ(normals, 5u);  // finger 0's two contacts, one each for the others
+  // The left-side finger lower, at y ≈ 0.36 (below 6/5, NotchState.ALossNamesBothContactsAndTheSeparatingPair):
+  // the caption names the separating pair.
+  const auto lost = run_regrasp(polygon + "--grasp 0,0.4,0.4329,0.6457 --out " + file);
+  EXPECT_EQ(lost.out, "l, r = 1/5: exact: invalid: not form closure (wrenches 0 and 1 separate)\n");
+  // A convex polygon has no notch to mark.
+  ASSERT_EQ(run_regrasp("draw --polygon P1 --grasp 0.05,0.3,0.55,0.8 --out " + file).status, 0);
+  EXPECT_EQ(test::read_text(file).find("class=\"notch\""), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(DrawCommand, SaysTheVerdictAndMarksAnInvalidRegraspsWitness) {
   const auto dir = test::scratch("draw_verdict");
   const auto file = (dir / "w.svg").string();

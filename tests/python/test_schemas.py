@@ -70,13 +70,18 @@ def test_explanations_validate(tmp_path):
                 {"edge": 3, "lambda": "1/2"}], "t": "1/2"},
         {"query": "regrasp", "polygon": "P1", "radius": {"factor": 25}, "method": "parallel",
          "from": [0.1, 0.3, 0.55, 0.8], "to": [0.15, 0.35, 0.6, 0.85]},
+        # A finger at the origin's notch of an L listed from its reflex vertex: both contacts.
+        {"query": "grasp", "polygon": [[1, 1], [1, 3], [0, 3], [0, 0], [4, 0], [4, 1]], "radius": "1/5",
+         "grasp": [0, 0.2773, 0.4329, 0.6457]},
     ]
     path = tmp_path / "explain.jsonl"
     path.write_text("".join(json.dumps(q) + "\n" for q in lines))
     schema = validator("explain.schema.json")
     for backend in ("exact", "sampled"):
         answers = run("explain", path, "--backend", backend)
-        assert len(answers) == 4 and "error" in answers[3]
+        assert len(answers) == 5 and "error" in answers[3]
         assert "failing_interval" in answers[2]  # an invalid regrasp's
+        assert [c["feature"] for c in answers[4]["fingers"][0]["contacts"]] == ["edge 5", "edge 0"]
+        assert answers[4]["answer"]["contacts"] == [2, 1, 1, 1]
         for answer in answers:
             schema.validate(answer)

@@ -9,6 +9,28 @@
 #include "regrasp/model/wrench.hpp"
 
 namespace regrasp {
+namespace {
+
+// The two contacts of a finger at the origin's notch: the last piece of Γ's and the first's.
+std::vector<StateReport::Finger::Contact> notch_contacts(const Problem& problem) {
+  const FingerLocus& locus = problem.boundary.locus();
+  const std::vector<LocusContact> both = notch_state(problem.boundary.vertices(), problem.radius, locus, 0).contacts;
+  const std::array<const LocusPiece*, 2> pieces{&locus.pieces.back(), &locus.pieces.front()};
+  std::vector<StateReport::Finger::Contact> out;
+  for (std::size_t k = 0; k < both.size() && k < 2; ++k) {
+    StateReport::Finger::Contact c;
+    c.on_arc = pieces[k]->kind == LocusPiece::Kind::arc;
+    c.index = pieces[k]->feature;
+    c.contact = {both[k].point.x, both[k].point.y};
+    c.normal = {both[k].normal.x, both[k].normal.y};
+    const Wrench w = make_wrench(both[k].point.x, both[k].point.y, both[k].normal.x, both[k].normal.y);
+    c.wrench = {w.fx, w.fy, w.torque};
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace
 
 StateReport approximate_report(const Problem& problem, const Grasp& grasp) {
   StateReport out;
@@ -28,6 +50,7 @@ StateReport approximate_report(const Problem& problem, const Grasp& grasp) {
     r.normal = {f[i].normal.x, f[i].normal.y};
     r.centre = {f[i].centre.x, f[i].centre.y};
     r.wrench = {w[i].fx, w[i].fy, w[i].torque};
+    if (at_origin_notch(problem, grasp[i])) r.contacts = notch_contacts(problem);
   }
   out.cofactor = cofactors(w);
   for (int p = 0; p < 6; ++p)

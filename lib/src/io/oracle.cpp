@@ -297,6 +297,15 @@ json report_to_json(const StateReport& r, const Problem& problem) {
     one["normal"] = point(f.normal, f.normal_enclosure);
     one["centre"] = point(f.centre, f.centre_enclosure);
     one["wrench"] = f.wrench;
+    if (!f.contacts.empty()) {
+      json contacts = json::array();
+      for (const StateReport::Finger::Contact& c : f.contacts)
+        contacts.push_back({{"feature", (c.on_arc ? "arc " : "edge ") + std::to_string(c.index)},
+                            {"contact", point(c.contact, c.contact_enclosure)},
+                            {"normal", point(c.normal, c.normal_enclosure)},
+                            {"wrench", c.wrench}});
+      one["contacts"] = std::move(contacts);
+    }
     fingers.push_back(std::move(one));
   }
   out["fingers"] = std::move(fingers);

@@ -38,6 +38,26 @@ std::string fraction(double v) {
 
 }  // namespace
 
+namespace {
+
+// What a locus piece is drawn from, for a notch's title.
+std::string feature_name(const LocusPiece& p) {
+  return (p.kind == LocusPiece::Kind::segment ? "edge " : "vertex ") + std::to_string(p.feature);
+}
+
+// Γ's notches as red dots, each titled with the two features a finger there touches.
+void draw_notches(std::ostringstream& s, const Frame& f, const FingerLocus& locus) {
+  for (std::size_t k = 0; k < locus.notches.size(); ++k) {
+    const LocusPiece& after = locus.pieces[locus.notches[k]];
+    const LocusPiece& before = locus.pieces[(locus.notches[k] + locus.pieces.size() - 1) % locus.pieces.size()];
+    s << "<circle class=\"notch\" cx=\"" << num(f.x(after.start.x)) << "\" cy=\"" << num(f.y(after.start.y))
+      << "\" r=\"4\" fill=\"#d62728\"><title>notch " << k << ": touches " << feature_name(before) << " and "
+      << feature_name(after) << "</title></circle>\n";
+  }
+}
+
+}  // namespace
+
 std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
   const auto& b = problem.boundary;
   const double r = problem.radius;
@@ -90,6 +110,7 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
     << "\" r=\"4\" fill=\"black\"><title>origin (s = 0)</title></circle>\n";
   s << "<text x=\"" << num(f.x(origin.centre.x) + 6) << "\" y=\"" << num(f.y(origin.centre.y) + 14)
     << "\" font-family=\"sans-serif\" font-size=\"11\">s=0</text>\n";
+  if (!problem.polygon.is_convex()) draw_notches(s, f, b.locus());
 
   auto finger = [&](const FingerPosition& p, int i, bool hollow) {
     const double at = approximate_parameter(b, p);
@@ -99,10 +120,11 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
       << kFingerColours[i] << "\"" << (hollow ? " stroke-dasharray=\"3 2\"" : "") << "><title>finger " << i
       << " s=" << at << "</title></circle>\n";
     if (hollow) return;
-    const Vec2 tip = st.contact + (2.5 * r) * st.normal;
-    s << "<line x1=\"" << num(f.x(st.contact.x)) << "\" y1=\"" << num(f.y(st.contact.y)) << "\" x2=\""
-      << num(f.x(tip.x)) << "\" y2=\"" << num(f.y(tip.y)) << "\" stroke=\"" << kFingerColours[i]
-      << "\" stroke-width=\"2\"/>\n";
+    for (const LocusContact& c : finger_contacts(problem, p)) {
+      const Vec2 tip = c.point + (2.5 * r) * c.normal;
+      s << "<line x1=\"" << num(f.x(c.point.x)) << "\" y1=\"" << num(f.y(c.point.y)) << "\" x2=\"" << num(f.x(tip.x))
+        << "\" y2=\"" << num(f.y(tip.y)) << "\" stroke=\"" << kFingerColours[i] << "\" stroke-width=\"2\"/>\n";
+    }
   };
 
   if (request.motion) {
@@ -138,15 +160,6 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
   s << "</svg>\n";
   return s.str();
 }
-
-namespace {
-
-// What a locus piece is drawn from, for a notch's title.
-std::string feature_name(const LocusPiece& p) {
-  return (p.kind == LocusPiece::Kind::segment ? "edge " : "vertex ") + std::to_string(p.feature);
-}
-
-}  // namespace
 
 std::string svg_locus(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, const std::string& title) {
   double min_x = 1e300, max_x = -1e300, min_y = 1e300, max_y = -1e300;
@@ -184,13 +197,7 @@ std::string svg_locus(const std::vector<Vec2>& vertices, double r, const FingerL
       << "<text x=\"" << num(f.x(o.x) + 5) << "\" y=\"" << num(f.y(o.y) + 14)
       << "\" font-family=\"sans-serif\" font-size=\"11\">s=0</text>\n";
   }
-  for (std::size_t k = 0; k < locus.notches.size(); ++k) {
-    const LocusPiece& after = locus.pieces[locus.notches[k]];
-    const LocusPiece& before = locus.pieces[(locus.notches[k] + locus.pieces.size() - 1) % locus.pieces.size()];
-    s << "<circle class=\"notch\" cx=\"" << num(f.x(after.start.x)) << "\" cy=\"" << num(f.y(after.start.y))
-      << "\" r=\"4\" fill=\"#d62728\"><title>notch " << k << ": touches " << feature_name(before) << " and "
-      << feature_name(after) << "</title></circle>\n";
-  }
+  draw_notches(s, f, locus);
   const double y = height + 16;
   s << "<text x=\"" << num(kMargin) << "\" y=\"" << num(y) << "\" font-family=\"sans-serif\" font-size=\"13\">"
     << markup_escaped(title) << "</text>\n";

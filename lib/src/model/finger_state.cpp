@@ -30,4 +30,16 @@ FingerState approximate_state(const Problem& p, const FingerPosition& c) {
   return st;
 }
 
+bool at_origin_notch(const Problem& p, const FingerPosition& c) {
+  const FingerLocus& locus = p.boundary.locus();
+  return !p.polygon.is_convex() && c.is_parameter() && sgn(c.parameter().exact) == 0 && !locus.notches.empty() &&
+         locus.notches.front() == 0;
+}
+
+std::vector<LocusContact> finger_contacts(const Problem& p, const FingerPosition& c) {
+  if (at_origin_notch(p, c)) return notch_state(p.boundary.vertices(), p.radius, p.boundary.locus(), 0).contacts;
+  const FingerState st = approximate_state(p, c);
+  return {LocusContact{st.contact, st.normal}};
+}
+
 }  // namespace regrasp

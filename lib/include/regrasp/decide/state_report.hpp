@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/model/problem.hpp"
@@ -23,6 +24,19 @@ struct StateReport {
     std::array<double, 3> wrench{};                       ///< (n_x, n_y, c × n)
     /// Certified enclosures (the backend's notation), empty where the backend has none.
     std::array<std::string, 2> contact_enclosure, normal_enclosure, centre_enclosure;
+    /// One of a finger's contacts where it has more than one (exactly at the origin's notch of a
+    /// simple polygon's Γ, docs/model.md §3): the feature it touches, the contact point, the unit
+    /// inward normal and the wrench; enclosures as above.
+    struct Contact {
+      bool on_arc = false;
+      std::size_t index = 0;
+      std::array<double, 2> contact{}, normal{};
+      std::array<double, 3> wrench{};
+      std::array<std::string, 2> contact_enclosure, normal_enclosure;
+    };
+    /// Every contact, in Γ's order (the piece before the notch first), when there is more than
+    /// one; empty otherwise (the fields above are the one contact).
+    std::vector<Contact> contacts;
   };
   std::array<Finger, 4> fingers;
   /// μ_1…μ_4 of the unit-normal wrenches (docs/model.md §3).
