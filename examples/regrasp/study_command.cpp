@@ -90,7 +90,7 @@ std::string shard_file_name(const Shard& s) {
   return "study-shard-" + std::to_string(s.index) + "-of-" + std::to_string(s.count) + ".jsonl";
 }
 
-// --polygons and --random: the study's polygons. A file is labelled by its stem, or by its path
+// --polygons, --random and --random-shape: the study's polygons. A file is labelled by its stem, or by its path
 // as given where two files share a stem.
 std::vector<StudyPolygon> study_polygons(const po::variables_map& vm) {
   std::vector<StudyPolygon> polygons;
@@ -107,9 +107,18 @@ std::vector<StudyPolygon> study_polygons(const po::variables_map& vm) {
     if (uses[polygons[k].name] > 1 && given[k] != polygons[k].name) polygons[k].name = given[k];
   const int random = vm["random"].as<int>();
   if (random < 0 || random > 1000) throw UsageError("--random: must be between 0 and 1000");
+  const std::string shape = vm["random-shape"].as<std::string>();
+  if (shape != "convex" && shape != "simple")
+    throw UsageError("--random-shape: must be convex or simple, got \"" + shape + "\"");
+  // Convex ones keep their streams and names (R1, R2, …); simple ones have their own (S1, S2, …).
   for (int k = 1; k <= random; ++k) {
-    Rng rng = Rng::stream(seed_option(vm), stream_key("random polygon " + std::to_string(k)));
-    polygons.push_back({std::string("R").append(std::to_string(k)), random_convex_polygon(rng)});
+    if (shape == "convex") {
+      Rng rng = Rng::stream(seed_option(vm), stream_key("random polygon " + std::to_string(k)));
+      polygons.push_back({std::string("R").append(std::to_string(k)), random_convex_polygon(rng)});
+    } else {
+      Rng rng = Rng::stream(seed_option(vm), stream_key("random simple polygon " + std::to_string(k)));
+      polygons.push_back({std::string("S").append(std::to_string(k)), Polygon(random_simple_polygon(rng))});
+    }
   }
   if (polygons.empty()) throw UsageError("--polygons/--random: no polygon to study");
   return polygons;
@@ -120,7 +129,8 @@ int sampling(int argc, char** argv) {
   // clang-format off
   options.add_options()
     ("polygons", po::value<std::string>()->default_value("P1,P2,P3,P4"), "comma-separated built-in names or polygon files (\"\" for none)")
-    ("random", po::value<int>()->default_value(0), "add this many seeded random convex polygons (R1, R2, ...)")
+    ("random", po::value<int>()->default_value(0), "add this many seeded random polygons (R1, R2, ... convex; S1, S2, ... simple)")
+    ("random-shape", po::value<std::string>()->default_value("convex"), "the random polygons' shape: convex, or simple (star-shaped, with a reflex vertex)")
     ("radius-factors", po::value<std::string>()->default_value("25,75"), "finger radii r = d_P / K, comma-separated K")
     ("overlaps", po::value<std::string>()->default_value("0.5,0.8,0.9,0.95,0.97,0.99,0.999"), "sample overlaps in [0, 1), increasing")
     ("interpolations", po::value<std::string>()->default_value("shortest,direct"), "finger travels to study")

@@ -155,6 +155,49 @@ TEST(StudyCommand, CountsAreConsistentAndNothingValidIsRejected) {
   std::filesystem::remove_all(dir);
 }
 
+// Simple polygons are studied as convex ones are: a built-in L and two random simple polygons
+// (S1, S2: star-shaped, with a reflex vertex), both radii. Nothing the exact backend accepts is
+// rejected by sampling, and the exact backend leaves nothing undecided here.
+TEST(StudyCommand, SimplePolygonsAreStudiedByBothBackends) {
+  const auto dir = test::scratch("study_simple");
+  const auto run = run_regrasp(
+      "study sampling --polygons L --random 2 --random-shape simple --runs 2 --grasps 8 --no-timing --overlaps "
+      "0.5,0.95 --out " +
+      dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto rows = csv_rows(test::read_text(dir / "sampling.csv"));
+  // 3 polygons × 2 radii × 2 methods × 2 interpolations × 2 overlaps.
+  ASSERT_EQ(rows.size(), 48u);
+  std::set<std::string> names;
+  for (const auto& r : rows) {
+    names.insert(r.at("polygon"));
+    EXPECT_EQ(r.at("false_rejects"), "0") << r.at("polygon");
+    EXPECT_EQ(r.at("degenerate"), "0") << r.at("polygon");
+    EXPECT_EQ(r.at("pairs"), std::to_string(2 * 28));
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"L", "S1", "S2"}));
+  // Each polygon in the raw file's header has a right turn (a reflex vertex).
+  const std::string raw = test::read_text(dir / "study.jsonl");
+  const nlohmann::json header = nlohmann::json::parse(raw.substr(0, raw.find('\n')));
+  auto value = [](const nlohmann::json& text) {
+    const std::string t = text.get<std::string>();
+    const std::size_t slash = t.find('/');
+    return slash == std::string::npos ? std::stod(t) : std::stod(t.substr(0, slash)) / std::stod(t.substr(slash + 1));
+  };
+  for (const auto& p : header.at("polygons")) {
+    const auto& v = p.at("vertices");
+    bool reflex = false;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const auto &a = v[i], &b = v[(i + 1) % v.size()], &c = v[(i + 2) % v.size()];
+      const double turn = (value(b[0]) - value(a[0])) * (value(c[1]) - value(b[1])) -
+                          (value(b[1]) - value(a[1])) * (value(c[0]) - value(b[0]));
+      reflex = reflex || turn < 0;
+    }
+    EXPECT_TRUE(reflex) << p.at("name");
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(StudyCommand, MergeRefusesMissingRepeatedAndForeignShards) {
   const auto a = test::scratch("study_a"), b = test::scratch("study_b"), out = test::scratch("study_out");
   const std::string base =
@@ -197,7 +240,8 @@ TEST(StudyCommand, BadOptionsAreUsageErrorsNamingTheOption) {
       {" --radius-factors 25,25", "--radius-factors: the value at 2 repeats"},
       {" --interpolations shortest,shortest", "--interpolations: the value at 2 repeats"},
       {" --polygons P1,P1", "--polygons (names): the value at 2 repeats"},
-      {" --threads 5000", "--threads"}};
+      {" --threads 5000", "--threads"},
+      {" --random 1 --random-shape oval", "--random-shape"}};
   for (const auto& [extra, named] : cases) {
     const auto r = run_regrasp(base + extra);
     EXPECT_EQ(r.status, 2) << extra;
