@@ -21,7 +21,7 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
   ASSERT_EQ(gen.status, 0) << gen.err;
   const json manifest = json::parse(test::read_text(dir / "suite" / "manifest.json"));
   EXPECT_EQ(manifest["seed"], 5);
-  EXPECT_EQ(manifest["cases"], 36);
+  EXPECT_EQ(manifest["cases"], 45);  // 15 categories of 3
   EXPECT_EQ(manifest["suite"], "regrasp conformance suite");
   EXPECT_EQ(manifest["categories"]["short_losses"]["cases"], 3);
   for (const char* backend : {"exact", "sampled"}) {
@@ -35,7 +35,7 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
     if (std::string(backend) == "exact") {
       EXPECT_EQ(score.status, 0) << score.out;
       EXPECT_EQ(card["all_agree"], true);
-      EXPECT_EQ(card["total"]["agreed"], 36);
+      EXPECT_EQ(card["total"]["agreed"], 45);
     } else {
       // The short losses are exactly what sampling at o = 0.95 accepts wrongly.
       EXPECT_EQ(score.status, 1) << score.out;

@@ -357,6 +357,7 @@ using namespace detail;
 
 std::string check_answer(const Query& q, const json& answer, long precision, int extra_depth) {
   try {
+    if (!strictly_convex(q.vertices)) return kNotConvex;
     return q.regrasp ? check_regrasp(q, answer, precision, extra_depth) : check_grasp(q, answer, precision);
   } catch (const std::exception& e) {
     return std::string("cannot re-check: ") + e.what();

@@ -125,3 +125,23 @@ Query read_query(const json& j) {
 }
 
 }  // namespace recheck
+
+namespace recheck {
+
+bool strictly_convex(const std::vector<std::array<Q, 2>>& v) {
+  const std::size_t n = v.size();
+  // Each edge direction's half of the circle: 0 from the positive x axis (included) up to the
+  // negative one, 1 for the rest; with every turn strictly left, the directions go round once
+  // iff they pass from half 1 to half 0 once.
+  auto half = [](const Q& x, const Q& y) { return y > 0 || (y == 0 && x > 0) ? 0 : 1; };
+  int rounds = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
+    const Q ex = b[0] - a[0], ey = b[1] - a[1], fx = c[0] - b[0], fy = c[1] - b[1];
+    if (ex * fy - ey * fx <= 0) return false;
+    rounds += half(ex, ey) == 1 && half(fx, fy) == 0;
+  }
+  return rounds == 1;
+}
+
+}  // namespace recheck

@@ -54,7 +54,13 @@ Order mapping_of(const Query& q);
 /// Re-checks the exact backend's answer to `q`: "" when every claim it makes holds (the mapping,
 /// a witness at its exact instant, every range of a certificate by subdivision, a grasp's
 /// conditions), else what does not. `degenerate` answers are checked only for consistency.
+/// A polygon that is not strictly convex is answered kNotConvex: this checker builds the offset
+/// boundary of a convex polygon only, not yet the finger locus of a simple one (docs/model.md §2's
+/// note), so it has nothing to say there.
 std::string check_answer(const Query& q, const nlohmann::json& answer, long precision = 256, int extra_depth = 24);
+inline constexpr const char* kNotConvex = "not re-checked: the polygon is not convex";
+/// Whether every consecutive turn of the vertex list is strictly left and the edges go round once.
+bool strictly_convex(const std::vector<std::array<Q, 2>>& vertices);
 
 /// Re-checks the exact backend's answer to a `move` query (its JSON; polygon by vertices, the
 /// environment as an object): for `invalid`, that at the witness's t the part it names certainly

@@ -2,6 +2,8 @@
 // drawn or built from the seed and answered by the exact backend, and the scorecard.
 #include "regrasp/experiments/conformance_kit.hpp"
 
+#include "suite_builder.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -25,64 +27,12 @@
 namespace regrasp {
 namespace {
 
+using conformance::grasp_query;
+using conformance::kBuiltins;
+using conformance::regrasp_query;
+using conformance::SuiteBuilder;
+using conformance::vertices_of;
 using nlohmann::json;
-
-const char* const kBuiltins[] = {"P1", "P2", "P3", "P4"};
-
-// A built-in polygon by its exact vertices: a suite is for other programs, which know no names.
-json vertices_of(const char* name) {
-  const Polygon polygon = *builtin_polygon(name);
-  json out = json::array();
-  for (const RationalPoint& v : polygon.exact_vertices()) out.push_back({to_string(v.x), to_string(v.y)});
-  return out;
-}
-
-// The suite being built: each query answered by both backends, kept unless degenerate.
-class SuiteBuilder {
- public:
-  SuiteBuilder() : exact_oracle_(exact_), sampled_oracle_(sampled_) {}
-
-  // A query's exact answer and sampled verdict, or nothing when it is refused as input.
-  std::optional<std::pair<json, std::string>> answers(const json& query) {
-    try {
-      return std::pair<json, std::string>{exact_oracle_.answer(query),
-                                          sampled_oracle_.answer(query)["verdict"].get<std::string>()};
-    } catch (const InputError&) {
-      return std::nullopt;
-    }
-  }
-  // Keeps the case (named category-N) with its answers, unless degenerate; returns whether kept.
-  bool keep(const std::string& category, json query, std::pair<json, std::string> answered) {
-    if (answered.first["verdict"] == "degenerate") return false;
-    query["id"] = answered.first["id"] = category + "-" + std::to_string(count_[category]++);
-    cases_.push_back({category, std::move(query), std::move(answered.first), std::move(answered.second)});
-    return true;
-  }
-  // Answers the query and keeps it (keep's rules).
-  bool add(const std::string& category, const json& query) {
-    auto answered = answers(query);
-    return answered && keep(category, query, std::move(*answered));
-  }
-  int count(const std::string& category) { return count_[category]; }
-  std::vector<ConformanceCase> take() { return std::move(cases_); }
-
- private:
-  exact::ExactBackend exact_;
-  sampled::SampledBackend sampled_{0.95};
-  Oracle exact_oracle_, sampled_oracle_;
-  std::map<std::string, int> count_;
-  std::vector<ConformanceCase> cases_;
-};
-
-json grasp_query(const json& polygon, const json& radius, const json& grasp) {
-  return {{"query", "grasp"}, {"polygon", polygon}, {"radius", radius}, {"grasp", grasp}};
-}
-
-json regrasp_query(const json& polygon, const json& radius, const json& from, const json& to, const std::string& method,
-                   const std::string& mapping = "thesis") {
-  return {{"query", "regrasp"}, {"polygon", polygon}, {"radius", radius},  {"method", method},
-          {"from", from},       {"to", to},           {"mapping", mapping}};
-}
 
 json parameters(const Grasp& g) {
   json out = json::array();
@@ -197,7 +147,14 @@ const std::vector<std::pair<std::string, std::string>>& conformance_categories()
       {"mapping_ties", "equally spaced grasps of a square moved by an eighth: two mappings tie, the rule decides"},
       {"thin_obstacles",
        "moves past a thin sliver between two sd = 0.1 samples: half sweep through it (exact invalid, sampled valid), "
-       "half pass it clear"}};
+       "half pass it clear"},
+      {"notch_crossings",
+       "parallel regrasps of the non-convex L, U, star and comb in which a finger passes a notch of the finger "
+       "locus, at d/25 and d/75"},
+      {"fingers_in_pockets", "grasps and regrasps with fingers in the U's slot or the comb's narrow gap, open at d/75"},
+      {"two_contact_grasps",
+       "a finger exactly at the origin's notch (the vertex list started at a reflex vertex): both its contacts count, "
+       "in grasps and in regrasps where it stands"}};
   return categories;
 }
 
@@ -412,7 +369,10 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
       add_junction_zeros,
       add_parallel_edges,
       add_mapping_ties,
-      add_thin_obstacles};
+      add_thin_obstacles,
+      conformance::add_notch_crossings,
+      conformance::add_fingers_in_pockets,
+      conformance::add_two_contact_grasps};
   const int total = static_cast<int>(conformance_categories().size());
   int done = 0;
   for (const Category& category : categories) {

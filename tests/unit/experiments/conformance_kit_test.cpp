@@ -23,6 +23,10 @@ const std::vector<ConformanceCase>& suite() {
   return s;
 }
 
+bool nonconvex(const std::string& category) {
+  return category == "notch_crossings" || category == "fingers_in_pockets" || category == "two_contact_grasps";
+}
+
 TEST(ConformanceKit, EveryCategoryIsFilledAndEveryExpectedAnswerRechecks) {
   std::map<std::string, int> count;
   std::set<std::string> ids;
@@ -34,7 +38,9 @@ TEST(ConformanceKit, EveryCategoryIsFilledAndEveryExpectedAnswerRechecks) {
     const std::string recheck = c.query["query"] == "move"
                                     ? recheck::check_move_answer(c.query, c.answer)
                                     : recheck::check_answer(recheck::read_query(c.query), c.answer);
-    EXPECT_EQ(recheck, "") << c.query.dump() << "\n" << c.answer.dump();
+    // The re-checker knows convex polygons only (recheck.hpp): the simple polygons' categories
+    // are cross-checked against the sampled verdict and their own promises below instead.
+    EXPECT_EQ(recheck, nonconvex(c.category) ? recheck::kNotConvex : "") << c.query.dump() << "\n" << c.answer.dump();
   }
   for (const auto& [name, what] : conformance_categories()) EXPECT_EQ(count[name], 4) << name;
   // What each category promises of its cases.
@@ -52,6 +58,26 @@ TEST(ConformanceKit, EveryCategoryIsFilledAndEveryExpectedAnswerRechecks) {
     }
     if (c.category == "touching" || c.category == "parallel_edges") {
       EXPECT_EQ(c.answer["verdict"], "invalid");
+    }
+    if (nonconvex(c.category)) {
+      // Exact valid ⇒ sampled valid, sampled invalid ⇒ exact invalid (docs/model.md §8).
+      if (c.answer["verdict"] == "valid") {
+        EXPECT_EQ(c.sampled, "valid") << c.query.dump();
+      }
+      if (c.sampled == "invalid") {
+        EXPECT_EQ(c.answer["verdict"], "invalid") << c.query.dump();
+      }
+    }
+    if (c.category == "two_contact_grasps") {
+      EXPECT_EQ(c.query["query"] == "grasp" ? c.query["grasp"][0] : c.query["from"][0], 0);
+      if (c.query["query"] == "grasp") {
+        EXPECT_EQ(c.answer["contacts"], json::array({2, 1, 1, 1}));
+      }
+    }
+    if (c.category == "notch_crossings" && c.answer["verdict"] == "valid") {
+      bool across = false;
+      for (const json& part : c.answer["certificate"]["stages"]) across = across || part.value("across_notch", false);
+      EXPECT_TRUE(across) << c.answer.dump();
     }
     if (c.category == "thin_obstacles") {
       EXPECT_EQ(c.query["query"], "move");

@@ -550,5 +550,22 @@ TEST(Recheck, AJunctionGivenAsAVertexContactMovesWithinItsEdge) {
   EXPECT_EQ(recheck::check_answer(recheck::read_query(q), a), "") << a.dump();
 }
 
+// The re-checker takes convex polygons only, by its own test: every turn strictly left and the
+// edges round once. A pentagram turns left at every vertex but goes round twice.
+TEST(Recheck, KnowsConvexPolygonsOnly) {
+  auto poly = [](std::vector<std::array<long, 2>> v) {
+    std::vector<std::array<recheck::Q, 2>> out;
+    for (const auto& p : v) out.push_back({recheck::Q(p[0]), recheck::Q(p[1])});
+    return out;
+  };
+  EXPECT_TRUE(recheck::strictly_convex(poly({{0, 0}, {4, 0}, {4, 2}, {0, 2}})));
+  EXPECT_FALSE(recheck::strictly_convex(poly({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {0, 3}})));  // an L
+  EXPECT_FALSE(recheck::strictly_convex(poly({{0, 0}, {2, 0}, {4, 0}, {4, 2}})));                  // collinear
+  EXPECT_FALSE(recheck::strictly_convex(poly({{0, 10}, {6, -8}, {-10, 3}, {10, 3}, {-6, -8}})));   // pentagram
+  const nlohmann::json l = nlohmann::json::parse(
+      R"({"query":"grasp","polygon":[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]],"radius":"1/5","grasp":[0.1,0.3,0.5,0.7]})");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(l), nlohmann::json::object()), recheck::kNotConvex);
+}
+
 }  // namespace
 }  // namespace regrasp
