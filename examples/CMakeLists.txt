@@ -29,3 +29,7 @@ target_link_libraries(regrasp_api_example PRIVATE regrasp::core regrasp::sampled
 
 # The Python module (docs/python.md).
 add_subdirectory(python)
+
+# What sampling misses at notches of the non-convex built-ins (docs/sampling-study.md).
+add_executable(regrasp_notch_misses studies/notch_misses.cpp)
+target_link_libraries(regrasp_notch_misses PRIVATE regrasp::core regrasp::sampled regrasp::exact regrasp_options)
