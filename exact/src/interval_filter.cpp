@@ -176,86 +176,129 @@ IntervalBoundary::IntervalBoundary(const CertifiedBoundary& b)
   junctions_ = SpanIndex(junctions);
 }
 
-bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) const {
-  const Interval position = parameter * length_;
-  bool any = false;
-  int met = 0, which = -1;
+IntervalBoundary::On IntervalBoundary::state_on(std::size_t m, const Interval& position, Finger& here) const {
+  const Feature& f = features_[m];
+  if (position.sup() < f.start_lower || position.inf() > f.end_upper) return On::no;
+  const Interval raw = position - f.start;
+  const double lo = std::max(raw.inf(), 0.0), hi = std::min(raw.sup(), f.length.sup());
+  if (!(lo <= hi)) return On::no;
+  const Interval local(lo, hi);
+  if (f.segment) {
+    here.contact = {f.vertex.x + local * f.tangent.x, f.vertex.y + local * f.tangent.y};
+    here.normal = {-f.outward.x, -f.outward.y};
+    here.centre = {here.contact.x + radius_ * f.outward.x, here.contact.y + radius_ * f.outward.y};
+  } else {
+    Interval sn, cs;
+    if (!range_sin_cos(local * inverse_radius_, sn, cs)) return On::failed;
+    const Point& o = f.direction;
+    const Point u{cs * o.x - sn * o.y, sn * o.x + cs * o.y};
+    here.contact = f.vertex;
+    here.normal = {-u.x, -u.y};
+    here.centre = {f.vertex.x + radius_ * u.x, f.vertex.y + radius_ * u.y};
+  }
+  // As CertifiedBoundary::enclose: a position that may reach a notch may be at it.
+  here.at_notch = false;
+  if (has_notches_) {
+    const Feature& next = features_[(m + 1) % features_.size()];
+    here.at_notch =
+        (f.notch && position.inf() <= f.start.sup()) || (next.notch && position.sup() >= (f.start + f.length).inf());
+  }
+  return On::yes;
+}
+
+namespace {
+
+void join_into(IntervalBoundary::Finger& acc, const IntervalBoundary::Finger& here) {
+  acc.contact = {join(acc.contact.x, here.contact.x), join(acc.contact.y, here.contact.y)};
+  acc.normal = {join(acc.normal.x, here.normal.x), join(acc.normal.y, here.normal.y)};
+  acc.centre = {join(acc.centre.x, here.centre.x), join(acc.centre.y, here.centre.y)};
+  acc.at_notch = acc.at_notch || here.at_notch;
+}
+
+}  // namespace
+
+template <class Visit>
+bool IntervalBoundary::each_state(const Interval& position, Visit&& visit) const {
   // Features lie in order along [0, L]: only those the index names may hold the position.
   const auto [first, last] = extents_.candidates(position.inf(), position.sup());
   for (std::size_t m = first; m < last; ++m) {
-    const Feature& f = features_[m];
-    if (position.sup() < f.start_lower || position.inf() > f.end_upper) continue;
-    const Interval raw = position - f.start;
-    const double lo = std::max(raw.inf(), 0.0), hi = std::min(raw.sup(), f.length.sup());
-    if (!(lo <= hi)) continue;
-    const Interval local(lo, hi);
     Finger here;
-    if (f.segment) {
-      here.contact = {f.vertex.x + local * f.tangent.x, f.vertex.y + local * f.tangent.y};
-      here.normal = {-f.outward.x, -f.outward.y};
-      here.centre = {here.contact.x + radius_ * f.outward.x, here.contact.y + radius_ * f.outward.y};
-    } else {
-      Interval sn, cs;
-      if (!range_sin_cos(local * inverse_radius_, sn, cs)) return false;
-      const Point& o = f.direction;
-      const Point u{cs * o.x - sn * o.y, sn * o.x + cs * o.y};
-      here.contact = f.vertex;
-      here.normal = {-u.x, -u.y};
-      here.centre = {f.vertex.x + radius_ * u.x, f.vertex.y + radius_ * u.y};
-    }
-    // As CertifiedBoundary::enclose: a position that may reach a notch may be at it.
-    if (has_notches_) {
-      const Feature& next = features_[(m + 1) % features_.size()];
-      here.at_notch =
-          (f.notch && position.inf() <= f.start.sup()) || (next.notch && position.sup() >= (f.start + f.length).inf());
-    }
-    ++met;
-    which = static_cast<int>(m);
-    if (!any) {
-      out = here;
-      any = true;
-    } else {
-      out.contact = {join(out.contact.x, here.contact.x), join(out.contact.y, here.contact.y)};
-      out.normal = {join(out.normal.x, here.normal.x), join(out.normal.y, here.normal.y)};
-      out.centre = {join(out.centre.x, here.centre.x), join(out.centre.y, here.centre.y)};
-      out.at_notch = out.at_notch || here.at_notch;
-    }
+    const On on = state_on(m, position, here);
+    if (on == On::failed) return false;
+    if (on == On::yes) visit(m, here);
   }
+  return true;
+}
+
+bool IntervalBoundary::enclose(Interval parameter, Finger& out, int* feature) const {
+  int met = 0, which = -1;
+  const bool ok = each_state(parameter * length_, [&](std::size_t m, const Finger& here) {
+    if (met++ == 0)
+      out = here;
+    else
+      join_into(out, here);
+    which = static_cast<int>(m);
+  });
   // Only one feature can hold the position: the true position, which lies on some feature,
   // lies on this one (its closed extent).
   if (feature) *feature = met == 1 ? which : -1;
-  return any;
+  return ok && met > 0;
 }
 
-bool IntervalBoundary::finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature) const {
+bool IntervalBoundary::enclose_sides(Interval parameter, Sides& out) const {
+  const std::size_t before = out.size();
+  const bool ok = each_state(parameter * length_, [&](std::size_t m, const Finger& here) {
+    // A feature that starts at a notch starts another side (CertifiedBoundary::enclose_sides).
+    if (out.size() == before || features_[m].notch)
+      out.push_back(here);
+    else
+      join_into(out.back(), here);
+  });
+  return ok && out.size() > before;
+}
+
+int IntervalBoundary::parameter_intervals(const StageFinger& f, double t0, double t1,
+                                          std::array<Interval, 2>& out) const {
   // The parameter's double is within an ulp of the exact value; so is δ's.
   const Interval a = widen(f.start().parameter().value);
-  if (feature) *feature = -1;
-  if (!f.moves()) return enclose(a, out, feature);
+  if (!f.moves()) {
+    out[0] = a;
+    return 1;
+  }
   const Interval u = a + Interval(t0, t1) * widen(f.delta_value());
   // Split where the range leaves [0, 1] (a finger crosses the origin at most once, |δ| < 1).
-  if (u.inf() >= 0 && u.sup() <= 1) return enclose(u, out, feature);
+  if (u.inf() >= 0 && u.sup() <= 1) {
+    out[0] = u;
+    return 1;
+  }
   // Wholly past the origin (the end of a travel that crossed it): shifted by one turn, the
   // shift in interval arithmetic so that both bounds round outward.
   if (u.sup() < 0 || u.inf() > 1) {
     const Interval shifted = u.sup() < 0 ? u + Interval(1) : u - Interval(1);
-    return enclose(Interval(std::max(0.0, shifted.inf()), std::min(1.0, shifted.sup())), out, feature);
+    out[0] = Interval(std::max(0.0, shifted.inf()), std::min(1.0, shifted.sup()));
+    return 1;
   }
-  Finger first, second;
-  bool ok;
   // Shifted ends are computed as intervals, so that each bound is rounded outward.
   if (u.inf() < 0) {
     const double lo = (Interval(u.inf()) + Interval(1)).inf();
-    ok = enclose(Interval(std::min(lo, 1.0), 1), first) && enclose(Interval(0, std::max(0.0, u.sup())), second);
+    out[0] = Interval(std::min(lo, 1.0), 1);
+    out[1] = Interval(0, std::max(0.0, u.sup()));
   } else {
     const double hi = (Interval(u.sup()) - Interval(1)).sup();
-    ok = enclose(Interval(std::min(1.0, u.inf()), 1), first) && enclose(Interval(0, std::max(0.0, hi)), second);
+    out[0] = Interval(std::min(1.0, u.inf()), 1);
+    out[1] = Interval(0, std::max(0.0, hi));
   }
-  if (!ok) return false;
-  out.contact = {join(first.contact.x, second.contact.x), join(first.contact.y, second.contact.y)};
-  out.normal = {join(first.normal.x, second.normal.x), join(first.normal.y, second.normal.y)};
-  out.centre = {join(first.centre.x, second.centre.x), join(first.centre.y, second.centre.y)};
-  out.at_notch = first.at_notch || second.at_notch;
+  return 2;
+}
+
+bool IntervalBoundary::finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature) const {
+  std::array<Interval, 2> p;
+  const int n = parameter_intervals(f, t0, t1, p);
+  if (feature) *feature = -1;
+  if (n == 1) return enclose(p[0], out, feature);
+  Finger second;
+  if (!enclose(p[0], out) || !enclose(p[1], second)) return false;
+  join_into(out, second);
   return true;
 }
 
@@ -352,6 +395,32 @@ bool IntervalBoundary::signs(const Stage& stage, double t0, double t1, Condition
   }
   conditions_reusing(f, radius_, wanted, standing, constant_conditions(stage), out);
   return true;
+}
+
+bool IntervalBoundary::every_side_valid(const Stage& stage, double t0, double t1) const {
+  CGAL::Protect_FPU_rounding<true> upward;
+  std::array<Sides, 4> sides;
+  for (int i = 0; i < 4; ++i) {
+    std::array<Interval, 2> p;
+    const int n = parameter_intervals(stage.fingers[i], t0, t1, p);
+    for (int k = 0; k < n; ++k)
+      if (!enclose_sides(p[k], sides[i])) return false;
+  }
+  std::array<std::size_t, 4> pick{};
+  for (;;) {
+    FilteredSigns s;
+    conditions({sides[0][pick[0]], sides[1][pick[1]], sides[2][pick[2]], sides[3][pick[3]]}, radius_,
+               ConditionSet::all(), s);
+    const Sign common = s.sign[0];
+    if (common != Sign::positive && common != Sign::negative) return false;
+    for (int k = 1; k < 4; ++k)
+      if (s.sign[k] != common) return false;
+    for (int q = 4; q < 10; ++q)
+      if (s.sign[q] != Sign::positive) return false;
+    int i = 0;
+    while (i < 4 && ++pick[i] == sides[i].size()) pick[i++] = 0;
+    if (i == 4) return true;
+  }
 }
 
 bool IntervalBoundary::instant(const Stage& stage, double t_lo, double t_hi, Instant& out,

@@ -68,6 +68,15 @@ class IntervalBoundary {
   /// The state of every parameter in [lo, hi] ⊂ [0, 1]; false when it could not be enclosed.
   /// Sets and restores the rounding mode itself.
   bool enclose_parameters(double lo, double hi, Finger& out) const;
+  /// The states of the positions of `parameter` side by side: one enclosure per run of features
+  /// between notches (as CertifiedBoundary::enclose_sides), appended to `out`; false when some
+  /// could not be enclosed or none holds them. Upward rounding required.
+  using Sides = boost::container::small_vector<Finger, 4>;
+  bool enclose_sides(Interval parameter, Sides& out) const;
+  /// notch_crossing.cpp's side-by-side test over t ∈ [t0, t1] in double intervals, tried before
+  /// its balls: every choice of side for every finger has its four cofactors of one strict sign
+  /// and every distance above 2r. False when it cannot tell. Sets and restores the rounding mode.
+  bool every_side_valid(const Stage& stage, double t0, double t1) const;
 
   /// One instant of a stage: every finger's state, the feature it is certainly on (an index
   /// into the boundary's 2n features; −1 when it may be at or beyond a junction) and the ten
@@ -133,7 +142,17 @@ class IntervalBoundary {
     double start_lower, end_upper;
     bool notch = false;  // a notch at its start
   };
+  enum class On { no, yes, failed };
+  // Finger state `here` on feature m for `position`, if that feature may hold it.
+  On state_on(std::size_t m, const Interval& position, Finger& here) const;
+  // Calls visit(m, state) for each feature m that may hold `position`; false when some state
+  // could not be enclosed.
+  template <class Visit>
+  bool each_state(const Interval& position, Visit&& visit) const;
   bool enclose(Interval parameter, Finger& out, int* feature = nullptr) const;
+  // A finger's parameters over t ∈ [t0, t1] as one or two intervals in [0, 1] (split at the
+  // origin); how many.
+  int parameter_intervals(const StageFinger& f, double t0, double t1, std::array<Interval, 2>& out) const;
   bool finger(const StageFinger& f, double t0, double t1, Finger& out, int* feature = nullptr) const;
   Brackets brackets(const Stage& stage, bool notches_only) const;
   bool derivative_signs(const Stage& stage, const Instant& a, const Instant& b, double t0, double t1,

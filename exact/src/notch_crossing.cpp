@@ -1,6 +1,7 @@
 #include "notch_crossing.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "certified_span.hpp"
@@ -100,16 +101,67 @@ std::optional<Witness> failure_at(const ProblemGeometry& geometry, const ExactOp
   return make_witness(at, p);
 }
 
+// A failure at the instant t certain from the double-interval filter alone, if there is one
+// (its enclosures forget form-closure failures where a finger may be at a notch, as the balls').
+std::optional<Witness> filtered_failure(const ProblemGeometry& geometry, const Stage& stage, double t) {
+  FilteredSigns fs;
+  if (!geometry.fast().signs(stage, t, t, ConditionSet::all(), fs)) return std::nullopt;
+  SettledPoint p;
+  p.judgement = judge(fs.sign);
+  if (!p.judgement.failed) return std::nullopt;
+  p.precision = kFilterPrecision;
+  p.by_filter = true;
+  p.filtered = fs.value;
+  return make_witness(Rational(t), p);
+}
+
+struct SpanPart {
+  double t0, t1;
+  int depth;
+};
+
+// What one part of a span comes to: certified side by side (into `certified`), an instant of
+// failure at its midpoint, split in two, or left open at the deepest level. Each test in double
+// intervals first, in balls where they cannot tell; a failure is tried before balls certify,
+// since a part with a failing instant cannot be certified.
+struct PartOutcome {
+  enum class Kind { certified, failed, split, open } kind;
+  std::optional<Witness> witness;
+};
+PartOutcome settle_part(const ProblemGeometry& geometry, const ExactOptions& options, const Stage& stage,
+                        StageEvaluator& eval, const SpanPart& part, bool standing_notch, CertifiedStage& certified) {
+  using Kind = PartOutcome::Kind;
+  if (!standing_notch && geometry.fast().every_side_valid(stage, part.t0, part.t1)) {
+    certified.ranges.push_back({part.t0, part.t1});
+    certified.precision = std::max<long>(certified.precision, kFilterPrecision);
+    return {Kind::certified, std::nullopt};
+  }
+  const double mid = part.t0 + (part.t1 - part.t0) / 2;
+  const bool splits = part.t0 < mid && mid < part.t1;
+  if (splits && !standing_notch)
+    if (auto w = filtered_failure(geometry, stage, mid)) return {Kind::failed, std::move(w)};
+  const Rational t0(part.t0), t1(part.t1);
+  bool valid = false;
+  options.escalate([&](slong prec) {
+    valid = every_side_valid(geometry, stage, t0, t1, prec);
+    certified.precision = std::max<long>(certified.precision, static_cast<long>(prec));
+    return valid || part.depth < kSpanDepth;  // the highest precisions only at the deepest level
+  });
+  if (valid) {
+    certified.ranges.push_back({part.t0, part.t1});
+    return {Kind::certified, std::nullopt};
+  }
+  if (!splits) return {Kind::open, std::nullopt};
+  if (auto w = failure_at(geometry, options, stage, eval, Rational(mid))) return {Kind::failed, std::move(w)};
+  return {part.depth < kSpanDepth ? Kind::split : Kind::open, std::nullopt};
+}
+
 // One span around crossings, subdivided: certified ranges into `certified`, an instant of
 // failure returned as the answer, a range left open into `open` (the first).
 std::optional<RegraspAnswer> settle_span(const ProblemGeometry& geometry, const ExactOptions& options,
                                          const Stage& stage, std::array<double, 2> span, bool proofs,
                                          CertifiedStage& certified, std::unique_ptr<Degeneracy>& open) {
-  struct Part {
-    double t0, t1;
-    int depth;
-  };
-  std::vector<Part> todo{{span[0], span[1], 0}};
+  std::vector<SpanPart> todo{{span[0], span[1], 0}};
   StageEvaluator eval(geometry, stage);
   long polled = 0;
   auto record_open = [&](double t0, double t1) {
@@ -120,39 +172,48 @@ std::optional<RegraspAnswer> settle_span(const ProblemGeometry& geometry, const 
     open->at_notch = true;
   };
   std::int64_t evaluations = 0;  // bounded as the stage search's (ExactOptions::max_evaluations)
+  bool standing_notch = false;   // a finger stands at the origin's notch: five wrenches, no filter
+  for (const StageFinger& f : stage.fingers) standing_notch = standing_notch || standing_at_origin_notch(geometry, f);
+  // The span's ends are certainly away from every notch, so a failure there shows at once; the
+  // subdivision would otherwise descend to its deepest level about the crossing before reaching
+  // the side that fails.
+  if (!standing_notch)
+    for (const double end : span)
+      if (auto w = filtered_failure(geometry, stage, end))
+        return proofs ? RegraspAnswer::invalid(std::move(*w)) : invalid_verdict();
   while (!todo.empty()) {
     poll_interrupt_every(polled);
-    const Part part = todo.back();
+    const SpanPart part = todo.back();
     todo.pop_back();
     if (++evaluations > options.max_evaluations) {
       todo.push_back(part);
       break;
     }
-    const Rational t0(part.t0), t1(part.t1);
-    bool valid = false;
-    options.escalate([&](slong prec) {
-      valid = every_side_valid(geometry, stage, t0, t1, prec);
-      certified.precision = std::max<long>(certified.precision, static_cast<long>(prec));
-      return valid || part.depth < kSpanDepth;  // the highest precisions only at the deepest level
-    });
-    if (valid) {
-      certified.ranges.push_back({part.t0, part.t1});
-      continue;
+    PartOutcome out = settle_part(geometry, options, stage, eval, part, standing_notch, certified);
+    if (out.kind == PartOutcome::Kind::failed)
+      return proofs ? RegraspAnswer::invalid(std::move(*out.witness)) : invalid_verdict();
+    if (out.kind == PartOutcome::Kind::split) {
+      const double mid = part.t0 + (part.t1 - part.t0) / 2;
+      todo.push_back({mid, part.t1, part.depth + 1});
+      todo.push_back({part.t0, mid, part.depth + 1});
     }
-    const double mid = part.t0 + (part.t1 - part.t0) / 2;
-    if (part.t0 < mid && mid < part.t1) {
-      if (auto w = failure_at(geometry, options, stage, eval, Rational(mid)))
-        return proofs ? RegraspAnswer::invalid(std::move(*w)) : invalid_verdict();
-      if (part.depth < kSpanDepth) {
-        todo.push_back({mid, part.t1, part.depth + 1});
-        todo.push_back({part.t0, mid, part.depth + 1});
-        continue;
-      }
-    }
-    if (!open) record_open(part.t0, part.t1);
+    if (out.kind == PartOutcome::Kind::open && !open) record_open(part.t0, part.t1);
   }
   if (!todo.empty() && !open) record_open(todo.back().t0, todo.back().t1);
   return std::nullopt;
+}
+
+// Whether a standing finger may be at a notch: the double filter first (an enclosure of its
+// parameter's ulp that holds no notch settles it), the certified boundary for the rest.
+bool may_stand_at_notch(const ProblemGeometry& geometry, const StageFinger& f) {
+  const Rational& s = f.start().parameter().exact;
+  const double v = f.start().parameter().value;  // within half an ulp of s
+  IntervalBoundary::Finger state;
+  if (geometry.fast().enclose_parameters(std::max(0.0, std::nextafter(v, 0.0)), std::min(1.0, std::nextafter(v, 1.0)),
+                                         state) &&
+      !state.at_notch)
+    return false;
+  return geometry.source().enclose(s, s).at_notch;
 }
 
 }  // namespace
@@ -161,11 +222,8 @@ NotchCuts notch_cuts(const ProblemGeometry& geometry, const Stage& stage) {
   NotchCuts out;
   if (geometry.source().notches().empty()) return out;
   out.spans = geometry.fast().notch_brackets(stage);
-  for (const StageFinger& f : stage.fingers) {
-    if (f.moves()) continue;
-    const Rational& s = f.start().parameter().exact;
-    out.standing_at_notch = out.standing_at_notch || geometry.source().enclose(s, s).at_notch;
-  }
+  for (const StageFinger& f : stage.fingers)
+    if (!f.moves()) out.standing_at_notch = out.standing_at_notch || may_stand_at_notch(geometry, f);
   return out;
 }
 

@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <string>
 
 #include "certified_locus.hpp"
 #include "regrasp/exact/exact_checker.hpp"
@@ -200,10 +202,7 @@ void BM_ThesisMapping(benchmark::State& state) {
 BENCHMARK(BM_ThesisMapping);
 
 // A whole 50-grasp graph on one core: generation and all 1225 pairs, both methods.
-void BM_GraspGraph50(benchmark::State& state) {
-  const auto bound = backend(state.range(0), p1_d75());
-  const Checker& checker = *bound;
-  name_backend(state);
+void time_grasp_graph50(benchmark::State& state, const Checker& checker) {
   GraspGraphOptions options;
   options.threads = 1;
   std::int64_t edges = 0;
@@ -214,7 +213,26 @@ void BM_GraspGraph50(benchmark::State& state) {
   }
   state.counters["combined_edges"] = static_cast<double>(edges);
 }
+
+void BM_GraspGraph50(benchmark::State& state) {
+  name_backend(state);
+  time_grasp_graph50(state, *backend(state.range(0), p1_d75()));
+}
 BENCHMARK(BM_GraspGraph50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The same graph on the non-convex built-ins at d/25 (docs/model.md §1; range(1): L, U, star,
+// comb): fingers pass notches of Γ, and the exact backend certifies the spans around them.
+void BM_GraspGraph50NonConvex(benchmark::State& state) {
+  static const char* const kNames[] = {"L", "U", "star", "comb"};
+  const char* name = kNames[state.range(1)];
+  static std::map<std::string, Problem> problems;
+  auto it = problems.find(name);
+  if (it == problems.end())
+    it = problems.emplace(name, Problem(*builtin_polygon(name), FingerRadius::relative(Rational(25)))).first;
+  state.SetLabel(std::string(state.range(0) == 0 ? "sampled o=0.95 " : "exact ") + name);
+  time_grasp_graph50(state, *backend(state.range(0), it->second));
+}
+BENCHMARK(BM_GraspGraph50NonConvex)->ArgsProduct({{0, 1}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond);
 
 const Problem& p2_d75() {
   static const Problem p2 = [] {
