@@ -134,5 +134,61 @@ TEST(BackendProperties, SimplePolygonsExactAndSampledAgreeThroughNotches) {
   });
 }
 
+// Rotating a simple polygon's vertex list changes only where Γ starts (docs/model.md §2): the
+// same length, the same notch points, and a grasp carried over by arc length has the same exact
+// verdict wherever it is robust (every double cofactor and margin at least 1e-6 from zero and
+// every finger 1e-7 of Γ from a junction, so that carrying it over in double cannot change it).
+TEST(BackendProperties, RotatingASimplePolygonsVertexListChangesNothingButTheOrigin) {
+  check_reaching({"a robust grasp compared"}, [&](Reached& reached) {
+    Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
+    const std::vector<RationalPoint> v = random_simple_polygon(rng);
+    const std::size_t k = 1 + static_cast<std::size_t>(*rc::gen::inRange<int>(0, static_cast<int>(v.size()) - 1));
+    std::vector<RationalPoint> w(v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    w.insert(w.end(), v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k));
+    const FingerRadius radius = FingerRadius::relative(Rational(*rc::gen::element(25, 75)));
+    const Problem p(Polygon(v), radius), q(Polygon(w), radius);
+    const FingerLocus &a = p.boundary.locus(), &b = q.boundary.locus();
+    RC_ASSERT(std::fabs(a.length - b.length) <= 1e-9 * a.length);
+    RC_ASSERT(a.notches.size() == b.notches.size());
+    for (const std::size_t m : a.notches) {
+      bool found = false;
+      for (const std::size_t n : b.notches) found = found || norm(a.pieces[m].start - b.pieces[n].start) < 1e-9;
+      RC_ASSERT(found);
+    }
+    // Where q's Γ starts on p's, and where p's junctions are.
+    double offset = -1, at = 0;
+    std::vector<double> junctions;
+    for (const LocusPiece& piece : a.pieces) {
+      if (offset < 0 && norm(piece.start - b.pieces.front().start) < 1e-9) offset = at;
+      junctions.push_back(at / a.length);
+      at += piece.length;
+    }
+    RC_PRE(offset >= 0);
+    const Grasp g = *test::grasps();
+    std::array<double, 4> s{};
+    for (int i = 0; i < 4; ++i) s[i] = g[i].parameter().value;
+    bool robust = true;
+    std::array<FingerState, 4> f;
+    for (int i = 0; i < 4; ++i) {
+      f[i] = p.boundary.state(s[i]);
+      for (const double j : junctions) robust = robust && std::fabs(s[i] - j) > 1e-7 && std::fabs(s[i] - j - 1) > 1e-7;
+    }
+    const std::array<Wrench, 4> wr{wrench(f[0]), wrench(f[1]), wrench(f[2]), wrench(f[3])};
+    for (const double mu : cofactors(wr)) robust = robust && std::fabs(mu) > 1e-6;
+    for (const auto& pair : kFingerPairs)
+      robust = robust && std::fabs(norm(f[pair[0]].centre - f[pair[1]].centre) - 2 * p.radius) > 1e-6;
+    RC_PRE(robust);
+    reached("a robust grasp compared", true);
+    std::array<double, 4> t{};
+    for (int i = 0; i < 4; ++i) {
+      t[i] = (s[i] * a.length - offset) / a.length;
+      t[i] -= std::floor(t[i]);
+    }
+    Grasp h;
+    for (int i = 0; i < 4; ++i) h[i] = FingerParameter::make(t[i], "s");
+    RC_ASSERT(exact::ExactChecker(p).check_grasp(g).verdict == exact::ExactChecker(q).check_grasp(h).verdict);
+  });
+}
+
 }  // namespace
 }  // namespace regrasp

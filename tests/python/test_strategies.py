@@ -4,7 +4,7 @@ implementation of the parallel regrasp test, checked against the oracle, has fal
 from hypothesis import find, given, settings
 
 import regrasp
-from regrasp.strategies import convex_polygons, radii, regrasps, valid_grasps
+from regrasp.strategies import convex_polygons, radii, regrasps, simple_polygons, valid_grasps
 
 
 @given(convex_polygons())
@@ -14,6 +14,27 @@ def test_polygons_are_strictly_convex_and_counter_clockwise(polygon):
     for k in range(n):
         (ax, ay), (bx, by), (cx, cy) = polygon[k], polygon[(k + 1) % n], polygon[(k + 2) % n]
         assert (bx - ax) * (cy - ay) - (by - ay) * (cx - ax) > 0
+
+
+@given(simple_polygons())
+def test_simple_polygons_have_a_reflex_vertex_and_are_accepted(polygon):
+    n = len(polygon)
+    assert 5 <= n <= 10
+    turns = [(bx - ax) * (cy - by) - (by - ay) * (cx - bx)
+             for (ax, ay), (bx, by), (cx, cy) in ((polygon[k], polygon[(k + 1) % n], polygon[(k + 2) % n])
+                                                  for k in range(n))]
+    assert any(t < 0 for t in turns)
+    assert regrasp.check_grasp(polygon, {"factor": 25}, [0.1, 0.35, 0.6, 0.85])["verdict"] in ("valid", "invalid")
+
+
+@settings(max_examples=30, deadline=None)
+@given(regrasps(method="parallel", shape="simple"))
+def test_regrasps_of_simple_polygons_agree_as_the_model_says(query):
+    # Exact valid ⇒ sampled valid, sampled invalid ⇒ exact invalid (docs/model.md §8).
+    exact = regrasp.check(query)["verdict"]
+    sampled = regrasp.check(query, backend="sampled")["verdict"]
+    assert exact in ("valid", "invalid")
+    assert exact == "invalid" or sampled == "valid"
 
 
 @given(convex_polygons(), radii())

@@ -10,16 +10,20 @@ Another project's tests draw cases here and ask :func:`regrasp.check` for the tr
     def test_my_checker_agrees(query):
         assert my_checker(query) == (regrasp.check(query)["verdict"] == "valid")
 
-Polygons are convex with integer vertices on a grid (counter-clockwise, no three collinear);
-radii are relative, ``{"factor": K}`` (r = d_P / K); grasps are four parameters in [0, 1).
+Polygons are convex with integer vertices on a grid (counter-clockwise, no three collinear), or
+with ``simple_polygons`` simple and not convex (star-shaped, with a reflex vertex: the fingers
+then move on the finger locus and may pass its notches); radii are relative, ``{"factor": K}``
+(r = d_P / K); grasps are four parameters in [0, 1).
 """
+
+import math
 
 from hypothesis import assume
 from hypothesis import strategies as st
 
 import regrasp
 
-__all__ = ["convex_polygons", "radii", "grasps", "valid_grasps", "regrasps"]
+__all__ = ["convex_polygons", "simple_polygons", "radii", "grasps", "valid_grasps", "regrasps"]
 
 
 def _cross(o, a, b):
@@ -66,6 +70,25 @@ def convex_polygons(draw, min_vertices=3, max_vertices=8, grid=20):
     return polygon
 
 
+@st.composite
+def simple_polygons(draw, min_vertices=5, max_vertices=10, grid=40):
+    """Simple polygons that are not convex, as ``[[x, y], ...]``: one vertex in each of ``n``
+    equal sectors about the grid's centre, at its own distance (so the polygon is star-shaped
+    about the centre, hence simple), rounded to the integer grid; kept when some vertex is reflex
+    and the oracle accepts the polygon."""
+    n = draw(st.integers(min_vertices, max_vertices))
+    within = draw(st.lists(st.floats(0.2, 0.8, allow_nan=False), min_size=n, max_size=n))
+    reach = draw(st.lists(st.floats(0.3, 1, allow_nan=False), min_size=n, max_size=n))
+    half = grid / 2
+    polygon = []
+    for k in range(n):
+        angle = 2 * math.pi * (k + within[k]) / n
+        polygon.append([round(half + half * reach[k] * math.cos(angle)), round(half + half * reach[k] * math.sin(angle))])
+    assume(any(_cross(polygon[k], polygon[(k + 1) % n], polygon[(k + 2) % n]) < 0 for k in range(n)))
+    assume(_accepted(polygon, {"factor": 25}))
+    return polygon
+
+
 def radii(min_factor=10, max_factor=40):
     """Relative radii ``{"factor": K}``, K an integer in [min_factor, max_factor] (1 ≤ min ≤ max:
     a factor the oracle refuses is refused here, when the strategy is made)."""
@@ -89,22 +112,24 @@ def valid_grasps(draw, polygon, radius, count=1, backend="exact"):
     return found[0] if count == 1 else found
 
 
-def regrasps(polygon=None, radius=None, method=None, mapping="thesis"):
+def regrasps(polygon=None, radius=None, method=None, mapping="thesis", shape="convex"):
     """Regrasp queries between two valid grasps (dicts for :func:`regrasp.check`), on a drawn
-    polygon and radius unless given; ``method`` "parallel", "sequential" or either (None), and
-    ``mapping`` "thesis" or "given" (another is refused when the strategy is made, not drawn into
-    every case)."""
+    polygon and radius unless given; ``method`` "parallel", "sequential" or either (None),
+    ``mapping`` "thesis" or "given", and the drawn polygon's ``shape`` "convex" or "simple"
+    (another value is refused when the strategy is made, not drawn into every case)."""
+    if shape not in ("convex", "simple"):
+        raise regrasp.InputError(f'regrasps: shape "{shape}" is not a shape; use "convex" or "simple"')
     if method not in (None, "parallel", "sequential"):
         raise regrasp.InputError(f'regrasps: method "{method}" is not a method; use "parallel", "sequential" or None')
     if mapping not in ("thesis", "given"):
         raise regrasp.InputError(f'regrasps: mapping "{mapping}" is not a mapping rule; use "thesis" or "given"')
-    return _regrasps(polygon, radius, method, mapping)
+    return _regrasps(polygon, radius, method, mapping, shape)
 
 
 @st.composite
-def _regrasps(draw, polygon, radius, method, mapping):
+def _regrasps(draw, polygon, radius, method, mapping, shape):
     if polygon is None:
-        polygon = draw(convex_polygons())
+        polygon = draw(convex_polygons() if shape == "convex" else simple_polygons())
     if radius is None:
         radius = draw(radii())
     start, goal = draw(valid_grasps(polygon, radius, count=2))
