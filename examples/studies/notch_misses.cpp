@@ -25,18 +25,6 @@ struct Counts {
   long pairs = 0, invalid = 0, invalid_crossing = 0, false_accepts = 0, crossing = 0, at_notch = 0;
 };
 
-// Γ's notches as parameters.
-std::vector<double> notch_parameters(const FingerLocus& locus) {
-  std::vector<double> out;
-  double at = 0;
-  for (std::size_t k = 0; k < locus.pieces.size(); ++k) {
-    for (const std::size_t m : locus.notches)
-      if (m == k) out.push_back(at / locus.length);
-    at += locus.pieces[k].length;
-  }
-  return out;
-}
-
 // The instants at which a finger of the motion passes a notch.
 std::vector<double> crossings(const RegraspMotion& m, const std::vector<double>& notches) {
   std::vector<double> out;

@@ -20,17 +20,9 @@ double wrapped(double s) { return s - std::floor(s); }
 json parameters(const std::array<double, 4>& s) { return json{s[0], s[1], s[2], s[3]}; }
 
 // Where the notches of a built-in's Γ are at r = d/K, as parameters.
-std::vector<double> notch_parameters(const char* name, long factor) {
-  const Problem p(*builtin_polygon(name), FingerRadius::relative(Rational(factor)));
-  const FingerLocus& locus = p.boundary.locus();
-  std::vector<double> out;
-  double at = 0;
-  for (std::size_t k = 0; k < locus.pieces.size(); ++k) {
-    if (std::find(locus.notches.begin(), locus.notches.end(), k) != locus.notches.end())
-      out.push_back(at / locus.length);
-    at += locus.pieces[k].length;
-  }
-  return out;
+std::vector<double> notches_of(const char* name, long factor) {
+  return regrasp::notch_parameters(
+      Problem(*builtin_polygon(name), FingerRadius::relative(Rational(factor))).boundary.locus());
 }
 
 // The stretches of Γ (as parameter ranges) along edges 3, 4 and 5 — the U's slot and the comb's
@@ -51,8 +43,10 @@ std::vector<std::array<double, 2>> pocket_ranges(const char* name) {
 // Keeps a case while its kind (valid or invalid, by the exact answer) is short of half.
 void keep_balanced(SuiteBuilder& b, const std::string& category, int size, const json& q, std::array<int, 2>& kinds) {
   auto answered = b.answers(q);
-  if (!answered || answered->first["verdict"] == "degenerate") return;
-  int& kind = kinds[answered->first["verdict"] == "valid" ? 0 : 1];
+  if (!answered) return;
+  const std::string verdict = answered->first["verdict"].get<std::string>();
+  if (verdict == "degenerate") return;
+  int& kind = kinds[verdict == "valid" ? 0 : 1];
   if (kind >= (size + 1) / 2) return;
   if (b.keep(category, q, std::move(*answered))) ++kind;
 }
@@ -79,7 +73,7 @@ void add_notch_crossings(SuiteBuilder& b, int size, Rng& rng) {
   for (int k = 0; k < 400 * size && kinds[0] + kinds[1] < size; ++k) {
     const char* name = kNonConvex[k % 4];
     const long factor = (k / 4) % 2 ? 75 : 25;
-    const std::vector<double> notches = notch_parameters(name, factor);
+    const std::vector<double> notches = notches_of(name, factor);
     const double at = notches[rng.next() % notches.size()];
     std::array<double, 4> from{}, to{};
     from[0] = wrapped(at - rng.uniform01() / 40);

@@ -49,7 +49,8 @@ class SuiteBuilder {
   }
   // Keeps the case (named category-N) with its answers, unless degenerate; returns whether kept.
   bool keep(const std::string& category, json query, std::pair<json, std::string> answered) {
-    if (answered.first["verdict"] == "degenerate") return false;
+    // Compared as a string: GCC 12 sees a false array-bounds fault in json == const char* here.
+    if (answered.first["verdict"].get<std::string>() == "degenerate") return false;
     query["id"] = answered.first["id"] = category + "-" + std::to_string(count_[category]++);
     cases_.push_back({category, std::move(query), std::move(answered.first), std::move(answered.second)});
     return true;

@@ -217,6 +217,18 @@ LocusState locus_state(const std::vector<Vec2>& vertices, double r, const Finger
   return st;
 }
 
+std::vector<double> notch_parameters(const FingerLocus& locus) {
+  std::vector<double> start(locus.pieces.size());
+  double at = 0;
+  for (std::size_t k = 0; k < locus.pieces.size(); ++k) {
+    start[k] = at / locus.length;
+    at += locus.pieces[k].length;
+  }
+  std::vector<double> out;
+  for (const std::size_t k : locus.notches) out.push_back(start[k]);
+  return out;
+}
+
 LocusState notch_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, std::size_t notch) {
   const std::size_t k = locus.notches.at(notch);
   const LocusPiece& piece = locus.pieces[k];

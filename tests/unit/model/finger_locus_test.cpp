@@ -62,6 +62,12 @@ TEST(FingerLocus, AUWithAWidePocketHasANotchAtEachReflexCorner) {
   EXPECT_NEAR(g.pieces[g.notches[0]].start.x, 3.6, 1e-12);
   EXPECT_NEAR(g.pieces[g.notches[0]].start.y, 2.4, 1e-12);
   EXPECT_NEAR(g.pieces[g.notches[1]].start.x, 2.4, 1e-12);
+  // As parameters: the bottom 6, the right side 5, the top's 2 and the wall's 2.6 with three
+  // quarter arcs (0.2π each) before the first; the floor's 1.2 more before the second.
+  const std::vector<double> at = notch_parameters(g);
+  ASSERT_EQ(at.size(), 2u);
+  EXPECT_NEAR(at[0], (15.6 + 0.6 * pi) / g.length, 1e-12);
+  EXPECT_NEAR(at[1], (16.8 + 0.6 * pi) / g.length, 1e-12);
 }
 
 TEST(FingerLocus, AUWhosePocketMouthIsNarrowerThan2rIsClosedOff) {

@@ -74,6 +74,10 @@ LocusState locus_state(const std::vector<Vec2>& vertices, double r, const Finger
 /// previous piece's first.
 LocusState notch_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, std::size_t notch);
 
+/// Where each notch is, as a finger parameter (its arc length from Γ's origin over L), in the
+/// order of locus.notches.
+std::vector<double> notch_parameters(const FingerLocus& locus);
+
 /// Four fingers on Γ read in double, as the sampled backend reads a grasp (locus_state: one
 /// contact each; a finger at a notch through notch_state elsewhere): form closure with every
 /// contact (the wrenches of all contact points positively span R³: positive_span.hpp) and
