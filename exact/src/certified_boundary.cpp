@@ -123,6 +123,7 @@ void CertifiedBoundary::locus_features(const Problem& problem) {
       f.direction = {sub(mul(c, o.x, prec), mul(sn, o.y, prec), prec),
                      add(mul(sn, o.x, prec), mul(c, o.y, prec), prec)};
     }
+    f.from = from, f.to = to;
     if (f.notch) notches_.push_back(features_.size());
     at = add(at, f.length, prec);
     features_.push_back(std::move(f));

@@ -63,6 +63,9 @@ class CertifiedBoundary {
     // polygon's feature, and a piece of Γ's own (relative to origin()).
     BallPoint base;
     bool notch = false;  // a notch of Γ at its start
+    // A piece of Γ's range on its segment or arc (CertifiedPiece's from and to: λ, or the angle
+    // from o_{j−1}); unset (zero) for a convex polygon's features.
+    Ball from{}, to{};
   };
   /// Whether the features are a convex polygon's 2n (else Γ's pieces).
   bool convex() const { return convex_; }

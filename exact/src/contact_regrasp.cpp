@@ -9,12 +9,14 @@
 
 #include "algebraic_separation.hpp"
 #include "certified_boundary.hpp"
+#include "contact_placement.hpp"
 #include "problem_geometry.hpp"
 #include "rational_polynomial.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/contact_route.hpp"
 #include "regrasp/model/form_closure.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp::exact {
 namespace {
@@ -274,9 +276,40 @@ Grasp canonical(const Problem& problem, Grasp g) {
 
 }  // namespace
 
+namespace {
+
+// On a polygon that is not convex: every finger of the stage on Γ, none exactly at a notch, and a
+// moving one within one piece (the motion's own rule, checked in double when it was made;
+// here exactly, at both ends). On one piece of Γ a finger touches at its one contact and its
+// disc meets the polygon nowhere else, so the convex polygon's decision below holds as it is.
+void require_one_piece(const ProblemGeometry& geometry, const Stage& stage, const ExactOptions& options) {
+  for (int i = 0; i < 4; ++i) {
+    const StageFinger& f = stage.fingers[i];
+    const std::string what = "finger " + std::to_string(i);
+    const ContactPlace a = place_contact(geometry, f.start(), what, options);
+    const ContactPlace b = f.moves() ? place_contact(geometry, f.end(), what, options) : a;
+    if (a.notch || b.notch)
+      throw InputError(what +
+                       ": a finger exactly at a notch in a regrasp between exact contacts is not decided "
+                       "yet; give the regrasp by parameters");
+    // A turn on a vertex's arc may end at a smooth junction, which is also the end of the
+    // next segment's piece (an edge contact at λ = 0 or 1): one piece all the same.
+    const std::size_t count = geometry.source().features().size();
+    const std::size_t later = (a.feature + 1) % count == b.feature ? b.feature : a.feature;
+    const bool adjacent = (a.feature + 1) % count == b.feature || (b.feature + 1) % count == a.feature;
+    const bool smooth = adjacent && f.travel->route && !geometry.source().features()[later].notch;
+    if (a.feature != b.feature && !smooth)
+      throw InputError(what +
+                       ": its contacts are on two pieces of the finger locus; a route between them is not "
+                       "decided yet");
+  }
+}
+
+}  // namespace
+
 RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   const Problem& problem = this->problem();
-  require_convex_for_contacts(problem);
+  if (!problem.polygon.is_convex()) require_one_piece(geometry(), stage, options_);
   // A finger on a route passes its legs in equal shares of the stage, leg k during
   // [k/m, (k+1)/m]: the pieces are cut at every routed mover's junctions, so that on each one
   // every finger stays on one feature (any other stage is one piece).

@@ -5,6 +5,7 @@
 #include <CGAL/mpq_class.h>
 
 #include "algebraic_separation.hpp"
+#include "contact_placement.hpp"
 #include "notch_state.hpp"
 #include "stage_conditions.hpp"
 #include "regrasp/exact/exact_checker.hpp"
@@ -68,26 +69,33 @@ GraspAnswer settle_grasp(const std::function<Enclosures(slong)>& at, const Exact
   return a;
 }
 
-// One exact contact enclosed at `prec`: the contact point is rational; the unit normal and the
-// centre involve |e_i| or |d|.
-Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const FingerPosition& c, slong prec) {
-  const RationalPoint q = exact_contact_point(problem.polygon, c);
+// One exact contact enclosed at `prec` (contact_enclosure), with its wrench and, on a convex
+// polygon's edge, the segment it is certainly on.
+Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const FingerPosition& c) {
   Finger f;
-  f.state.contact = {Ball::of(q.x - b.origin().x, prec), Ball::of(q.y - b.origin().y, prec)};
-  BallPoint outward;
-  if (c.kind() == FingerPosition::Kind::edge) {
-    outward = b.features()[2 * c.index()].outward;
-    f.segment = static_cast<int>(c.index());
-  } else {
-    const Ball dx = Ball::of(c.dx(), prec), dy = Ball::of(c.dy(), prec);
-    const Ball length = sqrt(add(mul(dx, dx, prec), mul(dy, dy, prec), prec), prec);
-    outward = {div(dx, length, prec), div(dy, length, prec)};
-  }
-  f.state.normal = {neg(outward.x), neg(outward.y)};
-  f.state.centre = {add(f.state.contact.x, mul(b.radius(), outward.x, prec), prec),
-                    add(f.state.contact.y, mul(b.radius(), outward.y, prec), prec)};
-  f.wrench = wrench_of(f.state, prec);
+  f.state = contact_enclosure(problem, b, c);
+  if (c.kind() == FingerPosition::Kind::edge) f.segment = static_cast<int>(c.index());
+  f.wrench = wrench_of(f.state, b.precision());
   return f;
+}
+
+// On a polygon that is not convex: each exact contact placed on Γ first (an input error when it
+// is not on it); a finger at a notch, placed there or at the origin's, makes a state of more than
+// four wrenches, decided here. None when no finger is at a notch.
+std::optional<GraspAnswer> placed_at_notch(const ProblemGeometry& geometry, const Grasp& given,
+                                           const ExactOptions& options) {
+  std::array<std::optional<ContactPlace>, 4> places;
+  bool notch = false;
+  for (int i = 0; i < 4; ++i) {
+    if (given[i].is_contact()) {
+      places[i] = place_contact(geometry, given[i], "grasp[" + std::to_string(i) + "]", options);
+      notch = notch || places[i]->notch;
+    } else {
+      notch = notch || at_origin_notch(geometry, given[i].parameter().exact);
+    }
+  }
+  if (!notch) return std::nullopt;
+  return decide_notch_state(geometry, given, places, options);
 }
 
 }  // namespace
@@ -128,8 +136,9 @@ GraspAnswer ExactChecker::check_grasp(const Grasp& grasp) const {
 
 GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
   const Problem& problem = this->problem();
-  require_convex_for_contacts(problem);
   const ProblemGeometry* shared = &geometry();
+  if (!problem.polygon.is_convex())
+    if (auto at_notch = placed_at_notch(*shared, given, options_)) return *at_notch;
   Grasp contacts;
   for (int i = 0; i < 4; ++i) contacts[i] = canonical_contact(problem.polygon, given[i]);
   const bool all_exact = all_contacts(contacts);
@@ -180,7 +189,7 @@ GraspAnswer ExactChecker::check_contact_grasp(const Grasp& given) const {
         std::array<Finger, 4> f;
         for (int i = 0; i < 4; ++i) {
           if (contacts[i].is_contact()) {
-            f[i] = exact_finger(problem, b, contacts[i], prec);
+            f[i] = exact_finger(problem, b, contacts[i]);
           } else {
             const Rational& s = contacts[i].parameter().exact;
             f[i].state = b.enclose(s, s, &f[i].segment);

@@ -13,16 +13,13 @@
 #include "certified_boundary.hpp"
 #include "regrasp/model/polygon.hpp"
 #include "regrasp/model/finger_locus.hpp"
+#include "regrasp/model/finger_position.hpp"
 
 namespace regrasp::exact {
 
 /// A feature a finger's disc touches: edge `index` (along its offset line) or vertex `index`
-/// (on the circle of radius r about it).
-struct TouchedFeature {
-  bool edge;
-  std::size_t index;
-  friend bool operator==(const TouchedFeature&, const TouchedFeature&) = default;
-};
+/// (on the circle of radius r about it) — the model's TouchFeature.
+using TouchedFeature = TouchFeature;
 
 /// The centre of the disc of radius r (r² = `squared_radius`) touching both features, on the
 /// outer side of each edge, at `prec` bits: of the (at most two) such centres, the one nearer

@@ -34,6 +34,14 @@ bool at_origin_notch(const ProblemGeometry& geometry, const Rational& s) {
 
 GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const std::array<Rational, 4>& s,
                                const ExactOptions& options) {
+  Grasp grasp;
+  for (int i = 0; i < 4; ++i) grasp[i] = FingerParameter::make(s[i], "state");
+  return decide_notch_state(geometry, grasp, {}, options);
+}
+
+GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const Grasp& grasp,
+                               const std::array<std::optional<ContactPlace>, 4>& places, const ExactOptions& options) {
+  const Problem& problem = geometry.problem();
   GraspAnswer a;
   options.escalate([&](slong prec) {
     const CertifiedBoundary& b = geometry.boundary(prec);
@@ -41,14 +49,19 @@ GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const std::array
     std::array<BallPoint, 4> centre;
     bool known = true;
     for (int i = 0; i < 4; ++i) {
-      if (at_origin_notch(geometry, s[i])) {
-        const auto both = b.notch_contacts(0);
+      const FingerPosition& g = grasp[i];
+      std::optional<std::size_t> notch;
+      if (g.is_parameter() && at_origin_notch(geometry, g.parameter().exact)) notch = 0;
+      if (places[i] && places[i]->notch) notch = places[i]->notch;
+      if (notch) {
+        const auto both = b.notch_contacts(*notch);
         for (const FingerEnclosure& e : both) wrenches.push_back(wrench_of(e, prec));
         centre[i] = both[1].centre;
         a.wrenches.contacts[i] = 2;
         continue;
       }
-      const FingerEnclosure e = b.enclose(s[i], s[i]);
+      const FingerEnclosure e = g.is_parameter() ? b.enclose(g.parameter().exact, g.parameter().exact)
+                                                 : contact_enclosure(problem, b, canonical_contact(problem.polygon, g));
       known = known && !e.at_notch;
       wrenches.push_back(wrench_of(e, prec));
       centre[i] = e.centre;

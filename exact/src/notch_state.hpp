@@ -1,11 +1,13 @@
-// A state with a finger exactly at the origin's notch of Γ (docs/model.md §3's note on more than
-// four wrenches, proofs/positive_span.md): that finger pushes at both its contacts, so the
-// state has five or more wrenches and is decided by the certified pair test, not by §3's
-// cofactor rule. A grasp given so, and every instant of a stage in which a finger stands there.
+// A state with a finger exactly at a notch of Γ — the origin's, or one given exactly (docs/model.md §3's note on more
+// than four wrenches, proofs/positive_span.md): that finger pushes at both its contacts, so the state has five or more
+// wrenches and is decided by the certified pair test, not by §3's cofactor rule. A grasp given so, and every instant of
+// a stage in which a finger stands at the origin's notch.
 #pragma once
 
 #include <array>
+#include <optional>
 
+#include "contact_placement.hpp"
 #include "problem_geometry.hpp"
 #include "regrasp/decide/answers.hpp"
 #include "regrasp/exact/exact_checker.hpp"
@@ -24,6 +26,13 @@ bool at_origin_notch(const ProblemGeometry& geometry, const Rational& s);
 /// names every finger's contacts and, without form closure, the separating pair.
 GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const std::array<Rational, 4>& s,
                                const ExactOptions& options);
+
+/// The same for a grasp of parameters and exact contacts in any mix, some finger at a notch: a
+/// parameter at the origin's, or an exact contact whose place (contact_placement.hpp, given
+/// for each exact contact) is a notch. Exact contacts elsewhere push at their one rational
+/// contact.
+GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const Grasp& grasp,
+                               const std::array<std::optional<ContactPlace>, 4>& places, const ExactOptions& options);
 
 /// The witness of a failure at the instant t from that state's answer (invalid).
 Witness notch_witness(const Rational& t, const GraspAnswer& state);

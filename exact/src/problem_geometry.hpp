@@ -17,15 +17,6 @@
 
 namespace regrasp::exact {
 
-/// Exact contacts on a simple, non-convex polygon are not decided yet (their place on Γ and the
-/// notch form are to come): an InputError saying so.
-inline void require_convex_for_contacts(const Problem& problem) {
-  if (!problem.polygon.is_convex())
-    throw InputError(
-        "exact contacts: the exact backend takes them on convex polygons only (for now); give parameters s, or use "
-        "the sampled backend");
-}
-
 // What the exact decisions of one problem share, never changed once built: the boundary at each
 // precision the options allow (the filter's source when the checker is made, each other on its
 // first use: most problems never need more than 64 bits, and a boundary of 10^4 vertices at
@@ -56,6 +47,7 @@ class ProblemGeometry {
     }
     throw std::logic_error("exact: no boundary at precision " + std::to_string(prec));
   }
+  const Problem& problem() const { return problem_; }
   /// The boundary at the filter's source precision (always built).
   const CertifiedBoundary& source() const { return boundary(kFilterSourcePrecision); }
   bool parallel(int i, int j) const { return direction_class_[i] == direction_class_[j]; }

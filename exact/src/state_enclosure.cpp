@@ -2,10 +2,16 @@
 // fingers' contacts, unit normals and centres (docs/model.md §2), the wrenches and cofactors of
 // §3 and the margins |c_i − c_j| − 2r of §4, in Arb balls at rising precision until every
 // cofactor's and margin's sign is certain (or the highest precision is reached).
+#include <algorithm>
+#include <optional>
+#include <string>
+
 #include <CGAL/mpq_class.h>
 
 #include "ball.hpp"
 #include "certified_boundary.hpp"
+#include "contact_placement.hpp"
+#include "notch_state.hpp"
 #include "problem_geometry.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
@@ -17,6 +23,20 @@ namespace regrasp::exact {
 StateReport ExactChecker::explain_state(const Grasp& grasp) const {
   const Problem& problem = this->problem();
   StateReport out = approximate_report(problem, grasp);
+  // Which fingers are at a notch (the feature that starts there): a parameter at the origin's,
+  // or an exact contact placed at one — whose contacts the double report may not list.
+  std::array<std::optional<std::size_t>, 4> notch;
+  for (int i = 0; i < 4; ++i) {
+    if (grasp[i].is_parameter()) {
+      if (at_origin_notch(geometry(), grasp[i].parameter().exact)) notch[i] = 0;
+    } else if (!problem.polygon.is_convex()) {
+      notch[i] = place_contact(geometry(), grasp[i], "grasp[" + std::to_string(i) + "]", options_).notch;
+    }
+    const std::vector<std::size_t>& notches = geometry().source().notches();
+    if (notch[i] && out.fingers[i].contacts.empty())
+      out.fingers[i].contacts = notch_report_contacts(
+          problem, static_cast<std::size_t>(std::find(notches.begin(), notches.end(), *notch[i]) - notches.begin()));
+  }
   const std::vector<long> precisions = options_.precisions();
   for (const long bits : precisions) {
     const slong prec = bits;
@@ -27,8 +47,9 @@ StateReport ExactChecker::explain_state(const Grasp& grasp) const {
     std::array<FingerEnclosure, 4> f;
     for (int i = 0; i < 4; ++i) {
       const FingerPosition& g = grasp[i];
-      if (g.is_parameter()) {
-        f[i] = b.enclose(g.parameter().exact, g.parameter().exact);
+      if (notch[i] || g.is_parameter()) {
+        // A finger at a notch is reported by its contact on the piece after it (docs/cli.md).
+        f[i] = notch[i] ? b.notch_contacts(*notch[i])[1] : b.enclose(g.parameter().exact, g.parameter().exact);
         f[i].contact = {add(f[i].contact.x, origin.x, prec), add(f[i].contact.y, origin.y, prec)};
         f[i].centre = {add(f[i].centre.x, origin.x, prec), add(f[i].centre.y, origin.y, prec)};
         continue;
@@ -61,9 +82,8 @@ StateReport ExactChecker::explain_state(const Grasp& grasp) const {
       o.contact_enclosure = {f[i].contact.x.text(kDigits), f[i].contact.y.text(kDigits)};
       o.normal_enclosure = {f[i].normal.x.text(kDigits), f[i].normal.y.text(kDigits)};
       o.centre_enclosure = {f[i].centre.x.text(kDigits), f[i].centre.y.text(kDigits)};
-      if (o.contacts.empty()) continue;
-      // A finger at the origin's notch (approximate_report listed both its contacts).
-      const auto both = b.notch_contacts(0);
+      if (!notch[i]) continue;
+      const auto both = b.notch_contacts(*notch[i]);
       for (std::size_t k = 0; k < o.contacts.size(); ++k) {
         const Ball x = add(both[k].contact.x, origin.x, prec), y = add(both[k].contact.y, origin.y, prec);
         o.contacts[k].contact_enclosure = {x.text(kDigits), y.text(kDigits)};

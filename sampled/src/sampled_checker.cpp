@@ -89,13 +89,13 @@ GraspAnswer grasp_answer(const std::array<FingerState, 4>& f, double radius) {
   return a;
 }
 
-// A grasp with a finger at exactly s = 0 where Γ's origin is a notch (a simple polygon whose
-// v_0 is reflex, docs/model.md §2's note): that finger has both contacts, and form closure is the
-// positive span of every contact's wrench (positive_span.hpp, in double as this backend reads
-// everything); none when no finger is there.
-std::optional<GraspAnswer> origin_notch_grasp(const Problem& problem, const Grasp& grasp) {
+// A grasp with a finger at a notch (notch_at: at exactly s = 0 where Γ's origin is one, given as
+// a notch, or an exact contact there, docs/model.md §2's note): that finger has both
+// contacts, and form closure is the positive span of every contact's wrench (positive_span.hpp,
+// in double as this backend reads everything); none when no finger is at a notch.
+std::optional<GraspAnswer> notch_grasp(const Problem& problem, const Grasp& grasp) {
   bool any = false;
-  for (const FingerPosition& p : grasp) any = any || at_origin_notch(problem, p);
+  for (const FingerPosition& p : grasp) any = any || notch_at(problem, p);
   if (!any) return std::nullopt;
   std::vector<Wrench> wrenches;
   std::array<Vec2, 4> centres;
@@ -172,7 +172,7 @@ RegraspAnswer coarse_to_fine(std::int64_t n, Fails&& fails) {
   return RegraspAnswer::valid();
 }
 
-// Whether a finger of the stage stands exactly at the origin's notch (origin_notch_grasp).
+// Whether a finger of the stage stands exactly at the origin's notch (notch_grasp).
 bool stands_at_origin_notch(const Problem& problem, const Stage& stage) {
   for (const StageFinger& f : stage.fingers)
     if (!f.moves() && at_origin_notch(problem, f.start())) return true;
@@ -180,7 +180,7 @@ bool stands_at_origin_notch(const Problem& problem, const Stage& stage) {
 }
 
 // A stage with a finger standing exactly at the origin's notch: it has both contacts at every
-// sample, so each sample is decided as such a grasp is (origin_notch_grasp), in the same order.
+// sample, so each sample is decided as such a grasp is (notch_grasp), in the same order.
 template <class Parameter>
 RegraspAnswer sample_notch_stage(const Problem& problem, const Stage& stage, std::int64_t n, Parameter&& parameter) {
   Grasp g;
@@ -188,7 +188,7 @@ RegraspAnswer sample_notch_stage(const Problem& problem, const Stage& stage, std
   auto fails = [&](std::int64_t k) -> std::optional<RegraspAnswer> {
     for (int i = 0; i < 4; ++i)
       if (stage.fingers[i].moves()) g[i] = FingerParameter::make(parameter(i, k), "s");
-    const GraspAnswer a = *origin_notch_grasp(problem, g);
+    const GraspAnswer a = *notch_grasp(problem, g);
     if (a.verdict == Verdict::valid) return std::nullopt;
     Witness w = sample_witness(k, n, a.form_closure, -1, a.overlapping_pair);
     w.wrenches = a.wrenches;
@@ -288,7 +288,7 @@ double route_speed(const Problem& problem, const ContactRoute& route) {
 GraspAnswer SampledChecker::check_grasp(const Grasp& grasp) const {
   const Problem& problem = this->problem();
   if (!problem.polygon.is_convex())
-    if (auto at_notch = origin_notch_grasp(problem, grasp)) return *at_notch;
+    if (auto at_notch = notch_grasp(problem, grasp)) return *at_notch;
   std::array<FingerState, 4> f;
   for (int i = 0; i < 4; ++i) f[i] = approximate_state(problem, grasp[i]);
   return grasp_answer(f, problem.radius);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "regrasp/io/builtin_data.hpp"
+#include "regrasp/model/finger_state.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
@@ -114,6 +115,19 @@ Grasp grasp_from_json(const nlohmann::json& value, std::string_view what) {
   return g;
 }
 
+// "edge i" or "arc j": a feature a finger touches, as `explain` names it.
+static TouchFeature touch_feature_from_json(const nlohmann::json& value, const std::string& what) {
+  const std::string expected = ": expected \"edge i\" or \"arc j\" (i, j indices)";
+  if (!value.is_string()) throw InputError(what + expected);
+  const std::string& text = value.get_ref<const std::string&>();
+  const bool edge = text.rfind("edge ", 0) == 0;
+  if (!edge && text.rfind("arc ", 0) != 0) throw InputError(what + expected);
+  const std::string digits = text.substr(edge ? 5 : 4);
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(what + expected);
+  return {edge, static_cast<std::size_t>(std::stoul(digits))};
+}
+
 bool has_exact_contacts(const nlohmann::json& value) {
   if (!value.is_array()) return false;
   for (const auto& v : value)
@@ -144,11 +158,24 @@ Grasp grasp_from_json(const nlohmann::json& value, const Polygon& polygon, std::
       if (!d.is_array() || d.size() != 2) throw InputError(here + ".direction: expected [dx, dy]");
       g[i] = FingerPosition::at_vertex(polygon, integer("vertex"), rational_from_json(d[0], here + ".direction[0]"),
                                        rational_from_json(d[1], here + ".direction[1]"), here);
+    } else if (v.contains("notch") && v.size() == 1) {
+      const auto& f = v["notch"];
+      if (!f.is_array() || f.size() != 2)
+        throw InputError(here + ".notch: expected the two features that meet there, e.g. [\"edge 3\", \"arc 5\"]");
+      g[i] = FingerPosition::at_notch(polygon, touch_feature_from_json(f[0], here + ".notch[0]"),
+                                      touch_feature_from_json(f[1], here + ".notch[1]"), here);
     } else {
-      throw InputError(
-          here + ": an exact contact is {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}");
+      throw InputError(here +
+                       ": an exact contact is {\"edge\": i, \"lambda\": l}, {\"vertex\": j, \"direction\": [dx, dy]} "
+                       "or {\"notch\": [\"edge i\" or \"arc j\", the other feature]}");
     }
   }
+  return g;
+}
+
+Grasp grasp_from_json(const nlohmann::json& value, const Problem& problem, std::string_view what) {
+  Grasp g = grasp_from_json(value, problem.polygon, what);
+  require_on_locus(problem, g, what);
   return g;
 }
 
@@ -183,6 +210,9 @@ nlohmann::json grasp_to_json(const Grasp& g) {
         break;
       case FingerPosition::Kind::vertex:
         out.push_back({{"vertex", p.index()}, {"direction", {rational_to_json(p.dx()), rational_to_json(p.dy())}}});
+        break;
+      case FingerPosition::Kind::notch:
+        out.push_back({{"notch", {to_string(p.notch_features()[0]), to_string(p.notch_features()[1])}}});
         break;
     }
   }

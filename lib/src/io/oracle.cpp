@@ -98,8 +98,8 @@ RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among
     if (string_field(q, "interpolation", "shortest") != "shortest")
       throw InputError("interpolation: between exact contacts a finger moves the shorter way round (\"shortest\")");
   }
-  const Grasp from = grasp_from_json(required(q, "from"), problem.polygon, "from");
-  const Grasp to = grasp_from_json(required(q, "to"), problem.polygon, "to");
+  const Grasp from = grasp_from_json(required(q, "from"), problem, "from");
+  const Grasp to = grasp_from_json(required(q, "to"), problem, "to");
   const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
   const Interpolation interpolation =
       parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
@@ -187,7 +187,7 @@ json Oracle::answer_checked(const json& q, const std::string& query, const Bound
     if (!bound.motions->continuous()) out["sd"] = sd_;
   }
   if (query == "grasp")
-    add_grasp_answer_to_json(out, checker.check_grasp(grasp_from_json(required(q, "grasp"), problem.polygon, "grasp")));
+    add_grasp_answer_to_json(out, checker.check_grasp(grasp_from_json(required(q, "grasp"), problem, "grasp")));
   else if (query == "move")
     answer_move(q, *bound.motions, out);
   else
@@ -391,7 +391,7 @@ json Oracle::explain_grasp(const json& q, const json& plain) {
   const Checker& checker = *bound(q["polygon"], q["radius"]).checker;
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}, {"query", "grasp"}};
-  out.update(report_to_json(checker.explain_state(grasp_from_json(q["grasp"], problem.polygon, "grasp")), problem));
+  out.update(report_to_json(checker.explain_state(grasp_from_json(q["grasp"], problem, "grasp")), problem));
   answer.erase("id");
   answer.erase("backend");
   out["answer"] = std::move(answer);

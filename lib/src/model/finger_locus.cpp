@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -327,6 +328,25 @@ FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {
     if (std::fabs(cross(direction(before, true), direction(piece, false))) > 1e-7) locus.notches.push_back(k);
   }
   return locus;
+}
+
+std::string locus_miss(const std::vector<Vec2>& vertices, double r, Vec2 centre) {
+  const std::size_t n = vertices.size();
+  double nearest = std::numeric_limits<double>::infinity();
+  std::string what;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 a = vertices[k], e = vertices[(k + 1) % n] - a;
+    const double t = std::clamp(dot(centre - a, e) / dot(e, e), 0.0, 1.0);
+    const double d = norm(centre - (a + t * e));
+    if (d >= nearest) continue;
+    nearest = d;
+    // The foot at an end is the vertex there.
+    what = t <= 0   ? "vertex " + std::to_string(k)
+           : t >= 1 ? "vertex " + std::to_string((k + 1) % n)
+                    : "edge " + std::to_string(k);
+  }
+  if (nearest < r * (1 - 1e-9)) return "its disc would overlap " + what;
+  return "it lies in a pocket closed at this radius (its disc fits there but cannot get out)";
 }
 
 }  // namespace regrasp

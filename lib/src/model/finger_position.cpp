@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
+
+std::string to_string(const TouchFeature& f) { return (f.edge ? "edge " : "arc ") + std::to_string(f.index); }
 
 RationalPoint exact_edge_vector(const Polygon& p, std::size_t i) {
   const auto& a = p.exact_vertex(i);
@@ -53,6 +58,10 @@ FingerPosition FingerPosition::at_vertex(const Polygon& p, long vertex, Rational
                      " does not exist; the polygon has vertices 0-" + std::to_string(n - 1));
   if (sgn(dx) == 0 && sgn(dy) == 0) throw InputError(std::string(what) + ": direction (0, 0) has no direction");
   const std::size_t j = static_cast<std::size_t>(vertex);
+  if (!p.is_convex() &&
+      orientation(p.exact_vertex((j + n - 1) % n), p.exact_vertex(j), p.exact_vertex((j + 1) % n)) < 0)
+    throw InputError(std::string(what) + ": vertex " + std::to_string(j) +
+                     " is reflex; a finger never touches a reflex vertex alone (give the notch there, or an edge)");
   // Outward normals of the edges before and after v_j, unnormalised: (e_y, −e_x).
   const RationalPoint before = exact_edge_vector(p, (j + n - 1) % n), after = exact_edge_vector(p, j);
   const RationalPoint o_before{before.y, -before.x}, o_after{after.y, -after.x};
@@ -69,7 +78,27 @@ FingerPosition FingerPosition::at_vertex(const Polygon& p, long vertex, Rational
   return c;
 }
 
+FingerPosition FingerPosition::at_notch(const Polygon& p, TouchFeature a, TouchFeature b, std::string_view what) {
+  const std::string w(what);
+  if (p.is_convex())
+    throw InputError(w + ": a convex polygon's finger locus has no notch; give an edge or vertex contact");
+  const std::size_t n = p.size();
+  for (const TouchFeature& f : {a, b}) {
+    if (f.index >= n)
+      throw InputError(w + ": " + to_string(f) + " does not exist; the polygon has " + (f.edge ? "edges" : "vertices") +
+                       " 0-" + std::to_string(n - 1));
+    if (!f.edge && orientation(p.exact_vertex((f.index + n - 1) % n), p.exact_vertex(f.index),
+                               p.exact_vertex((f.index + 1) % n)) < 0)
+      throw InputError(w + ": vertex " + std::to_string(f.index) + " is reflex and has no arc on the finger locus");
+  }
+  if (a == b) throw InputError(w + ": a notch joins two different features, not " + to_string(a) + " twice");
+  FingerPosition c;
+  c.data_ = Notch{{a, b}};
+  return c;
+}
+
 RationalPoint exact_inward_normal(const Polygon& p, const FingerPosition& c) {
+  if (c.is_notch()) throw std::logic_error("exact_inward_normal: a notch has a normal per contact");
   if (c.kind() == FingerPosition::Kind::edge) {
     const RationalPoint e = exact_edge_vector(p, c.index());
     return {-e.y, e.x};
@@ -90,6 +119,7 @@ FingerPosition canonical_contact(const Polygon& p, const FingerPosition& c) {
 }
 
 RationalPoint exact_contact_point(const Polygon& p, const FingerPosition& c) {
+  if (c.is_notch()) throw std::logic_error("exact_contact_point: a notch has more than one contact");
   const auto& v = p.exact_vertex(c.index());
   if (c.kind() == FingerPosition::Kind::edge) {
     const RationalPoint e = exact_edge_vector(p, c.index());
@@ -114,12 +144,46 @@ bool same_position(const FingerPosition& a, const FingerPosition& b) {
     case FingerPosition::Kind::vertex:
       // Directions are equal as directions: parallel and pointing the same way.
       return a.index() == b.index() && a.dx() * b.dy() == a.dy() * b.dx() && sgn(a.dx() * b.dx() + a.dy() * b.dy()) > 0;
+    case FingerPosition::Kind::notch: {
+      const auto &x = a.notch_features(), &y = b.notch_features();
+      return (x[0] == y[0] && x[1] == y[1]) || (x[0] == y[1] && x[1] == y[0]);
+    }
   }
   return false;
 }
 
+std::size_t locus_notch(const FingerLocus& locus, const FingerPosition& notch, std::string_view what) {
+  const auto& f = notch.notch_features();
+  auto feature_of = [&](std::size_t piece) {
+    const LocusPiece& p = locus.pieces[piece];
+    return TouchFeature{p.kind == LocusPiece::Kind::segment, p.feature};
+  };
+  const std::size_t m = locus.pieces.size();
+  for (const auto& [before, after] : {std::pair{f[0], f[1]}, std::pair{f[1], f[0]}}) {
+    std::vector<std::size_t> found;
+    for (std::size_t k = 0; k < locus.notches.size(); ++k) {
+      const std::size_t piece = locus.notches[k];
+      if (feature_of((piece + m - 1) % m) == before && feature_of(piece) == after) found.push_back(k);
+    }
+    if (found.size() == 1) return found.front();
+    if (found.size() > 1)
+      throw InputError(std::string(what) + ": Γ has " + std::to_string(found.size()) + " notches from " +
+                       to_string(before) + " to " + to_string(after) + "; give the finger by an edge contact");
+  }
+  std::string listed;
+  for (std::size_t k = 0; k < locus.notches.size() && k < 6; ++k) {
+    const std::size_t piece = locus.notches[k];
+    listed += (k ? ", " : "") + to_string(feature_of((piece + m - 1) % m)) + " / " + to_string(feature_of(piece));
+  }
+  if (locus.notches.size() > 6) listed += ", …";
+  throw InputError(std::string(what) + ": the finger locus has no notch between " + to_string(f[0]) + " and " +
+                   to_string(f[1]) + " at this radius" +
+                   (listed.empty() ? std::string(" (it has none)") : " (its notches: " + listed + ")"));
+}
+
 double approximate_parameter(const OffsetBoundary& b, const FingerPosition& c) {
   if (c.is_parameter()) return c.parameter().value;
+  if (c.is_notch()) return notch_parameters(b.locus())[locus_notch(b.locus(), c, "notch")];
   const std::size_t n = b.vertices().size();
   double along;  // arc length from the start of S_i or A_j
   BoundaryFeature::Kind kind;

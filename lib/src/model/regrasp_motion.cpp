@@ -24,9 +24,12 @@ RegraspMotion make_motion(const Grasp& from, const Grasp& to, const Permutation&
       throw InputError(finger +
                        ": a regrasp between exact contacts needs every finger given exactly (or every "
                        "finger by parameter)");
-    m.fingers[i] = problem
-                       ? FingerTravel::between(a, b, interpolation, finger, problem->polygon, problem->squared_radius())
-                       : FingerTravel::between(a, b, interpolation, finger);
+    if (problem && contacts && !problem->polygon.is_convex())
+      m.fingers[i] = FingerTravel::on_locus(a, b, finger, *problem);
+    else
+      m.fingers[i] =
+          problem ? FingerTravel::between(a, b, interpolation, finger, problem->polygon, problem->squared_radius())
+                  : FingerTravel::between(a, b, interpolation, finger);
   }
   return m;
 }

@@ -24,8 +24,8 @@ struct StateReport {
     std::array<double, 3> wrench{};                       ///< (n_x, n_y, c × n)
     /// Certified enclosures (the backend's notation), empty where the backend has none.
     std::array<std::string, 2> contact_enclosure, normal_enclosure, centre_enclosure;
-    /// One of a finger's contacts where it has more than one (exactly at the origin's notch of a
-    /// simple polygon's Γ, docs/model.md §3): the feature it touches, the contact point, the unit
+    /// One of a finger's contacts where it has more than one (exactly at a notch of a simple
+    /// polygon's Γ, docs/model.md §3): the feature it touches, the contact point, the unit
     /// inward normal and the wrench; enclosures as above.
     struct Contact {
       bool on_arc = false;
@@ -51,5 +51,9 @@ struct StateReport {
 
 /// The report in double alone, from the model (approximate_state and the cofactor rule).
 StateReport approximate_report(const Problem& problem, const Grasp& grasp);
+
+/// The contacts of a finger at notch `notch` of Γ (an index into its notches), in double, the
+/// piece before the notch first.
+std::vector<StateReport::Finger::Contact> notch_report_contacts(const Problem& problem, std::size_t notch);
 
 }  // namespace regrasp

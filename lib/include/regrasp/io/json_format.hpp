@@ -13,6 +13,7 @@
 #include "regrasp/model/environment.hpp"
 #include "regrasp/model/grasp.hpp"
 #include "regrasp/model/placement.hpp"
+#include "regrasp/model/problem.hpp"
 #include "regrasp/model/rational.hpp"
 
 namespace regrasp {
@@ -47,6 +48,9 @@ Grasp grasp_from_json(const nlohmann::json& value, std::string_view what);
 /// Four fingers, each a parameter or an exact contact of `polygon`: {"edge": i, "lambda": λ}
 /// or {"vertex": j, "direction": [dx, dy]} (numbers or exact strings), in any mix.
 Grasp grasp_from_json(const nlohmann::json& value, const Polygon& polygon, std::string_view what);
+/// The same on `problem`: on a polygon that is not convex every exact contact is then on Γ and
+/// every notch one of Γ's (require_on_locus), or InputError names the finger and why.
+Grasp grasp_from_json(const nlohmann::json& value, const Problem& problem, std::string_view what);
 /// True iff some entry of a four-finger array is an object (an exact contact).
 bool has_exact_contacts(const nlohmann::json& value);
 

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "regrasp/model/vec2.hpp"
@@ -73,6 +74,11 @@ LocusState locus_state(const std::vector<Vec2>& vertices, double r, const Finger
 /// The finger exactly at notch `notch` (an index into locus.notches): both contacts, the
 /// previous piece's first.
 LocusState notch_state(const std::vector<Vec2>& vertices, double r, const FingerLocus& locus, std::size_t notch);
+
+/// Why a finger centred at `centre` is not on Γ, in words for an error message: "its disc would
+/// overlap edge k" (or "vertex k", the polygon's point nearest the centre, closer than r), else
+/// "it lies in a pocket closed at this radius" (its disc fits there but cannot get out).
+std::string locus_miss(const std::vector<Vec2>& vertices, double r, Vec2 centre);
 
 /// Where each notch is, as a finger parameter (its arc length from Γ's origin over L), in the
 /// order of locus.notches.

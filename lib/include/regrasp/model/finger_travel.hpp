@@ -11,6 +11,8 @@
 
 namespace regrasp {
 
+struct Problem;
+
 /// The exact signed change δ of a finger moving from a to b (both in [0,1)).
 Rational signed_travel(const Rational& a, const Rational& b, Interpolation interpolation);
 
@@ -36,6 +38,13 @@ struct FingerTravel {
   /// `between` takes them. Throws InputError naming `what` as `between` and contact_route do.
   static FingerTravel between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
                               std::string_view what, const Polygon& polygon, const Rational& squared_radius);
+  /// Between exact contacts on a polygon that is not convex (docs/model.md §6, "on a simple
+  /// polygon"): the finger stands, or moves within one piece of the finger locus Γ — along its
+  /// edge (λ affine) or turning on its vertex's arc (one leg) — which is the shorter way round
+  /// there. Throws InputError naming `what` when a contact is not on Γ, is a notch, or the two
+  /// are on different pieces (a route through a junction or a notch is not decided yet).
+  static FingerTravel on_locus(const FingerPosition& a, const FingerPosition& b, std::string_view what,
+                               const Problem& problem);
   static FingerTravel standing(const FingerPosition& at) { return {at, at, Rational(0), 0.0, nullptr}; }
   bool moves() const { return sgn(delta) != 0; }
   /// Between parameters or between exact contacts.
