@@ -56,9 +56,7 @@ int clearance_sign(const Problem& problem, const FingerPosition& c, const TouchF
 
 TouchFeature touched(const CertifiedBoundary::Feature& f) { return {f.segment, f.vertex}; }
 
-std::string feature_text(const TouchFeature& f) {
-  return (f.edge ? "edge " : "vertex ") + std::to_string(f.index);
-}
+std::string feature_text(const TouchFeature& f) { return (f.edge ? "edge " : "vertex ") + std::to_string(f.index); }
 
 // The double centre of an edge or vertex contact, for naming what it would overlap.
 Vec2 approximate_centre(const Problem& problem, const FingerPosition& c) {
@@ -113,6 +111,19 @@ std::optional<ContactPlace> try_place(const Problem& problem, const CertifiedBou
 }
 
 }  // namespace
+
+Ball locus_position(const Problem& problem, const CertifiedBoundary& b, const FingerPosition& given,
+                    std::size_t feature) {
+  const slong prec = b.precision();
+  const FingerPosition c = canonical_contact(problem.polygon, given);
+  const CertifiedBoundary::Feature& f = b.features()[feature];
+  Ball scale = b.radius();
+  if (f.segment) {
+    const RationalPoint e = exact_edge_vector(problem.polygon, f.vertex);
+    scale = sqrt(Ball::of(e.x * e.x + e.y * e.y, prec), prec);
+  }
+  return add(f.start, mul(sub(position_along(problem, c, prec), f.from, prec), scale, prec), prec);
+}
 
 FingerEnclosure contact_enclosure(const Problem& problem, const CertifiedBoundary& b, const FingerPosition& c) {
   const slong prec = b.precision();

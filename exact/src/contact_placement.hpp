@@ -32,6 +32,11 @@ struct ContactPlace {
 ContactPlace place_contact(const ProblemGeometry& geometry, const FingerPosition& contact, std::string_view what,
                            const ExactOptions& options);
 
+/// Where an edge or vertex contact on certified feature `feature` (its place) lies on Γ: its arc
+/// length from Γ's origin, at b's precision.
+Ball locus_position(const Problem& problem, const CertifiedBoundary& b, const FingerPosition& contact,
+                    std::size_t feature);
+
 /// An edge or vertex contact's enclosures at `b`'s precision, in its frame (relative to
 /// b.origin()): the rational contact point, the unit inward normal and the centre through one
 /// square root each.

@@ -279,10 +279,13 @@ Grasp canonical(const Problem& problem, Grasp g) {
 namespace {
 
 // On a polygon that is not convex: every finger of the stage on Γ, none exactly at a notch, and a
-// moving one within one piece (the motion's own rule, checked in double when it was made;
-// here exactly, at both ends). On one piece of Γ a finger touches at its one contact and its
-// disc meets the polygon nowhere else, so the convex polygon's decision below holds as it is.
-void require_one_piece(const ProblemGeometry& geometry, const Stage& stage, const ExactOptions& options) {
+// moving one within one piece or along pieces that meet at smooth junctions only, the shorter
+// way round (the motion's own rules, checked in double when it was made; here exactly). There a
+// finger touches at its one contact and its disc meets the polygon nowhere else, so the convex
+// polygon's decision below holds as it is.
+void require_on_locus(const ProblemGeometry& geometry, const Stage& stage, const ExactOptions& options) {
+  const CertifiedBoundary& source = geometry.source();
+  const std::size_t count = source.features().size();
   for (int i = 0; i < 4; ++i) {
     const StageFinger& f = stage.fingers[i];
     const std::string what = "finger " + std::to_string(i);
@@ -292,24 +295,33 @@ void require_one_piece(const ProblemGeometry& geometry, const Stage& stage, cons
       throw InputError(what +
                        ": a finger exactly at a notch in a regrasp between exact contacts is not decided "
                        "yet; give the regrasp by parameters");
-    // A turn on a vertex's arc may end at a smooth junction, which is also the end of the
-    // next segment's piece (an edge contact at λ = 0 or 1): one piece all the same.
-    const std::size_t count = geometry.source().features().size();
-    const std::size_t later = (a.feature + 1) % count == b.feature ? b.feature : a.feature;
-    const bool adjacent = (a.feature + 1) % count == b.feature || (b.feature + 1) % count == a.feature;
-    const bool smooth = adjacent && f.travel->route && !geometry.source().features()[later].notch;
-    if (a.feature != b.feature && !smooth)
-      throw InputError(what +
-                       ": its contacts are on two pieces of the finger locus; a route between them is not "
-                       "decided yet");
+    if (a.feature == b.feature) continue;
+    if (!f.travel->route) throw InputError(what + ": its contacts are on two pieces of the finger locus");
+    const bool ccw = f.travel->route->counter_clockwise;
+    const std::size_t first = ccw ? a.feature : b.feature, last = ccw ? b.feature : a.feature;
+    for (std::size_t k = (first + 1) % count;; k = (k + 1) % count) {
+      if (source.features()[k].notch)
+        throw InputError(what +
+                         ": its route passes a notch of the finger locus; routes through notches are not "
+                         "decided yet");
+      if (k == last) break;
+    }
+    // The shorter way: twice the route's length less L certainly negative.
+    const Problem& problem = geometry.problem();
+    const slong prec = source.precision();
+    const Ball sa = locus_position(problem, source, ccw ? f.start() : f.end(), first);
+    const Ball sb = locus_position(problem, source, ccw ? f.end() : f.start(), last);
+    Ball length = sub(sb, sa, prec);
+    if (last < first) length = add(length, source.length(), prec);
+    if (!sub(mul(Ball(2), length, prec), source.length(), prec).negative())
+      throw InputError(what + ": its route could not be shown the shorter way round the finger locus");
   }
 }
-
 }  // namespace
 
 RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   const Problem& problem = this->problem();
-  if (!problem.polygon.is_convex()) require_one_piece(geometry(), stage, options_);
+  if (!problem.polygon.is_convex()) require_on_locus(geometry(), stage, options_);
   // A finger on a route passes its legs in equal shares of the stage, leg k during
   // [k/m, (k+1)/m]: the pieces are cut at every routed mover's junctions, so that on each one
   // every finger stays on one feature (any other stage is one piece).

@@ -197,4 +197,14 @@ ContactRoute contact_route(const Polygon& p, const Rational& squared_radius, con
   return route;
 }
 
+ContactRoute contact_route_way(const Polygon& p, const FingerPosition& a0, const FingerPosition& b0,
+                               bool counter_clockwise) {
+  const FingerPosition a = canonical_contact(p, a0), b = canonical_contact(p, b0);
+  ContactRoute route;
+  route.polygon = &p;
+  route.counter_clockwise = counter_clockwise;
+  route.legs = counter_clockwise ? counter_clockwise_legs(p, a, b) : reversed(counter_clockwise_legs(p, b, a));
+  return route;
+}
+
 }  // namespace regrasp

@@ -95,34 +95,26 @@ std::optional<RationalPoint> direction_on_arc(const Polygon& p, std::size_t j, c
   return std::nullopt;
 }
 
-}  // namespace
-
-FingerTravel FingerTravel::on_locus(const FingerPosition& a, const FingerPosition& b, std::string_view what,
-                                    const Problem& problem) {
-  const std::string w(what);
-  if (notch_at(problem, a) || notch_at(problem, b))
-    throw InputError(w +
-                     ": a finger at a notch in a regrasp between exact contacts is not decided yet; give the "
-                     "regrasp by parameters");
+// A finger whose contacts are on one piece of Γ: along its edge (λ affine) or one leg turning on
+// its vertex's arc, the way the direction turns by less than π (the piece's own); none when they
+// are on no common piece.
+std::optional<FingerTravel> within_one_piece(const Problem& problem, const FingerPosition& a, const FingerPosition& b,
+                                             const FingerPosition& ca, const FingerPosition& cb,
+                                             std::string_view what) {
   const Polygon& p = problem.polygon;
-  const FingerPosition ca = canonical_contact(p, a), cb = canonical_contact(p, b);
-  if (same_position(ca, cb)) return {a, b, Rational(0), 0.0, nullptr};
   // The one feature both lie on: their edge, or the arc of a vertex contact.
   bool arc = false;
   std::size_t index = 0;
   std::optional<RationalPoint> da, db;
-  if (ca.kind() == FingerPosition::Kind::edge && cb.kind() == FingerPosition::Kind::edge && ca.index() == cb.index()) {
+  if (ca.kind() == FingerPosition::Kind::edge && cb.kind() == FingerPosition::Kind::edge) {
+    if (ca.index() != cb.index()) return std::nullopt;
     index = ca.index();
   } else {
     arc = true;
     index = (ca.kind() == FingerPosition::Kind::vertex ? ca : cb).index();
     da = direction_on_arc(p, index, ca), db = direction_on_arc(p, index, cb);
+    if (!da || !db) return std::nullopt;
   }
-  const std::string apart = w +
-                            ": between exact contacts on a polygon that is not convex a finger stands or moves "
-                            "within one piece of the finger locus (routes through junctions and notches are not "
-                            "decided yet); give the regrasp by parameters";
-  if (arc && (!da || !db)) throw InputError(apart);
   const BoundaryFeature::Kind kind = arc ? BoundaryFeature::Kind::arc : BoundaryFeature::Kind::segment;
   std::size_t piece_a = 0, piece_b = 0;
   try {
@@ -131,17 +123,67 @@ FingerTravel FingerTravel::on_locus(const FingerPosition& a, const FingerPositio
     piece_b =
         problem.boundary.feature_of(kind, index, along_feature(problem, arc, index, cb, db.value_or(RationalPoint{})));
   } catch (const InputError& e) {
-    throw InputError(w + ": " + e.what());
+    throw InputError(std::string(what) + ": " + e.what());
   }
-  if (piece_a != piece_b) throw InputError(apart);
-  if (!arc) return between(ca, cb, Interpolation::shortest, what);
-  // One arc leg, the way the direction turns by less than π (the piece's own).
+  if (piece_a != piece_b) return std::nullopt;
+  if (!arc) return FingerTravel::between(ca, cb, Interpolation::shortest, what);
   auto route = std::make_shared<ContactRoute>();
   route->polygon = &p;
   route->counter_clockwise = sgn(da->x * db->y - da->y * db->x) > 0;
   route->legs.push_back({true, index, Rational(0), Rational(0), *da, *db});
   const int sign = route->counter_clockwise ? 1 : -1;
+  return FingerTravel{a, b, Rational(sign), static_cast<double>(sign), std::move(route)};
+}
+
+// A finger whose contacts are on two pieces of Γ: the shorter way round Γ (its double lengths,
+// refused within 10^-9 of a tie), legs on the pieces it passes, which must meet at smooth
+// junctions (a notch on the way is refused: not decided yet).
+FingerTravel around_locus(const Problem& problem, const FingerPosition& a, const FingerPosition& b,
+                          std::string_view what) {
+  const std::string w(what);
+  const OffsetBoundary& boundary = problem.boundary;
+  double sa = 0, sb = 0;
+  try {
+    sa = approximate_parameter(boundary, a), sb = approximate_parameter(boundary, b);
+  } catch (const InputError& e) {
+    throw InputError(w + ": " + e.what());
+  }
+  double d = sb - sa;
+  if (d < 0) d += 1;
+  if (std::fabs(d - 0.5) <= 1e-9)
+    throw InputError(w +
+                     ": the two ways round the finger locus between these contacts are too close in length to "
+                     "choose the shorter");
+  const bool ccw = d < 0.5;
+  // The junctions passed: counter-clockwise the starts of the pieces after a's up to b's;
+  // clockwise those after b's up to a's.
+  const std::size_t m = boundary.features().size();
+  const std::size_t pa = boundary.feature_at(sa), pb = boundary.feature_at(sb);
+  const std::size_t first = ccw ? pa : pb, last = ccw ? pb : pa;
+  for (std::size_t k = (first + 1) % m, passed = 0; passed < m; k = (k + 1) % m, ++passed) {
+    if (boundary.features()[k].notch)
+      throw InputError(w +
+                       ": the shorter way round the finger locus between these contacts passes a notch; "
+                       "routes through notches are not decided yet: give the regrasp by parameters");
+    if (k == last) break;
+  }
+  auto route = std::make_shared<const ContactRoute>(contact_route_way(problem.polygon, a, b, ccw));
+  const int sign = ccw ? 1 : -1;
   return {a, b, Rational(sign), static_cast<double>(sign), std::move(route)};
+}
+
+}  // namespace
+
+FingerTravel FingerTravel::on_locus(const FingerPosition& a, const FingerPosition& b, std::string_view what,
+                                    const Problem& problem) {
+  if (notch_at(problem, a) || notch_at(problem, b))
+    throw InputError(std::string(what) +
+                     ": a finger at a notch in a regrasp between exact contacts is not decided yet; give the "
+                     "regrasp by parameters");
+  const FingerPosition ca = canonical_contact(problem.polygon, a), cb = canonical_contact(problem.polygon, b);
+  if (same_position(ca, cb)) return {a, b, Rational(0), 0.0, nullptr};
+  if (auto within = within_one_piece(problem, a, b, ca, cb, what)) return *within;
+  return around_locus(problem, a, b, what);
 }
 
 FingerPosition FingerTravel::at(const Rational& t) const {

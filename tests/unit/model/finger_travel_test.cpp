@@ -3,6 +3,8 @@
 
 #include "model_fixtures.hpp"
 #include "regrasp/model/finger_travel.hpp"
+#include "regrasp/model/input_error.hpp"
+#include "regrasp/model/problem.hpp"
 
 namespace regrasp {
 namespace {
@@ -52,6 +54,50 @@ TEST(FingerParameter, OutsideTheUnitIntervalIsAnErrorNotWrapped) {
   // The largest rational below 1 whose double rounds to 1 still gives a double below 1.
   const FingerParameter p = test::param("99999999999999999999/100000000000000000000");
   EXPECT_LT(p.value, 1.0);
+}
+
+// On the L (0,0) (4,0) (4,1) (1,1) (1,3) (0,3) at r = 1/5 (docs/model.md §6 on a simple
+// polygon): Γ has one notch, at the reflex corner (1, 1); elsewhere its pieces meet smoothly, and
+// a finger between exact contacts follows them the shorter way round.
+class LocusTravel : public ::testing::Test {
+ protected:
+  Problem p = test::problem_with_radius(
+      Polygon(test::points({{"0", "0"}, {"4", "0"}, {"4", "1"}, {"1", "1"}, {"1", "3"}, {"0", "3"}})), "1/5");
+  FingerTravel travel(const FingerPosition& a, const FingerPosition& b) {
+    return FingerTravel::on_locus(a, b, "finger", p);
+  }
+};
+
+TEST_F(LocusTravel, AFingerFollowsThePiecesOfGammaRoundAConvexCorner) {
+  // From (4, 1/8) on the right side down to its start and round vertex 1 (4, 0) to the
+  // direction (2, −1): clockwise, two legs — λ from 1/8 to 0 on edge 1, then the arc from o_1 =
+  // (1, 0) (unnormalised (1, 0)) to (2, −1).
+  const FingerTravel t = travel(test::edge_contact(p.polygon, 1, "1/8"), test::vertex_contact(p.polygon, 1, 2, -1));
+  ASSERT_TRUE(t.route);
+  EXPECT_FALSE(t.route->counter_clockwise);
+  ASSERT_EQ(t.route->legs.size(), 2u);
+  EXPECT_FALSE(t.route->legs[0].arc);
+  EXPECT_EQ(t.route->legs[0].index, 1u);
+  EXPECT_EQ(t.route->legs[0].lambda0, q("1/8"));
+  EXPECT_EQ(t.route->legs[0].lambda1, q("0"));
+  EXPECT_TRUE(t.route->legs[1].arc);
+  EXPECT_EQ(t.route->legs[1].index, 1u);
+  EXPECT_EQ(t.route->legs[1].d1, (RationalPoint{q("2"), q("-1")}));
+  EXPECT_EQ(sgn(t.route->legs[1].d0.x), 1);
+  EXPECT_EQ(sgn(t.route->legs[1].d0.y), 0);
+  // Half-way, at t = 1/2, the finger is at the corner's junction: edge 1 at λ = 0.
+  EXPECT_TRUE(same_position(canonical_contact(p.polygon, t.at(q("1/2"))), test::edge_contact(p.polygon, 1, "0")));
+  // Along the foot's top (edge 2) and within it: λ affine, no route.
+  EXPECT_FALSE(travel(test::edge_contact(p.polygon, 2, "1/8"), test::edge_contact(p.polygon, 2, "7/8")).route);
+}
+
+TEST_F(LocusTravel, AWayThroughTheNotchAndAFingerAtItAreRefusedForNow) {
+  // Edge 2 at λ = 1/2 to edge 3 at λ = 1/2: the shorter way (1.3 + 1 against the rest, 12 or
+  // so) passes the notch.
+  EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 3, "1/2")), InputError);
+  EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 2, "14/15")), InputError);
+  // Past the notch a contact is off Γ.
+  EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 2, "19/20")), InputError);
 }
 
 }  // namespace

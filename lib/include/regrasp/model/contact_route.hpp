@@ -46,4 +46,10 @@ struct ContactRoute {
 ContactRoute contact_route(const Polygon& p, const Rational& squared_radius, const FingerPosition& a,
                            const FingerPosition& b, std::string_view what);
 
+/// The route from `a` to `b` the given way round, without comparing lengths: on a simple
+/// polygon, where the way is chosen on its finger locus Γ (FingerTravel::on_locus) and the legs
+/// are the pieces of Γ it passes — the polygon's features in turn, as long as it meets no notch.
+ContactRoute contact_route_way(const Polygon& p, const FingerPosition& a, const FingerPosition& b,
+                               bool counter_clockwise);
+
 }  // namespace regrasp
