@@ -3,8 +3,11 @@
 #include "certified_locus.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
+#include "interval_filter.hpp"
 #include "regrasp/model/obstacle_index.hpp"
 
 namespace regrasp::exact {
@@ -80,8 +83,22 @@ TouchedFeature feature_of(const LocusPiece& p) { return {p.kind == LocusPiece::K
 
 // The ends of piece k and k − 1 where they meet: at a notch, the certified isolated corner of the
 // two features; else a smooth junction S_i → A_{i+1} (λ = 1, φ = 0) or A_j → S_j (φ = β_j, λ = 0).
+// The edges' boxes widened by w (r and a margin that covers the doubles' distance from the exact
+// vertices and the proposal's from the true points), indexed: an edge whose box misses a point's
+// (or a piece's) is farther than r from it.
+ObstacleIndex widened_edges(const LocusBalls& g, double w) {
+  std::vector<std::array<double, 4>> boxes;
+  for (std::size_t i = 0; i < g.n; ++i) {
+    const double ax = g.vertex[i].x.mid(), ay = g.vertex[i].y.mid();
+    const double bx = g.vertex[(i + 1) % g.n].x.mid(), by = g.vertex[(i + 1) % g.n].y.mid();
+    boxes.push_back({std::min(ax, bx) - w, std::min(ay, by) - w, std::max(ax, bx) + w, std::max(ay, by) + w});
+  }
+  return ObstacleIndex(boxes);
+}
+
 std::string certify_junction(const LocusBalls& g, const Polygon& polygon, const Rational& squared_radius,
-                             const FingerLocus& proposed, std::size_t k, std::vector<CertifiedPiece>& pieces) {
+                             const FingerLocus& proposed, std::size_t k, std::vector<CertifiedPiece>& pieces,
+                             const ObstacleIndex& edges) {
   const std::size_t count = pieces.size(), before = (k + count - 1) % count;
   CertifiedPiece &prev = pieces[before], &cur = pieces[k];
   const std::string where = "the junction of pieces " + std::to_string(before) + " and " + std::to_string(k);
@@ -89,7 +106,9 @@ std::string certify_junction(const LocusBalls& g, const Polygon& polygon, const 
     const auto c = junction_centre(polygon.exact_vertices(), squared_radius, prev.feature, cur.feature,
                                    proposed.pieces[k].start, g.prec);
     if (!c) return where + ": the two features' offsets touch, or do not meet";
-    if (!notch_is_isolated(polygon.exact_vertices(), squared_radius, *c, {prev.feature, cur.feature}, g.prec))
+    const double x = c->x.mid(), y = c->y.mid();
+    const std::vector<int> near = edges.meeting({x, y, x, y});
+    if (!notch_is_isolated(polygon.exact_vertices(), squared_radius, *c, {prev.feature, cur.feature}, g.prec, &near))
       return where + ": a third feature may be r away (a mouth exactly 2r wide?)";
     prev.to = g.parameter(prev.feature, *c);
     cur.from = g.parameter(cur.feature, *c);
@@ -140,6 +159,56 @@ bool leaves_the_touch(const LocusBalls& g, const CertifiedPiece& piece, std::siz
 
 constexpr int kMaxDepth = 48;
 
+// The polygon's vertices, edge vectors, edge lengths, unit outward normals and r in double
+// intervals (CGAL's Interval_nt, rounding upward), enclosing the balls of one LocusBalls: a first
+// test of a segment piece's clearance that settles most edges without ball arithmetic (a piece
+// of a long edge may have thousands within its box). Arcs take the balls alone (their points need
+// sines and cosines, which the intervals lack).
+struct IntervalEdges {
+  using Point = std::array<Interval, 2>;
+  std::vector<Point> vertex, edge, outward;
+  std::vector<Interval> edge_length;
+  Interval r;
+
+  explicit IntervalEdges(const LocusBalls& g) : r(of(g.r)) {
+    for (std::size_t i = 0; i < g.n; ++i) {
+      vertex.push_back(of(g.vertex[i]));
+      edge.push_back(of(g.edge[i]));
+      outward.push_back(of(g.outward[i]));
+      edge_length.push_back(of(g.edge_length[i]));
+    }
+  }
+  static Interval of(const Ball& b) { return Interval(b.lower(), b.upper()); }
+  static Point of(const BallPoint& p) { return {of(p.x), of(p.y)}; }
+
+  // A lower bound of the squared distance from q to edge k (squared_distance_below's rule).
+  Interval squared_distance_below(const Point& q, std::size_t k) const {
+    const Point& a = vertex[k];
+    const Point& d = edge[k];
+    const Point f{q[0] - a[0], q[1] - a[1]};
+    const Interval d2 = d[0] * d[0] + d[1] * d[1], along = f[0] * d[0] + f[1] * d[1];
+    const bool before = along.sup()<0, after = (along - d2).inf()> 0;
+    if (before || after) {
+      const Point& end = before ? a : vertex[(k + 1) % vertex.size()];
+      const Interval ex = q[0] - end[0], ey = q[1] - end[1];
+      return ex * ex + ey * ey;
+    }
+    const Interval c = f[0] * d[1] - f[1] * d[0];
+    return c * c / d2;
+  }
+
+  // Every point of segment piece i's range [x0, x1] certainly farther than r from edge k, by
+  // the disc about its midpoint (disc_clears), halving the range up to `depth` times.
+  bool clears(std::size_t i, std::size_t k, const Interval& x0, const Interval& x1, int depth) const {
+    const Interval mid = (x0 + x1) / 2, half = (x1 - x0) / 2 * edge_length[i];
+    const Point c{vertex[i][0] + mid * edge[i][0] + r * outward[i][0],
+                  vertex[i][1] + mid * edge[i][1] + r * outward[i][1]};
+    const Interval reach = half + r;
+    if (reach.inf() >= 0 && squared_distance_below(c, k).inf() > (reach * reach).sup()) return true;
+    return depth > 0 && clears(i, k, x0, mid, depth - 1) && clears(i, k, mid, x1, depth - 1);
+  }
+};
+
 // Every point of the piece's range [x0, x1] is farther than r from edge k, but at a notch end
 // where k is touched (`at_start`, `at_end`: the other feature there, or null).
 bool clears_edge(const LocusBalls& g, const CertifiedPiece& piece, std::size_t k, const Ball& x0, const Ball& x1,
@@ -166,15 +235,9 @@ bool own_edge(const LocusBalls& g, const TouchedFeature& f, std::size_t k) {
 // the piece's are skipped (`margin` covers the double proposal's distance from the true ends).
 std::string certify_clearance(const LocusBalls& g, const FingerLocus& proposed,
                               const std::vector<CertifiedPiece>& pieces, double r, double margin) {
-  std::vector<std::array<double, 4>> boxes;
   const std::size_t n = g.n;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double w = r + margin;
-    const double ax = g.vertex[i].x.mid(), ay = g.vertex[i].y.mid();
-    const double bx = g.vertex[(i + 1) % n].x.mid(), by = g.vertex[(i + 1) % n].y.mid();
-    boxes.push_back({std::min(ax, bx) - w, std::min(ay, by) - w, std::max(ax, bx) + w, std::max(ay, by) + w});
-  }
-  const ObstacleIndex index(boxes);
+  const ObstacleIndex index = widened_edges(g, r + margin);
+  const IntervalEdges fast(g);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const CertifiedPiece& piece = pieces[k];
     const LocusPiece& p = proposed.pieces[k];
@@ -193,6 +256,11 @@ std::string certify_clearance(const LocusBalls& g, const FingerLocus& proposed,
       if (own_edge(g, piece.feature, edge)) continue;
       const TouchedFeature* at_start = before && touches(*before, edge, n) ? before : nullptr;
       const TouchedFeature* at_end = after && touches(*after, edge, n) ? after : nullptr;
+      if (piece.feature.edge && !at_start && !at_end) {
+        CGAL::Protect_FPU_rounding<true> upward;
+        if (fast.clears(piece.feature.index, edge, IntervalEdges::of(piece.from), IntervalEdges::of(piece.to), 12))
+          continue;
+      }
       if (!clears_edge(g, piece, edge, piece.from, piece.to, at_start, at_end, 0))
         return "piece " + std::to_string(k) + " may come nearer than r to edge " + std::to_string(edge);
     }
@@ -260,8 +328,9 @@ LocusCertification certify_locus(const Polygon& polygon, const Rational& squared
   double size = g.r.upper();
   for (const BallPoint& v : g.vertex) size = std::max({size, std::fabs(v.x.mid()), std::fabs(v.y.mid())});
   const double margin = 1e-5 * size;
+  const ObstacleIndex edges = widened_edges(g, g.r.upper() + margin);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
-    std::string failure = certify_junction(g, polygon, squared_radius, proposed, k, pieces);
+    std::string failure = certify_junction(g, polygon, squared_radius, proposed, k, pieces, edges);
     if (!failure.empty()) return {std::nullopt, failure};
     const Vec2 at = proposed.pieces[k].start;
     if (std::hypot(pieces[k].start.x.mid() - at.x, pieces[k].start.y.mid() - at.y) > margin / 2)

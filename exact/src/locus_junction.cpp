@@ -105,7 +105,8 @@ Ball squared_distance_below(const BallPoint& q, const BallPoint& a, const BallPo
 }
 
 bool notch_is_isolated(const std::vector<RationalPoint>& vertices, const Rational& squared_radius,
-                       const BallPoint& centre, const std::array<TouchedFeature, 2>& touched, slong prec) {
+                       const BallPoint& centre, const std::array<TouchedFeature, 2>& touched, slong prec,
+                       const std::vector<int>* candidates) {
   const std::size_t n = vertices.size();
   auto touches = [&](std::size_t edge) {
     for (const TouchedFeature& f : touched)
@@ -113,7 +114,13 @@ bool notch_is_isolated(const std::vector<RationalPoint>& vertices, const Rationa
     return false;
   };
   const Ball r2 = Ball::of(squared_radius, prec);
-  for (std::size_t i = 0; i < n; ++i) {
+  std::vector<int> every;
+  if (!candidates) {
+    for (std::size_t i = 0; i < n; ++i) every.push_back(static_cast<int>(i));
+    candidates = &every;
+  }
+  for (const int e : *candidates) {
+    const auto i = static_cast<std::size_t>(e);
     if (touches(i)) continue;
     const Ball d2 =
         squared_distance_below(centre, vertex(vertices, i, prec), vertex(vertices, (i + 1) % n, prec), prec);

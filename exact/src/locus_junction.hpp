@@ -34,8 +34,11 @@ std::optional<BallPoint> junction_centre(const std::vector<RationalPoint>& verti
 /// with exactly those contacts (proofs/finger_locus.md, 3). False where some edge may be exactly
 /// r away — three features at r at once, as at the floor of a pocket exactly 2r wide — or the
 /// enclosures are too wide to tell.
+/// `candidates`, if given, are the only edges that can come within r of the centre (the caller's
+/// culling, as by boxes widened by more than r); else every edge is tried.
 bool notch_is_isolated(const std::vector<RationalPoint>& vertices, const Rational& squared_radius,
-                       const BallPoint& centre, const std::array<TouchedFeature, 2>& touched, slong prec);
+                       const BallPoint& centre, const std::array<TouchedFeature, 2>& touched, slong prec,
+                       const std::vector<int>* candidates = nullptr);
 
 /// A lower bound of the squared distance from q to the segment ab: the squared distance to the
 /// line where the foot may fall inside, else the nearer end's (an enclosure of the true one).

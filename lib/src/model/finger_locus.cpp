@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/model/obstacle_index.hpp"
@@ -34,10 +35,10 @@ struct LocusGeometry {
   bool convex(std::size_t j) const { return cross(edge(j + v.size() - 1), edge(j)) > 0; }
 };
 
-double segment_distance(Vec2 q, Vec2 a, Vec2 b) {
+double squared_segment_distance(Vec2 q, Vec2 a, Vec2 b) {
   const Vec2 d = b - a;
   const double u = std::clamp(dot(q - a, d) / squared_norm(d), 0.0, 1.0);
-  return norm(q - (a + u * d));
+  return squared_norm(q - (a + u * d));
 }
 
 // The edges whose widened boxes meet the box of corners lo and hi.
@@ -51,8 +52,10 @@ std::vector<int> edges_near(const LocusGeometry& p, Vec2 lo, Vec2 hi) {
 // boundary point, so the segment from its contact to q, which leaves P at the contact (on the
 // outer side of an edge, or in a convex vertex's normal cone), stays outside.
 bool free_centre(const LocusGeometry& p, Vec2 q, const std::vector<int>& near) {
+  // Squared, without a square root per edge (r − tol > 0: the tolerance is far below r).
+  const double least = (p.r - p.tol) * (p.r - p.tol);
   for (const int i : near)
-    if (segment_distance(q, p.at(static_cast<std::size_t>(i)), p.at(static_cast<std::size_t>(i) + 1)) < p.r - p.tol)
+    if (squared_segment_distance(q, p.at(static_cast<std::size_t>(i)), p.at(static_cast<std::size_t>(i) + 1)) < least)
       return false;
   return true;
 }
@@ -92,6 +95,35 @@ void arc_circle_meets(Vec2 o, double r, Vec2 c, std::vector<double>& out) {
 // The free parts of one candidate piece (an offset segment or a convex vertex's arc): its
 // parameter range cut where it meets another edge's capsule boundary, each part kept when its
 // middle is a free centre.
+// Where along a segment candidate an edge can be nearer than r: between `lo` and `hi`.
+struct Reach {
+  double lo, hi;
+  int edge;
+};
+
+// The edges whose reach holds a point, for points taken in increasing order: a sweep over the
+// reaches sorted by their lower ends, the ones passed dropped.
+class NearSweep {
+ public:
+  explicit NearSweep(std::vector<Reach> reaches) : reaches_(std::move(reaches)) {
+    std::sort(reaches_.begin(), reaches_.end(), [](const Reach& a, const Reach& b) { return a.lo < b.lo; });
+  }
+  // The edges whose reach holds u (u no less than at the previous call).
+  const std::vector<int>& near_at(double u) {
+    while (next_ < reaches_.size() && reaches_[next_].lo <= u) active_.push_back(reaches_[next_++]);
+    active_.erase(std::remove_if(active_.begin(), active_.end(), [&](const Reach& r) { return r.hi < u; }),
+                  active_.end());
+    edges_.clear();
+    for (const Reach& r : active_) edges_.push_back(r.edge);
+    return edges_;
+  }
+
+ private:
+  std::vector<Reach> reaches_, active_;
+  std::size_t next_ = 0;
+  std::vector<int> edges_;
+};
+
 std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate) {
   std::vector<double> cuts{candidate.from, candidate.to};
   // Only the edges near the candidate can cut it: its box (an arc's, its whole circle's).
@@ -103,6 +135,11 @@ std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate)
   const Vec2 hi{std::max(c.x, c.x + e.x) + shift.x + reach, std::max(c.y, c.y + e.y) + shift.y + reach};
   // They are also all the edges that can be nearer than r to a point of it.
   const std::vector<int> near_edges = edges_near(p, lo, hi);
+  // On a segment, where each near edge can be closer than r: between the least and the greatest
+  // of its crossings (the capsule about the edge is convex, and its boundary's crossings are
+  // among them); a part's midpoint is tested against those edges alone (near_at), which keeps
+  // a long edge with thousands of neighbours from being quadratic.
+  std::vector<Reach> reaches;
   for (const int near : near_edges) {
     const std::size_t k = static_cast<std::size_t>(near);
     const Vec2 a = p.at(k), b = p.at(k + 1), n = p.outward(k);
@@ -114,6 +151,8 @@ std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate)
       line_meets(s, d, a - p.r * n, n, at);
       circle_meets(s, d, a, p.r, at);
       circle_meets(s, d, b, p.r, at);
+      if (!at.empty())
+        reaches.push_back({*std::min_element(at.begin(), at.end()), *std::max_element(at.begin(), at.end()), near});
     } else {
       const Vec2 o = p.at(candidate.feature);
       arc_line_meets(o, p.r, a + p.r * n, n, at);
@@ -127,12 +166,14 @@ std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate)
       if (u > candidate.from && u < candidate.to) cuts.push_back(u);
   }
   std::sort(cuts.begin(), cuts.end());
+  NearSweep sweep(std::move(reaches));
   std::vector<LocusPiece> parts;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     LocusPiece part = candidate;
     part.from = cuts[k], part.to = cuts[k + 1];
     if (part.to - part.from <= 0) continue;
-    if (!free_centre(p, locus_point(p.v, p.r, part, (part.from + part.to) / 2), near_edges)) continue;
+    const double mid = (part.from + part.to) / 2;
+    if (!free_centre(p, locus_point(p.v, p.r, part, mid), segment ? sweep.near_at(mid) : near_edges)) continue;
     // Consecutive free parts of one candidate are one piece.
     if (!parts.empty() && parts.back().to == part.from)
       parts.back().to = part.to;
