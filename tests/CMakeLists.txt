@@ -32,6 +32,7 @@ target_link_libraries(regrasp_test_support PUBLIC regrasp::core regrasp::sampled
 add_executable(regrasp_unit_tests
   unit/exact/allocation_failures_test.cpp
   unit/exact/contact_placement_test.cpp
+  unit/exact/notch_route_stage_test.cpp
   unit/exact/degenerate_with_cause_test.cpp
   unit/exact/exact_checker_test.cpp
   unit/exact/interval_filter_test.cpp

@@ -10,6 +10,8 @@
 #include "algebraic_separation.hpp"
 #include "certified_boundary.hpp"
 #include "contact_placement.hpp"
+#include "locus_route_check.hpp"
+#include "notch_route_stage.hpp"
 #include "problem_geometry.hpp"
 #include "rational_polynomial.hpp"
 #include "regrasp/exact/exact_checker.hpp"
@@ -276,52 +278,12 @@ Grasp canonical(const Problem& problem, Grasp g) {
 
 }  // namespace
 
-namespace {
-
-// On a polygon that is not convex: every finger of the stage on Γ, none exactly at a notch, and a
-// moving one within one piece or along pieces that meet at smooth junctions only, the shorter
-// way round (the motion's own rules, checked in double when it was made; here exactly). There a
-// finger touches at its one contact and its disc meets the polygon nowhere else, so the convex
-// polygon's decision below holds as it is.
-void require_on_locus(const ProblemGeometry& geometry, const Stage& stage, const ExactOptions& options) {
-  const CertifiedBoundary& source = geometry.source();
-  const std::size_t count = source.features().size();
-  for (int i = 0; i < 4; ++i) {
-    const StageFinger& f = stage.fingers[i];
-    const std::string what = "finger " + std::to_string(i);
-    const ContactPlace a = place_contact(geometry, f.start(), what, options);
-    const ContactPlace b = f.moves() ? place_contact(geometry, f.end(), what, options) : a;
-    if (a.notch || b.notch)
-      throw InputError(what +
-                       ": a finger exactly at a notch in a regrasp between exact contacts is not decided "
-                       "yet; give the regrasp by parameters");
-    if (a.feature == b.feature) continue;
-    if (!f.travel->route) throw InputError(what + ": its contacts are on two pieces of the finger locus");
-    const bool ccw = f.travel->route->counter_clockwise;
-    const std::size_t first = ccw ? a.feature : b.feature, last = ccw ? b.feature : a.feature;
-    for (std::size_t k = (first + 1) % count;; k = (k + 1) % count) {
-      if (source.features()[k].notch)
-        throw InputError(what +
-                         ": its route passes a notch of the finger locus; routes through notches are not "
-                         "decided yet");
-      if (k == last) break;
-    }
-    // The shorter way: twice the route's length less L certainly negative.
-    const Problem& problem = geometry.problem();
-    const slong prec = source.precision();
-    const Ball sa = locus_position(problem, source, ccw ? f.start() : f.end(), first);
-    const Ball sb = locus_position(problem, source, ccw ? f.end() : f.start(), last);
-    Ball length = sub(sb, sa, prec);
-    if (last < first) length = add(length, source.length(), prec);
-    if (!sub(mul(Ball(2), length, prec), source.length(), prec).negative())
-      throw InputError(what + ": its route could not be shown the shorter way round the finger locus");
-  }
-}
-}  // namespace
-
 RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   const Problem& problem = this->problem();
-  if (!problem.polygon.is_convex()) require_on_locus(geometry(), stage, options_);
+  if (!problem.polygon.is_convex()) {
+    require_on_locus(geometry(), stage, options_);
+    if (stage.passes_notch()) return decide_notch_route_stage(geometry(), stage, options_);
+  }
   // A finger on a route passes its legs in equal shares of the stage, leg k during
   // [k/m, (k+1)/m]: the pieces are cut at every routed mover's junctions, so that on each one
   // every finger stays on one feature (any other stage is one piece).

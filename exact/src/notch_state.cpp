@@ -66,25 +66,33 @@ GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const Grasp& gra
       wrenches.push_back(wrench_of(e, prec));
       centre[i] = e.centre;
     }
-    const CertifiedSpan span = known ? certified_positive_span(wrenches, prec) : CertifiedSpan{};
-    a.form_closure = span.verdict == CertifiedSpan::Verdict::spans;
-    a.form_closure_decided = span.verdict != CertifiedSpan::Verdict::undecided;
-    a.wrenches.separating_pair = span.pair;
-    const int open_pair = settle_distances(centre, b.radius(), prec, a);
-    const bool invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
-    const bool settled = a.form_closure_decided && a.feasible_decided;
-    a.verdict = invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
-    a.degeneracy.reset();
-    if (a.verdict == Verdict::degenerate) {
-      a.degeneracy = Degeneracy{};
-      a.degeneracy->precision = static_cast<long>(prec);
-      if (a.form_closure_decided)
-        a.degeneracy->condition = pair_condition(open_pair);
-      else
-        a.degeneracy->at_notch = true;
-    }
-    return settled;
+    const std::array<int, 4> contacts = a.wrenches.contacts;
+    a = judge_contacts(wrenches, centre, b.radius(), prec, known);
+    a.wrenches.contacts = contacts;
+    return a.verdict != Verdict::degenerate;
   });
+  return a;
+}
+
+GraspAnswer judge_contacts(const std::vector<WrenchT<Ball>>& wrenches, const std::array<BallPoint, 4>& centre,
+                           const Ball& radius, slong prec, bool known) {
+  GraspAnswer a;
+  const CertifiedSpan span = known ? certified_positive_span(wrenches, prec) : CertifiedSpan{};
+  a.form_closure = span.verdict == CertifiedSpan::Verdict::spans;
+  a.form_closure_decided = span.verdict != CertifiedSpan::Verdict::undecided;
+  a.wrenches.separating_pair = span.pair;
+  const int open_pair = settle_distances(centre, radius, prec, a);
+  const bool invalid = (a.form_closure_decided && !a.form_closure) || (a.feasible_decided && !a.feasible);
+  const bool settled = a.form_closure_decided && a.feasible_decided;
+  a.verdict = invalid ? Verdict::invalid : settled ? Verdict::valid : Verdict::degenerate;
+  if (a.verdict == Verdict::degenerate) {
+    a.degeneracy = Degeneracy{};
+    a.degeneracy->precision = static_cast<long>(prec);
+    if (a.form_closure_decided)
+      a.degeneracy->condition = pair_condition(open_pair);
+    else
+      a.degeneracy->at_notch = true;
+  }
   return a;
 }
 

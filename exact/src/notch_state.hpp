@@ -6,9 +6,11 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "contact_placement.hpp"
 #include "problem_geometry.hpp"
+#include "regrasp/model/wrench.hpp"
 #include "regrasp/decide/answers.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 
@@ -33,6 +35,12 @@ GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const std::array
 /// contact.
 GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const Grasp& grasp,
                                const std::array<std::optional<ContactPlace>, 4>& places, const ExactOptions& options);
+
+/// One state of more than four wrenches judged at `prec`: positive span of `wrenches` by the
+/// certified pair and hull tests (when `known`: no finger's enclosure may hold a notch it does
+/// not name), the distances of the centres. `degenerate` where either is not settled.
+GraspAnswer judge_contacts(const std::vector<WrenchT<Ball>>& wrenches, const std::array<BallPoint, 4>& centre,
+                           const Ball& radius, slong prec, bool known);
 
 /// The witness of a failure at the instant t from that state's answer (invalid).
 Witness notch_witness(const Rational& t, const GraspAnswer& state);

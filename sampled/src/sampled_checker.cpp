@@ -198,6 +198,31 @@ RegraspAnswer sample_notch_stage(const Problem& problem, const Stage& stage, std
   return coarse_to_fine(n, fails);
 }
 
+// A stage between exact contacts whose routes pass notches of Γ, several fingers moving: the
+// model's own motion sampled at t = k/n, each position exact (a leg's notch end its nearest
+// rationals), read in double; a sample at a notch instant has the crossing fingers' every
+// contact (notch_grasp: docs/model.md §6, a finger at a notch touches both features).
+RegraspAnswer sample_notch_route_stage(const Problem& problem, const Stage& stage, std::int64_t n) {
+  auto fails = [&](std::int64_t k) -> std::optional<RegraspAnswer> {
+    Grasp g;
+    for (int i = 0; i < 4; ++i) g[i] = stage.fingers[i].at(Rational(k) / Rational(n));
+    GraspAnswer a;
+    if (auto at_notch = notch_grasp(problem, g)) {
+      a = *at_notch;
+    } else {
+      std::array<FingerState, 4> f;
+      for (int i = 0; i < 4; ++i) f[i] = approximate_state(problem, g[i]);
+      a = grasp_answer(f, problem.radius);
+    }
+    if (a.verdict == Verdict::valid) return std::nullopt;
+    Witness w = sample_witness(k, n, a.form_closure, a.failing_cofactor, a.overlapping_pair);
+    w.wrenches = a.wrenches;
+    return RegraspAnswer::invalid(std::move(w));
+  };
+  if (auto r = fails(0)) return *r;
+  return coarse_to_fine(n, fails);
+}
+
 // Samples a stage at t = k/n (the far end first, then coarse to fine), finger i of a moving
 // kind at the parameter parameter(i, k); the rest stand at their start's. The first failing
 // sample is the witness.
@@ -319,10 +344,11 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
       routed = routed || (stage.fingers[i].moves() && stage.fingers[i].travel->route);
     }
     // One finger moving: its path alone decides, sampled at equal steps of arc length. A
-    // finger passing a vertex while others move: the timing matters, so the model's own
-    // motion is sampled, each position at t = k/n exact and then taken to its parameter, n
-    // from the fastest centre speed (the step rule of §7 for the fastest finger at its fastest).
-    if (!routed || moving < 2) return check_stage_validity(approximate);
+    // finger passing a vertex while others move, or any through a notch: the timing matters, or
+    // the notch instant does, so the model's own motion is sampled, each position at t = k/n
+    // exact, n from the fastest centre speed (the step rule of §7 for the fastest finger at its
+    // fastest).
+    if (!stage.passes_notch() && (!routed || moving < 2)) return check_stage_validity(approximate);
     double fastest = 0;
     for (int i = 0; i < 4; ++i)
       if (stage.fingers[i].moves())
@@ -330,6 +356,7 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
             std::max(fastest, stage.fingers[i].travel->route ? route_speed(problem, *stage.fingers[i].travel->route)
                                                              : std::fabs(travels[i].delta_value) * b.length());
     const std::int64_t n = sample_intervals(fastest, problem.radius, overlap_, max_intervals_);
+    if (stage.passes_notch()) return sample_notch_route_stage(problem, stage, n);
     return sample_stage(problem, approximate, n, [&](int i, std::int64_t k) {
       return approximate_parameter(b, stage.fingers[i].at(Rational(k) / Rational(n)));
     });

@@ -133,9 +133,19 @@ std::size_t ContactRoute::leg_of(const Rational& t, Rational& tau) const {
   return static_cast<std::size_t>(leg);
 }
 
+bool ContactRoute::meets_notch() const {
+  return std::any_of(legs.begin(), legs.end(), [](const ContactLeg& l) { return l.meets_notch(); });
+}
+
 FingerPosition ContactRoute::at(const Rational& t) const {
   Rational tau;
   const std::size_t k = leg_of(t, tau);
+  // Where two legs meet at a notch the finger is at the notch itself, touching both features
+  // (docs/model.md §6), not at the nearest rationals its legs hold for it.
+  if (tau == 1 && legs[k].notch1 && k + 1 < legs.size()) {
+    auto feature = [](const ContactLeg& l) { return TouchFeature{!l.arc, l.index}; };
+    return FingerPosition::at_notch(*polygon, feature(legs[k]), feature(legs[k + 1]), "route");
+  }
   return legs[k].at(*polygon, tau);
 }
 
@@ -194,16 +204,6 @@ ContactRoute contact_route(const Polygon& p, const Rational& squared_radius, con
     route.counter_clockwise = false;
     route.legs = reversed(counter_clockwise_legs(p, b, a));
   }
-  return route;
-}
-
-ContactRoute contact_route_way(const Polygon& p, const FingerPosition& a0, const FingerPosition& b0,
-                               bool counter_clockwise) {
-  const FingerPosition a = canonical_contact(p, a0), b = canonical_contact(p, b0);
-  ContactRoute route;
-  route.polygon = &p;
-  route.counter_clockwise = counter_clockwise;
-  route.legs = counter_clockwise ? counter_clockwise_legs(p, a, b) : reversed(counter_clockwise_legs(p, b, a));
   return route;
 }
 

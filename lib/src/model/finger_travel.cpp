@@ -1,5 +1,6 @@
 #include "regrasp/model/finger_travel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -135,9 +136,62 @@ std::optional<FingerTravel> within_one_piece(const Problem& problem, const Finge
   return FingerTravel{a, b, Rational(sign), static_cast<double>(sign), std::move(route)};
 }
 
+// One end of a leg on a piece of Γ: a contact's own λ or direction, or the piece's end — a smooth
+// junction's exact λ (0 or 1) or edge normal, or a notch's, its doubles' nearest rationals.
+struct LegEnd {
+  Rational lambda;
+  RationalPoint d;
+  bool notch = false;
+};
+
+LegEnd piece_end(const Problem& problem, std::size_t m, bool at_start) {
+  const FingerLocus& locus = problem.boundary.locus();
+  const LocusPiece& piece = locus.pieces[m];
+  const std::size_t count = locus.pieces.size(), n = problem.polygon.size();
+  const bool notch = problem.boundary.features()[at_start ? m : (m + 1) % count].notch;
+  const double x = at_start ? piece.from : piece.to;
+  if (piece.kind == LocusPiece::Kind::segment)
+    return {notch ? exact_rational(x) : Rational(at_start ? 0 : 1), {}, notch};
+  const std::size_t j = piece.feature;
+  if (!notch) return {Rational(0), exact_outward_normal(problem.polygon, at_start ? (j + n - 1) % n : j), false};
+  // The unit direction at angle x from o_{j−1}.
+  const Vec2 o = problem.boundary.outward_normal((j + n - 1) % n);
+  const double c = std::cos(x), s = std::sin(x);
+  return {Rational(0), {exact_rational(c * o.x - s * o.y), exact_rational(s * o.x + c * o.y)}, true};
+}
+
+// Contact c's end of the leg on piece m of Γ (at its start or end): its own λ or direction, or
+// the piece's end when c is given as the notch there.
+LegEnd contact_end(const Problem& problem, std::size_t m, const FingerPosition& c, bool at_start) {
+  if (c.is_notch()) return piece_end(problem, m, at_start);
+  const LocusPiece& piece = problem.boundary.locus().pieces[m];
+  if (piece.kind == LocusPiece::Kind::segment) return {c.lambda(), {}, false};
+  return {Rational(0), *direction_on_arc(problem.polygon, piece.feature, c), false};
+}
+
+// The legs counter-clockwise along Γ from a (on piece pa) to b (on piece pb): one per piece
+// passed, zero-length ones left out.
+std::vector<ContactLeg> locus_legs(const Problem& problem, const FingerPosition& a, const FingerPosition& b,
+                                   std::size_t pa, std::size_t pb) {
+  const FingerLocus& locus = problem.boundary.locus();
+  std::vector<ContactLeg> legs;
+  for (std::size_t m = pa;; m = (m + 1) % locus.pieces.size()) {
+    const LocusPiece& piece = locus.pieces[m];
+    const LegEnd from = m == pa ? contact_end(problem, m, a, true) : piece_end(problem, m, true);
+    const LegEnd to = m == pb ? contact_end(problem, m, b, false) : piece_end(problem, m, false);
+    ContactLeg leg{piece.kind == LocusPiece::Kind::arc, piece.feature, from.lambda, to.lambda, from.d, to.d};
+    leg.piece = m, leg.notch0 = from.notch, leg.notch1 = to.notch;
+    const bool moves =
+        leg.arc ? !(sgn(from.d.x * to.d.y - from.d.y * to.d.x) == 0 && sgn(from.d.x * to.d.x + from.d.y * to.d.y) > 0)
+                : from.lambda != to.lambda;
+    if (moves) legs.push_back(std::move(leg));
+    if (m == pb) break;
+  }
+  return legs;
+}
+
 // A finger whose contacts are on two pieces of Γ: the shorter way round Γ (its double lengths,
-// refused within 10^-9 of a tie), legs on the pieces it passes, which must meet at smooth
-// junctions (a notch on the way is refused: not decided yet).
+// refused within 10^-9 of a tie), one leg on each piece it passes (docs/model.md §6).
 FingerTravel around_locus(const Problem& problem, const FingerPosition& a, const FingerPosition& b,
                           std::string_view what) {
   const std::string w(what);
@@ -155,19 +209,33 @@ FingerTravel around_locus(const Problem& problem, const FingerPosition& a, const
                      ": the two ways round the finger locus between these contacts are too close in length to "
                      "choose the shorter");
   const bool ccw = d < 0.5;
-  // The junctions passed: counter-clockwise the starts of the pieces after a's up to b's;
-  // clockwise those after b's up to a's.
-  const std::size_t m = boundary.features().size();
-  const std::size_t pa = boundary.feature_at(sa), pb = boundary.feature_at(sb);
-  const std::size_t first = ccw ? pa : pb, last = ccw ? pb : pa;
-  for (std::size_t k = (first + 1) % m, passed = 0; passed < m; k = (k + 1) % m, ++passed) {
-    if (boundary.features()[k].notch)
-      throw InputError(w +
-                       ": the shorter way round the finger locus between these contacts passes a notch; "
-                       "routes through notches are not decided yet: give the regrasp by parameters");
-    if (k == last) break;
+  const FingerPosition ca = canonical_contact(problem.polygon, a), cb = canonical_contact(problem.polygon, b);
+  // Each contact's piece by its own kind (an edge's end is its segment piece's end); a notch
+  // starts the piece after it and ends the one before.
+  auto piece_of = [&](const FingerPosition& c, bool first) {
+    if (c.is_notch()) {
+      const std::size_t m = boundary.locus().notches[locus_notch(boundary.locus(), c, w)];
+      return first ? m : (m + boundary.features().size() - 1) % boundary.features().size();
+    }
+    const bool arc = c.kind() == FingerPosition::Kind::vertex;
+    const RationalPoint dir = arc ? RationalPoint{c.dx(), c.dy()} : RationalPoint{};
+    return boundary.feature_of(arc ? BoundaryFeature::Kind::arc : BoundaryFeature::Kind::segment, c.index(),
+                               along_feature(problem, arc, c.index(), c, dir));
+  };
+  const FingerPosition& first = ccw ? ca : cb;
+  const FingerPosition& last = ccw ? cb : ca;
+  auto route = std::make_shared<ContactRoute>();
+  route->polygon = &problem.polygon;
+  route->counter_clockwise = ccw;
+  route->legs = locus_legs(problem, first, last, piece_of(first, true), piece_of(last, false));
+  if (!ccw) {
+    std::reverse(route->legs.begin(), route->legs.end());
+    for (ContactLeg& l : route->legs) {
+      std::swap(l.lambda0, l.lambda1);
+      std::swap(l.d0, l.d1);
+      std::swap(l.notch0, l.notch1);
+    }
   }
-  auto route = std::make_shared<const ContactRoute>(contact_route_way(problem.polygon, a, b, ccw));
   const int sign = ccw ? 1 : -1;
   return {a, b, Rational(sign), static_cast<double>(sign), std::move(route)};
 }
@@ -176,19 +244,33 @@ FingerTravel around_locus(const Problem& problem, const FingerPosition& a, const
 
 FingerTravel FingerTravel::on_locus(const FingerPosition& a, const FingerPosition& b, std::string_view what,
                                     const Problem& problem) {
-  if (notch_at(problem, a) || notch_at(problem, b))
-    throw InputError(std::string(what) +
-                     ": a finger at a notch in a regrasp between exact contacts is not decided yet; give the "
-                     "regrasp by parameters");
   const FingerPosition ca = canonical_contact(problem.polygon, a), cb = canonical_contact(problem.polygon, b);
-  if (same_position(ca, cb)) return {a, b, Rational(0), 0.0, nullptr};
-  if (auto within = within_one_piece(problem, a, b, ca, cb, what)) return *within;
+  const auto na = notch_at(problem, a), nb = notch_at(problem, b);
+  if (same_position(ca, cb) || (na && na == nb)) {
+    if (na)
+      throw InputError(std::string(what) +
+                       ": a finger standing at a notch through a regrasp between exact contacts is not decided "
+                       "yet; give the regrasp by parameters");
+    return {a, b, Rational(0), 0.0, nullptr};
+  }
+  // A contact within 10^-12 of a notch may be at it or beside it: only its notch form says which.
+  if ((na && !a.is_notch()) || (nb && !b.is_notch()))
+    throw InputError(std::string(what) +
+                     ": a contact at or within 10^-12 of a notch of the finger locus starts or ends a move only "
+                     "in its notch form ({\"notch\": [feature, feature]})");
+  if (!na && !nb)
+    if (auto within = within_one_piece(problem, a, b, ca, cb, what)) return *within;
   return around_locus(problem, a, b, what);
 }
 
 FingerPosition FingerTravel::at(const Rational& t) const {
   if (!moves()) return start;
-  if (route) return route->at(t);
+  if (route) {
+    // A notch end is the contact as given (its leg holds the nearest rationals of its doubles).
+    if (sgn(t) == 0 && route->legs.front().notch0) return start;
+    if (t == 1 && route->legs.back().notch1) return end;
+    return route->at(t);
+  }
   if (between_contacts()) return start.with_lambda(start.lambda() + t * delta);
   Rational s = start.parameter().exact + t * delta;
   if (sgn(s) < 0) s += 1;

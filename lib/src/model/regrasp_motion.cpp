@@ -58,6 +58,12 @@ Grasp RegraspMotion::end() const {
   return g;
 }
 
+bool Stage::passes_notch() const {
+  return std::any_of(fingers.begin(), fingers.end(), [](const StageFinger& f) {
+    return f.moves() && f.travel->route && f.travel->route->meets_notch();
+  });
+}
+
 Grasp Stage::at(const Rational& t) const {
   Grasp g;
   for (int i = 0; i < 4; ++i) g[i] = fingers[i].at(t);

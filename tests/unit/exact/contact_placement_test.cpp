@@ -166,7 +166,7 @@ TEST_F(ContactPlacement, AGraspInFormClosureOnlyThroughBothNotchContacts) {
 // Between exact contacts on a simple polygon a finger moves within one piece of Γ: finger 2
 // slides along the foot's top from λ = 1/8 to 7/8 (every state of the 5-point scan of λ valid,
 // the cofactors affine in λ), and the exact backend certifies it in rationals.
-TEST_F(ContactPlacement, ARegraspWithinOnePieceIsDecidedExactlyAndOneAcrossPiecesRefused) {
+TEST_F(ContactPlacement, ARegraspWithinOnePieceIsDecidedExactlyAndOneToTheNotchOnlyInItsNotchForm) {
   const Grasp from{edge_contact(p.polygon, 0, "1/8"), edge_contact(p.polygon, 1, "1/2"),
                    edge_contact(p.polygon, 2, "1/8"), edge_contact(p.polygon, 5, "7/8")};
   Grasp to = from;
@@ -175,13 +175,18 @@ TEST_F(ContactPlacement, ARegraspWithinOnePieceIsDecidedExactlyAndOneAcrossPiece
   const RegraspAnswer a = exact.check_parallel(m);
   EXPECT_EQ(a.verdict, Verdict::valid);
   EXPECT_EQ(sampled.check_parallel(m).verdict, Verdict::valid);
-  // To the notch, or across it onto edge 3: not decided yet, refused by name.
+  // To the notch as an edge contact: refused (its notch form says it is there); across it onto
+  // edge 3, or to it in its notch form: decided by both backends alike (notch_route_stage_test).
   to[2] = edge_contact(p.polygon, 2, "14/15");
   EXPECT_THROW(RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p), InputError);
-  to[2] = edge_contact(p.polygon, 3, "1/2");
-  EXPECT_THROW(RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p), InputError);
-  to[2] = notch({true, 2}, {true, 3});
-  EXPECT_THROW(RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p), InputError);
+  for (const FingerPosition& target : {edge_contact(p.polygon, 3, "1/2"), notch({true, 2}, {true, 3})}) {
+    to[2] = target;
+    const RegraspMotion across = RegraspMotion::make(from, to, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
+    EXPECT_TRUE(parallel_stage(across).passes_notch());
+    const Verdict e = exact.check_parallel(across).verdict;
+    EXPECT_NE(e, Verdict::degenerate);
+    EXPECT_EQ(e, sampled.check_parallel(across).verdict);
+  }
 }
 
 // Round a convex corner: finger 1 from the right side (4, λ) down round vertex 1 (4, 0) to a

@@ -91,12 +91,54 @@ TEST_F(LocusTravel, AFingerFollowsThePiecesOfGammaRoundAConvexCorner) {
   EXPECT_FALSE(travel(test::edge_contact(p.polygon, 2, "1/8"), test::edge_contact(p.polygon, 2, "7/8")).route);
 }
 
-TEST_F(LocusTravel, AWayThroughTheNotchAndAFingerAtItAreRefusedForNow) {
-  // Edge 2 at λ = 1/2 to edge 3 at λ = 1/2: the shorter way (1.3 + 1 against the rest, 12 or
-  // so) passes the notch.
-  EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 3, "1/2")), InputError);
+TEST_F(LocusTravel, AWayThroughTheNotchHasALegOnEachSideMarkedAtIt) {
+  // Edge 2 at λ = 1/2 to edge 3 at λ = 1/2: the shorter way (1.3 + 1 against the rest, 12 or so)
+  // passes the notch (6/5, 6/5): λ = 14/15 on edge 2, λ = 1/10 on edge 3. Its two legs meet
+  // there, their ends the nearest rationals of those λ in double, marked as the notch.
+  const FingerTravel t = travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 3, "1/2"));
+  ASSERT_TRUE(t.route);
+  EXPECT_TRUE(t.route->counter_clockwise);
+  EXPECT_TRUE(t.route->meets_notch());
+  ASSERT_EQ(t.route->legs.size(), 2u);
+  const ContactLeg &foot = t.route->legs[0], &upright = t.route->legs[1];
+  EXPECT_EQ(foot.index, 2u);
+  EXPECT_EQ(foot.lambda0, q("1/2"));
+  EXPECT_FALSE(foot.notch0);
+  EXPECT_TRUE(foot.notch1);
+  EXPECT_NEAR(to_double(foot.lambda1), 14.0 / 15, 1e-15);
+  EXPECT_EQ(upright.index, 3u);
+  EXPECT_TRUE(upright.notch0);
+  EXPECT_NEAR(to_double(upright.lambda0), 0.1, 1e-15);
+  EXPECT_EQ(upright.lambda1, q("1/2"));
+  EXPECT_EQ(upright.piece, foot.piece + 1);
+  // At t = 1/2 the finger is at the notch itself, in its notch form; the clockwise way back has
+  // the same legs reversed.
+  EXPECT_TRUE(t.at(q("1/2")).is_notch());
+  const FingerTravel back = travel(test::edge_contact(p.polygon, 3, "1/2"), test::edge_contact(p.polygon, 2, "1/2"));
+  ASSERT_TRUE(back.route);
+  EXPECT_FALSE(back.route->counter_clockwise);
+  EXPECT_EQ(back.route->legs[0].index, 3u);
+  EXPECT_TRUE(back.route->legs[0].notch1);
+  EXPECT_TRUE(back.route->legs[1].notch0);
+}
+
+TEST_F(LocusTravel, ANotchEndsAMoveInItsNotchFormOnly) {
+  const FingerPosition notch = FingerPosition::at_notch(p.polygon, {true, 2}, {true, 3}, "finger");
+  // Into the notch along edge 2: one leg, its end marked; at t = 1 the notch as given.
+  const FingerTravel t = travel(test::edge_contact(p.polygon, 2, "1/2"), notch);
+  ASSERT_TRUE(t.route);
+  ASSERT_EQ(t.route->legs.size(), 1u);
+  EXPECT_TRUE(t.route->legs[0].notch1);
+  EXPECT_TRUE(t.at(q("1")).is_notch());
+  // Out of it up edge 3: the leg on edge 3, its start marked.
+  const FingerTravel out = travel(notch, test::edge_contact(p.polygon, 3, "1/2"));
+  ASSERT_TRUE(out.route);
+  ASSERT_EQ(out.route->legs.size(), 1u);
+  EXPECT_EQ(out.route->legs[0].index, 3u);
+  EXPECT_TRUE(out.route->legs[0].notch0);
+  // The notch as an edge contact (λ = 14/15), standing at the notch, or past it: refused.
   EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 2, "14/15")), InputError);
-  // Past the notch a contact is off Γ.
+  EXPECT_THROW(travel(notch, notch), InputError);
   EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 2, "19/20")), InputError);
 }
 

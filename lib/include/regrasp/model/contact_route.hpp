@@ -22,6 +22,14 @@ struct ContactLeg {
   std::size_t index = 0;  ///< the edge, or the vertex
   Rational lambda0, lambda1;
   RationalPoint d0, d1;
+  /// On a simple polygon's finger locus Γ: the piece the leg lies on (an index into its pieces),
+  /// and whether its start or end is a notch. A notch's λ or direction is algebraic: the leg
+  /// then holds the nearest rationals of its doubles (the unit direction, on an arc), which a
+  /// double-precision reading uses, while the exact backend encloses the notch itself.
+  std::size_t piece = 0;
+  bool notch0 = false, notch1 = false;
+  /// Whether the leg starts or ends at a notch.
+  bool meets_notch() const { return notch0 || notch1; }
   /// The position at local time τ ∈ [0, 1], as one description (canonical_contact).
   FingerPosition at(const Polygon& p, const Rational& tau) const;
 };
@@ -34,7 +42,10 @@ struct ContactRoute {
   const Polygon* polygon = nullptr;
   /// The leg that holds t (the earlier one at a junction instant k/m) and t's local time in it.
   std::size_t leg_of(const Rational& t, Rational& tau) const;
+  /// The position at t: on its leg, or — where two legs meet at a notch — the notch (kind notch).
   FingerPosition at(const Rational& t) const;
+  /// Whether a leg starts or ends at a notch (a route on a simple polygon's Γ through one).
+  bool meets_notch() const;
 };
 
 /// The route from exact contact `a` to exact contact `b` (not both on one edge, not the same
@@ -45,11 +56,5 @@ struct ContactRoute {
 /// Throws InputError naming `what` if the enclosures do not separate them at 4096 bits.
 ContactRoute contact_route(const Polygon& p, const Rational& squared_radius, const FingerPosition& a,
                            const FingerPosition& b, std::string_view what);
-
-/// The route from `a` to `b` the given way round, without comparing lengths: on a simple
-/// polygon, where the way is chosen on its finger locus Γ (FingerTravel::on_locus) and the legs
-/// are the pieces of Γ it passes — the polygon's features in turn, as long as it meets no notch.
-ContactRoute contact_route_way(const Polygon& p, const FingerPosition& a, const FingerPosition& b,
-                               bool counter_clockwise);
 
 }  // namespace regrasp

@@ -40,9 +40,12 @@ struct FingerTravel {
                               std::string_view what, const Polygon& polygon, const Rational& squared_radius);
   /// Between exact contacts on a polygon that is not convex (docs/model.md §6, "on a simple
   /// polygon"): the finger stands, or moves within one piece of the finger locus Γ — along its
-  /// edge (λ affine) or turning on its vertex's arc (one leg) — which is the shorter way round
-  /// there. Throws InputError naming `what` when a contact is not on Γ, is a notch, or the two
-  /// are on different pieces (a route through a junction or a notch is not decided yet).
+  /// edge (λ affine) or turning on its vertex's arc (one leg) — or along the pieces from one
+  /// place to the other, the shorter way round Γ, through smooth junctions and notches (a route,
+  /// one leg a piece; a contact given in its notch form may start or end it). Throws InputError
+  /// naming `what` when a contact is not on Γ, the two ways round are too close in length to
+  /// choose, a finger stands at a notch, or a contact at a notch not given in its notch form
+  /// starts or ends a move (neither is decided yet).
   static FingerTravel on_locus(const FingerPosition& a, const FingerPosition& b, std::string_view what,
                                const Problem& problem);
   static FingerTravel standing(const FingerPosition& at) { return {at, at, Rational(0), 0.0, nullptr}; }
@@ -52,7 +55,7 @@ struct FingerTravel {
   /// s(t) in double, wrapped into [0,1) (a travel between parameters).
   double at(double t) const;
   /// The position at a rational t ∈ [0, 1], exactly: the parameter a + tδ wrapped into [0, 1),
-  /// or the edge contact at λ(t).
+  /// the edge contact at λ(t), or the route's (its ends at notches the notch contacts given).
   FingerPosition at(const Rational& t) const;
 };
 

@@ -61,6 +61,8 @@ struct Stage {
   std::array<StageFinger, 4> fingers;
   /// Whether the fingers are exact contacts (else parameters).
   bool between_contacts() const { return fingers[0].travel->between_contacts(); }
+  /// Whether a moving finger follows a route that meets a notch of a simple polygon's Γ.
+  bool passes_notch() const;
   /// The largest travel length max_i |δ_i|·L (the sampled rule of docs/model.md §7 uses it; a
   /// stage between parameters).
   double travel_length(const OffsetBoundary& boundary) const;
