@@ -53,8 +53,8 @@ Ball position(const Problem& problem, const CertifiedBoundary& b, const FingerPo
 }
 
 // A route: on the certified pieces, and twice its length less L certainly negative.
-void require_route(const ProblemGeometry& geometry, const StageFinger& f, const ContactPlace& a,
-                   const ContactPlace& b, const std::string& what) {
+void require_route(const ProblemGeometry& geometry, const StageFinger& f, const ContactPlace& a, const ContactPlace& b,
+                   const std::string& what) {
   const CertifiedBoundary& source = geometry.source();
   const Problem& problem = geometry.problem();
   const ContactRoute& route = *f.travel->route;
@@ -69,12 +69,13 @@ void require_route(const ProblemGeometry& geometry, const StageFinger& f, const 
   const std::size_t leg_last = ccw ? route.legs.back().piece : route.legs.front().piece;
   const bool places_fit =
       (first.notch ? *first.notch == leg_first : starts_or_ends_on(source, cf, first.feature, leg_first, true)) &&
-      (last.notch ? *last.notch == (leg_last + 1) % count : starts_or_ends_on(source, cl, last.feature, leg_last, false));
+      (last.notch ? *last.notch == (leg_last + 1) % count
+                  : starts_or_ends_on(source, cl, last.feature, leg_last, false));
   if (!places_fit || !legs_follow(source, route, a.notch.has_value(), b.notch.has_value()))
     throw InputError(what + ": its route does not follow the certified finger locus");
   const slong prec = source.precision();
   Ball length = sub(position(problem, source, cl, last, leg_last, false),
-                     position(problem, source, cf, first, leg_first, true), prec);
+                    position(problem, source, cf, first, leg_first, true), prec);
   // Past Γ's origin: the last piece before the first, or the first again after the others.
   if (leg_last < leg_first || (leg_last == leg_first && route.legs.size() > 1))
     length = add(length, source.length(), prec);

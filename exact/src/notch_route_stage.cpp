@@ -103,7 +103,8 @@ class RouteStage {
       out.state = contact_enclosure(problem, b, c);
       if (c.kind() == FingerPosition::Kind::edge) out.segment = static_cast<int>(c.index());
     } else if (!f.travel->route) {
-      const Ball lambda = add(Ball::of(f.travel->start.lambda(), prec), mul(t, Ball::of(f.travel->delta, prec), prec), prec);
+      const Ball lambda =
+          add(Ball::of(f.travel->start.lambda(), prec), mul(t, Ball::of(f.travel->delta, prec), prec), prec);
       out.state = on_segment(problem, b, f.travel->start.index(), lambda);
       out.segment = static_cast<int>(f.travel->start.index());
     } else {
@@ -120,8 +121,8 @@ class RouteStage {
                           add(e.d0.y, mul(tau, sub(e.d1.y, e.d0.y, prec), prec), prec)};
         out.state = on_arc(problem, b, leg.index, d);
       } else {
-        out.state = on_segment(problem, b, leg.index,
-                               add(e.lambda0, mul(tau, sub(e.lambda1, e.lambda0, prec), prec), prec));
+        out.state =
+            on_segment(problem, b, leg.index, add(e.lambda0, mul(tau, sub(e.lambda1, e.lambda0, prec), prec), prec));
         out.segment = static_cast<int>(leg.index);
       }
     }

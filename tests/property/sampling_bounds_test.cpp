@@ -134,6 +134,68 @@ TEST(BackendProperties, SimplePolygonsExactAndSampledAgreeThroughNotches) {
   });
 }
 
+// An exact contact on a random piece of Γ, a sixteenth of the way k (1 ≤ k ≤ 15) along its range:
+// λ on an offset segment, the direction at that angle (from the x-axis) on an arc, each the exact
+// value of its double, so the contact lies on Γ with its piece's range to spare.
+FingerPosition contact_on_locus(const Problem& p) {
+  const FingerLocus& locus = p.boundary.locus();
+  const auto m = static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(locus.pieces.size())));
+  const LocusPiece& piece = locus.pieces[m];
+  const double u = test::uniform<int>(1, 16) / 16.0, x = piece.from + u * (piece.to - piece.from);
+  const auto j = static_cast<long>(piece.feature);
+  if (piece.kind == LocusPiece::Kind::segment)
+    return FingerPosition::on_edge(p.polygon, j, exact_rational(x), "contact");
+  return FingerPosition::at_vertex(p.polygon, j, exact_rational(std::cos(x)), exact_rational(std::sin(x)), "contact");
+}
+
+// A grasp of such contacts that the exact backend finds valid (up to 300 tries), if any: four
+// new ones, or — given `from` — `from` with finger `moving` alone placed anew.
+std::optional<Grasp> valid_contact_grasp(const Problem& p, const exact::ExactChecker& exact,
+                                         const std::optional<Grasp>& from = std::nullopt, int moving = 0) {
+  for (int tries = 0; tries < 300; ++tries) {
+    Grasp g;
+    for (int i = 0; i < 4; ++i) g[i] = from && i != moving ? (*from)[i] : contact_on_locus(p);
+    if (exact.check_grasp(g).verdict == Verdict::valid) return g;
+  }
+  return std::nullopt;
+}
+
+// Regrasps between exact contacts on random simple polygons (docs/model.md §6, "on a simple
+// polygon"): two valid grasps of contacts on Γ — unrelated, or the second the first with one
+// finger placed anew (a parallel regrasp with one mover is valid far more often) — each finger
+// routed the shorter way round Γ, through smooth junctions and notches as they come. Exact valid ⇒ sampled valid,
+// sampled invalid ⇒ exact invalid; routes through notches are asserted reached, valid ones too, and `degenerate` is
+// counted (docs/library.md records the rate).
+TEST(BackendProperties, ContactRoutesOnSimplePolygonsAgreeThroughNotches) {
+  check_reaching({"a route through a notch", "valid through a notch"}, [&](Reached& reached) {
+    Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
+    const Problem p(Polygon(random_simple_polygon(rng)), FingerRadius::relative(Rational(*rc::gen::element(25, 75))));
+    const exact::ExactChecker exact(p);
+    const sampled::SampledChecker sampled(p, 0.95);
+    const std::optional<Grasp> a = valid_contact_grasp(p, exact);
+    RC_PRE(a.has_value());
+    const bool one_mover = *rc::gen::arbitrary<bool>();
+    const std::optional<Grasp> b =
+        one_mover ? valid_contact_grasp(p, exact, a, *rc::gen::inRange(0, 4)) : valid_contact_grasp(p, exact);
+    RC_PRE(a && b);
+    std::optional<RegraspMotion> m;
+    try {
+      m = RegraspMotion::make(*a, *b, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
+    } catch (const InputError&) {
+      RC_DISCARD("two ways round too close to choose");
+    }
+    const bool through = parallel_stage(*m).passes_notch();
+    const RegraspAnswer e = exact.check_parallel(*m);
+    const RegraspAnswer s = sampled.check_parallel(*m);
+    RC_CLASSIFY(e.verdict == Verdict::degenerate, "exact degenerate");
+    RC_CLASSIFY(through && e.verdict == Verdict::degenerate, "exact degenerate through a notch");
+    reached("a route through a notch", through);
+    reached("valid through a notch", through && e.verdict == Verdict::valid);
+    if (e.verdict == Verdict::valid) RC_ASSERT(s.verdict == Verdict::valid);
+    if (s.verdict == Verdict::invalid) RC_ASSERT(e.verdict == Verdict::invalid);
+  });
+}
+
 // Rotating a simple polygon's vertex list changes only where Γ starts (docs/model.md §2): the
 // same length, the same notch points, and a grasp carried over by arc length has the same exact
 // verdict wherever it is robust (every double cofactor and margin at least 1e-6 from zero and

@@ -132,6 +132,7 @@ std::optional<FingerTravel> within_one_piece(const Problem& problem, const Finge
   route->polygon = &p;
   route->counter_clockwise = sgn(da->x * db->y - da->y * db->x) > 0;
   route->legs.push_back({true, index, Rational(0), Rational(0), *da, *db});
+  route->legs.back().piece = piece_a;
   const int sign = route->counter_clockwise ? 1 : -1;
   return FingerTravel{a, b, Rational(sign), static_cast<double>(sign), std::move(route)};
 }
@@ -154,10 +155,8 @@ LegEnd piece_end(const Problem& problem, std::size_t m, bool at_start) {
     return {notch ? exact_rational(x) : Rational(at_start ? 0 : 1), {}, notch};
   const std::size_t j = piece.feature;
   if (!notch) return {Rational(0), exact_outward_normal(problem.polygon, at_start ? (j + n - 1) % n : j), false};
-  // The unit direction at angle x from o_{j−1}.
-  const Vec2 o = problem.boundary.outward_normal((j + n - 1) % n);
-  const double c = std::cos(x), s = std::sin(x);
-  return {Rational(0), {exact_rational(c * o.x - s * o.y), exact_rational(s * o.x + c * o.y)}, true};
+  // The unit direction at the piece's end (its angle x is measured from the x-axis).
+  return {Rational(0), {exact_rational(std::cos(x)), exact_rational(std::sin(x))}, true};
 }
 
 // Contact c's end of the leg on piece m of Γ (at its start or end): its own λ or direction, or

@@ -63,11 +63,11 @@ void OffsetBoundary::locus_features(const FingerLocus& locus) {
     if (f.kind == BoundaryFeature::Kind::segment) {
       f.offset = p.from * edge_length_[p.feature];
     } else {
-      // The piece's angle from o_{j−1}, where the vertex's whole arc starts, in [0, 2π).
+      // The piece's angle from o_{j−1}, where the vertex's whole arc starts: in [0, π) up to
+      // rounding (a convex vertex's arc turns by less than π), so taken into (−π, π] — a piece
+      // that starts at the arc's start a rounding error before it is at 0, not at 2π.
       const Vec2 o = outward_[(p.feature + n - 1) % n];
-      double turn = p.from - std::atan2(o.y, o.x);
-      turn -= 2 * M_PI * std::floor(turn / (2 * M_PI));
-      f.offset = radius_ * turn;
+      f.offset = radius_ * std::remainder(p.from - std::atan2(o.y, o.x), 2 * M_PI);
     }
     f.notch = notch[k];
     features_.push_back(f);
