@@ -161,9 +161,10 @@ constexpr int kMaxDepth = 48;
 
 // The polygon's vertices, edge vectors, edge lengths, unit outward normals and r in double
 // intervals (CGAL's Interval_nt, rounding upward), enclosing the balls of one LocusBalls: a first
-// test of a segment piece's clearance that settles most edges without ball arithmetic (a piece
-// of a long edge may have thousands within its box). Arcs take the balls alone (their points need
-// sines and cosines, which the intervals lack).
+// test of a piece's clearance that settles most edges without ball arithmetic (a piece of a long
+// edge, or an arc where many spikes lie within 2r, may have hundreds or thousands within its box).
+// An arc is halved by its directions, not its angles: the unit direction half-way between two is
+// their normalised sum, so no sine or cosine is needed.
 struct IntervalEdges {
   using Point = std::array<Interval, 2>;
   std::vector<Point> vertex, edge, outward;
@@ -206,6 +207,28 @@ struct IntervalEdges {
     const Interval reach = half + r;
     if (reach.inf() >= 0 && squared_distance_below(c, k).inf() > (reach * reach).sup()) return true;
     return depth > 0 && clears(i, k, x0, mid, depth - 1) && clears(i, k, mid, x1, depth - 1);
+  }
+
+  // Every point of the arc about vertex j from unit direction a to unit direction b (turning by
+  // less than π) certainly farther than r from edge k. The arc lies in the disc about its chord's
+  // midpoint of radius half the chord (the distance from that midpoint to an arc point grows
+  // towards the ends, where it is half the chord), so that disc farther than r from edge k is
+  // enough; else the halves, up to `depth` times.
+  bool clears_arc(std::size_t j, std::size_t k, const Point& a, const Point& b, int depth) const {
+    const Point m{vertex[j][0] + r * (a[0] + b[0]) / 2, vertex[j][1] + r * (a[1] + b[1]) / 2};
+    const Interval cx = a[0] - b[0], cy = a[1] - b[1];
+    const Interval reach = r * CGAL::sqrt(cx * cx + cy * cy) / 2 + r;
+    if (reach.inf() >= 0 && squared_distance_below(m, k).inf() > (reach * reach).sup()) return true;
+    if (depth == 0) return false;
+    const Interval sx = a[0] + b[0], sy = a[1] + b[1], length = CGAL::sqrt(sx * sx + sy * sy);
+    if (length.inf() <= 0) return false;
+    const Point half{sx / length, sy / length};
+    return clears_arc(j, k, a, half, depth - 1) && clears_arc(j, k, half, b, depth - 1);
+  }
+  // The unit direction from vertex j to a centre on its arc.
+  Point direction(std::size_t j, const BallPoint& centre) const {
+    const Point c = of(centre);
+    return {(c[0] - vertex[j][0]) / r, (c[1] - vertex[j][1]) / r};
   }
 };
 
@@ -251,14 +274,23 @@ std::string certify_clearance(const LocusBalls& g, const FingerLocus& proposed,
     const CertifiedPiece& next = pieces[(k + 1) % pieces.size()];
     const TouchedFeature* before = piece.notch ? &pieces[(k + pieces.size() - 1) % pieces.size()].feature : nullptr;
     const TouchedFeature* after = next.notch ? &next.feature : nullptr;
+    // The piece's range in intervals, once: λ on a segment, the end directions on an arc.
+    const std::size_t i = piece.feature.index;
+    IntervalEdges::Point from, to;
+    {
+      CGAL::Protect_FPU_rounding<true> upward;
+      from =
+          piece.feature.edge ? IntervalEdges::Point{IntervalEdges::of(piece.from), 0} : fast.direction(i, piece.start);
+      to = piece.feature.edge ? IntervalEdges::Point{IntervalEdges::of(piece.to), 0} : fast.direction(i, piece.end);
+    }
     for (const int e : index.meeting(box)) {
       const auto edge = static_cast<std::size_t>(e);
       if (own_edge(g, piece.feature, edge)) continue;
       const TouchedFeature* at_start = before && touches(*before, edge, n) ? before : nullptr;
       const TouchedFeature* at_end = after && touches(*after, edge, n) ? after : nullptr;
-      if (piece.feature.edge && !at_start && !at_end) {
+      if (!at_start && !at_end) {
         CGAL::Protect_FPU_rounding<true> upward;
-        if (fast.clears(piece.feature.index, edge, IntervalEdges::of(piece.from), IntervalEdges::of(piece.to), 12))
+        if (piece.feature.edge ? fast.clears(i, edge, from[0], to[0], 12) : fast.clears_arc(i, edge, from, to, 12))
           continue;
       }
       if (!clears_edge(g, piece, edge, piece.from, piece.to, at_start, at_end, 0))

@@ -24,11 +24,14 @@ struct LocusGeometry {
   double r;
   double tol;                // distances this close to r are r (rounding in the distance itself)
   ObstacleIndex near_edges;  // each edge's box widened by r: the edges a finger there may touch
+  // The edges' unit outward normals, computed once where the locus is built (else on demand).
+  std::vector<Vec2> normals{};
   std::size_t size() const { return v.size(); }
   Vec2 at(std::size_t i) const { return v[i % v.size()]; }
   Vec2 edge(std::size_t i) const { return at(i + 1) - at(i); }
   // The unit outward normal of edge i (the polygon counter-clockwise: the edge's right side).
   Vec2 outward(std::size_t i) const {
+    if (!normals.empty()) return normals[i % normals.size()];
     const Vec2 e = edge(i);
     return (1 / norm(e)) * Vec2{e.y, -e.x};
   }
@@ -51,12 +54,22 @@ std::vector<int> edges_near(const LocusGeometry& p, Vec2 lo, Vec2 hi) {
 // candidate's box, which hold every edge that can be). It is then outside P too: the open disc about q holds no
 // boundary point, so the segment from its contact to q, which leaves P at the contact (on the
 // outer side of an edge, or in a convex vertex's normal cone), stays outside.
-bool free_centre(const LocusGeometry& p, Vec2 q, const std::vector<int>& near) {
+// `blocker` is the edge that last found a centre too near, tried first: the parts of one candidate
+// are tested in order, and most of a blocked run is blocked by one edge (on a polygon with many
+// edges within r of each other this saves nearly every distance).
+bool free_centre(const LocusGeometry& p, Vec2 q, const std::vector<int>& near, int& blocker) {
   // Squared, without a square root per edge (r − tol > 0: the tolerance is far below r).
   const double least = (p.r - p.tol) * (p.r - p.tol);
+  auto too_near = [&](int i) {
+    return squared_segment_distance(q, p.at(static_cast<std::size_t>(i)), p.at(static_cast<std::size_t>(i) + 1)) <
+           least;
+  };
+  if (blocker >= 0 && too_near(blocker)) return false;
   for (const int i : near)
-    if (squared_segment_distance(q, p.at(static_cast<std::size_t>(i)), p.at(static_cast<std::size_t>(i) + 1)) < least)
+    if (too_near(i)) {
+      blocker = i;
       return false;
+    }
   return true;
 }
 
@@ -102,19 +115,33 @@ struct Reach {
 };
 
 // The edges whose reach holds a point, for points taken in increasing order: a sweep over the
-// reaches sorted by their lower ends, the ones passed dropped.
+// reaches sorted by their lower ends, the ones passed dropped. An edge kept past its reach only
+// costs a distance (free_centre tests it and finds it far), so the active list is compacted only
+// when some reach in it has ended, not at every point.
 class NearSweep {
  public:
   explicit NearSweep(std::vector<Reach> reaches) : reaches_(std::move(reaches)) {
     std::sort(reaches_.begin(), reaches_.end(), [](const Reach& a, const Reach& b) { return a.lo < b.lo; });
   }
-  // The edges whose reach holds u (u no less than at the previous call).
+  // The edges whose reach holds u, and perhaps some whose reach ended before it (u no less than
+  // at the previous call).
   const std::vector<int>& near_at(double u) {
-    while (next_ < reaches_.size() && reaches_[next_].lo <= u) active_.push_back(reaches_[next_++]);
-    active_.erase(std::remove_if(active_.begin(), active_.end(), [&](const Reach& r) { return r.hi < u; }),
-                  active_.end());
-    edges_.clear();
-    for (const Reach& r : active_) edges_.push_back(r.edge);
+    while (next_ < reaches_.size() && reaches_[next_].lo <= u) {
+      const Reach& r = reaches_[next_++];
+      active_.push_back(r);
+      edges_.push_back(r.edge);
+      earliest_end_ = std::min(earliest_end_, r.hi);
+    }
+    if (earliest_end_ < u) {
+      active_.erase(std::remove_if(active_.begin(), active_.end(), [&](const Reach& r) { return r.hi < u; }),
+                    active_.end());
+      edges_.clear();
+      earliest_end_ = std::numeric_limits<double>::infinity();
+      for (const Reach& r : active_) {
+        edges_.push_back(r.edge);
+        earliest_end_ = std::min(earliest_end_, r.hi);
+      }
+    }
     return edges_;
   }
 
@@ -122,6 +149,7 @@ class NearSweep {
   std::vector<Reach> reaches_, active_;
   std::size_t next_ = 0;
   std::vector<int> edges_;
+  double earliest_end_ = std::numeric_limits<double>::infinity();
 };
 
 std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate) {
@@ -140,10 +168,11 @@ std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate)
   // among them); a part's midpoint is tested against those edges alone (near_at), which keeps
   // a long edge with thousands of neighbours from being quadratic.
   std::vector<Reach> reaches;
+  std::vector<double> at;  // one edge's crossings, the buffer reused
   for (const int near : near_edges) {
     const std::size_t k = static_cast<std::size_t>(near);
     const Vec2 a = p.at(k), b = p.at(k + 1), n = p.outward(k);
-    std::vector<double> at;
+    at.clear();
     if (candidate.kind == LocusPiece::Kind::segment) {
       const Vec2 s = p.at(candidate.feature) + p.r * p.outward(candidate.feature);
       const Vec2 d = p.edge(candidate.feature);
@@ -155,6 +184,8 @@ std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate)
         reaches.push_back({*std::min_element(at.begin(), at.end()), *std::max_element(at.begin(), at.end()), near});
     } else {
       const Vec2 o = p.at(candidate.feature);
+      // An edge farther than 2r from the vertex is farther than r from all of its arc.
+      if (squared_segment_distance(o, a, b) > 4 * p.r * p.r + p.tol) continue;
       arc_line_meets(o, p.r, a + p.r * n, n, at);
       arc_line_meets(o, p.r, a - p.r * n, n, at);
       arc_circle_meets(o, p.r, a, at);
@@ -168,12 +199,13 @@ std::vector<LocusPiece> free_parts(const LocusGeometry& p, LocusPiece candidate)
   std::sort(cuts.begin(), cuts.end());
   NearSweep sweep(std::move(reaches));
   std::vector<LocusPiece> parts;
+  int blocker = -1;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     LocusPiece part = candidate;
     part.from = cuts[k], part.to = cuts[k + 1];
     if (part.to - part.from <= 0) continue;
     const double mid = (part.from + part.to) / 2;
-    if (!free_centre(p, locus_point(p.v, p.r, part, mid), segment ? sweep.near_at(mid) : near_edges)) continue;
+    if (!free_centre(p, locus_point(p.v, p.r, part, mid), segment ? sweep.near_at(mid) : near_edges, blocker)) continue;
     // Consecutive free parts of one candidate are one piece.
     if (!parts.empty() && parts.back().to == part.from)
       parts.back().to = part.to;
@@ -315,7 +347,10 @@ FingerLocus finger_locus(const std::vector<Vec2>& vertices, double r) {
     const double w = r + tol;
     boxes.push_back({std::min(a.x, b.x) - w, std::min(a.y, b.y) - w, std::max(a.x, b.x) + w, std::max(a.y, b.y) + w});
   }
-  const LocusGeometry p{vertices, r, tol, ObstacleIndex(boxes)};
+  LocusGeometry p{vertices, r, tol, ObstacleIndex(boxes)};
+  std::vector<Vec2> normals;
+  for (std::size_t i = 0; i < n; ++i) normals.push_back(p.outward(i));
+  p.normals = std::move(normals);
   std::vector<LocusPiece> parts;
   for (std::size_t i = 0; i < n; ++i) {
     for (const LocusPiece& part : free_parts(p, {LocusPiece::Kind::segment, i, 0, 1, {}, {}, 0})) parts.push_back(part);
