@@ -12,6 +12,7 @@ find_package(rapidcheck REQUIRED)
 add_library(regrasp_recheck STATIC
   recheck/answer_checks.cpp
   recheck/conditions.cpp
+  recheck/simple_grasps.cpp
   recheck/motion_checks.cpp
   recheck/motions.cpp
   recheck/reading.cpp)

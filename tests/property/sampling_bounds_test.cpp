@@ -196,6 +196,46 @@ TEST(BackendProperties, ContactRoutesOnSimplePolygonsAgreeThroughNotches) {
   });
 }
 
+// The independent re-checker on grasps of exact contacts on random simple polygons: four
+// contacts on Γ, one of them at a random notch in its notch form half the time, answered by the
+// exact backend through the oracle; every valid or invalid answer re-checks from the contacts
+// (tests/recheck/simple_grasps.cpp), or the re-checker says it cannot settle a clearance there.
+TEST(BackendProperties, GraspsOfExactContactsOnSimplePolygonsRecheck) {
+  check_reaching({"a notch grasp re-checked", "a valid grasp re-checked"}, [&](Reached& reached) {
+    Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
+    const std::vector<RationalPoint> v = random_simple_polygon(rng);
+    const long factor = *rc::gen::element(25L, 75L);
+    const Problem p(Polygon(v), FingerRadius::relative(Rational(factor)));
+    Grasp g;
+    for (FingerPosition& f : g) f = contact_on_locus(p);
+    const FingerLocus& locus = p.boundary.locus();
+    const bool at_notch = !locus.notches.empty() && *rc::gen::arbitrary<bool>();
+    if (at_notch) {
+      const std::size_t m =
+          locus.notches[static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(locus.notches.size())))];
+      const LocusPiece &before = locus.pieces[(m + locus.pieces.size() - 1) % locus.pieces.size()],
+                       &after = locus.pieces[m];
+      auto feature = [](const LocusPiece& piece) {
+        return TouchFeature{piece.kind == LocusPiece::Kind::segment, piece.feature};
+      };
+      g[static_cast<std::size_t>(*rc::gen::inRange(0, 4))] =
+          FingerPosition::at_notch(p.polygon, feature(before), feature(after), "g");
+    }
+    const nlohmann::json query{{"polygon", vertices_to_json(v)},
+                               {"radius", {{"factor", factor}}},
+                               {"query", "grasp"},
+                               {"grasp", grasp_to_json(g)}};
+    const nlohmann::json answer = exact_oracle_answer(query);
+    RC_PRE(answer.contains("verdict") && answer["verdict"] != "degenerate");
+    const std::string why = recheck::check_answer(recheck::read_query(query), answer, 128);
+    RC_CLASSIFY(why.rfind("cannot re-check", 0) == 0, "not settled by the re-checker");
+    if (why.rfind("cannot re-check", 0) == 0) return;
+    if (!why.empty()) RC_FAIL(why + "\nquery " + query.dump() + "\nanswer " + answer.dump());
+    reached("a notch grasp re-checked", at_notch);
+    reached("a valid grasp re-checked", answer["verdict"] == "valid");
+  });
+}
+
 // Rotating a simple polygon's vertex list changes only where Γ starts (docs/model.md §2): the
 // same length, the same notch points, and a grasp carried over by arc length has the same exact
 // verdict wherever it is robust (every double cofactor and margin at least 1e-6 from zero and

@@ -357,7 +357,11 @@ using namespace detail;
 
 std::string check_answer(const Query& q, const json& answer, long precision, int extra_depth) {
   try {
-    if (!strictly_convex(q.vertices)) return kNotConvex;
+    if (!strictly_convex(q.vertices)) {
+      const bool contacts = std::all_of(q.grasp.begin(), q.grasp.end(), [](const Finger& f) { return is_contact(f); });
+      if (q.regrasp || !contacts) return kNotConvex;
+      return check_simple_grasp(q, answer, precision, [&] { return check_grasp(q, answer, precision); });
+    }
     return q.regrasp ? check_regrasp(q, answer, precision, extra_depth) : check_grasp(q, answer, precision);
   } catch (const std::exception& e) {
     return std::string("cannot re-check: ") + e.what();

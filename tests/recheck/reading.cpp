@@ -73,7 +73,16 @@ Finger finger_of(const json& v) {
     f.s = number(v);
     return f;
   }
-  if (v.contains("edge")) {
+  if (v.contains("notch")) {
+    // "edge i" or "arc j".
+    f.kind = Finger::Kind::notch;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::string text = v["notch"].at(k).get<std::string>();
+      const bool edge = text.rfind("edge ", 0) == 0;
+      if (!edge && text.rfind("arc ", 0) != 0) throw std::runtime_error("not a notch feature: " + text);
+      f.notch[k] = {edge, std::stoul(text.substr(edge ? 5 : 4))};
+    }
+  } else if (v.contains("edge")) {
     f.kind = Finger::Kind::edge;
     f.index = v["edge"].get<std::size_t>();
     f.lambda = number(v["lambda"]);

@@ -21,14 +21,22 @@ namespace recheck {
 using Q = mpq_class;
 using Order = std::array<int, 4>;
 
-/// One finger as a query gives it: a parameter s ∈ [0, 1), or an exact contact.
+/// A feature of the polygon a contact lies on: edge i, or (edge false) the convex vertex i.
+struct Feature {
+  bool edge = true;
+  std::size_t index = 0;
+};
+
+/// One finger as a query gives it: a parameter s ∈ [0, 1), or an exact contact — on an edge, at
+/// a vertex, or at the notch between two features of a simple polygon's finger locus.
 struct Finger {
-  enum class Kind { parameter, edge, vertex };
+  enum class Kind { parameter, edge, vertex, notch };
   Kind kind = Kind::parameter;
   Q s;                    // parameter
   std::size_t index = 0;  // edge or vertex
   Q lambda;               // edge
   Q dx, dy;               // vertex: the direction
+  std::array<Feature, 2> notch{};
 };
 
 /// A query of the oracle, read by this checker's own code. Polygons must be given by their
@@ -54,9 +62,12 @@ Order mapping_of(const Query& q);
 /// Re-checks the exact backend's answer to `q`: "" when every claim it makes holds (the mapping,
 /// a witness at its exact instant, every range of a certificate by subdivision, a grasp's
 /// conditions), else what does not. `degenerate` answers are checked only for consistency.
-/// A polygon that is not strictly convex is answered kNotConvex: this checker builds the offset
-/// boundary of a convex polygon only, not yet the finger locus of a simple one (docs/model.md §2's
-/// note), so it has nothing to say there.
+/// A polygon that is not strictly convex: a grasp of exact contacts (edge, vertex or notch) is
+/// re-checked from the contacts themselves — each disc clear of the other edges, a notch's centre
+/// solved from its two offsets, form closure with every contact by this checker's own positive-span
+/// test (not whether a finger sits in a pocket closed at the radius: that needs the finger locus);
+/// anything else is answered kNotConvex, since this checker builds no finger locus of a simple
+/// polygon (docs/model.md §2's note) and parameters and routes are defined on it.
 std::string check_answer(const Query& q, const nlohmann::json& answer, long precision = 256, int extra_depth = 24);
 inline constexpr const char* kNotConvex = "not re-checked: the polygon is not convex";
 /// Whether every consecutive turn of the vertex list is strictly left and the edges go round once.

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -182,6 +183,12 @@ bool roots_sum_to_zero(const std::vector<std::pair<Q, Q>>& terms);
 std::vector<Leg> route(const Query& q, const Finger& a, const Finger& b);
 std::pair<Vec, Vec> on_leg(const Query& q, const Leg& l, const Q& tau);
 std::size_t leg_at(std::size_t m, const Q& t, Q& tau);
+
+// simple_grasps.cpp
+// A grasp of exact contacts on a simple polygon that is not convex (recheck.hpp); four single
+// contacts are then checked by `four_contacts`, the convex polygon's grasp check.
+std::string check_simple_grasp(const Query& q, const json& answer, long prec,
+                               const std::function<std::string()>& four_contacts);
 
 // conditions.cpp
 std::array<ContactRow, 4> contact_rows(const Query& q, const std::optional<Order>& order, int stage, const Q& t);

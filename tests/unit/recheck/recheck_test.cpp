@@ -567,5 +567,55 @@ TEST(Recheck, KnowsConvexPolygonsOnly) {
   EXPECT_EQ(recheck::check_answer(recheck::read_query(l), nlohmann::json::object()), recheck::kNotConvex);
 }
 
+// On the L (0,0) (4,0) (4,1) (1,1) (1,3) (0,3) at r = 1/5 a grasp of exact contacts is re-checked
+// from the contacts alone: the notch's centre (6/5, 6/5) solved from edge 2's and edge 3's
+// offsets, its two contacts in Γ's order (edge 2's first: the locus turns clockwise there), form
+// closure with all five wrenches by the checker's own pair test. Finger 3 at (0, 3/8) on edge 5
+// makes the grasp valid (fingers 0, 1 at (1/4, 0) and (4, 1/2)); at (0, 21/8) it is not, the
+// pair of wrenches 0 and 3 separating the rest. Regrasps there are not re-checked.
+TEST(Recheck, GraspsOfExactContactsOnASimplePolygonAreRecheckedFromTheirContacts) {
+  auto grasp = [](const char* last) {
+    return json{{"polygon", json::parse("[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]]")},
+                {"radius", "1/5"},
+                {"query", "grasp"},
+                {"grasp", json::array({json{{"edge", 0}, {"lambda", "1/16"}}, json{{"edge", 1}, {"lambda", "1/2"}},
+                                       json{{"notch", {"edge 2", "edge 3"}}}, json{{"edge", 5}, {"lambda", last}}})}};
+  };
+  const json valid = grasp("7/8"), invalid = grasp("1/8");
+  const json a = exact_answer(valid), b = exact_answer(invalid);
+  ASSERT_EQ(a["verdict"], "valid");
+  ASSERT_EQ(b["verdict"], "invalid");
+  EXPECT_EQ(b["separating_pair"], json::array({0, 3}));
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(valid), a), "");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(invalid), b), "");
+  // Answers changed are caught: the verdicts swapped, a pair that does not separate, the
+  // contacts miscounted.
+  json swapped = b;
+  swapped["verdict"] = "valid", swapped["form_closure"] = true;
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(invalid), swapped), "form closure is not certain");
+  json lost = a;
+  lost["verdict"] = "invalid", lost["form_closure"] = false, lost["separating_pair"] = {0, 1};
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(valid), lost), "the separating pair does not separate");
+  json miscounted = a;
+  miscounted["contacts"] = {1, 1, 1, 1};
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(valid), miscounted), "the contact counts differ");
+  // Four single contacts (finger 2 at (5/2, 1) on edge 2): the convex polygon's checks.
+  json single = valid;
+  single["grasp"][2] = {{"edge", 2}, {"lambda", "1/2"}};
+  const json c = exact_answer(single);
+  ASSERT_EQ(c["verdict"], "valid");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(single), c), "");
+  // Past the notch (λ = 19/20 on edge 2) the disc would overlap edge 3: no verdict may stand.
+  json past = single;
+  past["grasp"][2] = {{"edge", 2}, {"lambda", "19/20"}};
+  EXPECT_NE(recheck::check_answer(recheck::read_query(past), c).find("overlaps the polygon"), std::string::npos);
+  // A regrasp on the L: not re-checked (parameters and routes are defined on Γ).
+  json regrasp = valid;
+  regrasp["query"] = "regrasp", regrasp["method"] = "parallel", regrasp["from"] = single["grasp"],
+  regrasp["to"] = valid["grasp"];
+  regrasp.erase("grasp");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(regrasp), exact_answer(regrasp)), recheck::kNotConvex);
+}
+
 }  // namespace
 }  // namespace regrasp
