@@ -292,7 +292,8 @@ std::string check_simple_grasp(const Query& q, const json& a, long prec,
       f.push_back(g.notch(x.notch[0], x.notch[1]));
     } else {
       const Touch t = x.kind == Finger::Kind::edge ? g.on_edge(x.index, x.lambda) : g.at_vertex(x.index, x.dx, x.dy);
-      if (!t.feature.edge && !g.convex(t.feature.index)) return "finger " + std::to_string(i) + " is at a reflex vertex";
+      if (!t.feature.edge && !g.convex(t.feature.index))
+        return "finger " + std::to_string(i) + " is at a reflex vertex";
       f.push_back({g.centre_of(t), {t}});
     }
     const int clear = g.clear(f.back().centre, f.back().touches);
