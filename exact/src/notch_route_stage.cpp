@@ -210,7 +210,7 @@ class PieceSearch {
   PieceSearch(const RouteStage& stage, const CertifiedBoundary& b) : stage_(stage), b_(b) {}
 
   std::optional<Witness> witness;
-  bool open = false;
+  std::optional<Degeneracy> open;  // the first range left open: its condition and enclosure
   int sign = 0;
 
   // Searches [t0, t1]; a range left open (about a zero of a condition) does not stop the search,
@@ -227,7 +227,7 @@ class PieceSearch {
       if (witness) return;
     }
     if (depth == kMaxDepth) {
-      open = true;
+      if (!open) open = left_open(e, t0, t1);
       return;
     }
     run(t0, mid, depth + 1);
@@ -235,6 +235,21 @@ class PieceSearch {
   }
 
  private:
+  // The range [t0, t1] at the depth limit: the first condition its enclosures leave unsettled.
+  Degeneracy left_open(const Enclosures& e, const Rational& t0, const Rational& t1) const {
+    Degeneracy d;
+    d.t0 = t0, d.t1 = t1;
+    d.precision = static_cast<long>(b_.precision());
+    const Signs s = signs_of(e);
+    for (int k = 0; k < kConditionCount; ++k)
+      if (s[static_cast<std::size_t>(k)] == Sign::undecided) {
+        d.condition = condition_at(k);
+        d.enclosure = e.of(condition_at(k)).text();
+        break;
+      }
+    return d;
+  }
+
   // A range certainly valid with cofactor sign s: the piece's sign, or a loss by continuity
   // between an earlier range of the other sign and this one (both within one piece).
   void agree(int s, const Rational& t0, const Rational& t1) {
@@ -362,9 +377,7 @@ RegraspAnswer decide_notch_route_stage(const ProblemGeometry& geometry, const St
       if (search.open && !open) {
         open = RegraspAnswer::valid();
         open->verdict = Verdict::degenerate;
-        open->degeneracy = Degeneracy{};
-        open->degeneracy->t0 = cuts[k], open->degeneracy->t1 = cuts[k + 1];
-        open->degeneracy->precision = static_cast<long>(prec);
+        open->degeneracy = search.open;
       }
       certificate.stages.push_back(
           {0, search.sign, {{to_double(cuts[k]), to_double(cuts[k + 1])}}, static_cast<long>(prec), false});

@@ -87,9 +87,9 @@ TEST_F(NotchRouteOnTheL, ARegraspThroughTheNotchIsLostJustAfterIt) {
 // itself A and C's downward push are opposite, and C's leftward push (−1, 0, 6/5) does not help
 // (β/8 + ε(6/5 − 3/8) = 0 has no solution with β, ε ≥ 0 not both zero): the notch state lacks
 // form closure, every earlier state has it. The plane that separates the notch state's wrenches
-// passes through A's and C's exactly, a zero that ball arithmetic cannot show: `degenerate`,
-// never `valid`; sampling (at the notch with both contacts, in double) says `invalid`. Stopped
-// just before the notch the regrasp is valid in both backends.
+// passes through A's and C's exactly, a zero that ball arithmetic cannot show, and the states
+// just before tend to the boundary: `degenerate`, never `valid`; sampling (at the notch with both contacts, in double)
+// says `invalid`. Stopped just before the notch the regrasp is valid in both backends.
 TEST_F(NotchRouteOnTheL, AtTheBoundaryOfFormClosureTheNotchStateIsNotGuessed) {
   const Grasp from{edge_contact(p.polygon, 0, "3/10"), edge_contact(p.polygon, 1, "1/2"),
                    edge_contact(p.polygon, 2, "1/3"), edge_contact(p.polygon, 5, "7/8")};
@@ -97,7 +97,13 @@ TEST_F(NotchRouteOnTheL, AtTheBoundaryOfFormClosureTheNotchStateIsNotGuessed) {
   to[2] = the_notch();
   const RegraspMotion into = parallel(from, to);
   const RegraspAnswer a = exact.check_parallel(into);
-  EXPECT_EQ(a.verdict, Verdict::degenerate);
+  ASSERT_EQ(a.verdict, Verdict::degenerate);
+  // It names what stayed open: a cofactor on the last 2^-40 of the stage before the notch, where
+  // the single-contact state tends to the boundary.
+  ASSERT_TRUE(a.degeneracy && a.degeneracy->condition);
+  EXPECT_TRUE(is_cofactor(*a.degeneracy->condition));
+  EXPECT_EQ(a.degeneracy->t1, Rational(1));
+  EXPECT_EQ(a.degeneracy->t0, Rational(1) - Rational(mpq_class(1, mpz_class(1) << 40)));
   EXPECT_EQ(sampled.check_parallel(into).verdict, Verdict::invalid);
   // To x = 6/5 + 3/100 (λ = 139/150).
   to[2] = edge_contact(p.polygon, 2, "139/150");
