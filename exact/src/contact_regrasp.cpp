@@ -284,17 +284,9 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
     require_on_locus(geometry(), stage, options_);
     if (stage.passes_notch()) return decide_notch_route_stage(geometry(), stage, options_);
   }
-  // A finger on a route passes its legs in equal shares of the stage, leg k during
-  // [k/m, (k+1)/m]: the pieces are cut at every routed mover's junctions, so that on each one
-  // every finger stays on one feature (any other stage is one piece).
-  std::vector<Rational> cuts{Rational(0), Rational(1)};
-  for (const StageFinger& f : stage.fingers)
-    if (f.moves() && f.travel->route) {
-      const long m = static_cast<long>(f.travel->route->legs.size());
-      for (long k = 1; k < m; ++k) cuts.push_back(Rational(k) / m);
-    }
-  std::sort(cuts.begin(), cuts.end());
-  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  // The pieces between the routed movers' leg ends: on each every finger stays on one feature
+  // (any other stage is one piece).
+  const std::vector<Rational> cuts = stage.leg_cuts();
   // Each finger over [t0, t1] as a PieceCentre: for a route, from its leg's own affine terms
   // (so that the piece's ends interpolate it exactly); otherwise the contact moves on one edge
   // and the direction stays.

@@ -167,19 +167,6 @@ class RouteStage {
     return a;
   }
 
-  // The cuts: 0, 1 and every routed mover's leg ends.
-  std::vector<Rational> cuts() const {
-    std::vector<Rational> out{Rational(0), Rational(1)};
-    for (const StageFinger& f : stage_.fingers)
-      if (f.moves() && f.travel->route) {
-        const long m = static_cast<long>(f.travel->route->legs.size());
-        for (long k = 1; k < m; ++k) out.push_back(Rational(k) / m);
-      }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-  }
-
  private:
   // The feature that starts at the notch finger i is at at instant c: one its legs meet at (k/m),
   // or one it starts from or ends at (0, 1), if any. The piece after a notch counter-clockwise.
@@ -347,7 +334,7 @@ RegraspAnswer decide_cut(const RouteStage& route, const CertifiedBoundary& b, co
 RegraspAnswer decide_notch_route_stage(const ProblemGeometry& geometry, const Stage& stage,
                                        const ExactOptions& options) {
   const RouteStage route(geometry, stage);
-  const std::vector<Rational> cuts = route.cuts();
+  const std::vector<Rational> cuts = stage.leg_cuts();
   RegraspAnswer answer;
   options.escalate([&](slong prec) {
     const CertifiedBoundary& b = geometry.boundary(prec);

@@ -64,6 +64,18 @@ bool Stage::passes_notch() const {
   });
 }
 
+std::vector<Rational> Stage::leg_cuts() const {
+  std::vector<Rational> out{Rational(0), Rational(1)};
+  for (const StageFinger& f : fingers)
+    if (f.moves() && f.travel->route) {
+      const long m = static_cast<long>(f.travel->route->legs.size());
+      for (long k = 1; k < m; ++k) out.push_back(Rational(k) / m);
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 Grasp Stage::at(const Rational& t) const {
   Grasp g;
   for (int i = 0; i < 4; ++i) g[i] = fingers[i].at(t);

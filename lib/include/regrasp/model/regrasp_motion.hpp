@@ -63,6 +63,10 @@ struct Stage {
   bool between_contacts() const { return fingers[0].travel->between_contacts(); }
   /// Whether a moving finger follows a route that meets a notch of a simple polygon's Γ.
   bool passes_notch() const;
+  /// 0, 1 and every routed mover's leg ends k/m, in order, once each: a finger on a route passes
+  /// its legs in equal shares of the stage, leg k during [k/m, (k+1)/m], so between two of these
+  /// instants every finger stays on one feature (docs/model.md §6).
+  std::vector<Rational> leg_cuts() const;
   /// The largest travel length max_i |δ_i|·L (the sampled rule of docs/model.md §7 uses it; a
   /// stage between parameters).
   double travel_length(const OffsetBoundary& boundary) const;
