@@ -12,6 +12,7 @@ find_package(rapidcheck REQUIRED)
 add_library(regrasp_recheck STATIC
   recheck/answer_checks.cpp
   recheck/conditions.cpp
+  recheck/finger_locus.cpp
   recheck/simple_grasps.cpp
   recheck/motion_checks.cpp
   recheck/motions.cpp
@@ -76,6 +77,7 @@ add_executable(regrasp_unit_tests
   unit/plan/random_test.cpp
   unit/plan/roadmap_test.cpp
   unit/recheck/recheck_test.cpp
+  unit/recheck/recheck_finger_locus_test.cpp
   unit/sampled/locus_sampling_test.cpp
   unit/sampled/sampled_checker_test.cpp)
 target_link_libraries(regrasp_unit_tests PRIVATE regrasp_test_support regrasp_exact_internals regrasp::experiments regrasp_options)

@@ -3,6 +3,7 @@
 // under the CTest label `property` with a fixed seed (RC_PARAMS in tests/CMakeLists.txt);
 // property_support.hpp holds what they share, docs/testing.md lists them.
 #include "property_support.hpp"
+#include "regrasp/model/random_polygon.hpp"
 
 namespace regrasp {
 namespace {
@@ -368,6 +369,49 @@ TEST(BackendProperties, ParallelRegraspsAcrossVerticesWhileOthersMoveAreDecidedA
     const nlohmann::json reversed =
         regrasp_query(c, to, from, Method::parallel, std::nullopt, MappingRule::given, Interpolation::shortest);
     RC_ASSERT(exact_oracle_answer(reversed)["verdict"] == a["verdict"]);
+  });
+}
+
+// Answers on random simple polygons (random_simple_polygon, d/25 and d/75) re-check on the
+// re-checker's own finger locus (tests/recheck/finger_locus.cpp): grasps by parameters, and
+// regrasps between valid grasps, parallel or sequential (one order or all), their fingers passing
+// notches as they come; a certificate's parts across a notch by every choice of side. Cases the
+// re-checker's enclosures cannot settle (a cut of Γ it cannot order, say) are counted, not failed.
+TEST(BackendProperties, ParameterAnswersOnSimplePolygonsRecheck) {
+  check_reaching({"exact valid", "exact invalid", "valid across a notch"}, [&](Reached& reached) {
+    Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
+    const test::ProblemCase c{random_simple_polygon(rng), FingerRadius::relative(Rational(*rc::gen::element(25, 75))),
+                              "simple"};
+    const Problem p = c.problem();
+    const exact::ExactChecker exact(p);
+    const Grasp g = *test::grasps();
+    const nlohmann::json grasp{{"polygon", vertices_to_json(c.vertices)},
+                               {"radius", {{"factor", to_string(c.radius.value())}}},
+                               {"query", "grasp"},
+                               {"grasp", grasp_to_json(g)}};
+    auto rechecks = [&](const nlohmann::json& q, const nlohmann::json& a) {
+      const std::string why = recheck::check_answer(recheck::read_query(q), a, 128);
+      RC_CLASSIFY(why.rfind("cannot re-check", 0) == 0, "not settled by the re-checker");
+      if (!why.empty() && why.rfind("cannot re-check", 0) != 0)
+        RC_FAIL(why + "\nquery " + q.dump() + "\nanswer " + a.dump());
+      return why.empty();
+    };
+    rechecks(grasp, exact_oracle_answer(grasp));
+    const Grasp a = test::valid_grasp(exact), b = test::partner_grasp(exact, a);
+    const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+    const std::optional<Order> order = method == Method::sequential && *rc::gen::arbitrary<bool>()
+                                           ? std::optional<Order>(*rc::gen::elementOf(all_permutations()))
+                                           : std::nullopt;
+    const nlohmann::json q = regrasp_query(c, a, b, method, order, MappingRule::given, Interpolation::shortest);
+    const nlohmann::json answer = exact_oracle_answer(q);
+    RC_ASSERT(!answer.contains("error"));
+    if (!rechecks(q, answer)) return;
+    bool across = false;
+    if (answer.contains("certificate"))
+      for (const auto& part : answer["certificate"]["stages"]) across = across || part.value("across_notch", false);
+    reached("exact valid", answer["verdict"] == "valid");
+    reached("exact invalid", answer["verdict"] == "invalid");
+    reached("valid across a notch", across);
   });
 }
 

@@ -29,6 +29,7 @@ std::string check_failure(const Conditions& c, const json& w) {
   }
   const int k = w.at("cofactor").get<int>();
   if (k < 0 || k > 3) return "no such cofactor";
+  if (!c.single()) return "cannot re-check: a finger may be at a notch of the finger locus there";
   if (c.sign[k] == 0) return "";
   if (c.sign[k] != 1 && c.sign[k] != -1) return "the named cofactor's sign is not certain";
   for (int j = 0; j < 4; ++j)
@@ -227,51 +228,75 @@ std::string check_touch(const Query& q, const std::optional<Order>& order, int s
   return "root_of: the other factors are not certainly non-zero at the zero";
 }
 
-std::string check_regrasp(const Query& q, const json& a, long prec, int extra_depth) {
-  const Boundary b(q, prec);
-  if (a.at("mapping").get<Order>() != mapping_of(q)) return "the mapping is not the one the rule chooses";
-  const std::string verdict = a.at("verdict");
-  const bool all_orders = q.sequential && !q.order;
+// An invalid regrasp's witness at its exact instant (docs/model.md §8).
+std::string check_witness(const Query& q, const Boundary& b, const json& a, bool all_orders) {
+  if (!a.contains("witness")) return "no witness";
+  const json& w = a["witness"];
+  std::optional<Order> order = q.order;
   if (all_orders) {
-    const auto valid = a.at("valid_orders").get<std::vector<Order>>();
-    if ((verdict == "valid") != !valid.empty()) return "the verdict and the valid orders disagree";
-    if (!std::is_sorted(valid.begin(), valid.end())) return "the valid orders are not in lexicographic order";
+    order = order_of(w.value("order", json()));
+    if (order != Order{0, 1, 2, 3}) return "the witness is not the first order's";
   }
-  if (verdict == "invalid") {
-    if (!a.contains("witness")) return "no witness";
-    const json& w = a["witness"];
-    std::optional<Order> order = q.order;
-    if (all_orders) {
-      order = order_of(w.value("order", json()));
-      if (order != Order{0, 1, 2, 3}) return "the witness is not the first order's";
-    }
-    const int stage = w.at("stage");
-    if (stage < 0 || stage >= (q.sequential ? 4 : 1)) return "no such stage";
-    const Q t = parse_text(w.at("t_exact").get<std::string>());
-    if (t < 0 || t > 1) return "the instant is outside [0, 1]";
-    if (w.contains("root_of")) {
-      const std::string why = check_touch(q, order, stage, w);
-      return why.empty() ? "" : "witness at stage " + std::to_string(stage) + ": " + why;
-    }
-    if (w.contains("sign_change")) {
-      // A loss by continuity (docs/model.md §8): the cofactor is certainly of one sign at the
-      // earlier instant and certainly of the other at t, so it is zero in between.
-      const Q from = parse_text(w["sign_change"].at("t_exact").get<std::string>());
-      const int sign = w["sign_change"].at("sign").get<int>();
-      const int k = w.at("cofactor").get<int>();
-      if (k < 0 || k > 3) return "no such cofactor";
-      if (sign != 1 && sign != -1) return "the sign change's sign is not +1 or -1";
-      if (from < 0 || from >= t) return "the sign change's instants are not ordered in [0, 1]";
-      if (conditions(q, b, order, stage, from, from).sign[k] != sign)
-        return "sign change: the cofactor's sign at " + from.get_str() + " is not certainly the one claimed";
-      if (conditions(q, b, order, stage, t, t).sign[k] != -sign)
-        return "sign change: the cofactor's sign at " + t.get_str() + " is not certainly the opposite";
-      return "";
-    }
-    const std::string why = check_failure(conditions(q, b, order, stage, t, t), w);
-    return why.empty() ? "" : "witness at stage " + std::to_string(stage) + ", t = " + t.get_str() + ": " + why;
+  const int stage = w.at("stage");
+  if (stage < 0 || stage >= (q.sequential ? 4 : 1)) return "no such stage";
+  const Q t = parse_text(w.at("t_exact").get<std::string>());
+  if (t < 0 || t > 1) return "the instant is outside [0, 1]";
+  if (w.contains("root_of")) {
+    const std::string why = check_touch(q, order, stage, w);
+    return why.empty() ? "" : "witness at stage " + std::to_string(stage) + ": " + why;
   }
-  if (verdict != "valid") return "";
+  if (w.contains("sign_change")) {
+    // A loss by continuity (docs/model.md §8): the cofactor is certainly of one sign at the
+    // earlier instant and certainly of the other at t, so it is zero in between — provided no
+    // finger passes a notch of Γ in between, where the cofactors jump.
+    const Q from = parse_text(w["sign_change"].at("t_exact").get<std::string>());
+    const int sign = w["sign_change"].at("sign").get<int>();
+    const int k = w.at("cofactor").get<int>();
+    if (k < 0 || k > 3) return "no such cofactor";
+    if (sign != 1 && sign != -1) return "the sign change's sign is not +1 or -1";
+    if (from < 0 || from >= t) return "the sign change's instants are not ordered in [0, 1]";
+    if (!conditions(q, b, order, stage, from, t).single())
+      return "sign change: a finger may be at a notch between its instants";
+    if (conditions(q, b, order, stage, from, from).sign[k] != sign)
+      return "sign change: the cofactor's sign at " + from.get_str() + " is not certainly the one claimed";
+    if (conditions(q, b, order, stage, t, t).sign[k] != -sign)
+      return "sign change: the cofactor's sign at " + t.get_str() + " is not certainly the opposite";
+    return "";
+  }
+  const std::string why = check_failure(conditions(q, b, order, stage, t, t), w);
+  return why.empty() ? "" : "witness at stage " + std::to_string(stage) + ", t = " + t.get_str() + ": " + why;
+}
+
+// Whether every state of [t0, t1] certainly holds what a certificate's part claims: the pairs
+// apart and, for every choice of side of a finger that may be at a notch, all four cofactors of
+// the part's sign (of one sign each, for a part across a notch: docs/model.md §8).
+bool range_holds(const Query& q, const Boundary& b, const std::optional<Order>& order, int stage, const Q& t0,
+                 const Q& t1, int sign) {
+  const Conditions c = conditions(q, b, order, stage, t0, t1);
+  for (int p = 0; p < 6; ++p)
+    if (c.sign[4 + p] != 1) return false;
+  bool holds = true;
+  for (const Conditions::Choice& choice : c.choices) {
+    // A finger at a notch touches twice: its state is proved by the positive span of them all.
+    if (choice.at_notch) {
+      holds = holds && choice.span == 1;
+      continue;
+    }
+    const int want = sign == 0 ? choice.sign[0] : sign;
+    for (int k = 0; k < 4; ++k) holds = holds && (want == 1 || want == -1) && choice.sign[k] == want;
+  }
+  if (holds || !c.affine_cofactors || sign == 0 || !c.single()) return holds;
+  // A cofactor too near zero for a range enclosure: its two ends decide.
+  const Conditions lower = conditions(q, b, order, stage, t0, t0);
+  const Conditions upper = conditions(q, b, order, stage, t1, t1);
+  for (int k = 0; k < 4; ++k)
+    if (!(c.sign[k] == sign || (lower.sign[k] == sign && upper.sign[k] == sign))) return false;
+  return true;
+}
+
+// A valid regrasp's certificate: every stage's parts tile [0, 1], and each range re-checks by
+// subdivision down to `extra_depth` halvings.
+std::string check_certificate(const Query& q, const Boundary& b, const json& a, bool all_orders, int extra_depth) {
   if (!a.contains("certificate")) return "no certificate";
   const json& cert = a["certificate"];
   std::optional<Order> order = q.order;
@@ -282,43 +307,67 @@ std::string check_regrasp(const Query& q, const json& a, long prec, int extra_de
       return "the certified order is not valid";
   }
   const std::size_t stages = q.sequential ? 4 : 1;
-  if (cert.at("stages").size() != stages) return "the certificate does not cover every stage";
-  for (const json& s : cert["stages"]) {
+  std::vector<std::optional<Q>> reached(stages);
+  for (const json& s : cert.at("stages")) {
     const int stage = s.at("stage");
+    if (stage < 0 || static_cast<std::size_t>(stage) >= stages) return "the certificate names no such stage";
     const int sign = s.at("cofactor_sign");
-    Q expected = 0;
+    const bool across = s.value("across_notch", false);
+    if (across ? sign != 0 : sign != 1 && sign != -1) return "a part's cofactor sign does not fit its kind";
+    Q& expected = reached[stage].emplace(reached[stage].value_or(Q(0)));
     for (const json& r : s.at("ranges")) {
       const Q t0 = parse_text(r.at(0).get<std::string>()), t1 = parse_text(r.at(1).get<std::string>());
-      if (t0 != expected || !(t0 < t1)) return "the ranges do not tile [0, 1] at " + t0.get_str();
+      if (t0 != expected || !(t0 < t1 || (across && t0 == t1)))
+        return "the ranges do not tile [0, 1] at " + t0.get_str();
       expected = t1;
       std::vector<std::pair<std::pair<Q, Q>, int>> todo{{{t0, t1}, 0}};
       while (!todo.empty()) {
         const auto [range, depth] = todo.back();
         todo.pop_back();
-        const Conditions c = conditions(q, b, order, stage, range.first, range.second);
-        bool holds = true;
-        for (int k = 0; k < 4; ++k) holds = holds && c.sign[k] == sign;
-        for (int p = 0; p < 6; ++p) holds = holds && c.sign[4 + p] == 1;
-        if (!holds && c.affine_cofactors) {
-          // A cofactor too near zero for a range enclosure: its two ends decide.
-          const Conditions lower = conditions(q, b, order, stage, range.first, range.first);
-          const Conditions upper = conditions(q, b, order, stage, range.second, range.second);
-          holds = true;
-          for (int k = 0; k < 4; ++k)
-            holds = holds && (c.sign[k] == sign || (lower.sign[k] == sign && upper.sign[k] == sign));
-          for (int p = 0; p < 6; ++p) holds = holds && c.sign[4 + p] == 1;
-        }
-        if (holds) continue;
-        if (depth >= extra_depth)
+        if (range_holds(q, b, order, stage, range.first, range.second, sign)) continue;
+        if (depth >= extra_depth || range.first == range.second)
           return "stage " + std::to_string(stage) + ": [" + t0.get_str() + ", " + t1.get_str() + "] does not re-check";
         const Q mid = (range.first + range.second) / 2;
         todo.push_back({{mid, range.second}, depth + 1});
         todo.push_back({{range.first, mid}, depth + 1});
       }
     }
-    if (expected != 1) return "the ranges stop before t = 1";
+  }
+  for (const auto& r : reached) {
+    if (!r) return "the certificate does not cover every stage";
+    if (*r != 1) return "the ranges stop before t = 1";
   }
   return "";
+}
+
+std::string check_regrasp(const Query& q, const json& a, long prec, int extra_depth) {
+  const Boundary b(q, prec);
+  if (a.at("mapping").get<Order>() != mapping_of(q)) return "the mapping is not the one the rule chooses";
+  const std::string verdict = a.at("verdict");
+  const bool all_orders = q.sequential && !q.order;
+  if (all_orders) {
+    const auto valid = a.at("valid_orders").get<std::vector<Order>>();
+    if ((verdict == "valid") != !valid.empty()) return "the verdict and the valid orders disagree";
+    if (!std::is_sorted(valid.begin(), valid.end())) return "the valid orders are not in lexicographic order";
+  }
+  if (verdict == "invalid") return check_witness(q, b, a, all_orders);
+  if (verdict != "valid") return "";
+  return check_certificate(q, b, a, all_orders, extra_depth);
+}
+
+// A grasp by parameters with a finger exactly at a notch of Γ (the origin's, at s = 0): its
+// form-closure claim by the positive span of every contact's wrench, the separating pair it names.
+std::string check_notch_grasp(const Conditions::Choice& c, const json& a) {
+  const json fc = a.value("form_closure", json());
+  if (a.contains("contacts") && a["contacts"].get<std::array<int, 4>>() != c.contacts)
+    return "the contact counts differ";
+  if (fc == true && c.span == 0) return "form closure is not certain";
+  if (fc == true && c.span == 2) return "cannot re-check: the positive span is not settled here";
+  if (fc != false) return "";
+  if (!a.contains("separating_pair")) return "no separating pair is named";
+  const int s = separates(c.wrenches, a["separating_pair"].get<std::array<int, 2>>());
+  if (s == 0) return "the separating pair does not separate";
+  return s == 2 ? "cannot re-check: the separating pair's sides are not settled here" : "";
 }
 
 std::string check_grasp(const Query& q, const json& a, long prec) {
@@ -327,11 +376,14 @@ std::string check_grasp(const Query& q, const json& a, long prec) {
   still.regrasp = true, still.sequential = false, still.from = q.grasp, still.to = q.grasp;
   const Conditions c = conditions(still, b, std::nullopt, 0, Q(0), Q(0));
   const json fc = a.value("form_closure", json()), feasible = a.value("feasible", json());
-  if (fc == true) {
+  if (c.choices.size() != 1) return "cannot re-check: a finger may be at a notch of the finger locus";
+  if (c.choices.front().at_notch) {
+    if (const std::string why = check_notch_grasp(c.choices.front(), a); !why.empty()) return why;
+  } else if (fc == true) {
     for (int k = 1; k < 4; ++k)
       if (c.sign[k] != c.sign[0] || c.sign[0] == 0 || c.sign[0] == 2) return "form closure is not certain";
   }
-  if (fc == false) {
+  if (fc == false && !c.choices.front().at_notch) {
     const std::string why = check_failure(c, {{"reason", "form_closure"}, {"cofactor", a.at("failing_cofactor")}});
     if (!why.empty()) return why;
   }
@@ -358,8 +410,14 @@ using namespace detail;
 std::string check_answer(const Query& q, const json& answer, long precision, int extra_depth) {
   try {
     if (!strictly_convex(q.vertices)) {
-      const bool contacts = std::all_of(q.grasp.begin(), q.grasp.end(), [](const Finger& f) { return is_contact(f); });
-      if (q.regrasp || !contacts) return kNotConvex;
+      // On a simple polygon parameters are re-checked on this checker's own Γ (finger_locus.cpp),
+      // a grasp of exact contacts from its contacts (simple_grasps.cpp).
+      auto all = [](const std::array<Finger, 4>& g, bool contacts) {
+        return std::all_of(g.begin(), g.end(), [&](const Finger& f) { return is_contact(f) == contacts; });
+      };
+      if (q.regrasp ? all(q.from, false) && all(q.to, false) : all(q.grasp, false))
+        return q.regrasp ? check_regrasp(q, answer, precision, extra_depth) : check_grasp(q, answer, precision);
+      if (q.regrasp || !all(q.grasp, true)) return kNotRechecked;
       return check_simple_grasp(q, answer, precision, [&] { return check_grasp(q, answer, precision); });
     }
     return q.regrasp ? check_regrasp(q, answer, precision, extra_depth) : check_grasp(q, answer, precision);

@@ -89,7 +89,7 @@ State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, 
     std::optional<State> out;
     for (int shift = -1; shift <= 1; ++shift) {
       const Q a = std::max(Q(lo + shift), Q(0)), z = std::min(Q(hi + shift), Q(1));
-      if (a > z) continue;
+      if (a > z || a == 1) continue;  // s = 1 alone: the point s = 0, in the range through 0
       State s = b.at_parameters(a, z);
       absorb(out, std::move(s));
     }
@@ -179,6 +179,83 @@ bool parallel_normals(const std::array<State, 4>& f, int a, int b, int c) {
 
 }  // namespace
 
+namespace {
+
+// A finger given by a parameter on a simple polygon: its states over [t0, t1], one per run of
+// Γ's pieces between notches it meets (Boundary::sides); any other finger: its one state.
+std::vector<State> finger_sides(const Boundary& b, const Travel& tr, Role role, const Q& t0, const Q& t1) {
+  const Finger& f = role == Role::at_end ? tr.end : tr.start;
+  if (!b.locus() || is_contact(f)) return {finger_state(b, tr, role, t0, t1)};
+  if (role != Role::moving || tr.stands) return b.sides(f.s, f.s);
+  Q lo = tr.a + t0 * tr.delta, hi = tr.a + t1 * tr.delta;
+  if (hi < lo) std::swap(lo, hi);
+  std::vector<State> out;
+  for (int shift = -1; shift <= 1; ++shift) {
+    const Q a = std::max(Q(lo + shift), Q(0)), z = std::min(Q(hi + shift), Q(1));
+    // s = 1 alone is the point s = 0, which the range through 0 holds with the contact after the
+    // origin (at a notch there, one of the finger's two: enough to prove a state).
+    if (a > z || a == 1) continue;
+    for (State& s : b.sides(a, z)) out.push_back(std::move(s));
+  }
+  return out;
+}
+
+struct Cofactors {
+  std::array<int, 4> sign{};
+  std::array<std::optional<Iv>, 4> value;
+};
+
+// The four cofactors of one state enclosure, with their certified signs.
+Cofactors cofactors_of(const std::array<State, 4>& f, long prec) {
+  std::array<Iv, 4> torque{Iv(prec), Iv(prec), Iv(prec), Iv(prec)};
+  for (int i = 0; i < 4; ++i) torque[i] = f[i].contact.x * f[i].normal.y - f[i].contact.y * f[i].normal.x;
+  const std::array<std::array<int, 3>, 4> without{{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
+  Cofactors out;
+  for (int k = 0; k < 4; ++k) {
+    const auto& w = without[k];
+    Iv v = det(f, torque, w[0], w[1], w[2]);
+    if (k == 1 || k == 3) v = -v;
+    out.sign[k] = parallel_normals(f, w[0], w[1], w[2]) ? 0 : v.sign();
+    out.value[k] = v;
+  }
+  return out;
+}
+
+// The wrench (n, p × n) of a contact p with inward normal n.
+Wrench wrench_of(const Point& p, const Point& n) { return {n.x, n.y, p.x * n.y - p.y * n.x}; }
+
+// One choice of state per finger: the four cofactors' signs, or, with a finger at a notch, the
+// positive span of every contact's wrench.
+Conditions::Choice choice_of(const std::array<State, 4>& f, long prec) {
+  Conditions::Choice out;
+  out.at_notch = std::any_of(f.begin(), f.end(), [](const State& s) { return !s.notch.before.empty(); });
+  if (!out.at_notch) {
+    out.sign = cofactors_of(f, prec).sign;
+    return out;
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (const auto& [p, n] : f[i].notch.before) out.wrenches.push_back(wrench_of(p, n));
+    out.wrenches.push_back(wrench_of(f[i].contact, f[i].normal));
+    out.contacts[i] = 1 + static_cast<int>(f[i].notch.before.size());
+  }
+  out.span = positive_span(out.wrenches);
+  return out;
+}
+
+// Every choice of one side per finger (the first finger's sides varying slowest).
+std::vector<Conditions::Choice> choices_of(const std::array<std::vector<State>, 4>& sides, long prec) {
+  std::vector<Conditions::Choice> out;
+  std::array<std::size_t, 4> pick{};
+  for (;;) {
+    out.push_back(choice_of({sides[0][pick[0]], sides[1][pick[1]], sides[2][pick[2]], sides[3][pick[3]]}, prec));
+    int i = 3;
+    while (i >= 0 && ++pick[i] == sides[i].size()) pick[i--] = 0;
+    if (i < 0) return out;
+  }
+}
+
+}  // namespace
+
 Conditions conditions(const Query& q, const Boundary& b, const std::optional<Order>& order, int stage, const Q& t0,
                       const Q& t1) {
   const std::array<Travel, 4> tr = travels(q);
@@ -186,19 +263,21 @@ Conditions conditions(const Query& q, const Boundary& b, const std::optional<Ord
   std::array<State, 4> f{finger_state(b, tr[0], role[0], t0, t1), finger_state(b, tr[1], role[1], t0, t1),
                          finger_state(b, tr[2], role[2], t0, t1), finger_state(b, tr[3], role[3], t0, t1)};
   const long prec = b.prec();
-  std::array<Iv, 4> torque{Iv(prec), Iv(prec), Iv(prec), Iv(prec)};
-  for (int i = 0; i < 4; ++i) torque[i] = f[i].contact.x * f[i].normal.y - f[i].contact.y * f[i].normal.x;
   Conditions out;
   out.affine_cofactors = true;
   for (int i = 0; i < 4; ++i)
     if (role[i] == Role::moving && !tr[i].stands && f[i].segment < 0) out.affine_cofactors = false;
-  const std::array<std::array<int, 3>, 4> without{{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
-  for (int k = 0; k < 4; ++k) {
-    const auto& w = without[k];
-    Iv v = det(f, torque, w[0], w[1], w[2]);
-    if (k == 1 || k == 3) v = -v;
-    out.sign[k] = parallel_normals(f, w[0], w[1], w[2]) ? 0 : v.sign();
-    out.value[k] = v;
+  const Cofactors joined = cofactors_of(f, prec);
+  for (int k = 0; k < 4; ++k) out.sign[k] = joined.sign[k], out.value[k] = joined.value[k];
+  if (b.locus()) {
+    const std::array<std::vector<State>, 4> sides{
+        finger_sides(b, tr[0], role[0], t0, t1), finger_sides(b, tr[1], role[1], t0, t1),
+        finger_sides(b, tr[2], role[2], t0, t1), finger_sides(b, tr[3], role[3], t0, t1)};
+    for (const auto& fs : sides)
+      for (const State& s : fs) out.notch_in_range = out.notch_in_range || s.notch.in_range;
+    if (std::any_of(sides.begin(), sides.end(),
+                    [](const auto& s) { return s.size() > 1 || !s.front().notch.before.empty(); }))
+      out.choices = choices_of(sides, prec);
   }
   const Iv four_r2 = Iv::of(Q(4), prec) * b.radius() * b.radius();
   for (int p = 0; p < 6; ++p) {
@@ -228,6 +307,10 @@ Conditions conditions(const Query& q, const Boundary& b, const std::optional<Ord
           out.sign[4 + p] = 0;
     }
   }
+  if (out.choices.empty()) {
+    out.choices.emplace_back();
+    for (int k = 0; k < 4; ++k) out.choices.back().sign[k] = out.sign[k];
+  }
   return out;
 }
 
@@ -251,6 +334,7 @@ bool certainly_invalid(const Query& q, const std::optional<Order>& order, int st
   const Conditions c = conditions(q, b, order, stage, t0, t1);
   for (int p = 0; p < 6; ++p)
     if (c.sign[4 + p] == -1 || (t0 == t1 && c.sign[4 + p] == 0)) return true;
+  if (!c.single()) return false;  // a finger may be at a notch, touching twice: no cofactor rule there
   if (mixed(c.sign)) return true;
   if (t0 == t1)
     for (int k = 0; k < 4; ++k)

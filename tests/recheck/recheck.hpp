@@ -2,10 +2,10 @@
 // (docs/model.md) alone. It reads a query as the oracle takes it (its JSON: polygon, radius,
 // the grasps, method, order, mapping rule, interpolation) and builds everything itself: the
 // rationals, the offset boundary (MPFI intervals instead of Arb balls, exterior angles by acos
-// instead of atan2), the finger mapping, the travels, the stages and their instants, the wrenches
-// and a determinant expansion along the torque column (the library expands along the f_x row).
-// It links against GMP, MPFR, MPFI and nlohmann-json only, and includes no regrasp header: a
-// wrong mapping, travel, stage or contact interpolation in the library cannot hide here.
+// instead of atan2) or a simple polygon's finger locus (finger_locus.cpp), the finger mapping, the travels, the stages
+// and their instants, the wrenches and a determinant expansion along the torque column (the library expands along the
+// f_x row). It links against GMP, MPFR, MPFI and nlohmann-json only, and includes no regrasp header: a wrong mapping,
+// travel, stage or contact interpolation in the library cannot hide here.
 #pragma once
 
 #include <gmpxx.h>
@@ -53,6 +53,20 @@ struct Query {
   bool direct = false;  // the `direct` interpolation, else `shortest`
 };
 
+/// This checker's own finger locus Γ of a counter-clockwise simple polygon at r² = r2
+/// (finger_locus.cpp), summed up: its pieces from the origin, counter-clockwise, each a feature
+/// (an offset segment's edge, or an arc's vertex) and whether a notch follows it, and its length
+/// enclosed in doubles. Throws std::runtime_error where the enclosures cannot settle it.
+struct LocusSummary {
+  struct Piece {
+    Feature feature;
+    bool notch_after = false;
+  };
+  std::vector<Piece> pieces;
+  std::array<double, 2> length{};
+};
+LocusSummary finger_locus_summary(const std::vector<std::array<Q, 2>>& vertices, const Q& r2, long precision = 256);
+
 /// Reads an oracle query; throws std::runtime_error for what it does not understand.
 Query read_query(const nlohmann::json& query);
 
@@ -62,14 +76,16 @@ Order mapping_of(const Query& q);
 /// Re-checks the exact backend's answer to `q`: "" when every claim it makes holds (the mapping,
 /// a witness at its exact instant, every range of a certificate by subdivision, a grasp's
 /// conditions), else what does not. `degenerate` answers are checked only for consistency.
-/// A polygon that is not strictly convex: a grasp of exact contacts (edge, vertex or notch) is
-/// re-checked from the contacts themselves — each disc clear of the other edges, a notch's centre
-/// solved from its two offsets, form closure with every contact by this checker's own positive-span
-/// test (not whether a finger sits in a pocket closed at the radius: that needs the finger locus);
-/// anything else is answered kNotConvex, since this checker builds no finger locus of a simple
-/// polygon (docs/model.md §2's note) and parameters and routes are defined on it.
+/// A polygon that is not strictly convex: grasps and regrasps by parameters are re-checked on this
+/// checker's own finger locus Γ (docs/model.md §2's note), across notches by every choice of side
+/// of a finger that may be at one; a grasp of exact contacts (edge, vertex or notch) from the
+/// contacts themselves — each disc clear of the other edges, a notch's centre solved from its two
+/// offsets, form closure with every contact by this checker's own positive-span test (not whether
+/// a finger sits in a pocket closed at the radius). Regrasps between exact contacts there (routes
+/// along Γ) are answered kNotRechecked.
 std::string check_answer(const Query& q, const nlohmann::json& answer, long precision = 256, int extra_depth = 24);
-inline constexpr const char* kNotConvex = "not re-checked: the polygon is not convex";
+inline constexpr const char* kNotRechecked =
+    "not re-checked: exact contacts on a polygon that is not convex, in a regrasp or mixed with parameters";
 /// Whether every consecutive turn of the vertex list is strictly left and the edges go round once.
 bool strictly_convex(const std::vector<std::array<Q, 2>>& vertices);
 

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -123,15 +124,68 @@ struct Point {
   Iv x, y;
 };
 
+inline Iv dot(const Point& a, const Point& b) { return a.x * b.x + a.y * b.y; }
+inline Iv cross(const Point& a, const Point& b) { return a.x * b.y - a.y * b.x; }
+inline Point minus(const Point& a, const Point& b) { return {a.x - b.x, a.y - b.y}; }
+inline Point plus(const Point& a, const Point& b) { return {a.x + b.x, a.y + b.y}; }
+inline Point scaled(const Iv& k, const Point& a) { return {k * a.x, k * a.y}; }
+
 // One finger's state enclosed: contact, inward unit normal, centre; the edge when it is certainly
 // on one segment, with that edge's direction exactly (for exact zeros, below).
 struct State {
   Point contact, normal, centre;
   int segment = -1;
   std::optional<std::array<Q, 2>> exact_normal;  // a positive multiple of the normal, exactly
+  // At a notch of a simple polygon's Γ (its origin's, at s = 0): `before`, a finger exactly there,
+  // its contacts (point, inward normal) on the piece before the notch, which come before
+  // `contact` in Γ's order; `in_range`, parameters from s = 0 on, the finger there at one end of
+  // the range (its contact on the piece after, a subset of its two, suffices to prove a state).
+  struct AtNotch {
+    std::vector<std::pair<Point, Point>> before;
+    bool in_range = false;
+  } notch;
 };
 
+// Positive span of wrenches (n_x, n_y, p × n) (simple_grasps.cpp): 1 certainly, 0 certainly not,
+// 2 not settled; and whether a pair of them (indices into w) separates the rest: 1 certainly, 0
+// certainly not, 2 not settled.
+using Wrench = std::array<Iv, 3>;
+int positive_span(const std::vector<Wrench>& w);
+int separates(const std::vector<Wrench>& w, const std::array<int, 2>& pair);
+
 inline Point join(const Point& a, const Point& b) { return {join(a.x, b.x), join(a.y, b.y)}; }
+
+// ---- The finger locus Γ of a simple polygon (finger_locus.cpp) ----
+
+// One piece of Γ: a stretch of the offset segment of edge i (λ from `from` to `to`) or of the arc
+// about convex vertex j (angles from o_{j−1}), where it starts along Γ and its length.
+struct LocusPiece {
+  Feature feature;
+  Iv from = Iv(53), to = Iv(53);
+  bool from_end = false, to_end = false;  // `from` (`to`) is the feature's own end, exactly
+  Iv start = Iv(53), length = Iv(53);
+  bool notch_after = false;  // Γ turns at a notch where this piece ends
+};
+
+class Locus {
+ public:
+  // Γ of the counter-clockwise simple polygon with these vertices, r² = r2; throws
+  // std::runtime_error where the enclosures at `prec` bits cannot settle it.
+  Locus(const std::vector<std::array<Q, 2>>& vertices, const Q& r2, long prec);
+  // The states of the parameters in [lo, hi] ⊂ [0, 1], one enclosure per run of pieces between
+  // notches that they meet: a finger there is on one of them, or at a notch between two.
+  std::vector<State> sides(const Q& lo, const Q& hi) const;
+  const std::vector<LocusPiece>& pieces() const { return pieces_; }
+  const Iv& length() const { return length_; }
+  std::size_t notches() const;
+
+ private:
+  class Builder;
+  State on_piece(std::size_t k, const Iv& along) const;
+  std::shared_ptr<const Builder> builder_;
+  std::vector<LocusPiece> pieces_;
+  Iv length_;
+};
 
 // ---- Routes between exact contacts (docs/model.md §6, "passing vertices") ----
 
@@ -165,6 +219,23 @@ struct Conditions {
   // Every moving finger certainly on one segment over the range: each cofactor is then affine
   // in t (proofs/affine_cofactors.md), so the strict sign its two ends share holds throughout.
   bool affine_cofactors = false;
+  // Every choice of side for the fingers that may be at a notch of a simple polygon's Γ over the
+  // range (docs/model.md §8: each such finger on the piece before the notch or after it); one
+  // entry, sign[0..3], where no finger may be at one.
+  struct Choice {
+    std::array<int, 4> sign{};  // the four cofactors' signs, each finger touching once
+    // With a finger exactly at a notch (touching twice): every contact's wrench, finger by finger
+    // in Γ's order, and their positive span (positive_span's answer); sign is then unused.
+    bool at_notch = false;
+    std::vector<Wrench> wrenches;
+    std::array<int, 4> contacts{1, 1, 1, 1};
+    int span = 2;
+  };
+  std::vector<Choice> choices;
+  bool notch_in_range = false;  // some finger is at the origin's notch at one end of the range
+  // Whether the range has one choice and no finger at a notch: the cofactors are then continuous
+  // over it and `sign` is theirs.
+  bool single() const { return choices.size() == 1 && !choices.front().at_notch && !notch_in_range; }
 };
 
 class Boundary;
@@ -208,6 +279,7 @@ class Boundary {
       exact_.push_back({v[0] - cx, v[1] - cy});
       v_.push_back({Iv::of(exact_.back()[0], prec), Iv::of(exact_.back()[1], prec)});
     }
+    if (!strictly_convex(exact_)) locus_ = std::make_shared<const Locus>(exact_, squared_radius(q), prec);
     Iv at = Iv::of(Q(0), prec);
     for (std::size_t i = 0; i < n_; ++i) {
       const Point e{v_[(i + 1) % n_].x - v_[i].x, v_[(i + 1) % n_].y - v_[i].y};
@@ -240,8 +312,25 @@ class Boundary {
   const Iv& radius() const { return r_; }
   long prec() const { return prec_; }
 
+  // The states of the parameters in [lo, hi] ⊂ [0, 1], one per run of Γ's pieces between notches
+  // that they meet (one on a convex polygon).
+  std::vector<State> sides(const Q& lo, const Q& hi) const {
+    if (!locus_) return {at_parameters(lo, hi)};
+    return locus_->sides(lo, hi);
+  }
+  const Locus* locus() const { return locus_.get(); }
+
   // The states of the parameters in [lo, hi] ⊂ [0, 1], enclosed together.
   State at_parameters(const Q& lo, const Q& hi) const {
+    if (locus_) {
+      std::vector<State> all = locus_->sides(lo, hi);
+      State out = all.front();
+      for (std::size_t k = 1; k < all.size(); ++k) {
+        out.contact = join(out.contact, all[k].contact), out.normal = join(out.normal, all[k].normal);
+        out.centre = join(out.centre, all[k].centre), out.segment = -1, out.exact_normal.reset();
+      }
+      return out;
+    }
     const Iv pos = Iv::range(lo, hi, prec_) * length_;
     std::optional<State> out;
     int on_segment = -1, features = 0;
@@ -271,7 +360,7 @@ class Boundary {
         // The outward direction turns from o_i by φ counter-clockwise.
         const Point& o = out_[i];
         const Point u{c * o.x - s * o.y, c * o.y + s * o.x};
-        take({v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt});
+        take({v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt, {}});
         on_segment = -2;
       }
     }
@@ -280,7 +369,7 @@ class Boundary {
       Iv all(prec_);
       mpfr_set_inf(&all.p()->left, -1);
       mpfr_set_inf(&all.p()->right, 1);
-      return {{all, all}, {all, all}, {all, all}, -1, std::nullopt};
+      return {{all, all}, {all, all}, {all, all}, -1, std::nullopt, {}};
     }
     if (features != 1 || on_segment < 0) out->segment = -1, out->exact_normal.reset();
     return *out;
@@ -295,7 +384,8 @@ class Boundary {
             {-o.x, -o.y},
             {c.x + r_ * o.x, c.y + r_ * o.y},
             static_cast<int>(i),
-            std::array<Q, 2>{Q(a[1] - b[1]), Q(b[0] - a[0])}};
+            std::array<Q, 2>{Q(a[1] - b[1]), Q(b[0] - a[0])},
+            {}};
   }
   // A finger turning at vertex j, its outward direction (1 − τ)d0 + τ d1 for τ ∈ [lo, hi].
   State turning(std::size_t j, const std::array<Q, 2>& d0, const std::array<Q, 2>& d1, const Q& lo, const Q& hi) const {
@@ -305,14 +395,14 @@ class Boundary {
     const Iv y = Iv::of(d0[1], prec_) + tau * Iv::of(d1[1] - d0[1], prec_);
     const Iv len = root(x * x + y * y);
     const Point u{x / len, y / len};
-    return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt};
+    return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt, {}};
   }
   // A finger at vertex j pushing along −d.
   State at_vertex(std::size_t j, const Q& dx, const Q& dy) const {
     const Iv x = Iv::of(dx, prec_), y = Iv::of(dy, prec_);
     const Iv len = root(x * x + y * y);
     const Point u{x / len, y / len};
-    return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::array<Q, 2>{Q(-dx), Q(-dy)}};
+    return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::array<Q, 2>{Q(-dx), Q(-dy)}, {}};
   }
 
  private:
@@ -329,6 +419,7 @@ class Boundary {
   std::vector<Point> v_, edge_, out_;
   std::vector<Iv> len_, start_, arc_start_, arc_len_;
   Iv r_, length_;
+  std::shared_ptr<const Locus> locus_;  // a simple polygon's Γ
 };
 
 }  // namespace recheck::detail

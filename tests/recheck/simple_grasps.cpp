@@ -15,12 +15,6 @@
 namespace recheck::detail {
 namespace {
 
-Iv dot(const Point& a, const Point& b) { return a.x * b.x + a.y * b.y; }
-Iv cross(const Point& a, const Point& b) { return a.x * b.y - a.y * b.x; }
-Point minus(const Point& a, const Point& b) { return {a.x - b.x, a.y - b.y}; }
-Point plus(const Point& a, const Point& b) { return {a.x + b.x, a.y + b.y}; }
-Point scaled(const Iv& k, const Point& a) { return {k * a.x, k * a.y}; }
-
 // One contact of a finger: the point, the unit inward normal (from the centre to the point, over
 // r), and which feature it is on.
 struct Touch {
@@ -197,6 +191,42 @@ std::array<Iv, 3> cross3(const std::array<Iv, 3>& a, const std::array<Iv, 3>& b)
 }
 Iv dot3(const std::array<Iv, 3>& a, const std::array<Iv, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+// The answer's form-closure and feasibility claims against the placed fingers.
+std::string check_claims(const std::vector<Placed>& f, const Geometry& g, const json& a) {
+  std::vector<std::array<Iv, 3>> w;
+  std::vector<int> contacts;
+  for (const Placed& p : f) {
+    for (const Touch& t : p.touches) w.push_back(wrench(t));
+    contacts.push_back(static_cast<int>(p.touches.size()));
+  }
+  if (a.contains("contacts") && a["contacts"].get<std::vector<int>>() != contacts) return "the contact counts differ";
+  const json fc = a.value("form_closure", json()), feasible = a.value("feasible", json());
+  const int span = positive_span(w);
+  if (fc == true && span == 0) return "form closure is not certain";
+  if (fc == true && span == 2) return "cannot re-check: the positive span is not settled here";
+  if (fc == false) {
+    if (!a.contains("separating_pair")) return "no separating pair is named";
+    const int s = separates(w, a["separating_pair"].get<std::array<int, 2>>());
+    if (s == 0) return "the separating pair does not separate";
+    if (s == 2) return "cannot re-check: the separating pair's sides are not settled here";
+  }
+  const Iv four_r2 = Iv::of(Q(4), g.prec()) * g.r() * g.r();
+  bool apart = true, overlap = false;
+  for (const auto& pair : kPairs) {
+    const Point d = minus(f[pair[0]].centre, f[pair[1]].centre);
+    const int s = (dot(d, d) - four_r2).sign();
+    apart = apart && s == 1, overlap = overlap || s == -1 || s == 0;
+  }
+  if (feasible == true && !apart) return "a pair is not certainly apart";
+  if (feasible == false && !overlap) return "no pair is certainly within 2r";
+  const std::string verdict = a.at("verdict");
+  if (verdict == "valid" && !(fc == true && feasible == true)) return "valid without both conditions";
+  if (verdict == "invalid" && !(fc == false || feasible == false)) return "invalid without a failing condition";
+  return "";
+}
+
+}  // namespace
+
 // Positive span of W, certified: W spans the space (some triple's determinant certainly non-zero)
 // and for every pair whose cross product h is certainly non-zero some wrench lies certainly on each
 // side of the plane h⊥. Sound: were the cone of W not the whole space, it would be full-dimensional
@@ -244,42 +274,6 @@ int separates(const std::vector<std::array<Iv, 3>>& w, const std::array<int, 2>&
   if (above && below) return 0;
   return unsure ? 2 : 1;
 }
-
-// The answer's form-closure and feasibility claims against the placed fingers.
-std::string check_claims(const std::vector<Placed>& f, const Geometry& g, const json& a) {
-  std::vector<std::array<Iv, 3>> w;
-  std::vector<int> contacts;
-  for (const Placed& p : f) {
-    for (const Touch& t : p.touches) w.push_back(wrench(t));
-    contacts.push_back(static_cast<int>(p.touches.size()));
-  }
-  if (a.contains("contacts") && a["contacts"].get<std::vector<int>>() != contacts) return "the contact counts differ";
-  const json fc = a.value("form_closure", json()), feasible = a.value("feasible", json());
-  const int span = positive_span(w);
-  if (fc == true && span == 0) return "form closure is not certain";
-  if (fc == true && span == 2) return "cannot re-check: the positive span is not settled here";
-  if (fc == false) {
-    if (!a.contains("separating_pair")) return "no separating pair is named";
-    const int s = separates(w, a["separating_pair"].get<std::array<int, 2>>());
-    if (s == 0) return "the separating pair does not separate";
-    if (s == 2) return "cannot re-check: the separating pair's sides are not settled here";
-  }
-  const Iv four_r2 = Iv::of(Q(4), g.prec()) * g.r() * g.r();
-  bool apart = true, overlap = false;
-  for (const auto& pair : kPairs) {
-    const Point d = minus(f[pair[0]].centre, f[pair[1]].centre);
-    const int s = (dot(d, d) - four_r2).sign();
-    apart = apart && s == 1, overlap = overlap || s == -1 || s == 0;
-  }
-  if (feasible == true && !apart) return "a pair is not certainly apart";
-  if (feasible == false && !overlap) return "no pair is certainly within 2r";
-  const std::string verdict = a.at("verdict");
-  if (verdict == "valid" && !(fc == true && feasible == true)) return "valid without both conditions";
-  if (verdict == "invalid" && !(fc == false || feasible == false)) return "invalid without a failing condition";
-  return "";
-}
-
-}  // namespace
 
 std::string check_simple_grasp(const Query& q, const json& a, long prec,
                                const std::function<std::string()>& four_contacts) {

@@ -38,9 +38,7 @@ TEST(ConformanceKit, EveryCategoryIsFilledAndEveryExpectedAnswerRechecks) {
     const std::string recheck = c.query["query"] == "move"
                                     ? recheck::check_move_answer(c.query, c.answer)
                                     : recheck::check_answer(recheck::read_query(c.query), c.answer);
-    // The re-checker knows convex polygons only (recheck.hpp): the simple polygons' categories
-    // are cross-checked against the sampled verdict and their own promises below instead.
-    EXPECT_EQ(recheck, nonconvex(c.category) ? recheck::kNotConvex : "") << c.query.dump() << "\n" << c.answer.dump();
+    EXPECT_EQ(recheck, "") << c.category << "\n" << c.query.dump() << "\n" << c.answer.dump();
   }
   for (const auto& [name, what] : conformance_categories()) EXPECT_EQ(count[name], 4) << name;
   // What each category promises of its cases.

@@ -137,6 +137,27 @@ TEST(Recheck, EveryConformanceAnswerRechecks) {
   EXPECT_EQ(checked, 122);
 }
 
+// The independent implementation's cases on simple polygons (L, U, flask, star, comb): every
+// exact answer re-checks on the checker's own finger locus, or from its exact contacts, but for
+// regrasps between exact contacts there (routes along Γ), which it does not take.
+TEST(Recheck, EveryNonconvexConformanceAnswerRechecks) {
+  std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_cases.jsonl");
+  int checked = 0, routes = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    const json query = json::parse(line);
+    const std::string why = recheck::check_answer(recheck::read_query(query), exact_answer(query));
+    if (why == recheck::kNotRechecked) {
+      ++routes;
+      continue;
+    }
+    EXPECT_EQ(why, "") << query.dump();
+    ++checked;
+  }
+  EXPECT_EQ(checked + routes, 51);
+  EXPECT_GE(checked, 45);
+}
+
 // Moves among obstacles: every public motion case's exact answer re-checks (witnesses meet their
 // targets; certificates' clearances hold and cover [0, 1]).
 TEST(Recheck, EveryMotionConformanceAnswerRechecks) {
@@ -552,7 +573,7 @@ TEST(Recheck, AJunctionGivenAsAVertexContactMovesWithinItsEdge) {
 
 // The re-checker takes convex polygons only, by its own test: every turn strictly left and the
 // edges round once. A pentagram turns left at every vertex but goes round twice.
-TEST(Recheck, KnowsConvexPolygonsOnly) {
+TEST(Recheck, TellsStrictlyConvexPolygonsApart) {
   auto poly = [](std::vector<std::array<long, 2>> v) {
     std::vector<std::array<recheck::Q, 2>> out;
     for (const auto& p : v) out.push_back({recheck::Q(p[0]), recheck::Q(p[1])});
@@ -564,7 +585,8 @@ TEST(Recheck, KnowsConvexPolygonsOnly) {
   EXPECT_FALSE(recheck::strictly_convex(poly({{0, 10}, {6, -8}, {-10, 3}, {10, 3}, {-6, -8}})));   // pentagram
   const nlohmann::json l = nlohmann::json::parse(
       R"({"query":"grasp","polygon":[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]],"radius":"1/5","grasp":[0.1,0.3,0.5,0.7]})");
-  EXPECT_EQ(recheck::check_answer(recheck::read_query(l), nlohmann::json::object()), recheck::kNotConvex);
+  // A grasp by parameters on the L: re-checked on the checker's own finger locus.
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(l), exact_answer(l)), "");
 }
 
 // On the L (0,0) (4,0) (4,1) (1,1) (1,3) (0,3) at r = 1/5 a grasp of exact contacts is re-checked
@@ -614,7 +636,56 @@ TEST(Recheck, GraspsOfExactContactsOnASimplePolygonAreRecheckedFromTheirContacts
   regrasp["query"] = "regrasp", regrasp["method"] = "parallel", regrasp["from"] = single["grasp"],
   regrasp["to"] = valid["grasp"];
   regrasp.erase("grasp");
-  EXPECT_EQ(recheck::check_answer(recheck::read_query(regrasp), exact_answer(regrasp)), recheck::kNotConvex);
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(regrasp), exact_answer(regrasp)), recheck::kNotRechecked);
+}
+
+bool says(const std::string& why, const char* what) { return why.find(what) != std::string::npos; }
+
+// Regrasps by parameters on the L (0,0) (4,0) (4,1) (1,1) (1,3) (0,3) at r = 1/5, re-checked on
+// the checker's own Γ, whose one notch, at (6/5, 6/5), lies at s = (8.8 + π/5) / (13.6 + π/2)
+// ≈ 0.5556. Finger 2 going from 0.57 to 0.55 crosses it (from the upright's wall onto the foot's
+// top): the exact backend's certificate has a part across the notch, which re-checks by both
+// choices of side for finger 2; without it the parts do not tile [0, 1], and as a part of one
+// sign it does not re-check (both sides' cofactors are negative). Finger 0 going from 0.54 to 0.57
+// while the others stand crosses it the other way: cofactor 1 is positive at t = 0 and negative at
+// t = 1, a jump at the notch rather than a zero, so a loss claimed by that sign change is refused.
+TEST(Recheck, RegraspsByParametersAcrossANotchRecheckOnTheCheckersOwnLocus) {
+  auto query = [](const char* from, const char* to) {
+    return json{{"polygon", json::parse("[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]]")},
+                {"radius", "1/5"},
+                {"query", "regrasp"},
+                {"method", "parallel"},
+                {"from", json::parse(from)},
+                {"to", json::parse(to)}};
+  };
+  const json q = query("[0.13, 0.36, 0.57, 0.97]", "[0.1, 0.36, 0.55, 0.98]");
+  const json a = exact_answer(q);
+  ASSERT_EQ(a["verdict"], "valid");
+  const json& parts = a["certificate"]["stages"];
+  const auto across =
+      std::find_if(parts.begin(), parts.end(), [](const json& p) { return p.value("across_notch", false); });
+  ASSERT_NE(across, parts.end());
+  const auto at = static_cast<std::size_t>(across - parts.begin());
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(q), a), "");
+  json dropped = a;
+  dropped["certificate"]["stages"].erase(at);
+  EXPECT_PRED2(says, recheck::check_answer(recheck::read_query(q), dropped), "do not tile");
+  json signed_part = a;
+  json& part = signed_part["certificate"]["stages"][at];
+  part.erase("across_notch");
+  part["cofactor_sign"] = 1;
+  EXPECT_PRED2(says, recheck::check_answer(recheck::read_query(q), signed_part), "does not re-check");
+
+  const json one = query("[0.54, 0.1, 0.728, 0.89]", "[0.57, 0.1, 0.728, 0.89]");
+  const recheck::Query rq = recheck::read_query(one);
+  ASSERT_GT(recheck::condition_values(rq, std::nullopt, 0, recheck::Q(0)).mid[1], 0);
+  ASSERT_LT(recheck::condition_values(rq, std::nullopt, 0, recheck::Q(1)).mid[1], 0);
+  json jump = exact_answer(one);
+  ASSERT_EQ(jump["verdict"], "invalid");
+  jump["witness"] = {{"stage", 0},     {"t", 1.0},
+                     {"t_exact", "1"}, {"reason", "form_closure"},
+                     {"cofactor", 1},  {"sign_change", {{"t_exact", "0"}, {"sign", 1}}}};
+  EXPECT_PRED2(says, recheck::check_answer(rq, jump), "at a notch between its instants");
 }
 
 }  // namespace
