@@ -390,6 +390,48 @@ std::vector<State> Locus::sides(const Q& lo, const Q& hi) const {
   return out;
 }
 
+namespace {
+
+// Whether x lies within [from, to] of some piece on feature f, ends' enclosures included: 1, 0
+// when certainly outside every one, 2 when only an enclosure's spread makes it so.
+int holds_on(const std::vector<LocusPiece>& pieces, const Feature& f, const Iv& x) {
+  int out = 0;
+  for (const LocusPiece& p : pieces) {
+    if (p.feature.edge != f.edge || p.feature.index != f.index) continue;
+    if (mpfr_lessequal_p(&p.from.p()->left, &x.p()->left) && mpfr_lessequal_p(&x.p()->right, &p.to.p()->right))
+      return 1;
+    if (overlaps(x, Iv::range(exact_of(&p.from.p()->left), exact_of(&p.to.p()->right), x.prec()))) out = 2;
+  }
+  return out;
+}
+
+}  // namespace
+
+int Locus::holds_edge(std::size_t i, const Q& lambda) const {
+  return holds_on(pieces_, {true, i}, Iv::of(lambda, length_.prec()));
+}
+
+int Locus::holds_vertex(std::size_t j, const Q& dx, const Q& dy) const {
+  const Builder& g = *builder_;
+  const long prec = length_.prec();
+  const Point d{Iv::of(dx, prec), Iv::of(dy, prec)};
+  const Point u = scaled(Iv::of(Q(1), prec) / root(dot(d, d)), d);
+  Iv c = dot(u, g.outward((j + g.n() - 1) % g.n())), unit(prec), phi(prec);
+  mpfi_interv_si(unit.p(), -1, 1);
+  mpfi_intersect(c.p(), c.p(), unit.p());
+  mpfi_acos(phi.p(), c.p());
+  return holds_on(pieces_, {false, j}, phi);
+}
+
+bool Locus::has_notch(const Feature& a, const Feature& b) const {
+  auto same = [](const Feature& x, const Feature& y) { return x.edge == y.edge && x.index == y.index; };
+  for (std::size_t k = 0; k < pieces_.size(); ++k) {
+    const Feature &x = pieces_[k].feature, &y = pieces_[(k + 1) % pieces_.size()].feature;
+    if (pieces_[k].notch_after && ((same(x, a) && same(y, b)) || (same(x, b) && same(y, a)))) return true;
+  }
+  return false;
+}
+
 std::size_t Locus::notches() const {
   return static_cast<std::size_t>(
       std::count_if(pieces_.begin(), pieces_.end(), [](const LocusPiece& p) { return p.notch_after; }));

@@ -178,6 +178,13 @@ class Locus {
   const std::vector<LocusPiece>& pieces() const { return pieces_; }
   const Iv& length() const { return length_; }
   std::size_t notches() const;
+  // Whether Γ holds the centre of a contact on edge i at λ, or at vertex j with outward direction
+  // d: 1 certainly (within a piece's range, its ends' enclosures included), 0 certainly not (in a
+  // closed pocket, or past its piece), 2 not settled.
+  int holds_edge(std::size_t i, const Q& lambda) const;
+  int holds_vertex(std::size_t j, const Q& dx, const Q& dy) const;
+  // Whether Γ has a notch between features a and b (either order).
+  bool has_notch(const Feature& a, const Feature& b) const;
 
  private:
   class Builder;

@@ -3,9 +3,9 @@
 // a convex vertex with a direction, or a notch between two features, its centre solved here from
 // the two offsets — its disc checked clear of every other edge, and the answer's claims checked:
 // four single contacts by the cofactor rule as on a convex polygon, more (a finger at a notch)
-// by this file's own positive-span test. Part of the independent re-checker (recheck.hpp). What
-// it does not check: that a finger is not in a pocket closed at the radius (that needs the
-// finger locus, which this checker does not build).
+// by this file's own positive-span test; and each finger's centre on this checker's own finger
+// locus (finger_locus.cpp), not in a pocket closed at the radius. Part of the independent
+// re-checker (recheck.hpp).
 #include <algorithm>
 #include <functional>
 #include <stdexcept>
@@ -279,6 +279,7 @@ std::string check_simple_grasp(const Query& q, const json& a, long prec,
                                const std::function<std::string()>& four_contacts) {
   if (a.at("verdict") == "degenerate") return "";
   const Geometry g(q, prec);
+  const Locus locus(q.vertices, squared_radius(q), prec);
   std::vector<Placed> f;
   for (int i = 0; i < 4; ++i) {
     const Finger& x = q.grasp[i];
@@ -293,6 +294,12 @@ std::string check_simple_grasp(const Query& q, const json& a, long prec,
     const int clear = g.clear(f.back().centre, f.back().touches);
     if (clear == -1) return "finger " + std::to_string(i) + "'s disc overlaps the polygon, yet the answer is a verdict";
     if (clear == 2) return "cannot re-check: finger " + std::to_string(i) + "'s clearance is not settled";
+    // Clear, and on Γ: not in a pocket closed at the radius (docs/model.md §2's note: an input error).
+    const int on = x.kind == Finger::Kind::notch  ? locus.has_notch(x.notch[0], x.notch[1])
+                   : x.kind == Finger::Kind::edge ? locus.holds_edge(x.index, x.lambda)
+                                                  : locus.holds_vertex(x.index, x.dx, x.dy);
+    if (on == 0) return "finger " + std::to_string(i) + " is not on the finger locus, yet the answer is a verdict";
+    if (on == 2) return "cannot re-check: whether finger " + std::to_string(i) + " is on the finger locus";
   }
   // Four single contacts: the convex polygon's checks hold as they are (the cofactor rule, the
   // exact zeros in rationals).

@@ -12,6 +12,7 @@
 #include "recheck.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/io/oracle.hpp"
+#include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
 namespace {
@@ -686,6 +687,24 @@ TEST(Recheck, RegraspsByParametersAcrossANotchRecheckOnTheCheckersOwnLocus) {
                      {"t_exact", "1"}, {"reason", "form_closure"},
                      {"cofactor", 1},  {"sign_change", {{"t_exact", "0"}, {"sign", 1}}}};
   EXPECT_PRED2(says, recheck::check_answer(rq, jump), "at a notch between its instants");
+}
+
+// A flask, a chamber 4 wide (3 ≤ x ≤ 7, 2 ≤ y ≤ 6) behind a neck 1 wide, at r = 3/4: a disc on
+// the chamber's floor at (5, 2) is clear of every edge (its centre (5, 11/4) is 2 from the walls
+// and 13/4 below the ceiling), but it cannot pass the neck: its centre is on a cycle of the offset
+// that bounds a closed pocket, not on Γ. The program refuses such a contact; an answer giving it
+// a verdict is refused by the re-checker, which finds it off its own finger locus.
+TEST(Recheck, AContactInAClosedPocketIsOffTheCheckersFingerLocus) {
+  const json q{{"polygon", json::parse("[[0,0],[10,0],[10,8],[5.5,8],[5.5,6],[7,6],[7,2],[3,2],[3,6],[4.5,6],"
+                                       "[4.5,8],[0,8]]")},
+               {"radius", "3/4"},
+               {"query", "grasp"},
+               {"grasp", json::array({json{{"edge", 0}, {"lambda", "1/4"}}, json{{"edge", 1}, {"lambda", "1/2"}},
+                                      json{{"edge", 6}, {"lambda", "1/2"}}, json{{"edge", 11}, {"lambda", "1/2"}}})}};
+  EXPECT_THROW(exact_answer(q), InputError);
+  const json claimed{{"verdict", "invalid"}, {"form_closure", false}, {"feasible", true}, {"failing_cofactor", 0}};
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(q), claimed),
+            "finger 2 is not on the finger locus, yet the answer is a verdict");
 }
 
 }  // namespace
