@@ -55,14 +55,7 @@ class Locus::Builder {
       len_.push_back(root(dot(e_[i], e_[i])));
       out_.push_back({e_[i].y / len_[i], -e_[i].x / len_[i]});
     }
-    for (std::size_t j = 0; j < n; ++j) {
-      Iv c = dot(out_[(j + n - 1) % n], out_[j]), unit(prec);
-      mpfi_interv_si(unit.p(), -1, 1);
-      mpfi_intersect(c.p(), c.p(), unit.p());
-      Iv beta(prec);
-      mpfi_acos(beta.p(), c.p());
-      beta_.push_back(beta);
-    }
+    for (std::size_t j = 0; j < n; ++j) beta_.push_back(arccos(dot(out_[(j + n - 1) % n], out_[j])));
     // Each edge's outer offset line (collinear edges' coincide: their bands, below, are apart).
     for (std::size_t k = 0; k < n; ++k) lines_.push_back({k, out_[k], dot(out_[k], v_[k]) + r_});
   }
@@ -72,7 +65,7 @@ class Locus::Builder {
     std::vector<LocusPiece> out;
     for (std::size_t i = 0; i < n(); ++i) keep_clear({true, i}, segment_cuts(i), Iv::of(Q(1), prec_), out);
     for (std::size_t j = 0; j < n(); ++j)
-      if (convex(j)) keep_clear({false, j}, arc_cuts(j), beta_[j], out);
+      if (convex_vertex(q_, j)) keep_clear({false, j}, arc_cuts(j), beta_[j], out);
     return out;
   }
 
@@ -103,7 +96,7 @@ class Locus::Builder {
       const auto j = static_cast<std::size_t>(top - heights.begin());
       const Point w{Iv::of(wx, prec_), Iv::of(wy, prec_)};
       const Point u = scaled(Iv::of(Q(1), prec_) / root(dot(w, w)), w);
-      return {j, acos_of(dot(u, out_[(j + n() - 1) % n()]))};
+      return {j, arccos(dot(u, out_[(j + n() - 1) % n()]))};
     }
   }
 
@@ -117,10 +110,6 @@ class Locus::Builder {
   long prec() const { return prec_; }
 
  private:
-  bool convex(std::size_t j) const {
-    const auto &a = q_[(j + n() - 1) % n()], &b = q_[j], &c = q_[(j + 1) % n()];
-    return sgn(Q((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]))) > 0;
-  }
   Q exact_cross(std::size_t i, const std::array<Q, 2>& p) const {
     const auto &a = q_[i], &b = q_[(i + 1) % n()];
     return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
@@ -128,13 +117,6 @@ class Locus::Builder {
   Q squared_length(std::size_t i) const {
     const auto &a = q_[i], &b = q_[(i + 1) % n()];
     return (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
-  }
-  Iv acos_of(Iv c) const {
-    Iv unit(prec_), out(prec_);
-    mpfi_interv_si(unit.p(), -1, 1);
-    mpfi_intersect(c.p(), c.p(), unit.p());
-    mpfi_acos(out.p(), c.p());
-    return out;
   }
   // Whether x's foot on edge k certainly falls outside the edge (its disc then meets the edge,
   // if at all, at an end: a vertex circle's cut, not this line's).
@@ -194,7 +176,7 @@ class Locus::Builder {
       const int after_start = cross(out_[before], u).sign(), before_end = cross(u, out_[j]).sign();
       if (after_start == -1 || before_end == -1) return;
       if (after_start != 1 || before_end != 1) throw std::runtime_error("a cut at an end of an arc");
-      cuts.push_back(acos_of(dot(u, out_[before])));
+      cuts.push_back(arccos(dot(u, out_[before])));
     };
     for (const Line& l : lines_) {
       // x = v_j + s·o + h·o⊥ with s = c − o·v_j; |x − v_j| = r.
@@ -231,21 +213,11 @@ class Locus::Builder {
     const std::size_t before = (f.index + n() - 1) % n();
     for (std::size_t k = 0; k < n(); ++k) {
       if (f.edge ? k == f.index : (k == f.index || k == before)) continue;
-      const int s = (squared_distance(c, k) - Iv::of(r2_, prec_)).sign();
+      const int s = (squared_distance_to_segment(c, v_[k], e_[k]) - Iv::of(r2_, prec_)).sign();
       if (s == -1) return false;
       if (s != 1) throw std::runtime_error("a disc on the offset grazes an edge");
     }
     return true;
-  }
-  Iv squared_distance(const Point& x, std::size_t k) const {
-    const Point f = minus(x, v_[k]);
-    const Iv along = dot(f, e_[k]), dd = dot(e_[k], e_[k]);
-    const Point g = minus(x, v_[(k + 1) % n()]);
-    const Iv c = cross(f, e_[k]);
-    if (along.sign() == -1) return dot(f, f);
-    if ((along - dd).sign() == 1) return dot(g, g);
-    if (along.sign() == 1 && (along - dd).sign() == -1) return c * c / dd;
-    return join(join(dot(f, f), dot(g, g)), c * c / dd);
   }
 
   // The stretches of f between consecutive cuts whose middle discs are clear, merged where they
@@ -416,11 +388,7 @@ int Locus::holds_vertex(std::size_t j, const Q& dx, const Q& dy) const {
   const long prec = length_.prec();
   const Point d{Iv::of(dx, prec), Iv::of(dy, prec)};
   const Point u = scaled(Iv::of(Q(1), prec) / root(dot(d, d)), d);
-  Iv c = dot(u, g.outward((j + g.n() - 1) % g.n())), unit(prec), phi(prec);
-  mpfi_interv_si(unit.p(), -1, 1);
-  mpfi_intersect(c.p(), c.p(), unit.p());
-  mpfi_acos(phi.p(), c.p());
-  return holds_on(pieces_, {false, j}, phi);
+  return holds_on(pieces_, {false, j}, arccos(dot(u, g.outward((j + g.n() - 1) % g.n()))));
 }
 
 bool Locus::has_notch(const Feature& a, const Feature& b) const {

@@ -241,13 +241,7 @@ std::vector<Leg> route(const Query& q, const Finger& a, const Finger& b) {
     Iv turned = Iv::of(Q(0), prec);
     for (const Leg& l : ccw)
       if (l.arc) {
-        Iv cosine = Iv::of(dot(l.d0, l.d1), prec) / root(Iv::of(dot(l.d0, l.d0) * dot(l.d1, l.d1), prec));
-        Iv unit(prec);
-        mpfi_interv_si(unit.p(), -1, 1);
-        mpfi_intersect(cosine.p(), cosine.p(), unit.p());
-        Iv angle(prec);
-        mpfi_acos(angle.p(), cosine.p());
-        turned = turned + angle;
+        turned = turned + arccos(Iv::of(dot(l.d0, l.d1), prec) / root(Iv::of(dot(l.d0, l.d0) * dot(l.d1, l.d1), prec)));
       }
     Iv pi(prec);
     mpfi_const_pi(pi.p());

@@ -130,6 +130,27 @@ inline Point minus(const Point& a, const Point& b) { return {a.x - b.x, a.y - b.
 inline Point plus(const Point& a, const Point& b) { return {a.x + b.x, a.y + b.y}; }
 inline Point scaled(const Iv& k, const Point& a) { return {k * a.x, k * a.y}; }
 
+// The angle in [0, π] whose cosine is c, c first clipped to [−1, 1] (rounding may push a cosine
+// of unit vectors past either end).
+inline Iv arccos(Iv c) {
+  Iv unit(c.prec()), out(c.prec());
+  mpfi_interv_si(unit.p(), -1, 1);
+  mpfi_intersect(c.p(), c.p(), unit.p());
+  mpfi_acos(out.p(), c.p());
+  return out;
+}
+
+// The squared distance from x to the segment from a to a + d, enclosed: to an end, or to the
+// line, as x's foot falls; near an end, an enclosure holding all three.
+inline Iv squared_distance_to_segment(const Point& x, const Point& a, const Point& d) {
+  const Point f = minus(x, a), g = minus(f, d);
+  const Iv along = dot(f, d), dd = dot(d, d), c = cross(f, d);
+  if (along.sign() == -1) return dot(f, f);
+  if ((along - dd).sign() == 1) return dot(g, g);
+  if (along.sign() == 1 && (along - dd).sign() == -1) return c * c / dd;
+  return join(join(dot(f, f), dot(g, g)), c * c / dd);
+}
+
 // One finger's state enclosed: contact, inward unit normal, centre; the edge when it is certainly
 // on one segment, with that edge's direction exactly (for exact zeros, below).
 struct State {
@@ -200,6 +221,13 @@ using Vec = std::array<Q, 2>;
 inline Q cross(const Vec& a, const Vec& b) { return a[0] * b[1] - a[1] * b[0]; }
 
 inline Q dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1]; }
+
+// Whether vertex j of the polygon turns left (is convex), exactly.
+inline bool convex_vertex(const std::vector<std::array<Q, 2>>& v, std::size_t j) {
+  const std::size_t n = v.size();
+  const auto &a = v[(j + n - 1) % n], &b = v[j], &c = v[(j + 1) % n];
+  return sgn(Q((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]))) > 0;
+}
 
 // A place on the boundary: piece 2i is edge i (at λ), piece 2i + 1 the arc at vertex i + 1 (at
 // an outward direction).
@@ -302,12 +330,7 @@ class Boundary {
       edges = edges + len_[i];
       // The exterior angle at vertex i + 1 by acos of the outward normals' dot product.
       const std::size_t j = (i + 1) % n_;
-      Iv dot = out_[i].x * out_[j].x + out_[i].y * out_[j].y;
-      Iv unit(prec);
-      mpfi_interv_si(unit.p(), -1, 1);
-      mpfi_intersect(dot.p(), dot.p(), unit.p());
-      Iv beta(prec);
-      mpfi_acos(beta.p(), dot.p());
+      const Iv beta = arccos(out_[i].x * out_[j].x + out_[i].y * out_[j].y);
       arc_start_.push_back(at);
       arc_len_.push_back(r_ * beta);
       at = at + arc_len_.back();

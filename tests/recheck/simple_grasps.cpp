@@ -45,11 +45,7 @@ class Geometry {
   const Point& vertex(std::size_t j) const { return v_[j]; }
 
   // Whether vertex j is convex (a left turn), exactly.
-  bool convex(std::size_t j) const {
-    const std::size_t n = q_.vertices.size();
-    const auto &a = q_.vertices[(j + n - 1) % n], &b = q_.vertices[j], &c = q_.vertices[(j + 1) % n];
-    return sgn(Q((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]))) > 0;
-  }
+  bool convex(std::size_t j) const { return convex_vertex(q_.vertices, j); }
 
   // A finger on edge i at λ, or at vertex j with outward direction d.
   Touch on_edge(std::size_t i, const Q& lambda) const {
@@ -64,20 +60,7 @@ class Geometry {
   Point centre_of(const Touch& t) const { return minus(t.point, scaled(r_, t.normal)); }
 
   // The squared distance from x to edge k, enclosed.
-  Iv squared_distance(const Point& x, std::size_t k) const {
-    const Point a = v_[k], d = e_[k], f = minus(x, a);
-    const Iv along = dot(f, d), dd = dot(d, d);
-    if (along.sign() == -1) return dot(f, f);
-    const Point g = minus(x, v_[(k + 1) % n()]);
-    if ((along - dd).sign() == 1) return dot(g, g);
-    if ((along - dd).sign() == -1 && along.sign() == 1) {
-      const Iv c = cross(f, d);
-      return c * c / dd;
-    }
-    // Near an end: the least of the three enclosures' lower ends bounds it below.
-    const Iv c = cross(f, d);
-    return join(join(dot(f, f), dot(g, g)), c * c / dd);
-  }
+  Iv squared_distance(const Point& x, std::size_t k) const { return squared_distance_to_segment(x, v_[k], e_[k]); }
 
   // The edges a contact on `f` is exactly r from without another contact (proofs' own-edge
   // rule): its edge, and a neighbour across a convex vertex it ends at; an arc's two edges.
