@@ -83,9 +83,9 @@ class Locus::Builder {
     return {c * o.x - s * o.y, c * o.y + s * o.x};
   }
 
-  // The vertex farthest in a direction w perpendicular to no chord, and w's angle on its arc:
-  // the point v_j + r·w/|w| is the farthest of P ⊕ D_r in w, so it lies on Γ, and its disc
-  // touches v_j alone, so it lies inside a stretch.
+  // A direction w in which one vertex alone is farthest, that vertex, and w's angle on its arc:
+  // w then lies strictly inside the vertex's normal cone, the point v_j + r·w/|w| is the farthest
+  // of P ⊕ D_r in w, so it lies on Γ, and its disc touches v_j alone, so it lies inside a stretch.
   std::pair<std::size_t, Iv> extreme() const {
     for (long k = 7;; k += 2) {
       const Q wx(-1), wy(1, k);
