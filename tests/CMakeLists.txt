@@ -13,6 +13,7 @@ add_library(regrasp_recheck STATIC
   recheck/answer_checks.cpp
   recheck/conditions.cpp
   recheck/finger_locus.cpp
+  recheck/locus_route.cpp
   recheck/simple_grasps.cpp
   recheck/motion_checks.cpp
   recheck/motions.cpp

@@ -15,6 +15,22 @@ namespace detail {
 
 namespace {
 
+// A state with a finger exactly at a notch of Γ (a grasp by parameters at the origin's, s = 0, or
+// a route's notch instant): its form-closure claim by the positive span of every contact's
+// wrench, the separating pair it names.
+std::string check_notch_grasp(const Conditions::Choice& c, const json& a) {
+  const json fc = a.value("form_closure", json());
+  if (a.contains("contacts") && a["contacts"].get<std::array<int, 4>>() != c.contacts)
+    return "the contact counts differ";
+  if (fc == true && c.span == 0) return "form closure is not certain";
+  if (fc == true && c.span == 2) return "cannot re-check: the positive span is not settled here";
+  if (fc != false) return "";
+  if (!a.contains("separating_pair")) return "no separating pair is named";
+  const int s = separates(c.wrenches, a["separating_pair"].get<std::array<int, 2>>());
+  if (s == 0) return "the separating pair does not separate";
+  return s == 2 ? "cannot re-check: the separating pair's sides are not settled here" : "";
+}
+
 // The failure a witness claims at its instant; "" when it holds. Which cofactor or pair the
 // backend names depends on the signs it settled (docs/model.md §3, §4: a certified backend
 // ignores the conditions it has not settled), so the name is checked for what it claims: the
@@ -26,6 +42,13 @@ std::string check_failure(const Conditions& c, const json& w) {
       if (kPairs[p] == pair)
         return c.sign[4 + p] == -1 || c.sign[4 + p] == 0 ? "" : "the pair is not certainly within 2r";
     return "no such finger pair";
+  }
+  if (w.contains("contacts")) {
+    // A finger at a notch there, touching twice: the state's wrenches do not positively span.
+    if (c.choices.size() != 1 || !c.choices.front().at_notch) return "no finger is certainly at a notch there";
+    json claim{{"form_closure", false}, {"contacts", w["contacts"]}};
+    if (w.contains("separating_pair")) claim["separating_pair"] = w["separating_pair"];
+    return check_notch_grasp(c.choices.front(), claim);
   }
   const int k = w.at("cofactor").get<int>();
   if (k < 0 || k > 3) return "no such cofactor";
@@ -143,7 +166,8 @@ Rooted conjugate_of(const Rooted& x, int flips) {
 // − 2r(c_i − c_j)·u_j |u_i| − 2r²(u_i·u_j), written over the roots |u_i|, |u_j| and r; the
 // product of its eight conjugates is a polynomial N in t. φ dividing N puts z among N's zeros;
 // enclosures at z with every conjugate other than X's own form certainly non-zero leave X(z) = 0.
-std::string check_touch(const Query& q, const std::optional<Order>& order, int stage, const json& w) {
+std::string check_touch(const Query& q, const Boundary& bd, const std::optional<Order>& order, int stage,
+                        const json& w) {
   if (w.at("reason") != "finger_overlap") return "root_of: not a finger overlap";
   const std::array<int, 2> pair = w.at("fingers").get<std::array<int, 2>>();
   if (pair[0] < 0 || pair[0] > 3 || pair[1] < 0 || pair[1] > 3 || pair[0] == pair[1]) return "no such finger pair";
@@ -157,7 +181,7 @@ std::string check_touch(const Query& q, const std::optional<Order>& order, int s
   if (sgn(value(phi, lo)) * sgn(value(phi, hi)) >= 0) return "root_of: no sign change over the range";
   if (distinct_zeros(phi, lo, hi) != 1) return "root_of: more than one zero lies in the range";
   // Both fingers keep their legs on [lo, hi] (no leg end strictly inside).
-  const std::array<Travel, 4> tr = travels(q);
+  const std::array<Travel, 4>& tr = bd.travels();
   for (int i : pair) {
     const long m = static_cast<long>(tr[i].legs.size());
     if (m == 0) continue;
@@ -169,7 +193,8 @@ std::string check_touch(const Query& q, const std::optional<Order>& order, int s
   }
   // Affine c and u from two instants inside the range.
   const Q ta = lo + (hi - lo) / 3, tb = lo + 2 * (hi - lo) / 3;
-  const std::array<ContactRow, 4> ra = contact_rows(q, order, stage, ta), rb = contact_rows(q, order, stage, tb);
+  const std::array<ContactRow, 4> ra = contact_rows(q, tr, order, stage, ta),
+                                    rb = contact_rows(q, tr, order, stage, tb);
   auto affine = [&](const Q& xa, const Q& xb) {
     const Q slope = (xb - xa) / (tb - ta);
     return trimmed(Poly{xa - slope * ta, slope});
@@ -242,7 +267,7 @@ std::string check_witness(const Query& q, const Boundary& b, const json& a, bool
   const Q t = parse_text(w.at("t_exact").get<std::string>());
   if (t < 0 || t > 1) return "the instant is outside [0, 1]";
   if (w.contains("root_of")) {
-    const std::string why = check_touch(q, order, stage, w);
+    const std::string why = check_touch(q, b, order, stage, w);
     return why.empty() ? "" : "witness at stage " + std::to_string(stage) + ": " + why;
   }
   if (w.contains("sign_change")) {
@@ -355,25 +380,10 @@ std::string check_regrasp(const Query& q, const json& a, long prec, int extra_de
   return check_certificate(q, b, a, all_orders, extra_depth);
 }
 
-// A grasp by parameters with a finger exactly at a notch of Γ (the origin's, at s = 0): its
-// form-closure claim by the positive span of every contact's wrench, the separating pair it names.
-std::string check_notch_grasp(const Conditions::Choice& c, const json& a) {
-  const json fc = a.value("form_closure", json());
-  if (a.contains("contacts") && a["contacts"].get<std::array<int, 4>>() != c.contacts)
-    return "the contact counts differ";
-  if (fc == true && c.span == 0) return "form closure is not certain";
-  if (fc == true && c.span == 2) return "cannot re-check: the positive span is not settled here";
-  if (fc != false) return "";
-  if (!a.contains("separating_pair")) return "no separating pair is named";
-  const int s = separates(c.wrenches, a["separating_pair"].get<std::array<int, 2>>());
-  if (s == 0) return "the separating pair does not separate";
-  return s == 2 ? "cannot re-check: the separating pair's sides are not settled here" : "";
-}
-
 std::string check_grasp(const Query& q, const json& a, long prec) {
-  const Boundary b(q, prec);
   Query still = q;
   still.regrasp = true, still.sequential = false, still.from = q.grasp, still.to = q.grasp;
+  const Boundary b(still, prec);
   const Conditions c = conditions(still, b, std::nullopt, 0, Q(0), Q(0));
   const json fc = a.value("form_closure", json()), feasible = a.value("feasible", json());
   if (c.choices.size() != 1) return "cannot re-check: a finger may be at a notch of the finger locus";
@@ -401,6 +411,20 @@ std::string check_grasp(const Query& q, const json& a, long prec) {
   return "";
 }
 
+// A regrasp between exact contacts on a simple polygon: every contact on this checker's Γ, not
+// in a pocket closed at the radius (docs/model.md §2's note: an input error, never a verdict).
+std::string contacts_on_locus(const Query& q) {
+  const Locus locus(q.vertices, squared_radius(q), 128);
+  for (int i = 0; i < 4; ++i)
+    for (const auto& [f, which] : {std::pair{q.from[i], "start"}, std::pair{q.to[i], "end"}}) {
+      const int on = locus.holds(f);
+      const std::string name = "finger " + std::to_string(i) + "'s " + which;
+      if (on == 0) return name + " is not on the finger locus, yet the answer is a verdict";
+      if (on == 2) return "cannot re-check: whether " + name + " is on the finger locus";
+    }
+  return "";
+}
+
 }  // namespace
 
 }  // namespace detail
@@ -417,6 +441,10 @@ std::string check_answer(const Query& q, const json& answer, long precision, int
       };
       if (q.regrasp ? all(q.from, false) && all(q.to, false) : all(q.grasp, false))
         return q.regrasp ? check_regrasp(q, answer, precision, extra_depth) : check_grasp(q, answer, precision);
+      if (q.regrasp && all(q.from, true) && all(q.to, true)) {
+        if (const std::string why = contacts_on_locus(q); !why.empty()) return why;
+        return check_regrasp(q, answer, precision, extra_depth);
+      }
       if (q.regrasp || !all(q.grasp, true)) return kNotRechecked;
       return check_simple_grasp(q, answer, precision, [&] { return check_grasp(q, answer, precision); });
     }

@@ -28,14 +28,28 @@ std::optional<Q> rational_root(const Q& q) {
 
 }  // namespace
 
-std::array<ContactRow, 4> contact_rows(const Query& q, const std::optional<Order>& order, int stage, const Q& t) {
-  const std::array<Travel, 4> tr = travels(q);
+namespace {
+
+// Whether a finger's contacts through a stage are rational: not at a notch, on no leg that ends
+// at one.
+bool exact_in_stage(const Travel& tr, Role role) {
+  const Finger& f = role == Role::at_end ? tr.end : tr.start;
+  if (role == Role::moving && !tr.stands) return tr.start.kind != Finger::Kind::notch &&
+                                                 tr.end.kind != Finger::Kind::notch && tr.exact_legs();
+  return f.kind != Finger::Kind::notch;
+}
+
+}  // namespace
+
+std::array<ContactRow, 4> contact_rows(const Query& q, const std::array<Travel, 4>& tr, const std::optional<Order>& order,
+                                       int stage, const Q& t) {
   const std::array<Role, 4> role = roles(q, order, stage);
   const std::size_t n = q.vertices.size();
   std::array<ContactRow, 4> w;
   for (int i = 0; i < 4; ++i) {
     const Finger& f = role[i] == Role::at_end ? tr[i].end : tr[i].start;
     if (!is_contact(f)) throw std::runtime_error("not an exact contact");
+    if (!exact_in_stage(tr[i], role[i])) throw std::runtime_error("a contact at a notch is algebraic");
     const auto& v = q.vertices[f.index];
     std::array<Q, 2> c = v, u;
     if (role[i] == Role::moving && !tr[i].stands && !tr[i].legs.empty()) {
@@ -76,6 +90,40 @@ void absorb(std::optional<State>& out, State s) {
   out->centre = join(out->centre, s.centre), out->segment = -1, out->exact_normal.reset();
 }
 
+// A finger on a leg over its local times [a, z] ⊂ [0, 1].
+State leg_state(const Boundary& b, const Leg& l, const Q& a, const Q& z) {
+  const long prec = b.prec();
+  if (l.exact() && l.arc) return b.turning(l.index, l.d0, l.d1, a, z);
+  if (l.exact()) {
+    const Q x = l.l0 + a * (l.l1 - l.l0), y = l.l0 + z * (l.l1 - l.l0);
+    return b.on_edge(l.index, Iv::range(std::min(x, y), std::max(x, y), prec));
+  }
+  const Iv tau = Iv::range(a, z, prec);
+  if (l.arc) {
+    auto end = [&](int k, const Vec& d) {
+      return l.notch_direction[k] ? *l.notch_direction[k] : Point{Iv::of(d[0], prec), Iv::of(d[1], prec)};
+    };
+    return b.turning(l.index, end(0, l.d0), end(1, l.d1), tau);
+  }
+  const Iv l0 = l.notch_lambda[0] ? *l.notch_lambda[0] : Iv::of(l.l0, prec);
+  const Iv l1 = l.notch_lambda[1] ? *l.notch_lambda[1] : Iv::of(l.l1, prec);
+  return b.on_edge(l.index, l0 + tau * (l1 - l0));
+}
+
+// A finger on its route over [t0, t1]: its state on each leg [k/m, (k+1)/m] that the range meets
+// in more than an instant, over their common part; at one instant, on each leg holding it (two at
+// a junction).
+std::vector<State> route_states(const Boundary& b, const Travel& tr, const Q& t0, const Q& t1) {
+  const long m = static_cast<long>(tr.legs.size());
+  std::vector<State> out;
+  for (long k = 0; k < m; ++k) {
+    const Q lo = std::max(t0, Q(Q(k) / m)), hi = std::min(t1, Q(Q(k + 1) / m));
+    if (lo > hi || (lo == hi && t0 != t1)) continue;
+    out.push_back(leg_state(b, tr.legs[static_cast<std::size_t>(k)], lo * m - k, hi * m - k));
+  }
+  return out;
+}
+
 // The positions a finger takes over [t0, t1] (at most two parameter ranges when it passes the
 // origin; the legs of a route it passes).
 State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, const Q& t1) {
@@ -96,22 +144,12 @@ State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, 
     return *out;
   }
   if (moves && !tr.legs.empty()) {
-    // Every leg [k/m, (k+1)/m] that meets [t0, t1], enclosed over their common part.
-    const long m = static_cast<long>(tr.legs.size());
     std::optional<State> out;
-    for (long k = 0; k < m; ++k) {
-      const Q lo = std::max(t0, Q(Q(k) / m)), hi = std::min(t1, Q(Q(k + 1) / m));
-      if (lo > hi) continue;
-      const Leg& l = tr.legs[static_cast<std::size_t>(k)];
-      const Q a = lo * m - k, z = hi * m - k;  // local times
-      State s = l.arc ? b.turning(l.index, l.d0, l.d1, a, z)
-                      : b.on_edge(l.index,
-                                  Iv::range(std::min(Q(l.l0 + a * (l.l1 - l.l0)), Q(l.l0 + z * (l.l1 - l.l0))),
-                                            std::max(Q(l.l0 + a * (l.l1 - l.l0)), Q(l.l0 + z * (l.l1 - l.l0))), prec));
-      absorb(out, std::move(s));
-    }
+    for (State& s : route_states(b, tr, t0, t1)) absorb(out, std::move(s));
     return *out;
   }
+  // A finger standing at a notch through a stage (docs/model.md §6: refused).
+  if (f.kind == Finger::Kind::notch) throw std::runtime_error("a finger stands at a notch through the stage");
   if (f.kind == Finger::Kind::vertex) return b.at_vertex(f.index, f.dx, f.dy);
   if (!moves) return b.on_edge(f.index, Iv::of(f.lambda, prec));
   return b.on_edge(f.index, Iv::range(std::min(Q(tr.a + t0 * tr.delta), Q(tr.a + t1 * tr.delta)),
@@ -133,9 +171,10 @@ bool touch_is_exact(const ContactRow& i, const ContactRow& j, const Q& r2) {
 }
 
 // The ten conditions of an exact contact state in rationals, when its centres are rational.
-std::optional<std::array<Q, 10>> rational_contact_conditions(const Query& q, const std::optional<Order>& order,
+std::optional<std::array<Q, 10>> rational_contact_conditions(const Query& q, const std::array<Travel, 4>& tr,
+                                                             const std::optional<Order>& order,
                                                              int stage, const Q& t) {
-  const std::array<ContactRow, 4> w = contact_rows(q, order, stage, t);
+  const std::array<ContactRow, 4> w = contact_rows(q, tr, order, stage, t);
   const std::array<Q, 4> mu = contact_cofactors(w);
   std::array<Q, 10> out{mu[0], mu[1], mu[2], mu[3]};
   const Q r2 = squared_radius(q);
@@ -181,10 +220,29 @@ bool parallel_normals(const std::array<State, 4>& f, int a, int b, int c) {
 
 namespace {
 
+// A finger on a route over [t0, t1]: a side per leg the range meets in more than an instant (each
+// leg's closure holds the notch at its end: a finger there touching that leg's feature among
+// others is in form closure when it is with that one contact alone); at one instant, the notch
+// state with both contacts when a leg ends at a notch there (docs/model.md §8: the instant k/m a
+// part of its own), else the state on the leg holding it (the earlier at a smooth junction,
+// where both legs' states are one).
+std::vector<State> route_sides(const Boundary& b, const Travel& tr, const Q& t0, const Q& t1) {
+  if (t0 != t1) return route_states(b, tr, t0, t1);
+  const std::size_t m = tr.legs.size();
+  const Q at = t0 * static_cast<long>(m);
+  if (at.get_den() == 1 && at >= 0 && at <= static_cast<long>(m)) {
+    const std::size_t k = static_cast<std::size_t>(at.get_num().get_ui());
+    const long notch = k < m ? tr.legs[k].notch[0] : tr.legs[m - 1].notch[1];
+    if (notch >= 0) return {b.locus()->at_notch(static_cast<std::size_t>(notch))};
+  }
+  return {route_states(b, tr, t0, t1).front()};
+}
+
 // A finger given by a parameter on a simple polygon: its states over [t0, t1], one per run of
 // Γ's pieces between notches it meets (Boundary::sides); any other finger: its one state.
 std::vector<State> finger_sides(const Boundary& b, const Travel& tr, Role role, const Q& t0, const Q& t1) {
   const Finger& f = role == Role::at_end ? tr.end : tr.start;
+  if (role == Role::moving && !tr.stands && !tr.legs.empty()) return route_sides(b, tr, t0, t1);
   if (!b.locus() || is_contact(f)) return {finger_state(b, tr, role, t0, t1)};
   if (role != Role::moving || tr.stands) return b.sides(f.s, f.s);
   Q lo = tr.a + t0 * tr.delta, hi = tr.a + t1 * tr.delta;
@@ -258,7 +316,7 @@ std::vector<Conditions::Choice> choices_of(const std::array<std::vector<State>, 
 
 Conditions conditions(const Query& q, const Boundary& b, const std::optional<Order>& order, int stage, const Q& t0,
                       const Q& t1) {
-  const std::array<Travel, 4> tr = travels(q);
+  const std::array<Travel, 4>& tr = b.travels();
   const std::array<Role, 4> role = roles(q, order, stage);
   std::array<State, 4> f{finger_state(b, tr[0], role[0], t0, t1), finger_state(b, tr[1], role[1], t0, t1),
                          finger_state(b, tr[2], role[2], t0, t1), finger_state(b, tr[3], role[3], t0, t1)};
@@ -291,17 +349,17 @@ Conditions conditions(const Query& q, const Boundary& b, const std::optional<Ord
   // With every finger an exact contact the cofactors are exact rationals (unnormalised normals,
   // docs/model.md §3): their signs are decided exactly.
   bool all_contacts = true;
-  for (const Finger& x : q.from) all_contacts = all_contacts && is_contact(x);
+  for (int i = 0; i < 4; ++i) all_contacts = all_contacts && is_contact(q.from[i]) && exact_in_stage(tr[i], role[i]);
   if (all_contacts && t0 == t1) {
-    const std::array<Q, 4> exact = contact_cofactors(contact_rows(q, order, stage, t0));
+    const std::array<Q, 4> exact = contact_cofactors(contact_rows(q, tr, order, stage, t0));
     for (int k = 0; k < 4; ++k) out.sign[k] = sgn(exact[k]);
     // Where the centres are rational too (r and the |u| involved rational), so are the distances.
-    if (const auto all = rational_contact_conditions(q, order, stage, t0)) {
+    if (const auto all = rational_contact_conditions(q, tr, order, stage, t0)) {
       for (int p = 0; p < 6; ++p) out.sign[4 + p] = sgn((*all)[4 + p]);
     } else {
       // Otherwise a distance the intervals leave open may be exactly 2r: |Δ|² − 4r² is a sum of
       // square roots of rationals (touch_is_exact).
-      const std::array<ContactRow, 4> w = contact_rows(q, order, stage, t0);
+      const std::array<ContactRow, 4> w = contact_rows(q, tr, order, stage, t0);
       for (int p = 0; p < 6; ++p)
         if (out.sign[4 + p] == 2 && touch_is_exact(w[kPairs[p][0]], w[kPairs[p][1]], squared_radius(q)))
           out.sign[4 + p] = 0;
@@ -364,7 +422,8 @@ ConditionValues condition_values(const Query& q, const std::optional<Order>& ord
 }
 
 std::array<Q, 10> exact_contact_conditions(const Query& q, const std::optional<Order>& order, int stage, const Q& t) {
-  const auto out = rational_contact_conditions(q, order, stage, t);
+  const Boundary b(q, 64);
+  const auto out = rational_contact_conditions(q, b.travels(), order, stage, t);
   if (!out) throw std::runtime_error("the finger centres are not rational");
   return *out;
 }

@@ -352,8 +352,7 @@ std::vector<State> Locus::sides(const Q& lo, const Q& hi) const {
   // At s = 0 exactly a finger at the origin's notch touches the last piece's feature too.
   if (lo == 0 && pieces_.back().notch_after) {
     if (hi == 0) {
-      const State end = on_piece(pieces_.size() - 1, pieces_.back().length);
-      out.front().notch.before.push_back({end.contact, end.normal});
+      out.front() = at_notch(pieces_.size() - 1);
     } else {
       out.front().notch.in_range = true;
     }
@@ -384,20 +383,57 @@ int Locus::holds_edge(std::size_t i, const Q& lambda) const {
 }
 
 int Locus::holds_vertex(std::size_t j, const Q& dx, const Q& dy) const {
+  return holds_on(pieces_, {false, j}, angle(j, dx, dy));
+}
+
+int Locus::holds(const Finger& f) const {
+  if (f.kind == Finger::Kind::notch) return has_notch(f.notch[0], f.notch[1]) ? 1 : 0;
+  return f.kind == Finger::Kind::edge ? holds_edge(f.index, f.lambda) : holds_vertex(f.index, f.dx, f.dy);
+}
+
+Iv Locus::angle(std::size_t j, const Q& dx, const Q& dy) const {
   const Builder& g = *builder_;
   const long prec = length_.prec();
   const Point d{Iv::of(dx, prec), Iv::of(dy, prec)};
   const Point u = scaled(Iv::of(Q(1), prec) / root(dot(d, d)), d);
-  return holds_on(pieces_, {false, j}, arccos(dot(u, g.outward((j + g.n() - 1) % g.n()))));
+  return arccos(dot(u, g.outward((j + g.n() - 1) % g.n())));
 }
 
-bool Locus::has_notch(const Feature& a, const Feature& b) const {
+Point Locus::direction(std::size_t j, const Iv& phi) const { return builder_->direction(j, phi); }
+const Iv& Locus::edge_length(std::size_t i) const { return builder_->length(i); }
+const Iv& Locus::radius() const { return builder_->r(); }
+const std::vector<std::array<Q, 2>>& Locus::vertices() const { return builder_->exact(); }
+
+State Locus::at_notch(std::size_t p) const {
+  const std::size_t next = (p + 1) % pieces_.size();
+  const State end = on_piece(p, pieces_[p].length);
+  State out = on_piece(next, Iv::of(Q(0), length_.prec()));
+  out.notch.before.push_back({end.contact, end.normal});
+  out.centre = join(out.centre, end.centre), out.segment = -1, out.exact_normal.reset();
+  return out;
+}
+
+namespace {
+
+// The pieces after which Γ turns at a notch between features a and b (either order).
+std::vector<std::size_t> notches_between(const std::vector<LocusPiece>& pieces, const Feature& a, const Feature& b) {
   auto same = [](const Feature& x, const Feature& y) { return x.edge == y.edge && x.index == y.index; };
-  for (std::size_t k = 0; k < pieces_.size(); ++k) {
-    const Feature &x = pieces_[k].feature, &y = pieces_[(k + 1) % pieces_.size()].feature;
-    if (pieces_[k].notch_after && ((same(x, a) && same(y, b)) || (same(x, b) && same(y, a)))) return true;
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const Feature &x = pieces[k].feature, &y = pieces[(k + 1) % pieces.size()].feature;
+    if (pieces[k].notch_after && ((same(x, a) && same(y, b)) || (same(x, b) && same(y, a)))) out.push_back(k);
   }
-  return false;
+  return out;
+}
+
+}  // namespace
+
+bool Locus::has_notch(const Feature& a, const Feature& b) const { return !notches_between(pieces_, a, b).empty(); }
+
+std::size_t Locus::notch_between(const Feature& a, const Feature& b) const {
+  const std::vector<std::size_t> found = notches_between(pieces_, a, b);
+  if (found.size() != 1) throw std::runtime_error("the finger locus has not exactly one notch between the two features");
+  return found.front();
 }
 
 std::size_t Locus::notches() const {

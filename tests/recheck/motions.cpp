@@ -32,7 +32,12 @@ bool is_contact(const Finger& f) { return f.kind != Finger::Kind::parameter; }
 
 namespace {
 
+bool same_feature(const Feature& a, const Feature& b) { return a.edge == b.edge && a.index == b.index; }
+
 bool same_contact(const Finger& a, const Finger& b) {
+  if (a.kind == Finger::Kind::notch && b.kind == Finger::Kind::notch)
+    return (same_feature(a.notch[0], b.notch[0]) && same_feature(a.notch[1], b.notch[1])) ||
+           (same_feature(a.notch[0], b.notch[1]) && same_feature(a.notch[1], b.notch[0]));
   if (a.kind != b.kind || a.index != b.index) return false;
   if (a.kind == Finger::Kind::edge) return a.lambda == b.lambda;
   return a.dx * b.dy == a.dy * b.dx && sgn(a.dx * b.dx + a.dy * b.dy) > 0;
@@ -64,7 +69,7 @@ bool rotation_of(const std::array<int, 4>& a, const std::array<int, 4>& b) {
 
 }  // namespace
 
-std::array<Travel, 4> travels(const Query& q) {
+std::array<Travel, 4> travels(const Query& q, const Locus* locus) {
   const Order pi = mapping_of(q);
   std::array<Travel, 4> out;
   for (int i = 0; i < 4; ++i) {
@@ -75,11 +80,14 @@ std::array<Travel, 4> travels(const Query& q) {
       t.delta = travel(t.start.s, t.end.s, q.direct);
     } else if (same_contact(t.start, t.end)) {
       t.stands = true;
-    } else if (t.start.kind == Finger::Kind::edge && t.end.kind == Finger::Kind::edge && t.start.index == t.end.index) {
+      if (locus) locus->place(t.start);  // on Γ, away from every notch but its own
+    } else if (!locus && t.start.kind == Finger::Kind::edge && t.end.kind == Finger::Kind::edge &&
+               t.start.index == t.end.index) {
       t.a = t.start.lambda;
       t.delta = t.end.lambda - t.start.lambda;
     } else {
-      t.legs = route(q, t.start, t.end);
+      // On a simple polygon every move follows Γ's pieces (an edge may be cut into several).
+      t.legs = locus ? locus->route(t.start, t.end) : route(q, t.start, t.end);
       if (t.legs.empty()) t.stands = true;  // two descriptions of one junction
       t.delta = 1;
     }
@@ -174,7 +182,7 @@ std::vector<Leg> walk(const Query& q, const Finger& a, const Finger& b) {
     const bool arc = at.piece % 2 == 1;
     const std::size_t index = arc ? (at.piece / 2 + 1) % n : at.piece / 2;
     if (reaches(q, at, b)) {
-      Leg l{arc, index, at.lambda, at.lambda, at.d, at.d};
+      Leg l = Leg::of(arc, index, at.lambda, at.lambda, at.d, at.d);
       if (arc) {
         // A vertex contact's direction, or the junction's (λ = 0 on the next edge, λ = 1 on
         // the one before: that edge's normal either way).
@@ -186,10 +194,10 @@ std::vector<Leg> walk(const Query& q, const Finger& a, const Finger& b) {
       return legs;
     }
     if (arc) {
-      add({true, index, 0, 0, at.d, outward_of(q, index)});
+      add(Leg::of(true, index, 0, 0, at.d, outward_of(q, index)));
       at = {2 * index, 0, {}};
     } else {
-      add({false, index, at.lambda, 1, {}, {}});
+      add(Leg::of(false, index, at.lambda, 1, {}, {}));
       at = {(2 * index + 1) % (2 * n), 0, outward_of(q, index)};
     }
   }

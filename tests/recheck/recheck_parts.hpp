@@ -5,6 +5,7 @@
 
 #include <mpfi.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -23,21 +24,7 @@ using nlohmann::json;
 // One finger's part in one stage.
 enum class Role { moving, at_start, at_end };
 
-// One leg of a route between exact contacts: edge `index` from λ = l0 to l1, or the arc at
-// vertex `index` with outward directions from d0 to d1 (unnormalised).
-struct Leg {
-  bool arc = false;
-  std::size_t index = 0;
-  Q l0, l1;
-  std::array<Q, 2> d0, d1;
-};
 
-struct Travel {
-  Finger start, end;
-  Q a, delta;  // the parameter (or λ) at t = 0 and its change
-  bool stands = false;
-  std::vector<Leg> legs;  // between exact contacts not on one edge: the route, leg k in [k/m, (k+1)/m]
-};
 
 // ---- MPFI intervals and the offset boundary (docs/model.md §2) ----
 
@@ -130,6 +117,50 @@ inline Point minus(const Point& a, const Point& b) { return {a.x - b.x, a.y - b.
 inline Point plus(const Point& a, const Point& b) { return {a.x + b.x, a.y + b.y}; }
 inline Point scaled(const Iv& k, const Point& a) { return {k * a.x, k * a.y}; }
 
+// ---- Travels (docs/model.md §6) ----
+
+// One leg of a route between exact contacts: edge `index` from λ = l0 to l1, or the arc at
+// vertex `index` with outward directions from d0 to d1 (unnormalised).
+struct Leg {
+  bool arc = false;
+  std::size_t index = 0;
+  Q l0, l1;
+  std::array<Q, 2> d0, d1;
+  // On a simple polygon's Γ (locus_route.cpp): an end at a notch names the piece before that
+  // notch in Γ's order (−1: no notch there). Its λ, or its unit direction on an arc, is
+  // algebraic: enclosed in `notch_lambda` or `notch_direction`, l0/l1 or d0/d1 then unused.
+  std::array<long, 2> notch{-1, -1};
+  std::array<std::optional<Iv>, 2> notch_lambda;
+  std::array<std::optional<Point>, 2> notch_direction;
+  static Leg of(bool arc, std::size_t index, const Q& l0, const Q& l1, const std::array<Q, 2>& d0,
+                const std::array<Q, 2>& d1) {
+    Leg l;
+    l.arc = arc, l.index = index, l.l0 = l0, l.l1 = l1, l.d0 = d0, l.d1 = d1;
+    return l;
+  }
+  // Whether both ends are rational (no notch): every state at a rational instant is then exact.
+  bool exact() const { return notch[0] < 0 && notch[1] < 0; }
+  // The same leg passed the other way.
+  Leg reversed() const {
+    Leg r = *this;
+    std::swap(r.l0, r.l1), std::swap(r.d0, r.d1), std::swap(r.notch[0], r.notch[1]);
+    std::swap(r.notch_lambda[0], r.notch_lambda[1]), std::swap(r.notch_direction[0], r.notch_direction[1]);
+    return r;
+  }
+};
+
+struct Travel {
+  Finger start, end;
+  Q a, delta;  // the parameter (or λ) at t = 0 and its change
+  bool stands = false;
+  std::vector<Leg> legs;  // between exact contacts not on one edge: the route, leg k in [k/m, (k+1)/m]
+  bool exact_legs() const {
+    return std::all_of(legs.begin(), legs.end(), [](const Leg& l) { return l.exact(); });
+  }
+};
+
+// ---- Geometry in intervals ----
+
 // The angle in [0, π] whose cosine is c, c first clipped to [−1, 1] (rounding may push a cosine
 // of unit vectors past either end).
 inline Iv arccos(Iv c) {
@@ -204,8 +235,31 @@ class Locus {
   // closed pocket, or past its piece), 2 not settled.
   int holds_edge(std::size_t i, const Q& lambda) const;
   int holds_vertex(std::size_t j, const Q& dx, const Q& dy) const;
+  // The same for an exact contact of any kind (a notch: whether Γ has that notch).
+  int holds(const Finger& f) const;
   // Whether Γ has a notch between features a and b (either order).
   bool has_notch(const Feature& a, const Feature& b) const;
+  // The piece before Γ's one notch between features a and b (either order); throws when there is
+  // not exactly one.
+  std::size_t notch_between(const Feature& a, const Feature& b) const;
+  // A finger at the notch after piece p: its contact on piece p first (`notch.before`), then the
+  // one on the next piece.
+  State at_notch(std::size_t p) const;
+  // The route from exact contact a to exact contact b along Γ the shorter way round
+  // (locus_route.cpp; docs/model.md §6, "On a simple polygon"): one leg per piece passed, none
+  // when a and b are one place. Throws where the enclosures cannot settle it.
+  std::vector<Leg> route(const Finger& a, const Finger& b) const;
+  // Whether the exact contact f (edge, vertex or notch) lies on Γ certainly away from every notch
+  // but its own; throws otherwise (a contact beside a notch, or on no piece).
+  void place(const Finger& f) const;
+
+  // The outward unit direction on arc j at angle φ from o_{j−1}, and the angle of direction d
+  // there (d within the arc's cone).
+  Point direction(std::size_t j, const Iv& phi) const;
+  Iv angle(std::size_t j, const Q& dx, const Q& dy) const;
+  const Iv& edge_length(std::size_t i) const;
+  const Iv& radius() const;
+  const std::vector<std::array<Q, 2>>& vertices() const;
 
  private:
   class Builder;
@@ -282,7 +336,9 @@ std::optional<Order> order_of(const json& v);
 
 // motions.cpp
 bool is_contact(const Finger& f);
-std::array<Travel, 4> travels(const Query& q);
+// The fingers' travels; on a simple polygon (its Γ given) every move between exact contacts is
+// a route along Γ (locus_route.cpp).
+std::array<Travel, 4> travels(const Query& q, const Locus* locus);
 std::array<Role, 4> roles(const Query& q, const std::optional<Order>& order, int stage);
 Q squared_radius(const Query& q);
 bool roots_sum_to_zero(const std::vector<std::pair<Q, Q>>& terms);
@@ -297,7 +353,9 @@ std::string check_simple_grasp(const Query& q, const json& answer, long prec,
                                const std::function<std::string()>& four_contacts);
 
 // conditions.cpp
-std::array<ContactRow, 4> contact_rows(const Query& q, const std::optional<Order>& order, int stage, const Q& t);
+// The exact contacts' rows at t (every leg involved exact).
+std::array<ContactRow, 4> contact_rows(const Query& q, const std::array<Travel, 4>& tr, const std::optional<Order>& order,
+                                       int stage, const Q& t);
 Conditions conditions(const Query& q, const Boundary& b, const std::optional<Order>& order, int stage, const Q& t0,
                       const Q& t1);
 
@@ -315,6 +373,7 @@ class Boundary {
       v_.push_back({Iv::of(exact_.back()[0], prec), Iv::of(exact_.back()[1], prec)});
     }
     if (!strictly_convex(exact_)) locus_ = std::make_shared<const Locus>(exact_, squared_radius(q), prec);
+    travels_ = detail::travels(q, locus_.get());
     Iv at = Iv::of(Q(0), prec);
     for (std::size_t i = 0; i < n_; ++i) {
       const Point e{v_[(i + 1) % n_].x - v_[i].x, v_[(i + 1) % n_].y - v_[i].y};
@@ -349,6 +408,8 @@ class Boundary {
     return locus_->sides(lo, hi);
   }
   const Locus* locus() const { return locus_.get(); }
+  // The travels of the query this boundary was built for.
+  const std::array<Travel, 4>& travels() const { return travels_; }
 
   // The states of the parameters in [lo, hi] ⊂ [0, 1], enclosed together.
   State at_parameters(const Q& lo, const Q& hi) const {
@@ -420,9 +481,12 @@ class Boundary {
   // A finger turning at vertex j, its outward direction (1 − τ)d0 + τ d1 for τ ∈ [lo, hi].
   State turning(std::size_t j, const std::array<Q, 2>& d0, const std::array<Q, 2>& d1, const Q& lo, const Q& hi) const {
     if (lo == hi) return at_vertex(j, (1 - lo) * d0[0] + lo * d1[0], (1 - lo) * d0[1] + lo * d1[1]);
-    const Iv tau = Iv::range(lo, hi, prec_);
-    const Iv x = Iv::of(d0[0], prec_) + tau * Iv::of(d1[0] - d0[0], prec_);
-    const Iv y = Iv::of(d0[1], prec_) + tau * Iv::of(d1[1] - d0[1], prec_);
+    return turning(j, {Iv::of(d0[0], prec_), Iv::of(d0[1], prec_)}, {Iv::of(d1[0], prec_), Iv::of(d1[1], prec_)},
+                   Iv::range(lo, hi, prec_));
+  }
+  // The same with enclosed ends (an end at a notch of a simple polygon's Γ).
+  State turning(std::size_t j, const Point& d0, const Point& d1, const Iv& tau) const {
+    const Iv x = d0.x + tau * (d1.x - d0.x), y = d0.y + tau * (d1.y - d0.y);
     const Iv len = root(x * x + y * y);
     const Point u{x / len, y / len};
     return {v_[j], {-u.x, -u.y}, {v_[j].x + r_ * u.x, v_[j].y + r_ * u.y}, -1, std::nullopt, {}};
@@ -450,6 +514,7 @@ class Boundary {
   std::vector<Iv> len_, start_, arc_start_, arc_len_;
   Iv r_, length_;
   std::shared_ptr<const Locus> locus_;  // a simple polygon's Γ
+  std::array<Travel, 4> travels_;
 };
 
 }  // namespace recheck::detail

@@ -278,9 +278,7 @@ std::string check_simple_grasp(const Query& q, const json& a, long prec,
     if (clear == -1) return "finger " + std::to_string(i) + "'s disc overlaps the polygon, yet the answer is a verdict";
     if (clear == 2) return "cannot re-check: finger " + std::to_string(i) + "'s clearance is not settled";
     // Clear, and on Γ: not in a pocket closed at the radius (docs/model.md §2's note: an input error).
-    const int on = x.kind == Finger::Kind::notch  ? locus.has_notch(x.notch[0], x.notch[1])
-                   : x.kind == Finger::Kind::edge ? locus.holds_edge(x.index, x.lambda)
-                                                  : locus.holds_vertex(x.index, x.dx, x.dy);
+    const int on = locus.holds(x);
     if (on == 0) return "finger " + std::to_string(i) + " is not on the finger locus, yet the answer is a verdict";
     if (on == 2) return "cannot re-check: whether finger " + std::to_string(i) + " is on the finger locus";
   }
