@@ -211,8 +211,9 @@ TEST(BackendProperties, ContactRoutesOnSimplePolygonsRecheck) {
     const exact::ExactChecker exact(p);
     const std::optional<Grasp> a = valid_contact_grasp(p, exact);
     RC_PRE(a.has_value());
-    const std::optional<Grasp> b = *rc::gen::arbitrary<bool>() ? valid_contact_grasp(p, exact, a, *rc::gen::inRange(0, 4))
-                                                                : valid_contact_grasp(p, exact);
+    const std::optional<Grasp> b = *rc::gen::arbitrary<bool>()
+                                       ? valid_contact_grasp(p, exact, a, *rc::gen::inRange(0, 4))
+                                       : valid_contact_grasp(p, exact);
     RC_PRE(b.has_value());
     Grasp from = *a, to = *b;
     const FingerLocus& locus = p.boundary.locus();

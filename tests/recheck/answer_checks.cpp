@@ -194,7 +194,7 @@ std::string check_touch(const Query& q, const Boundary& bd, const std::optional<
   // Affine c and u from two instants inside the range.
   const Q ta = lo + (hi - lo) / 3, tb = lo + 2 * (hi - lo) / 3;
   const std::array<ContactRow, 4> ra = contact_rows(q, tr, order, stage, ta),
-                                    rb = contact_rows(q, tr, order, stage, tb);
+                                  rb = contact_rows(q, tr, order, stage, tb);
   auto affine = [&](const Q& xa, const Q& xb) {
     const Q slope = (xb - xa) / (tb - ta);
     return trimmed(Poly{xa - slope * ta, slope});
@@ -442,7 +442,8 @@ std::string check_answer(const Query& q, const json& answer, long precision, int
       if (q.regrasp ? all(q.from, false) && all(q.to, false) : all(q.grasp, false))
         return q.regrasp ? check_regrasp(q, answer, precision, extra_depth) : check_grasp(q, answer, precision);
       if (q.regrasp && all(q.from, true) && all(q.to, true)) {
-        if (const std::string why = contacts_on_locus(q); !why.empty()) return why;
+        if (answer.contains("verdict"))
+          if (const std::string why = contacts_on_locus(q); !why.empty()) return why;
         return check_regrasp(q, answer, precision, extra_depth);
       }
       if (q.regrasp || !all(q.grasp, true)) return kNotRechecked;

@@ -34,15 +34,15 @@ namespace {
 // at one.
 bool exact_in_stage(const Travel& tr, Role role) {
   const Finger& f = role == Role::at_end ? tr.end : tr.start;
-  if (role == Role::moving && !tr.stands) return tr.start.kind != Finger::Kind::notch &&
-                                                 tr.end.kind != Finger::Kind::notch && tr.exact_legs();
+  if (role == Role::moving && !tr.stands)
+    return tr.start.kind != Finger::Kind::notch && tr.end.kind != Finger::Kind::notch && tr.exact_legs();
   return f.kind != Finger::Kind::notch;
 }
 
 }  // namespace
 
-std::array<ContactRow, 4> contact_rows(const Query& q, const std::array<Travel, 4>& tr, const std::optional<Order>& order,
-                                       int stage, const Q& t) {
+std::array<ContactRow, 4> contact_rows(const Query& q, const std::array<Travel, 4>& tr,
+                                       const std::optional<Order>& order, int stage, const Q& t) {
   const std::array<Role, 4> role = roles(q, order, stage);
   const std::size_t n = q.vertices.size();
   std::array<ContactRow, 4> w;
@@ -172,8 +172,7 @@ bool touch_is_exact(const ContactRow& i, const ContactRow& j, const Q& r2) {
 
 // The ten conditions of an exact contact state in rationals, when its centres are rational.
 std::optional<std::array<Q, 10>> rational_contact_conditions(const Query& q, const std::array<Travel, 4>& tr,
-                                                             const std::optional<Order>& order,
-                                                             int stage, const Q& t) {
+                                                             const std::optional<Order>& order, int stage, const Q& t) {
   const std::array<ContactRow, 4> w = contact_rows(q, tr, order, stage, t);
   const std::array<Q, 4> mu = contact_cofactors(w);
   std::array<Q, 10> out{mu[0], mu[1], mu[2], mu[3]};

@@ -432,7 +432,8 @@ bool Locus::has_notch(const Feature& a, const Feature& b) const { return !notche
 
 std::size_t Locus::notch_between(const Feature& a, const Feature& b) const {
   const std::vector<std::size_t> found = notches_between(pieces_, a, b);
-  if (found.size() != 1) throw std::runtime_error("the finger locus has not exactly one notch between the two features");
+  if (found.size() != 1)
+    throw std::runtime_error("the finger locus has not exactly one notch between the two features");
   return found.front();
 }
 

@@ -45,8 +45,10 @@ std::optional<Spot> spot_on(const Locus& g, std::size_t k, const Finger& f) {
   };
   if (p.feature.edge) {
     Q lambda;
-    if (f.kind == Finger::Kind::edge && f.index == i) lambda = f.lambda;
-    else if (f.kind == Finger::Kind::vertex && same_way({f.dx, f.dy}, outward_of(v, i)) && f.index == i) lambda = 0;
+    if (f.kind == Finger::Kind::edge && f.index == i)
+      lambda = f.lambda;
+    else if (f.kind == Finger::Kind::vertex && same_way({f.dx, f.dy}, outward_of(v, i)) && f.index == i)
+      lambda = 0;
     else if (f.kind == Finger::Kind::vertex && same_way({f.dx, f.dy}, outward_of(v, i)) && f.index == (i + 1) % n)
       lambda = 1;
     else
@@ -59,9 +61,12 @@ std::optional<Spot> spot_on(const Locus& g, std::size_t k, const Finger& f) {
   }
   const Vec before = outward_of(v, (i + n - 1) % n), after = outward_of(v, i);
   Vec d;
-  if (f.kind == Finger::Kind::vertex && f.index == i) d = {f.dx, f.dy};
-  else if (f.kind == Finger::Kind::edge && f.index == (i + n - 1) % n && f.lambda == 1) d = before;
-  else if (f.kind == Finger::Kind::edge && f.index == i && f.lambda == 0) d = after;
+  if (f.kind == Finger::Kind::vertex && f.index == i)
+    d = {f.dx, f.dy};
+  else if (f.kind == Finger::Kind::edge && f.index == (i + n - 1) % n && f.lambda == 1)
+    d = before;
+  else if (f.kind == Finger::Kind::edge && f.index == i && f.lambda == 0)
+    d = after;
   else
     return std::nullopt;
   int at_from = 0, at_to = 0;
@@ -133,8 +138,10 @@ Passed leg_between(const Locus& g, std::size_t k, const End& a, const End& b) {
     } else if (notch) {
       l.notch[which] = static_cast<long>(before_notch);
       const Iv& x = start ? p.from : p.to;
-      if (l.arc) l.notch_direction[which] = g.direction(i, x);
-      else l.notch_lambda[which] = x;
+      if (l.arc)
+        l.notch_direction[which] = g.direction(i, x);
+      else
+        l.notch_lambda[which] = x;
     } else {
       // A smooth junction: the feature's own end.
       lambda = start ? 0 : 1;
@@ -180,10 +187,11 @@ std::vector<Passed> walk(const Locus& g, const Finger& a, const Finger& b) {
     }
     for (const Spot& s : b_spots) {
       if (s.piece != k) continue;
-      const bool ahead = at.kind == End::Kind::start ||
-                         (g.pieces()[k].feature.edge ? s.lambda >= at.spot.lambda
-                                                     : sgn(cross(at.spot.d, s.d)) >= 0 && !(sgn(cross(at.spot.d, s.d)) == 0 &&
-                                                                                            sgn(dot(at.spot.d, s.d)) < 0));
+      const bool ahead =
+          at.kind == End::Kind::start ||
+          (g.pieces()[k].feature.edge
+               ? s.lambda >= at.spot.lambda
+               : sgn(cross(at.spot.d, s.d)) >= 0 && !(sgn(cross(at.spot.d, s.d)) == 0 && sgn(dot(at.spot.d, s.d)) < 0));
       if (!ahead) continue;
       add(leg_between(g, k, at, {End::Kind::spot, s}));
       return legs;

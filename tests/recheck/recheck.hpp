@@ -80,12 +80,13 @@ Order mapping_of(const Query& q);
 /// checker's own finger locus Γ (docs/model.md §2's note), across notches by every choice of side
 /// of a finger that may be at one; a grasp of exact contacts (edge, vertex or notch) from the
 /// contacts themselves — each disc clear of the other edges, a notch's centre solved from its two
-/// offsets, form closure with every contact by this checker's own positive-span test (not whether
-/// a finger sits in a pocket closed at the radius). Regrasps between exact contacts there (routes
-/// along Γ) are answered kNotRechecked.
+/// offsets, form closure with every contact by this checker's own positive-span test, each centre
+/// on its Γ (not in a pocket closed at the radius); a regrasp between exact contacts along this
+/// checker's own routes on its Γ (locus_route.cpp), each notch instant k/m a state with both of
+/// the crossing finger's contacts. Fingers of both kinds in one query are answered kNotRechecked.
 std::string check_answer(const Query& q, const nlohmann::json& answer, long precision = 256, int extra_depth = 24);
 inline constexpr const char* kNotRechecked =
-    "not re-checked: exact contacts on a polygon that is not convex, in a regrasp or mixed with parameters";
+    "not re-checked: exact contacts mixed with parameters on a polygon that is not convex";
 /// Whether every consecutive turn of the vertex list is strictly left and the edges go round once.
 bool strictly_convex(const std::vector<std::array<Q, 2>>& vertices);
 

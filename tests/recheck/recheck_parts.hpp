@@ -24,8 +24,6 @@ using nlohmann::json;
 // One finger's part in one stage.
 enum class Role { moving, at_start, at_end };
 
-
-
 // ---- MPFI intervals and the offset boundary (docs/model.md §2) ----
 
 class Iv {
@@ -354,8 +352,8 @@ std::string check_simple_grasp(const Query& q, const json& answer, long prec,
 
 // conditions.cpp
 // The exact contacts' rows at t (every leg involved exact).
-std::array<ContactRow, 4> contact_rows(const Query& q, const std::array<Travel, 4>& tr, const std::optional<Order>& order,
-                                       int stage, const Q& t);
+std::array<ContactRow, 4> contact_rows(const Query& q, const std::array<Travel, 4>& tr,
+                                       const std::optional<Order>& order, int stage, const Q& t);
 Conditions conditions(const Query& q, const Boundary& b, const std::optional<Order>& order, int stage, const Q& t0,
                       const Q& t1);
 

@@ -139,24 +139,18 @@ TEST(Recheck, EveryConformanceAnswerRechecks) {
 }
 
 // The independent implementation's cases on simple polygons (L, U, flask, star, comb): every
-// exact answer re-checks on the checker's own finger locus, or from its exact contacts, but for
-// regrasps between exact contacts there (routes along Γ), which it does not take.
+// exact answer re-checks on the checker's own finger locus, from its exact contacts, or along its
+// own routes between them.
 TEST(Recheck, EveryNonconvexConformanceAnswerRechecks) {
   std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_cases.jsonl");
-  int checked = 0, routes = 0;
+  int checked = 0;
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
     const json query = json::parse(line);
-    const std::string why = recheck::check_answer(recheck::read_query(query), exact_answer(query));
-    if (why == recheck::kNotRechecked) {
-      ++routes;
-      continue;
-    }
-    EXPECT_EQ(why, "") << query.dump();
+    EXPECT_EQ(recheck::check_answer(recheck::read_query(query), exact_answer(query)), "") << query.dump();
     ++checked;
   }
-  EXPECT_EQ(checked + routes, 51);
-  EXPECT_GE(checked, 45);
+  EXPECT_EQ(checked, 51);
 }
 
 // Moves among obstacles: every public motion case's exact answer re-checks (witnesses meet their
@@ -595,7 +589,7 @@ TEST(Recheck, TellsStrictlyConvexPolygonsApart) {
 // offsets, its two contacts in Γ's order (edge 2's first: the locus turns clockwise there), form
 // closure with all five wrenches by the checker's own pair test. Finger 3 at (0, 3/8) on edge 5
 // makes the grasp valid (fingers 0, 1 at (1/4, 0) and (4, 1/2)); at (0, 21/8) it is not, the
-// pair of wrenches 0 and 3 separating the rest. Regrasps there are not re-checked.
+// pair of wrenches 0 and 3 separating the rest.
 TEST(Recheck, GraspsOfExactContactsOnASimplePolygonAreRecheckedFromTheirContacts) {
   auto grasp = [](const char* last) {
     return json{{"polygon", json::parse("[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]]")},
@@ -632,15 +626,124 @@ TEST(Recheck, GraspsOfExactContactsOnASimplePolygonAreRecheckedFromTheirContacts
   json past = single;
   past["grasp"][2] = {{"edge", 2}, {"lambda", "19/20"}};
   EXPECT_NE(recheck::check_answer(recheck::read_query(past), c).find("overlaps the polygon"), std::string::npos);
-  // A regrasp on the L: not re-checked (parameters and routes are defined on Γ).
+  // A regrasp between them (finger 2 into the notch): re-checked along the checker's own route.
   json regrasp = valid;
   regrasp["query"] = "regrasp", regrasp["method"] = "parallel", regrasp["from"] = single["grasp"],
   regrasp["to"] = valid["grasp"];
   regrasp.erase("grasp");
-  EXPECT_EQ(recheck::check_answer(recheck::read_query(regrasp), exact_answer(regrasp)), recheck::kNotRechecked);
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(regrasp), exact_answer(regrasp)), "");
 }
 
 bool says(const std::string& why, const char* what) { return why.find(what) != std::string::npos; }
+
+json contact(int edge, const char* lambda) { return {{"edge", edge}, {"lambda", lambda}}; }
+
+json contact_regrasp(const json& polygon, const json& radius, const json& from, const json& to) {
+  return {{"polygon", polygon},   {"radius", radius}, {"query", "regrasp"},
+          {"method", "parallel"}, {"from", from},     {"to", to}};
+}
+
+// Regrasps between exact contacts through a notch of the L (0,0) (4,0) (4,1) (1,1) (1,3) (0,3) at
+// r = 1/5, re-checked along the checker's own routes on its own Γ (tests/recheck/locus_route.cpp):
+// fingers A (1/4, 0), B (4, 1/2), D (0, 3/8) on edges 0, 1, 5; C from (5/2, 1) on edge 2 (two legs
+// to edge 3's (1, 2), the notch (6/5, 6/5) at t = 1/2). On edge 2 every state is in form closure,
+// and so is the notch state (it holds its limit's four wrenches and one more); past it no finger
+// pushes down, and the cofactor without A is exactly 0 (a zero column): lost just after the notch.
+// Into the notch: valid, the instant t = 1 a part of its own. Claims changed are refused: the notch
+// state said to be separated, a loss claimed at the notch by a cofactor (a finger touching twice
+// there has no cofactor rule).
+TEST(Recheck, RegraspsBetweenExactContactsThroughANotchRecheckAlongTheCheckersOwnRoutes) {
+  const json l = json::parse("[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]]");
+  const json from{contact(0, "1/16"), contact(1, "1/2"), contact(2, "1/2"), contact(5, "7/8")};
+  json through_to = from, into_to = from;
+  through_to[2] = contact(3, "1/2");
+  into_to[2] = {{"notch", {"edge 2", "edge 3"}}};
+  const json through = contact_regrasp(l, "1/5", from, through_to), into = contact_regrasp(l, "1/5", from, into_to);
+  const json lost = exact_answer(through), kept = exact_answer(into);
+  ASSERT_EQ(lost["verdict"], "invalid");
+  EXPECT_EQ(lost["witness"]["cofactor"], 0);
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(through), lost), "");
+  ASSERT_EQ(kept["verdict"], "valid");
+  ASSERT_EQ(kept["certificate"]["stages"].size(), 2u);
+  EXPECT_EQ(kept["certificate"]["stages"][1]["ranges"], json::parse(R"([["1","1"]])"));
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(into), kept), "");
+  // Out of the notch and back: the notch instant t = 0 its own part, the way along edge 2.
+  const json out = contact_regrasp(l, "1/5", into_to, from);
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(out), exact_answer(out)), "");
+  json separated = lost;
+  separated["witness"] = {{"stage", 0},
+                          {"t", 1.0},
+                          {"t_exact", "1"},
+                          {"reason", "form_closure"},
+                          {"contacts", {1, 1, 2, 1}},
+                          {"separating_pair", {0, 1}}};
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(into), separated),
+            "witness at stage 0, t = 1: the separating pair does not separate");
+  separated["witness"]["contacts"] = {1, 1, 1, 1};
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(into), separated),
+            "witness at stage 0, t = 1: the contact counts differ");
+  json by_cofactor = lost;
+  by_cofactor["witness"] = {{"stage", 0}, {"t", 1.0}, {"t_exact", "1"}, {"reason", "form_closure"}, {"cofactor", 0}};
+  EXPECT_TRUE(says(recheck::check_answer(recheck::read_query(into), by_cofactor), "may be at a notch"));
+}
+
+// The built-in star (tips at distance 2, inner vertices (±1/2, ±1/2)) at d/25: four fingers from
+// edges 0, 3, 4, 7 to edges 1, 2, 5, 6 (λ = 1/2 each) pass four notches at t = 1/2 together. The
+// reflection in y = x maps the state at t to the state at 1 − t and flips every cofactor's sign:
+// a valid regrasp whose common sign flips at the notch instant. Its certificate re-checks; with its
+// two sides' parts made one of the first sign it does not; and a loss claimed by the flip (a sign
+// change from t = 1/4 to 3/4) is refused, the fingers passing notches in between.
+TEST(Recheck, AFlipOfTheCommonSignAtANotchInstantRechecksAndIsNoSignChange) {
+  const json star = json::parse("[[2,0],[0.5,0.5],[0,2],[-0.5,0.5],[-2,0],[-0.5,-0.5],[0,-2],[0.5,-0.5]]");
+  const json q = contact_regrasp(star, {{"factor", 25}},
+                                 {contact(0, "1/2"), contact(3, "1/2"), contact(4, "1/2"), contact(7, "1/2")},
+                                 {contact(1, "1/2"), contact(2, "1/2"), contact(5, "1/2"), contact(6, "1/2")});
+  const recheck::Query query = recheck::read_query(q);
+  const json a = exact_answer(q);
+  ASSERT_EQ(a["verdict"], "valid");
+  EXPECT_EQ(recheck::check_answer(query, a), "");
+  const json& stages = a["certificate"]["stages"];
+  ASSERT_EQ(stages.size(), 3u);
+  const int sign = stages[0]["cofactor_sign"];
+  ASSERT_EQ(stages[2]["cofactor_sign"], -sign);
+  json merged = a;
+  merged["certificate"]["stages"] = json::array({{{"stage", 0},
+                                                  {"cofactor_sign", sign},
+                                                  {"distances", "above 2r"},
+                                                  {"precision", 64},
+                                                  {"ranges", json::parse(R"([["0", "1"]])")}}});
+  EXPECT_TRUE(says(recheck::check_answer(query, merged), "does not re-check"));
+  // The cofactors at t = 1/4 and 3/4, certainly of opposite signs.
+  const recheck::ConditionValues quarter = recheck::condition_values(query, std::nullopt, 0, recheck::Q(1, 4));
+  const recheck::ConditionValues three = recheck::condition_values(query, std::nullopt, 0, recheck::Q(3, 4));
+  ASSERT_EQ(sgn(quarter.mid[0]), sign);
+  ASSERT_EQ(sgn(three.mid[0]), -sign);
+  json flip = a;
+  flip.erase("certificate");
+  flip["verdict"] = "invalid";
+  flip["witness"] = {
+      {"stage", 0},       {"t", 0.75},
+      {"t_exact", "3/4"}, {"reason", "form_closure"},
+      {"cofactor", 0},    {"sign_change", {{"t_exact", "1/4"}, {"sign", sign}, {"enclosure", "0"}, {"precision", 64}}}};
+  EXPECT_EQ(recheck::check_answer(query, flip), "sign change: a finger may be at a notch between its instants");
+}
+
+// A route's contact in a pocket closed at the radius is an input error, never a verdict: the U
+// at d/25 (its slot, 0.7 wide, closed at 2r = 1.13), a finger moving from the slot's floor.
+TEST(Recheck, ARouteFromAClosedPocketIsNoVerdict) {
+  const json u = json::parse("[[0,0],[10,0],[10,10],[5.35,10],[5.35,3],[4.65,3],[4.65,10],[0,10]]");
+  const json from{contact(0, "1/4"), contact(1, "1/2"), contact(4, "1/2"), contact(7, "1/2")};
+  json to = from;
+  to[2] = contact(2, "1/2");
+  const json q = contact_regrasp(u, {{"factor", 25}}, from, to);
+  EXPECT_THROW(exact_answer(q), InputError);
+  const json claimed{
+      {"verdict", "invalid"},
+      {"mapping", {0, 1, 2, 3}},
+      {"witness", {{"stage", 0}, {"t", 0.0}, {"t_exact", "0"}, {"reason", "form_closure"}, {"cofactor", 0}}}};
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(q), claimed),
+            "finger 2's start is not on the finger locus, yet the answer is a verdict");
+}
 
 // Regrasps by parameters on the L (0,0) (4,0) (4,1) (1,1) (1,3) (0,3) at r = 1/5, re-checked on
 // the checker's own Γ, whose one notch, at (6/5, 6/5), lies at s = (8.8 + π/5) / (13.6 + π/2)
