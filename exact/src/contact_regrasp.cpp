@@ -282,7 +282,7 @@ RegraspAnswer ExactChecker::check_contact_stage(const Stage& stage) const {
   const Problem& problem = this->problem();
   if (!problem.polygon.is_convex()) {
     require_on_locus(geometry(), stage, options_);
-    if (stage.passes_notch()) return decide_notch_route_stage(geometry(), stage, options_);
+    if (stage.meets_notch()) return decide_notch_route_stage(geometry(), stage, options_);
   }
   // The pieces between the routed movers' leg ends: on each every finger stays on one feature
   // (any other stage is one piece).

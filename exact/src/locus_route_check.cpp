@@ -91,11 +91,7 @@ void require_on_locus(const ProblemGeometry& geometry, const Stage& stage, const
     const std::string what = "finger " + std::to_string(i);
     const ContactPlace a = place_contact(geometry, f.start(), what, options);
     const ContactPlace b = f.moves() ? place_contact(geometry, f.end(), what, options) : a;
-    if (!f.moves() && a.notch)
-      throw InputError(what +
-                       ": a finger standing exactly at a notch through a regrasp between exact contacts is not "
-                       "decided yet; give the regrasp by parameters");
-    if (!f.moves()) continue;
+    if (!f.moves()) continue;  // standing, at a notch too (decide_notch_route_stage)
     if (f.travel->route) {
       require_route(geometry, f, a, b, what);
       continue;

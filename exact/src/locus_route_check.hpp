@@ -11,7 +11,8 @@
 
 namespace regrasp::exact {
 
-/// Every finger of `stage` on the certified Γ, none standing exactly at a notch; a moving one
+/// Every finger of `stage` on the certified Γ (one standing at a notch there in its notch form,
+/// as its travel requires); a moving one
 /// within one piece of it, or on a route whose legs lie on consecutive certified pieces from the
 /// piece of one contact to the other's (a contact exactly at a smooth junction may have its leg
 /// on the piece beyond), a junction marked a notch exactly where the certified piece after it

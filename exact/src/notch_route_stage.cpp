@@ -2,7 +2,9 @@
 #include "notch_route_stage.hpp"
 
 #include <algorithm>
+#include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "certified_boundary.hpp"
@@ -87,9 +89,20 @@ LegEnds leg_ends(const Problem& problem, const CertifiedBoundary& b, const Conta
 // The stage's fingers over t-ranges inside one piece between cuts, and its cut instants.
 class RouteStage {
  public:
-  RouteStage(const ProblemGeometry& geometry, const Stage& stage) : geometry_(geometry), stage_(stage) {}
+  RouteStage(const ProblemGeometry& geometry, const Stage& stage, const ExactOptions& options)
+      : geometry_(geometry), stage_(stage) {
+    // A finger standing at a notch (in its notch form): the certified piece that starts there.
+    for (int i = 0; i < 4; ++i) {
+      const StageFinger& f = stage.fingers[i];
+      if (!f.moves() && f.start().is_notch())
+        standing_[i] = place_contact(geometry, f.start(), "finger " + std::to_string(i), options).notch;
+    }
+  }
   const Problem& problem() const { return geometry_.problem(); }
   const Stage& stage() const { return stage_; }
+  bool stands_at_notch() const {
+    return std::any_of(standing_.begin(), standing_.end(), [](const auto& p) { return p.has_value(); });
+  }
 
   // Finger i over [t0, t1] (within one leg of its route).
   Finger finger(const CertifiedBoundary& b, int i, const Rational& t0, const Rational& t1) const {
@@ -144,21 +157,22 @@ class RouteStage {
     return false;
   }
 
-  // The state at a notch instant c: a routed finger whose legs meet at a notch there touches
-  // both features.
-  GraspAnswer at_notch(const CertifiedBoundary& b, const Rational& c) const {
+  // The states over [t0, t1] with every contact: a finger standing at a notch, or a routed one
+  // whose legs meet at a notch at the instant t0 = t1, touches both features; the others touch
+  // once each.
+  GraspAnswer contacts_over(const CertifiedBoundary& b, const Rational& t0, const Rational& t1) const {
     std::vector<WrenchT<Ball>> wrenches;
     std::array<BallPoint, 4> centre;
     std::array<int, 4> contacts{1, 1, 1, 1};
     for (int i = 0; i < 4; ++i) {
-      if (const auto piece = notch_at(i, c)) {
+      if (const auto piece = t0 == t1 ? notch_at(i, t0) : standing_[i]) {
         const auto both = b.notch_contacts(*piece);
         for (const FingerEnclosure& e : both) wrenches.push_back(wrench_of(e, b.precision()));
         centre[i] = both[1].centre;
         contacts[i] = 2;
         continue;
       }
-      const Finger f = finger(b, i, c, c);
+      const Finger f = finger(b, i, t0, t1);
       wrenches.push_back(f.wrench);
       centre[i] = f.state.centre;
     }
@@ -168,10 +182,12 @@ class RouteStage {
   }
 
  private:
-  // The feature that starts at the notch finger i is at at instant c: one its legs meet at (k/m),
-  // or one it starts from or ends at (0, 1), if any. The piece after a notch counter-clockwise.
+  // The feature that starts at the notch finger i is at at instant c: the one it stands at, one
+  // its legs meet at (k/m), or one it starts from or ends at (0, 1), if any. The piece after a
+  // notch counter-clockwise.
   std::optional<std::size_t> notch_at(int i, const Rational& c) const {
     const StageFinger& f = stage_.fingers[i];
+    if (standing_[i]) return standing_[i];
     if (!f.moves() || !f.travel->route) return std::nullopt;
     const ContactRoute& route = *f.travel->route;
     const long m = static_cast<long>(route.legs.size());
@@ -189,6 +205,7 @@ class RouteStage {
 
   const ProblemGeometry& geometry_;
   const Stage& stage_;
+  std::array<std::optional<std::size_t>, 4> standing_;
 };
 
 // One precision's search of one piece (t_a, t_b) between cuts.
@@ -203,6 +220,7 @@ class PieceSearch {
   // Searches [t0, t1]; a range left open (about a zero of a condition) does not stop the search,
   // since a failure beside it is a witness all the same.
   void run(const Rational& t0, const Rational& t1, int depth) {
+    if (stage_.stands_at_notch()) return run_spans(t0, t1, depth);
     if (witness) return;
     const Enclosures e = stage_.over(b_, t0, t1);
     const PointJudgement j = judge_point(e);
@@ -235,6 +253,34 @@ class PieceSearch {
         break;
       }
     return d;
+  }
+
+  // The same with a finger standing at a notch: every state has five wrenches or more, so no
+  // cofactor sign; a range is valid when every contact's wrench positively spans and the pairs
+  // are apart throughout, and a certain failure is named at the range's midpoint, its state with
+  // every contact.
+  void run_spans(const Rational& t0, const Rational& t1, int depth) {
+    if (witness) return;
+    const GraspAnswer a = stage_.contacts_over(b_, t0, t1);
+    if (a.verdict == Verdict::valid) return;
+    const Rational mid = (t0 + t1) / 2;
+    if (a.verdict == Verdict::invalid) {
+      const GraspAnswer at = stage_.contacts_over(b_, mid, mid);
+      if (at.verdict == Verdict::invalid) {
+        witness = notch_witness(mid, at);
+        return;
+      }
+    }
+    if (depth == kMaxDepth) {
+      if (!open) {
+        open = a.degeneracy.value_or(Degeneracy{});
+        open->t0 = t0, open->t1 = t1, open->precision = static_cast<long>(b_.precision());
+        if (!open->condition) open->at_notch = true;
+      }
+      return;
+    }
+    run_spans(t0, mid, depth + 1);
+    run_spans(mid, t1, depth + 1);
   }
 
   // A range certainly valid with cofactor sign s: the piece's sign, or a loss by continuity
@@ -306,7 +352,7 @@ RegraspAnswer decide_cut(const RouteStage& route, const CertifiedBoundary& b, co
   open.t0 = open.t1 = c;
   open.precision = static_cast<long>(b.precision());
   if (route.notch_instant(c)) {
-    const GraspAnswer state = route.at_notch(b, c);
+    const GraspAnswer state = route.contacts_over(b, c, c);
     if (state.verdict == Verdict::invalid) return RegraspAnswer::invalid(notch_witness(c, state));
     if (state.verdict == Verdict::degenerate) {
       out.verdict = Verdict::degenerate;
@@ -333,7 +379,7 @@ RegraspAnswer decide_cut(const RouteStage& route, const CertifiedBoundary& b, co
 
 RegraspAnswer decide_notch_route_stage(const ProblemGeometry& geometry, const Stage& stage,
                                        const ExactOptions& options) {
-  const RouteStage route(geometry, stage);
+  const RouteStage route(geometry, stage, options);
   const std::vector<Rational> cuts = stage.leg_cuts();
   RegraspAnswer answer;
   options.escalate([&](slong prec) {
@@ -366,8 +412,12 @@ RegraspAnswer decide_notch_route_stage(const ProblemGeometry& geometry, const St
         open->verdict = Verdict::degenerate;
         open->degeneracy = search.open;
       }
-      certificate.stages.push_back(
-          {0, search.sign, {{to_double(cuts[k]), to_double(cuts[k + 1])}}, static_cast<long>(prec), false});
+      // With a finger standing at a notch every part is one across it (no common sign).
+      certificate.stages.push_back({0,
+                                    search.sign,
+                                    {{to_double(cuts[k]), to_double(cuts[k + 1])}},
+                                    static_cast<long>(prec),
+                                    route.stands_at_notch()});
     }
     if (open) {
       answer = *open;

@@ -345,10 +345,11 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
     }
     // One finger moving: its path alone decides, sampled at equal steps of arc length. A
     // finger passing a vertex while others move, or any through a notch: the timing matters, or
-    // the notch instant does, so the model's own motion is sampled, each position at t = k/n
+    // the notch instant does (a finger standing at a notch has its two contacts in every sample),
+    // so the model's own motion is sampled, each position at t = k/n
     // exact, n from the fastest centre speed (the step rule of §7 for the fastest finger at its
     // fastest).
-    if (!stage.passes_notch() && (!routed || moving < 2)) return check_stage_validity(approximate);
+    if (!stage.meets_notch() && (!routed || moving < 2)) return check_stage_validity(approximate);
     double fastest = 0;
     for (int i = 0; i < 4; ++i)
       if (stage.fingers[i].moves())
@@ -356,7 +357,7 @@ RegraspAnswer SampledChecker::check_stage_validity(const Stage& stage) const {
             std::max(fastest, stage.fingers[i].travel->route ? route_speed(problem, *stage.fingers[i].travel->route)
                                                              : std::fabs(travels[i].delta_value) * b.length());
     const std::int64_t n = sample_intervals(fastest, problem.radius, overlap_, max_intervals_);
-    if (stage.passes_notch()) return sample_notch_route_stage(problem, stage, n);
+    if (stage.meets_notch()) return sample_notch_route_stage(problem, stage, n);
     return sample_stage(problem, approximate, n, [&](int i, std::int64_t k) {
       return approximate_parameter(b, stage.fingers[i].at(Rational(k) / Rational(n)));
     });

@@ -198,59 +198,75 @@ TEST(BackendProperties, ContactRoutesOnSimplePolygonsAgreeThroughNotches) {
 
 // The independent re-checker on regrasps between exact contacts on random simple polygons: two
 // valid grasps of contacts on Γ as above (now and then a finger at a notch in its notch form at
-// one end), parallel or sequential, through the oracle; every valid or invalid answer re-checks
+// one end or both, standing there), parallel or sequential, through the oracle; every valid or invalid answer re-checks
 // along the re-checker's own routes on its own Γ (tests/recheck/locus_route.cpp): notch instants
 // as parts of their own, each piece's part with its sign. What its enclosures cannot settle (a
-// contact too near a notch to place, say) is counted, not failed.
+// contact too near a notch to place, say) is counted, not failed. Exact valid ⇒ sampled valid and
+// sampled invalid ⇒ exact invalid hold on each.
 TEST(BackendProperties, ContactRoutesOnSimplePolygonsRecheck) {
-  check_reaching({"valid through a notch re-checked", "invalid re-checked"}, [&](Reached& reached) {
-    Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
-    const test::ProblemCase c{random_simple_polygon(rng), FingerRadius::relative(Rational(*rc::gen::element(25, 75))),
-                              "simple"};
-    const Problem p = c.problem();
-    const exact::ExactChecker exact(p);
-    const std::optional<Grasp> a = valid_contact_grasp(p, exact);
-    RC_PRE(a.has_value());
-    const std::optional<Grasp> b = *rc::gen::arbitrary<bool>()
-                                       ? valid_contact_grasp(p, exact, a, *rc::gen::inRange(0, 4))
-                                       : valid_contact_grasp(p, exact);
-    RC_PRE(b.has_value());
-    Grasp from = *a, to = *b;
-    const FingerLocus& locus = p.boundary.locus();
-    if (!locus.notches.empty() && test::uniform(0, 4) == 0) {
-      const std::size_t m =
-          locus.notches[static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(locus.notches.size())))];
-      auto feature = [](const LocusPiece& piece) {
-        return TouchFeature{piece.kind == LocusPiece::Kind::segment, piece.feature};
-      };
-      const FingerPosition notch = FingerPosition::at_notch(
-          p.polygon, feature(locus.pieces[(m + locus.pieces.size() - 1) % locus.pieces.size()]),
-          feature(locus.pieces[m]), "notch");
-      (*rc::gen::arbitrary<bool>() ? from : to)[static_cast<std::size_t>(test::uniform(0, 4))] = notch;
-    }
-    const Method method = *rc::gen::element(Method::parallel, Method::sequential);
-    const std::optional<Order> order =
-        method == Method::sequential ? std::optional<Order>(*rc::gen::elementOf(all_permutations())) : std::nullopt;
-    const nlohmann::json q = regrasp_query(c, from, to, method, order, MappingRule::given, Interpolation::shortest);
-    nlohmann::json answer;
-    try {
-      answer = exact_oracle_answer(q);
-    } catch (const InputError&) {
-      RC_DISCARD("refused (a finger standing at a notch, two ways round too close to choose)");
-    }
-    RC_CLASSIFY(answer["verdict"] == "degenerate", "exact degenerate");
-    RC_PRE(answer["verdict"] != "degenerate");
-    const std::string why = recheck::check_answer(recheck::read_query(q), answer, 128);
-    const bool unsettled = why.find("cannot re-check") != std::string::npos;
-    RC_CLASSIFY(unsettled, "not settled by the re-checker");
-    if (unsettled) return;
-    if (!why.empty()) RC_FAIL(why + "\nquery " + q.dump() + "\nanswer " + answer.dump());
-    bool across = false;
-    if (answer.contains("certificate"))
-      for (const auto& part : answer["certificate"]["stages"]) across = across || part.value("across_notch", false);
-    reached("valid through a notch re-checked", across);
-    reached("invalid re-checked", answer["verdict"] == "invalid");
-  });
+  check_reaching(
+      {"valid through a notch re-checked", "invalid re-checked", "a finger standing at a notch re-checked"},
+      [&](Reached& reached) {
+        Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
+        const test::ProblemCase c{random_simple_polygon(rng),
+                                  FingerRadius::relative(Rational(*rc::gen::element(25, 75))), "simple"};
+        const Problem p = c.problem();
+        const exact::ExactChecker exact(p);
+        const std::optional<Grasp> a = valid_contact_grasp(p, exact);
+        RC_PRE(a.has_value());
+        const std::optional<Grasp> b = *rc::gen::arbitrary<bool>()
+                                           ? valid_contact_grasp(p, exact, a, *rc::gen::inRange(0, 4))
+                                           : valid_contact_grasp(p, exact);
+        RC_PRE(b.has_value());
+        Grasp from = *a, to = *b;
+        bool standing = false;
+        const FingerLocus& locus = p.boundary.locus();
+        if (!locus.notches.empty() && test::uniform(0, 4) == 0) {
+          const std::size_t m =
+              locus.notches[static_cast<std::size_t>(test::uniform<int>(0, static_cast<int>(locus.notches.size())))];
+          auto feature = [](const LocusPiece& piece) {
+            return TouchFeature{piece.kind == LocusPiece::Kind::segment, piece.feature};
+          };
+          const FingerPosition notch = FingerPosition::at_notch(
+              p.polygon, feature(locus.pieces[(m + locus.pieces.size() - 1) % locus.pieces.size()]),
+              feature(locus.pieces[m]), "notch");
+          // At the start, at the end, or both (the finger standing there throughout).
+          const int ends = test::uniform(0, 3);
+          const auto finger = static_cast<std::size_t>(test::uniform(0, 4));
+          if (ends != 1) from[finger] = notch;
+          if (ends != 0) to[finger] = notch;
+          standing = ends == 2;
+        }
+        const Method method = *rc::gen::element(Method::parallel, Method::sequential);
+        const std::optional<Order> order =
+            method == Method::sequential ? std::optional<Order>(*rc::gen::elementOf(all_permutations())) : std::nullopt;
+        const nlohmann::json q = regrasp_query(c, from, to, method, order, MappingRule::given, Interpolation::shortest);
+        nlohmann::json answer;
+        try {
+          answer = exact_oracle_answer(q);
+        } catch (const InputError&) {
+          RC_DISCARD("refused (a finger standing at a notch, two ways round too close to choose)");
+        }
+        RC_CLASSIFY(answer["verdict"] == "degenerate", "exact degenerate");
+        RC_PRE(answer["verdict"] != "degenerate");
+        const std::string why = recheck::check_answer(recheck::read_query(q), answer, 128);
+        const bool unsettled = why.find("cannot re-check") != std::string::npos;
+        RC_CLASSIFY(unsettled, "not settled by the re-checker");
+        if (unsettled) return;
+        if (!why.empty()) RC_FAIL(why + "\nquery " + q.dump() + "\nanswer " + answer.dump());
+        bool across = false;
+        if (answer.contains("certificate"))
+          for (const auto& part : answer["certificate"]["stages"]) across = across || part.value("across_notch", false);
+        reached("valid through a notch re-checked", across);
+        reached("invalid re-checked", answer["verdict"] == "invalid");
+        reached("a finger standing at a notch re-checked", standing);
+        // Exact valid ⇒ sampled valid, sampled invalid ⇒ exact invalid, standing at a notch too.
+        static const sampled::SampledBackend sampled(0.95);
+        const nlohmann::json s = Oracle(sampled).answer(q);
+        if (answer["verdict"] == "valid" && s["verdict"] != "valid") RC_FAIL("sampled not valid\nquery " + q.dump());
+        if (s["verdict"] == "invalid" && answer["verdict"] != "invalid")
+          RC_FAIL("exact not invalid\nquery " + q.dump());
+      });
 }
 
 // The independent re-checker on grasps of exact contacts on random simple polygons: four

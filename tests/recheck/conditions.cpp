@@ -148,8 +148,11 @@ State finger_state(const Boundary& b, const Travel& tr, Role role, const Q& t0, 
     for (State& s : route_states(b, tr, t0, t1)) absorb(out, std::move(s));
     return *out;
   }
-  // A finger standing at a notch through a stage (docs/model.md §6: refused).
-  if (f.kind == Finger::Kind::notch) throw std::runtime_error("a finger stands at a notch through the stage");
+  // A finger standing at a notch through the stage (docs/model.md §6) touches both features.
+  if (f.kind == Finger::Kind::notch) {
+    if (!b.locus()) throw std::runtime_error("a notch contact on a convex polygon");
+    return b.locus()->at_notch(b.locus()->notch_between(f.notch[0], f.notch[1]));
+  }
   if (f.kind == Finger::Kind::vertex) return b.at_vertex(f.index, f.dx, f.dy);
   if (!moves) return b.on_edge(f.index, Iv::of(f.lambda, prec));
   return b.on_edge(f.index, Iv::range(std::min(Q(tr.a + t0 * tr.delta), Q(tr.a + t1 * tr.delta)),

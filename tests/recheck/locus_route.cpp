@@ -69,19 +69,19 @@ std::optional<Spot> spot_on(const Locus& g, std::size_t k, const Finger& f) {
     d = after;
   else
     return std::nullopt;
+  // The arc's own ends exactly (a piece that starts or ends at a cut, strictly inside the arc,
+  // does not reach them).
   int at_from = 0, at_to = 0;
   if (same_way(d, before)) {
-    at_from = 0, at_to = -1;
+    at_from = p.from_end ? 0 : -1, at_to = -1;
   } else if (same_way(d, after)) {
-    at_from = 1, at_to = 0;
+    at_from = 1, at_to = p.to_end ? 0 : 1;
   } else {
     if (sgn(cross(before, d)) <= 0 || sgn(cross(d, after)) <= 0) return std::nullopt;  // outside the cone
     const Iv phi = g.angle(i, d[0], d[1]);
     at_from = p.from_end ? 1 : order(phi, p.from);
     at_to = p.to_end ? -1 : order(phi, p.to);
   }
-  if (at_from == 0 && !p.from_end) throw std::runtime_error("a contact lies at a notch");
-  if (at_to == 0 && !p.to_end) throw std::runtime_error("a contact lies at a notch");
   if (!within(at_from, at_to)) return std::nullopt;
   return Spot{k, 0, d};
 }

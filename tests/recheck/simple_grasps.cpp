@@ -210,12 +210,36 @@ std::string check_claims(const std::vector<Placed>& f, const Geometry& g, const 
 
 }  // namespace
 
+namespace {
+
+// Whether some four of W have their four cofactors (docs/model.md §3, expanded along the torque
+// column) certainly of one strict sign: those four positively span (§3's rule), and so does W.
+// It settles what the pair test below cannot where a pair's cross product may vanish (two
+// wrenches that become opposite somewhere within the enclosures).
+bool four_span(const std::vector<std::array<Iv, 3>>& w) {
+  const std::size_t m = w.size();
+  auto det = [&](std::size_t a, std::size_t b, std::size_t c) { return dot3(w[a], cross3(w[b], w[c])); };
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b)
+      for (std::size_t c = b + 1; c < m; ++c)
+        for (std::size_t d = c + 1; d < m; ++d) {
+          const std::array<int, 4> sign{det(b, c, d).sign(), -det(a, c, d).sign(), det(a, b, d).sign(),
+                                        -det(a, b, c).sign()};
+          if ((sign[0] == 1 || sign[0] == -1) &&
+              std::all_of(sign.begin(), sign.end(), [&](int x) { return x == sign[0]; }))
+            return true;
+        }
+  return false;
+}
+
+}  // namespace
+
 // Positive span of W, certified: W spans the space (some triple's determinant certainly non-zero)
 // and for every pair whose cross product h is certainly non-zero some wrench lies certainly on each
 // side of the plane h⊥. Sound: were the cone of W not the whole space, it would be full-dimensional
 // (W spans) with a facet, whose plane holds two independent wrenches of W and has all of W on one
-// side. 1: spans; 0: some pair certainly separates (all others certainly on one side);
-// 2: not settled.
+// side. Else four of W by §3's rule (four_span). 1: spans; 0: some pair certainly separates (all
+// others certainly on one side); 2: not settled.
 int positive_span(const std::vector<std::array<Iv, 3>>& w) {
   const std::size_t m = w.size();
   bool spans = false, settled = true;
@@ -237,7 +261,7 @@ int positive_span(const std::vector<std::array<Iv, 3>>& w) {
       if (!unsure && (!above || !below)) return 0;
       if (!(above && below)) settled = false;
     }
-  return spans && settled ? 1 : 2;
+  return (spans && settled) || four_span(w) ? 1 : 2;
 }
 
 // Whether a separating pair (wrench indices numbered finger by finger, a notch's contacts in Γ's

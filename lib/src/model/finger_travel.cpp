@@ -246,10 +246,12 @@ FingerTravel FingerTravel::on_locus(const FingerPosition& a, const FingerPositio
   const FingerPosition ca = canonical_contact(problem.polygon, a), cb = canonical_contact(problem.polygon, b);
   const auto na = notch_at(problem, a), nb = notch_at(problem, b);
   if (same_position(ca, cb) || (na && na == nb)) {
-    if (na)
+    // Standing at a notch, it touches both features in every state; only the notch form says
+    // the finger is at the notch rather than beside it.
+    if (na && !(a.is_notch() && b.is_notch()))
       throw InputError(std::string(what) +
-                       ": a finger standing at a notch through a regrasp between exact contacts is not decided "
-                       "yet; give the regrasp by parameters");
+                       ": a finger standing at or within 10^-12 of a notch of the finger locus is given in its "
+                       "notch form ({\"notch\": [feature, feature]})");
     return {a, b, Rational(0), 0.0, nullptr};
   }
   // A contact within 10^-12 of a notch may be at it or beside it: only its notch form says which.

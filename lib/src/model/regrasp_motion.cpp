@@ -64,6 +64,12 @@ bool Stage::passes_notch() const {
   });
 }
 
+bool Stage::stands_at_notch() const {
+  return std::any_of(fingers.begin(), fingers.end(), [](const StageFinger& f) {
+    return !f.moves() && f.travel->between_contacts() && f.start().is_notch();
+  });
+}
+
 std::vector<Rational> Stage::leg_cuts() const {
   std::vector<Rational> out{Rational(0), Rational(1)};
   for (const StageFinger& f : fingers)

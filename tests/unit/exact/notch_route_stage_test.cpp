@@ -133,7 +133,8 @@ TEST_F(NotchRouteOnTheL, ARegraspOutOfTheNotchHasTheNotchInstantAsAPartOfItsOwn)
   EXPECT_TRUE(back.certificate->stages.back().across_notch);
 }
 
-TEST_F(NotchRouteOnTheL, ANotchEndIsGivenInItsNotchFormAndAFingerDoesNotStandAtOne) {
+// A move's end at the notch is given in its notch form, and so is a finger standing there.
+TEST_F(NotchRouteOnTheL, ANotchEndAndAFingerStandingAtTheNotchAreGivenInTheirNotchForm) {
   const Grasp from{edge_contact(p.polygon, 0, "3/10"), edge_contact(p.polygon, 1, "1/2"),
                    edge_contact(p.polygon, 2, "1/3"), edge_contact(p.polygon, 5, "7/8")};
   Grasp to = from;
@@ -145,18 +146,51 @@ TEST_F(NotchRouteOnTheL, ANotchEndIsGivenInItsNotchFormAndAFingerDoesNotStandAtO
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("notch form"), std::string::npos) << e.what();
   }
-  // A finger standing at the notch while another moves: not decided yet, refused by name.
-  Grasp at = from;
-  at[2] = the_notch();
-  Grasp moved = at;
-  moved[0] = edge_contact(p.polygon, 0, "1/2");
+  Grasp stands = from;
+  stands[2] = to[2];
+  stands[0] = edge_contact(p.polygon, 0, "1/2");
   try {
-    parallel(at, moved);
-    ADD_FAILURE() << "a finger standing at the notch was accepted";
+    parallel(to, stands);
+    ADD_FAILURE() << "a finger standing at the notch as an edge contact was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("finger 2"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("standing at a notch"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("notch form"), std::string::npos) << e.what();
   }
+}
+
+// Finger C standing at the notch (6/5, 6/5) through the regrasp, touching edge 2 at (6/5, 1)
+// (wrench (0, −1, −6/5)) and edge 3 at (1, 6/5) ((−1, 0, 6/5)); A at (1/4, 0) on edge 0
+// ((0, 1, 1/4)), B at (4, 1/2) on edge 1 ((−1, 0, 1/2)), D on edge 5 at (0, y) ((1, 0, −y)). A
+// null combination has α on A equal to C's downward push, D's weight the sum of B's and C's
+// leftward ones, and torque −19α/20 + β(1/2 − y) + γ(6/5 − y) = 0: positive weights exist
+// exactly when y < 6/5. D moving from λ = 7/8 (y = 3/8) to λ = 3/4 (y = 3/4): every state in form
+// closure, one part across the notch (no common sign: five wrenches). To λ = 1/8 (y = 21/8): y
+// passes 6/5 at t = 11/30, lost there and after; the witness names the state's contact counts
+// and a separating pair. Both backends agree.
+TEST_F(NotchRouteOnTheL, AFingerStandingAtTheNotchHoldsByBothContactsThroughTheRegrasp) {
+  const Grasp from{edge_contact(p.polygon, 0, "1/16"), edge_contact(p.polygon, 1, "1/2"), the_notch(),
+                   edge_contact(p.polygon, 5, "7/8")};
+  Grasp kept = from, lost = from;
+  kept[3] = edge_contact(p.polygon, 5, "3/4");
+  lost[3] = edge_contact(p.polygon, 5, "1/8");
+  const RegraspAnswer a = exact.check_parallel(parallel(from, kept));
+  ASSERT_EQ(a.verdict, Verdict::valid);
+  ASSERT_TRUE(a.certificate);
+  for (const CertifiedStage& part : a.certificate->stages) {
+    EXPECT_TRUE(part.across_notch);
+    EXPECT_EQ(part.cofactor_sign, 0);
+  }
+  EXPECT_EQ(sampled.check_parallel(parallel(from, kept)).verdict, Verdict::valid);
+  const RegraspAnswer b = exact.check_parallel(parallel(from, lost));
+  ASSERT_EQ(b.verdict, Verdict::invalid);
+  EXPECT_GE(b.witness->t_exact, Rational(11, 30));
+  EXPECT_EQ(b.witness->reason, FailureReason::form_closure);
+  EXPECT_EQ(b.witness->wrenches.contacts, (std::array<int, 4>{1, 1, 2, 1}));
+  EXPECT_GE(b.witness->wrenches.separating_pair[0], 0);
+  EXPECT_EQ(sampled.check_parallel(parallel(from, lost)).verdict, Verdict::invalid);
+  // Sequentially, D alone moves in its stage; C stands at the notch in all four.
+  const RegraspMotion sequential = RegraspMotion::make(from, kept, {0, 1, 2, 3}, Interpolation::shortest, "from/to", p);
+  EXPECT_EQ(exact.check_sequential(sequential, {3, 2, 1, 0}).verdict, Verdict::valid);
 }
 
 class NotchRouteOnTheStar : public ::testing::Test {

@@ -136,9 +136,12 @@ TEST_F(LocusTravel, ANotchEndsAMoveInItsNotchFormOnly) {
   ASSERT_EQ(out.route->legs.size(), 1u);
   EXPECT_EQ(out.route->legs[0].index, 3u);
   EXPECT_TRUE(out.route->legs[0].notch0);
-  // The notch as an edge contact (λ = 14/15), standing at the notch, or past it: refused.
+  // Standing at the notch in its notch form: a travel that does not move. The notch as an edge
+  // contact (λ = 14/15), moved to or stood at, or past it: refused.
+  EXPECT_FALSE(travel(notch, notch).moves());
   EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 2, "14/15")), InputError);
-  EXPECT_THROW(travel(notch, notch), InputError);
+  EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "14/15"), test::edge_contact(p.polygon, 2, "14/15")),
+               InputError);
   EXPECT_THROW(travel(test::edge_contact(p.polygon, 2, "1/2"), test::edge_contact(p.polygon, 2, "19/20")), InputError);
 }
 

@@ -687,6 +687,38 @@ TEST(Recheck, RegraspsBetweenExactContactsThroughANotchRecheckAlongTheCheckersOw
   EXPECT_TRUE(says(recheck::check_answer(recheck::read_query(into), by_cofactor), "may be at a notch"));
 }
 
+// Finger C standing at the L's notch while D moves along edge 5 (the fingers above; D from
+// (0, 3/8)): to (0, 3/4) every state is in form closure by both of C's contacts, to (0, 21/8)
+// it is lost where D passes y = 6/5 (t = 11/30). Both answers re-check with C's two contacts in
+// every state; the lost regrasp's parts claimed valid do not, nor does the kept one's witness
+// claimed at a state that positively spans.
+TEST(Recheck, AFingerStandingAtANotchIsRecheckedWithBothContacts) {
+  const json l = json::parse("[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]]");
+  const json from{contact(0, "1/16"), contact(1, "1/2"), {{"notch", {"edge 2", "edge 3"}}}, contact(5, "7/8")};
+  json kept_to = from, lost_to = from;
+  kept_to[3] = contact(5, "3/4");
+  lost_to[3] = contact(5, "1/8");
+  const json kept = contact_regrasp(l, "1/5", from, kept_to), lost = contact_regrasp(l, "1/5", from, lost_to);
+  const json valid = exact_answer(kept), invalid = exact_answer(lost);
+  ASSERT_EQ(valid["verdict"], "valid");
+  ASSERT_EQ(invalid["verdict"], "invalid");
+  EXPECT_EQ(invalid["witness"]["contacts"], json::parse("[1, 1, 2, 1]"));
+  recheck::Q at(invalid["witness"]["t_exact"].get<std::string>());
+  at.canonicalize();
+  EXPECT_GE(at, recheck::Q(11, 30));
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(kept), valid), "");
+  EXPECT_EQ(recheck::check_answer(recheck::read_query(lost), invalid), "");
+  json claimed = invalid;
+  claimed.erase("witness");
+  claimed["verdict"] = "valid", claimed["certificate"] = valid["certificate"];
+  EXPECT_TRUE(says(recheck::check_answer(recheck::read_query(lost), claimed), "does not re-check"));
+  json separated = valid;
+  separated.erase("certificate");
+  separated["verdict"] = "invalid", separated["witness"] = invalid["witness"];
+  separated["witness"]["t_exact"] = "0", separated["witness"]["t"] = 0.0;
+  EXPECT_TRUE(says(recheck::check_answer(recheck::read_query(kept), separated), "does not separate"));
+}
+
 // The built-in star (tips at distance 2, inner vertices (±1/2, ±1/2)) at d/25: four fingers from
 // edges 0, 3, 4, 7 to edges 1, 2, 5, 6 (λ = 1/2 each) pass four notches at t = 1/2 together. The
 // reflection in y = x maps the state at t to the state at 1 − t and flips every cofactor's sign:

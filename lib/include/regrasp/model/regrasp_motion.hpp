@@ -63,6 +63,11 @@ struct Stage {
   bool between_contacts() const { return fingers[0].travel->between_contacts(); }
   /// Whether a moving finger follows a route that meets a notch of a simple polygon's Γ.
   bool passes_notch() const;
+  /// Whether a finger stands at a notch of Γ through the stage (given in its notch form: every
+  /// state has its two contacts, docs/model.md §6).
+  bool stands_at_notch() const;
+  /// Either: the stage's states are not all four single contacts.
+  bool meets_notch() const { return passes_notch() || stands_at_notch(); }
   /// 0, 1 and every routed mover's leg ends k/m, in order, once each: a finger on a route passes
   /// its legs in equal shares of the stage, leg k during [k/m, (k+1)/m], so between two of these
   /// instants every finger stays on one feature (docs/model.md §6).
