@@ -375,6 +375,11 @@ RegraspAnswer decide_cut(const RouteStage& route, const CertifiedBoundary& b, co
   return out;
 }
 
+// A certificate's part over [t0, t1], its ends exactly (a cut k/m need not be a double).
+CertifiedStage part(const Rational& t0, const Rational& t1, int sign, slong prec, bool across) {
+  return {0, sign, {{to_double(t0), to_double(t1)}}, static_cast<long>(prec), across, {{t0, t1}}};
+}
+
 }  // namespace
 
 RegraspAnswer decide_notch_route_stage(const ProblemGeometry& geometry, const Stage& stage,
@@ -398,8 +403,7 @@ RegraspAnswer decide_notch_route_stage(const ProblemGeometry& geometry, const St
       if (state.verdict == Verdict::degenerate && !open) open = state;
       // A notch instant is a part of its own: the state with both of the crossing finger's
       // contacts positively spans (no common sign); the pieces either side have theirs.
-      if (route.notch_instant(cuts[k]))
-        certificate.stages.push_back({0, 0, {{to_double(cuts[k]), to_double(cuts[k])}}, static_cast<long>(prec), true});
+      if (route.notch_instant(cuts[k])) certificate.stages.push_back(part(cuts[k], cuts[k], 0, prec, true));
       if (k + 1 == cuts.size()) break;
       PieceSearch search(route, b);
       search.run(cuts[k], cuts[k + 1], 0);
@@ -413,11 +417,7 @@ RegraspAnswer decide_notch_route_stage(const ProblemGeometry& geometry, const St
         open->degeneracy = search.open;
       }
       // With a finger standing at a notch every part is one across it (no common sign).
-      certificate.stages.push_back({0,
-                                    search.sign,
-                                    {{to_double(cuts[k]), to_double(cuts[k + 1])}},
-                                    static_cast<long>(prec),
-                                    route.stands_at_notch()});
+      certificate.stages.push_back(part(cuts[k], cuts[k + 1], search.sign, prec, route.stands_at_notch()));
     }
     if (open) {
       answer = *open;

@@ -53,7 +53,10 @@ json certificate_to_json(const Certificate& c) {
   json stages = json::array();
   for (const CertifiedStage& s : c.stages) {
     json ranges = json::array();
-    for (const auto& r : s.ranges) ranges.push_back({to_string(Rational(r[0])), to_string(Rational(r[1]))});
+    if (!s.exact_ranges.empty())
+      for (const auto& r : s.exact_ranges) ranges.push_back({to_string(r[0]), to_string(r[1])});
+    else
+      for (const auto& r : s.ranges) ranges.push_back({to_string(Rational(r[0])), to_string(Rational(r[1]))});
     json stage{{"stage", s.stage},
                {"cofactor_sign", s.cofactor_sign},
                {"distances", "above 2r"},

@@ -11,9 +11,11 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/answer_json.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/model/finger_state.hpp"
 #include "regrasp/model/form_closure.hpp"
@@ -226,6 +228,32 @@ TEST_F(NotchRouteOnTheStar, OneFingerThroughANotchKeepsTheCommonSign) {
   const std::array<double, 4> after = cofactors_at(p, m, Rational(1, 2) + eps);
   EXPECT_NEAR(before[0], after[0], 1e-4);
   for (int k = 1; k < 4; ++k) EXPECT_GT(std::fabs(before[k] - after[k]), 0.05) << "cofactor " << k;
+}
+
+// A route of three legs (finger 0 from the tip (2, 0), pushing along (1, 0), round its arc, down
+// edge 0 and through the notch at (1/2, 1/2) to edge 1): the notch instant is t = 2/3, which no
+// double is, and the certificate names it exactly, in its parts and in JSON.
+TEST_F(NotchRouteOnTheStar, ANotchInstantOfAThreeLegRouteIsCertifiedExactly) {
+  const Grasp from{FingerPosition::at_vertex(p.polygon, 0, Rational(1), Rational(0), "from"),
+                   edge_contact(p.polygon, 3, "1/8"), edge_contact(p.polygon, 4, "1/8"),
+                   edge_contact(p.polygon, 7, "1/8")};
+  Grasp to = from;
+  to[0] = edge_contact(p.polygon, 1, "1/8");
+  const RegraspMotion m = parallel(from, to);
+  ASSERT_EQ(parallel_stage(m).leg_cuts(),
+            (std::vector<Rational>{Rational(0), Rational(1, 3), Rational(2, 3), Rational(1)}));
+  const RegraspAnswer a = exact.check_parallel(m);
+  ASSERT_EQ(a.verdict, Verdict::valid);
+  bool named = false;
+  for (const CertifiedStage& part : a.certificate->stages)
+    if (part.across_notch) {
+      ASSERT_EQ(part.exact_ranges.size(), 1u);
+      named = part.exact_ranges[0] == (std::array<Rational, 2>{Rational(2, 3), Rational(2, 3)});
+    }
+  EXPECT_TRUE(named);
+  const std::string text = certificate_to_json(*a.certificate).dump();
+  EXPECT_NE(text.find(R"(["2/3","2/3"])"), std::string::npos) << text;
+  EXPECT_NE(text.find(R"(["1/3","2/3"])"), std::string::npos) << text;
 }
 
 // Four fingers through four notches at once (claim 5). From edges 0, 3, 4, 7 to edges 1, 2, 5,

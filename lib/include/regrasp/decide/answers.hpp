@@ -154,7 +154,8 @@ struct Witness {
 
 /// One stage of a certificate: on every listed t-range, every cofactor has the certified sign
 /// `cofactor_sign` and every finger distance exceeds 2r. Range ends are doubles taken as the
-/// exact dyadic rationals they are (written as exact "p/q" texts in JSON).
+/// exact dyadic rationals they are (written as exact "p/q" texts in JSON), or, where an end is
+/// not a double, `exact_ranges`.
 ///
 /// `across_notch` (a simple polygon's stage where fingers pass notches of Γ, docs/model.md §8):
 /// the ranges are short spans around the crossings, and on them every state is in form closure
@@ -169,6 +170,9 @@ struct CertifiedStage {
   std::vector<std::array<double, 2>> ranges;
   long precision = 0;  ///< the highest precision used, bits
   bool across_notch = false;
+  /// The ranges exactly, where an end is not a double: a route's cut k/m between exact contacts
+  /// (a notch instant of a three-leg route is 1/3 or 2/3); written in JSON instead of `ranges`.
+  std::vector<std::array<Rational, 2>> exact_ranges{};
 };
 
 /// What a certified backend proves for a valid regrasp (docs/model.md §8).
