@@ -144,6 +144,8 @@ Passed leg_between(const Locus& g, std::size_t k, const End& a, const End& b) {
         l.notch_lambda[which] = x;
     } else {
       // A smooth junction: the feature's own end.
+      if (!(start ? p.from_end : p.to_end))
+        throw std::runtime_error("a junction of the finger locus is neither a notch nor a feature's end");
       lambda = start ? 0 : 1;
       d = outward_of(v, start ? (i + n - 1) % n : i);
     }

@@ -123,26 +123,9 @@ TEST(Recheck, ChecksSequentialAndExactContactAnswers) {
   EXPECT_EQ(recheck::exact_contact_conditions(q, std::nullopt, 0, recheck::Q(1))[4], 0);
 }
 
-// Every exact answer to the conformance cases (grasps and regrasps, exact contacts among them)
-// re-checks independently.
-TEST(Recheck, EveryConformanceAnswerRechecks) {
-  std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/cases.jsonl");
-  int checked = 0;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty()) continue;
-    const json query = json::parse(line);
-    const json answer = exact_answer(query);
-    EXPECT_EQ(recheck::check_answer(recheck::read_query(query), answer), "") << query.dump();
-    ++checked;
-  }
-  EXPECT_EQ(checked, 122);
-}
-
-// The independent implementation's cases on simple polygons (L, U, flask, star, comb): every
-// exact answer re-checks on the checker's own finger locus, from its exact contacts, or along its
-// own routes between them.
-TEST(Recheck, EveryNonconvexConformanceAnswerRechecks) {
-  std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/nonconvex_cases.jsonl");
+// Re-checks the exact answer to every query of a conformance file; how many there were.
+int recheck_every_case(const char* file) {
+  std::ifstream in(std::string(REGRASP_TEST_DATA) + "/conformance/" + file);
   int checked = 0;
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
@@ -150,8 +133,17 @@ TEST(Recheck, EveryNonconvexConformanceAnswerRechecks) {
     EXPECT_EQ(recheck::check_answer(recheck::read_query(query), exact_answer(query)), "") << query.dump();
     ++checked;
   }
-  EXPECT_EQ(checked, 51);
+  return checked;
 }
+
+// Every exact answer to the conformance cases (grasps and regrasps, exact contacts among them)
+// re-checks independently.
+TEST(Recheck, EveryConformanceAnswerRechecks) { EXPECT_EQ(recheck_every_case("cases.jsonl"), 122); }
+
+// The independent implementation's cases on simple polygons (L, U, flask, star, comb): every
+// exact answer re-checks on the checker's own finger locus, from its exact contacts, or along its
+// own routes between them.
+TEST(Recheck, EveryNonconvexConformanceAnswerRechecks) { EXPECT_EQ(recheck_every_case("nonconvex_cases.jsonl"), 51); }
 
 // Moves among obstacles: every public motion case's exact answer re-checks (witnesses meet their
 // targets; certificates' clearances hold and cover [0, 1]).
