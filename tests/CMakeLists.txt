@@ -75,6 +75,7 @@ add_executable(regrasp_unit_tests
   unit/plan/grasp_graph_test.cpp
   unit/plan/motion_collision_test.cpp
   unit/plan/narrow_passage_test.cpp
+  unit/plan/nonconvex_body_test.cpp
   unit/plan/random_test.cpp
   unit/plan/roadmap_test.cpp
   unit/recheck/recheck_test.cpp

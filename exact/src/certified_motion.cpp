@@ -229,8 +229,8 @@ double ContinuousMotion::clearance(Placed& p, int part, int target, double horiz
   CGAL::Protect_FPU_rounding<true> upward;
   const auto& b = bounds_;
   if (target < 0) {
-    // The slack inside the open rectangle: least over the vertices (the polygon is convex, the
-    // slack concave) or of the centre less r.
+    // The slack inside the open rectangle: least over the vertices (the slack is concave, the
+    // polygon inside their convex hull) or of the centre less r.
     auto slack = [&](const IPoint& v) {
       return CGAL::min(CGAL::min(v[0] - b[0], b[2] - v[0]), CGAL::min(v[1] - b[1], b[3] - v[1]));
     };
@@ -294,7 +294,8 @@ double ContinuousMotion::swept_gap(Placed& a, Placed& b, int part, int target) c
   const Interval margin = part >= 0 ? radius_ : Interval(0);
   Interval least(std::numeric_limits<double>::infinity());
   if (target < 0) {
-    // The region is convex: its least slack inside the rectangle is at an end's point.
+    // The region lies in the convex hull of the ends' points: its least slack inside the
+    // rectangle (a concave function) is at one of them.
     const auto& bd = bounds_;
     for (const auto& seg : segments)
       for (const IPoint& v : seg)

@@ -99,9 +99,10 @@ Truth turned_polygon_meets(const std::vector<BallXY>& poly, const TurnBalls& tur
   const TurnBalls back(neg(turn.delta), prec);
   Truth out = Truth::no;
   const std::size_t n = poly.size(), m = o.size();
-  // The region's boundary: the edges at both ends and the vertices' arcs. The start is apart
-  // from `o` (the caller's certified static question), which settles its edges, a vertex of `o`
-  // in it and it in `o` — exactly, where balls could not tell a collinear pair apart.
+  // The first contact (proofs/swept_rotation.md, claim 2): a vertex's arc meets an edge of `o`,
+  // or a vertex of `o` lies in the region; the edges at the end are a certain meeting too. The
+  // start is apart from `o` (the caller's certified static question), which settles its edges, a
+  // vertex of `o` in it and it in `o` — exactly, where balls could not tell a collinear pair apart.
   for (std::size_t j = 0; j < m && out != Truth::yes; ++j) {
     const BallXY& p = o[j];
     const BallXY& q = o[(j + 1) % m];

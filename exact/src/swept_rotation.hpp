@@ -1,8 +1,9 @@
 // The regions a turn in place sweeps (proofs/swept_rotation.md; private to exact/): while the
 // body turns by Δ about a fixed point M and its fingers stand, each point moves on a circle
-// about M, so a part meets a target at some t iff the region it sweeps does. A polygon holding
-// M sweeps the region bounded by its vertices' arcs and its edges at both ends; a disc, the arc
-// of its centre widened by r. Decided in balls: `undecided` at a tangency the precision cannot
+// about M, so a part meets a target at some t iff the region it sweeps does. A polygon's first
+// contact puts a vertex of it on an obstacle's edge or an obstacle's vertex in it, so its
+// vertices' arcs and the obstacle's vertices decide it; a disc sweeps the arc of its centre
+// widened by r. Decided in balls: `undecided` at a tangency the precision cannot
 // separate.
 #pragma once
 
@@ -31,7 +32,7 @@ struct TurnBalls {
 Truth arc_meets_segment(const BallXY& w0, const TurnBalls& turn, const BallXY& a, const BallXY& b, slong prec);
 Truth arc_meets_circle(const BallXY& w0, const TurnBalls& turn, const BallXY& c, const Ball& r2, slong prec);
 
-/// The swept region of the polygon `poly` (vertices relative to the centre, which it holds) and
+/// The swept region of the simple polygon `poly` (vertices relative to the centre) and
 /// of the disc about `centre` with radius r, against the closed polygon `o` and the open
 /// rectangle `box` {xmin, ymin, xmax, ymax} (all relative to the centre): `yes` when they meet.
 /// The part at the start must be apart from `o` (certified by the caller): its own edges and

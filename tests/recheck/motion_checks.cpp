@@ -330,10 +330,15 @@ class MotionCheck {
 
   // The polygon not turning (θ = 0 throughout): its vertices at t are rational, and whether it
   // meets the target (a touch included) is decided exactly.
-  bool polygon_meets_exactly(const Q& t, int target) const {
+  std::vector<QPoint> polygon_exactly(const Q& t) const {
     std::vector<QPoint> poly;
     for (const auto& o : offsets_)
       poly.push_back({Q(from_[0] + t * (to_[0] - from_[0]) + o[0]), Q(from_[1] + t * (to_[1] - from_[1]) + o[1])});
+    return poly;
+  }
+
+  bool polygon_meets_exactly(const Q& t, int target) const {
+    const std::vector<QPoint> poly = polygon_exactly(t);
     if (target < 0) {
       for (const QPoint& v : poly)
         if (v[0] <= bounds_[0] || v[1] <= bounds_[1] || v[0] >= bounds_[2] || v[1] >= bounds_[3]) return true;
@@ -347,9 +352,7 @@ class MotionCheck {
   // disjoint polygons is one).
   bool polygon_clear_exactly(const Q& t, int target, const Q& c) const {
     if (polygon_meets_exactly(t, target)) return false;
-    std::vector<QPoint> poly;
-    for (const auto& o : offsets_)
-      poly.push_back({Q(from_[0] + t * (to_[0] - from_[0]) + o[0]), Q(from_[1] + t * (to_[1] - from_[1]) + o[1])});
+    const std::vector<QPoint> poly = polygon_exactly(t);
     const std::vector<QPoint>& o = obstacles_exact_.at(static_cast<std::size_t>(target));
     const Q need = c * c;
     for (std::size_t i = 0; i < poly.size(); ++i)
@@ -451,6 +454,7 @@ class MotionCheck {
   // is far enough from the other, and neither lies inside the other.
   bool swept_clear(const Q& t0, const Q& t1, int part, int target, const Q& c) const {
     if (from_[2] != to_[2]) return t0 == 0 && t1 == 1 && turned_clear(part, target);
+    if (part < 0 && target >= 0 && from_[2] == 0) return polygon_swept_clear_exactly(t0, t1, target, c);
     const Placed a = at(t0, part < 0, part), b = at(t1, part < 0, part);
     std::vector<std::array<const Point*, 2>> paths;
     if (part >= 0) {
@@ -505,10 +509,45 @@ class MotionCheck {
     return true;
   }
 
+  // The polygon's swept region at θ = 0 (rational throughout) against an obstacle, exactly: no
+  // edge at either end nor any vertex's path meets an obstacle edge or comes closer than c to
+  // it (end to segment), the start is not inside it, and no obstacle vertex's path back over the
+  // translation meets the polygon at the start. Collinear paths through a vertex (a diagonal
+  // move past lattice points) are decided here, where intervals could not tell them apart.
+  bool polygon_swept_clear_exactly(const Q& t0, const Q& t1, int target, const Q& c) const {
+    const std::vector<QPoint> a = polygon_exactly(t0), b = polygon_exactly(t1);
+    const std::vector<QPoint>& o = obstacles_exact_.at(static_cast<std::size_t>(target));
+    const std::size_t n = a.size(), m = o.size();
+    const Q need = c * c;
+    auto clear_of_edges = [&](const QPoint& p, const QPoint& q) {
+      for (std::size_t j = 0; j < m; ++j) {
+        const QPoint &r = o[j], &s = o[(j + 1) % m];
+        if (segments_meet_exactly(p, q, r, s) || squared_distance_exactly(p, r, s) < need ||
+            squared_distance_exactly(q, r, s) < need || squared_distance_exactly(r, p, q) < need ||
+            squared_distance_exactly(s, p, q) < need)
+          return false;
+      }
+      return true;
+    };
+    for (std::size_t i = 0; i < n; ++i)
+      if (!clear_of_edges(a[i], a[(i + 1) % n]) || !clear_of_edges(b[i], b[(i + 1) % n]) || !clear_of_edges(a[i], b[i]))
+        return false;
+    if (inside_exactly(a[0], o)) return false;
+    const Q dx = b[0][0] - a[0][0], dy = b[0][1] - a[0][1];
+    for (const QPoint& q : o) {
+      const QPoint back{Q(q[0] - dx), Q(q[1] - dy)};
+      if (inside_exactly(q, a) || inside_exactly(back, a)) return false;
+      for (std::size_t i = 0; i < n; ++i)
+        if (segments_meet_exactly(back, q, a[i], a[(i + 1) % n])) return false;
+    }
+    return true;
+  }
+
   // Whether the region `part` sweeps in a turn in place (x, y fixed) is certainly apart from
-  // `target`: every point of the part moves on an arc about the placement's point; the polygon's
-  // region is bounded by its vertices' arcs and its edges at both ends, a disc's is its
-  // centre's arc widened by r.
+  // `target`: every point of the part moves on an arc about the placement's point. The polygon
+  // (any simple one) first meets the target where a vertex of it reaches an edge of the target
+  // or a vertex of the target enters it, so its vertices' arcs, the target's vertices turned
+  // back and both ends decide it; a disc's region is its centre's arc widened by r.
   bool turned_clear(int part, int target) const {
     if (from_[0] != to_[0] || from_[1] != to_[1]) return false;
     const Q x = from_[0], y = from_[1];
@@ -596,8 +635,8 @@ class MotionCheck {
   }
 
   // How fast the part's distance to anything can change per unit t: at most |ΔX| + |Δθ|·ρ, with ρ
-  // the largest distance from the vertex mean of a polygon point (a vertex: the polygon is
-  // convex) or, for a disc, of its centre (the disc's distance is its centre's less r; a centre
+  // the largest distance from the vertex mean of a polygon point (a vertex: the polygon lies in
+  // their convex hull) or, for a disc, of its centre (the disc's distance is its centre's less r; a centre
   // lies r from the polygon, so within ρ + r of the mean).
   Iv speed(int part) const {
     const Q dx = to_[0] - from_[0], dy = to_[1] - from_[1];

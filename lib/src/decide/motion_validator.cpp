@@ -8,12 +8,6 @@ namespace regrasp {
 
 MotionValidator::MotionValidator(const Problem& problem, double sd) : problem_(problem), sd_(sd) {
   if (!(sd > 0 && std::isfinite(sd))) throw InputError("sd: the sample distance must be a positive finite number");
-  require_convex_body(problem);
-}
-
-void require_convex_body(const Problem& problem) {
-  if (!problem.polygon.is_convex())
-    throw InputError("polygon: not convex; motions among obstacles take a convex body only (for now)");
 }
 
 MotionClearance MotionValidator::check_motion(const Environment& environment, const BodyMotion& motion,

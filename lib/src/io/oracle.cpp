@@ -151,7 +151,7 @@ ProblemCache::Entry& Oracle::entry(const json& polygon, const json& radius) {
   return problems_.find_or_build(polygon.dump() + '|' + radius.dump(), [&] {
     Bound bound{std::make_unique<Problem>(problem_from_json(polygon, radius, limits_.max_digits)), nullptr, nullptr};
     bound.checker = backend_.checker(*bound.problem);
-    if (bound.problem->polygon.is_convex()) bound.motions = bound.checker->motion_validator(sd_);
+    bound.motions = bound.checker->motion_validator(sd_);
     return bound;
   });
 }
@@ -183,7 +183,6 @@ json Oracle::answer_checked(const json& q, const std::string& query, const Bound
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
   if (query == "move" || q.contains("environment")) {
-    if (!bound.motions) require_convex_body(problem);
     if (!bound.motions->continuous()) out["sd"] = sd_;
   }
   if (query == "grasp")

@@ -1,4 +1,4 @@
-// Whether the grasped body — the convex polygon and its four finger discs at a placement — meets
+// Whether the grasped body — the simple polygon and its four finger discs at a placement — meets
 // an obstacle or the workspace's boundary (docs/model.md §10: closed sets, touching counts), written once
 // for any number type: doubles for the sampled backend, rigorous enclosures for the exact one.
 #pragma once

@@ -61,9 +61,4 @@ class MotionValidator {
   double sd_;
 };
 
-/// InputError unless the problem's polygon is convex: the body's collision predicates and the
-/// certified motions are proved for a convex body (docs/model.md §10); a simple one needs them
-/// reworked first. Every MotionValidator is made through it.
-void require_convex_body(const Problem& problem);
-
 }  // namespace regrasp

@@ -18,10 +18,10 @@ inline void fold(Truth& into, Truth t) {
   }
 }
 
-// The region the convex polygon sweeps from p0 to p1 = p0 + D against the closed polygon `o`.
+// The region the simple polygon sweeps from p0 to p1 = p0 + D against the closed polygon `o`.
 // Its boundary lies on the edges of p0 and p1 and the segments each vertex sweeps; apart from
 // crossings it meets `o` only by holding a vertex q of `o` (q − tD in p0 for some t: the segment
-// from q − D to q meets p0) or by lying inside `o` (a vertex of p0 in `o`).
+// from q − D to q meets p0) or by lying inside `o` (a vertex of p0 in `o`): both are connected.
 template <class Num, class Arith>
 Truth swept_polygon_meets(const std::vector<Point<Num>>& p0, const std::vector<Point<Num>>& p1,
                           const std::vector<Point<Num>>& o, const Arith& a) {
@@ -67,7 +67,7 @@ Truth swept_disc_meets(const Point<Num>& c0, const Point<Num>& c1, const Num& r2
   return out;
 }
 
-// The convex swept region inside the open rectangle: its extreme points are the ends' vertices
+// The swept region inside the open rectangle: it lies in the convex hull of the ends' vertices
 // (or discs), so both ends inside settle it, and an end outside is a collision at that end.
 template <class Num, class Arith>
 Truth swept_outside_bounds(const std::vector<const Point<Num>*>& ends, const Num& margin, const std::array<Num, 4>& box,
