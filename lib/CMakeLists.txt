@@ -1,7 +1,7 @@
 # regrasp::core — the model both backends share (docs/model.md §1–§7, §9). No CGAL type in its API.
-embed_files(POLYGON_ENTRIES POLYGON_COUNT ${PROJECT_SOURCE_DIR}/examples/data/polygons "" .json P1 P2 P3 P4 L U star comb)
+embed_files(POLYGON_ENTRIES POLYGON_COUNT ${PROJECT_SOURCE_DIR}/examples/data/polygons "" .json P1 P2 P3 P4 L L20 U star comb)
 embed_files(ENVIRONMENT_ENTRIES ENVIRONMENT_COUNT ${PROJECT_SOURCE_DIR}/examples/data/environments "" .json
-            open cluttered narrow_passage)
+            open cluttered narrow_passage slot)
 configure_file(src/io/builtin_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp @ONLY)
 # The version and commit the outputs record, refreshed at every build (cmake/ProgramVersion.cmake).
 add_custom_target(regrasp_program_version ALL

@@ -45,7 +45,7 @@ struct NamedPolygon {
 /// UsageError; a file whose polygon is invalid is InputError.
 NamedPolygon resolve_polygon(const std::string& name_or_file);
 
-/// A built-in environment (open, cluttered, narrow_passage) or an environment file. Unknown names
+/// A built-in environment (open, cluttered, narrow_passage, slot) or an environment file. Unknown names
 /// and unreadable files are UsageError; an invalid environment is InputError.
 Environment resolve_environment(const std::string& name_or_file);
 

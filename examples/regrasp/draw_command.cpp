@@ -113,7 +113,7 @@ int draw_command(int argc, char** argv) {
     ("method", po::value<std::string>()->default_value("parallel"), "regrasp method, for --mapping thesis")
     ("mapping", po::value<std::string>()->default_value("given"), "finger mapping: given or thesis")
     ("interpolation", po::value<std::string>()->default_value("shortest"), "finger travel: shortest or direct")
-    ("environment", po::value<std::string>(), "draw the body in this workspace instead: open, cluttered, narrow_passage or a file")
+    ("environment", po::value<std::string>(), "draw the body in this workspace instead: open, cluttered, narrow_passage, slot or a file")
     ("placement", po::value<std::string>(), "with --environment: the placement x,y,theta, theta in radians (default: the middle, theta 0)")
     ("out", po::value<std::string>()->default_value("-"), "SVG file to write ('-': stdout)");
   // clang-format on

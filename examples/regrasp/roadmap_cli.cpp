@@ -34,7 +34,7 @@ Placement parse_placement(const std::string& text, const std::string& what) {
 void add_roadmap_options(po::options_description& options, const std::string& default_environment, int default_nodes) {
   // clang-format off
   options.add_options()
-    ("environment", po::value<std::string>()->default_value(default_environment), "workspace: open, cluttered, narrow_passage or a file")
+    ("environment", po::value<std::string>()->default_value(default_environment), "workspace: open, cluttered, narrow_passage, slot or a file")
     ("nodes", po::value<int>()->default_value(default_nodes), "roadmap nodes")
     ("sd", po::value<std::string>()->default_value("0.1"), "largest sample distance of motions (docs/model.md section 10)")
     ("neighbourhood", po::value<std::string>()->default_value("all"), "all (the thesis), skip-connected, or nearest")

@@ -198,7 +198,7 @@ int collision(int argc, char** argv) {
   options.add_options()
     ("polygons", po::value<std::string>()->default_value("P1,P2"), "comma-separated built-in names or polygon files")
     ("radius-factors", po::value<std::string>()->default_value("25,75"), "finger radii r = d_P / K, comma-separated K")
-    ("environments", po::value<std::string>()->default_value("cluttered"), "comma-separated built-in workspaces (open, cluttered, narrow_passage) or environment files")
+    ("environments", po::value<std::string>()->default_value("cluttered"), "comma-separated built-in workspaces (open, cluttered, narrow_passage, slot) or environment files")
     ("sds", po::value<std::string>()->default_value("0.9,0.5,0.1,0.05,0.01"), "largest sample distances, comma-separated")
     ("methods", po::value<std::string>()->default_value("all"), "connection methods: all, or a list such as Sp,Mp,Cs")
     ("runs", po::value<int>()->default_value(3), "roadmaps per polygon, radius and environment")

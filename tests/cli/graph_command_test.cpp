@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
+#include <sstream>
 
 #include "component_search.hpp"
 #include "run_program.hpp"
@@ -434,6 +435,51 @@ TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {
       std::sort(m.begin(), m.end());
       EXPECT_EQ(m, (std::vector<int>{0, 1, 2, 3}));
     }
+}
+
+// The L (not convex) from upright in the left room of `slot` to the right room (the README's
+// plan): the path turns it (upright it is 4 tall, the slot 3.8) and regrasps; exactly one move
+// crosses the wall; every move of the path, asked again as a `move` query of the exact backend
+// in the slot's own environment, is valid.
+TEST(PlanCommand, TurnsTheLThroughTheSlotBetweenNonConvexWalls) {
+  const std::string grasp = "0.1318,0.3174,0.728,0.8806";
+  const auto run = run_regrasp("plan --polygon L --environment slot --start 8,13,1.5707963267948966 --goal 32,12,0 "
+                               "--start-grasp " +
+                               grasp + " --goal-grasp " + grasp);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  ASSERT_TRUE(j.at("found").get<bool>()) << run.out;
+  EXPECT_GE(j.at("regrasps").get<int>(), 1);
+  std::ifstream in(std::string(REGRASP_SOURCE_DIR) + "/examples/data/environments/slot.json");
+  const nlohmann::json slot = nlohmann::json::parse(in);
+  const nlohmann::json environment{{"bounds", slot.at("bounds")}, {"obstacles", slot.at("obstacles")}};
+  int crossings = 0;
+  bool turns = false;
+  std::string queries;
+  for (const auto& s : j.at("steps")) {
+    if (s.at("kind") != "move") continue;
+    const double x0 = s.at("from")[0], x1 = s.at("to")[0];
+    crossings += std::min(x0, x1) < 18.5 && std::max(x0, x1) > 21.5;
+    turns |= s.at("from")[2] != s.at("to")[2];
+    queries += nlohmann::json{{"query", "move"},
+                              {"polygon", nlohmann::json::parse("[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]]")},
+                              {"radius", {{"factor", 25}}},
+                              {"grasp", s.at("grasp")},
+                              {"environment", environment},
+                              {"from", s.at("from")},
+                              {"to", s.at("to")}}
+                   .dump() +
+               "\n";
+  }
+  EXPECT_EQ(crossings, 1);
+  EXPECT_TRUE(turns);
+  const auto checked = run_regrasp("check", queries);
+  ASSERT_EQ(checked.status, 0) << checked.err;
+  std::istringstream lines(checked.out);
+  int answers = 0;
+  for (std::string line; std::getline(lines, line); ++answers)
+    EXPECT_EQ(nlohmann::json::parse(line).at("verdict"), "valid") << line;
+  EXPECT_GE(answers, 2);
 }
 
 TEST(ReproduceCommand, WritesTheThreeTablesWithBothBackendsBesideTheThesisNumbers) {

@@ -3,6 +3,7 @@
 // under the CTest label `property` with a fixed seed (RC_PARAMS in tests/CMakeLists.txt);
 // property_support.hpp holds what they share, docs/testing.md lists them.
 #include "property_support.hpp"
+#include "regrasp/model/random_polygon.hpp"
 
 namespace regrasp {
 namespace {
@@ -64,9 +65,18 @@ bool touches_within_rounding(const Problem& p, const Environment& env, const Pla
 // answer agrees with the double one except where the body touches an obstacle or the boundary
 // to within rounding (then a shift of the placement by 10⁻⁹ of the polygon's size changes the
 // double answer), and it is never degenerate on random data.
-TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
+// A problem drawn for the properties below: a convex one (test::problems), or a simple polygon
+// that is not convex (random_simple_polygon, d/25 or d/75): docs/model.md §11 among obstacles.
+enum class Bodies { convex, simple };
+test::ProblemCase random_case(Bodies bodies) {
+  if (bodies == Bodies::convex) return *test::problems();
+  Rng rng(static_cast<std::uint64_t>(test::uniform(0, 1 << 30)));
+  return {random_simple_polygon(rng), FingerRadius::relative(Rational(*rc::gen::element(25, 75))), "simple"};
+}
+
+void collision_verdicts_agree(Bodies bodies) {
   check_reaching({"free", "meets an obstacle"}, [&](Reached& reached) {
-    const test::ProblemCase c = *test::problems();
+    const test::ProblemCase c = random_case(bodies);
     const Problem p = c.problem();
     const std::optional<Environment> env = random_environment(p);
     if (!env) RC_DISCARD("an invalid random environment");
@@ -85,12 +95,17 @@ TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) {
   });
 }
 
+TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouching) { collision_verdicts_agree(Bodies::convex); }
+TEST(BackendProperties, CollisionVerdictsAgreeAwayFromTouchingForSimpleBodies) {
+  collision_verdicts_agree(Bodies::simple);
+}
+
 // 23. The swept regions of a turn in place (proofs/swept_rotation.md) against the advancement and
 // fine samples: every pair apart ⇒ the motion is not found colliding and no sample collides;
 // some pair meeting ⇒ the motion is not found free.
-TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
+void turns_swept_agree(Bodies bodies) {
   check_reaching({"every pair apart", "some pair meets"}, [&](Reached& reached) {
-    const test::ProblemCase c = *test::problems();
+    const test::ProblemCase c = random_case(bodies);
     const Problem p = c.problem();
     const std::optional<Environment> env = random_environment(p);
     if (!env) RC_DISCARD("an invalid random environment");
@@ -121,6 +136,9 @@ TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
   });
 }
 
+TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) { turns_swept_agree(Bodies::convex); }
+TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancementForSimpleBodies) { turns_swept_agree(Bodies::simple); }
+
 // 20. Motions among obstacles (docs/model.md §10, proofs/conservative_advancement.md): the
 // continuous decision bounds every sampled one. Wherever the exact backend says collision-free,
 // samples at any sd say so too; wherever samples find a collision, the exact backend says the
@@ -128,12 +146,12 @@ TEST(BackendProperties, TurnsInPlaceSweptAgreeWithTheAdvancement) {
 // same verdict; and an exact collision's witness collides in double too (but within rounding).
 // Moves (rotations, translations and both), regrasps at a placement (parallel, or sequential in
 // a random order) and combined motions are drawn; a collision the samples step over is reached.
-TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
+void continuous_verdicts_bound_sampled(Bodies bodies) {
   check_reaching(
       {"free", "collides", "samples step over a collision", "pure rotation", "pure translation",
        "regrasp at a placement", "combined"},
       [&](Reached& reached) {
-        const test::ProblemCase c = *test::problems();
+        const test::ProblemCase c = random_case(bodies);
         const Problem p = c.problem();
         const double size = p.polygon.diameter();
         const std::optional<Environment> env = random_environment(p);
@@ -224,6 +242,13 @@ TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
                     e.clearance == Clearance::collides && s.clearance == Clearance::free);
         }
       });
+}
+
+TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnes) {
+  continuous_verdicts_bound_sampled(Bodies::convex);
+}
+TEST(BackendProperties, ContinuousMotionVerdictsBoundTheSampledOnesForSimpleBodies) {
+  continuous_verdicts_bound_sampled(Bodies::simple);
 }
 
 }  // namespace

@@ -270,7 +270,7 @@ Environment environment_from_query(const nlohmann::json& value, std::string_view
     auto builtin = builtin_environment(value.get<std::string>());
     if (!builtin)
       throw InputError(std::string(what) + ": \"" + value.get<std::string>() +
-                       "\" is not a built-in environment (open, cluttered, narrow_passage)");
+                       "\" is not a built-in environment (open, cluttered, narrow_passage, slot)");
     return std::move(*builtin);
   }
   if (!value.is_object())

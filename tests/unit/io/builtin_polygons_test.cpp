@@ -146,7 +146,7 @@ TEST(BuiltinPolygons, TheStarsNotchesAreAQuarterApart) {
 // The built-in workspaces are valid described environments (the narrow passage has its own
 // tests in narrow_passage_test.cpp).
 TEST(BuiltinEnvironments, AreValidAndDescribed) {
-  for (const char* name : {"open", "cluttered", "narrow_passage"}) {
+  for (const char* name : {"open", "cluttered", "narrow_passage", "slot"}) {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/environments/" + name + ".json");
     ASSERT_TRUE(in) << name;
     const nlohmann::json j = nlohmann::json::parse(in);
@@ -157,6 +157,15 @@ TEST(BuiltinEnvironments, AreValidAndDescribed) {
       const auto non_convex =
           std::count_if(e.obstacles().begin(), e.obstacles().end(), [](const Obstacle& o) { return !o.convex(); });
       EXPECT_EQ(non_convex, 3);  // two Ls and a U
+    }
+    if (std::string(name) == "slot") {
+      // The wall's two halves, each with a shelf, and the cup: none convex; the slot between
+      // the halves is 3.8 high (y = 8.1 to 11.9) across the wall's 3 (x = 18.5 to 21.5).
+      ASSERT_EQ(e.obstacles().size(), 3u);
+      for (const Obstacle& o : e.obstacles()) EXPECT_FALSE(o.convex());
+      EXPECT_EQ(e.obstacles()[0].exact_vertices()[6].y, Rational(81, 10));
+      EXPECT_EQ(e.obstacles()[1].exact_vertices()[0].y, Rational(119, 10));
+      EXPECT_EQ(e.obstacles()[1].exact_vertices()[1].x - e.obstacles()[1].exact_vertices()[0].x, Rational(3));
     }
   }
 }
