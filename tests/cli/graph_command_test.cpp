@@ -443,9 +443,10 @@ TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {
 // in the slot's own environment, is valid.
 TEST(PlanCommand, TurnsTheLThroughTheSlotBetweenNonConvexWalls) {
   const std::string grasp = "0.1318,0.3174,0.728,0.8806";
-  const auto run = run_regrasp("plan --polygon L --environment slot --start 8,13,1.5707963267948966 --goal 32,12,0 "
-                               "--start-grasp " +
-                               grasp + " --goal-grasp " + grasp);
+  const auto run = run_regrasp(
+      "plan --polygon L --environment slot --start 8,13,1.5707963267948966 --goal 32,12,0 "
+      "--start-grasp " +
+      grasp + " --goal-grasp " + grasp);
   ASSERT_EQ(run.status, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   ASSERT_TRUE(j.at("found").get<bool>()) << run.out;

@@ -48,10 +48,11 @@ struct Setting {
   }
 };
 const std::vector<Setting> kSettings{
-    {"P3", 75, 50, 0.1},  {"P3", 75, 50, 0.5},  {"P3", 75, 50, 0.9},   // Table 4.1 (and 4.5's P3)
-    {"P2", 25, 100, 0.1}, {"P2", 75, 100, 0.1},                        // Table 4.2
-    {"P4", 25, 50, 0.1},  {"P4", 25, 100, 0.1},                        // Tables 4.3, 4.4
-    {"P1", 75, 50, 0.1},  {"P2", 75, 50, 0.1},  {"P4", 75, 50, 0.1}};  // Table 4.5
+    {"P3", 75, 50, 0.1},  {"P3", 75, 50, 0.5},  {"P3", 75, 50, 0.9},  // Table 4.1 (and 4.5's P3)
+    {"P2", 25, 100, 0.1}, {"P2", 75, 100, 0.1},                       // Table 4.2
+    {"P4", 25, 50, 0.1},  {"P4", 25, 100, 0.1},                       // Tables 4.3, 4.4
+    {"P1", 75, 50, 0.1},  {"P2", 75, 50, 0.1},  {"P4", 75, 50, 0.1},  // Table 4.5
+    {"L20", 75, 50, 0.1}};  // Table 4.6, not the thesis's: a body that is not convex beside P1-P4
 // A setting's place in kSettings, by what it is (the tables name their settings so).
 std::size_t setting_index(const char* polygon, int radius, int nodes, double sd) {
   for (std::size_t s = 0; s < kSettings.size(); ++s)
@@ -67,6 +68,8 @@ const std::size_t kP2R25 = setting_index("P2", 25, 100, 0.1), kP2R75 = setting_i
 const std::size_t kP4N50 = setting_index("P4", 25, 50, 0.1), kP4N100 = setting_index("P4", 25, 100, 0.1);
 const std::size_t kP1D75 = setting_index("P1", 75, 50, 0.1), kP2D75 = setting_index("P2", 75, 50, 0.1),
                   kP4D75 = setting_index("P4", 75, 50, 0.1);
+// The non-convex body's setting (Table 4.6), which the thesis's tables and conclusions leave out.
+const std::size_t kL20D75 = setting_index("L20", 75, 50, 0.1);
 // The settings the §5.2 options are measured on: P1 and P2 at d/75 with 50 nodes.
 const std::vector<std::size_t> kImprovementSettings{kP1D75, kP2D75};
 
@@ -162,17 +165,19 @@ TextTable roadmap_table(const Results& x, const CsvTable& thesis, const std::vec
 }
 
 // The same table as tidy CSV, one value a row (method, quantity, source, value), a missing value
-// an empty cell: loadable by pandas as it is.
-std::string roadmap_tidy_csv(const Results& x, const CsvTable& thesis, const std::vector<Column>& columns) {
+// an empty cell: loadable by pandas as it is. `thesis` null: a table with no thesis figures.
+std::string roadmap_tidy_csv(const Results& x, const CsvTable* thesis, const std::vector<Column>& columns) {
   std::ostringstream out;
   out << "method,quantity,source,value\n";
   auto number = [](double v) { return std::isnan(v) ? std::string() : fixed(v, 2); };
   for (std::size_t m = 0; m < kMethods.size(); ++m) {
-    const auto* th = thesis.find({kMethods[m].name});
+    const auto* th = thesis ? thesis->find({kMethods[m].name}) : nullptr;
     for (const Column& c : columns) {
       const double scale = c.percent ? 100 / pairs(kSettings[c.setting]) : 1;
-      const std::string t = thesis_cell(th, thesis.column(c.thesis));
-      out << kMethods[m].name << ',' << c.label << ",thesis," << (t == "-" ? "" : t) << '\n';
+      if (thesis) {
+        const std::string t = thesis_cell(th, thesis->column(c.thesis));
+        out << kMethods[m].name << ',' << c.label << ",thesis," << (t == "-" ? "" : t) << '\n';
+      }
       for (int b : {kSampled, kExact})
         out << kMethods[m].name << ',' << c.label << ',' << (b == kSampled ? "sampled" : "exact") << ','
             << number(x.mean(c.setting, b, m, c.field) * scale) << '\n';
@@ -450,7 +455,10 @@ class Chapter4Conclusions {
 
 std::string comparison(const Results& x, const RoadmapReproductionSpec& spec, const std::vector<CsvTable>& thesis) {
   std::ostringstream out;
-  Chapter4Conclusions(x, spec, thesis, out).write();
+  // The thesis's conclusions are of its polygons alone: Table 4.6's body is left out of them.
+  Results thesis_settings = x;
+  thesis_settings.covered[kL20D75] = false;
+  Chapter4Conclusions(thesis_settings, spec, thesis, out).write();
   out << "\nWhy the numbers differ from the thesis's is discussed in docs/reproductions.md.\n";
   return out.str();
 }
@@ -586,6 +594,29 @@ const std::vector<std::vector<Column>>& table_columns() {
   return columns;
 }
 
+// Table 4.6 (not the thesis's): edges per method at Table 4.5's setting for P1-P4 and the L20,
+// and the L20's connections refused by a collision, both backends; only columns of polygons run.
+std::vector<Column> nonconvex_columns(const Results& x) {
+  std::vector<Column> out;
+  for (std::size_t s : {kP1D75, kP2D75, kP3Sd01, kP4D75, kL20D75})
+    if (x.covered[s]) out.push_back({"", kSettings[s].polygon + " edges", s, &Tally::edges});
+  out.push_back({"", "L20 collisions", kL20D75, &Tally::collisions});
+  return out;
+}
+
+TextTable nonconvex_table(const Results& x, const std::vector<Column>& columns) {
+  std::vector<std::string> header{"method"};
+  for (const Column& c : columns) header.insert(header.end(), {c.label + ", sampled", "exact"});
+  TextTable t(header, 1);
+  for (std::size_t m = 0; m < kMethods.size(); ++m) {
+    std::vector<std::string> row{kMethods[m].name};
+    for (const Column& c : columns)
+      for (int b : {kSampled, kExact}) row.push_back(cell(x.mean(c.setting, b, m, c.field)));
+    t.row(row);
+  }
+  return t;
+}
+
 // Thesis §5.2 measured: edges per method with several regrasps per edge and the grasp chosen at
 // a node's first connection.
 TextTable improvements_table(const Results& x, const RoadmapReproductionSpec& spec) {
@@ -648,7 +679,18 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
     const std::string name = "table_4_" + std::to_string(k + 1);
     report << "## " << captions[k] << "\n\n" << tables[k].markdown() << '\n';
     files.push_back({name + ".md", tables[k].markdown()});
-    files.push_back({name + ".csv", roadmap_tidy_csv(x, thesis[k], columns[k])});
+    files.push_back({name + ".csv", roadmap_tidy_csv(x, &thesis[k], columns[k])});
+  }
+  if (x.covered[kL20D75]) {
+    const std::vector<Column> columns46 = nonconvex_columns(x);
+    const TextTable t46 = nonconvex_table(x, columns46);
+    report << "## Table 4.6 (not in the thesis): a body that is not convex beside P1-P4: edges per method, d/75, 50 "
+              "nodes, sd 0.1\n\n"
+           << "The L20 (the L at P1's size, diameter 20) in the same workspace and setting as Table 4.5, its "
+              "motions decided for a simple polygon (docs/model.md §11); the thesis has no such table.\n\n"
+           << t46.markdown() << '\n';
+    files.push_back({"table_4_6.md", t46.markdown()});
+    files.push_back({"table_4_6.csv", roadmap_tidy_csv(x, nullptr, columns46)});
   }
   if (t52.rows()) {
     report << "## Thesis §5.2 measured: edges per method (sampled, the first " << spec.improvement_runs
