@@ -154,7 +154,10 @@ const std::vector<std::pair<std::string, std::string>>& conformance_categories()
       {"fingers_in_pockets", "grasps and regrasps with fingers in the U's slot or the comb's narrow gap, open at d/75"},
       {"two_contact_grasps",
        "a finger exactly at the origin's notch (the vertex list started at a reflex vertex): both its contacts count, "
-       "in grasps and in regrasps where it stands"}};
+       "in grasps and in regrasps where it stands"},
+      {"nonconvex_bodies",
+       "moves of the non-convex L, U, star and comb past a thin sliver between two sd = 0.1 samples: half sweep "
+       "through it (exact invalid, sampled valid), half pass it clear"}};
   return categories;
 }
 
@@ -319,18 +322,25 @@ void add_mapping_ties(SuiteBuilder& b, int size, Rng& rng) {
   }
 }
 
-// thin_obstacles: as clear_grasps, half of each kind, each kind only where the samples miss it.
-void add_thin_obstacles(SuiteBuilder& b, int size, Rng& rng) {
+// thin_obstacles: as clear_grasps, half of each kind, each kind only where the samples miss it;
+// the bodies are `names` taken in turn.
+void add_thin_obstacles(SuiteBuilder& b, const std::string& category, const char* const (&names)[4], int size,
+                        Rng& rng) {
   int hit = 0, clear = 0;
   for (int k = 0; k < 200 * size && hit + clear < size; ++k) {
     const bool through = hit <= clear;
-    const json q = thin_obstacle_move(kBuiltins[k % 4], rng, through);
+    const json q = thin_obstacle_move(names[k % 4], rng, through);
     auto answered = b.answers(q);
     if (!answered || answered->second != "valid" || answered->first["verdict"] != (through ? "invalid" : "valid"))
       continue;
-    if (b.keep("thin_obstacles", q, std::move(*answered))) ++(through ? hit : clear);
+    if (b.keep(category, q, std::move(*answered))) ++(through ? hit : clear);
   }
 }
+
+// The non-convex built-ins moved past thin slivers (docs/model.md §10 for a simple-polygon body):
+// a sliver aimed at a reflex vertex from the vertex mean lies in the body at the start, so the
+// samples see it and the draw is not kept.
+const char* const kNonConvexBodies[] = {"L", "U", "star", "comb"};
 
 }  // namespace
 
@@ -369,10 +379,11 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
       add_junction_zeros,
       add_parallel_edges,
       add_mapping_ties,
-      add_thin_obstacles,
+      [](SuiteBuilder& s, int n, Rng& r) { add_thin_obstacles(s, "thin_obstacles", kBuiltins, n, r); },
       conformance::add_notch_crossings,
       conformance::add_fingers_in_pockets,
-      conformance::add_two_contact_grasps};
+      conformance::add_two_contact_grasps,
+      [](SuiteBuilder& s, int n, Rng& r) { add_thin_obstacles(s, "nonconvex_bodies", kNonConvexBodies, n, r); }};
   const int total = static_cast<int>(conformance_categories().size());
   int done = 0;
   for (const Category& category : categories) {

@@ -77,10 +77,13 @@ TEST(ConformanceKit, EveryCategoryIsFilledAndEveryExpectedAnswerRechecks) {
       for (const json& part : c.answer["certificate"]["stages"]) across = across || part.value("across_notch", false);
       EXPECT_TRUE(across) << c.answer.dump();
     }
-    if (c.category == "thin_obstacles") {
+    if (c.category == "thin_obstacles" || c.category == "nonconvex_bodies") {
       EXPECT_EQ(c.query["query"], "move");
       EXPECT_EQ(c.sampled, "valid");  // the samples step over the sliver, through it or not
       EXPECT_TRUE(c.answer["verdict"] == "valid" || c.answer["witness"]["reason"] == "collision") << c.answer.dump();
+    }
+    if (c.category == "nonconvex_bodies") {
+      EXPECT_GT(c.query["polygon"].size(), 4u);  // the L, U, star or comb, none convex
     }
     if (c.category == "mapping_ties") {
       EXPECT_EQ(c.answer["mapping"], json::parse("[0,1,2,3]"));  // the tie's rule

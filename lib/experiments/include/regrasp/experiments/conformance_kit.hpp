@@ -26,7 +26,7 @@ struct ConformanceCase {
 /// The suite's version, in its manifest: raised whenever a category is added or a seed's cases
 /// change, so that a suite on disk says which generator it is (tests/data/conformance/suite/ is
 /// the committed one, and a test fails when the generator no longer makes it).
-inline constexpr int kConformanceSuiteVersion = 5;
+inline constexpr int kConformanceSuiteVersion = 6;
 
 /// The categories, in the order the suite holds them, each with what it tests.
 const std::vector<std::pair<std::string, std::string>>& conformance_categories();
