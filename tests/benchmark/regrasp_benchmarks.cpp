@@ -293,14 +293,16 @@ BENCHMARK(BM_Roadmap50Improvements)->ArgsProduct({{0, 1}, {0, 1, 2, 3}})->Iterat
 
 // The exact backend's continuous motions against the sampled backend's sd = 0.1 samples
 // (docs/model.md §10): a grasp graph of 50 grasps and the eight roadmaps of 50 nodes on one
-// thread, in the cluttered workspace; range(1) = 0 for P2 at d/75, 1 for P1 at d/25.
+// thread, in the cluttered workspace; range(1) = 0 for P2 at d/75, 1 for P1 at d/25, 2 for the
+// L20 (not convex, P1's size) at d/25.
 void BM_Roadmap50OneThread(benchmark::State& state) {
-  const bool p1 = state.range(1) == 1;
-  static const Problem p1_d25 = [] {
-    std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/P1.json");
-    return Problem(Polygon(polygon_from_json(nlohmann::json::parse(in), "P1")), FingerRadius::relative(Rational(25)));
-  }();
-  const Problem& problem = p1 ? p1_d25 : p2_d75();
+  const std::int64_t which = state.range(1);
+  auto at_d25 = [](const char* name) {
+    std::ifstream in(std::string(REGRASP_DATA_DIR) + "/polygons/" + name + ".json");
+    return Problem(Polygon(polygon_from_json(nlohmann::json::parse(in), name)), FingerRadius::relative(Rational(25)));
+  };
+  static const Problem p1_d25 = at_d25("P1"), l20_d25 = at_d25("L20");
+  const Problem& problem = which == 1 ? p1_d25 : which == 2 ? l20_d25 : p2_d75();
   std::int64_t edges = 0;
   for (auto _ : state) {
     const auto bound = backend(state.range(0), problem);
@@ -320,9 +322,9 @@ void BM_Roadmap50OneThread(benchmark::State& state) {
   }
   state.counters["edges_all_methods"] = static_cast<double>(edges);
   state.SetLabel(std::string(state.range(0) ? "exact (continuous)" : "sampled sd=0.1") +
-                 (p1 ? " P1 d/25" : " P2 d/75"));
+                 (which == 1 ? " P1 d/25" : which == 2 ? " L20 d/25" : " P2 d/75"));
 }
-BENCHMARK(BM_Roadmap50OneThread)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_Roadmap50OneThread)->ArgsProduct({{0, 1}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kSecond);
 
 // The backend of a benchmark's first argument: 0 sampled (o = 0.95), 1 exact.
 std::unique_ptr<Backend> backend_named(std::int64_t which) {
