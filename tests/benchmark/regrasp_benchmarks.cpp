@@ -321,8 +321,9 @@ void BM_Roadmap50OneThread(benchmark::State& state) {
       }
   }
   state.counters["edges_all_methods"] = static_cast<double>(edges);
-  state.SetLabel(std::string(state.range(0) ? "exact (continuous)" : "sampled sd=0.1") +
-                 (which == 1 ? " P1 d/25" : which == 2 ? " L20 d/25" : " P2 d/75"));
+  state.SetLabel(std::string(state.range(0) ? "exact (continuous)" : "sampled sd=0.1") + (which == 1   ? " P1 d/25"
+                                                                                          : which == 2 ? " L20 d/25"
+                                                                                                       : " P2 d/75"));
 }
 BENCHMARK(BM_Roadmap50OneThread)->ArgsProduct({{0, 1}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kSecond);
 

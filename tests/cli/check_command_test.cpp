@@ -368,6 +368,42 @@ TEST(CheckCommand, AnInvalidRegraspStaysInvalidWhenItsCollisionIsDegenerate) {
   }
 }
 
+// A regrasp at a placement of a body that is not convex: the built-in L ([0,4]×[0,1] ∪ [0,1]×[0,3],
+// r = 1/5 at d/25, Γ of length L = 13.6 + π/2) at its own coordinates. Finger 1 goes from 0.3174
+// (on S_1, x = 4.2, y = 0.501) round the arc at (4, 1) (π/10 long) and along the foot's top
+// S_2 (centre y = 6/5) into the notch, to x = 3.0003. A post with its bottom at y = 1.35 over
+// x ∈ [3.4, 3.6] is met once the disc's top (y = 1.4) comes within √(1/25 − 9/400) = 0.1323
+// of its corner: centre x = 3.7323, 0.2677 along S_2, t = 1.0808 / 1.8129 = 0.5962; left at
+// x = 3.2677, t = 0.8524. The post raised to y = 1.45 is clear of it. Both backends.
+TEST(CheckCommand, ARegraspAtAPlacementOfTheLMeetsAPostInItsNotch) {
+  auto query = [](const char* id, const char* bottom) {
+    return line(std::string(R"("id":")") + id +
+                R"(","query":"regrasp","polygon":[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]],"radius":{"factor":25},)"
+                R"("method":"parallel","mapping":"given","from":[0.1318,0.3174,0.728,0.8806],)"
+                R"("to":[0.1318,0.4369,0.6083,0.8806],"placement":[1.6666666666666667,1.3333333333333333,0],)"
+                R"("environment":{"bounds":[[-10,-10],[20,20]],"obstacles":[[[3.4,)" +
+                bottom + R"(],[3.6,)" + bottom + R"(],[3.6,1.6],[3.4,1.6]]]})");
+  };
+  const std::string input = query("hit", "1.35") + query("clear", "1.45");
+  for (const char* backend : {"exact", "sampled"}) {
+    const auto run = run_regrasp(std::string("check --backend ") + backend, input);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto lines = run.lines();
+    ASSERT_EQ(lines.size(), 2u);
+    const json hit = json::parse(lines[0]), clear = json::parse(lines[1]);
+    EXPECT_EQ(hit["verdict"], "invalid") << lines[0];
+    EXPECT_EQ(hit["collision"]["witness"]["finger"], 1) << lines[0];
+    const double t = hit["collision"]["witness"]["t"];
+    EXPECT_GE(t, 0.5962) << lines[0];  // samples before the first contact are free
+    EXPECT_LE(t, 0.8524) << lines[0];
+    if (std::string(backend) == "exact") {
+      EXPECT_LE(hit["collision"]["witness"]["first_contact"][0].get<double>(), 0.5962);
+      EXPECT_GE(hit["collision"]["witness"]["first_contact"][1].get<double>(), 0.5962);
+    }
+    EXPECT_EQ(clear["verdict"], "valid") << lines[1];
+  }
+}
+
 // Motion queries' errors name the field; nothing else on the line is answered.
 TEST(CheckCommand, MotionQueryErrorsNameTheField) {
   const std::string p = R"("polygon":"P1","radius":{"factor":25})";

@@ -208,6 +208,17 @@ TEST(DrawCommand, DrawsABodyInAWorkspaceWithTheExactCollisionAnswer) {
       run_regrasp("draw --polygon P1 --environment narrow_passage --grasp 0.05,0.3,0.55,0.8 --placement 50,8,0");
   ASSERT_EQ(hit.status, 0) << hit.err;
   EXPECT_NE(hit.out.find("exact: collides with obstacle 0"), std::string::npos);
+  // A body that is not convex among non-convex walls (`slot`): the upright L in the left room is
+  // free; with its vertex mean at (13.5, 14.5) its foot, standing on end at x 13.83-14.83 and
+  // y 12.83-16.83, crosses the upper wall's shelf (x 13-18.5, y 14-15).
+  const std::string l = "draw --polygon L --environment slot --grasp 0.1318,0.3174,0.728,0.8806 --placement ";
+  const auto l_free = run_regrasp(l + "8,13,1.5707963267948966");
+  ASSERT_EQ(l_free.status, 0) << l_free.err;
+  EXPECT_NE(l_free.out.find("obstacle 2"), std::string::npos);  // the cup drawn too
+  EXPECT_NE(l_free.out.find("exact: collision-free"), std::string::npos);
+  const auto l_hit = run_regrasp(l + "13.5,14.5,1.5707963267948966");
+  ASSERT_EQ(l_hit.status, 0) << l_hit.err;
+  EXPECT_NE(l_hit.out.find("exact: collides with obstacle 1"), std::string::npos) << l_hit.out.substr(0, 600);
   // Bad names are usage errors; a bad environment file is a validation error naming the obstacle.
   EXPECT_EQ(run_regrasp("draw --environment nowhere").status, 2);
   EXPECT_EQ(run_regrasp("draw --environment open --placement 1,2").status, 2);

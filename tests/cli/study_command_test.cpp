@@ -375,6 +375,29 @@ TEST(CollisionStudy, TwoShardsMergedEqualOneRunByteForByte) {
   for (const auto& d : {one, shards, merged}) std::filesystem::remove_all(d);
 }
 
+// A body that is not convex (the L20, P1's size) in the study: every motion decided (none
+// degenerate), never a false collision, false free at most the colliding motions.
+TEST(CollisionStudy, TakesABodyThatIsNotConvex) {
+  const auto out = test::scratch("coll_l20");
+  const auto r = run_regrasp(
+      "study collision --polygons L20 --radius-factors 25 --runs 1 --nodes 8 --grasps 8 --sds 0.9,0.1 --methods Sp,Cs "
+      "--out " +
+      out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(files_in(out).at("collision.csv"));
+  ASSERT_EQ(rows.size(), 2u * 2u);
+  long motions = 0;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("polygon"), "L20");
+    EXPECT_EQ(row.at("degenerate"), "0");
+    EXPECT_EQ(row.at("false_collision"), "0");
+    EXPECT_LE(std::stol(row.at("false_free")), std::stol(row.at("colliding")));
+    motions += std::stol(row.at("motions"));
+  }
+  EXPECT_GT(motions, 0);
+  std::filesystem::remove_all(out);
+}
+
 TEST(CollisionStudy, BadOptionsAndDamagedShardsAreRefused) {
   const auto out = test::scratch("coll_bad");
   const std::vector<std::pair<std::string, std::string>> bad{{"--sds 0.1,0", "--sds"},
