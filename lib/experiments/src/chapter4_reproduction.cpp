@@ -399,7 +399,7 @@ class Chapter4Conclusions {
           diff += x.mean(s, kSampled, m, &Tally::edges) - e->mean(&Tally::edges), total += e->mean(&Tally::edges), ++n;
         }
     for (const auto& [key, t] : x.tallies)
-      if (key[1] == kSampled && key[2] == 0)
+      if (key[1] == kSampled && key[2] == 0 && x.covered[key[0]])
         sampled_edges += t.edges, false_edges += t.false_edges, undecided_edges += t.undecided_edges;
     if (n)
       out << "7. **Sampling the regrasps (o = 0.95) against deciding them exactly.** Over " << n
@@ -604,6 +604,16 @@ std::vector<Column> nonconvex_columns(const Results& x) {
   return out;
 }
 
+// One setting's sampled roadmaps (all runs, the thesis's rule), each edge decided again for
+// every t, as a sentence.
+std::string false_edges_text(const Results& x, std::size_t setting) {
+  double edges = 0, false_edges = 0;
+  for (const auto& [key, t] : x.tallies)
+    if (key[0] == setting && key[1] == kSampled && key[2] == 0) edges += t.edges, false_edges += t.false_edges;
+  return "Of its sampled roadmaps' " + fixed(edges, 0) + " edges (all runs, all methods), decided again for every t, " +
+         fixed(false_edges, 0) + " pass through an obstacle between their samples.";
+}
+
 TextTable nonconvex_table(const Results& x, const std::vector<Column>& columns) {
   std::vector<std::string> header{"method"};
   for (const Column& c : columns) header.insert(header.end(), {c.label + ", sampled", "exact"});
@@ -687,7 +697,8 @@ std::vector<std::pair<std::string, std::string>> reproduce_chapter4(const Roadma
     report << "## Table 4.6 (not in the thesis): a body that is not convex beside P1-P4: edges per method, d/75, 50 "
               "nodes, sd 0.1\n\n"
            << "The L20 (the L at P1's size, diameter 20) in the same workspace and setting as Table 4.5, its "
-              "motions decided for a simple polygon (docs/model.md §11); the thesis has no such table.\n\n"
+              "motions decided for a simple polygon (docs/model.md §11); the thesis has no such table. "
+           << false_edges_text(x, kL20D75) << "\n\n"
            << t46.markdown() << '\n';
     files.push_back({"table_4_6.md", t46.markdown()});
     files.push_back({"table_4_6.csv", roadmap_tidy_csv(x, nullptr, columns46)});
