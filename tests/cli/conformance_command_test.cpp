@@ -21,7 +21,7 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
   ASSERT_EQ(gen.status, 0) << gen.err;
   const json manifest = json::parse(test::read_text(dir / "suite" / "manifest.json"));
   EXPECT_EQ(manifest["seed"], 5);
-  EXPECT_EQ(manifest["cases"], 45);  // 15 categories of 3
+  EXPECT_EQ(manifest["cases"], 48);  // 16 categories of 3
   EXPECT_EQ(manifest["suite"], "regrasp conformance suite");
   EXPECT_EQ(manifest["categories"]["short_losses"]["cases"], 3);
   for (const char* backend : {"exact", "sampled"}) {
@@ -35,7 +35,7 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
     if (std::string(backend) == "exact") {
       EXPECT_EQ(score.status, 0) << score.out;
       EXPECT_EQ(card["all_agree"], true);
-      EXPECT_EQ(card["total"]["agreed"], 45);
+      EXPECT_EQ(card["total"]["agreed"], 48);
     } else {
       // The short losses are exactly what sampling at o = 0.95 accepts wrongly.
       EXPECT_EQ(score.status, 1) << score.out;
@@ -45,6 +45,9 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
       // And the moves through a sliver between its sd = 0.1 samples (two of the three; one clear).
       EXPECT_EQ(card["categories"]["thin_obstacles"]["false_accepts"], 2);
       EXPECT_EQ(card["categories"]["thin_obstacles"]["agreed"], 1);
+      // The same with the non-convex bodies.
+      EXPECT_EQ(card["categories"]["nonconvex_bodies"]["false_accepts"], 2);
+      EXPECT_EQ(card["categories"]["nonconvex_bodies"]["agreed"], 1);
     }
   }
   // Unreadable inputs are usage errors.

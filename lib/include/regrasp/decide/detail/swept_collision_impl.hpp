@@ -18,10 +18,11 @@ inline void fold(Truth& into, Truth t) {
   }
 }
 
-// The region the simple polygon sweeps from p0 to p1 = p0 + D against the closed polygon `o`.
-// Its boundary lies on the edges of p0 and p1 and the segments each vertex sweeps; apart from
-// crossings it meets `o` only by holding a vertex q of `o` (q − tD in p0 for some t: the segment
-// from q − D to q meets p0) or by lying inside `o` (a vertex of p0 in `o`): both are connected.
+// The region the simple polygon sweeps from p0 to p1 = p0 + D against the closed polygon `o`:
+// the first contact puts a vertex of one on an edge of the other (proofs/swept_translation.md,
+// claim 2), so they meet iff a vertex's path meets an edge of `o`, a vertex q of `o` lies in the
+// region (q − tD in p0 for some t: the segment from q − D to q meets p0), or p0 meets `o`; the
+// edges of p1 meeting `o` are a certain meeting too.
 template <class Num, class Arith>
 Truth swept_polygon_meets(const std::vector<Point<Num>>& p0, const std::vector<Point<Num>>& p1,
                           const std::vector<Point<Num>>& o, const Arith& a) {
