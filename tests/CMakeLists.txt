@@ -77,6 +77,7 @@ add_executable(regrasp_unit_tests
   unit/plan/narrow_passage_test.cpp
   unit/plan/nonconvex_body_test.cpp
   unit/plan/random_test.cpp
+  unit/plan/slot_test.cpp
   unit/plan/roadmap_test.cpp
   unit/recheck/recheck_test.cpp
   unit/recheck/recheck_finger_locus_test.cpp

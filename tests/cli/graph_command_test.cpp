@@ -211,7 +211,7 @@ TEST(DrawCommand, DrawsABodyInAWorkspaceWithTheExactCollisionAnswer) {
   // A body that is not convex among non-convex walls (`slot`): the upright L in the left room is
   // free; with its vertex mean at (13.5, 14.5) its foot, standing on end at x 13.83-14.83 and
   // y 12.83-16.83, crosses the upper wall's shelf (x 13-18.5, y 14-15).
-  const std::string l = "draw --polygon L --environment slot --grasp 0.1318,0.3174,0.728,0.8806 --placement ";
+  const std::string l = "draw --polygon L --environment slot --grasp 0.091,0.3959,0.6883,0.9931 --placement ";
   const auto l_free = run_regrasp(l + "8,13,1.5707963267948966");
   ASSERT_EQ(l_free.status, 0) << l_free.err;
   EXPECT_NE(l_free.out.find("obstacle 2"), std::string::npos);  // the cup drawn too
@@ -332,9 +332,6 @@ TEST(PlanCommand, FindsAPathAsStepsThatJoinUpAndDrawsIt) {
   std::filesystem::remove_all(dir);
 }
 
-// The narrow-passage query of docs/roadmaps.md: the start and goal grasp is too wide for the gap in every
-// orientation (tests/unit/plan/narrow_passage_test.cpp), so the path must regrasp before the wall,
-// cross it with another grasp and regrasp back.
 TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
   const auto dir = test::scratch("saved_roadmap");
   const std::string file = (dir / "map.json").string();
@@ -408,6 +405,9 @@ TEST(PlanCommand, AnswersQueriesOnASavedRoadmapAsIfItWereBuilt) {
   std::filesystem::remove_all(dir);
 }
 
+// The narrow-passage query of docs/roadmaps.md: the start and goal grasp is too wide to cross the
+// gap level in any orientation (tests/unit/plan/narrow_passage_test.cpp); the path found regrasps
+// before the wall, crosses it with another grasp and regrasps back.
 TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {
   const std::string grasp = "0.1654,0.3491,0.5813,0.6663";
   const auto dir = test::scratch("plan_passage");
@@ -449,11 +449,13 @@ TEST(PlanCommand, CrossesTheNarrowPassageWithAnotherGrasp) {
 }
 
 // The L (not convex) from upright in the left room of `slot` to the right room (the README's
-// plan): the path turns it (upright it is 4 tall, the slot 3.8) and regrasps; exactly one move
-// crosses the wall; every move of the path, asked again as a `move` query of the exact backend
-// in the slot's own environment, is valid.
+// plan). Upright it cannot cross without turning, and with the start grasp it cannot cross at
+// all (tests/unit/plan/slot_test.cpp), so the path turns, leaves the start grasp and comes back
+// to it (two regrasps at least); exactly one move crosses the wall, with another grasp; every
+// move of the path, asked again as a `move` query of the exact backend in the slot's own
+// environment, is valid.
 TEST(PlanCommand, TurnsTheLThroughTheSlotBetweenNonConvexWalls) {
-  const std::string grasp = "0.1318,0.3174,0.728,0.8806";
+  const std::string grasp = "0.091,0.3959,0.6883,0.9931";
   const auto run = run_regrasp(
       "plan --polygon L --environment slot --start 8,13,1.5707963267948966 --goal 32,12,0 "
       "--start-grasp " +
@@ -461,7 +463,7 @@ TEST(PlanCommand, TurnsTheLThroughTheSlotBetweenNonConvexWalls) {
   ASSERT_EQ(run.status, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   ASSERT_TRUE(j.at("found").get<bool>()) << run.out;
-  EXPECT_GE(j.at("regrasps").get<int>(), 1);
+  EXPECT_GE(j.at("regrasps").get<int>(), 2);
   std::ifstream in(std::string(REGRASP_SOURCE_DIR) + "/examples/data/environments/slot.json");
   const nlohmann::json slot = nlohmann::json::parse(in);
   const nlohmann::json environment{{"bounds", slot.at("bounds")}, {"obstacles", slot.at("obstacles")}};
@@ -471,7 +473,11 @@ TEST(PlanCommand, TurnsTheLThroughTheSlotBetweenNonConvexWalls) {
   for (const auto& s : j.at("steps")) {
     if (s.at("kind") != "move") continue;
     const double x0 = s.at("from")[0], x1 = s.at("to")[0];
-    crossings += std::min(x0, x1) < 18.5 && std::max(x0, x1) > 21.5;
+    const bool crosses = std::min(x0, x1) < 18.5 && std::max(x0, x1) > 21.5;
+    crossings += crosses;
+    if (crosses) {
+      EXPECT_NE(s.at("grasp"), nlohmann::json::parse("[" + grasp + "]"));
+    }
     turns |= s.at("from")[2] != s.at("to")[2];
     queries += nlohmann::json{{"query", "move"},
                               {"polygon", nlohmann::json::parse("[[0,0],[4,0],[4,1],[1,1],[1,3],[0,3]]")},

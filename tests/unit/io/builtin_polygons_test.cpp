@@ -143,8 +143,8 @@ TEST(BuiltinPolygons, TheStarsNotchesAreAQuarterApart) {
   for (std::size_t k = 1; k < 4; ++k) EXPECT_NEAR(at[k] - at[k - 1], 0.25, 1e-12) << k;
 }
 
-// The built-in workspaces are valid described environments (the narrow passage has its own
-// tests in narrow_passage_test.cpp).
+// The built-in workspaces are valid described environments (the narrow passage and the slot have
+// their own tests in narrow_passage_test.cpp and slot_test.cpp).
 TEST(BuiltinEnvironments, AreValidAndDescribed) {
   for (const char* name : {"open", "cluttered", "narrow_passage", "slot"}) {
     std::ifstream in(std::string(REGRASP_DATA_DIR) + "/environments/" + name + ".json");
@@ -159,13 +159,10 @@ TEST(BuiltinEnvironments, AreValidAndDescribed) {
       EXPECT_EQ(non_convex, 3);  // two Ls and a U
     }
     if (std::string(name) == "slot") {
-      // The wall's two halves, each with a shelf, and the cup: none convex; the slot between
-      // the halves is 3.8 high (y = 8.1 to 11.9) across the wall's 3 (x = 18.5 to 21.5).
+      // The wall's two halves, each with a shelf, and the cup: none convex (the slot's
+      // measures in slot_test.cpp).
       ASSERT_EQ(e.obstacles().size(), 3u);
       for (const Obstacle& o : e.obstacles()) EXPECT_FALSE(o.convex());
-      EXPECT_EQ(e.obstacles()[0].exact_vertices()[6].y, Rational(81, 10));
-      EXPECT_EQ(e.obstacles()[1].exact_vertices()[0].y, Rational(119, 10));
-      EXPECT_EQ(e.obstacles()[1].exact_vertices()[1].x - e.obstacles()[1].exact_vertices()[0].x, Rational(3));
     }
   }
 }

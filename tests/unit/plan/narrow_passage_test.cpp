@@ -1,13 +1,15 @@
-// The built-in narrow passage does what its description says: P1 at r = d/25 gets
-// through the 12.5 gap only with some grasps. A body crossing the wall's line x = 49-51 inside
-// the gap must fit between y = 13.75 and 26.25 at every instant, so its height (extent in y)
-// at the orientation it crosses with must be below 12.5; a grasp whose least height over all
-// orientations is above 12.5 cannot cross, and a path from it must regrasp.
+// The built-in narrow passage does what its description says: P1 at r = d/25 gets level
+// through the 12.5 gap only with some grasps. A body crossing the wall (x = 49-51) level, at one
+// orientation and one height, passes every part of itself through the gap at that height, so
+// its height (extent in y) there must be below 12.5; a grasp whose least height over all
+// orientations is above 12.5 cannot cross level. It is not proved that it cannot cross at all:
+// tilting and sliding on the way, its parts may pass the gap at different heights, and the part
+// of it within the wall's thickness when its vertex mean crosses x = 50 is lower than 12.5 at
+// some orientation (body_extent.hpp says why that part is what a proof would need).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <numbers>
+#include <limits>
 
 #include "regrasp/model/environment.hpp"
 #include "regrasp/exact/exact_checker.hpp"
@@ -16,68 +18,29 @@
 #include "regrasp/model/placement.hpp"
 #include "regrasp/plan/random_grasps.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
+#include "body_extent.hpp"
+#include "builtin_data.hpp"
 
 namespace regrasp {
 namespace {
 
-nlohmann::json data(const std::string& file) {
-  std::ifstream in(std::string(REGRASP_DATA_DIR) + "/" + file);
-  return nlohmann::json::parse(in);
-}
-
 Problem p1() {
-  return {Polygon(polygon_from_json(data("polygons/P1.json"), "P1")), FingerRadius::relative(Rational(25))};
+  return {Polygon(polygon_from_json(test::builtin_data("polygons/P1.json"), "P1")),
+          FingerRadius::relative(Rational(25))};
 }
 
-struct Span {
-  double lo, hi;
-};
-
-// The body's extent in y at orientation θ, with its vertex mean at the origin.
-Span vertical_span(const Problem& problem, const std::array<double, 4>& fingers, double theta) {
-  const PlacedBody b = place_body(problem, fingers, {0, 0, theta});
-  Span s{1e300, -1e300};
-  for (const Vec2& v : b.polygon) s.lo = std::min(s.lo, v.y), s.hi = std::max(s.hi, v.y);
-  for (const Vec2& c : b.centres)
-    s.lo = std::min(s.lo, c.y - problem.radius), s.hi = std::max(s.hi, c.y + problem.radius);
-  return s;
-}
-
-struct LeastHeight {
-  double height;  ///< the least height on the grid
-  double theta;   ///< where
-  double bound;   ///< a lower bound of the height over all orientations
-};
-
-// Every point of the body turns about the origin, so its y changes at most at its distance ρ
-// from it per radian and the height at most at 2ρ: between grid points h apart the height is
-// at least the nearer grid value minus ρh.
-LeastHeight least_height(const Problem& problem, const std::array<double, 4>& fingers) {
-  const PlacedBody b = place_body(problem, fingers, {0, 0, 0});
-  double rho = 0;
-  for (const Vec2& v : b.polygon) rho = std::max(rho, norm(v));
-  for (const Vec2& c : b.centres) rho = std::max(rho, norm(c));
-  constexpr int steps = 7200;
-  const double h = 2 * std::numbers::pi / steps;
-  LeastHeight best{1e300, 0, 0};
-  for (int k = 0; k < steps; ++k) {
-    const Span s = vertical_span(problem, fingers, k * h);
-    if (s.hi - s.lo < best.height) best.height = s.hi - s.lo, best.theta = k * h;
-  }
-  best.bound = best.height - rho * h;
-  return best;
-}
+constexpr double kWhole = std::numeric_limits<double>::infinity();
 
 // The body turned to θ with its y-extent centred in the gap, at the wall's middle x = 50.
 Placement centred_in_gap(const Problem& problem, const std::array<double, 4>& fingers, double theta) {
-  const Span s = vertical_span(problem, fingers, theta);
+  const test::Span s = test::vertical_span(problem, fingers, theta);
   return {50, 20 - (s.lo + s.hi) / 2, theta};
 }
 
 constexpr double kGap = 12.5;
 
 TEST(NarrowPassage, IsAThinWallWithAGapTwelveAndAHalfWide) {
-  const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
+  const Environment e = environment_from_json(test::builtin_data("environments/narrow_passage.json"), "narrow_passage");
   EXPECT_EQ(e.bounds().xmax, 100);
   EXPECT_EQ(e.bounds().ymax, 40);
   ASSERT_EQ(e.obstacles().size(), 2u);
@@ -90,17 +53,20 @@ TEST(NarrowPassage, IsAThinWallWithAGapTwelveAndAHalfWide) {
 }
 
 // The grasp docs/roadmaps.md's `regrasp plan` example starts and ends with: at least 13.1 high in
-// every orientation, so it cannot pass, for either backend.
-TEST(NarrowPassage, TheReadmeGraspCannotPassInAnyOrientation) {
+// every orientation, so it cannot pass level, for either backend. Within the wall's thickness
+// about its vertex mean it is only some 10.9 high at its lowest, so that it cannot pass at all is
+// not proved (and not claimed).
+TEST(NarrowPassage, TheReadmeGraspCannotPassLevelInAnyOrientation) {
   const Problem problem = p1();
   const Grasp g = {FingerParameter::make(0.1654, "f0"), FingerParameter::make(0.3491, "f1"),
                    FingerParameter::make(0.5813, "f2"), FingerParameter::make(0.6663, "f3")};
   EXPECT_EQ(exact::ExactChecker(problem).check_grasp(g).verdict, Verdict::valid);
-  const LeastHeight least = least_height(problem, parameter_values(g));
-  EXPECT_NEAR(least.height, 13.14, 0.01);
+  const test::LeastExtent least = test::least_extent(problem, parameter_values(g), kWhole);
+  EXPECT_NEAR(least.extent, 13.14, 0.01);
   EXPECT_GT(least.bound, kGap);
+  EXPECT_LT(test::least_extent(problem, parameter_values(g), 1).extent, 11);
   // Centred in the gap at its best orientation, it touches both walls.
-  const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
+  const Environment e = environment_from_json(test::builtin_data("environments/narrow_passage.json"), "narrow_passage");
   EXPECT_EQ(exact::ExactChecker(problem)
                 .motion_validator(0.1)
                 ->check_body(e, centred_in_gap(problem, parameter_values(g), least.theta), parameter_values(g))
@@ -108,7 +74,7 @@ TEST(NarrowPassage, TheReadmeGraspCannotPassInAnyOrientation) {
             Clearance::collides);
 }
 
-// Of 50 random grasps, about two in three are low enough to pass; the lowest one, turned to its
+// Of 50 random grasps, about two in three are low enough to pass level; the lowest one, turned to its
 // best orientation and centred in the gap, is collision-free for the exact checker, and every
 // grasp is either certainly too high or low enough on the grid (none sits on the fence).
 TEST(NarrowPassage, SomeGraspsPassAndOthersCannot) {
@@ -119,20 +85,20 @@ TEST(NarrowPassage, SomeGraspsPassAndOthersCannot) {
   int pass = 0, blocked = 0;
   std::optional<std::pair<double, std::size_t>> lowest;
   for (std::size_t i = 0; i < grasps.size(); ++i) {
-    const LeastHeight least = least_height(problem, parameter_values(grasps[i]));
-    pass += least.height < kGap;
+    const test::LeastExtent least = test::least_extent(problem, parameter_values(grasps[i]), kWhole);
+    pass += least.extent < kGap;
     blocked += least.bound > kGap;
-    if (!lowest || least.height < lowest->first) lowest = {least.height, i};
+    if (!lowest || least.extent < lowest->first) lowest = {least.extent, i};
   }
   EXPECT_EQ(pass + blocked, 50);
   EXPECT_GE(pass, 25);
   EXPECT_GE(blocked, 10);
   const auto f = parameter_values(grasps[lowest->second]);
-  const Environment e = environment_from_json(data("environments/narrow_passage.json"), "narrow_passage");
+  const Environment e = environment_from_json(test::builtin_data("environments/narrow_passage.json"), "narrow_passage");
   EXPECT_LT(lowest->first, 11.5);
   EXPECT_EQ(exact::ExactChecker(problem)
                 .motion_validator(0.1)
-                ->check_body(e, centred_in_gap(problem, f, least_height(problem, f).theta), f)
+                ->check_body(e, centred_in_gap(problem, f, test::least_extent(problem, f, kWhole).theta), f)
                 .clearance,
             Clearance::free);
 }
