@@ -158,7 +158,8 @@ endif()
 add_subdirectory(fuzz)
 
 # The Python module's tests (tests/python/: pytest and Hypothesis, Debian's python3-pytest and
-# python3-hypothesis), against the package assembled in the build tree and the program. Nothing
+# python3-hypothesis), against the package assembled in the build tree and the program, and the
+# package installed from this build by pip and by cmake --install (test_packaging.py). Nothing
 # is written beside the tests: no bytecode, no pytest cache, no Hypothesis database.
 if(REGRASP_PYTHON_DIR)
   execute_process(COMMAND ${REGRASP_PYTHON_EXECUTABLE} -c "import pytest, hypothesis, jsonschema" RESULT_VARIABLE python_test_modules
@@ -167,7 +168,7 @@ if(REGRASP_PYTHON_DIR)
     add_test(NAME python_module COMMAND ${REGRASP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                         ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python_module PROPERTIES LABELS python WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                         ENVIRONMENT "PYTHONPATH=${REGRASP_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;REGRASP_PROGRAM=$<TARGET_FILE:regrasp>")
+                         ENVIRONMENT "PYTHONPATH=${REGRASP_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;REGRASP_PROGRAM=$<TARGET_FILE:regrasp>;REGRASP_TEST_BUILD_DIR=${CMAKE_BINARY_DIR}")
   else()
     message(STATUS "regrasp: the Python module's tests need python3-pytest, python3-hypothesis and python3-jsonschema")
   endif()

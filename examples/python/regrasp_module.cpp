@@ -1,7 +1,8 @@
 // The Python module's C++ side (`regrasp._regrasp`; the package is examples/python/regrasp/):
 // the oracle and the grasp graph over JSON texts, so that a query and its answer are the very
-// objects `regrasp check` reads and writes (docs/python.md). InputError becomes
-// regrasp.InputError (a ValueError) with the same message.
+// objects `regrasp check` reads and writes (docs/python.md). The module's own exceptions derive
+// from regrasp.Error: InputError (also a ValueError) with the message `check` writes, and
+// InternalError (also a RuntimeError) for what the program reports with exit status 3.
 #include <pybind11/pybind11.h>
 
 #include <cmath>
@@ -152,12 +153,40 @@ std::string sample_grasps(const std::string& polygon, const std::string& radius,
   return out.dump();
 }
 
+// A C++ exception that is neither a refused query nor out of memory is a bug: InternalError,
+// with the message the program writes for exit status 3. pybind11's own exceptions (a Python
+// error raised inside, Ctrl-C's KeyboardInterrupt among them) and std::bad_alloc (MemoryError)
+// pass on to pybind11's translators. (A translator is a plain function: the class is a global.)
+PyObject* internal_error = nullptr;
+
+void translate_internal_error(std::exception_ptr p) {
+  try {
+    if (p) std::rethrow_exception(p);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const py::builtin_exception&) {
+    throw;
+  } catch (const py::error_already_set&) {
+    throw;
+  } catch (const std::exception& e) {
+    PyErr_SetString(internal_error, (std::string("internal error: ") + e.what()).c_str());
+  }
+}
+
 }  // namespace
 }  // namespace regrasp
 
 PYBIND11_MODULE(_regrasp, m) {
   m.doc() = "regrasp's oracle and grasp graphs (C++), over JSON texts; use the regrasp package";
-  py::register_exception<regrasp::InputError>(m, "InputError", PyExc_ValueError);
+  // Translators are tried last registered first: InputError's before the catch-all for the rest.
+  static const py::handle error = PyErr_NewException("regrasp.Error", PyExc_Exception, nullptr);
+  regrasp::internal_error =
+      PyErr_NewException("regrasp.InternalError", py::make_tuple(error, py::handle(PyExc_RuntimeError)).ptr(), nullptr);
+  m.add_object("Error", error);
+  m.add_object("InternalError", regrasp::internal_error);
+  py::register_exception_translator(&regrasp::translate_internal_error);
+  py::register_exception<regrasp::InputError>(m, "InputError", py::make_tuple(error, py::handle(PyExc_ValueError)));
+  m.attr("__version__") = std::string(regrasp::program_version());
   // GMP, MPFR and Arb out of memory as std::bad_alloc, which pybind11 raises as MemoryError,
   // rather than abort() taking the interpreter with it.
   regrasp::exact::route_allocation_failures();

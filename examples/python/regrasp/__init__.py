@@ -1,9 +1,16 @@
-"""regrasp: an exact oracle for grasps and regrasps of a convex polygon by four disc fingers.
+"""regrasp: an exact oracle for grasps and regrasps of a polygon by four disc fingers, and for
+the body's motions among obstacles.
 
 The functions mirror ``regrasp check`` (docs/cli.md): a query is the JSON object a ``check`` line
-holds, given as a dict, and its answer the dict of the answer line, field for field. Errors are
-:class:`InputError` (a ``ValueError``) with the message ``check`` writes. Numbers may be Python
-floats (taken exactly), ints, :class:`fractions.Fraction` or exact strings such as ``"1/3"``.
+holds, given as a dict, and its answer the dict of the answer line, field for field (typed as the
+TypedDicts of the package's stubs: :class:`GraspAnswer`, :class:`RegraspAnswer`,
+:class:`MoveAnswer`, ...). Numbers may be Python floats (taken exactly), ints,
+:class:`fractions.Fraction`, exact strings such as ``"1/3"`` or numpy scalars and arrays.
+
+Errors derive from :class:`Error`: :class:`InputError` (also a ``ValueError``) for a query the
+oracle refuses, with the message ``check`` writes, :class:`InputTypeError` (an ``InputError`` and
+a ``TypeError``) for a value that is not JSON, and :class:`InternalError` (also a
+``RuntimeError``) for a bug. Out of memory is ``MemoryError``, Ctrl-C ``KeyboardInterrupt``.
 
 >>> import regrasp
 >>> regrasp.check_grasp("P1", {"factor": 25}, [0.1, 0.35, 0.55, 0.8])["verdict"]
@@ -13,16 +20,31 @@ See docs/python.md for the whole interface and :mod:`regrasp.strategies` for Hyp
 strategies that draw polygons, grasps and regrasps.
 """
 
-import json
-import math
-import numbers
-from fractions import Fraction
+import json as _json
+import math as _math
+import numbers as _numbers
+from fractions import Fraction as _Fraction
 
 from . import _regrasp
-from ._regrasp import InputError
+from ._regrasp import Error, InputError, InternalError, __version__
+from .answers import *  # noqa: F403 (the names of answers.__all__)
+from .answers import __all__ as _answer_types
+
+for _exception in (Error, InputError, InternalError):
+    _exception.__module__ = __name__
+del _exception
+
+
+class InputTypeError(InputError, TypeError):
+    """A value in a query that is not JSON, a number or a Fraction (an object, a set, bytes)."""
+
 
 __all__ = [
+    "Error",
     "InputError",
+    "InputTypeError",
+    "InternalError",
+    "__version__",
     "check",
     "explain",
     "check_grasp",
@@ -33,6 +55,7 @@ __all__ = [
     "version",
     "set_cache_bytes",
     "cache_info",
+    *_answer_types,
 ]
 
 
@@ -42,13 +65,13 @@ def _plain(value, where):
     # an infinity refused here, naming the field, rather than as a JSON parse error.
     if isinstance(value, (str, bool)) or value is None:
         return value
-    if isinstance(value, Fraction):
+    if isinstance(value, _Fraction):
         return f"{value.numerator}/{value.denominator}"
-    if isinstance(value, numbers.Integral):
+    if isinstance(value, _numbers.Integral):
         return int(value)
-    if isinstance(value, numbers.Real):
+    if isinstance(value, _numbers.Real):
         number = float(value)
-        if not math.isfinite(number):
+        if not _math.isfinite(number):
             raise InputError(f"{where or 'the query'}: {number} is not a finite number")
         return number
     if isinstance(value, dict):
@@ -57,23 +80,23 @@ def _plain(value, where):
         return [_plain(item, f"{where}[{k}]") for k, item in enumerate(value)]
     if hasattr(value, "tolist") and hasattr(value, "shape"):
         return _plain(value.tolist(), where)
-    raise TypeError(f"{where or 'the query'}: {type(value).__name__} is not a JSON value, a number or a Fraction")
+    raise InputTypeError(f"{where or 'the query'}: {type(value).__name__} is not a JSON value, a number or a Fraction")
 
 
 def _dumps(value, where=""):
-    return json.dumps(_plain(value, where), allow_nan=False)
+    return _json.dumps(_plain(value, where), allow_nan=False)
 
 
 def check(query, backend="exact", overlap=0.95, sd=0.1):
     """The answer to one query (a dict with the fields of a ``check`` line)."""
-    return json.loads(_regrasp.answer(_dumps(query), backend, overlap, sd))
+    return _json.loads(_regrasp.answer(_dumps(query), backend, overlap, sd))
 
 
 def explain(query, backend="exact", overlap=0.95):
     """What a verdict rests on (``regrasp explain``): one state's quantities, in double and, with
     the exact backend, as certified enclosures. A regrasp query needs ``"t"`` (and ``"stage"``
     for a sequential regrasp in an ``"order"``)."""
-    return json.loads(_regrasp.explain(_dumps(query), backend, overlap))
+    return _json.loads(_regrasp.explain(_dumps(query), backend, overlap))
 
 
 def check_grasp(polygon, radius, grasp, backend="exact", overlap=0.95):
@@ -114,19 +137,20 @@ def grasp_graph(polygon, radius, grasps=50, seed=1, backend="exact", overlap=0.9
     --full``): the statistics, ``grasp_list`` (each grasp's parameters and their exact texts) and
     ``edge_list`` (each pair joined by either method, with its mappings and valid orders). The
     same seed gives the same graph whatever ``threads``."""
-    return json.loads(_regrasp.grasp_graph(_dumps(polygon, "polygon"), _dumps(radius, "radius"), grasps, seed, backend,
+    return _json.loads(_regrasp.grasp_graph(_dumps(polygon, "polygon"), _dumps(radius, "radius"), grasps, seed, backend,
                                            overlap, threads, mapping, interpolation))
 
 
 def sample_grasps(polygon, radius, count, seed=1, backend="exact", overlap=0.95):
     """``count`` valid grasps drawn from the seed as ``regrasp graph`` draws them (four sorted
     uniform parameters, kept when ``backend`` says valid), as lists of four floats."""
-    return json.loads(_regrasp.sample_grasps(_dumps(polygon, "polygon"), _dumps(radius, "radius"), count, seed, backend,
+    return _json.loads(_regrasp.sample_grasps(_dumps(polygon, "polygon"), _dumps(radius, "radius"), count, seed, backend,
                                              overlap))
 
 
 def version():
-    """The program's version text (as ``regrasp --version`` prints it)."""
+    """The program's version text (as ``regrasp --version`` prints it: ``__version__`` and the
+    commit it was built from)."""
     return _regrasp.version()
 
 
