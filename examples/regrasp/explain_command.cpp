@@ -18,7 +18,8 @@ int explain_command(int argc, char** argv) {
       argc, argv, options, "regrasp explain [options] [FILE]",
       "Explains one JSON query per input line with one JSON line, in order: the query lines of `check`\n"
       "(\"grasp\", or \"regrasp\" with the instant \"t\" in [0, 1] and, for a sequential regrasp in an \"order\",\n"
-      "its \"stage\" 0-3). The answer gives r and L, each finger's feature, parameter, contact, unit inward\n"
+      "its \"stage\" 0-3; without \"t\", an invalid regrasp at its witness's instant, so that a scorecard's\n"
+      "line is taken as it is). The answer gives r and L, each finger's feature, parameter, contact, unit inward\n"
       "normal, centre and wrench, the four cofactors and the six margins |c_i - c_j| - 2r, each in double\n"
       "and (exact backend) as a certified enclosure, the mapping's 24 candidates with the chosen one, and\n"
       "the query's own answer as `check` gives it (its witness for an invalid regrasp).\n"

@@ -12,6 +12,7 @@ add_library(regrasp_experiments
   src/chapter4_reproduction.cpp
   src/collision_study.cpp
   src/conformance_kit.cpp
+  src/conformance_score.cpp
   src/conformance_nonconvex.cpp
   src/conclusion_thresholds.cpp
   src/sampling_study.cpp

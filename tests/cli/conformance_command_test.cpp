@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "run_program.hpp"
@@ -70,6 +71,78 @@ TEST(ConformanceCommand, GeneratesASuiteAndScoresBothBackendsAnswers) {
   }
   EXPECT_EQ(run_regrasp("conformance generate").status, 2);
   EXPECT_EQ(run_regrasp("conformance judge").status, 2);
+  std::filesystem::remove_all(dir);
+}
+
+// A partial checker's view (issue: the scorecard of a checker that answers grasps and parallel
+// regrasps only): scored on its part it agrees; scored whole, the other cases are counted as
+// having no answer, apart from the disagreements; nothing is written without --out; each listed
+// disagreement says what was answered and expected; `explain` takes a listed line as it is, at
+// the witness's instant; `generate --kinds` draws the part alone.
+TEST(ConformanceCommand, ScoresAPartLabelsEachLineAndWritesOnlyWhereAsked) {
+  const auto dir = test::scratch("kit_part");
+  const std::string suite = (dir / "suite").string();
+  ASSERT_EQ(run_regrasp("conformance generate --out " + suite + " --size 3 --seed 5").status, 0);
+  std::string partial;
+  {
+    std::istringstream cases(test::read_text(dir / "suite" / "cases.jsonl"));
+    for (std::string line; std::getline(cases, line);) {
+      const json q = json::parse(line);
+      if (q["query"] == "grasp" || q.value("method", "") == "parallel") partial += line + "\n";
+    }
+  }
+  const auto answered = run_regrasp("check --backend sampled", partial);
+  ASSERT_EQ(answered.status, 0) << answered.err;
+  std::ofstream(dir / "partial.jsonl") << answered.out;
+  const std::string answers = (dir / "partial.jsonl").string();
+  const auto whole = run_regrasp("conformance score " + suite + " " + answers);
+  EXPECT_EQ(whole.status, 1);
+  EXPECT_NE(whole.out.find(" cases have no answer (sequential: "), std::string::npos) << whole.out;
+  EXPECT_NE(whole.out.find("| move | "), std::string::npos) << whole.out;
+  const auto part = run_regrasp("conformance score " + suite + " " + answers + " --kinds grasp,parallel --out " +
+                                (dir / "card").string());
+  EXPECT_EQ(part.status, 1);  // the sampled backend's false accepts among them
+  EXPECT_EQ(part.out.find("have no answer"), std::string::npos) << part.out;
+  EXPECT_EQ(part.out.find("| move | "), std::string::npos) << part.out;
+  EXPECT_NE(part.out.find("1. **false accept** in `short_losses` (parallel): answered `valid`, expected `invalid`"),
+            std::string::npos)
+      << part.out;
+  // Nothing beside the suite; the scorecard where --out says.
+  EXPECT_FALSE(std::filesystem::exists(dir / "suite" / "scorecard.md"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "card" / "scorecard.json"));
+  const json card = json::parse(test::read_text(dir / "card" / "scorecard.json"));
+  EXPECT_EQ(card["total"]["missing"], 0);
+  EXPECT_EQ(card["disagreements"][0]["query_kind"], "parallel");
+  // The listed line, as it is, explained at the witness's instant.
+  const json listed = card["disagreements"][0]["query"];
+  const auto explained = run_regrasp("explain", listed.dump() + "\n");
+  ASSERT_EQ(explained.status, 0) << explained.out << explained.err;
+  const json e = json::parse(explained.out);
+  EXPECT_EQ(e["answer"]["verdict"], "invalid");
+  EXPECT_EQ(e["t"], e["answer"]["witness"]["t_exact"]);
+  EXPECT_EQ(e["stage"], e["answer"]["witness"]["stage"]);
+  // A valid regrasp has no witness: without "t" it is refused, saying why.
+  json valid = listed;
+  valid["to"] = valid["from"];
+  const auto refused = run_regrasp("explain", valid.dump() + "\n");
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.out.find("the regrasp is valid, so there is no witness's instant to take"), std::string::npos)
+      << refused.out;
+  // The part drawn alone.
+  ASSERT_EQ(run_regrasp("conformance generate --out " + (dir / "grasps").string() + " --size 3 --seed 5 --kinds grasp")
+                .status,
+            0);
+  const json manifest = json::parse(test::read_text(dir / "grasps" / "manifest.json"));
+  EXPECT_EQ(manifest["subset"]["kinds"], json::array({"grasp"}));
+  std::istringstream drawn(test::read_text(dir / "grasps" / "cases.jsonl"));
+  int grasps = 0;
+  for (std::string line; std::getline(drawn, line); ++grasps) EXPECT_EQ(json::parse(line)["query"], "grasp");
+  EXPECT_EQ(manifest["cases"], grasps);
+  EXPECT_EQ(card["kinds"]["grasp"]["cases"], grasps);
+  const auto bad = run_regrasp("conformance score " + suite + " " + answers + " --kinds grasp,slide");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--kinds: \"slide\" is none of grasp, parallel, sequential, move"), std::string::npos)
+      << bad.err;
   std::filesystem::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 
 #include "fuzz_target.hpp"
 #include "regrasp/experiments/conformance_kit.hpp"
+#include "regrasp/experiments/conformance_score.hpp"
 #include "regrasp/model/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

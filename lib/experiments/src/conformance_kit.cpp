@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -393,7 +394,55 @@ std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int 
   return b.take();
 }
 
-ConformanceSuiteFiles conformance_suite_files(const std::vector<ConformanceCase>& suite, std::uint64_t seed, int size) {
+std::string conformance_kind(const json& query) {
+  const std::string asked = query.value("query", "");
+  return asked == "regrasp" ? query.value("method", "parallel") : asked;
+}
+
+const std::vector<std::string>& conformance_kinds() {
+  static const std::vector<std::string> kinds{"grasp", "parallel", "sequential", "move"};
+  return kinds;
+}
+
+bool ConformanceSubset::holds(const ConformanceCase& c) const {
+  return (kinds.empty() || kinds.count(conformance_kind(c.query))) &&
+         (categories.empty() || categories.count(c.category));
+}
+
+namespace {
+
+// The names of a comma list, each one of `known`.
+std::set<std::string> names_of(const std::string& list, const std::vector<std::string>& known, const char* option) {
+  std::set<std::string> names;
+  std::istringstream in(list);
+  for (std::string name; std::getline(in, name, ',');) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string all;
+      for (const std::string& k : known) all += (all.empty() ? "" : ", ") + k;
+      throw InputError(std::string(option) + ": \"" + name + "\" is none of " + all);
+    }
+    names.insert(name);
+  }
+  return names;
+}
+
+}  // namespace
+
+ConformanceSubset conformance_subset(const std::string& kinds, const std::string& categories) {
+  std::vector<std::string> category_names;
+  for (const auto& [name, what] : conformance_categories()) category_names.push_back(name);
+  return {names_of(kinds, conformance_kinds(), "--kinds"), names_of(categories, category_names, "--categories")};
+}
+
+std::vector<ConformanceCase> cases_of(const std::vector<ConformanceCase>& suite, const ConformanceSubset& subset) {
+  std::vector<ConformanceCase> out;
+  std::copy_if(suite.begin(), suite.end(), std::back_inserter(out),
+               [&](const ConformanceCase& c) { return subset.holds(c); });
+  return out;
+}
+
+ConformanceSuiteFiles conformance_suite_files(const std::vector<ConformanceCase>& suite, std::uint64_t seed, int size,
+                                              const ConformanceSubset& subset) {
   std::ostringstream cases, expected;
   json counts = json::object();
   for (const auto& [name, what] : conformance_categories()) counts[name] = {{"description", what}, {"cases", 0}};
@@ -408,13 +457,15 @@ ConformanceSuiteFiles conformance_suite_files(const std::vector<ConformanceCase>
              << '\n';
     counts[c.category]["cases"] = counts[c.category]["cases"].get<int>() + 1;
   }
-  const json manifest{{"suite", "regrasp conformance suite"},
-                      {"version", kConformanceSuiteVersion},
-                      {"program", program_json()},
-                      {"seed", seed},
-                      {"size", size},
-                      {"cases", suite.size()},
-                      {"categories", counts}};
+  json manifest{{"suite", "regrasp conformance suite"},
+                {"version", kConformanceSuiteVersion},
+                {"program", program_json()},
+                {"seed", seed},
+                {"size", size},
+                {"cases", suite.size()},
+                {"categories", counts}};
+  if (!subset.kinds.empty()) manifest["subset"]["kinds"] = subset.kinds;
+  if (!subset.categories.empty()) manifest["subset"]["categories"] = subset.categories;
   return {cases.str(), expected.str(), manifest.dump(2) + "\n"};
 }
 
@@ -535,158 +586,6 @@ std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path&
                                     suite_file_text(dir / "expected.jsonl", ""),
                                     suite_file_text(dir / "manifest.json", " (a suite has its manifest)")};
   return conformance_suite_from_files(files, dir);
-}
-
-ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, const std::vector<std::string>& answers) {
-  ConformanceScore score;
-  std::set<std::string> ids;
-  for (const ConformanceCase& c : suite) ids.insert(c.query["id"].get<std::string>());
-  // By id: the verdict, "" for a malformed one, and the ids answered more than once.
-  std::map<std::string, std::string> verdict;
-  std::set<std::string> repeated;
-  for (std::size_t n = 0; n < answers.size(); ++n) {
-    const std::string& line = answers[n];
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    json a;
-    try {
-      a = parse_json(line, "line " + std::to_string(n + 1));
-    } catch (const InputError&) {
-      score.malformed_lines.push_back(static_cast<std::int64_t>(n + 1));
-      continue;
-    }
-    if (!a.is_object() || !a.contains("id") || !a["id"].is_string()) {
-      score.malformed_lines.push_back(static_cast<std::int64_t>(n + 1));
-      continue;
-    }
-    const std::string id = a["id"].get<std::string>();
-    if (!ids.count(id)) {
-      score.unknown_ids.push_back(id);
-      continue;
-    }
-    const json v = a.value("verdict", json());
-    const std::string said =
-        v.is_string() && (v == "valid" || v == "invalid" || v == "degenerate") ? v.get<std::string>() : "";
-    // An id answered twice is a conflict, whatever the answers: its case counts as malformed.
-    if (!verdict.emplace(id, said).second && repeated.insert(id).second) score.repeated_ids.push_back(id);
-  }
-  for (const std::string& id : repeated) verdict[id] = "";
-  std::vector<ConformanceScore::Disagreement> accepts, rejects, others;
-  for (const ConformanceCase& c : suite) {
-    ConformanceScore::Counts& counts = score.by_category[c.category];
-    ++counts.cases, ++score.total.cases;
-    const std::string id = c.query["id"].get<std::string>(), expected = c.answer["verdict"].get<std::string>();
-    const auto it = verdict.find(id);
-    std::string kind;
-    if (it == verdict.end())
-      kind = "missing";
-    else if (it->second.empty())
-      kind = "malformed";
-    else if (it->second == expected)
-      kind = "agreed";
-    else if (it->second == "degenerate")
-      kind = "undecided";
-    else
-      kind = it->second == "valid" ? "false accept" : "false reject";
-    int ConformanceScore::Counts::*field = kind == "agreed"         ? &ConformanceScore::Counts::agreed
-                                           : kind == "missing"      ? &ConformanceScore::Counts::missing
-                                           : kind == "malformed"    ? &ConformanceScore::Counts::malformed
-                                           : kind == "undecided"    ? &ConformanceScore::Counts::undecided
-                                           : kind == "false accept" ? &ConformanceScore::Counts::false_accepts
-                                                                    : &ConformanceScore::Counts::false_rejects;
-    ++(counts.*field), ++(score.total.*field);
-    if (kind == "agreed") continue;
-    ConformanceScore::Disagreement d{
-        id, c.category, kind, expected, it == verdict.end() ? "" : it->second, c.query.dump()};
-    (kind == "false accept" ? accepts : kind == "false reject" ? rejects : others).push_back(std::move(d));
-  }
-  for (auto* list : {&accepts, &rejects, &others}) score.worst.insert(score.worst.end(), list->begin(), list->end());
-  return score;
-}
-
-namespace {
-
-// The answer lines that were not scored, if any (ConformanceScore's three lists).
-std::string unscored_markdown(const ConformanceScore& score) {
-  if (score.malformed_lines.empty() && score.unknown_ids.empty() && score.repeated_ids.empty()) return "";
-  auto list = [](const auto& items) {
-    std::string out;
-    for (std::size_t k = 0; k < items.size() && k < 20; ++k) {
-      std::ostringstream one;
-      one << items[k];
-      out += (k ? ", " : "") + one.str();
-    }
-    return out + (items.size() > 20 ? ", …" : "");
-  };
-  std::ostringstream out;
-  out << "\nAnswer lines not scored:\n\n";
-  if (!score.malformed_lines.empty())
-    out << "- " << score.malformed_lines.size() << " not an answer (not JSON the strict reader takes, or no string "
-        << "\"id\"): lines " << list(score.malformed_lines) << "\n";
-  if (!score.unknown_ids.empty())
-    out << "- " << score.unknown_ids.size() << " for no case of the suite: " << list(score.unknown_ids) << "\n";
-  if (!score.repeated_ids.empty())
-    out << "- " << score.repeated_ids.size()
-        << " cases answered more than once (counted malformed): " << list(score.repeated_ids) << "\n";
-  return out.str();
-}
-
-}  // namespace
-
-std::string scorecard_markdown(const ConformanceScore& score, int worst) {
-  std::ostringstream out;
-  out << "# Conformance scorecard\n\n"
-      << (score.all_agree() ? "Every verdict agrees with the oracle's.\n\n"
-                            : std::to_string(score.total.cases - score.total.agreed) + " of " +
-                                  std::to_string(score.total.cases) + " verdicts disagree with the oracle's.\n\n")
-      << "| category | cases | agreed | false accepts | false rejects | undecided | missing | malformed |\n"
-      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  auto row = [&](const std::string& name, const ConformanceScore::Counts& c) {
-    out << "| " << name << " | " << c.cases << " | " << c.agreed << " | " << c.false_accepts << " | " << c.false_rejects
-        << " | " << c.undecided << " | " << c.missing << " | " << c.malformed << " |\n";
-  };
-  for (const auto& [name, what] : conformance_categories())
-    if (auto it = score.by_category.find(name); it != score.by_category.end()) row(name, it->second);
-  row("**all**", score.total);
-  if (!score.worst.empty()) {
-    out << "\nA false accept calls valid what is not; a false reject the converse. The first "
-        << std::min<std::size_t>(score.worst.size(), static_cast<std::size_t>(worst))
-        << " disagreements, false accepts first, each a line for `regrasp check` (and `regrasp explain`, with "
-           "\"t\"):\n\n```\n";
-    for (std::size_t k = 0; k < score.worst.size() && k < static_cast<std::size_t>(worst); ++k)
-      out << score.worst[k].line << '\n';
-    out << "```\n";
-  }
-  out << unscored_markdown(score);
-  return out.str();
-}
-
-json scorecard_json(const ConformanceScore& score) {
-  auto counts = [](const ConformanceScore::Counts& c) {
-    return json{{"cases", c.cases},
-                {"agreed", c.agreed},
-                {"false_accepts", c.false_accepts},
-                {"false_rejects", c.false_rejects},
-                {"undecided", c.undecided},
-                {"missing", c.missing},
-                {"malformed", c.malformed}};
-  };
-  json by = json::object();
-  for (const auto& [name, c] : score.by_category) by[name] = counts(c);
-  json worst = json::array();
-  for (const auto& d : score.worst)
-    worst.push_back({{"id", d.id},
-                     {"category", d.category},
-                     {"kind", d.kind},
-                     {"expected", d.expected},
-                     {"answered", d.answered},
-                     {"query", json::parse(d.line)}});
-  return {{"all_agree", score.all_agree()},
-          {"total", counts(score.total)},
-          {"categories", by},
-          {"disagreements", worst},
-          {"malformed_lines", score.malformed_lines},
-          {"unknown_ids", score.unknown_ids},
-          {"repeated_ids", score.repeated_ids}};
 }
 
 }  // namespace regrasp

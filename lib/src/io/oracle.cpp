@@ -415,8 +415,29 @@ json Oracle::explain(const json& q) {
   if (query == "grasp" && (q.contains("t") || q.contains("stage")))
     throw InputError(std::string(q.contains("t") ? "t" : "stage") + ": a grasp has no instant");
   if (query == "grasp") return explain_grasp(q, plain);
+  if (!q.contains("t")) return explain_regrasp(at_witness(q, plain), plain);
+  return explain_regrasp(q, plain);
+}
+
+json Oracle::at_witness(const json& q, const json& plain) {
+  if (q.contains("stage")) throw InputError("stage: give the instant \"t\" with it");
+  const json decided = answer(plain);
+  const std::string verdict = decided.value("verdict", "");
+  if (verdict != "invalid" || !decided.contains("witness"))
+    throw InputError("missing field \"t\" (the instant of the stage to explain, in [0, 1]): the regrasp is " + verdict +
+                     ", so there is no witness's instant to take");
+  const json& w = decided["witness"];
+  json at = q;
+  at["t"] = w["t_exact"];
+  at["stage"] = w["stage"];
+  if (!q.contains("order") && w.contains("order")) at["order"] = w["order"];
+  return at;
+}
+
+json Oracle::explain_regrasp(const json& q, const json& plain) {
   // A regrasp: checked as `check` checks it and decided once; its answer is written as `check`
   // writes it, and its witness bounds the failing interval.
+  const std::string query = "regrasp";
   if (q.contains("id") && !q["id"].is_string()) throw InputError("id: expected a string");
   check_fields(plain, kRegraspFields);
   const Checker& checker = *bound(required(q, "polygon"), required(q, "radius")).checker;
@@ -429,7 +450,6 @@ json Oracle::explain(const json& q) {
       r.method == Method::parallel ? checker.check_parallel(r.motion) : checker.check_sequential(r.motion, *r.order);
   json answer{{"method", to_string(r.method)}, {"mapping", r.mapping}};
   add_stage_answer(answer, r, decided);
-  if (!q.contains("t")) throw InputError("missing field \"t\" (the instant of the stage to explain, in [0, 1])");
   const Rational t = rational_from_json(q["t"], "t");
   if (sgn(t) < 0 || t > 1) throw InputError("t: " + to_string(t) + " is not in [0, 1]");
   long stage_index = 0;

@@ -11,6 +11,7 @@
 
 #include "recheck.hpp"
 #include "regrasp/experiments/conformance_kit.hpp"
+#include "regrasp/experiments/conformance_score.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
@@ -135,16 +136,83 @@ TEST(ConformanceKit, TheScorecardCountsEachKindOfDisagreement) {
   EXPECT_EQ(s.total.undecided, 1);
   EXPECT_EQ(s.total.missing, 1);
   EXPECT_EQ(s.total.malformed, 1);
-  ASSERT_EQ(s.worst.size(), 4u);
+  // The missing case apart from the three disagreements, each labelled.
+  ASSERT_EQ(s.worst.size(), 3u);
+  ASSERT_EQ(s.missing.size(), 1u);
+  EXPECT_EQ(s.missing[0].id, suite()[2].query["id"]);
   EXPECT_EQ(s.worst[0].id, suite()[0].query["id"]);  // the flipped verdict first
   EXPECT_EQ(json::parse(s.worst[0].line), suite()[0].query);
+  EXPECT_EQ(s.worst[0].answered, flipped["verdict"]);
+  EXPECT_EQ(s.worst[0].expected, suite()[0].answer["verdict"]);
+  EXPECT_EQ(s.worst[0].query_kind, conformance_kind(suite()[0].query));
+  EXPECT_EQ(s.worst[2].kind, "malformed");
+  EXPECT_EQ(s.worst[2].answered, "");
   const std::string md = scorecard_markdown(s);
-  EXPECT_NE(md.find("4 of " + std::to_string(s.total.cases) + " verdicts disagree"), std::string::npos);
-  EXPECT_NE(md.find(suite()[0].query.dump()), std::string::npos);
+  const int n = s.total.cases;
+  EXPECT_NE(
+      md.find("Of " + std::to_string(n) + " cases, " + std::to_string(n - 4) + " agree with the oracle and 3 disagree"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("; 1 have no answer."), std::string::npos) << md;
+  EXPECT_NE(md.find("   " + suite()[0].query.dump() + "\n"), std::string::npos);
+  EXPECT_NE(md.find("1. **" + s.worst[0].kind + "** in `" + s.worst[0].category + "`"), std::string::npos) << md;
+  EXPECT_NE(md.find(", expected `" + s.worst[0].expected + "`"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 cases have no answer"), std::string::npos) << md;
+  EXPECT_NE(md.find("`" + s.missing[0].id + "`"), std::string::npos) << md;
   const json j = scorecard_json(s);
   EXPECT_EQ(j["all_agree"], false);
   EXPECT_EQ(j["total"]["missing"], 1);
-  EXPECT_EQ(j["disagreements"].size(), 4u);
+  EXPECT_EQ(j["disagreements"].size(), 3u);
+  EXPECT_EQ(j["missing"][0]["id"], s.missing[0].id);
+  int kinds = 0;
+  for (const auto& [kind, counts] : j["kinds"].items()) kinds += counts["cases"].get<int>();
+  EXPECT_EQ(kinds, n);
+}
+
+// A checker that answers grasps and parallel regrasps only, scored on those: nothing missing,
+// its answers to the other cases left aside; and a suite drawn as that part holds those alone.
+TEST(ConformanceKit, APartOfTheSuiteIsScoredAndDrawnByKindAndCategory) {
+  const ConformanceSubset part = conformance_subset("grasp,parallel", "");
+  std::vector<std::string> answers;
+  int held = 0;
+  for (const ConformanceCase& c : suite()) {
+    answers.push_back(c.answer.dump());
+    held += part.holds(c);
+    EXPECT_EQ(part.holds(c), c.query["query"] == "grasp" || c.query.value("method", "") == "parallel");
+  }
+  ASSERT_GT(held, 0);
+  ASSERT_LT(held, static_cast<int>(suite().size()));
+  const ConformanceScore s = score_conformance(suite(), answers, part);
+  EXPECT_TRUE(s.all_agree());
+  EXPECT_EQ(s.total.cases, held);
+  EXPECT_EQ(s.outside_subset, static_cast<int>(suite().size()) - held);
+  EXPECT_EQ(s.by_kind.count("move"), 0u);
+  // The same answers against the whole suite: every case answered; only grasps, the rest missing.
+  std::vector<std::string> grasps_only;
+  for (const ConformanceCase& c : suite())
+    if (c.query["query"] == "grasp") grasps_only.push_back(c.answer.dump());
+  const ConformanceScore whole = score_conformance(suite(), grasps_only);
+  EXPECT_EQ(whole.total.agreed, static_cast<int>(grasps_only.size()));
+  EXPECT_EQ(whole.missing.size(), suite().size() - grasps_only.size());
+  EXPECT_TRUE(whole.worst.empty());
+  const ConformanceScore by_category = score_conformance(suite(), answers, conformance_subset("", "short_losses"));
+  EXPECT_EQ(by_category.by_category.size(), 1u);
+  EXPECT_TRUE(by_category.by_category.count("short_losses"));
+  // Drawn: the manifest names the part, and it reads back as a suite.
+  const std::vector<ConformanceCase> drawn = cases_of(suite(), part);
+  EXPECT_EQ(static_cast<int>(drawn.size()), held);
+  const ConformanceSuiteFiles files = conformance_suite_files(drawn, 7, 4, part);
+  EXPECT_EQ(json::parse(files.manifest)["subset"], json::parse(R"({"kinds": ["grasp", "parallel"]})"));
+  EXPECT_EQ(conformance_suite_from_files(files, "drawn").size(), drawn.size());
+  EXPECT_FALSE(json::parse(conformance_suite_files(suite(), 7, 4).manifest).contains("subset"));
+  // Unknown names are refused naming the known ones.
+  try {
+    conformance_subset("grasp,sliding", "");
+    ADD_FAILURE() << "an unknown kind was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--kinds: \"sliding\" is none of grasp, parallel, sequential, move");
+  }
+  EXPECT_THROW(conformance_subset("", "short_losses,nowhere"), InputError);
 }
 
 // A suite tampered with line by line (issue 31's inputs): each refused naming its file, line and

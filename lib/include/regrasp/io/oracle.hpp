@@ -52,9 +52,9 @@ class Oracle {
   Line answer_line(std::string_view line, std::int64_t number);
 
   /// `regrasp explain` (docs/cli.md): the quantities of one state — a grasp query's, or a
-  /// regrasp query's at its field `t` (in stage `stage` of a sequential regrasp in an `order`)
-  /// — as the checker's StateReport, with the mapping's 24 candidates and the query's own
-  /// answer. Throws as answer() does.
+  /// regrasp query's at its field `t` (in stage `stage` of a sequential regrasp in an `order`;
+  /// without `t`, at its witness's instant) — as the checker's StateReport, with the mapping's
+  /// 24 candidates and the query's own answer. Throws as answer() does.
   nlohmann::json explain(const nlohmann::json& query);
   /// One line of `regrasp explain`, as answer_line is one of `check`.
   Line explain_line(std::string_view line, std::int64_t number);
@@ -76,8 +76,14 @@ class Oracle {
   /// A line answered by `respond`, once more with nothing kept if it ran out of memory.
   Line line(std::string_view text, std::int64_t number, const QueryResponder& respond);
 
-  /// explain() of a grasp query (`plain`: the query without explain's own fields).
+  /// explain() of a grasp query (`plain`: the query without explain's own fields), and of a
+  /// regrasp query at its "t".
   nlohmann::json explain_grasp(const nlohmann::json& q, const nlohmann::json& plain);
+  nlohmann::json explain_regrasp(const nlohmann::json& q, const nlohmann::json& plain);
+  /// A regrasp query without "t" (a scorecard's line as it is) at its witness's instant: the
+  /// witness's exact t and stage, and for a sequential regrasp in every order its order.
+  /// InputError for a regrasp that has no witness.
+  nlohmann::json at_witness(const nlohmann::json& q, const nlohmann::json& plain);
   /// A motion's answer: {"verdict", "witness" | "certificate" | "degenerate"}.
   static nlohmann::json motion_answer(const MotionValidator& motions, const Environment& environment,
                                       const BodyMotion& motion);

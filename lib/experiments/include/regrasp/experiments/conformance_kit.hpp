@@ -1,12 +1,13 @@
 // The conformance kit (docs/conformance.md): a graded suite of oracle queries with the exact
-// backend's answers, by category, for scoring another implementation; and the scorecard of
-// another program's answers to it.
+// backend's answers, by category, for scoring another implementation (the scorecard:
+// conformance_score.hpp), whole or a subset of its kinds and categories.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -37,13 +38,33 @@ const std::vector<std::pair<std::string, std::string>>& conformance_categories()
 std::vector<ConformanceCase> generate_conformance_suite(std::uint64_t seed, int size,
                                                         const std::function<void(int, int)>& progress = {});
 
+/// What a case asks, for scoring a checker that answers some kinds only: "grasp", "parallel" or
+/// "sequential" (a regrasp by its method, at a placement among obstacles too) or "move".
+std::string conformance_kind(const nlohmann::json& query);
+/// The kinds, in that order.
+const std::vector<std::string>& conformance_kinds();
+
+/// A part of a suite: its cases of these kinds and categories (an empty set takes every one).
+struct ConformanceSubset {
+  std::set<std::string> kinds, categories;
+  bool whole() const { return kinds.empty() && categories.empty(); }
+  bool holds(const ConformanceCase& c) const;
+};
+/// The subset named by two comma lists ("" for every kind or category), each name checked:
+/// InputError naming the option, the name and the known ones otherwise.
+ConformanceSubset conformance_subset(const std::string& kinds, const std::string& categories);
+/// The cases of `suite` that `subset` holds, in order.
+std::vector<ConformanceCase> cases_of(const std::vector<ConformanceCase>& suite, const ConformanceSubset& subset);
+
 /// A suite's three files as texts: cases.jsonl (the queries), expected.jsonl ({"id", "category",
 /// "verdict", "sampled095" or for a move "sampled_sd01", "answer"}) and manifest.json (program,
-/// seed, size, the categories with their descriptions and counts).
+/// seed, size, the categories with their descriptions and counts, and for a suite drawn as a
+/// subset its "subset": the kinds and categories named).
 struct ConformanceSuiteFiles {
   std::string cases, expected, manifest;
 };
-ConformanceSuiteFiles conformance_suite_files(const std::vector<ConformanceCase>& suite, std::uint64_t seed, int size);
+ConformanceSuiteFiles conformance_suite_files(const std::vector<ConformanceCase>& suite, std::uint64_t seed, int size,
+                                              const ConformanceSubset& subset = {});
 
 /// Writes the suite's files into DIR (created), each whole or not at all (the program writes the
 /// three as one set: output_files.hpp).
@@ -59,40 +80,5 @@ std::vector<ConformanceCase> conformance_suite_from_files(const ConformanceSuite
 /// The suite in DIR, read back as conformance_suite_from_files reads it (InputError also for a
 /// file that cannot be read: missing, a directory, a read error).
 std::vector<ConformanceCase> read_conformance_suite(const std::filesystem::path& dir);
-
-/// How another program's answers compare, per category and in all.
-struct ConformanceScore {
-  struct Counts {
-    int cases = 0, agreed = 0, false_accepts = 0, false_rejects = 0, undecided = 0, missing = 0, malformed = 0;
-  };
-  std::map<std::string, Counts> by_category;
-  Counts total;
-  /// The disagreements, false accepts first, each with its query as a ready `check` line.
-  struct Disagreement {
-    std::string id, category, kind, expected, answered, line;
-  };
-  std::vector<Disagreement> worst;
-  /// Answer lines that could not be scored: not readable by the strict reader or not an object
-  /// with a string "id" (their numbers, 1-based), an id no case has, an id answered more than
-  /// once (its case counts as malformed, the answers being in conflict).
-  std::vector<std::int64_t> malformed_lines;
-  std::vector<std::string> unknown_ids, repeated_ids;
-  /// Every case agreed, and every answer line was one case's only answer.
-  bool all_agree() const {
-    return total.agreed == total.cases && malformed_lines.empty() && unknown_ids.empty() && repeated_ids.empty();
-  }
-};
-
-/// Scores `answers` (the lines of the other program's output: JSON objects with "id" and
-/// "verdict", in any order, each read by the strict reader of `check`) against the suite. A
-/// verdict is "valid" or "invalid" ("degenerate" counts as undecided, anything else as
-/// malformed); a case without an answer is missing; lines that name no case, or a case twice,
-/// are reported (ConformanceScore's malformed_lines, unknown_ids, repeated_ids).
-ConformanceScore score_conformance(const std::vector<ConformanceCase>& suite, const std::vector<std::string>& answers);
-
-/// The scorecard as Markdown (a table per category, then at most `worst` disagreements as
-/// `check` lines) and as JSON.
-std::string scorecard_markdown(const ConformanceScore& score, int worst = 20);
-nlohmann::json scorecard_json(const ConformanceScore& score);
 
 }  // namespace regrasp
