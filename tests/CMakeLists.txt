@@ -50,6 +50,7 @@ add_executable(regrasp_unit_tests
   unit/experiments/backend_by_name_test.cpp
   unit/experiments/conclusion_thresholds_test.cpp
   unit/experiments/conformance_kit_test.cpp
+  unit/experiments/reproduction_plots_test.cpp
   unit/io/builtin_polygons_test.cpp
   unit/io/json_format_test.cpp
   unit/io/problem_cache_test.cpp

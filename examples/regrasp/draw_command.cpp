@@ -47,6 +47,7 @@ void add_exact_verdict(const po::variables_map& vm, const Problem& problem, Draw
       else
         std::snprintf(what, sizeof what, "fingers %d and %d closer than 2r", w.fingers[0], w.fingers[1]);
       mark.fingers = w.reason == FailureReason::finger_overlap ? w.fingers : std::array<int, 2>{-1, -1};
+      if (w.reason == FailureReason::form_closure && !w.wrenches.many()) mark.cofactor = w.cofactor;
       char at[96];
       std::snprintf(at, sizeof at, " at stage %d, t = %.6g (red)", w.stage, w.t);
       mark.label = what + std::string(at);
@@ -58,9 +59,11 @@ void add_exact_verdict(const po::variables_map& vm, const Problem& problem, Draw
     request.verdict = "exact: " + std::string(to_string(g.verdict));
     if (g.failing_cofactor >= 0 || g.wrenches.separating_pair[0] >= 0) {
       request.verdict += ": not form closure (" + closure_failure(g.failing_cofactor, g.wrenches) + ")";
+      if (!g.wrenches.many()) request.failing_cofactor = g.failing_cofactor;
     } else if (g.overlapping_pair >= 0) {
       const auto& pair = kFingerPairs[static_cast<std::size_t>(g.overlapping_pair)];
       request.verdict += ": fingers " + std::to_string(pair[0]) + " and " + std::to_string(pair[1]) + " closer than 2r";
+      request.failing_pair = {pair[0], pair[1]};
     }
   }
 }
@@ -93,7 +96,7 @@ std::string scene_drawing(const po::variables_map& vm, const Problem& problem, c
                   (c.obstacle < 0 ? std::string("the boundary") : "obstacle " + std::to_string(c.obstacle)) +
                   (c.part < 0 ? "" : " (finger " + std::to_string(c.part) + ")")
             : "undecided (degenerate)";
-    bodies.push_back({at, fingers, c.clearance != Clearance::free, request.title});
+    bodies.push_back({at, fingers, c.clearance != Clearance::free, request.title, {0, 1, 2, 3}, ""});
     char where[96];
     std::snprintf(where, sizeof where, " at (%g, %g, %g)", at.x, at.y, at.theta);
     title += ": " + request.title + where + ", exact: " + answer;

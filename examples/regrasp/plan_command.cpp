@@ -165,12 +165,18 @@ void draw_plan(const po::variables_map& vm, const PlanSetting& p, const PlanAnsw
     overlay.path.push_back({start.x, start.y});
     for (const auto& s : plan.steps) overlay.path.push_back({s.to.x, s.to.y});
     SceneAnimation animation;
+    const std::string steps = std::to_string(plan.steps.size());
     for (const PathFrame& f : path_frames(a.extended, plan.steps, 4, 24, p.options.rotation))
-      animation.frames.push_back({f.state.placement, f.state.fingers, false, "step " + std::to_string(f.step), f.who});
-    if (animation.frames.empty()) animation.frames.push_back({start, values(n), false, "start"});
-    pictures.emplace_back(
-        vm["animate"].as<std::string>(),
-        svg_scene(*p.problem, *p.environment, {{goal, values(n + 1), false, "goal"}}, title, overlay, animation));
+      animation.frames.push_back({f.state.placement, f.state.fingers, false,
+                                  "step " + std::to_string(f.step + 1) + " of " + steps + " (" +
+                                      std::string(to_string(plan.steps[f.step].kind)) + ")",
+                                  f.who, ""});
+    if (animation.frames.empty()) animation.frames.push_back({start, values(n), false, "start", {0, 1, 2, 3}, ""});
+    pictures.emplace_back(vm["animate"].as<std::string>(),
+                          svg_scene(*p.problem, *p.environment,
+                                    {{start, values(n), false, "start", {0, 1, 2, 3}, "start"},
+                                     {goal, values(n + 1), false, "goal", {0, 1, 2, 3}, "goal"}},
+                                    title, overlay, animation));
   }
   if (vm.count("svg")) {
     SceneOverlay overlay;
@@ -179,15 +185,16 @@ void draw_plan(const po::variables_map& vm, const PlanSetting& p, const PlanAnsw
       overlay.edges.push_back({Vec2{p.map.nodes[e.a].placement.x, p.map.nodes[e.a].placement.y},
                                Vec2{p.map.nodes[e.b].placement.x, p.map.nodes[e.b].placement.y}});
     std::vector<SceneBody> bodies;
-    bodies.push_back({start, values(n), false, "start"});
+    bodies.push_back({start, values(n), false, "start", {0, 1, 2, 3}, "start"});
     if (plan.found) {
       overlay.path.push_back({start.x, start.y});
       for (const auto& s : plan.steps) {
         overlay.path.push_back({s.to.x, s.to.y});
-        if (s.kind != PathStep::Kind::move) bodies.push_back({s.to, values(s.grasp_to), false, "after a regrasp"});
+        if (s.kind != PathStep::Kind::move)
+          bodies.push_back({s.to, values(s.grasp_to), false, "after a regrasp", {0, 1, 2, 3}, ""});
       }
     }
-    bodies.push_back({goal, values(n + 1), false, "goal"});
+    bodies.push_back({goal, values(n + 1), false, "goal", {0, 1, 2, 3}, "goal"});
     pictures.emplace_back(vm["svg"].as<std::string>(), svg_scene(*p.problem, *p.environment, bodies, title, overlay));
   }
   write_files_atomically(pictures);

@@ -7,6 +7,7 @@
 
 #include "cli_common.hpp"
 #include "regrasp/io/report_html.hpp"
+#include "regrasp/experiments/reproduction_plots.hpp"
 #include "output_files.hpp"
 #include "commands.hpp"
 #include "graph_options.hpp"
@@ -90,6 +91,32 @@ void run_chapter4(const experiments::RoadmapReproductionSpec& roadmaps,
   printed += "chapter 4: " + fixed(seconds, 1) + " s\n";
 }
 
+// Tables 3.2 and 4.1 drawn (reproduction_plots.hpp), each shown at the end of its report, so
+// that report.html holds plots as well as tables.
+void add_plots(std::vector<std::pair<std::string, std::string>>& files) {
+  struct Plot {
+    const char *table, *report, *svg, *caption;
+    std::string (*draw)(const std::string&);
+  };
+  const Plot plots[] = {
+      {"table_3_2.csv", "report.md", "table_3_2.svg", "Table 3.2 drawn: edges against o", &experiments::table_3_2_plot},
+      {"table_4_1.csv", "chapter4.md", "table_4_1.svg", "Table 4.1 drawn: by connection method",
+       &experiments::table_4_1_plot}};
+  auto named = [&](const char* name) {
+    return std::find_if(files.begin(), files.end(), [&](const auto& f) { return f.first == name; });
+  };
+  for (const Plot& p : plots) {
+    const auto table = named(p.table);
+    if (table == files.end() || named(p.report) == files.end()) continue;
+    std::string svg = p.draw(table->second);
+    if (svg.empty()) continue;
+    std::string& report = named(p.report)->second;
+    report.erase(report.find_last_not_of('\n') + 1);
+    report += std::string("\n\n![") + p.caption + "](" + p.svg + ")\n";
+    files.push_back({p.svg, std::move(svg)});
+  }
+}
+
 }  // namespace
 
 int reproduce_command(int argc, char** argv) {
@@ -146,6 +173,7 @@ int reproduce_command(int argc, char** argv) {
               " run of chapter 4 with the sampled backend alone";
     mark_quick(what, files, printed);
   }
+  add_plots(files);
   // One page with every report of the run, beside the Markdown.
   std::vector<std::string> reports;
   for (const char* name : {"report.md", "comparison.md", "chapter4.md", "comparison_chapter4.md"})

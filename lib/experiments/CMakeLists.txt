@@ -13,6 +13,7 @@ add_library(regrasp_experiments
   src/collision_study.cpp
   src/conformance_kit.cpp
   src/conformance_score.cpp
+  src/reproduction_plots.cpp
   src/conformance_nonconvex.cpp
   src/conclusion_thresholds.cpp
   src/sampling_study.cpp

@@ -181,9 +181,19 @@ TEST(DrawCommand, SaysTheVerdictAndMarksAnInvalidRegraspsWitness) {
   const std::string svg = test::read_text(file);
   EXPECT_NE(svg.find(">exact: invalid: form closure fails"), std::string::npos);
   std::size_t marks = 0;
-  for (std::size_t at = svg.find("at the witness"); at != std::string::npos; at = svg.find("at the witness", at + 1))
+  for (std::size_t at = svg.find("at the witness:"); at != std::string::npos; at = svg.find("at the witness:", at + 1))
     ++marks;
   EXPECT_EQ(marks, 4u);
+  // The failing cofactor's finger ringed, the fingers numbered (the grasp's and the witness's),
+  // and a legend that says what the ring is.
+  const std::string cofactor = std::to_string(witness["cofactor"].get<int>());
+  EXPECT_NE(svg.find("<title>cofactor " + cofactor + " (the wrenches of the other fingers)"), std::string::npos);
+  std::size_t numbers = 0;
+  for (std::size_t at = svg.find("class=\"finger-number\""); at != std::string::npos;
+       at = svg.find("class=\"finger-number\"", at + 1))
+    ++numbers;
+  EXPECT_EQ(numbers, 8u);
+  EXPECT_NE(svg.find("ringed finger i: cofactor i"), std::string::npos);
   // A valid regrasp: the verdict alone; an invalid grasp: its failing condition; with the SVG
   // on stdout the line goes to stderr.
   const auto valid =

@@ -174,7 +174,7 @@ class Renderer {
       for (const std::string& c : cells(rows[1]))
         align.push_back(c.size() > 1 && c.back() == ':' ? (c.front() == ':' ? "center" : "right") : "");
     std::ostringstream out;
-    out << "<table>\n";
+    out << "<div class=\"wide\"><table>\n";
     for (std::size_t r = 0; r < rows.size(); ++r) {
       if (aligned && r == 1) continue;
       const char* tag = aligned && r == 0 ? "th" : "td";
@@ -187,7 +187,7 @@ class Renderer {
       }
       out << "</tr>\n";
     }
-    out << "</table>\n";
+    out << "</table></div>\n";
     return out.str();
   }
 
@@ -236,6 +236,8 @@ std::string report_html(const Files& files, const std::vector<std::string>& docu
       << "</title>\n<style>\n"
       << "body { font-family: sans-serif; max-width: 72em; margin: 2em auto; padding: 0 1em; line-height: 1.45; }\n"
       << "table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }\n"
+      // A table wider than the page (Table 4.1's 19 columns) scrolls inside its own box.
+      << ".wide { overflow-x: auto; max-width: 100%; } figure svg { max-width: 100%; height: auto; }\n"
       << "th, td { border: 1px solid #bbb; padding: 0.2em 0.5em; }\n"
       << "th { background: #eee; } .right { text-align: right; } .center { text-align: center; }\n"
       << "blockquote { border-left: 4px solid #c93; margin: 1em 0; padding: 0.1em 1em; background: #fdf6e8; }\n"

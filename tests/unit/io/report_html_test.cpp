@@ -22,11 +22,12 @@ TEST(ReportHtml, RendersHeadingsParagraphsAndInlineMarks) {
             "<blockquote><p><strong>A quick run</strong>: indicative.</p></blockquote>\n");
 }
 
+// Each table in a box of its own that scrolls sideways when the table is wider than the page.
 TEST(ReportHtml, RendersTablesWithTheirAlignment) {
   EXPECT_EQ(html("| polygon | edges |\n| --- | ---: |\n| P1 | 10.00 |\n| `a|b` | - |\n"),
-            "<table>\n<tr><th>polygon</th><th class=\"right\">edges</th></tr>\n"
+            "<div class=\"wide\"><table>\n<tr><th>polygon</th><th class=\"right\">edges</th></tr>\n"
             "<tr><td>P1</td><td class=\"right\">10.00</td></tr>\n"
-            "<tr><td><code>a|b</code></td><td class=\"right\">-</td></tr>\n</table>\n");
+            "<tr><td><code>a|b</code></td><td class=\"right\">-</td></tr>\n</table></div>\n");
 }
 
 TEST(ReportHtml, NestsListsByIndentation) {

@@ -21,17 +21,23 @@ struct DrawingRequest {
   std::string title;
   /// A second line under the title: what a backend says of the grasp or regrasp.
   std::string verdict;
+  /// The failing condition of an invalid grasp: the finger whose cofactor (the wrenches of the
+  /// other three) has the wrong sign, ringed, or the pair too close, filled red.
+  int failing_cofactor = -1;
+  std::array<int, 2> failing_pair{-1, -1};
   /// An invalid regrasp's witness: the fingers at its instant, outlined in red (the failing
-  /// pair's discs filled), labelled.
+  /// pair's discs filled, or the failing cofactor's finger ringed), labelled.
   struct Witness {
     Grasp state;
     std::array<int, 2> fingers{-1, -1};  ///< a pair too close, if that is the failure
+    int cofactor = -1;                   ///< the failing cofactor, if form closure fails
     std::string label;
   };
   std::optional<Witness> witness;
 };
 
-/// A self-contained SVG document (y axis up, as in the model).
+/// A self-contained SVG document (y axis up, as in the model): each finger numbered, a legend of
+/// what is drawn, the title and the verdict under it.
 std::string svg_drawing(const Problem& problem, const DrawingRequest& request);
 
 /// A simple polygon (filled) and its finger locus Γ (finger_locus.hpp): the curve, its origin
@@ -45,6 +51,7 @@ struct SceneBody {
   bool colliding = false;                  ///< drawn in red
   std::string label;                       ///< a tooltip
   std::array<int, 4> colours{0, 1, 2, 3};  ///< finger i is drawn in finger colour colours[i]
+  std::string tag;                         ///< written beside the body ("start", "goal")
 };
 
 /// Lines over a scene: a roadmap's edges (thin), its nodes (dots), a path (thick).
@@ -60,8 +67,9 @@ struct SceneAnimation {
   double seconds_per_frame = 0.04;
 };
 
-/// The workspace (rectangle, obstacles) with bodies in it, as a self-contained SVG (y up); with
-/// an animation, its frames play over the still picture.
+/// The workspace (rectangle, obstacles) with bodies in it, as a self-contained SVG (y up), a
+/// legend of what is drawn under the title; with an animation, its frames play over the still
+/// picture, each with its label and a clock (seconds into the cycle).
 std::string svg_scene(const Problem& problem, const Environment& environment, const std::vector<SceneBody>& bodies,
                       const std::string& title, const SceneOverlay& overlay = {}, const SceneAnimation& animation = {});
 
