@@ -60,7 +60,8 @@ while IFS='|' read -r id flag file expr what; do
   if ! cmake --build "$build" > "$work/mutant.log" 2>&1; then
     killed="(does not build)"
   else
-    (cd "$build" && ctest -j2 --stop-on-failure --timeout 600 > "$work/ctest.log" 2>&1) || true
+    # The browser test reads committed files only: no mutant can fail it.
+    (cd "$build" && ctest -j2 --stop-on-failure --timeout 600 -LE browser > "$work/ctest.log" 2>&1) || true
     # CTest's summary names the failed tests: "  12 - Travel.AHalfTurnTieGoesCounterClockwise (Failed)".
     killed=$(grep -E '^[[:space:]]*[0-9]+ - .* \(' "$work/ctest.log" | head -1 | sed -E 's/^[[:space:]]*[0-9]+ - //; s/ \(.*//' || true)
   fi

@@ -129,6 +129,17 @@ target_compile_definitions(regrasp_output_tests PRIVATE REGRASP_PROGRAM="$<TARGE
                                                         REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(regrasp_output_tests regrasp)
 gtest_discover_tests(regrasp_output_tests PROPERTIES LABELS output)
+# The committed gallery and reports rendered by a real browser (Debian's chromium --headless,
+# tests/browser/rendered_pictures.py): skipped, saying so, where chromium is absent. Its own
+# label: it reads committed files only, so the sanitizer runs and the mutants leave it out. Started
+# first (COST): it is long and mostly waits for the browser.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME browser_renders_the_gallery_and_reports
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/rendered_pictures.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(browser_renders_the_gallery_and_reports PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 600 COST 1000
+                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
 
 # The library's layers hold (docs/library.md).
 add_test(NAME library_layers_hold COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)

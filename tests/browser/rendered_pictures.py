@@ -1,13 +1,14 @@
 """Every committed picture and report, rendered by a real browser (docs/testing.md, "browser"):
-each gallery SVG and each report.html under examples/ is opened in Debian's `chromium
---headless`; the rendered DOM must hold the picture's elements (a report its plots, inline SVG),
-and a gallery picture's screenshot must not be blank. Screenshots go to a temporary directory.
-Exit 77 (skipped) with a message when chromium is not installed; CI installs it
-(scripts/install-deps.sh).
+each gallery SVG (and the plots under docs/) and each report.html under examples/ is opened in
+Debian's `chromium --headless`: a picture's screenshot must not be blank (and the picture hold
+its elements), a report's rendered DOM must hold its plots (inline SVG) and tables.
+Screenshots go to a temporary directory. Exit 77 (skipped) with a message when chromium is not
+installed; CI installs it (scripts/install-deps.sh).
 
     python3 tests/browser/rendered_pictures.py SOURCE_DIR
 """
 
+import concurrent.futures
 import pathlib
 import re
 import shutil
@@ -78,23 +79,31 @@ def main(source):
         print("skipped: chromium is not installed (Debian's chromium; scripts/install-deps.sh installs it)")
         return 77
     failures = []
-    gallery = sorted((source / "examples" / "gallery").glob("*.svg"))
+    gallery = sorted((source / "examples" / "gallery").glob("*.svg")) + sorted((source / "docs").glob("**/*.svg"))
     reports = sorted((source / "examples" / "results").glob("*/report.html"))
     with tempfile.TemporaryDirectory(prefix="regrasp-browser-") as scratch:
-        for svg in gallery:
-            drawn = len(DRAWN.findall(run(browser, "--dump-dom", svg.as_uri())))
+        def picture(svg):
+            # Its elements counted in the file, its rendering judged by the screenshot's ink (one
+            # browser start a picture: CI's time is counted).
+            drawn = len(DRAWN.findall(svg.read_text()))
             shot = pathlib.Path(scratch) / (svg.stem + ".png")
             run(browser, f"--screenshot={shot}", "--window-size=800,600", svg.as_uri())
             share = inked(shot) if shot.exists() else 0
             print(f"{svg.relative_to(source)}: {drawn} elements drawn, {100 * share:.1f} % of the screenshot inked")
-            if drawn < 20 or share < 0.02:
-                failures.append(f"{svg.relative_to(source)}: {drawn} elements, {100 * share:.1f} % inked")
-        for html in reports:
+            return None if drawn >= 20 and share >= 0.02 else f"{svg.relative_to(source)}: {drawn} elements, " \
+                f"{100 * share:.1f} % inked"
+
+        def report(html):
             dom = run(browser, "--dump-dom", html.as_uri())
             plots, drawn = dom.count("<svg"), len(DRAWN.findall(dom))
             print(f"{html.relative_to(source)}: {plots} plots, {drawn} elements drawn in them")
-            if plots < 1 or drawn < 20 or "<table" not in dom:
-                failures.append(f"{html.relative_to(source)}: {plots} plots, {drawn} elements")
+            ok = plots >= 1 and drawn >= 20 and "<table" in dom
+            return None if ok else f"{html.relative_to(source)}: {plots} plots, {drawn} elements"
+
+        # Two browsers at a time (a CI runner has two cores).
+        with concurrent.futures.ThreadPoolExecutor(2) as pool:
+            found = list(pool.map(picture, gallery)) + list(pool.map(report, reports))
+        failures += [f for f in found if f]
     if not gallery or not reports:
         failures.append(f"found {len(gallery)} gallery pictures and {len(reports)} reports")
     for failure in failures:
