@@ -42,6 +42,8 @@ restore() {
 trap 'restore; rm -rf "$work"' EXIT
 
 status=0
+left_out=browser
+[ "$ci" -eq 0 ] || left_out="browser|python"
 printf '| mutant | what it breaks | killed by |\n| --- | --- | --- |\n'
 trim() { local v=$1; v=${v#"${v%%[! ]*}"}; printf '%s' "${v%"${v##*[! ]}"}"; }
 while IFS='|' read -r id flag file expr what; do
@@ -60,8 +62,10 @@ while IFS='|' read -r id flag file expr what; do
   if ! cmake --build "$build" > "$work/mutant.log" 2>&1; then
     killed="(does not build)"
   else
-    # The browser test reads committed files only: no mutant can fail it.
-    (cd "$build" && ctest -j2 --stop-on-failure --timeout 600 -LE browser > "$work/ctest.log" 2>&1) || true
+    # The browser test reads committed files only: no mutant can fail it. In CI the Python tests
+    # are left out too (they compare the module with the program, both mutated; none kills a CI
+    # mutant, and pip's installs cost each mutant's run some 10 s).
+    (cd "$build" && ctest -j2 --stop-on-failure --timeout 600 -LE "$left_out" > "$work/ctest.log" 2>&1) || true
     # CTest's summary names the failed tests: "  12 - Travel.AHalfTurnTieGoesCounterClockwise (Failed)".
     killed=$(grep -E '^[[:space:]]*[0-9]+ - .* \(' "$work/ctest.log" | head -1 | sed -E 's/^[[:space:]]*[0-9]+ - //; s/ \(.*//' || true)
   fi

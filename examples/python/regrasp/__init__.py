@@ -94,8 +94,9 @@ def check(query, backend="exact", overlap=0.95, sd=0.1):
 
 def explain(query, backend="exact", overlap=0.95):
     """What a verdict rests on (``regrasp explain``): one state's quantities, in double and, with
-    the exact backend, as certified enclosures. A regrasp query needs ``"t"`` (and ``"stage"``
-    for a sequential regrasp in an ``"order"``)."""
+    the exact backend, as certified enclosures. A regrasp query gives ``"t"`` (and ``"stage"``
+    for a sequential regrasp in an ``"order"``); without it, an invalid regrasp is explained at
+    its witness's instant (a conformance scorecard's line as it is), a valid one refused."""
     return _json.loads(_regrasp.explain(_dumps(query), backend, overlap))
 
 
