@@ -5,16 +5,14 @@
 
 #include <string>
 
+#include "text_count.hpp"
+
 #include "regrasp/experiments/reproduction_plots.hpp"
 
 namespace regrasp::experiments {
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
+using test::count;
 
 TEST(ReproductionPlots, Table32IsAPanelPerPolygonRadiusAndMethodWithTheExactCountFlat) {
   const std::string csv =

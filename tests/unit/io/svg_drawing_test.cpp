@@ -6,14 +6,12 @@
 
 #include <string>
 
+#include "text_count.hpp"
+
 namespace regrasp {
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
+using test::count;
 
 TEST(SvgLocus, AUIsDrawnWithItsTwoNotchesNamedAndALegend) {
   const std::vector<Vec2> u{{0, 0}, {6, 0}, {6, 5}, {4, 5}, {4, 2}, {2, 2}, {2, 5}, {0, 5}};
