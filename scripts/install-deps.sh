@@ -6,7 +6,7 @@ packages=(cmake ninja-build g++ libgmp-dev libmpfr-dev libmpfi-dev libcgal-dev l
           libboost-program-options-dev librapidcheck-dev libgtest-dev libbenchmark-dev
           nlohmann-json3-dev libflint-arb-dev clang libclang-rt-14-dev clang-format
           python3-dev python3-pybind11 pybind11-dev python3-pytest python3-hypothesis python3-jsonschema
-          python3-numpy python3-pip python3-mypy chromium)
+          python3-numpy python3-pip python3-mypy python3-scipy chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -7,6 +7,7 @@
 #include "algebraic_separation.hpp"
 #include "contact_placement.hpp"
 #include "notch_state.hpp"
+#include "state_contacts.hpp"
 #include "stage_conditions.hpp"
 #include "regrasp/exact/exact_checker.hpp"
 #include "regrasp/model/feasibility.hpp"
@@ -84,16 +85,10 @@ Finger exact_finger(const Problem& problem, const CertifiedBoundary& b, const Fi
 // four wrenches, decided here. None when no finger is at a notch.
 std::optional<GraspAnswer> placed_at_notch(const ProblemGeometry& geometry, const Grasp& given,
                                            const ExactOptions& options) {
-  std::array<std::optional<ContactPlace>, 4> places;
+  const ContactPlaces places = place_contacts(geometry, given, "grasp", options);
   bool notch = false;
-  for (int i = 0; i < 4; ++i) {
-    if (given[i].is_contact()) {
-      places[i] = place_contact(geometry, given[i], "grasp[" + std::to_string(i) + "]", options);
-      notch = notch || places[i]->notch;
-    } else {
-      notch = notch || at_origin_notch(geometry, given[i].parameter().exact);
-    }
-  }
+  for (int i = 0; i < 4; ++i)
+    notch = notch || (places[i] ? places[i]->notch.has_value() : at_origin_notch(geometry, given[i].parameter().exact));
   if (!notch) return std::nullopt;
   return decide_notch_state(geometry, given, places, options);
 }

@@ -1,6 +1,7 @@
 #include "notch_state.hpp"
 
 #include "certified_span.hpp"
+#include "state_contacts.hpp"
 #include "stage_conditions.hpp"
 #include "regrasp/model/feasibility.hpp"
 
@@ -41,34 +42,13 @@ GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const std::array
 
 GraspAnswer decide_notch_state(const ProblemGeometry& geometry, const Grasp& grasp,
                                const std::array<std::optional<ContactPlace>, 4>& places, const ExactOptions& options) {
-  const Problem& problem = geometry.problem();
   GraspAnswer a;
   options.escalate([&](slong prec) {
-    const CertifiedBoundary& b = geometry.boundary(prec);
+    const StateContacts s = state_contacts(geometry, grasp, places, geometry.boundary(prec));
     std::vector<WrenchT<Ball>> wrenches;
-    std::array<BallPoint, 4> centre;
-    bool known = true;
-    for (int i = 0; i < 4; ++i) {
-      const FingerPosition& g = grasp[i];
-      std::optional<std::size_t> notch;
-      if (g.is_parameter() && at_origin_notch(geometry, g.parameter().exact)) notch = 0;
-      if (places[i] && places[i]->notch) notch = places[i]->notch;
-      if (notch) {
-        const auto both = b.notch_contacts(*notch);
-        for (const FingerEnclosure& e : both) wrenches.push_back(wrench_of(e, prec));
-        centre[i] = both[1].centre;
-        a.wrenches.contacts[i] = 2;
-        continue;
-      }
-      const FingerEnclosure e = g.is_parameter() ? b.enclose(g.parameter().exact, g.parameter().exact)
-                                                 : contact_enclosure(problem, b, canonical_contact(problem.polygon, g));
-      known = known && !e.at_notch;
-      wrenches.push_back(wrench_of(e, prec));
-      centre[i] = e.centre;
-    }
-    const std::array<int, 4> contacts = a.wrenches.contacts;
-    a = judge_contacts(wrenches, centre, b.radius(), prec, known);
-    a.wrenches.contacts = contacts;
+    for (const FingerEnclosure& e : s.contacts) wrenches.push_back(wrench_of(e, prec));
+    a = judge_contacts(wrenches, s.centre, geometry.boundary(prec).radius(), prec, s.known);
+    a.wrenches.contacts = s.count;
     return a.verdict != Verdict::degenerate;
   });
   return a;

@@ -36,6 +36,7 @@ class ProblemGeometry {
         slots_(slots(precisions)),
         fast_(boundary(kFilterSourcePrecision)),
         direction_class_(direction_classes(problem.polygon)),
+        normal_class_(normal_classes(problem.polygon, direction_class_)),
         placement_(placement_data(problem, boundary(kFilterSourcePrecision))) {}
   /// The certified boundary at `prec`, one of the precisions given at construction; built on
   /// the first call (safe from any number of threads at once).
@@ -51,6 +52,8 @@ class ProblemGeometry {
   /// The boundary at the filter's source precision (always built).
   const CertifiedBoundary& source() const { return boundary(kFilterSourcePrecision); }
   bool parallel(int i, int j) const { return direction_class_[i] == direction_class_[j]; }
+  /// Equal for edges i and j exactly when their unit normals are: parallel and pointing the same way.
+  int normal_class(int i) const { return normal_class_[static_cast<std::size_t>(i)]; }
   const IntervalBoundary& fast() const { return fast_; }
 
   /// What placing the body in double intervals needs (certified_motion.cpp): each vertex less
@@ -125,12 +128,26 @@ class ProblemGeometry {
     return cls;
   }
 
+  // The parallel class of each edge, doubled, plus one where the edge points into the half-turn
+  // [π, 2π) that direction_classes folds.
+  static std::vector<int> normal_classes(const Polygon& poly, const std::vector<int>& parallel) {
+    const std::size_t n = poly.size();
+    std::vector<int> out(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = poly.exact_vertex(i);
+      const auto& b = poly.exact_vertex((i + 1) % n);
+      const int dy = sgn(b.y - a.y), dx = sgn(b.x - a.x);
+      out[i] = 2 * parallel[i] + ((dy < 0 || (dy == 0 && dx < 0)) ? 1 : 0);
+    }
+    return out;
+  }
   static PlacementData placement_data(const Problem& problem, const CertifiedBoundary& boundary);
 
   const Problem& problem_;
   std::vector<std::unique_ptr<Slot>> slots_;
   IntervalBoundary fast_;  // after slots_: built from boundary(64)
   std::vector<int> direction_class_;
+  std::vector<int> normal_class_;
   PlacementData placement_;
 };
 

@@ -191,25 +191,26 @@ Enclosures StageEvaluator::evaluate(const Rational& t0, const Rational& t1, slon
   return conditions_of(f, geometry_, b.radius(), prec, wanted);
 }
 
+FingerEnclosure enclose_travel(const CertifiedBoundary& b, const StageFinger& f, const Rational& t0, const Rational& t1,
+                               int* segment) {
+  const slong prec = b.precision();
+  const auto ranges = parameter_ranges(f, t0, t1);
+  FingerEnclosure out = b.enclose(ranges[0][0], ranges[0][1], segment);
+  for (std::size_t k = 1; k < ranges.size(); ++k) {
+    const FingerEnclosure e = b.enclose(ranges[k][0], ranges[k][1]);
+    out.contact = {hull(out.contact.x, e.contact.x, prec), hull(out.contact.y, e.contact.y, prec)};
+    out.normal = {hull(out.normal.x, e.normal.x, prec), hull(out.normal.y, e.normal.y, prec)};
+    out.centre = {hull(out.centre.x, e.centre.x, prec), hull(out.centre.y, e.centre.y, prec)};
+    out.at_notch = out.at_notch || e.at_notch;
+  }
+  if (ranges.size() > 1 && segment) *segment = -1;
+  return out;
+}
+
 Finger StageEvaluator::enclose(const CertifiedBoundary& b, int i, const Rational& t0, const Rational& t1,
                                slong prec) const {
   Finger out;
-  bool first = true;
-  const auto ranges = parameter_ranges(stage_.fingers[i], t0, t1);
-  for (const auto& range : ranges) {
-    FingerEnclosure e = b.enclose(range[0], range[1], &out.segment);
-    if (first) {
-      out.state = std::move(e);
-      first = false;
-    } else {
-      FingerEnclosure& f = out.state;
-      f.contact = {hull(f.contact.x, e.contact.x, prec), hull(f.contact.y, e.contact.y, prec)};
-      f.normal = {hull(f.normal.x, e.normal.x, prec), hull(f.normal.y, e.normal.y, prec)};
-      f.centre = {hull(f.centre.x, e.centre.x, prec), hull(f.centre.y, e.centre.y, prec)};
-      f.at_notch = f.at_notch || e.at_notch;
-    }
-  }
-  if (ranges.size() > 1) out.segment = -1;
+  out.state = enclose_travel(b, stage_.fingers[i], t0, t1, &out.segment);
   out.wrench = wrench_of(out.state, prec);
   return out;
 }

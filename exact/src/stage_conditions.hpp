@@ -53,6 +53,11 @@ WrenchT<Ball> wrench_of(const FingerEnclosure& f, slong p);
 // The exact parameter range of one finger over t ∈ [t0, t1], as at most two ranges in [0, 1]
 // (a moving finger may cross the origin).
 std::vector<std::array<Rational, 2>> parameter_ranges(const StageFinger& f, const Rational& t0, const Rational& t1);
+// One finger's state over t ∈ [t0, t1] of a stage between parameters: the hull of its states
+// over the parameter ranges it passes. `segment`, if given, is set to the edge it is certainly on
+// over the whole range, else to −1.
+FingerEnclosure enclose_travel(const CertifiedBoundary& b, const StageFinger& f, const Rational& t0, const Rational& t1,
+                               int* segment = nullptr);
 // The conditions in `wanted` from four fingers' enclosures;
 // the others are left indeterminate (they certify nothing).
 Enclosures conditions_of(const std::array<const Finger*, 4>& f, const ProblemGeometry& geometry, const Ball& radius,

@@ -186,4 +186,23 @@ void add_motion_answer_to_json(json& out, const MotionClearance& m, const Motion
   }
 }
 
+json quality_to_json(const GraspQuality& q) {
+  return {{"epsilon", q.epsilon.value()},
+          {"lower", q.epsilon.lower},
+          {"upper", q.epsilon.upper},
+          {"precision", q.precision}};
+}
+
+json quality_to_json(const MotionQuality& q) {
+  return {{"epsilon_min", q.least.value()},
+          {"lower", q.least.lower},
+          {"upper", q.least.upper},
+          {"stage", q.stage},
+          {"t", q.t},
+          {"t_exact", to_string(q.t_exact)},
+          {"form_closure_lost", q.form_closure_lost},
+          {"converged", q.converged},
+          {"enclosures", q.enclosures}};
+}
+
 }  // namespace regrasp

@@ -45,9 +45,10 @@ Problem problem_from_json(const json& polygon, const json& radius, std::size_t m
 
 namespace {
 
-const std::set<std::string> kGraspFields{"id", "polygon", "radius", "query", "grasp"};
-const std::set<std::string> kRegraspFields{"id", "polygon", "radius",  "query",         "method",      "from",
-                                           "to", "order",   "mapping", "interpolation", "environment", "placement"};
+const std::set<std::string> kGraspFields{"id", "polygon", "radius", "query", "grasp", "quality"};
+const std::set<std::string> kRegraspFields{"id",          "polygon",   "radius", "query",   "method",
+                                           "from",        "to",        "order",  "mapping", "interpolation",
+                                           "environment", "placement", "quality"};
 const std::set<std::string> kMoveFields{"id",   "polygon", "radius",      "query",   "grasp",
                                         "from", "to",      "environment", "rotation"};
 
@@ -65,6 +66,24 @@ std::string string_field(const json& q, const char* field, const char* fallback)
 void check_fields(const json& q, const std::set<std::string>& allowed) {
   for (const auto& [key, value] : q.items())
     if (!allowed.count(key)) throw InputError("unknown field \"" + key + "\"");
+}
+
+// Whether a query asks for the grasp quality ("quality": true, docs/cli.md).
+bool wants_quality(const json& q) {
+  if (!q.contains("quality")) return false;
+  if (!q["quality"].is_boolean()) throw InputError("quality: expected true or false");
+  return q["quality"].get<bool>();
+}
+
+[[noreturn]] void quality_not_certified(const Checker& checker) {
+  throw InputError("quality: the " + checker.name() +
+                   " backend does not certify the grasp quality; ask the exact one (--backend exact)");
+}
+
+json grasp_quality_json(const Checker& checker, const Grasp& grasp) {
+  const std::optional<GraspQuality> quality = checker.grasp_quality(grasp);
+  if (!quality) quality_not_certified(checker);
+  return quality_to_json(*quality);
 }
 
 // A regrasp query's motion: method, order, the fingers' ends, the mapping and the motion
@@ -114,6 +133,25 @@ RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among
           pi,
           contacts ? RegraspMotion::make(from, to, pi, interpolation, "from/to", problem)
                    : RegraspMotion::make(from, to, pi, interpolation, "from/to")};
+}
+
+// The least ε over the regrasp's stages in `order` (sequential), `lost` the witness of its answer.
+json motion_quality_json(const Checker& checker, const RegraspRequest& r, const std::optional<Order>& order,
+                         const std::optional<Witness>& lost) {
+  const std::optional<MotionQuality> quality =
+      checker.motion_quality(regrasp_stages(r.motion, r.method, order), lost ? &*lost : nullptr);
+  if (!quality) quality_not_certified(checker);
+  json out = quality_to_json(*quality);
+  if (order) out["order"] = *order;
+  return out;
+}
+
+// A sequential regrasp in every order: the quality of the order its answer shows (the first
+// valid one, which the certificate names, else the witness's).
+json all_orders_quality_json(const Checker& checker, const RegraspRequest& r, const SequentialAnswer& a) {
+  if (!a.valid_orders.empty()) return motion_quality_json(checker, r, a.valid_orders.front(), std::nullopt);
+  const Order order = a.witness && a.witness->order ? *a.witness->order : Order{0, 1, 2, 3};
+  return motion_quality_json(checker, r, order, a.witness);
 }
 
 }  // namespace
@@ -185,9 +223,12 @@ json Oracle::answer_checked(const json& q, const std::string& query, const Bound
   if (query == "move" || q.contains("environment")) {
     if (!bound.motions->continuous()) out["sd"] = sd_;
   }
-  if (query == "grasp")
-    add_grasp_answer_to_json(out, checker.check_grasp(grasp_from_json(required(q, "grasp"), problem, "grasp")));
-  else if (query == "move")
+  if (query == "grasp") {
+    const bool quality = wants_quality(q);
+    const Grasp grasp = grasp_from_json(required(q, "grasp"), problem, "grasp");
+    add_grasp_answer_to_json(out, checker.check_grasp(grasp));
+    if (quality) out["quality"] = grasp_quality_json(checker, grasp);
+  } else if (query == "move")
     answer_move(q, *bound.motions, out);
   else
     answer_regrasp(q, bound, out);
@@ -220,6 +261,7 @@ void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
     environment.emplace(environment_from_query(q["environment"], "environment"));
     placement = placement_from_json(q["placement"], "placement");
   }
+  const bool quality = wants_quality(q);
   const RegraspRequest r = regrasp_request(q, checker.problem(), environment.has_value());
   out["method"] = to_string(r.method);
   out["mapping"] = r.mapping;
@@ -227,6 +269,7 @@ void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
     const RegraspAnswer a =
         r.method == Method::parallel ? checker.check_parallel(r.motion) : checker.check_sequential(r.motion, *r.order);
     add_stage_answer(out, r, a);
+    if (quality) out["quality"] = motion_quality_json(checker, r, r.order, a.witness);
     if (environment) {
       MotionCertificate certificate;
       const MotionClearance m = bound.motions->check_motion(
@@ -240,6 +283,7 @@ void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
   out["verdict"] = to_string(a.verdict);
   out["valid_orders"] = a.valid_orders;
   add_proof_to_json(out, a);
+  if (quality) out["quality"] = all_orders_quality_json(checker, r, a);
   if (environment) answer_orders(*bound.motions, *environment, *placement, r.motion, a, out);
 }
 
@@ -390,7 +434,10 @@ json Oracle::explain_grasp(const json& q, const json& plain) {
   const Checker& checker = *bound(q["polygon"], q["radius"]).checker;
   const Problem& problem = checker.problem();
   json out{{"id", q.value("id", json())}, {"backend", checker.name()}, {"query", "grasp"}};
-  out.update(report_to_json(checker.explain_state(grasp_from_json(q["grasp"], problem, "grasp")), problem));
+  const Grasp grasp = grasp_from_json(q["grasp"], problem, "grasp");
+  out.update(report_to_json(checker.explain_state(grasp), problem));
+  if (const std::optional<GraspQuality> quality = checker.grasp_quality(grasp))
+    out["quality"] = quality_to_json(*quality);
   answer.erase("id");
   answer.erase("backend");
   out["answer"] = std::move(answer);
@@ -450,6 +497,7 @@ json Oracle::explain_regrasp(const json& q, const json& plain) {
       r.method == Method::parallel ? checker.check_parallel(r.motion) : checker.check_sequential(r.motion, *r.order);
   json answer{{"method", to_string(r.method)}, {"mapping", r.mapping}};
   add_stage_answer(answer, r, decided);
+  if (wants_quality(q)) answer["quality"] = motion_quality_json(checker, r, r.order, decided.witness);
   const Rational t = rational_from_json(q["t"], "t");
   if (sgn(t) < 0 || t > 1) throw InputError("t: " + to_string(t) + " is not in [0, 1]");
   long stage_index = 0;
@@ -467,6 +515,8 @@ json Oracle::explain_regrasp(const json& q, const json& plain) {
   out["stage"] = stage_index;
   out["t"] = to_string(t);
   out.update(report_to_json(checker.explain_state(state), problem));
+  if (const std::optional<GraspQuality> quality = checker.grasp_quality(state))
+    out["quality"] = quality_to_json(*quality);
   json mapping{{"rule", to_string(r.contacts ? MappingRule::given : r.rule)}, {"chosen", r.mapping}};
   if (!r.contacts) mapping["candidates"] = mapping_candidates(r);
   out["mapping"] = std::move(mapping);

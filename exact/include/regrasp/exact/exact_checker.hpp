@@ -93,6 +93,13 @@ class ExactChecker final : public StagewiseChecker {
   /// The doubles of approximate_report, with Arb enclosures of every quantity at the lowest
   /// precision (64, 128, … 1024 bits) at which every cofactor's and margin's sign is certain.
   StateReport explain_state(const Grasp& grasp) const override;
+  /// ε from Arb balls of every contact, at rising precision until no finger's enclosure may
+  /// hold a notch it does not name (docs/model.md §15).
+  std::optional<GraspQuality> grasp_quality(const Grasp& grasp) const override;
+  /// Branch and bound over each stage's t (proofs/epsilon_bounds.md): a t-range's enclosures bound
+  /// ε from below on all of it, an instant's from above; the range of least lower bound is halved
+  /// until the bounds are within 10⁻⁶ of each other (relative) or 20,000 enclosures are made.
+  std::optional<MotionQuality> motion_quality(const std::vector<Stage>& stages, const Witness* lost) const override;
 
  private:
   GraspAnswer check_contact_grasp(const Grasp& grasp) const;

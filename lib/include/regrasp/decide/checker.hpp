@@ -7,10 +7,13 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "regrasp/decide/answers.hpp"
 #include "regrasp/decide/body_motion.hpp"
+#include "regrasp/decide/grasp_quality.hpp"
 #include "regrasp/decide/motion_validator.hpp"
 #include "regrasp/decide/sequential_orders.hpp"
 #include "regrasp/decide/state_report.hpp"
@@ -79,6 +82,19 @@ class Checker {
   /// One state's quantities, for `regrasp explain`: in double, and — from a certified backend —
   /// as enclosures.
   virtual StateReport explain_state(const Grasp& grasp) const { return approximate_report(problem(), grasp); }
+  /// The certified ε of a grasp (grasp_quality.hpp, docs/model.md §15), or none from a backend
+  /// that does not certify it (the sampled one).
+  virtual std::optional<GraspQuality> grasp_quality(const Grasp& grasp) const {
+    (void)grasp;
+    return std::nullopt;
+  }
+  /// The least ε over a regrasp's `stages` (regrasp_stages: the parallel stage, or one order's
+  /// four), `lost` the answer's witness when it shows a loss of form closure; or none, as above.
+  virtual std::optional<MotionQuality> motion_quality(const std::vector<Stage>& stages, const Witness* lost) const {
+    (void)stages;
+    (void)lost;
+    return std::nullopt;
+  }
 
  private:
   const Problem& problem_;

@@ -27,6 +27,13 @@ void add_proof_to_json(nlohmann::json& out, const SequentialAnswer& a);
 /// "degenerate", "failing_cofactor" and "overlapping_fingers" (the last three where present).
 void add_grasp_answer_to_json(nlohmann::json& out, const GraspAnswer& a);
 
+/// A grasp's certified ε (docs/model.md §15): {"epsilon", "lower", "upper", "precision"}, the
+/// bounds rounded outward (epsilon their middle).
+nlohmann::json quality_to_json(const GraspQuality& q);
+/// A regrasp's least ε: {"epsilon_min", "lower", "upper", "stage", "t", "t_exact",
+/// "form_closure_lost", "converged", "enclosures"}.
+nlohmann::json quality_to_json(const MotionQuality& q);
+
 /// A motion's collision answer (a `move` query, or the collision part of a regrasp among
 /// obstacles): a collision's "witness" {"t", "reason": "collision", "part": "polygon" | "finger",
 /// "finger"?, "obstacle": k | "bounds", "stage"?, "stage_t"?, and "sample" "k/N" (sampled) or
