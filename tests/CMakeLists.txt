@@ -38,6 +38,7 @@ add_executable(regrasp_unit_tests
   unit/exact/notch_route_stage_test.cpp
   unit/exact/degenerate_with_cause_test.cpp
   unit/exact/exact_checker_test.cpp
+  unit/exact/grasp_quality_test.cpp
   unit/exact/interval_filter_test.cpp
   unit/exact/certified_locus_test.cpp
   unit/exact/certified_span_test.cpp

@@ -102,7 +102,9 @@ WrenchT<Ball> scaled_wrench(const FingerEnclosure& f, const QualityFrame& frame,
 }
 
 EpsilonBounds epsilon_bounds(const std::vector<WrenchT<Ball>>& wrenches, slong prec, const std::vector<int>* force) {
-  const auto same = [&](std::size_t i, std::size_t j) { return force && (*force)[i] >= 0 && (*force)[i] == (*force)[j]; };
+  const auto same = [&](std::size_t i, std::size_t j) {
+    return force && (*force)[i] >= 0 && (*force)[i] == (*force)[j];
+  };
   std::vector<Vec> w;
   w.reserve(wrenches.size());
   for (const auto& x : wrenches) w.push_back(vec(x));

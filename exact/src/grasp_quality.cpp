@@ -161,7 +161,8 @@ std::vector<Contacts> LeastQuality::range_contacts(std::size_t stage, int finger
   }
   std::vector<Contacts> sides;
   for (const auto& range : parameter_ranges(f, t0, t1))
-    for (FingerEnclosure& side : b_.enclose_sides(range[0], range[1])) sides.push_back(Contacts{{std::move(side)}, {-1}});
+    for (FingerEnclosure& side : b_.enclose_sides(range[0], range[1]))
+      sides.push_back(Contacts{{std::move(side)}, {-1}});
   if (sides.size() > 1) return sides;
   int segment = -1;
   FingerEnclosure one = enclose_travel(b_, f, t0, t1, &segment);
@@ -249,6 +250,9 @@ MotionQuality LeastQuality::run() {
 }  // namespace
 
 std::optional<GraspQuality> ExactChecker::grasp_quality(const Grasp& grasp) const {
+  // Without form closure ε is 0 exactly, which balls cannot show where the wrenches are exactly
+  // dependent (fingers on one edge): the exact decision does.
+  if (const GraspAnswer a = check_grasp(grasp); a.form_closure_decided && !a.form_closure) return GraspQuality{};
   const ProblemGeometry& g = geometry();
   const ContactPlaces places = place_contacts(g, grasp, "grasp", options_);
   GraspQuality q;

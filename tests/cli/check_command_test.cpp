@@ -536,6 +536,44 @@ TEST(CheckCommand, BothBackendsNameTheFailingCofactorByOneRule) {
   EXPECT_GE(overlapping, 5);
 }
 
+// The grasp quality is opt-in ("quality": true, docs/cli.md): certified bounds around ε, for a
+// sequential regrasp in every order the quality of the first valid order; a wrong value, the
+// sampled backend and a move query are refused, naming the field.
+TEST(CheckCommand, TheGraspQualityIsOptIn) {
+  const std::string p = R"("polygon":"P1","radius":{"factor":25})";
+  const std::string g = R"("query":"grasp",)" + p + R"(,"grasp":[0.03,0.30,0.52,0.74])";
+  const std::string r =
+      R"("query":"regrasp",)" + p + R"(,"method":"sequential","from":[0.03,0.30,0.52,0.74],"to":[0.08,0.34,0.55,0.80])";
+  const auto run = run_regrasp(
+      "check",
+      line(g) + line(g + R"(,"quality":true)") + line(g + R"(,"quality":false)") + line(r + R"(,"quality":true)") +
+          line(g + R"(,"quality":"yes")") +
+          line(R"("query":"move",)" + p +
+               R"(,"grasp":[0.03,0.30,0.52,0.74],"environment":"open","from":[1,1,0],"to":[2,2,0],"quality":true)"));
+  const auto lines = run.lines();
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_FALSE(json::parse(lines[0]).contains("quality"));
+  const json q = json::parse(lines[1])["quality"];
+  EXPECT_LE(q["lower"].get<double>(), q["epsilon"].get<double>());
+  EXPECT_LE(q["epsilon"].get<double>(), q["upper"].get<double>());
+  EXPECT_GT(q["lower"].get<double>(), 0.04);
+  EXPECT_FALSE(json::parse(lines[2]).contains("quality"));
+  const json sequential = json::parse(lines[3]);
+  ASSERT_EQ(sequential["verdict"], "valid") << lines[3];
+  const json m = sequential["quality"];
+  EXPECT_EQ(m["order"], sequential["valid_orders"][0]);
+  EXPECT_TRUE(m["converged"].get<bool>());
+  EXPECT_FALSE(m["form_closure_lost"].get<bool>());
+  // The least ε of the motion is at most its start's.
+  EXPECT_LE(m["lower"].get<double>(), q["upper"].get<double>());
+  EXPECT_LE(m["upper"].get<double>(), q["upper"].get<double>());
+  EXPECT_EQ(json::parse(lines[4])["error"], "line 5: quality: expected true or false");
+  EXPECT_EQ(json::parse(lines[5])["error"], "line 6: unknown field \"quality\"");
+  const auto sampled = run_regrasp("check --backend sampled", line(g + R"(,"quality":true)"));
+  EXPECT_EQ(sampled.status, 1);
+  EXPECT_NE(sampled.out.find("quality: the sampled backend does not certify"), std::string::npos) << sampled.out;
+}
+
 TEST(CheckCommand, UsageErrorsAndUnreadableInputExitWith2) {
   EXPECT_EQ(run_regrasp("check /no/such/file.jsonl").status, 2);
   EXPECT_EQ(run_regrasp("check --overlap 1.5", "").status, 2);

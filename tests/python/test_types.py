@@ -46,6 +46,8 @@ def schema_object(pointer):
 TYPED = {
     "GraspAnswer": "answer#/$defs/grasp_answer",
     "GraspDegenerate": "answer#/$defs/grasp_degenerate",
+    "GraspQuality": "answer#/$defs/grasp_quality",
+    "MotionQuality": "answer#/$defs/motion_quality",
     "RegraspAnswer": "answer#/$defs/regrasp_answer",
     "RegraspWitness": "answer#/$defs/regrasp_witness",
     "RegraspCertificate": "answer#/$defs/regrasp_certificate",

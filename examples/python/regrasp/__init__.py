@@ -100,18 +100,23 @@ def explain(query, backend="exact", overlap=0.95):
     return _json.loads(_regrasp.explain(_dumps(query), backend, overlap))
 
 
-def check_grasp(polygon, radius, grasp, backend="exact", overlap=0.95):
+def check_grasp(polygon, radius, grasp, backend="exact", overlap=0.95, quality=False):
     """A static grasp: four parameters in [0, 1), or exact contacts
-    ``{"edge": i, "lambda": l}`` / ``{"vertex": j, "direction": [dx, dy]}``."""
-    return check({"query": "grasp", "polygon": polygon, "radius": radius, "grasp": list(grasp)}, backend, overlap)
+    ``{"edge": i, "lambda": l}`` / ``{"vertex": j, "direction": [dx, dy]}``. With ``quality``
+    the answer's ``"quality"`` holds the grasp's certified Ferrari-Canny epsilon (exact backend)."""
+    query = {"query": "grasp", "polygon": polygon, "radius": radius, "grasp": list(grasp)}
+    if quality:
+        query["quality"] = True
+    return check(query, backend, overlap)
 
 
 def check_regrasp(polygon, radius, start, goal, method="parallel", order=None, mapping="given",
                   interpolation="shortest", environment=None, placement=None, backend="exact", overlap=0.95,
-                  sd=0.1):
+                  sd=0.1, quality=False):
     """A regrasp from grasp ``start`` to grasp ``goal`` (the query's ``from`` and ``to``):
     ``method`` "parallel" or "sequential" (all 24 orders, or the one ``order``), among obstacles
-    when ``environment`` and ``placement`` are given."""
+    when ``environment`` and ``placement`` are given. With ``quality`` the answer's ``"quality"``
+    holds the least certified epsilon over the motion and an instant where it is reached."""
     query = {"query": "regrasp", "polygon": polygon, "radius": radius, "method": method, "from": list(start),
              "to": list(goal), "mapping": mapping, "interpolation": interpolation}
     if order is not None:
@@ -120,6 +125,8 @@ def check_regrasp(polygon, radius, start, goal, method="parallel", order=None, m
         query["environment"] = environment
     if placement is not None:
         query["placement"] = list(placement)
+    if quality:
+        query["quality"] = True
     return check(query, backend, overlap, sd)
 
 

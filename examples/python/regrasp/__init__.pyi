@@ -29,6 +29,8 @@ from .answers import (
     Verdict as Verdict,
     Order as Order,
     GraspDegenerate as GraspDegenerate,
+    GraspQuality as GraspQuality,
+    MotionQuality as MotionQuality,
     GraspAnswer as GraspAnswer,
     SignChange as SignChange,
     RootOf as RootOf,
@@ -60,7 +62,7 @@ from .answers import (
 def check(query: Query, backend: Backend = ..., overlap: float = ..., sd: float = ...) -> Answer: ...
 def explain(query: Query, backend: Backend = ..., overlap: float = ...) -> Explanation: ...
 def check_grasp(
-    polygon: Polygon, radius: Radius, grasp: Grasp, backend: Backend = ..., overlap: float = ...
+    polygon: Polygon, radius: Radius, grasp: Grasp, backend: Backend = ..., overlap: float = ..., quality: bool = ...
 ) -> GraspAnswer: ...
 def check_regrasp(
     polygon: Polygon,
@@ -76,6 +78,7 @@ def check_regrasp(
     backend: Backend = ...,
     overlap: float = ...,
     sd: float = ...,
+    quality: bool = ...,
 ) -> RegraspAnswer: ...
 def check_move(
     polygon: Polygon,

@@ -25,6 +25,8 @@ __all__ = [
     "Verdict",
     "Order",
     "GraspDegenerate",
+    "GraspQuality",
+    "MotionQuality",
     "GraspAnswer",
     "SignChange",
     "RootOf",
@@ -116,6 +118,30 @@ class GraspDegenerate(TypedDict):
     zero_nearby: NotRequired[dict[str, Any] | None]
 
 
+class GraspQuality(TypedDict):
+    """A grasp's certified Ferrari-Canny epsilon (docs/model.md section 15)."""
+
+    epsilon: float  # the middle of the bounds
+    lower: float  # certified: lower <= epsilon of the grasp <= upper (0 without form closure)
+    upper: float
+    precision: int  # bits of the enclosures
+
+
+class MotionQuality(TypedDict):
+    """A regrasp's least epsilon over its motion (docs/model.md section 15)."""
+
+    epsilon_min: float  # the middle of the bounds
+    lower: float  # certified: lower <= the least epsilon of any state <= the state's at (stage, t) <= upper
+    upper: float
+    stage: int  # where the upper bound is reached
+    t: float
+    t_exact: str
+    order: NotRequired[Order]  # a sequential regrasp's order
+    form_closure_lost: bool  # the witness shows a loss of form closure: 0 at the witness's instant
+    converged: bool  # upper - lower within 1e-9 of upper
+    enclosures: int  # t-ranges and instants enclosed
+
+
 class GraspAnswer(TypedDict):
     id: str | None  # the query's "id", or None
     backend: Backend
@@ -127,6 +153,7 @@ class GraspAnswer(TypedDict):
     degenerate: NotRequired[GraspDegenerate]
     contacts: NotRequired[list[int]]  # each finger's number of contacts, when one is at a notch
     separating_pair: NotRequired[list[int]]  # two wrenches with every wrench on one side
+    quality: NotRequired[GraspQuality]  # asked for with quality=True (exact backend)
 
 
 class SignChange(TypedDict):
@@ -243,6 +270,7 @@ class RegraspAnswer(TypedDict):
     degenerate: NotRequired[RegraspDegenerate]
     collision: NotRequired[Collision]
     sd: NotRequired[float]
+    quality: NotRequired[MotionQuality]  # asked for with quality=True (exact backend)
 
 
 class MoveAnswer(TypedDict):
@@ -335,6 +363,7 @@ class Explanation(TypedDict):
     stage: NotRequired[int]
     t: NotRequired[str]
     mapping: NotRequired[ExplainedMapping]
+    quality: NotRequired[GraspQuality]  # the state's epsilon (exact backend)
     answer: dict[str, Any]  # the query's answer as `check` gives it
     failing_interval: NotRequired[FailingInterval]
 

@@ -20,7 +20,7 @@ struct EpsilonBounds {
 /// The ε of one grasp: 0 exactly when the grasp is not in form closure (feasibility does not enter).
 struct GraspQuality {
   EpsilonBounds epsilon;
-  long precision = 0;  ///< bits of the enclosures
+  long precision = 0;  ///< bits of the enclosures; 0 for a grasp decided not in form closure (ε = 0 exactly)
 };
 
 /// The least ε over a regrasp's motion: `least.lower` ≤ inf ε(t) over every instant of every stage
