@@ -1,4 +1,5 @@
 // `regrasp draw`: an SVG of the polygon, its offset boundary, a grasp and a regrasp's tracks.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -24,6 +25,45 @@ std::string closure_failure(int cofactor, const ContactWrenches& w) {
   return "cofactor " + std::to_string(cofactor);
 }
 
+// x to six significant digits, rounded down (or up): a bound shown stays a bound.
+std::string rounded(double x, bool up) {
+  if (x == 0) return "0";
+  const double scale = std::pow(10.0, 5 - std::floor(std::log10(x)));
+  const double digits = up ? std::ceil(x * scale * (1 + 1e-15)) : std::floor(x * scale * (1 - 1e-15));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", digits / scale);
+  return text;
+}
+
+std::string epsilon_text(const EpsilonBounds& e) {
+  if (e.upper == 0) return "0 (no form closure)";
+  return rounded(e.value(), false) + " (certified within [" + rounded(e.lower, false) + ", " + rounded(e.upper, true) +
+         "])";
+}
+
+// A regrasp's least ε (docs/model.md §15) for the order the answer shows (the certificate's, else
+// the witness's): the line under the verdict, and its weakest state drawn unless form closure is
+// lost.
+void add_motion_quality(const exact::ExactChecker& checker, const RegraspMotion& m, Method method,
+                        const RegraspAnswer& a, DrawingRequest& request) {
+  std::optional<Order> order;
+  if (method == Method::sequential) {
+    order = Order{0, 1, 2, 3};
+    if (a.certificate && a.certificate->order) order = a.certificate->order;
+    if (a.witness && a.witness->order) order = a.witness->order;
+  }
+  const std::vector<Stage> stages = regrasp_stages(m, method, order);
+  const MotionQuality q = *checker.motion_quality(stages, a.witness ? &*a.witness : nullptr);
+  if (q.form_closure_lost) {
+    request.quality = "least grasp quality ε = 0: form closure is lost";
+    return;
+  }
+  char at[96];
+  std::snprintf(at, sizeof at, " at stage %d, t = %.6g (orange)", q.stage, q.t);
+  request.quality = "least grasp quality ε = " + epsilon_text(q.least) + at;
+  request.weakest = stages[static_cast<std::size_t>(q.stage)].at(q.t_exact);
+}
+
 // What the exact backend says of the grasp or the regrasp: in the picture and on a line of its own.
 void add_exact_verdict(const po::variables_map& vm, const Problem& problem, DrawingRequest& request) {
   const exact::ExactChecker checker(problem);
@@ -35,6 +75,7 @@ void add_exact_verdict(const po::variables_map& vm, const Problem& problem, Draw
       return RegraspAnswer{all.verdict, all.witness, all.certificate, all.degeneracy};
     }();
     request.verdict = "exact: " + std::string(to_string(a.verdict));
+    add_motion_quality(checker, m, method, a, request);
     if (a.witness) {
       const Witness& w = *a.witness;
       const std::vector<Stage> stages = regrasp_stages(m, method, w.order);
@@ -57,6 +98,8 @@ void add_exact_verdict(const po::variables_map& vm, const Problem& problem, Draw
   } else {
     const GraspAnswer g = checker.check_grasp(*request.grasp);
     request.verdict = "exact: " + std::string(to_string(g.verdict));
+    const EpsilonBounds e = checker.grasp_quality(*request.grasp)->epsilon;
+    request.quality = "grasp quality ε = " + epsilon_text(e);
     if (g.failing_cofactor >= 0 || g.wrenches.separating_pair[0] >= 0) {
       request.verdict += ": not form closure (" + closure_failure(g.failing_cofactor, g.wrenches) + ")";
       if (!g.wrenches.many()) request.failing_cofactor = g.failing_cofactor;
@@ -158,7 +201,8 @@ int draw_command(int argc, char** argv) {
     write_file_atomically(out, svg);
   // The verdict on a line of its own: on stdout beside a file, on stderr beside the SVG.
   if (!request.verdict.empty())
-    (out == "-" ? std::cerr : std::cout) << request.title << ": " << request.verdict << '\n';
+    (out == "-" ? std::cerr : std::cout) << request.title << ": " << request.verdict
+                                         << (request.quality.empty() ? "" : "; " + request.quality) << '\n';
   return kExitOk;
 }
 

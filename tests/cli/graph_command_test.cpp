@@ -13,6 +13,7 @@
 
 #include "component_search.hpp"
 #include "run_program.hpp"
+#include "text_count.hpp"
 
 namespace regrasp {
 namespace {
@@ -145,7 +146,8 @@ TEST(DrawCommand, MarksNotchesAndBothContactsOfAFingerAtOne) {
   const std::string polygon = "draw --polygon " + (dir / "l.json").string() + " --radius 1/5 ";
   const auto run = run_regrasp(polygon + "--grasp 0,0.2773,0.4329,0.6457 --out " + file);
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(run.out, "l, r = 1/5: exact: valid\n");
+  // With both of finger 0's contacts counted: the grasp quality of QualityOfTheL's brute force.
+  EXPECT_EQ(run.out.rfind("l, r = 1/5: exact: valid; grasp quality ε = 0.1725", 0), 0u) << run.out;
   const std::string svg = test::read_text(file);
   EXPECT_NE(svg.find("notch 0: touches edge 5 and edge 0"), std::string::npos) << svg;
   std::size_t normals = 0;
@@ -154,7 +156,9 @@ TEST(DrawCommand, MarksNotchesAndBothContactsOfAFingerAtOne) {
   // The left-side finger lower, at y ≈ 0.36 (below 6/5, NotchState.ALossNamesBothContactsAndTheSeparatingPair):
   // the caption names the separating pair.
   const auto lost = run_regrasp(polygon + "--grasp 0,0.4,0.4329,0.6457 --out " + file);
-  EXPECT_EQ(lost.out, "l, r = 1/5: exact: invalid: not form closure (wrenches 0 and 1 separate)\n");
+  EXPECT_EQ(lost.out,
+            "l, r = 1/5: exact: invalid: not form closure (wrenches 0 and 1 separate); grasp quality ε = 0 (no form "
+            "closure)\n");
   // A convex polygon has no notch to mark.
   ASSERT_EQ(run_regrasp("draw --polygon P1 --grasp 0.05,0.3,0.55,0.8 --out " + file).status, 0);
   EXPECT_EQ(test::read_text(file).find("class=\"notch\""), std::string::npos);
@@ -176,7 +180,8 @@ TEST(DrawCommand, SaysTheVerdictAndMarksAnInvalidRegraspsWitness) {
   std::snprintf(t, sizeof t, "t = %.6g", witness["t"].get<double>());
   const std::string expected =
       "P1, r = d/25, parallel regrasp (shortest): exact: invalid: form closure fails (cofactor " +
-      std::to_string(witness["cofactor"].get<int>()) + ") at stage 0, " + t + " (red)\n";
+      std::to_string(witness["cofactor"].get<int>()) + ") at stage 0, " + t +
+      " (red); least grasp quality ε = 0: form closure is lost\n";
   EXPECT_EQ(run.out, expected);
   const std::string svg = test::read_text(file);
   EXPECT_NE(svg.find(">exact: invalid: form closure fails"), std::string::npos);
@@ -194,12 +199,19 @@ TEST(DrawCommand, SaysTheVerdictAndMarksAnInvalidRegraspsWitness) {
     ++numbers;
   EXPECT_EQ(numbers, 8u);
   EXPECT_NE(svg.find("ringed finger i: cofactor i"), std::string::npos);
-  // A valid regrasp: the verdict alone; an invalid grasp: its failing condition; with the SVG
-  // on stdout the line goes to stderr.
+  // A valid regrasp: the verdict and its least grasp quality, reached at the start (cli.md's
+  // example), whose fingers are drawn dashed orange; an invalid grasp: its failing condition; with
+  // the SVG on stdout the line goes to stderr.
   const auto valid =
       run_regrasp("draw --polygon P1 --grasp 0.03,0.30,0.52,0.74 --to 0.08,0.34,0.55,0.80 --out " + file);
-  EXPECT_EQ(valid.out, "P1, r = d/25, parallel regrasp (shortest): exact: valid\n");
-  EXPECT_EQ(test::read_text(file).find("at the witness"), std::string::npos);
+  EXPECT_EQ(valid.out,
+            "P1, r = d/25, parallel regrasp (shortest): exact: valid; least grasp quality ε = 0.0498137 (certified "
+            "within [0.0498137, 0.0498138]) at stage 0, t = 0 (orange)\n");
+  const std::string drawn = test::read_text(file);
+  EXPECT_EQ(drawn.find("at the witness"), std::string::npos);
+  EXPECT_EQ(test::count(drawn, "class=\"weakest\""), 4u);
+  EXPECT_NE(drawn.find("orange dashed outlines: the fingers where the least grasp quality is reached"),
+            std::string::npos);
   const auto grasp = run_regrasp("draw --polygon P1 --grasp 0.1,0.11,0.55,0.8");
   EXPECT_EQ(grasp.out.rfind("<svg", 0), 0u);
   EXPECT_NE(grasp.err.find("P1, r = d/25: exact: invalid: "), std::string::npos) << grasp.err;

@@ -87,6 +87,7 @@ std::vector<std::string> drawing_legend(const Problem& problem, const DrawingReq
   if (request.failing_pair[0] >= 0 || (request.witness && request.witness->fingers[0] >= 0))
     out.push_back("filled red: two fingers closer than 2r");
   if (request.witness) out.push_back("red outlines, numbered: the fingers at the witness's instant");
+  if (request.weakest) out.push_back("orange dashed outlines: the fingers where the least grasp quality is reached");
   return out;
 }
 
@@ -209,6 +210,21 @@ void draw_witness(std::ostringstream& s, const Frame& f, const Problem& problem,
   draw_failure(s, f, problem, w.state, w.cofactor, w.fingers, w.label);
 }
 
+// The fingers of a regrasp's weakest state (its least ε), dashed orange and numbered.
+void draw_weakest(std::ostringstream& s, const Frame& f, const Problem& problem, const Grasp& state,
+                  const std::string& label) {
+  const double r = problem.radius;
+  for (int i = 0; i < 4; ++i) {
+    const FingerState st = problem.boundary.state(approximate_parameter(problem.boundary, state[i]));
+    s << "<circle class=\"weakest\" cx=\"" << num(f.x(st.centre.x)) << "\" cy=\"" << num(f.y(st.centre.y)) << "\" r=\""
+      << num(r * f.scale) << "\" fill=\"none\" stroke=\"#e07000\" stroke-width=\"2\""
+      << " stroke-dasharray=\"4 2\"><title>finger " << i << ": " << markup_escaped(label) << "</title></circle>\n";
+    const Vec2 at = st.centre + (r + 9 / f.scale) * st.normal;
+    s << "<text class=\"finger-number\" x=\"" << num(f.x(at.x)) << "\" y=\"" << num(f.y(at.y) + 4)
+      << "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#e07000\">" << i << "</text>\n";
+  }
+}
+
 }  // namespace
 
 std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
@@ -223,6 +239,7 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
       draw_failure(body, f, problem, *request.grasp, request.failing_cofactor, request.failing_pair, request.verdict);
   }
   if (request.witness) draw_witness(body, f, problem, *request.witness);
+  if (request.weakest) draw_weakest(body, f, problem, *request.weakest, request.quality);
   // Under the picture: the title, the verdict (red for a witness) and the legend.
   std::ostringstream foot;
   double y = c.height + 12;
@@ -233,6 +250,9 @@ std::string svg_drawing(const Problem& problem, const DrawingRequest& request) {
     foot << "<text class=\"verdict\" x=\"" << num(kMargin) << "\" y=\"" << num(y += 18)
          << "\" font-family=\"sans-serif\" font-size=\"13\"" << (request.witness ? " fill=\"#c00\"" : "") << ">"
          << markup_escaped(request.verdict) << "</text>\n";
+  if (!request.quality.empty())
+    foot << "<text class=\"quality\" x=\"" << num(kMargin) << "\" y=\"" << num(y += 18)
+         << "\" font-family=\"sans-serif\" font-size=\"13\">" << markup_escaped(request.quality) << "</text>\n";
   y = legend(foot, drawing_legend(problem, request), y + 18, c.width);
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(c.width) << "\" height=\"" << num(y)

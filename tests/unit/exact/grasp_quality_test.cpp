@@ -133,9 +133,9 @@ TEST(GraspQuality, TheLeastEpsilonOfAStageBetweenExactContacts) {
   EXPECT_TRUE(q->converged);
   const double rho = std::sqrt(2.0);
   const auto state = [&](double x) {
-    return std::vector<test::Wrench3>{test::unit_wrench(x, -1, 0, 1, 0, 0, rho), test::unit_wrench(1, 0.5, -1, 0, 0, 0, rho),
-                                      test::unit_wrench(0.5, 1, 0, -1, 0, 0, rho),
-                                      test::unit_wrench(-1, -0.5, 1, 0, 0, 0, rho)};
+    return std::vector<test::Wrench3>{
+        test::unit_wrench(x, -1, 0, 1, 0, 0, rho), test::unit_wrench(1, 0.5, -1, 0, 0, 0, rho),
+        test::unit_wrench(0.5, 1, 0, -1, 0, 0, rho), test::unit_wrench(-1, -0.5, 1, 0, 0, 0, rho)};
   };
   double least = 1;
   for (int k = 0; k <= 2000; ++k) least = std::min(least, test::reference_epsilon(state(-0.5 + 0.25 * k / 2000)));

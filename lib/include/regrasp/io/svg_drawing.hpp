@@ -34,6 +34,10 @@ struct DrawingRequest {
     std::string label;
   };
   std::optional<Witness> witness;
+  /// The certified grasp quality (docs/model.md §15), a line of its own under the verdict.
+  std::string quality;
+  /// A regrasp's weakest state, where its least ε is reached: drawn dashed orange, numbered.
+  std::optional<Grasp> weakest;
 };
 
 /// A self-contained SVG document (y axis up, as in the model): each finger numbered, a legend of
