@@ -1,6 +1,8 @@
 // End-to-end tests of `regrasp study sampling` and `regrasp study merge`.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -49,7 +51,8 @@ std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text
     }
     const auto cells = split(line);
     std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
+    // getline drops a last empty cell ("…,0,"): the columns past the cells are empty.
+    for (std::size_t k = 0; k < header.size(); ++k) row[header[k]] = k < cells.size() ? cells[k] : "";
     rows.push_back(row);
   }
   return rows;
@@ -130,6 +133,11 @@ TEST(StudyCommand, CountsAreConsistentAndNothingValidIsRejected) {
       EXPECT_GT(std::stod(r.at("missed_max_steps")), 0.0);
       EXPECT_LT(std::stod(r.at("missed_max_steps")), 1.0);
       EXPECT_GT(std::stod(r.at("missed_max_radii")), 0.0);
+      // The samples around a missed interval were accepted, so their ε is a grasp's: in [0, √2].
+      EXPECT_LE(std::stod(r.at("missed_epsilon_mean")), std::stod(r.at("missed_epsilon_max")));
+      EXPECT_LE(std::stod(r.at("missed_epsilon_max")), std::sqrt(2.0));
+    } else {
+      EXPECT_EQ(r.at("missed_epsilon_mean"), "");
     }
     // Parallel: one measured interval per false accept; sequential: one per falsely accepted order,
     // and a falsely accepted pair has at least one.
@@ -151,6 +159,7 @@ TEST(StudyCommand, CountsAreConsistentAndNothingValidIsRejected) {
   const std::string report = test::read_text(dir / "report.md");
   EXPECT_NE(report.find("## Findings"), std::string::npos);
   EXPECT_NE(report.find("False rejects"), std::string::npos);
+  EXPECT_NE(report.find("**Grasp quality where sampling misses.**"), std::string::npos);
   EXPECT_NE(test::read_text(dir / "false_accepts.svg").find("<svg"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
@@ -293,7 +302,17 @@ TEST(StudyCommand, MergeRefusesEveryDamagedFieldNamingFileLineAndField) {
       {"a fractional unit", [](auto& l) { l[1]["unit"] = 0.5; }, "line 2: unit: expected a whole number, got 0.5"},
       {"an unknown field", [](auto& l) { l[1]["colour"] = "red"; }, "line 2: unit line: unknown key \"colour\""},
       {"a units count the spec does not make", [](auto& l) { l[0]["units"] = 7; },
-       "line 1: units: 7, but the spec makes 1"}};
+       "line 1: units: 7, but the spec makes 1"},
+      {"more measured grasp qualities than missed intervals", [&](auto& l) { t(l)[22] = 99; },
+       "tallies[0][0][0] missed_epsilon_count: 99 is more than the missed intervals"},
+      {"more grasps measured than drawn", [](auto& l) { l[1]["grasp_epsilon"][0] = 6; },
+       "line 2: grasp_epsilon[0]: 6 is more than the grasps"},
+      {"a tally of 23 fields",
+       [&](auto& l) {
+         t(l).erase(24);
+         t(l).erase(23);
+       },
+       "tallies[0][0][0]: expected 25 entries"}};
   for (const auto& [name, edit, expected] : cases) {
     auto lines = good;
     edit(lines);
@@ -308,6 +327,45 @@ TEST(StudyCommand, MergeRefusesEveryDamagedFieldNamingFileLineAndField) {
     EXPECT_NE(r.err.find(expected), std::string::npos) << name << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << name;
   }
+  std::filesystem::remove_all(dir);
+}
+
+// A study file from before the grasp quality (tallies of 22 fields, no "grasp_epsilon") still
+// merges: its counts are the same, the quality columns empty.
+TEST(StudyCommand, AFileFromBeforeTheGraspQualityStillMerges) {
+  const auto dir = test::scratch("study_before_quality");
+  ASSERT_EQ(run_regrasp("study sampling --polygons P1 --radius-factors 25 --runs 1 --grasps 6 --overlaps 0,0.9 "
+                        "--interpolations shortest --no-timing --out " +
+                        (dir / "now").string())
+                .status,
+            0);
+  auto lines = shard_lines(dir / "now" / "study.jsonl");
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    lines[k].erase("grasp_epsilon");
+    for (auto& by_method : lines[k]["tallies"])
+      for (auto& by_overlap : by_method)
+        for (auto& tally : by_overlap) tally.erase(tally.begin() + 22, tally.end());
+  }
+  {
+    std::ofstream f(dir / "before.jsonl");
+    for (const auto& l : lines) f << l.dump() << '\n';
+  }
+  const auto merged =
+      run_regrasp("study merge --out " + (dir / "merged").string() + " " + (dir / "before.jsonl").string());
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  const auto now = csv_rows(test::read_text(dir / "now" / "sampling.csv"));
+  const auto before = csv_rows(test::read_text(dir / "merged" / "sampling.csv"));
+  ASSERT_EQ(now.size(), before.size());
+  bool measured = false;
+  for (std::size_t k = 0; k < now.size(); ++k) {
+    EXPECT_EQ(before[k].at("false_accepts"), now[k].at("false_accepts"));
+    EXPECT_EQ(before[k].at("missed_max_steps"), now[k].at("missed_max_steps"));
+    EXPECT_EQ(before[k].at("missed_epsilon_max"), "");
+    measured = measured || !now[k].at("missed_epsilon_max").empty();
+  }
+  EXPECT_TRUE(measured);  // at o = 0 something is missed, and its samples' ε measured
+  EXPECT_EQ(test::read_text(dir / "merged" / "report.md").find("Grasp quality where sampling misses"),
+            std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -61,18 +61,19 @@ class Stopwatch {
 // (both valid, or the sampled backend would have said invalid). Its ends are found by bisection
 // with the sampled backend's own state test, 60 halvings each; where that test cannot see the
 // failure at t* (a violation below double resolution) the length comes out near zero.
-MissedInterval missed_interval(const sampled::SampledChecker& sampled, const Problem& problem, const Stage& stage,
-                               double t_star, double overlap) {
+MissedInterval missed_interval(const sampled::SampledChecker& sampled, const exact::ExactChecker& exact,
+                               const Problem& problem, const Stage& stage, double t_star, double overlap) {
   const double travel = stage.travel_length(problem.boundary);
   const std::int64_t n = sampled::sample_intervals(travel, problem.radius, overlap);
   const double dn = static_cast<double>(n);
   const double gap = std::clamp(std::floor(t_star * dn), 0.0, dn - 1);
   const double lo = gap / dn, hi = (gap + 1) / dn;
-  auto fails = [&](double t) {
+  auto state = [&](double t) {
     Grasp g;
     for (int i = 0; i < 4; ++i) g[i] = FingerParameter::make(stage.parameter(i, t), "missed interval");
-    return sampled.check_grasp(g).verdict != Verdict::valid;
+    return g;
   };
+  auto fails = [&](double t) { return sampled.check_grasp(state(t)).verdict != Verdict::valid; };
   auto boundary = [&](double good, double bad) {
     for (int k = 0; k < 60; ++k) {
       const double mid = 0.5 * (good + bad);
@@ -82,7 +83,10 @@ MissedInterval missed_interval(const sampled::SampledChecker& sampled, const Pro
   };
   const double t = std::clamp(t_star, lo, hi);
   const double length = std::max(0.0, boundary(hi, t) - boundary(lo, t));
-  return {length * dn, length * travel / problem.radius};
+  // The samples the sampled backend accepted on either side: their certified ε, the lesser.
+  const double epsilon =
+      std::min(exact.grasp_quality(state(lo))->epsilon.value(), exact.grasp_quality(state(hi))->epsilon.value());
+  return {length * dn, length * travel / problem.radius, epsilon};
 }
 
 // Two motions between the same grasps are the same when the mapping and every finger's signed
@@ -100,6 +104,10 @@ void add_missed(DecisionTally& t, const MissedInterval& m) {
   t.missed_radii_sum += m.radii;
   t.missed_steps_max = std::max(t.missed_steps_max, m.steps);
   t.missed_radii_max = std::max(t.missed_radii_max, m.radii);
+  if (m.epsilon < 0) return;
+  ++t.missed_epsilon_count;
+  t.missed_epsilon_sum += m.epsilon;
+  t.missed_epsilon_max = std::max(t.missed_epsilon_max, m.epsilon);
 }
 
 // Everything decided for one pair, one interpolation and one method.
@@ -148,7 +156,7 @@ MethodOutcome decide_parallel(const Backends& b, const Problem& problem, const R
     if (v == Verdict::valid && out.exact == Verdict::invalid) {
       if (!exact) exact = b.exact.check_parallel(motion);
       here.missed.push_back(
-          missed_interval(b.sampled[o], problem, parallel_stage(motion), exact->witness->t, overlaps[o]));
+          missed_interval(b.sampled[o], b.exact, problem, parallel_stage(motion), exact->witness->t, overlaps[o]));
     }
   }
   return out;
@@ -184,7 +192,7 @@ MethodOutcome decide_sequential(const Backends& b, const Problem& problem, const
       }
       ++here.order_false_accepts;
       const Stage stage = sequential_stages(motion, order)[static_cast<std::size_t>(e.witness->stage)];
-      here.missed.push_back(missed_interval(b.sampled[o], problem, stage, e.witness->t, overlaps[o]));
+      here.missed.push_back(missed_interval(b.sampled[o], b.exact, problem, stage, e.witness->t, overlaps[o]));
     }
   }
   return out;
@@ -274,6 +282,9 @@ UnitResult run_unit(const SamplingStudySpec& spec, std::int64_t unit_index, int 
   result.sampled_draws = drawn.sampled;
   result.sampled_valid_draws = drawn.sampled_valid;
   result.grasp_disagreements = drawn.disagreements;
+  // The grasps' quality, the reference for the samples around the missed failures.
+  for (const Grasp& g : drawn.grasps) result.grasp_epsilon_sum += backends.exact.grasp_quality(g)->epsilon.value();
+  result.grasp_epsilon_count = static_cast<std::int64_t>(drawn.grasps.size());
 
   const int n = static_cast<int>(drawn.grasps.size());
   const std::vector<std::array<int, 2>> index = grasp_pairs(n);

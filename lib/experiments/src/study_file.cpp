@@ -59,10 +59,15 @@ json tally_json(const DecisionTally& t) {
           t.exact_graph.components,
           t.exact_graph.largest,
           t.sampled_ns,
-          t.exact_ns};
+          t.exact_ns,
+          t.missed_epsilon_count,
+          t.missed_epsilon_sum,
+          t.missed_epsilon_max};
 }
 
-constexpr const char* kTallyFields[22] = {"pairs",
+// A file from before the grasp quality has tallies of the first 22 fields.
+constexpr std::size_t kTalliesBeforeEpsilon = 22;
+constexpr const char* kTallyFields[25] = {"pairs",
                                           "sampled_valid",
                                           "exact_valid",
                                           "false_accepts",
@@ -83,10 +88,14 @@ constexpr const char* kTallyFields[22] = {"pairs",
                                           "exact_graph.components",
                                           "exact_graph.largest",
                                           "sampled_ns",
-                                          "exact_ns"};
+                                          "exact_ns",
+                                          "missed_epsilon_count",
+                                          "missed_epsilon_sum",
+                                          "missed_epsilon_max"};
 
 DecisionTally tally_from(const json& j, const std::string& what, int grasps) {
-  array_of(j, 22, what);
+  array_of(j, j.is_array() && j.size() == kTalliesBeforeEpsilon ? kTalliesBeforeEpsilon : std::size(kTallyFields),
+           what);
   std::size_t k = 0;
   auto name = [&](std::size_t i) { return what + " " + kTallyFields[i]; };
   auto i = [&] {
@@ -105,6 +114,12 @@ DecisionTally tally_from(const json& j, const std::string& what, int grasps) {
   t.sampled_graph = {i(), i(), i()};
   t.exact_graph = {i(), i(), i()};
   t.sampled_ns = i(), t.exact_ns = i();
+  if (j.size() > kTalliesBeforeEpsilon) {
+    t.missed_epsilon_count = i(), t.missed_epsilon_sum = d(), t.missed_epsilon_max = d();
+    at_most(t.missed_epsilon_count, name(22), t.missed, "the missed intervals");
+    if (t.missed_epsilon_max > t.missed_epsilon_sum)
+      throw InputError(what + ": the largest missed interval's grasp quality exceeds the sum of them");
+  }
   // The invariants of the counts (docs/sampling-study.md): pairs of `grasps` grasps, each
   // decided once by each backend, the sequential method's orders 24 to a pair.
   const std::int64_t g = grasps, pairs = g * (g - 1) / 2;
@@ -257,6 +272,7 @@ json unit_json(const UnitResult& r) {
           {"sampled_draws", counts_json(r.sampled_draws)},
           {"sampled_valid_draws", r.sampled_valid_draws},
           {"grasp_disagreements", r.grasp_disagreements},
+          {"grasp_epsilon", {r.grasp_epsilon_count, r.grasp_epsilon_sum}},
           {"wall_ns", r.wall_ns},
           {"threads", r.threads},
           {"tallies", tallies}};
@@ -265,8 +281,8 @@ json unit_json(const UnitResult& r) {
 UnitResult unit_from_json(const json& j, const SamplingStudySpec& spec) {
   if (!j.is_object()) throw InputError("expected a unit object");
   check_keys(j,
-             {"unit", "exact_draws", "sampled_draws", "sampled_valid_draws", "grasp_disagreements", "wall_ns",
-              "threads", "tallies"},
+             {"unit", "exact_draws", "sampled_draws", "sampled_valid_draws", "grasp_disagreements", "grasp_epsilon",
+              "wall_ns", "threads", "tallies"},
              "unit line");
   UnitResult r;
   r.unit = count(field(j, "unit", ""), "unit");
@@ -278,6 +294,12 @@ UnitResult unit_from_json(const json& j, const SamplingStudySpec& spec) {
   at_most(r.sampled_valid_draws, "sampled_valid_draws", r.exact_draws.attempts, "the attempts");
   r.grasp_disagreements = count(field(j, "grasp_disagreements", ""), "grasp_disagreements");
   at_most(r.grasp_disagreements, "grasp_disagreements", r.exact_draws.attempts, "the attempts");
+  if (j.contains("grasp_epsilon")) {  // absent from a file from before the grasp quality
+    const json& e = array_of(j["grasp_epsilon"], 2, "grasp_epsilon");
+    r.grasp_epsilon_count = count(e[0], "grasp_epsilon[0] (grasps)");
+    r.grasp_epsilon_sum = measure(e[1], "grasp_epsilon[1] (sum)");
+    at_most(r.grasp_epsilon_count, "grasp_epsilon[0]", spec.grasps, "the grasps");
+  }
   r.wall_ns = count(field(j, "wall_ns", ""), "wall_ns");
   r.threads = small_count(field(j, "threads", ""), "threads");
   const json& tallies = array_of(field(j, "tallies", ""), spec.interpolations.size(), "tallies");

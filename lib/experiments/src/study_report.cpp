@@ -28,7 +28,16 @@ void add(DecisionTally& a, const DecisionTally& b) {
   a.missed_steps_sum += b.missed_steps_sum, a.missed_radii_sum += b.missed_radii_sum;
   a.missed_steps_max = std::max(a.missed_steps_max, b.missed_steps_max);
   a.missed_radii_max = std::max(a.missed_radii_max, b.missed_radii_max);
+  a.missed_epsilon_count += b.missed_epsilon_count, a.missed_epsilon_sum += b.missed_epsilon_sum;
+  a.missed_epsilon_max = std::max(a.missed_epsilon_max, b.missed_epsilon_max);
   a.sampled_ns += b.sampled_ns, a.exact_ns += b.exact_ns;
+}
+
+// The mean grasp quality of the samples around the missed failures, or "" where none was measured
+// (a study file from before the grasp quality).
+std::string epsilon_mean(const DecisionTally& t) {
+  return t.missed_epsilon_count ? significant(t.missed_epsilon_sum / static_cast<double>(t.missed_epsilon_count), 6)
+                                : "";
 }
 
 // Truly invalid pairs: the base of the false-accept rate.
@@ -166,7 +175,9 @@ struct Writer {
                  "missed_mean_radii",
                  "missed_max_radii",
                  "missed_mean_steps",
-                 "missed_max_steps"});
+                 "missed_max_steps",
+                 "missed_epsilon_mean",
+                 "missed_epsilon_max"});
     for_each_config([&](std::size_t p, std::size_t r, std::size_t i, int m, std::size_t o) {
       const DecisionTally& d = at(p, r, i, m, o).total;
       const double n = d.missed > 0 ? static_cast<double>(d.missed) : 1.0;
@@ -189,7 +200,9 @@ struct Writer {
              significant(d.missed_radii_sum / n, 6),
              significant(d.missed_radii_max, 6),
              significant(d.missed_steps_sum / n, 6),
-             significant(d.missed_steps_max, 6)});
+             significant(d.missed_steps_max, 6),
+             epsilon_mean(d),
+             d.missed_epsilon_count ? significant(d.missed_epsilon_max, 6) : ""});
     });
     files.push_back({"sampling.csv", t.csv()});
   }
@@ -293,6 +306,26 @@ struct Writer {
     files.push_back({"time_per_decision.svg", svg_panel_grid(ps, layout)});
   }
 
+  // Where sampling missed a failure, how close to losing form closure its samples were: their ε
+  // against the grasps' (docs/model.md §15).
+  std::string quality_finding(const DecisionTally& all) const {
+    std::int64_t grasps = 0;
+    double sum = 0;
+    for (const auto& u : data.units) grasps += u.grasp_epsilon_count, sum += u.grasp_epsilon_sum;
+    if (!all.missed_epsilon_count || !grasps) return "";
+    const double missed = all.missed_epsilon_sum / static_cast<double>(all.missed_epsilon_count);
+    const double typical = sum / static_cast<double>(grasps);
+    std::ostringstream f;
+    f << "- **Grasp quality where sampling misses.** The samples on either side of a missed failing interval (the "
+      << "lesser of the two) have ε at most " << significant(all.missed_epsilon_max, 3) << ", mean "
+      << significant(missed, 3) << ", " << significant(missed / typical, 2) << " times the study's grasps' mean ε "
+      << significant(typical, 3) << " (docs/model.md §15)"
+      << (all.missed_epsilon_max < typical / 2 ? ": every failure sampling missed lies where ε dips.\n"
+          : missed < typical / 2               ? ": most failures sampling missed lie where ε dips, not all.\n"
+                                               : ": sampling misses failures where ε looks sound too.\n");
+    return f.str();
+  }
+
   // The draws behind the grasps, and how often the backends classified one differently.
   std::string draws_summary() const {
     std::int64_t attempts = 0, disagreements = 0, undecided = 0;
@@ -360,6 +393,7 @@ struct Writer {
       << " of a sample step (a missed interval lies between two "
       << "samples, so it is always shorter than one step); mean "
       << significant(all.missed ? all.missed_radii_sum / static_cast<double>(all.missed) : 0, 3) << " r.\n";
+    f << quality_finding(all);
     f << "- **Proportional to the step.** False-accept rate divided by (1 − o):";
     for (std::size_t o = 0; o < no; ++o)
       f << (o ? "," : "") << ' ' << significant(false_accept_rate(pooled(o)) / (1 - spec.overlaps[o]), 3);

@@ -67,9 +67,10 @@ std::vector<StudyUnit> study_units(const SamplingStudySpec& spec);
 
 /// A missed failing interval: the part of the failing set around the exact witness that lies
 /// between two samples, as a fraction of the sample step and as the fastest finger's travel
-/// over it in units of the finger radius r.
+/// over it in units of the finger radius r; and the lesser grasp quality ε (docs/model.md §15) of
+/// the two samples around it, which the sampled backend accepted (−1 where not measured).
 struct MissedInterval {
-  double steps = 0, radii = 0;
+  double steps = 0, radii = 0, epsilon = -1;
 };
 
 /// A grasp graph's component figures.
@@ -88,6 +89,10 @@ struct DecisionTally {
   std::int64_t missed = 0;  ///< false accepts measured (of pairs, or of orders for M_s)
   double missed_steps_sum = 0, missed_steps_max = 0, missed_radii_sum = 0, missed_radii_max = 0;
   GraphFigures sampled_graph, exact_graph;
+  /// The missed intervals whose bracketing samples' ε was measured, and its sum and largest
+  /// (MissedInterval::epsilon): how close to losing form closure sampling saw a missed failure.
+  std::int64_t missed_epsilon_count = 0;
+  double missed_epsilon_sum = 0, missed_epsilon_max = 0;
   /// Time deciding the pairs (0 without timing). A decision the two interpolations share (no
   /// finger passes the origin) is made once and its time counted for both.
   std::int64_t sampled_ns = 0, exact_ns = 0;
@@ -101,8 +106,12 @@ struct UnitResult {
   RejectionCounts exact_draws, sampled_draws;  ///< the same draws, classified by each backend
   std::int64_t sampled_valid_draws = 0;
   std::int64_t grasp_disagreements = 0;  ///< draws the two backends classify differently
-  std::int64_t wall_ns = 0;              ///< the unit's wall time (0 without timing)
-  int threads = 0;                       ///< the threads it ran on (0 without timing)
+  /// The grasp quality ε of the unit's grasps (exact, docs/model.md §15): how many were measured
+  /// (0 in a study file from before it was) and their sum, the reference for the missed ones.
+  std::int64_t grasp_epsilon_count = 0;
+  double grasp_epsilon_sum = 0;
+  std::int64_t wall_ns = 0;  ///< the unit's wall time (0 without timing)
+  int threads = 0;           ///< the threads it ran on (0 without timing)
   std::vector<std::array<std::vector<DecisionTally>, 3>> tallies;
 };
 
