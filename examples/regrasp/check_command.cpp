@@ -34,6 +34,8 @@ int check_command(int argc, char** argv) {
       "  (\"direct\"|\"shortest\")}: is the body collision-free for every t (exact) or at the sd samples (sampled)?\n"
       "A finger may be an exact contact, {\"edge\": i, \"lambda\": l} or {\"vertex\": j, \"direction\": [dx, dy]}\n"
       "  (in a regrasp all eight, each finger standing or going the shorter way round, past vertices too).\n"
+      "\"quality\": true on a grasp or regrasp query adds its certified grasp quality: Ferrari-Canny's epsilon,\n"
+      "  of a regrasp the least over its motion and where (exact backend; docs/model.md section 15).\n"
       "Numbers may be exact strings (\"1/3\", \"0.1\"). A line that cannot be decided is answered with\n"
       "{\"id\", \"error\": \"line N: ...\"}: bad JSON, invalid UTF-8, a NUL byte, a key given twice, nesting\n"
       "deeper than 64, a line longer than --max-line-bytes, a number longer than --max-digits. Exit status: 0 every "

@@ -165,7 +165,9 @@ int draw_command(int argc, char** argv) {
   // clang-format on
   auto vm = parse_subcommand(argc, argv, options, "regrasp draw [options]",
                              "Draws the polygon, its offset boundary with the origin (s = 0) marked, a grasp\n"
-                             "(finger discs and inward normals) and, with --to, the fingers' tracks and targets.");
+                             "(finger discs and inward normals) and, with --to, the fingers' tracks and targets,\n"
+                             "with the exact backend's verdict and certified grasp quality (a regrasp's least, its\n"
+                             "fingers drawn dashed orange; docs/model.md section 15).");
   if (!vm) return kExitOk;
   std::string name;
   const Problem problem = problem_from_options(*vm, &name);

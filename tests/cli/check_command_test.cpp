@@ -630,6 +630,9 @@ TEST(Program, EverySubcommandHasHelp) {
     EXPECT_NE(run.out.find(std::string("usage: regrasp ") + cmd), std::string::npos) << run.out;
   }
   EXPECT_EQ(run_regrasp("--help").status, 0);
+  // The grasp quality is named where it is given (check's field, draw's picture).
+  EXPECT_NE(run_regrasp("check --help").out.find("\"quality\": true"), std::string::npos);
+  EXPECT_NE(run_regrasp("draw --help").out.find("certified grasp quality"), std::string::npos);
 }
 
 }  // namespace
