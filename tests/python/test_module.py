@@ -97,3 +97,21 @@ def test_graphs_and_sampled_grasps_are_the_programs_and_repeat():
     assert all(regrasp.check_grasp("P1", {"factor": 25}, g)["verdict"] == "valid" for g in grasps)
     assert regrasp.version() == subprocess.run([PROGRAM, "--version"], capture_output=True, text=True,
                                                check=True).stdout.strip()
+
+
+def test_a_query_of_jsons_own_types_is_sent_as_the_walk_would_send_it():
+    # _dumps sends a plain query as json writes it, and walks it (_plain) only when json refuses:
+    # both must give the same text wherever both apply, and the walk must still name a bad field.
+    plain = [
+        {"query": "grasp", "polygon": "P1", "radius": {"factor": 25}, "grasp": [0.03, 0.3, 0.52, 0.74]},
+        {"query": "regrasp", "polygon": RECTANGLE, "radius": "1/10", "method": "sequential", "order": (3, 2, 1, 0),
+         "from": [0.1, 0.3, 0.5, 0.7], "to": TOUCHING, "quality": True, "id": None},
+        {"nested": [[1, 2.5, True], {"k": [None, "x"]}], 1: "int key"},
+    ]
+    for q in plain:
+        assert regrasp._dumps(q) == json.dumps(regrasp._plain(q, ""), allow_nan=False)
+    assert regrasp._dumps({"grasp": [Fraction(1, 3)]}) == '{"grasp": ["1/3"]}'
+    with pytest.raises(regrasp.InputError, match=r"grasp\[1\]: inf is not a finite number"):
+        regrasp._dumps({"grasp": [0.1, float("inf")]})
+    with pytest.raises(regrasp.InputTypeError, match=r"grasp\[0\]: bytes is not a JSON value"):
+        regrasp._dumps({"grasp": [b"x"]})

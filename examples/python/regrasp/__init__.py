@@ -84,7 +84,13 @@ def _plain(value, where):
 
 
 def _dumps(value, where=""):
-    return _json.dumps(_plain(value, where), allow_nan=False)
+    # A query of JSON's own types goes as it is (its walk by _plain cost most of a call's time in
+    # Python); anything json refuses — a Fraction, numpy values, NaN or an infinity, another type —
+    # takes the walk, which converts it or names the field at fault.
+    try:
+        return _json.dumps(value, allow_nan=False)
+    except (TypeError, ValueError):
+        return _json.dumps(_plain(value, where), allow_nan=False)
 
 
 def check(query, backend="exact", overlap=0.95, sd=0.1):
