@@ -178,6 +178,44 @@ void BM_Parallel(benchmark::State& state) {
 }
 BENCHMARK(BM_Parallel)->Arg(0)->Arg(1);
 
+// Short regrasps that stay valid (each valid grasp of P1 at d/75 to itself moved by 0.01 in
+// every finger, kept where the exact backend certifies the parallel regrasp): the whole stage is
+// certified, witnesses cannot end the search early. Arg 1: 0 the answer with its certificate
+// (check_parallel, as `check` and the Python module ask), 1 the verdict alone (parallel_verdict,
+// as a grasp graph asks); docs/speed.md.
+const std::vector<RegraspMotion>& valid_motions() {
+  static const std::vector<RegraspMotion> out = [] {
+    const exact::ExactChecker exact(p1_d75());
+    std::vector<RegraspMotion> m;
+    for (const Grasp& g : valid_grasps_p1()) {
+      const std::array<double, 4> s = parameter_values(g);
+      Grasp to;
+      for (int i = 0; i < 4; ++i) to[i] = FingerParameter::make(std::fmod(s[i] + 0.01, 1.0), "to");
+      RegraspMotion motion = RegraspMotion::make(g, to, {0, 1, 2, 3}, Interpolation::shortest);
+      if (exact.parallel_verdict(motion) == Verdict::valid) m.push_back(std::move(motion));
+    }
+    return m;
+  }();
+  return out;
+}
+
+void BM_ParallelValid(benchmark::State& state) {
+  const auto bound = backend(state.range(0), p1_d75());
+  const Checker& checker = *bound;
+  name_backend(state);
+  const auto& m = valid_motions();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (state.range(1) == 0)
+      benchmark::DoNotOptimize(checker.check_parallel(m[k]));
+    else
+      benchmark::DoNotOptimize(checker.parallel_verdict(m[k]));
+    k = (k + 1) % m.size();
+  }
+  state.counters["motions"] = static_cast<double>(m.size());
+}
+BENCHMARK(BM_ParallelValid)->ArgsProduct({{0, 1}, {0, 1}});
+
 void BM_SequentialAllOrders(benchmark::State& state) {
   const auto bound = backend(state.range(0), p1_d75());
   const Checker& checker = *bound;
