@@ -151,7 +151,21 @@ bool StageSearch::filter_range(Range& r, const IntervalBoundary::Instant* a, con
   bool known =
       !r.junction && a && b &&
       fast_.piece_signs(stage_, *a, *b, r.t0, r.t1, r.open, fs, candidate) != IntervalBoundary::PieceRule::none;
-  if (!known) known = fast_.signs(stage_, r.t0, r.t1, r.open, fs, standing_);
+  // What the piece's rule leaves undecided the range's own enclosures may settle: a pair at a
+  // constant distance (two fingers on one edge at one speed) has no vertex for the quadratic rule
+  // to find, yet its distance is plainly above 2r on the whole range.
+  ConditionSet left;
+  for (int k = 0; k < kConditionCount; ++k)
+    if (r.open.contains(condition_at(k)) && (!known || fs.sign[static_cast<std::size_t>(k)] == Sign::undecided))
+      left.insert(condition_at(k));
+  if (FilteredSigns over; !left.empty() && fast_.signs(stage_, r.t0, r.t1, left, over, standing_)) {
+    for (int k = 0; k < kConditionCount; ++k)
+      if (left.contains(condition_at(k))) {
+        fs.sign[static_cast<std::size_t>(k)] = over.sign[static_cast<std::size_t>(k)];
+        fs.value[static_cast<std::size_t>(k)] = over.value[static_cast<std::size_t>(k)];
+      }
+    known = true;
+  }
   if (!known) return false;
   for (int k = 0; k < 4; ++k)
     if (r.open.contains(cofactor_condition(k)) && static_cast<int>(fs.sign[k]) == -sign_) {

@@ -136,6 +136,23 @@ TEST_F(ExactRectangle, SmallShiftsAreCertifiedForEveryOrder) {
   for (const Order& o : all_permutations()) expect_rechecks(p, m, checker.check_sequential(m, o), o);
 }
 
+// Two fingers sliding along one edge at one speed stay a constant distance apart: the piece's
+// quadratic rule finds no vertex, and the range's own enclosure shows the distance above 2r at
+// once — the whole stage is one certified range (it was halved into 16, with balls at every end;
+// docs/speed.md, BM_ParallelValid).
+TEST(ExactBackend, TwoFingersSlidingTogetherAlongOneEdgeAreCertifiedInOneRange) {
+  const Problem p(*builtin_polygon("P1"), FingerRadius::relative(Rational(75)));
+  const exact::ExactChecker checker(p);
+  const RegraspMotion m = RegraspMotion::make(test::grasp(0.03, 0.30, 0.52, 0.74), test::grasp(0.05, 0.32, 0.535, 0.76),
+                                              {0, 1, 2, 3}, Interpolation::shortest);
+  const RegraspAnswer a = checker.check_parallel(m);
+  ASSERT_EQ(a.verdict, Verdict::valid);
+  ASSERT_EQ(a.certificate->stages.size(), 1u);
+  const std::vector<std::array<double, 2>> whole{{0.0, 1.0}};
+  EXPECT_EQ(a.certificate->stages[0].ranges, whole);
+  expect_rechecks(p, m, a, std::nullopt);
+}
+
 TEST_F(ExactRectangle, FingersSentPastEachOtherOverlap) {
   const Grasp a = one_per_edge(3, 1, 3.5, 0.5);
   const Grasp swapped{a[1], a[0], a[2], a[3]};
