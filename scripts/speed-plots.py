@@ -20,7 +20,7 @@ import statistics
 import subprocess
 import sys
 
-DEFAULT_FILTER = ("BM_Grasp/|BM_Parallel/|BM_SequentialAllOrders/|BM_GraspGraph50/|BM_GraspGraph50NonConvex/"
+DEFAULT_FILTER = ("BM_Grasp/|BM_Parallel/|BM_ParallelValid/|BM_SequentialAllOrders/|BM_GraspGraph50/|BM_GraspGraph50NonConvex/"
                   "|BM_Roadmap50OneThread/|BM_MoveQueries1000/|BM_CorridorMove3000/")
 COLOURS = {"sampled": "#1f77b4", "exact": "#d62728"}
 
