@@ -24,6 +24,7 @@ add_library(regrasp_core
   src/io/json_input.cpp
   src/io/json_lines.cpp
   src/io/oracle.cpp
+  src/io/plain_json.cpp
   src/io/plan_report.cpp
   src/io/problem_cache.cpp
   src/io/report_html.cpp

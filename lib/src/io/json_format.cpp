@@ -110,8 +110,12 @@ Grasp grasp_from_json(const nlohmann::json& value, std::string_view what) {
   if (!value.is_array() || value.size() != 4)
     throw InputError(std::string(what) + ": expected an array of four finger parameters");
   Grasp g;
-  for (std::size_t i = 0; i < 4; ++i)
-    g[i] = FingerParameter::make(rational_from_json(value[i], at(what, i)), at(what, i));
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string here = at(what, i);
+    // A JSON number is its double exactly (docs/model.md §1): no rational to round back.
+    g[i] = value[i].is_number_float() ? FingerParameter::make(value[i].get<double>(), here)
+                                      : FingerParameter::make(rational_from_json(value[i], here), here);
+  }
   return g;
 }
 

@@ -4,6 +4,7 @@
 #include <set>
 #include <vector>
 
+#include "regrasp/io/plain_json.hpp"
 #include "regrasp/model/input_error.hpp"
 
 namespace regrasp {
@@ -57,12 +58,16 @@ std::string printable(std::string_view text) {
   return out;
 }
 
-nlohmann::json parse_json(std::string_view text, std::string_view what,
-                          nlohmann::json_sax<nlohmann::json>* first_pass) {
+nlohmann::json parse_json(std::string_view text, std::string_view what, ShapePass* first_pass) {
   using nlohmann::json;
+  // Most texts are plain and read in one pass; the passes below give the rest their messages.
+  if (std::optional<json> plain = read_plain_json(text, first_pass)) return std::move(*plain);
   scan(text, what);
   // A syntax error stops the first pass quietly; the parse below names it.
-  if (first_pass) (void)json::sax_parse(text.begin(), text.end(), first_pass, json::input_format_t::json, false);
+  if (first_pass) {
+    first_pass->restart();  // the plain reader may have given it part of the text
+    (void)json::sax_parse(text.begin(), text.end(), first_pass, json::input_format_t::json, false);
+  }
   // The keys met so far in each open object, innermost last.
   std::vector<std::set<std::string>> keys;
   auto callback = [&](int, json::parse_event_t event, json& parsed) {

@@ -19,9 +19,13 @@ constexpr std::size_t kMaxListEntries = 1000000;
 // arrays of at most 8 entries and objects of at most 32 fields, but for the lists that can be
 // long — a polygon's vertices, and anything under "environment". A line of 100 MB of numbers in
 // another place is refused here, costing nothing, where parsing it would take 18 bytes a byte.
-class QueryShape : public nlohmann::json_sax<json> {
+class QueryShape : public ShapePass {
  public:
   explicit QueryShape(std::string where) : where_(std::move(where)) {}
+  void restart() override {
+    field_.clear();
+    levels_.clear();
+  }
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
   bool number_integer(json::number_integer_t) override { return value(); }

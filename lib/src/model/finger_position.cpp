@@ -36,6 +36,8 @@ FingerParameter FingerParameter::make(Rational s, std::string_view what) {
 
 FingerParameter FingerParameter::make(double s, std::string_view what) {
   if (!std::isfinite(s)) throw InputError(std::string(what) + ": finger parameter is not a finite number");
+  // The double is its own nearest (−0 read as 0, as the exact value gives it).
+  if (s >= 0 && s < 1) return {exact_rational(s), s == 0 ? 0.0 : s};
   return make(exact_rational(s), what);
 }
 

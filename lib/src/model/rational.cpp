@@ -129,8 +129,12 @@ std::size_t common_denominator_digits(const std::vector<const Rational*>& values
 
 double to_double(const Rational& q) {
   // Numerator and denominator exact as doubles: IEEE division rounds their quotient correctly.
-  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) <= 53 && mpz_sizeinbase(q.get_den_mpz_t(), 2) <= 53)
-    return mpz_get_d(q.get_num_mpz_t()) / mpz_get_d(q.get_den_mpz_t());
+  const std::size_t num_bits = mpz_sizeinbase(q.get_num_mpz_t(), 2), den_bits = mpz_sizeinbase(q.get_den_mpz_t(), 2);
+  if (num_bits <= 53 && den_bits <= 53) return mpz_get_d(q.get_num_mpz_t()) / mpz_get_d(q.get_den_mpz_t());
+  // A dyadic value (every double is one, and so are sums of them): the numerator exact as a
+  // double, scaled by a power of two with one rounding (only where it falls below the normal range).
+  if (num_bits <= 53 && mpz_popcount(q.get_den_mpz_t()) == 1)
+    return std::ldexp(mpz_get_d(q.get_num_mpz_t()), -static_cast<int>(den_bits - 1));
   // Otherwise round through MPFR (mpq_get_d would truncate).
   mpfr_t x;
   mpfr_init2(x, 53);

@@ -43,6 +43,18 @@ TEST(Rational, RoundsToNearestDouble) {
   EXPECT_EQ(to_double(Rational(1) + Rational(3, mpz_class(1) << 54)), 1.0 + 0x1p-52);
 }
 
+TEST(Rational, DyadicValuesRoundToNearestDoubleBelowTheNormalRangeToo) {
+  // Differences of doubles (finger travels) are dyadic: 0.3 − 0.1 is exact, not 0.3 - 0.1 in double.
+  const Rational d = exact_rational(0.3) - exact_rational(0.1);
+  EXPECT_EQ(exact_rational(to_double(d)), d);  // 52 bits of numerator: representable
+  EXPECT_EQ(to_double(exact_rational(0x1.fffffffffffffp-1) - exact_rational(0x1p-60)), 0x1.fffffffffffffp-1 - 0x1p-60);
+  const Rational tiny(1, mpz_class(1) << 1075);  // half the least subnormal: a tie, to even (0)
+  EXPECT_EQ(to_double(tiny), 0.0);
+  EXPECT_EQ(to_double(3 * tiny / 2), 0x1p-1074);  // three quarters of it rounds up
+  EXPECT_EQ(to_double(-5 * tiny), -0x1p-1073);    // 2.5 subnormal steps: a tie, to even (2)
+  EXPECT_EQ(to_double(Rational(mpz_class(1) << 60, mpz_class(1) << 1200)), 0.0);  // 2^-1140: far below
+}
+
 TEST(Rational, SquareRootsRoundToTheNearestDouble) {
   EXPECT_EQ(sqrt_to_double(Rational(20)), std::sqrt(20.0));  // IEEE sqrt is correctly rounded
   EXPECT_EQ(sqrt_to_double(Rational(9, 4)), 1.5);            // exact squares are exact

@@ -14,11 +14,19 @@ namespace regrasp {
 /// The deepest nesting of arrays and objects accepted: a query needs 4, a file 5.
 inline constexpr int kMaxJsonDepth = 64;
 
-/// `text` as one JSON value. Throws InputError naming `what` and the byte at fault. With
+/// A first pass over a text's shape (parse_json): SAX events that may refuse the text by throwing
+/// InputError before its value is built.
+class ShapePass : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  /// Forgets the events seen so far: the text is read once more from its start.
+  virtual void restart() = 0;
+};
+
+/// `text` as one JSON value. Throws InputError naming `what` and the byte at fault. A plain text
+/// is read in one pass (read_plain_json, plain_json.hpp), any other by strict passes. With
 /// `first_pass`, a SAX handler runs over the text before anything is built, so that it can refuse
 /// (by throwing InputError) a shape whose parsed value would be far larger than the text.
-nlohmann::json parse_json(std::string_view text, std::string_view what,
-                          nlohmann::json_sax<nlohmann::json>* first_pass = nullptr);
+nlohmann::json parse_json(std::string_view text, std::string_view what, ShapePass* first_pass = nullptr);
 
 /// `text` with every byte outside printable ASCII written as \xHH: safe to put into a message
 /// that is itself written as JSON (an error quoting invalid UTF-8 must not make the answer
