@@ -9,6 +9,7 @@ add_executable(regrasp
   regrasp/check_command.cpp
   regrasp/conformance_command.cpp
   regrasp/explain_command.cpp
+  regrasp/ordered_answers.cpp
   regrasp/query_lines.cpp
   regrasp/graph_command.cpp
   regrasp/graph_options.cpp

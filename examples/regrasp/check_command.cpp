@@ -1,6 +1,8 @@
 // `regrasp check`: the oracle. One JSON query per line in, one JSON answer per line out.
 // Every line is answered, in order, and each answer is written out before the next line is
-// read, so that a later failure (or a kill) never loses an answer already given.
+// read, so that a later failure (or a kill) never loses an answer already given; with
+// --threads N, lines are read ahead and answered by N oracles, each answer written as soon as it
+// and every one before it are done (ordered_answers.hpp).
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "query_lines.hpp"
@@ -13,6 +15,7 @@ int check_command(int argc, char** argv) {
   add_backend_options(options);
   add_line_options(options);
   add_oracle_limit_options(options);
+  add_thread_option(options);
   // clang-format off
   options.add_options()
     ("sd", po::value<std::string>()->default_value("0.1"), "sampled backend: largest sample distance of motions (move queries, regrasps among obstacles)");
@@ -46,9 +49,14 @@ int check_command(int argc, char** argv) {
   const auto backend = backend_from_options(*vm);
   const double sd = parse_finite((*vm)["sd"].as<std::string>(), "--sd");
   if (!(sd > 0)) throw UsageError("--sd: must be a positive finite number");
-  Oracle oracle(*backend, sd, oracle_limits(*vm));
-  return answer_lines(*vm,
-                      [&](std::string_view line, std::int64_t number) { return oracle.answer_line(line, number); });
+  const int threads = line_threads(*vm);
+  OracleLimits limits = oracle_limits(*vm);
+  // Each worker keeps problems in an oracle of its own, with its share of --cache-bytes.
+  limits.cache_bytes /= static_cast<std::size_t>(threads);
+  return answer_lines_in_threads(*vm, threads, [&]() -> LineResponder {
+    auto oracle = std::make_shared<Oracle>(*backend, sd, limits);
+    return [oracle](std::string_view line, std::int64_t number) { return oracle->answer_line(line, number); };
+  });
 }
 
 }  // namespace regrasp::cli

@@ -9,6 +9,10 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <thread>
+
+#include "ordered_answers.hpp"
 
 namespace regrasp::cli {
 namespace {
@@ -108,7 +112,12 @@ int answer_lines(const po::variables_map& vm, const LineResponder& respond) {
   return answer_lines(vm, vm["input"].as<std::string>(), respond);
 }
 
-int answer_lines(const po::variables_map& vm, const std::string& input, const LineResponder& respond) {
+namespace {
+
+// Calls `line(text, number, error)` for each non-blank line of --input or `input`, in order;
+// `error` is the message of a line too long to keep.
+void for_each_line(const po::variables_map& vm, const std::string& input,
+                   const std::function<void(std::string&, std::int64_t, std::optional<std::string>)>& line) {
   const std::int64_t max_line = vm["max-line-bytes"].as<std::int64_t>();
   if (max_line < 1) throw UsageError("--max-line-bytes: must be at least 1, got " + std::to_string(max_line));
   OpenFile file;
@@ -123,21 +132,52 @@ int answer_lines(const po::variables_map& vm, const std::string& input, const Li
     if (S_ISDIR(st.st_mode)) throw UsageError("cannot read the standard input: it is a directory");
   }
   LineSource in(input == "-" ? STDIN_FILENO : file.fd, name);
-  int status = kExitOk;
-  std::string line;
+  std::string text;
   std::int64_t number = 0;
   bool too_long = false;
-  while (in.next(line, static_cast<std::size_t>(max_line), too_long)) {
+  while (in.next(text, static_cast<std::size_t>(max_line), too_long)) {
     ++number;
-    if (!too_long && blank(line)) continue;
-    const LineAnswer answer =
-        too_long ? line_error(number, "longer than " + std::to_string(max_line) + " bytes (--max-line-bytes)")
-                 : respond(line, number);
+    if (!too_long && blank(text)) continue;
+    line(text, number,
+         too_long ? std::optional<std::string>("longer than " + std::to_string(max_line) + " bytes (--max-line-bytes)")
+                  : std::nullopt);
+  }
+}
+
+}  // namespace
+
+int answer_lines(const po::variables_map& vm, const std::string& input, const LineResponder& respond) {
+  int status = kExitOk;
+  for_each_line(vm, input, [&](std::string& text, std::int64_t number, std::optional<std::string> error) {
+    const LineAnswer answer = error ? line_error(number, *error) : respond(text, number);
     if (answer.error) status = kExitInvalidInput;
     std::cout << answer.text << '\n' << std::flush;
     if (!std::cout) throw UsageError("cannot write the answers: " + std::string(std::strerror(errno)));
-  }
+  });
   return status;
+}
+
+void add_thread_option(po::options_description& options) {
+  // clang-format off
+  options.add_options()
+    ("threads", po::value<int>()->default_value(1), "worker threads answering lines (0: all cores); answers stay in input order, each flushed once it and all before it are done; more than 1 reads ahead");
+  // clang-format on
+}
+
+int line_threads(const po::variables_map& vm) {
+  const int threads = thread_count_option(vm);
+  return threads == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;
+}
+
+int answer_lines_in_threads(const po::variables_map& vm, int threads, const ResponderFactory& make_responder) {
+  if (threads <= 1) return answer_lines(vm, make_responder());
+  // Lines read ahead: enough to keep every worker busy while one slow line holds up the writing.
+  OrderedAnswers answers(threads, make_responder, std::cout, std::size_t{64} * static_cast<std::size_t>(threads));
+  for_each_line(vm, vm["input"].as<std::string>(),
+                [&](std::string& text, std::int64_t number, std::optional<std::string> error) {
+                  answers.add(std::move(text), number, std::move(error));
+                });
+  return answers.finish();
 }
 
 }  // namespace regrasp::cli

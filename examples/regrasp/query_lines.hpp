@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "cli_common.hpp"
+#include "ordered_answers.hpp"
 #include "regrasp/io/json_lines.hpp"
 #include "regrasp/io/oracle.hpp"
 
@@ -23,9 +24,6 @@ void add_max_line_option(po::options_description& options);
 void add_oracle_limit_options(po::options_description& options);
 OracleLimits oracle_limits(const po::variables_map& vm);
 
-/// What a line is answered with: answer_json_line (json_lines.hpp) with the command's responder.
-using LineResponder = std::function<LineAnswer(std::string_view line, std::int64_t number)>;
-
 /// Reads the lines of `input` ('-': stdin), at most --max-line-bytes each, and writes
 /// respond(line, number) for each non-blank one (a longer line is that line's error). Exit
 /// status: 0 every line answered, 1 some line was an error; UsageError for unreadable input or
@@ -33,5 +31,14 @@ using LineResponder = std::function<LineAnswer(std::string_view line, std::int64
 int answer_lines(const po::variables_map& vm, const std::string& input, const LineResponder& respond);
 /// The same with the input of --input.
 int answer_lines(const po::variables_map& vm, const LineResponder& respond);
+
+/// --threads for a command answering lines: 1 (the default) answers each line before reading the
+/// next; more answer in worker threads (OrderedAnswers, ordered_answers.hpp), in input order.
+void add_thread_option(po::options_description& options);
+/// --threads's count, 0 read as the machine's cores.
+int line_threads(const po::variables_map& vm);
+/// answer_lines with the input of --input in `threads` workers, each responding with a
+/// responder of its own from make_responder (made in its thread).
+int answer_lines_in_threads(const po::variables_map& vm, int threads, const ResponderFactory& make_responder);
 
 }  // namespace regrasp::cli

@@ -1,5 +1,7 @@
 // End-to-end: `regrasp check`, the oracle — one answer per line, in order, errors named.
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -572,6 +574,101 @@ TEST(CheckCommand, TheGraspQualityIsOptIn) {
   const auto sampled = run_regrasp("check --backend sampled", line(g + R"(,"quality":true)"));
   EXPECT_EQ(sampled.status, 1);
   EXPECT_NE(sampled.out.find("quality: the sampled backend does not certify"), std::string::npos) << sampled.out;
+}
+
+// `check --threads N` (docs/cli.md, "Answering in threads"): the answers of one thread, in the
+// same order, whatever the count — errors, skipped blank lines and over-long lines included —
+// with a slow line first, so that later lines are done before it.
+TEST(CheckCommand, ThreadsAnswerInInputOrderAsOneThreadDoes) {
+  std::string input = line(
+      R"("id":"slow","polygon":"P1","radius":{"factor":25},"query":"regrasp","method":"sequential","from":[0.1,0.3,0.5,0.7],"to":[0.12,0.32,0.52,0.72],"quality":true)");
+  for (int k = 0; k < 12; ++k) input += mixed_input();
+  input += line(R"("id":"long","polygon":")" + std::string(3000, 'x') + R"(")");
+  input += mixed_input();
+  const auto one = run_regrasp("check --max-line-bytes 2000", input);
+  EXPECT_EQ(one.status, 1) << one.err;
+  ASSERT_EQ(one.lines().size(), 1 + 13 * 16 + 1u) << one.err;
+  EXPECT_NE(one.out.find("longer than 2000 bytes (--max-line-bytes)"), std::string::npos);
+  for (const char* threads : {"2", "3", "8", "0"}) {
+    const auto many = run_regrasp(std::string("check --max-line-bytes 2000 --threads ") + threads, input);
+    EXPECT_EQ(many.status, 1) << threads << many.err;
+    EXPECT_EQ(many.out, one.out) << "--threads " << threads;
+  }
+  const auto good =
+      run_regrasp("check --threads 2",
+                  line(R"("id":"g","polygon":"P1","radius":{"factor":25},"query":"grasp","grasp":[0.1,0.3,0.6,0.8])"));
+  EXPECT_EQ(good.status, 0) << good.err;
+  EXPECT_EQ(good.lines().size(), 1u);
+  for (const char* bad : {"-1", "1025", "two"}) {
+    const auto refused = run_regrasp(std::string("check --threads ") + bad, "");
+    EXPECT_EQ(refused.status, 2) << bad;
+    EXPECT_NE(refused.err.find("--threads"), std::string::npos) << refused.err;
+  }
+}
+
+// The program as a coprocess: a line written to its input, and its answer read back before the
+// next line is written (a client that waits for each answer must not wait forever).
+class Coprocess {
+ public:
+  explicit Coprocess(const std::vector<std::string>& args) {
+    int in[2], out[2];
+    if (::pipe(in) != 0 || ::pipe(out) != 0) throw std::runtime_error("pipe");
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::dup2(in[0], STDIN_FILENO), ::dup2(out[1], STDOUT_FILENO);
+      ::close(in[0]), ::close(in[1]), ::close(out[0]), ::close(out[1]);
+      std::vector<char*> argv{const_cast<char*>(REGRASP_PROGRAM)};
+      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      ::execv(REGRASP_PROGRAM, argv.data());
+      ::_exit(127);
+    }
+    ::close(in[0]), ::close(out[1]);
+    to_ = in[1], from_ = out[0];
+  }
+  ~Coprocess() {
+    if (to_ >= 0) ::close(to_);
+    ::close(from_);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+  }
+  void write_line(const std::string& text) {
+    const std::string l = text + "\n";
+    ASSERT_EQ(::write(to_, l.data(), l.size()), static_cast<ssize_t>(l.size()));
+  }
+  // The next answer line, or "" if none comes within a minute.
+  std::string read_line() {
+    std::string l;
+    for (char c = 0;;) {
+      pollfd p{from_, POLLIN, 0};
+      if (::poll(&p, 1, 60000) != 1 || ::read(from_, &c, 1) != 1) return "";
+      if (c == '\n') return l;
+      l += c;
+    }
+  }
+  void close_input() {
+    ::close(to_);
+    to_ = -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int to_ = -1, from_ = -1;
+};
+
+TEST(CheckCommand, EachAnswerIsWrittenBeforeMoreInputComesInAnyThreadCount) {
+  for (const char* threads : {"1", "3"}) {
+    Coprocess check({"check", "--threads", threads});
+    for (int k = 0; k < 3; ++k) {
+      check.write_line(R"({"id":")" + std::to_string(k) +
+                       R"(","polygon":"P1","radius":{"factor":25},"query":"grasp","grasp":[0.1,0.3,0.6,0.8]})");
+      const std::string answer = check.read_line();
+      ASSERT_FALSE(answer.empty()) << "no answer to line " << k + 1 << " with --threads " << threads;
+      EXPECT_EQ(json::parse(answer)["id"], std::to_string(k));
+    }
+    check.close_input();
+    EXPECT_EQ(check.read_line(), "");
+  }
 }
 
 TEST(CheckCommand, UsageErrorsAndUnreadableInputExitWith2) {
