@@ -101,13 +101,32 @@ TEST(PlainJson, ReadsEveryDoubleAsStrtodDoes) {
 
 TEST(PlainJson, DeclinesWhatOnlyTheStrictPassesMayName) {
   const std::string deep = std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']');
-  for (const std::string& text :
-       {std::string(""), std::string(" "), std::string("{\"a\":1,\"a\":2}"), std::string("\"a\\nb\""),
-        std::string("\"\xc3\xa9\""), std::string("\"\x01\""), std::string("[1,]"), std::string("{\"a\":1,}"),
-        std::string("01"), std::string("1."), std::string(".5"), std::string("+1"), std::string("1e"),
-        std::string("-"), std::string("1e400"), std::string("1234567890123456789"), std::string("[1] x"),
-        std::string("[1]\0", 4), std::string("\xef\xbb\xbf[1]"), std::string("/*c*/1"), std::string("tru"),
-        std::string("nul"), std::string("{\"a\" 1}"), std::string("[1 2]"), std::string("{1:2}"), deep})
+  for (const std::string& text : {std::string(""),
+                                  std::string(" "),
+                                  std::string("{\"a\":1,\"a\":2}"),
+                                  std::string("\"a\\nb\""),
+                                  std::string("\"\xc3\xa9\""),
+                                  std::string("\"\x01\""),
+                                  std::string("[1,]"),
+                                  std::string("{\"a\":1,}"),
+                                  std::string("01"),
+                                  std::string("1."),
+                                  std::string(".5"),
+                                  std::string("+1"),
+                                  std::string("1e"),
+                                  std::string("-"),
+                                  std::string("1e400"),
+                                  std::string("1234567890123456789"),
+                                  std::string("[1] x"),
+                                  std::string("[1]\0", 4),
+                                  std::string("\xef\xbb\xbf[1]"),
+                                  std::string("/*c*/1"),
+                                  std::string("tru"),
+                                  std::string("nul"),
+                                  std::string("{\"a\" 1}"),
+                                  std::string("[1 2]"),
+                                  std::string("{1:2}"),
+                                  deep})
     EXPECT_FALSE(read_plain_json(text)) << text;
   const std::string deepest = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
   EXPECT_TRUE(read_plain_json(deepest));
