@@ -478,40 +478,80 @@ void BM_CheckConformanceCases(benchmark::State& state) {
 }
 BENCHMARK(BM_CheckConformanceCases)->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond);
 
-void BM_CheckRegraspLines100k(benchmark::State& state) {
-  static const std::array<std::vector<std::string>, 2> lines = [] {
-    std::array<std::vector<std::string>, 2> out;
-    const std::vector<std::string> names{"P1", "P2", "P3", "P4"};
-    for (int kind = 0; kind < 2; ++kind) {
-      Rng rng(static_cast<std::uint64_t>(11 + kind));
+// The 10^5 regrasp lines of BM_CheckRegraspLines100k, for each kind (0: between random
+// parameters, 1: between valid grasps), and each line's polygon, method and ends.
+struct RegraspLines {
+  std::vector<std::string> text;
+  struct Query {
+    std::size_t polygon;
+    Method method;
+    Grasp from, to;
+  };
+  std::vector<Query> query;
+};
+const std::vector<std::string> kLinePolygons{"P1", "P2", "P3", "P4"};
+const RegraspLines& regrasp_lines(std::int64_t kind) {
+  static const std::array<RegraspLines, 2> lines = [] {
+    std::array<RegraspLines, 2> out;
+    for (int k = 0; k < 2; ++k) {
+      Rng rng(static_cast<std::uint64_t>(11 + k));
       std::vector<std::vector<Grasp>> valid;
-      for (const std::string& name : names) {
+      for (const std::string& name : kLinePolygons) {
         const Problem p(*builtin_polygon(name), FingerRadius::relative(Rational(25)));
         valid.push_back(generate_valid_grasps(sampled::SampledChecker(p, 0.95), 64, rng, 1000000).grasps);
       }
-      for (int k = 0; k < 100000; ++k) {
-        const std::size_t polygon = static_cast<std::size_t>(k) % names.size();
+      for (int n = 0; n < 100000; ++n) {
+        const std::size_t polygon = static_cast<std::size_t>(n) % kLinePolygons.size();
         const auto pick = [&] {
           const auto& v = valid[polygon];
-          return kind == 0 ? random_grasp(rng)
-                           : v[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(v.size())) % v.size()];
+          return k == 0 ? random_grasp(rng)
+                        : v[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(v.size())) % v.size()];
         };
         const Grasp a = pick(), b = pick();
-        const nlohmann::json q{{"id", std::to_string(k)},
+        const Method method = n % 2 == 0 ? Method::parallel : Method::sequential;
+        const nlohmann::json q{{"id", std::to_string(n)},
                                {"query", "regrasp"},
-                               {"polygon", names[polygon]},
+                               {"polygon", kLinePolygons[polygon]},
                                {"radius", {{"factor", 25}}},
-                               {"method", k % 2 == 0 ? "parallel" : "sequential"},
+                               {"method", to_string(method)},
                                {"from", parameter_values(a)},
                                {"to", parameter_values(b)}};
-        out[static_cast<std::size_t>(kind)].push_back(q.dump());
+        out[static_cast<std::size_t>(k)].text.push_back(q.dump());
+        out[static_cast<std::size_t>(k)].query.push_back({polygon, method, a, b});
       }
     }
     return out;
   }();
-  answer_lines(state, lines[static_cast<std::size_t>(state.range(1))]);
+  return lines[static_cast<std::size_t>(kind)];
 }
+
+void BM_CheckRegraspLines100k(benchmark::State& state) { answer_lines(state, regrasp_lines(state.range(1)).text); }
 BENCHMARK(BM_CheckRegraspLines100k)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The decisions alone of BM_CheckRegraspLines100k's lines, each polygon's checker bound once:
+// what a line costs beyond this is reading the query, making its motion and writing the answer.
+void BM_DecideRegraspLines100k(benchmark::State& state) {
+  const RegraspLines& lines = regrasp_lines(state.range(1));
+  std::vector<Problem> problems;
+  for (const std::string& name : kLinePolygons)
+    problems.emplace_back(*builtin_polygon(name), FingerRadius::relative(Rational(25)));
+  std::vector<std::unique_ptr<Checker>> checkers;
+  for (const Problem& p : problems) checkers.push_back(backend(state.range(0), p));
+  std::vector<RegraspMotion> motions;
+  for (const RegraspLines::Query& q : lines.query)
+    motions.push_back(RegraspMotion::make(q.from, q.to, {0, 1, 2, 3}, Interpolation::shortest));
+  name_backend(state);
+  for (auto _ : state)
+    for (std::size_t n = 0; n < motions.size(); ++n) {
+      const Checker& checker = *checkers[lines.query[n].polygon];
+      if (lines.query[n].method == Method::parallel)
+        benchmark::DoNotOptimize(checker.check_parallel(motions[n]));
+      else
+        benchmark::DoNotOptimize(checker.check_all_orders(motions[n]));
+    }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(motions.size()));
+}
+BENCHMARK(BM_DecideRegraspLines100k)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace regrasp
