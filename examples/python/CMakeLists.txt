@@ -21,7 +21,7 @@ if(NOT Python_FOUND OR NOT pybind11_FOUND)
 endif()
 set(package_dir ${CMAKE_BINARY_DIR}/python/regrasp)
 # NO_EXTRAS: no link-time optimisation (a long serial link step) and no stripping.
-pybind11_add_module(_regrasp NO_EXTRAS regrasp_module.cpp)
+pybind11_add_module(_regrasp NO_EXTRAS regrasp_module.cpp python_values.cpp)
 target_link_libraries(_regrasp PRIVATE regrasp::core regrasp::sampled regrasp::exact regrasp::experiments regrasp_options)
 set_target_properties(_regrasp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 # The package's Python files beside the module, copied at every build.

@@ -12,6 +12,7 @@
 #include <string>
 #include <tuple>
 
+#include "python_values.hpp"
 #include "regrasp/exact/allocation_failures.hpp"
 #include "regrasp/io/graph_report.hpp"
 #include "regrasp/io/json_input.hpp"
@@ -93,20 +94,61 @@ void python_poll() {
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
 }
 
-// A query given as JSON text, its answer as JSON text.
-std::string respond(const std::string& query, const std::string& backend, double overlap, double sd, bool explain) {
-  const InterruptScope interruptible(python_poll);
+// f(), the memory reserve taken back when it runs out of memory: unwound (pybind11 raises
+// MemoryError), the reserve for the next failure comes back.
+template <class F>
+auto restoring_reserve(F&& f) {
   try {
-    const json q = parse_json(query, "query");
-    Oracle& o = oracles().get(backend, overlap, sd);
-    std::string answer = (explain ? o.explain(q) : o.answer(q)).dump();
-    oracles().trim();
-    return answer;
+    return f();
   } catch (const std::bad_alloc&) {
-    // Unwound (pybind11 raises MemoryError): the reserve for the next failure comes back.
     restore_memory_reserve();
     throw;
   }
+}
+
+// One query's answer by the oracle of (backend, overlap, sd), or its explanation.
+json respond_json(const json& query, const std::string& backend, double overlap, double sd, bool explain) {
+  Oracle& o = oracles().get(backend, overlap, sd);
+  json answer = explain ? o.explain(query) : o.answer(query);
+  oracles().trim();
+  return answer;
+}
+
+// A query given as JSON text, its answer as JSON text.
+std::string respond(const std::string& query, const std::string& backend, double overlap, double sd, bool explain) {
+  const InterruptScope interruptible(python_poll);
+  return restoring_reserve(
+      [&] { return respond_json(parse_json(query, "query"), backend, overlap, sd, explain).dump(); });
+}
+
+// A query given as Python objects, its answer as Python objects; None when the query is not
+// plain (python_values.hpp), which the package then sends as JSON text.
+py::object respond_objects(py::handle query, const std::string& backend, double overlap, double sd, bool explain) {
+  const InterruptScope interruptible(python_poll);
+  return restoring_reserve([&] {
+    std::optional<json> q = plain_json_of(query);
+    return q ? python_of(respond_json(*q, backend, overlap, sd, explain)) : py::object(py::none());
+  });
+}
+
+// The answers of queries[start:] up to the first that is not plain (which the package answers
+// through the text, then asks for the rest): a refused query is InputError("queries[k]: …").
+py::list respond_many(const py::list& queries, std::size_t start, const std::string& backend, double overlap,
+                      double sd) {
+  const InterruptScope interruptible(python_poll);
+  return restoring_reserve([&] {
+    py::list answers;
+    for (std::size_t k = start; k < queries.size(); ++k) {
+      std::optional<json> q = plain_json_of(queries[k]);
+      if (!q) break;
+      try {
+        answers.append(python_of(respond_json(*q, backend, overlap, sd, false)));
+      } catch (const InputError& e) {
+        throw InputError("queries[" + std::to_string(k) + "]: " + e.what());
+      }
+    }
+    return answers;
+  });
 }
 
 std::string grasp_graph(const std::string& polygon, const std::string& radius, int grasps, std::uint64_t seed,
@@ -196,6 +238,20 @@ PYBIND11_MODULE(_regrasp, m) {
         return regrasp::respond(q, backend, overlap, sd, false);
       },
       py::arg("query"), py::arg("backend") = "exact", py::arg("overlap") = 0.95, py::arg("sd") = 0.1);
+  m.def(
+      "answer_object",
+      [](py::handle q, const std::string& backend, double overlap, double sd) {
+        return regrasp::respond_objects(q, backend, overlap, sd, false);
+      },
+      py::arg("query"), py::arg("backend") = "exact", py::arg("overlap") = 0.95, py::arg("sd") = 0.1);
+  m.def(
+      "explain_object",
+      [](py::handle q, const std::string& backend, double overlap) {
+        return regrasp::respond_objects(q, backend, overlap, 0.1, true);
+      },
+      py::arg("query"), py::arg("backend") = "exact", py::arg("overlap") = 0.95);
+  m.def("answer_many", &regrasp::respond_many, py::arg("queries"), py::arg("start"), py::arg("backend") = "exact",
+        py::arg("overlap") = 0.95, py::arg("sd") = 0.1);
   m.def(
       "explain",
       [](const std::string& q, const std::string& backend, double overlap) {

@@ -509,12 +509,9 @@ const RegraspLines& regrasp_lines(std::int64_t kind) {
         };
         const Grasp a = pick(), b = pick();
         const Method method = n % 2 == 0 ? Method::parallel : Method::sequential;
-        const nlohmann::json q{{"id", std::to_string(n)},
-                               {"query", "regrasp"},
-                               {"polygon", kLinePolygons[polygon]},
-                               {"radius", {{"factor", 25}}},
-                               {"method", to_string(method)},
-                               {"from", parameter_values(a)},
+        const nlohmann::json q{{"id", std::to_string(n)},           {"query", "regrasp"},
+                               {"polygon", kLinePolygons[polygon]}, {"radius", {{"factor", 25}}},
+                               {"method", to_string(method)},       {"from", parameter_values(a)},
                                {"to", parameter_values(b)}};
         out[static_cast<std::size_t>(k)].text.push_back(q.dump());
         out[static_cast<std::size_t>(k)].query.push_back({polygon, method, a, b});

@@ -1,8 +1,10 @@
 """The Python module against the program: the same answers, field for field, the same errors,
 and the graph and grasp sampling it shares with `regrasp graph` (docs/python.md)."""
 
+import functools
 import json
 import os
+import pathlib
 import subprocess
 from fractions import Fraction
 
@@ -115,3 +117,77 @@ def test_a_query_of_jsons_own_types_is_sent_as_the_walk_would_send_it():
         regrasp._dumps({"grasp": [0.1, float("inf")]})
     with pytest.raises(regrasp.InputTypeError, match=r"grasp\[0\]: bytes is not a JSON value"):
         regrasp._dumps({"grasp": [b"x"]})
+
+
+def _text_path(query, backend="exact"):
+    # The answer through JSON text, as check sent every query before it sent plain ones as objects.
+    try:
+        return json.loads(regrasp._regrasp.answer(regrasp._dumps(query), backend, 0.95, 0.1))
+    except regrasp.InputError as e:
+        return ("error", str(e))
+
+
+def _object_path(query, backend="exact"):
+    try:
+        return regrasp.check(query, backend=backend)
+    except regrasp.InputError as e:
+        return ("error", str(e))
+
+
+def _taken_as_objects(query):
+    # answer_object declines (None) a query it cannot carry before it answers or refuses it.
+    try:
+        return regrasp._regrasp.answer_object(query, "exact", 0.95, 0.1) is not None
+    except regrasp.InputError:
+        return True
+
+
+CASES = sorted((pathlib.Path(__file__).resolve().parents[2] / "tests" / "data" / "conformance").glob("**/*cases.jsonl"))
+
+
+def test_a_plain_query_sent_as_objects_is_answered_as_its_text_is():
+    # Every conformance query (grasps, regrasps, moves, among obstacles, exact contacts), both backends.
+    queries = [json.loads(line) for path in CASES for line in path.read_text().splitlines() if line.strip()]
+    assert len(queries) > 100
+    for backend in ("exact", "sampled"):
+        for q in queries:
+            assert regrasp._regrasp.answer_object(q, backend, 0.95, 0.1) is not None
+            assert _object_path(q, backend) == _text_path(q, backend), q
+
+
+def test_what_objects_cannot_carry_as_the_text_does_goes_as_text():
+    grasp = {"query": "grasp", "polygon": "P1", "radius": {"factor": 25}}
+    declined = [
+        dict(grasp, grasp=[0.1, float("nan"), 0.5, 0.7]),  # the walk's message
+        dict(grasp, grasp=[2**70, 0.3, 0.5, 0.7]),  # beyond 64 bits: the text reads a double
+        dict(grasp, grasp=[Fraction(1, 10), 0.3, 0.5, 0.7]),
+        {**grasp, 1: "an int key, written as \"1\""},
+        dict(grasp, id="\ud800"),  # a lone surrogate
+        dict(grasp, nested=functools.reduce(lambda inner, _: [inner], range(70), [])),  # deeper than 64
+    ]
+    for q in declined:
+        assert not _taken_as_objects(q), q
+    for q in declined:
+        assert _object_path(q) == _text_path(q)
+    # What json writes as it is: bools (not ints), None, tuples, big unsigned and negative ints, -0.0.
+    carried = [dict(grasp, grasp=(True, None, 0.5, 0.7)), dict(grasp, grasp=[2**64 - 1, -(2**63), -0.0, 0.7]),
+               dict(grasp, grasp=[0.1, 0.3, 0.5, 0.7], id="é ✓"), dict(grasp, grasp=[0, 0.3, "1/2", 0.7])]
+    for q in carried:
+        assert _taken_as_objects(q), q
+        assert _object_path(q) == _text_path(q)
+
+
+def test_check_many_answers_as_check_does_and_names_the_query_it_refuses():
+    q = {"query": "regrasp", "polygon": "P1", "radius": {"factor": 75}, "method": "parallel",
+         "from": [0.03, 0.30, 0.52, 0.74], "to": [0.05, 0.32, 0.535, 0.76]}
+    fraction = dict(q, id="f", **{"from": [Fraction(3, 100), 0.3, 0.52, 0.74]})
+    batch = [q, fraction, dict(q, method="sequential"), q]
+    assert regrasp.check_many(batch) == [regrasp.check(one) for one in batch]
+    assert regrasp.check_many(iter(batch), backend="sampled") == [regrasp.check(one, "sampled") for one in batch]
+    assert regrasp.check_many([]) == []
+    with pytest.raises(regrasp.InputError, match=r"^queries\[2\]: missing field \"radius\""):
+        regrasp.check_many([q, q, {"query": "grasp", "polygon": "P1"}, q])
+    with pytest.raises(regrasp.InputError, match=r"^queries\[1\]: grasp: expected an array of four"):
+        regrasp.check_many([q, {"query": "grasp", "polygon": "P1", "radius": 0.1, "grasp": [Fraction(1, 2)]}])
+    with pytest.raises(regrasp.InputTypeError, match=r"^queries\[0\]: grasp\[0\]: bytes is not a JSON value"):
+        regrasp.check_many([{"query": "grasp", "grasp": [b"x"]}])

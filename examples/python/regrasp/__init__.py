@@ -46,6 +46,7 @@ __all__ = [
     "InternalError",
     "__version__",
     "check",
+    "check_many",
     "explain",
     "check_grasp",
     "check_regrasp",
@@ -95,7 +96,29 @@ def _dumps(value, where=""):
 
 def check(query, backend="exact", overlap=0.95, sd=0.1):
     """The answer to one query (a dict with the fields of a ``check`` line)."""
-    return _json.loads(_regrasp.answer(_dumps(query), backend, overlap, sd))
+    # A query of plain Python values goes to the oracle as objects; one holding numpy values,
+    # Fractions or anything the module declines goes as the JSON text json.dumps makes of it.
+    answer = _regrasp.answer_object(query, backend, overlap, sd)
+    if answer is None:
+        answer = _json.loads(_regrasp.answer(_dumps(query), backend, overlap, sd))
+    return answer
+
+
+def check_many(queries, backend="exact", overlap=0.95, sd=0.1):
+    """The answers to a list of queries, in order, as ``[check(q) for q in queries]`` gives them
+    but without a Python call between them: a query the oracle refuses raises
+    :class:`InputError` naming its index (``"queries[3]: ..."``), and nothing is returned."""
+    queries = list(queries)
+    answers = []
+    while len(answers) < len(queries):
+        answers.extend(_regrasp.answer_many(queries, len(answers), backend, overlap, sd))
+        if len(answers) < len(queries):  # not plain: the JSON text
+            k = len(answers)
+            try:
+                answers.append(check(queries[k], backend, overlap, sd))
+            except InputError as e:
+                raise type(e)(f"queries[{k}]: {e}") from e
+    return answers
 
 
 def explain(query, backend="exact", overlap=0.95):
@@ -103,7 +126,10 @@ def explain(query, backend="exact", overlap=0.95):
     the exact backend, as certified enclosures. A regrasp query gives ``"t"`` (and ``"stage"``
     for a sequential regrasp in an ``"order"``); without it, an invalid regrasp is explained at
     its witness's instant (a conformance scorecard's line as it is), a valid one refused."""
-    return _json.loads(_regrasp.explain(_dumps(query), backend, overlap))
+    answer = _regrasp.explain_object(query, backend, overlap)
+    if answer is None:
+        answer = _json.loads(_regrasp.explain(_dumps(query), backend, overlap))
+    return answer
 
 
 def check_grasp(polygon, radius, grasp, backend="exact", overlap=0.95, quality=False):

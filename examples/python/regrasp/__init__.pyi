@@ -1,6 +1,6 @@
 # The types of the regrasp package's functions (docs/python.md, "Types"); the answers' and
 # arguments' types are regrasp.answers's, at run time too.
-from typing import Any, Literal, Sequence
+from typing import Any, Iterable, Literal, Sequence
 
 __version__: str
 
@@ -60,6 +60,9 @@ from .answers import (
 )
 
 def check(query: Query, backend: Backend = ..., overlap: float = ..., sd: float = ...) -> Answer: ...
+def check_many(
+    queries: Iterable[Query], backend: Backend = ..., overlap: float = ..., sd: float = ...
+) -> list[Answer]: ...
 def explain(query: Query, backend: Backend = ..., overlap: float = ...) -> Explanation: ...
 def check_grasp(
     polygon: Polygon, radius: Radius, grasp: Grasp, backend: Backend = ..., overlap: float = ..., quality: bool = ...
