@@ -23,9 +23,13 @@ void add_contact_wrenches(json& out, const ContactWrenches& w) {
 }  // namespace
 
 json witness_to_json(const Witness& w) {
-  const std::string t_exact =
+  std::string t_exact =
       w.sample ? std::to_string((*w.sample)[0]) + "/" + std::to_string((*w.sample)[1]) : to_string(w.t_exact);
-  json out{{"stage", w.stage}, {"t", w.t}, {"t_exact", t_exact}, {"reason", to_string(w.reason)}};
+  json out = json::object();
+  out["stage"] = w.stage;
+  out["t"] = w.t;
+  out["t_exact"] = std::move(t_exact);
+  out["reason"] = to_string(w.reason);
   if (w.reason != FailureReason::form_closure)
     out["fingers"] = w.fingers;
   else if (!w.wrenches.many())
@@ -52,20 +56,29 @@ json witness_to_json(const Witness& w) {
 json certificate_to_json(const Certificate& c) {
   json stages = json::array();
   for (const CertifiedStage& s : c.stages) {
+    // Built field by field and moved in: nlohmann's initializer lists copy every value.
     json ranges = json::array();
+    const auto range = [&](std::string lo, std::string hi) {
+      json r = json::array();
+      r.push_back(std::move(lo));
+      r.push_back(std::move(hi));
+      ranges.push_back(std::move(r));
+    };
     if (!s.exact_ranges.empty())
-      for (const auto& r : s.exact_ranges) ranges.push_back({to_string(r[0]), to_string(r[1])});
+      for (const auto& r : s.exact_ranges) range(to_string(r[0]), to_string(r[1]));
     else
-      for (const auto& r : s.ranges) ranges.push_back({to_string(Rational(r[0])), to_string(Rational(r[1]))});
-    json stage{{"stage", s.stage},
-               {"cofactor_sign", s.cofactor_sign},
-               {"distances", "above 2r"},
-               {"precision", s.precision},
-               {"ranges", ranges}};
+      for (const auto& r : s.ranges) range(to_string(Rational(r[0])), to_string(Rational(r[1])));
+    json stage = json::object();
+    stage["stage"] = s.stage;
+    stage["cofactor_sign"] = s.cofactor_sign;
+    stage["distances"] = "above 2r";
+    stage["precision"] = s.precision;
+    stage["ranges"] = std::move(ranges);
     if (s.across_notch) stage["across_notch"] = true;
     stages.push_back(std::move(stage));
   }
-  json out{{"stages", stages}};
+  json out = json::object();
+  out["stages"] = std::move(stages);
   if (c.order) out["order"] = *c.order;
   return out;
 }
