@@ -1,7 +1,7 @@
 # regrasp::exact — certified decisions (docs/model.md §8): Arb ball arithmetic at rising precision.
 find_package(CGAL 5.5 REQUIRED)
 add_library(regrasp_exact src/allocation_failures.cpp src/ball.cpp src/certified_boundary.cpp src/certified_collision.cpp
-  src/algebraic_separation.cpp src/certified_motion.cpp src/motion_advancement.cpp src/swept_rotation.cpp src/contact_placement.cpp src/contact_regrasp.cpp src/exact_checker.cpp src/grasp_decision.cpp src/interval_filter.cpp src/motion_ends.cpp src/order_sweeps.cpp src/parallel_touch.cpp src/stage_conditions.cpp src/stage_search.cpp
+  src/algebraic_separation.cpp src/certified_motion.cpp src/motion_advancement.cpp src/swept_rotation.cpp src/contact_placement.cpp src/contact_regrasp.cpp src/exact_checker.cpp src/grasp_decision.cpp src/interval_filter.cpp src/static_grasp_filter.cpp src/motion_ends.cpp src/order_sweeps.cpp src/parallel_touch.cpp src/stage_conditions.cpp src/stage_search.cpp
   src/certified_locus.cpp src/certified_span.cpp src/locus_junction.cpp src/locus_route_check.cpp src/notch_crossing.cpp src/notch_route_stage.cpp src/notch_state.cpp src/rational_polynomial.cpp src/state_enclosure.cpp
   src/epsilon_bounds.cpp src/grasp_quality.cpp src/state_contacts.cpp)
 add_library(regrasp::exact ALIAS regrasp_exact)

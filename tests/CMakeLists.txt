@@ -48,6 +48,7 @@ add_executable(regrasp_unit_tests
   unit/exact/piece_rules_test.cpp
   unit/exact/rational_polynomial_test.cpp
   unit/exact/span_index_test.cpp
+  unit/exact/static_grasp_filter_test.cpp
   unit/experiments/backend_by_name_test.cpp
   unit/experiments/conclusion_thresholds_test.cpp
   unit/experiments/conformance_kit_test.cpp

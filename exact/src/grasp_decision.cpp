@@ -104,7 +104,14 @@ GraspAnswer ExactChecker::check_grasp(const Grasp& grasp) const {
                                 {grasp[0].parameter().exact, grasp[1].parameter().exact, grasp[2].parameter().exact,
                                  grasp[3].parameter().exact},
                                 options_);
-  // The filter first (most grasps are settled in double intervals), balls for the rest.
+  // The static filter first (plain double with a proved bound, proofs/static_grasp_filter.md),
+  // then double intervals, balls for the rest: most grasps are settled by the first.
+  if (Signs quick; shared->static_grasp().signs(parameter_values(grasp), quick)) {
+    bool settled = false;
+    int open = -1;
+    GraspAnswer a = grasp_answer(quick, settled, open);
+    if (settled) return a;
+  }
   IntervalBoundary::Instant filtered;
   if (shared->fast().grasp(parameter_values(grasp), filtered)) {
     bool settled = false;

@@ -11,6 +11,7 @@
 #include <CGAL/mpq_class.h>
 
 #include "interval_filter.hpp"
+#include "static_grasp_filter.hpp"
 #include "certified_boundary.hpp"
 #include "regrasp/model/input_error.hpp"
 #include "regrasp/model/problem.hpp"
@@ -36,6 +37,7 @@ class ProblemGeometry {
         slots_(slots(precisions)),
         fast_(boundary(kFilterSourcePrecision)),
         direction_class_(direction_classes(problem.polygon)),
+        static_grasp_(boundary(kFilterSourcePrecision), direction_class_),
         normal_class_(normal_classes(problem.polygon, direction_class_)),
         placement_(placement_data(problem, boundary(kFilterSourcePrecision))) {}
   /// The certified boundary at `prec`, one of the precisions given at construction; built on
@@ -55,6 +57,8 @@ class ProblemGeometry {
   /// Equal for edges i and j exactly when their unit normals are: parallel and pointing the same way.
   int normal_class(int i) const { return normal_class_[static_cast<std::size_t>(i)]; }
   const IntervalBoundary& fast() const { return fast_; }
+  /// The static grasp filter in plain double, in front of fast() (a convex polygon's only).
+  const StaticGraspFilter& static_grasp() const { return static_grasp_; }
 
   /// What placing the body in double intervals needs (certified_motion.cpp): each vertex less
   /// the vertex mean, the boundary's origin less the mean, an upper bound of the largest vertex
@@ -147,6 +151,7 @@ class ProblemGeometry {
   std::vector<std::unique_ptr<Slot>> slots_;
   IntervalBoundary fast_;  // after slots_: built from boundary(64)
   std::vector<int> direction_class_;
+  StaticGraspFilter static_grasp_;  // after direction_class_
   std::vector<int> normal_class_;
   PlacementData placement_;
 };
