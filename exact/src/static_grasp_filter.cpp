@@ -109,8 +109,8 @@ struct StateT {
 
 // On a segment: the contact λ along its unit tangent from its base, the centre r out from it.
 template <class T>
-StateT<T> segment_state(const T& lambda, const T& vx, const T& vy, const T& tx, const T& ty, const T& ox,
-                        const T& oy, const T& r) {
+StateT<T> segment_state(const T& lambda, const T& vx, const T& vy, const T& tx, const T& ty, const T& ox, const T& oy,
+                        const T& r) {
   const T cx = vx + lambda * tx, cy = vy + lambda * ty;
   return {cx, cy, -ox, -oy, cx + r * ox, cy + r * oy};
 }
@@ -183,8 +183,7 @@ StaticGraspFilter::StaticGraspFilter(const CertifiedBoundary& b, std::vector<int
       const Ball tx = div(f.direction.x, f.length, 64), ty = div(f.direction.y, f.length, 64);
       g.direction_x = nearest(tx), g.direction_y = nearest(ty);
       g.outward_x = nearest(f.outward.x), g.outward_y = nearest(f.outward.y);
-      here = segment_state(lambda, vx, vy, bound_of(tx), bound_of(ty), bound_of(f.outward.x), bound_of(f.outward.y),
-                           r);
+      here = segment_state(lambda, vx, vy, bound_of(tx), bound_of(ty), bound_of(f.outward.x), bound_of(f.outward.y), r);
     } else {
       g.direction_x = nearest(f.direction.x), g.direction_y = nearest(f.direction.y);
       // φ = λ/r, then h = φ − j/16 with |h̃| ≤ 1/32 (j the nearest sixteenth): claim 5.
@@ -195,9 +194,9 @@ StaticGraspFilter::StaticGraspFilter(const CertifiedBoundary& b, std::vector<int
       anchored_sin_cos(h, kAnchor, kAnchor, s, c);
       here = arc_state(s, c, vx, vy, bound_of(f.direction.x), bound_of(f.direction.y), r);
     }
-    state = first ? here
-                  : StateT<ErrorBound>{join(state.cx, here.cx), join(state.cy, here.cy), join(state.nx, here.nx),
-                                       join(state.ny, here.ny), join(state.px, here.px), join(state.py, here.py)};
+    state =
+        first ? here : StateT<ErrorBound>{join(state.cx, here.cx), join(state.cy, here.cy), join(state.nx, here.nx),
+                                          join(state.ny, here.ny), join(state.px, here.px), join(state.py, here.py)};
     first = false;
     features_.push_back(g);
     starts_.push_back(g.start);

@@ -25,10 +25,10 @@ class StaticGraspFilter {
 
   /// The signs of a grasp's ten conditions (indexed by index_of(Condition)): strict where the
   /// double value is beyond its bound, zero for a cofactor whose three fingers are on pairwise
-  /// parallel edges (exactly zero, proofs/parallel_contacts.md), `undecided` elsewhere. False, with nothing certified, when
-  /// a finger's position may be at a junction of two features (within its error bound of one)
-  /// or the filter is not usable. Each parameter is within 2^-53 of its double (a double in [0, 1)
-  /// is its own value; an exact one's nearest double is within half an ulp).
+  /// parallel edges (exactly zero, proofs/parallel_contacts.md), `undecided` elsewhere. False, with nothing certified,
+  /// when a finger's position may be at a junction of two features (within its error bound of one) or the filter is not
+  /// usable. Each parameter is within 2^-53 of its double (a double in [0, 1) is its own value; an exact one's nearest
+  /// double is within half an ulp).
   using Signs = std::array<Sign, kConditionCount>;  // as stage_conditions.hpp's
   bool signs(const std::array<double, 4>& parameters, Signs& out) const;
 
@@ -46,12 +46,12 @@ class StaticGraspFilter {
  private:
   struct Feature {
     bool segment;
-    int edge;                        // i of a segment S_i, −1 for an arc
-    double start;                    // of the feature along Γ
-    double lower, upper;             // a position strictly between these is certainly on it
-    double vertex_x, vertex_y;       // the contact's base (segment) or the vertex (arc)
+    int edge;                         // i of a segment S_i, −1 for an arc
+    double start;                     // of the feature along Γ
+    double lower, upper;              // a position strictly between these is certainly on it
+    double vertex_x, vertex_y;        // the contact's base (segment) or the vertex (arc)
     double direction_x, direction_y;  // the unit tangent (segment) or the arc's first direction
-    double outward_x, outward_y;     // the edge's outward normal (segment)
+    double outward_x, outward_y;      // the edge's outward normal (segment)
   };
   bool parallel(int i, int j) const {
     return direction_class_[static_cast<std::size_t>(i)] == direction_class_[static_cast<std::size_t>(j)];

@@ -41,17 +41,11 @@ std::string epsilon_text(const EpsilonBounds& e) {
          "])";
 }
 
-// A regrasp's least ε (docs/model.md §15) for the order the answer shows (the certificate's, else
-// the witness's): the line under the verdict, and its weakest state drawn unless form closure is
-// lost.
+// A regrasp's least ε (docs/model.md §15) in `order` (a sequential one's: the order its answer
+// shows, shown_order): the line under the verdict, and its weakest state drawn unless form
+// closure is lost.
 void add_motion_quality(const exact::ExactChecker& checker, const RegraspMotion& m, Method method,
-                        const RegraspAnswer& a, DrawingRequest& request) {
-  std::optional<Order> order;
-  if (method == Method::sequential) {
-    order = Order{0, 1, 2, 3};
-    if (a.certificate && a.certificate->order) order = a.certificate->order;
-    if (a.witness && a.witness->order) order = a.witness->order;
-  }
+                        const std::optional<Order>& order, const RegraspAnswer& a, DrawingRequest& request) {
   const std::vector<Stage> stages = regrasp_stages(m, method, order);
   const MotionQuality q = *checker.motion_quality(stages, a.witness ? &*a.witness : nullptr);
   if (q.form_closure_lost) {
@@ -70,12 +64,14 @@ void add_exact_verdict(const po::variables_map& vm, const Problem& problem, Draw
   if (request.motion) {
     const Method method = parse_method(vm["method"].as<std::string>(), "--method");
     const RegraspMotion& m = *request.motion;
+    std::optional<Order> order;
     const RegraspAnswer a = method == Method::parallel ? checker.check_parallel(m) : [&] {
       const SequentialAnswer all = checker.check_all_orders(m);
+      order = shown_order(all);
       return RegraspAnswer{all.verdict, all.witness, all.certificate, all.degeneracy};
     }();
     request.verdict = "exact: " + std::string(to_string(a.verdict));
-    add_motion_quality(checker, m, method, a, request);
+    add_motion_quality(checker, m, method, order, a, request);
     if (a.witness) {
       const Witness& w = *a.witness;
       const std::vector<Stage> stages = regrasp_stages(m, method, w.order);

@@ -37,4 +37,9 @@ Verdict both_hold(Verdict a, Verdict b) {
   return a == Verdict::degenerate ? a : b;
 }
 
+Order shown_order(const SequentialAnswer& a) {
+  if (!a.valid_orders.empty()) return a.valid_orders.front();
+  return a.witness && a.witness->order ? *a.witness->order : Order{0, 1, 2, 3};
+}
+
 }  // namespace regrasp

@@ -146,12 +146,9 @@ json motion_quality_json(const Checker& checker, const RegraspRequest& r, const 
   return out;
 }
 
-// A sequential regrasp in every order: the quality of the order its answer shows (the first
-// valid one, which the certificate names, else the witness's).
+// A sequential regrasp in every order: the quality of the order its answer shows (shown_order).
 json all_orders_quality_json(const Checker& checker, const RegraspRequest& r, const SequentialAnswer& a) {
-  if (!a.valid_orders.empty()) return motion_quality_json(checker, r, a.valid_orders.front(), std::nullopt);
-  const Order order = a.witness && a.witness->order ? *a.witness->order : Order{0, 1, 2, 3};
-  return motion_quality_json(checker, r, order, a.witness);
+  return motion_quality_json(checker, r, shown_order(a), a.valid_orders.empty() ? a.witness : std::nullopt);
 }
 
 }  // namespace

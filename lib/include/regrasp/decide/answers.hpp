@@ -203,6 +203,11 @@ struct SequentialAnswer {
   std::optional<Degeneracy> degeneracy;    ///< when none is valid and some is undecided
 };
 
+/// The order a sequential regrasp's answer in every order shows, over which its grasp quality is
+/// taken (docs/model.md §15): the first valid order (its certificate's), else its witness's, else
+/// (0, 1, 2, 3).
+Order shown_order(const SequentialAnswer& a);
+
 /// What a grasp graph keeps of a sequential regrasp: SequentialAnswer without its proofs.
 struct OrderVerdicts {
   Verdict verdict = Verdict::invalid;
