@@ -93,10 +93,10 @@ struct RegraspRequest {
   std::optional<Order> order;
   bool contacts;
   Grasp from, to;
-  MappingRule rule;
-  Interpolation interpolation;
-  Permutation mapping;
-  RegraspMotion motion;
+  MappingRule rule = MappingRule::given;
+  Interpolation interpolation = Interpolation::shortest;
+  Permutation mapping{0, 1, 2, 3};
+  RegraspMotion motion{};
 };
 
 RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among_obstacles) {
@@ -117,22 +117,15 @@ RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among
     if (string_field(q, "interpolation", "shortest") != "shortest")
       throw InputError("interpolation: between exact contacts a finger moves the shorter way round (\"shortest\")");
   }
-  const Grasp from = grasp_from_json(required(q, "from"), problem, "from");
-  const Grasp to = grasp_from_json(required(q, "to"), problem, "to");
-  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
-  const Interpolation interpolation =
-      parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
-  const Permutation pi = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(from, to, interpolation, method, rule);
-  return {method,
-          order,
-          contacts,
-          from,
-          to,
-          rule,
-          interpolation,
-          pi,
-          contacts ? RegraspMotion::make(from, to, pi, interpolation, "from/to", problem)
-                   : RegraspMotion::make(from, to, pi, interpolation, "from/to")};
+  // Built in place: a grasp's exact numbers are not copied once more than the motion needs.
+  RegraspRequest r{method, order, contacts, grasp_from_json(required(q, "from"), problem, "from"),
+                   grasp_from_json(required(q, "to"), problem, "to")};
+  r.rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
+  r.interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
+  r.mapping = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(r.from, r.to, r.interpolation, method, r.rule);
+  r.motion = contacts ? RegraspMotion::make(r.from, r.to, r.mapping, r.interpolation, "from/to", problem)
+                      : RegraspMotion::make(r.from, r.to, r.mapping, r.interpolation, "from/to");
+  return r;
 }
 
 // The least ε over the regrasp's stages in `order` (sequential), `lost` the witness of its answer.

@@ -142,6 +142,47 @@ TEST(StaticGraspFilter, ConditionsThatAreZeroAreNeverGivenASign) {
   }
 }
 
+// The hardest grasps for a bound: a finger moved, by bisection in double, to where one of the
+// conditions changes sign — within an ulp of its zero — on every built-in convex polygon. The
+// filter must leave that condition undecided or give the balls' sign.
+TEST(StaticGraspFilter, GraspsBisectedOntoAZeroOfEachConditionAreNeverMisjudged) {
+  Rng rng(3535);
+  for (const char* name : {"P1", "P2", "P3", "P4"}) {
+    const Problem p(*builtin_polygon(name), FingerRadius::relative(Rational(25)));
+    const exact::ProblemGeometry geometry(p, {64, 256});
+    const CertifiedBoundary& b256 = geometry.boundary(256);
+    const StaticGraspFilter& filter = geometry.static_grasp();
+    int bisected = 0;
+    for (int k = 0; k < 60; ++k) {
+      std::array<double, 4> lo{rng.uniform01(), rng.uniform01(), rng.uniform01(), rng.uniform01()};
+      std::array<double, 4> hi = lo;
+      const auto finger = static_cast<std::size_t>(k % 4);
+      hi[finger] = std::fmod(lo[finger] + 0.02, 1.0);
+      StaticGraspFilter::Signs a, b;
+      if (!filter.signs(lo, a) || !filter.signs(hi, b)) continue;
+      for (int c = 0; c < kConditionCount; ++c) {
+        if (a[c] == Sign::undecided || b[c] == Sign::undecided || a[c] == b[c] || a[c] == Sign::zero) continue;
+        // A sign change of condition c between the two: bisect the finger's parameter onto it.
+        std::array<double, 4> u = lo, v = hi;
+        for (int step = 0; step < 60; ++step) {
+          std::array<double, 4> mid = u;
+          mid[finger] = u[finger] + (v[finger] - u[finger]) / 2;
+          StaticGraspFilter::Signs m;
+          if (!filter.signs(mid, m) || m[c] == Sign::undecided) {
+            u = mid;
+            break;
+          }
+          (m[c] == a[c] ? u : v) = mid;
+        }
+        expect_agreement(filter, b256, u);
+        expect_agreement(filter, b256, v);
+        ++bisected;
+      }
+    }
+    EXPECT_GT(bisected, 20) << name;
+  }
+}
+
 TEST(StaticGraspFilter, IsNotUsedForASimplePolygonsLocus) {
   const Problem p(*builtin_polygon("L"), FingerRadius::relative(Rational(25)));
   const exact::ProblemGeometry geometry(p, {64});
