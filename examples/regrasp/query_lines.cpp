@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -37,12 +38,18 @@ class LineSource {
     for (;;) {
       if (at_ == end_ && !fill()) return any;
       any = true;
-      const char c = buffer_[at_++];
-      if (c == '\n') return true;
-      if (line.size() < max)
-        line.push_back(c);
-      else
-        too_long = true;
+      // The buffered bytes up to the line's end (or all of them), taken at once.
+      const char* begin = buffer_ + at_;
+      const auto* newline = static_cast<const char*>(std::memchr(begin, '\n', end_ - at_));
+      const std::size_t count = newline ? static_cast<std::size_t>(newline - begin) : end_ - at_;
+      const std::size_t kept = std::min(count, max - line.size());
+      line.append(begin, kept);
+      too_long = too_long || kept < count;
+      at_ += count;
+      if (newline) {
+        ++at_;
+        return true;
+      }
     }
   }
 
