@@ -49,14 +49,7 @@ int check_command(int argc, char** argv) {
   const auto backend = backend_from_options(*vm);
   const double sd = parse_finite((*vm)["sd"].as<std::string>(), "--sd");
   if (!(sd > 0)) throw UsageError("--sd: must be a positive finite number");
-  const int threads = line_threads(*vm);
-  OracleLimits limits = oracle_limits(*vm);
-  // Each worker keeps problems in an oracle of its own, with its share of --cache-bytes.
-  limits.cache_bytes /= static_cast<std::size_t>(threads);
-  return answer_lines_in_threads(*vm, threads, [&]() -> LineResponder {
-    auto oracle = std::make_shared<Oracle>(*backend, sd, limits);
-    return [oracle](std::string_view line, std::int64_t number) { return oracle->answer_line(line, number); };
-  });
+  return answer_oracle_lines(*vm, *backend, sd, &Oracle::answer_line);
 }
 
 }  // namespace regrasp::cli

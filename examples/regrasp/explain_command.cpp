@@ -12,6 +12,7 @@ int explain_command(int argc, char** argv) {
   add_backend_options(options);
   add_line_options(options);
   add_oracle_limit_options(options);
+  add_thread_option(options);
   po::positional_options_description positional;
   positional.add("input", 1);
   auto vm = parse_subcommand(
@@ -28,9 +29,7 @@ int explain_command(int argc, char** argv) {
       &positional);
   if (!vm) return kExitOk;
   const auto backend = backend_from_options(*vm);
-  Oracle oracle(*backend, 0.1, oracle_limits(*vm));
-  return answer_lines(*vm,
-                      [&](std::string_view line, std::int64_t number) { return oracle.explain_line(line, number); });
+  return answer_oracle_lines(*vm, *backend, 0.1, &Oracle::explain_line);
 }
 
 }  // namespace regrasp::cli

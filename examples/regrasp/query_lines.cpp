@@ -187,4 +187,15 @@ int answer_lines_in_threads(const po::variables_map& vm, int threads, const Resp
   return answers.finish();
 }
 
+int answer_oracle_lines(const po::variables_map& vm, const Backend& backend, double sd, OracleLine line) {
+  const int threads = line_threads(vm);
+  OracleLimits limits = oracle_limits(vm);
+  // Each worker keeps problems in an oracle of its own, with its share of --cache-bytes.
+  limits.cache_bytes /= static_cast<std::size_t>(threads);
+  return answer_lines_in_threads(vm, threads, [&]() -> LineResponder {
+    auto oracle = std::make_shared<Oracle>(backend, sd, limits);
+    return [oracle, line](std::string_view text, std::int64_t number) { return ((*oracle).*line)(text, number); };
+  });
+}
+
 }  // namespace regrasp::cli

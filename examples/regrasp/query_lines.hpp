@@ -41,4 +41,10 @@ int line_threads(const po::variables_map& vm);
 /// responder of its own from make_responder (made in its thread).
 int answer_lines_in_threads(const po::variables_map& vm, int threads, const ResponderFactory& make_responder);
 
+/// How an oracle answers a line: Oracle::answer_line (`check`) or Oracle::explain_line (`explain`).
+using OracleLine = Oracle::Line (Oracle::*)(std::string_view, std::int64_t);
+/// The lines of --input answered in --threads workers, each by an oracle of its own on `backend`
+/// (motions at `sd`) with its share of --cache-bytes, and --max-digits.
+int answer_oracle_lines(const po::variables_map& vm, const Backend& backend, double sd, OracleLine line);
+
 }  // namespace regrasp::cli

@@ -187,6 +187,14 @@ TEST(ExplainCommand, BadQueriesAreNamedAndTheOthersStillExplained) {
   for (int k = 0; k < 6; ++k)
     EXPECT_EQ(json::parse(lines[k])["error"].get<std::string>().rfind(expected[k], 0), 0u) << lines[k];
   EXPECT_EQ(json::parse(lines[6])["stage"], 0);
+  // In threads (docs/cli.md, "Answering in threads"): the same lines, the same bytes, in order.
+  std::string many;
+  for (int k = 0; k < 8; ++k) many += input;
+  const auto one = run_regrasp("explain", many);
+  const auto three = run_regrasp("explain --threads 3", many);
+  EXPECT_EQ(three.status, 1);
+  EXPECT_EQ(three.out, one.out);
+  EXPECT_EQ(one.lines().size(), 56u);
 }
 
 }  // namespace
