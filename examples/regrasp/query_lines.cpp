@@ -178,6 +178,9 @@ int line_threads(const po::variables_map& vm) {
 
 int answer_lines_in_threads(const po::variables_map& vm, int threads, const ResponderFactory& make_responder) {
   if (threads <= 1) return answer_lines(vm, make_responder());
+  // The problem caches measure the heap by glibc's mallinfo2, which sets malloc up on its first
+  // call where nothing has yet (under a sanitizer's allocator): not from several threads at once.
+  (void)ProblemCache::heap_bytes();
   // Lines read ahead: enough to keep every worker busy while one slow line holds up the writing.
   OrderedAnswers answers(threads, make_responder, std::cout, std::size_t{64} * static_cast<std::size_t>(threads));
   for_each_line(vm, vm["input"].as<std::string>(),
