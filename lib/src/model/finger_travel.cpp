@@ -24,10 +24,10 @@ Interpolation parse_interpolation(std::string_view text, std::string_view what) 
 Rational signed_travel(const Rational& a, const Rational& b, Interpolation interpolation) {
   Rational d = b - a;
   if (interpolation == Interpolation::shortest) {
-    static const Rational half(1, 2);
-    if (d > half)
+    // Compared with ±1/2 by GMP's small-fraction comparisons (no products of big numbers).
+    if (mpq_cmp_ui(d.get_mpq_t(), 1, 2) > 0)
       d -= 1;
-    else if (d <= -half)
+    else if (mpq_cmp_si(d.get_mpq_t(), -1, 2) <= 0)
       d += 1;
   }
   return d;
