@@ -175,8 +175,55 @@ json Oracle::motion_answer(const MotionValidator& motions, const Environment& en
   return motion_json(m, certificate);
 }
 
+namespace {
+
+// A JSON value's cache key: an injective binary encoding (a tag byte, numbers as their 8 bytes,
+// strings and lists with their lengths), so that equal values and only they share a key. Written
+// as text, a polygon of 200 vertices cost 14 µs a line in shortest-double printing alone.
+void append_key(std::string& out, const json& v) {
+  const auto raw = [&](const auto& x) { out.append(reinterpret_cast<const char*>(&x), sizeof x); };
+  const auto length = [&](char tag, std::size_t n) {
+    out += tag;
+    raw(static_cast<std::uint64_t>(n));
+  };
+  switch (v.type()) {
+    case json::value_t::number_float:
+      out += 'd', raw(v.get<double>());
+      return;
+    case json::value_t::number_integer:
+      out += 'i', raw(v.get<std::int64_t>());
+      return;
+    case json::value_t::number_unsigned:
+      out += 'u', raw(v.get<std::uint64_t>());
+      return;
+    case json::value_t::string:
+      length('s', v.get_ref<const std::string&>().size());
+      out += v.get_ref<const std::string&>();
+      return;
+    case json::value_t::array:
+      length('[', v.size());
+      for (const json& item : v) append_key(out, item);
+      return;
+    case json::value_t::object:
+      length('{', v.size());
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        length('s', it.key().size());
+        out += it.key();
+        append_key(out, it.value());
+      }
+      return;
+    default:  // null, booleans (and nothing else a parsed query holds)
+      out += v.dump();
+  }
+}
+
+}  // namespace
+
 ProblemCache::Entry& Oracle::entry(const json& polygon, const json& radius) {
-  return problems_.find_or_build(polygon.dump() + '|' + radius.dump(), [&] {
+  std::string key;
+  append_key(key, polygon);
+  append_key(key, radius);
+  return problems_.find_or_build(key, [&] {
     Bound bound{std::make_unique<Problem>(problem_from_json(polygon, radius, limits_.max_digits)), nullptr, nullptr};
     bound.checker = backend_.checker(*bound.problem);
     bound.motions = bound.checker->motion_validator(sd_);
