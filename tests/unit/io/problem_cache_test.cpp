@@ -67,6 +67,28 @@ TEST(ProblemCache, ALimitOfZeroKeepsNothingAndAnswersAlike) {
   EXPECT_EQ(keeping.cached_problems(), 2u);
 }
 
+// The cache is keyed by the polygon's and radius's values (a binary encoding, not their text):
+// the same values however written share one problem, and any change of value or type makes another.
+TEST(ProblemCache, EqualPolygonsAndRadiiShareOneProblemAndNothingElseDoes) {
+  sampled::SampledBackend backend(0.95);
+  Oracle oracle(backend);
+  const auto ask = [&](const std::string& polygon, const std::string& radius) {
+    const std::string line = R"({"polygon": )" + polygon + R"(, "radius": )" + radius +
+                             R"(, "query": "grasp", "grasp": [0.1, 0.4, 0.6, 0.9]})";
+    ASSERT_FALSE(oracle.answer_line(line, 1).error) << line;
+  };
+  ask("[[0, 0], [12, 0], [0, 10]]", R"({"factor": 25})");
+  ask("[ [0,0] , [12,0],[0,10] ]", R"({ "factor":25 })");                   // the same values: the same problem
+  ask(R"({"vertices": [[0, 0], [12, 0], [0, 10]]})", R"({"factor": 25})");  // the same polygon, given as an object
+  EXPECT_EQ(oracle.cached_problems(), 2u);
+  ask("[[0, 0], [12, 0], [0, 10.0]]", R"({"factor": 25})");  // 10.0 is a double, 10 an integer
+  ask("[[0, 0], [12, 0], [0, 10]]", R"({"factor": 26})");
+  ask("[[0, 0], [12, 0], [0, 10]]", R"("1/2")");
+  ask("[[0, 0], [12, 0], [0, 10]]", "0.5");
+  ask("[[0, 0], [12, 0], [0, 10]]", R"({"factor": 25})");  // kept
+  EXPECT_EQ(oracle.cached_problems(), 6u);
+}
+
 TEST(ProblemCache, TheLeastRecentlyUsedGoesFirst) {
   ProblemCache cache(1000);
   auto build = [] { return BoundProblem{}; };
