@@ -2,7 +2,6 @@
 // explain` reads the same lines). Whatever the bytes, each answer is one line of valid JSON (an
 // answer or an error naming the line), never a crash; and what the one-pass reader accepts,
 // nlohmann's parser reads the same.
-#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -13,23 +12,7 @@
 #include "regrasp/io/oracle.hpp"
 #include "regrasp/io/plain_json.hpp"
 #include "regrasp/sampled/sampled_checker.hpp"
-
-namespace {
-
-// Equal values of equal types all the way down (nlohmann's == takes 1 and 1.0 as equal).
-bool same(const nlohmann::json& a, const nlohmann::json& b) {
-  if (a.type() != b.type()) return false;
-  if (a.is_number_float()) return std::signbit(a.get<double>()) == std::signbit(b.get<double>()) && a == b;
-  if (a.is_array() || a.is_object()) {
-    if (a.size() != b.size()) return false;
-    for (auto i = a.begin(), j = b.begin(); i != a.end(); ++i, ++j)
-      if ((a.is_object() && i.key() != j.key()) || !same(*i, *j)) return false;
-    return true;
-  }
-  return a == b;
-}
-
-}  // namespace
+#include "same_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const regrasp::sampled::SampledBackend sampled(0.95);
@@ -44,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const nlohmann::json::exception&) {
       std::abort();
     }
-    if (!same(*plain, strict)) std::abort();
+    if (!regrasp::test::same_json(*plain, strict)) std::abort();
   }
   for (const regrasp::Backend* backend :
        {static_cast<const regrasp::Backend*>(&sampled), static_cast<const regrasp::Backend*>(&exact)}) {

@@ -11,30 +11,14 @@
 
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/model/input_error.hpp"
+#include "same_json.hpp"
 
 namespace regrasp {
 namespace {
 
 using nlohmann::json;
 
-// Equal values of equal types all the way down (nlohmann's == takes 1 and 1.0 as equal).
-bool same(const json& a, const json& b) {
-  if (a.type() != b.type()) return false;
-  if (a.is_number_float()) return std::signbit(a.get<double>()) == std::signbit(b.get<double>()) && a == b;
-  if (a.is_array()) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t k = 0; k < a.size(); ++k)
-      if (!same(a[k], b[k])) return false;
-    return true;
-  }
-  if (a.is_object()) {
-    if (a.size() != b.size()) return false;
-    for (auto it = a.begin(); it != a.end(); ++it)
-      if (!b.contains(it.key()) || !same(it.value(), b[it.key()])) return false;
-    return true;
-  }
-  return a == b;
-}
+using test::same_json;
 
 // The events of a first pass, written down (a float's text is not: the reader gives none).
 class EventLog : public ShapePass {
@@ -68,7 +52,7 @@ void expect_as_nlohmann_reads(const std::string& text) {
   const std::optional<json> plain = read_plain_json(text, &plain_events);
   if (!plain) return;
   const json strict = json::parse(text);
-  EXPECT_TRUE(same(*plain, strict)) << text;
+  EXPECT_TRUE(same_json(*plain, strict)) << text;
   (void)json::sax_parse(text, &strict_events);
   EXPECT_EQ(plain_events.events, strict_events.events) << text;
 }
@@ -95,7 +79,7 @@ TEST(PlainJson, ReadsEveryDoubleAsStrtodDoes) {
     const std::string text = std::string("[") + number + "]";
     const std::optional<json> v = read_plain_json(text);
     ASSERT_TRUE(v) << number;
-    EXPECT_TRUE(same(*v, json::parse(text))) << number;
+    EXPECT_TRUE(same_json(*v, json::parse(text))) << number;
   }
 }
 
@@ -221,7 +205,7 @@ RC_GTEST_PROP(PlainJson, WhatItAcceptsNlohmannReadsTheSame, ()) {
   } catch (const json::exception& e) {
     RC_FAIL(std::string("accepted a text nlohmann refuses: ") + e.what());
   }
-  RC_ASSERT(same(*plain, strict));
+  RC_ASSERT(same_json(*plain, strict));
   (void)json::sax_parse(text, &strict_events);
   RC_ASSERT(plain_events.events == strict_events.events);
 }
