@@ -1,6 +1,7 @@
 #include "regrasp/io/json_format.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -13,7 +14,17 @@ namespace {
 
 std::string type_name(const nlohmann::json& v) { return v.type_name(); }
 
-std::string at(std::string_view what, std::size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
+// "what[i]", made for every entry a reader reads (it names the entry if it is wrong): in place,
+// without the temporaries of a chain of string additions.
+std::string at(std::string_view what, std::size_t i) {
+  std::string out;
+  out.reserve(what.size() + 22);
+  out.append(what).push_back('[');
+  char digits[20];
+  const auto end = std::to_chars(digits, digits + sizeof digits, i).ptr;
+  out.append(digits, end).push_back(']');
+  return out;
+}
 
 }  // namespace
 

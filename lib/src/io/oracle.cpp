@@ -1,7 +1,10 @@
 #include "regrasp/io/oracle.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <set>
+#include <span>
+#include <string_view>
 
 #include "regrasp/io/answer_json.hpp"
 #include "regrasp/io/builtin_data.hpp"
@@ -45,12 +48,17 @@ Problem problem_from_json(const json& polygon, const json& radius, std::size_t m
 
 namespace {
 
-const std::set<std::string> kGraspFields{"id", "polygon", "radius", "query", "grasp", "quality"};
-const std::set<std::string> kRegraspFields{"id",          "polygon",   "radius", "query",   "method",
-                                           "from",        "to",        "order",  "mapping", "interpolation",
-                                           "environment", "placement", "quality"};
-const std::set<std::string> kMoveFields{"id",   "polygon", "radius",      "query",   "grasp",
-                                        "from", "to",      "environment", "rotation"};
+// The fields each kind of query takes, sorted as a query's own keys are (nlohmann's objects are
+// ordered maps): one merge checks them.
+constexpr std::array<std::string_view, 6> kGraspFields{"grasp", "id", "polygon", "quality", "query", "radius"};
+constexpr std::array<std::string_view, 13> kRegraspFields{
+    "environment", "from",    "id",      "interpolation", "mapping", "method", "order",
+    "placement",   "polygon", "quality", "query",         "radius",  "to"};
+constexpr std::array<std::string_view, 9> kMoveFields{"environment", "from",   "grasp",    "id", "polygon",
+                                                      "query",       "radius", "rotation", "to"};
+static_assert(std::is_sorted(kGraspFields.begin(), kGraspFields.end()) &&
+              std::is_sorted(kRegraspFields.begin(), kRegraspFields.end()) &&
+              std::is_sorted(kMoveFields.begin(), kMoveFields.end()));
 
 const json& required(const json& q, const char* field) {
   if (!q.contains(field)) throw InputError(std::string("missing field \"") + field + "\"");
@@ -63,9 +71,13 @@ std::string string_field(const json& q, const char* field, const char* fallback)
   return q[field].get<std::string>();
 }
 
-void check_fields(const json& q, const std::set<std::string>& allowed) {
-  for (const auto& [key, value] : q.items())
-    if (!allowed.count(key)) throw InputError("unknown field \"" + key + "\"");
+void check_fields(const json& q, std::span<const std::string_view> allowed) {
+  auto next = allowed.begin();
+  for (const auto& [key, value] : q.items()) {
+    while (next != allowed.end() && *next < key) ++next;
+    if (next == allowed.end() || *next != key) throw InputError("unknown field \"" + key + "\"");
+    ++next;
+  }
 }
 
 // Whether a query asks for the grasp quality ("quality": true, docs/cli.md).
@@ -239,7 +251,9 @@ json Oracle::answer(const json& q) {
     throw InputError(q.contains("query")
                          ? "query: \"" + query + "\" is not a query; use \"grasp\", \"regrasp\" or \"move\""
                          : "missing field \"query\" (\"grasp\", \"regrasp\" or \"move\")");
-  check_fields(q, query == "grasp" ? kGraspFields : query == "move" ? kMoveFields : kRegraspFields);
+  check_fields(q, query == "grasp"  ? std::span<const std::string_view>(kGraspFields)
+                  : query == "move" ? std::span<const std::string_view>(kMoveFields)
+                                    : std::span<const std::string_view>(kRegraspFields));
   check_number_sizes(q, limits_.max_digits);
   ProblemCache::Entry& entry = this->entry(required(q, "polygon"), required(q, "radius"));
   // A checker builds some of its parts when first asked a kind of query: what that kept is

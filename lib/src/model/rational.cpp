@@ -34,10 +34,10 @@ mpz_class pow10(unsigned long e) {
 }  // namespace
 
 Rational exact_rational(double value) {
-  // mpq_set_d is exact for finite doubles.
-  Rational q(value);
-  q.canonicalize();
-  return q;
+  // mpq_set_d is exact for finite doubles, and its result is canonical: it strips the factors of
+  // two the numerator shares with the power-of-two denominator (GMP 6.2, mpq/set_d.c), so no gcd
+  // is needed (test RationalText.ExactRationalIsCanonical holds it for every kind of double).
+  return Rational(value);
 }
 
 Rational parse_rational(std::string_view text, std::string_view what) {

@@ -5,6 +5,9 @@
 #include "regrasp/model/rational.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
 
 namespace regrasp {
 namespace {
@@ -33,6 +36,32 @@ TEST(Rational, DoubleConvertsToItsExactBinaryValue) {
   EXPECT_EQ(exact_rational(0.1), Rational(mpz_class("3602879701896397"), mpz_class("36028797018963968")));
   EXPECT_NE(exact_rational(0.1), Rational(1, 10));
   EXPECT_EQ(exact_rational(0.5), Rational(1, 2));
+}
+
+TEST(Rational, ExactRationalIsCanonical) {
+  // exact_rational leaves out the gcd: mpq_set_d's result must already be in lowest terms with a
+  // positive denominator, for integers, fractions, subnormals, huge values and both signs.
+  std::vector<double> values{
+      0.0,       -0.0,      1.0,         -1.0, 0.5,  3.5,          0x1p60, 0x1p100, 1e300, -0x1.fffffffffffffp1023,
+      0x1p-1074, 0x1p-1022, 0x1.8p-1070, 0.1,  0.75, 1.0 - 0x1p-53};
+  std::uint64_t state = 20261225;
+  for (int k = 0; k < 100000; ++k) {
+    // Every bit pattern but NaN and infinity: all exponents, mantissas and signs.
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    double d = 0;
+    const std::uint64_t bits = state ^ (state >> 29);
+    std::memcpy(&d, &bits, sizeof d);
+    if (std::isfinite(d)) values.push_back(d);
+  }
+  for (const double d : values) {
+    const Rational q = exact_rational(d);
+    Rational canonical = q;
+    canonical.canonicalize();
+    ASSERT_EQ(mpz_cmp(q.get_num_mpz_t(), canonical.get_num_mpz_t()), 0) << d;
+    ASSERT_EQ(mpz_cmp(q.get_den_mpz_t(), canonical.get_den_mpz_t()), 0) << d;
+    ASSERT_GT(mpz_sgn(q.get_den_mpz_t()), 0) << d;
+    ASSERT_EQ(to_double(q), d) << d;
+  }
 }
 
 TEST(Rational, RoundsToNearestDouble) {
