@@ -1,6 +1,8 @@
 #include "regrasp/model/rational.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <iterator>
 #include <cmath>
 #include <mpfr.h>
 
@@ -162,7 +164,22 @@ double sqrt_to_double(const Rational& q) {
   }
 }
 
-std::string to_string(const Rational& q) { return q.get_str(); }
+std::string to_string(const Rational& q) {
+  // Numerator and denominator of one limb each (every double's value, every t a certificate
+  // bisects to): their decimal digits by to_chars, as mpq_get_str writes them — an integer has
+  // one decimal text — without GMP's general base conversion; larger ones by GMP.
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  if (mpz_size(num) > 1 || mpz_size(den) > 1) return q.get_str();
+  char text[1 + 20 + 1 + 20];
+  char* at = text;
+  if (mpz_sgn(num) < 0) *at++ = '-';
+  at = std::to_chars(at, std::end(text), static_cast<unsigned long long>(mpz_getlimbn(num, 0))).ptr;
+  if (mpz_cmp_ui(den, 1) != 0) {
+    *at++ = '/';
+    at = std::to_chars(at, std::end(text), static_cast<unsigned long long>(mpz_getlimbn(den, 0))).ptr;
+  }
+  return std::string(text, at);
+}
 
 std::string to_message_string(const Rational& q) {
   std::string exact = q.get_str();

@@ -64,6 +64,36 @@ TEST(Rational, ExactRationalIsCanonical) {
   }
 }
 
+TEST(Rational, TextIsGmpsForEveryRational) {
+  // to_string writes one-limb numerators and denominators itself: the same text as GMP's.
+  std::vector<Rational> values{Rational(0),
+                               Rational(1),
+                               Rational(-1),
+                               Rational(1, 2),
+                               Rational(-7, 3),
+                               Rational(mpz_class("18446744073709551615")),
+                               Rational(mpz_class("-18446744073709551615"), 7),
+                               Rational(mpz_class("18446744073709551616")),
+                               Rational(1, mpz_class("18446744073709551616")),
+                               Rational(mpz_class("-18446744073709551615"), mpz_class("18446744073709551614"))};
+  std::uint64_t state = 7;
+  for (int k = 0; k < 20000; ++k) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    // Numerators from a few bits to about 150 (zero, one limb, two, three).
+    const auto shift = static_cast<unsigned long>(state >> 57);
+    mpz_class num(static_cast<unsigned long>(state));
+    if (shift < 40)
+      num >>= shift;
+    else
+      num <<= shift - 40;
+    mpz_class den = (mpz_class(1) << static_cast<unsigned long>(state % 90)) + (state % 3 == 0 ? 0 : 1);
+    if (state & 1) num = -num;
+    values.emplace_back(num, den);
+    values.back().canonicalize();
+  }
+  for (const Rational& q : values) ASSERT_EQ(to_string(q), q.get_str()) << q.get_str();
+}
+
 TEST(Rational, RoundsToNearestDouble) {
   EXPECT_EQ(to_double(Rational(1, 3)), 1.0 / 3.0);
   EXPECT_EQ(to_double(Rational(1, 10)), 0.1);
