@@ -23,6 +23,7 @@ add_library(regrasp_core
   src/io/json_format.cpp
   src/io/json_input.cpp
   src/io/json_lines.cpp
+  src/io/json_sink.cpp
   src/io/oracle.cpp
   src/io/plain_json.cpp
   src/io/plan_report.cpp

@@ -55,6 +55,7 @@ add_executable(regrasp_unit_tests
   unit/experiments/reproduction_plots_test.cpp
   unit/io/builtin_polygons_test.cpp
   unit/io/json_format_test.cpp
+  unit/io/json_sink_test.cpp
   unit/io/plain_json_test.cpp
   unit/io/problem_cache_test.cpp
   unit/io/report_html_test.cpp

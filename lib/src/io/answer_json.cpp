@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "regrasp/io/json_sink.hpp"
+
 #include "regrasp/model/feasibility.hpp"
 #include "regrasp/model/rational.hpp"
 
@@ -14,73 +16,102 @@ namespace {
 
 // A state with more than four wrenches (docs/model.md §3): every finger's number of contacts, and
 // the separating pair when there is one; nothing for four wrenches.
-void add_contact_wrenches(json& out, const ContactWrenches& w) {
+void write_contact_wrenches(JsonSink& out, const ContactWrenches& w) {
   if (!w.many()) return;
-  out["contacts"] = w.contacts;
-  if (w.separating_pair[0] >= 0) out["separating_pair"] = w.separating_pair;
+  out.field("contacts", w.contacts);
+  if (w.separating_pair[0] >= 0) out.field("separating_pair", w.separating_pair);
+}
+
+// A value written by `write` as a JSON value.
+template <class Write>
+json value_of(const Write& write) {
+  JsonValueSink sink;
+  write(sink);
+  return sink.take();
 }
 
 }  // namespace
 
-json witness_to_json(const Witness& w) {
-  std::string t_exact =
-      w.sample ? std::to_string((*w.sample)[0]) + "/" + std::to_string((*w.sample)[1]) : to_string(w.t_exact);
-  json out = json::object();
-  out["stage"] = w.stage;
-  out["t"] = w.t;
-  out["t_exact"] = std::move(t_exact);
-  out["reason"] = to_string(w.reason);
+void write_witness(JsonSink& out, const Witness& w) {
+  out.begin_object();
+  out.field("stage", w.stage);
+  out.field("t", w.t);
+  out.field("t_exact",
+            w.sample ? std::to_string((*w.sample)[0]) + "/" + std::to_string((*w.sample)[1]) : to_string(w.t_exact));
+  out.field("reason", to_string(w.reason));
   if (w.reason != FailureReason::form_closure)
-    out["fingers"] = w.fingers;
+    out.field("fingers", w.fingers);
   else if (!w.wrenches.many())
-    out["cofactor"] = w.cofactor;
-  add_contact_wrenches(out, w.wrenches);
-  if (w.order) out["order"] = *w.order;
+    out.field("cofactor", w.cofactor);
+  write_contact_wrenches(out, w.wrenches);
+  if (w.order) out.field("order", *w.order);
   if (!w.enclosure.empty()) {
-    out["enclosure"] = w.enclosure.text();
-    out["precision"] = w.precision;
+    out.field("enclosure", w.enclosure.text());
+    out.field("precision", w.precision);
   }
-  if (w.sign_change)
-    out["sign_change"] = {{"t_exact", to_string(w.sign_change->t_exact)},
-                          {"sign", w.sign_change->sign},
-                          {"enclosure", w.sign_change->enclosure.text()},
-                          {"precision", w.sign_change->precision}};
+  if (w.sign_change) {
+    out.key("sign_change");
+    out.begin_object();
+    out.field("t_exact", to_string(w.sign_change->t_exact));
+    out.field("sign", w.sign_change->sign);
+    out.field("enclosure", w.sign_change->enclosure.text());
+    out.field("precision", w.sign_change->precision);
+    out.end_object();
+  }
   if (w.root_of) {
-    json polynomial = json::array();
-    for (const Rational& c : w.root_of->polynomial) polynomial.push_back(to_string(c));
-    out["root_of"] = {{"polynomial", polynomial}, {"interval", {to_string(w.root_of->lo), to_string(w.root_of->hi)}}};
+    out.key("root_of");
+    out.begin_object();
+    out.key("polynomial");
+    out.begin_array();
+    for (const Rational& c : w.root_of->polynomial) out.string(to_string(c));
+    out.end_array();
+    out.key("interval");
+    out.begin_array();
+    out.string(to_string(w.root_of->lo));
+    out.string(to_string(w.root_of->hi));
+    out.end_array();
+    out.end_object();
   }
-  return out;
+  out.end_object();
 }
 
-json certificate_to_json(const Certificate& c) {
-  json stages = json::array();
+json witness_to_json(const Witness& w) {
+  return value_of([&](JsonSink& out) { write_witness(out, w); });
+}
+
+void write_certificate(JsonSink& out, const Certificate& c) {
+  out.begin_object();
+  out.key("stages");
+  out.begin_array();
   for (const CertifiedStage& s : c.stages) {
-    // Built field by field and moved in: nlohmann's initializer lists copy every value.
-    json ranges = json::array();
-    const auto range = [&](std::string lo, std::string hi) {
-      json r = json::array();
-      r.push_back(std::move(lo));
-      r.push_back(std::move(hi));
-      ranges.push_back(std::move(r));
+    out.begin_object();
+    out.field("stage", s.stage);
+    out.field("cofactor_sign", s.cofactor_sign);
+    out.field("distances", "above 2r");
+    out.field("precision", s.precision);
+    out.key("ranges");
+    out.begin_array();
+    const auto range = [&](const std::string& lo, const std::string& hi) {
+      out.begin_array();
+      out.string(lo);
+      out.string(hi);
+      out.end_array();
     };
     if (!s.exact_ranges.empty())
       for (const auto& r : s.exact_ranges) range(to_string(r[0]), to_string(r[1]));
     else
       for (const auto& r : s.ranges) range(to_string(Rational(r[0])), to_string(Rational(r[1])));
-    json stage = json::object();
-    stage["stage"] = s.stage;
-    stage["cofactor_sign"] = s.cofactor_sign;
-    stage["distances"] = "above 2r";
-    stage["precision"] = s.precision;
-    stage["ranges"] = std::move(ranges);
-    if (s.across_notch) stage["across_notch"] = true;
-    stages.push_back(std::move(stage));
+    out.end_array();
+    if (s.across_notch) out.field("across_notch", true);
+    out.end_object();
   }
-  json out = json::object();
-  out["stages"] = std::move(stages);
-  if (c.order) out["order"] = *c.order;
-  return out;
+  out.end_array();
+  if (c.order) out.field("order", *c.order);
+  out.end_object();
+}
+
+json certificate_to_json(const Certificate& c) {
+  return value_of([&](JsonSink& out) { write_certificate(out, c); });
 }
 
 std::string condition_text(Condition c) {
@@ -89,46 +120,94 @@ std::string condition_text(Condition c) {
   return "fingers " + std::to_string(pair[0]) + "," + std::to_string(pair[1]);
 }
 
+void write_degeneracy(JsonSink& out, const Degeneracy& d) {
+  out.begin_object();
+  out.field("stage", d.stage);
+  out.key("t_range");
+  out.begin_array();
+  out.string(to_string(d.t0));
+  out.string(to_string(d.t1));
+  out.end_array();
+  out.field("condition", d.condition            ? condition_text(*d.condition)
+                         : d.all_cofactors_flip ? "all four cofactors change sign at one instant"
+                         : d.at_notch           ? "form closure where a finger may be at a notch"
+                                                : "");
+  out.field("precision", d.precision);
+  out.field("enclosure", d.enclosure.text());
+  if (d.order) out.field("order", *d.order);
+  out.key("zero_nearby");
+  if (d.nearby_finger < 0) {
+    out.null();
+  } else {
+    out.begin_object();
+    out.field("finger", d.nearby_finger);
+    out.field("within", "2^-" + std::to_string(d.nearby_bits));
+    out.end_object();
+  }
+  out.end_object();
+}
+
 json degeneracy_to_json(const Degeneracy& d) {
-  const std::string condition = d.condition            ? condition_text(*d.condition)
-                                : d.all_cofactors_flip ? "all four cofactors change sign at one instant"
-                                : d.at_notch           ? "form closure where a finger may be at a notch"
-                                                       : "";
-  json out{{"stage", d.stage},
-           {"t_range", {to_string(d.t0), to_string(d.t1)}},
-           {"condition", condition},
-           {"precision", d.precision},
-           {"enclosure", d.enclosure.text()}};
-  if (d.order) out["order"] = *d.order;
-  out["zero_nearby"] = d.nearby_finger < 0
-                           ? json()
-                           : json{{"finger", d.nearby_finger}, {"within", "2^-" + std::to_string(d.nearby_bits)}};
-  return out;
+  return value_of([&](JsonSink& out) { write_degeneracy(out, d); });
 }
 
 namespace {
 
 // The certified backend's extra fields, the same for every kind of regrasp answer.
 template <class Answer>
-void add_proof(json& out, const Answer& a) {
-  if (a.witness) out["witness"] = witness_to_json(*a.witness);
-  if (a.certificate) out["certificate"] = certificate_to_json(*a.certificate);
-  if (a.degeneracy) out["degenerate"] = degeneracy_to_json(*a.degeneracy);
+void write_proof_fields(JsonSink& out, const Answer& a) {
+  if (a.witness) {
+    out.key("witness");
+    write_witness(out, *a.witness);
+  }
+  if (a.certificate) {
+    out.key("certificate");
+    write_certificate(out, *a.certificate);
+  }
+  if (a.degeneracy) {
+    out.key("degenerate");
+    write_degeneracy(out, *a.degeneracy);
+  }
 }
 
 }  // namespace
 
-void add_proof_to_json(json& out, const RegraspAnswer& a) { add_proof(out, a); }
-void add_proof_to_json(json& out, const SequentialAnswer& a) { add_proof(out, a); }
+void write_proof(JsonSink& out, const RegraspAnswer& a) { write_proof_fields(out, a); }
+void write_proof(JsonSink& out, const SequentialAnswer& a) { write_proof_fields(out, a); }
+
+void add_proof_to_json(json& out, const RegraspAnswer& a) {
+  JsonValueSink sink(out);
+  write_proof(sink, a);
+}
+void add_proof_to_json(json& out, const SequentialAnswer& a) {
+  JsonValueSink sink(out);
+  write_proof(sink, a);
+}
+
+void write_grasp_answer(JsonSink& out, const GraspAnswer& a) {
+  out.field("verdict", to_string(a.verdict));
+  out.key("form_closure");
+  if (a.form_closure_decided)
+    out.boolean(a.form_closure);
+  else
+    out.null();
+  out.key("feasible");
+  if (a.feasible_decided)
+    out.boolean(a.feasible);
+  else
+    out.null();
+  if (a.degeneracy) {
+    out.key("degenerate");
+    write_degeneracy(out, *a.degeneracy);
+  }
+  if (a.failing_cofactor >= 0) out.field("failing_cofactor", a.failing_cofactor);
+  if (a.overlapping_pair >= 0) out.field("overlapping_fingers", kFingerPairs[a.overlapping_pair]);
+  write_contact_wrenches(out, a.wrenches);
+}
 
 void add_grasp_answer_to_json(json& out, const GraspAnswer& a) {
-  out["verdict"] = to_string(a.verdict);
-  out["form_closure"] = a.form_closure_decided ? json(a.form_closure) : json();
-  out["feasible"] = a.feasible_decided ? json(a.feasible) : json();
-  if (a.degeneracy) out["degenerate"] = degeneracy_to_json(*a.degeneracy);
-  if (a.failing_cofactor >= 0) out["failing_cofactor"] = a.failing_cofactor;
-  if (a.overlapping_pair >= 0) out["overlapping_fingers"] = kFingerPairs[a.overlapping_pair];
-  add_contact_wrenches(out, a.wrenches);
+  JsonValueSink sink(out);
+  write_grasp_answer(sink, a);
 }
 
 std::string unsettled_text(const ContinuousExtent& e) {

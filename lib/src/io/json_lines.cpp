@@ -95,7 +95,7 @@ LineAnswer line_error(std::int64_t number, const std::string& message) {
   return LineAnswer{out.dump(-1, ' ', false, json::error_handler_t::replace), true};
 }
 
-LineAnswer answer_json_line(std::string_view line, std::int64_t number, const QueryResponder& respond) {
+LineAnswer answer_json_line(std::string_view line, std::int64_t number, const SinkResponder& respond) {
   const std::string where = "line " + std::to_string(number);
   // The line's id, taken as soon as the line is read: out of memory drops the query but not it.
   json id;
@@ -107,7 +107,12 @@ LineAnswer answer_json_line(std::string_view line, std::int64_t number, const Qu
     QueryShape shape(where);
     json query = parse_json(line, where, &shape);
     if (query.is_object() && query.contains("id") && query["id"].is_string()) id = query["id"];
-    return LineAnswer{respond(query).dump(-1, ' ', false, json::error_handler_t::replace), false};
+    // One writer a thread, its buffers kept from line to line; started afresh on every line (a
+    // line that failed may have left it half-written).
+    thread_local JsonText text;
+    text.clear();
+    respond(query, text);
+    return LineAnswer{text.take(), false};
   } catch (const InputError& e) {
     // parse_json's messages name the line already.
     const std::string message = e.what();
@@ -123,6 +128,10 @@ LineAnswer answer_json_line(std::string_view line, std::int64_t number, const Qu
   } catch (const std::exception& e) {
     return failed(std::string("internal error: ") + printable(e.what()));
   }
+}
+
+LineAnswer answer_json_line(std::string_view line, std::int64_t number, const QueryResponder& respond) {
+  return answer_json_line(line, number, [&](const json& query, JsonSink& out) { out.value(respond(query)); });
 }
 
 }  // namespace regrasp

@@ -156,16 +156,12 @@ json all_orders_quality_json(const Checker& checker, const RegraspRequest& r, co
   return motion_quality_json(checker, r, shown_order(a), a.valid_orders.empty() ? a.witness : std::nullopt);
 }
 
-}  // namespace
-
-namespace {
-
-// The answer of a parallel regrasp or of one order: {"verdict", "order"?, and its witness,
-// certificate or degeneracy}.
-void add_stage_answer(json& out, const RegraspRequest& r, const RegraspAnswer& a) {
-  out["verdict"] = to_string(a.verdict);
-  if (r.order) out["order"] = *r.order;
-  add_proof_to_json(out, a);
+// The answer of a parallel regrasp or of one order: "verdict" (the stage's, or with a collision
+// answer's), "order"?, and its witness, certificate or degeneracy.
+void write_stage_answer(JsonSink& out, const RegraspRequest& r, const RegraspAnswer& a, Verdict verdict) {
+  out.field("verdict", to_string(verdict));
+  if (r.order) out.field("order", *r.order);
+  write_proof(out, a);
 }
 
 }  // namespace
@@ -244,6 +240,12 @@ ProblemCache::Entry& Oracle::entry(const json& polygon, const json& radius) {
 }
 
 json Oracle::answer(const json& q) {
+  JsonValueSink out;
+  answer_into(q, out);
+  return out.take();
+}
+
+void Oracle::answer_into(const json& q, JsonSink& out) {
   if (!q.is_object()) throw InputError("a query must be a JSON object");
   if (q.contains("id") && !q["id"].is_string()) throw InputError("id: expected a string");
   const std::string query = string_field(q, "query", "");
@@ -259,34 +261,39 @@ json Oracle::answer(const json& q) {
   // A checker builds some of its parts when first asked a kind of query: what that kept is
   // measured once per kind (ProblemCache).
   const unsigned kind = query == "grasp" ? 1u : query == "move" ? 2u : q.contains("environment") ? 4u : 8u;
-  if (entry.measured & kind) return answer_checked(q, query, entry.bound);
+  if (entry.measured & kind) return answer_checked(q, query, entry.bound, out);
   const std::size_t before = ProblemCache::heap_bytes();
-  json out = answer_checked(q, query, entry.bound);
+  answer_checked(q, query, entry.bound, out);
   problems_.grew(entry, kind,
                  static_cast<std::ptrdiff_t>(ProblemCache::heap_bytes()) - static_cast<std::ptrdiff_t>(before));
-  return out;
 }
 
-json Oracle::answer_checked(const json& q, const std::string& query, const Bound& bound) {
+void Oracle::answer_checked(const json& q, const std::string& query, const Bound& bound, JsonSink& out) {
   const Checker& checker = *bound.checker;
   const Problem& problem = checker.problem();
-  json out{{"id", q.value("id", json())}, {"backend", checker.name()}};
+  out.begin_object();
+  out.key("id");
+  if (q.contains("id"))
+    out.string(q["id"].get_ref<const std::string&>());
+  else
+    out.null();
+  out.field("backend", checker.name());
   if (query == "move" || q.contains("environment")) {
-    if (!bound.motions->continuous()) out["sd"] = sd_;
+    if (!bound.motions->continuous()) out.field("sd", sd_);
   }
   if (query == "grasp") {
     const bool quality = wants_quality(q);
     const Grasp grasp = grasp_from_json(required(q, "grasp"), problem, "grasp");
-    add_grasp_answer_to_json(out, checker.check_grasp(grasp));
-    if (quality) out["quality"] = grasp_quality_json(checker, grasp);
+    write_grasp_answer(out, checker.check_grasp(grasp));
+    if (quality) out.field("quality", grasp_quality_json(checker, grasp));
   } else if (query == "move")
     answer_move(q, *bound.motions, out);
   else
     answer_regrasp(q, bound, out);
-  return out;
+  out.end_object();
 }
 
-void Oracle::answer_move(const json& q, const MotionValidator& motions, json& out) {
+void Oracle::answer_move(const json& q, const MotionValidator& motions, JsonSink& out) {
   const Grasp grasp = grasp_from_json(required(q, "grasp"), motions.problem().polygon, "grasp");
   if (!all_parameters(grasp)) throw InputError("grasp: a move takes its fingers as parameters, not exact contacts");
   const Environment environment = environment_from_query(required(q, "environment"), "environment");
@@ -296,10 +303,11 @@ void Oracle::answer_move(const json& q, const MotionValidator& motions, json& ou
   const BodyMotion motion =
       BodyMotion::move(placement_from_json(required(q, "from"), "from"), placement_from_json(required(q, "to"), "to"),
                        parameter_values(grasp), rotation == "direct" ? Interpolation::direct : Interpolation::shortest);
-  out.update(motion_answer(motions, environment, motion));
+  const json answer = motion_answer(motions, environment, motion);
+  for (const auto& [key, value] : answer.items()) out.field(key, value);
 }
 
-void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
+void Oracle::answer_regrasp(const json& q, const Bound& bound, JsonSink& out) {
   const Checker& checker = *bound.checker;
   // Among obstacles a regrasp is asked at a placement; both fields or neither.
   std::optional<Environment> environment;
@@ -314,32 +322,33 @@ void Oracle::answer_regrasp(const json& q, const Bound& bound, json& out) {
   }
   const bool quality = wants_quality(q);
   const RegraspRequest r = regrasp_request(q, checker.problem(), environment.has_value());
-  out["method"] = to_string(r.method);
-  out["mapping"] = r.mapping;
+  out.field("method", to_string(r.method));
+  out.field("mapping", r.mapping);
   if (r.method == Method::parallel || r.order) {
     const RegraspAnswer a =
         r.method == Method::parallel ? checker.check_parallel(r.motion) : checker.check_sequential(r.motion, *r.order);
-    add_stage_answer(out, r, a);
-    if (quality) out["quality"] = motion_quality_json(checker, r, r.order, a.witness);
+    if (quality) out.field("quality", motion_quality_json(checker, r, r.order, a.witness));
+    Verdict verdict = a.verdict;
     if (environment) {
       MotionCertificate certificate;
       const MotionClearance m = bound.motions->check_motion(
           *environment, BodyMotion::regrasp(*placement, regrasp_stages(r.motion, r.method, r.order)), &certificate);
-      out["collision"] = motion_json(m, certificate);
-      out["verdict"] = to_string(both_hold(a.verdict, motion_verdict(m)));
+      out.field("collision", motion_json(m, certificate));
+      verdict = both_hold(a.verdict, motion_verdict(m));
     }
+    write_stage_answer(out, r, a, verdict);
     return;
   }
   const SequentialAnswer a = checker.check_all_orders(r.motion);
-  out["verdict"] = to_string(a.verdict);
-  out["valid_orders"] = a.valid_orders;
-  add_proof_to_json(out, a);
-  if (quality) out["quality"] = all_orders_quality_json(checker, r, a);
-  if (environment) answer_orders(*bound.motions, *environment, *placement, r.motion, a, out);
+  write_proof(out, a);
+  if (quality) out.field("quality", all_orders_quality_json(checker, r, a));
+  if (environment) return answer_orders(*bound.motions, *environment, *placement, r.motion, a, out);
+  out.field("verdict", to_string(a.verdict));
+  out.field("valid_orders", a.valid_orders);
 }
 
 void Oracle::answer_orders(const MotionValidator& motions, const Environment& environment, const Placement& placement,
-                           const RegraspMotion& motion, const SequentialAnswer& a, json& out) {
+                           const RegraspMotion& motion, const SequentialAnswer& a, JsonSink& out) {
   // The orders' collisions decided together (the parts' sweeps do not depend on the order).
   std::vector<Order> free_orders;
   bool undecided = false;
@@ -355,12 +364,12 @@ void Oracle::answer_orders(const MotionValidator& motions, const Environment& en
     c["order"] = a.valid_orders[k];
     per_order.push_back(std::move(c));
   }
-  out["collision"] = {{"orders", per_order}};
-  out["valid_orders"] = free_orders;
-  if (a.verdict == Verdict::valid)
-    out["verdict"] = to_string(!free_orders.empty() ? Verdict::valid
-                               : undecided          ? Verdict::degenerate
-                                                    : Verdict::invalid);
+  out.field("collision", json{{"orders", per_order}});
+  out.field("valid_orders", free_orders);
+  out.field("verdict", to_string(a.verdict != Verdict::valid ? a.verdict
+                                 : !free_orders.empty()      ? Verdict::valid
+                                 : undecided                 ? Verdict::degenerate
+                                                             : Verdict::invalid));
 }
 
 namespace {
@@ -547,7 +556,8 @@ json Oracle::explain_regrasp(const json& q, const json& plain) {
   const RegraspAnswer decided =
       r.method == Method::parallel ? checker.check_parallel(r.motion) : checker.check_sequential(r.motion, *r.order);
   json answer{{"method", to_string(r.method)}, {"mapping", r.mapping}};
-  add_stage_answer(answer, r, decided);
+  JsonValueSink into_answer(answer);
+  write_stage_answer(into_answer, r, decided, decided.verdict);
   if (wants_quality(q)) answer["quality"] = motion_quality_json(checker, r, r.order, decided.witness);
   const Rational t = rational_from_json(q["t"], "t");
   if (sgn(t) < 0 || t > 1) throw InputError("t: " + to_string(t) + " is not in [0, 1]");
@@ -579,7 +589,7 @@ json Oracle::explain_regrasp(const json& q, const json& plain) {
   return out;
 }
 
-LineAnswer Oracle::line(std::string_view text, std::int64_t number, const QueryResponder& respond) {
+LineAnswer Oracle::line(std::string_view text, std::int64_t number, const SinkResponder& respond) {
   LineAnswer answer = answer_json_line(text, number, respond);
   if (answer.out_of_memory && problems_.size() > 0) {
     // The kept problems may be what left too little: a line that fits alone is answered.
@@ -590,11 +600,12 @@ LineAnswer Oracle::line(std::string_view text, std::int64_t number, const QueryR
 }
 
 LineAnswer Oracle::answer_line(std::string_view text, std::int64_t number) {
-  return line(text, number, [this](const json& query) { return answer(query); });
+  // The answer written as text as it is made (json_sink.hpp), not as a JSON value first.
+  return line(text, number, [this](const json& query, JsonSink& out) { answer_into(query, out); });
 }
 
 LineAnswer Oracle::explain_line(std::string_view text, std::int64_t number) {
-  return line(text, number, [this](const json& query) { return explain(query); });
+  return line(text, number, [this](const json& query, JsonSink& out) { out.value(explain(query)); });
 }
 
 }  // namespace regrasp

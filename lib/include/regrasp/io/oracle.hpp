@@ -11,6 +11,7 @@
 
 #include "regrasp/decide/checker.hpp"
 #include "regrasp/io/json_lines.hpp"
+#include "regrasp/io/json_sink.hpp"
 #include "regrasp/io/problem_cache.hpp"
 
 namespace regrasp {
@@ -43,6 +44,9 @@ class Oracle {
   /// The answer to one query: {"id", "backend", "verdict", ...}. A query that cannot be
   /// answered throws InputError (or nlohmann::json::exception for a field of the wrong type).
   nlohmann::json answer(const nlohmann::json& query);
+  /// The same answer written into `out` (as text for a line, say); throws as answer() does, with
+  /// what was written left unused.
+  void answer_into(const nlohmann::json& query, JsonSink& out);
 
   /// One line of `regrasp check`, answered by answer_json_line (json_lines.hpp): never throws,
   /// whatever goes wrong on one line is that line's error, and the next line is answered afresh.
@@ -72,9 +76,9 @@ class Oracle {
     return entry(polygon, radius).bound;
   }
   /// answer() once the query's fields are checked: `query` its kind.
-  nlohmann::json answer_checked(const nlohmann::json& q, const std::string& query, const Bound& bound);
+  void answer_checked(const nlohmann::json& q, const std::string& query, const Bound& bound, JsonSink& out);
   /// A line answered by `respond`, once more with nothing kept if it ran out of memory.
-  Line line(std::string_view text, std::int64_t number, const QueryResponder& respond);
+  Line line(std::string_view text, std::int64_t number, const SinkResponder& respond);
 
   /// explain() of a grasp query (`plain`: the query without explain's own fields), and of a
   /// regrasp query at its "t".
@@ -89,13 +93,13 @@ class Oracle {
                                       const BodyMotion& motion);
   /// A motion's answer from its clearance and certificate, as motion_answer gives it.
   static nlohmann::json motion_json(const MotionClearance& m, const MotionCertificate& certificate);
-  /// The fields a "move" query adds to `out`, and a "regrasp" query's.
-  static void answer_move(const nlohmann::json& q, const MotionValidator& motions, nlohmann::json& out);
-  static void answer_regrasp(const nlohmann::json& q, const Bound& bound, nlohmann::json& out);
+  /// The fields a "move" query writes into its answer `out`, and a "regrasp" query's.
+  static void answer_move(const nlohmann::json& q, const MotionValidator& motions, JsonSink& out);
+  static void answer_regrasp(const nlohmann::json& q, const Bound& bound, JsonSink& out);
   /// A sequential regrasp's valid orders among obstacles: each order's collision answer, all
-  /// decided together; `out`'s verdict and valid orders then keep the collision-free ones.
+  /// decided together; the answer's verdict and valid orders keep the collision-free ones.
   static void answer_orders(const MotionValidator& motions, const Environment& environment, const Placement& placement,
-                            const RegraspMotion& motion, const SequentialAnswer& a, nlohmann::json& out);
+                            const RegraspMotion& motion, const SequentialAnswer& a, JsonSink& out);
 
   const Backend& backend_;
   double sd_;
