@@ -120,14 +120,14 @@ std::vector<RationalPoint> polygon_from_json(const nlohmann::json& value, std::s
 Grasp grasp_from_json(const nlohmann::json& value, std::string_view what) {
   if (!value.is_array() || value.size() != 4)
     throw InputError(std::string(what) + ": expected an array of four finger parameters");
-  Grasp g;
-  for (std::size_t i = 0; i < 4; ++i) {
+  const auto finger = [&](std::size_t i) -> FingerPosition {
     const std::string here = at(what, i);
     // A JSON number is its double exactly (docs/model.md §1): no rational to round back.
-    g[i] = value[i].is_number_float() ? FingerParameter::make(value[i].get<double>(), here)
+    return value[i].is_number_float() ? FingerParameter::make(value[i].get<double>(), here)
                                       : FingerParameter::make(rational_from_json(value[i], here), here);
-  }
-  return g;
+  };
+  // Made in place, left to right: a default position would hold a rational made only to be freed.
+  return Grasp{finger(0), finger(1), finger(2), finger(3)};
 }
 
 // "edge i" or "arc j": a feature a finger touches, as `explain` names it.

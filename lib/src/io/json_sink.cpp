@@ -56,9 +56,8 @@ void JsonText::sort_fields(Level& level) {
   const auto before = [&](const Field& a, const Field& b) { return key_of(a) < key_of(b); };
   std::vector<Field>& fields = level.fields;
   if (std::is_sorted(fields.begin(), fields.end(), before)) {
-    if (std::adjacent_find(fields.begin(), fields.end(), [&](const Field& a, const Field& b) {
-          return key_of(a) == key_of(b);
-        }) != fields.end())
+    if (std::adjacent_find(fields.begin(), fields.end(),
+                           [&](const Field& a, const Field& b) { return key_of(a) == key_of(b); }) != fields.end())
       throw std::logic_error("JsonText: a key twice in one object");
     return;
   }

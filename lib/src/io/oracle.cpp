@@ -98,17 +98,16 @@ json grasp_quality_json(const Checker& checker, const Grasp& grasp) {
   return quality_to_json(*quality);
 }
 
-// A regrasp query's motion: method, order, the fingers' ends, the mapping and the motion
-// (docs/cli.md), as `check` and `explain` read them.
+// A regrasp query's motion: method, order, the mapping and the motion, whose travels hold the
+// fingers' ends (docs/cli.md), as `check` and `explain` read them.
 struct RegraspRequest {
   Method method;
   std::optional<Order> order;
   bool contacts;
-  Grasp from, to;
   MappingRule rule = MappingRule::given;
   Interpolation interpolation = Interpolation::shortest;
   Permutation mapping{0, 1, 2, 3};
-  RegraspMotion motion{};
+  RegraspMotion motion;
 };
 
 RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among_obstacles) {
@@ -129,15 +128,23 @@ RegraspRequest regrasp_request(const json& q, const Problem& problem, bool among
     if (string_field(q, "interpolation", "shortest") != "shortest")
       throw InputError("interpolation: between exact contacts a finger moves the shorter way round (\"shortest\")");
   }
-  // Built in place: a grasp's exact numbers are not copied once more than the motion needs.
-  RegraspRequest r{method, order, contacts, grasp_from_json(required(q, "from"), problem, "from"),
-                   grasp_from_json(required(q, "to"), problem, "to")};
-  r.rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
-  r.interpolation = parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
-  r.mapping = contacts ? Permutation{0, 1, 2, 3} : choose_mapping(r.from, r.to, r.interpolation, method, r.rule);
-  r.motion = contacts ? RegraspMotion::make(r.from, r.to, r.mapping, r.interpolation, "from/to", problem)
-                      : RegraspMotion::make(r.from, r.to, r.mapping, r.interpolation, "from/to");
-  return r;
+  Grasp from = grasp_from_json(required(q, "from"), problem, "from");
+  Grasp to = grasp_from_json(required(q, "to"), problem, "to");
+  const MappingRule rule = parse_mapping_rule(string_field(q, "mapping", "given"), "mapping");
+  const Interpolation interpolation =
+      parse_interpolation(string_field(q, "interpolation", "shortest"), "interpolation");
+  const Permutation mapping =
+      contacts ? Permutation{0, 1, 2, 3} : choose_mapping(from, to, interpolation, method, rule);
+  // Made in place, the grasps' exact numbers moved into the travels, not copied.
+  return RegraspRequest{method,
+                        order,
+                        contacts,
+                        rule,
+                        interpolation,
+                        mapping,
+                        contacts
+                            ? RegraspMotion::make(from, to, mapping, interpolation, "from/to", problem)
+                            : RegraspMotion::make(std::move(from), std::move(to), mapping, interpolation, "from/to")};
 }
 
 // The least ε over the regrasp's stages in `order` (sequential), `lost` the witness of its answer.
@@ -427,19 +434,19 @@ json report_to_json(const StateReport& r, const Problem& problem) {
 // The thesis rule's key for each of the 24 mappings (docs/model.md §6): the largest and the
 // summed travel |δ_i| (exact, shown in double) and whether the cyclic order is kept.
 json mapping_candidates(const RegraspRequest& r) {
+  const Grasp from = r.motion.start(), to = r.motion.target();
   json out = json::array();
   for (const Permutation& pi : all_permutations()) {
     Rational largest(0), sum(0);
     for (int i = 0; i < 4; ++i) {
-      const Rational d =
-          abs(signed_travel(r.from[i].parameter().exact, r.to[pi[i]].parameter().exact, r.interpolation));
+      const Rational d = abs(signed_travel(from[i].parameter().exact, to[pi[i]].parameter().exact, r.interpolation));
       largest = std::max(largest, d);
       sum += d;
     }
     out.push_back({{"mapping", pi},
                    {"largest", to_double(largest)},
                    {"sum", to_double(sum)},
-                   {"keeps_cyclic_order", keeps_cyclic_order(r.from, r.to, pi)}});
+                   {"keeps_cyclic_order", keeps_cyclic_order(from, to, pi)}});
   }
   return out;
 }

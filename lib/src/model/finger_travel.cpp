@@ -33,25 +33,25 @@ Rational signed_travel(const Rational& a, const Rational& b, Interpolation inter
   return d;
 }
 
-FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
+FingerTravel FingerTravel::between(FingerPosition a, FingerPosition b, Interpolation interpolation,
                                    std::string_view what) {
   if (a.is_parameter() && b.is_parameter()) {
     Rational d = signed_travel(a.parameter().exact, b.parameter().exact, interpolation);
     const double dv = to_double(d);
-    return {a, b, std::move(d), dv, nullptr};
+    return {std::move(a), std::move(b), std::move(d), dv, nullptr};
   }
   if (a.is_parameter() || b.is_parameter())
     throw InputError(std::string(what) +
                      ": a regrasp between exact contacts needs every finger given exactly (or every "
                      "finger by parameter)");
-  if (same_position(a, b)) return {a, b, Rational(0), 0.0, nullptr};
+  if (same_position(a, b)) return {std::move(a), std::move(b), Rational(0), 0.0, nullptr};
   if (a.kind() != FingerPosition::Kind::edge || b.kind() != FingerPosition::Kind::edge || a.index() != b.index())
     throw InputError(std::string(what) +
                      ": between exact contacts a finger stands or moves within one edge (both "
                      "contacts on the same edge); give the regrasp by parameters to pass a vertex");
   Rational d = b.lambda() - a.lambda();
   const double dv = to_double(d);
-  return {a, b, std::move(d), dv, nullptr};
+  return {std::move(a), std::move(b), std::move(d), dv, nullptr};
 }
 
 FingerTravel FingerTravel::between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,

@@ -10,28 +10,25 @@ namespace regrasp {
 
 namespace {
 
-RegraspMotion make_motion(const Grasp& from, const Grasp& to, const Permutation& mapping, Interpolation interpolation,
+RegraspMotion make_motion(Grasp from, Grasp to, const Permutation& mapping, Interpolation interpolation,
                           std::string_view what, const Problem* problem) {
-  RegraspMotion m;
-  m.mapping = mapping;
-  m.interpolation = interpolation;
   const bool contacts = !all_parameters(from) || !all_parameters(to);
-  for (int i = 0; i < 4; ++i) {
+  const auto travel = [&](int i) {
+    FingerPosition& a = from[i];
+    FingerPosition& b = to[mapping[i]];
+    // Between parameters a travel cannot fail: the finger's name, for a message, is not made.
+    if (!contacts) return FingerTravel::between(std::move(a), std::move(b), interpolation);
     const std::string finger = std::string(what) + ": finger " + std::to_string(i);
-    const FingerPosition& a = from[i];
-    const FingerPosition& b = to[mapping[i]];
-    if (contacts && (a.is_parameter() || b.is_parameter()))
+    if (a.is_parameter() || b.is_parameter())
       throw InputError(finger +
                        ": a regrasp between exact contacts needs every finger given exactly (or every "
                        "finger by parameter)");
-    if (problem && contacts && !problem->polygon.is_convex())
-      m.fingers[i] = FingerTravel::on_locus(a, b, finger, *problem);
-    else
-      m.fingers[i] =
-          problem ? FingerTravel::between(a, b, interpolation, finger, problem->polygon, problem->squared_radius())
-                  : FingerTravel::between(a, b, interpolation, finger);
-  }
-  return m;
+    if (problem && !problem->polygon.is_convex()) return FingerTravel::on_locus(a, b, finger, *problem);
+    return problem ? FingerTravel::between(a, b, interpolation, finger, problem->polygon, problem->squared_radius())
+                   : FingerTravel::between(std::move(a), std::move(b), interpolation, finger);
+  };
+  // Made in place, finger by finger (a default travel would hold exact numbers made only to be freed).
+  return RegraspMotion{{travel(0), travel(1), travel(2), travel(3)}, mapping, interpolation};
 }
 
 }  // namespace
@@ -39,6 +36,11 @@ RegraspMotion make_motion(const Grasp& from, const Grasp& to, const Permutation&
 RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Permutation& mapping,
                                   Interpolation interpolation, std::string_view what) {
   return make_motion(from, to, mapping, interpolation, what, nullptr);
+}
+
+RegraspMotion RegraspMotion::make(Grasp&& from, Grasp&& to, const Permutation& mapping, Interpolation interpolation,
+                                  std::string_view what) {
+  return make_motion(std::move(from), std::move(to), mapping, interpolation, what, nullptr);
 }
 
 RegraspMotion RegraspMotion::make(const Grasp& from, const Grasp& to, const Permutation& mapping,
@@ -55,6 +57,12 @@ Grasp RegraspMotion::start() const {
 Grasp RegraspMotion::end() const {
   Grasp g;
   for (int i = 0; i < 4; ++i) g[i] = fingers[i].end;
+  return g;
+}
+
+Grasp RegraspMotion::target() const {
+  Grasp g;
+  for (int i = 0; i < 4; ++i) g[static_cast<std::size_t>(mapping[i])] = fingers[i].end;
   return g;
 }
 

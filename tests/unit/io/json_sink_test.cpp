@@ -90,7 +90,8 @@ rc::Gen<json> any_json(int depth) {
       if (kind == 1)
         out.push_back(e);
       else
-        out[std::string(1, static_cast<char>('a' + *rc::gen::inRange(0, 8))) + *rc::gen::element<std::string>("", "b", "_2")] = e;
+        out[std::string(1, static_cast<char>('a' + *rc::gen::inRange(0, 8))) +
+            *rc::gen::element<std::string>("", "b", "_2")] = e;
     }
     return out;
   });
@@ -129,8 +130,9 @@ TEST(JsonSink, FieldsSortedAsNlohmannSortsThemWhateverTheOrderWritten) {
   out.field("t", 0.0);
   out.field("ok", true);
   out.end_object();
-  EXPECT_EQ(out.take(),
-            R"({"backend":"exact","count":7,"id":null,"mapping":[0,1,2,3],"ok":true,"stage":3,"t":0.0,"witness":{"t":0.5}})");
+  EXPECT_EQ(
+      out.take(),
+      R"({"backend":"exact","count":7,"id":null,"mapping":[0,1,2,3],"ok":true,"stage":3,"t":0.0,"witness":{"t":0.5}})");
   // The writer starts afresh after take(), and after clear() from a value left half-written.
   out.begin_array();
   out.clear();

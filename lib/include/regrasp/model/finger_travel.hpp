@@ -32,7 +32,8 @@ struct FingerTravel {
 
   /// Throws InputError naming `what` when a and b are not both parameters, or are exact
   /// contacts that neither are equal nor lie on one edge.
-  static FingerTravel between(const FingerPosition& a, const FingerPosition& b, Interpolation interpolation,
+  /// (Taken by value: a motion made from grasps it may use up moves them in.)
+  static FingerTravel between(FingerPosition a, FingerPosition b, Interpolation interpolation,
                               std::string_view what = "travel");
   /// Between exact contacts on a polygon, also across vertices (a route); parameters as
   /// `between` takes them. Throws InputError naming `what` as `between` and contact_route do.

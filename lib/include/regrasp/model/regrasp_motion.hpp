@@ -26,6 +26,9 @@ struct RegraspMotion {
   /// mixed, or a finger between exact contacts would leave its edge.
   static RegraspMotion make(const Grasp& from, const Grasp& to, const Permutation& mapping, Interpolation interpolation,
                             std::string_view what = "from/to");
+  /// The same, the grasps' positions moved into the travels rather than copied.
+  static RegraspMotion make(Grasp&& from, Grasp&& to, const Permutation& mapping, Interpolation interpolation,
+                            std::string_view what = "from/to");
   /// The same on `problem`, where a finger between exact contacts may also pass vertices (its
   /// route, contact_route.hpp); the problem must outlive the motion.
   static RegraspMotion make(const Grasp& from, const Grasp& to, const Permutation& mapping, Interpolation interpolation,
@@ -35,6 +38,8 @@ struct RegraspMotion {
   /// The state before (from) and after (to, mapped) as grasps indexed by finger.
   Grasp start() const;
   Grasp end() const;
+  /// The target grasp as it was given: to[mapping[i]] is finger i's end.
+  Grasp target() const;
 };
 
 /// One finger within a stage: it follows its travel, or stands at the travel's start or end.
