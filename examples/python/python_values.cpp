@@ -1,6 +1,8 @@
 #include "python_values.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 #include <string_view>
 
@@ -112,6 +114,71 @@ py::object python_of(const json& value) {
     default:
       throw std::logic_error("an answer holds a binary or discarded JSON value");
   }
+}
+
+void PythonSink::put(py::object v) {
+  if (levels_.empty()) {
+    root_ = std::move(v);
+    return;
+  }
+  Level& top = levels_.back();
+  if (top.object)
+    top.fields.emplace_back(key_, std::move(v));
+  else
+    top.items.append(std::move(v));
+}
+
+void PythonSink::open(bool object) {
+  // The key it goes under in its parent, kept while its own keys come.
+  std::string under = !levels_.empty() && levels_.back().object ? key_ : std::string();
+  Level& level = levels_.emplace_back();
+  level.object = object;
+  level.key = std::move(under);
+}
+
+void PythonSink::begin_object() { open(true); }
+void PythonSink::begin_array() { open(false); }
+
+void PythonSink::end_object() {
+  if (levels_.empty() || !levels_.back().object) throw std::logic_error("PythonSink: no object to end");
+  auto fields = std::move(levels_.back().fields);
+  key_ = std::move(levels_.back().key);
+  levels_.pop_back();
+  // The text's order, nlohmann's: by the keys' bytes.
+  std::sort(fields.begin(), fields.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  py::dict out;
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    if (k > 0 && fields[k].first == fields[k - 1].first)
+      throw std::logic_error("PythonSink: a key twice in one object");
+    out[py::str(fields[k].first)] = std::move(fields[k].second);
+  }
+  put(std::move(out));
+}
+
+void PythonSink::end_array() {
+  if (levels_.empty() || levels_.back().object) throw std::logic_error("PythonSink: no array to end");
+  py::list out = std::move(levels_.back().items);
+  key_ = std::move(levels_.back().key);
+  levels_.pop_back();
+  put(std::move(out));
+}
+
+void PythonSink::key(std::string_view name) {
+  if (levels_.empty() || !levels_.back().object) throw std::logic_error("PythonSink: a key outside an object");
+  key_.assign(name);
+}
+
+void PythonSink::string(std::string_view text) { put(py::str(text.data(), text.size())); }
+void PythonSink::signed_number(std::int64_t n) { put(py::int_(n)); }
+void PythonSink::unsigned_number(std::uint64_t n) { put(py::int_(n)); }
+void PythonSink::number(double x) { put(std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none())); }
+void PythonSink::boolean(bool b) { put(py::bool_(b)); }
+void PythonSink::null() { put(py::none()); }
+void PythonSink::value(const json& v) { put(python_of(v)); }
+
+py::object PythonSink::take() {
+  if (!levels_.empty()) throw std::logic_error("PythonSink: a value taken before it is complete");
+  return std::move(root_);
 }
 
 }  // namespace regrasp

@@ -114,6 +114,16 @@ json respond_json(const json& query, const std::string& backend, double overlap,
   return answer;
 }
 
+// One query's answer by the oracle of (backend, overlap, sd), written as Python objects as it is
+// made (no JSON value between).
+py::object answer_objects(const json& query, const std::string& backend, double overlap, double sd) {
+  Oracle& o = oracles().get(backend, overlap, sd);
+  PythonSink answer;
+  o.answer_into(query, answer);
+  oracles().trim();
+  return answer.take();
+}
+
 // A query given as JSON text, its answer as JSON text.
 std::string respond(const std::string& query, const std::string& backend, double overlap, double sd, bool explain) {
   const InterruptScope interruptible(python_poll);
@@ -127,7 +137,9 @@ py::object respond_objects(py::handle query, const std::string& backend, double 
   const InterruptScope interruptible(python_poll);
   return restoring_reserve([&] {
     std::optional<json> q = plain_json_of(query);
-    return q ? python_of(respond_json(*q, backend, overlap, sd, explain)) : py::object(py::none());
+    if (!q) return py::object(py::none());
+    if (explain) return python_of(respond_json(*q, backend, overlap, sd, true));
+    return answer_objects(*q, backend, overlap, sd);
   });
 }
 
@@ -142,7 +154,7 @@ py::list respond_many(const py::list& queries, std::size_t start, const std::str
       std::optional<json> q = plain_json_of(queries[k]);
       if (!q) break;
       try {
-        answers.append(python_of(respond_json(*q, backend, overlap, sd, false)));
+        answers.append(answer_objects(*q, backend, overlap, sd));
       } catch (const InputError& e) {
         throw InputError("queries[" + std::to_string(k) + "]: " + e.what());
       }

@@ -152,7 +152,8 @@ def test_a_plain_query_sent_as_objects_is_answered_as_its_text_is():
     for backend in ("exact", "sampled"):
         for q in queries:
             assert regrasp._regrasp.answer_object(q, backend, 0.95, 0.1) is not None
-            assert _object_path(q, backend) == _text_path(q, backend), q
+            # The same values with every dict's keys in the text's order (json.dumps keeps a dict's).
+            assert json.dumps(_object_path(q, backend)) == json.dumps(_text_path(q, backend)), q
 
 
 def test_what_objects_cannot_carry_as_the_text_does_goes_as_text():
