@@ -59,9 +59,15 @@ std::string printable(std::string_view text) {
 }
 
 nlohmann::json parse_json(std::string_view text, std::string_view what, ShapePass* first_pass) {
+  nlohmann::json value;
+  parse_json_into(text, what, value, first_pass);
+  return value;
+}
+
+void parse_json_into(std::string_view text, std::string_view what, nlohmann::json& value, ShapePass* first_pass) {
   using nlohmann::json;
   // Most texts are plain and read in one pass; the passes below give the rest their messages.
-  if (std::optional<json> plain = read_plain_json(text, first_pass)) return std::move(*plain);
+  if (read_plain_json_into(text, value, first_pass)) return;
   scan(text, what);
   // A syntax error stops the first pass quietly; the parse below names it.
   if (first_pass) {
@@ -90,7 +96,7 @@ nlohmann::json parse_json(std::string_view text, std::string_view what, ShapePas
     return true;
   };
   try {
-    return json::parse(text.begin(), text.end(), callback);
+    value = json::parse(text.begin(), text.end(), callback);
   } catch (const json::exception& e) {
     // parse_error, or out_of_range for a number beyond the double range (1e400).
     throw InputError(std::string(what) + ": not valid JSON: " + printable(e.what()));

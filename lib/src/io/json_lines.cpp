@@ -14,6 +14,8 @@ using nlohmann::json;
 namespace {
 
 constexpr std::size_t kMaxListEntries = 1000000;
+// A line longer than this does not leave its query's value for the next line to reuse.
+constexpr std::size_t kKeptLineBytes = 4096;
 
 // The shape a query may have, checked over the text before any of it is parsed (a first pass):
 // arrays of at most 8 entries and objects of at most 32 fields, but for the lists that can be
@@ -103,9 +105,18 @@ LineAnswer answer_json_line(std::string_view line, std::int64_t number, const Si
     const json out{{"id", id}, {"error", where + ": " + message}};
     return LineAnswer{out.dump(-1, ' ', false, json::error_handler_t::replace), true};
   };
+  // The query read into the value of the thread's line before, its storage reused: like lines
+  // allocate next to nothing. A long line's value is dropped after it (not kept for the next).
+  thread_local json query;
+  struct DropLong {
+    std::size_t size;
+    ~DropLong() {
+      if (size > kKeptLineBytes) query = json();
+    }
+  } drop_long{line.size()};
   try {
     QueryShape shape(where);
-    json query = parse_json(line, where, &shape);
+    parse_json_into(line, where, query, &shape);
     if (query.is_object() && query.contains("id") && query["id"].is_string()) id = query["id"];
     // One writer a thread, its buffers kept from line to line; started afresh on every line (a
     // line that failed may have left it half-written).
@@ -121,6 +132,7 @@ LineAnswer answer_json_line(std::string_view line, std::int64_t number, const Si
     return failed(std::string("malformed query: ") + printable(e.what()));
   } catch (const std::bad_alloc&) {
     // The query is unwound and freed: the reserve for the next failure's unwinding comes back.
+    query = json();
     restore_memory_reserve();
     LineAnswer answer = failed("out of memory answering this line");
     answer.out_of_memory = true;

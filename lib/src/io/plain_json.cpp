@@ -3,7 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "regrasp/io/json_input.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -24,12 +26,10 @@ class PlainReader {
  public:
   PlainReader(std::string_view text, json::json_sax_t* first_pass) : text_(text), pass_(first_pass) {}
 
-  json read() {
-    json value;
+  void read(json& value) {
     read_value(value, 0);
     skip_space();
     if (at_ != text_.size()) throw Declined{};
-    return value;
   }
 
  private:
@@ -51,6 +51,8 @@ class PlainReader {
     ++at_;
   }
 
+  // Each value is read into `out` where it is of the same kind already (a string's, an array's
+  // or an object's storage kept), else `out` is replaced.
   void read_value(json& out, int depth) {
     switch (next()) {
       case '{':
@@ -58,9 +60,12 @@ class PlainReader {
       case '[':
         return read_array(out, depth + 1);
       case '"': {
-        std::string s = read_string();
-        if (pass_) require(pass_->string(s));
-        out = std::move(s);
+        const std::string_view text = read_string();
+        if (out.is_string())
+          out.get_ref<std::string&>().assign(text);
+        else
+          out = std::string(text);
+        if (pass_) require(pass_->string(out.get_ref<std::string&>()));
         return;
       }
       case 't':
@@ -87,21 +92,39 @@ class PlainReader {
     out = value;
   }
 
+  // The fields read into the object's own (kept where the key is met again, added where new,
+  // the rest dropped at its end): objects of a few fields, as queries are, checked for a key
+  // twice among those met; a larger one is read afresh.
   void read_object(json& out, int depth) {
     if (depth > kMaxJsonDepth) throw Declined{};
     ++at_;
     if (pass_) require(pass_->start_object(static_cast<std::size_t>(-1)));
-    out = json::object();
+    if (!out.is_object() || out.size() > kKeptFields) out = json::object();
     json::object_t& fields = out.get_ref<json::object_t&>();
+    const std::size_t first = met_.size();
     read_entries('}', [&] {
       if (next() != '"') throw Declined{};
-      std::string key = read_string();
-      if (pass_) require(pass_->key(key));
+      const std::string_view name = read_string();
+      key_ = name;
+      if (pass_) require(pass_->key(key_));
       expect(':');
-      const auto [field, inserted] = fields.emplace(std::move(key), json());
-      if (!inserted) throw Declined{};  // a key twice: the passes name it
+      auto field = fields.find(name);
+      if (field == fields.end())
+        field = fields.emplace(std::string(name), json()).first;
+      else if (std::find(met_.begin() + static_cast<std::ptrdiff_t>(first), met_.end(), field) != met_.end())
+        throw Declined{};  // a key twice: the passes name it
+      met_.push_back(field);
       read_value(field->second, depth);
     });
+    if (met_.size() - first != fields.size()) {
+      for (auto field = fields.begin(); field != fields.end();) {
+        if (std::find(met_.begin() + static_cast<std::ptrdiff_t>(first), met_.end(), field) == met_.end())
+          field = fields.erase(field);
+        else
+          ++field;
+      }
+    }
+    met_.resize(first);
     if (pass_) require(pass_->end_object());
   }
 
@@ -109,9 +132,14 @@ class PlainReader {
     if (depth > kMaxJsonDepth) throw Declined{};
     ++at_;
     if (pass_) require(pass_->start_array(static_cast<std::size_t>(-1)));
-    out = json::array();
+    if (!out.is_array()) out = json::array();
     json::array_t& entries = out.get_ref<json::array_t&>();
-    read_entries(']', [&] { read_value(entries.emplace_back(), depth); });
+    std::size_t count = 0;
+    read_entries(']', [&] {
+      read_value(count < entries.size() ? entries[count] : entries.emplace_back(), depth);
+      ++count;
+    });
+    entries.resize(count);
     if (pass_) require(pass_->end_array());
   }
 
@@ -132,11 +160,11 @@ class PlainReader {
   }
 
   // A string at its opening quote: printable ASCII up to the closing quote, no escape.
-  std::string read_string() {
+  std::string_view read_string() {
     const std::size_t begin = ++at_;
     for (; at_ < text_.size(); ++at_) {
       const auto c = static_cast<unsigned char>(text_[at_]);
-      if (c == '"') return std::string(text_.substr(begin, at_++ - begin));
+      if (c == '"') return text_.substr(begin, at_++ - begin);
       if (c < 0x20 || c >= 0x7f || c == '\\') throw Declined{};
     }
     throw Declined{};
@@ -194,22 +222,33 @@ class PlainReader {
     out = value;
   }
 
+  // Objects of more fields than this are read afresh rather than into their own.
+  static constexpr std::size_t kKeptFields = 16;
   std::string_view text_;
   std::size_t at_ = 0;
   json::json_sax_t* pass_;
-  std::string scratch_;  // the float text given to the first pass: empty
+  std::string scratch_;                        // the float text given to the first pass: empty
+  std::string key_;                            // a key as the first pass takes it
+  std::vector<json::object_t::iterator> met_;  // the fields met in each open object, innermost last
 };
 
 }  // namespace
 
-std::optional<json> read_plain_json(std::string_view text, json::json_sax_t* first_pass) {
+bool read_plain_json_into(std::string_view text, json& value, json::json_sax_t* first_pass) {
   try {
-    return PlainReader(text, first_pass).read();
+    PlainReader(text, first_pass).read(value);
+    return true;
   } catch (const Declined&) {
-    return std::nullopt;
+    return false;
   } catch (const InputError&) {
-    return std::nullopt;
+    return false;
   }
+}
+
+std::optional<json> read_plain_json(std::string_view text, json::json_sax_t* first_pass) {
+  json value;
+  if (!read_plain_json_into(text, value, first_pass)) return std::nullopt;
+  return value;
 }
 
 }  // namespace regrasp

@@ -210,5 +210,33 @@ RC_GTEST_PROP(PlainJson, WhatItAcceptsNlohmannReadsTheSame, ()) {
   RC_ASSERT(plain_events.events == strict_events.events);
 }
 
+// A text read into the value another text left (its storage reused) reads as it reads afresh:
+// accepted or declined alike, the same value and the same first-pass events.
+RC_GTEST_PROP(PlainJson, ReadIntoAValueOfAnotherTextItReadsAsAfresh, ()) {
+  const std::string before = *near_json(), text = *near_json();
+  json reused;
+  (void)read_plain_json_into(before, reused);
+  EventLog fresh_events, reused_events;
+  const std::optional<json> fresh = read_plain_json(text, &fresh_events);
+  const bool accepted = read_plain_json_into(text, reused, &reused_events);
+  RC_CLASSIFY(accepted);
+  RC_ASSERT(accepted == fresh.has_value());
+  if (!accepted) return;
+  RC_ASSERT(same_json(reused, *fresh));
+  RC_ASSERT(reused_events.events == fresh_events.events);
+}
+
+TEST(PlainJson, AReusedValueKeepsNothingOfTheLineBefore) {
+  // The same keys in another order, fewer entries, other types, a key dropped, one added.
+  json v;
+  ASSERT_TRUE(read_plain_json_into(R"({"a":[1,2,3],"b":{"x":"long string beyond sso","y":2},"c":"t"})", v));
+  ASSERT_TRUE(read_plain_json_into(R"({"c":[0.5],"b":{"y":"s"},"a":[4],"d":null})", v));
+  EXPECT_TRUE(same_json(v, json::parse(R"({"a":[4],"b":{"y":"s"},"c":[0.5],"d":null})")));
+  // A key twice is declined here as afresh, even where the value before held it once.
+  EXPECT_FALSE(read_plain_json_into(R"({"a":1,"b":2,"a":3})", v));
+  EXPECT_TRUE(read_plain_json_into(R"([true,{"k":1}])", v));
+  EXPECT_TRUE(same_json(v, json::parse(R"([true,{"k":1}])")));
+}
+
 }  // namespace
 }  // namespace regrasp

@@ -27,6 +27,10 @@ class ShapePass : public nlohmann::json_sax<nlohmann::json> {
 /// `first_pass`, a SAX handler runs over the text before anything is built, so that it can refuse
 /// (by throwing InputError) a shape whose parsed value would be far larger than the text.
 nlohmann::json parse_json(std::string_view text, std::string_view what, ShapePass* first_pass = nullptr);
+/// parse_json into `value`, its storage reused for a plain text (read_plain_json_into); throws as
+/// parse_json does, `value` then holding some JSON value.
+void parse_json_into(std::string_view text, std::string_view what, nlohmann::json& value,
+                     ShapePass* first_pass = nullptr);
 
 /// `text` with every byte outside printable ASCII written as \xHH: safe to put into a message
 /// that is itself written as JSON (an error quoting invalid UTF-8 must not make the answer

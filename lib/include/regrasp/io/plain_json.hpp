@@ -22,5 +22,11 @@ namespace regrasp {
 /// throws but std::bad_alloc.
 std::optional<nlohmann::json> read_plain_json(std::string_view text,
                                               nlohmann::json_sax<nlohmann::json>* first_pass = nullptr);
+/// The same read into `value`, whose storage is reused where the text's value has the same
+/// shape (a stream of like lines read into one value allocates next to nothing); true when the
+/// text is plain, and `value` is then what read_plain_json gives. When it is declined, false,
+/// and `value` holds some JSON value.
+bool read_plain_json_into(std::string_view text, nlohmann::json& value,
+                          nlohmann::json_sax<nlohmann::json>* first_pass = nullptr);
 
 }  // namespace regrasp
