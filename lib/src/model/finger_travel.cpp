@@ -1,6 +1,8 @@
 #include "regrasp/model/finger_travel.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -21,7 +23,51 @@ Interpolation parse_interpolation(std::string_view text, std::string_view what) 
                    "\" is not an interpolation; use \"shortest\" or \"direct\"");
 }
 
+namespace {
+
+// q = p / 2^k with k ≤ 61 and |q| < 1 — every parameter a double gives but the smallest (below
+// about 2^-9) — or nullopt.
+struct SmallDyadic {
+  std::int64_t p;
+  int k;
+};
+std::optional<SmallDyadic> small_dyadic(const Rational& q) {
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  if (mpz_size(den) != 1 || mpz_size(num) > 1) return std::nullopt;
+  const mp_limb_t d = mpz_getlimbn(den, 0), n = mpz_getlimbn(num, 0);
+  if ((d & (d - 1)) != 0 || d > (mp_limb_t{1} << 61) || n >= d) return std::nullopt;
+  const auto magnitude = static_cast<std::int64_t>(n);
+  return SmallDyadic{mpz_sgn(num) < 0 ? -magnitude : magnitude, std::countr_zero(d)};
+}
+
+// b − a, wrapped as signed_travel wraps it, for small dyadic ends: in 64-bit integers over 2^K,
+// exactly (each term below 2^K ≤ 2^61 in magnitude, so 2n below 2^63), then in lowest terms —
+// without GMP's gcds.
+Rational small_dyadic_travel(const SmallDyadic& a, const SmallDyadic& b, Interpolation interpolation) {
+  int k = std::max(a.k, b.k);
+  std::int64_t n = b.p * (std::int64_t{1} << (k - b.k)) - a.p * (std::int64_t{1} << (k - a.k));
+  if (interpolation == Interpolation::shortest) {
+    // d > 1/2 ⇔ 2n > 2^K; d ≤ −1/2 ⇔ 2n ≤ −2^K.
+    const std::int64_t turn = std::int64_t{1} << k;
+    if (2 * n > turn)
+      n -= turn;
+    else if (2 * n <= -turn)
+      n += turn;
+  }
+  if (n == 0) return Rational(0);
+  const int twos = std::min(std::countr_zero(static_cast<std::uint64_t>(n < 0 ? -n : n)), k);
+  n /= std::int64_t{1} << twos;
+  k -= twos;
+  Rational d;
+  mpz_set_si(d.get_num_mpz_t(), n);
+  mpz_set_ui(d.get_den_mpz_t(), 1ul << k);
+  return d;
+}
+
+}  // namespace
+
 Rational signed_travel(const Rational& a, const Rational& b, Interpolation interpolation) {
+  if (const auto x = small_dyadic(a), y = small_dyadic(b); x && y) return small_dyadic_travel(*x, *y, interpolation);
   Rational d = b - a;
   if (interpolation == Interpolation::shortest) {
     // Compared with ±1/2 by GMP's small-fraction comparisons (no products of big numbers).

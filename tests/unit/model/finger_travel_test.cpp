@@ -1,6 +1,10 @@
 // docs/model.md §6: finger travel under both interpolations, decided exactly.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
 #include "model_fixtures.hpp"
 #include "regrasp/model/finger_travel.hpp"
 #include "regrasp/model/input_error.hpp"
@@ -26,6 +30,43 @@ TEST(Travel, AHalfTurnTieGoesCounterClockwise) {
   EXPECT_EQ(signed_travel(q("0"), q("1/2"), Interpolation::shortest), q("1/2"));
   EXPECT_EQ(signed_travel(q("1/2"), q("0"), Interpolation::shortest), q("1/2"));
   EXPECT_EQ(signed_travel(q("3/4"), q("1/4"), Interpolation::shortest), q("1/2"));
+}
+
+TEST(Travel, AHalfTurnTieBetweenNonDyadicEndsGoesCounterClockwiseToo) {
+  // Thirds and sixths are not dyadic: GMP's rationals decide these ties.
+  EXPECT_EQ(signed_travel(q("1/3"), q("5/6"), Interpolation::shortest), q("1/2"));
+  EXPECT_EQ(signed_travel(q("5/6"), q("1/3"), Interpolation::shortest), q("1/2"));
+  EXPECT_EQ(signed_travel(q("1/6"), q("2/3"), Interpolation::shortest), q("1/2"));
+}
+
+TEST(Travel, EveryPairOfDoublesTravelsAsTheExactRuleSays) {
+  // Small dyadic ends are subtracted in 64-bit integers: the same lowest-terms rational as the
+  // rule on GMP's rationals, for doubles of every size in [0, 1) (the smallest go to GMP), ties
+  // and wraps included, under both interpolations.
+  std::vector<double> values{0.0, 0.5, 0.25, 0.75, 1.0 - 0x1p-53, 0x1p-61, 0x1p-62, 0x1p-70, 0x1p-1074, 0.1, 0.6};
+  std::uint64_t state = 99;
+  for (int k = 0; k < 400; ++k) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state >> 11) * 0x1p-53;  // [0, 1)
+    values.push_back(k % 4 == 0 ? std::ldexp(u, -static_cast<int>(state % 80)) : u);
+  }
+  for (const double a : values)
+    for (const double b : {values[static_cast<std::size_t>(a * 97) % values.size()], std::fmod(a + 0.5, 1.0), a}) {
+      for (const Interpolation i : {Interpolation::shortest, Interpolation::direct}) {
+        const Rational x = exact_rational(a), y = exact_rational(b);
+        Rational expected = y - x;
+        if (i == Interpolation::shortest) {
+          if (expected > q("1/2")) expected -= 1;
+          if (expected <= q("-1/2")) expected += 1;
+        }
+        const Rational got = signed_travel(x, y, i);
+        ASSERT_EQ(got, expected) << a << " -> " << b;
+        Rational canonical = got;
+        canonical.canonicalize();
+        ASSERT_EQ(mpz_cmp(got.get_den_mpz_t(), canonical.get_den_mpz_t()), 0) << a << " -> " << b;
+        ASSERT_EQ(mpz_cmp(got.get_num_mpz_t(), canonical.get_num_mpz_t()), 0) << a << " -> " << b;
+      }
+    }
 }
 
 TEST(Travel, TheHalfTurnComparisonIsExact) {
