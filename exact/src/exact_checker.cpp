@@ -83,7 +83,17 @@ RegraspAnswer ExactChecker::check_sequential(const RegraspMotion& motion, const 
 
 SequentialAnswer ExactChecker::check_all_orders(const RegraspMotion& motion) const {
   const MotionEnds ends(geometry().fast(), motion);
-  return decide_all_orders(motion, [&](const Stage& s) { return check_stage(s, &ends, true); });
+  // A state that fails fails every stage it starts (MotionEnds): when the start grasp fails,
+  // every order fails in its first stage, and the answer shows the first order's witness (order
+  // 0-1-2-3, its finger 0's stage). Only that stage needs its proof; the other first stages'
+  // verdicts come from the shared judgement at once, not from searches of their own (a motion
+  // between parameters: exact contacts are decided apart, contact_regrasp.cpp).
+  return decide_all_orders([&](int finger, unsigned moved) {
+    const Stage stage = sequential_stage(motion, finger, moved);
+    const bool other_first = moved == 0 && finger != 0 && !motion.between_contacts();
+    const PointJudgement* const start = other_first ? ends.judgement(stage, false) : nullptr;
+    return check_stage(stage, &ends, !(start && start->failed));
+  });
 }
 
 Verdict ExactChecker::parallel_verdict(const RegraspMotion& motion, PreparedEnds prepared) const {

@@ -2,12 +2,14 @@
 // backend and the independent re-checker (tests/recheck/).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <numbers>
 
 #include "motion_query.hpp"
 #include "model_fixtures.hpp"
 #include "regrasp/exact/exact_checker.hpp"
+#include "regrasp/io/answer_json.hpp"
 #include "regrasp/io/builtin_data.hpp"
 #include "regrasp/io/json_format.hpp"
 #include "regrasp/plan/parallel_for.hpp"
@@ -640,6 +642,43 @@ TEST(ExactRandom, AnswersRecheckAndAgreeWithFineSampling) {
   EXPECT_GT(valid, 20);
   EXPECT_GT(invalid, 20);
   EXPECT_EQ(degenerate, 0);  // random data is not degenerate
+}
+
+// check_all_orders decides each order as check_sequential does: its valid orders are those
+// that one certifies, and an invalid answer shows the first invalid order's witness — also when
+// the start grasp fails and only the first order's first stage is searched for its proof.
+TEST(ExactRandom, AllOrdersAreEachOrderDecidedAlone) {
+  const Problem p(*builtin_polygon("P2"), FingerRadius::relative(Rational(25)));
+  const ExactChecker exact(p);
+  const sampled::SampledChecker usual(p, 0.95);
+  Rng rng(7);
+  const auto valid = generate_valid_grasps(usual, 12, rng, 1000000).grasps;
+  int failing_starts = 0, valid_answers = 0;
+  for (int k = 0; k < 24; ++k) {
+    // Half between random parameters (most start failing), half short moves from valid grasps.
+    const Grasp a = k % 2 == 0 ? random_grasp(rng) : valid[static_cast<std::size_t>(k / 2) % valid.size()];
+    Grasp b = random_grasp(rng);
+    if (k % 2 == 1)
+      for (int i = 0; i < 4; ++i)
+        b[i] = FingerParameter::make(std::fmod(a[i].parameter().value + 0.002 * (i + 1), 1.0), "to");
+    const RegraspMotion m = RegraspMotion::make(a, b, {0, 1, 2, 3}, Interpolation::shortest);
+    const SequentialAnswer all = exact.check_all_orders(m);
+    failing_starts += exact.check_grasp(a).verdict == Verdict::invalid;
+    valid_answers += all.verdict == Verdict::valid;
+    std::vector<Order> certified;
+    std::optional<Witness> first_witness;
+    for (const Order& order : all_permutations()) {
+      const RegraspAnswer one = exact.check_sequential(m, order);
+      if (one.verdict == Verdict::valid) certified.push_back(order);
+      if (one.verdict == Verdict::invalid && !first_witness) first_witness = one.witness;
+    }
+    EXPECT_EQ(all.valid_orders, certified) << k;
+    if (all.verdict != Verdict::invalid) continue;
+    ASSERT_TRUE(all.witness && first_witness) << k;
+    EXPECT_EQ(witness_to_json(*all.witness), witness_to_json(*first_witness)) << k;
+  }
+  EXPECT_GT(failing_starts, 6);
+  EXPECT_GT(valid_answers, 3);
 }
 
 }  // namespace
