@@ -145,12 +145,18 @@ void JsonText::value(const nlohmann::json& v) {
 std::string JsonText::take() {
   if (depth_ != 0) throw std::logic_error("JsonText: a value taken before it is complete");
   std::string out = text_;
-  text_.clear();
+  clear();
   return out;
 }
 
 void JsonText::clear() {
-  text_.clear();
+  // The buffer is kept for the next value, but not a large one's: an answer of megabytes (a long
+  // move's certificate) does not stay with its writer.
+  constexpr std::size_t kKeptBytes = std::size_t{1} << 16;
+  if (text_.capacity() > kKeptBytes)
+    std::string().swap(text_);
+  else
+    text_.clear();
   depth_ = 0;
 }
 
