@@ -38,7 +38,7 @@ mpz_class pow10(unsigned long e) {
 Rational exact_rational(double value) {
   // mpq_set_d is exact for finite doubles, and its result is canonical: it strips the factors of
   // two the numerator shares with the power-of-two denominator (GMP 6.2, mpq/set_d.c), so no gcd
-  // is needed (test RationalText.ExactRationalIsCanonical holds it for every kind of double).
+  // is needed (test Rational.ExactRationalIsCanonical holds it for every kind of double).
   return Rational(value);
 }
 
